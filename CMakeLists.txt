@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.18)
+project(bagnold VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(BAGNOLD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BAGNOLD_WERROR "Treat warnings as errors" OFF)
+option(BAGNOLD_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+
+set(BAGNOLD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+                     -Wmissing-prototypes)
+if(BAGNOLD_WERROR)
+  list(APPEND BAGNOLD_WARNINGS -Werror)
+endif()
+if(BAGNOLD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BAGNOLD_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# core/: the engine, plain C11
+add_library(bagnold_core STATIC
+  core/status.c core/rng.c core/params.c core/box.c core/contact.c
+  core/neighbors.c core/events.c core/system.c core/forces.c
+  core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c)
+target_include_directories(bagnold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_compile_options(bagnold_core PRIVATE ${BAGNOLD_WARNINGS})
+target_link_libraries(bagnold_core PUBLIC m)
+set_target_properties(bagnold_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# the benchmark, run by hand (see README)
+add_executable(bagnold_bench bench/bench.c)
+target_link_libraries(bagnold_bench PRIVATE bagnold_core)
+target_compile_options(bagnold_bench PRIVATE ${BAGNOLD_WARNINGS})
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,121 @@
+/* bench.c — ns per particle-step of the engine, one thread, run by hand.
+ *
+ *   bagnold_bench [--quick] [N:phi ...]
+ *
+ * For each system (default: N = 1024 at phi = 0.80 and 0.60, 16384 and
+ * 262144 at 0.80; Q = 1, rate = 1e-4) it shears from a random start to a
+ * steady state, then times plain stepping and a measuring run (a sample
+ * every 0.01 strain, contact events tracked), five repeats each, and
+ * prints the medians. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "measure.h"
+#include "system.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static int compare(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, compare);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static void die(const char *what, const char *msg)
+{
+    fprintf(stderr, "bagnold_bench: %s: %s\n", what, msg);
+    exit(1);
+}
+
+static void bench(int N, double phi, int quick)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = N;
+    p.phi = phi;
+    p.Q = 1.0;
+    p.rate = 1e-4;
+    char msg[256];
+    bg_system *s;
+    if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK)
+        die("create", msg);
+    /* to steady state: the random start's overlaps relax within ~0.1 strain */
+    int64_t warm;
+    bg_steps_for_strain(s, quick ? 0.02 : 0.2, &warm);
+    if (bg_run(s, warm, NULL, NULL) != BG_OK)
+        die("warm-up", bg_system_error(s));
+
+    const int repeats = 5;
+    const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
+    int64_t steps = (int64_t)(target / N);
+    if (steps < 1000)
+        steps = 1000;
+    double plain[5], measuring[5];
+    int64_t rebuilds0 = s->nb.rebuilds, steps0 = s->steps;
+    for (int r = 0; r < repeats; r++) {
+        double t = now();
+        if (bg_system_advance(s, steps) != BG_OK)
+            die("run", bg_system_error(s));
+        plain[r] = (now() - t) / ((double)steps * N) * 1e9;
+    }
+    double per_rebuild = (double)(s->steps - steps0) / (s->nb.rebuilds - rebuilds0 + 1e-300);
+    int64_t every;
+    bg_steps_for_strain(s, 0.01, &every);
+    for (int r = 0; r < repeats; r++) {
+        bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+        bg_measurement m;
+        double t = now();
+        if (bg_measure(s, &o, &m) != BG_OK)
+            die("measure", bg_system_error(s));
+        measuring[r] = (now() - t) / ((double)steps * N) * 1e9;
+        bg_measurement_free(&m);
+    }
+    double pairs = (double)s->nb.npairs / N;
+    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f\n", N, phi,
+           median(plain, repeats), median(measuring, repeats),
+           median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs);
+    fflush(stdout);
+    bg_system_destroy(s);
+}
+
+int main(int argc, char **argv)
+{
+    int quick = 0, nsys = 0;
+    int Ns[16];
+    double phis[16];
+    for (int a = 1; a < argc; a++) {
+        if (!strcmp(argv[a], "--quick"))
+            quick = 1;
+        else if (nsys < 16 && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
+            nsys++;
+        else
+            die("usage", "bagnold_bench [--quick] [N:phi ...]");
+    }
+    if (nsys == 0) {
+        int dN[] = {1024, 1024, 16384, 262144};
+        double dphi[] = {0.80, 0.60, 0.80, 0.80};
+        for (nsys = 0; nsys < 4; nsys++) {
+            Ns[nsys] = dN[nsys];
+            phis[nsys] = dphi[nsys];
+        }
+    }
+    printf("# Q = 1, rate = 1e-4, one thread; medians of 5 repeats\n");
+    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk\n");
+    for (int k = 0; k < nsys; k++)
+        bench(Ns[k], phis[k], quick);
+    return 0;
+}

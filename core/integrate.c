@@ -1,0 +1,145 @@
+/* integrate.c — velocity Verlet with a Heun-like prestep (Sec. II C).
+ *
+ * One force evaluation per step; the dashpot needs a velocity at t + dt,
+ * which the prestep predicts:
+ *   r(t+dt) = r + v dt + a dt^2 / 2
+ *   v*      = v + a dt
+ *   a(t+dt) = F(r(t+dt), v*) / m
+ *   v(t+dt) = v + [a(t) + a(t+dt)] dt / 2
+ * With k_d = 0 this is plain velocity Verlet (symplectic, energy error
+ * O(dt^2) and bounded). The strain advances by rate dt per step.
+ *
+ * The drift loop also measures, per disk, the non-affine displacement in
+ * this step (a blow-up check: no disk may move 0.1 d_s in one step, nor
+ * reach a non-finite position) and since the last rebuild (neighbors.h). */
+#include "integrate.h"
+
+#include <math.h>
+#include <stdio.h>
+#include "forces.h"
+
+#define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
+
+bg_status bg_integrate_rebuild(bg_system *s)
+{
+    const double rate = s->params.rate;
+    bg_box_reduce(&s->box);
+    for (int i = 0; i < s->N; i++) {
+        double vx = s->vx[i];
+        bg_box_wrap(&s->box, rate, &s->x[i], &s->y[i], &s->vx[i]);
+        s->vpx[i] += s->vx[i] - vx;  /* the predicted velocity moves with it */
+    }
+    return bg_neighbors_build(&s->nb, &s->box, s->x, s->y, s->rad);
+}
+
+void bg_integrate_accelerations(bg_system *s)
+{
+    bg_forces_compute(s, s->vx, s->vy);
+    for (int i = 0; i < s->N; i++) {
+        s->ax[i] = s->fx[i] * s->inv_mass[i];
+        s->ay[i] = s->fy[i] * s->inv_mass[i];
+    }
+}
+
+/* Drift and prestep. Counts the disks that moved too far in this step
+ * (runaways) and those whose non-affine displacement since the rebuild
+ * exceeds max_u (a rebuild is due). Counting in doubles, unlike a max or
+ * an int count, vectorises on plain x86-64; restrict parameters (not
+ * locals) are what lets GCC see that the arrays do not overlap. */
+static void drift(int N, double dt, double rate, double dgamma, double max_u,
+                  double *restrict x, double *restrict y,
+                  const double *restrict vx, const double *restrict vy,
+                  const double *restrict ax, const double *restrict ay,
+                  double *restrict vpx, double *restrict vpy,
+                  const double *restrict x0, const double *restrict y0,
+                  int *runaways, int *movers)
+{
+    const double half_dt2 = 0.5 * dt * dt;
+    const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
+    double runaway = 0.0, moved = 0.0;
+    for (int i = 0; i < N; i++) {
+        const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
+        const double my = vy[i] * dt + ay[i] * half_dt2;
+        runaway += mx * mx + my * my <= limit2 ? 0.0 : 1.0;  /* NaN counts */
+        x[i] += vx[i] * dt + ax[i] * half_dt2;
+        y[i] += my;
+        vpx[i] = vx[i] + ax[i] * dt;
+        vpy[i] = vy[i] + ay[i] * dt;
+        const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
+        moved += ux * ux + uy * uy > max_u2 ? 1.0 : 0.0;
+    }
+    *runaways = runaway > 0.0;
+    *movers = moved > 0.0;
+}
+
+/* v(t+dt) = v + [a(t) + a(t+dt)] dt/2, and a(t+dt) replaces a(t). */
+static void kick(int N, double dt, double *restrict vx, double *restrict vy,
+                 double *restrict ax, double *restrict ay,
+                 const double *restrict fx, const double *restrict fy,
+                 const double *restrict inv_mass)
+{
+    const double half_dt = 0.5 * dt;
+    for (int i = 0; i < N; i++) {
+        const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
+        vx[i] += (ax[i] + anx) * half_dt;
+        vy[i] += (ay[i] + any) * half_dt;
+        ax[i] = anx;
+        ay[i] = any;
+    }
+}
+
+static bg_status blow_up(bg_system *s)
+{
+    int worst = 0;
+    double worst_move = -1.0;
+    for (int i = 0; i < s->N; i++) {
+        double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+        double a2 = s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
+        double move = sqrt(v2) * s->dt + 0.5 * sqrt(a2) * s->dt * s->dt;
+        if (!isfinite(move) || move > worst_move) {
+            worst = i;
+            worst_move = isfinite(move) ? move : INFINITY;
+            if (!isfinite(move))
+                break;
+        }
+    }
+    snprintf(s->error, sizeof s->error,
+             "integration blew up at step %lld (time %g, strain %g): disk %d %s; "
+             "try a smaller dt (now %g)",
+             (long long)s->steps, s->time, s->strain, worst,
+             isfinite(worst_move) ? "moved more than 0.1 d_s in one step"
+                                  : "reached a non-finite position or velocity",
+             s->dt);
+    return BG_EUNSTABLE;
+}
+
+bg_status bg_system_advance(bg_system *s, int64_t nsteps)
+{
+    /* time and strain from a base, not summed step by step, so that 10^9
+     * steps do not accumulate 10^9 rounding errors */
+    const double dgamma_step = s->params.rate * s->dt;
+    const double time0 = s->time, strain0 = s->strain;
+    for (int64_t n = 0; n < nsteps; n++) {
+        s->nb.dgamma += dgamma_step;
+        int bad, moved;
+        const double max_u = bg_neighbors_max_displacement(&s->nb);
+        drift(s->N, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy,
+              s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, &bad, &moved);
+        s->steps++;
+        s->time = time0 + (double)(n + 1) * s->dt;
+        s->strain = strain0 + (double)(n + 1) * dgamma_step;
+        bg_box_shear(&s->box, dgamma_step);
+        if (bad)
+            return blow_up(s);
+        if (moved || max_u <= 0.0) {
+            bg_status st = bg_integrate_rebuild(s);
+            if (st != BG_OK) {
+                snprintf(s->error, sizeof s->error, "neighbour list: %s", bg_strerror(st));
+                return st;
+            }
+        }
+        bg_forces_compute(s, s->vpx, s->vpy);
+        kick(s->N, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass);
+    }
+    return BG_OK;
+}

@@ -1,0 +1,287 @@
+/* measure.c — sampling runs and their averages (definitions in measure.h). */
+#include "measure.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const bg_quantity_names[BG_NQUANTITIES] = {
+#define BG_NAME(q) #q,
+    BG_QUANTITIES(BG_NAME)
+#undef BG_NAME
+};
+
+/* Steps per progress call: about 2^22 particle-steps, a few ms. */
+static int64_t chunk_steps(const bg_system *s)
+{
+    int64_t c = (INT64_C(1) << 22) / s->N;
+    return c < 1 ? 1 : c;
+}
+
+bg_status bg_run(bg_system *s, int64_t steps, bg_progress_fn progress, void *user)
+{
+    const int64_t chunk = chunk_steps(s);
+    for (int64_t done = 0; done < steps;) {
+        int64_t n = steps - done < chunk ? steps - done : chunk;
+        bg_status st = bg_system_advance(s, n);
+        if (st != BG_OK)
+            return st;
+        done += n;
+        if (progress && progress(user, s, (double)done / steps)) {
+            snprintf(s->error, sizeof s->error, "interrupted at step %lld", (long long)s->steps);
+            return BG_EINTERRUPT;
+        }
+    }
+    return BG_OK;
+}
+
+static bg_status steps_for(bg_system *s, double amount, double per_step, const char *what,
+                           int64_t *steps)
+{
+    if (!(amount >= 0.0 && isfinite(amount))) {
+        snprintf(s->error, sizeof s->error, "%s = %g: must be finite and >= 0", what, amount);
+        return BG_EINVAL;
+    }
+    if (amount > 0.0 && !(per_step > 0.0)) {
+        snprintf(s->error, sizeof s->error,
+                 "%s = %g cannot be reached at rate 0: give a time or a number of steps",
+                 what, amount);
+        return BG_EINVAL;
+    }
+    double n = amount > 0.0 ? ceil(amount / per_step - 1e-9) : 0.0;
+    if (n > 9e18) {
+        snprintf(s->error, sizeof s->error, "%s = %g needs more than 9e18 steps", what, amount);
+        return BG_EINVAL;
+    }
+    *steps = (int64_t)n;
+    return BG_OK;
+}
+
+bg_status bg_steps_for_strain(bg_system *s, double strain, int64_t *steps)
+{
+    return steps_for(s, strain, s->params.rate * s->dt, "strain", steps);
+}
+
+bg_status bg_steps_for_time(bg_system *s, double time, int64_t *steps)
+{
+    return steps_for(s, time, s->dt, "time", steps);
+}
+
+static bg_event_mark mark_events(const bg_events *ev)
+{
+    return (bg_event_mark){ev->starts, ev->durations, ev->duration_sum};
+}
+
+void bg_measurement_free(bg_measurement *m)
+{
+    free(m->series);
+    free(m->marks);
+    memset(m, 0, sizeof *m);
+}
+
+/* The value of one directly sampled quantity in sample k, scaled. */
+static double sampled(const bg_sample *x, bg_quantity q, double b)
+{
+    switch (q) {
+    case BG_Q_Bp:      return bg_tensor_pressure(x->total) * b;
+    case BG_Q_Bs:      return bg_tensor_shear(x->total) * b;
+    case BG_Q_Bp_el:   return bg_tensor_pressure(x->el) * b;
+    case BG_Q_Bp_dis:  return bg_tensor_pressure(x->dis) * b;
+    case BG_Q_Bp_kin:  return bg_tensor_pressure(x->kin) * b;
+    case BG_Q_Bs_el:   return bg_tensor_shear(x->el) * b;
+    case BG_Q_Bs_dis:  return bg_tensor_shear(x->dis) * b;
+    case BG_Q_Bs_kin:  return bg_tensor_shear(x->kin) * b;
+    case BG_Q_dp:      return bg_tensor_anisotropy(x->total) * b;
+    case BG_Q_p:       return bg_tensor_pressure(x->total);
+    case BG_Q_sigma:   return bg_tensor_shear(x->total);
+    case BG_Q_Tg:      return x->Tg;
+    case BG_Q_Z:       return x->Z;
+    case BG_Q_W:       return x->W;
+    case BG_Q_D:       return x->D;
+    case BG_Q_E_el:    return x->E_el;
+    case BG_Q_E_kin:   return x->E_kin;
+    default:           return NAN;
+    }
+}
+
+/* Mean and block error of f(k) over samples [a, n). */
+typedef double (*term_fn)(const bg_measurement *m, size_t k, const void *ctx);
+
+static bg_estimate block(const bg_measurement *m, size_t a, term_fn f, const void *ctx)
+{
+    bg_average avg;
+    bg_average_init(&avg);
+    for (size_t k = a; k < m->nseries; k++)
+        bg_average_add(&avg, f(m, k, ctx));
+    return (bg_estimate){bg_average_mean(&avg), bg_average_error(&avg)};
+}
+
+typedef struct direct_ctx {
+    bg_quantity q;
+    double b;
+} direct_ctx;
+
+static double direct_term(const bg_measurement *m, size_t k, const void *ctx)
+{
+    const direct_ctx *c = ctx;
+    return sampled(&m->series[k], c->q, c->b);
+}
+
+/* Linearised ratio y/x around the means: (y_k - r x_k) / <x>. */
+typedef struct ratio_ctx {
+    bg_quantity y, x;
+    double b, r, xmean;
+} ratio_ctx;
+
+static double ratio_term(const bg_measurement *m, size_t k, const void *ctx)
+{
+    const ratio_ctx *c = ctx;
+    const bg_sample *s = &m->series[k];
+    return (sampled(s, c->y, c->b) - c->r * sampled(s, c->x, c->b)) / c->xmean;
+}
+
+/* Linearised sigma_dev = sqrt(dp^2 + s^2): (dp dp_k + s s_k) / sigma_dev. */
+typedef struct dev_ctx {
+    double b, dp, s, dev;
+} dev_ctx;
+
+static double dev_term(const bg_measurement *m, size_t k, const void *ctx)
+{
+    const dev_ctx *c = ctx;
+    const bg_sample *s = &m->series[k];
+    return (c->dp * sampled(s, BG_Q_dp, c->b) + c->s * sampled(s, BG_Q_Bs, c->b)) / c->dev;
+}
+
+/* Events between samples k-1 and k: starts per time per disk. */
+static double rate_term(const bg_measurement *m, size_t k, const void *ctx)
+{
+    (void)ctx;
+    double dt = m->series[k].time - m->series[k - 1].time;
+    return (double)(m->marks[k].starts - m->marks[k - 1].starts) / (m->N * dt);
+}
+
+/* Durations between samples k-1 and k, linearised ratio sum / count. */
+typedef struct dur_ctx {
+    double tau, nmean;
+} dur_ctx;
+
+static double dur_term(const bg_measurement *m, size_t k, const void *ctx)
+{
+    const dur_ctx *c = ctx;
+    double sum = m->marks[k].duration_sum - m->marks[k - 1].duration_sum;
+    double n = (double)(m->marks[k].durations - m->marks[k - 1].durations);
+    return (sum - c->tau * n) / c->nmean;
+}
+
+void bg_measurement_average(bg_measurement *m, size_t first)
+{
+    const double b = m->rate > 0.0 ? 1.0 / (m->rate * m->rate) : NAN;
+    size_t a = first;
+    if (a >= m->nseries && m->nseries > 0)
+        a = m->nseries - 1;
+    m->used = (int64_t)(m->nseries - a);
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        m->q[q] = (bg_estimate){NAN, NAN};
+    if (m->nseries == 0)
+        return;
+
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        direct_ctx c = {(bg_quantity)q, b};
+        if (!isnan(sampled(&m->series[a], (bg_quantity)q, 1.0)))
+            m->q[q] = block(m, a, direct_term, &c);
+    }
+    bg_estimate *q = m->q;
+    ratio_ctx mu = {BG_Q_Bs, BG_Q_Bp, b, q[BG_Q_Bs].mean / q[BG_Q_Bp].mean, q[BG_Q_Bp].mean};
+    q[BG_Q_mu] = (bg_estimate){mu.r, block(m, a, ratio_term, &mu).err};
+    double p = q[BG_Q_p].mean;
+    q[BG_Q_I].mean = m->rate / sqrt(p);
+    q[BG_Q_I].err = 0.5 * q[BG_Q_I].mean * q[BG_Q_p].err / p;
+    dev_ctx dev = {b, q[BG_Q_dp].mean, q[BG_Q_Bs].mean, hypot(q[BG_Q_dp].mean, q[BG_Q_Bs].mean)};
+    q[BG_Q_sigma_dev] = (bg_estimate){dev.dev, block(m, a, dev_term, &dev).err};
+
+    /* events: intervals between consecutive used samples */
+    size_t e = a + 1;
+    if (e < m->nseries) {
+        q[BG_Q_nu_coll] = block(m, e, rate_term, NULL);
+        double n = (double)(m->marks[m->nseries - 1].durations - m->marks[a].durations);
+        double sum = m->marks[m->nseries - 1].duration_sum - m->marks[a].duration_sum;
+        if (n > 0) {
+            dur_ctx d = {sum / n, n / (double)(m->nseries - e)};
+            q[BG_Q_tau_dur] = (bg_estimate){d.tau, block(m, e, dur_term, &d).err};
+        }
+    }
+}
+
+static bg_status grow_series(bg_measurement *m, size_t cap)
+{
+    bg_sample *s = realloc(m->series, cap * sizeof *s);
+    if (!s)
+        return BG_ENOMEM;
+    m->series = s;
+    bg_event_mark *k = realloc(m->marks, cap * sizeof *k);
+    if (!k)
+        return BG_ENOMEM;
+    m->marks = k;
+    return BG_OK;
+}
+
+bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
+{
+    memset(m, 0, sizeof *m);
+    m->rate = s->params.rate;
+    m->N = s->N;
+    if (o->steps < 0 || o->every < 1 || !(o->discard >= 0.0 && o->discard < 1.0)) {
+        snprintf(s->error, sizeof s->error,
+                 "measure: steps (%lld) must be >= 0, every (%lld) >= 1 and discard (%g) in [0, 1)",
+                 (long long)o->steps, (long long)o->every, o->discard);
+        return BG_EINVAL;
+    }
+    const size_t nsamples = (size_t)(o->steps / o->every);
+    const size_t first = (size_t)floor(o->discard * nsamples);
+    if (grow_series(m, nsamples + 1) != BG_OK) {
+        snprintf(s->error, sizeof s->error, "measure: out of memory for %zu samples", nsamples);
+        return BG_ENOMEM;
+    }
+    const int was_tracking = s->events.tracking;
+    bg_system_track_events(s, 1);
+    int64_t theta0[BG_THETA_BINS];
+    memcpy(theta0, s->events.hist, sizeof theta0);
+
+    bg_status st = BG_OK;
+    const int64_t chunk = chunk_steps(s);
+    int64_t done = 0;
+    for (size_t k = 0; k < nsamples && st == BG_OK; k++) {
+        for (int64_t left = o->every; left > 0 && st == BG_OK;) {
+            int64_t n = left < chunk ? left : chunk;
+            st = bg_system_advance(s, n);
+            left -= n;
+            done += n;
+            if (st == BG_OK && o->progress && o->progress(o->user, s, (double)done / o->steps)) {
+                snprintf(s->error, sizeof s->error, "interrupted at step %lld",
+                         (long long)s->steps);
+                st = BG_EINTERRUPT;
+            }
+        }
+        if (st != BG_OK)
+            break;
+        bg_observe(s, &m->series[k]);
+        m->marks[k] = mark_events(&s->events);
+        m->nseries = k + 1;
+        if (k == first)
+            memcpy(theta0, s->events.hist, sizeof theta0);
+    }
+    if (st == BG_OK && done < o->steps)  /* the tail shorter than one interval */
+        st = bg_run(s, o->steps - done, NULL, NULL);
+
+    int64_t total = 0;
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        total += s->events.hist[b] - theta0[b];
+    m->theta_events = total;
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        m->theta_density[b] = total ? (double)(s->events.hist[b] - theta0[b])
+                                          / (total * (360.0 / BG_THETA_BINS)) : 0.0;
+    bg_system_track_events(s, was_tracking);
+    bg_measurement_average(m, first);
+    return st;
+}

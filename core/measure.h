@@ -1,0 +1,91 @@
+/* measure.h — running a system while sampling it, and the averages.
+ *
+ * A measurement advances a system by `steps` steps, observes it every
+ * `every` steps, discards the leading fraction `discard` of the samples
+ * as transient (the paper drops the first half) and averages the rest:
+ * block-averaged errors (stats.h) for the sampled quantities, the delta
+ * method over the same samples for ratios (mu, I, sigma_dev, tau_dur).
+ *
+ * Bagnold coefficients are stresses over m0 rate^2 (so NaN at rate 0):
+ * Bp = p / rate^2, Bs = sigma / rate^2, likewise for the el, dis and kin
+ * parts, dp (anisotropy) and sigma_dev = sqrt(dp^2 + sigma^2). mu = Bs/Bp,
+ * I = rate / sqrt(p) = 1/sqrt(Bp). Contact events are tracked every step
+ * during a measurement: tau_dur is the mean duration of contacts that end
+ * in the window, nu_coll the starts per unit time per disk, theta the
+ * histogram of start and end angles (events.h). */
+#ifndef BG_MEASURE_H
+#define BG_MEASURE_H
+
+#include "observe.h"
+#include "stats.h"
+#include "system.h"
+
+/* Called between chunks of steps with the fraction done; a nonzero return
+ * stops the run at that step with BG_EINTERRUPT. */
+typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
+
+#define BG_QUANTITIES(X) \
+    X(Bp) X(Bs) X(mu) X(I) \
+    X(Bp_el) X(Bp_dis) X(Bp_kin) X(Bs_el) X(Bs_dis) X(Bs_kin) \
+    X(dp) X(sigma_dev) X(p) X(sigma) X(Tg) X(Z) X(W) X(D) X(E_el) X(E_kin) \
+    X(tau_dur) X(nu_coll)
+
+typedef enum bg_quantity {
+#define BG_ENUM(q) BG_Q_##q,
+    BG_QUANTITIES(BG_ENUM)
+#undef BG_ENUM
+    BG_NQUANTITIES
+} bg_quantity;
+
+/* "Bp", "Bs", ... in enum order. */
+extern const char *const bg_quantity_names[BG_NQUANTITIES];
+
+typedef struct bg_estimate {
+    double mean, err;
+} bg_estimate;
+
+typedef struct bg_measure_opts {
+    int64_t steps;     /* length of the run */
+    int64_t every;     /* steps between samples, >= 1 */
+    double discard;    /* leading fraction of the samples dropped, [0, 1) */
+    bg_progress_fn progress;  /* may be NULL */
+    void *user;
+} bg_measure_opts;
+
+/* One sample's event counters, for differences between samples. */
+typedef struct bg_event_mark {
+    int64_t starts, durations;
+    double duration_sum;
+} bg_event_mark;
+
+typedef struct bg_measurement {
+    bg_estimate q[BG_NQUANTITIES];
+    int64_t used;                        /* samples averaged */
+    double theta_density[BG_THETA_BINS]; /* per degree, sums to 1 over 360 degrees */
+    int64_t theta_events;
+    /* every sample, discarded ones included; owned, bg_measurement_free */
+    bg_sample *series;
+    bg_event_mark *marks;
+    size_t nseries;
+    double rate;
+    int N;
+} bg_measurement;
+
+/* Advances s by steps, calling progress between chunks. */
+bg_status bg_run(bg_system *s, int64_t steps, bg_progress_fn progress, void *user);
+
+/* Runs and measures; *m is filled (and must be freed) even when the run is
+ * interrupted, with the averages of what was sampled by then. */
+bg_status bg_measure(bg_system *s, const bg_measure_opts *opts, bg_measurement *m);
+
+/* Recomputes the averages of m from its samples first .. nseries-1. */
+void bg_measurement_average(bg_measurement *m, size_t first);
+
+void bg_measurement_free(bg_measurement *m);
+
+/* Steps that cover a strain (rate > 0) or a time; BG_EINVAL with a message
+ * in s->error when the request is impossible (strain at rate 0, negative). */
+bg_status bg_steps_for_strain(bg_system *s, double strain, int64_t *steps);
+bg_status bg_steps_for_time(bg_system *s, double time, int64_t *steps);
+
+#endif

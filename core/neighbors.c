@@ -1,0 +1,283 @@
+/* neighbors.c — O(N) cell-list construction of the Lees–Edwards Verlet list.
+ *
+ * Cells of width >= d_max + skin tile the box, nc >= 3 per side. A disk
+ * in cell (cx, cy) finds every partner within reach in the 3 x 3 block
+ * around it; for a row across the top or bottom edge the block is centred
+ * on x -/+ offset, where the sheared images of that row lie. */
+#include "neighbors.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void *grow(void *p, size_t n, size_t size)
+{
+    return realloc(p, n > 0 ? n * size : 1);
+}
+
+bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin)
+{
+    memset(nb, 0, sizeof *nb);
+    nb->N = N;
+    nb->skin = skin;
+    nb->reach = d_max + skin;
+    nb->nc = (int)floor(L / nb->reach);
+    if (nb->nc < 3)
+        return BG_EBOX;
+    if (nb->nc > 1 << 15)
+        nb->nc = 1 << 15;
+    nb->cw = L / nb->nc;
+    size_t ncell = (size_t)nb->nc * nb->nc;
+    nb->start = calloc((size_t)N + 1, sizeof *nb->start);
+    nb->cell_start = calloc(ncell + 1, sizeof *nb->cell_start);
+    nb->cell_item = calloc((size_t)N, sizeof *nb->cell_item);
+    nb->cell_of = calloc((size_t)N, sizeof *nb->cell_of);
+    nb->x0 = calloc((size_t)N, sizeof *nb->x0);
+    nb->y0 = calloc((size_t)N, sizeof *nb->y0);
+    nb->capacity = 4 * (size_t)N;
+    nb->j = malloc(nb->capacity * sizeof *nb->j);
+    nb->image = malloc(nb->capacity * sizeof *nb->image);
+    nb->contact = calloc(nb->capacity, sizeof *nb->contact);
+    nb->since = malloc(nb->capacity * sizeof *nb->since);
+    if (!nb->start || !nb->cell_start || !nb->cell_item || !nb->cell_of || !nb->x0
+        || !nb->y0 || !nb->j || !nb->image || !nb->contact || !nb->since) {
+        bg_neighbors_free(nb);
+        return BG_ENOMEM;
+    }
+    return BG_OK;
+}
+
+void bg_neighbors_free(bg_neighbors *nb)
+{
+    free(nb->start);
+    free(nb->j);
+    free(nb->image);
+    free(nb->contact);
+    free(nb->since);
+    free(nb->cell_start);
+    free(nb->cell_item);
+    free(nb->cell_of);
+    free(nb->x0);
+    free(nb->y0);
+    memset(nb, 0, sizeof *nb);
+}
+
+static void *dup(const void *src, size_t bytes)
+{
+    void *p = malloc(bytes ? bytes : 1);
+    if (p)
+        memcpy(p, src, bytes);
+    return p;
+}
+
+bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
+{
+    size_t N = (size_t)src->N, ncell = (size_t)src->nc * src->nc, cap = src->capacity;
+    *dst = *src;
+    dst->start = dup(src->start, (N + 1) * sizeof *src->start);
+    dst->j = dup(src->j, cap * sizeof *src->j);
+    dst->image = dup(src->image, cap * sizeof *src->image);
+    dst->contact = dup(src->contact, cap * sizeof *src->contact);
+    dst->since = dup(src->since, cap * sizeof *src->since);
+    dst->cell_start = dup(src->cell_start, (ncell + 1) * sizeof *src->cell_start);
+    dst->cell_item = dup(src->cell_item, N * sizeof *src->cell_item);
+    dst->cell_of = dup(src->cell_of, N * sizeof *src->cell_of);
+    dst->x0 = dup(src->x0, N * sizeof *src->x0);
+    dst->y0 = dup(src->y0, N * sizeof *src->y0);
+    if (!dst->start || !dst->j || !dst->image || !dst->contact || !dst->since
+        || !dst->cell_start || !dst->cell_item || !dst->cell_of || !dst->x0 || !dst->y0) {
+        bg_neighbors_free(dst);
+        return BG_ENOMEM;
+    }
+    return BG_OK;
+}
+
+static int cell_column(const bg_neighbors *nb, double x, double L)
+{
+    int c = (int)((x + 0.5 * L) / nb->cw);
+    return c < 0 ? 0 : c >= nb->nc ? nb->nc - 1 : c;
+}
+
+static void bin_disks(bg_neighbors *nb, double L, const double *x, const double *y)
+{
+    const int nc = nb->nc;
+    int32_t *count = nb->cell_start;
+    memset(count, 0, ((size_t)nc * nc + 1) * sizeof *count);
+    for (int i = 0; i < nb->N; i++) {
+        int c = cell_column(nb, y[i], L) * nc + cell_column(nb, x[i], L);
+        nb->cell_of[i] = c;
+        count[c + 1]++;
+    }
+    for (int c = 0; c < nc * nc; c++)
+        count[c + 1] += count[c];
+    /* fill, then shift starts back: cell_start[c] ends as the first slot */
+    for (int i = 0; i < nb->N; i++)
+        nb->cell_item[count[nb->cell_of[i]]++] = i;
+    for (int c = nc * nc; c > 0; c--)
+        count[c] = count[c - 1];
+    count[0] = 0;
+}
+
+/* Appends pair (i, j) with image code; grows the arrays as needed. */
+static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
+{
+    if (nb->npairs == nb->capacity) {
+        size_t cap = 2 * nb->capacity + 16;
+        int32_t *jj = grow(nb->j, cap, sizeof *jj);
+        if (!jj)
+            return BG_ENOMEM;
+        nb->j = jj;
+        uint8_t *im = grow(nb->image, cap, sizeof *im);
+        if (!im)
+            return BG_ENOMEM;
+        nb->image = im;
+        uint8_t *ct = grow(nb->contact, cap, sizeof *ct);
+        if (!ct)
+            return BG_ENOMEM;
+        nb->contact = ct;
+        double *si = grow(nb->since, cap, sizeof *si);
+        if (!si)
+            return BG_ENOMEM;
+        nb->since = si;
+        nb->capacity = cap;
+    }
+    nb->j[nb->npairs] = j;
+    nb->image[nb->npairs] = code;
+    nb->contact[nb->npairs] = 0;
+    nb->npairs++;
+    return BG_OK;
+}
+
+/* Sorts row [a, b) by partner, carrying the image codes (rows are short). */
+static void sort_row(bg_neighbors *nb, size_t a, size_t b)
+{
+    for (size_t k = a + 1; k < b; k++) {
+        int32_t j = nb->j[k];
+        uint8_t c = nb->image[k];
+        size_t m = k;
+        for (; m > a && nb->j[m - 1] > j; m--) {
+            nb->j[m] = nb->j[m - 1];
+            nb->image[m] = nb->image[m - 1];
+        }
+        nb->j[m] = j;
+        nb->image[m] = c;
+    }
+}
+
+/* A pair in contact before the rebuild, to be found again after it. */
+typedef struct held {
+    int32_t i, j;
+    double since;
+} held;
+
+static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < nb->npairs; k++)
+        n += nb->contact[k];
+    *count = n;
+    *out = NULL;
+    if (n == 0)
+        return BG_OK;
+    held *h = malloc(n * sizeof *h);
+    if (!h)
+        return BG_ENOMEM;
+    size_t m = 0;
+    for (int i = 0; i < nb->N; i++)
+        for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++)
+            if (nb->contact[k])
+                h[m++] = (held){i, nb->j[k], nb->since[k]};
+    *out = h;
+    return BG_OK;
+}
+
+static void restore_contacts(bg_neighbors *nb, const held *h, size_t n)
+{
+    for (size_t m = 0; m < n; m++)
+        for (int32_t k = nb->start[h[m].i]; k < nb->start[h[m].i + 1]; k++)
+            if (nb->j[k] == h[m].j) {
+                nb->contact[k] = 1;
+                nb->since[k] = h[m].since;
+                break;
+            }
+}
+
+bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box,
+                             const double *x, const double *y, const double *rad)
+{
+    const double L = box->L, skin = nb->skin;
+    const int nc = nb->nc;
+    held *kept;
+    size_t nkept;
+    bg_status st = hold_contacts(nb, &kept, &nkept);
+    if (st != BG_OK)
+        return st;
+
+    bin_disks(nb, L, x, y);
+    nb->npairs = 0;
+    for (int i = 0; i < nb->N && st == BG_OK; i++) {
+        nb->start[i] = (int32_t)nb->npairs;
+        int cy = nb->cell_of[i] / nc, cx = nb->cell_of[i] % nc;
+        for (int dr = -1; dr <= 1 && st == BG_OK; dr++) {
+            int row = cy + dr, centre = cx;
+            if (row == nc) {           /* row 0 seen through the top edge */
+                double u = x[i] - box->offset;
+                row = 0;
+                centre = cell_column(nb, u - L * floor(u / L + 0.5), L);
+            } else if (row == -1) {    /* row nc-1 seen through the bottom */
+                double u = x[i] + box->offset;
+                row = nc - 1;
+                centre = cell_column(nb, u - L * floor(u / L + 0.5), L);
+            }
+            for (int dc = -1; dc <= 1 && st == BG_OK; dc++) {
+                int col = (centre + dc + nc) % nc, c = row * nc + col;
+                for (int32_t s = nb->cell_start[c]; s < nb->cell_start[c + 1]; s++) {
+                    int32_t j = nb->cell_item[s];
+                    if (j <= i)
+                        continue;
+                    double dx = x[i] - x[j], dy = y[i] - y[j];
+                    int n = bg_box_min_image(box, &dx, &dy);
+                    double reach = rad[i] + rad[j] + skin;
+                    if (dx * dx + dy * dy >= reach * reach)
+                        continue;
+                    /* m: whole boxes between j's image and i along x */
+                    double sxm = x[i] - x[j] - n * box->offset - dx;
+                    int m = (int)nearbyint(sxm / L);
+                    st = push_pair(nb, j, (uint8_t)((m + 1) * 3 + (n + 1)));
+                    if (st != BG_OK)
+                        break;
+                }
+            }
+        }
+        sort_row(nb, nb->start[i], nb->npairs);
+    }
+    nb->start[nb->N] = (int32_t)nb->npairs;
+    if (st == BG_OK) {
+        restore_contacts(nb, kept, nkept);
+        memcpy(nb->x0, x, (size_t)nb->N * sizeof *x);
+        memcpy(nb->y0, y, (size_t)nb->N * sizeof *y);
+        nb->dgamma = 0.0;
+        nb->rebuilds++;
+    }
+    free(kept);
+    return st;
+}
+
+double bg_neighbors_max_displacement(const bg_neighbors *nb)
+{
+    double g = fabs(nb->dgamma);
+    double stretch = sqrt(1.0 + 0.25 * g * g) - 0.5 * g;
+    return 0.5 * (nb->skin - (1.0 - stretch) * nb->reach);
+}
+
+void bg_neighbors_shifts(const bg_box *box, double rate,
+                         double sx[9], double sy[9], double svx[9])
+{
+    for (int m = -1; m <= 1; m++)
+        for (int n = -1; n <= 1; n++) {
+            int c = (m + 1) * 3 + (n + 1);
+            sx[c] = -m * box->L - n * box->offset;
+            sy[c] = -n * box->L;
+            svx[c] = -n * rate * box->L;
+        }
+}

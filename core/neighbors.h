@@ -1,0 +1,78 @@
+/* neighbors.h — cell list and Verlet list under Lees–Edwards shear.
+ *
+ * The list holds every pair closer than d_ij + skin at the last rebuild,
+ * once (row i holds j > i, ascending j), with the Lees–Edwards image of j
+ * that was nearest then. Between rebuilds the disks are not wrapped, so a
+ * pair keeps its image and its separation is
+ *   r_ij = r_i - r_j + (-m L - n offset(t), -n L),
+ * the offset growing with strain; bg_neighbors_shifts gives those
+ * shifts per image code.
+ *
+ * When to rebuild (accounting for the images' drift with strain): let
+ * u_i = r_i(t) - r_i(0) - dgamma y_i(0) x_hat be the non-affine displacement
+ * since the rebuild. Then r_ij(t) = S r_ij(0) + u_i - u_j with S the shear
+ * by dgamma, whose smallest stretch is s = sqrt(1 + dgamma^2/4) - |dgamma|/2.
+ * A pair not listed (|r_ij(0)| >= d_ij + skin) cannot touch while
+ *   2 max|u| + (1 - s)(d_max + skin) < skin,
+ * and that is the test. A lab-frame rule would count the affine flow
+ * (up to rate L/2 at the box edge) as motion and rebuild far more often.
+ *
+ * Each pair carries a payload that survives rebuilds: whether it was in
+ * contact at the last step, and since when (used by events.c). */
+#ifndef BG_NEIGHBORS_H
+#define BG_NEIGHBORS_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "box.h"
+#include "status.h"
+
+typedef struct bg_neighbors {
+    int N;
+    double skin;
+    double reach;        /* d_max + skin: the largest listed distance */
+    /* the pair list, CSR */
+    int32_t *start;      /* N + 1 row starts */
+    int32_t *j;          /* partner of each pair */
+    uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
+    uint8_t *contact;    /* payload: in contact at the last step */
+    double *since;       /* payload: time the contact began (NaN: unknown) */
+    size_t npairs, capacity;
+    /* the cell grid */
+    int nc;              /* cells per side, >= 3 */
+    double cw;           /* cell width >= reach */
+    int32_t *cell_start; /* nc * nc + 1 */
+    int32_t *cell_item;  /* disks sorted by cell */
+    int32_t *cell_of;    /* cell of each disk */
+    /* reference state of the last rebuild */
+    double *x0, *y0;
+    double dgamma;       /* strain since the last rebuild */
+    int64_t rebuilds;
+} bg_neighbors;
+
+/* Allocates a list for N disks with the given skin and largest diameter,
+ * in a box of side L. Fails with BG_EBOX when L < 3 (d_max + skin). */
+bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin);
+
+/* Frees what init allocated; safe on a zeroed or half-built struct. */
+void bg_neighbors_free(bg_neighbors *nb);
+
+/* Deep copy into an uninitialised dst. */
+bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src);
+
+/* Rebuilds the list for wrapped positions (x, y) and radii rad, keeping
+ * the payload of pairs that stay listed; resets the reference state. */
+bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box,
+                             const double *x, const double *y, const double *rad);
+
+/* The rebuild test above as a bound: the list is stale once some disk's
+ * |u| exceeds this, [skin - (1 - s)(d_max + skin)] / 2 at the current
+ * dgamma (negative once the strain alone has used up the skin). */
+double bg_neighbors_max_displacement(const bg_neighbors *nb);
+
+/* Shifts of each of the 9 image codes at the box's current offset:
+ * separation shifts sx, sy and relative-velocity shift svx for rate. */
+void bg_neighbors_shifts(const bg_box *box, double rate,
+                         double sx[9], double sy[9], double svx[9]);
+
+#endif

@@ -1,0 +1,42 @@
+/* observe.h — instantaneous observables of a configuration (Sec. II B).
+ *
+ * Pressure tensors per unit area, in units of m0 / tau_e^2:
+ *   p_el  = (1/L^2) sum_{i<j} f_el_ij (x) r_ij
+ *   p_dis = (1/L^2) sum_{i<j} f_dis_ij (x) r_ij
+ *   p_kin = (1/L^2) sum_i m_i dv_i (x) dv_i,  dv = v - rate y x_hat
+ * p = (p_xx + p_yy)/2, sigma = -p_xy. Energies: E_el = sum V_ij, E_kin =
+ * sum m dv^2 / 2; T_g = (1/2N) sum m dv^2, the temperature per degree of
+ * freedom, so that p_kin = n T_g with n = N/L^2 as the paper uses it (its
+ * Eq. for T_g omits the 1/2 of two dimensions). Dissipation rate
+ * D = sum_contacts k_d (v_ij . r_hat)^2 and shear work rate
+ * W = sigma rate L^2; in steady state <W> = <D>, since
+ * d(E_el + E_kin)/dt = W - D exactly. Z = 2 contacts / N.
+ *
+ * Computed on demand only: the stepping loop pays nothing for them. */
+#ifndef BG_OBSERVE_H
+#define BG_OBSERVE_H
+
+#include "system.h"
+
+typedef struct bg_tensor {
+    double xx, xy, yy;
+} bg_tensor;
+
+typedef struct bg_sample {
+    double time, strain;
+    bg_tensor el, dis, kin, total;
+    double E_el, E_kin, Tg;
+    double D, W;
+    int64_t contacts;
+    double Z;
+} bg_sample;
+
+/* Observes s now, with its current velocities. */
+void bg_observe(const bg_system *s, bg_sample *out);
+
+/* Pressure (xx + yy)/2, shear stress -xy, anisotropy (xx - yy)/2. */
+static inline double bg_tensor_pressure(bg_tensor t) { return 0.5 * (t.xx + t.yy); }
+static inline double bg_tensor_shear(bg_tensor t) { return -t.xy; }
+static inline double bg_tensor_anisotropy(bg_tensor t) { return 0.5 * (t.xx - t.yy); }
+
+#endif

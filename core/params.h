@@ -1,0 +1,47 @@
+/* params.h — the physical and numerical parameters of one sheared system.
+ *
+ * Units (Sec. II C of Vågberg, Olsson & Teitel 2017): the small diameter
+ * d_s = 1, the mass m0 = rho0 d_s^2 / 2 = 1 and the elastic time
+ * tau_e = sqrt(m0 d_s^2 / k_e) = 1, so k_e = 1 and k_d = 1/Q. */
+#ifndef BG_PARAMS_H
+#define BG_PARAMS_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "status.h"
+
+#define BG_PI 3.14159265358979323846
+
+typedef struct bg_params {
+    int N;          /* number of disks: even, half small and half big */
+    double phi;     /* packing fraction, sets the box side L */
+    double ratio;   /* d_b / d_s (default 1.4) */
+    double alpha;   /* elastic exponent, V = (1/alpha)(1 - r/d)^alpha, > 1 (default 2) */
+    double Q;       /* collision elasticity tau_d / tau_e; INFINITY: no dissipation */
+    double rate;    /* strain rate gamma-dot, >= 0 (default 0) */
+    double dt;      /* time step; 0 derives it from Q (bg_params_default_dt) */
+    double skin;    /* Verlet-list skin in units of d_s (default 0.3) */
+    uint64_t seed;  /* seed of the random start (default 1) */
+} bg_params;
+
+/* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
+ * ratio 1.4, alpha 2, Q 1, rate 0, dt 0 (derived), skin 0.3, seed 1. */
+void bg_params_init(bg_params *p);
+
+/* Checks every field. On failure returns BG_EINVAL and writes a message
+ * naming the parameter and its allowed range into msg (of size len). */
+bg_status bg_params_check(const bg_params *p, char *msg, size_t len);
+
+/* The paper's heuristic step, min(0.5/Q, 0.1, 0.2 Q) tau_e; for Q = inf
+ * there is none and it returns 0. */
+double bg_params_default_dt(double Q);
+
+/* The step a system with these parameters integrates with: dt if set,
+ * else the default for Q (0 when neither exists). */
+double bg_params_step(const bg_params *p);
+
+/* Box side for N disks of diameters 1 and ratio at packing fraction phi:
+ * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */
+double bg_params_box_side(int N, double ratio, double phi);
+
+#endif

@@ -1,0 +1,105 @@
+/* system.h — a sheared system of bidisperse soft disks: the particles,
+ * their box and neighbour list, and the clock.
+ *
+ * Particles are stored as structure-of-arrays. Disks 0 .. N/2-1 are small
+ * (d = 1), N/2 .. N-1 big (d = ratio) in a random start; a state given by
+ * the caller may hold any diameters. Mass is proportional to area,
+ * m_i = (pi/2) d_i^2 in units of m0 = rho0 d_s^2 / 2.
+ *
+ * Positions are not kept inside the box between neighbour-list rebuilds
+ * (see neighbors.h); bg_system_state returns them wrapped. The fields are
+ * public for reading; change a system only through its functions.
+ *
+ * Ownership: bg_system_create* allocates a system the caller owns and frees
+ * with bg_system_destroy. Arrays passed in are copied. */
+#ifndef BG_SYSTEM_H
+#define BG_SYSTEM_H
+
+#include <stdint.h>
+#include "box.h"
+#include "contact.h"
+#include "events.h"
+#include "neighbors.h"
+#include "params.h"
+#include "rng.h"
+#include "status.h"
+
+typedef struct bg_system {
+    bg_params params;        /* as given, with the current Q, rate and dt */
+    const bg_dissipation_type *dissipation;
+    int N;
+    double dt;               /* the step in use */
+    double kd;               /* pair dashpot constant of the dissipation law */
+    bg_box box;
+    double strain;           /* total strain gamma, for reporting */
+    double time;
+    int64_t steps;
+    /* particles */
+    double *x, *y;           /* positions (unwrapped since the last rebuild) */
+    double *vx, *vy;         /* velocities, lab frame */
+    double *ax, *ay;         /* accelerations at the current time */
+    double *vpx, *vpy;       /* predicted velocities (scratch of a step) */
+    double *fx, *fy;         /* forces (scratch of a step) */
+    double *rad, *mass, *inv_mass;
+    bg_neighbors nb;
+    bg_events events;
+    bg_rng rng;
+    char error[256];         /* the last failure, in words */
+} bg_system;
+
+/* A new system from a random start: uniform random positions (overlaps are
+ * fine, the disks are soft) moving with the affine profile v = rate y x_hat.
+ * On failure *out is NULL; a message for BG_EINVAL goes to msg (may be NULL). */
+bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_t len);
+
+/* A new system from a given state of p->N disks in a box of side L at
+ * strain `strain` (p->phi is ignored and recomputed). vx, vy may be NULL:
+ * the affine profile. */
+bg_status bg_system_create_state(const bg_params *p, double L, double strain,
+                                 const double *x, const double *y,
+                                 const double *vx, const double *vy,
+                                 const double *diameter,
+                                 bg_system **out, char *msg, size_t len);
+
+/* An independent copy. */
+bg_status bg_system_copy(const bg_system *s, bg_system **out);
+
+/* NULL-safe. */
+void bg_system_destroy(bg_system *s);
+
+/* The message of the last failure of s. */
+const char *bg_system_error(const bg_system *s);
+
+/* The packing fraction of the current diameters and box. */
+double bg_system_phi(const bg_system *s);
+
+/* Changes the strain rate. The offset stays continuous. With both rates
+ * > 0 the velocities follow Bagnold scaling, v -> rate' y x_hat +
+ * (rate'/rate) dv, so a ladder starts near the new steady state; otherwise
+ * the fluctuation dv = v - rate y x_hat is kept. */
+bg_status bg_system_set_rate(bg_system *s, double rate);
+
+/* Changes Q; the step is re-derived from Q unless it was set explicitly. */
+bg_status bg_system_set_Q(bg_system *s, double Q);
+
+/* Sets the step explicitly; 0 returns to the default for Q. */
+bg_status bg_system_set_dt(bg_system *s, double dt);
+
+/* Replaces the velocities (copied; the arrays may be the system's own)
+ * and recomputes the accelerations, which the dashpot makes depend on them.
+ * BG_EINVAL if any is not finite. */
+bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double *vy);
+
+/* Starts or stops tracking contact events. Contacts present when tracking
+ * starts count as ongoing with an unknown start. */
+void bg_system_track_events(bg_system *s, int on);
+
+/* Copies the state with positions wrapped into the box and velocities
+ * matched to the wrapped images. Any pointer may be NULL. */
+void bg_system_state(const bg_system *s, double *x, double *y, double *vx, double *vy);
+
+/* Advances nsteps steps (integrate.c). Stops with BG_EUNSTABLE, and a
+ * message naming the step, when the integration blows up. */
+bg_status bg_system_advance(bg_system *s, int64_t nsteps);
+
+#endif

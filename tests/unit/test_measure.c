@@ -1,0 +1,97 @@
+/* test_measure.c — a measurement's averages are consistent with each
+ * other and with the raw counters: parts add up to totals, ratios are
+ * ratios of means, event statistics match the tracker's counts. */
+#include <stdlib.h>
+#include <string.h>
+#include "check.h"
+#include "measure.h"
+
+int main(void)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 256;
+    p.phi = 0.80;
+    p.Q = 2.0;
+    p.rate = 1e-3;
+    p.seed = 9;
+    bg_system *s;
+    CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+    int64_t steps, every;
+    CHECK(bg_steps_for_strain(s, 0.5, &steps) == BG_OK);
+    CHECK(bg_run(s, steps, NULL, NULL) == BG_OK);
+    CHECK_NEAR(s->strain, 0.5, 1e-12);
+    CHECK(bg_steps_for_strain(s, 1.0, &steps) == BG_OK);
+    CHECK(bg_steps_for_strain(s, 0.005, &every) == BG_OK);
+    CHECK_EQ_INT(steps, 10000);
+    CHECK_EQ_INT(every, 50);
+
+    bg_events before = s->events;
+    double t0 = s->time;
+    bg_measurement m;
+    bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+    CHECK(bg_measure(s, &o, &m) == BG_OK);
+    CHECK_EQ_INT(m.nseries, 200);
+    CHECK_EQ_INT(m.used, 100);
+    CHECK_NEAR(s->strain, 1.5, 1e-12);
+    const bg_estimate *q = m.q;
+#define MEAN(x) q[BG_Q_##x].mean
+#define ERR(x) q[BG_Q_##x].err
+    CHECK_NEAR(MEAN(Bp), MEAN(Bp_el) + MEAN(Bp_dis) + MEAN(Bp_kin), 1e-9 * MEAN(Bp));
+    CHECK_NEAR(MEAN(Bs), MEAN(Bs_el) + MEAN(Bs_dis) + MEAN(Bs_kin), 1e-9 * MEAN(Bp));
+    CHECK_NEAR(MEAN(mu), MEAN(Bs) / MEAN(Bp), 1e-12);
+    CHECK_NEAR(MEAN(I), 1.0 / sqrt(MEAN(Bp)), 1e-9);
+    CHECK_NEAR(MEAN(p), MEAN(Bp) * p.rate * p.rate, 1e-9 * MEAN(p));
+    CHECK_NEAR(MEAN(sigma_dev), hypot(MEAN(dp), MEAN(Bs)), 1e-12 * MEAN(Bp));
+    /* p_kin = n T_g */
+    CHECK_NEAR(MEAN(Bp_kin), MEAN(Tg) * p.N / (s->box.L * s->box.L) / (p.rate * p.rate),
+               1e-9 * MEAN(Bp_kin));
+    for (int k = 0; k < BG_NQUANTITIES; k++) {
+        if (!(isfinite(q[k].mean) && isfinite(q[k].err) && q[k].err >= 0)) {
+            fprintf(stderr, "%s = %g +- %g\n", bg_quantity_names[k], q[k].mean, q[k].err);
+            check_failures++;
+        }
+    }
+    CHECK(ERR(Bp) > 0 && ERR(Bp) < 0.2 * MEAN(Bp));
+    /* theta: a density over 360 degrees */
+    double total = 0;
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        total += m.theta_density[b] * (360.0 / BG_THETA_BINS);
+    CHECK_NEAR(total, 1.0, 1e-12);
+    CHECK(m.theta_events > 100);
+    /* every start lies in (90, 270), every end in (-90, 90): the halves
+     * hold the same number of events up to the contacts still open */
+    int64_t starts_half = 0, ends_half = 0, open = 0;
+    for (int b = 0; b < BG_THETA_BINS; b++) {
+        int64_t n = s->events.hist[b] - before.hist[b];
+        *(bg_events_bin_edge(b) >= 90.0 ? &starts_half : &ends_half) += n;
+    }
+    for (size_t k = 0; k < s->nb.npairs; k++)
+        open += s->nb.contact[k];
+    CHECK(llabs((long long)(starts_half - ends_half)) <= open + 2 * p.N);
+    /* nu_coll and tau_dur against the raw counters over the used window */
+    const bg_event_mark *first = &m.marks[m.nseries - m.used], *last = &m.marks[m.nseries - 1];
+    double window = m.series[m.nseries - 1].time - m.series[m.nseries - m.used].time;
+    CHECK_NEAR(MEAN(nu_coll), (last->starts - first->starts) / (p.N * window), 1e-9);
+    CHECK_NEAR(MEAN(tau_dur), (last->duration_sum - first->duration_sum)
+                                  / (last->durations - first->durations), 1e-9);
+    CHECK(s->events.starts - before.starts > 0);
+    CHECK(s->time > t0);
+    /* the tracker is off again, as it was */
+    CHECK(!s->events.tracking);
+    bg_measurement_free(&m);
+
+    /* bad options are refused with a message */
+    bg_measure_opts bad = {100, 0, 0.5, NULL, NULL};
+    CHECK(bg_measure(s, &bad, &m) == BG_EINVAL);
+    CHECK(strstr(bg_system_error(s), "every") != NULL);
+    bg_measurement_free(&m);
+    /* strain at rate 0 cannot be reached */
+    CHECK(bg_system_set_rate(s, 0.0) == BG_OK);
+    CHECK(bg_steps_for_strain(s, 1.0, &steps) == BG_EINVAL);
+    CHECK(strstr(bg_system_error(s), "rate 0") != NULL);
+    CHECK(bg_steps_for_time(s, 1.0, &steps) == BG_OK);
+    CHECK_EQ_INT(steps, 10);  /* dt = min(0.25, 0.1, 0.4) */
+    bg_system_destroy(s);
+    return CHECK_DONE();
+}

@@ -1,0 +1,137 @@
+/* test_neighbors.c — the Verlet list against an O(N^2) oracle, at random
+ * configurations and strains, and along sheared runs with many rebuilds. */
+#include <stdlib.h>
+#include "check.h"
+#include "system.h"
+
+/* Index of pair (i, j), i < j, in the list, or -1. */
+static int32_t find(const bg_neighbors *nb, int i, int j)
+{
+    for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++)
+        if (nb->j[k] == j)
+            return k;
+    return -1;
+}
+
+/* Separation of listed pair k of row i through its image code. */
+static void listed_sep(const bg_system *s, int i, int32_t k, double *dx, double *dy)
+{
+    double sx[9], sy[9], svx[9];
+    bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
+    int j = s->nb.j[k], c = s->nb.image[k];
+    *dx = s->x[i] - s->x[j] + sx[c];
+    *dy = s->y[i] - s->y[j] + sy[c];
+}
+
+/* Right after a build the list is exactly the pairs within d_ij + skin. */
+static void check_exact(const bg_system *s)
+{
+    const bg_neighbors *nb = &s->nb;
+    size_t expected = 0;
+    for (int i = 0; i < s->N; i++)
+        for (int j = i + 1; j < s->N; j++) {
+            double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
+            bg_box_min_image(&s->box, &dx, &dy);
+            double reach = s->rad[i] + s->rad[j] + nb->skin;
+            int32_t k = find(nb, i, j);
+            if (dx * dx + dy * dy < reach * reach) {
+                expected++;
+                CHECK(k >= 0);
+                if (k >= 0) {
+                    double ex, ey;
+                    listed_sep(s, i, k, &ex, &ey);
+                    CHECK_NEAR(ex, dx, 1e-9);
+                    CHECK_NEAR(ey, dy, 1e-9);
+                }
+            } else {
+                CHECK(k < 0);
+            }
+        }
+    CHECK_EQ_INT(nb->npairs, expected);
+    /* rows ascend */
+    for (int i = 0; i < s->N; i++)
+        for (int32_t k = nb->start[i] + 1; k < nb->start[i + 1]; k++)
+            CHECK(nb->j[k - 1] < nb->j[k]);
+}
+
+/* At any time every touching pair is listed, with the right separation. */
+static int check_contacts(const bg_system *s)
+{
+    int touching = 0;
+    for (int i = 0; i < s->N; i++)
+        for (int j = i + 1; j < s->N; j++) {
+            double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
+            bg_box_min_image(&s->box, &dx, &dy);
+            double dij = s->rad[i] + s->rad[j];
+            if (dx * dx + dy * dy >= dij * dij)
+                continue;
+            touching++;
+            int32_t k = find(&s->nb, i, j);
+            CHECK(k >= 0);
+            if (k >= 0) {
+                double ex, ey;
+                listed_sep(s, i, k, &ex, &ey);
+                CHECK_NEAR(ex, dx, 1e-9);
+                CHECK_NEAR(ey, dy, 1e-9);
+            }
+        }
+    return touching;
+}
+
+int main(void)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 300;
+    p.phi = 0.8;
+    /* random configurations at random strains, including near +-1/2 and 10^4 */
+    const double strains[] = {0.0, 0.123, 0.49999, 0.5, -0.49999, 0.77, 1e4 + 0.3};
+    for (size_t t = 0; t < sizeof strains / sizeof *strains; t++) {
+        p.seed = 100 + t;
+        bg_system *s0, *s;
+        CHECK(bg_system_create(&p, &s0, NULL, 0) == BG_OK);
+        double *d = malloc(p.N * sizeof *d);
+        for (int i = 0; i < p.N; i++)
+            d[i] = 2 * s0->rad[i];
+        CHECK(bg_system_create_state(&p, s0->box.L, strains[t], s0->x, s0->y, NULL, NULL, d,
+                                     &s, NULL, 0) == BG_OK);
+        check_exact(s);
+        free(d);
+        bg_system_destroy(s0);
+        bg_system_destroy(s);
+    }
+
+    /* sheared runs, fast enough for many rebuilds, checked every step */
+    const double rates[] = {1e-2, 1e-3};
+    const double Qs[] = {1.0, 20.0};
+    for (int r = 0; r < 2; r++) {
+        p.rate = rates[r];
+        p.Q = Qs[r];
+        p.seed = 7;
+        bg_system *s;
+        CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+        int64_t rebuilds0 = s->nb.rebuilds, last = rebuilds0, contacts = 0;
+        for (int step = 0; step < 3000; step++) {
+            CHECK(bg_system_advance(s, 1) == BG_OK);
+            contacts += check_contacts(s);
+            if (s->nb.rebuilds != last) {
+                check_exact(s);
+                last = s->nb.rebuilds;
+            }
+        }
+        fprintf(stderr, "rate %g: %lld rebuilds, %.2f contacts per step, strain %.3f\n",
+                rates[r], (long long)(s->nb.rebuilds - rebuilds0), contacts / 3000.0, s->strain);
+        CHECK(s->nb.rebuilds - rebuilds0 >= 5);
+        CHECK(contacts > 0);
+        bg_system_destroy(s);
+    }
+
+    /* a box too small for the list is an error, not a crash */
+    p.N = 4;
+    p.rate = 0;
+    bg_system *s;
+    char msg[256];
+    CHECK(bg_system_create(&p, &s, msg, sizeof msg) == BG_EBOX);
+    CHECK(s == NULL);
+    return CHECK_DONE();
+}

@@ -1,0 +1,68 @@
+/* test_params.c — defaults, the heuristic step and every range check. */
+#include <string.h>
+#include "check.h"
+#include "params.h"
+
+static bg_params good(void)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 64;
+    p.phi = 0.8;
+    return p;
+}
+
+/* The check fails and its message names the parameter. */
+static void rejects(bg_params p, const char *name)
+{
+    char msg[256] = "";
+    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_EINVAL);
+    if (!strstr(msg, name)) {
+        fprintf(stderr, "message '%s' does not name '%s'\n", msg, name);
+        check_failures++;
+    }
+}
+
+int main(void)
+{
+    char msg[256];
+    bg_params p = good();
+    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
+    CHECK_NEAR(p.ratio, 1.4, 0);
+    CHECK_NEAR(p.alpha, 2.0, 0);
+
+    /* dt = min(0.5/Q, 0.1, 0.2 Q) */
+    CHECK_NEAR(bg_params_default_dt(0.1), 0.02, 1e-15);
+    CHECK_NEAR(bg_params_default_dt(1.0), 0.1, 1e-15);
+    CHECK_NEAR(bg_params_default_dt(10.0), 0.05, 1e-15);
+    CHECK_NEAR(bg_params_default_dt(500.0), 0.001, 1e-15);
+    CHECK_NEAR(bg_params_default_dt(INFINITY), 0.0, 0);
+
+    /* L from phi = (pi N / 2 L^2)(1/4 + ratio^2/4) */
+    double L = bg_params_box_side(1024, 1.4, 0.8);
+    CHECK_NEAR(BG_PI * 1024 / (2 * L * L) * (0.25 + 0.49), 0.8, 1e-12);
+
+    p = good(); p.N = 1;        rejects(p, "N");
+    p = good(); p.N = 63;       rejects(p, "N");
+    p = good(); p.N = -4;       rejects(p, "N");
+    p = good(); p.phi = 0;      rejects(p, "phi");
+    p = good(); p.phi = 3;      rejects(p, "phi");
+    p = good(); p.phi = NAN;    rejects(p, "phi");
+    p = good(); p.Q = 0;        rejects(p, "Q");
+    p = good(); p.Q = -1;       rejects(p, "Q");
+    p = good(); p.Q = NAN;      rejects(p, "Q");
+    p = good(); p.rate = -1e-5; rejects(p, "rate");
+    p = good(); p.rate = INFINITY; rejects(p, "rate");
+    p = good(); p.dt = -0.1;    rejects(p, "dt");
+    p = good(); p.alpha = 1.0;  rejects(p, "alpha");
+    p = good(); p.alpha = NAN;  rejects(p, "alpha");
+    p = good(); p.ratio = 0.5;  rejects(p, "ratio");
+    p = good(); p.skin = 0;     rejects(p, "skin");
+    /* Q = inf is legal, but only with an explicit step */
+    p = good(); p.Q = INFINITY; rejects(p, "dt");
+    p.dt = 0.01;
+    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
+    p = good(); p.rate = 0;
+    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
+    return CHECK_DONE();
+}
