@@ -36,6 +36,29 @@ target_compile_options(bagnold_core PRIVATE ${BAGNOLD_WARNINGS})
 target_link_libraries(bagnold_core PUBLIC m)
 set_target_properties(bagnold_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# lua/: the bridge and the bagnold command
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+file(GLOB BAGNOLD_LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/bagnold/*.lua)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded.c
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/embedded.c
+          "-DSOURCES=${BAGNOLD_LUA_LIBRARY}" -DBASE=${CMAKE_CURRENT_SOURCE_DIR}/lua
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${BAGNOLD_LUA_LIBRARY} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the Lua protocol library")
+add_library(bagnold_lua STATIC
+  lua/lbagnold.c lua/lsystem.c lua/laverage.c lua/options.c lua/progress.c
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
+target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua)
+target_link_libraries(bagnold_lua PUBLIC bagnold_core PkgConfig::LUA)
+target_compile_options(bagnold_lua PRIVATE ${BAGNOLD_WARNINGS})
+set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(bagnold lua/main.c)
+target_link_libraries(bagnold PRIVATE bagnold_lua)
+target_compile_options(bagnold PRIVATE ${BAGNOLD_WARNINGS})
+
 # the benchmark, run by hand (see README)
 add_executable(bagnold_bench bench/bench.c)
 target_link_libraries(bagnold_bench PRIVATE bagnold_core)

@@ -18,3 +18,12 @@ add_test(NAME physics.regression COMMAND test_physics regression)
 add_test(NAME physics.balance_long COMMAND test_physics balance long)
 set_tests_properties(physics.balance physics.regression PROPERTIES LABELS physics)
 set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
+
+# Lua tests, run through the bagnold command itself.
+foreach(t api errors ladder)
+  add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
+  set_tests_properties(lua.${t} PROPERTIES LABELS lua)
+endforeach()
+add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.cli PROPERTIES LABELS lua)

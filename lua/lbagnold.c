@@ -1,0 +1,180 @@
+/* lbagnold.c — the module table: bagnold.system, bagnold.collide,
+ * bagnold.average, bagnold.combine, bagnold.version. */
+#include "lbagnold.h"
+
+#include <lauxlib.h>
+#include <math.h>
+#include <string.h>
+#include "collide.h"
+#include "embedded.h"
+#include "lsystem.h"
+#include "options.h"
+#include "params.h"
+#include "stats.h"
+
+static const char *const collide_keys[] = {"pair", "Q", "dt", "ratio", "alpha", NULL};
+
+/* bagnold.collide{pair = "ss"|"sb"|"bb", Q = q, dt = nil} */
+static int l_collide(lua_State *L)
+{
+    const char *who = "bagnold.collide";
+    bg_options_check(L, 1, who, collide_keys);
+    const char *pair = bg_options_string(L, 1, who, "pair", "ss");
+    double ratio = bg_options_number(L, 1, who, "ratio", 1.4);
+    double Q = bg_options_number(L, 1, who, "Q", 1.0);
+    double dt = bg_options_number(L, 1, who, "dt", 0.0);
+    double alpha = bg_options_number(L, 1, who, "alpha", 2.0);
+    double d1, d2;
+    if (!strcmp(pair, "ss")) d1 = 1, d2 = 1;
+    else if (!strcmp(pair, "sb")) d1 = 1, d2 = ratio;
+    else if (!strcmp(pair, "bb")) d1 = ratio, d2 = ratio;
+    else return bg_lua_error(L, "%s: pair = '%s': must be \"ss\", \"sb\" or \"bb\"", who, pair);
+    if (!(Q > 0))
+        return bg_lua_error(L, "%s: Q = %g: must be > 0", who, Q);
+    if (bg_options_has(L, 1, "dt") && !(dt > 0))
+        return bg_lua_error(L, "%s: dt = %g: must be > 0", who, dt);
+    if (isinf(Q) && dt == 0)
+        return bg_lua_error(L, "%s: Q = inf has no default time step: give dt", who);
+    bg_collision c;
+    char msg[256];
+    if (bg_collide(d1, d2, Q, dt, alpha, &c, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "%s: %s", who, msg);
+    lua_createtable(L, 0, 5);
+    lua_pushnumber(L, c.e);
+    lua_setfield(L, -2, "e");
+    lua_pushnumber(L, c.duration);
+    lua_setfield(L, -2, "duration");
+    if (alpha == 2.0) {
+        lua_pushnumber(L, bg_collide_restitution(d1, d2, Q));
+        lua_setfield(L, -2, "e_exact");
+        lua_pushnumber(L, bg_collide_duration(d1, d2, Q));
+        lua_setfield(L, -2, "duration_exact");
+    }
+    lua_pushnumber(L, dt > 0 ? dt : bg_params_default_dt(Q));
+    lua_setfield(L, -2, "dt");
+    return 1;
+}
+
+/* bagnold.combine(means, errors) -> mean, error of independent runs */
+static int l_combine(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    lua_Integer n = luaL_len(L, 1);
+    if (luaL_len(L, 2) != n)
+        return bg_lua_error(L, "bagnold.combine: %d means but %d errors", (int)n,
+                          (int)luaL_len(L, 2));
+    double *buf = lua_newuserdatauv(L, 2 * (size_t)(n ? n : 1) * sizeof *buf, 0);
+    for (lua_Integer k = 0; k < n; k++) {
+        lua_geti(L, 1, k + 1);
+        lua_geti(L, 2, k + 1);
+        buf[k] = luaL_checknumber(L, -2);
+        buf[n + k] = luaL_checknumber(L, -1);
+        lua_pop(L, 2);
+    }
+    double mean, err;
+    bg_stats_combine(buf, buf + n, (size_t)n, &mean, &err);
+    lua_pushnumber(L, mean);
+    lua_pushnumber(L, err);
+    return 2;
+}
+
+static int l_args(lua_State *L);
+
+static const luaL_Reg functions[] = {
+    {"args", l_args},
+    {"system", bg_lua_system_new},
+    {"collide", l_collide},
+    {"combine", l_combine},
+    {NULL, NULL},
+};
+
+int luaopen_bagnold(lua_State *L)
+{
+    bg_lua_open_system(L);
+    luaL_newlib(L, functions);
+    bg_lua_open_average(L);
+    lua_pushliteral(L, BG_VERSION);
+    lua_setfield(L, -2, "version");
+    return 1;
+}
+
+/* package.preload loader of an embedded module; upvalue: its entry. */
+static int load_embedded(lua_State *L)
+{
+    const bg_embedded *e = lua_touserdata(L, lua_upvalueindex(1));
+    lua_pushfstring(L, "@%s", e->path);
+    if (luaL_loadbuffer(L, e->source, e->size, lua_tostring(L, -1)) != LUA_OK)
+        return lua_error(L);
+    lua_pushstring(L, e->module);
+    lua_call(L, 1, 1);
+    return 1;
+}
+
+void bg_lua_preload(lua_State *L)
+{
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
+    for (const bg_embedded *e = bg_lua_embedded; e->module; e++) {
+        lua_pushlightuserdata(L, (void *)e);
+        lua_pushcclosure(L, load_embedded, 1);
+        lua_setfield(L, -2, e->module);
+    }
+    lua_pushcfunction(L, luaopen_bagnold);
+    lua_setfield(L, -2, "bagnold");
+    lua_pop(L, 1);
+}
+
+/* bagnold.args(defaults): the script's key=value arguments over defaults,
+ * each converted to the type of its default; an unknown key is an error. */
+static int l_args(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    lua_settop(L, 1);
+    lua_newtable(L);  /* 2: result, a copy of the defaults */
+    lua_pushnil(L);
+    while (lua_next(L, 1)) {
+        lua_pushvalue(L, -2);
+        lua_insert(L, -2);
+        lua_settable(L, 2);
+    }
+    if (lua_getglobal(L, "arg") != LUA_TTABLE)
+        return 1;
+    for (lua_Integer k = 1; lua_geti(L, 3, k) == LUA_TSTRING; k++) {
+        const char *a = lua_tostring(L, -1), *eq = strchr(a, '=');
+        if (eq && eq != a) {
+            lua_pushlstring(L, a, (size_t)(eq - a));  /* key */
+            const char *key = lua_tostring(L, -1), *val = eq + 1;
+            int t = lua_getfield(L, 1, key);
+            lua_pop(L, 1);
+            if (t == LUA_TNIL) {
+                luaL_Buffer b;
+                luaL_buffinit(L, &b);
+                lua_pushnil(L);
+                for (int first = 1; lua_next(L, 1); first = 0) {
+                    lua_pop(L, 1);
+                    if (!first)
+                        luaL_addstring(&b, ", ");
+                    luaL_addstring(&b, luaL_tolstring(L, -1, NULL));
+                    lua_pop(L, 1);
+                }
+                luaL_pushresult(&b);
+                return bg_lua_error(L, "unknown argument '%s' (known: %s)", a, lua_tostring(L, -1));
+            }
+            if (t == LUA_TNUMBER) {
+                if (!lua_stringtonumber(L, val))
+                    return bg_lua_error(L, "argument '%s': %s must be a number", a, key);
+            } else if (t == LUA_TBOOLEAN) {
+                if (strcmp(val, "true") && strcmp(val, "false"))
+                    return bg_lua_error(L, "argument '%s': %s must be true or false", a, key);
+                lua_pushboolean(L, !strcmp(val, "true"));
+            } else {
+                lua_pushstring(L, val);
+            }
+            lua_setfield(L, 2, key);
+            lua_pop(L, 1);  /* key */
+        }
+        lua_pop(L, 1);
+    }
+    lua_settop(L, 2);
+    return 1;
+}

@@ -1,0 +1,19 @@
+/* lbagnold.h — the bagnold Lua module: one opener for the embedded
+ * interpreter (bagnold run) and, later, a stock lua5.4. */
+#ifndef BG_LUA_BAGNOLD_H
+#define BG_LUA_BAGNOLD_H
+
+#include <lua.h>
+
+#define BG_VERSION "0.1.0"
+
+/* require "bagnold": the module table. */
+int luaopen_bagnold(lua_State *L);
+
+/* Makes require "bagnold.protocol" (etc.) find the embedded Lua library. */
+void bg_lua_preload(lua_State *L);
+
+/* Adds bagnold.average to the module table on the stack top. */
+void bg_lua_open_average(lua_State *L);
+
+#endif

@@ -1,0 +1,435 @@
+/* lsystem.c — Lua binding of a sheared system: bagnold.system{...},
+ * its fields (N, phi, L, strain, time, steps read-only; Q, rate, dt
+ * writable) and methods (run, measure, pressure, positions, velocities,
+ * diameters, copy). Modelled on liolib.c: a registry metatable, a checked
+ * accessor, method and metamethod tables. */
+#include "lsystem.h"
+
+#include <lauxlib.h>
+#include <math.h>
+#include <string.h>
+#include "measure.h"
+#include "observe.h"
+#include "options.h"
+#include "progress.h"
+
+typedef struct lsystem {
+    bg_system *s;  /* NULL until built, and after close */
+} lsystem;
+
+bg_system *bg_lua_check_system(lua_State *L, int i)
+{
+    lsystem *u = luaL_checkudata(L, i, BG_SYSTEM_META);
+    if (!u->s)
+        bg_lua_error(L, "attempt to use a closed system");
+    return u->s;
+}
+
+static lsystem *push_empty(lua_State *L)
+{
+    lsystem *u = lua_newuserdatauv(L, sizeof *u, 0);
+    u->s = NULL;
+    luaL_setmetatable(L, BG_SYSTEM_META);
+    return u;
+}
+
+static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
+                                          "dt", "skin", NULL};
+
+int bg_lua_system_new(lua_State *L)
+{
+    const char *who = "bagnold.system";
+    bg_options_check(L, 1, who, system_keys);
+    bg_params p;
+    bg_params_init(&p);
+    if (!bg_options_has(L, 1, "N") || !bg_options_has(L, 1, "phi"))
+        return bg_lua_error(L, "%s: options 'N' and 'phi' are required", who);
+    double N = bg_options_number(L, 1, who, "N", 0);
+    if (N != floor(N) || N < 2 || N > (1 << 28))
+        return bg_lua_error(L, "%s: N = %g: must be an even integer, between 2 and 2^28", who, N);
+    p.N = (int)N;
+    p.phi = bg_options_number(L, 1, who, "phi", 0);
+    p.Q = bg_options_number(L, 1, who, "Q", p.Q);
+    p.rate = bg_options_number(L, 1, who, "rate", p.rate);
+    p.ratio = bg_options_number(L, 1, who, "ratio", p.ratio);
+    p.alpha = bg_options_number(L, 1, who, "alpha", p.alpha);
+    p.dt = bg_options_number(L, 1, who, "dt", p.dt);
+    if (bg_options_has(L, 1, "dt") && !(p.dt > 0))
+        return bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
+    p.skin = bg_options_number(L, 1, who, "skin", p.skin);
+    double seed = bg_options_number(L, 1, who, "seed", 1);
+    if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
+        return bg_lua_error(L, "%s: seed = %g: must be a whole number >= 0", who, seed);
+    p.seed = (uint64_t)seed;
+
+    lsystem *u = push_empty(L);  /* before allocating: __gc copes with NULL */
+    char msg[256];
+    if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "%s: %s", who, msg);
+    return 1;
+}
+
+/* Raises the system's last error, prefixed with the method's name. */
+static int fail(lua_State *L, bg_system *s, const char *who, bg_status st)
+{
+    if (st == BG_EINTERRUPT)
+        return bg_lua_error(L, "interrupted");
+    return bg_lua_error(L, "%s: %s", who, bg_system_error(s));
+}
+
+/* The length of a run from {strain = | time = | steps =}. */
+typedef struct span {
+    int64_t steps;
+    double strain, time;  /* NaN where not given */
+    const char *unit;     /* "strain", "time" or "steps" */
+} span;
+
+static span read_span(lua_State *L, bg_system *s, int idx, const char *who)
+{
+    span sp = {0, NAN, NAN, NULL};
+    int given = bg_options_has(L, idx, "strain") + bg_options_has(L, idx, "time")
+                + bg_options_has(L, idx, "steps");
+    if (given != 1)
+        bg_lua_error(L, "%s: give exactly one of 'strain', 'time' or 'steps'", who);
+    bg_status st = BG_OK;
+    if (bg_options_has(L, idx, "strain")) {
+        sp.strain = bg_options_number(L, idx, who, "strain", 0);
+        sp.unit = "strain";
+        st = bg_steps_for_strain(s, sp.strain, &sp.steps);
+    } else if (bg_options_has(L, idx, "time")) {
+        sp.time = bg_options_number(L, idx, who, "time", 0);
+        sp.unit = "time";
+        st = bg_steps_for_time(s, sp.time, &sp.steps);
+    } else {
+        double n = bg_options_number(L, idx, who, "steps", 0);
+        if (!(n >= 0 && n == floor(n) && n < 9e18))
+            bg_lua_error(L, "%s: steps = %g: must be a whole number >= 0", who, n);
+        sp.steps = (int64_t)n;
+        sp.unit = "steps";
+        sp.time = sp.steps * s->dt;
+    }
+    if (st != BG_OK)
+        fail(L, s, who, st);
+    return sp;
+}
+
+static const char *const run_keys[] = {"strain", "time", "steps", NULL};
+
+static int l_run(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    bg_options_check(L, 2, "run", run_keys);
+    span sp = read_span(L, s, 2, "run");
+    bg_progress pr;
+    bg_progress_begin(&pr, s, "run", sp.strain, sp.time);
+    bg_status st = bg_run(s, sp.steps, bg_progress_update, &pr);
+    bg_progress_end(&pr);
+    if (st != BG_OK)
+        return fail(L, s, "run", st);
+    lua_settop(L, 1);
+    return 1;
+}
+
+static void set_number(lua_State *L, const char *key, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, key);
+}
+
+static void push_tensor(lua_State *L, bg_tensor t)
+{
+    lua_createtable(L, 0, 3);
+    set_number(L, "xx", t.xx);
+    set_number(L, "xy", t.xy);
+    set_number(L, "yy", t.yy);
+}
+
+/* m.series: columns of the sampled time series, one array per field. */
+static void push_series(lua_State *L, const bg_measurement *m)
+{
+    static const char *const cols[] = {"strain", "time", "Bp", "Bs", "Bp_el", "Bs_el",
+                                       "Bp_kin", "Bs_kin", "Bp_dis", "Bs_dis", "Z", "W", "D",
+                                       "E_el", "E_kin", "Tg", NULL};
+    const double b = m->rate > 0 ? 1.0 / (m->rate * m->rate) : NAN;
+    lua_createtable(L, 0, 16);
+    for (int c = 0; cols[c]; c++) {
+        lua_createtable(L, (int)m->nseries, 0);
+        for (size_t k = 0; k < m->nseries; k++) {
+            const bg_sample *x = &m->series[k];
+            double v;
+            switch (c) {
+            case 0: v = x->strain; break;
+            case 1: v = x->time; break;
+            case 2: v = bg_tensor_pressure(x->total) * b; break;
+            case 3: v = bg_tensor_shear(x->total) * b; break;
+            case 4: v = bg_tensor_pressure(x->el) * b; break;
+            case 5: v = bg_tensor_shear(x->el) * b; break;
+            case 6: v = bg_tensor_pressure(x->kin) * b; break;
+            case 7: v = bg_tensor_shear(x->kin) * b; break;
+            case 8: v = bg_tensor_pressure(x->dis) * b; break;
+            case 9: v = bg_tensor_shear(x->dis) * b; break;
+            case 10: v = x->Z; break;
+            case 11: v = x->W; break;
+            case 12: v = x->D; break;
+            case 13: v = x->E_el; break;
+            case 14: v = x->E_kin; break;
+            default: v = x->Tg; break;
+            }
+            lua_pushnumber(L, v);
+            lua_rawseti(L, -2, (lua_Integer)k + 1);
+        }
+        lua_setfield(L, -2, cols[c]);
+    }
+}
+
+static void push_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
+{
+    lua_createtable(L, 0, BG_NQUANTITIES + 8);
+    lua_createtable(L, 0, BG_NQUANTITIES);
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        set_number(L, bg_quantity_names[q], m->q[q].err);
+    lua_setfield(L, -2, "err");
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        set_number(L, bg_quantity_names[q], m->q[q].mean);
+    /* theta: bin edges (degrees) and densities per degree */
+    lua_createtable(L, 0, 3);
+    lua_createtable(L, BG_THETA_BINS + 1, 0);
+    for (int b = 0; b <= BG_THETA_BINS; b++) {
+        lua_pushnumber(L, bg_events_bin_edge(b));
+        lua_rawseti(L, -2, b + 1);
+    }
+    lua_setfield(L, -2, "edges");
+    lua_createtable(L, BG_THETA_BINS, 0);
+    for (int b = 0; b < BG_THETA_BINS; b++) {
+        lua_pushnumber(L, m->theta_density[b]);
+        lua_rawseti(L, -2, b + 1);
+    }
+    lua_setfield(L, -2, "density");
+    lua_pushinteger(L, m->theta_events);
+    lua_setfield(L, -2, "events");
+    lua_setfield(L, -2, "theta");
+    push_series(L, m);
+    lua_setfield(L, -2, "series");
+    lua_pushinteger(L, m->used);
+    lua_setfield(L, -2, "samples");
+    set_number(L, "phi", s->params.phi);
+    set_number(L, "Q", s->params.Q);
+    set_number(L, "rate", s->params.rate);
+    lua_pushinteger(L, s->N);
+    lua_setfield(L, -2, "N");
+    set_number(L, "strain", s->strain);
+}
+
+static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard", NULL};
+
+static int l_measure(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    bg_options_check(L, 2, "measure", measure_keys);
+    span sp = read_span(L, s, 2, "measure");
+    double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
+    if (!(discard >= 0 && discard < 1))
+        return bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);
+    /* every: in the unit of the length; default 1000 samples */
+    int64_t every = sp.steps / 1000;
+    if (bg_options_has(L, 2, "every")) {
+        double e = bg_options_number(L, 2, "measure", "every", 0);
+        if (!(e > 0))
+            return bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp.unit);
+        bg_status st = !strcmp(sp.unit, "strain") ? bg_steps_for_strain(s, e, &every)
+                       : !strcmp(sp.unit, "time") ? bg_steps_for_time(s, e, &every)
+                                                  : (every = (int64_t)e, BG_OK);
+        if (st != BG_OK)
+            return fail(L, s, "measure", st);
+    }
+    if (every < 1)
+        every = 1;
+    if (every > sp.steps)
+        return bg_lua_error(L, "measure: every is longer than the run: no samples");
+    bg_progress pr;
+    bg_progress_begin(&pr, s, "measure", sp.strain, sp.time);
+    bg_measure_opts o = {sp.steps, every, discard, bg_progress_update, &pr};
+    bg_measurement m;
+    bg_status st = bg_measure(s, &o, &m);
+    bg_progress_end(&pr);
+    if (st != BG_OK) {
+        bg_measurement_free(&m);
+        return fail(L, s, "measure", st);
+    }
+    push_measurement(L, s, &m);
+    bg_measurement_free(&m);
+    return 1;
+}
+
+static int l_pressure(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    bg_sample o;
+    bg_observe(s, &o);
+    lua_createtable(L, 0, 4);
+    push_tensor(L, o.el);
+    lua_setfield(L, -2, "el");
+    push_tensor(L, o.dis);
+    lua_setfield(L, -2, "dis");
+    push_tensor(L, o.kin);
+    lua_setfield(L, -2, "kin");
+    push_tensor(L, o.total);
+    lua_setfield(L, -2, "total");
+    return 1;
+}
+
+/* Pushes {{a1, b1}, {a2, b2}, ...} from two arrays. */
+static void push_pairs(lua_State *L, int N, const double *a, const double *b)
+{
+    lua_createtable(L, N, 0);
+    for (int i = 0; i < N; i++) {
+        lua_createtable(L, 2, 0);
+        lua_pushnumber(L, a[i]);
+        lua_rawseti(L, -2, 1);
+        lua_pushnumber(L, b[i]);
+        lua_rawseti(L, -2, 2);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
+/* positions or velocities, wrapped into the box */
+static int push_state(lua_State *L, int velocities)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    double *buf = lua_newuserdatauv(L, 2 * (size_t)s->N * sizeof *buf, 0);  /* freed by GC */
+    double *a = buf, *b = buf + s->N;
+    if (velocities)
+        bg_system_state(s, NULL, NULL, a, b);
+    else
+        bg_system_state(s, a, b, NULL, NULL);
+    push_pairs(L, s->N, a, b);
+    return 1;
+}
+
+static int l_positions(lua_State *L) { return push_state(L, 0); }
+static int l_velocities(lua_State *L) { return push_state(L, 1); }
+
+static int l_diameters(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    lua_createtable(L, s->N, 0);
+    for (int i = 0; i < s->N; i++) {
+        lua_pushnumber(L, 2 * s->rad[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    return 1;
+}
+
+static int l_copy(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    lsystem *u = push_empty(L);
+    if (bg_system_copy(s, &u->s) != BG_OK)
+        return bg_lua_error(L, "copy: out of memory");
+    return 1;
+}
+
+static int l_close(lua_State *L)
+{
+    lsystem *u = luaL_checkudata(L, 1, BG_SYSTEM_META);
+    bg_system_destroy(u->s);
+    u->s = NULL;
+    return 0;
+}
+
+static int l_tostring(lua_State *L)
+{
+    lsystem *u = luaL_checkudata(L, 1, BG_SYSTEM_META);
+    if (!u->s)
+        lua_pushliteral(L, "bagnold.System (closed)");
+    else
+        lua_pushfstring(L, "bagnold.System (N = %d, phi = %f, Q = %f, rate = %f, strain = %f)",
+                        u->s->N, u->s->params.phi, u->s->params.Q, u->s->params.rate,
+                        u->s->strain);
+    return 1;
+}
+
+static const luaL_Reg methods[] = {
+    {"run", l_run},
+    {"measure", l_measure},
+    {"pressure", l_pressure},
+    {"positions", l_positions},
+    {"velocities", l_velocities},
+    {"diameters", l_diameters},
+    {"copy", l_copy},
+    {"close", l_close},
+    {NULL, NULL},
+};
+
+static int l_index(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "N")) lua_pushinteger(L, s->N);
+    else if (!strcmp(k, "phi")) lua_pushnumber(L, s->params.phi);
+    else if (!strcmp(k, "L")) lua_pushnumber(L, s->box.L);
+    else if (!strcmp(k, "strain")) lua_pushnumber(L, s->strain);
+    else if (!strcmp(k, "time")) lua_pushnumber(L, s->time);
+    else if (!strcmp(k, "steps")) lua_pushinteger(L, (lua_Integer)s->steps);
+    else if (!strcmp(k, "Q")) lua_pushnumber(L, s->params.Q);
+    else if (!strcmp(k, "rate")) lua_pushnumber(L, s->params.rate);
+    else if (!strcmp(k, "dt")) lua_pushnumber(L, s->dt);
+    else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)s->params.seed);
+    else if (!strcmp(k, "ratio")) lua_pushnumber(L, s->params.ratio);
+    else if (!strcmp(k, "alpha")) lua_pushnumber(L, s->params.alpha);
+    else {
+        luaL_getmetatable(L, BG_SYSTEM_META);
+        lua_getfield(L, -1, "__methods");
+        lua_getfield(L, -1, k);
+        if (lua_isnil(L, -1))
+            return bg_lua_error(L, "bagnold.System has no field or method '%s'", k);
+    }
+    return 1;
+}
+
+static int is_readonly(const char *k)
+{
+    static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
+                                         "ratio", "alpha", NULL};
+    for (int i = 0; fields[i]; i++)
+        if (!strcmp(fields[i], k))
+            return 1;
+    return 0;
+}
+
+static int l_newindex(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    const char *k = luaL_checkstring(L, 2);
+    bg_status st;
+    if (!strcmp(k, "Q"))
+        st = bg_system_set_Q(s, luaL_checknumber(L, 3));
+    else if (!strcmp(k, "rate"))
+        st = bg_system_set_rate(s, luaL_checknumber(L, 3));
+    else if (!strcmp(k, "dt"))
+        st = bg_system_set_dt(s, lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3));
+    else
+        return bg_lua_error(L, "bagnold.System field '%s' is %s", k,
+                          is_readonly(k) ? "read-only" : "unknown (writable: Q, rate, dt)");
+    if (st != BG_OK)
+        return bg_lua_error(L, "setting %s: %s", k, bg_system_error(s));
+    return 0;
+}
+
+static const luaL_Reg meta[] = {
+    {"__index", l_index},
+    {"__newindex", l_newindex},
+    {"__gc", l_close},
+    {"__close", l_close},
+    {"__tostring", l_tostring},
+    {NULL, NULL},
+};
+
+void bg_lua_open_system(lua_State *L)
+{
+    luaL_newmetatable(L, BG_SYSTEM_META);
+    luaL_setfuncs(L, meta, 0);
+    luaL_newlib(L, methods);
+    lua_setfield(L, -2, "__methods");
+    lua_pop(L, 1);
+}

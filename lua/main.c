@@ -1,0 +1,134 @@
+/* main.c — the bagnold command, modelled on lua.c: the script runs under
+ * lua_pcall with a message handler that adds a traceback; errors print as
+ * `script.lua:LINE: message` and exit 1; Ctrl-C stops the running system
+ * at the next step boundary, closes what is open and exits 130. */
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "lbagnold.h"
+#include "progress.h"
+
+static const char *progname = "bagnold";
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: %s run [--quiet] SCRIPT.lua [ARGS...]\n"
+            "       %s run [--quiet] -e 'lua code' [ARGS...]\n"
+            "       %s --version | --help\n\n"
+            "Runs a Lua protocol with the bagnold module loaded (also as the\n"
+            "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
+            "bagnold.args{key = default, ...}. A long run shows its progress on\n"
+            "a terminal; --quiet turns that off. Ctrl-C stops at a safe point.\n",
+            progname, progname, progname);
+}
+
+static void version(void)
+{
+    printf("bagnold %s (Lua %s.%s; threads: no; MPI: no; HDF5: no)\n", BG_VERSION,
+           LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
+}
+
+static int message_handler(lua_State *L)
+{
+    const char *msg = lua_tostring(L, 1);
+    if (!msg) {
+        if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+            return 1;
+        msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    }
+    luaL_traceback(L, L, msg, 1);
+    return 1;
+}
+
+/* Runs the chunk on the stack top with the script arguments. */
+static int docall(lua_State *L, int nargs)
+{
+    int base = lua_gettop(L) - nargs;
+    lua_pushcfunction(L, message_handler);
+    lua_insert(L, base);
+    int status = lua_pcall(L, nargs, 0, base);
+    lua_remove(L, base);
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc >= 1 && argv[0] && argv[0][0])
+        progname = argv[0];
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        version();
+        return 0;
+    }
+    if (strcmp(argv[1], "run")) {
+        fprintf(stderr, "%s: unknown command '%s'\n", progname, argv[1]);
+        usage(stderr);
+        return 2;
+    }
+    int a = 2, quiet = 0;
+    const char *code = NULL;
+    for (; a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
+        if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
+            quiet = 1;
+        } else if (!strcmp(argv[a], "-e") && a + 1 < argc) {
+            code = argv[++a];
+        } else if (!strcmp(argv[a], "--")) {
+            a++;
+            break;
+        } else {
+            fprintf(stderr, "%s: unknown option '%s'\n", progname, argv[a]);
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (!code && a >= argc) {
+        fprintf(stderr, "%s: run needs a script or -e 'code'\n", progname);
+        return 2;
+    }
+    const char *script = code ? "=(command line)" : argv[a++];
+
+    lua_State *L = luaL_newstate();
+    if (!L) {
+        fprintf(stderr, "%s: cannot create the Lua state: out of memory\n", progname);
+        return 1;
+    }
+    luaL_openlibs(L);
+    bg_lua_preload(L);
+    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
+    lua_pop(L, 1);
+    /* arg: the script at 0, its arguments from 1 */
+    lua_createtable(L, argc - a, 1);
+    lua_pushstring(L, code ? "-e" : script);
+    lua_rawseti(L, -2, 0);
+    for (int k = a; k < argc; k++) {
+        lua_pushstring(L, argv[k]);
+        lua_rawseti(L, -2, k - a + 1);
+    }
+    lua_setglobal(L, "arg");
+    bg_progress_setup(quiet);
+
+    int status = code ? luaL_loadbuffer(L, code, strlen(code), script) : luaL_loadfile(L, script);
+    if (status == LUA_OK) {
+        for (int k = a; k < argc; k++)
+            lua_pushstring(L, argv[k]);
+        status = docall(L, argc - a);
+    }
+    int rc = 0;
+    if (status != LUA_OK) {
+        const char *msg = lua_tostring(L, -1);
+        if (bg_interrupted)
+            fprintf(stderr, "%s: interrupted\n", progname);
+        else
+            fprintf(stderr, "%s: %s\n", progname, msg ? msg : "(error object is not a string)");
+        rc = bg_interrupted ? 130 : 1;
+    }
+    lua_close(L);  /* closes systems and files still open */
+    return rc;
+}

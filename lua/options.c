@@ -1,0 +1,79 @@
+/* options.c — checked access to Lua options tables. */
+#include "options.h"
+
+#include <lauxlib.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void bg_options_check(lua_State *L, int idx, const char *who, const char *const known[])
+{
+    idx = lua_absindex(L, idx);
+    luaL_checktype(L, idx, LUA_TTABLE);
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        lua_pop(L, 1);
+        int ok = 0;
+        if (lua_type(L, -1) == LUA_TSTRING)
+            for (int k = 0; known[k] && !ok; k++)
+                ok = strcmp(lua_tostring(L, -1), known[k]) == 0;
+        if (!ok) {
+            const char *key = luaL_tolstring(L, -1, NULL);  /* pushed */
+            luaL_Buffer b;
+            luaL_buffinit(L, &b);
+            for (int k = 0; known[k]; k++) {
+                luaL_addstring(&b, k ? ", " : "");
+                luaL_addstring(&b, known[k]);
+            }
+            luaL_pushresult(&b);
+            bg_lua_error(L, "%s: unknown option '%s' (known: %s)", who, key, lua_tostring(L, -1));
+        }
+    }
+}
+
+int bg_options_has(lua_State *L, int idx, const char *key)
+{
+    int t = lua_getfield(L, idx, key);
+    lua_pop(L, 1);
+    return t != LUA_TNIL;
+}
+
+double bg_options_number(lua_State *L, int idx, const char *who, const char *key, double def)
+{
+    int t = lua_getfield(L, idx, key);
+    double v = def;
+    if (t != LUA_TNIL) {
+        int isnum;
+        v = lua_tonumberx(L, -1, &isnum);
+        if (!isnum || t != LUA_TNUMBER)
+            bg_lua_error(L, "%s: option '%s' must be a number, got %s", who, key, luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+const char *bg_options_string(lua_State *L, int idx, const char *who, const char *key,
+                              const char *def)
+{
+    int t = lua_getfield(L, idx, key);
+    const char *v = def;
+    if (t == LUA_TSTRING)
+        v = lua_tostring(L, -1);
+    else if (t != LUA_TNIL)
+        bg_lua_error(L, "%s: option '%s' must be a string, got %s", who, key, luaL_typename(L, -1));
+    lua_pop(L, 1);  /* the string stays alive: it is in the options table */
+    return v;
+}
+
+int bg_lua_error(lua_State *L, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    luaL_where(L, 1);
+    lua_pushstring(L, msg);
+    lua_concat(L, 2);
+    return lua_error(L);
+}

@@ -1,0 +1,25 @@
+/* options.h — reading a Lua options table: unknown keys are errors. */
+#ifndef BG_LUA_OPTIONS_H
+#define BG_LUA_OPTIONS_H
+
+#include <lua.h>
+
+/* Raises an error naming the first key of the table at idx that is not
+ * in known (NULL-terminated); `who` names the function for the message. */
+void bg_options_check(lua_State *L, int idx, const char *who, const char *const known[]);
+
+/* Field `key` of the table at idx as a number, or def when absent (nil);
+ * an error naming the key if it is there but not a number. */
+double bg_options_number(lua_State *L, int idx, const char *who, const char *key, double def);
+
+/* Whether field `key` of the table at idx is present (not nil). */
+int bg_options_has(lua_State *L, int idx, const char *key);
+
+/* Field `key` as a string, or def when absent. */
+const char *bg_options_string(lua_State *L, int idx, const char *who, const char *key,
+                              const char *def);
+
+#endif
+
+/* luaL_error with printf's formats (%g included), adding the position. */
+int bg_lua_error(lua_State *L, const char *fmt, ...);

@@ -1,0 +1,38 @@
+/* progress.h — the progress line of long runs, and Ctrl-C.
+ *
+ * One updating line on stderr (strain reached of the target, particle-steps
+ * per second, ETA), only when stderr is a terminal and not --quiet. SIGINT
+ * sets a flag that the next progress check turns into a stop at a safe
+ * point (between steps): the run raises "interrupted" and the host exits 130. */
+#ifndef BG_LUA_PROGRESS_H
+#define BG_LUA_PROGRESS_H
+
+#include <signal.h>
+#include "system.h"
+
+extern volatile sig_atomic_t bg_interrupted;
+
+/* Installs the SIGINT handler and decides whether to draw (quiet: never). */
+void bg_progress_setup(int quiet);
+
+typedef struct bg_progress {
+    const char *what;       /* "run" or "measure" */
+    double start_time;      /* wall clock at the start */
+    double last_draw;
+    double strain0, time0;
+    int64_t steps0;
+    double target_strain;   /* NaN: show time instead */
+    double target_time;
+    int drawn;
+} bg_progress;
+
+void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
+                       double target_strain, double target_time);
+
+/* The core's progress callback (user = bg_progress *). */
+int bg_progress_update(void *user, const bg_system *s, double done);
+
+/* Clears the line. */
+void bg_progress_end(bg_progress *p);
+
+#endif

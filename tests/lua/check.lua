@@ -1,0 +1,44 @@
+-- check.lua — assertions for the Lua tests, in the style of Lua's own
+-- testes/errors.lua: check_error runs f and demands an error whose message
+-- contains `pattern` (plain text).
+local M = {}
+
+M.failures = 0
+
+local function fail(msg)
+  M.failures = M.failures + 1
+  io.stderr:write(debug.traceback("FAILED: " .. msg, 3), "\n")
+end
+
+function M.ok(cond, what)
+  if not cond then fail(what or "condition is false") end
+end
+
+function M.near(a, b, tol, what)
+  if not (math.abs(a - b) <= tol) then
+    fail(string.format("%s: %.17g vs %.17g (tolerance %g)", what or "near", a, b, tol))
+  end
+end
+
+function M.eq(a, b, what)
+  if a ~= b then fail(string.format("%s: %s vs %s", what or "eq", tostring(a), tostring(b))) end
+end
+
+function M.check_error(pattern, f, ...)
+  local ok, msg = pcall(f, ...)
+  if ok then
+    fail("expected an error containing '" .. pattern .. "', got none")
+  elseif not tostring(msg):find(pattern, 1, true) then
+    fail("expected an error containing '" .. pattern .. "', got: " .. tostring(msg))
+  end
+end
+
+function M.done()
+  if M.failures > 0 then
+    io.stderr:write(M.failures, " check(s) failed\n")
+    os.exit(1)
+  end
+  print("0 failed")
+end
+
+return M

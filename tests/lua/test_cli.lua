@@ -1,0 +1,76 @@
+-- test_cli.lua — the bagnold command: exit status, file:line in error
+-- messages with a traceback, -e, --help, --version, and Ctrl-C.
+--   bagnold run tests/lua/test_cli.lua /path/to/bagnold
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
+local check = require "check"
+local exe = assert(arg[1], "usage: test_cli.lua BAGNOLD")
+local tmp = os.tmpname()
+
+-- runs a shell command; returns its output (stdout and stderr) and exit code
+local function sh(cmd)
+  local f = io.popen("(" .. cmd .. ") 2>&1; echo \"rc=$?\"")
+  local out = f:read("a")
+  f:close()
+  local rc = tonumber(out:match("rc=(%d+)%s*$"))
+  return out:gsub("rc=%d+%s*$", ""), rc
+end
+
+local function script(text)
+  local f = assert(io.open(tmp, "w"))
+  f:write(text)
+  f:close()
+  return tmp
+end
+
+local out, rc = sh(exe .. " --version")
+check.eq(rc, 0, "--version exits 0")
+check.ok(out:find("bagnold %d+%.%d+"), "--version prints the version")
+check.ok(out:find("HDF5"), "--version lists the build's options")
+out, rc = sh(exe .. " --help")
+check.eq(rc, 0, "--help")
+check.ok(out:find("usage"), "--help prints usage")
+out, rc = sh(exe)
+check.eq(rc, 2, "no command")
+out, rc = sh(exe .. " frobnicate")
+check.eq(rc, 2, "unknown command")
+
+out, rc = sh(exe .. " run -e 'print(1 + 1)'")
+check.eq(rc, 0, "-e")
+check.ok(out:find("^2"), "-e runs the code")
+
+-- a Lua error: script:LINE: message, traceback, exit 1
+local path = script("local x = 1\n\nerror('broken here')\n")
+out, rc = sh(exe .. " run " .. path)
+check.eq(rc, 1, "error exits 1")
+check.ok(out:find(path .. ":3: broken here", 1, true), "file:line: " .. out)
+check.ok(out:find("stack traceback", 1, true), "traceback")
+-- a bad argument to the API names the script line too
+path = script("local b = require 'bagnold'\nlocal s = b.system{N = 64, phi = 0.8, Qq = 1}\n")
+out, rc = sh(exe .. " run " .. path)
+check.eq(rc, 1, "bad option exits 1")
+check.ok(out:find(path .. ":2:", 1, true) and out:find("unknown option 'Qq'", 1, true),
+         "bad option: " .. out)
+-- arguments reach the script
+path = script("print(arg[0], arg[1], select('#', ...), bagnold.args{phi = 0.5}.phi)\n")
+out, rc = sh(exe .. " run " .. path .. " phi=0.75")
+check.eq(rc, 0, "args")
+check.ok(out:find(path .. "\tphi=0.75\t1\t0.75", 1, true), "arg table: " .. out)
+-- a missing script
+out, rc = sh(exe .. " run /nonexistent/x.lua")
+check.eq(rc, 1, "missing script")
+check.ok(out:find("cannot open", 1, true), "missing script message")
+
+-- Ctrl-C: stops at a safe point, exits 130, runs __close handlers
+path = script([[
+local b = require 'bagnold'
+local marker <close> = setmetatable({}, {__close = function() io.write('closed\n') io.flush() end})
+local s = b.system{N = 1024, phi = 0.8, rate = 1e-6}
+io.write('started\n') io.flush()
+s:run{strain = 100}
+]])
+out, rc = sh(exe .. " run " .. path .. " & pid=$!; sleep 1; kill -INT $pid; wait $pid")
+check.eq(rc, 130, "SIGINT exits 130: " .. out)
+check.ok(out:find("started", 1, true) and out:find("closed", 1, true), "closed on SIGINT: " .. out)
+check.ok(out:find("interrupted", 1, true), "says interrupted")
+os.remove(tmp)
+check.done()
