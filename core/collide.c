@@ -55,12 +55,16 @@ bg_status bg_collide(double d1, double d2, double Q, double dt, double alpha,
     if (st != BG_OK)
         return st;
 
-    /* overlap h = d_ij - r, located between steps by linear interpolation */
-    double h_prev = dij - (s->x[1] - s->x[0]), t_prev = 0.0, t_in = NAN, t_out = NAN;
+    /* overlap h = d_ij - r, located between steps by linear interpolation;
+     * a and b: the slots of disks 0 and 1 (rebuilds may swap them) */
+    int a = s->id[0] == 0 ? 0 : 1, b = 1 - a;
+    double h_prev = dij - (s->x[b] - s->x[a]), t_prev = 0.0, t_in = NAN, t_out = NAN;
     const double t_max = 20.0 * (gap / v0 + bg_collide_duration(d1, d2, INFINITY)) + 200.0;
     while (st == BG_OK && s->time < t_max && isnan(t_out)) {
         st = bg_system_advance(s, 1);
-        double h = dij - (s->x[1] - s->x[0]);
+        a = s->id[0] == 0 ? 0 : 1;
+        b = 1 - a;
+        double h = dij - (s->x[b] - s->x[a]);
         double t_cross = t_prev + (s->time - t_prev) * h_prev / (h_prev - h);
         if (h_prev <= 0.0 && h > 0.0)
             t_in = t_cross;
@@ -72,7 +76,7 @@ bg_status bg_collide(double d1, double d2, double Q, double dt, double alpha,
     if (st != BG_OK) {
         snprintf(msg, len, "%s", bg_system_error(s));
     } else {
-        out->e = fmax(0.0, (s->vx[1] - s->vx[0]) / v0);  /* approach was -v0 */
+        out->e = fmax(0.0, (s->vx[b] - s->vx[a]) / v0);  /* approach was -v0 */
         out->duration = isnan(t_out) ? INFINITY : t_out - t_in;
         if (isnan(t_out))
             out->e = 0.0;

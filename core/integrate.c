@@ -16,9 +16,33 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include "forces.h"
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
+
+/* Puts the disks in cell order: a[k] = a[order[k]] for every per-disk
+ * array. Returns the renumbering old index -> new index in s->scratch. */
+static void reorder(bg_system *s)
+{
+    const int N = s->N;
+    int32_t *order = s->scratch;
+    bg_neighbors_cell_order(&s->nb, &s->box, s->x, s->y, order);
+    double *tmp = s->spare;
+#define PERMUTE(a)                                   \
+    for (int k = 0; k < N; k++) tmp[k] = s->a[order[k]]; \
+    memcpy(s->a, tmp, (size_t)N * sizeof *tmp);
+    PERMUTE(x) PERMUTE(y) PERMUTE(vx) PERMUTE(vy) PERMUTE(ax) PERMUTE(ay)
+    PERMUTE(vpx) PERMUTE(vpy) PERMUTE(rad) PERMUTE(mass) PERMUTE(inv_mass)
+#undef PERMUTE
+    int32_t *ids = (int32_t *)tmp;  /* N int32 fit in N doubles */
+    for (int k = 0; k < N; k++)
+        ids[k] = s->id[order[k]];
+    memcpy(s->id, ids, (size_t)N * sizeof *ids);
+    for (int k = 0; k < N; k++)  /* invert in place of order: scratch = old -> new */
+        ids[order[k]] = k;
+    memcpy(order, ids, (size_t)N * sizeof *ids);
+}
 
 bg_status bg_integrate_rebuild(bg_system *s)
 {
@@ -29,7 +53,8 @@ bg_status bg_integrate_rebuild(bg_system *s)
         bg_box_wrap(&s->box, rate, &s->x[i], &s->y[i], &s->vx[i]);
         s->vpx[i] += s->vx[i] - vx;  /* the predicted velocity moves with it */
     }
-    return bg_neighbors_build(&s->nb, &s->box, s->x, s->y, s->rad);
+    reorder(s);
+    return bg_neighbors_build(&s->nb, &s->box, s->x, s->y, s->rad, s->scratch);
 }
 
 void bg_integrate_accelerations(bg_system *s)

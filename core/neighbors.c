@@ -191,19 +191,33 @@ static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count
     return BG_OK;
 }
 
-static void restore_contacts(bg_neighbors *nb, const held *h, size_t n)
+static void restore_contacts(bg_neighbors *nb, held *h, size_t n, const int32_t *renumber)
 {
-    for (size_t m = 0; m < n; m++)
+    for (size_t m = 0; m < n; m++) {
+        if (renumber) {
+            int32_t a = renumber[h[m].i], b = renumber[h[m].j];
+            h[m].i = a < b ? a : b;
+            h[m].j = a < b ? b : a;
+        }
         for (int32_t k = nb->start[h[m].i]; k < nb->start[h[m].i + 1]; k++)
             if (nb->j[k] == h[m].j) {
                 nb->contact[k] = 1;
                 nb->since[k] = h[m].since;
                 break;
             }
+    }
 }
 
-bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box,
-                             const double *x, const double *y, const double *rad)
+void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *x,
+                             const double *y, int32_t *order)
+{
+    bin_disks(nb, box->L, x, y);
+    for (int k = 0; k < nb->N; k++)
+        order[k] = nb->cell_item[k];
+}
+
+bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
+                             const double *y, const double *rad, const int32_t *renumber)
 {
     const double L = box->L, skin = nb->skin;
     const int nc = nb->nc;
@@ -253,7 +267,7 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box,
     }
     nb->start[nb->N] = (int32_t)nb->npairs;
     if (st == BG_OK) {
-        restore_contacts(nb, kept, nkept);
+        restore_contacts(nb, kept, nkept, renumber);
         memcpy(nb->x0, x, (size_t)nb->N * sizeof *x);
         memcpy(nb->y0, y, (size_t)nb->N * sizeof *y);
         nb->dgamma = 0.0;

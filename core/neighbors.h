@@ -61,9 +61,16 @@ void bg_neighbors_free(bg_neighbors *nb);
 bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src);
 
 /* Rebuilds the list for wrapped positions (x, y) and radii rad, keeping
- * the payload of pairs that stay listed; resets the reference state. */
-bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box,
-                             const double *x, const double *y, const double *rad);
+ * the payload of pairs that stay listed; resets the reference state.
+ * renumber, if not NULL, maps each disk's index at the last build to its
+ * index now (the caller has reordered the disks in between). */
+bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
+                             const double *y, const double *rad, const int32_t *renumber);
+
+/* The disks in cell order (row by row), for reordering them so that
+ * neighbours sit close in memory: order[k] is the disk to put in slot k. */
+void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *x,
+                             const double *y, int32_t *order);
 
 /* The rebuild test above as a bound: the list is stale once some disk's
  * |u| exceeds this, [skin - (1 - s)(d_max + skin)] / 2 at the current

@@ -9,7 +9,7 @@
 
 /* Each per-disk array, for allocation and copying in one place. */
 #define FOR_EACH_ARRAY(X) X(x) X(y) X(vx) X(vy) X(ax) X(ay) X(vpx) X(vpy) \
-                          X(fx) X(fy) X(rad) X(mass) X(inv_mass)
+                          X(fx) X(fy) X(rad) X(mass) X(inv_mass) X(id) X(scratch) X(spare)
 
 static bg_system *alloc_system(int N)
 {
@@ -107,6 +107,7 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
         s->vx[i] = p->rate * s->y[i];
         s->vy[i] = 0.0;
         s->rad[i] = i < p->N / 2 ? 0.5 : 0.5 * p->ratio;
+        s->id[i] = i;
     }
     st = finish(s, p, 0.0, msg, len);
     if (st != BG_OK) {
@@ -166,6 +167,7 @@ bg_status bg_system_create_state(const bg_params *p, double L, double strain,
         s->vx[i] = vx ? vx[i] : p->rate * y[i];
         s->vy[i] = vy ? vy[i] : 0.0;
         s->rad[i] = 0.5 * diameter[i];
+        s->id[i] = i;
     }
     st = finish(s, p, strain, msg, len);
     if (st != BG_OK) {
@@ -250,8 +252,17 @@ bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double 
             snprintf(s->error, sizeof s->error, "velocity of disk %d is not finite", i);
             return BG_EINVAL;
         }
-    memmove(s->vx, vx, (size_t)s->N * sizeof *vx);
-    memmove(s->vy, vy, (size_t)s->N * sizeof *vy);
+    /* the velocities given belong to the wrapped positions: wrap first */
+    bg_box_reduce(&s->box);
+    for (int i = 0; i < s->N; i++) {
+        double ignored = 0.0;
+        bg_box_wrap(&s->box, s->params.rate, &s->x[i], &s->y[i], &ignored);
+        s->vx[i] = vx[s->id[i]];
+        s->vy[i] = vy[s->id[i]];
+    }
+    bg_status st = bg_integrate_rebuild(s);
+    if (st != BG_OK)
+        return st;
     bg_integrate_accelerations(s);
     return BG_OK;
 }
@@ -282,10 +293,17 @@ void bg_system_state(const bg_system *s, double *x, double *y, double *vx, doubl
     for (int i = 0; i < s->N; i++) {
         double xi = s->x[i], yi = s->y[i], vxi = s->vx[i];
         bg_box_wrap(&box, s->params.rate, &xi, &yi, &vxi);
-        if (x) x[i] = xi;
-        if (y) y[i] = yi;
-        if (vx) vx[i] = vxi;
-        if (vy) vy[i] = s->vy[i];
+        const int32_t k = s->id[i];
+        if (x) x[k] = xi;
+        if (y) y[k] = yi;
+        if (vx) vx[k] = vxi;
+        if (vy) vy[k] = s->vy[i];
     }
+}
+
+void bg_system_diameters(const bg_system *s, double *d)
+{
+    for (int i = 0; i < s->N; i++)
+        d[s->id[i]] = 2.0 * s->rad[i];
 }
 

@@ -7,7 +7,10 @@
  * m_i = (pi/2) d_i^2 in units of m0 = rho0 d_s^2 / 2.
  *
  * Positions are not kept inside the box between neighbour-list rebuilds
- * (see neighbors.h); bg_system_state returns them wrapped. The fields are
+ * (see neighbors.h), and at rebuilds the disks are reordered in memory by
+ * cell, so that neighbours are close in memory at any N; id[] keeps each
+ * slot's original index. bg_system_state and bg_system_diameters return
+ * disks by original index, positions wrapped. The fields are
  * public for reading; change a system only through its functions.
  *
  * Ownership: bg_system_create* allocates a system the caller owns and frees
@@ -41,6 +44,9 @@ typedef struct bg_system {
     double *vpx, *vpy;       /* predicted velocities (scratch of a step) */
     double *fx, *fy;         /* forces (scratch of a step) */
     double *rad, *mass, *inv_mass;
+    int32_t *id;             /* original index of the disk in each slot */
+    int32_t *scratch;        /* N ints, for reordering */
+    double *spare;           /* N doubles, for reordering */
     bg_neighbors nb;
     bg_events events;
     bg_rng rng;
@@ -85,9 +91,10 @@ bg_status bg_system_set_Q(bg_system *s, double Q);
 /* Sets the step explicitly; 0 returns to the default for Q. */
 bg_status bg_system_set_dt(bg_system *s, double dt);
 
-/* Replaces the velocities (copied; the arrays may be the system's own)
- * and recomputes the accelerations, which the dashpot makes depend on them.
- * BG_EINVAL if any is not finite. */
+/* Replaces the velocities, given by original index and for the wrapped
+ * positions (as bg_system_state returns them), and recomputes the
+ * accelerations, which the dashpot makes depend on them. BG_EINVAL if any
+ * is not finite. */
 bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double *vy);
 
 /* Starts or stops tracking contact events. Contacts present when tracking
@@ -97,6 +104,9 @@ void bg_system_track_events(bg_system *s, int on);
 /* Copies the state with positions wrapped into the box and velocities
  * matched to the wrapped images. Any pointer may be NULL. */
 void bg_system_state(const bg_system *s, double *x, double *y, double *vx, double *vy);
+
+/* Diameters by original index. */
+void bg_system_diameters(const bg_system *s, double *d);
 
 /* Advances nsteps steps (integrate.c). Stops with BG_EUNSTABLE, and a
  * message naming the step, when the integration blows up. */

@@ -312,9 +312,11 @@ static int l_velocities(lua_State *L) { return push_state(L, 1); }
 static int l_diameters(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
+    double *d = lua_newuserdatauv(L, (size_t)s->N * sizeof *d, 0);  /* freed by GC */
+    bg_system_diameters(s, d);
     lua_createtable(L, s->N, 0);
     for (int i = 0; i < s->N; i++) {
-        lua_pushnumber(L, 2 * s->rad[i]);
+        lua_pushnumber(L, d[i]);
         lua_rawseti(L, -2, i + 1);
     }
     return 1;

@@ -74,9 +74,10 @@ int main(void)
     bg_system *s = relaxed(256, 0.85, 0.0, 1.0, 3);
     CHECK(bg_system_advance(s, 2000) == BG_OK);
     double *vx = malloc(s->N * sizeof *vx), *vy = malloc(s->N * sizeof *vy);
+    bg_system_state(s, NULL, NULL, vx, vy);
     for (int i = 0; i < s->N; i++) {
-        vx[i] = s->vx[i] + 0.01 * sin(7.0 * i);
-        vy[i] = s->vy[i] + 0.01 * cos(5.0 * i);
+        vx[i] += 0.01 * sin(7.0 * i);
+        vy[i] += 0.01 * cos(5.0 * i);
     }
     CHECK(bg_system_set_velocities(s, vx, vy) == BG_OK);
     free(vx);
@@ -91,11 +92,13 @@ int main(void)
     const double rates[] = {0.0, 1e-3};
     for (int r = 0; r < 2; r++) {
         s = relaxed(512, 0.8, rates[r], 1.0, 11);
-        double *noise = malloc(s->N * sizeof *noise);
-        for (int i = 0; i < s->N; i++)  /* momentum-free noise */
-            noise[i] = (i % 2 ? 1e-3 : -1e-3) * s->inv_mass[i];
-        CHECK(bg_system_set_velocities(s, s->vx, noise) == BG_OK);
+        double *noise = malloc(s->N * sizeof *noise), *ux = malloc(s->N * sizeof *ux);
+        bg_system_state(s, NULL, NULL, ux, NULL);
+        for (int i = 0; i < s->N; i++)  /* momentum-free noise: disks i, i+N/2 */
+            noise[i] = i < s->N / 2 ? 1e-3 / (0.5 * BG_PI) : -1e-3 / (0.5 * BG_PI * 1.96);
+        CHECK(bg_system_set_velocities(s, ux, noise) == BG_OK);
         free(noise);
+        free(ux);
         double px0, py0, scale;
         momentum(s, &px0, &py0, &scale);
         int64_t rebuilds = s->nb.rebuilds;
