@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
-project(bagnold VERSION 0.1.0 LANGUAGES C)
+# the version is written once, in core/version.h
+file(STRINGS core/version.h BAGNOLD_VERSION_LINE REGEX "define BG_VERSION ")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" BAGNOLD_VERSION "${BAGNOLD_VERSION_LINE}")
+project(bagnold VERSION ${BAGNOLD_VERSION} LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -30,10 +33,15 @@ endif()
 add_library(bagnold_core STATIC
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/events.c core/system.c core/forces.c
-  core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c)
+  core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
+  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c)
 target_include_directories(bagnold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_compile_options(bagnold_core PRIVATE ${BAGNOLD_WARNINGS})
-target_link_libraries(bagnold_core PUBLIC m)
+# HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
+find_package(HDF5 REQUIRED COMPONENTS C)
+target_include_directories(bagnold_core PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(bagnold_core PRIVATE ${HDF5_C_DEFINITIONS})
+target_link_libraries(bagnold_core PUBLIC m PRIVATE ${HDF5_C_LIBRARIES})
 set_target_properties(bagnold_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # lua/: the bridge and the bagnold command
@@ -48,7 +56,7 @@ add_custom_command(
   DEPENDS ${BAGNOLD_LUA_LIBRARY} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding the Lua protocol library")
 add_library(bagnold_lua STATIC
-  lua/lbagnold.c lua/lsystem.c lua/laverage.c lua/options.c lua/progress.c
+  lua/lbagnold.c lua/lsystem.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua)
 target_link_libraries(bagnold_lua PUBLIC bagnold_core PkgConfig::LUA)

@@ -76,7 +76,7 @@ static void bench(int N, double phi, int quick)
     int64_t every;
     bg_steps_for_strain(s, 0.01, &every);
     for (int r = 0; r < repeats; r++) {
-        bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+        bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
         bg_measurement m;
         double t = now();
         if (bg_measure(s, &o, &m) != BG_OK)

@@ -213,17 +213,67 @@ void bg_measurement_average(bg_measurement *m, size_t first)
     }
 }
 
-static bg_status grow_series(bg_measurement *m, size_t cap)
+bg_status bg_measurement_reserve(bg_measurement *m, size_t cap)
 {
-    bg_sample *s = realloc(m->series, cap * sizeof *s);
+    bg_sample *s = realloc(m->series, (cap ? cap : 1) * sizeof *s);
     if (!s)
         return BG_ENOMEM;
     m->series = s;
-    bg_event_mark *k = realloc(m->marks, cap * sizeof *k);
+    bg_event_mark *k = realloc(m->marks, (cap ? cap : 1) * sizeof *k);
     if (!k)
         return BG_ENOMEM;
     m->marks = k;
     return BG_OK;
+}
+
+/* The histogram of the used samples' window, and the averages. */
+static void finish(bg_system *s, bg_measurement *m)
+{
+    int64_t total = 0;
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        total += s->events.hist[b] - m->theta0[b];
+    m->theta_events = total;
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        m->theta_density[b] = total ? (double)(s->events.hist[b] - m->theta0[b])
+                                          / (total * (360.0 / BG_THETA_BINS)) : 0.0;
+    bg_system_track_events(s, m->was_tracking);
+    bg_measurement_average(m, m->first);
+}
+
+/* Samples from m->nseries on; the loop both bg_measure and a resume run. */
+static bg_status sample(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
+{
+    const size_t nsamples = (size_t)(m->steps / m->every);
+    const int64_t chunk = chunk_steps(s);
+    bg_status st = BG_OK;
+    for (size_t k = m->nseries; k < nsamples && st == BG_OK; k++) {
+        for (int64_t left = m->every; left > 0 && st == BG_OK;) {
+            int64_t n = left < chunk ? left : chunk;
+            st = bg_system_advance(s, n);
+            left -= n;
+            m->done += n;
+            if (st == BG_OK && o->progress && o->progress(o->user, s, (double)m->done / m->steps)) {
+                snprintf(s->error, sizeof s->error, "interrupted at step %lld",
+                         (long long)s->steps);
+                st = BG_EINTERRUPT;
+            }
+        }
+        if (st != BG_OK)
+            break;
+        bg_observe(s, &m->series[k]);
+        m->marks[k] = mark_events(&s->events);
+        m->nseries = k + 1;
+        if (k == m->first)
+            memcpy(m->theta0, s->events.hist, sizeof m->theta0);
+        if (o->on_sample)
+            st = o->on_sample(o->user, s, m);
+    }
+    if (st == BG_OK && m->done < m->steps) {  /* the tail shorter than one interval */
+        st = bg_run(s, m->steps - m->done, NULL, NULL);
+        if (st == BG_OK)
+            m->done = m->steps;
+    }
+    return st;
 }
 
 bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
@@ -237,51 +287,38 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
                  (long long)o->steps, (long long)o->every, o->discard);
         return BG_EINVAL;
     }
+    m->steps = o->steps;
+    m->every = o->every;
+    m->discard = o->discard;
     const size_t nsamples = (size_t)(o->steps / o->every);
-    const size_t first = (size_t)floor(o->discard * nsamples);
-    if (grow_series(m, nsamples + 1) != BG_OK) {
+    m->first = (size_t)floor(o->discard * nsamples);
+    if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
         snprintf(s->error, sizeof s->error, "measure: out of memory for %zu samples", nsamples);
         return BG_ENOMEM;
     }
-    const int was_tracking = s->events.tracking;
+    m->was_tracking = s->events.tracking;
     bg_system_track_events(s, 1);
-    int64_t theta0[BG_THETA_BINS];
-    memcpy(theta0, s->events.hist, sizeof theta0);
+    memcpy(m->theta0, s->events.hist, sizeof m->theta0);
+    bg_status st = sample(s, o, m);
+    finish(s, m);
+    return st;
+}
 
-    bg_status st = BG_OK;
-    const int64_t chunk = chunk_steps(s);
-    int64_t done = 0;
-    for (size_t k = 0; k < nsamples && st == BG_OK; k++) {
-        for (int64_t left = o->every; left > 0 && st == BG_OK;) {
-            int64_t n = left < chunk ? left : chunk;
-            st = bg_system_advance(s, n);
-            left -= n;
-            done += n;
-            if (st == BG_OK && o->progress && o->progress(o->user, s, (double)done / o->steps)) {
-                snprintf(s->error, sizeof s->error, "interrupted at step %lld",
-                         (long long)s->steps);
-                st = BG_EINTERRUPT;
-            }
-        }
-        if (st != BG_OK)
-            break;
-        bg_observe(s, &m->series[k]);
-        m->marks[k] = mark_events(&s->events);
-        m->nseries = k + 1;
-        if (k == first)
-            memcpy(theta0, s->events.hist, sizeof theta0);
+bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
+{
+    const size_t nsamples = m->every > 0 ? (size_t)(m->steps / m->every) : 0;
+    if (m->every < 1 || m->N != s->N || m->nseries > nsamples || m->first > nsamples
+        || m->done != (int64_t)m->nseries * m->every || !s->events.tracking) {
+        snprintf(s->error, sizeof s->error,
+                 "measure: the interrupted measurement does not fit this system "
+                 "(%zu of %zu samples, N = %d and %d)", m->nseries, nsamples, m->N, s->N);
+        return BG_EINVAL;
     }
-    if (st == BG_OK && done < o->steps)  /* the tail shorter than one interval */
-        st = bg_run(s, o->steps - done, NULL, NULL);
-
-    int64_t total = 0;
-    for (int b = 0; b < BG_THETA_BINS; b++)
-        total += s->events.hist[b] - theta0[b];
-    m->theta_events = total;
-    for (int b = 0; b < BG_THETA_BINS; b++)
-        m->theta_density[b] = total ? (double)(s->events.hist[b] - theta0[b])
-                                          / (total * (360.0 / BG_THETA_BINS)) : 0.0;
-    bg_system_track_events(s, was_tracking);
-    bg_measurement_average(m, first);
+    if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
+        snprintf(s->error, sizeof s->error, "measure: out of memory for %zu samples", nsamples);
+        return BG_ENOMEM;
+    }
+    bg_status st = sample(s, o, m);
+    finish(s, m);
     return st;
 }

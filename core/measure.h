@@ -44,12 +44,21 @@ typedef struct bg_estimate {
     double mean, err;
 } bg_estimate;
 
+struct bg_measurement;
+
+/* Called after every sample with the measurement so far; a status other
+ * than BG_OK stops the run with it (the callback explains in s->error).
+ * A checkpoint writer saves the system and m here: a measurement resumed
+ * from them continues exactly (bg_measure_resume). */
+typedef bg_status (*bg_sample_fn)(void *user, bg_system *s, const struct bg_measurement *m);
+
 typedef struct bg_measure_opts {
     int64_t steps;     /* length of the run */
     int64_t every;     /* steps between samples, >= 1 */
     double discard;    /* leading fraction of the samples dropped, [0, 1) */
     bg_progress_fn progress;  /* may be NULL */
-    void *user;
+    bg_sample_fn on_sample;   /* may be NULL */
+    void *user;               /* passed to both */
 } bg_measure_opts;
 
 /* One sample's event counters, for differences between samples. */
@@ -69,6 +78,12 @@ typedef struct bg_measurement {
     size_t nseries;
     double rate;
     int N;
+    /* the plan and how far it got, for checkpoints */
+    int64_t steps, every, done;
+    double discard;
+    size_t first;                        /* first sample averaged */
+    int64_t theta0[BG_THETA_BINS];       /* histogram at the first sample averaged */
+    int was_tracking;                    /* events tracking before the run */
 } bg_measurement;
 
 /* Advances s by steps, calling progress between chunks. */
@@ -77,6 +92,14 @@ bg_status bg_run(bg_system *s, int64_t steps, bg_progress_fn progress, void *use
 /* Runs and measures; *m is filled (and must be freed) even when the run is
  * interrupted, with the averages of what was sampled by then. */
 bg_status bg_measure(bg_system *s, const bg_measure_opts *opts, bg_measurement *m);
+
+/* Continues a measurement interrupted after a sample (m as a checkpoint
+ * held it, s the system saved with it); opts gives only the callbacks.
+ * The result is bit-identical to the uninterrupted run's. */
+bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *opts, bg_measurement *m);
+
+/* Space for n samples (a reader filling m from a file). */
+bg_status bg_measurement_reserve(bg_measurement *m, size_t n);
 
 /* Recomputes the averages of m from its samples first .. nseries-1. */
 void bg_measurement_average(bg_measurement *m, size_t first);

@@ -118,11 +118,9 @@ static void bin_disks(bg_neighbors *nb, double L, const double *x, const double 
     count[0] = 0;
 }
 
-/* Appends pair (i, j) with image code; grows the arrays as needed. */
-static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
+bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap)
 {
-    if (nb->npairs == nb->capacity) {
-        size_t cap = 2 * nb->capacity + 16;
+    if (cap > nb->capacity) {
         int32_t *jj = grow(nb->j, cap, sizeof *jj);
         if (!jj)
             return BG_ENOMEM;
@@ -141,9 +139,21 @@ static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
         nb->since = si;
         nb->capacity = cap;
     }
+    return BG_OK;
+}
+
+/* Appends pair (i, j) with image code; grows the arrays as needed. */
+static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
+{
+    if (nb->npairs == nb->capacity) {
+        bg_status st = bg_neighbors_reserve(nb, 2 * nb->capacity + 16);
+        if (st != BG_OK)
+            return st;
+    }
     nb->j[nb->npairs] = j;
     nb->image[nb->npairs] = code;
     nb->contact[nb->npairs] = 0;
+    nb->since[nb->npairs] = NAN;
     nb->npairs++;
     return BG_OK;
 }

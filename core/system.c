@@ -307,3 +307,148 @@ void bg_system_diameters(const bg_system *s, double *d)
         d[s->id[i]] = 2.0 * s->rad[i];
 }
 
+
+void bg_system_get_state(const bg_system *s, bg_state *st)
+{
+    *st = (bg_state){
+        .params = s->params, .N = s->N, .L = s->box.L, .offset = s->box.offset,
+        .strain = s->strain, .time = s->time, .steps = s->steps,
+        .x = s->x, .y = s->y, .vx = s->vx, .vy = s->vy, .ax = s->ax, .ay = s->ay,
+        .rad = s->rad, .id = s->id, .x0 = s->nb.x0, .y0 = s->nb.y0,
+        .dgamma = s->nb.dgamma, .rebuilds = s->nb.rebuilds,
+        .npairs = (int64_t)s->nb.npairs, .start = s->nb.start, .pair_j = s->nb.j,
+        .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
+        .events = s->events, .rng = s->rng,
+    };
+}
+
+static int all_finite(const double *a, int64_t n)
+{
+    for (int64_t i = 0; i < n; i++)
+        if (!isfinite(a[i]))
+            return 0;
+    return 1;
+}
+
+/* Everything bg_system_create_from_state relies on; 0 with a message if not. */
+static int state_is_consistent(const bg_state *st, char *msg, size_t len)
+{
+    const int N = st->N;
+    bg_params q = st->params;
+    q.phi = 0.5;  /* follows from the radii and L */
+    if (bg_params_check(&q, msg, len) != BG_OK)
+        return 0;
+    if (st->params.N != N) {
+        snprintf(msg, len, "N = %d disagrees with the parameters' N = %d", N, st->params.N);
+        return 0;
+    }
+#define REQUIRE(cond, ...) if (!(cond)) { snprintf(msg, len, __VA_ARGS__); return 0; }
+    REQUIRE(st->L > 0 && isfinite(st->L), "box side L = %g: must be finite and > 0", st->L);
+    REQUIRE(isfinite(st->offset) && isfinite(st->strain) && isfinite(st->time)
+            && isfinite(st->dgamma) && st->steps >= 0 && st->rebuilds >= 0,
+            "the clock or box offset is not finite (or a count is negative)");
+    REQUIRE(all_finite(st->x, N) && all_finite(st->y, N) && all_finite(st->vx, N)
+            && all_finite(st->vy, N) && all_finite(st->ax, N) && all_finite(st->ay, N)
+            && all_finite(st->x0, N) && all_finite(st->y0, N),
+            "a position, velocity or acceleration is not finite");
+    for (int i = 0; i < N; i++) {
+        REQUIRE(st->rad[i] > 0 && st->rad[i] < 0.125 * st->L,
+                "disk in slot %d: radius %g must be in (0, L/8)", i, st->rad[i]);
+        REQUIRE(fabs(st->x[i]) < 2 * st->L && fabs(st->y[i]) < 2 * st->L,
+                "disk in slot %d lies far outside the box", i);
+        REQUIRE(st->id[i] >= 0 && st->id[i] < N, "slot %d: id %d is not in [0, N)", i,
+                (int)st->id[i]);
+    }
+    REQUIRE(st->npairs >= 0 && st->npairs <= (int64_t)N * (N - 1) / 2 && st->start[0] == 0
+            && st->start[N] == st->npairs, "the neighbour list's row starts are inconsistent");
+    for (int i = 0; i < N; i++) {
+        REQUIRE(st->start[i] <= st->start[i + 1], "neighbour list row %d has negative length", i);
+        for (int32_t k = st->start[i]; k < st->start[i + 1]; k++)
+            REQUIRE(st->pair_j[k] > i && st->pair_j[k] < N && st->image[k] < 9
+                    && st->contact[k] <= 1 && !isinf(st->since[k]),
+                    "neighbour list pair %d (row %d) is invalid", (int)k, i);
+    }
+    REQUIRE(st->events.starts >= 0 && st->events.ends >= 0 && st->events.durations >= 0
+            && isfinite(st->events.duration_sum), "the contact event counters are invalid");
+#undef REQUIRE
+    return 1;
+}
+
+bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char *msg,
+                                      size_t len)
+{
+    char scratch[256];
+    *out = NULL;
+    if (!msg) {
+        msg = scratch;
+        len = sizeof scratch;
+    }
+    if (st->N < 2 || !state_is_consistent(st, msg, len))
+        return BG_EINVAL;
+    const int N = st->N;
+    bg_system *s = alloc_system(N);
+    if (!s) {
+        snprintf(msg, len, "out of memory for %d disks", N);
+        return BG_ENOMEM;
+    }
+    /* the id permutation must be one: each original index once */
+    memset(s->scratch, 0, (size_t)N * sizeof *s->scratch);
+    for (int i = 0; i < N; i++)
+        if (s->scratch[st->id[i]]++) {
+            snprintf(msg, len, "original index %d appears twice in id", (int)st->id[i]);
+            bg_system_destroy(s);
+            return BG_EINVAL;
+        }
+    const size_t bytes = (size_t)N * sizeof(double);
+    memcpy(s->x, st->x, bytes);
+    memcpy(s->y, st->y, bytes);
+    memcpy(s->vx, st->vx, bytes);
+    memcpy(s->vy, st->vy, bytes);
+    memcpy(s->ax, st->ax, bytes);
+    memcpy(s->ay, st->ay, bytes);
+    memcpy(s->rad, st->rad, bytes);
+    memcpy(s->id, st->id, (size_t)N * sizeof *s->id);
+    s->params = st->params;
+    s->dissipation = &bg_dissipation_cdn;
+    s->kd = s->dissipation->pair_damping(st->params.Q);
+    s->dt = bg_params_step(&st->params);
+    s->box = (bg_box){st->L, st->offset};
+    s->strain = st->strain;
+    s->time = st->time;
+    s->steps = st->steps;
+    s->events = st->events;
+    s->rng = st->rng;
+    double d_max = 0.0;
+    for (int i = 0; i < N; i++) {
+        double d = 2.0 * s->rad[i];
+        s->mass[i] = 0.5 * BG_PI * d * d;
+        s->inv_mass[i] = 1.0 / s->mass[i];
+        d_max = fmax(d_max, d);
+    }
+    bg_status stt = bg_neighbors_init(&s->nb, N, s->box.L, d_max, st->params.skin);
+    if (stt == BG_OK)
+        stt = bg_neighbors_reserve(&s->nb, (size_t)st->npairs);
+    if (stt != BG_OK) {
+        snprintf(msg, len, stt == BG_EBOX ? "box side L = %g is too small for its disks"
+                                          : "out of memory for the neighbour list (L = %g)",
+                 s->box.L);
+        bg_system_destroy(s);
+        return stt;
+    }
+    bg_neighbors *nb = &s->nb;
+    memcpy(nb->x0, st->x0, bytes);
+    memcpy(nb->y0, st->y0, bytes);
+    memcpy(nb->start, st->start, ((size_t)N + 1) * sizeof *nb->start);
+    const size_t np = (size_t)st->npairs;
+    memcpy(nb->j, st->pair_j, np * sizeof *nb->j);
+    memcpy(nb->image, st->image, np * sizeof *nb->image);
+    memcpy(nb->contact, st->contact, np * sizeof *nb->contact);
+    memcpy(nb->since, st->since, np * sizeof *nb->since);
+    nb->npairs = np;
+    nb->dgamma = st->dgamma;
+    nb->rebuilds = st->rebuilds;
+    if (!(s->params.phi > 0.0 && s->params.phi <= 1.0))
+        s->params.phi = bg_system_phi(s);
+    *out = s;
+    return BG_OK;
+}

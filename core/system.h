@@ -50,7 +50,7 @@ typedef struct bg_system {
     bg_neighbors nb;
     bg_events events;
     bg_rng rng;
-    char error[256];         /* the last failure, in words */
+    char error[1024];        /* the last failure, in words */
 } bg_system;
 
 /* A new system from a random start: uniform random positions (overlaps are
@@ -107,6 +107,41 @@ void bg_system_state(const bg_system *s, double *x, double *y, double *vx, doubl
 
 /* Diameters by original index. */
 void bg_system_diameters(const bg_system *s, double *d);
+
+/* The complete state of a system as plain arrays: everything a continued
+ * run needs to reproduce an uninterrupted one bit for bit, in the engine's
+ * own memory order (slots; id[] gives each slot's original index) and with
+ * positions unwrapped since the last rebuild, as they are. What is not
+ * here is scratch of a step, or follows from it (masses from radii, k_d
+ * and the step from params). A snapshot file stores exactly this. */
+typedef struct bg_state {
+    bg_params params;        /* current Q, rate; dt as set (0: derived) */
+    int N;
+    double L, offset, strain, time;
+    int64_t steps;
+    const double *x, *y, *vx, *vy, *ax, *ay, *rad;  /* N each, by slot */
+    const int32_t *id;                             /* N */
+    /* the neighbour list and its reference state (neighbors.h) */
+    const double *x0, *y0;                         /* N each */
+    double dgamma;
+    int64_t rebuilds;
+    int64_t npairs;
+    const int32_t *start;                          /* N + 1 */
+    const int32_t *pair_j;                         /* npairs each: */
+    const uint8_t *image, *contact;
+    const double *since;
+    bg_events events;
+    bg_rng rng;
+} bg_state;
+
+/* Fills st with views of s's arrays, valid until s changes. */
+void bg_system_get_state(const bg_system *s, bg_state *st);
+
+/* A new system holding a copy of st, after checking every field for
+ * consistency (a state read from a damaged file must fail here, with a
+ * message in msg naming what is wrong, not crash later). */
+bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char *msg,
+                                      size_t len);
 
 /* Advances nsteps steps (integrate.c). Stops with BG_EUNSTABLE, and a
  * message naming the step, when the integration blows up. */

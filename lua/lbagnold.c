@@ -7,6 +7,7 @@
 #include <string.h>
 #include "collide.h"
 #include "embedded.h"
+#include "lstore.h"
 #include "lsystem.h"
 #include "options.h"
 #include "params.h"
@@ -94,6 +95,7 @@ int luaopen_bagnold(lua_State *L)
     bg_lua_open_system(L);
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
+    bg_lua_open_store(L);
     lua_pushliteral(L, BG_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

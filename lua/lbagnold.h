@@ -4,8 +4,7 @@
 #define BG_LUA_BAGNOLD_H
 
 #include <lua.h>
-
-#define BG_VERSION "0.1.0"
+#include "version.h"
 
 /* require "bagnold": the module table. */
 int luaopen_bagnold(lua_State *L);

@@ -1,17 +1,28 @@
 /* lsystem.c — Lua binding of a sheared system: bagnold.system{...},
  * its fields (N, phi, L, strain, time, steps read-only; Q, rate, dt
  * writable) and methods (run, measure, pressure, positions, velocities,
- * diameters, copy). Modelled on liolib.c: a registry metatable, a checked
- * accessor, method and metamethod tables. */
+ * diameters, copy, save). Modelled on liolib.c: a registry metatable, a
+ * checked accessor, method and metamethod tables.
+ *
+ * measure{..., store = S, name = NAME, info = {...}} writes the finished
+ * run into the results directory S, and checkpoints it while it runs
+ * (checkpoint = {wall = seconds, strain = ...}; by default every 300 s of
+ * wall time); resume = P continues the interrupted measurement P that
+ * store:resume(NAME) returned with its system. */
 #include "lsystem.h"
 
 #include <lauxlib.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+#include "lstore.h"
 #include "measure.h"
 #include "observe.h"
 #include "options.h"
 #include "progress.h"
+#include "store.h"
+
+#define CHECKPOINT_WALL 300.0  /* seconds between checkpoints, by default */
 
 typedef struct lsystem {
     bg_system *s;  /* NULL until built, and after close */
@@ -31,6 +42,11 @@ static lsystem *push_empty(lua_State *L)
     u->s = NULL;
     luaL_setmetatable(L, BG_SYSTEM_META);
     return u;
+}
+
+void bg_lua_push_system(lua_State *L, bg_system *s)
+{
+    push_empty(L)->s = s;
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
@@ -182,7 +198,7 @@ static void push_series(lua_State *L, const bg_measurement *m)
     }
 }
 
-static void push_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
+void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
 {
     lua_createtable(L, 0, BG_NQUANTITIES + 8);
     lua_createtable(L, 0, BG_NQUANTITIES);
@@ -212,52 +228,204 @@ static void push_measurement(lua_State *L, const bg_system *s, const bg_measurem
     lua_setfield(L, -2, "series");
     lua_pushinteger(L, m->used);
     lua_setfield(L, -2, "samples");
+    set_number(L, "rate", m->rate);
+    lua_pushinteger(L, m->N);
+    lua_setfield(L, -2, "N");
+}
+
+static void push_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
+{
+    bg_lua_push_measurement(L, m);
     set_number(L, "phi", s->params.phi);
     set_number(L, "Q", s->params.Q);
-    set_number(L, "rate", s->params.rate);
-    lua_pushinteger(L, s->N);
-    lua_setfield(L, -2, "N");
     set_number(L, "strain", s->strain);
 }
 
-static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard", NULL};
+static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard",
+                                           "store", "name", "info", "checkpoint", "resume",
+                                           NULL};
+static const char *const checkpoint_keys[] = {"wall", "strain", NULL};
+
+/* Where a measurement saves itself, and when it last did. */
+typedef struct saving {
+    bg_progress pr;       /* first: the progress callback takes this struct */
+    const char *dir;      /* NULL: no store */
+    const char *name;
+    bg_attr *attrs;
+    size_t nattrs;
+    double wall_every, strain_every, last_wall, last_strain;
+} saving;
+
+/* The run's parameters from the info table at idx, as attributes, in a
+ * buffer pushed on the stack; the strings stay owned by that table, which
+ * lives as long as the call. */
+static void read_info(lua_State *L, int idx, saving *sv)
+{
+    size_t n = 0;
+    if (!lua_isnil(L, idx)) {
+        luaL_checktype(L, idx, LUA_TTABLE);
+        for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1))
+            n++;
+    }
+    sv->attrs = lua_newuserdatauv(L, (n ? n : 1) * sizeof *sv->attrs, 0);  /* GC frees */
+    sv->nattrs = 0;
+    if (n == 0)
+        return;
+    for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) {
+        bg_attr *a = &sv->attrs[sv->nattrs++];
+        if (lua_type(L, -2) != LUA_TSTRING)
+            bg_lua_error(L, "measure: info keys must be strings");
+        a->name = (char *)lua_tostring(L, -2);
+        a->string = NULL;
+        a->number = 0;
+        if (!strcmp(a->name, "name"))
+            bg_lua_error(L, "measure: info.name is reserved (the run's name is 'name')");
+        if (lua_type(L, -1) == LUA_TNUMBER)
+            a->number = lua_tonumber(L, -1);
+        else if (lua_type(L, -1) == LUA_TBOOLEAN)
+            a->number = lua_toboolean(L, -1);
+        else if (lua_type(L, -1) == LUA_TSTRING)
+            a->string = (char *)lua_tostring(L, -1);
+        else
+            bg_lua_error(L, "measure: info.%s must be a number, string or boolean, got %s",
+                         a->name, luaL_typename(L, -1));
+    }
+}
+
+static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
+{
+    saving *sv = user;
+    double now = bg_progress_wall();
+    int stop = bg_interrupted > 0;
+    if (!stop && now - sv->last_wall < sv->wall_every
+        && fabs(s->strain - sv->last_strain) < sv->strain_every)
+        return BG_OK;
+    bg_status st = bg_store_checkpoint(sv->dir, sv->name, sv->attrs, sv->nattrs, m, s,
+                                       s->error, sizeof s->error);
+    if (st != BG_OK)
+        return st;  /* the message names the checkpoint file */
+    sv->last_wall = bg_progress_wall();
+    sv->last_strain = s->strain;
+    if (stop) {
+        snprintf(s->error, sizeof s->error, "interrupted at step %lld (checkpoint written)",
+                 (long long)s->steps);
+        return BG_EINTERRUPT;
+    }
+    return BG_OK;
+}
 
 static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "measure", measure_keys);
-    span sp = read_span(L, s, 2, "measure");
-    double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
-    if (!(discard >= 0 && discard < 1))
-        return bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);
-    /* every: in the unit of the length; default 1000 samples */
-    int64_t every = sp.steps / 1000;
-    if (bg_options_has(L, 2, "every")) {
-        double e = bg_options_number(L, 2, "measure", "every", 0);
-        if (!(e > 0))
-            return bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp.unit);
-        bg_status st = !strcmp(sp.unit, "strain") ? bg_steps_for_strain(s, e, &every)
-                       : !strcmp(sp.unit, "time") ? bg_steps_for_time(s, e, &every)
-                                                  : (every = (int64_t)e, BG_OK);
-        if (st != BG_OK)
-            return fail(L, s, "measure", st);
+    lua_settop(L, 2);
+    saving sv = {0};
+    sv.wall_every = CHECKPOINT_WALL;
+    sv.strain_every = INFINITY;
+    if (bg_options_has(L, 2, "store")) {
+        lua_getfield(L, 2, "store");          /* 3 */
+        sv.dir = bg_lua_check_store(L, 3, 1);
+        lua_getfield(L, 2, "name");           /* 4 */
+        if (lua_type(L, 4) != LUA_TSTRING)
+            return bg_lua_error(L, "measure: with a store, 'name' (a string) names the run");
+        sv.name = lua_tostring(L, 4);
+        lua_getfield(L, 2, "info");           /* 5 */
+        read_info(L, 5, &sv);                 /* 6: the attributes */
+        lua_getfield(L, 2, "checkpoint");     /* 7 */
+        if (!lua_isnil(L, 7)) {
+            bg_options_check(L, 7, "measure checkpoint", checkpoint_keys);
+            sv.wall_every = bg_options_number(L, 7, "checkpoint", "wall", sv.wall_every);
+            sv.strain_every = bg_options_number(L, 7, "checkpoint", "strain", sv.strain_every);
+            if (!(sv.wall_every >= 0) || !(sv.strain_every > 0))
+                return bg_lua_error(L, "measure: checkpoint wall must be >= 0 and strain > 0");
+        }
+    } else if (bg_options_has(L, 2, "name") || bg_options_has(L, 2, "info")
+               || bg_options_has(L, 2, "checkpoint")) {
+        return bg_lua_error(L, "measure: 'name', 'info' and 'checkpoint' need a 'store'");
     }
-    if (every < 1)
-        every = 1;
-    if (every > sp.steps)
-        return bg_lua_error(L, "measure: every is longer than the run: no samples");
-    bg_progress pr;
-    bg_progress_begin(&pr, s, "measure", sp.strain, sp.time);
-    bg_measure_opts o = {sp.steps, every, discard, bg_progress_update, &pr};
     bg_measurement m;
-    bg_status st = bg_measure(s, &o, &m);
-    bg_progress_end(&pr);
+    bg_status st;
+    if (bg_options_has(L, 2, "resume")) {
+        lua_getfield(L, 2, "resume");
+        const bg_measurement *p = bg_lua_check_pending(L, lua_gettop(L));
+        int64_t planned = p->steps;
+        if (bg_options_has(L, 2, "strain") + bg_options_has(L, 2, "time")
+            + bg_options_has(L, 2, "steps") > 0 && read_span(L, s, 2, "measure").steps != planned)
+            return bg_lua_error(L, "measure: the interrupted measurement was planned for %lld "
+                                "steps, not this length", (long long)planned);
+        m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
+        bg_progress_begin(&sv.pr, s, "measure", NAN, (m.steps - m.done) * s->dt);
+        sv.pr.defer = sv.dir != NULL;
+        sv.last_wall = bg_progress_wall();
+        sv.last_strain = s->strain;
+        bg_measure_opts o = {.progress = bg_progress_update, .on_sample = sv.dir ? save_sample : NULL,
+                             .user = &sv};
+        st = bg_measure_resume(s, &o, &m);
+    } else {
+        span sp = read_span(L, s, 2, "measure");
+        double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
+        if (!(discard >= 0 && discard < 1))
+            return bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);
+        /* every: in the unit of the length; default 1000 samples */
+        int64_t every = sp.steps / 1000;
+        if (bg_options_has(L, 2, "every")) {
+            double e = bg_options_number(L, 2, "measure", "every", 0);
+            if (!(e > 0))
+                return bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp.unit);
+            bg_status se = !strcmp(sp.unit, "strain") ? bg_steps_for_strain(s, e, &every)
+                           : !strcmp(sp.unit, "time") ? bg_steps_for_time(s, e, &every)
+                                                      : (every = (int64_t)e, BG_OK);
+            if (se != BG_OK)
+                return fail(L, s, "measure", se);
+        }
+        if (every < 1)
+            every = 1;
+        if (every > sp.steps)
+            return bg_lua_error(L, "measure: every is longer than the run: no samples");
+        bg_progress_begin(&sv.pr, s, "measure", sp.strain, sp.time);
+        sv.pr.defer = sv.dir != NULL;
+        sv.last_wall = bg_progress_wall();
+        sv.last_strain = s->strain;
+        bg_measure_opts o = {.steps = sp.steps, .every = every, .discard = discard,
+                             .progress = bg_progress_update,
+                             .on_sample = sv.dir ? save_sample : NULL, .user = &sv};
+        st = bg_measure(s, &o, &m);
+    }
+    bg_progress_end(&sv.pr);
+    if (st == BG_OK && sv.dir) {
+        char msg[512];
+        if (bg_store_finish(sv.dir, sv.name, sv.attrs, sv.nattrs, &m, s, msg, sizeof msg)
+            != BG_OK) {
+            bg_measurement_free(&m);
+            return bg_lua_error(L, "measure: saving run %s: %s", sv.name, msg);
+        }
+    }
     if (st != BG_OK) {
         bg_measurement_free(&m);
         return fail(L, s, "measure", st);
     }
     push_measurement(L, s, &m);
     bg_measurement_free(&m);
+    return 1;
+}
+
+/* sys:save(path, name [, {replace = true}]): an H5MD snapshot. */
+static int l_save(lua_State *L)
+{
+    static const char *const keys[] = {"replace", NULL};
+    bg_system *s = bg_lua_check_system(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    const char *name = luaL_checkstring(L, 3);
+    int replace = 0;
+    if (!lua_isnoneornil(L, 4)) {
+        bg_options_check(L, 4, "save", keys);
+        lua_getfield(L, 4, "replace");
+        replace = lua_toboolean(L, -1);
+    }
+    char msg[512];
+    if (bg_snapshot_save(path, name, s, replace, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "save: %s", msg);
+    lua_settop(L, 1);
     return 1;
 }
 
@@ -359,6 +527,7 @@ static const luaL_Reg methods[] = {
     {"velocities", l_velocities},
     {"diameters", l_diameters},
     {"copy", l_copy},
+    {"save", l_save},
     {"close", l_close},
     {NULL, NULL},
 };

@@ -16,19 +16,22 @@ static const char *progname = "bagnold";
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: %s run [--quiet] SCRIPT.lua [ARGS...]\n"
-            "       %s run [--quiet] -e 'lua code' [ARGS...]\n"
+            "usage: %s run [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
+            "       %s run [--quiet] [--resume] -e 'lua code' [ARGS...]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
             "bagnold.args{key = default, ...}. A long run shows its progress on\n"
-            "a terminal; --quiet turns that off. Ctrl-C stops at a safe point.\n",
+            "a terminal; --quiet turns that off. Ctrl-C stops at a safe point\n"
+            "(a sweep writing results stops at its next checkpoint).\n"
+            "--resume continues a sweep's results directory: finished runs are\n"
+            "skipped, an interrupted run continues from its last checkpoint.\n",
             progname, progname, progname);
 }
 
 static void version(void)
 {
-    printf("bagnold %s (Lua %s.%s; threads: no; MPI: no; HDF5: no)\n", BG_VERSION,
+    printf("bagnold %s (Lua %s.%s; threads: no; MPI: no; HDF5: yes)\n", BG_VERSION,
            LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
 }
 
@@ -72,11 +75,13 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int a = 2, quiet = 0;
+    int a = 2, quiet = 0, resume = 0;
     const char *code = NULL;
     for (; a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
+        } else if (!strcmp(argv[a], "--resume")) {
+            resume = 1;
         } else if (!strcmp(argv[a], "-e") && a + 1 < argc) {
             code = argv[++a];
         } else if (!strcmp(argv[a], "--")) {
@@ -102,6 +107,8 @@ int main(int argc, char **argv)
     luaL_openlibs(L);
     bg_lua_preload(L);
     luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
+    lua_pushboolean(L, resume);  /* the protocol library reads it */
+    lua_setfield(L, -2, "resuming");
     lua_pop(L, 1);
     /* arg: the script at 0, its arguments from 1 */
     lua_createtable(L, argc - a, 1);

@@ -13,7 +13,8 @@ static int draw_enabled = 0;
 static void on_sigint(int sig)
 {
     (void)sig;
-    bg_interrupted = 1;
+    if (bg_interrupted < 100)
+        bg_interrupted = bg_interrupted + 1;
 }
 
 void bg_progress_setup(int quiet)
@@ -26,7 +27,7 @@ void bg_progress_setup(int quiet)
     draw_enabled = !quiet && isatty(STDERR_FILENO);
 }
 
-static double wall(void)
+double bg_progress_wall(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
@@ -37,23 +38,24 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
                        double target_strain, double target_time)
 {
     p->what = what;
-    p->start_time = p->last_draw = wall();
+    p->start_time = p->last_draw = bg_progress_wall();
     p->strain0 = s->strain;
     p->time0 = s->time;
     p->steps0 = s->steps;
     p->target_strain = target_strain;
     p->target_time = target_time;
     p->drawn = 0;
+    p->defer = 0;
 }
 
 int bg_progress_update(void *user, const bg_system *s, double done)
 {
     bg_progress *p = user;
-    if (bg_interrupted)
+    if (bg_interrupted > (p->defer ? 1 : 0))
         return 1;
     if (!draw_enabled)
         return 0;
-    double t = wall();
+    double t = bg_progress_wall();
     if (t - p->last_draw < 0.2)
         return 0;
     p->last_draw = t;

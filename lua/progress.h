@@ -3,14 +3,19 @@
  * One updating line on stderr (strain reached of the target, particle-steps
  * per second, ETA), only when stderr is a terminal and not --quiet. SIGINT
  * sets a flag that the next progress check turns into a stop at a safe
- * point (between steps): the run raises "interrupted" and the host exits 130. */
+ * point (between steps): the run raises "interrupted" and the host exits 130.
+ * A measurement that writes checkpoints defers the stop to its next sample,
+ * so that what it did is saved; a second Ctrl-C stops at once. */
 #ifndef BG_LUA_PROGRESS_H
 #define BG_LUA_PROGRESS_H
 
 #include <signal.h>
 #include "system.h"
 
-extern volatile sig_atomic_t bg_interrupted;
+extern volatile sig_atomic_t bg_interrupted;  /* Ctrl-Cs received */
+
+/* Seconds on a monotonic clock. */
+double bg_progress_wall(void);
 
 /* Installs the SIGINT handler and decides whether to draw (quiet: never). */
 void bg_progress_setup(int quiet);
@@ -24,6 +29,7 @@ typedef struct bg_progress {
     double target_strain;   /* NaN: show time instead */
     double target_time;
     int drawn;
+    int defer;              /* let the first Ctrl-C through to the next sample */
 } bg_progress;
 
 void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,

@@ -2,14 +2,19 @@
 -- for each Q, independent runs start from random positions at the
 -- largest rate and step down the ladder, each rate seeded from the steady
 -- state of the one above; the first half of each rate's run is discarded.
+-- Each run is written to the results directory `out` as it ends and
+-- checkpointed while it runs; if the sweep is stopped (Ctrl-C, a crash, a
+-- cluster's time limit), the same command with --resume carries on.
 --
 --   bagnold run scripts/sweep.lua phi=0.78 N=1024 runs=5 strain=10 \
---       Q=0.1,1,10,100 rates=1e-3,1e-4,1e-5
+--       Q=0.1,1,10,100 rates=1e-3,1e-4,1e-5 out=sweep-results
+--   bagnold run --resume scripts/sweep.lua ... (the same arguments)
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
 local a = bagnold.args{N = 1024, phi = 0.78, runs = 5, strain = 10, seed = 1,
-                       Q = "0.1,0.5,1,2,5,10,20,50,100,500", rates = "1e-3,1e-4,1e-5"}
+                       Q = "0.1,0.5,1,2,5,10,20,50,100,500", rates = "1e-3,1e-4,1e-5",
+                       out = "sweep-results"}
 
 local function numbers(text)
   local list = {}
@@ -20,7 +25,7 @@ local function numbers(text)
 end
 
 local result = protocol.sweep{N = a.N, phi = a.phi, Q = numbers(a.Q), rates = numbers(a.rates),
-                              runs = a.runs, strain = a.strain, seed = a.seed}
+                              runs = a.runs, strain = a.strain, seed = a.seed, out = a.out}
 
 local cols = {"Bp", "Bs", "mu", "Bp_el", "Bs_el", "Bp_kin", "Bs_kin", "Bp_dis", "Bs_dis", "Z",
               "tau_dur", "nu_coll", "I"}

@@ -1,5 +1,5 @@
 # Unit and physics tests of the core: one executable per module.
-set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure)
+set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)
@@ -20,10 +20,26 @@ set_tests_properties(physics.balance physics.regression PROPERTIES LABELS physic
 set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
 
 # Lua tests, run through the bagnold command itself.
-foreach(t api errors ladder)
+foreach(t api errors ladder store)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
+
+# The store: a sweep killed at random moments and resumed (short and long),
+# and the loader fuzzed with bit flips at length.
+add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 8)
+add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 60)
+add_test(NAME store.fuzz_long COMMAND test_store 5000)
+set_tests_properties(store.resume PROPERTIES LABELS store)
+set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
+if(BAGNOLD_SANITIZE)
+  # libhdf5 itself leaks a little on some damaged files; our code may not
+  get_property(bagnold_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${bagnold_tests} PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()

@@ -6,10 +6,19 @@
 --     the velocities by Bagnold scaling); returns the measurement per rate.
 --
 --   sweep{N = ..., phi = {...}, Q = {...}, rates = {...}, runs = 5, strain = ...,
---         seed = 1, measure = {...}, on_run = function(record) end}
+--         seed = 1, measure = {...}, on_run = function(record) end,
+--         out = "results", overwrite = false, checkpoint = {wall = 300, strain = ...}}
 --     the grid: for every (phi, Q) `runs` independent chains, each a ladder
 --     down `rates` from its own random start. Returns one point per
 --     (phi, Q, rate) with the runs combined (bagnold.combine), and the runs.
+--     With `out`, every run is written to that results directory the moment
+--     it ends, and checkpointed while it runs; `bagnold run --resume` skips
+--     the finished runs and continues an interrupted one from its checkpoint,
+--     bit for bit as if it had never stopped. Without --resume a directory
+--     holding runs is refused unless overwrite = true.
+--
+--   points(runs): the runs grouped by (phi, Q, rate) and combined, e.g. from
+--     bagnold.open(dir):runs().
 --
 -- A chain depends only on its own parameters and seed, never on another
 -- chain: sweep.chains() lists them, run_chain() runs one, so chains can be
@@ -84,7 +93,7 @@ end
 
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
-                    dt = true}
+                    dt = true, out = true, overwrite = true, checkpoint = true}
 
 -- The independent chains of a sweep, in a fixed order; each has its seed.
 function M.chains(o)
@@ -113,22 +122,63 @@ function M.chains(o)
   return chains, rates
 end
 
+-- The name of a run in a results directory: its parameters.
+function M.run_name(N, chain, rate)
+  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d", N, chain.phi, chain.Q, rate, chain.run)
+end
+
 -- Runs one chain: a random start at the first rate, then the ladder.
--- Returns one record per rate: the parameters and the measurement.
-function M.run_chain(o, chain, rates)
-  local sys <close> = bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
-                                     seed = chain.seed, ratio = o.ratio, alpha = o.alpha,
-                                     dt = o.dt}
+-- Returns one record per rate: the parameters and the measurement. With a
+-- store, finished rungs are read back instead of run, and a rung with a
+-- checkpoint continues from it; the next rung starts from the state saved
+-- with the previous one, so the chain's numbers do not depend on where it
+-- was interrupted.
+function M.run_chain(o, chain, rates, store)
+  local sys
   local records = {}
-  M.ladder{system = sys, rates = rates, measure = o.measure,
-           strain = function(rate, Q, phi) return strain_of("sweep", o.strain, phi, Q, rate) end,
-           on_rate = function(m)
-             local rec = {phi = chain.phi, Q = chain.Q, rate = m.rate, N = o.N,
-                          seed = chain.seed, run = chain.run, chain = chain.index,
-                          measurement = m}
-             records[#records + 1] = rec
-             if o.on_run then o.on_run(rec) end
-           end}
+  local previous  -- name of the last finished rung
+  local mo = o.measure or {}
+  check_keys("sweep measure", mo, measure_keys)
+  for k, rate in ipairs(rates) do
+    local name = M.run_name(o.N, chain, rate)
+    local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
+                  run = chain.run, chain = chain.index, rung = k}
+    local m
+    if store and store:has(name) then
+      m = store:read(name)
+      if sys then sys:close() end
+      sys = nil
+    else
+      local pending
+      if store then
+        local saved, p = store:resume(name)
+        if saved then
+          if sys then sys:close() end
+          sys, pending = saved, p
+        end
+      end
+      if not pending then
+        if not sys then
+          sys = previous and store:state(previous)
+                or bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
+                                  seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = o.dt}
+        end
+        sys.rate = rate
+      end
+      local strain = strain_of("sweep", o.strain, chain.phi, chain.Q, rate)
+      local every = mo.every
+      if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
+      m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
+                      store = store, name = store and name, info = store and info,
+                      checkpoint = store and o.checkpoint}
+    end
+    previous = name
+    local rec = info
+    rec.name, rec.measurement = name, m
+    records[k] = rec
+    if o.on_run then o.on_run(rec) end
+  end
+  if sys then sys:close() end
   return records
 end
 
@@ -148,15 +198,12 @@ local function combine_runs(records)
   return point
 end
 
-function M.sweep(o)
-  local chains, rates = M.chains(o)
-  local runs = {}
-  for _, chain in ipairs(chains) do
-    for _, rec in ipairs(M.run_chain(o, chain, rates)) do runs[#runs + 1] = rec end
-  end
-  -- group by (phi, Q, rate), in the order of the grid
+-- Records (each with phi, Q, rate and a measurement, or a store's records
+-- themselves) grouped by (phi, Q, rate) in order of appearance, combined.
+function M.points(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
+    if not r.measurement then r = {phi = r.phi, Q = r.Q, rate = r.rate, N = r.N, measurement = r} end
     local key = string.format("%.17g|%.17g|%.17g", r.phi, r.Q, r.rate)
     if not by_key[key] then
       by_key[key] = {}
@@ -165,7 +212,25 @@ function M.sweep(o)
     table.insert(by_key[key], r)
   end
   for i, group in ipairs(points) do points[i] = combine_runs(group) end
-  return {points = points, runs = runs}
+  return points
+end
+
+function M.sweep(o)
+  local chains, rates = M.chains(o)
+  local store
+  if o.out ~= nil then
+    if type(o.out) ~= "string" then error("sweep: out must be a directory name", 2) end
+    local mode = bagnold.resuming and "append" or o.overwrite and "replace" or "new"
+    store = bagnold.open(o.out, mode)
+  elseif o.checkpoint ~= nil or o.overwrite ~= nil then
+    error("sweep: 'checkpoint' and 'overwrite' need 'out' (a results directory)", 2)
+  end
+  local runs = {}
+  for _, chain in ipairs(chains) do
+    for _, rec in ipairs(M.run_chain(o, chain, rates, store)) do runs[#runs + 1] = rec end
+  end
+  if store then store:close() end
+  return {points = M.points(runs), runs = runs}
 end
 
 return M

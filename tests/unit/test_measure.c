@@ -29,7 +29,7 @@ int main(void)
     bg_events before = s->events;
     double t0 = s->time;
     bg_measurement m;
-    bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+    bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
     CHECK(bg_measure(s, &o, &m) == BG_OK);
     CHECK_EQ_INT(m.nseries, 200);
     CHECK_EQ_INT(m.used, 100);
@@ -82,7 +82,7 @@ int main(void)
     bg_measurement_free(&m);
 
     /* bad options are refused with a message */
-    bg_measure_opts bad = {100, 0, 0.5, NULL, NULL};
+    bg_measure_opts bad = {.steps = 100, .every = 0, .discard = 0.5};
     CHECK(bg_measure(s, &bad, &m) == BG_EINVAL);
     CHECK(strstr(bg_system_error(s), "every") != NULL);
     bg_measurement_free(&m);

@@ -84,7 +84,7 @@ static void steady_balance(int N, double Q, double rate, double strain)
     bg_steps_for_strain(s, strain, &steps);
     bg_steps_for_strain(s, 0.002, &every);
     bg_measurement m;
-    bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+    bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
     CHECK(bg_measure(s, &o, &m) == BG_OK);
     /* <W - D> with its own block error (W and D are correlated) */
     size_t first = m.nseries - (size_t)m.used;
@@ -111,7 +111,7 @@ static void regression(void)
     bg_steps_for_strain(s, 0.2, &steps);
     bg_steps_for_strain(s, 0.002, &every);
     bg_measurement m;
-    bg_measure_opts o = {steps, every, 0.5, NULL, NULL};
+    bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
     CHECK(bg_measure(s, &o, &m) == BG_OK);
     double Bp = m.q[BG_Q_Bp].mean, Bs = m.q[BG_Q_Bs].mean;
     fprintf(stderr, "regression: Bp = %.12e, Bs = %.12e\n", Bp, Bs);

@@ -1,0 +1,123 @@
+/* store.h — snapshots, results and checkpoints in HDF5 files.
+ *
+ * Snapshot (H5MD 1.1, readable by any H5MD reader) of a system saved as
+ * NAME: the disks by original index, positions wrapped into the box.
+ *   /h5md                          version = [1, 1]; author, creator groups
+ *   /particles/NAME/box            dimension = 2, boundary = [periodic, periodic],
+ *                                  edges = [L, L] (x and y in [-L/2, L/2))
+ *   /particles/NAME/box/lees_edwards_offset/{step, time, value}
+ *                                  bagnold's extension: the x shift of the
+ *                                  image one box up (strain L, reduced into
+ *                                  [-L/2, L/2)); the image at (m, n) of a disk
+ *                                  at r is r + (m L + n offset, n L)
+ *   /particles/NAME/{position, velocity}/{step, time, value}  value (1, N, 2)
+ *   /particles/NAME/{diameter, mass, species}  (N): species 0 small, 1 big
+ *   /parameters/NAME               the exact state (system.h, bg_state):
+ *                                  parameters, clock, RNG as attributes; the
+ *                                  disks in memory order, unwrapped, with the
+ *                                  neighbour list (slot_*, list_*): what a
+ *                                  bit-identical continuation needs
+ * Run file: one finished run, or a run in progress at a checkpoint:
+ *   /runs/NAME                     attributes: the caller's (phi, Q, rate, N,
+ *                                  seed, run, ...), the system's parameters,
+ *                                  integrator, bagnold version, and the plan
+ *                                  (steps, every, discard, done, finished)
+ *   /runs/NAME/averages            attributes X and X_err for each quantity
+ *                                  of measure.h (Bp, Bs, mu, ...)
+ *   /runs/NAME/series/...          one extendible dataset per sampled field:
+ *                                  time, strain, p_{el,dis,kin,total}_{xx,xy,yy},
+ *                                  E_el, E_kin, Tg, D, W, contacts, Z and the
+ *                                  event counters starts, durations, duration_sum
+ *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges
+ *   plus the snapshot NAME of the system at the run's end (or checkpoint).
+ *
+ * Every file is written whole under a temporary name, flushed to the disk
+ * and renamed into place: a crash at any moment leaves the old file or
+ * the new one, never a mixture. Readers check every dataset's type and
+ * shape and the state's consistency; a damaged file is an error naming
+ * the file and the object (BG_EFORMAT), or BG_EIO if it cannot be read. */
+#ifndef BG_STORE_H
+#define BG_STORE_H
+
+#include <stddef.h>
+#include "measure.h"
+#include "system.h"
+
+/* A named number or string: parameters of a run, as attributes. */
+typedef struct bg_attr {
+    char *name;
+    char *string;    /* NULL for a number */
+    double number;
+} bg_attr;
+
+/* Saves s as snapshot `name` in the file at path, adding it to the
+ * snapshots already there (the file is rewritten whole). A snapshot of
+ * that name already there is BG_EINVAL unless replace is set. */
+bg_status bg_snapshot_save(const char *path, const char *name, const bg_system *s,
+                           int replace, char *msg, size_t len);
+
+/* A new system continuing from snapshot `name` (NULL: the file's only
+ * snapshot) of the file at path. */
+bg_status bg_snapshot_load(const char *path, const char *name, bg_system **out,
+                           char *msg, size_t len);
+
+/* The names of the snapshots in a file; free with bg_names_free. */
+bg_status bg_snapshot_names(const char *path, char ***names, size_t *n, char *msg, size_t len);
+void bg_names_free(char **names, size_t n);
+
+/* Writes the run file at path: run `name` with the caller's attributes,
+ * the measurement m (finished, or in progress) and the state of s. */
+bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
+                       size_t nattrs, const bg_measurement *m, const bg_system *s,
+                       char *msg, size_t len);
+
+/* A run read back. */
+typedef struct bg_run_record {
+    char name[256];
+    bg_attr *attrs;      /* every attribute of /runs/NAME */
+    size_t nattrs;
+    int finished;
+    bg_measurement m;    /* averages, theta, series, plan */
+} bg_run_record;
+
+/* Reads the run file at path; with state not NULL, also the system saved
+ * with the run (a continuation from where it ended or was interrupted). */
+bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
+                      char *msg, size_t len);
+void bg_run_record_free(bg_run_record *rec);
+
+/* A results directory: one file per run, so that a crash can only lose
+ * the run in progress, and parallel workers never write the same file.
+ *   DIR/runs/NAME.h5          a finished run
+ *   DIR/checkpoints/NAME.h5   the last checkpoint of a run in progress
+ * Modes: READ an existing store; NEW creates one and refuses a directory
+ * that holds runs already; APPEND keeps what is there (resuming);
+ * REPLACE deletes the runs and checkpoints that are there. */
+typedef enum bg_store_mode {
+    BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND, BG_STORE_REPLACE
+} bg_store_mode;
+
+bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len);
+
+/* The path of run NAME's file of a kind ("runs" or "checkpoints");
+ * BG_EINVAL for a name that is not a plain file name. */
+bg_status bg_store_path(const char *dir, const char *kind, const char *name, char *path,
+                        size_t pathlen, char *msg, size_t len);
+
+/* Whether run NAME is finished (its file exists) or has a checkpoint. */
+int bg_store_has(const char *dir, const char *kind, const char *name);
+
+/* The names of the finished runs, sorted; free with bg_names_free. */
+bg_status bg_store_runs(const char *dir, char ***names, size_t *n, char *msg, size_t len);
+
+/* Writes run NAME finished, then drops its checkpoint. */
+bg_status bg_store_finish(const char *dir, const char *name, const bg_attr *attrs,
+                          size_t nattrs, const bg_measurement *m, const bg_system *s,
+                          char *msg, size_t len);
+
+/* Writes (replaces) run NAME's checkpoint. */
+bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,
+                              size_t nattrs, const bg_measurement *m, const bg_system *s,
+                              char *msg, size_t len);
+
+#endif

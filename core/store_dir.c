@@ -1,0 +1,255 @@
+/* store_dir.c — the results directory (store.h): file names, listing,
+ * creation and the modes that keep finished runs from being overwritten. */
+#define _POSIX_C_SOURCE 200809L
+#include "store.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define SUFFIX ".h5"
+
+static bg_status fail(char *msg, size_t len, bg_status st, const char *dir, const char *what)
+{
+    if (msg && len)
+        snprintf(msg, len, "%s: %s", dir, what);
+    return st;
+}
+
+/* dir/entry into buf; -1 (errno ENAMETOOLONG) if it does not fit. */
+static int join(char *buf, size_t len, const char *dir, const char *entry)
+{
+    int n = snprintf(buf, len, "%s/%s", dir, entry);
+    if (n < 0 || (size_t)n >= len)
+        return errno = ENAMETOOLONG, -1;
+    return 0;
+}
+
+/* A run name is a plain file name: letters, digits and . _ - + = , */
+static int plain_name(const char *name)
+{
+    if (!name || !*name || name[0] == '.' || strlen(name) > 200)
+        return 0;
+    for (const char *p = name; *p; p++)
+        if (!(('a' <= *p && *p <= 'z') || ('A' <= *p && *p <= 'Z') || ('0' <= *p && *p <= '9')
+              || strchr("._-+=,", *p)))
+            return 0;
+    return 1;
+}
+
+bg_status bg_store_path(const char *dir, const char *kind, const char *name, char *path,
+                        size_t pathlen, char *msg, size_t len)
+{
+    if (!plain_name(name)) {
+        if (msg && len)
+            snprintf(msg, len, "run name '%s': use letters, digits and . _ - + = , only "
+                     "(at most 200, not starting with '.')", name ? name : "(null)");
+        return BG_EINVAL;
+    }
+    int n = snprintf(path, pathlen, "%s/%s/%s" SUFFIX, dir, kind, name);
+    if (n < 0 || (size_t)n >= pathlen)
+        return fail(msg, len, BG_EINVAL, dir, "the path is too long");
+    return BG_OK;
+}
+
+int bg_store_has(const char *dir, const char *kind, const char *name)
+{
+    char path[4096];
+    return bg_store_path(dir, kind, name, path, sizeof path, NULL, 0) == BG_OK
+           && access(path, F_OK) == 0;
+}
+
+static int is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static bg_status make_dir(const char *path, char *msg, size_t len)
+{
+    if (mkdir(path, 0777) == 0 || (errno == EEXIST && is_dir(path)))
+        return BG_OK;
+    if (msg && len)
+        snprintf(msg, len, "%s: cannot create the directory (%s)", path, strerror(errno));
+    return BG_EIO;
+}
+
+/* Calls f on every regular entry of dir/kind ending in SUFFIX (or, with
+ * any set, every entry but . and ..). */
+typedef int (*entry_fn)(void *ctx, const char *dirpath, const char *entry);
+
+static bg_status each_entry(const char *dir, const char *kind, int any, entry_fn f, void *ctx,
+                            char *msg, size_t len)
+{
+    char sub[4096];
+    if (join(sub, sizeof sub, dir, kind) != 0)
+        return fail(msg, len, BG_EINVAL, dir, "the path is too long");
+    DIR *d = opendir(sub);
+    if (!d) {
+        if (errno == ENOENT)
+            return BG_OK;
+        if (msg && len)
+            snprintf(msg, len, "%s: cannot list it (%s)", sub, strerror(errno));
+        return BG_EIO;
+    }
+    bg_status st = BG_OK;
+    for (struct dirent *e; st == BG_OK && (e = readdir(d));) {
+        size_t n = strlen(e->d_name);
+        int tagged = n > strlen(SUFFIX) && !strcmp(e->d_name + n - strlen(SUFFIX), SUFFIX);
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || (!any && !tagged))
+            continue;
+        if (f(ctx, sub, e->d_name) != 0) {
+            if (msg && len)
+                snprintf(msg, len, "%s/%s: %s", sub, e->d_name, strerror(errno));
+            st = errno == ENOMEM ? BG_ENOMEM : BG_EIO;
+        }
+    }
+    closedir(d);
+    return st;
+}
+
+static int count_entry(void *ctx, const char *dirpath, const char *entry)
+{
+    (void)dirpath;
+    (void)entry;
+    (*(size_t *)ctx)++;
+    return 0;
+}
+
+static int remove_entry(void *ctx, const char *dirpath, const char *entry)
+{
+    (void)ctx;
+    char path[4096];
+    return join(path, sizeof path, dirpath, entry) == 0 ? unlink(path) : -1;
+}
+
+/* Leftovers of writes that a crash cut short: NAME.h5.tmp-PID. */
+static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
+{
+    return strstr(entry, SUFFIX ".tmp-") ? remove_entry(ctx, dirpath, entry) : 0;
+}
+
+bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len)
+{
+    char sub[4096];
+    if (join(sub, sizeof sub, dir, "runs") != 0)
+        return fail(msg, len, BG_EINVAL, dir, "the path is too long");
+    if (mode == BG_STORE_READ) {
+        if (!is_dir(sub))
+            return fail(msg, len, BG_EIO, dir, "not a bagnold results directory (no runs/ in it)");
+        return BG_OK;
+    }
+    size_t runs = 0;
+    bg_status st = each_entry(dir, "runs", 0, count_entry, &runs, msg, len);
+    if (st != BG_OK)
+        return st;
+    if (mode == BG_STORE_NEW && runs > 0) {
+        if (msg && len)
+            snprintf(msg, len, "%s already holds %zu finished runs: resume it (bagnold run "
+                     "--resume), or ask for them to be replaced (overwrite = true)", dir, runs);
+        return BG_EINVAL;
+    }
+    if (mode == BG_STORE_REPLACE) {
+        st = each_entry(dir, "runs", 0, remove_entry, NULL, msg, len);
+        if (st == BG_OK)
+            st = each_entry(dir, "checkpoints", 0, remove_entry, NULL, msg, len);
+        if (st != BG_OK)
+            return st;
+    }
+    if ((st = make_dir(dir, msg, len)) != BG_OK)
+        return st;
+    if ((st = make_dir(sub, msg, len)) != BG_OK)
+        return st;
+    if (join(sub, sizeof sub, dir, "checkpoints") != 0)
+        return fail(msg, len, BG_EINVAL, dir, "the path is too long");
+    if ((st = make_dir(sub, msg, len)) != BG_OK)
+        return st;
+    if (mode == BG_STORE_APPEND) {
+        st = each_entry(dir, "runs", 1, remove_temporary, NULL, msg, len);
+        if (st == BG_OK)
+            st = each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len);
+    }
+    return st;
+}
+
+typedef struct name_acc {
+    char **names;
+    size_t n, cap;
+} name_acc;
+
+static int add_entry(void *ctx, const char *dirpath, const char *entry)
+{
+    (void)dirpath;
+    name_acc *a = ctx;
+    if (a->n == a->cap) {
+        size_t cap = 2 * a->cap + 16;
+        char **p = realloc(a->names, cap * sizeof *p);
+        if (!p)
+            return errno = ENOMEM, -1;
+        a->names = p;
+        a->cap = cap;
+    }
+    size_t n = strlen(entry) - strlen(SUFFIX);
+    char *name = malloc(n + 1);
+    if (!name)
+        return errno = ENOMEM, -1;
+    memcpy(name, entry, n);
+    name[n] = '\0';
+    a->names[a->n++] = name;
+    return 0;
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+bg_status bg_store_runs(const char *dir, char ***names, size_t *n, char *msg, size_t len)
+{
+    name_acc a = {0};
+    bg_status st = bg_store_prepare(dir, BG_STORE_READ, msg, len);
+    if (st == BG_OK)
+        st = each_entry(dir, "runs", 0, add_entry, &a, msg, len);
+    if (st != BG_OK) {
+        bg_names_free(a.names, a.n);
+        a.names = NULL;
+        a.n = 0;
+    } else if (a.n > 1) {
+        qsort(a.names, a.n, sizeof *a.names, by_name);
+    }
+    *names = a.names;
+    *n = a.n;
+    return st;
+}
+
+/* Writes run NAME's file of a kind. */
+static bg_status write_run(const char *dir, const char *kind, const char *name,
+                           const bg_attr *attrs, size_t nattrs, const bg_measurement *m,
+                           const bg_system *s, char *msg, size_t len)
+{
+    char path[4096];
+    bg_status st = bg_store_path(dir, kind, name, path, sizeof path, msg, len);
+    return st == BG_OK ? bg_run_write(path, name, attrs, nattrs, m, s, msg, len) : st;
+}
+
+bg_status bg_store_finish(const char *dir, const char *name, const bg_attr *attrs,
+                          size_t nattrs, const bg_measurement *m, const bg_system *s,
+                          char *msg, size_t len)
+{
+    char path[4096];
+    bg_status st = write_run(dir, "runs", name, attrs, nattrs, m, s, msg, len);
+    if (st == BG_OK && bg_store_path(dir, "checkpoints", name, path, sizeof path, NULL, 0) == BG_OK)
+        unlink(path);  /* finished: the checkpoint has served */
+    return st;
+}
+
+bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,
+                              size_t nattrs, const bg_measurement *m, const bg_system *s,
+                              char *msg, size_t len)
+{
+    return write_run(dir, "checkpoints", name, attrs, nattrs, m, s, msg, len);
+}

@@ -1,0 +1,440 @@
+/* store_h5.c — checked HDF5 primitives for the store (store_h5.h).
+ *
+ * Files are written in the newest format HDF5 1.10 knows, whose metadata
+ * carry checksums, and datasets carry Fletcher-32 checksums, so a damaged
+ * file reads as an error instead of as wrong numbers. A new file appears
+ * only once complete: written under a temporary name, fsync'ed, renamed. */
+#define _POSIX_C_SOURCE 200809L
+#include "store_h5.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <libgen.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define CHUNK_BYTES (1 << 16)
+
+int h5_fail(h5_ctx *c, bg_status st, const char *fmt, ...)
+{
+    if (c->status != BG_OK)
+        return -1;
+    c->status = st;
+    if (c->msg && c->len) {
+        int n = snprintf(c->msg, c->len, "%s: ", c->path ? c->path : "HDF5");
+        if (n < 0 || (size_t)n >= c->len)
+            n = 0;
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(c->msg + n, c->len - (size_t)n, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+void h5_quiet(void)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
+
+static int ok(const h5_ctx *c)
+{
+    return c->status == BG_OK;
+}
+
+hid_t h5_open(h5_ctx *c, const char *path)
+{
+    if (!ok(c))
+        return H5I_INVALID_HID;
+    h5_quiet();
+    if (access(path, R_OK) != 0) {
+        h5_fail(c, BG_EIO, "cannot read it (%s)", strerror(errno));
+        return H5I_INVALID_HID;
+    }
+    if (H5Fis_hdf5(path) <= 0) {
+        h5_fail(c, BG_EFORMAT, "not an HDF5 file (or truncated)");
+        return H5I_INVALID_HID;
+    }
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0)
+        h5_fail(c, BG_EFORMAT, "HDF5 cannot open it (damaged or truncated)");
+    return f;
+}
+
+hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
+{
+    if (!ok(c))
+        return H5I_INVALID_HID;
+    h5_quiet();
+    int n = snprintf(tmp, tmplen, "%s.tmp-%ld", path, (long)getpid());
+    if (n < 0 || (size_t)n >= tmplen) {
+        h5_fail(c, BG_EINVAL, "the path is too long");
+        return H5I_INVALID_HID;
+    }
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST) < 0) {
+        if (fapl >= 0)
+            H5Pclose(fapl);
+        h5_fail(c, BG_EIO, "HDF5 refused the file access settings");
+        return H5I_INVALID_HID;
+    }
+    hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+    if (f < 0)
+        h5_fail(c, BG_EIO, "cannot create %s (%s)", tmp, strerror(errno));
+    return f;
+}
+
+/* fsync of a file or a directory by name. */
+static int sync_path(const char *path, int directory)
+{
+    int fd = open(path, directory ? O_RDONLY : O_RDWR);
+    if (fd < 0)
+        return -1;
+    int r = fsync(fd);
+    close(fd);
+    return r;
+}
+
+void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
+{
+    if (file >= 0 && H5Fclose(file) < 0)
+        h5_fail(c, BG_EIO, "HDF5 could not finish writing %s", tmp);
+    if (!ok(c)) {
+        if (file >= 0)
+            unlink(tmp);
+        return;
+    }
+    if (sync_path(tmp, 0) != 0 || rename(tmp, path) != 0) {
+        h5_fail(c, BG_EIO, "cannot put the new file in place (%s)", strerror(errno));
+        unlink(tmp);
+        return;
+    }
+    char *copy = strdup(path);  /* dirname may modify its argument */
+    if (copy) {
+        sync_path(dirname(copy), 1);  /* the rename itself, on the disk */
+        free(copy);
+    }
+}
+
+void h5_close_file(hid_t file)
+{
+    if (file >= 0)
+        H5Fclose(file);
+}
+
+hid_t h5_group_create(h5_ctx *c, hid_t loc, const char *name)
+{
+    if (!ok(c))
+        return H5I_INVALID_HID;
+    if (h5_exists(loc, name))
+        return h5_group_open(c, loc, name);
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    if (lcpl >= 0)
+        H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t g = H5Gcreate2(loc, name, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    if (lcpl >= 0)
+        H5Pclose(lcpl);
+    if (g < 0)
+        h5_fail(c, BG_EIO, "cannot create group '%s'", name);
+    return g;
+}
+
+hid_t h5_group_open(h5_ctx *c, hid_t loc, const char *name)
+{
+    if (!ok(c))
+        return H5I_INVALID_HID;
+    hid_t g = h5_exists(loc, name) ? H5Gopen2(loc, name, H5P_DEFAULT) : H5I_INVALID_HID;
+    if (g < 0)
+        h5_fail(c, BG_EFORMAT, "no group '%s'", name);
+    return g;
+}
+
+int h5_exists(hid_t loc, const char *name)
+{
+    /* each component in turn: H5Lexists fails on a missing parent */
+    char part[512];
+    const char *p = name;
+    while (*p) {
+        const char *slash = strchr(p, '/');
+        size_t n = slash ? (size_t)(slash - name) : strlen(name);
+        if (n >= sizeof part)
+            return 0;
+        memcpy(part, name, n);
+        part[n] = '\0';
+        if (H5Lexists(loc, part, H5P_DEFAULT) <= 0)
+            return 0;
+        if (!slash)
+            break;
+        p = slash + 1;
+    }
+    return H5Oexists_by_name(loc, name, H5P_DEFAULT) > 0;
+}
+
+void h5_group_close(hid_t g)
+{
+    if (g >= 0)
+        H5Gclose(g);
+}
+
+/* Writes an attribute of the given type and shape (n = 0: scalar). */
+static void attr(h5_ctx *c, hid_t loc, const char *name, hid_t type, size_t n, const void *v)
+{
+    if (!ok(c))
+        return;
+    hsize_t dim = n;
+    hid_t space = n ? H5Screate_simple(1, &dim, NULL) : H5Screate(H5S_SCALAR);
+    if (H5Aexists(loc, name) > 0)
+        H5Adelete(loc, name);
+    hid_t a = space >= 0 ? H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT) : -1;
+    if (a < 0 || H5Awrite(a, type, v) < 0)
+        h5_fail(c, BG_EIO, "cannot write attribute '%s'", name);
+    if (a >= 0)
+        H5Aclose(a);
+    if (space >= 0)
+        H5Sclose(space);
+}
+
+void h5_attr_double(h5_ctx *c, hid_t loc, const char *name, double v)
+{
+    attr(c, loc, name, H5T_NATIVE_DOUBLE, 0, &v);
+}
+
+void h5_attr_int(h5_ctx *c, hid_t loc, const char *name, int64_t v)
+{
+    attr(c, loc, name, H5T_NATIVE_INT64, 0, &v);
+}
+
+void h5_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, const uint64_t *v, size_t n)
+{
+    attr(c, loc, name, H5T_NATIVE_UINT64, n, v);
+}
+
+void h5_attr_ints(h5_ctx *c, hid_t loc, const char *name, const int *v, size_t n)
+{
+    attr(c, loc, name, H5T_NATIVE_INT, n, v);
+}
+
+/* A fixed-length string type of n bytes (at least 1). */
+static hid_t string_type(size_t n)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    if (t >= 0 && (H5Tset_size(t, n ? n : 1) < 0 || H5Tset_strpad(t, H5T_STR_NULLPAD) < 0)) {
+        H5Tclose(t);
+        return -1;
+    }
+    return t;
+}
+
+void h5_attr_string(h5_ctx *c, hid_t loc, const char *name, const char *v)
+{
+    h5_attr_strings(c, loc, name, &v, 0);
+}
+
+void h5_attr_strings(h5_ctx *c, hid_t loc, const char *name, const char *const *v, size_t n)
+{
+    if (!ok(c))
+        return;
+    size_t count = n ? n : 1, width = 1;
+    for (size_t i = 0; i < count; i++)
+        width = strlen(v[i]) > width ? strlen(v[i]) : width;
+    char *buf = calloc(count, width);
+    hid_t t = string_type(width);
+    if (!buf || t < 0) {
+        h5_fail(c, BG_ENOMEM, "cannot write attribute '%s'", name);
+    } else {
+        for (size_t i = 0; i < count; i++)
+            memcpy(buf + i * width, v[i], strlen(v[i]));
+        attr(c, loc, name, t, n, buf);
+    }
+    if (t >= 0)
+        H5Tclose(t);
+    free(buf);
+}
+
+/* Opens attribute name of loc, checking that it holds n values (n = 0:
+ * a scalar) of the class wanted. */
+static hid_t open_attr(h5_ctx *c, hid_t loc, const char *name, H5T_class_t cls, size_t n)
+{
+    if (!ok(c))
+        return -1;
+    if (H5Aexists(loc, name) <= 0) {
+        h5_fail(c, BG_EFORMAT, "attribute '%s' is missing", name);
+        return -1;
+    }
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    hid_t t = a >= 0 ? H5Aget_type(a) : -1;
+    hid_t s = a >= 0 ? H5Aget_space(a) : -1;
+    hssize_t count = s >= 0 ? H5Sget_simple_extent_npoints(s) : -1;
+    int rank = s >= 0 ? H5Sget_simple_extent_ndims(s) : -1;
+    int good = t >= 0 && count == (hssize_t)(n ? n : 1) && rank == (n ? 1 : 0)
+               && (H5Tget_class(t) == cls
+                   || (cls == H5T_FLOAT && H5Tget_class(t) == H5T_INTEGER));
+    if (t >= 0)
+        H5Tclose(t);
+    if (s >= 0)
+        H5Sclose(s);
+    if (!good) {
+        if (a >= 0)
+            H5Aclose(a);
+        h5_fail(c, BG_EFORMAT, "attribute '%s' has the wrong type or shape", name);
+        return -1;
+    }
+    return a;
+}
+
+static void read_attr(h5_ctx *c, hid_t loc, const char *name, H5T_class_t cls, hid_t mem,
+                      size_t n, void *v)
+{
+    hid_t a = open_attr(c, loc, name, cls, n);
+    if (a < 0)
+        return;
+    if (H5Aread(a, mem, v) < 0)
+        h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
+    H5Aclose(a);
+}
+
+double h5_read_attr_double(h5_ctx *c, hid_t loc, const char *name)
+{
+    double v = 0.0;
+    read_attr(c, loc, name, H5T_FLOAT, H5T_NATIVE_DOUBLE, 0, &v);
+    return ok(c) ? v : 0.0;
+}
+
+int64_t h5_read_attr_int(h5_ctx *c, hid_t loc, const char *name)
+{
+    int64_t v = 0;
+    read_attr(c, loc, name, H5T_INTEGER, H5T_NATIVE_INT64, 0, &v);
+    return ok(c) ? v : 0;
+}
+
+void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, size_t n)
+{
+    read_attr(c, loc, name, H5T_INTEGER, H5T_NATIVE_UINT64, n, v);
+}
+
+void h5_read_attr_string(h5_ctx *c, hid_t loc, const char *name, char *buf, size_t len)
+{
+    buf[0] = '\0';
+    hid_t a = open_attr(c, loc, name, H5T_STRING, 0);
+    if (a < 0)
+        return;
+    hid_t ft = H5Aget_type(a);
+    size_t size = ft >= 0 ? H5Tget_size(ft) : 0;
+    htri_t vlen = ft >= 0 ? H5Tis_variable_str(ft) : -1;
+    if (ft >= 0)
+        H5Tclose(ft);
+    if (vlen != 0 || size == 0 || size >= len) {
+        h5_fail(c, BG_EFORMAT, "attribute '%s' is not a short fixed-length string", name);
+    } else {
+        hid_t t = string_type(size);
+        if (t < 0 || H5Aread(a, t, buf) < 0)
+            h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
+        buf[size] = '\0';
+        if (t >= 0)
+            H5Tclose(t);
+    }
+    H5Aclose(a);
+}
+
+void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
+              const hsize_t *dims, int extendible, const void *data)
+{
+    if (!ok(c))
+        return;
+    hsize_t maxdims[3], chunk[3];
+    size_t row = H5Tget_size(type);
+    for (int d = 0; d < rank; d++) {
+        maxdims[d] = d == 0 && extendible ? H5S_UNLIMITED : dims[d];
+        chunk[d] = dims[d] ? dims[d] : 1;
+        if (d > 0)
+            row *= chunk[d];
+    }
+    /* chunks of about CHUNK_BYTES along the first dimension */
+    hsize_t rows = row ? CHUNK_BYTES / row : 1;
+    chunk[0] = rows < 1 ? 1 : rows < chunk[0] ? rows : chunk[0];
+    hid_t space = H5Screate_simple(rank, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    int good = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, rank, chunk) >= 0
+               && H5Pset_fletcher32(dcpl) >= 0;
+    hid_t d = good ? H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT) : -1;
+    hsize_t total = 1;
+    for (int k = 0; k < rank; k++)
+        total *= dims[k];
+    if (d < 0 || (total > 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+        h5_fail(c, BG_EIO, "cannot write dataset '%s'", name);
+    if (d >= 0)
+        H5Dclose(d);
+    if (dcpl >= 0)
+        H5Pclose(dcpl);
+    if (space >= 0)
+        H5Sclose(space);
+}
+
+/* Opens a dataset and checks its rank and, where dims is given, its shape. */
+static hid_t open_dataset(h5_ctx *c, hid_t loc, const char *name, int rank,
+                          const hsize_t *dims, hsize_t *first)
+{
+    if (!ok(c))
+        return -1;
+    if (!h5_exists(loc, name)) {
+        h5_fail(c, BG_EFORMAT, "dataset '%s' is missing", name);
+        return -1;
+    }
+    hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    hid_t s = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t have[H5S_MAX_RANK];
+    int r = s >= 0 ? H5Sget_simple_extent_ndims(s) : -1;
+    int good = r == rank && H5Sget_simple_extent_dims(s, have, NULL) == rank;
+    for (int k = 0; good && dims && k < rank; k++)
+        good = have[k] == dims[k];
+    if (good && first)
+        *first = have[0];
+    if (s >= 0)
+        H5Sclose(s);
+    if (!good) {
+        if (d >= 0)
+            H5Dclose(d);
+        if (r != rank)
+            h5_fail(c, BG_EFORMAT, "dataset '%s' has rank %d, expected %d", name, r, rank);
+        else
+            h5_fail(c, BG_EFORMAT, "dataset '%s' has the wrong shape (%llu, expected %llu)",
+                    name, (unsigned long long)have[0],
+                    (unsigned long long)(dims ? dims[0] : 0));
+        return -1;
+    }
+    return d;
+}
+
+void h5_read(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
+             const hsize_t *dims, void *data)
+{
+    hid_t d = open_dataset(c, loc, name, rank, dims, NULL);
+    if (d < 0)
+        return;
+    hsize_t total = 1;
+    for (int k = 0; k < rank; k++)
+        total *= dims[k];
+    hid_t ft = H5Dget_type(d);
+    H5T_class_t have = ft >= 0 ? H5Tget_class(ft) : H5T_NO_CLASS;
+    H5T_class_t want = H5Tget_class(type);
+    if (ft >= 0)
+        H5Tclose(ft);
+    if (have != want && !(want == H5T_FLOAT && have == H5T_INTEGER))
+        h5_fail(c, BG_EFORMAT, "dataset '%s' has the wrong type", name);
+    else if (total > 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        h5_fail(c, BG_EFORMAT, "cannot read dataset '%s' (damaged: checksum or format)", name);
+    H5Dclose(d);
+}
+
+hsize_t h5_length(h5_ctx *c, hid_t loc, const char *name)
+{
+    hsize_t n = 0;
+    hid_t d = open_dataset(c, loc, name, 1, NULL, &n);
+    if (d >= 0)
+        H5Dclose(d);
+    return ok(c) ? n : 0;
+}

@@ -1,0 +1,287 @@
+/* store_run.c — a run file: one measurement, its parameters and the
+ * system's state with it (layout in store.h).
+ *
+ * The same file serves a finished run and a checkpoint of a run in
+ * progress: the measurement carries its plan and how far it got, so a
+ * reader can finish it (bg_measure_resume) from the state saved beside. */
+#define _POSIX_C_SOURCE 200809L
+#include "store.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include "store_h5.h"
+#include "version.h"
+
+/* The sampled fields of bg_sample and bg_event_mark, with their dataset
+ * names: one table for writing and reading. */
+typedef struct field {
+    const char *name;
+    size_t offset;
+    int in_mark;   /* a field of bg_event_mark, not of bg_sample */
+    int integer;   /* int64_t, not double */
+} field;
+
+#define SAMPLE_D(n, m) {#n, offsetof(bg_sample, m), 0, 0}
+static const field fields[] = {
+    SAMPLE_D(time, time), SAMPLE_D(strain, strain),
+    SAMPLE_D(p_el_xx, el.xx), SAMPLE_D(p_el_xy, el.xy), SAMPLE_D(p_el_yy, el.yy),
+    SAMPLE_D(p_dis_xx, dis.xx), SAMPLE_D(p_dis_xy, dis.xy), SAMPLE_D(p_dis_yy, dis.yy),
+    SAMPLE_D(p_kin_xx, kin.xx), SAMPLE_D(p_kin_xy, kin.xy), SAMPLE_D(p_kin_yy, kin.yy),
+    SAMPLE_D(p_total_xx, total.xx), SAMPLE_D(p_total_xy, total.xy),
+    SAMPLE_D(p_total_yy, total.yy),
+    SAMPLE_D(E_el, E_el), SAMPLE_D(E_kin, E_kin), SAMPLE_D(Tg, Tg), SAMPLE_D(D, D),
+    SAMPLE_D(W, W), SAMPLE_D(Z, Z),
+    {"contacts", offsetof(bg_sample, contacts), 0, 1},
+    {"starts", offsetof(bg_event_mark, starts), 1, 1},
+    {"durations", offsetof(bg_event_mark, durations), 1, 1},
+    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0},
+};
+#undef SAMPLE_D
+#define NFIELDS (sizeof fields / sizeof fields[0])
+
+static void *field_at(const bg_measurement *m, const field *f, size_t k)
+{
+    char *base = f->in_mark ? (char *)&m->marks[k] : (char *)&m->series[k];
+    return base + f->offset;
+}
+
+static void write_series(h5_ctx *c, hid_t run, const bg_measurement *m)
+{
+    hid_t g = h5_group_create(c, run, "series");
+    const hsize_t n = m->nseries;
+    void *col = malloc((n ? n : 1) * sizeof(double));
+    if (!col)
+        h5_fail(c, BG_ENOMEM, "out of memory writing the series");
+    for (size_t f = 0; col && f < NFIELDS; f++) {
+        for (size_t k = 0; k < n; k++)
+            memcpy((char *)col + k * 8, field_at(m, &fields[f], k), 8);
+        h5_write(c, g, fields[f].name, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
+                 1, &n, 1, col);
+    }
+    free(col);
+    h5_group_close(g);
+}
+
+static void read_series(h5_ctx *c, hid_t run, bg_measurement *m, size_t n)
+{
+    hid_t g = h5_group_open(c, run, "series");
+    void *col = malloc((n ? n : 1) * sizeof(double));
+    if (!col || bg_measurement_reserve(m, n + 1) != BG_OK)
+        h5_fail(c, BG_ENOMEM, "out of memory for %zu samples", n);
+    const hsize_t hn = n;
+    for (size_t f = 0; col && f < NFIELDS && c->status == BG_OK; f++) {
+        h5_read(c, g, fields[f].name, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
+                1, &hn, col);
+        for (size_t k = 0; c->status == BG_OK && k < n; k++)
+            memcpy(field_at(m, &fields[f], k), (char *)col + k * 8, 8);
+    }
+    if (c->status == BG_OK)
+        m->nseries = n;
+    free(col);
+    h5_group_close(g);
+}
+
+/* The plan and progress of m, and the averaging window. */
+#define PLAN_INTS(X) X(steps) X(every) X(done) X(used) X(theta_events) X(N)
+#define PLAN_DOUBLES(X) X(discard) X(rate)
+
+bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
+                       size_t nattrs, const bg_measurement *m, const bg_system *s,
+                       char *msg, size_t len)
+{
+    h5_ctx c = {path, msg, len, BG_OK};
+    if (!name || !*name || strchr(name, '/') || strlen(name) > 200) {
+        h5_fail(&c, BG_EINVAL, "'%s' is not a valid run name", name ? name : "(null)");
+        return c.status;
+    }
+    char tmp[1100], group[300];
+    hid_t f = h5_create(&c, path, tmp, sizeof tmp);
+    snprintf(group, sizeof group, "runs/%s", name);
+    hid_t run = h5_group_create(&c, f, group);
+    for (size_t a = 0; a < nattrs; a++) {
+        if (attrs[a].string)
+            h5_attr_string(&c, run, attrs[a].name, attrs[a].string);
+        else
+            h5_attr_double(&c, run, attrs[a].name, attrs[a].number);
+    }
+    /* the system's parameters, unless the caller named them */
+#define OWN(key, value)                                         \
+    do {                                                        \
+        int given = 0;                                          \
+        for (size_t a = 0; a < nattrs; a++)                     \
+            given |= !strcmp(attrs[a].name, key);               \
+        if (!given)                                             \
+            h5_attr_double(&c, run, key, value);                \
+    } while (0)
+    OWN("N", s->N);
+    OWN("phi", s->params.phi);
+    OWN("Q", s->params.Q);
+    OWN("rate", m->rate);
+    OWN("ratio", s->params.ratio);
+    OWN("alpha", s->params.alpha);
+    OWN("dt", s->dt);
+    OWN("skin", s->params.skin);
+    OWN("seed", (double)s->params.seed);
+#undef OWN
+    h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
+    h5_attr_string(&c, run, "dissipation", s->dissipation->name);
+    h5_attr_string(&c, run, "integrator", "velocity Verlet with a Heun prestep");
+    h5_attr_int(&c, run, "finished", m->done >= m->steps);
+    h5_attr_int(&c, run, "first", (int64_t)m->first);
+    h5_attr_int(&c, run, "was_tracking", m->was_tracking);
+#define W_INT(k) h5_attr_int(&c, run, "plan_" #k, (int64_t)m->k);
+    PLAN_INTS(W_INT)
+#undef W_INT
+#define W_DOUBLE(k) h5_attr_double(&c, run, "plan_" #k, m->k);
+    PLAN_DOUBLES(W_DOUBLE)
+#undef W_DOUBLE
+    hid_t avg = h5_group_create(&c, run, "averages");
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        char key[64];
+        h5_attr_double(&c, avg, bg_quantity_names[q], m->q[q].mean);
+        snprintf(key, sizeof key, "%s_err", bg_quantity_names[q]);
+        h5_attr_double(&c, avg, key, m->q[q].err);
+    }
+    h5_group_close(avg);
+    write_series(&c, run, m);
+    const hsize_t nb = BG_THETA_BINS, ne = BG_THETA_BINS + 1;
+    double edges[BG_THETA_BINS + 1];
+    for (int b = 0; b <= BG_THETA_BINS; b++)
+        edges[b] = bg_events_bin_edge(b);
+    h5_write(&c, run, "theta", H5T_NATIVE_DOUBLE, 1, &nb, 0, m->theta_density);
+    h5_write(&c, run, "theta_edges", H5T_NATIVE_DOUBLE, 1, &ne, 0, edges);
+    h5_write(&c, run, "theta0", H5T_NATIVE_INT64, 1, &nb, 0, m->theta0);
+    h5_group_close(run);
+    h5_write_snapshot(&c, f, name, s);
+    h5_commit(&c, f, tmp, path);
+    return c.status;
+}
+
+void bg_run_record_free(bg_run_record *rec)
+{
+    for (size_t a = 0; a < rec->nattrs; a++) {
+        free(rec->attrs[a].name);
+        free(rec->attrs[a].string);
+    }
+    free(rec->attrs);
+    bg_measurement_free(&rec->m);
+    memset(rec, 0, sizeof *rec);
+}
+
+/* Collects the numeric and string attributes of the run group. */
+typedef struct attr_walk {
+    bg_run_record *rec;
+    h5_ctx *c;
+} attr_walk;
+
+static herr_t add_attr(hid_t loc, const char *name, const H5A_info_t *info, void *data)
+{
+    (void)info;
+    attr_walk *w = data;
+    bg_run_record *r = w->rec;
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    hid_t t = a >= 0 ? H5Aget_type(a) : -1;
+    H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
+    if (t >= 0)
+        H5Tclose(t);
+    if (a >= 0)
+        H5Aclose(a);
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER && cls != H5T_STRING)
+        return 0;  /* other kinds (arrays of the plan) are not parameters */
+    bg_attr *p = realloc(r->attrs, (r->nattrs + 1) * sizeof *p);
+    if (!p)
+        return -1;
+    r->attrs = p;
+    bg_attr *at = &r->attrs[r->nattrs];
+    memset(at, 0, sizeof *at);
+    if (!(at->name = strdup(name)))
+        return -1;
+    r->nattrs++;
+    if (cls == H5T_STRING) {
+        char buf[512];
+        h5_read_attr_string(w->c, loc, name, buf, sizeof buf);
+        if (!(at->string = strdup(buf)))
+            return -1;
+    } else {
+        at->number = h5_read_attr_double(w->c, loc, name);
+    }
+    return w->c->status == BG_OK ? 0 : -1;
+}
+
+/* The name of the one run in group runs. */
+static void read_name(h5_ctx *c, hid_t runs, char *name, size_t len)
+{
+    if (c->status != BG_OK)
+        return;
+    H5G_info_t info;
+    if (H5Gget_info(runs, &info) < 0 || info.nlinks != 1) {
+        h5_fail(c, BG_EFORMAT, "group 'runs' must hold exactly one run");
+        return;
+    }
+    ssize_t got = H5Lget_name_by_idx(runs, ".", H5_INDEX_NAME, H5_ITER_INC, 0, name, len,
+                                     H5P_DEFAULT);
+    if (got <= 0 || (size_t)got >= len)
+        h5_fail(c, BG_EFORMAT, "cannot read the run's name");
+}
+
+bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
+                      char *msg, size_t len)
+{
+    h5_ctx c = {path, msg, len, BG_OK};
+    memset(rec, 0, sizeof *rec);
+    if (state)
+        *state = NULL;
+    hid_t f = h5_open(&c, path);
+    hid_t runs = h5_group_open(&c, f, "runs");
+    read_name(&c, runs, rec->name, sizeof rec->name);
+    hid_t run = h5_group_open(&c, runs, rec->name);
+    bg_measurement *m = &rec->m;
+    rec->finished = h5_read_attr_int(&c, run, "finished") != 0;
+    m->first = (size_t)h5_read_attr_int(&c, run, "first");
+    m->was_tracking = h5_read_attr_int(&c, run, "was_tracking") != 0;
+#define R_INT(k) m->k = h5_read_attr_int(&c, run, "plan_" #k);
+    PLAN_INTS(R_INT)
+#undef R_INT
+#define R_DOUBLE(k) m->k = h5_read_attr_double(&c, run, "plan_" #k);
+    PLAN_DOUBLES(R_DOUBLE)
+#undef R_DOUBLE
+    const hsize_t n = h5_length(&c, run, "series/time");
+    const size_t planned = m->every > 0 ? (size_t)(m->steps / m->every) : 0;
+    if (c.status == BG_OK && (m->every < 1 || m->steps < 0 || n > planned || m->first > planned
+                              || m->N < 2 || m->used < 0 || m->done < 0 || m->done > m->steps))
+        h5_fail(&c, BG_EFORMAT, "run '%s': its plan is inconsistent", rec->name);
+    read_series(&c, run, m, (size_t)n);
+    hid_t avg = h5_group_open(&c, run, "averages");
+    for (int q = 0; q < BG_NQUANTITIES && c.status == BG_OK; q++) {
+        char key[64];
+        m->q[q].mean = h5_read_attr_double(&c, avg, bg_quantity_names[q]);
+        snprintf(key, sizeof key, "%s_err", bg_quantity_names[q]);
+        m->q[q].err = h5_read_attr_double(&c, avg, key);
+    }
+    h5_group_close(avg);
+    const hsize_t nb = BG_THETA_BINS;
+    h5_read(&c, run, "theta", H5T_NATIVE_DOUBLE, 1, &nb, m->theta_density);
+    h5_read(&c, run, "theta0", H5T_NATIVE_INT64, 1, &nb, m->theta0);
+    attr_walk w = {rec, &c};
+    if (c.status == BG_OK
+        && H5Aiterate2(run, H5_INDEX_NAME, H5_ITER_INC, NULL, add_attr, &w) < 0)
+        h5_fail(&c, BG_EFORMAT, "cannot read the attributes of run '%s'", rec->name);
+    h5_group_close(run);
+    h5_group_close(runs);
+    if (state && c.status == BG_OK) {
+        *state = h5_read_snapshot(&c, f, rec->name);
+        if (*state && (*state)->N != m->N)
+            h5_fail(&c, BG_EFORMAT, "run '%s': its state has N = %d, its measurement %d",
+                    rec->name, (*state)->N, m->N);
+        if (c.status != BG_OK) {
+            bg_system_destroy(*state);
+            *state = NULL;
+        }
+    }
+    h5_close_file(f);
+    if (c.status != BG_OK)
+        bg_run_record_free(rec);
+    return c.status;
+}

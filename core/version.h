@@ -1,0 +1,7 @@
+/* version.h — bagnold's version, the one place it is written (CMake reads it). */
+#ifndef BG_VERSION_H
+#define BG_VERSION_H
+
+#define BG_VERSION "0.1.0"
+
+#endif

@@ -1,0 +1,288 @@
+/* lstore.c — Lua binding of the HDF5 store (core/store.h):
+ *   bagnold.load(path [, name])     a system continuing from a snapshot
+ *   bagnold.open(dir [, mode])      a results directory: "r" (default),
+ *                                   "new", "append" (resume), "replace"
+ *   store:runs()                    the finished runs, as records
+ *   store:has(name), store:state(name), store:resume(name), store.dir
+ * A record is a measurement's table (the names measure returns) plus the
+ * run's parameters (phi, Q, rate, N, seed, run, ...) and its name. */
+#define _POSIX_C_SOURCE 200809L
+#include "lstore.h"
+
+#include <lauxlib.h>
+#include <stdlib.h>
+#include <string.h>
+#include "lsystem.h"
+#include "options.h"
+
+typedef struct lstore {
+    char *dir;   /* NULL after close */
+    int writable;
+} lstore;
+
+typedef struct lpending {
+    bg_measurement m;
+    int live;    /* m holds a measurement not yet resumed */
+} lpending;
+
+const char *bg_lua_check_store(lua_State *L, int i, int writable)
+{
+    lstore *u = luaL_checkudata(L, i, BG_STORE_META);
+    if (!u->dir)
+        bg_lua_error(L, "attempt to use a closed store");
+    if (writable && !u->writable)
+        bg_lua_error(L, "store %s was opened read-only (mode \"r\")", u->dir);
+    return u->dir;
+}
+
+bg_measurement bg_lua_take_pending(lua_State *L, int i)
+{
+    lpending *p = luaL_checkudata(L, i, BG_PENDING_META);
+    if (!p->live)
+        bg_lua_error(L, "this interrupted measurement was resumed already");
+    bg_measurement m = p->m;
+    memset(&p->m, 0, sizeof p->m);  /* the caller owns its arrays now */
+    p->live = 0;
+    return m;
+}
+
+const bg_measurement *bg_lua_check_pending(lua_State *L, int i)
+{
+    lpending *p = luaL_checkudata(L, i, BG_PENDING_META);
+    if (!p->live)
+        bg_lua_error(L, "this interrupted measurement was resumed already");
+    return &p->m;
+}
+
+static int l_open(lua_State *L)
+{
+    const char *dir = luaL_checkstring(L, 1);
+    static const char *const modes[] = {"r", "new", "append", "replace", NULL};
+    static const bg_store_mode codes[] = {BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND,
+                                          BG_STORE_REPLACE};
+    int mode = luaL_checkoption(L, 2, "r", modes);
+    lstore *u = lua_newuserdatauv(L, sizeof *u, 0);
+    u->dir = NULL;
+    luaL_setmetatable(L, BG_STORE_META);
+    char msg[512];
+    if (bg_store_prepare(dir, codes[mode], msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "bagnold.open: %s", msg);
+    if (!(u->dir = strdup(dir)))
+        return bg_lua_error(L, "bagnold.open: out of memory");
+    u->writable = codes[mode] != BG_STORE_READ;
+    return 1;
+}
+
+static int l_load(lua_State *L)
+{
+    const char *path = luaL_checkstring(L, 1);
+    const char *name = luaL_optstring(L, 2, NULL);
+    char msg[512];
+    bg_system *s = NULL;
+    if (bg_snapshot_load(path, name, &s, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "bagnold.load: %s", msg);
+    bg_lua_push_system(L, s);
+    return 1;
+}
+
+/* Pushes the numbers and strings of a record's parameters into the table on top. */
+static void set_attrs(lua_State *L, const bg_run_record *rec)
+{
+    static const char *const counts[] = {"N", "seed", "run", "chain", "rung", NULL};
+    for (size_t a = 0; a < rec->nattrs; a++) {
+        const bg_attr *at = &rec->attrs[a];
+        int count = 0;
+        for (int k = 0; counts[k]; k++)
+            count |= !strcmp(counts[k], at->name);
+        if (at->string)
+            lua_pushstring(L, at->string);
+        else if (count && at->number == (double)(lua_Integer)at->number)
+            lua_pushinteger(L, (lua_Integer)at->number);
+        else
+            lua_pushnumber(L, at->number);
+        lua_setfield(L, -2, at->name);
+    }
+    lua_pushstring(L, rec->name);
+    lua_setfield(L, -2, "name");
+}
+
+/* Reads a run file and pushes its record; with state, also the system. */
+static void push_run(lua_State *L, const char *dir, const char *kind, const char *name,
+                     int with_state, bg_system **state)
+{
+    char path[4096], msg[512];
+    if (bg_store_path(dir, kind, name, path, sizeof path, msg, sizeof msg) != BG_OK)
+        bg_lua_error(L, "%s", msg);
+    bg_run_record rec;
+    if (bg_run_read(path, &rec, with_state ? state : NULL, msg, sizeof msg) != BG_OK)
+        bg_lua_error(L, "%s", msg);
+    bg_lua_push_measurement(L, &rec.m);
+    set_attrs(L, &rec);
+    bg_run_record_free(&rec);
+}
+
+static int l_runs(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 0);
+    char **names, msg[512];
+    size_t n;
+    if (bg_store_runs(dir, &names, &n, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "runs: %s", msg);
+    lua_createtable(L, (int)n, 0);  /* the records */
+    /* the names become Lua strings before any read that may raise */
+    lua_createtable(L, (int)n, 0);
+    for (size_t k = 0; k < n; k++) {
+        lua_pushstring(L, names[k]);
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+    }
+    bg_names_free(names, n);
+    for (size_t k = 0; k < n; k++) {
+        lua_rawgeti(L, -1, (lua_Integer)k + 1);
+        push_run(L, dir, "runs", lua_tostring(L, -1), 0, NULL);
+        lua_rawseti(L, -4, (lua_Integer)k + 1);
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    return 1;
+}
+
+static int l_has(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 0);
+    lua_pushboolean(L, bg_store_has(dir, "runs", luaL_checkstring(L, 2)));
+    return 1;
+}
+
+/* store:read(name): one finished run's record. */
+static int l_read(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 0);
+    push_run(L, dir, "runs", luaL_checkstring(L, 2), 0, NULL);
+    return 1;
+}
+
+/* store:state(name): a system continuing from the end of a finished run. */
+static int l_state(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 0);
+    const char *name = luaL_checkstring(L, 2);
+    char path[4096], msg[512];
+    if (bg_store_path(dir, "runs", name, path, sizeof path, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "state: %s", msg);
+    bg_system *s = NULL;
+    if (bg_snapshot_load(path, name, &s, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "state: %s", msg);
+    bg_lua_push_system(L, s);
+    return 1;
+}
+
+static int l_pending_gc(lua_State *L)
+{
+    lpending *p = luaL_checkudata(L, 1, BG_PENDING_META);
+    bg_measurement_free(&p->m);
+    p->live = 0;
+    return 0;
+}
+
+/* store:resume(name): nil if run NAME has no checkpoint, else the system
+ * as it was then and the interrupted measurement, for sys:measure{resume}. */
+static int l_resume(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 1);
+    const char *name = luaL_checkstring(L, 2);
+    if (!bg_store_has(dir, "checkpoints", name)) {
+        lua_pushnil(L);
+        return 1;
+    }
+    char path[4096], msg[512];
+    if (bg_store_path(dir, "checkpoints", name, path, sizeof path, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "resume: %s", msg);
+    lpending *p = lua_newuserdatauv(L, sizeof *p, 0);
+    memset(p, 0, sizeof *p);
+    luaL_setmetatable(L, BG_PENDING_META);
+    bg_run_record rec;
+    bg_system *s = NULL;
+    if (bg_run_read(path, &rec, &s, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "resume: checkpoint %s", msg);
+    p->m = rec.m;  /* the measurement moves into the userdata */
+    memset(&rec.m, 0, sizeof rec.m);
+    p->live = 1;
+    bg_run_record_free(&rec);
+    bg_lua_push_system(L, s);
+    lua_insert(L, -2);
+    return 2;
+}
+
+static int l_close(lua_State *L)
+{
+    lstore *u = luaL_checkudata(L, 1, BG_STORE_META);
+    free(u->dir);
+    u->dir = NULL;
+    return 0;
+}
+
+static int l_index(lua_State *L)
+{
+    lstore *u = luaL_checkudata(L, 1, BG_STORE_META);
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "dir")) {
+        lua_pushstring(L, u->dir ? u->dir : "");
+        return 1;
+    }
+    luaL_getmetatable(L, BG_STORE_META);
+    lua_getfield(L, -1, "__methods");
+    lua_getfield(L, -1, k);
+    if (lua_isnil(L, -1))
+        return bg_lua_error(L, "bagnold.Store has no field or method '%s'", k);
+    return 1;
+}
+
+static int l_tostring(lua_State *L)
+{
+    lstore *u = luaL_checkudata(L, 1, BG_STORE_META);
+    lua_pushfstring(L, "bagnold.Store (%s%s)", u->dir ? u->dir : "closed",
+                    u->dir && !u->writable ? ", read-only" : "");
+    return 1;
+}
+
+static int l_pending_index(lua_State *L)
+{
+    const bg_measurement *m = bg_lua_check_pending(L, 1);
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "steps")) lua_pushinteger(L, (lua_Integer)m->steps);
+    else if (!strcmp(k, "done")) lua_pushinteger(L, (lua_Integer)m->done);
+    else if (!strcmp(k, "samples")) lua_pushinteger(L, (lua_Integer)m->nseries);
+    else return bg_lua_error(L, "bagnold.Pending has no field '%s' (steps, done, samples)", k);
+    return 1;
+}
+
+static const luaL_Reg store_methods[] = {
+    {"runs", l_runs}, {"has", l_has}, {"read", l_read}, {"state", l_state},
+    {"resume", l_resume}, {"close", l_close}, {NULL, NULL},
+};
+
+static const luaL_Reg store_meta[] = {
+    {"__index", l_index}, {"__gc", l_close}, {"__close", l_close},
+    {"__tostring", l_tostring}, {NULL, NULL},
+};
+
+static const luaL_Reg pending_meta[] = {
+    {"__index", l_pending_index}, {"__gc", l_pending_gc}, {NULL, NULL},
+};
+
+static const luaL_Reg functions[] = {
+    {"open", l_open}, {"load", l_load}, {NULL, NULL},
+};
+
+void bg_lua_open_store(lua_State *L)
+{
+    luaL_newmetatable(L, BG_STORE_META);
+    luaL_setfuncs(L, store_meta, 0);
+    luaL_newlib(L, store_methods);
+    lua_setfield(L, -2, "__methods");
+    lua_pop(L, 1);
+    luaL_newmetatable(L, BG_PENDING_META);
+    luaL_setfuncs(L, pending_meta, 0);
+    lua_pop(L, 1);
+    luaL_setfuncs(L, functions, 0);  /* into the module table on top */
+}

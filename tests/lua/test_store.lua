@@ -1,0 +1,127 @@
+-- test_store.lua — the HDF5 store from Lua: snapshots continue bit for bit,
+-- measurements written to a results directory read back exactly, finished
+-- runs are not overwritten unless asked, and bad files and misuse raise
+-- errors that name the problem.
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
+local check = require "check"
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+local E = check.check_error
+
+local base = os.tmpname()
+os.remove(base)
+assert(os.execute("mkdir -p '" .. base .. "'"))
+local function path(name) return base .. "/" .. name end
+
+local function hex_positions(sys)
+  local out = {}
+  for i, p in ipairs(sys:positions()) do out[i] = string.format("%a %a", p[1], p[2]) end
+  for i, v in ipairs(sys:velocities()) do out[#out + 1] = string.format("%a %a", v[1], v[2]) end
+  return table.concat(out, ";")
+end
+
+-- a snapshot continues exactly like the system it was taken from
+do
+  local sys <close> = bagnold.system{N = 128, phi = 0.82, Q = 2, rate = 1e-3, seed = 4}
+  sys:run{strain = 0.3}
+  check.eq(sys:save(path("snap.h5"), "steady"), sys, "save returns the system")
+  local copy <close> = bagnold.load(path("snap.h5"))
+  check.eq(copy.steps, sys.steps, "steps")
+  check.eq(copy.strain, sys.strain, "strain")
+  check.eq(copy.Q, sys.Q, "Q")
+  check.eq(hex_positions(copy), hex_positions(sys), "state after loading")
+  sys:run{strain = 0.2}
+  copy:run{strain = 0.2}
+  check.eq(hex_positions(copy), hex_positions(sys), "state after continuing both")
+  -- seeding a slower rate from a saved steady state
+  copy.rate = 1e-4
+  check.eq(copy.rate, 1e-4, "a loaded system takes a new rate")
+  E("already holds a snapshot 'steady'", sys.save, sys, path("snap.h5"), "steady")
+  sys:save(path("snap.h5"), "steady", {replace = true})
+  sys:save(path("snap.h5"), "later")
+  E("holds 2 snapshots: say which one", bagnold.load, path("snap.h5"))
+  check.eq(bagnold.load(path("snap.h5"), "later").steps, sys.steps, "load by name")
+  E("no bagnold snapshot 'nope'", bagnold.load, path("snap.h5"), "nope")
+  E("unknown option 'replac'", sys.save, sys, path("snap.h5"), "x", {replac = true})
+end
+
+-- bad files: the message names the file and the problem
+do
+  E(path("missing.h5") .. ": cannot read it", bagnold.load, path("missing.h5"))
+  local f = assert(io.open(path("text.h5"), "w"))
+  f:write("this is not HDF5\n")
+  f:close()
+  E(path("text.h5") .. ": not an HDF5 file", bagnold.load, path("text.h5"))
+  local good = assert(io.open(path("snap.h5"), "rb")):read("a")
+  local cut = assert(io.open(path("cut.h5"), "wb"))
+  cut:write(good:sub(1, #good // 2))
+  cut:close()
+  E(path("cut.h5"), bagnold.load, path("cut.h5"), "steady")
+end
+
+-- a results directory
+do
+  local dir = path("results")
+  E("not a bagnold results directory", bagnold.open, dir)
+  local store <close> = bagnold.open(dir, "new")
+  local sys <close> = bagnold.system{N = 128, phi = 0.80, Q = 1, rate = 1e-3, seed = 2}
+  local m = sys:measure{strain = 0.4, every = 0.01, store = store, name = "one",
+                        info = {phi = 0.80, Q = 1, run = 1, label = "first", flag = true}}
+  check.ok(store:has("one"), "the run is in the store")
+  check.ok(not store:has("two"), "no other run")
+  local runs = store:runs()
+  check.eq(#runs, 1, "one run")
+  local r = runs[1]
+  check.eq(r.name, "one", "name")
+  check.eq(r.label, "first", "a string parameter")
+  check.eq(r.flag, 1, "a boolean parameter, as a number")
+  check.eq(r.run, 1, "run")
+  check.eq(math.type(r.N), "integer", "N is an integer")
+  check.eq(r.N, 128, "N")
+  for _, q in ipairs{"Bp", "Bs", "mu", "I", "Z", "tau_dur", "nu_coll", "Bp_kin", "E_el"} do
+    check.eq(r[q], m[q], q .. " reads back exactly")
+    check.eq(r.err[q], m.err[q], q .. " error reads back exactly")
+  end
+  check.eq(#r.series.Bp, #m.series.Bp, "series length")
+  check.eq(r.series.Bp[7], m.series.Bp[7], "a series value")
+  check.eq(r.theta.density[40], m.theta.density[40], "theta")
+  check.eq(r.samples, m.samples, "samples")
+  -- the state at the end of the run seeds the next one
+  local next_sys <close> = store:state("one")
+  check.eq(hex_positions(next_sys), hex_positions(sys), "the run's final state")
+  check.eq(store:resume("one"), nil, "a finished run has no checkpoint")
+  -- misuse
+  E("with a store, 'name' (a string) names the run", sys.measure, sys,
+    {strain = 0.1, store = store})
+  E("need a 'store'", sys.measure, sys, {strain = 0.1, name = "x"})
+  E("info.bad must be a number, string or boolean", sys.measure, sys,
+    {strain = 0.1, store = store, name = "x", info = {bad = {}}})
+  E("run name 'a/b'", sys.measure, sys, {strain = 0.1, store = store, name = "a/b"})
+  E("unknown option 'wal'", sys.measure, sys,
+    {strain = 0.1, store = store, name = "x", checkpoint = {wal = 1}})
+  local ro <close> = bagnold.open(dir)
+  E("opened read-only", sys.measure, sys, {strain = 0.1, store = ro, name = "x"})
+  E("invalid option 'bogus'", bagnold.open, dir, "bogus")
+  -- no silent overwrite
+  E("already holds 1 finished runs", bagnold.open, dir, "new")
+  check.eq(#bagnold.open(dir, "append"):runs(), 1, "append keeps the runs")
+  check.eq(#bagnold.open(dir, "replace"):runs(), 0, "replace empties it")
+end
+
+-- a sweep into a directory: refused the second time without --resume
+do
+  local o = {N = 64, phi = 0.8, Q = 1, rates = {1e-3}, runs = 1, strain = 0.2,
+             out = path("sweep")}
+  local first = protocol.sweep(o)
+  E("already holds 1 finished runs", protocol.sweep, o)
+  o.overwrite = true
+  local again = protocol.sweep(o)
+  check.eq(again.points[1].Bp, first.points[1].Bp, "same seed, same numbers")
+  local back = protocol.points(bagnold.open(path("sweep")):runs())
+  check.eq(back[1].Bp, first.points[1].Bp, "points from the stored runs")
+  E("'checkpoint' and 'overwrite' need 'out'", protocol.sweep,
+    {N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2, overwrite = true})
+end
+
+os.execute("rm -rf '" .. base .. "'")
+check.done()

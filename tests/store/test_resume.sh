@@ -1,0 +1,57 @@
+#!/bin/sh
+# test_resume.sh BAGNOLD KILLS — a sweep killed with SIGKILL at random
+# moments, KILLS times, then resumed, gives the same numbers bit for bit as
+# one uninterrupted run; after every kill each finished run file is whole
+# (h5dump reads it); and a snapshot's layout is H5MD as an independent
+# reader (h5ls, h5dump) sees it.
+set -u
+bagnold=$1
+kills=${2:-10}
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-resume-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+"$bagnold" run --quiet "$here/sweep.lua" > "$work/reference.txt" || fail "reference run"
+
+# random moments: the total run takes a few seconds
+seed=$$
+for i in $(seq 1 "$kills"); do
+  "$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" > /dev/null 2>"$work/err" &
+  pid=$!
+  seed=$(( (seed * 1103515245 + 12345) % 2147483648 ))
+  sleep "0.$(( seed % 900 + 50 ))"
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid"
+  rc=$?
+  [ "$rc" -eq 137 ] || [ "$rc" -eq 0 ] || { cat "$work/err" >&2; fail "run $i ended with $rc"; }
+  for f in "$work"/out/runs/*.h5; do
+    [ -e "$f" ] || continue
+    h5dump -H "$f" > /dev/null 2>&1 || fail "after kill $i, $f is not readable"
+  done
+done
+"$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" > "$work/resumed.txt" \
+  || fail "the final resume"
+cmp "$work/reference.txt" "$work/resumed.txt" || {
+  diff "$work/reference.txt" "$work/resumed.txt" >&2; fail "resumed numbers differ"; }
+[ "$(ls "$work/out/runs" | wc -l)" -eq 8 ] || fail "expected 8 finished runs"
+[ -z "$(ls "$work/out/checkpoints")" ] || fail "checkpoints left behind"
+
+# the H5MD layout of a run's final snapshot, seen by h5ls and h5dump
+f=$(ls "$work"/out/runs/*.h5 | head -n 1)
+name=$(basename "$f" .h5)
+h5ls -r "$f" > "$work/ls.txt" || fail "h5ls"
+for want in "/h5md " "/particles/$name/position/value Dataset {1/Inf, 256, 2}" \
+            "/particles/$name/velocity/value Dataset {1/Inf, 256, 2}" \
+            "/particles/$name/position/step Dataset {1/Inf}" \
+            "/particles/$name/box/edges Dataset {2}" \
+            "/particles/$name/box/lees_edwards_offset/value Dataset {1/Inf}" \
+            "/particles/$name/species Dataset {256}" "/runs/$name/series/Z Dataset {" \
+            "/runs/$name/theta Dataset {72}"; do
+  grep -qF "$want" "$work/ls.txt" || { cat "$work/ls.txt" >&2; fail "h5ls lacks '$want'"; }
+done
+h5dump -a /h5md/version "$f" | grep -q "1, 1" || fail "h5md version is not 1.1"
+h5dump -a "/particles/$name/box/boundary" "$f" | grep -q '"periodic"' \
+  || fail "box boundary is not periodic"
+h5dump -a "/particles/$name/box/dimension" "$f" | grep -q "(0): 2" || fail "box dimension"
+echo "0 failed ($kills kills)"
