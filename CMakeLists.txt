@@ -29,22 +29,49 @@ if(BAGNOLD_NATIVE)
   add_compile_options(-march=native)
 endif()
 
-# core/: the engine, plain C11
-add_library(bagnold_core STATIC
+include(GNUInstallDirs)
+
+# core/: the engine, plain C11, built once and packaged twice: a static
+# library (the command, the tests) and a shared one (installed, for C users)
+set(BAGNOLD_PUBLIC_HEADERS
+  core/bagnold.h core/version.h core/status.h core/rng.h core/params.h core/box.h
+  core/contact.h core/neighbors.h core/events.h core/system.h core/observe.h
+  core/stats.h core/measure.h core/collide.h core/store.h)
+add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/events.c core/system.c core/forces.c
   core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
   core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c)
-target_include_directories(bagnold_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_compile_options(bagnold_core PRIVATE ${BAGNOLD_WARNINGS})
+target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
+set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
 find_package(HDF5 REQUIRED COMPONENTS C)
-target_include_directories(bagnold_core PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(bagnold_core PRIVATE ${HDF5_C_DEFINITIONS})
-target_link_libraries(bagnold_core PUBLIC m PRIVATE ${HDF5_C_LIBRARIES})
-set_target_properties(bagnold_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(bagnold_core_objects PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(bagnold_core_objects PRIVATE ${HDF5_C_DEFINITIONS})
 
-# lua/: the bridge and the bagnold command
+foreach(kind core core_shared)
+  if(kind STREQUAL "core")
+    add_library(bagnold_${kind} STATIC $<TARGET_OBJECTS:bagnold_core_objects>)
+    set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold_static)
+  else()
+    add_library(bagnold_${kind} SHARED $<TARGET_OBJECTS:bagnold_core_objects>)
+    set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold
+      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+    # only the bg_* API is exported; the store's HDF5 helpers stay inside
+    target_link_options(bagnold_${kind} PRIVATE
+      -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libbagnold.map)
+  endif()
+  set_target_properties(bagnold_${kind} PROPERTIES OUTPUT_NAME bagnold)
+  target_include_directories(bagnold_${kind} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bagnold>)
+  target_link_libraries(bagnold_${kind} PUBLIC m)
+endforeach()
+target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES})
+target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES})
+
+# lua/: the bridge, compiled once for two openers: the bagnold command
+# (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 file(GLOB BAGNOLD_LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/bagnold/*.lua)
@@ -55,17 +82,57 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${BAGNOLD_LUA_LIBRARY} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding the Lua protocol library")
-add_library(bagnold_lua STATIC
+add_library(bagnold_lua OBJECT
   lua/lbagnold.c lua/lsystem.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
-target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua)
-target_link_libraries(bagnold_lua PUBLIC bagnold_core PkgConfig::LUA)
+target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})
+target_include_directories(bagnold_lua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_compile_options(bagnold_lua PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(bagnold lua/main.c)
-target_link_libraries(bagnold PRIVATE bagnold_lua)
+target_link_libraries(bagnold PRIVATE bagnold_lua bagnold_core PkgConfig::LUA)
 target_compile_options(bagnold PRIVATE ${BAGNOLD_WARNINGS})
+
+add_library(bagnold_module MODULE)
+target_link_libraries(bagnold_module PRIVATE bagnold_lua bagnold_core)
+target_link_options(bagnold_module PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/module.map)
+set_target_properties(bagnold_module PROPERTIES OUTPUT_NAME bagnold PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua)
+
+# installation: the command, the libraries and headers with pkg-config and
+# CMake package files, the Lua module and protocol library, the man page
+set(BAGNOLD_LUA_CDIR ${CMAKE_INSTALL_LIBDIR}/lua/5.4)
+set(BAGNOLD_LUA_LDIR ${CMAKE_INSTALL_DATADIR}/lua/5.4)
+install(TARGETS bagnold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS bagnold_core bagnold_core_shared EXPORT bagnoldTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${BAGNOLD_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bagnold)
+install(TARGETS bagnold_module LIBRARY DESTINATION ${BAGNOLD_LUA_CDIR})
+install(FILES ${BAGNOLD_LUA_LIBRARY} DESTINATION ${BAGNOLD_LUA_LDIR}/bagnold)
+configure_file(doc/bagnold.1.in ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1 @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+include(CMakePackageConfigHelpers)
+set(BAGNOLD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bagnold)
+install(EXPORT bagnoldTargets NAMESPACE bagnold:: DESTINATION ${BAGNOLD_CMAKE_DIR})
+configure_package_config_file(cmake/bagnoldConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfig.cmake INSTALL_DESTINATION ${BAGNOLD_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfigVersion.cmake DESTINATION ${BAGNOLD_CMAKE_DIR})
+file(RELATIVE_PATH BAGNOLD_PC_UP ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
+  ${CMAKE_INSTALL_PREFIX})
+configure_file(cmake/bagnold.pc.in ${CMAKE_CURRENT_BINARY_DIR}/bagnold.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bagnold.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# the example of embedding the core in a C program
+add_executable(bagnold_example examples/shear.c)
+target_link_libraries(bagnold_example PRIVATE bagnold_core)
+target_compile_options(bagnold_example PRIVATE ${BAGNOLD_WARNINGS})
 
 # the benchmark, run by hand (see README)
 add_executable(bagnold_bench bench/bench.c)

@@ -90,14 +90,21 @@ static const luaL_Reg functions[] = {
     {NULL, NULL},
 };
 
+static void preload_embedded(lua_State *L);
+
+/* The one opener, for bagnold run and for require "bagnold" in a stock
+ * lua5.4 alike; it also makes the embedded protocol library requirable. */
 int luaopen_bagnold(lua_State *L)
 {
+    preload_embedded(L);
     bg_lua_open_system(L);
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
     bg_lua_open_store(L);
     lua_pushliteral(L, BG_VERSION);
     lua_setfield(L, -2, "version");
+    lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
+    lua_setfield(L, -2, "resuming");
     return 1;
 }
 
@@ -113,7 +120,7 @@ static int load_embedded(lua_State *L)
     return 1;
 }
 
-void bg_lua_preload(lua_State *L)
+static void preload_embedded(lua_State *L)
 {
     luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
     for (const bg_embedded *e = bg_lua_embedded; e->module; e++) {
@@ -121,6 +128,13 @@ void bg_lua_preload(lua_State *L)
         lua_pushcclosure(L, load_embedded, 1);
         lua_setfield(L, -2, e->module);
     }
+    lua_pop(L, 1);
+}
+
+void bg_lua_preload(lua_State *L)
+{
+    preload_embedded(L);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
     lua_pushcfunction(L, luaopen_bagnold);
     lua_setfield(L, -2, "bagnold");
     lua_pop(L, 1);

@@ -43,3 +43,14 @@ if(BAGNOLD_SANITIZE)
   set_tests_properties(${bagnold_tests} PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
+
+# Installation into a temporary prefix, used from C (pkg-config, CMake)
+# and from a stock lua5.4. Not in the sanitizer build: its module would
+# need the sanitizer's runtime loaded first.
+if(NOT BAGNOLD_SANITIZE)
+  add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh
+           ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install PROPERTIES LABELS install)
+endif()
+add_test(NAME example COMMAND bagnold_example 64)
+set_tests_properties(example PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "B_p = ")

@@ -1,0 +1,64 @@
+#!/bin/sh
+# test_install.sh BUILD SOURCE — installs into a temporary prefix (as a
+# user who is not root would) and uses what was installed the three ways a
+# user can: the example built with pkg-config, and with CMake's
+# find_package(bagnold); the Lua module from Debian's stock lua5.4, running
+# a short shear and the protocol library; the command and its man page.
+set -eu
+build=$1
+source=$2
+prefix=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-install-XXXXXX")
+trap 'rm -rf "$prefix"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" > /dev/null || fail "cmake --install"
+pc=$(find "$prefix" -name bagnold.pc)
+[ -n "$pc" ] || fail "no bagnold.pc installed"
+libdir=$(dirname "$(dirname "$pc")")
+for f in bin/bagnold include/bagnold/bagnold.h include/bagnold/system.h share/man/man1/bagnold.1 \
+         share/lua/5.4/bagnold/protocol.lua; do
+  [ -e "$prefix/$f" ] || fail "$f is not installed"
+done
+for f in libbagnold.a libbagnold.so lua/5.4/bagnold.so cmake/bagnold/bagnoldConfig.cmake; do
+  [ -e "$libdir/$f" ] || fail "$libdir/$f is not installed"
+done
+[ -z "$(find "$prefix/include" -name 'store_h5.h')" ] || fail "an internal header is installed"
+nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}' | grep -v '^bg_' | grep -q . \
+  && fail "libbagnold.so exports names outside bg_*"
+
+# C, through pkg-config (shared, then static)
+export PKG_CONFIG_PATH="$libdir/pkgconfig"
+cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags --libs bagnold) \
+   -Wl,-rpath,"$libdir" -o "$prefix/shear" || fail "building the example with pkg-config"
+"$prefix/shear" 64 | grep -q "B_p = " || fail "the example (pkg-config, shared)"
+cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags bagnold) "$libdir/libbagnold.a" \
+   $(pkg-config --libs --static hdf5) -lm -o "$prefix/shear_static" || fail "static link"
+"$prefix/shear_static" 64 | grep -q "B_p = " || fail "the example (static)"
+
+# C, through CMake
+cmake -S "$source/examples" -B "$prefix/example-build" -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_BUILD_RPATH="$libdir" > /dev/null || fail "find_package(bagnold)"
+cmake --build "$prefix/example-build" > /dev/null || fail "building the example with CMake"
+"$prefix/example-build/shear" 64 | grep -q "B_p = " || fail "the example (CMake)"
+
+# Lua: the stock interpreter, the module on package.cpath
+LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="$prefix/share/lua/5.4/?.lua;;" lua5.4 -e '
+  local b = require "bagnold"
+  local protocol = require "bagnold.protocol"
+  local s = b.system{N = 64, phi = 0.80, Q = 1, rate = 1e-3, seed = 1}
+  s:run{strain = 0.2}
+  local p = s:pressure().total
+  assert(p.xx > 0 and p.yy > 0, "a sheared system has a positive pressure")
+  local m = s:measure{strain = 0.2, every = 0.01}
+  assert(m.Bp > 0 and m.err.Bp > 0)
+  local r = protocol.sweep{N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2}
+  assert(#r.points == 1)
+  assert(b.resuming == false)
+  print("lua5.4: bagnold " .. b.version .. ", B_p = " .. m.Bp)' | grep -q "B_p = " \
+  || fail "the Lua module from lua5.4"
+
+# the command and its man page
+"$prefix/bin/bagnold" --version | grep -q "^bagnold " || fail "bagnold --version"
+MANWIDTH=80 man -l -P cat "$prefix/share/man/man1/bagnold.1" 2>/dev/null | grep -q "resume" \
+  || fail "the man page does not render"
+echo "0 failed"
