@@ -84,6 +84,7 @@ add_custom_command(
   COMMENT "Embedding the Lua protocol library")
 add_library(bagnold_lua OBJECT
   lua/lbagnold.c lua/lsystem.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
+  lua/lparallel.c lua/lserial.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})
 target_include_directories(bagnold_lua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
@@ -93,6 +94,21 @@ set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(bagnold lua/main.c)
 target_link_libraries(bagnold PRIVATE bagnold_lua bagnold_core PkgConfig::LUA)
 target_compile_options(bagnold PRIVATE ${BAGNOLD_WARNINGS})
+# MPI (Debian's libopenmpi-dev): the command farms tasks over ranks
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  set(BAGNOLD_MPI_DEFAULT ON)
+else()
+  set(BAGNOLD_MPI_DEFAULT OFF)
+endif()
+option(BAGNOLD_WITH_MPI "Farm sweeps over MPI ranks (needs an MPI, e.g. libopenmpi-dev)"
+       ${BAGNOLD_MPI_DEFAULT})
+if(BAGNOLD_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_sources(bagnold PRIVATE lua/lmpi.c)
+  target_compile_definitions(bagnold PRIVATE BG_WITH_MPI)
+  target_link_libraries(bagnold PRIVATE MPI::MPI_C)
+endif()
 
 add_library(bagnold_module MODULE)
 target_link_libraries(bagnold_module PRIVATE bagnold_lua bagnold_core)

@@ -9,15 +9,19 @@
 #include <stdlib.h>
 #include <string.h>
 #include "lbagnold.h"
+#include "lparallel.h"
 #include "progress.h"
+#ifdef BG_WITH_MPI
+#include "lmpi.h"
+#endif
 
 static const char *progname = "bagnold";
 
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: %s run [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
-            "       %s run [--quiet] [--resume] -e 'lua code' [ARGS...]\n"
+            "usage: %s run [-j K] [--shard I/N] [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
+            "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -25,14 +29,36 @@ static void usage(FILE *f)
             "a terminal; --quiet turns that off. Ctrl-C stops at a safe point\n"
             "(a sweep writing results stops at its next checkpoint).\n"
             "--resume continues a sweep's results directory: finished runs are\n"
-            "skipped, an interrupted run continues from its last checkpoint.\n",
+            "skipped, an interrupted run continues from its last checkpoint.\n"
+            "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
+            "processes (default: one per core); --shard I/N runs only the I-th of\n"
+            "N disjoint shares of them (cluster job arrays). Under mpirun the\n"
+            "tasks are shared among the ranks.\n",
             progname, progname, progname);
 }
 
 static void version(void)
 {
-    printf("bagnold %s (Lua %s.%s; threads: no; MPI: no; HDF5: yes)\n", BG_VERSION,
-           LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
+#ifdef BG_WITH_MPI
+    const char *with_mpi = "yes";
+#else
+    const char *with_mpi = "no";
+#endif
+    printf("bagnold %s (Lua %s.%s; threads: no; MPI: %s; HDF5: yes)\n", BG_VERSION,
+           LUA_VERSION_MAJOR, LUA_VERSION_MINOR, with_mpi);
+}
+
+static int parse_jobs(const char *text, int *jobs)
+{
+    char *end;
+    long k = strtol(text, &end, 10);
+    if (*text == '\0' || *end != '\0' || k < 1 || k > 4096) {
+        fprintf(stderr, "%s: -j %s: the number of jobs must be a whole number from 1 to 4096\n",
+                progname, text);
+        return 0;
+    }
+    *jobs = (int)k;
+    return 1;
 }
 
 static int message_handler(lua_State *L)
@@ -75,13 +101,26 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int a = 2, quiet = 0, resume = 0;
+    int a = 2, quiet = 0, resume = 0, jobs = 0, shard = 1, shards = 1;
     const char *code = NULL;
     for (; a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
         } else if (!strcmp(argv[a], "--resume")) {
             resume = 1;
+        } else if ((!strcmp(argv[a], "-j") || !strcmp(argv[a], "--jobs")) && a + 1 < argc) {
+            if (!parse_jobs(argv[++a], &jobs))
+                return 2;
+        } else if (!strncmp(argv[a], "-j", 2) || !strncmp(argv[a], "--jobs=", 7)) {
+            if (!parse_jobs(argv[a] + (argv[a][1] == 'j' ? 2 : 7), &jobs))
+                return 2;
+        } else if (!strcmp(argv[a], "--shard") && a + 1 < argc) {
+            char tail;
+            if (sscanf(argv[++a], "%d/%d%c", &shard, &shards, &tail) != 2 || shards < 1
+                || shard < 1 || shard > shards) {
+                fprintf(stderr, "%s: --shard %s: give I/N with 1 <= I <= N\n", progname, argv[a]);
+                return 2;
+            }
         } else if (!strcmp(argv[a], "-e") && a + 1 < argc) {
             code = argv[++a];
         } else if (!strcmp(argv[a], "--")) {
@@ -98,6 +137,19 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *script = code ? "=(command line)" : argv[a++];
+
+    const bg_mpi_ops *mpi = NULL;
+#ifdef BG_WITH_MPI
+    if (bg_mpi_launched() && !(mpi = bg_mpi_start(&argc, &argv))) {
+        fprintf(stderr, "%s: MPI_Init failed\n", progname);
+        return 1;
+    }
+#endif
+    bg_lua_parallel_set_mpi(mpi);
+    /* under MPI each rank is one worker; alone, one worker per core */
+    bg_lua_parallel_configure(jobs ? jobs : mpi ? 1 : bg_lua_cores(), shard - 1, shards);
+    if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
+        fprintf(stderr, "%s: cannot silence rank %d's output\n", progname, mpi->rank());
 
     lua_State *L = luaL_newstate();
     if (!L) {
@@ -137,5 +189,9 @@ int main(int argc, char **argv)
         rc = bg_interrupted ? 130 : 1;
     }
     lua_close(L);  /* closes systems and files still open */
+#ifdef BG_WITH_MPI
+    if (mpi)
+        bg_mpi_stop(rc);
+#endif
     return rc;
 }

@@ -27,6 +27,11 @@ void bg_progress_setup(int quiet)
     draw_enabled = !quiet && isatty(STDERR_FILENO);
 }
 
+int bg_progress_drawing(void)
+{
+    return draw_enabled;
+}
+
 double bg_progress_wall(void)
 {
     struct timespec t;

@@ -20,6 +20,9 @@ double bg_progress_wall(void);
 /* Installs the SIGINT handler and decides whether to draw (quiet: never). */
 void bg_progress_setup(int quiet);
 
+/* Whether progress is drawn (a terminal, not --quiet). */
+int bg_progress_drawing(void);
+
 typedef struct bg_progress {
     const char *what;       /* "run" or "measure" */
     double start_time;      /* wall clock at the start */

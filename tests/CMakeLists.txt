@@ -24,6 +24,11 @@ foreach(t api errors ladder store)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
+foreach(j 1 3)
+  add_test(NAME lua.parallel_j${j} COMMAND bagnold run --quiet -j ${j}
+           ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_parallel.lua)
+  set_tests_properties(lua.parallel_j${j} PROPERTIES LABELS lua)
+endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
@@ -37,6 +42,17 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 add_test(NAME store.fuzz_long COMMAND test_store 5000)
 set_tests_properties(store.resume PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
+# Parallel sweeps: -j, shards, a killed worker, MPI ranks: the same numbers.
+# (Not MPI under the sanitizers: OpenMPI's unloaded plugins leak, untraceably.)
+if(BAGNOLD_SANITIZE)
+  set(bagnold_mpi_test nompi)
+else()
+  set(bagnold_mpi_test mpi)
+endif()
+add_test(NAME parallel.sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parallel/test_parallel.sh
+         $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
+set_tests_properties(parallel.sweep PROPERTIES LABELS parallel)
+
 if(BAGNOLD_SANITIZE)
   # libhdf5 itself leaks a little on some damaged files; our code may not
   get_property(bagnold_tests DIRECTORY PROPERTY TESTS)

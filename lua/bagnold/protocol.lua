@@ -20,6 +20,12 @@
 --   points(runs): the runs grouped by (phi, Q, rate) and combined, e.g. from
 --     bagnold.open(dir):runs().
 --
+-- A sweep's chains run through bagnold.parallel.map: K at a time with
+-- `bagnold run -j K` (on_run is then called in the worker), shared among
+-- the ranks under mpirun, and only this share with --shard I/N (the
+-- points then cover this shard's runs). The numbers of every run are the
+-- same in every case: a chain depends only on its own seed.
+--
 -- A chain depends only on its own parameters and seed, never on another
 -- chain: sweep.chains() lists them, run_chain() runs one, so chains can be
 -- farmed out to other processes or machines without changing scripts.
@@ -225,9 +231,14 @@ function M.sweep(o)
   elseif o.checkpoint ~= nil or o.overwrite ~= nil then
     error("sweep: 'checkpoint' and 'overwrite' need 'out' (a results directory)", 2)
   end
+  -- the chains are independent: bagnold.parallel runs them on every core
+  -- (-j), over MPI ranks or in this shard only (--shard), results in order
+  local per_chain = bagnold.parallel.map(chains, function(chain)
+    return M.run_chain(o, chain, rates, store)
+  end)
   local runs = {}
-  for _, chain in ipairs(chains) do
-    for _, rec in ipairs(M.run_chain(o, chain, rates, store)) do runs[#runs + 1] = rec end
+  for i = 1, #chains do
+    for _, rec in ipairs(per_chain[i] or {}) do runs[#runs + 1] = rec end
   end
   if store then store:close() end
   return {points = M.points(runs), runs = runs}

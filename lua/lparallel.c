@@ -1,0 +1,509 @@
+/* lparallel.c — bagnold.parallel: mapping a Lua function over independent
+ * tasks, on all the cores of a machine and on many machines.
+ *
+ *   bagnold.parallel.map(tasks, fn) -> results, results[i] = fn(tasks[i])
+ *   bagnold.parallel.jobs, .shard, .shards, .rank, .ranks   (read-only)
+ *
+ * Three engines, one meaning; the host (bagnold run) chooses:
+ *  - jobs > 1 (-j K): K worker processes forked from this one, each with
+ *    a copy of the script's state; a task index goes down a pipe, the
+ *    result comes back up as bytes (lserial.h), every number exactly.
+ *  - MPI ranks (mpirun -n K bagnold run ...): every rank runs the script
+ *    (SPMD); within map, ranks take task indices from a shared counter,
+ *    run them, and all ranks receive all results.
+ *  - one task at a time, in this process.
+ * Only tasks of this shard (--shard I/N: task i belongs to shard
+ * (i - 1) % N + 1) run; the others' results are nil. A task that fails,
+ * or whose worker dies, does not stop the others: map raises at the end,
+ * naming each failed task. Since every task depends only on its own
+ * inputs, the results are the same with any engine and any K. */
+#define _POSIX_C_SOURCE 200809L
+#include "lparallel.h"
+
+#include <errno.h>
+#include <lauxlib.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
+#include "lserial.h"
+#include "options.h"
+#include "progress.h"
+
+static int jobs = 1;
+static int shard = 0, shards = 1;  /* 0-based shard index */
+static const bg_mpi_ops *mpi = NULL;
+
+void bg_lua_parallel_configure(int j, int shard_index, int shard_count)
+{
+    jobs = j < 1 ? 1 : j;
+    shard = shard_index;
+    shards = shard_count < 1 ? 1 : shard_count;
+}
+
+void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops)
+{
+    mpi = ops && ops->size() > 1 ? ops : NULL;
+}
+
+int bg_lua_cores(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : n > 1024 ? 1024 : (int)n;
+}
+
+static int mine(lua_Integer i)
+{
+    return (i - 1) % shards == shard;
+}
+
+/* --- running one task, protected: leaves ok and the result or message --- */
+
+static int call_task(lua_State *L)
+{
+    /* 1: fn, 2: task */
+    lua_call(L, 1, 1);
+    return 1;
+}
+
+static int encode_result(lua_State *L)
+{
+    size_t len;
+    bg_serial_encode(L, 1, &len);
+    return 1;
+}
+
+/* Runs fn(tasks[i]) and pushes a message: index, ok flag, length, bytes
+ * (the encoded result, or the error text), as one userdata. */
+static void run_and_pack(lua_State *L, int tasks, int fn, lua_Integer i)
+{
+    int base = lua_gettop(L);
+    lua_pushcfunction(L, call_task);
+    lua_pushvalue(L, fn);
+    lua_geti(L, tasks, i);
+    int ok = lua_pcall(L, 2, 1, 0) == LUA_OK;
+    if (ok) {  /* the result must be encodable too */
+        lua_pushcfunction(L, encode_result);
+        lua_insert(L, -2);
+        ok = lua_pcall(L, 1, 1, 0) == LUA_OK;
+    }
+    size_t len;
+    const void *bytes;
+    if (ok) {
+        bytes = lua_touserdata(L, -1);
+        len = lua_rawlen(L, -1);
+    } else {
+        if (!lua_isstring(L, -1)) {
+            lua_pop(L, 1);
+            lua_pushliteral(L, "(error object is not a string)");
+        }
+        bytes = lua_tolstring(L, -1, &len);
+    }
+    const size_t head = sizeof(int64_t) + 1 + sizeof(uint64_t);
+    unsigned char *msg = lua_newuserdatauv(L, head + len, 0);
+    int64_t idx = i;
+    uint64_t n = len;
+    memcpy(msg, &idx, sizeof idx);
+    msg[sizeof idx] = (unsigned char)ok;
+    memcpy(msg + sizeof idx + 1, &n, sizeof n);
+    memcpy(msg + head, bytes, len);
+    lua_replace(L, base + 1);
+    lua_settop(L, base + 1);
+}
+
+/* Unpacks the messages in data (from a worker or a rank): results into
+ * the table at `results`, failures appended to the string buffer `errs`
+ * (a table of messages). Returns the bytes consumed (whole messages). */
+static size_t unpack(lua_State *L, const unsigned char *data, size_t len, int results,
+                     int errs, lua_Integer *last_done)
+{
+    const size_t head = sizeof(int64_t) + 1 + sizeof(uint64_t);
+    size_t at = 0;
+    while (len - at >= head) {
+        int64_t idx;
+        uint64_t n;
+        memcpy(&idx, data + at, sizeof idx);
+        int ok = data[at + sizeof idx];
+        memcpy(&n, data + at + sizeof idx + 1, sizeof n);
+        if (len - at - head < n)
+            break;  /* the rest has not arrived yet */
+        const unsigned char *body = data + at + head;
+        if (ok && bg_serial_decode(L, body, (size_t)n, NULL)) {
+            lua_seti(L, results, idx);
+        } else {
+            lua_pushfstring(L, "task %I: ", (lua_Integer)idx);
+            if (ok)
+                lua_pushliteral(L, "its result arrived damaged");
+            else
+                lua_pushlstring(L, (const char *)body, (size_t)n);
+            lua_concat(L, 2);
+            lua_seti(L, errs, (lua_Integer)lua_rawlen(L, errs) + 1);
+        }
+        if (last_done)
+            *last_done = idx;
+        at += head + (size_t)n;
+    }
+    return at;
+}
+
+/* --- forked workers --- */
+
+static int write_all(int fd, const void *p, size_t n)
+{
+    const char *c = p;
+    while (n > 0) {
+        ssize_t w = write(fd, c, n);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0)
+            return -1;
+        c += w;
+        n -= (size_t)w;
+    }
+    return 0;
+}
+
+static int read_all(int fd, void *p, size_t n)
+{
+    char *c = p;
+    while (n > 0) {
+        ssize_t r = read(fd, c, n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            return -1;
+        c += r;
+        n -= (size_t)r;
+    }
+    return 0;
+}
+
+/* A worker: task indices in, messages out, until index 0 or EOF. */
+static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  /* never outlive the sweep's process */
+    if (getppid() == 1)
+        _exit(1);
+#endif
+    bg_progress_setup(1);  /* the parent draws the progress, not each worker */
+    for (;;) {
+        int64_t idx;
+        if (read_all(in, &idx, sizeof idx) != 0 || idx <= 0)
+            break;
+        run_and_pack(L, tasks, fn, (lua_Integer)idx);
+        int fail = write_all(out, lua_touserdata(L, -1), lua_rawlen(L, -1)) != 0;
+        lua_pop(L, 1);
+        if (fail)
+            break;
+    }
+    fflush(NULL);
+    _exit(0);
+}
+
+typedef struct worker {
+    pid_t pid;
+    int to, from;          /* -1 when closed */
+    lua_Integer task;      /* in flight, 0: none */
+    unsigned char *buf;
+    size_t len, cap;
+} worker;
+
+/* The next task index of this shard after *cursor, or 0. */
+static lua_Integer next_task(lua_Integer *cursor, lua_Integer n)
+{
+    while (*cursor < n) {
+        lua_Integer i = ++*cursor;
+        if (mine(i))
+            return i;
+    }
+    return 0;
+}
+
+static void hand_out(worker *w, lua_Integer *cursor, lua_Integer n)
+{
+    int64_t idx = bg_interrupted ? 0 : next_task(cursor, n);
+    w->task = idx;
+    if (w->to >= 0 && write_all(w->to, &idx, sizeof idx) != 0)
+        w->task = 0;
+    if (idx == 0 && w->to >= 0) {
+        close(w->to);
+        w->to = -1;
+    }
+}
+
+static void describe_death(lua_State *L, int errs, lua_Integer task, int status)
+{
+    if (WIFSIGNALED(status))
+        lua_pushfstring(L, "task %I: its worker process was killed by signal %d", task,
+                        WTERMSIG(status));
+    else
+        lua_pushfstring(L, "task %I: its worker process exited (status %d) without a result",
+                        task, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    lua_seti(L, errs, (lua_Integer)lua_rawlen(L, errs) + 1);
+}
+
+static void draw(double start, lua_Integer done, lua_Integer total, int final)
+{
+    if (!bg_progress_drawing())
+        return;
+    double t = bg_progress_wall() - start;
+    double eta = done > 0 ? t * (double)(total - done) / (double)done : 0;
+    if (final)
+        fprintf(stderr, "\r\033[K");
+    else
+        fprintf(stderr, "\r\033[Kparallel: %lld of %lld tasks done on %d workers, ETA %d:%02d",
+                (long long)done, (long long)total, jobs, (int)eta / 60, (int)eta % 60);
+    fflush(stderr);
+}
+
+static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer nmine,
+                     int results, int errs)
+{
+    int k = jobs < nmine ? jobs : (int)nmine;
+    worker *ws = lua_newuserdatauv(L, (size_t)k * sizeof *ws, 0);  /* freed by GC */
+    for (int w = 0; w < k; w++)
+        ws[w] = (worker){-1, -1, -1, 0, NULL, 0, 0};
+    fflush(NULL);  /* nothing buffered may be written twice */
+    struct sigaction ignore = {0}, old_pipe;
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ignore, &old_pipe);  /* a dead worker's pipe is an error, not death */
+    int started = 0;
+    for (int w = 0; w < k; w++) {
+        int down[2], up[2];
+        if (pipe(down) != 0)
+            break;
+        if (pipe(up) != 0) {
+            close(down[0]);
+            close(down[1]);
+            break;
+        }
+        pid_t pid = fork();
+        if (pid == 0) {
+            for (int v = 0; v < w; v++) {  /* the other workers' pipes are not ours */
+                if (ws[v].to >= 0) close(ws[v].to);
+                if (ws[v].from >= 0) close(ws[v].from);
+            }
+            close(down[1]);
+            close(up[0]);
+            worker_loop(L, tasks, fn, down[0], up[1]);
+        }
+        close(down[0]);
+        close(up[1]);
+        if (pid < 0) {
+            close(down[1]);
+            close(up[0]);
+            break;
+        }
+        ws[w].pid = pid;
+        ws[w].to = down[1];
+        ws[w].from = up[0];
+        started++;
+    }
+    if (started == 0) {
+        sigaction(SIGPIPE, &old_pipe, NULL);
+        bg_lua_error(L, "parallel: cannot start worker processes (%s)", strerror(errno));
+    }
+    k = started;
+    lua_Integer cursor = 0, done = 0;
+    for (int w = 0; w < k; w++)
+        hand_out(&ws[w], &cursor, n);
+    const double start = bg_progress_wall();
+    struct pollfd *fds = lua_newuserdatauv(L, (size_t)k * sizeof *fds, 0);
+    for (;;) {
+        int live = 0;
+        for (int w = 0; w < k; w++) {
+            fds[w].fd = ws[w].from;
+            fds[w].events = POLLIN;
+            fds[w].revents = 0;
+            live += ws[w].from >= 0;
+        }
+        if (live == 0)
+            break;
+        draw(start, done, nmine, 0);
+        if (poll(fds, (nfds_t)k, 250) < 0 && errno != EINTR)
+            break;
+        for (int w = 0; w < k; w++) {
+            worker *x = &ws[w];
+            if (x->from < 0 || !(fds[w].revents & (POLLIN | POLLHUP | POLLERR)))
+                continue;
+            if (x->len == x->cap) {
+                size_t cap = x->cap ? 2 * x->cap : 1 << 16;
+                unsigned char *b = realloc(x->buf, cap);
+                if (!b) {
+                    kill(x->pid, SIGKILL);  /* cannot receive its result: treat as dead */
+                } else {
+                    x->buf = b;
+                    x->cap = cap;
+                }
+            }
+            ssize_t r = x->len < x->cap ? read(x->from, x->buf + x->len, x->cap - x->len) : -1;
+            if (r < 0 && errno == EINTR)
+                continue;
+            if (r > 0) {
+                x->len += (size_t)r;
+                lua_Integer finished = 0;
+                size_t used = unpack(L, x->buf, x->len, results, errs, &finished);
+                memmove(x->buf, x->buf + used, x->len - used);
+                x->len -= used;
+                if (finished) {
+                    done++;
+                    hand_out(x, &cursor, n);
+                }
+                continue;
+            }
+            /* EOF: the worker is gone */
+            close(x->from);
+            x->from = -1;
+            if (x->to >= 0) {
+                close(x->to);
+                x->to = -1;
+            }
+            int status = 0;
+            waitpid(x->pid, &status, 0);
+            x->pid = -1;
+            if (x->task > 0)
+                describe_death(L, errs, x->task, status);
+            x->task = 0;
+        }
+    }
+    draw(start, done, nmine, 1);
+    for (int w = 0; w < k; w++) {
+        if (ws[w].to >= 0) close(ws[w].to);
+        if (ws[w].from >= 0) close(ws[w].from);
+        if (ws[w].pid > 0) waitpid(ws[w].pid, NULL, 0);
+        free(ws[w].buf);
+        ws[w].buf = NULL;
+    }
+    sigaction(SIGPIPE, &old_pipe, NULL);
+    lua_pop(L, 2);  /* fds, ws */
+}
+
+/* --- MPI ranks --- */
+
+static void mpi_map(lua_State *L, int tasks, int fn, lua_Integer n, int results, int errs)
+{
+    /* this rank's messages, concatenated */
+    luaL_Buffer b;
+    lua_newtable(L);  /* the messages, as strings, until they are joined */
+    int msgs = lua_gettop(L);
+    mpi->counter_open();
+    for (;;) {
+        lua_Integer i = mpi->counter_next();
+        if (i > n)
+            break;
+        if (!mine(i))
+            continue;
+        run_and_pack(L, tasks, fn, i);
+        lua_pushlstring(L, lua_touserdata(L, -1), lua_rawlen(L, -1));
+        lua_seti(L, msgs, (lua_Integer)lua_rawlen(L, msgs) + 1);
+        lua_pop(L, 1);
+    }
+    mpi->counter_close();
+    luaL_buffinit(L, &b);
+    for (lua_Integer k = 1; k <= (lua_Integer)lua_rawlen(L, msgs); k++) {
+        lua_geti(L, msgs, k);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    size_t len, total = 0;
+    const char *local = lua_tolstring(L, -1, &len);
+    char *all = mpi->allgather(local, len, &total);
+    if (!all && total > 0)
+        bg_lua_error(L, "parallel: gathering the results over MPI failed");
+    unpack(L, (const unsigned char *)all, total, results, errs, NULL);
+    free(all);
+    lua_pop(L, 2);
+}
+
+/* --- map --- */
+
+static int l_map(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    luaL_checktype(L, 2, LUA_TFUNCTION);
+    lua_settop(L, 2);
+    const lua_Integer n = luaL_len(L, 1);
+    lua_createtable(L, (int)(n < 1 << 20 ? n : 0), 0);  /* 3: results */
+    lua_newtable(L);                                      /* 4: failures */
+    lua_Integer nmine = 0;
+    for (lua_Integer i = 1; i <= n; i++)
+        nmine += mine(i);
+    if (mpi) {
+        mpi_map(L, 1, 2, n, 3, 4);
+    } else if (jobs > 1 && nmine > 1) {
+        fork_map(L, 1, 2, n, nmine, 3, 4);
+    } else {
+        for (lua_Integer i = 1; i <= n && !bg_interrupted; i++) {
+            if (!mine(i))
+                continue;
+            lua_pushvalue(L, 2);
+            lua_geti(L, 1, i);
+            if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
+                lua_seti(L, 3, i);
+            } else {  /* as with workers: note it, go on with the others */
+                lua_pushfstring(L, "task %I: %s", i,
+                                lua_isstring(L, -1) ? lua_tostring(L, -1) : "(not a string)");
+                lua_seti(L, 4, (lua_Integer)lua_rawlen(L, 4) + 1);
+                lua_pop(L, 1);
+            }
+        }
+    }
+    if (bg_interrupted)
+        return bg_lua_error(L, "interrupted");
+    lua_Integer failed = (lua_Integer)lua_rawlen(L, 4);
+    if (failed > 0) {
+        luaL_Buffer b;
+        luaL_buffinit(L, &b);
+        lua_pushfstring(L, "parallel: %I of %I tasks failed:", failed, nmine);
+        luaL_addvalue(&b);
+        for (lua_Integer k = 1; k <= failed; k++) {
+            luaL_addstring(&b, "\n  ");
+            lua_geti(L, 4, k);
+            luaL_addvalue(&b);
+        }
+        luaL_pushresult(&b);
+        return lua_error(L);
+    }
+    lua_settop(L, 3);
+    return 1;
+}
+
+static int l_index(lua_State *L)
+{
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "jobs")) lua_pushinteger(L, mpi ? 1 : jobs);
+    else if (!strcmp(k, "shard")) lua_pushinteger(L, shard + 1);
+    else if (!strcmp(k, "shards")) lua_pushinteger(L, shards);
+    else if (!strcmp(k, "rank")) lua_pushinteger(L, mpi ? mpi->rank() : 0);
+    else if (!strcmp(k, "ranks")) lua_pushinteger(L, mpi ? mpi->size() : 1);
+    else return bg_lua_error(L, "bagnold.parallel has no field '%s' (map, jobs, shard, shards, "
+                             "rank, ranks)", k);
+    return 1;
+}
+
+static int l_newindex(lua_State *L)
+{
+    return bg_lua_error(L, "bagnold.parallel is read-only (set -j, --shard on the command line)");
+}
+
+void bg_lua_open_parallel(lua_State *L)
+{
+    lua_createtable(L, 0, 1);
+    lua_pushcfunction(L, l_map);
+    lua_setfield(L, -2, "map");
+    lua_createtable(L, 0, 2);
+    lua_pushcfunction(L, l_index);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, l_newindex);
+    lua_setfield(L, -2, "__newindex");
+    lua_setmetatable(L, -2);
+    lua_setfield(L, -2, "parallel");  /* into the module table below */
+}

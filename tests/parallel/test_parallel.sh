@@ -1,0 +1,62 @@
+#!/bin/sh
+# test_parallel.sh BAGNOLD [mpi|nompi] — a sweep gives the same numbers, bit for bit,
+# run serially, with -j 2 and -j 3, in three shards, and over 2 MPI ranks
+# (when built with MPI); a worker killed mid-sweep loses only its chain's
+# unfinished run, and --resume completes the sweep.
+set -u
+bagnold=$1
+with_mpi=${2:-mpi}
+sweep="$(cd "$(dirname "$0")/.." && pwd)/store/sweep.lua"
+work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-parallel-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+same() { cmp -s "$work/serial.txt" "$1" || { diff "$work/serial.txt" "$1" >&2; fail "$2"; }; }
+
+"$bagnold" run --quiet -j 1 "$sweep" > "$work/serial.txt" || fail "serial run"
+for j in 2 3; do
+  "$bagnold" run --quiet -j $j "$sweep" > "$work/j$j.txt" || fail "-j $j"
+  same "$work/j$j.txt" "-j $j differs from -j 1"
+done
+
+# shards into one directory: disjoint files, the union is the whole sweep
+for i in 1 2 3; do
+  "$bagnold" run --quiet --shard $i/3 --resume "$sweep" out="$work/shards" > /dev/null \
+    || fail "shard $i/3"
+done
+[ "$(ls "$work/shards/runs" | wc -l)" -eq 8 ] || fail "the shards did not write 8 runs"
+"$bagnold" run --quiet --resume "$sweep" out="$work/shards" > "$work/union.txt" \
+  || fail "reading the shards' union"
+same "$work/union.txt" "the union of the shards differs from the serial sweep"
+
+# kill one worker of a -j 2 sweep: its unfinished run is lost, nothing else
+"$bagnold" run --quiet -j 2 "$sweep" out="$work/killed" > /dev/null 2> "$work/err" &
+parent=$!
+sleep 0.4
+child=$(pgrep -P "$parent" | head -n 1)
+[ -n "$child" ] && kill -9 "$child"
+wait "$parent"
+rc=$?
+if [ -n "$child" ]; then
+  [ "$rc" -eq 1 ] || fail "a sweep with a killed worker ended with $rc"
+  grep -q "killed by signal 9" "$work/err" || { cat "$work/err" >&2; fail "no message"; }
+fi
+for f in "$work"/killed/runs/*.h5; do
+  [ -e "$f" ] || continue
+  h5dump -H "$f" > /dev/null 2>&1 || fail "$f damaged"
+done
+"$bagnold" run --quiet --resume -j 2 "$sweep" out="$work/killed" > "$work/resumed.txt" \
+  || fail "resuming after the killed worker"
+same "$work/resumed.txt" "resumed after a killed worker differs"
+
+# MPI, two ranks on this machine
+if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
+   && command -v mpirun > /dev/null; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  mpirun --oversubscribe -n 2 "$bagnold" run --quiet "$sweep" out="$work/mpi" > "$work/mpi.txt" \
+    || fail "mpirun -n 2"
+  same "$work/mpi.txt" "2 MPI ranks differ from serial"
+  [ "$(ls "$work/mpi/runs" | wc -l)" -eq 8 ] || fail "MPI did not write 8 runs"
+else
+  echo "(MPI part skipped: not built with MPI, or not asked for)"
+fi
+echo "0 failed"
