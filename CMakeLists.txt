@@ -49,6 +49,19 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 target_include_directories(bagnold_core_objects PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(bagnold_core_objects PRIVATE ${HDF5_C_DEFINITIONS})
 
+# OpenMP (gcc's libgomp): threads inside one large run
+find_package(OpenMP COMPONENTS C QUIET)
+if(OpenMP_C_FOUND)
+  set(BAGNOLD_OPENMP_DEFAULT ON)
+else()
+  set(BAGNOLD_OPENMP_DEFAULT OFF)
+endif()
+option(BAGNOLD_WITH_OPENMP "Threads inside one run (OpenMP)" ${BAGNOLD_OPENMP_DEFAULT})
+if(BAGNOLD_WITH_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+  target_link_libraries(bagnold_core_objects PRIVATE OpenMP::OpenMP_C)
+endif()
+
 foreach(kind core core_shared)
   if(kind STREQUAL "core")
     add_library(bagnold_${kind} STATIC $<TARGET_OBJECTS:bagnold_core_objects>)
@@ -69,6 +82,10 @@ foreach(kind core core_shared)
 endforeach()
 target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES})
 target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES})
+if(BAGNOLD_WITH_OPENMP)
+  target_link_libraries(bagnold_core PUBLIC OpenMP::OpenMP_C)
+  target_link_libraries(bagnold_core_shared PRIVATE OpenMP::OpenMP_C)
+endif()
 
 # lua/: the bridge, compiled once for two openers: the bagnold command
 # (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
@@ -139,6 +156,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/bagnoldConfigVersion.cmake DESTINATION ${BAGNOLD_CMAKE_DIR})
+set(BAGNOLD_PC_OPENMP "")
+if(BAGNOLD_WITH_OPENMP)
+  set(BAGNOLD_PC_OPENMP ${OpenMP_C_FLAGS})
+endif()
 file(RELATIVE_PATH BAGNOLD_PC_UP ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
   ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/bagnold.pc.in ${CMAKE_CURRENT_BINARY_DIR}/bagnold.pc @ONLY)

@@ -1,12 +1,18 @@
-/* bench.c — ns per particle-step of the engine, one thread, run by hand.
+/* bench.c — ns per particle-step of the engine, run by hand.
  *
- *   bagnold_bench [--quick] [N:phi ...]
+ *   bagnold_bench [--quick] [--threads T] [--cache DIR] [N:phi ...]
  *
  * For each system (default: N = 1024 at phi = 0.80 and 0.60, 16384 and
  * 262144 at 0.80; Q = 1, rate = 1e-4) it shears from a random start to a
  * steady state, then times plain stepping and a measuring run (a sample
  * every 0.01 strain, contact events tracked), five repeats each, and
- * prints the medians. */
+ * prints the medians. With --threads T, plain stepping on T threads is
+ * timed too, each repeat right after the one-thread repeat, and the
+ * speed-up is the ratio of the medians. A large system needs a long
+ * shear to forget its random start (its relaxation time grows with L^2,
+ * and in the transient the list is rebuilt several times as often): the
+ * warm-up is 0.2 strain up to N = 4096 and 1 strain above, and --cache DIR
+ * keeps each steady state as a snapshot there, so it is paid once. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +20,7 @@
 #include <time.h>
 
 #include "measure.h"
+#include "store.h"
 #include "system.h"
 
 static double now(void)
@@ -41,7 +48,7 @@ static void die(const char *what, const char *msg)
     exit(1);
 }
 
-static void bench(int N, double phi, int quick)
+static void bench(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_params p;
     bg_params_init(&p);
@@ -49,28 +56,43 @@ static void bench(int N, double phi, int quick)
     p.phi = phi;
     p.Q = 1.0;
     p.rate = 1e-4;
-    char msg[256];
-    bg_system *s;
-    if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK)
-        die("create", msg);
-    /* to steady state: the random start's overlaps relax within ~0.1 strain */
-    int64_t warm;
-    bg_steps_for_strain(s, quick ? 0.02 : 0.2, &warm);
-    if (bg_run(s, warm, NULL, NULL) != BG_OK)
-        die("warm-up", bg_system_error(s));
+    char msg[512], path[1024] = "";
+    bg_system *s = NULL;
+    if (cache)
+        snprintf(path, sizeof path, "%s/steady-N%d-phi%g.h5", cache, N, phi);
+    if (!cache || bg_snapshot_load(path, NULL, &s, msg, sizeof msg) != BG_OK) {
+        if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK)
+            die("create", msg);
+        int64_t warm;
+        bg_steps_for_strain(s, (quick ? 0.1 : 1.0) * (N > 4096 ? 1.0 : 0.2), &warm);
+        bg_system_set_threads(s, threads);  /* the same numbers, sooner */
+        if (bg_run(s, warm, NULL, NULL) != BG_OK)
+            die("warm-up", bg_system_error(s));
+        bg_system_set_threads(s, 1);
+        if (cache && !quick && bg_snapshot_save(path, "steady", s, 1, msg, sizeof msg) != BG_OK)
+            die("cache", msg);
+    }
 
     const int repeats = 5;
     const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
     int64_t steps = (int64_t)(target / N);
     if (steps < 1000)
         steps = 1000;
-    double plain[5], measuring[5];
+    double plain[5], measuring[5], par[5];
     int64_t rebuilds0 = s->nb.rebuilds, steps0 = s->steps;
     for (int r = 0; r < repeats; r++) {
         double t = now();
         if (bg_system_advance(s, steps) != BG_OK)
             die("run", bg_system_error(s));
         plain[r] = (now() - t) / ((double)steps * N) * 1e9;
+        if (threads > 1) {
+            bg_system_set_threads(s, threads);
+            t = now();
+            if (bg_system_advance(s, steps) != BG_OK)
+                die("run", bg_system_error(s));
+            par[r] = (now() - t) / ((double)steps * N) * 1e9;
+            bg_system_set_threads(s, 1);
+        }
     }
     double per_rebuild = (double)(s->steps - steps0) / (s->nb.rebuilds - rebuilds0 + 1e-300);
     int64_t every;
@@ -85,25 +107,33 @@ static void bench(int N, double phi, int quick)
         bg_measurement_free(&m);
     }
     double pairs = (double)s->nb.npairs / N;
-    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f\n", N, phi,
+    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f", N, phi,
            median(plain, repeats), median(measuring, repeats),
            median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs);
+    if (threads > 1)
+        printf("  %10.2f  %6.2f", median(par, repeats), median(plain, repeats) / median(par, repeats));
+    printf("\n");
     fflush(stdout);
     bg_system_destroy(s);
 }
 
 int main(int argc, char **argv)
 {
-    int quick = 0, nsys = 0;
+    int quick = 0, nsys = 0, threads = 1;
+    const char *cache = NULL;
     int Ns[16];
     double phis[16];
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--quick"))
             quick = 1;
+        else if (!strcmp(argv[a], "--threads") && a + 1 < argc)
+            threads = atoi(argv[++a]);
+        else if (!strcmp(argv[a], "--cache") && a + 1 < argc)
+            cache = argv[++a];
         else if (nsys < 16 && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
             nsys++;
         else
-            die("usage", "bagnold_bench [--quick] [N:phi ...]");
+            die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [N:phi ...]");
     }
     if (nsys == 0) {
         int dN[] = {1024, 1024, 16384, 262144};
@@ -114,8 +144,9 @@ int main(int argc, char **argv)
         }
     }
     printf("# Q = 1, rate = 1e-4, one thread; medians of 5 repeats\n");
-    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk\n");
+    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk%s\n",
+           threads > 1 ? "  T-thread ns/ps  speed-up" : "");
     for (int k = 0; k < nsys; k++)
-        bench(Ns[k], phis[k], quick);
+        bench(Ns[k], phis[k], quick, threads, cache);
     return 0;
 }

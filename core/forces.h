@@ -9,4 +9,7 @@
  * With event tracking on, records contacts that start or end. */
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy);
 
+/* Frees the per-pair scratch of threaded runs (NULL-safe in s->pairs). */
+void bg_forces_free(bg_system *s);
+
 #endif

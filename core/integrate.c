@@ -18,6 +18,9 @@
 #include <stdio.h>
 #include <string.h>
 #include "forces.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
 
@@ -66,23 +69,24 @@ void bg_integrate_accelerations(bg_system *s)
     }
 }
 
-/* Drift and prestep. Counts the disks that moved too far in this step
- * (runaways) and those whose non-affine displacement since the rebuild
- * exceeds max_u (a rebuild is due). Counting in doubles, unlike a max or
- * an int count, vectorises on plain x86-64; restrict parameters (not
- * locals) are what lets GCC see that the arrays do not overlap. */
-static void drift(int N, double dt, double rate, double dgamma, double max_u,
-                  double *restrict x, double *restrict y,
-                  const double *restrict vx, const double *restrict vy,
-                  const double *restrict ax, const double *restrict ay,
-                  double *restrict vpx, double *restrict vpy,
-                  const double *restrict x0, const double *restrict y0,
-                  int *runaways, int *movers)
+/* Drift and prestep of disks [a, b). Counts the disks that moved too far
+ * in this step (runaways) and those whose non-affine displacement since
+ * the rebuild exceeds max_u (a rebuild is due). Counting in doubles,
+ * unlike a max or an int count, vectorises on plain x86-64, and sums of
+ * 0s and 1s are exact in any order; restrict parameters (not locals) are
+ * what lets GCC see that the arrays do not overlap. */
+static inline void drift_range(int a, int b, double dt, double rate, double dgamma,
+                               double max_u, double *restrict x, double *restrict y,
+                               const double *restrict vx, const double *restrict vy,
+                               const double *restrict ax, const double *restrict ay,
+                               double *restrict vpx, double *restrict vpy,
+                               const double *restrict x0, const double *restrict y0,
+                               double *runaways, double *movers)
 {
     const double half_dt2 = 0.5 * dt * dt;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
     double runaway = 0.0, moved = 0.0;
-    for (int i = 0; i < N; i++) {
+    for (int i = a; i < b; i++) {
         const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
         const double my = vy[i] * dt + ay[i] * half_dt2;
         runaway += mx * mx + my * my <= limit2 ? 0.0 : 1.0;  /* NaN counts */
@@ -93,24 +97,66 @@ static void drift(int N, double dt, double rate, double dgamma, double max_u,
         const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
         moved += ux * ux + uy * uy > max_u2 ? 1.0 : 0.0;
     }
-    *runaways = runaway > 0.0;
-    *movers = moved > 0.0;
+    *runaways = runaway;
+    *movers = moved;
 }
 
-/* v(t+dt) = v + [a(t) + a(t+dt)] dt/2, and a(t+dt) replaces a(t). */
-static void kick(int N, double dt, double *restrict vx, double *restrict vy,
-                 double *restrict ax, double *restrict ay,
-                 const double *restrict fx, const double *restrict fy,
-                 const double *restrict inv_mass)
+/* v(t+dt) = v + [a(t) + a(t+dt)] dt/2 for disks [a, b); a(t+dt) replaces a(t). */
+static inline void kick_range(int a, int b, double dt, double *restrict vx,
+                              double *restrict vy, double *restrict ax, double *restrict ay,
+                              const double *restrict fx, const double *restrict fy,
+                              const double *restrict inv_mass)
 {
     const double half_dt = 0.5 * dt;
-    for (int i = 0; i < N; i++) {
+    for (int i = a; i < b; i++) {
         const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
         vx[i] += (ax[i] + anx) * half_dt;
         vy[i] += (ay[i] + any) * half_dt;
         ax[i] = anx;
         ay[i] = any;
     }
+}
+
+/* The range of disks of thread t of nt: equal shares. */
+#define SHARE(N, t, nt) (int)((int64_t)(N) * (t) / (nt))
+
+/* One drift over all disks, on s->threads threads (a serial loop for one:
+ * an OpenMP region costs microseconds, a small system's whole step). */
+static void drift(bg_system *s, double max_u, int *runaways, int *movers)
+{
+    double bad = 0.0, moved = 0.0;
+#define DRIFT(a, b, bad_out, moved_out)                                                   \
+    drift_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy, \
+                s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, bad_out, moved_out)
+#ifdef _OPENMP
+    if (s->threads > 1) {
+#pragma omp parallel num_threads(s->threads) reduction(+ : bad, moved)
+        {
+            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad, &moved);
+        }
+    } else
+#endif
+        DRIFT(0, s->N, &bad, &moved);
+#undef DRIFT
+    *runaways = bad > 0.0;
+    *movers = moved > 0.0;
+}
+
+static void kick(bg_system *s)
+{
+#define KICK(a, b) kick_range(a, b, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass)
+#ifdef _OPENMP
+    if (s->threads > 1) {
+#pragma omp parallel num_threads(s->threads)
+        {
+            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+            KICK(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt));
+        }
+    } else
+#endif
+        KICK(0, s->N);
+#undef KICK
 }
 
 static bg_status blow_up(bg_system *s)
@@ -148,8 +194,7 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
         s->nb.dgamma += dgamma_step;
         int bad, moved;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
-        drift(s->N, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy,
-              s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, &bad, &moved);
+        drift(s, max_u, &bad, &moved);
         s->steps++;
         s->time = time0 + (double)(n + 1) * s->dt;
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
@@ -164,7 +209,7 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
             }
         }
         bg_forces_compute(s, s->vpx, s->vpy);
-        kick(s->N, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass);
+        kick(s);
     }
     return BG_OK;
 }

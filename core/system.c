@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "forces.h"
 #include "integrate.h"
 
 /* Each per-disk array, for allocation and copying in one place. */
@@ -17,6 +18,7 @@ static bg_system *alloc_system(int N)
     if (!s)
         return NULL;
     s->N = N;
+    s->threads = 1;
     int ok = 1;
 #define ALLOC(a) ok = ok && (s->a = malloc((size_t)N * sizeof *s->a)) != NULL;
     FOR_EACH_ARRAY(ALLOC)
@@ -36,6 +38,7 @@ void bg_system_destroy(bg_system *s)
     FOR_EACH_ARRAY(FREE)
 #undef FREE
     bg_neighbors_free(&s->nb);
+    bg_forces_free(s);
     free(s);
 }
 
@@ -188,6 +191,7 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
     /* keep c's arrays, take everything else from s */
     bg_system tmp = *c;
     *c = *s;
+    c->pairs = NULL;  /* scratch: rebuilt on demand */
 #define KEEP(a) c->a = tmp.a; memcpy(c->a, s->a, (size_t)s->N * sizeof *c->a);
     FOR_EACH_ARRAY(KEEP)
 #undef KEEP
@@ -265,6 +269,25 @@ bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double 
         return st;
     bg_integrate_accelerations(s);
     return BG_OK;
+}
+
+bg_status bg_system_set_threads(bg_system *s, int T)
+{
+    if (T < 1 || T > 4096) {
+        snprintf(s->error, sizeof s->error, "threads = %d: must be between 1 and 4096", T);
+        return BG_EINVAL;
+    }
+    s->threads = bg_system_threads_available() ? T : 1;
+    return BG_OK;
+}
+
+int bg_system_threads_available(void)
+{
+#ifdef _OPENMP
+    return 1;
+#else
+    return 0;
+#endif
 }
 
 void bg_system_track_events(bg_system *s, int on)

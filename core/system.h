@@ -27,6 +27,8 @@
 #include "rng.h"
 #include "status.h"
 
+typedef struct bg_pair_scratch bg_pair_scratch;
+
 typedef struct bg_system {
     bg_params params;        /* as given, with the current Q, rate and dt */
     const bg_dissipation_type *dissipation;
@@ -50,6 +52,8 @@ typedef struct bg_system {
     bg_neighbors nb;
     bg_events events;
     bg_rng rng;
+    int threads;             /* OpenMP threads of the step's loops (1: serial) */
+    struct bg_pair_scratch *pairs;  /* per-pair scratch of threaded steps */
     char error[1024];        /* the last failure, in words */
 } bg_system;
 
@@ -96,6 +100,14 @@ bg_status bg_system_set_dt(bg_system *s, double dt);
  * accelerations, which the dashpot makes depend on them. BG_EINVAL if any
  * is not finite. */
 bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double *vy);
+
+/* Runs the step's loops on T threads (OpenMP; 1: serial). The results
+ * are bit for bit the same for every T. BG_EINVAL for T < 1; without
+ * OpenMP in the build any T is accepted and one thread is used. */
+bg_status bg_system_set_threads(bg_system *s, int T);
+
+/* Whether this build can run threads (OpenMP). */
+int bg_system_threads_available(void);
 
 /* Starts or stops tracking contact events. Contacts present when tracking
  * starts count as ongoing with an unknown start. */

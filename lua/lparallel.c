@@ -40,6 +40,25 @@
 static int jobs = 1;
 static int shard = 0, shards = 1;  /* 0-based shard index */
 static const bg_mpi_ops *mpi = NULL;
+static int workers = 1;            /* processes sharing this machine's cores now */
+static int threads_option = 0;     /* --threads T; 0: automatic */
+
+#define THREADS_FROM_N 16384       /* below this, threads cost more than they give */
+
+void bg_lua_parallel_set_threads(int T)
+{
+    threads_option = T < 0 ? 0 : T;
+}
+
+int bg_lua_threads_for(int N)
+{
+    if (threads_option > 0)
+        return threads_option;
+    if (N < THREADS_FROM_N || mpi)
+        return 1;
+    int t = bg_lua_cores() / workers;
+    return t < 1 ? 1 : t;
+}
 
 void bg_lua_parallel_configure(int j, int shard_index, int shard_count)
 {
@@ -194,6 +213,7 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
         _exit(1);
 #endif
     bg_progress_setup(1);  /* the parent draws the progress, not each worker */
+    workers = jobs;        /* automatic threads share the cores among the workers */
     for (;;) {
         int64_t idx;
         if (read_all(in, &idx, sizeof idx) != 0 || idx <= 0)

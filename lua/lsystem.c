@@ -1,6 +1,6 @@
 /* lsystem.c — Lua binding of a sheared system: bagnold.system{...},
- * its fields (N, phi, L, strain, time, steps read-only; Q, rate, dt
- * writable) and methods (run, measure, pressure, positions, velocities,
+ * its fields (N, phi, L, strain, time, steps read-only; Q, rate, dt,
+ * threads writable) and methods (run, measure, pressure, positions, velocities,
  * diameters, copy, save). Modelled on liolib.c: a registry metatable, a
  * checked accessor, method and metamethod tables.
  *
@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "lparallel.h"
 #include "lstore.h"
 #include "measure.h"
 #include "observe.h"
@@ -47,6 +48,7 @@ static lsystem *push_empty(lua_State *L)
 void bg_lua_push_system(lua_State *L, bg_system *s)
 {
     push_empty(L)->s = s;
+    bg_system_set_threads(s, bg_lua_threads_for(s->N));
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
@@ -82,6 +84,7 @@ int bg_lua_system_new(lua_State *L)
     char msg[256];
     if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
+    bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
     return 1;
 }
 
@@ -548,6 +551,7 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)s->params.seed);
     else if (!strcmp(k, "ratio")) lua_pushnumber(L, s->params.ratio);
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, s->params.alpha);
+    else if (!strcmp(k, "threads")) lua_pushinteger(L, s->threads);
     else {
         luaL_getmetatable(L, BG_SYSTEM_META);
         lua_getfield(L, -1, "__methods");
@@ -579,9 +583,11 @@ static int l_newindex(lua_State *L)
         st = bg_system_set_rate(s, luaL_checknumber(L, 3));
     else if (!strcmp(k, "dt"))
         st = bg_system_set_dt(s, lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3));
+    else if (!strcmp(k, "threads"))
+        st = bg_system_set_threads(s, (int)luaL_checkinteger(L, 3));
     else
         return bg_lua_error(L, "bagnold.System field '%s' is %s", k,
-                          is_readonly(k) ? "read-only" : "unknown (writable: Q, rate, dt)");
+                          is_readonly(k) ? "read-only" : "unknown (writable: Q, rate, dt, threads)");
     if (st != BG_OK)
         return bg_lua_error(L, "setting %s: %s", k, bg_system_error(s));
     return 0;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "lbagnold.h"
+#include "system.h"
 #include "lparallel.h"
 #include "progress.h"
 #ifdef BG_WITH_MPI
@@ -20,7 +21,7 @@ static const char *progname = "bagnold";
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: %s run [-j K] [--shard I/N] [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
+            "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
@@ -33,7 +34,9 @@ static void usage(FILE *f)
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
             "processes (default: one per core); --shard I/N runs only the I-th of\n"
             "N disjoint shares of them (cluster job arrays). Under mpirun the\n"
-            "tasks are shared among the ranks.\n",
+            "tasks are shared among the ranks. --threads T runs each system on T\n"
+            "threads (default: one below 16384 disks, else the cores this\n"
+            "process may use); results are the same for any T.\n",
             progname, progname, progname);
 }
 
@@ -44,8 +47,9 @@ static void version(void)
 #else
     const char *with_mpi = "no";
 #endif
-    printf("bagnold %s (Lua %s.%s; threads: no; MPI: %s; HDF5: yes)\n", BG_VERSION,
-           LUA_VERSION_MAJOR, LUA_VERSION_MINOR, with_mpi);
+    printf("bagnold %s (Lua %s.%s; threads: %s; MPI: %s; HDF5: yes)\n", BG_VERSION,
+           LUA_VERSION_MAJOR, LUA_VERSION_MINOR, bg_system_threads_available() ? "OpenMP" : "no",
+           with_mpi);
 }
 
 static int parse_jobs(const char *text, int *jobs)
@@ -114,6 +118,15 @@ int main(int argc, char **argv)
         } else if (!strncmp(argv[a], "-j", 2) || !strncmp(argv[a], "--jobs=", 7)) {
             if (!parse_jobs(argv[a] + (argv[a][1] == 'j' ? 2 : 7), &jobs))
                 return 2;
+        } else if (!strcmp(argv[a], "--threads") && a + 1 < argc) {
+            char *end;
+            long t = strtol(argv[++a], &end, 10);
+            if (*end || t < 1 || t > 4096) {
+                fprintf(stderr, "%s: --threads %s: give a whole number from 1 to 4096\n",
+                        progname, argv[a]);
+                return 2;
+            }
+            bg_lua_parallel_set_threads((int)t);
         } else if (!strcmp(argv[a], "--shard") && a + 1 < argc) {
             char tail;
             if (sscanf(argv[++a], "%d/%d%c", &shard, &shards, &tail) != 2 || shards < 1

@@ -1,5 +1,5 @@
 # Unit and physics tests of the core: one executable per module.
-set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store)
+set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store threads)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)

@@ -32,7 +32,8 @@ cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags --libs bagnold) \
    -Wl,-rpath,"$libdir" -o "$prefix/shear" || fail "building the example with pkg-config"
 "$prefix/shear" 64 | grep -q "B_p = " || fail "the example (pkg-config, shared)"
 cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags bagnold) "$libdir/libbagnold.a" \
-   $(pkg-config --libs --static hdf5) -lm -o "$prefix/shear_static" || fail "static link"
+   $(pkg-config --libs --static bagnold | sed "s/-lbagnold//") -o "$prefix/shear_static" \
+   || fail "static link"
 "$prefix/shear_static" 64 | grep -q "B_p = " || fail "the example (static)"
 
 # C, through CMake

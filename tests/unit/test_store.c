@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "check.h"
+#include "same_state.h"
 #include "rng.h"
 #include "store.h"
 
@@ -43,23 +44,6 @@ static bg_system *sheared(uint64_t seed)
     bg_system_track_events(s, 1);  /* so the payload is exercised too */
     CHECK(bg_system_advance(s, 500) == BG_OK);
     return s;
-}
-
-/* Every field that the dynamics reads, compared bit for bit. */
-static int same_state(const bg_system *a, const bg_system *b)
-{
-    const size_t n = (size_t)a->N * sizeof(double);
-    int same = a->N == b->N && a->steps == b->steps && a->time == b->time
-               && a->strain == b->strain && a->box.offset == b->box.offset
-               && a->nb.npairs == b->nb.npairs && a->nb.dgamma == b->nb.dgamma
-               && !memcmp(a->x, b->x, n) && !memcmp(a->y, b->y, n)
-               && !memcmp(a->vx, b->vx, n) && !memcmp(a->vy, b->vy, n)
-               && !memcmp(a->ax, b->ax, n) && !memcmp(a->ay, b->ay, n)
-               && !memcmp(a->id, b->id, (size_t)a->N * sizeof *a->id)
-               && a->events.starts == b->events.starts
-               && a->events.duration_sum == b->events.duration_sum
-               && !memcmp(a->rng.s, b->rng.s, sizeof a->rng.s);
-    return same;
 }
 
 static void test_snapshot_round_trip(void)

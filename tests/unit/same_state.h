@@ -1,0 +1,25 @@
+/* same_state.h — two systems compared bit for bit in every field the
+ * dynamics reads (the tests of exact continuation and of threads). */
+#ifndef BG_SAME_STATE_H
+#define BG_SAME_STATE_H
+
+#include <string.h>
+#include "system.h"
+
+static int same_state(const bg_system *a, const bg_system *b)
+{
+    const size_t n = (size_t)a->N * sizeof(double);
+    return a->N == b->N && a->steps == b->steps && a->time == b->time
+           && a->strain == b->strain && a->box.offset == b->box.offset
+           && a->nb.npairs == b->nb.npairs && a->nb.dgamma == b->nb.dgamma
+           && !memcmp(a->x, b->x, n) && !memcmp(a->y, b->y, n)
+           && !memcmp(a->vx, b->vx, n) && !memcmp(a->vy, b->vy, n)
+           && !memcmp(a->ax, b->ax, n) && !memcmp(a->ay, b->ay, n)
+           && !memcmp(a->id, b->id, (size_t)a->N * sizeof *a->id)
+           && a->events.starts == b->events.starts && a->events.ends == b->events.ends
+           && a->events.duration_sum == b->events.duration_sum
+           && !memcmp(a->events.hist, b->events.hist, sizeof a->events.hist)
+           && !memcmp(a->rng.s, b->rng.s, sizeof a->rng.s);
+}
+
+#endif

@@ -1,0 +1,70 @@
+/* test_threads.c — a run gives the same numbers bit for bit on 1, 2, 3
+ * and 4 threads: positions, velocities, accelerations, contact events and
+ * a measurement's averages, through many neighbour-list rebuilds, with and
+ * without event tracking, harmonic and Hertzian. */
+#include <stdio.h>
+#include <string.h>
+#include "check.h"
+#include "measure.h"
+#include "same_state.h"
+
+static void compare(double alpha)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 2048;
+    p.phi = 0.84;
+    p.Q = 2.0;
+    p.rate = 1e-2;
+    p.alpha = alpha;
+    p.seed = 17;
+    bg_system *ref = NULL;
+    CHECK(bg_system_create(&p, &ref, NULL, 0) == BG_OK);
+    if (!ref)
+        return;
+    CHECK(bg_system_advance(ref, 200) == BG_OK);
+    bg_system *runs[4] = {NULL};
+    bg_measurement m[4];
+    for (int t = 0; t < 4; t++) {
+        CHECK(bg_system_copy(ref, &runs[t]) == BG_OK);
+        CHECK(bg_system_set_threads(runs[t], t + 1) == BG_OK);
+        bg_system *s = runs[t];
+        CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
+        bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
+        CHECK(bg_measure(s, &o, &m[t]) == BG_OK);         /* events tracked */
+    }
+    CHECK(runs[0]->nb.rebuilds - ref->nb.rebuilds > 10);
+    for (int t = 1; t < 4; t++) {
+        if (!bg_system_threads_available())
+            break;
+        CHECK_EQ_INT(runs[t]->threads, t + 1);
+        CHECK(same_state(runs[0], runs[t]));
+        for (int q = 0; q < BG_NQUANTITIES; q++)
+            CHECK(!memcmp(&m[0].q[q], &m[t].q[q], sizeof m[0].q[q]));
+        CHECK_EQ_INT(m[0].theta_events, m[t].theta_events);
+    }
+    fprintf(stderr, "alpha %g: %lld rebuilds, %lld contact starts, identical on 1-4 threads\n",
+            alpha, (long long)(runs[0]->nb.rebuilds - ref->nb.rebuilds),
+            (long long)runs[0]->events.starts);
+    for (int t = 0; t < 4; t++) {
+        bg_measurement_free(&m[t]);
+        bg_system_destroy(runs[t]);
+    }
+    bg_system_destroy(ref);
+}
+
+int main(void)
+{
+    compare(2.0);
+    compare(2.5);
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 64;
+    p.phi = 0.8;
+    bg_system *s = NULL;
+    CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+    CHECK(s && bg_system_set_threads(s, 0) == BG_EINVAL);
+    CHECK(s && strstr(s->error, "threads = 0") != NULL);
+    bg_system_destroy(s);
+    return CHECK_DONE();
+}
