@@ -36,18 +36,25 @@ include(GNUInstallDirs)
 set(BAGNOLD_PUBLIC_HEADERS
   core/bagnold.h core/version.h core/status.h core/rng.h core/params.h core/box.h
   core/contact.h core/neighbors.h core/events.h core/system.h core/observe.h
-  core/stats.h core/measure.h core/collide.h core/store.h)
+  core/stats.h core/measure.h core/collide.h core/store.h core/fit.h core/picture.h)
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/events.c core/system.c core/forces.c
   core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
-  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c)
+  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c
+  core/fit.c core/picture.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
 find_package(HDF5 REQUIRED COMPONENTS C)
 target_include_directories(bagnold_core_objects PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(bagnold_core_objects PRIVATE ${HDF5_C_DEFINITIONS})
+
+# GSL (libgsl-dev): the fits; cairo (libcairo2-dev): pictures of configurations
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(bagnold_core_objects PRIVATE PkgConfig::GSL PkgConfig::CAIRO)
 
 # OpenMP (gcc's libgomp): threads inside one large run
 find_package(OpenMP COMPONENTS C QUIET)
@@ -80,8 +87,9 @@ foreach(kind core core_shared)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bagnold>)
   target_link_libraries(bagnold_${kind} PUBLIC m)
 endforeach()
-target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES})
-target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES} PkgConfig::GSL PkgConfig::CAIRO)
+target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES} PkgConfig::GSL
+                      PkgConfig::CAIRO)
 if(BAGNOLD_WITH_OPENMP)
   target_link_libraries(bagnold_core PUBLIC OpenMP::OpenMP_C)
   target_link_libraries(bagnold_core_shared PRIVATE OpenMP::OpenMP_C)
@@ -89,19 +97,20 @@ endif()
 
 # lua/: the bridge, compiled once for two openers: the bagnold command
 # (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 file(GLOB BAGNOLD_LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/bagnold/*.lua)
+string(REPLACE ";" "|" BAGNOLD_LUA_LIBRARY_ARG "${BAGNOLD_LUA_LIBRARY}")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded.c
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/embedded.c
-          "-DSOURCES=${BAGNOLD_LUA_LIBRARY}" -DBASE=${CMAKE_CURRENT_SOURCE_DIR}/lua
+          "-DSOURCES=${BAGNOLD_LUA_LIBRARY_ARG}" -DBASE=${CMAKE_CURRENT_SOURCE_DIR}/lua
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${BAGNOLD_LUA_LIBRARY} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
-  COMMENT "Embedding the Lua protocol library")
+  COMMENT "Embedding the Lua protocol library"
+  VERBATIM)
 add_library(bagnold_lua OBJECT
   lua/lbagnold.c lua/lsystem.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
-  lua/lparallel.c lua/lserial.c
+  lua/lparallel.c lua/lserial.c lua/lfit.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})
 target_include_directories(bagnold_lua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

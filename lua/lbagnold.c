@@ -7,6 +7,7 @@
 #include <string.h>
 #include "collide.h"
 #include "embedded.h"
+#include "lfit.h"
 #include "lparallel.h"
 #include "lstore.h"
 #include "lsystem.h"
@@ -103,6 +104,7 @@ int luaopen_bagnold(lua_State *L)
     bg_lua_open_average(L);
     bg_lua_open_store(L);
     bg_lua_open_parallel(L);
+    bg_lua_open_fit(L);
     lua_pushliteral(L, BG_VERSION);
     lua_setfield(L, -2, "version");
     lua_pushboolean(L, 0);  /* bagnold run --resume sets it */

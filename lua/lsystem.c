@@ -20,6 +20,7 @@
 #include "measure.h"
 #include "observe.h"
 #include "options.h"
+#include "picture.h"
 #include "progress.h"
 #include "store.h"
 
@@ -412,6 +413,30 @@ static int l_measure(lua_State *L)
     return 1;
 }
 
+/* sys:picture(path [, {size = 800, images = true, forces = true}]) */
+static int l_picture(lua_State *L)
+{
+    static const char *const keys[] = {"size", "images", "forces", NULL};
+    bg_system *s = bg_lua_check_system(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    bg_picture_opts o = {800, 1, 1};
+    if (!lua_isnoneornil(L, 3)) {
+        bg_options_check(L, 3, "picture", keys);
+        o.size = (int)bg_options_number(L, 3, "picture", "size", 800);
+        if (o.size < 16 || o.size > 20000)
+            return bg_lua_error(L, "picture: size = %d pixels: must be in [16, 20000]", o.size);
+        lua_getfield(L, 3, "images");
+        o.images = lua_isnil(L, -1) || lua_toboolean(L, -1);
+        lua_getfield(L, 3, "forces");
+        o.forces = lua_isnil(L, -1) || lua_toboolean(L, -1);
+    }
+    char msg[512];
+    if (bg_picture_write(s, path, &o, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "picture: %s", msg);
+    lua_settop(L, 1);
+    return 1;
+}
+
 /* sys:save(path, name [, {replace = true}]): an H5MD snapshot. */
 static int l_save(lua_State *L)
 {
@@ -531,6 +556,7 @@ static const luaL_Reg methods[] = {
     {"diameters", l_diameters},
     {"copy", l_copy},
     {"save", l_save},
+    {"picture", l_picture},
     {"close", l_close},
     {NULL, NULL},
 };

@@ -23,6 +23,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
+            "       %s plot RESULTS [FIGURE ...] [-o DIR]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -36,8 +37,10 @@ static void usage(FILE *f)
             "N disjoint shares of them (cluster job arrays). Under mpirun the\n"
             "tasks are shared among the ranks. --threads T runs each system on T\n"
             "threads (default: one below 16384 disks, else the cores this\n"
-            "process may use); results are the same for any T.\n",
-            progname, progname, progname);
+            "process may use); results are the same for any T.\n"
+            "plot draws the reference's figures from a results directory (PNG and\n"
+            "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given.\n",
+            progname, progname, progname, progname);
 }
 
 static void version(void)
@@ -100,14 +103,17 @@ int main(int argc, char **argv)
         version();
         return 0;
     }
-    if (strcmp(argv[1], "run")) {
+    /* bagnold plot ARGS... is bagnold run -e 'require("bagnold.plot").main(...)' ARGS... */
+    static char plot_code[] = "require('bagnold.plot').main(...)";
+    const int plotting = !strcmp(argv[1], "plot");
+    if (strcmp(argv[1], "run") && !plotting) {
         fprintf(stderr, "%s: unknown command '%s'\n", progname, argv[1]);
         usage(stderr);
         return 2;
     }
     int a = 2, quiet = 0, resume = 0, jobs = 0, shard = 1, shards = 1;
-    const char *code = NULL;
-    for (; a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
+    const char *code = plotting ? plot_code : NULL;
+    for (; !plotting && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
         } else if (!strcmp(argv[a], "--resume")) {
@@ -149,7 +155,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: run needs a script or -e 'code'\n", progname);
         return 2;
     }
-    const char *script = code ? "=(command line)" : argv[a++];
+    const char *script = plotting ? "=(bagnold plot)" : code ? "=(command line)" : argv[a++];
 
     const bg_mpi_ops *mpi = NULL;
 #ifdef BG_WITH_MPI

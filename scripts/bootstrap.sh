@@ -11,7 +11,7 @@ mode=${1:-demo}
 cd "$(dirname "$0")/.."
 
 packages="build-essential cmake pkg-config liblua5.4-dev lua5.4 libhdf5-dev hdf5-tools man-db
-          libopenmpi-dev openmpi-bin procps"
+          libopenmpi-dev openmpi-bin procps libgsl-dev libcairo2-dev gnuplot-nox"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"

@@ -42,6 +42,12 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 add_test(NAME store.fuzz_long COMMAND test_store 5000)
 set_tests_properties(store.resume PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
+# Analysis and figures: the fits recover known parameters; every figure is drawn.
+add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
+add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(analysis.fit analysis.plot PROPERTIES LABELS analysis)
+
 # Parallel sweeps: -j, shards, a killed worker, MPI ranks: the same numbers.
 # (Not MPI under the sanitizers: OpenMPI's unloaded plugins leak, untraceably.)
 if(BAGNOLD_SANITIZE)

@@ -1,0 +1,131 @@
+/* picture.c — drawing a configuration with cairo (picture.h).
+ *
+ * The box [-L/2, L/2)^2 is drawn with y up, the image one box up shifted
+ * right by the Lees–Edwards offset. A contact's line width is proportional
+ * to its elastic force magnitude, scaled so that the largest is a third of
+ * a small disk's diameter. */
+#include "picture.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int ends_with(const char *s, const char *tail)
+{
+    size_t n = strlen(s), m = strlen(tail);
+    return n >= m && !strcmp(s + n - m, tail);
+}
+
+/* Disks (and, with forces, contacts) of one image (m, n) of the box. */
+static void draw_image(cairo_t *cr, const bg_system *s, const double *x, const double *y,
+                       const double *d, int m, int n, double alpha, double off, int forces,
+                       double fbig)
+{
+    const double L = s->box.L, sx = m * L + n * off, sy = n * L;
+    double dmin = d[0];
+    for (int i = 0; i < s->N; i++)
+        dmin = fmin(dmin, d[i]);
+    for (int i = 0; i < s->N; i++) {
+        int big = d[i] > dmin;
+        cairo_set_source_rgba(cr, big ? 0.25 : 0.85, big ? 0.45 : 0.55, big ? 0.75 : 0.25, alpha);
+        cairo_arc(cr, x[i] + sx, y[i] + sy, 0.5 * d[i], 0, 2 * BG_PI);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.5 * alpha);
+        cairo_set_line_width(cr, 0.02);
+        cairo_stroke(cr);
+    }
+    if (!forces || !(fbig > 0))
+        return;
+    cairo_set_source_rgba(cr, 0.7, 0.05, 0.05, alpha);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (int i = 0; i < s->N; i++)
+        for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
+            int j = s->nb.j[k];
+            int a = s->id[i], b = s->id[j];
+            double dx = x[a] - x[b], dy = y[a] - y[b];
+            bg_box_min_image(&s->box, &dx, &dy);
+            double r = hypot(dx, dy), dij = 0.5 * (d[a] + d[b]);
+            if (r >= dij)
+                continue;
+            double f = bg_elastic_force(s->params.alpha, 1.0 - r / dij, dij);
+            cairo_set_line_width(cr, f / fbig / 3.0);
+            cairo_move_to(cr, x[a] + sx, y[a] + sy);
+            cairo_line_to(cr, x[a] - dx + sx, y[a] - dy + sy);
+            cairo_stroke(cr);
+        }
+}
+
+/* The largest elastic contact force, for the line widths. */
+static double largest_force(const bg_system *s, const double *x, const double *y,
+                            const double *d)
+{
+    double largest = 0.0;
+    for (int i = 0; i < s->N; i++)
+        for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
+            int a = s->id[i], b = s->id[s->nb.j[k]];
+            double dx = x[a] - x[b], dy = y[a] - y[b];
+            bg_box_min_image(&s->box, &dx, &dy);
+            double r = hypot(dx, dy), dij = 0.5 * (d[a] + d[b]);
+            if (r < dij)
+                largest = fmax(largest, bg_elastic_force(s->params.alpha, 1.0 - r / dij, dij));
+        }
+    return largest;
+}
+
+bg_status bg_picture_write(const bg_system *s, const char *path, const bg_picture_opts *o,
+                           char *msg, size_t len)
+{
+    const int N = s->N, size = o->size > 0 ? o->size : 800;
+    const double L = s->box.L, margin = o->images ? 0.25 : 0.02;  /* of L, around the box */
+    double *buf = malloc(3 * (size_t)N * sizeof *buf);
+    if (!buf) {
+        snprintf(msg, len, "%s: out of memory", path);
+        return BG_ENOMEM;
+    }
+    double *x = buf, *y = buf + N, *d = buf + 2 * N;
+    bg_system_state(s, x, y, NULL, NULL);
+    bg_system_diameters(s, d);
+    bg_box box = s->box;
+    bg_box_reduce(&box);
+    const double span = L * (1 + 2 * margin), scale = size / span;
+    const int svg = ends_with(path, ".svg");
+    cairo_surface_t *surf = svg ? cairo_svg_surface_create(path, size, size)
+                                : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size, size);
+    cairo_t *cr = cairo_create(surf);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    /* box coordinates, y up, the box centred */
+    cairo_translate(cr, 0.5 * size, 0.5 * size);
+    cairo_scale(cr, scale, -scale);
+    const double fbig = o->forces ? largest_force(s, x, y, d) : 0.0;
+    if (o->images) {
+        cairo_save(cr);
+        cairo_rectangle(cr, -0.5 * span, -0.5 * span, span, span);
+        cairo_clip(cr);
+        for (int n = -1; n <= 1; n++)
+            for (int m = -2; m <= 2; m++)
+                if (m || n)
+                    draw_image(cr, s, x, y, d, m, n, 0.25, box.offset, o->forces, fbig);
+        cairo_restore(cr);
+    }
+    draw_image(cr, s, x, y, d, 0, 0, 1.0, box.offset, o->forces, fbig);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1.5 / scale);
+    cairo_rectangle(cr, -0.5 * L, -0.5 * L, L, L);
+    cairo_stroke(cr);
+    cairo_destroy(cr);
+    cairo_status_t cs = svg ? CAIRO_STATUS_SUCCESS : cairo_surface_write_to_png(surf, path);
+    cairo_surface_finish(surf);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = cairo_surface_status(surf);
+    cairo_surface_destroy(surf);
+    free(buf);
+    if (cs != CAIRO_STATUS_SUCCESS) {
+        snprintf(msg, len, "%s: cannot write the picture (%s)", path, cairo_status_to_string(cs));
+        return BG_EIO;
+    }
+    return BG_OK;
+}

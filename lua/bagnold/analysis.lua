@@ -1,0 +1,171 @@
+-- bagnold.analysis: from a sweep's points to the reference's fits.
+--
+-- Points are what protocol.sweep returns, or protocol.points(store:runs()):
+-- one per (phi, Q, rate), every quantity of measure with its error. Every
+-- fit is weighted by the error bars and returns {p = {...}, err = {...},
+-- chi2_dof, dof} (bagnold.fit, GSL underneath).
+--
+--   crossover(points, quantity, {phi =, rate =})   B = C [1 + (Q/Qstar)^s]^(q/s), per phi
+--   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
+--                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
+--   constitutive(points, {Q =, phiJ =})            phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
+--   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
+--   select(points, {phi =, Q =, rate =})           the points that match, sorted
+--   values(points, key)                            the distinct values of phi, Q or rate
+local bagnold = require "bagnold"
+
+local M = {}
+
+M.phiJ = 0.8433  -- jamming of this bidisperse mixture (the reference's value)
+
+local function close(a, b)
+  return math.abs(a - b) <= 1e-9 * math.max(math.abs(a), math.abs(b))
+end
+
+function M.values(points, key)
+  local seen, list = {}, {}
+  for _, p in ipairs(points) do
+    local v = p[key]
+    local known = false
+    for _, w in ipairs(list) do if close(v, w) then known = true end end
+    if not known and not seen[v] then
+      seen[v] = true
+      list[#list + 1] = v
+    end
+  end
+  table.sort(list)
+  return list
+end
+
+-- The points matching every key given (phi, Q, rate), sorted by `by`.
+function M.select(points, match, by)
+  local out = {}
+  for _, p in ipairs(points) do
+    local ok = true
+    for k, v in pairs(match) do
+      if not close(p[k], v) then ok = false end
+    end
+    if ok then out[#out + 1] = p end
+  end
+  if by then table.sort(out, function(a, b) return a[by] < b[by] end) end
+  return out
+end
+
+-- The smallest rate at which a point exists: the Bagnold regime.
+local function slowest(points)
+  local r = M.values(points, "rate")
+  return r[1]
+end
+
+-- x, y, err columns of points, keeping those with finite values and err > 0.
+local function columns(pts, xkey, quantity)
+  local x, y, e = {}, {}, {}
+  for _, p in ipairs(pts) do
+    local v, s = p[quantity], p.err[quantity]
+    if v == v and s and s == s and s > 0 and p[xkey] == p[xkey] then
+      x[#x + 1], y[#y + 1], e[#e + 1] = p[xkey], v, s
+    end
+  end
+  return x, y, e
+end
+
+function M.crossover(points, quantity, o)
+  o = o or {}
+  local rate = o.rate or slowest(points)
+  local out = {}
+  for _, phi in ipairs(o.phi and {o.phi} or M.values(points, "phi")) do
+    local pts = M.select(points, {phi = phi, rate = rate}, "Q")
+    local x, y, e = columns(pts, "Q", quantity)
+    if #x >= 5 then
+      local n = #x
+      local q0 = math.log(y[n] / y[n - 1]) / math.log(x[n] / x[n - 1])
+      local start = {C = y[1], Qstar = math.sqrt(x[1] * x[n]), s = 2, q = q0}
+      local ok, fit = pcall(bagnold.fit, {model = "crossover", x = x, y = y, err = e,
+                                          start = start})
+      if ok then
+        fit.phi, fit.rate, fit.quantity = phi, rate, quantity
+        out[#out + 1] = fit
+      else
+        out[#out + 1] = {phi = phi, rate = rate, quantity = quantity, failed = fit}
+      end
+    end
+  end
+  return out
+end
+
+function M.qstar(fits, o)
+  o = o or {}
+  local x, y, e = {}, {}, {}
+  for _, f in ipairs(fits) do
+    if not f.failed and f.err.Qstar > 0 then
+      x[#x + 1], y[#y + 1], e[#e + 1] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
+    end
+  end
+  local fixed = o.phiJ and {phiJ = o.phiJ} or nil
+  local phiJ = o.phiJ or M.phiJ
+  return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = fixed,
+                     start = {Q0 = 0, c = y[1] * (phiJ - x[1]), phiJ = phiJ, x = 1}}
+end
+
+function M.power_law(points, quantity, o)
+  o = o or {}
+  local phiJ = o.phiJ or M.phiJ
+  local match = {rate = o.rate or slowest(points)}
+  if o.Q then match.Q = o.Q end
+  local pts = {}
+  for _, p in ipairs(M.select(points, match, "phi")) do
+    if (not o.lo or p.phi >= o.lo) and (not o.hi or p.phi <= o.hi) then pts[#pts + 1] = p end
+  end
+  local x, y, e = columns(pts, "phi", quantity)
+  local beta0 = #x >= 2 and math.log(y[#y] / y[1]) / math.log((phiJ - x[1]) / (phiJ - x[#x])) or 2
+  return bagnold.fit{model = "power", x = x, y = y, err = e, fixed = {phiJ = phiJ},
+                     start = {c = y[1] * (phiJ - x[1]) ^ beta0, beta = beta0}}
+end
+
+-- phi = phiJ - c I^a and mu = muJ + c I^b over the points at one Q. The
+-- error of I enters as an effective variance: err_y^2 + (dy/dI err_I)^2,
+-- the slope from a first pass.
+function M.constitutive(points, o)
+  o = o or {}
+  local pts = o.Q and M.select(points, {Q = o.Q}, "I") or points
+  local I, phi, mu, eI, emu = {}, {}, {}, {}, {}
+  for _, p in ipairs(pts) do
+    if p.I == p.I and p.err.I > 0 and p.mu == p.mu then
+      I[#I + 1], phi[#phi + 1], mu[#mu + 1] = p.I, p.phi, p.mu
+      eI[#eI + 1], emu[#emu + 1] = p.err.I, p.err.mu
+    end
+  end
+  local function slope(model, p, x)
+    local h = 1e-6 * x
+    return (bagnold.fit_eval(model, p, x + h) - bagnold.fit_eval(model, p, x - h)) / (2 * h)
+  end
+  local function two_pass(model, y, ey, start, fixed)
+    local e = {}
+    for i = 1, #y do e[i] = math.max(ey and ey[i] or 0, 1e-4) end
+    local first = bagnold.fit{model = model, x = I, y = y, err = e, start = start, fixed = fixed}
+    for i = 1, #y do
+      local dy = slope(model, first.p, I[i]) * eI[i]
+      e[i] = math.sqrt((ey and ey[i] or 0) ^ 2 + dy * dy)
+      if not (e[i] > 0) then e[i] = 1e-6 end
+    end
+    return bagnold.fit{model = model, x = I, y = y, err = e, start = first.p, fixed = fixed}
+  end
+  local fixed = o.phiJ and {phiJ = o.phiJ} or nil
+  local phi_fit = two_pass("phi_of_I", phi, nil, {phiJ = o.phiJ or M.phiJ, c = 1, a = 0.5}, fixed)
+  local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = 0.1, c = 1, b = 0.5})
+  return {phi = phi_fit, mu = mu_fit}
+end
+
+function M.z_check(points)
+  local rows = {}
+  for _, p in ipairs(points) do
+    local two = 2 * p.tau_dur * p.nu_coll
+    local err = two * math.sqrt((p.err.tau_dur / p.tau_dur) ^ 2 + (p.err.nu_coll / p.nu_coll) ^ 2)
+    rows[#rows + 1] = {phi = p.phi, Q = p.Q, rate = p.rate, Z = p.Z, err_Z = p.err.Z,
+                       two_tau_nu = two, err_two_tau_nu = err, ratio = p.Z / two}
+  end
+  return rows
+end
+
+return M

@@ -1,0 +1,7 @@
+-- make_results.lua — a small results directory for the plotting test: 4
+-- packing fractions, 6 Q, 2 strain rates, N = 128 (seconds, not physics).
+local protocol = require "bagnold.protocol"
+local a = bagnold.args{out = "results", strain = 1}
+protocol.sweep{N = 128, phi = {0.76, 0.78, 0.80, 0.82}, Q = {0.5, 1, 2, 5, 10, 30},
+               rates = {1e-2, 3e-3}, runs = 2, strain = a.strain, out = a.out, overwrite = true,
+               measure = {every = 0.01}}

@@ -1,0 +1,99 @@
+-- test_fit.lua — each fit recovers known parameters from synthetic noisy
+-- data within its reported errors: over 40 independent data sets, the true
+-- value lies within one reported error about 68% of the time (accepted:
+-- 45% to 90%), within four errors always, and chi^2/dof averages near 1.
+-- Also the bad-input errors of bagnold.fit.
+package.path = arg[0]:gsub("[^/]*$", "") .. "../lua/?.lua;" .. package.path
+local check = require "check"
+local bagnold = require "bagnold"
+local E = check.check_error
+
+math.randomseed(20261212)
+local function gauss()
+  local u, v = math.random(), math.random()
+  return math.sqrt(-2 * math.log(1 - u)) * math.cos(2 * math.pi * v)
+end
+
+local cases = {
+  {model = "crossover", truth = {C = 3, Qstar = 5, s = 2, q = 0.8},
+   x = function(i) return 10 ^ (-1 + 0.1 * i) end, n = 30, rel = 0.02},
+  {model = "qstar", truth = {Q0 = 0.5, c = 0.2, phiJ = 0.8433, x = 1.5},
+   x = function(i) return 0.70 + 0.0045 * i end, n = 28, rel = 0.02},
+  {model = "qstar", truth = {Q0 = 0.5, c = 0.2, phiJ = 0.8433, x = 1.5}, fixed = {"phiJ"},
+   x = function(i) return 0.70 + 0.0045 * i end, n = 28, rel = 0.02},
+  {model = "power", truth = {c = 0.5, phiJ = 0.8433, beta = 2.2}, fixed = {"phiJ"},
+   x = function(i) return 0.70 + 0.005 * i end, n = 25, rel = 0.03},
+  {model = "phi_of_I", truth = {phiJ = 0.8433, c = 1.2, a = 0.45},
+   x = function(i) return 10 ^ (-5 + 0.15 * i) end, n = 25, abs = 0.001},
+  {model = "mu_of_I", truth = {muJ = 0.1, c = 0.8, b = 0.4},
+   x = function(i) return 10 ^ (-5 + 0.15 * i) end, n = 25, abs = 0.003},
+}
+
+for _, case in ipairs(cases) do
+  local names = {}
+  for k in pairs(case.truth) do names[#names + 1] = k end
+  table.sort(names)
+  local inside, chi2, trials = {}, 0, 40
+  for _, k in ipairs(names) do inside[k] = 0 end
+  local label = case.model .. (case.fixed and " (" .. case.fixed[1] .. " fixed)" or "")
+  for t = 1, trials do
+    local x, y, e = {}, {}, {}
+    for i = 1, case.n do
+      x[i] = case.x(i)
+      local f = bagnold.fit_eval(case.model, case.truth, x[i])
+      e[i] = case.abs or case.rel * math.abs(f)
+      y[i] = f + e[i] * gauss()
+    end
+    local start, fixed = {}, nil
+    for _, k in ipairs(names) do  -- starts off the truth; a divergence's phiJ above the data
+      local off = (k == "phiJ" and case.model ~= "phi_of_I") and 0.005 * (t % 3) or 0.1 * (t % 3 - 1)
+      start[k] = case.truth[k] * (1 + off)
+    end
+    if case.fixed then
+      fixed = {}
+      for _, k in ipairs(case.fixed) do fixed[k] = case.truth[k]; start[k] = nil end
+    end
+    local r = bagnold.fit{model = case.model, x = x, y = y, err = e, start = start, fixed = fixed}
+    chi2 = chi2 + r.chi2_dof
+    for _, k in ipairs(names) do
+      local d = math.abs(r.p[k] - case.truth[k])
+      if fixed and fixed[k] then
+        check.eq(r.p[k], case.truth[k], label .. ": a fixed parameter stays")
+        check.eq(r.err[k], 0, label .. ": a fixed parameter has no error")
+        inside[k] = inside[k] + 1
+      else
+        check.ok(d <= 4 * r.err[k], string.format("%s: %s = %g +- %g, true %g", label, k,
+                                                  r.p[k], r.err[k], case.truth[k]))
+        if d <= r.err[k] then inside[k] = inside[k] + 1 end
+      end
+    end
+  end
+  for _, k in ipairs(names) do
+    local frac = inside[k] / trials
+    local fixed = case.fixed and case.fixed[1] == k
+    if not fixed then
+      check.ok(frac >= 0.45 and frac <= 0.9,
+               string.format("%s: %s within one error in %.0f%% of the fits", label, k, 100 * frac))
+    end
+  end
+  local mean = chi2 / trials
+  check.ok(mean > 0.7 and mean < 1.3, string.format("%s: mean chi2/dof %.3f", label, mean))
+  print(string.format("%-24s mean chi2/dof %.3f, one-error coverage %s", label, mean,
+                      (function()
+                        local t = {}
+                        for _, k in ipairs(names) do t[#t + 1] = k .. " " .. inside[k] / trials end
+                        return table.concat(t, ", ")
+                      end)()))
+end
+
+E("unknown model 'cross'", bagnold.fit, {model = "cross", x = {1}, y = {1}, err = {1}})
+E("start.q is missing", bagnold.fit, {model = "crossover", x = {1, 2, 3, 4, 5}, y = {1, 2, 3, 4, 5},
+  err = {1, 1, 1, 1, 1}, start = {C = 1, Qstar = 1, s = 1}})
+E("cannot fit 4 free parameters", bagnold.fit, {model = "crossover", x = {1, 2, 3}, y = {1, 2, 3},
+  err = {1, 1, 1}, start = {C = 1, Qstar = 1, s = 1, q = 1}})
+E("needs finite values and an error > 0", bagnold.fit, {model = "power", x = {0.7, 0.75, 0.8, 0.82},
+  y = {1, 2, 3, 4}, err = {1, 0, 1, 1}, start = {c = 1, phiJ = 0.84, beta = 2}})
+E("'y' has 2 values, 'x' has 3", bagnold.fit, {model = "power", x = {1, 2, 3}, y = {1, 2},
+  err = {1, 1, 1}})
+E("unknown option 'errs'", bagnold.fit, {model = "power", errs = {}})
+check.done()
