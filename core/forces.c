@@ -9,15 +9,20 @@
  * a quarter of a contact per disk, so the loop is the pair test; the force
  * law and event tracking are compile-time variants of one loop, so that
  * the plain variant carries no trace of the others. Rows are sorted by j,
- * which fixes the order of summation of every disk's force.
+ * which fixes the order of summation of every disk's force: disk j gets
+ * -f from each pair (i, j), i < j, in pair order, then the sum of its own
+ * row added at once.
  *
- * With threads (OpenMP), the same sums in the same order: pass 1 computes
- * each pair's force once into a per-pair array (rows split among the
- * threads), pass 2 lets every disk sum its own pairs, first those where it
- * is j (in increasing pair order, subtracted), then its own row (added,
- * into a sum of its own): exactly the operations of the serial loop, so
- * the results are bit for bit the same for any number of threads. Contact
- * events are recorded in pair order afterwards, for the same reason. */
+ * With T threads (OpenMP) thread t owns the rows of a block of disks
+ * [a_t, a_t+1); disks are in cell order, so a block is a band of space and
+ * only pairs near its edges reach into a later block ("cross" pairs).
+ * Phase 1 computes the cross pairs' forces into a per-pair array; phase 2
+ * gives each block its disks' contributions from earlier blocks first (in
+ * pair order: they precede every pair of the block), then runs the serial
+ * loop over its own rows, taking cross pairs from the array. Every sum is
+ * thus made of the same terms in the same order as with one thread: the
+ * numbers are bit for bit the same for any T. Contact events are recorded
+ * in pair order afterwards, for the same reason. */
 #include "forces.h"
 
 #include <stdlib.h>
@@ -26,17 +31,34 @@
 #include <omp.h>
 #endif
 
-/* Per-pair scratch of the threaded loop, sized to the list. */
+/* One touching pair's normal force magnitude fn and direction (nx, ny),
+ * the same expression wherever a pair is computed. */
+static inline double normal_force(double r2, double dij, double dx, double dy, double dvx,
+                                  double dvy, double alpha, double kd, const int harmonic,
+                                  double *nx, double *ny)
+{
+    const double r = sqrt(r2);
+    *nx = dx / r;
+    *ny = dy / r;
+    const double overlap = 1.0 - r / dij;
+    const double fel = harmonic ? overlap / dij : bg_elastic_force(alpha, overlap, dij);
+    return fel - kd * (dvx * *nx + dvy * *ny);
+}
+
+/* Per-thread scratch of the threaded loop. */
 struct bg_pair_scratch {
     size_t cap;              /* pairs */
-    double *fx, *fy;         /* force on i from pair k */
-    uint8_t *touch;          /* pair k in contact this step */
+    double *fx, *fy;         /* force on i from cross pair k */
+    uint8_t *touch;          /* cross pair k in contact this step */
     uint8_t *event;          /* 0, or 1: contact starts, 2: it ends */
     double *ev;              /* 5 per pair: dx, dy, dvx, dvy, duration */
-    int32_t *col_start;      /* N + 1: pairs where a disk is j, by disk... */
-    int32_t *col_pair;       /* ...in increasing pair order */
-    int64_t built;           /* the rebuild the columns belong to (-1: none) */
-    int N;
+    int32_t *out_start;      /* T + 1: cross pairs from the rows of block t... */
+    int32_t *out_pair, *out_row;  /* ...their pair index and row, by pair */
+    int32_t *in_start;       /* T + 1: cross pairs into block t... */
+    int32_t *in_pair;        /* ...by pair */
+    size_t ncap;             /* room in the cross lists */
+    int64_t built;           /* the rebuild the lists belong to (-1: none) */
+    int N, T;
 };
 
 void bg_forces_free(bg_system *s)
@@ -49,18 +71,34 @@ void bg_forces_free(bg_system *s)
     free(p->touch);
     free(p->event);
     free(p->ev);
-    free(p->col_start);
-    free(p->col_pair);
+    free(p->out_start);
+    free(p->out_pair);
+    free(p->out_row);
+    free(p->in_start);
+    free(p->in_pair);
     free(p);
     s->pairs = NULL;
 }
 
-/* Sizes the scratch to the list and indexes its columns after a rebuild;
- * 0 when out of memory (the caller falls back to the serial loop). */
+#define BLOCK(N, t, T) (int32_t)((int64_t)(N) * (t) / (T))
+
+/* The block that disk j belongs to. */
+static int block_of(int32_t j, int N, int T)
+{
+    int t = (int)((((int64_t)j + 1) * T - 1) / N);  /* a guess within one of the truth */
+    while (t + 1 < T && j >= BLOCK(N, t + 1, T))
+        t++;
+    while (t > 0 && j < BLOCK(N, t, T))
+        t--;
+    return t;
+}
+
+/* Sizes the scratch and lists the cross pairs after a rebuild (or a new
+ * thread count); 0 when out of memory (the caller falls back to one thread). */
 static int prepare(bg_system *s)
 {
     const size_t np = s->nb.npairs;
-    const int N = s->N;
+    const int N = s->N, T = s->threads;
     bg_pair_scratch *p = s->pairs;
     if (!p) {
         p = s->pairs = calloc(1, sizeof *p);
@@ -68,113 +106,202 @@ static int prepare(bg_system *s)
             return 0;
         p->built = -1;
     }
-    if (p->cap < np || p->N != N) {
+    if (p->cap < np || p->N != N || p->T != T) {
         size_t cap = np + np / 4 + 64;
         free(p->fx); free(p->fy); free(p->touch); free(p->event); free(p->ev);
-        free(p->col_start); free(p->col_pair);
+        free(p->out_start); free(p->in_start);
         p->fx = malloc(cap * sizeof *p->fx);
         p->fy = malloc(cap * sizeof *p->fy);
-        p->touch = malloc(cap);
+        p->touch = calloc(cap, 1);
         p->event = calloc(cap, 1);
         p->ev = malloc(5 * cap * sizeof *p->ev);
-        p->col_start = malloc(((size_t)N + 1) * sizeof *p->col_start);
-        p->col_pair = malloc(cap * sizeof *p->col_pair);
+        p->out_start = malloc(((size_t)T + 1) * sizeof *p->out_start);
+        p->in_start = malloc(((size_t)T + 1) * sizeof *p->in_start);
         p->cap = cap;
         p->N = N;
+        p->T = T;
         p->built = -1;
-        if (!p->fx || !p->fy || !p->touch || !p->event || !p->ev || !p->col_start
-            || !p->col_pair) {
+        if (!p->fx || !p->fy || !p->touch || !p->event || !p->ev || !p->out_start
+            || !p->in_start) {
             bg_forces_free(s);
             return 0;
         }
     }
-    if (p->built != s->nb.rebuilds) {  /* counting sort of the pairs by j */
-        int32_t *cs = p->col_start;
-        memset(cs, 0, ((size_t)N + 1) * sizeof *cs);
-        for (size_t k = 0; k < np; k++)
-            cs[s->nb.j[k] + 1]++;
-        for (int i = 0; i < N; i++)
-            cs[i + 1] += cs[i];
-        for (size_t k = 0; k < np; k++)
-            p->col_pair[cs[s->nb.j[k]]++] = (int32_t)k;
-        for (int i = N; i > 0; i--)
-            cs[i] = cs[i - 1];
-        cs[0] = 0;
-        memset(p->event, 0, np);
-        p->built = s->nb.rebuilds;
+    if (p->built == s->nb.rebuilds)
+        return 1;
+    /* the cross pairs: row in block t, partner in a later block */
+    const int32_t *start = s->nb.start, *nbr = s->nb.j;
+    size_t ncross = 0;
+    for (int t = 0; t < T; t++) {
+        const int32_t b = BLOCK(N, t + 1, T);
+        for (int32_t i = BLOCK(N, t, T); i < b; i++)
+            for (int32_t k = start[i]; k < start[i + 1]; k++)
+                ncross += nbr[k] >= b;
     }
+    if (p->ncap < ncross || !p->out_pair) {
+        size_t cap = ncross + ncross / 4 + 64;
+        free(p->out_pair); free(p->out_row); free(p->in_pair);
+        p->out_pair = malloc(cap * sizeof *p->out_pair);
+        p->out_row = malloc(cap * sizeof *p->out_row);
+        p->in_pair = malloc(cap * sizeof *p->in_pair);
+        p->ncap = cap;
+        if (!p->out_pair || !p->out_row || !p->in_pair) {
+            bg_forces_free(s);
+            return 0;
+        }
+    }
+    size_t m = 0;
+    for (int t = 0; t < T; t++) {  /* out: in pair order, block by block */
+        p->out_start[t] = (int32_t)m;
+        const int32_t b = BLOCK(N, t + 1, T);
+        for (int32_t i = BLOCK(N, t, T); i < b; i++)
+            for (int32_t k = start[i]; k < start[i + 1]; k++)
+                if (nbr[k] >= b) {
+                    p->out_pair[m] = k;
+                    p->out_row[m++] = i;
+                }
+    }
+    p->out_start[T] = (int32_t)m;
+    /* in: by the partner's block, in pair order (a stable counting sort
+     * whose cursors are in_start itself, shifted back afterwards) */
+    memset(p->in_start, 0, ((size_t)T + 1) * sizeof *p->in_start);
+    for (size_t c = 0; c < m; c++)
+        p->in_start[block_of(nbr[p->out_pair[c]], N, T) + 1]++;
+    for (int t = 0; t < T; t++)
+        p->in_start[t + 1] += p->in_start[t];
+    for (size_t c = 0; c < m; c++) {
+        int32_t k = p->out_pair[c];
+        p->in_pair[p->in_start[block_of(nbr[k], N, T)]++] = k;
+    }
+    for (int t = T; t > 0; t--)
+        p->in_start[t] = p->in_start[t - 1];
+    p->in_start[0] = 0;
+    p->built = s->nb.rebuilds;
     return 1;
 }
 
-/* Pass 1 for rows [a, b): each pair's force, contact flags, events. */
-static inline void pair_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                               const double *restrict vy, int a, int b, const double *sx,
-                               const double *sy, const double *svx, const int harmonic,
-                               const int track)
+/* The geometry of pair k, row i: separation and relative velocity. */
+#define PAIR_GEOMETRY()                                                             \
+    const int32_t j = nbr[k];                                                       \
+    const int c = image[k];                                                         \
+    const double dx = xi - x[j] + sx[c], dy = yi - y[j] + sy[c];                    \
+    const double dij = ri + rad[j], r2 = dx * dx + dy * dy
+
+/* Records a start or an end of pair k for record_events, in pair order. */
+static inline void defer_event(bg_pair_scratch *p, int32_t k, int kind, double dx, double dy,
+                               double dvx, double dvy, double duration)
+{
+    p->event[k] = (uint8_t)kind;
+    double *e = &p->ev[5 * (size_t)k];
+    e[0] = dx; e[1] = dy; e[2] = dvx; e[3] = dvy; e[4] = duration;
+}
+
+/* A contact of pair k begins (if it had not) or ends now: the payload
+ * changes at once, the event is recorded later in pair order. */
+static inline void deferred_start(bg_pair_scratch *p, uint8_t *contact, double *since, int32_t k,
+                                  double now, double dx, double dy, double dvx, double dvy)
+{
+    if (!contact[k]) {
+        contact[k] = 1;
+        since[k] = now;
+        defer_event(p, k, 1, dx, dy, dvx, dvy, 0.0);
+    }
+}
+
+static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const double *since,
+                                int32_t k, double now, double dx, double dy, double dvx,
+                                double dvy)
+{
+    contact[k] = 0;
+    defer_event(p, k, 2, dx, dy, dvx, dvy, now - since[k]);
+}
+
+/* Phase 1: the cross pairs of block t. */
+static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                                const double *restrict vy, int t, const double *sx,
+                                const double *sy, const double *svx, const int harmonic,
+                                const int track)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
-    const int32_t *restrict start = s->nb.start, *restrict nbr = s->nb.j;
+    const int32_t *restrict nbr = s->nb.j;
     const uint8_t *restrict image = s->nb.image;
-    uint8_t *restrict contact = s->nb.contact, *restrict touch = p->touch;
-    double *restrict since = s->nb.since, *restrict pfx = p->fx, *restrict pfy = p->fy;
-    for (int i = a; i < b; i++) {
+    uint8_t *restrict contact = s->nb.contact;
+    double *restrict since = s->nb.since;
+    for (int32_t m = p->out_start[t]; m < p->out_start[t + 1]; m++) {
+        const int32_t k = p->out_pair[m], i = p->out_row[m];
         const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
-        for (int32_t k = start[i]; k < start[i + 1]; k++) {
-            const int32_t j = nbr[k];
-            const int c = image[k];
-            const double dx = xi - x[j] + sx[c], dy = yi - y[j] + sy[c];
-            const double dij = ri + rad[j], r2 = dx * dx + dy * dy;
-            touch[k] = r2 < dij * dij;
-            if (touch[k]) {
-                const double r = sqrt(r2), nx = dx / r, ny = dy / r;
-                const double overlap = 1.0 - r / dij;
-                const double fel = harmonic ? overlap / dij : bg_elastic_force(alpha, overlap, dij);
-                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-                const double fn = fel - kd * (dvx * nx + dvy * ny);
-                pfx[k] = fn * nx;
-                pfy[k] = fn * ny;
-                if (track && !contact[k]) {
-                    contact[k] = 1;
-                    since[k] = now;
-                    p->event[k] = 1;
-                    double *e = &p->ev[5 * (size_t)k];
-                    e[0] = dx; e[1] = dy; e[2] = dvx; e[3] = dvy;
-                }
-            } else if (track && contact[k]) {
-                contact[k] = 0;
-                p->event[k] = 2;
-                double *e = &p->ev[5 * (size_t)k];
-                e[0] = dx; e[1] = dy; e[2] = vxi - vx[j] + svx[c]; e[3] = vyi - vy[j];
-                e[4] = now - since[k];
-            }
+        PAIR_GEOMETRY();
+        p->touch[k] = r2 < dij * dij;
+        if (p->touch[k]) {
+            double nx, ny;
+            const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
+            const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic, &nx, &ny);
+            p->fx[k] = fn * nx;
+            p->fy[k] = fn * ny;
+            if (track)
+                deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
+        } else if (track && contact[k]) {
+            deferred_end(p, contact, since, k, now, dx, dy, vxi - vx[j] + svx[c], vyi - vy[j]);
         }
     }
 }
 
-/* Pass 2 for disks [a, b): as the serial loop sums them (see above). */
-static void disk_sums(bg_system *s, const bg_pair_scratch *p, int a, int b)
+/* Phase 2: block t's disks, their contributions from earlier blocks first,
+ * then the serial loop over the block's rows. */
+static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                                const double *restrict vy, int t, const double *sx,
+                                const double *sy, const double *svx, const int harmonic,
+                                const int track)
 {
-    const int32_t *restrict start = s->nb.start, *restrict cs = p->col_start,
-                  *restrict cp = p->col_pair;
-    const uint8_t *restrict touch = p->touch;
-    const double *restrict pfx = p->fx, *restrict pfy = p->fy;
-    for (int i = a; i < b; i++) {
-        double fx = 0.0, fy = 0.0, fxi = 0.0, fyi = 0.0;
-        for (int32_t m = cs[i]; m < cs[i + 1]; m++) {
-            const int32_t k = cp[m];
-            if (touch[k]) {
-                fx -= pfx[k];
-                fy -= pfy[k];
+    const int N = s->N, T = p->T;
+    const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
+    const double alpha = s->params.alpha, kd = s->kd, now = s->time;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
+    double *restrict fx = s->fx, *restrict fy = s->fy;
+    const int32_t *restrict start = s->nb.start, *restrict nbr = s->nb.j;
+    const uint8_t *restrict image = s->nb.image;
+    uint8_t *restrict contact = s->nb.contact;
+    double *restrict since = s->nb.since;
+    memset(fx + a, 0, (size_t)(b - a) * sizeof *fx);
+    memset(fy + a, 0, (size_t)(b - a) * sizeof *fy);
+    for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
+        const int32_t k = p->in_pair[m];
+        if (p->touch[k]) {
+            fx[nbr[k]] -= p->fx[k];
+            fy[nbr[k]] -= p->fy[k];
+        }
+    }
+    for (int32_t i = a; i < b; i++) {
+        const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
+        double fxi = 0.0, fyi = 0.0;
+        for (int32_t k = start[i]; k < start[i + 1]; k++) {
+            if (nbr[k] >= b) {  /* a cross pair: phase 1 has it */
+                if (p->touch[k]) {
+                    fxi += p->fx[k];
+                    fyi += p->fy[k];
+                }
+                continue;
+            }
+            PAIR_GEOMETRY();
+            if (r2 < dij * dij) {
+                double nx, ny;
+                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
+                const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
+                                               &nx, &ny);
+                fxi += fn * nx;
+                fyi += fn * ny;
+                fx[j] -= fn * nx;
+                fy[j] -= fn * ny;
+                if (track)
+                    deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
+            } else if (track && contact[k]) {
+                deferred_end(p, contact, since, k, now, dx, dy, vxi - vx[j] + svx[c],
+                             vyi - vy[j]);
             }
         }
-        for (int32_t k = start[i]; k < start[i + 1]; k++)
-            if (touch[k]) {
-                fxi += pfx[k];
-                fyi += pfy[k];
-            }
-        s->fx[i] = fx + fxi;
-        s->fy[i] = fy + fyi;
+        fx[i] += fxi;
+        fy[i] += fyi;
     }
 }
 
@@ -200,28 +327,28 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
     bg_pair_scratch *p = s->pairs;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
-    const int N = s->N;
 #ifdef _OPENMP
-#pragma omp parallel num_threads(s->threads)
+#pragma omp parallel num_threads(p->T)
 #endif
     {
 #ifdef _OPENMP
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const int me = omp_get_thread_num(), team = omp_get_num_threads();
 #else
-        const int t = 0, nt = 1;
+        const int me = 0, team = 1;
 #endif
-        /* equal shares of rows (disks are in cell order, so of space) */
-        const int a = (int)((int64_t)N * t / nt), b = (int)((int64_t)N * (t + 1) / nt);
-        if (harmonic && !track)
-            pair_forces(s, p, vx, vy, a, b, sx, sy, svx, 1, 0);
-        else if (harmonic)
-            pair_forces(s, p, vx, vy, a, b, sx, sy, svx, 1, 1);
-        else
-            pair_forces(s, p, vx, vy, a, b, sx, sy, svx, 0, track);
+        /* block t on thread t, or round the team if it came out smaller */
+#define PHASE(f)                                                                \
+        for (int t = me; t < p->T; t += team) {                                 \
+            if (harmonic && !track) f(s, p, vx, vy, t, sx, sy, svx, 1, 0);      \
+            else if (harmonic) f(s, p, vx, vy, t, sx, sy, svx, 1, 1);           \
+            else f(s, p, vx, vy, t, sx, sy, svx, 0, track);                     \
+        }
+        PHASE(cross_forces)
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
-        disk_sums(s, p, a, b);
+        PHASE(block_forces)
+#undef PHASE
     }
     if (track)
         record_events(s, p);
@@ -252,11 +379,10 @@ static inline void pair_loop(bg_system *s, const double *restrict vx, const doub
             const double dx = xi - x[j] + sx[c], dy = yi - y[j] + sy[c];
             const double dij = ri + rad[j], r2 = dx * dx + dy * dy;
             if (r2 < dij * dij) {
-                const double r = sqrt(r2), nx = dx / r, ny = dy / r;
-                const double overlap = 1.0 - r / dij;
-                const double fel = harmonic ? overlap / dij : bg_elastic_force(alpha, overlap, dij);
+                double nx, ny;
                 const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-                const double fn = fel - kd * (dvx * nx + dvy * ny);
+                const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
+                                               &nx, &ny);
                 fxi += fn * nx;
                 fyi += fn * ny;
                 fx[j] -= fn * nx;

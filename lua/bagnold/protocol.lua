@@ -133,6 +133,24 @@ function M.run_name(N, chain, rate)
   return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d", N, chain.phi, chain.Q, rate, chain.run)
 end
 
+-- A finished run read back must be the run this sweep asks for: resuming
+-- with other parameters would mix two sweeps' numbers without a word.
+local function check_finished(name, m, info, strain, mo, store)
+  local function differs(what, have, want)
+    error(string.format("sweep: run %s in %s has %s = %s, but this sweep asks for %s: resume "
+                        .. "with the same parameters, or write elsewhere (out) or afresh "
+                        .. "(overwrite = true)", name, store.dir, what, tostring(have),
+                        tostring(want)), 0)
+  end
+  for _, k in ipairs{"phi", "Q", "rate", "N", "seed"} do
+    if m[k] ~= info[k] then differs(k, m[k], info[k]) end
+  end
+  local done = m.plan_steps * m.dt * m.rate
+  if math.abs(done - strain) > 1.0001 * m.dt * m.rate then differs("strain", done, strain) end
+  local discard = mo.discard or 0.5
+  if m.plan_discard ~= discard then differs("discard", m.plan_discard, discard) end
+end
+
 -- Runs one chain: a random start at the first rate, then the ladder.
 -- Returns one record per rate: the parameters and the measurement. With a
 -- store, finished rungs are read back instead of run, and a rung with a
@@ -150,8 +168,10 @@ function M.run_chain(o, chain, rates, store)
     local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
                   run = chain.run, chain = chain.index, rung = k}
     local m
+    local strain = strain_of("sweep", o.strain, chain.phi, chain.Q, rate)
     if store and store:has(name) then
       m = store:read(name)
+      check_finished(name, m, info, strain, mo, store)
       if sys then sys:close() end
       sys = nil
     else
@@ -171,7 +191,6 @@ function M.run_chain(o, chain, rates, store)
         end
         sys.rate = rate
       end
-      local strain = strain_of("sweep", o.strain, chain.phi, chain.Q, rate)
       local every = mo.every
       if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,

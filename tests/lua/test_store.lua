@@ -119,6 +119,14 @@ do
   check.eq(again.points[1].Bp, first.points[1].Bp, "same seed, same numbers")
   local back = protocol.points(bagnold.open(path("sweep")):runs())
   check.eq(back[1].Bp, first.points[1].Bp, "points from the stored runs")
+  -- resuming reads the finished runs back, and refuses other parameters
+  bagnold.resuming, o.overwrite = true, nil
+  check.eq(protocol.sweep(o).points[1].Bp, first.points[1].Bp, "resumed: read back")
+  o.strain = 0.3
+  E("has strain = 0.2", protocol.sweep, o)
+  o.strain, o.measure = 0.2, {discard = 0.25}
+  E("has discard = 0.5", protocol.sweep, o)
+  bagnold.resuming = false
   E("'checkpoint' and 'overwrite' need 'out'", protocol.sweep,
     {N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2, overwrite = true})
 end
