@@ -209,17 +209,19 @@ add("B_phi", function(points)
   if #analysis.values(points, "phi") < 2 then return nil, "needs at least 2 values of phi" end
   local s = per_Q(points, "phi", get("Bp"))
   local gap = {}
-  for _, x in ipairs(s) do
-    local g = {x = {}, y = x.y, err = x.err, label = x.label, color = x.color}
-    for i, phi in ipairs(x.x) do g.x[i] = analysis.phiJ - phi end
-    gap[#gap + 1] = g
+  for _, q in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
+    for _, x in ipairs((per_Q(points, "phi", get(q[1])))) do
+      local g = {x = {}, y = x.y, err = x.err, label = q[2] .. ", " .. x.label, color = x.color}
+      for i, phi in ipairs(x.x) do g.x[i] = analysis.phiJ - phi end
+      gap[#gap + 1] = g
+    end
   end
   return {{name = "B_phi", title = "pressure Bagnold coefficient", xlabel = "φ", ylabel = "B_p",
            logy = true, series = s},
           {name = "Bs_phi", title = "shear Bagnold coefficient", xlabel = "φ", ylabel = "B_σ",
            logy = true, series = (per_Q(points, "phi", get("Bs")))},
-          {name = "B_gap", title = "B_p against the distance to jamming",
-           xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = "B_p", logx = true,
+          {name = "B_gap", title = "Bagnold coefficients against the distance to jamming",
+           xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = "B", logx = true,
            logy = true, series = gap}}
 end)
 
@@ -254,8 +256,28 @@ add("phi_I", function(points)
       mu[#mu + 1] = line
     end
   end
+  local gap = {}
+  for k, Q in ipairs(analysis.values(points, "Q")) do
+    local pts = analysis.select(points, {Q = Q}, "I")
+    local s = series(pts, "I", function(p) return analysis.phiJ - p.phi, 0 end, "Q = " .. fmt(Q))
+    s.err, s.color = nil, k
+    gap[#gap + 1] = s
+    local ok, fit = pcall(analysis.constitutive, points, {Q = Q, phiJ = analysis.phiJ})
+    if ok and #pts >= 4 then
+      local line = {x = {}, y = {}, lines = true, color = k, label = "c_φ I^a"}
+      for i = 0, 40 do
+        local I = pts[1].I * (pts[#pts].I / pts[1].I) ^ (i / 40)
+        line.x[#line.x + 1] = I
+        line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
+      end
+      gap[#gap + 1] = line
+    end
+  end
   return {{name = "phi_I", title = "packing against inertial number", xlabel = "I",
            ylabel = "φ", logx = true, series = list},
+          {name = "phiJ_I", title = "distance to jamming against inertial number",
+           xlabel = "I", ylabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", logx = true,
+           logy = true, series = gap},
           {name = "mu_I", title = "friction against inertial number", xlabel = "I",
            ylabel = "μ", logx = true, series = mu}}
 end)

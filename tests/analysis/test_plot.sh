@@ -15,7 +15,7 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 "$bagnold" plot "$work/r" -o "$work/fig" > "$work/out.txt" 2> "$work/notes.txt" || {
   cat "$work/notes.txt" >&2; fail "bagnold plot"; }
 for f in Bp_el_Q Bp_dis_Q Bp_kin_Q Bs_el_Q Bs_dis_Q Bs_kin_Q kinetic_fraction_Q B_phi Bs_phi \
-         B_gap mu_phi phi_I mu_I theta_Q tau_dur_Q nu_coll_Q Z_Q Z_rate anisotropy_Q \
+         B_gap mu_phi phi_I phiJ_I mu_I theta_Q tau_dur_Q nu_coll_Q Z_Q Z_rate anisotropy_Q \
          configuration; do
   png="$work/fig/$f.png"
   svg="$work/fig/$f.svg"

@@ -56,6 +56,22 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
     || fail "mpirun -n 2"
   same "$work/mpi.txt" "2 MPI ranks differ from serial"
   [ "$(ls "$work/mpi/runs" | wc -l)" -eq 8 ] || fail "MPI did not write 8 runs"
+  # a rank killed mid-sweep: mpirun ends the job, the finished runs stay
+  # whole, and --resume under mpirun completes the sweep
+  timeout 120 mpirun --oversubscribe -n 2 "$bagnold" run --quiet "$sweep" out="$work/mpikill" \
+    > /dev/null 2>&1 &
+  launcher=$!
+  sleep 1
+  rank=$(pgrep -P "$launcher" | head -n 1)
+  [ -n "$rank" ] && kill -9 "$rank"
+  wait "$launcher"
+  for f in "$work"/mpikill/runs/*.h5; do
+    [ -e "$f" ] || continue
+    h5dump -H "$f" > /dev/null 2>&1 || fail "$f damaged by the killed rank"
+  done
+  mpirun --oversubscribe -n 2 "$bagnold" run --quiet --resume "$sweep" out="$work/mpikill" \
+    > "$work/mpiresumed.txt" || fail "resuming under mpirun"
+  same "$work/mpiresumed.txt" "resumed after a killed rank differs"
 else
   echo "(MPI part skipped: not built with MPI, or not asked for)"
 fi
