@@ -37,11 +37,12 @@ static inline double normal_force(double r2, double dij, double dx, double dy, d
                                   double dvy, double alpha, double kd, const int harmonic,
                                   double *nx, double *ny)
 {
-    const double r = sqrt(r2);
-    *nx = dx / r;
-    *ny = dy / r;
-    const double overlap = 1.0 - r / dij;
-    const double fel = harmonic ? overlap / dij : bg_elastic_force(alpha, overlap, dij);
+    /* two divisions, not four: they are the loop's slowest instructions */
+    const double r = sqrt(r2), inv_r = 1.0 / r, inv_d = 1.0 / dij;
+    *nx = dx * inv_r;
+    *ny = dy * inv_r;
+    const double overlap = 1.0 - r * inv_d;
+    const double fel = harmonic ? overlap * inv_d : bg_elastic_force(alpha, overlap, dij);
     return fel - kd * (dvx * *nx + dvy * *ny);
 }
 
@@ -403,6 +404,12 @@ static inline void pair_loop(bg_system *s, const double *restrict vx, const doub
     }
 }
 
+/* compiled twice, for AVX2 and for any x86-64, chosen at load time: the
+ * same IEEE operations either way (no FMA contraction in ISO C mode), so
+ * the same numbers on every machine (checked: -DBG_NO_CLONES builds one) */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
 {
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;

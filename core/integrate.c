@@ -244,6 +244,12 @@ static bg_status blow_up(bg_system *s)
     return BG_EUNSTABLE;
 }
 
+/* compiled twice, for AVX2 and for any x86-64, chosen at load time: the
+ * same IEEE operations either way (no FMA contraction in ISO C mode), so
+ * the same numbers on every machine (checked: -DBG_NO_CLONES builds one) */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
+__attribute__((target_clones("avx2", "default")))
+#endif
 bg_status bg_system_advance(bg_system *s, int64_t nsteps)
 {
     /* time and strain from a base, not summed step by step, so that 10^9
