@@ -1,6 +1,6 @@
 /* bench.c — ns per particle-step of the engine, run by hand.
  *
- *   bagnold_bench [--quick] [--threads T] [--cache DIR] [N:phi ...]
+ *   bagnold_bench [--quick] [--threads T] [--cache DIR] [--skin S] [N:phi ...]
  *
  * For each system (default: N = 1024 at phi = 0.80 and 0.60, 16384 and
  * 262144 at 0.80; Q = 1, rate = 1e-4) it shears from a random start to a
@@ -48,6 +48,8 @@ static void die(const char *what, const char *msg)
     exit(1);
 }
 
+static double skin = 0.0;  /* --skin: 0 keeps the default */
+
 static void bench(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_params p;
@@ -56,10 +58,12 @@ static void bench(int N, double phi, int quick, int threads, const char *cache)
     p.phi = phi;
     p.Q = 1.0;
     p.rate = 1e-4;
+    if (skin > 0)
+        p.skin = skin;
     char msg[512], path[1024] = "";
     bg_system *s = NULL;
     if (cache)
-        snprintf(path, sizeof path, "%s/steady-N%d-phi%g.h5", cache, N, phi);
+        snprintf(path, sizeof path, "%s/steady-N%d-phi%g-skin%g.h5", cache, N, phi, p.skin);
     if (!cache || bg_snapshot_load(path, NULL, &s, msg, sizeof msg) != BG_OK) {
         if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK)
             die("create", msg);
@@ -130,10 +134,12 @@ int main(int argc, char **argv)
             threads = atoi(argv[++a]);
         else if (!strcmp(argv[a], "--cache") && a + 1 < argc)
             cache = argv[++a];
+        else if (!strcmp(argv[a], "--skin") && a + 1 < argc)
+            skin = atof(argv[++a]);
         else if (nsys < 16 && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
             nsys++;
         else
-            die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [N:phi ...]");
+            die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [--skin S] [N:phi ...]");
     }
     if (nsys == 0) {
         int dN[] = {1024, 1024, 16384, 262144};
