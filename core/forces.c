@@ -248,15 +248,15 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
     }
 }
 
-/* Phase 2: block t's disks, their contributions from earlier blocks first,
- * then the serial loop over the block's rows. */
-static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                                const double *restrict vy, int t, const double *sx,
-                                const double *sy, const double *svx, const int harmonic,
-                                const int track)
+/* The serial loop over rows [a, b): each pair's force added to i and
+ * subtracted from j. With `blocked` (a thread's block, b its end), pairs
+ * reaching past b come from phase 1 and events are deferred to be
+ * recorded in pair order; without it, a plain loop over every row. */
+static inline void rows_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                             const double *restrict vy, int32_t a, int32_t b, const double *sx,
+                             const double *sy, const double *svx, const int harmonic,
+                             const int track, const int blocked)
 {
-    const int N = s->N, T = p->T;
-    const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     double *restrict fx = s->fx, *restrict fy = s->fy;
@@ -264,20 +264,11 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
     const uint8_t *restrict image = s->nb.image;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
-    memset(fx + a, 0, (size_t)(b - a) * sizeof *fx);
-    memset(fy + a, 0, (size_t)(b - a) * sizeof *fy);
-    for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
-        const int32_t k = p->in_pair[m];
-        if (p->touch[k]) {
-            fx[nbr[k]] -= p->fx[k];
-            fy[nbr[k]] -= p->fy[k];
-        }
-    }
     for (int32_t i = a; i < b; i++) {
         const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
         double fxi = 0.0, fyi = 0.0;
         for (int32_t k = start[i]; k < start[i + 1]; k++) {
-            if (nbr[k] >= b) {  /* a cross pair: phase 1 has it */
+            if (blocked && nbr[k] >= b) {  /* a cross pair: phase 1 has it */
                 if (p->touch[k]) {
                     fxi += p->fx[k];
                     fyi += p->fy[k];
@@ -294,16 +285,49 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
                 fyi += fn * ny;
                 fx[j] -= fn * nx;
                 fy[j] -= fn * ny;
-                if (track)
+                if (track && blocked) {
                     deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
+                } else if (track && !contact[k]) {
+                    contact[k] = 1;
+                    since[k] = now;
+                    bg_events_start(&s->events, dx, dy, dvx, dvy);
+                }
             } else if (track && contact[k]) {
-                deferred_end(p, contact, since, k, now, dx, dy, vxi - vx[j] + svx[c],
-                             vyi - vy[j]);
+                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
+                if (blocked) {
+                    deferred_end(p, contact, since, k, now, dx, dy, dvx, dvy);
+                } else {
+                    contact[k] = 0;
+                    bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[k]);
+                }
             }
         }
         fx[i] += fxi;
         fy[i] += fyi;
     }
+}
+
+/* Phase 2: block t's disks, their contributions from earlier blocks first,
+ * then the serial loop over the block's rows. */
+static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                                const double *restrict vy, int t, const double *sx,
+                                const double *sy, const double *svx, const int harmonic,
+                                const int track)
+{
+    const int N = s->N, T = p->T;
+    const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
+    double *restrict fx = s->fx, *restrict fy = s->fy;
+    const int32_t *restrict nbr = s->nb.j;
+    memset(fx + a, 0, (size_t)(b - a) * sizeof *fx);
+    memset(fy + a, 0, (size_t)(b - a) * sizeof *fy);
+    for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
+        const int32_t k = p->in_pair[m];
+        if (p->touch[k]) {
+            fx[nbr[k]] -= p->fx[k];
+            fy[nbr[k]] -= p->fy[k];
+        }
+    }
+    rows_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -355,53 +379,15 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
         record_events(s, p);
 }
 
+/* One thread: the plain loop over every row. */
 static inline void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
                              const int harmonic, const int track)
 {
-    const int N = s->N;
-    const double alpha = s->params.alpha, kd = s->kd, now = s->time;
-    const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
-    double *restrict fx = s->fx, *restrict fy = s->fy;
-    const int32_t *restrict start = s->nb.start, *restrict nbr = s->nb.j;
-    const uint8_t *restrict image = s->nb.image;
-    uint8_t *restrict contact = s->nb.contact;
-    double *restrict since = s->nb.since;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
-
-    memset(fx, 0, (size_t)N * sizeof *fx);
-    memset(fy, 0, (size_t)N * sizeof *fy);
-    for (int i = 0; i < N; i++) {
-        const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
-        double fxi = 0.0, fyi = 0.0;
-        for (int32_t k = start[i]; k < start[i + 1]; k++) {
-            const int32_t j = nbr[k];
-            const int c = image[k];
-            const double dx = xi - x[j] + sx[c], dy = yi - y[j] + sy[c];
-            const double dij = ri + rad[j], r2 = dx * dx + dy * dy;
-            if (r2 < dij * dij) {
-                double nx, ny;
-                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-                const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
-                                               &nx, &ny);
-                fxi += fn * nx;
-                fyi += fn * ny;
-                fx[j] -= fn * nx;
-                fy[j] -= fn * ny;
-                if (track && !contact[k]) {
-                    contact[k] = 1;
-                    since[k] = now;
-                    bg_events_start(&s->events, dx, dy, dvx, dvy);
-                }
-            } else if (track && contact[k]) {
-                contact[k] = 0;
-                bg_events_end(&s->events, dx, dy, vxi - vx[j] + svx[c], vyi - vy[j],
-                              now - since[k]);
-            }
-        }
-        fx[i] += fxi;
-        fy[i] += fyi;
-    }
+    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
+    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+    rows_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
 }
 
 /* compiled twice, for AVX2 and for any x86-64, chosen at load time: the
