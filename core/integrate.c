@@ -117,44 +117,6 @@ static inline void kick_range(int a, int b, double dt, double *restrict vx,
     }
 }
 
-/* The kick closing one step and the drift opening the next, in one pass
- * over the disks: per disk exactly kick_range's then drift_range's
- * arithmetic, so the numbers are those of two passes, for a pass less of
- * memory traffic. */
-static inline void kick_drift_range(int a, int b, double dt, double rate, double dgamma,
-                                    double max_u, double *restrict x, double *restrict y,
-                                    double *restrict vx, double *restrict vy,
-                                    double *restrict ax, double *restrict ay,
-                                    double *restrict vpx, double *restrict vpy,
-                                    const double *restrict x0, const double *restrict y0,
-                                    const double *restrict fx, const double *restrict fy,
-                                    const double *restrict inv_mass, double *runaways,
-                                    double *movers)
-{
-    const double half_dt = 0.5 * dt, half_dt2 = 0.5 * dt * dt;
-    const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
-    double runaway = 0.0, moved = 0.0;
-    for (int i = a; i < b; i++) {
-        const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
-        const double vxi = vx[i] + (ax[i] + anx) * half_dt, vyi = vy[i] + (ay[i] + any) * half_dt;
-        vx[i] = vxi;
-        vy[i] = vyi;
-        ax[i] = anx;
-        ay[i] = any;
-        const double mx = (vxi - rate * y[i]) * dt + anx * half_dt2;
-        const double my = vyi * dt + any * half_dt2;
-        runaway += mx * mx + my * my <= limit2 ? 0.0 : 1.0;
-        x[i] += vxi * dt + anx * half_dt2;
-        y[i] += my;
-        vpx[i] = vxi + anx * dt;
-        vpy[i] = vyi + any * dt;
-        const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
-        moved += ux * ux + uy * uy > max_u2 ? 1.0 : 0.0;
-    }
-    *runaways = runaway;
-    *movers = moved;
-}
-
 /* The range of disks of thread t of nt: equal shares. */
 #define SHARE(N, t, nt) (int)((int64_t)(N) * (t) / (nt))
 
@@ -177,28 +139,6 @@ static void drift(bg_system *s, double max_u, int *runaways, int *movers)
 #endif
         DRIFT(0, s->N, &bad, &moved);
 #undef DRIFT
-    *runaways = bad > 0.0;
-    *movers = moved > 0.0;
-}
-
-static void kick_drift(bg_system *s, double dgamma, double max_u, int *runaways, int *movers)
-{
-    double bad = 0.0, moved = 0.0;
-#define KICK_DRIFT(a, b, bad_out, moved_out)                                                 \
-    kick_drift_range(a, b, s->dt, s->params.rate, dgamma, max_u, s->x, s->y, s->vx, s->vy,   \
-                     s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, s->fx, s->fy,         \
-                     s->inv_mass, bad_out, moved_out)
-#ifdef _OPENMP
-    if (s->threads > 1) {
-#pragma omp parallel num_threads(s->threads) reduction(+ : bad, moved)
-        {
-            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-            KICK_DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad, &moved);
-        }
-    } else
-#endif
-        KICK_DRIFT(0, s->N, &bad, &moved);
-#undef KICK_DRIFT
     *runaways = bad > 0.0;
     *movers = moved > 0.0;
 }
@@ -256,12 +196,11 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
      * steps do not accumulate 10^9 rounding errors */
     const double dgamma_step = s->params.rate * s->dt;
     const double time0 = s->time, strain0 = s->strain;
-    int bad = 0, moved = 0;
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
+        int bad, moved;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
-        if (n == 0)  /* later steps drifted in the previous step's kick */
-            drift(s, max_u, &bad, &moved);
+        drift(s, max_u, &bad, &moved);
         s->steps++;
         s->time = time0 + (double)(n + 1) * s->dt;
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
@@ -276,12 +215,7 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
             }
         }
         bg_forces_compute(s, s->vpx, s->vpy);
-        if (n + 1 < nsteps) {
-            const double dgamma = s->nb.dgamma + dgamma_step;  /* as the next step adds it */
-            kick_drift(s, dgamma, bg_neighbors_max_displacement_at(&s->nb, dgamma), &bad, &moved);
-        } else {
-            kick(s);
-        }
+        kick(s);
     }
     return BG_OK;
 }

@@ -289,12 +289,7 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
 
 double bg_neighbors_max_displacement(const bg_neighbors *nb)
 {
-    return bg_neighbors_max_displacement_at(nb, nb->dgamma);
-}
-
-double bg_neighbors_max_displacement_at(const bg_neighbors *nb, double dgamma)
-{
-    double g = fabs(dgamma);
+    double g = fabs(nb->dgamma);
     double stretch = sqrt(1.0 + 0.25 * g * g) - 0.5 * g;
     return 0.5 * (nb->skin - (1.0 - stretch) * nb->reach);
 }

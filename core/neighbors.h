@@ -80,9 +80,6 @@ void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *
  * dgamma (negative once the strain alone has used up the skin). */
 double bg_neighbors_max_displacement(const bg_neighbors *nb);
 
-/* The same bound at strain dgamma since the rebuild. */
-double bg_neighbors_max_displacement_at(const bg_neighbors *nb, double dgamma);
-
 /* Shifts of each of the 9 image codes at the box's current offset:
  * separation shifts sx, sy and relative-velocity shift svx for rate. */
 void bg_neighbors_shifts(const bg_box *box, double rate,
