@@ -229,12 +229,7 @@ static int l_index(lua_State *L)
         lua_pushstring(L, u->dir ? u->dir : "");
         return 1;
     }
-    luaL_getmetatable(L, BG_STORE_META);
-    lua_getfield(L, -1, "__methods");
-    lua_getfield(L, -1, k);
-    if (lua_isnil(L, -1))
-        return bg_lua_error(L, "bagnold.Store has no field or method '%s'", k);
-    return 1;
+    return bg_lua_push_method(L, BG_STORE_META, k);
 }
 
 static int l_tostring(lua_State *L)
@@ -276,13 +271,7 @@ static const luaL_Reg functions[] = {
 
 void bg_lua_open_store(lua_State *L)
 {
-    luaL_newmetatable(L, BG_STORE_META);
-    luaL_setfuncs(L, store_meta, 0);
-    luaL_newlib(L, store_methods);
-    lua_setfield(L, -2, "__methods");
-    lua_pop(L, 1);
-    luaL_newmetatable(L, BG_PENDING_META);
-    luaL_setfuncs(L, pending_meta, 0);
-    lua_pop(L, 1);
+    bg_lua_new_type(L, BG_STORE_META, store_meta, store_methods);
+    bg_lua_new_type(L, BG_PENDING_META, pending_meta, NULL);
     luaL_setfuncs(L, functions, 0);  /* into the module table on top */
 }

@@ -578,13 +578,8 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "ratio")) lua_pushnumber(L, s->params.ratio);
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, s->params.alpha);
     else if (!strcmp(k, "threads")) lua_pushinteger(L, s->threads);
-    else {
-        luaL_getmetatable(L, BG_SYSTEM_META);
-        lua_getfield(L, -1, "__methods");
-        lua_getfield(L, -1, k);
-        if (lua_isnil(L, -1))
-            return bg_lua_error(L, "bagnold.System has no field or method '%s'", k);
-    }
+    else
+        return bg_lua_push_method(L, BG_SYSTEM_META, k);
     return 1;
 }
 
@@ -630,9 +625,5 @@ static const luaL_Reg meta[] = {
 
 void bg_lua_open_system(lua_State *L)
 {
-    luaL_newmetatable(L, BG_SYSTEM_META);
-    luaL_setfuncs(L, meta, 0);
-    luaL_newlib(L, methods);
-    lua_setfield(L, -2, "__methods");
-    lua_pop(L, 1);
+    bg_lua_new_type(L, BG_SYSTEM_META, meta, methods);
 }

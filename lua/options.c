@@ -77,3 +77,26 @@ int bg_lua_error(lua_State *L, const char *fmt, ...)
     lua_concat(L, 2);
     return lua_error(L);
 }
+
+void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods,
+                     const luaL_Reg *methods)
+{
+    luaL_newmetatable(L, meta);
+    luaL_setfuncs(L, metamethods, 0);
+    if (methods) {
+        lua_newtable(L);
+        luaL_setfuncs(L, methods, 0);
+        lua_setfield(L, -2, "__methods");
+    }
+    lua_pop(L, 1);
+}
+
+int bg_lua_push_method(lua_State *L, const char *meta, const char *key)
+{
+    luaL_getmetatable(L, meta);
+    lua_getfield(L, -1, "__methods");
+    lua_getfield(L, -1, key);
+    if (lua_isnil(L, -1))
+        return bg_lua_error(L, "%s has no field or method '%s'", meta, key);
+    return 1;
+}

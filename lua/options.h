@@ -2,6 +2,7 @@
 #ifndef BG_LUA_OPTIONS_H
 #define BG_LUA_OPTIONS_H
 
+#include <lauxlib.h>
 #include <lua.h>
 
 /* Raises an error naming the first key of the table at idx that is not
@@ -20,6 +21,15 @@ const char *bg_options_string(lua_State *L, int idx, const char *who, const char
                               const char *def);
 
 #endif
+
+/* Registers metatable `meta` with its metamethods and, under __methods,
+ * the methods that an __index function finds with bg_lua_push_method. */
+void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods,
+                     const luaL_Reg *methods);
+
+/* Pushes method `key` of type `meta`; an error naming the type and key if
+ * there is none. Returns 1, for __index functions to return. */
+int bg_lua_push_method(lua_State *L, const char *meta, const char *key);
 
 /* luaL_error with printf's formats (%g included), adding the position. */
 int bg_lua_error(lua_State *L, const char *fmt, ...);
