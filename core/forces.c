@@ -248,62 +248,64 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
     }
 }
 
-/* The serial loop over rows [a, b): each pair's force added to i and
- * subtracted from j. With `blocked` (a thread's block, b its end), pairs
- * reaching past b come from phase 1 and events are deferred to be
- * recorded in pair order; without it, a plain loop over every row. */
-static inline void rows_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                             const double *restrict vy, int32_t a, int32_t b, const double *sx,
-                             const double *sy, const double *svx, const int harmonic,
-                             const int track, const int blocked)
+/* The serial loop over the pairs of rows [a, b), in pair order: each
+ * pair's force added to i and subtracted from j. One flat loop over pairs,
+ * not rows: rows hold 0 to 5 pairs, and the exit of a loop per row is a
+ * branch the processor cannot predict. With `blocked` (a thread's block,
+ * b its end), pairs reaching past b come from phase 1 and events are
+ * deferred to be recorded in pair order; without it, a plain loop. */
+static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                              const double *restrict vy, int32_t a, int32_t b, const double *sx,
+                              const double *sy, const double *svx, const int harmonic,
+                              const int track, const int blocked)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     double *restrict fx = s->fx, *restrict fy = s->fy;
-    const int32_t *restrict start = s->nb.start, *restrict nbr = s->nb.j;
-    const uint8_t *restrict image = s->nb.image;
+    const uint64_t *restrict packed = s->nb.packed;
+    const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
-    for (int32_t i = a; i < b; i++) {
-        const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
-        double fxi = 0.0, fyi = 0.0;
-        for (int32_t k = start[i]; k < start[i + 1]; k++) {
-            if (blocked && nbr[k] >= b) {  /* a cross pair: phase 1 has it */
-                if (p->touch[k]) {
-                    fxi += p->fx[k];
-                    fyi += p->fy[k];
-                }
-                continue;
+    const int32_t end = s->nb.start[b];
+    for (int32_t k = s->nb.start[a]; k < end; k++) {
+        const uint64_t q = packed[k];
+        const int32_t i = bg_pair_i(q), j = bg_pair_j(q);
+        const int c = bg_pair_image(q);
+        if (blocked && j >= b) {  /* a cross pair: phase 1 has it */
+            if (p->touch[k]) {
+                fx[i] += p->fx[k];
+                fy[i] += p->fy[k];
             }
-            PAIR_GEOMETRY();
-            if (r2 < dij * dij) {
-                double nx, ny;
-                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-                const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
-                                               &nx, &ny);
-                fxi += fn * nx;
-                fyi += fn * ny;
-                fx[j] -= fn * nx;
-                fy[j] -= fn * ny;
-                if (track && blocked) {
-                    deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
-                } else if (track && !contact[k]) {
-                    contact[k] = 1;
-                    since[k] = now;
-                    bg_events_start(&s->events, dx, dy, dvx, dvy);
-                }
-            } else if (track && contact[k]) {
-                const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-                if (blocked) {
-                    deferred_end(p, contact, since, k, now, dx, dy, dvx, dvy);
-                } else {
-                    contact[k] = 0;
-                    bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[k]);
-                }
+            continue;
+        }
+        const double dx = x[i] - x[j] + sx[c], dy = y[i] - y[j] + sy[c];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 < dij2[k]) {
+            const double dij = rad[i] + rad[j];
+            double nx, ny;
+            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
+            const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
+                                           &nx, &ny);
+            fx[i] += fn * nx;
+            fy[i] += fn * ny;
+            fx[j] -= fn * nx;
+            fy[j] -= fn * ny;
+            if (track && blocked) {
+                deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
+            } else if (track && !contact[k]) {
+                contact[k] = 1;
+                since[k] = now;
+                bg_events_start(&s->events, dx, dy, dvx, dvy);
+            }
+        } else if (track && contact[k]) {
+            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
+            if (blocked) {
+                deferred_end(p, contact, since, k, now, dx, dy, dvx, dvy);
+            } else {
+                contact[k] = 0;
+                bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[k]);
             }
         }
-        fx[i] += fxi;
-        fy[i] += fyi;
     }
 }
 
@@ -327,7 +329,7 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
             fy[nbr[k]] -= p->fy[k];
         }
     }
-    rows_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, 1);
+    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -387,7 +389,7 @@ static inline void pair_loop(bg_system *s, const double *restrict vx, const doub
     bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    rows_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
+    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
 }
 
 /* compiled twice, for AVX2 and for any x86-64, chosen at load time: the

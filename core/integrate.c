@@ -143,6 +143,9 @@ static void drift(bg_system *s, double max_u, int *runaways, int *movers)
     *movers = moved > 0.0;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
+__attribute__((target_clones("avx2", "default")))
+#endif
 static void kick(bg_system *s)
 {
 #define KICK(a, b) kick_range(a, b, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass)

@@ -35,12 +35,14 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
     nb->x0 = calloc((size_t)N, sizeof *nb->x0);
     nb->y0 = calloc((size_t)N, sizeof *nb->y0);
     nb->capacity = 4 * (size_t)N;
+    nb->packed = malloc(nb->capacity * sizeof *nb->packed);
+    nb->dij2 = malloc(nb->capacity * sizeof *nb->dij2);
     nb->j = malloc(nb->capacity * sizeof *nb->j);
     nb->image = malloc(nb->capacity * sizeof *nb->image);
     nb->contact = calloc(nb->capacity, sizeof *nb->contact);
     nb->since = malloc(nb->capacity * sizeof *nb->since);
     if (!nb->start || !nb->cell_start || !nb->cell_item || !nb->cell_of || !nb->x0
-        || !nb->y0 || !nb->j || !nb->image || !nb->contact || !nb->since) {
+        || !nb->y0 || !nb->packed || !nb->dij2 || !nb->j || !nb->image || !nb->contact || !nb->since) {
         bg_neighbors_free(nb);
         return BG_ENOMEM;
     }
@@ -50,6 +52,8 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
 void bg_neighbors_free(bg_neighbors *nb)
 {
     free(nb->start);
+    free(nb->packed);
+    free(nb->dij2);
     free(nb->j);
     free(nb->image);
     free(nb->contact);
@@ -75,6 +79,8 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     size_t N = (size_t)src->N, ncell = (size_t)src->nc * src->nc, cap = src->capacity;
     *dst = *src;
     dst->start = dup(src->start, (N + 1) * sizeof *src->start);
+    dst->packed = dup(src->packed, cap * sizeof *src->packed);
+    dst->dij2 = dup(src->dij2, cap * sizeof *src->dij2);
     dst->j = dup(src->j, cap * sizeof *src->j);
     dst->image = dup(src->image, cap * sizeof *src->image);
     dst->contact = dup(src->contact, cap * sizeof *src->contact);
@@ -84,7 +90,7 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     dst->cell_of = dup(src->cell_of, N * sizeof *src->cell_of);
     dst->x0 = dup(src->x0, N * sizeof *src->x0);
     dst->y0 = dup(src->y0, N * sizeof *src->y0);
-    if (!dst->start || !dst->j || !dst->image || !dst->contact || !dst->since
+    if (!dst->start || !dst->packed || !dst->dij2 || !dst->j || !dst->image || !dst->contact || !dst->since
         || !dst->cell_start || !dst->cell_item || !dst->cell_of || !dst->x0 || !dst->y0) {
         bg_neighbors_free(dst);
         return BG_ENOMEM;
@@ -121,6 +127,14 @@ static void bin_disks(bg_neighbors *nb, double L, const double *x, const double 
 bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap)
 {
     if (cap > nb->capacity) {
+        uint64_t *pk = grow(nb->packed, cap, sizeof *pk);
+        if (!pk)
+            return BG_ENOMEM;
+        nb->packed = pk;
+        double *d2 = grow(nb->dij2, cap, sizeof *d2);
+        if (!d2)
+            return BG_ENOMEM;
+        nb->dij2 = d2;
         int32_t *jj = grow(nb->j, cap, sizeof *jj);
         if (!jj)
             return BG_ENOMEM;
@@ -218,6 +232,17 @@ static void restore_contacts(bg_neighbors *nb, held *h, size_t n, const int32_t 
     }
 }
 
+void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
+{
+    for (int i = 0; i < nb->N; i++)
+        for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
+            const uint32_t jc = (uint32_t)nb->j[k] | (uint32_t)nb->image[k] << 28;
+            const double dij = rad[i] + rad[nb->j[k]];
+            nb->packed[k] = (uint32_t)i | (uint64_t)jc << 32;
+            nb->dij2[k] = dij * dij;
+        }
+}
+
 void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, int32_t *order)
 {
@@ -277,6 +302,7 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
     }
     nb->start[nb->N] = (int32_t)nb->npairs;
     if (st == BG_OK) {
+        bg_neighbors_pack(nb, rad);
         restore_contacts(nb, kept, nkept, renumber);
         memcpy(nb->x0, x, (size_t)nb->N * sizeof *x);
         memcpy(nb->y0, y, (size_t)nb->N * sizeof *y);

@@ -35,6 +35,10 @@ typedef struct bg_neighbors {
     int32_t *start;      /* N + 1 row starts */
     int32_t *j;          /* partner of each pair */
     uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
+    /* the same pairs packed for the force loop, one load each instead of
+     * five: i | (j | image << 28) << 32, and the contact distance squared */
+    uint64_t *packed;
+    double *dij2;
     uint8_t *contact;    /* payload: in contact at the last step */
     double *since;       /* payload: time the contact began (NaN: unknown) */
     size_t npairs, capacity;
@@ -69,6 +73,15 @@ bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap);
  * index now (the caller has reordered the disks in between). */
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber);
+
+/* Fills packed[] and dij2[] from start, j, image and the radii (a build
+ * does it; a list set by other means, e.g. from a stored state, needs it). */
+void bg_neighbors_pack(bg_neighbors *nb, const double *rad);
+
+/* The parts of packed pair word q. */
+static inline int32_t bg_pair_i(uint64_t q) { return (int32_t)(q & 0xffffffffu); }
+static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 32) & 0x0fffffffu); }
+static inline int bg_pair_image(uint64_t q) { return (int)(q >> 60); }
 
 /* The disks in cell order (row by row), for reordering them so that
  * neighbours sit close in memory: order[k] is the disk to put in slot k. */

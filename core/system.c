@@ -468,6 +468,7 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     memcpy(nb->contact, st->contact, np * sizeof *nb->contact);
     memcpy(nb->since, st->since, np * sizeof *nb->since);
     nb->npairs = np;
+    bg_neighbors_pack(nb, s->rad);
     nb->dgamma = st->dgamma;
     nb->rebuilds = st->rebuilds;
     if (!(s->params.phi > 0.0 && s->params.phi <= 1.0))
