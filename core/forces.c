@@ -5,13 +5,12 @@
  *   f_ij = [ (1/d_ij) xi^(alpha-1) - k_d (v_ij . r_hat) ] r_hat,  xi = 1 - r/d_ij
  * added to i and subtracted from j (Newton's third law, exactly).
  *
- * Speed: at the densities of interest there are about two listed pairs and
- * a quarter of a contact per disk, so the loop is the pair test; the force
+ * Speed: at the densities of interest there are about 2.6 listed pairs and
+ * a third of a contact per disk, so the loop is the pair test; the force
  * law and event tracking are compile-time variants of one loop, so that
- * the plain variant carries no trace of the others. Rows are sorted by j,
- * which fixes the order of summation of every disk's force: disk j gets
- * -f from each pair (i, j), i < j, in pair order, then the sum of its own
- * row added at once.
+ * the plain variant carries no trace of the others. Pairs are summed in
+ * pair order (rows ascending, each sorted by j), which fixes the order of
+ * summation of every disk's force.
  *
  * With T threads (OpenMP) thread t owns the rows of a block of disks
  * [a_t, a_t+1); disks are in cell order, so a block is a band of space and
@@ -30,6 +29,7 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#include "clones.h"
 
 /* One touching pair's normal force magnitude fn and direction (nx, ny),
  * the same expression wherever a pair is computed. */
@@ -54,7 +54,7 @@ struct bg_pair_scratch {
     uint8_t *event;          /* 0, or 1: contact starts, 2: it ends */
     double *ev;              /* 5 per pair: dx, dy, dvx, dvy, duration */
     int32_t *out_start;      /* T + 1: cross pairs from the rows of block t... */
-    int32_t *out_pair, *out_row;  /* ...their pair index and row, by pair */
+    int32_t *out_pair;       /* ...their pair index, by pair */
     int32_t *in_start;       /* T + 1: cross pairs into block t... */
     int32_t *in_pair;        /* ...by pair */
     size_t ncap;             /* room in the cross lists */
@@ -74,7 +74,6 @@ void bg_forces_free(bg_system *s)
     free(p->ev);
     free(p->out_start);
     free(p->out_pair);
-    free(p->out_row);
     free(p->in_start);
     free(p->in_pair);
     free(p);
@@ -141,12 +140,11 @@ static int prepare(bg_system *s)
     }
     if (p->ncap < ncross || !p->out_pair) {
         size_t cap = ncross + ncross / 4 + 64;
-        free(p->out_pair); free(p->out_row); free(p->in_pair);
+        free(p->out_pair); free(p->in_pair);
         p->out_pair = malloc(cap * sizeof *p->out_pair);
-        p->out_row = malloc(cap * sizeof *p->out_row);
         p->in_pair = malloc(cap * sizeof *p->in_pair);
         p->ncap = cap;
-        if (!p->out_pair || !p->out_row || !p->in_pair) {
+        if (!p->out_pair || !p->in_pair) {
             bg_forces_free(s);
             return 0;
         }
@@ -157,10 +155,8 @@ static int prepare(bg_system *s)
         const int32_t b = BLOCK(N, t + 1, T);
         for (int32_t i = BLOCK(N, t, T); i < b; i++)
             for (int32_t k = start[i]; k < start[i + 1]; k++)
-                if (nbr[k] >= b) {
-                    p->out_pair[m] = k;
-                    p->out_row[m++] = i;
-                }
+                if (nbr[k] >= b)
+                    p->out_pair[m++] = k;
     }
     p->out_start[T] = (int32_t)m;
     /* in: by the partner's block, in pair order (a stable counting sort
@@ -181,12 +177,12 @@ static int prepare(bg_system *s)
     return 1;
 }
 
-/* The geometry of pair k, row i: separation and relative velocity. */
-#define PAIR_GEOMETRY()                                                             \
-    const int32_t j = nbr[k];                                                       \
-    const int c = image[k];                                                         \
-    const double dx = xi - x[j] + sx[c], dy = yi - y[j] + sy[c];                    \
-    const double dij = ri + rad[j], r2 = dx * dx + dy * dy
+/* Pair q's disks and image, and its separation (dx, dy) and |r|^2. */
+#define PAIR_GEOMETRY(q)                                                            \
+    const int32_t i = bg_pair_i(q), j = bg_pair_j(q);                               \
+    const int c = bg_pair_image(q);                                                 \
+    const double dx = x[i] - x[j] + sx[c], dy = y[i] - y[j] + sy[c];                \
+    const double r2 = dx * dx + dy * dy
 
 /* Records a start or an end of pair k for record_events, in pair order. */
 static inline void defer_event(bg_pair_scratch *p, int32_t k, int kind, double dx, double dy,
@@ -225,25 +221,25 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
-    const int32_t *restrict nbr = s->nb.j;
-    const uint8_t *restrict image = s->nb.image;
+    const uint64_t *restrict packed = s->nb.packed;
+    const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
     for (int32_t m = p->out_start[t]; m < p->out_start[t + 1]; m++) {
-        const int32_t k = p->out_pair[m], i = p->out_row[m];
-        const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rad[i];
-        PAIR_GEOMETRY();
-        p->touch[k] = r2 < dij * dij;
+        const int32_t k = p->out_pair[m];
+        PAIR_GEOMETRY(packed[k]);
+        p->touch[k] = r2 < dij2[k];
         if (p->touch[k]) {
             double nx, ny;
-            const double dvx = vxi - vx[j] + svx[c], dvy = vyi - vy[j];
-            const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic, &nx, &ny);
+            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
+            const double fn = normal_force(r2, rad[i] + rad[j], dx, dy, dvx, dvy, alpha, kd,
+                                           harmonic, &nx, &ny);
             p->fx[k] = fn * nx;
             p->fy[k] = fn * ny;
             if (track)
                 deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
         } else if (track && contact[k]) {
-            deferred_end(p, contact, since, k, now, dx, dy, vxi - vx[j] + svx[c], vyi - vy[j]);
+            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + svx[c], vy[i] - vy[j]);
         }
     }
 }
@@ -269,17 +265,14 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
     const int32_t end = s->nb.start[b];
     for (int32_t k = s->nb.start[a]; k < end; k++) {
         const uint64_t q = packed[k];
-        const int32_t i = bg_pair_i(q), j = bg_pair_j(q);
-        const int c = bg_pair_image(q);
-        if (blocked && j >= b) {  /* a cross pair: phase 1 has it */
+        if (blocked && bg_pair_j(q) >= b) {  /* a cross pair: phase 1 has it */
             if (p->touch[k]) {
-                fx[i] += p->fx[k];
-                fy[i] += p->fy[k];
+                fx[bg_pair_i(q)] += p->fx[k];
+                fy[bg_pair_i(q)] += p->fy[k];
             }
             continue;
         }
-        const double dx = x[i] - x[j] + sx[c], dy = y[i] - y[j] + sy[c];
-        const double r2 = dx * dx + dy * dy;
+        PAIR_GEOMETRY(q);
         if (r2 < dij2[k]) {
             const double dij = rad[i] + rad[j];
             double nx, ny;
@@ -392,12 +385,8 @@ static inline void pair_loop(bg_system *s, const double *restrict vx, const doub
     pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
 }
 
-/* compiled twice, for AVX2 and for any x86-64, chosen at load time: the
- * same IEEE operations either way (no FMA contraction in ISO C mode), so
- * the same numbers on every machine (checked: -DBG_NO_CLONES builds one) */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
-__attribute__((target_clones("avx2", "default")))
-#endif
+/* compiled for AVX2 too (clones.h) */
+BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
 {
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;

@@ -21,6 +21,7 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#include "clones.h"
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
 
@@ -143,9 +144,8 @@ static void drift(bg_system *s, double max_u, int *runaways, int *movers)
     *movers = moved > 0.0;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
-__attribute__((target_clones("avx2", "default")))
-#endif
+/* compiled for AVX2 too (clones.h) */
+BG_CLONED
 static void kick(bg_system *s)
 {
 #define KICK(a, b) kick_range(a, b, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass)
@@ -187,12 +187,8 @@ static bg_status blow_up(bg_system *s)
     return BG_EUNSTABLE;
 }
 
-/* compiled twice, for AVX2 and for any x86-64, chosen at load time: the
- * same IEEE operations either way (no FMA contraction in ISO C mode), so
- * the same numbers on every machine (checked: -DBG_NO_CLONES builds one) */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
-__attribute__((target_clones("avx2", "default")))
-#endif
+/* compiled for AVX2 too (clones.h) */
+BG_CLONED
 bg_status bg_system_advance(bg_system *s, int64_t nsteps)
 {
     /* time and strain from a base, not summed step by step, so that 10^9
