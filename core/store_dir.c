@@ -2,13 +2,16 @@
  * creation and the modes that keep finished runs from being overwritten. */
 #define _POSIX_C_SOURCE 200809L
 #include "store.h"
+#include "store_dir.h"
 
 #include <dirent.h>
+#include <signal.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #define SUFFIX ".h5"
@@ -127,10 +130,52 @@ static int remove_entry(void *ctx, const char *dirpath, const char *entry)
     return join(path, sizeof path, dirpath, entry) == 0 ? unlink(path) : -1;
 }
 
-/* Leftovers of writes that a crash cut short: NAME.h5.tmp-PID. */
+#define TEMPORARY ".tmp-"
+#define TEMPORARY_AGE 3600 /* seconds: then a leftover's writer is surely gone */
+
+int bg_store_temporary_name(const char *path, char *tmp, size_t len)
+{
+    char host[256] = "";
+    if (gethostname(host, sizeof host - 1) != 0)
+        host[0] = '\0';
+    int n = snprintf(tmp, len, "%s" TEMPORARY "%s-%ld", path, host, (long)getpid());
+    return n < 0 || (size_t)n >= len ? -1 : 0;
+}
+
+/* Whether the writer of temporary file `entry` is gone: a process of this
+ * host that no longer runs, or anyone after an hour untouched. */
+static int writer_gone(const char *path, const char *entry)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return 0;  /* renamed by its writer meanwhile */
+    if (difftime(time(NULL), st.st_mtime) >= TEMPORARY_AGE)
+        return 1;
+    char host[256] = "";
+    const char *who = strstr(entry, SUFFIX TEMPORARY) + strlen(SUFFIX TEMPORARY);
+    const char *dash = strrchr(who, '-');
+    if (!dash || gethostname(host, sizeof host - 1) != 0
+        || strlen(host) != (size_t)(dash - who) || strncmp(host, who, strlen(host)) != 0)
+        return 0;  /* another host's, or not ours to judge */
+    char *end;
+    long pid = strtol(dash + 1, &end, 10);
+    if (*end || pid <= 0)
+        return 0;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+/* Leftovers of writes that a crash cut short (store_dir.h). */
 static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
 {
-    return strstr(entry, SUFFIX ".tmp-") ? remove_entry(ctx, dirpath, entry) : 0;
+    (void)ctx;
+    char path[4096];
+    if (!strstr(entry, SUFFIX TEMPORARY))
+        return 0;
+    if (join(path, sizeof path, dirpath, entry) != 0)
+        return -1;
+    if (!writer_gone(path, entry))
+        return 0;
+    return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
 }
 
 bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len)

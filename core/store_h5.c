@@ -6,6 +6,7 @@
  * only once complete: written under a temporary name, fsync'ed, renamed. */
 #define _POSIX_C_SOURCE 200809L
 #include "store_h5.h"
+#include "store_dir.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -69,8 +70,7 @@ hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
     if (!ok(c))
         return H5I_INVALID_HID;
     h5_quiet();
-    int n = snprintf(tmp, tmplen, "%s.tmp-%ld", path, (long)getpid());
-    if (n < 0 || (size_t)n >= tmplen) {
+    if (bg_store_temporary_name(path, tmp, tmplen) != 0) {
         h5_fail(c, BG_EINVAL, "the path is too long");
         return H5I_INVALID_HID;
     }

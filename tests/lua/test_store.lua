@@ -105,6 +105,29 @@ do
   -- no silent overwrite
   E("already holds 1 finished runs", bagnold.open, dir, "new")
   check.eq(#bagnold.open(dir, "append"):runs(), 1, "append keeps the runs")
+  -- leftovers of cut-short writes, NAME.tmp-HOST-PID: removed when their
+  -- writer is gone (a dead process of this host, or an hour untouched),
+  -- kept when it may be a write under way (another host's, a live process)
+  local function exists(name)
+    local f = io.open(dir .. "/checkpoints/" .. name)
+    if f then f:close() end
+    return f ~= nil
+  end
+  local host = io.popen("uname -n"):read("l")
+  local dead = io.popen("sh -c 'echo $$'"):read("l")
+  local live = io.popen("echo $PPID"):read("l")  -- this test's own process
+  local files = {stale = "a.h5.tmp-elsewhere-1", other = "b.h5.tmp-elsewhere-2",
+                 dead = "c.h5.tmp-" .. host .. "-" .. dead,
+                 live = "d.h5.tmp-" .. host .. "-" .. live}
+  for _, name in pairs(files) do
+    assert(os.execute("touch '" .. dir .. "/checkpoints/" .. name .. "'"))
+  end
+  assert(os.execute("touch -d '2 hours ago' '" .. dir .. "/checkpoints/" .. files.stale .. "'"))
+  bagnold.open(dir, "append")
+  check.eq(exists(files.stale), false, "an hour-old temporary file is removed")
+  check.eq(exists(files.dead), false, "a dead local writer's temporary file is removed")
+  check.eq(exists(files.other), true, "another host's fresh temporary file stays")
+  check.eq(exists(files.live), true, "a live writer's temporary file stays")
   check.eq(#bagnold.open(dir, "replace"):runs(), 0, "replace empties it")
 end
 

@@ -62,9 +62,18 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
     > /dev/null 2>&1 &
   launcher=$!
   sleep 1
-  rank=$(pgrep -P "$launcher" | head -n 1)
+  # a rank, not mpirun: the launcher is timeout, its child mpirun, whose
+  # children are the ranks (killing mpirun itself would orphan the ranks,
+  # which would go on writing beside the resumed sweep)
+  ranks=$(pgrep -P "$(pgrep -P "$launcher" | head -n 1)" -x bagnold)
+  rank=$(echo "$ranks" | head -n 1)
   [ -n "$rank" ] && kill -9 "$rank"
   wait "$launcher"
+  # the other rank may outlive mpirun for a moment, as on a cluster until
+  # the scheduler reaps it: reap it here, so that the resumed sweep below
+  # runs alone (the store tolerates it, but the comparison wants one writer)
+  for r in $ranks; do kill -9 "$r" 2> /dev/null; done
+  for r in $ranks; do while kill -0 "$r" 2> /dev/null; do sleep 0.1; done; done
   for f in "$work"/mpikill/runs/*.h5; do
     [ -e "$f" ] || continue
     h5dump -H "$f" > /dev/null 2>&1 || fail "$f damaged by the killed rank"
