@@ -6,13 +6,18 @@
  * 262144 at 0.80; Q = 1, rate = 1e-4) it shears from a random start to a
  * steady state, then times plain stepping and a measuring run (a sample
  * every 0.01 strain, contact events tracked), five repeats each, and
- * prints the medians. With --threads T, plain stepping on T threads is
- * timed too, each repeat right after the one-thread repeat, and the
- * speed-up is the ratio of the medians. A large system needs a long
- * shear to forget its random start (its relaxation time grows with L^2,
- * and in the transient the list is rebuilt several times as often): the
- * warm-up is 0.2 strain up to N = 4096 and 1 strain above, and --cache DIR
- * keeps each steady state as a snapshot there, so it is paid once. */
+ * prints the medians, with the list's pairs and the contacts per disk
+ * (the work of the force loop). With --threads T, plain stepping on T
+ * threads is timed too, each repeat right after the one-thread repeat,
+ * and the speed-up is the ratio of the medians. A random start takes a
+ * long shear to forget (its relaxation time grows with L^2, and in the
+ * transient there are more contacts and more rebuilds): the warm-up is
+ * 0.2 strain up to N = 4096 and 1 strain above, and a system of
+ * 16384 k^2 disks starts from k x k tiles of the steady 16384 and is
+ * sheared 0.1 to heal the seams (a random start of 262144 disks still
+ * had 1.5 times the contacts of the steady state after 1.3 strain).
+ * --cache DIR keeps each steady state as a snapshot there, so it is paid
+ * once. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,7 +55,45 @@ static void die(const char *what, const char *msg)
 
 static double skin = 0.0;  /* --skin: 0 keeps the default */
 
-static void bench(int N, double phi, int quick, int threads, const char *cache)
+#define TILE_N 16384 /* larger systems start from tiles of this one */
+
+/* k x k copies of a steady state, side by side at strain 0, each moving
+ * with the affine flow of its place: the local structure of a steady
+ * state at once (only the seams need a little shear to heal), where a
+ * random start of 262144 disks takes tens of strains to forget itself. */
+static bg_system *tiled(bg_system *base, int k)
+{
+    const int n = base->N, N = n * k * k;
+    const double L = base->box.L, rate = base->params.rate;
+    double *a = malloc(5 * sizeof(double) * n), *b = malloc(5 * sizeof(double) * N);
+    if (!a || !b)
+        die("tiling", "out of memory");
+    bg_system_state(base, a, a + n, a + 2 * n, a + 3 * n);
+    bg_system_diameters(base, a + 4 * n);
+    for (int t = 0, m = 0; t < k * k; t++)
+        for (int i = 0; i < n; i++, m++) {
+            const double shift_y = (t / k - 0.5 * (k - 1)) * L;
+            b[m] = a[i] + (t % k - 0.5 * (k - 1)) * L;
+            b[N + m] = a[n + i] + shift_y;
+            b[2 * N + m] = a[2 * n + i] + rate * shift_y;
+            b[3 * N + m] = a[3 * n + i];
+            b[4 * N + m] = a[4 * n + i];
+        }
+    bg_params p = base->params;
+    p.N = N;
+    char msg[512];
+    bg_system *s;
+    if (bg_system_create_state(&p, k * L, 0.0, b, b + N, b + 2 * N, b + 3 * N, b + 4 * N, &s,
+                               msg, sizeof msg) != BG_OK)
+        die("tiling", msg);
+    free(a);
+    free(b);
+    return s;
+}
+
+/* The steady state of N disks at phi: from the cache, or sheared to it
+ * from a random start (or, above TILE_N, from tiles of a smaller one). */
+static bg_system *steady(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_params p;
     bg_params_init(&p);
@@ -64,18 +107,49 @@ static void bench(int N, double phi, int quick, int threads, const char *cache)
     bg_system *s = NULL;
     if (cache)
         snprintf(path, sizeof path, "%s/steady-N%d-phi%g-skin%g.h5", cache, N, phi, p.skin);
-    if (!cache || bg_snapshot_load(path, NULL, &s, msg, sizeof msg) != BG_OK) {
-        if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK)
-            die("create", msg);
-        int64_t warm;
-        bg_steps_for_strain(s, (quick ? 0.1 : 1.0) * (N > 4096 ? 1.0 : 0.2), &warm);
-        bg_system_set_threads(s, threads);  /* the same numbers, sooner */
-        if (bg_run(s, warm, NULL, NULL) != BG_OK)
-            die("warm-up", bg_system_error(s));
-        bg_system_set_threads(s, 1);
-        if (cache && !quick && bg_snapshot_save(path, "steady", s, 1, msg, sizeof msg) != BG_OK)
-            die("cache", msg);
+    if (cache && bg_snapshot_load(path, NULL, &s, msg, sizeof msg) == BG_OK)
+        return s;
+    int k = 1;
+    while (TILE_N * (k + 1) * (k + 1) <= N)
+        k++;
+    double strain = (quick ? 0.1 : 1.0) * (N > 4096 ? 1.0 : 0.2);
+    if (N > TILE_N && N == TILE_N * k * k) {
+        bg_system *base = steady(TILE_N, phi, quick, threads, cache);
+        s = tiled(base, k);
+        bg_system_destroy(base);
+        strain = quick ? 0.02 : 0.1;  /* to heal the seams */
+    } else if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK) {
+        die("create", msg);
     }
+    int64_t warm;
+    bg_steps_for_strain(s, strain, &warm);
+    bg_system_set_threads(s, threads);  /* the same numbers, sooner */
+    if (bg_run(s, warm, NULL, NULL) != BG_OK)
+        die("warm-up", bg_system_error(s));
+    bg_system_set_threads(s, 1);
+    if (cache && !quick && bg_snapshot_save(path, "steady", s, 1, msg, sizeof msg) != BG_OK)
+        die("cache", msg);
+    return s;
+}
+
+/* Contacts per disk now: the work of the force loop beyond the pair test. */
+static double contacts_per_disk(const bg_system *s)
+{
+    double sx[9], sy[9], svx[9];
+    bg_neighbors_shifts(&s->box, 0.0, sx, sy, svx);
+    size_t n = 0;
+    for (size_t k = 0; k < s->nb.npairs; k++) {
+        const uint64_t q = s->nb.packed[k];
+        const int i = bg_pair_i(q), j = bg_pair_j(q), c = bg_pair_image(q);
+        const double dx = s->x[i] - s->x[j] + sx[c], dy = s->y[i] - s->y[j] + sy[c];
+        n += dx * dx + dy * dy < s->nb.dij2[k];
+    }
+    return (double)n / s->N;
+}
+
+static void bench(int N, double phi, int quick, int threads, const char *cache)
+{
+    bg_system *s = steady(N, phi, quick, threads, cache);
 
     const int repeats = 5;
     const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
@@ -111,9 +185,10 @@ static void bench(int N, double phi, int quick, int threads, const char *cache)
         bg_measurement_free(&m);
     }
     double pairs = (double)s->nb.npairs / N;
-    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f", N, phi,
+    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f  %6.2f", N, phi,
            median(plain, repeats), median(measuring, repeats),
-           median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs);
+           median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs,
+           contacts_per_disk(s));
     if (threads > 1)
         printf("  %10.2f  %6.2f", median(par, repeats), median(plain, repeats) / median(par, repeats));
     printf("\n");
@@ -150,7 +225,8 @@ int main(int argc, char **argv)
         }
     }
     printf("# Q = 1, rate = 1e-4, one thread; medians of 5 repeats\n");
-    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk%s\n",
+    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk"
+           "  contacts/disk%s\n",
            threads > 1 ? "  T-thread ns/ps  speed-up" : "");
     for (int k = 0; k < nsys; k++)
         bench(Ns[k], phis[k], quick, threads, cache);
