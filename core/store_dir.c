@@ -178,6 +178,12 @@ static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
     return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
 }
 
+static bg_status remove_leftovers(const char *dir, char *msg, size_t len)
+{
+    bg_status st = each_entry(dir, "runs", 1, remove_temporary, NULL, msg, len);
+    return st == BG_OK ? each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len) : st;
+}
+
 bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len)
 {
     char sub[4096];
@@ -213,11 +219,8 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
         return fail(msg, len, BG_EINVAL, dir, "the path is too long");
     if ((st = make_dir(sub, msg, len)) != BG_OK)
         return st;
-    if (mode == BG_STORE_APPEND) {
-        st = each_entry(dir, "runs", 1, remove_temporary, NULL, msg, len);
-        if (st == BG_OK)
-            st = each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len);
-    }
+    if (mode == BG_STORE_APPEND)
+        st = remove_leftovers(dir, msg, len);
     return st;
 }
 
@@ -289,6 +292,8 @@ bg_status bg_store_finish(const char *dir, const char *name, const bg_attr *attr
     bg_status st = write_run(dir, "runs", name, attrs, nattrs, m, s, msg, len);
     if (st == BG_OK && bg_store_path(dir, "checkpoints", name, path, sizeof path, NULL, 0) == BG_OK)
         unlink(path);  /* finished: the checkpoint has served */
+    if (st == BG_OK)   /* and tidy: writers killed since the start are gone by now */
+        (void)each_entry(dir, "checkpoints", 1, remove_temporary, NULL, NULL, 0);
     return st;
 }
 

@@ -35,7 +35,8 @@ done
 cmp "$work/reference.txt" "$work/resumed.txt" || {
   diff "$work/reference.txt" "$work/resumed.txt" >&2; fail "resumed numbers differ"; }
 [ "$(ls "$work/out/runs" | wc -l)" -eq 8 ] || fail "expected 8 finished runs"
-[ -z "$(ls "$work/out/checkpoints")" ] || fail "checkpoints left behind"
+[ -z "$(ls "$work/out/checkpoints")" ] || {
+  ls -l "$work/out/checkpoints" >&2; fail "checkpoints left behind"; }
 
 # the H5MD layout of a run's final snapshot, seen by h5ls and h5dump
 f=$(ls "$work"/out/runs/*.h5 | head -n 1)
