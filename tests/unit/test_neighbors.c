@@ -48,10 +48,17 @@ static void check_exact(const bg_system *s)
             }
         }
     CHECK_EQ_INT(nb->npairs, expected);
-    /* rows ascend */
+    /* rows ascend, and the force loop's packed copy says the same */
     for (int i = 0; i < s->N; i++)
-        for (int32_t k = nb->start[i] + 1; k < nb->start[i + 1]; k++)
-            CHECK(nb->j[k - 1] < nb->j[k]);
+        for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
+            if (k > nb->start[i])
+                CHECK(nb->j[k - 1] < nb->j[k]);
+            const double dij = s->rad[i] + s->rad[nb->j[k]];
+            CHECK_EQ_INT(bg_pair_i(nb->packed[k]), i);
+            CHECK_EQ_INT(bg_pair_j(nb->packed[k]), nb->j[k]);
+            CHECK_EQ_INT(bg_pair_image(nb->packed[k]), nb->image[k]);
+            CHECK(nb->dij2[k] == dij * dij);
+        }
 }
 
 /* At any time every touching pair is listed, with the right separation. */
