@@ -10,6 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Each array with an entry per pair, for allocation, copying and growth
+ * in one place. */
+#define FOR_EACH_PAIR_ARRAY(X) X(packed) X(dij2) X(j) X(image) X(contact) X(since)
+
 static void *grow(void *p, size_t n, size_t size)
 {
     return realloc(p, n > 0 ? n * size : 1);
@@ -35,14 +39,12 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
     nb->x0 = calloc((size_t)N, sizeof *nb->x0);
     nb->y0 = calloc((size_t)N, sizeof *nb->y0);
     nb->capacity = 4 * (size_t)N;
-    nb->packed = malloc(nb->capacity * sizeof *nb->packed);
-    nb->dij2 = malloc(nb->capacity * sizeof *nb->dij2);
-    nb->j = malloc(nb->capacity * sizeof *nb->j);
-    nb->image = malloc(nb->capacity * sizeof *nb->image);
-    nb->contact = calloc(nb->capacity, sizeof *nb->contact);
-    nb->since = malloc(nb->capacity * sizeof *nb->since);
-    if (!nb->start || !nb->cell_start || !nb->cell_item || !nb->cell_of || !nb->x0
-        || !nb->y0 || !nb->packed || !nb->dij2 || !nb->j || !nb->image || !nb->contact || !nb->since) {
+    int ok = 1;
+#define ALLOC(a) ok = ok && (nb->a = calloc(nb->capacity, sizeof *nb->a)) != NULL;
+    FOR_EACH_PAIR_ARRAY(ALLOC)
+#undef ALLOC
+    if (!ok || !nb->start || !nb->cell_start || !nb->cell_item || !nb->cell_of || !nb->x0
+        || !nb->y0) {
         bg_neighbors_free(nb);
         return BG_ENOMEM;
     }
@@ -52,12 +54,9 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
 void bg_neighbors_free(bg_neighbors *nb)
 {
     free(nb->start);
-    free(nb->packed);
-    free(nb->dij2);
-    free(nb->j);
-    free(nb->image);
-    free(nb->contact);
-    free(nb->since);
+#define FREE(a) free(nb->a);
+    FOR_EACH_PAIR_ARRAY(FREE)
+#undef FREE
     free(nb->cell_start);
     free(nb->cell_item);
     free(nb->cell_of);
@@ -79,19 +78,17 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     size_t N = (size_t)src->N, ncell = (size_t)src->nc * src->nc, cap = src->capacity;
     *dst = *src;
     dst->start = dup(src->start, (N + 1) * sizeof *src->start);
-    dst->packed = dup(src->packed, cap * sizeof *src->packed);
-    dst->dij2 = dup(src->dij2, cap * sizeof *src->dij2);
-    dst->j = dup(src->j, cap * sizeof *src->j);
-    dst->image = dup(src->image, cap * sizeof *src->image);
-    dst->contact = dup(src->contact, cap * sizeof *src->contact);
-    dst->since = dup(src->since, cap * sizeof *src->since);
+    int ok = 1;
+#define DUP(a) ok = (dst->a = dup(src->a, cap * sizeof *src->a)) != NULL && ok;
+    FOR_EACH_PAIR_ARRAY(DUP)
+#undef DUP
     dst->cell_start = dup(src->cell_start, (ncell + 1) * sizeof *src->cell_start);
     dst->cell_item = dup(src->cell_item, N * sizeof *src->cell_item);
     dst->cell_of = dup(src->cell_of, N * sizeof *src->cell_of);
     dst->x0 = dup(src->x0, N * sizeof *src->x0);
     dst->y0 = dup(src->y0, N * sizeof *src->y0);
-    if (!dst->start || !dst->packed || !dst->dij2 || !dst->j || !dst->image || !dst->contact || !dst->since
-        || !dst->cell_start || !dst->cell_item || !dst->cell_of || !dst->x0 || !dst->y0) {
+    if (!ok || !dst->start || !dst->cell_start || !dst->cell_item || !dst->cell_of || !dst->x0
+        || !dst->y0) {
         bg_neighbors_free(dst);
         return BG_ENOMEM;
     }
@@ -126,33 +123,20 @@ static void bin_disks(bg_neighbors *nb, double L, const double *x, const double 
 
 bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap)
 {
-    if (cap > nb->capacity) {
-        uint64_t *pk = grow(nb->packed, cap, sizeof *pk);
-        if (!pk)
-            return BG_ENOMEM;
-        nb->packed = pk;
-        double *d2 = grow(nb->dij2, cap, sizeof *d2);
-        if (!d2)
-            return BG_ENOMEM;
-        nb->dij2 = d2;
-        int32_t *jj = grow(nb->j, cap, sizeof *jj);
-        if (!jj)
-            return BG_ENOMEM;
-        nb->j = jj;
-        uint8_t *im = grow(nb->image, cap, sizeof *im);
-        if (!im)
-            return BG_ENOMEM;
-        nb->image = im;
-        uint8_t *ct = grow(nb->contact, cap, sizeof *ct);
-        if (!ct)
-            return BG_ENOMEM;
-        nb->contact = ct;
-        double *si = grow(nb->since, cap, sizeof *si);
-        if (!si)
-            return BG_ENOMEM;
-        nb->since = si;
-        nb->capacity = cap;
+    if (cap <= nb->capacity)
+        return BG_OK;
+    /* each array is grown in place; one that fails leaves the others
+     * larger than capacity says, which is harmless */
+#define GROW(a)                                             \
+    {                                                       \
+        void *p = grow(nb->a, cap, sizeof *nb->a);          \
+        if (!p)                                             \
+            return BG_ENOMEM;                               \
+        nb->a = p;                                          \
     }
+    FOR_EACH_PAIR_ARRAY(GROW)
+#undef GROW
+    nb->capacity = cap;
     return BG_OK;
 }
 
