@@ -35,8 +35,8 @@ typedef struct bg_neighbors {
     int32_t *start;      /* N + 1 row starts */
     int32_t *j;          /* partner of each pair */
     uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
-    /* the same pairs packed for the force loop, one load each instead of
-     * five: i | (j | image << 28) << 32, and the contact distance squared */
+    /* the same pairs as the force loop reads them, two loads instead of
+     * five: i | (j | image << 28) << 32, and d_ij^2 instead of both radii */
     uint64_t *packed;
     double *dij2;
     uint8_t *contact;    /* payload: in contact at the last step */
@@ -84,7 +84,10 @@ static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 32) & 0x0ff
 static inline int bg_pair_image(uint64_t q) { return (int)(q >> 60); }
 
 /* The disks in cell order (row by row), for reordering them so that
- * neighbours sit close in memory: order[k] is the disk to put in slot k. */
+ * neighbours sit close in memory: order[k] is the disk to put in slot k.
+ * Row by row, a disk's partners in the next row of cells come as one more
+ * sequential stream, which the processor prefetches: Z order, or strips
+ * of 8 cells, made the step 30-60% slower at N = 262144. */
 void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, int32_t *order);
 

@@ -5,8 +5,8 @@
 #include "store_dir.h"
 
 #include <dirent.h>
-#include <signal.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
