@@ -25,6 +25,7 @@
 #include <time.h>
 
 #include "measure.h"
+#include "observe.h"
 #include "store.h"
 #include "system.h"
 
@@ -132,21 +133,6 @@ static bg_system *steady(int N, double phi, int quick, int threads, const char *
     return s;
 }
 
-/* Contacts per disk now: the work of the force loop beyond the pair test. */
-static double contacts_per_disk(const bg_system *s)
-{
-    double sx[9], sy[9], svx[9];
-    bg_neighbors_shifts(&s->box, 0.0, sx, sy, svx);
-    size_t n = 0;
-    for (size_t k = 0; k < s->nb.npairs; k++) {
-        const uint64_t q = s->nb.packed[k];
-        const int i = bg_pair_i(q), j = bg_pair_j(q), c = bg_pair_image(q);
-        const double dx = s->x[i] - s->x[j] + sx[c], dy = s->y[i] - s->y[j] + sy[c];
-        n += dx * dx + dy * dy < s->nb.dij2[k];
-    }
-    return (double)n / s->N;
-}
-
 static void bench(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_system *s = steady(N, phi, quick, threads, cache);
@@ -185,10 +171,12 @@ static void bench(int N, double phi, int quick, int threads, const char *cache)
         bg_measurement_free(&m);
     }
     double pairs = (double)s->nb.npairs / N;
+    bg_sample last;  /* its contacts: the work of the force loop beyond the pair test */
+    bg_observe(s, &last);
     printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f  %6.2f", N, phi,
            median(plain, repeats), median(measuring, repeats),
            median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs,
-           contacts_per_disk(s));
+           (double)last.contacts / N);
     if (threads > 1)
         printf("  %10.2f  %6.2f", median(par, repeats), median(plain, repeats) / median(par, repeats));
     printf("\n");
