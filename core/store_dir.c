@@ -142,6 +142,25 @@ int bg_store_temporary_name(const char *path, char *tmp, size_t len)
     return n < 0 || (size_t)n >= len ? -1 : 0;
 }
 
+/* Whether process pid has ended. A killed process that nobody reaps (its
+ * parent died too, and PID 1 of a container may never wait) lingers as a
+ * zombie that kill(pid, 0) still finds, so Linux's /proc tells its state. */
+static int process_gone(pid_t pid)
+{
+    if (kill(pid, 0) != 0)
+        return errno == ESRCH;
+    char path[64], line[512];
+    snprintf(path, sizeof path, "/proc/%ld/stat", (long)pid);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;  /* no /proc: trust kill() */
+    size_t n = fread(line, 1, sizeof line - 1, f);
+    fclose(f);
+    line[n] = '\0';
+    const char *paren = strrchr(line, ')');  /* the name may hold spaces and ')' */
+    return paren && paren[1] == ' ' && (paren[2] == 'Z' || paren[2] == 'X');
+}
+
 /* Whether the writer of temporary file `entry` is gone: a process of this
  * host that no longer runs, or anyone after an hour untouched. */
 static int writer_gone(const char *path, const char *entry)
@@ -161,7 +180,7 @@ static int writer_gone(const char *path, const char *entry)
     long pid = strtol(dash + 1, &end, 10);
     if (*end || pid <= 0)
         return 0;
-    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+    return process_gone((pid_t)pid);
 }
 
 /* Leftovers of writes that a crash cut short (store_dir.h). */

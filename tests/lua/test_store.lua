@@ -116,9 +116,26 @@ do
   local host = io.popen("uname -n"):read("l")
   local dead = io.popen("sh -c 'echo $$'"):read("l")
   local live = io.popen("echo $PPID"):read("l")  -- this test's own process
+  -- a killed worker whose parent died too stays a zombie where PID 1 never
+  -- reaps (some containers): here `sleep 60` inherits a child that ends
+  -- after it started (so the shell cannot reap it first) and never waits
+  local parent = io.popen("sh -c 'sleep 0.3 & echo $! $$; exec sleep 60'")
+  local zombie, sleeper = parent:read("n", "n")
+  local function state(pid)
+    local f = io.open("/proc/" .. pid .. "/stat")
+    local s = f and f:read("a"):match("%) (%a)")
+    if f then f:close() end
+    return s
+  end
+  for _ = 1, 500 do
+    if state(zombie) ~= "R" and state(zombie) ~= "S" then break end
+    os.execute("sleep 0.01")
+  end
+  check.eq(state(zombie), "Z", "the test's zombie is a zombie")
   local files = {stale = "a.h5.tmp-elsewhere-1", other = "b.h5.tmp-elsewhere-2",
                  dead = "c.h5.tmp-" .. host .. "-" .. dead,
-                 live = "d.h5.tmp-" .. host .. "-" .. live}
+                 live = "d.h5.tmp-" .. host .. "-" .. live,
+                 zombie = "e.h5.tmp-" .. host .. "-" .. zombie}
   for _, name in pairs(files) do
     assert(os.execute("touch '" .. dir .. "/checkpoints/" .. name .. "'"))
   end
@@ -128,6 +145,9 @@ do
   check.eq(exists(files.dead), false, "a dead local writer's temporary file is removed")
   check.eq(exists(files.other), true, "another host's fresh temporary file stays")
   check.eq(exists(files.live), true, "a live writer's temporary file stays")
+  check.eq(exists(files.zombie), false, "an unreaped dead writer's temporary file is removed")
+  os.execute("kill " .. sleeper)
+  parent:close()
   check.eq(#bagnold.open(dir, "replace"):runs(), 0, "replace empties it")
 end
 

@@ -10,6 +10,9 @@ sweep="$(cd "$(dirname "$0")/.." && pwd)/store/sweep.lua"
 work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-parallel-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
+# whether process $1 has ended: a dead rank nobody reaps (PID 1 of some
+# containers never waits) lingers as a zombie that kill -0 still finds
+gone() { ! kill -0 "$1" 2> /dev/null || grep -q ') [ZX] ' "/proc/$1/stat" 2> /dev/null; }
 same() { cmp -s "$work/serial.txt" "$1" || { diff "$work/serial.txt" "$1" >&2; fail "$2"; }; }
 
 "$bagnold" run --quiet -j 1 "$sweep" > "$work/serial.txt" || fail "serial run"
@@ -73,7 +76,12 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
   # the scheduler reaps it: reap it here, so that the resumed sweep below
   # runs alone (the store tolerates it, but the comparison wants one writer)
   for r in $ranks; do kill -9 "$r" 2> /dev/null; done
-  for r in $ranks; do while kill -0 "$r" 2> /dev/null; do sleep 0.1; done; done
+  for r in $ranks; do
+    n=0
+    until gone "$r"; do
+      n=$((n + 1)); [ "$n" -lt 300 ] || fail "rank $r outlived SIGKILL by 30 s"; sleep 0.1
+    done
+  done
   for f in "$work"/mpikill/runs/*.h5; do
     [ -e "$f" ] || continue
     h5dump -H "$f" > /dev/null 2>&1 || fail "$f damaged by the killed rank"
