@@ -222,7 +222,8 @@ void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
             const uint32_t jc = (uint32_t)nb->j[k] | (uint32_t)nb->image[k] << 28;
             const double dij = rad[i] + rad[nb->j[k]];
-            nb->packed[k] = (uint32_t)i | (uint64_t)jc << 32;
+            const uint64_t hint = nb->contact[k] ? BG_PAIR_HINT : 0;  /* a guess: see forces.c */
+            nb->packed[k] = (uint32_t)i | hint | (uint64_t)jc << 32;
             nb->dij2[k] = dij * dij;
         }
 }

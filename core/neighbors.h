@@ -36,7 +36,9 @@ typedef struct bg_neighbors {
     int32_t *j;          /* partner of each pair */
     uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
     /* the same pairs as the force loop reads them, two loads instead of
-     * five: i | (j | image << 28) << 32, and d_ij^2 instead of both radii */
+     * five: i | hint << 31 | (j | image << 28) << 32, and d_ij^2 instead
+     * of both radii; the hint is whether the pair touched when the force
+     * loop last saw it (forces.c), a guess that never changes a result */
     uint64_t *packed;
     double *dij2;
     uint8_t *contact;    /* payload: in contact at the last step */
@@ -79,7 +81,9 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
 void bg_neighbors_pack(bg_neighbors *nb, const double *rad);
 
 /* The parts of packed pair word q. */
-static inline int32_t bg_pair_i(uint64_t q) { return (int32_t)(q & 0xffffffffu); }
+#define BG_PAIR_HINT ((uint64_t)1 << 31)
+static inline int32_t bg_pair_i(uint64_t q) { return (int32_t)(q & 0x0fffffffu); }
+static inline int bg_pair_hint(uint64_t q) { return (q & BG_PAIR_HINT) != 0; }
 static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 32) & 0x0fffffffu); }
 static inline int bg_pair_image(uint64_t q) { return (int)(q >> 60); }
 

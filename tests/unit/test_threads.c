@@ -1,6 +1,7 @@
 /* test_threads.c — a run gives the same numbers bit for bit on 1, 2, 3
- * and 4 threads: positions, velocities, accelerations, contact events and
- * a measurement's averages, through many neighbour-list rebuilds, with and
+ * and 4 threads, and with the force loop guessing on pair hints or not:
+ * positions, velocities, accelerations, contact events and a
+ * measurement's averages, through many neighbour-list rebuilds, with and
  * without event tracking, harmonic and Hertzian. */
 #include <stdio.h>
 #include <string.h>
@@ -23,30 +24,36 @@ static void compare(double alpha)
     if (!ref)
         return;
     CHECK(bg_system_advance(ref, 200) == BG_OK);
-    bg_system *runs[4] = {NULL};
-    bg_measurement m[4];
-    for (int t = 0; t < 4; t++) {
+    /* 1-4 threads, then 1 and 3 threads with the force loop's guesses on
+     * pair hints (forces.c), which only big systems use by default */
+    enum { RUNS = 6 };
+    bg_system *runs[RUNS] = {NULL};
+    bg_measurement m[RUNS];
+    for (int t = 0; t < RUNS; t++) {
         CHECK(bg_system_copy(ref, &runs[t]) == BG_OK);
-        CHECK(bg_system_set_threads(runs[t], t + 1) == BG_OK);
+        CHECK(bg_system_set_threads(runs[t], t < 4 ? t + 1 : 2 * t - 7) == BG_OK);
+        if (t >= 4)
+            runs[t]->hint_above = 0;
         bg_system *s = runs[t];
         CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
         bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
         CHECK(bg_measure(s, &o, &m[t]) == BG_OK);         /* events tracked */
     }
     CHECK(runs[0]->nb.rebuilds - ref->nb.rebuilds > 10);
-    for (int t = 1; t < 4; t++) {
-        if (!bg_system_threads_available())
-            break;
-        CHECK_EQ_INT(runs[t]->threads, t + 1);
+    for (int t = 1; t < RUNS; t++) {
+        if (!bg_system_threads_available() && t != 4)
+            continue;
+        CHECK_EQ_INT(runs[t]->threads, t < 4 ? t + 1 : 2 * t - 7);
         CHECK(same_state(runs[0], runs[t]));
         for (int q = 0; q < BG_NQUANTITIES; q++)
             CHECK(!memcmp(&m[0].q[q], &m[t].q[q], sizeof m[0].q[q]));
         CHECK_EQ_INT(m[0].theta_events, m[t].theta_events);
     }
-    fprintf(stderr, "alpha %g: %lld rebuilds, %lld contact starts, identical on 1-4 threads\n",
+    fprintf(stderr, "alpha %g: %lld rebuilds, %lld contact starts, identical on 1-4 threads, "
+            "with hints too\n",
             alpha, (long long)(runs[0]->nb.rebuilds - ref->nb.rebuilds),
             (long long)runs[0]->events.starts);
-    for (int t = 0; t < 4; t++) {
+    for (int t = 0; t < RUNS; t++) {
         bg_measurement_free(&m[t]);
         bg_system_destroy(runs[t]);
     }
