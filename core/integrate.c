@@ -70,33 +70,34 @@ void bg_integrate_accelerations(bg_system *s)
     }
 }
 
-/* Drift and prestep of disks [a, b). Counts the disks that moved too far
- * in this step (runaways) and those whose non-affine displacement since
- * the rebuild exceeds max_u (a rebuild is due). Counting in doubles,
- * unlike a max or an int count, vectorises on plain x86-64, and sums of
- * 0s and 1s are exact in any order; restrict parameters (not locals) are
- * what lets GCC see that the arrays do not overlap. */
+/* Drift and prestep of disks [a, b). Flags whether a disk moved too far
+ * in this step (runaways) and whether one's non-affine displacement since
+ * the rebuild exceeds max_u (a rebuild is due). The flags are ORed as
+ * 64-bit integers, which GCC vectorises; a sum of doubles it must add in
+ * order, one scalar add after another, and that chain was half the time
+ * of the loop. Restrict parameters (not locals) are what lets GCC see
+ * that the arrays do not overlap. */
 static inline void drift_range(int a, int b, double dt, double rate, double dgamma,
                                double max_u, double *restrict x, double *restrict y,
                                const double *restrict vx, const double *restrict vy,
                                const double *restrict ax, const double *restrict ay,
                                double *restrict vpx, double *restrict vpy,
                                const double *restrict x0, const double *restrict y0,
-                               double *runaways, double *movers)
+                               uint64_t *runaways, uint64_t *movers)
 {
     const double half_dt2 = 0.5 * dt * dt;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
-    double runaway = 0.0, moved = 0.0;
+    uint64_t runaway = 0, moved = 0;
     for (int i = a; i < b; i++) {
         const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
         const double my = vy[i] * dt + ay[i] * half_dt2;
-        runaway += mx * mx + my * my <= limit2 ? 0.0 : 1.0;  /* NaN counts */
+        runaway |= !(mx * mx + my * my <= limit2);  /* NaN counts */
         x[i] += vx[i] * dt + ax[i] * half_dt2;
         y[i] += my;
         vpx[i] = vx[i] + ax[i] * dt;
         vpy[i] = vy[i] + ay[i] * dt;
         const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
-        moved += ux * ux + uy * uy > max_u2 ? 1.0 : 0.0;
+        moved |= ux * ux + uy * uy > max_u2;
     }
     *runaways = runaway;
     *movers = moved;
@@ -125,23 +126,26 @@ static inline void kick_range(int a, int b, double dt, double *restrict vx,
  * an OpenMP region costs microseconds, a small system's whole step). */
 static void drift(bg_system *s, double max_u, int *runaways, int *movers)
 {
-    double bad = 0.0, moved = 0.0;
+    uint64_t bad = 0, moved = 0;
 #define DRIFT(a, b, bad_out, moved_out)                                                   \
     drift_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy, \
                 s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, bad_out, moved_out)
 #ifdef _OPENMP
     if (s->threads > 1) {
-#pragma omp parallel num_threads(s->threads) reduction(+ : bad, moved)
+#pragma omp parallel num_threads(s->threads) reduction(| : bad, moved)
         {
             const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad, &moved);
+            uint64_t bad_t, moved_t;
+            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad_t, &moved_t);
+            bad |= bad_t;
+            moved |= moved_t;
         }
     } else
 #endif
         DRIFT(0, s->N, &bad, &moved);
 #undef DRIFT
-    *runaways = bad > 0.0;
-    *movers = moved > 0.0;
+    *runaways = bad != 0;
+    *movers = moved != 0;
 }
 
 /* compiled for AVX2 too (clones.h) */
