@@ -7,9 +7,8 @@
  *
  * Speed: at the densities of interest there are about 2.6 listed pairs and
  * a third of a contact per disk, so the loop is the pair test; the force
- * law, event tracking and the hinted test (below) are compile-time
- * variants of one loop, so that the plain variant carries no trace of the
- * others. Pairs are summed in
+ * law and event tracking are compile-time variants of one loop, so that
+ * the plain variant carries no trace of the others. Pairs are summed in
  * pair order (rows ascending, each sorted by j), which fixes the order of
  * summation of every disk's force.
  *
@@ -53,21 +52,16 @@ static inline double normal_force(double r2, double dij, double dx, double dy, d
 #define LIKELY(c) (c)
 #endif
 
-/* Whether pair k touches, r2 < dij2. Which pairs touch changes little from
- * step to step, and up to some 10^5 pairs the branch predictor learns the
- * whole step's pattern; beyond, it guesses wrong about once per contact.
- * A wrong guess on r2 is costly, because r2 is known only after the loads
- * of both disks' positions: a third of the time of a step at N = 262144
- * went there. With `hinted` the guess is made on the hint bit of the pair
- * word instead, known as soon as the word is loaded, and the test of r2
- * that follows is nearly always as the hint says (a contact lasts hundreds
- * of steps); the hint is kept up to date here. Below the threshold the
- * extra branch only costs (8% at N = 1024), hence s->hint_above. */
-static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, double dij2,
-                           const int hinted)
+/* Whether pair k touches, r2 < dij2, keeping the hint bit of its word up
+ * to date. Which pairs touch changes little from step to step, but in a
+ * big system the branch predictor cannot learn the pattern, and a wrong
+ * guess on r2 waits first for the loads of both disks' positions: a third
+ * of a step at N = 262144 went there. So the guess is made on the hint,
+ * known as soon as the word is loaded, and the test of r2 after it is
+ * nearly always as the hint says (a contact lasts hundreds of steps). The
+ * hint only picks the branch: the answer is r2 < dij2 whatever it says. */
+static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, double dij2)
 {
-    if (!hinted)
-        return r2 < dij2;
     if (bg_pair_hint(q)) {
         if (LIKELY(r2 < dij2))
             return 1;
@@ -251,7 +245,7 @@ static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const doub
 static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                                 const double *restrict vy, int t, const double *sx,
                                 const double *sy, const double *svx, const int harmonic,
-                                const int track, const int hinted)
+                                const int track)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -263,7 +257,7 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
         const int32_t k = p->out_pair[m];
         const uint64_t q = packed[k];
         PAIR_GEOMETRY(q);
-        p->touch[k] = (uint8_t)touching(packed, k, q, r2, dij2[k], hinted);
+        p->touch[k] = (uint8_t)touching(packed, k, q, r2, dij2[k]);
         if (p->touch[k]) {
             double nx, ny;
             const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
@@ -288,7 +282,7 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
 static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                               const double *restrict vy, int32_t a, int32_t b, const double *sx,
                               const double *sy, const double *svx, const int harmonic,
-                              const int track, const int hinted, const int blocked)
+                              const int track, const int blocked)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -308,7 +302,7 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
             continue;
         }
         PAIR_GEOMETRY(q);
-        if (touching(packed, k, q, r2, dij2[k], hinted)) {
+        if (touching(packed, k, q, r2, dij2[k])) {
             const double dij = rad[i] + rad[j];
             double nx, ny;
             const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
@@ -342,7 +336,7 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
 static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                                 const double *restrict vy, int t, const double *sx,
                                 const double *sy, const double *svx, const int harmonic,
-                                const int track, const int hinted)
+                                const int track)
 {
     const int N = s->N, T = p->T;
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
@@ -357,7 +351,7 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
             fy[nbr[k]] -= p->fy[k];
         }
     }
-    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, hinted, 1);
+    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -376,19 +370,17 @@ static void record_events(bg_system *s, bg_pair_scratch *p)
     }
 }
 
-/* f(args..., harmonic, track, hinted), the common cases as compile-time
+/* f(args..., harmonic, track), the common cases as compile-time
  * constants, so that each is a loop of its own. */
 #define DISPATCH(f, ...)                                                      \
     do {                                                                      \
-        if (harmonic && !track && hinted) f(__VA_ARGS__, 1, 0, 1);            \
-        else if (harmonic && !track) f(__VA_ARGS__, 1, 0, 0);                 \
-        else if (harmonic && hinted) f(__VA_ARGS__, 1, 1, 1);                 \
-        else if (harmonic) f(__VA_ARGS__, 1, 1, 0);                           \
-        else f(__VA_ARGS__, 0, track, hinted);                                \
+        if (harmonic && !track) f(__VA_ARGS__, 1, 0);                         \
+        else if (harmonic) f(__VA_ARGS__, 1, 1);                              \
+        else f(__VA_ARGS__, 0, track);                                        \
     } while (0)
 
 static void threaded(bg_system *s, const double *vx, const double *vy, const int harmonic,
-                     const int track, const int hinted)
+                     const int track)
 {
     bg_pair_scratch *p = s->pairs;
     double sx[9], sy[9], svx[9];
@@ -417,13 +409,13 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 
 /* One thread: the plain loop over every row. */
 static inline void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
-                             const int harmonic, const int track, const int hinted)
+                             const int harmonic, const int track)
 {
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, hinted, 0);
+    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */
@@ -431,9 +423,8 @@ BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
 {
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;
-    const int hinted = s->nb.npairs > s->hint_above;
     if (s->threads > 1 && prepare(s))
-        threaded(s, vx, vy, harmonic, track, hinted);
+        threaded(s, vx, vy, harmonic, track);
     else
         DISPATCH(pair_loop, s, vx, vy);
 }

@@ -4,9 +4,6 @@
 
 #include "system.h"
 
-/* The default of bg_system.hint_above, in pairs: see touching() in forces.c. */
-#define BG_HINT_ABOVE 65536
-
 /* Sums the contact forces on every disk into s->fx, s->fy, from the
  * positions s->x, s->y and the velocities (vx, vy) that the dashpot sees.
  * With event tracking on, records contacts that start or end. */

@@ -19,7 +19,6 @@ static bg_system *alloc_system(int N)
         return NULL;
     s->N = N;
     s->threads = 1;
-    s->hint_above = BG_HINT_ABOVE;
     int ok = 1;
 #define ALLOC(a) ok = ok && (s->a = malloc((size_t)N * sizeof *s->a)) != NULL;
     FOR_EACH_ARRAY(ALLOC)

@@ -53,8 +53,6 @@ typedef struct bg_system {
     bg_events events;
     bg_rng rng;
     int threads;             /* OpenMP threads of the step's loops (1: serial) */
-    size_t hint_above;       /* pairs above which the force loop guesses on
-                              * each pair's hint (forces.c); tests vary it */
     struct bg_pair_scratch *pairs;  /* per-pair scratch of threaded steps */
     char error[1024];        /* the last failure, in words */
 } bg_system;

@@ -1,5 +1,5 @@
 /* test_threads.c — a run gives the same numbers bit for bit on 1, 2, 3
- * and 4 threads, and with the force loop guessing on pair hints or not:
+ * and 4 threads, and with the force loop's pair hints all wrong:
  * positions, velocities, accelerations, contact events and a
  * measurement's averages, through many neighbour-list rebuilds, with and
  * without event tracking, harmonic and Hertzian. */
@@ -24,16 +24,16 @@ static void compare(double alpha)
     if (!ref)
         return;
     CHECK(bg_system_advance(ref, 200) == BG_OK);
-    /* 1-4 threads, then 1 and 3 threads with the force loop's guesses on
-     * pair hints (forces.c), which only big systems use by default */
+    /* 1-4 threads, then 1 and 3 threads with every pair's hint (forces.c)
+     * wrong at the start: a hint picks a branch, never a result */
     enum { RUNS = 6 };
     bg_system *runs[RUNS] = {NULL};
     bg_measurement m[RUNS];
     for (int t = 0; t < RUNS; t++) {
         CHECK(bg_system_copy(ref, &runs[t]) == BG_OK);
         CHECK(bg_system_set_threads(runs[t], t < 4 ? t + 1 : 2 * t - 7) == BG_OK);
-        if (t >= 4)
-            runs[t]->hint_above = 0;
+        for (size_t k = 0; t >= 4 && k < runs[t]->nb.npairs; k++)
+            runs[t]->nb.packed[k] ^= BG_PAIR_HINT;
         bg_system *s = runs[t];
         CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
         bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
@@ -50,7 +50,7 @@ static void compare(double alpha)
         CHECK_EQ_INT(m[0].theta_events, m[t].theta_events);
     }
     fprintf(stderr, "alpha %g: %lld rebuilds, %lld contact starts, identical on 1-4 threads, "
-            "with hints too\n",
+            "with wrong hints too\n",
             alpha, (long long)(runs[0]->nb.rebuilds - ref->nb.rebuilds),
             (long long)runs[0]->events.starts);
     for (int t = 0; t < RUNS; t++) {
