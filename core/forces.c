@@ -33,12 +33,12 @@
 
 /* One touching pair's normal force magnitude fn and direction (nx, ny),
  * the same expression wherever a pair is computed. */
-static inline double normal_force(double r2, double dij, double dx, double dy, double dvx,
-                                  double dvy, double alpha, double kd, const int harmonic,
-                                  double *nx, double *ny)
+static inline double normal_force(double r2, double dij, double inv_d, double dx, double dy,
+                                  double dvx, double dvy, double alpha, double kd,
+                                  const int harmonic, double *nx, double *ny)
 {
-    /* two divisions, not four: they are the loop's slowest instructions */
-    const double r = sqrt(r2), inv_r = 1.0 / r, inv_d = 1.0 / dij;
+    /* one division (1/d_ij is given): they are the loop's slowest instructions */
+    const double r = sqrt(r2), inv_r = 1.0 / r;
     *nx = dx * inv_r;
     *ny = dy * inv_r;
     const double overlap = 1.0 - r * inv_d;
@@ -73,6 +73,24 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
     packed[k] = q | BG_PAIR_HINT;
     return 1;
 }
+
+/* A pair's size, d_ij^2, d_ij and 1/d_ij: from the class tables
+ * (neighbors.h), copied here so that the compiler sees that the force
+ * stores leave them alone, or from dij2[] and the radii. */
+typedef struct pair_sizes {
+    double d2[BG_PAIR_CLASSES], d[BG_PAIR_CLASSES], inv_d[BG_PAIR_CLASSES];
+} pair_sizes;
+
+static inline void load_sizes(pair_sizes *z, const bg_neighbors *nb)
+{
+    memcpy(z->d2, nb->class_d2, sizeof z->d2);
+    memcpy(z->d, nb->class_d, sizeof z->d);
+    memcpy(z->inv_d, nb->class_inv_d, sizeof z->inv_d);
+}
+
+#define PAIR_D2(k, q) (classed ? sizes.d2[bg_pair_class(q)] : dij2[k])
+#define PAIR_D(q) (classed ? sizes.d[bg_pair_class(q)] : rad[i] + rad[j])
+#define PAIR_INV_D(q, dij) (classed ? sizes.inv_d[bg_pair_class(q)] : 1.0 / (dij))
 
 /* Per-thread scratch of the threaded loop. */
 struct bg_pair_scratch {
@@ -245,7 +263,7 @@ static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const doub
 static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                                 const double *restrict vy, int t, const double *sx,
                                 const double *sy, const double *svx, const int harmonic,
-                                const int track)
+                                const int track, const int classed)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -253,16 +271,19 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
+    pair_sizes sizes;
+    load_sizes(&sizes, &s->nb);
     for (int32_t m = p->out_start[t]; m < p->out_start[t + 1]; m++) {
         const int32_t k = p->out_pair[m];
         const uint64_t q = packed[k];
         PAIR_GEOMETRY(q);
-        p->touch[k] = (uint8_t)touching(packed, k, q, r2, dij2[k]);
+        p->touch[k] = (uint8_t)touching(packed, k, q, r2, PAIR_D2(k, q));
         if (p->touch[k]) {
             double nx, ny;
             const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
-            const double fn = normal_force(r2, rad[i] + rad[j], dx, dy, dvx, dvy, alpha, kd,
-                                           harmonic, &nx, &ny);
+            const double dij = PAIR_D(q);
+            const double fn = normal_force(r2, dij, PAIR_INV_D(q, dij), dx, dy, dvx, dvy, alpha,
+                                           kd, harmonic, &nx, &ny);
             p->fx[k] = fn * nx;
             p->fy[k] = fn * ny;
             if (track)
@@ -282,7 +303,7 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
 static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                               const double *restrict vy, int32_t a, int32_t b, const double *sx,
                               const double *sy, const double *svx, const int harmonic,
-                              const int track, const int blocked)
+                              const int track, const int classed, const int blocked)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -291,6 +312,8 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
+    pair_sizes sizes;
+    load_sizes(&sizes, &s->nb);
     const int32_t end = s->nb.start[b];
     for (int32_t k = s->nb.start[a]; k < end; k++) {
         const uint64_t q = packed[k];
@@ -302,12 +325,12 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
             continue;
         }
         PAIR_GEOMETRY(q);
-        if (touching(packed, k, q, r2, dij2[k])) {
-            const double dij = rad[i] + rad[j];
+        if (touching(packed, k, q, r2, PAIR_D2(k, q))) {
+            const double dij = PAIR_D(q);
             double nx, ny;
             const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
-            const double fn = normal_force(r2, dij, dx, dy, dvx, dvy, alpha, kd, harmonic,
-                                           &nx, &ny);
+            const double fn = normal_force(r2, dij, PAIR_INV_D(q, dij), dx, dy, dvx, dvy, alpha,
+                                           kd, harmonic, &nx, &ny);
             fx[i] += fn * nx;
             fy[i] += fn * ny;
             fx[j] -= fn * nx;
@@ -336,7 +359,7 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
 static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                                 const double *restrict vy, int t, const double *sx,
                                 const double *sy, const double *svx, const int harmonic,
-                                const int track)
+                                const int track, const int classed)
 {
     const int N = s->N, T = p->T;
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
@@ -351,7 +374,7 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
             fy[nbr[k]] -= p->fy[k];
         }
     }
-    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, 1);
+    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, classed, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -370,17 +393,19 @@ static void record_events(bg_system *s, bg_pair_scratch *p)
     }
 }
 
-/* f(args..., harmonic, track), the common cases as compile-time
+/* f(args..., harmonic, track, classed), the common cases as compile-time
  * constants, so that each is a loop of its own. */
 #define DISPATCH(f, ...)                                                      \
     do {                                                                      \
-        if (harmonic && !track) f(__VA_ARGS__, 1, 0);                         \
-        else if (harmonic) f(__VA_ARGS__, 1, 1);                              \
-        else f(__VA_ARGS__, 0, track);                                        \
+        if (harmonic && !track && classed) f(__VA_ARGS__, 1, 0, 1);           \
+        else if (harmonic && !track) f(__VA_ARGS__, 1, 0, 0);                 \
+        else if (harmonic && classed) f(__VA_ARGS__, 1, 1, 1);                \
+        else if (harmonic) f(__VA_ARGS__, 1, 1, 0);                           \
+        else f(__VA_ARGS__, 0, track, classed);                               \
     } while (0)
 
 static void threaded(bg_system *s, const double *vx, const double *vy, const int harmonic,
-                     const int track)
+                     const int track, const int classed)
 {
     bg_pair_scratch *p = s->pairs;
     double sx[9], sy[9], svx[9];
@@ -409,13 +434,13 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 
 /* One thread: the plain loop over every row. */
 static inline void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
-                             const int harmonic, const int track)
+                             const int harmonic, const int track, const int classed)
 {
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, 0);
+    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, classed, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */
@@ -423,8 +448,9 @@ BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
 {
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;
+    const int classed = s->nb.classes > 0;
     if (s->threads > 1 && prepare(s))
-        threaded(s, vx, vy, harmonic, track);
+        threaded(s, vx, vy, harmonic, track, classed);
     else
         DISPATCH(pair_loop, s, vx, vy);
 }

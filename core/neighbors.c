@@ -216,16 +216,65 @@ static void restore_contacts(bg_neighbors *nb, held *h, size_t n, const int32_t 
     }
 }
 
+/* The distinct radii, at most BG_PAIR_RADII of them; 0 if there are more. */
+static int distinct_radii(const double *rad, int N, double *radii)
+{
+    int n = 0;
+    for (int i = 0; i < N; i++) {
+        int r = 0;
+        while (r < n && radii[r] != rad[i])
+            r++;
+        if (r == n && n++ == BG_PAIR_RADII)
+            return 0;
+        radii[r] = rad[i];
+    }
+    return n;
+}
+
+static int radius_index(const double *radii, double r)
+{
+    int a = 0;
+    while (radii[a] != r)
+        a++;
+    return a;
+}
+
+/* The class of radii a <= b of n: 0, ..., n (n + 1) / 2 - 1. */
+static int pair_class(int a, int b, int n)
+{
+    if (a > b) {
+        int t = a;
+        a = b;
+        b = t;
+    }
+    return a * n - a * (a - 1) / 2 + (b - a);
+}
+
 void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
 {
-    for (int i = 0; i < nb->N; i++)
+    double radii[BG_PAIR_RADII + 1];
+    const int n = distinct_radii(rad, nb->N, radii);
+    nb->classes = n * (n + 1) / 2;
+    for (int a = 0; a < n; a++)
+        for (int b = a; b < n; b++) {
+            const int c = pair_class(a, b, n);
+            const double dij = radii[a] + radii[b];  /* as rad[i] + rad[j], either order */
+            nb->class_d[c] = dij;
+            nb->class_d2[c] = dij * dij;
+            nb->class_inv_d[c] = 1.0 / dij;
+        }
+    for (int i = 0; i < nb->N; i++) {
+        const int a = n ? radius_index(radii, rad[i]) : 0;
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
-            const uint32_t jc = (uint32_t)nb->j[k] | (uint32_t)nb->image[k] << 28;
-            const double dij = rad[i] + rad[nb->j[k]];
+            const int32_t j = nb->j[k];
+            const uint32_t jc = (uint32_t)j | (uint32_t)nb->image[k] << 28;
+            const uint64_t cls = n ? (uint64_t)pair_class(a, radius_index(radii, rad[j]), n) : 0;
             const uint64_t hint = nb->contact[k] ? BG_PAIR_HINT : 0;  /* a guess: see forces.c */
-            nb->packed[k] = (uint32_t)i | hint | (uint64_t)jc << 32;
+            const double dij = rad[i] + rad[j];
+            nb->packed[k] = (uint32_t)i | cls << 28 | hint | (uint64_t)jc << 32;
             nb->dij2[k] = dij * dij;
         }
+    }
 }
 
 void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *x,

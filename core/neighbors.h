@@ -27,6 +27,9 @@
 #include "box.h"
 #include "status.h"
 
+#define BG_PAIR_RADII 3                                      /* distinct radii */
+#define BG_PAIR_CLASSES (BG_PAIR_RADII * (BG_PAIR_RADII + 1) / 2) /* pairs of them */
+
 typedef struct bg_neighbors {
     int N;
     double skin;
@@ -35,12 +38,18 @@ typedef struct bg_neighbors {
     int32_t *start;      /* N + 1 row starts */
     int32_t *j;          /* partner of each pair */
     uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
-    /* the same pairs as the force loop reads them, two loads instead of
-     * five: i | hint << 31 | (j | image << 28) << 32, and d_ij^2 instead
-     * of both radii; the hint is whether the pair touched when the force
-     * loop last saw it (forces.c), a guess that never changes a result */
+    /* the same pairs as the force loop reads them, one load instead of
+     * five: i | class << 28 | hint << 31 | (j | image << 28) << 32. The
+     * hint is whether the pair touched when the force loop last saw it
+     * (forces.c), a guess that never changes a result. The class names
+     * the pair's two radii when the disks have at most BG_PAIR_RADII
+     * distinct ones (the bidisperse model has 2): then d_ij, d_ij^2 and
+     * 1/d_ij come from the small tables below, else from dij2[] and the
+     * radii. Both give the same bits. */
     uint64_t *packed;
     double *dij2;
+    int classes;         /* pair classes in the tables; 0: too many radii */
+    double class_d[BG_PAIR_CLASSES], class_d2[BG_PAIR_CLASSES], class_inv_d[BG_PAIR_CLASSES];
     uint8_t *contact;    /* payload: in contact at the last step */
     double *since;       /* payload: time the contact began (NaN: unknown) */
     size_t npairs, capacity;
@@ -76,14 +85,16 @@ bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap);
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber);
 
-/* Fills packed[] and dij2[] from start, j, image and the radii (a build
- * does it; a list set by other means, e.g. from a stored state, needs it). */
+/* Fills packed[], dij2[] and the class tables from start, j, image and
+ * the radii (a build does it; a list set by other means, e.g. from a
+ * stored state, needs it). */
 void bg_neighbors_pack(bg_neighbors *nb, const double *rad);
 
 /* The parts of packed pair word q. */
 #define BG_PAIR_HINT ((uint64_t)1 << 31)
 static inline int32_t bg_pair_i(uint64_t q) { return (int32_t)(q & 0x0fffffffu); }
 static inline int bg_pair_hint(uint64_t q) { return (q & BG_PAIR_HINT) != 0; }
+static inline int bg_pair_class(uint64_t q) { return (int)((q >> 28) & 7u); }
 static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 32) & 0x0fffffffu); }
 static inline int bg_pair_image(uint64_t q) { return (int)(q >> 60); }
 

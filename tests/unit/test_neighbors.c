@@ -1,7 +1,12 @@
 /* test_neighbors.c — the Verlet list against an O(N^2) oracle, at random
- * configurations and strains, and along sheared runs with many rebuilds. */
+ * configurations and strains, and along sheared runs with many rebuilds;
+ * the pair words the force loop reads, and its two sources of pair sizes
+ * (class tables, or per pair from the radii), which must give the same
+ * forces bit for bit, with 1, 2, 3 and many distinct radii. */
 #include <stdlib.h>
+#include <string.h>
 #include "check.h"
+#include "forces.h"
 #include "system.h"
 
 /* Index of pair (i, j), i < j, in the list, or -1. */
@@ -58,7 +63,29 @@ static void check_exact(const bg_system *s)
             CHECK_EQ_INT(bg_pair_j(nb->packed[k]), nb->j[k]);
             CHECK_EQ_INT(bg_pair_image(nb->packed[k]), nb->image[k]);
             CHECK(nb->dij2[k] == dij * dij);
+            if (nb->classes) {
+                const int c = bg_pair_class(nb->packed[k]);
+                CHECK(c < nb->classes);
+                CHECK(nb->class_d[c] == dij && nb->class_d2[c] == dij * dij
+                      && nb->class_inv_d[c] == 1.0 / dij);
+            }
         }
+}
+
+/* The forces from the class tables and from the radii are the same bits. */
+static void check_sizes_agree(bg_system *s)
+{
+    const size_t n = (size_t)s->N * sizeof(double);
+    double *f = malloc(2 * n);
+    bg_forces_compute(s, s->vx, s->vy);
+    memcpy(f, s->fx, n);
+    memcpy((char *)f + n, s->fy, n);
+    const int classes = s->nb.classes;
+    s->nb.classes = 0;
+    bg_forces_compute(s, s->vx, s->vy);
+    CHECK(!memcmp(f, s->fx, n) && !memcmp((char *)f + n, s->fy, n));
+    s->nb.classes = classes;
+    free(f);
 }
 
 /* At any time every touching pair is listed, with the right separation. */
@@ -97,12 +124,17 @@ int main(void)
         p.seed = 100 + t;
         bg_system *s0, *s;
         CHECK(bg_system_create(&p, &s0, NULL, 0) == BG_OK);
+        /* the model's 2 diameters, then 1, 3, and all different */
         double *d = malloc(p.N * sizeof *d);
+        const int kinds = (int)t % 4, classes[] = {3, 1, 6, 0};
         for (int i = 0; i < p.N; i++)
-            d[i] = 2 * s0->rad[i];
+            d[i] = kinds == 0 ? 2 * s0->rad[i] : kinds == 1 ? 1.2 : kinds == 2 ? 1.0 + 0.2 * (i % 3)
+                                                                   : 1.0 + 0.4 * i / p.N;
         CHECK(bg_system_create_state(&p, s0->box.L, strains[t], s0->x, s0->y, NULL, NULL, d,
                                      &s, NULL, 0) == BG_OK);
         check_exact(s);
+        CHECK_EQ_INT(s->nb.classes, classes[kinds]);
+        check_sizes_agree(s);
         free(d);
         bg_system_destroy(s0);
         bg_system_destroy(s);
@@ -126,6 +158,7 @@ int main(void)
                 last = s->nb.rebuilds;
             }
         }
+        check_sizes_agree(s);
         fprintf(stderr, "rate %g: %lld rebuilds, %.2f contacts per step, strain %.3f\n",
                 rates[r], (long long)(s->nb.rebuilds - rebuilds0), contacts / 3000.0, s->strain);
         CHECK(s->nb.rebuilds - rebuilds0 >= 5);
