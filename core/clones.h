@@ -9,6 +9,15 @@
 #ifndef BG_CLONES_H
 #define BG_CLONES_H
 
+/* A loop that must be inlined into its cloned caller, or it would be
+ * compiled for plain x86-64 only (GCC stops inlining when a function has
+ * many compile-time variants). */
+#ifdef __GNUC__
+#define BG_INLINE static inline __attribute__((always_inline))
+#else
+#define BG_INLINE static inline
+#endif
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
 #define BG_CLONED __attribute__((target_clones("avx2", "default")))
 #else

@@ -74,23 +74,34 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
     return 1;
 }
 
-/* A pair's size, d_ij^2, d_ij and 1/d_ij: from the class tables
- * (neighbors.h), copied here so that the compiler sees that the force
- * stores leave them alone, or from dij2[] and the radii. */
-typedef struct pair_sizes {
-    double d2[BG_PAIR_CLASSES], d[BG_PAIR_CLASSES], inv_d[BG_PAIR_CLASSES];
-} pair_sizes;
+/* What the force loop looks up by a pair's kind (neighbors.h): the shifts
+ * of its image at this step, and its size, d_ij^2, d_ij and 1/d_ij, from
+ * the class tables when the disks have few radii (else dij2[] and the
+ * radii serve). One small table, built per call, so that one index in
+ * the pair word gives both. */
+typedef struct pair_tables {
+    double sx[BG_PAIR_KINDS], sy[BG_PAIR_KINDS], svx[BG_PAIR_KINDS];
+    double d2[BG_PAIR_KINDS], d[BG_PAIR_KINDS], inv_d[BG_PAIR_KINDS];
+} pair_tables;
 
-static inline void load_sizes(pair_sizes *z, const bg_neighbors *nb)
+static void tables_now(pair_tables *t, const bg_system *s)
 {
-    memcpy(z->d2, nb->class_d2, sizeof z->d2);
-    memcpy(z->d, nb->class_d, sizeof z->d);
-    memcpy(z->inv_d, nb->class_inv_d, sizeof z->inv_d);
+    double sx[9], sy[9], svx[9];
+    bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
+    for (int kind = 0; kind < BG_PAIR_KINDS; kind++) {
+        const int c = kind / BG_PAIR_CLASSES, cls = kind % BG_PAIR_CLASSES;
+        t->sx[kind] = sx[c];
+        t->sy[kind] = sy[c];
+        t->svx[kind] = svx[c];
+        t->d2[kind] = s->nb.class_d2[cls];
+        t->d[kind] = s->nb.class_d[cls];
+        t->inv_d[kind] = s->nb.class_inv_d[cls];
+    }
 }
 
-#define PAIR_D2(k, q) (classed ? sizes.d2[bg_pair_class(q)] : dij2[k])
-#define PAIR_D(q) (classed ? sizes.d[bg_pair_class(q)] : rad[i] + rad[j])
-#define PAIR_INV_D(q, dij) (classed ? sizes.inv_d[bg_pair_class(q)] : 1.0 / (dij))
+#define PAIR_D2(k) (classed ? tab->d2[c] : dij2[k])
+#define PAIR_D() (classed ? tab->d[c] : rad[i] + rad[j])
+#define PAIR_INV_D(dij) (classed ? tab->inv_d[c] : 1.0 / (dij))
 
 /* Per-thread scratch of the threaded loop. */
 struct bg_pair_scratch {
@@ -223,11 +234,11 @@ static int prepare(bg_system *s)
     return 1;
 }
 
-/* Pair q's disks and image, and its separation (dx, dy) and |r|^2. */
+/* Pair q's disks and kind, and its separation (dx, dy) and |r|^2. */
 #define PAIR_GEOMETRY(q)                                                            \
     const int32_t i = bg_pair_i(q), j = bg_pair_j(q);                               \
-    const int c = bg_pair_image(q);                                                 \
-    const double dx = x[i] - x[j] + sx[c], dy = y[i] - y[j] + sy[c];                \
+    const int c = bg_pair_kind(q);                                                  \
+    const double dx = x[i] - x[j] + tab->sx[c], dy = y[i] - y[j] + tab->sy[c];      \
     const double r2 = dx * dx + dy * dy
 
 /* Records a start or an end of pair k for record_events, in pair order. */
@@ -260,9 +271,9 @@ static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const doub
 }
 
 /* Phase 1: the cross pairs of block t. */
-static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                                const double *restrict vy, int t, const double *sx,
-                                const double *sy, const double *svx, const int harmonic,
+BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                                const double *restrict vy, int t,
+                                const pair_tables *restrict tab, const int harmonic,
                                 const int track, const int classed)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
@@ -271,25 +282,23 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
-    pair_sizes sizes;
-    load_sizes(&sizes, &s->nb);
     for (int32_t m = p->out_start[t]; m < p->out_start[t + 1]; m++) {
         const int32_t k = p->out_pair[m];
         const uint64_t q = packed[k];
         PAIR_GEOMETRY(q);
-        p->touch[k] = (uint8_t)touching(packed, k, q, r2, PAIR_D2(k, q));
+        p->touch[k] = (uint8_t)touching(packed, k, q, r2, PAIR_D2(k));
         if (p->touch[k]) {
             double nx, ny;
-            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
-            const double dij = PAIR_D(q);
-            const double fn = normal_force(r2, dij, PAIR_INV_D(q, dij), dx, dy, dvx, dvy, alpha,
+            const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
+            const double dij = PAIR_D();
+            const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
                                            kd, harmonic, &nx, &ny);
             p->fx[k] = fn * nx;
             p->fy[k] = fn * ny;
             if (track)
                 deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
         } else if (track && contact[k]) {
-            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + svx[c], vy[i] - vy[j]);
+            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
         }
     }
 }
@@ -300,9 +309,9 @@ static inline void cross_forces(bg_system *s, bg_pair_scratch *p, const double *
  * branch the processor cannot predict. With `blocked` (a thread's block,
  * b its end), pairs reaching past b come from phase 1 and events are
  * deferred to be recorded in pair order; without it, a plain loop. */
-static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                              const double *restrict vy, int32_t a, int32_t b, const double *sx,
-                              const double *sy, const double *svx, const int harmonic,
+BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                              const double *restrict vy, int32_t a, int32_t b,
+                              const pair_tables *restrict tab, const int harmonic,
                               const int track, const int classed, const int blocked)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
@@ -312,8 +321,6 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
-    pair_sizes sizes;
-    load_sizes(&sizes, &s->nb);
     const int32_t end = s->nb.start[b];
     for (int32_t k = s->nb.start[a]; k < end; k++) {
         const uint64_t q = packed[k];
@@ -325,11 +332,11 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
             continue;
         }
         PAIR_GEOMETRY(q);
-        if (touching(packed, k, q, r2, PAIR_D2(k, q))) {
-            const double dij = PAIR_D(q);
+        if (touching(packed, k, q, r2, PAIR_D2(k))) {
+            const double dij = PAIR_D();
             double nx, ny;
-            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
-            const double fn = normal_force(r2, dij, PAIR_INV_D(q, dij), dx, dy, dvx, dvy, alpha,
+            const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
+            const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
                                            kd, harmonic, &nx, &ny);
             fx[i] += fn * nx;
             fy[i] += fn * ny;
@@ -343,7 +350,7 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
                 bg_events_start(&s->events, dx, dy, dvx, dvy);
             }
         } else if (track && contact[k]) {
-            const double dvx = vx[i] - vx[j] + svx[c], dvy = vy[i] - vy[j];
+            const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
             if (blocked) {
                 deferred_end(p, contact, since, k, now, dx, dy, dvx, dvy);
             } else {
@@ -356,9 +363,9 @@ static inline void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *re
 
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
  * then the serial loop over the block's rows. */
-static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                                const double *restrict vy, int t, const double *sx,
-                                const double *sy, const double *svx, const int harmonic,
+BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                                const double *restrict vy, int t,
+                                const pair_tables *restrict tab, const int harmonic,
                                 const int track, const int classed)
 {
     const int N = s->N, T = p->T;
@@ -374,7 +381,7 @@ static inline void block_forces(bg_system *s, bg_pair_scratch *p, const double *
             fy[nbr[k]] -= p->fy[k];
         }
     }
-    pairs_loop(s, p, vx, vy, a, b, sx, sy, svx, harmonic, track, classed, 1);
+    pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -408,8 +415,8 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
                      const int track, const int classed)
 {
     bg_pair_scratch *p = s->pairs;
-    double sx[9], sy[9], svx[9];
-    bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
+    pair_tables tables, *tab = &tables;
+    tables_now(tab, s);
 #ifdef _OPENMP
 #pragma omp parallel num_threads(p->T)
 #endif
@@ -421,26 +428,26 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 #endif
         /* block t on thread t, or round the team if it came out smaller */
         for (int t = me; t < p->T; t += team)
-            DISPATCH(cross_forces, s, p, vx, vy, t, sx, sy, svx);
+            DISPATCH(cross_forces, s, p, vx, vy, t, tab);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
         for (int t = me; t < p->T; t += team)
-            DISPATCH(block_forces, s, p, vx, vy, t, sx, sy, svx);
+            DISPATCH(block_forces, s, p, vx, vy, t, tab);
     }
     if (track)
         record_events(s, p);
 }
 
 /* One thread: the plain loop over every row. */
-static inline void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
+BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
                              const int harmonic, const int track, const int classed)
 {
-    double sx[9], sy[9], svx[9];
-    bg_neighbors_shifts(&s->box, s->params.rate, sx, sy, svx);
+    pair_tables tab;
+    tables_now(&tab, s);
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    pairs_loop(s, NULL, vx, vy, 0, s->N, sx, sy, svx, harmonic, track, classed, 0);
+    pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */

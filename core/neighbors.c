@@ -267,11 +267,11 @@ void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
         const int a = n ? radius_index(radii, rad[i]) : 0;
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
             const int32_t j = nb->j[k];
-            const uint32_t jc = (uint32_t)j | (uint32_t)nb->image[k] << 28;
-            const uint64_t cls = n ? (uint64_t)pair_class(a, radius_index(radii, rad[j]), n) : 0;
+            const int cls = n ? pair_class(a, radius_index(radii, rad[j]), n) : 0;
+            const uint64_t kind = (uint64_t)(nb->image[k] * BG_PAIR_CLASSES + cls);
             const uint64_t hint = nb->contact[k] ? BG_PAIR_HINT : 0;  /* a guess: see forces.c */
             const double dij = rad[i] + rad[j];
-            nb->packed[k] = (uint32_t)i | cls << 28 | hint | (uint64_t)jc << 32;
+            nb->packed[k] = (uint64_t)i | (uint64_t)j << 28 | hint | kind << 59;
             nb->dij2[k] = dij * dij;
         }
     }

@@ -27,7 +27,7 @@
 #include "box.h"
 #include "status.h"
 
-#define BG_PAIR_RADII 3                                      /* distinct radii */
+#define BG_PAIR_RADII 2                                      /* distinct radii */
 #define BG_PAIR_CLASSES (BG_PAIR_RADII * (BG_PAIR_RADII + 1) / 2) /* pairs of them */
 
 typedef struct bg_neighbors {
@@ -39,13 +39,13 @@ typedef struct bg_neighbors {
     int32_t *j;          /* partner of each pair */
     uint8_t *image;      /* image code (m + 1) * 3 + (n + 1) */
     /* the same pairs as the force loop reads them, one load instead of
-     * five: i | class << 28 | hint << 31 | (j | image << 28) << 32. The
-     * hint is whether the pair touched when the force loop last saw it
-     * (forces.c), a guess that never changes a result. The class names
-     * the pair's two radii when the disks have at most BG_PAIR_RADII
-     * distinct ones (the bidisperse model has 2): then d_ij, d_ij^2 and
-     * 1/d_ij come from the small tables below, else from dij2[] and the
-     * radii. Both give the same bits. */
+     * five: i | j << 28 | hint << 58 | kind << 59, kind = 3 image + class.
+     * The hint is whether the pair touched when the force loop last saw it
+     * (forces.c), a guess that never changes a result. The class names the
+     * pair's two radii when the disks have at most BG_PAIR_RADII distinct
+     * ones (the bidisperse model): then d_ij, d_ij^2 and 1/d_ij come from
+     * the small tables below, else (class 0) from dij2[] and the radii.
+     * Both give the same bits. */
     uint64_t *packed;
     double *dij2;
     int classes;         /* pair classes in the tables; 0: too many radii */
@@ -91,12 +91,14 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
 void bg_neighbors_pack(bg_neighbors *nb, const double *rad);
 
 /* The parts of packed pair word q. */
-#define BG_PAIR_HINT ((uint64_t)1 << 31)
+#define BG_PAIR_HINT ((uint64_t)1 << 58)
+#define BG_PAIR_KINDS (9 * BG_PAIR_CLASSES)
 static inline int32_t bg_pair_i(uint64_t q) { return (int32_t)(q & 0x0fffffffu); }
+static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 28) & 0x0fffffffu); }
 static inline int bg_pair_hint(uint64_t q) { return (q & BG_PAIR_HINT) != 0; }
-static inline int bg_pair_class(uint64_t q) { return (int)((q >> 28) & 7u); }
-static inline int32_t bg_pair_j(uint64_t q) { return (int32_t)((q >> 32) & 0x0fffffffu); }
-static inline int bg_pair_image(uint64_t q) { return (int)(q >> 60); }
+static inline int bg_pair_kind(uint64_t q) { return (int)(q >> 59); }
+static inline int bg_pair_image(uint64_t q) { return bg_pair_kind(q) / BG_PAIR_CLASSES; }
+static inline int bg_pair_class(uint64_t q) { return bg_pair_kind(q) % BG_PAIR_CLASSES; }
 
 /* The disks in cell order (row by row), for reordering them so that
  * neighbours sit close in memory: order[k] is the disk to put in slot k.

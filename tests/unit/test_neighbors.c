@@ -126,7 +126,7 @@ int main(void)
         CHECK(bg_system_create(&p, &s0, NULL, 0) == BG_OK);
         /* the model's 2 diameters, then 1, 3, and all different */
         double *d = malloc(p.N * sizeof *d);
-        const int kinds = (int)t % 4, classes[] = {3, 1, 6, 0};
+        const int kinds = (int)t % 4, classes[] = {3, 1, 0, 0};
         for (int i = 0; i < p.N; i++)
             d[i] = kinds == 0 ? 2 * s0->rad[i] : kinds == 1 ? 1.2 : kinds == 2 ? 1.0 + 0.2 * (i % 3)
                                                                    : 1.0 + 0.4 * i / p.N;
