@@ -6,11 +6,13 @@
  * added to i and subtracted from j (Newton's third law, exactly).
  *
  * Speed: at the densities of interest there are about 2.6 listed pairs and
- * a third of a contact per disk, so the loop is the pair test; the force
- * law and event tracking are compile-time variants of one loop, so that
- * the plain variant carries no trace of the others. Pairs are summed in
- * pair order (rows ascending, each sorted by j), which fixes the order of
- * summation of every disk's force.
+ * a third of a contact per disk, so the loop is the pair test: one word
+ * per pair (neighbors.h) whose kind indexes the image shifts and the pair
+ * sizes at once, and a branch on the pair's hint (touching()). The force
+ * law, event tracking and where pair sizes come from are compile-time
+ * variants of one loop, so that the plain variant carries no trace of the
+ * others. Pairs are summed in pair order (rows ascending, each sorted by
+ * j), which fixes the order of summation of every disk's force.
  *
  * With T threads (OpenMP) thread t owns the rows of a block of disks
  * [a_t, a_t+1); disks are in cell order, so a block is a band of space and
@@ -37,7 +39,7 @@ static inline double normal_force(double r2, double dij, double inv_d, double dx
                                   double dvx, double dvy, double alpha, double kd,
                                   const int harmonic, double *nx, double *ny)
 {
-    /* one division (1/d_ij is given): they are the loop's slowest instructions */
+    /* one division, 1/r (1/d_ij comes in): divisions are the loop's slowest instructions */
     const double r = sqrt(r2), inv_r = 1.0 / r;
     *nx = dx * inv_r;
     *ny = dy * inv_r;
@@ -272,9 +274,9 @@ static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const doub
 
 /* Phase 1: the cross pairs of block t. */
 BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                                const double *restrict vy, int t,
-                                const pair_tables *restrict tab, const int harmonic,
-                                const int track, const int classed)
+                            const double *restrict vy, int t,
+                            const pair_tables *restrict tab, const int harmonic,
+                            const int track, const int classed)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -298,7 +300,8 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             if (track)
                 deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
         } else if (track && contact[k]) {
-            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
+            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + tab->svx[c],
+                         vy[i] - vy[j]);
         }
     }
 }
@@ -310,9 +313,9 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
  * b its end), pairs reaching past b come from phase 1 and events are
  * deferred to be recorded in pair order; without it, a plain loop. */
 BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                              const double *restrict vy, int32_t a, int32_t b,
-                              const pair_tables *restrict tab, const int harmonic,
-                              const int track, const int classed, const int blocked)
+                          const double *restrict vy, int32_t a, int32_t b,
+                          const pair_tables *restrict tab, const int harmonic,
+                          const int track, const int classed, const int blocked)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -364,9 +367,9 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
  * then the serial loop over the block's rows. */
 BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
-                                const double *restrict vy, int t,
-                                const pair_tables *restrict tab, const int harmonic,
-                                const int track, const int classed)
+                            const double *restrict vy, int t,
+                            const pair_tables *restrict tab, const int harmonic,
+                            const int track, const int classed)
 {
     const int N = s->N, T = p->T;
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
@@ -441,7 +444,7 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 
 /* One thread: the plain loop over every row. */
 BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
-                             const int harmonic, const int track, const int classed)
+                         const int harmonic, const int track, const int classed)
 {
     pair_tables tab;
     tables_now(&tab, s);
