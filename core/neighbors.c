@@ -252,7 +252,7 @@ static int pair_class(int a, int b, int n)
 
 void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
 {
-    double radii[BG_PAIR_RADII + 1];
+    double radii[BG_PAIR_RADII];
     const int n = distinct_radii(rad, nb->N, radii);
     nb->classes = n * (n + 1) / 2;
     for (int a = 0; a < n; a++)
