@@ -101,7 +101,7 @@ static void tables_now(pair_tables *t, const bg_system *s)
     }
 }
 
-#define PAIR_D2(k) (classed ? tab->d2[c] : dij2[k])
+#define PAIR_D2(k) (classed ? tab->d2[c] : dij2[pair[k]])
 #define PAIR_D() (classed ? tab->d[c] : rad[i] + rad[j])
 #define PAIR_INV_D(dij) (classed ? tab->inv_d[c] : 1.0 / (dij))
 
@@ -156,7 +156,8 @@ static int block_of(int32_t j, int N, int T)
  * thread count); 0 when out of memory (the caller falls back to one thread). */
 static int prepare(bg_system *s)
 {
-    const size_t np = s->nb.npairs;
+    const bg_near *near = &s->nb.near;
+    const size_t np = near->npairs;
     const int N = s->N, T = s->threads;
     bg_pair_scratch *p = s->pairs;
     if (!p) {
@@ -186,16 +187,17 @@ static int prepare(bg_system *s)
             return 0;
         }
     }
-    if (p->built == s->nb.rebuilds)
+    if (p->built == near->filters)
         return 1;
     /* the cross pairs: row in block t, partner in a later block */
-    const int32_t *start = s->nb.start, *nbr = s->nb.j;
+    const int32_t *start = near->start;
+    const uint64_t *packed = near->packed;
     size_t ncross = 0;
     for (int t = 0; t < T; t++) {
         const int32_t b = BLOCK(N, t + 1, T);
         for (int32_t i = BLOCK(N, t, T); i < b; i++)
             for (int32_t k = start[i]; k < start[i + 1]; k++)
-                ncross += nbr[k] >= b;
+                ncross += bg_pair_j(packed[k]) >= b;
     }
     if (p->ncap < ncross || !p->out_pair) {
         size_t cap = ncross + ncross / 4 + 64;
@@ -214,7 +216,7 @@ static int prepare(bg_system *s)
         const int32_t b = BLOCK(N, t + 1, T);
         for (int32_t i = BLOCK(N, t, T); i < b; i++)
             for (int32_t k = start[i]; k < start[i + 1]; k++)
-                if (nbr[k] >= b)
+                if (bg_pair_j(packed[k]) >= b)
                     p->out_pair[m++] = k;
     }
     p->out_start[T] = (int32_t)m;
@@ -222,17 +224,17 @@ static int prepare(bg_system *s)
      * whose cursors are in_start itself, shifted back afterwards) */
     memset(p->in_start, 0, ((size_t)T + 1) * sizeof *p->in_start);
     for (size_t c = 0; c < m; c++)
-        p->in_start[block_of(nbr[p->out_pair[c]], N, T) + 1]++;
+        p->in_start[block_of(bg_pair_j(packed[p->out_pair[c]]), N, T) + 1]++;
     for (int t = 0; t < T; t++)
         p->in_start[t + 1] += p->in_start[t];
     for (size_t c = 0; c < m; c++) {
         int32_t k = p->out_pair[c];
-        p->in_pair[p->in_start[block_of(nbr[k], N, T)]++] = k;
+        p->in_pair[p->in_start[block_of(bg_pair_j(packed[k]), N, T)]++] = k;
     }
     for (int t = T; t > 0; t--)
         p->in_start[t] = p->in_start[t - 1];
     p->in_start[0] = 0;
-    p->built = s->nb.rebuilds;
+    p->built = near->filters;
     return 1;
 }
 
@@ -253,23 +255,25 @@ static inline void defer_event(bg_pair_scratch *p, int32_t k, int kind, double d
 }
 
 /* A contact of pair k begins (if it had not) or ends now: the payload
- * changes at once, the event is recorded later in pair order. */
-static inline void deferred_start(bg_pair_scratch *p, uint8_t *contact, double *since, int32_t k,
-                                  double now, double dx, double dy, double dvx, double dvy)
+ * (in_contact, began) changes at once, the event is recorded later in
+ * pair order. */
+static inline void deferred_start(bg_pair_scratch *p, int32_t k, uint8_t *in_contact,
+                                  double *began, double now, double dx, double dy, double dvx,
+                                  double dvy)
 {
-    if (!contact[k]) {
-        contact[k] = 1;
-        since[k] = now;
+    if (!*in_contact) {
+        *in_contact = 1;
+        *began = now;
         defer_event(p, k, 1, dx, dy, dvx, dvy, 0.0);
     }
 }
 
-static inline void deferred_end(bg_pair_scratch *p, uint8_t *contact, const double *since,
-                                int32_t k, double now, double dx, double dy, double dvx,
+static inline void deferred_end(bg_pair_scratch *p, int32_t k, uint8_t *in_contact,
+                                double began, double now, double dx, double dy, double dvx,
                                 double dvy)
 {
-    contact[k] = 0;
-    defer_event(p, k, 2, dx, dy, dvx, dvy, now - since[k]);
+    *in_contact = 0;
+    defer_event(p, k, 2, dx, dy, dvx, dvy, now - began);
 }
 
 /* Phase 1: the cross pairs of block t. */
@@ -280,7 +284,8 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
-    uint64_t *restrict packed = s->nb.packed;
+    uint64_t *restrict packed = s->nb.near.packed;
+    const int32_t *restrict pair = s->nb.near.pair;
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
@@ -298,10 +303,10 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             p->fx[k] = fn * nx;
             p->fy[k] = fn * ny;
             if (track)
-                deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
-        } else if (track && contact[k]) {
-            deferred_end(p, contact, since, k, now, dx, dy, vx[i] - vx[j] + tab->svx[c],
-                         vy[i] - vy[j]);
+                deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
+        } else if (track && contact[pair[k]]) {
+            deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
+                         vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
         }
     }
 }
@@ -320,12 +325,13 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     double *restrict fx = s->fx, *restrict fy = s->fy;
-    uint64_t *restrict packed = s->nb.packed;
+    uint64_t *restrict packed = s->nb.near.packed;
+    const int32_t *restrict pair = s->nb.near.pair;
     const double *restrict dij2 = s->nb.dij2;
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
-    const int32_t end = s->nb.start[b];
-    for (int32_t k = s->nb.start[a]; k < end; k++) {
+    const int32_t end = s->nb.near.start[b];
+    for (int32_t k = s->nb.near.start[a]; k < end; k++) {
         const uint64_t q = packed[k];
         if (blocked && bg_pair_j(q) >= b) {  /* a cross pair: phase 1 has it */
             if (p->touch[k]) {
@@ -346,19 +352,19 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
             fx[j] -= fn * nx;
             fy[j] -= fn * ny;
             if (track && blocked) {
-                deferred_start(p, contact, since, k, now, dx, dy, dvx, dvy);
-            } else if (track && !contact[k]) {
-                contact[k] = 1;
-                since[k] = now;
+                deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
+            } else if (track && !contact[pair[k]]) {
+                contact[pair[k]] = 1;
+                since[pair[k]] = now;
                 bg_events_start(&s->events, dx, dy, dvx, dvy);
             }
-        } else if (track && contact[k]) {
+        } else if (track && contact[pair[k]]) {
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
             if (blocked) {
-                deferred_end(p, contact, since, k, now, dx, dy, dvx, dvy);
+                deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy, dvx, dvy);
             } else {
-                contact[k] = 0;
-                bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[k]);
+                contact[pair[k]] = 0;
+                bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[pair[k]]);
             }
         }
     }
@@ -374,14 +380,14 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
     const int N = s->N, T = p->T;
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
     double *restrict fx = s->fx, *restrict fy = s->fy;
-    const int32_t *restrict nbr = s->nb.j;
+    const uint64_t *restrict packed = s->nb.near.packed;
     memset(fx + a, 0, (size_t)(b - a) * sizeof *fx);
     memset(fy + a, 0, (size_t)(b - a) * sizeof *fy);
     for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
         const int32_t k = p->in_pair[m];
         if (p->touch[k]) {
-            fx[nbr[k]] -= p->fx[k];
-            fy[nbr[k]] -= p->fy[k];
+            fx[bg_pair_j(packed[k])] -= p->fx[k];
+            fy[bg_pair_j(packed[k])] -= p->fy[k];
         }
     }
     pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
@@ -390,7 +396,7 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
 /* The events of this step, in pair order, as the serial loop records them. */
 static void record_events(bg_system *s, bg_pair_scratch *p)
 {
-    const size_t np = s->nb.npairs;
+    const size_t np = s->nb.near.npairs;
     for (size_t k = 0; k < np; k++) {
         if (!p->event[k])
             continue;
@@ -457,6 +463,8 @@ BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *
 BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
 {
+    if (!bg_near_current(&s->nb))
+        bg_near_filter(&s->nb, &s->box, s->x, s->y);
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;
     const int classed = s->nb.classes > 0;
     if (s->threads > 1 && prepare(s))

@@ -11,7 +11,8 @@
  *
  * The drift loop also measures, per disk, the non-affine displacement in
  * this step (a blow-up check: no disk may move 0.1 d_s in one step, nor
- * reach a non-finite position) and since the last rebuild (neighbors.h). */
+ * reach a non-finite position; and the largest, for the near list, near.h)
+ * and since the last rebuild (neighbors.h). */
 #include "integrate.h"
 
 #include <math.h>
@@ -72,26 +73,34 @@ void bg_integrate_accelerations(bg_system *s)
 
 /* Drift and prestep of disks [a, b). Flags whether a disk moved too far
  * in this step (runaways) and whether one's non-affine displacement since
- * the rebuild exceeds max_u (a rebuild is due). The flags are ORed as
- * 64-bit integers, which GCC vectorises; a sum of doubles it must add in
- * order, one scalar add after another, and that chain was half the time
- * of the loop. Restrict parameters (not locals) are what lets GCC see
- * that the arrays do not overlap. */
-static inline void drift_range(int a, int b, double dt, double rate, double dgamma,
-                               double max_u, double *restrict x, double *restrict y,
-                               const double *restrict vx, const double *restrict vy,
-                               const double *restrict ax, const double *restrict ay,
-                               double *restrict vpx, double *restrict vpy,
-                               const double *restrict x0, const double *restrict y0,
-                               uint64_t *runaways, uint64_t *movers)
+ * the rebuild exceeds max_u (a rebuild is due), and gives the largest
+ * squared move in this step. The flags are ORed as 64-bit integers, which
+ * GCC vectorises; a sum of doubles it must add in order, one scalar add
+ * after another, and that chain was half the time of the loop. For the
+ * same reason the largest move is taken over the bits of the squares as
+ * integers (the order of non-negative doubles), as GCC will not vectorise
+ * a maximum of doubles. Restrict parameters (not locals) are what lets
+ * GCC see that the arrays do not overlap. */
+BG_INLINE void drift_range(int a, int b, double dt, double rate, double dgamma,
+                           double max_u, double *restrict x, double *restrict y,
+                           const double *restrict vx, const double *restrict vy,
+                           const double *restrict ax, const double *restrict ay,
+                           double *restrict vpx, double *restrict vpy,
+                           const double *restrict x0, const double *restrict y0,
+                           uint64_t *runaways, uint64_t *movers, int64_t *largest)
 {
     const double half_dt2 = 0.5 * dt * dt;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
     uint64_t runaway = 0, moved = 0;
+    int64_t most = 0;
     for (int i = a; i < b; i++) {
         const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
         const double my = vy[i] * dt + ay[i] * half_dt2;
-        runaway |= !(mx * mx + my * my <= limit2);  /* NaN counts */
+        const double m2 = mx * mx + my * my;
+        int64_t bits;
+        memcpy(&bits, &m2, sizeof bits);
+        most = bits > most ? bits : most;
+        runaway |= !(m2 <= limit2);  /* NaN counts */
         x[i] += vx[i] * dt + ax[i] * half_dt2;
         y[i] += my;
         vpx[i] = vx[i] + ax[i] * dt;
@@ -101,13 +110,14 @@ static inline void drift_range(int a, int b, double dt, double rate, double dgam
     }
     *runaways = runaway;
     *movers = moved;
+    *largest = most;
 }
 
 /* v(t+dt) = v + [a(t) + a(t+dt)] dt/2 for disks [a, b); a(t+dt) replaces a(t). */
-static inline void kick_range(int a, int b, double dt, double *restrict vx,
-                              double *restrict vy, double *restrict ax, double *restrict ay,
-                              const double *restrict fx, const double *restrict fy,
-                              const double *restrict inv_mass)
+BG_INLINE void kick_range(int a, int b, double dt, double *restrict vx,
+                          double *restrict vy, double *restrict ax, double *restrict ay,
+                          const double *restrict fx, const double *restrict fy,
+                          const double *restrict inv_mass)
 {
     const double half_dt = 0.5 * dt;
     for (int i = a; i < b; i++) {
@@ -123,29 +133,38 @@ static inline void kick_range(int a, int b, double dt, double *restrict vx,
 #define SHARE(N, t, nt) (int)((int64_t)(N) * (t) / (nt))
 
 /* One drift over all disks, on s->threads threads (a serial loop for one:
- * an OpenMP region costs microseconds, a small system's whole step). */
-static void drift(bg_system *s, double max_u, int *runaways, int *movers)
+ * an OpenMP region costs microseconds, a small system's whole step).
+ * Gives the flags and the largest non-affine move of a disk. Compiled
+ * for AVX2 too (clones.h). */
+BG_CLONED
+static void drift(bg_system *s, double max_u, int *runaways, int *movers, double *largest)
 {
     uint64_t bad = 0, moved = 0;
-#define DRIFT(a, b, bad_out, moved_out)                                                   \
+    int64_t most = 0;
+#define DRIFT(a, b, bad_out, moved_out, most_out)                                         \
     drift_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy, \
-                s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, bad_out, moved_out)
+                s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, bad_out, moved_out, most_out)
 #ifdef _OPENMP
     if (s->threads > 1) {
-#pragma omp parallel num_threads(s->threads) reduction(| : bad, moved)
+#pragma omp parallel num_threads(s->threads) reduction(| : bad, moved) reduction(max : most)
         {
             const int t = omp_get_thread_num(), nt = omp_get_num_threads();
             uint64_t bad_t, moved_t;
-            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad_t, &moved_t);
+            int64_t most_t;
+            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad_t, &moved_t, &most_t);
             bad |= bad_t;
             moved |= moved_t;
+            most = most_t > most ? most_t : most;
         }
     } else
 #endif
-        DRIFT(0, s->N, &bad, &moved);
+        DRIFT(0, s->N, &bad, &moved, &most);
 #undef DRIFT
     *runaways = bad != 0;
     *movers = moved != 0;
+    double m2;
+    memcpy(&m2, &most, sizeof m2);
+    *largest = sqrt(m2);
 }
 
 /* compiled for AVX2 too (clones.h) */
@@ -202,8 +221,10 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
         int bad, moved;
+        double largest;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
-        drift(s, max_u, &bad, &moved);
+        drift(s, max_u, &bad, &moved, &largest);
+        bg_near_step(&s->nb.near, largest, dgamma_step);
         s->steps++;
         s->time = time0 + (double)(n + 1) * s->dt;
         s->strain = strain0 + (double)(n + 1) * dgamma_step;

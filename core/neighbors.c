@@ -12,7 +12,8 @@
 
 /* Each array with an entry per pair, for allocation, copying and growth
  * in one place. */
-#define FOR_EACH_PAIR_ARRAY(X) X(packed) X(dij2) X(j) X(image) X(contact) X(since)
+#define FOR_EACH_PAIR_ARRAY(X) \
+    X(packed) X(dij2) X(j) X(image) X(contact) X(since) X(near.packed) X(near.pair)
 
 static void *grow(void *p, size_t n, size_t size)
 {
@@ -33,6 +34,9 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
     nb->cw = L / nb->nc;
     size_t ncell = (size_t)nb->nc * nb->nc;
     nb->start = calloc((size_t)N + 1, sizeof *nb->start);
+    nb->near.start = calloc((size_t)N + 1, sizeof *nb->near.start);
+    nb->near.skin = BG_NEAR_SKIN;
+    nb->near.of_rebuild = -1;
     nb->cell_start = calloc(ncell + 1, sizeof *nb->cell_start);
     nb->cell_item = calloc((size_t)N, sizeof *nb->cell_item);
     nb->cell_of = calloc((size_t)N, sizeof *nb->cell_of);
@@ -43,8 +47,8 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
 #define ALLOC(a) ok = ok && (nb->a = calloc(nb->capacity, sizeof *nb->a)) != NULL;
     FOR_EACH_PAIR_ARRAY(ALLOC)
 #undef ALLOC
-    if (!ok || !nb->start || !nb->cell_start || !nb->cell_item || !nb->cell_of || !nb->x0
-        || !nb->y0) {
+    if (!ok || !nb->start || !nb->near.start || !nb->cell_start || !nb->cell_item
+        || !nb->cell_of || !nb->x0 || !nb->y0) {
         bg_neighbors_free(nb);
         return BG_ENOMEM;
     }
@@ -54,6 +58,7 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
 void bg_neighbors_free(bg_neighbors *nb)
 {
     free(nb->start);
+    free(nb->near.start);
 #define FREE(a) free(nb->a);
     FOR_EACH_PAIR_ARRAY(FREE)
 #undef FREE
@@ -78,6 +83,7 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     size_t N = (size_t)src->N, ncell = (size_t)src->nc * src->nc, cap = src->capacity;
     *dst = *src;
     dst->start = dup(src->start, (N + 1) * sizeof *src->start);
+    dst->near.start = dup(src->near.start, (N + 1) * sizeof *src->near.start);
     int ok = 1;
 #define DUP(a) ok = (dst->a = dup(src->a, cap * sizeof *src->a)) != NULL && ok;
     FOR_EACH_PAIR_ARRAY(DUP)
@@ -87,8 +93,8 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     dst->cell_of = dup(src->cell_of, N * sizeof *src->cell_of);
     dst->x0 = dup(src->x0, N * sizeof *src->x0);
     dst->y0 = dup(src->y0, N * sizeof *src->y0);
-    if (!ok || !dst->start || !dst->cell_start || !dst->cell_item || !dst->cell_of || !dst->x0
-        || !dst->y0) {
+    if (!ok || !dst->start || !dst->near.start || !dst->cell_start || !dst->cell_item
+        || !dst->cell_of || !dst->x0 || !dst->y0) {
         bg_neighbors_free(dst);
         return BG_ENOMEM;
     }
@@ -269,9 +275,8 @@ void bg_neighbors_pack(bg_neighbors *nb, const double *rad)
             const int32_t j = nb->j[k];
             const int cls = n ? pair_class(a, radius_index(radii, rad[j]), n) : 0;
             const uint64_t kind = (uint64_t)(nb->image[k] * BG_PAIR_CLASSES + cls);
-            const uint64_t hint = nb->contact[k] ? BG_PAIR_HINT : 0;  /* a guess: see forces.c */
             const double dij = rad[i] + rad[j];
-            nb->packed[k] = (uint64_t)i | (uint64_t)j << 28 | hint | kind << 59;
+            nb->packed[k] = (uint64_t)i | (uint64_t)j << 28 | kind << 59;
             nb->dij2[k] = dij * dij;
         }
     }

@@ -25,6 +25,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "box.h"
+#include "near.h"
 #include "status.h"
 
 #define BG_PAIR_RADII 2                                      /* distinct radii */
@@ -45,11 +46,13 @@ typedef struct bg_neighbors {
      * pair's two radii when the disks have at most BG_PAIR_RADII distinct
      * ones (the bidisperse model): then d_ij, d_ij^2 and 1/d_ij come from
      * the small tables below, else (class 0) from dij2[] and the radii.
-     * Both give the same bits. */
+     * Both give the same bits. The force loop reads the near list's copy
+     * of the words (near.h), which has hints; these have none. */
     uint64_t *packed;
     double *dij2;
     int classes;         /* pair classes in the tables; 0: too many radii */
     double class_d[BG_PAIR_CLASSES], class_d2[BG_PAIR_CLASSES], class_inv_d[BG_PAIR_CLASSES];
+    bg_near near;        /* the pairs that may touch soon (near.h) */
     uint8_t *contact;    /* payload: in contact at the last step */
     double *since;       /* payload: time the contact began (NaN: unknown) */
     size_t npairs, capacity;

@@ -1,8 +1,9 @@
 /* test_neighbors.c — the Verlet list against an O(N^2) oracle, at random
  * configurations and strains, and along sheared runs with many rebuilds;
- * the pair words the force loop reads, and its two sources of pair sizes
- * (class tables, or per pair from the radii), which must give the same
- * forces bit for bit, with 1, 2, 3 and many distinct radii. */
+ * the near list (near.h) that the force loop reads, which must hold every
+ * touching pair at every step; the pair words, and the loop's two sources
+ * of pair sizes (class tables, or per pair from the radii), which must
+ * give the same forces bit for bit, with 1, 2, 3 and many distinct radii. */
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
@@ -88,7 +89,35 @@ static void check_sizes_agree(bg_system *s)
     free(f);
 }
 
-/* At any time every touching pair is listed, with the right separation. */
+/* Index in the near list of pair (i, j), i < j, or -1. */
+static int32_t find_near(const bg_near *near, int i, int j)
+{
+    for (int32_t m = near->start[i]; m < near->start[i + 1]; m++)
+        if (bg_pair_j(near->packed[m]) == j)
+            return m;
+    return -1;
+}
+
+/* The near list is pairs of the Verlet list, in its order, with the same
+ * words, and (after a step) hints that say whether each touches now. */
+static void check_near(const bg_system *s)
+{
+    const bg_near *near = &s->nb.near;
+    CHECK(near->start[0] == 0 && near->start[s->N] == (int32_t)near->npairs);
+    for (int i = 0; i < s->N; i++)
+        for (int32_t m = near->start[i]; m < near->start[i + 1]; m++) {
+            const int32_t k = near->pair[m];
+            CHECK(k >= s->nb.start[i] && k < s->nb.start[i + 1]);
+            CHECK(m == near->start[i] || near->pair[m - 1] < k);
+            CHECK((near->packed[m] & ~BG_PAIR_HINT) == s->nb.packed[k]);
+            double dx, dy;
+            listed_sep(s, i, k, &dx, &dy);
+            CHECK(bg_pair_hint(near->packed[m]) == (dx * dx + dy * dy < s->nb.dij2[k]));
+        }
+}
+
+/* At any time every touching pair is listed, with the right separation,
+ * and is in the near list. */
 static int check_contacts(const bg_system *s)
 {
     int touching = 0;
@@ -102,6 +131,7 @@ static int check_contacts(const bg_system *s)
             touching++;
             int32_t k = find(&s->nb, i, j);
             CHECK(k >= 0);
+            CHECK(find_near(&s->nb.near, i, j) >= 0);
             if (k >= 0) {
                 double ex, ey;
                 listed_sep(s, i, k, &ex, &ey);
@@ -150,19 +180,51 @@ int main(void)
         bg_system *s;
         CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
         int64_t rebuilds0 = s->nb.rebuilds, last = rebuilds0, contacts = 0;
+        const int64_t filters0 = s->nb.near.filters;
+        double near_pairs = 0.0, listed_pairs = 0.0;
         for (int step = 0; step < 3000; step++) {
             CHECK(bg_system_advance(s, 1) == BG_OK);
             contacts += check_contacts(s);
+            check_near(s);
+            near_pairs += (double)s->nb.near.npairs;
+            listed_pairs += (double)s->nb.npairs;
             if (s->nb.rebuilds != last) {
                 check_exact(s);
                 last = s->nb.rebuilds;
             }
         }
         check_sizes_agree(s);
-        fprintf(stderr, "rate %g: %lld rebuilds, %.2f contacts per step, strain %.3f\n",
-                rates[r], (long long)(s->nb.rebuilds - rebuilds0), contacts / 3000.0, s->strain);
+        const int64_t filters = s->nb.near.filters - filters0;
+        fprintf(stderr, "rate %g: %lld rebuilds, %lld near-list filters (%.0f%% of the pairs), "
+                "%.2f contacts per step, strain %.3f\n",
+                rates[r], (long long)(s->nb.rebuilds - rebuilds0), (long long)filters,
+                100.0 * near_pairs / listed_pairs, contacts / 3000.0, s->strain);
         CHECK(s->nb.rebuilds - rebuilds0 >= 5);
+        CHECK(filters > s->nb.rebuilds - rebuilds0);  /* filtered between rebuilds too */
         CHECK(contacts > 0);
+        bg_system_destroy(s);
+    }
+
+    /* in a gentle flow (the model's workhorse rate, overlaps relaxed) the
+     * near list lasts many steps and leaves out a good part of the pairs */
+    {
+        p.rate = 1e-4;
+        p.Q = 1.0;
+        bg_system *s;
+        CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+        CHECK(bg_system_advance(s, 20000) == BG_OK);
+        const int64_t filters0 = s->nb.near.filters;
+        double near_pairs = 0.0, listed_pairs = 0.0;
+        for (int step = 0; step < 2000; step++) {
+            CHECK(bg_system_advance(s, 1) == BG_OK);
+            near_pairs += (double)s->nb.near.npairs;
+            listed_pairs += (double)s->nb.npairs;
+        }
+        check_near(s);
+        const int64_t filters = s->nb.near.filters - filters0;
+        fprintf(stderr, "rate 1e-4, relaxed: %lld near-list filters in 2000 steps, %.0f%% of the "
+                "pairs\n", (long long)filters, 100.0 * near_pairs / listed_pairs);
+        CHECK(filters < 2000 / 10 && near_pairs < 0.8 * listed_pairs);
         bg_system_destroy(s);
     }
 

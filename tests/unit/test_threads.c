@@ -1,8 +1,8 @@
 /* test_threads.c — a run gives the same numbers bit for bit on 1, 2, 3
- * and 4 threads, and with the force loop's pair hints all wrong:
- * positions, velocities, accelerations, contact events and a
- * measurement's averages, through many neighbour-list rebuilds, with and
- * without event tracking, harmonic and Hertzian. */
+ * and 4 threads, with the force loop's pair hints all wrong, and with a
+ * near list (near.h) of any skin: positions, velocities, accelerations,
+ * contact events and a measurement's averages, through many neighbour-list
+ * rebuilds, with and without event tracking, harmonic and Hertzian. */
 #include <stdio.h>
 #include <string.h>
 #include "check.h"
@@ -25,34 +25,49 @@ static void compare(double alpha)
         return;
     CHECK(bg_system_advance(ref, 200) == BG_OK);
     /* 1-4 threads, then 1 and 3 threads with every pair's hint (forces.c)
-     * wrong at the start: a hint picks a branch, never a result */
-    enum { RUNS = 6 };
+     * wrong at the start: a hint picks a branch, never a result; then 1
+     * and 2 threads with near lists from other skins (they adapt, but
+     * take other paths): which pairs the force loop tests changes no
+     * result either */
+    enum { RUNS = 8 };
+    const int threads[RUNS] = {1, 2, 3, 4, 1, 3, 1, 2};
+    const double near_skin[RUNS] = {0, 0, 0, 0, 0, 0, 0.3, 1e-3};
     bg_system *runs[RUNS] = {NULL};
     bg_measurement m[RUNS];
+    int64_t filtered[RUNS];
     for (int t = 0; t < RUNS; t++) {
         CHECK(bg_system_copy(ref, &runs[t]) == BG_OK);
-        CHECK(bg_system_set_threads(runs[t], t < 4 ? t + 1 : 2 * t - 7) == BG_OK);
-        for (size_t k = 0; t >= 4 && k < runs[t]->nb.npairs; k++)
-            runs[t]->nb.packed[k] ^= BG_PAIR_HINT;
+        CHECK(bg_system_set_threads(runs[t], threads[t]) == BG_OK);
         bg_system *s = runs[t];
+        for (size_t k = 0; (t == 4 || t == 5) && k < s->nb.near.npairs; k++)
+            s->nb.near.packed[k] ^= BG_PAIR_HINT;
+        if (near_skin[t] > 0) {
+            s->nb.near.skin = near_skin[t];
+            s->nb.near.of_rebuild = -1;  /* filter again, with this skin */
+        }
+        const int64_t filters = s->nb.near.filters;
         CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
         bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
         CHECK(bg_measure(s, &o, &m[t]) == BG_OK);         /* events tracked */
+        filtered[t] = s->nb.near.filters - filters;
     }
     CHECK(runs[0]->nb.rebuilds - ref->nb.rebuilds > 10);
     for (int t = 1; t < RUNS; t++) {
-        if (!bg_system_threads_available() && t != 4)
+        if (!bg_system_threads_available() && threads[t] > 1)
             continue;
-        CHECK_EQ_INT(runs[t]->threads, t < 4 ? t + 1 : 2 * t - 7);
+        CHECK_EQ_INT(runs[t]->threads, threads[t]);
         CHECK(same_state(runs[0], runs[t]));
         for (int q = 0; q < BG_NQUANTITIES; q++)
             CHECK(!memcmp(&m[0].q[q], &m[t].q[q], sizeof m[0].q[q]));
         CHECK_EQ_INT(m[0].theta_events, m[t].theta_events);
     }
+    /* the near lists did take other paths */
+    CHECK(filtered[0] > 100 && filtered[6] != filtered[0] && filtered[7] != filtered[0]);
     fprintf(stderr, "alpha %g: %lld rebuilds, %lld contact starts, identical on 1-4 threads, "
-            "with wrong hints too\n",
+            "with wrong hints, and with near lists filtered %lld, %lld and %lld times\n",
             alpha, (long long)(runs[0]->nb.rebuilds - ref->nb.rebuilds),
-            (long long)runs[0]->events.starts);
+            (long long)runs[0]->events.starts, (long long)filtered[0], (long long)filtered[6],
+            (long long)filtered[7]);
     for (int t = 0; t < RUNS; t++) {
         bg_measurement_free(&m[t]);
         bg_system_destroy(runs[t]);

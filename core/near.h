@@ -1,0 +1,75 @@
+/* near.h — the pairs of the Verlet list that may touch soon.
+ *
+ * The Verlet list (neighbors.h) holds every pair within d_ij + 0.3, some
+ * 2.6 per disk in a dense flow, of which a third of a pair touches: the
+ * force loop spent most of its time testing pairs that could not touch
+ * for many steps yet. The near list is the pairs of the Verlet list closer
+ * than d_ij + skin at its filtering, for a small skin (BG_NEAR_SKIN), and
+ * the force loop runs over it instead; it is filtered anew from the
+ * Verlet list whenever it might miss a touching pair.
+ *
+ * When to filter: let P be the sum, over the steps since the filter, of
+ * the largest non-affine move of any disk in that step. It bounds every
+ * disk's non-affine displacement u_i since the filter (neighbors.h) by
+ * |u_i| <= P (1 + |dgamma|): the moves add up to u_i but for the affine
+ * flow at the heights the disk passed through, within P of the one it
+ * started at. So a pair left out cannot touch while
+ *   2 P (1 + |dgamma|) + (1 - s)(d_max + skin) < skin,
+ * the Verlet list's rule with this bound for max |u|. It needs no
+ * reference positions, so the drift loop reads no more arrays than
+ * before; and over tens of steps the motion is ballistic, so the bound is
+ * nearly tight (measured at N = 1024 and 16384: the near list is filtered
+ * as often as it would be with each disk's exact displacement).
+ *
+ * The near list keeps the Verlet list's order, and a pair it leaves out
+ * does not touch: each disk's force is the same sum in the same order.
+ * Which pairs are near decides the time a step takes, never its numbers,
+ * and nothing of it is stored: a loaded state filters afresh. */
+#ifndef BG_NEAR_H
+#define BG_NEAR_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* The near list's skin, in d_s, at the start. At N = 1024, phi = 0.8,
+ * Q = 1, rate 1e-4 it holds 1.7 pairs per disk (2.6 in the Verlet list)
+ * and lasts some 30 steps. Filtering costs about as much as 2-3 steps of
+ * the force loop, so a list that lasts too few steps is worse than none:
+ * the skin doubles when one lasts fewer than BG_NEAR_STEPS_MIN steps and
+ * halves when one lasts more than BG_NEAR_STEPS_MAX, between a quarter of
+ * this and the Verlet list's skin. (The time is flat within a factor 4 of
+ * the best skin at N = 1024 and 16384.) */
+#define BG_NEAR_SKIN 0.02
+#define BG_NEAR_STEPS_MIN 16
+#define BG_NEAR_STEPS_MAX 64
+
+typedef struct bg_near {
+    double skin;
+    int32_t *start;      /* N + 1 row starts */
+    uint64_t *packed;    /* the pairs' words (neighbors.h), hints up to date */
+    int32_t *pair;       /* each pair's index in the Verlet list (its payload) */
+    size_t npairs;
+    double path;         /* P since the filter */
+    double dgamma;       /* strain since the filter */
+    int64_t steps;       /* steps since the filter */
+    int64_t of_rebuild;  /* the Verlet list's rebuild it was filtered from (-1: none) */
+    int64_t filters;     /* filters so far: each makes a new list */
+} bg_near;
+
+struct bg_neighbors;
+struct bg_box;
+
+/* Counts a step whose largest non-affine move of a disk was move, and
+ * whose strain was dgamma. */
+void bg_near_step(bg_near *near, double move, double dgamma);
+
+/* Whether nb's near list still holds every pair that may touch. */
+int bg_near_current(const struct bg_neighbors *nb);
+
+/* Filters nb's near list from its Verlet list at positions (x, y): pairs
+ * within d_ij + skin, and pairs in contact at the last step (so that the
+ * force loop sees their contact end). Hints say whether each touches. */
+void bg_near_filter(struct bg_neighbors *nb, const struct bg_box *box, const double *x,
+                    const double *y);
+
+#endif
