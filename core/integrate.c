@@ -71,118 +71,112 @@ void bg_integrate_accelerations(bg_system *s)
     }
 }
 
-/* Drift and prestep of disks [a, b). Flags whether a disk moved too far
- * in this step (runaways) and whether one's non-affine displacement since
- * the rebuild exceeds max_u (a rebuild is due), and gives the largest
- * squared move in this step. The flags are ORed as 64-bit integers, which
- * GCC vectorises; a sum of doubles it must add in order, one scalar add
- * after another, and that chain was half the time of the loop. For the
- * same reason the largest move is taken over the bits of the squares as
- * integers (the order of non-negative doubles), as GCC will not vectorise
- * a maximum of doubles. Restrict parameters (not locals) are what lets
- * GCC see that the arrays do not overlap. */
-BG_INLINE void drift_range(int a, int b, double dt, double rate, double dgamma,
-                           double max_u, double *restrict x, double *restrict y,
-                           const double *restrict vx, const double *restrict vy,
-                           const double *restrict ax, const double *restrict ay,
-                           double *restrict vpx, double *restrict vpy,
-                           const double *restrict x0, const double *restrict y0,
-                           uint64_t *runaways, uint64_t *movers, int64_t *largest)
+/* What a drift found: whether a disk moved too far in this step
+ * (runaway), whether one's non-affine displacement since the rebuild
+ * exceeds max_u (moved: a rebuild is due), and the largest squared move
+ * in this step, as the bits of a double. */
+typedef struct drift_flags {
+    uint64_t runaway, moved;
+    int64_t largest;
+} drift_flags;
+
+/* The per-disk updates between two force evaluations, for disks [a, b):
+ * with do_kick the kick that ends a step,
+ *   v(t+dt) = v + [a(t) + a(t+dt)] dt/2, a(t+dt) replacing a(t),
+ * then with do_drift the drift and prestep that begin the next. One pass
+ * doing both reads each disk's arrays once instead of twice, which at
+ * N = 262144 (from memory, not cache) is what the step waits for.
+ *
+ * The flags are ORed as 64-bit integers, which GCC vectorises; a sum of
+ * doubles it must add in order, one scalar add after another, and that
+ * chain was half the time of the drift. For the same reason the largest
+ * move is taken over the bits of the squares as integers (the order of
+ * non-negative doubles), as GCC will not vectorise a maximum of doubles.
+ * Restrict parameters (not locals) are what lets GCC see that the arrays
+ * do not overlap. */
+BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma, double max_u,
+                            double *restrict x, double *restrict y, double *restrict vx,
+                            double *restrict vy, double *restrict ax, double *restrict ay,
+                            double *restrict vpx, double *restrict vpy,
+                            const double *restrict fx, const double *restrict fy,
+                            const double *restrict inv_mass, const double *restrict x0,
+                            const double *restrict y0, drift_flags *out, const int do_kick,
+                            const int do_drift)
 {
-    const double half_dt2 = 0.5 * dt * dt;
+    const double half_dt = 0.5 * dt, half_dt2 = 0.5 * dt * dt;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
     uint64_t runaway = 0, moved = 0;
     int64_t most = 0;
     for (int i = a; i < b; i++) {
-        const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
-        const double my = vy[i] * dt + ay[i] * half_dt2;
-        const double m2 = mx * mx + my * my;
-        int64_t bits;
-        memcpy(&bits, &m2, sizeof bits);
-        most = bits > most ? bits : most;
-        runaway |= !(m2 <= limit2);  /* NaN counts */
-        x[i] += vx[i] * dt + ax[i] * half_dt2;
-        y[i] += my;
-        vpx[i] = vx[i] + ax[i] * dt;
-        vpy[i] = vy[i] + ay[i] * dt;
-        const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
-        moved |= ux * ux + uy * uy > max_u2;
+        if (do_kick) {
+            const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
+            vx[i] += (ax[i] + anx) * half_dt;
+            vy[i] += (ay[i] + any) * half_dt;
+            ax[i] = anx;
+            ay[i] = any;
+        }
+        if (do_drift) {
+            const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
+            const double my = vy[i] * dt + ay[i] * half_dt2;
+            const double m2 = mx * mx + my * my;
+            int64_t bits;
+            memcpy(&bits, &m2, sizeof bits);
+            most = bits > most ? bits : most;
+            runaway |= !(m2 <= limit2);  /* NaN counts */
+            x[i] += vx[i] * dt + ax[i] * half_dt2;
+            y[i] += my;
+            vpx[i] = vx[i] + ax[i] * dt;
+            vpy[i] = vy[i] + ay[i] * dt;
+            const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
+            moved |= ux * ux + uy * uy > max_u2;
+        }
     }
-    *runaways = runaway;
-    *movers = moved;
-    *largest = most;
-}
-
-/* v(t+dt) = v + [a(t) + a(t+dt)] dt/2 for disks [a, b); a(t+dt) replaces a(t). */
-BG_INLINE void kick_range(int a, int b, double dt, double *restrict vx,
-                          double *restrict vy, double *restrict ax, double *restrict ay,
-                          const double *restrict fx, const double *restrict fy,
-                          const double *restrict inv_mass)
-{
-    const double half_dt = 0.5 * dt;
-    for (int i = a; i < b; i++) {
-        const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
-        vx[i] += (ax[i] + anx) * half_dt;
-        vy[i] += (ay[i] + any) * half_dt;
-        ax[i] = anx;
-        ay[i] = any;
-    }
+    *out = (drift_flags){runaway, moved, most};
 }
 
 /* The range of disks of thread t of nt: equal shares. */
 #define SHARE(N, t, nt) (int)((int64_t)(N) * (t) / (nt))
 
-/* One drift over all disks, on s->threads threads (a serial loop for one:
- * an OpenMP region costs microseconds, a small system's whole step).
- * Gives the flags and the largest non-affine move of a disk. Compiled
- * for AVX2 too (clones.h). */
+/* update_range over all disks, on s->threads threads (a serial loop for
+ * one: an OpenMP region costs microseconds, a small system's whole step),
+ * the flags of the drift combined in f. Compiled for AVX2 too (clones.h). */
 BG_CLONED
-static void drift(bg_system *s, double max_u, int *runaways, int *movers, double *largest)
+static void update(bg_system *s, double max_u, const int do_kick, const int do_drift,
+                   drift_flags *f)
 {
-    uint64_t bad = 0, moved = 0;
-    int64_t most = 0;
-#define DRIFT(a, b, bad_out, moved_out, most_out)                                         \
-    drift_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy, \
-                s->ax, s->ay, s->vpx, s->vpy, s->nb.x0, s->nb.y0, bad_out, moved_out, most_out)
+#define UPDATE(a, b, out, k, d)                                                                  \
+    update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy,     \
+                 s->ax, s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, \
+                 out, k, d)
+#define UPDATE_VARIANT(a, b, out)           \
+    if (do_kick && do_drift)                \
+        UPDATE(a, b, out, 1, 1);            \
+    else if (do_kick)                       \
+        UPDATE(a, b, out, 1, 0);            \
+    else                                    \
+        UPDATE(a, b, out, 0, 1)
+    drift_flags all = {0, 0, 0};
 #ifdef _OPENMP
     if (s->threads > 1) {
-#pragma omp parallel num_threads(s->threads) reduction(| : bad, moved) reduction(max : most)
+        uint64_t runaway = 0, moved = 0;
+        int64_t largest = 0;
+#pragma omp parallel num_threads(s->threads) reduction(| : runaway, moved) \
+    reduction(max : largest)
         {
             const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-            uint64_t bad_t, moved_t;
-            int64_t most_t;
-            DRIFT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &bad_t, &moved_t, &most_t);
-            bad |= bad_t;
-            moved |= moved_t;
-            most = most_t > most ? most_t : most;
+            drift_flags mine;
+            UPDATE_VARIANT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &mine);
+            runaway |= mine.runaway;
+            moved |= mine.moved;
+            largest = mine.largest > largest ? mine.largest : largest;
         }
+        all = (drift_flags){runaway, moved, largest};
     } else
 #endif
-        DRIFT(0, s->N, &bad, &moved, &most);
-#undef DRIFT
-    *runaways = bad != 0;
-    *movers = moved != 0;
-    double m2;
-    memcpy(&m2, &most, sizeof m2);
-    *largest = sqrt(m2);
-}
-
-/* compiled for AVX2 too (clones.h) */
-BG_CLONED
-static void kick(bg_system *s)
-{
-#define KICK(a, b) kick_range(a, b, s->dt, s->vx, s->vy, s->ax, s->ay, s->fx, s->fy, s->inv_mass)
-#ifdef _OPENMP
-    if (s->threads > 1) {
-#pragma omp parallel num_threads(s->threads)
-        {
-            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-            KICK(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt));
-        }
-    } else
-#endif
-        KICK(0, s->N);
-#undef KICK
+        UPDATE_VARIANT(0, s->N, &all);
+#undef UPDATE_VARIANT
+#undef UPDATE
+    *f = all;
 }
 
 static bg_status blow_up(bg_system *s)
@@ -220,18 +214,20 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
     const double time0 = s->time, strain0 = s->strain;
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
-        int bad, moved;
-        double largest;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
-        drift(s, max_u, &bad, &moved, &largest);
-        bg_near_step(&s->nb.near, largest, dgamma_step);
+        /* the drift of step n, in one pass with the kick of step n - 1 */
+        drift_flags f;
+        update(s, max_u, n > 0, 1, &f);
+        double largest;
+        memcpy(&largest, &f.largest, sizeof largest);
+        bg_near_step(&s->nb.near, sqrt(largest), dgamma_step);
         s->steps++;
         s->time = time0 + (double)(n + 1) * s->dt;
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
         bg_box_shear(&s->box, dgamma_step);
-        if (bad)
+        if (f.runaway)
             return blow_up(s);
-        if (moved || max_u <= 0.0) {
+        if (f.moved || max_u <= 0.0) {
             bg_status st = bg_integrate_rebuild(s);
             if (st != BG_OK) {
                 snprintf(s->error, sizeof s->error, "neighbour list: %s", bg_strerror(st));
@@ -239,7 +235,10 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
             }
         }
         bg_forces_compute(s, s->vpx, s->vpy);
-        kick(s);
+    }
+    if (nsteps > 0) {  /* the kick of the last step */
+        drift_flags unused;
+        update(s, 0.0, 1, 0, &unused);
     }
     return BG_OK;
 }

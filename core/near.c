@@ -72,7 +72,7 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
             /* written always, kept or overwritten: no branch to mispredict */
             packed[m] = r2 < touch2 ? q | BG_PAIR_HINT : q;
             pair[m] = k;
-            m += r2 < far2 || nb->contact[k];
+            m += (r2 < far2) | (nb->contact[k] != 0);
         }
     }
     near->start[nb->N] = m;
