@@ -5,10 +5,11 @@
  *   f_ij = [ (1/d_ij) xi^(alpha-1) - k_d (v_ij . r_hat) ] r_hat,  xi = 1 - r/d_ij
  * added to i and subtracted from j (Newton's third law, exactly).
  *
- * Speed: at the densities of interest there are about 2.6 listed pairs and
- * a third of a contact per disk, so the loop is the pair test: one word
- * per pair (neighbors.h) whose kind indexes the image shifts and the pair
- * sizes at once, and a branch on the pair's hint (touching()). The force
+ * Speed: at the densities of interest a disk has a third of a contact, so
+ * the loop is the pair test. It runs over the near list (near.h), 1.7
+ * pairs per disk where the Verlet list has 2.6: one word per pair
+ * (neighbors.h) whose kind indexes the image shifts and the pair sizes at
+ * once, and a branch on the pair's hint (touching()). The force
  * law, event tracking and where pair sizes come from are compile-time
  * variants of one loop, so that the plain variant carries no trace of the
  * others. Pairs are summed in pair order (rows ascending, each sorted by
