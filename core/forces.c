@@ -118,7 +118,7 @@ struct bg_pair_scratch {
     int32_t *in_start;       /* T + 1: cross pairs into block t... */
     int32_t *in_pair;        /* ...by pair */
     size_t ncap;             /* room in the cross lists */
-    int64_t built;           /* the rebuild the lists belong to (-1: none) */
+    int64_t built;           /* the near-list filter the lists belong to (-1: none) */
     int N, T;
 };
 
@@ -153,8 +153,9 @@ static int block_of(int32_t j, int N, int T)
     return t;
 }
 
-/* Sizes the scratch and lists the cross pairs after a rebuild (or a new
- * thread count); 0 when out of memory (the caller falls back to one thread). */
+/* Sizes the scratch and lists the cross pairs after a filter of the near
+ * list (or a new thread count); 0 when out of memory (the caller falls
+ * back to one thread). */
 static int prepare(bg_system *s)
 {
     const bg_near *near = &s->nb.near;
