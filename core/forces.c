@@ -102,6 +102,15 @@ static void tables_now(pair_tables *t, const bg_system *s)
     }
 }
 
+/* Pairs per batch of a screening loop (pairs_loop): the list on the
+ * stack, and no more pairs than stay in L1 cache between its two passes. */
+#define SCREEN_BATCH 256
+
+static int screening(const bg_system *s)
+{
+    return s->nb.near.npairs > s->screen_above;
+}
+
 #define PAIR_D2(k) (classed ? tab->d2[c] : dij2[pair[k]])
 #define PAIR_D() (classed ? tab->d[c] : rad[i] + rad[j])
 #define PAIR_INV_D(dij) (classed ? tab->inv_d[c] : 1.0 / (dij))
@@ -313,16 +322,53 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
     }
 }
 
+/* Pairs [k0, k1) that the loop must visit when it screens (see
+ * pairs_loop), listed into `list`; returns how many. No branch: each
+ * index is written, and kept by advancing the count. */
+BG_INLINE int screen_pairs(const bg_system *s, const bg_pair_scratch *p, int32_t k0, int32_t k1,
+                           int32_t b, const pair_tables *restrict tab, int32_t *restrict list,
+                           const int track, const int classed, const int blocked)
+{
+    const double *restrict x = s->x, *restrict y = s->y;
+    const uint64_t *restrict packed = s->nb.near.packed;
+    const int32_t *restrict pair = s->nb.near.pair;
+    const double *restrict dij2 = s->nb.dij2;
+    const uint8_t *restrict contact = s->nb.contact;
+    int n = 0;
+    for (int32_t k = k0; k < k1; k++) {
+        const uint64_t q = packed[k];
+        PAIR_GEOMETRY(q);
+        int visit = r2 < PAIR_D2(k);
+        if (track)  /* a contact that ends */
+            visit |= contact[pair[k]] != 0;
+        if (blocked)  /* a cross pair (phase 1) */
+            visit |= (j >= b) & (p->touch[k] != 0);
+        list[n] = k;
+        n += visit;
+    }
+    return n;
+}
+
 /* The serial loop over the pairs of rows [a, b), in pair order: each
  * pair's force added to i and subtracted from j. One flat loop over pairs,
  * not rows: rows hold 0 to 5 pairs, and the exit of a loop per row is a
  * branch the processor cannot predict. With `blocked` (a thread's block,
  * b its end), pairs reaching past b come from phase 1 and events are
- * deferred to be recorded in pair order; without it, a plain loop. */
+ * deferred to be recorded in pair order; without it, a plain loop.
+ *
+ * Whether a pair touches is a branch all the same. In a small system the
+ * processor learns the pattern of the whole list, with touching() to help
+ * it; beyond some 10^4 pairs it cannot, and guesses wrong at one pair in
+ * five, a pipeline flushed each time: a sixth of a step at N = 262144. So
+ * a big system's loop `screened` first lists, without a branch, the pairs
+ * it must visit (touching, or ending a contact) in a batch of
+ * SCREEN_BATCH, and then visits only those, in the same order: the same
+ * sums, from branches that go one way. */
 BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                           const double *restrict vy, int32_t a, int32_t b,
                           const pair_tables *restrict tab, const int harmonic,
-                          const int track, const int classed, const int blocked)
+                          const int track, const int classed, const int blocked,
+                          const int screened)
 {
     const double alpha = s->params.alpha, kd = s->kd, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -333,7 +379,13 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     uint8_t *restrict contact = s->nb.contact;
     double *restrict since = s->nb.since;
     const int32_t end = s->nb.near.start[b];
-    for (int32_t k = s->nb.near.start[a]; k < end; k++) {
+    int32_t list[SCREEN_BATCH];
+    for (int32_t k0 = s->nb.near.start[a], k1; k0 < end; k0 = k1) {
+    k1 = screened && end - k0 > SCREEN_BATCH ? k0 + SCREEN_BATCH : end;
+    const int n = screened ? screen_pairs(s, p, k0, k1, b, tab, list, track, classed, blocked)
+                           : k1 - k0;
+    for (int m = 0; m < n; m++) {
+        const int32_t k = screened ? list[m] : k0 + m;
         const uint64_t q = packed[k];
         if (blocked && bg_pair_j(q) >= b) {  /* a cross pair: phase 1 has it */
             if (p->touch[k]) {
@@ -343,7 +395,7 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
             continue;
         }
         PAIR_GEOMETRY(q);
-        if (touching(packed, k, q, r2, PAIR_D2(k))) {
+        if (screened ? r2 < PAIR_D2(k) : touching(packed, k, q, r2, PAIR_D2(k))) {
             const double dij = PAIR_D();
             double nx, ny;
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
@@ -370,6 +422,7 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
             }
         }
     }
+    }
 }
 
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
@@ -392,7 +445,10 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             fy[bg_pair_j(packed[k])] -= p->fy[k];
         }
     }
-    pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
+    if (screening(s))
+        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1, 1);
+    else
+        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1, 0);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -458,7 +514,10 @@ BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *
     tables_now(&tab, s);
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
+    if (screening(s))
+        pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0, 1);
+    else
+        pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */

@@ -9,6 +9,12 @@
  * With event tracking on, records contacts that start or end. */
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy);
 
+/* The loop screens its pairs (forces.c) when the near list holds more
+ * than this, s->screen_above by default. Measured at N = 1024, 16384 and
+ * 262144 (1 700, 28 000 and 450 000 pairs), screening took 15% longer, as
+ * long, and 15% less time than guessing. */
+#define BG_SCREEN_PAIRS 32768
+
 /* Frees the per-pair scratch of threaded runs (NULL-safe in s->pairs). */
 void bg_forces_free(bg_system *s);
 

@@ -19,6 +19,7 @@ static bg_system *alloc_system(int N)
         return NULL;
     s->N = N;
     s->threads = 1;
+    s->screen_above = BG_SCREEN_PAIRS;
     int ok = 1;
 #define ALLOC(a) ok = ok && (s->a = malloc((size_t)N * sizeof *s->a)) != NULL;
     FOR_EACH_ARRAY(ALLOC)

@@ -53,6 +53,7 @@ typedef struct bg_system {
     bg_events events;
     bg_rng rng;
     int threads;             /* OpenMP threads of the step's loops (1: serial) */
+    size_t screen_above;     /* the force loop screens near lists longer than this (forces.c) */
     struct bg_pair_scratch *pairs;  /* per-pair scratch of threaded steps */
     char error[1024];        /* the last failure, in words */
 } bg_system;

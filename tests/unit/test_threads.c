@@ -1,6 +1,7 @@
 /* test_threads.c — a run gives the same numbers bit for bit on 1, 2, 3
- * and 4 threads, with the force loop's pair hints all wrong, and with a
- * near list (near.h) of any skin: positions, velocities, accelerations,
+ * and 4 threads, with the force loop's pair hints all wrong, with a near
+ * list (near.h) of any skin, and with the loop screening its pairs
+ * (forces.c) or not: positions, velocities, accelerations,
  * contact events and a measurement's averages, through many neighbour-list
  * rebuilds, with and without event tracking, harmonic and Hertzian. */
 #include <stdio.h>
@@ -28,10 +29,11 @@ static void compare(double alpha)
      * wrong at the start: a hint picks a branch, never a result; then 1
      * and 2 threads with near lists from other skins (they adapt, but
      * take other paths): which pairs the force loop tests changes no
-     * result either */
-    enum { RUNS = 8 };
-    const int threads[RUNS] = {1, 2, 3, 4, 1, 3, 1, 2};
-    const double near_skin[RUNS] = {0, 0, 0, 0, 0, 0, 0.3, 1e-3};
+     * result either; then 1 and 2 threads screening the pairs, as a big
+     * system does, where this one guesses */
+    enum { RUNS = 10 };
+    const int threads[RUNS] = {1, 2, 3, 4, 1, 3, 1, 2, 1, 2};
+    const double near_skin[RUNS] = {0, 0, 0, 0, 0, 0, 0.3, 1e-3, 0, 0};
     bg_system *runs[RUNS] = {NULL};
     bg_measurement m[RUNS];
     int64_t filtered[RUNS];
@@ -45,6 +47,9 @@ static void compare(double alpha)
             s->nb.near.skin = near_skin[t];
             s->nb.near.of_rebuild = -1;  /* filter again, with this skin */
         }
+        if (t >= 8)
+            s->screen_above = 0;
+        CHECK(ref->nb.near.npairs <= ref->screen_above);  /* it guesses */
         const int64_t filters = s->nb.near.filters;
         CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
         bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
