@@ -436,8 +436,6 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
     double *restrict fx = s->fx, *restrict fy = s->fy;
     const uint64_t *restrict packed = s->nb.near.packed;
-    memset(fx + a, 0, (size_t)(b - a) * sizeof *fx);
-    memset(fy + a, 0, (size_t)(b - a) * sizeof *fy);
     for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
         const int32_t k = p->in_pair[m];
         if (p->touch[k]) {
@@ -512,8 +510,6 @@ BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *
 {
     pair_tables tab;
     tables_now(&tab, s);
-    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
-    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
     if (screening(s))
         pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0, 1);
     else

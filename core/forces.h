@@ -4,7 +4,8 @@
 
 #include "system.h"
 
-/* Sums the contact forces on every disk into s->fx, s->fy, from the
+/* Adds the contact forces on every disk to s->fx, s->fy (which the
+ * caller zeroes: the integrator's kick does, in its pass), from the
  * positions s->x, s->y and the velocities (vx, vy) that the dashpot sees.
  * With event tracking on, records contacts that start or end. */
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy);

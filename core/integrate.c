@@ -64,6 +64,8 @@ bg_status bg_integrate_rebuild(bg_system *s)
 
 void bg_integrate_accelerations(bg_system *s)
 {
+    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
+    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
     bg_forces_compute(s, s->vx, s->vy);
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
@@ -83,6 +85,7 @@ typedef struct drift_flags {
 /* The per-disk updates between two force evaluations, for disks [a, b):
  * with do_kick the kick that ends a step,
  *   v(t+dt) = v + [a(t) + a(t+dt)] dt/2, a(t+dt) replacing a(t),
+ * which also zeroes the forces it used, for the next force loop,
  * then with do_drift the drift and prestep that begin the next. One pass
  * doing both reads each disk's arrays once instead of twice, which at
  * N = 262144 (from memory, not cache) is what the step waits for.
@@ -98,7 +101,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
                             double *restrict x, double *restrict y, double *restrict vx,
                             double *restrict vy, double *restrict ax, double *restrict ay,
                             double *restrict vpx, double *restrict vpy,
-                            const double *restrict fx, const double *restrict fy,
+                            double *restrict fx, double *restrict fy,
                             const double *restrict inv_mass, const double *restrict x0,
                             const double *restrict y0, drift_flags *out, const int do_kick,
                             const int do_drift)
@@ -110,6 +113,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
     for (int i = a; i < b; i++) {
         if (do_kick) {
             const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
+            fx[i] = fy[i] = 0.0;  /* for the next force loop: no pass of its own */
             vx[i] += (ax[i] + anx) * half_dt;
             vy[i] += (ay[i] + any) * half_dt;
             ax[i] = anx;
@@ -212,6 +216,9 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
      * steps do not accumulate 10^9 rounding errors */
     const double dgamma_step = s->params.rate * s->dt;
     const double time0 = s->time, strain0 = s->strain;
+    /* the forces start from zero; after that each kick zeroes them */
+    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
+    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
         const double max_u = bg_neighbors_max_displacement(&s->nb);

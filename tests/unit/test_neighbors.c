@@ -73,17 +73,25 @@ static void check_exact(const bg_system *s)
         }
 }
 
+/* The contact forces on s's disks into s->fx, s->fy. */
+static void forces(bg_system *s)
+{
+    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
+    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+    bg_forces_compute(s, s->vx, s->vy);
+}
+
 /* The forces from the class tables and from the radii are the same bits. */
 static void check_sizes_agree(bg_system *s)
 {
     const size_t n = (size_t)s->N * sizeof(double);
     double *f = malloc(2 * n);
-    bg_forces_compute(s, s->vx, s->vy);
+    forces(s);
     memcpy(f, s->fx, n);
     memcpy((char *)f + n, s->fy, n);
     const int classes = s->nb.classes;
     s->nb.classes = 0;
-    bg_forces_compute(s, s->vx, s->vy);
+    forces(s);
     CHECK(!memcmp(f, s->fx, n) && !memcmp((char *)f + n, s->fy, n));
     s->nb.classes = classes;
     free(f);
