@@ -74,12 +74,12 @@ void bg_integrate_accelerations(bg_system *s)
 }
 
 /* What a drift found: whether a disk moved too far in this step
- * (runaway), whether one's non-affine displacement since the rebuild
- * exceeds max_u (moved: a rebuild is due), and the largest squared move
- * in this step, as the bits of a double. */
+ * (runaway); the largest squared move in this step; and with the rebuild
+ * test, the largest |u|^2 of a non-affine displacement since the rebuild
+ * (neighbors.h). The squares as the bits of doubles. */
 typedef struct drift_flags {
-    uint64_t runaway, moved;
-    int64_t largest;
+    uint64_t runaway;
+    int64_t largest, farthest;
 } drift_flags;
 
 /* The per-disk updates between two force evaluations, for disks [a, b):
@@ -97,19 +97,19 @@ typedef struct drift_flags {
  * non-negative doubles), as GCC will not vectorise a maximum of doubles.
  * Restrict parameters (not locals) are what lets GCC see that the arrays
  * do not overlap. */
-BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma, double max_u,
+BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
                             double *restrict x, double *restrict y, double *restrict vx,
                             double *restrict vy, double *restrict ax, double *restrict ay,
                             double *restrict vpx, double *restrict vpy,
                             double *restrict fx, double *restrict fy,
                             const double *restrict inv_mass, const double *restrict x0,
                             const double *restrict y0, drift_flags *out, const int do_kick,
-                            const int do_drift)
+                            const int do_drift, const int do_test)
 {
     const double half_dt = 0.5 * dt, half_dt2 = 0.5 * dt * dt;
-    const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE, max_u2 = max_u * max_u;
-    uint64_t runaway = 0, moved = 0;
-    int64_t most = 0;
+    const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE;
+    uint64_t runaway = 0;
+    int64_t most = 0, farthest = 0;
     for (int i = a; i < b; i++) {
         if (do_kick) {
             const double anx = fx[i] * inv_mass[i], any = fy[i] * inv_mass[i];
@@ -131,11 +131,15 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
             y[i] += my;
             vpx[i] = vx[i] + ax[i] * dt;
             vpy[i] = vy[i] + ay[i] * dt;
-            const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
-            moved |= ux * ux + uy * uy > max_u2;
+            if (do_test) {
+                const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
+                const double u2 = ux * ux + uy * uy;
+                memcpy(&bits, &u2, sizeof bits);
+                farthest = bits > farthest ? bits : farthest;
+            }
         }
     }
-    *out = (drift_flags){runaway, moved, most};
+    *out = (drift_flags){runaway, most, farthest};
 }
 
 /* The range of disks of thread t of nt: equal shares. */
@@ -145,42 +149,66 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
  * one: an OpenMP region costs microseconds, a small system's whole step),
  * the flags of the drift combined in f. Compiled for AVX2 too (clones.h). */
 BG_CLONED
-static void update(bg_system *s, double max_u, const int do_kick, const int do_drift,
+static void update(bg_system *s, const int do_kick, const int do_drift, const int do_test,
                    drift_flags *f)
 {
-#define UPDATE(a, b, out, k, d)                                                                  \
-    update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, max_u, s->x, s->y, s->vx, s->vy,     \
-                 s->ax, s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, \
-                 out, k, d)
-#define UPDATE_VARIANT(a, b, out)           \
-    if (do_kick && do_drift)                \
-        UPDATE(a, b, out, 1, 1);            \
-    else if (do_kick)                       \
-        UPDATE(a, b, out, 1, 0);            \
-    else                                    \
-        UPDATE(a, b, out, 0, 1)
+#define UPDATE(a, b, out, k, d, u)                                                             \
+    update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, s->x, s->y, s->vx, s->vy, s->ax,   \
+                 s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, out, k, \
+                 d, u)
+#define UPDATE_VARIANT(a, b, out)                 \
+    if (do_kick && do_drift && do_test)           \
+        UPDATE(a, b, out, 1, 1, 1);               \
+    else if (do_kick && do_drift)                 \
+        UPDATE(a, b, out, 1, 1, 0);               \
+    else if (do_kick)                             \
+        UPDATE(a, b, out, 1, 0, 0);               \
+    else if (do_test)                             \
+        UPDATE(a, b, out, 0, 1, 1);               \
+    else                                          \
+        UPDATE(a, b, out, 0, 1, 0)
     drift_flags all = {0, 0, 0};
 #ifdef _OPENMP
     if (s->threads > 1) {
-        uint64_t runaway = 0, moved = 0;
-        int64_t largest = 0;
-#pragma omp parallel num_threads(s->threads) reduction(| : runaway, moved) \
-    reduction(max : largest)
+        uint64_t runaway = 0;
+        int64_t largest = 0, farthest = 0;
+#pragma omp parallel num_threads(s->threads) reduction(| : runaway) \
+    reduction(max : largest, farthest)
         {
             const int t = omp_get_thread_num(), nt = omp_get_num_threads();
             drift_flags mine;
             UPDATE_VARIANT(SHARE(s->N, t, nt), SHARE(s->N, t + 1, nt), &mine);
             runaway |= mine.runaway;
-            moved |= mine.moved;
             largest = mine.largest > largest ? mine.largest : largest;
+            farthest = mine.farthest > farthest ? mine.farthest : farthest;
         }
-        all = (drift_flags){runaway, moved, largest};
+        all = (drift_flags){runaway, largest, farthest};
     } else
 #endif
         UPDATE_VARIANT(0, s->N, &all);
 #undef UPDATE_VARIANT
 #undef UPDATE
     *f = all;
+}
+
+/* The largest |u|^2 since the rebuild, for the rare step whose bound
+ * failed after a drift without the test (neighbors.h). */
+static double farthest_now(const bg_system *s)
+{
+    const double g = s->nb.dgamma;
+    double most = 0.0;
+    for (int i = 0; i < s->N; i++) {
+        const double ux = s->x[i] - s->nb.x0[i] - g * s->nb.y0[i], uy = s->y[i] - s->nb.y0[i];
+        most = fmax(most, ux * ux + uy * uy);
+    }
+    return most;
+}
+
+static double from_bits(int64_t bits)
+{
+    double d;
+    memcpy(&d, &bits, sizeof d);
+    return d;
 }
 
 static bg_status blow_up(bg_system *s)
@@ -219,22 +247,34 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
     /* the forces start from zero; after that each kick zeroes them */
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+    double last_move = INFINITY;  /* the first step makes the rebuild test */
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
+        /* the rebuild test in the drift when the bound, guessing this
+         * step's largest move at twice the last one's, cannot spare it */
+        int test = bg_neighbors_may_be_stale(&s->nb, max_u, 2.0 * last_move);
         /* the drift of step n, in one pass with the kick of step n - 1 */
         drift_flags f;
-        update(s, max_u, n > 0, 1, &f);
-        double largest;
-        memcpy(&largest, &f.largest, sizeof largest);
-        bg_near_step(&s->nb.near, sqrt(largest), dgamma_step);
+        update(s, n > 0, 1, test, &f);
+        last_move = sqrt(from_bits(f.largest));
+        bg_near_step(&s->nb.near, last_move, dgamma_step);
+        double u2 = from_bits(f.farthest);
+        if (!test) {
+            bg_neighbors_unchecked_step(&s->nb, last_move);
+            test = bg_neighbors_may_be_stale(&s->nb, max_u, 0.0);
+            if (test)  /* the guess was short */
+                u2 = farthest_now(s);
+        }
+        if (test)
+            bg_neighbors_checked(&s->nb, sqrt(u2));
         s->steps++;
         s->time = time0 + (double)(n + 1) * s->dt;
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
         bg_box_shear(&s->box, dgamma_step);
         if (f.runaway)
             return blow_up(s);
-        if (f.moved || max_u <= 0.0) {
+        if ((test && u2 > max_u * max_u) || max_u <= 0.0) {
             bg_status st = bg_integrate_rebuild(s);
             if (st != BG_OK) {
                 snprintf(s->error, sizeof s->error, "neighbour list: %s", bg_strerror(st));
@@ -245,7 +285,7 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
     }
     if (nsteps > 0) {  /* the kick of the last step */
         drift_flags unused;
-        update(s, 0.0, 1, 0, &unused);
+        update(s, 1, 0, 0, &unused);
     }
     return BG_OK;
 }

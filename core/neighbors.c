@@ -6,6 +6,7 @@
  * on x -/+ offset, where the sheared images of that row lie. */
 #include "neighbors.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +38,7 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
     nb->near.start = calloc((size_t)N + 1, sizeof *nb->near.start);
     nb->near.skin = BG_NEAR_SKIN;
     nb->near.of_rebuild = -1;
+    nb->checked_u = INFINITY;  /* no test yet: x0 and y0 may come from a stored state */
     nb->cell_start = calloc(ncell + 1, sizeof *nb->cell_start);
     nb->cell_item = calloc((size_t)N, sizeof *nb->cell_item);
     nb->cell_of = calloc((size_t)N, sizeof *nb->cell_of);
@@ -347,9 +349,34 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
         memcpy(nb->y0, y, (size_t)nb->N * sizeof *y);
         nb->dgamma = 0.0;
         nb->rebuilds++;
+        bg_neighbors_checked(nb, 0.0);  /* u = 0 for every disk */
     }
     free(kept);
     return st;
+}
+
+int bg_neighbors_may_be_stale(const bg_neighbors *nb, double max_u, double move)
+{
+    const double g = fabs(nb->dgamma - nb->checked_dgamma);
+    /* each step's rounding of positions, some ulps of the box side */
+    const double ulps = 8.0 * DBL_EPSILON * nb->cw * nb->nc;
+    const double rounding = 1e-12 + ulps * (double)(nb->checked_steps + 1);
+    const double bound = (nb->checked_u + nb->checked_path + move) / (1.0 - g) + rounding;
+    return !(g < 0.5 && bound < max_u);  /* NaN and infinity too */
+}
+
+void bg_neighbors_unchecked_step(bg_neighbors *nb, double move)
+{
+    nb->checked_path += move;
+    nb->checked_steps++;
+}
+
+void bg_neighbors_checked(bg_neighbors *nb, double u)
+{
+    nb->checked_u = u;
+    nb->checked_dgamma = nb->dgamma;
+    nb->checked_path = 0.0;
+    nb->checked_steps = 0;
 }
 
 double bg_neighbors_max_displacement(const bg_neighbors *nb)

@@ -66,6 +66,11 @@ typedef struct bg_neighbors {
     double *x0, *y0;
     double dgamma;       /* strain since the last rebuild */
     int64_t rebuilds;
+    /* the last exact rebuild test (bg_neighbors_may_be_stale) */
+    double checked_u;       /* max |u| then (infinite: none since the list was made) */
+    double checked_dgamma;  /* dgamma then */
+    double checked_path;    /* sum since then of each step's largest move */
+    int64_t checked_steps;  /* steps since then */
 } bg_neighbors;
 
 /* Allocates a list for N disks with the given skin and largest diameter,
@@ -115,6 +120,22 @@ void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *
  * |u| exceeds this, [skin - (1 - s)(d_max + skin)] / 2 at the current
  * dgamma (negative once the strain alone has used up the skin). */
 double bg_neighbors_max_displacement(const bg_neighbors *nb);
+
+/* Whether some disk's |u| may exceed max_u if this step's largest
+ * non-affine move is `move`: the rebuild test, which reads every disk's
+ * x0 and y0 (4 MB a step at N = 262144), is only made when this bound
+ * cannot exclude it. Each move of a disk adds to its u the move and the
+ * strain's shift of its height since the rebuild, so from the last exact
+ * test on, max |u| <= (U + P) / (1 - |dgamma since then|), U the max |u|
+ * then and P the sum of each step's largest move; rounding is allowed
+ * for. The test decides every rebuild, exactly as if made at each step. */
+int bg_neighbors_may_be_stale(const bg_neighbors *nb, double max_u, double move);
+
+/* A step whose largest non-affine move was `move`, made without the test. */
+void bg_neighbors_unchecked_step(bg_neighbors *nb, double move);
+
+/* The test was made now, and max |u| is u. */
+void bg_neighbors_checked(bg_neighbors *nb, double u);
 
 /* Shifts of each of the 9 image codes at the box's current offset:
  * separation shifts sx, sy and relative-velocity shift svx for rate. */

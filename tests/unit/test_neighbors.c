@@ -221,6 +221,25 @@ int main(void)
         bg_system *s;
         CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
         CHECK(bg_system_advance(s, 20000) == BG_OK);
+        /* the rebuild test is spared while its bound allows (neighbors.h),
+         * and that rebuilds as the test made at every step does: a run
+         * of one long advance and one of single steps (each of which
+         * makes the test) move the disks to the same bits (their clocks,
+         * time0 + n dt against n sums of dt, differ in rounding) */
+        bg_system *stepped;
+        CHECK(bg_system_copy(s, &stepped) == BG_OK);
+        const int64_t rebuilds0 = s->nb.rebuilds;
+        CHECK(bg_system_advance(s, 6000) == BG_OK);
+        CHECK(s->nb.checked_steps > 0);  /* it was spared */
+        for (int step = 0; step < 6000; step++)
+            CHECK(bg_system_advance(stepped, 1) == BG_OK);
+        CHECK(s->nb.rebuilds - rebuilds0 >= 3);
+        CHECK_EQ_INT(s->nb.rebuilds, stepped->nb.rebuilds);
+        const size_t bytes = (size_t)s->N * sizeof(double);
+        CHECK(!memcmp(s->x, stepped->x, bytes) && !memcmp(s->y, stepped->y, bytes)
+              && !memcmp(s->vx, stepped->vx, bytes) && !memcmp(s->vy, stepped->vy, bytes)
+              && !memcmp(s->nb.x0, stepped->nb.x0, bytes));
+        bg_system_destroy(stepped);
         const int64_t filters0 = s->nb.near.filters;
         double near_pairs = 0.0, listed_pairs = 0.0;
         for (int step = 0; step < 2000; step++) {
