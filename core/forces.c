@@ -381,47 +381,48 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     const int32_t end = s->nb.near.start[b];
     int32_t list[SCREEN_BATCH];
     for (int32_t k0 = s->nb.near.start[a], k1; k0 < end; k0 = k1) {
-    k1 = screened && end - k0 > SCREEN_BATCH ? k0 + SCREEN_BATCH : end;
-    const int n = screened ? screen_pairs(s, p, k0, k1, b, tab, list, track, classed, blocked)
-                           : k1 - k0;
-    for (int m = 0; m < n; m++) {
-        const int32_t k = screened ? list[m] : k0 + m;
-        const uint64_t q = packed[k];
-        if (blocked && bg_pair_j(q) >= b) {  /* a cross pair: phase 1 has it */
-            if (p->touch[k]) {
-                fx[bg_pair_i(q)] += p->fx[k];
-                fy[bg_pair_i(q)] += p->fy[k];
+        k1 = screened && end - k0 > SCREEN_BATCH ? k0 + SCREEN_BATCH : end;
+        const int n = screened ? screen_pairs(s, p, k0, k1, b, tab, list, track, classed,
+                                              blocked)
+                               : k1 - k0;
+        for (int m = 0; m < n; m++) {
+            const int32_t k = screened ? list[m] : k0 + m;
+            const uint64_t q = packed[k];
+            if (blocked && bg_pair_j(q) >= b) {  /* a cross pair: phase 1 has it */
+                if (p->touch[k]) {
+                    fx[bg_pair_i(q)] += p->fx[k];
+                    fy[bg_pair_i(q)] += p->fy[k];
+                }
+                continue;
             }
-            continue;
+            PAIR_GEOMETRY(q);
+            if (screened ? r2 < PAIR_D2(k) : touching(packed, k, q, r2, PAIR_D2(k))) {
+                const double dij = PAIR_D();
+                double nx, ny;
+                const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
+                const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
+                                               kd, harmonic, &nx, &ny);
+                fx[i] += fn * nx;
+                fy[i] += fn * ny;
+                fx[j] -= fn * nx;
+                fy[j] -= fn * ny;
+                if (track && blocked) {
+                    deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
+                } else if (track && !contact[pair[k]]) {
+                    contact[pair[k]] = 1;
+                    since[pair[k]] = now;
+                    bg_events_start(&s->events, dx, dy, dvx, dvy);
+                }
+            } else if (track && contact[pair[k]]) {
+                const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
+                if (blocked) {
+                    deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy, dvx, dvy);
+                } else {
+                    contact[pair[k]] = 0;
+                    bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[pair[k]]);
+                }
+            }
         }
-        PAIR_GEOMETRY(q);
-        if (screened ? r2 < PAIR_D2(k) : touching(packed, k, q, r2, PAIR_D2(k))) {
-            const double dij = PAIR_D();
-            double nx, ny;
-            const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-            const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
-                                           kd, harmonic, &nx, &ny);
-            fx[i] += fn * nx;
-            fy[i] += fn * ny;
-            fx[j] -= fn * nx;
-            fy[j] -= fn * ny;
-            if (track && blocked) {
-                deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
-            } else if (track && !contact[pair[k]]) {
-                contact[pair[k]] = 1;
-                since[pair[k]] = now;
-                bg_events_start(&s->events, dx, dy, dvx, dvy);
-            }
-        } else if (track && contact[pair[k]]) {
-            const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-            if (blocked) {
-                deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy, dvx, dvy);
-            } else {
-                contact[pair[k]] = 0;
-                bg_events_end(&s->events, dx, dy, dvx, dvy, now - since[pair[k]]);
-            }
-        }
-    }
     }
 }
 
