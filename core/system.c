@@ -12,6 +12,21 @@
 #define FOR_EACH_ARRAY(X) X(x) X(y) X(vx) X(vy) X(ax) X(ay) X(vpx) X(vpy) \
                           X(fx) X(fy) X(rad) X(mass) X(inv_mass) X(id) X(scratch) X(spare)
 
+/* The per-disk arrays live in one block, each starting on a page plus
+ * one cache line more than the one before. Allocated one by one, big
+ * arrays come page-aligned from the system (and small ones 16 bytes
+ * apart), so that x[i], y[i], vx[i], ... share their low 12 address bits,
+ * and the processor takes each store to one for a store to the loads
+ * from the others that follow (4K aliasing): the kick and drift ran 1.5-2
+ * times slower, by how the allocator happened to place the arrays. */
+#define ARRAY_PAGE 4096
+#define ARRAY_STAGGER 64
+
+static size_t array_room(size_t bytes)
+{
+    return (bytes + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE + ARRAY_STAGGER;
+}
+
 static bg_system *alloc_system(int N)
 {
     bg_system *s = calloc(1, sizeof *s);
@@ -20,14 +35,19 @@ static bg_system *alloc_system(int N)
     s->N = N;
     s->threads = 1;
     s->screen_above = BG_SCREEN_PAIRS;
-    int ok = 1;
-#define ALLOC(a) ok = ok && (s->a = malloc((size_t)N * sizeof *s->a)) != NULL;
-    FOR_EACH_ARRAY(ALLOC)
-#undef ALLOC
-    if (!ok) {
-        bg_system_destroy(s);
+    size_t total = 0;
+#define ROOM(a) total += array_room((size_t)N * sizeof *s->a);
+    FOR_EACH_ARRAY(ROOM)
+#undef ROOM
+    total = (total + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE;  /* as aligned_alloc wants */
+    char *block = s->arrays = aligned_alloc(ARRAY_PAGE, total);
+    if (!block) {
+        free(s);
         return NULL;
     }
+#define PLACE(a) s->a = (void *)block; block += array_room((size_t)N * sizeof *s->a);
+    FOR_EACH_ARRAY(PLACE)
+#undef PLACE
     return s;
 }
 
@@ -35,9 +55,7 @@ void bg_system_destroy(bg_system *s)
 {
     if (!s)
         return;
-#define FREE(a) free(s->a);
-    FOR_EACH_ARRAY(FREE)
-#undef FREE
+    free(s->arrays);
     bg_neighbors_free(&s->nb);
     bg_forces_free(s);
     free(s);
@@ -192,6 +210,7 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
     /* keep c's arrays, take everything else from s */
     bg_system tmp = *c;
     *c = *s;
+    c->arrays = tmp.arrays;
     c->pairs = NULL;  /* scratch: rebuilt on demand */
 #define KEEP(a) c->a = tmp.a; memcpy(c->a, s->a, (size_t)s->N * sizeof *c->a);
     FOR_EACH_ARRAY(KEEP)

@@ -49,6 +49,7 @@ typedef struct bg_system {
     int32_t *id;             /* original index of the disk in each slot */
     int32_t *scratch;        /* N ints, for reordering */
     double *spare;           /* N doubles, for reordering */
+    void *arrays;            /* the block that holds the arrays above (system.c) */
     bg_neighbors nb;
     bg_events events;
     bg_rng rng;
