@@ -9,7 +9,8 @@
  * the loop is the pair test. It runs over the near list (near.h), 1.7
  * pairs per disk where the Verlet list has 2.6: one word per pair
  * (neighbors.h) whose kind indexes the image shifts and the pair sizes at
- * once, and a branch on the pair's hint (touching()). The force
+ * once, and a branch on the pair's hint (touching()), or in a big system
+ * a screening pass without branches first (pairs_loop). The force
  * law, event tracking and where pair sizes come from are compile-time
  * variants of one loop, so that the plain variant carries no trace of the
  * others. Pairs are summed in pair order (rows ascending, each sorted by
@@ -62,7 +63,10 @@ static inline double normal_force(double r2, double dij, double inv_d, double dx
  * of a step at N = 262144 went there. So the guess is made on the hint,
  * known as soon as the word is loaded, and the test of r2 after it is
  * nearly always as the hint says (a contact lasts hundreds of steps). The
- * hint only picks the branch: the answer is r2 < dij2 whatever it says. */
+ * answer is r2 < dij2 whatever the hint says; the hint picks the branch,
+ * and which pairs a screening loop visits (pairs_loop), so a pair in
+ * contact must have its hint set: the near list's filter sets it, and
+ * this keeps it. */
 static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, double dij2)
 {
     if (bg_pair_hint(q)) {
@@ -323,28 +327,24 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
 }
 
 /* Pairs [k0, k1) that the loop must visit when it screens (see
- * pairs_loop), listed into `list`; returns how many. No branch: each
- * index is written, and kept by advancing the count. */
-BG_INLINE int screen_pairs(const bg_system *s, const bg_pair_scratch *p, int32_t k0, int32_t k1,
-                           int32_t b, const pair_tables *restrict tab, int32_t *restrict list,
-                           const int track, const int classed, const int blocked)
+ * pairs_loop), listed into `list`; returns how many: those that touch,
+ * and those whose hint says they did at the last step (a contact that may
+ * end now). No branch: each index is written, and kept by advancing the
+ * count. */
+BG_INLINE int screen_pairs(const bg_system *s, int32_t k0, int32_t k1,
+                           const pair_tables *restrict tab, int32_t *restrict list,
+                           const int classed)
 {
     const double *restrict x = s->x, *restrict y = s->y;
     const uint64_t *restrict packed = s->nb.near.packed;
     const int32_t *restrict pair = s->nb.near.pair;
     const double *restrict dij2 = s->nb.dij2;
-    const uint8_t *restrict contact = s->nb.contact;
     int n = 0;
     for (int32_t k = k0; k < k1; k++) {
         const uint64_t q = packed[k];
         PAIR_GEOMETRY(q);
-        int visit = r2 < PAIR_D2(k);
-        if (track)  /* a contact that ends */
-            visit |= contact[pair[k]] != 0;
-        if (blocked)  /* a cross pair (phase 1) */
-            visit |= (j >= b) & (p->touch[k] != 0);
         list[n] = k;
-        n += visit;
+        n += (r2 < PAIR_D2(k)) | bg_pair_hint(q);
     }
     return n;
 }
@@ -361,9 +361,9 @@ BG_INLINE int screen_pairs(const bg_system *s, const bg_pair_scratch *p, int32_t
  * it; beyond some 10^4 pairs it cannot, and guesses wrong at one pair in
  * five, a pipeline flushed each time: a sixth of a step at N = 262144. So
  * a big system's loop `screened` first lists, without a branch, the pairs
- * it must visit (touching, or ending a contact) in a batch of
- * SCREEN_BATCH, and then visits only those, in the same order: the same
- * sums, from branches that go one way. */
+ * it must visit (touching, or hinted to have touched: a contact may end)
+ * in a batch of SCREEN_BATCH, and then visits only those, in the same
+ * order: the same sums, from branches that go one way. */
 BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                           const double *restrict vy, int32_t a, int32_t b,
                           const pair_tables *restrict tab, const int harmonic,
@@ -382,9 +382,7 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     int32_t list[SCREEN_BATCH];
     for (int32_t k0 = s->nb.near.start[a], k1; k0 < end; k0 = k1) {
         k1 = screened && end - k0 > SCREEN_BATCH ? k0 + SCREEN_BATCH : end;
-        const int n = screened ? screen_pairs(s, p, k0, k1, b, tab, list, track, classed,
-                                              blocked)
-                               : k1 - k0;
+        const int n = screened ? screen_pairs(s, k0, k1, tab, list, classed) : k1 - k0;
         for (int m = 0; m < n; m++) {
             const int32_t k = screened ? list[m] : k0 + m;
             const uint64_t q = packed[k];
@@ -396,7 +394,7 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
                 continue;
             }
             PAIR_GEOMETRY(q);
-            if (screened ? r2 < PAIR_D2(k) : touching(packed, k, q, r2, PAIR_D2(k))) {
+            if (touching(packed, k, q, r2, PAIR_D2(k))) {
                 const double dij = PAIR_D();
                 double nx, ny;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];

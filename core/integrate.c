@@ -11,8 +11,9 @@
  *
  * The drift loop also measures, per disk, the non-affine displacement in
  * this step (a blow-up check: no disk may move 0.1 d_s in one step, nor
- * reach a non-finite position; and the largest, for the near list, near.h)
- * and since the last rebuild (neighbors.h). */
+ * reach a non-finite position; and the largest, for the near list, near.h
+ * and the rebuild test's bound) and, when that bound cannot spare it,
+ * since the last rebuild (neighbors.h). */
 #include "integrate.h"
 
 #include <math.h>

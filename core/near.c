@@ -69,8 +69,9 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
                 touch2 = nb->dij2[k];
                 far2 = reach * reach;
             }
-            /* written always, kept or overwritten: no branch to mispredict */
-            packed[m] = r2 < touch2 ? q | BG_PAIR_HINT : q;
+            /* written always, kept or overwritten: no branch to mispredict;
+             * hinted if touching, or in contact (forces.c) */
+            packed[m] = (r2 < touch2) | (nb->contact[k] != 0) ? q | BG_PAIR_HINT : q;
             pair[m] = k;
             m += (r2 < far2) | (nb->contact[k] != 0);
         }

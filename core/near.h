@@ -68,7 +68,8 @@ int bg_near_current(const struct bg_neighbors *nb);
 
 /* Filters nb's near list from its Verlet list at positions (x, y): pairs
  * within d_ij + skin, and pairs in contact at the last step (so that the
- * force loop sees their contact end). Hints say whether each touches. */
+ * force loop sees their contact end). Hints say whether each touches or
+ * is in contact (forces.c). */
 void bg_near_filter(struct bg_neighbors *nb, const struct bg_box *box, const double *x,
                     const double *y);
 

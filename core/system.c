@@ -325,6 +325,7 @@ void bg_system_track_events(bg_system *s, int on)
                 s->nb.contact[k] = dx * dx + dy * dy < dij * dij;
                 s->nb.since[k] = NAN;
             }
+        s->nb.near.of_rebuild = -1;  /* filtered anew: every contact hinted (forces.c) */
     }
     s->events.tracking = on;
 }

@@ -26,7 +26,8 @@ static void compare(double alpha)
         return;
     CHECK(bg_system_advance(ref, 200) == BG_OK);
     /* 1-4 threads, then 1 and 3 threads with every pair's hint (forces.c)
-     * wrong at the start: a hint picks a branch, never a result; then 1
+     * wrong at the start: in a loop that guesses (this system's) a
+     * hint picks a branch, never a result; then 1
      * and 2 threads with near lists from other skins (they adapt, but
      * take other paths): which pairs the force loop tests changes no
      * result either; then 1 and 2 threads screening the pairs, as a big
