@@ -87,7 +87,8 @@ typedef struct drift_flags {
  * with do_kick the kick that ends a step,
  *   v(t+dt) = v + [a(t) + a(t+dt)] dt/2, a(t+dt) replacing a(t),
  * which also zeroes the forces it used, for the next force loop,
- * then with do_drift the drift and prestep that begin the next. One pass
+ * then with do_drift the drift and prestep that begin the next, and with
+ * do_test the displacements since the rebuild (neighbors.h). One pass
  * doing both reads each disk's arrays once instead of twice, which at
  * N = 262144 (from memory, not cache) is what the step waits for.
  *
