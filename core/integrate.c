@@ -83,6 +83,14 @@ typedef struct drift_flags {
     int64_t largest, farthest;
 } drift_flags;
 
+/* |u|^2 of a disk at (x, y), at (x0, y0) at the rebuild, dgamma since:
+ * the non-affine displacement of the rebuild test (neighbors.h). */
+static inline double displacement2(double x, double y, double x0, double y0, double dgamma)
+{
+    const double ux = x - x0 - dgamma * y0, uy = y - y0;
+    return ux * ux + uy * uy;
+}
+
 /* The per-disk updates between two force evaluations, for disks [a, b):
  * with do_kick the kick that ends a step,
  *   v(t+dt) = v + [a(t) + a(t+dt)] dt/2, a(t+dt) replacing a(t),
@@ -134,8 +142,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
             vpx[i] = vx[i] + ax[i] * dt;
             vpy[i] = vy[i] + ay[i] * dt;
             if (do_test) {
-                const double ux = x[i] - x0[i] - dgamma * y0[i], uy = y[i] - y0[i];
-                const double u2 = ux * ux + uy * uy;
+                const double u2 = displacement2(x[i], y[i], x0[i], y0[i], dgamma);
                 memcpy(&bits, &u2, sizeof bits);
                 farthest = bits > farthest ? bits : farthest;
             }
@@ -197,12 +204,10 @@ static void update(bg_system *s, const int do_kick, const int do_drift, const in
  * failed after a drift without the test (neighbors.h). */
 static double farthest_now(const bg_system *s)
 {
-    const double g = s->nb.dgamma;
     double most = 0.0;
-    for (int i = 0; i < s->N; i++) {
-        const double ux = s->x[i] - s->nb.x0[i] - g * s->nb.y0[i], uy = s->y[i] - s->nb.y0[i];
-        most = fmax(most, ux * ux + uy * uy);
-    }
+    for (int i = 0; i < s->N; i++)
+        most = fmax(most, displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i],
+                                        s->nb.dgamma));
     return most;
 }
 

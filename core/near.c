@@ -71,9 +71,10 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
             }
             /* written always, kept or overwritten: no branch to mispredict;
              * hinted if touching, or in contact (forces.c) */
-            packed[m] = (r2 < touch2) | (nb->contact[k] != 0) ? q | BG_PAIR_HINT : q;
+            const int in_contact = nb->contact[k] != 0;
+            packed[m] = (r2 < touch2) | in_contact ? q | BG_PAIR_HINT : q;
             pair[m] = k;
-            m += (r2 < far2) | (nb->contact[k] != 0);
+            m += (r2 < far2) | in_contact;
         }
     }
     near->start[nb->N] = m;

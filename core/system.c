@@ -22,9 +22,14 @@
 #define ARRAY_PAGE 4096
 #define ARRAY_STAGGER 64
 
+static size_t whole_pages(size_t bytes)
+{
+    return (bytes + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE;
+}
+
 static size_t array_room(size_t bytes)
 {
-    return (bytes + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE + ARRAY_STAGGER;
+    return whole_pages(bytes) + ARRAY_STAGGER;
 }
 
 static bg_system *alloc_system(int N)
@@ -39,8 +44,7 @@ static bg_system *alloc_system(int N)
 #define ROOM(a) total += array_room((size_t)N * sizeof *s->a);
     FOR_EACH_ARRAY(ROOM)
 #undef ROOM
-    total = (total + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE;  /* as aligned_alloc wants */
-    char *block = s->arrays = aligned_alloc(ARRAY_PAGE, total);
+    char *block = s->arrays = aligned_alloc(ARRAY_PAGE, whole_pages(total));  /* as it wants */
     if (!block) {
         free(s);
         return NULL;
