@@ -292,6 +292,22 @@ void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *
         order[k] = nb->cell_item[k];
 }
 
+/* The image of j nearest to i, as bg_box_min_image finds it, for disks
+ * inside the box and an offset in [-L/2, L/2), as at a rebuild: then one
+ * fold per axis is enough, and comparisons make it, where
+ * bg_box_min_image takes separations of any size with two divisions and
+ * two calls of nearbyint (a fifth of a rebuild). n: boxes j's image was
+ * moved up; m: boxes along x. */
+static inline void nearest_image(const bg_box *box, double *dx, double *dy, int *n, int *m)
+{
+    const double L = box->L, half = 0.5 * L;
+    *n = (*dy > half) - (*dy < -half);
+    *dy -= *n * L;
+    *dx -= *n * box->offset;
+    *m = (*dx > half) - (*dx < -half);
+    *dx -= *m * L;
+}
+
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber)
 {
@@ -321,18 +337,22 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
             }
             for (int dc = -1; dc <= 1 && st == BG_OK; dc++) {
                 int col = (centre + dc + nc) % nc, c = row * nc + col;
-                for (int32_t s = nb->cell_start[c]; s < nb->cell_start[c + 1]; s++) {
+                int32_t s = nb->cell_start[c];
+                const int32_t end = nb->cell_start[c + 1];
+                /* a cell's disks ascend (bin_disks): pass over those <= i,
+                 * which a cell before i's holds all of */
+                if (s == end || nb->cell_item[end - 1] <= i)
+                    continue;
+                while (nb->cell_item[s] <= i)
+                    s++;
+                for (; s < end; s++) {
                     int32_t j = nb->cell_item[s];
-                    if (j <= i)
-                        continue;
                     double dx = x[i] - x[j], dy = y[i] - y[j];
-                    int n = bg_box_min_image(box, &dx, &dy);
+                    int n, m;
+                    nearest_image(box, &dx, &dy, &n, &m);
                     double reach = rad[i] + rad[j] + skin;
                     if (dx * dx + dy * dy >= reach * reach)
                         continue;
-                    /* m: whole boxes between j's image and i along x */
-                    double sxm = x[i] - x[j] - n * box->offset - dx;
-                    int m = (int)nearbyint(sxm / L);
                     st = push_pair(nb, j, (uint8_t)((m + 1) * 3 + (n + 1)));
                     if (st != BG_OK)
                         break;
