@@ -7,7 +7,8 @@
  * steady state, then times plain stepping and a measuring run (a sample
  * every 0.01 strain, contact events tracked), five repeats each, and
  * prints the medians, with the list's pairs and the contacts per disk
- * (the work of the force loop). With --threads T, plain stepping on T
+ * (the work of the force loop). The repeats go round the systems in turn
+ * (bench()), and "vs first" is each system's cost over the first's. With --threads T, plain stepping on T
  * threads is timed too, each repeat right after the one-thread repeat,
  * and the speed-up is the ratio of the medians. A random start takes a
  * long shear to forget (its relaxation time grows with L^2, and in the
@@ -133,63 +134,98 @@ static bg_system *steady(int N, double phi, int quick, int threads, const char *
     return s;
 }
 
-static void bench(int N, double phi, int quick, int threads, const char *cache)
-{
-    bg_system *s = steady(N, phi, quick, threads, cache);
+#define REPEATS 5
+#define MAX_SYSTEMS 16
 
-    const int repeats = 5;
-    const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
-    int64_t steps = (int64_t)(target / N);
-    if (steps < 1000)
-        steps = 1000;
-    double plain[5], measuring[5], par[5];
-    int64_t rebuilds0 = s->nb.rebuilds, steps0 = s->steps;
-    for (int r = 0; r < repeats; r++) {
-        double t = now();
-        if (bg_system_advance(s, steps) != BG_OK)
-            die("run", bg_system_error(s));
-        plain[r] = (now() - t) / ((double)steps * N) * 1e9;
-        if (threads > 1) {
-            bg_system_set_threads(s, threads);
-            t = now();
-            if (bg_system_advance(s, steps) != BG_OK)
-                die("run", bg_system_error(s));
-            par[r] = (now() - t) / ((double)steps * N) * 1e9;
-            bg_system_set_threads(s, 1);
-        }
+/* One benchmarked system and its timings, ns per particle-step by repeat. */
+typedef struct timed {
+    bg_system *s;
+    double phi;
+    int64_t steps;  /* per repeat */
+    double plain[REPEATS], measuring[REPEATS], par[REPEATS];
+    double per_rebuild;
+} timed;
+
+static double per_particle_step(double seconds, const timed *b)
+{
+    return seconds / ((double)b->steps * b->s->N) * 1e9;
+}
+
+/* Repeat r of plain stepping, and on T threads right after it. */
+static void time_plain(timed *b, int r, int threads)
+{
+    double t = now();
+    if (bg_system_advance(b->s, b->steps) != BG_OK)
+        die("run", bg_system_error(b->s));
+    b->plain[r] = per_particle_step(now() - t, b);
+    if (threads > 1) {
+        bg_system_set_threads(b->s, threads);
+        t = now();
+        if (bg_system_advance(b->s, b->steps) != BG_OK)
+            die("run", bg_system_error(b->s));
+        b->par[r] = per_particle_step(now() - t, b);
+        bg_system_set_threads(b->s, 1);
     }
-    double per_rebuild = (double)(s->steps - steps0) / (s->nb.rebuilds - rebuilds0 + 1e-300);
+}
+
+/* Repeat r of a measuring run. */
+static void time_measuring(timed *b, int r)
+{
     int64_t every;
-    bg_steps_for_strain(s, 0.01, &every);
-    for (int r = 0; r < repeats; r++) {
-        bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
-        bg_measurement m;
-        double t = now();
-        if (bg_measure(s, &o, &m) != BG_OK)
-            die("measure", bg_system_error(s));
-        measuring[r] = (now() - t) / ((double)steps * N) * 1e9;
-        bg_measurement_free(&m);
+    bg_steps_for_strain(b->s, 0.01, &every);
+    bg_measure_opts o = {.steps = b->steps, .every = every, .discard = 0.5};
+    bg_measurement m;
+    double t = now();
+    if (bg_measure(b->s, &o, &m) != BG_OK)
+        die("measure", bg_system_error(b->s));
+    b->measuring[r] = per_particle_step(now() - t, b);
+    bg_measurement_free(&m);
+}
+
+/* Every system's repeats taken in turn, round by round, so that a slow
+ * spell of this shared machine falls on all of them alike; the cost of
+ * each system relative to the first is the median of the rounds' ratios. */
+static void bench(timed *b, int n, int threads)
+{
+    int64_t rebuilds0[MAX_SYSTEMS], steps0[MAX_SYSTEMS];
+    for (int k = 0; k < n; k++) {
+        rebuilds0[k] = b[k].s->nb.rebuilds;
+        steps0[k] = b[k].s->steps;
     }
-    double pairs = (double)s->nb.npairs / N;
-    bg_sample last;  /* its contacts: the work of the force loop beyond the pair test */
-    bg_observe(s, &last);
-    printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %8.1f  %6.2f  %6.2f", N, phi,
-           median(plain, repeats), median(measuring, repeats),
-           median(measuring, repeats) / median(plain, repeats), per_rebuild, pairs,
-           (double)last.contacts / N);
-    if (threads > 1)
-        printf("  %10.2f  %6.2f", median(par, repeats), median(plain, repeats) / median(par, repeats));
-    printf("\n");
-    fflush(stdout);
-    bg_system_destroy(s);
+    for (int r = 0; r < REPEATS; r++)
+        for (int k = 0; k < n; k++)
+            time_plain(&b[k], r, threads);
+    for (int k = 0; k < n; k++)
+        b[k].per_rebuild = (double)(b[k].s->steps - steps0[k])
+                           / (b[k].s->nb.rebuilds - rebuilds0[k] + 1e-300);
+    for (int r = 0; r < REPEATS; r++)
+        for (int k = 0; k < n; k++)
+            time_measuring(&b[k], r);
+    for (int k = 0; k < n; k++) {
+        const bg_system *s = b[k].s;
+        double relative[REPEATS];
+        for (int r = 0; r < REPEATS; r++)
+            relative[r] = b[k].plain[r] / b[0].plain[r];
+        const double pairs = (double)s->nb.npairs / s->N;
+        bg_sample last;  /* its contacts: the work of the force loop beyond the pair test */
+        bg_observe(s, &last);
+        const double plain = median(b[k].plain, REPEATS);
+        const double measuring = median(b[k].measuring, REPEATS);
+        printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %6.2f  %8.1f  %6.2f  %6.2f", s->N, b[k].phi,
+               plain, measuring, measuring / plain, median(relative, REPEATS), b[k].per_rebuild,
+               pairs, (double)last.contacts / s->N);
+        if (threads > 1)
+            printf("  %10.2f  %6.2f", median(b[k].par, REPEATS), plain / median(b[k].par, REPEATS));
+        printf("\n");
+    }
 }
 
 int main(int argc, char **argv)
 {
     int quick = 0, nsys = 0, threads = 1;
     const char *cache = NULL;
-    int Ns[16];
-    double phis[16];
+    int Ns[MAX_SYSTEMS];
+    double phis[MAX_SYSTEMS];
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--quick"))
             quick = 1;
@@ -199,7 +235,7 @@ int main(int argc, char **argv)
             cache = argv[++a];
         else if (!strcmp(argv[a], "--skin") && a + 1 < argc)
             skin = atof(argv[++a]);
-        else if (nsys < 16 && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
+        else if (nsys < MAX_SYSTEMS && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
             nsys++;
         else
             die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [--skin S] [N:phi ...]");
@@ -212,11 +248,21 @@ int main(int argc, char **argv)
             phis[nsys] = dphi[nsys];
         }
     }
-    printf("# Q = 1, rate = 1e-4, one thread; medians of 5 repeats\n");
-    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  steps/rebuild  pairs/disk"
+    printf("# Q = 1, rate = 1e-4, one thread; medians of %d repeats, the systems in turn;\n"
+           "# vs first: plain ns/ps over the first system's, the median of the rounds\n",
+           REPEATS);
+    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  vs first  steps/rebuild  pairs/disk"
            "  contacts/disk%s\n",
            threads > 1 ? "  T-thread ns/ps  speed-up" : "");
+    timed b[MAX_SYSTEMS] = {{0}};
+    for (int k = 0; k < nsys; k++) {
+        b[k].s = steady(Ns[k], phis[k], quick, threads, cache);
+        b[k].phi = phis[k];
+        const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
+        b[k].steps = (int64_t)(target / Ns[k]) < 1000 ? 1000 : (int64_t)(target / Ns[k]);
+    }
+    bench(b, nsys, threads);
     for (int k = 0; k < nsys; k++)
-        bench(Ns[k], phis[k], quick, threads, cache);
+        bg_system_destroy(b[k].s);
     return 0;
 }
