@@ -292,12 +292,12 @@ void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *
         order[k] = nb->cell_item[k];
 }
 
-/* The image of j nearest to i, as bg_box_min_image finds it, for disks
- * inside the box and an offset in [-L/2, L/2), as at a rebuild: then one
- * fold per axis is enough, and comparisons make it, where
- * bg_box_min_image takes separations of any size with two divisions and
- * two calls of nearbyint (a fifth of a rebuild). n: boxes j's image was
- * moved up; m: boxes along x. */
+/* The image of j nearest to i for disks inside the box and an offset in
+ * [-L/2, L/2), as at a rebuild: then one fold per axis is enough, and
+ * comparisons make it, where bg_box_min_image takes separations of any
+ * size with two divisions and two calls of nearbyint (a fifth of a
+ * rebuild). The two differ only at half a box, far beyond any listed
+ * pair. n: boxes j's image was moved up; m: boxes along x. */
 static inline void nearest_image(const bg_box *box, double *dx, double *dy, int *n, int *m)
 {
     const double L = box->L, half = 0.5 * L;
