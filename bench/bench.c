@@ -8,17 +8,17 @@
  * every 0.01 strain, contact events tracked), five repeats each, and
  * prints the medians, with the list's pairs and the contacts per disk
  * (the work of the force loop). The repeats go round the systems in turn
- * (bench()), and "vs first" is each system's cost over the first's. With --threads T, plain stepping on T
- * threads is timed too, each repeat right after the one-thread repeat,
- * and the speed-up is the ratio of the medians. A random start takes a
- * long shear to forget (its relaxation time grows with L^2, and in the
- * transient there are more contacts and more rebuilds): the warm-up is
- * 0.2 strain up to N = 4096 and 1 strain above, and a system of
- * 16384 k^2 disks starts from k x k tiles of the steady 16384 and is
- * sheared 0.1 to heal the seams (a random start of 262144 disks still
- * had 1.5 times the contacts of the steady state after 1.3 strain).
- * --cache DIR keeps each steady state as a snapshot there, so it is paid
- * once. */
+ * (bench()), and "vs first" is each system's cost over the first's. With
+ * --threads T, plain stepping on T threads is timed too, each repeat
+ * right after the one-thread repeat, and the speed-up is the ratio of the
+ * medians. A random start takes a long shear to forget (its relaxation
+ * time grows with L^2, and in the transient there are more contacts and
+ * more rebuilds): the warm-up is 0.2 strain up to N = 4096 and 1 strain
+ * above, and a system of 16384 k^2 disks starts from k x k tiles of the
+ * steady 16384 and is sheared 0.1 to heal the seams (a random start of
+ * 262144 disks still had 1.5 times the contacts of the steady state
+ * after 1.3 strain). --cache DIR keeps each steady state as a snapshot
+ * there, so it is paid once. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -43,11 +43,7 @@ static int compare(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, compare);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+
 
 static void die(const char *what, const char *msg)
 {
@@ -136,6 +132,16 @@ static bg_system *steady(int N, double phi, int quick, int threads, const char *
 
 #define REPEATS 5
 #define MAX_SYSTEMS 16
+
+/* The median of n <= REPEATS values, left in their order (the rounds of
+ * two systems are paired by index). */
+static double median(const double *values, int n)
+{
+    double v[REPEATS];
+    memcpy(v, values, (size_t)n * sizeof *v);
+    qsort(v, (size_t)n, sizeof *v, compare);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 /* One benchmarked system and its timings, ns per particle-step by repeat. */
 typedef struct timed {
@@ -259,7 +265,9 @@ int main(int argc, char **argv)
         b[k].s = steady(Ns[k], phis[k], quick, threads, cache);
         b[k].phi = phis[k];
         const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
-        b[k].steps = (int64_t)(target / Ns[k]) < 1000 ? 1000 : (int64_t)(target / Ns[k]);
+        b[k].steps = (int64_t)(target / Ns[k]);
+        if (b[k].steps < 1000)
+            b[k].steps = 1000;
     }
     bench(b, nsys, threads);
     for (int k = 0; k < nsys; k++)

@@ -87,8 +87,8 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src);
 bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap);
 
 /* Rebuilds the list for wrapped positions (x, y), an offset reduced to
- * [-L/2, L/2) (bg_box_reduce) and radii rad, keeping
- * the payload of pairs that stay listed; resets the reference state.
+ * [-L/2, L/2) (bg_box_reduce) and radii rad, keeping the payload of
+ * pairs that stay listed; resets the reference state.
  * renumber, if not NULL, maps each disk's index at the last build to its
  * index now (the caller has reordered the disks in between). */
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
