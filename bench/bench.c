@@ -11,14 +11,21 @@
  * (bench()), and "vs first" is each system's cost over the first's. With
  * --threads T, plain stepping on T threads is timed too, each repeat
  * right after the one-thread repeat, and the speed-up is the ratio of the
- * medians. A random start takes a long shear to forget (its relaxation
- * time grows with L^2, and in the transient there are more contacts and
- * more rebuilds): the warm-up is 0.2 strain up to N = 4096 and 1 strain
- * above, and a system of 16384 k^2 disks starts from k x k tiles of the
- * steady 16384 and is sheared 0.1 to heal the seams (a random start of
- * 262144 disks still had 1.5 times the contacts of the steady state
- * after 1.3 strain). --cache DIR keeps each steady state as a snapshot
- * there, so it is paid once. */
+ * medians.
+ *
+ * A random start takes a long shear to forget: its overlaps explode into
+ * a granular temperature that collisions take strains to carry away, and
+ * while it lasts there are more contacts and more rebuilds. Measured at
+ * N = 1024: T_g fell 15-fold and the steps per rebuild rose from 940 to
+ * 2600-2900 over 5 strain at phi = 0.80, and over 10 at phi = 0.60 (from
+ * 380 to 2900-3100); at 16384 the steps per rebuild settled after 6. So
+ * a random start is sheared WARM_STRAIN, and a system of 16384 k^2 disks
+ * starts from k x k tiles of the steady 16384 and is sheared HEAL_STRAIN
+ * to heal the seams (a random start of 262144 disks still had 1.5 times
+ * the contacts of the steady state after 1.3 strain). --quick shears a
+ * tenth of that, so its states are not steady: a check that the bench
+ * runs, not figures to quote. --cache DIR keeps each steady state as a
+ * snapshot there, so it is paid once. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +61,8 @@ static void die(const char *what, const char *msg)
 static double skin = 0.0;  /* --skin: 0 keeps the default */
 
 #define TILE_N 16384 /* larger systems start from tiles of this one */
+#define WARM_STRAIN 10.0 /* from a random start, up to TILE_N */
+#define HEAL_STRAIN 0.5  /* for the seams of tiles */
 
 /* k x k copies of a steady state, side by side at strain 0, each moving
  * with the affine flow of its place: the local structure of a steady
@@ -101,21 +110,22 @@ static bg_system *steady(int N, double phi, int quick, int threads, const char *
     p.rate = 1e-4;
     if (skin > 0)
         p.skin = skin;
-    char msg[512], path[1024] = "";
-    bg_system *s = NULL;
-    if (cache)
-        snprintf(path, sizeof path, "%s/steady-N%d-phi%g-skin%g.h5", cache, N, phi, p.skin);
-    if (cache && bg_snapshot_load(path, NULL, &s, msg, sizeof msg) == BG_OK)
-        return s;
     int k = 1;
     while (TILE_N * (k + 1) * (k + 1) <= N)
         k++;
-    double strain = (quick ? 0.1 : 1.0) * (N > 4096 ? 1.0 : 0.2);
-    if (N > TILE_N && N == TILE_N * k * k) {
+    const int tiles = N > TILE_N && N == TILE_N * k * k;
+    const double strain = (quick ? 0.1 : 1.0) * (tiles ? HEAL_STRAIN : WARM_STRAIN);
+    char msg[512], path[1024] = "";
+    bg_system *s = NULL;
+    if (cache)
+        snprintf(path, sizeof path, "%s/steady-N%d-phi%g-skin%g-warm%g.h5", cache, N, phi,
+                 p.skin, strain);
+    if (cache && bg_snapshot_load(path, NULL, &s, msg, sizeof msg) == BG_OK)
+        return s;
+    if (tiles) {
         bg_system *base = steady(TILE_N, phi, quick, threads, cache);
         s = tiled(base, k);
         bg_system_destroy(base);
-        strain = quick ? 0.02 : 0.1;  /* to heal the seams */
     } else if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK) {
         die("create", msg);
     }
@@ -152,9 +162,9 @@ typedef struct timed {
     double per_rebuild;
 } timed;
 
-static double per_particle_step(double seconds, const timed *b)
+static double per_particle_step(double seconds, int64_t steps, const timed *b)
 {
-    return seconds / ((double)b->steps * b->s->N) * 1e9;
+    return seconds / ((double)steps * b->s->N) * 1e9;
 }
 
 /* Repeat r of plain stepping, and on T threads right after it. */
@@ -163,28 +173,30 @@ static void time_plain(timed *b, int r, int threads)
     double t = now();
     if (bg_system_advance(b->s, b->steps) != BG_OK)
         die("run", bg_system_error(b->s));
-    b->plain[r] = per_particle_step(now() - t, b);
+    b->plain[r] = per_particle_step(now() - t, b->steps, b);
     if (threads > 1) {
         bg_system_set_threads(b->s, threads);
         t = now();
         if (bg_system_advance(b->s, b->steps) != BG_OK)
             die("run", bg_system_error(b->s));
-        b->par[r] = per_particle_step(now() - t, b);
+        b->par[r] = per_particle_step(now() - t, b->steps, b);
         bg_system_set_threads(b->s, 1);
     }
 }
 
-/* Repeat r of a measuring run. */
+/* Repeat r of a measuring run, over two samples at least: a big system's
+ * plain repeat is shorter than one interval, and would take none. */
 static void time_measuring(timed *b, int r)
 {
     int64_t every;
     bg_steps_for_strain(b->s, 0.01, &every);
-    bg_measure_opts o = {.steps = b->steps, .every = every, .discard = 0.5};
+    const int64_t steps = b->steps > 2 * every ? b->steps : 2 * every;
+    bg_measure_opts o = {.steps = steps, .every = every, .discard = 0.5};
     bg_measurement m;
     double t = now();
     if (bg_measure(b->s, &o, &m) != BG_OK)
         die("measure", bg_system_error(b->s));
-    b->measuring[r] = per_particle_step(now() - t, b);
+    b->measuring[r] = per_particle_step(now() - t, steps, b);
     bg_measurement_free(&m);
 }
 
