@@ -424,6 +424,18 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     }
 }
 
+/* pairs_loop over rows [a, b), screening when the near list is long. */
+BG_INLINE void rows_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+                         const double *restrict vy, int32_t a, int32_t b,
+                         const pair_tables *restrict tab, const int harmonic, const int track,
+                         const int classed, const int blocked)
+{
+    if (screening(s))
+        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 1);
+    else
+        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 0);
+}
+
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
  * then the serial loop over the block's rows. */
 BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
@@ -442,10 +454,7 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             fy[bg_pair_j(packed[k])] -= p->fy[k];
         }
     }
-    if (screening(s))
-        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1, 1);
-    else
-        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1, 0);
+    rows_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -509,10 +518,7 @@ BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *
 {
     pair_tables tab;
     tables_now(&tab, s);
-    if (screening(s))
-        pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0, 1);
-    else
-        pairs_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0, 0);
+    rows_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */

@@ -63,10 +63,16 @@ bg_status bg_integrate_rebuild(bg_system *s)
     return bg_neighbors_build(&s->nb, &s->box, s->x, s->y, s->rad, s->scratch);
 }
 
-void bg_integrate_accelerations(bg_system *s)
+/* The force loop adds to fx, fy (forces.h): they start from zero. */
+static void zero_forces(bg_system *s)
 {
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+}
+
+void bg_integrate_accelerations(bg_system *s)
+{
+    zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy);
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
@@ -251,9 +257,7 @@ bg_status bg_system_advance(bg_system *s, int64_t nsteps)
      * steps do not accumulate 10^9 rounding errors */
     const double dgamma_step = s->params.rate * s->dt;
     const double time0 = s->time, strain0 = s->strain;
-    /* the forces start from zero; after that each kick zeroes them */
-    memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
-    memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+    zero_forces(s);  /* after that each kick zeroes them */
     double last_move = INFINITY;  /* the first step makes the rebuild test */
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
