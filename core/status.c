@@ -12,6 +12,7 @@ const char *bg_strerror(bg_status status)
     case BG_EINTERRUPT: return "interrupted";
     case BG_EIO:        return "input/output error";
     case BG_EFORMAT:    return "malformed file";
+    case BG_EEXIST:     return "would replace a finished run";
     }
     return "unknown error";
 }

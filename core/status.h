@@ -14,7 +14,8 @@ typedef enum bg_status {
     BG_EUNSTABLE,  /* the integration blew up (non-finite or runaway motion) */
     BG_EINTERRUPT, /* a caller's progress callback asked to stop */
     BG_EIO,        /* a file could not be read or written */
-    BG_EFORMAT     /* a file is not what it claims to be */
+    BG_EFORMAT,    /* a file is not what it claims to be */
+    BG_EEXIST      /* a finished run would be replaced */
 } bg_status;
 
 /* A static, one-line description of a status code. */

@@ -65,11 +65,19 @@ bg_status bg_snapshot_load(const char *path, const char *name, bg_system **out,
 bg_status bg_snapshot_names(const char *path, char ***names, size_t *n, char *msg, size_t len);
 void bg_names_free(char **names, size_t n);
 
+/* What a run file holds beside its parameters, averages and P(theta). */
+enum bg_run_parts {
+    BG_RUN_SERIES = 1,  /* the time series of every sample */
+    BG_RUN_STATE = 2,   /* the system at the run's end (or checkpoint) */
+    BG_RUN_WHOLE = BG_RUN_SERIES | BG_RUN_STATE
+};
+
 /* Writes the run file at path: run `name` with the caller's attributes,
- * the measurement m (finished, or in progress) and the state of s. */
+ * the measurement m (finished, or in progress) and, as parts says, its
+ * series and the state of s. A checkpoint needs both to be resumed. */
 bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
                        size_t nattrs, const bg_measurement *m, const bg_system *s,
-                       char *msg, size_t len);
+                       int parts, char *msg, size_t len);
 
 /* A run read back. */
 typedef struct bg_run_record {
@@ -77,6 +85,7 @@ typedef struct bg_run_record {
     bg_attr *attrs;      /* every attribute of /runs/NAME */
     size_t nattrs;
     int finished;
+    int parts;           /* enum bg_run_parts: what the file holds */
     bg_measurement m;    /* averages, theta, series, plan */
 } bg_run_record;
 
@@ -90,11 +99,14 @@ void bg_run_record_free(bg_run_record *rec);
  * the run in progress, and parallel workers never write the same file.
  *   DIR/runs/NAME.h5          a finished run
  *   DIR/checkpoints/NAME.h5   the last checkpoint of a run in progress
+ *   DIR/states/NAME.h5        a compact run's final state (a snapshot)
  * Modes: READ an existing store; NEW creates one and refuses a directory
- * that holds runs already; APPEND keeps what is there (resuming);
- * REPLACE deletes the runs and checkpoints that are there. */
+ * that holds runs already; APPEND keeps what is there (resuming) and never
+ * replaces a finished run; UPDATE keeps what is there, and a run written
+ * under a finished run's name replaces that run alone; REPLACE deletes
+ * every run, checkpoint and state that is there. */
 typedef enum bg_store_mode {
-    BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND, BG_STORE_REPLACE
+    BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND, BG_STORE_REPLACE, BG_STORE_UPDATE
 } bg_store_mode;
 
 bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len);
@@ -104,14 +116,23 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
 bg_status bg_store_path(const char *dir, const char *kind, const char *name, char *path,
                         size_t pathlen, char *msg, size_t len);
 
-/* Whether run NAME is finished (its file exists) or has a checkpoint. */
+/* Whether run NAME is finished (kind "runs"), has a checkpoint
+ * ("checkpoints") or a separate state ("states"): a regular file. */
 int bg_store_has(const char *dir, const char *kind, const char *name);
 
 /* The names of the finished runs, sorted; free with bg_names_free. */
 bg_status bg_store_runs(const char *dir, char ***names, size_t *n, char *msg, size_t len);
 
-/* Writes run NAME finished, then drops its checkpoint. */
-bg_status bg_store_finish(const char *dir, const char *name, const bg_attr *attrs,
+/* How bg_store_finish writes a run. */
+enum bg_finish_flags {
+    BG_FINISH_REPLACE = 1,  /* it may replace a finished run of that name */
+    BG_FINISH_COMPACT = 2   /* the run file holds no series and no state;
+                             * the state goes to DIR/states/NAME.h5 */
+};
+
+/* Writes run NAME finished, then drops its checkpoint. A finished run of
+ * that name is BG_EEXIST unless flags has BG_FINISH_REPLACE. */
+bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg_attr *attrs,
                           size_t nattrs, const bg_measurement *m, const bg_system *s,
                           char *msg, size_t len);
 

@@ -59,11 +59,17 @@ bg_status bg_store_path(const char *dir, const char *kind, const char *name, cha
     return BG_OK;
 }
 
+static int is_regular(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
 int bg_store_has(const char *dir, const char *kind, const char *name)
 {
     char path[4096];
     return bg_store_path(dir, kind, name, path, sizeof path, NULL, 0) == BG_OK
-           && access(path, F_OK) == 0;
+           && is_regular(path);
 }
 
 static int is_dir(const char *path)
@@ -219,26 +225,25 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
         return st;
     if (mode == BG_STORE_NEW && runs > 0) {
         if (msg && len)
-            snprintf(msg, len, "%s already holds %zu finished runs: resume it (bagnold run "
-                     "--resume), or ask for them to be replaced (overwrite = true)", dir, runs);
+            snprintf(msg, len, "%s already holds %zu finished runs: resume them (bagnold run "
+                     "--resume, or mode \"append\"), write elsewhere, or recompute runs over "
+                     "those of the same names (overwrite = true in a sweep, mode \"update\")",
+                     dir, runs);
         return BG_EINVAL;
     }
-    if (mode == BG_STORE_REPLACE) {
-        st = each_entry(dir, "runs", 0, remove_entry, NULL, msg, len);
-        if (st == BG_OK)
-            st = each_entry(dir, "checkpoints", 0, remove_entry, NULL, msg, len);
-        if (st != BG_OK)
+    static const char *const kinds[] = {"runs", "checkpoints", "states"};
+    for (int k = 0; mode == BG_STORE_REPLACE && k < 3; k++)
+        if ((st = each_entry(dir, kinds[k], 0, remove_entry, NULL, msg, len)) != BG_OK)
             return st;
-    }
     if ((st = make_dir(dir, msg, len)) != BG_OK)
         return st;
-    if ((st = make_dir(sub, msg, len)) != BG_OK)
-        return st;
-    if (join(sub, sizeof sub, dir, "checkpoints") != 0)
-        return fail(msg, len, BG_EINVAL, dir, "the path is too long");
-    if ((st = make_dir(sub, msg, len)) != BG_OK)
-        return st;
-    if (mode == BG_STORE_APPEND)
+    for (int k = 0; k < 3; k++) {
+        if (join(sub, sizeof sub, dir, kinds[k]) != 0)
+            return fail(msg, len, BG_EINVAL, dir, "the path is too long");
+        if ((st = make_dir(sub, msg, len)) != BG_OK)
+            return st;
+    }
+    if (mode == BG_STORE_APPEND || mode == BG_STORE_UPDATE)
         st = remove_leftovers(dir, msg, len);
     return st;
 }
@@ -296,19 +301,36 @@ bg_status bg_store_runs(const char *dir, char ***names, size_t *n, char *msg, si
 /* Writes run NAME's file of a kind. */
 static bg_status write_run(const char *dir, const char *kind, const char *name,
                            const bg_attr *attrs, size_t nattrs, const bg_measurement *m,
-                           const bg_system *s, char *msg, size_t len)
+                           const bg_system *s, int parts, char *msg, size_t len)
 {
     char path[4096];
     bg_status st = bg_store_path(dir, kind, name, path, sizeof path, msg, len);
-    return st == BG_OK ? bg_run_write(path, name, attrs, nattrs, m, s, msg, len) : st;
+    return st == BG_OK ? bg_run_write(path, name, attrs, nattrs, m, s, parts, msg, len) : st;
 }
 
-bg_status bg_store_finish(const char *dir, const char *name, const bg_attr *attrs,
+bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg_attr *attrs,
                           size_t nattrs, const bg_measurement *m, const bg_system *s,
                           char *msg, size_t len)
 {
     char path[4096];
-    bg_status st = write_run(dir, "runs", name, attrs, nattrs, m, s, msg, len);
+    bg_status st = bg_store_path(dir, "runs", name, path, sizeof path, msg, len);
+    if (st != BG_OK)
+        return st;
+    if (!(flags & BG_FINISH_REPLACE) && bg_store_has(dir, "runs", name)) {
+        if (msg && len)
+            snprintf(msg, len, "run %s is finished in %s already, and this store does not "
+                     "replace finished runs", name, dir);
+        return BG_EEXIST;
+    }
+    if (flags & BG_FINISH_COMPACT) {  /* the state first: a finished run can seed the next */
+        char state[4096];
+        st = bg_store_path(dir, "states", name, state, sizeof state, msg, len);
+        if (st == BG_OK && (unlink(state) == 0 || errno == ENOENT))
+            st = bg_snapshot_save(state, name, s, 0, msg, len);
+    }
+    if (st == BG_OK)
+        st = write_run(dir, "runs", name, attrs, nattrs, m, s,
+                       flags & BG_FINISH_COMPACT ? 0 : BG_RUN_WHOLE, msg, len);
     if (st == BG_OK && bg_store_path(dir, "checkpoints", name, path, sizeof path, NULL, 0) == BG_OK)
         unlink(path);  /* finished: the checkpoint has served */
     if (st == BG_OK)   /* and tidy: writers killed since the start are gone by now */
@@ -320,5 +342,5 @@ bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *
                               size_t nattrs, const bg_measurement *m, const bg_system *s,
                               char *msg, size_t len)
 {
-    return write_run(dir, "checkpoints", name, attrs, nattrs, m, s, msg, len);
+    return write_run(dir, "checkpoints", name, attrs, nattrs, m, s, BG_RUN_WHOLE, msg, len);
 }

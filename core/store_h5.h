@@ -77,11 +77,4 @@ struct bg_system;
 void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const struct bg_system *s);
 struct bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name);
 
-/* Shared by the store's files (store_state.c): a system's snapshot (H5MD
- * and exact state, layout in store.h) written into or read from an open
- * file. The reader returns NULL after a failure. */
-struct bg_system;
-void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const struct bg_system *s);
-struct bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name);
-
 #endif

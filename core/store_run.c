@@ -89,7 +89,7 @@ static void read_series(h5_ctx *c, hid_t run, bg_measurement *m, size_t n)
 
 bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
                        size_t nattrs, const bg_measurement *m, const bg_system *s,
-                       char *msg, size_t len)
+                       int parts, char *msg, size_t len)
 {
     h5_ctx c = {path, msg, len, BG_OK};
     if (!name || !*name || strchr(name, '/') || strlen(name) > 200) {
@@ -145,7 +145,8 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
         h5_attr_double(&c, avg, key, m->q[q].err);
     }
     h5_group_close(avg);
-    write_series(&c, run, m);
+    if (parts & BG_RUN_SERIES)
+        write_series(&c, run, m);
     const hsize_t nb = BG_THETA_BINS, ne = BG_THETA_BINS + 1;
     double edges[BG_THETA_BINS + 1];
     for (int b = 0; b <= BG_THETA_BINS; b++)
@@ -154,7 +155,8 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     h5_write(&c, run, "theta_edges", H5T_NATIVE_DOUBLE, 1, &ne, 0, edges);
     h5_write(&c, run, "theta0", H5T_NATIVE_INT64, 1, &nb, 0, m->theta0);
     h5_group_close(run);
-    h5_write_snapshot(&c, f, name, s);
+    if (parts & BG_RUN_STATE)
+        h5_write_snapshot(&c, f, name, s);
     h5_commit(&c, f, tmp, path);
     return c.status;
 }
@@ -247,12 +249,15 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
 #define R_DOUBLE(k) m->k = h5_read_attr_double(&c, run, "plan_" #k);
     PLAN_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE
-    const hsize_t n = h5_length(&c, run, "series/time");
+    rec->parts = (h5_exists(run, "series") ? BG_RUN_SERIES : 0)
+                 | (h5_exists(f, "parameters") ? BG_RUN_STATE : 0);
+    const hsize_t n = rec->parts & BG_RUN_SERIES ? h5_length(&c, run, "series/time") : 0;
     const size_t planned = m->every > 0 ? (size_t)(m->steps / m->every) : 0;
     if (c.status == BG_OK && (m->every < 1 || m->steps < 0 || n > planned || m->first > planned
                               || m->N < 2 || m->used < 0 || m->done < 0 || m->done > m->steps))
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan is inconsistent", rec->name);
-    read_series(&c, run, m, (size_t)n);
+    if (rec->parts & BG_RUN_SERIES)
+        read_series(&c, run, m, (size_t)n);
     hid_t avg = h5_group_open(&c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES && c.status == BG_OK; q++) {
         char key[64];
@@ -270,6 +275,8 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
         h5_fail(&c, BG_EFORMAT, "cannot read the attributes of run '%s'", rec->name);
     h5_group_close(run);
     h5_group_close(runs);
+    if (state && c.status == BG_OK && !(rec->parts & BG_RUN_STATE))
+        h5_fail(&c, BG_EFORMAT, "run '%s' is compact: its file holds no state", rec->name);
     if (state && c.status == BG_OK) {
         *state = h5_read_snapshot(&c, f, rec->name);
         if (*state && (*state)->N != m->N)

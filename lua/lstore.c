@@ -1,7 +1,13 @@
 /* lstore.c — Lua binding of the HDF5 store (core/store.h):
  *   bagnold.load(path [, name])     a system continuing from a snapshot
- *   bagnold.open(dir [, mode])      a results directory: "r" (default),
- *                                   "new", "append" (resume), "replace"
+ *   bagnold.open(dir [, mode [, {compact = true}]])
+ *                                   a results directory: "r" (default),
+ *                                   "new", "append" (resume; never replaces
+ *                                   a finished run), "update" (replaces a
+ *                                   finished run written again by name),
+ *                                   "replace" (empties it first); compact
+ *                                   runs keep no series, and their states
+ *                                   go to states/ beside them
  *   store:runs()                    the finished runs, as records
  *   store:has(name), store:state(name), store:resume(name), store.dir
  * A record is a measurement's table (the names measure returns) plus the
@@ -17,7 +23,8 @@
 
 typedef struct lstore {
     char *dir;   /* NULL after close */
-    int writable;
+    bg_store_mode mode;
+    int compact;
 } lstore;
 
 typedef struct lpending {
@@ -25,14 +32,26 @@ typedef struct lpending {
     int live;    /* m holds a measurement not yet resumed */
 } lpending;
 
-const char *bg_lua_check_store(lua_State *L, int i, int writable)
+static lstore *check_store(lua_State *L, int i, int writable)
 {
     lstore *u = luaL_checkudata(L, i, BG_STORE_META);
     if (!u->dir)
         bg_lua_error(L, "attempt to use a closed store");
-    if (writable && !u->writable)
+    if (writable && u->mode == BG_STORE_READ)
         bg_lua_error(L, "store %s was opened read-only (mode \"r\")", u->dir);
-    return u->dir;
+    return u;
+}
+
+const char *bg_lua_check_store(lua_State *L, int i, int writable)
+{
+    return check_store(L, i, writable)->dir;
+}
+
+int bg_lua_store_finish_flags(lua_State *L, int i)
+{
+    lstore *u = check_store(L, i, 1);
+    return (u->mode == BG_STORE_APPEND || u->mode == BG_STORE_NEW ? 0 : BG_FINISH_REPLACE)
+           | (u->compact ? BG_FINISH_COMPACT : 0);
 }
 
 bg_measurement bg_lua_take_pending(lua_State *L, int i)
@@ -57,10 +76,18 @@ const bg_measurement *bg_lua_check_pending(lua_State *L, int i)
 static int l_open(lua_State *L)
 {
     const char *dir = luaL_checkstring(L, 1);
-    static const char *const modes[] = {"r", "new", "append", "replace", NULL};
+    static const char *const modes[] = {"r", "new", "append", "replace", "update", NULL};
     static const bg_store_mode codes[] = {BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND,
-                                          BG_STORE_REPLACE};
+                                          BG_STORE_REPLACE, BG_STORE_UPDATE};
+    static const char *const keys[] = {"compact", NULL};
     int mode = luaL_checkoption(L, 2, "r", modes);
+    int compact = 0;
+    if (!lua_isnoneornil(L, 3)) {
+        bg_options_check(L, 3, "bagnold.open", keys);
+        lua_getfield(L, 3, "compact");
+        compact = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+    }
     lstore *u = lua_newuserdatauv(L, sizeof *u, 0);
     u->dir = NULL;
     luaL_setmetatable(L, BG_STORE_META);
@@ -69,7 +96,8 @@ static int l_open(lua_State *L)
         return bg_lua_error(L, "bagnold.open: %s", msg);
     if (!(u->dir = strdup(dir)))
         return bg_lua_error(L, "bagnold.open: out of memory");
-    u->writable = codes[mode] != BG_STORE_READ;
+    u->mode = codes[mode];
+    u->compact = compact;
     return 1;
 }
 
@@ -146,10 +174,15 @@ static int l_runs(lua_State *L)
     return 1;
 }
 
+/* store:has(name [, kind]): whether run NAME is finished ("runs", the
+ * default), has a checkpoint ("checkpoints") or a state ("states"). */
 static int l_has(lua_State *L)
 {
+    static const char *const kinds[] = {"runs", "checkpoints", "states", NULL};
     const char *dir = bg_lua_check_store(L, 1, 0);
-    lua_pushboolean(L, bg_store_has(dir, "runs", luaL_checkstring(L, 2)));
+    const char *name = luaL_checkstring(L, 2);
+    int kind = luaL_checkoption(L, 3, "runs", kinds);
+    lua_pushboolean(L, bg_store_has(dir, kinds[kind], name));
     return 1;
 }
 
@@ -161,13 +194,15 @@ static int l_read(lua_State *L)
     return 1;
 }
 
-/* store:state(name): a system continuing from the end of a finished run. */
+/* store:state(name): a system continuing from the end of a finished run
+ * (from states/ for a compact run, else from its run file). */
 static int l_state(lua_State *L)
 {
     const char *dir = bg_lua_check_store(L, 1, 0);
     const char *name = luaL_checkstring(L, 2);
     char path[4096], msg[512];
-    if (bg_store_path(dir, "runs", name, path, sizeof path, msg, sizeof msg) != BG_OK)
+    const char *kind = bg_store_has(dir, "states", name) ? "states" : "runs";
+    if (bg_store_path(dir, kind, name, path, sizeof path, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "state: %s", msg);
     bg_system *s = NULL;
     if (bg_snapshot_load(path, name, &s, msg, sizeof msg) != BG_OK)
@@ -236,7 +271,7 @@ static int l_tostring(lua_State *L)
 {
     lstore *u = luaL_checkudata(L, 1, BG_STORE_META);
     lua_pushfstring(L, "bagnold.Store (%s%s)", u->dir ? u->dir : "closed",
-                    u->dir && !u->writable ? ", read-only" : "");
+                    u->dir && u->mode == BG_STORE_READ ? ", read-only" : "");
     return 1;
 }
 

@@ -16,6 +16,10 @@ void bg_lua_open_store(lua_State *L);
  * was opened read-only. */
 const char *bg_lua_check_store(lua_State *L, int i, int writable);
 
+/* How measure writes a finished run into the (writable) store at index i:
+ * enum bg_finish_flags, from its mode and compactness. */
+int bg_lua_store_finish_flags(lua_State *L, int i);
+
 /* The interrupted measurement at index i, to look at, or to take over:
  * the caller then owns it (bg_measurement_free); it can be taken once. */
 const bg_measurement *bg_lua_check_pending(lua_State *L, int i);

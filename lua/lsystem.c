@@ -257,6 +257,7 @@ typedef struct saving {
     const char *name;
     bg_attr *attrs;
     size_t nattrs;
+    int finish_flags;     /* enum bg_finish_flags */
     double wall_every, strain_every, last_wall, last_strain;
 } saving;
 
@@ -333,6 +334,15 @@ static int l_measure(lua_State *L)
         if (lua_type(L, 4) != LUA_TSTRING)
             return bg_lua_error(L, "measure: with a store, 'name' (a string) names the run");
         sv.name = lua_tostring(L, 4);
+        sv.finish_flags = bg_lua_store_finish_flags(L, 3);
+        char path[4096], msg[512];  /* what the store would refuse, refused before the work */
+        if (bg_store_path(sv.dir, "runs", sv.name, path, sizeof path, msg, sizeof msg) != BG_OK)
+            return bg_lua_error(L, "measure: %s", msg);
+        if (!(sv.finish_flags & BG_FINISH_REPLACE) && bg_store_has(sv.dir, "runs", sv.name))
+            return bg_lua_error(L, "measure: run %s is finished in %s already, and a store "
+                                "opened \"new\" or \"append\" never replaces a finished run: "
+                                "choose another name, or open it \"update\" to replace "
+                                "runs by name", sv.name, sv.dir);
         lua_getfield(L, 2, "info");           /* 5 */
         read_info(L, 5, &sv);                 /* 6: the attributes */
         lua_getfield(L, 2, "checkpoint");     /* 7 */
@@ -398,8 +408,8 @@ static int l_measure(lua_State *L)
     bg_progress_end(&sv.pr);
     if (st == BG_OK && sv.dir) {
         char msg[512];
-        if (bg_store_finish(sv.dir, sv.name, sv.attrs, sv.nattrs, &m, s, msg, sizeof msg)
-            != BG_OK) {
+        if (bg_store_finish(sv.dir, sv.name, sv.finish_flags, sv.attrs, sv.nattrs, &m, s, msg,
+                            sizeof msg) != BG_OK) {
             bg_measurement_free(&m);
             return bg_lua_error(L, "measure: saving run %s: %s", sv.name, msg);
         }

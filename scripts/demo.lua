@@ -6,7 +6,8 @@
 -- each 6 strains with the first half discarded as transient. Prints the
 -- total Bagnold coefficients, the macroscopic friction and the kinetic
 -- fraction, with error bars. Every run is written, as it ends, to the
--- HDF5 results directory `out` (replaced on each demo run): read it back
+-- HDF5 results directory `out` (each demo run recomputes its own runs
+-- there and leaves any others alone): read it back
 -- with bagnold.open(out):runs(), or with h5py / h5dump.
 --
 --   bagnold run scripts/demo.lua [N=1024] [phi=0.80] [rate=1e-3] [strain=6] [runs=3]

@@ -32,6 +32,9 @@ endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
+add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.safety PROPERTIES LABELS lua)
 
 # The store: a sweep killed at random moments and resumed (short and long),
 # and the loader fuzzed with bit flips at length.

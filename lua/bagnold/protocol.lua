@@ -7,7 +7,8 @@
 --
 --   sweep{N = ..., phi = {...}, Q = {...}, rates = {...}, runs = 5, strain = ...,
 --         seed = 1, measure = {...}, on_run = function(record) end,
---         out = "results", overwrite = false, checkpoint = {wall = 300, strain = ...}}
+--         out = "results", overwrite = false, compact = false,
+--         checkpoint = {wall = 300, strain = ...}}
 --     the grid: for every (phi, Q) `runs` independent chains, each a ladder
 --     down `rates` from its own random start. Returns one point per
 --     (phi, Q, rate) with the runs combined (bagnold.combine), and the runs.
@@ -15,7 +16,13 @@
 --     it ends, and checkpointed while it runs; `bagnold run --resume` skips
 --     the finished runs and continues an interrupted one from its checkpoint,
 --     bit for bit as if it had never stopped. Without --resume a directory
---     holding runs is refused unless overwrite = true.
+--     holding runs is refused unless overwrite = true, which computes this
+--     sweep's runs afresh and replaces those of the same names only (the
+--     store's "update" mode): other runs in the directory are never
+--     touched. compact = true writes runs without their series, and their
+--     final states beside them in states/ (a results directory small
+--     enough to commit); a chain whose earlier rung's state is missing
+--     (a fresh clone of such a directory) recomputes that rung, bit for bit.
 --
 --   points(runs): the runs grouped by (phi, Q, rate) and combined, e.g. from
 --     bagnold.open(dir):runs().
@@ -99,7 +106,7 @@ end
 
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
-                    dt = true, out = true, overwrite = true, checkpoint = true}
+                    dt = true, out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The independent chains of a sweep, in a fixed order; each has its seed.
 function M.chains(o)
@@ -157,26 +164,58 @@ end
 -- checkpoint continues from it; the next rung starts from the state saved
 -- with the previous one, so the chain's numbers do not depend on where it
 -- was interrupted.
+-- The measure options of one rung.
+local function rung_plan(o, mo, chain, rate)
+  local every = mo.every
+  if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
+  return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
+end
+
+-- The chain's random start.
+local function chain_start(o, chain, rates)
+  return bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
+                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = o.dt}
+end
+
+-- The system at the end of rung k, a finished run of the store: its saved
+-- state, or, where a compact store's state is missing, the chain's rungs
+-- 1..k run again without writing (a chain depends only on its seed, so it
+-- ends in the same state bit for bit).
+local function state_after(o, chain, rates, k, store, mo)
+  local name = M.run_name(o.N, chain, rates[k])
+  if not o.compact or store:has(name, "states") then return store:state(name) end
+  local sys = chain_start(o, chain, rates)
+  for j = 1, k do
+    sys.rate = rates[j]
+    local strain, every = rung_plan(o, mo, chain, rates[j])
+    sys:measure{strain = strain, every = every, discard = mo.discard}
+  end
+  return sys
+end
+
 function M.run_chain(o, chain, rates, store)
   local sys
   local records = {}
-  local previous  -- name of the last finished rung
+  local previous  -- the index of the last finished rung read back
   local mo = o.measure or {}
   check_keys("sweep measure", mo, measure_keys)
+  -- finished runs and checkpoints are reused when resuming; a "new" store
+  -- has none, and an overwriting sweep computes its runs afresh
+  local reuse = store and bagnold.resuming
   for k, rate in ipairs(rates) do
     local name = M.run_name(o.N, chain, rate)
     local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
                   run = chain.run, chain = chain.index, rung = k}
     local m
-    local strain = strain_of("sweep", o.strain, chain.phi, chain.Q, rate)
-    if store and store:has(name) then
+    local strain, every = rung_plan(o, mo, chain, rate)
+    if reuse and store:has(name) then
       m = store:read(name)
       check_finished(name, m, info, strain, mo, store)
       if sys then sys:close() end
-      sys = nil
+      sys, previous = nil, k
     else
       local pending
-      if store then
+      if reuse then
         local saved, p = store:resume(name)
         if saved then
           if sys then sys:close() end
@@ -185,19 +224,15 @@ function M.run_chain(o, chain, rates, store)
       end
       if not pending then
         if not sys then
-          sys = previous and store:state(previous)
-                or bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
-                                  seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = o.dt}
+          sys = previous and state_after(o, chain, rates, previous, store, mo)
+                or chain_start(o, chain, rates)
         end
         sys.rate = rate
       end
-      local every = mo.every
-      if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
                       store = store, name = store and name, info = store and info,
                       checkpoint = store and o.checkpoint}
     end
-    previous = name
     local rec = info
     rec.name, rec.measurement = name, m
     records[k] = rec
@@ -245,10 +280,10 @@ function M.sweep(o)
   local store
   if o.out ~= nil then
     if type(o.out) ~= "string" then error("sweep: out must be a directory name", 2) end
-    local mode = bagnold.resuming and "append" or o.overwrite and "replace" or "new"
-    store = bagnold.open(o.out, mode)
-  elseif o.checkpoint ~= nil or o.overwrite ~= nil then
-    error("sweep: 'checkpoint' and 'overwrite' need 'out' (a results directory)", 2)
+    local mode = bagnold.resuming and "append" or o.overwrite and "update" or "new"
+    store = bagnold.open(o.out, mode, {compact = o.compact})
+  elseif o.checkpoint ~= nil or o.overwrite ~= nil or o.compact ~= nil then
+    error("sweep: 'checkpoint', 'overwrite' and 'compact' need 'out' (a results directory)", 2)
   end
   -- the chains are independent: bagnold.parallel runs them on every core
   -- (-j), over MPI ranks or in this shard only (--shard), results in order

@@ -170,7 +170,7 @@ do
   o.strain, o.measure = 0.2, {discard = 0.25}
   E("has discard = 0.5", protocol.sweep, o)
   bagnold.resuming = false
-  E("'checkpoint' and 'overwrite' need 'out'", protocol.sweep,
+  E("'checkpoint', 'overwrite' and 'compact' need 'out'", protocol.sweep,
     {N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2, overwrite = true})
 end
 

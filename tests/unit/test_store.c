@@ -139,7 +139,7 @@ static void test_checkpoint_resume(void)
 
     /* finishing writes the run and drops the checkpoint; reading it back */
     bg_attr attrs[] = {{"run", NULL, 1}, {"phi", NULL, 0.82}, {"label", "test", 0}};
-    CHECK(bg_store_finish(dir, "r1", attrs, 3, &rec.m, r, msg, sizeof msg) == BG_OK);
+    CHECK(bg_store_finish(dir, "r1", 0, attrs, 3, &rec.m, r, msg, sizeof msg) == BG_OK);
     CHECK(!bg_store_has(dir, "checkpoints", "r1"));
     CHECK(bg_store_has(dir, "runs", "r1"));
     bg_run_record back;

@@ -1,0 +1,98 @@
+-- test_safety.lua — no command loses a finished run it did not write
+-- itself, and no store replaces a finished run unless asked by name; a
+-- compact results directory (no series, states beside the runs) gives the
+-- same numbers as a whole one, and recomputes a state that is missing.
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
+local check = require "check"
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+local E = check.check_error
+local exe = assert(arg[1], "usage: test_safety.lua BAGNOLD")
+
+local base = os.tmpname()
+os.remove(base)
+assert(os.execute("mkdir -p '" .. base .. "'"))
+local function path(name) return base .. "/" .. name end
+local function exists(p)
+  local f = io.open(p)
+  if f then f:close() end
+  return f ~= nil
+end
+
+-- a finished run that some other protocol wrote into the directory
+local function foreign_run(dir)
+  local store <close> = bagnold.open(dir, "update")
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2, seed = 9}
+  return sys:measure{strain = 0.05, store = store, name = "foreign"}.Bp
+end
+
+-- 1. an overwriting sweep (the demo's) replaces its own runs only
+do
+  local dir = path("shared")
+  local foreign = foreign_run(dir)
+  local o = {N = 64, phi = 0.8, Q = 1, rates = {1e-2}, runs = 1, strain = 0.05, out = dir,
+             overwrite = true}
+  local first = protocol.sweep(o)
+  local again = protocol.sweep(o)
+  check.eq(again.points[1].Bp, first.points[1].Bp, "the overwritten run, recomputed")
+  local kept = bagnold.open(dir):read("foreign")
+  check.eq(kept.Bp, foreign, "the other protocol's finished run is still there, unchanged")
+  check.eq(#bagnold.open(dir):runs(), 2, "its run and the sweep's")
+  -- the demo itself, into a directory with another finished run
+  local demo = arg[0]:gsub("[^/]*$", "") .. "../../scripts/demo.lua"
+  local cmd = string.format("'%s' run --quiet '%s' N=64 strain=0.05 runs=1 rate=1e-2 out='%s' "
+                            .. ">/dev/null", exe, demo, dir)
+  check.ok(os.execute(cmd), "the demo runs into a directory holding other runs")
+  check.eq(bagnold.open(dir):read("foreign").Bp, foreign, "the demo left the other run alone")
+end
+
+-- 2. "append" never replaces a finished run, and says so before the work
+do
+  local dir = path("append")
+  foreign_run(dir)
+  local store <close> = bagnold.open(dir, "append")
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2, seed = 1}
+  local steps = sys.steps
+  E("run foreign is finished in " .. dir .. " already", sys.measure, sys,
+    {strain = 0.05, store = store, name = "foreign"})
+  E("open it \"update\" to replace runs by name", sys.measure, sys,
+    {strain = 0.05, store = store, name = "foreign"})
+  check.eq(sys.steps, steps, "refused before any step")
+  local new <close> = bagnold.open(path("fresh"), "new")
+  sys:measure{strain = 0.05, store = new, name = "once"}
+  E("run once is finished", sys.measure, sys, {strain = 0.05, store = new, name = "once"})
+  -- "update" replaces by name, and only that run
+  local upd <close> = bagnold.open(dir, "update")
+  local m = sys:measure{strain = 0.05, store = upd, name = "foreign"}
+  check.eq(bagnold.open(dir):read("foreign").Bp, m.Bp, "update replaced the run of that name")
+end
+
+-- 3. a compact sweep: the same numbers, no series, states in states/
+do
+  local o = {N = 64, phi = 0.8, Q = 2, rates = {1e-2, 3e-3}, runs = 1, strain = 0.05,
+             out = path("whole")}
+  local whole = protocol.sweep(o)
+  o.out, o.compact = path("compact"), true
+  local compact = protocol.sweep(o)
+  for k = 1, 2 do
+    check.eq(compact.points[k].Bp, whole.points[k].Bp, "compact and whole agree, rung " .. k)
+  end
+  local store = bagnold.open(path("compact"))
+  local r = store:runs()
+  check.eq(#r, 2, "two runs")
+  check.eq(#r[1].series.time, 0, "a compact run keeps no series")
+  check.ok(#bagnold.open(path("whole")):runs()[1].series.time > 0, "a whole run keeps them")
+  check.ok(store:has(r[1].name, "states"), "its state is in states/")
+  -- a fresh clone of a compact directory has no states: resuming recomputes
+  -- the missing state of rung 1 to continue with rung 2, bit for bit
+  os.execute("rm -rf '" .. path("compact") .. "/states' '" .. path("compact") .. "/runs/"
+             .. r[2].name .. ".h5'")
+  bagnold.resuming = true
+  local resumed = protocol.sweep(o)
+  bagnold.resuming = false
+  check.eq(resumed.points[2].Bp, whole.points[2].Bp, "rung 2 from a recomputed state")
+  check.eq(exists(path("compact") .. "/runs/" .. r[2].name .. ".h5"), true, "rung 2 written")
+end
+
+os.execute("rm -rf '" .. base .. "'")
+check.done()
