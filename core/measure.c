@@ -215,6 +215,8 @@ void bg_measurement_average(bg_measurement *m, size_t first)
 
 bg_status bg_measurement_reserve(bg_measurement *m, size_t cap)
 {
+    if (cap > BG_MAX_SAMPLES + 1)  /* also keeps cap * sizeof from wrapping */
+        return BG_EINVAL;
     bg_sample *s = realloc(m->series, (cap ? cap : 1) * sizeof *s);
     if (!s)
         return BG_ENOMEM;
@@ -283,13 +285,20 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
     m->N = s->N;
     if (o->steps < 0 || o->every < 1 || !(o->discard >= 0.0 && o->discard < 1.0)) {
         snprintf(s->error, sizeof s->error,
-                 "measure: steps (%lld) must be >= 0, every (%lld) >= 1 and discard (%g) in [0, 1)",
+                 "steps (%lld) must be >= 0, every (%lld) >= 1 and discard (%g) in [0, 1)",
                  (long long)o->steps, (long long)o->every, o->discard);
         return BG_EINVAL;
     }
     m->steps = o->steps;
     m->every = o->every;
     m->discard = o->discard;
+    if (o->steps / o->every > (int64_t)BG_MAX_SAMPLES) {
+        snprintf(s->error, sizeof s->error,
+                 "%lld steps sampled every %lld would be %lld samples; at most %zu "
+                 "fit in memory: sample less often (every)", (long long)o->steps,
+                 (long long)o->every, (long long)(o->steps / o->every), BG_MAX_SAMPLES);
+        return BG_EINVAL;
+    }
     const size_t nsamples = (size_t)(o->steps / o->every);
     m->first = (size_t)floor(o->discard * nsamples);
     if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
@@ -306,8 +315,9 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
 
 bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
 {
-    const size_t nsamples = m->every > 0 ? (size_t)(m->steps / m->every) : 0;
-    if (m->every < 1 || m->N != s->N || m->nseries > nsamples || m->first > nsamples
+    const size_t nsamples = m->every > 0 && m->steps >= 0 ? (size_t)(m->steps / m->every) : 0;
+    if (m->every < 1 || m->steps < 0 || nsamples > BG_MAX_SAMPLES || m->N != s->N
+        || m->nseries > nsamples || m->first > nsamples
         || m->done != (int64_t)m->nseries * m->every || !s->events.tracking) {
         snprintf(s->error, sizeof s->error,
                  "measure: the interrupted measurement does not fit this system "

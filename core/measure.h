@@ -98,7 +98,12 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *opts, bg_measurement *
  * The result is bit-identical to the uninterrupted run's. */
 bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *opts, bg_measurement *m);
 
-/* Space for n samples (a reader filling m from a file). */
+/* The most samples one measurement holds (184 bytes each, about 3 GB):
+ * a longer plan is refused (BG_EINVAL) before anything is allocated. */
+#define BG_MAX_SAMPLES ((size_t)1 << 24)
+
+/* Space for n samples (a reader filling m from a file); BG_EINVAL for
+ * more than BG_MAX_SAMPLES + 1. */
 bg_status bg_measurement_reserve(bg_measurement *m, size_t n);
 
 /* Recomputes the averages of m from its samples first .. nseries-1. */

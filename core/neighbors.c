@@ -1,6 +1,7 @@
 /* neighbors.c — O(N) cell-list construction of the Lees–Edwards Verlet list.
  *
- * Cells of width >= d_max + skin tile the box, nc >= 3 per side. A disk
+ * Cells of width >= d_max + skin tile the box, nc >= 3 per side and at
+ * most about 2 sqrt(N), so that memory goes by N, not by area. A disk
  * in cell (cx, cy) finds every partner within reach in the 3 x 3 block
  * around it; for a row across the top or bottom edge the block is centred
  * on x -/+ offset, where the sheared images of that row lie. */
@@ -27,11 +28,14 @@ bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, dou
     nb->N = N;
     nb->skin = skin;
     nb->reach = d_max + skin;
-    nb->nc = (int)floor(L / nb->reach);
-    if (nb->nc < 3)
+    /* cells at least reach wide, but no more than about 4 N of them: a
+     * dilute box would otherwise take memory by its area, not by N
+     * (computed in double: L / reach may exceed any int) */
+    double nc = floor(L / nb->reach);
+    if (!(nc >= 3))
         return BG_EBOX;
-    if (nb->nc > 1 << 15)
-        nb->nc = 1 << 15;
+    double nc_max = ceil(2.0 * sqrt((double)N));
+    nb->nc = (int)(nc < nc_max ? nc : nc_max < 3 ? 3 : nc_max);
     nb->cw = L / nb->nc;
     size_t ncell = (size_t)nb->nc * nb->nc;
     nb->start = calloc((size_t)N + 1, sizeof *nb->start);

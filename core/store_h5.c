@@ -3,7 +3,8 @@
  * Files are written in the newest format HDF5 1.10 knows, whose metadata
  * carry checksums, and datasets carry Fletcher-32 checksums, so a damaged
  * file reads as an error instead of as wrong numbers. A new file appears
- * only once complete: written under a temporary name, fsync'ed, renamed. */
+ * only once complete: built in memory, written under a temporary name,
+ * fsync'ed, renamed. */
 #define _POSIX_C_SOURCE 200809L
 #include "store_h5.h"
 #include "store_dir.h"
@@ -74,8 +75,13 @@ hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
         h5_fail(c, BG_EINVAL, "the path is too long");
         return H5I_INVALID_HID;
     }
+    /* built in memory (the core driver, no backing file) and written out
+     * by h5_commit: a full disk or an I/O error then fails in our write(),
+     * with its errno, and never leaves HDF5 holding a half-flushed file
+     * that its own shutdown would try to flush again */
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    if (fapl < 0 || H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST) < 0) {
+    if (fapl < 0 || H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST) < 0
+        || H5Pset_fapl_core(fapl, 1 << 20, 0) < 0) {
         if (fapl >= 0)
             H5Pclose(fapl);
         h5_fail(c, BG_EIO, "HDF5 refused the file access settings");
@@ -84,11 +90,10 @@ hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
     hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     H5Pclose(fapl);
     if (f < 0)
-        h5_fail(c, BG_EIO, "cannot create %s (%s)", tmp, strerror(errno));
+        h5_fail(c, BG_EIO, "cannot create %s in memory", tmp);
     return f;
 }
 
-/* fsync of a file or a directory by name. */
 static int sync_path(const char *path, int directory)
 {
     int fd = open(path, directory ? O_RDONLY : O_RDWR);
@@ -99,16 +104,104 @@ static int sync_path(const char *path, int directory)
     return r;
 }
 
+/* Bob Jenkins' lookup3 hash (hashlittle, public domain), HDF5's checksum
+ * of metadata. */
+#define ROT(x, k) (((x) << (k)) | ((x) >> (32 - (k))))
+static uint32_t lookup3(const unsigned char *k, size_t n)
+{
+    uint32_t a, b, c;
+    a = b = c = 0xdeadbeefu + (uint32_t)n;
+    for (; n > 12; n -= 12, k += 12) {
+        a += k[0] | (uint32_t)k[1] << 8 | (uint32_t)k[2] << 16 | (uint32_t)k[3] << 24;
+        b += k[4] | (uint32_t)k[5] << 8 | (uint32_t)k[6] << 16 | (uint32_t)k[7] << 24;
+        c += k[8] | (uint32_t)k[9] << 8 | (uint32_t)k[10] << 16 | (uint32_t)k[11] << 24;
+        a -= c; a ^= ROT(c, 4);  c += b;
+        b -= a; b ^= ROT(a, 6);  a += c;
+        c -= b; c ^= ROT(b, 8);  b += a;
+        a -= c; a ^= ROT(c, 16); c += b;
+        b -= a; b ^= ROT(a, 19); a += c;
+        c -= b; c ^= ROT(b, 4);  b += a;
+    }
+    if (n == 0)
+        return c;
+    uint32_t w[3] = {0, 0, 0};
+    for (size_t i = 0; i < n; i++)
+        w[i / 4] |= (uint32_t)k[i] << (8 * (i % 4));
+    a += w[0];
+    b += w[1];
+    c += w[2];
+    c ^= b; c -= ROT(b, 14);
+    a ^= c; a -= ROT(c, 11);
+    b ^= a; b -= ROT(a, 25);
+    c ^= b; c -= ROT(b, 16);
+    a ^= c; a -= ROT(c, 4);
+    b ^= a; b -= ROT(a, 14);
+    c ^= b; c -= ROT(b, 24);
+    return c;
+}
+#undef ROT
+
+/* HDF5 1.10's H5Fget_file_image clears the write-access flag of a version
+ * 2 or 3 superblock without updating the superblock's checksum, so the
+ * image would not open: the checksum is set right where it is wrong. */
+static void mend_superblock(unsigned char *image, size_t n)
+{
+    static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    if (n < 48 || memcmp(image, signature, 8) != 0 || image[8] < 2 || image[9] != 8
+        || image[10] != 8)
+        return;  /* not the layout we write: 8-byte offsets and lengths */
+    uint32_t sum = lookup3(image, 44);
+    for (int i = 0; i < 4; i++)
+        image[44 + i] = (unsigned char)(sum >> (8 * i));
+}
+
+/* Writes n bytes to a new file at tmp and syncs it; -1 with errno set. */
+static int write_whole(const char *tmp, const void *buf, size_t n)
+{
+    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (fd < 0)
+        return -1;
+    for (const char *p = buf; n > 0;) {
+        ssize_t w = write(fd, p, n);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            int e = w < 0 ? errno : ENOSPC;
+            close(fd);
+            return errno = e, -1;
+        }
+        p += w;
+        n -= (size_t)w;
+    }
+    if (fsync(fd) != 0) {
+        int e = errno;
+        close(fd);
+        return errno = e, -1;
+    }
+    return close(fd);
+}
+
 void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
 {
+    void *image = NULL;
+    ssize_t n = -1;
+    if (file >= 0 && ok(c) && H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0
+        && (n = H5Fget_file_image(file, NULL, 0)) > 0 && (image = malloc((size_t)n)))
+        n = H5Fget_file_image(file, image, (size_t)n);
     if (file >= 0 && H5Fclose(file) < 0)
-        h5_fail(c, BG_EIO, "HDF5 could not finish writing %s", tmp);
-    if (!ok(c)) {
-        if (file >= 0)
-            unlink(tmp);
-        return;
+        h5_fail(c, BG_EIO, "HDF5 could not finish building %s", tmp);
+    if (ok(c) && (!image || n <= 0))
+        h5_fail(c, image ? BG_EIO : BG_ENOMEM, "HDF5 could not give the file's bytes");
+    if (ok(c))
+        mend_superblock(image, (size_t)n);
+    if (ok(c) && write_whole(tmp, image, (size_t)n) != 0) {
+        h5_fail(c, BG_EIO, "cannot write %s (%s)", tmp, strerror(errno));
+        unlink(tmp);
     }
-    if (sync_path(tmp, 0) != 0 || rename(tmp, path) != 0) {
+    free(image);
+    if (!ok(c))
+        return;
+    if (rename(tmp, path) != 0) {
         h5_fail(c, BG_EIO, "cannot put the new file in place (%s)", strerror(errno));
         unlink(tmp);
         return;

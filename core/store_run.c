@@ -252,7 +252,10 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
     rec->parts = (h5_exists(run, "series") ? BG_RUN_SERIES : 0)
                  | (h5_exists(f, "parameters") ? BG_RUN_STATE : 0);
     const hsize_t n = rec->parts & BG_RUN_SERIES ? h5_length(&c, run, "series/time") : 0;
-    const size_t planned = m->every > 0 ? (size_t)(m->steps / m->every) : 0;
+    const size_t planned = m->every > 0 && m->steps >= 0 ? (size_t)(m->steps / m->every) : 0;
+    if (c.status == BG_OK && planned > BG_MAX_SAMPLES)
+        h5_fail(&c, BG_EFORMAT, "run '%s': its plan of %zu samples is more than %zu",
+                rec->name, planned, BG_MAX_SAMPLES);
     if (c.status == BG_OK && (m->every < 1 || m->steps < 0 || n > planned || m->first > planned
                               || m->N < 2 || m->used < 0 || m->done < 0 || m->done > m->steps))
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan is inconsistent", rec->name);

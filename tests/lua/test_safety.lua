@@ -94,5 +94,21 @@ do
   check.eq(exists(path("compact") .. "/runs/" .. r[2].name .. ".h5"), true, "rung 2 written")
 end
 
+-- 4. a plan too long to hold is refused before anything is allocated (it
+-- once wrapped cap * sizeof and overflowed the heap)
+do
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2}
+  E("would be 2305843009213693952 samples; at most 16777216 fit in memory", sys.measure, sys,
+    {steps = 2^61, every = 1})
+  check.eq(sys.steps, 0, "nothing ran")
+end
+
+-- 5. a dilute box: the cell grid goes by N, not by the box's area
+do
+  local sys <close> = bagnold.system{N = 1024, phi = 1e-7, rate = 1e-2}
+  sys:run{steps = 10}
+  check.eq(sys.steps, 10, "phi = 1e-7 runs, in little memory")
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()
