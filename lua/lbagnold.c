@@ -82,10 +82,22 @@ static int l_combine(lua_State *L)
     return 2;
 }
 
+/* bagnold.default_dt(Q): the paper's step min(0.5/Q, 0.1, 0.2 Q), that of
+ * a system created without dt */
+static int l_default_dt(lua_State *L)
+{
+    double Q = luaL_checknumber(L, 1);
+    if (!(Q > 0))
+        return bg_lua_error(L, "bagnold.default_dt: Q = %g: must be > 0", Q);
+    lua_pushnumber(L, bg_params_default_dt(Q));
+    return 1;
+}
+
 static int l_args(lua_State *L);
 
 static const luaL_Reg functions[] = {
     {"args", l_args},
+    {"default_dt", l_default_dt},
     {"system", bg_lua_system_new},
     {"collide", l_collide},
     {"combine", l_combine},

@@ -242,6 +242,7 @@ static void push_measurement(lua_State *L, const bg_system *s, const bg_measurem
     bg_lua_push_measurement(L, m);
     set_number(L, "phi", s->params.phi);
     set_number(L, "Q", s->params.Q);
+    set_number(L, "dt", s->dt);
     set_number(L, "strain", s->strain);
 }
 

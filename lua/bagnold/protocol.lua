@@ -24,8 +24,21 @@
 --     enough to commit); a chain whose earlier rung's state is missing
 --     (a fresh clone of such a directory) recomputes that rung, bit for bit.
 --
---   points(runs): the runs grouped by (phi, Q, rate) and combined, e.g. from
---     bagnold.open(dir):runs().
+--     tag = "name" marks a sweep's runs (their names end in _name, their
+--     records carry tag), so that two sweeps over the same points can share
+--     a directory; dt may be a function(Q, phi) as strain may be one.
+--
+--   campaign(sweeps, {out =, overwrite =, compact =, checkpoint =})
+--     several sweeps (option tables as for sweep, without the directory
+--     options) as one: their chains go through one parallel map, the
+--     costliest first, so that no core idles while another finishes the
+--     last long chain of one sweep. Returns {points, runs} like sweep.
+--
+--   cost(sweep): runs, steps and particle-steps a sweep would take, and
+--     the steps of each chain (without simulating anything).
+--
+--   points(runs): the runs grouped by (phi, Q, rate, dt, tag) and
+--     combined, e.g. from bagnold.open(dir):runs().
 --
 -- A sweep's chains run through bagnold.parallel.map: K at a time with
 -- `bagnold run -j K` (on_run is then called in the worker), shared among
@@ -106,7 +119,9 @@ end
 
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
-                    dt = true, out = true, overwrite = true, checkpoint = true, compact = true}
+                    dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
+                    tag = true}
+local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The independent chains of a sweep, in a fixed order; each has its seed.
 function M.chains(o)
@@ -121,6 +136,9 @@ function M.chains(o)
     error("sweep: runs must be a whole number >= 1", 3)
   end
   if o.strain == nil then error("sweep: option 'strain' is required", 3) end
+  if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:match("^[%w.+=,-]+$")) then
+    error("sweep: tag must be a string of letters, digits and . + = , -", 3)
+  end
   local seed = o.seed or 1
   local chains = {}
   for _, phi in ipairs(phis) do
@@ -135,9 +153,10 @@ function M.chains(o)
   return chains, rates
 end
 
--- The name of a run in a results directory: its parameters.
-function M.run_name(N, chain, rate)
-  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d", N, chain.phi, chain.Q, rate, chain.run)
+-- The name of a run in a results directory: its parameters (and tag).
+function M.run_name(N, chain, rate, tag)
+  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d%s", N, chain.phi, chain.Q, rate,
+                       chain.run, tag and "_" .. tag or "")
 end
 
 -- A finished run read back must be the run this sweep asks for: resuming
@@ -171,10 +190,22 @@ local function rung_plan(o, mo, chain, rate)
   return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
 end
 
+-- The step of a chain: the sweep's dt (a number, or a function of Q and
+-- phi), or nil for the system's default.
+local function dt_of(o, chain)
+  local dt = o.dt
+  if type(dt) == "function" then dt = dt(chain.Q, chain.phi) end
+  if dt ~= nil and (type(dt) ~= "number" or not (dt > 0)) then
+    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, got %s",
+                        chain.phi, chain.Q, tostring(dt)), 0)
+  end
+  return dt
+end
+
 -- The chain's random start.
 local function chain_start(o, chain, rates)
   return bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
-                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = o.dt}
+                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = dt_of(o, chain)}
 end
 
 -- The system at the end of rung k, a finished run of the store: its saved
@@ -182,7 +213,7 @@ end
 -- 1..k run again without writing (a chain depends only on its seed, so it
 -- ends in the same state bit for bit).
 local function state_after(o, chain, rates, k, store, mo)
-  local name = M.run_name(o.N, chain, rates[k])
+  local name = M.run_name(o.N, chain, rates[k], o.tag)
   if not o.compact or store:has(name, "states") then return store:state(name) end
   local sys = chain_start(o, chain, rates)
   for j = 1, k do
@@ -203,9 +234,9 @@ function M.run_chain(o, chain, rates, store)
   -- has none, and an overwriting sweep computes its runs afresh
   local reuse = store and bagnold.resuming
   for k, rate in ipairs(rates) do
-    local name = M.run_name(o.N, chain, rate)
+    local name = M.run_name(o.N, chain, rate, o.tag)
     local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
-                  run = chain.run, chain = chain.index, rung = k}
+                  run = chain.run, chain = chain.index, rung = k, tag = o.tag}
     local m
     local strain, every = rung_plan(o, mo, chain, rate)
     if reuse and store:has(name) then
@@ -245,8 +276,9 @@ end
 -- The quantities combined over runs: every number measure returns with an error.
 local function combine_runs(records)
   local first = records[1].measurement
-  local point = {phi = records[1].phi, Q = records[1].Q, rate = records[1].rate,
-                 N = records[1].N, runs = #records, err = {}}
+  local r1 = records[1]
+  local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N, dt = r1.dt, tag = r1.tag,
+                 runs = #records, err = {}}
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
@@ -259,12 +291,18 @@ local function combine_runs(records)
 end
 
 -- Records (each with phi, Q, rate and a measurement, or a store's records
--- themselves) grouped by (phi, Q, rate) in order of appearance, combined.
+-- themselves) grouped by (phi, Q, rate, dt, tag) in order of appearance,
+-- combined.
 function M.points(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
-    if not r.measurement then r = {phi = r.phi, Q = r.Q, rate = r.rate, N = r.N, measurement = r} end
-    local key = string.format("%.17g|%.17g|%.17g", r.phi, r.Q, r.rate)
+    if not r.measurement then
+      r = {phi = r.phi, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt, tag = r.tag, measurement = r}
+    end
+    local dt = r.dt or r.measurement.dt
+    r.dt = dt
+    local key = string.format("%.17g|%.17g|%.17g|%.17g|%s", r.phi, r.Q, r.rate, dt or 0,
+                              r.tag or "")
     if not by_key[key] then
       by_key[key] = {}
       points[#points + 1] = by_key[key]
@@ -275,25 +313,96 @@ function M.points(runs)
   return points
 end
 
-function M.sweep(o)
-  local chains, rates = M.chains(o)
-  local store
-  if o.out ~= nil then
-    if type(o.out) ~= "string" then error("sweep: out must be a directory name", 2) end
-    local mode = bagnold.resuming and "append" or o.overwrite and "update" or "new"
-    store = bagnold.open(o.out, mode, {compact = o.compact})
-  elseif o.checkpoint ~= nil or o.overwrite ~= nil or o.compact ~= nil then
-    error("sweep: 'checkpoint', 'overwrite' and 'compact' need 'out' (a results directory)", 2)
+-- The store of a sweep or campaign from its directory options (or nil).
+local function open_store(who, o)
+  if o.out == nil then
+    if o.checkpoint ~= nil or o.overwrite ~= nil or o.compact ~= nil then
+      error(who .. ": 'checkpoint', 'overwrite' and 'compact' need 'out' (a results directory)", 3)
+    end
+    return nil
   end
+  if type(o.out) ~= "string" then error(who .. ": out must be a directory name", 3) end
+  local mode = bagnold.resuming and "append" or o.overwrite and "update" or "new"
+  return bagnold.open(o.out, mode, {compact = o.compact})
+end
+
+-- Runs tasks {spec, chain, rates} through one parallel map, in the order
+-- given, with the store; returns every run's record in task order.
+local function run_tasks(tasks, store)
   -- the chains are independent: bagnold.parallel runs them on every core
   -- (-j), over MPI ranks or in this shard only (--shard), results in order
-  local per_chain = bagnold.parallel.map(chains, function(chain)
-    return M.run_chain(o, chain, rates, store)
+  local per_chain = bagnold.parallel.map(tasks, function(t)
+    return M.run_chain(t.spec, t.chain, t.rates, store)
   end)
   local runs = {}
-  for i = 1, #chains do
+  for i = 1, #tasks do
     for _, rec in ipairs(per_chain[i] or {}) do runs[#runs + 1] = rec end
   end
+  return runs
+end
+
+function M.sweep(o)
+  local chains, rates = M.chains(o)
+  local store = open_store("sweep", o)
+  local tasks = {}
+  for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
+  local runs = run_tasks(tasks, store)
+  if store then store:close() end
+  return {points = M.points(runs), runs = runs}
+end
+
+-- The steps of one chain: each rung's strain over rate and step.
+local function chain_steps(o, chain, rates)
+  local steps = 0
+  local dt = dt_of(o, chain) or bagnold.default_dt(chain.Q)
+  for _, rate in ipairs(rates) do
+    steps = steps + math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
+  end
+  return steps
+end
+
+function M.cost(o)
+  local chains, rates = M.chains(o)
+  local c = {runs = #chains * #rates, steps = 0, particle_steps = 0, chains = {}}
+  for i, chain in ipairs(chains) do
+    local n = chain_steps(o, chain, rates)
+    c.chains[i] = n
+    c.steps = c.steps + n
+    c.particle_steps = c.particle_steps + n * o.N
+  end
+  return c
+end
+
+function M.campaign(sweeps, o)
+  local who = "campaign"
+  check_keys(who, o, directory_keys)
+  if type(sweeps) ~= "table" or #sweeps == 0 then
+    error("campaign: expected a non-empty list of sweeps", 2)
+  end
+  local tasks = {}
+  for k, spec in ipairs(sweeps) do
+    for key in pairs(directory_keys) do
+      if spec[key] ~= nil then
+        error(string.format("campaign: sweep %d sets '%s': give it to the campaign", k, key), 2)
+      end
+    end
+    local full = {}
+    for key, v in pairs(spec) do full[key] = v end
+    for key, v in pairs(o) do full[key] = v end
+    local chains, rates = M.chains(full)
+    for _, chain in ipairs(chains) do
+      tasks[#tasks + 1] = {spec = full, chain = chain, rates = rates,
+                           steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
+    end
+  end
+  local store = open_store(who, o)
+  local by_cost = {}
+  for i, t in ipairs(tasks) do by_cost[i] = t end
+  table.sort(by_cost, function(a, b)
+    if a.steps ~= b.steps then return a.steps > b.steps end
+    return a.order < b.order
+  end)
+  local runs = run_tasks(by_cost, store)
   if store then store:close() end
   return {points = M.points(runs), runs = runs}
 end
