@@ -60,6 +60,13 @@ bg_status bg_collide(double d1, double d2, double Q, double dt, double alpha,
     int a = s->id[0] == 0 ? 0 : 1, b = 1 - a;
     double h_prev = dij - (s->x[b] - s->x[a]), t_prev = 0.0, t_in = NAN, t_out = NAN;
     const double t_max = 20.0 * (gap / v0 + bg_collide_duration(d1, d2, INFINITY)) + 200.0;
+    if (!(t_max / s->dt <= BG_COLLIDE_MAX_STEPS)) {
+        snprintf(msg, len, "Q = %g with dt = %g would take %.3g steps to follow the collision; "
+                 "at most %.0e: give a larger dt, or a Q nearer 1", Q, s->dt, t_max / s->dt,
+                 BG_COLLIDE_MAX_STEPS);
+        bg_system_destroy(s);
+        return BG_EINVAL;
+    }
     while (st == BG_OK && s->time < t_max && isnan(t_out)) {
         st = bg_system_advance(s, 1);
         a = s->id[0] == 0 ? 0 : 1;

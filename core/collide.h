@@ -17,6 +17,10 @@ typedef struct bg_collision {
     double duration;  /* time in contact; INFINITY if they never part */
 } bg_collision;
 
+/* The most steps one collision may take: a Q or dt that needs more is
+ * refused (BG_EINVAL) rather than run for hours. */
+#define BG_COLLIDE_MAX_STEPS 1e8
+
 /* Simulates a head-on collision of a disk of diameter d1 with one of
  * diameter d2 (d_s = 1 units) at collision elasticity Q, with step dt
  * (0: the default for Q), elastic exponent alpha, through the same force

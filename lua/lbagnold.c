@@ -27,6 +27,8 @@ static int l_collide(lua_State *L)
     double Q = bg_options_number(L, 1, who, "Q", 1.0);
     double dt = bg_options_number(L, 1, who, "dt", 0.0);
     double alpha = bg_options_number(L, 1, who, "alpha", 2.0);
+    if (!(ratio >= 1 && ratio <= 10))  /* checked for every pair: a typo is never ignored */
+        return bg_lua_error(L, "%s: ratio = %g: the diameter ratio must be in [1, 10]", who, ratio);
     double d1, d2;
     if (!strcmp(pair, "ss")) d1 = 1, d2 = 1;
     else if (!strcmp(pair, "sb")) d1 = 1, d2 = ratio;
@@ -93,9 +95,25 @@ static int l_default_dt(lua_State *L)
     return 1;
 }
 
+/* bagnold.type(x): "system", "closed system", "store", "closed store" or
+ * nil, as io.type tells files */
+static int l_type(lua_State *L)
+{
+    luaL_checkany(L, 1);
+    if (luaL_testudata(L, 1, BG_SYSTEM_META))
+        lua_pushstring(L, bg_lua_system_open(L, 1) ? "system" : "closed system");
+    else if (luaL_testudata(L, 1, BG_STORE_META))
+        lua_pushstring(L, bg_lua_store_open(L, 1) ? "store" : "closed store");
+    else
+        lua_pushnil(L);
+    return 1;
+}
+
 static int l_args(lua_State *L);
 
 static const luaL_Reg functions[] = {
+    {"type", l_type},
+    {"check_system", bg_lua_system_check},
     {"args", l_args},
     {"default_dt", l_default_dt},
     {"system", bg_lua_system_new},

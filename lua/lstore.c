@@ -42,6 +42,11 @@ static lstore *check_store(lua_State *L, int i, int writable)
     return u;
 }
 
+int bg_lua_store_open(lua_State *L, int i)
+{
+    return ((lstore *)luaL_checkudata(L, i, BG_STORE_META))->dir != NULL;
+}
+
 const char *bg_lua_check_store(lua_State *L, int i, int writable)
 {
     return check_store(L, i, writable)->dir;

@@ -16,6 +16,9 @@ void bg_lua_open_store(lua_State *L);
  * was opened read-only. */
 const char *bg_lua_check_store(lua_State *L, int i, int writable);
 
+/* Whether the bagnold.Store at index i is open (not closed). */
+int bg_lua_store_open(lua_State *L, int i);
+
 /* How measure writes a finished run into the (writable) store at index i:
  * enum bg_finish_flags, from its mode and compactness. */
 int bg_lua_store_finish_flags(lua_State *L, int i);

@@ -38,6 +38,11 @@ bg_system *bg_lua_check_system(lua_State *L, int i)
     return u->s;
 }
 
+int bg_lua_system_open(lua_State *L, int i)
+{
+    return ((lsystem *)luaL_checkudata(L, i, BG_SYSTEM_META))->s != NULL;
+}
+
 static lsystem *push_empty(lua_State *L)
 {
     lsystem *u = lua_newuserdatauv(L, sizeof *u, 0);
@@ -55,37 +60,56 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
                                           "dt", "skin", NULL};
 
+/* The parameters of bagnold.system{...} at idx, checked: what a system
+ * would be created with, or an error naming the option. */
+static bg_params read_params(lua_State *L, int idx, const char *who)
+{
+    bg_options_check(L, idx, who, system_keys);
+    bg_params p;
+    bg_params_init(&p);
+    if (!bg_options_has(L, idx, "N") || !bg_options_has(L, idx, "phi"))
+        bg_lua_error(L, "%s: options 'N' and 'phi' are required", who);
+    double N = bg_options_number(L, idx, who, "N", 0);
+    if (N != floor(N) || N < 2 || N > (1 << 28))
+        bg_lua_error(L, "%s: N = %g: must be an even integer, between 2 and 2^28", who, N);
+    p.N = (int)N;
+    p.phi = bg_options_number(L, idx, who, "phi", 0);
+    p.Q = bg_options_number(L, idx, who, "Q", p.Q);
+    p.rate = bg_options_number(L, idx, who, "rate", p.rate);
+    p.ratio = bg_options_number(L, idx, who, "ratio", p.ratio);
+    p.alpha = bg_options_number(L, idx, who, "alpha", p.alpha);
+    p.dt = bg_options_number(L, idx, who, "dt", p.dt);
+    if (bg_options_has(L, idx, "dt") && !(p.dt > 0))
+        bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
+    p.skin = bg_options_number(L, idx, who, "skin", p.skin);
+    double seed = bg_options_number(L, idx, who, "seed", 1);
+    if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
+        bg_lua_error(L, "%s: seed = %g: must be a whole number >= 0", who, seed);
+    p.seed = (uint64_t)seed;
+    char msg[256];
+    if (bg_params_check(&p, msg, sizeof msg) != BG_OK)
+        bg_lua_error(L, "%s: %s", who, msg);
+    return p;
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
-    bg_options_check(L, 1, who, system_keys);
-    bg_params p;
-    bg_params_init(&p);
-    if (!bg_options_has(L, 1, "N") || !bg_options_has(L, 1, "phi"))
-        return bg_lua_error(L, "%s: options 'N' and 'phi' are required", who);
-    double N = bg_options_number(L, 1, who, "N", 0);
-    if (N != floor(N) || N < 2 || N > (1 << 28))
-        return bg_lua_error(L, "%s: N = %g: must be an even integer, between 2 and 2^28", who, N);
-    p.N = (int)N;
-    p.phi = bg_options_number(L, 1, who, "phi", 0);
-    p.Q = bg_options_number(L, 1, who, "Q", p.Q);
-    p.rate = bg_options_number(L, 1, who, "rate", p.rate);
-    p.ratio = bg_options_number(L, 1, who, "ratio", p.ratio);
-    p.alpha = bg_options_number(L, 1, who, "alpha", p.alpha);
-    p.dt = bg_options_number(L, 1, who, "dt", p.dt);
-    if (bg_options_has(L, 1, "dt") && !(p.dt > 0))
-        return bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
-    p.skin = bg_options_number(L, 1, who, "skin", p.skin);
-    double seed = bg_options_number(L, 1, who, "seed", 1);
-    if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
-        return bg_lua_error(L, "%s: seed = %g: must be a whole number >= 0", who, seed);
-    p.seed = (uint64_t)seed;
-
+    bg_params p = read_params(L, 1, who);
     lsystem *u = push_empty(L);  /* before allocating: __gc copes with NULL */
     char msg[256];
     if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
     bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
+    return 1;
+}
+
+/* bagnold.check_system{...}: true, or the error bagnold.system{...} would
+ * raise, without creating anything (protocols check before any work). */
+int bg_lua_system_check(lua_State *L)
+{
+    read_params(L, 1, "bagnold.system");
+    lua_pushboolean(L, 1);
     return 1;
 }
 

@@ -13,12 +13,18 @@ void bg_lua_open_system(lua_State *L);
 /* bagnold.system{...} */
 int bg_lua_system_new(lua_State *L);
 
+/* bagnold.check_system{...}: the checks of bagnold.system, creating nothing. */
+int bg_lua_system_check(lua_State *L);
+
 /* Pushes a new userdata owning s. */
 void bg_lua_push_system(lua_State *L, bg_system *s);
 
 /* Pushes a measurement's table: averages, err, theta, series, samples, rate, N. */
 struct bg_measurement;
 void bg_lua_push_measurement(lua_State *L, const struct bg_measurement *m);
+
+/* Whether the bagnold.System at index i is open (not closed). */
+int bg_lua_system_open(lua_State *L, int i);
 
 /* The system at index i (an error if it is not one, or was closed). */
 bg_system *bg_lua_check_system(lua_State *L, int i);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "embedded.h"
 #include "lbagnold.h"
 #include "system.h"
 #include "lparallel.h"
@@ -68,6 +69,32 @@ static int parse_jobs(const char *text, int *jobs)
     return 1;
 }
 
+/* Whether a chunk is one of the library's embedded modules, not the user's. */
+static int library_chunk(const char *source)
+{
+    for (const bg_embedded *e = bg_lua_embedded; e->module; e++)
+        if (source[0] == '@' && !strcmp(source + 1, e->path))
+            return 1;
+    return 0;
+}
+
+/* The user's line that led to the error: the innermost frame of a Lua
+ * chunk that is not the library's; 0 if there is none. */
+static int user_line(lua_State *L, char *where, size_t len)
+{
+    lua_Debug ar;
+    for (int level = 1; lua_getstack(L, level, &ar); level++) {
+        if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0 || library_chunk(ar.source))
+            continue;
+        snprintf(where, len, "%s:%d:", ar.short_src, ar.currentline);
+        return 1;
+    }
+    return 0;
+}
+
+/* Adds a traceback, and makes the message name the user's line: an error
+ * raised inside the library (or by C with no line) is told as the user's
+ * line's, with where the library raised it after. */
 static int message_handler(lua_State *L)
 {
     const char *msg = lua_tostring(L, 1);
@@ -75,6 +102,17 @@ static int message_handler(lua_State *L)
         if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
             return 1;
         msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    }
+    char where[512];
+    if (user_line(L, where, sizeof where) && strncmp(msg, where, strlen(where)) != 0) {
+        const char *colon = strstr(msg, ".lua:");
+        const char *rest = colon ? strchr(colon + 5, ':') : NULL;
+        if (rest && rest[1] == ' ' && colon - msg < 256 && !strchr(msg, '\n')
+            && memchr(msg, ' ', (size_t)(colon - msg)) == NULL)
+            msg = lua_pushfstring(L, "%s %s (raised at %s)", where, rest + 2,
+                                  lua_pushlstring(L, msg, (size_t)(rest - msg)));
+        else
+            msg = lua_pushfstring(L, "%s %s", where, msg);
     }
     luaL_traceback(L, L, msg, 1);
     return 1;

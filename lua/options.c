@@ -83,6 +83,8 @@ void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods
 {
     luaL_newmetatable(L, meta);
     luaL_setfuncs(L, metamethods, 0);
+    lua_pushstring(L, meta);  /* getmetatable() sees the name, never the table */
+    lua_setfield(L, -2, "__metatable");
     if (methods) {
         lua_newtable(L);
         luaL_setfuncs(L, methods, 0);

@@ -99,7 +99,10 @@ function M.ladder(o)
   local who = "ladder"
   check_keys(who, o, ladder_keys)
   local sys = o.system
-  if not sys then error("ladder: option 'system' is required", 2) end
+  if bagnold.type(sys) ~= "system" then
+    error("ladder: option 'system' must be an open bagnold.System, got "
+          .. (bagnold.type(sys) or type(sys)), 2)
+  end
   local rates = list_of_numbers(who, "rates", o.rates)
   if o.strain == nil then error("ladder: option 'strain' is required", 2) end
   local mo = o.measure or {}
@@ -123,11 +126,29 @@ local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, s
                     tag = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
+-- The step of a chain: the sweep's dt (a number, or a function of Q and
+-- phi), or nil for the system's default.
+function M.dt_of(o, chain)
+  local dt = o.dt
+  if type(dt) == "function" then dt = dt(chain.Q, chain.phi) end
+  if dt ~= nil and (type(dt) ~= "number" or not (dt > 0)) then
+    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, got %s",
+                        chain.phi, chain.Q, tostring(dt)), 0)
+  end
+  return dt
+end
+
+local MAX_CHAINS = 1000000  -- a grid beyond this is surely a typo, and would fill memory
+
 -- The independent chains of a sweep, in a fixed order; each has its seed.
+-- Every option is checked here, before a directory is made or a worker
+-- forked: a mistake is one error, at the caller's line.
 function M.chains(o)
   local who = "sweep"
   check_keys(who, o, sweep_keys)
-  if type(o.N) ~= "number" then error("sweep: option 'N' is required (a number)", 3) end
+  if math.type(o.N) ~= "integer" and not (type(o.N) == "number" and o.N == math.floor(o.N)) then
+    error("sweep: option 'N' is required (a whole number)", 3)
+  end
   local phis = list_of_numbers(who, "phi", o.phi)
   local Qs = list_of_numbers(who, "Q", o.Q or 1)
   local rates = list_of_numbers(who, "rates", o.rates)
@@ -135,11 +156,28 @@ function M.chains(o)
   if math.type(runs) ~= "integer" or runs < 1 then
     error("sweep: runs must be a whole number >= 1", 3)
   end
+  if runs > MAX_CHAINS or #phis * #Qs * runs > MAX_CHAINS then  -- the first: no wrap-around
+    error(string.format("sweep: %d phi x %d Q x %d runs is more than %d chains", #phis, #Qs,
+                        runs, MAX_CHAINS), 3)
+  end
   if o.strain == nil then error("sweep: option 'strain' is required", 3) end
   if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:match("^[%w.+=,-]+$")) then
     error("sweep: tag must be a string of letters, digits and . + = , -", 3)
   end
   local seed = o.seed or 1
+  if math.type(seed) ~= "integer" or seed < 0 or seed >= 2^32 then
+    error("sweep: seed must be a whole number in [0, 2^32), got " .. tostring(seed), 3)
+  end
+  if o.on_run ~= nil and type(o.on_run) ~= "function" then
+    error("sweep: on_run must be a function, got " .. type(o.on_run), 3)
+  end
+  local mo = o.measure or {}
+  check_keys("sweep measure", mo, measure_keys)
+  for _, rate in ipairs(rates) do
+    if not (rate > 0 and rate < math.huge) then
+      error(string.format("sweep: rates must be > 0 (a ladder runs by strain), got %g", rate), 3)
+    end
+  end
   local chains = {}
   for _, phi in ipairs(phis) do
     for _, Q in ipairs(Qs) do
@@ -148,6 +186,27 @@ function M.chains(o)
         chains[index] = {phi = phi, Q = Q, run = run, index = index,
                          seed = seed * 1048576 + index}
       end
+      -- what each chain will ask of bagnold.system, and of its measure
+      local chain = chains[#chains]
+      local ok, msg = pcall(function()
+        bagnold.check_system{N = o.N, phi = phi, Q = Q, rate = rates[1], seed = chain.seed,
+                             ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain)}
+        for _, rate in ipairs(rates) do
+          local strain = strain_of(who, o.strain, phi, Q, rate)
+          local every = mo.every
+          if type(every) == "function" then every = every(rate, Q, phi) end
+          if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
+            error(string.format("sweep: measure.every for phi = %g, Q = %g, rate = %g must be "
+                                .. "a strain in (0, %g], got %s", phi, Q, rate, strain,
+                                tostring(every)), 0)
+          end
+        end
+        if mo.discard ~= nil and not (type(mo.discard) == "number" and mo.discard >= 0
+                                      and mo.discard < 1) then
+          error("sweep: measure.discard must be in [0, 1), got " .. tostring(mo.discard), 0)
+        end
+      end)
+      if not ok then error(tostring(msg):gsub("^[^:]*:%d+: ", ""), 3) end
     end
   end
   return chains, rates
@@ -190,22 +249,11 @@ local function rung_plan(o, mo, chain, rate)
   return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
 end
 
--- The step of a chain: the sweep's dt (a number, or a function of Q and
--- phi), or nil for the system's default.
-local function dt_of(o, chain)
-  local dt = o.dt
-  if type(dt) == "function" then dt = dt(chain.Q, chain.phi) end
-  if dt ~= nil and (type(dt) ~= "number" or not (dt > 0)) then
-    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, got %s",
-                        chain.phi, chain.Q, tostring(dt)), 0)
-  end
-  return dt
-end
-
 -- The chain's random start.
 local function chain_start(o, chain, rates)
   return bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
-                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha, dt = dt_of(o, chain)}
+                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha,
+                        dt = M.dt_of(o, chain)}
 end
 
 -- The system at the end of rung k, a finished run of the store: its saved
@@ -354,7 +402,7 @@ end
 -- The steps of one chain: each rung's strain over rate and step.
 local function chain_steps(o, chain, rates)
   local steps = 0
-  local dt = dt_of(o, chain) or bagnold.default_dt(chain.Q)
+  local dt = M.dt_of(o, chain) or bagnold.default_dt(chain.Q)
   for _, rate in ipairs(rates) do
     steps = steps + math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
   end

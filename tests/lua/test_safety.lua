@@ -110,5 +110,71 @@ do
   check.eq(sys.steps, 10, "phi = 1e-7 runs, in little memory")
 end
 
+-- 6. a sweep checks every option before it makes a directory or a worker,
+-- and says what is wrong in one error (not once per task)
+do
+  local function sweep_with(extra)
+    local o = {N = 64, phi = 0.8, Q = {1, 2}, rates = {1e-2}, strain = 0.05,
+               out = path("never")}
+    for k, v in pairs(extra) do o[k] = v end
+    return function() return protocol.sweep(o) end
+  end
+  local cases = {
+    {{ratio = 0.5}, "ratio = 0.5: the diameter ratio"},
+    {{alpha = 0.5}, "alpha"},
+    {{dt = -1}, "dt for phi = 0.8, Q = 1 must be a number > 0, got -1"},
+    {{dt = function() return "x" end}, "dt for phi = 0.8, Q = 1 must be a number > 0"},
+    {{seed = {}}, "seed must be a whole number"},
+    {{N = 0 / 0}, "option 'N' is required (a whole number)"},
+    {{phi = 2}, "phi"},
+    {{Q = {1, -1}}, "Q = -1"},
+    {{rates = {0}}, "rates must be > 0"},
+    {{measure = {evry = 1}}, "unknown option 'evry'"},
+    {{measure = {every = 1}}, "measure.every for phi = 0.8, Q = 1, rate = 0.01 must be a strain"},
+    {{measure = {discard = 1}}, "measure.discard must be in [0, 1)"},
+    {{on_run = 3}, "on_run must be a function"},
+    {{runs = math.maxinteger}, "is more than 1000000 chains"},
+  }
+  for _, c in ipairs(cases) do
+    local ok, msg = pcall(sweep_with(c[1]))
+    check.ok(not ok and msg:find(c[2], 1, true), "sweep refuses: " .. c[2] .. ", got "
+             .. tostring(msg))
+    check.ok(not ok and not msg:find("task", 1, true), "one error, not one per task: "
+             .. tostring(msg))
+  end
+  check.eq(exists(path("never")), false, "no directory was made for a refused sweep")
+  E("ladder: option 'system' must be an open bagnold.System, got table", protocol.ladder,
+    {system = {}, rates = {1e-2}, strain = 1})
+  check.eq(bagnold.type(bagnold.system{N = 64, phi = 0.8}), "system", "bagnold.type")
+  check.eq(bagnold.type({}), nil, "bagnold.type of a table")
+end
+
+-- 7. calls that could hang are refused; metatables are not the user's to change
+do
+  E("would take", bagnold.collide, {Q = 2^62})
+  E("would take", bagnold.collide, {Q = 1e-300})
+  E("would take", bagnold.collide, {dt = 1e-300})
+  E("ratio = -1", bagnold.collide, {pair = "ss", ratio = -1})
+  local sys = bagnold.system{N = 64, phi = 0.8}
+  check.eq(getmetatable(sys), "bagnold.System", "the metatable is protected")
+  check.ok(not pcall(setmetatable, sys, {}), "and cannot be replaced")
+  local store = bagnold.open(path("append"))
+  check.eq(getmetatable(store), "bagnold.Store", "the store's too")
+end
+
+-- 8. an error raised inside the library names the user's line
+do
+  local script = path("user.lua")
+  local f = assert(io.open(script, "w"))
+  f:write('local protocol = require "bagnold.protocol"\n\n'
+          .. 'protocol.sweep{N = 64, phi = 0.8, rates = {1e-2}, strain = 0.05, ratio = 0.5}\n')
+  f:close()
+  local p = io.popen(string.format("'%s' run '%s' 2>&1", exe, script))
+  local out = p:read("a")
+  p:close()
+  check.ok(out:find(script .. ":3: bagnold.system: ratio = 0.5", 1, true),
+           "the message names the user's line: " .. out)
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()
