@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #define SUFFIX ".h5"
+#define TEMPORARY ".tmp-"  /* in the names of files being written (store_dir.h) */
 
 static bg_status fail(char *msg, size_t len, bg_status st, const char *dir, const char *what)
 {
@@ -127,7 +128,8 @@ static bg_status each_entry(const char *dir, const char *kind, int any, entry_fn
     bg_status st = BG_OK;
     for (struct dirent *e; st == BG_OK && (e = readdir(d));) {
         size_t n = strlen(e->d_name);
-        int tagged = n > strlen(SUFFIX) && !strcmp(e->d_name + n - strlen(SUFFIX), SUFFIX);
+        int tagged = n > strlen(SUFFIX) && !strcmp(e->d_name + n - strlen(SUFFIX), SUFFIX)
+                     && !strstr(e->d_name, TEMPORARY);  /* a write under way is no run */
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || (!any && !tagged))
             continue;
         if (f(ctx, sub, e->d_name) != 0) {
@@ -155,7 +157,6 @@ static int remove_entry(void *ctx, const char *dirpath, const char *entry)
     return join(path, sizeof path, dirpath, entry) == 0 ? unlink(path) : -1;
 }
 
-#define TEMPORARY ".tmp-"
 #define TEMPORARY_AGE 3600 /* seconds: then a leftover's writer is surely gone */
 
 int bg_store_temporary_name(const char *path, char *tmp, size_t len)
@@ -222,10 +223,30 @@ static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
     return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
 }
 
+/* A checkpoint whose run is finished: a crash between writing the run and
+ * removing its checkpoint left it, and resuming must not see it. */
+static int remove_served_checkpoint(void *ctx, const char *dirpath, const char *entry)
+{
+    const char *dir = ctx;
+    char path[4096], name[256];
+    size_t n = strlen(entry) - strlen(SUFFIX);
+    if (n >= sizeof name)
+        return 0;
+    memcpy(name, entry, n);
+    name[n] = '\0';
+    if (!bg_store_has(dir, "runs", name) || join(path, sizeof path, dirpath, entry) != 0)
+        return 0;
+    return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
+}
+
 static bg_status remove_leftovers(const char *dir, char *msg, size_t len)
 {
     bg_status st = each_entry(dir, "runs", 1, remove_temporary, NULL, msg, len);
-    return st == BG_OK ? each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len) : st;
+    if (st == BG_OK)
+        st = each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len);
+    if (st == BG_OK)
+        st = each_entry(dir, "checkpoints", 0, remove_served_checkpoint, (void *)dir, msg, len);
+    return st;
 }
 
 bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_t len)
@@ -261,6 +282,11 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
             return fail(msg, len, BG_EINVAL, dir, "the path is too long");
         if ((st = make_dir(sub, msg, len)) != BG_OK)
             return st;
+        if (access(sub, W_OK) != 0) {  /* a read-only disk: said now, not after the work */
+            if (msg && len)
+                snprintf(msg, len, "%s: cannot write there (%s)", sub, strerror(errno));
+            return BG_EIO;
+        }
     }
     if (mode == BG_STORE_APPEND || mode == BG_STORE_UPDATE)
         st = remove_leftovers(dir, msg, len);

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define CHUNK_BYTES (1 << 16)
@@ -52,8 +53,13 @@ hid_t h5_open(h5_ctx *c, const char *path)
     if (!ok(c))
         return H5I_INVALID_HID;
     h5_quiet();
-    if (access(path, R_OK) != 0) {
+    struct stat st;
+    if (stat(path, &st) != 0 || access(path, R_OK) != 0) {
         h5_fail(c, BG_EIO, "cannot read it (%s)", strerror(errno));
+        return H5I_INVALID_HID;
+    }
+    if (!S_ISREG(st.st_mode)) {  /* a FIFO or device would block or mislead the reader */
+        h5_fail(c, BG_EFORMAT, "not a regular file");
         return H5I_INVALID_HID;
     }
     if (H5Fis_hdf5(path) <= 0) {
@@ -409,28 +415,57 @@ void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, s
     read_attr(c, loc, name, H5T_INTEGER, H5T_NATIVE_UINT64, n, v);
 }
 
-void h5_read_attr_string(h5_ctx *c, hid_t loc, const char *name, char *buf, size_t len)
+char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
 {
-    buf[0] = '\0';
     hid_t a = open_attr(c, loc, name, H5T_STRING, 0);
     if (a < 0)
-        return;
+        return NULL;
+    char *out = NULL;
     hid_t ft = H5Aget_type(a);
     size_t size = ft >= 0 ? H5Tget_size(ft) : 0;
     htri_t vlen = ft >= 0 ? H5Tis_variable_str(ft) : -1;
     if (ft >= 0)
         H5Tclose(ft);
-    if (vlen != 0 || size == 0 || size >= len) {
-        h5_fail(c, BG_EFORMAT, "attribute '%s' is not a short fixed-length string", name);
+    if (vlen > 0) {  /* a variable-length string: HDF5 allocates it */
+        hid_t t = H5Tcopy(H5T_C_S1);
+        char *v = NULL;
+        if (t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Aread(a, t, &v) >= 0 && v)
+            out = strdup(v);
+        if (v)
+            H5free_memory(v);
+        if (t >= 0)
+            H5Tclose(t);
+        if (!out)
+            h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
+    } else if (vlen < 0 || size == 0 || size > ((size_t)1 << 24)) {
+        h5_fail(c, BG_EFORMAT, "attribute '%s' is not a string of a sane length", name);
+    } else if (!(out = malloc(size + 1))) {
+        h5_fail(c, BG_ENOMEM, "out of memory for attribute '%s'", name);
     } else {
         hid_t t = string_type(size);
-        if (t < 0 || H5Aread(a, t, buf) < 0)
+        if (t < 0 || H5Aread(a, t, out) < 0) {
             h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
-        buf[size] = '\0';
+            free(out);
+            out = NULL;
+        } else {
+            out[size] = '\0';
+        }
         if (t >= 0)
             H5Tclose(t);
     }
     H5Aclose(a);
+    return out;
+}
+
+void h5_read_attr_string(h5_ctx *c, hid_t loc, const char *name, char *buf, size_t len)
+{
+    buf[0] = '\0';
+    char *v = h5_read_attr_string_dup(c, loc, name);
+    if (v && strlen(v) >= len)
+        h5_fail(c, BG_EFORMAT, "attribute '%s' is longer than %zu characters", name, len - 1);
+    else if (v)
+        memcpy(buf, v, strlen(v) + 1);
+    free(v);
 }
 
 void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,

@@ -202,9 +202,7 @@ static herr_t add_attr(hid_t loc, const char *name, const H5A_info_t *info, void
         return -1;
     r->nattrs++;
     if (cls == H5T_STRING) {
-        char buf[512];
-        h5_read_attr_string(w->c, loc, name, buf, sizeof buf);
-        if (!(at->string = strdup(buf)))
+        if (!(at->string = h5_read_attr_string_dup(w->c, loc, name)))
             return -1;
     } else {
         at->number = h5_read_attr_double(w->c, loc, name);
@@ -226,6 +224,43 @@ static void read_name(h5_ctx *c, hid_t runs, char *name, size_t len)
                                      H5P_DEFAULT);
     if (got <= 0 || (size_t)got >= len)
         h5_fail(c, BG_EFORMAT, "cannot read the run's name");
+}
+
+/* What a reader can check of a record beyond its shapes: the numbers a
+ * measurement cannot have produced (a damaged or crafted file). */
+static void check_record(h5_ctx *c, const bg_run_record *rec)
+{
+    const bg_measurement *m = &rec->m;
+    for (size_t a = 0; a < rec->nattrs; a++)
+        if (!strcmp(rec->attrs[a].name, "N") && !rec->attrs[a].string
+            && rec->attrs[a].number != m->N) {
+            h5_fail(c, BG_EFORMAT, "run '%s': its parameter N = %g disagrees with its "
+                    "measurement's N = %d", rec->name, rec->attrs[a].number, m->N);
+            return;
+        }
+    for (int b = 0; b < BG_THETA_BINS; b++)
+        if (m->theta0[b] < 0 || !(m->theta_density[b] >= 0)) {
+            h5_fail(c, BG_EFORMAT, "run '%s': a negative or NaN count in P(theta)", rec->name);
+            return;
+        }
+    for (size_t k = 0; k < m->nseries; k++)
+        if (m->marks[k].starts < 0 || m->marks[k].durations < 0
+            || !(m->marks[k].duration_sum >= 0) || m->series[k].contacts < 0
+            || (k > 0 && (m->marks[k].starts < m->marks[k - 1].starts
+                          || m->marks[k].durations < m->marks[k - 1].durations))) {
+            h5_fail(c, BG_EFORMAT, "run '%s': sample %zu has event counters that are negative "
+                    "or run backwards", rec->name, k);
+            return;
+        }
+    /* the sampled averages of a finished run are finite, whatever the physics */
+    static const bg_quantity sampled[] = {BG_Q_p, BG_Q_sigma, BG_Q_Tg, BG_Q_Z, BG_Q_W, BG_Q_D,
+                                          BG_Q_E_el, BG_Q_E_kin};
+    for (size_t q = 0; rec->finished && m->used > 0 && q < sizeof sampled / sizeof *sampled; q++)
+        if (!isfinite(m->q[sampled[q]].mean)) {
+            h5_fail(c, BG_EFORMAT, "run '%s': its average %s is not a finite number", rec->name,
+                    bg_quantity_names[sampled[q]]);
+            return;
+        }
 }
 
 bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
@@ -257,7 +292,9 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan of %zu samples is more than %zu",
                 rec->name, planned, BG_MAX_SAMPLES);
     if (c.status == BG_OK && (m->every < 1 || m->steps < 0 || n > planned || m->first > planned
-                              || m->N < 2 || m->used < 0 || m->done < 0 || m->done > m->steps))
+                              || m->N < 2 || m->used < 0 || m->done < 0 || m->done > m->steps
+                              || m->theta_events < 0 || !(m->rate >= 0 && m->rate < INFINITY)
+                              || rec->finished != (m->done == m->steps)))
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan is inconsistent", rec->name);
     if (rec->parts & BG_RUN_SERIES)
         read_series(&c, run, m, (size_t)n);
@@ -276,6 +313,8 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
     if (c.status == BG_OK
         && H5Aiterate2(run, H5_INDEX_NAME, H5_ITER_INC, NULL, add_attr, &w) < 0)
         h5_fail(&c, BG_EFORMAT, "cannot read the attributes of run '%s'", rec->name);
+    if (c.status == BG_OK)
+        check_record(&c, rec);
     h5_group_close(run);
     h5_group_close(runs);
     if (state && c.status == BG_OK && !(rec->parts & BG_RUN_STATE))
@@ -285,6 +324,9 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
         if (*state && (*state)->N != m->N)
             h5_fail(&c, BG_EFORMAT, "run '%s': its state has N = %d, its measurement %d",
                     rec->name, (*state)->N, m->N);
+        if (*state && (*state)->params.rate != m->rate)
+            h5_fail(&c, BG_EFORMAT, "run '%s': its state has rate %g, its measurement %g",
+                    rec->name, (*state)->params.rate, m->rate);
         if (c.status != BG_OK) {
             bg_system_destroy(*state);
             *state = NULL;

@@ -16,6 +16,7 @@
 #include "lstore.h"
 
 #include <lauxlib.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "lsystem.h"
@@ -139,21 +140,49 @@ static void set_attrs(lua_State *L, const bg_run_record *rec)
     lua_setfield(L, -2, "name");
 }
 
+/* Reads run NAME's file of a kind into rec (and its state): a finished run
+ * must say so, and hold the run its file is named for. */
+static bg_status read_run(const char *dir, const char *kind, const char *name,
+                          bg_run_record *rec, bg_system **state, char *msg, size_t len)
+{
+    char path[4096];
+    bg_status st = bg_store_path(dir, kind, name, path, sizeof path, msg, len);
+    if (st == BG_OK)
+        st = bg_run_read(path, rec, state, msg, len);
+    if (st != BG_OK)
+        return st;
+    const char *problem = strcmp(rec->name, name) ? "holds another run (a copy under a new name?)"
+                          : !strcmp(kind, "runs") && !rec->finished
+                              ? "is not finished (a checkpoint copied into runs/?)" : NULL;
+    if (problem) {
+        snprintf(msg, len, "%.300s: run '%.100s' %s", path, rec->name, problem);
+        bg_run_record_free(rec);
+        if (state) {
+            bg_system_destroy(*state);
+            *state = NULL;
+        }
+        return BG_EFORMAT;
+    }
+    return BG_OK;
+}
+
 /* Reads a run file and pushes its record; with state, also the system. */
 static void push_run(lua_State *L, const char *dir, const char *kind, const char *name,
                      int with_state, bg_system **state)
 {
-    char path[4096], msg[512];
-    if (bg_store_path(dir, kind, name, path, sizeof path, msg, sizeof msg) != BG_OK)
-        bg_lua_error(L, "%s", msg);
+    char msg[512];
     bg_run_record rec;
-    if (bg_run_read(path, &rec, with_state ? state : NULL, msg, sizeof msg) != BG_OK)
+    if (read_run(dir, kind, name, &rec, with_state ? state : NULL, msg, sizeof msg) != BG_OK)
         bg_lua_error(L, "%s", msg);
     bg_lua_push_measurement(L, &rec.m);
     set_attrs(L, &rec);
     bg_run_record_free(&rec);
 }
 
+/* store:runs(): every finished run that reads as one; a file in runs/
+ * that does not (damaged, misnamed, unfinished, not a regular file) is
+ * skipped, and all such are named in one warning, so that one bad file
+ * never hides the others. */
 static int l_runs(lua_State *L)
 {
     const char *dir = bg_lua_check_store(L, 1, 0);
@@ -169,13 +198,31 @@ static int l_runs(lua_State *L)
         lua_rawseti(L, -2, (lua_Integer)k + 1);
     }
     bg_names_free(names, n);
-    for (size_t k = 0; k < n; k++) {
-        lua_rawgeti(L, -1, (lua_Integer)k + 1);
-        push_run(L, dir, "runs", lua_tostring(L, -1), 0, NULL);
-        lua_rawseti(L, -4, (lua_Integer)k + 1);
+    luaL_Buffer skipped;
+    luaL_buffinit(L, &skipped);
+    int nskipped = 0;
+    for (size_t k = 0, got = 0; k < n; k++) {
+        lua_rawgeti(L, -2, (lua_Integer)k + 1);
+        bg_run_record rec;
+        if (read_run(dir, "runs", lua_tostring(L, -1), &rec, NULL, msg, sizeof msg) != BG_OK) {
+            lua_pop(L, 1);
+            luaL_addstring(&skipped, "\n  ");
+            luaL_addstring(&skipped, msg);
+            nskipped++;
+            continue;
+        }
         lua_pop(L, 1);
+        bg_lua_push_measurement(L, &rec.m);
+        set_attrs(L, &rec);
+        bg_run_record_free(&rec);
+        lua_rawseti(L, -4, (lua_Integer)++got);
     }
-    lua_pop(L, 1);
+    luaL_pushresult(&skipped);
+    if (nskipped)
+        fprintf(stderr, "bagnold: warning: %s: skipped %d file%s in runs/ that %s not "
+                "finished runs:%s\n", dir, nskipped, nskipped > 1 ? "s" : "",
+                nskipped > 1 ? "are" : "is", lua_tostring(L, -1));
+    lua_pop(L, 2);
     return 1;
 }
 

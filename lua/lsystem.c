@@ -157,6 +157,24 @@ static span read_span(lua_State *L, bg_system *s, int idx, const char *who)
     return sp;
 }
 
+/* The steps between samples from {every = ...} in the unit of the span at
+ * idx; by default 1000 samples over the span; at least 1. */
+static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
+{
+    int64_t every = sp->steps / 1000;
+    if (bg_options_has(L, idx, "every")) {
+        double e = bg_options_number(L, idx, "measure", "every", 0);
+        if (!(e > 0))
+            bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp->unit);
+        bg_status se = !strcmp(sp->unit, "strain") ? bg_steps_for_strain(s, e, &every)
+                       : !strcmp(sp->unit, "time") ? bg_steps_for_time(s, e, &every)
+                                                   : (every = (int64_t)e, BG_OK);
+        if (se != BG_OK)
+            fail(L, s, "measure", se);
+    }
+    return every < 1 ? 1 : every;
+}
+
 static const char *const run_keys[] = {"strain", "time", "steps", NULL};
 
 static int l_run(lua_State *L)
@@ -286,10 +304,27 @@ typedef struct saving {
     double wall_every, strain_every, last_wall, last_strain;
 } saving;
 
+/* An info key that names one of the system's own parameters must give its
+ * value: a record whose N or Q disagrees with its state would mislead. */
+static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
+{
+    const struct { const char *name; double value; } own[] = {
+        {"N", s->N}, {"phi", s->params.phi}, {"Q", s->params.Q}, {"rate", s->params.rate},
+        {"ratio", s->params.ratio}, {"alpha", s->params.alpha}, {"dt", s->dt},
+        {"skin", s->params.skin}, {"seed", (double)s->params.seed},
+    };
+    for (size_t k = 0; k < sizeof own / sizeof *own; k++)
+        if (!strcmp(a->name, own[k].name) && (a->string || a->number != own[k].value))
+            bg_lua_error(L, "measure: info.%s = %s disagrees with the system's %s = %.17g: "
+                         "info may repeat a parameter, never change it", a->name,
+                         a->string ? a->string : lua_pushfstring(L, "%f", a->number),
+                         own[k].name, own[k].value);
+}
+
 /* The run's parameters from the info table at idx, as attributes, in a
  * buffer pushed on the stack; the strings stay owned by that table, which
  * lives as long as the call. */
-static void read_info(lua_State *L, int idx, saving *sv)
+static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
 {
     size_t n = 0;
     if (!lua_isnil(L, idx)) {
@@ -310,6 +345,15 @@ static void read_info(lua_State *L, int idx, saving *sv)
         a->number = 0;
         if (!strcmp(a->name, "name"))
             bg_lua_error(L, "measure: info.name is reserved (the run's name is 'name')");
+        static const char *const reserved[] = {"finished", "first", "was_tracking",
+                                               "bagnold_version", "dissipation", "integrator",
+                                               NULL};
+        for (int r = 0; reserved[r]; r++)
+            if (!strcmp(a->name, reserved[r]) || !strncmp(a->name, "plan_", 5))
+                bg_lua_error(L, "measure: info.%s is reserved: the store writes it", a->name);
+        if (strlen(a->name) > 200)
+            bg_lua_error(L, "measure: info key '%.40s...' is longer than 200 characters",
+                         a->name);
         if (lua_type(L, -1) == LUA_TNUMBER)
             a->number = lua_tonumber(L, -1);
         else if (lua_type(L, -1) == LUA_TBOOLEAN)
@@ -319,6 +363,7 @@ static void read_info(lua_State *L, int idx, saving *sv)
         else
             bg_lua_error(L, "measure: info.%s must be a number, string or boolean, got %s",
                          a->name, luaL_typename(L, -1));
+        check_own(L, s, a);
     }
 }
 
@@ -369,7 +414,7 @@ static int l_measure(lua_State *L)
                                 "choose another name, or open it \"update\" to replace "
                                 "runs by name", sv.name, sv.dir);
         lua_getfield(L, 2, "info");           /* 5 */
-        read_info(L, 5, &sv);                 /* 6: the attributes */
+        read_info(L, 5, &sv, s);              /* 6: the attributes */
         lua_getfield(L, 2, "checkpoint");     /* 7 */
         if (!lua_isnil(L, 7)) {
             bg_options_check(L, 7, "measure checkpoint", checkpoint_keys);
@@ -389,9 +434,17 @@ static int l_measure(lua_State *L)
         const bg_measurement *p = bg_lua_check_pending(L, lua_gettop(L));
         int64_t planned = p->steps;
         if (bg_options_has(L, 2, "strain") + bg_options_has(L, 2, "time")
-            + bg_options_has(L, 2, "steps") > 0 && read_span(L, s, 2, "measure").steps != planned)
-            return bg_lua_error(L, "measure: the interrupted measurement was planned for %lld "
-                                "steps, not this length", (long long)planned);
+            + bg_options_has(L, 2, "steps") > 0) {
+            span sp = read_span(L, s, 2, "measure");
+            if (sp.steps != planned)
+                return bg_lua_error(L, "measure: the interrupted measurement was planned for "
+                                    "%lld steps, not this length", (long long)planned);
+            int64_t every = read_every(L, s, 2, &sp);
+            if (every != p->every)  /* two sampling plans must not mix in one run */
+                return bg_lua_error(L, "measure: the interrupted measurement samples every %lld "
+                                    "steps, not every %lld as asked", (long long)p->every,
+                                    (long long)every);
+        }
         m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
         bg_progress_begin(&sv.pr, s, "measure", NAN, (m.steps - m.done) * s->dt);
         sv.pr.defer = sv.dir != NULL;
@@ -405,20 +458,7 @@ static int l_measure(lua_State *L)
         double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
         if (!(discard >= 0 && discard < 1))
             return bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);
-        /* every: in the unit of the length; default 1000 samples */
-        int64_t every = sp.steps / 1000;
-        if (bg_options_has(L, 2, "every")) {
-            double e = bg_options_number(L, 2, "measure", "every", 0);
-            if (!(e > 0))
-                return bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp.unit);
-            bg_status se = !strcmp(sp.unit, "strain") ? bg_steps_for_strain(s, e, &every)
-                           : !strcmp(sp.unit, "time") ? bg_steps_for_time(s, e, &every)
-                                                      : (every = (int64_t)e, BG_OK);
-            if (se != BG_OK)
-                return fail(L, s, "measure", se);
-        }
-        if (every < 1)
-            every = 1;
+        int64_t every = read_every(L, s, 2, &sp);
         if (every > sp.steps)
             return bg_lua_error(L, "measure: every is longer than the run: no samples");
         bg_progress_begin(&sv.pr, s, "measure", sp.strain, sp.time);

@@ -234,6 +234,9 @@ local function check_finished(name, m, info, strain, mo, store)
   if math.abs(done - strain) > 1.0001 * m.dt * m.rate then differs("strain", done, strain) end
   local discard = mo.discard or 0.5
   if m.plan_discard ~= discard then differs("discard", m.plan_discard, discard) end
+  if m.sample_every ~= info.sample_every then
+    differs("measure.every", m.sample_every or "the default", info.sample_every or "the default")
+  end
 end
 
 -- Runs one chain: a random start at the first rate, then the ladder.
@@ -283,10 +286,11 @@ function M.run_chain(o, chain, rates, store)
   local reuse = store and bagnold.resuming
   for k, rate in ipairs(rates) do
     local name = M.run_name(o.N, chain, rate, o.tag)
-    local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
-                  run = chain.run, chain = chain.index, rung = k, tag = o.tag}
-    local m
     local strain, every = rung_plan(o, mo, chain, rate)
+    local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
+                  run = chain.run, chain = chain.index, rung = k, tag = o.tag,
+                  sample_every = every}
+    local m
     if reuse and store:has(name) then
       m = store:read(name)
       check_finished(name, m, info, strain, mo, store)

@@ -176,5 +176,65 @@ do
            "the message names the user's line: " .. out)
 end
 
+-- 9. files in a results directory that are not what they claim
+do
+  local dir = path("odd")
+  local store <close> = bagnold.open(dir, "new")
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2, seed = 3}
+  local long = string.rep("x", 600)
+  local m = sys:measure{strain = 0.05, store = store, name = "good", info = {note = long}}
+  local function sh(cmd) assert(os.execute(cmd), cmd) end
+  local runs = dir .. "/runs/"
+  -- a long info string reads back (it once broke runs() for the whole directory)
+  check.eq(bagnold.open(dir):read("good").note, long, "a 600-character info string")
+  -- a checkpoint copied into runs/, a copy under another name, a stray
+  -- name, a FIFO, a temporary file: runs() skips them all, and lists the good
+  -- a real checkpoint: a run killed (-9) once its first checkpoint is written
+  local cut = string.format([[
+    local store = bagnold.open('%s', 'append')
+    local s = bagnold.system{N = 64, phi = 0.8, rate = 1e-2, seed = 5}
+    s:measure{strain = 1000, store = store, name = 'cut', checkpoint = {strain = 0.01}}]], dir)
+  local child = io.popen(string.format("'%s' run --quiet -e \"%s\" & echo $!", exe, cut))
+  local pid = child:read("l")
+  for _ = 1, 1000 do
+    if exists(dir .. "/checkpoints/cut.h5") then break end
+    os.execute("sleep 0.01")
+  end
+  sh("kill -9 " .. pid)
+  child:close()
+  sh("cp '" .. dir .. "/checkpoints/cut.h5' '" .. runs .. "cut.h5'")
+  sh("cp '" .. runs .. "good.h5' '" .. runs .. "copy.h5'")
+  sh("cp '" .. runs .. "good.h5' '" .. runs .. "bad name!.h5'")
+  sh("cp '" .. runs .. "good.h5' '" .. runs .. "good.h5.tmp-elsewhere-1.h5'")
+  sh("mkfifo '" .. runs .. "fifo.h5'")
+  local listed = bagnold.open(dir):runs()
+  local names = {}
+  for _, r in ipairs(listed) do names[#names + 1] = r.name end
+  table.sort(names)
+  check.eq(table.concat(names, " "), "good", "only the finished runs are listed")
+  E("is not finished (a checkpoint copied into runs/?)", function()
+    return bagnold.open(dir):read("cut") end)
+  E("holds another run (a copy under a new name?)", function()
+    return bagnold.open(dir):read("copy") end)
+  E("not a regular file", bagnold.load, runs .. "fifo.h5")
+  E("not a regular file", function() return bagnold.open(dir):read("fifo") end)
+  check.eq(bagnold.open(dir):has("fifo"), false, "a FIFO is no finished run")
+  -- a stale checkpoint beside its finished run goes when the store is opened to write
+  sh("cp '" .. runs .. "good.h5' '" .. dir .. "/checkpoints/good.h5'")
+  bagnold.open(dir, "append")
+  check.eq(exists(dir .. "/checkpoints/good.h5"), false, "the served checkpoint is removed")
+  check.eq(m.Bp, bagnold.open(dir):read("good").Bp, "the finished run is untouched")
+end
+
+-- 10. resuming a sweep with another sampling plan is refused
+do
+  local o = {N = 64, phi = 0.8, Q = 1, rates = {1e-2}, strain = 0.05, out = path("plan")}
+  protocol.sweep(o)
+  bagnold.resuming = true
+  o.measure = {every = 0.01}
+  E("has measure.every = the default, but this sweep asks for 0.01", protocol.sweep, o)
+  bagnold.resuming = false
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()

@@ -1,7 +1,8 @@
 #!/bin/sh
 # test_full_disk.sh — a results directory on a full disk (a 2 MB tmpfs):
 # the run that does not fit fails with "No space left on device" and a
-# clean exit, and every run finished before it reads back intact.
+# clean exit, and every run finished before it reads back intact; on the
+# same disk made read-only, opening the store to write is refused at once.
 #   sh test_full_disk.sh BAGNOLD      (needs root to mount; else skipped)
 set -u
 bagnold=$1
@@ -32,3 +33,11 @@ ls "$mnt/r/runs" | grep -q tmp- && fail "a temporary file was left behind"
   end
   assert(n == $written, n)" || fail "the finished runs do not read back"
 echo "full disk: $written runs intact, the next refused cleanly"
+
+# a read-only disk: a store opened to write is refused at once, before any work
+mount -o remount,ro "$mnt" || fail "cannot remount read-only"
+out=$("$bagnold" run -e "bagnold.open('$mnt/r', 'append')" 2>&1)
+[ $? -eq 1 ] || fail "append on a read-only disk was not refused"
+echo "$out" | grep -q "cannot write there (Read-only file system)" \
+  || fail "the message does not name the read-only disk"
+echo "read-only disk: refused at open"
