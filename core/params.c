@@ -24,6 +24,16 @@ double bg_params_default_dt(double Q)
     return fmin(fmin(0.5 / Q, 0.1), 0.2 * Q);
 }
 
+double bg_params_safe_dt(const bg_params *p)
+{
+    const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
+    const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
+                                                  * (alpha - 1) times that up to full overlap */
+    const double gamma = isinf(p->Q) ? 0.0 : 1.0 / (p->Q * m_red);
+    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
+    return 0.5 / lambda;
+}
+
 double bg_params_step(const bg_params *p)
 {
     return p->dt > 0.0 ? p->dt : bg_params_default_dt(p->Q);

@@ -36,6 +36,15 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len);
  * there is none and it returns 0. */
 double bg_params_default_dt(double Q);
 
+/* The largest step bagnold lets a user choose without asking: a quarter
+ * of 2 / lambda, where lambda = gamma/2 + sqrt(gamma^2/4 + omega0^2) is
+ * the fastest rate of the stiffest contact (two small disks, spring plus
+ * dashpot, the stiffness at the largest overlap for alpha > 2), beyond
+ * which an explicit step goes unstable. Closer to that bound the physics
+ * is already wrong (at Q = 1 and dt = 0.7, D is 3.8 times W). The paper's
+ * default step stays below it for every Q. */
+double bg_params_safe_dt(const bg_params *p);
+
 /* The step a system with these parameters integrates with: dt if set,
  * else the default for Q (0 when neither exists). */
 double bg_params_step(const bg_params *p);

@@ -28,6 +28,7 @@
 
 typedef struct lsystem {
     bg_system *s;  /* NULL until built, and after close */
+    int unsafe_dt; /* the user asked for steps above bg_params_safe_dt */
 } lsystem;
 
 bg_system *bg_lua_check_system(lua_State *L, int i)
@@ -47,6 +48,7 @@ static lsystem *push_empty(lua_State *L)
 {
     lsystem *u = lua_newuserdatauv(L, sizeof *u, 0);
     u->s = NULL;
+    u->unsafe_dt = 0;
     luaL_setmetatable(L, BG_SYSTEM_META);
     return u;
 }
@@ -58,11 +60,23 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
-                                          "dt", "skin", NULL};
+                                          "dt", "skin", "unsafe_dt", NULL};
+
+/* A step above the safe one is refused unless asked for: it gives wrong
+ * numbers well before it blows up. */
+static void check_dt(lua_State *L, const char *who, const bg_params *p, int unsafe)
+{
+    double safe = bg_params_safe_dt(p);
+    if (p->dt > safe && !unsafe)
+        bg_lua_error(L, "%s: dt = %g is above the safe step %.3g for Q = %g (a quarter of the "
+                     "stability bound of the stiffest contact; the default is %g): give "
+                     "unsafe_dt = true to run it anyway", who, p->dt, safe, p->Q,
+                     bg_params_default_dt(p->Q));
+}
 
 /* The parameters of bagnold.system{...} at idx, checked: what a system
  * would be created with, or an error naming the option. */
-static bg_params read_params(lua_State *L, int idx, const char *who)
+static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe_dt)
 {
     bg_options_check(L, idx, who, system_keys);
     bg_params p;
@@ -89,14 +103,20 @@ static bg_params read_params(lua_State *L, int idx, const char *who)
     char msg[256];
     if (bg_params_check(&p, msg, sizeof msg) != BG_OK)
         bg_lua_error(L, "%s: %s", who, msg);
+    lua_getfield(L, idx, "unsafe_dt");
+    *unsafe_dt = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    check_dt(L, who, &p, *unsafe_dt);
     return p;
 }
 
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
-    bg_params p = read_params(L, 1, who);
+    int unsafe_dt;
+    bg_params p = read_params(L, 1, who, &unsafe_dt);
     lsystem *u = push_empty(L);  /* before allocating: __gc copes with NULL */
+    u->unsafe_dt = unsafe_dt;
     char msg[256];
     if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
@@ -108,7 +128,8 @@ int bg_lua_system_new(lua_State *L)
  * raise, without creating anything (protocols check before any work). */
 int bg_lua_system_check(lua_State *L)
 {
-    read_params(L, 1, "bagnold.system");
+    int unsafe_dt;
+    read_params(L, 1, "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
     return 1;
 }
@@ -389,6 +410,25 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
     return BG_OK;
 }
 
+/* d(E_el + E_kin)/dt = W - D exactly (observe.h): a measurement whose
+ * mean W - D differs from the energy's change over its window by many
+ * standard errors (and by more than 2% of W) is not to be trusted, most
+ * often for a step too coarse. A transient passes: its energy changes. */
+static void warn_balance(const bg_system *s, const bg_measurement *m)
+{
+    if (m->nseries < m->first + 2)
+        return;
+    const bg_sample *a = &m->series[m->first], *b = &m->series[m->nseries - 1];
+    const double dEdt = (b->E_el + b->E_kin - a->E_el - a->E_kin) / (b->time - a->time);
+    const bg_estimate W = m->q[BG_Q_W], D = m->q[BG_Q_D];
+    const double r = W.mean - D.mean - dEdt;
+    const double z = fabs(r) / sqrt(W.err * W.err + D.err * D.err);
+    if (isfinite(z) && z > 5 && fabs(r) > 0.02 * fabs(W.mean))
+        fprintf(stderr, "bagnold: warning: measure: the energy does not balance: work W = %.4g, "
+                "dissipation D = %.4g, energy change dE/dt = %.4g, %.0f standard errors "
+                "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, s->dt);
+}
+
 static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -483,6 +523,7 @@ static int l_measure(lua_State *L)
         bg_measurement_free(&m);
         return fail(L, s, "measure", st);
     }
+    warn_balance(s, &m);
     push_measurement(L, s, &m);
     bg_measurement_free(&m);
     return 1;
@@ -673,12 +714,21 @@ static int l_newindex(lua_State *L)
     bg_system *s = bg_lua_check_system(L, 1);
     const char *k = luaL_checkstring(L, 2);
     bg_status st;
-    if (!strcmp(k, "Q"))
-        st = bg_system_set_Q(s, luaL_checknumber(L, 3));
+    if (!strcmp(k, "Q")) {
+        bg_params q = s->params;
+        q.Q = luaL_checknumber(L, 3);
+        if (q.dt > 0)  /* a step set by hand may not suit the new Q */
+            check_dt(L, "setting Q", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
+        st = bg_system_set_Q(s, q.Q);
+    }
     else if (!strcmp(k, "rate"))
         st = bg_system_set_rate(s, luaL_checknumber(L, 3));
-    else if (!strcmp(k, "dt"))
-        st = bg_system_set_dt(s, lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3));
+    else if (!strcmp(k, "dt")) {
+        bg_params q = s->params;
+        q.dt = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        check_dt(L, "setting dt", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
+        st = bg_system_set_dt(s, q.dt);
+    }
     else if (!strcmp(k, "threads"))
         st = bg_system_set_threads(s, (int)luaL_checkinteger(L, 3));
     else

@@ -236,5 +236,33 @@ do
   bagnold.resuming = false
 end
 
+-- 11. a step that gives wrong physics is refused unless asked for, and a
+-- measurement whose energy does not balance says so
+do
+  E("dt = 0.7 is above the safe step 0.259 for Q = 1", bagnold.system,
+    {N = 64, phi = 0.8, Q = 1, dt = 0.7})
+  E("dt = 0.8 is above the safe step", bagnold.system, {N = 64, phi = 0.8, Q = 10, dt = 0.8})
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, Q = 1, dt = 0.2}
+  E("setting dt: dt = 0.7 is above", function() sys.dt = 0.7 end)
+  E("setting Q: dt = 0.2 is above the safe step", function() sys.Q = 0.05 end)
+  check.eq(bagnold.system{N = 64, phi = 0.8, Q = 1, dt = 0.7, unsafe_dt = true}.dt, 0.7,
+           "unsafe_dt = true: as asked")
+  for _, Q in ipairs{1e-3, 0.01, 0.1, 0.5, 1, 2, 10, 100, 1e4} do
+    check.ok(bagnold.default_dt(Q) <= 0.5 * 0.52 / (0.5 * 4 / (math.pi * Q)
+             + math.sqrt((2 / (math.pi * Q)) ^ 2 + 4 / math.pi)) * 2,
+             "the paper's default step is safe at Q = " .. Q)
+    bagnold.system{N = 64, phi = 0.8, Q = Q, dt = bagnold.default_dt(Q)}
+  end
+  local code = [[
+    local u = bagnold.system{N = 1024, phi = 0.8, Q = 1, rate = 1e-3, unsafe_dt = true}
+    u:run{strain = 2}
+    u.dt = 0.7
+    u:measure{strain = 1}]]
+  local p = io.popen(string.format("'%s' run --quiet -e \"%s\" 2>&1", exe, code))
+  local out = p:read("a")
+  p:close()
+  check.ok(out:find("the energy does not balance", 1, true), "the imbalance is reported: " .. out)
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()
