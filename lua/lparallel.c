@@ -212,6 +212,9 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
     if (getppid() == 1)
         _exit(1);
 #endif
+    /* a process group of its own: a Ctrl-C at the terminal reaches the
+     * parent alone, which forwards it once, as it does a SIGINT sent to it */
+    setpgid(0, 0);
     bg_progress_setup(1);  /* the parent draws the progress, not each worker */
     workers = jobs;        /* automatic threads share the cores among the workers */
     for (;;) {
@@ -337,7 +340,16 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
         hand_out(&ws[w], &cursor, n);
     const double start = bg_progress_wall();
     struct pollfd *fds = lua_newuserdatauv(L, (size_t)k * sizeof *fds, 0);
+    sig_atomic_t forwarded = bg_interrupted;
     for (;;) {
+        /* Ctrl-C, or a SIGINT sent to this process alone (a batch system's
+         * kill): every worker gets it, and stops at its next checkpoint */
+        if (bg_interrupted > forwarded) {
+            for (int w = 0; w < k; w++)
+                if (ws[w].pid > 0)
+                    kill(ws[w].pid, SIGINT);
+            forwarded = bg_interrupted;
+        }
         int live = 0;
         for (int w = 0; w < k; w++) {
             fds[w].fd = ws[w].from;
