@@ -3,12 +3,18 @@
  * one integer on rank 0 that every rank increments atomically with MPI-3
  * one-sided operations, so ranks that finish early take more tasks and no
  * rank has to sit idle as a master. */
+#define _POSIX_C_SOURCE 200809L
 #include "lmpi.h"
 
 #include <mpi.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 static MPI_Win win = MPI_WIN_NULL;
 static int64_t *counter = NULL;
@@ -96,8 +102,18 @@ int bg_mpi_launched(void)
     return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");
 }
 
+static pid_t launcher;  /* the parent that started this rank: mpirun or its daemon */
+
 const bg_mpi_ops *bg_mpi_start(int *argc, char ***argv)
 {
+    launcher = getppid();
+#ifdef __linux__
+    /* a rank whose launcher dies (mpirun killed) is told as by Ctrl-C: it
+     * writes its checkpoint and stops, instead of running on as an orphan */
+    prctl(PR_SET_PDEATHSIG, SIGINT);
+    if (getppid() != launcher)
+        raise(SIGINT);
+#endif
     int provided;
     if (MPI_Init_thread(argc, argv, MPI_THREAD_SINGLE, &provided) != MPI_SUCCESS)
         return NULL;
@@ -106,6 +122,8 @@ const bg_mpi_ops *bg_mpi_start(int *argc, char ***argv)
 
 void bg_mpi_stop(int failed)
 {
+    if (getppid() != launcher)
+        _exit(failed);  /* the job is gone: MPI_Abort or MPI_Finalize would wait for it */
     if (failed && mpi_size() > 1)
         MPI_Abort(MPI_COMM_WORLD, failed);  /* a rank waiting in a collective would hang */
     MPI_Finalize();

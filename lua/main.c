@@ -195,6 +195,7 @@ int main(int argc, char **argv)
     }
     const char *script = plotting ? "=(bagnold plot)" : code ? "=(command line)" : argv[a++];
 
+    bg_progress_setup(quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;
 #ifdef BG_WITH_MPI
     if (bg_mpi_launched() && !(mpi = bg_mpi_start(&argc, &argv))) {
@@ -228,7 +229,6 @@ int main(int argc, char **argv)
         lua_rawseti(L, -2, k - a + 1);
     }
     lua_setglobal(L, "arg");
-    bg_progress_setup(quiet);
 
     int status = code ? luaL_loadbuffer(L, code, strlen(code), script) : luaL_loadfile(L, script);
     if (status == LUA_OK) {

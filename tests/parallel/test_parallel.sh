@@ -89,6 +89,24 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
   mpirun --oversubscribe -n 2 "$bagnold" run --quiet --resume "$sweep" out="$work/mpikill" \
     > "$work/mpiresumed.txt" || fail "resuming under mpirun"
   same "$work/mpiresumed.txt" "resumed after a killed rank differs"
+  # mpirun itself killed: its ranks notice (their parent is gone), write a
+  # checkpoint and stop, instead of running on as orphans
+  mpirun --oversubscribe -n 2 "$bagnold" run --quiet "$sweep" out="$work/mpiorphan" strain=50 \
+    > /dev/null 2>&1 &
+  runner=$!
+  sleep 2
+  ranks=$(pgrep -P "$runner" -x bagnold)
+  [ -n "$ranks" ] || fail "no ranks found under mpirun"
+  kill -9 "$runner"
+  for r in $ranks; do
+    n=0
+    until gone "$r"; do
+      n=$((n + 1)); [ "$n" -lt 300 ] || fail "rank $r outlived its killed mpirun by 30 s"
+      sleep 0.1
+    done
+  done
+  ls "$work"/mpiorphan/checkpoints/*.h5 > /dev/null 2>&1 \
+    || fail "the orphaned ranks left no checkpoint"
 else
   echo "(MPI part skipped: not built with MPI, or not asked for)"
 fi
