@@ -48,6 +48,71 @@ static int ok(const h5_ctx *c)
     return c->status == BG_OK;
 }
 
+/* Reads n elements of type t (the file's own) into a scratch buffer and
+ * drops them: what checks a dataset's or attribute's checksum and format. */
+static int read_through(hid_t obj, int dataset, hid_t t, hid_t space)
+{
+    hssize_t n = H5Sget_simple_extent_npoints(space);
+    size_t size = H5Tget_size(t);
+    if (n < 0 || size == 0 || (n > 0 && size > ((size_t)1 << 31) / (size_t)n))
+        return -1;  /* not a size a bagnold file holds */
+    void *buf = malloc(n > 0 ? (size_t)n * size : 1);
+    if (!buf)
+        return -1;
+    herr_t r = n == 0 ? 0
+               : dataset ? H5Dread(obj, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) : H5Aread(obj, t, buf);
+    if (r >= 0 && n > 0 && H5Tdetect_class(t, H5T_VLEN) + H5Tis_variable_str(t) > 0)
+        H5Dvlen_reclaim(t, space, H5P_DEFAULT, buf);
+    free(buf);
+    return r < 0 ? -1 : 0;
+}
+
+static herr_t verify_attribute(hid_t loc, const char *name, const H5A_info_t *info, void *data)
+{
+    (void)info;
+    (void)data;
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    hid_t t = a >= 0 ? H5Aget_type(a) : -1, sp = a >= 0 ? H5Aget_space(a) : -1;
+    int r = t >= 0 && sp >= 0 ? read_through(a, 0, t, sp) : -1;
+    if (sp >= 0) H5Sclose(sp);
+    if (t >= 0) H5Tclose(t);
+    if (a >= 0) H5Aclose(a);
+    return r;
+}
+
+/* One object of the file: its attributes, and a dataset's every element. */
+static herr_t verify_object(hid_t file, const char *name, const H5O_info_t *info, void *data)
+{
+    char *bad = data;  /* HDF5 lends the name for this call only: copied */
+    hid_t o = H5Oopen(file, name, H5P_DEFAULT);
+    int r = o >= 0 && H5Aiterate2(o, H5_INDEX_NAME, H5_ITER_NATIVE, NULL, verify_attribute,
+                                  NULL) >= 0 ? 0 : -1;
+    if (r == 0 && info->type == H5O_TYPE_DATASET) {
+        hid_t t = H5Dget_type(o), sp = H5Dget_space(o);
+        r = t >= 0 && sp >= 0 ? read_through(o, 1, t, sp) : -1;
+        if (sp >= 0) H5Sclose(sp);
+        if (t >= 0) H5Tclose(t);
+    }
+    if (o >= 0)
+        H5Oclose(o);
+    if (r != 0)
+        snprintf(bad, 256, "%s", name);
+    return r;
+}
+
+/* Reads every object and attribute of the file through once, so that a
+ * damaged byte anywhere is found as another reader (h5dump) would find it,
+ * not only in the parts bagnold uses. */
+static void verify_file(h5_ctx *c, hid_t f)
+{
+    char bad[256] = "", where[300] = "";
+    if (H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, bad, H5O_INFO_BASIC) < 0) {
+        if (bad[0])
+            snprintf(where, sizeof where, " (at /%.250s)", bad);
+        h5_fail(c, BG_EFORMAT, "damaged: HDF5 cannot read all of it back%s", where);
+    }
+}
+
 hid_t h5_open(h5_ctx *c, const char *path)
 {
     if (!ok(c))
@@ -67,8 +132,15 @@ hid_t h5_open(h5_ctx *c, const char *path)
         return H5I_INVALID_HID;
     }
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f < 0)
+    if (f < 0) {
         h5_fail(c, BG_EFORMAT, "HDF5 cannot open it (damaged or truncated)");
+        return f;
+    }
+    verify_file(c, f);
+    if (!ok(c)) {
+        H5Fclose(f);
+        return H5I_INVALID_HID;
+    }
     return f;
 }
 
@@ -549,10 +621,15 @@ void h5_read(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
     hid_t ft = H5Dget_type(d);
     H5T_class_t have = ft >= 0 ? H5Tget_class(ft) : H5T_NO_CLASS;
     H5T_class_t want = H5Tget_class(type);
+    size_t have_size = ft >= 0 ? H5Tget_size(ft) : 0, want_size = H5Tget_size(type);
+    int same_sign = ft < 0 || want != H5T_INTEGER || H5Tget_sign(ft) == H5Tget_sign(type);
     if (ft >= 0)
         H5Tclose(ft);
-    if (have != want && !(want == H5T_FLOAT && have == H5T_INTEGER))
-        h5_fail(c, BG_EFORMAT, "dataset '%s' has the wrong type", name);
+    /* exactly the type written: a float32 or integer copy of a double
+     * would be converted silently, and no longer be the state it claims */
+    if (have != want || have_size != want_size || !same_sign)
+        h5_fail(c, BG_EFORMAT, "dataset '%s' is not stored as the %zu-byte %s it must be", name,
+                want_size, want == H5T_FLOAT ? "float" : "integer");
     else if (total > 0 && H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
         h5_fail(c, BG_EFORMAT, "cannot read dataset '%s' (damaged: checksum or format)", name);
     H5Dclose(d);

@@ -171,6 +171,71 @@ void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const bg_system 
     write_exact(c, file, name, s);
 }
 
+/* The H5MD view must be the exact state's, to the bit: what another
+ * reader of the file sees is what bagnold continues from. Reading it also
+ * verifies its checksums. */
+static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
+{
+    if (c->status != BG_OK)
+        return;
+    char path[600];
+    snprintf(path, sizeof path, "particles/%s", name);
+    if (!h5_exists(file, "h5md") || !h5_exists(file, path)) {
+        h5_fail(c, BG_EFORMAT, "snapshot '%s': the H5MD part (/h5md, /%s) is missing", name,
+                path);
+        return;
+    }
+    const int N = s->N;
+    double *mine = malloc((size_t)N * 9 * sizeof *mine), *theirs = mine + 5 * (size_t)N;
+    int32_t *species = malloc((size_t)N * sizeof *species);
+    if (!mine || !species) {
+        h5_fail(c, BG_ENOMEM, "out of memory checking snapshot '%s'", name);
+        free(mine);
+        free(species);
+        return;
+    }
+    double *x = mine, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N;
+    bg_system_state(s, x, y, vx, vy);
+    bg_system_diameters(s, d);
+    hid_t p = h5_group_open(c, file, path);
+    const hsize_t dims[3] = {1, (hsize_t)N, 2}, n = (hsize_t)N, two = 2, one = 1;
+    const char *what = NULL;
+    h5_read(c, p, "position/value", H5T_NATIVE_DOUBLE, 3, dims, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[2 * i] != x[i] || theirs[2 * i + 1] != y[i])
+            what = "position";
+    h5_read(c, p, "velocity/value", H5T_NATIVE_DOUBLE, 3, dims, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[2 * i] != vx[i] || theirs[2 * i + 1] != vy[i])
+            what = "velocity";
+    h5_read(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[i] != d[i])
+            what = "diameter";
+    h5_read(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[i] != 0.5 * BG_PI * d[i] * d[i])
+            what = "mass";
+    h5_read(c, p, "species", H5T_NATIVE_INT32, 1, &n, species);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (species[i] != (d[i] > 1.0))
+            what = "species";
+    h5_read(c, p, "box/edges", H5T_NATIVE_DOUBLE, 1, &two, theirs);
+    if (c->status == BG_OK && !what && (theirs[0] != s->box.L || theirs[1] != s->box.L))
+        what = "box/edges";
+    bg_box reduced = s->box;
+    bg_box_reduce(&reduced);
+    h5_read(c, p, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, 1, &one, theirs);
+    if (c->status == BG_OK && !what && theirs[0] != reduced.offset)
+        what = "box/lees_edwards_offset";
+    if (what)
+        h5_fail(c, BG_EFORMAT, "snapshot '%s': its H5MD %s disagrees with its exact state", name,
+                what);
+    h5_group_close(p);
+    free(mine);
+    free(species);
+}
+
 bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
 {
     char path[600];
@@ -255,6 +320,12 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
         free(mem);
     }
     h5_group_close(g);
+    if (s)
+        check_h5md(c, file, name, s);
+    if (s && c->status != BG_OK) {
+        bg_system_destroy(s);
+        s = NULL;
+    }
     return s;
 }
 

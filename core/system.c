@@ -395,6 +395,27 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
     REQUIRE(isfinite(st->offset) && isfinite(st->strain) && isfinite(st->time)
             && isfinite(st->dgamma) && st->steps >= 0 && st->rebuilds >= 0,
             "the clock or box offset is not finite (or a count is negative)");
+    REQUIRE(st->time >= 0 && st->strain >= 0 && st->dgamma >= 0,
+            "time %g, strain %g or the strain since the last rebuild %g is negative", st->time,
+            st->strain, st->dgamma);
+    REQUIRE(fabs(st->offset) <= 2 * st->L, "the Lees-Edwards offset %g lies beyond 2 L = %g",
+            st->offset, 2 * st->L);
+    /* the disks are half small (d = 1), half big (d = ratio), and with L they
+     * make the packing fraction the parameters claim */
+    int small = 0;
+    double area = 0;
+    for (int i = 0; i < N; i++) {
+        const double r = st->rad[i];
+        REQUIRE(r == 0.5 || r == 0.5 * q.ratio, "disk in slot %d: radius %.17g is neither 1/2 "
+                "nor ratio/2 = %.17g", i, r, 0.5 * q.ratio);
+        small += r == 0.5;
+        area += BG_PI * r * r;
+    }
+    REQUIRE(q.ratio == 1 || small == N / 2, "%d of %d disks are small: half must be", small, N);
+    const double phi = area / (st->L * st->L);
+    REQUIRE(!(st->params.phi > 0) || fabs(phi - st->params.phi) <= 1e-9 * phi,
+            "the disks fill phi = %.9g of the box of side L = %g, not the parameters' phi = %g",
+            phi, st->L, st->params.phi);
     REQUIRE(all_finite(st->x, N) && all_finite(st->y, N) && all_finite(st->vx, N)
             && all_finite(st->vy, N) && all_finite(st->ax, N) && all_finite(st->ay, N)
             && all_finite(st->x0, N) && all_finite(st->y0, N),
@@ -446,6 +467,19 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
             snprintf(msg, len, "original index %d appears twice in id", (int)st->id[i]);
             bg_system_destroy(s);
             return BG_EINVAL;
+        }
+    /* each pair once in the neighbour list: a duplicate would count its force twice */
+    for (int i = 0; i < N; i++)
+        s->scratch[i] = -1;
+    for (int i = 0; i < N; i++)
+        for (int32_t k = st->start[i]; k < st->start[i + 1]; k++) {
+            if (s->scratch[st->pair_j[k]] == i) {
+                snprintf(msg, len, "the neighbour list holds the pair (%d, %d) twice", i,
+                         (int)st->pair_j[k]);
+                bg_system_destroy(s);
+                return BG_EINVAL;
+            }
+            s->scratch[st->pair_j[k]] = i;
         }
     const size_t bytes = (size_t)N * sizeof(double);
     memcpy(s->x, st->x, bytes);
