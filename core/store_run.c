@@ -252,15 +252,20 @@ static void check_record(h5_ctx *c, const bg_run_record *rec)
                     "or run backwards", rec->name, k);
             return;
         }
-    /* the sampled averages of a finished run are finite, whatever the physics */
-    static const bg_quantity sampled[] = {BG_Q_p, BG_Q_sigma, BG_Q_Tg, BG_Q_Z, BG_Q_W, BG_Q_D,
-                                          BG_Q_E_el, BG_Q_E_kin};
-    for (size_t q = 0; rec->finished && m->used > 0 && q < sizeof sampled / sizeof *sampled; q++)
-        if (!isfinite(m->q[sampled[q]].mean)) {
+    /* the averages of a finished run are finite, whatever the physics, but
+     * for the Bagnold coefficients at rate 0 (stress / rate^2) and the
+     * contact times when no contact began or ended */
+    for (int q = 0; rec->finished && m->used > 0 && q < BG_NQUANTITIES; q++) {
+        int may_be_nan = q == BG_Q_tau_dur || q == BG_Q_nu_coll
+                         || (m->rate == 0 && q != BG_Q_p && q != BG_Q_sigma && q != BG_Q_Tg
+                             && q != BG_Q_Z && q != BG_Q_W && q != BG_Q_D && q != BG_Q_E_el
+                             && q != BG_Q_E_kin);
+        if (!may_be_nan && !isfinite(m->q[q].mean)) {
             h5_fail(c, BG_EFORMAT, "run '%s': its average %s is not a finite number", rec->name,
-                    bg_quantity_names[sampled[q]]);
+                    bg_quantity_names[q]);
             return;
         }
+    }
 }
 
 bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,

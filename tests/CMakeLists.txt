@@ -8,6 +8,16 @@ foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   set_tests_properties(unit.${t} PROPERTIES LABELS unit)
 endforeach()
 
+# Files crafted to lie, and bit flips checked against h5dump: HDF5 itself
+# makes the crafted ones, so this test links it.
+add_executable(test_crafted unit/test_crafted.c)
+target_link_libraries(test_crafted PRIVATE bagnold_core)
+target_include_directories(test_crafted PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(test_crafted PRIVATE ${HDF5_C_DEFINITIONS})
+target_compile_options(test_crafted PRIVATE ${BAGNOLD_WARNINGS})
+add_test(NAME store.crafted COMMAND test_crafted 150)
+set_tests_properties(store.crafted PROPERTIES LABELS store)
+
 # Physics validations: a short variant in the default run, the long one
 # under the `slow` label (ctest -L slow).
 add_executable(test_physics unit/test_physics.c)
