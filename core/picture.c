@@ -13,6 +13,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define STRIP 64  /* pixels under the box: caption, legend, force scale */
+
+/* Species colours: small, big. */
+static void species_colour(cairo_t *cr, int big, double alpha)
+{
+    cairo_set_source_rgba(cr, big ? 0.25 : 0.85, big ? 0.45 : 0.55, big ? 0.75 : 0.25, alpha);
+}
+
 static int ends_with(const char *s, const char *tail)
 {
     size_t n = strlen(s), m = strlen(tail);
@@ -29,8 +37,7 @@ static void draw_image(cairo_t *cr, const bg_system *s, const double *x, const d
     for (int i = 0; i < s->N; i++)
         dmin = fmin(dmin, d[i]);
     for (int i = 0; i < s->N; i++) {
-        int big = d[i] > dmin;
-        cairo_set_source_rgba(cr, big ? 0.25 : 0.85, big ? 0.45 : 0.55, big ? 0.75 : 0.25, alpha);
+        species_colour(cr, d[i] > dmin, alpha);
         cairo_arc(cr, x[i] + sx, y[i] + sy, 0.5 * d[i], 0, 2 * BG_PI);
         cairo_fill_preserve(cr);
         cairo_set_source_rgba(cr, 0, 0, 0, 0.5 * alpha);
@@ -75,6 +82,50 @@ static double largest_force(const bg_system *s, const double *x, const double *y
     return largest;
 }
 
+/* The strip under the box, in pixels from its top left corner. */
+static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o, int size,
+                       double scale, double fbig)
+{
+    char text[256];
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 15);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    if (o->caption)
+        snprintf(text, sizeof text, "%s", o->caption);
+    else
+        snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, strain rate = %.3g, strain %.3g",
+                 s->N, s->params.phi, s->params.Q, s->params.rate, s->strain);
+    cairo_move_to(cr, 12, size + 22);
+    cairo_show_text(cr, text);
+    /* legend: a small and a big disk, to scale */
+    const double r_small = 0.5 * scale, r_big = 0.5 * s->params.ratio * scale, y = size + 46;
+    double x = 12 + r_big;
+    for (int big = 0; big <= 1; big++) {
+        double r = big ? r_big : r_small;
+        species_colour(cr, big, 1.0);
+        cairo_arc(cr, x, y, r, 0, 2 * BG_PI);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, x + r + 6, y + 5);
+        snprintf(text, sizeof text, big ? "big, d = %.3g" : "small, d = 1", s->params.ratio);
+        cairo_show_text(cr, text);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, text, &e);
+        x += r + 6 + e.x_advance + 24 + r_big;
+    }
+    if (o->forces && fbig > 0) {  /* the widest line, and the force it stands for */
+        cairo_set_source_rgb(cr, 0.7, 0.05, 0.05);
+        cairo_set_line_width(cr, fmax(1.0, scale / 3.0));
+        cairo_move_to(cr, x, y);
+        cairo_line_to(cr, x + 40, y);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, x + 48, y + 5);
+        snprintf(text, sizeof text, "largest force %.3g k_e/d_s (widths \xe2\x88\x9d force)", fbig);
+        cairo_show_text(cr, text);
+    }
+}
+
 bg_status bg_picture_write(const bg_system *s, const char *path, const bg_picture_opts *o,
                            char *msg, size_t len)
 {
@@ -92,15 +143,17 @@ bg_status bg_picture_write(const bg_system *s, const char *path, const bg_pictur
     bg_box_reduce(&box);
     const double span = L * (1 + 2 * margin), scale = size / span;
     const int svg = ends_with(path, ".svg");
-    cairo_surface_t *surf = svg ? cairo_svg_surface_create(path, size, size)
-                                : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size, size);
+    cairo_surface_t *surf = svg ? cairo_svg_surface_create(path, size, size + STRIP)
+                                : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size,
+                                                             size + STRIP);
     cairo_t *cr = cairo_create(surf);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
+    const double fbig = o->forces ? largest_force(s, x, y, d) : 0.0;
+    draw_strip(cr, s, o, size, scale, fbig);
     /* box coordinates, y up, the box centred */
     cairo_translate(cr, 0.5 * size, 0.5 * size);
     cairo_scale(cr, scale, -scale);
-    const double fbig = o->forces ? largest_force(s, x, y, d) : 0.0;
     if (o->images) {
         cairo_save(cr);
         cairo_rectangle(cr, -0.5 * span, -0.5 * span, span, span);

@@ -529,13 +529,13 @@ static int l_measure(lua_State *L)
     return 1;
 }
 
-/* sys:picture(path [, {size = 800, images = true, forces = true}]) */
+/* sys:picture(path [, {size = 800, images = true, forces = true, caption = TEXT}]) */
 static int l_picture(lua_State *L)
 {
-    static const char *const keys[] = {"size", "images", "forces", NULL};
+    static const char *const keys[] = {"size", "images", "forces", "caption", NULL};
     bg_system *s = bg_lua_check_system(L, 1);
     const char *path = luaL_checkstring(L, 2);
-    bg_picture_opts o = {800, 1, 1};
+    bg_picture_opts o = {800, 1, 1, NULL};
     if (!lua_isnoneornil(L, 3)) {
         bg_options_check(L, 3, "picture", keys);
         o.size = (int)bg_options_number(L, 3, "picture", "size", 800);
@@ -545,6 +545,7 @@ static int l_picture(lua_State *L)
         o.images = lua_isnil(L, -1) || lua_toboolean(L, -1);
         lua_getfield(L, 3, "forces");
         o.forces = lua_isnil(L, -1) || lua_toboolean(L, -1);
+        o.caption = bg_options_string(L, 3, "picture", "caption", NULL);
     }
     char msg[512];
     if (bg_picture_write(s, path, &o, msg, sizeof msg) != BG_OK)
