@@ -9,15 +9,19 @@
 --   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
 --   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
---   constitutive(points, {Q =, phiJ =})            phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
+--   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
+--                                                  (phiJ, muJ: held fixed when given)
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
---   select(points, {phi =, Q =, rate =})           the points that match, sorted
+--   select(points, {phi =, Q =, rate =, tag =})    the points that match, sorted
 --   values(points, key)                            the distinct values of phi, Q or rate
+-- select and values see the main grid, the points without a tag (a sweep's
+-- tag marks a check beside it, such as the Delta t one), unless a tag is asked for.
 local bagnold = require "bagnold"
 
 local M = {}
 
-M.phiJ = 0.8433  -- jamming of this bidisperse mixture (the reference's value)
+M.phiJ = 0.84335  -- jamming of this bidisperse mixture (the reference's value)
+M.muJ = 0.093     -- the friction at jamming (the reference's Ref. [VOTBagnold1])
 
 local function close(a, b)
   return math.abs(a - b) <= 1e-9 * math.max(math.abs(a), math.abs(b))
@@ -27,7 +31,7 @@ function M.values(points, key)
   local seen, list = {}, {}
   for _, p in ipairs(points) do
     local v = p[key]
-    local known = false
+    local known = p.tag ~= nil
     for _, w in ipairs(list) do if close(v, w) then known = true end end
     if not known and not seen[v] then
       seen[v] = true
@@ -42,9 +46,9 @@ end
 function M.select(points, match, by)
   local out = {}
   for _, p in ipairs(points) do
-    local ok = true
+    local ok = p.tag == match.tag
     for k, v in pairs(match) do
-      if not close(p[k], v) then ok = false end
+      if k ~= "tag" and not close(p[k], v) then ok = false end
     end
     if ok then out[#out + 1] = p end
   end
@@ -153,7 +157,8 @@ function M.constitutive(points, o)
   end
   local fixed = o.phiJ and {phiJ = o.phiJ} or nil
   local phi_fit = two_pass("phi_of_I", phi, nil, {phiJ = o.phiJ or M.phiJ, c = 1, a = 0.5}, fixed)
-  local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = 0.1, c = 1, b = 0.5})
+  local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = o.muJ or 0.1, c = 1, b = 0.5},
+                          o.muJ and {muJ = o.muJ} or nil)
   return {phi = phi_fit, mu = mu_fit}
 end
 

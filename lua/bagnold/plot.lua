@@ -2,12 +2,16 @@
 -- gnuplot (PNG through its cairo terminal, and SVG).
 --
 --   bagnold plot RESULTS [FIGURE ...] [-o DIR]      (DIR defaults to RESULTS/figures)
+--   bagnold plot --help                             the figures' names
 --   require("bagnold.plot").all(store_or_dir, {out = DIR, only = {...}})
 --   require("bagnold.plot").figure(DIR, spec)       one figure of your own
 --
--- A figure the results have no data for is skipped with a one-line note.
--- spec = {name, title, xlabel, ylabel, logx, logy, key,
---         series = {{label, x, y, err, lines = true|nil}, ...}}
+-- Figures are drawn from the main grid (runs without a tag) at its
+-- slowest rate unless they are about rates. A figure the results cannot
+-- support, or a fit they cannot support, is skipped with a one-line note.
+-- Drawing a figure replaces its old files; files of other names are left.
+-- spec = {name, title, xlabel, ylabel, logx, logy, key, xrange, yrange,
+--         series = {{label, x, y, err, lines = true|nil, color, pt, filled, dt}, ...}}
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
@@ -18,59 +22,97 @@ local function quote(s)
   return '"' .. tostring(s):gsub('\\', '\\\\'):gsub('"', '\\"') .. '"'
 end
 
+local function drawable(spec, s, i)
+  local x, y = s.x[i], s.y[i]
+  return y == y and x == x and (not spec.logy or y > 0) and (not spec.logx or x > 0)
+end
+
 -- The gnuplot program for one output terminal.
 local function program(spec, terminal, path)
-  local out = {terminal, "set output " .. quote(path), "set encoding utf8"}
+  local out = {terminal, "set output " .. quote(path), "set encoding utf8",
+               "set lmargin 13", "set bmargin 4.5", "set tmargin 3"}
   out[#out + 1] = "set title " .. quote(spec.title or spec.name)
   out[#out + 1] = "set xlabel " .. quote(spec.xlabel or "")
-  out[#out + 1] = "set ylabel " .. quote(spec.ylabel or "")
+  out[#out + 1] = "set ylabel " .. quote(spec.ylabel or "") .. " offset 1,0"
   if spec.logx then out[#out + 1] = "set logscale x" end
   if spec.logy then out[#out + 1] = "set logscale y" end
   if spec.xrange then out[#out + 1] = string.format("set xrange [%s:%s]", spec.xrange[1], spec.xrange[2]) end
+  local lo, hi, xlo, xhi = math.huge, -math.huge, math.huge, -math.huge
+  for _, s in ipairs(spec.series) do
+    for i = 1, #s.x do
+      if drawable(spec, s, i) then
+        lo, hi = math.min(lo, s.y[i]), math.max(hi, s.y[i])
+        xlo, xhi = math.min(xlo, s.x[i]), math.max(xhi, s.x[i])
+      end
+    end
+  end
+  if xlo == xhi and not spec.xrange then  -- one value: gnuplot would warn of an empty range
+    out[#out + 1] = string.format("set xrange [%.10g:%.10g]", spec.logx and xlo / 2 or xlo - 1,
+                                  spec.logx and xlo * 2 or xlo + 1)
+  end
+  if spec.yrange then
+    out[#out + 1] = string.format("set yrange [%s:%s]", spec.yrange[1], spec.yrange[2])
+  elseif lo == hi then  -- one value: gnuplot would warn of an empty range
+    local pad = spec.logy and lo or math.max(math.abs(lo), 1)
+    out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.logy and lo / 2 or lo - pad,
+                                  spec.logy and lo * 2 or lo + pad)
+  end
+  if spec.zero then out[#out + 1] = "set xzeroaxis lt -1 lw 1" end
   out[#out + 1] = "set key " .. (spec.key or "outside right top") .. " box"
   out[#out + 1] = "set grid"
   local plots = {}
   for k, s in ipairs(spec.series) do
     local rows = {}
     for i = 1, #s.x do
-      local y = s.y[i]
-      if y == y and s.x[i] == s.x[i] and (not spec.logy or y > 0) and (not spec.logx or s.x[i] > 0) then
-        rows[#rows + 1] = string.format("%.10g %.10g %.10g", s.x[i], y, s.err and s.err[i] or 0)
+      if drawable(spec, s, i) then
+        rows[#rows + 1] = string.format("%.10g %.10g %.10g", s.x[i], s.y[i], s.err and s.err[i] or 0)
       end
     end
-    if #rows == 0 then goto next end  -- nothing drawable (say, negative on a log scale)
-    out[#out + 1] = string.format("$D%d << EOD", k)
-    for _, r in ipairs(rows) do out[#out + 1] = r end
-    out[#out + 1] = "EOD"
-    local style
-    if s.lines then
-      style = string.format("with lines lw 2 lc %d", s.color or k)
-    elseif s.err then
-      style = string.format("with yerrorlines pt %d lc %d", 6 + (k % 6), s.color or k)
-    else
-      style = string.format("with linespoints pt %d lc %d", 6 + (k % 6), s.color or k)
+    if #rows > 0 then
+      out[#out + 1] = string.format("$D%d << EOD", k)
+      for _, r in ipairs(rows) do out[#out + 1] = r end
+      out[#out + 1] = "EOD"
+      local color = s.color or k
+      local pt = s.pt or (s.filled and 7 or 6)
+      local dt = s.dt and (" dt " .. s.dt) or ""
+      local style
+      if s.lines then
+        style = string.format("with lines lw 2 lc %d%s", color, dt)
+      elseif s.err then
+        style = string.format("with yerrorlines pt %d lc %d%s", pt, color, dt)
+      else
+        style = string.format("with linespoints pt %d lc %d%s", pt, color, dt)
+      end
+      local using = s.err and not s.lines and "1:2:3" or "1:2"
+      plots[#plots + 1] = string.format("$D%d using %s %s title %s", k, using, style,
+                                        quote(s.label or ""))
     end
-    local using = s.err and not s.lines and "1:2:3" or "1:2"
-    plots[#plots + 1] = string.format("$D%d using %s %s title %s", k, using, style, quote(s.label or ""))
-    ::next::
   end
   if #plots == 0 then return nil end
   out[#out + 1] = "plot " .. table.concat(plots, ", \\\n     ")
   return table.concat(out, "\n") .. "\n"
 end
 
+-- Runs gnuplot on a program; what it prints (warnings) is returned, not shown.
 local function run_gnuplot(text, what)
-  local g = io.popen("gnuplot 2>&1", "w")
+  local log = os.tmpname()
+  local g = io.popen("gnuplot > '" .. log .. "' 2>&1", "w")
   if not g then error("plot: cannot start gnuplot (install Debian's gnuplot-nox)", 0) end
   g:write(text)
   local ok, how, code = g:close()
+  local f = io.open(log)
+  local said = f and f:read("a") or ""
+  if f then f:close() end
+  os.remove(log)
   if not ok then
-    error(string.format("plot: gnuplot failed on %s (%s %s); is gnuplot-nox installed?",
-                        what, tostring(how), tostring(code)), 0)
+    error(string.format("plot: gnuplot failed on %s (%s %s): %s", what, tostring(how),
+                        tostring(code), said), 0)
   end
+  return said
 end
 
--- Writes DIR/NAME.png and DIR/NAME.svg; returns their paths.
+-- Writes DIR/NAME.png and DIR/NAME.svg; returns their paths, and gnuplot's
+-- warnings if it had any.
 function M.figure(dir, spec)
   local nonempty = false
   for _, s in ipairs(spec.series) do
@@ -78,11 +120,11 @@ function M.figure(dir, spec)
   end
   if not nonempty then return nil, "no data" end
   local png, svg = dir .. "/" .. spec.name .. ".png", dir .. "/" .. spec.name .. ".svg"
-  local text = program(spec, "set terminal pngcairo size 1000,700 enhanced font 'DejaVu Sans,12'", png)
+  local text = program(spec, "set terminal pngcairo size 1100,700 enhanced font 'DejaVu Sans,12'", png)
   if not text then return nil, "no data that can be drawn" end
-  run_gnuplot(text, png)
-  run_gnuplot(program(spec, "set terminal svg size 1000,700 enhanced font 'DejaVu Sans,12'", svg), svg)
-  return {png, svg}
+  local said = run_gnuplot(text, png)
+  run_gnuplot(program(spec, "set terminal svg size 1100,700 enhanced font 'DejaVu Sans,12'", svg), svg)
+  return {png, svg}, said ~= "" and said or nil
 end
 
 -- Columns of a quantity over points sorted by key; f(p) -> value, error.
@@ -100,104 +142,78 @@ local function get(q)
 end
 
 -- a/b with the errors added in quadrature, relative (correlations ignored)
-local function ratio(a, b)
+local function ratio(a, b, absolute)
   return function(p)
     local r = p[a] / p[b]
+    if absolute then r = math.abs(r) end
     return r, math.abs(r) * math.sqrt((p.err[a] / p[a]) ^ 2 + (p.err[b] / p[b]) ^ 2)
   end
 end
 
 local function fmt(v) return string.format("%.4g", v) end
 
-local function close_enough(a, b) return math.abs(a - b) < 1e-9 end
+local function close_enough(a, b) return math.abs(a - b) <= 1e-9 * math.max(1, math.abs(a)) end
 
--- The points at the slowest rate, one series per phi, against Q.
-local function per_phi(points, f, fits)
-  local rate = analysis.values(points, "rate")[1]
+-- The value in list nearest to target (the paper's phi = 0.78, say).
+local function nearest(list, target)
+  local best
+  for _, v in ipairs(list) do
+    if not best or math.abs(v - target) < math.abs(best - target) then best = v end
+  end
+  return best
+end
+
+local function slowest(points) return analysis.values(points, "rate")[1] end
+
+-- A fitted curve over [x1, x2], evenly in log x.
+local function curve(model, p, x1, x2, label, color)
+  local line = {x = {}, y = {}, lines = true, color = color, label = label, dt = 2}
+  for i = 0, 60 do
+    local x = x1 * (x2 / x1) ^ (i / 60)
+    line.x[#line.x + 1], line.y[#line.y + 1] = x, bagnold.fit_eval(model, p, x)
+  end
+  return line
+end
+
+-- The points at the slowest rate, one series per phi, against Q; with the
+-- crossover fits drawn, and a note for each phi where there is none.
+local function per_phi(points, f, fits, notes, what)
+  local rate = slowest(points)
   local list = {}
   for k, phi in ipairs(analysis.values(points, "phi")) do
     local pts = analysis.select(points, {phi = phi, rate = rate}, "Q")
     local s = series(pts, "Q", f, "φ = " .. fmt(phi))
     s.color = k
     list[#list + 1] = s
-    for _, fit in ipairs(fits or {}) do
-      if not fit.failed and close_enough(fit.phi, phi) then
-        local line = {x = {}, y = {}, lines = true, color = k, label = "fit"}
-        local q1, q2 = pts[1].Q, pts[#pts].Q
-        for i = 0, 60 do
-          local Q = q1 * (q2 / q1) ^ (i / 60)
-          line.x[#line.x + 1], line.y[#line.y + 1] = Q, bagnold.fit_eval("crossover", fit.p, Q)
+    if fits then
+      local found = false
+      for _, fit in ipairs(fits) do
+        if close_enough(fit.phi, phi) then
+          found = true
+          if fit.failed then
+            notes[#notes + 1] = string.format("%s: no crossover fit at φ = %s: it did not "
+                                              .. "converge", what, fmt(phi))
+          else
+            list[#list + 1] = curve("crossover", fit.p, pts[1].Q, pts[#pts].Q, "fit", k)
+          end
         end
-        list[#list + 1] = line
+      end
+      if not found then
+        notes[#notes + 1] = string.format("%s: no crossover fit at φ = %s: it needs at least 5 "
+                                          .. "values of Q, and has %d", what, fmt(phi), #pts)
       end
     end
   end
   return list, rate
 end
 
-
-local parts = {{"el", "elastic"}, {"dis", "dissipative"}, {"kin", "kinetic"}}
-
--- The figures, in order: name, and a function(points, runs, store) -> spec(s) or nil, why.
-M.figures = {}
-local function add(name, make) M.figures[#M.figures + 1] = {name = name, make = make} end
-
-for _, stress in ipairs{{"p", "Bp", "B_p"}, {"sigma", "Bs", "B_σ"}} do
-  for _, part in ipairs(parts) do
-    local q = stress[2] .. "_" .. part[1]
-    add(q .. "_Q", function(points)
-      if #analysis.values(points, "Q") < 2 then return nil, "needs at least 2 values of Q" end
-      local fits = (part[1] ~= "dis") and analysis.crossover(points, q) or nil
-      local s, rate = per_phi(points, get(q), fits)
-      return {title = string.format("%s part of %s (rate %g)", part[2], stress[3], rate),
-              xlabel = "Q", ylabel = stress[3] .. "^{" .. part[1] .. "}", logx = true, logy = true,
-              series = s}
-    end)
-  end
-end
-
-add("kinetic_fraction_Q", function(points)
-  if #analysis.values(points, "Q") < 2 then return nil, "needs at least 2 values of Q" end
-  local s1 = per_phi(points, ratio("Bp_kin", "Bp"))
-  for _, s in ipairs(s1) do s.label = "p: " .. s.label end
-  local s2 = per_phi(points, ratio("Bs_kin", "Bs"))
-  for _, s in ipairs(s2) do s.label = "σ: " .. s.label; s1[#s1 + 1] = s end
-  return {title = "kinetic fractions", xlabel = "Q", ylabel = "B^{kin}/B", logx = true,
-          series = s1}
-end)
-
-add("qstar_phi", function(points)
-  local fits = analysis.crossover(points, "Bp_el")
-  local good = {}
-  for _, f in ipairs(fits) do if not f.failed then good[#good + 1] = f end end
-  if #good < 4 then return nil, "needs crossover fits at 4 or more phi (has " .. #good .. ")" end
-  local s = {x = {}, y = {}, err = {}, label = "Q^*(φ) from B_p^{el}"}
-  local q = {x = {}, y = {}, err = {}, label = "q(φ)"}
-  for i, f in ipairs(good) do
-    s.x[i], s.y[i], s.err[i] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
-    q.x[i], q.y[i], q.err[i] = f.phi, f.p.q, f.err.q
-  end
-  local list = {s}
-  local ok, fit = pcall(analysis.qstar, good)
-  if ok then
-    local line = {x = {}, y = {}, lines = true, label = "Q_0 + c(φ_J - φ)^{-x}"}
-    for i = 0, 40 do
-      local phi = s.x[1] + (s.x[#s.x] - s.x[1]) * i / 40
-      line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("qstar", fit.p, phi)
-    end
-    list[2] = line
-  end
-  return {{name = "qstar_phi", title = "crossover Q^*", xlabel = "φ", ylabel = "Q^*",
-           logy = true, series = list},
-          {name = "q_phi", title = "large-Q exponent q", xlabel = "φ", ylabel = "q",
-           series = {q}}}
-end)
-
-local function per_Q(points, key, f)
-  local rate = analysis.values(points, "rate")[1]
+local function per_Q(points, key, f, match)
+  local rate = slowest(points)
   local list = {}
   for k, Q in ipairs(analysis.values(points, "Q")) do
-    local pts = analysis.select(points, {Q = Q, rate = rate}, key)
+    local m = {Q = Q, rate = rate}
+    for a, b in pairs(match or {}) do m[a] = b end
+    local pts = analysis.select(points, m, key)
     local s = series(pts, key, f, "Q = " .. fmt(Q))
     s.color = k
     list[#list + 1] = s
@@ -205,92 +221,220 @@ local function per_Q(points, key, f)
   return list, rate
 end
 
-add("B_phi", function(points)
-  if #analysis.values(points, "phi") < 2 then return nil, "needs at least 2 values of phi" end
-  local s = per_Q(points, "phi", get("Bp"))
-  local gap = {}
+-- The figures: their names (each a file NAME.png and NAME.svg), and a
+-- function(points, runs, store, out, notes) -> the specs, or nil and why.
+M.figures = {}
+local function add(names, make)
+  if type(names) == "string" then names = {names} end
+  M.figures[#M.figures + 1] = {names = names, make = make}
+end
+
+function M.names()
+  local list = {}
+  for _, fig in ipairs(M.figures) do
+    for _, n in ipairs(fig.names) do list[#list + 1] = n end
+  end
+  return list
+end
+
+local function needs(points, key, n, what)
+  local have = #analysis.values(points, key)
+  if have < n then return string.format("needs at least %d values of %s (has %d)", n, what, have) end
+end
+
+-- Figs. 1-3: each part of B_p and B_sigma against Q, per phi.
+local parts = {{"el", "elastic"}, {"dis", "dissipative"}, {"kin", "kinetic"}}
+for _, stress in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
+  for _, part in ipairs(parts) do
+    local q = stress[1] .. "_" .. part[1]
+    local name = q .. "_Q"
+    add(name, function(points, _, _, _, notes)
+      local why = needs(points, "Q", 2, "Q")
+      if why then return nil, why end
+      local fits = part[1] ~= "dis" and analysis.crossover(points, q) or nil
+      local s, rate = per_phi(points, get(q), fits, notes, name)
+      local negative = 0
+      for _, x in ipairs(s) do
+        for i = 1, #x.y do if x.y[i] < 0 and not x.lines then negative = negative + 1 end end
+      end
+      local logy = part[1] ~= "dis"  -- the dissipative parts are zero within errors: linear
+      if logy and negative > 0 then
+        notes[#notes + 1] = string.format("%s: %d negative values not drawn on the log axis",
+                                          name, negative)
+      end
+      return {title = string.format("%s part of %s (rate %g)", part[2], stress[2], rate),
+              xlabel = "Q", ylabel = stress[2] .. "^{" .. part[1] .. "}", logx = true,
+              logy = logy, zero = not logy, series = s}
+    end)
+  end
+end
+
+-- Fig. 4: the kinetic fractions.
+add({"kinetic_fraction_p_Q", "kinetic_fraction_s_Q"}, function(points)
+  local why = needs(points, "Q", 2, "Q")
+  if why then return nil, why end
+  return {{name = "kinetic_fraction_p_Q", title = "kinetic fraction of the pressure",
+           xlabel = "Q", ylabel = "B_p^{kin}/B_p", logx = true, logy = true,
+           series = (per_phi(points, ratio("Bp_kin", "Bp")))},
+          {name = "kinetic_fraction_s_Q", title = "kinetic fraction of the shear stress",
+           xlabel = "Q", ylabel = "|B_σ^{kin}|/B_σ", logx = true, logy = true,
+           series = (per_phi(points, ratio("Bs_kin", "Bs", true)))}}
+end)
+
+-- Fig. 5: Q*(phi) from three quantities, the fits with phi_J fixed and free, and q(phi).
+add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
+  local list, qs = {}, {}
+  local sources = {{"Bp_el", "B_p^{el}"}, {"Bs_el", "B_σ^{el}"}, {"Bp_kin", "B_p^{kin}"}}
+  local lo, hi = math.huge, -math.huge
+  for k, src in ipairs(sources) do
+    local good = {}
+    for _, f in ipairs(analysis.crossover(points, src[1])) do
+      if not f.failed then good[#good + 1] = f end
+    end
+    local s = {x = {}, y = {}, err = {}, label = "Q^* from " .. src[2], color = k, pt = 4 + 2 * k}
+    local q = {x = {}, y = {}, err = {}, label = "q from " .. src[2], color = k, pt = 4 + 2 * k}
+    for i, f in ipairs(good) do
+      s.x[i], s.y[i], s.err[i] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
+      q.x[i], q.y[i], q.err[i] = f.phi, f.p.q, f.err.q
+      lo, hi = math.min(lo, f.phi), math.max(hi, f.phi)
+    end
+    if #good > 0 then list[#list + 1], qs[#qs + 1] = s, q end
+    if k == 1 then
+      if #good < 4 then
+        return nil, string.format("needs crossover fits of B_p^{el} at 4 or more phi (has %d)", #good)
+      end
+      for _, which in ipairs{{analysis.phiJ, "φ_J fixed"}, {nil, "φ_J free"}} do
+        local ok, fit = pcall(analysis.qstar, good, {phiJ = which[1]})
+        if ok then
+          local line = {x = {}, y = {}, lines = true, dt = which[1] and 1 or 2,
+                        label = string.format("Q_0 + c(φ_J - φ)^{-x}, %s: x = %.2f", which[2],
+                                              fit.p.x)}
+          for i = 0, 40 do
+            local phi = lo + (hi - lo) * i / 40
+            line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("qstar", fit.p, phi)
+          end
+          list[#list + 1] = line
+        else
+          notes[#notes + 1] = "qstar_phi: the fit with " .. which[2] .. " failed: " .. tostring(fit)
+        end
+      end
+    end
+  end
+  return {{name = "qstar_phi", title = "crossover Q^*", xlabel = "φ", ylabel = "Q^*",
+           logy = true, series = list},
+          {name = "q_phi", title = "large-Q exponent q of the crossover fits", xlabel = "φ",
+           ylabel = "q", series = qs}}
+end)
+
+-- Fig. 6: B against phi_J - phi per Q, with beta_eff at the smallest and largest Q.
+add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
+  local why = needs(points, "phi", 2, "phi")
+  if why then return nil, why end
+  local specs = {}
   for _, q in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
-    for _, x in ipairs((per_Q(points, "phi", get(q[1])))) do
-      local g = {x = {}, y = x.y, err = x.err, label = q[2] .. ", " .. x.label, color = x.color}
+    specs[#specs + 1] = {name = q[1] .. "_phi", title = q[2] .. " against φ", xlabel = "φ",
+                         ylabel = q[2], logy = true, series = (per_Q(points, "phi", get(q[1])))}
+    local gap = {}
+    local list = per_Q(points, "phi", get(q[1]))
+    for _, x in ipairs(list) do
+      local g = {x = {}, y = x.y, err = x.err, label = x.label, color = x.color}
       for i, phi in ipairs(x.x) do g.x[i] = analysis.phiJ - phi end
       gap[#gap + 1] = g
     end
+    local Qs = analysis.values(points, "Q")
+    local phis = analysis.values(points, "phi")
+    for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+      -- beta_eff from the three phi closest to jamming, as the paper's bold lines
+      local lo = phis[math.max(1, #phis - 2)]
+      local ok, fit = pcall(analysis.power_law, points, q[1], {Q = Q, lo = lo})
+      if ok then
+        local line = {x = {}, y = {}, lines = true, color = -1,
+                      label = string.format("β_{eff} = %.2f ± %.2f (Q = %s)", fit.p.beta,
+                                            fit.err.beta, fmt(Q))}
+        for i = 0, 20 do
+          local d = (analysis.phiJ - phis[#phis]) * ((analysis.phiJ - lo) / (analysis.phiJ - phis[#phis])) ^ (i / 20)
+          line.x[#line.x + 1] = d
+          line.y[#line.y + 1] = bagnold.fit_eval("power", fit.p, analysis.phiJ - d)
+        end
+        gap[#gap + 1] = line
+      else
+        notes[#notes + 1] = string.format("%s_gap: no β_eff fit at Q = %s: %s", q[1], fmt(Q),
+                                          tostring(fit))
+      end
+    end
+    specs[#specs + 1] = {name = q[1] .. "_gap", title = q[2] .. " against the distance to jamming",
+                         xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = q[2],
+                         logx = true, logy = true, series = gap}
   end
-  return {{name = "B_phi", title = "pressure Bagnold coefficient", xlabel = "φ", ylabel = "B_p",
-           logy = true, series = s},
-          {name = "Bs_phi", title = "shear Bagnold coefficient", xlabel = "φ", ylabel = "B_σ",
-           logy = true, series = (per_Q(points, "phi", get("Bs")))},
-          {name = "B_gap", title = "Bagnold coefficients against the distance to jamming",
-           xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = "B", logx = true,
-           logy = true, series = gap}}
+  return specs
 end)
 
+-- Fig. 7: mu against phi per Q.
 add("mu_phi", function(points)
-  if #analysis.values(points, "phi") < 2 then return nil, "needs at least 2 values of phi" end
+  local why = needs(points, "phi", 2, "phi")
+  if why then return nil, why end
   return {title = "macroscopic friction", xlabel = "φ", ylabel = "μ = σ/p",
           series = (per_Q(points, "phi", get("mu")))}
 end)
 
-add("phi_I", function(points)
-  local list = {}
+-- Figs. 13-14: phi and mu against I, with the constitutive fits.
+add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
+  local why = needs(points, "phi", 2, "phi")
+  if why then return nil, why end
+  local rate = slowest(points)
+  local lin, gap, mu = {}, {}, {}
   for k, Q in ipairs(analysis.values(points, "Q")) do
-    local pts = analysis.select(points, {Q = Q}, "I")
-    local s = series(pts, "I", function(p) return p.phi, 0 end, "Q = " .. fmt(Q))
+    local pts = analysis.select(points, {Q = Q, rate = rate}, "I")
+    local s = series(pts, "I", function(p) return p.phi end, "Q = " .. fmt(Q))
     s.err, s.color = nil, k
-    list[#list + 1] = s
-  end
-  if #points < 3 then return nil, "needs at least 3 points" end
-  local mu = {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
-    local pts = analysis.select(points, {Q = Q}, "I")
-    local s = series(pts, "I", get("mu"), "Q = " .. fmt(Q))
-    s.color = k
-    mu[#mu + 1] = s
-    local ok, fit = pcall(analysis.constitutive, points, {Q = Q})
-    if ok and #pts >= 4 then
-      local line = {x = {}, y = {}, lines = true, color = k, label = "μ_J + c I^b"}
-      for i = 0, 40 do
-        local I = pts[1].I * (pts[#pts].I / pts[1].I) ^ (i / 40)
-        line.x[#line.x + 1], line.y[#line.y + 1] = I, bagnold.fit_eval("mu_of_I", fit.mu.p, I)
+    lin[#lin + 1] = s
+    local g = series(pts, "I", function(p) return analysis.phiJ - p.phi end, "Q = " .. fmt(Q))
+    g.err, g.color = nil, k
+    gap[#gap + 1] = g
+    local m = series(pts, "I", get("mu"), "Q = " .. fmt(Q))
+    m.color = k
+    mu[#mu + 1] = m
+    if #pts >= 4 then
+      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+      if ok then
+        local I1, I2 = pts[1].I, pts[#pts].I
+        local line = {x = {}, y = {}, lines = true, color = k, dt = 2,
+                      label = string.format("a_{eff} = %.2f", fit.phi.p.a)}
+        for i = 0, 40 do
+          local I = I1 * (I2 / I1) ^ (i / 40)
+          line.x[#line.x + 1] = I
+          line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
+        end
+        gap[#gap + 1] = line
+        local ml = curve("mu_of_I", fit.mu.p, I1, I2, string.format("b_{eff} = %.2f", fit.mu.p.b), k)
+        mu[#mu + 1] = ml
+      else
+        notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: %s",
+                                          fmt(Q), tostring(fit))
       end
-      mu[#mu + 1] = line
+    else
+      notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: it needs "
+                                        .. "4 values of φ, and has %d", fmt(Q), #pts)
     end
   end
-  local gap = {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
-    local pts = analysis.select(points, {Q = Q}, "I")
-    local s = series(pts, "I", function(p) return analysis.phiJ - p.phi, 0 end, "Q = " .. fmt(Q))
-    s.err, s.color = nil, k
-    gap[#gap + 1] = s
-    local ok, fit = pcall(analysis.constitutive, points, {Q = Q, phiJ = analysis.phiJ})
-    if ok and #pts >= 4 then
-      local line = {x = {}, y = {}, lines = true, color = k, label = "c_φ I^a"}
-      for i = 0, 40 do
-        local I = pts[1].I * (pts[#pts].I / pts[1].I) ^ (i / 40)
-        line.x[#line.x + 1] = I
-        line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
-      end
-      gap[#gap + 1] = line
-    end
-  end
-  return {{name = "phi_I", title = "packing against inertial number", xlabel = "I",
-           ylabel = "φ", logx = true, series = list},
+  return {{name = "phi_I", title = "packing against inertial number (rate " .. rate .. ")",
+           xlabel = "I", ylabel = "φ", series = lin},
           {name = "phiJ_I", title = "distance to jamming against inertial number",
            xlabel = "I", ylabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", logx = true,
            logy = true, series = gap},
-          {name = "mu_I", title = "friction against inertial number", xlabel = "I",
-           ylabel = "μ", logx = true, series = mu}}
+          {name = "mu_I", title = "friction against inertial number  (μ_J = " .. analysis.muJ
+                                  .. " fixed in the fits)",
+           xlabel = "I", ylabel = "μ", logx = true, series = mu}}
 end)
 
+-- Fig. 9: P(theta) at phi near 0.78, with C |cos theta| fitted at the largest Q.
 add("theta_Q", function(points, runs)
-  local by = {}
-  local order = {}
-  local phi = analysis.values(points, "phi")[1]
-  local rate = analysis.values(points, "rate")[1]
+  local phi = nearest(analysis.values(points, "phi"), 0.78)
+  local rate = slowest(points)
+  local by, order = {}, {}
   for _, r in ipairs(runs) do
     local m = r.measurement or r
-    if math.abs(r.phi - phi) < 1e-9 and math.abs(r.rate - rate) < 1e-12 * rate + 1e-300
-       and m.theta then
+    if not r.tag and phi and close_enough(r.phi, phi) and close_enough(r.rate, rate) and m.theta then
       if not by[r.Q] then by[r.Q] = {n = 0, sum = {}, edges = m.theta.edges}; order[#order + 1] = r.Q end
       local b = by[r.Q]
       b.n = b.n + 1
@@ -298,7 +442,7 @@ add("theta_Q", function(points, runs)
     end
   end
   if #order == 0 then return nil, "no run holds an angle histogram" end
-  table.sort(order)
+  table.sort(order, function(a, b) return a > b end)
   local list = {}
   for k, Q in ipairs(order) do
     local b = by[Q]
@@ -309,71 +453,159 @@ add("theta_Q", function(points, runs)
     end
     list[#list + 1] = s
   end
-  return {title = string.format("collision angles (φ = %s)", fmt(phi)), xlabel = "θ (degrees)",
-          ylabel = "P(θ) (per degree)", xrange = {-90, 270}, series = list}
+  -- C |cos theta| by least squares over the bins, at the largest Q
+  local top = list[1]
+  local sxy, sxx = 0, 0
+  for i = 1, #top.x do
+    local c = math.abs(math.cos(math.rad(top.x[i])))
+    sxy, sxx = sxy + c * top.y[i], sxx + c * c
+  end
+  local C = sxy / sxx
+  local fit = {x = {}, y = {}, lines = true, color = -1, dt = 2,
+               label = string.format("C|cos θ|, C = %.4g (Q = %s)", C, fmt(order[1]))}
+  for i = 0, 180 do
+    local t = -90 + 2 * i
+    fit.x[#fit.x + 1], fit.y[#fit.y + 1] = t, C * math.abs(math.cos(math.rad(t)))
+  end
+  list[#list + 1] = fit
+  return {title = string.format("collision angles (φ = %s, rate %g)", fmt(phi), rate),
+          xlabel = "θ (degrees)", ylabel = "P(θ) (per degree)", xrange = {-90, 270},
+          series = list}
 end)
 
-add("collisions_Q", function(points)
-  if #analysis.values(points, "Q") < 2 then return nil, "needs at least 2 values of Q" end
-  local nu = per_phi(points, function(p) return p.nu_coll / p.rate, p.err.nu_coll / p.rate end)
-  return {{name = "tau_dur_Q", title = "contact duration", xlabel = "Q", ylabel = "τ_{dur}/τ_e",
-           logx = true, logy = true, series = (per_phi(points, get("tau_dur")))},
-          {name = "nu_coll_Q", title = "collision rate", xlabel = "Q",
-           ylabel = "ν_{coll} / strain rate", logx = true, logy = true, series = nu}}
-end)
+-- The points at one phi (the paper's 0.78), one series per rate, against Q.
+local function per_rate(points, phi, f, label)
+  local list = {}
+  local rates = analysis.values(points, "rate")
+  for k, rate in ipairs(rates) do
+    local s = series(analysis.select(points, {phi = phi, rate = rate}, "Q"), "Q", f,
+                     (label or "") .. "rate " .. fmt(rate))
+    s.color = k
+    list[#list + 1] = s
+  end
+  return list
+end
 
-add("Z_Q", function(points)
-  if #analysis.values(points, "Q") < 2 then return nil, "needs at least 2 values of Q" end
-  local z = per_phi(points, get("Z"))
-  for _, s in ipairs(z) do s.label = "⟨Z⟩, " .. s.label end
-  local two = per_phi(points, function(p)
+-- Figs. 10-11: contact durations, collision rates and <Z> against 2 tau nu at phi = 0.78.
+add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
+  local why = needs(points, "Q", 2, "Q")
+  if why then return nil, why end
+  local phi = nearest(analysis.values(points, "phi"), 0.78)
+  local z = per_rate(points, phi, get("Z"), "⟨Z⟩, ")
+  for _, s in ipairs(per_rate(points, phi, function(p)
     local v = 2 * p.tau_dur * p.nu_coll
     return v, v * math.sqrt((p.err.tau_dur / p.tau_dur) ^ 2 + (p.err.nu_coll / p.nu_coll) ^ 2)
-  end)
-  for _, s in ipairs(two) do s.label = "2τ_{dur}ν_{coll}, " .. s.label; z[#z + 1] = s end
-  return {title = "contacts: ⟨Z⟩ and 2 τ_{dur} ν_{coll}", xlabel = "Q", ylabel = "Z",
-          logx = true, series = z}
+  end, "2τ_{dur}ν_{coll}, ")) do
+    s.filled, s.dt = true, 2
+    z[#z + 1] = s
+  end
+  return {{name = "tau_dur_Q", title = string.format("contact duration (φ = %s)", fmt(phi)),
+           xlabel = "Q", ylabel = "τ_{dur}/τ_e", logx = true, logy = true,
+           series = per_rate(points, phi, get("tau_dur"))},
+          {name = "nu_coll_Q", title = string.format("collision rate (φ = %s)", fmt(phi)),
+           xlabel = "Q", ylabel = "ν_{coll} / strain rate", logx = true, logy = true,
+           series = per_rate(points, phi, function(p)
+             return p.nu_coll / p.rate, p.err.nu_coll / p.rate end)},
+          {name = "Z_Q", title = string.format("⟨Z⟩ (open) and 2τ_{dur}ν_{coll} (filled), φ = %s",
+                                               fmt(phi)),
+           xlabel = "Q", ylabel = "Z", logx = true, logy = true, series = z}}
 end)
 
-add("Z_rate", function(points)
-  if #analysis.values(points, "rate") < 2 then return nil, "needs at least 2 strain rates" end
+-- Fig. 12: <Z> against the rate at phi = 0.78, per Q; <Z>/rate against Q per phi.
+add({"Z_rate", "Z_over_rate_Q"}, function(points)
+  local why = needs(points, "rate", 2, "strain rates")
+  if why then return nil, why end
+  local phi = nearest(analysis.values(points, "phi"), 0.78)
   local list = {}
-  for k, phi in ipairs(analysis.values(points, "phi")) do
-    for m, Q in ipairs(analysis.values(points, "Q")) do
-      local s = series(analysis.select(points, {phi = phi, Q = Q}, "rate"), "rate", get("Z"),
-                       "φ = " .. fmt(phi) .. ", Q = " .. fmt(Q))
-      s.color = (k - 1) * 8 + m
-      list[#list + 1] = s
+  for k, Q in ipairs(analysis.values(points, "Q")) do
+    local s = series(analysis.select(points, {phi = phi, Q = Q}, "rate"), "rate", get("Z"),
+                     "Q = " .. fmt(Q))
+    s.color = k
+    list[#list + 1] = s
+  end
+  local rates = analysis.values(points, "rate")
+  local over = {}
+  for k, p in ipairs(analysis.values(points, "phi")) do
+    for m, rate in ipairs{rates[2], rates[1]} do
+      local s = series(analysis.select(points, {phi = p, rate = rate}, "Q"), "Q",
+                       function(x) return x.Z / x.rate, x.err.Z / x.rate end,
+                       string.format("φ = %s, rate %s", fmt(p), fmt(rate)))
+      s.color, s.filled = k, m == 2
+      over[#over + 1] = s
     end
   end
-  return {title = "contact number against strain rate", xlabel = "strain rate", ylabel = "⟨Z⟩",
-          logx = true, series = list}
+  return {{name = "Z_rate", title = string.format("contact number against strain rate (φ = %s)",
+                                                  fmt(phi)),
+           xlabel = "strain rate", ylabel = "⟨Z⟩", logx = true, logy = true, series = list},
+          {name = "Z_over_rate_Q", title = string.format("⟨Z⟩ / strain rate (open: %s, filled: %s)",
+                                                         fmt(rates[2]), fmt(rates[1])),
+           xlabel = "Q", ylabel = "⟨Z⟩ / strain rate", logx = true, logy = true, series = over}}
 end)
 
-add("anisotropy_Q", function(points)
-  if #analysis.values(points, "Q") < 2 then return nil, "needs at least 2 values of Q" end
-  local s = per_phi(points, ratio("dp", "Bp"))
-  for _, x in ipairs(s) do x.label = "δp/p, " .. x.label end
-  local t = per_phi(points, function(p)
+-- The appendix: the normal-stress anisotropy and sigma_dev against Q.
+add({"dp_Q", "sigma_dev_Q"}, function(points)
+  local why = needs(points, "Q", 2, "Q")
+  if why then return nil, why end
+  local dev = per_phi(points, function(p)
     local v = (p.sigma_dev - p.Bs) / p.Bs
     return v, math.abs(p.sigma_dev / p.Bs) * math.sqrt((p.err.sigma_dev / p.sigma_dev) ^ 2
                                                         + (p.err.Bs / p.Bs) ^ 2)
   end)
-  for _, x in ipairs(t) do x.label = "(σ_{dev} - σ)/σ, " .. x.label; s[#s + 1] = x end
-  return {title = "normal-stress anisotropy", xlabel = "Q", ylabel = "ratio", logx = true,
-          series = s}
+  return {{name = "dp_Q", title = "normal-stress anisotropy", xlabel = "Q", ylabel = "δp/p",
+           logx = true, zero = true, series = (per_phi(points, ratio("dp", "Bp")))},
+          {name = "sigma_dev_Q", title = "deviatoric against shear stress", xlabel = "Q",
+           ylabel = "(σ_{dev} - σ)/σ", logx = true, zero = true, series = dev}}
+end)
+
+-- The hard-core limit: B at the second slowest rate over B at the slowest.
+add({"hardcore_p_Q", "hardcore_s_Q"}, function(points)
+  local why = needs(points, "rate", 2, "strain rates")
+  if why then return nil, why end
+  local rates = analysis.values(points, "rate")
+  local slow, fast = rates[1], rates[2]
+  local specs = {}
+  for _, q in ipairs{{"Bp", "B_p", "p"}, {"Bs", "B_σ", "s"}} do
+    local list = {}
+    for k, phi in ipairs(analysis.values(points, "phi")) do
+      local s = {x = {}, y = {}, err = {}, label = "φ = " .. fmt(phi), color = k}
+      for _, a in ipairs(analysis.select(points, {phi = phi, rate = fast}, "Q")) do
+        local b = analysis.select(points, {phi = phi, rate = slow, Q = a.Q})[1]
+        if b then
+          local r = a[q[1]] / b[q[1]]
+          s.x[#s.x + 1], s.y[#s.y + 1] = a.Q, r
+          s.err[#s.err + 1] = r * math.sqrt((a.err[q[1]] / a[q[1]]) ^ 2 + (b.err[q[1]] / b[q[1]]) ^ 2)
+        end
+      end
+      list[#list + 1] = s
+    end
+    list[#list + 1] = {x = {0.05, 1000}, y = {1, 1}, lines = true, color = -1, label = "1"}
+    specs[#specs + 1] = {name = "hardcore_" .. q[3] .. "_Q",
+                         title = string.format("hard-core limit: %s at rate %s over %s at %s",
+                                               q[2], fmt(fast), q[2], fmt(slow)),
+                         xlabel = "Q", ylabel = "ratio", logx = true, series = list}
+  end
+  return specs
 end)
 
 add("configuration", function(points, runs, store, dir)
   if not store then return nil, "needs a results directory" end
+  -- the densest, slowest state that is stored
   local best
   for _, r in ipairs(runs) do
-    if not best or r.phi > best.phi or (r.phi == best.phi and r.rate < best.rate) then best = r end
+    if not r.tag and (store:has(r.name, "states") or #r.series.time > 0)
+       and (not best or r.phi > best.phi or (r.phi == best.phi and r.rate < best.rate)
+            or (r.phi == best.phi and r.rate == best.rate and r.Q < best.Q)) then
+      best = r
+    end
   end
-  if not best then return nil, "no runs" end
-  local sys <close> = store:state(best.name)
-  sys:picture(dir .. "/configuration.png")
-  sys:picture(dir .. "/configuration.svg", {size = 600})
+  if not best then return nil, "no run with its state stored" end
+  local ok, sys = pcall(store.state, store, best.name)
+  if not ok then return nil, "its state does not load: " .. tostring(sys) end
+  local caption = string.format("φ = %s, Q = %s, strain rate %s, run %s", fmt(best.phi),
+                                fmt(best.Q), fmt(best.rate), tostring(best.run or "?"))
+  sys:picture(dir .. "/configuration.png", {caption = caption})
+  sys:picture(dir .. "/configuration.svg", {size = 600, caption = caption})
+  sys:close()
   return "drawn"
 end)
 
@@ -383,52 +615,62 @@ function M.all(store, o)
   o = o or {}
   if type(store) == "string" then store = bagnold.open(store) end
   local out = o.out or (store.dir .. "/figures")
-  assert(os.execute("mkdir -p '" .. out:gsub("'", "'\\''") .. "'"),
-         "plot: cannot create " .. out)
-  local runs = store:runs()
-  if #runs == 0 then error("plot: " .. store.dir .. " holds no finished runs", 0) end
-  local points = protocol.points(runs)
   local wanted = nil
   if o.only and #o.only > 0 then
     wanted = {}
-    for _, n in ipairs(o.only) do wanted[n] = true end
+    local known = {}
+    for _, n in ipairs(M.names()) do known[n] = true end
+    for _, n in ipairs(o.only) do
+      if not known[n] then
+        error("plot: unknown figure '" .. n .. "' (known: " .. table.concat(M.names(), ", ")
+              .. ")", 0)
+      end
+      wanted[n] = true
+    end
   end
+  local runs = store:runs()
+  if #runs == 0 then error("plot: " .. store.dir .. " holds no finished runs", 0) end
+  assert(os.execute("mkdir -p '" .. out:gsub("'", "'\\''") .. "'"),
+         "plot: cannot create " .. out)
+  local points = protocol.points(runs)
   local files, notes = {}, {}
   for _, fig in ipairs(M.figures) do
-    if not wanted or wanted[fig.name] then
-      local specs, why = fig.make(points, runs, store, out)
+    local any = not wanted
+    for _, n in ipairs(fig.names) do any = any or wanted[n] end
+    if any then
+      for _, n in ipairs(fig.names) do  -- a rerun leaves no stale figure behind
+        if not wanted or wanted[n] then
+          os.remove(out .. "/" .. n .. ".png")
+          os.remove(out .. "/" .. n .. ".svg")
+        end
+      end
+      local specs, why = fig.make(points, runs, store, out, notes)
       if specs == "drawn" then
-        files[#files + 1] = out .. "/" .. fig.name .. ".png"
-        files[#files + 1] = out .. "/" .. fig.name .. ".svg"
+        files[#files + 1] = out .. "/" .. fig.names[1] .. ".png"
+        files[#files + 1] = out .. "/" .. fig.names[1] .. ".svg"
       elseif not specs then
-        notes[#notes + 1] = fig.name .. ": skipped, " .. why
+        notes[#notes + 1] = table.concat(fig.names, ", ") .. ": skipped, " .. why
       else
         if specs.series then specs = {specs} end
         for _, spec in ipairs(specs) do
-          spec.name = spec.name or fig.name
-          local written, why2 = M.figure(out, spec)
-          if written then
-            for _, f in ipairs(written) do files[#files + 1] = f end
-          else
-            notes[#notes + 1] = spec.name .. ": skipped, " .. why2
+          spec.name = spec.name or fig.names[1]
+          if not wanted or wanted[spec.name] then
+            local written, said = M.figure(out, spec)
+            if written then
+              for _, f in ipairs(written) do files[#files + 1] = f end
+              if said then notes[#notes + 1] = spec.name .. ": gnuplot: " .. said:gsub("%s+$", "") end
+            else
+              notes[#notes + 1] = spec.name .. ": skipped, " .. said
+            end
           end
         end
       end
     end
   end
-  if wanted then
-    for n in pairs(wanted) do
-      local known = false
-      for _, fig in ipairs(M.figures) do if fig.name == n then known = true end end
-      if not known then
-        local names = {}
-        for _, fig in ipairs(M.figures) do names[#names + 1] = fig.name end
-        error("plot: unknown figure '" .. n .. "' (known: " .. table.concat(names, ", ") .. ")", 0)
-      end
-    end
-  end
   return files, notes
 end
+
+local usage = "usage: bagnold plot RESULTS [FIGURE ...] [-o DIR]"
 
 -- bagnold plot RESULTS [FIGURE ...] [-o DIR]
 function M.main(...)
@@ -441,6 +683,11 @@ function M.main(...)
       out = args[i + 1]
       if not out then error("plot: -o needs a directory", 0) end
       i = i + 1
+    elseif a == "--help" or a == "-h" then
+      io.write(usage, "\n\nDraws the reference's figures from a results directory, as PNG and "
+               .. "SVG (gnuplot),\ninto RESULTS/figures unless -o DIR is given. FIGURE names "
+               .. "some of them:\n  ", table.concat(M.names(), "\n  "), "\n")
+      return {}
     elseif not dir then
       dir = a
     else
@@ -448,7 +695,10 @@ function M.main(...)
     end
     i = i + 1
   end
-  if not dir then error("usage: bagnold plot RESULTS [FIGURE ...] [-o DIR]", 0) end
+  if not dir then
+    io.stderr:write(usage, "\nfigures: ", table.concat(M.names(), " "), "\n")
+    os.exit(2)
+  end
   local files, notes = M.all(dir, {out = out, only = only})
   for _, n in ipairs(notes) do io.stderr:write("note: ", n, "\n") end
   io.write(string.format("%d files written to %s\n", #files, out or (dir .. "/figures")))

@@ -14,9 +14,14 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 "$bagnold" run --quiet "$here/make_results.lua" out="$work/r" strain=0.5 || fail "the results"
 "$bagnold" plot "$work/r" -o "$work/fig" > "$work/out.txt" 2> "$work/notes.txt" || {
   cat "$work/notes.txt" >&2; fail "bagnold plot"; }
-for f in Bp_el_Q Bp_dis_Q Bp_kin_Q Bs_el_Q Bs_dis_Q Bs_kin_Q kinetic_fraction_Q B_phi Bs_phi \
-         B_gap mu_phi phi_I phiJ_I mu_I theta_Q tau_dur_Q nu_coll_Q Z_Q Z_rate anisotropy_Q \
-         configuration; do
+names=$("$bagnold" plot --help | sed -n 's/^  //p')
+[ "$(echo "$names" | wc -l)" -ge 29 ] || fail "--help lists $(echo "$names" | wc -l) figures"
+# every name plot accepts is drawn from these results, and every file it
+# writes has a name it accepts
+for f in $(ls "$work/fig" | sed 's/\.[a-z]*$//' | sort -u); do
+  echo "$names" | grep -qx "$f" || fail "$f is written but is not a figure name plot accepts"
+done
+for f in $names; do
   png="$work/fig/$f.png"
   svg="$work/fig/$f.svg"
   [ -s "$png" ] || fail "$f.png is missing or empty"
@@ -30,9 +35,20 @@ done
 [ -s "$work/fig/qstar_phi.png" ] || grep -q "qstar_phi: skipped" "$work/notes.txt" \
   || fail "qstar_phi neither drawn nor noted"
 grep -q "files written to" "$work/out.txt" || fail "no summary line"
+# nothing of gnuplot's reaches the terminal but as a note
+if grep -v "^note: " "$work/notes.txt" | grep -q .; then
+  cat "$work/notes.txt" >&2; fail "output beside the notes"
+fi
+"$bagnold" plot 2> "$work/err"; [ $? -eq 2 ] || fail "plot with no arguments: exit status"
+grep -q "usage: bagnold plot" "$work/err" || fail "plot with no arguments prints no usage"
+# a rerun replaces a figure's files, and leaves no stale one: a figure the
+# data no longer supports is removed
+touch "$work/fig/theta_Q.png.keep"
+"$bagnold" plot "$work/r" mu_I -o "$work/fig" > /dev/null 2>&1 || fail "a rerun"
+[ -e "$work/fig/theta_Q.png.keep" ] || fail "a file of another name was removed"
 
-# one figure only, and the errors
-"$bagnold" plot "$work/r" theta_Q -o "$work/one" > /dev/null 2>&1 || fail "one figure"
+# one figure only, by any of the names (mu_I is drawn with phi_I), and the errors
+"$bagnold" plot "$work/r" mu_I -o "$work/one" > /dev/null 2>&1 || fail "one figure"
 [ "$(ls "$work/one" | wc -l)" -eq 2 ] || fail "one figure should be two files"
 "$bagnold" plot "$work/r" nonsense -o "$work/x" 2> "$work/err" && fail "an unknown figure passed"
 grep -q "unknown figure 'nonsense'" "$work/err" || fail "no message for an unknown figure"
@@ -55,4 +71,14 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   local c = analysis.constitutive(points, {Q = 1})
   assert(c.phi.p.phiJ > 0.8 and c.mu.p.muJ > 0, "constitutive fits")' "$work/r" \
   || fail "the analysis functions"
+# a rerun on results that no longer support a figure removes its old files
+"$bagnold" plot "$work/r" -o "$work/one" > /dev/null 2>&1 || fail "plot into one"
+[ -e "$work/one/Bp_el_Q.png" ] || fail "Bp_el_Q was not drawn"
+"$bagnold" run --quiet -e '
+  local store = bagnold.open(arg[1], "append")
+  for _, r in ipairs(store:runs()) do
+    if r.Q ~= 1 then os.remove(arg[1] .. "/runs/" .. r.name .. ".h5") end
+  end' "$work/r"
+"$bagnold" plot "$work/r" -o "$work/one" > /dev/null 2>&1 || fail "plot with one Q"
+[ ! -e "$work/one/Bp_el_Q.png" ] || fail "a stale figure stayed after a rerun that skips it"
 echo "0 failed"
