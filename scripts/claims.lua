@@ -1,0 +1,421 @@
+-- claims.lua — the account of the reproduction: every numeric or
+-- qualitative claim of the reference, beside what bagnold's committed
+-- campaign measures, and whether they agree.
+--
+--   bagnold run scripts/claims.lua [data=data/paper] [out=doc/REPRODUCTION.md]
+--
+-- doc/REPRODUCTION.md is this script's output: regenerate it, never edit
+-- it. Agreement is judged in the table by a rule written beside each
+-- claim (within two standard errors of the reference's value, or inside
+-- its range widened by two errors); the causes of disagreements, and the
+-- experiments that found them, are in `why` below.
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+local analysis = require "bagnold.analysis"
+
+local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md"}
+local store = bagnold.open(a.data)
+local runs = store:runs()
+local points = protocol.points(runs)
+local rates = analysis.values(points, "rate")
+local slow, fast = rates[1], rates[2]
+local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
+local phi_top = phis[#phis]
+
+-- Causes of disagreements, found by experiment (filled in as they are).
+local why = {
+}
+
+local rows = {}
+local function row(id, claim, paper, ours, verdict, data)
+  if ours:find("inf") or ours:find("nan") then verdict = "no data" end  -- an empty selection
+  rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = verdict,
+                     data = data}
+end
+local function pm(v, e, digits)
+  local f = "%." .. (digits or 3) .. "g"
+  return string.format(f .. " ± " .. "%.2g", v, e)
+end
+local function within(v, e, target, k) return math.abs(v - target) <= (k or 2) * e end
+local function verdict(ok) return ok and "agree" or "disagree" end
+local function pt(phi, Q, rate)
+  return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
+end
+local function near(list, x)
+  local best
+  for _, v in ipairs(list) do if not best or math.abs(v - x) < math.abs(best - x) then best = v end end
+  return best
+end
+local grid = string.format("%s, rate %g", a.data, slow)
+
+-- e(Q) and the contact duration: exact, from the contact law
+for _, c in ipairs{{0.5, 0}, {2, 0.3970}, {10, 0.8373}, {500, 0.9965}} do
+  local e = bagnold.collide{pair = "ss", Q = c[1]}.e_exact
+  row("e", string.format("e of two small disks at Q = %g", c[1]), string.format("%.4f", c[2]),
+      string.format("%.4f (exact)", e), verdict(math.abs(e - c[2]) < 5e-5), "contact law")
+end
+local Qd = 0.5 * math.sqrt(4 / math.pi)
+row("e", "e = 0 below Q_d", "Q_d = 0.564", string.format("Q_d = %.4f", Qd),
+    verdict(math.abs(Qd - 0.564) < 5e-4), "contact law")
+local sb = bagnold.collide{pair = "sb", Q = 500}
+row("tau", "small-big contact duration at large Q", "3.84 τ_e",
+    string.format("%.3f (exact), %.3f (simulated)", sb.duration_exact, sb.duration),
+    verdict(math.abs(sb.duration_exact - 3.84) < 0.005), "contact law, Q = 500")
+
+-- Q* and its divergence
+local fits = {}
+for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+  fits[q] = {}
+  for _, f in ipairs(analysis.crossover(points, q)) do
+    if not f.failed then fits[q][#fits[q] + 1] = f end
+  end
+end
+local function fit_at(q, phi)
+  for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
+end
+local f78 = fit_at("Bp_el", near(phis, 0.78))
+if f78 then
+  row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35", pm(math.abs(f78.p.Qstar), f78.err.Qstar),
+      verdict(within(math.abs(f78.p.Qstar), f78.err.Qstar, 7.35)), grid)
+end
+local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
+if ok then
+  row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
+      pm(fixed.p.x, fixed.err.x), verdict(within(fixed.p.x, math.sqrt(fixed.err.x ^ 2 + 0.02 ^ 2), 1.65)),
+      grid .. string.format(", %d φ, χ²/dof %.2g", #fits.Bp_el, fixed.chi2_dof))
+  row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
+      verdict(within(fixed.p.Q0, math.sqrt(fixed.err.Q0 ^ 2 + 0.06 ^ 2), 1.89)), grid)
+else
+  row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
+      "disagree", grid)
+end
+local okf, free = pcall(analysis.qstar, fits.Bp_el)
+if okf then
+  row("Qstar_fit", "the fit with φ_J free: φ_J", "≈ 0.8425", pm(free.p.phiJ, free.err.phiJ, 4),
+      verdict(within(free.p.phiJ, free.err.phiJ, 0.8425)), grid)
+  row("Qstar_fit", "the fit with φ_J free: x", "≈ 1.59", pm(free.p.x, free.err.x),
+      verdict(within(free.p.x, free.err.x, 1.59)), grid)
+else
+  row("Qstar_fit", "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
+      "disagree", grid)
+end
+do  -- the three estimates of Q*, phi by phi
+  local parts, agree, n = {}, 0, 0
+  for _, phi in ipairs(phis) do
+    local e = {}
+    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+      local f = fit_at(q, phi)
+      e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar} or nil
+    end
+    if #e == 3 then
+      n = n + 1
+      local good = true
+      for i = 1, 3 do
+        for j = i + 1, 3 do
+          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1])
+        end
+      end
+      agree = agree + (good and 1 or 0)
+      parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g", phi, e[1][1], e[2][1], e[3][1])
+    end
+  end
+  row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
+      string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
+      verdict(n > 0 and agree == n), grid)
+end
+do  -- q, the large-Q exponent
+  local function range(q)
+    local lo, hi = math.huge, -math.huge
+    for _, f in ipairs(fits[q]) do lo, hi = math.min(lo, f.p.q), math.max(hi, f.p.q) end
+    return lo, hi
+  end
+  for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
+    local lo, hi = range(c[1])
+    row("q", "q of " .. c[1], string.format("%.1f to %.1f", c[2], c[3]),
+        string.format("%.2f to %.2f", lo, hi), verdict(lo >= c[2] - 0.2 and hi <= c[3] + 0.2),
+        grid .. " (agree: inside the range widened by 0.2)")
+  end
+end
+
+-- the dissipative parts
+do
+  local worst, where = 0, ""
+  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+    if not (p.Q == Qs[1] and p.phi == phi_top) then
+      local r = math.abs(p.Bp_dis / p.Bp_el)
+      if r > worst then worst, where = r, string.format("φ %g, Q %g", p.phi, p.Q) end
+    end
+  end
+  local c = pt(phi_top, Qs[1])
+  row("dis", "B^dis negligible against B^el, but at the smallest Q and largest φ",
+      "negligible", string.format("|B_p^dis/B_p^el| ≤ %.2g elsewhere (largest at %s); %.2g at φ %g, Q %g",
+                                  worst, where, c and math.abs(c.Bp_dis / c.Bp_el) or 0 / 0, phi_top, Qs[1]),
+      verdict(worst < 0.05), grid .. " (agree: below 5% elsewhere)")
+end
+
+-- kinetic fractions
+do
+  local function span(phi, a1, b1, absolute)
+    local lo, hi = math.huge, 0
+    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
+      local r = p[a1] / p[b1]
+      if absolute then r = math.abs(r) end
+      lo, hi = math.min(lo, r), math.max(hi, r)
+    end
+    return lo, hi
+  end
+  local lo, hi = span(phis[1], "Bp_kin", "Bp")
+  row("kin", string.format("kinetic fraction of p at the smallest φ (%g)", phis[1]), "≈ 10%",
+      string.format("%.1f%% to %.1f%%", 100 * lo, 100 * hi), verdict(lo < 0.15 and hi > 0.05), grid)
+  lo, hi = span(phi_top, "Bp_kin", "Bp")
+  row("kin", string.format("kinetic fraction of p near φ_J (ours %g, the reference's 0.835)", phi_top),
+      "0.1% to 0.5%", string.format("%.2f%% to %.2f%%", 100 * lo, 100 * hi),
+      verdict(lo >= 0.0005 and hi <= 0.01), grid .. " (agree: within a factor 2 of the range)")
+  lo, hi = span(phi_top, "Bs_kin", "Bs", true)
+  row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1%",
+      string.format("%.3f%% to %.3f%%", 100 * lo, 100 * hi),
+      verdict(lo >= 0.00025 and hi <= 0.002), grid .. " (agree: within a factor 2)")
+  local negative = {}
+  for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow}, "Q")) do
+    if p.Bs_kin + 2 * p.err.Bs_kin < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
+  end
+  row("kin", "B_σ^kin turns negative near φ_J", "negative",
+      #negative > 0 and ("below zero by 2σ at φ " .. phi_top .. ", Q = " .. table.concat(negative, ", "))
+                    or ("never below zero by 2σ at φ " .. phi_top),
+      verdict(#negative > 0), grid)
+end
+
+-- beta_eff
+for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3}, {"Bs", Qs[#Qs], 1.4}} do
+  local lo = phis[math.max(1, #phis - 2)]
+  local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo})
+  if okb then
+    row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
+        pm(fit.p.beta, fit.err.beta), verdict(within(fit.p.beta, fit.err.beta, c[3]) or
+                                              math.abs(fit.p.beta - c[3]) < 0.15 * c[3]),
+        grid .. string.format(", φ ≥ %g (agree: within 2σ or 15%%)", lo))
+  end
+end
+
+-- friction
+do
+  local lo, hi = math.huge, -math.huge
+  for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow})) do
+    lo, hi = math.min(lo, p.mu), math.max(hi, p.mu)
+  end
+  row("mu", string.format("μ tends to a common μ_J near φ_J (ours at φ %g)", phi_top), "μ_J ≈ 0.093",
+      string.format("μ from %.4f to %.4f over Q", lo, hi),
+      verdict(hi - lo < 0.02 and math.abs(0.5 * (lo + hi) - 0.093) < 0.02), grid)
+  local below = {}
+  for _, p in ipairs(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi")) do
+    if p.mu + 2 * p.err.mu < 0.093 then below[#below + 1] = string.format("%g", p.phi) end
+  end
+  row("mu", "at large Q, μ falls below μ_J", "below 0.093",
+      #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
+                 or "never below by 2σ", verdict(#below > 0), grid)
+end
+
+-- collision angles
+do
+  local phi = near(phis, 0.78)
+  local function hist(Q)
+    local sum, n, edges = {}, 0, nil
+    for _, r in ipairs(runs) do
+      if not r.tag and r.phi == phi and r.Q == Q and r.rate == slow then
+        n = n + 1
+        edges = r.theta.edges
+        for i, d in ipairs(r.theta.density) do sum[i] = (sum[i] or 0) + d / 1 end
+      end
+    end
+    for i = 1, #sum do sum[i] = sum[i] / n end
+    return sum, edges
+  end
+  local h, edges = hist(Qs[#Qs])
+  if edges then
+    local sxy, sxx, mean = 0, 0, 0
+    for i = 1, #h do
+      local c = math.abs(math.cos(math.rad(0.5 * (edges[i] + edges[i + 1]))))
+      sxy, sxx, mean = sxy + c * h[i], sxx + c * c, mean + h[i] / #h
+    end
+    local C, rss = sxy / sxx, 0
+    for i = 1, #h do
+      local c = math.abs(math.cos(math.rad(0.5 * (edges[i] + edges[i + 1]))))
+      rss = rss + (h[i] - C * c) ^ 2
+    end
+    local rel = math.sqrt(rss / #h) / mean
+    row("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
+        string.format("rms residual of the fit %.1f%% of the mean", 100 * rel), verdict(rel < 0.1),
+        grid .. " (agree: residual below 10%)")
+  end
+  h, edges = hist(Qs[1])
+  if edges then
+    local best = 1
+    for i = 1, #h do if h[i] > h[best] then best = i end end
+    local at = 0.5 * (edges[best] + edges[best + 1])
+    local folded = math.abs(((at + 90) % 180) - 90)
+    row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
+        string.format("largest bin at %g°", at), verdict(folded > 70), grid)
+  end
+end
+
+-- durations, rates, contacts at phi = 0.78
+do
+  local phi = near(phis, 0.78)
+  local hiQ = {}
+  for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
+  local parts, good = {}, true
+  for _, Q in ipairs(hiQ) do
+    local p = pt(phi, Q)
+    if p then
+      parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
+      good = good and p.tau_dur > 3.5 and p.tau_dur < 5
+    end
+  end
+  row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4",
+      table.concat(parts, "; "), verdict(good), grid .. " (agree: 3.5 to 5)")
+  local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
+  if p1 and p2 then
+    row("tau", "τ_dur rises by two orders of magnitude at small Q", "× ~100",
+        string.format("τ_dur(Q %g) / τ_dur(Q %g) = %.3g", Qs[1], Qs[#Qs], p1.tau_dur / p2.tau_dur),
+        verdict(p1.tau_dur / p2.tau_dur > 30), grid .. " (agree: more than 30)")
+  end
+  for _, c in ipairs{{Qs[#Qs], "ν_coll ∝ rate for Q > Q*", "constant"},
+                     {Qs[1], "ν_coll sublinear in rate for Q < Q*", "ν/rate falls as the rate rises"}} do
+    local list, vals = {}, {}
+    for _, r in ipairs(rates) do
+      local p = pt(phi, c[1], r)
+      if p then
+        vals[#vals + 1] = {p.nu_coll / r, p.err.nu_coll / r}
+        list[#list + 1] = string.format("%.3g at %g", p.nu_coll / r, r)
+      end
+    end
+    local ok2 = #vals >= 2
+    if ok2 and c[3] == "constant" then
+      ok2 = within(vals[1][1], math.sqrt(vals[1][2] ^ 2 + vals[#vals][2] ^ 2), vals[#vals][1], 3)
+    elseif ok2 then
+      ok2 = vals[1][1] > vals[#vals][1]  -- slowest rate first
+    end
+    row("nu", string.format("%s (φ %g, Q %g)", c[2], phi, c[1]), c[3],
+        "ν_coll/rate: " .. table.concat(list, "; "), verdict(ok2), a.data .. ", three rates")
+  end
+  local lo, hi = math.huge, 0
+  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+    local r = p.Z / (2 * p.tau_dur * p.nu_coll)
+    if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
+  end
+  row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
+      verdict(lo > 0.9 and hi < 1.1), grid .. " (agree: within 10% everywhere)")
+  for _, c in ipairs{{Qs[#Qs], "⟨Z⟩ ∝ rate for Q > Q*", function(s) return math.abs(s - 1) < 0.2 end, "slope 1"},
+                     {Qs[1], "⟨Z⟩ slower than linear in rate for Q < Q*", function(s) return s < 0.8 end,
+                      "slope below 1"}} do
+    local p1, p2 = pt(phi, c[1], fast), pt(phi, c[1], slow)
+    if p1 and p2 then
+      local s = math.log(p1.Z / p2.Z) / math.log(fast / slow)
+      local e = math.sqrt((p1.err.Z / p1.Z) ^ 2 + (p2.err.Z / p2.Z) ^ 2) / math.log(fast / slow)
+      row("Z", string.format("%s (φ %g, Q %g)", c[2], phi, c[1]), c[4],
+          string.format("d ln Z / d ln rate = %s", pm(s, e)), verdict(c[3](s)),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
+    end
+  end
+  local z = analysis.select(points, {phi = phi, rate = slow}, "Q")
+  local imin = 1
+  for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
+  row("Z", "⟨Z⟩ non-monotonic in Q", "a minimum inside the Q range",
+      string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", z[imin].Q, z[1].Q, z[#z].Q),
+      verdict(imin > 1 and imin < #z), grid)
+end
+
+-- the constitutive exponents
+for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46}} do
+  local pts = analysis.select(points, {Q = c[1], rate = slow}, "I")
+  local okc, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+  if okc then
+    local f = c[2] == "a" and fit.phi or fit.mu
+    row("I", string.format("%s_eff at Q = %g", c[2], c[1]), string.format("≈ %.2g", c[3]),
+        pm(f.p[c[2]], f.err[c[2]]), verdict(within(f.p[c[2]], f.err[c[2]], c[3]) or
+                                             math.abs(f.p[c[2]] - c[3]) < 0.15 * c[3]),
+        grid .. " (agree: within 2σ or 15%; φ_J = 0.84335 and μ_J = 0.093 fixed)")
+  end
+end
+
+-- the appendix
+do
+  local lo, hi = math.huge, 0
+  for _, p in ipairs(analysis.select(points, {phi = phis[1], rate = slow})) do
+    if p.Q <= 10 then lo, hi = math.min(lo, p.dp / p.Bp), math.max(hi, p.dp / p.Bp) end
+  end
+  row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
+      string.format("%.1f%% to %.1f%%", 100 * lo, 100 * hi), verdict(hi > 0.03 and hi < 0.2), grid)
+  local worst, where = 0, ""
+  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+    local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
+    if v > worst then worst, where = v, string.format("φ %g, Q %g", p.phi, p.Q) end
+  end
+  row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
+      string.format("largest %.2f%% (%s)", 100 * worst, where), verdict(worst < 0.03), grid)
+end
+
+-- the checks of the campaign itself: the hard-core limit and Delta t
+for _, phi in ipairs(phis) do
+  local parts, good = {}, true
+  for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+    local p1, p2 = pt(phi, Q, fast), pt(phi, Q, slow)
+    if p1 and p2 then
+      for _, q in ipairs{"Bp", "Bs"} do
+        local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+        good = good and math.abs(z) < 3
+        parts[#parts + 1] = string.format("%s(Q %g): z = %+.1f", q, Q, z)
+      end
+    end
+  end
+  row("hardcore", string.format("hard-core limit at φ %g: rates %g and %g agree", phi, fast, slow),
+      "agree", table.concat(parts, ", "), verdict(good), a.data .. " (agree: |z| < 3)")
+end
+for _, Q in ipairs{1, 50} do
+  local phi = near(phis, 0.78)
+  local p1 = pt(phi, Q)
+  local p2 = analysis.select(points, {phi = phi, Q = Q, rate = slow, tag = "dthalf"})[1]
+  if p1 and p2 then
+    local parts, good = {}, true
+    for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
+      local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+      good = good and math.abs(z) < 3
+      parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
+    end
+    row("dt", string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt, p2.dt),
+        "agree", table.concat(parts, ", "), verdict(good), a.data .. ", tag dthalf (agree: |z| < 3)")
+  end
+end
+
+-- the account
+local out = assert(io.open(a.out, "w"))
+local n_agree = 0
+for _, r in ipairs(rows) do n_agree = n_agree + (r.verdict == "agree" and 1 or 0) end
+out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by claim\n\n",
+          "Generated by `bagnold run scripts/claims.lua` from `", a.data, "` (",
+          #runs, " runs; the grid and what it cuts from the paper's are written in ",
+          "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
+          "(`bagnold plot data/paper -o doc/paper`).\n\n",
+          string.format("%d of %d rows agree. Our slowest rate is %g (the paper's 1e-5), ",
+                        n_agree, #rows, slow),
+          "and N = 1024 as in the paper. A disagreement's cause is given only where an ",
+          "experiment found it; otherwise it says so.\n\n",
+          "| claim | the paper | bagnold | data | verdict |\n|---|---|---|---|---|\n")
+for _, r in ipairs(rows) do
+  out:write(string.format("| %s | %s | %s | %s | %s |\n", r.claim, r.paper, r.ours, r.data,
+                          r.verdict == "agree" and "agree" or "**disagree**"))
+end
+out:write("\n## Disagreements and their causes\n\n")
+local any = false
+for _, r in ipairs(rows) do
+  if r.verdict ~= "agree" then
+    any = true
+    out:write(string.format("- **%s.** %s\n", r.claim, why[r.id] or
+              "Cause not established by experiment in this campaign."))
+  end
+end
+if not any then out:write("None.\n") end
+local notes = why.notes
+if notes then out:write("\n## Notes\n\n", notes, "\n") end
+out:close()
+io.write(string.format("%d claims, %d agree: %s\n", #rows, n_agree, a.out))
