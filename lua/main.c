@@ -1,6 +1,7 @@
 /* main.c — the bagnold command, modelled on lua.c: the script runs under
- * lua_pcall with a message handler that adds a traceback; errors print as
- * `script.lua:LINE: message` and exit 1; Ctrl-C stops the running system
+ * lua_pcall with a message handler; errors print as `script.lua:LINE:
+ * message` (with a traceback under --traceback, or for an internal error)
+ * and exit 1; Ctrl-C stops the running system
  * at the next step boundary, closes what is open and exits 130. */
 #include <lauxlib.h>
 #include <lua.h>
@@ -22,7 +23,8 @@ static const char *progname = "bagnold";
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] SCRIPT.lua [ARGS...]\n"
+            "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
+            "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]\n"
             "       %s --version | --help\n\n"
@@ -30,7 +32,9 @@ static void usage(FILE *f)
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
             "bagnold.args{key = default, ...}. A long run shows its progress on\n"
             "a terminal; --quiet turns that off. Ctrl-C stops at a safe point\n"
-            "(a sweep writing results stops at its next checkpoint).\n"
+            "(a sweep writing results stops at its next checkpoint). An error\n"
+            "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
+            "traceback (always shown for an internal error, a bug to report).\n"
             "--resume continues a sweep's results directory: finished runs are\n"
             "skipped, an interrupted run continues from its last checkpoint.\n"
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
@@ -92,9 +96,35 @@ static int user_line(lua_State *L, char *where, size_t len)
     return 0;
 }
 
-/* Adds a traceback, and makes the message name the user's line: an error
- * raised inside the library (or by C with no line) is told as the user's
- * line's, with where the library raised it after. */
+static int show_traceback = 0;  /* --traceback */
+
+/* Whether an error is bagnold's own fault, not the user's: one the Lua VM
+ * raised (attempt to index nil, ...) inside the library's modules. */
+static int internal_error(lua_State *L, const char *msg)
+{
+    lua_Debug ar;
+    for (int level = 1; lua_getstack(L, level, &ar); level++) {
+        if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0)
+            continue;  /* C: the error was raised on purpose, by a check */
+        if (!library_chunk(ar.source))
+            return 0;
+        const char *rest = strstr(msg, ": ");
+        rest = rest ? rest + 2 : msg;
+        static const char *const vm[] = {"attempt to ", "stack overflow", "table index is ",
+                                         "bad argument #", NULL};
+        for (int k = 0; vm[k]; k++)
+            if (!strncmp(rest, vm[k], strlen(vm[k])))
+                return 1;
+        return 0;
+    }
+    return 0;
+}
+
+/* Makes the message name the user's line: an error raised inside the
+ * library (or by C with no line) is told as the user's line's, with where
+ * the library raised it after. A user's error is that message alone; with
+ * --traceback, or for an internal error (a bug to report), the stack
+ * traceback follows. */
 static int message_handler(lua_State *L)
 {
     const char *msg = lua_tostring(L, 1);
@@ -114,7 +144,10 @@ static int message_handler(lua_State *L)
         else
             msg = lua_pushfstring(L, "%s %s", where, msg);
     }
-    luaL_traceback(L, L, msg, 1);
+    if (show_traceback || internal_error(L, lua_tostring(L, 1) ? lua_tostring(L, 1) : ""))
+        luaL_traceback(L, L, msg, 1);
+    else
+        lua_pushstring(L, msg);
     return 1;
 }
 
@@ -154,6 +187,8 @@ int main(int argc, char **argv)
     for (; !plotting && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
+        } else if (!strcmp(argv[a], "--traceback")) {
+            show_traceback = 1;
         } else if (!strcmp(argv[a], "--resume")) {
             resume = 1;
         } else if ((!strcmp(argv[a], "-j") || !strcmp(argv[a], "--jobs")) && a + 1 < argc) {

@@ -1,5 +1,6 @@
 -- test_cli.lua — the bagnold command: exit status, file:line in error
--- messages with a traceback, -e, --help, --version, and Ctrl-C.
+-- messages (a traceback only with --traceback, or for an internal error),
+-- -e, --help, --version, and Ctrl-C.
 --   bagnold run tests/lua/test_cli.lua /path/to/bagnold
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
@@ -43,7 +44,14 @@ local path = script("local x = 1\n\nerror('broken here')\n")
 out, rc = sh(exe .. " run " .. path)
 check.eq(rc, 1, "error exits 1")
 check.ok(out:find(path .. ":3: broken here", 1, true), "file:line: " .. out)
-check.ok(out:find("stack traceback", 1, true), "traceback")
+check.ok(not out:find("stack traceback", 1, true), "a user's error: no traceback: " .. out)
+out, rc = sh(exe .. " run --traceback " .. path)
+check.ok(out:find(path .. ":3: broken here", 1, true) and out:find("stack traceback", 1, true),
+         "--traceback shows it: " .. out)
+-- an internal error (a bug in the library) always shows the traceback
+out, rc = sh(exe .. " run -e \"require('bagnold.protocol').points({{phi = 1}})\"")
+check.eq(rc, 1, "an internal error exits 1")
+check.ok(out:find("stack traceback", 1, true), "an internal error shows the traceback: " .. out)
 -- a bad argument to the API names the script line too
 path = script("local b = require 'bagnold'\nlocal s = b.system{N = 64, phi = 0.8, Qq = 1}\n")
 out, rc = sh(exe .. " run " .. path)
