@@ -8,6 +8,7 @@
 #include "collide.h"
 #include "embedded.h"
 #include "lfit.h"
+#include "measure.h"
 #include "lparallel.h"
 #include "lstore.h"
 #include "lsystem.h"
@@ -137,6 +138,12 @@ int luaopen_bagnold(lua_State *L)
     bg_lua_open_fit(L);
     lua_pushliteral(L, BG_VERSION);
     lua_setfield(L, -2, "version");
+    lua_createtable(L, BG_NQUANTITIES, 0);  /* the names measure returns, in order */
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        lua_pushstring(L, bg_quantity_names[q]);
+        lua_rawseti(L, -2, q + 1);
+    }
+    lua_setfield(L, -2, "quantities");
     lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
     lua_setfield(L, -2, "resuming");
     return 1;

@@ -26,7 +26,8 @@ static void usage(FILE *f)
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
-            "       %s plot RESULTS [FIGURE ...] [-o DIR]\n"
+            "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
+            "       %s table RESULTS [--runs] [--tsv]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -44,8 +45,10 @@ static void usage(FILE *f)
             "threads (default: one below 16384 disks, else the cores this\n"
             "process may use); results are the same for any T.\n"
             "plot draws the reference's figures from a results directory (PNG and\n"
-            "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given.\n",
-            progname, progname, progname, progname);
+            "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given.\n"
+            "table prints a results directory's points (or --runs) as CSV, as its\n"
+            "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n",
+            progname, progname, progname, progname, progname);
 }
 
 static void version(void)
@@ -174,16 +177,18 @@ int main(int argc, char **argv)
         version();
         return 0;
     }
-    /* bagnold plot ARGS... is bagnold run -e 'require("bagnold.plot").main(...)' ARGS... */
+    /* bagnold plot|table ARGS... is bagnold run -e 'require("bagnold.plot").main(...)' ARGS... */
     static char plot_code[] = "require('bagnold.plot').main(...)";
-    const int plotting = !strcmp(argv[1], "plot");
+    static char table_code[] = "require('bagnold.table').main(...)";
+    const int tabling = !strcmp(argv[1], "table");
+    const int plotting = !strcmp(argv[1], "plot") || tabling;
     if (strcmp(argv[1], "run") && !plotting) {
         fprintf(stderr, "%s: unknown command '%s'\n", progname, argv[1]);
         usage(stderr);
         return 2;
     }
     int a = 2, quiet = 0, resume = 0, jobs = 0, shard = 1, shards = 1;
-    const char *code = plotting ? plot_code : NULL;
+    const char *code = tabling ? table_code : plotting ? plot_code : NULL;
     for (; !plotting && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
@@ -228,7 +233,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: run needs a script or -e 'code'\n", progname);
         return 2;
     }
-    const char *script = plotting ? "=(bagnold plot)" : code ? "=(command line)" : argv[a++];
+    const char *script = tabling ? "=(bagnold table)" : plotting ? "=(bagnold plot)"
+                         : code ? "=(command line)" : argv[a++];
 
     bg_progress_setup(quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;

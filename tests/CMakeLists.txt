@@ -42,6 +42,9 @@ endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
+add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.table PROPERTIES LABELS lua)
 add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
@@ -63,6 +66,19 @@ add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(analysis.fit analysis.plot PROPERTIES LABELS analysis)
+
+# The regression suite: committed campaign points recomputed (scripts/
+# regression.lua), and proof that it fails when the physics is wrong.
+# Not under the sanitizers: minutes of simulation that they would make hours.
+if(NOT BAGNOLD_SANITIZE)
+  add_test(NAME regression.paper COMMAND bagnold run --quiet -j 2
+           ${CMAKE_SOURCE_DIR}/scripts/regression.lua data=${CMAKE_SOURCE_DIR}/data/paper)
+  add_test(NAME regression.detects COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_detects.sh
+           $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/scripts/regression.lua
+           ${CMAKE_SOURCE_DIR}/data/paper)
+  set_tests_properties(regression.paper regression.detects PROPERTIES LABELS regression
+                       RUN_SERIAL TRUE)
+endif()
 
 # Parallel sweeps: -j, shards, a killed worker, MPI ranks: the same numbers.
 # (Not MPI under the sanitizers: OpenMPI's unloaded plugins leak, untraceably.)

@@ -315,6 +315,9 @@ function M.run_chain(o, chain, rates, store)
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
                       store = store, name = store and name, info = store and info,
                       checkpoint = store and o.checkpoint}
+      -- the directory's CSV tables, rewritten whole (required here, not at
+      -- the top: bagnold.table builds on this module's points)
+      if store then require("bagnold.table").write(store) end
     end
     local rec = info
     rec.name, rec.measurement = name, m

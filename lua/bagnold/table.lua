@@ -1,0 +1,121 @@
+-- bagnold.table: a results directory as tables other tools read.
+--
+--   bagnold table DIR [--runs] [--tsv]     prints summary.csv (or runs.csv)
+--   require("bagnold.table").write(dir)    rewrites DIR/summary.csv and DIR/runs.csv
+--   require("bagnold.table").rows(dir)     the two tables, as Lua rows
+--
+-- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
+-- rate, dt, tag) point, the runs combined (bagnold.combine). Both carry
+-- every quantity of measure and its error (X, X_err), sorted numerically
+-- by phi, Q, rate, tag (and run). A sweep rewrites them, each whole and
+-- atomically (a temporary file renamed), whenever it finishes a run, so
+--   pandas.read_csv("DIR/summary.csv")
+-- always reads a consistent table.
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+
+local M = {}
+
+local run_keys = {"name", "phi", "Q", "rate", "N", "run", "seed", "tag", "dt", "samples"}
+local point_keys = {"phi", "Q", "rate", "N", "dt", "tag", "runs"}
+
+local function before(a, b)
+  for _, k in ipairs{"phi", "Q", "rate"} do
+    if a[k] ~= b[k] then return a[k] < b[k] end
+  end
+  if (a.tag or "") ~= (b.tag or "") then return (a.tag or "") < (b.tag or "") end
+  return (a.run or 0) < (b.run or 0)
+end
+
+local function cell(v, sep)
+  if v == nil then return "" end
+  if math.type(v) == "integer" then return tostring(v) end
+  if type(v) == "number" then
+    if v ~= v then return "nan" end
+    if v == math.huge then return "inf" elseif v == -math.huge then return "-inf" end
+    local short = string.format("%.15g", v)  -- the shortest form that reads back exactly
+    return tonumber(short) == v and short or string.format("%.17g", v)
+  end
+  local s = tostring(v)
+  if s:find('[' .. sep .. '"\n]') then s = '"' .. s:gsub('"', '""') .. '"' end
+  return s
+end
+
+local function header(keys)
+  local h = {}
+  for _, k in ipairs(keys) do h[#h + 1] = k end
+  for _, q in ipairs(bagnold.quantities) do h[#h + 1] = q; h[#h + 1] = q .. "_err" end
+  return h
+end
+
+local function line(row, keys, sep)
+  local out = {}
+  for _, k in ipairs(keys) do out[#out + 1] = cell(row[k], sep) end
+  for _, q in ipairs(bagnold.quantities) do
+    out[#out + 1] = cell(row[q], sep)
+    out[#out + 1] = cell(row.err[q], sep)
+  end
+  return table.concat(out, sep)
+end
+
+-- The runs and the points of a results directory (or store), sorted.
+function M.rows(dir)
+  local store = type(dir) == "string" and bagnold.open(dir) or dir
+  local runs = store:runs()
+  table.sort(runs, before)
+  local points = protocol.points(runs)
+  table.sort(points, before)
+  return runs, points
+end
+
+local function text(rows, keys, sep)
+  local out = {table.concat(header(keys), sep)}
+  for _, r in ipairs(rows) do out[#out + 1] = line(r, keys, sep) end
+  return table.concat(out, "\n") .. "\n"
+end
+
+local function write_atomically(path, content)
+  local tmp = string.format("%s.tmp-%d", path, math.random(1, 1 << 30))
+  local f = assert(io.open(tmp, "w"))
+  f:write(content)
+  f:close()
+  local ok, err = os.rename(tmp, path)
+  if not ok then
+    os.remove(tmp)
+    error("table: cannot write " .. path .. ": " .. tostring(err), 0)
+  end
+end
+
+function M.write(dir)
+  local store = type(dir) == "string" and bagnold.open(dir) or dir
+  local runs, points = M.rows(store)
+  write_atomically(store.dir .. "/runs.csv", text(runs, run_keys, ","))
+  write_atomically(store.dir .. "/summary.csv", text(points, point_keys, ","))
+end
+
+-- bagnold table DIR [--runs] [--tsv]
+function M.main(...)
+  local dir, which, sep = nil, "points", ","
+  for _, a in ipairs{...} do
+    if a == "--runs" then which = "runs"
+    elseif a == "--tsv" then sep = "\t"
+    elseif a == "--help" or a == "-h" then
+      io.write("usage: bagnold table DIR [--runs] [--tsv]\n\nPrints the results directory's "
+               .. "points (a row per phi, Q, rate; --runs: a row per run)\nas CSV (--tsv: "
+               .. "tab-separated), every quantity with its error.\n")
+      return
+    elseif a:sub(1, 1) == "-" then error("table: unknown option '" .. a .. "'", 0)
+    elseif dir then error("table: one results directory, please (got '" .. dir .. "' and '"
+                          .. a .. "')", 0)
+    else dir = a end
+  end
+  if not dir then
+    io.stderr:write("usage: bagnold table DIR [--runs] [--tsv]\n")
+    os.exit(2)
+  end
+  local runs, points = M.rows(dir)
+  if which == "runs" then io.write(text(runs, run_keys, sep))
+  else io.write(text(points, point_keys, sep)) end
+end
+
+return M
