@@ -1,6 +1,7 @@
 -- bagnold.table: a results directory as tables other tools read.
 --
 --   bagnold table DIR [--runs] [--tsv]     prints summary.csv (or runs.csv)
+--   bagnold table DIR --write              rebuilds both from the run files
 --   require("bagnold.table").write(dir)    rewrites DIR/summary.csv and DIR/runs.csv
 --   require("bagnold.table").rows(dir)     the two tables, as Lua rows
 --
@@ -95,14 +96,16 @@ end
 
 -- bagnold table DIR [--runs] [--tsv]
 function M.main(...)
-  local dir, which, sep = nil, "points", ","
+  local dir, which, sep, rewrite = nil, "points", ",", false
   for _, a in ipairs{...} do
-    if a == "--runs" then which = "runs"
+    if a == "--write" then rewrite = true
+    elseif a == "--runs" then which = "runs"
     elseif a == "--tsv" then sep = "\t"
     elseif a == "--help" or a == "-h" then
-      io.write("usage: bagnold table DIR [--runs] [--tsv]\n\nPrints the results directory's "
-               .. "points (a row per phi, Q, rate; --runs: a row per run)\nas CSV (--tsv: "
-               .. "tab-separated), every quantity with its error.\n")
+      io.write("usage: bagnold table DIR [--runs] [--tsv] | DIR --write\n\nPrints the results "
+               .. "directory's points (a row per phi, Q, rate; --runs: a row per run)\nas CSV "
+               .. "(--tsv: tab-separated), every quantity with its error; --write\nrebuilds "
+               .. "DIR/summary.csv and DIR/runs.csv from the run files instead.\n")
       return
     elseif a:sub(1, 1) == "-" then error("table: unknown option '" .. a .. "'", 0)
     elseif dir then error("table: one results directory, please (got '" .. dir .. "' and '"
@@ -110,9 +113,10 @@ function M.main(...)
     else dir = a end
   end
   if not dir then
-    io.stderr:write("usage: bagnold table DIR [--runs] [--tsv]\n")
+    io.stderr:write("usage: bagnold table DIR [--runs] [--tsv] | DIR --write\n")
     os.exit(2)
   end
+  if rewrite then return M.write(dir) end
   local runs, points = M.rows(dir)
   if which == "runs" then io.write(text(runs, run_keys, sep))
   else io.write(text(points, point_keys, sep)) end
