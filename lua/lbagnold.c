@@ -13,6 +13,7 @@
 #include "lstore.h"
 #include "lsystem.h"
 #include "options.h"
+#include "progress.h"
 #include "params.h"
 #include "stats.h"
 
@@ -146,6 +147,8 @@ int luaopen_bagnold(lua_State *L)
     lua_setfield(L, -2, "quantities");
     lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
     lua_setfield(L, -2, "resuming");
+    lua_pushboolean(L, bg_progress_verbose());  /* false under --quiet */
+    lua_setfield(L, -2, "verbose");
     return 1;
 }
 

@@ -215,7 +215,7 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
     /* a process group of its own: a Ctrl-C at the terminal reaches the
      * parent alone, which forwards it once, as it does a SIGINT sent to it */
     setpgid(0, 0);
-    bg_progress_setup(1);  /* the parent draws the progress, not each worker */
+    bg_progress_in_worker();  /* the parent draws the progress, not each worker */
     workers = jobs;        /* automatic threads share the cores among the workers */
     for (;;) {
         int64_t idx;

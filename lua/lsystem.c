@@ -487,6 +487,7 @@ static int l_measure(lua_State *L)
         }
         m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
         bg_progress_begin(&sv.pr, s, "measure", NAN, (m.steps - m.done) * s->dt);
+        sv.pr.name = sv.name;
         sv.pr.defer = sv.dir != NULL;
         sv.last_wall = bg_progress_wall();
         sv.last_strain = s->strain;
@@ -502,6 +503,7 @@ static int l_measure(lua_State *L)
         if (every > sp.steps)
             return bg_lua_error(L, "measure: every is longer than the run: no samples");
         bg_progress_begin(&sv.pr, s, "measure", sp.strain, sp.time);
+        sv.pr.name = sv.name;
         sv.pr.defer = sv.dir != NULL;
         sv.last_wall = bg_progress_wall();
         sv.last_strain = s->strain;

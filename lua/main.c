@@ -24,6 +24,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
+            "              [--thermo SECONDS]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
@@ -32,7 +33,9 @@ static void usage(FILE *f)
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
             "bagnold.args{key = default, ...}. A long run shows its progress on\n"
-            "a terminal; --quiet turns that off. Ctrl-C stops at a safe point\n"
+            "a terminal; off a terminal (a batch job's log) it prints a thermo line\n"
+            "every --thermo SECONDS (default 60; 0: none) and a line per finished\n"
+            "run; --quiet turns all that off. Ctrl-C stops at a safe point\n"
             "(a sweep writing results stops at its next checkpoint). An error\n"
             "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
             "traceback (always shown for an internal error, a bug to report).\n"
@@ -194,6 +197,15 @@ int main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(argv[a], "--traceback")) {
             show_traceback = 1;
+        } else if (!strcmp(argv[a], "--thermo") && a + 1 < argc) {
+            char *end;
+            double t = strtod(argv[++a], &end);
+            if (*end || !(t >= 0)) {
+                fprintf(stderr, "%s: --thermo %s: give the seconds between thermo lines "
+                        "(0: none)\n", progname, argv[a]);
+                return 2;
+            }
+            bg_progress_set_thermo(t);
         } else if (!strcmp(argv[a], "--resume")) {
             resume = 1;
         } else if ((!strcmp(argv[a], "-j") || !strcmp(argv[a], "--jobs")) && a + 1 < argc) {

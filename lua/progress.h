@@ -1,7 +1,10 @@
 /* progress.h — the progress line of long runs, and Ctrl-C.
  *
  * One updating line on stderr (strain reached of the target, particle-steps
- * per second, ETA), only when stderr is a terminal and not --quiet. SIGINT
+ * per second, ETA), only when stderr is a terminal and not --quiet. When
+ * stderr is not a terminal (a batch job's log), a thermo line instead,
+ * every --thermo seconds (default 60; 0: none): the run's name, step,
+ * strain, p, sigma, mu, Z, T_g, energy, particle-steps/s and ETA. SIGINT
  * sets a flag that the next progress check turns into a stop at a safe
  * point (between steps): the run raises "interrupted" and the host exits 130.
  * A measurement that writes checkpoints defers the stop to its next sample,
@@ -23,6 +26,18 @@ void bg_progress_setup(int quiet);
 /* Whether progress is drawn (a terminal, not --quiet). */
 int bg_progress_drawing(void);
 
+/* The seconds between thermo lines (0: none). */
+void bg_progress_set_thermo(double seconds);
+
+/* In a worker process: no drawing (the parent draws), thermo lines as set. */
+void bg_progress_in_worker(void);
+
+/* Whether thermo lines are printed (stderr not a terminal, not --quiet). */
+int bg_progress_thermo(void);
+
+/* Whether anything beside results may be printed (not --quiet). */
+int bg_progress_verbose(void);
+
 typedef struct bg_progress {
     const char *what;       /* "run" or "measure" */
     double start_time;      /* wall clock at the start */
@@ -33,6 +48,8 @@ typedef struct bg_progress {
     double target_time;
     int drawn;
     int defer;              /* let the first Ctrl-C through to the next sample */
+    const char *name;       /* the run's name in thermo lines (NULL: what) */
+    double last_thermo;
 } bg_progress;
 
 void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,

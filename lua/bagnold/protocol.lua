@@ -312,9 +312,15 @@ function M.run_chain(o, chain, rates, store)
         end
         sys.rate = rate
       end
+      local started = os.time()
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
                       store = store, name = store and name, info = store and info,
                       checkpoint = store and o.checkpoint}
+      if bagnold.verbose then  -- a line per finished run, for the log (stderr)
+        io.stderr:write(string.format("finished %s: B_p = %.5g ± %.2g, mu = %.4g ± %.2g, "
+                                      .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
+                                      os.time() - started))
+      end
       -- the directory's CSV tables, rewritten whole (required here, not at
       -- the top: bagnold.table builds on this module's points)
       if store then require("bagnold.table").write(store) end

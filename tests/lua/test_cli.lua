@@ -52,6 +52,24 @@ check.ok(out:find(path .. ":3: broken here", 1, true) and out:find("stack traceb
 out, rc = sh(exe .. " run -e \"require('bagnold.protocol').points({{phi = 1}})\"")
 check.eq(rc, 1, "an internal error exits 1")
 check.ok(out:find("stack traceback", 1, true), "an internal error shows the traceback: " .. out)
+-- off a terminal: thermo lines at the --thermo cadence, a line per finished run
+local long = script([[
+  local p = require 'bagnold.protocol'
+  local out = os.tmpname()
+  os.remove(out)
+  p.sweep{N = 1024, phi = 0.8, Q = 1, rates = {1e-3}, strain = 3, out = out}
+  os.execute("rm -rf '" .. out .. "'")]])
+out, rc = sh(exe .. " run --thermo 0.1 " .. long)
+check.eq(rc, 0, "the thermo run")
+check.ok(out:find("thermo N1024_phi0.8_Q1_rate0.001_run1 step %d+ strain [%d.]+ p [-%d.e]+ "
+                  .. "sigma [-%d.e]+ mu [-%d.e]+ Z [%d.]+ Tg [%d.e-]+ E [%d.e-]+ "
+                  .. "particle%-steps/s [%d.e+]+ ETA %d+:%d%d:%d%d"), "a thermo line: " .. out)
+check.ok(out:find("finished N1024_phi0.8_Q1_rate0.001_run1: B_p = [%d.]+ ± [%d.e-]+, mu = "),
+         "a line per finished run: " .. out)
+out = sh(exe .. " run --thermo 0 " .. long)
+check.ok(not out:find("thermo", 1, true), "--thermo 0: none: " .. out)
+out = sh(exe .. " run --quiet --thermo 0.1 " .. long)
+check.eq(out, "", "--quiet: nothing")
 -- a bad argument to the API names the script line too
 path = script("local b = require 'bagnold'\nlocal s = b.system{N = 64, phi = 0.8, Qq = 1}\n")
 out, rc = sh(exe .. " run " .. path)
