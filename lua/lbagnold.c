@@ -185,7 +185,8 @@ void bg_lua_preload(lua_State *L)
 }
 
 /* bagnold.args(defaults): the script's key=value arguments over defaults,
- * each converted to the type of its default; an unknown key is an error. */
+ * each converted to the type of its default; an unknown key, or an
+ * argument that is not key=value, is an error. */
 static int l_args(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
@@ -201,7 +202,10 @@ static int l_args(lua_State *L)
         return 1;
     for (lua_Integer k = 1; lua_geti(L, 3, k) == LUA_TSTRING; k++) {
         const char *a = lua_tostring(L, -1), *eq = strchr(a, '=');
-        if (eq && eq != a) {
+        if (!eq || eq == a)  /* "Q=1, 10": the shell split a value at its space */
+            return bg_lua_error(L, "argument %d '%s' is not key=value (a value with a space "
+                                "must be quoted: key='a, b')", (int)k, a);
+        {
             lua_pushlstring(L, a, (size_t)(eq - a));  /* key */
             const char *key = lua_tostring(L, -1), *val = eq + 1;
             int t = lua_getfield(L, 1, key);

@@ -383,7 +383,11 @@ local function open_store(who, o)
     return nil
   end
   if type(o.out) ~= "string" then error(who .. ": out must be a directory name", 3) end
-  local mode = bagnold.resuming and "append" or o.overwrite and "update" or "new"
+  -- shards of one sweep share its directory by design (run one after
+  -- another, or at once), so a shard appends; a finished run is never
+  -- replaced in "append" mode, and each shard writes its own runs
+  local shard = bagnold.parallel.shards > 1
+  local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
   return bagnold.open(o.out, mode, {compact = o.compact})
 end
 

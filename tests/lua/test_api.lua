@@ -114,7 +114,7 @@ check.near(mean, 2, 1e-15, "combine mean")
 check.near(err, 1 / math.sqrt(3), 1e-12, "combine err")
 
 -- args: key=value over defaults (arg holds this script's arguments)
-arg = {[0] = "x.lua", "phi=0.7", "N=64", "name=abc", "flag=true", "plain"}
+arg = {[0] = "x.lua", "phi=0.7", "N=64", "name=abc", "flag=true"}
 local a = bagnold.args{phi = 0.8, N = 16, name = "z", flag = false, Q = 1}
 check.eq(a.phi, 0.7, "args number")
 check.eq(a.N, 64, "args integer")
@@ -128,5 +128,10 @@ end)
 check.check_error("must be a number", function()
   arg = {[0] = "x.lua", "phi=abc"}
   bagnold.args{phi = 0.8}
+end)
+-- a value the shell split at its space: "Q=1, 10" arrives as "Q=1," and "10"
+check.check_error("argument 2 '10' is not key=value", function()
+  arg = {[0] = "x.lua", "Q=1,", "10"}
+  bagnold.args{Q = "1"}
 end)
 check.done()

@@ -27,6 +27,13 @@ for i in 1 2 3; do
     || fail "shard $i/3"
 done
 [ "$(ls "$work/shards/runs" | wc -l)" -eq 8 ] || fail "the shards did not write 8 runs"
+# shards run one after another without --resume share the directory too,
+# and each says that its table covers its own share
+for i in 1 2 3; do
+  "$bagnold" run --quiet --shard $i/3 "$sweep" out="$work/shards2" > "$work/shard$i.txt" \
+    || fail "shard $i/3 without --resume"
+done
+[ "$(ls "$work/shards2/runs" | grep -c '\.h5$')" -eq 8 ] || fail "sequential shards: not 8 runs"
 "$bagnold" run --quiet --resume "$sweep" out="$work/shards" > "$work/union.txt" \
   || fail "reading the shards' union"
 same "$work/union.txt" "the union of the shards differs from the serial sweep"
