@@ -302,7 +302,7 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
     const size_t nsamples = (size_t)(o->steps / o->every);
     m->first = (size_t)floor(o->discard * nsamples);
     if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
-        snprintf(s->error, sizeof s->error, "measure: out of memory for %zu samples", nsamples);
+        snprintf(s->error, sizeof s->error, "out of memory for %zu samples", nsamples);
         return BG_ENOMEM;
     }
     m->was_tracking = s->events.tracking;
@@ -320,12 +320,12 @@ bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measureme
         || m->nseries > nsamples || m->first > nsamples
         || m->done != (int64_t)m->nseries * m->every || !s->events.tracking) {
         snprintf(s->error, sizeof s->error,
-                 "measure: the interrupted measurement does not fit this system "
+                 "the interrupted measurement does not fit this system "
                  "(%zu of %zu samples, N = %d and %d)", m->nseries, nsamples, m->N, s->N);
         return BG_EINVAL;
     }
     if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
-        snprintf(s->error, sizeof s->error, "measure: out of memory for %zu samples", nsamples);
+        snprintf(s->error, sizeof s->error, "out of memory for %zu samples", nsamples);
         return BG_ENOMEM;
     }
     bg_status st = sample(s, o, m);

@@ -130,11 +130,22 @@ enum bg_finish_flags {
                              * the state goes to DIR/states/NAME.h5 */
 };
 
+/* BG_OK if run NAME may be finished with these flags (a plain name, and
+ * no finished run of that name unless BG_FINISH_REPLACE): what
+ * bg_store_finish checks, for a caller to check before the work. */
+bg_status bg_store_may_finish(const char *dir, const char *name, int flags, char *msg,
+                              size_t len);
+
 /* Writes run NAME finished, then drops its checkpoint. A finished run of
  * that name is BG_EEXIST unless flags has BG_FINISH_REPLACE. */
 bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg_attr *attrs,
                           size_t nattrs, const bg_measurement *m, const bg_system *s,
                           char *msg, size_t len);
+
+/* Writes DIR/FILE (a plain name) whole with n bytes of data: under a
+ * temporary name, synced and renamed, so a reader sees the old or the new. */
+bg_status bg_store_write_file(const char *dir, const char *file, const void *data, size_t n,
+                              char *msg, size_t len);
 
 /* Writes (replaces) run NAME's checkpoint. */
 bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,

@@ -36,8 +36,8 @@ static int join(char *buf, size_t len, const char *dir, const char *entry)
 /* A run name is a plain file name: letters, digits and . _ - + = , */
 static int plain_name(const char *name)
 {
-    if (!name || !*name || name[0] == '.' || strlen(name) > 200)
-        return 0;
+    if (!name || !*name || name[0] == '.' || strlen(name) > 200 || strstr(name, TEMPORARY))
+        return 0;  /* ".tmp-" marks a write under way */
     for (const char *p = name; *p; p++)
         if (!(('a' <= *p && *p <= 'z') || ('A' <= *p && *p <= 'Z') || ('0' <= *p && *p <= '9')
               || strchr("._-+=,", *p)))
@@ -51,7 +51,8 @@ bg_status bg_store_path(const char *dir, const char *kind, const char *name, cha
     if (!plain_name(name)) {
         if (msg && len)
             snprintf(msg, len, "run name '%s': use letters, digits and . _ - + = , only "
-                     "(at most 200, not starting with '.')", name ? name : "(null)");
+                     "(at most 200, not starting with '.', without '.tmp-')",
+                     name ? name : "(null)");
         return BG_EINVAL;
     }
     int n = snprintf(path, pathlen, "%s/%s/%s" SUFFIX, dir, kind, name);
@@ -241,9 +242,10 @@ static int remove_served_checkpoint(void *ctx, const char *dirpath, const char *
 
 static bg_status remove_leftovers(const char *dir, char *msg, size_t len)
 {
-    bg_status st = each_entry(dir, "runs", 1, remove_temporary, NULL, msg, len);
-    if (st == BG_OK)
-        st = each_entry(dir, "checkpoints", 1, remove_temporary, NULL, msg, len);
+    bg_status st = BG_OK;
+    static const char *const kinds[] = {"runs", "checkpoints", "states"};
+    for (int k = 0; k < 3 && st == BG_OK; k++)
+        st = each_entry(dir, kinds[k], 1, remove_temporary, NULL, msg, len);
     if (st == BG_OK)
         st = each_entry(dir, "checkpoints", 0, remove_served_checkpoint, (void *)dir, msg, len);
     return st;
@@ -353,34 +355,82 @@ static bg_status write_run(const char *dir, const char *kind, const char *name,
     return st == BG_OK ? bg_run_write(path, name, attrs, nattrs, m, s, parts, msg, len) : st;
 }
 
+bg_status bg_store_may_finish(const char *dir, const char *name, int flags, char *msg,
+                              size_t len)
+{
+    char path[4096];
+    bg_status st = bg_store_path(dir, "runs", name, path, sizeof path, msg, len);
+    if (st == BG_OK && !(flags & BG_FINISH_REPLACE) && bg_store_has(dir, "runs", name)) {
+        if (msg && len)
+            snprintf(msg, len, "run %s is finished in %s already, and a store opened \"new\" "
+                     "or \"append\" never replaces a finished run: choose another name, or "
+                     "open it \"update\" to replace runs by name (overwrite = true in a "
+                     "sweep)", name, dir);
+        return BG_EEXIST;
+    }
+    return st;
+}
+
+/* Removes run NAME's file of a kind, if there is one. */
+static bg_status remove_run_file(const char *dir, const char *kind, const char *name, char *msg,
+                                 size_t len)
+{
+    char path[4096];
+    bg_status st = bg_store_path(dir, kind, name, path, sizeof path, msg, len);
+    if (st == BG_OK && unlink(path) != 0 && errno != ENOENT) {
+        if (msg && len)
+            snprintf(msg, len, "%s: cannot remove it (%s)", path, strerror(errno));
+        return BG_EIO;
+    }
+    return st;
+}
+
 bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg_attr *attrs,
                           size_t nattrs, const bg_measurement *m, const bg_system *s,
                           char *msg, size_t len)
 {
-    char path[4096];
-    bg_status st = bg_store_path(dir, "runs", name, path, sizeof path, msg, len);
-    if (st != BG_OK)
-        return st;
-    if (!(flags & BG_FINISH_REPLACE) && bg_store_has(dir, "runs", name)) {
-        if (msg && len)
-            snprintf(msg, len, "run %s is finished in %s already, and this store does not "
-                     "replace finished runs", name, dir);
-        return BG_EEXIST;
-    }
-    if (flags & BG_FINISH_COMPACT) {  /* the state first: a finished run can seed the next */
+    bg_status st = bg_store_may_finish(dir, name, flags, msg, len);
+    /* a state in states/ is the compact run's; any other finish drops an
+     * old one, which would otherwise seed the next rung instead of this run */
+    if (st == BG_OK)
+        st = remove_run_file(dir, "states", name, msg, len);
+    if (st == BG_OK && (flags & BG_FINISH_COMPACT)) {  /* first: it can seed the next rung */
         char state[4096];
         st = bg_store_path(dir, "states", name, state, sizeof state, msg, len);
-        if (st == BG_OK && (unlink(state) == 0 || errno == ENOENT))
+        if (st == BG_OK)
             st = bg_snapshot_save(state, name, s, 0, msg, len);
     }
     if (st == BG_OK)
         st = write_run(dir, "runs", name, attrs, nattrs, m, s,
                        flags & BG_FINISH_COMPACT ? 0 : BG_RUN_WHOLE, msg, len);
-    if (st == BG_OK && bg_store_path(dir, "checkpoints", name, path, sizeof path, NULL, 0) == BG_OK)
-        unlink(path);  /* finished: the checkpoint has served */
+    if (st == BG_OK)  /* finished: the checkpoint has served */
+        (void)remove_run_file(dir, "checkpoints", name, NULL, 0);
     if (st == BG_OK)   /* and tidy: writers killed since the start are gone by now */
         (void)each_entry(dir, "checkpoints", 1, remove_temporary, NULL, NULL, 0);
     return st;
+}
+
+bg_status bg_store_write_file(const char *dir, const char *file, const void *data, size_t n,
+                              char *msg, size_t len)
+{
+    char path[4096], tmp[4200];
+    if (!plain_name(file) || join(path, sizeof path, dir, file) != 0
+        || bg_store_temporary_name(path, tmp, sizeof tmp) != 0)
+        return fail(msg, len, BG_EINVAL, dir, "not a plain file name, or the path is too long");
+    FILE *f = fopen(tmp, "wb");
+    int ok = f && fwrite(data, 1, n, f) == n;
+    ok = f && fflush(f) == 0 && fsync(fileno(f)) == 0 && ok;
+    int e = errno;
+    if (f && fclose(f) != 0)
+        ok = 0, e = errno;
+    if (!ok || rename(tmp, path) != 0) {
+        e = ok ? errno : e;
+        unlink(tmp);
+        if (msg && len)
+            snprintf(msg, len, "%s: cannot write it (%s)", path, strerror(e));
+        return BG_EIO;
+    }
+    return BG_OK;
 }
 
 bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,

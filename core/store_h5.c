@@ -529,16 +529,6 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
     return out;
 }
 
-void h5_read_attr_string(h5_ctx *c, hid_t loc, const char *name, char *buf, size_t len)
-{
-    buf[0] = '\0';
-    char *v = h5_read_attr_string_dup(c, loc, name);
-    if (v && strlen(v) >= len)
-        h5_fail(c, BG_EFORMAT, "attribute '%s' is longer than %zu characters", name, len - 1);
-    else if (v)
-        memcpy(buf, v, strlen(v) + 1);
-    free(v);
-}
 
 void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
               const hsize_t *dims, int extendible, const void *data)

@@ -56,8 +56,6 @@ void h5_attr_strings(h5_ctx *c, hid_t loc, const char *name, const char *const *
 double h5_read_attr_double(h5_ctx *c, hid_t loc, const char *name);
 int64_t h5_read_attr_int(h5_ctx *c, hid_t loc, const char *name);
 void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, size_t n);
-/* Into buf of size len, NUL-terminated (a longer string is BG_EFORMAT). */
-void h5_read_attr_string(h5_ctx *c, hid_t loc, const char *name, char *buf, size_t len);
 /* Any length, fixed or variable: a string to free, or NULL after a failure. */
 char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name);
 

@@ -9,6 +9,7 @@
 #include <mpi.h>
 #include <signal.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -122,8 +123,10 @@ const bg_mpi_ops *bg_mpi_start(int *argc, char ***argv)
 
 void bg_mpi_stop(int failed)
 {
-    if (getppid() != launcher)
+    if (getppid() != launcher) {
+        fflush(NULL);
         _exit(failed);  /* the job is gone: MPI_Abort or MPI_Finalize would wait for it */
+    }
     if (failed && mpi_size() > 1)
         MPI_Abort(MPI_COMM_WORLD, failed);  /* a rank waiting in a collective would hang */
     MPI_Finalize();

@@ -318,6 +318,8 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
             close(up[0]);
             worker_loop(L, tasks, fn, down[0], up[1]);
         }
+        if (pid > 0)
+            setpgid(pid, pid);  /* as the child does: no Ctrl-C may reach it before */
         close(down[0]);
         close(up[1]);
         if (pid < 0) {

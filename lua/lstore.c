@@ -37,7 +37,7 @@ static lstore *check_store(lua_State *L, int i, int writable)
 {
     lstore *u = luaL_checkudata(L, i, BG_STORE_META);
     if (!u->dir)
-        bg_lua_error(L, "attempt to use a closed store");
+        bg_lua_error(L, "this store was closed");
     if (writable && u->mode == BG_STORE_READ)
         bg_lua_error(L, "store %s was opened read-only (mode \"r\")", u->dir);
     return u;
@@ -90,7 +90,8 @@ static int l_open(lua_State *L)
     int compact = 0;
     if (!lua_isnoneornil(L, 3)) {
         bg_options_check(L, 3, "bagnold.open", keys);
-        lua_getfield(L, 3, "compact");
+        if (lua_getfield(L, 3, "compact") != LUA_TNIL && !lua_isboolean(L, -1))
+            return bg_lua_error(L, "bagnold.open: compact must be true or false");
         compact = lua_toboolean(L, -1);
         lua_pop(L, 1);
     }
@@ -263,6 +264,20 @@ static int l_state(lua_State *L)
     return 1;
 }
 
+/* store:write_file(name, text): DIR/NAME written whole and atomically
+ * (the CSV tables). */
+static int l_write_file(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 1);
+    const char *name = luaL_checkstring(L, 2);
+    size_t n;
+    const char *text = luaL_checklstring(L, 3, &n);
+    char msg[512];
+    if (bg_store_write_file(dir, name, text, n, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "write_file: %s", msg);
+    return 0;
+}
+
 static int l_pending_gc(lua_State *L)
 {
     lpending *p = luaL_checkudata(L, 1, BG_PENDING_META);
@@ -340,7 +355,7 @@ static int l_pending_index(lua_State *L)
 
 static const luaL_Reg store_methods[] = {
     {"runs", l_runs}, {"has", l_has}, {"read", l_read}, {"state", l_state},
-    {"resume", l_resume}, {"close", l_close}, {NULL, NULL},
+    {"resume", l_resume}, {"write_file", l_write_file}, {"close", l_close}, {NULL, NULL},
 };
 
 static const luaL_Reg store_meta[] = {

@@ -35,7 +35,7 @@ bg_system *bg_lua_check_system(lua_State *L, int i)
 {
     lsystem *u = luaL_checkudata(L, i, BG_SYSTEM_META);
     if (!u->s)
-        bg_lua_error(L, "attempt to use a closed system");
+        bg_lua_error(L, "this system was closed");
     return u->s;
 }
 
@@ -445,14 +445,9 @@ static int l_measure(lua_State *L)
             return bg_lua_error(L, "measure: with a store, 'name' (a string) names the run");
         sv.name = lua_tostring(L, 4);
         sv.finish_flags = bg_lua_store_finish_flags(L, 3);
-        char path[4096], msg[512];  /* what the store would refuse, refused before the work */
-        if (bg_store_path(sv.dir, "runs", sv.name, path, sizeof path, msg, sizeof msg) != BG_OK)
+        char msg[512];  /* what the store would refuse, refused before the work */
+        if (bg_store_may_finish(sv.dir, sv.name, sv.finish_flags, msg, sizeof msg) != BG_OK)
             return bg_lua_error(L, "measure: %s", msg);
-        if (!(sv.finish_flags & BG_FINISH_REPLACE) && bg_store_has(sv.dir, "runs", sv.name))
-            return bg_lua_error(L, "measure: run %s is finished in %s already, and a store "
-                                "opened \"new\" or \"append\" never replaces a finished run: "
-                                "choose another name, or open it \"update\" to replace "
-                                "runs by name", sv.name, sv.dir);
         lua_getfield(L, 2, "info");           /* 5 */
         read_info(L, 5, &sv, s);              /* 6: the attributes */
         lua_getfield(L, 2, "checkpoint");     /* 7 */

@@ -105,13 +105,15 @@ static int user_line(lua_State *L, char *where, size_t len)
 static int show_traceback = 0;  /* --traceback */
 
 /* Whether an error is bagnold's own fault, not the user's: one the Lua VM
- * raised (attempt to index nil, ...) inside the library's modules. */
+ * or a standard function raised (attempt to index nil, bad argument #2 to
+ * 'format', ...) with the library's Lua code the innermost on the stack.
+ * bagnold's own checks never word a message so. */
 static int internal_error(lua_State *L, const char *msg)
 {
     lua_Debug ar;
     for (int level = 1; lua_getstack(L, level, &ar); level++) {
         if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0)
-            continue;  /* C: the error was raised on purpose, by a check */
+            continue;  /* a C function: what called it decides */
         if (!library_chunk(ar.source))
             return 0;
         const char *rest = strstr(msg, ": ");
@@ -126,9 +128,26 @@ static int internal_error(lua_State *L, const char *msg)
     return 0;
 }
 
+/* The position "CHUNK.lua:LINE:" a message starts with, if any: its length
+ * (up to the second colon) and whether the chunk is the library's. */
+static size_t message_position(const char *msg, int *in_library)
+{
+    const char *dot = strstr(msg, ".lua:");
+    const char *colon = dot ? strchr(dot + 5, ':') : NULL;
+    *in_library = 0;
+    if (!colon || colon[1] != ' ' || dot - msg > 255 || memchr(msg, ' ', (size_t)(dot - msg))
+        || memchr(msg, '\n', (size_t)(colon - msg)))
+        return 0;
+    char source[300];
+    snprintf(source, sizeof source, "@%.*s", (int)(dot + 4 - msg), msg);
+    *in_library = library_chunk(source);
+    return (size_t)(colon - msg);
+}
+
 /* Makes the message name the user's line: an error raised inside the
  * library (or by C with no line) is told as the user's line's, with where
- * the library raised it after. A user's error is that message alone; with
+ * the library raised it after; a message that names a line of the user's
+ * already is left as it is. A user's error is that message alone; with
  * --traceback, or for an internal error (a bug to report), the stack
  * traceback follows. */
 static int message_handler(lua_State *L)
@@ -140,13 +159,12 @@ static int message_handler(lua_State *L)
         msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
     }
     char where[512];
-    if (user_line(L, where, sizeof where) && strncmp(msg, where, strlen(where)) != 0) {
-        const char *colon = strstr(msg, ".lua:");
-        const char *rest = colon ? strchr(colon + 5, ':') : NULL;
-        if (rest && rest[1] == ' ' && colon - msg < 256 && !strchr(msg, '\n')
-            && memchr(msg, ' ', (size_t)(colon - msg)) == NULL)
-            msg = lua_pushfstring(L, "%s %s (raised at %s)", where, rest + 2,
-                                  lua_pushlstring(L, msg, (size_t)(rest - msg)));
+    int in_library;
+    size_t at = message_position(msg, &in_library);
+    if ((at == 0 || in_library) && user_line(L, where, sizeof where)) {
+        if (at > 0)
+            msg = lua_pushfstring(L, "%s %s (raised at %s)", where, msg + at + 2,
+                                  lua_pushlstring(L, msg, at));
         else
             msg = lua_pushfstring(L, "%s %s", where, msg);
     }

@@ -599,13 +599,13 @@ add("configuration", function(points, runs, store, dir)
     end
   end
   if not best then return nil, "no run with its state stored" end
-  local ok, sys = pcall(store.state, store, best.name)
-  if not ok then return nil, "its state does not load: " .. tostring(sys) end
+  local ok, loaded = pcall(store.state, store, best.name)
+  if not ok then return nil, "its state does not load: " .. tostring(loaded) end
+  local sys <close> = loaded
   local caption = string.format("φ = %s, Q = %s, strain rate %s, run %s", fmt(best.phi),
                                 fmt(best.Q), fmt(best.rate), tostring(best.run or "?"))
   sys:picture(dir .. "/configuration.png", {caption = caption})
   sys:picture(dir .. "/configuration.svg", {size = 600, caption = caption})
-  sys:close()
   return "drawn"
 end)
 

@@ -161,8 +161,9 @@ function M.chains(o)
                         runs, MAX_CHAINS), 3)
   end
   if o.strain == nil then error("sweep: option 'strain' is required", 3) end
-  if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:match("^[%w.+=,-]+$")) then
-    error("sweep: tag must be a string of letters, digits and . + = , -", 3)
+  if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:match("^[%w.+=,-]+$")
+                       or o.tag:find(".tmp-", 1, true)) then
+    error("sweep: tag must be a string of letters, digits and . + = , - (without '.tmp-')", 3)
   end
   local seed = o.seed or 1
   if math.type(seed) ~= "integer" or seed < 0 or seed >= 2^32 then
@@ -321,9 +322,6 @@ function M.run_chain(o, chain, rates, store)
                                       .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
                                       os.time() - started))
       end
-      -- the directory's CSV tables, rewritten whole (required here, not at
-      -- the top: bagnold.table builds on this module's points)
-      if store then require("bagnold.table").write(store) end
     end
     local rec = info
     rec.name, rec.measurement = name, m
@@ -391,6 +389,14 @@ local function open_store(who, o)
   return bagnold.open(o.out, mode, {compact = o.compact})
 end
 
+-- The directory's CSV tables, rewritten by this process once the work is
+-- done (required here, not at the top: bagnold.table builds on points).
+local function finish_store(store)
+  if not store then return end
+  if bagnold.parallel.rank == 0 then require("bagnold.table").write(store) end
+  store:close()
+end
+
 -- Runs tasks {spec, chain, rates} through one parallel map, in the order
 -- given, with the store; returns every run's record in task order.
 local function run_tasks(tasks, store)
@@ -401,7 +407,10 @@ local function run_tasks(tasks, store)
   end)
   local runs = {}
   for i = 1, #tasks do
-    for _, rec in ipairs(per_chain[i] or {}) do runs[#runs + 1] = rec end
+    for _, rec in ipairs(per_chain[i] or {}) do
+      rec.order = tasks[i].order
+      runs[#runs + 1] = rec
+    end
   end
   return runs
 end
@@ -412,7 +421,7 @@ function M.sweep(o)
   local tasks = {}
   for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
   local runs = run_tasks(tasks, store)
-  if store then store:close() end
+  finish_store(store)
   return {points = M.points(runs), runs = runs}
 end
 
@@ -444,7 +453,7 @@ function M.campaign(sweeps, o)
   if type(sweeps) ~= "table" or #sweeps == 0 then
     error("campaign: expected a non-empty list of sweeps", 2)
   end
-  local tasks = {}
+  local tasks, names = {}, {}
   for k, spec in ipairs(sweeps) do
     for key in pairs(directory_keys) do
       if spec[key] ~= nil then
@@ -456,6 +465,14 @@ function M.campaign(sweeps, o)
     for key, v in pairs(o) do full[key] = v end
     local chains, rates = M.chains(full)
     for _, chain in ipairs(chains) do
+      for _, rate in ipairs(rates) do  -- two sweeps must not write one run
+        local name = M.run_name(full.N, chain, rate, full.tag)
+        if names[name] then
+          error(string.format("campaign: sweeps %d and %d both make run %s: give one a tag",
+                              names[name], k, name), 2)
+        end
+        names[name] = k
+      end
       tasks[#tasks + 1] = {spec = full, chain = chain, rates = rates,
                            steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
     end
@@ -468,7 +485,12 @@ function M.campaign(sweeps, o)
     return a.order < b.order
   end)
   local runs = run_tasks(by_cost, store)
-  if store then store:close() end
+  finish_store(store)
+  table.sort(runs, function(x, y)  -- back in the sweeps' order, not the costs'
+    if x.order ~= y.order then return x.order < y.order end
+    return x.rung < y.rung
+  end)
+  for _, r in ipairs(runs) do r.order = nil end
   return {points = M.points(runs), runs = runs}
 end
 

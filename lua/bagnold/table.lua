@@ -8,10 +8,10 @@
 -- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
 -- rate, dt, tag) point, the runs combined (bagnold.combine). Both carry
 -- every quantity of measure and its error (X, X_err), sorted numerically
--- by phi, Q, rate, tag (and run). A sweep rewrites them, each whole and
--- atomically (a temporary file renamed), whenever it finishes a run, so
---   pandas.read_csv("DIR/summary.csv")
--- always reads a consistent table.
+-- by phi, Q, rate, tag (and run). A sweep rewrites them when it ends (its
+-- workers do not race for them), each whole and atomically (written under
+-- a temporary name, synced, renamed), so pandas.read_csv("DIR/summary.csv")
+-- always reads a consistent table; bagnold table DIR --write rebuilds them.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
@@ -34,7 +34,7 @@ local function cell(v, sep)
   if type(v) == "number" then
     if v ~= v then return "nan" end
     if v == math.huge then return "inf" elseif v == -math.huge then return "-inf" end
-    local short = string.format("%.15g", v)  -- the shortest form that reads back exactly
+    local short = string.format("%.15g", v)  -- 15 digits where they read back exactly, else 17
     return tonumber(short) == v and short or string.format("%.17g", v)
   end
   local s = tostring(v)
@@ -75,23 +75,11 @@ local function text(rows, keys, sep)
   return table.concat(out, "\n") .. "\n"
 end
 
-local function write_atomically(path, content)
-  local tmp = string.format("%s.tmp-%d", path, math.random(1, 1 << 30))
-  local f = assert(io.open(tmp, "w"))
-  f:write(content)
-  f:close()
-  local ok, err = os.rename(tmp, path)
-  if not ok then
-    os.remove(tmp)
-    error("table: cannot write " .. path .. ": " .. tostring(err), 0)
-  end
-end
-
 function M.write(dir)
-  local store = type(dir) == "string" and bagnold.open(dir) or dir
+  local store = type(dir) == "string" and bagnold.open(dir, "append") or dir
   local runs, points = M.rows(store)
-  write_atomically(store.dir .. "/runs.csv", text(runs, run_keys, ","))
-  write_atomically(store.dir .. "/summary.csv", text(points, point_keys, ","))
+  store:write_file("runs.csv", text(runs, run_keys, ","))
+  store:write_file("summary.csv", text(points, point_keys, ","))
 end
 
 -- bagnold table DIR [--runs] [--tsv]

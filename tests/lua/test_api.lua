@@ -86,7 +86,7 @@ check.near(c:pressure().total.xx, sys:pressure().total.xx, 0, "copy state")
 c:run{steps = 100}
 check.eq(c.steps, sys.steps + 100, "copy is independent")
 c:close()
-check.check_error("closed system", function() return c.N end)
+check.check_error("this system was closed", function() return c.N end)
 
 -- to-be-closed
 do

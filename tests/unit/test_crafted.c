@@ -217,6 +217,10 @@ static void test_run_files(void)
 
 static void test_flips(int flips)
 {
+    if (system("h5dump --version > /dev/null 2>&1") != 0) {
+        fprintf(stderr, "bit flips: skipped, h5dump (Debian's hdf5-tools) is not installed\n");
+        return;
+    }
     long n;
     FILE *f = fopen(good_snap, "rb");
     fseek(f, 0, SEEK_END);
@@ -250,6 +254,7 @@ static void test_flips(int flips)
     }
     fprintf(stderr, "bit flips: %d of %d load, each readable by h5dump too\n", loaded, flips);
     CHECK(unread == 0);
+    CHECK(loaded < flips / 4);  /* most flips are found: the check is not vacuous */
     free(orig);
     free(copy);
 }
