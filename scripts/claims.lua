@@ -8,7 +8,7 @@
 -- it. Agreement is judged in the table by a rule written beside each
 -- claim (within two standard errors of the reference's value, or inside
 -- its range widened by two errors); the causes of disagreements, and the
--- experiments that found them, are in `why` below.
+-- experiments that found them, are in `causes` below.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
@@ -22,9 +22,29 @@ local slow, fast = rates[1], rates[2]
 local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
 local phi_top = phis[#phis]
 
--- Causes of disagreements, found by experiment (filled in as they are).
-local why = {
-}
+-- Causes of disagreements, found by experiment: each names the experiment
+-- (a committed script and its arguments) and what it measured.
+local steady500 = "At Q = 500 the runs were still relaxing when they ended. Continuing "
+  .. "a finished run's state at its own rate for two more windows of 2 strain "
+  .. "(`bagnold run scripts/steady.lua phi=0.6 Q=500 rate=R runs=1,2`): at φ = 0.60 and rate "
+  .. "1e-4, B_p went 1184 ± 24 (committed) → 921 ± 11 → 803 ± 8 and T_g fell 22% and "
+  .. "13%; at rate 4e-4, 2441 ± 100 → 1348 ± 27 → 1026 ± 10. The same experiment at Q = 50 "
+  .. "(φ = 0.60, three runs) holds B_p within 2σ (68.4 → 68.9 → 69.9). Nearly elastic disks "
+  .. "(e = 0.9965) lose 0.7% of their energy per collision, each rung starts from the hotter "
+  .. "state of the rung above, and the reduced grid gave Q ≥ 50 the shortest runs (4 strain "
+  .. "at 1e-4) because they cost most per strain: the cause is run length. Near jamming the "
+  .. "runs are steady (φ = 0.83: B_p 48554 → 46645 → 46853 at 1e-4, 21232 → 20311 → 20380 "
+  .. "at 4e-4), and there the two rates disagree by a factor 2.3: at Q = 500 and φ = 0.83 "
+  .. "the rate 4e-4 is not in the hard-core limit (B_p rises as the rate falls); whether 1e-4 "
+  .. "is needs a slower rung. The remedy, Q = 500 runs of some 30 strain (about 9 CPU-hours "
+  .. "at N = 1024), is left to the next campaign; every row that leans on Q = 500 inherits it."
+local causes = {{label = "A", text = steady500}}
+-- which rows a cause explains: by their id and what they are about
+local function cause_of(r)
+  if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
+    return "A"
+  end
+end
 
 local rows = {}
 local function row(id, claim, paper, ours, verdict, data)
@@ -357,19 +377,20 @@ end
 
 -- the checks of the campaign itself: the hard-core limit and Delta t
 for _, phi in ipairs(phis) do
-  local parts, good = {}, true
   for _, Q in ipairs{Qs[1], Qs[#Qs]} do
     local p1, p2 = pt(phi, Q, fast), pt(phi, Q, slow)
     if p1 and p2 then
+      local parts, good = {}, true
       for _, q in ipairs{"Bp", "Bs"} do
         local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
         good = good and math.abs(z) < 3
-        parts[#parts + 1] = string.format("%s(Q %g): z = %+.1f", q, Q, z)
+        parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
       end
+      row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree",
+                                    phi, Q, fast, slow),
+          "agree", table.concat(parts, ", "), verdict(good), a.data .. " (agree: |z| < 3)")
     end
   end
-  row("hardcore", string.format("hard-core limit at φ %g: rates %g and %g agree", phi, fast, slow),
-      "agree", table.concat(parts, ", "), verdict(good), a.data .. " (agree: |z| < 3)")
 end
 for _, Q in ipairs{1, 50} do
   local phi = near(phis, 0.78)
@@ -410,12 +431,14 @@ local any = false
 for _, r in ipairs(rows) do
   if r.verdict ~= "agree" then
     any = true
-    out:write(string.format("- **%s.** %s\n", r.claim, why[r.id] or
-              "Cause not established by experiment in this campaign."))
+    local c = cause_of(r)
+    out:write(string.format("- **%s** (%s): %s\n", r.claim, r.verdict,
+              c and ("cause " .. c .. ", below.") or
+              "cause not established by experiment in this campaign."))
   end
 end
 if not any then out:write("None.\n") end
-local notes = why.notes
-if notes then out:write("\n## Notes\n\n", notes, "\n") end
+out:write("\n## Causes found by experiment\n\n")
+for _, c in ipairs(causes) do out:write(string.format("**%s.** %s\n\n", c.label, c.text)) end
 out:close()
 io.write(string.format("%d claims, %d agree: %s\n", #rows, n_agree, a.out))

@@ -4,7 +4,7 @@
 --   bagnold run -j 2 scripts/paper.lua                 the reduced campaign (default)
 --   bagnold run -j 2 --resume scripts/paper.lua        carry on from what is there
 --   bagnold run scripts/paper.lua size=paper out=DIR   the paper's own grid (a cluster's)
---   bagnold run scripts/paper.lua estimate=true        the cost only, simulating nothing
+--   bagnold run scripts/paper.lua estimate=true        the cost only (and its short calibration)
 --
 -- Every chain is the paper's protocol: a random start sheared at the
 -- largest rate, then a ladder down the rates, each rung seeded from the
@@ -28,8 +28,12 @@
 --   apart agreeing within errors); the three rates at phi = 0.78 give
 --   Figs. 10-12 one decade of rate where the paper has two.
 --   Strains: 4 at 1e-3 and 4e-4; at 1e-4, 8 for Q < 50 and 4 for Q >= 50
---   (the paper: 4 to 100 at 1e-5, the longest at intermediate Q; large Q
---   relaxes fastest, and costs most per strain).
+--   (the paper: 4 to 100 at 1e-5, the longest at intermediate Q). Q >= 50
+--   got the shorter runs because it costs most per strain (dt = 0.5/Q). That
+--   was a mistake at Q = 500: nearly elastic disks lose 0.7% of their
+--   energy per collision and relax slowest, and its runs were still
+--   relaxing when they ended (scripts/steady.lua; doc/REPRODUCTION.md).
+--   Q = 50 is steady.
 --   The Delta t check: phi = 0.78, Q = 1 and 50 (below and above Q*),
 --   the whole ladder again at half the heuristic step (tag dthalf).
 local bagnold = require "bagnold"
