@@ -28,9 +28,11 @@ nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}' | grep -v '^bg_'
 
 # C, through pkg-config (shared, then static)
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
+# (no LD_LIBRARY_PATH and no rpath of our own: the recipes carry it)
 cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags --libs bagnold) \
-   -Wl,-rpath,"$libdir" -o "$prefix/shear" || fail "building the example with pkg-config"
-"$prefix/shear" 64 | grep -q "B_p = " || fail "the example (pkg-config, shared)"
+   -o "$prefix/shear" || fail "building the example with pkg-config"
+env -u LD_LIBRARY_PATH "$prefix/shear" 64 | grep -q "B_p = " \
+  || fail "the example (pkg-config, shared) does not start without LD_LIBRARY_PATH"
 cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags bagnold) "$libdir/libbagnold.a" \
    $(pkg-config --libs --static bagnold | sed "s/-lbagnold//") -o "$prefix/shear_static" \
    || fail "static link"
@@ -38,9 +40,10 @@ cc -std=c11 "$source/examples/shear.c" $(pkg-config --cflags bagnold) "$libdir/l
 
 # C, through CMake
 cmake -S "$source/examples" -B "$prefix/example-build" -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_BUILD_RPATH="$libdir" > /dev/null || fail "find_package(bagnold)"
+      > /dev/null || fail "find_package(bagnold)"
 cmake --build "$prefix/example-build" > /dev/null || fail "building the example with CMake"
-"$prefix/example-build/shear" 64 | grep -q "B_p = " || fail "the example (CMake)"
+env -u LD_LIBRARY_PATH "$prefix/example-build/shear" 64 | grep -q "B_p = " \
+  || fail "the example (CMake) does not start without LD_LIBRARY_PATH"
 
 # Lua: the stock interpreter, the module on package.cpath
 LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="$prefix/share/lua/5.4/?.lua;;" lua5.4 -e '
