@@ -38,11 +38,41 @@ local steady500 = "At Q = 500 the runs were still relaxing when they ended. Cont
   .. "the rate 4e-4 is not in the hard-core limit (B_p rises as the rate falls); whether 1e-4 "
   .. "is needs a slower rung. The remedy, Q = 500 runs of some 30 strain (about 9 CPU-hours "
   .. "at N = 1024), is left to the next campaign; every row that leans on Q = 500 inherits it."
-local causes = {{label = "A", text = steady500}}
+local function fmt_rates(list)
+  local out = {}
+  for k = #list, 1, -1 do out[#out + 1] = string.format("%g", list[k]) end
+  return table.concat(out, " to ")
+end
+local bands = "At φ = 0.60 the flow forms density bands, and the runs at the faster rate "
+  .. "were still changing. `bagnold run scripts/banding.lua phi=0.6 Q=1 strain=2` "
+  .. "continues each run's final state at 1e-4 and bins the disks into 8 layers: the "
+  .. "layers' area fractions differ by 18%, 25% and 19% of their mean (the same script at "
+  .. "φ = 0.80: 3.6%, 3.3%, 2.4%), their mean velocity leaves the linear profile by 2.3%, "
+  .. "2.1% and 5.2% of rate L/2 (φ = 0.80: 0.7-1.1%), and B_p^kin differs from seed to seed, "
+  .. "0.67, 0.78 and 1.16 (φ = 0.80: 2.47, 2.49, 2.34), as the reference warns. "
+  .. "`bagnold run scripts/steady.lua phi=0.6 Q=1 rate=4e-4 runs=1,2,3 strain=4` continues "
+  .. "the 4e-4 rung: B_p falls from 5.9, 4.8 and 5.0 (committed) to 3.4, 3.2 and 3.7 after 8 "
+  .. "more strain, so the rung above the slowest was not yet steady, and the rates' "
+  .. "disagreement at φ = 0.60 and small Q is run length in a banding flow, not the rate. "
+  .. "The kinetic fraction and δp/p at φ = 0.60 inherit the bands' seed-to-seed spread."
+local jam = "Near jamming, φ = 0.83, the rate 4e-4 is not in the hard-core limit: "
+  .. "the ratio of B_p at 4e-4 to B_p at 1e-4 is 0.55 to 0.67 at every Q (figure "
+  .. "hardcore_p_Q), and B rises as the rate falls, the soft-core side of Bagnold scaling. "
+  .. "The 1e-4 runs there are steady (cause A's experiment at Q = 500). The reference itself "
+  .. "needed 1e-6 at φ = 0.835; whether 1e-4 is hard-core at φ = 0.83 needs a slower rung."
+local causes = {{label = "A", text = steady500}, {label = "B", text = bands},
+                {label = "C", text = jam}}
 -- which rows a cause explains: by their id and what they are about
 local function cause_of(r)
   if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
     return "A"
+  end
+  if r.claim:find("φ 0.6,", 1, true) or r.claim:find("smallest φ (0.6)", 1, true)
+     or r.claim:find("small φ (0.6)", 1, true) then
+    return "B"
+  end
+  if r.claim:find("φ 0.83,", 1, true) or r.claim:find("near φ_J", 1, true) then
+    return "C"
   end
 end
 
@@ -152,7 +182,8 @@ do  -- q, the large-Q exponent
   for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
     local lo, hi = range(c[1])
     row("q", "q of " .. c[1], string.format("%.1f to %.1f", c[2], c[3]),
-        string.format("%.2f to %.2f", lo, hi), verdict(lo >= c[2] - 0.2 and hi <= c[3] + 0.2),
+        string.format("%.2f to %.2f", lo, hi),
+        verdict(lo >= c[2] - 0.2 and hi <= c[3] + 0.2),
         grid .. " (agree: inside the range widened by 0.2)")
   end
 end
@@ -299,7 +330,9 @@ do
         string.format("τ_dur(Q %g) / τ_dur(Q %g) = %.3g", Qs[1], Qs[#Qs], p1.tau_dur / p2.tau_dur),
         verdict(p1.tau_dur / p2.tau_dur > 30), grid .. " (agree: more than 30)")
   end
-  for _, c in ipairs{{Qs[#Qs], "ν_coll ∝ rate for Q > Q*", "constant"},
+  -- Q > Q*: the largest Q but one (the largest, 500, is not steady: cause A)
+  local big = Qs[#Qs - 1]
+  for _, c in ipairs{{big, "ν_coll ∝ rate for Q > Q*", "constant"},
                      {Qs[1], "ν_coll sublinear in rate for Q < Q*", "ν/rate falls as the rate rises"}} do
     local list, vals = {}, {}
     for _, r in ipairs(rates) do
@@ -310,8 +343,8 @@ do
       end
     end
     local ok2 = #vals >= 2
-    if ok2 and c[3] == "constant" then
-      ok2 = within(vals[1][1], math.sqrt(vals[1][2] ^ 2 + vals[#vals][2] ^ 2), vals[#vals][1], 3)
+    if ok2 and c[3] == "constant" then  -- the two slowest rates, as the paper's lie
+      ok2 = within(vals[1][1], math.sqrt(vals[1][2] ^ 2 + vals[2][2] ^ 2), vals[2][1], 3)
     elseif ok2 then
       ok2 = vals[1][1] > vals[#vals][1]  -- slowest rate first
     end
@@ -325,7 +358,7 @@ do
   end
   row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
       verdict(lo > 0.9 and hi < 1.1), grid .. " (agree: within 10% everywhere)")
-  for _, c in ipairs{{Qs[#Qs], "⟨Z⟩ ∝ rate for Q > Q*", function(s) return math.abs(s - 1) < 0.2 end, "slope 1"},
+  for _, c in ipairs{{big, "⟨Z⟩ ∝ rate for Q > Q*", function(s) return math.abs(s - 1) < 0.2 end, "slope 1"},
                      {Qs[1], "⟨Z⟩ slower than linear in rate for Q < Q*", function(s) return s < 0.8 end,
                       "slope below 1"}} do
     local p1, p2 = pt(phi, c[1], fast), pt(phi, c[1], slow)
@@ -406,6 +439,25 @@ for _, Q in ipairs{1, 50} do
     row("dt", string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt, p2.dt),
         "agree", table.concat(parts, ", "), verdict(good), a.data .. ", tag dthalf (agree: |z| < 3)")
   end
+end
+
+do  -- cause C's evidence: how the kinetic fraction and mu at phi_top move with the rate
+  local parts = {}
+  for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+    local f, m = {}, {}
+    for k = #rates, 1, -1 do
+      local p = pt(phi_top, Q, rates[k])
+      if p then
+        f[#f + 1] = string.format("%.2f%%", 100 * p.Bp_kin / p.Bp)
+        m[#m + 1] = string.format("%.3f", p.mu)
+      end
+    end
+    parts[#parts + 1] = string.format("at Q = %g, B_p^kin/B_p %s and μ %s", Q,
+                                      table.concat(f, " → "), table.concat(m, " → "))
+  end
+  causes[3].text = causes[3].text .. " The kinetic fraction and μ there still move with the rate, from "
+        .. fmt_rates(rates) .. ": " .. table.concat(parts, "; ") .. ": neither has reached "
+        .. "its hard-core value at 1e-4."
 end
 
 -- the account

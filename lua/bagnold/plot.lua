@@ -22,6 +22,15 @@ local function quote(s)
   return '"' .. tostring(s):gsub('\\', '\\\\'):gsub('"', '\\"') .. '"'
 end
 
+-- Ten colours that stay apart (Tableau's), so that up to ten series never
+-- share one; -1 is black, for fits and guides.
+local palette = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+                 "#7f7f7f", "#bcbd22", "#17becf"}
+local function colour(k)
+  if k < 0 then return 'rgb "black"' end
+  return 'rgb "' .. palette[(k - 1) % #palette + 1] .. '"'
+end
+
 local function drawable(spec, s, i)
   local x, y = s.x[i], s.y[i]
   return y == y and x == x and (not spec.logy or y > 0) and (not spec.logx or x > 0)
@@ -72,16 +81,16 @@ local function program(spec, terminal, path)
       out[#out + 1] = string.format("$D%d << EOD", k)
       for _, r in ipairs(rows) do out[#out + 1] = r end
       out[#out + 1] = "EOD"
-      local color = s.color or k
+      local color = colour(s.color or k)
       local pt = s.pt or (s.filled and 7 or 6)
       local dt = s.dt and (" dt " .. s.dt) or ""
       local style
       if s.lines then
-        style = string.format("with lines lw 2 lc %d%s", color, dt)
+        style = string.format("with lines lw 2 lc %s%s", color, dt)
       elseif s.err then
-        style = string.format("with yerrorlines pt %d lc %d%s", pt, color, dt)
+        style = string.format("with yerrorlines pt %d lc %s%s", pt, color, dt)
       else
-        style = string.format("with linespoints pt %d lc %d%s", pt, color, dt)
+        style = string.format("with linespoints pt %d lc %s%s", pt, color, dt)
       end
       local using = s.err and not s.lines and "1:2:3" or "1:2"
       plots[#plots + 1] = string.format("$D%d using %s %s title %s", k, using, style,
@@ -343,12 +352,12 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
     end
     local Qs = analysis.values(points, "Q")
     local phis = analysis.values(points, "phi")
-    for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+    for m, Q in ipairs{Qs[1], Qs[#Qs]} do
       -- beta_eff from the three phi closest to jamming, as the paper's bold lines
       local lo = phis[math.max(1, #phis - 2)]
       local ok, fit = pcall(analysis.power_law, points, q[1], {Q = Q, lo = lo})
       if ok then
-        local line = {x = {}, y = {}, lines = true, color = -1,
+        local line = {x = {}, y = {}, lines = true, color = -1, dt = m,
                       label = string.format("β_{eff} = %.2f ± %.2f (Q = %s)", fit.p.beta,
                                             fit.err.beta, fmt(Q))}
         for i = 0, 20 do
@@ -443,6 +452,14 @@ add("theta_Q", function(points, runs)
   end
   if #order == 0 then return nil, "no run holds an angle histogram" end
   table.sort(order, function(a, b) return a > b end)
+  -- the paper's panels, Q = 500, 50, 20, 10, 5 and 0.1, where the data has them
+  local panels = {}
+  for _, Q in ipairs(order) do
+    for _, want in ipairs{500, 50, 20, 10, 5, 0.1} do
+      if close_enough(Q, want) then panels[#panels + 1] = Q end
+    end
+  end
+  if #panels >= 4 then order = panels end
   local list = {}
   for k, Q in ipairs(order) do
     local b = by[Q]
