@@ -14,8 +14,11 @@
 --    the same mean, so z is about standard normal. Testing 36 z at once,
 --    the bar is |z| < 4: a single z passes it with probability 1 - 6e-5
 --    if normal, so all 36 pass with 99.8% (Bonferroni); the error bars of
---    three chains are themselves uncertain, which widens z's tails a
---    little, and 4 rather than the bare 3.6 of alpha = 1% allows for it.
+--    three chains from random starts are themselves uncertain, which
+--    widens z's tails (measured: 2 of the 36 beyond 3, where a normal z
+--    puts 0.1), and 4 rather than the bare 3.6 of alpha = 1% allows for
+--    it. The runs are deterministic (fixed seeds), so the suite gives the
+--    same z every time on the same build: it cannot flicker.
 --    A failing point prints itself, both values and z, and the script
 --    exits 1.
 -- perturb=kd2 doubles the dashpot (k_d = 1/Q, so the runs use Q/2): the
@@ -75,11 +78,10 @@ for _, phi in ipairs(phis) do
 end
 local kd = a.perturb == "kd2" and 2 or 1
 local results = bagnold.parallel.map(chains, function(c)
-  -- fresh seeds (the campaign's are below 2^20 * 200), and the step of
-  -- the unperturbed Q, so that kd2 changes the dashpot alone
+  -- fresh seeds (the campaign's are below 2^20 * 200); with kd2, the
+  -- paper's step for the doubled dashpot (the old one blows up at Q = 0.05)
   local sys <close> = bagnold.system{N = c.old.N, phi = c.phi, Q = c.Q / kd, rate = rate,
-                                     seed = a.seed * 1048576 + c.index,
-                                     dt = bagnold.default_dt(c.Q)}
+                                     seed = a.seed * 1048576 + c.index}
   return sys:measure{strain = 4}
 end)
 local k = 0
