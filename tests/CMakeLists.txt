@@ -95,7 +95,7 @@ if(BAGNOLD_SANITIZE)
   # libhdf5 itself leaks a little on some damaged files; our code may not
   get_property(bagnold_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${bagnold_tests} PROPERTIES ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 
 # Installation into a temporary prefix, used from C (pkg-config, CMake)
