@@ -188,20 +188,23 @@ do  -- q, the large-Q exponent
   end
 end
 
--- the dissipative parts
+-- the dissipative parts: zero within errors, or small beside the elastic part
 do
-  local worst, where = 0, ""
+  local worst, where, offenders = 0, "", 0
   for _, p in ipairs(analysis.select(points, {rate = slow})) do
     if not (p.Q == Qs[1] and p.phi == phi_top) then
       local r = math.abs(p.Bp_dis / p.Bp_el)
       if r > worst then worst, where = r, string.format("φ %g, Q %g", p.phi, p.Q) end
+      if math.abs(p.Bp_dis) > 3 * p.err.Bp_dis and r > 0.05 then offenders = offenders + 1 end
     end
   end
   local c = pt(phi_top, Qs[1])
   row("dis", "B^dis negligible against B^el, but at the smallest Q and largest φ",
-      "negligible", string.format("|B_p^dis/B_p^el| ≤ %.2g elsewhere (largest at %s); %.2g at φ %g, Q %g",
-                                  worst, where, c and math.abs(c.Bp_dis / c.Bp_el) or 0 / 0, phi_top, Qs[1]),
-      verdict(worst < 0.05), grid .. " (agree: below 5% elsewhere)")
+      "negligible", string.format("elsewhere %d points non-zero by 3σ and above 5%% of B_p^el "
+                                  .. "(largest ratio %.2g, at %s); at φ %g, Q %g: B_p^dis = %s",
+                                  offenders, worst, where, phi_top, Qs[1],
+                                  c and pm(c.Bp_dis, c.err.Bp_dis) or "no data"),
+      verdict(offenders == 0), grid .. " (agree: none elsewhere)")
 end
 
 -- kinetic fractions

@@ -127,8 +127,11 @@ do
     if f then f:close() end
     return s
   end
-  for _ = 1, 500 do
-    if state(zombie) ~= "R" and state(zombie) ~= "S" then break end
+  -- wait until it is one: under load the child may not have run, or even
+  -- shown in /proc, for a while (a nil state is not yet, not done)
+  for _ = 1, 3000 do
+    local st = state(zombie)
+    if st ~= nil and st ~= "R" and st ~= "S" and st ~= "D" then break end
     os.execute("sleep 0.01")
   end
   check.eq(state(zombie), "Z", "the test's zombie is a zombie")
