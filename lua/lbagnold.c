@@ -152,6 +152,30 @@ int luaopen_bagnold(lua_State *L)
     return 1;
 }
 
+/* A module of the Lua library (bagnold.protocol, ...) required on its own
+ * from a stock lua5.4: Lua's all-in-one C searcher finds it in bagnold.so
+ * as luaopen_bagnold_NAME. The engine's module is opened first (its opener
+ * preloads the library), then the library module itself. */
+static int open_library_module(lua_State *L, const char *name)
+{
+    luaL_requiref(L, "bagnold", luaopen_bagnold, 0);
+    lua_pop(L, 1);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    if (lua_getfield(L, -1, name) != LUA_TNIL)
+        return 1;
+    lua_pop(L, 2);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
+    lua_getfield(L, -1, name);
+    lua_pushstring(L, name);
+    lua_call(L, 1, 1);
+    return 1;
+}
+
+int luaopen_bagnold_protocol(lua_State *L) { return open_library_module(L, "bagnold.protocol"); }
+int luaopen_bagnold_analysis(lua_State *L) { return open_library_module(L, "bagnold.analysis"); }
+int luaopen_bagnold_plot(lua_State *L) { return open_library_module(L, "bagnold.plot"); }
+int luaopen_bagnold_table(lua_State *L) { return open_library_module(L, "bagnold.table"); }
+
 /* package.preload loader of an embedded module; upvalue: its entry. */
 static int load_embedded(lua_State *L)
 {

@@ -9,6 +9,13 @@
 /* require "bagnold": the module table. */
 int luaopen_bagnold(lua_State *L);
 
+/* require "bagnold.protocol" (.analysis, .plot, .table) from a stock
+ * lua5.4 with only bagnold.so on package.cpath. */
+int luaopen_bagnold_protocol(lua_State *L);
+int luaopen_bagnold_analysis(lua_State *L);
+int luaopen_bagnold_plot(lua_State *L);
+int luaopen_bagnold_table(lua_State *L);
+
 /* Makes require "bagnold.protocol" (etc.) find the embedded Lua library. */
 void bg_lua_preload(lua_State *L);
 

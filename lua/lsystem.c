@@ -25,6 +25,8 @@
 #include "store.h"
 
 #define CHECKPOINT_WALL 300.0  /* seconds between checkpoints, by default */
+#define BG_PHI_J 0.8433        /* shear-driven jamming of this mixture (the reference's Ref. [8]) */
+#define NS_PER_PARTICLE_STEP 5e-9  /* a steady step on this project's machines, for warnings */
 
 typedef struct lsystem {
     bg_system *s;  /* NULL until built, and after close */
@@ -121,6 +123,11 @@ int bg_lua_system_new(lua_State *L)
     if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
     bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
+    if (p.phi >= BG_PHI_J && p.rate > 0 && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: %s: phi = %g is at or above jamming (phi_J = %g): "
+                "the flow there is not Bagnold's (the stresses do not scale as rate^2 and "
+                "a yield stress remains), so B_p and B_sigma depend on the rate\n", who, p.phi,
+                BG_PHI_J);
     return 1;
 }
 
@@ -175,6 +182,13 @@ static span read_span(lua_State *L, bg_system *s, int idx, const char *who)
     }
     if (st != BG_OK)
         fail(L, s, who, st);
+    const double seconds = (double)sp.steps * s->N * NS_PER_PARTICLE_STEP;
+    if (seconds > 3600 && s->params.dt > 0 && s->dt < bg_params_default_dt(s->params.Q)
+        && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: %s: %lld steps at the hand-set dt = %g (the default "
+                "is %g) make some %.1f hours at %g ns per particle-step\n", who,
+                (long long)sp.steps, s->dt, bg_params_default_dt(s->params.Q), seconds / 3600,
+                NS_PER_PARTICLE_STEP * 1e9);
     return sp;
 }
 
@@ -433,6 +447,10 @@ static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "measure", measure_keys);
+    if (!(s->params.rate > 0))  /* its Bagnold coefficients would all be NaN */
+        return bg_lua_error(L, "measure: the system is at rate 0, where Bagnold coefficients "
+                            "(stress / rate^2) are undefined: set sys.rate, or use sys:run{} "
+                            "and sys:pressure()");
     lua_settop(L, 2);
     saving sv = {0};
     sv.wall_every = CHECKPOINT_WALL;

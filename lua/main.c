@@ -161,7 +161,8 @@ static int message_handler(lua_State *L)
     char where[512];
     int in_library;
     size_t at = message_position(msg, &in_library);
-    if ((at == 0 || in_library) && user_line(L, where, sizeof where)) {
+    if ((at == 0 || in_library) && user_line(L, where, sizeof where)
+        && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */
         if (at > 0)
             msg = lua_pushfstring(L, "%s %s (raised at %s)", where, msg + at + 2,
                                   lua_pushlstring(L, msg, at));

@@ -45,6 +45,13 @@ cmake --build "$prefix/example-build" > /dev/null || fail "building the example 
 env -u LD_LIBRARY_PATH "$prefix/example-build/shear" 64 | grep -q "B_p = " \
   || fail "the example (CMake) does not start without LD_LIBRARY_PATH"
 
+# Lua: require "bagnold.protocol" alone, with only the C module on the path
+LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="" lua5.4 -e '
+  local protocol = require "bagnold.protocol"
+  assert(type(protocol.sweep) == "function")
+  assert(require("bagnold").version and require("bagnold.table").write)
+  print("alone")' | grep -q "alone" || fail "require bagnold.protocol alone under lua5.4"
+
 # Lua: the stock interpreter, the module on package.cpath
 LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="$prefix/share/lua/5.4/?.lua;;" lua5.4 -e '
   local b = require "bagnold"

@@ -287,5 +287,27 @@ do
   check.eq(n, 2, "both workers wrote their checkpoint on the forwarded SIGINT")
 end
 
+-- 13. runs that are doomed are said to be: at rate 0 a measurement is
+-- refused; at or above jamming, and for a hand-set step that makes hours,
+-- a warning comes before any work
+do
+  local sys <close> = bagnold.system{N = 64, phi = 0.8}
+  E("measure: the system is at rate 0", sys.measure, sys, {time = 10})
+  local function stderr_of(code)
+    local p = io.popen(string.format("'%s' run -e \"%s\" 2>&1", exe, code))
+    local out = p:read("a")
+    p:close()
+    return out
+  end
+  check.ok(stderr_of("bagnold.system{N = 64, phi = 0.85, rate = 1e-3}")
+           :find("phi = 0.85 is at or above jamming", 1, true), "the jamming warning")
+  check.ok(not stderr_of("bagnold.system{N = 64, phi = 0.84, rate = 1e-3}"):find("warning"),
+           "no warning below jamming")
+  local long = stderr_of("local s = bagnold.system{N = 65536, phi = 0.8, rate = 1e-6, dt = 0.01}; "
+                         .. "pcall(s.measure, s, {strain = 1, every = 2})")
+  check.ok(long:find("at the hand-set dt = 0.01 (the default is 0.1) make some", 1, true),
+           "the warning of hours: " .. long)
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()
