@@ -210,6 +210,31 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
     return every < 1 ? 1 : every;
 }
 
+/* Under bagnold run --estimate: adds a run of `steps` to the estimate
+ * (bagnold.estimate) and returns 1, so that the caller does no work. */
+static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs)
+{
+    const int top = lua_gettop(L);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    int on = lua_getfield(L, -1, "bagnold") == LUA_TTABLE
+             && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
+    lua_settop(L, top);
+    if (!on)
+        return 0;
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "bagnold.estimate");
+    lua_call(L, 1, 1);
+    lua_getfield(L, -1, "add");
+    lua_pushinteger(L, s->N);
+    lua_pushnumber(L, s->params.phi);
+    lua_pushnumber(L, s->params.Q);
+    lua_pushinteger(L, (lua_Integer)steps);
+    lua_pushinteger(L, runs);
+    lua_call(L, 5, 0);
+    lua_pop(L, 1);
+    return 1;
+}
+
 static const char *const run_keys[] = {"strain", "time", "steps", NULL};
 
 static int l_run(lua_State *L)
@@ -217,6 +242,10 @@ static int l_run(lua_State *L)
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "run", run_keys);
     span sp = read_span(L, s, 2, "run");
+    if (estimated(L, s, sp.steps, 0)) {
+        lua_settop(L, 1);
+        return 1;
+    }
     bg_progress pr;
     bg_progress_begin(&pr, s, "run", sp.strain, sp.time);
     bg_status st = bg_run(s, sp.steps, bg_progress_update, &pr);
@@ -482,6 +511,20 @@ static int l_measure(lua_State *L)
     }
     bg_measurement m;
     bg_status st;
+    if (!bg_options_has(L, 2, "resume")) {  /* --estimate: counted, not run; its numbers NaN */
+        int top = lua_gettop(L);
+        span sp = read_span(L, s, 2, "measure");
+        if (estimated(L, s, sp.steps, sv.dir != NULL)) {
+            memset(&m, 0, sizeof m);
+            for (int q = 0; q < BG_NQUANTITIES; q++)
+                m.q[q] = (bg_estimate){NAN, NAN};
+            m.rate = s->params.rate;
+            m.N = s->N;
+            push_measurement(L, s, &m);
+            return 1;
+        }
+        lua_settop(L, top);
+    }
     if (bg_options_has(L, 2, "resume")) {
         lua_getfield(L, 2, "resume");
         const bg_measurement *p = bg_lua_check_pending(L, lua_gettop(L));

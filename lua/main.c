@@ -24,7 +24,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
-            "              [--thermo SECONDS]\n"
+            "              [--thermo SECONDS] [--estimate]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
@@ -39,6 +39,9 @@ static void usage(FILE *f)
             "(a sweep writing results stops at its next checkpoint). An error\n"
             "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
             "traceback (always shown for an internal error, a bug to report).\n"
+            "--estimate runs the script but counts the work of every run, measure,\n"
+            "ladder and sweep instead of doing it, and prints the runs, particle-steps\n"
+            "and wall time it would take (a short calibration at each N and phi).\n"
             "--resume continues a sweep's results directory: finished runs are\n"
             "skipped, an interrupted run continues from its last checkpoint.\n"
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
@@ -209,7 +212,7 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int a = 2, quiet = 0, resume = 0, jobs = 0, shard = 1, shards = 1;
+    int a = 2, quiet = 0, resume = 0, estimate = 0, jobs = 0, shard = 1, shards = 1;
     const char *code = tabling ? table_code : plotting ? plot_code : NULL;
     for (; !plotting && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
@@ -227,6 +230,8 @@ int main(int argc, char **argv)
             bg_progress_set_thermo(t);
         } else if (!strcmp(argv[a], "--resume")) {
             resume = 1;
+        } else if (!strcmp(argv[a], "--estimate")) {
+            estimate = 1;
         } else if ((!strcmp(argv[a], "-j") || !strcmp(argv[a], "--jobs")) && a + 1 < argc) {
             if (!parse_jobs(argv[++a], &jobs))
                 return 2;
@@ -291,6 +296,8 @@ int main(int argc, char **argv)
     luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
     lua_pushboolean(L, resume);  /* the protocol library reads it */
     lua_setfield(L, -2, "resuming");
+    lua_pushboolean(L, estimate);  /* run and measure count their work instead */
+    lua_setfield(L, -2, "estimating");
     lua_pop(L, 1);
     /* arg: the script at 0, its arguments from 1 */
     lua_createtable(L, argc - a, 1);
@@ -307,6 +314,18 @@ int main(int argc, char **argv)
         for (int k = a; k < argc; k++)
             lua_pushstring(L, argv[k]);
         status = docall(L, argc - a);
+    }
+    if (status == LUA_OK && estimate) {  /* what the script would have cost */
+        lua_getglobal(L, "require");
+        lua_pushliteral(L, "bagnold.estimate");
+        lua_pushcfunction(L, message_handler);
+        lua_insert(L, -3);
+        status = lua_pcall(L, 1, 1, -3);
+        if (status == LUA_OK) {
+            lua_getfield(L, -1, "report");
+            lua_pushinteger(L, bg_lua_cores());
+            status = lua_pcall(L, 1, 0, -4);
+        }
     }
     int rc = 0;
     if (status != LUA_OK) {

@@ -91,53 +91,22 @@ sweeps[#sweeps + 1] = {N = N, phi = 0.78, Q = {1, 50}, rates = main_rates, runs 
                        strain = g.strain, seed = 100, tag = "dthalf",
                        dt = function(Q) return bagnold.default_dt(Q) / 2 end}
 
--- the cost, before anything is simulated: the steps of every chain, and
--- the cost of a particle-step measured here, at each phi, in a short run
-local total = {runs = 0, steps = 0, particle_steps = 0}
-local chains = {}
-for _, s in ipairs(sweeps) do
-  local c = protocol.cost(s)
-  local list = protocol.chains(s)
-  total.runs = total.runs + c.runs
-  total.steps = total.steps + c.steps
-  total.particle_steps = total.particle_steps + c.particle_steps
-  for i, steps in ipairs(c.chains) do chains[#chains + 1] = {phi = list[i].phi, steps = steps} end
-end
-local ns = {}  -- seconds per particle-step at each phi
-for _, phi in ipairs(g.phi) do
-  local sys <close> = bagnold.system{N = N, phi = phi, Q = 1, rate = main_rates[#main_rates],
-                                     seed = 7}
-  sys:run{steps = 2000}
-  local t0 = os.clock()
-  sys:measure{steps = 2000, every = 100}
-  ns[phi] = (os.clock() - t0) / (2000 * N)
-end
-local function wall(workers)
-  -- the costliest chains first, each to the worker free soonest
-  local times = {}
-  for i, c in ipairs(chains) do times[i] = c.steps * N * ns[c.phi] end
-  table.sort(times, function(x, y) return x > y end)
-  local free = {}
-  for w = 1, workers do free[w] = 0 end
-  for _, t in ipairs(times) do
-    table.sort(free)
-    free[1] = free[1] + t
+-- the cost, before anything is simulated: the steps of every chain, each
+-- timed by a short calibration here (under --estimate the host prints it)
+if not bagnold.estimating then
+  local estimate = require "bagnold.estimate"
+  for _, s in ipairs(sweeps) do
+    local list, c = protocol.chains(s), protocol.cost(s)
+    for i, steps in ipairs(c.chains) do
+      estimate.add(N, list[i].phi, list[i].Q, steps, #s.rates)
+    end
   end
-  table.sort(free)
-  return free[#free]
+  io.write(string.format("paper campaign (size = %s):\n", a.size))
+  io.stdout:flush()
+  estimate.report(math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2))
+  estimate.reset()
+  if a.estimate then return end
 end
-local function hours(s) return string.format("%.1f h", s / 3600) end
-local lo, hi = math.huge, 0
-for _, x in pairs(ns) do lo, hi = math.min(lo, x), math.max(hi, x) end
-local workers = math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2)
-io.write(string.format("paper campaign (size = %s): %d runs in %d chains, %.3g steps, "
-                       .. "%.3g particle-steps\n", a.size, total.runs, #chains, total.steps,
-                       total.particle_steps))
-io.write(string.format("estimated wall time here: %s with -j 1, %s with -j %d (from short "
-                       .. "runs at each phi: %.1f-%.1f ns per particle-step)\n",
-                       hours(wall(1)), hours(wall(workers)), workers, lo * 1e9, hi * 1e9))
-io.stdout:flush()
-if a.estimate then return end
 
 local result = protocol.campaign(sweeps, {out = a.out, compact = true,
                                           checkpoint = {wall = 120}})

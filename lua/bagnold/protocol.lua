@@ -415,16 +415,6 @@ local function run_tasks(tasks, store)
   return runs
 end
 
-function M.sweep(o)
-  local chains, rates = M.chains(o)
-  local store = open_store("sweep", o)
-  local tasks = {}
-  for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
-  local runs = run_tasks(tasks, store)
-  finish_store(store)
-  return {points = M.points(runs), runs = runs}
-end
-
 -- The steps of one chain: each rung's strain over rate and step.
 local function chain_steps(o, chain, rates)
   local steps = 0
@@ -433,6 +423,31 @@ local function chain_steps(o, chain, rates)
     steps = steps + math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
   end
   return steps
+end
+
+-- Under --estimate: the chains' work added up, none of it done.
+local function estimate_only(tasks)
+  local estimate = require "bagnold.estimate"
+  for _, t in ipairs(tasks) do
+    estimate.add(t.spec.N, t.chain.phi, t.chain.Q, chain_steps(t.spec, t.chain, t.rates),
+                 #t.rates)
+  end
+  return {points = {}, runs = {}}
+end
+
+function M.sweep(o)
+  local chains, rates = M.chains(o)
+  if bagnold.estimating then
+    local tasks = {}
+    for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
+    return estimate_only(tasks)
+  end
+  local store = open_store("sweep", o)
+  local tasks = {}
+  for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
+  local runs = run_tasks(tasks, store)
+  finish_store(store)
+  return {points = M.points(runs), runs = runs}
 end
 
 function M.cost(o)
@@ -477,6 +492,7 @@ function M.campaign(sweeps, o)
                            steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
     end
   end
+  if bagnold.estimating then return estimate_only(tasks) end
   local store = open_store(who, o)
   local by_cost = {}
   for i, t in ipairs(tasks) do by_cost[i] = t end

@@ -70,6 +70,35 @@ out = sh(exe .. " run --thermo 0 " .. long)
 check.ok(not out:find("thermo", 1, true), "--thermo 0: none: " .. out)
 out = sh(exe .. " run --quiet --thermo 0.1 " .. long)
 check.eq(out, "", "--quiet: nothing")
+-- --estimate: the work of a campaign of days added up, none of it done
+local days = script([[
+  local p = require 'bagnold.protocol'
+  local s = bagnold.system{N = 1024, phi = 0.8, rate = 1e-4}
+  s:run{strain = 1000}
+  local m = s:measure{strain = 1000}
+  print('steps', s.steps, m.Bp ~= m.Bp)
+  local r = p.sweep{N = 4096, phi = {0.8, 0.82}, Q = {1, 50}, rates = {1e-4, 1e-5}, runs = 5,
+                    strain = 100, out = os.getenv('BAGNOLD_TEST_DIR') .. '/never'}
+  print('points', #r.points)]])
+local tdir = os.tmpname()
+os.remove(tdir)
+assert(os.execute("mkdir -p '" .. tdir .. "'"))
+out, rc = sh("BAGNOLD_TEST_DIR='" .. tdir .. "' " .. exe .. " run --estimate " .. days)
+check.eq(rc, 0, "--estimate: " .. out)
+check.ok(out:find("steps\t0\ttrue", 1, true), "nothing ran, and the measurement is NaN: " .. out)
+check.ok(out:find("points\t0", 1, true), "the sweep ran no chain: " .. out)
+-- 2 x 1000 strain / (1e-4 x 0.1) steps of 1024, and 20 chains of 100 strain at
+-- 1e-4 (1e5 steps/strain at Q 1; 1e6 at Q 50) and 1e-5 (ten times that), 4096 disks
+local lone = 2 * 1000 / (1e-4 * 0.1) * 1024
+local chains = 5 * 2 * 4096 * 100 * (1 / (1e-4 * 0.1) + 1 / (1e-5 * 0.1) + 1 / (1e-4 * 0.01)
+                                     + 1 / (1e-5 * 0.01))
+local counted = tonumber(out:match("steps, ([%d.e+]+) particle%-steps"))
+check.ok(counted and math.abs(counted / (lone + chains) - 1) < 1e-3,
+         "the particle-steps counted: " .. tostring(counted) .. " vs " .. (lone + chains))
+check.ok(out:find("estimate: 40 runs", 1, true), "the runs counted: " .. out)
+check.ok(out:find("with %-j 1, .* with %-j %d+"), "the wall time, -j 1 and the cores: " .. out)
+check.eq(io.open(tdir .. "/never") == nil, true, "no results directory was made")
+os.execute("rm -rf '" .. tdir .. "'")
 -- a bad argument to the API names the script line too
 path = script("local b = require 'bagnold'\nlocal s = b.system{N = 64, phi = 0.8, Qq = 1}\n")
 out, rc = sh(exe .. " run " .. path)

@@ -1,0 +1,93 @@
+-- bagnold.estimate: what a script would cost, without running it.
+--
+-- Under `bagnold run --estimate SCRIPT`, every sweep, campaign, ladder,
+-- run and measure only adds its work here and does none of it (a
+-- measurement comes back with every number NaN, and nothing is written);
+-- at the end, report() prints the runs, the particle-steps and the wall
+-- time they would take, calibrated by a short run at each (N, phi, Q)
+-- involved, for -j 1 and for the cores of this machine.
+local bagnold = require "bagnold"
+
+local M = {}
+
+local tasks = {}   -- {N, phi, steps}: one chain or one run/measure each
+local runs = 0
+
+-- A chain (or a lone run) of `steps` steps of N disks at phi and Q; `count`
+-- runs it writes.
+function M.add(N, phi, Q, steps, count)
+  tasks[#tasks + 1] = {N = N, phi = phi, Q = Q, steps = steps}
+  runs = runs + (count or 0)
+end
+
+-- Forgets what was added (a script that prints its own estimate first).
+function M.reset()
+  tasks, runs = {}, 0
+end
+
+local CALIBRATION_N = 16384   -- larger systems are timed at this size, per particle-step
+
+-- Seconds per particle-step at (N, phi, Q), at Q's step: a random start
+-- relaxed at Q = 1 and a fast rate, then timed measuring at Q and a slow
+-- rate. (Timed
+-- straight from the random start, the cost is 2 to 3 times a steady
+-- state's: the transient rebuilds its neighbour list far more often; and
+-- the step, which Q sets, sets how often a steady state rebuilds.)
+function M.calibrate(N, phi, Q)
+  local n = math.max(64, math.min(N, CALIBRATION_N))
+  n = n - n % 2
+  local was = bagnold.estimating
+  bagnold.estimating = false  -- the calibration itself runs
+  local ok, cost = pcall(function()
+    -- relaxed at Q = 1 (its large step relaxes fast), then at the task's Q and step
+    local sys <close> = bagnold.system{N = n, phi = phi, Q = 1, rate = 1e-2, seed = 7}
+    sys:run{steps = 3000}
+    sys.rate, sys.Q = 1e-4, Q or 1
+    sys:run{steps = 500}
+    local t0 = os.clock()
+    sys:measure{steps = 2000, every = 100}
+    return (os.clock() - t0) / (2000 * sys.N)
+  end)
+  bagnold.estimating = was
+  if not ok then error(cost, 0) end
+  return cost
+end
+
+-- The longest a list of task times takes on k workers, the longest first.
+local function makespan(times, k)
+  table.sort(times, function(a, b) return a > b end)
+  local free = {}
+  for w = 1, k do free[w] = 0 end
+  for _, t in ipairs(times) do
+    table.sort(free)
+    free[1] = free[1] + t
+  end
+  table.sort(free)
+  return free[#free]
+end
+
+local function hours(s)
+  if s < 120 then return string.format("%.0f s", s) end
+  if s < 7200 then return string.format("%.0f min", s / 60) end
+  return string.format("%.1f h", s / 3600)
+end
+
+function M.report(cores)
+  local cost, times, steps, particle_steps = {}, {}, 0, 0
+  for i, t in ipairs(tasks) do
+    local key = string.format("%d|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q)
+    cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q)
+    times[i] = t.steps * t.N * cost[key]
+    steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
+  end
+  local serial = 0
+  for _, t in ipairs(times) do serial = serial + t end
+  io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
+                                .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
+  io.stderr:write(string.format("estimate: about %s with -j 1, %s with -j %d (this machine's "
+                                .. "cores), from a short calibration at each (N, phi, Q)\n",
+                                hours(serial),
+                                hours(makespan(times, cores)), cores))
+end
+
+return M
