@@ -154,7 +154,17 @@ install(TARGETS bagnold_core bagnold_core_shared EXPORT bagnoldTargets
 install(FILES ${BAGNOLD_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bagnold)
 install(TARGETS bagnold_module LIBRARY DESTINATION ${BAGNOLD_LUA_CDIR})
 install(FILES ${BAGNOLD_LUA_LIBRARY} DESTINATION ${BAGNOLD_LUA_LDIR}/bagnold)
-configure_file(doc/bagnold.1.in ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1 @ONLY)
+# the man page, generated from the command's own help, so it cannot fall behind
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1
+  COMMAND ${CMAKE_COMMAND} -DBAGNOLD=$<TARGET_FILE:bagnold>
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/doc/bagnold.1.in
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bagnold.1 -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/manpage.cmake
+  DEPENDS bagnold ${CMAKE_CURRENT_SOURCE_DIR}/doc/bagnold.1.in
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/manpage.cmake
+  COMMENT "The man page, from bagnold --help")
+add_custom_target(bagnold_manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bagnold.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 include(CMakePackageConfigHelpers)
 set(BAGNOLD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bagnold)

@@ -28,7 +28,7 @@ static void usage(FILE *f)
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
-            "       %s table RESULTS [--runs] [--tsv]\n"
+            "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"

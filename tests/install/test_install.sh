@@ -70,6 +70,11 @@ LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="$prefix/share/lua/5.4/?.lua;;" lua5
 
 # the command and its man page
 "$prefix/bin/bagnold" --version | grep -q "^bagnold " || fail "bagnold --version"
-MANWIDTH=80 man -l -P cat "$prefix/share/man/man1/bagnold.1" 2>/dev/null | grep -q "resume" \
-  || fail "the man page does not render"
+MANWIDTH=80 man -l -P cat "$prefix/share/man/man1/bagnold.1" 2>/dev/null > "$prefix/man.txt"
+grep -q "resume" "$prefix/man.txt" || fail "the man page does not render"
+# made from the command's help: every option, subcommand and figure is in it
+for word in -j --threads --shard --quiet --resume --traceback --thermo --estimate plot table \
+            --write --runs --tsv $("$prefix/bin/bagnold" plot --help | sed -n 's/^  //p'); do
+  grep -q -- "$word" "$prefix/man.txt" || fail "the man page lacks $word"
+done
 echo "0 failed"
