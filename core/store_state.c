@@ -48,6 +48,20 @@ static void write_h5md_header(h5_ctx *c, hid_t file)
     h5_group_close(h);
 }
 
+/* The H5MD view's per-disk arrays, by original index: diameter, mass
+ * (proportional to area) and species (0 small, 1 big). */
+static void per_disk(const bg_system *s, double *d, double *m, int32_t *species)
+{
+    bg_system_diameters(s, d);
+    double dmin = d[0];
+    for (int i = 0; i < s->N; i++)
+        dmin = d[i] < dmin ? d[i] : dmin;
+    for (int i = 0; i < s->N; i++) {
+        m[i] = 0.5 * BG_PI * d[i] * d[i];
+        species[i] = d[i] > dmin;
+    }
+}
+
 static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
 {
     const int N = s->N;
@@ -62,14 +76,7 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     double *x = buf, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
     double *pos = m + N, *vel = buf;  /* (N, 2) each: pos after m, vel over x and y */
     bg_system_state(s, x, y, vx, vy);
-    bg_system_diameters(s, d);
-    double dmin = d[0];
-    for (int i = 0; i < N; i++)
-        dmin = d[i] < dmin ? d[i] : dmin;
-    for (int i = 0; i < N; i++) {
-        m[i] = 0.5 * BG_PI * d[i] * d[i];
-        species[i] = d[i] > dmin;
-    }
+    per_disk(s, d, m, species);
     for (int i = 0; i < N; i++) {
         pos[2 * i] = x[i];
         pos[2 * i + 1] = y[i];
@@ -186,17 +193,17 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
         return;
     }
     const int N = s->N;
-    double *mine = malloc((size_t)N * 9 * sizeof *mine), *theirs = mine + 5 * (size_t)N;
-    int32_t *species = malloc((size_t)N * sizeof *species);
+    double *mine = malloc((size_t)N * 8 * sizeof *mine), *theirs = mine + 6 * (size_t)N;
+    int32_t *species = malloc(2 * (size_t)N * sizeof *species), *their_species = species + N;
     if (!mine || !species) {
         h5_fail(c, BG_ENOMEM, "out of memory checking snapshot '%s'", name);
         free(mine);
         free(species);
         return;
     }
-    double *x = mine, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N;
+    double *x = mine, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
     bg_system_state(s, x, y, vx, vy);
-    bg_system_diameters(s, d);
+    per_disk(s, d, m, species);
     hid_t p = h5_group_open(c, file, path);
     const hsize_t dims[3] = {1, (hsize_t)N, 2}, n = (hsize_t)N, two = 2, one = 1;
     const char *what = NULL;
@@ -214,11 +221,11 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
             what = "diameter";
     h5_read(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, theirs);
     for (int i = 0; c->status == BG_OK && !what && i < N; i++)
-        if (theirs[i] != 0.5 * BG_PI * d[i] * d[i])
+        if (theirs[i] != m[i])
             what = "mass";
-    h5_read(c, p, "species", H5T_NATIVE_INT32, 1, &n, species);
+    h5_read(c, p, "species", H5T_NATIVE_INT32, 1, &n, their_species);
     for (int i = 0; c->status == BG_OK && !what && i < N; i++)
-        if (species[i] != (d[i] > 1.0))
+        if (their_species[i] != species[i])
             what = "species";
     h5_read(c, p, "box/edges", H5T_NATIVE_DOUBLE, 1, &two, theirs);
     if (c->status == BG_OK && !what && (theirs[0] != s->box.L || theirs[1] != s->box.L))

@@ -511,9 +511,10 @@ static int l_measure(lua_State *L)
     }
     bg_measurement m;
     bg_status st;
-    if (!bg_options_has(L, 2, "resume")) {  /* --estimate: counted, not run; its numbers NaN */
-        int top = lua_gettop(L);
-        span sp = read_span(L, s, 2, "measure");
+    const int resuming = bg_options_has(L, 2, "resume");
+    span sp = {0, NAN, NAN, NULL};
+    if (!resuming) {  /* the span, once; under --estimate, counted, not run, numbers NaN */
+        sp = read_span(L, s, 2, "measure");
         if (estimated(L, s, sp.steps, sv.dir != NULL)) {
             memset(&m, 0, sizeof m);
             for (int q = 0; q < BG_NQUANTITIES; q++)
@@ -523,15 +524,14 @@ static int l_measure(lua_State *L)
             push_measurement(L, s, &m);
             return 1;
         }
-        lua_settop(L, top);
     }
-    if (bg_options_has(L, 2, "resume")) {
+    if (resuming) {
         lua_getfield(L, 2, "resume");
         const bg_measurement *p = bg_lua_check_pending(L, lua_gettop(L));
         int64_t planned = p->steps;
         if (bg_options_has(L, 2, "strain") + bg_options_has(L, 2, "time")
             + bg_options_has(L, 2, "steps") > 0) {
-            span sp = read_span(L, s, 2, "measure");
+            sp = read_span(L, s, 2, "measure");
             if (sp.steps != planned)
                 return bg_lua_error(L, "measure: the interrupted measurement was planned for "
                                     "%lld steps, not this length", (long long)planned);
@@ -551,7 +551,6 @@ static int l_measure(lua_State *L)
                              .user = &sv};
         st = bg_measure_resume(s, &o, &m);
     } else {
-        span sp = read_span(L, s, 2, "measure");
         double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
         if (!(discard >= 0 && discard < 1))
             return bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);

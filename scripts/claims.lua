@@ -91,11 +91,6 @@ local function verdict(ok) return ok and "agree" or "disagree" end
 local function pt(phi, Q, rate)
   return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
 end
-local function near(list, x)
-  local best
-  for _, v in ipairs(list) do if not best or math.abs(v - x) < math.abs(best - x) then best = v end end
-  return best
-end
 local grid = string.format("%s, rate %g", a.data, slow)
 
 -- e(Q) and the contact duration: exact, from the contact law
@@ -123,7 +118,7 @@ end
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
-local f78 = fit_at("Bp_el", near(phis, 0.78))
+local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
 if f78 then
   row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35", pm(math.abs(f78.p.Qstar), f78.err.Qstar),
       verdict(within(math.abs(f78.p.Qstar), f78.err.Qstar, 7.35)), grid)
@@ -271,41 +266,19 @@ end
 
 -- collision angles
 do
-  local phi = near(phis, 0.78)
-  local function hist(Q)
-    local sum, n, edges = {}, 0, nil
-    for _, r in ipairs(runs) do
-      if not r.tag and r.phi == phi and r.Q == Q and r.rate == slow then
-        n = n + 1
-        edges = r.theta.edges
-        for i, d in ipairs(r.theta.density) do sum[i] = (sum[i] or 0) + d / 1 end
-      end
-    end
-    for i = 1, #sum do sum[i] = sum[i] / n end
-    return sum, edges
-  end
-  local h, edges = hist(Qs[#Qs])
-  if edges then
-    local sxy, sxx, mean = 0, 0, 0
-    for i = 1, #h do
-      local c = math.abs(math.cos(math.rad(0.5 * (edges[i] + edges[i + 1]))))
-      sxy, sxx, mean = sxy + c * h[i], sxx + c * c, mean + h[i] / #h
-    end
-    local C, rss = sxy / sxx, 0
-    for i = 1, #h do
-      local c = math.abs(math.cos(math.rad(0.5 * (edges[i] + edges[i + 1]))))
-      rss = rss + (h[i] - C * c) ^ 2
-    end
-    local rel = math.sqrt(rss / #h) / mean
+  local phi = analysis.nearest(phis, 0.78)
+  local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow})
+  if centres then
+    local _, rel = analysis.abs_cos(centres, h)
     row("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
         string.format("rms residual of the fit %.1f%% of the mean", 100 * rel), verdict(rel < 0.1),
         grid .. " (agree: residual below 10%)")
   end
-  h, edges = hist(Qs[1])
-  if edges then
+  centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow})
+  if centres then
     local best = 1
     for i = 1, #h do if h[i] > h[best] then best = i end end
-    local at = 0.5 * (edges[best] + edges[best + 1])
+    local at = centres[best]
     local folded = math.abs(((at + 90) % 180) - 90)
     row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
         string.format("largest bin at %g°", at), verdict(folded > 70), grid)
@@ -314,7 +287,7 @@ end
 
 -- durations, rates, contacts at phi = 0.78
 do
-  local phi = near(phis, 0.78)
+  local phi = analysis.nearest(phis, 0.78)
   local hiQ = {}
   for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
   local parts, good = {}, true
@@ -429,7 +402,7 @@ for _, phi in ipairs(phis) do
   end
 end
 for _, Q in ipairs{1, 50} do
-  local phi = near(phis, 0.78)
+  local phi = analysis.nearest(phis, 0.78)
   local p1 = pt(phi, Q)
   local p2 = analysis.select(points, {phi = phi, Q = Q, rate = slow, tag = "dthalf"})[1]
   if p1 and p2 then

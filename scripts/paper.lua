@@ -95,12 +95,7 @@ sweeps[#sweeps + 1] = {N = N, phi = 0.78, Q = {1, 50}, rates = main_rates, runs 
 -- timed by a short calibration here (under --estimate the host prints it)
 if not bagnold.estimating then
   local estimate = require "bagnold.estimate"
-  for _, s in ipairs(sweeps) do
-    local list, c = protocol.chains(s), protocol.cost(s)
-    for i, steps in ipairs(c.chains) do
-      estimate.add(N, list[i].phi, list[i].Q, steps, #s.rates)
-    end
-  end
+  for _, s in ipairs(sweeps) do protocol.estimate(s) end
   io.write(string.format("paper campaign (size = %s):\n", a.size))
   io.stdout:flush()
   estimate.report(math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2))

@@ -12,6 +12,11 @@
 --   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
 --                                                  (phiJ, muJ: held fixed when given)
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
+--   theta(runs, {phi =, Q =, rate =})              P(theta) averaged over those runs:
+--                                                  bin centres (degrees), densities
+--   abs_cos(centres, density)                      C of P = C |cos theta| (least squares)
+--                                                  and its rms residual over the mean
+--   nearest(list, x)                               the value in list nearest to x
 --   select(points, {phi =, Q =, rate =, tag =})    the points that match, sorted
 --   values(points, key)                            the distinct values of phi, Q or rate
 -- select and values see the main grid, the points without a tag (a sweep's
@@ -160,6 +165,45 @@ function M.constitutive(points, o)
   local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = o.muJ or 0.1, c = 1, b = 0.5},
                           o.muJ and {muJ = o.muJ} or nil)
   return {phi = phi_fit, mu = mu_fit}
+end
+
+function M.nearest(list, target)
+  local best
+  for _, v in ipairs(list) do
+    if not best or math.abs(v - target) < math.abs(best - target) then best = v end
+  end
+  return best
+end
+
+function M.theta(runs, match)
+  local sum, n, edges = {}, 0, nil
+  for _, r in ipairs(runs) do
+    local m = r.measurement or r
+    if not r.tag and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
+       and close(r.rate, match.rate) then
+      n, edges = n + 1, m.theta.edges
+      for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end
+    end
+  end
+  if n == 0 then return nil end
+  local centres = {}
+  for i = 1, #sum do
+    centres[i], sum[i] = 0.5 * (edges[i] + edges[i + 1]), sum[i] / n
+  end
+  return centres, sum
+end
+
+function M.abs_cos(centres, density)
+  local sxy, sxx, mean = 0, 0, 0
+  for i, t in ipairs(centres) do
+    local c = math.abs(math.cos(math.rad(t)))
+    sxy, sxx, mean = sxy + c * density[i], sxx + c * c, mean + density[i] / #centres
+  end
+  local C, rss = sxy / sxx, 0
+  for i, t in ipairs(centres) do
+    rss = rss + (density[i] - C * math.abs(math.cos(math.rad(t)))) ^ 2
+  end
+  return C, math.sqrt(rss / #centres) / mean
 end
 
 function M.z_check(points)

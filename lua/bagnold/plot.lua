@@ -163,15 +163,6 @@ local function fmt(v) return string.format("%.4g", v) end
 
 local function close_enough(a, b) return math.abs(a - b) <= 1e-9 * math.max(1, math.abs(a)) end
 
--- The value in list nearest to target (the paper's phi = 0.78, say).
-local function nearest(list, target)
-  local best
-  for _, v in ipairs(list) do
-    if not best or math.abs(v - target) < math.abs(best - target) then best = v end
-  end
-  return best
-end
-
 local function slowest(points) return analysis.values(points, "rate")[1] end
 
 -- A fitted curve over [x1, x2], evenly in log x.
@@ -438,17 +429,11 @@ end)
 
 -- Fig. 9: P(theta) at phi near 0.78, with C |cos theta| fitted at the largest Q.
 add("theta_Q", function(points, runs)
-  local phi = nearest(analysis.values(points, "phi"), 0.78)
+  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
   local rate = slowest(points)
-  local by, order = {}, {}
-  for _, r in ipairs(runs) do
-    local m = r.measurement or r
-    if not r.tag and phi and close_enough(r.phi, phi) and close_enough(r.rate, rate) and m.theta then
-      if not by[r.Q] then by[r.Q] = {n = 0, sum = {}, edges = m.theta.edges}; order[#order + 1] = r.Q end
-      local b = by[r.Q]
-      b.n = b.n + 1
-      for i, d in ipairs(m.theta.density) do b.sum[i] = (b.sum[i] or 0) + d end
-    end
+  local order = {}
+  for _, Q in ipairs(analysis.values(points, "Q")) do
+    if analysis.theta(runs, {phi = phi, Q = Q, rate = rate}) then order[#order + 1] = Q end
   end
   if #order == 0 then return nil, "no run holds an angle histogram" end
   table.sort(order, function(a, b) return a > b end)
@@ -462,22 +447,10 @@ add("theta_Q", function(points, runs)
   if #panels >= 4 then order = panels end
   local list = {}
   for k, Q in ipairs(order) do
-    local b = by[Q]
-    local s = {x = {}, y = {}, label = "Q = " .. fmt(Q), color = k}
-    for i, v in ipairs(b.sum) do
-      s.x[i] = 0.5 * (b.edges[i] + b.edges[i + 1])
-      s.y[i] = v / b.n
-    end
-    list[#list + 1] = s
+    local x, y = analysis.theta(runs, {phi = phi, Q = Q, rate = rate})
+    list[#list + 1] = {x = x, y = y, label = "Q = " .. fmt(Q), color = k}
   end
-  -- C |cos theta| by least squares over the bins, at the largest Q
-  local top = list[1]
-  local sxy, sxx = 0, 0
-  for i = 1, #top.x do
-    local c = math.abs(math.cos(math.rad(top.x[i])))
-    sxy, sxx = sxy + c * top.y[i], sxx + c * c
-  end
-  local C = sxy / sxx
+  local C = analysis.abs_cos(list[1].x, list[1].y)  -- at the largest Q
   local fit = {x = {}, y = {}, lines = true, color = -1, dt = 2,
                label = string.format("C|cos θ|, C = %.4g (Q = %s)", C, fmt(order[1]))}
   for i = 0, 180 do
@@ -507,7 +480,7 @@ end
 add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
   local why = needs(points, "Q", 2, "Q")
   if why then return nil, why end
-  local phi = nearest(analysis.values(points, "phi"), 0.78)
+  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
   local z = per_rate(points, phi, get("Z"), "⟨Z⟩, ")
   for _, s in ipairs(per_rate(points, phi, function(p)
     local v = 2 * p.tau_dur * p.nu_coll
@@ -532,7 +505,7 @@ end)
 add({"Z_rate", "Z_over_rate_Q"}, function(points)
   local why = needs(points, "rate", 2, "strain rates")
   if why then return nil, why end
-  local phi = nearest(analysis.values(points, "phi"), 0.78)
+  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
   local list = {}
   for k, Q in ipairs(analysis.values(points, "Q")) do
     local s = series(analysis.select(points, {phi = phi, Q = Q}, "rate"), "rate", get("Z"),

@@ -35,7 +35,8 @@
 --     last long chain of one sweep. Returns {points, runs} like sweep.
 --
 --   cost(sweep): runs, steps and particle-steps a sweep would take, and
---     the steps of each chain (without simulating anything).
+--     the steps of each chain (without simulating anything); estimate(sweep)
+--     adds its chains to bagnold.estimate, to be timed and reported.
 --
 --   points(runs): the runs grouped by (phi, Q, rate, dt, tag) and
 --     combined, e.g. from bagnold.open(dir):runs().
@@ -138,6 +139,23 @@ function M.dt_of(o, chain)
   return dt
 end
 
+-- The measure options of one rung.
+local function rung_plan(o, mo, chain, rate)
+  local every = mo.every
+  if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
+  return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
+end
+
+-- The options of a chain's random start, for bagnold.system (and its check).
+local function chain_options(o, chain, rates)
+  return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
+          ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain)}
+end
+
+local function chain_start(o, chain, rates)
+  return bagnold.system(chain_options(o, chain, rates))
+end
+
 local MAX_CHAINS = 1000000  -- a grid beyond this is surely a typo, and would fill memory
 
 -- The independent chains of a sweep, in a fixed order; each has its seed.
@@ -190,12 +208,9 @@ function M.chains(o)
       -- what each chain will ask of bagnold.system, and of its measure
       local chain = chains[#chains]
       local ok, msg = pcall(function()
-        bagnold.check_system{N = o.N, phi = phi, Q = Q, rate = rates[1], seed = chain.seed,
-                             ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain)}
+        bagnold.check_system(chain_options(o, chain, rates))
         for _, rate in ipairs(rates) do
-          local strain = strain_of(who, o.strain, phi, Q, rate)
-          local every = mo.every
-          if type(every) == "function" then every = every(rate, Q, phi) end
+          local strain, every = rung_plan(o, mo, chain, rate)
           if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
             error(string.format("sweep: measure.every for phi = %g, Q = %g, rate = %g must be "
                                 .. "a strain in (0, %g], got %s", phi, Q, rate, strain,
@@ -240,26 +255,6 @@ local function check_finished(name, m, info, strain, mo, store)
   end
 end
 
--- Runs one chain: a random start at the first rate, then the ladder.
--- Returns one record per rate: the parameters and the measurement. With a
--- store, finished rungs are read back instead of run, and a rung with a
--- checkpoint continues from it; the next rung starts from the state saved
--- with the previous one, so the chain's numbers do not depend on where it
--- was interrupted.
--- The measure options of one rung.
-local function rung_plan(o, mo, chain, rate)
-  local every = mo.every
-  if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
-  return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
-end
-
--- The chain's random start.
-local function chain_start(o, chain, rates)
-  return bagnold.system{N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
-                        seed = chain.seed, ratio = o.ratio, alpha = o.alpha,
-                        dt = M.dt_of(o, chain)}
-end
-
 -- The system at the end of rung k, a finished run of the store: its saved
 -- state, or, where a compact store's state is missing, the chain's rungs
 -- 1..k run again without writing (a chain depends only on its seed, so it
@@ -276,6 +271,12 @@ local function state_after(o, chain, rates, k, store, mo)
   return sys
 end
 
+-- Runs one chain: a random start at the first rate, then the ladder.
+-- Returns one record per rate: the parameters and the measurement. With a
+-- store, finished rungs are read back instead of run, and a rung with a
+-- checkpoint continues from it; the next rung starts from the state saved
+-- with the previous one, so the chain's numbers do not depend on where it
+-- was interrupted.
 function M.run_chain(o, chain, rates, store)
   local sys
   local records = {}
@@ -435,16 +436,22 @@ local function estimate_only(tasks)
   return {points = {}, runs = {}}
 end
 
-function M.sweep(o)
+-- The tasks of one sweep, a chain each.
+local function sweep_tasks(o)
   local chains, rates = M.chains(o)
-  if bagnold.estimating then
-    local tasks = {}
-    for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
-    return estimate_only(tasks)
-  end
-  local store = open_store("sweep", o)
   local tasks = {}
   for i, chain in ipairs(chains) do tasks[i] = {spec = o, chain = chain, rates = rates} end
+  return tasks
+end
+
+function M.estimate(o)
+  estimate_only(sweep_tasks(o))
+end
+
+function M.sweep(o)
+  local tasks = sweep_tasks(o)
+  if bagnold.estimating then return estimate_only(tasks) end
+  local store = open_store("sweep", o)
   local runs = run_tasks(tasks, store)
   finish_store(store)
   return {points = M.points(runs), runs = runs}
