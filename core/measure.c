@@ -6,11 +6,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const bg_quantity_names[BG_NQUANTITIES] = {
-#define BG_NAME(q) #q,
-    BG_QUANTITIES(BG_NAME)
+#define BG_NAME(q, unit, doc) #q,
+#define BG_UNIT(q, unit, doc) unit,
+#define BG_DOC(q, unit, doc) doc,
+const char *const bg_quantity_names[BG_NQUANTITIES] = {BG_QUANTITIES(BG_NAME)};
+const char *const bg_quantity_units[BG_NQUANTITIES] = {BG_QUANTITIES(BG_UNIT)};
+const char *const bg_quantity_docs[BG_NQUANTITIES] = {BG_QUANTITIES(BG_DOC)};
 #undef BG_NAME
-};
+#undef BG_UNIT
+#undef BG_DOC
 
 /* Steps per progress call: about 2^22 particle-steps, a few ms. */
 static int64_t chunk_steps(const bg_system *s)

@@ -24,21 +24,49 @@
  * stops the run at that step with BG_EINTERRUPT. */
 typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
 
+/* Every average a measurement returns: name, unit (H5MD's notation, in
+ * the paper's units: lengths d_s, masses m_0, times tau_e; "1" for a pure
+ * number) and a line of doc. The C enum, the Lua fields, the store's
+ * datasets with their unit attributes and the CSV columns all come from
+ * this one list. */
+#define BG_STRESS "m_0 tau_e-2"
+#define BG_ENERGY "m_0 d_s+2 tau_e-2"
+#define BG_POWER "m_0 d_s+2 tau_e-3"
 #define BG_QUANTITIES(X) \
-    X(Bp) X(Bs) X(mu) X(I) \
-    X(Bp_el) X(Bp_dis) X(Bp_kin) X(Bs_el) X(Bs_dis) X(Bs_kin) \
-    X(dp) X(sigma_dev) X(p) X(sigma) X(Tg) X(Z) X(W) X(D) X(E_el) X(E_kin) \
-    X(tau_dur) X(nu_coll)
+    X(Bp, "1", "Bagnold coefficient of pressure, p / (m_0 rate^2)") \
+    X(Bs, "1", "Bagnold coefficient of shear stress, sigma / (m_0 rate^2)") \
+    X(mu, "1", "macroscopic friction sigma / p") \
+    X(I, "1", "inertial number rate / sqrt(p)") \
+    X(Bp_el, "1", "elastic part of Bp") \
+    X(Bp_dis, "1", "dissipative part of Bp") \
+    X(Bp_kin, "1", "kinetic part of Bp") \
+    X(Bs_el, "1", "elastic part of Bs") \
+    X(Bs_dis, "1", "dissipative part of Bs") \
+    X(Bs_kin, "1", "kinetic part of Bs") \
+    X(dp, "1", "normal-stress anisotropy (p_xx - p_yy) / 2 over m_0 rate^2") \
+    X(sigma_dev, "1", "deviatoric stress sqrt(dp^2 + Bs^2)") \
+    X(p, BG_STRESS, "pressure (p_xx + p_yy) / 2") \
+    X(sigma, BG_STRESS, "shear stress -p_xy") \
+    X(Tg, BG_ENERGY, "granular temperature per degree of freedom") \
+    X(Z, "1", "contacts per disk, 2 contacts / N") \
+    X(W, BG_POWER, "shear work rate sigma rate L^2") \
+    X(D, BG_POWER, "dissipation rate") \
+    X(E_el, BG_ENERGY, "elastic energy of all contacts") \
+    X(E_kin, BG_ENERGY, "kinetic energy relative to the affine flow") \
+    X(tau_dur, "tau_e", "mean duration of a contact") \
+    X(nu_coll, "tau_e-1", "contacts begun per disk per unit time")
 
 typedef enum bg_quantity {
-#define BG_ENUM(q) BG_Q_##q,
+#define BG_ENUM(q, unit, doc) BG_Q_##q,
     BG_QUANTITIES(BG_ENUM)
 #undef BG_ENUM
     BG_NQUANTITIES
 } bg_quantity;
 
-/* "Bp", "Bs", ... in enum order. */
+/* Their names ("Bp", "Bs", ...), units and docs, in enum order. */
 extern const char *const bg_quantity_names[BG_NQUANTITIES];
+extern const char *const bg_quantity_units[BG_NQUANTITIES];
+extern const char *const bg_quantity_docs[BG_NQUANTITIES];
 
 typedef struct bg_estimate {
     double mean, err;

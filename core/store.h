@@ -11,25 +11,39 @@
  *                                  [-L/2, L/2)); the image at (m, n) of a disk
  *                                  at r is r + (m L + n offset, n L)
  *   /particles/NAME/{position, velocity}/{step, time, value}  value (1, N, 2)
+ *                                  velocities are the disks' own, the affine
+ *                                  flow rate y x_hat included, consistent with
+ *                                  the wrapped positions (a disk wrapped
+ *                                  across y = +-L/2 has rate L taken off or
+ *                                  added to its x velocity)
  *   /particles/NAME/{diameter, mass, species}  (N): species 0 small, 1 big
  *   /parameters/NAME               the exact state (system.h, bg_state):
  *                                  parameters, clock, RNG as attributes; the
  *                                  disks in memory order, unwrapped, with the
  *                                  neighbour list (slot_*, list_*): what a
  *                                  bit-identical continuation needs
- * Run file: one finished run, or a run in progress at a checkpoint:
+ * Run file (format 2, attribute bagnold_format): one finished run, or a
+ * run in progress at a checkpoint:
  *   /runs/NAME                     attributes: the caller's (phi, Q, rate, N,
  *                                  seed, run, ...), the system's parameters,
  *                                  integrator, bagnold version, and the plan
- *                                  (steps, every, discard, done, finished)
- *   /runs/NAME/averages            attributes X and X_err for each quantity
- *                                  of measure.h (Bp, Bs, mu, ...)
- *   /runs/NAME/series/...          one extendible dataset per sampled field:
- *                                  time, strain, p_{el,dis,kin,total}_{xx,xy,yy},
+ *                                  (steps, every, discard, done, finished);
+ *                                  whole numbers as int64, strings UTF-8
+ *   /runs/NAME/averages/X          each quantity of measure.h (Bp, Bs, mu,
+ *                                  ...) a scalar dataset, attributes unit and
+ *                                  err (its error, in the same unit)
+ *   /observables/NAME/X/{step, time, value}  the series, H5MD observables:
+ *                                  strain, p_{el,dis,kin,total}_{xx,xy,yy},
  *                                  E_el, E_kin, Tg, D, W, contacts, Z and the
- *                                  event counters starts, durations, duration_sum
+ *                                  event counters starts, durations,
+ *                                  duration_sum; step and time are one pair of
+ *                                  datasets, linked into every observable
  *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges
  *   plus the snapshot NAME of the system at the run's end (or checkpoint).
+ * Units (attribute unit, H5MD's notation) are the paper's: lengths d_s,
+ * masses m_0, times tau_e. Format 1 (bagnold 0.1: averages as attributes
+ * X and X_err of runs/NAME/averages, the series in runs/NAME/series/X,
+ * every number a double, strings fixed-length) is still read.
  *
  * Every file is written whole under a temporary name, flushed to the disk
  * and renamed into place: a crash at any moment leaves the old file or
@@ -48,6 +62,7 @@ typedef struct bg_attr {
     char *name;
     char *string;    /* NULL for a number */
     double number;
+    int integer;     /* a whole number, stored as an integer (N, seed, run) */
 } bg_attr;
 
 /* Saves s as snapshot `name` in the file at path, adding it to the

@@ -297,6 +297,8 @@ void h5_close_file(hid_t file)
         H5Fclose(file);
 }
 
+#define MAX_COMPACT_ATTRS 1000
+
 hid_t h5_group_create(h5_ctx *c, hid_t loc, const char *name)
 {
     if (!ok(c))
@@ -306,7 +308,15 @@ hid_t h5_group_create(h5_ctx *c, hid_t loc, const char *name)
     hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
     if (lcpl >= 0)
         H5Pset_create_intermediate_group(lcpl, 1);
-    hid_t g = H5Gcreate2(loc, name, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    /* attributes kept compact, in the group's header, however many: HDF5
+     * 1.10 crashes copying (H5Ocopy) variable-length strings from dense
+     * attribute storage, and a run's parameters are some 40 attributes */
+    hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+    if (gcpl >= 0)
+        H5Pset_attr_phase_change(gcpl, MAX_COMPACT_ATTRS, MAX_COMPACT_ATTRS);
+    hid_t g = H5Gcreate2(loc, name, lcpl, gcpl, H5P_DEFAULT);
+    if (gcpl >= 0)
+        H5Pclose(gcpl);
     if (lcpl >= 0)
         H5Pclose(lcpl);
     if (g < 0)
@@ -389,11 +399,24 @@ void h5_attr_ints(h5_ctx *c, hid_t loc, const char *name, const int *v, size_t n
     attr(c, loc, name, H5T_NATIVE_INT, n, v);
 }
 
-/* A fixed-length string type of n bytes (at least 1). */
-static hid_t string_type(size_t n)
+/* A fixed-length string type of n bytes (at least 1): how earlier
+ * versions wrote strings, still read. */
+static hid_t fixed_string_type(size_t n)
 {
     hid_t t = H5Tcopy(H5T_C_S1);
     if (t >= 0 && (H5Tset_size(t, n ? n : 1) < 0 || H5Tset_strpad(t, H5T_STR_NULLPAD) < 0)) {
+        H5Tclose(t);
+        return -1;
+    }
+    return t;
+}
+
+/* Variable-length UTF-8: what h5py reads as str (a fixed-length string
+ * comes back as bytes). */
+static hid_t utf8_string_type(void)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    if (t >= 0 && (H5Tset_size(t, H5T_VARIABLE) < 0 || H5Tset_cset(t, H5T_CSET_UTF8) < 0)) {
         H5Tclose(t);
         return -1;
     }
@@ -409,21 +432,64 @@ void h5_attr_strings(h5_ctx *c, hid_t loc, const char *name, const char *const *
 {
     if (!ok(c))
         return;
-    size_t count = n ? n : 1, width = 1;
-    for (size_t i = 0; i < count; i++)
-        width = strlen(v[i]) > width ? strlen(v[i]) : width;
-    char *buf = calloc(count, width);
-    hid_t t = string_type(width);
-    if (!buf || t < 0) {
+    hid_t t = utf8_string_type();
+    if (t < 0)
         h5_fail(c, BG_ENOMEM, "cannot write attribute '%s'", name);
-    } else {
-        for (size_t i = 0; i < count; i++)
-            memcpy(buf + i * width, v[i], strlen(v[i]));
-        attr(c, loc, name, t, n, buf);
-    }
+    else
+        attr(c, loc, name, t, n, v);  /* a vlen string's element is its char pointer */
     if (t >= 0)
         H5Tclose(t);
-    free(buf);
+}
+
+/* Object name of loc, opened for its attributes (-1 after a failure). */
+static hid_t open_object(h5_ctx *c, hid_t loc, const char *name)
+{
+    if (!ok(c))
+        return -1;
+    hid_t o = h5_exists(loc, name) ? H5Oopen(loc, name, H5P_DEFAULT) : -1;
+    if (o < 0)
+        h5_fail(c, BG_EFORMAT, "object '%s' is missing", name);
+    return o;
+}
+
+void h5_unit(h5_ctx *c, hid_t loc, const char *name, const char *unit)
+{
+    hid_t o = open_object(c, loc, name);
+    h5_attr_string(c, o, "unit", unit);
+    if (o >= 0)
+        H5Oclose(o);
+}
+
+void h5_attr_on(h5_ctx *c, hid_t loc, const char *name, const char *key, double v)
+{
+    hid_t o = open_object(c, loc, name);
+    h5_attr_double(c, o, key, v);
+    if (o >= 0)
+        H5Oclose(o);
+}
+
+double h5_read_attr_on(h5_ctx *c, hid_t loc, const char *name, const char *key)
+{
+    hid_t o = open_object(c, loc, name);
+    double v = h5_read_attr_double(c, o, key);
+    if (o >= 0)
+        H5Oclose(o);
+    return v;
+}
+
+int h5_exists_attr(hid_t loc, const char *name)
+{
+    return H5Aexists(loc, name) > 0;
+}
+
+void h5_link(h5_ctx *c, hid_t loc, const char *target, const char *group, const char *name)
+{
+    if (!ok(c))
+        return;
+    char path[300];
+    snprintf(path, sizeof path, "%s/%s", group, name);
+    if (H5Lcreate_hard(loc, target, loc, path, H5P_DEFAULT, H5P_DEFAULT) < 0)
+        h5_fail(c, BG_EIO, "cannot link '%s' to '%s'", path, target);
 }
 
 /* Opens attribute name of loc, checking that it holds n values (n = 0:
@@ -514,7 +580,7 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
     } else if (!(out = malloc(size + 1))) {
         h5_fail(c, BG_ENOMEM, "out of memory for attribute '%s'", name);
     } else {
-        hid_t t = string_type(size);
+        hid_t t = fixed_string_type(size);
         if (t < 0 || H5Aread(a, t, out) < 0) {
             h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
             free(out);
@@ -530,11 +596,32 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
 }
 
 
+static void write_scalar(h5_ctx *c, hid_t loc, const char *name, hid_t type,
+                         const void *data)
+{
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    int good = space >= 0 && dcpl >= 0 && H5Pset_layout(dcpl, H5D_COMPACT) >= 0;
+    hid_t d = good ? H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT) : -1;
+    if (d < 0 || H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        h5_fail(c, BG_EIO, "cannot write dataset '%s'", name);
+    if (d >= 0)
+        H5Dclose(d);
+    if (dcpl >= 0)
+        H5Pclose(dcpl);
+    if (space >= 0)
+        H5Sclose(space);
+}
+
 void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
               const hsize_t *dims, int extendible, const void *data)
 {
     if (!ok(c))
         return;
+    if (rank == 0) {  /* one number: compact, beside the object header */
+        write_scalar(c, loc, name, type, data);
+        return;
+    }
     hsize_t maxdims[3], chunk[3];
     size_t row = H5Tget_size(type);
     for (int d = 0; d < rank; d++) {

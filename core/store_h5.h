@@ -53,13 +53,24 @@ void h5_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, const uint64_t *v, 
 void h5_attr_ints(h5_ctx *c, hid_t loc, const char *name, const int *v, size_t n);
 void h5_attr_string(h5_ctx *c, hid_t loc, const char *name, const char *v);
 void h5_attr_strings(h5_ctx *c, hid_t loc, const char *name, const char *const *v, size_t n);
+/* Strings are written as variable-length UTF-8 (h5py's str), and read in
+ * any form. Attributes of the object (dataset or group) name of loc: its
+ * H5MD "unit", or a number. */
+void h5_unit(h5_ctx *c, hid_t loc, const char *name, const char *unit);
+void h5_attr_on(h5_ctx *c, hid_t loc, const char *name, const char *key, double v);
+double h5_read_attr_on(h5_ctx *c, hid_t loc, const char *name, const char *key);
+int h5_exists_attr(hid_t loc, const char *name);
+/* A second name group/name for the object at target (H5MD's shared step
+ * and time); the group must exist. */
+void h5_link(h5_ctx *c, hid_t loc, const char *target, const char *group, const char *name);
 double h5_read_attr_double(h5_ctx *c, hid_t loc, const char *name);
 int64_t h5_read_attr_int(h5_ctx *c, hid_t loc, const char *name);
 void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, size_t n);
 /* Any length, fixed or variable: a string to free, or NULL after a failure. */
 char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name);
 
-/* Datasets of rank <= 3, chunked and checksummed (Fletcher-32); with
+/* Datasets of rank <= 3, chunked and checksummed (Fletcher-32), or of
+ * rank 0 (one number, stored compact in its header); with
  * extendible set the first dimension is unlimited (time series, H5MD's
  * time-dependent elements). type is a native type (H5T_NATIVE_DOUBLE...). */
 void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
@@ -74,6 +85,7 @@ hsize_t h5_length(h5_ctx *c, hid_t loc, const char *name);
  * and exact state, layout in store.h) written into or read from an open
  * file. The reader returns NULL after a failure. */
 struct bg_system;
+void h5_write_h5md_header(h5_ctx *c, hid_t file);  /* /h5md, once per file */
 void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const struct bg_system *s);
 struct bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name);
 

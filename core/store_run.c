@@ -15,31 +15,42 @@
 #include "version.h"
 
 /* The sampled fields of bg_sample and bg_event_mark, with their dataset
- * names: one table for writing and reading. */
+ * names and units: one table for writing and reading. */
 typedef struct field {
     const char *name;
     size_t offset;
     int in_mark;   /* a field of bg_event_mark, not of bg_sample */
     int integer;   /* int64_t, not double */
+    const char *unit;
 } field;
 
-#define SAMPLE_D(n, m) {#n, offsetof(bg_sample, m), 0, 0}
+#define SAMPLE_D(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u}
 static const field fields[] = {
-    SAMPLE_D(time, time), SAMPLE_D(strain, strain),
-    SAMPLE_D(p_el_xx, el.xx), SAMPLE_D(p_el_xy, el.xy), SAMPLE_D(p_el_yy, el.yy),
-    SAMPLE_D(p_dis_xx, dis.xx), SAMPLE_D(p_dis_xy, dis.xy), SAMPLE_D(p_dis_yy, dis.yy),
-    SAMPLE_D(p_kin_xx, kin.xx), SAMPLE_D(p_kin_xy, kin.xy), SAMPLE_D(p_kin_yy, kin.yy),
-    SAMPLE_D(p_total_xx, total.xx), SAMPLE_D(p_total_xy, total.xy),
-    SAMPLE_D(p_total_yy, total.yy),
-    SAMPLE_D(E_el, E_el), SAMPLE_D(E_kin, E_kin), SAMPLE_D(Tg, Tg), SAMPLE_D(D, D),
-    SAMPLE_D(W, W), SAMPLE_D(Z, Z),
-    {"contacts", offsetof(bg_sample, contacts), 0, 1},
-    {"starts", offsetof(bg_event_mark, starts), 1, 1},
-    {"durations", offsetof(bg_event_mark, durations), 1, 1},
-    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0},
+    SAMPLE_D(time, time, "tau_e"), SAMPLE_D(strain, strain, "1"),
+    SAMPLE_D(p_el_xx, el.xx, BG_STRESS), SAMPLE_D(p_el_xy, el.xy, BG_STRESS),
+    SAMPLE_D(p_el_yy, el.yy, BG_STRESS),
+    SAMPLE_D(p_dis_xx, dis.xx, BG_STRESS), SAMPLE_D(p_dis_xy, dis.xy, BG_STRESS),
+    SAMPLE_D(p_dis_yy, dis.yy, BG_STRESS),
+    SAMPLE_D(p_kin_xx, kin.xx, BG_STRESS), SAMPLE_D(p_kin_xy, kin.xy, BG_STRESS),
+    SAMPLE_D(p_kin_yy, kin.yy, BG_STRESS),
+    SAMPLE_D(p_total_xx, total.xx, BG_STRESS), SAMPLE_D(p_total_xy, total.xy, BG_STRESS),
+    SAMPLE_D(p_total_yy, total.yy, BG_STRESS),
+    SAMPLE_D(E_el, E_el, BG_ENERGY), SAMPLE_D(E_kin, E_kin, BG_ENERGY),
+    SAMPLE_D(Tg, Tg, BG_ENERGY), SAMPLE_D(D, D, BG_POWER), SAMPLE_D(W, W, BG_POWER),
+    SAMPLE_D(Z, Z, "1"),
+    {"contacts", offsetof(bg_sample, contacts), 0, 1, "1"},
+    {"starts", offsetof(bg_event_mark, starts), 1, 1, "1"},
+    {"durations", offsetof(bg_event_mark, durations), 1, 1, "1"},
+    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e"},
 };
 #undef SAMPLE_D
 #define NFIELDS (sizeof fields / sizeof fields[0])
+
+/* The file layouts: 1, of bagnold 0.1 (averages as attributes, the series
+ * under runs/NAME/series, numbers and strings as h5py finds awkward), and
+ * 2, written now (averages as datasets with units, the series as H5MD
+ * observables, integers as integers, strings as UTF-8). Both are read. */
+#define FORMAT 2
 
 static void *field_at(const bg_measurement *m, const field *f, size_t k)
 {
@@ -47,32 +58,61 @@ static void *field_at(const bg_measurement *m, const field *f, size_t k)
     return base + f->offset;
 }
 
-static void write_series(h5_ctx *c, hid_t run, const bg_measurement *m)
+/* The series as H5MD observables: /observables/NAME/FIELD/{step, time,
+ * value}, one per field but time; step and time are written once, with
+ * the strain, and linked from every other (H5MD allows the sharing).
+ * Sample k was taken at step start + (k + 1) every. */
+static void write_series(h5_ctx *c, hid_t file, const char *name, const bg_measurement *m,
+                         int64_t start)
 {
-    hid_t g = h5_group_create(c, run, "series");
+    char path[300];
+    snprintf(path, sizeof path, "observables/%s", name);
+    hid_t g = h5_group_create(c, file, path);
     const hsize_t n = m->nseries;
     void *col = malloc((n ? n : 1) * sizeof(double));
     if (!col)
         h5_fail(c, BG_ENOMEM, "out of memory writing the series");
+    for (size_t k = 0; col && k < n; k++)
+        ((int64_t *)col)[k] = start + ((int64_t)k + 1) * m->every;
+    h5_group_close(h5_group_create(c, g, "strain"));
+    h5_write(c, g, "strain/step", H5T_NATIVE_INT64, 1, &n, 1, col);
     for (size_t f = 0; col && f < NFIELDS; f++) {
         for (size_t k = 0; k < n; k++)
             memcpy((char *)col + k * 8, field_at(m, &fields[f], k), 8);
-        h5_write(c, g, fields[f].name, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
+        const int is_time = !strcmp(fields[f].name, "time");
+        char value[64];
+        snprintf(value, sizeof value, "%s/%s", is_time ? "strain" : fields[f].name,
+                 is_time ? "time" : "value");
+        if (!is_time && strcmp(fields[f].name, "strain")) {
+            h5_group_close(h5_group_create(c, g, fields[f].name));
+            h5_link(c, g, "strain/step", fields[f].name, "step");
+            h5_link(c, g, "strain/time", fields[f].name, "time");
+        }
+        h5_write(c, g, value, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
                  1, &n, 1, col);
+        h5_unit(c, g, value, fields[f].unit);
     }
     free(col);
     h5_group_close(g);
 }
 
-static void read_series(h5_ctx *c, hid_t run, bg_measurement *m, size_t n)
+/* The series of either format: format 1's runs/NAME/series/FIELD, or the
+ * observables of format 2. */
+static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_t n)
 {
-    hid_t g = h5_group_open(c, run, "series");
     void *col = malloc((n ? n : 1) * sizeof(double));
     if (!col || bg_measurement_reserve(m, n + 1) != BG_OK)
         h5_fail(c, BG_ENOMEM, "out of memory for %zu samples", n);
     const hsize_t hn = n;
     for (size_t f = 0; col && f < NFIELDS && c->status == BG_OK; f++) {
-        h5_read(c, g, fields[f].name, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
+        char where[64];
+        if (format == 1)
+            snprintf(where, sizeof where, "%s", fields[f].name);
+        else if (!strcmp(fields[f].name, "time"))
+            snprintf(where, sizeof where, "strain/time");
+        else
+            snprintf(where, sizeof where, "%s/value", fields[f].name);
+        h5_read(c, g, where, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
                 1, &hn, col);
         for (size_t k = 0; c->status == BG_OK && k < n; k++)
             memcpy(field_at(m, &fields[f], k), (char *)col + k * 8, 8);
@@ -80,7 +120,6 @@ static void read_series(h5_ctx *c, hid_t run, bg_measurement *m, size_t n)
     if (c->status == BG_OK)
         m->nseries = n;
     free(col);
-    h5_group_close(g);
 }
 
 /* The plan and progress of m, and the averaging window. */
@@ -103,28 +142,31 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     for (size_t a = 0; a < nattrs; a++) {
         if (attrs[a].string)
             h5_attr_string(&c, run, attrs[a].name, attrs[a].string);
+        else if (attrs[a].integer)
+            h5_attr_int(&c, run, attrs[a].name, (int64_t)attrs[a].number);
         else
             h5_attr_double(&c, run, attrs[a].name, attrs[a].number);
     }
     /* the system's parameters, unless the caller named them */
-#define OWN(key, value)                                         \
+#define OWN(key, write, value)                                  \
     do {                                                        \
         int given = 0;                                          \
         for (size_t a = 0; a < nattrs; a++)                     \
             given |= !strcmp(attrs[a].name, key);               \
         if (!given)                                             \
-            h5_attr_double(&c, run, key, value);                \
+            write(&c, run, key, value);                         \
     } while (0)
-    OWN("N", s->N);
-    OWN("phi", s->params.phi);
-    OWN("Q", s->params.Q);
-    OWN("rate", m->rate);
-    OWN("ratio", s->params.ratio);
-    OWN("alpha", s->params.alpha);
-    OWN("dt", s->dt);
-    OWN("skin", s->params.skin);
-    OWN("seed", (double)s->params.seed);
+    OWN("N", h5_attr_int, s->N);
+    OWN("phi", h5_attr_double, s->params.phi);
+    OWN("Q", h5_attr_double, s->params.Q);
+    OWN("rate", h5_attr_double, m->rate);
+    OWN("ratio", h5_attr_double, s->params.ratio);
+    OWN("alpha", h5_attr_double, s->params.alpha);
+    OWN("dt", h5_attr_double, s->dt);
+    OWN("skin", h5_attr_double, s->params.skin);
+    OWN("seed", h5_attr_int, (int64_t)s->params.seed);
 #undef OWN
+    h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
     h5_attr_string(&c, run, "dissipation", s->dissipation->name);
     h5_attr_string(&c, run, "integrator", "velocity Verlet with a Heun prestep");
@@ -137,24 +179,27 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
 #define W_DOUBLE(k) h5_attr_double(&c, run, "plan_" #k, m->k);
     PLAN_DOUBLES(W_DOUBLE)
 #undef W_DOUBLE
+    /* each average a dataset of one number, with its error and unit */
     hid_t avg = h5_group_create(&c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES; q++) {
-        char key[64];
-        h5_attr_double(&c, avg, bg_quantity_names[q], m->q[q].mean);
-        snprintf(key, sizeof key, "%s_err", bg_quantity_names[q]);
-        h5_attr_double(&c, avg, key, m->q[q].err);
+        h5_write(&c, avg, bg_quantity_names[q], H5T_NATIVE_DOUBLE, 0, NULL, 0, &m->q[q].mean);
+        h5_unit(&c, avg, bg_quantity_names[q], bg_quantity_units[q]);
+        h5_attr_on(&c, avg, bg_quantity_names[q], "err", m->q[q].err);
     }
     h5_group_close(avg);
-    if (parts & BG_RUN_SERIES)
-        write_series(&c, run, m);
     const hsize_t nb = BG_THETA_BINS, ne = BG_THETA_BINS + 1;
     double edges[BG_THETA_BINS + 1];
     for (int b = 0; b <= BG_THETA_BINS; b++)
         edges[b] = bg_events_bin_edge(b);
     h5_write(&c, run, "theta", H5T_NATIVE_DOUBLE, 1, &nb, 0, m->theta_density);
+    h5_unit(&c, run, "theta", "degree-1");
     h5_write(&c, run, "theta_edges", H5T_NATIVE_DOUBLE, 1, &ne, 0, edges);
+    h5_unit(&c, run, "theta_edges", "degree");
     h5_write(&c, run, "theta0", H5T_NATIVE_INT64, 1, &nb, 0, m->theta0);
     h5_group_close(run);
+    h5_write_h5md_header(&c, f);
+    if (parts & BG_RUN_SERIES)
+        write_series(&c, f, name, m, s->steps - m->done);
     if (parts & BG_RUN_STATE)
         h5_write_snapshot(&c, f, name, s);
     h5_commit(&c, f, tmp, path);
@@ -170,6 +215,26 @@ void bg_run_record_free(bg_run_record *rec)
     free(rec->attrs);
     bg_measurement_free(&rec->m);
     memset(rec, 0, sizeof *rec);
+}
+
+/* The averages and their errors: attributes X and X_err of the group
+ * averages (format 1), or its datasets X with attribute err (format 2). */
+static void read_averages(h5_ctx *c, hid_t run, int format, bg_measurement *m)
+{
+    hid_t avg = h5_group_open(c, run, "averages");
+    for (int q = 0; q < BG_NQUANTITIES && c->status == BG_OK; q++) {
+        const char *name = bg_quantity_names[q];
+        if (format == 1) {
+            char key[64];
+            m->q[q].mean = h5_read_attr_double(c, avg, name);
+            snprintf(key, sizeof key, "%s_err", name);
+            m->q[q].err = h5_read_attr_double(c, avg, key);
+        } else {
+            h5_read(c, avg, name, H5T_NATIVE_DOUBLE, 0, NULL, &m->q[q].mean);
+            m->q[q].err = h5_read_attr_on(c, avg, name, "err");
+        }
+    }
+    h5_group_close(avg);
 }
 
 /* Collects the numeric and string attributes of the run group. */
@@ -206,6 +271,7 @@ static herr_t add_attr(hid_t loc, const char *name, const H5A_info_t *info, void
             return -1;
     } else {
         at->number = h5_read_attr_double(w->c, loc, name);
+        at->integer = cls == H5T_INTEGER;
     }
     return w->c->status == BG_OK ? 0 : -1;
 }
@@ -289,9 +355,22 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
 #define R_DOUBLE(k) m->k = h5_read_attr_double(&c, run, "plan_" #k);
     PLAN_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE
-    rec->parts = (h5_exists(run, "series") ? BG_RUN_SERIES : 0)
+    const int format = h5_exists_attr(run, "bagnold_format")
+                       ? (int)h5_read_attr_int(&c, run, "bagnold_format") : 1;
+    if (c.status == BG_OK && (format < 1 || format > FORMAT))
+        h5_fail(&c, BG_EFORMAT, "run '%s' is in format %d; this bagnold (%s) reads 1 to %d: "
+                "a newer bagnold wrote it", rec->name, format, BG_VERSION, FORMAT);
+    char observables[300];
+    snprintf(observables, sizeof observables, "observables/%s", rec->name);
+    hid_t series = -1;
+    if (c.status == BG_OK && (format == 1 ? h5_exists(run, "series")
+                                           : h5_exists(f, observables)))
+        series = format == 1 ? h5_group_open(&c, run, "series")
+                             : h5_group_open(&c, f, observables);
+    rec->parts = (series >= 0 ? BG_RUN_SERIES : 0)
                  | (h5_exists(f, "parameters") ? BG_RUN_STATE : 0);
-    const hsize_t n = rec->parts & BG_RUN_SERIES ? h5_length(&c, run, "series/time") : 0;
+    const hsize_t n = series < 0 ? 0
+                      : h5_length(&c, series, format == 1 ? "time" : "strain/time");
     const size_t planned = m->every > 0 && m->steps >= 0 ? (size_t)(m->steps / m->every) : 0;
     if (c.status == BG_OK && planned > BG_MAX_SAMPLES)
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan of %zu samples is more than %zu",
@@ -301,16 +380,11 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
                               || m->theta_events < 0 || !(m->rate >= 0 && m->rate < INFINITY)
                               || rec->finished != (m->done == m->steps)))
         h5_fail(&c, BG_EFORMAT, "run '%s': its plan is inconsistent", rec->name);
-    if (rec->parts & BG_RUN_SERIES)
-        read_series(&c, run, m, (size_t)n);
-    hid_t avg = h5_group_open(&c, run, "averages");
-    for (int q = 0; q < BG_NQUANTITIES && c.status == BG_OK; q++) {
-        char key[64];
-        m->q[q].mean = h5_read_attr_double(&c, avg, bg_quantity_names[q]);
-        snprintf(key, sizeof key, "%s_err", bg_quantity_names[q]);
-        m->q[q].err = h5_read_attr_double(&c, avg, key);
+    if (series >= 0) {
+        read_series(&c, series, format, m, (size_t)n);
+        h5_group_close(series);
     }
-    h5_group_close(avg);
+    read_averages(&c, run, format, m);
     const hsize_t nb = BG_THETA_BINS;
     h5_read(&c, run, "theta", H5T_NATIVE_DOUBLE, 1, &nb, m->theta_density);
     h5_read(&c, run, "theta0", H5T_NATIVE_INT64, 1, &nb, m->theta0);

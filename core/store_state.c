@@ -19,18 +19,20 @@
 
 /* An H5MD time-dependent element holding one frame. */
 static void element(h5_ctx *c, hid_t loc, const char *name, const bg_system *s, hid_t type,
-                    int rank, const hsize_t *dims, const void *value)
+                    int rank, const hsize_t *dims, const void *value, const char *unit)
 {
     hid_t g = h5_group_create(c, loc, name);
     const hsize_t one = 1;
     const int64_t step = s->steps;
     h5_write(c, g, "step", H5T_NATIVE_INT64, 1, &one, 1, &step);
     h5_write(c, g, "time", H5T_NATIVE_DOUBLE, 1, &one, 1, &s->time);
+    h5_unit(c, g, "time", "tau_e");
     h5_write(c, g, "value", type, rank, dims, 1, value);
+    h5_unit(c, g, "value", unit);
     h5_group_close(g);
 }
 
-static void write_h5md_header(h5_ctx *c, hid_t file)
+void h5_write_h5md_header(h5_ctx *c, hid_t file)
 {
     if (h5_exists(file, "h5md"))
         return;
@@ -91,9 +93,11 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     const double edges[2] = {s->box.L, s->box.L};
     const hsize_t two = 2, one = 1;
     h5_write(c, box, "edges", H5T_NATIVE_DOUBLE, 1, &two, 0, edges);
+    h5_unit(c, box, "edges", "d_s");
     bg_box reduced = s->box;
     bg_box_reduce(&reduced);
-    element(c, box, "lees_edwards_offset", s, H5T_NATIVE_DOUBLE, 1, &one, &reduced.offset);
+    element(c, box, "lees_edwards_offset", s, H5T_NATIVE_DOUBLE, 1, &one, &reduced.offset,
+            "d_s");
     hid_t le = h5_group_open(c, box, "lees_edwards_offset");
     h5_attr_string(c, le, "description",
                    "bagnold extension: x shift of the periodic image one box up, "
@@ -104,15 +108,17 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     h5_group_close(le);
     h5_group_close(box);
     const hsize_t dims[3] = {1, (hsize_t)N, 2};
-    element(c, p, "position", s, H5T_NATIVE_DOUBLE, 3, dims, pos);
+    element(c, p, "position", s, H5T_NATIVE_DOUBLE, 3, dims, pos, "d_s");
     for (int i = 0; i < N; i++) {
         vel[2 * i] = vx[i];   /* x, y are no longer needed; vx, vy lie beyond 2N */
         vel[2 * i + 1] = vy[i];
     }
-    element(c, p, "velocity", s, H5T_NATIVE_DOUBLE, 3, dims, vel);
+    element(c, p, "velocity", s, H5T_NATIVE_DOUBLE, 3, dims, vel, "d_s tau_e-1");
     const hsize_t n = (hsize_t)N;
     h5_write(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, 0, d);
+    h5_unit(c, p, "diameter", "d_s");
     h5_write(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, 0, m);
+    h5_unit(c, p, "mass", "m_0");
     h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
     h5_group_close(p);
     free(buf);
@@ -173,7 +179,7 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
 
 void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
 {
-    write_h5md_header(c, file);
+    h5_write_h5md_header(c, file);
     write_h5md(c, file, name, s);
     write_exact(c, file, name, s);
 }

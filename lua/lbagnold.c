@@ -145,6 +145,16 @@ int luaopen_bagnold(lua_State *L)
         lua_rawseti(L, -2, q + 1);
     }
     lua_setfield(L, -2, "quantities");
+    lua_createtable(L, 0, BG_NQUANTITIES);  /* their units and docs, by name */
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        lua_createtable(L, 0, 2);
+        lua_pushstring(L, bg_quantity_units[q]);
+        lua_setfield(L, -2, "unit");
+        lua_pushstring(L, bg_quantity_docs[q]);
+        lua_setfield(L, -2, "doc");
+        lua_setfield(L, -2, bg_quantity_names[q]);
+    }
+    lua_setfield(L, -2, "quantity");
     lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
     lua_setfield(L, -2, "resuming");
     lua_pushboolean(L, bg_progress_verbose());  /* false under --quiet */

@@ -123,6 +123,8 @@ static int l_load(lua_State *L)
 /* Pushes the numbers and strings of a record's parameters into the table on top. */
 static void set_attrs(lua_State *L, const bg_run_record *rec)
 {
+    /* files of format 1 hold every number as a double: its counts come
+     * back as integers all the same */
     static const char *const counts[] = {"N", "seed", "run", "chain", "rung", NULL};
     for (size_t a = 0; a < rec->nattrs; a++) {
         const bg_attr *at = &rec->attrs[a];
@@ -131,7 +133,7 @@ static void set_attrs(lua_State *L, const bg_run_record *rec)
             count |= !strcmp(counts[k], at->name);
         if (at->string)
             lua_pushstring(L, at->string);
-        else if (count && at->number == (double)(lua_Integer)at->number)
+        else if ((at->integer || count) && at->number == (double)(lua_Integer)at->number)
             lua_pushinteger(L, (lua_Integer)at->number);
         else
             lua_pushnumber(L, at->number);

@@ -410,7 +410,8 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
         if (!strcmp(a->name, "name"))
             bg_lua_error(L, "measure: info.name is reserved (the run's name is 'name')");
         static const char *const reserved[] = {"finished", "first", "was_tracking",
-                                               "bagnold_version", "dissipation", "integrator",
+                                               "bagnold_version", "bagnold_format", "dissipation",
+                                               "integrator",
                                                NULL};
         for (int r = 0; reserved[r]; r++)
             if (!strcmp(a->name, reserved[r]) || !strncmp(a->name, "plan_", 5))
@@ -418,6 +419,7 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
         if (strlen(a->name) > 200)
             bg_lua_error(L, "measure: info key '%.40s...' is longer than 200 characters",
                          a->name);
+        a->integer = lua_isinteger(L, -1) || lua_type(L, -1) == LUA_TBOOLEAN;
         if (lua_type(L, -1) == LUA_TNUMBER)
             a->number = lua_tonumber(L, -1);
         else if (lua_type(L, -1) == LUA_TBOOLEAN)

@@ -36,6 +36,16 @@
 --   Q = 50 is steady.
 --   The Delta t check: phi = 0.78, Q = 1 and 50 (below and above Q*),
 --   the whole ladder again at half the heuristic step (tag dthalf).
+--
+-- Two supplements, added after the first campaign's account showed where
+-- its hard-core test could not decide (doc/REPRODUCTION.md, causes A, C):
+--   tag slow: at phi = 0.80, 0.82, 0.83, where B still rose from 4e-4 to
+--   1e-4, the ladder goes on to 3e-5 (4 strain a rung), at a small and a
+--   large Q (0.1 and 50), so that the test compares 1e-4 with 3e-5 there.
+--   tag long: phi = 0.78, Q = 500 with 16 strain at 4e-4 and 1e-4, four
+--   times the main grid's, to see whether Q = 500 agrees across rates once
+--   its runs are steady. All phi at 16 strain would be some 8 CPU-hours,
+--   beyond the reduced budget; 0.78 is the phi of Figs. 9-12.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
@@ -52,6 +62,12 @@ local grids = {
       if rate > 2e-4 then return 4 end
       return Q >= 50 and 4 or 8
     end,
+    supplements = {
+      {N = N, phi = {0.80, 0.82, 0.83}, Q = {0.1, 50}, rates = {1e-3, 4e-4, 1e-4, 3e-5},
+       runs = 3, strain = 4, seed = 200, tag = "slow"},
+      {N = N, phi = 0.78, Q = 500, rates = {1e-3, 4e-4, 1e-4}, runs = 3, seed = 300, tag = "long",
+       strain = function(rate) return rate > 5e-4 and 4 or 16 end},
+    },
   },
   paper = {
     phi = {0.60, 0.65, 0.70, 0.74, 0.76, 0.78, 0.80, 0.81, 0.82, 0.83, 0.835},
@@ -90,6 +106,7 @@ local main_rates = g.ladders[#g.ladders].rates
 sweeps[#sweeps + 1] = {N = N, phi = 0.78, Q = {1, 50}, rates = main_rates, runs = g.runs,
                        strain = g.strain, seed = 100, tag = "dthalf",
                        dt = function(Q) return bagnold.default_dt(Q) / 2 end}
+for _, s in ipairs(g.supplements or {}) do sweeps[#sweeps + 1] = s end
 
 -- the cost, before anything is simulated: the steps of every chain, each
 -- timed by a short calibration here (under --estimate the host prints it)

@@ -47,7 +47,8 @@ for want in "/h5md " "/particles/$name/position/value Dataset {1/Inf, 256, 2}" \
             "/particles/$name/position/step Dataset {1/Inf}" \
             "/particles/$name/box/edges Dataset {2}" \
             "/particles/$name/box/lees_edwards_offset/value Dataset {1/Inf}" \
-            "/particles/$name/species Dataset {256}" "/runs/$name/series/Z Dataset {" \
+            "/particles/$name/species Dataset {256}" "/observables/$name/Z/value Dataset {" \
+            "/runs/$name/averages/Bp Dataset {SCALAR}" \
             "/runs/$name/theta Dataset {72}"; do
   grep -qF "$want" "$work/ls.txt" || { cat "$work/ls.txt" >&2; fail "h5ls lacks '$want'"; }
 done
@@ -55,4 +56,22 @@ h5dump -a /h5md/version "$f" | grep -q "1, 1" || fail "h5md version is not 1.1"
 h5dump -a "/particles/$name/box/boundary" "$f" | grep -q '"periodic"' \
   || fail "box boundary is not periodic"
 h5dump -a "/particles/$name/box/dimension" "$f" | grep -q "(0): 2" || fail "box dimension"
+# what h5py users expect: integers as integers, strings as UTF-8 str,
+# a unit on every average and series, and step and time shared (H5MD)
+h5dump -a "/runs/$name/N" "$f" | grep -q "H5T_STD_I64LE" || fail "N is not stored as an integer"
+h5dump -a "/runs/$name/seed" "$f" | grep -q "H5T_STD_I64LE" || fail "seed is not an integer"
+h5dump -a "/runs/$name/phi" "$f" | grep -q "H5T_IEEE_F64LE" || fail "phi is not a double"
+h5dump -a "/runs/$name/bagnold_version" "$f" | grep -q "H5T_CSET_UTF8" \
+  || fail "strings are not UTF-8"
+h5dump -a "/runs/$name/bagnold_version" "$f" | grep -q "STRSIZE H5T_VARIABLE" \
+  || fail "strings are not variable-length"
+h5dump -a "/runs/$name/averages/p/unit" "$f" | grep -q '"m_0 tau_e-2"' || fail "unit of p"
+h5dump -a "/runs/$name/averages/Bp/unit" "$f" | grep -q '"1"' || fail "unit of Bp"
+h5dump -a "/runs/$name/averages/Bp/err" "$f" | grep -q "H5T_IEEE_F64LE" || fail "err of Bp"
+h5dump -a "/observables/$name/E_kin/value/unit" "$f" | grep -q '"m_0 d_s+2 tau_e-2"' \
+  || fail "unit of the E_kin series"
+h5dump -a "/particles/$name/position/value/unit" "$f" | grep -q '"d_s"' || fail "unit of position"
+[ "$(h5ls -v "$f/observables/$name/Z/step" | grep Location)" = \
+  "$(h5ls -v "$f/observables/$name/strain/step" | grep Location)" ] \
+  || fail "the series' step is not shared (one dataset, linked)"
 echo "0 failed ($kills kills)"

@@ -91,6 +91,15 @@ static void rewrite_dataset(const char *name, hid_t type, int drop_last, int at,
     H5Fclose(f);
 }
 
+static void set_scalar(const char *name, double v)
+{
+    hid_t f = H5Fopen(work, H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    CHECK(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) >= 0);
+    H5Dclose(d);
+    H5Fclose(f);
+}
+
 static void remove_object(const char *name)
 {
     hid_t f = H5Fopen(work, H5F_ACC_RDWR, H5P_DEFAULT);
@@ -203,11 +212,12 @@ static void test_run_files(void)
 {
     copy_file(good_run, work), set_attr("runs/r", "N", 999);
     run_refused("N = 999 in the record", "disagrees with its measurement's N");
-    copy_file(good_run, work), set_attr("runs/r/averages", "Bp", NAN);
+    copy_file(good_run, work), set_scalar("runs/r/averages/Bp", NAN);
     run_refused("a NaN average", "its average Bp is not a finite number");
-    copy_file(good_run, work), set_attr("runs/r/averages", "W", NAN);
+    copy_file(good_run, work), set_scalar("runs/r/averages/W", NAN);
     run_refused("a NaN sampled average", "its average W is not a finite number");
-    copy_file(good_run, work), rewrite_dataset("runs/r/series/starts", H5T_NATIVE_INT64, 0, 3, -4);
+    copy_file(good_run, work), rewrite_dataset("observables/r/starts/value", H5T_NATIVE_INT64, 0, 3,
+                                                 -4);
     run_refused("a negative event counter", "event counters");
     copy_file(good_run, work), set_attr("runs/r", "plan_rate", 0);
     run_refused("a rate of 0 beside a sheared state", "its state has rate");

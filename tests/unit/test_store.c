@@ -100,7 +100,7 @@ static bg_status checkpoint_at(void *user, bg_system *s, const bg_measurement *m
     ckpt *c = user;
     if (m->nseries != c->at)
         return BG_OK;
-    bg_attr attrs[] = {{"run", NULL, 1}, {"label", "test", 0}};
+    bg_attr attrs[] = {{"run", NULL, 1, 1}, {"label", "test", 0, 0}};
     bg_status st = bg_store_checkpoint(dir, "r1", attrs, 2, m, s, s->error, sizeof s->error);
     c->written += st == BG_OK;
     return st;
@@ -138,7 +138,7 @@ static void test_checkpoint_resume(void)
     CHECK(!memcmp(rec.m.series, whole.series, whole.nseries * sizeof *whole.series));
 
     /* finishing writes the run and drops the checkpoint; reading it back */
-    bg_attr attrs[] = {{"run", NULL, 1}, {"phi", NULL, 0.82}, {"label", "test", 0}};
+    bg_attr attrs[] = {{"run", NULL, 1, 1}, {"phi", NULL, 0.82, 0}, {"label", "test", 0, 0}};
     CHECK(bg_store_finish(dir, "r1", 0, attrs, 3, &rec.m, r, msg, sizeof msg) == BG_OK);
     CHECK(!bg_store_has(dir, "checkpoints", "r1"));
     CHECK(bg_store_has(dir, "runs", "r1"));
@@ -154,11 +154,13 @@ static void test_checkpoint_resume(void)
         if (!strcmp(back.attrs[a].name, "label"))
             seen += back.attrs[a].string && !strcmp(back.attrs[a].string, "test");
         if (!strcmp(back.attrs[a].name, "phi"))
-            seen += back.attrs[a].number == 0.82;
+            seen += back.attrs[a].number == 0.82 && !back.attrs[a].integer;
+        if (!strcmp(back.attrs[a].name, "run") || !strcmp(back.attrs[a].name, "N"))
+            seen += back.attrs[a].integer;  /* counts stored as integers */
         if (!strcmp(back.attrs[a].name, "Q"))
             seen += back.attrs[a].number == 2.0;  /* the system's own, added */
     }
-    CHECK_EQ_INT(seen, 3);
+    CHECK_EQ_INT(seen, 5);
     /* the averages recomputed from the stored series equal the stored ones */
     bg_estimate stored[BG_NQUANTITIES];
     memcpy(stored, back.m.q, sizeof stored);

@@ -1,0 +1,72 @@
+-- test_format1.lua — the store's promise: files of format 1 (bagnold 0.1.0,
+-- written by make_format1.lua into format1/, and data/paper) still read,
+-- to the last digit, beside those written now.
+package.path = arg[0]:gsub("[^/]*$", "") .. "../lua/?.lua;" .. package.path
+local check = require "check"
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+local here = arg[0]:gsub("[^/]*$", "")
+local fixture = here .. "format1"
+
+-- every average and error, as the version that wrote them read them back
+local expected = {}
+for line in io.lines(fixture .. "/expected.txt") do
+  local name, q, mean, err = line:match("^(%S+) (%S+) (%S+) ?(%S*)$")
+  expected[name] = expected[name] or {}
+  expected[name][q] = {tonumber(mean), tonumber(err)}
+end
+local function same(a, b) return a == b or (a ~= a and b ~= b) end
+
+local store = bagnold.open(fixture, "r")
+local runs = store:runs()
+check.eq(#runs, 2, "the fixture's runs")
+for _, r in ipairs(runs) do
+  local want = expected[r.name]
+  check.ok(want, "an expected run: " .. r.name)
+  for _, q in ipairs(bagnold.quantities) do
+    check.ok(same(r[q], want[q][1]) and same(r.err[q], want[q][2]),
+             string.format("%s %s = %.17g ± %.17g, written %.17g ± %.17g", r.name, q, r[q],
+                           r.err[q], want[q][1], want[q][2]))
+  end
+  check.eq(#r.series.strain, want.samples[1], r.name .. ": its series")
+  check.eq(math.type(r.N), "integer", "N of format 1 (a double there) reads as an integer")
+  check.eq(r.N, 32, "N")
+end
+
+-- their states continue, and a format-2 run joins them in one directory
+local dir = os.tmpname()
+os.remove(dir)
+assert(os.execute(string.format("cp -r '%s' '%s'", fixture, dir)))
+do
+  local copy = bagnold.open(dir, "append")
+  local sys <close> = copy:state("whole")
+  check.eq(sys.N, 32, "the whole run's state")
+  sys:measure{strain = 0.1, store = copy, name = "later", info = {run = 2}}
+  local compact <close> = copy:state("N32_phi0.8_Q2_rate0.01_run1")
+  check.eq(compact.Q, 2, "the compact run's state, in states/")
+  local names = {}
+  for _, r in ipairs(copy:runs()) do names[#names + 1] = r.name end
+  check.eq(table.concat(names, " "), "N32_phi0.8_Q2_rate0.01_run1 later whole",
+           "format 1 and 2 runs listed together")
+end
+-- resuming the fixture's sweep finds its run finished: nothing is recomputed
+do
+  local runs_before = #bagnold.open(dir):runs()
+  check.ok(bagnold.resuming, "run under --resume")
+  local result = protocol.sweep{N = 32, phi = 0.8, Q = 2, rates = {1e-2}, runs = 1,
+                                strain = 0.2, out = dir, compact = true, seed = 3}
+  local want = expected["N32_phi0.8_Q2_rate0.01_run1"]
+  check.eq(result.points[1].Bp, want.Bp[1], "the finished run of format 1, read back")
+  check.eq(#bagnold.open(dir):runs(), runs_before, "no run added")
+end
+os.execute("rm -rf '" .. dir .. "'")
+
+-- the committed campaign, all of format 1: every run reads
+local paper = here .. "../../data/paper"
+local f = io.open(paper .. "/runs.csv")
+if f then
+  f:close()
+  local n = #bagnold.open(paper, "r"):runs()
+  check.ok(n >= 585, "data/paper: " .. n .. " runs read")
+end
+check.done()
