@@ -36,12 +36,13 @@ include(GNUInstallDirs)
 set(BAGNOLD_PUBLIC_HEADERS
   core/bagnold.h core/version.h core/status.h core/rng.h core/params.h core/box.h
   core/contact.h core/neighbors.h core/near.h core/events.h core/system.h core/observe.h
-  core/stats.h core/measure.h core/collide.h core/store.h core/fit.h core/picture.h)
+  core/stats.h core/measure.h core/collide.h core/store.h core/trajectory.h core/fit.h
+  core/picture.h)
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
   core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
-  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c
+  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/trajectory.c
   core/fit.c core/picture.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)

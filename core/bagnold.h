@@ -23,6 +23,7 @@
 #include "measure.h"
 #include "stats.h"
 #include "store.h"
+#include "trajectory.h"
 #include "collide.h"
 
 #endif

@@ -115,6 +115,8 @@ void bg_run_record_free(bg_run_record *rec);
  *   DIR/runs/NAME.h5          a finished run
  *   DIR/checkpoints/NAME.h5   the last checkpoint of a run in progress
  *   DIR/states/NAME.h5        a compact run's final state (a snapshot)
+ *   DIR/trajectories/NAME.h5  a run's trajectory, where one was asked for
+ *                             (measure{dump = ...}; trajectory.h)
  * Modes: READ an existing store; NEW creates one and refuses a directory
  * that holds runs already; APPEND keeps what is there (resuming) and never
  * replaces a finished run; UPDATE keeps what is there, and a run written

@@ -240,11 +240,14 @@ static int remove_served_checkpoint(void *ctx, const char *dirpath, const char *
     return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
 }
 
+/* The folders of a results directory (store.h). */
+static const char *const kinds[] = {"runs", "checkpoints", "states", "trajectories"};
+#define NKINDS (sizeof kinds / sizeof kinds[0])
+
 static bg_status remove_leftovers(const char *dir, char *msg, size_t len)
 {
     bg_status st = BG_OK;
-    static const char *const kinds[] = {"runs", "checkpoints", "states"};
-    for (int k = 0; k < 3 && st == BG_OK; k++)
+    for (size_t k = 0; k < NKINDS && st == BG_OK; k++)
         st = each_entry(dir, kinds[k], 1, remove_temporary, NULL, msg, len);
     if (st == BG_OK)
         st = each_entry(dir, "checkpoints", 0, remove_served_checkpoint, (void *)dir, msg, len);
@@ -273,13 +276,12 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
                      dir, runs);
         return BG_EINVAL;
     }
-    static const char *const kinds[] = {"runs", "checkpoints", "states"};
-    for (int k = 0; mode == BG_STORE_REPLACE && k < 3; k++)
+    for (size_t k = 0; mode == BG_STORE_REPLACE && k < NKINDS; k++)
         if ((st = each_entry(dir, kinds[k], 0, remove_entry, NULL, msg, len)) != BG_OK)
             return st;
     if ((st = make_dir(dir, msg, len)) != BG_OK)
         return st;
-    for (int k = 0; k < 3; k++) {
+    for (size_t k = 0; k < NKINDS; k++) {
         if (join(sub, sizeof sub, dir, kinds[k]) != 0)
             return fail(msg, len, BG_EINVAL, dir, "the path is too long");
         if ((st = make_dir(sub, msg, len)) != BG_OK)

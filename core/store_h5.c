@@ -651,6 +651,38 @@ void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
         H5Sclose(space);
 }
 
+void h5_append(h5_ctx *c, hid_t loc, const char *name, hid_t type, const void *row)
+{
+    if (!ok(c))
+        return;
+    hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    hid_t space = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t dims[3] = {0, 1, 1}, start[3] = {0, 0, 0}, count[3];
+    int rank = space >= 0 ? H5Sget_simple_extent_dims(space, dims, NULL) : -1;
+    if (space >= 0)
+        H5Sclose(space);
+    int good = rank >= 1 && rank <= 3;
+    if (good) {
+        start[0] = dims[0]++;
+        memcpy(count, dims, sizeof count);
+        count[0] = 1;
+        good = H5Dset_extent(d, dims) >= 0;
+    }
+    hid_t file_space = good ? H5Dget_space(d) : -1;
+    hid_t mem = good ? H5Screate_simple(rank, count, NULL) : -1;
+    good = good && file_space >= 0 && mem >= 0
+           && H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, NULL, count, NULL) >= 0
+           && H5Dwrite(d, type, mem, file_space, H5P_DEFAULT, row) >= 0;
+    if (!good)
+        h5_fail(c, BG_EIO, "cannot append to dataset '%s'", name);
+    if (mem >= 0)
+        H5Sclose(mem);
+    if (file_space >= 0)
+        H5Sclose(file_space);
+    if (d >= 0)
+        H5Dclose(d);
+}
+
 /* Opens a dataset and checks its rank and, where dims is given, its shape. */
 static hid_t open_dataset(h5_ctx *c, hid_t loc, const char *name, int rank,
                           const hsize_t *dims, hsize_t *first)

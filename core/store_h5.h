@@ -75,6 +75,9 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name);
  * time-dependent elements). type is a native type (H5T_NATIVE_DOUBLE...). */
 void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
               const hsize_t *dims, int extendible, const void *data);
+/* Appends one row (one element of the first dimension) to an extendible
+ * dataset. */
+void h5_append(h5_ctx *c, hid_t loc, const char *name, hid_t type, const void *row);
 /* Reads a dataset whose shape must equal dims exactly. */
 void h5_read(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
              const hsize_t *dims, void *data);
@@ -86,6 +89,9 @@ hsize_t h5_length(h5_ctx *c, hid_t loc, const char *name);
  * file. The reader returns NULL after a failure. */
 struct bg_system;
 void h5_write_h5md_header(h5_ctx *c, hid_t file);  /* /h5md, once per file */
+/* The H5MD view's per-disk arrays, by original index: diameter, mass
+ * (proportional to area) and species (0 small, 1 big). */
+void h5_per_disk(const struct bg_system *s, double *d, double *m, int32_t *species);
 void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const struct bg_system *s);
 struct bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name);
 

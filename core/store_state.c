@@ -50,9 +50,7 @@ void h5_write_h5md_header(h5_ctx *c, hid_t file)
     h5_group_close(h);
 }
 
-/* The H5MD view's per-disk arrays, by original index: diameter, mass
- * (proportional to area) and species (0 small, 1 big). */
-static void per_disk(const bg_system *s, double *d, double *m, int32_t *species)
+void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
 {
     bg_system_diameters(s, d);
     double dmin = d[0];
@@ -78,7 +76,7 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     double *x = buf, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
     double *pos = m + N, *vel = buf;  /* (N, 2) each: pos after m, vel over x and y */
     bg_system_state(s, x, y, vx, vy);
-    per_disk(s, d, m, species);
+    h5_per_disk(s, d, m, species);
     for (int i = 0; i < N; i++) {
         pos[2 * i] = x[i];
         pos[2 * i + 1] = y[i];
@@ -209,7 +207,7 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     }
     double *x = mine, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
     bg_system_state(s, x, y, vx, vy);
-    per_disk(s, d, m, species);
+    h5_per_disk(s, d, m, species);
     hid_t p = h5_group_open(c, file, path);
     const hsize_t dims[3] = {1, (hsize_t)N, 2}, n = (hsize_t)N, two = 2, one = 1;
     const char *what = NULL;

@@ -185,6 +185,7 @@ int luaopen_bagnold_protocol(lua_State *L) { return open_library_module(L, "bagn
 int luaopen_bagnold_analysis(lua_State *L) { return open_library_module(L, "bagnold.analysis"); }
 int luaopen_bagnold_plot(lua_State *L) { return open_library_module(L, "bagnold.plot"); }
 int luaopen_bagnold_table(lua_State *L) { return open_library_module(L, "bagnold.table"); }
+int luaopen_bagnold_export(lua_State *L) { return open_library_module(L, "bagnold.export"); }
 
 /* package.preload loader of an embedded module; upvalue: its entry. */
 static int load_embedded(lua_State *L)

@@ -15,6 +15,7 @@ int luaopen_bagnold_protocol(lua_State *L);
 int luaopen_bagnold_analysis(lua_State *L);
 int luaopen_bagnold_plot(lua_State *L);
 int luaopen_bagnold_table(lua_State *L);
+int luaopen_bagnold_export(lua_State *L);
 
 /* Makes require "bagnold.protocol" (etc.) find the embedded Lua library. */
 void bg_lua_preload(lua_State *L);

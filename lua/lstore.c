@@ -21,6 +21,7 @@
 #include <string.h>
 #include "lsystem.h"
 #include "options.h"
+#include "trajectory.h"
 
 typedef struct lstore {
     char *dir;   /* NULL after close */
@@ -369,8 +370,70 @@ static const luaL_Reg pending_meta[] = {
     {"__index", l_pending_index}, {"__gc", l_pending_gc}, {NULL, NULL},
 };
 
+/* An array of N pairs {a, b} from (N, 2) doubles. */
+static void push_pairs(lua_State *L, const double *v, int N)
+{
+    lua_createtable(L, N, 0);
+    for (int i = 0; i < N; i++) {
+        lua_createtable(L, 2, 0);
+        lua_pushnumber(L, v[2 * i]);
+        lua_rawseti(L, -2, 1);
+        lua_pushnumber(L, v[2 * i + 1]);
+        lua_rawseti(L, -2, 2);
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
+/* bagnold.read_frames(path [, group]): the frames of a trajectory,
+ * snapshot or run file with its state, as {N, L, diameter, species,
+ * frames = {{step, time, offset, position, velocity}, ...}}. */
+static int l_read_frames(lua_State *L)
+{
+    const char *path = luaL_checkstring(L, 1);
+    const char *group = luaL_optstring(L, 2, NULL);
+    bg_frames f;
+    char msg[512];
+    if (bg_frames_read(path, group, &f, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "bagnold.read_frames: %s", msg);
+    lua_createtable(L, 0, 5);
+    lua_pushinteger(L, f.N);
+    lua_setfield(L, -2, "N");
+    lua_pushnumber(L, f.L);
+    lua_setfield(L, -2, "L");
+    lua_createtable(L, f.N, 0);
+    for (int i = 0; i < f.N; i++) {
+        lua_pushnumber(L, f.diameter[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "diameter");
+    lua_createtable(L, f.N, 0);
+    for (int i = 0; i < f.N; i++) {
+        lua_pushinteger(L, f.species[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "species");
+    lua_createtable(L, (int)f.count, 0);
+    for (size_t k = 0; k < f.count; k++) {
+        lua_createtable(L, 0, 5);
+        lua_pushinteger(L, f.step[k]);
+        lua_setfield(L, -2, "step");
+        lua_pushnumber(L, f.time[k]);
+        lua_setfield(L, -2, "time");
+        lua_pushnumber(L, f.offset[k]);
+        lua_setfield(L, -2, "offset");
+        push_pairs(L, f.position + k * 2 * (size_t)f.N, f.N);
+        lua_setfield(L, -2, "position");
+        push_pairs(L, f.velocity + k * 2 * (size_t)f.N, f.N);
+        lua_setfield(L, -2, "velocity");
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+    }
+    lua_setfield(L, -2, "frames");
+    bg_frames_free(&f);
+    return 1;
+}
+
 static const luaL_Reg functions[] = {
-    {"open", l_open}, {"load", l_load}, {NULL, NULL},
+    {"open", l_open}, {"load", l_load}, {"read_frames", l_read_frames}, {NULL, NULL},
 };
 
 void bg_lua_open_store(lua_State *L)

@@ -23,6 +23,7 @@
 #include "picture.h"
 #include "progress.h"
 #include "store.h"
+#include "trajectory.h"
 
 #define CHECKPOINT_WALL 300.0  /* seconds between checkpoints, by default */
 #define BG_PHI_J 0.8433        /* shear-driven jamming of this mixture (the reference's Ref. [8]) */
@@ -354,8 +355,16 @@ static void push_measurement(lua_State *L, const bg_system *s, const bg_measurem
 
 static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard",
                                            "store", "name", "info", "checkpoint", "resume",
-                                           NULL};
+                                           "dump", NULL};
 static const char *const checkpoint_keys[] = {"wall", "strain", NULL};
+static const char *const dump_keys[] = {"every", "file", NULL};
+
+/* A trajectory written while measuring: a frame every `samples` samples. */
+typedef struct dumping {
+    bg_trajectory *t;     /* NULL: none asked for */
+    int64_t samples;
+    char path[1024];
+} dumping;
 
 /* Where a measurement saves itself, and when it last did. */
 typedef struct saving {
@@ -366,6 +375,7 @@ typedef struct saving {
     size_t nattrs;
     int finish_flags;     /* enum bg_finish_flags */
     double wall_every, strain_every, last_wall, last_strain;
+    dumping dump;
 } saving;
 
 /* An info key that names one of the system's own parameters must give its
@@ -436,6 +446,13 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
 static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
 {
     saving *sv = user;
+    if (sv->dump.t && m->nseries % sv->dump.samples == 0) {
+        bg_status st = bg_trajectory_append(sv->dump.t, s, s->error, sizeof s->error);
+        if (st != BG_OK)
+            return st;
+    }
+    if (!sv->dir)
+        return BG_OK;
     double now = bg_progress_wall();
     int stop = bg_interrupted > 0;
     if (!stop && now - sv->last_wall < sv->wall_every
@@ -472,6 +489,63 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
         fprintf(stderr, "bagnold: warning: measure: the energy does not balance: work W = %.4g, "
                 "dissipation D = %.4g, energy change dE/dt = %.4g, %.0f standard errors "
                 "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, s->dt);
+}
+
+/* measure{dump = {every = STRAIN, file = PATH}}: a trajectory, its first
+ * frame now, then one every `every` strain (a whole number of samples,
+ * every steps each). The file defaults to DIR/trajectories/NAME.h5 with a
+ * store. Its frames are held in memory until the measurement ends. */
+static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t every,
+                      int64_t steps, int resuming)
+{
+    lua_getfield(L, idx, "dump");
+    const int d = lua_gettop(L);
+    if (lua_isnil(L, d)) {
+        lua_pop(L, 1);
+        return;
+    }
+    bg_options_check(L, d, "measure dump", dump_keys);
+    double strain = bg_options_number(L, d, "dump", "every", NAN);
+    int64_t dump_steps = 0;
+    if (!(strain > 0) || bg_steps_for_strain(s, strain, &dump_steps) != BG_OK)
+        bg_lua_error(L, "measure: dump.every = %g: a strain > 0 is required", strain);
+    sv->dump.samples = (int64_t)llround((double)dump_steps / every);
+    if (sv->dump.samples < 1)
+        sv->dump.samples = 1;
+    const char *file = bg_options_string(L, d, "dump", "file", NULL);
+    char msg[512];
+    if (file) {
+        snprintf(sv->dump.path, sizeof sv->dump.path, "%s", file);
+    } else if (!sv->dir) {
+        bg_lua_error(L, "measure: dump needs a 'file', or a store to write it in");
+    } else if (bg_store_path(sv->dir, "trajectories", sv->name, sv->dump.path,
+                             sizeof sv->dump.path, msg, sizeof msg) != BG_OK) {
+        bg_lua_error(L, "measure: dump: %s", msg);
+    }
+    const double frames = (double)steps / every / sv->dump.samples + 1;
+    const double bytes = frames * s->N * 32.0;
+    if (bytes > 8e9)
+        bg_lua_error(L, "measure: dump: %.0f frames of %d disks are %.1f GB, held in memory "
+                     "until the run ends: dump less often (every)", frames, s->N, bytes / 1e9);
+    if (bg_trajectory_open(sv->dump.path, s, &sv->dump.t, msg, sizeof msg) != BG_OK
+        || (!resuming && bg_trajectory_append(sv->dump.t, s, msg, sizeof msg) != BG_OK)) {
+        bg_trajectory_close(sv->dump.t, 0, NULL, 0);
+        bg_lua_error(L, "measure: dump: %s", msg);
+    }
+    if (resuming && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: measure: the trajectory %s starts at step %lld, "
+                "where the checkpoint left off: earlier frames went with the process\n",
+                sv->dump.path, (long long)s->steps);
+    lua_pop(L, 1);
+}
+
+/* Writes the trajectory, whatever became of the run: its frames up to a
+ * failure are what one looks at to see why. */
+static bg_status close_dump(saving *sv, char *msg, size_t len)
+{
+    bg_status st = bg_trajectory_close(sv->dump.t, 1, msg, len);
+    sv->dump.t = NULL;
+    return st;
 }
 
 static int l_measure(lua_State *L)
@@ -543,14 +617,15 @@ static int l_measure(lua_State *L)
                                     "steps, not every %lld as asked", (long long)p->every,
                                     (long long)every);
         }
+        open_dump(L, 2, s, &sv, p->every, p->steps - p->done, 1);
         m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
         bg_progress_begin(&sv.pr, s, "measure", NAN, (m.steps - m.done) * s->dt);
         sv.pr.name = sv.name;
         sv.pr.defer = sv.dir != NULL;
         sv.last_wall = bg_progress_wall();
         sv.last_strain = s->strain;
-        bg_measure_opts o = {.progress = bg_progress_update, .on_sample = sv.dir ? save_sample : NULL,
-                             .user = &sv};
+        bg_measure_opts o = {.progress = bg_progress_update,
+                             .on_sample = sv.dir || sv.dump.t ? save_sample : NULL, .user = &sv};
         st = bg_measure_resume(s, &o, &m);
     } else {
         double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
@@ -559,6 +634,7 @@ static int l_measure(lua_State *L)
         int64_t every = read_every(L, s, 2, &sp);
         if (every > sp.steps)
             return bg_lua_error(L, "measure: every is longer than the run: no samples");
+        open_dump(L, 2, s, &sv, every, sp.steps, 0);
         bg_progress_begin(&sv.pr, s, "measure", sp.strain, sp.time);
         sv.pr.name = sv.name;
         sv.pr.defer = sv.dir != NULL;
@@ -566,10 +642,16 @@ static int l_measure(lua_State *L)
         sv.last_strain = s->strain;
         bg_measure_opts o = {.steps = sp.steps, .every = every, .discard = discard,
                              .progress = bg_progress_update,
-                             .on_sample = sv.dir ? save_sample : NULL, .user = &sv};
+                             .on_sample = sv.dir || sv.dump.t ? save_sample : NULL,
+                             .user = &sv};
         st = bg_measure(s, &o, &m);
     }
     bg_progress_end(&sv.pr);
+    char dmsg[512];
+    if (close_dump(&sv, dmsg, sizeof dmsg) != BG_OK) {
+        bg_measurement_free(&m);
+        return bg_lua_error(L, "measure: dump: %s", dmsg);
+    }
     if (st == BG_OK && sv.dir) {
         char msg[512];
         if (bg_store_finish(sv.dir, sv.name, sv.finish_flags, sv.attrs, sv.nattrs, &m, s, msg,

@@ -29,6 +29,7 @@ static void usage(FILE *f)
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
             "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
+            "       %s export FILE [NAME] --xyz OUT.xyz\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -53,8 +54,10 @@ static void usage(FILE *f)
             "plot draws the reference's figures from a results directory (PNG and\n"
             "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given.\n"
             "table prints a results directory's points (or --runs) as CSV, as its\n"
-            "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n",
-            progname, progname, progname, progname, progname);
+            "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
+            "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
+            "file's configurations as extended XYZ, which OVITO opens.\n",
+            progname, progname, progname, progname, progname, progname);
 }
 
 static void version(void)
@@ -202,19 +205,25 @@ int main(int argc, char **argv)
         version();
         return 0;
     }
-    /* bagnold plot|table ARGS... is bagnold run -e 'require("bagnold.plot").main(...)' ARGS... */
-    static char plot_code[] = "require('bagnold.plot').main(...)";
-    static char table_code[] = "require('bagnold.table').main(...)";
-    const int tabling = !strcmp(argv[1], "table");
-    const int plotting = !strcmp(argv[1], "plot") || tabling;
-    if (strcmp(argv[1], "run") && !plotting) {
+    /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.TOOL").main(...)' ARGS... */
+    static const struct { const char *name, *code, *chunk; } tools[] = {
+        {"plot", "require('bagnold.plot').main(...)", "=(bagnold plot)"},
+        {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
+        {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},
+    };
+    int tool = -1;
+    for (int t = 0; t < (int)(sizeof tools / sizeof tools[0]); t++)
+        if (!strcmp(argv[1], tools[t].name))
+            tool = t;
+    const int tooling = tool >= 0;  /* plot, table, export: no run options */
+    if (strcmp(argv[1], "run") && !tooling) {
         fprintf(stderr, "%s: unknown command '%s'\n", progname, argv[1]);
         usage(stderr);
         return 2;
     }
     int a = 2, quiet = 0, resume = 0, estimate = 0, jobs = 0, shard = 1, shards = 1;
-    const char *code = tabling ? table_code : plotting ? plot_code : NULL;
-    for (; !plotting && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
+    const char *code = tooling ? tools[tool].code : NULL;
+    for (; !tooling && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
         if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
             quiet = 1;
         } else if (!strcmp(argv[a], "--traceback")) {
@@ -269,8 +278,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: run needs a script or -e 'code'\n", progname);
         return 2;
     }
-    const char *script = tabling ? "=(bagnold table)" : plotting ? "=(bagnold plot)"
-                         : code ? "=(command line)" : argv[a++];
+    const char *script = tooling ? tools[tool].chunk : code ? "=(command line)" : argv[a++];
 
     bg_progress_setup(quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;

@@ -24,6 +24,10 @@
 --     enough to commit); a chain whose earlier rung's state is missing
 --     (a fresh clone of such a directory) recomputes that rung, bit for bit.
 --
+--     measure = {dump = {every = STRAIN}} writes each run's trajectory,
+--     a frame every STRAIN, to OUT/trajectories/NAME.h5 (H5MD; bagnold
+--     export turns it into extended XYZ for OVITO).
+--
 --     tag = "name" marks a sweep's runs (their names end in _name, their
 --     records carry tag), so that two sweeps over the same points can share
 --     a directory; dt may be a function(Q, phi) as strain may be one.
@@ -95,6 +99,7 @@ end
 
 local ladder_keys = {system = true, rates = true, strain = true, measure = true, on_rate = true}
 local measure_keys = {every = true, discard = true}
+local sweep_measure_keys = {every = true, discard = true, dump = true}
 
 function M.ladder(o)
   local who = "ladder"
@@ -191,7 +196,11 @@ function M.chains(o)
     error("sweep: on_run must be a function, got " .. type(o.on_run), 3)
   end
   local mo = o.measure or {}
-  check_keys("sweep measure", mo, measure_keys)
+  check_keys("sweep measure", mo, sweep_measure_keys)
+  if mo.dump ~= nil and o.out == nil then
+    error("sweep: measure.dump needs 'out': each run's trajectory goes to "
+          .. "OUT/trajectories/NAME.h5", 3)
+  end
   for _, rate in ipairs(rates) do
     if not (rate > 0 and rate < math.huge) then
       error(string.format("sweep: rates must be > 0 (a ladder runs by strain), got %g", rate), 3)
@@ -282,7 +291,7 @@ function M.run_chain(o, chain, rates, store)
   local records = {}
   local previous  -- the index of the last finished rung read back
   local mo = o.measure or {}
-  check_keys("sweep measure", mo, measure_keys)
+  check_keys("sweep measure", mo, sweep_measure_keys)
   -- finished runs and checkpoints are reused when resuming; a "new" store
   -- has none, and an overwriting sweep computes its runs afresh
   local reuse = store and bagnold.resuming
@@ -317,7 +326,7 @@ function M.run_chain(o, chain, rates, store)
       local started = os.time()
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
                       store = store, name = store and name, info = store and info,
-                      checkpoint = store and o.checkpoint}
+                      checkpoint = store and o.checkpoint, dump = store and mo.dump}
       if bagnold.verbose then  -- a line per finished run, for the log (stderr)
         io.stderr:write(string.format("finished %s: B_p = %.5g ± %.2g, mu = %.4g ± %.2g, "
                                       .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,

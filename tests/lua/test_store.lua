@@ -177,5 +177,38 @@ do
     {N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2, overwrite = true})
 end
 
+-- a trajectory: a frame at the start and every 0.1 strain, the last one
+-- the system's own configuration; its export holds every frame
+do
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, Q = 1, rate = 1e-2, seed = 5}
+  local start = sys:positions()
+  sys:measure{strain = 0.5, every = 0.01, dump = {every = 0.1, file = path("traj.h5")}}
+  local t = bagnold.read_frames(path("traj.h5"))
+  check.eq(#t.frames, 6, "frames at strain 0, 0.1, ..., 0.5")
+  check.eq(t.N, 64, "N")
+  check.eq(t.frames[1].position[7][1], start[7][1], "the first frame is the start")
+  local last, now, v = t.frames[6], sys:positions(), sys:velocities()
+  check.eq(last.step, sys.steps, "the last frame's step")
+  check.eq(last.position[64][2], now[64][2], "the last frame is the end")
+  check.eq(last.velocity[3][1], v[3][1], "its velocities, as sys:velocities()")
+  check.near(t.frames[4].offset, 0.3 * t.L, 1e-9, "the LE offset: strain L")
+  for k = 2, 6 do
+    check.eq(t.frames[k].step - t.frames[k - 1].step, t.frames[2].step - t.frames[1].step,
+             "evenly spaced frames")
+  end
+  local export = require "bagnold.export"
+  check.eq(export.xyz(path("traj.h5"), nil, path("traj.xyz")), 6, "frames exported")
+  local lines = 0
+  for _ in io.lines(path("traj.xyz")) do lines = lines + 1 end
+  check.eq(lines, 6 * (64 + 2), "extended XYZ: N + 2 lines a frame")
+  E("dump.every = nan: a strain > 0 is required", sys.measure, sys,
+    {strain = 0.1, dump = {file = path("t2.h5")}})
+  E("dump needs a 'file', or a store", sys.measure, sys, {strain = 0.1, dump = {every = 0.05}})
+  E("unknown option 'evry'", sys.measure, sys, {strain = 0.1, dump = {evry = 0.05}})
+  E("no particle group 'nope'", bagnold.read_frames, path("traj.h5"), "nope")
+  E("sweep: measure.dump needs 'out'", protocol.sweep,
+    {N = 64, phi = 0.8, rates = {1e-2}, strain = 0.2, measure = {dump = {every = 0.1}}})
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()

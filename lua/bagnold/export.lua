@@ -1,0 +1,91 @@
+-- bagnold.export: configurations as other programs read them.
+--
+--   bagnold export FILE [NAME] --xyz OUT.xyz
+--   require("bagnold.export").xyz(FILE, NAME, OUT)   (NAME may be nil)
+--
+-- FILE is a trajectory (measure{dump = ...}), a snapshot (sys:save) or a
+-- run file holding its state; NAME picks its particle group where it has
+-- more than one. OUT is extended XYZ, one block per frame, which OVITO
+-- (and ASE) open: for each disk its species ("small" or "big"), position,
+-- velocity and radius, in the paper's units (d_s, tau_e). The box is the
+-- Lees-Edwards cell, sheared: Lattice="L 0 0  offset L 0  0 0 1" with
+-- pbc="T T F", so that OVITO draws the periodic images where the
+-- boundaries put them. Positions are moved into that cell (origin at 0):
+-- the snapshot's [-L/2, L/2) shifted by L/2, then each disk along x by a
+-- multiple of L, an image of itself. Velocities are the disks' own, the
+-- affine flow included, as stored.
+local bagnold = require "bagnold"
+
+local M = {}
+
+local function usage()
+  return "usage: bagnold export FILE [NAME] --xyz OUT.xyz\n"
+         .. "  FILE: a trajectory (measure{dump = ...}), snapshot or run file with its state"
+end
+
+-- x moved by a multiple of L into the cell spanned by (L, 0) and (offset, L)
+local function into_cell(x, y, L, offset)
+  local sy = y / L
+  return x - L * math.floor((x - offset * sy) / L)
+end
+
+function M.xyz(file, name, out)
+  local ok, t = pcall(bagnold.read_frames, file, name)
+  if not ok then error("bagnold export: " .. tostring(t):gsub("^bagnold.read_frames: ", ""), 0) end
+  local f, err = io.open(out, "w")
+  if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
+  local kinds = {[0] = "small", [1] = "big"}
+  local L, h = t.L, t.L / 2
+  for _, frame in ipairs(t.frames) do
+    local offset = frame.offset % L  -- the same images; a cell leaning forward
+    f:write(t.N, "\n")
+    f:write(string.format('Lattice="%.17g 0 0 %.17g %.17g 0 0 0 1" '
+                          .. 'Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 '
+                          .. 'Time=%.17g Step=%d pbc="T T F"\n', L, offset, L, frame.time,
+                          frame.step))
+    for i = 1, t.N do
+      local p, v = frame.position[i], frame.velocity[i]
+      local x, y = p[1] + h, p[2] + h
+      f:write(string.format("%s %.17g %.17g 0 %.17g %.17g 0 %.17g\n", kinds[t.species[i]],
+                            into_cell(x, y, L, offset), y, v[1], v[2], t.diameter[i] / 2))
+    end
+  end
+  local ok, e = f:close()
+  if not ok then error("bagnold export: writing " .. out .. ": " .. tostring(e), 0) end
+  return #t.frames
+end
+
+function M.main(...)
+  local args = {...}
+  local file, name, out
+  local i = 1
+  while i <= #args do
+    local a = args[i]
+    if a == "--help" or a == "-h" then
+      io.write(usage(), "\n")
+      return
+    elseif a == "--xyz" then
+      out = args[i + 1]
+      i = i + 1
+    elseif a:sub(1, 1) == "-" then
+      io.stderr:write("bagnold export: unknown option '", a, "'\n", usage(), "\n")
+      os.exit(2)
+    elseif not file then
+      file = a
+    elseif not name then
+      name = a
+    else
+      io.stderr:write("bagnold export: too many arguments\n", usage(), "\n")
+      os.exit(2)
+    end
+    i = i + 1
+  end
+  if not file or not out then
+    io.stderr:write(usage(), "\n")
+    os.exit(2)
+  end
+  local frames = M.xyz(file, name, out)
+  io.write(string.format("%s: %d frame%s written\n", out, frames, frames == 1 and "" or "s"))
+end
+
+return M
