@@ -113,6 +113,68 @@ static void verify_file(h5_ctx *c, hid_t f)
     }
 }
 
+static uint64_t le64(const unsigned char *p)
+{
+    uint64_t v = 0;
+    for (int k = 7; k >= 0; k--)
+        v = v << 8 | p[k];
+    return v;
+}
+
+/* Whether the global heap collections of a file image (HDF5's store of
+ * variable-length strings, which no checksum covers) are whole: each
+ * "GCOL" of version 1 whose objects tile it exactly, with distinct
+ * indices. HDF5 1.10 crashes reading a string from a collection whose
+ * sizes or indices were damaged; a damaged letter only changes a string. */
+static int global_heaps_whole(const unsigned char *b, size_t n)
+{
+    for (size_t at = 0; at + 16 <= n; at++) {
+        if (memcmp(b + at, "GCOL", 4))
+            continue;
+        const uint64_t size = le64(b + at + 8);
+        if (b[at + 4] != 1 || size < 4096 || size > n - at)
+            return 0;
+        static unsigned char seen[65536 / 8];
+        memset(seen, 0, sizeof seen);
+        uint64_t off = 16;
+        while (off < size) {
+            if (size - off < 16)
+                return 0;
+            const unsigned idx = (unsigned)b[at + off] | (unsigned)b[at + off + 1] << 8;
+            const uint64_t osz = le64(b + at + off + 8);
+            if (idx == 0) {  /* the free space: the rest of the collection, header included */
+                if (osz != size - off)
+                    return 0;
+                break;
+            }
+            if (seen[idx / 8] & (1u << idx % 8) || osz > size - off - 16)
+                return 0;
+            seen[idx / 8] |= (unsigned char)(1u << idx % 8);
+            off += 16 + (osz + 7) / 8 * 8;
+        }
+        if (off > size)
+            return 0;
+        at += size - 1;
+    }
+    return 1;
+}
+
+/* The check above on the file at path (read whole: bagnold's files are
+ * small; one beyond 1 GB, a long trajectory, is left to HDF5). */
+static int heaps_checked(const char *path, off_t size)
+{
+    if (size > ((off_t)1 << 30))
+        return 1;
+    unsigned char *b = malloc(size ? (size_t)size : 1);
+    FILE *f = b ? fopen(path, "rb") : NULL;
+    int whole = f && fread(b, 1, (size_t)size, f) == (size_t)size
+                && global_heaps_whole(b, (size_t)size);
+    if (f)
+        fclose(f);
+    free(b);
+    return whole;
+}
+
 hid_t h5_open(h5_ctx *c, const char *path)
 {
     if (!ok(c))
@@ -129,6 +191,10 @@ hid_t h5_open(h5_ctx *c, const char *path)
     }
     if (H5Fis_hdf5(path) <= 0) {
         h5_fail(c, BG_EFORMAT, "not an HDF5 file (or truncated)");
+        return H5I_INVALID_HID;
+    }
+    if (!heaps_checked(path, st.st_size)) {
+        h5_fail(c, BG_EFORMAT, "damaged: its store of strings (global heap) is broken");
         return H5I_INVALID_HID;
     }
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);

@@ -8,6 +8,7 @@
 #include "collide.h"
 #include "embedded.h"
 #include "lfit.h"
+#include "lmeasure.h"
 #include "measure.h"
 #include "lparallel.h"
 #include "lstore.h"
@@ -132,6 +133,7 @@ int luaopen_bagnold(lua_State *L)
 {
     preload_embedded(L);
     bg_lua_open_system(L);
+    bg_lua_open_measure(L);  /* its run and measure methods */
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
     bg_lua_open_store(L);

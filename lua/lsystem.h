@@ -23,6 +23,10 @@ void bg_lua_push_system(lua_State *L, bg_system *s);
 struct bg_measurement;
 void bg_lua_push_measurement(lua_State *L, const struct bg_measurement *m);
 
+/* The same, with the system's phi, Q, dt and strain beside. */
+void bg_lua_push_system_measurement(lua_State *L, const bg_system *s,
+                                    const struct bg_measurement *m);
+
 /* Whether the bagnold.System at index i is open (not closed). */
 int bg_lua_system_open(lua_State *L, int i);
 

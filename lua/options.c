@@ -93,6 +93,14 @@ void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods
     lua_pop(L, 1);
 }
 
+void bg_lua_add_methods(lua_State *L, const char *meta, const luaL_Reg *methods)
+{
+    luaL_getmetatable(L, meta);
+    lua_getfield(L, -1, "__methods");
+    luaL_setfuncs(L, methods, 0);
+    lua_pop(L, 2);
+}
+
 int bg_lua_push_method(lua_State *L, const char *meta, const char *key)
 {
     luaL_getmetatable(L, meta);

@@ -31,5 +31,8 @@ void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods
  * there is none. Returns 1, for __index functions to return. */
 int bg_lua_push_method(lua_State *L, const char *meta, const char *key);
 
+/* Adds methods to the type meta made by bg_lua_new_type. */
+void bg_lua_add_methods(lua_State *L, const char *meta, const luaL_Reg *methods);
+
 /* luaL_error with printf's formats (%g included), adding the position. */
 int bg_lua_error(lua_State *L, const char *fmt, ...);
