@@ -42,7 +42,8 @@ add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
   core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
-  core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/trajectory.c
+  core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c
+  core/trajectory.c
   core/fit.c core/picture.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)

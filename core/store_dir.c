@@ -2,20 +2,18 @@
  * creation and the modes that keep finished runs from being overwritten. */
 #define _POSIX_C_SOURCE 200809L
 #include "store.h"
-#include "store_dir.h"
+#include "atomic_file.h"
 
 #include <dirent.h>
 #include <errno.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #define SUFFIX ".h5"
-#define TEMPORARY ".tmp-"  /* in the names of files being written (store_dir.h) */
+#define TEMPORARY BG_TEMPORARY  /* in the names of files being written */
 
 static bg_status fail(char *msg, size_t len, bg_status st, const char *dir, const char *what)
 {
@@ -158,59 +156,10 @@ static int remove_entry(void *ctx, const char *dirpath, const char *entry)
     return join(path, sizeof path, dirpath, entry) == 0 ? unlink(path) : -1;
 }
 
-#define TEMPORARY_AGE 3600 /* seconds: then a leftover's writer is surely gone */
 
-int bg_store_temporary_name(const char *path, char *tmp, size_t len)
-{
-    char host[256] = "";
-    if (gethostname(host, sizeof host - 1) != 0)
-        host[0] = '\0';
-    int n = snprintf(tmp, len, "%s" TEMPORARY "%s-%ld", path, host, (long)getpid());
-    return n < 0 || (size_t)n >= len ? -1 : 0;
-}
 
-/* Whether process pid has ended. A killed process that nobody reaps (its
- * parent died too, and PID 1 of a container may never wait) lingers as a
- * zombie that kill(pid, 0) still finds, so Linux's /proc tells its state. */
-static int process_gone(pid_t pid)
-{
-    if (kill(pid, 0) != 0)
-        return errno == ESRCH;
-    char path[64], line[512];
-    snprintf(path, sizeof path, "/proc/%ld/stat", (long)pid);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;  /* no /proc: trust kill() */
-    size_t n = fread(line, 1, sizeof line - 1, f);
-    fclose(f);
-    line[n] = '\0';
-    const char *paren = strrchr(line, ')');  /* the name may hold spaces and ')' */
-    return paren && paren[1] == ' ' && (paren[2] == 'Z' || paren[2] == 'X');
-}
 
-/* Whether the writer of temporary file `entry` is gone: a process of this
- * host that no longer runs, or anyone after an hour untouched. */
-static int writer_gone(const char *path, const char *entry)
-{
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return 0;  /* renamed by its writer meanwhile */
-    if (difftime(time(NULL), st.st_mtime) >= TEMPORARY_AGE)
-        return 1;
-    char host[256] = "";
-    const char *who = strstr(entry, SUFFIX TEMPORARY) + strlen(SUFFIX TEMPORARY);
-    const char *dash = strrchr(who, '-');
-    if (!dash || gethostname(host, sizeof host - 1) != 0
-        || strlen(host) != (size_t)(dash - who) || strncmp(host, who, strlen(host)) != 0)
-        return 0;  /* another host's, or not ours to judge */
-    char *end;
-    long pid = strtol(dash + 1, &end, 10);
-    if (*end || pid <= 0)
-        return 0;
-    return process_gone((pid_t)pid);
-}
-
-/* Leftovers of writes that a crash cut short (store_dir.h). */
+/* Leftovers of writes that a crash cut short (atomic_file.h). */
 static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
 {
     (void)ctx;
@@ -219,7 +168,7 @@ static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
         return 0;
     if (join(path, sizeof path, dirpath, entry) != 0)
         return -1;
-    if (!writer_gone(path, entry))
+    if (!bg_atomic_writer_gone(path))
         return 0;
     return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
 }
@@ -415,21 +364,12 @@ bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg
 bg_status bg_store_write_file(const char *dir, const char *file, const void *data, size_t n,
                               char *msg, size_t len)
 {
-    char path[4096], tmp[4200];
-    if (!plain_name(file) || join(path, sizeof path, dir, file) != 0
-        || bg_store_temporary_name(path, tmp, sizeof tmp) != 0)
+    char path[4096];
+    if (!plain_name(file) || join(path, sizeof path, dir, file) != 0)
         return fail(msg, len, BG_EINVAL, dir, "not a plain file name, or the path is too long");
-    FILE *f = fopen(tmp, "wb");
-    int ok = f && fwrite(data, 1, n, f) == n;
-    ok = f && fflush(f) == 0 && fsync(fileno(f)) == 0 && ok;
-    int e = errno;
-    if (f && fclose(f) != 0)
-        ok = 0, e = errno;
-    if (!ok || rename(tmp, path) != 0) {
-        e = ok ? errno : e;
-        unlink(tmp);
+    if (bg_atomic_write(path, data, n) != 0) {
         if (msg && len)
-            snprintf(msg, len, "%s: cannot write it (%s)", path, strerror(e));
+            snprintf(msg, len, "%s: cannot write it (%s)", path, strerror(errno));
         return BG_EIO;
     }
     return BG_OK;

@@ -7,11 +7,9 @@
  * fsync'ed, renamed. */
 #define _POSIX_C_SOURCE 200809L
 #include "store_h5.h"
-#include "store_dir.h"
+#include "atomic_file.h"
 
 #include <errno.h>
-#include <fcntl.h>
-#include <libgen.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -215,7 +213,7 @@ hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
     if (!ok(c))
         return H5I_INVALID_HID;
     h5_quiet();
-    if (bg_store_temporary_name(path, tmp, tmplen) != 0) {
+    if (bg_atomic_temporary_name(path, tmp, tmplen) != 0) {
         h5_fail(c, BG_EINVAL, "the path is too long");
         return H5I_INVALID_HID;
     }
@@ -238,15 +236,6 @@ hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen)
     return f;
 }
 
-static int sync_path(const char *path, int directory)
-{
-    int fd = open(path, directory ? O_RDONLY : O_RDWR);
-    if (fd < 0)
-        return -1;
-    int r = fsync(fd);
-    close(fd);
-    return r;
-}
 
 /* Bob Jenkins' lookup3 hash (hashlittle, public domain), HDF5's checksum
  * of metadata. */
@@ -300,30 +289,6 @@ static void mend_superblock(unsigned char *image, size_t n)
 }
 
 /* Writes n bytes to a new file at tmp and syncs it; -1 with errno set. */
-static int write_whole(const char *tmp, const void *buf, size_t n)
-{
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    if (fd < 0)
-        return -1;
-    for (const char *p = buf; n > 0;) {
-        ssize_t w = write(fd, p, n);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0) {
-            int e = w < 0 ? errno : ENOSPC;
-            close(fd);
-            return errno = e, -1;
-        }
-        p += w;
-        n -= (size_t)w;
-    }
-    if (fsync(fd) != 0) {
-        int e = errno;
-        close(fd);
-        return errno = e, -1;
-    }
-    return close(fd);
-}
 
 void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
 {
@@ -338,23 +303,9 @@ void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
         h5_fail(c, image ? BG_EIO : BG_ENOMEM, "HDF5 could not give the file's bytes");
     if (ok(c))
         mend_superblock(image, (size_t)n);
-    if (ok(c) && write_whole(tmp, image, (size_t)n) != 0) {
-        h5_fail(c, BG_EIO, "cannot write %s (%s)", tmp, strerror(errno));
-        unlink(tmp);
-    }
+    if (ok(c) && bg_atomic_write(path, image, (size_t)n) != 0)
+        h5_fail(c, BG_EIO, "cannot write it (%s)", strerror(errno));
     free(image);
-    if (!ok(c))
-        return;
-    if (rename(tmp, path) != 0) {
-        h5_fail(c, BG_EIO, "cannot put the new file in place (%s)", strerror(errno));
-        unlink(tmp);
-        return;
-    }
-    char *copy = strdup(path);  /* dirname may modify its argument */
-    if (copy) {
-        sync_path(dirname(copy), 1);  /* the rename itself, on the disk */
-        free(copy);
-    }
 }
 
 void h5_close_file(hid_t file)
