@@ -3,6 +3,9 @@ cmake_minimum_required(VERSION 3.18)
 file(STRINGS core/version.h BAGNOLD_VERSION_LINE REGEX "define BG_VERSION ")
 string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" BAGNOLD_VERSION "${BAGNOLD_VERSION_LINE}")
 project(bagnold VERSION ${BAGNOLD_VERSION} LANGUAGES C)
+# libbagnold's ABI, counted apart from the version: 1 when the analysis
+# (fits, pictures) left the engine library
+set(BAGNOLD_SOVERSION 1)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -36,15 +39,13 @@ include(GNUInstallDirs)
 set(BAGNOLD_PUBLIC_HEADERS
   core/bagnold.h core/version.h core/status.h core/rng.h core/params.h core/box.h
   core/contact.h core/neighbors.h core/near.h core/events.h core/system.h core/observe.h
-  core/stats.h core/measure.h core/collide.h core/store.h core/trajectory.h core/fit.h
-  core/picture.h)
+  core/stats.h core/measure.h core/collide.h core/store.h core/trajectory.h core/cadence.h)
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
   core/integrate.c core/observe.c core/stats.c core/measure.c core/collide.c
   core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c
-  core/trajectory.c
-  core/fit.c core/picture.c)
+  core/trajectory.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
@@ -52,11 +53,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 target_include_directories(bagnold_core_objects PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(bagnold_core_objects PRIVATE ${HDF5_C_DEFINITIONS})
 
-# GSL (libgsl-dev): the fits; cairo (libcairo2-dev): pictures of configurations
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(bagnold_core_objects PRIVATE PkgConfig::GSL PkgConfig::CAIRO)
 
 # OpenMP (gcc's libgomp): threads inside one large run
 find_package(OpenMP COMPONENTS C QUIET)
@@ -78,7 +75,8 @@ foreach(kind core core_shared)
   else()
     add_library(bagnold_${kind} SHARED $<TARGET_OBJECTS:bagnold_core_objects>)
     set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold
-      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+      VERSION ${BAGNOLD_SOVERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
+      SOVERSION ${BAGNOLD_SOVERSION})
     # only the bg_* API is exported; the store's HDF5 helpers stay inside
     target_link_options(bagnold_${kind} PRIVATE
       -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libbagnold.map)
@@ -89,13 +87,22 @@ foreach(kind core core_shared)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bagnold>)
   target_link_libraries(bagnold_${kind} PUBLIC m)
 endforeach()
-target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES} PkgConfig::GSL PkgConfig::CAIRO)
-target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES} PkgConfig::GSL
-                      PkgConfig::CAIRO)
+target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES})
+target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES})
 if(BAGNOLD_WITH_OPENMP)
   target_link_libraries(bagnold_core PUBLIC OpenMP::OpenMP_C)
   target_link_libraries(bagnold_core_shared PRIVATE OpenMP::OpenMP_C)
 endif()
+
+# the analysis beside the engine, not in it: the fits (GSL, libgsl-dev) and
+# pictures of configurations (cairo, libcairo2-dev), for the command and the
+# Lua module; libbagnold itself needs only libm, HDF5 and OpenMP
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(bagnold_analysis STATIC core/fit.c core/picture.c)
+target_compile_options(bagnold_analysis PRIVATE ${BAGNOLD_WARNINGS})
+set_target_properties(bagnold_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(bagnold_analysis PUBLIC bagnold_core PkgConfig::GSL PkgConfig::CAIRO)
 
 # lua/: the bridge, compiled once for two openers: the bagnold command
 # (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
@@ -120,7 +127,7 @@ target_compile_options(bagnold_lua PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(bagnold lua/main.c)
-target_link_libraries(bagnold PRIVATE bagnold_lua bagnold_core PkgConfig::LUA)
+target_link_libraries(bagnold PRIVATE bagnold_lua bagnold_analysis bagnold_core PkgConfig::LUA)
 target_compile_options(bagnold PRIVATE ${BAGNOLD_WARNINGS})
 # MPI (Debian's libopenmpi-dev): the command farms tasks over ranks
 find_package(MPI COMPONENTS C QUIET)
@@ -139,7 +146,7 @@ if(BAGNOLD_WITH_MPI)
 endif()
 
 add_library(bagnold_module MODULE)
-target_link_libraries(bagnold_module PRIVATE bagnold_lua bagnold_core)
+target_link_libraries(bagnold_module PRIVATE bagnold_lua bagnold_analysis bagnold_core)
 target_link_options(bagnold_module PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/module.map)
 set_target_properties(bagnold_module PROPERTIES OUTPUT_NAME bagnold PREFIX ""

@@ -2,6 +2,6 @@
 #ifndef BG_VERSION_H
 #define BG_VERSION_H
 
-#define BG_VERSION "0.1.0"
+#define BG_VERSION "0.2.0"
 
 #endif

@@ -25,6 +25,14 @@ done
 [ -z "$(find "$prefix/include" -name 'store_h5.h')" ] || fail "an internal header is installed"
 nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}' | grep -v '^bg_' | grep -q . \
   && fail "libbagnold.so exports names outside bg_*"
+# the engine alone: libm, HDF5, OpenMP (the fits' GSL and the pictures' cairo
+# belong to the command and the Lua module), under the bumped soname
+needed=$(readelf -d "$libdir/libbagnold.so" | sed -n 's/.*NEEDED.*\[\(.*\)\]/\1/p')
+echo "$needed" | grep -E -q 'gsl|cairo|lua' && fail "libbagnold.so needs $(echo $needed)"
+readelf -d "$libdir/libbagnold.so" | grep -q 'SONAME.*libbagnold\.so\.1\]' \
+  || fail "libbagnold.so's soname is not libbagnold.so.1"
+[ -z "$(find "$prefix/include" -name 'fit.h' -o -name 'picture.h')" ] \
+  || fail "the analysis headers are installed with the engine's"
 
 # C, through pkg-config (shared, then static)
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
