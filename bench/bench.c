@@ -36,6 +36,7 @@
 #include "observe.h"
 #include "store.h"
 #include "system.h"
+#include "integrate.h"
 
 static double now(void)
 {
@@ -132,7 +133,7 @@ static bg_system *steady(int N, double phi, int quick, int threads, const char *
     int64_t warm;
     bg_steps_for_strain(s, strain, &warm);
     bg_system_set_threads(s, threads);  /* the same numbers, sooner */
-    if (bg_run(s, warm, NULL, NULL) != BG_OK)
+    if (bg_advance(s, warm, NULL, NULL) != BG_OK)
         die("warm-up", bg_system_error(s));
     bg_system_set_threads(s, 1);
     if (cache && !quick && bg_snapshot_save(path, "steady", s, 1, msg, sizeof msg) != BG_OK)
@@ -171,13 +172,13 @@ static double per_particle_step(double seconds, int64_t steps, const timed *b)
 static void time_plain(timed *b, int r, int threads)
 {
     double t = now();
-    if (bg_system_advance(b->s, b->steps) != BG_OK)
+    if (bg_integrate(b->s, b->steps) != BG_OK)
         die("run", bg_system_error(b->s));
     b->plain[r] = per_particle_step(now() - t, b->steps, b);
     if (threads > 1) {
         bg_system_set_threads(b->s, threads);
         t = now();
-        if (bg_system_advance(b->s, b->steps) != BG_OK)
+        if (bg_integrate(b->s, b->steps) != BG_OK)
             die("run", bg_system_error(b->s));
         b->par[r] = per_particle_step(now() - t, b->steps, b);
         bg_system_set_threads(b->s, 1);

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include "params.h"
 #include "system.h"
+#include "integrate.h"
 
 static double reduced_mass(double d1, double d2)
 {
@@ -68,7 +69,7 @@ bg_status bg_collide(double d1, double d2, double Q, double dt, double alpha,
         return BG_EINVAL;
     }
     while (st == BG_OK && s->time < t_max && isnan(t_out)) {
-        st = bg_system_advance(s, 1);
+        st = bg_integrate(s, 1);
         a = s->id[0] == 0 ? 0 : 1;
         b = 1 - a;
         double h = dij - (s->x[b] - s->x[a]);

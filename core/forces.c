@@ -10,7 +10,7 @@
  * pairs per disk where the Verlet list has 2.6: one word per pair
  * (neighbors.h) whose kind indexes the image shifts and the pair sizes at
  * once, and a branch on the pair's hint (touching()), or in a big system
- * a screening pass without branches first (pairs_loop). The force
+ * a screening pass without branches first (sum_pair_forces). The force
  * law, event tracking and where pair sizes come from are compile-time
  * variants of one loop, so that the plain variant carries no trace of the
  * others. Pairs are summed in pair order (rows ascending, each sorted by
@@ -64,7 +64,7 @@ static inline double normal_force(double r2, double dij, double inv_d, double dx
  * known as soon as the word is loaded, and the test of r2 after it is
  * nearly always as the hint says (a contact lasts hundreds of steps). The
  * answer is r2 < dij2 whatever the hint says; the hint picks the branch,
- * and which pairs a screening loop visits (pairs_loop), so a pair in
+ * and which pairs a screening loop visits (sum_pair_forces), so a pair in
  * contact must have its hint set: the near list's filter sets it, and
  * this keeps it. */
 static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, double dij2)
@@ -106,7 +106,7 @@ static void tables_now(pair_tables *t, const bg_system *s)
     }
 }
 
-/* Pairs per batch of a screening loop (pairs_loop): the list on the
+/* Pairs per batch of a screening loop (sum_pair_forces): the list on the
  * stack, and no more pairs than stay in L1 cache between its two passes. */
 #define SCREEN_BATCH 256
 
@@ -327,7 +327,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
 }
 
 /* Pairs [k0, k1) that the loop must visit when it screens (see
- * pairs_loop), listed into `list`; returns how many: those that touch,
+ * sum_pair_forces), listed into `list`; returns how many: those that touch,
  * and those whose hint says they did at the last step (a contact that may
  * end now). No branch: each index is written, and kept by advancing the
  * count. */
@@ -364,7 +364,7 @@ BG_INLINE int screen_pairs(const bg_system *s, int32_t k0, int32_t k1,
  * it must visit (touching, or hinted to have touched: a contact may end)
  * in a batch of SCREEN_BATCH, and then visits only those, in the same
  * order: the same sums, from branches that go one way. */
-BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                           const double *restrict vy, int32_t a, int32_t b,
                           const pair_tables *restrict tab, const int harmonic,
                           const int track, const int classed, const int blocked,
@@ -424,16 +424,16 @@ BG_INLINE void pairs_loop(bg_system *s, bg_pair_scratch *p, const double *restri
     }
 }
 
-/* pairs_loop over rows [a, b), screening when the near list is long. */
-BG_INLINE void rows_loop(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
+/* sum_pair_forces over rows [a, b), screening when the near list is long. */
+BG_INLINE void rows_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                          const double *restrict vy, int32_t a, int32_t b,
                          const pair_tables *restrict tab, const int harmonic, const int track,
                          const int classed, const int blocked)
 {
     if (screening(s))
-        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 1);
+        sum_pair_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 1);
     else
-        pairs_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 0);
+        sum_pair_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 0);
 }
 
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
@@ -454,7 +454,7 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             fy[bg_pair_j(packed[k])] -= p->fy[k];
         }
     }
-    rows_loop(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
+    rows_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -513,12 +513,12 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 }
 
 /* One thread: the plain loop over every row. */
-BG_INLINE void pair_loop(bg_system *s, const double *restrict vx, const double *restrict vy,
+BG_INLINE void single_thread_forces(bg_system *s, const double *restrict vx, const double *restrict vy,
                          const int harmonic, const int track, const int classed)
 {
     pair_tables tab;
     tables_now(&tab, s);
-    rows_loop(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
+    rows_forces(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
 }
 
 /* compiled for AVX2 too (clones.h) */
@@ -532,5 +532,5 @@ void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
     if (s->threads > 1 && prepare(s))
         threaded(s, vx, vy, harmonic, track, classed);
     else
-        DISPATCH(pair_loop, s, vx, vy);
+        DISPATCH(single_thread_forces, s, vx, vy);
 }

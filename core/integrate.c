@@ -251,7 +251,7 @@ static bg_status blow_up(bg_system *s)
 
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
-bg_status bg_system_advance(bg_system *s, int64_t nsteps)
+bg_status bg_integrate(bg_system *s, int64_t nsteps)
 {
     /* time and strain from a base, not summed step by step, so that 10^9
      * steps do not accumulate 10^9 rounding errors */

@@ -1,5 +1,6 @@
 /* measure.c — sampling runs and their averages (definitions in measure.h). */
 #include "measure.h"
+#include "integrate.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -23,12 +24,12 @@ static int64_t chunk_steps(const bg_system *s)
     return c < 1 ? 1 : c;
 }
 
-bg_status bg_run(bg_system *s, int64_t steps, bg_progress_fn progress, void *user)
+bg_status bg_advance(bg_system *s, int64_t steps, bg_progress_fn progress, void *user)
 {
     const int64_t chunk = chunk_steps(s);
     for (int64_t done = 0; done < steps;) {
         int64_t n = steps - done < chunk ? steps - done : chunk;
-        bg_status st = bg_system_advance(s, n);
+        bg_status st = bg_integrate(s, n);
         if (st != BG_OK)
             return st;
         done += n;
@@ -255,7 +256,7 @@ static bg_status sample(bg_system *s, const bg_measure_opts *o, bg_measurement *
     for (size_t k = m->nseries; k < nsamples && st == BG_OK; k++) {
         for (int64_t left = m->every; left > 0 && st == BG_OK;) {
             int64_t n = left < chunk ? left : chunk;
-            st = bg_system_advance(s, n);
+            st = bg_integrate(s, n);
             left -= n;
             m->done += n;
             if (st == BG_OK && o->progress && o->progress(o->user, s, (double)m->done / m->steps)) {
@@ -275,7 +276,7 @@ static bg_status sample(bg_system *s, const bg_measure_opts *o, bg_measurement *
             st = o->on_sample(o->user, s, m);
     }
     if (st == BG_OK && m->done < m->steps) {  /* the tail shorter than one interval */
-        st = bg_run(s, m->steps - m->done, NULL, NULL);
+        st = bg_advance(s, m->steps - m->done, NULL, NULL);
         if (st == BG_OK)
             m->done = m->steps;
     }

@@ -115,7 +115,7 @@ typedef struct bg_measurement {
 } bg_measurement;
 
 /* Advances s by steps, calling progress between chunks. */
-bg_status bg_run(bg_system *s, int64_t steps, bg_progress_fn progress, void *user);
+bg_status bg_advance(bg_system *s, int64_t steps, bg_progress_fn progress, void *user);
 
 /* Runs and measures; *m is filled (and must be freed) even when the run is
  * interrupted, with the averages of what was sampled by then. */

@@ -157,8 +157,5 @@ void bg_system_get_state(const bg_system *s, bg_state *st);
 bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char *msg,
                                       size_t len);
 
-/* Advances nsteps steps (integrate.c). Stops with BG_EUNSTABLE, and a
- * message naming the step, when the integration blows up. */
-bg_status bg_system_advance(bg_system *s, int64_t nsteps);
 
 #endif

@@ -30,7 +30,7 @@ int main(int argc, char **argv)
     int64_t steps;
     bg_status st = bg_steps_for_strain(s, 1.0, &steps);   /* to a steady state */
     if (st == BG_OK)
-        st = bg_run(s, steps, NULL, NULL);
+        st = bg_advance(s, steps, NULL, NULL);
     if (st != BG_OK) {
         fprintf(stderr, "shear: %s: %s\n", bg_strerror(st), bg_system_error(s));
         bg_system_destroy(s);

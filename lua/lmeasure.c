@@ -131,7 +131,7 @@ static int l_run(lua_State *L)
     }
     bg_progress pr;
     bg_progress_begin(&pr, s, "run", sp.strain, sp.time);
-    bg_status st = bg_run(s, sp.steps, bg_progress_update, &pr);
+    bg_status st = bg_advance(s, sp.steps, bg_progress_update, &pr);
     bg_progress_end(&pr);
     if (st != BG_OK)
         return fail(L, s, "run", st);

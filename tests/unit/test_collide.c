@@ -5,6 +5,7 @@
 #include "collide.h"
 #include "params.h"
 #include "system.h"
+#include "integrate.h"
 
 /* The dashpot force jumps where a contact starts and ends, so one
  * collision's e carries an error of order k_d dt / m_ij that depends on
@@ -73,7 +74,7 @@ int main(void)
     bg_system *s;
     CHECK(bg_system_create_state(&p, 30.0, 0.0, x, y, vx, vy, d, &s, msg, sizeof msg) == BG_OK);
     bg_system_track_events(s, 1);
-    CHECK(bg_system_advance(s, 20000) == BG_OK);
+    CHECK(bg_integrate(s, 20000) == BG_OK);
     CHECK_EQ_INT(s->events.starts, 1);
     CHECK_EQ_INT(s->events.ends, 1);
     CHECK_EQ_INT(s->events.durations, 1);

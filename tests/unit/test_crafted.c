@@ -17,6 +17,7 @@
 #include "measure.h"
 #include "rng.h"
 #include "store.h"
+#include "integrate.h"
 
 static char dir[256];
 static char good_snap[300], good_run[300], work[300];
@@ -31,7 +32,7 @@ static bg_system *sheared(void)
     p.seed = 3;
     bg_system *s = NULL;
     CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
-    CHECK(bg_system_advance(s, 400) == BG_OK);
+    CHECK(bg_integrate(s, 400) == BG_OK);
     return s;
 }
 

@@ -12,6 +12,7 @@
 #include "check.h"
 #include "observe.h"
 #include "system.h"
+#include "integrate.h"
 
 static bg_system *relaxed(int N, double phi, double rate, double Q, uint64_t seed)
 {
@@ -50,7 +51,7 @@ static double energy_error(const bg_system *start, double dt, double time)
     double e0 = energy(s), worst = 0.0;
     int64_t steps = (int64_t)(time / dt + 0.5);
     for (int64_t k = 0; k < steps; k++) {
-        CHECK(bg_system_advance(s, 1) == BG_OK);
+        CHECK(bg_integrate(s, 1) == BG_OK);
         worst = fmax(worst, fabs(energy(s) - e0));
     }
     bg_system_destroy(s);
@@ -72,7 +73,7 @@ int main(void)
     /* energy: a dense liquid, relaxed at Q = 1, then made elastic and
      * given kinetic energy by a short elastic shake */
     bg_system *s = relaxed(256, 0.85, 0.0, 1.0, 3);
-    CHECK(bg_system_advance(s, 2000) == BG_OK);
+    CHECK(bg_integrate(s, 2000) == BG_OK);
     double *vx = malloc(s->N * sizeof *vx), *vy = malloc(s->N * sizeof *vy);
     bg_system_state(s, NULL, NULL, vx, vy);
     for (int i = 0; i < s->N; i++) {
@@ -102,7 +103,7 @@ int main(void)
         double px0, py0, scale;
         momentum(s, &px0, &py0, &scale);
         int64_t rebuilds = s->nb.rebuilds;
-        CHECK(bg_system_advance(s, 20000) == BG_OK);
+        CHECK(bg_integrate(s, 20000) == BG_OK);
         double px, py, scale1;
         momentum(s, &px, &py, &scale1);
         fprintf(stderr, "rate %g: momentum %.3g %.3g (scale %.3g), %lld rebuilds\n", rates[r],
@@ -118,7 +119,7 @@ int main(void)
     CHECK(bg_system_set_dt(s, 3.0) == BG_OK);
     bg_status st = BG_OK;
     for (int k = 0; k < 100 && st == BG_OK; k++)
-        st = bg_system_advance(s, 10);
+        st = bg_integrate(s, 10);
     CHECK(st == BG_EUNSTABLE);
     CHECK(strstr(bg_system_error(s), "step") != NULL);
     CHECK(strstr(bg_system_error(s), "smaller dt") != NULL);

@@ -19,7 +19,7 @@ int main(void)
     CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
     int64_t steps, every;
     CHECK(bg_steps_for_strain(s, 0.5, &steps) == BG_OK);
-    CHECK(bg_run(s, steps, NULL, NULL) == BG_OK);
+    CHECK(bg_advance(s, steps, NULL, NULL) == BG_OK);
     CHECK_NEAR(s->strain, 0.5, 1e-12);
     CHECK(bg_steps_for_strain(s, 1.0, &steps) == BG_OK);
     CHECK(bg_steps_for_strain(s, 0.005, &every) == BG_OK);

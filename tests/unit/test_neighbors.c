@@ -9,6 +9,7 @@
 #include "check.h"
 #include "forces.h"
 #include "system.h"
+#include "integrate.h"
 
 /* Index of pair (i, j), i < j, in the list, or -1. */
 static int32_t find(const bg_neighbors *nb, int i, int j)
@@ -191,7 +192,7 @@ int main(void)
         const int64_t filters0 = s->nb.near.filters;
         double near_pairs = 0.0, listed_pairs = 0.0;
         for (int step = 0; step < 3000; step++) {
-            CHECK(bg_system_advance(s, 1) == BG_OK);
+            CHECK(bg_integrate(s, 1) == BG_OK);
             contacts += check_contacts(s);
             check_near(s);
             near_pairs += (double)s->nb.near.npairs;
@@ -220,7 +221,7 @@ int main(void)
         p.Q = 1.0;
         bg_system *s;
         CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
-        CHECK(bg_system_advance(s, 20000) == BG_OK);
+        CHECK(bg_integrate(s, 20000) == BG_OK);
         /* the rebuild test is spared while its bound allows (neighbors.h),
          * and that rebuilds as the test made at every step does: a run
          * of one long advance and one of single steps (each of which
@@ -229,10 +230,10 @@ int main(void)
         bg_system *stepped;
         CHECK(bg_system_copy(s, &stepped) == BG_OK);
         const int64_t rebuilds0 = s->nb.rebuilds;
-        CHECK(bg_system_advance(s, 6000) == BG_OK);
+        CHECK(bg_integrate(s, 6000) == BG_OK);
         CHECK(s->nb.checked_steps > 0);  /* it was spared */
         for (int step = 0; step < 6000; step++)
-            CHECK(bg_system_advance(stepped, 1) == BG_OK);
+            CHECK(bg_integrate(stepped, 1) == BG_OK);
         CHECK(s->nb.rebuilds - rebuilds0 >= 3);
         CHECK_EQ_INT(s->nb.rebuilds, stepped->nb.rebuilds);
         const size_t bytes = (size_t)s->N * sizeof(double);
@@ -243,7 +244,7 @@ int main(void)
         const int64_t filters0 = s->nb.near.filters;
         double near_pairs = 0.0, listed_pairs = 0.0;
         for (int step = 0; step < 2000; step++) {
-            CHECK(bg_system_advance(s, 1) == BG_OK);
+            CHECK(bg_integrate(s, 1) == BG_OK);
             near_pairs += (double)s->nb.near.npairs;
             listed_pairs += (double)s->nb.npairs;
         }

@@ -14,6 +14,7 @@
 #include <string.h>
 #include "check.h"
 #include "measure.h"
+#include "integrate.h"
 
 #define REGRESSION_BP 3.318971416610e+02
 #define REGRESSION_BS 5.577574935001e+01
@@ -43,13 +44,13 @@ static double exact_balance_at(double phi, double Q, double rate, double dt_fact
     bg_system *s = make(256, phi, Q, rate, 21);
     int64_t steps;
     bg_steps_for_strain(s, 0.05, &steps);
-    CHECK(bg_run(s, steps, NULL, NULL) == BG_OK);
+    CHECK(bg_advance(s, steps, NULL, NULL) == BG_OK);
     CHECK(bg_system_set_dt(s, dt_factor * s->dt) == BG_OK);
     bg_sample a, b;
     bg_observe(s, &a);
     double worst = 0.0, scale = 0.0, work = 0.0, change = 0.0;
     for (int k = 0; k < 4000; k++) {
-        CHECK(bg_system_advance(s, 1) == BG_OK);
+        CHECK(bg_integrate(s, 1) == BG_OK);
         bg_observe(s, &b);
         double dE = (b.E_el + b.E_kin) - (a.E_el + a.E_kin);
         double flux = 0.5 * s->dt * ((a.W - a.D) + (b.W - b.D));

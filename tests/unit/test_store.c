@@ -17,6 +17,7 @@
 #include "same_state.h"
 #include "rng.h"
 #include "store.h"
+#include "integrate.h"
 
 static char dir[256];
 
@@ -40,9 +41,9 @@ static bg_system *sheared(uint64_t seed)
     p.seed = seed;
     bg_system *s = NULL;
     CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
-    CHECK(bg_system_advance(s, 3000) == BG_OK);
+    CHECK(bg_integrate(s, 3000) == BG_OK);
     bg_system_track_events(s, 1);  /* so the payload is exercised too */
-    CHECK(bg_system_advance(s, 500) == BG_OK);
+    CHECK(bg_integrate(s, 500) == BG_OK);
     return s;
 }
 
@@ -57,8 +58,8 @@ static void test_snapshot_round_trip(void)
     CHECK(bg_snapshot_load(file, NULL, &b, msg, sizeof msg) == BG_OK);
     CHECK(b && same_state(a, b));
     /* both continue: 5000 more steps, through several rebuilds */
-    CHECK(bg_system_advance(a, 5000) == BG_OK);
-    CHECK(b && bg_system_advance(b, 5000) == BG_OK);
+    CHECK(bg_integrate(a, 5000) == BG_OK);
+    CHECK(b && bg_integrate(b, 5000) == BG_OK);
     CHECK(b && same_state(a, b));
     CHECK(b && b->params.phi == a->params.phi && b->params.Q == a->params.Q);
 
@@ -230,7 +231,7 @@ static int refused(const char *path)
     CHECK(bad == (s == NULL));
     CHECK(!bad || (msg[0] && strstr(msg, path)));  /* a message naming the file */
     if (s)
-        CHECK(bg_system_advance(s, 10) == BG_OK || s->error[0]);  /* usable, or fails cleanly */
+        CHECK(bg_integrate(s, 10) == BG_OK || s->error[0]);  /* usable, or fails cleanly */
     bg_system_destroy(s);
     bg_run_record rec;
     if (bg_run_read(path, &rec, &s, msg, sizeof msg) == BG_OK) {

@@ -9,6 +9,7 @@
 #include "check.h"
 #include "measure.h"
 #include "same_state.h"
+#include "integrate.h"
 
 static void compare(double alpha)
 {
@@ -24,7 +25,7 @@ static void compare(double alpha)
     CHECK(bg_system_create(&p, &ref, NULL, 0) == BG_OK);
     if (!ref)
         return;
-    CHECK(bg_system_advance(ref, 200) == BG_OK);
+    CHECK(bg_integrate(ref, 200) == BG_OK);
     /* 1-4 threads, then 1 and 3 threads with every pair's hint (forces.c)
      * wrong at the start: in a loop that guesses (this system's) a
      * hint picks a branch, never a result; then 1
@@ -52,7 +53,7 @@ static void compare(double alpha)
             s->screen_above = 0;
         CHECK(ref->nb.near.npairs <= ref->screen_above);  /* it guesses */
         const int64_t filters = s->nb.near.filters;
-        CHECK(bg_system_advance(s, 1500) == BG_OK);       /* plain steps */
+        CHECK(bg_integrate(s, 1500) == BG_OK);       /* plain steps */
         bg_measure_opts o = {.steps = 1500, .every = 50, .discard = 0.5};
         CHECK(bg_measure(s, &o, &m[t]) == BG_OK);         /* events tracked */
         filtered[t] = s->nb.near.filters - filters;
