@@ -85,8 +85,7 @@ void bg_measurement_free(bg_measurement *m)
     memset(m, 0, sizeof *m);
 }
 
-/* The value of one directly sampled quantity in sample k, scaled. */
-static double sampled(const bg_sample *x, bg_quantity q, double b)
+double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
 {
     switch (q) {
     case BG_Q_Bp:      return bg_tensor_pressure(x->total) * b;
@@ -130,7 +129,7 @@ typedef struct direct_ctx {
 static double direct_term(const bg_measurement *m, size_t k, const void *ctx)
 {
     const direct_ctx *c = ctx;
-    return sampled(&m->series[k], c->q, c->b);
+    return bg_quantity_in_sample(&m->series[k], c->q, c->b);
 }
 
 /* Linearised ratio y/x around the means: (y_k - r x_k) / <x>. */
@@ -143,7 +142,7 @@ static double ratio_term(const bg_measurement *m, size_t k, const void *ctx)
 {
     const ratio_ctx *c = ctx;
     const bg_sample *s = &m->series[k];
-    return (sampled(s, c->y, c->b) - c->r * sampled(s, c->x, c->b)) / c->xmean;
+    return (bg_quantity_in_sample(s, c->y, c->b) - c->r * bg_quantity_in_sample(s, c->x, c->b)) / c->xmean;
 }
 
 /* Linearised sigma_dev = sqrt(dp^2 + s^2): (dp dp_k + s s_k) / sigma_dev. */
@@ -155,7 +154,7 @@ static double dev_term(const bg_measurement *m, size_t k, const void *ctx)
 {
     const dev_ctx *c = ctx;
     const bg_sample *s = &m->series[k];
-    return (c->dp * sampled(s, BG_Q_dp, c->b) + c->s * sampled(s, BG_Q_Bs, c->b)) / c->dev;
+    return (c->dp * bg_quantity_in_sample(s, BG_Q_dp, c->b) + c->s * bg_quantity_in_sample(s, BG_Q_Bs, c->b)) / c->dev;
 }
 
 /* Events between samples k-1 and k: starts per time per disk. */
@@ -193,7 +192,7 @@ void bg_measurement_average(bg_measurement *m, size_t first)
 
     for (int q = 0; q < BG_NQUANTITIES; q++) {
         direct_ctx c = {(bg_quantity)q, b};
-        if (!isnan(sampled(&m->series[a], (bg_quantity)q, 1.0)))
+        if (!isnan(bg_quantity_in_sample(&m->series[a], (bg_quantity)q, 1.0)))
             m->q[q] = block(m, a, direct_term, &c);
     }
     bg_estimate *q = m->q;

@@ -68,6 +68,11 @@ extern const char *const bg_quantity_names[BG_NQUANTITIES];
 extern const char *const bg_quantity_units[BG_NQUANTITIES];
 extern const char *const bg_quantity_docs[BG_NQUANTITIES];
 
+/* The value of quantity q in one sample, the Bagnold coefficients scaled
+ * by b = 1/rate^2; NaN for those that are no average over samples (mu, I,
+ * sigma_dev: ratios of averages; tau_dur, nu_coll: from events). */
+double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b);
+
 typedef struct bg_estimate {
     double mean, err;
 } bg_estimate;

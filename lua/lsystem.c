@@ -148,42 +148,31 @@ static void push_tensor(lua_State *L, bg_tensor t)
     set_number(L, "yy", t.yy);
 }
 
-/* m.series: columns of the sampled time series, one array per field. */
+/* m.series: columns of the sampled time series, one array per field: the
+ * strain, the time, and every quantity that is sampled directly (measure.h). */
+static void push_column(lua_State *L, const bg_measurement *m, const char *name, int q,
+                        double b)
+{
+    lua_createtable(L, (int)m->nseries, 0);
+    for (size_t k = 0; k < m->nseries; k++) {
+        const bg_sample *x = &m->series[k];
+        lua_pushnumber(L, q == -2 ? x->strain : q == -1 ? x->time
+                                  : bg_quantity_in_sample(x, (bg_quantity)q, b));
+        lua_rawseti(L, -2, (lua_Integer)k + 1);
+    }
+    lua_setfield(L, -2, name);
+}
+
 static void push_series(lua_State *L, const bg_measurement *m)
 {
-    static const char *const cols[] = {"strain", "time", "Bp", "Bs", "Bp_el", "Bs_el",
-                                       "Bp_kin", "Bs_kin", "Bp_dis", "Bs_dis", "Z", "W", "D",
-                                       "E_el", "E_kin", "Tg", NULL};
     const double b = m->rate > 0 ? 1.0 / (m->rate * m->rate) : NAN;
-    lua_createtable(L, 0, 16);
-    for (int c = 0; cols[c]; c++) {
-        lua_createtable(L, (int)m->nseries, 0);
-        for (size_t k = 0; k < m->nseries; k++) {
-            const bg_sample *x = &m->series[k];
-            double v;
-            switch (c) {
-            case 0: v = x->strain; break;
-            case 1: v = x->time; break;
-            case 2: v = bg_tensor_pressure(x->total) * b; break;
-            case 3: v = bg_tensor_shear(x->total) * b; break;
-            case 4: v = bg_tensor_pressure(x->el) * b; break;
-            case 5: v = bg_tensor_shear(x->el) * b; break;
-            case 6: v = bg_tensor_pressure(x->kin) * b; break;
-            case 7: v = bg_tensor_shear(x->kin) * b; break;
-            case 8: v = bg_tensor_pressure(x->dis) * b; break;
-            case 9: v = bg_tensor_shear(x->dis) * b; break;
-            case 10: v = x->Z; break;
-            case 11: v = x->W; break;
-            case 12: v = x->D; break;
-            case 13: v = x->E_el; break;
-            case 14: v = x->E_kin; break;
-            default: v = x->Tg; break;
-            }
-            lua_pushnumber(L, v);
-            lua_rawseti(L, -2, (lua_Integer)k + 1);
-        }
-        lua_setfield(L, -2, cols[c]);
-    }
+    const bg_sample probe = {.time = 1, .strain = 1};
+    lua_createtable(L, 0, BG_NQUANTITIES + 2);
+    push_column(L, m, "strain", -2, b);
+    push_column(L, m, "time", -1, b);
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        if (!isnan(bg_quantity_in_sample(&probe, (bg_quantity)q, 1.0)))
+            push_column(L, m, bg_quantity_names[q], q, b);
 }
 
 void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
