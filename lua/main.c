@@ -193,17 +193,87 @@ static int docall(lua_State *L, int nargs)
     return status;
 }
 
-int main(int argc, char **argv)
+/* What the command line asks for. */
+typedef struct command {
+    int quiet, resume, estimate, jobs, shard, shards;
+    const char *code;    /* -e CODE, or a tool's; NULL: a script */
+    const char *script;  /* the chunk's name */
+    int first;           /* argv[first..] are the script's arguments */
+    int argc;
+    char **argv;
+} command;
+
+/* The options of bagnold run, from argv[*a] on; 0, or an exit status. */
+static int run_options(command *c, int *a)
 {
-    if (argc >= 1 && argv[0] && argv[0][0])
-        progname = argv[0];
+    int argc = c->argc;
+    char **argv = c->argv;
+    for (; *a < argc && argv[*a][0] == '-' && argv[*a][1]; (*a)++) {
+        const char *opt = argv[*a], *value = *a + 1 < argc ? argv[*a + 1] : NULL;
+        char *end, tail;
+        if (!strcmp(opt, "--quiet") || !strcmp(opt, "-q")) {
+            c->quiet = 1;
+        } else if (!strcmp(opt, "--traceback")) {
+            show_traceback = 1;
+        } else if (!strcmp(opt, "--resume")) {
+            c->resume = 1;
+        } else if (!strcmp(opt, "--estimate")) {
+            c->estimate = 1;
+        } else if (!strcmp(opt, "--thermo") && value) {
+            double t = strtod(argv[++*a], &end);
+            if (*end || !(t >= 0)) {
+                fprintf(stderr, "%s: --thermo %s: give the seconds between thermo lines "
+                        "(0: none)\n", progname, value);
+                return 2;
+            }
+            bg_progress_set_thermo(t);
+        } else if ((!strcmp(opt, "-j") || !strcmp(opt, "--jobs")) && value) {
+            if (!parse_jobs(argv[++*a], &c->jobs))
+                return 2;
+        } else if (!strncmp(opt, "-j", 2) || !strncmp(opt, "--jobs=", 7)) {
+            if (!parse_jobs(opt + (opt[1] == 'j' ? 2 : 7), &c->jobs))
+                return 2;
+        } else if (!strcmp(opt, "--threads") && value) {
+            long t = strtol(argv[++*a], &end, 10);
+            if (*end || t < 1 || t > 4096) {
+                fprintf(stderr, "%s: --threads %s: give a whole number from 1 to 4096\n",
+                        progname, value);
+                return 2;
+            }
+            bg_lua_parallel_set_threads((int)t);
+        } else if (!strcmp(opt, "--shard") && value) {
+            if (sscanf(argv[++*a], "%d/%d%c", &c->shard, &c->shards, &tail) != 2
+                || c->shards < 1 || c->shard < 1 || c->shard > c->shards) {
+                fprintf(stderr, "%s: --shard %s: give I/N with 1 <= I <= N\n", progname, value);
+                return 2;
+            }
+        } else if (!strcmp(opt, "-e") && value) {
+            c->code = argv[++*a];
+        } else if (!strcmp(opt, "--")) {
+            (*a)++;
+            break;
+        } else {
+            fprintf(stderr, "%s: unknown option '%s'\n", progname, opt);
+            usage(stderr);
+            return 2;
+        }
+    }
+    return 0;
+}
+
+/* The command line: the command (run, or a tool) and its options; 0 to
+ * go on, or an exit status (after --help, --version or a mistake). */
+static int parse_command(command *c)
+{
+    int argc = c->argc;
+    char **argv = c->argv;
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         usage(argc < 2 ? stderr : stdout);
-        return argc < 2 ? 2 : 0;
+        return argc < 2 ? 2 : -1;
     }
     if (!strcmp(argv[1], "--version")) {
         version();
-        return 0;
+        return -1;
     }
     /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.TOOL").main(...)' ARGS... */
     static const struct { const char *name, *code, *chunk; } tools[] = {
@@ -211,133 +281,115 @@ int main(int argc, char **argv)
         {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
         {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},
     };
-    int tool = -1;
-    for (int t = 0; t < (int)(sizeof tools / sizeof tools[0]); t++)
-        if (!strcmp(argv[1], tools[t].name))
-            tool = t;
-    const int tooling = tool >= 0;  /* plot, table, export: no run options */
-    if (strcmp(argv[1], "run") && !tooling) {
+    for (size_t t = 0; t < sizeof tools / sizeof tools[0]; t++)
+        if (!strcmp(argv[1], tools[t].name)) {  /* a tool: no run options */
+            c->code = tools[t].code;
+            c->script = tools[t].chunk;
+            c->first = 2;
+            return 0;
+        }
+    if (strcmp(argv[1], "run")) {
         fprintf(stderr, "%s: unknown command '%s'\n", progname, argv[1]);
         usage(stderr);
         return 2;
     }
-    int a = 2, quiet = 0, resume = 0, estimate = 0, jobs = 0, shard = 1, shards = 1;
-    const char *code = tooling ? tools[tool].code : NULL;
-    for (; !tooling && a < argc && argv[a][0] == '-' && argv[a][1]; a++) {
-        if (!strcmp(argv[a], "--quiet") || !strcmp(argv[a], "-q")) {
-            quiet = 1;
-        } else if (!strcmp(argv[a], "--traceback")) {
-            show_traceback = 1;
-        } else if (!strcmp(argv[a], "--thermo") && a + 1 < argc) {
-            char *end;
-            double t = strtod(argv[++a], &end);
-            if (*end || !(t >= 0)) {
-                fprintf(stderr, "%s: --thermo %s: give the seconds between thermo lines "
-                        "(0: none)\n", progname, argv[a]);
-                return 2;
-            }
-            bg_progress_set_thermo(t);
-        } else if (!strcmp(argv[a], "--resume")) {
-            resume = 1;
-        } else if (!strcmp(argv[a], "--estimate")) {
-            estimate = 1;
-        } else if ((!strcmp(argv[a], "-j") || !strcmp(argv[a], "--jobs")) && a + 1 < argc) {
-            if (!parse_jobs(argv[++a], &jobs))
-                return 2;
-        } else if (!strncmp(argv[a], "-j", 2) || !strncmp(argv[a], "--jobs=", 7)) {
-            if (!parse_jobs(argv[a] + (argv[a][1] == 'j' ? 2 : 7), &jobs))
-                return 2;
-        } else if (!strcmp(argv[a], "--threads") && a + 1 < argc) {
-            char *end;
-            long t = strtol(argv[++a], &end, 10);
-            if (*end || t < 1 || t > 4096) {
-                fprintf(stderr, "%s: --threads %s: give a whole number from 1 to 4096\n",
-                        progname, argv[a]);
-                return 2;
-            }
-            bg_lua_parallel_set_threads((int)t);
-        } else if (!strcmp(argv[a], "--shard") && a + 1 < argc) {
-            char tail;
-            if (sscanf(argv[++a], "%d/%d%c", &shard, &shards, &tail) != 2 || shards < 1
-                || shard < 1 || shard > shards) {
-                fprintf(stderr, "%s: --shard %s: give I/N with 1 <= I <= N\n", progname, argv[a]);
-                return 2;
-            }
-        } else if (!strcmp(argv[a], "-e") && a + 1 < argc) {
-            code = argv[++a];
-        } else if (!strcmp(argv[a], "--")) {
-            a++;
-            break;
-        } else {
-            fprintf(stderr, "%s: unknown option '%s'\n", progname, argv[a]);
-            usage(stderr);
-            return 2;
-        }
-    }
-    if (!code && a >= argc) {
+    int a = 2, st = run_options(c, &a);
+    if (st)
+        return st;
+    if (!c->code && a >= argc) {
         fprintf(stderr, "%s: run needs a script or -e 'code'\n", progname);
         return 2;
     }
-    const char *script = tooling ? tools[tool].chunk : code ? "=(command line)" : argv[a++];
+    c->script = c->code ? "=(command line)" : argv[a++];
+    c->first = a;
+    return 0;
+}
 
-    bg_progress_setup(quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
+/* Under --estimate, after the script: what it would have cost. */
+static int report_estimate(lua_State *L)
+{
+    lua_pushcfunction(L, message_handler);
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "bagnold.estimate");
+    int status = lua_pcall(L, 1, 1, -3);
+    if (status == LUA_OK) {
+        lua_getfield(L, -1, "report");
+        lua_pushinteger(L, bg_lua_cores());
+        status = lua_pcall(L, 1, 0, -4);
+    }
+    return status;
+}
+
+/* The protected main, as lua.c's pmain: the libraries, arg, the script
+ * and its arguments. Pushes the status of the script's run (a message
+ * below it on failure). */
+static int pmain(lua_State *L)
+{
+    const command *c = lua_touserdata(L, 1);
+    luaL_openlibs(L);
+    bg_lua_preload(L);
+    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
+    lua_pushboolean(L, c->resume);  /* the protocol library reads it */
+    lua_setfield(L, -2, "resuming");
+    lua_pushboolean(L, c->estimate);  /* run and measure count their work instead */
+    lua_setfield(L, -2, "estimating");
+    lua_pop(L, 1);
+    lua_createtable(L, c->argc - c->first, 1);  /* arg: the script at 0, its arguments from 1 */
+    lua_pushstring(L, c->code ? "-e" : c->script);
+    lua_rawseti(L, -2, 0);
+    for (int k = c->first; k < c->argc; k++) {
+        lua_pushstring(L, c->argv[k]);
+        lua_rawseti(L, -2, k - c->first + 1);
+    }
+    lua_setglobal(L, "arg");
+    int status = c->code ? luaL_loadbuffer(L, c->code, strlen(c->code), c->script)
+                         : luaL_loadfile(L, c->script);
+    if (status == LUA_OK) {
+        for (int k = c->first; k < c->argc; k++)
+            lua_pushstring(L, c->argv[k]);
+        status = docall(L, c->argc - c->first);
+    }
+    if (status == LUA_OK && c->estimate)
+        status = report_estimate(L);
+    lua_pushinteger(L, status);
+    return status == LUA_OK ? 1 : 2;  /* a failure: its message, then its status */
+}
+
+int main(int argc, char **argv)
+{
+    if (argc >= 1 && argv[0] && argv[0][0])
+        progname = argv[0];
+    command c = {.shard = 1, .shards = 1, .argc = argc, .argv = argv};
+    int st = parse_command(&c);
+    if (st)
+        return st < 0 ? 0 : st;
+    bg_progress_setup(c.quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;
 #ifdef BG_WITH_MPI
-    if (bg_mpi_launched() && !(mpi = bg_mpi_start(&argc, &argv))) {
+    if (bg_mpi_launched() && !(mpi = bg_mpi_start(&c.argc, &c.argv))) {
         fprintf(stderr, "%s: MPI_Init failed\n", progname);
         return 1;
     }
 #endif
     bg_lua_parallel_set_mpi(mpi);
     /* under MPI each rank is one worker; alone, one worker per core */
-    bg_lua_parallel_configure(jobs ? jobs : mpi ? 1 : bg_lua_cores(), shard - 1, shards);
+    bg_lua_parallel_configure(c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores(), c.shard - 1, c.shards);
     if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
         fprintf(stderr, "%s: cannot silence rank %d's output\n", progname, mpi->rank());
-
     lua_State *L = luaL_newstate();
     if (!L) {
         fprintf(stderr, "%s: cannot create the Lua state: out of memory\n", progname);
         return 1;
     }
-    luaL_openlibs(L);
-    bg_lua_preload(L);
-    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
-    lua_pushboolean(L, resume);  /* the protocol library reads it */
-    lua_setfield(L, -2, "resuming");
-    lua_pushboolean(L, estimate);  /* run and measure count their work instead */
-    lua_setfield(L, -2, "estimating");
-    lua_pop(L, 1);
-    /* arg: the script at 0, its arguments from 1 */
-    lua_createtable(L, argc - a, 1);
-    lua_pushstring(L, code ? "-e" : script);
-    lua_rawseti(L, -2, 0);
-    for (int k = a; k < argc; k++) {
-        lua_pushstring(L, argv[k]);
-        lua_rawseti(L, -2, k - a + 1);
-    }
-    lua_setglobal(L, "arg");
-
-    int status = code ? luaL_loadbuffer(L, code, strlen(code), script) : luaL_loadfile(L, script);
-    if (status == LUA_OK) {
-        for (int k = a; k < argc; k++)
-            lua_pushstring(L, argv[k]);
-        status = docall(L, argc - a);
-    }
-    if (status == LUA_OK && estimate) {  /* what the script would have cost */
-        lua_getglobal(L, "require");
-        lua_pushliteral(L, "bagnold.estimate");
-        lua_pushcfunction(L, message_handler);
-        lua_insert(L, -3);
-        status = lua_pcall(L, 1, 1, -3);
-        if (status == LUA_OK) {
-            lua_getfield(L, -1, "report");
-            lua_pushinteger(L, bg_lua_cores());
-            status = lua_pcall(L, 1, 0, -4);
-        }
-    }
+    lua_pushcfunction(L, pmain);
+    lua_pushlightuserdata(L, &c);
+    int status = lua_pcall(L, 1, LUA_MULTRET, 0);  /* an error opening the libraries, too */
+    const int ran = status == LUA_OK;  /* pmain returned: its status, a message below */
+    if (ran)
+        status = (int)lua_tointeger(L, -1);
     int rc = 0;
     if (status != LUA_OK) {
-        const char *msg = lua_tostring(L, -1);
+        const char *msg = lua_tostring(L, ran ? -2 : -1);
         if (bg_interrupted)
             fprintf(stderr, "%s: interrupted\n", progname);
         else
