@@ -35,19 +35,16 @@
 #endif
 #include "clones.h"
 
-/* One touching pair's normal force magnitude fn and direction (nx, ny),
- * the same expression wherever a pair is computed. */
+/* One touching pair's normal force magnitude fn and direction (nx, ny):
+ * the law's evaluator (contact.h), the same wherever a pair is computed. */
 static inline double normal_force(double r2, double dij, double inv_d, double dx, double dy,
                                   double dvx, double dvy, double alpha, double kd,
                                   const int harmonic, double *nx, double *ny)
 {
-    /* one division, 1/r (1/d_ij comes in): divisions are the loop's slowest instructions */
-    const double r = sqrt(r2), inv_r = 1.0 / r;
-    *nx = dx * inv_r;
-    *ny = dy * inv_r;
-    const double overlap = 1.0 - r * inv_d;
-    const double fel = harmonic ? overlap * inv_d : bg_elastic_force(alpha, overlap, dij);
-    return fel - kd * (dvx * *nx + dvy * *ny);
+    const bg_contact c = bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, harmonic);
+    *nx = c.nx;
+    *ny = c.ny;
+    return c.fel + c.fdis;
 }
 
 #ifdef __GNUC__
@@ -70,12 +67,12 @@ static inline double normal_force(double r2, double dij, double inv_d, double dx
 static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, double dij2)
 {
     if (bg_pair_hint(q)) {
-        if (LIKELY(r2 < dij2))
+        if (LIKELY(bg_touching(r2, dij2)))
             return 1;
         packed[k] = q & ~BG_PAIR_HINT;
         return 0;
     }
-    if (LIKELY(!(r2 < dij2)))
+    if (LIKELY(!bg_touching(r2, dij2)))
         return 0;
     packed[k] = q | BG_PAIR_HINT;
     return 1;
@@ -344,7 +341,7 @@ BG_INLINE int screen_pairs(const bg_system *s, int32_t k0, int32_t k1,
         const uint64_t q = packed[k];
         PAIR_GEOMETRY(q);
         list[n] = k;
-        n += (r2 < PAIR_D2(k)) | bg_pair_hint(q);
+        n += bg_touching(r2, PAIR_D2(k)) | bg_pair_hint(q);
     }
     return n;
 }

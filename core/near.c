@@ -2,6 +2,7 @@
 #include "near.h"
 
 #include <math.h>
+#include "contact.h"
 #include "neighbors.h"
 
 void bg_near_step(bg_near *near, double move, double dgamma)
@@ -72,7 +73,7 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
             /* written always, kept or overwritten: no branch to mispredict;
              * hinted if touching, or in contact (forces.c) */
             const int in_contact = nb->contact[k] != 0;
-            packed[m] = (r2 < touch2) | in_contact ? q | BG_PAIR_HINT : q;
+            packed[m] = bg_touching(r2, touch2) | in_contact ? q | BG_PAIR_HINT : q;
             pair[m] = k;
             m += (r2 < far2) | in_contact;
         }

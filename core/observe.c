@@ -6,6 +6,7 @@ void bg_observe(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L, rate = s->params.rate;
     const double kd = s->kd, alpha = s->params.alpha;
+    const int harmonic = alpha == 2.0;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, rate, sx, sy, svx);
     bg_tensor el = {0, 0, 0}, dis = {0, 0, 0}, kin = {0, 0, 0};
@@ -22,22 +23,20 @@ void bg_observe(const bg_system *s, bg_sample *out)
             const int c = s->nb.image[k];
             const double dx = s->x[i] - s->x[j] + sx[c], dy = s->y[i] - s->y[j] + sy[c];
             const double dij = s->rad[i] + s->rad[j], r2 = dx * dx + dy * dy;
-            if (r2 >= dij * dij)
+            if (!bg_touching(r2, dij * dij))
                 continue;
-            const double r = sqrt(r2), nx = dx / r, ny = dy / r;
-            const double overlap = 1.0 - r / dij;
-            const double fel = bg_elastic_force(alpha, overlap, dij);
-            const double vn = (s->vx[i] - s->vx[j] + svx[c]) * nx + (s->vy[i] - s->vy[j]) * ny;
-            const double fdis = -kd * vn;
+            const bg_contact f = bg_contact_eval(r2, dij, 1.0 / dij, dx, dy,
+                                                 s->vx[i] - s->vx[j] + svx[c],
+                                                 s->vy[i] - s->vy[j], alpha, kd, harmonic);
             /* f (x) r with f = f_n r_hat: f_n r (r_hat (x) r_hat) */
-            el.xx += fel * r * nx * nx;
-            el.xy += fel * r * nx * ny;
-            el.yy += fel * r * ny * ny;
-            dis.xx += fdis * r * nx * nx;
-            dis.xy += fdis * r * nx * ny;
-            dis.yy += fdis * r * ny * ny;
-            E_el += bg_elastic_energy(alpha, overlap);
-            D += kd * vn * vn;
+            el.xx += f.fel * f.r * f.nx * f.nx;
+            el.xy += f.fel * f.r * f.nx * f.ny;
+            el.yy += f.fel * f.r * f.ny * f.ny;
+            dis.xx += f.fdis * f.r * f.nx * f.nx;
+            dis.xy += f.fdis * f.r * f.nx * f.ny;
+            dis.yy += f.fdis * f.r * f.ny * f.ny;
+            E_el += bg_elastic_energy(alpha, f.xi, harmonic);
+            D += bg_contact_dissipation(&f, kd);
             contacts++;
         }
     }

@@ -28,6 +28,23 @@ static int ends_with(const char *s, const char *tail)
 }
 
 /* Disks (and, with forces, contacts) of one image (m, n) of the box. */
+/* The elastic force of listed pair k of disk i (slot order), from the
+ * wrapped positions by original index; NaN where the pair does not touch.
+ * (dx, dy) is the separation of i from its partner's nearest image. */
+static double elastic_force(const bg_system *s, const double *x, const double *y,
+                            const double *d, int i, int32_t k, double *dx, double *dy)
+{
+    const int a = s->id[i], b = s->id[s->nb.j[k]];
+    *dx = x[a] - x[b];
+    *dy = y[a] - y[b];
+    bg_box_min_image(&s->box, dx, dy);
+    const double r2 = *dx * *dx + *dy * *dy, dij = 0.5 * (d[a] + d[b]);
+    if (!bg_touching(r2, dij * dij))
+        return NAN;
+    const double alpha = s->params.alpha;
+    return bg_elastic_force(alpha, 1.0 - sqrt(r2) / dij, dij, 1.0 / dij, alpha == 2.0);
+}
+
 static void draw_image(cairo_t *cr, const bg_system *s, const double *x, const double *y,
                        const double *d, int m, int n, double alpha, double off, int forces,
                        double fbig)
@@ -50,14 +67,11 @@ static void draw_image(cairo_t *cr, const bg_system *s, const double *x, const d
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     for (int i = 0; i < s->N; i++)
         for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
-            int j = s->nb.j[k];
-            int a = s->id[i], b = s->id[j];
-            double dx = x[a] - x[b], dy = y[a] - y[b];
-            bg_box_min_image(&s->box, &dx, &dy);
-            double r = hypot(dx, dy), dij = 0.5 * (d[a] + d[b]);
-            if (r >= dij)
+            const int a = s->id[i];
+            double dx, dy;
+            const double f = elastic_force(s, x, y, d, i, k, &dx, &dy);
+            if (!(f >= 0))
                 continue;
-            double f = bg_elastic_force(s->params.alpha, 1.0 - r / dij, dij);
             cairo_set_line_width(cr, f / fbig / 3.0);
             cairo_move_to(cr, x[a] + sx, y[a] + sy);
             cairo_line_to(cr, x[a] - dx + sx, y[a] - dy + sy);
@@ -72,12 +86,8 @@ static double largest_force(const bg_system *s, const double *x, const double *y
     double largest = 0.0;
     for (int i = 0; i < s->N; i++)
         for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
-            int a = s->id[i], b = s->id[s->nb.j[k]];
-            double dx = x[a] - x[b], dy = y[a] - y[b];
-            bg_box_min_image(&s->box, &dx, &dy);
-            double r = hypot(dx, dy), dij = 0.5 * (d[a] + d[b]);
-            if (r < dij)
-                largest = fmax(largest, bg_elastic_force(s->params.alpha, 1.0 - r / dij, dij));
+            double dx, dy;
+            largest = fmax(largest, elastic_force(s, x, y, d, i, k, &dx, &dy));
         }
     return largest;
 }

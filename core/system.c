@@ -326,7 +326,7 @@ void bg_system_track_events(bg_system *s, int on)
                 int c = s->nb.image[k];
                 double dx = s->x[i] - s->x[j] + sx[c], dy = s->y[i] - s->y[j] + sy[c];
                 double dij = s->rad[i] + s->rad[j];
-                s->nb.contact[k] = dx * dx + dy * dy < dij * dij;
+                s->nb.contact[k] = (uint8_t)bg_touching(dx * dx + dy * dy, dij * dij);
                 s->nb.since[k] = NAN;
             }
         s->nb.near.of_rebuild = -1;  /* filtered anew: every contact hinted (forces.c) */
