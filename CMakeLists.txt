@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.18)
-# the version is written once, in core/version.h
-file(STRINGS core/version.h BAGNOLD_VERSION_LINE REGEX "define BG_VERSION ")
+# the version is written once, in include/bagnold/version.h
+file(STRINGS include/bagnold/version.h BAGNOLD_VERSION_LINE REGEX "define BG_VERSION ")
 string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" BAGNOLD_VERSION "${BAGNOLD_VERSION_LINE}")
 project(bagnold VERSION ${BAGNOLD_VERSION} LANGUAGES C)
 # libbagnold's ABI, counted apart from the version: 1 when the analysis
@@ -36,10 +36,11 @@ include(GNUInstallDirs)
 
 # core/: the engine, plain C11, built once and packaged twice: a static
 # library (the command, the tests) and a shared one (installed, for C users)
-set(BAGNOLD_PUBLIC_HEADERS
-  core/bagnold.h core/version.h core/status.h core/rng.h core/params.h core/box.h
-  core/contact.h core/neighbors.h core/near.h core/events.h core/system.h core/observe.h
-  core/stats.h core/measure.h core/collide.h core/store.h core/trajectory.h core/cadence.h)
+# the public C API (installed as <bagnold/...>); core/ holds the insides
+file(GLOB BAGNOLD_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/bagnold/*.h)
+set(BAGNOLD_PUBLIC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include/bagnold)
+include(cmake/exports.cmake)
+bagnold_write_exports(${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map ${BAGNOLD_PUBLIC_HEADERS})
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
@@ -47,6 +48,8 @@ add_library(bagnold_core_objects OBJECT
   core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c
   core/trajectory.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
+target_include_directories(bagnold_core_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core
+                           ${BAGNOLD_PUBLIC_DIR})
 set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -77,13 +80,15 @@ foreach(kind core core_shared)
     set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold
       VERSION ${BAGNOLD_SOVERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
       SOVERSION ${BAGNOLD_SOVERSION})
-    # only the bg_* API is exported; the store's HDF5 helpers stay inside
+    # only the public API is exported: the insides stay inside
     target_link_options(bagnold_${kind} PRIVATE
-      -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libbagnold.map)
+      -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map)
+    set_property(TARGET bagnold_${kind} APPEND PROPERTY LINK_DEPENDS
+                 ${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map)
   endif()
   set_target_properties(bagnold_${kind} PROPERTIES OUTPUT_NAME bagnold)
   target_include_directories(bagnold_${kind} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core>
+    $<BUILD_INTERFACE:${BAGNOLD_PUBLIC_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bagnold>)
   target_link_libraries(bagnold_${kind} PUBLIC m)
 endforeach()
@@ -99,10 +104,11 @@ endif()
 # Lua module; libbagnold itself needs only libm, HDF5 and OpenMP
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(bagnold_analysis STATIC core/fit.c core/picture.c)
+add_library(bagnold_analysis STATIC core/analysis/fit.c core/analysis/picture.c)
 target_compile_options(bagnold_analysis PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(bagnold_analysis PUBLIC bagnold_core PkgConfig::GSL PkgConfig::CAIRO)
+target_include_directories(bagnold_analysis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 
 # lua/: the bridge, compiled once for two openers: the bagnold command
 # (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
@@ -122,7 +128,8 @@ add_library(bagnold_lua OBJECT
   lua/lparallel.c lua/lserial.c lua/lfit.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})
-target_include_directories(bagnold_lua PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_include_directories(bagnold_lua PRIVATE ${BAGNOLD_PUBLIC_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/core/analysis)
 target_compile_options(bagnold_lua PRIVATE ${BAGNOLD_WARNINGS})
 set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -202,6 +209,7 @@ target_compile_options(bagnold_example PRIVATE ${BAGNOLD_WARNINGS})
 # the benchmark, run by hand (see README)
 add_executable(bagnold_bench bench/bench.c)
 target_link_libraries(bagnold_bench PRIVATE bagnold_core)
+target_include_directories(bagnold_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)  # internals
 target_compile_options(bagnold_bench PRIVATE ${BAGNOLD_WARNINGS})
 
 enable_testing()

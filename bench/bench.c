@@ -37,6 +37,7 @@
 #include "store.h"
 #include "system.h"
 #include "integrate.h"
+#include "system_impl.h"
 
 static double now(void)
 {

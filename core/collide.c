@@ -6,6 +6,7 @@
 #include "params.h"
 #include "system.h"
 #include "integrate.h"
+#include "system_impl.h"
 
 static double reduced_mass(double d1, double d2)
 {

@@ -1,5 +1,6 @@
 /* events.c — angle histogram and duration sums of contact events. */
 #include "events.h"
+#include "system_impl.h"
 
 #include <math.h>
 

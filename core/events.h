@@ -10,8 +10,7 @@
 #define BG_EVENTS_H
 
 #include <stdint.h>
-
-#define BG_THETA_BINS 72 /* 5-degree bins over [-90, 270) */
+#include "angles.h"
 
 typedef struct bg_events {
     int tracking;                 /* 0: the force loop ignores contacts' history */
@@ -28,8 +27,5 @@ double bg_events_angle(double rx, double ry, double vx, double vy);
 void bg_events_start(bg_events *ev, double rx, double ry, double vx, double vy);
 void bg_events_end(bg_events *ev, double rx, double ry, double vx, double vy,
                    double duration);
-
-/* Lower edge of histogram bin b, in degrees. */
-double bg_events_bin_edge(int b);
 
 #endif

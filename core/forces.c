@@ -34,6 +34,7 @@
 #include <omp.h>
 #endif
 #include "clones.h"
+#include "system_impl.h"
 
 /* One touching pair's normal force magnitude fn and direction (nx, ny):
  * the law's evaluator (contact.h), the same wherever a pair is computed. */

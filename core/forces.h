@@ -2,7 +2,7 @@
 #ifndef BG_FORCES_H
 #define BG_FORCES_H
 
-#include "system.h"
+#include "system_impl.h"
 
 /* Adds the contact forces on every disk to s->fx, s->fy (which the
  * caller zeroes: the integrator's kick does, in its pass), from the

@@ -24,6 +24,7 @@
 #include <omp.h>
 #endif
 #include "clones.h"
+#include "system_impl.h"
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
 

@@ -4,7 +4,7 @@
 #ifndef BG_INTEGRATE_H
 #define BG_INTEGRATE_H
 
-#include "system.h"
+#include "system_impl.h"
 
 /* Advances nsteps steps. Stops with BG_EUNSTABLE, and a message naming
  * the step, when the integration blows up. */

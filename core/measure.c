@@ -1,6 +1,7 @@
 /* measure.c — sampling runs and their averages (definitions in measure.h). */
 #include "measure.h"
 #include "integrate.h"
+#include "system_impl.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,6 +1,7 @@
 /* observe.c — pressure tensors, energies, dissipation and contacts from one
  * pass over the Verlet list (formulas in observe.h). */
 #include "observe.h"
+#include "system_impl.h"
 
 void bg_observe(const bg_system *s, bg_sample *out)
 {

@@ -13,6 +13,7 @@
 #include <string.h>
 #include "store_h5.h"
 #include "version.h"
+#include "system_impl.h"
 
 /* The sampled fields of bg_sample and bg_event_mark, with their dataset
  * names and units: one table for writing and reading. */

@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include "store_h5.h"
 #include "version.h"
+#include "system_impl.h"
 
 #define MAX_PAIRS_PER_DISK 64  /* a sanity bound for reading: ~2 are listed at jamming */
 

@@ -7,6 +7,7 @@
 #include <string.h>
 #include "forces.h"
 #include "integrate.h"
+#include "system_impl.h"
 
 /* Each per-disk array, for allocation and copying in one place. */
 #define FOR_EACH_ARRAY(X) X(x) X(y) X(vx) X(vy) X(ax) X(ay) X(vpx) X(vpy) \
@@ -69,6 +70,16 @@ const char *bg_system_error(const bg_system *s)
 {
     return s->error;
 }
+
+int bg_system_N(const bg_system *s) { return s->N; }
+const bg_params *bg_system_params(const bg_system *s) { return &s->params; }
+double bg_system_dt(const bg_system *s) { return s->dt; }
+double bg_system_L(const bg_system *s) { return s->box.L; }
+double bg_system_strain(const bg_system *s) { return s->strain; }
+double bg_system_time(const bg_system *s) { return s->time; }
+int64_t bg_system_steps(const bg_system *s) { return s->steps; }
+int bg_system_threads(const bg_system *s) { return s->threads; }
+const char *bg_system_dissipation(const bg_system *s) { return s->dissipation->name; }
 
 double bg_system_phi(const bg_system *s)
 {

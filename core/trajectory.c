@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "store_h5.h"
+#include "system_impl.h"
 
 struct bg_trajectory {
     h5_ctx c;

@@ -40,7 +40,7 @@ int main(int argc, char **argv)
     bg_sample now;               /* the pressure tensor at this moment */
     bg_observe(s, &now);
     printf("strain %.3f: p_xx = %.6g, p_xy = %.6g, p_yy = %.6g (elastic part p_xx %.6g)\n",
-           s->strain, now.total.xx, now.total.xy, now.total.yy, now.el.xx);
+           bg_system_strain(s), now.total.xx, now.total.xy, now.total.yy, now.el.xx);
 
     int64_t every;
     bg_steps_for_strain(s, 0.01, &every);

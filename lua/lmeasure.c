@@ -61,16 +61,16 @@ static span read_span(lua_State *L, bg_system *s, int idx, const char *who)
             bg_lua_error(L, "%s: steps = %g: must be a whole number >= 0", who, n);
         sp.steps = (int64_t)n;
         sp.unit = "steps";
-        sp.time = sp.steps * s->dt;
+        sp.time = sp.steps * bg_system_dt(s);
     }
     if (st != BG_OK)
         fail(L, s, who, st);
-    const double seconds = (double)sp.steps * s->N * NS_PER_PARTICLE_STEP;
-    if (seconds > 3600 && s->params.dt > 0 && s->dt < bg_params_default_dt(s->params.Q)
+    const double seconds = (double)sp.steps * bg_system_N(s) * NS_PER_PARTICLE_STEP;
+    if (seconds > 3600 && bg_system_params(s)->dt > 0 && bg_system_dt(s) < bg_params_default_dt(bg_system_params(s)->Q)
         && bg_progress_verbose())
         fprintf(stderr, "bagnold: warning: %s: %lld steps at the hand-set dt = %g (the default "
                 "is %g) make some %.1f hours at %g ns per particle-step\n", who,
-                (long long)sp.steps, s->dt, bg_params_default_dt(s->params.Q), seconds / 3600,
+                (long long)sp.steps, bg_system_dt(s), bg_params_default_dt(bg_system_params(s)->Q), seconds / 3600,
                 NS_PER_PARTICLE_STEP * 1e9);
     return sp;
 }
@@ -108,9 +108,9 @@ static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs)
     lua_pushliteral(L, "bagnold.estimate");
     lua_call(L, 1, 1);
     lua_getfield(L, -1, "add");
-    lua_pushinteger(L, s->N);
-    lua_pushnumber(L, s->params.phi);
-    lua_pushnumber(L, s->params.Q);
+    lua_pushinteger(L, bg_system_N(s));
+    lua_pushnumber(L, bg_system_params(s)->phi);
+    lua_pushnumber(L, bg_system_params(s)->Q);
     lua_pushinteger(L, (lua_Integer)steps);
     lua_pushinteger(L, runs);
     lua_call(L, 5, 0);
@@ -161,6 +161,7 @@ typedef struct saving {
     size_t nattrs;
     int finish_flags;     /* enum bg_finish_flags */
     bg_cadence cadence;   /* when to checkpoint */
+    char msg[1024];       /* why a sample callback stopped the run (else the system says) */
     dumping dump;
 } saving;
 
@@ -169,9 +170,9 @@ typedef struct saving {
 static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
 {
     const struct { const char *name; double value; } own[] = {
-        {"N", s->N}, {"phi", s->params.phi}, {"Q", s->params.Q}, {"rate", s->params.rate},
-        {"ratio", s->params.ratio}, {"alpha", s->params.alpha}, {"dt", s->dt},
-        {"skin", s->params.skin}, {"seed", (double)s->params.seed},
+        {"N", bg_system_N(s)}, {"phi", bg_system_params(s)->phi}, {"Q", bg_system_params(s)->Q}, {"rate", bg_system_params(s)->rate},
+        {"ratio", bg_system_params(s)->ratio}, {"alpha", bg_system_params(s)->alpha}, {"dt", bg_system_dt(s)},
+        {"skin", bg_system_params(s)->skin}, {"seed", (double)bg_system_params(s)->seed},
     };
     for (size_t k = 0; k < sizeof own / sizeof *own; k++)
         if (!strcmp(a->name, own[k].name) && (a->string || a->number != own[k].value))
@@ -233,7 +234,7 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
 {
     saving *sv = user;
     if (sv->dump.t && m->nseries % sv->dump.samples == 0) {
-        bg_status st = bg_trajectory_append(sv->dump.t, s, s->error, sizeof s->error);
+        bg_status st = bg_trajectory_append(sv->dump.t, s, sv->msg, sizeof sv->msg);
         if (st != BG_OK)
             return st;
     }
@@ -241,16 +242,16 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
         return BG_OK;
     double now = bg_progress_wall();
     int stop = bg_interrupted > 0;
-    if (!stop && !bg_cadence_due(&sv->cadence, now, s->strain))
+    if (!stop && !bg_cadence_due(&sv->cadence, now, bg_system_strain(s)))
         return BG_OK;
     bg_status st = bg_store_checkpoint(sv->dir, sv->name, sv->attrs, sv->nattrs, m, s,
-                                       s->error, sizeof s->error);
+                                       sv->msg, sizeof sv->msg);
     if (st != BG_OK)
         return st;  /* the message names the checkpoint file */
-    bg_cadence_mark(&sv->cadence, bg_progress_wall(), s->strain);
+    bg_cadence_mark(&sv->cadence, bg_progress_wall(), bg_system_strain(s));
     if (stop) {
-        snprintf(s->error, sizeof s->error, "interrupted at step %lld (checkpoint written)",
-                 (long long)s->steps);
+        snprintf(sv->msg, sizeof sv->msg, "interrupted at step %lld (checkpoint written)",
+                 (long long)bg_system_steps(s));
         return BG_EINTERRUPT;
     }
     return BG_OK;
@@ -272,7 +273,7 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
     if (isfinite(z) && z > 5 && fabs(r) > 0.02 * fabs(W.mean))
         fprintf(stderr, "bagnold: warning: measure: the energy does not balance: work W = %.4g, "
                 "dissipation D = %.4g, energy change dE/dt = %.4g, %.0f standard errors "
-                "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, s->dt);
+                "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, bg_system_dt(s));
 }
 
 /* measure{dump = {every = STRAIN, file = PATH}}: a trajectory, its first
@@ -307,10 +308,10 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
         bg_lua_error(L, "measure: dump: %s", msg);
     }
     const double frames = (double)steps / every / sv->dump.samples + 1;
-    const double bytes = frames * s->N * 32.0;
+    const double bytes = frames * bg_system_N(s) * 32.0;
     if (bytes > 8e9)
         bg_lua_error(L, "measure: dump: %.0f frames of %d disks are %.1f GB, held in memory "
-                     "until the run ends: dump less often (every)", frames, s->N, bytes / 1e9);
+                     "until the run ends: dump less often (every)", frames, bg_system_N(s), bytes / 1e9);
     if (bg_trajectory_open(sv->dump.path, s, &sv->dump.t, msg, sizeof msg) != BG_OK
         || (!resuming && bg_trajectory_append(sv->dump.t, s, msg, sizeof msg) != BG_OK)) {
         bg_trajectory_close(sv->dump.t, 0, NULL, 0);
@@ -319,7 +320,7 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
     if (resuming && bg_progress_verbose())
         fprintf(stderr, "bagnold: warning: measure: the trajectory %s starts at step %lld, "
                 "where the checkpoint left off: earlier frames went with the process\n",
-                sv->dump.path, (long long)s->steps);
+                sv->dump.path, (long long)bg_system_steps(s));
     lua_pop(L, 1);
 }
 
@@ -374,7 +375,7 @@ static bg_measure_opts begin(bg_system *s, saving *sv, double strain, double tim
     bg_progress_begin(&sv->pr, s, "measure", strain, time);
     sv->pr.name = sv->name;
     sv->pr.defer = sv->dir != NULL;
-    bg_cadence_mark(&sv->cadence, bg_progress_wall(), s->strain);
+    bg_cadence_mark(&sv->cadence, bg_progress_wall(), bg_system_strain(s));
     return (bg_measure_opts){.progress = bg_progress_update,
                              .on_sample = sv->dir || sv->dump.t ? save_sample : NULL,
                              .user = sv};
@@ -399,7 +400,7 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
     }
     open_dump(L, 2, s, sv, p->every, p->steps - p->done, 1);
     *m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
-    bg_measure_opts o = begin(s, sv, NAN, (m->steps - m->done) * s->dt);
+    bg_measure_opts o = begin(s, sv, NAN, (m->steps - m->done) * bg_system_dt(s));
     return bg_measure_resume(s, &o, m);
 }
 
@@ -440,6 +441,8 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
     }
     if (st != BG_OK) {
         bg_measurement_free(m);
+        if (sv->msg[0] && st != BG_EINTERRUPT)
+            return bg_lua_error(L, "measure: %s", sv->msg);
         return fail(L, s, "measure", st);
     }
     warn_balance(s, m);
@@ -452,7 +455,7 @@ static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "measure", measure_keys);
-    if (!(s->params.rate > 0))  /* its Bagnold coefficients would all be NaN */
+    if (!(bg_system_params(s)->rate > 0))  /* its Bagnold coefficients would all be NaN */
         return bg_lua_error(L, "measure: the system is at rate 0, where Bagnold coefficients "
                             "(stress / rate^2) are undefined: set sys.rate, or use sys:run{} "
                             "and sys:pressure()");
@@ -469,8 +472,8 @@ static int l_measure(lua_State *L)
         memset(&m, 0, sizeof m);
         for (int q = 0; q < BG_NQUANTITIES; q++)
             m.q[q] = (bg_estimate){NAN, NAN};
-        m.rate = s->params.rate;
-        m.N = s->N;
+        m.rate = bg_system_params(s)->rate;
+        m.N = bg_system_N(s);
         bg_lua_push_system_measurement(L, s, &m);
         return 1;
     }

@@ -1,4 +1,4 @@
-/* lstore.c — Lua binding of the HDF5 store (core/store.h):
+/* lstore.c — Lua binding of the HDF5 store (include/bagnold/store.h):
  *   bagnold.load(path [, name])     a system continuing from a snapshot
  *   bagnold.open(dir [, mode [, {compact = true}]])
  *                                   a results directory: "r" (default),

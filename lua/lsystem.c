@@ -51,7 +51,7 @@ static lsystem *push_empty(lua_State *L)
 void bg_lua_push_system(lua_State *L, bg_system *s)
 {
     push_empty(L)->s = s;
-    bg_system_set_threads(s, bg_lua_threads_for(s->N));
+    bg_system_set_threads(s, bg_lua_threads_for(bg_system_N(s)));
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
@@ -213,10 +213,10 @@ void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
 void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
 {
     bg_lua_push_measurement(L, m);
-    set_number(L, "phi", s->params.phi);
-    set_number(L, "Q", s->params.Q);
-    set_number(L, "dt", s->dt);
-    set_number(L, "strain", s->strain);
+    set_number(L, "phi", bg_system_params(s)->phi);
+    set_number(L, "Q", bg_system_params(s)->Q);
+    set_number(L, "dt", bg_system_dt(s));
+    set_number(L, "strain", bg_system_strain(s));
 }
 
 /* sys:picture(path [, {size = 800, images = true, forces = true, caption = TEXT}]) */
@@ -299,13 +299,13 @@ static void push_pairs(lua_State *L, int N, const double *a, const double *b)
 static int push_state(lua_State *L, int velocities)
 {
     bg_system *s = bg_lua_check_system(L, 1);
-    double *buf = lua_newuserdatauv(L, 2 * (size_t)s->N * sizeof *buf, 0);  /* freed by GC */
-    double *a = buf, *b = buf + s->N;
+    double *buf = lua_newuserdatauv(L, 2 * (size_t)bg_system_N(s) * sizeof *buf, 0);  /* freed by GC */
+    double *a = buf, *b = buf + bg_system_N(s);
     if (velocities)
         bg_system_state(s, NULL, NULL, a, b);
     else
         bg_system_state(s, a, b, NULL, NULL);
-    push_pairs(L, s->N, a, b);
+    push_pairs(L, bg_system_N(s), a, b);
     return 1;
 }
 
@@ -315,10 +315,10 @@ static int l_velocities(lua_State *L) { return push_state(L, 1); }
 static int l_diameters(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
-    double *d = lua_newuserdatauv(L, (size_t)s->N * sizeof *d, 0);  /* freed by GC */
+    double *d = lua_newuserdatauv(L, (size_t)bg_system_N(s) * sizeof *d, 0);  /* freed by GC */
     bg_system_diameters(s, d);
-    lua_createtable(L, s->N, 0);
-    for (int i = 0; i < s->N; i++) {
+    lua_createtable(L, bg_system_N(s), 0);
+    for (int i = 0; i < bg_system_N(s); i++) {
         lua_pushnumber(L, d[i]);
         lua_rawseti(L, -2, i + 1);
     }
@@ -349,8 +349,8 @@ static int l_tostring(lua_State *L)
         lua_pushliteral(L, "bagnold.System (closed)");
     else
         lua_pushfstring(L, "bagnold.System (N = %d, phi = %f, Q = %f, rate = %f, strain = %f)",
-                        u->s->N, u->s->params.phi, u->s->params.Q, u->s->params.rate,
-                        u->s->strain);
+                        bg_system_N(u->s), bg_system_params(u->s)->phi, bg_system_params(u->s)->Q, bg_system_params(u->s)->rate,
+                        bg_system_strain(u->s));
     return 1;
 }
 
@@ -370,19 +370,19 @@ static int l_index(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     const char *k = luaL_checkstring(L, 2);
-    if (!strcmp(k, "N")) lua_pushinteger(L, s->N);
-    else if (!strcmp(k, "phi")) lua_pushnumber(L, s->params.phi);
-    else if (!strcmp(k, "L")) lua_pushnumber(L, s->box.L);
-    else if (!strcmp(k, "strain")) lua_pushnumber(L, s->strain);
-    else if (!strcmp(k, "time")) lua_pushnumber(L, s->time);
-    else if (!strcmp(k, "steps")) lua_pushinteger(L, (lua_Integer)s->steps);
-    else if (!strcmp(k, "Q")) lua_pushnumber(L, s->params.Q);
-    else if (!strcmp(k, "rate")) lua_pushnumber(L, s->params.rate);
-    else if (!strcmp(k, "dt")) lua_pushnumber(L, s->dt);
-    else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)s->params.seed);
-    else if (!strcmp(k, "ratio")) lua_pushnumber(L, s->params.ratio);
-    else if (!strcmp(k, "alpha")) lua_pushnumber(L, s->params.alpha);
-    else if (!strcmp(k, "threads")) lua_pushinteger(L, s->threads);
+    if (!strcmp(k, "N")) lua_pushinteger(L, bg_system_N(s));
+    else if (!strcmp(k, "phi")) lua_pushnumber(L, bg_system_params(s)->phi);
+    else if (!strcmp(k, "L")) lua_pushnumber(L, bg_system_L(s));
+    else if (!strcmp(k, "strain")) lua_pushnumber(L, bg_system_strain(s));
+    else if (!strcmp(k, "time")) lua_pushnumber(L, bg_system_time(s));
+    else if (!strcmp(k, "steps")) lua_pushinteger(L, (lua_Integer)bg_system_steps(s));
+    else if (!strcmp(k, "Q")) lua_pushnumber(L, bg_system_params(s)->Q);
+    else if (!strcmp(k, "rate")) lua_pushnumber(L, bg_system_params(s)->rate);
+    else if (!strcmp(k, "dt")) lua_pushnumber(L, bg_system_dt(s));
+    else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)bg_system_params(s)->seed);
+    else if (!strcmp(k, "ratio")) lua_pushnumber(L, bg_system_params(s)->ratio);
+    else if (!strcmp(k, "alpha")) lua_pushnumber(L, bg_system_params(s)->alpha);
+    else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else
         return bg_lua_push_method(L, BG_SYSTEM_META, k);
     return 1;
@@ -404,7 +404,7 @@ static int l_newindex(lua_State *L)
     const char *k = luaL_checkstring(L, 2);
     bg_status st;
     if (!strcmp(k, "Q")) {
-        bg_params q = s->params;
+        bg_params q = (*bg_system_params(s));
         q.Q = luaL_checknumber(L, 3);
         if (q.dt > 0)  /* a step set by hand may not suit the new Q */
             check_dt(L, "setting Q", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
@@ -413,7 +413,7 @@ static int l_newindex(lua_State *L)
     else if (!strcmp(k, "rate"))
         st = bg_system_set_rate(s, luaL_checknumber(L, 3));
     else if (!strcmp(k, "dt")) {
-        bg_params q = s->params;
+        bg_params q = (*bg_system_params(s));
         q.dt = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
         check_dt(L, "setting dt", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_dt(s, q.dt);

@@ -58,11 +58,11 @@ static void thermo_line(bg_progress *p, const bg_system *s, double t, double don
     bg_observe(s, &o);
     const double pr = bg_tensor_pressure(o.total), sg = bg_tensor_shear(o.total);
     const double elapsed = t - p->start_time;
-    const double speed = (double)(s->steps - p->steps0) * s->N / (elapsed > 0 ? elapsed : 1e-9);
+    const double speed = (double)(bg_system_steps(s) - p->steps0) * bg_system_N(s) / (elapsed > 0 ? elapsed : 1e-9);
     const double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
     fprintf(stderr, "thermo %s step %lld strain %.6g p %.6g sigma %.6g mu %.5g Z %.4g Tg %.5g "
             "E %.6g particle-steps/s %.3g ETA %d:%02d:%02d\n", p->name ? p->name : p->what,
-            (long long)s->steps, s->strain, pr, sg, pr != 0 ? sg / pr : NAN, o.Z, o.Tg,
+            (long long)bg_system_steps(s), bg_system_strain(s), pr, sg, pr != 0 ? sg / pr : NAN, o.Z, o.Tg,
             o.E_el + o.E_kin, speed, isfinite(eta) ? (int)eta / 3600 : 0,
             isfinite(eta) ? (int)eta / 60 % 60 : 0, isfinite(eta) ? (int)eta % 60 : 0);
     fflush(stderr);
@@ -85,9 +85,9 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
 {
     p->what = what;
     p->start_time = p->last_draw = bg_progress_wall();
-    p->strain0 = s->strain;
-    p->time0 = s->time;
-    p->steps0 = s->steps;
+    p->strain0 = bg_system_strain(s);
+    p->time0 = bg_system_time(s);
+    p->steps0 = bg_system_steps(s);
     p->target_strain = target_strain;
     p->target_time = target_time;
     p->drawn = 0;
@@ -115,14 +115,14 @@ int bg_progress_update(void *user, const bg_system *s, double done)
         return 0;
     p->last_draw = t;
     double elapsed = t - p->start_time;
-    double rate = (double)(s->steps - p->steps0) * s->N / (elapsed > 0 ? elapsed : 1e-9);
+    double rate = (double)(bg_system_steps(s) - p->steps0) * bg_system_N(s) / (elapsed > 0 ? elapsed : 1e-9);
     double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
     char where[96];
     if (isfinite(p->target_strain))
-        snprintf(where, sizeof where, "strain %.4g of %.4g", s->strain - p->strain0,
+        snprintf(where, sizeof where, "strain %.4g of %.4g", bg_system_strain(s) - p->strain0,
                  p->target_strain);
     else
-        snprintf(where, sizeof where, "time %.4g of %.4g", s->time - p->time0, p->target_time);
+        snprintf(where, sizeof where, "time %.4g of %.4g", bg_system_time(s) - p->time0, p->target_time);
     fprintf(stderr, "\r\033[K%s: %s (%3.0f%%), %.3g particle-steps/s, ETA %d:%02d", p->what,
             where, 100 * done, rate, isfinite(eta) ? (int)eta / 60 : 0,
             isfinite(eta) ? (int)eta % 60 : 0);

@@ -1,8 +1,11 @@
-# Unit and physics tests of the core: one executable per module.
+# Unit and physics tests of the core: one executable per module. They test
+# its insides too, through this explicit private include path.
+set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store threads)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)
+  target_include_directories(test_${t} PRIVATE ${BAGNOLD_PRIVATE_DIR})
   target_compile_options(test_${t} PRIVATE ${BAGNOLD_WARNINGS})
   add_test(NAME unit.${t} COMMAND test_${t})
   set_tests_properties(unit.${t} PROPERTIES LABELS unit)
@@ -12,7 +15,7 @@ endforeach()
 # makes the crafted ones, so this test links it.
 add_executable(test_crafted unit/test_crafted.c)
 target_link_libraries(test_crafted PRIVATE bagnold_core)
-target_include_directories(test_crafted PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_include_directories(test_crafted PRIVATE ${HDF5_C_INCLUDE_DIRS} ${BAGNOLD_PRIVATE_DIR})
 target_compile_definitions(test_crafted PRIVATE ${HDF5_C_DEFINITIONS})
 target_compile_options(test_crafted PRIVATE ${BAGNOLD_WARNINGS})
 add_test(NAME store.crafted COMMAND test_crafted 150)
@@ -22,6 +25,7 @@ set_tests_properties(store.crafted PROPERTIES LABELS store)
 # under the `slow` label (ctest -L slow).
 add_executable(test_physics unit/test_physics.c)
 target_link_libraries(test_physics PRIVATE bagnold_core)
+target_include_directories(test_physics PRIVATE ${BAGNOLD_PRIVATE_DIR})
 target_compile_options(test_physics PRIVATE ${BAGNOLD_WARNINGS})
 add_test(NAME physics.balance COMMAND test_physics balance short)
 add_test(NAME physics.regression COMMAND test_physics regression)

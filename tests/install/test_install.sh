@@ -25,6 +25,18 @@ done
 [ -z "$(find "$prefix/include" -name 'store_h5.h')" ] || fail "an internal header is installed"
 nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}' | grep -v '^bg_' | grep -q . \
   && fail "libbagnold.so exports names outside bg_*"
+# the wall: every exported name is declared in an installed header, and the
+# engine's insides (neighbour list, force loop, HDF5 layer) are not there
+for sym in $(nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}'); do
+  grep -q -w "$sym" "$prefix"/include/bagnold/*.h || fail "$sym is exported but not public"
+done
+for internal in bg_near_filter bg_forces_compute bg_integrate bg_neighbors_build h5_open; do
+  nm -D --defined-only "$libdir/libbagnold.so" | grep -q -w "$internal" \
+    && fail "the internal $internal is exported"
+done
+for h in system_impl.h neighbors.h near.h forces.h box.h; do
+  [ -z "$(find "$prefix/include" -name "$h")" ] || fail "the internal header $h is installed"
+done
 # the engine alone: libm, HDF5, OpenMP (the fits' GSL and the pictures' cairo
 # belong to the command and the Lua module), under the bumped soname
 needed=$(readelf -d "$libdir/libbagnold.so" | sed -n 's/.*NEEDED.*\[\(.*\)\]/\1/p')

@@ -5,6 +5,7 @@
 
 #include <string.h>
 #include "system.h"
+#include "system_impl.h"
 
 static int same_state(const bg_system *a, const bg_system *b)
 {

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "check.h"
 #include "measure.h"
+#include "system_impl.h"
 
 int main(void)
 {

@@ -10,6 +10,7 @@
 #include "measure.h"
 #include "same_state.h"
 #include "integrate.h"
+#include "system_impl.h"
 
 static void compare(double alpha)
 {

@@ -16,6 +16,7 @@
 #ifndef BG_MEASURE_H
 #define BG_MEASURE_H
 
+#include "angles.h"
 #include "observe.h"
 #include "stats.h"
 #include "system.h"

@@ -5,6 +5,7 @@
  * to its elastic force magnitude, scaled so that the largest is a third of
  * a small disk's diameter. */
 #include "picture.h"
+#include "system_impl.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
