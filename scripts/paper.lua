@@ -45,7 +45,9 @@
 --   tag long: phi = 0.78, Q = 500 with 16 strain at 4e-4 and 1e-4, four
 --   times the main grid's, to see whether Q = 500 agrees across rates once
 --   its runs are steady. All phi at 16 strain would be some 8 CPU-hours,
---   beyond the reduced budget; 0.78 is the phi of Figs. 9-12.
+--   beyond the reduced budget; 0.78 is the phi of Figs. 9-12. They did not
+--   agree (4e-4 below 1e-4 by a quarter), so the ladder goes on to 3e-5
+--   (8 strain), to see whether 1e-4 is the hard-core limit at Q = 500.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
@@ -65,8 +67,8 @@ local grids = {
     supplements = {
       {N = N, phi = {0.80, 0.82, 0.83}, Q = {0.1, 50}, rates = {1e-3, 4e-4, 1e-4, 3e-5},
        runs = 3, strain = 4, seed = 200, tag = "slow"},
-      {N = N, phi = 0.78, Q = 500, rates = {1e-3, 4e-4, 1e-4}, runs = 3, seed = 300, tag = "long",
-       strain = function(rate) return rate > 5e-4 and 4 or 16 end},
+      {N = N, phi = 0.78, Q = 500, rates = {1e-3, 4e-4, 1e-4, 3e-5}, runs = 3, seed = 300,
+       tag = "long", strain = function(rate) return rate > 5e-4 and 4 or rate > 5e-5 and 16 or 8 end},
     },
   },
   paper = {
