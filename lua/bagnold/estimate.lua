@@ -20,6 +20,13 @@ function M.add(N, phi, Q, steps, count)
   runs = runs + (count or 0)
 end
 
+-- What was added: the runs, and the steps summed over every task.
+function M.totals()
+  local steps = 0
+  for _, t in ipairs(tasks) do steps = steps + t.steps end
+  return {runs = runs, tasks = #tasks, steps = steps}
+end
+
 -- Forgets what was added (a script that prints its own estimate first).
 function M.reset()
   tasks, runs = {}, 0

@@ -39,8 +39,9 @@
 --     last long chain of one sweep. Returns {points, runs} like sweep.
 --
 --   cost(sweep): runs, steps and particle-steps a sweep would take, and
---     the steps of each chain (without simulating anything); estimate(sweep)
---     adds its chains to bagnold.estimate, to be timed and reported.
+--     the steps of each chain (without simulating anything); estimate(sweep
+--     [, out]) adds its chains to bagnold.estimate, to be timed and
+--     reported (under --resume, only what is not finished in out).
 --
 --   points(runs): the runs grouped by (phi, Q, rate, dt, tag) and
 --     combined, e.g. from bagnold.open(dir):runs().
@@ -426,22 +427,38 @@ local function run_tasks(tasks, store)
 end
 
 -- The steps of one chain: each rung's strain over rate and step.
-local function chain_steps(o, chain, rates)
-  local steps = 0
+-- The steps of a chain, and its rungs; with a store (resuming), only what
+-- is left: rungs not finished, and before the first of them the rungs a
+-- compact store must run again for want of the last finished one's state.
+local function chain_steps(o, chain, rates, store)
   local dt = M.dt_of(o, chain) or bagnold.default_dt(chain.Q)
-  for _, rate in ipairs(rates) do
-    steps = steps + math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
+  local rung = {}
+  for k, rate in ipairs(rates) do
+    rung[k] = math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
   end
-  return steps
+  local steps, runs, first = 0, 0, nil
+  for k, rate in ipairs(rates) do
+    if not (store and store:has(M.run_name(o.N, chain, rate, o.tag))) then
+      steps, runs, first = steps + rung[k], runs + 1, first or k
+    end
+  end
+  local seed = first and first > 1 and M.run_name(o.N, chain, rates[first - 1], o.tag)
+  if seed and o.compact and not store:has(seed, "states") then
+    for k = 1, first - 1 do steps = steps + rung[k] end
+  end
+  return steps, runs
 end
 
--- Under --estimate: the chains' work added up, none of it done.
-local function estimate_only(tasks)
+-- Under --estimate: the chains' work added up, none of it done. With a
+-- results directory under --resume, what is finished there is left out.
+local function estimate_only(tasks, out)
   local estimate = require "bagnold.estimate"
+  local store = out and bagnold.resuming and io.open(out .. "/runs") and bagnold.open(out, "r")
   for _, t in ipairs(tasks) do
-    estimate.add(t.spec.N, t.chain.phi, t.chain.Q, chain_steps(t.spec, t.chain, t.rates),
-                 #t.rates)
+    local steps, runs = chain_steps(t.spec, t.chain, t.rates, store or nil)
+    if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs) end
   end
+  if store then store:close() end
   return {points = {}, runs = {}}
 end
 
@@ -453,13 +470,13 @@ local function sweep_tasks(o)
   return tasks
 end
 
-function M.estimate(o)
-  estimate_only(sweep_tasks(o))
+function M.estimate(o, out)
+  estimate_only(sweep_tasks(o), out)
 end
 
 function M.sweep(o)
   local tasks = sweep_tasks(o)
-  if bagnold.estimating then return estimate_only(tasks) end
+  if bagnold.estimating then return estimate_only(tasks, o.out) end
   local store = open_store("sweep", o)
   local runs = run_tasks(tasks, store)
   finish_store(store)
@@ -508,7 +525,7 @@ function M.campaign(sweeps, o)
                            steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
     end
   end
-  if bagnold.estimating then return estimate_only(tasks) end
+  if bagnold.estimating then return estimate_only(tasks, o.out) end
   local store = open_store(who, o)
   local by_cost = {}
   for i, t in ipairs(tasks) do by_cost[i] = t end

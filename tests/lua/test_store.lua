@@ -172,7 +172,27 @@ do
   E("has strain = 0.2", protocol.sweep, o)
   o.strain, o.measure = 0.2, {discard = 0.25}
   E("has discard = 0.5", protocol.sweep, o)
+  -- the cost under --resume: only what is left (nothing here; the second
+  -- rung of a longer ladder, alone)
+  local estimate = require "bagnold.estimate"
+  o.strain, o.measure = 0.2, nil
+  estimate.reset()
+  protocol.estimate(o, o.out)
+  check.eq(estimate.totals().runs, 0, "resuming a finished sweep costs nothing")
+  local longer = {}
+  for k, v in pairs(o) do longer[k] = v end
+  longer.rates = {1e-3, 5e-4}
+  estimate.reset()
+  protocol.estimate(longer, o.out)
+  local t = estimate.totals()
+  check.eq(t.runs, 1, "one rung left")
+  check.eq(t.steps, protocol.cost(longer).steps - protocol.cost(o).steps,
+           "its steps alone: the first rung's state is there")
+  estimate.reset()
   bagnold.resuming = false
+  protocol.estimate(o, o.out)
+  check.eq(estimate.totals().runs, 1, "not resuming: the whole sweep")
+  estimate.reset()
   E("'checkpoint', 'overwrite' and 'compact' need 'out'", protocol.sweep,
     {N = 64, phi = 0.8, rates = {1e-3}, strain = 0.2, overwrite = true})
 end
