@@ -37,7 +37,6 @@
 #include "store.h"
 #include "system.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 static double now(void)
 {

@@ -4,7 +4,6 @@
  * r_j + n (offset, L) + m (L, 0); n = round(dy / L) first, then
  * m = round((dx - n offset) / L). */
 #include "box.h"
-#include "system_impl.h"
 
 #include <math.h>
 

@@ -1,6 +1,5 @@
 /* events.c — angle histogram and duration sums of contact events. */
 #include "events.h"
-#include "system_impl.h"
 
 #include <math.h>
 

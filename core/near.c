@@ -4,7 +4,6 @@
 #include <math.h>
 #include "contact.h"
 #include "neighbors.h"
-#include "system_impl.h"
 
 void bg_near_step(bg_near *near, double move, double dgamma)
 {

@@ -6,7 +6,6 @@
  * around it; for a row across the top or bottom edge the block is centred
  * on x -/+ offset, where the sheared images of that row lie. */
 #include "neighbors.h"
-#include "system_impl.h"
 
 #include <float.h>
 #include <math.h>

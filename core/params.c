@@ -1,6 +1,5 @@
 /* params.c — defaults, range checks and derived quantities of bg_params. */
 #include "params.h"
-#include "system_impl.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -3,7 +3,6 @@
  * Chosen for speed, a period of 2^256 - 1 and a tiny state that fits in a
  * snapshot; the output is the same on every platform. */
 #include "rng.h"
-#include "system_impl.h"
 
 static uint64_t rotl(uint64_t x, int k)
 {

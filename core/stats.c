@@ -1,6 +1,5 @@
 /* stats.c — online block averaging and the combination of runs. */
 #include "stats.h"
-#include "system_impl.h"
 
 #include <math.h>
 #include <string.h>

@@ -3,7 +3,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "store.h"
 #include "atomic_file.h"
-#include "system_impl.h"
 
 #include <dirent.h>
 #include <errno.h>

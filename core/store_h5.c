@@ -8,7 +8,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "store_h5.h"
 #include "atomic_file.h"
-#include "system_impl.h"
 
 #include <errno.h>
 #include <stdarg.h>

@@ -15,9 +15,9 @@
 #include "params.h"
 #include "rng.h"
 #include "status.h"
-#include "system.h"
 
 typedef struct bg_pair_scratch bg_pair_scratch;
+typedef struct bg_system bg_system;  /* as system.h has it: this header stands below it */
 
 struct bg_system {
     bg_params params;        /* as given, with the current Q, rate and dt */

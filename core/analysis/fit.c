@@ -7,7 +7,6 @@
  * covariance (J^T W J)^-1, scaled by sqrt(chi^2/dof) when that exceeds 1
  * (a fit worse than its error bars does not pretend to be better). */
 #include "fit.h"
-#include "system_impl.h"
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>

@@ -2,7 +2,6 @@
 #include "box.h"
 #include "check.h"
 #include "rng.h"
-#include "system_impl.h"
 
 /* The nearest image by brute force over n, m in -2..2. */
 static double brute_min2(const bg_box *b, double dx, double dy)

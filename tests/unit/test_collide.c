@@ -6,7 +6,6 @@
 #include "params.h"
 #include "system.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 /* The dashpot force jumps where a contact starts and ends, so one
  * collision's e carries an error of order k_d dt / m_ij that depends on

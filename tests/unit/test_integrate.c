@@ -13,7 +13,6 @@
 #include "observe.h"
 #include "system.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 static bg_system *relaxed(int N, double phi, double rate, double Q, uint64_t seed)
 {

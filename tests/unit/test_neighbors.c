@@ -10,7 +10,6 @@
 #include "forces.h"
 #include "system.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 /* Index of pair (i, j), i < j, in the list, or -1. */
 static int32_t find(const bg_neighbors *nb, int i, int j)

@@ -15,7 +15,6 @@
 #include "check.h"
 #include "measure.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 #define REGRESSION_BP 3.318971416610e+02
 #define REGRESSION_BS 5.577574935001e+01

@@ -18,7 +18,6 @@
 #include "rng.h"
 #include "store.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 static char dir[256];
 

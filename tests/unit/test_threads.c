@@ -10,7 +10,6 @@
 #include "measure.h"
 #include "same_state.h"
 #include "integrate.h"
-#include "system_impl.h"
 
 static void compare(double alpha)
 {
