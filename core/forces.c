@@ -164,10 +164,9 @@ static int block_of(int32_t j, int N, int T)
     return t;
 }
 
-/* Sizes the scratch and lists the cross pairs after a filter of the near
- * list (or a new thread count); 0 when out of memory (the caller falls
- * back to one thread). */
-static int prepare(bg_system *s)
+/* The per-pair scratch sized for the near list and thread count; 0 when
+ * out of memory (then freed). */
+static int size_scratch(bg_system *s)
 {
     const bg_near *near = &s->nb.near;
     const size_t np = near->npairs;
@@ -200,6 +199,19 @@ static int prepare(bg_system *s)
             return 0;
         }
     }
+    return 1;
+}
+
+/* Sizes the scratch and lists the cross pairs after a filter of the near
+ * list (or a new thread count); 0 when out of memory (the caller falls
+ * back to one thread). */
+static int prepare(bg_system *s)
+{
+    if (!size_scratch(s))
+        return 0;
+    bg_pair_scratch *p = s->pairs;
+    const bg_near *near = &s->nb.near;
+    const int N = s->N, T = s->threads;
     if (p->built == near->filters)
         return 1;
     /* the cross pairs: row in block t, partner in a later block */

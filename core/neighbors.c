@@ -312,6 +312,8 @@ static inline void nearest_image(const bg_box *box, double *dx, double *dy, int 
     *dx -= *m * L;
 }
 
+/* Long by design: the rebuild's passes (cells, order, pairs, contacts
+ * carried over) in the order they run; each is a loop the profile watches. */
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber)
 {

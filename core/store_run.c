@@ -127,6 +127,8 @@ static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_
 #define PLAN_INTS(X) X(steps) X(every) X(done) X(used) X(theta_events) X(N)
 #define PLAN_DOUBLES(X) X(discard) X(rate)
 
+/* Long by design: the file's layout (store.h), written top to bottom in one
+ * place, so that it reads as the layout does. */
 bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
                        size_t nattrs, const bg_measurement *m, const bg_system *s,
                        int parts, char *msg, size_t len)
@@ -335,6 +337,8 @@ static void check_record(h5_ctx *c, const bg_run_record *rec)
     }
 }
 
+/* Long by design: the layout read back in the order it is written, each
+ * field checked where it is read. */
 bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
                       char *msg, size_t len)
 {

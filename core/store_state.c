@@ -248,6 +248,65 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     free(species);
 }
 
+/* The exact state's numbers (attributes of group g) into st; returns N. */
+static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
+{
+    memset(st, 0, sizeof *st);
+    bg_params_init(&st->params);
+    int64_t N = h5_read_attr_int(c, g, "N");
+#define R_PARAM(f) st->params.f = h5_read_attr_double(c, g, #f);
+    PARAM_DOUBLES(R_PARAM)
+#undef R_PARAM
+    h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
+#define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
+    STATE_DOUBLES(R_DOUBLE)
+#undef R_DOUBLE
+#define R_INT(f) st->f = h5_read_attr_int(c, g, #f);
+    STATE_INTS(R_INT)
+#undef R_INT
+    h5_read_attr_uint64s(c, g, "rng", st->rng.s, 4);
+    st->events.tracking = h5_read_attr_int(c, g, "events_tracking") != 0;
+    st->events.starts = h5_read_attr_int(c, g, "events_starts");
+    st->events.ends = h5_read_attr_int(c, g, "events_ends");
+    st->events.durations = h5_read_attr_int(c, g, "events_durations");
+    st->events.duration_sum = h5_read_attr_double(c, g, "events_duration_sum");
+    return N;
+}
+
+/* The exact state's arrays (datasets of group g) into one block mem, laid
+ * out as read_snapshot sized it, and st pointed at them. */
+static void read_state_arrays(h5_ctx *c, hid_t g, bg_state *st, size_t n, void *mem)
+{
+    const size_t np = (size_t)st->npairs;
+    double *d = mem;
+    double *arrays[9];
+    for (int k = 0; k < 9; k++)
+        arrays[k] = d + k * n;
+    double *since = d + 9 * n;
+    int32_t *id = (int32_t *)(since + np), *start = id + n, *pj = start + n + 1;
+    uint8_t *image = (uint8_t *)(pj + np), *contact = image + np;
+    const hsize_t hn = n, hn1 = n + 1, hnp = np, hb = BG_THETA_BINS;
+    int k = 0;
+#define R_SLOT(f, ds) h5_read(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &hn, arrays[k]); st->f = arrays[k++];
+    SLOT_ARRAYS(R_SLOT)
+#undef R_SLOT
+    h5_read(c, g, "slot_id", H5T_NATIVE_INT32, 1, &hn, id);
+    h5_read(c, g, "list_start", H5T_NATIVE_INT32, 1, &hn1, start);
+    h5_read(c, g, "list_j", H5T_NATIVE_INT32, 1, &hnp, pj);
+    h5_read(c, g, "list_image", H5T_NATIVE_UINT8, 1, &hnp, image);
+    h5_read(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &hnp, contact);
+    h5_read(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &hnp, since);
+    h5_read(c, g, "events_hist", H5T_NATIVE_INT64, 1, &hb, st->events.hist);
+    st->N = (int)n;
+    st->params.N = (int)n;
+    st->id = id;
+    st->start = start;
+    st->pair_j = pj;
+    st->image = image;
+    st->contact = contact;
+    st->since = since;
+}
+
 bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
 {
     char path[600];
@@ -258,25 +317,7 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
     }
     hid_t g = h5_group_open(c, file, path);
     bg_state st;
-    memset(&st, 0, sizeof st);
-    bg_params_init(&st.params);
-    int64_t N = h5_read_attr_int(c, g, "N");
-#define R_PARAM(f) st.params.f = h5_read_attr_double(c, g, #f);
-    PARAM_DOUBLES(R_PARAM)
-#undef R_PARAM
-    h5_read_attr_uint64s(c, g, "seed", &st.params.seed, 0);
-#define R_DOUBLE(f) st.f = h5_read_attr_double(c, g, #f);
-    STATE_DOUBLES(R_DOUBLE)
-#undef R_DOUBLE
-#define R_INT(f) st.f = h5_read_attr_int(c, g, #f);
-    STATE_INTS(R_INT)
-#undef R_INT
-    h5_read_attr_uint64s(c, g, "rng", st.rng.s, 4);
-    st.events.tracking = h5_read_attr_int(c, g, "events_tracking") != 0;
-    st.events.starts = h5_read_attr_int(c, g, "events_starts");
-    st.events.ends = h5_read_attr_int(c, g, "events_ends");
-    st.events.durations = h5_read_attr_int(c, g, "events_durations");
-    st.events.duration_sum = h5_read_attr_double(c, g, "events_duration_sum");
+    const int64_t N = read_state_numbers(c, g, &st);
     if (c->status == BG_OK && (N < 2 || N > (1 << 28) || st.npairs < 0
                                || st.npairs > MAX_PAIRS_PER_DISK * N))
         h5_fail(c, BG_EFORMAT, "snapshot '%s': N = %lld or npairs = %lld is out of range",
@@ -287,48 +328,18 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
         const size_t n = (size_t)N, np = (size_t)st.npairs;
         size_t bytes = 9 * n * sizeof(double) + np * sizeof(double)
                        + (2 * n + 1 + np) * sizeof(int32_t) + 2 * np;
-        mem = malloc(bytes ? bytes : 1);
-        if (!mem)
+        if (!(mem = malloc(bytes ? bytes : 1)))
             h5_fail(c, BG_ENOMEM, "out of memory for snapshot '%s' (N = %lld)", name,
                     (long long)N);
     }
     if (mem) {
-        const size_t n = (size_t)N, np = (size_t)st.npairs;
-        double *d = mem;
-        double *arrays[9];
-        for (int k = 0; k < 9; k++)
-            arrays[k] = d + k * n;
-        double *since = d + 9 * n;
-        int32_t *id = (int32_t *)(since + np), *start = id + n, *pj = start + n + 1;
-        uint8_t *image = (uint8_t *)(pj + np), *contact = image + np;
-        const hsize_t hn = n, hn1 = n + 1, hnp = np, hb = BG_THETA_BINS;
-        int k = 0;
-#define R_SLOT(f, ds) h5_read(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &hn, arrays[k]); st.f = arrays[k++];
-        SLOT_ARRAYS(R_SLOT)
-#undef R_SLOT
-        h5_read(c, g, "slot_id", H5T_NATIVE_INT32, 1, &hn, id);
-        h5_read(c, g, "list_start", H5T_NATIVE_INT32, 1, &hn1, start);
-        h5_read(c, g, "list_j", H5T_NATIVE_INT32, 1, &hnp, pj);
-        h5_read(c, g, "list_image", H5T_NATIVE_UINT8, 1, &hnp, image);
-        h5_read(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &hnp, contact);
-        h5_read(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &hnp, since);
-        h5_read(c, g, "events_hist", H5T_NATIVE_INT64, 1, &hb, st.events.hist);
-        st.N = (int)N;
-        st.params.N = (int)N;
-        st.id = id;
-        st.start = start;
-        st.pair_j = pj;
-        st.image = image;
-        st.contact = contact;
-        st.since = since;
+        read_state_arrays(c, g, &st, (size_t)N, mem);
         for (int b = 0; b < BG_THETA_BINS && c->status == BG_OK; b++)
             if (st.events.hist[b] < 0)
                 h5_fail(c, BG_EFORMAT, "snapshot '%s': negative histogram count", name);
-        if (c->status == BG_OK) {
-            char why[256];
-            if (bg_system_create_from_state(&st, &s, why, sizeof why) != BG_OK)
-                h5_fail(c, BG_EFORMAT, "snapshot '%s' is inconsistent: %s", name, why);
-        }
+        char why[256];
+        if (c->status == BG_OK && bg_system_create_from_state(&st, &s, why, sizeof why) != BG_OK)
+            h5_fail(c, BG_EFORMAT, "snapshot '%s' is inconsistent: %s", name, why);
         free(mem);
     }
     h5_group_close(g);

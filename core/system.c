@@ -390,6 +390,8 @@ static int all_finite(const double *a, int64_t n)
 }
 
 /* Everything bg_system_create_from_state relies on; 0 with a message if not. */
+/* Long by design: one check a line, every one a way a damaged or crafted
+ * state could crash a continuation. */
 static int state_is_consistent(const bg_state *st, char *msg, size_t len)
 {
     const int N = st->N;
@@ -454,6 +456,8 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
     return 1;
 }
 
+/* Long by design: every field of bg_state copied into the system, in the
+ * struct's order, so that a field left out shows. */
 bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char *msg,
                                       size_t len)
 {

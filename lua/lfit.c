@@ -33,6 +33,7 @@ static double *numbers(lua_State *L, const char *key, size_t *n)
     return v;
 }
 
+/* Long by design: the options table read field by field, then one call. */
 static int l_fit(lua_State *L)
 {
     bg_options_check(L, 1, "fit", fit_keys);

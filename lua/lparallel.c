@@ -287,17 +287,10 @@ static void draw(double start, lua_Integer done, lua_Integer total, int final)
     fflush(stderr);
 }
 
-static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer nmine,
-                     int results, int errs)
+/* Forks k workers, each with a pipe down (tasks) and one up (results);
+ * returns how many started. */
+static int start_workers(lua_State *L, worker *ws, int k, int tasks, int fn)
 {
-    int k = jobs < nmine ? jobs : (int)nmine;
-    worker *ws = lua_newuserdatauv(L, (size_t)k * sizeof *ws, 0);  /* freed by GC */
-    for (int w = 0; w < k; w++)
-        ws[w] = (worker){-1, -1, -1, 0, NULL, 0, 0};
-    fflush(NULL);  /* nothing buffered may be written twice */
-    struct sigaction ignore = {0}, old_pipe;
-    ignore.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &ignore, &old_pipe);  /* a dead worker's pipe is an error, not death */
     int started = 0;
     for (int w = 0; w < k; w++) {
         int down[2], up[2];
@@ -332,11 +325,72 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
         ws[w].from = up[0];
         started++;
     }
-    if (started == 0) {
+    return started;
+}
+
+/* What worker x has sent, read as far as it goes: its finished tasks'
+ * results unpacked (and a next task handed out), or, at EOF, its end (a
+ * task it held is reported with how it died). Returns the tasks finished. */
+static lua_Integer receive(lua_State *L, worker *x, lua_Integer *cursor, lua_Integer n,
+                           int results, int errs)
+{
+    if (x->len == x->cap) {
+        size_t cap = x->cap ? 2 * x->cap : 1 << 16;
+        unsigned char *b = realloc(x->buf, cap);
+        if (!b) {
+            kill(x->pid, SIGKILL);  /* cannot receive its result: treat as dead */
+        } else {
+            x->buf = b;
+            x->cap = cap;
+        }
+    }
+    ssize_t r = x->len < x->cap ? read(x->from, x->buf + x->len, x->cap - x->len) : -1;
+    if (r < 0 && errno == EINTR)
+        return 0;
+    if (r > 0) {
+        x->len += (size_t)r;
+        lua_Integer finished = 0;
+        size_t used = unpack(L, x->buf, x->len, results, errs, &finished);
+        memmove(x->buf, x->buf + used, x->len - used);
+        x->len -= used;
+        if (finished)
+            hand_out(x, cursor, n);
+        return finished ? 1 : 0;
+    }
+    close(x->from);  /* EOF: the worker is gone */
+    x->from = -1;
+    if (x->to >= 0) {
+        close(x->to);
+        x->to = -1;
+    }
+    int status = 0;
+    waitpid(x->pid, &status, 0);
+    x->pid = -1;
+    if (x->task > 0)
+        describe_death(L, errs, x->task, status);
+    x->task = 0;
+    return 0;
+}
+
+/* The map over worker processes: tasks handed out one at a time to
+ * whichever worker is free, results gathered as they come, Ctrl-C passed
+ * on, until every worker has finished and gone. */
+static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer nmine,
+                     int results, int errs)
+{
+    int k = jobs < nmine ? jobs : (int)nmine;
+    worker *ws = lua_newuserdatauv(L, (size_t)k * sizeof *ws, 0);  /* freed by GC */
+    for (int w = 0; w < k; w++)
+        ws[w] = (worker){-1, -1, -1, 0, NULL, 0, 0};
+    fflush(NULL);  /* nothing buffered may be written twice */
+    struct sigaction ignore = {0}, old_pipe;
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ignore, &old_pipe);  /* a dead worker's pipe is an error, not death */
+    k = start_workers(L, ws, k, tasks, fn);
+    if (k == 0) {
         sigaction(SIGPIPE, &old_pipe, NULL);
         bg_lua_error(L, "parallel: cannot start worker processes (%s)", strerror(errno));
     }
-    k = started;
     lua_Integer cursor = 0, done = 0;
     for (int w = 0; w < k; w++)
         hand_out(&ws[w], &cursor, n);
@@ -354,9 +408,7 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
         }
         int live = 0;
         for (int w = 0; w < k; w++) {
-            fds[w].fd = ws[w].from;
-            fds[w].events = POLLIN;
-            fds[w].revents = 0;
+            fds[w] = (struct pollfd){.fd = ws[w].from, .events = POLLIN};
             live += ws[w].from >= 0;
         }
         if (live == 0)
@@ -364,49 +416,9 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
         draw(start, done, nmine, 0);
         if (poll(fds, (nfds_t)k, 250) < 0 && errno != EINTR)
             break;
-        for (int w = 0; w < k; w++) {
-            worker *x = &ws[w];
-            if (x->from < 0 || !(fds[w].revents & (POLLIN | POLLHUP | POLLERR)))
-                continue;
-            if (x->len == x->cap) {
-                size_t cap = x->cap ? 2 * x->cap : 1 << 16;
-                unsigned char *b = realloc(x->buf, cap);
-                if (!b) {
-                    kill(x->pid, SIGKILL);  /* cannot receive its result: treat as dead */
-                } else {
-                    x->buf = b;
-                    x->cap = cap;
-                }
-            }
-            ssize_t r = x->len < x->cap ? read(x->from, x->buf + x->len, x->cap - x->len) : -1;
-            if (r < 0 && errno == EINTR)
-                continue;
-            if (r > 0) {
-                x->len += (size_t)r;
-                lua_Integer finished = 0;
-                size_t used = unpack(L, x->buf, x->len, results, errs, &finished);
-                memmove(x->buf, x->buf + used, x->len - used);
-                x->len -= used;
-                if (finished) {
-                    done++;
-                    hand_out(x, &cursor, n);
-                }
-                continue;
-            }
-            /* EOF: the worker is gone */
-            close(x->from);
-            x->from = -1;
-            if (x->to >= 0) {
-                close(x->to);
-                x->to = -1;
-            }
-            int status = 0;
-            waitpid(x->pid, &status, 0);
-            x->pid = -1;
-            if (x->task > 0)
-                describe_death(L, errs, x->task, status);
-            x->task = 0;
-        }
+        for (int w = 0; w < k; w++)
+            if (ws[w].from >= 0 && (fds[w].revents & (POLLIN | POLLHUP | POLLERR)))
+                done += receive(L, &ws[w], &cursor, n, results, errs);
     }
     draw(start, done, nmine, 1);
     for (int w = 0; w < k; w++) {

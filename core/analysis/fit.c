@@ -96,6 +96,8 @@ static int residuals(const gsl_vector *q, void *data, gsl_vector *r)
     return GSL_SUCCESS;
 }
 
+/* Long by design: GSL's nonlinear least-squares driver set up, run and
+ * read out in its own sequence of calls. */
 bg_status bg_fit(const bg_fit_model *model, const double *x, const double *y,
                  const double *err, size_t n, const int *fixed, bg_fit_result *out,
                  char *msg, size_t len)
