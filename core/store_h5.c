@@ -613,14 +613,14 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
 }
 
 
-static void write_scalar(h5_ctx *c, hid_t loc, const char *name, hid_t type,
-                         const void *data)
+/* Creates dataset name with the dataspace and creation properties given
+ * (both closed here) and writes data into it unless it is empty. */
+static void create_dataset(h5_ctx *c, hid_t loc, const char *name, hid_t type, hid_t space,
+                           hid_t dcpl, int good, int empty, const void *data)
 {
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    int good = space >= 0 && dcpl >= 0 && H5Pset_layout(dcpl, H5D_COMPACT) >= 0;
+    good = good && space >= 0 && dcpl >= 0;
     hid_t d = good ? H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT) : -1;
-    if (d < 0 || H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    if (d < 0 || (!empty && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
         h5_fail(c, BG_EIO, "cannot write dataset '%s'", name);
     if (d >= 0)
         H5Dclose(d);
@@ -635,37 +635,28 @@ void h5_write(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
 {
     if (!ok(c))
         return;
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     if (rank == 0) {  /* one number: compact, beside the object header */
-        write_scalar(c, loc, name, type, data);
+        int good = dcpl >= 0 && H5Pset_layout(dcpl, H5D_COMPACT) >= 0;
+        create_dataset(c, loc, name, type, H5Screate(H5S_SCALAR), dcpl, good, 0, data);
         return;
     }
-    hsize_t maxdims[3], chunk[3];
+    hsize_t maxdims[3], chunk[3], total = 1;
     size_t row = H5Tget_size(type);
     for (int d = 0; d < rank; d++) {
         maxdims[d] = d == 0 && extendible ? H5S_UNLIMITED : dims[d];
         chunk[d] = dims[d] ? dims[d] : 1;
+        total *= dims[d];
         if (d > 0)
             row *= chunk[d];
     }
     /* chunks of about CHUNK_BYTES along the first dimension */
     hsize_t rows = row ? CHUNK_BYTES / row : 1;
     chunk[0] = rows < 1 ? 1 : rows < chunk[0] ? rows : chunk[0];
-    hid_t space = H5Screate_simple(rank, dims, maxdims);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    int good = space >= 0 && dcpl >= 0 && H5Pset_chunk(dcpl, rank, chunk) >= 0
+    int good = dcpl >= 0 && H5Pset_chunk(dcpl, rank, chunk) >= 0
                && H5Pset_fletcher32(dcpl) >= 0;
-    hid_t d = good ? H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT) : -1;
-    hsize_t total = 1;
-    for (int k = 0; k < rank; k++)
-        total *= dims[k];
-    if (d < 0 || (total > 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
-        h5_fail(c, BG_EIO, "cannot write dataset '%s'", name);
-    if (d >= 0)
-        H5Dclose(d);
-    if (dcpl >= 0)
-        H5Pclose(dcpl);
-    if (space >= 0)
-        H5Sclose(space);
+    create_dataset(c, loc, name, type, H5Screate_simple(rank, dims, maxdims), dcpl, good,
+                   total == 0, data);
 }
 
 void h5_append(h5_ctx *c, hid_t loc, const char *name, hid_t type, const void *row)

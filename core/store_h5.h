@@ -92,6 +92,11 @@ void h5_write_h5md_header(h5_ctx *c, hid_t file);  /* /h5md, once per file */
 /* The H5MD view's per-disk arrays, by original index: diameter, mass
  * (proportional to area) and species (0 small, 1 big). */
 void h5_per_disk(const struct bg_system *s, double *d, double *m, int32_t *species);
+/* A particle group's fixed parts at p: its box (dimension, boundary,
+ * edges) and the per-disk diameter, mass and species, computed into the
+ * scratch d, m, species (N each). */
+void h5_write_particles_fixed(h5_ctx *c, hid_t p, const struct bg_system *s, double *d,
+                              double *m, int32_t *species);
 void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const struct bg_system *s);
 struct bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name);
 

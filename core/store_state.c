@@ -51,6 +51,26 @@ void h5_write_h5md_header(h5_ctx *c, hid_t file)
     h5_group_close(h);
 }
 
+void h5_write_particles_fixed(h5_ctx *c, hid_t p, const bg_system *s, double *d, double *m,
+                              int32_t *species)
+{
+    hid_t box = h5_group_create(c, p, "box");
+    h5_attr_int(c, box, "dimension", 2);
+    const char *boundary[2] = {"periodic", "periodic"};
+    h5_attr_strings(c, box, "boundary", boundary, 2);
+    const double edges[2] = {s->box.L, s->box.L};
+    const hsize_t two = 2, n = (hsize_t)s->N;
+    h5_write(c, box, "edges", H5T_NATIVE_DOUBLE, 1, &two, 0, edges);
+    h5_unit(c, box, "edges", "d_s");
+    h5_group_close(box);
+    h5_per_disk(s, d, m, species);
+    h5_write(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, 0, d);
+    h5_unit(c, p, "diameter", "d_s");
+    h5_write(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, 0, m);
+    h5_unit(c, p, "mass", "m_0");
+    h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
+}
+
 void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
 {
     bg_system_diameters(s, d);
@@ -77,7 +97,6 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     double *x = buf, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
     double *pos = m + N, *vel = buf;  /* (N, 2) each: pos after m, vel over x and y */
     bg_system_state(s, x, y, vx, vy);
-    h5_per_disk(s, d, m, species);
     for (int i = 0; i < N; i++) {
         pos[2 * i] = x[i];
         pos[2 * i + 1] = y[i];
@@ -85,14 +104,9 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     char path[600];
     snprintf(path, sizeof path, "particles/%s", name);
     hid_t p = h5_group_create(c, file, path);
-    hid_t box = h5_group_create(c, p, "box");
-    h5_attr_int(c, box, "dimension", 2);
-    const char *boundary[2] = {"periodic", "periodic"};
-    h5_attr_strings(c, box, "boundary", boundary, 2);
-    const double edges[2] = {s->box.L, s->box.L};
-    const hsize_t two = 2, one = 1;
-    h5_write(c, box, "edges", H5T_NATIVE_DOUBLE, 1, &two, 0, edges);
-    h5_unit(c, box, "edges", "d_s");
+    h5_write_particles_fixed(c, p, s, d, m, species);
+    hid_t box = h5_group_open(c, p, "box");
+    const hsize_t one = 1;
     bg_box reduced = s->box;
     bg_box_reduce(&reduced);
     element(c, box, "lees_edwards_offset", s, H5T_NATIVE_DOUBLE, 1, &one, &reduced.offset,
@@ -113,12 +127,6 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
         vel[2 * i + 1] = vy[i];
     }
     element(c, p, "velocity", s, H5T_NATIVE_DOUBLE, 3, dims, vel, "d_s tau_e-1");
-    const hsize_t n = (hsize_t)N;
-    h5_write(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, 0, d);
-    h5_unit(c, p, "diameter", "d_s");
-    h5_write(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, 0, m);
-    h5_unit(c, p, "mass", "m_0");
-    h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
     h5_group_close(p);
     free(buf);
     free(species);

@@ -36,8 +36,8 @@ local steady500 = "At Q = 500 the runs were still relaxing when they ended. Cont
   .. "runs are steady (φ = 0.83: B_p 48554 → 46645 → 46853 at 1e-4, 21232 → 20311 → 20380 "
   .. "at 4e-4), and there the two rates disagree by a factor 2.3: at Q = 500 and φ = 0.83 "
   .. "the rate 4e-4 is not in the hard-core limit (B_p rises as the rate falls); whether 1e-4 "
-  .. "is needs a slower rung. The remedy, Q = 500 runs of some 30 strain (about 9 CPU-hours "
-  .. "at N = 1024), is left to the next campaign; every row that leans on Q = 500 inherits it."
+  .. "is needs a slower rung. Q = 500 runs of some 30 strain at every φ (about 9 CPU-hours "
+  .. "at N = 1024) were beyond this campaign; the supplement below tests one φ."
 local function fmt_rates(list)
   local out = {}
   for k = #list, 1, -1 do out[#out + 1] = string.format("%g", list[k]) end
@@ -384,22 +384,36 @@ do
       string.format("largest %.2f%% (%s)", 100 * worst, where), verdict(worst < 0.03), grid)
 end
 
--- the checks of the campaign itself: the hard-core limit and Delta t
-for _, phi in ipairs(phis) do
-  for _, Q in ipairs{Qs[1], Qs[#Qs]} do
-    local p1, p2 = pt(phi, Q, fast), pt(phi, Q, slow)
-    if p1 and p2 then
-      local parts, good = {}, true
-      for _, q in ipairs{"Bp", "Bs"} do
-        local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-        good = good and math.abs(z) < 3
-        parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
-      end
-      row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree",
-                                    phi, Q, fast, slow),
-          "agree", table.concat(parts, ", "), verdict(good), a.data .. " (agree: |z| < 3)")
-    end
+-- the checks of the campaign itself: the hard-core limit and Delta t.
+-- At each phi a small and a large Q (0.1 and 50, above Q* everywhere):
+-- the main grid's two slowest rates, or near jamming (phi >= 0.80, where B
+-- still rose from 4e-4 to 1e-4) the supplement's 1e-4 and 3e-5 (tag slow).
+-- Q = 500 is reported beside: its main-grid runs were not steady (cause A),
+-- and at phi = 0.78 the supplement with 4x longer runs (tag long) tests it.
+local function pt_tag(phi, Q, rate, tag)
+  return analysis.select(points, {phi = phi, Q = Q, rate = rate, tag = tag})[1]
+end
+local function hardcore_row(phi, Q, r1, r2, tag)
+  local p1, p2 = pt_tag(phi, Q, r1, tag), pt_tag(phi, Q, r2, tag)
+  if not (p1 and p2) then return end
+  local parts, good = {}, true
+  for _, q in ipairs{"Bp", "Bs"} do
+    local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+    good = good and math.abs(z) < 3
+    parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
   end
+  row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree%s",
+                                phi, Q, r1, r2, tag and " (" .. tag .. ")" or ""),
+      "agree", table.concat(parts, ", "), verdict(good),
+      a.data .. (tag and ", tag " .. tag or "") .. " (agree: |z| < 3)")
+end
+for _, phi in ipairs(phis) do
+  for _, Q in ipairs{Qs[1], 50} do
+    if pt_tag(phi, Q, 3e-5, "slow") then hardcore_row(phi, Q, 1e-4, 3e-5, "slow")
+    else hardcore_row(phi, Q, fast, slow) end
+  end
+  hardcore_row(phi, Qs[#Qs], fast, slow)
+  if pt_tag(phi, Qs[#Qs], slow, "long") then hardcore_row(phi, Qs[#Qs], fast, slow, "long") end
 end
 for _, Q in ipairs{1, 50} do
   local phi = analysis.nearest(phis, 0.78)
@@ -434,6 +448,49 @@ do  -- cause C's evidence: how the kinetic fraction and mu at phi_top move with 
   causes[3].text = causes[3].text .. " The kinetic fraction and μ there still move with the rate, from "
         .. fmt_rates(rates) .. ": " .. table.concat(parts, "; ") .. ": neither has reached "
         .. "its hard-core value at 1e-4."
+end
+
+-- the supplements' evidence, from their data: at phi 0.78, Q = 500 run four
+-- times longer (tag long), and near jamming the ladder taken on to 3e-5
+-- (tag slow)
+do
+  local phi, Q = analysis.nearest(phis, 0.78), Qs[#Qs]
+  local function both(rate)
+    return pt(phi, Q, rate), pt_tag(phi, Q, rate, "long")
+  end
+  local m4, l4 = both(fast)
+  local m1, l1 = both(slow)
+  if m4 and l4 and m1 and l1 then
+    local z = (l4.Bp - l1.Bp) / math.sqrt(l4.err.Bp ^ 2 + l1.err.Bp ^ 2)
+    local text = string.format(" The supplement (tag long, %d runs) sheared φ = %g, Q = %g "
+      .. "for 16 strain at %g and at %g, four times the main grid's: B_p went from %s "
+      .. "(main grid) to %s at %g and from %s to %s at %g, so the main grid's runs had not "
+      .. "relaxed; yet the two rates still disagree (z = %+.1f), B_p rising as the rate falls",
+      l1.runs, phi, Q, fast, slow, pm(m4.Bp, m4.err.Bp, 4), pm(l4.Bp, l4.err.Bp, 4), fast,
+      pm(m1.Bp, m1.err.Bp, 4), pm(l1.Bp, l1.err.Bp, 4), slow, z)
+    local l3 = pt_tag(phi, Q, 3e-5, "long")
+    if l3 then
+      local z3 = (l1.Bp - l3.Bp) / math.sqrt(l1.err.Bp ^ 2 + l3.err.Bp ^ 2)
+      text = text .. string.format("; taken on to 3e-5 (8 strain, %d runs), B_p is %s "
+        .. "(z = %+.1f against %g)", l3.runs, pm(l3.Bp, l3.err.Bp, 4), z3, slow)
+    end
+    causes[1].text = causes[1].text .. text .. ". At Q = 500 run length is not the only "
+      .. "cause: the rate 4e-4 is not in the hard-core limit there, even at φ = 0.78, where "
+      .. "Q = 50 is (its rows above)."
+  end
+  local agree, total = 0, 0
+  for _, r in ipairs(rows) do
+    if r.id == "hardcore" and r.claim:find("(slow)", 1, true) then
+      total = total + 1
+      agree = agree + (r.verdict == "agree" and 1 or 0)
+    end
+  end
+  if total > 0 then
+    causes[3].text = causes[3].text .. string.format(" The supplement (tag slow) takes the "
+      .. "ladder on to 3e-5 at φ ≥ 0.80, for Q = 0.1 and 50: there 1e-4 and 3e-5 agree within "
+      .. "errors in %d of %d rows (above), so the slowest rate of the main grid is in the "
+      .. "hard-core limit at those φ, where 4e-4 is not near φ_J.", agree, total)
+  end
 end
 
 -- the account
