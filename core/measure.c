@@ -106,6 +106,13 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
     case BG_Q_D:       return x->D;
     case BG_Q_E_el:    return x->E_el;
     case BG_Q_E_kin:   return x->E_kin;
+    case BG_Q_cl1:     return x->cluster[0];
+    case BG_Q_cl2:     return x->cluster[1];
+    case BG_Q_cl3:     return x->cluster[2];
+    case BG_Q_cl5:     return x->cluster[3];
+    case BG_Q_cl10:    return x->cluster[4];
+    case BG_Q_f3:      return x->cluster[2] + x->cluster[3] + x->cluster[4];
+    case BG_Q_S_max:   return x->largest;
     default:           return NAN;
     }
 }

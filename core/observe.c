@@ -1,6 +1,8 @@
 /* observe.c — pressure tensors, energies, dissipation and contacts from one
  * pass over the Verlet list (formulas in observe.h). */
 #include "observe.h"
+
+#include "clusters.h"
 #include "system_impl.h"
 
 void bg_observe(const bg_system *s, bg_sample *out)
@@ -60,4 +62,5 @@ void bg_observe(const bg_system *s, bg_sample *out)
     out->W = bg_tensor_shear(out->total) * rate * L2;
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;
+    bg_clusters(s, out->cluster, &out->largest);  /* NaN if out of memory */
 }

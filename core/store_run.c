@@ -23,9 +23,11 @@ typedef struct field {
     int in_mark;   /* a field of bg_event_mark, not of bg_sample */
     int integer;   /* int64_t, not double */
     const char *unit;
+    int optional;  /* newer than some files: missing reads as NaN */
 } field;
 
-#define SAMPLE_D(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u}
+#define SAMPLE_D(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u, 0}
+#define CLUSTER(n, m) {#n, offsetof(bg_sample, m), 0, 0, "1", 1}
 static const field fields[] = {
     SAMPLE_D(time, time, "tau_e"), SAMPLE_D(strain, strain, "1"),
     SAMPLE_D(p_el_xx, el.xx, BG_STRESS), SAMPLE_D(p_el_xy, el.xy, BG_STRESS),
@@ -39,12 +41,16 @@ static const field fields[] = {
     SAMPLE_D(E_el, E_el, BG_ENERGY), SAMPLE_D(E_kin, E_kin, BG_ENERGY),
     SAMPLE_D(Tg, Tg, BG_ENERGY), SAMPLE_D(D, D, BG_POWER), SAMPLE_D(W, W, BG_POWER),
     SAMPLE_D(Z, Z, "1"),
-    {"contacts", offsetof(bg_sample, contacts), 0, 1, "1"},
-    {"starts", offsetof(bg_event_mark, starts), 1, 1, "1"},
-    {"durations", offsetof(bg_event_mark, durations), 1, 1, "1"},
-    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e"},
+    {"contacts", offsetof(bg_sample, contacts), 0, 1, "1", 0},
+    {"starts", offsetof(bg_event_mark, starts), 1, 1, "1", 0},
+    {"durations", offsetof(bg_event_mark, durations), 1, 1, "1", 0},
+    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e", 0},
+    CLUSTER(cluster1, cluster[0]), CLUSTER(cluster2, cluster[1]),
+    CLUSTER(cluster3, cluster[2]), CLUSTER(cluster5, cluster[3]),
+    CLUSTER(cluster10, cluster[4]), CLUSTER(largest_cluster, largest),
 };
 #undef SAMPLE_D
+#undef CLUSTER
 #define NFIELDS (sizeof fields / sizeof fields[0])
 
 /* The file layouts: 1, of bagnold 0.1 (averages as attributes, the series
@@ -113,8 +119,14 @@ static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_
             snprintf(where, sizeof where, "strain/time");
         else
             snprintf(where, sizeof where, "%s/value", fields[f].name);
-        h5_read(c, g, where, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
-                1, &hn, col);
+        if (fields[f].optional && !h5_exists(g, where)) {
+            const double nan = NAN;
+            for (size_t k = 0; k < n; k++)
+                memcpy((char *)col + k * 8, &nan, 8);
+        } else {
+            h5_read(c, g, where, fields[f].integer ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE,
+                    1, &hn, col);
+        }
         for (size_t k = 0; c->status == BG_OK && k < n; k++)
             memcpy(field_at(m, &fields[f], k), (char *)col + k * 8, 8);
     }
@@ -227,7 +239,10 @@ static void read_averages(h5_ctx *c, hid_t run, int format, bg_measurement *m)
     hid_t avg = h5_group_open(c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES && c->status == BG_OK; q++) {
         const char *name = bg_quantity_names[q];
-        if (format == 1) {
+        const int there = format == 1 ? h5_exists_attr(avg, name) : h5_exists(avg, name);
+        if (q >= BG_Q_FIRST_OPTIONAL && !there) {  /* a run from before it was measured */
+            m->q[q] = (bg_estimate){NAN, NAN};
+        } else if (format == 1) {
             char key[64];
             m->q[q].mean = h5_read_attr_double(c, avg, name);
             snprintf(key, sizeof key, "%s_err", name);
@@ -325,7 +340,7 @@ static void check_record(h5_ctx *c, const bg_run_record *rec)
      * for the Bagnold coefficients at rate 0 (stress / rate^2) and the
      * contact times when no contact began or ended */
     for (int q = 0; rec->finished && m->used > 0 && q < BG_NQUANTITIES; q++) {
-        int may_be_nan = q == BG_Q_tau_dur || q == BG_Q_nu_coll
+        int may_be_nan = q == BG_Q_tau_dur || q == BG_Q_nu_coll || q >= BG_Q_FIRST_OPTIONAL
                          || (m->rate == 0 && q != BG_Q_p && q != BG_Q_sigma && q != BG_Q_Tg
                              && q != BG_Q_Z && q != BG_Q_W && q != BG_Q_D && q != BG_Q_E_el
                              && q != BG_Q_E_kin);

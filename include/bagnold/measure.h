@@ -55,7 +55,18 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(E_el, BG_ENERGY, "elastic energy of all contacts") \
     X(E_kin, BG_ENERGY, "kinetic energy relative to the affine flow") \
     X(tau_dur, "tau_e", "mean duration of a contact") \
-    X(nu_coll, "tau_e-1", "contacts begun per disk per unit time")
+    X(nu_coll, "tau_e-1", "contacts begun per disk per unit time") \
+    X(cl1, "1", "fraction of disks touching none") \
+    X(cl2, "1", "fraction of disks in clusters of two (binary collisions)") \
+    X(cl3, "1", "fraction of disks in clusters of 3 or 4") \
+    X(cl5, "1", "fraction of disks in clusters of 5 to 9") \
+    X(cl10, "1", "fraction of disks in clusters of 10 or more") \
+    X(f3, "1", "fraction of disks in clusters of three or more") \
+    X(S_max, "1", "disks in the largest cluster of touching disks")
+
+/* The quantities from cl1 on are newer than some stored runs: a file
+ * without them reads them as NaN. */
+#define BG_Q_FIRST_OPTIONAL BG_Q_cl1
 
 typedef enum bg_quantity {
 #define BG_ENUM(q, unit, doc) BG_Q_##q,

@@ -18,6 +18,8 @@
 
 #include "system.h"
 
+#define BG_CLUSTER_CLASSES 5  /* cluster sizes 1, 2, 3-4, 5-9, >= 10 */
+
 typedef struct bg_tensor {
     double xx, xy, yy;
 } bg_tensor;
@@ -28,6 +30,10 @@ typedef struct bg_sample {
     double E_el, E_kin, Tg;
     double D, W;
     int64_t contacts;
+    /* clusters of touching disks (core/clusters.c): the fractions of the
+     * disks in clusters of 1, 2, 3-4, 5-9 and >= 10 disks, the largest's size */
+    double cluster[BG_CLUSTER_CLASSES];
+    double largest;
     double Z;
 } bg_sample;
 

@@ -24,9 +24,13 @@ for _, r in ipairs(runs) do
   local want = expected[r.name]
   check.ok(want, "an expected run: " .. r.name)
   for _, q in ipairs(bagnold.quantities) do
-    check.ok(same(r[q], want[q][1]) and same(r.err[q], want[q][2]),
-             string.format("%s %s = %.17g ± %.17g, written %.17g ± %.17g", r.name, q, r[q],
-                           r.err[q], want[q][1], want[q][2]))
+    if want[q] then
+      check.ok(same(r[q], want[q][1]) and same(r.err[q], want[q][2]),
+               string.format("%s %s = %.17g ± %.17g, written %.17g ± %.17g", r.name, q, r[q],
+                             r.err[q], want[q][1], want[q][2]))
+    else  -- measured only since (the clusters): not there, so NaN
+      check.ok(r[q] ~= r[q], r.name .. ": " .. q .. " is newer than format 1, so NaN")
+    end
   end
   check.eq(#r.series.strain, want.samples[1], r.name .. ": its series")
   check.eq(math.type(r.N), "integer", "N of format 1 (a double there) reads as an integer")
