@@ -547,6 +547,27 @@ add({"dp_Q", "sigma_dev_Q"}, function(points)
            ylabel = "(σ_{dev} - σ)/σ", logx = true, zero = true, series = dev}}
 end)
 
+-- Beyond the paper: clusters of touching disks against Q (its closing
+-- question, whether collisions are binary or correlated either side of Q*).
+add({"clusters_Q"}, function(points)
+  local why = needs(points, "Q", 2, "Q")
+  if why then return nil, why end
+  local measured = false
+  for _, p in ipairs(points) do measured = measured or p.f3 == p.f3 end
+  if not measured then
+    return nil, "no cluster data (runs stored before bagnold 0.2 measured clusters)"
+  end
+  local list, rate = per_phi(points, get("f3"))
+  for k, s in ipairs(per_phi(points, get("cl2"))) do
+    s.label, s.filled, s.color = s.label .. ", pairs", true, k
+    list[#list + 1] = s
+  end
+  return {{name = "clusters_Q", title = string.format("disks in clusters of three or more "
+                                                      .. "(open) and in pairs (filled), rate %s",
+                                                      fmt(rate)),
+           xlabel = "Q", ylabel = "fraction of the disks", logx = true, series = list}}
+end)
+
 -- The hard-core limit: B at the second slowest rate over B at the slowest.
 add({"hardcore_p_Q", "hardcore_s_Q"}, function(points)
   local why = needs(points, "rate", 2, "strain rates")
