@@ -51,7 +51,8 @@ int bg_atomic_writer_gone(const char *path)
     if (difftime(time(NULL), st.st_mtime) >= TEMPORARY_AGE)
         return 1;
     char host[256] = "";
-    const char *who = strstr(path, BG_TEMPORARY);
+    const char *base = strrchr(path, '/');
+    const char *who = strstr(base ? base + 1 : path, BG_TEMPORARY);  /* the file's own name */
     if (!who)
         return 0;
     who += strlen(BG_TEMPORARY);

@@ -9,9 +9,11 @@
  *   elastic:     f_el  = (k_e/d_ij) xi^(alpha-1) r_hat,  V = (k_e/alpha) xi^alpha
  *   dissipative: f_dis = -k_d [(v_i - v_j) . r_hat] r_hat        (CD_n)
  * with k_e = 1 in bagnold's units, and dissipates k_d [(v_i - v_j) . r_hat]^2.
- * The elastic part is fixed by alpha (2: harmonic, 5/2: Hertzian), the
- * dissipation by a row of the table of laws; a new law is an evaluator
- * here and a row in contact.c. Every function is inline: in the force
+ * The elastic part is fixed by alpha (2: harmonic, 5/2: Hertzian); the
+ * dissipation law's row in the table (contact.c) gives its dashpot k_d.
+ * The evaluator below is CD_n's normal dashpot: a law of another form (a
+ * tangential dashpot, a drag against the flow) adds its evaluator here
+ * and its row there. Every function is inline: in the force
  * loop `harmonic` is a compile-time constant, so the loop over harmonic
  * contacts carries no pow(). */
 #ifndef BG_CONTACT_H

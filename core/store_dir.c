@@ -13,7 +13,6 @@
 #include <unistd.h>
 
 #define SUFFIX ".h5"
-#define TEMPORARY BG_TEMPORARY  /* in the names of files being written */
 
 static bg_status fail(char *msg, size_t len, bg_status st, const char *dir, const char *what)
 {
@@ -34,7 +33,7 @@ static int join(char *buf, size_t len, const char *dir, const char *entry)
 /* A run name is a plain file name: letters, digits and . _ - + = , */
 static int plain_name(const char *name)
 {
-    if (!name || !*name || name[0] == '.' || strlen(name) > 200 || strstr(name, TEMPORARY))
+    if (!name || !*name || name[0] == '.' || strlen(name) > 200 || strstr(name, BG_TEMPORARY))
         return 0;  /* ".tmp-" marks a write under way */
     for (const char *p = name; *p; p++)
         if (!(('a' <= *p && *p <= 'z') || ('A' <= *p && *p <= 'Z') || ('0' <= *p && *p <= '9')
@@ -128,7 +127,7 @@ static bg_status each_entry(const char *dir, const char *kind, int any, entry_fn
     for (struct dirent *e; st == BG_OK && (e = readdir(d));) {
         size_t n = strlen(e->d_name);
         int tagged = n > strlen(SUFFIX) && !strcmp(e->d_name + n - strlen(SUFFIX), SUFFIX)
-                     && !strstr(e->d_name, TEMPORARY);  /* a write under way is no run */
+                     && !strstr(e->d_name, BG_TEMPORARY);  /* a write under way is no run */
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || (!any && !tagged))
             continue;
         if (f(ctx, sub, e->d_name) != 0) {
@@ -156,15 +155,12 @@ static int remove_entry(void *ctx, const char *dirpath, const char *entry)
     return join(path, sizeof path, dirpath, entry) == 0 ? unlink(path) : -1;
 }
 
-
-
-
 /* Leftovers of writes that a crash cut short (atomic_file.h). */
 static int remove_temporary(void *ctx, const char *dirpath, const char *entry)
 {
     (void)ctx;
     char path[4096];
-    if (!strstr(entry, SUFFIX TEMPORARY))
+    if (!strstr(entry, SUFFIX BG_TEMPORARY))
         return 0;
     if (join(path, sizeof path, dirpath, entry) != 0)
         return -1;

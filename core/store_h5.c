@@ -126,23 +126,23 @@ static uint64_t le64(const unsigned char *p)
  * sizes or indices were damaged; a damaged letter only changes a string. */
 static int global_heaps_whole(const unsigned char *b, size_t n)
 {
+    unsigned char seen[65536 / 8];
     for (size_t at = 0; at + 16 <= n; at++) {
         if (memcmp(b + at, "GCOL", 4))
             continue;
         const uint64_t size = le64(b + at + 8);
-        if (b[at + 4] != 1 || size < 4096 || size > n - at)
-            return 0;
-        static unsigned char seen[65536 / 8];
+        if (b[at + 4] != 1 || b[at + 5] || b[at + 6] || b[at + 7] || size < 4096
+            || size > n - at)
+            continue;  /* no heap's header: those bytes are data that happen to spell it */
         memset(seen, 0, sizeof seen);
         uint64_t off = 16;
-        while (off < size) {
-            if (size - off < 16)
-                return 0;
+        while (size - off >= 16) {  /* a tail under one header is free space without one */
             const unsigned idx = (unsigned)b[at + off] | (unsigned)b[at + off + 1] << 8;
             const uint64_t osz = le64(b + at + off + 8);
             if (idx == 0) {  /* the free space: the rest of the collection, header included */
                 if (osz != size - off)
                     return 0;
+                off = size;
                 break;
             }
             if (seen[idx / 8] & (1u << idx % 8) || osz > size - off - 16)
@@ -287,8 +287,6 @@ static void mend_superblock(unsigned char *image, size_t n)
     for (int i = 0; i < 4; i++)
         image[44 + i] = (unsigned char)(sum >> (8 * i));
 }
-
-/* Writes n bytes to a new file at tmp and syncs it; -1 with errno set. */
 
 void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
 {

@@ -45,18 +45,20 @@ static const field fields[] = {
     {"starts", offsetof(bg_event_mark, starts), 1, 1, "1", 0},
     {"durations", offsetof(bg_event_mark, durations), 1, 1, "1", 0},
     {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e", 0},
-    CLUSTER(cluster1, cluster[0]), CLUSTER(cluster2, cluster[1]),
-    CLUSTER(cluster3, cluster[2]), CLUSTER(cluster5, cluster[3]),
-    CLUSTER(cluster10, cluster[4]), CLUSTER(largest_cluster, largest),
+    CLUSTER(cl1, cluster[0]), CLUSTER(cl2, cluster[1]), CLUSTER(cl3, cluster[2]),
+    CLUSTER(cl5, cluster[3]), CLUSTER(cl10, cluster[4]), CLUSTER(S_max, largest),
 };
 #undef SAMPLE_D
 #undef CLUSTER
 #define NFIELDS (sizeof fields / sizeof fields[0])
 
 /* The file layouts: 1, of bagnold 0.1 (averages as attributes, the series
- * under runs/NAME/series, numbers and strings as h5py finds awkward), and
+ * under runs/NAME/series, N, the seed and the caller's numbers as doubles,
+ * strings fixed-length), and
  * 2, written now (averages as datasets with units, the series as H5MD
- * observables, integers as integers, strings as UTF-8). Both are read. */
+ * observables, the caller's whole numbers, N and the seed as integers,
+ * strings as UTF-8). Both are read; the cluster fields and averages,
+ * newer than either's first files, may be missing (NaN). */
 #define FORMAT 2
 
 static void *field_at(const bg_measurement *m, const field *f, size_t k)

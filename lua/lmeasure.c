@@ -11,7 +11,9 @@
 #include <lauxlib.h>
 #include <math.h>
 #include <stdio.h>
+#include <errno.h>
 #include <string.h>
+#include <unistd.h>
 #include "cadence.h"
 #include "lstore.h"
 #include "lsystem.h"
@@ -276,6 +278,19 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
                 "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, bg_system_dt(s));
 }
 
+/* Whether the directory of path can be written (a trajectory is written
+ * only at the end: a wrong directory must show at the start). */
+static int writable_dir_of(const char *path)
+{
+    char dir[1100];
+    snprintf(dir, sizeof dir, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (!slash)
+        return access(".", W_OK) == 0;
+    *slash = '\0';
+    return access(dir[0] ? dir : "/", W_OK) == 0;
+}
+
 /* measure{dump = {every = STRAIN, file = PATH}}: a trajectory, its first
  * frame now, then one every `every` strain (a whole number of samples,
  * every steps each). The file defaults to DIR/trajectories/NAME.h5 with a
@@ -298,20 +313,31 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
     if (sv->dump.samples < 1)
         sv->dump.samples = 1;
     const char *file = bg_options_string(L, d, "dump", "file", NULL);
-    char msg[512];
+    char msg[512], part[300];
+    /* a resumed run's frames go beside the first part's, never over them */
+    snprintf(part, sizeof part, resuming ? "%s.from%lld" : "%s", sv->name ? sv->name : "",
+             (long long)bg_system_steps(s));
+    if (file && strlen(file) >= sizeof sv->dump.path)
+        bg_lua_error(L, "measure: dump.file is longer than %zu characters",
+                     sizeof sv->dump.path - 1);
     if (file) {
         snprintf(sv->dump.path, sizeof sv->dump.path, "%s", file);
     } else if (!sv->dir) {
         bg_lua_error(L, "measure: dump needs a 'file', or a store to write it in");
-    } else if (bg_store_path(sv->dir, "trajectories", sv->name, sv->dump.path,
+    } else if (bg_store_path(sv->dir, "trajectories", part, sv->dump.path,
                              sizeof sv->dump.path, msg, sizeof msg) != BG_OK) {
         bg_lua_error(L, "measure: dump: %s", msg);
     }
+    if (!writable_dir_of(sv->dump.path))  /* said now, not when the run has ended */
+        bg_lua_error(L, "measure: dump: cannot write %s (%s)", sv->dump.path, strerror(errno));
+    /* frames are held in memory, and written whole: twice their size at the end, and a
+     * dataset HDF5 reads back whole, at most 1 GB */
     const double frames = (double)steps / every / sv->dump.samples + 1;
-    const double bytes = frames * bg_system_N(s) * 32.0;
-    if (bytes > 8e9)
-        bg_lua_error(L, "measure: dump: %.0f frames of %d disks are %.1f GB, held in memory "
-                     "until the run ends: dump less often (every)", frames, bg_system_N(s), bytes / 1e9);
+    const double bytes = frames * bg_system_N(s) * 16.0;
+    if (bytes > 1e9)
+        bg_lua_error(L, "measure: dump: %.0f frames of %d disks make positions of %.1f GB; "
+                     "at most 1 GB: dump less often (every)", frames, bg_system_N(s),
+                     bytes / 1e9);
     if (bg_trajectory_open(sv->dump.path, s, &sv->dump.t, msg, sizeof msg) != BG_OK
         || (!resuming && bg_trajectory_append(sv->dump.t, s, msg, sizeof msg) != BG_OK)) {
         bg_trajectory_close(sv->dump.t, 0, NULL, 0);
@@ -319,8 +345,8 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
     }
     if (resuming && bg_progress_verbose())
         fprintf(stderr, "bagnold: warning: measure: the trajectory %s starts at step %lld, "
-                "where the checkpoint left off: earlier frames went with the process\n",
-                sv->dump.path, (long long)bg_system_steps(s));
+                "where the checkpoint left off (earlier frames are in the first part's file, "
+                "up to the interruption)\n", sv->dump.path, (long long)bg_system_steps(s));
     lua_pop(L, 1);
 }
 
@@ -429,16 +455,16 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
 {
     bg_progress_end(&sv->pr);
     char msg[512];
-    if (close_dump(sv, msg, sizeof msg) != BG_OK) {
-        bg_measurement_free(m);
-        return bg_lua_error(L, "measure: dump: %s", msg);
-    }
     if (st == BG_OK && sv->dir
         && bg_store_finish(sv->dir, sv->name, sv->finish_flags, sv->attrs, sv->nattrs, m, s,
                            msg, sizeof msg) != BG_OK) {
+        close_dump(sv, msg, sizeof msg);
         bg_measurement_free(m);
         return bg_lua_error(L, "measure: saving run %s: %s", sv->name, msg);
     }
+    /* the trajectory after the run: a dump that cannot be written costs no result */
+    if (close_dump(sv, msg, sizeof msg) != BG_OK)
+        fprintf(stderr, "bagnold: warning: measure: the trajectory was not written: %s\n", msg);
     if (st != BG_OK) {
         bg_measurement_free(m);
         if (sv->msg[0] && st != BG_EINTERRUPT)

@@ -114,11 +114,7 @@ for _, s in ipairs(g.supplements or {}) do sweeps[#sweeps + 1] = s end
 -- timed by a short calibration here (under --estimate the host prints it)
 if not bagnold.estimating then
   local estimate = require "bagnold.estimate"
-  for _, s in ipairs(sweeps) do  -- resuming: what is left of it
-    s.compact = true
-    protocol.estimate(s, a.out)
-    s.compact = nil
-  end
+  for _, s in ipairs(sweeps) do protocol.estimate(s, a.out, true) end  -- resuming: what is left
   io.write(string.format("paper campaign (size = %s):\n", a.size))
   io.stdout:flush()
   estimate.report(math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2))

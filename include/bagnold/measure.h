@@ -143,7 +143,7 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *opts, bg_measurement *
  * The result is bit-identical to the uninterrupted run's. */
 bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *opts, bg_measurement *m);
 
-/* The most samples one measurement holds (184 bytes each, about 3 GB):
+/* The most samples one measurement holds (240 bytes each, about 4 GB):
  * a longer plan is refused (BG_EINVAL) before anything is allocated. */
 #define BG_MAX_SAMPLES ((size_t)1 << 24)
 

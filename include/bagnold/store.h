@@ -34,16 +34,20 @@
  *                                  err (its error, in the same unit)
  *   /observables/NAME/X/{step, time, value}  the series, H5MD observables:
  *                                  strain, p_{el,dis,kin,total}_{xx,xy,yy},
- *                                  E_el, E_kin, Tg, D, W, contacts, Z and the
+ *                                  E_el, E_kin, Tg, D, W, contacts, Z, the
  *                                  event counters starts, durations,
- *                                  duration_sum; step and time are one pair of
- *                                  datasets, linked into every observable
- *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges
+ *                                  duration_sum, and the clusters cl1, cl2,
+ *                                  cl3, cl5, cl10, S_max; step and time are
+ *                                  one pair of datasets, linked into every one
+ *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges;
+ *                                  theta0 (the counts at the first sample kept)
  *   plus the snapshot NAME of the system at the run's end (or checkpoint).
  * Units (attribute unit, H5MD's notation) are the paper's: lengths d_s,
  * masses m_0, times tau_e. Format 1 (bagnold 0.1: averages as attributes
  * X and X_err of runs/NAME/averages, the series in runs/NAME/series/X,
- * every number a double, strings fixed-length) is still read.
+ * N, the seed and the caller's numbers as doubles, strings fixed-length)
+ * is still read. Runs stored before clusters were measured read the
+ * cluster quantities as NaN.
  *
  * Every file is written whole under a temporary name, flushed to the disk
  * and renamed into place: a crash at any moment leaves the old file or
@@ -121,7 +125,7 @@ void bg_run_record_free(bg_run_record *rec);
  * that holds runs already; APPEND keeps what is there (resuming) and never
  * replaces a finished run; UPDATE keeps what is there, and a run written
  * under a finished run's name replaces that run alone; REPLACE deletes
- * every run, checkpoint and state that is there. */
+ * every run, checkpoint, state and trajectory that is there. */
 typedef enum bg_store_mode {
     BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND, BG_STORE_REPLACE, BG_STORE_UPDATE
 } bg_store_mode;

@@ -1,6 +1,5 @@
 /* trajectory.h — a multi-frame H5MD trajectory of a system, for viewers
- * and analysis (OVITO through bagnold export, h5py, MDAnalysis' H5MD
- * reader where 2D boxes are allowed).
+ * and analysis (h5py; OVITO through bagnold export's extended XYZ).
  *
  * Layout, the snapshot's (store.h) with F frames and one particle group
  * "all":
@@ -11,9 +10,9 @@
  *   /particles/all/{diameter, mass, species}  (N)
  * Positions are wrapped into [-L/2, L/2), velocities include the affine
  * flow; step and time are one pair of datasets, linked into each element.
- * Frames are kept in memory (32 bytes per disk and frame) and the file is
- * written whole at close, atomically like every file of the store: a run
- * that dies leaves no half trajectory. */
+ * Frames are kept in memory (32 bytes per disk and frame, twice that while
+ * the file is written) and the file is written whole at close, atomically
+ * like every file of the store: a run that dies leaves no half trajectory. */
 #ifndef BG_TRAJECTORY_H
 #define BG_TRAJECTORY_H
 

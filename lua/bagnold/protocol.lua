@@ -40,8 +40,9 @@
 --
 --   cost(sweep): runs, steps and particle-steps a sweep would take, and
 --     the steps of each chain (without simulating anything); estimate(sweep
---     [, out]) adds its chains to bagnold.estimate, to be timed and
---     reported (under --resume, only what is not finished in out).
+--     [, out [, compact]]) adds its chains to bagnold.estimate, to be timed
+--     and reported (under --resume, only what is not finished in out, a
+--     store written compact or not).
 --
 --   points(runs): the runs grouped by (phi, Q, rate, dt, tag) and
 --     combined, e.g. from bagnold.open(dir):runs().
@@ -201,6 +202,10 @@ function M.chains(o)
   if mo.dump ~= nil and o.out == nil then
     error("sweep: measure.dump needs 'out': each run's trajectory goes to "
           .. "OUT/trajectories/NAME.h5", 3)
+  end
+  if type(mo.dump) == "table" and mo.dump.file ~= nil then
+    error("sweep: measure.dump takes no 'file': every run would write the same one "
+          .. "(each goes to OUT/trajectories/NAME.h5)", 3)
   end
   for _, rate in ipairs(rates) do
     if not (rate > 0 and rate < math.huge) then
@@ -442,8 +447,8 @@ local function chain_steps(o, chain, rates, store)
       steps, runs, first = steps + rung[k], runs + 1, first or k
     end
   end
-  local seed = first and first > 1 and M.run_name(o.N, chain, rates[first - 1], o.tag)
-  if seed and o.compact and not store:has(seed, "states") then
+  local prior_run = first and first > 1 and M.run_name(o.N, chain, rates[first - 1], o.tag)
+  if prior_run and o.compact and not store:has(prior_run, "states") then
     for k = 1, first - 1 do steps = steps + rung[k] end
   end
   return steps, runs
@@ -453,9 +458,13 @@ end
 -- results directory under --resume, what is finished there is left out.
 local function estimate_only(tasks, out)
   local estimate = require "bagnold.estimate"
-  local store = out and bagnold.resuming and io.open(out .. "/runs") and bagnold.open(out, "r")
+  local store
+  if out and bagnold.resuming then
+    local ok, opened = pcall(bagnold.open, out, "r")  -- no results there yet: all is left
+    store = ok and opened or nil
+  end
   for _, t in ipairs(tasks) do
-    local steps, runs = chain_steps(t.spec, t.chain, t.rates, store or nil)
+    local steps, runs = chain_steps(t.spec, t.chain, t.rates, store)
     if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs) end
   end
   if store then store:close() end
@@ -470,8 +479,17 @@ local function sweep_tasks(o)
   return tasks
 end
 
-function M.estimate(o, out)
-  estimate_only(sweep_tasks(o), out)
+function M.estimate(o, out, compact)
+  local tasks = sweep_tasks(o)
+  if compact ~= nil then  -- a campaign's option, for the sweeps it is given to
+    for _, t in ipairs(tasks) do
+      local spec = {}
+      for k, v in pairs(t.spec) do spec[k] = v end
+      spec.compact = compact
+      t.spec = spec
+    end
+  end
+  estimate_only(tasks, out)
 end
 
 function M.sweep(o)

@@ -226,6 +226,11 @@ do
   E("dump needs a 'file', or a store", sys.measure, sys, {strain = 0.1, dump = {every = 0.05}})
   E("unknown option 'evry'", sys.measure, sys, {strain = 0.1, dump = {evry = 0.05}})
   E("no particle group 'nope'", bagnold.read_frames, path("traj.h5"), "nope")
+  E("measure.dump takes no 'file'", protocol.sweep,
+    {N = 64, phi = 0.8, rates = {1e-2}, strain = 0.2, out = path("dumps"),
+     measure = {dump = {every = 0.1, file = path("one.h5")}}})
+  E("dump: cannot write", sys.measure, sys,
+    {strain = 0.1, dump = {every = 0.05, file = "/nonexistent-dir/t.h5"}})
   E("sweep: measure.dump needs 'out'", protocol.sweep,
     {N = 64, phi = 0.8, rates = {1e-2}, strain = 0.2, measure = {dump = {every = 0.1}}})
 end

@@ -1,4 +1,4 @@
-/* trajectory.c — multi-frame H5MD trajectories (layout in trajectory.h). */
+/* store_trajectory.c — multi-frame H5MD trajectories (layout in trajectory.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "trajectory.h"
 
