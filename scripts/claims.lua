@@ -74,6 +74,13 @@ local function cause_of(r)
   if r.claim:find("φ 0.83,", 1, true) or r.claim:find("near φ_J", 1, true) then
     return "C"
   end
+  if r.claim:find("τ_dur rises", 1, true) or r.claim:find("ν_coll ∝ rate", 1, true) then
+    return "D"
+  end
+end
+-- Rows whose cause is not found, but one cause is ruled out by experiment.
+local function ruled_out(r)
+  if r.claim:find("Q* at φ = 0.78", 1, true) then return "E" end
 end
 
 local rows = {}
@@ -493,6 +500,41 @@ do
   end
 end
 
+-- D and E: how the collision statistics and Q* move with the rate, from
+-- the ladders' three rates at phi 0.78
+do
+  local phi = analysis.nearest(phis, 0.78)
+  local big = Qs[#Qs - 1]
+  local tau, nu = {}, {}
+  for k = #rates, 1, -1 do
+    local r = rates[k]
+    local p1, p2, p3 = pt(phi, Qs[1], r), pt(phi, Qs[#Qs], r), pt(phi, big, r)
+    if p1 and p2 and p3 then
+      tau[#tau + 1] = string.format("%.3g", p1.tau_dur / p2.tau_dur)
+      nu[#nu + 1] = string.format("%.3g", p3.nu_coll / r)
+    end
+  end
+  causes[#causes + 1] = {label = "D", text = string.format("Our slowest rate is 10 times the "
+    .. "paper's, and at φ = %g the collision statistics still move with the rate where the "
+    .. "Bagnold coefficients no longer do (B at Q = %g agrees between 4e-4 and 1e-4, rows "
+    .. "above): from %s, τ_dur(Q %g)/τ_dur(Q %g) is %s, and ν_coll/rate at Q = %g is %s, "
+    .. "both growing as the rate falls. The rate is a cause of both rows; whether they reach "
+    .. "the paper's values at its 1e-5 is not tested.", phi, big, fmt_rates(rates), Qs[1],
+    Qs[#Qs], table.concat(tau, ", "), big, table.concat(nu, ", "))}
+  local at = {}
+  for _, r in ipairs{rates[2], rates[1]} do
+    for _, f in ipairs(analysis.crossover(points, "Bp_el", {rate = r})) do
+      if math.abs(f.phi - phi) < 1e-9 and not f.failed then
+        at[#at + 1] = string.format("%s at %g", pm(math.abs(f.p.Qstar), f.err.Qstar), r)
+      end
+    end
+  end
+  causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
+    .. "same at the two slowest rates (%s): the rate is not what keeps it from the paper's "
+    .. "7.35. What does is not established (our 9 values of Q against the paper's 12, and the "
+    .. "fit's form, are untested).", phi, table.concat(at, " and "))}
+end
+
 -- the account
 local out = assert(io.open(a.out, "w"))
 local n_agree = 0
@@ -516,9 +558,11 @@ local any = false
 for _, r in ipairs(rows) do
   if r.verdict ~= "agree" then
     any = true
-    local c = cause_of(r)
+    local c, not_it = cause_of(r), ruled_out(r)
     out:write(string.format("- **%s** (%s): %s\n", r.claim, r.verdict,
               c and ("cause " .. c .. ", below.") or
+              not_it and ("cause not established; one is ruled out by experiment: " .. not_it
+                          .. ", below.") or
               "cause not established by experiment in this campaign."))
   end
 end
