@@ -387,14 +387,27 @@ static void push_pairs(lua_State *L, const double *v, int N)
 /* bagnold.read_frames(path [, group]): the frames of a trajectory,
  * snapshot or run file with its state, as {N, L, diameter, species,
  * frames = {{step, time, offset, position, velocity}, ...}}. */
+#define BG_FRAMES_META "bagnold.Frames"
+
+/* The frames' arrays, owned by a userdata while the tables are built: a
+ * memory error there (a long jump) leaves them to the collector. */
+static int l_frames_gc(lua_State *L)
+{
+    bg_frames_free(luaL_checkudata(L, 1, BG_FRAMES_META));
+    return 0;
+}
+
 static int l_read_frames(lua_State *L)
 {
     const char *path = luaL_checkstring(L, 1);
     const char *group = luaL_optstring(L, 2, NULL);
-    bg_frames f;
+    bg_frames *held = lua_newuserdatauv(L, sizeof *held, 0);
+    memset(held, 0, sizeof *held);
+    luaL_setmetatable(L, BG_FRAMES_META);
     char msg[512];
-    if (bg_frames_read(path, group, &f, msg, sizeof msg) != BG_OK)
+    if (bg_frames_read(path, group, held, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "bagnold.read_frames: %s", msg);
+    const bg_frames f = *held;
     lua_createtable(L, 0, 5);
     lua_pushinteger(L, f.N);
     lua_setfield(L, -2, "N");
@@ -428,7 +441,7 @@ static int l_read_frames(lua_State *L)
         lua_rawseti(L, -2, (lua_Integer)k + 1);
     }
     lua_setfield(L, -2, "frames");
-    bg_frames_free(&f);
+    bg_frames_free(held);  /* now, not at the next collection: a trajectory is big */
     return 1;
 }
 
@@ -438,6 +451,10 @@ static const luaL_Reg functions[] = {
 
 void bg_lua_open_store(lua_State *L)
 {
+    luaL_newmetatable(L, BG_FRAMES_META);
+    lua_pushcfunction(L, l_frames_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pop(L, 1);
     bg_lua_new_type(L, BG_STORE_META, store_meta, store_methods);
     bg_lua_new_type(L, BG_PENDING_META, pending_meta, NULL);
     luaL_setfuncs(L, functions, 0);  /* into the module table on top */
