@@ -163,6 +163,21 @@ for _, phi in ipairs(g.phi) do
     end
   end
 end
+for _, s in ipairs(g.supplements or {}) do  -- the supplements' two slowest rates
+  local r1, r2 = s.rates[#s.rates - 1], s.rates[#s.rates]
+  io.write(string.format("\nhard-core limit, supplement %s: B at rate %g against %g\n", s.tag,
+                         r1, r2))
+  for _, phi in ipairs(type(s.phi) == "table" and s.phi or {s.phi}) do
+    for _, Q in ipairs(type(s.Q) == "table" and s.Q or {s.Q}) do
+      local p1, p2 = find(phi, Q, r1, s.tag), find(phi, Q, r2, s.tag)
+      if p1 and p2 then
+        io.write(string.format("phi %-5g Q %-5g  Bp %.4g / %.4g (z %+.1f)  Bs %.4g / %.4g "
+                               .. "(z %+.1f)\n", phi, Q, p1.Bp, p2.Bp, z(p1, p2, "Bp"), p1.Bs,
+                               p2.Bs, z(p1, p2, "Bs")))
+      end
+    end
+  end
+end
 io.write("\nDelta t: the heuristic step against half of it, at the slowest rate\n")
 for _, Q in ipairs{1, 50} do
   local p1, p2 = find(0.78, Q, slow), find(0.78, Q, slow, "dthalf")
