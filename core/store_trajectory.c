@@ -15,7 +15,7 @@ struct bg_trajectory {
     char msg[512];     /* h5_ctx's, copied out to the caller's */
     int N;
     size_t frames;
-    double *frame;     /* (N, 2) scratch, then x, y, vx, vy */
+    double *frame;     /* 6N scratch of a frame: x, y, vx, vy, then (N, 2) pairs */
 };
 
 static bg_status report(bg_trajectory *t, char *msg, size_t len)
@@ -52,7 +52,7 @@ bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory
 {
     *out = NULL;
     bg_trajectory *t = calloc(1, sizeof *t);
-    double *frame = malloc((size_t)s->N * 4 * sizeof *frame);
+    double *frame = malloc((size_t)s->N * 6 * sizeof *frame);
     if (!t || !frame || strlen(path) >= sizeof t->path) {
         if (msg && len)
             snprintf(msg, len, "%s: %s", path, t && frame ? "the path is too long" : "out of memory");
@@ -91,11 +91,8 @@ bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, 
     if (c->status == BG_OK && s->N != t->N)
         h5_fail(c, BG_EINVAL, "a frame of %d disks in a trajectory of %d", s->N, t->N);
     const int N = t->N;
-    double *xy = t->frame, *x = malloc((size_t)N * 4 * sizeof *x);
-    if (!x && c->status == BG_OK)
-        h5_fail(c, BG_ENOMEM, "out of memory for a frame");
     if (c->status == BG_OK) {
-        double *y = x + N, *vx = y + N, *vy = vx + N;
+        double *x = t->frame, *y = x + N, *vx = y + N, *vy = vx + N, *xy = vy + N;
         bg_system_state(s, x, y, vx, vy);
         hid_t g = h5_group_open(c, t->file, "particles/all");
         const int64_t step = s->steps;
@@ -112,7 +109,6 @@ bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, 
         h5_append(c, g, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, &reduced.offset);
         h5_group_close(g);
     }
-    free(x);
     if (c->status == BG_OK)
         t->frames++;
     return report(t, msg, len);

@@ -480,16 +480,13 @@ local function sweep_tasks(o)
 end
 
 function M.estimate(o, out, compact)
-  local tasks = sweep_tasks(o)
   if compact ~= nil then  -- a campaign's option, for the sweeps it is given to
-    for _, t in ipairs(tasks) do
-      local spec = {}
-      for k, v in pairs(t.spec) do spec[k] = v end
-      spec.compact = compact
-      t.spec = spec
-    end
+    local spec = {}
+    for k, v in pairs(o) do spec[k] = v end
+    spec.compact = compact
+    o = spec
   end
-  estimate_only(tasks, out)
+  estimate_only(sweep_tasks(o), out)
 end
 
 function M.sweep(o)
