@@ -4,18 +4,21 @@
  * pictures all call, and the table of laws.
  *
  * Disks i and j with separation r_ij = r_i - r_j (r = |r_ij|) touch when
- * r < d_ij = (d_i + d_j)/2. With the overlap ratio xi = 1 - r/d_ij and
- * r_hat = r_ij / r, disk i feels from j
+ * r < d_ij = (d_i + d_j)/2. With the overlap ratio xi = 1 - r/d_ij,
+ * r_hat = r_ij / r and v_ij = v_i - v_j = v_n r_hat + v_t, disk i feels
+ * from j
  *   elastic:     f_el  = (k_e/d_ij) xi^(alpha-1) r_hat,  V = (k_e/alpha) xi^alpha
- *   dissipative: f_dis = -k_d [(v_i - v_j) . r_hat] r_hat        (CD_n)
- * with k_e = 1 in bagnold's units, and dissipates k_d [(v_i - v_j) . r_hat]^2.
- * The elastic part is fixed by alpha (2: harmonic, 5/2: Hertzian); the
- * dissipation law's row in the table (contact.c) gives its dashpot k_d.
- * The evaluator below is CD_n's normal dashpot: a law of another form (a
- * tangential dashpot, a drag against the flow) adds its evaluator here
- * and its row there. Every function is inline: in the force
- * loop `harmonic` is a compile-time constant, so the loop over harmonic
- * contacts carries no pow(). */
+ *   dissipative: f_dis = -k_d v_n r_hat - k_t v_t
+ * with k_e = 1 in bagnold's units, and the pair dissipates
+ * k_d v_n^2 + k_t |v_t|^2. The elastic part is fixed by alpha (2: harmonic,
+ * 5/2: Hertzian); the dissipation law's row in the table (contact.c)
+ * gives the dashpots: CD_n (the paper's) k_d = 1/Q, k_t = 0; CD_t
+ * k_d = k_t = 1/Q, a dashpot on the whole v_ij; RD_0 none between disks,
+ * but a drag on each disk against the affine flow at its position,
+ * f_i = -k_b (v_i - rate y_i x_hat), k_b = 1/Q (forces.c adds it).
+ * Every function is inline: in the force loop `harmonic` is a
+ * compile-time constant, so the loop over harmonic contacts carries no
+ * pow(); with k_t = 0 the tangential term adds exact zeros. */
 #ifndef BG_CONTACT_H
 #define BG_CONTACT_H
 
@@ -42,22 +45,25 @@ static inline double bg_elastic_energy(double alpha, double xi, const int harmon
 }
 
 /* One touching pair, evaluated: the unit normal, the parts of the normal
- * force on i (f_el + f_dis, along r_hat) and the normal relative velocity. */
+ * force on i (f_el + f_dis, along r_hat), the tangential dashpot's force
+ * on i and the normal relative velocity. */
 typedef struct bg_contact {
     double nx, ny;  /* r_hat */
     double r;       /* |r_ij| */
     double xi;      /* overlap ratio 1 - r/d_ij */
     double fel;     /* elastic force magnitude (repulsive > 0) */
-    double fdis;    /* dissipative force magnitude, -k_d v_n */
+    double fdis;    /* normal dissipative force magnitude, -k_d v_n */
+    double ftx, fty;  /* tangential dissipative force on i, -k_t v_t */
     double vn;      /* (v_i - v_j) . r_hat */
 } bg_contact;
 
 /* The pair at separation (dx, dy), r2 = dx^2 + dy^2, with relative velocity
- * (dvx, dvy), size d_ij and 1/d_ij, elastic exponent alpha and dashpot kd.
- * One division, 1/r: divisions are the force loop's slowest instructions. */
+ * (dvx, dvy), size d_ij and 1/d_ij, elastic exponent alpha and dashpots
+ * kd (normal) and kt (tangential). One division, 1/r: divisions are the
+ * force loop's slowest instructions. */
 static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, double dx,
                                          double dy, double dvx, double dvy, double alpha,
-                                         double kd, const int harmonic)
+                                         double kd, double kt, const int harmonic)
 {
     bg_contact c;
     c.r = sqrt(r2);
@@ -68,27 +74,31 @@ static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, do
     c.fel = bg_elastic_force(alpha, c.xi, dij, inv_d, harmonic);
     c.vn = dvx * c.nx + dvy * c.ny;
     c.fdis = -kd * c.vn;
+    c.ftx = -kt * (dvx - c.vn * c.nx);
+    c.fty = -kt * (dvy - c.vn * c.ny);
     return c;
 }
 
-/* The rate at which the pair's dashpot dissipates energy, k_d v_n^2. */
-static inline double bg_contact_dissipation(const bg_contact *c, double kd)
+/* The rate at which the pair's dashpots dissipate energy,
+ * k_d v_n^2 + k_t |v_t|^2 (the second is -f_t . v_t). */
+static inline double bg_contact_dissipation(const bg_contact *c, double kd, double dvx,
+                                            double dvy)
 {
-    return kd * c->vn * c->vn;
+    return kd * c->vn * c->vn - (c->ftx * (dvx - c->vn * c->nx) + c->fty * (dvy - c->vn * c->ny));
 }
 
-/* A dissipation law: a row of the table of laws (contact.c). */
+/* A dissipation law: a row of the table of laws (contact.c), indexed by
+ * bg_law (params.h). Each constant is a function of Q (0 for none). */
 typedef struct bg_dissipation_type {
     const char *name;     /* short name, as in the literature ("CD_n") */
     const char *summary;  /* one line for humans */
-    /* The normal dashpot constant k_d between disks in contact for
-     * collision elasticity Q (0 for a law without a pair dashpot). */
-    double (*pair_damping)(double Q);
+    double (*normal_damping)(double Q);      /* k_d, between disks in contact */
+    double (*tangential_damping)(double Q);  /* k_t, between disks in contact */
+    double (*flow_damping)(double Q);        /* k_b, of each disk against the flow */
 } bg_dissipation_type;
 
-/* The table of laws, ended by a row with name NULL; its first row, CD_n
- * (k_d = 1/Q, none for Q = inf), is the paper's and the default. */
+/* The table of laws, one row per bg_law; its first row, CD_n (k_d = 1/Q,
+ * none for Q = inf), is the paper's and the default. */
 extern const bg_dissipation_type bg_dissipation_laws[];
-#define bg_dissipation_cdn (bg_dissipation_laws[0])
 
 #endif

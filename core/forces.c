@@ -2,8 +2,9 @@
  *
  * For each listed pair (i, j) with the image shift of its code,
  *   r_ij = r_i - r_j + s,  touching when |r_ij| < d_ij = rad_i + rad_j,
- *   f_ij = [ (1/d_ij) xi^(alpha-1) - k_d (v_ij . r_hat) ] r_hat,  xi = 1 - r/d_ij
- * added to i and subtracted from j (Newton's third law, exactly).
+ *   f_ij = [ (1/d_ij) xi^(alpha-1) - k_d (v_ij . r_hat) ] r_hat - k_t v_t,
+ * xi = 1 - r/d_ij (contact.h), added to i and subtracted from j (Newton's
+ * third law, exactly); then RD_0's drag of each disk against the flow.
  *
  * Speed: at the densities of interest a disk has a third of a contact, so
  * the loop is the pair test. It runs over the near list (near.h), 1.7
@@ -36,16 +37,17 @@
 #include "clones.h"
 #include "system_impl.h"
 
-/* One touching pair's normal force magnitude fn and direction (nx, ny):
- * the law's evaluator (contact.h), the same wherever a pair is computed. */
-static inline double normal_force(double r2, double dij, double inv_d, double dx, double dy,
-                                  double dvx, double dvy, double alpha, double kd,
-                                  const int harmonic, double *nx, double *ny)
+/* One touching pair's force on i, (gx, gy): the law's evaluator
+ * (contact.h), the same wherever a pair is computed. */
+static inline void pair_force(double r2, double dij, double inv_d, double dx, double dy,
+                              double dvx, double dvy, double alpha, double kd, double kt,
+                              const int harmonic, double *gx, double *gy)
 {
-    const bg_contact c = bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, harmonic);
-    *nx = c.nx;
-    *ny = c.ny;
-    return c.fel + c.fdis;
+    const bg_contact c =
+        bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic);
+    const double fn = c.fel + c.fdis;
+    *gx = fn * c.nx + c.ftx;
+    *gy = fn * c.ny + c.fty;
 }
 
 #ifdef __GNUC__
@@ -307,7 +309,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
                             const pair_tables *restrict tab, const int harmonic,
                             const int track, const int classed)
 {
-    const double alpha = s->params.alpha, kd = s->kd, now = s->time;
+    const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     uint64_t *restrict packed = s->nb.near.packed;
     const int32_t *restrict pair = s->nb.near.pair;
@@ -320,13 +322,10 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
         PAIR_GEOMETRY(q);
         p->touch[k] = (uint8_t)touching(packed, k, q, r2, PAIR_D2(k));
         if (p->touch[k]) {
-            double nx, ny;
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
             const double dij = PAIR_D();
-            const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
-                                           kd, harmonic, &nx, &ny);
-            p->fx[k] = fn * nx;
-            p->fy[k] = fn * ny;
+            pair_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
+                       &p->fx[k], &p->fy[k]);
             if (track)
                 deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
         } else if (track && contact[pair[k]]) {
@@ -380,7 +379,7 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                           const int track, const int classed, const int blocked,
                           const int screened)
 {
-    const double alpha = s->params.alpha, kd = s->kd, now = s->time;
+    const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     double *restrict fx = s->fx, *restrict fy = s->fy;
     uint64_t *restrict packed = s->nb.near.packed;
@@ -406,14 +405,14 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
             PAIR_GEOMETRY(q);
             if (touching(packed, k, q, r2, PAIR_D2(k))) {
                 const double dij = PAIR_D();
-                double nx, ny;
+                double gx, gy;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-                const double fn = normal_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha,
-                                               kd, harmonic, &nx, &ny);
-                fx[i] += fn * nx;
-                fy[i] += fn * ny;
-                fx[j] -= fn * nx;
-                fy[j] -= fn * ny;
+                pair_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
+                           &gx, &gy);
+                fx[i] += gx;
+                fy[i] += gy;
+                fx[j] -= gx;
+                fy[j] -= gy;
                 if (track && blocked) {
                     deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
                 } else if (track && !contact[pair[k]]) {
@@ -531,6 +530,21 @@ BG_INLINE void single_thread_forces(bg_system *s, const double *restrict vx, con
     rows_forces(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
 }
 
+/* RD_0's drag of each disk against the affine flow at its position,
+ * -k_b (v_i - rate y_i x_hat): velocities are in the lab frame and y is
+ * unwrapped since the rebuild, whose wrap moved v_x with it, so the
+ * flow at y is rate y (box.h). */
+BG_INLINE void flow_drag(bg_system *s, const double *restrict vx, const double *restrict vy)
+{
+    const double kb = s->kb, rate = s->params.rate;
+    const double *restrict y = s->y;
+    double *restrict fx = s->fx, *restrict fy = s->fy;
+    for (int i = 0; i < s->N; i++) {
+        fx[i] -= kb * (vx[i] - rate * y[i]);
+        fy[i] -= kb * vy[i];
+    }
+}
+
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
@@ -543,4 +557,6 @@ void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
         threaded(s, vx, vy, harmonic, track, classed);
     else
         DISPATCH(single_thread_forces, s, vx, vy);
+    if (s->kb > 0.0 && s->params.dynamics == BG_INERTIAL)  /* overdamped: v follows F */
+        flow_drag(s, vx, vy);
 }

@@ -1,4 +1,5 @@
-/* integrate.c — velocity Verlet with a Heun-like prestep (Sec. II C).
+/* integrate.c — velocity Verlet with a Heun-like prestep (Sec. II C);
+ * overdamped dynamics has its own stepper (overdamped.c).
  *
  * One force evaluation per step; the dashpot needs a velocity at t + dt,
  * which the prestep predicts:
@@ -27,6 +28,7 @@
 #include "system_impl.h"
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
+
 
 /* Puts the disks in cell order: a[k] = a[order[k]] for every per-disk
  * array. Returns the renumbering old index -> new index in s->scratch. */
@@ -65,7 +67,7 @@ bg_status bg_integrate_rebuild(bg_system *s)
 }
 
 /* The force loop adds to fx, fy (forces.h): they start from zero. */
-static void zero_forces(bg_system *s)
+void bg_integrate_zero_forces(bg_system *s)
 {
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
@@ -73,7 +75,11 @@ static void zero_forces(bg_system *s)
 
 void bg_integrate_accelerations(bg_system *s)
 {
-    zero_forces(s);
+    if (s->params.dynamics == BG_OVERDAMPED) {
+        bg_overdamped_velocities(s);
+        return;
+    }
+    bg_integrate_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy);
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
@@ -89,14 +95,6 @@ typedef struct drift_flags {
     uint64_t runaway;
     int64_t largest, farthest;
 } drift_flags;
-
-/* |u|^2 of a disk at (x, y), at (x0, y0) at the rebuild, dgamma since:
- * the non-affine displacement of the rebuild test (neighbors.h). */
-static inline double displacement2(double x, double y, double x0, double y0, double dgamma)
-{
-    const double ux = x - x0 - dgamma * y0, uy = y - y0;
-    return ux * ux + uy * uy;
-}
 
 /* The per-disk updates between two force evaluations, for disks [a, b):
  * with do_kick the kick that ends a step,
@@ -149,7 +147,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
             vpx[i] = vx[i] + ax[i] * dt;
             vpy[i] = vy[i] + ay[i] * dt;
             if (do_test) {
-                const double u2 = displacement2(x[i], y[i], x0[i], y0[i], dgamma);
+                const double u2 = bg_displacement2(x[i], y[i], x0[i], y0[i], dgamma);
                 memcpy(&bits, &u2, sizeof bits);
                 farthest = bits > farthest ? bits : farthest;
             }
@@ -213,7 +211,7 @@ static double farthest_now(const bg_system *s)
 {
     double most = 0.0;
     for (int i = 0; i < s->N; i++)
-        most = fmax(most, displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i],
+        most = fmax(most, bg_displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i],
                                         s->nb.dgamma));
     return most;
 }
@@ -225,7 +223,7 @@ static double from_bits(int64_t bits)
     return d;
 }
 
-static bg_status blow_up(bg_system *s)
+bg_status bg_integrate_blow_up(bg_system *s, double limit)
 {
     int worst = 0;
     double worst_move = -1.0;
@@ -240,25 +238,27 @@ static bg_status blow_up(bg_system *s)
                 break;
         }
     }
+    char what[64];
+    if (isfinite(worst_move))
+        snprintf(what, sizeof what, "moved more than %g d_s in one step", limit);
+    else
+        snprintf(what, sizeof what, "reached a non-finite position or velocity");
     snprintf(s->error, sizeof s->error,
              "integration blew up at step %lld (time %g, strain %g): disk %d %s; "
              "try a smaller dt (now %g)",
-             (long long)s->steps, s->time, s->strain, worst,
-             isfinite(worst_move) ? "moved more than 0.1 d_s in one step"
-                                  : "reached a non-finite position or velocity",
-             s->dt);
+             (long long)s->steps, s->time, s->strain, worst, what, s->dt);
     return BG_EUNSTABLE;
 }
 
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
-bg_status bg_integrate(bg_system *s, int64_t nsteps)
+static bg_status verlet(bg_system *s, int64_t nsteps)
 {
     /* time and strain from a base, not summed step by step, so that 10^9
      * steps do not accumulate 10^9 rounding errors */
     const double dgamma_step = s->params.rate * s->dt;
     const double time0 = s->time, strain0 = s->strain;
-    zero_forces(s);  /* after that each kick zeroes them */
+    bg_integrate_zero_forces(s);  /* after that each kick zeroes them */
     double last_move = INFINITY;  /* the first step makes the rebuild test */
     for (int64_t n = 0; n < nsteps; n++) {
         s->nb.dgamma += dgamma_step;
@@ -285,7 +285,7 @@ bg_status bg_integrate(bg_system *s, int64_t nsteps)
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
         bg_box_shear(&s->box, dgamma_step);
         if (f.runaway)
-            return blow_up(s);
+            return bg_integrate_blow_up(s, MAX_STEP_MOVE);
         if ((test && u2 > max_u * max_u) || max_u <= 0.0) {
             bg_status st = bg_integrate_rebuild(s);
             if (st != BG_OK) {
@@ -300,4 +300,14 @@ bg_status bg_integrate(bg_system *s, int64_t nsteps)
         update(s, 1, 0, 0, &unused);
     }
     return BG_OK;
+}
+
+bg_status bg_integrate(bg_system *s, int64_t nsteps)
+{
+    return s->params.dynamics == BG_OVERDAMPED ? bg_overdamped(s, nsteps) : verlet(s, nsteps);
+}
+
+const char *bg_integrator_name(bg_dynamics d)
+{
+    return d == BG_OVERDAMPED ? "explicit Euler, overdamped" : "velocity Verlet with a Heun prestep";
 }

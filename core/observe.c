@@ -8,7 +8,8 @@
 void bg_observe(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L, rate = s->params.rate;
-    const double kd = s->kd, alpha = s->params.alpha;
+    const double kd = s->kd, kt = s->kt, kb = s->kb, alpha = s->params.alpha;
+    const int massless = s->params.dynamics == BG_OVERDAMPED;
     const int harmonic = alpha == 2.0;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, rate, sx, sy, svx);
@@ -17,10 +18,13 @@ void bg_observe(const bg_system *s, bg_sample *out)
     int64_t contacts = 0;
 
     for (int i = 0; i < s->N; i++) {
-        const double dvx = s->vx[i] - rate * s->y[i], dvy = s->vy[i];
-        kin.xx += s->mass[i] * dvx * dvx;
-        kin.xy += s->mass[i] * dvx * dvy;
-        kin.yy += s->mass[i] * dvy * dvy;
+        const double ux = s->vx[i] - rate * s->y[i], uy = s->vy[i];  /* against the flow */
+        if (!massless) {
+            kin.xx += s->mass[i] * ux * ux;
+            kin.xy += s->mass[i] * ux * uy;
+            kin.yy += s->mass[i] * uy * uy;
+        }
+        D += kb * (ux * ux + uy * uy);  /* RD_0's drag */
         for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
             const int32_t j = s->nb.j[k];
             const int c = s->nb.image[k];
@@ -28,18 +32,20 @@ void bg_observe(const bg_system *s, bg_sample *out)
             const double dij = s->rad[i] + s->rad[j], r2 = dx * dx + dy * dy;
             if (!bg_touching(r2, dij * dij))
                 continue;
-            const bg_contact f = bg_contact_eval(r2, dij, 1.0 / dij, dx, dy,
-                                                 s->vx[i] - s->vx[j] + svx[c],
-                                                 s->vy[i] - s->vy[j], alpha, kd, harmonic);
+            const double dvx = s->vx[i] - s->vx[j] + svx[c], dvy = s->vy[i] - s->vy[j];
+            const bg_contact f = bg_contact_eval(r2, dij, 1.0 / dij, dx, dy, dvx, dvy, alpha,
+                                                 kd, kt, harmonic);
             /* f (x) r with f = f_n r_hat: f_n r (r_hat (x) r_hat) */
             el.xx += f.fel * f.r * f.nx * f.nx;
             el.xy += f.fel * f.r * f.nx * f.ny;
             el.yy += f.fel * f.r * f.ny * f.ny;
-            dis.xx += f.fdis * f.r * f.nx * f.nx;
-            dis.xy += f.fdis * f.r * f.nx * f.ny;
-            dis.yy += f.fdis * f.r * f.ny * f.ny;
+            /* a tangential part makes r (x) f asymmetric: xy is r_y f_x, the
+             * part that the shear works against (observe.h) */
+            dis.xx += f.fdis * f.r * f.nx * f.nx + f.r * f.nx * f.ftx;
+            dis.xy += f.fdis * f.r * f.nx * f.ny + f.r * f.ny * f.ftx;
+            dis.yy += f.fdis * f.r * f.ny * f.ny + f.r * f.ny * f.fty;
             E_el += bg_elastic_energy(alpha, f.xi, harmonic);
-            D += bg_contact_dissipation(&f, kd);
+            D += bg_contact_dissipation(&f, kd, dvx, dvy);
             contacts++;
         }
     }

@@ -3,6 +3,8 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
+#include "contact.h"
 
 void bg_params_init(bg_params *p)
 {
@@ -15,6 +17,45 @@ void bg_params_init(bg_params *p)
     p->dt = 0.0;
     p->skin = 0.3;
     p->seed = 1;
+    p->law = BG_CDN;
+    p->dynamics = BG_INERTIAL;
+}
+
+/* A law's name: the table's ("CD_n", contact.c), or the same without the
+ * underscore, as scripts may write it ("CDn"). */
+static int is_law(bg_law law, const char *name)
+{
+    const char *full = bg_dissipation_laws[law].name;
+    if (!strcmp(full, name))
+        return 1;
+    char bare[16];
+    size_t n = 0;
+    for (const char *c = full; *c && n + 1 < sizeof bare; c++)
+        if (*c != '_')
+            bare[n++] = *c;
+    bare[n] = '\0';
+    return !strcmp(bare, name);
+}
+
+static const char *const dynamics_names[] = {"inertial", "overdamped", NULL};
+
+const char *bg_law_name(bg_law law) { return bg_dissipation_laws[law].name; }
+
+int bg_law_from_name(const char *name)
+{
+    for (int k = BG_CDN; k <= BG_RD0; k++)
+        if (is_law((bg_law)k, name))
+            return k;
+    return -1;
+}
+
+const char *bg_dynamics_name(bg_dynamics d) { return dynamics_names[d]; }
+int bg_dynamics_from_name(const char *name)
+{
+    for (int k = 0; dynamics_names[k]; k++)
+        if (!strcmp(dynamics_names[k], name))
+            return k;
+    return -1;
 }
 
 double bg_params_default_dt(double Q)
@@ -29,14 +70,21 @@ double bg_params_safe_dt(const bg_params *p)
     const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
     const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
                                                   * (alpha - 1) times that up to full overlap */
-    const double gamma = isinf(p->Q) ? 0.0 : 1.0 / (p->Q * m_red);
+    const double kd = isinf(p->Q) ? 0.0 : 1.0 / p->Q;
+    if (p->dynamics == BG_OVERDAMPED)  /* the pair's overlap relaxes at rate 2k/k_d */
+        return 0.5 / (2.0 * k / kd);
+    /* the pair's damping rate: its dashpot on the reduced mass, or each
+     * disk's drag (RD_0) on its own mass, pi/2 for a small disk */
+    const double gamma = p->law == BG_RD0 ? kd / (2.0 * m_red) : kd / m_red;
     const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
     return 0.5 / lambda;
 }
 
 double bg_params_step(const bg_params *p)
 {
-    return p->dt > 0.0 ? p->dt : bg_params_default_dt(p->Q);
+    if (p->dt > 0.0)
+        return p->dt;
+    return p->dynamics == BG_OVERDAMPED ? 0.1 / p->Q : bg_params_default_dt(p->Q);
 }
 
 double bg_params_box_side(int N, double ratio, double phi)
@@ -64,6 +112,13 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("dt = %g: the time step must be finite and > 0 (0 derives it from Q)", p->dt);
     if (p->dt == 0.0 && isinf(p->Q))
         FAIL("Q = inf has no default time step: give dt explicitly (e.g. dt = 0.02)");
+    if (!((unsigned)p->law <= BG_RD0))
+        FAIL("dissipation law %d: unknown (CDn, CDt, RD0)", (int)p->law);
+    if (!((unsigned)p->dynamics <= BG_OVERDAMPED))
+        FAIL("dynamics %d: unknown (inertial, overdamped)", (int)p->dynamics);
+    if (p->dynamics == BG_OVERDAMPED && (p->law != BG_RD0 || isinf(p->Q)))
+        FAIL("overdamped dynamics is the massless limit of RD0: it needs dissipation = RD0 "
+             "and a finite Q (k_d = 1/Q)");
     if (!(p->skin > 0.0 && p->skin <= 5.0))
         FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
     return BG_OK;

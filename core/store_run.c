@@ -11,6 +11,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include "integrate.h"
 #include "store_h5.h"
 #include "version.h"
 #include "system_impl.h"
@@ -186,7 +187,8 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
     h5_attr_string(&c, run, "dissipation", s->dissipation->name);
-    h5_attr_string(&c, run, "integrator", "velocity Verlet with a Heun prestep");
+    h5_attr_string(&c, run, "integrator", bg_integrator_name(s->params.dynamics));
+    h5_attr_string(&c, run, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_int(&c, run, "finished", m->done >= m->steps);
     h5_attr_int(&c, run, "first", (int64_t)m->first);
     h5_attr_int(&c, run, "was_tracking", m->was_tracking);

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "integrate.h"
 #include "store_h5.h"
 #include "version.h"
 #include "system_impl.h"
@@ -152,7 +153,8 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
                    "(slot_id: original index), unwrapped, and the neighbour list");
     h5_attr_string(c, g, "bagnold_version", BG_VERSION);
     h5_attr_string(c, g, "dissipation", s->dissipation->name);
-    h5_attr_string(c, g, "integrator", "velocity Verlet with a Heun prestep");
+    h5_attr_string(c, g, "integrator", bg_integrator_name(s->params.dynamics));
+    h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_int(c, g, "N", st.N);
 #define W_PARAM(f) h5_attr_double(c, g, #f, st.params.f);
     PARAM_DOUBLES(W_PARAM)
@@ -256,6 +258,29 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     free(species);
 }
 
+/* The dissipation law (by its name, "CD_n") and the dynamics of
+ * a state; a file from before they were chosen has neither: CD_n,
+ * inertial. An unknown name is refused. */
+static void read_law(h5_ctx *c, hid_t g, bg_params *p)
+{
+    if (h5_exists_attr(g, "dissipation")) {
+        char *name = h5_read_attr_string_dup(c, g, "dissipation");
+        const int law = name ? bg_law_from_name(name) : -1;
+        if (name && law < 0)
+            h5_fail(c, BG_EFORMAT, "dissipation law '%s' is unknown", name);
+        p->law = law < 0 ? BG_CDN : (bg_law)law;
+        free(name);
+    }
+    if (h5_exists_attr(g, "dynamics")) {
+        char *name = h5_read_attr_string_dup(c, g, "dynamics");
+        const int d = name ? bg_dynamics_from_name(name) : 0;
+        if (d < 0)
+            h5_fail(c, BG_EFORMAT, "dynamics '%s' is unknown", name);
+        p->dynamics = d < 0 ? BG_INERTIAL : (bg_dynamics)d;
+        free(name);
+    }
+}
+
 /* The exact state's numbers (attributes of group g) into st; returns N. */
 static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 {
@@ -266,6 +291,7 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
     PARAM_DOUBLES(R_PARAM)
 #undef R_PARAM
     h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
+    read_law(c, g, &st->params);
 #define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
     STATE_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE

@@ -89,12 +89,22 @@ double bg_system_phi(const bg_system *s)
     return area / (s->box.L * s->box.L);
 }
 
+/* The law's constants at s->params' law and Q (contact.h). */
+static void set_law(bg_system *s)
+{
+    const bg_dissipation_type *law = &bg_dissipation_laws[s->params.law];
+    const double Q = s->params.Q;
+    s->dissipation = law;
+    s->kd = law->normal_damping(Q);
+    s->kt = law->tangential_damping(Q);
+    s->kb = law->flow_damping(Q);
+}
+
 /* Common tail of both creators: masses, the clock, the list, a(0). */
 static bg_status finish(bg_system *s, const bg_params *p, double strain, char *msg, size_t len)
 {
     s->params = *p;
-    s->dissipation = &bg_dissipation_cdn;
-    s->kd = s->dissipation->pair_damping(p->Q);
+    set_law(s);
     s->dt = bg_params_step(p);
     s->strain = strain;
     s->box.offset = strain * s->box.L;
@@ -266,7 +276,7 @@ bg_status bg_system_set_Q(bg_system *s, double Q)
     if (st != BG_OK)
         return st;
     s->params.Q = Q;
-    s->kd = s->dissipation->pair_damping(Q);
+    set_law(s);
     s->dt = bg_params_step(&s->params);
     bg_integrate_accelerations(s);
     return BG_OK;
@@ -506,8 +516,7 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     memcpy(s->rad, st->rad, bytes);
     memcpy(s->id, st->id, (size_t)N * sizeof *s->id);
     s->params = st->params;
-    s->dissipation = &bg_dissipation_cdn;
-    s->kd = s->dissipation->pair_damping(st->params.Q);
+    set_law(s);
     s->dt = bg_params_step(&st->params);
     s->box = (bg_box){st->L, st->offset};
     s->strain = st->strain;

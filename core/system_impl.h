@@ -24,7 +24,8 @@ struct bg_system {
     const bg_dissipation_type *dissipation;
     int N;
     double dt;               /* the step in use */
-    double kd;               /* pair dashpot constant of the dissipation law */
+    double kd, kt;           /* the law's normal and tangential pair dashpots (contact.h) */
+    double kb;               /* the law's drag of each disk against the flow (RD_0) */
     bg_box box;
     double strain;           /* total strain gamma, for reporting */
     double time;

@@ -210,7 +210,7 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
             bg_lua_error(L, "measure: info.name is reserved (the run's name is 'name')");
         static const char *const reserved[] = {"finished", "first", "was_tracking",
                                                "bagnold_version", "bagnold_format", "dissipation",
-                                               "integrator",
+                                               "integrator", "dynamics",
                                                NULL};
         for (int r = 0; reserved[r]; r++)
             if (!strcmp(a->name, reserved[r]) || !strncmp(a->name, "plan_", 5))

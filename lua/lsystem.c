@@ -55,7 +55,20 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
-                                          "dt", "skin", "unsafe_dt", NULL};
+                                          "dt", "skin", "unsafe_dt", "dissipation",
+                                          "dynamics", NULL};
+
+/* Option `key` (a name that back() turns into an index, def if absent),
+ * or an error listing the names allowed. */
+static int named_option(lua_State *L, int idx, const char *who, const char *key,
+                        const char *def, int (*back)(const char *), const char *allowed)
+{
+    const char *name = bg_options_string(L, idx, who, key, def);
+    const int k = back(name);
+    if (k < 0)
+        bg_lua_error(L, "%s: %s = '%s' is unknown (%s)", who, key, name, allowed);
+    return k;
+}
 
 /* A step above the safe one is refused unless asked for: it gives wrong
  * numbers well before it blows up. */
@@ -91,6 +104,10 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     if (bg_options_has(L, idx, "dt") && !(p.dt > 0))
         bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
     p.skin = bg_options_number(L, idx, who, "skin", p.skin);
+    p.law = (bg_law)named_option(L, idx, who, "dissipation", "CDn", bg_law_from_name,
+                                 "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)");
+    p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", "inertial",
+                                           bg_dynamics_from_name, "inertial, overdamped");
     double seed = bg_options_number(L, idx, who, "seed", 1);
     if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
         bg_lua_error(L, "%s: seed = %g: must be a whole number >= 0", who, seed);
@@ -217,6 +234,10 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     set_number(L, "Q", bg_system_params(s)->Q);
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
+    lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
+    lua_setfield(L, -2, "dissipation");
+    lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
+    lua_setfield(L, -2, "dynamics");
 }
 
 /* sys:picture(path [, {size = 800, images = true, forces = true, caption = TEXT}]) */
@@ -383,6 +404,9 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "ratio")) lua_pushnumber(L, bg_system_params(s)->ratio);
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, bg_system_params(s)->alpha);
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
+    else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
+    else if (!strcmp(k, "dynamics"))
+        lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
     else
         return bg_lua_push_method(L, BG_SYSTEM_META, k);
     return 1;
@@ -391,7 +415,7 @@ static int l_index(lua_State *L)
 static int is_readonly(const char *k)
 {
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
-                                         "ratio", "alpha", NULL};
+                                         "ratio", "alpha", "dissipation", "dynamics", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;

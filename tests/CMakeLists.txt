@@ -2,7 +2,7 @@
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store threads
-    clusters)
+    clusters laws)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)
@@ -35,7 +35,7 @@ set_tests_properties(physics.balance physics.regression PROPERTIES LABELS physic
 set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
 
 # Lua tests, run through the bagnold command itself.
-foreach(t api errors ladder store)
+foreach(t api errors ladder store laws)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()

@@ -4,13 +4,17 @@
  *   p_el  = (1/L^2) sum_{i<j} f_el_ij (x) r_ij
  *   p_dis = (1/L^2) sum_{i<j} f_dis_ij (x) r_ij
  *   p_kin = (1/L^2) sum_i m_i dv_i (x) dv_i,  dv = v - rate y x_hat
- * p = (p_xx + p_yy)/2, sigma = -p_xy. Energies: E_el = sum V_ij, E_kin =
- * sum m dv^2 / 2; T_g = (1/2N) sum m dv^2, the temperature per degree of
- * freedom, so that p_kin = n T_g with n = N/L^2 as the paper uses it (its
- * Eq. for T_g omits the 1/2 of two dimensions). Dissipation rate
- * D = sum_contacts k_d (v_ij . r_hat)^2 and shear work rate
- * W = sigma rate L^2; in steady state <W> = <D>, since
- * d(E_el + E_kin)/dt = W - D exactly. Z = 2 contacts / N.
+ * p = (p_xx + p_yy)/2, sigma = -p_xy. A tangential dashpot (CD_t) makes
+ * p_dis asymmetric: its xy is sum f_x r_y, the part the shear works
+ * against. RD_0's drag acts on single disks and adds no pair stress;
+ * overdamped disks are massless (p_kin = 0). Energies: E_el = sum V_ij,
+ * E_kin = sum m dv^2 / 2; T_g = (1/2N) sum m dv^2, the temperature per
+ * degree of freedom, so that p_kin = n T_g with n = N/L^2 as the paper
+ * uses it (its Eq. for T_g omits the 1/2 of two dimensions). Dissipation
+ * rate D: what the law dissipates, sum_contacts k_d (v_ij . r_hat)^2 for
+ * the paper's CD_n, plus k_t |v_t|^2 for CD_t, and sum_i k_b |dv_i|^2 for
+ * RD_0; shear work rate W = sigma rate L^2; in steady state <W> = <D>,
+ * since d(E_el + E_kin)/dt = W - D exactly. Z = 2 contacts / N.
  *
  * Computed on demand only: the stepping loop pays nothing for them. */
 #ifndef BG_OBSERVE_H

@@ -12,6 +12,17 @@
 
 #define BG_PI 3.14159265358979323846
 
+/* The dissipation laws (contact.h has their forces): */
+typedef enum bg_law {
+    BG_CDN = 0,  /* the paper's: a normal dashpot between disks in contact, k_d = 1/Q */
+    BG_CDT,      /* a dashpot on the full relative velocity of disks in contact, k_d = 1/Q */
+    BG_RD0       /* each disk dragged against the affine flow at its position, k_d = 1/Q */
+} bg_law;
+
+/* The equations of motion: Newton's, or the massless limit of RD_0
+ * (Durian's bubble model), k_d (v_i - rate y_i x) = F_i, stepped by Euler. */
+typedef enum bg_dynamics { BG_INERTIAL = 0, BG_OVERDAMPED } bg_dynamics;
+
 typedef struct bg_params {
     int N;          /* number of disks: even, half small and half big */
     double phi;     /* packing fraction, sets the box side L */
@@ -22,10 +33,13 @@ typedef struct bg_params {
     double dt;      /* time step; 0 derives it from Q (bg_params_default_dt) */
     double skin;    /* Verlet-list skin in units of d_s (default 0.3) */
     uint64_t seed;  /* seed of the random start (default 1) */
+    bg_law law;     /* the dissipation law (default BG_CDN, the paper's) */
+    bg_dynamics dynamics;  /* default BG_INERTIAL; BG_OVERDAMPED needs BG_RD0 */
 } bg_params;
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
- * ratio 1.4, alpha 2, Q 1, rate 0, dt 0 (derived), skin 0.3, seed 1. */
+ * ratio 1.4, alpha 2, Q 1, rate 0, dt 0 (derived), skin 0.3, seed 1, CD_n,
+ * inertial. */
 void bg_params_init(bg_params *p);
 
 /* Checks every field. On failure returns BG_EINVAL and writes a message
@@ -46,8 +60,17 @@ double bg_params_default_dt(double Q);
 double bg_params_safe_dt(const bg_params *p);
 
 /* The step a system with these parameters integrates with: dt if set,
- * else the default for Q (0 when neither exists). */
+ * else the default for Q (0 when neither exists); overdamped, 0.1 tau_0,
+ * the relaxation time tau_0 = k_d d_s^2 / k_e = 1/Q. */
 double bg_params_step(const bg_params *p);
+
+/* The law's and the dynamics' names ("CD_n", "CD_t", "RD_0"; "inertial",
+ * "overdamped"), and back, a law also without its underscore ("CDn"):
+ * -1 for an unknown name. */
+const char *bg_law_name(bg_law law);
+int bg_law_from_name(const char *name);
+const char *bg_dynamics_name(bg_dynamics d);
+int bg_dynamics_from_name(const char *name);
 
 /* Box side for N disks of diameters 1 and ratio at packing fraction phi:
  * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */

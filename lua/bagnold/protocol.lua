@@ -44,7 +44,7 @@
 --     and reported (under --resume, only what is not finished in out, a
 --     store written compact or not).
 --
---   points(runs): the runs grouped by (phi, Q, rate, dt, tag) and
+--   points(runs): the runs grouped by (phi, Q, rate, dt, tag, model) and
 --     combined, e.g. from bagnold.open(dir):runs().
 --
 -- A sweep's chains run through bagnold.parallel.map: K at a time with
@@ -131,7 +131,7 @@ end
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
-                    tag = true}
+                    tag = true, dissipation = true, dynamics = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, or a function of Q and
@@ -156,7 +156,8 @@ end
 -- The options of a chain's random start, for bagnold.system (and its check).
 local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
-          ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain)}
+          ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
+          dissipation = o.dissipation, dynamics = o.dynamics}
 end
 
 local function chain_start(o, chain, rates)
@@ -218,7 +219,7 @@ function M.chains(o)
       for run = 1, runs do
         local index = #chains + 1
         chains[index] = {phi = phi, Q = Q, run = run, index = index,
-                         seed = seed * 1048576 + index}
+                         seed = seed * 1048576 + index, model = M.model_of(o)}
       end
       -- what each chain will ask of bagnold.system, and of its measure
       local chain = chains[#chains]
@@ -243,10 +244,21 @@ function M.chains(o)
   return chains, rates
 end
 
--- The name of a run in a results directory: its parameters (and tag).
+-- The model beyond the paper's that a sweep or record asks for, as a
+-- part of run names and point keys: "" for the paper's (CD_n, inertial),
+-- else the law and, if overdamped, the dynamics ("RD0", "RD0_overdamped").
+function M.model_of(o)
+  local law = (o.dissipation or "CDn"):gsub("_", "")
+  local dynamics = o.dynamics or "inertial"
+  if law == "CDn" and dynamics == "inertial" then return "" end
+  return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+end
+
+-- The name of a run in a results directory: its parameters (and model, tag).
 function M.run_name(N, chain, rate, tag)
-  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d%s", N, chain.phi, chain.Q, rate,
-                       chain.run, tag and "_" .. tag or "")
+  local model = chain.model or ""
+  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d%s%s", N, chain.phi, chain.Q, rate,
+                       chain.run, model ~= "" and "_" .. model or "", tag and "_" .. tag or "")
 end
 
 -- A finished run read back must be the run this sweep asks for: resuming
@@ -353,7 +365,8 @@ local function combine_runs(records)
   local first = records[1].measurement
   local r1 = records[1]
   local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N, dt = r1.dt, tag = r1.tag,
-                 runs = #records, err = {}}
+                 dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
+                 model = r1.model, runs = #records, err = {}}
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
@@ -366,7 +379,7 @@ local function combine_runs(records)
 end
 
 -- Records (each with phi, Q, rate and a measurement, or a store's records
--- themselves) grouped by (phi, Q, rate, dt, tag) in order of appearance,
+-- themselves) grouped by (phi, Q, rate, dt, tag, model) in order of appearance,
 -- combined.
 function M.points(runs)
   local points, by_key = {}, {}
@@ -376,8 +389,9 @@ function M.points(runs)
     end
     local dt = r.dt or r.measurement.dt
     r.dt = dt
-    local key = string.format("%.17g|%.17g|%.17g|%.17g|%s", r.phi, r.Q, r.rate, dt or 0,
-                              r.tag or "")
+    r.model = M.model_of(r.measurement)
+    local key = string.format("%.17g|%.17g|%.17g|%.17g|%s|%s", r.phi, r.Q, r.rate, dt or 0,
+                              r.tag or "", r.model)
     if not by_key[key] then
       by_key[key] = {}
       points[#points + 1] = by_key[key]

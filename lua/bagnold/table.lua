@@ -6,7 +6,7 @@
 --   require("bagnold.table").rows(dir)     the two tables, as Lua rows
 --
 -- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
--- rate, dt, tag) point, the runs combined (bagnold.combine). Both carry
+-- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.combine). Both carry
 -- every quantity of measure and its error (X, X_err), sorted numerically
 -- by phi, Q, rate, tag (and run). A sweep rewrites them when it ends (its
 -- workers do not race for them), each whole and atomically (written under
@@ -17,14 +17,17 @@ local protocol = require "bagnold.protocol"
 
 local M = {}
 
-local run_keys = {"name", "phi", "Q", "rate", "N", "run", "seed", "tag", "dt", "samples"}
-local point_keys = {"phi", "Q", "rate", "N", "dt", "tag", "runs"}
+local run_keys = {"name", "phi", "Q", "rate", "N", "run", "seed", "tag", "dissipation",
+                  "dynamics", "dt", "samples"}
+local point_keys = {"phi", "Q", "rate", "N", "dt", "tag", "dissipation", "dynamics", "runs"}
 
 local function before(a, b)
   for _, k in ipairs{"phi", "Q", "rate"} do
     if a[k] ~= b[k] then return a[k] < b[k] end
   end
-  if (a.tag or "") ~= (b.tag or "") then return (a.tag or "") < (b.tag or "") end
+  for _, k in ipairs{"tag", "dissipation", "dynamics"} do
+    if (a[k] or "") ~= (b[k] or "") then return (a[k] or "") < (b[k] or "") end
+  end
   return (a.run or 0) < (b.run or 0)
 end
 
