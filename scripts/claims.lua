@@ -77,9 +77,6 @@ local function cause_of(r)
   if r.claim:find("τ_dur rises", 1, true) or r.claim:find("ν_coll ∝ rate", 1, true) then
     return "D"
   end
-end
--- Rows whose cause is not found, but one cause is ruled out by experiment.
-local function ruled_out(r)
   if r.claim:find("Q* at φ = 0.78", 1, true) then return "E" end
 end
 
@@ -529,10 +526,39 @@ do
       end
     end
   end
-  causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
-    .. "same at the two slowest rates (%s): the rate is not what keeps it from the paper's "
-    .. "7.35. What does is not established (our 9 values of Q against the paper's 12, and the "
-    .. "fit's form, are untested).", phi, table.concat(at, " and "))}
+  -- the grid: the main grid's Q at phi with the paper's three others
+  -- (tag denseQ), and the window: without Q = 500 (not steady, cause A)
+  local function grid(with_dense, below)
+    local list = {}
+    for _, p in ipairs(points) do
+      if math.abs(p.phi - phi) < 1e-9 and math.abs(p.rate - slow) < 1e-12 and p.Q < below
+         and (p.tag == nil or (with_dense and p.tag == "denseQ")) then
+        local c = {}
+        for k, v in pairs(p) do c[k] = v end
+        c.tag = nil  -- one grid for the fit
+        list[#list + 1] = c
+      end
+    end
+    local f = analysis.crossover(list, "Bp_el", {phi = phi, rate = slow})[1]
+    return f and not f.failed and f or nil, #list
+  end
+  local f9, n9 = grid(false, math.huge)
+  local f12, n12 = grid(true, math.huge)
+  local f8, n8 = grid(false, Qs[#Qs])
+  if f9 and f12 and f8 then
+    causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
+      .. "same at the two slowest rates (%s): the rate is not what keeps it from the paper's "
+      .. "7.35. Nor is our grid: with the paper's %d values of Q (the supplement tag denseQ "
+      .. "adds 0.2, 100 and 200) Q* is %s, against %s with our %d. What does is the "
+      .. "estimator: the form C[1 + (Q/Q*)^s]^(q/s) does not fit B_p^el within its errors "
+      .. "(χ²/dof %.2g with %d values of Q, %.2g with %d), so Q* depends on which points "
+      .. "enter by more than its error says: without Q = %g (cause A) it is %s with the "
+      .. "remaining %d. The estimate's systematic spread, %.2g, is as large as the gap to "
+      .. "7.35 (%.2g).", phi, table.concat(at, " and "), n12,
+      pm(math.abs(f12.p.Qstar), f12.err.Qstar), pm(math.abs(f9.p.Qstar), f9.err.Qstar), n9,
+      f9.chi2_dof, n9, f12.chi2_dof, n12, Qs[#Qs], pm(math.abs(f8.p.Qstar), f8.err.Qstar), n8,
+      math.abs(math.abs(f9.p.Qstar) - math.abs(f8.p.Qstar)), 7.35 - math.abs(f9.p.Qstar))}
+  end
 end
 
 -- the account
@@ -558,11 +584,9 @@ local any = false
 for _, r in ipairs(rows) do
   if r.verdict ~= "agree" then
     any = true
-    local c, not_it = cause_of(r), ruled_out(r)
+    local c = cause_of(r)
     out:write(string.format("- **%s** (%s): %s\n", r.claim, r.verdict,
               c and ("cause " .. c .. ", below.") or
-              not_it and ("cause not established; one is ruled out by experiment: " .. not_it
-                          .. ", below.") or
               "cause not established by experiment in this campaign."))
   end
 end

@@ -48,11 +48,21 @@
 --   beyond the reduced budget; 0.78 is the phi of Figs. 9-12. They did not
 --   agree (4e-4 below 1e-4 by a quarter), so the ladder goes on to 3e-5
 --   (8 strain), to see whether 1e-4 is the hard-core limit at Q = 500.
+--   tag denseQ: phi = 0.78 gets the paper's three other values of Q (0.2,
+--   100, 200; the main grid's protocol), so that Q* there is fitted on the
+--   paper's 12 values of Q as well as on our 9: whether the grid is what
+--   keeps Q*(0.78) from the paper's 7.35.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
 local a = bagnold.args{size = "reduced", out = "data/paper", estimate = false}
 local N = 1024
+
+-- the reduced grid's strain per rung (its supplement denseQ takes the same)
+local function reduced_strain(rate, Q)
+  if rate > 2e-4 then return 4 end
+  return Q >= 50 and 4 or 8
+end
 
 local grids = {
   reduced = {
@@ -60,15 +70,14 @@ local grids = {
     Q = {0.1, 0.5, 1, 2, 5, 10, 20, 50, 500},
     runs = 3,
     ladders = {{phi = "all", rates = {1e-3, 4e-4, 1e-4}}},
-    strain = function(rate, Q)
-      if rate > 2e-4 then return 4 end
-      return Q >= 50 and 4 or 8
-    end,
+    strain = reduced_strain,
     supplements = {
       {N = N, phi = {0.80, 0.82, 0.83}, Q = {0.1, 50}, rates = {1e-3, 4e-4, 1e-4, 3e-5},
        runs = 3, strain = 4, seed = 200, tag = "slow"},
       {N = N, phi = 0.78, Q = 500, rates = {1e-3, 4e-4, 1e-4, 3e-5}, runs = 3, seed = 300,
        tag = "long", strain = function(rate) return rate > 5e-4 and 4 or rate > 5e-5 and 16 or 8 end},
+      {N = N, phi = 0.78, Q = {0.2, 100, 200}, rates = {1e-3, 4e-4, 1e-4}, runs = 3, seed = 400,
+       tag = "denseQ", strain = reduced_strain},
     },
   },
   paper = {
