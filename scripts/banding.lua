@@ -17,6 +17,7 @@
 -- among the runs. (Layers of a uniform flow differ by sampling noise only:
 -- compare with a dense phi, where no bands form.)
 local bagnold = require "bagnold"
+local analysis = require "bagnold.analysis"
 local a = bagnold.args{data = "data/paper", phi = 0.6, Q = 1, strain = 1, bins = 8}
 
 local store = bagnold.open(a.data)
@@ -35,27 +36,8 @@ io.write(string.format("%-6s %-12s %-14s %-14s\n", "run", "Bp_kin", "contrast", 
 for _, r in ipairs(chosen) do
   if r.rate == slowest then
     local sys <close> = store:state(r.name)
-    local L, d = sys.L, sys:diameters()
-    local area, vx, n = {}, {}, {}
-    for b = 1, a.bins do area[b], vx[b], n[b] = 0, 0, 0 end
-    local samples = math.floor(a.strain / 0.01 + 0.5)
-    for _ = 1, samples do
-      sys:run{strain = 0.01}
-      local pos, vel = sys:positions(), sys:velocities()
-      for i, p in ipairs(pos) do
-        local b = math.min(a.bins, math.floor((p[2] / L + 0.5) * a.bins) + 1)
-        area[b] = area[b] + math.pi * d[i] * d[i] / 4
-        vx[b] = vx[b] + vel[i][1] - sys.rate * p[2]  -- against the imposed profile
-        n[b] = n[b] + 1
-      end
-    end
-    local lo, hi, mean, dev = math.huge, 0, 0, 0
-    for b = 1, a.bins do
-      local f = area[b] / samples / (L * L / a.bins)
-      lo, hi, mean = math.min(lo, f), math.max(hi, f), mean + f / a.bins
-      dev = dev + (vx[b] / n[b]) ^ 2 / a.bins
-    end
-    io.write(string.format("%-6d %-12.5g %-14.4f %-14.4f\n", r.run, r.Bp_kin, (hi - lo) / mean,
-                           math.sqrt(dev) / (sys.rate * L / 2)))
+    local contrast, deviation = analysis.layers(sys, a.strain, a.bins)
+    io.write(string.format("%-6d %-12.5g %-14.4f %-14.4f\n", r.run, r.Bp_kin, contrast,
+                           deviation))
   end
 end

@@ -19,6 +19,8 @@
 --   nearest(list, x)                               the value in list nearest to x
 --   select(points, {phi =, Q =, rate =, tag =})    the points that match, sorted
 --   values(points, key)                            the distinct values of phi, Q or rate
+--   layers(sys, strain, bins)                      density contrast and profile deviation
+--                                                  of a running system (density bands)
 -- select and values see the main grid, the points without a tag (a sweep's
 -- tag marks a check beside it, such as the Delta t one), unless a tag is asked for.
 local bagnold = require "bagnold"
@@ -215,6 +217,36 @@ function M.z_check(points)
                        two_tau_nu = two, err_two_tau_nu = err, ratio = p.Z / two}
   end
   return rows
+end
+
+-- Density bands and the flow profile of a running system: continues sys
+-- for `strain`, every 0.01 strain binning the disks by height into `bins`
+-- layers. Returns the density contrast (max - min) / mean of the layers'
+-- time-averaged area fractions, and the rms deviation of the layers' mean
+-- x velocity from the imposed profile rate y, over rate L / 2 (the
+-- profile's amplitude). A uniform flow shows sampling noise only.
+function M.layers(sys, strain, bins)
+  local L, d = sys.L, sys:diameters()
+  local area, vx, n = {}, {}, {}
+  for b = 1, bins do area[b], vx[b], n[b] = 0, 0, 0 end
+  local samples = math.floor(strain / 0.01 + 0.5)
+  for _ = 1, samples do
+    sys:run{strain = 0.01}
+    local pos, vel = sys:positions(), sys:velocities()
+    for i, p in ipairs(pos) do
+      local b = math.min(bins, math.floor((p[2] / L + 0.5) * bins) + 1)
+      area[b] = area[b] + math.pi * d[i] * d[i] / 4
+      vx[b] = vx[b] + vel[i][1] - sys.rate * p[2]  -- against the imposed profile
+      n[b] = n[b] + 1
+    end
+  end
+  local lo, hi, mean, dev = math.huge, 0, 0, 0
+  for b = 1, bins do
+    local f = area[b] / samples / (L * L / bins)
+    lo, hi, mean = math.min(lo, f), math.max(hi, f), mean + f / bins
+    dev = dev + (vx[b] / n[b]) ^ 2 / bins
+  end
+  return (hi - lo) / mean, math.sqrt(dev) / (sys.rate * L / 2)
 end
 
 return M
