@@ -18,7 +18,7 @@
  * f_i = -k_b (v_i - rate y_i x_hat), k_b = 1/Q (forces.c adds it).
  * Every function is inline: in the force loop `harmonic` is a
  * compile-time constant, so the loop over harmonic contacts carries no
- * pow(); with k_t = 0 the tangential term adds exact zeros. */
+ * pow(); with k_t = 0 there is no tangential term. */
 #ifndef BG_CONTACT_H
 #define BG_CONTACT_H
 
@@ -57,10 +57,18 @@ typedef struct bg_contact {
     double vn;      /* (v_i - v_j) . r_hat */
 } bg_contact;
 
+/* The tangential dashpot's force on i, -k_t v_t, into c (zero for k_t = 0). */
+static inline void bg_contact_tangential(bg_contact *c, double kt, double dvx, double dvy)
+{
+    c->ftx = -kt * (dvx - c->vn * c->nx);
+    c->fty = -kt * (dvy - c->vn * c->ny);
+}
+
 /* The pair at separation (dx, dy), r2 = dx^2 + dy^2, with relative velocity
  * (dvx, dvy), size d_ij and 1/d_ij, elastic exponent alpha and dashpots
  * kd (normal) and kt (tangential). One division, 1/r: divisions are the
- * force loop's slowest instructions. */
+ * force loop's slowest instructions. The force loop skips the tangential
+ * part where k_t = 0 (a branch that always goes one way). */
 static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, double dx,
                                          double dy, double dvx, double dvy, double alpha,
                                          double kd, double kt, const int harmonic)
@@ -74,8 +82,9 @@ static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, do
     c.fel = bg_elastic_force(alpha, c.xi, dij, inv_d, harmonic);
     c.vn = dvx * c.nx + dvy * c.ny;
     c.fdis = -kd * c.vn;
-    c.ftx = -kt * (dvx - c.vn * c.nx);
-    c.fty = -kt * (dvy - c.vn * c.ny);
+    c.ftx = c.fty = 0.0;
+    if (kt != 0.0)
+        bg_contact_tangential(&c, kt, dvx, dvy);
     return c;
 }
 

@@ -46,8 +46,12 @@ static inline void pair_force(double r2, double dij, double inv_d, double dx, do
     const bg_contact c =
         bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic);
     const double fn = c.fel + c.fdis;
-    *gx = fn * c.nx + c.ftx;
-    *gy = fn * c.ny + c.fty;
+    *gx = fn * c.nx;
+    *gy = fn * c.ny;
+    if (kt != 0.0) {
+        *gx += c.ftx;
+        *gy += c.fty;
+    }
 }
 
 #ifdef __GNUC__

@@ -20,6 +20,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "barostat.h"
 #include "forces.h"
 #ifdef _OPENMP
 #include <omp.h>
@@ -112,14 +113,15 @@ typedef struct drift_flags {
  * non-negative doubles), as GCC will not vectorise a maximum of doubles.
  * Restrict parameters (not locals) are what lets GCC see that the arrays
  * do not overlap. */
-BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
+BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma, double grow,
+                            double scale,
                             double *restrict x, double *restrict y, double *restrict vx,
                             double *restrict vy, double *restrict ax, double *restrict ay,
                             double *restrict vpx, double *restrict vpy,
                             double *restrict fx, double *restrict fy,
                             const double *restrict inv_mass, const double *restrict x0,
                             const double *restrict y0, drift_flags *out, const int do_kick,
-                            const int do_drift, const int do_test)
+                            const int do_drift, const int do_test, const int dilate)
 {
     const double half_dt = 0.5 * dt, half_dt2 = 0.5 * dt * dt;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE;
@@ -142,12 +144,20 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
             memcpy(&bits, &m2, sizeof bits);
             most = bits > most ? bits : most;
             runaway |= !(m2 <= limit2);  /* NaN counts */
-            x[i] += vx[i] * dt + ax[i] * half_dt2;
-            y[i] += my;
+            if (dilate) {  /* the barostat's (barostat.h) */
+                x[i] = grow * (x[i] + (vx[i] * dt + ax[i] * half_dt2));
+                const double yn = y[i] + my;
+                y[i] = grow * yn;
+                vx[i] += rate * (grow - 1.0) * yn;  /* the flow at the new height */
+            } else {
+                x[i] += vx[i] * dt + ax[i] * half_dt2;
+                y[i] += my;
+            }
             vpx[i] = vx[i] + ax[i] * dt;
             vpy[i] = vy[i] + ay[i] * dt;
             if (do_test) {
-                const double u2 = bg_displacement2(x[i], y[i], x0[i], y0[i], dgamma);
+                const double u2 = bg_displacement2(x[i], y[i], x0[i], y0[i], dgamma,
+                                                   dilate ? scale : 1.0);
                 memcpy(&bits, &u2, sizeof bits);
                 farthest = bits > farthest ? bits : farthest;
             }
@@ -166,21 +176,27 @@ BG_CLONED
 static void update(bg_system *s, const int do_kick, const int do_drift, const int do_test,
                    drift_flags *f)
 {
-#define UPDATE(a, b, out, k, d, u)                                                             \
-    update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, s->x, s->y, s->vx, s->vy, s->ax,   \
+#define UPDATE(a, b, out, k, d, u, g)                                                          \
+    update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, s->grow, s->nb.scale, s->x, s->y, \
+                 s->vx, s->vy, s->ax,                                                          \
                  s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, out, k, \
-                 d, u)
+                 d, u, g)
 #define UPDATE_VARIANT(a, b, out)                 \
-    if (do_kick && do_drift && do_test)           \
-        UPDATE(a, b, out, 1, 1, 1);               \
+    if (dilate)                                   \
+        UPDATE(a, b, out, do_kick, 1, 1, 1);      \
+    else if (do_kick && do_drift && do_test)      \
+        UPDATE(a, b, out, 1, 1, 1, 0);            \
     else if (do_kick && do_drift)                 \
-        UPDATE(a, b, out, 1, 1, 0);               \
+        UPDATE(a, b, out, 1, 1, 0, 0);            \
     else if (do_kick)                             \
-        UPDATE(a, b, out, 1, 0, 0);               \
+        UPDATE(a, b, out, 1, 0, 0, 0);            \
     else if (do_test)                             \
-        UPDATE(a, b, out, 0, 1, 1);               \
+        UPDATE(a, b, out, 0, 1, 1, 0);            \
     else                                          \
-        UPDATE(a, b, out, 0, 1, 0)
+        UPDATE(a, b, out, 0, 1, 0, 0)
+    /* at constant pressure: one variant, always testing (simple beats
+     * fast there: the barostat's reading costs more) */
+    const int dilate = do_drift && s->grow != 1.0;
     drift_flags all = {0, 0, 0};
 #ifdef _OPENMP
     if (s->threads > 1) {
@@ -212,7 +228,7 @@ static double farthest_now(const bg_system *s)
     double most = 0.0;
     for (int i = 0; i < s->N; i++)
         most = fmax(most, bg_displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i],
-                                        s->nb.dgamma));
+                                           s->nb.dgamma, s->nb.scale));
     return most;
 }
 
@@ -261,6 +277,8 @@ static bg_status verlet(bg_system *s, int64_t nsteps)
     bg_integrate_zero_forces(s);  /* after that each kick zeroes them */
     double last_move = INFINITY;  /* the first step makes the rebuild test */
     for (int64_t n = 0; n < nsteps; n++) {
+        if (s->grow != 1.0)  /* the box, before the drift dilates the disks with it */
+            bg_barostat_dilate(s);
         s->nb.dgamma += dgamma_step;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
         /* the rebuild test in the drift when the bound, guessing this
@@ -302,9 +320,28 @@ static bg_status verlet(bg_system *s, int64_t nsteps)
     return BG_OK;
 }
 
+static bg_status steps(bg_system *s, int64_t n)
+{
+    return s->params.dynamics == BG_OVERDAMPED ? bg_overdamped(s, n) : verlet(s, n);
+}
+
+/* At constant pressure the barostat acts between the steps, at multiples
+ * of BG_BAROSTAT_EVERY of the system's clock (barostat.h). */
 bg_status bg_integrate(bg_system *s, int64_t nsteps)
 {
-    return s->params.dynamics == BG_OVERDAMPED ? bg_overdamped(s, nsteps) : verlet(s, nsteps);
+    if (s->params.pressure == 0.0)
+        return steps(s, nsteps);
+    while (nsteps > 0) {
+        int64_t n = BG_BAROSTAT_EVERY - s->steps % BG_BAROSTAT_EVERY;
+        n = n < nsteps ? n : nsteps;
+        bg_status st = steps(s, n);
+        nsteps -= n;
+        if (st == BG_OK && s->steps % BG_BAROSTAT_EVERY == 0)
+            st = bg_barostat(s);
+        if (st != BG_OK)
+            return st;
+    }
+    return BG_OK;
 }
 
 const char *bg_integrator_name(bg_dynamics d)

@@ -28,13 +28,16 @@ void bg_integrate_accelerations(bg_system *s);
 /* The pieces both steppers share: forces to zero before a force loop;
  * the failure of a step in which a disk moved more than `limit` d_s
  * relative to the flow, or to a non-finite place; and |u|^2 of a disk at
- * (x, y), at (x0, y0) at the rebuild, dgamma since: the non-affine
- * displacement of the rebuild test (neighbors.h). */
+ * (x, y), at (x0, y0) at the rebuild, dgamma since and the box scaled by
+ * `scale`: the non-affine displacement of the rebuild test (neighbors.h;
+ * scale = 1 leaves it exact). */
 void bg_integrate_zero_forces(bg_system *s);
 bg_status bg_integrate_blow_up(bg_system *s, double limit);
-static inline double bg_displacement2(double x, double y, double x0, double y0, double dgamma)
+static inline double bg_displacement2(double x, double y, double x0, double y0, double dgamma,
+                                      double scale)
 {
-    const double ux = x - x0 - dgamma * y0, uy = y - y0;
+    const double sy0 = scale * y0;  /* scale = 1: the same operations as without it */
+    const double ux = x - scale * x0 - dgamma * sy0, uy = y - sy0;
     return ux * ux + uy * uy;
 }
 

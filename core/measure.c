@@ -113,6 +113,7 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
     case BG_Q_cl10:    return x->cluster[4];
     case BG_Q_f3:      return x->cluster[2] + x->cluster[3] + x->cluster[4];
     case BG_Q_S_max:   return x->largest;
+    case BG_Q_phi:     return x->phi;
     default:           return NAN;
     }
 }

@@ -32,7 +32,8 @@ int bg_near_current(const bg_neighbors *nb)
         return 0;
     const double g = fabs(near->dgamma), stretch = sqrt(1.0 + 0.25 * g * g) - 0.5 * g;
     const double d_max = nb->reach - nb->skin;
-    return 2.0 * near->path * (1.0 + g) + (1.0 - stretch) * (d_max + near->skin) < near->skin;
+    const double shrink = 1.0 - stretch * near->scale;
+    return 2.0 * near->path * (1.0 + g) + shrink * (d_max + near->skin) < near->skin;
 }
 
 void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const double *y)
@@ -82,6 +83,7 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
     near->npairs = (size_t)m;
     near->path = 0.0;
     near->dgamma = 0.0;
+    near->scale = 1.0;
     near->steps = 0;
     near->of_rebuild = nb->rebuilds;
     near->filters++;

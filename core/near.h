@@ -51,6 +51,7 @@ typedef struct bg_near {
     size_t npairs;
     double path;         /* P since the filter */
     double dgamma;       /* strain since the filter */
+    double scale;        /* the box's affine rescaling since the filter (neighbors.h) */
     int64_t steps;       /* steps since the filter */
     int64_t of_rebuild;  /* the Verlet list's rebuild it was filtered from (-1: none) */
     int64_t filters;     /* filters so far: each makes a new list */

@@ -22,22 +22,34 @@ static void *grow(void *p, size_t n, size_t size)
     return realloc(p, n > 0 ? n * size : 1);
 }
 
+/* Cells per side for box side L: cells at least reach wide, but no more
+ * than about 4 N of them: a dilute box would otherwise take memory by its
+ * area, not by N (computed in double: L / reach may exceed any int).
+ * 0 when fewer than 3 fit. */
+static int cells_per_side(const bg_neighbors *nb, double L)
+{
+    double nc = floor(L / nb->reach);
+    if (!(nc >= 3))
+        return 0;
+    double nc_max = ceil(2.0 * sqrt((double)nb->N));
+    return (int)(nc < nc_max ? nc : nc_max < 3 ? 3 : nc_max);
+}
+
 bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin)
 {
     memset(nb, 0, sizeof *nb);
     nb->N = N;
     nb->skin = skin;
     nb->reach = d_max + skin;
-    /* cells at least reach wide, but no more than about 4 N of them: a
-     * dilute box would otherwise take memory by its area, not by N
-     * (computed in double: L / reach may exceed any int) */
-    double nc = floor(L / nb->reach);
-    if (!(nc >= 3))
+    nb->scale = 1.0;
+    nb->near.scale = 1.0;
+    nb->nc = cells_per_side(nb, L);
+    if (nb->nc == 0)
         return BG_EBOX;
-    double nc_max = ceil(2.0 * sqrt((double)N));
-    nb->nc = (int)(nc < nc_max ? nc : nc_max < 3 ? 3 : nc_max);
     nb->cw = L / nb->nc;
+    nb->built_L = L;
     size_t ncell = (size_t)nb->nc * nb->nc;
+    nb->cells_allocated = ncell;
     nb->start = calloc((size_t)N + 1, sizeof *nb->start);
     nb->near.start = calloc((size_t)N + 1, sizeof *nb->near.start);
     nb->near.skin = BG_NEAR_SKIN;
@@ -95,6 +107,7 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     FOR_EACH_PAIR_ARRAY(DUP)
 #undef DUP
     dst->cell_start = dup(src->cell_start, (ncell + 1) * sizeof *src->cell_start);
+    dst->cells_allocated = ncell;
     dst->cell_item = dup(src->cell_item, N * sizeof *src->cell_item);
     dst->cell_of = dup(src->cell_of, N * sizeof *src->cell_of);
     dst->x0 = dup(src->x0, N * sizeof *src->x0);
@@ -314,14 +327,39 @@ static inline void nearest_image(const bg_box *box, double *dx, double *dy, int 
 
 /* Long by design: the rebuild's passes (cells, order, pairs, contacts
  * carried over) in the order they run; each is a loop the profile watches. */
+/* The grid for box side L, which a barostat changes (barostat.h): the
+ * cells of init's rule for this L, more memory for them if needed. */
+static bg_status fit_grid(bg_neighbors *nb, double L)
+{
+    const int nc = cells_per_side(nb, L);
+    if (nc == 0)
+        return BG_EBOX;
+    const size_t ncell = (size_t)nc * nc;
+    if (ncell > nb->cells_allocated) {
+        int32_t *more = realloc(nb->cell_start, (ncell + 1) * sizeof *more);
+        if (!more)
+            return BG_ENOMEM;
+        nb->cell_start = more;
+        nb->cells_allocated = ncell;
+    }
+    nb->nc = nc;
+    nb->cw = L / nc;
+    nb->scale = 1.0;
+    nb->built_L = L;
+    return BG_OK;
+}
+
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber)
 {
     const double L = box->L, skin = nb->skin;
+    bg_status st = fit_grid(nb, L);
+    if (st != BG_OK)
+        return st;
     const int nc = nb->nc;
     held *kept;
     size_t nkept;
-    bg_status st = hold_contacts(nb, &kept, &nkept);
+    st = hold_contacts(nb, &kept, &nkept);
     if (st != BG_OK)
         return st;
 
@@ -409,7 +447,16 @@ double bg_neighbors_max_displacement(const bg_neighbors *nb)
 {
     double g = fabs(nb->dgamma);
     double stretch = sqrt(1.0 + 0.25 * g * g) - 0.5 * g;
-    return 0.5 * (nb->skin - (1.0 - stretch) * nb->reach);
+    return 0.5 * (nb->skin - (1.0 - stretch * nb->scale) * nb->reach);
+}
+
+void bg_neighbors_rescale(bg_neighbors *nb, double s)
+{
+    nb->scale *= s;
+    nb->checked_u *= s;
+    nb->checked_path *= s;
+    nb->near.path *= s;
+    nb->near.scale *= s;
 }
 
 void bg_neighbors_shifts(const bg_box *box, double rate,

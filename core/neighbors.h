@@ -60,11 +60,15 @@ typedef struct bg_neighbors {
     int nc;              /* cells per side, >= 3 */
     double cw;           /* cell width >= reach */
     int32_t *cell_start; /* nc * nc + 1 */
+    size_t cells_allocated;  /* cells cell_start has room for */
     int32_t *cell_item;  /* disks sorted by cell */
     int32_t *cell_of;    /* cell of each disk */
     /* reference state of the last rebuild */
     double *x0, *y0;
     double dgamma;       /* strain since the last rebuild */
+    double scale;        /* the box's scaling since the last rebuild (1: none); the
+                          * reference positions are x0, y0 times it */
+    double built_L;      /* the box side at the last rebuild, which made the grid */
     int64_t rebuilds;
     /* the last exact rebuild test (bg_neighbors_may_be_stale) */
     double checked_u;       /* max |u| then (infinite: none since the list was made) */
@@ -137,6 +141,16 @@ void bg_neighbors_unchecked_step(bg_neighbors *nb, double move);
 
 /* The test was made now, and max |u| is u. */
 void bg_neighbors_checked(bg_neighbors *nb, double u);
+
+/* The box and every position in it are scaled by s about the centre
+ * (barostat.h): the reference state with them (x0, y0 are kept as they
+ * were and read scaled by `scale`), and the bounds on u, so that u stays
+ * the non-affine displacement in today's lengths. A pair not listed then
+ * cannot touch while
+ *   2 max|u| + (1 - S s)(d_max + skin) < skin,
+ * S the product of the scalings since the rebuild and s the shear's
+ * stretch above: every distance of the rebuild shrank at most by S s. */
+void bg_neighbors_rescale(bg_neighbors *nb, double s);
 
 /* Shifts of each of the 9 image codes at the box's current offset:
  * separation shifts sx, sy and relative-velocity shift svx for rate. */

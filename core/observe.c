@@ -5,7 +5,7 @@
 #include "clusters.h"
 #include "system_impl.h"
 
-void bg_observe(const bg_system *s, bg_sample *out)
+void bg_observe_stress(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L, rate = s->params.rate;
     const double kd = s->kd, kt = s->kt, kb = s->kb, alpha = s->params.alpha;
@@ -68,5 +68,12 @@ void bg_observe(const bg_system *s, bg_sample *out)
     out->W = bg_tensor_shear(out->total) * rate * L2;
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;
+    out->phi = s->params.phi;
+    out->W_box = s->box_work;
+}
+
+void bg_observe(const bg_system *s, bg_sample *out)
+{
+    bg_observe_stress(s, out);
     bg_clusters(s, out->cluster, &out->largest);  /* NaN if out of memory */
 }

@@ -15,6 +15,7 @@
 #define MAX_STEP_MOVE 0.5
 #include <math.h>
 #include <stdio.h>
+#include "barostat.h"
 #include "forces.h"
 #include "integrate.h"
 
@@ -34,7 +35,7 @@ void bg_overdamped_velocities(bg_system *s)
  * largest |u|^2 since the rebuild; whether a move was too far. */
 static int drift(bg_system *s, double *largest2, double *farthest2)
 {
-    const double dt = s->dt, rate = s->params.rate, dgamma = s->nb.dgamma;
+    const double dt = s->dt, rate = s->params.rate, dgamma = s->nb.dgamma, grow = s->grow;
     const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE;
     double most = 0.0, far = 0.0;
     int runaway = 0;
@@ -43,9 +44,10 @@ static int drift(bg_system *s, double *largest2, double *farthest2)
         const double m2 = mx * mx + my * my;
         runaway |= !(m2 <= limit2);  /* NaN counts */
         most = fmax(most, m2);
-        s->x[i] += s->vx[i] * dt;
-        s->y[i] += my;
-        far = fmax(far, bg_displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i], dgamma));
+        s->x[i] = grow * (s->x[i] + s->vx[i] * dt);  /* the barostat's dilation with it */
+        s->y[i] = grow * (s->y[i] + my);
+        far = fmax(far, bg_displacement2(s->x[i], s->y[i], s->nb.x0[i], s->nb.y0[i], dgamma,
+                                         s->nb.scale));
     }
     *largest2 = most;
     *farthest2 = far;
@@ -58,6 +60,8 @@ bg_status bg_overdamped(bg_system *s, int64_t nsteps)
     const double time0 = s->time, strain0 = s->strain;
     bg_overdamped_velocities(s);  /* of these positions, whatever changed since */
     for (int64_t n = 0; n < nsteps; n++) {
+        if (s->grow != 1.0)
+            bg_barostat_dilate(s);
         s->nb.dgamma += dgamma_step;
         const double max_u = bg_neighbors_max_displacement(&s->nb);
         double move2, u2;

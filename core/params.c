@@ -19,6 +19,8 @@ void bg_params_init(bg_params *p)
     p->seed = 1;
     p->law = BG_CDN;
     p->dynamics = BG_INERTIAL;
+    p->pressure = 0.0;
+    p->pressure_time = 0.0;
 }
 
 /* A law's name: the table's ("CD_n", contact.c), or the same without the
@@ -92,6 +94,16 @@ double bg_params_box_side(int N, double ratio, double phi)
     return sqrt(BG_PI * N * (1.0 + ratio * ratio) / (8.0 * phi));
 }
 
+double bg_params_packing(int N, double ratio, double L)
+{
+    return BG_PI * N * (1.0 + ratio * ratio) / (8.0 * L * L);
+}
+
+double bg_params_pressure_time(const bg_params *p)
+{
+    return p->pressure_time > 0.0 ? p->pressure_time : 10.0 / p->rate;
+}
+
 #define FAIL(...) do { snprintf(msg, len, __VA_ARGS__); return BG_EINVAL; } while (0)
 
 bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
@@ -119,6 +131,14 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->dynamics == BG_OVERDAMPED && (p->law != BG_RD0 || isinf(p->Q)))
         FAIL("overdamped dynamics is the massless limit of RD0: it needs dissipation = RD0 "
              "and a finite Q (k_d = 1/Q)");
+    if (!(p->pressure >= 0.0 && isfinite(p->pressure)))
+        FAIL("pressure = %g: must be finite and > 0 (0: constant volume)", p->pressure);
+    if (!(p->pressure_time >= 0.0 && isfinite(p->pressure_time)))
+        FAIL("pressure_time = %g: the barostat's relaxation time must be finite and > 0 "
+             "(0: ten strain units, 10/rate)", p->pressure_time);
+    if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
+        FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
+             "rate)", p->pressure);
     if (!(p->skin > 0.0 && p->skin <= 5.0))
         FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
     return BG_OK;

@@ -48,6 +48,8 @@ static const field fields[] = {
     {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e", 0},
     CLUSTER(cl1, cluster[0]), CLUSTER(cl2, cluster[1]), CLUSTER(cl3, cluster[2]),
     CLUSTER(cl5, cluster[3]), CLUSTER(cl10, cluster[4]), CLUSTER(S_max, largest),
+    {"phi", offsetof(bg_sample, phi), 0, 0, "1", 1},
+    {"W_box", offsetof(bg_sample, W_box), 0, 0, BG_ENERGY, 1},
 };
 #undef SAMPLE_D
 #undef CLUSTER
@@ -58,8 +60,8 @@ static const field fields[] = {
  * strings fixed-length), and
  * 2, written now (averages as datasets with units, the series as H5MD
  * observables, the caller's whole numbers, N and the seed as integers,
- * strings as UTF-8). Both are read; the cluster fields and averages,
- * newer than either's first files, may be missing (NaN). */
+ * strings as UTF-8). Both are read; the cluster, phi and W_box fields
+ * and averages, newer than either's first files, may be missing (NaN). */
 #define FORMAT 2
 
 static void *field_at(const bg_measurement *m, const field *f, size_t k)
@@ -175,7 +177,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
             write(&c, run, key, value);                         \
     } while (0)
     OWN("N", h5_attr_int, s->N);
-    OWN("phi", h5_attr_double, s->params.phi);
+    OWN("phi", h5_attr_double, s->params.pressure > 0 ? m->q[BG_Q_phi].mean : s->params.phi);
     OWN("Q", h5_attr_double, s->params.Q);
     OWN("rate", h5_attr_double, m->rate);
     OWN("ratio", h5_attr_double, s->params.ratio);
@@ -183,6 +185,10 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     OWN("dt", h5_attr_double, s->dt);
     OWN("skin", h5_attr_double, s->params.skin);
     OWN("seed", h5_attr_int, (int64_t)s->params.seed);
+    if (s->params.pressure > 0) {  /* phi is then the measurement's mean (below) */
+        OWN("pressure", h5_attr_double, s->params.pressure);
+        OWN("pressure_time", h5_attr_double, bg_params_pressure_time(&s->params));
+    }
 #undef OWN
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);

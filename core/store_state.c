@@ -137,6 +137,10 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
 #define STATE_DOUBLES(X) X(L) X(offset) X(strain) X(time) X(dgamma)
 #define STATE_INTS(X) X(steps) X(rebuilds) X(npairs)
 #define PARAM_DOUBLES(X) X(phi) X(ratio) X(alpha) X(Q) X(rate) X(dt) X(skin)
+/* fields newer than the format, each with the value a file without it means */
+#define PARAM_LATER(X) X(pressure, 0.0) X(pressure_time, 0.0)
+#define STATE_LATER(X) X(list_scale, 1.0) X(list_L, st->L) X(box_work, 0.0) X(grow, 1.0) \
+                       X(barostat_p_el, 0.0) X(barostat_area, 0.0)
 #define SLOT_ARRAYS(X) X(x, slot_x) X(y, slot_y) X(vx, slot_vx) X(vy, slot_vy) \
                        X(ax, slot_ax) X(ay, slot_ay) X(rad, slot_radius) \
                        X(x0, list_x0) X(y0, list_y0)
@@ -159,6 +163,12 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
 #define W_PARAM(f) h5_attr_double(c, g, #f, st.params.f);
     PARAM_DOUBLES(W_PARAM)
 #undef W_PARAM
+#define W_LATER(f, absent) h5_attr_double(c, g, #f, st.params.f);
+    PARAM_LATER(W_LATER)
+#undef W_LATER
+#define W_LATER(f, absent) h5_attr_double(c, g, #f, st.f);
+    STATE_LATER(W_LATER)
+#undef W_LATER
     h5_attr_uint64s(c, g, "seed", &st.params.seed, 0);
 #define W_DOUBLE(f) h5_attr_double(c, g, #f, st.f);
     STATE_DOUBLES(W_DOUBLE)
@@ -295,6 +305,12 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 #define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
     STATE_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE
+#define R_LATER(f, absent) st->params.f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
+    PARAM_LATER(R_LATER)
+#undef R_LATER
+#define R_LATER(f, absent) st->f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
+    STATE_LATER(R_LATER)
+#undef R_LATER
 #define R_INT(f) st->f = h5_read_attr_int(c, g, #f);
     STATE_INTS(R_INT)
 #undef R_INT

@@ -80,13 +80,26 @@ double bg_system_time(const bg_system *s) { return s->time; }
 int64_t bg_system_steps(const bg_system *s) { return s->steps; }
 int bg_system_threads(const bg_system *s) { return s->threads; }
 const char *bg_system_dissipation(const bg_system *s) { return s->dissipation->name; }
+double bg_system_box_work(const bg_system *s) { return s->box_work; }
 
 double bg_system_phi(const bg_system *s)
 {
-    double area = 0.0;
-    for (int i = 0; i < s->N; i++)
-        area += BG_PI * s->rad[i] * s->rad[i];
-    return area / (s->box.L * s->box.L);
+    return s->area / (s->box.L * s->box.L);
+}
+
+/* Masses from the radii, and the disks' area; the largest diameter. */
+static double set_masses(bg_system *s)
+{
+    double d_max = 0.0;
+    s->area = 0.0;
+    for (int i = 0; i < s->N; i++) {
+        double d = 2.0 * s->rad[i];
+        s->mass[i] = 0.5 * BG_PI * d * d;
+        s->inv_mass[i] = 1.0 / s->mass[i];
+        s->area += BG_PI * s->rad[i] * s->rad[i];
+        d_max = fmax(d_max, d);
+    }
+    return d_max;
 }
 
 /* The law's constants at s->params' law and Q (contact.h). */
@@ -108,13 +121,8 @@ static bg_status finish(bg_system *s, const bg_params *p, double strain, char *m
     s->dt = bg_params_step(p);
     s->strain = strain;
     s->box.offset = strain * s->box.L;
-    double d_max = 0.0;
-    for (int i = 0; i < s->N; i++) {
-        double d = 2.0 * s->rad[i];
-        s->mass[i] = 0.5 * BG_PI * d * d;
-        s->inv_mass[i] = 1.0 / s->mass[i];
-        d_max = fmax(d_max, d);
-    }
+    s->grow = 1.0;
+    const double d_max = set_masses(s);
     bg_status st = bg_neighbors_init(&s->nb, s->N, s->box.L, d_max, p->skin);
     if (st == BG_EBOX && msg)
         snprintf(msg, len, "box side L = %g is too small: it must be at least "
@@ -282,6 +290,23 @@ bg_status bg_system_set_Q(bg_system *s, double Q)
     return BG_OK;
 }
 
+bg_status bg_system_set_pressure(bg_system *s, double P, double tau)
+{
+    bg_params q = s->params;
+    q.pressure = P;
+    q.pressure_time = P > 0 ? tau : 0.0;
+    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
+    if (st != BG_OK)
+        return st;
+    s->params.pressure = q.pressure;
+    s->params.pressure_time = q.pressure_time;
+    if (P == 0.0) {
+        s->grow = 1.0;  /* the box stays as it is */
+        s->barostat_area = 0.0;
+    }
+    return BG_OK;
+}
+
 bg_status bg_system_set_dt(bg_system *s, double dt)
 {
     bg_params q = s->params;
@@ -384,7 +409,10 @@ void bg_system_get_state(const bg_system *s, bg_state *st)
         .strain = s->strain, .time = s->time, .steps = s->steps,
         .x = s->x, .y = s->y, .vx = s->vx, .vy = s->vy, .ax = s->ax, .ay = s->ay,
         .rad = s->rad, .id = s->id, .x0 = s->nb.x0, .y0 = s->nb.y0,
-        .dgamma = s->nb.dgamma, .rebuilds = s->nb.rebuilds,
+        .dgamma = s->nb.dgamma, .list_scale = s->nb.scale, .list_L = s->nb.built_L,
+        .box_work = s->box_work, .grow = s->grow, .barostat_p_el = s->barostat_p_el,
+        .barostat_area = s->barostat_area,
+        .rebuilds = s->nb.rebuilds,
         .npairs = (int64_t)s->nb.npairs, .start = s->nb.start, .pair_j = s->nb.j,
         .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
         .events = s->events, .rng = s->rng,
@@ -439,6 +467,12 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
     REQUIRE(!(st->params.phi > 0) || fabs(phi - st->params.phi) <= 1e-9 * phi,
             "the disks fill phi = %.9g of the box of side L = %g, not the parameters' phi = %g",
             phi, st->L, st->params.phi);
+    REQUIRE(st->list_L > 0 && st->list_scale > 0.5 && st->list_scale < 2
+            && fabs(st->list_L * st->list_scale - st->L) <= 1e-9 * st->L && isfinite(st->box_work)
+            && st->grow > 0.99 && st->grow < 1.01 && isfinite(st->barostat_p_el)
+            && st->barostat_area >= 0 && isfinite(st->barostat_area),
+            "the box side at the last rebuild %g, scaled by %g since, is not L = %g (or the "
+            "barostat's state is not finite)", st->list_L, st->list_scale, st->L);
     REQUIRE(all_finite(st->x, N) && all_finite(st->y, N) && all_finite(st->vx, N)
             && all_finite(st->vy, N) && all_finite(st->ax, N) && all_finite(st->ay, N)
             && all_finite(st->x0, N) && all_finite(st->y0, N),
@@ -521,17 +555,16 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     s->box = (bg_box){st->L, st->offset};
     s->strain = st->strain;
     s->time = st->time;
+    s->box_work = st->box_work;
+    s->grow = st->grow;
+    s->barostat_p_el = st->barostat_p_el;
+    s->barostat_area = st->barostat_area;
     s->steps = st->steps;
     s->events = st->events;
     s->rng = st->rng;
-    double d_max = 0.0;
-    for (int i = 0; i < N; i++) {
-        double d = 2.0 * s->rad[i];
-        s->mass[i] = 0.5 * BG_PI * d * d;
-        s->inv_mass[i] = 1.0 / s->mass[i];
-        d_max = fmax(d_max, d);
-    }
-    bg_status stt = bg_neighbors_init(&s->nb, N, s->box.L, d_max, st->params.skin);
+    const double d_max = set_masses(s);
+    /* the grid of the last rebuild, at the box side it was made for */
+    bg_status stt = bg_neighbors_init(&s->nb, N, st->list_L, d_max, st->params.skin);
     if (stt == BG_OK)
         stt = bg_neighbors_reserve(&s->nb, (size_t)st->npairs);
     if (stt != BG_OK) {
@@ -553,6 +586,7 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     nb->npairs = np;
     bg_neighbors_pack(nb, s->rad);
     nb->dgamma = st->dgamma;
+    nb->scale = st->list_scale;
     nb->rebuilds = st->rebuilds;
     if (!(s->params.phi > 0.0 && s->params.phi <= 1.0))
         s->params.phi = bg_system_phi(s);

@@ -28,6 +28,10 @@ struct bg_system {
     double kb;               /* the law's drag of each disk against the flow (RD_0) */
     bg_box box;
     double strain;           /* total strain gamma, for reporting */
+    double box_work;         /* work the barostat has done on the disks so far (barostat.h) */
+    double grow;             /* the barostat's dilation per step (1: none) */
+    double barostat_p_el, barostat_area;  /* p_el and L^2 at its last reading (0: none) */
+    double area;             /* of all disks, for phi = area / L^2 */
     double time;
     int64_t steps;
     /* particles */
@@ -66,6 +70,8 @@ typedef struct bg_state {
     /* the neighbour list and its reference state (neighbors.h) */
     const double *x0, *y0;                         /* N each */
     double dgamma;
+    double list_scale, list_L;  /* the rescaling since the rebuild, and L at it */
+    double box_work, grow, barostat_p_el, barostat_area;  /* the barostat's (barostat.h) */
     int64_t rebuilds;
     int64_t npairs;
     const int32_t *start;                          /* N + 1 */

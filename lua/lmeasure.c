@@ -259,8 +259,9 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
     return BG_OK;
 }
 
-/* d(E_el + E_kin)/dt = W - D exactly (observe.h): a measurement whose
- * mean W - D differs from the energy's change over its window by many
+/* d(E_el + E_kin)/dt = W - D exactly (observe.h), plus the barostat's
+ * work at constant pressure: a measurement whose mean W - D differs from
+ * the energy's change over its window (less the barostat's work) by many
  * standard errors (and by more than 2% of W) is not to be trusted, most
  * often for a step too coarse. A transient passes: its energy changes. */
 static void warn_balance(const bg_system *s, const bg_measurement *m)
@@ -268,7 +269,8 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
     if (m->nseries < m->first + 2)
         return;
     const bg_sample *a = &m->series[m->first], *b = &m->series[m->nseries - 1];
-    const double dEdt = (b->E_el + b->E_kin - a->E_el - a->E_kin) / (b->time - a->time);
+    const double dEdt = (b->E_el + b->E_kin - a->E_el - a->E_kin - (b->W_box - a->W_box))
+                        / (b->time - a->time);
     const bg_estimate W = m->q[BG_Q_W], D = m->q[BG_Q_D];
     const double r = W.mean - D.mean - dEdt;
     const double z = fabs(r) / sqrt(W.err * W.err + D.err * D.err);

@@ -1,6 +1,7 @@
 /* lsystem.c — Lua binding of a sheared system: bagnold.system{...},
- * its fields (N, phi, L, strain, time, steps read-only; Q, rate, dt,
- * threads writable) and methods (pressure, positions, velocities,
+ * its fields (N, phi, L, strain, time, steps, dissipation, dynamics,
+ * box_work read-only; Q, rate, dt, threads, P (the imposed pressure),
+ * pressure_time writable) and methods (pressure, positions, velocities,
  * diameters, copy, save, picture). Modelled on liolib.c: a registry metatable, a
  * checked accessor, method and metamethod tables.
  *
@@ -56,7 +57,7 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
                                           "dt", "skin", "unsafe_dt", "dissipation",
-                                          "dynamics", NULL};
+                                          "dynamics", "pressure", "pressure_time", NULL};
 
 /* Option `key` (a name that back() turns into an index, def if absent),
  * or an error listing the names allowed. */
@@ -104,6 +105,15 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     if (bg_options_has(L, idx, "dt") && !(p.dt > 0))
         bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
     p.skin = bg_options_number(L, idx, who, "skin", p.skin);
+    p.pressure = bg_options_number(L, idx, who, "pressure", p.pressure);
+    if (bg_options_has(L, idx, "pressure") && !(p.pressure > 0))
+        bg_lua_error(L, "%s: pressure = %g: must be > 0 (leave it out for constant volume)",
+                     who, p.pressure);
+    p.pressure_time = bg_options_number(L, idx, who, "pressure_time", p.pressure_time);
+    if (bg_options_has(L, idx, "pressure_time") && !(p.pressure_time > 0))
+        bg_lua_error(L, "%s: pressure_time = %g: must be > 0", who, p.pressure_time);
+    if (bg_options_has(L, idx, "pressure_time") && p.pressure == 0)
+        bg_lua_error(L, "%s: pressure_time needs a pressure", who);
     p.law = (bg_law)named_option(L, idx, who, "dissipation", "CDn", bg_law_from_name,
                                  "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)");
     p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", "inertial",
@@ -230,7 +240,11 @@ void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
 void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
 {
     bg_lua_push_measurement(L, m);
-    set_number(L, "phi", bg_system_params(s)->phi);
+    if (bg_system_params(s)->pressure > 0) {  /* phi is the measured mean, with its error */
+        set_number(L, "pressure", bg_system_params(s)->pressure);
+    } else {
+        set_number(L, "phi", bg_system_params(s)->phi);
+    }
     set_number(L, "Q", bg_system_params(s)->Q);
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
@@ -405,6 +419,14 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, bg_system_params(s)->alpha);
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
+    else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
+    else if (!strcmp(k, "pressure_time"))
+        lua_pushnumber(L, bg_system_params(s)->pressure > 0
+                              ? bg_params_pressure_time(bg_system_params(s)) : 0.0);
+    else if (!strcmp(k, "P")) {  /* the imposed pressure (sys:pressure() measures it) */
+        if (bg_system_params(s)->pressure > 0) lua_pushnumber(L, bg_system_params(s)->pressure);
+        else lua_pushnil(L);  /* constant volume */
+    }
     else if (!strcmp(k, "dynamics"))
         lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
     else
@@ -415,7 +437,8 @@ static int l_index(lua_State *L)
 static int is_readonly(const char *k)
 {
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
-                                         "ratio", "alpha", "dissipation", "dynamics", NULL};
+                                         "ratio", "alpha", "dissipation", "dynamics",
+                                         "box_work", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;
@@ -444,9 +467,25 @@ static int l_newindex(lua_State *L)
     }
     else if (!strcmp(k, "threads"))
         st = bg_system_set_threads(s, (int)luaL_checkinteger(L, 3));
+    else if (!strcmp(k, "P")) {  /* nil: back to constant volume */
+        const double P = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        if (!lua_isnil(L, 3) && !(P > 0))
+            return bg_lua_error(L, "setting P = %g: must be > 0 (nil: constant volume)", P);
+        st = bg_system_set_pressure(s, P, bg_system_params(s)->pressure_time);
+    }
+    else if (!strcmp(k, "pressure_time")) {
+        if (!(bg_system_params(s)->pressure > 0))
+            return bg_lua_error(L, "setting pressure_time: the system has no pressure to hold");
+        const double tau = luaL_checknumber(L, 3);
+        if (!(tau > 0))
+            return bg_lua_error(L, "setting pressure_time = %g: must be > 0", tau);
+        st = bg_system_set_pressure(s, bg_system_params(s)->pressure, tau);
+    }
     else
         return bg_lua_error(L, "bagnold.System field '%s' is %s", k,
-                          is_readonly(k) ? "read-only" : "unknown (writable: Q, rate, dt, threads)");
+                          is_readonly(k) ? "read-only"
+                                         : "unknown (writable: Q, rate, dt, threads, P, "
+                                           "pressure_time)");
     if (st != BG_OK)
         return bg_lua_error(L, "setting %s: %s", k, bg_system_error(s));
     return 0;

@@ -62,7 +62,8 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(cl5, "1", "fraction of disks in clusters of 5 to 9") \
     X(cl10, "1", "fraction of disks in clusters of 10 or more") \
     X(f3, "1", "fraction of disks in clusters of three or more") \
-    X(S_max, "1", "disks in the largest cluster of touching disks")
+    X(S_max, "1", "disks in the largest cluster of touching disks") \
+    X(phi, "1", "packing fraction (it moves at constant pressure)")
 
 /* The quantities from cl1 on are newer than some stored runs: a file
  * without them reads them as NaN. */

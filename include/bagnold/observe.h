@@ -39,10 +39,15 @@ typedef struct bg_sample {
     double cluster[BG_CLUSTER_CLASSES];
     double largest;
     double Z;
+    double phi;      /* packing fraction now (a barostat moves it) */
+    double W_box;    /* the barostat's work on the disks so far (barostat.h) */
 } bg_sample;
 
 /* Observes s now, with its current velocities. */
 void bg_observe(const bg_system *s, bg_sample *out);
+
+/* The same without the clusters: what a barostat reads at its steps. */
+void bg_observe_stress(const bg_system *s, bg_sample *out);
 
 /* Pressure (xx + yy)/2, shear stress -xy, anisotropy (xx - yy)/2. */
 static inline double bg_tensor_pressure(bg_tensor t) { return 0.5 * (t.xx + t.yy); }

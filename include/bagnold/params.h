@@ -35,11 +35,14 @@ typedef struct bg_params {
     uint64_t seed;  /* seed of the random start (default 1) */
     bg_law law;     /* the dissipation law (default BG_CDN, the paper's) */
     bg_dynamics dynamics;  /* default BG_INERTIAL; BG_OVERDAMPED needs BG_RD0 */
+    double pressure;       /* > 0: the box side follows the pressure to this mean
+                            * (barostat.h), and phi with it; 0: constant volume */
+    double pressure_time;  /* the barostat's relaxation time; 0: 10 / rate */
 } bg_params;
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
  * ratio 1.4, alpha 2, Q 1, rate 0, dt 0 (derived), skin 0.3, seed 1, CD_n,
- * inertial. */
+ * inertial, constant volume. */
 void bg_params_init(bg_params *p);
 
 /* Checks every field. On failure returns BG_EINVAL and writes a message
@@ -73,7 +76,11 @@ const char *bg_dynamics_name(bg_dynamics d);
 int bg_dynamics_from_name(const char *name);
 
 /* Box side for N disks of diameters 1 and ratio at packing fraction phi:
- * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */
+ * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2], and phi back from L. */
 double bg_params_box_side(int N, double ratio, double phi);
+double bg_params_packing(int N, double ratio, double L);
+
+/* The barostat's relaxation time: pressure_time, or 10 strain units. */
+double bg_params_pressure_time(const bg_params *p);
 
 #endif

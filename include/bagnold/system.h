@@ -56,6 +56,13 @@ bg_status bg_system_set_rate(bg_system *s, double rate);
 /* Changes Q; the step is re-derived from Q unless it was set explicitly. */
 bg_status bg_system_set_Q(bg_system *s, double Q);
 
+/* Holds the pressure at P from now on (barostat.h: the box follows it),
+ * with relaxation time tau (0: 10 / rate); P = 0 returns to constant
+ * volume at the box as it is. A steady state at constant volume is the
+ * gentle start: a random start's overlaps make a hot gas whose pressure
+ * would blow the box up before it cools. */
+bg_status bg_system_set_pressure(bg_system *s, double P, double tau);
+
 /* Sets the step explicitly; 0 returns to the default for Q. */
 bg_status bg_system_set_dt(bg_system *s, double dt);
 
@@ -94,5 +101,6 @@ double bg_system_time(const bg_system *s);
 int64_t bg_system_steps(const bg_system *s);
 int bg_system_threads(const bg_system *s);
 const char *bg_system_dissipation(const bg_system *s);  /* the law's name, "CD_n" */
+double bg_system_box_work(const bg_system *s);  /* the barostat's work on the disks so far */
 
 #endif

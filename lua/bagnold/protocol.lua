@@ -32,6 +32,15 @@
 --     records carry tag), so that two sweeps over the same points can share
 --     a directory; dt may be a function(Q, phi) as strain may be one.
 --
+--     dissipation = "CDt" or "RD0", dynamics = "overdamped" (RD0 only):
+--     a model beyond the paper's (contact.h); run names then end in _CDt,
+--     _RD0 or _RD0_overdamped, and points keep the models apart.
+--     pressure = {...} in place of the list of phi: constant pressure
+--     (barostat.h), the chains over the pressures, each starting at phi
+--     (one number, default 0.8); pressure_time = tau_p (default 10/rate).
+--     Run names then read P<pressure> for phi<phi>, and a point's phi is
+--     the measured mean, with its error.
+--
 --   campaign(sweeps, {out =, overwrite =, compact =, checkpoint =})
 --     several sweeps (option tables as for sweep, without the directory
 --     options) as one: their chains go through one parallel map, the
@@ -44,8 +53,8 @@
 --     and reported (under --resume, only what is not finished in out, a
 --     store written compact or not).
 --
---   points(runs): the runs grouped by (phi, Q, rate, dt, tag, model) and
---     combined, e.g. from bagnold.open(dir):runs().
+--   points(runs): the runs grouped by (phi or pressure, Q, rate, dt, tag,
+--     model) and combined, e.g. from bagnold.open(dir):runs().
 --
 -- A sweep's chains run through bagnold.parallel.map: K at a time with
 -- `bagnold run -j K` (on_run is then called in the worker), shared among
@@ -131,7 +140,8 @@ end
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
-                    tag = true, dissipation = true, dynamics = true}
+                    tag = true, dissipation = true, dynamics = true, pressure = true,
+                    pressure_time = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, or a function of Q and
@@ -157,7 +167,8 @@ end
 local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
           ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
-          dissipation = o.dissipation, dynamics = o.dynamics}
+          dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
+          pressure_time = o.pressure_time}
 end
 
 local function chain_start(o, chain, rates)
@@ -175,7 +186,13 @@ function M.chains(o)
   if math.type(o.N) ~= "integer" and not (type(o.N) == "number" and o.N == math.floor(o.N)) then
     error("sweep: option 'N' is required (a whole number)", 3)
   end
-  local phis = list_of_numbers(who, "phi", o.phi)
+  -- at constant pressure the chains go over the pressures, from one packing
+  local pressures = o.pressure ~= nil and list_of_numbers(who, "pressure", o.pressure) or nil
+  if pressures and type(o.phi) == "table" then
+    error("sweep: with 'pressure', phi is where each chain starts (one number, default 0.8): "
+          .. "the barostat sets the packing", 3)
+  end
+  local phis = pressures and {o.phi or 0.8} or list_of_numbers(who, "phi", o.phi)
   local Qs = list_of_numbers(who, "Q", o.Q or 1)
   local rates = list_of_numbers(who, "rates", o.rates)
   local runs = o.runs or 1
@@ -214,11 +231,13 @@ function M.chains(o)
     end
   end
   local chains = {}
-  for _, phi in ipairs(phis) do
+  local states = pressures or phis
+  for _, state in ipairs(states) do
+    local phi, pressure = pressures and phis[1] or state, pressures and state or nil
     for _, Q in ipairs(Qs) do
       for run = 1, runs do
         local index = #chains + 1
-        chains[index] = {phi = phi, Q = Q, run = run, index = index,
+        chains[index] = {phi = phi, pressure = pressure, Q = Q, run = run, index = index,
                          seed = seed * 1048576 + index, model = M.model_of(o)}
       end
       -- what each chain will ask of bagnold.system, and of its measure
@@ -257,8 +276,10 @@ end
 -- The name of a run in a results directory: its parameters (and model, tag).
 function M.run_name(N, chain, rate, tag)
   local model = chain.model or ""
-  return string.format("N%d_phi%.6g_Q%.6g_rate%.6g_run%d%s%s", N, chain.phi, chain.Q, rate,
-                       chain.run, model ~= "" and "_" .. model or "", tag and "_" .. tag or "")
+  local state = chain.pressure and string.format("P%.6g", chain.pressure)
+                or string.format("phi%.6g", chain.phi)
+  return string.format("N%d_%s_Q%.6g_rate%.6g_run%d%s%s", N, state, chain.Q, rate, chain.run,
+                       model ~= "" and "_" .. model or "", tag and "_" .. tag or "")
 end
 
 -- A finished run read back must be the run this sweep asks for: resuming
@@ -270,7 +291,7 @@ local function check_finished(name, m, info, strain, mo, store)
                         .. "(overwrite = true)", name, store.dir, what, tostring(have),
                         tostring(want)), 0)
   end
-  for _, k in ipairs{"phi", "Q", "rate", "N", "seed"} do
+  for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
   end
   local done = m.plan_steps * m.dt * m.rate
@@ -316,9 +337,9 @@ function M.run_chain(o, chain, rates, store)
   for k, rate in ipairs(rates) do
     local name = M.run_name(o.N, chain, rate, o.tag)
     local strain, every = rung_plan(o, mo, chain, rate)
-    local info = {phi = chain.phi, Q = chain.Q, rate = rate, N = o.N, seed = chain.seed,
-                  run = chain.run, chain = chain.index, rung = k, tag = o.tag,
-                  sample_every = every}
+    local info = {phi = not chain.pressure and chain.phi or nil, pressure = chain.pressure,
+                  Q = chain.Q, rate = rate, N = o.N, seed = chain.seed, run = chain.run,
+                  chain = chain.index, rung = k, tag = o.tag, sample_every = every}
     local m
     if reuse and store:has(name) then
       m = store:read(name)
@@ -375,22 +396,29 @@ local function combine_runs(records)
     end
     point[name], point.err[name] = bagnold.combine(means, errs)
   end
+  -- at constant volume phi is the parameter (runs from before phi was
+  -- measured have none); at constant pressure it is the measured mean
+  point.pressure = r1.pressure or first.pressure
+  if not point.pressure then point.phi, point.err.phi = r1.phi, 0 end
   return point
 end
 
--- Records (each with phi, Q, rate and a measurement, or a store's records
--- themselves) grouped by (phi, Q, rate, dt, tag, model) in order of appearance,
--- combined.
+-- Records (each with phi or pressure, Q, rate and a measurement, or a
+-- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
+-- tag, model) in order of appearance, combined.
 function M.points(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
     if not r.measurement then
-      r = {phi = r.phi, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt, tag = r.tag, measurement = r}
+      r = {phi = r.phi, pressure = r.pressure, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt,
+           tag = r.tag, measurement = r}
     end
     local dt = r.dt or r.measurement.dt
     r.dt = dt
     r.model = M.model_of(r.measurement)
-    local key = string.format("%.17g|%.17g|%.17g|%.17g|%s|%s", r.phi, r.Q, r.rate, dt or 0,
+    local state = r.pressure and "P" .. string.format("%.17g", r.pressure)
+                  or string.format("%.17g", r.phi)
+    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s", state, r.Q, r.rate, dt or 0,
                               r.tag or "", r.model)
     if not by_key[key] then
       by_key[key] = {}

@@ -17,13 +17,17 @@ local protocol = require "bagnold.protocol"
 
 local M = {}
 
-local run_keys = {"name", "phi", "Q", "rate", "N", "run", "seed", "tag", "dissipation",
-                  "dynamics", "dt", "samples"}
-local point_keys = {"phi", "Q", "rate", "N", "dt", "tag", "dissipation", "dynamics", "runs"}
+local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "tag",
+                  "dissipation", "dynamics", "dt", "samples"}
+local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "tag", "dissipation",
+                    "dynamics", "runs"}
+-- a quantity that is also a key (phi: at constant pressure the measured
+-- mean) has its value in the key's column and only its error beside
+local is_key = {phi = true}
 
 local function before(a, b)
-  for _, k in ipairs{"phi", "Q", "rate"} do
-    if a[k] ~= b[k] then return a[k] < b[k] end
+  for _, k in ipairs{"pressure", "phi", "Q", "rate"} do
+    if a[k] ~= b[k] then return (a[k] or 0) < (b[k] or 0) end
   end
   for _, k in ipairs{"tag", "dissipation", "dynamics"} do
     if (a[k] or "") ~= (b[k] or "") then return (a[k] or "") < (b[k] or "") end
@@ -48,7 +52,10 @@ end
 local function header(keys)
   local h = {}
   for _, k in ipairs(keys) do h[#h + 1] = k end
-  for _, q in ipairs(bagnold.quantities) do h[#h + 1] = q; h[#h + 1] = q .. "_err" end
+  for _, q in ipairs(bagnold.quantities) do
+    if not is_key[q] then h[#h + 1] = q end
+    h[#h + 1] = q .. "_err"
+  end
   return h
 end
 
@@ -56,7 +63,7 @@ local function line(row, keys, sep)
   local out = {}
   for _, k in ipairs(keys) do out[#out + 1] = cell(row[k], sep) end
   for _, q in ipairs(bagnold.quantities) do
-    out[#out + 1] = cell(row[q], sep)
+    if not is_key[q] then out[#out + 1] = cell(row[q], sep) end
     out[#out + 1] = cell(row.err[q], sep)
   end
   return table.concat(out, sep)

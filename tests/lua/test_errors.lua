@@ -26,7 +26,7 @@ E("table expected", bagnold.system, 5)
 local sys = bagnold.system{N = 64, phi = 0.8, rate = 1e-3}
 E("read-only", function() sys.N = 3 end)
 E("read-only", function() sys.strain = 3 end)
-E("unknown (writable: Q, rate, dt, threads)", function() sys.foo = 3 end)
+E("unknown (writable: Q, rate, dt, threads, P, pressure_time)", function() sys.foo = 3 end)
 E("no field or method 'fooo'", function() return sys.fooo end)
 E("setting Q: Q = -2", function() sys.Q = -2 end)
 E("setting rate: rate = -1", function() sys.rate = -1 end)

@@ -56,6 +56,6 @@ check.eq(printed, f:read("a"), "bagnold table prints summary.csv")
 f:close()
 check.eq(select(2, run(string.format("'%s' table '%s' --runs", exe, dir)):gsub("\n", "")), 9,
          "--runs: a row per run")
-check.ok(run(string.format("'%s' table '%s' --tsv", exe, dir)):find("^phi\tQ\trate"), "--tsv")
+check.ok(run(string.format("'%s' table '%s' --tsv", exe, dir)):find("^phi\tpressure\tQ\trate"), "--tsv")
 os.execute("rm -rf '" .. dir .. "'")
 check.done()

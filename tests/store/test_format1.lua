@@ -24,7 +24,9 @@ for _, r in ipairs(runs) do
   local want = expected[r.name]
   check.ok(want, "an expected run: " .. r.name)
   for _, q in ipairs(bagnold.quantities) do
-    if want[q] then
+    if q == "phi" then  -- a quantity since, but at constant volume the run's parameter
+      check.eq(r.phi, 0.8, r.name .. ": phi, the parameter")
+    elseif want[q] then
       check.ok(same(r[q], want[q][1]) and same(r.err[q], want[q][2]),
                string.format("%s %s = %.17g ± %.17g, written %.17g ± %.17g", r.name, q, r[q],
                              r.err[q], want[q][1], want[q][2]))
