@@ -17,12 +17,14 @@
 --   abs_cos(centres, density)                      C of P = C |cos theta| (least squares)
 --                                                  and its rms residual over the mean
 --   nearest(list, x)                               the value in list nearest to x
---   select(points, {phi =, Q =, rate =, tag =})    the points that match, sorted
+--   select(points, {phi =, Q =, rate =, tag =, model =})  the points that match, sorted
 --   values(points, key)                            the distinct values of phi, Q or rate
 --   layers(sys, strain, bins)                      density contrast and profile deviation
 --                                                  of a running system (density bands)
 -- select and values see the main grid, the points without a tag (a sweep's
--- tag marks a check beside it, such as the Delta t one), unless a tag is asked for.
+-- tag marks a check beside it, such as the Delta t one) of the paper's
+-- model (CD_n, inertial), unless a tag or a model ("RD0", protocol.model_of)
+-- is asked for.
 local bagnold = require "bagnold"
 
 local M = {}
@@ -34,11 +36,16 @@ local function close(a, b)
   return math.abs(a - b) <= 1e-9 * math.max(math.abs(a), math.abs(b))
 end
 
+-- A point of a model beyond the paper's (dissipation law, dynamics) is,
+-- like a tagged one, left out unless asked for: the paper's figures are
+-- the paper's model's.
+local function beside(p) return p.tag ~= nil or (p.model or "") ~= "" end
+
 function M.values(points, key)
   local seen, list = {}, {}
   for _, p in ipairs(points) do
     local v = p[key]
-    local known = p.tag ~= nil
+    local known = beside(p)
     for _, w in ipairs(list) do if close(v, w) then known = true end end
     if not known and not seen[v] then
       seen[v] = true
@@ -53,9 +60,9 @@ end
 function M.select(points, match, by)
   local out = {}
   for _, p in ipairs(points) do
-    local ok = p.tag == match.tag
+    local ok = p.tag == match.tag and (p.model or "") == (match.model or "")
     for k, v in pairs(match) do
-      if k ~= "tag" and not close(p[k], v) then ok = false end
+      if k ~= "tag" and k ~= "model" and not close(p[k], v) then ok = false end
     end
     if ok then out[#out + 1] = p end
   end
@@ -213,7 +220,8 @@ function M.z_check(points)
   for _, p in ipairs(points) do
     local two = 2 * p.tau_dur * p.nu_coll
     local err = two * math.sqrt((p.err.tau_dur / p.tau_dur) ^ 2 + (p.err.nu_coll / p.nu_coll) ^ 2)
-    rows[#rows + 1] = {phi = p.phi, Q = p.Q, rate = p.rate, Z = p.Z, err_Z = p.err.Z,
+    rows[#rows + 1] = {phi = p.phi, Q = p.Q, rate = p.rate, tag = p.tag, model = p.model,
+                       Z = p.Z, err_Z = p.err.Z,
                        two_tau_nu = two, err_two_tau_nu = err, ratio = p.Z / two}
   end
   return rows

@@ -568,6 +568,40 @@ add({"clusters_Q"}, function(points)
            xlabel = "Q", ylabel = "fraction of the disks", logx = true, series = list}}
 end)
 
+-- Beyond the paper: the dissipation laws side by side, B_p and mu against
+-- phi at the smallest Q, one series per model (the paper's CD_n among them).
+add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
+  local models, seen = {}, {}
+  for _, p in ipairs(points) do
+    if not p.tag and not seen[p.model or ""] then
+      seen[p.model or ""] = true
+      models[#models + 1] = p.model or ""
+    end
+  end
+  if #models < 2 then return nil, "needs points of at least two models (dissipation laws)" end
+  table.sort(models)
+  local any = {}
+  for _, p in ipairs(points) do if not p.tag then any[#any + 1] = p end end
+  local rate, Q = any[1].rate, any[1].Q
+  for _, p in ipairs(any) do rate, Q = math.min(rate, p.rate), math.min(Q, p.Q) end
+  local bp, mu = {}, {}
+  for k, model in ipairs(models) do
+    local pts = analysis.select(points, {Q = Q, rate = rate, model = model}, "phi")
+    local first = pts[1] or {}
+    local label = model == "" and "CD_n (the paper's)"
+                  or (first.dissipation or model) .. (first.dynamics == "overdamped"
+                                                      and ", overdamped" or "")
+    local a, b = series(pts, "phi", get("Bp"), label), series(pts, "phi", get("mu"), label)
+    a.color, b.color = k, k
+    bp[#bp + 1], mu[#mu + 1] = a, b
+  end
+  local what = string.format("Q = %s, rate %s", fmt(Q), fmt(rate))
+  return {{name = "laws_Bp_phi", title = "B_p of each dissipation law (" .. what .. ")",
+           xlabel = "φ", ylabel = "B_p", logy = true, series = bp},
+          {name = "laws_mu_phi", title = "μ of each dissipation law (" .. what .. ")",
+           xlabel = "φ", ylabel = "μ", series = mu}}
+end)
+
 -- The hard-core limit: B at the second slowest rate over B at the slowest.
 add({"hardcore_p_Q", "hardcore_s_Q"}, function(points)
   local why = needs(points, "rate", 2, "strain rates")

@@ -62,9 +62,10 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   local analysis = require "bagnold.analysis"
   local protocol = require "bagnold.protocol"
   local points = protocol.points(bagnold.open(arg[1]):runs())
-  assert(#points == 48, "48 points")
-  for _, r in ipairs(analysis.z_check(points)) do
-    assert(math.abs(r.ratio - r.Z / r.two_tau_nu) < 1e-12 and r.ratio > 0.5 and r.ratio < 2)
+  assert(#points == 52, "48 points of CD_n and 4 of RD_0")
+  for _, r in ipairs(analysis.z_check(points)) do  -- RD_0 here: contacts outlast the run
+    assert(math.abs(r.ratio - r.Z / r.two_tau_nu) < 1e-12)
+    assert(r.model ~= "" or (r.ratio > 0.5 and r.ratio < 2))
   end
   assert(#analysis.values(points, "phi") == 4 and #analysis.values(points, "Q") == 6)
   assert(#analysis.select(points, {phi = 0.8, rate = 3e-3}, "Q") == 6)
