@@ -60,6 +60,19 @@ local jam = "Near jamming, φ = 0.83, the rate 4e-4 is not in the hard-core limi
   .. "hardcore_p_Q), and B rises as the rate falls, the soft-core side of Bagnold scaling. "
   .. "The 1e-4 runs there are steady (cause A's experiment at Q = 500). The reference itself "
   .. "needed 1e-6 at φ = 0.835; whether 1e-4 is hard-core at φ = 0.83 needs a slower rung."
+local anisotropy = "(σ_dev - σ)/σ follows from δp/p and μ by the reference's own identity "
+  .. "(its Appendix), sqrt[((δp/p)/μ)^2 + 1] - 1: in every run below the two agree to 4 "
+  .. "digits, so the row is about δp/p. `bagnold run -j 2 scripts/anisotropy.lua phi=0.6 "
+  .. "Q=2` shears three fresh chains with the campaign's protocol, continues the 1e-4 rung "
+  .. "8 strain more, then runs a rung at 3e-5. One seed's δp/p stays at 0.21-0.24 through "
+  .. "all three stages, the others' at 0.09-0.17 (errors 0.015-0.03), so (σ_dev - σ)/σ is "
+  .. "9-15% for one seed and 1.7-4.8% for the two others, the paper's ~2%: neither run "
+  .. "length nor the rate moves a seed's value beyond its error. The three seeds' layers "
+  .. "have the same density contrast (0.14 of 8 layers, 2 strain at 3e-5). At φ = 0.80 the "
+  .. "same script gives (σ_dev - σ)/σ at most 0.25% and a contrast of 0.02-0.04 for every "
+  .. "seed. The largest value is thus a seed that stays in a state of high anisotropy at "
+  .. "φ = 0.60, where the flow bands (B); what selects that state is not established (not "
+  .. "the bands' contrast along the gradient)."
 local causes = {{label = "A", text = steady500}, {label = "B", text = bands},
                 {label = "C", text = jam}}
 -- which rows a cause explains: by their id and what they are about
@@ -77,7 +90,10 @@ local function cause_of(r)
   if r.claim:find("τ_dur rises", 1, true) or r.claim:find("ν_coll ∝ rate", 1, true) then
     return "D"
   end
-  if r.claim:find("Q* at φ = 0.78", 1, true) then return "E" end
+  if r.claim:find("Q* at φ = 0.78", 1, true) or r.claim:find("Q* from B_p^el", 1, true) then
+    return "E"
+  end
+  if r.claim:find("(σ_dev - σ)/σ", 1, true) then return "F" end
 end
 
 local rows = {}
@@ -172,18 +188,22 @@ do  -- the three estimates of Q*, phi by phi
       string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
       verdict(n > 0 and agree == n), grid)
 end
-do  -- q, the large-Q exponent
-  local function range(q)
-    local lo, hi = math.huge, -math.huge
-    for _, f in ipairs(fits[q]) do lo, hi = math.min(lo, f.p.q), math.max(hi, f.p.q) end
-    return lo, hi
-  end
+do  -- q, the large-Q exponent: each phi's fit inside the paper's range,
+  -- widened by 0.2 or by two of the fit's own errors, whichever is wider
+  -- (near jamming few values of Q lie above Q*, and q is loose there)
   for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
-    local lo, hi = range(c[1])
+    local lo, hi, inside, loosest = math.huge, -math.huge, true, ""
+    for _, f in ipairs(fits[c[1]]) do
+      lo, hi = math.min(lo, f.p.q), math.max(hi, f.p.q)
+      local w = math.max(0.2, 2 * f.err.q)
+      inside = inside and f.p.q >= c[2] - w and f.p.q <= c[3] + w
+      if 2 * f.err.q > 0.2 then
+        loosest = loosest .. string.format("; at φ %g, %s", f.phi, pm(f.p.q, f.err.q))
+      end
+    end
     row("q", "q of " .. c[1], string.format("%.1f to %.1f", c[2], c[3]),
-        string.format("%.2f to %.2f", lo, hi),
-        verdict(lo >= c[2] - 0.2 and hi <= c[3] + 0.2),
-        grid .. " (agree: inside the range widened by 0.2)")
+        string.format("%.2f to %.2f%s", lo, hi, loosest), verdict(inside),
+        grid .. " (agree: each φ inside the range widened by 0.2 or two of its errors)")
   end
 end
 
@@ -545,6 +565,30 @@ do
   local f9, n9 = grid(false, math.huge)
   local f12, n12 = grid(true, math.huge)
   local f8, n8 = grid(false, Qs[#Qs])
+  -- the three estimates again, each fit's errors scaled by sqrt(chi2/dof)
+  local scaled, n3, corners = 0, 0, {}
+  for _, phi3 in ipairs(phis) do
+    local e = {}
+    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+      local f = fit_at(q, phi3)
+      if f then
+        e[#e + 1] = {math.abs(f.p.Qstar), f.err.Qstar * math.sqrt(math.max(1, f.chi2_dof))}
+        if q == "Bs_el" and f.p.s > 20 then
+          corners[#corners + 1] = string.format("s = %.0f at φ %g", f.p.s, phi3)
+        end
+      end
+    end
+    if #e == 3 then
+      n3 = n3 + 1
+      local good = true
+      for i = 1, 3 do
+        for j = i + 1, 3 do
+          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1])
+        end
+      end
+      scaled = scaled + (good and 1 or 0)
+    end
+  end
   if f9 and f12 and f8 then
     causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
       .. "same at the two slowest rates (%s): the rate is not what keeps it from the paper's "
@@ -554,12 +598,19 @@ do
       .. "(χ²/dof %.2g with %d values of Q, %.2g with %d), so Q* depends on which points "
       .. "enter by more than its error says: without Q = %g (cause A) it is %s with the "
       .. "remaining %d. The estimate's systematic spread, %.2g, is as large as the gap to "
-      .. "7.35 (%.2g).", phi, table.concat(at, " and "), n12,
+      .. "7.35 (%.2g). The same misfit makes the three estimates of Q* look further apart "
+      .. "than they are: with each fit's errors scaled by sqrt(χ²/dof) (the usual correction "
+      .. "for a form that misfits), they agree within 2σ at %d of %d φ. Where they still do "
+      .. "not, the B_σ^el fit runs to a sharp corner (%s), where Q* is the corner's place, "
+      .. "not a crossover's, and φ = 0.60 bands (B).", phi, table.concat(at, " and "), n12,
       pm(math.abs(f12.p.Qstar), f12.err.Qstar), pm(math.abs(f9.p.Qstar), f9.err.Qstar), n9,
       f9.chi2_dof, n9, f12.chi2_dof, n12, Qs[#Qs], pm(math.abs(f8.p.Qstar), f8.err.Qstar), n8,
-      math.abs(math.abs(f9.p.Qstar) - math.abs(f8.p.Qstar)), 7.35 - math.abs(f9.p.Qstar))}
+      math.abs(math.abs(f9.p.Qstar) - math.abs(f8.p.Qstar)), 7.35 - math.abs(f9.p.Qstar),
+      scaled, n3, #corners > 0 and table.concat(corners, ", ") or "none")}
   end
 end
+
+causes[#causes + 1] = {label = "F", text = anisotropy}
 
 -- the account
 local out = assert(io.open(a.out, "w"))
