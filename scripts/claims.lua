@@ -164,13 +164,17 @@ else
   row("Qstar_fit", "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
       "disagree", grid)
 end
-do  -- the three estimates of Q*, phi by phi
+-- The three estimates of Q*, phi by phi: at how many of the phi with all
+-- three they agree pairwise within 2 sigma, with each fit's errors (scaled
+-- by sqrt(chi2/dof) where the fit is worse than its errors, if `scaled`).
+local function three_agree(scaled)
   local parts, agree, n = {}, 0, 0
   for _, phi in ipairs(phis) do
     local e = {}
     for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
       local f = fit_at(q, phi)
-      e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar} or nil
+      local k = scaled and f and math.sqrt(math.max(1, f.chi2_dof)) or 1
+      e[#e + 1] = f and {math.abs(f.p.Qstar), k * f.err.Qstar} or nil
     end
     if #e == 3 then
       n = n + 1
@@ -184,6 +188,10 @@ do  -- the three estimates of Q*, phi by phi
       parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g", phi, e[1][1], e[2][1], e[3][1])
     end
   end
+  return agree, n, parts
+end
+do
+  local agree, n, parts = three_agree(false)
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
       string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
       verdict(n > 0 and agree == n), grid)
@@ -565,29 +573,12 @@ do
   local f9, n9 = grid(false, math.huge)
   local f12, n12 = grid(true, math.huge)
   local f8, n8 = grid(false, Qs[#Qs])
-  -- the three estimates again, each fit's errors scaled by sqrt(chi2/dof)
-  local scaled, n3, corners = 0, 0, {}
-  for _, phi3 in ipairs(phis) do
-    local e = {}
-    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
-      local f = fit_at(q, phi3)
-      if f then
-        e[#e + 1] = {math.abs(f.p.Qstar), f.err.Qstar * math.sqrt(math.max(1, f.chi2_dof))}
-        if q == "Bs_el" and f.p.s > 20 then
-          corners[#corners + 1] = string.format("s = %.0f at φ %g", f.p.s, phi3)
-        end
-      end
-    end
-    if #e == 3 then
-      n3 = n3 + 1
-      local good = true
-      for i = 1, 3 do
-        for j = i + 1, 3 do
-          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1])
-        end
-      end
-      scaled = scaled + (good and 1 or 0)
-    end
+  -- the three estimates again, each fit's errors scaled by sqrt(chi2/dof),
+  -- and where B_sigma^el's fit ran to a sharp corner
+  local scaled, n3 = three_agree(true)
+  local corners = {}
+  for _, f in ipairs(fits.Bs_el) do
+    if f.p.s > 20 then corners[#corners + 1] = string.format("s = %.0f at φ %g", f.p.s, f.phi) end
   end
   if f9 and f12 and f8 then
     causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "

@@ -33,6 +33,23 @@ function M.check_error(pattern, f, ...)
   end
 end
 
+-- A fresh directory for a test's files (the caller removes it).
+function M.tmpdir()
+  local dir = os.tmpname()
+  os.remove(dir)
+  assert(os.execute("mkdir -p '" .. dir .. "'"))
+  return dir
+end
+
+-- A system's positions and velocities (and box side), to the bit, as one
+-- string: two systems that continue alike give the same.
+function M.state_bits(sys)
+  local out = {string.format("%a", sys.L)}
+  for _, p in ipairs(sys:positions()) do out[#out + 1] = string.format("%a %a", p[1], p[2]) end
+  for _, v in ipairs(sys:velocities()) do out[#out + 1] = string.format("%a %a", v[1], v[2]) end
+  return table.concat(out, ";")
+end
+
 function M.done()
   if M.failures > 0 then
     io.stderr:write(M.failures, " check(s) failed\n")

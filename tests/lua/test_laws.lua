@@ -10,16 +10,7 @@ local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local E = check.check_error
 
-local base = os.tmpname()
-os.remove(base)
-assert(os.execute("mkdir -p '" .. base .. "'"))
-
-local function hex_state(sys)
-  local out = {}
-  for i, p in ipairs(sys:positions()) do out[i] = string.format("%a %a", p[1], p[2]) end
-  for _, v in ipairs(sys:velocities()) do out[#out + 1] = string.format("%a %a", v[1], v[2]) end
-  return table.concat(out, ";")
-end
+local base = check.tmpdir()
 
 local models = {
   {dissipation = "CDn", name = "CD_n"},
@@ -58,7 +49,7 @@ for _, c in ipairs(models) do
   check.eq(copy.dynamics, c.dynamics or "inertial", what .. ": loaded dynamics")
   sys:run{strain = 0.1}
   copy:run{strain = 0.1}
-  check.eq(hex_state(copy), hex_state(sys), what .. ": continued bit for bit")
+  check.eq(check.state_bits(copy), check.state_bits(sys), what .. ": continued bit for bit")
 end
 
 -- CD_t dissipates more than CD_n at the same Q (it damps sliding too)

@@ -11,18 +11,9 @@ local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local E = check.check_error
 
-local base = os.tmpname()
-os.remove(base)
-assert(os.execute("mkdir -p '" .. base .. "'"))
+local base = check.tmpdir()
 
 local function z(a, ea, b, eb) return (a - b) / math.sqrt(ea ^ 2 + eb ^ 2) end
-
-local function hex_state(sys)
-  local out = {string.format("%a", sys.L)}
-  for _, p in ipairs(sys:positions()) do out[#out + 1] = string.format("%a %a", p[1], p[2]) end
-  for _, v in ipairs(sys:velocities()) do out[#out + 1] = string.format("%a %a", v[1], v[2]) end
-  return table.concat(out, ";")
-end
 
 -- the state point at constant volume, then at its pressure from elsewhere
 do
@@ -76,7 +67,7 @@ do
   check.eq(copy.P, ref.p, "loaded pressure")
   cp:run{strain = 0.5}
   copy:run{strain = 0.5}
-  check.eq(hex_state(copy), hex_state(cp), "continued bit for bit")
+  check.eq(check.state_bits(copy), check.state_bits(cp), "continued bit for bit")
 end
 
 -- low pressure (inertial number rate / sqrt(P) = 0.3, the dilute end of

@@ -8,17 +8,8 @@ local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local E = check.check_error
 
-local base = os.tmpname()
-os.remove(base)
-assert(os.execute("mkdir -p '" .. base .. "'"))
+local base = check.tmpdir()
 local function path(name) return base .. "/" .. name end
-
-local function hex_positions(sys)
-  local out = {}
-  for i, p in ipairs(sys:positions()) do out[i] = string.format("%a %a", p[1], p[2]) end
-  for i, v in ipairs(sys:velocities()) do out[#out + 1] = string.format("%a %a", v[1], v[2]) end
-  return table.concat(out, ";")
-end
 
 -- a snapshot continues exactly like the system it was taken from
 do
@@ -29,10 +20,10 @@ do
   check.eq(copy.steps, sys.steps, "steps")
   check.eq(copy.strain, sys.strain, "strain")
   check.eq(copy.Q, sys.Q, "Q")
-  check.eq(hex_positions(copy), hex_positions(sys), "state after loading")
+  check.eq(check.state_bits(copy), check.state_bits(sys), "state after loading")
   sys:run{strain = 0.2}
   copy:run{strain = 0.2}
-  check.eq(hex_positions(copy), hex_positions(sys), "state after continuing both")
+  check.eq(check.state_bits(copy), check.state_bits(sys), "state after continuing both")
   -- seeding a slower rate from a saved steady state
   copy.rate = 1e-4
   check.eq(copy.rate, 1e-4, "a loaded system takes a new rate")
@@ -88,7 +79,7 @@ do
   check.eq(r.samples, m.samples, "samples")
   -- the state at the end of the run seeds the next one
   local next_sys <close> = store:state("one")
-  check.eq(hex_positions(next_sys), hex_positions(sys), "the run's final state")
+  check.eq(check.state_bits(next_sys), check.state_bits(sys), "the run's final state")
   check.eq(store:resume("one"), nil, "a finished run has no checkpoint")
   -- misuse
   E("with a store, 'name' (a string) names the run", sys.measure, sys,
