@@ -5,6 +5,31 @@
 #include <stdio.h>
 #include "observe.h"
 
+double bg_barostat_open_work(const bg_system *s, double p_el)
+{
+    if (!(s->barostat_area > 0.0))
+        return 0.0;
+    return -0.5 * (s->barostat_p_el + p_el) * (s->box.L * s->box.L - s->barostat_area);
+}
+
+/* The work since the last reading into box_work, by the trapezoid rule in
+ * p_el, which is p_el now. */
+static void book_work(bg_system *s, double p_el)
+{
+    s->box_work += bg_barostat_open_work(s, p_el);
+    s->barostat_p_el = p_el;
+    s->barostat_area = s->box.L * s->box.L;
+}
+
+void bg_barostat_stop(bg_system *s)
+{
+    bg_sample o;
+    bg_observe_stress(s, &o);
+    book_work(s, bg_tensor_pressure(o.el));
+    s->grow = 1.0;
+    s->barostat_area = 0.0;
+}
+
 void bg_barostat_dilate(bg_system *s)
 {
     const double f = s->grow;
@@ -32,6 +57,13 @@ bg_status bg_barostat(bg_system *s)
                  P, s->params.rate, s->params.rate / sqrt(P));
         return BG_EUNSTABLE;
     }
+    if (s->params.phi > BG_BAROSTAT_PHI_MAX) {
+        snprintf(s->error, sizeof s->error, "barostat: P = %g squeezed the disks to a packing "
+                 "fraction %.3g at step %lld, past %g, where the overlaps are no longer small: "
+                 "give a lower pressure", P, s->params.phi, (long long)s->steps,
+                 BG_BAROSTAT_PHI_MAX);
+        return BG_EUNSTABLE;
+    }
     if (s->box.L < 3.0 * s->nb.reach) {
         snprintf(s->error, sizeof s->error, "barostat: the box side shrank to %g at step %lld, "
                  "below 3 (d_max + skin) = %g: a pressure P = %g this high for %d disks needs "
@@ -39,13 +71,8 @@ bg_status bg_barostat(bg_system *s)
                  3.0 * s->nb.reach, P, s->N);
         return BG_EBOX;
     }
-    /* the work since the last reading, by the trapezoid rule in p_el */
-    const double area = s->box.L * s->box.L, p_el = bg_tensor_pressure(o.el);
-    if (s->barostat_area > 0.0)
-        s->box_work -= 0.5 * (s->barostat_p_el + p_el) * (area - s->barostat_area);
-    s->barostat_p_el = p_el;
-    s->barostat_area = area;
-    const double x = fmin(4.0, (p - P) / P);  /* >= -1: p is never negative */
+    book_work(s, bg_tensor_pressure(o.el));
+    const double x = fmax(-1.0, fmin(4.0, (p - P) / P));
     s->grow = exp(x * s->dt / bg_params_pressure_time(&s->params));
     return BG_OK;
 }

@@ -3,7 +3,7 @@
  * With params.pressure = P > 0 the box side L follows the pressure: every
  * BG_BAROSTAT_EVERY steps, with p the total pressure (observe.h) then,
  * the box takes the dilation rate
- *   d ln L / dt = min((p - P) / P, 4) / tau_p,
+ *   d ln L / dt = clamp((p - P) / P, -1, 4) / tau_p,
  * tau_p = params.pressure_time (default 10 / rate: ten strain units), and
  * keeps it until the next reading. Each step scales the box and every disk
  * in it by grow = exp(dt d ln L / dt) about the centre, in the drift
@@ -28,7 +28,8 @@
  * Below BG_BAROSTAT_PHI_MIN a barostat gives up: at a pressure too low for
  * its rate (the inertial number rate / sqrt(P) of order 1 and beyond, past
  * dense flow) the pressure of a sheared gas grows as it thins, and the box
- * would expand without end.
+ * would expand without end. Past BG_BAROSTAT_PHI_MAX it gives up too: the
+ * pressure squeezed the soft disks into overlaps of their own size.
  *
  * The dilation does work on the disks, -p_el dA (the velocities against
  * the flow are kept, so E_kin does not change), summed in s->box_work at
@@ -48,6 +49,7 @@
 
 #define BG_BAROSTAT_EVERY 20
 #define BG_BAROSTAT_PHI_MIN 0.1
+#define BG_BAROSTAT_PHI_MAX 1.0
 
 /* A reading: the pressure now sets the dilation until the next. Fails
  * (message in s->error) when the pressure is not finite, phi fell below
@@ -57,5 +59,14 @@ bg_status bg_barostat(bg_system *s);
 /* One step's dilation of the box by s->grow, before the drift scales the
  * disks (and the neighbour list's reference, neighbors.h) with it. */
 void bg_barostat_dilate(bg_system *s);
+
+/* The work of the steps since the last reading, not yet in box_work, by
+ * the trapezoid rule with p_el now (0 without a barostat): what an
+ * observation adds to box_work to be of one instant with the energies. */
+double bg_barostat_open_work(const bg_system *s, double p_el);
+
+/* Constant volume from now: the work since the last reading is booked,
+ * and the box stays as it is. */
+void bg_barostat_stop(bg_system *s);
 
 #endif

@@ -96,6 +96,20 @@ static inline double bg_contact_dissipation(const bg_contact *c, double kd, doub
     return kd * c->vn * c->vn - (c->ftx * (dvx - c->vn * c->nx) + c->fty * (dvy - c->vn * c->ny));
 }
 
+/* RD_0's drag on a disk moving at u against the affine flow, -k_b u, and
+ * the rate k_b |u|^2 at which it dissipates (overdamped.c solves the same
+ * law for u, u = F / k_b). */
+static inline void bg_flow_drag(double kb, double ux, double uy, double *fx, double *fy)
+{
+    *fx = -kb * ux;
+    *fy = -kb * uy;
+}
+
+static inline double bg_flow_dissipation(double kb, double ux, double uy)
+{
+    return kb * (ux * ux + uy * uy);
+}
+
 /* A dissipation law: a row of the table of laws (contact.c), indexed by
  * bg_law (params.h). Each constant is a function of Q (0 for none). */
 typedef struct bg_dissipation_type {

@@ -544,8 +544,10 @@ BG_INLINE void flow_drag(bg_system *s, const double *restrict vx, const double *
     const double *restrict y = s->y;
     double *restrict fx = s->fx, *restrict fy = s->fy;
     for (int i = 0; i < s->N; i++) {
-        fx[i] -= kb * (vx[i] - rate * y[i]);
-        fy[i] -= kb * vy[i];
+        double gx, gy;
+        bg_flow_drag(kb, vx[i] - rate * y[i], vy[i], &gx, &gy);
+        fx[i] += gx;
+        fy[i] += gy;
     }
 }
 

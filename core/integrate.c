@@ -139,7 +139,8 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
         if (do_drift) {
             const double mx = (vx[i] - rate * y[i]) * dt + ax[i] * half_dt2;
             const double my = vy[i] * dt + ay[i] * half_dt2;
-            const double m2 = mx * mx + my * my;
+            /* the move as the lists see it: dilated with the box (exact without) */
+            const double m2 = dilate ? grow * grow * (mx * mx + my * my) : mx * mx + my * my;
             int64_t bits;
             memcpy(&bits, &m2, sizeof bits);
             most = bits > most ? bits : most;
@@ -156,8 +157,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
             vpx[i] = vx[i] + ax[i] * dt;
             vpy[i] = vy[i] + ay[i] * dt;
             if (do_test) {
-                const double u2 = bg_displacement2(x[i], y[i], x0[i], y0[i], dgamma,
-                                                   dilate ? scale : 1.0);
+                const double u2 = bg_displacement2(x[i], y[i], x0[i], y0[i], dgamma, scale);
                 memcpy(&bits, &u2, sizeof bits);
                 farthest = bits > farthest ? bits : farthest;
             }
@@ -244,7 +244,8 @@ bg_status bg_integrate_blow_up(bg_system *s, double limit)
     int worst = 0;
     double worst_move = -1.0;
     for (int i = 0; i < s->N; i++) {
-        double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+        const double ux = s->vx[i] - s->params.rate * s->y[i];  /* against the flow */
+        double v2 = ux * ux + s->vy[i] * s->vy[i];
         double a2 = s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
         double move = sqrt(v2) * s->dt + 0.5 * sqrt(a2) * s->dt * s->dt;
         if (!isfinite(move) || move > worst_move) {

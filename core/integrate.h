@@ -4,16 +4,12 @@
 #ifndef BG_INTEGRATE_H
 #define BG_INTEGRATE_H
 
+#include "overdamped.h"
 #include "system_impl.h"
 
 /* Advances nsteps steps. Stops with BG_EUNSTABLE, and a message naming
  * the step, when the integration blows up. */
 bg_status bg_integrate(bg_system *s, int64_t nsteps);
-
-/* The overdamped stepper (overdamped.c), and its velocities
- * v = rate y x_hat + F / k_b from the current positions. */
-bg_status bg_overdamped(bg_system *s, int64_t nsteps);
-void bg_overdamped_velocities(bg_system *s);
 
 /* The integrator of dynamics d, in words (the store records it). */
 const char *bg_integrator_name(bg_dynamics d);
@@ -25,20 +21,10 @@ bg_status bg_integrate_rebuild(bg_system *s);
  * change of velocities, Q or rate). */
 void bg_integrate_accelerations(bg_system *s);
 
-/* The pieces both steppers share: forces to zero before a force loop;
+/* The pieces both steppers share: forces to zero before a force loop, and
  * the failure of a step in which a disk moved more than `limit` d_s
- * relative to the flow, or to a non-finite place; and |u|^2 of a disk at
- * (x, y), at (x0, y0) at the rebuild, dgamma since and the box scaled by
- * `scale`: the non-affine displacement of the rebuild test (neighbors.h;
- * scale = 1 leaves it exact). */
+ * relative to the flow, or to a non-finite place. */
 void bg_integrate_zero_forces(bg_system *s);
 bg_status bg_integrate_blow_up(bg_system *s, double limit);
-static inline double bg_displacement2(double x, double y, double x0, double y0, double dgamma,
-                                      double scale)
-{
-    const double sy0 = scale * y0;  /* scale = 1: the same operations as without it */
-    const double ux = x - scale * x0 - dgamma * sy0, uy = y - sy0;
-    return ux * ux + uy * uy;
-}
 
 #endif

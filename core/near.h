@@ -14,8 +14,9 @@
  * |u_i| <= P (1 + |dgamma|): the moves add up to u_i but for the affine
  * flow at the heights the disk passed through, within P of the one it
  * started at. So a pair left out cannot touch while
- *   2 P (1 + |dgamma|) + (1 - s)(d_max + skin) < skin,
- * the Verlet list's rule with this bound for max |u|. It needs no
+ *   2 P (1 + |dgamma|) + (1 - s k)(d_max + skin) < skin,
+ * the Verlet list's rule with this bound for max |u| (k the barostat's
+ * scaling since the filter). It needs no
  * reference positions, so the drift loop reads no more arrays than
  * before; and over tens of steps the motion is ballistic, so the bound is
  * nearly tight (measured at N = 1024 and 16384: the near list is filtered

@@ -325,8 +325,6 @@ static inline void nearest_image(const bg_box *box, double *dx, double *dy, int 
     *dx -= *m * L;
 }
 
-/* Long by design: the rebuild's passes (cells, order, pairs, contacts
- * carried over) in the order they run; each is a loop the profile watches. */
 /* The grid for box side L, which a barostat changes (barostat.h): the
  * cells of init's rule for this L, more memory for them if needed. */
 static bg_status fit_grid(bg_neighbors *nb, double L)
@@ -349,6 +347,8 @@ static bg_status fit_grid(bg_neighbors *nb, double L)
     return BG_OK;
 }
 
+/* Long by design: the rebuild's passes (cells, order, pairs, contacts
+ * carried over) in the order they run; each is a loop the profile watches. */
 bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *x,
                              const double *y, const double *rad, const int32_t *renumber)
 {

@@ -13,8 +13,9 @@
  * since the rebuild. Then r_ij(t) = S r_ij(0) + u_i - u_j with S the shear
  * by dgamma, whose smallest stretch is s = sqrt(1 + dgamma^2/4) - |dgamma|/2.
  * A pair not listed (|r_ij(0)| >= d_ij + skin) cannot touch while
- *   2 max|u| + (1 - s)(d_max + skin) < skin,
- * and that is the test. A lab-frame rule would count the affine flow
+ *   2 max|u| + (1 - s k)(d_max + skin) < skin,
+ * k the barostat's scaling of the box since the rebuild (1 at constant
+ * volume; bg_neighbors_rescale), and that is the test. A lab-frame rule would count the affine flow
  * (up to rate L/2 at the box edge) as motion and rebuild far more often.
  *
  * Each pair carries a payload that survives rebuilds: whether it was in
@@ -122,8 +123,9 @@ void bg_neighbors_cell_order(bg_neighbors *nb, const bg_box *box, const double *
                              const double *y, int32_t *order);
 
 /* The rebuild test above as a bound: the list is stale once some disk's
- * |u| exceeds this, [skin - (1 - s)(d_max + skin)] / 2 at the current
- * dgamma (negative once the strain alone has used up the skin). */
+ * |u| exceeds this, [skin - (1 - s k)(d_max + skin)] / 2 at the current
+ * dgamma and scaling k (negative once strain and scaling alone have used
+ * up the skin). */
 double bg_neighbors_max_displacement(const bg_neighbors *nb);
 
 /* Whether some disk's |u| may exceed max_u if this step's largest
@@ -144,13 +146,22 @@ void bg_neighbors_checked(bg_neighbors *nb, double u);
 
 /* The box and every position in it are scaled by s about the centre
  * (barostat.h): the reference state with them (x0, y0 are kept as they
- * were and read scaled by `scale`), and the bounds on u, so that u stays
- * the non-affine displacement in today's lengths. A pair not listed then
- * cannot touch while
- *   2 max|u| + (1 - S s)(d_max + skin) < skin,
- * S the product of the scalings since the rebuild and s the shear's
- * stretch above: every distance of the rebuild shrank at most by S s. */
+ * were and read scaled by `scale`, k above), and the bounds on u, so that
+ * u stays the non-affine displacement in today's lengths: every distance
+ * of the rebuild has shrunk at most by k times the shear's stretch. */
 void bg_neighbors_rescale(bg_neighbors *nb, double s);
+
+/* |u|^2 of a disk at (x, y), at (x0, y0) at the rebuild, dgamma since and
+ * the box scaled by `scale` since (bg_neighbors_rescale): the non-affine
+ * displacement of the rebuild test. scale = 1 takes the same operations
+ * as a test without it. */
+static inline double bg_displacement2(double x, double y, double x0, double y0, double dgamma,
+                                      double scale)
+{
+    const double sy0 = scale * y0;  /* scale = 1: the same operations as without it */
+    const double ux = x - scale * x0 - dgamma * sy0, uy = y - sy0;
+    return ux * ux + uy * uy;
+}
 
 /* Shifts of each of the 9 image codes at the box's current offset:
  * separation shifts sx, sy and relative-velocity shift svx for rate. */

@@ -2,6 +2,7 @@
  * pass over the Verlet list (formulas in observe.h). */
 #include "observe.h"
 
+#include "barostat.h"
 #include "clusters.h"
 #include "system_impl.h"
 
@@ -24,7 +25,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
             kin.xy += s->mass[i] * ux * uy;
             kin.yy += s->mass[i] * uy * uy;
         }
-        D += kb * (ux * ux + uy * uy);  /* RD_0's drag */
+        D += bg_flow_dissipation(kb, ux, uy);  /* RD_0's drag */
         for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
             const int32_t j = s->nb.j[k];
             const int c = s->nb.image[k];
@@ -69,7 +70,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;
     out->phi = s->params.phi;
-    out->W_box = s->box_work;
+    out->W_box = s->box_work + bg_barostat_open_work(s, bg_tensor_pressure(el));
 }
 
 void bg_observe(const bg_system *s, bg_sample *out)

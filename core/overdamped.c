@@ -12,12 +12,15 @@
  * step is no blow-up here, as it would be with inertia: the overlaps of a
  * random start push disks apart that fast at the default step, so the
  * check allows 0.5 d_s, far beyond any stable step's. */
-#define MAX_STEP_MOVE 0.5
+#include "overdamped.h"
+
 #include <math.h>
 #include <stdio.h>
 #include "barostat.h"
 #include "forces.h"
 #include "integrate.h"
+
+#define OVERDAMPED_MAX_MOVE 0.5 /* in d_s, per step, relative to the affine flow */
 
 void bg_overdamped_velocities(bg_system *s)
 {
@@ -36,12 +39,12 @@ void bg_overdamped_velocities(bg_system *s)
 static int drift(bg_system *s, double *largest2, double *farthest2)
 {
     const double dt = s->dt, rate = s->params.rate, dgamma = s->nb.dgamma, grow = s->grow;
-    const double limit2 = MAX_STEP_MOVE * MAX_STEP_MOVE;
+    const double limit2 = OVERDAMPED_MAX_MOVE * OVERDAMPED_MAX_MOVE;
     double most = 0.0, far = 0.0;
     int runaway = 0;
     for (int i = 0; i < s->N; i++) {
         const double mx = (s->vx[i] - rate * s->y[i]) * dt, my = s->vy[i] * dt;
-        const double m2 = mx * mx + my * my;
+        const double m2 = grow * grow * (mx * mx + my * my);  /* as the lists see it */
         runaway |= !(m2 <= limit2);  /* NaN counts */
         most = fmax(most, m2);
         s->x[i] = grow * (s->x[i] + s->vx[i] * dt);  /* the barostat's dilation with it */
@@ -73,7 +76,7 @@ bg_status bg_overdamped(bg_system *s, int64_t nsteps)
         s->strain = strain0 + (double)(n + 1) * dgamma_step;
         bg_box_shear(&s->box, dgamma_step);
         if (runaway)
-            return bg_integrate_blow_up(s, MAX_STEP_MOVE);
+            return bg_integrate_blow_up(s, OVERDAMPED_MAX_MOVE);
         if (u2 > max_u * max_u || max_u <= 0.0) {
             bg_status st = bg_integrate_rebuild(s);
             if (st != BG_OK) {

@@ -94,11 +94,6 @@ double bg_params_box_side(int N, double ratio, double phi)
     return sqrt(BG_PI * N * (1.0 + ratio * ratio) / (8.0 * phi));
 }
 
-double bg_params_packing(int N, double ratio, double L)
-{
-    return BG_PI * N * (1.0 + ratio * ratio) / (8.0 * L * L);
-}
-
 double bg_params_pressure_time(const bg_params *p)
 {
     return p->pressure_time > 0.0 ? p->pressure_time : 10.0 / p->rate;

@@ -185,7 +185,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     OWN("dt", h5_attr_double, s->dt);
     OWN("skin", h5_attr_double, s->params.skin);
     OWN("seed", h5_attr_int, (int64_t)s->params.seed);
-    if (s->params.pressure > 0) {  /* phi is then the measurement's mean (below) */
+    if (s->params.pressure > 0) {  /* phi is then the measurement's mean (above) */
         OWN("pressure", h5_attr_double, s->params.pressure);
         OWN("pressure_time", h5_attr_double, bg_params_pressure_time(&s->params));
     }

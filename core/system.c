@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "barostat.h"
 #include "forces.h"
 #include "integrate.h"
 #include "system_impl.h"
@@ -259,11 +260,11 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
 
 bg_status bg_system_set_rate(bg_system *s, double rate)
 {
-    if (!(rate >= 0.0 && isfinite(rate))) {
-        snprintf(s->error, sizeof s->error,
-                 "rate = %g: the strain rate must be finite and >= 0", rate);
-        return BG_EINVAL;
-    }
+    bg_params q = s->params;  /* the rate, and a barostat's time that may follow it */
+    q.rate = rate;
+    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
+    if (st != BG_OK)
+        return st;
     const double old = s->params.rate;
     const double scale = old > 0.0 && rate > 0.0 ? rate / old : 1.0;
     for (int i = 0; i < s->N; i++) {
@@ -294,16 +295,14 @@ bg_status bg_system_set_pressure(bg_system *s, double P, double tau)
 {
     bg_params q = s->params;
     q.pressure = P;
-    q.pressure_time = P > 0 ? tau : 0.0;
+    q.pressure_time = tau;
     bg_status st = bg_params_check(&q, s->error, sizeof s->error);
     if (st != BG_OK)
         return st;
+    if (P == 0.0 && s->params.pressure > 0.0)
+        bg_barostat_stop(s);  /* the work since its last reading, and the box stays */
     s->params.pressure = q.pressure;
     s->params.pressure_time = q.pressure_time;
-    if (P == 0.0) {
-        s->grow = 1.0;  /* the box stays as it is */
-        s->barostat_area = 0.0;
-    }
     return BG_OK;
 }
 
@@ -467,12 +466,18 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
     REQUIRE(!(st->params.phi > 0) || fabs(phi - st->params.phi) <= 1e-9 * phi,
             "the disks fill phi = %.9g of the box of side L = %g, not the parameters' phi = %g",
             phi, st->L, st->params.phi);
-    REQUIRE(st->list_L > 0 && st->list_scale > 0.5 && st->list_scale < 2
-            && fabs(st->list_L * st->list_scale - st->L) <= 1e-9 * st->L && isfinite(st->box_work)
-            && st->grow > 0.99 && st->grow < 1.01 && isfinite(st->barostat_p_el)
+    REQUIRE(st->list_L > 0 && st->list_scale > 0 && isfinite(st->list_scale)
+            && fabs(st->list_L * st->list_scale - st->L) <= 1e-9 * st->L,
+            "the box side at the last rebuild %g, scaled by %g since, is not L = %g",
+            st->list_L, st->list_scale, st->L);
+    /* a barostat's dilation per step is within exp(-dt/tau) .. exp(4 dt/tau) */
+    const double tau = bg_params_pressure_time(&st->params);
+    const double most = st->params.pressure > 0 ? 4.0 * bg_params_step(&st->params) / tau : 0.0;
+    REQUIRE(st->grow > 0 && fabs(log(st->grow)) <= most * (1 + 1e-9) + 1e-300
+            && isfinite(st->box_work) && isfinite(st->barostat_p_el)
             && st->barostat_area >= 0 && isfinite(st->barostat_area),
-            "the box side at the last rebuild %g, scaled by %g since, is not L = %g (or the "
-            "barostat's state is not finite)", st->list_L, st->list_scale, st->L);
+            "the barostat's state is inconsistent (dilation %.17g a step, its work %g)",
+            st->grow, st->box_work);
     REQUIRE(all_finite(st->x, N) && all_finite(st->y, N) && all_finite(st->vx, N)
             && all_finite(st->vy, N) && all_finite(st->ax, N) && all_finite(st->ay, N)
             && all_finite(st->x0, N) && all_finite(st->y0, N),

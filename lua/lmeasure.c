@@ -175,6 +175,9 @@ static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
         {"N", bg_system_N(s)}, {"phi", bg_system_params(s)->phi}, {"Q", bg_system_params(s)->Q}, {"rate", bg_system_params(s)->rate},
         {"ratio", bg_system_params(s)->ratio}, {"alpha", bg_system_params(s)->alpha}, {"dt", bg_system_dt(s)},
         {"skin", bg_system_params(s)->skin}, {"seed", (double)bg_system_params(s)->seed},
+        {"pressure", bg_system_params(s)->pressure},
+        {"pressure_time", bg_system_params(s)->pressure > 0
+                              ? bg_params_pressure_time(bg_system_params(s)) : 0.0},
     };
     for (size_t k = 0; k < sizeof own / sizeof *own; k++)
         if (!strcmp(a->name, own[k].name) && (a->string || a->number != own[k].value))

@@ -112,8 +112,6 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     p.pressure_time = bg_options_number(L, idx, who, "pressure_time", p.pressure_time);
     if (bg_options_has(L, idx, "pressure_time") && !(p.pressure_time > 0))
         bg_lua_error(L, "%s: pressure_time = %g: must be > 0", who, p.pressure_time);
-    if (bg_options_has(L, idx, "pressure_time") && p.pressure == 0)
-        bg_lua_error(L, "%s: pressure_time needs a pressure", who);
     p.law = (bg_law)named_option(L, idx, who, "dissipation", "CDn", bg_law_from_name,
                                  "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)");
     p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", "inertial",
@@ -176,14 +174,15 @@ static void push_tensor(lua_State *L, bg_tensor t)
 }
 
 /* m.series: columns of the sampled time series, one array per field: the
- * strain, the time, and every quantity that is sampled directly (measure.h). */
+ * strain, the time, the barostat's work so far (0 at constant volume) and
+ * every quantity that is sampled directly (measure.h). */
 static void push_column(lua_State *L, const bg_measurement *m, const char *name, int q,
                         double b)
 {
     lua_createtable(L, (int)m->nseries, 0);
     for (size_t k = 0; k < m->nseries; k++) {
         const bg_sample *x = &m->series[k];
-        lua_pushnumber(L, q == -2 ? x->strain : q == -1 ? x->time
+        lua_pushnumber(L, q == -3 ? x->W_box : q == -2 ? x->strain : q == -1 ? x->time
                                   : bg_quantity_in_sample(x, (bg_quantity)q, b));
         lua_rawseti(L, -2, (lua_Integer)k + 1);
     }
@@ -197,6 +196,7 @@ static void push_series(lua_State *L, const bg_measurement *m)
     lua_createtable(L, 0, BG_NQUANTITIES + 2);
     push_column(L, m, "strain", -2, b);
     push_column(L, m, "time", -1, b);
+    push_column(L, m, "W_box", -3, b);  /* the barostat's work so far, for energy balances */
     for (int q = 0; q < BG_NQUANTITIES; q++)
         if (!isnan(bg_quantity_in_sample(&probe, (bg_quantity)q, 1.0)))
             push_column(L, m, bg_quantity_names[q], q, b);
@@ -420,9 +420,12 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
     else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
-    else if (!strcmp(k, "pressure_time"))
-        lua_pushnumber(L, bg_system_params(s)->pressure > 0
-                              ? bg_params_pressure_time(bg_system_params(s)) : 0.0);
+    else if (!strcmp(k, "pressure_time")) {  /* in use, or set for later; nil: none */
+        if (bg_system_params(s)->pressure_time > 0 || bg_system_params(s)->pressure > 0)
+            lua_pushnumber(L, bg_params_pressure_time(bg_system_params(s)));
+        else
+            lua_pushnil(L);
+    }
     else if (!strcmp(k, "P")) {  /* the imposed pressure (sys:pressure() measures it) */
         if (bg_system_params(s)->pressure > 0) lua_pushnumber(L, bg_system_params(s)->pressure);
         else lua_pushnil(L);  /* constant volume */
@@ -473,12 +476,11 @@ static int l_newindex(lua_State *L)
             return bg_lua_error(L, "setting P = %g: must be > 0 (nil: constant volume)", P);
         st = bg_system_set_pressure(s, P, bg_system_params(s)->pressure_time);
     }
-    else if (!strcmp(k, "pressure_time")) {
-        if (!(bg_system_params(s)->pressure > 0))
-            return bg_lua_error(L, "setting pressure_time: the system has no pressure to hold");
-        const double tau = luaL_checknumber(L, 3);
-        if (!(tau > 0))
-            return bg_lua_error(L, "setting pressure_time = %g: must be > 0", tau);
+    else if (!strcmp(k, "pressure_time")) {  /* nil: 10 / rate; kept while P is nil */
+        const double tau = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        if (!lua_isnil(L, 3) && !(tau > 0))
+            return bg_lua_error(L, "setting pressure_time = %g: must be > 0 (nil: 10 / rate)",
+                                tau);
         st = bg_system_set_pressure(s, bg_system_params(s)->pressure, tau);
     }
     else

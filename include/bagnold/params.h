@@ -16,7 +16,7 @@
 typedef enum bg_law {
     BG_CDN = 0,  /* the paper's: a normal dashpot between disks in contact, k_d = 1/Q */
     BG_CDT,      /* a dashpot on the full relative velocity of disks in contact, k_d = 1/Q */
-    BG_RD0       /* each disk dragged against the affine flow at its position, k_d = 1/Q */
+    BG_RD0       /* each disk dragged against the affine flow at its position, k_b = 1/Q */
 } bg_law;
 
 /* The equations of motion: Newton's, or the massless limit of RD_0
@@ -76,9 +76,8 @@ const char *bg_dynamics_name(bg_dynamics d);
 int bg_dynamics_from_name(const char *name);
 
 /* Box side for N disks of diameters 1 and ratio at packing fraction phi:
- * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2], and phi back from L. */
+ * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */
 double bg_params_box_side(int N, double ratio, double phi);
-double bg_params_packing(int N, double ratio, double L);
 
 /* The barostat's relaxation time: pressure_time, or 10 strain units. */
 double bg_params_pressure_time(const bg_params *p);

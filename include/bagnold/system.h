@@ -57,10 +57,10 @@ bg_status bg_system_set_rate(bg_system *s, double rate);
 bg_status bg_system_set_Q(bg_system *s, double Q);
 
 /* Holds the pressure at P from now on (barostat.h: the box follows it),
- * with relaxation time tau (0: 10 / rate); P = 0 returns to constant
- * volume at the box as it is. A steady state at constant volume is the
- * gentle start: a random start's overlaps make a hot gas whose pressure
- * would blow the box up before it cools. */
+ * with relaxation time tau (0: 10 / rate), which is kept for later when
+ * P = 0; P = 0 returns to constant volume at the box as it is. A random
+ * start works (the barostat's cap keeps the hot gas of its overlaps from
+ * blowing the box up); a steady state at constant volume is gentler. */
 bg_status bg_system_set_pressure(bg_system *s, double P, double tau);
 
 /* Sets the step explicitly; 0 returns to the default for Q. */

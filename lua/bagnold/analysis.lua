@@ -21,10 +21,10 @@
 --   values(points, key)                            the distinct values of phi, Q or rate
 --   layers(sys, strain, bins)                      density contrast and profile deviation
 --                                                  of a running system (density bands)
--- select and values see the main grid, the points without a tag (a sweep's
--- tag marks a check beside it, such as the Delta t one) of the paper's
--- model (CD_n, inertial), unless a tag or a model ("RD0", protocol.model_of)
--- is asked for.
+-- values sees the main grid, the points without a tag (a sweep's tag marks
+-- a check beside it, such as the Delta t one) of the paper's model (CD_n,
+-- inertial); select sees those too, unless it asks for a tag or a model
+-- ("RD0", protocol.model_of).
 local bagnold = require "bagnold"
 
 local M = {}

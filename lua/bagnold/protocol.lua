@@ -199,9 +199,10 @@ function M.chains(o)
   if math.type(runs) ~= "integer" or runs < 1 then
     error("sweep: runs must be a whole number >= 1", 3)
   end
-  if runs > MAX_CHAINS or #phis * #Qs * runs > MAX_CHAINS then  -- the first: no wrap-around
-    error(string.format("sweep: %d phi x %d Q x %d runs is more than %d chains", #phis, #Qs,
-                        runs, MAX_CHAINS), 3)
+  local states = pressures or phis
+  if runs > MAX_CHAINS or #states * #Qs * runs > MAX_CHAINS then  -- the first: no wrap-around
+    error(string.format("sweep: %d %s x %d Q x %d runs is more than %d chains", #states,
+                        pressures and "pressures" or "phi", #Qs, runs, MAX_CHAINS), 3)
   end
   if o.strain == nil then error("sweep: option 'strain' is required", 3) end
   if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:match("^[%w.+=,-]+$")
@@ -231,7 +232,6 @@ function M.chains(o)
     end
   end
   local chains = {}
-  local states = pressures or phis
   for _, state in ipairs(states) do
     local phi, pressure = pressures and phis[1] or state, pressures and state or nil
     for _, Q in ipairs(Qs) do
@@ -247,9 +247,9 @@ function M.chains(o)
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
           if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
-            error(string.format("sweep: measure.every for phi = %g, Q = %g, rate = %g must be "
-                                .. "a strain in (0, %g], got %s", phi, Q, rate, strain,
-                                tostring(every)), 0)
+            error(string.format("sweep: measure.every for %s = %g, Q = %g, rate = %g must be "
+                                .. "a strain in (0, %g], got %s", pressure and "pressure" or "phi",
+                                state, Q, rate, strain, tostring(every)), 0)
           end
         end
         if mo.discard ~= nil and not (type(mo.discard) == "number" and mo.discard >= 0

@@ -52,7 +52,9 @@ for _, c in ipairs(models) do
   check.eq(check.state_bits(copy), check.state_bits(sys), what .. ": continued bit for bit")
 end
 
--- CD_t dissipates more than CD_n at the same Q (it damps sliding too)
+-- the tangential dashpot acts: at the same Q and rate CD_t, which damps
+-- sliding too, dissipates several times what CD_n does (an observed
+-- factor, about 50 here, not an exact one)
 do
   local D = {}
   for _, law in ipairs{"CDn", "CDt"} do

@@ -48,16 +48,17 @@ do
   check.eq(ref.phi, 0.78, "and is the parameter")
   -- the energy balances with the barostat's work counted (barostat.h):
   -- d(E_el + E_kin)/dt = W - D + dW_box/dt over the window
-  local w0, t0 = cp.box_work, cp.time
+  -- from the first sample to the last, each of one instant (observe.h)
   local mb = cp:measure{strain = 4, discard = 0}
   local e = mb.series
   local n = #e.E_el
-  local T = cp.time - t0
+  local T = e.time[n] - e.time[1]
   local dEdt = (e.E_el[n] + e.E_kin[n] - e.E_el[1] - e.E_kin[1]) / T
-  local box = (cp.box_work - w0) / T
+  local box = (e.W_box[n] - e.W_box[1]) / T
   local off = mb.W - mb.D + box - dEdt
-  check.ok(math.abs(off) < 0.02 * mb.W + 5 * math.sqrt(mb.err.W ^ 2 + mb.err.D ^ 2),
-           string.format("energy: W %.4g D %.4g barostat %.3g dE/dt %.3g", mb.W, mb.D, box, dEdt))
+  check.ok(box ~= 0 and math.abs(off) < 3 * math.sqrt(mb.err.W ^ 2 + mb.err.D ^ 2),
+           string.format("energy: W %.4g ± %.2g, D %.4g ± %.2g, barostat %.3g, dE/dt %.3g",
+                         mb.W, mb.err.W, mb.D, mb.err.D, box, dEdt))
 
   -- saved between two updates of the barostat (every 20 steps), continued
   cp:run{strain = 0.0171}
@@ -110,7 +111,12 @@ end)
 
 -- misuse
 E("pressure = -1: must be > 0", bagnold.system, {N = 16, phi = 0.5, pressure = -1})
-E("pressure_time needs a pressure", bagnold.system, {N = 16, phi = 0.5, pressure_time = 10})
+do  -- a relaxation time is kept for a barostat switched on later, at rate 0 too
+  local sys <close> = bagnold.system{N = 16, phi = 0.5, pressure_time = 10}
+  check.eq(sys.pressure_time, 10, "pressure_time kept without a pressure")
+  sys.P = 1e-3
+  check.eq(sys.P, 1e-3, "the barostat switched on at rate 0")
+end
 E("give pressure_time", bagnold.system, {N = 16, phi = 0.5, pressure = 1e-4})
 E("with 'pressure', phi is where each chain starts", protocol.sweep,
   {N = 16, phi = {0.5, 0.6}, pressure = {1e-4}, rates = {1e-3}, strain = 0.1})
@@ -118,9 +124,13 @@ E("setting P = -1: must be > 0", function()
   local sys <close> = bagnold.system{N = 16, phi = 0.5}
   sys.P = -1
 end)
-E("the system has no pressure to hold", function()
+E("setting P: pressure = 0.001 at rate 0: give pressure_time", function()
   local sys <close> = bagnold.system{N = 16, phi = 0.5}
-  sys.pressure_time = 10
+  sys.P = 1e-3
+end)
+E("setting rate: pressure = 0.001 at rate 0: give pressure_time", function()
+  local sys <close> = bagnold.system{N = 16, phi = 0.5, rate = 1e-3, pressure = 1e-3}
+  sys.rate = 0
 end)
 
 os.execute("rm -rf '" .. base .. "'")

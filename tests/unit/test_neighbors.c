@@ -151,8 +151,47 @@ static int check_contacts(const bg_system *s)
     return touching;
 }
 
+/* The rebuild rule under a scaling, exactly (neighbors.h): two small disks
+ * just beyond the list's reach, the box scaled by S, then one disk moved
+ * by delta toward the other. Where that makes them touch, unlisted, the
+ * rule must call for a rebuild: |u| = delta above max_u. */
+static void check_scaled_bound(void)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 2;
+    p.ratio = 1.0;
+    const double skin = p.skin, reach = 1.0 + skin;
+    double x[2] = {-0.5 * (reach + 0.001), 0.5 * (reach + 0.001)}, y[2] = {0, 0}, d[2] = {1, 1};
+    bg_system *s = NULL;
+    char msg[256];
+    if (bg_system_create_state(&p, 12.0, 0.0, x, y, NULL, NULL, d, &s, msg, sizeof msg) != BG_OK) {
+        fprintf(stderr, "two disks: %s\n", msg);
+        check_failures++;
+        return;
+    }
+    CHECK_EQ_INT(s->nb.npairs, 0);  /* not listed */
+    const double S = 1.0 - 0.9 * skin / reach, delta = 0.4 * skin;
+    for (int i = 0; i < 2; i++) {
+        s->x[i] *= S;
+        s->y[i] *= S;
+    }
+    s->box.L *= S;
+    bg_neighbors_rescale(&s->nb, S);
+    const int a = s->x[0] < s->x[1] ? 0 : 1;  /* the left one moves right */
+    s->x[a] += delta;
+    const double r = fabs(s->x[1] - s->x[0]);
+    const double u = sqrt(bg_displacement2(s->x[a], s->y[a], s->nb.x0[a], s->nb.y0[a],
+                                           s->nb.dgamma, s->nb.scale));
+    CHECK(r < 1.0);  /* they touch */
+    CHECK_NEAR(u, delta, 1e-12);
+    CHECK(u > bg_neighbors_max_displacement(&s->nb));  /* so the rule rebuilds */
+    bg_system_destroy(s);
+}
+
 int main(void)
 {
+    check_scaled_bound();
     bg_params p;
     bg_params_init(&p);
     p.N = 300;
@@ -211,6 +250,73 @@ int main(void)
         CHECK(s->nb.rebuilds - rebuilds0 >= 5);
         CHECK(filters > s->nb.rebuilds - rebuilds0);  /* filtered between rebuilds too */
         CHECK(contacts > 0);
+        bg_system_destroy(s);
+    }
+
+    /* under a barostat the box and the disks are scaled every step
+     * (barostat.h), the lists' reference with them (neighbors.h): squeezed
+     * by a pressure far above the flow's, then let expand by one far
+     * below, fast (tau_p = 2000 time units: up to 2% of L per 100 steps),
+     * every touching pair stays listed, checked every step */
+    {
+        p.rate = 1e-2;
+        p.Q = 1.0;
+        p.seed = 9;
+        p.pressure = 0.2;
+        p.pressure_time = 2000.0;
+        bg_system *s;
+        CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+        const double L0 = s->box.L;
+        double scale_min = 1.0, scale_max = 1.0;
+        const int64_t rebuilds0 = s->nb.rebuilds;
+        for (int step = 0; step < 4000; step++) {
+            if (step == 2000 && bg_system_set_pressure(s, 1e-3, 2000.0) != BG_OK) {
+                fprintf(stderr, "set_pressure: %s\n", bg_system_error(s));
+                check_failures++;
+            }
+            if (bg_integrate(s, 1) != BG_OK) {
+                fprintf(stderr, "barostat run, step %d: %s\n", step, bg_system_error(s));
+                check_failures++;
+                break;
+            }
+            check_contacts(s);
+            check_near(s);
+            scale_min = fmin(scale_min, s->nb.scale);
+            scale_max = fmax(scale_max, s->nb.scale);
+            if (step == 1999)
+                CHECK(s->box.L < 0.97 * L0);  /* squeezed */
+        }
+        CHECK(s->box.L > 1.02 * L0);  /* and let expand */
+        CHECK(scale_min < 0.999 && scale_max > 1.001);
+        CHECK(s->nb.rebuilds - rebuilds0 >= 5);
+        bg_system_destroy(s);
+        p.pressure = p.pressure_time = 0.0;
+    }
+    /* and with no flow at all, where only the scaling brings disks
+     * together: relaxed at phi = 0.6, then squeezed at the barostat's
+     * fastest (ln L down 5e-4 a step) to phi = 0.8; the lists rebuild for
+     * the scaling alone, every touching pair listed */
+    {
+        bg_params q = p;
+        q.phi = 0.6;
+        q.rate = 0.0;
+        q.seed = 11;
+        bg_system *s;
+        CHECK(bg_system_create(&q, &s, NULL, 0) == BG_OK);
+        CHECK(bg_integrate(s, 2000) == BG_OK);
+        CHECK(bg_system_set_pressure(s, 1.0, 200.0) == BG_OK);
+        const int64_t rebuilds0 = s->nb.rebuilds;
+        int touching = 0;
+        for (int step = 0; step < 300 && check_failures == 0; step++) {
+            CHECK(bg_integrate(s, 1) == BG_OK);
+            touching += check_contacts(s);
+            check_near(s);
+        }
+        fprintf(stderr, "squeezed at rest to phi %.3f: %lld rebuilds, %d contacts seen\n",
+                s->params.phi, (long long)(s->nb.rebuilds - rebuilds0), touching);
+        CHECK(s->params.phi > 0.78);
+        CHECK(s->nb.rebuilds - rebuilds0 >= 2);
+        CHECK(touching > 0);
         bg_system_destroy(s);
     }
 
