@@ -71,6 +71,27 @@ do
   check.eq(check.state_bits(copy), check.state_bits(cp), "continued bit for bit")
 end
 
+-- the barostat switched on in a steady state at constant volume, and off:
+-- the box moves only while it is on, and its work is kept
+do
+  local sys <close> = bagnold.system{N = 256, phi = 0.78, Q = 1, rate = 1e-3, seed = 8}
+  sys:run{strain = 2}
+  local L0 = sys.L
+  sys:run{strain = 0.5}
+  check.eq(sys.L, L0, "constant volume: the box stays")
+  sys.P = 2 * sys:measure{strain = 1}.p  -- twice the pressure: the box shrinks
+  sys:run{strain = 3}
+  check.ok(sys.L < L0 and sys.phi > 0.785, "switched on: squeezed to phi " .. sys.phi)
+  check.ok(sys.box_work > 0, "the squeeze did work on the disks")
+  sys:run{strain = 0.0037}  -- off between two readings: the open interval booked
+  sys.P = nil
+  local L1, work = sys.L, sys.box_work
+  check.eq(sys.P, nil, "switched off")
+  sys:run{strain = 1}
+  check.eq(sys.L, L1, "switched off: the box stays as it was")
+  check.eq(sys.box_work, work, "and no more work")
+end
+
 -- low pressure (inertial number rate / sqrt(P) = 0.3, the dilute end of
 -- dense flow) and near jamming (B_p = 10^4): steady, in the expected range
 for _, c in ipairs{{P = 1.1e-5, lo = 0.6, hi = 0.74}, {P = 1e-2, lo = 0.82, hi = 0.90}} do
