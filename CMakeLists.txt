@@ -41,6 +41,8 @@ file(GLOB BAGNOLD_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/i
 set(BAGNOLD_PUBLIC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include/bagnold)
 include(cmake/exports.cmake)
 bagnold_write_exports(${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map ${BAGNOLD_PUBLIC_HEADERS})
+# a header edited later reruns cmake, so the exports never fall behind it
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BAGNOLD_PUBLIC_HEADERS})
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c

@@ -182,8 +182,14 @@ static void update(bg_system *s, const int do_kick, const int do_drift, const in
                  s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, out, k, \
                  d, u, g)
 #define UPDATE_VARIANT(a, b, out)                 \
-    if (dilate)                                   \
-        UPDATE(a, b, out, do_kick, 1, 1, 1);      \
+    if (dilate && do_kick && do_test)             \
+        UPDATE(a, b, out, 1, 1, 1, 1);            \
+    else if (dilate && do_kick)                   \
+        UPDATE(a, b, out, 1, 1, 0, 1);            \
+    else if (dilate && do_test)                   \
+        UPDATE(a, b, out, 0, 1, 1, 1);            \
+    else if (dilate)                              \
+        UPDATE(a, b, out, 0, 1, 0, 1);            \
     else if (do_kick && do_drift && do_test)      \
         UPDATE(a, b, out, 1, 1, 1, 0);            \
     else if (do_kick && do_drift)                 \
@@ -194,8 +200,7 @@ static void update(bg_system *s, const int do_kick, const int do_drift, const in
         UPDATE(a, b, out, 0, 1, 1, 0);            \
     else                                          \
         UPDATE(a, b, out, 0, 1, 0, 0)
-    /* at constant pressure: one variant, always testing (simple beats
-     * fast there: the barostat's reading costs more) */
+    /* at constant pressure the drift dilates (barostat.h) */
     const int dilate = do_drift && s->grow != 1.0;
     drift_flags all = {0, 0, 0};
 #ifdef _OPENMP
