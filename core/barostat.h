@@ -19,11 +19,11 @@
  * well below a contact's, 1/(4 tau_e), or the box follows the pressure's
  * fluctuations from collision to collision and pumps energy in: at
  * N = 256, phi 0.75, rate 1e-3, tau_p = 1 strain unit did (the energy
- * balance failed by 23 standard errors), 3 and 10 did not. The cap at 4 keeps a
- * random start, whose pressure may be 10^6 P, from blowing the box up; it
- * leaves the mean alone while p stays below 5 P (in steady states at
- * N = 256 it stays within 1.6 P). The neighbour list follows the scaling
- * (neighbors.h).
+ * balance failed by 23 standard errors), 3 and 10 did not. The cap at 4
+ * keeps a random start, whose pressure may be 10^6 P, from blowing the box
+ * up; it leaves the mean alone while p stays below 5 P (in steady states
+ * at N = 256 it stays within 1.6 P). The neighbour list follows the
+ * scaling (neighbors.h).
  *
  * Below BG_BAROSTAT_PHI_MIN a barostat gives up: at a pressure too low for
  * its rate (the inertial number rate / sqrt(P) of order 1 and beyond, past
@@ -37,9 +37,9 @@
  * p_el, so that the energy balance of a measurement at constant pressure
  * reads d(E_el + E_kin)/dt = W - D + dW_box/dt. (p_el of the last reading
  * alone, for the steps after it, made the balance fail: the box expands
- * when p_el is high, and p_el falls as it does.) The
- * dashpots see the relative velocity without the dilation's, rate d ln L/dt
- * times r, some 10^-5 of a contact's. The readings fall on multiples of
+ * when p_el is high, and p_el falls as it does.) The dashpots see the
+ * relative velocity without the dilation's, rate d ln L/dt times r, some
+ * 10^-5 of a contact's. The readings fall on multiples of
  * BG_BAROSTAT_EVERY steps of the system's clock, and the dilation rate is
  * in the state: a resumed run repeats them bit for bit. */
 #ifndef BG_BAROSTAT_H

@@ -30,7 +30,6 @@
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
 
-
 /* Puts the disks in cell order: a[k] = a[order[k]] for every per-disk
  * array. Returns the renumbering old index -> new index in s->scratch. */
 static void reorder(bg_system *s)
@@ -178,9 +177,8 @@ static void update(bg_system *s, const int do_kick, const int do_drift, const in
 {
 #define UPDATE(a, b, out, k, d, u, g)                                                          \
     update_range(a, b, s->dt, s->params.rate, s->nb.dgamma, s->grow, s->nb.scale, s->x, s->y, \
-                 s->vx, s->vy, s->ax,                                                          \
-                 s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass, s->nb.x0, s->nb.y0, out, k, \
-                 d, u, g)
+                 s->vx, s->vy, s->ax, s->ay, s->vpx, s->vpy, s->fx, s->fy, s->inv_mass,        \
+                 s->nb.x0, s->nb.y0, out, k, d, u, g)
 #define UPDATE_VARIANT(a, b, out)                 \
     if (dilate && do_kick && do_test)             \
         UPDATE(a, b, out, 1, 1, 1, 1);            \
