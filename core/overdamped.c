@@ -2,7 +2,8 @@
  *   k_b (v_i - rate y_i x_hat) = F_i,   so   v_i = rate y_i x_hat + F_i / k_b,
  * stepped by explicit Euler, r(t+dt) = r + v(t) dt, with one force
  * evaluation per step. The velocities always belong to the current
- * positions (the force loop runs after the drift), so that what measure
+ * positions (the force loop runs after the drift, and after any change
+ * of the system's parameters), so that what measure
  * samples, D = k_b sum |v_i - rate y_i|^2 = sum |F_i|^2 / k_b among it,
  * is of one instant. Euler is stable while dt < k_b / k for the stiffest
  * contact (params.c gives the safe step); the default is 0.1 tau_0,
@@ -61,7 +62,9 @@ bg_status bg_overdamped(bg_system *s, int64_t nsteps)
 {
     const double dgamma_step = s->params.rate * s->dt;
     const double time0 = s->time, strain0 = s->strain;
-    bg_overdamped_velocities(s);  /* of these positions, whatever changed since */
+    /* the velocities are those of the positions already: each step ends
+     * with them, and so does every change of rate, Q or velocities
+     * (bg_integrate_accelerations) */
     for (int64_t n = 0; n < nsteps; n++) {
         if (s->grow != 1.0)
             bg_barostat_dilate(s);

@@ -571,19 +571,18 @@ end)
 -- Beyond the paper: the dissipation laws side by side, B_p and mu against
 -- phi at the smallest Q, one series per model (the paper's CD_n among them).
 add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
-  local models, seen = {}, {}
+  local models, seen, rate, Q = {}, {}, math.huge, math.huge
   for _, p in ipairs(points) do
-    if not p.tag and not seen[p.model or ""] then
-      seen[p.model or ""] = true
-      models[#models + 1] = p.model or ""
+    if not p.tag then
+      if not seen[p.model or ""] then
+        seen[p.model or ""] = true
+        models[#models + 1] = p.model or ""
+      end
+      rate, Q = math.min(rate, p.rate), math.min(Q, p.Q)
     end
   end
   if #models < 2 then return nil, "needs points of at least two models (dissipation laws)" end
   table.sort(models)
-  local any = {}
-  for _, p in ipairs(points) do if not p.tag then any[#any + 1] = p end end
-  local rate, Q = any[1].rate, any[1].Q
-  for _, p in ipairs(any) do rate, Q = math.min(rate, p.rate), math.min(Q, p.Q) end
   local bp, mu = {}, {}
   for k, model in ipairs(models) do
     local pts = analysis.select(points, {Q = Q, rate = rate, model = model}, "phi")

@@ -416,7 +416,7 @@ function M.points(runs)
     local dt = r.dt or r.measurement.dt
     r.dt = dt
     r.model = M.model_of(r.measurement)
-    local state = r.pressure and "P" .. string.format("%.17g", r.pressure)
+    local state = r.pressure and string.format("P%.17g", r.pressure)
                   or string.format("%.17g", r.phi)
     local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s", state, r.Q, r.rate, dt or 0,
                               r.tag or "", r.model)
