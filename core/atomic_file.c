@@ -67,6 +67,12 @@ int bg_atomic_writer_gone(const char *path)
     return process_gone((pid_t)pid);
 }
 
+const char *bg_atomic_why(int err)
+{
+    return err == ELOOP ? "it is a symbolic link, and bagnold writes through none"
+                        : strerror(err);
+}
+
 static int sync_path(const char *path, int directory)
 {
     int fd = open(path, directory ? O_RDONLY : O_RDWR);
@@ -77,9 +83,23 @@ static int sync_path(const char *path, int directory)
     return r;
 }
 
+/* A new file at tmp, never an old one nor whatever a link there points
+ * at: the directory may be someone else's, and a link planted under our
+ * temporary name would have us overwrite its target. A leftover of that
+ * name (a link, or a file of a process that had our pid) is removed, which
+ * touches only the directory entry, and the creation tried once more. */
+static int create_new(const char *tmp)
+{
+    const int flags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
+    int fd = open(tmp, flags, 0666);
+    if (fd < 0 && errno == EEXIST && unlink(tmp) == 0)
+        fd = open(tmp, flags, 0666);
+    return fd;
+}
+
 static int write_whole(const char *tmp, const void *buf, size_t n)
 {
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    int fd = create_new(tmp);
     if (fd < 0)
         return -1;
     for (const char *p = buf; n > 0;) {
@@ -105,6 +125,9 @@ static int write_whole(const char *tmp, const void *buf, size_t n)
 int bg_atomic_write(const char *path, const void *data, size_t n)
 {
     char tmp[4200];
+    struct stat st;
+    if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        return errno = S_ISLNK(st.st_mode) ? ELOOP : EEXIST, -1;  /* never replace a link */
     if (bg_atomic_temporary_name(path, tmp, sizeof tmp) != 0)
         return errno = ENAMETOOLONG, -1;
     if (write_whole(tmp, data, n) != 0 || rename(tmp, path) != 0) {

@@ -15,8 +15,14 @@
 #define BG_TEMPORARY ".tmp-"  /* in the names of files being written */
 
 /* Writes n bytes as the file at path; 0, or -1 with errno set (ENOSPC,
- * EIO, ...) and the old file, if any, untouched. */
+ * EIO, ...) and the old file, if any, untouched. A path that is a symbolic
+ * link (ELOOP) or anything but a regular file (EEXIST) is refused: what is
+ * written lands in its directory and nowhere else. */
 int bg_atomic_write(const char *path, const void *data, size_t n);
+
+/* What went wrong, for a message: strerror's words, or for ELOOP that the
+ * path is a link bagnold does not write through. */
+const char *bg_atomic_why(int err);
 
 /* The temporary name for path, in tmp; 0, or -1 if it does not fit. */
 int bg_atomic_temporary_name(const char *path, char *tmp, size_t len);

@@ -231,6 +231,13 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
             return fail(msg, len, BG_EINVAL, dir, "the path is too long");
         if ((st = make_dir(sub, msg, len)) != BG_OK)
             return st;
+        struct stat link;
+        if (lstat(sub, &link) == 0 && S_ISLNK(link.st_mode)) {  /* writes would land elsewhere */
+            if (msg && len)
+                snprintf(msg, len, "%s: is a symbolic link; the folders of a results directory "
+                         "must be its own", sub);
+            return BG_EINVAL;
+        }
         if (access(sub, W_OK) != 0) {  /* a read-only disk: said now, not after the work */
             if (msg && len)
                 snprintf(msg, len, "%s: cannot write there (%s)", sub, strerror(errno));
@@ -365,7 +372,7 @@ bg_status bg_store_write_file(const char *dir, const char *file, const void *dat
         return fail(msg, len, BG_EINVAL, dir, "not a plain file name, or the path is too long");
     if (bg_atomic_write(path, data, n) != 0) {
         if (msg && len)
-            snprintf(msg, len, "%s: cannot write it (%s)", path, strerror(errno));
+            snprintf(msg, len, "%s: cannot write it (%s)", path, bg_atomic_why(errno));
         return BG_EIO;
     }
     return BG_OK;

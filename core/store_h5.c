@@ -78,6 +78,48 @@ static herr_t verify_attribute(hid_t loc, const char *name, const H5A_info_t *in
     return r;
 }
 
+/* Whether a dataset keeps its data in this file, and no more of it than
+ * the file can hold: raw data in other files (external storage, virtual
+ * datasets) may be a FIFO that blocks the reader for ever, and a dataset
+ * declared far larger than what is stored (unallocated, or compressed
+ * beyond what any data of ours compresses to) only makes a reader
+ * allocate. bagnold writes neither. */
+#define MAX_EXPANSION 256  /* logical bytes per byte stored, at most */
+static int data_here(hid_t d)
+{
+    hid_t dcpl = H5Dget_create_plist(d), t = H5Dget_type(d), sp = H5Dget_space(d);
+    int here = dcpl >= 0 && t >= 0 && sp >= 0 && H5Pget_layout(dcpl) != H5D_VIRTUAL
+               && H5Pget_external_count(dcpl) == 0;
+    if (here && H5Pget_layout(dcpl) != H5D_COMPACT) {
+        const hssize_t n = H5Sget_simple_extent_npoints(sp);
+        const double logical = (double)(n > 0 ? n : 0) * (double)H5Tget_size(t);
+        const double stored = (double)H5Dget_storage_size(d);
+        here = logical <= MAX_EXPANSION * stored + 4096;
+    }
+    if (sp >= 0) H5Sclose(sp);
+    if (t >= 0) H5Tclose(t);
+    if (dcpl >= 0) H5Pclose(dcpl);
+    return here;
+}
+
+/* One link of the file: hard and soft ones stay in it; an external (or
+ * user-defined) link would have HDF5 open another file, whatever it is. */
+#if H5_VERSION_GE(1, 12, 0)
+typedef H5L_info2_t link_info;
+#define visit_links H5Lvisit2
+#else
+typedef H5L_info_t link_info;
+#define visit_links H5Lvisit
+#endif
+static herr_t verify_link(hid_t g, const char *name, const link_info *info, void *data)
+{
+    (void)g;
+    if (info->type == H5L_TYPE_HARD || info->type == H5L_TYPE_SOFT)
+        return 0;
+    snprintf(data, 256, "%s", name);
+    return -1;
+}
+
 /* One object of the file: its attributes, and a dataset's every element. */
 static herr_t verify_object(hid_t file, const char *name, const H5O_info_t *info, void *data)
 {
@@ -85,6 +127,11 @@ static herr_t verify_object(hid_t file, const char *name, const H5O_info_t *info
     hid_t o = H5Oopen(file, name, H5P_DEFAULT);
     int r = o >= 0 && H5Aiterate2(o, H5_INDEX_NAME, H5_ITER_NATIVE, NULL, verify_attribute,
                                   NULL) >= 0 ? 0 : -1;
+    if (r == 0 && info->type == H5O_TYPE_DATASET && !data_here(o)) {
+        snprintf(bad, 256, "%s", name);
+        H5Oclose(o);
+        return 1;  /* stops the visit: not damage, a dataset we do not read */
+    }
     if (r == 0 && info->type == H5O_TYPE_DATASET) {
         hid_t t = H5Dget_type(o), sp = H5Dget_space(o);
         r = t >= 0 && sp >= 0 ? read_through(o, 1, t, sp) : -1;
@@ -104,7 +151,19 @@ static herr_t verify_object(hid_t file, const char *name, const H5O_info_t *info
 static void verify_file(h5_ctx *c, hid_t f)
 {
     char bad[256] = "", where[300] = "";
-    if (H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, bad, H5O_INFO_BASIC) < 0) {
+    if (visit_links(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_link, bad) != 0) {
+        h5_fail(c, BG_EFORMAT, "links to another file (at /%.250s), which bagnold does not "
+                "follow", bad);
+        return;
+    }
+    herr_t visited = H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, bad,
+                               H5O_INFO_BASIC);
+    if (visited > 0) {
+        h5_fail(c, BG_EFORMAT, "dataset /%.250s keeps its data elsewhere (another file, a "
+                "virtual dataset) or declares far more than the file stores: refused", bad);
+        return;
+    }
+    if (visited < 0) {
         if (bad[0])
             snprintf(where, sizeof where, " (at /%.250s)", bad);
         h5_fail(c, BG_EFORMAT, "damaged: HDF5 cannot read all of it back%s", where);
@@ -302,7 +361,7 @@ void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path)
     if (ok(c))
         mend_superblock(image, (size_t)n);
     if (ok(c) && bg_atomic_write(path, image, (size_t)n) != 0)
-        h5_fail(c, BG_EIO, "cannot write it (%s)", strerror(errno));
+        h5_fail(c, BG_EIO, "cannot write it (%s)", bg_atomic_why(errno));
     free(image);
 }
 
