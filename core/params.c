@@ -136,5 +136,12 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
              "rate)", p->pressure);
     if (!(p->skin > 0.0 && p->skin <= 5.0))
         FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
+    /* the edges where a number goes silently wrong: B = stress / rate^2
+     * overflows, and a step derived from a tiny Q underflows to 0 */
+    if (p->rate > 0.0 && p->rate < BG_MIN_RATE)
+        FAIL("rate = %g: below %g the Bagnold coefficients (stress / rate^2) overflow",
+             p->rate, BG_MIN_RATE);
+    if (!(bg_params_step(p) > 0.0))
+        FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
     return BG_OK;
 }

@@ -320,11 +320,68 @@ static void read_name(h5_ctx *c, hid_t runs, char *name, size_t len)
         h5_fail(c, BG_EFORMAT, "cannot read the run's name");
 }
 
+/* The parameters a reader sorts, groups and resumes by: a number, finite
+ * (Q may be infinite: no dissipation), not negative, and for some above
+ * zero. A run whose file says otherwise is no run of bagnold's. */
+static const struct { const char *name; int positive; } parameters[] = {
+    {"N", 1}, {"phi", 1}, {"Q", 1}, {"rate", 0}, {"ratio", 1}, {"alpha", 1}, {"dt", 1},
+    {"skin", 0}, {"seed", 0}, {"pressure", 0}, {"pressure_time", 0}, {"run", 0},
+    {"chain", 0}, {"rung", 0}, {"sample_every", 1},
+};
+
+/* The names that say which model ran: one of the known ones. */
+static int known_model_name(const char *attr, const char *value)
+{
+    if (!strcmp(attr, "dissipation"))
+        return bg_law_from_name(value) >= 0;
+    if (!strcmp(attr, "dynamics"))
+        return bg_dynamics_from_name(value) >= 0;
+    if (!strcmp(attr, "integrator"))
+        return !strcmp(value, bg_integrator_name(BG_INERTIAL))
+               || !strcmp(value, bg_integrator_name(BG_OVERDAMPED));
+    return 1;
+}
+
+static void check_parameters(h5_ctx *c, const bg_run_record *rec)
+{
+    for (size_t a = 0; a < rec->nattrs; a++) {
+        const bg_attr *at = &rec->attrs[a];
+        for (size_t k = 0; k < sizeof parameters / sizeof *parameters; k++) {
+            if (strcmp(at->name, parameters[k].name))
+                continue;
+            const int finite = isfinite(at->number) || (!strcmp(at->name, "Q") && at->number > 0);
+            if (at->string || !finite || at->number < 0
+                || (parameters[k].positive && at->number == 0)) {
+                h5_fail(c, BG_EFORMAT, "run '%s': its parameter %s is %s%s, not a %s number",
+                        rec->name, at->name, at->string ? "the text " : "",
+                        at->string ? at->string : isnan(at->number) ? "NaN" : "out of range",
+                        parameters[k].positive ? "positive" : "finite, non-negative");
+                return;
+            }
+        }
+        if (!known_model_name(at->name, at->string ? at->string : "")) {
+            h5_fail(c, BG_EFORMAT, "run '%s': its %s is not one that bagnold knows", rec->name,
+                    at->name);
+            return;
+        }
+    }
+    const bg_measurement *m = &rec->m;
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        if (m->q[q].err < 0) {  /* NaN is honest: an error that could not be estimated */
+            h5_fail(c, BG_EFORMAT, "run '%s': the error of %s is negative", rec->name,
+                    bg_quantity_names[q]);
+            return;
+        }
+}
+
 /* What a reader can check of a record beyond its shapes: the numbers a
  * measurement cannot have produced (a damaged or crafted file). */
 static void check_record(h5_ctx *c, const bg_run_record *rec)
 {
     const bg_measurement *m = &rec->m;
+    check_parameters(c, rec);
+    if (c->status != BG_OK)
+        return;
     for (size_t a = 0; a < rec->nattrs; a++)
         if (!strcmp(rec->attrs[a].name, "N") && !rec->attrs[a].string
             && rec->attrs[a].number != m->N) {
@@ -388,8 +445,9 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
     const int format = h5_exists_attr(run, "bagnold_format")
                        ? (int)h5_read_attr_int(&c, run, "bagnold_format") : 1;
     if (c.status == BG_OK && (format < 1 || format > FORMAT))
-        h5_fail(&c, BG_EFORMAT, "run '%s' is in format %d; this bagnold (%s) reads 1 to %d: "
-                "a newer bagnold wrote it", rec->name, format, BG_VERSION, FORMAT);
+        h5_fail(&c, BG_EFORMAT, "run '%s' is in format %d; this bagnold (%s) reads 1 to %d%s",
+                rec->name, format, BG_VERSION, FORMAT,
+                format > FORMAT ? ": a newer bagnold wrote it" : ", and no bagnold wrote that");
     char observables[300];
     snprintf(observables, sizeof observables, "observables/%s", rec->name);
     hid_t series = -1;

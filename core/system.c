@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "barostat.h"
 #include "forces.h"
 #include "integrate.h"
@@ -54,6 +55,47 @@ static bg_system *alloc_system(int N)
 #define PLACE(a) s->a = (void *)block; block += array_room((size_t)N * sizeof *s->a);
     FOR_EACH_ARRAY(PLACE)
 #undef PLACE
+    return s;
+}
+
+/* The memory a system of N disks takes as it runs (its arrays, cells and
+ * neighbour lists), measured: 244 bytes a disk at N = 10^6 and 4 10^6
+ * (peak resident size), and some room above that. */
+#define BYTES_PER_DISK 300.0
+
+/* The memory this process may have: the machine's, or its cgroup's limit
+ * (a batch job's) where that is less; 0 if neither is known. */
+static double memory_available(void)
+{
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    double have = pages > 0 && size > 0 ? (double)pages * (double)size : 0.0;
+    static const char *const limits[] = {"/sys/fs/cgroup/memory.max",
+                                         "/sys/fs/cgroup/memory/memory.limit_in_bytes"};
+    for (size_t k = 0; k < sizeof limits / sizeof *limits; k++) {
+        FILE *f = fopen(limits[k], "r");
+        double limit = 0.0;
+        if (f && fscanf(f, "%lf", &limit) == 1 && limit > 0 && (have == 0 || limit < have))
+            have = limit;  /* "max" (no limit) does not scan */
+        if (f)
+            fclose(f);
+    }
+    return have;
+}
+
+/* A system of N disks, its arrays allocated, or NULL with a message: one
+ * that cannot fit in memory is refused before it is allocated, not left
+ * to the kernel's out-of-memory killer minutes later. */
+static bg_system *new_system(int N, char *msg, size_t len)
+{
+    const double need = BYTES_PER_DISK * N, have = memory_available();
+    if (have > 0 && need > have) {
+        snprintf(msg, len, "N = %d disks need about %.3g GB of memory, and this machine (or "
+                 "job) has %.3g GB", N, need / 1e9, have / 1e9);
+        return NULL;
+    }
+    bg_system *s = alloc_system(N);
+    if (!s)
+        snprintf(msg, len, "out of memory for %d disks", N);
     return s;
 }
 
@@ -149,11 +191,9 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
     bg_status st = bg_params_check(p, msg, len);
     if (st != BG_OK)
         return st;
-    bg_system *s = alloc_system(p->N);
-    if (!s) {
-        snprintf(msg, len, "out of memory for %d disks", p->N);
+    bg_system *s = new_system(p->N, msg, len);
+    if (!s)
         return BG_ENOMEM;
-    }
     const double L = bg_params_box_side(p->N, p->ratio, p->phi);
     s->box.L = L;
     bg_rng_seed(&s->rng, p->seed);
@@ -210,11 +250,9 @@ bg_status bg_system_create_state(const bg_params *p, double L, double strain,
             return BG_EINVAL;
         }
     }
-    bg_system *s = alloc_system(p->N);
-    if (!s) {
-        snprintf(msg, len, "out of memory for %d disks", p->N);
+    bg_system *s = new_system(p->N, msg, len);
+    if (!s)
         return BG_ENOMEM;
-    }
     s->box.L = L;
     bg_rng_seed(&s->rng, p->seed);
     for (int i = 0; i < p->N; i++) {
@@ -519,11 +557,9 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     if (st->N < 2 || !state_is_consistent(st, msg, len))
         return BG_EINVAL;
     const int N = st->N;
-    bg_system *s = alloc_system(N);
-    if (!s) {
-        snprintf(msg, len, "out of memory for %d disks", N);
+    bg_system *s = new_system(N, msg, len);
+    if (!s)
         return BG_ENOMEM;
-    }
     /* the id permutation must be one: each original index once */
     memset(s->scratch, 0, (size_t)N * sizeof *s->scratch);
     for (int i = 0; i < N; i++)

@@ -187,6 +187,26 @@ static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
                          own[k].name, own[k].value);
 }
 
+/* An info key may not be a name a record's readers take from the
+ * measurement: an average, its error, or what points and tables compute. */
+static void check_not_measured(lua_State *L, const char *key)
+{
+    static const char *const fields[] = {"theta", "series", "samples", NULL};
+    int taken = bg_lua_reader_key(key);
+    for (int k = 0; fields[k]; k++)
+        taken |= !strcmp(key, fields[k]);
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        if (q == BG_Q_phi && !strcmp(key, "phi"))
+            continue;  /* also a parameter: check_own holds it to the system's */
+        const size_t n = strlen(bg_quantity_names[q]);
+        taken |= !strncmp(key, bg_quantity_names[q], n)
+                 && (key[n] == '\0' || !strcmp(key + n, "_err"));
+    }
+    if (taken)
+        bg_lua_error(L, "measure: info.%s names what the run measures or its readers derive: "
+                     "choose another key", key);
+}
+
 /* The run's parameters from the info table at idx, as attributes, in a
  * buffer pushed on the stack; the strings stay owned by that table, which
  * lives as long as the call. */
@@ -206,11 +226,15 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
         bg_attr *a = &sv->attrs[sv->nattrs++];
         if (lua_type(L, -2) != LUA_TSTRING)
             bg_lua_error(L, "measure: info keys must be strings");
-        a->name = (char *)lua_tostring(L, -2);
+        size_t klen;
+        a->name = (char *)lua_tolstring(L, -2, &klen);
         a->string = NULL;
         a->number = 0;
+        if (klen == 0 || strlen(a->name) != klen)
+            bg_lua_error(L, "measure: an info key is empty or holds a NUL byte");
         if (!strcmp(a->name, "name"))
             bg_lua_error(L, "measure: info.name is reserved (the run's name is 'name')");
+        check_not_measured(L, a->name);
         static const char *const reserved[] = {"finished", "first", "was_tracking",
                                                "bagnold_version", "bagnold_format", "dissipation",
                                                "integrator", "dynamics",
@@ -222,6 +246,16 @@ static void read_info(lua_State *L, int idx, saving *sv, const bg_system *s)
             bg_lua_error(L, "measure: info key '%.40s...' is longer than 200 characters",
                          a->name);
         a->integer = lua_isinteger(L, -1) || lua_type(L, -1) == LUA_TBOOLEAN;
+        const lua_Integer limit = (lua_Integer)1 << 53;  /* what a double holds exactly */
+        if (lua_isinteger(L, -1) && (lua_tointeger(L, -1) > limit
+                                     || lua_tointeger(L, -1) < -limit))
+            bg_lua_error(L, "measure: info.%s = %lld: a whole number of more than 53 bits, "
+                         "which the run's numbers cannot hold exactly", a->name,
+                         (long long)lua_tointeger(L, -1));
+        size_t vlen;
+        if (lua_type(L, -1) == LUA_TSTRING
+            && strlen(lua_tolstring(L, -1, &vlen)) != vlen)
+            bg_lua_error(L, "measure: info.%s holds a NUL byte", a->name);
         if (lua_type(L, -1) == LUA_TNUMBER)
             a->number = lua_tonumber(L, -1);
         else if (lua_type(L, -1) == LUA_TBOOLEAN)

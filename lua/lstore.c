@@ -10,15 +10,22 @@
  *                                   go to states/ beside them
  *   store:runs()                    the finished runs, as records
  *   store:has(name), store:state(name), store:resume(name), store.dir
+ *   bagnold.write_file(dir, name, data)   DIR/NAME written whole, never
+ *                                   through a link (figures, tables)
+ *   bagnold.make_dir(dir)           a directory, if it is not there (its
+ *                                   parent must be)
  * A record is a measurement's table (the names measure returns) plus the
  * run's parameters (phi, Q, rate, N, seed, run, ...) and its name. */
 #define _POSIX_C_SOURCE 200809L
 #include "lstore.h"
 
+#include <errno.h>
 #include <lauxlib.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "lsystem.h"
 #include "options.h"
 #include "trajectory.h"
@@ -82,7 +89,7 @@ const bg_measurement *bg_lua_check_pending(lua_State *L, int i)
 
 static int l_open(lua_State *L)
 {
-    const char *dir = luaL_checkstring(L, 1);
+    const char *dir = bg_lua_check_path(L, 1);
     static const char *const modes[] = {"r", "new", "append", "replace", "update", NULL};
     static const bg_store_mode codes[] = {BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND,
                                           BG_STORE_REPLACE, BG_STORE_UPDATE};
@@ -111,8 +118,8 @@ static int l_open(lua_State *L)
 
 static int l_load(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
-    const char *name = luaL_optstring(L, 2, NULL);
+    const char *path = bg_lua_check_path(L, 1);
+    const char *name = (lua_isnoneornil(L, 2) ? NULL : bg_lua_check_path(L, 2));
     char msg[512];
     bg_system *s = NULL;
     if (bg_snapshot_load(path, name, &s, msg, sizeof msg) != BG_OK)
@@ -121,7 +128,20 @@ static int l_load(lua_State *L)
     return 1;
 }
 
-/* Pushes the numbers and strings of a record's parameters into the table on top. */
+/* Names a record's readers give a meaning of their own (protocol.points). */
+static const char *const reader_keys[] = {"name", "measurement", "model", "err", NULL};
+
+int bg_lua_reader_key(const char *key)
+{
+    for (int k = 0; reader_keys[k]; k++)
+        if (!strcmp(key, reader_keys[k]))
+            return 1;
+    return 0;
+}
+
+/* Pushes the numbers and strings of a record's parameters into the table
+ * on top. What was measured wins over an attribute of the same name: an
+ * attribute cannot shadow an average, nor a name its readers rely on. */
 static void set_attrs(lua_State *L, const bg_run_record *rec)
 {
     /* files of format 1 hold every number as a double: its counts come
@@ -132,6 +152,13 @@ static void set_attrs(lua_State *L, const bg_run_record *rec)
         int count = 0;
         for (int k = 0; counts[k]; k++)
             count |= !strcmp(counts[k], at->name);
+        /* phi is both: the parameter at constant volume, where the
+         * measured mean is NaN (not measured there, or before format 2) */
+        const int there = lua_getfield(L, -1, at->name) != LUA_TNIL;
+        const int taken = there && !(!strcmp(at->name, "phi") && isnan(lua_tonumber(L, -1)));
+        lua_pop(L, 1);
+        if (taken || bg_lua_reader_key(at->name))
+            continue;
         if (at->string)
             lua_pushstring(L, at->string);
         else if ((at->integer || count) && at->number == (double)(lua_Integer)at->number)
@@ -281,6 +308,37 @@ static int l_write_file(lua_State *L)
     return 0;
 }
 
+/* bagnold.write_file(dir, name, data): as store:write_file, into any
+ * directory (figures go where the user says). */
+static int l_write_any_file(lua_State *L)
+{
+    const char *dir = bg_lua_check_path(L, 1);
+    const char *name = bg_lua_check_path(L, 2);
+    size_t n;
+    const char *data = luaL_checklstring(L, 3, &n);
+    char msg[512];
+    if (bg_store_write_file(dir, name, data, n, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "write_file: %s", msg);
+    return 0;
+}
+
+/* bagnold.make_dir(dir): creates DIR unless it is a directory already
+ * (not a link to one: what is written there would land elsewhere). */
+static int l_make_dir(lua_State *L)
+{
+    const char *dir = bg_lua_check_path(L, 1);
+    struct stat st;
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
+        return bg_lua_error(L, "%s: cannot create the directory (%s)", dir, strerror(errno));
+    if (lstat(dir, &st) != 0)
+        return bg_lua_error(L, "%s: cannot look at it (%s)", dir, strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        return bg_lua_error(L, "%s: %s", dir,
+                            S_ISLNK(st.st_mode) ? "is a symbolic link: give the directory itself"
+                                                : "is there, and not a directory");
+    return 0;
+}
+
 static int l_pending_gc(lua_State *L)
 {
     lpending *p = luaL_checkudata(L, 1, BG_PENDING_META);
@@ -290,7 +348,9 @@ static int l_pending_gc(lua_State *L)
 }
 
 /* store:resume(name): nil if run NAME has no checkpoint, else the system
- * as it was then and the interrupted measurement, for sys:measure{resume}. */
+ * as it was then and the interrupted measurement, for sys:measure{resume}.
+ * A damaged checkpoint is set aside as NAME.h5.damaged, with a warning,
+ * and nil returned: one bad file never blocks a resume. */
 static int l_resume(lua_State *L)
 {
     const char *dir = bg_lua_check_store(L, 1, 1);
@@ -307,7 +367,19 @@ static int l_resume(lua_State *L)
     luaL_setmetatable(L, BG_PENDING_META);
     bg_run_record rec;
     bg_system *s = NULL;
-    if (bg_run_read(path, &rec, &s, msg, sizeof msg) != BG_OK)
+    bg_status st = bg_run_read(path, &rec, &s, msg, sizeof msg);
+    if (st == BG_EFORMAT) {  /* damaged (a kill mid-copy, a full disk elsewhere): */
+        char aside[4200];    /* kept for a look, out of the way, and the run starts afresh */
+        snprintf(aside, sizeof aside, "%s.damaged", path);
+        if (rename(path, aside) != 0)
+            return bg_lua_error(L, "resume: checkpoint %s; it cannot be set aside (%s): "
+                                "remove it to start run %s afresh", msg, strerror(errno), name);
+        fprintf(stderr, "bagnold: warning: checkpoint %s; set aside as %s, and run %s starts "
+                "afresh\n", msg, aside, name);
+        lua_pushnil(L);
+        return 1;
+    }
+    if (st != BG_OK)
         return bg_lua_error(L, "resume: checkpoint %s", msg);
     p->m = rec.m;  /* the measurement moves into the userdata */
     memset(&rec.m, 0, sizeof rec.m);
@@ -397,10 +469,23 @@ static int l_frames_gc(lua_State *L)
     return 0;
 }
 
+static int frames_finite(const bg_frames *f)
+{
+    int ok = isfinite(f->L) && f->L > 0;
+    for (int i = 0; ok && i < f->N; i++)
+        ok = isfinite(f->diameter[i]) && f->diameter[i] > 0;
+    const size_t n = f->count * 2 * (size_t)f->N;
+    for (size_t k = 0; ok && k < n; k++)
+        ok = isfinite(f->position[k]) && isfinite(f->velocity[k]);
+    for (size_t k = 0; ok && k < f->count; k++)
+        ok = isfinite(f->offset[k]) && isfinite(f->time[k]);
+    return ok;
+}
+
 static int l_read_frames(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
-    const char *group = luaL_optstring(L, 2, NULL);
+    const char *path = bg_lua_check_path(L, 1);
+    const char *group = (lua_isnoneornil(L, 2) ? NULL : bg_lua_check_path(L, 2));
     bg_frames *held = lua_newuserdatauv(L, sizeof *held, 0);
     memset(held, 0, sizeof *held);
     luaL_setmetatable(L, BG_FRAMES_META);
@@ -408,6 +493,9 @@ static int l_read_frames(lua_State *L)
     if (bg_frames_read(path, group, held, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "bagnold.read_frames: %s", msg);
     const bg_frames f = *held;
+    if (!frames_finite(&f))  /* what load refuses is never exported either */
+        return bg_lua_error(L, "bagnold.read_frames: %s: a box side, diameter, position or "
+                            "velocity that is not finite (damaged, or a blown-up run)", path);
     lua_createtable(L, 0, 5);
     lua_pushinteger(L, f.N);
     lua_setfield(L, -2, "N");
@@ -446,7 +534,8 @@ static int l_read_frames(lua_State *L)
 }
 
 static const luaL_Reg functions[] = {
-    {"open", l_open}, {"load", l_load}, {"read_frames", l_read_frames}, {NULL, NULL},
+    {"open", l_open}, {"load", l_load}, {"read_frames", l_read_frames},
+    {"write_file", l_write_any_file}, {"make_dir", l_make_dir}, {NULL, NULL},
 };
 
 void bg_lua_open_store(lua_State *L)

@@ -28,4 +28,8 @@ int bg_lua_store_finish_flags(lua_State *L, int i);
 const bg_measurement *bg_lua_check_pending(lua_State *L, int i);
 bg_measurement bg_lua_take_pending(lua_State *L, int i);
 
+/* Whether key is a name that a record's readers give a meaning of their
+ * own (name, measurement, model, err): never taken from a file's attributes. */
+int bg_lua_reader_key(const char *key);
+
 #endif

@@ -9,6 +9,7 @@
 #include "lsystem.h"
 
 #include <lauxlib.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -116,9 +117,17 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
                                  "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)");
     p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", "inertial",
                                            bg_dynamics_from_name, "inertial, overdamped");
+    /* up to 2^53, which a double (a Lua float, a file of format 1) holds
+     * exactly: two seeds never give one system */
+    lua_getfield(L, idx, "seed");
+    const lua_Integer whole = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
+    lua_pop(L, 1);
     double seed = bg_options_number(L, idx, who, "seed", 1);
+    if (whole < 0 || whole > ((lua_Integer)1 << 53))
+        bg_lua_error(L, "%s: seed = %lld: must be a whole number from 0 to 2^53", who,
+                     (long long)whole);
     if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
-        bg_lua_error(L, "%s: seed = %g: must be a whole number >= 0", who, seed);
+        bg_lua_error(L, "%s: seed = %.17g: must be a whole number from 0 to 2^53", who, seed);
     p.seed = (uint64_t)seed;
     char msg[256];
     if (bg_params_check(&p, msg, sizeof msg) != BG_OK)
@@ -149,14 +158,34 @@ int bg_lua_system_new(lua_State *L)
     return 1;
 }
 
-/* bagnold.check_system{...}: true, or the error bagnold.system{...} would
- * raise, without creating anything (protocols check before any work). */
+/* bagnold.check_system{...}: true and the model the options give (every
+ * parameter that changes the physics, defaults and the derived step
+ * filled in), or the error bagnold.system{...} would raise, without
+ * creating anything (protocols check before any work, and a resumed run
+ * must have been run with that model). */
 int bg_lua_system_check(lua_State *L)
 {
     int unsafe_dt;
-    read_params(L, 1, "bagnold.system", &unsafe_dt);
+    const bg_params p = read_params(L, 1, "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
-    return 1;
+    lua_createtable(L, 0, 8);
+    lua_pushnumber(L, p.ratio);
+    lua_setfield(L, -2, "ratio");
+    lua_pushnumber(L, p.alpha);
+    lua_setfield(L, -2, "alpha");
+    lua_pushnumber(L, bg_params_step(&p));
+    lua_setfield(L, -2, "dt");
+    lua_pushnumber(L, p.skin);
+    lua_setfield(L, -2, "skin");
+    lua_pushstring(L, bg_law_name(p.law));
+    lua_setfield(L, -2, "dissipation");
+    lua_pushstring(L, bg_dynamics_name(p.dynamics));
+    lua_setfield(L, -2, "dynamics");
+    if (p.pressure > 0) {
+        lua_pushnumber(L, bg_params_pressure_time(&p));
+        lua_setfield(L, -2, "pressure_time");
+    }
+    return 2;
 }
 
 static void set_number(lua_State *L, const char *key, double v)
@@ -246,6 +275,8 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
         set_number(L, "phi", bg_system_params(s)->phi);
     }
     set_number(L, "Q", bg_system_params(s)->Q);
+    set_number(L, "alpha", bg_system_params(s)->alpha);
+    set_number(L, "ratio", bg_system_params(s)->ratio);
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
     lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
@@ -468,8 +499,13 @@ static int l_newindex(lua_State *L)
         check_dt(L, "setting dt", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_dt(s, q.dt);
     }
-    else if (!strcmp(k, "threads"))
-        st = bg_system_set_threads(s, (int)luaL_checkinteger(L, 3));
+    else if (!strcmp(k, "threads")) {
+        const lua_Integer T = luaL_checkinteger(L, 3);
+        if (T < 1 || T > INT_MAX)  /* never wrapped into range by the cast */
+            return bg_lua_error(L, "setting threads = %lld: must be between 1 and 4096",
+                                (long long)T);
+        st = bg_system_set_threads(s, (int)T);
+    }
     else if (!strcmp(k, "P")) {  /* nil: back to constant volume */
         const double P = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
         if (!lua_isnil(L, 3) && !(P > 0))

@@ -110,3 +110,12 @@ int bg_lua_push_method(lua_State *L, const char *meta, const char *key)
         return bg_lua_error(L, "%s has no field or method '%s'", meta, key);
     return 1;
 }
+
+const char *bg_lua_check_path(lua_State *L, int i)
+{
+    size_t n;
+    const char *s = luaL_checklstring(L, i, &n);
+    if (strlen(s) != n)
+        luaL_argerror(L, i, "holds a NUL byte, which no path or name may");
+    return s;
+}

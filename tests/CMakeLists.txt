@@ -65,11 +65,16 @@ add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.readers PROPERTIES SKIP_RETURN_CODE 77)
+# results directories from someone else: planted links, attributes that
+# lie, links to FIFOs, odd names (run under ASan in CI like every test)
+add_test(NAME store.hostile COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/store/test_hostile.py $<TARGET_FILE:bagnold>)
+set_tests_properties(store.hostile PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.full_disk store.format1 store.readers
+set_tests_properties(store.resume store.full_disk store.format1 store.readers store.hostile
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Analysis and figures: the fits recover known parameters; every figure is drawn.

@@ -45,6 +45,8 @@ typedef struct bg_params {
  * inertial, constant volume. */
 void bg_params_init(bg_params *p);
 
+#define BG_MIN_RATE 1e-100  /* a smaller strain rate leaves B = p / rate^2 no digits */
+
 /* Checks every field. On failure returns BG_EINVAL and writes a message
  * naming the parameter and its allowed range into msg (of size len). */
 bg_status bg_params_check(const bg_params *p, char *msg, size_t len);

@@ -18,9 +18,16 @@ local analysis = require "bagnold.analysis"
 
 local M = {}
 
+-- A gnuplot string literal that no text can turn into code: text read from
+-- a results directory (a law's name, a tag, the directory's own name)
+-- reaches these programs. Single quotes, because gnuplot substitutes
+-- backquoted commands and @macros only inside double quotes or outside
+-- strings; a quote is doubled, its one escape; control characters (a
+-- newline would end the command) and backquotes become '?'.
 local function quote(s)
-  return '"' .. tostring(s):gsub('\\', '\\\\'):gsub('"', '\\"') .. '"'
+  return "'" .. tostring(s):gsub("[%c`]", "?"):gsub("'", "''") .. "'"
 end
+M.quote = quote  -- for the tests
 
 -- Ten colours that stay apart (Tableau's), so that up to ten series never
 -- share one; -1 is black, for fits and guides.
@@ -45,7 +52,9 @@ local function program(spec, terminal, path)
   out[#out + 1] = "set ylabel " .. quote(spec.ylabel or "") .. " offset 1,0"
   if spec.logx then out[#out + 1] = "set logscale x" end
   if spec.logy then out[#out + 1] = "set logscale y" end
-  if spec.xrange then out[#out + 1] = string.format("set xrange [%s:%s]", spec.xrange[1], spec.xrange[2]) end
+  if spec.xrange then
+    out[#out + 1] = string.format("set xrange [%.10g:%.10g]", spec.xrange[1], spec.xrange[2])
+  end
   local lo, hi, xlo, xhi = math.huge, -math.huge, math.huge, -math.huge
   for _, s in ipairs(spec.series) do
     for i = 1, #s.x do
@@ -60,7 +69,7 @@ local function program(spec, terminal, path)
                                   spec.logx and xlo * 2 or xlo + 1)
   end
   if spec.yrange then
-    out[#out + 1] = string.format("set yrange [%s:%s]", spec.yrange[1], spec.yrange[2])
+    out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.yrange[1], spec.yrange[2])
   elseif lo == hi then  -- one value: gnuplot would warn of an empty range
     local pad = spec.logy and lo or math.max(math.abs(lo), 1)
     out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.logy and lo / 2 or lo - pad,
@@ -83,7 +92,7 @@ local function program(spec, terminal, path)
       out[#out + 1] = "EOD"
       local color = colour(s.color or k)
       local pt = s.pt or (s.filled and 7 or 6)
-      local dt = s.dt and (" dt " .. s.dt) or ""
+      local dt = s.dt and string.format(" dt %d", s.dt) or ""
       local style
       if s.lines then
         style = string.format("with lines lw 2 lc %s%s", color, dt)
@@ -120,6 +129,36 @@ local function run_gnuplot(text, what)
   return said
 end
 
+-- What a terminal writes begins with: a figure that does not is not
+-- written (a full disk leaves gnuplot's file empty, and gnuplot says nothing).
+local signature = {png = "\137PNG", svg = "<?xml"}
+
+-- Draws spec for one terminal into DIR/NAME.EXT. gnuplot writes to a
+-- fresh temporary file of a plain name, and the figure is then written
+-- into place whole (bagnold.write_file): neither the directory's name nor
+-- a link planted there can redirect it.
+local function draw(dir, spec, ext, terminal)
+  local text = program(spec, terminal, "TEMPORARY")
+  if not text then return nil end
+  local tmp = os.tmpname()
+  local said
+  local ok, err = pcall(function()
+    said = run_gnuplot((text:gsub("set output 'TEMPORARY'", "set output " .. quote(tmp), 1)),
+                       spec.name .. "." .. ext)
+    local f = assert(io.open(tmp, "rb"))
+    local bytes = f:read("a")
+    f:close()
+    if bytes:sub(1, #signature[ext]) ~= signature[ext] then
+      error(string.format("plot: gnuplot wrote %d bytes for %s.%s, not a whole %s (is the "
+                          .. "disk full?)", #bytes, spec.name, ext, ext:upper()), 0)
+    end
+    bagnold.write_file(dir, spec.name .. "." .. ext, bytes)
+  end)
+  os.remove(tmp)
+  if not ok then error(err, 0) end
+  return dir .. "/" .. spec.name .. "." .. ext, said
+end
+
 -- Writes DIR/NAME.png and DIR/NAME.svg; returns their paths, and gnuplot's
 -- warnings if it had any.
 function M.figure(dir, spec)
@@ -128,11 +167,10 @@ function M.figure(dir, spec)
     for i = 1, #s.y do if s.y[i] == s.y[i] then nonempty = true end end
   end
   if not nonempty then return nil, "no data" end
-  local png, svg = dir .. "/" .. spec.name .. ".png", dir .. "/" .. spec.name .. ".svg"
-  local text = program(spec, "set terminal pngcairo size 1100,700 enhanced font 'DejaVu Sans,12'", png)
-  if not text then return nil, "no data that can be drawn" end
-  local said = run_gnuplot(text, png)
-  run_gnuplot(program(spec, "set terminal svg size 1100,700 enhanced font 'DejaVu Sans,12'", svg), svg)
+  local font = " size 1100,700 enhanced font 'DejaVu Sans,12'"
+  local png, said = draw(dir, spec, "png", "set terminal pngcairo" .. font)
+  if not png then return nil, "no data that can be drawn" end
+  local svg = draw(dir, spec, "svg", "set terminal svg" .. font)
   return {png, svg}, said ~= "" and said or nil
 end
 
@@ -674,8 +712,7 @@ function M.all(store, o)
   end
   local runs = store:runs()
   if #runs == 0 then error("plot: " .. store.dir .. " holds no finished runs", 0) end
-  assert(os.execute("mkdir -p '" .. out:gsub("'", "'\\''") .. "'"),
-         "plot: cannot create " .. out)
+  bagnold.make_dir(out)
   local points = protocol.points(runs)
   local files, notes = {}, {}
   for _, fig in ipairs(M.figures) do

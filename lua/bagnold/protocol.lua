@@ -243,7 +243,8 @@ function M.chains(o)
       -- what each chain will ask of bagnold.system, and of its measure
       local chain = chains[#chains]
       local ok, msg = pcall(function()
-        bagnold.check_system(chain_options(o, chain, rates))
+        local _, physics = bagnold.check_system(chain_options(o, chain, rates))
+        for j = #chains - runs + 1, #chains do chains[j].physics = physics end  -- seeds apart, one model
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
           if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
@@ -284,7 +285,11 @@ end
 
 -- A finished run read back must be the run this sweep asks for: resuming
 -- with other parameters would mix two sweeps' numbers without a word.
-local function check_finished(name, m, info, strain, mo, store)
+-- Every parameter that changes the physics is compared, the model's
+-- (chain.physics, from bagnold.check_system) with its defaults filled in:
+-- runs written before a law or dynamics was recorded ran the paper's.
+local model_defaults = {dissipation = "CD_n", dynamics = "inertial"}
+local function check_finished(name, m, info, strain, mo, store, physics)
   local function differs(what, have, want)
     error(string.format("sweep: run %s in %s has %s = %s, but this sweep asks for %s: resume "
                         .. "with the same parameters, or write elsewhere (out) or afresh "
@@ -293,6 +298,10 @@ local function check_finished(name, m, info, strain, mo, store)
   end
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
+  end
+  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time"} do
+    local have = m[k] or model_defaults[k]
+    if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
   end
   local done = m.plan_steps * m.dt * m.rate
   if math.abs(done - strain) > 1.0001 * m.dt * m.rate then differs("strain", done, strain) end
@@ -343,7 +352,7 @@ function M.run_chain(o, chain, rates, store)
     local m
     if reuse and store:has(name) then
       m = store:read(name)
-      check_finished(name, m, info, strain, mo, store)
+      check_finished(name, m, info, strain, mo, store, chain.physics)
       if sys then sys:close() end
       sys, previous = nil, k
     else
@@ -385,7 +394,8 @@ end
 local function combine_runs(records)
   local first = records[1].measurement
   local r1 = records[1]
-  local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N, dt = r1.dt, tag = r1.tag,
+  local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N or first.N, dt = r1.dt,
+                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  model = r1.model, runs = #records, err = {}}
   for name in pairs(first.err) do
@@ -405,7 +415,7 @@ end
 
 -- Records (each with phi or pressure, Q, rate and a measurement, or a
 -- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
--- tag, model) in order of appearance, combined.
+-- tag, model, N, alpha, ratio) in order of appearance, combined.
 function M.points(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
@@ -418,8 +428,10 @@ function M.points(runs)
     r.model = M.model_of(r.measurement)
     local state = r.pressure and string.format("P%.17g", r.pressure)
                   or string.format("%.17g", r.phi)
-    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s", state, r.Q, r.rate, dt or 0,
-                              r.tag or "", r.model)
+    local m = r.measurement  -- never two models in one point: their every parameter
+    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
+                              dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
+                              m.ratio or 1.4)
     if not by_key[key] then
       by_key[key] = {}
       points[#points + 1] = by_key[key]

@@ -18,9 +18,9 @@ local protocol = require "bagnold.protocol"
 local M = {}
 
 local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "tag",
-                  "dissipation", "dynamics", "dt", "samples"}
+                  "dissipation", "dynamics", "dt", "alpha", "ratio", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "tag", "dissipation",
-                    "dynamics", "runs"}
+                    "dynamics", "alpha", "ratio", "runs"}
 -- a quantity that is also a key (phi: at constant pressure the measured
 -- mean) has its value in the key's column and only its error beside
 local is_key = {phi = true}
@@ -45,7 +45,11 @@ local function cell(v, sep)
     return tonumber(short) == v and short or string.format("%.17g", v)
   end
   local s = tostring(v)
-  if s:find('[' .. sep .. '"\n]') then s = '"' .. s:gsub('"', '""') .. '"' end
+  -- a text a spreadsheet would run as a formula gets a leading ' (the
+  -- usual defence against CSV injection); one with a separator, a quote or
+  -- a line break (\n or a bare \r) is quoted, so a row never splits
+  if s:find("^[=+%-@\t\r]") then s = "'" .. s end
+  if s:find('[' .. sep .. '"\n\r]') then s = '"' .. s:gsub('"', '""') .. '"' end
   return s
 end
 

@@ -309,5 +309,37 @@ do
            "the warning of hours: " .. long)
 end
 
+-- 14. numbers that would go silently wrong at the edges are refused, before
+-- any work: integers a run's numbers cannot hold, wrapped thread counts,
+-- NUL bytes, rates and steps that overflow or underflow, info keys that
+-- would shadow what was measured
+do
+  local dir = path("edges")
+  local store <close> = bagnold.open(dir, "new")
+  local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2}
+  local function info(i, what)
+    E(what, sys.measure, sys, {strain = 1e9, store = store, name = "edge", info = i})
+    check.eq(sys.steps, 0, "refused before any step: " .. what)
+  end
+  info({k = math.maxinteger}, "more than 53 bits")
+  info({k = (1 << 53) + 1}, "more than 53 bits")
+  info({[""] = 1}, "empty or holds a NUL")
+  info({["a\0b"] = 1}, "empty or holds a NUL")
+  info({k = "a\0b"}, "info.k holds a NUL byte")
+  info({Bp = 1e9}, "info.Bp names what the run measures")
+  info({Bp_err = 1}, "info.Bp_err names what the run measures")
+  info({err = "x"}, "info.err names what the run measures")
+  info({measurement = "x"}, "info.measurement names")
+  E("seed = 9007199254740993: must be a whole number from 0 to 2^53", bagnold.system,
+    {N = 64, phi = 0.8, seed = (1 << 53) + 1})
+  check.ok(bagnold.system{N = 64, phi = 0.8, seed = 1 << 53}, "seed 2^53 is held exactly")
+  E("setting threads = 4294967298", function() sys.threads = (1 << 32) + 2 end)
+  E("NUL byte", bagnold.open, dir .. "\0x")
+  E("rate = 1e-200: below 1e-100", bagnold.system, {N = 64, phi = 0.8, rate = 1e-200})
+  E("Q = 4.94066e-324: the time step derived from it underflows", bagnold.system,
+    {N = 64, phi = 0.8, Q = 5e-324})
+  E("memory", bagnold.system, {N = 170000000, phi = 0.8})
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()

@@ -34,6 +34,17 @@ ls "$mnt/r/runs" | grep -q tmp- && fail "a temporary file was left behind"
   assert(n == $written, n)" || fail "the finished runs do not read back"
 echo "full disk: $written runs intact, the next refused cleanly"
 
+# figures onto the full disk: gnuplot's empty files are never taken for
+# figures; the command fails and names the cause, and leaves none behind
+mkdir "$mnt/figs"
+dd if=/dev/zero of="$mnt/filler" bs=64k 2>/dev/null
+out=$("$bagnold" plot "$mnt/r" -o "$mnt/figs" Bp_el_Q 2>&1)
+[ $? -eq 1 ] || fail "plot onto a full disk did not fail"
+echo "$out" | grep -Eq "disk full|No space left" || fail "plot does not name the full disk"
+[ -z "$(find "$mnt/figs" -type f -size 0)" ] || fail "plot left empty figure files"
+rm -f "$mnt/filler"
+echo "full disk: plot fails cleanly"
+
 # a read-only disk: a store opened to write is refused at once, before any work
 mount -o remount,ro "$mnt" || fail "cannot remount read-only"
 out=$("$bagnold" run -e "bagnold.open('$mnt/r', 'append')" 2>&1)

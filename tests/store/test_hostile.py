@@ -1,0 +1,375 @@
+"""test_hostile.py BAGNOLD — results directories written by someone else.
+
+Each case copies a small clean results directory, makes it hostile the way
+a probe did (h5py edits, planted links, odd names), runs the bagnold
+command a person would (plot, table, resume, export) and checks that it
+did no harm: no command ran, nothing outside the directory changed, no
+CSV row split, no attribute shadowed a measurement, no reader hung, and a
+bad run was skipped with a warning that names its file and what is wrong.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+try:
+    import h5py
+    import numpy as np
+    import pandas
+except ImportError:
+    print("SKIPPED: h5py or pandas missing (sh scripts/bootstrap.sh test installs them)")
+    sys.exit(77)
+
+BAGNOLD = os.path.abspath(sys.argv[1])
+WORK = tempfile.mkdtemp(prefix="bagnold-hostile-")
+HANG = 60  # seconds: a reader still busy then is hung (no timing is asserted)
+results = []
+
+SWEEP = """
+local protocol = require "bagnold.protocol"
+local a = bagnold.args{out = "", ratio = 1.4}
+protocol.sweep{N = 32, phi = 0.8, Q = {1, 2}, rates = {1e-2}, runs = 2, strain = 0.2,
+               ratio = a.ratio, out = a.out, measure = {every = 0.02}}
+"""
+
+
+def run(args, cwd=WORK, env=None):
+    try:
+        p = subprocess.run([BAGNOLD] + args, cwd=cwd, capture_output=True, text=True,
+                           timeout=HANG, env=env)
+        return p.returncode, p.stdout + p.stderr
+    except subprocess.TimeoutExpired:
+        return "hung", ""
+
+
+def case(name):
+    def wrap(f):
+        try:
+            f()
+            results.append((name, None))
+        except AssertionError as e:
+            results.append((name, str(e) or "assertion"))
+        except Exception as e:  # a crash of the test itself is a failure too
+            results.append((name, "%s: %s" % (type(e).__name__, e)))
+        return f
+    return wrap
+
+
+sweep_path = os.path.join(WORK, "sweep.lua")
+with open(sweep_path, "w") as f:
+    f.write(SWEEP)
+BASE = os.path.join(WORK, "base")
+rc, out = run(["run", "--quiet", sweep_path, "out=" + BASE])
+assert rc == 0, out
+NAMES = sorted(n[:-3] for n in os.listdir(os.path.join(BASE, "runs")))
+assert len(NAMES) == 4, NAMES
+
+
+def fresh(name):
+    d = os.path.join(WORK, name)
+    shutil.copytree(BASE, d, symlinks=True)
+    return d
+
+
+def group(d, name, mode="r+"):
+    f = h5py.File(os.path.join(d, "runs", name + ".h5"), mode)
+    return f, f["runs"][name]
+
+
+def set_attr(d, name, key, value):
+    f, g = group(d, name)
+    g.attrs[key] = value
+    f.close()
+
+
+def read_runs(d):
+    return pandas.read_csv(os.path.join(d, "runs.csv"))
+
+
+def lua_string(s):
+    return '"' + "".join(c if c.isalnum() or c in " ._-/" else "\\%d" % ord(c)
+                         for c in s) + '"'
+
+
+def no_files(*names):
+    for n in names:
+        assert not os.path.exists(os.path.join(WORK, n)), "%s was made: a command ran" % n
+
+
+# ---- 1. injection ---------------------------------------------------------
+
+@case("plot: a law's name with backquotes and a newline runs nothing")
+def _():
+    d = fresh("inject_law")
+    set_attr(d, NAMES[0], "dissipation", "`touch pwned1`")
+    set_attr(d, NAMES[1], "dissipation", "x\nsystem 'touch pwned2'\n#")
+    rc, out = run(["plot", d])
+    assert rc == 0, out
+    no_files("pwned1", "pwned2")
+    assert "dissipation" in out and NAMES[0] in out, "the warning does not name them: " + out
+
+
+@case("plot: a directory's own name runs nothing")
+def _():
+    d = fresh("res`touch pwned3`$(touch pwned4)'\"x")
+    rc, out = run(["plot", d])
+    assert rc == 0, out
+    no_files("pwned3", "pwned4")
+    assert os.path.getsize(os.path.join(d, "figures", "Bp_el_Q.png")) > 0
+
+
+@case("plot: a figure's title, label and file from text run nothing")
+def _():
+    d = os.path.join(WORK, "fig`touch pwned5`")
+    os.mkdir(d)
+    hostile = "a`touch pwned6`\\\"'\nsystem('touch pwned7')\r@x $(touch pwned8)"
+    code = ("local plot = require 'bagnold.plot'\n"
+            "local t = %s\n"
+            "assert(plot.figure(%s, {name = 'f', title = t, xlabel = t, ylabel = t,\n"
+            "  series = {{label = t, x = {1, 2}, y = {1, 2}}}}))\n") % (lua_string(hostile),
+                                                                     lua_string(d))
+    rc, out = run(["run", "-e", code])
+    assert rc == 0, out
+    no_files("pwned5", "pwned6", "pwned7", "pwned8")
+    with open(os.path.join(d, "f.svg")) as f:
+        svg = f.read()
+    assert "touch pwned6" in svg, "the title is not drawn as text"
+
+
+
+@case("table --write: planted links under the temporary names change nothing outside")
+def _():
+    d = fresh("links_tmp")
+    victim = os.path.join(WORK, "victim1")
+    with open(victim, "w") as f:
+        f.write("precious\n")
+    host = os.uname().nodename
+    with open("/proc/sys/kernel/ns_last_pid") as f:
+        last = int(f.read())
+    for pid in range(last + 1, last + 400):
+        for table in ("runs.csv", "summary.csv"):
+            os.symlink(victim, os.path.join(d, "%s.tmp-%s-%d" % (table, host, pid)))
+    rc, out = run(["table", d, "--write"])
+    assert rc == 0, out
+    with open(victim) as f:
+        assert f.read() == "precious\n", "the link's target was overwritten"
+    assert not os.path.islink(os.path.join(d, "runs.csv")), "runs.csv is a link"
+    assert len(read_runs(d)) == 4
+
+
+@case("table --write: a table that is a link is refused, its target untouched")
+def _():
+    d = fresh("links_table")
+    victim = os.path.join(WORK, "victim2")
+    with open(victim, "w") as f:
+        f.write("precious\n")
+    os.remove(os.path.join(d, "runs.csv"))
+    os.symlink(victim, os.path.join(d, "runs.csv"))
+    rc, out = run(["table", d, "--write"])
+    assert rc == 1 and "symbolic link" in out, out
+    with open(victim) as f:
+        assert f.read() == "precious\n"
+
+
+@case("plot: a figures folder or figure that is a link writes nothing outside")
+def _():
+    d = fresh("links_figures")
+    outside = os.path.join(WORK, "outside_figures")
+    os.mkdir(outside)
+    os.symlink(outside, os.path.join(d, "figures"))
+    rc, out = run(["plot", d])
+    assert rc == 1 and "symbolic link" in out, out
+    assert os.listdir(outside) == [], "figures were written through the link"
+    d = fresh("links_figure")
+    os.mkdir(os.path.join(d, "figures"))
+    victim = os.path.join(WORK, "victim3")
+    with open(victim, "w") as f:
+        f.write("precious\n")
+    os.symlink(victim, os.path.join(d, "figures", "Bp_el_Q.png"))
+    rc, out = run(["plot", d])
+    assert rc == 0, out
+    with open(victim) as f:
+        assert f.read() == "precious\n"
+
+
+@case("resume: a folder of the directory that is a link is refused")
+def _():
+    d = fresh("links_checkpoints")
+    outside = os.path.join(WORK, "outside_checkpoints")
+    os.mkdir(outside)
+    shutil.rmtree(os.path.join(d, "checkpoints"))
+    os.symlink(outside, os.path.join(d, "checkpoints"))
+    rc, out = run(["run", "--quiet", "--resume", sweep_path, "out=" + d])
+    assert rc == 1 and "symbolic link" in out, out
+    assert os.listdir(outside) == []
+
+
+@case("CSV: a bare CR and a formula in a tag neither split a row nor run")
+def _():
+    d = fresh("csv")
+    for name, tag in zip(NAMES, ["x\ry", "=1+1", "@SUM(A1)", "-2+3"]):
+        set_attr(d, name, "tag", tag)
+    rc, out = run(["table", d, "--write"])
+    assert rc == 0, out
+    runs = read_runs(d)
+    assert len(runs) == 4, "%d rows from 4 runs" % len(runs)
+    tags = sorted(runs["tag"])
+    assert tags == sorted(["x\ry", "'=1+1", "'@SUM(A1)", "'-2+3"]), tags
+    assert len(pandas.read_csv(os.path.join(d, "summary.csv"))) == 4
+
+
+# ---- 2. attributes that lie -------------------------------------------------
+
+@case("a string or NaN parameter skips that run, with a warning naming it")
+def _():
+    bad = [("phi", "x"), ("Q", "x"), ("dt", "x"), ("pressure", "x"), ("rate", np.nan),
+           ("phi", np.nan), ("ratio", -1.0), ("N", "x"), ("seed", np.inf)]
+    for key, value in bad:
+        d = fresh("attr_%s_%s" % (key, value))
+        set_attr(d, NAMES[2], key, value)
+        for args in (["table", d, "--runs"], ["plot", d]):
+            rc, out = run(args)
+            assert rc == 0, "%s = %r: %s: %s" % (key, value, args[0], out)
+            assert NAMES[2] in out and key in out, "%s = %r: no warning: %s" % (key, value, out)
+        rc, out = run(["table", d, "--runs"])
+        assert out.count("\nN32") == 3, "%s = %r: not 3 runs left" % (key, value)
+
+
+@case("an attribute never shadows a measured average or a reader's name")
+def _():
+    d = fresh("shadow")
+    f, g = group(d, NAMES[0], "r")
+    measured = float(g["averages/Bp"][()])
+    f.close()
+    set_attr(d, NAMES[0], "Bp", 1e9)
+    set_attr(d, NAMES[0], "err", "x")
+    set_attr(d, NAMES[0], "measurement", "x")
+    rc, out = run(["table", d, "--write"])
+    assert rc == 0, out
+    runs = read_runs(d)
+    bp = float(runs[runs["name"] == NAMES[0]]["Bp"].iloc[0])
+    assert bp == measured, "Bp %r, measured %r" % (bp, measured)
+    rc, out = run(["plot", d])
+    assert rc == 0, out
+
+
+@case("a negative error skips the run")
+def _():
+    d = fresh("negative_err")
+    f, g = group(d, NAMES[1])
+    g["averages/Bp"].attrs["err"] = -5.0
+    f.close()
+    rc, out = run(["table", d, "--runs"])
+    assert rc == 0 and "negative" in out and out.count("\nN32") == 3, out
+
+
+@case("format 0 is not said to come from a newer bagnold")
+def _():
+    d = fresh("format0")
+    set_attr(d, NAMES[1], "bagnold_format", np.int64(0))
+    rc, out = run(["table", d, "--runs"])
+    assert rc == 0 and "format 0" in out and "newer" not in out, out
+
+
+# ---- links and datasets that hang or swell ----------------------------------
+
+@case("external links and virtual datasets on a FIFO are refused, not followed")
+def _():
+    for kind in ("external", "virtual", "external storage"):
+        d = fresh("fifo_" + kind.replace(" ", "_"))
+        fifo = os.path.join(d, "runs", "fifo")
+        os.mkfifo(fifo)
+        f, g = group(d, NAMES[0])
+        if kind == "external":
+            g["theta_x"] = h5py.ExternalLink("fifo", "/x")
+        elif kind == "virtual":
+            layout = h5py.VirtualLayout(shape=(10,), dtype="f8")
+            layout[:] = h5py.VirtualSource("fifo", "/x", shape=(10,))
+            g.create_virtual_dataset("theta_v", layout)
+        else:
+            g.create_dataset("theta_e", shape=(10,), dtype="f8", external=[("fifo", 0, 80)])
+        f.close()
+        os.unlink(fifo)
+        os.mkfifo(fifo)
+        rc, out = run(["table", d, "--runs"])
+        assert rc == 0, "%s: %s" % (kind, out)
+        assert NAMES[0] in out and out.count("\nN32") == 3, "%s: %s" % (kind, out)
+
+
+@case("datasets declared far beyond what the file stores are refused")
+def _():
+    d = fresh("swollen")
+    f, g = group(d, NAMES[0])
+    for k in range(40):
+        g.create_dataset("big%d" % k, shape=(1 << 27,), dtype="f8")
+    f.close()
+    assert os.path.getsize(os.path.join(d, "runs", NAMES[0] + ".h5")) < (1 << 22)
+    rc, out = run(["table", d, "--runs"])
+    assert rc == 0 and "declares" in out and out.count("\nN32") == 3, out
+
+
+# ---- resume with another model ----------------------------------------------
+
+@case("resume refuses a changed model, and points never mix two")
+def _():
+    d = fresh("model")
+    rc, out = run(["run", "--quiet", "--resume", sweep_path, "out=" + d, "ratio=1.3"])
+    assert rc == 1 and "ratio" in out, out
+    other = os.path.join(WORK, "model13")
+    rc, out = run(["run", "--quiet", sweep_path, "out=" + other, "ratio=1.3"])
+    assert rc == 0, out
+    mixed = fresh("model_mixed")
+    name = NAMES[0]
+    os.replace(os.path.join(other, "runs", name + ".h5"), os.path.join(mixed, "runs", name + ".h5"))
+    rc, out = run(["table", mixed, "--write"])
+    assert rc == 0, out
+    summary = pandas.read_csv(os.path.join(mixed, "summary.csv"))
+    assert len(summary) == 3 and sorted(summary["ratio"]) == [1.3, 1.4, 1.4], summary
+
+
+# ---- damaged checkpoints, exports -------------------------------------------
+
+@case("a truncated checkpoint is set aside with a warning, and the run recomputed")
+def _():
+    d = fresh("truncated_checkpoint")
+    name = NAMES[3]
+    with open(os.path.join(d, "runs", name + ".h5"), "rb") as f:
+        data = f.read()
+    os.remove(os.path.join(d, "runs", name + ".h5"))
+    with open(os.path.join(d, "checkpoints", name + ".h5"), "wb") as f:
+        f.write(data[: len(data) // 2])
+    rc, out = run(["run", "--quiet", "--resume", sweep_path, "out=" + d])
+    assert rc == 0, out
+    assert name in out and "set aside" in out, out
+    assert os.path.exists(os.path.join(d, "runs", name + ".h5"))
+    aside = [n for n in os.listdir(os.path.join(d, "checkpoints")) if n.startswith(name)]
+    assert aside and all(not n.endswith(".h5") for n in aside), aside
+
+
+@case("export refuses a state with NaN positions, as load does")
+def _():
+    path = os.path.join(WORK, "nan_state.h5")
+    rc, out = run(["run", "-e", "bagnold.system{N = 32, phi = 0.8}:save(%s, 's')" % lua_string(path)])
+    assert rc == 0, out
+    with h5py.File(path, "r+") as f:  # the H5MD positions, and the state's own
+        def spoil(name, obj):
+            if isinstance(obj, h5py.Dataset) and (name.endswith("position/value")
+                                                  or name.endswith("slot_x")):
+                v = obj[...]
+                v.flat[0] = np.nan
+                obj[...] = v
+        f.visititems(spoil)
+    rc, load_out = run(["run", "-e", "bagnold.load(%s)" % lua_string(path)])
+    assert rc == 1, "load accepted NaN positions: " + load_out
+    rc, out = run(["export", path, "--xyz", os.path.join(WORK, "nan.xyz")])
+    assert rc == 1 and "finite" in out, out
+    assert not os.path.exists(os.path.join(WORK, "nan.xyz"))
+
+
+failed = [(n, why) for n, why in results if why]
+for n, why in results:
+    print(("ok    " if not why else "FAIL  ") + n + ("" if not why else "\n      " + why))
+print("%d passed, %d failed" % (len(results) - len(failed), len(failed)))
+shutil.rmtree(WORK, ignore_errors=True)
+sys.exit(1 if failed else 0)
