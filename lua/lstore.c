@@ -1,13 +1,15 @@
 /* lstore.c — Lua binding of the HDF5 store (include/bagnold/store.h):
  *   bagnold.load(path [, name])     a system continuing from a snapshot
- *   bagnold.open(dir [, mode [, {compact = true}]])
+ *   bagnold.open(dir [, mode [, {compact = true, shared = true}]])
  *                                   a results directory: "r" (default),
  *                                   "new", "append" (resume; never replaces
  *                                   a finished run), "update" (replaces a
  *                                   finished run written again by name),
  *                                   "replace" (empties it first); compact
  *                                   runs keep no series, and their states
- *                                   go to states/ beside them
+ *                                   go to states/ beside them; a
+ *                                   writer locks the directory (shared:
+ *                                   with the other shards of its job)
  *   store:runs()                    the finished runs, as records
  *   store:has(name), store:state(name), store:resume(name), store.dir
  *   bagnold.write_file(dir, name, data)   DIR/NAME written whole, never
@@ -34,6 +36,7 @@ typedef struct lstore {
     char *dir;   /* NULL after close */
     bg_store_mode mode;
     int compact;
+    int lock;    /* bg_store_lock's handle; -1 for a reader */
 } lstore;
 
 typedef struct lpending {
@@ -93,26 +96,36 @@ static int l_open(lua_State *L)
     static const char *const modes[] = {"r", "new", "append", "replace", "update", NULL};
     static const bg_store_mode codes[] = {BG_STORE_READ, BG_STORE_NEW, BG_STORE_APPEND,
                                           BG_STORE_REPLACE, BG_STORE_UPDATE};
-    static const char *const keys[] = {"compact", NULL};
+    static const char *const keys[] = {"compact", "shared", NULL};
     int mode = luaL_checkoption(L, 2, "r", modes);
-    int compact = 0;
-    if (!lua_isnoneornil(L, 3)) {
+    int flags[2] = {0, 0};  /* compact, shared */
+    for (int k = 0; k < 2 && !lua_isnoneornil(L, 3); k++) {
         bg_options_check(L, 3, "bagnold.open", keys);
-        if (lua_getfield(L, 3, "compact") != LUA_TNIL && !lua_isboolean(L, -1))
-            return bg_lua_error(L, "bagnold.open: compact must be true or false");
-        compact = lua_toboolean(L, -1);
+        if (lua_getfield(L, 3, keys[k]) != LUA_TNIL && !lua_isboolean(L, -1))
+            return bg_lua_error(L, "bagnold.open: %s must be true or false", keys[k]);
+        flags[k] = lua_toboolean(L, -1);
         lua_pop(L, 1);
     }
     lstore *u = lua_newuserdatauv(L, sizeof *u, 0);
     u->dir = NULL;
+    u->lock = -1;
     luaL_setmetatable(L, BG_STORE_META);
     char msg[512];
+    /* a writer locks the directory before it changes anything in it (a
+     * replace empties it), so it is made first where it is missing */
+    if (codes[mode] != BG_STORE_READ) {
+        if (mkdir(dir, 0777) != 0 && errno != EEXIST
+            && bg_store_prepare(dir, codes[mode], msg, sizeof msg) != BG_OK)
+            return bg_lua_error(L, "bagnold.open: %s", msg);
+        if (bg_store_lock(dir, flags[1], &u->lock, msg, sizeof msg) != BG_OK)
+            return bg_lua_error(L, "bagnold.open: %s", msg);
+    }
     if (bg_store_prepare(dir, codes[mode], msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "bagnold.open: %s", msg);
     if (!(u->dir = strdup(dir)))
         return bg_lua_error(L, "bagnold.open: out of memory");
     u->mode = codes[mode];
-    u->compact = compact;
+    u->compact = flags[0];
     return 1;
 }
 
@@ -395,8 +408,25 @@ static int l_close(lua_State *L)
     lstore *u = luaL_checkudata(L, 1, BG_STORE_META);
     free(u->dir);
     u->dir = NULL;
+    bg_store_unlock(u->lock);
+    u->lock = -1;
     return 0;
 }
+
+/* store:claim(name), store:release(name): run NAME is computed by this
+ * process alone, among the writers that share the directory (shards,
+ * ranks, workers); an error naming the other process if it is taken. */
+static int claim(lua_State *L, int take)
+{
+    const char *dir = bg_lua_check_store(L, 1, 1);
+    const char *name = bg_lua_check_path(L, 2);
+    char msg[512];
+    if (bg_store_claim(dir, name, take, msg, sizeof msg) != BG_OK)
+        return bg_lua_error(L, "%s", msg);
+    return 0;
+}
+static int l_claim(lua_State *L) { return claim(L, 1); }
+static int l_release(lua_State *L) { return claim(L, 0); }
 
 static int l_index(lua_State *L)
 {
@@ -430,7 +460,8 @@ static int l_pending_index(lua_State *L)
 
 static const luaL_Reg store_methods[] = {
     {"runs", l_runs}, {"has", l_has}, {"read", l_read}, {"state", l_state},
-    {"resume", l_resume}, {"write_file", l_write_file}, {"close", l_close}, {NULL, NULL},
+    {"resume", l_resume}, {"write_file", l_write_file}, {"claim", l_claim},
+    {"release", l_release}, {"close", l_close}, {NULL, NULL},
 };
 
 static const luaL_Reg store_meta[] = {

@@ -70,11 +70,14 @@ set_tests_properties(store.readers PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME store.hostile COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_hostile.py $<TARGET_FILE:bagnold>)
 set_tests_properties(store.hostile PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME store.lock COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_lock.sh
+         $<TARGET_FILE:bagnold>)
 add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(store.resume store.full_disk store.format1 store.readers store.hostile
+                     store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Analysis and figures: the fits recover known parameters; every figure is drawn.

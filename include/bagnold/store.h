@@ -168,6 +168,20 @@ bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg
 bg_status bg_store_write_file(const char *dir, const char *file, const void *data, size_t n,
                               char *msg, size_t len);
 
+/* One writer at a time (store_lock.c): takes DIR's lock, exclusive, or
+ * shared among the shards and ranks of one job; *handle is for
+ * bg_store_unlock. BG_EEXIST, with a message naming the holder (pid, host,
+ * since when), if another process writes there; a lock whose holder died
+ * is taken over. Forked children inherit it; a second lock of the same
+ * directory in one process shares the first. */
+bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, size_t len);
+void bg_store_unlock(int handle);
+
+/* Claims run NAME for this process (take = 1) or lets it go (0), among
+ * writers sharing DIR: BG_EEXIST if another process computes it now. The
+ * claim ends with the process at the latest. */
+bg_status bg_store_claim(const char *dir, const char *name, int take, char *msg, size_t len);
+
 /* Writes (replaces) run NAME's checkpoint. */
 bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,
                               size_t nattrs, const bg_measurement *m, const bg_system *s,

@@ -356,6 +356,7 @@ function M.run_chain(o, chain, rates, store)
       if sys then sys:close() end
       sys, previous = nil, k
     else
+      if store then store:claim(name) end  -- one process computes a run (shards, ranks)
       local pending
       if reuse then
         local saved, p = store:resume(name)
@@ -375,6 +376,7 @@ function M.run_chain(o, chain, rates, store)
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
                       store = store, name = store and name, info = store and info,
                       checkpoint = store and o.checkpoint, dump = store and mo.dump}
+      if store then store:release(name) end
       if bagnold.verbose then  -- a line per finished run, for the log (stderr)
         io.stderr:write(string.format("finished %s: B_p = %.5g ± %.2g, mu = %.4g ± %.2g, "
                                       .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
@@ -456,7 +458,10 @@ local function open_store(who, o)
   -- replaced in "append" mode, and each shard writes its own runs
   local shard = bagnold.parallel.shards > 1
   local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
-  return bagnold.open(o.out, mode, {compact = o.compact})
+  -- the shards and ranks of one job share the directory's lock; anyone
+  -- else writing there is refused at once (store_lock.c)
+  return bagnold.open(o.out, mode, {compact = o.compact,
+                                    shared = shard or bagnold.parallel.ranks > 1})
 end
 
 -- The directory's CSV tables, rewritten by this process once the work is

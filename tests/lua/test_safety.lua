@@ -183,6 +183,7 @@ do
   local sys <close> = bagnold.system{N = 64, phi = 0.8, rate = 1e-2, seed = 3}
   local long = string.rep("x", 600)
   local m = sys:measure{strain = 0.05, store = store, name = "good", info = {note = long}}
+  store:close()  -- the writer's lock: the processes below write there too
   local function sh(cmd) assert(os.execute(cmd), cmd) end
   local runs = dir .. "/runs/"
   -- a long info string reads back (it once broke runs() for the whole directory)
