@@ -21,6 +21,7 @@ void bg_params_init(bg_params *p)
     p->dynamics = BG_INERTIAL;
     p->pressure = 0.0;
     p->pressure_time = 0.0;
+    p->dt_rule = BG_DT_PAPER;
 }
 
 /* A law's name: the table's ("CD_n", contact.c), or the same without the
@@ -86,7 +87,24 @@ double bg_params_step(const bg_params *p)
 {
     if (p->dt > 0.0)
         return p->dt;
-    return p->dynamics == BG_OVERDAMPED ? 0.1 / p->Q : bg_params_default_dt(p->Q);
+    if (p->dynamics == BG_OVERDAMPED)
+        return 0.1 / p->Q;
+    return p->dt_rule == BG_DT_ACCURATE ? bg_params_accurate_dt(p) : bg_params_default_dt(p->Q);
+}
+
+static const char *const dt_rule_names[] = {"paper", "accurate", NULL};
+
+const char *bg_params_dt_rule_name(const bg_params *p)
+{
+    return p->dt > 0.0 ? "given" : dt_rule_names[p->dt_rule];
+}
+
+int bg_dt_rule_from_name(const char *name)
+{
+    for (int k = 0; dt_rule_names[k]; k++)
+        if (!strcmp(dt_rule_names[k], name))
+            return k;
+    return -1;
 }
 
 double bg_params_box_side(int N, double ratio, double phi)
@@ -119,6 +137,8 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("dt = %g: the time step must be finite and > 0 (0 derives it from Q)", p->dt);
     if (p->dt == 0.0 && isinf(p->Q))
         FAIL("Q = inf has no default time step: give dt explicitly (e.g. dt = 0.02)");
+    if (!((unsigned)p->dt_rule <= BG_DT_ACCURATE))
+        FAIL("dt rule %d: unknown (paper, accurate)", (int)p->dt_rule);
     if (!((unsigned)p->law <= BG_RD0))
         FAIL("dissipation law %d: unknown (CDn, CDt, RD0)", (int)p->law);
     if (!((unsigned)p->dynamics <= BG_OVERDAMPED))
@@ -126,6 +146,9 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->dynamics == BG_OVERDAMPED && (p->law != BG_RD0 || isinf(p->Q)))
         FAIL("overdamped dynamics is the massless limit of RD0: it needs dissipation = RD0 "
              "and a finite Q (k_d = 1/Q)");
+    if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
+        FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
+             "inertial, finite Q): give dt as a number");
     if (!(p->pressure >= 0.0 && isfinite(p->pressure)))
         FAIL("pressure = %g: must be finite and > 0 (0: constant volume)", p->pressure);
     if (!(p->pressure_time >= 0.0 && isfinite(p->pressure_time)))

@@ -23,6 +23,10 @@ typedef enum bg_law {
  * (Durian's bubble model), k_d (v_i - rate y_i x) = F_i, stepped by Euler. */
 typedef enum bg_dynamics { BG_INERTIAL = 0, BG_OVERDAMPED } bg_dynamics;
 
+/* The rule that derives the step when dt = 0: the paper's heuristic, or
+ * the accurate step of timestep.c (CD_n, alpha = 2, inertial only). */
+typedef enum bg_dt_rule { BG_DT_PAPER = 0, BG_DT_ACCURATE } bg_dt_rule;
+
 typedef struct bg_params {
     int N;          /* number of disks: even, half small and half big */
     double phi;     /* packing fraction, sets the box side L */
@@ -38,6 +42,7 @@ typedef struct bg_params {
     double pressure;       /* > 0: the box side follows the pressure to this mean
                             * (barostat.h), and phi with it; 0: constant volume */
     double pressure_time;  /* the barostat's relaxation time; 0: 10 / rate */
+    bg_dt_rule dt_rule;    /* how dt = 0 derives the step (default BG_DT_PAPER) */
 } bg_params;
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
@@ -62,10 +67,22 @@ double bg_params_default_dt(double Q);
  * default step stays below it for every Q. */
 double bg_params_safe_dt(const bg_params *p);
 
+/* The accurate step (timestep.c): the largest at which a head-on collision
+ * of each pair type has its mean 1 - e within 1% and its duration within
+ * 0.5% of the exact values, at most the safe step and 0.2 Q; 0 where it is
+ * not derived (Q = inf, a law other than CD_n, alpha != 2, overdamped). */
+double bg_params_accurate_dt(const bg_params *p);
+
 /* The step a system with these parameters integrates with: dt if set,
- * else the default for Q (0 when neither exists); overdamped, 0.1 tau_0,
+ * else the rule's for Q (0 when neither exists); overdamped, 0.1 tau_0,
  * the relaxation time tau_0 = k_d d_s^2 / k_e = 1/Q. */
 double bg_params_step(const bg_params *p);
+
+/* The rule behind the step, as runs record it: "paper" or "accurate", or
+ * "given" for a step set by hand; and back (-1 for an unknown name; only
+ * the rules, not "given"). */
+const char *bg_params_dt_rule_name(const bg_params *p);
+int bg_dt_rule_from_name(const char *name);
 
 /* The law's and the dynamics' names ("CD_n", "CD_t", "RD_0"; "inertial",
  * "overdamped"), and back, a law also without its underscore ("CDn"):
