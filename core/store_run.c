@@ -183,6 +183,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     OWN("ratio", h5_attr_double, s->params.ratio);
     OWN("alpha", h5_attr_double, s->params.alpha);
     OWN("dt", h5_attr_double, s->dt);
+    OWN("dt_rule", h5_attr_string, bg_params_dt_rule_name(&s->params));
     OWN("skin", h5_attr_double, s->params.skin);
     OWN("seed", h5_attr_int, (int64_t)s->params.seed);
     if (s->params.pressure > 0) {  /* phi is then the measurement's mean (above) */

@@ -159,6 +159,7 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     h5_attr_string(c, g, "dissipation", s->dissipation->name);
     h5_attr_string(c, g, "integrator", bg_integrator_name(s->params.dynamics));
     h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
+    h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
     h5_attr_int(c, g, "N", st.N);
 #define W_PARAM(f) h5_attr_double(c, g, #f, st.params.f);
     PARAM_DOUBLES(W_PARAM)
@@ -287,6 +288,16 @@ static void read_law(h5_ctx *c, hid_t g, bg_params *p)
         if (d < 0)
             h5_fail(c, BG_EFORMAT, "dynamics '%s' is unknown", name);
         p->dynamics = d < 0 ? BG_INERTIAL : (bg_dynamics)d;
+        free(name);
+    }
+    /* the step's rule; a file from before it was recorded used the paper's
+     * (or its dt, "given": the step is then dt whatever the rule) */
+    if (h5_exists_attr(g, "dt_rule")) {
+        char *name = h5_read_attr_string_dup(c, g, "dt_rule");
+        const int r = name && strcmp(name, "given") ? bg_dt_rule_from_name(name) : 0;
+        if (r < 0)
+            h5_fail(c, BG_EFORMAT, "dt_rule '%s' is unknown", name);
+        p->dt_rule = r < 0 ? BG_DT_PAPER : (bg_dt_rule)r;
         free(name);
     }
 }

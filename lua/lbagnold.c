@@ -98,6 +98,22 @@ static int l_default_dt(lua_State *L)
     return 1;
 }
 
+/* bagnold.accurate_dt(Q [, ratio]): the accurate step (timestep.c), that of
+ * a system created with dt = "accurate" */
+static int l_accurate_dt(lua_State *L)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.Q = luaL_checknumber(L, 1);
+    p.ratio = luaL_optnumber(L, 2, p.ratio);
+    if (!(p.Q > 0) || isinf(p.Q))
+        return bg_lua_error(L, "bagnold.accurate_dt: Q = %g: must be > 0 and finite", p.Q);
+    if (!(p.ratio >= 1.0 && p.ratio <= 10.0))
+        return bg_lua_error(L, "bagnold.accurate_dt: ratio = %g: must be in [1, 10]", p.ratio);
+    lua_pushnumber(L, bg_params_accurate_dt(&p));
+    return 1;
+}
+
 /* bagnold.type(x): "system", "closed system", "store", "closed store" or
  * nil, as io.type tells files */
 static int l_type(lua_State *L)
@@ -119,6 +135,7 @@ static const luaL_Reg functions[] = {
     {"check_system", bg_lua_system_check},
     {"args", l_args},
     {"default_dt", l_default_dt},
+    {"accurate_dt", l_accurate_dt},
     {"system", bg_lua_system_new},
     {"collide", l_collide},
     {"combine", l_combine},

@@ -101,8 +101,15 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     p.rate = bg_options_number(L, idx, who, "rate", p.rate);
     p.ratio = bg_options_number(L, idx, who, "ratio", p.ratio);
     p.alpha = bg_options_number(L, idx, who, "alpha", p.alpha);
-    p.dt = bg_options_number(L, idx, who, "dt", p.dt);
-    if (bg_options_has(L, idx, "dt") && !(p.dt > 0))
+    lua_getfield(L, idx, "dt");  /* a number, or the rule's name (params.h) */
+    const int dt_named = lua_type(L, -1) == LUA_TSTRING;
+    lua_pop(L, 1);
+    if (dt_named)
+        p.dt_rule = (bg_dt_rule)named_option(L, idx, who, "dt", "paper", bg_dt_rule_from_name,
+                                             "a number > 0, \"paper\" or \"accurate\"");
+    else
+        p.dt = bg_options_number(L, idx, who, "dt", p.dt);
+    if (bg_options_has(L, idx, "dt") && !dt_named && !(p.dt > 0))
         bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
     p.skin = bg_options_number(L, idx, who, "skin", p.skin);
     p.pressure = bg_options_number(L, idx, who, "pressure", p.pressure);
@@ -414,6 +421,7 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "Q")) lua_pushnumber(L, bg_system_params(s)->Q);
     else if (!strcmp(k, "rate")) lua_pushnumber(L, bg_system_params(s)->rate);
     else if (!strcmp(k, "dt")) lua_pushnumber(L, bg_system_dt(s));
+    else if (!strcmp(k, "dt_rule")) lua_pushstring(L, bg_params_dt_rule_name(bg_system_params(s)));
     else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)bg_system_params(s)->seed);
     else if (!strcmp(k, "ratio")) lua_pushnumber(L, bg_system_params(s)->ratio);
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, bg_system_params(s)->alpha);
@@ -440,6 +448,7 @@ static int l_index(lua_State *L)
 static int is_readonly(const char *k)
 {
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
+                                         "dt_rule",
                                          "ratio", "alpha", "dissipation", "dynamics",
                                          "box_work", NULL};
     for (int i = 0; fields[i]; i++)

@@ -144,16 +144,24 @@ local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, s
                     pressure_time = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
--- The step of a chain: the sweep's dt (a number, or a function of Q and
--- phi), or nil for the system's default.
+-- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
+-- "accurate", or a function of Q and phi giving one), or nil for the
+-- system's default; bagnold.system checks a name.
 function M.dt_of(o, chain)
   local dt = o.dt
   if type(dt) == "function" then dt = dt(chain.Q, chain.phi) end
-  if dt ~= nil and (type(dt) ~= "number" or not (dt > 0)) then
-    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, got %s",
-                        chain.phi, chain.Q, tostring(dt)), 0)
+  if dt ~= nil and type(dt) ~= "string" and (type(dt) ~= "number" or not (dt > 0)) then
+    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, \"paper\" or "
+                        .. "\"accurate\", got %s", chain.phi, chain.Q, tostring(dt)), 0)
   end
   return dt
+end
+
+-- The step a chain integrates with, as a number (its rule's for a name).
+local function step_of(o, chain)
+  local dt = M.dt_of(o, chain)
+  if dt == "accurate" then return bagnold.accurate_dt(chain.Q, o.ratio) end
+  return type(dt) == "number" and dt or bagnold.default_dt(chain.Q)
 end
 
 -- The measure options of one rung.
@@ -374,6 +382,7 @@ function M.run_chain(o, chain, rates, store)
     end
     local rec = info
     rec.name, rec.measurement = name, m
+    rec.dt_rule = m.dt_rule or (sys and sys.dt_rule)  -- read back, or just measured
     records[k] = rec
     if o.on_run then o.on_run(rec) end
   end
@@ -387,7 +396,8 @@ local function combine_runs(records)
   local r1 = records[1]
   local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N, dt = r1.dt, tag = r1.tag,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
-                 model = r1.model, runs = #records, err = {}}
+                 dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
+                 err = {}}
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
@@ -478,7 +488,7 @@ end
 -- is left: rungs not finished, and before the first of them the rungs a
 -- compact store must run again for want of the last finished one's state.
 local function chain_steps(o, chain, rates, store)
-  local dt = M.dt_of(o, chain) or bagnold.default_dt(chain.Q)
+  local dt = step_of(o, chain)
   local rung = {}
   for k, rate in ipairs(rates) do
     rung[k] = math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))

@@ -18,8 +18,8 @@ local protocol = require "bagnold.protocol"
 local M = {}
 
 local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "tag",
-                  "dissipation", "dynamics", "dt", "samples"}
-local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "tag", "dissipation",
+                  "dissipation", "dynamics", "dt", "dt_rule", "samples"}
+local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag", "dissipation",
                     "dynamics", "runs"}
 -- a quantity that is also a key (phi: at constant pressure the measured
 -- mean) has its value in the key's column and only its error beside
