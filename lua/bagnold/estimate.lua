@@ -14,9 +14,10 @@ local tasks = {}   -- {N, phi, steps}: one chain or one run/measure each
 local runs = 0
 
 -- A chain (or a lone run) of `steps` steps of N disks at phi and Q; `count`
--- runs it writes.
-function M.add(N, phi, Q, steps, count)
-  tasks[#tasks + 1] = {N = N, phi = phi, Q = Q, steps = steps}
+-- runs it writes; dt its step where not Q's default (the calibration then
+-- times that step: a coarser one rebuilds the neighbour list more often).
+function M.add(N, phi, Q, steps, count, dt)
+  tasks[#tasks + 1] = {N = N, phi = phi, Q = Q, steps = steps, dt = dt}
   runs = runs + (count or 0)
 end
 
@@ -40,7 +41,7 @@ local CALIBRATION_N = 16384   -- larger systems are timed at this size, per part
 -- straight from the random start, the cost is 2 to 3 times a steady
 -- state's: the transient rebuilds its neighbour list far more often; and
 -- the step, which Q sets, sets how often a steady state rebuilds.)
-function M.calibrate(N, phi, Q)
+function M.calibrate(N, phi, Q, dt)
   local n = math.max(64, math.min(N, CALIBRATION_N))
   n = n - n % 2
   local was = bagnold.estimating
@@ -50,6 +51,7 @@ function M.calibrate(N, phi, Q)
     local sys <close> = bagnold.system{N = n, phi = phi, Q = 1, rate = 1e-2, seed = 7}
     sys:run{steps = 3000}
     sys.rate, sys.Q = 1e-4, Q or 1
+    if dt then sys.dt = dt end
     sys:run{steps = 500}
     local t0 = os.clock()
     sys:measure{steps = 2000, every = 100}
@@ -79,11 +81,14 @@ local function hours(s)
   return string.format("%.1f h", s / 3600)
 end
 
+-- Prints the estimate (stderr) and returns it: runs, steps,
+-- particle_steps, and serial, the seconds with -j 1.
 function M.report(cores)
   local cost, times, steps, particle_steps = {}, {}, 0, 0
   for i, t in ipairs(tasks) do
-    local key = string.format("%d|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q)
-    cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q)
+    local key = string.format("%d|%.17g|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q,
+                              t.dt or 0)
+    cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q, t.dt)
     times[i] = t.steps * t.N * cost[key]
     steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
   end
@@ -95,6 +100,7 @@ function M.report(cores)
                                 .. "cores), from a short calibration at each (N, phi, Q)\n",
                                 hours(serial),
                                 hours(makespan(times, cores)), cores))
+  return {runs = runs, steps = steps, particle_steps = particle_steps, serial = serial}
 end
 
 return M

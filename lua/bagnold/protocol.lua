@@ -517,7 +517,8 @@ local function estimate_only(tasks, out)
   end
   for _, t in ipairs(tasks) do
     local steps, runs = chain_steps(t.spec, t.chain, t.rates, store)
-    if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs) end
+    local dt = M.dt_of(t.spec, t.chain) and step_of(t.spec, t.chain)
+    if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs, dt) end
   end
   if store then store:close() end
   return {points = {}, runs = {}}
