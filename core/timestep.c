@@ -63,8 +63,12 @@
  * 1 - e ~ pi g / (2 w0), so h ~ Q^(-1/2) (0.0105 at Q = 500, 0.032 at
  * Q = 50); near Q = 1 the duration does, near Q = 2-5 the bulk and the
  * dashpot's edge. The edges are bounded by their worst phase, so for the
- * mean the rule is conservative where they set it: at Q >= 20 the mean of
- * a step twice as coarse still meets 1% (tests/unit/test_timestep.c).
+ * mean the rule is conservative where they set it: at Q >= 10 the mean of
+ * a step twice as coarse still meets 1%, while the spring's edge at its
+ * worst phase does not (tests/unit/test_timestep.c checks both).
+ * The target is a two-body one: a packing's contacts are not isolated
+ * head-on collisions (several at once, sliding, larger overlaps), so the
+ * rule is validated on the sheared system itself (scripts/dt.lua, doc/DT.md).
  *
  * Where no pair rebounds (Q below every Q_d = d_ij / (2 sqrt(m_ij)), about
  * 0.56 to 0.59 at ratio 1.4), e = 0 and tau = infinity are met by any stable
