@@ -146,13 +146,14 @@ local directory_keys = {out = true, overwrite = true, checkpoint = true, compact
 
 -- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
 -- "accurate", or a function of Q and phi giving one), or nil for the
--- system's default; bagnold.system checks a name.
+-- system's default.
 function M.dt_of(o, chain)
   local dt = o.dt
   if type(dt) == "function" then dt = dt(chain.Q, chain.phi) end
-  if dt ~= nil and type(dt) ~= "string" and (type(dt) ~= "number" or not (dt > 0)) then
-    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, \"paper\" or "
-                        .. "\"accurate\", got %s", chain.phi, chain.Q, tostring(dt)), 0)
+  if dt ~= nil and dt ~= "paper" and dt ~= "accurate" and (type(dt) ~= "number" or not (dt > 0))
+  then
+    error(string.format("sweep: dt for phi = %g, Q = %g must be a number > 0, got %s (or a "
+                        .. "rule: \"paper\", \"accurate\")", chain.phi, chain.Q, tostring(dt)), 0)
   end
   return dt
 end
