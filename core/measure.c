@@ -1,5 +1,18 @@
-/* measure.c — sampling runs and their averages (definitions in measure.h). */
+/* measure.c — sampling runs and their averages (definitions in measure.h).
+ *
+ * The averaging window is the paper's (the samples after a fixed fraction
+ * `discard`) or, with BG_DISCARD_AUTO, the one the detector chooses
+ * (equilibration.h) for each of p, sigma and E = E_el + E_kin: the latest
+ * of the three starts, so that none of them is averaged over its own
+ * transient. A measurement to a target error grows by chunks; after each,
+ * the window is chosen afresh over all the samples so far and every
+ * average and block error recomputed from it (block() starts its blocks at
+ * the window's first sample), so an error never rests on blocks that
+ * straddle a discarded transient, and longer blocks join the estimate as
+ * soon as there are BG_MIN_BLOCKS of them (stats.h). The run stops at the
+ * first chunk end where every error is within its target. */
 #include "measure.h"
+#include "equilibration.h"
 #include "integrate.h"
 #include "system_impl.h"
 
@@ -83,6 +96,7 @@ void bg_measurement_free(bg_measurement *m)
 {
     free(m->series);
     free(m->marks);
+    free(m->theta_at);
     memset(m, 0, sizeof *m);
 }
 
@@ -116,6 +130,79 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
     case BG_Q_phi:     return x->phi;
     default:           return NAN;
     }
+}
+
+int bg_quantity_relative(bg_quantity q)
+{
+    const char *name = bg_quantity_names[q];
+    return name[0] == 'B' || q == BG_Q_dp || q == BG_Q_sigma_dev
+           || strcmp(bg_quantity_units[q], "1") != 0;
+}
+
+/* The series the detector judges: p, sigma and E = E_el + E_kin. */
+static const size_t judged = 3;
+
+static double judged_term(const bg_sample *x, size_t j)
+{
+    return j == 0 ? bg_tensor_pressure(x->total)
+           : j == 1 ? bg_tensor_shear(x->total) : x->E_el + x->E_kin;
+}
+
+/* The detector's candidate starts: the histograms' samples, or every 1%. */
+static size_t candidate_step(const bg_measurement *m)
+{
+    if (m->snap_every > 0)
+        return (size_t)m->snap_every;
+    return m->nseries / 100 > 1 ? m->nseries / 100 : 1;
+}
+
+/* What the detector finds in p, sigma and E: the latest of their
+ * detected starts over all samples (the largest discard of the three),
+ * and in the window from `first` the largest g and the largest drift. */
+typedef struct verdict {
+    size_t start;
+    double g, drift;
+} verdict;
+
+static verdict detect(const bg_measurement *m, size_t first)
+{
+    const size_t n = m->nseries;
+    double *x = malloc((n ? n : 1) * sizeof *x);
+    verdict v = {0, NAN, NAN};
+    if (!x || n == 0) {
+        free(x);
+        return v;
+    }
+    for (size_t j = 0; j < judged; j++) {
+        for (size_t k = 0; k < n; k++)
+            x[k] = judged_term(&m->series[k], j);
+        bg_equil e = bg_equil_detect(x, n, 1, candidate_step(m));
+        const double g = bg_equil_inefficiency(x + first, n - first, 1);
+        const double drift = fabs(bg_equil_drift(x + first, n - first, 1));
+        v.start = e.start > v.start ? e.start : v.start;
+        v.g = j == 0 || g > v.g ? g : v.g;
+        v.drift = j == 0 || drift > v.drift ? drift : v.drift;
+    }
+    free(x);
+    return v;
+}
+
+/* The window's description: discard and measured strain, g, n_eff and
+ * whether the detected transient leaves the run steady. */
+static void describe_window(bg_measurement *m, size_t first)
+{
+    bg_estimate *q = m->q;
+    const size_t n = m->nseries;
+    const verdict v = detect(m, first);
+    /* the strain of one sampling interval: samples are `every` steps apart */
+    const double per = n >= 2 ? (m->series[n - 1].strain - m->series[0].strain) / (n - 1.0)
+                              : NAN;
+    q[BG_Q_discard].mean = per * (double)first;
+    q[BG_Q_measured].mean = per * (double)m->done / (double)m->every;
+    q[BG_Q_g].mean = v.g;
+    q[BG_Q_n_eff].mean = (double)(n - first) / v.g;
+    q[BG_Q_steady].mean = v.start <= BG_STEADY_MAX_TRANSIENT * n
+                          && v.drift <= BG_STEADY_MAX_DRIFT ? 1.0 : 0.0;
 }
 
 /* Mean and block error of f(k) over samples [a, n). */
@@ -194,10 +281,13 @@ void bg_measurement_average(bg_measurement *m, size_t first)
     if (a >= m->nseries && m->nseries > 0)
         a = m->nseries - 1;
     m->used = (int64_t)(m->nseries - a);
+    const bg_estimate met = m->q[BG_Q_target_met];
     for (int q = 0; q < BG_NQUANTITIES; q++)
         m->q[q] = (bg_estimate){NAN, NAN};
+    m->q[BG_Q_target_met] = met;
     if (m->nseries == 0)
         return;
+    describe_window(m, a);
 
     for (int q = 0; q < BG_NQUANTITIES; q++) {
         direct_ctx c = {(bg_quantity)q, b};
@@ -241,9 +331,55 @@ bg_status bg_measurement_reserve(bg_measurement *m, size_t cap)
     return BG_OK;
 }
 
+bg_status bg_measurement_reserve_snaps(bg_measurement *m, size_t n)
+{
+    if (n > BG_MAX_SAMPLES + 1)
+        return BG_EINVAL;
+    int64_t *t = realloc(m->theta_at, (n ? n : 1) * BG_THETA_BINS * sizeof *t);
+    if (!t)
+        return BG_ENOMEM;
+    m->theta_at = t;
+    return BG_OK;
+}
+
+/* The window's first sample where it is chosen at the end (the detector's,
+ * or the fixed fraction of a grown run rounded up to a histogram's sample),
+ * and the histogram there. */
+static void choose_window(bg_measurement *m)
+{
+    if (m->snap_every == 0 || m->nsnap == 0)
+        return;
+    const size_t every = (size_t)m->snap_every;
+    size_t first;
+    if (m->discard < 0) {
+        first = detect(m, 0).start;
+    } else {
+        first = (size_t)floor(m->discard * m->nseries);
+        first = (first + every - 1) / every * every;
+    }
+    size_t j = first / every < m->nsnap ? first / every : m->nsnap - 1;
+    m->first = j * every;
+    memcpy(m->theta0, &m->theta_at[j * BG_THETA_BINS], sizeof m->theta0);
+}
+
+/* Whether every targeted error is within its target. */
+static int targets_met(const bg_measurement *m)
+{
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        if (isnan(m->target[q]))
+            continue;
+        const double bound = bg_quantity_relative((bg_quantity)q)
+                             ? m->target[q] * fabs(m->q[q].mean) : m->target[q];
+        if (!(m->q[q].err <= bound))
+            return 0;
+    }
+    return 1;
+}
+
 /* The histogram of the used samples' window, and the averages. */
 static void finish(bg_system *s, bg_measurement *m)
 {
+    choose_window(m);
     int64_t total = 0;
     for (int b = 0; b < BG_THETA_BINS; b++)
         total += s->events.hist[b] - m->theta0[b];
@@ -253,6 +389,7 @@ static void finish(bg_system *s, bg_measurement *m)
                                           / (total * (360.0 / BG_THETA_BINS)) : 0.0;
     bg_system_track_events(s, m->was_tracking);
     bg_measurement_average(m, m->first);
+    m->q[BG_Q_target_met] = (bg_estimate){m->chunk > 0 ? targets_met(m) : NAN, NAN};
 }
 
 /* Samples from m->nseries on; the loop both bg_measure and a resume run. */
@@ -280,6 +417,15 @@ static bg_status sample(bg_system *s, const bg_measure_opts *o, bg_measurement *
         m->nseries = k + 1;
         if (k == m->first)
             memcpy(m->theta0, s->events.hist, sizeof m->theta0);
+        if (m->snap_every > 0 && k % (size_t)m->snap_every == 0) {
+            if (bg_measurement_reserve_snaps(m, m->nsnap + 1) != BG_OK) {
+                snprintf(s->error, sizeof s->error, "out of memory for the histograms");
+                st = BG_ENOMEM;
+                break;
+            }
+            memcpy(&m->theta_at[m->nsnap++ * BG_THETA_BINS], s->events.hist,
+                   sizeof m->theta0);
+        }
         if (o->on_sample)
             st = o->on_sample(o->user, s, m);
     }
@@ -291,12 +437,58 @@ static bg_status sample(bg_system *s, const bg_measure_opts *o, bg_measurement *
     return st;
 }
 
+/* Samples to the end of the plan; a run to a target then grows by a
+ * chunk at a time while a target is missed and a chunk more fits. */
+static bg_status run_plan(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
+{
+    for (;;) {
+        bg_status st = sample(s, o, m);
+        if (st != BG_OK || m->chunk == 0 || m->steps + m->chunk > m->max_steps)
+            return st;
+        choose_window(m);
+        bg_measurement_average(m, m->first);
+        if (targets_met(m))
+            return st;
+        if (bg_measurement_reserve(m, (size_t)((m->steps + m->chunk) / m->every) + 1) != BG_OK) {
+            snprintf(s->error, sizeof s->error, "out of memory for the samples");
+            return BG_ENOMEM;
+        }
+        m->steps += m->chunk;
+    }
+}
+
+/* The plan's targets and chunks, and where the window's histograms are
+ * kept; BG_EINVAL (s->error says why) for a plan that cannot run. */
+static bg_status plan_window(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
+{
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        m->target[q] = o->target ? o->target[q] : NAN;
+    const size_t nsamples = (size_t)(o->steps / o->every);
+    if (o->target) {
+        m->chunk = nsamples * o->every;
+        m->max_steps = o->max_steps;
+        if (m->chunk < 1 || o->max_steps < m->chunk
+            || o->max_steps / o->every > (int64_t)BG_MAX_SAMPLES) {
+            snprintf(s->error, sizeof s->error, "a measurement to a target needs chunks of at "
+                     "least one sample, and a longest run (%lld steps) of at least one chunk "
+                     "(%lld) and at most %zu samples", (long long)o->max_steps,
+                     (long long)m->chunk, BG_MAX_SAMPLES);
+            return BG_EINVAL;
+        }
+        m->steps = m->chunk;
+    }
+    if (o->target || o->discard < 0)
+        m->snap_every = nsamples / 100 > 1 ? (int64_t)(nsamples / 100) : 1;
+    return BG_OK;
+}
+
 bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
 {
     memset(m, 0, sizeof *m);
     m->rate = s->params.rate;
     m->N = s->N;
-    if (o->steps < 0 || o->every < 1 || !(o->discard >= 0.0 && o->discard < 1.0)) {
+    if (o->steps < 0 || o->every < 1
+        || !((o->discard >= 0.0 && o->discard < 1.0) || o->discard == BG_DISCARD_AUTO)) {
         snprintf(s->error, sizeof s->error,
                  "steps (%lld) must be >= 0, every (%lld) >= 1 and discard (%g) in [0, 1)",
                  (long long)o->steps, (long long)o->every, o->discard);
@@ -312,8 +504,10 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
                  (long long)o->every, (long long)(o->steps / o->every), BG_MAX_SAMPLES);
         return BG_EINVAL;
     }
-    const size_t nsamples = (size_t)(o->steps / o->every);
-    m->first = (size_t)floor(o->discard * nsamples);
+    if (plan_window(s, o, m) != BG_OK)
+        return BG_EINVAL;
+    const size_t nsamples = (size_t)(m->steps / o->every);
+    m->first = m->snap_every ? 0 : (size_t)floor(o->discard * nsamples);
     if (bg_measurement_reserve(m, nsamples + 1) != BG_OK) {
         snprintf(s->error, sizeof s->error, "out of memory for %zu samples", nsamples);
         return BG_ENOMEM;
@@ -321,7 +515,7 @@ bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
     m->was_tracking = s->events.tracking;
     bg_system_track_events(s, 1);
     memcpy(m->theta0, s->events.hist, sizeof m->theta0);
-    bg_status st = sample(s, o, m);
+    bg_status st = run_plan(s, o, m);
     finish(s, m);
     return st;
 }
@@ -331,7 +525,11 @@ bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measureme
     const size_t nsamples = m->every > 0 && m->steps >= 0 ? (size_t)(m->steps / m->every) : 0;
     if (m->every < 1 || m->steps < 0 || nsamples > BG_MAX_SAMPLES || m->N != s->N
         || m->nseries > nsamples || m->first > nsamples
-        || m->done != (int64_t)m->nseries * m->every || !s->events.tracking) {
+        || m->done != (int64_t)m->nseries * m->every || !s->events.tracking
+        || m->snap_every < 0
+        || m->nsnap != (m->snap_every && m->nseries
+                        ? (m->nseries - 1) / (size_t)m->snap_every + 1 : 0)
+        || (m->chunk > 0 && (m->steps % m->chunk || m->steps > m->max_steps))) {
         snprintf(s->error, sizeof s->error,
                  "the interrupted measurement does not fit this system "
                  "(%zu of %zu samples, N = %d and %d)", m->nseries, nsamples, m->N, s->N);
@@ -341,7 +539,7 @@ bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measureme
         snprintf(s->error, sizeof s->error, "out of memory for %zu samples", nsamples);
         return BG_ENOMEM;
     }
-    bg_status st = sample(s, o, m);
+    bg_status st = run_plan(s, o, m);
     finish(s, m);
     return st;
 }

@@ -144,6 +144,55 @@ static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_
 #define PLAN_INTS(X) X(steps) X(every) X(done) X(used) X(theta_events) X(N)
 #define PLAN_DOUBLES(X) X(discard) X(rate)
 
+/* The plan of a window chosen at the end and of a run to a target, newer
+ * than format 2's first files (so optional): the histograms at the
+ * window's candidate starts (theta_at, nsnap x BG_THETA_BINS), their
+ * spacing, the chunks and the targets (plan_target_Q, one per target). */
+static void write_window_plan(h5_ctx *c, hid_t run, const bg_measurement *m)
+{
+    if (m->snap_every > 0 && m->nsnap > 0) {
+        const hsize_t ns = m->nsnap * BG_THETA_BINS;
+        h5_attr_int(c, run, "plan_snap_every", m->snap_every);
+        h5_write(c, run, "theta_at", H5T_NATIVE_INT64, 1, &ns, 0, m->theta_at);
+    }
+    if (m->chunk > 0) {
+        h5_attr_int(c, run, "plan_chunk", m->chunk);
+        h5_attr_int(c, run, "plan_max_steps", m->max_steps);
+    }
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        char key[64];
+        snprintf(key, sizeof key, "plan_target_%s", bg_quantity_names[q]);
+        if (!isnan(m->target[q]))
+            h5_attr_double(c, run, key, m->target[q]);
+    }
+}
+
+static void read_window_plan(h5_ctx *c, hid_t run, bg_measurement *m)
+{
+    if (h5_exists_attr(run, "plan_snap_every") && h5_exists(run, "theta_at")) {
+        m->snap_every = h5_read_attr_int(c, run, "plan_snap_every");
+        const hsize_t ns = h5_length(c, run, "theta_at");
+        if (c->status == BG_OK && (m->snap_every < 1 || ns % BG_THETA_BINS))
+            h5_fail(c, BG_EFORMAT, "its window's histograms are inconsistent");
+        else if (c->status == BG_OK
+                 && bg_measurement_reserve_snaps(m, ns / BG_THETA_BINS) != BG_OK)
+            h5_fail(c, BG_ENOMEM, "out of memory for %llu histograms",
+                    (unsigned long long)(ns / BG_THETA_BINS));
+        h5_read(c, run, "theta_at", H5T_NATIVE_INT64, 1, &ns, m->theta_at);
+        if (c->status == BG_OK)
+            m->nsnap = ns / BG_THETA_BINS;
+    }
+    if (h5_exists_attr(run, "plan_chunk")) {
+        m->chunk = h5_read_attr_int(c, run, "plan_chunk");
+        m->max_steps = h5_read_attr_int(c, run, "plan_max_steps");
+    }
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        char key[64];
+        snprintf(key, sizeof key, "plan_target_%s", bg_quantity_names[q]);
+        m->target[q] = h5_exists_attr(run, key) ? h5_read_attr_double(c, run, key) : NAN;
+    }
+}
+
 /* Long by design: the file's layout (store.h), written top to bottom in one
  * place, so that it reads as the layout does. */
 bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
@@ -204,6 +253,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
 #define W_DOUBLE(k) h5_attr_double(&c, run, "plan_" #k, m->k);
     PLAN_DOUBLES(W_DOUBLE)
 #undef W_DOUBLE
+    write_window_plan(&c, run, m);
     /* each average a dataset of one number, with its error and unit */
     hid_t avg = h5_group_create(&c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES; q++) {
@@ -385,6 +435,7 @@ bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
 #define R_DOUBLE(k) m->k = h5_read_attr_double(&c, run, "plan_" #k);
     PLAN_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE
+    read_window_plan(&c, run, m);
     const int format = h5_exists_attr(run, "bagnold_format")
                        ? (int)h5_read_attr_int(&c, run, "bagnold_format") : 1;
     if (c.status == BG_OK && (format < 1 || format > FORMAT))

@@ -97,7 +97,8 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
 
 /* Under bagnold run --estimate: adds a run of `steps` to the estimate
  * (bagnold.estimate) and returns 1, so that the caller does no work. */
-static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs)
+static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
+                     int64_t max_steps)
 {
     const int top = lua_gettop(L);
     luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
@@ -115,7 +116,8 @@ static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs)
     lua_pushnumber(L, bg_system_params(s)->Q);
     lua_pushinteger(L, (lua_Integer)steps);
     lua_pushinteger(L, runs);
-    lua_call(L, 5, 0);
+    lua_pushinteger(L, (lua_Integer)max_steps);
+    lua_call(L, 6, 0);
     lua_pop(L, 1);
     return 1;
 }
@@ -127,7 +129,7 @@ static int l_run(lua_State *L)
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "run", run_keys);
     span sp = read_span(L, s, 2, "run");
-    if (estimated(L, s, sp.steps, 0)) {
+    if (estimated(L, s, sp.steps, 0, sp.steps)) {
         lua_settop(L, 1);
         return 1;
     }
@@ -143,7 +145,7 @@ static int l_run(lua_State *L)
 
 static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard",
                                            "store", "name", "info", "checkpoint", "resume",
-                                           "dump", NULL};
+                                           "dump", "target", "max_strain", NULL};
 static const char *const checkpoint_keys[] = {"wall", "strain", NULL};
 static const char *const dump_keys[] = {"every", "file", NULL};
 
@@ -281,6 +283,27 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
         fprintf(stderr, "bagnold: warning: measure: the energy does not balance: work W = %.4g, "
                 "dissipation D = %.4g, energy change dE/dt = %.4g, %.0f standard errors "
                 "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, bg_system_dt(s));
+}
+
+/* A run the detector finds still relaxing at its end, or whose targets
+ * were not reached, is said so, by name: its numbers are not a steady
+ * state's, or not as precise as asked. */
+static void warn_window(const bg_system *s, const saving *sv, const bg_measurement *m)
+{
+    char who[300];
+    if (sv->name)
+        snprintf(who, sizeof who, "run %s", sv->name);
+    else
+        snprintf(who, sizeof who, "the run at phi = %g, Q = %g, rate = %g",
+                 bg_system_params(s)->phi, bg_system_params(s)->Q, m->rate);
+    if (m->discard < 0 && m->q[BG_Q_steady].mean == 0)  /* the paper's protocol only records it */
+        fprintf(stderr, "bagnold: warning: measure: %s is not steady (the detected transient "
+                "takes more than %.0f%% of the strain %g, or the window's halves differ by "
+                "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
+                m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
+    if (m->q[BG_Q_target_met].mean == 0)
+        fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors within "
+                "max_strain = %g: run longer\n", who, m->q[BG_Q_measured].mean);
 }
 
 /* Whether the directory of path can be written (a trajectory is written
@@ -421,9 +444,10 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
     if (bg_options_has(L, 2, "strain") + bg_options_has(L, 2, "time")
         + bg_options_has(L, 2, "steps") > 0) {
         span sp = read_span(L, s, 2, "measure");
-        if (sp.steps != p->steps)
+        const int64_t planned = p->chunk > 0 ? p->chunk : p->steps;  /* a chunk, with targets */
+        if ((p->chunk > 0 ? sp.steps / p->every * p->every : sp.steps) != planned)
             bg_lua_error(L, "measure: the interrupted measurement was planned for %lld steps, "
-                         "not this length", (long long)p->steps);
+                         "not this length", (long long)planned);
         int64_t every = read_every(L, s, 2, &sp);
         if (every != p->every)  /* two sampling plans must not mix in one run */
             bg_lua_error(L, "measure: the interrupted measurement samples every %lld steps, "
@@ -435,13 +459,69 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
     return bg_measure_resume(s, &o, m);
 }
 
-/* measure{strain = | time = | steps =, every, discard}: a new measurement. */
+/* measure{discard = F | "auto"}: the fraction, or BG_DISCARD_AUTO. */
+static double read_discard(lua_State *L)
+{
+    lua_getfield(L, 2, "discard");
+    const int is_auto = lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), "auto");
+    lua_pop(L, 1);
+    if (is_auto)
+        return BG_DISCARD_AUTO;
+    double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
+    if (!(discard >= 0 && discard < 1))
+        bg_lua_error(L, "measure: discard = %g: must be in [0, 1), or \"auto\"", discard);
+    return discard;
+}
+
+/* measure{target = {Q = error, ...}, max_strain = M}: the errors per
+ * quantity in target[] (NaN where none), the most steps in *max_steps;
+ * returns 0 without a target. */
+static int read_target(lua_State *L, bg_system *s, double *target, int64_t *max_steps)
+{
+    const int has = bg_options_has(L, 2, "target");
+    if (has != bg_options_has(L, 2, "max_strain"))
+        bg_lua_error(L, "measure: 'target' and 'max_strain' go together: the errors to "
+                     "reach, and the strain at which to give up");
+    if (!has)
+        return 0;
+    lua_getfield(L, 2, "target");
+    const int t = lua_gettop(L);
+    luaL_checktype(L, t, LUA_TTABLE);
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        target[q] = NAN;
+    int n = 0;
+    for (lua_pushnil(L); lua_next(L, t); lua_pop(L, 1)) {
+        int q = 0;
+        while (q < BG_Q_FIRST_WINDOW && (lua_type(L, -2) != LUA_TSTRING
+                                         || strcmp(lua_tostring(L, -2), bg_quantity_names[q])))
+            q++;
+        if (q == BG_Q_FIRST_WINDOW)
+            bg_lua_error(L, "measure: target.%s: no such quantity (a target names one of "
+                         "bagnold.quantities, as Bp, Bs, mu, Z)", luaL_tolstring(L, -2, NULL));
+        if (!lua_isnumber(L, -1) || !(lua_tonumber(L, -1) > 0))
+            bg_lua_error(L, "measure: target.%s must be a number > 0", bg_quantity_names[q]);
+        target[q] = lua_tonumber(L, -1);
+        n++;
+    }
+    lua_pop(L, 1);
+    if (n == 0)
+        bg_lua_error(L, "measure: target names no quantity");
+    double max_strain = bg_options_number(L, 2, "measure", "max_strain", 0);
+    bg_status st = bg_steps_for_strain(s, max_strain, max_steps);
+    if (st != BG_OK)
+        fail(L, s, "measure", st);
+    return 1;
+}
+
+/* measure{strain = | time = | steps =, every, discard, target, max_strain}:
+ * a new measurement. */
 static bg_status measure_new(lua_State *L, bg_system *s, saving *sv, const span *sp,
                              bg_measurement *m)
 {
-    double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
-    if (!(discard >= 0 && discard < 1))
-        bg_lua_error(L, "measure: discard = %g: must be in [0, 1)", discard);
+    const double discard = read_discard(L);
+    double target[BG_NQUANTITIES];
+    int64_t max_steps = 0;
+    const int targeted = read_target(L, s, target, &max_steps);
     int64_t every = read_every(L, s, 2, sp);
     if (every > sp->steps)
         bg_lua_error(L, "measure: every is longer than the run: no samples");
@@ -450,6 +530,8 @@ static bg_status measure_new(lua_State *L, bg_system *s, saving *sv, const span 
     o.steps = sp->steps;
     o.every = every;
     o.discard = discard;
+    o.target = targeted ? target : NULL;
+    o.max_steps = max_steps;
     return bg_measure(s, &o, m);
 }
 
@@ -477,6 +559,7 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
         return fail(L, s, "measure", st);
     }
     warn_balance(s, m);
+    warn_window(s, sv, m);
     bg_lua_push_system_measurement(L, s, m);
     bg_measurement_free(m);
     return 1;
@@ -499,7 +582,10 @@ static int l_measure(lua_State *L)
         return measure_end(L, s, &sv, &m, st);
     }
     span sp = read_span(L, s, 2, "measure");
-    if (estimated(L, s, sp.steps, sv.dir != NULL)) {  /* --estimate: counted; numbers NaN */
+    double target[BG_NQUANTITIES];
+    int64_t max_steps = sp.steps;
+    read_target(L, s, target, &max_steps);
+    if (estimated(L, s, sp.steps, sv.dir != NULL, max_steps)) {  /* --estimate: numbers NaN */
         memset(&m, 0, sizeof m);
         for (int q = 0; q < BG_NQUANTITIES; q++)
             m.q[q] = (bg_estimate){NAN, NAN};

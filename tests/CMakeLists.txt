@@ -1,7 +1,7 @@
 # Unit and physics tests of the core: one executable per module. They test
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
-set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store threads
+set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
     clusters laws)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)

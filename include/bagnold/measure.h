@@ -63,11 +63,26 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(cl10, "1", "fraction of disks in clusters of 10 or more") \
     X(f3, "1", "fraction of disks in clusters of three or more") \
     X(S_max, "1", "disks in the largest cluster of touching disks") \
-    X(phi, "1", "packing fraction (it moves at constant pressure)")
+    X(phi, "1", "packing fraction (it moves at constant pressure)") \
+    X(discard, "1", "strain discarded as transient before the averaging window") \
+    X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
+    X(n_eff, "1", "independent samples in the window, samples / g") \
+    X(steady, "1", "1 where the transient is at most 90% of the run and the window does not drift") \
+    X(target_met, "1", "1 where every target error was met, 0 where not, NaN without targets") \
+    X(measured, "1", "strain measured, the discarded lead included")
 
 /* The quantities from cl1 on are newer than some stored runs: a file
- * without them reads them as NaN. */
+ * without them reads them as NaN. From discard on they describe the
+ * window rather than average a sample (equilibration.h), and have no
+ * error (NaN). */
 #define BG_Q_FIRST_OPTIONAL BG_Q_cl1
+#define BG_Q_FIRST_WINDOW BG_Q_discard
+
+/* A run whose detected transient is longer than this fraction of it is
+ * not steady, nor one whose window's halves differ by more than
+ * BG_STEADY_MAX_DRIFT combined errors in p, sigma or E (equilibration.h). */
+#define BG_STEADY_MAX_TRANSIENT 0.9
+#define BG_STEADY_MAX_DRIFT 3.0
 
 typedef enum bg_quantity {
 #define BG_ENUM(q, unit, doc) BG_Q_##q,
@@ -86,6 +101,12 @@ extern const char *const bg_quantity_docs[BG_NQUANTITIES];
  * sigma_dev: ratios of averages; tau_dur, nu_coll: from events). */
 double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b);
 
+/* Whether a target error for q is relative to |mean| (the Bagnold
+ * coefficients and their parts, dp, sigma_dev, and quantities with a
+ * unit) or absolute (pure numbers of order one: mu, I, Z, the cluster
+ * fractions, S_max, phi). */
+int bg_quantity_relative(bg_quantity q);
+
 typedef struct bg_estimate {
     double mean, err;
 } bg_estimate;
@@ -98,10 +119,19 @@ struct bg_measurement;
  * from them continues exactly (bg_measure_resume). */
 typedef bg_status (*bg_sample_fn)(void *user, bg_system *s, const struct bg_measurement *m);
 
+/* discard = BG_DISCARD_AUTO: the detector chooses the window. */
+#define BG_DISCARD_AUTO (-1.0)
+
 typedef struct bg_measure_opts {
-    int64_t steps;     /* length of the run */
+    int64_t steps;     /* length of the run (of its first chunk, with targets) */
     int64_t every;     /* steps between samples, >= 1 */
-    double discard;    /* leading fraction of the samples dropped, [0, 1) */
+    double discard;    /* leading fraction of the samples dropped, [0, 1), or BG_DISCARD_AUTO */
+    /* measuring to a target: NULL, or an error per quantity (NaN for none,
+     * bg_quantity_relative says of what); the run grows by `steps` at a
+     * time, a whole number of samples, until every target is met or one
+     * more chunk would pass max_steps */
+    const double *target;
+    int64_t max_steps;
     bg_progress_fn progress;  /* may be NULL */
     bg_sample_fn on_sample;   /* may be NULL */
     void *user;               /* passed to both */
@@ -130,6 +160,16 @@ typedef struct bg_measurement {
     size_t first;                        /* first sample averaged */
     int64_t theta0[BG_THETA_BINS];       /* histogram at the first sample averaged */
     int was_tracking;                    /* events tracking before the run */
+    /* a window chosen at the end (auto discard, or a run that grows): the
+     * histogram every snap_every samples, from sample 0 (nsnap of them;
+     * owned); the window then starts at one of these; snap_every 0: none */
+    int64_t snap_every;
+    size_t nsnap;
+    int64_t *theta_at;                   /* nsnap x BG_THETA_BINS */
+    /* measuring to a target: chunk steps per chunk (0: none), the most
+     * steps, and the targets (NaN for none) */
+    int64_t chunk, max_steps;
+    double target[BG_NQUANTITIES];
 } bg_measurement;
 
 /* Advances s by steps, calling progress between chunks. */
@@ -152,8 +192,13 @@ bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *opts, bg_measur
  * more than BG_MAX_SAMPLES + 1. */
 bg_status bg_measurement_reserve(bg_measurement *m, size_t n);
 
-/* Recomputes the averages of m from its samples first .. nseries-1. */
+/* Recomputes the averages of m from its samples first .. nseries-1, and
+ * the window's discard, g, n_eff and steady (the detector's verdict) with
+ * them; target_met stays as it was. */
 void bg_measurement_average(bg_measurement *m, size_t first);
+
+/* Space for n histograms of the window's start (a reader). */
+bg_status bg_measurement_reserve_snaps(bg_measurement *m, size_t n);
 
 void bg_measurement_free(bg_measurement *m);
 

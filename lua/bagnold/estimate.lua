@@ -10,21 +10,24 @@ local bagnold = require "bagnold"
 
 local M = {}
 
-local tasks = {}   -- {N, phi, steps}: one chain or one run/measure each
+local tasks = {}   -- {N, phi, Q, steps, max_steps}: one chain or one run/measure each
 local runs = 0
 
 -- A chain (or a lone run) of `steps` steps of N disks at phi and Q; `count`
--- runs it writes.
-function M.add(N, phi, Q, steps, count)
-  tasks[#tasks + 1] = {N = N, phi = phi, Q = Q, steps = steps}
+-- runs it writes; at most max_steps (default steps) where it measures to
+-- a target.
+function M.add(N, phi, Q, steps, count, max_steps)
+  tasks[#tasks + 1] = {N = N, phi = phi, Q = Q, steps = steps,
+                       max_steps = math.max(steps, max_steps or steps)}
   runs = runs + (count or 0)
 end
 
--- What was added: the runs, and the steps summed over every task.
+-- What was added: the runs, and the steps summed over every task (and the
+-- most they may take, max_steps).
 function M.totals()
-  local steps = 0
-  for _, t in ipairs(tasks) do steps = steps + t.steps end
-  return {runs = runs, tasks = #tasks, steps = steps}
+  local steps, max_steps = 0, 0
+  for _, t in ipairs(tasks) do steps, max_steps = steps + t.steps, max_steps + t.max_steps end
+  return {runs = runs, tasks = #tasks, steps = steps, max_steps = max_steps}
 end
 
 -- Forgets what was added (a script that prints its own estimate first).
@@ -80,21 +83,26 @@ local function hours(s)
 end
 
 function M.report(cores)
-  local cost, times, steps, particle_steps = {}, {}, 0, 0
+  local cost, times, most, steps, particle_steps = {}, {}, {}, 0, 0
   for i, t in ipairs(tasks) do
     local key = string.format("%d|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q)
     cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q)
-    times[i] = t.steps * t.N * cost[key]
+    times[i], most[i] = t.steps * t.N * cost[key], t.max_steps * t.N * cost[key]
     steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
   end
-  local serial = 0
-  for _, t in ipairs(times) do serial = serial + t end
+  local serial, upper = 0, 0
+  for i, t in ipairs(times) do serial, upper = serial + t, upper + most[i] end
   io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
                                 .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
   io.stderr:write(string.format("estimate: about %s with -j 1, %s with -j %d (this machine's "
                                 .. "cores), from a short calibration at each (N, phi, Q)\n",
                                 hours(serial),
                                 hours(makespan(times, cores)), cores))
+  if upper > serial then  -- measurements to a target: the first chunk expected, max_strain at most
+    io.stderr:write(string.format("estimate: at most %s with -j 1, %s with -j %d, where every "
+                                  .. "measurement to a target runs to its max_strain\n",
+                                  hours(upper), hours(makespan(most, cores)), cores))
+  end
 end
 
 return M

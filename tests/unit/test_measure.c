@@ -47,7 +47,12 @@ int main(void)
     /* p_kin = n T_g */
     CHECK_NEAR(MEAN(Bp_kin), MEAN(Tg) * p.N / (s->box.L * s->box.L) / (p.rate * p.rate),
                1e-9 * MEAN(Bp_kin));
-    for (int k = 0; k < BG_NQUANTITIES; k++) {
+    /* the window: the paper's half, its g and n_eff, no target */
+    CHECK_NEAR(MEAN(discard), 0.5 * MEAN(measured), 1e-9 * MEAN(measured));
+    CHECK_NEAR(MEAN(n_eff), m.used / MEAN(g), 1e-9 * m.used);
+    CHECK(MEAN(g) >= 1 && (MEAN(steady) == 0 || MEAN(steady) == 1));
+    CHECK(isnan(MEAN(target_met)) && isnan(ERR(target_met)) && isnan(ERR(g)));
+    for (int k = 0; k < BG_Q_FIRST_WINDOW; k++) {
         if (!(isfinite(q[k].mean) && isfinite(q[k].err) && q[k].err >= 0)) {
             fprintf(stderr, "%s = %g +- %g\n", bg_quantity_names[k], q[k].mean, q[k].err);
             check_failures++;
