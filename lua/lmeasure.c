@@ -463,10 +463,13 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
 static double read_discard(lua_State *L)
 {
     lua_getfield(L, 2, "discard");
-    const int is_auto = lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), "auto");
+    const int type = lua_type(L, -1);
+    const int is_auto = type == LUA_TSTRING && !strcmp(lua_tostring(L, -1), "auto");
     lua_pop(L, 1);
     if (is_auto)
         return BG_DISCARD_AUTO;
+    if (type == LUA_TSTRING)
+        bg_lua_error(L, "measure: discard must be a fraction in [0, 1) or \"auto\"");
     double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
     if (!(discard >= 0 && discard < 1))
         bg_lua_error(L, "measure: discard = %g: must be in [0, 1), or \"auto\"", discard);

@@ -109,8 +109,15 @@ local function strain_of(who, strain, phi, Q, rate)
 end
 
 local ladder_keys = {system = true, rates = true, strain = true, measure = true, on_rate = true}
-local measure_keys = {every = true, discard = true}
-local sweep_measure_keys = {every = true, discard = true, dump = true}
+local measure_keys = {every = true, discard = true, target = true, max_strain = true}
+local sweep_measure_keys = {every = true, discard = true, dump = true, target = true,
+                            max_strain = true}
+
+-- measure.max_strain of a rung: a number, or a function(rate, Q, phi), or nil.
+local function max_strain_of(who, mo, phi, Q, rate)
+  if mo.max_strain == nil then return nil end
+  return strain_of(who, mo.max_strain, phi, Q, rate)
+end
 
 function M.ladder(o)
   local who = "ladder"
@@ -130,7 +137,8 @@ function M.ladder(o)
     local strain = strain_of(who, o.strain, sys.phi, sys.Q, rate)
     local every = mo.every
     if type(every) == "function" then every = every(rate, sys.Q, sys.phi) end
-    local m = sys:measure{strain = strain, every = every, discard = mo.discard}
+    local m = sys:measure{strain = strain, every = every, discard = mo.discard, target = mo.target,
+                          max_strain = max_strain_of(who, mo, sys.phi, sys.Q, rate)}
     results[k] = m
     if o.on_rate then o.on_rate(m, sys) end
   end
@@ -156,11 +164,13 @@ function M.dt_of(o, chain)
   return dt
 end
 
--- The measure options of one rung.
+-- The measure options of one rung: its strain (a chunk, with a target),
+-- sampling and most strain.
 local function rung_plan(o, mo, chain, rate)
   local every = mo.every
   if type(every) == "function" then every = every(rate, chain.Q, chain.phi) end
-  return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every
+  return strain_of("sweep", o.strain, chain.phi, chain.Q, rate), every,
+         max_strain_of("sweep", mo, chain.phi, chain.Q, rate)
 end
 
 -- The options of a chain's random start, for bagnold.system (and its check).
@@ -252,9 +262,13 @@ function M.chains(o)
                                 state, Q, rate, strain, tostring(every)), 0)
           end
         end
-        if mo.discard ~= nil and not (type(mo.discard) == "number" and mo.discard >= 0
-                                      and mo.discard < 1) then
-          error("sweep: measure.discard must be in [0, 1), got " .. tostring(mo.discard), 0)
+        if mo.discard ~= nil and mo.discard ~= "auto" and not (type(mo.discard) == "number"
+                                      and mo.discard >= 0 and mo.discard < 1) then
+          error("sweep: measure.discard must be in [0, 1) or \"auto\", got "
+                .. tostring(mo.discard), 0)
+        end
+        if (mo.target == nil) ~= (mo.max_strain == nil) then
+          error("sweep: measure.target and measure.max_strain go together", 0)
         end
       end)
       if not ok then error(tostring(msg):gsub("^[^:]*:%d+: ", ""), 3) end
@@ -294,10 +308,16 @@ local function check_finished(name, m, info, strain, mo, store)
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
   end
-  local done = m.plan_steps * m.dt * m.rate
-  if math.abs(done - strain) > 1.0001 * m.dt * m.rate then differs("strain", done, strain) end
+  -- a run to a target grew by chunks of the strain asked for
+  local done = (m.plan_chunk or m.plan_steps) * m.dt * m.rate
+  if math.abs(done - strain) > 1.0001 * m.dt * m.rate + (m.plan_chunk and (m.sample_every or strain / 1000) or 0)
+  then differs("strain", done, strain) end
   local discard = mo.discard or 0.5
+  if discard == "auto" then discard = -1 end  -- BG_DISCARD_AUTO, as the plan records it
   if m.plan_discard ~= discard then differs("discard", m.plan_discard, discard) end
+  if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
+    differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
+  end
   if m.sample_every ~= info.sample_every then
     differs("measure.every", m.sample_every or "the default", info.sample_every or "the default")
   end
@@ -313,8 +333,9 @@ local function state_after(o, chain, rates, k, store, mo)
   local sys = chain_start(o, chain, rates)
   for j = 1, k do
     sys.rate = rates[j]
-    local strain, every = rung_plan(o, mo, chain, rates[j])
-    sys:measure{strain = strain, every = every, discard = mo.discard}
+    local strain, every, max_strain = rung_plan(o, mo, chain, rates[j])
+    sys:measure{strain = strain, every = every, discard = mo.discard, target = mo.target,
+                max_strain = max_strain}
   end
   return sys
 end
@@ -336,7 +357,7 @@ function M.run_chain(o, chain, rates, store)
   local reuse = store and bagnold.resuming
   for k, rate in ipairs(rates) do
     local name = M.run_name(o.N, chain, rate, o.tag)
-    local strain, every = rung_plan(o, mo, chain, rate)
+    local strain, every, max_strain = rung_plan(o, mo, chain, rate)
     local info = {phi = not chain.pressure and chain.phi or nil, pressure = chain.pressure,
                   Q = chain.Q, rate = rate, N = o.N, seed = chain.seed, run = chain.run,
                   chain = chain.index, rung = k, tag = o.tag, sample_every = every}
@@ -364,6 +385,8 @@ function M.run_chain(o, chain, rates, store)
       end
       local started = os.time()
       m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
+                      target = not pending and mo.target or nil,
+                      max_strain = not pending and max_strain or nil,
                       store = store, name = store and name, info = store and info,
                       checkpoint = store and o.checkpoint, dump = store and mo.dump}
       if bagnold.verbose then  -- a line per finished run, for the log (stderr)
@@ -479,21 +502,24 @@ end
 -- compact store must run again for want of the last finished one's state.
 local function chain_steps(o, chain, rates, store)
   local dt = M.dt_of(o, chain) or bagnold.default_dt(chain.Q)
-  local rung = {}
+  local mo = o.measure or {}
+  local rung, most = {}, {}
   for k, rate in ipairs(rates) do
-    rung[k] = math.ceil(strain_of("sweep", o.strain, chain.phi, chain.Q, rate) / (rate * dt))
+    local strain, _, max_strain = rung_plan(o, mo, chain, rate)
+    rung[k] = math.ceil(strain / (rate * dt))
+    most[k] = math.max(rung[k], math.ceil((max_strain or 0) / (rate * dt)))
   end
-  local steps, runs, first = 0, 0, nil
+  local steps, max_steps, runs, first = 0, 0, 0, nil
   for k, rate in ipairs(rates) do
     if not (store and store:has(M.run_name(o.N, chain, rate, o.tag))) then
-      steps, runs, first = steps + rung[k], runs + 1, first or k
+      steps, max_steps, runs, first = steps + rung[k], max_steps + most[k], runs + 1, first or k
     end
   end
   local prior_run = first and first > 1 and M.run_name(o.N, chain, rates[first - 1], o.tag)
   if prior_run and o.compact and not store:has(prior_run, "states") then
-    for k = 1, first - 1 do steps = steps + rung[k] end
+    for k = 1, first - 1 do steps, max_steps = steps + rung[k], max_steps + most[k] end
   end
-  return steps, runs
+  return steps, runs, max_steps
 end
 
 -- Under --estimate: the chains' work added up, none of it done. With a
@@ -506,8 +532,8 @@ local function estimate_only(tasks, out)
     store = ok and opened or nil
   end
   for _, t in ipairs(tasks) do
-    local steps, runs = chain_steps(t.spec, t.chain, t.rates, store)
-    if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs) end
+    local steps, runs, max_steps = chain_steps(t.spec, t.chain, t.rates, store)
+    if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs, max_steps) end
   end
   if store then store:close() end
   return {points = {}, runs = {}}

@@ -107,36 +107,77 @@ static bg_status checkpoint_at(void *user, bg_system *s, const bg_measurement *m
     return st;
 }
 
-static void test_checkpoint_resume(void)
+/* Measures s with o whole, checkpointing run r1 after sample `at`, then
+ * resumes that checkpoint as a new process would (rec, r): the two end
+ * alike, bit for bit. */
+static void measure_and_resume(bg_system *s, bg_measure_opts o, size_t at,
+                               bg_measurement *whole, bg_run_record *rec, bg_system **r)
 {
-    char msg[512];
-    CHECK(bg_store_prepare(dir, BG_STORE_NEW, msg, sizeof msg) == BG_OK);
-    bg_system *s = sheared(5);
-    bg_measure_opts o = {.steps = 4000, .every = 100, .discard = 0.5};
-    ckpt c = {13, 0};
+    char msg[512], path[1024];
+    ckpt c = {at, 0};
     o.on_sample = checkpoint_at;
     o.user = &c;
-    bg_measurement whole;
-    CHECK(bg_measure(s, &o, &whole) == BG_OK);
+    CHECK(bg_measure(s, &o, whole) == BG_OK);
     CHECK_EQ_INT(c.written, 1);
     CHECK(bg_store_has(dir, "checkpoints", "r1"));
-
-    /* resume from the checkpoint, as a new process would */
-    bg_run_record rec;
-    bg_system *r = NULL;
-    char path[1024];
+    *r = NULL;
     CHECK(bg_store_path(dir, "checkpoints", "r1", path, sizeof path, msg, sizeof msg) == BG_OK);
-    CHECK(bg_run_read(path, &rec, &r, msg, sizeof msg) == BG_OK);
-    CHECK(!rec.finished);
-    CHECK_EQ_INT(rec.m.nseries, 13);
+    CHECK(bg_run_read(path, rec, r, msg, sizeof msg) == BG_OK);
+    CHECK(!rec->finished);
+    CHECK_EQ_INT(rec->m.nseries, at);
     bg_measure_opts again = {0};
-    CHECK(r && bg_measure_resume(r, &again, &rec.m) == BG_OK);
-    CHECK(r && same_state(s, r));
-    CHECK_EQ_INT(rec.m.nseries, whole.nseries);
+    CHECK(*r && bg_measure_resume(*r, &again, &rec->m) == BG_OK);
+    CHECK(*r && same_state(s, *r));
+    CHECK_EQ_INT(rec->m.nseries, whole->nseries);
+    CHECK_EQ_INT(rec->m.first, whole->first);
     for (int q = 0; q < BG_NQUANTITIES; q++)
-        CHECK(!memcmp(&rec.m.q[q], &whole.q[q], sizeof whole.q[q]));
-    CHECK(!memcmp(rec.m.theta_density, whole.theta_density, sizeof whole.theta_density));
-    CHECK(!memcmp(rec.m.series, whole.series, whole.nseries * sizeof *whole.series));
+        CHECK(!memcmp(&rec->m.q[q], &whole->q[q], sizeof whole->q[q]));
+    CHECK(!memcmp(rec->m.theta_density, whole->theta_density, sizeof whole->theta_density));
+    CHECK(!memcmp(rec->m.series, whole->series, whole->nseries * sizeof *whole->series));
+}
+
+/* A window chosen at the end, and a run to a target interrupted in its
+ * second chunk (40 samples each; a target of 1e-4 in B_p is out of reach,
+ * so it runs to max_steps): resumed, both end as the whole run. */
+static void test_resume_window(void)
+{
+    const double never = 1e-4;
+    double target[BG_NQUANTITIES];
+    for (int q = 0; q < BG_NQUANTITIES; q++)
+        target[q] = q == BG_Q_Bp ? never : NAN;
+    const bg_measure_opts opts[] = {
+        {.steps = 4000, .every = 100, .discard = BG_DISCARD_AUTO},
+        {.steps = 4000, .every = 100, .discard = BG_DISCARD_AUTO, .target = target,
+         .max_steps = 12000},
+        {.steps = 4000, .every = 100, .discard = 0.5, .target = target, .max_steps = 12000},
+    };
+    for (size_t k = 0; k < sizeof opts / sizeof *opts; k++) {
+        char msg[512];
+        CHECK(bg_store_prepare(dir, BG_STORE_UPDATE, msg, sizeof msg) == BG_OK);
+        bg_system *s = sheared(7), *r;
+        bg_measurement whole;
+        bg_run_record rec;
+        measure_and_resume(s, opts[k], 57 - 40 * (k == 0), &whole, &rec, &r);
+        CHECK_EQ_INT(whole.steps, opts[k].target ? 12000 : 4000);
+        CHECK(opts[k].target ? whole.q[BG_Q_target_met].mean == 0
+                             : isnan(whole.q[BG_Q_target_met].mean));
+        CHECK(whole.first % whole.snap_every == 0);
+        bg_run_record_free(&rec);
+        bg_measurement_free(&whole);
+        bg_system_destroy(s);
+        bg_system_destroy(r);
+    }
+}
+
+static void test_checkpoint_resume(void)
+{
+    char msg[512], path[1024];
+    CHECK(bg_store_prepare(dir, BG_STORE_NEW, msg, sizeof msg) == BG_OK);
+    bg_system *s = sheared(5), *r;
+    bg_measure_opts o = {.steps = 4000, .every = 100, .discard = 0.5};
+    bg_measurement whole;
+    bg_run_record rec;
+    measure_and_resume(s, o, 13, &whole, &rec, &r);
 
     /* finishing writes the run and drops the checkpoint; reading it back */
     bg_attr attrs[] = {{"run", NULL, 1, 1}, {"phi", NULL, 0.82, 0}, {"label", "test", 0, 0}};
@@ -297,6 +338,7 @@ int main(int argc, char **argv)
     }
     test_snapshot_round_trip();
     test_checkpoint_resume();
+    test_resume_window();
     test_bad_files(flips);
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
