@@ -47,7 +47,8 @@ do
   local copy = bagnold.open(dir, "append")
   local sys <close> = copy:state("whole")
   check.eq(sys.N, 32, "the whole run's state")
-  sys:measure{strain = 0.1, store = copy, name = "later", info = {run = 2}}
+  local later = sys:measure{strain = 0.1, store = copy, name = "later", info = {run = 2}}
+  check.ok(later.g >= 1 and later.n_eff > 0, "a run written now has its window's g and n_eff")
   local compact <close> = copy:state("N32_phi0.8_Q2_rate0.01_run1")
   check.eq(compact.Q, 2, "the compact run's state, in states/")
   local names = {}
@@ -72,7 +73,14 @@ local paper = here .. "../../data/paper"
 local f = io.open(paper .. "/runs.csv")
 if f then
   f:close()
-  local n = #bagnold.open(paper, "r"):runs()
-  check.ok(n >= 585, "data/paper: " .. n .. " runs read")
+  local all = bagnold.open(paper, "r"):runs()
+  check.ok(#all >= 585, "data/paper: " .. #all .. " runs read")
+  -- the window's numbers (issue 25) are newer than every one of them
+  local window = {"discard", "g", "n_eff", "steady", "target_met", "measured"}
+  local nan = 0
+  for _, r in ipairs(all) do
+    for _, q in ipairs(window) do nan = nan + (r[q] ~= r[q] and 1 or 0) end
+  end
+  check.eq(nan, #all * #window, "data/paper: the window's numbers read as NaN")
 end
 check.done()
