@@ -83,12 +83,13 @@ local function hours(s)
 end
 
 function M.report(cores)
-  local cost, times, most, steps, particle_steps = {}, {}, {}, 0, 0
+  local cost, times, most, steps, particle_steps, max_steps = {}, {}, {}, 0, 0, 0
   for i, t in ipairs(tasks) do
     local key = string.format("%d|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q)
     cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q)
     times[i], most[i] = t.steps * t.N * cost[key], t.max_steps * t.N * cost[key]
     steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
+    max_steps = max_steps + t.max_steps
   end
   local serial, upper = 0, 0
   for i, t in ipairs(times) do serial, upper = serial + t, upper + most[i] end
@@ -99,9 +100,10 @@ function M.report(cores)
                                 hours(serial),
                                 hours(makespan(times, cores)), cores))
   if upper > serial then  -- measurements to a target: the first chunk expected, max_strain at most
-    io.stderr:write(string.format("estimate: at most %s with -j 1, %s with -j %d, where every "
-                                  .. "measurement to a target runs to its max_strain\n",
-                                  hours(upper), hours(makespan(most, cores)), cores))
+    io.stderr:write(string.format("estimate: at most %.4g steps, %s with -j 1, %s with -j %d, "
+                                  .. "where every measurement to a target runs to its "
+                                  .. "max_strain\n", max_steps, hours(upper),
+                                  hours(makespan(most, cores)), cores))
   end
 end
 
