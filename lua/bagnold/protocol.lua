@@ -346,21 +346,26 @@ end
 -- checkpoint continues from it; the next rung starts from the state saved
 -- with the previous one, so the chain's numbers do not depend on where it
 -- was interrupted.
-function M.run_chain(o, chain, rates, store)
+-- A chain walked one rung at a time (run_chain, and hardcore, which
+-- decides after each rung whether to go on): walker:rung(k) runs or reads
+-- back rung k and returns its record; walker:close() frees the system.
+local function chain_walker(o, chain, rates, store)
+  local w = {}
   local sys
-  local records = {}
   local previous  -- the index of the last finished rung read back
   local mo = o.measure or {}
   check_keys("sweep measure", mo, sweep_measure_keys)
   -- finished runs and checkpoints are reused when resuming; a "new" store
   -- has none, and an overwriting sweep computes its runs afresh
   local reuse = store and bagnold.resuming
-  for k, rate in ipairs(rates) do
+  function w.rung(_, k)
+    local rate = rates[k]
     local name = M.run_name(o.N, chain, rate, o.tag)
     local strain, every, max_strain = rung_plan(o, mo, chain, rate)
     local info = {phi = not chain.pressure and chain.phi or nil, pressure = chain.pressure,
                   Q = chain.Q, rate = rate, N = o.N, seed = chain.seed, run = chain.run,
-                  chain = chain.index, rung = k, tag = o.tag, sample_every = every}
+                  chain = chain.index, rung = k, tag = o.tag, sample_every = every,
+                  agree = o.agree_rule}
     local m
     if reuse and store:has(name) then
       m = store:read(name)
@@ -397,10 +402,21 @@ function M.run_chain(o, chain, rates, store)
     end
     local rec = info
     rec.name, rec.measurement = name, m
-    records[k] = rec
     if o.on_run then o.on_run(rec) end
+    return rec
   end
-  if sys then sys:close() end
+  function w.close()
+    if sys then sys:close() end
+    sys = nil
+  end
+  return w
+end
+
+function M.run_chain(o, chain, rates, store)
+  local walker = chain_walker(o, chain, rates, store)
+  local records = {}
+  for k = 1, #rates do records[k] = walker:rung(k) end
+  walker:close()
   return records
 end
 
@@ -410,7 +426,7 @@ local function combine_runs(records)
   local r1 = records[1]
   local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N, dt = r1.dt, tag = r1.tag,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
-                 model = r1.model, runs = #records, err = {}}
+                 model = r1.model, runs = #records, agree = r1.agree, err = {}}
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
@@ -434,7 +450,7 @@ function M.points(runs)
   for _, r in ipairs(runs) do
     if not r.measurement then
       r = {phi = r.phi, pressure = r.pressure, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt,
-           tag = r.tag, measurement = r}
+           tag = r.tag, agree = r.agree, measurement = r}
     end
     local dt = r.dt or r.measurement.dt
     r.dt = dt
@@ -450,7 +466,69 @@ function M.points(runs)
     table.insert(by_key[key], r)
   end
   for i, group in ipairs(points) do points[i] = combine_runs(group) end
+  M.mark_limits(points)
   return points
+end
+
+-- The hard-core ladder's rule (issue 25 §3). Two rungs agree in q when
+-- |q_k - q_(k-1)| <= bound * sqrt(err_k^2 + err_(k-1)^2); the limit holds
+-- at the first rung k >= 2 that agrees with the rung above in every named
+-- quantity and whose runs are all steady. The rule is written into each
+-- run's record (agree = "Bp=2,Bs=2"), so that the limit can be read off a
+-- results directory by anyone (points, bagnold table), sharded or resumed.
+local function agree_rule(agree)
+  local names = {}
+  for q in pairs(agree) do names[#names + 1] = q end
+  table.sort(names)
+  local parts = {}
+  for _, q in ipairs(names) do parts[#parts + 1] = string.format("%s=%.17g", q, agree[q]) end
+  return table.concat(parts, ",")
+end
+
+local function parse_rule(rule)
+  local agree = {}
+  for q, bound in rule:gmatch("([%w_]+)=([^,]+)") do agree[q] = tonumber(bound) end
+  return agree
+end
+
+-- The z of q between two points (rungs).
+local function rung_z(a, b, q)
+  return (a[q] - b[q]) / math.sqrt(a.err[q] ^ 2 + b.err[q] ^ 2)
+end
+
+-- Whether point b (a rung) holds the limit against a, the rung above.
+local function holds(a, b, agree)
+  if b.steady ~= 1 then return false end
+  for q, bound in pairs(agree) do
+    if not (math.abs(rung_z(b, a, q)) <= bound) then return false end
+  end
+  return true
+end
+
+-- Marks the points of hard-core ladders (those whose runs carry a rule):
+-- limit = "limit" at the rung where the limit held, "not reached" at the
+-- last rung of a ladder where it held nowhere, "" elsewhere on the ladder.
+function M.mark_limits(points)
+  local ladders, order = {}, {}
+  for _, p in ipairs(points) do
+    if p.agree then
+      local key = string.format("%s|%.17g|%.17g|%s|%s|%s|%s", p.pressure or "", p.phi or 0, p.Q,
+                                p.N or "", p.tag or "", p.model or "", p.agree)
+      if not ladders[key] then ladders[key], order[#order + 1] = {}, key end
+      table.insert(ladders[key], p)
+    end
+  end
+  for _, key in ipairs(order) do
+    local rungs = ladders[key]
+    table.sort(rungs, function(a, b) return a.rate > b.rate end)
+    local agree, found = parse_rule(rungs[1].agree), nil
+    for k = 2, #rungs do
+      if not found and holds(rungs[k - 1], rungs[k], agree) then found = k end
+    end
+    for k, p in ipairs(rungs) do
+      p.limit = k == found and "limit" or (not found and k == #rungs) and "not reached" or ""
+    end
+  end
 end
 
 -- The store of a sweep or campaign from its directory options (or nil).
@@ -576,6 +654,136 @@ function M.cost(o)
     c.particle_steps = c.particle_steps + n * o.N
   end
   return c
+end
+
+-- protocol.hardcore{N, phi, Q, rates, runs, strain, measure = {...},
+--   agree = {Bp = 2, Bs = 2}, out, ...}: per (phi, Q) a ladder down the
+-- rates (each rung seeded from the one above, measured to measure.target
+-- with discard "auto" unless measure says otherwise) that stops at the
+-- first rung whose runs are steady and that agrees with the rung above in
+-- every quantity of agree (|z| <= its bound, z on the combined errors of
+-- the two rungs' points). Two agreeing rungs are necessary for the limit,
+-- not sufficient: near phi_J the soft-core side of Bagnold scaling makes B
+-- rise slowly as the rate falls, and two neighbouring rungs can agree
+-- within their errors while the ladder as a whole still drifts; so with
+-- three rungs a `trend` check warns when a quantity moved the same way
+-- twice, even inside the errors. Returns {limits, points, runs}: limits
+-- per (phi, Q) with the rate where the limit held (nil: "not reached"),
+-- the hard-core point (the limit rung's, else the last rung's), and the
+-- quantities of agree that showed a trend (a sorted list). Points are
+-- farmed out whole (-j, mpirun, --shard), written to out and resumed as a
+-- sweep's runs are.
+local hardcore_keys = {agree = true}
+
+local function check_agree(agree)
+  if type(agree) ~= "table" or next(agree) == nil then
+    error("hardcore: agree must be a table of bounds on |z|, e.g. {Bp = 2, Bs = 2}", 3)
+  end
+  local known = {}
+  for _, q in ipairs(bagnold.quantities) do known[q] = true end
+  for q, bound in pairs(agree) do
+    if not known[q] then error("hardcore: agree." .. tostring(q) .. ": no such quantity", 3) end
+    if type(bound) ~= "number" or not (bound > 0) then
+      error("hardcore: agree." .. q .. " must be a number > 0", 3)
+    end
+  end
+end
+
+-- The spec of the ladders' chains: the options but agree, measure with
+-- discard "auto" by default, and the rule the runs record.
+local function hardcore_spec(o)
+  local spec, mo = {}, {}
+  for k, v in pairs(o) do if not hardcore_keys[k] then spec[k] = v end end
+  for k, v in pairs(o.measure or {}) do mo[k] = v end
+  if mo.discard == nil then mo.discard = "auto" end
+  spec.measure = mo
+  return spec
+end
+
+-- Warns where three rungs moved the same way twice in a quantity of
+-- agree; adds those quantities to the set `seen`.
+local function trend(point_name, p3, agree, seen)
+  local a, b, c = p3[1], p3[2], p3[3]
+  for q in pairs(agree) do
+    local d1, d2 = b[q] - a[q], c[q] - b[q]
+    if d1 * d2 > 0 then
+      seen[q] = true
+      io.stderr:write(string.format("bagnold: warning: hardcore: %s: trend: %s moved the same "
+                                    .. "way over rates %g, %g, %g (%.5g, %.5g, %.5g), even if "
+                                    .. "inside the errors: the limit may not hold (soft-core "
+                                    .. "drift near phi_J)\n", point_name, q, a.rate, b.rate,
+                                    c.rate, a[q], b[q], c[q]))
+    end
+  end
+end
+
+-- One (phi, Q): its runs' chains stepped down together, rung by rung,
+-- until the limit holds or the rates run out.
+local function hardcore_point(spec, chains, rates, store, agree)
+  local walkers, runs, rungs = {}, {}, {}
+  for i, chain in ipairs(chains) do walkers[i] = chain_walker(spec, chain, rates, store) end
+  local c = chains[1]
+  local point_name = string.format("%s %g, Q %g", c.pressure and "P" or "phi",
+                                   c.pressure or c.phi, c.Q)
+  local limit, seen = nil, {}
+  for k = 1, #rates do
+    local records = {}
+    for i, w in ipairs(walkers) do
+      records[i] = w:rung(k)
+      runs[#runs + 1] = records[i]
+    end
+    rungs[k] = combine_runs(records)
+    if k >= 3 then trend(point_name, {rungs[k - 2], rungs[k - 1], rungs[k]}, agree, seen) end
+    if k >= 2 and holds(rungs[k - 1], rungs[k], agree) then
+      limit = k
+      break
+    end
+  end
+  for _, w in ipairs(walkers) do w:close() end
+  local last, trends = limit or #rungs, {}
+  for q in pairs(seen) do trends[#trends + 1] = q end
+  table.sort(trends)
+  return {limit = {phi = c.phi, pressure = c.pressure, Q = c.Q, rate = limit and rates[limit],
+                   reached = limit ~= nil, rungs = #rungs, point = rungs[last], trend = trends},
+          runs = runs}
+end
+
+function M.hardcore(o)
+  local known = {agree = true}
+  for k in pairs(sweep_keys) do known[k] = true end
+  check_keys("hardcore", o, known)
+  if o.strain == nil then error("hardcore: option 'strain' is required", 2) end
+  check_agree(o.agree)
+  local spec = hardcore_spec(o)
+  local chains, rates = M.chains(spec)
+  if #rates < 2 then error("hardcore: give at least two rates: the limit is where two agree", 2) end
+  spec.agree_rule = agree_rule(o.agree)
+  local tasks = {}
+  for _, chain in ipairs(chains) do  -- the runs of one (phi, Q) are consecutive
+    if chain.run == 1 then tasks[#tasks + 1] = {chains = {}} end
+    table.insert(tasks[#tasks].chains, chain)
+  end
+  if bagnold.estimating then  -- the most it may take: every rung
+    local per_chain = {}
+    for _, chain in ipairs(chains) do
+      per_chain[#per_chain + 1] = {spec = spec, chain = chain, rates = rates}
+    end
+    estimate_only(per_chain, o.out)
+    return {limits = {}, points = {}, runs = {}}
+  end
+  local store = open_store("hardcore", o)
+  local done = bagnold.parallel.map(tasks, function(t)
+    return hardcore_point(spec, t.chains, rates, store, o.agree)
+  end)
+  local limits, runs = {}, {}
+  for i = 1, #tasks do
+    if done[i] then
+      limits[#limits + 1] = done[i].limit
+      for _, r in ipairs(done[i].runs) do runs[#runs + 1] = r end
+    end
+  end
+  finish_store(store)
+  return {limits = limits, points = M.points(runs), runs = runs}
 end
 
 function M.campaign(sweeps, o)

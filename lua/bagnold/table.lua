@@ -20,7 +20,7 @@ local M = {}
 local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "tag",
                   "dissipation", "dynamics", "dt", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "tag", "dissipation",
-                    "dynamics", "runs"}
+                    "dynamics", "runs", "limit"}
 -- a quantity that is also a key (phi: at constant pressure the measured
 -- mean) has its value in the key's column and only its error beside
 local is_key = {phi = true}
