@@ -70,6 +70,15 @@ do
   check.near(m.discard, 0.75, 0.5 / 100 + 1e-9, "the half of the grown run (to its 1% grid)")
 end
 
+-- a ladder passes the target through, rung by rung
+do
+  local sys <close> = steady_state()
+  local ms = require("bagnold.protocol").ladder{system = sys, rates = {1e-3}, strain = 0.5,
+                                                measure = {target = {Bp = 0.035}, max_strain = 5}}
+  check.eq(ms[1].target_met, 1.0, "ladder: the target is met")
+  check.ok(ms[1].measured > 0.5 + 1e-9, "ladder: in more than one chunk")
+end
+
 -- misuse
 do
   local sys <close> = steady_state()
