@@ -302,8 +302,8 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
                 "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
                 m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
     if (m->q[BG_Q_target_met].mean == 0)
-        fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors within "
-                "max_strain = %g: run longer\n", who, m->q[BG_Q_measured].mean);
+        fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors in the "
+                "%g strain max_strain allowed: run longer\n", who, m->q[BG_Q_measured].mean);
 }
 
 /* Whether the directory of path can be written (a trajectory is written

@@ -60,6 +60,9 @@ add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_res
          $<TARGET_FILE:bagnold> 8)
 add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 60)
+# the same, measured to a target in chunks with the automatic discard
+add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -69,7 +72,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.full_disk store.format1 store.readers
+set_tests_properties(store.resume store.resume_adaptive store.full_disk store.format1 store.readers
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Analysis and figures: the fits recover known parameters; every figure is drawn.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_resume.sh BAGNOLD KILLS — a sweep killed with SIGKILL at random
+# test_resume.sh BAGNOLD KILLS [ARGS] — a sweep killed with SIGKILL at random
 # moments, KILLS times, then resumed, gives the same numbers bit for bit as
 # one uninterrupted run; after every kill each finished run file is whole
 # (h5dump reads it); and a snapshot's layout is H5MD as an independent
@@ -7,17 +7,18 @@
 set -u
 bagnold=$1
 kills=${2:-10}
+args=${3:-}  # the sweep's own, e.g. "adaptive=1 strain=0.3"
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-resume-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
-"$bagnold" run --quiet "$here/sweep.lua" > "$work/reference.txt" || fail "reference run"
+"$bagnold" run --quiet "$here/sweep.lua" $args > "$work/reference.txt" || fail "reference run"
 
 # random moments: the total run takes a few seconds
 seed=$$
 for i in $(seq 1 "$kills"); do
-  "$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" > /dev/null 2>"$work/err" &
+  "$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" $args > /dev/null 2>"$work/err" &
   pid=$!
   seed=$(( (seed * 1103515245 + 12345) % 2147483648 ))
   sleep "0.$(( seed % 900 + 50 ))"
@@ -30,7 +31,7 @@ for i in $(seq 1 "$kills"); do
     h5dump -H "$f" > /dev/null 2>&1 || fail "after kill $i, $f is not readable"
   done
 done
-"$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" > "$work/resumed.txt" \
+"$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" $args > "$work/resumed.txt" \
   || fail "the final resume"
 cmp "$work/reference.txt" "$work/resumed.txt" || {
   diff "$work/reference.txt" "$work/resumed.txt" >&2; fail "resumed numbers differ"; }
