@@ -47,6 +47,13 @@ int main(void)
     /* p_kin = n T_g */
     CHECK_NEAR(MEAN(Bp_kin), MEAN(Tg) * p.N / (s->box.L * s->box.L) / (p.rate * p.rate),
                1e-9 * MEAN(Bp_kin));
+    /* which targets are relative (measure.h) */
+    CHECK(bg_quantity_relative(BG_Q_Bp) && bg_quantity_relative(BG_Q_Bs_kin)
+          && bg_quantity_relative(BG_Q_dp) && bg_quantity_relative(BG_Q_sigma_dev)
+          && bg_quantity_relative(BG_Q_p) && bg_quantity_relative(BG_Q_tau_dur));
+    CHECK(!bg_quantity_relative(BG_Q_mu) && !bg_quantity_relative(BG_Q_Z)
+          && !bg_quantity_relative(BG_Q_I) && !bg_quantity_relative(BG_Q_cl2)
+          && !bg_quantity_relative(BG_Q_f3) && !bg_quantity_relative(BG_Q_phi));
     /* the window: the paper's half, its g and n_eff, no target */
     CHECK_NEAR(MEAN(discard), 0.5 * MEAN(measured), 1e-9 * MEAN(measured));
     CHECK_NEAR(MEAN(n_eff), m.used / MEAN(g), 1e-9 * m.used);
