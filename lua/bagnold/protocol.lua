@@ -98,6 +98,8 @@ local function list_of_numbers(who, name, v)
 end
 
 -- The strain to run at one point: a number, or a function of the point.
+local check_target  -- below, where rung_plan is known
+
 local function strain_of(who, strain, phi, Q, rate)
   local s = strain
   if type(strain) == "function" then s = strain(rate, Q, phi) end
@@ -185,6 +187,29 @@ local function chain_start(o, chain, rates)
   return bagnold.system(chain_options(o, chain, rates))
 end
 
+-- measure.target names quantities with errors > 0 (not the window's own
+-- numbers), and max_strain is at least a rung's strain, at every rate.
+local window = {discard = true, g = true, n_eff = true, steady = true, target_met = true,
+                measured = true}
+check_target = function(mo, o, chain, rates)
+  local known = {}
+  for _, q in ipairs(bagnold.quantities) do known[q] = not window[q] end
+  if type(mo.target) ~= "table" then error("sweep: measure.target must be a table", 0) end
+  for q, e in pairs(mo.target) do
+    if not known[q] then error("sweep: measure.target." .. tostring(q) .. ": no such quantity", 0) end
+    if type(e) ~= "number" or not (e > 0) then
+      error("sweep: measure.target." .. q .. " must be a number > 0", 0)
+    end
+  end
+  for _, rate in ipairs(rates) do
+    local strain, _, max_strain = rung_plan(o, mo, chain, rate)
+    if max_strain < strain then
+      error(string.format("sweep: measure.max_strain (%g) is less than the strain of a rung "
+                          .. "(%g) at rate %g", max_strain, strain, rate), 0)
+    end
+  end
+end
+
 local MAX_CHAINS = 1000000  -- a grid beyond this is surely a typo, and would fill memory
 
 -- The independent chains of a sweep, in a fixed order; each has its seed.
@@ -270,6 +295,7 @@ function M.chains(o)
         if (mo.target == nil) ~= (mo.max_strain == nil) then
           error("sweep: measure.target and measure.max_strain go together", 0)
         end
+        if mo.target ~= nil then check_target(mo, o, chain, rates) end
       end)
       if not ok then error(tostring(msg):gsub("^[^:]*:%d+: ", ""), 3) end
     end

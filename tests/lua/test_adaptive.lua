@@ -93,6 +93,14 @@ do
   check.check_error("at least one chunk", function()
     sys:measure{strain = 0.1, target = {Bp = 0.1}, max_strain = 0.05} end)
   check.check_error("\"auto\"", function() sys:measure{strain = 0.1, discard = "half"} end)
+  -- a sweep checks its targets before any work
+  local protocol = require "bagnold.protocol"
+  local function sweep(mo)
+    return function() protocol.sweep{N = 64, phi = 0.5, rates = {1e-2}, strain = 1, measure = mo} end
+  end
+  check.check_error("target.Bq: no such quantity", sweep{target = {Bq = 1}, max_strain = 2})
+  check.check_error("less than the strain of a rung", sweep{target = {Bp = 0.1}, max_strain = 0.5})
+  check.check_error("go together", sweep{target = {Bp = 0.1}})
 end
 
 -- stored and tabled: the window's numbers read back as measured
