@@ -148,11 +148,16 @@ static double judged_term(const bg_sample *x, size_t j)
            : j == 1 ? bg_tensor_shear(x->total) : x->E_el + x->E_kin;
 }
 
-/* The detector's candidate starts: the histograms' samples, or every 1%. */
+/* The detector's candidate starts: every 1% of the samples, or where a
+ * histogram was kept, every snap_every samples or a multiple of it so that
+ * a run grown by many chunks still has at most some 200 candidates (each
+ * costs a pass over its tail). */
 static size_t candidate_step(const bg_measurement *m)
 {
-    if (m->snap_every > 0)
-        return (size_t)m->snap_every;
+    if (m->snap_every > 0) {
+        const size_t every = (size_t)m->snap_every, most = 200 * every;
+        return every * ((m->nseries + most - 1) / most > 1 ? (m->nseries + most - 1) / most : 1);
+    }
     return m->nseries / 100 > 1 ? m->nseries / 100 : 1;
 }
 
@@ -526,7 +531,7 @@ bg_status bg_measure_resume(bg_system *s, const bg_measure_opts *o, bg_measureme
     if (m->every < 1 || m->steps < 0 || nsamples > BG_MAX_SAMPLES || m->N != s->N
         || m->nseries > nsamples || m->first > nsamples
         || m->done != (int64_t)m->nseries * m->every || !s->events.tracking
-        || m->snap_every < 0
+        || m->snap_every < 0 || (m->discard < 0 && m->snap_every == 0)
         || m->nsnap != (m->snap_every && m->nseries
                         ? (m->nseries - 1) / (size_t)m->snap_every + 1 : 0)
         || (m->chunk > 0 && (m->steps % m->chunk || m->steps > m->max_steps))) {
