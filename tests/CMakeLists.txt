@@ -1,7 +1,7 @@
 # Unit and physics tests of the core: one executable per module. They test
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
-set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats measure store threads
+set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
     clusters laws timestep)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
@@ -35,7 +35,7 @@ set_tests_properties(physics.balance physics.regression PROPERTIES LABELS physic
 set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
 
 # Lua tests, run through the bagnold command itself.
-foreach(t api errors ladder store laws pressure dt)
+foreach(t api errors ladder store laws pressure dt adaptive hardcore)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
@@ -60,6 +60,9 @@ add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_res
          $<TARGET_FILE:bagnold> 8)
 add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 60)
+# the same, measured to a target in chunks with the automatic discard
+add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -76,8 +79,8 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.full_disk store.format1 store.readers store.hostile
-                     store.lock
+set_tests_properties(store.resume store.resume_adaptive store.full_disk store.format1 store.readers
+                     store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
