@@ -10,6 +10,10 @@
 --     from pressure-controlled data.
 --
 --   bagnold run -j 2 scripts/beyond.lua [laws=data/laws] [pressure=data/pressure]
+--   bagnold run -j 2 scripts/beyond.lua overwrite=true    computes the committed runs anew
+--
+-- Committed data is rewritten only on request: without overwrite=true (or
+-- --resume, which keeps what is there) a directory holding runs is refused.
 --
 -- Small on purpose (N = 1024, 2 runs, rate 1e-3): the trends in a minute.
 -- CD_t and RD_0 damp the sliding that CD_n leaves free, and at this rate
@@ -20,8 +24,8 @@
 -- takes over (barostat.h): its points relax slowest.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
-local a = bagnold.args{laws = "data/laws", pressure = "data/pressure"}
-local fresh = not bagnold.resuming
+local a = bagnold.args{laws = "data/laws", pressure = "data/pressure", overwrite = false}
+local fresh = a.overwrite and not bagnold.resuming
 
 local models = {{}, {dissipation = "CDt"}, {dissipation = "RD0"},
                 {dissipation = "RD0", dynamics = "overdamped"}}

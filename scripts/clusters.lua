@@ -5,16 +5,18 @@
 -- (figure clusters_Q: the fraction of disks in clusters of three or more,
 -- and the largest cluster, against Q).
 --
---   bagnold run -j 2 scripts/clusters.lua [out=data/clusters]
+--   bagnold run -j 2 scripts/clusters.lua [out=data/clusters] [overwrite=true]
+-- (committed runs are rewritten only with overwrite=true; --resume keeps them)
 --
 -- Small on purpose (N = 1024, 2 runs, a ladder 1e-3 -> 4e-4 of 3 strain
 -- each): a picture of the trend in minutes, not the paper's precision.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
-local a = bagnold.args{out = "data/clusters"}
+local a = bagnold.args{out = "data/clusters", overwrite = false}
 local result = protocol.sweep{N = 1024, phi = {0.78, 0.83}, Q = {0.1, 0.5, 1, 2, 5, 10, 20, 50, 500},
                               rates = {1e-3, 4e-4}, runs = 2, strain = 3, seed = 400,
-                              out = a.out, compact = true, overwrite = not bagnold.resuming}
+                              out = a.out, compact = true,
+                              overwrite = a.overwrite and not bagnold.resuming}
 io.write(string.format("%-6s %-6s %-22s %-22s %-22s\n", "phi", "Q", "f3 (3 or more)",
                        "cl2 (pairs)", "S_max"))
 for _, p in ipairs(result.points) do
