@@ -109,11 +109,13 @@ const bg_mpi_ops *bg_mpi_start(int *argc, char ***argv)
 {
     launcher = getppid();
 #ifdef __linux__
-    /* a rank whose launcher dies (mpirun killed) is told as by Ctrl-C: it
-     * writes its checkpoint and stops, instead of running on as an orphan */
-    prctl(PR_SET_PDEATHSIG, SIGINT);
+    /* a rank whose launcher dies (mpirun killed) is told as by a batch
+     * system's SIGTERM: it writes its checkpoint and stops, instead of
+     * running on as an orphan (SIGTERM, which counts once, because mpirun
+     * may have forwarded one before it died) */
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != launcher)
-        raise(SIGINT);
+        raise(SIGTERM);
 #endif
     int provided;
     if (MPI_Init_thread(argc, argv, MPI_THREAD_SINGLE, &provided) != MPI_SUCCESS)

@@ -213,7 +213,7 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
         _exit(1);
 #endif
     /* a process group of its own: a Ctrl-C at the terminal reaches the
-     * parent alone, which forwards it once, as it does a SIGINT sent to it */
+     * parent alone, which forwards it once, as it does a SIGTERM sent to it */
     setpgid(0, 0);
     bg_progress_in_worker();  /* the parent draws the progress, not each worker */
     workers = jobs;        /* automatic threads share the cores among the workers */
@@ -398,12 +398,13 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
     struct pollfd *fds = lua_newuserdatauv(L, (size_t)k * sizeof *fds, 0);
     sig_atomic_t forwarded = bg_interrupted;
     for (;;) {
-        /* Ctrl-C, or a SIGINT sent to this process alone (a batch system's
-         * kill): every worker gets it, and stops at its next checkpoint */
+        /* Ctrl-C, or a stop signal sent to this process alone (a batch
+         * system's TERM): every worker gets it, and stops at its next
+         * checkpoint */
         if (bg_interrupted > forwarded) {
             for (int w = 0; w < k; w++)
                 if (ws[w].pid > 0)
-                    kill(ws[w].pid, SIGINT);
+                    kill(ws[w].pid, bg_progress_stop_signal());
             forwarded = bg_interrupted;
         }
         int live = 0;
@@ -442,7 +443,7 @@ static void mpi_map(lua_State *L, int tasks, int fn, lua_Integer n, int results,
     int msgs = lua_gettop(L);
     mpi->counter_open();
     for (;;) {
-        lua_Integer i = mpi->counter_next();
+        lua_Integer i = bg_interrupted ? n + 1 : mpi->counter_next();  /* stopping: no more */
         if (i > n)
             break;
         if (!mine(i))

@@ -1,11 +1,13 @@
 /* main.c — the bagnold command, modelled on lua.c: the script runs under
  * lua_pcall with a message handler; errors print as `script.lua:LINE:
  * message` (with a traceback under --traceback, or for an internal error)
- * and exit 1; Ctrl-C stops the running system
- * at the next step boundary, closes what is open and exits 130. */
+ * and exit 1; Ctrl-C (or SIGTERM, SIGHUP, SIGXCPU, SIGUSR1) stops the running system
+ * at the next step boundary, closes what is open and exits 128 + the signal
+ * (130 for Ctrl-C), saying how to resume. */
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,7 +26,8 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
-            "              [--thermo SECONDS] [--estimate]\n"
+            "              [--thermo SECONDS] [--thermo-every STEPS|strain=X] [--log FILE]\n"
+            "              [--estimate]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
@@ -35,7 +38,8 @@ static void usage(FILE *f)
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
             "bagnold.args{key = default, ...}. A long run shows its progress on\n"
             "a terminal; off a terminal (a batch job's log) it prints a thermo line\n"
-            "every --thermo SECONDS (default 60; 0: none) and a line per finished\n"
+            "every --thermo SECONDS (default 60; 0: none), and every --thermo-every\n"
+            "STEPS or strain=X, and a line per finished\n"
             "run; --quiet turns all that off. Ctrl-C stops at a safe point\n"
             "(a sweep writing results stops at its next checkpoint). An error\n"
             "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
@@ -82,6 +86,22 @@ static int parse_jobs(const char *text, int *jobs)
         return 0;
     }
     *jobs = (int)k;
+    return 1;
+}
+
+/* --thermo-every N (steps) or strain=X: thermo rows as often, too. */
+static int parse_thermo_every(const char *text)
+{
+    char *end;
+    const int strain = !strncmp(text, "strain=", 7);
+    const char *num = strain ? text + 7 : !strncmp(text, "steps=", 6) ? text + 6 : text;
+    double v = strtod(num, &end);
+    if (*num == '\0' || *end != '\0' || !(v > 0) || (!strain && v != floor(v)) || v > 9e18) {
+        fprintf(stderr, "%s: --thermo-every %s: give a whole number of steps, or strain=X "
+                "(X > 0)\n", progname, text);
+        return 0;
+    }
+    bg_progress_set_thermo_every(strain ? 0 : (int64_t)v, strain ? v : 0);
     return 1;
 }
 
@@ -227,6 +247,9 @@ static int run_options(command *c, int *a)
                 return 2;
             }
             bg_progress_set_thermo(t);
+        } else if (!strcmp(opt, "--thermo-every") && value) {
+            if (!parse_thermo_every(argv[++*a]))
+                return 2;
         } else if ((!strcmp(opt, "-j") || !strcmp(opt, "--jobs")) && value) {
             if (!parse_jobs(argv[++*a], &c->jobs))
                 return 2;
@@ -355,6 +378,44 @@ static int pmain(lua_State *L)
     return status == LUA_OK ? 1 : 2;  /* a failure: its message, then its status */
 }
 
+/* A word in a command line a shell reads back as it is: quoted if need be. */
+static void shell_word(FILE *f, const char *w)
+{
+    if (*w && strspn(w, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                        "_-+=.,/:@%") == strlen(w)) {
+        fputs(w, f);
+        return;
+    }
+    fputc('\'', f);
+    for (; *w; w++) {
+        if (*w == '\'')
+            fputs("'\\'", f);  /* closes the quote, an escaped ', and reopens */
+        fputc(*w, f);
+    }
+    fputc('\'', f);
+}
+
+/* After a stop signal: which, and the command that continues from the
+ * checkpoints written (this one, with --resume). */
+static void tell_resume(const command *c)
+{
+    fprintf(stderr, "%s: interrupted by %s", progname,
+            bg_progress_signal_name(bg_progress_stop_signal()));
+    if (strcmp(c->argv[1], "run")) {  /* a tool: nothing to resume */
+        fputs("\n", stderr);
+        return;
+    }
+    fputs("; a sweep with a results directory continues from its checkpoints with:\n  ",
+          stderr);
+    for (int k = 0; k < c->argc; k++) {
+        shell_word(stderr, c->argv[k]);
+        fputc(' ', stderr);
+        if (k == 1 && !c->resume)
+            fputs("--resume ", stderr);
+    }
+    fputs("\n", stderr);
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 1 && argv[0] && argv[0][0])
@@ -390,11 +451,13 @@ int main(int argc, char **argv)
     int rc = 0;
     if (status != LUA_OK) {
         const char *msg = lua_tostring(L, ran ? -2 : -1);
-        if (bg_interrupted)
-            fprintf(stderr, "%s: interrupted\n", progname);
-        else
+        if (bg_interrupted) {
+            if (!mpi || mpi->rank() == 0)  /* rank 0 says it for all */
+                tell_resume(&c);
+        } else {
             fprintf(stderr, "%s: %s\n", progname, msg ? msg : "(error object is not a string)");
-        rc = bg_interrupted ? 130 : 1;
+        }
+        rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;
     }
     lua_close(L);  /* closes systems and files still open */
 #ifdef BG_WITH_MPI

@@ -1,4 +1,8 @@
-/* progress.c — terminal progress and the SIGINT flag. */
+/* progress.c — terminal progress, and the signals that stop a run: SIGINT
+ * (Ctrl-C) and what batch systems send before they kill a job, SIGTERM
+ * (SLURM, PBS at the time limit), SIGHUP, SIGXCPU (the CPU-time limit) and
+ * SIGUSR1 (SLURM's --signal). Each only sets a flag: the run stops at its
+ * next safe point, a measurement with a store after writing a checkpoint. */
 #define _POSIX_C_SOURCE 200809L
 #include "progress.h"
 
@@ -6,27 +10,52 @@
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
+#include "measure.h"
 #include "observe.h"
 
 volatile sig_atomic_t bg_interrupted = 0;
+static volatile sig_atomic_t stop_signal = 0;  /* the last signal counted */
 static int draw_enabled = 0;
 static int quiet_mode = 0;
 static double thermo_every = 60.0;  /* seconds between thermo lines; 0: none */
+static int64_t thermo_steps = 0;    /* --thermo-every N: steps between them; 0: none */
+static double thermo_strain = 0;    /* --thermo-every strain=X; 0: none */
 
-static void on_sigint(int sig)
+/* A repeated SIGINT is a person who will not wait for the checkpoint; a
+ * batch system's signal is counted once, however often it comes (SLURM may
+ * signal a worker itself and its parent, which forwards it). */
+static void on_stop(int sig)
 {
-    (void)sig;
-    if (bg_interrupted < 100)
+    if (bg_interrupted < (sig == SIGINT ? 100 : 1)) {
         bg_interrupted = bg_interrupted + 1;
+        stop_signal = sig;
+    }
+}
+
+static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU, SIGUSR1};
+
+int bg_progress_stop_signal(void)
+{
+    return stop_signal ? stop_signal : SIGINT;
+}
+
+const char *bg_progress_signal_name(int sig)
+{
+    static const char *const names[] = {"SIGINT", "SIGTERM", "SIGHUP", "SIGXCPU", "SIGUSR1"};
+    for (size_t k = 0; k < sizeof stop_signals / sizeof *stop_signals; k++)
+        if (stop_signals[k] == sig)
+            return names[k];
+    return "a signal";
 }
 
 void bg_progress_setup(int quiet)
 {
     struct sigaction sa;
-    sa.sa_handler = on_sigint;
+    sa.sa_handler = on_stop;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = 0;
-    sigaction(SIGINT, &sa, NULL);
+    for (size_t k = 0; k < sizeof stop_signals / sizeof *stop_signals; k++)
+        sigaction(stop_signals[k], &sa, NULL);
     quiet_mode = quiet;
     draw_enabled = !quiet && isatty(STDERR_FILENO);
 }
@@ -36,6 +65,12 @@ void bg_progress_set_thermo(double seconds)
     thermo_every = seconds > 0 ? seconds : 0;
 }
 
+void bg_progress_set_thermo_every(int64_t steps, double strain)
+{
+    thermo_steps = steps > 0 ? steps : 0;
+    thermo_strain = strain > 0 ? strain : 0;
+}
+
 void bg_progress_in_worker(void)
 {
     draw_enabled = 0;  /* the parent draws; a worker's thermo lines still go to the log */
@@ -43,7 +78,8 @@ void bg_progress_in_worker(void)
 
 int bg_progress_thermo(void)
 {
-    return !quiet_mode && thermo_every > 0 && !isatty(STDERR_FILENO);
+    return !quiet_mode && (thermo_every > 0 || thermo_steps > 0 || thermo_strain > 0)
+           && !isatty(STDERR_FILENO);
 }
 
 int bg_progress_verbose(void)
@@ -51,7 +87,25 @@ int bg_progress_verbose(void)
     return !quiet_mode;
 }
 
-/* A thermo line, as LAMMPS prints one: where the run is and its state. */
+/* The thermo header: the columns of thermo rows, with their units. */
+static void thermo_header(void)
+{
+    static int done = 0;  /* once per process (a worker forked after it has it too) */
+    if (done++)
+        return;
+    char stress[32], energy[32];
+    snprintf(stress, sizeof stress, "%s", BG_STRESS);
+    snprintf(energy, sizeof energy, "%s", BG_ENERGY);
+    for (char *c = stress; *c; c++)
+        *c = *c == ' ' ? '.' : *c;
+    for (char *c = energy; *c; c++)
+        *c = *c == ' ' ? '.' : *c;
+    fprintf(stderr, "thermo run step strain[1] time[tau_e] p[%s] sigma[%s] mu[1] Z[1] Tg[%s] "
+            "E[%s] wall[s] speed[particle-steps/s] ETA[s]\n", stress, stress, energy, energy);
+}
+
+/* A thermo row, as LAMMPS prints one: where the run is and its state, in
+ * the columns of thermo_header. */
 static void thermo_line(bg_progress *p, const bg_system *s, double t, double done)
 {
     bg_sample o;
@@ -60,12 +114,24 @@ static void thermo_line(bg_progress *p, const bg_system *s, double t, double don
     const double elapsed = t - p->start_time;
     const double speed = (double)(bg_system_steps(s) - p->steps0) * bg_system_N(s) / (elapsed > 0 ? elapsed : 1e-9);
     const double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
-    fprintf(stderr, "thermo %s step %lld strain %.6g p %.6g sigma %.6g mu %.5g Z %.4g Tg %.5g "
-            "E %.6g particle-steps/s %.3g ETA %d:%02d:%02d\n", p->name ? p->name : p->what,
-            (long long)bg_system_steps(s), bg_system_strain(s), pr, sg, pr != 0 ? sg / pr : NAN, o.Z, o.Tg,
-            o.E_el + o.E_kin, speed, isfinite(eta) ? (int)eta / 3600 : 0,
-            isfinite(eta) ? (int)eta / 60 % 60 : 0, isfinite(eta) ? (int)eta % 60 : 0);
+    thermo_header();
+    fprintf(stderr, "thermo %s %lld %.10g %.10g %.6g %.6g %.5g %.4g %.5g %.6g %.1f %.3g %.0f\n",
+            p->name ? p->name : p->what, (long long)bg_system_steps(s), bg_system_strain(s),
+            bg_system_time(s), pr, sg, pr != 0 ? sg / pr : NAN, o.Z, o.Tg, o.E_el + o.E_kin,
+            elapsed, speed, eta);
     fflush(stderr);
+}
+
+/* Whether a thermo row is due: thermo_every seconds after the last, or
+ * past a multiple of thermo_steps steps or of thermo_strain strain. */
+static int thermo_due(const bg_progress *p, const bg_system *s, double t)
+{
+    const double e = 1e-9;  /* strain 3 reached as 2.9999999999 is strain 3 */
+    return (thermo_every > 0 && t - p->last_thermo >= thermo_every)
+           || (thermo_steps > 0
+               && bg_system_steps(s) / thermo_steps > p->last_thermo_step / thermo_steps)
+           || (thermo_strain > 0 && floor(bg_system_strain(s) / thermo_strain + e)
+                                        > floor(p->last_thermo_strain / thermo_strain + e));
 }
 
 int bg_progress_drawing(void)
@@ -94,6 +160,8 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
     p->defer = 0;
     p->name = NULL;
     p->last_thermo = p->start_time;
+    p->last_thermo_step = p->steps0;
+    p->last_thermo_strain = p->strain0;
 }
 
 int bg_progress_update(void *user, const bg_system *s, double done)
@@ -105,8 +173,10 @@ int bg_progress_update(void *user, const bg_system *s, double done)
         return 0;
     double t = bg_progress_wall();
     if (!draw_enabled) {
-        if (t - p->last_thermo >= thermo_every) {
+        if (thermo_due(p, s, t)) {
             p->last_thermo = t;
+            p->last_thermo_step = bg_system_steps(s);
+            p->last_thermo_strain = bg_system_strain(s);
             thermo_line(p, s, t, done);
         }
         return 0;

@@ -2,25 +2,35 @@
  *
  * One updating line on stderr (strain reached of the target, particle-steps
  * per second, ETA), only when stderr is a terminal and not --quiet. When
- * stderr is not a terminal (a batch job's log), a thermo line instead,
- * every --thermo seconds (default 60; 0: none): the run's name, step,
- * strain, p, sigma, mu, Z, T_g, energy, particle-steps/s and ETA. SIGINT
- * sets a flag that the next progress check turns into a stop at a safe
- * point (between steps): the run raises "interrupted" and the host exits 130.
- * A measurement that writes checkpoints defers the stop to its next sample,
- * so that what it did is saved; a second Ctrl-C stops at once. */
+ * stderr is not a terminal (a batch job's log), thermo rows instead,
+ * every --thermo seconds (default 60; 0: none) and --thermo-every steps
+ * or strain: "thermo" and the run's name, step, strain, time, p, sigma,
+ * mu, Z, T_g, energy, wall seconds, particle-steps/s and ETA seconds, under
+ * a header line "thermo run step strain[1] ..." naming them with units. SIGINT,
+ * SIGTERM, SIGHUP, SIGXCPU and SIGUSR1 set a flag that the next progress
+ * check turns into a stop at a safe point (between steps): the run raises
+ * "interrupted" and the host exits 128 + the signal's number (130 for
+ * SIGINT). A measurement that writes checkpoints defers the stop to its
+ * next sample, so that what it did is saved; a second Ctrl-C stops at once
+ * (a batch system's signal, repeated, does not). */
 #ifndef BG_LUA_PROGRESS_H
 #define BG_LUA_PROGRESS_H
 
 #include <signal.h>
 #include "system.h"
 
-extern volatile sig_atomic_t bg_interrupted;  /* Ctrl-Cs received */
+extern volatile sig_atomic_t bg_interrupted;  /* stop requests received */
+
+/* The signal of the last stop request (SIGINT if none came). */
+int bg_progress_stop_signal(void);
+
+/* "SIGTERM" and the like, for messages. */
+const char *bg_progress_signal_name(int sig);
 
 /* Seconds on a monotonic clock. */
 double bg_progress_wall(void);
 
-/* Installs the SIGINT handler and decides whether to draw (quiet: never). */
+/* Installs the handlers of the stop signals and decides whether to draw (quiet: never). */
 void bg_progress_setup(int quiet);
 
 /* Whether progress is drawn (a terminal, not --quiet). */
@@ -28,6 +38,11 @@ int bg_progress_drawing(void);
 
 /* The seconds between thermo lines (0: none). */
 void bg_progress_set_thermo(double seconds);
+
+/* Thermo rows also every `steps` steps and every `strain` strain (0:
+ * not), at the first progress check past each: checks come at every
+ * sample of a measurement and every 2^22 particle-steps or so. */
+void bg_progress_set_thermo_every(int64_t steps, double strain);
 
 /* In a worker process: no drawing (the parent draws), thermo lines as set. */
 void bg_progress_in_worker(void);
@@ -49,7 +64,9 @@ typedef struct bg_progress {
     int drawn;
     int defer;              /* let the first Ctrl-C through to the next sample */
     const char *name;       /* the run's name in thermo lines (NULL: what) */
-    double last_thermo;
+    double last_thermo;     /* wall clock, step and strain of the last thermo row */
+    int64_t last_thermo_step;
+    double last_thermo_strain;
 } bg_progress;
 
 void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,

@@ -54,12 +54,24 @@ add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
 
+# MPI in the tests that kill and resume sweeps (not under the sanitizers:
+# OpenMPI's unloaded plugins leak, untraceably).
+if(BAGNOLD_SANITIZE)
+  set(bagnold_mpi_test nompi)
+else()
+  set(bagnold_mpi_test mpi)
+endif()
+
 # The store: a sweep killed at random moments and resumed (short and long),
 # and the loader fuzzed with bit flips at length.
 add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 8)
 add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 60)
+# Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
+# checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
+add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
+         $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -69,7 +81,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.full_disk store.format1 store.readers
+set_tests_properties(store.resume store.signals store.full_disk store.format1 store.readers
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
@@ -92,12 +104,6 @@ if(NOT BAGNOLD_SANITIZE)
 endif()
 
 # Parallel sweeps: -j, shards, a killed worker, MPI ranks: the same numbers.
-# (Not MPI under the sanitizers: OpenMPI's unloaded plugins leak, untraceably.)
-if(BAGNOLD_SANITIZE)
-  set(bagnold_mpi_test nompi)
-else()
-  set(bagnold_mpi_test mpi)
-endif()
 add_test(NAME parallel.sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parallel/test_parallel.sh
          $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
 set_tests_properties(parallel.sweep PROPERTIES LABELS parallel)

@@ -61,11 +61,25 @@ local long = script([[
   os.execute("rm -rf '" .. out .. "'")]])
 out, rc = sh(exe .. " run --thermo 0.1 " .. long)
 check.eq(rc, 0, "the thermo run")
-check.ok(out:find("thermo N1024_phi0.8_Q1_rate0.001_run1 step %d+ strain [%d.]+ p [-%d.e]+ "
-                  .. "sigma [-%d.e]+ mu [-%d.e]+ Z [%d.]+ Tg [%d.e-]+ E [%d.e-]+ "
-                  .. "particle%-steps/s [%d.e+]+ ETA %d+:%d%d:%d%d"), "a thermo line: " .. out)
+check.ok(out:find("thermo run step strain[1] time[tau_e] p[m_0.tau_e-2] sigma[m_0.tau_e-2] "
+                  .. "mu[1] Z[1] Tg[m_0.d_s+2.tau_e-2] E[m_0.d_s+2.tau_e-2] wall[s] "
+                  .. "speed[particle-steps/s] ETA[s]\n", 1, true), "the thermo header: " .. out)
 check.ok(out:find("finished N1024_phi0.8_Q1_rate0.001_run1: B_p = [%d.]+ ± [%d.e-]+, mu = "),
          "a line per finished run: " .. out)
+local n = select(2, ("\n" .. out):gsub("\nthermo run ", ""))
+check.eq(n, 1, "one thermo header: " .. out)
+check.ok(("\n" .. out):find("\nthermo N1024_phi0.8_Q1_rate0.001_run1 %d+" .. (" [-+%d.e]+"):rep(10)
+                  .. " [%d]+\n"), "a thermo row: " .. out)
+-- every N steps or strain, besides every T seconds
+local function rows(text) return select(2, text:gsub("\nthermo N1024", "")) end
+out, rc = sh(exe .. " run --thermo 0 --thermo-every strain=1 " .. long)
+check.eq(rc, 0, "--thermo-every strain=1")
+check.eq(rows(out), 3, "a thermo row at strain 1, 2 and 3: " .. out)
+out = sh(exe .. " run --thermo 0 --thermo-every 3000 " .. long)
+check.eq(rows(out), 10, "a row every 3000 steps of 30000 (checked at every sample): " .. out)
+out, rc = sh(exe .. " run --thermo-every 0.5 -e 'x = 1'")
+check.eq(rc, 2, "--thermo-every 0.5: steps are whole")
+check.ok(out:find("give a whole number of steps, or strain=X", 1, true), out)
 out = sh(exe .. " run --thermo 0 " .. long)
 check.ok(not out:find("thermo", 1, true), "--thermo 0: none: " .. out)
 out = sh(exe .. " run --quiet --thermo 0.1 " .. long)

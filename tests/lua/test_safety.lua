@@ -264,28 +264,8 @@ do
   check.ok(out:find("the energy does not balance", 1, true), "the imbalance is reported: " .. out)
 end
 
--- 12. a SIGINT sent to the parent of -j 2 workers alone reaches them: they
--- write a checkpoint and stop, and the command exits 130
-do
-  local dir = path("interrupted")
-  local code = string.format([[
-    local protocol = require 'bagnold.protocol'
-    protocol.sweep{N = 256, phi = 0.8, Q = {1, 2}, rates = {1e-3}, strain = 1000, out = '%s',
-                   checkpoint = {wall = 1000}}]], dir)
-  local cmd = string.format("'%s' run --quiet -j 2 -e \"%s\" >/dev/null 2>&1 & pid=$!; "
-                            .. "sleep 1.5; kill -INT $pid; for i in $(seq 300); do kill -0 $pid 2>/dev/null "
-                            .. "|| break; sleep 0.1; done; kill -9 $pid 2>/dev/null; "
-                            .. "wait $pid; echo rc=$?", exe, code)
-  local p = io.popen(cmd)
-  local out = p:read("a")
-  p:close()
-  check.ok(out:find("rc=130", 1, true), "exit status 130: " .. out)
-  local n = 0
-  for _, Q in ipairs{1, 2} do
-    n = n + (exists(dir .. "/checkpoints/N256_phi0.8_Q" .. Q .. "_rate0.001_run1.h5") and 1 or 0)
-  end
-  check.eq(n, 2, "both workers wrote their checkpoint on the forwarded SIGINT")
-end
+-- 12. a stop signal sent to the parent of -j 2 workers alone reaches them:
+-- tests/store/test_signals.sh
 
 -- 13. runs that are doomed are said to be: at rate 0 a measurement is
 -- refused; at or above jamming, and for a hand-set step that makes hours,

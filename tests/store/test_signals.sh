@@ -1,0 +1,76 @@
+#!/bin/sh
+# test_signals.sh BAGNOLD [mpi|nompi] — what a batch system sends before
+# it kills a job (TERM at the time limit, HUP, XCPU, USR1), and Ctrl-C,
+# stop a sweep at a safe point: under -j 1, under -j 2 (the signal sent to
+# the parent alone and forwarded to its workers) and under mpirun (sent to
+# mpirun), every live run writes its checkpoint, the command exits non-zero
+# (128 + the signal, but for mpirun's own status) saying how to resume, and
+# --resume finishes the sweep bit for bit as one uninterrupted run.
+set -u
+bagnold=$1
+with_mpi=${2:-mpi}
+sweep="$(cd "$(dirname "$0")" && pwd)/sweep.lua"
+work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-signals-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+# two runs (Q = 1 and 10) of about a second each; checkpoints only when stopped
+args="runs=1 rungs=1 strain=20 wall=1000"
+thermo="--thermo 0 --thermo-every 4000"
+
+"$bagnold" run --quiet -j 1 "$sweep" $args > "$work/reference.txt" || fail "reference run"
+
+# interrupt NAME SIGNAL NUMBER COMMAND...: COMMAND (which ends in out=DIR),
+# sent SIGNAL once a run has made its first thermo row; DIR then holds a checkpoint of
+# every run that had not finished, and a resume ends as the reference
+interrupt() {
+  name=$1 sig=$2 num=$3
+  shift 3
+  dir="$work/$name"
+  "$@" out="$dir" > /dev/null 2> "$work/$name.err" &
+  pid=$!
+  n=0
+  until grep -q "^thermo N" "$work/$name.err"; do  # a run under way
+    n=$((n + 1)); [ "$n" -lt 200 ] || fail "$name: no thermo row after 20 s"; sleep 0.1
+  done
+  kill -"$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  if [ "$num" -gt 0 ]; then
+    [ "$rc" -eq $((128 + num)) ] || { cat "$work/$name.err" >&2; fail "$name: exit $rc"; }
+    grep -q "interrupted by SIG$sig" "$work/$name.err" \
+      && grep -q -- "run --resume" "$work/$name.err" \
+      || { cat "$work/$name.err" >&2; fail "$name: no word of how to resume"; }
+  else
+    [ "$rc" -ne 0 ] || fail "$name: exit 0"
+  fi
+  stopped=$(ls "$dir/checkpoints" | wc -l)
+  finished=$(ls "$dir/runs" | wc -l)
+  [ "$stopped" -ge 1 ] || { cat "$work/$name.err" >&2; fail "$name: no checkpoint written"; }
+  [ "$want_all" -eq 0 ] || [ $((stopped + finished)) -eq 2 ] \
+    || fail "$name: $stopped checkpoints and $finished finished runs of 2 running"
+  "$bagnold" run --quiet --resume "$sweep" $args out="$dir" > "$work/$name.txt" \
+    || fail "$name: the resume"
+  cmp -s "$work/reference.txt" "$work/$name.txt" || {
+    diff "$work/reference.txt" "$work/$name.txt" >&2; fail "$name: resumed numbers differ"; }
+}
+
+for s in TERM:15 HUP:1 XCPU:24 USR1:10 INT:2; do
+  sig=${s%:*} num=${s#*:}
+  # -j 1 runs one run at a time: the second may not have started
+  [ "$sig" = INT ] || want_all=0 interrupt "j1-$sig" "$sig" "$num" \
+    "$bagnold" run $thermo -j 1 "$sweep" $args
+  want_all=1 interrupt "j2-$sig" "$sig" "$num" "$bagnold" run $thermo -j 2 "$sweep" $args
+done
+
+if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
+   && command -v mpirun > /dev/null; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  # mpirun passes TERM (and INT, as TERM) to its ranks, and SIGKILLs them a
+  # second later unless they have stopped (odls_base_sigkill_timeout)
+  for sig in TERM INT USR1; do
+    want_all=1 interrupt "mpi-$sig" "$sig" 0 mpirun -n 2 "$bagnold" run $thermo "$sweep" $args
+  done
+else
+  echo "(MPI part skipped: not built with MPI, or not asked for)"
+fi
+echo "0 failed"
