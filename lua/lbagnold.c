@@ -112,9 +112,18 @@ static int l_type(lua_State *L)
     return 1;
 }
 
+/* bagnold.clock(): seconds on a monotonic wall clock (os.clock counts the
+ * CPU time of this process alone, os.time whole seconds). */
+static int l_clock(lua_State *L)
+{
+    lua_pushnumber(L, bg_progress_wall());
+    return 1;
+}
+
 static int l_args(lua_State *L);
 
 static const luaL_Reg functions[] = {
+    {"clock", l_clock},
     {"type", l_type},
     {"check_system", bg_lua_system_check},
     {"args", l_args},

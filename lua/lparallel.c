@@ -1,7 +1,8 @@
 /* lparallel.c — bagnold.parallel: mapping a Lua function over independent
  * tasks, on all the cores of a machine and on many machines.
  *
- *   bagnold.parallel.map(tasks, fn) -> results, results[i] = fn(tasks[i])
+ *   bagnold.parallel.map(tasks, fn [, on_note]) -> results, results[i] = fn(tasks[i])
+ *   bagnold.parallel.note(value)   on_note(value) in the process that called map
  *   bagnold.parallel.jobs, .shard, .shards, .rank, .ranks   (read-only)
  *
  * Three engines, one meaning; the host (bagnold run) chooses:
@@ -16,7 +17,11 @@
  * (i - 1) % N + 1) run; the others' results are nil. A task that fails,
  * or whose worker dies, does not stop the others: map raises at the end,
  * naming each failed task. Since every task depends only on its own
- * inputs, the results are the same with any engine and any K. */
+ * inputs, the results are the same with any engine and any K.
+ * A task may tell the caller of map of its progress while it runs (a run
+ * finished, for the tables): note(value) calls map's on_note(value) in
+ * the parent, the value sent up a worker's pipe as results are; under MPI
+ * each rank's notes go to its own on_note. */
 #define _POSIX_C_SOURCE 200809L
 #include "lparallel.h"
 
@@ -42,6 +47,10 @@ static int shard = 0, shards = 1;  /* 0-based shard index */
 static const bg_mpi_ops *mpi = NULL;
 static int workers = 1;            /* processes sharing this machine's cores now */
 static int threads_option = 0;     /* --threads T; 0: automatic */
+static int note_fd = -1;           /* a worker's pipe up to its parent; -1: not a worker */
+static int on_note = LUA_NOREF;    /* map's on_note in the registry; LUA_NOREF: none */
+
+enum { MSG_FAILED, MSG_RESULT, MSG_NOTE };  /* the kinds of message up a pipe */
 
 #define THREADS_FROM_N 16384       /* below this, threads cost more than they give */
 
@@ -99,6 +108,36 @@ static int encode_result(lua_State *L)
     return 1;
 }
 
+/* Pushes a message: index, kind, length, bytes, as one userdata. */
+static void pack(lua_State *L, lua_Integer i, int kind, const void *bytes, size_t len)
+{
+    const size_t head = sizeof(int64_t) + 1 + sizeof(uint64_t);
+    unsigned char *msg = lua_newuserdatauv(L, head + len, 0);
+    int64_t idx = i;
+    uint64_t n = len;
+    memcpy(msg, &idx, sizeof idx);
+    msg[sizeof idx] = (unsigned char)kind;
+    memcpy(msg + sizeof idx + 1, &n, sizeof n);
+    memcpy(msg + head, bytes, len);
+}
+
+/* Calls on_note(value at the stack top, popped), if map has one; an error
+ * in it is told, and costs no task. */
+static void deliver_note(lua_State *L)
+{
+    if (on_note == LUA_NOREF) {
+        lua_pop(L, 1);
+        return;
+    }
+    lua_rawgeti(L, LUA_REGISTRYINDEX, on_note);
+    lua_insert(L, -2);
+    if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
+        fprintf(stderr, "bagnold: warning: parallel: on_note: %s\n",
+                lua_isstring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
+        lua_pop(L, 1);
+    }
+}
+
 /* Runs fn(tasks[i]) and pushes a message: index, ok flag, length, bytes
  * (the encoded result, or the error text), as one userdata. */
 static void run_and_pack(lua_State *L, int tasks, int fn, lua_Integer i)
@@ -125,14 +164,7 @@ static void run_and_pack(lua_State *L, int tasks, int fn, lua_Integer i)
         }
         bytes = lua_tolstring(L, -1, &len);
     }
-    const size_t head = sizeof(int64_t) + 1 + sizeof(uint64_t);
-    unsigned char *msg = lua_newuserdatauv(L, head + len, 0);
-    int64_t idx = i;
-    uint64_t n = len;
-    memcpy(msg, &idx, sizeof idx);
-    msg[sizeof idx] = (unsigned char)ok;
-    memcpy(msg + sizeof idx + 1, &n, sizeof n);
-    memcpy(msg + head, bytes, len);
+    pack(L, i, ok ? MSG_RESULT : MSG_FAILED, bytes, len);
     lua_replace(L, base + 1);
     lua_settop(L, base + 1);
 }
@@ -154,6 +186,12 @@ static size_t unpack(lua_State *L, const unsigned char *data, size_t len, int re
         if (len - at - head < n)
             break;  /* the rest has not arrived yet */
         const unsigned char *body = data + at + head;
+        if (ok == MSG_NOTE) {
+            if (bg_serial_decode(L, body, (size_t)n, NULL))
+                deliver_note(L);
+            at += head + (size_t)n;
+            continue;  /* not a task's end */
+        }
         if (ok && bg_serial_decode(L, body, (size_t)n, NULL)) {
             lua_seti(L, results, idx);
         } else {
@@ -216,6 +254,9 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
      * parent alone, which forwards it once, as it does a SIGTERM sent to it */
     setpgid(0, 0);
     bg_progress_in_worker();  /* the parent draws the progress, not each worker */
+    note_fd = out;
+    luaL_unref(L, LUA_REGISTRYINDEX, on_note);  /* notes go up the pipe */
+    on_note = LUA_NOREF;
     workers = jobs;        /* automatic threads share the cores among the workers */
     for (;;) {
         int64_t idx;
@@ -476,6 +517,11 @@ static int l_map(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_checktype(L, 2, LUA_TFUNCTION);
+    if (!lua_isnoneornil(L, 3))
+        luaL_checktype(L, 3, LUA_TFUNCTION);
+    lua_settop(L, 3);
+    const int outer_note = on_note;  /* a map inside a task has its own */
+    on_note = lua_isnil(L, 3) ? LUA_NOREF : luaL_ref(L, LUA_REGISTRYINDEX);  /* pops it */
     lua_settop(L, 2);
     const lua_Integer n = luaL_len(L, 1);
     lua_createtable(L, (int)(n < 1 << 20 ? n : 0), 0);  /* 3: results */
@@ -503,6 +549,8 @@ static int l_map(lua_State *L)
             }
         }
     }
+    luaL_unref(L, LUA_REGISTRYINDEX, on_note);
+    on_note = outer_note;
     if (bg_interrupted)
         return bg_lua_error(L, "interrupted");
     lua_Integer failed = (lua_Integer)lua_rawlen(L, 4);
@@ -523,6 +571,22 @@ static int l_map(lua_State *L)
     return 1;
 }
 
+static int l_note(lua_State *L)
+{
+    luaL_checkany(L, 1);
+    lua_settop(L, 1);
+    if (note_fd < 0) {  /* the process that called map: at once */
+        deliver_note(L);
+        return 0;
+    }
+    size_t len;
+    const void *bytes = bg_serial_encode(L, 1, &len);
+    pack(L, 0, MSG_NOTE, bytes, len);
+    if (write_all(note_fd, lua_touserdata(L, -1), lua_rawlen(L, -1)) != 0)
+        return bg_lua_error(L, "parallel: note: the parent is gone (%s)", strerror(errno));
+    return 0;
+}
+
 static int l_index(lua_State *L)
 {
     const char *k = luaL_checkstring(L, 2);
@@ -531,8 +595,8 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "shards")) lua_pushinteger(L, shards);
     else if (!strcmp(k, "rank")) lua_pushinteger(L, mpi ? mpi->rank() : 0);
     else if (!strcmp(k, "ranks")) lua_pushinteger(L, mpi ? mpi->size() : 1);
-    else return bg_lua_error(L, "bagnold.parallel has no field '%s' (map, jobs, shard, shards, "
-                             "rank, ranks)", k);
+    else return bg_lua_error(L, "bagnold.parallel has no field '%s' (map, note, jobs, shard, "
+                             "shards, rank, ranks)", k);
     return 1;
 }
 
@@ -543,9 +607,11 @@ static int l_newindex(lua_State *L)
 
 void bg_lua_open_parallel(lua_State *L)
 {
-    lua_createtable(L, 0, 1);
+    lua_createtable(L, 0, 2);
     lua_pushcfunction(L, l_map);
     lua_setfield(L, -2, "map");
+    lua_pushcfunction(L, l_note);
+    lua_setfield(L, -2, "note");
     lua_createtable(L, 0, 2);
     lua_pushcfunction(L, l_index);
     lua_setfield(L, -2, "__index");

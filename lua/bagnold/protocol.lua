@@ -371,6 +371,7 @@ function M.run_chain(o, chain, rates, store)
                                       .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
                                       os.time() - started))
       end
+      if store then bagnold.parallel.note(name) end  -- the tables, in the parent
     end
     local rec = info
     rec.name, rec.measurement = name, m
@@ -447,22 +448,46 @@ local function open_store(who, o)
   return bagnold.open(o.out, mode, {compact = o.compact})
 end
 
--- The directory's CSV tables, rewritten by this process once the work is
--- done (required here, not at the top: bagnold.table builds on points).
-local function finish_store(store)
-  if not store then return end
-  if bagnold.parallel.rank == 0 then require("bagnold.table").write(store) end
-  store:close()
+-- The directory's CSV tables, kept by this process (the parent of -j's
+-- workers; rank 0 under MPI) as the runs finish: rewritten whole from the
+-- store whenever a task notes a finished run (bagnold.parallel.note), but
+-- no sooner after the last rewrite than ten times what that one took, so
+-- that a store of many runs costs this process at most a tenth of its
+-- time; and once more when the work ends, stops (a signal) or fails: the
+-- tables are closed with the store (local t <close> = tables_of(store)).
+-- Required here, not at the top: bagnold.table builds on points.
+local TABLE_SHARE = 10
+
+local function tables_of(store)
+  local t = {next = -math.huge, stale = false}
+  local function write()
+    if not store or bagnold.parallel.rank ~= 0 then return end
+    local t0 = bagnold.clock()
+    require("bagnold.table").write(store)
+    t.stale, t.next = false, bagnold.clock() + TABLE_SHARE * (bagnold.clock() - t0)
+  end
+  function t.finished()  -- a run has finished: the tables, if due
+    t.stale = true
+    if bagnold.clock() >= t.next then write() end
+  end
+  return setmetatable(t, {__close = function()
+    if store and bagnold.type(store) == "store" then
+      write()
+      store:close()
+    end
+  end})
 end
 
 -- Runs tasks {spec, chain, rates} through one parallel map, in the order
--- given, with the store; returns every run's record in task order.
-local function run_tasks(tasks, store)
+-- given, with the store and its tables; returns every run's record in
+-- task order.
+local function run_tasks(tasks, store, tables)
   -- the chains are independent: bagnold.parallel runs them on every core
-  -- (-j), over MPI ranks or in this shard only (--shard), results in order
+  -- (-j), over MPI ranks or in this shard only (--shard), results in order;
+  -- each run finished is noted to this process, which keeps the tables
   local per_chain = bagnold.parallel.map(tasks, function(t)
     return M.run_chain(t.spec, t.chain, t.rates, store)
-  end)
+  end, tables.finished)
   local runs = {}
   for i = 1, #tasks do
     for _, rec in ipairs(per_chain[i] or {}) do
@@ -535,8 +560,8 @@ function M.sweep(o)
   local tasks = sweep_tasks(o)
   if bagnold.estimating then return estimate_only(tasks, o.out) end
   local store = open_store("sweep", o)
-  local runs = run_tasks(tasks, store)
-  finish_store(store)
+  local tables <close> = tables_of(store)
+  local runs = run_tasks(tasks, store, tables)
   return {points = M.points(runs), runs = runs}
 end
 
@@ -584,14 +609,14 @@ function M.campaign(sweeps, o)
   end
   if bagnold.estimating then return estimate_only(tasks, o.out) end
   local store = open_store(who, o)
+  local tables <close> = tables_of(store)
   local by_cost = {}
   for i, t in ipairs(tasks) do by_cost[i] = t end
   table.sort(by_cost, function(a, b)
     if a.steps ~= b.steps then return a.steps > b.steps end
     return a.order < b.order
   end)
-  local runs = run_tasks(by_cost, store)
-  finish_store(store)
+  local runs = run_tasks(by_cost, store, tables)
   table.sort(runs, function(x, y)  -- back in the sweeps' order, not the costs'
     if x.order ~= y.order then return x.order < y.order end
     return x.rung < y.rung

@@ -8,8 +8,8 @@
 -- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
 -- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.combine). Both carry
 -- every quantity of measure and its error (X, X_err), sorted numerically
--- by pressure, phi, Q, rate, then tag, dissipation and dynamics (and run). A sweep rewrites them when it ends (its
--- workers do not race for them), each whole and atomically (written under
+-- by pressure, phi, Q, rate, then tag, dissipation and dynamics (and run). A sweep rewrites them as its runs finish
+-- (in the process that farms them out: workers do not race for them), each whole and atomically (written under
 -- a temporary name, synced, renamed), so pandas.read_csv("DIR/summary.csv")
 -- always reads a consistent table; bagnold table DIR --write rebuilds them.
 local bagnold = require "bagnold"

@@ -5,7 +5,8 @@
 # the parent alone and forwarded to its workers) and under mpirun (sent to
 # mpirun), every live run writes its checkpoint, the command exits non-zero
 # (128 + the signal, but for mpirun's own status) saying how to resume, and
-# --resume finishes the sweep bit for bit as one uninterrupted run.
+# --resume finishes the sweep bit for bit as one uninterrupted run. The
+# tables (runs.csv, summary.csv) follow the runs as they finish.
 set -u
 bagnold=$1
 with_mpi=${2:-mpi}
@@ -54,13 +55,31 @@ interrupt() {
     diff "$work/reference.txt" "$work/$name.txt" >&2; fail "$name: resumed numbers differ"; }
 }
 
-for s in TERM:15 HUP:1 XCPU:24 USR1:10 INT:2; do
+for s in ${SIGNALS:-TERM:15 HUP:1 XCPU:24 USR1:10 INT:2}; do
   sig=${s%:*} num=${s#*:}
   # -j 1 runs one run at a time: the second may not have started
   [ "$sig" = INT ] || want_all=0 interrupt "j1-$sig" "$sig" "$num" \
     "$bagnold" run $thermo -j 1 "$sweep" $args
   want_all=1 interrupt "j2-$sig" "$sig" "$num" "$bagnold" run $thermo -j 2 "$sweep" $args
 done
+
+# the tables follow the finished runs while the sweep runs (in the parent,
+# which the workers tell), and a stopped sweep leaves the tables of every
+# run it finished: 4 chains of 2 rungs, stopped once 3 runs are in runs.csv
+rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
+"$bagnold" run --quiet -j 2 "$sweep" strain=6 wall=1000 out="$work/tables" 2> /dev/null &
+pid=$!
+n=0
+until [ "$(rows "$work/tables/runs.csv")" -ge 3 ]; do
+  n=$((n + 1)); [ "$n" -lt 300 ] || fail "runs.csv did not follow the finished runs"; sleep 0.1
+done
+kill -TERM "$pid"
+wait "$pid"
+finished=$(ls "$work/tables/runs" | wc -l)
+[ "$finished" -lt 8 ] || fail "the sweep finished before it was stopped"
+[ "$(rows "$work/tables/runs.csv")" -eq "$finished" ] \
+  || fail "runs.csv holds $(rows "$work/tables/runs.csv") runs of the $finished finished"
+[ "$(rows "$work/tables/summary.csv")" -ge 1 ] || fail "summary.csv holds no point"
 
 if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
    && command -v mpirun > /dev/null; then
