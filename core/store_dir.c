@@ -77,31 +77,21 @@ static int is_dir(const char *path)
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-/* mkdir -p: the directory and any parents it lacks. */
-static int make_parents(const char *path)
-{
-    char buf[4096];
-    size_t n = strlen(path);
-    if (n >= sizeof buf)
-        return errno = ENAMETOOLONG, -1;
-    memcpy(buf, path, n + 1);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && !(errno == EEXIST && is_dir(buf)))
-            return -1;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) == 0 || (errno == EEXIST && is_dir(buf)) ? 0 : -1;
-}
-
+/* mkdir: the directory, in a parent that must exist (a mistyped parent
+ * is an error naming it, never a tree made silently). */
 static bg_status make_dir(const char *path, char *msg, size_t len)
 {
-    if (make_parents(path) == 0)
+    if (mkdir(path, 0777) == 0 || (errno == EEXIST && is_dir(path)))
         return BG_OK;
-    if (msg && len)
-        snprintf(msg, len, "%s: cannot create the directory (%s)", path, strerror(errno));
+    if (msg && len) {
+        const char *slash = strrchr(path, '/');
+        int n = slash ? (int)(slash - path) : 0;
+        if (errno == ENOENT && n > 0)
+            snprintf(msg, len, "%s: cannot create the directory: its parent %.*s does not "
+                     "exist (make it first)", path, n, path);
+        else
+            snprintf(msg, len, "%s: cannot create the directory (%s)", path, strerror(errno));
+    }
     return BG_EIO;
 }
 

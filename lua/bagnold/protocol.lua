@@ -431,6 +431,19 @@ function M.points(runs)
   return points
 end
 
+-- Under --resume, the results directory out, open for reading: one that
+-- is not there is a mistyped name far more often than a first start, and
+-- recomputing everything in a new directory would hide it.
+local function resumed_store(who, out)
+  local ok, store = pcall(bagnold.open, out, "r")
+  if not ok then
+    local why = os.rename(out, out) and tostring(store):gsub("^.*: ", "") or "it does not exist"
+    error(string.format("%s: --resume: %s: %s: check its name, or start without --resume",
+                        who, out, why), 4)
+  end
+  return store
+end
+
 -- The store of a sweep or campaign from its directory options (or nil).
 local function open_store(who, o)
   if o.out == nil then
@@ -444,6 +457,7 @@ local function open_store(who, o)
   -- another, or at once), so a shard appends; a finished run is never
   -- replaced in "append" mode, and each shard writes its own runs
   local shard = bagnold.parallel.shards > 1
+  if bagnold.resuming then resumed_store(who, o.out):close() end
   local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
   return bagnold.open(o.out, mode, {compact = o.compact})
 end
@@ -523,13 +537,9 @@ end
 
 -- Under --estimate: the chains' work added up, none of it done. With a
 -- results directory under --resume, what is finished there is left out.
-local function estimate_only(tasks, out)
+local function estimate_only(who, tasks, out)
   local estimate = require "bagnold.estimate"
-  local store
-  if out and bagnold.resuming then
-    local ok, opened = pcall(bagnold.open, out, "r")  -- no results there yet: all is left
-    store = ok and opened or nil
-  end
+  local store = out and bagnold.resuming and resumed_store(who, out) or nil
   for _, t in ipairs(tasks) do
     local steps, runs = chain_steps(t.spec, t.chain, t.rates, store)
     if runs > 0 then estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs) end
@@ -553,12 +563,12 @@ function M.estimate(o, out, compact)
     spec.compact = compact
     o = spec
   end
-  estimate_only(sweep_tasks(o), out)
+  estimate_only("estimate", sweep_tasks(o), out)
 end
 
 function M.sweep(o)
   local tasks = sweep_tasks(o)
-  if bagnold.estimating then return estimate_only(tasks, o.out) end
+  if bagnold.estimating then return estimate_only("sweep", tasks, o.out) end
   local store = open_store("sweep", o)
   local tables <close> = tables_of(store)
   local runs = run_tasks(tasks, store, tables)
@@ -607,7 +617,7 @@ function M.campaign(sweeps, o)
                            steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
     end
   end
-  if bagnold.estimating then return estimate_only(tasks, o.out) end
+  if bagnold.estimating then return estimate_only(who, tasks, o.out) end
   local store = open_store(who, o)
   local tables <close> = tables_of(store)
   local by_cost = {}

@@ -226,5 +226,24 @@ do
     {N = 64, phi = 0.8, rates = {1e-2}, strain = 0.2, measure = {dump = {every = 0.1}}})
 end
 
+-- a mistyped directory: under --resume one that is not there is refused by
+-- name (not recomputed afresh), and no store makes a missing parent
+do
+  local function exists(p) return os.rename(p, p) ~= nil end
+  local o = {N = 64, phi = 0.8, Q = 1, rates = {1e-2}, strain = 0.05, out = path("ladder-otu")}
+  bagnold.resuming = true
+  E("sweep: --resume: " .. path("ladder-otu") .. ": it does not exist", protocol.sweep, o)
+  E("campaign: --resume: " .. path("ladder-otu") .. ": it does not exist", protocol.campaign,
+    {{N = 64, phi = 0.8, rates = {1e-2}, strain = 0.05}}, {out = o.out})
+  bagnold.resuming = false
+  check.eq(exists(path("ladder-otu")), false, "nothing made")
+  E("its parent " .. path("typo") .. " does not exist", bagnold.open, path("typo/run"), "new")
+  o.out = path("typo/run")
+  E("its parent " .. path("typo") .. " does not exist", protocol.sweep, o)
+  check.eq(exists(path("typo")), false, "no parent made")
+  o.out = path("made")
+  check.eq(#protocol.sweep(o).runs, 1, "the directory itself is made")
+end
+
 os.execute("rm -rf '" .. base .. "'")
 check.done()

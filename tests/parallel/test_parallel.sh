@@ -22,8 +22,10 @@ for j in 2 3; do
 done
 
 # shards into one directory: disjoint files, the union is the whole sweep
+# (the first makes it: --resume refuses a directory that is not there)
 for i in 1 2 3; do
-  "$bagnold" run --quiet --shard $i/3 --resume "$sweep" out="$work/shards" > /dev/null \
+  "$bagnold" run --quiet --shard $i/3 $([ $i -gt 1 ] && echo --resume) "$sweep" \
+    out="$work/shards" > /dev/null \
     || fail "shard $i/3"
 done
 [ "$(ls "$work/shards/runs" | wc -l)" -eq 8 ] || fail "the shards did not write 8 runs"

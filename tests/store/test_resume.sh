@@ -17,7 +17,9 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 # random moments: the total run takes a few seconds
 seed=$$
 for i in $(seq 1 "$kills"); do
-  "$bagnold" run --quiet --resume "$here/sweep.lua" out="$work/out" > /dev/null 2>"$work/err" &
+  # --resume once the directory is there (a missing one is refused, as a typo)
+  resume=$([ -d "$work/out/runs" ] && echo --resume)
+  "$bagnold" run --quiet $resume "$here/sweep.lua" out="$work/out" > /dev/null 2>"$work/err" &
   pid=$!
   seed=$(( (seed * 1103515245 + 12345) % 2147483648 ))
   sleep "0.$(( seed % 900 + 50 ))"
