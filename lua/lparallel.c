@@ -38,6 +38,7 @@
 #ifdef __linux__
 #include <sys/prctl.h>
 #endif
+#include "lmeasure.h"
 #include "lserial.h"
 #include "options.h"
 #include "progress.h"
@@ -529,9 +530,12 @@ static int l_map(lua_State *L)
     lua_Integer nmine = 0;
     for (lua_Integer i = 1; i <= n; i++)
         nmine += mine(i);
-    if (mpi) {
+    /* under --estimate tasks only count their work, into this process's
+     * estimate: they run here, where the report is made */
+    const int here = bg_lua_estimating(L);
+    if (mpi && !here) {
         mpi_map(L, 1, 2, n, 3, 4);
-    } else if (jobs > 1 && nmine > 1) {
+    } else if (jobs > 1 && nmine > 1 && !here) {
         fork_map(L, 1, 2, n, nmine, 3, 4);
     } else {
         for (lua_Integer i = 1; i <= n && !bg_interrupted; i++) {

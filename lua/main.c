@@ -27,7 +27,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
             "              [--thermo SECONDS] [--thermo-every STEPS|strain=X] [--log FILE]\n"
-            "              [--estimate]\n"
+            "              [--estimate[=count]]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
@@ -46,7 +46,8 @@ static void usage(FILE *f)
             "traceback (always shown for an internal error, a bug to report).\n"
             "--estimate runs the script but counts the work of every run, measure,\n"
             "ladder and sweep instead of doing it, and prints the runs, particle-steps\n"
-            "and wall time it would take (a short calibration at each N and phi).\n"
+            "and wall time it would take (a short calibration at each N and phi;\n"
+            "--estimate=count: the runs and particle-steps alone, at once).\n"
             "--resume continues a sweep's results directory: finished runs are\n"
             "skipped, an interrupted run continues from its last checkpoint.\n"
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
@@ -239,6 +240,8 @@ static int run_options(command *c, int *a)
             c->resume = 1;
         } else if (!strcmp(opt, "--estimate")) {
             c->estimate = 1;
+        } else if (!strcmp(opt, "--estimate=count")) {
+            c->estimate = 2;  /* the work counted, not timed: no calibration */
         } else if (!strcmp(opt, "--thermo") && value) {
             double t = strtod(argv[++*a], &end);
             if (*end || !(t >= 0)) {
@@ -329,7 +332,7 @@ static int parse_command(command *c)
 }
 
 /* Under --estimate, after the script: what it would have cost. */
-static int report_estimate(lua_State *L)
+static int report_estimate(lua_State *L, const command *c)
 {
     lua_pushcfunction(L, message_handler);
     lua_getglobal(L, "require");
@@ -338,7 +341,8 @@ static int report_estimate(lua_State *L)
     if (status == LUA_OK) {
         lua_getfield(L, -1, "report");
         lua_pushinteger(L, bg_lua_cores());
-        status = lua_pcall(L, 1, 0, -4);
+        lua_pushboolean(L, c->estimate == 2);
+        status = lua_pcall(L, 2, 0, -5);
     }
     return status;
 }
@@ -373,7 +377,7 @@ static int pmain(lua_State *L)
         status = docall(L, c->argc - c->first);
     }
     if (status == LUA_OK && c->estimate)
-        status = report_estimate(L);
+        status = report_estimate(L, c);
     lua_pushinteger(L, status);
     return status == LUA_OK ? 1 : 2;  /* a failure: its message, then its status */
 }

@@ -35,7 +35,7 @@ io.write(string.format("phi %g, Q %g, rate %g, %g strain in %d layers\n", a.phi,
 io.write(string.format("%-6s %-12s %-14s %-14s\n", "run", "Bp_kin", "contrast", "v deviation"))
 for _, r in ipairs(chosen) do
   if r.rate == slowest then
-    local sys <close> = store:state(r.name)
+    local sys <close> = require("bagnold.estimate").state(store, r)
     local contrast, deviation = analysis.layers(sys, a.strain, a.bins)
     io.write(string.format("%-6d %-12.5g %-14.4f %-14.4f\n", r.run, r.Bp_kin, contrast,
                            deviation))

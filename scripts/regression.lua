@@ -84,6 +84,7 @@ local results = bagnold.parallel.map(chains, function(c)
                                      seed = a.seed * 1048576 + c.index}
   return sys:measure{strain = 4}
 end)
+if bagnold.estimating then return end  -- counted, not computed: nothing to compare
 local k = 0
 for _, phi in ipairs(phis) do
   for _, Q in ipairs(Qs) do

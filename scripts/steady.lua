@@ -25,7 +25,7 @@ if #tasks == 0 then
 end
 table.sort(tasks, function(x, y) return x.run < y.run end)
 local windows = bagnold.parallel.map(tasks, function(r)
-  local sys <close> = store:state(r.name)
+  local sys <close> = require("bagnold.estimate").state(store, r)
   local out = {}
   for w = 1, a.windows do
     local m = sys:measure{strain = a.strain, discard = 0}

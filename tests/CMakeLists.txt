@@ -84,6 +84,10 @@ set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(store.resume store.signals store.full_disk store.format1 store.readers
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
+# Every script of scripts/ has a cost under --estimate; the README's campaign figures are it.
+add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
 add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh

@@ -5,7 +5,10 @@
 -- measurement comes back with every number NaN, and nothing is written);
 -- at the end, report() prints the runs, the particle-steps and the wall
 -- time they would take, calibrated by a short run at each (N, phi, Q)
--- involved, for -j 1 and for the cores of this machine.
+-- involved, for -j 1 and for the cores of this machine. A script that
+-- continues a finished run's state takes it from state(store, record), a
+-- script that compares its numbers skips the comparison (NaN under
+-- bagnold.estimating), so that every script has a cost.
 local bagnold = require "bagnold"
 
 local M = {}
@@ -25,6 +28,17 @@ function M.totals()
   local steps = 0
   for _, t in ipairs(tasks) do steps = steps + t.steps end
   return {runs = runs, tasks = #tasks, steps = steps}
+end
+
+-- The final state of finished run `record` (a store's record: name, N,
+-- phi, Q, rate, dt) of store, for a script to continue; under --estimate
+-- a fresh system with the run's parameters instead, whose runs and
+-- measurements are only counted: a state may not be there (a compact
+-- store's states/ is not committed), and is not needed to count.
+function M.state(store, record)
+  if not bagnold.estimating then return store:state(record.name) end
+  return bagnold.system{N = record.N, phi = record.phi, Q = record.Q, rate = record.rate,
+                        dt = record.dt, unsafe_dt = true}
 end
 
 -- Forgets what was added (a script that prints its own estimate first).
@@ -79,18 +93,24 @@ local function hours(s)
   return string.format("%.1f h", s / 3600)
 end
 
-function M.report(cores)
-  local cost, times, steps, particle_steps = {}, {}, 0, 0
+-- Prints the work added; with count_only (--estimate=count) that alone,
+-- without the calibration that times it.
+function M.report(cores, count_only)
+  local steps, particle_steps = 0, 0
+  for _, t in ipairs(tasks) do
+    steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
+  end
+  io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
+                                .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
+  if count_only then return end
+  local cost, times = {}, {}
   for i, t in ipairs(tasks) do
     local key = string.format("%d|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q)
     cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q)
     times[i] = t.steps * t.N * cost[key]
-    steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
   end
   local serial = 0
   for _, t in ipairs(times) do serial = serial + t end
-  io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
-                                .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
   io.stderr:write(string.format("estimate: about %s with -j 1, %s with -j %d (this machine's "
                                 .. "cores), from a short calibration at each (N, phi, Q)\n",
                                 hours(serial),
