@@ -8,6 +8,7 @@
 #include "collide.h"
 #include "embedded.h"
 #include "lfit.h"
+#include "log.h"
 #include "lmeasure.h"
 #include "measure.h"
 #include "lparallel.h"
@@ -120,10 +121,42 @@ static int l_clock(lua_State *L)
     return 1;
 }
 
+/* Starts the log (log.h) at path, on rank 0 alone under MPI, with the
+ * parameters bagnold.args has read, if it has. */
+static void start_log(lua_State *L, const char *path)
+{
+    lua_getfield(L, LUA_REGISTRYINDEX, "bagnold.parameters");
+    int rank = 0;
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    if (lua_getfield(L, -1, "bagnold") == LUA_TTABLE
+        && lua_getfield(L, -1, "parallel") == LUA_TTABLE
+        && lua_getfield(L, -1, "rank") == LUA_TNUMBER)
+        rank = (int)lua_tointeger(L, -1);
+    lua_settop(L, lua_gettop(L) - 4);  /* the parameters stay */
+    if (rank > 0)
+        return;
+    char msg[1200];
+    if (bg_log_start(path, msg, sizeof msg) != 0)
+        bg_lua_error(L, "log: %s", msg);
+    bg_progress_redirected();
+    if (lua_istable(L, -1))
+        bg_log_parameters(L, -1);
+    lua_pop(L, 1);
+}
+
+/* bagnold.log(path): from here on, what the terminal shows is kept in
+ * path too (bagnold run --log, from a script). */
+static int l_log(lua_State *L)
+{
+    start_log(L, luaL_checkstring(L, 1));
+    return 0;
+}
+
 static int l_args(lua_State *L);
 
 static const luaL_Reg functions[] = {
     {"clock", l_clock},
+    {"log", l_log},
     {"type", l_type},
     {"check_system", bg_lua_system_check},
     {"args", l_args},
@@ -232,7 +265,9 @@ void bg_lua_preload(lua_State *L)
 
 /* bagnold.args(defaults): the script's key=value arguments over defaults,
  * each converted to the type of its default; an unknown key, or an
- * argument that is not key=value, is an error. */
+ * argument that is not key=value, is an error, but log=FILE (unless the
+ * defaults name log), which starts the log (bagnold.log). The parameters
+ * go into the log's header. */
 static int l_args(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
@@ -256,6 +291,12 @@ static int l_args(lua_State *L)
             const char *key = lua_tostring(L, -1), *val = eq + 1;
             int t = lua_getfield(L, 1, key);
             lua_pop(L, 1);
+            if (t == LUA_TNIL && !strcmp(key, "log")) {  /* log=FILE: every script's */
+                lua_pushstring(L, val);
+                lua_setfield(L, LUA_REGISTRYINDEX, "bagnold.log");
+                lua_pop(L, 2);
+                continue;
+            }
             if (t == LUA_TNIL) {
                 luaL_Buffer b;
                 luaL_buffinit(L, &b);
@@ -284,6 +325,16 @@ static int l_args(lua_State *L)
             lua_pop(L, 1);  /* key */
         }
         lua_pop(L, 1);
+    }
+    lua_settop(L, 2);
+    lua_pushvalue(L, 2);  /* what a log started later records */
+    lua_setfield(L, LUA_REGISTRYINDEX, "bagnold.parameters");
+    if (lua_getfield(L, LUA_REGISTRYINDEX, "bagnold.log") == LUA_TSTRING) {
+        lua_pushnil(L);
+        lua_setfield(L, LUA_REGISTRYINDEX, "bagnold.log");
+        start_log(L, lua_tostring(L, -1));
+    } else {
+        bg_log_parameters(L, 2);  /* into the log of --log, if there is one */
     }
     lua_settop(L, 2);
     return 1;

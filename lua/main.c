@@ -14,6 +14,7 @@
 #include "embedded.h"
 #include "lbagnold.h"
 #include "system.h"
+#include "log.h"
 #include "lparallel.h"
 #include "progress.h"
 #ifdef BG_WITH_MPI
@@ -40,7 +41,11 @@ static void usage(FILE *f)
             "a terminal; off a terminal (a batch job's log) it prints a thermo line\n"
             "every --thermo SECONDS (default 60; 0: none), and every --thermo-every\n"
             "STEPS or strain=X, and a line per finished\n"
-            "run; --quiet turns all that off. Ctrl-C stops at a safe point\n"
+            "run; --quiet turns all that off. --log FILE (or log=FILE among the\n"
+            "script's arguments) keeps what the terminal shows in FILE, after a\n"
+            "header (version, command, the script's SHA-256, the parameters), every\n"
+            "line '#'-commented but the thermo rows (pandas.read_csv(FILE,\n"
+            "comment='#', sep=r'\\s+') reads them). Ctrl-C stops at a safe point\n"
             "(a sweep writing results stops at its next checkpoint). An error\n"
             "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
             "traceback (always shown for an internal error, a bug to report).\n"
@@ -65,16 +70,25 @@ static void usage(FILE *f)
             progname, progname, progname, progname, progname, progname);
 }
 
-static void version(void)
+/* "bagnold VERSION (Lua ...; threads: ...; MPI: ...; HDF5: yes)", for
+ * --version and the log's header. */
+static const char *version_line(void)
 {
 #ifdef BG_WITH_MPI
     const char *with_mpi = "yes";
 #else
     const char *with_mpi = "no";
 #endif
-    printf("bagnold %s (Lua %s.%s; threads: %s; MPI: %s; HDF5: yes)\n", BG_VERSION,
-           LUA_VERSION_MAJOR, LUA_VERSION_MINOR, bg_system_threads_available() ? "OpenMP" : "no",
-           with_mpi);
+    static char line[256];
+    snprintf(line, sizeof line, "bagnold %s (Lua %s.%s; threads: %s; MPI: %s; HDF5: yes)",
+             BG_VERSION, LUA_VERSION_MAJOR, LUA_VERSION_MINOR,
+             bg_system_threads_available() ? "OpenMP" : "no", with_mpi);
+    return line;
+}
+
+static void version(void)
+{
+    puts(version_line());
 }
 
 static int parse_jobs(const char *text, int *jobs)
@@ -217,6 +231,7 @@ static int docall(lua_State *L, int nargs)
 /* What the command line asks for. */
 typedef struct command {
     int quiet, resume, estimate, jobs, shard, shards;
+    const char *log;     /* --log FILE, or NULL */
     const char *code;    /* -e CODE, or a tool's; NULL: a script */
     const char *script;  /* the chunk's name */
     int first;           /* argv[first..] are the script's arguments */
@@ -250,6 +265,8 @@ static int run_options(command *c, int *a)
                 return 2;
             }
             bg_progress_set_thermo(t);
+        } else if (!strcmp(opt, "--log") && value) {
+            c->log = argv[++*a];
         } else if (!strcmp(opt, "--thermo-every") && value) {
             if (!parse_thermo_every(argv[++*a]))
                 return 2;
@@ -437,6 +454,15 @@ int main(int argc, char **argv)
     }
 #endif
     bg_lua_parallel_set_mpi(mpi);
+    bg_log_command(version_line(), argc, argv, c.code ? NULL : c.script, c.code);
+    if (c.log && (!mpi || mpi->rank() == 0)) {  /* rank 0 keeps the job's log */
+        char msg[1200];
+        if (bg_log_start(c.log, msg, sizeof msg) != 0) {
+            fprintf(stderr, "%s: --log: %s\n", progname, msg);
+            return 1;
+        }
+        bg_progress_redirected();
+    }
     /* under MPI each rank is one worker; alone, one worker per core */
     bg_lua_parallel_configure(c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores(), c.shard - 1, c.shards);
     if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
@@ -464,6 +490,7 @@ int main(int argc, char **argv)
         rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;
     }
     lua_close(L);  /* closes systems and files still open */
+    bg_log_finish();
 #ifdef BG_WITH_MPI
     if (mpi)
         bg_mpi_stop(rc);

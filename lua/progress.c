@@ -71,6 +71,11 @@ void bg_progress_set_thermo_every(int64_t steps, double strain)
     thermo_strain = strain > 0 ? strain : 0;
 }
 
+void bg_progress_redirected(void)
+{
+    draw_enabled = 0;  /* stderr goes into a log now: thermo lines, never a bar */
+}
+
 void bg_progress_in_worker(void)
 {
     draw_enabled = 0;  /* the parent draws; a worker's thermo lines still go to the log */

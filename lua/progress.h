@@ -44,6 +44,9 @@ void bg_progress_set_thermo(double seconds);
  * sample of a measurement and every 2^22 particle-steps or so. */
 void bg_progress_set_thermo_every(int64_t steps, double strain);
 
+/* stderr now goes into a log (log.h): no drawing, thermo lines. */
+void bg_progress_redirected(void);
+
 /* In a worker process: no drawing (the parent draws), thermo lines as set. */
 void bg_progress_in_worker(void);
 

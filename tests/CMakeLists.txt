@@ -72,6 +72,10 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 # checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
          $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
+# The log a batch job keeps: its header, a stop signal, appending, pandas reading it.
+add_test(NAME store.log COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_log.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(store.log PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -81,7 +85,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.signals store.full_disk store.format1 store.readers
+set_tests_properties(store.resume store.signals store.log store.full_disk store.format1 store.readers
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Every script of scripts/ has a cost under --estimate; the README's campaign figures are it.
