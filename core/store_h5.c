@@ -173,7 +173,58 @@ static int heaps_checked(const char *path, off_t size)
     return whole;
 }
 
+static hid_t open_checked(h5_ctx *c, const char *path, unsigned flags);
+
 hid_t h5_open(h5_ctx *c, const char *path)
+{
+    return open_checked(c, path, H5F_ACC_RDONLY);
+}
+
+hid_t h5_open_rw(h5_ctx *c, const char *path)
+{
+    return open_checked(c, path, H5F_ACC_RDWR);
+}
+
+/* A file on the disk at path itself, built as it is written: HDF5's own
+ * file driver, and the oldest format (no file-consistency flags, which a
+ * writer killed would leave set and readers then refuse); h5_flush makes
+ * what was written so far readable, whatever happens to the writer. */
+hid_t h5_create_streamed(h5_ctx *c, const char *path)
+{
+    if (!ok(c))
+        return H5I_INVALID_HID;
+    h5_quiet();
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (f < 0)
+        h5_fail(c, BG_EIO, "cannot create it (%s)", strerror(errno));
+    return f;
+}
+
+void h5_flush(h5_ctx *c, hid_t file)
+{
+    if (ok(c) && H5Fflush(file, H5F_SCOPE_LOCAL) < 0)
+        h5_fail(c, BG_EIO, "cannot write it to the disk (%s)", strerror(errno));
+}
+
+void h5_truncate(h5_ctx *c, hid_t loc, const char *name, hsize_t rows)
+{
+    if (!ok(c))
+        return;
+    hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    hid_t space = d >= 0 ? H5Dget_space(d) : -1;
+    hsize_t dims[3];
+    int rank = space >= 0 ? H5Sget_simple_extent_dims(space, dims, NULL) : -1;
+    if (space >= 0)
+        H5Sclose(space);
+    if (rank >= 1 && rank <= 3 && dims[0] > rows)
+        dims[0] = rows;
+    if (rank < 1 || rank > 3 || H5Dset_extent(d, dims) < 0)
+        h5_fail(c, BG_EIO, "cannot shorten dataset '%s'", name);
+    if (d >= 0)
+        H5Dclose(d);
+}
+
+static hid_t open_checked(h5_ctx *c, const char *path, unsigned flags)
 {
     if (!ok(c))
         return H5I_INVALID_HID;
@@ -195,7 +246,7 @@ hid_t h5_open(h5_ctx *c, const char *path)
         h5_fail(c, BG_EFORMAT, "damaged: its store of strings (global heap) is broken");
         return H5I_INVALID_HID;
     }
-    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t f = H5Fopen(path, flags, H5P_DEFAULT);
     if (f < 0) {
         h5_fail(c, BG_EFORMAT, "HDF5 cannot open it (damaged or truncated)");
         return f;

@@ -39,6 +39,14 @@ hid_t h5_open(h5_ctx *c, const char *path);
 hid_t h5_create(h5_ctx *c, const char *path, char *tmp, size_t tmplen);
 void h5_commit(h5_ctx *c, hid_t file, const char *tmp, const char *path);
 void h5_close_file(hid_t file);
+/* h5_open to write (checked as h5_open checks). */
+hid_t h5_open_rw(h5_ctx *c, const char *path);
+/* A file written in place, for a trajectory streamed to the disk: each
+ * h5_flush leaves it whole, readable if the writer dies after. */
+hid_t h5_create_streamed(h5_ctx *c, const char *path);
+void h5_flush(h5_ctx *c, hid_t file);
+/* An extendible dataset cut to its first `rows` rows (if it has more). */
+void h5_truncate(h5_ctx *c, hid_t loc, const char *name, hsize_t rows);
 
 /* Groups: create (with parents), open, exists. */
 hid_t h5_group_create(h5_ctx *c, hid_t loc, const char *name);

@@ -1,17 +1,22 @@
-/* store_trajectory.c — multi-frame H5MD trajectories (layout in trajectory.h). */
+/* store_trajectory.c — multi-frame H5MD trajectories (layout in
+ * trajectory.h), streamed: each frame is appended to the file's chunked
+ * extendible datasets and flushed, so that a run killed loses at most the
+ * frame it was writing; a resumed run cuts the frames after its checkpoint
+ * and appends its own. */
 #define _POSIX_C_SOURCE 200809L
 #include "trajectory.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "store_h5.h"
 #include "system_impl.h"
 
 struct bg_trajectory {
     h5_ctx c;
     hid_t file;
-    char path[1024], tmp[1100];
+    char path[1024];
     char msg[512];     /* h5_ctx's, copied out to the caller's */
     int N;
     size_t frames;
@@ -47,25 +52,84 @@ static void element(h5_ctx *c, hid_t g, const char *name, int rank, const hsize_
     h5_unit(c, g, value, unit);
 }
 
-bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory **out,
-                             char *msg, size_t len)
+/* The trajectory's struct for s, its path set; NULL (and msg) if not. */
+static bg_trajectory *allocate(const char *path, const bg_system *s, char *msg, size_t len,
+                               bg_status *st)
 {
-    *out = NULL;
     bg_trajectory *t = calloc(1, sizeof *t);
     double *frame = malloc((size_t)s->N * 6 * sizeof *frame);
     if (!t || !frame || strlen(path) >= sizeof t->path) {
         if (msg && len)
             snprintf(msg, len, "%s: %s", path, t && frame ? "the path is too long" : "out of memory");
+        *st = t && frame ? BG_EINVAL : BG_ENOMEM;
         free(t);
         free(frame);
-        return t && frame ? BG_EINVAL : BG_ENOMEM;
+        return NULL;
     }
     snprintf(t->path, sizeof t->path, "%s", path);
     t->c = (h5_ctx){t->path, t->msg, sizeof t->msg, BG_OK};
     t->N = s->N;
     t->frame = frame;
+    t->file = H5I_INVALID_HID;
+    return t;
+}
+
+/* The frames of an open trajectory up to step (those after it cut). */
+static void keep_until(bg_trajectory *t, int64_t step)
+{
     h5_ctx *c = &t->c;
-    t->file = h5_create(c, path, t->tmp, sizeof t->tmp);
+    hid_t g = h5_group_open(c, t->file, "particles/all");
+    hsize_t F = h5_length(c, g, "position/step");
+    if (c->status == BG_OK && h5_length(c, g, "diameter") != (hsize_t)t->N)
+        h5_fail(c, BG_EINVAL, "its disks are not the %d of this system", t->N);
+    int64_t *steps = c->status == BG_OK ? malloc((F ? F : 1) * sizeof *steps) : NULL;
+    if (c->status == BG_OK && !steps)
+        h5_fail(c, BG_ENOMEM, "out of memory for %llu frames", (unsigned long long)F);
+    h5_read(c, g, "position/step", H5T_NATIVE_INT64, 1, &F, steps);
+    hsize_t keep = 0;
+    while (c->status == BG_OK && keep < F && steps[keep] <= step)
+        keep++;
+    static const char *const series[] = {"position/step", "position/time", "position/value",
+                                         "velocity/value", "box/lees_edwards_offset/value"};
+    for (size_t k = 0; k < sizeof series / sizeof *series; k++)
+        h5_truncate(c, g, series[k], keep);
+    t->frames = keep;
+    free(steps);
+    h5_group_close(g);
+    h5_flush(c, t->file);
+}
+
+bg_status bg_trajectory_continue(const char *path, const bg_system *s, bg_trajectory **out,
+                                 char *msg, size_t len)
+{
+    *out = NULL;
+    if (access(path, F_OK) != 0)  /* none to continue: a new one */
+        return bg_trajectory_open(path, s, out, msg, len);
+    bg_status st = BG_OK;
+    bg_trajectory *t = allocate(path, s, msg, len, &st);
+    if (!t)
+        return st;
+    t->file = h5_open_rw(&t->c, path);
+    keep_until(t, s->steps);
+    if ((st = report(t, msg, len)) != BG_OK) {
+        bg_trajectory_close(t, 0, NULL, 0);
+        return st;
+    }
+    *out = t;
+    return BG_OK;
+}
+
+bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory **out,
+                             char *msg, size_t len)
+{
+    *out = NULL;
+    bg_status st = BG_OK;
+    bg_trajectory *t = allocate(path, s, msg, len, &st);
+    if (!t)
+        return st;
+    double *frame = t->frame;
+    h5_ctx *c = &t->c;
+    t->file = h5_create_streamed(c, path);
     h5_write_h5md_header(c, t->file);
     hid_t g = h5_group_create(c, t->file, "particles/all");
     const hsize_t disks[2] = {(hsize_t)s->N, 2}, scalar[2] = {0, 0};
@@ -76,7 +140,8 @@ bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory
     h5_write_particles_fixed(c, g, s, d, m, species);
     element(c, g, "box/lees_edwards_offset", 1, scalar, "d_s");
     h5_group_close(g);
-    bg_status st = report(t, msg, len);
+    h5_flush(c, t->file);
+    st = report(t, msg, len);
     if (st != BG_OK) {
         bg_trajectory_close(t, 0, NULL, 0);
         return st;
@@ -108,6 +173,7 @@ bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, 
         bg_box_reduce(&reduced);
         h5_append(c, g, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, &reduced.offset);
         h5_group_close(g);
+        h5_flush(c, t->file);  /* on the disk, readable, before the run goes on */
     }
     if (c->status == BG_OK)
         t->frames++;
@@ -123,10 +189,10 @@ bg_status bg_trajectory_close(bg_trajectory *t, int commit, char *msg, size_t le
 {
     if (!t)
         return BG_OK;
-    if (commit)
-        h5_commit(&t->c, t->file, t->tmp, t->path);
-    else if (t->file >= 0)
-        h5_close_file(t->file);
+    if (commit && t->file >= 0)
+        h5_flush(&t->c, t->file);
+    if (t->file >= 0 && H5Fclose(t->file) < 0 && commit)
+        h5_fail(&t->c, BG_EIO, "HDF5 could not close it");
     bg_status st = commit ? report(t, msg, len) : BG_OK;
     free(t->frame);
     free(t);

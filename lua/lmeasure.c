@@ -288,8 +288,8 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
                 "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, bg_system_dt(s));
 }
 
-/* Whether the directory of path can be written (a trajectory is written
- * only at the end: a wrong directory must show at the start). */
+/* Whether the directory of path can be written (a wrong directory must
+ * show at the start, not as the first frame fails). */
 static int writable_dir_of(const char *path)
 {
     char dir[1100];
@@ -303,8 +303,9 @@ static int writable_dir_of(const char *path)
 
 /* measure{dump = {every = STRAIN, file = PATH}}: a trajectory, its first
  * frame now, then one every `every` strain (a whole number of samples,
- * every steps each). The file defaults to DIR/trajectories/NAME.h5 with a
- * store. Its frames are held in memory until the measurement ends. */
+ * every steps each; a warning when that is not `every`). The file
+ * defaults to DIR/trajectories/NAME.h5 with a store. Each frame is on the
+ * disk as soon as it is made; a resumed measurement appends to the file. */
 static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t every,
                       int64_t steps, int resuming)
 {
@@ -322,11 +323,17 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
     sv->dump.samples = (int64_t)llround((double)dump_steps / every);
     if (sv->dump.samples < 1)
         sv->dump.samples = 1;
+    /* frames come with samples: an every between two whole numbers of them is said */
+    const double actual = (double)(sv->dump.samples * every) * bg_system_dt(s)
+                          * bg_system_params(s)->rate;
+    if (sv->dump.samples * every != dump_steps && fabs(actual - strain) > 1e-9 * strain
+        && bg_progress_verbose() && !resuming)
+        fprintf(stderr, "bagnold: warning: measure: dump.every = %g is not a whole number of "
+                "samples (every %lld steps): a frame every %lld samples, strain %.6g; give "
+                "measure's every a divisor of it to have it exactly\n", strain,
+                (long long)every, (long long)sv->dump.samples, actual);
     const char *file = bg_options_string(L, d, "dump", "file", NULL);
-    char msg[512], part[300];
-    /* a resumed run's frames go beside the first part's, never over them */
-    snprintf(part, sizeof part, resuming ? "%s.from%lld" : "%s", sv->name ? sv->name : "",
-             (long long)bg_system_steps(s));
+    char msg[512];
     if (file && strlen(file) >= sizeof sv->dump.path)
         bg_lua_error(L, "measure: dump.file is longer than %zu characters",
                      sizeof sv->dump.path - 1);
@@ -334,33 +341,32 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
         snprintf(sv->dump.path, sizeof sv->dump.path, "%s", file);
     } else if (!sv->dir) {
         bg_lua_error(L, "measure: dump needs a 'file', or a store to write it in");
-    } else if (bg_store_path(sv->dir, "trajectories", part, sv->dump.path,
+    } else if (bg_store_path(sv->dir, "trajectories", sv->name ? sv->name : "", sv->dump.path,
                              sizeof sv->dump.path, msg, sizeof msg) != BG_OK) {
         bg_lua_error(L, "measure: dump: %s", msg);
     }
-    if (!writable_dir_of(sv->dump.path))  /* said now, not when the run has ended */
+    if (!writable_dir_of(sv->dump.path))  /* said now, not at the first frame */
         bg_lua_error(L, "measure: dump: cannot write %s (%s)", sv->dump.path, strerror(errno));
-    /* frames are held in memory, and written whole: twice their size at the end, and a
-     * dataset HDF5 reads back whole, at most 1 GB */
+    /* positions that bagnold export and read_frames read back whole: at most 1 GB */
     const double frames = (double)steps / every / sv->dump.samples + 1;
     const double bytes = frames * bg_system_N(s) * 16.0;
     if (bytes > 1e9)
         bg_lua_error(L, "measure: dump: %.0f frames of %d disks make positions of %.1f GB; "
                      "at most 1 GB: dump less often (every)", frames, bg_system_N(s),
                      bytes / 1e9);
-    if (bg_trajectory_open(sv->dump.path, s, &sv->dump.t, msg, sizeof msg) != BG_OK
-        || (!resuming && bg_trajectory_append(sv->dump.t, s, msg, sizeof msg) != BG_OK)) {
+    /* a resumed run appends to its trajectory, after the frames up to its checkpoint */
+    bg_status st = resuming ? bg_trajectory_continue(sv->dump.path, s, &sv->dump.t, msg, sizeof msg)
+                            : bg_trajectory_open(sv->dump.path, s, &sv->dump.t, msg, sizeof msg);
+    if (st != BG_OK || (bg_trajectory_frames(sv->dump.t) == 0
+                        && bg_trajectory_append(sv->dump.t, s, msg, sizeof msg) != BG_OK)) {
         bg_trajectory_close(sv->dump.t, 0, NULL, 0);
+        sv->dump.t = NULL;
         bg_lua_error(L, "measure: dump: %s", msg);
     }
-    if (resuming && bg_progress_verbose())
-        fprintf(stderr, "bagnold: warning: measure: the trajectory %s starts at step %lld, "
-                "where the checkpoint left off (earlier frames are in the first part's file, "
-                "up to the interruption)\n", sv->dump.path, (long long)bg_system_steps(s));
     lua_pop(L, 1);
 }
 
-/* Writes the trajectory, whatever became of the run: its frames up to a
+/* Closes the trajectory, whatever became of the run: its frames up to a
  * failure are what one looks at to see why. */
 static bg_status close_dump(saving *sv, char *msg, size_t len)
 {

@@ -76,6 +76,9 @@ add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_si
 add_test(NAME store.log COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_log.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.log PROPERTIES SKIP_RETURN_CODE 77)
+# A trajectory streamed to the disk: SIGKILL leaves the frames so far; a resume appends.
+add_test(NAME store.dump COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_dump.sh
+         $<TARGET_FILE:bagnold>)
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -85,7 +88,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.signals store.log store.full_disk store.format1 store.readers
+set_tests_properties(store.resume store.signals store.log store.dump store.full_disk store.format1 store.readers
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Every script of scripts/ has a cost under --estimate; the README's campaign figures are it.

@@ -10,9 +10,9 @@
  *   /particles/all/{diameter, mass, species}  (N)
  * Positions are wrapped into [-L/2, L/2), velocities include the affine
  * flow; step and time are one pair of datasets, linked into each element.
- * Frames are kept in memory (32 bytes per disk and frame, twice that while
- * the file is written) and the file is written whole at close, atomically
- * like every file of the store: a run that dies leaves no half trajectory. */
+ * Each frame is written to the file as it is made, and flushed: a run that
+ * dies (SIGKILL included) leaves a readable trajectory of the frames made
+ * so far, but at most the one it was writing. */
 #ifndef BG_TRAJECTORY_H
 #define BG_TRAJECTORY_H
 
@@ -23,9 +23,15 @@
 
 typedef struct bg_trajectory bg_trajectory;
 
-/* A trajectory to be written at path, for systems of s's size. */
+/* A new trajectory at path (one there is replaced), for systems of s's size. */
 bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory **out,
                              char *msg, size_t len);
+
+/* The trajectory at path continued: its frames after s's step (made after
+ * the checkpoint s was resumed from) cut, the next appended after the
+ * rest; a new one if there is none. */
+bg_status bg_trajectory_continue(const char *path, const bg_system *s, bg_trajectory **out,
+                                 char *msg, size_t len);
 
 /* Appends s now as a frame. */
 bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, size_t len);
@@ -33,7 +39,8 @@ bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, 
 /* The frames so far. */
 size_t bg_trajectory_frames(const bg_trajectory *t);
 
-/* Writes the file (commit != 0) or drops it, and frees t (NULL is fine). */
+/* Flushes and closes the file (commit != 0: errors reported; 0: ignored,
+ * the frames so far stay), and frees t (NULL is fine). */
 bg_status bg_trajectory_close(bg_trajectory *t, int commit, char *msg, size_t len);
 
 /* Frames read back from any H5MD file of bagnold's: a trajectory, a
