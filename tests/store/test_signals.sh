@@ -5,7 +5,8 @@
 # the parent alone and forwarded to its workers) and under mpirun (sent to
 # mpirun), every live run writes its checkpoint, the command exits non-zero
 # (128 + the signal, but for mpirun's own status) saying how to resume, and
-# --resume finishes the sweep bit for bit as one uninterrupted run. The
+# --resume finishes the sweep bit for bit as one uninterrupted run (SIGNALS="TERM:15"
+# tries fewer signals, by hand). The
 # tables (runs.csv, summary.csv) follow the runs as they finish.
 set -u
 bagnold=$1
