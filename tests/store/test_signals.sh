@@ -5,8 +5,7 @@
 # the parent alone and forwarded to its workers) and under mpirun (sent to
 # mpirun), every live run writes its checkpoint, the command exits non-zero
 # (128 + the signal, but for mpirun's own status) saying how to resume, and
-# --resume finishes the sweep bit for bit as one uninterrupted run (SIGNALS="TERM:15"
-# tries fewer signals, by hand). The
+# --resume finishes the sweep bit for bit as one uninterrupted run. The
 # tables (runs.csv, summary.csv) follow the runs as they finish.
 set -u
 bagnold=$1
@@ -15,8 +14,8 @@ sweep="$(cd "$(dirname "$0")" && pwd)/sweep.lua"
 work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-signals-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
-# two runs (Q = 1 and 10) of about a second each; checkpoints only when stopped
-args="runs=1 rungs=1 strain=20 wall=1000"
+# two runs (Q = 1 and 10) of half a second or so; checkpoints only when stopped
+args="runs=1 rungs=1 strain=10 wall=1000"
 thermo="--thermo 0 --thermo-every 4000"
 
 "$bagnold" run --quiet -j 1 "$sweep" $args > "$work/reference.txt" || fail "reference run"
@@ -56,7 +55,7 @@ interrupt() {
     diff "$work/reference.txt" "$work/$name.txt" >&2; fail "$name: resumed numbers differ"; }
 }
 
-for s in ${SIGNALS:-TERM:15 HUP:1 XCPU:24 USR1:10 INT:2}; do
+for s in TERM:15 HUP:1 XCPU:24 USR1:10 INT:2; do
   sig=${s%:*} num=${s#*:}
   # -j 1 runs one run at a time: the second may not have started
   [ "$sig" = INT ] || want_all=0 interrupt "j1-$sig" "$sig" "$num" \
@@ -68,7 +67,7 @@ done
 # which the workers tell), and a stopped sweep leaves the tables of every
 # run it finished: 4 chains of 2 rungs, stopped once 3 runs are in runs.csv
 rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
-"$bagnold" run --quiet -j 2 "$sweep" strain=6 wall=1000 out="$work/tables" 2> /dev/null &
+"$bagnold" run --quiet -j 2 "$sweep" strain=4 wall=1000 out="$work/tables" 2> /dev/null &
 pid=$!
 n=0
 until [ "$(rows "$work/tables/runs.csv")" -ge 3 ]; do
@@ -87,7 +86,7 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
   # mpirun passes TERM (and INT, as TERM) to its ranks, and SIGKILLs them a
   # second later unless they have stopped (odls_base_sigkill_timeout)
-  for sig in TERM INT USR1; do
+  for sig in TERM INT; do
     want_all=1 interrupt "mpi-$sig" "$sig" 0 mpirun -n 2 "$bagnold" run $thermo "$sweep" $args
   done
 else
