@@ -1,17 +1,20 @@
 /* main.c — the bagnold command, modelled on lua.c: the script runs under
  * lua_pcall with a message handler; errors print as `script.lua:LINE:
  * message` (with a traceback under --traceback, or for an internal error)
- * and exit 1; Ctrl-C stops the running system
- * at the next step boundary, closes what is open and exits 130. */
+ * and exit 1; Ctrl-C (or SIGTERM, SIGHUP, SIGXCPU, SIGUSR1) stops the running system
+ * at the next step boundary, closes what is open and exits 128 + the signal
+ * (130 for Ctrl-C), saying how to resume. */
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "embedded.h"
 #include "lbagnold.h"
 #include "system.h"
+#include "log.h"
 #include "lparallel.h"
 #include "progress.h"
 #ifdef BG_WITH_MPI
@@ -24,7 +27,8 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: %s run [-j K] [--threads T] [--shard I/N] [--quiet] [--resume] [--traceback]\n"
-            "              [--thermo SECONDS] [--estimate]\n"
+            "              [--thermo SECONDS] [--thermo-every STEPS|strain=X] [--log FILE]\n"
+            "              [--estimate[=count]]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
@@ -35,14 +39,20 @@ static void usage(FILE *f)
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
             "bagnold.args{key = default, ...}. A long run shows its progress on\n"
             "a terminal; off a terminal (a batch job's log) it prints a thermo line\n"
-            "every --thermo SECONDS (default 60; 0: none) and a line per finished\n"
-            "run; --quiet turns all that off. Ctrl-C stops at a safe point\n"
+            "every --thermo SECONDS (default 60; 0: none), and every --thermo-every\n"
+            "STEPS or strain=X, and a line per finished\n"
+            "run; --quiet turns all that off. --log FILE (or log=FILE among the\n"
+            "script's arguments) keeps what the terminal shows in FILE, after a\n"
+            "header (version, command, the script's SHA-256, the parameters), every\n"
+            "line '#'-commented but the thermo rows (pandas.read_csv(FILE,\n"
+            "comment='#', sep=r'\\s+') reads them). Ctrl-C stops at a safe point\n"
             "(a sweep writing results stops at its next checkpoint). An error\n"
             "prints as `script.lua:LINE: message`; --traceback adds the Lua stack\n"
             "traceback (always shown for an internal error, a bug to report).\n"
             "--estimate runs the script but counts the work of every run, measure,\n"
             "ladder and sweep instead of doing it, and prints the runs, particle-steps\n"
-            "and wall time it would take (a short calibration at each N and phi).\n"
+            "and wall time it would take (a short calibration at each N and phi;\n"
+            "--estimate=count: the runs and particle-steps alone, at once).\n"
             "--resume continues a sweep's results directory: finished runs are\n"
             "skipped, an interrupted run continues from its last checkpoint.\n"
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
@@ -60,16 +70,25 @@ static void usage(FILE *f)
             progname, progname, progname, progname, progname, progname);
 }
 
-static void version(void)
+/* "bagnold VERSION (Lua ...; threads: ...; MPI: ...; HDF5: yes)", for
+ * --version and the log's header. */
+static const char *version_line(void)
 {
 #ifdef BG_WITH_MPI
     const char *with_mpi = "yes";
 #else
     const char *with_mpi = "no";
 #endif
-    printf("bagnold %s (Lua %s.%s; threads: %s; MPI: %s; HDF5: yes)\n", BG_VERSION,
-           LUA_VERSION_MAJOR, LUA_VERSION_MINOR, bg_system_threads_available() ? "OpenMP" : "no",
-           with_mpi);
+    static char line[256];
+    snprintf(line, sizeof line, "bagnold %s (Lua %s.%s; threads: %s; MPI: %s; HDF5: yes)",
+             BG_VERSION, LUA_VERSION_MAJOR, LUA_VERSION_MINOR,
+             bg_system_threads_available() ? "OpenMP" : "no", with_mpi);
+    return line;
+}
+
+static void version(void)
+{
+    puts(version_line());
 }
 
 static int parse_jobs(const char *text, int *jobs)
@@ -82,6 +101,22 @@ static int parse_jobs(const char *text, int *jobs)
         return 0;
     }
     *jobs = (int)k;
+    return 1;
+}
+
+/* --thermo-every N (steps) or strain=X: thermo rows as often, too. */
+static int parse_thermo_every(const char *text)
+{
+    char *end;
+    const int strain = !strncmp(text, "strain=", 7);
+    const char *num = strain ? text + 7 : !strncmp(text, "steps=", 6) ? text + 6 : text;
+    double v = strtod(num, &end);
+    if (*num == '\0' || *end != '\0' || !(v > 0) || (!strain && v != floor(v)) || v > 9e18) {
+        fprintf(stderr, "%s: --thermo-every %s: give a whole number of steps, or strain=X "
+                "(X > 0)\n", progname, text);
+        return 0;
+    }
+    bg_progress_set_thermo_every(strain ? 0 : (int64_t)v, strain ? v : 0);
     return 1;
 }
 
@@ -196,6 +231,7 @@ static int docall(lua_State *L, int nargs)
 /* What the command line asks for. */
 typedef struct command {
     int quiet, resume, estimate, jobs, shard, shards;
+    const char *log;     /* --log FILE, or NULL */
     const char *code;    /* -e CODE, or a tool's; NULL: a script */
     const char *script;  /* the chunk's name */
     int first;           /* argv[first..] are the script's arguments */
@@ -219,6 +255,8 @@ static int run_options(command *c, int *a)
             c->resume = 1;
         } else if (!strcmp(opt, "--estimate")) {
             c->estimate = 1;
+        } else if (!strcmp(opt, "--estimate=count")) {
+            c->estimate = 2;  /* the work counted, not timed: no calibration */
         } else if (!strcmp(opt, "--thermo") && value) {
             double t = strtod(argv[++*a], &end);
             if (*end || !(t >= 0)) {
@@ -227,6 +265,11 @@ static int run_options(command *c, int *a)
                 return 2;
             }
             bg_progress_set_thermo(t);
+        } else if (!strcmp(opt, "--log") && value) {
+            c->log = argv[++*a];
+        } else if (!strcmp(opt, "--thermo-every") && value) {
+            if (!parse_thermo_every(argv[++*a]))
+                return 2;
         } else if ((!strcmp(opt, "-j") || !strcmp(opt, "--jobs")) && value) {
             if (!parse_jobs(argv[++*a], &c->jobs))
                 return 2;
@@ -306,7 +349,7 @@ static int parse_command(command *c)
 }
 
 /* Under --estimate, after the script: what it would have cost. */
-static int report_estimate(lua_State *L)
+static int report_estimate(lua_State *L, const command *c)
 {
     lua_pushcfunction(L, message_handler);
     lua_getglobal(L, "require");
@@ -315,7 +358,8 @@ static int report_estimate(lua_State *L)
     if (status == LUA_OK) {
         lua_getfield(L, -1, "report");
         lua_pushinteger(L, bg_lua_cores());
-        status = lua_pcall(L, 1, 0, -4);
+        lua_pushboolean(L, c->estimate == 2);
+        status = lua_pcall(L, 2, 0, -5);
     }
     return status;
 }
@@ -350,9 +394,47 @@ static int pmain(lua_State *L)
         status = docall(L, c->argc - c->first);
     }
     if (status == LUA_OK && c->estimate)
-        status = report_estimate(L);
+        status = report_estimate(L, c);
     lua_pushinteger(L, status);
     return status == LUA_OK ? 1 : 2;  /* a failure: its message, then its status */
+}
+
+/* A word in a command line a shell reads back as it is: quoted if need be. */
+static void shell_word(FILE *f, const char *w)
+{
+    if (*w && strspn(w, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                        "_-+=.,/:@%") == strlen(w)) {
+        fputs(w, f);
+        return;
+    }
+    fputc('\'', f);
+    for (; *w; w++) {
+        if (*w == '\'')
+            fputs("'\\'", f);  /* closes the quote, an escaped ', and reopens */
+        fputc(*w, f);
+    }
+    fputc('\'', f);
+}
+
+/* After a stop signal: which, and the command that continues from the
+ * checkpoints written (this one, with --resume). */
+static void tell_resume(const command *c)
+{
+    fprintf(stderr, "%s: interrupted by %s", progname,
+            bg_progress_signal_name(bg_progress_stop_signal()));
+    if (strcmp(c->argv[1], "run")) {  /* a tool: nothing to resume */
+        fputs("\n", stderr);
+        return;
+    }
+    fputs("; a sweep with a results directory continues from its checkpoints with:\n  ",
+          stderr);
+    for (int k = 0; k < c->argc; k++) {
+        shell_word(stderr, c->argv[k]);
+        fputc(' ', stderr);
+        if (k == 1 && !c->resume)
+            fputs("--resume ", stderr);
+    }
+    fputs("\n", stderr);
 }
 
 int main(int argc, char **argv)
@@ -372,6 +454,15 @@ int main(int argc, char **argv)
     }
 #endif
     bg_lua_parallel_set_mpi(mpi);
+    bg_log_command(version_line(), argc, argv, c.code ? NULL : c.script, c.code);
+    if (c.log && (!mpi || mpi->rank() == 0)) {  /* rank 0 keeps the job's log */
+        char msg[1200];
+        if (bg_log_start(c.log, msg, sizeof msg) != 0) {
+            fprintf(stderr, "%s: --log: %s\n", progname, msg);
+            return 1;
+        }
+        bg_progress_redirected();
+    }
     /* under MPI each rank is one worker; alone, one worker per core */
     bg_lua_parallel_configure(c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores(), c.shard - 1, c.shards);
     if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
@@ -390,13 +481,16 @@ int main(int argc, char **argv)
     int rc = 0;
     if (status != LUA_OK) {
         const char *msg = lua_tostring(L, ran ? -2 : -1);
-        if (bg_interrupted)
-            fprintf(stderr, "%s: interrupted\n", progname);
-        else
+        if (bg_interrupted) {
+            if (!mpi || mpi->rank() == 0)  /* rank 0 says it for all */
+                tell_resume(&c);
+        } else {
             fprintf(stderr, "%s: %s\n", progname, msg ? msg : "(error object is not a string)");
-        rc = bg_interrupted ? 130 : 1;
+        }
+        rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;
     }
     lua_close(L);  /* closes systems and files still open */
+    bg_log_finish();
 #ifdef BG_WITH_MPI
     if (mpi)
         bg_mpi_stop(rc);

@@ -54,6 +54,14 @@ add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
 
+# MPI in the tests that kill and resume sweeps (not under the sanitizers:
+# OpenMPI's unloaded plugins leak, untraceably).
+if(BAGNOLD_SANITIZE)
+  set(bagnold_mpi_test nompi)
+else()
+  set(bagnold_mpi_test mpi)
+endif()
+
 # The store: a sweep killed at random moments and resumed (short and long),
 # and the loader fuzzed with bit flips at length.
 add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
@@ -63,6 +71,17 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 # the same, measured to a target in chunks with the automatic discard
 add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
+# Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
+# checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
+add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
+         $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
+# The log a batch job keeps: its header, a stop signal, appending, pandas reading it.
+add_test(NAME store.log COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_log.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(store.log PROPERTIES SKIP_RETURN_CODE 77)
+# A trajectory streamed to the disk: SIGKILL leaves the frames so far; a resume appends.
+add_test(NAME store.dump COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_dump.sh
+         $<TARGET_FILE:bagnold>)
 add_test(NAME store.format1 COMMAND bagnold run --quiet --resume
          ${CMAKE_CURRENT_SOURCE_DIR}/store/test_format1.lua)
 add_test(NAME store.readers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_readers.sh
@@ -79,10 +98,14 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.resume_adaptive store.full_disk store.format1 store.readers
-                     store.hostile store.lock
+set_tests_properties(store.resume store.resume_adaptive store.signals store.log store.dump
+                     store.full_disk store.format1 store.readers store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
+# Every script of scripts/ has a cost under --estimate; the README's campaign figures are it.
+add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
 add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh
@@ -103,12 +126,6 @@ if(NOT BAGNOLD_SANITIZE)
 endif()
 
 # Parallel sweeps: -j, shards, a killed worker, MPI ranks: the same numbers.
-# (Not MPI under the sanitizers: OpenMPI's unloaded plugins leak, untraceably.)
-if(BAGNOLD_SANITIZE)
-  set(bagnold_mpi_test nompi)
-else()
-  set(bagnold_mpi_test mpi)
-endif()
 add_test(NAME parallel.sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parallel/test_parallel.sh
          $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
 set_tests_properties(parallel.sweep PROPERTIES LABELS parallel)

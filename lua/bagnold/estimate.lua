@@ -5,7 +5,10 @@
 -- measurement comes back with every number NaN, and nothing is written);
 -- at the end, report() prints the runs, the particle-steps and the wall
 -- time they would take, calibrated by a short run at each (N, phi, Q)
--- involved, for -j 1 and for the cores of this machine.
+-- involved, for -j 1 and for the cores of this machine. A script that
+-- continues a finished run's state takes it from state(store, record), a
+-- script that compares its numbers skips the comparison (NaN under
+-- bagnold.estimating), so that every script has a cost.
 local bagnold = require "bagnold"
 
 local M = {}
@@ -29,6 +32,17 @@ function M.totals()
   local steps, max_steps = 0, 0
   for _, t in ipairs(tasks) do steps, max_steps = steps + t.steps, max_steps + t.max_steps end
   return {runs = runs, tasks = #tasks, steps = steps, max_steps = max_steps}
+end
+
+-- The final state of finished run `record` (a store's record: name, N,
+-- phi, Q, rate, dt) of store, for a script to continue; under --estimate
+-- a fresh system with the run's parameters instead, whose runs and
+-- measurements are only counted: a state may not be there (a compact
+-- store's states/ is not committed), and is not needed to count.
+function M.state(store, record)
+  if not bagnold.estimating then return store:state(record.name) end
+  return bagnold.system{N = record.N, phi = record.phi, Q = record.Q, rate = record.rate,
+                        dt = record.dt, unsafe_dt = true}
 end
 
 -- Forgets what was added (a script that prints its own estimate first).
@@ -85,21 +99,27 @@ local function hours(s)
 end
 
 -- Prints the estimate (stderr) and returns it: runs, steps,
--- particle_steps, and serial, the seconds with -j 1.
-function M.report(cores)
-  local cost, times, most, steps, particle_steps, max_steps = {}, {}, {}, 0, 0, 0
+-- particle_steps, and serial, the seconds with -j 1; with count_only
+-- (--estimate=count) the work added alone, without the calibration that
+-- times it.
+function M.report(cores, count_only)
+  local steps, particle_steps, max_steps = 0, 0, 0
+  for _, t in ipairs(tasks) do
+    steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
+    max_steps = max_steps + t.max_steps
+  end
+  io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
+                                .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
+  if count_only then return {runs = runs, steps = steps, particle_steps = particle_steps} end
+  local cost, times, most = {}, {}, {}
   for i, t in ipairs(tasks) do
     local key = string.format("%d|%.17g|%.17g|%.17g", math.min(t.N, CALIBRATION_N), t.phi, t.Q,
                               t.dt or 0)
     cost[key] = cost[key] or M.calibrate(t.N, t.phi, t.Q, t.dt)
     times[i], most[i] = t.steps * t.N * cost[key], t.max_steps * t.N * cost[key]
-    steps, particle_steps = steps + t.steps, particle_steps + t.steps * t.N
-    max_steps = max_steps + t.max_steps
   end
   local serial, upper = 0, 0
   for i, t in ipairs(times) do serial, upper = serial + t, upper + most[i] end
-  io.stderr:write(string.format("estimate: %d runs, %d chains or measurements, %.4g steps, "
-                                .. "%.4g particle-steps\n", runs, #tasks, steps, particle_steps))
   io.stderr:write(string.format("estimate: about %s with -j 1, %s with -j %d (this machine's "
                                 .. "cores), from a short calibration at each (N, phi, Q)\n",
                                 hours(serial),

@@ -445,6 +445,7 @@ local function chain_walker(o, chain, rates, store)
                                       .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
                                       os.time() - started))
       end
+      if store then bagnold.parallel.note(name) end  -- the tables, in the parent
     end
     local rec = info
     rec.name, rec.measurement = name, m
@@ -582,6 +583,19 @@ function M.mark_limits(points)
   end
 end
 
+-- Under --resume, the results directory out, open for reading: one that
+-- is not there is a mistyped name far more often than a first start, and
+-- recomputing everything in a new directory would hide it.
+local function resumed_store(who, out)
+  local ok, store = pcall(bagnold.open, out, "r")
+  if not ok then
+    local why = os.rename(out, out) and tostring(store):gsub("^.*: ", "") or "it does not exist"
+    error(string.format("%s: --resume: %s: %s: check its name, or start without --resume",
+                        who, out, why), 4)
+  end
+  return store
+end
+
 -- The store of a sweep or campaign from its directory options (or nil).
 local function open_store(who, o)
   if o.out == nil then
@@ -595,6 +609,7 @@ local function open_store(who, o)
   -- another, or at once), so a shard appends; a finished run is never
   -- replaced in "append" mode, and each shard writes its own runs
   local shard = bagnold.parallel.shards > 1
+  if bagnold.resuming then resumed_store(who, o.out):close() end
   local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
   -- the shards and ranks of one job share the directory's lock; anyone
   -- else writing there is refused at once (store_lock.c)
@@ -602,22 +617,46 @@ local function open_store(who, o)
                                     shared = shard or bagnold.parallel.ranks > 1})
 end
 
--- The directory's CSV tables, rewritten by this process once the work is
--- done (required here, not at the top: bagnold.table builds on points).
-local function finish_store(store)
-  if not store then return end
-  if bagnold.parallel.rank == 0 then require("bagnold.table").write(store) end
-  store:close()
+-- The directory's CSV tables, kept by this process (the parent of -j's
+-- workers; rank 0 under MPI) as the runs finish: rewritten whole from the
+-- store whenever a task notes a finished run (bagnold.parallel.note), but
+-- no sooner after the last rewrite than ten times what that one took, so
+-- that a store of many runs costs this process at most a tenth of its
+-- time; and once more when the work ends, stops (a signal) or fails: the
+-- tables are closed with the store (local t <close> = tables_of(store)).
+-- Required here, not at the top: bagnold.table builds on points.
+local TABLE_SHARE = 10
+
+local function tables_of(store)
+  local t = {next = -math.huge, stale = false}
+  local function write()
+    if not store or bagnold.parallel.rank ~= 0 then return end
+    local t0 = bagnold.clock()
+    require("bagnold.table").write(store)
+    t.stale, t.next = false, bagnold.clock() + TABLE_SHARE * (bagnold.clock() - t0)
+  end
+  function t.finished()  -- a run has finished: the tables, if due
+    t.stale = true
+    if bagnold.clock() >= t.next then write() end
+  end
+  return setmetatable(t, {__close = function()
+    if store and bagnold.type(store) == "store" then
+      write()
+      store:close()
+    end
+  end})
 end
 
 -- Runs tasks {spec, chain, rates} through one parallel map, in the order
--- given, with the store; returns every run's record in task order.
-local function run_tasks(tasks, store)
+-- given, with the store and its tables; returns every run's record in
+-- task order.
+local function run_tasks(tasks, store, tables)
   -- the chains are independent: bagnold.parallel runs them on every core
-  -- (-j), over MPI ranks or in this shard only (--shard), results in order
+  -- (-j), over MPI ranks or in this shard only (--shard), results in order;
+  -- each run finished is noted to this process, which keeps the tables
   local per_chain = bagnold.parallel.map(tasks, function(t)
     return M.run_chain(t.spec, t.chain, t.rates, store)
-  end)
+  end, tables.finished)
   local runs = {}
   for i = 1, #tasks do
     for _, rec in ipairs(per_chain[i] or {}) do
@@ -655,13 +694,9 @@ end
 
 -- Under --estimate: the chains' work added up, none of it done. With a
 -- results directory under --resume, what is finished there is left out.
-local function estimate_only(tasks, out)
+local function estimate_only(who, tasks, out)
   local estimate = require "bagnold.estimate"
-  local store
-  if out and bagnold.resuming then
-    local ok, opened = pcall(bagnold.open, out, "r")  -- no results there yet: all is left
-    store = ok and opened or nil
-  end
+  local store = out and bagnold.resuming and resumed_store(who, out) or nil
   for _, t in ipairs(tasks) do
     local steps, runs, max_steps = chain_steps(t.spec, t.chain, t.rates, store)
     local dt = M.dt_of(t.spec, t.chain) and step_of(t.spec, t.chain)
@@ -688,15 +723,15 @@ function M.estimate(o, out, compact)
     spec.compact = compact
     o = spec
   end
-  estimate_only(sweep_tasks(o), out)
+  estimate_only("estimate", sweep_tasks(o), out)
 end
 
 function M.sweep(o)
   local tasks = sweep_tasks(o)
-  if bagnold.estimating then return estimate_only(tasks, o.out) end
+  if bagnold.estimating then return estimate_only("sweep", tasks, o.out) end
   local store = open_store("sweep", o)
-  local runs = run_tasks(tasks, store)
-  finish_store(store)
+  local tables <close> = tables_of(store)
+  local runs = run_tasks(tasks, store, tables)
   return {points = M.points(runs), runs = runs}
 end
 
@@ -824,13 +859,14 @@ function M.hardcore(o)
     for _, chain in ipairs(chains) do
       per_chain[#per_chain + 1] = {spec = spec, chain = chain, rates = rates}
     end
-    estimate_only(per_chain, o.out)
+    estimate_only("hardcore", per_chain, o.out)
     return {limits = {}, points = {}, runs = {}}
   end
   local store = open_store("hardcore", o)
+  local tables <close> = tables_of(store)
   local done = bagnold.parallel.map(tasks, function(t)
     return hardcore_point(spec, t.chains, rates, store, o.agree)
-  end)
+  end, tables.finished)
   local limits, runs = {}, {}
   for i = 1, #tasks do
     if done[i] then
@@ -838,7 +874,6 @@ function M.hardcore(o)
       for _, r in ipairs(done[i].runs) do runs[#runs + 1] = r end
     end
   end
-  finish_store(store)
   return {limits = limits, points = M.points(runs), runs = runs}
 end
 
@@ -872,16 +907,16 @@ function M.campaign(sweeps, o)
                            steps = chain_steps(full, chain, rates) * full.N, order = #tasks + 1}
     end
   end
-  if bagnold.estimating then return estimate_only(tasks, o.out) end
+  if bagnold.estimating then return estimate_only(who, tasks, o.out) end
   local store = open_store(who, o)
+  local tables <close> = tables_of(store)
   local by_cost = {}
   for i, t in ipairs(tasks) do by_cost[i] = t end
   table.sort(by_cost, function(a, b)
     if a.steps ~= b.steps then return a.steps > b.steps end
     return a.order < b.order
   end)
-  local runs = run_tasks(by_cost, store)
-  finish_store(store)
+  local runs = run_tasks(by_cost, store, tables)
   table.sort(runs, function(x, y)  -- back in the sweeps' order, not the costs'
     if x.order ~= y.order then return x.order < y.order end
     return x.rung < y.rung
