@@ -307,25 +307,9 @@ static int l_state(lua_State *L)
     return 1;
 }
 
-/* store:write_file(name, text): DIR/NAME written whole and atomically
- * (the CSV tables). */
-static int l_write_file(lua_State *L)
+/* DIR/NAME (argument 2) written whole and atomically with argument 3. */
+static int write_file_into(lua_State *L, const char *dir)
 {
-    const char *dir = bg_lua_check_store(L, 1, 1);
-    const char *name = luaL_checkstring(L, 2);
-    size_t n;
-    const char *text = luaL_checklstring(L, 3, &n);
-    char msg[512];
-    if (bg_store_write_file(dir, name, text, n, msg, sizeof msg) != BG_OK)
-        return bg_lua_error(L, "write_file: %s", msg);
-    return 0;
-}
-
-/* bagnold.write_file(dir, name, data): as store:write_file, into any
- * directory (figures go where the user says). */
-static int l_write_any_file(lua_State *L)
-{
-    const char *dir = bg_lua_check_path(L, 1);
     const char *name = bg_lua_check_path(L, 2);
     size_t n;
     const char *data = luaL_checklstring(L, 3, &n);
@@ -333,6 +317,19 @@ static int l_write_any_file(lua_State *L)
     if (bg_store_write_file(dir, name, data, n, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "write_file: %s", msg);
     return 0;
+}
+
+/* store:write_file(name, text): into the store's directory (the CSV tables). */
+static int l_write_file(lua_State *L)
+{
+    return write_file_into(L, bg_lua_check_store(L, 1, 1));
+}
+
+/* bagnold.write_file(dir, name, data): into any directory (figures go
+ * where the user says). */
+static int l_write_any_file(lua_State *L)
+{
+    return write_file_into(L, bg_lua_check_path(L, 1));
 }
 
 /* bagnold.make_dir(dir): creates DIR unless it is a directory already

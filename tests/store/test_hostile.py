@@ -92,6 +92,19 @@ def lua_string(s):
                          for c in s) + '"'
 
 
+def victim(name):
+    """A file outside the directory, which nothing bagnold does may change."""
+    path = os.path.join(WORK, name)
+    with open(path, "w") as f:
+        f.write("precious\n")
+    return path
+
+
+def untouched(path):
+    with open(path) as f:
+        assert f.read() == "precious\n", "%s, outside the directory, was overwritten" % path
+
+
 def no_files(*names):
     for n in names:
         assert not os.path.exists(os.path.join(WORK, n)), "%s was made: a command ran" % n
@@ -141,19 +154,16 @@ def _():
 @case("table --write: planted links under the temporary names change nothing outside")
 def _():
     d = fresh("links_tmp")
-    victim = os.path.join(WORK, "victim1")
-    with open(victim, "w") as f:
-        f.write("precious\n")
+    target = victim("victim1")
     host = os.uname().nodename
     with open("/proc/sys/kernel/ns_last_pid") as f:
         last = int(f.read())
     for pid in range(last + 1, last + 400):
         for table in ("runs.csv", "summary.csv"):
-            os.symlink(victim, os.path.join(d, "%s.tmp-%s-%d" % (table, host, pid)))
+            os.symlink(target, os.path.join(d, "%s.tmp-%s-%d" % (table, host, pid)))
     rc, out = run(["table", d, "--write"])
     assert rc == 0, out
-    with open(victim) as f:
-        assert f.read() == "precious\n", "the link's target was overwritten"
+    untouched(target)
     assert not os.path.islink(os.path.join(d, "runs.csv")), "runs.csv is a link"
     assert len(read_runs(d)) == 4
 
@@ -161,15 +171,12 @@ def _():
 @case("table --write: a table that is a link is refused, its target untouched")
 def _():
     d = fresh("links_table")
-    victim = os.path.join(WORK, "victim2")
-    with open(victim, "w") as f:
-        f.write("precious\n")
+    target = victim("victim2")
     os.remove(os.path.join(d, "runs.csv"))
-    os.symlink(victim, os.path.join(d, "runs.csv"))
+    os.symlink(target, os.path.join(d, "runs.csv"))
     rc, out = run(["table", d, "--write"])
     assert rc == 1 and "symbolic link" in out, out
-    with open(victim) as f:
-        assert f.read() == "precious\n"
+    untouched(target)
 
 
 @case("plot: a figures folder or figure that is a link writes nothing outside")
@@ -183,14 +190,11 @@ def _():
     assert os.listdir(outside) == [], "figures were written through the link"
     d = fresh("links_figure")
     os.mkdir(os.path.join(d, "figures"))
-    victim = os.path.join(WORK, "victim3")
-    with open(victim, "w") as f:
-        f.write("precious\n")
-    os.symlink(victim, os.path.join(d, "figures", "Bp_el_Q.png"))
+    target = victim("victim3")
+    os.symlink(target, os.path.join(d, "figures", "Bp_el_Q.png"))
     rc, out = run(["plot", d])
     assert rc == 0, out
-    with open(victim) as f:
-        assert f.read() == "precious\n"
+    untouched(target)
 
 
 @case("resume: a folder of the directory that is a link is refused")
