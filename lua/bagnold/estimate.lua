@@ -99,7 +99,8 @@ local function hours(s)
 end
 
 -- Prints the estimate (stderr) and returns it: runs, steps,
--- particle_steps, and serial, the seconds with -j 1; with count_only
+-- particle_steps, and serial, the seconds with -j 1 (and max_steps and
+-- most, the seconds, where measurements to a target run to max_strain); with count_only
 -- (--estimate=count) the work added alone, without the calibration that
 -- times it.
 function M.report(cores, count_only)
@@ -130,7 +131,8 @@ function M.report(cores, count_only)
                                   .. "max_strain\n", max_steps, hours(upper),
                                   hours(makespan(most, cores)), cores))
   end
-  return {runs = runs, steps = steps, particle_steps = particle_steps, serial = serial}
+  return {runs = runs, steps = steps, particle_steps = particle_steps, serial = serial,
+          max_steps = max_steps, most = upper}
 end
 
 return M
