@@ -205,10 +205,10 @@ bg_status bg_store_prepare(const char *dir, bg_store_mode mode, char *msg, size_
         return st;
     if (mode == BG_STORE_NEW && runs > 0) {
         if (msg && len)
-            snprintf(msg, len, "%s already holds %zu finished runs: resume them (bagnold run "
+            snprintf(msg, len, "%s already holds %zu finished run%s: resume them (bagnold run "
                      "--resume, or mode \"append\"), write elsewhere, or recompute runs over "
                      "those of the same names (overwrite = true in a sweep, mode \"update\")",
-                     dir, runs);
+                     dir, runs, runs == 1 ? "" : "s");
         return BG_EINVAL;
     }
     for (size_t k = 0; mode == BG_STORE_REPLACE && k < NKINDS; k++)

@@ -86,6 +86,8 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
         double e = bg_options_number(L, idx, "measure", "every", 0);
         if (!(e > 0))
             bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp->unit);
+        if (!strcmp(sp->unit, "steps") && !(e == floor(e) && e < 9e18))
+            bg_lua_error(L, "measure: every = %g: must be a whole number of steps", e);
         bg_status se = !strcmp(sp->unit, "strain") ? bg_steps_for_strain(s, e, &every)
                        : !strcmp(sp->unit, "time") ? bg_steps_for_time(s, e, &every)
                                                    : (every = (int64_t)e, BG_OK);

@@ -303,3 +303,24 @@ void bg_log_finish(void)
     close(log_fd);
     log_fd = -1;
 }
+
+int bg_log_mute_stdout(void)
+{
+    fflush(stdout);
+    const int null = open("/dev/null", O_WRONLY);
+    const int kept = null < 0 ? -1 : dup(STDOUT_FILENO);
+    if (kept >= 0)
+        dup2(null, STDOUT_FILENO);
+    if (null >= 0)
+        close(null);
+    return kept;
+}
+
+void bg_log_unmute_stdout(int kept)
+{
+    if (kept < 0)
+        return;
+    fflush(stdout);
+    dup2(kept, STDOUT_FILENO);
+    close(kept);
+}

@@ -34,6 +34,12 @@ const char *bg_log_path(void);
 /* Writes "# parameters: key=value ..." (sorted) of the table at idx. */
 void bg_log_parameters(lua_State *L, int idx);
 
+/* Sends the standard output to /dev/null (what --estimate does to the
+ * script's tables, which would hold NaN): returns what to give
+ * bg_log_unmute, -1 if it could not. */
+int bg_log_mute_stdout(void);
+void bg_log_unmute_stdout(int kept);
+
 /* Ends the log: stdout and stderr back to what they were, and waits for
  * the copy to finish. Safe to call without a log. */
 void bg_log_finish(void);

@@ -488,6 +488,17 @@ static int is_readonly(const char *k)
     return 0;
 }
 
+/* The value being set as field k, a number (or a string that reads as one,
+ * as Lua's arithmetic takes), else an error naming the field and what it takes. */
+static double field_number(lua_State *L, const char *k, const char *takes)
+{
+    if (!lua_isnumber(L, 3))
+        bg_lua_error(L, "setting %s = %s: %s takes %s", k,
+                     lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : luaL_typename(L, 3),
+                     k, takes);
+    return lua_tonumber(L, 3);
+}
+
 static int l_newindex(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -495,34 +506,37 @@ static int l_newindex(lua_State *L)
     bg_status st;
     if (!strcmp(k, "Q")) {
         bg_params q = (*bg_system_params(s));
-        q.Q = luaL_checknumber(L, 3);
+        q.Q = field_number(L, k, "a number > 0 (the quality factor)");
         if (q.dt > 0)  /* a step set by hand may not suit the new Q */
             check_dt(L, "setting Q", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_Q(s, q.Q);
     }
     else if (!strcmp(k, "rate"))
-        st = bg_system_set_rate(s, luaL_checknumber(L, 3));
+        st = bg_system_set_rate(s, field_number(L, k, "a number >= 0 (the shear rate, per tau_e)"));
     else if (!strcmp(k, "dt")) {
         bg_params q = (*bg_system_params(s));
-        q.dt = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        q.dt = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (the default step)");
         check_dt(L, "setting dt", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_dt(s, q.dt);
     }
     else if (!strcmp(k, "threads")) {
-        const lua_Integer T = luaL_checkinteger(L, 3);
+        const double t = field_number(L, k, "a whole number from 1 to 4096");
+        if (t != floor(t) || !(t >= 1 && t <= 4096))
+            return bg_lua_error(L, "setting threads = %g: must be a whole number from 1 to 4096", t);
+        const lua_Integer T = (lua_Integer)t;
         if (T < 1 || T > INT_MAX)  /* never wrapped into range by the cast */
             return bg_lua_error(L, "setting threads = %lld: must be between 1 and 4096",
                                 (long long)T);
         st = bg_system_set_threads(s, (int)T);
     }
     else if (!strcmp(k, "P")) {  /* nil: back to constant volume */
-        const double P = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        const double P = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (constant volume)");
         if (!lua_isnil(L, 3) && !(P > 0))
             return bg_lua_error(L, "setting P = %g: must be > 0 (nil: constant volume)", P);
         st = bg_system_set_pressure(s, P, bg_system_params(s)->pressure_time);
     }
     else if (!strcmp(k, "pressure_time")) {  /* nil: 10 / rate; kept while P is nil */
-        const double tau = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        const double tau = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (10 / rate)");
         if (!lua_isnil(L, 3) && !(tau > 0))
             return bg_lua_error(L, "setting pressure_time = %g: must be > 0 (nil: 10 / rate)",
                                 tau);

@@ -202,8 +202,17 @@ static int message_handler(lua_State *L)
     char where[512];
     int in_library;
     size_t at = message_position(msg, &in_library);
-    if ((at == 0 || in_library) && user_line(L, where, sizeof where)
-        && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */
+    int user = (at == 0 || in_library) && user_line(L, where, sizeof where);
+    if (user && !strncmp(where, "(bagnold ", 9) && strchr(where, ')')) {
+        /* a tool's one-line chunk, "(bagnold plot):1:": the user wrote no
+         * line, so the message is the tool's alone, "bagnold plot: ..." */
+        char *close = strchr(where, ')');
+        close[0] = ':';
+        close[1] = '\0';
+        msg = lua_pushfstring(L, "%s %s", where + 1, msg + (at > 0 ? at + 2 : 0));
+        user = 0;
+    }
+    if (user && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */
         if (at > 0)
             msg = lua_pushfstring(L, "%s %s (raised at %s)", where, msg + at + 2,
                                   lua_pushlstring(L, msg, at));
@@ -391,7 +400,11 @@ static int pmain(lua_State *L)
     if (status == LUA_OK) {
         for (int k = c->first; k < c->argc; k++)
             lua_pushstring(L, c->argv[k]);
+        /* under --estimate the script's own output is its tables of NaN,
+         * headers over nothing: only the cost, on stderr, is printed */
+        const int saved = c->estimate ? bg_log_mute_stdout() : -1;
         status = docall(L, c->argc - c->first);
+        bg_log_unmute_stdout(saved);
     }
     if (status == LUA_OK && c->estimate)
         status = report_estimate(L, c);

@@ -50,6 +50,9 @@ set_tests_properties(lua.cli PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)
+add_test(NAME lua.newuser COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_newuser.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.newuser PROPERTIES LABELS lua)
 add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
