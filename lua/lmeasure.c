@@ -346,6 +346,14 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
                 "takes more than %.0f%% of the strain %g, or the window's halves differ by "
                 "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
                 m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
+    /* the block error rests on the levels with BG_MIN_BLOCKS blocks or more:
+     * under twice that many samples it is the scatter of single samples,
+     * which ignores their correlation and understates the error */
+    if (m->used < 2 * BG_MIN_BLOCKS && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: measure: %s keeps %lld samples, fewer than %d: its "
+                "errors are of single samples, blind to their correlation, and too small; "
+                "sample more often (every) or measure longer\n", who, (long long)m->used,
+                2 * BG_MIN_BLOCKS);
     if (m->q[BG_Q_target_met].mean == 0)
         fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors in the "
                 "%g strain max_strain allowed: run longer\n", who, m->q[BG_Q_measured].mean);

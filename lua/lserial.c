@@ -11,9 +11,10 @@
 #include <lauxlib.h>
 #include <stdint.h>
 #include <string.h>
+#include "lsystem.h"
 #include "options.h"
 
-enum { T_NIL, T_FALSE, T_TRUE, T_INT, T_FLOAT, T_STRING, T_TABLE };
+enum { T_NIL, T_FALSE, T_TRUE, T_INT, T_FLOAT, T_STRING, T_TABLE, T_MEASUREMENT };
 
 #define MAX_DEPTH 64
 
@@ -35,6 +36,17 @@ static void put(writer *w, const void *p, size_t n)
 static void put_tag(writer *w, unsigned char tag)
 {
     put(w, &tag, 1);
+}
+
+/* Whether the table at idx is a measurement (bg_lua_measurement_meta). */
+static int is_measurement(lua_State *L, int idx)
+{
+    if (!lua_getmetatable(L, idx))
+        return 0;
+    bg_lua_measurement_meta(L);
+    const int same = lua_rawequal(L, -1, -2);
+    lua_pop(L, 2);
+    return same;
 }
 
 static void encode(lua_State *L, writer *w, int idx, int depth)
@@ -73,7 +85,7 @@ static void encode(lua_State *L, writer *w, int idx, int depth)
         uint64_t count = 0;
         for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1))
             count++;
-        put_tag(w, T_TABLE);
+        put_tag(w, is_measurement(L, idx) ? T_MEASUREMENT : T_TABLE);  /* its metatable goes too */
         put(w, &count, sizeof count);
         for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1)) {
             int top = lua_gettop(L);
@@ -143,7 +155,8 @@ static int decode(lua_State *L, reader *r, int depth)
         r->p += n;
         return 1;
     }
-    case T_TABLE: {
+    case T_TABLE:
+    case T_MEASUREMENT: {
         uint64_t n;
         if (!take(r, &n, sizeof n) || n > (uint64_t)(r->end - r->p)) return 0;
         lua_createtable(L, 0, n < 1024 ? (int)n : 1024);
@@ -153,6 +166,10 @@ static int decode(lua_State *L, reader *r, int depth)
             if (!decode(L, r, depth + 1) || lua_isnil(L, -2))
                 return lua_pop(L, 2), 0;
             lua_rawset(L, -3);
+        }
+        if (tag == T_MEASUREMENT) {
+            bg_lua_measurement_meta(L);
+            lua_setmetatable(L, -2);
         }
         return 1;
     }

@@ -12,6 +12,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "measure.h"
 #include "observe.h"
@@ -238,6 +239,55 @@ static void push_series(lua_State *L, const bg_measurement *m)
             push_column(L, m, bg_quantity_names[q], q, b);
 }
 
+/* Fields a measurement or a run's record may lack, read as nil: phi or
+ * pressure (one of the two), and what a store or a protocol adds to some
+ * records only. Any other missing field is a typo (m.Bpp), an error. */
+static const char *const optional_fields[] = {
+    "phi", "pressure", "name",
+    /* a run's record: what a store or a sweep writes with some runs only */
+    "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
+    "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time", NULL};
+
+static int cmp_names(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* __index of a measurement: nil for an optional field or a non-string key,
+ * else an error naming the field and listing those the table has. */
+static int measurement_index(lua_State *L)
+{
+    if (lua_type(L, 2) != LUA_TSTRING)
+        return 0;
+    const char *k = lua_tostring(L, 2);
+    for (int i = 0; optional_fields[i]; i++)
+        if (!strcmp(k, optional_fields[i]))
+            return 0;
+    const char *names[256];
+    int n = 0;
+    for (lua_pushnil(L); lua_next(L, 1); lua_pop(L, 1))
+        if (lua_type(L, -2) == LUA_TSTRING && n < 256)
+            names[n++] = lua_tostring(L, -2);  /* alive: keys of table 1 */
+    qsort(names, (size_t)n, sizeof names[0], cmp_names);
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 0; i < n; i++) {
+        luaL_addstring(&b, i ? " " : "");
+        luaL_addstring(&b, names[i]);
+    }
+    luaL_pushresult(&b);
+    return bg_lua_error(L, "a measurement has no field '%s' (it has: %s; errors in m.err)", k,
+                        lua_tostring(L, -1));
+}
+
+void bg_lua_measurement_meta(lua_State *L)
+{
+    if (luaL_newmetatable(L, BG_MEASUREMENT_META)) {
+        lua_pushcfunction(L, measurement_index);
+        lua_setfield(L, -2, "__index");
+    }
+}
+
 void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
 {
     lua_createtable(L, 0, BG_NQUANTITIES + 8);
@@ -271,6 +321,8 @@ void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
     set_number(L, "rate", m->rate);
     lua_pushinteger(L, m->N);
     lua_setfield(L, -2, "N");
+    bg_lua_measurement_meta(L);
+    lua_setmetatable(L, -2);
 }
 
 void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
@@ -522,7 +574,7 @@ static int l_newindex(lua_State *L)
     else if (!strcmp(k, "threads")) {
         const double t = field_number(L, k, "a whole number from 1 to 4096");
         if (t != floor(t) || !(t >= 1 && t <= 4096))
-            return bg_lua_error(L, "setting threads = %g: must be a whole number from 1 to 4096", t);
+            return bg_lua_error(L, "setting threads = %.17g: must be a whole number from 1 to 4096", t);
         const lua_Integer T = (lua_Integer)t;
         if (T < 1 || T > INT_MAX)  /* never wrapped into range by the cast */
             return bg_lua_error(L, "setting threads = %lld: must be between 1 and 4096",

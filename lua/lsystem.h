@@ -19,6 +19,11 @@ int bg_lua_system_check(lua_State *L);
 /* Pushes a new userdata owning s. */
 void bg_lua_push_system(lua_State *L, bg_system *s);
 
+/* Pushes the metatable of measurements and run records (created on first
+ * use): reading a field they lack is an error naming it, not nil. */
+#define BG_MEASUREMENT_META "bagnold.Measurement"
+void bg_lua_measurement_meta(lua_State *L);
+
 /* Pushes a measurement's table: averages, err, theta, series, samples, rate, N. */
 struct bg_measurement;
 void bg_lua_push_measurement(lua_State *L, const struct bg_measurement *m);

@@ -57,7 +57,8 @@
 --     model) and combined, e.g. from bagnold.open(dir):runs().
 --
 -- A sweep's chains run through bagnold.parallel.map: K at a time with
--- `bagnold run -j K` (on_run is then called in the worker), shared among
+-- `bagnold run -j K` (on_run is called in this process all the same, as
+-- each run's record comes up from its worker), shared among
 -- the ranks under mpirun, and only this share with --shard I/N (the
 -- points then cover this shard's runs). The numbers of every run are the
 -- same in every case: a chain depends only on its own seed.
@@ -393,7 +394,7 @@ end
 -- A chain walked one rung at a time (run_chain, and hardcore, which
 -- decides after each rung whether to go on): walker:rung(k) runs or reads
 -- back rung k and returns its record; walker:close() frees the system.
-local function chain_walker(o, chain, rates, store)
+local function chain_walker(o, chain, rates, store, report)
   local w = {}
   local sys
   local previous  -- the index of the last finished rung read back
@@ -450,7 +451,7 @@ local function chain_walker(o, chain, rates, store)
     local rec = info
     rec.name, rec.measurement = name, m
     rec.dt_rule = m.dt_rule or (sys and sys.dt_rule)  -- read back, or just measured
-    if o.on_run then o.on_run(rec) end
+    if o.on_run then (report or o.on_run)(rec) end
     return rec
   end
   function w.close()
@@ -460,8 +461,8 @@ local function chain_walker(o, chain, rates, store)
   return w
 end
 
-function M.run_chain(o, chain, rates, store)
-  local walker = chain_walker(o, chain, rates, store)
+function M.run_chain(o, chain, rates, store, report)
+  local walker = chain_walker(o, chain, rates, store, report)
   local records = {}
   for k = 1, #rates do records[k] = walker:rung(k) end
   walker:close()
@@ -653,10 +654,19 @@ end
 local function run_tasks(tasks, store, tables)
   -- the chains are independent: bagnold.parallel runs them on every core
   -- (-j), over MPI ranks or in this shard only (--shard), results in order;
-  -- each run finished is noted to this process, which keeps the tables
+  -- each run finished is noted to this process, which keeps the tables and
+  -- calls on_run with the run's record (so that on_run sees every run, in
+  -- one process, whatever -j)
+  local index = {}
+  for i, t in ipairs(tasks) do index[t] = i end
   local per_chain = bagnold.parallel.map(tasks, function(t)
-    return M.run_chain(t.spec, t.chain, t.rates, store)
-  end, tables.finished)
+    return M.run_chain(t.spec, t.chain, t.rates, store, function(rec)
+      bagnold.parallel.note({task = index[t], record = rec})
+    end)
+  end, function(noted)
+    if type(noted) == "table" then tasks[noted.task].spec.on_run(noted.record)
+    else tables.finished() end
+  end)
   local runs = {}
   for i = 1, #tasks do
     for _, rec in ipairs(per_chain[i] or {}) do
@@ -812,7 +822,8 @@ end
 -- until the limit holds or the rates run out.
 local function hardcore_point(spec, chains, rates, store, agree)
   local walkers, runs, rungs = {}, {}, {}
-  for i, chain in ipairs(chains) do walkers[i] = chain_walker(spec, chain, rates, store) end
+  local function report(rec) bagnold.parallel.note({record = rec}) end  -- on_run in the parent
+  for i, chain in ipairs(chains) do walkers[i] = chain_walker(spec, chain, rates, store, report) end
   local c = chains[1]
   local point_name = string.format("%s %g, Q %g", c.pressure and "P" or "phi",
                                    c.pressure or c.phi, c.Q)
@@ -866,7 +877,9 @@ function M.hardcore(o)
   local tables <close> = tables_of(store)
   local done = bagnold.parallel.map(tasks, function(t)
     return hardcore_point(spec, t.chains, rates, store, o.agree)
-  end, tables.finished)
+  end, function(noted)
+    if type(noted) == "table" then spec.on_run(noted.record) else tables.finished() end
+  end)
   local limits, runs = {}, {}
   for i = 1, #tasks do
     if done[i] then

@@ -90,10 +90,11 @@ local days = script([[
   local s = bagnold.system{N = 1024, phi = 0.8, rate = 1e-4}
   s:run{strain = 1000}
   local m = s:measure{strain = 1000}
-  print('steps', s.steps, m.Bp ~= m.Bp)
+  -- on stderr: under --estimate a script's stdout (its tables of NaN) is not shown
+  io.stderr:write('steps\t', s.steps, '\t', tostring(m.Bp ~= m.Bp), '\n')
   local r = p.sweep{N = 4096, phi = {0.8, 0.82}, Q = {1, 50}, rates = {1e-4, 1e-5}, runs = 5,
                     strain = 100, out = os.getenv('BAGNOLD_TEST_DIR') .. '/never'}
-  print('points', #r.points)]])
+  io.stderr:write('points\t', #r.points, '\n')]])
 local tdir = os.tmpname()
 os.remove(tdir)
 assert(os.execute("mkdir -p '" .. tdir .. "'"))

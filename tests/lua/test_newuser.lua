@@ -55,5 +55,63 @@ check.check_error("every = 2.5: must be a whole number of steps",
 check.check_error("N = 64.5", function() small{N = 64.5} end)
 check.check_error("steps = 10.5", function() small():run{steps = 10.5} end)
 
+-- A measurement's unknown field is an error naming it and listing the known
+-- ones; optional fields read as nil, and pairs() sees every field.
+local m = small():measure{strain = 0.02}
+check.check_error("a measurement has no field 'Bpp' (it has: Bp ", function() return m.Bpp end)
+check.eq(m.pressure, nil, "an optional field is nil")
+check.eq(m.tag, nil, "a sweep's optional field is nil")
+local n = 0
+for _ in pairs(m) do n = n + 1 end
+check.ok(n > 40, "pairs() over a measurement")
+do  -- and a run read back from a store, in this process and from a -j worker alike
+  local store <close> = bagnold.open(tmp .. "/rec", "new")
+  small():measure{strain = 0.01, store = store, name = "r", info = {label = "x"}}
+  local r = store:read("r")
+  check.eq(r.label, "x", "a record's info")
+  check.check_error("no field 'Bpp'", function() return r.Bpp end)
+  check.eq(r.run, nil, "a record's optional field")
+  local back = bagnold.parallel.map({1}, function() return small():measure{strain = 0.01} end)
+  check.check_error("no field 'Bpp'", function() return back[1].Bpp end)
+end
+
+-- Too few samples for an honest error bar: said.
+out = sh(exe .. " run -e 'bagnold.system{N = 64, phi = 0.8, rate = 1e-3}:measure{strain = 0.1, "
+         .. "every = 0.02}'")
+check.ok(out:find("keeps 3 samples, fewer than 32", 1, true), "too few samples: " .. out)
+out = sh(exe .. " run -e 'bagnold.system{N = 64, phi = 0.8, rate = 1e-3}:measure{strain = 0.1}'")
+check.ok(not out:find("fewer than", 1, true), "enough samples, no warning: " .. out)
+
+-- A dump whose directory is a file is refused before any step.
+do
+  local f = assert(io.open(tmp .. "/afile", "w"))
+  f:write("x")
+  f:close()
+  local s = small()
+  check.check_error("afile/traj.h5", function()
+    s:measure{strain = 0.5, dump = {every = 0.1, file = tmp .. "/afile/traj.h5"}}
+  end)
+  check.eq(s.steps, 0, "refused at the start")
+end
+
+-- on_run sees every run, in the process that called sweep, whatever -j.
+do
+  local script = tmp .. "/on_run.lua"
+  local f = assert(io.open(script, "w"))
+  f:write([[
+local protocol = require "bagnold.protocol"
+local n, names = 0, {}
+protocol.sweep{N = 64, phi = 0.8, Q = {1, 2}, rates = {1e-3}, strain = 0.02, runs = 1,
+               on_run = function(rec) n = n + 1; names[#names + 1] = rec.name .. ":" .. rec.measurement.N end}
+table.sort(names)
+print("n = " .. n .. " " .. table.concat(names, " "))
+]])
+  f:close()
+  local one = sh(exe .. " run --quiet -j 1 " .. script)
+  local two = sh(exe .. " run --quiet -j 2 " .. script)
+  check.ok(one:find("n = 2 ", 1, true), "on_run under -j 1: " .. one)
+  check.eq(two, one, "on_run under -j 2 as under -j 1")
+end
+
 os.execute("rm -rf '" .. tmp .. "'")
 check.done()
