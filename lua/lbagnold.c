@@ -170,9 +170,18 @@ static int l_log(lua_State *L)
 
 static int l_args(lua_State *L);
 
+/* bagnold.line_start(): what a line to stderr starts with, so that it does
+ * not run into a progress bar on the terminal ("\r\033[K" there, else ""). */
+static int l_line_start(lua_State *L)
+{
+    lua_pushstring(L, bg_progress_line_start());
+    return 1;
+}
+
 static const luaL_Reg functions[] = {
     {"clock", l_clock},
     {"log", l_log},
+    {"line_start", l_line_start},
     {"type", l_type},
     {"check_system", bg_lua_system_check},
     {"args", l_args},

@@ -319,13 +319,11 @@ static void draw(double start, lua_Integer done, lua_Integer total, int final)
 {
     if (!bg_progress_drawing())
         return;
-    double t = bg_progress_wall() - start;
-    double eta = done > 0 ? t * (double)(total - done) / (double)done : 0;
-    if (final)
-        fprintf(stderr, "\r\033[K");
-    else
-        fprintf(stderr, "\r\033[Kparallel: %lld of %lld tasks done on %d workers, ETA %d:%02d",
-                (long long)done, (long long)total, jobs, (int)eta / 60, (int)eta % 60);
+    char line[160] = "";
+    if (!final)
+        bg_progress_tasks_line(line, sizeof line, (long long)done, (long long)total, jobs,
+                               bg_progress_wall() - start);
+    fprintf(stderr, "\r\033[K%s", line);
     fflush(stderr);
 }
 

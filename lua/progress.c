@@ -144,6 +144,25 @@ int bg_progress_drawing(void)
     return draw_enabled;
 }
 
+const char *bg_progress_line_start(void)
+{
+    /* a worker's line to the terminal its parent's bar is on: clear the bar */
+    return !quiet_mode && isatty(STDERR_FILENO) ? "\r\033[K" : "";
+}
+
+void bg_progress_tasks_line(char *buf, size_t len, long long done, long long total, int workers,
+                            double elapsed)
+{
+    if (done > 0) {
+        const double eta = elapsed * (double)(total - done) / (double)done;
+        snprintf(buf, len, "parallel: %lld of %lld tasks done on %d workers, ETA %d:%02d", done,
+                 total, workers, (int)eta / 60, (int)eta % 60);
+    } else {  /* no task done yet: no speed to tell the time left from */
+        snprintf(buf, len, "parallel: 0 of %lld tasks done on %d workers, ETA after the first",
+                 total, workers);
+    }
+}
+
 double bg_progress_wall(void)
 {
     struct timespec t;

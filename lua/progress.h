@@ -16,6 +16,7 @@
 #ifndef BG_LUA_PROGRESS_H
 #define BG_LUA_PROGRESS_H
 
+#include <stddef.h>
 #include <signal.h>
 #include "system.h"
 
@@ -34,6 +35,16 @@ double bg_progress_wall(void);
 void bg_progress_setup(int quiet);
 
 /* Whether progress is drawn (a terminal, not --quiet). */
+/* What a line written to stderr starts with so that it does not run into
+ * a progress bar drawn there (by this process or a -j parent): "\r\033[K"
+ * on a terminal, else "". */
+const char *bg_progress_line_start(void);
+
+/* The line of -j's progress: tasks done of total, and the time left
+ * (none before the first task is done, when there is nothing to tell it from). */
+void bg_progress_tasks_line(char *buf, size_t len, long long done, long long total, int workers,
+                            double elapsed);
+
 int bg_progress_drawing(void);
 
 /* The seconds between thermo lines (0: none). */

@@ -53,6 +53,10 @@ set_tests_properties(lua.table PROPERTIES LABELS lua)
 add_test(NAME lua.newuser COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_newuser.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.newuser PROPERTIES LABELS lua)
+# -j's progress on a terminal (a pty): lines that do not run together
+add_test(NAME lua.progress COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_progress.py
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.progress PROPERTIES LABELS lua)
 add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)

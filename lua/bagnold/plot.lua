@@ -162,6 +162,12 @@ end
 -- Writes DIR/NAME.png and DIR/NAME.svg; returns their paths, and gnuplot's
 -- warnings if it had any.
 function M.figure(dir, spec)
+  local there = io.open(dir .. "/.", "r")  -- a directory (fopen opens one on POSIX)
+  if not there then
+    error(string.format("plot.figure: %s is not a directory: make it first "
+                        .. "(bagnold.make_dir(%q))", dir, dir), 2)
+  end
+  there:close()
   local nonempty = false
   for _, s in ipairs(spec.series) do
     for i = 1, #s.y do if s.y[i] == s.y[i] then nonempty = true end end

@@ -113,5 +113,14 @@ print("n = " .. n .. " " .. table.concat(names, " "))
   check.eq(two, one, "on_run under -j 2 as under -j 1")
 end
 
+-- A figure into a directory that is not there: a message naming it, no PNG bytes.
+do
+  local spec = {name = "f", title = "t", xlabel = "x", ylabel = "y",
+                series = {{label = "a", x = {1, 2}, y = {1, 2}}}}
+  local ok, msg = pcall(require("bagnold.plot").figure, tmp .. "/myfigs", spec)
+  check.ok(not ok and msg:find("myfigs is not a directory: make it first", 1, true)
+           and #msg < 300 and not msg:find("PNG", 1, true), "figure: " .. tostring(msg))
+end
+
 os.execute("rm -rf '" .. tmp .. "'")
 check.done()
