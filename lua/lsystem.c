@@ -239,9 +239,10 @@ static void push_series(lua_State *L, const bg_measurement *m)
             push_column(L, m, bg_quantity_names[q], q, b);
 }
 
-/* Fields a measurement or a run's record may lack, read as nil: phi or
- * pressure (one of the two), and what a store or a protocol adds to some
- * records only. Any other missing field is a typo (m.Bpp), an error. */
+/* Fields a measurement may lack, read as nil: phi or pressure (one of the
+ * two), and what a store or a protocol adds to the records of some runs
+ * only, which code reading either tests for nil. Any other missing field
+ * is a typo (m.Bpp), an error. */
 static const char *const optional_fields[] = {
     "phi", "pressure", "name",
     /* a run's record: what a store or a sweep writes with some runs only */
@@ -321,8 +322,6 @@ void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
     set_number(L, "rate", m->rate);
     lua_pushinteger(L, m->N);
     lua_setfield(L, -2, "N");
-    bg_lua_measurement_meta(L);
-    lua_setmetatable(L, -2);
 }
 
 void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_measurement *m)
@@ -342,6 +341,11 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     lua_setfield(L, -2, "dissipation");
     lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
     lua_setfield(L, -2, "dynamics");
+    /* what sys:measure returns, whole: a field it lacks is a typo (records
+     * read back from a store stay plain tables: older files lack fields
+     * that readers test for nil) */
+    bg_lua_measurement_meta(L);
+    lua_setmetatable(L, -2);
 }
 
 /* sys:picture(path [, {size = 800, images = true, forces = true, caption = TEXT}]) */

@@ -19,8 +19,8 @@ int bg_lua_system_check(lua_State *L);
 /* Pushes a new userdata owning s. */
 void bg_lua_push_system(lua_State *L, bg_system *s);
 
-/* Pushes the metatable of measurements and run records (created on first
- * use): reading a field they lack is an error naming it, not nil. */
+/* Pushes the metatable of what sys:measure returns (created on first
+ * use): reading a field it lacks is an error naming it, not nil. */
 #define BG_MEASUREMENT_META "bagnold.Measurement"
 void bg_lua_measurement_meta(lua_State *L);
 

@@ -113,6 +113,10 @@ set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;
 add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
+# The README's lua and python snippets run as pasted, in order.
+add_test(NAME scripts.readme COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_readme.py
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/README.md)
+set_tests_properties(scripts.readme PROPERTIES LABELS lua SKIP_RETURN_CODE 77)
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
 add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh

@@ -63,9 +63,19 @@ local function header(keys)
   return h
 end
 
+-- dt is a rule's (0.2 Q at Q = 0.1 is 0.020000000000000004 in binary): the
+-- table says it as the rule does, in 15 digits, which every double holds
+-- in decimal; the run file keeps the exact step. Measured numbers keep
+-- every bit (cell), so that a table reads back what was measured.
+local decimal = {dt = true}
+
 local function line(row, keys, sep)
   local out = {}
-  for _, k in ipairs(keys) do out[#out + 1] = cell(row[k], sep) end
+  for _, k in ipairs(keys) do
+    local v = row[k]
+    out[#out + 1] = decimal[k] and math.type(v) == "float" and v == v
+                    and string.format("%.15g", v) or cell(v, sep)
+  end
   for _, q in ipairs(bagnold.quantities) do
     if not is_key[q] then out[#out + 1] = cell(row[q], sep) end
     out[#out + 1] = cell(row.err[q], sep)

@@ -64,12 +64,11 @@ check.eq(m.tag, nil, "a sweep's optional field is nil")
 local n = 0
 for _ in pairs(m) do n = n + 1 end
 check.ok(n > 40, "pairs() over a measurement")
-do  -- and a run read back from a store, in this process and from a -j worker alike
+do  -- from a -j worker too; a record read back from a store stays a plain table
   local store <close> = bagnold.open(tmp .. "/rec", "new")
   small():measure{strain = 0.01, store = store, name = "r", info = {label = "x"}}
   local r = store:read("r")
   check.eq(r.label, "x", "a record's info")
-  check.check_error("no field 'Bpp'", function() return r.Bpp end)
   check.eq(r.run, nil, "a record's optional field")
   local back = bagnold.parallel.map({1}, function() return small():measure{strain = 0.01} end)
   check.check_error("no field 'Bpp'", function() return back[1].Bpp end)
@@ -120,6 +119,25 @@ do
   local ok, msg = pcall(require("bagnold.plot").figure, tmp .. "/myfigs", spec)
   check.ok(not ok and msg:find("myfigs is not a directory: make it first", 1, true)
            and #msg < 300 and not msg:find("PNG", 1, true), "figure: " .. tostring(msg))
+end
+
+-- summary.csv gives the step as its rule does: 0.2 Q at Q = 0.1 is 0.02, not
+-- 0.020000000000000004; measured numbers keep every bit.
+do
+  local dir = tmp .. "/dt"
+  protocol.sweep{N = 64, phi = 0.8, Q = 0.1, rates = {1e-3}, strain = 0.02, out = dir}
+  local f = assert(io.open(dir .. "/summary.csv"))
+  local text = f:read("a")
+  f:close()
+  local head, row = text:match("^([^\n]*)\n([^\n]*)")
+  local cells, names = {}, {}
+  for c in (row .. ","):gmatch("([^,]*),") do cells[#cells + 1] = c end
+  for c in (head .. ","):gmatch("([^,]*),") do names[#names + 1] = c end
+  local at = {}
+  for i, n in ipairs(names) do at[n] = cells[i] end
+  check.eq(at.dt, "0.02", "dt in summary.csv")
+  local r = bagnold.open(dir):runs()[1]
+  check.eq(tonumber(at.Bp), r.Bp, "Bp in summary.csv reads back exactly")
 end
 
 os.execute("rm -rf '" .. tmp .. "'")
