@@ -33,7 +33,7 @@ static void usage(FILE *f)
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
             "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
-            "       %s export FILE [NAME] --xyz OUT.xyz\n"
+            "       %s export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -67,7 +67,8 @@ static void usage(FILE *f)
             "table prints a results directory's points (or --runs) as CSV, as its\n"
             "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
             "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
-            "file's configurations as extended XYZ, which OVITO opens.\n",
+            "file's configurations as extended XYZ, which OVITO opens (and ASE, with\n"
+            "--elements: the species as chemical elements).\n",
             progname, progname, progname, progname, progname, progname);
 }
 
@@ -210,7 +211,10 @@ static int message_handler(lua_State *L)
         char *close = strchr(where, ')');
         close[0] = ':';
         close[1] = '\0';
-        msg = lua_pushfstring(L, "%s %s", where + 1, msg + (at > 0 ? at + 2 : 0));
+        const char *rest = msg + (at > 0 ? at + 2 : 0);
+        msg = strncmp(rest, where + 1, strlen(where + 1)) == 0  /* it says so already */
+                  ? lua_pushstring(L, rest)
+                  : lua_pushfstring(L, "%s %s", where + 1, rest);
         user = 0;
     }
     if (user && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */

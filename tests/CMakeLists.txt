@@ -113,6 +113,10 @@ set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;
 add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
+# Trajectories for ASE (XYZ with elements) and HOOMD-blue (GSD by scripts/to_gsd.py).
+add_test(NAME store.export COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export.py
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
+set_tests_properties(store.export PROPERTIES LABELS store SKIP_RETURN_CODE 77)
 # The README's lua and python snippets run as pasted, in order.
 add_test(NAME scripts.readme COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_readme.py
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/README.md)

@@ -1,7 +1,8 @@
 -- bagnold.export: configurations as other programs read them.
 --
---   bagnold export FILE [NAME] --xyz OUT.xyz
---   require("bagnold.export").xyz(FILE, NAME, OUT)   (NAME may be nil)
+--   bagnold export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]
+--   require("bagnold.export").xyz(FILE, NAME, OUT [, {small = "H", big = "He"}])
+--     (NAME may be nil)
 --
 -- FILE is a trajectory (measure{dump = ...}), a snapshot (sys:save) or a
 -- run file holding its state; NAME picks its particle group where it has
@@ -13,14 +14,18 @@
 -- boundaries put them. Positions are moved into that cell (origin at 0):
 -- the snapshot's [-L/2, L/2) shifted by L/2, then each disk along x by a
 -- multiple of L, an image of itself. Velocities are the disks' own, the
--- affine flow included, as stored.
+-- affine flow included, as stored. ASE takes the species column for
+-- chemical elements and refuses "small" and "big": --elements names an
+-- element for each (small=H,big=He, say), which ASE and OVITO both read.
+-- For HOOMD-blue's GSD, scripts/to_gsd.py converts a trajectory.
 local bagnold = require "bagnold"
 
 local M = {}
 
 local function usage()
-  return "usage: bagnold export FILE [NAME] --xyz OUT.xyz\n"
-         .. "  FILE: a trajectory (measure{dump = ...}), snapshot or run file with its state"
+  return "usage: bagnold export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
+         .. "  FILE: a trajectory (measure{dump = ...}), snapshot or run file with its state\n"
+         .. "  --elements: the species as chemical elements, for ASE (which refuses others)"
 end
 
 -- x moved by a multiple of L into the cell spanned by (L, 0) and (offset, L)
@@ -29,12 +34,33 @@ local function into_cell(x, y, L, offset)
   return x - L * math.floor((x - offset * sy) / L)
 end
 
-function M.xyz(file, name, out)
+-- "small=H,big=He" as {small = "H", big = "He"}: both species, each an
+-- element's symbol (a capital and at most two small letters).
+function M.elements(spec)
+  local map = {}
+  for pair in (spec .. ","):gmatch("([^,]*),") do
+    local species, symbol = pair:match("^%s*(%a+)%s*=%s*(%a+)%s*$")
+    if not species or (species ~= "small" and species ~= "big")
+       or not symbol:match("^%u%l?%l?$") then
+      error("bagnold export: --elements " .. spec .. ": give small=SYMBOL,big=SYMBOL with "
+            .. "element symbols (small=H,big=He)", 0)
+    end
+    map[species] = symbol
+  end
+  if not (map.small and map.big) or map.small == map.big then
+    error("bagnold export: --elements " .. spec .. ": give the two species two elements "
+          .. "(small=H,big=He)", 0)
+  end
+  return map
+end
+
+function M.xyz(file, name, out, elements)
   local ok, t = pcall(bagnold.read_frames, file, name)
   if not ok then error("bagnold export: " .. tostring(t):gsub("^bagnold.read_frames: ", ""), 0) end
   local f, err = io.open(out, "w")
   if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
   local kinds = {[0] = "small", [1] = "big"}
+  if elements then kinds = {[0] = elements.small, [1] = elements.big} end
   local L, h = t.L, t.L / 2
   for _, frame in ipairs(t.frames) do
     local offset = frame.offset % L  -- the same images; a cell leaning forward
@@ -57,7 +83,7 @@ end
 
 function M.main(...)
   local args = {...}
-  local file, name, out
+  local file, name, out, elements
   local i = 1
   while i <= #args do
     local a = args[i]
@@ -66,6 +92,9 @@ function M.main(...)
       return
     elseif a == "--xyz" then
       out = args[i + 1]
+      i = i + 1
+    elseif a == "--elements" then
+      elements = M.elements(args[i + 1] or "")
       i = i + 1
     elseif a:sub(1, 1) == "-" then
       io.stderr:write("bagnold export: unknown option '", a, "'\n", usage(), "\n")
@@ -84,7 +113,7 @@ function M.main(...)
     io.stderr:write(usage(), "\n")
     os.exit(2)
   end
-  local frames = M.xyz(file, name, out)
+  local frames = M.xyz(file, name, out, elements)
   io.write(string.format("%s: %d frame%s written\n", out, frames, frames == 1 and "" or "s"))
 end
 

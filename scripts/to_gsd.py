@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""to_gsd.py TRAJECTORY.h5 OUT.gsd [GROUP] — a bagnold H5MD trajectory
+(measure{dump = ...}; also a snapshot or a run file's state) as a GSD file
+that HOOMD-blue, OVITO and freud read, through the GSD Python module
+(Debian: python3-gsd; python3-h5py).
+
+Each frame: the disks' positions, velocities, diameters, masses and
+types ("small", "big"), in the paper's units (d_s, m_0, tau_e), and the
+box, 2D (dimensions = 2, Lz = 1). The Lees-Edwards offset is the box's
+tilt: xy = offset / L taken into [-1/2, 1/2), the same images; each
+disk is moved by a multiple of L along x into that tilted box, an image
+of itself. Velocities are the disks' own, the affine flow included."""
+import sys
+
+import h5py
+import numpy
+import gsd
+import gsd.hoomd
+
+# gsd 2 (Debian 12) names a frame Snapshot and its modes "wb"; gsd 3 Frame, "w"
+Frame = getattr(gsd.hoomd, "Frame", None) or gsd.hoomd.Snapshot
+WRITE = "wb" if int(gsd.__version__.split(".")[0]) < 3 else "w"
+
+
+def frames_of(path, group=None):
+    with h5py.File(path, "r") as f:
+        groups = list(f["particles"])
+        if group is None:
+            if len(groups) != 1:
+                sys.exit("to_gsd.py: %s holds the particle groups %s: name one" % (path, groups))
+            group = groups[0]
+        g = f["particles"][group]
+        L = float(g["box/edges"][0])
+        pos, vel = g["position/value"][()], g["velocity/value"][()]
+        if pos.ndim == 2:  # a snapshot: one frame
+            pos, vel = pos[None], vel[None]
+        le = g["box/lees_edwards_offset"]
+        offsets = le["value"][()] if isinstance(le, h5py.Group) else numpy.array([le[()]])
+        steps = le["step"][()] if isinstance(le, h5py.Group) else numpy.zeros(1, dtype=int)
+        species = g["species"][()].astype(numpy.uint32)
+        diameter, mass = g["diameter"][()], g["mass"][()]
+    for k in range(len(pos)):
+        xy = (offsets[k] / L + 0.5) % 1.0 - 0.5
+        x, y = pos[k][:, 0], pos[k][:, 1]
+        x = x - L * numpy.floor((x - xy * y) / L + 0.5)  # into the tilted box
+        frame = Frame()
+        frame.configuration.step = int(steps[k])
+        frame.configuration.dimensions = 2
+        frame.configuration.box = [L, L, 1.0, xy, 0.0, 0.0]
+        n = len(x)
+        frame.particles.N = n
+        frame.particles.types = ["small", "big"]
+        frame.particles.typeid = species
+        frame.particles.position = numpy.column_stack([x, y, numpy.zeros(n)]).astype(numpy.float32)
+        frame.particles.velocity = numpy.column_stack([vel[k], numpy.zeros(n)]).astype(numpy.float32)
+        frame.particles.diameter = diameter.astype(numpy.float32)
+        frame.particles.mass = mass.astype(numpy.float32)
+        yield frame
+
+
+def main():
+    if len(sys.argv) not in (3, 4):
+        sys.exit(__doc__.split("\n\n")[0])
+    n = 0
+    with gsd.hoomd.open(sys.argv[2], WRITE) as out:
+        for frame in frames_of(sys.argv[1], sys.argv[3] if len(sys.argv) == 4 else None):
+            out.append(frame)
+            n += 1
+    print("%s: %d frame%s written" % (sys.argv[2], n, "" if n == 1 else "s"))
+
+
+if __name__ == "__main__":
+    main()

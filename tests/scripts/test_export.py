@@ -1,0 +1,92 @@
+"""test_export.py BAGNOLD SOURCE — a trajectory as other programs read it:
+the extended XYZ of `bagnold export --elements small=H,big=He` read by
+ASE (which refuses the species names "small" and "big"), and the GSD of
+scripts/to_gsd.py read back with gsd.hoomd: the frames, the box, its
+Lees-Edwards tilt and the disks as the H5MD file holds them. Exit 77
+(skipped) without h5py, ASE or gsd (python3-ase, python3-gsd)."""
+import os
+import subprocess
+import sys
+import tempfile
+
+try:
+    import ase.io
+    import gsd.hoomd
+    import h5py
+    import numpy
+except ImportError as e:
+    print("skipped: %s" % e)
+    sys.exit(77)
+
+bagnold, source = sys.argv[1], sys.argv[2]
+failed = []
+
+
+def check(cond, what):
+    if not cond:
+        failed.append(what)
+        print("FAILED: " + what)
+
+
+def run(*cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        print(r.stdout, r.stderr)
+    return r
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    traj = os.path.join(tmp, "traj.h5")
+    r = run(bagnold, "run", "--quiet", "-e",
+            'bagnold.system{N = 64, phi = 0.8, rate = 1e-3}:measure{strain = 0.04, every = 0.001, '
+            'dump = {every = 0.01, file = "%s"}}' % traj)
+    check(r.returncode == 0, "the trajectory")
+    with h5py.File(traj, "r") as f:
+        g = f["particles/all"]
+        L = float(g["box/edges"][0])
+        species = g["species"][()]
+        frames = len(g["position/value"])
+        offsets = g["box/lees_edwards_offset/value"][()]
+        y_last = g["position/value"][-1][:, 1]
+
+    # ASE reads the XYZ with elements, and refuses it without (why they exist)
+    xyz = os.path.join(tmp, "traj.xyz")
+    check(run(bagnold, "export", traj, "--xyz", xyz).returncode == 0, "export")
+    try:
+        ase.io.read(xyz, index=":")
+        check(False, "ASE reads species small/big (the mapping would be needless)")
+    except Exception:
+        pass
+    check(run(bagnold, "export", traj, "--xyz", xyz, "--elements", "small=H,big=He").returncode
+          == 0, "export --elements")
+    atoms = ase.io.read(xyz, index=":")
+    check(len(atoms) == frames, "ASE reads every frame")
+    symbols = atoms[-1].get_chemical_symbols()
+    check(symbols == [("H", "He")[s] for s in species], "the elements by species")
+    check(abs(atoms[-1].cell[0][0] - L) < 1e-9 and list(atoms[-1].pbc) == [True, True, False],
+          "ASE's cell")
+    r = run(bagnold, "export", traj, "--xyz", xyz, "--elements", "small=H")
+    check(r.returncode != 0 and "two species" in r.stderr, "a half mapping is refused")
+
+    # GSD through scripts/to_gsd.py, read back by gsd.hoomd
+    out = os.path.join(tmp, "traj.gsd")
+    r = run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), traj, out)
+    check(r.returncode == 0, "to_gsd.py")
+    mode = "rb" if int(gsd.__version__.split(".")[0]) < 3 else "r"
+    with gsd.hoomd.open(out, mode) as t:
+        check(len(t) == frames, "every frame in the GSD")
+        last = t[len(t) - 1]
+        box = last.configuration.box
+        check(abs(box[0] - L) < 1e-4 and abs(box[1] - L) < 1e-4, "the GSD box")
+        xy = (offsets[-1] / L + 0.5) % 1.0 - 0.5
+        check(abs(box[3] - xy) < 1e-6, "the tilt is the Lees-Edwards offset / L")
+        check(last.configuration.dimensions == 2, "2D")
+        check(list(last.particles.typeid) == list(species), "types by species")
+        check(list(last.particles.types) == ["small", "big"], "type names")
+        check(numpy.allclose(last.particles.position[:, 1], y_last, atol=1e-4), "y as stored")
+        x, y = last.particles.position[:, 0], last.particles.position[:, 1]
+        s = x - box[3] * y
+        check(numpy.all(s >= -L / 2 - 1e-3) and numpy.all(s < L / 2 + 1e-3),
+              "every disk in the tilted box")
+print("%d failed" % len(failed))
+sys.exit(1 if failed else 0)
