@@ -94,7 +94,7 @@ do
   E("opened read-only", sys.measure, sys, {strain = 0.1, store = ro, name = "x"})
   E("invalid option 'bogus'", bagnold.open, dir, "bogus")
   -- no silent overwrite
-  E("already holds 1 finished runs", bagnold.open, dir, "new")
+  E("already holds 1 finished run:", bagnold.open, dir, "new")
   check.eq(#bagnold.open(dir, "append"):runs(), 1, "append keeps the runs")
   -- leftovers of cut-short writes, NAME.tmp-HOST-PID: removed when their
   -- writer is gone (a dead process of this host, or an hour untouched),
@@ -150,7 +150,7 @@ do
   local o = {N = 64, phi = 0.8, Q = 1, rates = {1e-3}, runs = 1, strain = 0.2,
              out = path("sweep")}
   local first = protocol.sweep(o)
-  E("already holds 1 finished runs", protocol.sweep, o)
+  E("already holds 1 finished run:", protocol.sweep, o)
   o.overwrite = true
   local again = protocol.sweep(o)
   check.eq(again.points[1].Bp, first.points[1].Bp, "same seed, same numbers")
