@@ -357,9 +357,11 @@ static int l_picture(lua_State *L)
     bg_picture_opts o = {800, 1, 1, NULL};
     if (!lua_isnoneornil(L, 3)) {
         bg_options_check(L, 3, "picture", keys);
-        o.size = (int)bg_options_number(L, 3, "picture", "size", 800);
-        if (o.size < 16 || o.size > 20000)
-            return bg_lua_error(L, "picture: size = %d pixels: must be in [16, 20000]", o.size);
+        const double size = bg_options_number(L, 3, "picture", "size", 800);
+        if (!(size >= 16 && size <= 20000) || size != floor(size))
+            return bg_lua_error(L, "picture: size = %g pixels: must be a whole number in "
+                                "[16, 20000]", size);
+        o.size = (int)size;
         lua_getfield(L, 3, "images");
         o.images = lua_isnil(L, -1) || lua_toboolean(L, -1);
         lua_getfield(L, 3, "forces");
