@@ -33,6 +33,15 @@ function M.check_error(pattern, f, ...)
   end
 end
 
+-- Runs a shell command; returns its output (stdout and stderr) and exit code.
+function M.sh(cmd)
+  local f = io.popen("(" .. cmd .. ") 2>&1; echo \"rc=$?\"")
+  local out = f:read("a")
+  f:close()
+  local rc = tonumber(out:match("rc=(%d+)%s*$"))
+  return out:gsub("rc=%d+%s*$", ""), rc
+end
+
 -- A fresh directory for a test's files (the caller removes it).
 function M.tmpdir()
   local dir = os.tmpname()

@@ -7,14 +7,7 @@ local check = require "check"
 local exe = assert(arg[1], "usage: test_cli.lua BAGNOLD")
 local tmp = os.tmpname()
 
--- runs a shell command; returns its output (stdout and stderr) and exit code
-local function sh(cmd)
-  local f = io.popen("(" .. cmd .. ") 2>&1; echo \"rc=$?\"")
-  local out = f:read("a")
-  f:close()
-  local rc = tonumber(out:match("rc=(%d+)%s*$"))
-  return out:gsub("rc=%d+%s*$", ""), rc
-end
+local sh = check.sh
 
 local function script(text)
   local f = assert(io.open(tmp, "w"))

@@ -7,14 +7,7 @@ local protocol = require "bagnold.protocol"
 local exe = assert(arg[1], "usage: test_newuser.lua BAGNOLD")
 local tmp = check.tmpdir()
 
--- runs a shell command; returns its output (stdout and stderr) and exit code
-local function sh(cmd)
-  local f = io.popen("(" .. cmd .. ") 2>&1; echo \"rc=$?\"")
-  local out = f:read("a")
-  f:close()
-  local rc = tonumber(out:match("rc=(%d+)%s*$"))
-  return out:gsub("rc=%d+%s*$", ""), rc
-end
+local sh = check.sh
 
 local function small(o)
   local spec = {N = 64, phi = 0.8, Q = 1, rate = 1e-3, seed = 1}
@@ -66,6 +59,11 @@ check.eq(m.tag, nil, "a sweep's optional field is nil")
 local n = 0
 for _ in pairs(m) do n = n + 1 end
 check.ok(n > 40, "pairs() over a measurement")
+do  -- the window is the series' last m.samples entries, as lua-api.md says
+  local sum, series = 0, m.series.Bp
+  for i = #series - m.samples + 1, #series do sum = sum + series[i] end
+  check.near(sum / m.samples, m.Bp, 1e-9 * m.Bp, "m.Bp is the mean of the window")
+end
 do  -- from a -j worker too; a record read back from a store stays a plain table
   local store <close> = bagnold.open(tmp .. "/rec", "new")
   small():measure{strain = 0.01, store = store, name = "r", info = {label = "x"}}
