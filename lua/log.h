@@ -36,7 +36,7 @@ void bg_log_parameters(lua_State *L, int idx);
 
 /* Sends the standard output to /dev/null (what --estimate does to the
  * script's tables, which would hold NaN): returns what to give
- * bg_log_unmute, -1 if it could not. */
+ * bg_log_unmute_stdout, -1 if it could not. */
 int bg_log_mute_stdout(void);
 void bg_log_unmute_stdout(int kept);
 

@@ -167,8 +167,7 @@ static void set_attrs(lua_State *L, const bg_run_record *rec)
             count |= !strcmp(counts[k], at->name);
         /* phi is both: the parameter at constant volume, where the
          * measured mean is NaN (not measured there, or before format 2) */
-        lua_pushstring(L, at->name);  /* raw: a record's __index refuses what it lacks */
-        const int there = lua_rawget(L, -2) != LUA_TNIL;
+        const int there = lua_getfield(L, -1, at->name) != LUA_TNIL;
         const int taken = there && !(!strcmp(at->name, "phi") && isnan(lua_tonumber(L, -1)));
         lua_pop(L, 1);
         if (taken || bg_lua_reader_key(at->name))
