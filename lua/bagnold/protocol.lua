@@ -442,9 +442,10 @@ local function chain_walker(o, chain, rates, store, report)
                       checkpoint = store and o.checkpoint, dump = store and mo.dump}
       if store then store:release(name) end
       if bagnold.verbose then  -- a line per finished run, for the log (stderr)
-        io.stderr:write(bagnold.line_start(), string.format("finished %s: B_p = %.5g ± %.2g, mu = %.4g ± %.2g, "
-                                      .. "wall %d s\n", name, m.Bp, m.err.Bp, m.mu, m.err.mu,
-                                      os.time() - started))
+        -- one write, so that the parent's bar never comes between its parts
+        io.stderr:write(bagnold.line_start() .. string.format("finished %s: B_p = %.5g ± %.2g, "
+                        .. "mu = %.4g ± %.2g, wall %d s\n", name, m.Bp, m.err.Bp, m.mu,
+                        m.err.mu, os.time() - started))
       end
       if store then bagnold.parallel.note(name) end  -- the tables, in the parent
     end
