@@ -229,7 +229,8 @@ function M.chains(o)
   local who = "sweep"
   check_keys(who, o, sweep_keys)
   if math.type(o.N) ~= "integer" and not (type(o.N) == "number" and o.N == math.floor(o.N)) then
-    error("sweep: option 'N' is required (a whole number)", 3)
+    error(o.N == nil and "sweep: option 'N' is required (a whole number)"
+          or "sweep: N = " .. tostring(o.N) .. ": must be a whole number", 3)
   end
   -- at constant pressure the chains go over the pressures, from one packing
   local pressures = o.pressure ~= nil and list_of_numbers(who, "pressure", o.pressure) or nil

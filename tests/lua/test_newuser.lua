@@ -47,6 +47,9 @@ check.check_error("every = 2.5: must be a whole number of steps",
                   function() small():measure{steps = 100, every = 2.5} end)
 check.check_error("N = 64.5", function() small{N = 64.5} end)
 check.check_error("steps = 10.5", function() small():run{steps = 10.5} end)
+check.check_error("sweep: N = 64.5: must be a whole number", function()
+  protocol.sweep{N = 64.5, phi = 0.8, Q = 1, rates = {1e-3}, strain = 0.01}
+end)
 check.check_error("size = 400.5 pixels: must be a whole number",
                   function() small():picture(tmp .. "/p.png", {size = 400.5}) end)
 

@@ -125,7 +125,7 @@ do
     {{dt = -1}, "dt for phi = 0.8, Q = 1 must be a number > 0, got -1"},
     {{dt = function() return "x" end}, "dt for phi = 0.8, Q = 1 must be a number > 0"},
     {{seed = {}}, "seed must be a whole number"},
-    {{N = 0 / 0}, "option 'N' is required (a whole number)"},
+    {{N = 0 / 0}, ": must be a whole number"},
     {{phi = 2}, "phi"},
     {{Q = {1, -1}}, "Q = -1"},
     {{rates = {0}}, "rates must be > 0"},
