@@ -86,6 +86,8 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
         double e = bg_options_number(L, idx, "measure", "every", 0);
         if (!(e > 0))
             bg_lua_error(L, "measure: every = %g: must be > 0 (in %s)", e, sp->unit);
+        if (!strcmp(sp->unit, "steps") && !(e == floor(e) && e < 9e18))
+            bg_lua_error(L, "measure: every = %g: must be a whole number of steps", e);
         bg_status se = !strcmp(sp->unit, "strain") ? bg_steps_for_strain(s, e, &every)
                        : !strcmp(sp->unit, "time") ? bg_steps_for_time(s, e, &every)
                                                    : (every = (int64_t)e, BG_OK);
@@ -344,6 +346,14 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
                 "takes more than %.0f%% of the strain %g, or the window's halves differ by "
                 "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
                 m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
+    /* the block error rests on the levels with BG_MIN_BLOCKS blocks or more:
+     * under twice that many samples it is the scatter of single samples,
+     * which ignores their correlation and understates the error */
+    if (m->used < 2 * BG_MIN_BLOCKS && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: measure: %s keeps %lld samples, fewer than %d: its "
+                "errors are of single samples, blind to their correlation, and too small; "
+                "sample more often (every) or measure longer\n", who, (long long)m->used,
+                2 * BG_MIN_BLOCKS);
     if (m->q[BG_Q_target_met].mean == 0)
         fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors in the "
                 "%g strain max_strain allowed: run longer\n", who, m->q[BG_Q_measured].mean);

@@ -12,6 +12,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "measure.h"
 #include "observe.h"
@@ -238,6 +239,56 @@ static void push_series(lua_State *L, const bg_measurement *m)
             push_column(L, m, bg_quantity_names[q], q, b);
 }
 
+/* Fields a measurement may lack, read as nil: phi or pressure (one of the
+ * two), and what a store or a protocol adds to the records of some runs
+ * only, which code reading either tests for nil. Any other missing field
+ * is a typo (m.Bpp), an error. */
+static const char *const optional_fields[] = {
+    "phi", "pressure", "name",
+    /* a run's record: what a store or a sweep writes with some runs only */
+    "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
+    "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time", NULL};
+
+static int cmp_names(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* __index of a measurement: nil for an optional field or a non-string key,
+ * else an error naming the field and listing those the table has. */
+static int measurement_index(lua_State *L)
+{
+    if (lua_type(L, 2) != LUA_TSTRING)
+        return 0;
+    const char *k = lua_tostring(L, 2);
+    for (int i = 0; optional_fields[i]; i++)
+        if (!strcmp(k, optional_fields[i]))
+            return 0;
+    const char *names[256];
+    int n = 0;
+    for (lua_pushnil(L); lua_next(L, 1); lua_pop(L, 1))
+        if (lua_type(L, -2) == LUA_TSTRING && n < 256)
+            names[n++] = lua_tostring(L, -2);  /* alive: keys of table 1 */
+    qsort(names, (size_t)n, sizeof names[0], cmp_names);
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 0; i < n; i++) {
+        luaL_addstring(&b, i ? " " : "");
+        luaL_addstring(&b, names[i]);
+    }
+    luaL_pushresult(&b);
+    return bg_lua_error(L, "a measurement has no field '%s' (it has: %s; errors in m.err)", k,
+                        lua_tostring(L, -1));
+}
+
+void bg_lua_measurement_meta(lua_State *L)
+{
+    if (luaL_newmetatable(L, BG_MEASUREMENT_META)) {
+        lua_pushcfunction(L, measurement_index);
+        lua_setfield(L, -2, "__index");
+    }
+}
+
 void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
 {
     lua_createtable(L, 0, BG_NQUANTITIES + 8);
@@ -290,6 +341,11 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     lua_setfield(L, -2, "dissipation");
     lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
     lua_setfield(L, -2, "dynamics");
+    /* what sys:measure returns, whole: a field it lacks is a typo (records
+     * read back from a store stay plain tables: older files lack fields
+     * that readers test for nil) */
+    bg_lua_measurement_meta(L);
+    lua_setmetatable(L, -2);
 }
 
 /* sys:picture(path [, {size = 800, images = true, forces = true, caption = TEXT}]) */
@@ -301,9 +357,11 @@ static int l_picture(lua_State *L)
     bg_picture_opts o = {800, 1, 1, NULL};
     if (!lua_isnoneornil(L, 3)) {
         bg_options_check(L, 3, "picture", keys);
-        o.size = (int)bg_options_number(L, 3, "picture", "size", 800);
-        if (o.size < 16 || o.size > 20000)
-            return bg_lua_error(L, "picture: size = %d pixels: must be in [16, 20000]", o.size);
+        const double size = bg_options_number(L, 3, "picture", "size", 800);
+        if (!(size >= 16 && size <= 20000) || size != floor(size))
+            return bg_lua_error(L, "picture: size = %g pixels: must be a whole number in "
+                                "[16, 20000]", size);
+        o.size = (int)size;
         lua_getfield(L, 3, "images");
         o.images = lua_isnil(L, -1) || lua_toboolean(L, -1);
         lua_getfield(L, 3, "forces");
@@ -488,6 +546,17 @@ static int is_readonly(const char *k)
     return 0;
 }
 
+/* The value being set as field k, a number (or a string that reads as one,
+ * as Lua's arithmetic takes), else an error naming the field and what it takes. */
+static double field_number(lua_State *L, const char *k, const char *takes)
+{
+    if (!lua_isnumber(L, 3))
+        bg_lua_error(L, "setting %s = %s: %s takes %s", k,
+                     lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3) : luaL_typename(L, 3),
+                     k, takes);
+    return lua_tonumber(L, 3);
+}
+
 static int l_newindex(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -495,34 +564,37 @@ static int l_newindex(lua_State *L)
     bg_status st;
     if (!strcmp(k, "Q")) {
         bg_params q = (*bg_system_params(s));
-        q.Q = luaL_checknumber(L, 3);
+        q.Q = field_number(L, k, "a number > 0 (the quality factor)");
         if (q.dt > 0)  /* a step set by hand may not suit the new Q */
             check_dt(L, "setting Q", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_Q(s, q.Q);
     }
     else if (!strcmp(k, "rate"))
-        st = bg_system_set_rate(s, luaL_checknumber(L, 3));
+        st = bg_system_set_rate(s, field_number(L, k, "a number >= 0 (the shear rate, per tau_e)"));
     else if (!strcmp(k, "dt")) {
         bg_params q = (*bg_system_params(s));
-        q.dt = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        q.dt = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (the default step)");
         check_dt(L, "setting dt", &q, ((lsystem *)lua_touserdata(L, 1))->unsafe_dt);
         st = bg_system_set_dt(s, q.dt);
     }
     else if (!strcmp(k, "threads")) {
-        const lua_Integer T = luaL_checkinteger(L, 3);
+        const double t = field_number(L, k, "a whole number from 1 to 4096");
+        if (t != floor(t) || !(t >= 1 && t <= 4096))
+            return bg_lua_error(L, "setting threads = %.17g: must be a whole number from 1 to 4096", t);
+        const lua_Integer T = (lua_Integer)t;
         if (T < 1 || T > INT_MAX)  /* never wrapped into range by the cast */
             return bg_lua_error(L, "setting threads = %lld: must be between 1 and 4096",
                                 (long long)T);
         st = bg_system_set_threads(s, (int)T);
     }
     else if (!strcmp(k, "P")) {  /* nil: back to constant volume */
-        const double P = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        const double P = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (constant volume)");
         if (!lua_isnil(L, 3) && !(P > 0))
             return bg_lua_error(L, "setting P = %g: must be > 0 (nil: constant volume)", P);
         st = bg_system_set_pressure(s, P, bg_system_params(s)->pressure_time);
     }
     else if (!strcmp(k, "pressure_time")) {  /* nil: 10 / rate; kept while P is nil */
-        const double tau = lua_isnil(L, 3) ? 0.0 : luaL_checknumber(L, 3);
+        const double tau = lua_isnil(L, 3) ? 0.0 : field_number(L, k, "a number > 0, or nil (10 / rate)");
         if (!lua_isnil(L, 3) && !(tau > 0))
             return bg_lua_error(L, "setting pressure_time = %g: must be > 0 (nil: 10 / rate)",
                                 tau);

@@ -33,7 +33,7 @@ static void usage(FILE *f)
             "       %s run [options] -e 'lua code' [ARGS...]\n"
             "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
             "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
-            "       %s export FILE [NAME] --xyz OUT.xyz\n"
+            "       %s export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -52,7 +52,8 @@ static void usage(FILE *f)
             "--estimate runs the script but counts the work of every run, measure,\n"
             "ladder and sweep instead of doing it, and prints the runs, particle-steps\n"
             "and wall time it would take (a short calibration at each N and phi;\n"
-            "--estimate=count: the runs and particle-steps alone, at once).\n"
+            "--estimate=count: the runs and particle-steps alone, at once); the\n"
+            "script's own standard output, its tables of NaN, is not shown.\n"
             "--resume continues a sweep's results directory: finished runs are\n"
             "skipped, an interrupted run continues from its last checkpoint.\n"
             "-j K runs independent tasks (a sweep's chains) K at a time in worker\n"
@@ -66,7 +67,8 @@ static void usage(FILE *f)
             "table prints a results directory's points (or --runs) as CSV, as its\n"
             "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
             "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
-            "file's configurations as extended XYZ, which OVITO opens.\n",
+            "file's configurations as extended XYZ, which OVITO opens (and ASE, with\n"
+            "--elements: the species as chemical elements).\n",
             progname, progname, progname, progname, progname, progname);
 }
 
@@ -202,8 +204,20 @@ static int message_handler(lua_State *L)
     char where[512];
     int in_library;
     size_t at = message_position(msg, &in_library);
-    if ((at == 0 || in_library) && user_line(L, where, sizeof where)
-        && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */
+    int user = (at == 0 || in_library) && user_line(L, where, sizeof where);
+    if (user && !strncmp(where, "(bagnold ", 9) && strchr(where, ')')) {
+        /* a tool's one-line chunk, "(bagnold plot):1:": the user wrote no
+         * line, so the message is the tool's alone, "bagnold plot: ..." */
+        char *close = strchr(where, ')');
+        close[0] = ':';
+        close[1] = '\0';
+        const char *rest = msg + (at > 0 ? at + 2 : 0);
+        msg = strncmp(rest, where + 1, strlen(where + 1)) == 0  /* it says so already */
+                  ? lua_pushstring(L, rest)
+                  : lua_pushfstring(L, "%s %s", where + 1, rest);
+        user = 0;
+    }
+    if (user && strncmp(msg, where, strlen(where)) != 0) {  /* (command line):1: has no .lua */
         if (at > 0)
             msg = lua_pushfstring(L, "%s %s (raised at %s)", where, msg + at + 2,
                                   lua_pushlstring(L, msg, at));
@@ -391,7 +405,11 @@ static int pmain(lua_State *L)
     if (status == LUA_OK) {
         for (int k = c->first; k < c->argc; k++)
             lua_pushstring(L, c->argv[k]);
+        /* under --estimate the script's own output is its tables of NaN,
+         * headers over nothing: only the cost, on stderr, is printed */
+        const int saved = c->estimate ? bg_log_mute_stdout() : -1;
         status = docall(L, c->argc - c->first);
+        bg_log_unmute_stdout(saved);
     }
     if (status == LUA_OK && c->estimate)
         status = report_estimate(L, c);

@@ -50,6 +50,13 @@ set_tests_properties(lua.cli PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)
+add_test(NAME lua.newuser COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_newuser.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.newuser PROPERTIES LABELS lua)
+# -j's progress on a terminal (a pty): lines that do not run together
+add_test(NAME lua.progress COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_progress.py
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.progress PROPERTIES LABELS lua)
 add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
@@ -106,6 +113,14 @@ set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;
 add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
+# Trajectories for ASE (XYZ with elements) and HOOMD-blue (GSD by scripts/to_gsd.py).
+add_test(NAME store.export COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export.py
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
+set_tests_properties(store.export PROPERTIES LABELS store SKIP_RETURN_CODE 77)
+# The README's lua and python snippets run as pasted, in order.
+add_test(NAME scripts.readme COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_readme.py
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/README.md)
+set_tests_properties(scripts.readme PROPERTIES LABELS lua SKIP_RETURN_CODE 77)
 # Analysis and figures: the fits recover known parameters; every figure is drawn.
 add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh
