@@ -14,8 +14,9 @@ sweep="$(cd "$(dirname "$0")" && pwd)/sweep.lua"
 work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-signals-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
-# two runs (Q = 1 and 10) of half a second or so; checkpoints only when stopped
-args="runs=1 rungs=1 strain=10 wall=1000"
+# two runs (Q = 1 and 10) of a second or so; checkpoints only when stopped;
+# long enough (some 2e5 steps a run) that a loaded machine still signals a run under way
+args="runs=1 rungs=1 strain=20 wall=1000"
 thermo="--thermo 0 --thermo-every 4000"
 
 "$bagnold" run --quiet -j 1 "$sweep" $args > "$work/reference.txt" || fail "reference run"
