@@ -5,6 +5,8 @@
 --   bagnold run -j 2 --resume scripts/paper.lua        carry on from what is there
 --   bagnold run scripts/paper.lua size=paper out=DIR   the paper's own grid (a cluster's)
 --   bagnold run scripts/paper.lua estimate=true        the cost only (and its short calibration)
+--   bagnold run -j 2 --resume scripts/paper.lua part=rates   the campaign at the paper's rates
+--                                                      (part=all: both; estimate=true: per rung)
 --
 -- Every chain is the paper's protocol: a random start sheared at the
 -- largest rate, then a ladder down the rates, each rung seeded from the
@@ -52,10 +54,74 @@
 --   100, 200; the main grid's protocol), so that Q* there is fitted on the
 --   paper's 12 values of Q as well as on our 9: whether the grid is what
 --   keeps Q*(0.78) from the paper's 7.35.
+--
+-- part = rates: the campaign at the paper's own rates (issue 26 §1). The
+-- part above stays as it was, bit for bit, and is the default; this one
+-- adds 924 runs, tagged paper-rates (names end in _paper-rates), to the
+-- same directory. 216 new chains, 3 runs per point:
+--   1e-5 at every (phi, Q) of the reduced grid, and at phi = 0.835 (the
+--   paper's largest), each chain 1e-3 -> 4e-4 -> 1e-4 -> 1e-5;
+--   1e-6 below it at phi = 0.60 and 0.835 for Q <= 10 (the paper's solid
+--   symbols, Figs. 1-4), and at phi = 0.78 for Q <= 50 (Figs. 10-12 at
+--   1e-4, 1e-5 and 1e-6).
+-- Seeds. The committed 1e-4 states are not stored (compact runs), and a
+-- chain of the main grid rebuilt to seed 1e-5 would recompute its upper
+-- rungs at the paper's step, 10.5x finer at Q = 500. So every chain here
+-- is new, under the accurate step from its random start, and writes its
+-- own 1e-3, 4e-4 and 1e-4 rungs (compact, like the rest): those are the
+-- seeds of its slow rungs, and they give the hard-core test 1e-4 against
+-- 1e-5 (and 1e-5 against 1e-6) at one step rule, within one chain.
+-- Step. dt = "accurate" everywhere (recorded in every run as dt_rule):
+-- doc/DT.md validates it at every Q used here (the reduced grid's; at
+-- Q = 0.1 and 0.5 it is the paper's step anyway). phi = 0.835 lies 0.005
+-- beyond the table's densest row (0.83, where all nine Q agree); the rule
+-- is a bound on each two-body contact, whatever phi. The paper's Q = 0.2,
+-- 100 and 200 are not in the table, so Figs. 10-12 get the reduced grid's
+-- 9 values of Q at 1e-5 (denseQ keeps the other three at 1e-4).
+-- Steady and errors. Every rung measures with discard = "auto" (Chodera's
+-- largest effective sample) to a target of 5% relative error per run in
+-- B_p and B_sigma (3 runs: some 3% a point), in chunks, up to max_strain;
+-- a run whose detector finds it relaxing says so (steady = 0, and "not
+-- steady" in the report below), one that runs out of strain first says
+-- "target missed". Nowhere is a fixed half kept where the detector
+-- disagrees. Strain per rung (first chunk / most):
+--   1e-3 and 4e-4: 3 / 3 (seeds; one chunk, so the target is not sought)
+--   1e-4: 3 / 6; Q = 500: 6 / 12 (cause A: Q = 500 relaxes slowest, and
+--         its 1e-4 state seeds the 1e-5 rung; under the accurate step
+--         its strain costs a tenth of the paper's step's, 3x Q = 50's)
+--   1e-5: 1.5 / 3; Q = 500: 2 / 6 (the paper: 4 to 100)
+--   1e-6: 0.4 / 1.2 (the paper: 0.12 to 10)
+-- Cost (`bagnold run --resume scripts/paper.lua part=rates estimate=true`
+-- prints it per rung; CPU-hours, -j 1, expected from the first chunk / at
+-- most, every run to its max_strain; the calibration moves some 20% with
+-- the machine's load, and the estimate ran 1.5-2x the time the first
+-- campaign took):
+--   1e-3    216 runs   0.05-0.08 h
+--   4e-4    216 runs   0.13-0.15 h
+--   1e-4    216 runs   0.7-0.8 / 1.4-1.6 h
+--   1e-5    216 runs   2.9-3.1 / 6.9-7.5 h (Q = 500 and Q = 0.1 are half
+--                                          of it: dt 0.0105 and 0.02)
+--   1e-6     60 runs   1.2-1.8 / 3.7-4.4 h
+--   in all  924 runs   5.0-5.7 / 12.3-13.4 h: within the 15 CPU-hours
+--   allowed even if every run goes to its max_strain.
+-- What it cuts from the paper's grid, and why:
+--   phi: the reduced grid's 7 and 0.835 (the paper: 11; 0.65, 0.74, 0.76,
+--   0.81 are left out: a phi's 1e-5 rung costs 0.36 h, at most 0.86 h,
+--   on average, and the Q* fits have 8 phi).
+--   Q: the reduced grid's 9 (the paper: 12; see Step). 3 runs (the paper:
+--   5): the target errors stand in for the two more runs, which would
+--   cost 5/3 of it all.
+--   1e-6 at phi = 0.78 stops at Q = 50 (above Q* ~ 7, so Figs. 10-12 see
+--   both sides of the crossover): Q = 500 there costs 10x per strain what
+--   it does at 1e-5, and it relaxes over several strain (cause A), more
+--   than the 1.2 a 1e-6 rung can afford; Q = 100 and 200 are not in the
+--   step's validation. Figs. 10-12 at 1e-6 thus cover 0.1 <= Q <= 50.
+--   Strains at 1e-5 and 1e-6 are at the low end of the paper's: the
+--   detector and the target, not a guess, say whether they were enough.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
-local a = bagnold.args{size = "reduced", out = "data/paper", estimate = false}
+local a = bagnold.args{size = "reduced", part = "reduced", out = "data/paper", estimate = false}
 local N = 1024
 
 -- the reduced grid's strain per rung (its supplement denseQ takes the same)
@@ -96,6 +162,49 @@ local grids = {
 }
 local g = grids[a.size]
 if not g then error("paper.lua: size must be 'reduced' or 'paper', got '" .. a.size .. "'", 0) end
+local parts = {reduced = {reduced = true}, rates = {rates = true},
+               all = {reduced = true, rates = true}}
+local part = parts[a.part]
+if not part then
+  error("paper.lua: part must be 'reduced', 'rates' or 'all', got '" .. a.part .. "'", 0)
+end
+if part.rates and a.size ~= "reduced" then
+  error("paper.lua: part = 'rates' extends the reduced grid (size = 'reduced')", 0)
+end
+
+-- part = "rates": the campaign at the paper's rates (the header says why
+-- each choice). Every chain is new, under the accurate step, and writes
+-- its own upper rungs (compact, tagged) as the seeds of its slow ones.
+local TAG = "paper-rates"
+local R5 = {1e-3, 4e-4, 1e-4, 1e-5}
+local R6 = {1e-3, 4e-4, 1e-4, 1e-5, 1e-6}
+-- a rung's first chunk, and the most it may grow to under the target
+local function rates_strain(rate, Q)
+  if rate > 2e-4 then return 3 end                       -- 1e-3, 4e-4: the seeds
+  if rate > 5e-5 then return Q >= 500 and 6 or 3 end    -- 1e-4
+  if rate > 5e-6 then return Q >= 500 and 2 or 1.5 end  -- 1e-5
+  return 0.4                                              -- 1e-6
+end
+local function rates_max_strain(rate, Q)
+  if rate > 2e-4 then return 3 end
+  if rate > 5e-5 then return Q >= 500 and 12 or 6 end
+  if rate > 5e-6 then return Q >= 500 and 6 or 3 end
+  return 1.2
+end
+local function rates_sweep(phi, Q, rates, seed)
+  return {N = N, phi = phi, Q = Q, rates = rates, runs = 3, seed = seed, tag = TAG,
+          dt = "accurate", strain = rates_strain,
+          measure = {discard = "auto", target = {Bp = 0.05, Bs = 0.05},
+                     max_strain = rates_max_strain}}
+end
+local Q6 = {0.1, 0.5, 1, 2, 5, 10}  -- the paper's solid symbols, Figs. 1-4: Q <= 10
+local rates_sweeps = {
+  rates_sweep({0.60, 0.835}, Q6, R6, 600),
+  rates_sweep(0.78, {0.1, 0.5, 1, 2, 5, 10, 20, 50}, R6, 601),  -- Figs. 10-12
+  rates_sweep({0.60, 0.835}, {20, 50, 500}, R5, 602),
+  rates_sweep(0.78, 500, R5, 603),
+  rates_sweep({0.70, 0.75, 0.80, 0.82, 0.83}, grids.reduced.Q, R5, 604),
+}
 
 -- the sweeps: the grid's ladders, and the Delta t check
 local sweeps = {}
@@ -120,19 +229,92 @@ sweeps[#sweeps + 1] = {N = N, phi = 0.78, Q = {1, 50}, rates = main_rates, runs 
 for _, s in ipairs(g.supplements or {}) do sweeps[#sweeps + 1] = s end
 
 -- the cost, before anything is simulated: the steps of every chain, each
--- timed by a short calibration here (under --estimate the host prints it)
-if not bagnold.estimating then
-  local estimate = require "bagnold.estimate"
-  for _, s in ipairs(sweeps) do protocol.estimate(s, a.out, true) end  -- resuming: what is left
-  io.write(string.format("paper campaign (size = %s):\n", a.size))
-  io.stdout:flush()
-  estimate.report(math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2))
-  estimate.reset()
-  if a.estimate then return end
-end
+-- timed by a short calibration here, part by part (under --estimate the
+-- host prints the total after them)
+local estimate = require "bagnold.estimate"
+local cores = math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2)
+local chosen, all = {}, {}
+if part.reduced then chosen[#chosen + 1] = {name = "size = " .. a.size, sweeps = sweeps} end
+if part.rates then chosen[#chosen + 1] = {name = "part = rates", sweeps = rates_sweeps} end
 
-local result = protocol.campaign(sweeps, {out = a.out, compact = true,
-                                          checkpoint = {wall = 120}})
+-- under estimate=true, what each rung of part rates costs, the whole
+-- design (not only what is left): its first chunk, and at most max_strain
+local function rung_costs()
+  for _, rate in ipairs(R6) do
+    for _, s in ipairs(rates_sweeps) do
+      local listed = false
+      for _, r in ipairs(s.rates) do listed = listed or r == rate end
+      for _, c in ipairs(listed and protocol.chains(s) or {}) do
+        local dt = bagnold.accurate_dt(c.Q)
+        estimate.add(N, c.phi, c.Q, math.ceil(rates_strain(rate, c.Q) / (rate * dt)), 1, dt,
+                     math.ceil(rates_max_strain(rate, c.Q) / (rate * dt)))
+      end
+    end
+    io.write(string.format("part = rates, the rung at %g (whole, with -j 1 the CPU time):\n",
+                           rate))
+    io.stdout:flush()
+    estimate.report(cores)
+    estimate.reset()
+  end
+end
+if part.rates and a.estimate then rung_costs() end
+
+for _, c in ipairs(chosen) do
+  for _, s in ipairs(c.sweeps) do
+    protocol.estimate(s, a.out, true)  -- resuming: what is left
+    all[#all + 1] = s
+  end
+  io.write(string.format("paper campaign (%s):\n", c.name))
+  io.stdout:flush()
+  estimate.report(cores)
+  estimate.reset()
+end
+if #chosen > 1 and not bagnold.estimating then
+  for _, s in ipairs(all) do protocol.estimate(s, a.out, true) end
+  io.write("paper campaign, in all:\n")
+  io.stdout:flush()
+  estimate.report(cores)
+  estimate.reset()
+end
+if a.estimate and not bagnold.estimating then return end
+
+local result = protocol.campaign(all, {out = a.out, compact = true,
+                                       checkpoint = {wall = 120}})
+
+-- part rates: per point its slowest rungs, whether every run was steady
+-- and met its target, and the hard-core test between neighbouring rungs
+local function z_of(p1, p2, k)
+  return (p1[k] - p2[k]) / math.sqrt(p1.err[k] ^ 2 + p2.err[k] ^ 2)
+end
+local function report_rates()
+  local by = {}
+  for _, p in ipairs(result.points) do
+    if p.tag == TAG then by[string.format("%g|%g|%g", p.phi, p.Q, p.rate)] = p end
+  end
+  io.write(string.format("\npart rates (tag %s): Bp, Bs at each rate; 'not steady' where a "
+                         .. "run's detector found it relaxing, 'target missed' where one "
+                         .. "ended at max_strain first\n", TAG))
+  for _, s in ipairs(rates_sweeps) do
+    for _, c in ipairs(protocol.chains(s)) do
+      if c.run == 1 then
+        for k = 3, #s.rates do  -- 1e-4 and below
+          local p = by[string.format("%g|%g|%g", c.phi, c.Q, s.rates[k])]
+          local up = by[string.format("%g|%g|%g", c.phi, c.Q, s.rates[k - 1])]
+          if p then
+            local z = up and string.format("  vs %g: z Bp %+.1f Bs %+.1f", up.rate,
+                                           z_of(up, p, "Bp"), z_of(up, p, "Bs")) or ""
+            io.write(string.format("phi %-5g Q %-4g rate %-6g Bp %.4g ± %.2g  Bs %.4g ± %.2g"
+                                   .. "%s%s%s\n", c.phi, c.Q, p.rate, p.Bp, p.err.Bp, p.Bs,
+                                   p.err.Bs, z, p.steady < 1 and "  not steady" or "",
+                                   p.target_met < 1 and "  target missed" or ""))
+          end
+        end
+      end
+    end
+  end
+end
+if part.rates and not bagnold.estimating then report_rates() end
+if not part.reduced then return end
 
 -- what it measured: the points at the slowest rate, then the two checks
 local function row(p, keys)
