@@ -86,24 +86,32 @@
 -- "target missed". Nowhere is a fixed half kept where the detector
 -- disagrees. Strain per rung (first chunk / most):
 --   1e-3 and 4e-4: 3 / 3 (seeds; one chunk, so the target is not sought)
---   1e-4: 3 / 6; Q = 500: 6 / 12 (cause A: Q = 500 relaxes slowest, and
+--   1e-4: 3 / 9; Q = 500: 6 / 12 (cause A: Q = 500 relaxes slowest, and
 --         its 1e-4 state seeds the 1e-5 rung; under the accurate step
 --         its strain costs a tenth of the paper's step's, 3x Q = 50's)
---   1e-5: 1.5 / 3; Q = 500: 2 / 6 (the paper: 4 to 100)
+--   1e-5: 2 / 6; Q = 500: 3 / 6 (the paper: 4 to 100)
 --   1e-6: 0.4 / 1.2 (the paper: 0.12 to 10)
+-- (A first try with 1.5 / 3 at 1e-5 found phi = 0.60, Q = 0.1 not steady
+-- at any rung, the banding of cause B: hence the longer most.)
 -- Cost (`bagnold run --resume scripts/paper.lua part=rates estimate=true`
 -- prints it per rung; CPU-hours, -j 1, expected from the first chunk / at
 -- most, every run to its max_strain; the calibration moves some 20% with
--- the machine's load, and the estimate ran 1.5-2x the time the first
--- campaign took):
---   1e-3    216 runs   0.05-0.08 h
---   4e-4    216 runs   0.13-0.15 h
---   1e-4    216 runs   0.7-0.8 / 1.4-1.6 h
---   1e-5    216 runs   2.9-3.1 / 6.9-7.5 h (Q = 500 and Q = 0.1 are half
---                                          of it: dt 0.0105 and 0.02)
+-- the machine's load):
+--   1e-3    216 runs   0.05-0.07 h
+--   4e-4    216 runs   0.13-0.18 h
+--   1e-4    216 runs   0.7-0.85 / 1.7-2.1 h
+--   1e-5    216 runs   4.2 / 10.8 h (Q = 500 and Q = 0.1 are half of it:
+--                                    dt 0.0105 and 0.02)
 --   1e-6     60 runs   1.2-1.8 / 3.7-4.4 h
---   in all  924 runs   5.0-5.7 / 12.3-13.4 h: within the 15 CPU-hours
---   allowed even if every run goes to its max_strain.
+--   in all  924 runs   6.2 / 16.1 h by the estimate.
+-- The estimate overstates the slow rungs: it calibrates at 1e-4, where
+-- the disks move farther per step and the neighbour list is rebuilt more
+-- often. Timed at the rung's own rate (bench/rate_cost.lua), a
+-- particle-step costs 1.6-4.3x less than calibrated at 1e-5 and 1.9-2.5x
+-- less at 1e-6 (phi 0.60-0.835, Q 0.1-500), and the first 1e-5 runs (phi
+-- 0.60, Q 0.1) ran 3.8x faster than calibrated. Divided by the smallest
+-- of those, 1.6: some 4 CPU-hours expected and 10 at most, within the 15
+-- allowed.
 -- What it cuts from the paper's grid, and why:
 --   phi: the reduced grid's 7 and 0.835 (the paper: 11; 0.65, 0.74, 0.76,
 --   0.81 are left out: a phi's 1e-5 rung costs 0.36 h, at most 0.86 h,
@@ -182,13 +190,13 @@ local R6 = {1e-3, 4e-4, 1e-4, 1e-5, 1e-6}
 local function rates_strain(rate, Q)
   if rate > 2e-4 then return 3 end                       -- 1e-3, 4e-4: the seeds
   if rate > 5e-5 then return Q >= 500 and 6 or 3 end    -- 1e-4
-  if rate > 5e-6 then return Q >= 500 and 2 or 1.5 end  -- 1e-5
+  if rate > 5e-6 then return Q >= 500 and 3 or 2 end    -- 1e-5
   return 0.4                                              -- 1e-6
 end
 local function rates_max_strain(rate, Q)
   if rate > 2e-4 then return 3 end
-  if rate > 5e-5 then return Q >= 500 and 12 or 6 end
-  if rate > 5e-6 then return Q >= 500 and 6 or 3 end
+  if rate > 5e-5 then return Q >= 500 and 12 or 9 end
+  if rate > 5e-6 then return 6 end
   return 1.2
 end
 local function rates_sweep(phi, Q, rates, seed)
