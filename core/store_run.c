@@ -147,13 +147,17 @@ static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_
 /* The plan of a window chosen at the end and of a run to a target, newer
  * than format 2's first files (so optional): the histograms at the
  * window's candidate starts (theta_at, nsnap x BG_THETA_BINS), their
- * spacing, the chunks and the targets (plan_target_Q, one per target). */
-static void write_window_plan(h5_ctx *c, hid_t run, const bg_measurement *m)
+ * spacing, the chunks and the targets (plan_target_Q, one per target).
+ * The histograms go only where the series goes (a checkpoint, a whole
+ * run): they serve to choose the window again, which needs the samples
+ * too, and in a compact run they would be 100 kB of a 20 kB file. */
+static void write_window_plan(h5_ctx *c, hid_t run, const bg_measurement *m, int parts)
 {
     if (m->snap_every > 0 && m->nsnap > 0) {
         const hsize_t ns = m->nsnap * BG_THETA_BINS;
         h5_attr_int(c, run, "plan_snap_every", m->snap_every);
-        h5_write(c, run, "theta_at", H5T_NATIVE_INT64, 1, &ns, 0, m->theta_at);
+        if (parts & BG_RUN_SERIES)
+            h5_write(c, run, "theta_at", H5T_NATIVE_INT64, 1, &ns, 0, m->theta_at);
     }
     if (m->chunk > 0) {
         h5_attr_int(c, run, "plan_chunk", m->chunk);
@@ -254,7 +258,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
 #define W_DOUBLE(k) h5_attr_double(&c, run, "plan_" #k, m->k);
     PLAN_DOUBLES(W_DOUBLE)
 #undef W_DOUBLE
-    write_window_plan(&c, run, m);
+    write_window_plan(&c, run, m, parts);
     /* each average a dataset of one number, with its error and unit */
     hid_t avg = h5_group_create(&c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES; q++) {

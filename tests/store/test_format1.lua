@@ -74,13 +74,26 @@ local f = io.open(paper .. "/runs.csv")
 if f then
   f:close()
   local all = bagnold.open(paper, "r"):runs()
-  check.ok(#all >= 585, "data/paper: " .. #all .. " runs read")
-  -- the window's numbers (issue 25) are newer than every one of them
-  local window = {"discard", "g", "n_eff", "steady", "target_met", "measured"}
-  local nan = 0
+  -- the first campaign's runs record no dt_rule: they are older than it
+  -- and than the window's numbers (issue 25), which read as NaN there;
+  -- the runs of paper.lua's part rates (dt_rule "accurate") have them
+  local old, new = {}, {}
   for _, r in ipairs(all) do
+    local list = (r.dt_rule or "") == "" and old or new
+    list[#list + 1] = r
+  end
+  check.ok(#old >= 585, "data/paper: " .. #old .. " runs of the first campaign read")
+  local window = {"discard", "g", "n_eff", "steady", "target_met", "measured"}
+  local nan, numbers = 0, 0
+  for _, r in ipairs(old) do
     for _, q in ipairs(window) do nan = nan + (r[q] ~= r[q] and 1 or 0) end
   end
-  check.eq(nan, #all * #window, "data/paper: the window's numbers read as NaN")
+  for _, r in ipairs(new) do
+    for _, q in ipairs{"discard", "g", "n_eff", "steady"} do
+      numbers = numbers + (r[q] == r[q] and 1 or 0)
+    end
+  end
+  check.eq(nan, #old * #window, "data/paper: the window's numbers read as NaN in old runs")
+  check.eq(numbers, #new * 4, "data/paper: and as numbers in new ones")
 end
 check.done()
