@@ -10,7 +10,8 @@
  * the window's first sample), so an error never rests on blocks that
  * straddle a discarded transient, and longer blocks join the estimate as
  * soon as there are BG_MIN_BLOCKS of them (stats.h). The run stops at the
- * first chunk end where every error is within its target. */
+ * first chunk end where every error is within its target (and, under the
+ * automatic discard, the window is steady). */
 #include "measure.h"
 #include "equilibration.h"
 #include "integrate.h"
@@ -367,9 +368,14 @@ static void choose_window(bg_measurement *m)
     memcpy(m->theta0, &m->theta_at[j * BG_THETA_BINS], sizeof m->theta0);
 }
 
-/* Whether every targeted error is within its target. */
+/* Whether every targeted error is within its target, and, under the
+ * automatic discard, the window steady: where the detector finds the run
+ * still relaxing, its errors rest on a drifting mean and meet no target,
+ * so a run with strain left to its max_steps goes on. */
 static int targets_met(const bg_measurement *m)
 {
+    if (m->discard < 0 && !(m->q[BG_Q_steady].mean == 1))
+        return 0;
     for (int q = 0; q < BG_NQUANTITIES; q++) {
         if (isnan(m->target[q]))
             continue;

@@ -1,8 +1,10 @@
 -- test_hardcore.lua — protocol.hardcore (issue 25 §3) on a small, fast
--- ladder: N = 64 at phi = 0.5, Q = 10, rates 0.1 to 0.001, each rung to a
+-- ladder: N = 64 at phi = 0.5, Q = 10, rates 0.1 to 0.0003, each rung to a
 -- target of 3% in B_p within 4 strain. Known outcome (seed 2): the first two
 -- rungs disagree (B_p 3.75 against 10.2), so the limit cannot hold at the
--- second rung; it holds at 0.003, the fourth. The rule is checked against
+-- second rung; it holds at 0.001, the fifth (at 0.003 the rung's window
+-- is not steady, so it is measured on to its max_strain, and then differs
+-- from the rung above). The rule is checked against
 -- its definition on the points themselves; a ladder of two disagreeing
 -- rungs does not reach the limit; the results directory shows the limit
 -- rung in points and bagnold table, and a resume reads it all back.
@@ -12,16 +14,16 @@ local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
 local dir = check.tmpdir()
-local spec = {N = 64, phi = 0.5, Q = 10, rates = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3}, runs = 1,
+local spec = {N = 64, phi = 0.5, Q = 10, rates = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4}, runs = 1,
               strain = 1, seed = 2, measure = {target = {Bp = 0.03}, max_strain = 4},
               agree = {Bp = 2, Bs = 2}, out = dir .. "/out"}
 local r = protocol.hardcore(spec)
 check.eq(#r.limits, 1, "one (phi, Q)")
 local limit = r.limits[1]
 check.eq(limit.reached, true, "the limit is reached")
-check.eq(limit.rate, 3e-3, "at the fourth rung")
-check.eq(limit.rungs, 4, "no rung run below it")
-check.eq(#r.runs, 4, "four runs")
+check.eq(limit.rate, 1e-3, "at the fifth rung")
+check.eq(limit.rungs, 5, "no rung run below it")
+check.eq(#r.runs, 5, "five runs")
 
 -- the rule, from its definition: rung k holds iff steady and |z| <= 2 in Bp and Bs
 local points = r.points
@@ -33,30 +35,31 @@ local function holds(a, b)
   return b.steady == 1
 end
 for k = 2, #points do
-  check.eq(holds(points[k - 1], points[k]), k == 4, "rung " .. k .. " against the rung above")
+  check.eq(holds(points[k - 1], points[k]), k == 5, "rung " .. k .. " against the rung above")
 end
 check.ok(math.abs(points[2].Bp - points[1].Bp) > 2 * math.sqrt(points[1].err.Bp ^ 2
                                                                 + points[2].err.Bp ^ 2),
          "the first two rungs disagree: stopping there would be wrong")
 for k, p in ipairs(points) do
-  check.eq(p.limit, k == 4 and "limit" or "", "points mark the limit rung")
+  check.eq(p.limit, k == 5 and "limit" or "", "points mark the limit rung")
   check.ok(p.measured >= 1 - 1e-9 and p.measured <= 4 + 1e-9, "each rung measured to its target")
 end
-check.eq(limit.point.Bp, points[4].Bp, "the hard-core value is the limit rung's")
--- B_s rose over the first three rates (0.97, 1.57, 2.59): a trend
-check.eq(table.concat(limit.trend, ","), "Bs", "the trend check")
+check.eq(limit.point.Bp, points[5].Bp, "the hard-core value is the limit rung's")
+-- B_s rose over the first three rates (0.97, 1.57, 2.59), and B_p moved
+-- the same way twice over three of the five: trends
+check.eq(table.concat(limit.trend, ","), "Bp,Bs", "the trend check")
 
 -- the table shows it, and a resume reads the ladder back
 local table_mod = require "bagnold.table"
 local _, rows = table_mod.rows(dir .. "/out")
 local marks = {}
 for _, p in ipairs(rows) do marks[#marks + 1] = string.format("%g:%s", p.rate, p.limit) end
-check.eq(table.concat(marks, " "), "0.003:limit 0.01: 0.03: 0.1:",
-         "bagnold table: the limit rung (no 0.001 run: the ladder stopped)")
+check.eq(table.concat(marks, " "), "0.001:limit 0.003: 0.01: 0.03: 0.1:",
+         "bagnold table: the limit rung (no 0.0003 run: the ladder stopped)")
 bagnold.resuming = true
 local again = protocol.hardcore(spec)
 bagnold.resuming = false
-check.eq(again.limits[1].rate, 3e-3, "resumed: the same limit")
+check.eq(again.limits[1].rate, 1e-3, "resumed: the same limit")
 check.eq(again.points[1].Bp, r.points[1].Bp, "resumed: read back")
 
 -- two disagreeing rungs: not reached, marked on the last
