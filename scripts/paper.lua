@@ -81,10 +81,11 @@
 -- Steady and errors. Every rung measures with discard = "auto" (Chodera's
 -- largest effective sample) to a target of 5% relative error per run in
 -- B_p and B_sigma (3 runs: some 3% a point), in chunks, up to max_strain;
--- a run whose detector finds it relaxing says so (steady = 0, and "not
--- steady" in the report below), one that runs out of strain first says
--- "target missed". Nowhere is a fixed half kept where the detector
--- disagrees. Strain per rung (first chunk / most):
+-- a window the detector finds still relaxing meets no target, so such a
+-- run goes on to its max_strain, and one that ends there unsteady says
+-- so (steady = 0, and "not steady" in the report below); one that runs
+-- out of strain before its errors are met says "target missed". Nowhere
+-- is a fixed half kept where the detector disagrees. Strain per rung (first chunk / most):
 --   1e-3 and 4e-4: 3 / 3 (seeds; one chunk, so the target is not sought)
 --   1e-4: 3 / 9; Q = 500: 6 / 12 (cause A: Q = 500 relaxes slowest, and
 --         its 1e-4 state seeds the 1e-5 rung; under the accurate step
