@@ -314,7 +314,9 @@ local function report_rates()
                                            z_of(up, p, "Bp"), z_of(up, p, "Bs")) or ""
             io.write(string.format("phi %-5g Q %-4g rate %-6g Bp %.4g ± %.2g  Bs %.4g ± %.2g"
                                    .. "%s%s%s\n", c.phi, c.Q, p.rate, p.Bp, p.err.Bp, p.Bs,
-                                   p.err.Bs, z, p.steady < 1 and "  not steady" or "",
+                                   p.err.Bs, z, p.steady < 1 and string.format(
+                                     "  not steady (%d of %d runs)",
+                                     math.floor((1 - p.steady) * p.runs + 0.5), p.runs) or "",
                                    p.target_met < 1 and "  target missed" or ""))
           end
         end
