@@ -3,22 +3,44 @@
 -- campaign measures, and whether they agree.
 --
 --   bagnold run scripts/claims.lua [data=data/paper] [out=doc/REPRODUCTION.md]
+--       [tag=paper-rates] [rate=1e-5] [above=1e-4]
 --
 -- doc/REPRODUCTION.md is this script's output: regenerate it, never edit
--- it. Agreement is judged in the table by a rule written beside each
--- claim (within two standard errors of the reference's value, or inside
--- its range widened by two errors); the causes of disagreements, and the
--- experiments that found them, are in `causes` below.
+-- it. The grid is the runs tagged `tag` (paper.lua part=rates: "paper-rates";
+-- "none": the untagged grid of part=reduced), judged at `rate` (the
+-- paper's figures are at 1e-5), with `above` the rung above it for the
+-- hard-core and rate rows.
+--
+-- Three verdicts. A row AGREES when ours lies within its tolerance of the
+-- paper's value, DISAGREES beyond it, and is INCONCLUSIVE when it could not
+-- have failed: when twice the combined error alone exceeds the row's
+-- resolution (the smallest difference that matters to the claim), or when
+-- its data is not steady or not there. Every row states its tolerance:
+-- k = 2 combined standard errors (ours, and the paper's where it gives
+-- one: quoted in the row) plus a systematic allowance whose size and reason
+-- the row gives. Tolerances are set by these rules, never widened until a
+-- row passes. The causes of disagreements, and the experiments that found
+-- them, are in `causes` below.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
 
-local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md"}
+local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
+                      rate = 1e-5, above = 1e-4}
 local store = bagnold.open(a.data)
 local runs = store:runs()
-local points = protocol.points(runs)
+-- The grid judged is the runs tagged a.tag, untagged here so that the
+-- analysis sees them as the main grid; the other grid keeps a tag of its
+-- own ("grid-1e-4" for the untagged runs of part=reduced) beside it.
+local points = {}
+for _, p in ipairs(protocol.points(runs)) do
+  if a.tag ~= "none" then
+    if p.tag == a.tag then p.tag = nil elseif p.tag == nil then p.tag = "grid-1e-4" end
+  end
+  points[#points + 1] = p
+end
 local rates = analysis.values(points, "rate")
-local slow, fast = rates[1], rates[2]
+local slow, fast = a.rate, a.above
 local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
 local phi_top = phis[#phis]
 
@@ -66,13 +88,15 @@ local anisotropy = "(σ_dev - σ)/σ follows from δp/p and μ by the reference'
   .. "Q=2` shears three fresh chains with the campaign's protocol, continues the 1e-4 rung "
   .. "8 strain more, then runs a rung at 3e-5. One seed's δp/p stays at 0.21-0.24 through "
   .. "all three stages, the others' at 0.09-0.17 (errors 0.015-0.03), so (σ_dev - σ)/σ is "
-  .. "9-15% for one seed and 1.7-4.8% for the two others, the paper's ~2%: neither run "
+  .. "9-15% for one seed and 1.7-4.8% for the two others: neither run "
   .. "length nor the rate moves a seed's value beyond its error. The three seeds' layers "
   .. "have the same density contrast (0.14 of 8 layers, 2 strain at 3e-5). At φ = 0.80 the "
   .. "same script gives (σ_dev - σ)/σ at most 0.25% and a contrast of 0.02-0.04 for every "
-  .. "seed. The largest value is thus a seed that stays in a state of high anisotropy at "
-  .. "φ = 0.60, where the flow bands (B); what selects that state is not established (not "
-  .. "the bands' contrast along the gradient)."
+  .. "seed. At φ = 0.60 the anisotropy thus differs from state to state by more than its "
+  .. "error (the committed runs above, and one of the experiment's three chains, lie well "
+  .. "above the paper's 2%; two of its chains near it), in a flow that bands (B); what "
+  .. "selects a state's anisotropy is not established (not the bands' contrast along the "
+  .. "gradient)."
 local causes = {{label = "A", text = steady500}, {label = "B", text = bands},
                 {label = "C", text = jam}}
 -- which rows a cause explains: by their id and what they are about
@@ -80,6 +104,7 @@ local function cause_of(r)
   if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
     return "A"
   end
+  if r.claim:find("kinetic fraction of p at the smallest φ", 1, true) then return "G" end
   if r.claim:find("φ 0.6,", 1, true) or r.claim:find("smallest φ (0.6)", 1, true)
      or r.claim:find("small φ (0.6)", 1, true) then
     return "B"
@@ -87,7 +112,7 @@ local function cause_of(r)
   if r.claim:find("φ 0.83,", 1, true) or r.claim:find("near φ_J", 1, true) then
     return "C"
   end
-  if r.claim:find("τ_dur rises", 1, true) or r.claim:find("ν_coll ∝ rate", 1, true) then
+  if r.claim:find("τ_dur rises", 1, true) then
     return "D"
   end
   if r.claim:find("Q* at φ = 0.78", 1, true) or r.claim:find("Q* from B_p^el", 1, true) then
@@ -97,72 +122,199 @@ local function cause_of(r)
 end
 
 local rows = {}
-local function row(id, claim, paper, ours, verdict, data)
-  if ours:find("inf") or ours:find("nan") then verdict = "no data" end  -- an empty selection
-  rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = verdict,
-                     data = data}
+-- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
+-- qualitative rule in words
+local function row(id, claim, paper, ours, v, data)
+  if ours:find("inf") or ours:find("nan") then v = {"inconclusive", "no data"} end
+  rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
+                     tolerance = v[2], data = data}
 end
 local function pm(v, e, digits)
   local f = "%." .. (digits or 3) .. "g"
   return string.format(f .. " ± " .. "%.2g", v, e)
 end
 local function within(v, e, target, k) return math.abs(v - target) <= (k or 2) * e end
-local function verdict(ok) return ok and "agree" or "disagree" end
+local K = 2  -- standard errors in every tolerance
+local function g2(x) return string.format("%.2g", x) end
+
+-- ours ± err against the paper's value ± paper_err: agree when
+-- |ours - paper| <= K sqrt(err^2 + paper_err^2) + allowance (o.why says
+-- what the allowance is for); inconclusive when K sqrt(...) alone exceeds
+-- o.resolution. A row without data is inconclusive.
+local function judge(o)
+  if not (o.ours == o.ours and o.err == o.err) then return {"inconclusive", "no data"} end
+  local sigma = math.sqrt(o.err ^ 2 + (o.paper_err or 0) ^ 2)
+  local tol = K * sigma + (o.allowance or 0)
+  local text = string.format("|Δ| = %s against %s = 2σ %s%s", g2(math.abs(o.ours - o.paper)),
+                             g2(tol), g2(K * sigma),
+                             (o.allowance or 0) > 0 and " + " .. g2(o.allowance) .. " (" .. o.why
+                               .. ")" or "")
+  if o.resolution and K * sigma > o.resolution then
+    return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
+  end
+  return {math.abs(o.ours - o.paper) <= tol and "agree" or "disagree", text}
+end
+
+-- values {v, e, where} against the paper's range [lo, hi]: each inside
+-- within K e + allowance; inconclusive when some K e exceeds the range's
+-- width (that value could not fall outside).
+local function judge_range(values, lo, hi, allowance, why)
+  if #values == 0 then return {"inconclusive", "no data"} end
+  local outside, loose = {}, {}
+  for _, x in ipairs(values) do
+    local tol = K * x.e + (allowance or 0)
+    if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
+    if K * x.e > hi - lo then loose[#loose + 1] = x.where end
+  end
+  local text = string.format("each value within %s to %s by 2σ%s", g2(lo), g2(hi),
+                             (allowance or 0) > 0 and " + " .. g2(allowance) .. " (" .. why .. ")"
+                               or "")
+  if #outside > 0 then
+    return {"disagree", text .. "; outside: " .. table.concat(outside, ", ")}
+  end
+  if #loose > 0 then
+    return {"inconclusive", text .. "; 2σ wider than the range at " .. table.concat(loose, ", ")}
+  end
+  return {"agree", text}
+end
+
+-- a weighted least-squares line y = c + s x through {x, y, e}: s, its error
+local function slope(xs, ys, es)
+  local S, Sx, Sy, Sxx, Sxy = 0, 0, 0, 0, 0
+  for i = 1, #xs do
+    local w = 1 / es[i] ^ 2
+    S, Sx, Sy = S + w, Sx + w * xs[i], Sy + w * ys[i]
+    Sxx, Sxy = Sxx + w * xs[i] ^ 2, Sxy + w * xs[i] * ys[i]
+  end
+  local det = S * Sxx - Sx * Sx
+  return (S * Sxy - Sx * Sy) / det, math.sqrt(S / det)
+end
+
+-- a trend: the paper's slope `paper` (its sign is the claim) against ours
+-- s ± e. Agree: s has the paper's sign by 2σ and lies within 2σ +
+-- allowance of the paper's slope; disagree: s has the other sign by 2σ, or
+-- lies further than that from the paper's slope; inconclusive otherwise.
+local function judge_slope(s, e, paper, allowance, why)
+  if not (s == s and e == e) then return {"inconclusive", "no data"} end
+  local tol = K * e + allowance
+  local text = string.format("slope %s ± %s against %s, within 2σ + %s (%s)", g2(s), g2(e),
+                             g2(paper), g2(allowance), why)
+  local same_sign = s * paper > 0 and math.abs(s) > K * e
+  local other_sign = s * paper < 0 and math.abs(s) > K * e
+  if other_sign or math.abs(s - paper) > tol then return {"disagree", text} end
+  if same_sign then return {"agree", text} end
+  return {"inconclusive", text .. "; not distinguishable from flat"}
+end
+
+local function rule(ok, words) return {ok and "agree" or "disagree", words} end
+
 local function pt(phi, Q, rate)
   return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
 end
 local grid = string.format("%s, rate %g", a.data, slow)
+-- a point's data unsteady: a verdict from it would rest on a drifting mean
+local function unsteady(list)
+  local names = {}
+  for _, p in ipairs(list) do
+    if p and p.steady and p.steady < 1 then
+      names[#names + 1] = string.format("φ %g Q %g rate %g", p.phi, p.Q, p.rate)
+    end
+  end
+  return #names > 0 and names or nil
+end
+local function steady_or(v, list)
+  local bad = unsteady(list)
+  if bad then return {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
+  return v
+end
 
 -- e(Q) and the contact duration: exact, from the contact law
 for _, c in ipairs{{0.5, 0}, {2, 0.3970}, {10, 0.8373}, {500, 0.9965}} do
   local e = bagnold.collide{pair = "ss", Q = c[1]}.e_exact
   row("e", string.format("e of two small disks at Q = %g", c[1]), string.format("%.4f", c[2]),
-      string.format("%.4f (exact)", e), verdict(math.abs(e - c[2]) < 5e-5), "contact law")
+      string.format("%.4f (exact)", e),
+      judge{ours = e, err = 0, paper = c[2], allowance = 5e-5, why = "the paper's 4 digits"},
+      "contact law")
 end
 local Qd = 0.5 * math.sqrt(4 / math.pi)
 row("e", "e = 0 below Q_d", "Q_d = 0.564", string.format("Q_d = %.4f", Qd),
-    verdict(math.abs(Qd - 0.564) < 5e-4), "contact law")
+    judge{ours = Qd, err = 0, paper = 0.564, allowance = 5e-4, why = "the paper's 3 digits"},
+    "contact law")
 local sb = bagnold.collide{pair = "sb", Q = 500}
 row("tau", "small-big contact duration at large Q", "3.84 τ_e",
     string.format("%.3f (exact), %.3f (simulated)", sb.duration_exact, sb.duration),
-    verdict(math.abs(sb.duration_exact - 3.84) < 0.005), "contact law, Q = 500")
+    judge{ours = sb.duration_exact, err = 0, paper = 3.84, allowance = 0.005,
+          why = "the paper's 3 digits"}, "contact law, Q = 500")
 
 -- Q* and its divergence
 local fits = {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
   fits[q] = {}
-  for _, f in ipairs(analysis.crossover(points, q)) do
+  for _, f in ipairs(analysis.crossover(points, q, {rate = slow})) do
     if not f.failed then fits[q][#fits[q] + 1] = f end
   end
 end
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
+-- a fit's error scaled by sqrt(chi2/dof) where the form misfits
+local function scaled_err(f, name) return f.err[name] * math.sqrt(math.max(1, f.chi2_dof)) end
 local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
 if f78 then
-  row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35", pm(math.abs(f78.p.Qstar), f78.err.Qstar),
-      verdict(within(math.abs(f78.p.Qstar), f78.err.Qstar, 7.35)), grid)
+  row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
+      pm(math.abs(f78.p.Qstar), f78.err.Qstar) .. string.format(" (χ²/dof %.2g)", f78.chi2_dof),
+      judge{ours = math.abs(f78.p.Qstar), err = scaled_err(f78, "Qstar"), paper = 7.35,
+            allowance = 0.05, why = "the paper's 3 digits", resolution = 0.25 * 7.35},
+      grid .. " (error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
 end
 local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
-      pm(fixed.p.x, fixed.err.x), verdict(within(fixed.p.x, math.sqrt(fixed.err.x ^ 2 + 0.02 ^ 2), 1.65)),
-      grid .. string.format(", %d φ, χ²/dof %.2g", #fits.Bp_el, fixed.chi2_dof))
+      pm(fixed.p.x, fixed.err.x),
+      judge{ours = fixed.p.x, err = scaled_err(fixed, "x"), paper = 1.65, paper_err = 0.02,
+            resolution = 0.35},
+      grid .. string.format(", %d φ, χ²/dof %.2g (resolution 0.35: 5 of the paper's errors)",
+                            #fits.Bp_el, fixed.chi2_dof))
   row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
-      verdict(within(fixed.p.Q0, math.sqrt(fixed.err.Q0 ^ 2 + 0.06 ^ 2), 1.89)), grid)
+      judge{ours = fixed.p.Q0, err = scaled_err(fixed, "Q0"), paper = 1.89, paper_err = 0.06,
+            resolution = 0.5}, grid .. " (resolution 0.5)")
 else
   row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
-      "disagree", grid)
+      {"inconclusive", "the fit failed"}, grid)
 end
+-- The free fit has four parameters; on 7 values of phi it cannot fail,
+-- and its resolution (5 of the paper's errors) says so.
 local okf, free = pcall(analysis.qstar, fits.Bp_el)
 if okf then
-  row("Qstar_fit", "the fit with φ_J free: φ_J", "≈ 0.8425", pm(free.p.phiJ, free.err.phiJ, 4),
-      verdict(within(free.p.phiJ, free.err.phiJ, 0.8425)), grid)
-  row("Qstar_fit", "the fit with φ_J free: x", "≈ 1.59", pm(free.p.x, free.err.x),
-      verdict(within(free.p.x, free.err.x, 1.59)), grid)
+  for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
+                     {"Q0", "Q0", 1.8, 0.1, 3}} do
+    row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
+        pm(free.p[c[1]], free.err[c[1]], c[5]),
+        judge{ours = free.p[c[1]], err = scaled_err(free, c[1]), paper = c[3], paper_err = c[4],
+              resolution = 5 * c[4]},
+        grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (resolution: 5 of the paper's "
+                              .. "errors)", #fits.Bp_el, free.chi2_dof))
+  end
 else
   row("Qstar_fit", "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
-      "disagree", grid)
+      {"inconclusive", "the fit failed"}, grid)
+end
+-- the free fit as the phi window shrinks from below
+do
+  local parts = {}
+  for drop = 0, 2 do
+    local list = {}
+    for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
+    local okw, w = pcall(analysis.qstar, list)
+    if okw and #list >= 5 then
+      parts[#parts + 1] = string.format("φ ≥ %g: φ_J %s, x %s", list[1].phi,
+                                        pm(w.p.phiJ, w.err.phiJ, 4), pm(w.p.x, w.err.x))
+    end
+  end
+  row("Qstar_fit", "the free fit as the φ window shrinks", "stable (φ_J 0.8425 ± 0.0010)",
+      #parts > 0 and table.concat(parts, "; ") or "no fit",
+      {"inconclusive", "four parameters on 5 to 7 points: the free fit cannot decide (above)"},
+      grid)
 end
 -- The three estimates of Q*, phi by phi: at how many of the phi with all
 -- three they agree pairwise within 2 sigma, with each fit's errors (scaled
@@ -191,27 +343,31 @@ local function three_agree(scaled)
   return agree, n, parts
 end
 do
-  local agree, n, parts = three_agree(false)
+  local agree, n, parts = three_agree(true)
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
       string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
-      verdict(n > 0 and agree == n), grid)
+      n == 0 and {"inconclusive", "no data"}
+        or rule(agree == n, "each pair within 2σ at every φ, errors scaled by sqrt(χ²/dof)"),
+      grid)
 end
-do  -- q, the large-Q exponent: each phi's fit inside the paper's range,
-  -- widened by 0.2 or by two of the fit's own errors, whichever is wider
-  -- (near jamming few values of Q lie above Q*, and q is loose there)
+do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
+  -- phi_J (1.1 to 1.5 for the pressure's parts, 0.6 to 1.0 for B_sigma^el,
+  -- over 0.60 to 0.835: a slope of 1.7); the line through each phi's q
   for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
-    local lo, hi, inside, loosest = math.huge, -math.huge, true, ""
+    local xs, ys, es, list = {}, {}, {}, {}
     for _, f in ipairs(fits[c[1]]) do
-      lo, hi = math.min(lo, f.p.q), math.max(hi, f.p.q)
-      local w = math.max(0.2, 2 * f.err.q)
-      inside = inside and f.p.q >= c[2] - w and f.p.q <= c[3] + w
-      if 2 * f.err.q > 0.2 then
-        loosest = loosest .. string.format("; at φ %g, %s", f.phi, pm(f.p.q, f.err.q))
-      end
+      xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, scaled_err(f, "q")
+      list[#list + 1] = string.format("%.2f", f.p.q)
     end
-    row("q", "q of " .. c[1], string.format("%.1f to %.1f", c[2], c[3]),
-        string.format("%.2f to %.2f%s", lo, hi, loosest), verdict(inside),
-        grid .. " (agree: each φ inside the range widened by 0.2 or two of its errors)")
+    local paper_slope = (c[3] - c[2]) / (0.835 - 0.60)
+    local s, e = 0 / 0, 0 / 0
+    if #xs >= 3 then s, e = slope(xs, ys, es) end
+    row("q", "q of " .. c[1] .. " rises as φ → φ_J",
+        string.format("%.1f to %.1f over φ 0.60 to 0.835", c[2], c[3]),
+        string.format("%s over φ %g to %g; slope %s", table.concat(list, ", "), phis[1], phi_top,
+                      pm(s, e)),
+        judge_slope(s, e, paper_slope, 0.5 * paper_slope, "half the paper's slope, for its "
+                    .. "'roughly'"), grid .. " (each φ's q, errors scaled by sqrt(χ²/dof))")
   end
 end
 
@@ -231,31 +387,78 @@ do
                                   .. "(largest ratio %.2g, at %s); at φ %g, Q %g: B_p^dis = %s",
                                   offenders, worst, where, phi_top, Qs[1],
                                   c and pm(c.Bp_dis, c.err.Bp_dis) or "no data"),
-      verdict(offenders == 0), grid .. " (agree: none elsewhere)")
+      rule(offenders == 0, "none elsewhere non-zero by 3σ and above 5% of B_p^el"), grid)
+end
+do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
+  local p1, p2 = pt(phi_top, Qs[1], slow), pt(phi_top, Qs[1], slow / 10)
+  if p1 and p2 then
+    local s = math.log(p1.Bs_dis / p2.Bs_dis) / math.log(10)
+    local e = math.sqrt((p1.err.Bs_dis / p1.Bs_dis) ^ 2 + (p2.err.Bs_dis / p2.Bs_dis) ^ 2)
+              / math.log(10)
+    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
+                             Qs[1], phi_top), "slope 1",
+        string.format("B_σ^dis %s at %g, %s at %g: d ln B / d ln rate = %s",
+                      pm(p1.Bs_dis, p1.err.Bs_dis), slow, pm(p2.Bs_dis, p2.err.Bs_dis), slow / 10,
+                      pm(s, e)),
+        steady_or(judge{ours = s, err = e, paper = 1, allowance = 0.25,
+                        why = "the paper's 'suggest'", resolution = 1}, {p1, p2}),
+        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  else
+    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
+                             Qs[1], phi_top), "slope 1", "no data at two rates",
+        {"inconclusive", "needs the rates " .. slow .. " and " .. slow / 10}, a.data)
+  end
 end
 
 -- kinetic fractions
-do
-  local function span(phi, a1, b1, absolute)
-    local lo, hi = math.huge, 0
-    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
-      local r = p[a1] / p[b1]
-      if absolute then r = math.abs(r) end
-      lo, hi = math.min(lo, r), math.max(hi, r)
-    end
-    return lo, hi
+local function fractions(phi, num, den, absolute)
+  local list = {}
+  for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow}, "Q")) do
+    local r = p[num] / p[den]
+    local e = math.abs(r) * math.sqrt((p.err[num] / p[num]) ^ 2 + (p.err[den] / p[den]) ^ 2)
+    list[#list + 1] = {v = absolute and math.abs(r) or r, e = e, where = string.format("Q %g", p.Q), p = p}
   end
-  local lo, hi = span(phis[1], "Bp_kin", "Bp")
+  return list
+end
+local function span_text(list, scale, digits)
+  local lo, hi = math.huge, -math.huge
+  for _, x in ipairs(list) do lo, hi = math.min(lo, x.v), math.max(hi, x.v) end
+  local f = "%." .. digits .. "f%%"
+  return string.format(f .. " to " .. f, scale * lo, scale * hi)
+end
+do
+  local list = fractions(phis[1], "Bp_kin", "Bp")
   row("kin", string.format("kinetic fraction of p at the smallest φ (%g)", phis[1]), "≈ 10%",
-      string.format("%.1f%% to %.1f%%", 100 * lo, 100 * hi), verdict(lo < 0.15 and hi > 0.05), grid)
-  lo, hi = span(phi_top, "Bp_kin", "Bp")
-  row("kin", string.format("kinetic fraction of p near φ_J (ours %g, the reference's 0.835)", phi_top),
-      "0.1% to 0.5%", string.format("%.2f%% to %.2f%%", 100 * lo, 100 * hi),
-      verdict(lo >= 0.0005 and hi <= 0.01), grid .. " (agree: within a factor 2 of the range)")
-  lo, hi = span(phi_top, "Bs_kin", "Bs", true)
-  row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1%",
-      string.format("%.3f%% to %.3f%%", 100 * lo, 100 * hi),
-      verdict(lo >= 0.00025 and hi <= 0.002), grid .. " (agree: within a factor 2)")
+      span_text(list, 100, 1),
+      judge_range(list, 0.07, 0.13, 0, nil), grid .. " ('roughly 10%' read as 7% to 13%)")
+  list = fractions(phi_top, "Bp_kin", "Bp")
+  row("kin", string.format("kinetic fraction of p near φ_J (ours %g)", phi_top),
+      "0.1% to 0.5% at 0.835", span_text(list, 100, 2), judge_range(list, 0.001, 0.005, 0, nil),
+      grid)
+  list = fractions(phi_top, "Bs_kin", "Bs", true)
+  row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
+      span_text(list, 100, 3), judge_range(list, 0.0005, 0.001, 0, nil), grid)
+  -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q
+  for _, c in ipairs{{"Bp_kin", 1, "rises"}, {"Bs_kin", -1, "falls"}} do
+    local wrong, n = {}, 0
+    for _, Q in ipairs(Qs) do
+      local line = analysis.select(points, {Q = Q, rate = slow}, "phi")
+      for k = 2, #line do
+        n = n + 1
+        local d = (line[k][c[1]] - line[k - 1][c[1]]) * c[2]
+        local e = math.sqrt(line[k].err[c[1]] ^ 2 + line[k - 1].err[c[1]] ^ 2)
+        if d < -K * e then
+          wrong[#wrong + 1] = string.format("Q %g φ %g→%g", Q, line[k - 1].phi, line[k].phi)
+        end
+      end
+    end
+    row("kin", string.format("%s %s with φ at every Q (Fig. 3)", c[1], c[3]), c[3],
+        #wrong == 0 and string.format("%s in all %d steps of φ", c[3], n)
+                    or string.format("against the claim by 2σ in %d of %d steps (%s)", #wrong, n,
+                                     table.concat(wrong, "; ")),
+        n == 0 and {"inconclusive", "no data"}
+          or rule(#wrong == 0, "no step of φ against the claim by more than 2σ"), grid)
+  end
   local negative = {}
   for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow}, "Q")) do
     if p.Bs_kin + 2 * p.err.Bs_kin < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
@@ -263,57 +466,213 @@ do
   row("kin", "B_σ^kin turns negative near φ_J", "negative",
       #negative > 0 and ("below zero by 2σ at φ " .. phi_top .. ", Q = " .. table.concat(negative, ", "))
                     or ("never below zero by 2σ at φ " .. phi_top),
-      verdict(#negative > 0), grid)
-end
-
--- beta_eff
-for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3}, {"Bs", Qs[#Qs], 1.4}} do
-  local lo = phis[math.max(1, #phis - 2)]
-  local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo})
-  if okb then
-    row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
-        pm(fit.p.beta, fit.err.beta), verdict(within(fit.p.beta, fit.err.beta, c[3]) or
-                                              math.abs(fit.p.beta - c[3]) < 0.15 * c[3]),
-        grid .. string.format(", φ ≥ %g (agree: within 2σ or 15%%)", lo))
+      rule(#negative > 0, "below zero by 2σ at some Q"), grid)
+  -- n T_g / p depends on Q (the fraction is not a function of phi alone)
+  local parts, n_dep = {}, 0
+  for _, phi in ipairs(phis) do
+    local l = fractions(phi, "Bp_kin", "Bp")
+    if #l >= 2 then
+      local lo, hi = l[1], l[1]
+      for _, x in ipairs(l) do
+        if x.v < lo.v then lo = x end
+        if x.v > hi.v then hi = x end
+      end
+      local z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2)
+      if z > 3 then n_dep = n_dep + 1 end
+      parts[#parts + 1] = string.format("φ %g: %.3g to %.3g", phi, lo.v, hi.v)
+    end
   end
+  row("kin", "n T_g / p depends on Q", "depends on Q, most at large φ",
+      string.format("largest and smallest over Q apart by 3σ at %d of %d φ (%s)", n_dep, #parts,
+                    table.concat(parts, "; ")),
+      #parts == 0 and {"inconclusive", "no data"}
+        or rule(n_dep > 0 and n_dep >= #parts // 2, "apart by 3σ at half the φ or more"), grid)
 end
 
--- friction
+-- B independent of Q below Q*: the central claim. At each phi, the points
+-- with Q at most a third of that phi's Q* (from B_p^el) against their mean
 do
-  local lo, hi = math.huge, -math.huge
-  for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow})) do
-    lo, hi = math.min(lo, p.mu), math.max(hi, p.mu)
+  local parts, bad, n = {}, {}, 0
+  for _, phi in ipairs(phis) do
+    local f = fit_at("Bp_el", phi)
+    if f then
+      local below = {}
+      for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow}, "Q")) do
+        if p.Q <= math.abs(f.p.Qstar) / 3 then below[#below + 1] = p end
+      end
+      if #below >= 2 then
+        for _, q in ipairs{"Bp", "Bs"} do
+          local sw, swx = 0, 0
+          for _, p in ipairs(below) do
+            sw, swx = sw + 1 / p.err[q] ^ 2, swx + p[q] / p.err[q] ^ 2
+          end
+          local mean, chi2 = swx / sw, 0
+          for _, p in ipairs(below) do chi2 = chi2 + ((p[q] - mean) / p.err[q]) ^ 2 end
+          local dof = #below - 1
+          n = n + 1
+          -- chi2 beyond its 99.9% point for dof: rough, chi2 > dof + 4.5 sqrt(2 dof)
+          if chi2 > dof + 4.5 * math.sqrt(2 * dof) then
+            bad[#bad + 1] = string.format("%s at φ %g (χ² %.1f on %d)", q, phi, chi2, dof)
+          end
+        end
+        parts[#parts + 1] = string.format("φ %g: %d Q ≤ %.2g", phi, #below, math.abs(f.p.Qstar) / 3)
+      end
+    end
   end
-  row("mu", string.format("μ tends to a common μ_J near φ_J (ours at φ %g)", phi_top), "μ_J ≈ 0.093",
-      string.format("μ from %.4f to %.4f over Q", lo, hi),
-      verdict(hi - lo < 0.02 and math.abs(0.5 * (lo + hi) - 0.093) < 0.02), grid)
+  row("flat", "B_p and B_σ independent of Q below Q*", "flat in Q for Q < Q*",
+      #bad == 0 and string.format("constant within errors in all %d tests (%s)", n,
+                                  table.concat(parts, "; "))
+                 or string.format("%d of %d tests not constant: %s", #bad, n, table.concat(bad, "; ")),
+      n == 0 and {"inconclusive", "fewer than two Q below Q*/3 at every φ"}
+        or rule(#bad == 0, "χ² about the weighted mean of the points with Q ≤ Q*/3 below "
+                .. "dof + 4.5 sqrt(2 dof), about its 99.9% point"),
+      grid)
+end
+
+-- Figs. 5, 6 and 8: the smallest Q overlap at every phi; the curves of all
+-- Q close in on a common one as phi -> phi_J
+do
+  for _, q in ipairs{"Bp", "Bs", "mu"} do
+    local off, n = {}, 0
+    for _, phi in ipairs(phis) do
+      local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
+      if p1 and p2 then
+        n = n + 1
+        local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+        if math.abs(z) > 3 then off[#off + 1] = string.format("φ %g (z = %+.1f)", phi, z) end
+      end
+    end
+    row("flat", string.format("%s at the two smallest Q (%g, %g) overlap at every φ", q, Qs[1],
+                              Qs[2]), "overlap",
+        #off == 0 and string.format("within 3σ at all %d φ", n)
+                   or string.format("apart by more than 3σ at %d of %d φ: %s", #off, n,
+                                    table.concat(off, ", ")),
+        n == 0 and {"inconclusive", "no data"}
+          or rule(#off == 0, "|z| ≤ 3 at every φ (Bonferroni for 7 at 1%)"), grid)
+  end
+  local spreads, text = {}, {}
+  for _, phi in ipairs(phis) do
+    local lo, hi = math.huge, 0
+    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
+      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p.Bp), math.max(hi, p.Bp) end
+    end
+    if hi > 0 then
+      spreads[#spreads + 1] = hi / lo
+      text[#text + 1] = string.format("φ %g: %.3g", phi, hi / lo)
+    end
+  end
+  local shrinking = #spreads >= 3
+  for k = #spreads - 1, #spreads do
+    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
+  end
+  row("flat", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)", "common curve",
+      "largest over smallest B_p over Q (steady points): " .. table.concat(text, "; "),
+      #spreads < 3 and {"inconclusive", "no data"}
+        or rule(shrinking, "the ratio falls over the three largest φ"), grid)
+end
+
+-- beta_eff: the power law's exponent over the largest phi, by window
+for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3}, {"Bs", Qs[#Qs], 1.4}} do
+  local windows, vals = {}, {}
+  for w = 3, 5 do
+    local lo = phis[math.max(1, #phis - w + 1)]
+    local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo, rate = slow})
+    if okb and #phis >= w then
+      local e = scaled_err(fit, "beta")
+      vals[#vals + 1] = {v = fit.p.beta, e = e, where = string.format("φ ≥ %g", lo)}
+      windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, e), lo,
+                                            fit.chi2_dof)
+    end
+  end
+  if #vals > 0 then
+    -- the windows must agree among themselves before the exponent is one number
+    local spread = false
+    for i = 2, #vals do
+      if not within(vals[i].v, math.sqrt(vals[i].e ^ 2 + vals[1].e ^ 2), vals[1].v) then
+        spread = true
+      end
+    end
+    local v = judge{ours = vals[1].v, err = vals[1].e, paper = c[3], allowance = 0.05 * c[3],
+                    why = "the paper's 2 digits"}
+    if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
+    local bad = unsteady(analysis.select(points, {Q = c[2], rate = slow}))
+    if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
+    row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
+        table.concat(windows, "; "), v, grid .. " (errors scaled by sqrt(χ²/dof))")
+  end
+end
+
+-- friction. The paper's mu_J claim is a limit, mu -> mu_J at every Q as
+-- phi -> phi_J: the spread of mu over Q must shrink toward phi_J, and the
+-- limit itself lies beyond our largest phi.
+do
+  local spreads, text = {}, {}
+  for _, phi in ipairs(phis) do
+    local lo, hi = math.huge, -math.huge
+    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
+      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p.mu), math.max(hi, p.mu) end
+    end
+    if hi > lo then
+      spreads[#spreads + 1] = hi - lo
+      text[#text + 1] = string.format("φ %g: %.3f to %.3f", phi, lo, hi)
+    end
+  end
+  local shrinking = #spreads >= 3
+  for k = #spreads - 1, #spreads do
+    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
+  end
+  row("mu", "μ over Q closes in on a common μ_J as φ → φ_J", "μ → μ_J ≈ 0.093 at every Q",
+      "steady points' μ over Q: " .. table.concat(text, "; "),
+      #spreads < 3 and {"inconclusive", "no data"}
+        or rule(shrinking, "the spread over Q shrinks over the three largest φ"), grid)
+  local p = pt(phi_top, Qs[1])
+  row("mu", "the limit μ_J itself", "0.093 (the paper's Ref. 15, at φ_J)",
+      p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
+                          Qs[1]) or "no data",
+      {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
   local below = {}
-  for _, p in ipairs(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi")) do
-    if p.mu + 2 * p.err.mu < 0.093 then below[#below + 1] = string.format("%g", p.phi) end
+  for _, q in ipairs(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi")) do
+    if q.mu + 2 * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
   end
+  local large = analysis.select(points, {Q = Qs[#Qs], rate = slow})
   row("mu", "at large Q, μ falls below μ_J", "below 0.093",
       #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
-                 or "never below by 2σ", verdict(#below > 0), grid)
+                 or "never below by 2σ",
+      steady_or(rule(#below > 0, "below 0.093 by 2σ at some φ"), large), grid)
+  -- mu rises as phi falls at the smallest Q
+  local line = analysis.select(points, {Q = Qs[1], rate = slow}, "phi")
+  local xs, ys, es = {}, {}, {}
+  for _, q in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = q.phi, q.mu, q.err.mu end
+  local s, e = 0 / 0, 0 / 0
+  if #xs >= 3 then s, e = slope(xs, ys, es) end
+  row("mu", string.format("μ rises as φ falls (Q = %g)", Qs[1]), "rises",
+      string.format("dμ/dφ = %s over φ %g to %g", pm(s, e), phis[1], phi_top),
+      (s == s) and rule(s < -K * e, "the line's slope below zero by 2σ") or {"inconclusive", "no data"},
+      grid)
 end
 
--- collision angles
+-- collision angles: at Q = 500 only from steady data
 do
   local phi = analysis.nearest(phis, 0.78)
-  local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow})
+  local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
+                                           tag = a.tag ~= "none" and a.tag or nil})
   if centres then
     local _, rel = analysis.abs_cos(centres, h)
     row("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
-        string.format("rms residual of the fit %.1f%% of the mean", 100 * rel), verdict(rel < 0.1),
-        grid .. " (agree: residual below 10%)")
+        string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
+        steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
+        grid)
   end
-  centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow})
+  centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
+                                     tag = a.tag ~= "none" and a.tag or nil})
   if centres then
     local best = 1
     for i = 1, #h do if h[i] > h[best] then best = i end end
     local at = centres[best]
     local folded = math.abs(((at + 90) % 180) - 90)
     row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
-        string.format("largest bin at %g°", at), verdict(folded > 70), grid)
+        string.format("largest bin at %g°", at), rule(folded > 70, "largest bin within 20° of ±90°"),
+        grid)
   end
 end
 
@@ -322,42 +681,74 @@ do
   local phi = analysis.nearest(phis, 0.78)
   local hiQ = {}
   for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
-  local parts, good = {}, true
+  local values, parts = {}, {}
   for _, Q in ipairs(hiQ) do
     local p = pt(phi, Q)
     if p then
       parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
-      good = good and p.tau_dur > 3.5 and p.tau_dur < 5
+      values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
     end
   end
-  row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4",
-      table.concat(parts, "; "), verdict(good), grid .. " (agree: 3.5 to 5)")
+  row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4, a little above 3.84",
+      table.concat(parts, "; "), judge_range(values, 3.84, 4.5, 0, nil),
+      grid .. " ('≈ 4, slightly bigger than 3.84' read as 3.84 to 4.5)")
   local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
   if p1 and p2 then
-    row("tau", "τ_dur rises by two orders of magnitude at small Q", "× ~100",
-        string.format("τ_dur(Q %g) / τ_dur(Q %g) = %.3g", Qs[1], Qs[#Qs], p1.tau_dur / p2.tau_dur),
-        verdict(p1.tau_dur / p2.tau_dur > 30), grid .. " (agree: more than 30)")
+    local r = p1.tau_dur / p2.tau_dur
+    local e = r * math.sqrt((p1.err.tau_dur / p1.tau_dur) ^ 2 + (p2.err.tau_dur / p2.tau_dur) ^ 2)
+    row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
+        string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
+        rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), grid)
   end
-  -- Q > Q*: the largest Q but one (the largest, 500, is not steady: cause A)
+  -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6)
+  local moved = {}
+  local n = 0
+  for _, Q in ipairs(Qs) do
+    local q1, q2 = pt(phi, Q, fast), pt(phi, Q, slow)
+    if q1 and q2 then
+      n = n + 1
+      local rel = math.abs(q1.tau_dur / q2.tau_dur - 1)
+      if rel > 0.2 then moved[#moved + 1] = string.format("Q %g: %.3g → %.3g", Q, q1.tau_dur, q2.tau_dur) end
+    end
+  end
+  row("tau", string.format("τ_dur varies little with the rate (φ %g, %g and %g)", phi, fast, slow),
+      "little", #moved == 0 and string.format("within 20%% at all %d Q", n)
+                             or string.format("moves by more than 20%% at %d of %d Q (%s)", #moved,
+                                              n, table.concat(moved, "; ")),
+      n == 0 and {"inconclusive", "no data"}
+        or rule(#moved == 0, "within 20% ('little' on the paper's log axis of two decades)"),
+      string.format("%s, rates %g and %g", a.data, fast, slow))
+  -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
+  -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
+  -- about what its log-log figures resolve: that is the allowance.
+  local function rate_slope(p1, p2, q)
+    local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
+    local e = math.sqrt((p1.err[q] / p1[q]) ^ 2 + (p2.err[q] / p2[q]) ^ 2)
+              / math.abs(math.log(p1.rate / p2.rate))
+    return s, e
+  end
   local big = Qs[#Qs - 1]
-  for _, c in ipairs{{big, "ν_coll ∝ rate for Q > Q*", "constant"},
-                     {Qs[1], "ν_coll sublinear in rate for Q < Q*", "ν/rate falls as the rate rises"}} do
-    local list, vals = {}, {}
-    for _, r in ipairs(rates) do
-      local p = pt(phi, c[1], r)
-      if p then
-        vals[#vals + 1] = {p.nu_coll / r, p.err.nu_coll / r}
-        list[#list + 1] = string.format("%.3g at %g", p.nu_coll / r, r)
-      end
+  for _, q in ipairs{{"nu_coll", "ν_coll"}, {"Z", "⟨Z⟩"}} do
+    local p1, p2 = pt(phi, big, fast), pt(phi, big, slow)
+    if p1 and p2 then
+      local s, e = rate_slope(p1, p2, q[1])
+      row(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g, Q %g)", q[2], phi,
+                                                     big), "slope 1",
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
+          steady_or(judge{ours = s, err = e, paper = 1, allowance = 0.03,
+                          why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
     end
-    local ok2 = #vals >= 2
-    if ok2 and c[3] == "constant" then  -- the two slowest rates, as the paper's lie
-      ok2 = within(vals[1][1], math.sqrt(vals[1][2] ^ 2 + vals[2][2] ^ 2), vals[2][1], 3)
-    elseif ok2 then
-      ok2 = vals[1][1] > vals[#vals][1]  -- slowest rate first
+    p1, p2 = pt(phi, Qs[1], fast), pt(phi, Qs[1], slow)
+    if p1 and p2 then
+      local s, e = rate_slope(p1, p2, q[1])
+      row(q[1] == "Z" and "Z" or "nu", string.format("%s slower than linear in rate for Q < Q* "
+                                                     .. "(φ %g, Q %g)", q[2], phi, Qs[1]),
+          "slope below 1",
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
+          steady_or(rule(s + K * e < 1 - 0.03, "below 1 by 2σ + 0.03, the allowance above"),
+                    {p1, p2}), string.format("%s, rates %g and %g", a.data, fast, slow))
     end
-    row("nu", string.format("%s (φ %g, Q %g)", c[2], phi, c[1]), c[3],
-        "ν_coll/rate: " .. table.concat(list, "; "), verdict(ok2), a.data .. ", three rates")
   end
   local lo, hi = math.huge, 0
   for _, p in ipairs(analysis.select(points, {rate = slow})) do
@@ -365,92 +756,125 @@ do
     if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
   end
   row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
-      verdict(lo > 0.9 and hi < 1.1), grid .. " (agree: within 10% everywhere)")
-  for _, c in ipairs{{big, "⟨Z⟩ ∝ rate for Q > Q*", function(s) return math.abs(s - 1) < 0.2 end, "slope 1"},
-                     {Qs[1], "⟨Z⟩ slower than linear in rate for Q < Q*", function(s) return s < 0.8 end,
-                      "slope below 1"}} do
-    local p1, p2 = pt(phi, c[1], fast), pt(phi, c[1], slow)
+      rule(lo > 0.9 and hi < 1.1, "within 10% everywhere, the paper's 'excellent agreement' on "
+           .. "a log axis"), grid)
+  -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b)
+  local same, tested, parts2 = 0, 0, {}
+  for _, ph in ipairs(phis) do
+    local p1, p2 = pt(ph, big, slow), pt(ph, big, slow / 10)
     if p1 and p2 then
-      local s = math.log(p1.Z / p2.Z) / math.log(fast / slow)
-      local e = math.sqrt((p1.err.Z / p1.Z) ^ 2 + (p2.err.Z / p2.Z) ^ 2) / math.log(fast / slow)
-      row("Z", string.format("%s (φ %g, Q %g)", c[2], phi, c[1]), c[4],
-          string.format("d ln Z / d ln rate = %s", pm(s, e)), verdict(c[3](s)),
-          string.format("%s, rates %g and %g", a.data, fast, slow))
+      tested = tested + 1
+      local s, e = rate_slope(p1, p2, "Z")
+      local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = ""}
+      same = same + (v[1] == "agree" and 1 or 0)
+      parts2[#parts2 + 1] = string.format("φ %g: %s", ph, pm(s, e))
     end
   end
+  row("Z", string.format("⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Q %g, Fig. 12b)",
+                         big), "independent",
+      tested > 0 and string.format("slope in rate %s", table.concat(parts2, "; "))
+                  or "no φ with two rates",
+      tested == 0 and {"inconclusive", string.format("needs rates %g and %g", slow, slow / 10)}
+        or rule(same == tested, "slope 1 within 2σ + 0.03 at every φ"), a.data)
   local z = analysis.select(points, {phi = phi, rate = slow}, "Q")
   local imin = 1
   for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
-  row("Z", "⟨Z⟩ non-monotonic in Q", "a minimum inside the Q range",
-      string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", z[imin].Q, z[1].Q, z[#z].Q),
-      verdict(imin > 1 and imin < #z), grid)
+  if #z > 0 then
+    row("Z", "⟨Z⟩ non-monotonic in Q", "a minimum inside the Q range",
+        string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", z[imin].Q, z[1].Q, z[#z].Q),
+        rule(imin > 1 and imin < #z, "the smallest ⟨Z⟩ at neither end of the Q range"), grid)
+  end
 end
 
 -- the constitutive exponents
-for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46}} do
+for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.02}} do
   local pts = analysis.select(points, {Q = c[1], rate = slow}, "I")
   local okc, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
   if okc then
     local f = c[2] == "a" and fit.phi or fit.mu
-    row("I", string.format("%s_eff at Q = %g", c[2], c[1]), string.format("≈ %.2g", c[3]),
-        pm(f.p[c[2]], f.err[c[2]]), verdict(within(f.p[c[2]], f.err[c[2]], c[3]) or
-                                             math.abs(f.p[c[2]] - c[3]) < 0.15 * c[3]),
-        grid .. " (agree: within 2σ or 15%; φ_J = 0.84335 and μ_J = 0.093 fixed)")
+    local v = judge{ours = f.p[c[2]], err = scaled_err(f, c[2]), paper = c[3], paper_err = c[4],
+                    allowance = c[4] and 0 or 0.05 * c[3],
+                    why = "the paper's 2 digits, read off its figure"}
+    row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+        c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
+        steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed)")
   end
 end
 
 -- the appendix
 do
-  local lo, hi = math.huge, 0
-  for _, p in ipairs(analysis.select(points, {phi = phis[1], rate = slow})) do
-    if p.Q <= 10 then lo, hi = math.min(lo, p.dp / p.Bp), math.max(hi, p.dp / p.Bp) end
+  local list = {}
+  for _, p in ipairs(analysis.select(points, {phi = phis[1], rate = slow}, "Q")) do
+    if p.Q <= 10 then
+      list[#list + 1] = {v = p.dp / p.Bp, e = math.abs(p.dp / p.Bp) * math.sqrt(
+        (p.err.dp / p.dp) ^ 2 + (p.err.Bp / p.Bp) ^ 2), where = string.format("Q %g", p.Q)}
+    end
   end
   row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
-      string.format("%.1f%% to %.1f%%", 100 * lo, 100 * hi), verdict(hi > 0.03 and hi < 0.2), grid)
+      span_text(list, 100, 1), judge_range(list, 0.05, 0.12, 0, nil), grid)
   local worst, where = 0, ""
   for _, p in ipairs(analysis.select(points, {rate = slow})) do
     local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
     if v > worst then worst, where = v, string.format("φ %g, Q %g", p.phi, p.Q) end
   end
   row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
-      string.format("largest %.2f%% (%s)", 100 * worst, where), verdict(worst < 0.03), grid)
+      string.format("largest %.2f%% (%s)", 100 * worst, where),
+      rule(worst < 0.03, "below 3%, the paper's 'about 2%' read to its first digit"), grid)
 end
 
 -- the checks of the campaign itself: the hard-core limit and Delta t.
--- At each phi a small and a large Q (0.1 and 50, above Q* everywhere):
--- the main grid's two slowest rates, or near jamming (phi >= 0.80, where B
--- still rose from 4e-4 to 1e-4) the supplement's 1e-4 and 3e-5 (tag slow).
--- Q = 500 is reported beside: its main-grid runs were not steady (cause A),
--- and at phi = 0.78 the supplement with 4x longer runs (tag long) tests it.
-local function pt_tag(phi, Q, rate, tag)
-  return analysis.select(points, {phi = phi, Q = Q, rate = rate, tag = tag})[1]
-end
-local function hardcore_row(phi, Q, r1, r2, tag)
-  local p1, p2 = pt_tag(phi, Q, r1, tag), pt_tag(phi, Q, r2, tag)
+-- At each phi a small and two large Q: the rung above against the rate
+-- judged (1e-4 and 1e-5), and where the grid has it, 1e-5 against 1e-6.
+-- protocol.hardcore's rule is the judge (both rungs steady, |z| <= 2 in
+-- B_p and B_sigma), and two things it only warns about make a row
+-- inconclusive: a drift the same way over the last three rungs (near phi_J
+-- the soft-core side of Bagnold scaling), and a combined error above 10%
+-- of the value, too wide to see a soft-core gap of that size.
+local function hardcore_row(phi, Q, r1, r2)
+  local p1, p2 = pt(phi, Q, r1), pt(phi, Q, r2)
   if not (p1 and p2) then return end
-  local parts, good = {}, true
+  local ladder = analysis.select(points, {phi = phi, Q = Q}, "rate")  -- slowest first
+  local above = {}
+  for _, p in ipairs(ladder) do if p.rate >= r2 then above[#above + 1] = p end end
+  local parts, verdict, why = {}, "agree", {}
   for _, q in ipairs{"Bp", "Bs"} do
-    local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-    good = good and math.abs(z) < 3
+    local sigma = math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+    local z = (p1[q] - p2[q]) / sigma
     parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
+    if math.abs(z) > K then verdict = "disagree" end
+    if verdict ~= "disagree" and K * sigma > 0.1 * math.abs(p2[q]) then
+      verdict, why[#why + 1] = "inconclusive", q .. "'s 2σ above 10%"
+    end
+    if verdict ~= "disagree" and #above >= 3 then
+      local c, b, a3 = above[1][q], above[2][q], above[3][q]
+      if (b - a3) * (c - b) > 0 then
+        verdict = "inconclusive"
+        why[#why + 1] = string.format("%s drifts one way over rates %g, %g, %g (%.4g, %.4g, %.4g)",
+                                      q, above[3].rate, above[2].rate, above[1].rate, a3, b, c)
+      end
+    end
   end
-  row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree%s",
-                                phi, Q, r1, r2, tag and " (" .. tag .. ")" or ""),
-      "agree", table.concat(parts, ", "), verdict(good),
-      a.data .. (tag and ", tag " .. tag or "") .. " (agree: |z| < 3)")
+  local bad = unsteady({p1, p2})
+  if bad then verdict, why[#why + 1] = "inconclusive", "not steady: " .. table.concat(bad, ", ") end
+  row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree", phi, Q,
+                                r1, r2), "agree", table.concat(parts, ", "),
+      {verdict, "both steady, |z| ≤ 2; no drift over three rungs; 2σ ≤ 10%"
+                .. (#why > 0 and ("; " .. table.concat(why, "; ")) or "")}, a.data)
 end
 for _, phi in ipairs(phis) do
-  for _, Q in ipairs{Qs[1], 50} do
-    if pt_tag(phi, Q, 3e-5, "slow") then hardcore_row(phi, Q, 1e-4, 3e-5, "slow")
-    else hardcore_row(phi, Q, fast, slow) end
+  for _, Q in ipairs{Qs[1], 50, Qs[#Qs]} do
+    hardcore_row(phi, Q, fast, slow)
+    hardcore_row(phi, Q, slow, slow / 10)
   end
-  hardcore_row(phi, Qs[#Qs], fast, slow)
-  if pt_tag(phi, Qs[#Qs], slow, "long") then hardcore_row(phi, Qs[#Qs], fast, slow, "long") end
+end
+local base_tag = a.tag ~= "none" and "grid-1e-4" or nil  -- the grid the Delta t check sits beside
+local function old(phi, Q, rate, tag)
+  return analysis.select(points, {phi = phi, Q = Q, rate = rate, tag = tag or base_tag})[1]
 end
 for _, Q in ipairs{1, 50} do
   local phi = analysis.nearest(phis, 0.78)
-  local p1 = pt(phi, Q)
-  local p2 = analysis.select(points, {phi = phi, Q = Q, rate = slow, tag = "dthalf"})[1]
+  local p2 = analysis.select(points, {phi = phi, Q = Q, rate = 1e-4, tag = "dthalf"})[1]
+  local p1 = old(phi, Q, 1e-4)
   if p1 and p2 then
     local parts, good = {}, true
     for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
@@ -459,122 +883,207 @@ for _, Q in ipairs{1, 50} do
       parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
     end
     row("dt", string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt, p2.dt),
-        "agree", table.concat(parts, ", "), verdict(good), a.data .. ", tag dthalf (agree: |z| < 3)")
+        "agree", table.concat(parts, ", "),
+        rule(good, "|z| < 3 in each of 4 quantities (Bonferroni for 4 at 1%)"),
+        a.data .. ", tag dthalf, rate 1e-4")
   end
 end
 
-do  -- cause C's evidence: how the kinetic fraction and mu at phi_top move with the rate
+-- no finite-size effect at N = 1024: the part=finite points at N = 4096
+-- (tag N4096, the 1e-4 grid's protocol) against the grid's N = 1024
+do
+  local parts, worst, n, loose = {}, "agree", 0, false
+  for _, phi in ipairs{0.78, 0.80} do
+    for _, Q in ipairs{1, 50} do
+      local big, small = old(phi, Q, 1e-4, "N4096"), old(phi, Q, 1e-4)
+      if big and small then
+        n = n + 1
+        for _, q in ipairs{"Bp", "Bs"} do
+          local sigma = math.sqrt(big.err[q] ^ 2 + small.err[q] ^ 2)
+          local z = (big[q] - small[q]) / sigma
+          parts[#parts + 1] = string.format("φ %g Q %g %s z = %+.1f", phi, Q, q, z)
+          if math.abs(z) > 3 then worst = "disagree" end
+          if K * sigma > 0.1 * math.abs(small[q]) then loose = true end
+        end
+      end
+    end
+  end
+  if worst == "agree" and loose then worst = "inconclusive" end
+  row("N", "no finite-size effect at N = 1024", "N = 1024 suffices away from φ_J",
+      n > 0 and table.concat(parts, "; ") or "no N = 4096 data (scripts/paper.lua part=finite)",
+      n == 0 and {"inconclusive", "no data"}
+        or {worst, "|z| ≤ 3 in each of " .. 2 * n .. " (Bonferroni at 1%); 2σ ≤ 10%"},
+      a.data .. ", tag N4096 against N = 1024, rate 1e-4")
+end
+
+-- the older grid's evidence for causes A and C (1e-3, 4e-4, 1e-4: the
+-- untagged runs of part=reduced, tagged grid-1e-4 here), and its
+-- supplements at phi 0.78, Q = 500 (tag long) and near jamming (tag slow)
+local old_rates = {1e-4, 4e-4, 1e-3}
+do  -- cause C: how the kinetic fraction and mu at phi_top move with the rate
   local parts = {}
   for _, Q in ipairs{Qs[1], Qs[#Qs]} do
     local f, m = {}, {}
-    for k = #rates, 1, -1 do
-      local p = pt(phi_top, Q, rates[k])
+    for k = #old_rates, 1, -1 do
+      local p = old(0.83, Q, old_rates[k])
       if p then
         f[#f + 1] = string.format("%.2f%%", 100 * p.Bp_kin / p.Bp)
         m[#m + 1] = string.format("%.3f", p.mu)
       end
     end
-    parts[#parts + 1] = string.format("at Q = %g, B_p^kin/B_p %s and μ %s", Q,
-                                      table.concat(f, " → "), table.concat(m, " → "))
+    if #f > 0 then
+      parts[#parts + 1] = string.format("at Q = %g, B_p^kin/B_p %s and μ %s", Q,
+                                        table.concat(f, " → "), table.concat(m, " → "))
+    end
   end
-  causes[3].text = causes[3].text .. " The kinetic fraction and μ there still move with the rate, from "
-        .. fmt_rates(rates) .. ": " .. table.concat(parts, "; ") .. ": neither has reached "
-        .. "its hard-core value at 1e-4."
+  if #parts > 0 then
+    causes[3].text = causes[3].text .. " The kinetic fraction and μ at φ 0.83 still move "
+          .. "with the rate, from " .. fmt_rates(old_rates) .. ": " .. table.concat(parts, "; ")
+          .. ": neither had reached its hard-core value at 1e-4."
+  end
 end
-
--- the supplements' evidence, from their data: at phi 0.78, Q = 500 run four
--- times longer (tag long), and near jamming the ladder taken on to 3e-5
--- (tag slow)
 do
-  local phi, Q = analysis.nearest(phis, 0.78), Qs[#Qs]
-  local function both(rate)
-    return pt(phi, Q, rate), pt_tag(phi, Q, rate, "long")
-  end
-  local m4, l4 = both(fast)
-  local m1, l1 = both(slow)
+  local phi, Q = 0.78, 500
+  local m4, l4 = old(phi, Q, 4e-4), old(phi, Q, 4e-4, "long")
+  local m1, l1 = old(phi, Q, 1e-4), old(phi, Q, 1e-4, "long")
   if m4 and l4 and m1 and l1 then
     local z = (l4.Bp - l1.Bp) / math.sqrt(l4.err.Bp ^ 2 + l1.err.Bp ^ 2)
     local text = string.format(" The supplement (tag long, %d runs) sheared φ = %g, Q = %g "
-      .. "for 16 strain at %g and at %g, four times the main grid's: B_p went from %s "
-      .. "(main grid) to %s at %g and from %s to %s at %g, so the main grid's runs had not "
+      .. "for 16 strain at 4e-4 and at 1e-4, four times the 1e-4 grid's: B_p went from %s "
+      .. "(grid) to %s at 4e-4 and from %s to %s at 1e-4, so the grid's runs had not "
       .. "relaxed; yet the two rates still disagree (z = %+.1f), B_p rising as the rate falls",
-      l1.runs, phi, Q, fast, slow, pm(m4.Bp, m4.err.Bp, 4), pm(l4.Bp, l4.err.Bp, 4), fast,
-      pm(m1.Bp, m1.err.Bp, 4), pm(l1.Bp, l1.err.Bp, 4), slow, z)
-    local l3 = pt_tag(phi, Q, 3e-5, "long")
+      l1.runs, phi, Q, pm(m4.Bp, m4.err.Bp, 4), pm(l4.Bp, l4.err.Bp, 4),
+      pm(m1.Bp, m1.err.Bp, 4), pm(l1.Bp, l1.err.Bp, 4), z)
+    local l3 = old(phi, Q, 3e-5, "long")
     if l3 then
       local z3 = (l1.Bp - l3.Bp) / math.sqrt(l1.err.Bp ^ 2 + l3.err.Bp ^ 2)
       text = text .. string.format("; taken on to 3e-5 (8 strain, %d runs), B_p is %s "
-        .. "(z = %+.1f against %g)", l3.runs, pm(l3.Bp, l3.err.Bp, 4), z3, slow)
+        .. "(z = %+.1f against 1e-4)", l3.runs, pm(l3.Bp, l3.err.Bp, 4), z3)
     end
     causes[1].text = causes[1].text .. text .. ". At Q = 500 run length is not the only "
-      .. "cause: the rate 4e-4 is not in the hard-core limit there, even at φ = 0.78, where "
-      .. "Q = 50 is (its rows above)."
+      .. "cause: the rate 4e-4 is not in the hard-core limit there, even at φ = 0.78."
   end
   local agree, total = 0, 0
-  for _, r in ipairs(rows) do
-    if r.id == "hardcore" and r.claim:find("(slow)", 1, true) then
-      total = total + 1
-      agree = agree + (r.verdict == "agree" and 1 or 0)
-    end
-  end
-  if total > 0 then
-    causes[3].text = causes[3].text .. string.format(" The supplement (tag slow) takes the "
-      .. "ladder on to 3e-5 at φ ≥ 0.80, for Q = 0.1 and 50: there 1e-4 and 3e-5 agree within "
-      .. "errors in %d of %d rows (above), so the slowest rate of the main grid is in the "
-      .. "hard-core limit at those φ, where 4e-4 is not near φ_J.", agree, total)
-  end
-end
-
--- D and E: how the collision statistics and Q* move with the rate, from
--- the ladders' three rates at phi 0.78
-do
-  local phi = analysis.nearest(phis, 0.78)
-  local big = Qs[#Qs - 1]
-  local tau, nu = {}, {}
-  for k = #rates, 1, -1 do
-    local r = rates[k]
-    local p1, p2, p3 = pt(phi, Qs[1], r), pt(phi, Qs[#Qs], r), pt(phi, big, r)
-    if p1 and p2 and p3 then
-      tau[#tau + 1] = string.format("%.3g", p1.tau_dur / p2.tau_dur)
-      nu[#nu + 1] = string.format("%.3g", p3.nu_coll / r)
-    end
-  end
-  causes[#causes + 1] = {label = "D", text = string.format("Our slowest rate is 10 times the "
-    .. "paper's, and at φ = %g the collision statistics still move with the rate where the "
-    .. "Bagnold coefficients no longer do (B at Q = %g agrees between 4e-4 and 1e-4, rows "
-    .. "above): from %s, τ_dur(Q %g)/τ_dur(Q %g) is %s, and ν_coll/rate at Q = %g is %s, "
-    .. "both growing as the rate falls. The rate is a cause of both rows; whether they reach "
-    .. "the paper's values at its 1e-5 is not tested.", phi, big, fmt_rates(rates), Qs[1],
-    Qs[#Qs], table.concat(tau, ", "), big, table.concat(nu, ", "))}
-  local at = {}
-  for _, r in ipairs{rates[2], rates[1]} do
-    for _, f in ipairs(analysis.crossover(points, "Bp_el", {rate = r})) do
-      if math.abs(f.phi - phi) < 1e-9 and not f.failed then
-        at[#at + 1] = string.format("%s at %g", pm(math.abs(f.p.Qstar), f.err.Qstar), r)
+  for _, ph in ipairs{0.80, 0.82, 0.83} do
+    for _, q in ipairs{0.1, 50} do
+      local p1, p2 = old(ph, q, 1e-4, "slow"), old(ph, q, 3e-5, "slow")
+      if p1 and p2 then
+        total = total + 1
+        local ok2 = true
+        for _, x in ipairs{"Bp", "Bs"} do
+          ok2 = ok2 and math.abs(p1[x] - p2[x]) <= K * math.sqrt(p1.err[x] ^ 2 + p2.err[x] ^ 2)
+        end
+        agree = agree + (ok2 and 1 or 0)
       end
     end
   end
-  -- the grid: the main grid's Q at phi with the paper's three others
+  if total > 0 then
+    causes[3].text = causes[3].text .. string.format(" The supplement (tag slow) took the "
+      .. "ladder on to 3e-5 at φ ≥ 0.80, for Q = 0.1 and 50: there 1e-4 and 3e-5 agree within "
+      .. "2σ in B_p and B_σ at %d of %d points.", agree, total)
+  end
+end
+
+-- D: what tau_dur counts, from scripts/durations.lua (data/experiments):
+-- each contact followed step by step at phi 0.78, rate 1e-4
+do
+  local function table_of(file)
+    local f = io.open(file)
+    if not f then return nil end
+    local t = {header = {}}
+    for line in f:lines() do
+      if line:sub(1, 1) == "#" then t.header[#t.header + 1] = line
+      else
+        local gap, n, nu, tau_n, tau_t, tau_c, little = line:match(
+          "^(%d+)%s+(%d+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)")
+        if gap then
+          t[tonumber(gap)] = {n = tonumber(n), nu = tonumber(nu), tau_n = tonumber(tau_n),
+                              tau_t = tonumber(tau_t), tau_c = tonumber(tau_c),
+                              little = tonumber(little)}
+        end
+      end
+    end
+    f:close()
+    return t
+  end
+  local lo = table_of("data/experiments/durations_phi0.78_Q0.1.txt")
+  local hi = table_of("data/experiments/durations_phi0.78_Q500.txt")
+  local p1, p2 = old(0.78, 0.1, 1e-4), old(0.78, 500, 1e-4)
+  local text = "The paper's τ_dur rises over two orders of magnitude from Q = 500 to 0.1 at "
+    .. "φ = 0.78 and 'varies little' with the rate over 1e-4 to 1e-6 (its Fig. 11a, which "
+    .. "includes 1e-4); ours rises 20-fold, at 1e-4 as at the slower rates (rows above). The "
+    .. "time step is ruled out: at φ 0.78, Q 0.1, 1e-4 one chain gave τ_dur 85.6 ± 1.1, "
+    .. "84.4 ± 1.0 and 85.8 ± 1.1 at Δt = 0.02, 0.01 and 0.005. "
+    .. "`bagnold run scripts/durations.lua phi=0.78 Q=0.1 time=3000` (and Q=500 time=150) "
+    .. "follows every contact of a steady state step by step and computes τ_dur under the "
+    .. "candidate definitions (data/experiments/durations_*.txt)"
+  if lo and hi and lo[0] and hi[0] then
+    local function ratio(k, key) return lo[k] and hi[k] and lo[k][key] / hi[k][key] or 0 / 0 end
+    text = text .. string.format(": bagnold's own count (gap 0) gives %.3g τ_e at Q 0.1 and "
+      .. "%.3g at Q 500, a ratio of %.3g (the campaign's %.3g / %.3g). The time-weighted "
+      .. "mean ⟨τ²⟩/⟨τ⟩, the duration of the contact a disk is in at a random instant, gives "
+      .. "%.3g and %.3g, a ratio of %.3g; counting contacts still open at the window's end "
+      .. "(censored) moves the number-weighted mean to %.3g and %.3g. Merging a pair's "
+      .. "contacts broken for at most 1, 2, 5, 20 and 100 steps gives ratios %.3g, %.3g, "
+      .. "%.3g, %.3g and %.3g. ⟨Z⟩ = 2 τ_dur ν_coll, which the paper finds in its data, "
+      .. "holds for the number-weighted mean under every gap (Little's law: Z/2ν is %.3g, "
+      .. "%.3g at gap 0 against τ_n %.3g, %.3g) and fails for the time-weighted one by the "
+      .. "factor ⟨τ²⟩/⟨τ⟩², %.2g at Q 0.1. So no definition that keeps ⟨Z⟩ = 2τν gives two "
+      .. "orders of magnitude", lo[0].tau_n, hi[0].tau_n, ratio(0, "tau_n"),
+      p1 and p1.tau_dur or 0 / 0, p2 and p2.tau_dur or 0 / 0, lo[0].tau_t, hi[0].tau_t,
+      ratio(0, "tau_t"), lo[0].tau_c, hi[0].tau_c, ratio(1, "tau_n"), ratio(2, "tau_n"),
+      ratio(5, "tau_n"), ratio(20, "tau_n"), ratio(100, "tau_n"), lo[0].little, hi[0].little,
+      lo[0].tau_n, hi[0].tau_n, lo[0].tau_t / lo[0].tau_n)
+    text = text .. (ratio(0, "tau_t") >= 100
+      and "; the time-weighted mean does, at the price of that identity. The paper's "
+          .. "τ_dur is most likely time-weighted, or a reading that weights long contacts."
+      or "; nor does the time-weighted one. The cause of the gap is not found by this "
+          .. "experiment: the paper's Q = 0.1 contacts last longer than ours, whichever way "
+          .. "they are counted.")
+  else
+    text = text .. ": not yet run."
+  end
+  causes[#causes + 1] = {label = "D", text = text}
+end
+
+-- E: why Q* at phi 0.78 misses 7.35 (the 1e-4 grid and its supplement denseQ)
+do
+  local phi = 0.78
+  local at = {}
+  for _, r in ipairs{4e-4, 1e-4} do
+    local list = analysis.select(points, {phi = phi, rate = r, tag = base_tag})
+    for _, p in ipairs(list) do p = p end
+    local cp = {}
+    for _, p in ipairs(list) do
+      local c = {}
+      for k, v in pairs(p) do c[k] = v end
+      c.tag = nil
+      cp[#cp + 1] = c
+    end
+    local f = analysis.crossover(cp, "Bp_el", {phi = phi, rate = r})[1]
+    if f and not f.failed then
+      at[#at + 1] = string.format("%s at %g", pm(math.abs(f.p.Qstar), f.err.Qstar), r)
+    end
+  end
+  -- the grid: the 1e-4 grid's Q at phi with the paper's three others
   -- (tag denseQ), and the window: without Q = 500 (not steady, cause A)
-  local function grid(with_dense, below)
+  local function grid_fit(with_dense, below)
     local list = {}
     for _, p in ipairs(points) do
-      if math.abs(p.phi - phi) < 1e-9 and math.abs(p.rate - slow) < 1e-12 and p.Q < below
-         and (p.tag == nil or (with_dense and p.tag == "denseQ")) then
+      if math.abs(p.phi - phi) < 1e-9 and math.abs(p.rate - 1e-4) < 1e-12 and p.Q < below
+         and (p.tag == base_tag or (with_dense and p.tag == "denseQ")) then
         local c = {}
         for k, v in pairs(p) do c[k] = v end
         c.tag = nil  -- one grid for the fit
         list[#list + 1] = c
       end
     end
-    local f = analysis.crossover(list, "Bp_el", {phi = phi, rate = slow})[1]
+    local f = analysis.crossover(list, "Bp_el", {phi = phi, rate = 1e-4})[1]
     return f and not f.failed and f or nil, #list
   end
-  local f9, n9 = grid(false, math.huge)
-  local f12, n12 = grid(true, math.huge)
-  local f8, n8 = grid(false, Qs[#Qs])
-  -- the three estimates again, each fit's errors scaled by sqrt(chi2/dof),
-  -- and where B_sigma^el's fit ran to a sharp corner
+  local f9, n9 = grid_fit(false, math.huge)
+  local f12, n12 = grid_fit(true, math.huge)
+  local f8, n8 = grid_fit(false, 500)
   local scaled, n3 = three_agree(true)
   local corners = {}
   for _, f in ipairs(fits.Bs_el) do
@@ -582,54 +1091,156 @@ do
   end
   if f9 and f12 and f8 then
     causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
-      .. "same at the two slowest rates (%s): the rate is not what keeps it from the paper's "
-      .. "7.35. Nor is our grid: with the paper's %d values of Q (the supplement tag denseQ "
-      .. "adds 0.2, 100 and 200) Q* is %s, against %s with our %d. What does is the "
-      .. "estimator: the form C[1 + (Q/Q*)^s]^(q/s) does not fit B_p^el within its errors "
-      .. "(χ²/dof %.2g with %d values of Q, %.2g with %d), so Q* depends on which points "
-      .. "enter by more than its error says: without Q = %g (cause A) it is %s with the "
-      .. "remaining %d. The estimate's systematic spread, %.2g, is as large as the gap to "
-      .. "7.35 (%.2g). The same misfit makes the three estimates of Q* look further apart "
-      .. "than they are: with each fit's errors scaled by sqrt(χ²/dof) (the usual correction "
-      .. "for a form that misfits), they agree within 2σ at %d of %d φ. Where they still do "
-      .. "not, the B_σ^el fit runs to a sharp corner (%s), where Q* is the corner's place, "
-      .. "not a crossover's, and φ = 0.60 bands (B).", phi, table.concat(at, " and "), n12,
+      .. "same at the 1e-4 grid's two slowest rates (%s): the rate is not what keeps it from "
+      .. "the paper's 7.35. Nor is our grid: with the paper's %d values of Q (the supplement "
+      .. "tag denseQ adds 0.2, 100 and 200) Q* is %s, against %s with our %d. What does is "
+      .. "the estimator: the form C[1 + (Q/Q*)^s]^(q/s) does not fit B_p^el within its "
+      .. "errors (χ²/dof %.2g with %d values of Q, %.2g with %d), so Q* depends on which "
+      .. "points enter by more than its error says: without Q = 500 (cause A) it is %s with "
+      .. "the remaining %d. The estimate's systematic spread, %.2g, is as large as the gap "
+      .. "to 7.35 (%.2g). With each fit's errors scaled by sqrt(χ²/dof) (the usual "
+      .. "correction for a form that misfits, used in the rows above), the three estimates "
+      .. "agree within 2σ at %d of %d φ at the rate judged. Where they do not, the B_σ^el "
+      .. "fit runs to a sharp corner (%s), where Q* is the corner's place, not a "
+      .. "crossover's, and φ = 0.60 bands (B).", phi, table.concat(at, " and "), n12,
       pm(math.abs(f12.p.Qstar), f12.err.Qstar), pm(math.abs(f9.p.Qstar), f9.err.Qstar), n9,
-      f9.chi2_dof, n9, f12.chi2_dof, n12, Qs[#Qs], pm(math.abs(f8.p.Qstar), f8.err.Qstar), n8,
+      f9.chi2_dof, n9, f12.chi2_dof, n12, pm(math.abs(f8.p.Qstar), f8.err.Qstar), n8,
       math.abs(math.abs(f9.p.Qstar) - math.abs(f8.p.Qstar)), 7.35 - math.abs(f9.p.Qstar),
       scaled, n3, #corners > 0 and table.concat(corners, ", ") or "none")}
   end
 end
 
-causes[#causes + 1] = {label = "F", text = anisotropy}
+-- F: (sigma_dev - sigma)/sigma at phi 0.60, Q 2, run by run
+do
+  local per_run = {}
+  for _, r in ipairs(runs) do
+    if r.phi == 0.6 and r.Q == 2 and math.abs(r.rate - slow) < 1e-12
+       and (r.tag or "none") == a.tag then
+      per_run[#per_run + 1] = string.format("%.1f%%", 100 * (r.sigma_dev - r.Bs) / r.Bs)
+    end
+  end
+  table.sort(per_run)
+  causes[#causes + 1] = {label = "F", text = string.format("At φ = 0.60, Q = 2, the grid's "
+    .. "runs at %g give (σ_dev - σ)/σ = %s, run by run. ", slow,
+    #per_run > 0 and table.concat(per_run, ", ") or "(none yet)") .. anisotropy}
+end
+
+-- G: the kinetic fraction at phi 0.60, from scripts/kinetic.lua (data/experiments)
+do
+  local function read(file)
+    local f = io.open(file)
+    if not f then return nil end
+    local rows_ = {}
+    for line in f:lines() do
+      local Q, seed, imposed, _, layer, now, nTg = line:match(
+        "^(%S+)%s+(%d+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)")
+      if Q and tonumber(Q) then
+        rows_[#rows_ + 1] = {Q = tonumber(Q), imposed = tonumber(imposed), layer = tonumber(layer),
+                             now = tonumber(now), nTg = tonumber(nTg)}
+      end
+    end
+    f:close()
+    return rows_
+  end
+  local function span(list, key, where)
+    local lo, hi = math.huge, -math.huge
+    for _, x in ipairs(list) do
+      if not where or where(x) then lo, hi = math.min(lo, x[key]), math.max(hi, x[key]) end
+    end
+    return string.format("%.0f-%.0f%%", 100 * lo, 100 * hi)
+  end
+  local r4 = read("data/experiments/kinetic_phi0.6_rate1e-4.txt")
+  local r16 = read("data/experiments/kinetic_phi0.6_rate1e-4_bins16.txt")
+  local r5 = read("data/experiments/kinetic_phi0.6_rate1e-5.txt")
+  local text = "The paper's B_p^kin/B_p at φ = 0.60 is 'roughly 10%'; ours is higher (rows "
+    .. "above). `bagnold run scripts/kinetic.lua` brings fresh systems (Q = 0.1, 1, 2, 10; "
+    .. "three seeds) to their steady state by the campaign's ladder and samples 2 strain, "
+    .. "computing p^kin against the imposed profile (bagnold's, the paper's Eq. 8; the "
+    .. "script's recomputation equals the engine's to 4 digits in every run) and against the "
+    .. "measured mean profile of 8 layers"
+  if r4 then
+    text = text .. string.format(". At 1e-4: against the imposed profile %s; against the "
+      .. "layers' mean %s (Q ≥ 1: %s), the instantaneous layer mean the same to 0.003", span(r4,
+      "imposed"), span(r4, "layer"), span(r4, "layer", function(x) return x.Q >= 1 end))
+    if r16 then
+      text = text .. string.format("; with 16 layers %s (Q = 1 and 10)", span(r16, "layer"))
+    end
+    if r5 then
+      text = text .. string.format(". At 1e-5: imposed %s, layers %s", span(r5, "imposed"),
+                                   span(r5, "layer"))
+    end
+    local sum_i, sum_l = 0, 0
+    for _, x in ipairs(r4) do
+      if x.Q >= 1 then sum_i, sum_l = sum_i + x.imposed, sum_l + x.layer end
+    end
+    local halved = {}
+    for _, x in ipairs(r4) do halved[#halved + 1] = {imposed = x.imposed / 2} end
+    local top = fractions(phi_top, "Bp_kin", "Bp")
+    local top_half = {}
+    for _, x in ipairs(top) do top_half[#top_half + 1] = {v = x.v / 2} end
+    local sig = fractions(phi_top, "Bs_kin", "Bs", true)
+    text = text .. string.format(". At Q ≥ 1 the mean flow off the line (the bands of cause B) "
+      .. "is %.0f%% of bagnold's kinetic part, yet against the layers' profile the fraction "
+      .. "stays at %s there. The factor 2 goes the wrong way: the paper's T_g = (1/N) Σ m|δv|² "
+      .. "with p^kin = n T_g gives %s. Only a kinetic pressure half of ours (p^kin = "
+      .. "(1/2L²) Σ ½ m|δv|², or p taken as the full trace) comes near 10%%: the experiment's "
+      .. "imposed-profile fractions halved are %s, and the grid's at φ %g halved %s (the "
+      .. "paper: 0.1-0.5%% at 0.835), while |B_σ^kin|/B_σ at φ %g, which no factor of the "
+      .. "trace touches, is %s (the paper: 0.05-0.1%%). Which convention the paper used "
+      .. "cannot be decided from its text; the measured fact is that no choice of profile "
+      .. "gives 10%%.", 100 * (1 - sum_l / sum_i),
+      span(r4, "layer", function(x) return x.Q >= 1 end), span(r4, "nTg"), span(halved, "imposed"),
+      phi_top, span_text(top_half, 100, 2), phi_top, span_text(sig, 100, 3))
+  else
+    text = text .. ": not yet run."
+  end
+  causes[#causes + 1] = {label = "G", text = text}
+end
 
 -- the account
 local out = assert(io.open(a.out, "w"))
-local n_agree = 0
-for _, r in ipairs(rows) do n_agree = n_agree + (r.verdict == "agree" and 1 or 0) end
+local count = {agree = 0, disagree = 0, inconclusive = 0}
+for _, r in ipairs(rows) do count[r.verdict] = count[r.verdict] + 1 end
+local missing = 0
+for _, phi in ipairs(phis) do
+  for _, Q in ipairs(Qs) do if not pt(phi, Q) then missing = missing + 1 end end
+end
 out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by claim\n\n",
-          "Generated by `bagnold run scripts/claims.lua` from `", a.data, "` (",
-          #runs, " runs; the grid and what it cuts from the paper's are written in ",
+          "Generated by `bagnold run scripts/claims.lua", a.tag ~= "paper-rates" and
+            string.format(" tag=%s rate=%g above=%g", a.tag, a.rate, a.above) or "", "` from `",
+          a.data, "` (", #runs, " runs; the grid and what it cuts from the paper's are written in ",
           "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
           "(`bagnold plot data/paper -o doc/paper`). The accurate time step ",
-          "(`dt = \"accurate\"`) is validated against this campaign in [`doc/DT.md`](DT.md) ",
-          "(`scripts/dt.lua`).\n\n",
-          string.format("%d of %d rows agree. Our slowest rate is %g (the paper's 1e-5), ",
-                        n_agree, #rows, slow),
-          "and N = 1024 as in the paper. A disagreement's cause is given only where an ",
-          "experiment found it; otherwise it says so.\n\n",
-          "| claim | the paper | bagnold | data | verdict |\n|---|---|---|---|---|\n")
+          "(`dt = \"accurate\"`) is validated in [`doc/DT.md`](DT.md) (`scripts/dt.lua`).\n\n",
+          string.format("The grid judged: the runs tagged %s at rate %g (the paper's figures are "
+                        .. "at 1e-5, and at 1e-6 for its solid symbols), %d of its %d (φ, Q) "
+                        .. "there%s; N = 1024 as in the paper.\n\n", a.tag, slow,
+                        #phis * #Qs - missing, #phis * #Qs,
+                        missing > 0 and " (rows that need the others say no data)" or ""),
+          string.format("**%d agree, %d disagree, %d inconclusive** of %d rows. ", count.agree,
+                        count.disagree, count.inconclusive, #rows),
+          "A row agrees when ours lies within its tolerance of the paper's value: 2 combined ",
+          "standard errors (ours and, where the paper gives one, the paper's, quoted in the row) ",
+          "plus a systematic allowance the row names and explains; it disagrees beyond that; ",
+          "it is inconclusive when it could not have failed: when 2σ alone exceeds the row's ",
+          "resolution (the smallest difference that matters to the claim), or when its data ",
+          "is not steady or not there. The tolerances are set by these rules and were not ",
+          "widened to make a row pass. Fits' errors are scaled by sqrt(χ²/dof) where the form ",
+          "misfits. A disagreement's cause is given only where an experiment found it; ",
+          "otherwise it says so.\n\n",
+          "| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
+local shown = {agree = "agree", disagree = "**disagree**", inconclusive = "*inconclusive*"}
 for _, r in ipairs(rows) do
-  out:write(string.format("| %s | %s | %s | %s | %s |\n", r.claim, r.paper, r.ours, r.data,
-                          r.verdict == "agree" and "agree" or "**disagree**"))
+  out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", r.claim, r.paper, r.ours, r.data,
+                          r.tolerance, shown[r.verdict]))
 end
 out:write("\n## Disagreements and their causes\n\n")
 local any = false
 for _, r in ipairs(rows) do
-  if r.verdict ~= "agree" then
+  if r.verdict == "disagree" then
     any = true
     local c = cause_of(r)
-    out:write(string.format("- **%s** (%s): %s\n", r.claim, r.verdict,
+    out:write(string.format("- **%s**: %s\n", r.claim,
               c and ("cause " .. c .. ", below.") or
               "cause not established by experiment in this campaign."))
   end
@@ -638,4 +1249,5 @@ if not any then out:write("None.\n") end
 out:write("\n## Causes found by experiment\n\n")
 for _, c in ipairs(causes) do out:write(string.format("**%s.** %s\n\n", c.label, c.text)) end
 out:close()
-io.write(string.format("%d claims, %d agree: %s\n", #rows, n_agree, a.out))
+io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive: %s\n", #rows,
+                       count.agree, count.disagree, count.inconclusive, a.out))

@@ -7,6 +7,7 @@
 --   bagnold run scripts/paper.lua estimate=true        the cost only (and its short calibration)
 --   bagnold run -j 2 --resume scripts/paper.lua part=rates   the campaign at the paper's rates
 --                                                      (part=all: both; estimate=true: per rung)
+--   bagnold run -j 2 --resume scripts/paper.lua part=finite  N = 4096 beside the grid (tag N4096)
 --
 -- Every chain is the paper's protocol: a random start sheared at the
 -- largest rate, then a ladder down the rates, each rung seeded from the
@@ -171,11 +172,11 @@ local grids = {
 }
 local g = grids[a.size]
 if not g then error("paper.lua: size must be 'reduced' or 'paper', got '" .. a.size .. "'", 0) end
-local parts = {reduced = {reduced = true}, rates = {rates = true},
+local parts = {reduced = {reduced = true}, rates = {rates = true}, finite = {finite = true},
                all = {reduced = true, rates = true}}
 local part = parts[a.part]
 if not part then
-  error("paper.lua: part must be 'reduced', 'rates' or 'all', got '" .. a.part .. "'", 0)
+  error("paper.lua: part must be 'reduced', 'rates', 'finite' or 'all', got '" .. a.part .. "'", 0)
 end
 if part.rates and a.size ~= "reduced" then
   error("paper.lua: part = 'rates' extends the reduced grid (size = 'reduced')", 0)
@@ -215,6 +216,14 @@ local rates_sweeps = {
   rates_sweep({0.70, 0.75, 0.80, 0.82, 0.83}, grids.reduced.Q, R5, 604),
 }
 
+-- part = finite: the finite-size check (issue 26 §4): N = 4096 at phi = 0.78
+-- and 0.80, Q = 1 and 50 (below and above Q*), with the reduced grid's
+-- ladder and protocol (tag N4096), against the grid's N = 1024 at 1e-4.
+local size_sweeps = {
+  {N = 4096, phi = {0.78, 0.80}, Q = {1, 50}, rates = {1e-3, 4e-4, 1e-4}, runs = 3, seed = 700,
+   tag = "N4096", strain = reduced_strain},
+}
+
 -- the sweeps: the grid's ladders, and the Delta t check
 local sweeps = {}
 local claimed = {}
@@ -245,6 +254,7 @@ local cores = math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2)
 local chosen, all = {}, {}
 if part.reduced then chosen[#chosen + 1] = {name = "size = " .. a.size, sweeps = sweeps} end
 if part.rates then chosen[#chosen + 1] = {name = "part = rates", sweeps = rates_sweeps} end
+if part.finite then chosen[#chosen + 1] = {name = "part = finite", sweeps = size_sweeps} end
 
 -- under estimate=true, what each rung of part rates costs, the whole
 -- design (not only what is left): its first chunk, and at most max_strain
