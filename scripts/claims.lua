@@ -1014,7 +1014,8 @@ do
     .. "includes 1e-4); ours rises 20-fold, at 1e-4 as at the slower rates (rows above). The "
     .. "time step is ruled out: at φ 0.78, Q 0.1, 1e-4 one chain gave τ_dur 85.6 ± 1.1, "
     .. "84.4 ± 1.0 and 85.8 ± 1.1 at Δt = 0.02, 0.01 and 0.005. "
-    .. "`bagnold run scripts/durations.lua phi=0.78 Q=0.1 time=3000` (and Q=500 time=150) "
+    .. "`bagnold run scripts/durations.lua phi=0.78 Q=0.1 time=3000` (and "
+    .. "`Q=500 time=300 dt=accurate`) "
     .. "follows every contact of a steady state step by step and computes τ_dur under the "
     .. "candidate definitions (data/experiments/durations_*.txt)"
   if lo and hi and lo[0] and hi[0] then
@@ -1132,10 +1133,11 @@ do
     if not f then return nil end
     local rows_ = {}
     for line in f:lines() do
-      local Q, seed, imposed, _, layer, now, nTg = line:match(
+      local Q, seed, imposed, engine, layer, now, nTg = line:match(
         "^(%S+)%s+(%d+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s+(%S+)")
       if Q and tonumber(Q) then
-        rows_[#rows_ + 1] = {Q = tonumber(Q), imposed = tonumber(imposed), layer = tonumber(layer),
+        rows_[#rows_ + 1] = {Q = tonumber(Q), seed = tonumber(seed), imposed = tonumber(imposed),
+                             engine = tonumber(engine), layer = tonumber(layer),
                              now = tonumber(now), nTg = tonumber(nTg)}
       end
     end
@@ -1155,13 +1157,21 @@ do
   local text = "The paper's B_p^kin/B_p at φ = 0.60 is 'roughly 10%'; ours is higher (rows "
     .. "above). `bagnold run scripts/kinetic.lua` brings fresh systems (Q = 0.1, 1, 2, 10; "
     .. "three seeds) to their steady state by the campaign's ladder and samples 2 strain, "
-    .. "computing p^kin against the imposed profile (bagnold's, the paper's Eq. 8; the "
-    .. "script's recomputation equals the engine's to 4 digits in every run) and against the "
-    .. "measured mean profile of 8 layers"
+    .. "computing p^kin against the imposed profile (bagnold's, the paper's Eq. 8) and "
+    .. "against the measured mean profile of 8 layers"
   if r4 then
-    text = text .. string.format(". At 1e-4: against the imposed profile %s; against the "
-      .. "layers' mean %s (Q ≥ 1: %s), the instantaneous layer mean the same to 0.003", span(r4,
-      "imposed"), span(r4, "layer"), span(r4, "layer", function(x) return x.Q >= 1 end))
+    local check, now = 0, 0
+    for _, x in ipairs(r4) do
+      check = math.max(check, math.abs(x.imposed - x.engine))
+      now = math.max(now, math.abs(x.layer - x.now))
+    end
+    text = text .. string.format(". At 1e-4: against the imposed profile %s (%s); against "
+      .. "the layers' mean %s (Q ≥ 1: %s), and against each sample's own layer mean the same "
+      .. "within %.1g", span(r4, "imposed"), check < 5e-5
+        and "the script's own sum equals the engine's in every digit printed"
+        or string.format("the script's sum and the engine's differ by up to %.1g", check),
+      span(r4, "layer"),
+      span(r4, "layer", function(x) return x.Q >= 1 end), now)
     if r16 then
       text = text .. string.format("; with 16 layers %s (Q = 1 and 10)", span(r16, "layer"))
     end

@@ -5,7 +5,7 @@
 -- tau_dur under the candidate definitions:
 --
 --   bagnold run scripts/durations.lua [data=data/paper] [phi=0.78] [Q=0.1]
---       [rate=1e-4] [seed=1] [time=3000] [out=FILE]
+--       [rate=1e-4] [seed=1] [time=3000] [dt=paper|accurate] [out=FILE]
 --
 -- It brings a fresh system at (phi, Q) to its steady state at `rate` by the
 -- campaign's ladder (4 strain at 1e-3 and 4e-4, 3 at the rate; the committed
@@ -31,7 +31,7 @@
 local bagnold = require "bagnold"
 
 local a = bagnold.args{data = "data/paper", phi = 0.78, Q = 0.1, rate = 1e-4, seed = 1,
-                      time = 3000, out = ""}
+                      time = 3000, dt = "paper", out = ""}
 -- the committed runs at this point, for comparison
 local committed = {}
 for _, r in ipairs(bagnold.open(a.data):runs()) do
@@ -41,7 +41,8 @@ for _, r in ipairs(bagnold.open(a.data):runs()) do
 end
 -- a steady state by the campaign's ladder: 4 strain at 1e-3 and at 4e-4,
 -- then 3 strain at the rate
-local sys <close> = bagnold.system{N = 1024, phi = a.phi, Q = a.Q, rate = 1e-3, seed = a.seed}
+local sys <close> = bagnold.system{N = 1024, phi = a.phi, Q = a.Q, rate = 1e-3, seed = a.seed,
+                                   dt = a.dt}
 for _, rung in ipairs{{1e-3, 4}, {4e-4, 4}, {a.rate, 3}} do
   sys.rate = rung[1]
   sys:run{strain = rung[2]}
@@ -148,8 +149,8 @@ local dt, window = sys.dt, steps * sys.dt
 local Z = 2 * contact_steps / steps / N
 local lines = {}
 local function say(fmt, ...) lines[#lines + 1] = string.format(fmt, ...) end
-say("# durations.lua: phi %g, Q %g, rate %g, seed %d, dt %g, %d steps = %g tau_e, N %d",
-    a.phi, a.Q, a.rate, a.seed, dt, steps, window, N)
+say("# durations.lua: phi %g, Q %g, rate %g, seed %d, dt %g (%s), %d steps = %g tau_e, N %d",
+    a.phi, a.Q, a.rate, a.seed, dt, a.dt, steps, window, N)
 for _, r in ipairs(committed) do
   say("# committed %s: Z %.4f, nu_coll %.5g, tau_dur %.3f +- %.3f", r.name, r.Z, r.nu_coll,
       r.tau_dur, (r.err or {}).tau_dur or 0 / 0)
