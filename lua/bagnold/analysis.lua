@@ -1,6 +1,6 @@
 -- bagnold.analysis: from a sweep's points to the reference's fits.
 --
--- Points are what protocol.sweep returns, or protocol.points(store:runs()):
+-- Points are what protocol.sweep returns, or bagnold.points.of(store:runs()):
 -- one per (phi, Q, rate), every quantity of measure with its error. Every
 -- fit is weighted by the error bars and returns {p = {...}, err = {...},
 -- chi2_dof, dof} (bagnold.fit, GSL underneath).
@@ -24,7 +24,7 @@
 -- values sees the main grid, the points without a tag (a sweep's tag marks
 -- a check beside it, such as the Delta t one) of the paper's model (CD_n,
 -- inertial); select sees those too, unless it asks for a tag or a model
--- ("RD0", protocol.model_of).
+-- ("RD0", bagnold.points.model_of).
 local bagnold = require "bagnold"
 
 local M = {}

@@ -54,7 +54,8 @@
 --     store written compact or not).
 --
 --   points(runs): the runs grouped by (phi or pressure, Q, rate, dt, tag,
---     model) and combined, e.g. from bagnold.open(dir):runs().
+--     model) and combined, e.g. from bagnold.open(dir):runs(): bagnold.points.of,
+--     whose home is bagnold.points (as model_of and mark_limits are).
 --
 -- A sweep's chains run through bagnold.parallel.map: K at a time with
 -- `bagnold run -j K` (on_run is called in this process all the same, as
@@ -67,8 +68,15 @@
 -- chain: sweep.chains() lists them, run_chain() runs one, so chains can be
 -- farmed out to other processes or machines without changing scripts.
 local bagnold = require "bagnold"
+local points = require "bagnold.points"
+local estimate = require "bagnold.estimate"
+local csv = require "bagnold.table"
 
 local M = {}
+
+-- Runs become points in bagnold.points, the layer below this one and
+-- bagnold.table; the names stay here for the scripts that call them so.
+M.points, M.model_of, M.mark_limits = points.of, points.model_of, points.mark_limits
 
 local function check_keys(who, t, known)
   if type(t) ~= "table" then
@@ -284,7 +292,7 @@ function M.chains(o)
       for run = 1, runs do
         local index = #chains + 1
         chains[index] = {phi = phi, pressure = pressure, Q = Q, run = run, index = index,
-                         seed = seed * 1048576 + index, model = M.model_of(o)}
+                         seed = seed * 1048576 + index, model = points.model_of(o)}
       end
       -- what each chain will ask of bagnold.system, and of its measure
       local chain = chains[#chains]
@@ -313,16 +321,6 @@ function M.chains(o)
     end
   end
   return chains, rates
-end
-
--- The model beyond the paper's that a sweep or record asks for, as a
--- part of run names and point keys: "" for the paper's (CD_n, inertial),
--- else the law and, if overdamped, the dynamics ("RD0", "RD0_overdamped").
-function M.model_of(o)
-  local law = (o.dissipation or "CDn"):gsub("_", "")
-  local dynamics = o.dynamics or "inertial"
-  if law == "CDn" and dynamics == "inertial" then return "" end
-  return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
 end
 
 -- The name of a run in a results directory: its parameters (and model, tag).
@@ -471,121 +469,6 @@ function M.run_chain(o, chain, rates, store, report)
   return records
 end
 
--- The quantities combined over runs: every number measure returns with an error.
-local function combine_runs(records)
-  local first = records[1].measurement
-  local r1 = records[1]
-  local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N or first.N, dt = r1.dt,
-                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio,
-                 dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
-                 dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
-                 agree = r1.agree, err = {}}
-  for name in pairs(first.err) do
-    local means, errs = {}, {}
-    for i, r in ipairs(records) do
-      means[i] = r.measurement[name]
-      errs[i] = r.measurement.err[name]
-    end
-    point[name], point.err[name] = bagnold.combine(means, errs)
-  end
-  -- at constant volume phi is the parameter (runs from before phi was
-  -- measured have none); at constant pressure it is the measured mean
-  point.pressure = r1.pressure or first.pressure
-  if not point.pressure then point.phi, point.err.phi = r1.phi, 0 end
-  return point
-end
-
--- Records (each with phi or pressure, Q, rate and a measurement, or a
--- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
--- tag, model, N, alpha, ratio) in order of appearance, combined.
-function M.points(runs)
-  local points, by_key = {}, {}
-  for _, r in ipairs(runs) do
-    if not r.measurement then
-      r = {phi = r.phi, pressure = r.pressure, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt,
-           tag = r.tag, agree = r.agree, measurement = r}
-    end
-    local dt = r.dt or r.measurement.dt
-    r.dt = dt
-    r.model = M.model_of(r.measurement)
-    local state = r.pressure and string.format("P%.17g", r.pressure)
-                  or string.format("%.17g", r.phi)
-    local m = r.measurement  -- never two models in one point: their every parameter
-    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
-                              dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
-                              m.ratio or 1.4)
-    if not by_key[key] then
-      by_key[key] = {}
-      points[#points + 1] = by_key[key]
-    end
-    table.insert(by_key[key], r)
-  end
-  for i, group in ipairs(points) do points[i] = combine_runs(group) end
-  M.mark_limits(points)
-  return points
-end
-
--- The hard-core ladder's rule (issue 25 §3). Two rungs agree in q when
--- |q_k - q_(k-1)| <= bound * sqrt(err_k^2 + err_(k-1)^2); the limit holds
--- at the first rung k >= 2 that agrees with the rung above in every named
--- quantity and whose runs are all steady. The rule is written into each
--- run's record (agree = "Bp=2,Bs=2"), so that the limit can be read off a
--- results directory by anyone (points, bagnold table), sharded or resumed.
-local function agree_rule(agree)
-  local names = {}
-  for q in pairs(agree) do names[#names + 1] = q end
-  table.sort(names)
-  local parts = {}
-  for _, q in ipairs(names) do parts[#parts + 1] = string.format("%s=%.17g", q, agree[q]) end
-  return table.concat(parts, ",")
-end
-
-local function parse_rule(rule)
-  local agree = {}
-  for q, bound in rule:gmatch("([%w_]+)=([^,]+)") do agree[q] = tonumber(bound) end
-  return agree
-end
-
--- The z of q between two points (rungs).
-local function rung_z(a, b, q)
-  return (a[q] - b[q]) / math.sqrt(a.err[q] ^ 2 + b.err[q] ^ 2)
-end
-
--- Whether point b (a rung) holds the limit against a, the rung above.
-local function holds(a, b, agree)
-  if b.steady ~= 1 then return false end
-  for q, bound in pairs(agree) do
-    if not (math.abs(rung_z(b, a, q)) <= bound) then return false end
-  end
-  return true
-end
-
--- Marks the points of hard-core ladders (those whose runs carry a rule):
--- limit = "limit" at the rung where the limit held, "not reached" at the
--- last rung of a ladder where it held nowhere, "" elsewhere on the ladder.
-function M.mark_limits(points)
-  local ladders, order = {}, {}
-  for _, p in ipairs(points) do
-    if p.agree then
-      local key = string.format("%s|%.17g|%.17g|%s|%s|%s|%s", p.pressure or "", p.phi or 0, p.Q,
-                                p.N or "", p.tag or "", p.model or "", p.agree)
-      if not ladders[key] then ladders[key], order[#order + 1] = {}, key end
-      table.insert(ladders[key], p)
-    end
-  end
-  for _, key in ipairs(order) do
-    local rungs = ladders[key]
-    table.sort(rungs, function(a, b) return a.rate > b.rate end)
-    local agree, found = parse_rule(rungs[1].agree), nil
-    for k = 2, #rungs do
-      if not found and holds(rungs[k - 1], rungs[k], agree) then found = k end
-    end
-    for k, p in ipairs(rungs) do
-      p.limit = k == found and "limit" or (not found and k == #rungs) and "not reached" or ""
-    end
-  end
-end
-
 -- Under --resume, the results directory out, open for reading: one that
 -- is not there is a mistyped name far more often than a first start, and
 -- recomputing everything in a new directory would hide it.
@@ -627,7 +510,6 @@ end
 -- that a store of many runs costs this process at most a tenth of its
 -- time; and once more when the work ends, stops (a signal) or fails: the
 -- tables are closed with the store (local t <close> = tables_of(store)).
--- Required here, not at the top: bagnold.table builds on points.
 local TABLE_SHARE = 10
 
 local function tables_of(store)
@@ -635,7 +517,7 @@ local function tables_of(store)
   local function write()
     if not store or bagnold.parallel.rank ~= 0 then return end
     local t0 = bagnold.clock()
-    require("bagnold.table").write(store)
+    csv.write(store)
     t.stale, t.next = false, bagnold.clock() + TABLE_SHARE * (bagnold.clock() - t0)
   end
   function t.finished()  -- a run has finished: the tables, if due
@@ -707,7 +589,6 @@ end
 -- Under --estimate: the chains' work added up, none of it done. With a
 -- results directory under --resume, what is finished there is left out.
 local function estimate_only(who, tasks, out)
-  local estimate = require "bagnold.estimate"
   local store = out and bagnold.resuming and resumed_store(who, out) or nil
   for _, t in ipairs(tasks) do
     local steps, runs, max_steps = chain_steps(t.spec, t.chain, t.rates, store)
@@ -744,7 +625,7 @@ function M.sweep(o)
   local store = open_store("sweep", o)
   local tables <close> = tables_of(store)
   local runs = run_tasks(tasks, store, tables)
-  return {points = M.points(runs), runs = runs}
+  return {points = points.of(runs), runs = runs}
 end
 
 function M.cost(o)
@@ -836,9 +717,9 @@ local function hardcore_point(spec, chains, rates, store, agree)
       records[i] = w:rung(k)
       runs[#runs + 1] = records[i]
     end
-    rungs[k] = combine_runs(records)
+    rungs[k] = points.combine(records)
     if k >= 3 then trend(point_name, {rungs[k - 2], rungs[k - 1], rungs[k]}, agree, seen) end
-    if k >= 2 and holds(rungs[k - 1], rungs[k], agree) then
+    if k >= 2 and points.holds(rungs[k - 1], rungs[k], agree) then
       limit = k
       break
     end
@@ -861,7 +742,7 @@ function M.hardcore(o)
   local spec = hardcore_spec(o)
   local chains, rates = M.chains(spec)
   if #rates < 2 then error("hardcore: give at least two rates: the limit is where two agree", 2) end
-  spec.agree_rule = agree_rule(o.agree)
+  spec.agree_rule = points.agree_rule(o.agree)
   local tasks = {}
   for _, chain in ipairs(chains) do  -- the runs of one (phi, Q) are consecutive
     if chain.run == 1 then tasks[#tasks + 1] = {chains = {}} end
@@ -889,7 +770,7 @@ function M.hardcore(o)
       for _, r in ipairs(done[i].runs) do runs[#runs + 1] = r end
     end
   end
-  return {limits = limits, points = M.points(runs), runs = runs}
+  return {limits = limits, points = points.of(runs), runs = runs}
 end
 
 function M.campaign(sweeps, o)
@@ -937,7 +818,7 @@ function M.campaign(sweeps, o)
     return x.rung < y.rung
   end)
   for _, r in ipairs(runs) do r.order = nil end
-  return {points = M.points(runs), runs = runs}
+  return {points = points.of(runs), runs = runs}
 end
 
 return M

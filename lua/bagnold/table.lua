@@ -6,14 +6,14 @@
 --   require("bagnold.table").rows(dir)     the two tables, as Lua rows
 --
 -- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
--- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.combine). Both carry
+-- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.points). Both carry
 -- every quantity of measure and its error (X, X_err), sorted numerically
 -- by pressure, phi, Q, rate, then tag, dissipation and dynamics (and run). A sweep rewrites them as its runs finish
 -- (in the process that farms them out: workers do not race for them), each whole and atomically (written under
 -- a temporary name, synced, renamed), so pandas.read_csv("DIR/summary.csv")
 -- always reads a consistent table; bagnold table DIR --write rebuilds them.
 local bagnold = require "bagnold"
-local protocol = require "bagnold.protocol"
+local points = require "bagnold.points"
 
 local M = {}
 
@@ -88,9 +88,9 @@ function M.rows(dir)
   local store = type(dir) == "string" and bagnold.open(dir) or dir
   local runs = store:runs()
   table.sort(runs, before)
-  local points = protocol.points(runs)
-  table.sort(points, before)
-  return runs, points
+  local pts = points.of(runs)
+  table.sort(pts, before)
+  return runs, pts
 end
 
 local function text(rows, keys, sep)

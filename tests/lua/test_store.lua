@@ -156,6 +156,10 @@ do
   check.eq(again.points[1].Bp, first.points[1].Bp, "same seed, same numbers")
   local back = protocol.points(bagnold.open(path("sweep")):runs())
   check.eq(back[1].Bp, first.points[1].Bp, "points from the stored runs")
+  local points = require "bagnold.points"  -- their home; protocol's names are its functions
+  check.eq(protocol.points, points.of, "protocol.points is bagnold.points.of")
+  check.eq(protocol.model_of, points.model_of, "protocol.model_of is bagnold.points.model_of")
+  check.eq(points.combine(first.runs).Bp, first.points[1].Bp, "points.combine: one point")
   -- resuming reads the finished runs back, and refuses other parameters
   bagnold.resuming, o.overwrite = true, nil
   check.eq(protocol.sweep(o).points[1].Bp, first.points[1].Bp, "resumed: read back")

@@ -1,0 +1,146 @@
+-- bagnold.points: runs combined into points, the one layer that
+-- bagnold.protocol (a sweep's points), bagnold.table (summary.csv) and the
+-- figures all read a results directory through.
+--
+--   of(runs)             the runs (a store's records, e.g. bagnold.open(dir):runs(), or a
+--                        sweep's) grouped by (phi or pressure, Q, rate, dt, tag, model, N,
+--                        alpha, ratio) in order of appearance and combined (bagnold.combine):
+--                        a point has every quantity and its error (err), and limit on the
+--                        rungs of a hard-core ladder. protocol.points is this function.
+--   combine(records)     one point from the records of its runs
+--   model_of(o)          the model of a sweep or record, as run names and points say it:
+--                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped"
+--   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
+--   agree_rule(agree), holds(a, b, agree)
+--                        the hard-core ladder's rule, as protocol.hardcore applies it and
+--                        a run's record keeps it (agree = "Bp=2,Bs=2")
+local bagnold = require "bagnold"
+
+local M = {}
+
+-- The model beyond the paper's that a sweep or record asks for, as a
+-- part of run names and point keys: "" for the paper's (CD_n, inertial),
+-- else the law and, if overdamped, the dynamics ("RD0", "RD0_overdamped").
+function M.model_of(o)
+  local law = (o.dissipation or "CDn"):gsub("_", "")
+  local dynamics = o.dynamics or "inertial"
+  if law == "CDn" and dynamics == "inertial" then return "" end
+  return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+end
+
+-- The quantities combined over runs: every number measure returns with an error.
+function M.combine(records)
+  local first = records[1].measurement
+  local r1 = records[1]
+  local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N or first.N, dt = r1.dt,
+                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio,
+                 dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
+                 dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
+                 agree = r1.agree, err = {}}
+  for name in pairs(first.err) do
+    local means, errs = {}, {}
+    for i, r in ipairs(records) do
+      means[i] = r.measurement[name]
+      errs[i] = r.measurement.err[name]
+    end
+    point[name], point.err[name] = bagnold.combine(means, errs)
+  end
+  -- at constant volume phi is the parameter (runs from before phi was
+  -- measured have none); at constant pressure it is the measured mean
+  point.pressure = r1.pressure or first.pressure
+  if not point.pressure then point.phi, point.err.phi = r1.phi, 0 end
+  return point
+end
+
+-- Records (each with phi or pressure, Q, rate and a measurement, or a
+-- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
+-- tag, model, N, alpha, ratio) in order of appearance, combined.
+function M.of(runs)
+  local points, by_key = {}, {}
+  for _, r in ipairs(runs) do
+    if not r.measurement then
+      r = {phi = r.phi, pressure = r.pressure, Q = r.Q, rate = r.rate, N = r.N, dt = r.dt,
+           tag = r.tag, agree = r.agree, measurement = r}
+    end
+    local dt = r.dt or r.measurement.dt
+    r.dt = dt
+    r.model = M.model_of(r.measurement)
+    local state = r.pressure and string.format("P%.17g", r.pressure)
+                  or string.format("%.17g", r.phi)
+    local m = r.measurement  -- never two models in one point: their every parameter
+    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
+                              dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
+                              m.ratio or 1.4)
+    if not by_key[key] then
+      by_key[key] = {}
+      points[#points + 1] = by_key[key]
+    end
+    table.insert(by_key[key], r)
+  end
+  for i, group in ipairs(points) do points[i] = M.combine(group) end
+  M.mark_limits(points)
+  return points
+end
+
+-- The hard-core ladder's rule (issue 25 §3). Two rungs agree in q when
+-- |q_k - q_(k-1)| <= bound * sqrt(err_k^2 + err_(k-1)^2); the limit holds
+-- at the first rung k >= 2 that agrees with the rung above in every named
+-- quantity and whose runs are all steady. The rule is written into each
+-- run's record (agree = "Bp=2,Bs=2"), so that the limit can be read off a
+-- results directory by anyone (points, bagnold table), sharded or resumed.
+function M.agree_rule(agree)
+  local names = {}
+  for q in pairs(agree) do names[#names + 1] = q end
+  table.sort(names)
+  local parts = {}
+  for _, q in ipairs(names) do parts[#parts + 1] = string.format("%s=%.17g", q, agree[q]) end
+  return table.concat(parts, ",")
+end
+
+local function parse_rule(rule)
+  local agree = {}
+  for q, bound in rule:gmatch("([%w_]+)=([^,]+)") do agree[q] = tonumber(bound) end
+  return agree
+end
+
+-- The z of q between two points (rungs).
+local function rung_z(a, b, q)
+  return (a[q] - b[q]) / math.sqrt(a.err[q] ^ 2 + b.err[q] ^ 2)
+end
+
+-- Whether point b (a rung) holds the limit against a, the rung above.
+function M.holds(a, b, agree)
+  if b.steady ~= 1 then return false end
+  for q, bound in pairs(agree) do
+    if not (math.abs(rung_z(b, a, q)) <= bound) then return false end
+  end
+  return true
+end
+
+-- Marks the points of hard-core ladders (those whose runs carry a rule):
+-- limit = "limit" at the rung where the limit held, "not reached" at the
+-- last rung of a ladder where it held nowhere, "" elsewhere on the ladder.
+function M.mark_limits(points)
+  local ladders, order = {}, {}
+  for _, p in ipairs(points) do
+    if p.agree then
+      local key = string.format("%s|%.17g|%.17g|%s|%s|%s|%s", p.pressure or "", p.phi or 0, p.Q,
+                                p.N or "", p.tag or "", p.model or "", p.agree)
+      if not ladders[key] then ladders[key], order[#order + 1] = {}, key end
+      table.insert(ladders[key], p)
+    end
+  end
+  for _, key in ipairs(order) do
+    local rungs = ladders[key]
+    table.sort(rungs, function(a, b) return a.rate > b.rate end)
+    local agree, found = parse_rule(rungs[1].agree), nil
+    for k = 2, #rungs do
+      if not found and M.holds(rungs[k - 1], rungs[k], agree) then found = k end
+    end
+    for k, p in ipairs(rungs) do
+      p.limit = k == found and "limit" or (not found and k == #rungs) and "not reached" or ""
+    end
+  end
+end
+
+return M
