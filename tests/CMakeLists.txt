@@ -60,6 +60,10 @@ set_tests_properties(lua.progress PROPERTIES LABELS lua)
 add_test(NAME lua.safety COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_safety.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.safety PROPERTIES LABELS lua)
+# the Lua library's requires form layers, with no loop (lazy requires included)
+add_test(NAME lua.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_layers.py
+         ${PROJECT_SOURCE_DIR}/lua/bagnold)
+set_tests_properties(lua.layers PROPERTIES LABELS lua)
 
 # MPI in the tests that kill and resume sweeps (not under the sanitizers:
 # OpenMPI's unloaded plugins leak, untraceably).
