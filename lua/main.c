@@ -332,9 +332,10 @@ static int parse_command(command *c)
         version();
         return -1;
     }
-    /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.TOOL").main(...)' ARGS... */
+    /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.MODULE").main(...)' ARGS...
+     * (plot's module is bagnold.figures, the reference's figures) */
     static const struct { const char *name, *code, *chunk; } tools[] = {
-        {"plot", "require('bagnold.plot').main(...)", "=(bagnold plot)"},
+        {"plot", "require('bagnold.figures').main(...)", "=(bagnold plot)"},
         {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
         {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},
     };

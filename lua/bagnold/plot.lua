@@ -1,20 +1,48 @@
--- bagnold.plot: the reference's figures from a results directory, drawn by
--- gnuplot (PNG through its cairo terminal, and SVG).
+-- bagnold.plot: figures drawn by gnuplot (PNG through its cairo terminal,
+-- and SVG) from series of numbers: the layer under the reference's figures
+-- (bagnold.figures) and under any figure of your own. It knows no figure.
 --
---   bagnold plot RESULTS [FIGURE ...] [-o DIR]      (DIR defaults to RESULTS/figures)
---   bagnold plot --help                             the figures' names
---   require("bagnold.plot").all(store_or_dir, {out = DIR, only = {...}})
---   require("bagnold.plot").figure(DIR, spec)       one figure of your own
+--   plot.figure(DIR, spec)   draws DIR/NAME.png and DIR/NAME.svg (DIR must exist:
+--                            bagnold.make_dir); returns {png, svg} and gnuplot's
+--                            warnings (or nil), or nil and why nothing was drawn
+--   spec = {name, title, xlabel, ylabel, logx, logy, zero (the line y = 0), key (gnuplot's
+--           "set key", default "outside right top"), xrange = {lo, hi}, yrange = {lo, hi},
+--           series = {{label, x = {...}, y = {...}, err = {...} or nil,
+--                      lines = true (a curve, no points), color = k (the k-th of ten
+--                      colours that stay apart; -1 black), pt, filled, dt}, ...}}
+--     points that are NaN, or <= 0 on a log axis, are left out; a figure with
+--     none is not drawn. Every text goes to gnuplot single-quoted (quote):
+--     none can run a command, and the files are written in place whole.
 --
--- Figures are drawn from the main grid (runs without a tag) at its
--- slowest rate unless they are about rates. A figure the results cannot
--- support, or a fit they cannot support, is skipped with a one-line note.
--- Drawing a figure replaces its old files; files of other names are left.
--- spec = {name, title, xlabel, ylabel, logx, logy, key, xrange, yrange,
---         series = {{label, x, y, err, lines = true|nil, color, pt, filled, dt}, ...}}
+--   plot.series(points, key, f, label)   a series over points: x = p[key], y, err = f(p)
+--   plot.get(q)                          f of quantity q: p[q], p.err[q]
+--   plot.ratio(a, b, absolute)           f of p[a] / p[b], the errors in quadrature
+--   plot.curve(model, p, x1, x2, label, color)
+--                                        a bagnold.fit model's curve over [x1, x2], log x
+--   plot.fmt(v)                          a number for a label, 4 digits
+--   plot.quote(s)                        s as a gnuplot string no text can turn into code
+--
+--   plot.set{who, command, about}        a set of named figures of a results directory,
+--                                        as bagnold.figures is one:
+--     set.add(names, make)               a figure: its name (or names, for several files
+--                                        drawn from one computation) and
+--                                        make(points, runs, store, out, notes) -> a spec, a
+--                                        list of specs (each with its name), "drawn" (it
+--                                        wrote out/NAME.png and .svg itself) or nil and why
+--                                        not; notes is a list to add one-line notes to
+--     set.names(), set.all(store_or_dir, {out, only = {names}}) -> files, notes
+--     set.main(...)                      a command's arguments: RESULTS [FIGURE ...] [-o DIR]
+--
+-- A figure of your own is a few lines, e.g. G' and G'' against frequency:
+--
+--   local plot = require "bagnold.plot"
+--   bagnold.make_dir("figs")
+--   plot.figure("figs", {name = "moduli", title = "storage and loss moduli",
+--                        xlabel = "ω", ylabel = "G", logx = true, logy = true,
+--                        series = {plot.series(pts, "omega", plot.get("G1"), "G′"),
+--                                  plot.series(pts, "omega", plot.get("G2"), "G″")}})
 local bagnold = require "bagnold"
-local protocol = require "bagnold.protocol"
-local analysis = require "bagnold.analysis"
+local points = require "bagnold.points"
 
 local M = {}
 
@@ -27,7 +55,7 @@ local M = {}
 local function quote(s)
   return "'" .. tostring(s):gsub("[%c`]", "?"):gsub("'", "''") .. "'"
 end
-M.quote = quote  -- for the tests
+M.quote = quote
 
 -- Ten colours that stay apart (Tableau's), so that up to ten series never
 -- share one; -1 is black, for fits and guides.
@@ -181,7 +209,7 @@ function M.figure(dir, spec)
 end
 
 -- Columns of a quantity over points sorted by key; f(p) -> value, error.
-local function series(pts, key, f, label)
+function M.series(pts, key, f, label)
   local s = {x = {}, y = {}, err = {}, label = label}
   for i, p in ipairs(pts) do
     s.x[i] = p[key]
@@ -190,12 +218,13 @@ local function series(pts, key, f, label)
   return s
 end
 
-local function get(q)
+-- The value and error of quantity q, as series wants them.
+function M.get(q)
   return function(p) return p[q], p.err[q] end
 end
 
 -- a/b with the errors added in quadrature, relative (correlations ignored)
-local function ratio(a, b, absolute)
+function M.ratio(a, b, absolute)
   return function(p)
     local r = p[a] / p[b]
     if absolute then r = math.abs(r) end
@@ -203,14 +232,11 @@ local function ratio(a, b, absolute)
   end
 end
 
-local function fmt(v) return string.format("%.4g", v) end
-
-local function close_enough(a, b) return math.abs(a - b) <= 1e-9 * math.max(1, math.abs(a)) end
-
-local function slowest(points) return analysis.values(points, "rate")[1] end
+-- A number for a label.
+function M.fmt(v) return string.format("%.4g", v) end
 
 -- A fitted curve over [x1, x2], evenly in log x.
-local function curve(model, p, x1, x2, label, color)
+function M.curve(model, p, x1, x2, label, color)
   local line = {x = {}, y = {}, lines = true, color = color, label = label, dt = 2}
   for i = 0, 60 do
     local x = x1 * (x2 / x1) ^ (i / 60)
@@ -219,548 +245,75 @@ local function curve(model, p, x1, x2, label, color)
   return line
 end
 
--- The points at the slowest rate, one series per phi, against Q; with the
--- crossover fits drawn, and a note for each phi where there is none.
-local function per_phi(points, f, fits, notes, what)
-  local rate = slowest(points)
-  local list = {}
-  for k, phi in ipairs(analysis.values(points, "phi")) do
-    local pts = analysis.select(points, {phi = phi, rate = rate}, "Q")
-    local s = series(pts, "Q", f, "φ = " .. fmt(phi))
-    s.color = k
-    list[#list + 1] = s
-    if fits then
-      local found = false
-      for _, fit in ipairs(fits) do
-        if close_enough(fit.phi, phi) then
-          found = true
-          if fit.failed then
-            notes[#notes + 1] = string.format("%s: no crossover fit at φ = %s: it did not "
-                                              .. "converge", what, fmt(phi))
-          else
-            list[#list + 1] = curve("crossover", fit.p, pts[1].Q, pts[#pts].Q, "fit", k)
-          end
-        end
-      end
-      if not found then
-        notes[#notes + 1] = string.format("%s: no crossover fit at φ = %s: it needs at least 5 "
-                                          .. "values of Q, and has %d", what, fmt(phi), #pts)
-      end
+-- The names of o.only checked against a set's, as a set (nil: every figure).
+local function wanted_of(set, only, who)
+  if not (only and #only > 0) then return nil end
+  local wanted, known = {}, {}
+  for _, n in ipairs(set.names()) do known[n] = true end
+  for _, n in ipairs(only) do
+    if not known[n] then
+      error(who .. ": unknown figure '" .. n .. "' (known: " .. table.concat(set.names(), ", ")
+            .. ")", 0)
+    end
+    wanted[n] = true
+  end
+  return wanted
+end
+
+-- One figure of a set drawn into out, its old files first removed; the
+-- files written and the notes are added to the lists.
+local function draw_one(fig, wanted, pts, runs, store, out, files, notes)
+  for _, n in ipairs(fig.names) do  -- a rerun leaves no stale figure behind
+    if not wanted or wanted[n] then
+      os.remove(out .. "/" .. n .. ".png")
+      os.remove(out .. "/" .. n .. ".svg")
     end
   end
-  return list, rate
-end
-
-local function per_Q(points, key, f, match)
-  local rate = slowest(points)
-  local list = {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
-    local m = {Q = Q, rate = rate}
-    for a, b in pairs(match or {}) do m[a] = b end
-    local pts = analysis.select(points, m, key)
-    local s = series(pts, key, f, "Q = " .. fmt(Q))
-    s.color = k
-    list[#list + 1] = s
-  end
-  return list, rate
-end
-
--- The figures: their names (each a file NAME.png and NAME.svg), and a
--- function(points, runs, store, out, notes) -> the specs, or nil and why.
-M.figures = {}
-local function add(names, make)
-  if type(names) == "string" then names = {names} end
-  M.figures[#M.figures + 1] = {names = names, make = make}
-end
-
-function M.names()
-  local list = {}
-  for _, fig in ipairs(M.figures) do
-    for _, n in ipairs(fig.names) do list[#list + 1] = n end
-  end
-  return list
-end
-
-local function needs(points, key, n, what)
-  local have = #analysis.values(points, key)
-  if have < n then return string.format("needs at least %d values of %s (has %d)", n, what, have) end
-end
-
--- Figs. 1-3: each part of B_p and B_sigma against Q, per phi.
-local parts = {{"el", "elastic"}, {"dis", "dissipative"}, {"kin", "kinetic"}}
-for _, stress in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
-  for _, part in ipairs(parts) do
-    local q = stress[1] .. "_" .. part[1]
-    local name = q .. "_Q"
-    add(name, function(points, _, _, _, notes)
-      local why = needs(points, "Q", 2, "Q")
-      if why then return nil, why end
-      local fits = part[1] ~= "dis" and analysis.crossover(points, q) or nil
-      local s, rate = per_phi(points, get(q), fits, notes, name)
-      local negative = 0
-      for _, x in ipairs(s) do
-        for i = 1, #x.y do if x.y[i] < 0 and not x.lines then negative = negative + 1 end end
-      end
-      local logy = part[1] ~= "dis"  -- the dissipative parts are zero within errors: linear
-      if logy and negative > 0 then
-        notes[#notes + 1] = string.format("%s: %d negative values not drawn on the log axis",
-                                          name, negative)
-      end
-      return {title = string.format("%s part of %s (rate %g)", part[2], stress[2], rate),
-              xlabel = "Q", ylabel = stress[2] .. "^{" .. part[1] .. "}", logx = true,
-              logy = logy, zero = not logy, series = s}
-    end)
-  end
-end
-
--- Fig. 4: the kinetic fractions.
-add({"kinetic_fraction_p_Q", "kinetic_fraction_s_Q"}, function(points)
-  local why = needs(points, "Q", 2, "Q")
-  if why then return nil, why end
-  return {{name = "kinetic_fraction_p_Q", title = "kinetic fraction of the pressure",
-           xlabel = "Q", ylabel = "B_p^{kin}/B_p", logx = true, logy = true,
-           series = (per_phi(points, ratio("Bp_kin", "Bp")))},
-          {name = "kinetic_fraction_s_Q", title = "kinetic fraction of the shear stress",
-           xlabel = "Q", ylabel = "|B_σ^{kin}|/B_σ", logx = true, logy = true,
-           series = (per_phi(points, ratio("Bs_kin", "Bs", true)))}}
-end)
-
--- Fig. 5: Q*(phi) from three quantities, the fits with phi_J fixed and free, and q(phi).
-add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
-  local list, qs = {}, {}
-  local sources = {{"Bp_el", "B_p^{el}"}, {"Bs_el", "B_σ^{el}"}, {"Bp_kin", "B_p^{kin}"}}
-  local lo, hi = math.huge, -math.huge
-  for k, src in ipairs(sources) do
-    local good = {}
-    for _, f in ipairs(analysis.crossover(points, src[1])) do
-      if not f.failed then good[#good + 1] = f end
-    end
-    local s = {x = {}, y = {}, err = {}, label = "Q^* from " .. src[2], color = k, pt = 4 + 2 * k}
-    local q = {x = {}, y = {}, err = {}, label = "q from " .. src[2], color = k, pt = 4 + 2 * k}
-    for i, f in ipairs(good) do
-      s.x[i], s.y[i], s.err[i] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
-      q.x[i], q.y[i], q.err[i] = f.phi, f.p.q, f.err.q
-      lo, hi = math.min(lo, f.phi), math.max(hi, f.phi)
-    end
-    if #good > 0 then list[#list + 1], qs[#qs + 1] = s, q end
-    if k == 1 then
-      if #good < 4 then
-        return nil, string.format("needs crossover fits of B_p^{el} at 4 or more phi (has %d)", #good)
-      end
-      for _, which in ipairs{{analysis.phiJ, "φ_J fixed"}, {nil, "φ_J free"}} do
-        local ok, fit = pcall(analysis.qstar, good, {phiJ = which[1]})
-        if ok then
-          local line = {x = {}, y = {}, lines = true, dt = which[1] and 1 or 2,
-                        label = string.format("Q_0 + c(φ_J - φ)^{-x}, %s: x = %.2f", which[2],
-                                              fit.p.x)}
-          for i = 0, 40 do
-            local phi = lo + (hi - lo) * i / 40
-            line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("qstar", fit.p, phi)
-          end
-          list[#list + 1] = line
+  local specs, why = fig.make(pts, runs, store, out, notes)
+  if specs == "drawn" then
+    files[#files + 1] = out .. "/" .. fig.names[1] .. ".png"
+    files[#files + 1] = out .. "/" .. fig.names[1] .. ".svg"
+  elseif not specs then
+    notes[#notes + 1] = table.concat(fig.names, ", ") .. ": skipped, " .. why
+  else
+    if specs.series then specs = {specs} end
+    for _, spec in ipairs(specs) do
+      spec.name = spec.name or fig.names[1]
+      if not wanted or wanted[spec.name] then
+        local written, said = M.figure(out, spec)
+        if written then
+          for _, f in ipairs(written) do files[#files + 1] = f end
+          if said then notes[#notes + 1] = spec.name .. ": gnuplot: " .. said:gsub("%s+$", "") end
         else
-          notes[#notes + 1] = "qstar_phi: the fit with " .. which[2] .. " failed: " .. tostring(fit)
+          notes[#notes + 1] = spec.name .. ": skipped, " .. said
         end
       end
     end
   end
-  return {{name = "qstar_phi", title = "crossover Q^*", xlabel = "φ", ylabel = "Q^*",
-           logy = true, series = list},
-          {name = "q_phi", title = "large-Q exponent q of the crossover fits", xlabel = "φ",
-           ylabel = "q", series = qs}}
-end)
-
--- Fig. 6: B against phi_J - phi per Q, with beta_eff at the smallest and largest Q.
-add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
-  local why = needs(points, "phi", 2, "phi")
-  if why then return nil, why end
-  local specs = {}
-  for _, q in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
-    specs[#specs + 1] = {name = q[1] .. "_phi", title = q[2] .. " against φ", xlabel = "φ",
-                         ylabel = q[2], logy = true, series = (per_Q(points, "phi", get(q[1])))}
-    local gap = {}
-    local list = per_Q(points, "phi", get(q[1]))
-    for _, x in ipairs(list) do
-      local g = {x = {}, y = x.y, err = x.err, label = x.label, color = x.color}
-      for i, phi in ipairs(x.x) do g.x[i] = analysis.phiJ - phi end
-      gap[#gap + 1] = g
-    end
-    local Qs = analysis.values(points, "Q")
-    local phis = analysis.values(points, "phi")
-    for m, Q in ipairs{Qs[1], Qs[#Qs]} do
-      -- beta_eff from the three phi closest to jamming, as the paper's bold lines
-      local lo = phis[math.max(1, #phis - 2)]
-      local ok, fit = pcall(analysis.power_law, points, q[1], {Q = Q, lo = lo})
-      if ok then
-        local line = {x = {}, y = {}, lines = true, color = -1, dt = m,
-                      label = string.format("β_{eff} = %.2f ± %.2f (Q = %s)", fit.p.beta,
-                                            fit.err.beta, fmt(Q))}
-        for i = 0, 20 do
-          local d = (analysis.phiJ - phis[#phis]) * ((analysis.phiJ - lo) / (analysis.phiJ - phis[#phis])) ^ (i / 20)
-          line.x[#line.x + 1] = d
-          line.y[#line.y + 1] = bagnold.fit_eval("power", fit.p, analysis.phiJ - d)
-        end
-        gap[#gap + 1] = line
-      else
-        notes[#notes + 1] = string.format("%s_gap: no β_eff fit at Q = %s: %s", q[1], fmt(Q),
-                                          tostring(fit))
-      end
-    end
-    specs[#specs + 1] = {name = q[1] .. "_gap", title = q[2] .. " against the distance to jamming",
-                         xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = q[2],
-                         logx = true, logy = true, series = gap}
-  end
-  return specs
-end)
-
--- Fig. 7: mu against phi per Q.
-add("mu_phi", function(points)
-  local why = needs(points, "phi", 2, "phi")
-  if why then return nil, why end
-  return {title = "macroscopic friction", xlabel = "φ", ylabel = "μ = σ/p",
-          series = (per_Q(points, "phi", get("mu")))}
-end)
-
--- Figs. 13-14: phi and mu against I, with the constitutive fits.
-add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
-  local why = needs(points, "phi", 2, "phi")
-  if why then return nil, why end
-  local rate = slowest(points)
-  local lin, gap, mu = {}, {}, {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
-    local pts = analysis.select(points, {Q = Q, rate = rate}, "I")
-    local s = series(pts, "I", function(p) return p.phi end, "Q = " .. fmt(Q))
-    s.err, s.color = nil, k
-    lin[#lin + 1] = s
-    local g = series(pts, "I", function(p) return analysis.phiJ - p.phi end, "Q = " .. fmt(Q))
-    g.err, g.color = nil, k
-    gap[#gap + 1] = g
-    local m = series(pts, "I", get("mu"), "Q = " .. fmt(Q))
-    m.color = k
-    mu[#mu + 1] = m
-    if #pts >= 4 then
-      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
-      if ok then
-        local I1, I2 = pts[1].I, pts[#pts].I
-        local line = {x = {}, y = {}, lines = true, color = k, dt = 2,
-                      label = string.format("a_{eff} = %.2f", fit.phi.p.a)}
-        for i = 0, 40 do
-          local I = I1 * (I2 / I1) ^ (i / 40)
-          line.x[#line.x + 1] = I
-          line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
-        end
-        gap[#gap + 1] = line
-        local ml = curve("mu_of_I", fit.mu.p, I1, I2, string.format("b_{eff} = %.2f", fit.mu.p.b), k)
-        mu[#mu + 1] = ml
-      else
-        notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: %s",
-                                          fmt(Q), tostring(fit))
-      end
-    else
-      notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: it needs "
-                                        .. "4 values of φ, and has %d", fmt(Q), #pts)
-    end
-  end
-  return {{name = "phi_I", title = "packing against inertial number (rate " .. rate .. ")",
-           xlabel = "I", ylabel = "φ", series = lin},
-          {name = "phiJ_I", title = "distance to jamming against inertial number",
-           xlabel = "I", ylabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", logx = true,
-           logy = true, series = gap},
-          {name = "mu_I", title = "friction against inertial number  (μ_J = " .. analysis.muJ
-                                  .. " fixed in the fits)",
-           xlabel = "I", ylabel = "μ", logx = true, series = mu}}
-end)
-
--- Fig. 9: P(theta) at phi near 0.78, with C |cos theta| fitted at the largest Q.
-add("theta_Q", function(points, runs)
-  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
-  local rate = slowest(points)
-  local order = {}
-  for _, Q in ipairs(analysis.values(points, "Q")) do
-    if analysis.theta(runs, {phi = phi, Q = Q, rate = rate}) then order[#order + 1] = Q end
-  end
-  if #order == 0 then return nil, "no run holds an angle histogram" end
-  table.sort(order, function(a, b) return a > b end)
-  -- the paper's panels, Q = 500, 50, 20, 10, 5 and 0.1, where the data has them
-  local panels = {}
-  for _, Q in ipairs(order) do
-    for _, want in ipairs{500, 50, 20, 10, 5, 0.1} do
-      if close_enough(Q, want) then panels[#panels + 1] = Q end
-    end
-  end
-  if #panels >= 4 then order = panels end
-  local list = {}
-  for k, Q in ipairs(order) do
-    local x, y = analysis.theta(runs, {phi = phi, Q = Q, rate = rate})
-    list[#list + 1] = {x = x, y = y, label = "Q = " .. fmt(Q), color = k}
-  end
-  local C = analysis.abs_cos(list[1].x, list[1].y)  -- at the largest Q
-  local fit = {x = {}, y = {}, lines = true, color = -1, dt = 2,
-               label = string.format("C|cos θ|, C = %.4g (Q = %s)", C, fmt(order[1]))}
-  for i = 0, 180 do
-    local t = -90 + 2 * i
-    fit.x[#fit.x + 1], fit.y[#fit.y + 1] = t, C * math.abs(math.cos(math.rad(t)))
-  end
-  list[#list + 1] = fit
-  return {title = string.format("collision angles (φ = %s, rate %g)", fmt(phi), rate),
-          xlabel = "θ (degrees)", ylabel = "P(θ) (per degree)", xrange = {-90, 270},
-          series = list}
-end)
-
--- The points at one phi (the paper's 0.78), one series per rate, against Q.
-local function per_rate(points, phi, f, label)
-  local list = {}
-  local rates = analysis.values(points, "rate")
-  for k, rate in ipairs(rates) do
-    local s = series(analysis.select(points, {phi = phi, rate = rate}, "Q"), "Q", f,
-                     (label or "") .. "rate " .. fmt(rate))
-    s.color = k
-    list[#list + 1] = s
-  end
-  return list
 end
 
--- Figs. 10-11: contact durations, collision rates and <Z> against 2 tau nu at phi = 0.78.
-add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
-  local why = needs(points, "Q", 2, "Q")
-  if why then return nil, why end
-  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
-  local z = per_rate(points, phi, get("Z"), "⟨Z⟩, ")
-  for _, s in ipairs(per_rate(points, phi, function(p)
-    local v = 2 * p.tau_dur * p.nu_coll
-    return v, v * math.sqrt((p.err.tau_dur / p.tau_dur) ^ 2 + (p.err.nu_coll / p.nu_coll) ^ 2)
-  end, "2τ_{dur}ν_{coll}, ")) do
-    s.filled, s.dt = true, 2
-    z[#z + 1] = s
-  end
-  return {{name = "tau_dur_Q", title = string.format("contact duration (φ = %s)", fmt(phi)),
-           xlabel = "Q", ylabel = "τ_{dur}/τ_e", logx = true, logy = true,
-           series = per_rate(points, phi, get("tau_dur"))},
-          {name = "nu_coll_Q", title = string.format("collision rate (φ = %s)", fmt(phi)),
-           xlabel = "Q", ylabel = "ν_{coll} / strain rate", logx = true, logy = true,
-           series = per_rate(points, phi, function(p)
-             return p.nu_coll / p.rate, p.err.nu_coll / p.rate end)},
-          {name = "Z_Q", title = string.format("⟨Z⟩ (open) and 2τ_{dur}ν_{coll} (filled), φ = %s",
-                                               fmt(phi)),
-           xlabel = "Q", ylabel = "Z", logx = true, logy = true, series = z}}
-end)
-
--- Fig. 12: <Z> against the rate at phi = 0.78, per Q; <Z>/rate against Q per phi.
-add({"Z_rate", "Z_over_rate_Q"}, function(points)
-  local why = needs(points, "rate", 2, "strain rates")
-  if why then return nil, why end
-  local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
-  local list = {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
-    local s = series(analysis.select(points, {phi = phi, Q = Q}, "rate"), "rate", get("Z"),
-                     "Q = " .. fmt(Q))
-    s.color = k
-    list[#list + 1] = s
-  end
-  local rates = analysis.values(points, "rate")
-  local over = {}
-  for k, p in ipairs(analysis.values(points, "phi")) do
-    for m, rate in ipairs{rates[2], rates[1]} do
-      local s = series(analysis.select(points, {phi = p, rate = rate}, "Q"), "Q",
-                       function(x) return x.Z / x.rate, x.err.Z / x.rate end,
-                       string.format("φ = %s, rate %s", fmt(p), fmt(rate)))
-      s.color, s.filled = k, m == 2
-      over[#over + 1] = s
-    end
-  end
-  return {{name = "Z_rate", title = string.format("contact number against strain rate (φ = %s)",
-                                                  fmt(phi)),
-           xlabel = "strain rate", ylabel = "⟨Z⟩", logx = true, logy = true, series = list},
-          {name = "Z_over_rate_Q", title = string.format("⟨Z⟩ / strain rate (open: %s, filled: %s)",
-                                                         fmt(rates[2]), fmt(rates[1])),
-           xlabel = "Q", ylabel = "⟨Z⟩ / strain rate", logx = true, logy = true, series = over}}
-end)
-
--- The appendix: the normal-stress anisotropy and sigma_dev against Q.
-add({"dp_Q", "sigma_dev_Q"}, function(points)
-  local why = needs(points, "Q", 2, "Q")
-  if why then return nil, why end
-  local dev = per_phi(points, function(p)
-    local v = (p.sigma_dev - p.Bs) / p.Bs
-    return v, math.abs(p.sigma_dev / p.Bs) * math.sqrt((p.err.sigma_dev / p.sigma_dev) ^ 2
-                                                        + (p.err.Bs / p.Bs) ^ 2)
-  end)
-  return {{name = "dp_Q", title = "normal-stress anisotropy", xlabel = "Q", ylabel = "δp/p",
-           logx = true, zero = true, series = (per_phi(points, ratio("dp", "Bp")))},
-          {name = "sigma_dev_Q", title = "deviatoric against shear stress", xlabel = "Q",
-           ylabel = "(σ_{dev} - σ)/σ", logx = true, zero = true, series = dev}}
-end)
-
--- Beyond the paper: clusters of touching disks against Q (its closing
--- question, whether collisions are binary or correlated either side of Q*).
-add({"clusters_Q"}, function(points)
-  local why = needs(points, "Q", 2, "Q")
-  if why then return nil, why end
-  local measured = false
-  for _, p in ipairs(points) do measured = measured or p.f3 == p.f3 end
-  if not measured then
-    return nil, "no cluster data (runs stored before bagnold 0.2 measured clusters)"
-  end
-  local list, rate = per_phi(points, get("f3"))
-  for k, s in ipairs(per_phi(points, get("cl2"))) do
-    s.label, s.filled, s.color = s.label .. ", pairs", true, k
-    list[#list + 1] = s
-  end
-  return {{name = "clusters_Q", title = string.format("disks in clusters of three or more "
-                                                      .. "(open) and in pairs (filled), rate %s",
-                                                      fmt(rate)),
-           xlabel = "Q", ylabel = "fraction of the disks", logx = true, series = list}}
-end)
-
--- Beyond the paper: the dissipation laws side by side, B_p and mu against
--- phi at the smallest Q, one series per model (the paper's CD_n among them).
-add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
-  local models, seen, rate, Q = {}, {}, math.huge, math.huge
-  for _, p in ipairs(points) do
-    if not p.tag then
-      if not seen[p.model or ""] then
-        seen[p.model or ""] = true
-        models[#models + 1] = p.model or ""
-      end
-      rate, Q = math.min(rate, p.rate), math.min(Q, p.Q)
-    end
-  end
-  if #models < 2 then return nil, "needs points of at least two models (dissipation laws)" end
-  table.sort(models)
-  local bp, mu = {}, {}
-  for k, model in ipairs(models) do
-    local pts = analysis.select(points, {Q = Q, rate = rate, model = model}, "phi")
-    local first = pts[1] or {}
-    local label = model == "" and "CD_n (the paper's)"
-                  or (first.dissipation or model) .. (first.dynamics == "overdamped"
-                                                      and ", overdamped" or "")
-    local a, b = series(pts, "phi", get("Bp"), label), series(pts, "phi", get("mu"), label)
-    a.color, b.color = k, k
-    bp[#bp + 1], mu[#mu + 1] = a, b
-  end
-  local what = string.format("Q = %s, rate %s", fmt(Q), fmt(rate))
-  return {{name = "laws_Bp_phi", title = "B_p of each dissipation law (" .. what .. ")",
-           xlabel = "φ", ylabel = "B_p", logy = true, series = bp},
-          {name = "laws_mu_phi", title = "μ of each dissipation law (" .. what .. ")",
-           xlabel = "φ", ylabel = "μ", series = mu}}
-end)
-
--- The hard-core limit: B at the second slowest rate over B at the slowest.
-add({"hardcore_p_Q", "hardcore_s_Q"}, function(points)
-  local why = needs(points, "rate", 2, "strain rates")
-  if why then return nil, why end
-  local rates = analysis.values(points, "rate")
-  local slow, fast = rates[1], rates[2]
-  local specs = {}
-  for _, q in ipairs{{"Bp", "B_p", "p"}, {"Bs", "B_σ", "s"}} do
-    local list = {}
-    for k, phi in ipairs(analysis.values(points, "phi")) do
-      local s = {x = {}, y = {}, err = {}, label = "φ = " .. fmt(phi), color = k}
-      for _, a in ipairs(analysis.select(points, {phi = phi, rate = fast}, "Q")) do
-        local b = analysis.select(points, {phi = phi, rate = slow, Q = a.Q})[1]
-        if b then
-          local r = a[q[1]] / b[q[1]]
-          s.x[#s.x + 1], s.y[#s.y + 1] = a.Q, r
-          s.err[#s.err + 1] = r * math.sqrt((a.err[q[1]] / a[q[1]]) ^ 2 + (b.err[q[1]] / b[q[1]]) ^ 2)
-        end
-      end
-      list[#list + 1] = s
-    end
-    list[#list + 1] = {x = {0.05, 1000}, y = {1, 1}, lines = true, color = -1, label = "1"}
-    specs[#specs + 1] = {name = "hardcore_" .. q[3] .. "_Q",
-                         title = string.format("hard-core limit: %s at rate %s over %s at %s",
-                                               q[2], fmt(fast), q[2], fmt(slow)),
-                         xlabel = "Q", ylabel = "ratio", logx = true, series = list}
-  end
-  return specs
-end)
-
-add("configuration", function(points, runs, store, dir)
-  if not store then return nil, "needs a results directory" end
-  -- the densest, slowest state that is stored
-  local best
-  for _, r in ipairs(runs) do
-    if not r.tag and (store:has(r.name, "states") or #r.series.time > 0)
-       and (not best or r.phi > best.phi or (r.phi == best.phi and r.rate < best.rate)
-            or (r.phi == best.phi and r.rate == best.rate and r.Q < best.Q)) then
-      best = r
-    end
-  end
-  if not best then return nil, "no run with its state stored" end
-  local ok, loaded = pcall(store.state, store, best.name)
-  if not ok then return nil, "its state does not load: " .. tostring(loaded) end
-  local sys <close> = loaded
-  local caption = string.format("φ = %s, Q = %s, strain rate %s, run %s", fmt(best.phi),
-                                fmt(best.Q), fmt(best.rate), tostring(best.run or "?"))
-  sys:picture(dir .. "/configuration.png", {caption = caption})
-  sys:picture(dir .. "/configuration.svg", {size = 600, caption = caption})
-  return "drawn"
-end)
-
--- Draws every figure (or those in o.only) of a store or results directory
--- into o.out; returns the files written and the notes of those skipped.
-function M.all(store, o)
+-- Draws every figure of a set (or those in o.only) of a store or results
+-- directory into o.out; returns the files written and the notes of those skipped.
+local function draw_set(set, who, store, o)
   o = o or {}
   if type(store) == "string" then store = bagnold.open(store) end
   local out = o.out or (store.dir .. "/figures")
-  local wanted = nil
-  if o.only and #o.only > 0 then
-    wanted = {}
-    local known = {}
-    for _, n in ipairs(M.names()) do known[n] = true end
-    for _, n in ipairs(o.only) do
-      if not known[n] then
-        error("plot: unknown figure '" .. n .. "' (known: " .. table.concat(M.names(), ", ")
-              .. ")", 0)
-      end
-      wanted[n] = true
-    end
-  end
+  local wanted = wanted_of(set, o.only, who)
   local runs = store:runs()
-  if #runs == 0 then error("plot: " .. store.dir .. " holds no finished runs", 0) end
+  if #runs == 0 then error(who .. ": " .. store.dir .. " holds no finished runs", 0) end
   bagnold.make_dir(out)
-  local points = protocol.points(runs)
+  local pts = points.of(runs)
   local files, notes = {}, {}
-  for _, fig in ipairs(M.figures) do
+  for _, fig in ipairs(set.figures) do
     local any = not wanted
     for _, n in ipairs(fig.names) do any = any or wanted[n] end
-    if any then
-      for _, n in ipairs(fig.names) do  -- a rerun leaves no stale figure behind
-        if not wanted or wanted[n] then
-          os.remove(out .. "/" .. n .. ".png")
-          os.remove(out .. "/" .. n .. ".svg")
-        end
-      end
-      local specs, why = fig.make(points, runs, store, out, notes)
-      if specs == "drawn" then
-        files[#files + 1] = out .. "/" .. fig.names[1] .. ".png"
-        files[#files + 1] = out .. "/" .. fig.names[1] .. ".svg"
-      elseif not specs then
-        notes[#notes + 1] = table.concat(fig.names, ", ") .. ": skipped, " .. why
-      else
-        if specs.series then specs = {specs} end
-        for _, spec in ipairs(specs) do
-          spec.name = spec.name or fig.names[1]
-          if not wanted or wanted[spec.name] then
-            local written, said = M.figure(out, spec)
-            if written then
-              for _, f in ipairs(written) do files[#files + 1] = f end
-              if said then notes[#notes + 1] = spec.name .. ": gnuplot: " .. said:gsub("%s+$", "") end
-            else
-              notes[#notes + 1] = spec.name .. ": skipped, " .. said
-            end
-          end
-        end
-      end
-    end
+    if any then draw_one(fig, wanted, pts, runs, store, out, files, notes) end
   end
   return files, notes
 end
 
-local usage = "usage: bagnold plot RESULTS [FIGURE ...] [-o DIR]"
-
--- bagnold plot RESULTS [FIGURE ...] [-o DIR]
-function M.main(...)
+-- COMMAND RESULTS [FIGURE ...] [-o DIR]: draws a set, prints the notes.
+local function command(set, who, usage, about, ...)
   local args = {...}
   local dir, out, only = nil, nil, {}
   local i = 1
@@ -768,12 +321,12 @@ function M.main(...)
     local a = args[i]
     if a == "-o" then
       out = args[i + 1]
-      if not out then error("plot: -o needs a directory", 0) end
+      if not out then error(who .. ": -o needs a directory", 0) end
       i = i + 1
     elseif a == "--help" or a == "-h" then
-      io.write(usage, "\n\nDraws the reference's figures from a results directory, as PNG and "
+      io.write(usage, "\n\nDraws ", about, " from a results directory, as PNG and "
                .. "SVG (gnuplot),\ninto RESULTS/figures unless -o DIR is given. FIGURE names "
-               .. "some of them:\n  ", table.concat(M.names(), "\n  "), "\n")
+               .. "some of them:\n  ", table.concat(set.names(), "\n  "), "\n")
       return {}
     elseif not dir then
       dir = a
@@ -783,13 +336,42 @@ function M.main(...)
     i = i + 1
   end
   if not dir then
-    io.stderr:write(usage, "\nfigures: ", table.concat(M.names(), " "), "\n")
+    io.stderr:write(usage, "\nfigures: ", table.concat(set.names(), " "), "\n")
     os.exit(2)
   end
-  local files, notes = M.all(dir, {out = out, only = only})
+  local files, notes = set.all(dir, {out = out, only = only})
   for _, n in ipairs(notes) do io.stderr:write("note: ", n, "\n") end
   io.write(string.format("%d files written to %s\n", #files, out or (dir .. "/figures")))
   return files
+end
+
+-- A set of named figures: o = {who = "plot" (its errors begin so), command =
+-- "bagnold plot" (its usage line), about = "the reference's figures" (its --help)}.
+function M.set(o)
+  o = o or {}
+  local who = o.who or "plot"
+  local usage = "usage: " .. (o.command or "bagnold plot") .. " RESULTS [FIGURE ...] [-o DIR]"
+  local set = {figures = {}}  -- {names, make}, in the order they are drawn
+  function set.add(names, make)
+    if type(names) == "string" then names = {names} end
+    set.figures[#set.figures + 1] = {names = names, make = make}
+  end
+  function set.names()
+    local list = {}
+    for _, fig in ipairs(set.figures) do
+      for _, n in ipairs(fig.names) do list[#list + 1] = n end
+    end
+    return list
+  end
+  function set.all(store, opts) return draw_set(set, who, store, opts) end
+  function set.main(...) return command(set, who, usage, o.about or "its figures", ...) end
+  return set
+end
+
+-- The reference's figures were plot.all; they are a layer above this one now.
+function M.all()
+  error("plot.all: the reference's figures are bagnold.figures now: "
+        .. "require(\"bagnold.figures\").all(store_or_dir, o)", 2)
 end
 
 return M

@@ -72,6 +72,25 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   local c = analysis.constitutive(points, {Q = 1})
   assert(c.phi.p.phiJ > 0.8 and c.mu.p.muJ > 0, "constitutive fits")' "$work/r" \
   || fail "the analysis functions"
+# a set of one's own on bagnold.plot alone, drawn as bagnold plot draws the
+# reference's (bagnold.figures); plot.all names the figures' new home
+"$bagnold" run --quiet -e '
+  local plot = require "bagnold.plot"
+  local analysis = require "bagnold.analysis"
+  local mine = plot.set{who = "mine"}
+  mine.add("mine_Bp_Q", function(points)
+    local pts = analysis.select(points, {phi = 0.8, rate = 3e-3}, "Q")
+    return {title = "B_p", xlabel = "Q", ylabel = "B_p", logx = true, logy = true,
+            series = {plot.series(pts, "Q", plot.get("Bp"), "φ = " .. plot.fmt(0.8))}}
+  end)
+  local files, notes = mine.all(arg[1], {out = arg[2]})
+  assert(#files == 2 and #notes == 0 and files[1]:find("mine_Bp_Q.png", 1, true), "one figure")
+  assert(not pcall(mine.all, arg[1], {out = arg[2], only = {"Bp_el_Q"}}), "not in this set")
+  local ok, msg = pcall(plot.all, arg[1])
+  assert(not ok and msg:find("bagnold.figures", 1, true), "plot.all: " .. tostring(msg))
+  assert(#require("bagnold.figures").names() >= 29)' "$work/r" "$work/mine" \
+  || fail "a set of figures of ones own"
+[ "$(ls "$work/mine")" = "$(printf 'mine_Bp_Q.png\nmine_Bp_Q.svg')" ] || fail "files of ones own set"
 # a rerun on results that no longer support a figure removes its old files
 "$bagnold" plot "$work/r" -o "$work/one" > /dev/null 2>&1 || fail "plot into one"
 [ -e "$work/one/Bp_el_Q.png" ] || fail "Bp_el_Q was not drawn"
