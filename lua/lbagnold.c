@@ -253,7 +253,9 @@ static int open_library_module(lua_State *L, const char *name)
 
 int luaopen_bagnold_protocol(lua_State *L) { return open_library_module(L, "bagnold.protocol"); }
 int luaopen_bagnold_analysis(lua_State *L) { return open_library_module(L, "bagnold.analysis"); }
+int luaopen_bagnold_points(lua_State *L) { return open_library_module(L, "bagnold.points"); }
 int luaopen_bagnold_plot(lua_State *L) { return open_library_module(L, "bagnold.plot"); }
+int luaopen_bagnold_figures(lua_State *L) { return open_library_module(L, "bagnold.figures"); }
 int luaopen_bagnold_table(lua_State *L) { return open_library_module(L, "bagnold.table"); }
 int luaopen_bagnold_export(lua_State *L) { return open_library_module(L, "bagnold.export"); }
 

@@ -13,7 +13,9 @@ int luaopen_bagnold(lua_State *L);
  * lua5.4 with only bagnold.so on package.cpath. */
 int luaopen_bagnold_protocol(lua_State *L);
 int luaopen_bagnold_analysis(lua_State *L);
+int luaopen_bagnold_points(lua_State *L);
 int luaopen_bagnold_plot(lua_State *L);
+int luaopen_bagnold_figures(lua_State *L);
 int luaopen_bagnold_table(lua_State *L);
 int luaopen_bagnold_export(lua_State *L);
 

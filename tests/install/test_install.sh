@@ -71,6 +71,10 @@ LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="" lua5.4 -e '
   assert(type(protocol.sweep) == "function")
   assert(require("bagnold").version and require("bagnold.table").write)
   print("alone")' | grep -q "alone" || fail "require bagnold.protocol alone under lua5.4"
+for m in points figures; do  # the library's layers, each the first thing required
+  LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="" lua5.4 -e "assert(require('bagnold.$m'))" \
+    || fail "require bagnold.$m alone under lua5.4"
+done
 
 # Lua: the stock interpreter, the module on package.cpath
 LUA_CPATH="$libdir/lua/5.4/?.so;;" LUA_PATH="$prefix/share/lua/5.4/?.lua;;" lua5.4 -e '
