@@ -22,8 +22,10 @@
 --   plot.fmt(v)                          a number for a label, 4 digits
 --   plot.quote(s)                        s as a gnuplot string no text can turn into code
 --
---   plot.set{who, command, about}        a set of named figures of a results directory,
---                                        as bagnold.figures is one:
+--   plot.set{who, command, about, points}
+--                                        a set of named figures of a results directory,
+--                                        as bagnold.figures is one (points: how its runs
+--                                        become points, default bagnold.points.of):
 --     set.add(names, make)               a figure: its name (or names, for several files
 --                                        drawn from one computation) and
 --                                        make(points, runs, store, out, notes) -> a spec, a
@@ -294,7 +296,7 @@ end
 
 -- Draws every figure of a set (or those in o.only) of a store or results
 -- directory into o.out; returns the files written and the notes of those skipped.
-local function draw_set(set, who, store, o)
+local function draw_set(set, who, points_of, store, o)
   o = o or {}
   if type(store) == "string" then store = bagnold.open(store) end
   local out = o.out or (store.dir .. "/figures")
@@ -302,7 +304,7 @@ local function draw_set(set, who, store, o)
   local runs = store:runs()
   if #runs == 0 then error(who .. ": " .. store.dir .. " holds no finished runs", 0) end
   bagnold.make_dir(out)
-  local pts = points.of(runs)
+  local pts = points_of(runs)
   local files, notes = {}, {}
   for _, fig in ipairs(set.figures) do
     local any = not wanted
@@ -346,7 +348,8 @@ local function command(set, who, usage, about, ...)
 end
 
 -- A set of named figures: o = {who = "plot" (its errors begin so), command =
--- "bagnold plot" (its usage line), about = "the reference's figures" (its --help)}.
+-- "bagnold plot" (its usage line), about = "the reference's figures" (its --help),
+-- points = function(runs) (the points its figures get; bagnold.points.of)}.
 function M.set(o)
   o = o or {}
   local who = o.who or "plot"
@@ -363,7 +366,7 @@ function M.set(o)
     end
     return list
   end
-  function set.all(store, opts) return draw_set(set, who, store, opts) end
+  function set.all(store, opts) return draw_set(set, who, o.points or points.of, store, opts) end
   function set.main(...) return command(set, who, usage, o.about or "its figures", ...) end
   return set
 end

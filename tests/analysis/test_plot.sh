@@ -77,7 +77,11 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
 "$bagnold" run --quiet -e '
   local plot = require "bagnold.plot"
   local analysis = require "bagnold.analysis"
-  local mine = plot.set{who = "mine"}
+  local given = 0  -- a set may say how its runs become points
+  local mine = plot.set{who = "mine", points = function(runs)
+    given = #runs
+    return require("bagnold.points").of(runs)
+  end}
   mine.add("mine_Bp_Q", function(points)
     local pts = analysis.select(points, {phi = 0.8, rate = 3e-3}, "Q")
     return {title = "B_p", xlabel = "Q", ylabel = "B_p", logx = true, logy = true,
@@ -85,6 +89,7 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   end)
   local files, notes = mine.all(arg[1], {out = arg[2]})
   assert(#files == 2 and #notes == 0 and files[1]:find("mine_Bp_Q.png", 1, true), "one figure")
+  assert(given > 0, "the set made its points")
   assert(not pcall(mine.all, arg[1], {out = arg[2], only = {"Bp_el_Q"}}), "not in this set")
   local ok, msg = pcall(plot.all, arg[1])
   assert(not ok and msg:find("bagnold.figures", 1, true), "plot.all: " .. tostring(msg))
