@@ -48,7 +48,7 @@ add_library(bagnold_core_objects OBJECT
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
   core/integrate.c core/overdamped.c core/barostat.c core/observe.c core/stats.c core/equilibration.c core/measure.c core/collide.c
   core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/store_lock.c
-  core/store_trajectory.c core/clusters.c)
+  core/store_trajectory.c core/clusters.c core/oscillate.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 target_include_directories(bagnold_core_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core
                            ${BAGNOLD_PUBLIC_DIR})

@@ -2,7 +2,7 @@
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep)
+    clusters laws timestep oscillate)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)

@@ -64,6 +64,9 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(f3, "1", "fraction of disks in clusters of three or more") \
     X(S_max, "1", "disks in the largest cluster of touching disks") \
     X(phi, "1", "packing fraction (it moves at constant pressure)") \
+    X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)") \
+    X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)") \
+    X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|") \
     X(discard, "1", "strain discarded as transient before the averaging window") \
     X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
     X(n_eff, "1", "independent samples in the window, samples / g") \
@@ -72,7 +75,8 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(measured, "1", "strain measured, the discarded lead included")
 
 /* The quantities from cl1 on are newer than some stored runs: a file
- * without them reads them as NaN. From discard on they describe the
+ * without them reads them as NaN (G_storage, G_loss and harmonics are
+ * measured by bg_oscillate only, oscillate.h, and NaN in other runs). From discard on they describe the
  * window rather than average a sample (equilibration.h), and have no
  * error (NaN). */
 #define BG_Q_FIRST_OPTIONAL BG_Q_cl1

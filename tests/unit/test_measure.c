@@ -60,6 +60,8 @@ int main(void)
     CHECK(MEAN(g) >= 1 && (MEAN(steady) == 0 || MEAN(steady) == 1));
     CHECK(isnan(MEAN(target_met)) && isnan(ERR(target_met)) && isnan(ERR(g)));
     for (int k = 0; k < BG_Q_FIRST_WINDOW; k++) {
+        if (k == BG_Q_G_storage || k == BG_Q_G_loss || k == BG_Q_harmonics)
+            continue;  /* oscillatory shear's (oscillate.h): NaN in steady shear */
         if (!(isfinite(q[k].mean) && isfinite(q[k].err) && q[k].err >= 0)) {
             fprintf(stderr, "%s = %g +- %g\n", bg_quantity_names[k], q[k].mean, q[k].err);
             check_failures++;
