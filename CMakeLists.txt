@@ -126,7 +126,7 @@ add_custom_command(
   COMMENT "Embedding the Lua protocol library"
   VERBATIM)
 add_library(bagnold_lua OBJECT
-  lua/lbagnold.c lua/lsystem.c lua/lmeasure.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
+  lua/lbagnold.c lua/lsystem.c lua/lmeasure.c lua/loscillate.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
   lua/lparallel.c lua/lserial.c lua/lfit.c lua/log.c lua/sha256.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})

@@ -10,6 +10,7 @@
 #include "lfit.h"
 #include "log.h"
 #include "lmeasure.h"
+#include "loscillate.h"
 #include "measure.h"
 #include "lparallel.h"
 #include "lstore.h"
@@ -202,6 +203,7 @@ int luaopen_bagnold(lua_State *L)
     preload_embedded(L);
     bg_lua_open_system(L);
     bg_lua_open_measure(L);  /* its run and measure methods */
+    bg_lua_open_oscillate(L);  /* and oscillate */
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
     bg_lua_open_store(L);

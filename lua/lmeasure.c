@@ -627,6 +627,18 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
     return 1;
 }
 
+int bg_lua_measure_with(lua_State *L, bg_system *s, double time, bg_lua_measure_fn run,
+                        void *ctx)
+{
+    lua_settop(L, 2);
+    saving sv = {0};
+    read_store(L, s, &sv);
+    bg_measurement m;
+    bg_measure_opts o = begin(s, &sv, NAN, time);
+    bg_status st = run(s, o.progress, o.user, ctx, &m);
+    return measure_end(L, s, &sv, &m, st);
+}
+
 static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);

@@ -247,7 +247,8 @@ static const char *const optional_fields[] = {
     "phi", "pressure", "name",
     /* a run's record: what a store or a sweep writes with some runs only */
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
-    "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time", NULL};
+    "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time",
+    "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
 
 static int cmp_names(const void *a, const void *b)
 {
