@@ -697,6 +697,8 @@ add("configuration", function(points, runs, store, dir)
   return "drawn"
 end)
 
+require("bagnold.oscillatory").add_figures(M.figures)  -- G' and G'' against gamma0
+
 -- Draws every figure (or those in o.only) of a store or results directory
 -- into o.out; returns the files written and the notes of those skipped.
 function M.all(store, o)
@@ -719,7 +721,8 @@ function M.all(store, o)
   local runs = store:runs()
   if #runs == 0 then error("plot: " .. store.dir .. " holds no finished runs", 0) end
   bagnold.make_dir(out)
-  local points = protocol.points(runs)
+  local _, steady = require("bagnold.oscillatory").oscillated(runs)
+  local points = protocol.points(steady)  -- the figures of steady shear
   local files, notes = {}, {}
   for _, fig in ipairs(M.figures) do
     local any = not wanted

@@ -491,6 +491,8 @@ local function combine_runs(records)
   -- at constant volume phi is the parameter (runs from before phi was
   -- measured have none); at constant pressure it is the measured mean
   point.pressure = r1.pressure or first.pressure
+  point.kind, point.amplitude, point.period, point.cycles = first.kind, first.amplitude,
+                                                            first.period, first.cycles
   if not point.pressure then point.phi, point.err.phi = r1.phi, 0 end
   return point
 end
@@ -514,6 +516,9 @@ function M.points(runs)
     local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
                               dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
                               m.ratio or 1.4)
+    if m.kind == "oscillate" then  -- each drive its own point (bagnold.oscillatory)
+      key = key .. string.format("|%.17g|%.17g|%d", m.amplitude, m.period, m.cycles)
+    end
     if not by_key[key] then
       by_key[key] = {}
       points[#points + 1] = by_key[key]
@@ -649,6 +654,12 @@ local function tables_of(store)
     end
   end})
 end
+
+M.open_store, M.tables_of = open_store, tables_of  -- for bagnold.oscillatory
+
+-- Oscillatory shear's sweep of amplitudes, each step seeded from the last
+-- (bagnold.oscillatory).
+function M.amplitude_sweep(o) return require("bagnold.oscillatory").amplitude_sweep(o) end
 
 -- Runs tasks {spec, chain, rates} through one parallel map, in the order
 -- given, with the store and its tables; returns every run's record in

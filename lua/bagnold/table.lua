@@ -21,6 +21,8 @@ local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "t
                   "dissipation", "dynamics", "dt", "dt_rule", "alpha", "ratio", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag", "dissipation",
                     "dynamics", "alpha", "ratio", "runs", "limit"}
+-- and an oscillatory drive's, where some row has one (bagnold.oscillatory)
+local function drive_keys(rows, keys) return require("bagnold.oscillatory").table_keys(rows, keys) end
 -- a quantity that is also a key (phi: at constant pressure the measured
 -- mean) has its value in the key's column and only its error beside
 local is_key = {phi = true}
@@ -102,8 +104,8 @@ end
 function M.write(dir)
   local store = type(dir) == "string" and bagnold.open(dir, "append") or dir
   local runs, points = M.rows(store)
-  store:write_file("runs.csv", text(runs, run_keys, ","))
-  store:write_file("summary.csv", text(points, point_keys, ","))
+  store:write_file("runs.csv", text(runs, drive_keys(runs, run_keys), ","))
+  store:write_file("summary.csv", text(points, drive_keys(points, point_keys), ","))
 end
 
 -- bagnold table DIR [--runs] [--tsv]
@@ -130,8 +132,8 @@ function M.main(...)
   end
   if rewrite then return M.write(dir) end
   local runs, points = M.rows(dir)
-  if which == "runs" then io.write(text(runs, run_keys, sep))
-  else io.write(text(points, point_keys, sep)) end
+  if which == "runs" then io.write(text(runs, drive_keys(runs, run_keys), sep))
+  else io.write(text(points, drive_keys(points, point_keys), sep)) end
 end
 
 return M

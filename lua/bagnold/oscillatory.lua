@@ -1,0 +1,229 @@
+-- bagnold.oscillatory: oscillatory shear protocols (sys:oscillate, C's
+-- oscillate.h): amplitude sweeps, and G' and G'' against gamma0 for
+-- bagnold plot.
+--
+--   protocol.amplitude_sweep{N, phi = x | {x, ...}, amplitudes = {g1, g2, ...},
+--                            period, cycles, discard = 1, samples = 64, Q = 1,
+--                            seed = 1, relax = 2000, ratio, alpha, dt,
+--                            dissipation, dynamics, tag, out, overwrite, on_run}
+--
+-- One chain per phi: a random start at rate 0, relaxed for `relax` tau_e
+-- (the forces of a jammed packing balance; an unjammed one comes apart),
+-- then sys:oscillate at each amplitude in the order given, each seeded
+-- from the state the last one ended in (gamma0 stepped up: a yielded
+-- packing's rearrangements carry on into the next step, as in a
+-- rheometer's amplitude sweep). Each step's stress sigma(t) against
+-- gamma(t) = gamma0 sin(2 pi t / T) gives G_storage, G_loss and harmonics
+-- (oscillate.h), each with its error over the cycles after the first
+-- `discard`. Returns {runs = records}: per chain, per amplitude, the
+-- parameters (N, phi, Q, seed, chain, rung, tag, kind = "oscillate",
+-- amplitude, period, cycles) and the measurement.
+--
+-- With out (a results directory) every step is a run, named
+-- N<N>_phi<phi>_Q<Q>_osc<gamma0>_T<T>[_model][_tag], written as it
+-- finishes; --resume reads finished steps back and goes on from the state
+-- saved with the last one (bit for bit as if never stopped: the step in
+-- progress is run again whole; oscillations are not checkpointed). The
+-- chains are independent: -j K runs them on K cores (bagnold.parallel),
+-- the numbers the same for every K.
+local bagnold = require "bagnold"
+local protocol = require "bagnold.protocol"
+
+local M = {}
+
+local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycles = true,
+                    discard = true, samples = true, Q = true, seed = true, relax = true,
+                    ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
+                    tag = true, out = true, overwrite = true, on_run = true}
+
+local function fail(fmt, ...) error("amplitude_sweep: " .. string.format(fmt, ...), 3) end
+
+local function numbers(name, v)
+  if type(v) == "number" then v = {v} end
+  if type(v) ~= "table" or #v == 0 then fail("'%s' must be a number or a list of them", name) end
+  for i, x in ipairs(v) do
+    if type(x) ~= "number" or not (x > 0) then fail("%s[%d] must be a number > 0", name, i) end
+  end
+  return v
+end
+
+-- The options checked, before a directory is made or a worker forked.
+local function check(o)
+  if type(o) ~= "table" then fail("expected an options table") end
+  for k in pairs(o) do
+    if not sweep_keys[k] then
+      local names = {}
+      for n in pairs(sweep_keys) do names[#names + 1] = n end
+      table.sort(names)
+      fail("unknown option '%s' (known: %s)", tostring(k), table.concat(names, ", "))
+    end
+  end
+  for _, k in ipairs{"N", "phi", "amplitudes", "period", "cycles"} do
+    if o[k] == nil then fail("'%s' is required", k) end
+  end
+  local amplitudes = numbers("amplitudes", o.amplitudes)
+  local seen = {}
+  for _, g in ipairs(amplitudes) do
+    if seen[g] then fail("amplitude %g is given twice", g) end
+    seen[g] = true
+  end
+  if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:find("^[%w.-]+$")) then
+    fail("tag must be letters, digits, '.' and '-'")
+  end
+  local ok, why = bagnold.check_system{N = o.N, phi = numbers("phi", o.phi)[1], Q = o.Q,
+                                       ratio = o.ratio, alpha = o.alpha, dt = o.dt,
+                                       dissipation = o.dissipation, dynamics = o.dynamics}
+  if not ok then fail("%s", why) end
+  return amplitudes
+end
+
+-- The name of step `gamma0` of a chain.
+function M.run_name(o, phi, gamma0)
+  local model = protocol.model_of(o)
+  return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s", o.N, phi, o.Q or 1, gamma0,
+                       o.period, model ~= "" and "_" .. model or "",
+                       o.tag and "_" .. o.tag or "")
+end
+
+local function chain_start(o, phi)
+  local sys = bagnold.system{N = o.N, phi = phi, Q = o.Q, seed = o.seed, ratio = o.ratio,
+                             alpha = o.alpha, dt = o.dt, dissipation = o.dissipation,
+                             dynamics = o.dynamics}
+  sys:run{time = o.relax or 2000}
+  return sys
+end
+
+-- A finished step read back must be the step asked for.
+local function check_finished(name, r, o, gamma0)
+  for k, want in pairs{kind = "oscillate", amplitude = gamma0, period = o.period,
+                       cycles = o.cycles, cycles_discarded = o.discard or 1,
+                       cycle_samples = o.samples or 64, seed = o.seed or 1} do
+    if r[k] ~= want then
+      error(string.format("amplitude_sweep: run %s has %s = %s, but this sweep asks for %s: "
+                          .. "resume with the options it was started with, or use another out",
+                          name, k, tostring(r[k]), tostring(want)), 0)
+    end
+  end
+end
+
+-- One chain, the amplitudes in order; one record per amplitude.
+local function run_chain(o, chain, amplitudes, store)
+  local records, sys, previous = {}, nil, nil
+  local reuse = store and bagnold.resuming
+  for k, gamma0 in ipairs(amplitudes) do
+    local name = M.run_name(o, chain.phi, gamma0)
+    local info = {N = o.N, phi = chain.phi, Q = o.Q or 1, seed = o.seed or 1,
+                  chain = chain.index, rung = k, tag = o.tag}
+    local m
+    if reuse and store:has(name) then
+      m = store:read(name)
+      check_finished(name, m, o, gamma0)
+      if sys then sys:close() end
+      sys, previous = nil, name
+    else
+      if store then store:claim(name) end
+      if not sys then sys = previous and store:state(previous) or chain_start(o, chain.phi) end
+      local started = os.time()
+      m = sys:oscillate{amplitude = gamma0, period = o.period, cycles = o.cycles,
+                        discard = o.discard, samples = o.samples, store = store,
+                        name = store and name, info = store and info}
+      if store then store:release(name) end
+      if bagnold.verbose then
+        io.stderr:write(bagnold.line_start() .. string.format("finished %s: G' = %.5g ± %.2g, "
+                        .. "G'' = %.5g ± %.2g, wall %d s\n", name, m.G_storage,
+                        m.err.G_storage, m.G_loss, m.err.G_loss, os.time() - started))
+      end
+      if store then bagnold.parallel.note(name) end
+    end
+    local rec = info
+    rec.name, rec.measurement = name, m
+    rec.kind, rec.amplitude, rec.period, rec.cycles = "oscillate", gamma0, o.period, o.cycles
+    records[k] = rec
+  end
+  if sys then sys:close() end
+  return records
+end
+
+function M.amplitude_sweep(o)
+  local amplitudes = check(o)
+  local tasks = {}
+  for i, phi in ipairs(numbers("phi", o.phi)) do tasks[i] = {phi = phi, index = i} end
+  local store = protocol.open_store("amplitude_sweep", o)
+  local tables <close> = protocol.tables_of(store)
+  local per_chain = bagnold.parallel.map(tasks, function(chain)
+    return run_chain(o, chain, amplitudes, store)
+  end, function() tables.finished() end)
+  local runs = {}
+  for i = 1, #tasks do
+    for _, rec in ipairs(per_chain[i] or {}) do
+      runs[#runs + 1] = rec
+      if o.on_run then o.on_run(rec) end
+    end
+  end
+  return {runs = runs}
+end
+
+-- The runs of a store that oscillated, and those that did not.
+function M.oscillated(runs)
+  local yes, no = {}, {}
+  for _, r in ipairs(runs) do
+    local kind = r.kind or (r.measurement and r.measurement.kind)
+    if kind == "oscillate" then yes[#yes + 1] = r else no[#no + 1] = r end
+  end
+  return yes, no
+end
+
+-- The drive's columns of bagnold table, beside keys, where some row oscillated.
+function M.table_keys(rows, keys)
+  if #M.oscillated(rows) == 0 then return keys end
+  local all = {}
+  for _, k in ipairs(keys) do all[#all + 1] = k end
+  for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
+  return all
+end
+
+-- bagnold plot's figure G_gamma0: G' (filled, full lines) and G'' (open,
+-- dashed) against gamma0, log-log, one colour per (phi, N, Q, T, model,
+-- tag); a point whose G is not > 0 (noise about zero) is left out of the
+-- log axes.
+local function G_gamma0(_, runs)
+  local osc = M.oscillated(runs)
+  if #osc == 0 then return nil, "no oscillatory runs (protocol.amplitude_sweep)" end
+  local groups, order = {}, {}
+  for _, r in ipairs(osc) do
+    local key = string.format("%.6g|%d|%.6g|%.6g|%s|%s", r.phi, r.N, r.Q, r.period,
+                              protocol.model_of(r), r.tag or "")
+    if not groups[key] then
+      groups[key] = {}
+      order[#order + 1] = key
+    end
+    table.insert(groups[key], r)
+  end
+  table.sort(order)
+  local series = {}
+  for k, key in ipairs(order) do
+    local g = groups[key]
+    table.sort(g, function(a, b) return a.amplitude < b.amplitude end)
+    local r1 = g[1]
+    local label = string.format("φ = %.4g, N = %d, T = %g%s", r1.phi, r1.N, r1.period,
+                                (r1.tag and ", " .. r1.tag or ""))
+    for _, which in ipairs{{"G_storage", "G′ ", true, 1}, {"G_loss", "G″ ", false, 2}} do
+      local s = {x = {}, y = {}, err = {}, label = which[2] .. label,
+                 color = k, filled = which[3], dt = which[4], pt = which[3] and 7 or 6}
+      for i, r in ipairs(g) do
+        s.x[i], s.y[i], s.err[i] = r.amplitude, r[which[1]], r.err[which[1]]
+      end
+      series[#series + 1] = s
+    end
+  end
+  return {title = "oscillatory shear: storage G′ and loss G″ moduli against the amplitude",
+          xlabel = "strain amplitude γ_0", ylabel = "G′, G″  (m_0 / τ_e^2)", logx = true,
+          logy = true, key = "bottom left", series = series}
+end
+
+-- Adds this module's figures to bagnold.plot's list (plot.lua calls it).
+function M.add_figures(figures)
+  figures[#figures + 1] = {names = {"G_gamma0"}, make = G_gamma0}
+end
+
+return M
