@@ -115,7 +115,8 @@ static double drive(double amplitude, int64_t k, int64_t P)
 /* Sets the rate for the next step: overdamped velocities follow it (they
  * are rate y + F/k_b, and F does not depend on the rate); inertial ones
  * are the disks' own and stay, but where `affine` asks (the start and the
- * end) the affine profile changes with the rate. */
+ * end, and every step of BG_FLOW_AFFINE) the affine profile changes with
+ * the rate. */
 static void set_rate(bg_system *s, double rate, int affine)
 {
     const double dr = rate - s->params.rate;
@@ -164,6 +165,7 @@ static bg_status check(bg_system *s, const bg_oscillate_opts *o)
     if (!(o->amplitude > 0 && isfinite(o->amplitude) && o->amplitude < 10) || o->cycles < 1
         || o->cycles > 1000000 || o->discard < 0 || o->discard >= o->cycles
         || o->samples < 8 || o->samples % 2 || o->samples > 100000
+        || (o->flow != BG_FLOW_BOUNDARY && o->flow != BG_FLOW_AFFINE)
         || !(o->period > 0 && isfinite(o->period))) {
         snprintf(s->error, sizeof s->error,
                  "oscillate: amplitude = %g must be in (0, 10), period = %g > 0, cycles = %lld "
@@ -216,7 +218,7 @@ static bg_status drive_loop(bg_system *s, const bg_oscillate_opts *o, int64_t P,
     const int64_t total = o->cycles * P, chunk = chunk_of(s);
     for (int64_t n = 0; n < total; n++) {
         const double g0 = drive(o->amplitude, n, P), g1 = drive(o->amplitude, n + 1, P);
-        set_rate(s, (g1 - g0) / s->dt, n == 0);
+        set_rate(s, (g1 - g0) / s->dt, n == 0 || o->flow == BG_FLOW_AFFINE);
         if (n == 0)
             bg_integrate_accelerations(s);
         bg_status st = bg_integrate(s, 1);

@@ -316,7 +316,9 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
  * often for a step too coarse. A transient passes: its energy changes. */
 static void warn_balance(const bg_system *s, const bg_measurement *m)
 {
-    if (m->nseries < m->first + 2)
+    /* rate 0: an oscillation (oscillate.h), where E_kin is measured against
+     * a reference that moves with the drive, and the balance has more terms */
+    if (m->nseries < m->first + 2 || m->rate == 0)
         return;
     const bg_sample *a = &m->series[m->first], *b = &m->series[m->nseries - 1];
     const double dEdt = (b->E_el + b->E_kin - a->E_el - a->E_kin - (b->W_box - a->W_box))

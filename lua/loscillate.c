@@ -1,11 +1,12 @@
 /* loscillate.c — sys:oscillate{amplitude = gamma0, period = T, cycles = n,
- * discard = 1, samples = 64, store, name, info}: oscillatory shear
+ * discard = 1, samples = 64, flow = "boundary" | "affine", store, name,
+ * info}: oscillatory shear
  * gamma(t) = gamma0 sin(2 pi t / T) run in C (oscillate.h), returning a
  * measurement with G_storage, G_loss and harmonics (errors in m.err) beside
  * the ordinary averages over the kept cycles. With a store, the finished
  * run is written as measure writes one (lmeasure.c), its record carrying
  * kind = "oscillate", amplitude, period, cycles, cycle_samples,
- * cycles_discarded and oscillate_dt (the step it ran at, T / P) with the
+ * cycles_discarded, flow and oscillate_dt (the step it ran at, T / P) with the
  * caller's info. No checkpoint is written during an oscillation: an
  * interrupted one is run again whole. */
 #include "loscillate.h"
@@ -19,11 +20,12 @@
 #include "oscillate.h"
 
 static const char *const keys[] = {"amplitude", "period", "cycles", "discard", "samples",
-                                   "store", "name", "info", NULL};
+                                   "flow", "store", "name", "info", NULL};
+static const char *const flows[] = {"boundary", "affine", NULL};  /* bg_flow's order */
 
 /* The record's own keys, which info may not give. */
 static const char *const own[] = {"kind", "amplitude", "period", "cycles", "cycle_samples",
-                                  "cycles_discarded", "oscillate_dt", NULL};
+                                  "cycles_discarded", "flow", "oscillate_dt", NULL};
 
 static int64_t whole(lua_State *L, const char *key, double def, double least)
 {
@@ -54,6 +56,13 @@ static bg_oscillate_opts read_opts(lua_State *L)
     o.samples = (int)whole(L, "samples", BG_OSCILLATE_SAMPLES, 8);
     if (o.samples % 2)
         bg_lua_error(L, "oscillate: samples = %d: must be even", o.samples);
+    const char *flow = bg_options_string(L, 2, "oscillate", "flow", "boundary");
+    int k = 0;
+    while (flows[k] && strcmp(flows[k], flow))
+        k++;
+    if (!flows[k])
+        bg_lua_error(L, "oscillate: flow = '%s' is unknown (boundary, affine)", flow);
+    o.flow = (bg_flow)k;
     return o;
 }
 
@@ -72,6 +81,8 @@ static void set_drive(lua_State *L, const bg_oscillate_opts *o, double dt)
     lua_setfield(L, -2, "cycle_samples");
     lua_pushinteger(L, o->discard);
     lua_setfield(L, -2, "cycles_discarded");
+    lua_pushstring(L, flows[o->flow]);
+    lua_setfield(L, -2, "flow");
     lua_pushnumber(L, dt);
     lua_setfield(L, -2, "oscillate_dt");
 }

@@ -47,6 +47,9 @@ endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
+add_test(NAME lua.oscillate COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_oscillate.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.oscillate PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)

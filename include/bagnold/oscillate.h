@@ -6,14 +6,26 @@
  * the Lees–Edwards offset is set to gamma(t) L (modulo L) after every
  * step, so that it never drifts from the drive. The rate of each step is
  * its mean, [gamma(t + dt) - gamma(t)] / dt (the rate at t + dt/2 to
- * O((omega dt)^2)), so the images move exactly as the offset does. The
- * velocities are the disks' own in the lab frame (system.h): a change of
- * rate moves the boundary and the affine reference gamma'(t) y x_hat,
- * not the disks (overdamped disks, whose velocity is gamma' y + F/k_b,
- * follow the rate at once). At the start the disks are given the affine
- * profile of the first step's rate in place of the system's (their
- * fluctuations kept, as bg_system_set_rate does from rate 0), and at the
- * end the system's rate back, so a cycle starts near its steady state.
+ * O((omega dt)^2)), so the images move exactly as the offset does.
+ *
+ * Two flows: with BG_FLOW_BOUNDARY (the default) the velocities are the
+ * disks' own in the lab frame (system.h): a change of rate moves the
+ * Lees–Edwards boundary and the affine reference gamma'(t) y x_hat, not
+ * the disks, which learn of it through their contacts, as a fluid between
+ * a rheometer's plates does; the bulk follows the drive while momentum
+ * crosses the box within a period, T >> L / c (c the shear wave's speed
+ * sqrt(G / rho), rho = 2 phi), or in a fluid of viscosity eta while the
+ * penetration depth sqrt(2 eta / (rho omega)) exceeds L, which an
+ * unjammed inertial fluid (eta ~ B rate, Bagnold) misses by far: its
+ * shear stays near y = +-L/2. With BG_FLOW_AFFINE every disk's velocity
+ * follows the affine profile's change, v += (rate' - rate) y x_hat at each
+ * step, its fluctuation about the flow kept (as a body force m gamma'' y
+ * x_hat would, g-SLLOD): a homogeneous drive, the bulk's response at any
+ * frequency. Overdamped disks (v = gamma' y + F/k_b) follow the rate at
+ * once under both. At the start the disks are given the affine profile of
+ * the first step's rate in place of the system's (their fluctuations
+ * kept, as bg_system_set_rate does from rate 0), and at the end the
+ * system's rate back, so a cycle starts near its steady state.
  *
  * The step is shortened (never lengthened) to T / P, P a whole multiple of
  * the samples per cycle M, so that every cycle is P steps and the samples
@@ -48,12 +60,15 @@
 
 #define BG_OSCILLATE_SAMPLES 64  /* samples per cycle, by default */
 
+typedef enum bg_flow { BG_FLOW_BOUNDARY = 0, BG_FLOW_AFFINE } bg_flow;
+
 typedef struct bg_oscillate_opts {
     double amplitude;   /* gamma0 > 0 */
     double period;      /* T > 0, in tau_e */
     int64_t cycles;     /* >= 1 */
     int64_t discard;    /* leading cycles left out, in [0, cycles) */
     int samples;        /* M per cycle: even, >= 8 */
+    bg_flow flow;       /* how the drive reaches the disks (above) */
     bg_progress_fn progress;  /* may be NULL */
     void *user;
 } bg_oscillate_opts;

@@ -3,7 +3,8 @@
 -- bagnold plot.
 --
 --   protocol.amplitude_sweep{N, phi = x | {x, ...}, amplitudes = {g1, g2, ...},
---                            period, cycles, discard = 1, samples = 64, Q = 1,
+--                            period, cycles, discard = 1, samples = 64,
+--                            flow = "boundary" | "affine", Q = 1,
 --                            seed = 1, relax = 2000, ratio, alpha, dt,
 --                            dissipation, dynamics, tag, out, overwrite, on_run}
 --
@@ -20,7 +21,7 @@
 -- amplitude, period, cycles) and the measurement.
 --
 -- With out (a results directory) every step is a run, named
--- N<N>_phi<phi>_Q<Q>_osc<gamma0>_T<T>[_model][_tag], written as it
+-- N<N>_phi<phi>_Q<Q>_osc<gamma0>_T<T>[_affine][_model][_tag], written as it
 -- finishes; --resume reads finished steps back and goes on from the state
 -- saved with the last one (bit for bit as if never stopped: the step in
 -- progress is run again whole; oscillations are not checkpointed). The
@@ -32,7 +33,7 @@ local protocol = require "bagnold.protocol"
 local M = {}
 
 local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycles = true,
-                    discard = true, samples = true, Q = true, seed = true, relax = true,
+                    discard = true, samples = true, flow = true, Q = true, seed = true, relax = true,
                     ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
                     tag = true, out = true, overwrite = true, on_run = true}
 
@@ -80,8 +81,9 @@ end
 -- The name of step `gamma0` of a chain.
 function M.run_name(o, phi, gamma0)
   local model = protocol.model_of(o)
-  return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s", o.N, phi, o.Q or 1, gamma0,
-                       o.period, model ~= "" and "_" .. model or "",
+  return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s%s", o.N, phi, o.Q or 1, gamma0,
+                       o.period, o.flow == "affine" and "_affine" or "",
+                       model ~= "" and "_" .. model or "",
                        o.tag and "_" .. o.tag or "")
 end
 
@@ -97,7 +99,8 @@ end
 local function check_finished(name, r, o, gamma0)
   for k, want in pairs{kind = "oscillate", amplitude = gamma0, period = o.period,
                        cycles = o.cycles, cycles_discarded = o.discard or 1,
-                       cycle_samples = o.samples or 64, seed = o.seed or 1} do
+                       cycle_samples = o.samples or 64, seed = o.seed or 1,
+                       flow = o.flow or "boundary"} do
     if r[k] ~= want then
       error(string.format("amplitude_sweep: run %s has %s = %s, but this sweep asks for %s: "
                           .. "resume with the options it was started with, or use another out",
@@ -125,7 +128,7 @@ local function run_chain(o, chain, amplitudes, store)
       if not sys then sys = previous and store:state(previous) or chain_start(o, chain.phi) end
       local started = os.time()
       m = sys:oscillate{amplitude = gamma0, period = o.period, cycles = o.cycles,
-                        discard = o.discard, samples = o.samples, store = store,
+                        discard = o.discard, samples = o.samples, flow = o.flow, store = store,
                         name = store and name, info = store and info}
       if store then store:release(name) end
       if bagnold.verbose then
@@ -138,6 +141,7 @@ local function run_chain(o, chain, amplitudes, store)
     local rec = info
     rec.name, rec.measurement = name, m
     rec.kind, rec.amplitude, rec.period, rec.cycles = "oscillate", gamma0, o.period, o.cycles
+    rec.flow = o.flow or "boundary"
     records[k] = rec
   end
   if sys then sys:close() end
@@ -184,15 +188,15 @@ end
 
 -- bagnold plot's figure G_gamma0: G' (filled, full lines) and G'' (open,
 -- dashed) against gamma0, log-log, one colour per (phi, N, Q, T, model,
--- tag); a point whose G is not > 0 (noise about zero) is left out of the
+-- tag, flow); a point whose G is not > 0 (noise about zero) is left out of the
 -- log axes.
 local function G_gamma0(_, runs)
   local osc = M.oscillated(runs)
   if #osc == 0 then return nil, "no oscillatory runs (protocol.amplitude_sweep)" end
   local groups, order = {}, {}
   for _, r in ipairs(osc) do
-    local key = string.format("%.6g|%d|%.6g|%.6g|%s|%s", r.phi, r.N, r.Q, r.period,
-                              protocol.model_of(r), r.tag or "")
+    local key = string.format("%.6g|%d|%.6g|%.6g|%s|%s|%s", r.phi, r.N, r.Q, r.period,
+                              protocol.model_of(r), r.tag or "", r.flow or "boundary")
     if not groups[key] then
       groups[key] = {}
       order[#order + 1] = key
@@ -205,9 +209,10 @@ local function G_gamma0(_, runs)
     local g = groups[key]
     table.sort(g, function(a, b) return a.amplitude < b.amplitude end)
     local r1 = g[1]
-    local label = string.format("φ = %.4g, N = %d, T = %g%s", r1.phi, r1.N, r1.period,
+    local label = string.format("φ = %.4g, N = %d, T = %g%s%s", r1.phi, r1.N, r1.period,
+                                r1.flow == "affine" and ", affine flow" or "",
                                 (r1.tag and ", " .. r1.tag or ""))
-    for _, which in ipairs{{"G_storage", "G′ ", true, 1}, {"G_loss", "G″ ", false, 2}} do
+    for _, which in ipairs{{"G_storage", "G′: ", true, 1}, {"G_loss", "G″: ", false, 2}} do
       local s = {x = {}, y = {}, err = {}, label = which[2] .. label,
                  color = k, filled = which[3], dt = which[4], pt = which[3] and 7 or 6}
       for i, r in ipairs(g) do
