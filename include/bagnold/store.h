@@ -42,6 +42,11 @@
  *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges;
  *                                  theta0 (the counts at the first sample kept)
  *   plus the snapshot NAME of the system at the run's end (or checkpoint).
+ * An oscillation (oscillate.h, sys:oscillate) is stored as such a run: rate
+ * 0, the plan's steps and every those of its cycles, the averages
+ * G_storage, G_loss and harmonics (NaN in steady runs) beside the others,
+ * and among the caller's attributes kind = "oscillate", amplitude,
+ * period, cycles, cycle_samples, cycles_discarded, flow, oscillate_dt.
  * Units (attribute unit, H5MD's notation) are the paper's: lengths d_s,
  * masses m_0, times tau_e. Format 1 (bagnold 0.1: averages as attributes
  * X and X_err of runs/NAME/averages, the series in runs/NAME/series/X,

@@ -6,7 +6,8 @@
 --                            period, cycles, discard = 1, samples = 64,
 --                            flow = "boundary" | "affine", Q = 1,
 --                            seed = 1, relax = 2000, ratio, alpha, dt,
---                            dissipation, dynamics, tag, out, overwrite, on_run}
+--                            dissipation, dynamics, tag, out, overwrite, compact,
+--                            on_run}
 --
 -- One chain per phi: a random start at rate 0, relaxed for `relax` tau_e
 -- (the forces of a jammed packing balance; an unjammed one comes apart),
@@ -24,7 +25,9 @@
 -- N<N>_phi<phi>_Q<Q>_osc<gamma0>_T<T>[_affine][_model][_tag], written as it
 -- finishes; --resume reads finished steps back and goes on from the state
 -- saved with the last one (bit for bit as if never stopped: the step in
--- progress is run again whole; oscillations are not checkpointed). The
+-- progress is run again whole; oscillations are not checkpointed). With
+-- compact = true the states go to DIR/states (not committed): where one is
+-- missing, the chain up to it is run again, unwritten. The
 -- chains are independent: -j K runs them on K cores (bagnold.parallel),
 -- the numbers the same for every K.
 local bagnold = require "bagnold"
@@ -35,7 +38,7 @@ local M = {}
 local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycles = true,
                     discard = true, samples = true, flow = true, Q = true, seed = true, relax = true,
                     ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
-                    tag = true, out = true, overwrite = true, on_run = true}
+                    tag = true, out = true, overwrite = true, compact = true, on_run = true}
 
 local function fail(fmt, ...) error("amplitude_sweep: " .. string.format(fmt, ...), 3) end
 
@@ -95,6 +98,21 @@ local function chain_start(o, phi)
   return sys
 end
 
+-- The system at the end of step k, a finished run of the store: its saved
+-- state, or, where a compact store's is missing (not committed), the
+-- chain's steps 1..k run again without writing (a chain depends only on
+-- its seed, so it ends in the same state bit for bit).
+local function state_after(o, chain, amplitudes, k, store)
+  local name = M.run_name(o, chain.phi, amplitudes[k])
+  if not o.compact or store:has(name, "states") then return store:state(name) end
+  local sys = chain_start(o, chain.phi)
+  for j = 1, k do
+    sys:oscillate{amplitude = amplitudes[j], period = o.period, cycles = o.cycles,
+                  discard = o.discard, samples = o.samples, flow = o.flow}
+  end
+  return sys
+end
+
 -- A finished step read back must be the step asked for.
 local function check_finished(name, r, o, gamma0)
   for k, want in pairs{kind = "oscillate", amplitude = gamma0, period = o.period,
@@ -111,7 +129,7 @@ end
 
 -- One chain, the amplitudes in order; one record per amplitude.
 local function run_chain(o, chain, amplitudes, store)
-  local records, sys, previous = {}, nil, nil
+  local records, sys, previous = {}, nil, nil  -- previous: the last step read back
   local reuse = store and bagnold.resuming
   for k, gamma0 in ipairs(amplitudes) do
     local name = M.run_name(o, chain.phi, gamma0)
@@ -122,10 +140,13 @@ local function run_chain(o, chain, amplitudes, store)
       m = store:read(name)
       check_finished(name, m, o, gamma0)
       if sys then sys:close() end
-      sys, previous = nil, name
+      sys, previous = nil, k
     else
       if store then store:claim(name) end
-      if not sys then sys = previous and store:state(previous) or chain_start(o, chain.phi) end
+      if not sys then
+        sys = previous and state_after(o, chain, amplitudes, previous, store)
+              or chain_start(o, chain.phi)
+      end
       local started = os.time()
       m = sys:oscillate{amplitude = gamma0, period = o.period, cycles = o.cycles,
                         discard = o.discard, samples = o.samples, flow = o.flow, store = store,
@@ -203,7 +224,11 @@ local function G_gamma0(_, runs)
     end
     table.insert(groups[key], r)
   end
-  table.sort(order)
+  table.sort(order, function(a, b)  -- by phi, then the rest
+    local pa, pb = groups[a][1].phi, groups[b][1].phi
+    if pa ~= pb then return pa < pb end
+    return a < b
+  end)
   local series = {}
   for k, key in ipairs(order) do
     local g = groups[key]
