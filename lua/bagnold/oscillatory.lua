@@ -169,10 +169,28 @@ local function run_chain(o, chain, amplitudes, store)
   return records
 end
 
+-- Under bagnold run --estimate: each chain's steps counted (its relaxation
+-- and whole cycles of T / dt' steps, dt' <= dt as oscillate.h cuts them),
+-- none run.
+local function estimate_only(o, amplitudes, tasks)
+  local _, model = bagnold.check_system{N = o.N, phi = tasks[1].phi, Q = o.Q, ratio = o.ratio,
+                                        alpha = o.alpha, dt = o.dt, dissipation = o.dissipation,
+                                        dynamics = o.dynamics}
+  local M_ = o.samples or 64
+  local per_cycle = math.max(1, math.ceil(o.period / (M_ * model.dt) - 1e-9)) * M_
+  local steps = math.ceil((o.relax or 2000) / model.dt) + #amplitudes * o.cycles * per_cycle
+  for _, t in ipairs(tasks) do
+    require("bagnold.estimate").add(o.N, t.phi, o.Q or 1, steps, o.out and #amplitudes or 0,
+                                    o.dt and model.dt or nil)
+  end
+  return {runs = {}}
+end
+
 function M.amplitude_sweep(o)
   local amplitudes = check(o)
   local tasks = {}
   for i, phi in ipairs(numbers("phi", o.phi)) do tasks[i] = {phi = phi, index = i} end
+  if bagnold.estimating then return estimate_only(o, amplitudes, tasks) end
   local store = protocol.open_store("amplitude_sweep", o)
   local tables <close> = protocol.tables_of(store)
   local per_chain = bagnold.parallel.map(tasks, function(chain)

@@ -22,6 +22,7 @@ for f in $(ls "$work/fig" | sed 's/\.[a-z]*$//' | sort -u); do
   echo "$names" | grep -qx "$f" || fail "$f is written but is not a figure name plot accepts"
 done
 for f in $names; do
+  [ "$f" = G_gamma0 ] && continue  # oscillatory runs' (tests/lua/test_oscillate.lua draws it)
   png="$work/fig/$f.png"
   svg="$work/fig/$f.svg"
   [ -s "$png" ] || fail "$f.png is missing or empty"
