@@ -10,7 +10,8 @@
  *   3. a linear elastic solid, a packing of the paper's model (CD_n,
  *      inertial, Q = 1) at phi = 0.90 well above phi_J = 0.8433 at
  *      gamma0 = 1e-4 and T = 4000 (beyond its slowest relaxation): G'' <<
- *      G', G'' > 0 (it dissipates), and G' equals within 1% the shear
+ *      G', G'' > 0 (it dissipates: pi gamma0^2 G'' L^2 a cycle, which the
+ *      dashpots' mean dissipation D T must match), and G' equals within 1% the shear
  *      modulus of a static step strain (affine by 1e-4, relaxed at rate 0
  *      until the forces balance, G = delta sigma / delta gamma);
  *   4. a viscous fluid: overdamped RD_0 disks at phi = 0.75, below
@@ -172,6 +173,12 @@ static void elastic(void)
     CHECK(G > 0.01 && G < 0.5 * affine);  /* non-affine relaxation softens it */
     CHECK_NEAR(Gs.mean, G, 0.01 * G + 3 * Gs.err);
     CHECK(Gl.mean > 0 && Gl.mean < 0.03 * Gs.mean);
+    /* the work of a cycle, pi gamma0^2 G'' L^2, is what the dashpots dissipate in it */
+    const double L2 = s->box.L * s->box.L, work = BG_PI * 1e-8 * Gl.mean * L2;
+    const bg_estimate D = m.q[BG_Q_D];
+    printf("a cycle's work pi gamma0^2 G'' L^2 = %.5g, dissipation <D> T = %.5g +- %.2g\n", work,
+           D.mean * T, D.err * T);
+    CHECK_NEAR(work, D.mean * T, 0.02 * work + 3 * D.err * T);
     CHECK(H.mean < 1e-3);
     CHECK(isnan(m.q[BG_Q_Bp].mean) && isfinite(m.q[BG_Q_p].mean));
     bg_measurement_free(&m);
