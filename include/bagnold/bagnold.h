@@ -10,6 +10,7 @@
  *                 rate and dt
  *   observe.h     pressure tensors, energies, dissipation of a configuration
  *   measure.h     advance a system; sampling runs with block-averaged errors
+ *   oscillate.h   oscillatory shear and its moduli G', G''
  *   angles.h      the histogram of contact angles P(theta)
  *   stats.h       running averages with block errors
  *   store.h       HDF5 snapshots (H5MD), run files, results directories
@@ -29,6 +30,7 @@
 #include "observe.h"
 #include "angles.h"
 #include "measure.h"
+#include "oscillate.h"
 #include "stats.h"
 #include "store.h"
 #include "trajectory.h"
