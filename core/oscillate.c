@@ -18,6 +18,81 @@
 #include "observe.h"
 #include "system_impl.h"
 
+/* The Fourier coefficients c_h, h = 1 .. H-1, of each of the `cycles`
+ * cycles of x (M samples each) into re, im [c * H + h], and their means
+ * over the cycles into row `cycles`. */
+static void coefficients(const double *x, size_t M, size_t cycles, double *re, double *im)
+{
+    const size_t H = M / 2;
+    for (size_t c = 0; c < cycles; c++, x += M)
+        for (size_t h = 1; h < H; h++)
+            for (size_t j = 0; j < M; j++) {
+                /* exp(-i h theta) with theta = 2 pi (j + 1) / M; h (j + 1) mod M exact */
+                const double a = 2.0 * BG_PI * (double)((h * (j + 1)) % M) / (double)M;
+                re[c * H + h] += 2.0 / M * x[j] * cos(a);
+                im[c * H + h] -= 2.0 / M * x[j] * sin(a);
+            }
+    for (size_t c = 0; c < cycles; c++)
+        for (size_t h = 1; h < H; h++) {
+            re[cycles * H + h] += re[c * H + h] / (double)cycles;
+            im[cycles * H + h] += im[c * H + h] / (double)cycles;
+        }
+}
+
+/* sigma = A sin + B cos has c_1 = B - i A: G' = -Im c_1 / gamma0 and
+ * G'' = Re c_1 / gamma0, the means over cycles with their scatter about
+ * them (two passes). */
+static void first_harmonic(const double *re, const double *im, size_t H, size_t cycles,
+                           double amplitude, bg_moduli *out)
+{
+    const double k = (double)cycles;
+    out->storage = (bg_estimate){-im[cycles * H + 1] / amplitude, NAN};
+    out->loss = (bg_estimate){re[cycles * H + 1] / amplitude, NAN};
+    double ss = 0, sl = 0;
+    for (size_t c = 0; c < cycles; c++) {
+        const double ds = -im[c * H + 1] / amplitude - out->storage.mean;
+        const double dl = re[c * H + 1] / amplitude - out->loss.mean;
+        ss += ds * ds, sl += dl * dl;
+    }
+    if (cycles > 1) {
+        out->storage.err = sqrt(ss / (k - 1) / k);
+        out->loss.err = sqrt(sl / (k - 1) / k);
+    }
+}
+
+/* The odd harmonics' weight of the mean coefficients, with the jackknife
+ * over the leave-one-out means (leave == cycles: none left out). */
+static bg_status odd_harmonics(const double *re, const double *im, size_t H, size_t cycles,
+                               bg_estimate *out)
+{
+    const double k = (double)cycles;
+    double *weight = malloc((cycles + 1) * sizeof *weight);
+    if (!weight)
+        return BG_ENOMEM;
+    for (size_t leave = 0; leave <= cycles; leave++) {
+        const double kept = leave < cycles ? k - 1 : k;
+        double w[2] = {0, 0};  /* |c_1|^2, and the sum over h = 3, 5, ... */
+        for (size_t h = 1; h < H; h += 2) {
+            double a = re[cycles * H + h] * k, b = im[cycles * H + h] * k;
+            if (leave < cycles)
+                a -= re[leave * H + h], b -= im[leave * H + h];
+            w[h > 1] += (a * a + b * b) / (kept * kept);
+        }
+        weight[leave] = sqrt(w[1] / w[0]);
+    }
+    *out = (bg_estimate){weight[cycles], NAN};
+    if (cycles > 1) {
+        double mean = 0, var = 0;
+        for (size_t c = 0; c < cycles; c++)
+            mean += weight[c] / k;
+        for (size_t c = 0; c < cycles; c++)
+            var += (weight[c] - mean) * (weight[c] - mean);
+        out->err = sqrt(var * (k - 1) / k);
+    }
+    free(weight);
+    return BG_OK;
+}
+
 bg_status bg_oscillate_moduli(const double *sigma, size_t n, int samples, int64_t discard,
                               double amplitude, bg_moduli *out)
 {
@@ -30,67 +105,11 @@ bg_status bg_oscillate_moduli(const double *sigma, size_t n, int samples, int64_
     if (!re)
         return BG_ENOMEM;
     double *im = re + H * (cycles + 1);
-    for (size_t c = 0; c < cycles; c++) {
-        const double *x = sigma + (c + (size_t)discard) * M;
-        for (size_t h = 1; h < H; h++)
-            for (size_t j = 0; j < M; j++) {
-                /* exp(-i h theta) with theta = 2 pi (j + 1) / M; h (j + 1) mod M exact */
-                const double a = 2.0 * BG_PI * (double)((h * (j + 1)) % M) / (double)M;
-                re[c * H + h] += 2.0 / M * x[j] * cos(a);
-                im[c * H + h] -= 2.0 / M * x[j] * sin(a);
-            }
-    }
-    double *mre = re + cycles * H, *mim = im + cycles * H;
-    for (size_t c = 0; c < cycles; c++)
-        for (size_t h = 1; h < H; h++) {
-            mre[h] += re[c * H + h] / (double)cycles;
-            mim[h] += im[c * H + h] / (double)cycles;
-        }
-    /* sigma = A sin + B cos: c_1 = B - i A, so G' = -Im c_1 / gamma0, G'' = Re c_1 / gamma0;
-     * their scatter over cycles about the mean, in two passes */
-    const double k = (double)cycles;
-    out->storage = (bg_estimate){-mim[1] / amplitude, NAN};
-    out->loss = (bg_estimate){mre[1] / amplitude, NAN};
-    double ss = 0, sl = 0;
-    for (size_t c = 0; c < cycles; c++) {
-        const double ds = -im[c * H + 1] / amplitude - out->storage.mean;
-        const double dl = re[c * H + 1] / amplitude - out->loss.mean;
-        ss += ds * ds, sl += dl * dl;
-    }
-    if (cycles > 1) {
-        out->storage.err = sqrt(ss / (k - 1) / k);
-        out->loss.err = sqrt(sl / (k - 1) / k);
-    }
-    /* the harmonics' weight of the mean coefficients, and the jackknife
-     * over its leave-one-out means (leave == cycles: none left out) */
-    double *weight = malloc((cycles + 1) * sizeof *weight);
-    if (!weight) {
-        free(re);
-        return BG_ENOMEM;
-    }
-    for (size_t leave = 0; leave <= cycles; leave++) {
-        const double kept = leave < cycles ? k - 1 : k;
-        double w[2] = {0, 0};  /* |c_1|^2, and the sum over h = 3, 5, ... */
-        for (size_t h = 1; h < H; h += 2) {
-            double a = mre[h] * k, b = mim[h] * k;
-            if (leave < cycles)
-                a -= re[leave * H + h], b -= im[leave * H + h];
-            w[h > 1] += (a * a + b * b) / (kept * kept);
-        }
-        weight[leave] = sqrt(w[1] / w[0]);
-    }
-    out->harmonics = (bg_estimate){weight[cycles], NAN};
-    if (cycles > 1) {
-        double mean = 0, var = 0;
-        for (size_t c = 0; c < cycles; c++)
-            mean += weight[c] / k;
-        for (size_t c = 0; c < cycles; c++)
-            var += (weight[c] - mean) * (weight[c] - mean);
-        out->harmonics.err = sqrt(var * (k - 1) / k);
-    }
-    free(weight);
+    coefficients(sigma + (size_t)discard * M, M, cycles, re, im);
+    first_harmonic(re, im, H, cycles, amplitude, out);
+    const bg_status st = odd_harmonics(re, im, H, cycles, &out->harmonics);
     free(re);
-    return BG_OK;
+    return st;
 }
 
 bg_status bg_oscillate_plan(const bg_system *s, double period, int samples,
