@@ -48,7 +48,7 @@ add_library(bagnold_core_objects OBJECT
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c
   core/integrate.c core/overdamped.c core/barostat.c core/observe.c core/stats.c core/equilibration.c core/measure.c core/collide.c
   core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/store_lock.c
-  core/store_trajectory.c core/clusters.c)
+  core/store_trajectory.c core/clusters.c core/oscillate.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
 target_include_directories(bagnold_core_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core
                            ${BAGNOLD_PUBLIC_DIR})
@@ -126,7 +126,7 @@ add_custom_command(
   COMMENT "Embedding the Lua protocol library"
   VERBATIM)
 add_library(bagnold_lua OBJECT
-  lua/lbagnold.c lua/lsystem.c lua/lmeasure.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
+  lua/lbagnold.c lua/lsystem.c lua/lmeasure.c lua/loscillate.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
   lua/lparallel.c lua/lserial.c lua/lfit.c lua/log.c lua/sha256.c
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})

@@ -316,7 +316,9 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
  * often for a step too coarse. A transient passes: its energy changes. */
 static void warn_balance(const bg_system *s, const bg_measurement *m)
 {
-    if (m->nseries < m->first + 2)
+    /* rate 0: an oscillation (oscillate.h), where E_kin is measured against
+     * a reference that moves with the drive, and the balance has more terms */
+    if (m->nseries < m->first + 2 || m->rate == 0)
         return;
     const bg_sample *a = &m->series[m->first], *b = &m->series[m->nseries - 1];
     const double dEdt = (b->E_el + b->E_kin - a->E_el - a->E_kin - (b->W_box - a->W_box))
@@ -625,6 +627,18 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
     bg_lua_push_system_measurement(L, s, m);
     bg_measurement_free(m);
     return 1;
+}
+
+int bg_lua_measure_with(lua_State *L, bg_system *s, double time, bg_lua_measure_fn run,
+                        void *ctx)
+{
+    lua_settop(L, 2);
+    saving sv = {0};
+    read_store(L, s, &sv);
+    bg_measurement m;
+    bg_measure_opts o = begin(s, &sv, NAN, time);
+    bg_status st = run(s, o.progress, o.user, ctx, &m);
+    return measure_end(L, s, &sv, &m, st);
 }
 
 static int l_measure(lua_State *L)

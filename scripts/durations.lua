@@ -50,6 +50,10 @@ end
 local N, L, d = sys.N, sys.L, sys:diameters()
 local steps = math.floor(a.time / sys.dt + 0.5)
 local skin, rebuild_every = 0.3, 100
+if bagnold.estimating then  -- the steps followed are counted, and none is taken
+  sys:run{steps = steps}
+  return
+end
 
 -- the separation of i and j through the nearest image, with the image's
 -- row (-1, 0, 1) fixed at the list's rebuild so a pair keeps its image

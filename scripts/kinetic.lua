@@ -46,6 +46,10 @@ local function run(task)
     sys.rate = rung[1]
     sys:run{strain = rung[2]}
   end
+  if bagnold.estimating then  -- the sampled strain is counted, and nothing sampled
+    sys:run{strain = a.strain}
+    return {Q = task.Q, seed = task.seed}
+  end
   local L, d, bins = sys.L, sys:diameters(), a.bins
   local mass = {}
   for i, di in ipairs(d) do mass[i] = 0.5 * math.pi * di * di end  -- as core/system.c
@@ -98,6 +102,7 @@ local function run(task)
 end
 
 local results = bagnold.parallel.map(tasks, run)
+if bagnold.estimating then return end
 
 local committed = {}
 for _, r in ipairs(bagnold.open(a.data):runs()) do

@@ -2,7 +2,7 @@
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep)
+    clusters laws timestep oscillate)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_core)
@@ -47,6 +47,9 @@ endforeach()
 add_test(NAME lua.cli COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_cli.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.cli PROPERTIES LABELS lua)
+add_test(NAME lua.oscillate COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_oscillate.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.oscillate PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)

@@ -15,8 +15,17 @@
 local bagnold = require "bagnold"
 local plot = require "bagnold.plot"
 local analysis = require "bagnold.analysis"
+local points_of = require "bagnold.points"
+local oscillatory = require "bagnold.oscillatory"
 
-local M = plot.set{who = "plot", command = "bagnold plot", about = "the reference's figures"}
+-- the reference's figures are of steady shear: an oscillation's runs are
+-- left to G_gamma0 (bagnold.oscillatory), which reads the runs themselves
+local function steady_points(runs)
+  local _, steady = points_of.oscillated(runs)
+  return points_of.of(steady)
+end
+local M = plot.set{who = "plot", command = "bagnold plot", about = "the reference's figures",
+                   points = steady_points}
 local add = M.add
 local series, get, ratio, curve, fmt = plot.series, plot.get, plot.ratio, plot.curve, plot.fmt
 
@@ -485,5 +494,7 @@ add("configuration", function(points, runs, store, dir)
   sys:picture(dir .. "/configuration.svg", {size = 600, caption = caption})
   return "drawn"
 end)
+
+oscillatory.add_figures(M)  -- G' and G'' against gamma0
 
 return M

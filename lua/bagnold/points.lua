@@ -48,6 +48,8 @@ function M.combine(records)
   -- at constant volume phi is the parameter (runs from before phi was
   -- measured have none); at constant pressure it is the measured mean
   point.pressure = r1.pressure or first.pressure
+  point.kind, point.amplitude, point.period, point.cycles = first.kind, first.amplitude,
+                                                            first.period, first.cycles
   if not point.pressure then point.phi, point.err.phi = r1.phi, 0 end
   return point
 end
@@ -71,6 +73,9 @@ function M.of(runs)
     local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
                               dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
                               m.ratio or 1.4)
+    if m.kind == "oscillate" then  -- each drive its own point (bagnold.oscillatory)
+      key = key .. string.format("|%.17g|%.17g|%d", m.amplitude, m.period, m.cycles)
+    end
     if not by_key[key] then
       by_key[key] = {}
       points[#points + 1] = by_key[key]
@@ -141,6 +146,17 @@ function M.mark_limits(points)
       p.limit = k == found and "limit" or (not found and k == #rungs) and "not reached" or ""
     end
   end
+end
+
+-- The runs that oscillated (sys:oscillate, bagnold.oscillatory), and the
+-- others: records or what points.of takes.
+function M.oscillated(runs)
+  local yes, no = {}, {}
+  for _, r in ipairs(runs) do
+    local kind = r.kind or (r.measurement and r.measurement.kind)
+    if kind == "oscillate" then yes[#yes + 1] = r else no[#no + 1] = r end
+  end
+  return yes, no
 end
 
 return M

@@ -70,13 +70,16 @@
 local bagnold = require "bagnold"
 local points = require "bagnold.points"
 local estimate = require "bagnold.estimate"
-local csv = require "bagnold.table"
+local results = require "bagnold.results"
+local oscillatory = require "bagnold.oscillatory"
 
 local M = {}
 
 -- Runs become points in bagnold.points, the layer below this one and
 -- bagnold.table; the names stay here for the scripts that call them so.
 M.points, M.model_of, M.mark_limits = points.of, points.model_of, points.mark_limits
+-- oscillatory shear's sweep of amplitudes, each step seeded from the last
+M.amplitude_sweep = oscillatory.amplitude_sweep
 
 local function check_keys(who, t, known)
   if type(t) ~= "table" then
@@ -469,69 +472,6 @@ function M.run_chain(o, chain, rates, store, report)
   return records
 end
 
--- Under --resume, the results directory out, open for reading: one that
--- is not there is a mistyped name far more often than a first start, and
--- recomputing everything in a new directory would hide it.
-local function resumed_store(who, out)
-  local ok, store = pcall(bagnold.open, out, "r")
-  if not ok then
-    local why = os.rename(out, out) and tostring(store):gsub("^.*: ", "") or "it does not exist"
-    error(string.format("%s: --resume: %s: %s: check its name, or start without --resume",
-                        who, out, why), 4)
-  end
-  return store
-end
-
--- The store of a sweep or campaign from its directory options (or nil).
-local function open_store(who, o)
-  if o.out == nil then
-    if o.checkpoint ~= nil or o.overwrite ~= nil or o.compact ~= nil then
-      error(who .. ": 'checkpoint', 'overwrite' and 'compact' need 'out' (a results directory)", 3)
-    end
-    return nil
-  end
-  if type(o.out) ~= "string" then error(who .. ": out must be a directory name", 3) end
-  -- shards of one sweep share its directory by design (run one after
-  -- another, or at once), so a shard appends; a finished run is never
-  -- replaced in "append" mode, and each shard writes its own runs
-  local shard = bagnold.parallel.shards > 1
-  if bagnold.resuming then resumed_store(who, o.out):close() end
-  local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
-  -- the shards and ranks of one job share the directory's lock; anyone
-  -- else writing there is refused at once (store_lock.c)
-  return bagnold.open(o.out, mode, {compact = o.compact,
-                                    shared = shard or bagnold.parallel.ranks > 1})
-end
-
--- The directory's CSV tables, kept by this process (the parent of -j's
--- workers; rank 0 under MPI) as the runs finish: rewritten whole from the
--- store whenever a task notes a finished run (bagnold.parallel.note), but
--- no sooner after the last rewrite than ten times what that one took, so
--- that a store of many runs costs this process at most a tenth of its
--- time; and once more when the work ends, stops (a signal) or fails: the
--- tables are closed with the store (local t <close> = tables_of(store)).
-local TABLE_SHARE = 10
-
-local function tables_of(store)
-  local t = {next = -math.huge, stale = false}
-  local function write()
-    if not store or bagnold.parallel.rank ~= 0 then return end
-    local t0 = bagnold.clock()
-    csv.write(store)
-    t.stale, t.next = false, bagnold.clock() + TABLE_SHARE * (bagnold.clock() - t0)
-  end
-  function t.finished()  -- a run has finished: the tables, if due
-    t.stale = true
-    if bagnold.clock() >= t.next then write() end
-  end
-  return setmetatable(t, {__close = function()
-    if store and bagnold.type(store) == "store" then
-      write()
-      store:close()
-    end
-  end})
-end
-
 -- Runs tasks {spec, chain, rates} through one parallel map, in the order
 -- given, with the store and its tables; returns every run's record in
 -- task order.
@@ -589,7 +529,7 @@ end
 -- Under --estimate: the chains' work added up, none of it done. With a
 -- results directory under --resume, what is finished there is left out.
 local function estimate_only(who, tasks, out)
-  local store = out and bagnold.resuming and resumed_store(who, out) or nil
+  local store = out and bagnold.resuming and results.resumed(who, out) or nil
   for _, t in ipairs(tasks) do
     local steps, runs, max_steps = chain_steps(t.spec, t.chain, t.rates, store)
     local dt = M.dt_of(t.spec, t.chain) and step_of(t.spec, t.chain)
@@ -622,8 +562,8 @@ end
 function M.sweep(o)
   local tasks = sweep_tasks(o)
   if bagnold.estimating then return estimate_only("sweep", tasks, o.out) end
-  local store = open_store("sweep", o)
-  local tables <close> = tables_of(store)
+  local store = results.open("sweep", o)
+  local tables <close> = results.tables(store)
   local runs = run_tasks(tasks, store, tables)
   return {points = points.of(runs), runs = runs}
 end
@@ -756,8 +696,8 @@ function M.hardcore(o)
     estimate_only("hardcore", per_chain, o.out)
     return {limits = {}, points = {}, runs = {}}
   end
-  local store = open_store("hardcore", o)
-  local tables <close> = tables_of(store)
+  local store = results.open("hardcore", o)
+  local tables <close> = results.tables(store)
   local done = bagnold.parallel.map(tasks, function(t)
     return hardcore_point(spec, t.chains, rates, store, o.agree)
   end, function(noted)
@@ -804,8 +744,8 @@ function M.campaign(sweeps, o)
     end
   end
   if bagnold.estimating then return estimate_only(who, tasks, o.out) end
-  local store = open_store(who, o)
-  local tables <close> = tables_of(store)
+  local store = results.open(who, o)
+  local tables <close> = results.tables(store)
   local by_cost = {}
   for i, t in ipairs(tasks) do by_cost[i] = t end
   table.sort(by_cost, function(a, b)
