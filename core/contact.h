@@ -23,6 +23,7 @@
 #define BG_CONTACT_H
 
 #include <math.h>
+#include "params.h"
 
 /* The contact test: whether a pair at squared distance r2 touches. */
 static inline int bg_touching(double r2, double dij2)
@@ -111,17 +112,39 @@ static inline double bg_flow_dissipation(double kb, double ux, double uy)
 }
 
 /* A dissipation law: a row of the table of laws (contact.c), indexed by
- * bg_law (params.h). Each constant is a function of Q (0 for none). */
+ * bg_law (params.h). The row is everything special about the law: the
+ * code that parses names (params.c, lua/lsystem.c), checks parameters,
+ * derives the step and sets a system's dashpots loops over the table.
+ * Each damping constant is a function of Q (0 for none).
+ *
+ * Adding a law of today's shape (pair dashpots k_d, k_t and a drag k_b):
+ *   1. an enum value in bg_law (include/bagnold/params.h), just above
+ *      BG_LAW_COUNT, so that the values before it stay as they are;
+ *   2. its row in bg_dissipation_laws (contact.c): name, alias, summary,
+ *      the three damping constants, drag, damped_mass, accurate_dt;
+ *   3. its tests (tests/unit/test_laws.c, tests/lua/test_laws.lua) and a
+ *      line in doc/ARCHITECTURE.md and the README's list of laws.
+ * No other file changes: the force loop, the observables, the safe step,
+ * the store and the Lua binding all read the row. A law of a new shape (a
+ * force that is not one of these three) also needs a term in the
+ * evaluator above and in the loops that call it (forces.c, stress.c). */
 typedef struct bg_dissipation_type {
     const char *name;     /* short name, as in the literature ("CD_n") */
+    const char *alias;    /* also accepted, as scripts write it ("CDn") */
     const char *summary;  /* one line for humans */
     double (*normal_damping)(double Q);      /* k_d, between disks in contact */
     double (*tangential_damping)(double Q);  /* k_t, between disks in contact */
     double (*flow_damping)(double Q);        /* k_b, of each disk against the flow */
+    int drag;             /* 1: a drag against the flow, which a massless
+                           * dynamics solves for the velocity (dynamics.h) */
+    double damped_mass;   /* the mass the safe step's damping acts on, in
+                           * reduced masses of two small disks: 1 for a pair's
+                           * dashpot, 2 for a small disk's own drag (params.c) */
+    int accurate_dt;      /* 1: the accurate step (timestep.c) is calibrated for it */
 } bg_dissipation_type;
 
 /* The table of laws, one row per bg_law; its first row, CD_n (k_d = 1/Q,
  * none for Q = inf), is the paper's and the default. */
-extern const bg_dissipation_type bg_dissipation_laws[];
+extern const bg_dissipation_type bg_dissipation_laws[BG_LAW_COUNT];
 
 #endif

@@ -35,6 +35,7 @@
 #include <omp.h>
 #endif
 #include "clones.h"
+#include "dynamics.h"
 #include "system_impl.h"
 
 /* One touching pair's force on i, (gx, gy): the law's evaluator
@@ -563,6 +564,6 @@ void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
         threaded(s, vx, vy, harmonic, track, classed);
     else
         DISPATCH(single_thread_forces, s, vx, vy);
-    if (s->kb > 0.0 && s->params.dynamics == BG_INERTIAL)  /* overdamped: v follows F */
+    if (s->kb > 0.0 && !s->motion->massless)  /* massless: v follows F */
         flow_drag(s, vx, vy);
 }

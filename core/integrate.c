@@ -26,6 +26,7 @@
 #include <omp.h>
 #endif
 #include "clones.h"
+#include "dynamics.h"
 #include "system_impl.h"
 
 #define MAX_STEP_MOVE 0.1 /* in d_s, per step, relative to the affine flow */
@@ -75,10 +76,11 @@ void bg_integrate_zero_forces(bg_system *s)
 
 void bg_integrate_accelerations(bg_system *s)
 {
-    if (s->params.dynamics == BG_OVERDAMPED) {
-        bg_overdamped_velocities(s);
-        return;
-    }
+    s->motion->velocity_rule(s);
+}
+
+void bg_verlet_accelerations(bg_system *s)
+{
     bg_integrate_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy);
     for (int i = 0; i < s->N; i++) {
@@ -272,7 +274,7 @@ bg_status bg_integrate_blow_up(bg_system *s, double limit)
 
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
-static bg_status verlet(bg_system *s, int64_t nsteps)
+bg_status bg_verlet(bg_system *s, int64_t nsteps)
 {
     /* time and strain from a base, not summed step by step, so that 10^9
      * steps do not accumulate 10^9 rounding errors */
@@ -326,7 +328,7 @@ static bg_status verlet(bg_system *s, int64_t nsteps)
 
 static bg_status steps(bg_system *s, int64_t n)
 {
-    return s->params.dynamics == BG_OVERDAMPED ? bg_overdamped(s, n) : verlet(s, n);
+    return s->motion->step(s, n);
 }
 
 /* At constant pressure the barostat acts between the steps, at multiples
@@ -346,9 +348,4 @@ bg_status bg_integrate(bg_system *s, int64_t nsteps)
             return st;
     }
     return BG_OK;
-}
-
-const char *bg_integrator_name(bg_dynamics d)
-{
-    return d == BG_OVERDAMPED ? "explicit Euler, overdamped" : "velocity Verlet with a Heun prestep";
 }

@@ -11,8 +11,9 @@
  * the step, when the integration blows up. */
 bg_status bg_integrate(bg_system *s, int64_t nsteps);
 
-/* The integrator of dynamics d, in words (the store records it). */
-const char *bg_integrator_name(bg_dynamics d);
+/* The inertial dynamics' stepper and velocity rule (dynamics.h). */
+bg_status bg_verlet(bg_system *s, int64_t nsteps);
+void bg_verlet_accelerations(bg_system *s);
 
 /* Wraps every disk into the box and rebuilds the neighbour list. */
 bg_status bg_integrate_rebuild(bg_system *s);

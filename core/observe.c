@@ -4,13 +4,14 @@
 
 #include "barostat.h"
 #include "clusters.h"
+#include "dynamics.h"
 #include "system_impl.h"
 
 void bg_observe_stress(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L, rate = s->params.rate;
     const double kd = s->kd, kt = s->kt, kb = s->kb, alpha = s->params.alpha;
-    const int massless = s->params.dynamics == BG_OVERDAMPED;
+    const int massless = s->motion->massless;
     const int harmonic = alpha == 2.0;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, rate, sx, sy, svx);

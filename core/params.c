@@ -2,9 +2,11 @@
 #include "params.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 #include "contact.h"
+#include "dynamics.h"
 
 void bg_params_init(bg_params *p)
 {
@@ -24,41 +26,73 @@ void bg_params_init(bg_params *p)
     p->dt_rule = BG_DT_PAPER;
 }
 
-/* A law's name: the table's ("CD_n", contact.c), or the same without the
- * underscore, as scripts may write it ("CDn"). */
-static int is_law(bg_law law, const char *name)
+/* The names in a table's rows, "a, b, c", appended to buf (of size len,
+ * holding n characters): the field at offset `field` of rows of `size`. */
+static size_t list_names(char *buf, size_t len, size_t n, const void *rows, size_t size,
+                         int count, size_t field)
 {
-    const char *full = bg_dissipation_laws[law].name;
-    if (!strcmp(full, name))
-        return 1;
-    char bare[16];
-    size_t n = 0;
-    for (const char *c = full; *c && n + 1 < sizeof bare; c++)
-        if (*c != '_')
-            bare[n++] = *c;
-    bare[n] = '\0';
-    return !strcmp(bare, name);
+    for (int k = 0; k < count && n < len; k++) {
+        const char *name = *(const char *const *)((const char *)rows + k * size + field);
+        n += (size_t)snprintf(buf + n, len - n, "%s%s", k ? ", " : "", name);
+    }
+    return n;
 }
-
-static const char *const dynamics_names[] = {"inertial", "overdamped", NULL};
 
 const char *bg_law_name(bg_law law) { return bg_dissipation_laws[law].name; }
 
 int bg_law_from_name(const char *name)
 {
-    for (int k = BG_CDN; k <= BG_RD0; k++)
-        if (is_law((bg_law)k, name))
+    for (int k = 0; k < BG_LAW_COUNT; k++)
+        if (!strcmp(bg_dissipation_laws[k].name, name)
+            || !strcmp(bg_dissipation_laws[k].alias, name))
             return k;
     return -1;
 }
 
-const char *bg_dynamics_name(bg_dynamics d) { return dynamics_names[d]; }
+const char *bg_law_names(char *buf, size_t len)
+{
+    const size_t rows = sizeof bg_dissipation_laws[0];
+    buf[0] = '\0';
+    size_t n = list_names(buf, len, 0, bg_dissipation_laws, rows, BG_LAW_COUNT,
+                          offsetof(bg_dissipation_type, alias));
+    if (n < len)
+        n += (size_t)snprintf(buf + n, len - n, " (or ");
+    n = list_names(buf, len, n, bg_dissipation_laws, rows, BG_LAW_COUNT,
+                   offsetof(bg_dissipation_type, name));
+    if (n < len)
+        snprintf(buf + n, len - n, ")");
+    return buf;
+}
+
+/* The laws with a drag against the flow, which a massless dynamics needs:
+ * "RD0" (or "A or B"), into buf. */
+static const char *drag_laws(char *buf, size_t len)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < BG_LAW_COUNT && n < len; k++)
+        if (bg_dissipation_laws[k].drag)
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? " or " : "",
+                                  bg_dissipation_laws[k].alias);
+    return buf;
+}
+
+const char *bg_dynamics_name(bg_dynamics d) { return bg_dynamics_types[d].name; }
+
 int bg_dynamics_from_name(const char *name)
 {
-    for (int k = 0; dynamics_names[k]; k++)
-        if (!strcmp(dynamics_names[k], name))
+    for (int k = 0; k < BG_DYNAMICS_COUNT; k++)
+        if (!strcmp(bg_dynamics_types[k].name, name))
             return k;
     return -1;
+}
+
+const char *bg_dynamics_names(char *buf, size_t len)
+{
+    buf[0] = '\0';
+    list_names(buf, len, 0, bg_dynamics_types, sizeof bg_dynamics_types[0], BG_DYNAMICS_COUNT,
+               offsetof(bg_dynamics_type, name));
+    return buf;
 }
 
 double bg_params_default_dt(double Q)
@@ -74,11 +108,12 @@ double bg_params_safe_dt(const bg_params *p)
     const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
                                                   * (alpha - 1) times that up to full overlap */
     const double kd = isinf(p->Q) ? 0.0 : 1.0 / p->Q;
-    if (p->dynamics == BG_OVERDAMPED)  /* the pair's overlap relaxes at rate 2k/k_d */
+    if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
         return 0.5 / (2.0 * k / kd);
     /* the pair's damping rate: its dashpot on the reduced mass, or each
-     * disk's drag (RD_0) on its own mass, pi/2 for a small disk */
-    const double gamma = p->law == BG_RD0 ? kd / (2.0 * m_red) : kd / m_red;
+     * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
+     * law's damped_mass, contact.h) */
+    const double gamma = kd / (bg_dissipation_laws[p->law].damped_mass * m_red);
     const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
     return 0.5 / lambda;
 }
@@ -87,9 +122,7 @@ double bg_params_step(const bg_params *p)
 {
     if (p->dt > 0.0)
         return p->dt;
-    if (p->dynamics == BG_OVERDAMPED)
-        return 0.1 / p->Q;
-    return p->dt_rule == BG_DT_ACCURATE ? bg_params_accurate_dt(p) : bg_params_default_dt(p->Q);
+    return bg_dynamics_types[p->dynamics].default_dt(p);
 }
 
 static const char *const dt_rule_names[] = {"paper", "accurate", NULL};
@@ -139,13 +172,17 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("Q = inf has no default time step: give dt explicitly (e.g. dt = 0.02)");
     if (!((unsigned)p->dt_rule <= BG_DT_ACCURATE))
         FAIL("dt rule %d: unknown (paper, accurate)", (int)p->dt_rule);
-    if (!((unsigned)p->law <= BG_RD0))
-        FAIL("dissipation law %d: unknown (CDn, CDt, RD0)", (int)p->law);
-    if (!((unsigned)p->dynamics <= BG_OVERDAMPED))
-        FAIL("dynamics %d: unknown (inertial, overdamped)", (int)p->dynamics);
-    if (p->dynamics == BG_OVERDAMPED && (p->law != BG_RD0 || isinf(p->Q)))
-        FAIL("overdamped dynamics is the massless limit of RD0: it needs dissipation = RD0 "
-             "and a finite Q (k_d = 1/Q)");
+    char names[128];
+    if (!((unsigned)p->law < BG_LAW_COUNT))
+        FAIL("dissipation law %d: unknown (%s)", (int)p->law, bg_law_names(names, sizeof names));
+    if (!((unsigned)p->dynamics < BG_DYNAMICS_COUNT))
+        FAIL("dynamics %d: unknown (%s)", (int)p->dynamics,
+             bg_dynamics_names(names, sizeof names));
+    if (bg_dynamics_types[p->dynamics].massless
+        && (!bg_dissipation_laws[p->law].drag || isinf(p->Q)))
+        FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
+             "finite Q (k_d = 1/Q)", bg_dynamics_name(p->dynamics),
+             drag_laws(names, sizeof names), names);
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q): give dt as a number");

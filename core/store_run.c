@@ -11,7 +11,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include "integrate.h"
+#include "dynamics.h"
 #include "store_h5.h"
 #include "version.h"
 #include "system_impl.h"
@@ -384,6 +384,15 @@ static const struct { const char *name; int positive; } parameters[] = {
     {"chain", 0}, {"rung", 0}, {"sample_every", 1},
 };
 
+/* An integrator's name, as one of the dynamics records it (dynamics.h). */
+static int integrator_known(const char *value)
+{
+    for (int d = 0; d < BG_DYNAMICS_COUNT; d++)
+        if (!strcmp(value, bg_dynamics_types[d].integrator))
+            return 1;
+    return 0;
+}
+
 /* The names that say which model ran: one of the known ones. */
 static int known_model_name(const char *attr, const char *value)
 {
@@ -392,8 +401,7 @@ static int known_model_name(const char *attr, const char *value)
     if (!strcmp(attr, "dynamics"))
         return bg_dynamics_from_name(value) >= 0;
     if (!strcmp(attr, "integrator"))
-        return !strcmp(value, bg_integrator_name(BG_INERTIAL))
-               || !strcmp(value, bg_integrator_name(BG_OVERDAMPED));
+        return integrator_known(value);
     return 1;
 }
 

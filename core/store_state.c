@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "integrate.h"
+#include "dynamics.h"
 #include "store_h5.h"
 #include "version.h"
 #include "system_impl.h"

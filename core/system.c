@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "barostat.h"
+#include "dynamics.h"
 #include "forces.h"
 #include "integrate.h"
 #include "system_impl.h"
@@ -145,12 +146,14 @@ static double set_masses(bg_system *s)
     return d_max;
 }
 
-/* The law's constants at s->params' law and Q (contact.h). */
+/* The law's constants at s->params' law and Q (contact.h), and the row of
+ * its dynamics (dynamics.h). */
 static void set_law(bg_system *s)
 {
     const bg_dissipation_type *law = &bg_dissipation_laws[s->params.law];
     const double Q = s->params.Q;
     s->dissipation = law;
+    s->motion = &bg_dynamics_types[s->params.dynamics];
     s->kd = law->normal_damping(Q);
     s->kt = law->tangential_damping(Q);
     s->kb = law->flow_damping(Q);

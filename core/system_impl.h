@@ -21,7 +21,8 @@ typedef struct bg_system bg_system;  /* as system.h has it: this header stands b
 
 struct bg_system {
     bg_params params;        /* as given, with the current Q, rate and dt */
-    const bg_dissipation_type *dissipation;
+    const bg_dissipation_type *dissipation;  /* the law's row (contact.h) */
+    const struct bg_dynamics_type *motion;   /* the dynamics' row (dynamics.h) */
     int N;
     double dt;               /* the step in use */
     double kd, kt;           /* the law's normal and tangential pair dashpots (contact.h) */

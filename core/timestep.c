@@ -78,6 +78,9 @@
  * inertial dynamics. */
 #include "params.h"
 
+#include "contact.h"
+#include "dynamics.h"
+
 #include <math.h>
 
 #define TARGET_E 0.01      /* |delta (1 - e)| / (1 - e) */
@@ -158,8 +161,8 @@ static double round_down(double h)
 
 double bg_params_accurate_dt(const bg_params *p)
 {
-    if (!(p->Q > 0.0) || isinf(p->Q) || p->law != BG_CDN || p->alpha != 2.0
-        || p->dynamics != BG_INERTIAL)
+    if (!(p->Q > 0.0) || isinf(p->Q) || !bg_dissipation_laws[p->law].accurate_dt
+        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless)
         return 0.0;
     const double cap = fmin(0.2 * p->Q, bg_params_safe_dt(p));
     if (meets(p, cap))

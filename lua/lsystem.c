@@ -121,10 +121,12 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     p.pressure_time = bg_options_number(L, idx, who, "pressure_time", p.pressure_time);
     if (bg_options_has(L, idx, "pressure_time") && !(p.pressure_time > 0))
         bg_lua_error(L, "%s: pressure_time = %g: must be > 0", who, p.pressure_time);
-    p.law = (bg_law)named_option(L, idx, who, "dissipation", "CDn", bg_law_from_name,
-                                 "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)");
-    p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", "inertial",
-                                           bg_dynamics_from_name, "inertial, overdamped");
+    char names[128];  /* from the tables of laws and dynamics (params.h) */
+    p.law = (bg_law)named_option(L, idx, who, "dissipation", bg_law_name(BG_CDN),
+                                 bg_law_from_name, bg_law_names(names, sizeof names));
+    p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", bg_dynamics_name(BG_INERTIAL),
+                                           bg_dynamics_from_name,
+                                           bg_dynamics_names(names, sizeof names));
     /* up to 2^53, which a double (a Lua float, a file of format 1) holds
      * exactly: two seeds never give one system */
     lua_getfield(L, idx, "seed");

@@ -12,16 +12,23 @@
 
 #define BG_PI 3.14159265358979323846
 
-/* The dissipation laws (contact.h has their forces): */
+/* The dissipation laws (contact.h has their forces and the table of
+ * laws, one row each): */
 typedef enum bg_law {
     BG_CDN = 0,  /* the paper's: a normal dashpot between disks in contact, k_d = 1/Q */
     BG_CDT,      /* a dashpot on the full relative velocity of disks in contact, k_d = 1/Q */
-    BG_RD0       /* each disk dragged against the affine flow at its position, k_b = 1/Q */
+    BG_RD0,      /* each disk dragged against the affine flow at its position, k_b = 1/Q */
+    BG_LAW_COUNT /* the number of laws, not a law: a new law goes just above */
 } bg_law;
 
 /* The equations of motion: Newton's, or the massless limit of RD_0
- * (Durian's bubble model), k_d (v_i - rate y_i x) = F_i, stepped by Euler. */
-typedef enum bg_dynamics { BG_INERTIAL = 0, BG_OVERDAMPED } bg_dynamics;
+ * (Durian's bubble model), k_d (v_i - rate y_i x) = F_i, stepped by Euler
+ * (the table of dynamics, one row each, is the engine's dynamics.h). */
+typedef enum bg_dynamics {
+    BG_INERTIAL = 0,
+    BG_OVERDAMPED,
+    BG_DYNAMICS_COUNT  /* the number of dynamics, not one */
+} bg_dynamics;
 
 /* The rule that derives the step when dt = 0: the paper's heuristic, or
  * the accurate step of timestep.c (CD_n, alpha = 2, inertial only). */
@@ -93,6 +100,12 @@ const char *bg_law_name(bg_law law);
 int bg_law_from_name(const char *name);
 const char *bg_dynamics_name(bg_dynamics d);
 int bg_dynamics_from_name(const char *name);
+
+/* Every name that bg_law_from_name (bg_dynamics_from_name) accepts, for a
+ * message: "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)" ("inertial, overdamped"),
+ * from the tables, into buf of size len; returns buf. */
+const char *bg_law_names(char *buf, size_t len);
+const char *bg_dynamics_names(char *buf, size_t len);
 
 /* Box side for N disks of diameters 1 and ratio at packing fraction phi:
  * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */

@@ -1,0 +1,31 @@
+/* dynamics.c — the table of dynamics (dynamics.h): velocity Verlet with a
+ * Heun prestep (integrate.c), and the massless limit of RD_0 stepped by
+ * explicit Euler (overdamped.c). */
+#include "dynamics.h"
+
+#include "integrate.h"
+#include "overdamped.h"
+
+/* Inertial: the paper's heuristic step, or the accurate one (timestep.c). */
+static double inertial_dt(const bg_params *p)
+{
+    return p->dt_rule == BG_DT_ACCURATE ? bg_params_accurate_dt(p) : bg_params_default_dt(p->Q);
+}
+
+/* Overdamped: 0.1 tau_0, the relaxation time tau_0 = k_d d_s^2 / k_e = 1/Q. */
+static double overdamped_dt(const bg_params *p)
+{
+    return 0.1 / p->Q;
+}
+
+const bg_dynamics_type bg_dynamics_types[BG_DYNAMICS_COUNT] = {
+    [BG_INERTIAL] = {"inertial", "velocity Verlet with a Heun prestep", bg_verlet,
+                     bg_verlet_accelerations, .massless = 0, .default_dt = inertial_dt},
+    [BG_OVERDAMPED] = {"overdamped", "explicit Euler, overdamped", bg_overdamped,
+                       bg_overdamped_velocities, .massless = 1, .default_dt = overdamped_dt},
+};
+
+const char *bg_integrator_name(bg_dynamics d)
+{
+    return bg_dynamics_types[d].integrator;
+}
