@@ -46,7 +46,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BAGNOLD_PUBLIC_
 add_library(bagnold_core_objects OBJECT
   core/status.c core/rng.c core/params.c core/timestep.c core/box.c core/contact.c
   core/neighbors.c core/near.c core/events.c core/system.c core/forces.c core/dynamics.c
-  core/integrate.c core/overdamped.c core/barostat.c core/observe.c core/stats.c core/equilibration.c core/measure.c core/collide.c
+  core/step.c core/verlet.c core/overdamped.c core/integrate.c core/barostat.c core/stress.c core/observe.c core/stats.c core/equilibration.c core/measure.c core/collide.c
   core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/store_lock.c
   core/store_trajectory.c core/clusters.c)
 target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})

@@ -4,19 +4,13 @@
 #include <math.h>
 #include <stdio.h>
 #include "observe.h"
-
-double bg_barostat_open_work(const bg_system *s, double p_el)
-{
-    if (!(s->barostat_area > 0.0))
-        return 0.0;
-    return -0.5 * (s->barostat_p_el + p_el) * (s->box.L * s->box.L - s->barostat_area);
-}
+#include "stress.h"
 
 /* The work since the last reading into box_work, by the trapezoid rule in
  * p_el, which is p_el now. */
 static void book_work(bg_system *s, double p_el)
 {
-    s->box_work += bg_barostat_open_work(s, p_el);
+    s->box_work += bg_stress_open_work(s, p_el);
     s->barostat_p_el = p_el;
     s->barostat_area = s->box.L * s->box.L;
 }

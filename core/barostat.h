@@ -60,11 +60,6 @@ bg_status bg_barostat(bg_system *s);
  * disks (and the neighbour list's reference, neighbors.h) with it. */
 void bg_barostat_dilate(bg_system *s);
 
-/* The work of the steps since the last reading, not yet in box_work, by
- * the trapezoid rule with p_el now (0 without a barostat): what an
- * observation adds to box_work to be of one instant with the energies. */
-double bg_barostat_open_work(const bg_system *s, double p_el);
-
 /* Constant volume from now: the work since the last reading is booked,
  * and the box stays as it is. */
 void bg_barostat_stop(bg_system *s);

@@ -1,10 +1,10 @@
 /* dynamics.c — the table of dynamics (dynamics.h): velocity Verlet with a
- * Heun prestep (integrate.c), and the massless limit of RD_0 stepped by
+ * Heun prestep (verlet.c), and the massless limit of RD_0 stepped by
  * explicit Euler (overdamped.c). */
 #include "dynamics.h"
 
-#include "integrate.h"
 #include "overdamped.h"
+#include "verlet.h"
 
 /* Inertial: the paper's heuristic step, or the accurate one (timestep.c). */
 static double inertial_dt(const bg_params *p)

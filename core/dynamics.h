@@ -4,7 +4,8 @@
  * the observables ask it whether disks have mass, params.c takes its
  * default step and the store its integrator's name from it: no other code
  * names a dynamics. A new one is an enum value just above
- * BG_DYNAMICS_COUNT, a stepper (a file beside integrate.c and overdamped.c) and its row in dynamics.c. */
+ * BG_DYNAMICS_COUNT, a stepper (a file beside verlet.c and overdamped.c,
+ * on step.h's shared frame) and its row in dynamics.c. */
 #ifndef BG_DYNAMICS_H
 #define BG_DYNAMICS_H
 

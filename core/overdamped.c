@@ -8,7 +8,7 @@
  * is of one instant. Euler is stable while dt < k_b / k for the stiffest
  * contact (params.c gives the safe step); the default is 0.1 tau_0,
  * tau_0 = k_b d_s^2 / k_e. The neighbour list and the blow-up check are
- * the inertial stepper's (integrate.c), with the rebuild test made at
+ * the frame every stepper shares (step.c), with the rebuild test made at
  * every step: its cost is beside a force loop's. A move of 0.1 F d_s a
  * step is no blow-up here, as it would be with inertia: the overlaps of a
  * random start push disks apart that fast at the default step, so the
@@ -16,16 +16,15 @@
 #include "overdamped.h"
 
 #include <math.h>
-#include <stdio.h>
-#include "barostat.h"
 #include "forces.h"
-#include "integrate.h"
+#include "step.h"
+#include "system_impl.h"
 
 #define OVERDAMPED_MAX_MOVE 0.5 /* in d_s, per step, relative to the affine flow */
 
 void bg_overdamped_velocities(bg_system *s)
 {
-    bg_integrate_zero_forces(s);
+    bg_step_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy);  /* no pair dashpot: vx, vy only date events */
     const double inv_kb = 1.0 / s->kb, rate = s->params.rate;
     for (int i = 0; i < s->N; i++) {
@@ -66,27 +65,15 @@ bg_status bg_overdamped(bg_system *s, int64_t nsteps)
      * with them, and so does every change of rate, Q or velocities
      * (bg_integrate_accelerations) */
     for (int64_t n = 0; n < nsteps; n++) {
-        if (s->grow != 1.0)
-            bg_barostat_dilate(s);
-        s->nb.dgamma += dgamma_step;
-        const double max_u = bg_neighbors_max_displacement(&s->nb);
+        const double max_u = bg_step_begin(s, dgamma_step);
         double move2, u2;
         const int runaway = drift(s, &move2, &u2);
         bg_near_step(&s->nb.near, sqrt(move2), dgamma_step);
         bg_neighbors_checked(&s->nb, sqrt(u2));
-        s->steps++;
-        s->time = time0 + (double)(n + 1) * s->dt;
-        s->strain = strain0 + (double)(n + 1) * dgamma_step;
-        bg_box_shear(&s->box, dgamma_step);
-        if (runaway)
-            return bg_integrate_blow_up(s, OVERDAMPED_MAX_MOVE);
-        if (u2 > max_u * max_u || max_u <= 0.0) {
-            bg_status st = bg_integrate_rebuild(s);
-            if (st != BG_OK) {
-                snprintf(s->error, sizeof s->error, "neighbour list: %s", bg_strerror(st));
-                return st;
-            }
-        }
+        const bg_status st = bg_step_end(s, n, time0, strain0, dgamma_step, runaway,
+                                         OVERDAMPED_MAX_MOVE, u2 > max_u * max_u || max_u <= 0.0);
+        if (st != BG_OK)
+            return st;
         bg_overdamped_velocities(s);
     }
     return BG_OK;

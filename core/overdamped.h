@@ -1,5 +1,5 @@
 /* overdamped.h — the massless limit of RD_0, stepped by Euler (internal to
- * the core; integrate.h dispatches to it). */
+ * the core: its row in dynamics.c points here). */
 #ifndef BG_OVERDAMPED_H
 #define BG_OVERDAMPED_H
 

@@ -10,6 +10,7 @@
 #include "dynamics.h"
 #include "forces.h"
 #include "integrate.h"
+#include "step.h"
 #include "system_impl.h"
 
 /* Each per-disk array, for allocation and copying in one place. */
@@ -175,7 +176,7 @@ static bg_status finish(bg_system *s, const bg_params *p, double strain, char *m
                  "3 (d_max + skin) = %g (more disks, or a smaller skin)",
                  s->box.L, 3.0 * (d_max + p->skin));
     if (st == BG_OK)
-        st = bg_integrate_rebuild(s);
+        st = bg_step_rebuild(s);
     if (st == BG_OK)
         bg_integrate_accelerations(s);
     if (st == BG_ENOMEM && msg)
@@ -374,7 +375,7 @@ bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double 
         s->vx[i] = vx[s->id[i]];
         s->vy[i] = vy[s->id[i]];
     }
-    bg_status st = bg_integrate_rebuild(s);
+    bg_status st = bg_step_rebuild(s);
     if (st != BG_OK)
         return st;
     bg_integrate_accelerations(s);
