@@ -34,32 +34,17 @@ endif()
 
 include(GNUInstallDirs)
 
-# core/: the engine, plain C11, built once and packaged twice: a static
-# library (the command, the tests) and a shared one (installed, for C users)
-# the public C API (installed as <bagnold/...>); core/ holds the insides
-file(GLOB BAGNOLD_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/bagnold/*.h)
-set(BAGNOLD_PUBLIC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include/bagnold)
-include(cmake/exports.cmake)
-bagnold_write_exports(${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map ${BAGNOLD_PUBLIC_HEADERS})
-# a header edited later reruns cmake, so the exports never fall behind it
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BAGNOLD_PUBLIC_HEADERS})
-add_library(bagnold_core_objects OBJECT
-  core/status.c core/rng.c core/params.c core/timestep.c core/box.c core/contact.c
-  core/neighbors.c core/near.c core/events.c core/system.c core/forces.c core/dynamics.c
-  core/step.c core/verlet.c core/overdamped.c core/integrate.c core/barostat.c core/stress.c core/observe.c core/stats.c core/equilibration.c core/measure.c core/collide.c
-  core/atomic_file.c core/store_h5.c core/store_state.c core/store_run.c core/store_dir.c core/store_lock.c
-  core/store_trajectory.c core/clusters.c)
-target_compile_options(bagnold_core_objects PRIVATE ${BAGNOLD_WARNINGS})
-target_include_directories(bagnold_core_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core
-                           ${BAGNOLD_PUBLIC_DIR})
-set_target_properties(bagnold_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# HDF5 (Debian's libhdf5-dev, serial): only core/store_*.c include hdf5.h
-find_package(HDF5 REQUIRED COMPONENTS C)
-target_include_directories(bagnold_core_objects PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(bagnold_core_objects PRIVATE ${HDF5_C_DEFINITIONS})
-
+# The layers, one folder and one CMakeLists.txt each (doc/ARCHITECTURE.md):
+# core/engine, core/measure and core/store build libbagnold; analysis/ the
+# fits and pictures beside it; lua/ the bindings; cmd/ the command. A
+# layer's private include path reaches only itself and the layers below
+# it, so an include that goes the wrong way does not compile.
+set(BAGNOLD_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)  # <bagnold/...>
+set(BAGNOLD_ENGINE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/engine)
+set(BAGNOLD_MEASURE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/measure)
+set(BAGNOLD_STORE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/store)
 find_package(PkgConfig REQUIRED)
-
+find_package(HDF5 REQUIRED COMPONENTS C)
 # OpenMP (gcc's libgomp): threads inside one large run
 find_package(OpenMP COMPONENTS C QUIET)
 if(OpenMP_C_FOUND)
@@ -70,74 +55,7 @@ endif()
 option(BAGNOLD_WITH_OPENMP "Threads inside one run (OpenMP)" ${BAGNOLD_OPENMP_DEFAULT})
 if(BAGNOLD_WITH_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS C)
-  target_link_libraries(bagnold_core_objects PRIVATE OpenMP::OpenMP_C)
 endif()
-
-foreach(kind core core_shared)
-  if(kind STREQUAL "core")
-    add_library(bagnold_${kind} STATIC $<TARGET_OBJECTS:bagnold_core_objects>)
-    set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold_static)
-  else()
-    add_library(bagnold_${kind} SHARED $<TARGET_OBJECTS:bagnold_core_objects>)
-    set_target_properties(bagnold_${kind} PROPERTIES EXPORT_NAME bagnold
-      VERSION ${BAGNOLD_SOVERSION}.${PROJECT_VERSION_MINOR}.${PROJECT_VERSION_PATCH}
-      SOVERSION ${BAGNOLD_SOVERSION})
-    # only the public API is exported: the insides stay inside
-    target_link_options(bagnold_${kind} PRIVATE
-      -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map)
-    set_property(TARGET bagnold_${kind} APPEND PROPERTY LINK_DEPENDS
-                 ${CMAKE_CURRENT_BINARY_DIR}/libbagnold.map)
-  endif()
-  set_target_properties(bagnold_${kind} PROPERTIES OUTPUT_NAME bagnold)
-  target_include_directories(bagnold_${kind} PUBLIC
-    $<BUILD_INTERFACE:${BAGNOLD_PUBLIC_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bagnold>)
-  target_link_libraries(bagnold_${kind} PUBLIC m)
-endforeach()
-target_link_libraries(bagnold_core PUBLIC ${HDF5_C_LIBRARIES})
-target_link_libraries(bagnold_core_shared PRIVATE ${HDF5_C_LIBRARIES})
-if(BAGNOLD_WITH_OPENMP)
-  target_link_libraries(bagnold_core PUBLIC OpenMP::OpenMP_C)
-  target_link_libraries(bagnold_core_shared PRIVATE OpenMP::OpenMP_C)
-endif()
-
-# the analysis beside the engine, not in it: the fits (GSL, libgsl-dev) and
-# pictures of configurations (cairo, libcairo2-dev), for the command and the
-# Lua module; libbagnold itself needs only libm, HDF5 and OpenMP
-pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(bagnold_analysis STATIC core/analysis/fit.c core/analysis/picture.c)
-target_compile_options(bagnold_analysis PRIVATE ${BAGNOLD_WARNINGS})
-set_target_properties(bagnold_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(bagnold_analysis PUBLIC bagnold_core PkgConfig::GSL PkgConfig::CAIRO)
-target_include_directories(bagnold_analysis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
-
-# lua/: the bridge, compiled once for two openers: the bagnold command
-# (Lua linked in) and a C module for a stock lua5.4 (Lua from the host)
-pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
-file(GLOB BAGNOLD_LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/bagnold/*.lua)
-string(REPLACE ";" "|" BAGNOLD_LUA_LIBRARY_ARG "${BAGNOLD_LUA_LIBRARY}")
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded.c
-  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/embedded.c
-          "-DSOURCES=${BAGNOLD_LUA_LIBRARY_ARG}" -DBASE=${CMAKE_CURRENT_SOURCE_DIR}/lua
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
-  DEPENDS ${BAGNOLD_LUA_LIBRARY} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
-  COMMENT "Embedding the Lua protocol library"
-  VERBATIM)
-add_library(bagnold_lua OBJECT
-  lua/lbagnold.c lua/lsystem.c lua/lmeasure.c lua/lstore.c lua/laverage.c lua/options.c lua/progress.c
-  lua/lparallel.c lua/lserial.c lua/lfit.c lua/log.c lua/sha256.c
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
-target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lua ${LUA_INCLUDE_DIRS})
-target_include_directories(bagnold_lua PRIVATE ${BAGNOLD_PUBLIC_DIR}
-                           ${CMAKE_CURRENT_SOURCE_DIR}/core/analysis)
-target_compile_options(bagnold_lua PRIVATE ${BAGNOLD_WARNINGS})
-set_target_properties(bagnold_lua PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-add_executable(bagnold lua/main.c)
-target_link_libraries(bagnold PRIVATE bagnold_lua bagnold_analysis bagnold_core PkgConfig::LUA)
-target_compile_options(bagnold PRIVATE ${BAGNOLD_WARNINGS})
 # MPI (Debian's libopenmpi-dev): the command farms tasks over ranks
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
@@ -147,19 +65,21 @@ else()
 endif()
 option(BAGNOLD_WITH_MPI "Farm sweeps over MPI ranks (needs an MPI, e.g. libopenmpi-dev)"
        ${BAGNOLD_MPI_DEFAULT})
-if(BAGNOLD_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS C)
-  target_sources(bagnold PRIVATE lua/lmpi.c)
-  target_compile_definitions(bagnold PRIVATE BG_WITH_MPI)
-  target_link_libraries(bagnold PRIVATE MPI::MPI_C)
-endif()
 
-add_library(bagnold_module MODULE)
-target_link_libraries(bagnold_module PRIVATE bagnold_lua bagnold_analysis bagnold_core)
-target_link_options(bagnold_module PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/module.map)
-set_target_properties(bagnold_module PROPERTIES OUTPUT_NAME bagnold PREFIX ""
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua)
+# the public C API, installed as <bagnold/...>; the exports are made from it
+set(BAGNOLD_PUBLIC_HEADERS)
+foreach(h angles bagnold cadence collide measure observe params stats status store system
+          trajectory version)
+  list(APPEND BAGNOLD_PUBLIC_HEADERS ${BAGNOLD_INCLUDE_DIR}/bagnold/${h}.h)
+endforeach()
+# the Lua protocol library, embedded in the binary and installed: every
+# lua/bagnold/*.lua (a glob, so that a new module cannot be left out of both)
+file(GLOB BAGNOLD_LUA_LIBRARY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/bagnold/*.lua)
+
+add_subdirectory(core)
+add_subdirectory(analysis)
+add_subdirectory(lua)
+add_subdirectory(cmd)
 
 # installation: the command, the libraries and headers with pkg-config and
 # CMake package files, the Lua module and protocol library, the man page
@@ -211,7 +131,7 @@ target_compile_options(bagnold_example PRIVATE ${BAGNOLD_WARNINGS})
 # the benchmark, run by hand (see README)
 add_executable(bagnold_bench bench/bench.c)
 target_link_libraries(bagnold_bench PRIVATE bagnold_core)
-target_include_directories(bagnold_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)  # internals
+target_include_directories(bagnold_bench PRIVATE ${BAGNOLD_ENGINE_DIR})  # internals
 target_compile_options(bagnold_bench PRIVATE ${BAGNOLD_WARNINGS})
 
 enable_testing()

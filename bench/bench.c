@@ -32,10 +32,10 @@
 #include <string.h>
 #include <time.h>
 
-#include "measure.h"
-#include "observe.h"
-#include "store.h"
-#include "system.h"
+#include <bagnold/measure.h>
+#include <bagnold/observe.h>
+#include <bagnold/store.h>
+#include <bagnold/system.h>
 #include "integrate.h"
 
 static double now(void)

@@ -1,5 +1,5 @@
 -- pressure.lua — ns per particle-step at constant volume and at constant pressure
--- (the barostat, core/barostat.h), the two systems stepped in turn, medians of
+-- (the barostat, core/engine/barostat.h), the two systems stepped in turn, medians of
 -- 5: `bagnold run bench/pressure.lua` by hand, with nothing else running.
 local N, steps = 4096, 20000
 local function make(P)

@@ -7,7 +7,7 @@
  * Units: d_s = m0 = tau_e = 1 (bagnold.h). Prints the pressure tensor and
  * B_p, B_sigma and mu; exits non-zero, with the library's message, on any
  * failure. */
-#include <bagnold.h>
+#include <bagnold/bagnold.h>
 #include <stdio.h>
 #include <stdlib.h>
 

@@ -2,7 +2,7 @@
  * error bar for users' own observables. */
 #include <lauxlib.h>
 #include "lbagnold.h"
-#include "stats.h"
+#include <bagnold/stats.h>
 
 #define AVERAGE_META "bagnold.Average"
 

@@ -5,19 +5,19 @@
 #include <lauxlib.h>
 #include <math.h>
 #include <string.h>
-#include "collide.h"
+#include <bagnold/collide.h>
 #include "embedded.h"
 #include "lfit.h"
 #include "log.h"
 #include "lmeasure.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "lparallel.h"
 #include "lstore.h"
 #include "lsystem.h"
 #include "options.h"
 #include "progress.h"
-#include "params.h"
-#include "stats.h"
+#include <bagnold/params.h>
+#include <bagnold/stats.h>
 
 static const char *const collide_keys[] = {"pair", "Q", "dt", "ratio", "alpha", NULL};
 

@@ -4,7 +4,7 @@
 #define BG_LUA_BAGNOLD_H
 
 #include <lua.h>
-#include "version.h"
+#include <bagnold/version.h>
 
 /* require "bagnold": the module table. */
 int luaopen_bagnold(lua_State *L);

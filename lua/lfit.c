@@ -1,5 +1,5 @@
 /* lfit.c — bagnold.fit{model, x, y, err, start, fixed}: the weighted fits
- * of core/analysis/fit.h from Lua. Returns {p = {name = value}, err = {name =
+ * of analysis/fit.h from Lua. Returns {p = {name = value}, err = {name =
  * error}, chi2_dof, dof, model, formula}; a parameter named in `fixed`
  * (name = value) is held there. bagnold.fit_models lists the models. */
 #include "lfit.h"

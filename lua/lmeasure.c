@@ -14,14 +14,14 @@
 #include <errno.h>
 #include <string.h>
 #include <unistd.h>
-#include "cadence.h"
+#include <bagnold/cadence.h>
 #include "lstore.h"
 #include "lsystem.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "options.h"
 #include "progress.h"
-#include "store.h"
-#include "trajectory.h"
+#include <bagnold/store.h>
+#include <bagnold/trajectory.h>
 
 #define CHECKPOINT_WALL 300.0  /* seconds between checkpoints, by default */
 #define NS_PER_PARTICLE_STEP 5e-9  /* a steady step on this project's machines, for warnings */

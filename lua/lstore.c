@@ -30,7 +30,7 @@
 #include <sys/stat.h>
 #include "lsystem.h"
 #include "options.h"
-#include "trajectory.h"
+#include <bagnold/trajectory.h>
 
 typedef struct lstore {
     char *dir;   /* NULL after close */

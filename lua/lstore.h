@@ -4,7 +4,7 @@
 #define BG_LUA_STORE_H
 
 #include <lua.h>
-#include "store.h"
+#include <bagnold/store.h>
 
 #define BG_STORE_META "bagnold.Store"
 #define BG_PENDING_META "bagnold.Pending"

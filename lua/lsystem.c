@@ -14,13 +14,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "measure.h"
-#include "observe.h"
+#include <bagnold/measure.h>
+#include <bagnold/observe.h>
 #include "options.h"
 #include "lparallel.h"
 #include "picture.h"
 #include "progress.h"
-#include "store.h"
+#include <bagnold/store.h>
 
 #define BG_PHI_J 0.8433        /* shear-driven jamming of this mixture (the reference's Ref. [8]) */
 

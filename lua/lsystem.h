@@ -3,7 +3,7 @@
 #define BG_LUA_SYSTEM_H
 
 #include <lua.h>
-#include "system.h"
+#include <bagnold/system.h>
 
 #define BG_SYSTEM_META "bagnold.System"
 

@@ -10,8 +10,8 @@
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
-#include "measure.h"
-#include "observe.h"
+#include <bagnold/measure.h>
+#include <bagnold/observe.h>
 
 volatile sig_atomic_t bg_interrupted = 0;
 static volatile sig_atomic_t stop_signal = 0;  /* the last signal counted */

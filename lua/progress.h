@@ -18,7 +18,7 @@
 
 #include <stddef.h>
 #include <signal.h>
-#include "system.h"
+#include <bagnold/system.h>
 
 extern volatile sig_atomic_t bg_interrupted;  /* stop requests received */
 

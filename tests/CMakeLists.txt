@@ -1,6 +1,6 @@
 # Unit and physics tests of the core: one executable per module. They test
 # its insides too, through this explicit private include path.
-set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
+set(BAGNOLD_PRIVATE_DIR ${BAGNOLD_ENGINE_DIR} ${BAGNOLD_MEASURE_DIR} ${BAGNOLD_STORE_DIR})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
     clusters laws timestep)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)

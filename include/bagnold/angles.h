@@ -5,6 +5,7 @@
 #define BG_ANGLES_H
 
 #define BG_THETA_BINS 72 /* 5-degree bins over [-90, 270) */
+#define BG_THETA_BIN_WIDTH (360.0 / BG_THETA_BINS)  /* in degrees */
 
 /* Lower edge of histogram bin b, in degrees (b = BG_THETA_BINS: 270). */
 double bg_events_bin_edge(int b);

@@ -22,17 +22,17 @@
 #ifndef BG_BAGNOLD_H
 #define BG_BAGNOLD_H
 
-#include "version.h"
-#include "status.h"
-#include "params.h"
-#include "system.h"
-#include "observe.h"
-#include "angles.h"
-#include "measure.h"
-#include "stats.h"
-#include "store.h"
-#include "trajectory.h"
-#include "cadence.h"
-#include "collide.h"
+#include <bagnold/version.h>
+#include <bagnold/status.h>
+#include <bagnold/params.h>
+#include <bagnold/system.h>
+#include <bagnold/observe.h>
+#include <bagnold/angles.h>
+#include <bagnold/measure.h>
+#include <bagnold/stats.h>
+#include <bagnold/store.h>
+#include <bagnold/trajectory.h>
+#include <bagnold/cadence.h>
+#include <bagnold/collide.h>
 
 #endif

@@ -9,7 +9,7 @@
 #ifndef BG_COLLIDE_H
 #define BG_COLLIDE_H
 
-#include "status.h"
+#include <bagnold/status.h>
 #include <stddef.h>
 
 typedef struct bg_collision {

@@ -16,10 +16,10 @@
 #ifndef BG_MEASURE_H
 #define BG_MEASURE_H
 
-#include "angles.h"
-#include "observe.h"
-#include "stats.h"
-#include "system.h"
+#include <bagnold/angles.h>
+#include <bagnold/observe.h>
+#include <bagnold/stats.h>
+#include <bagnold/system.h>
 
 /* Called between chunks of steps with the fraction done; a nonzero return
  * stops the run at that step with BG_EINTERRUPT. */

@@ -20,7 +20,7 @@
 #ifndef BG_OBSERVE_H
 #define BG_OBSERVE_H
 
-#include "system.h"
+#include <bagnold/system.h>
 
 #define BG_CLUSTER_CLASSES 5  /* cluster sizes 1, 2, 3-4, 5-9, >= 10 */
 
@@ -34,7 +34,7 @@ typedef struct bg_sample {
     double E_el, E_kin, Tg;
     double D, W;
     int64_t contacts;
-    /* clusters of touching disks (core/clusters.c): the fractions of the
+    /* clusters of touching disks (core/measure/clusters.c): the fractions of the
      * disks in clusters of 1, 2, 3-4, 5-9 and >= 10 disks, the largest's size */
     double cluster[BG_CLUSTER_CLASSES];
     double largest;

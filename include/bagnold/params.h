@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
-#include "status.h"
+#include <bagnold/status.h>
 
 #define BG_PI 3.14159265358979323846
 

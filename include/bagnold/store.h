@@ -58,8 +58,8 @@
 #define BG_STORE_H
 
 #include <stddef.h>
-#include "measure.h"
-#include "system.h"
+#include <bagnold/measure.h>
+#include <bagnold/system.h>
 
 /* A named number or string: parameters of a run, as attributes. */
 typedef struct bg_attr {
@@ -168,7 +168,7 @@ bg_status bg_store_finish(const char *dir, const char *name, int flags, const bg
 bg_status bg_store_write_file(const char *dir, const char *file, const void *data, size_t n,
                               char *msg, size_t len);
 
-/* One writer at a time (store_lock.c): takes DIR's lock, exclusive, or
+/* One writer at a time (core/store/lock.c): takes DIR's lock, exclusive, or
  * shared among the shards and ranks of one job; *handle is for
  * bg_store_unlock. BG_EEXIST, with a message naming the holder (pid, host,
  * since when), if another process writes there; a lock whose holder died

@@ -16,8 +16,8 @@
 #define BG_SYSTEM_H
 
 #include <stdint.h>
-#include "params.h"
-#include "status.h"
+#include <bagnold/params.h>
+#include <bagnold/status.h>
 
 typedef struct bg_system bg_system;
 

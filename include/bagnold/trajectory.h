@@ -18,8 +18,8 @@
 
 #include <stddef.h>
 #include <stdint.h>
-#include "status.h"
-#include "system.h"
+#include <bagnold/status.h>
+#include <bagnold/system.h>
 
 typedef struct bg_trajectory bg_trajectory;
 

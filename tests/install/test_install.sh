@@ -22,7 +22,7 @@ done
 for f in libbagnold.a libbagnold.so lua/5.4/bagnold.so cmake/bagnold/bagnoldConfig.cmake; do
   [ -e "$libdir/$f" ] || fail "$libdir/$f is not installed"
 done
-[ -z "$(find "$prefix/include" -name 'store_h5.h')" ] || fail "an internal header is installed"
+[ -z "$(find "$prefix/include" -name 'h5.h')" ] || fail "an internal header is installed"
 nm -D --defined-only "$libdir/libbagnold.so" | awk '{print $3}' | grep -v '^bg_' | grep -q . \
   && fail "libbagnold.so exports names outside bg_*"
 # the wall: every exported name is declared in an installed header, and the
@@ -34,7 +34,7 @@ for internal in bg_near_filter bg_forces_compute bg_integrate bg_neighbors_build
   nm -D --defined-only "$libdir/libbagnold.so" | grep -q -w "$internal" \
     && fail "the internal $internal is exported"
 done
-for h in system_impl.h neighbors.h near.h forces.h box.h; do
+for h in system_impl.h neighbors.h near.h forces.h box.h dynamics.h step.h stress.h; do
   [ -z "$(find "$prefix/include" -name "$h")" ] || fail "the internal header $h is installed"
 done
 # the engine alone: libm, HDF5, OpenMP (the fits' GSL and the pictures' cairo

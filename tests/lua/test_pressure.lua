@@ -1,4 +1,4 @@
--- test_pressure.lua — shear at constant pressure (core/barostat.h):
+-- test_pressure.lua — shear at constant pressure (core/engine/barostat.h):
 --   the mean pressure is the one asked for, within its error;
 --   at P = the constant-volume pressure of a state point, the barostat
 --   returns that point's phi and mu, within errors;

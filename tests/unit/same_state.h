@@ -4,7 +4,7 @@
 #define BG_SAME_STATE_H
 
 #include <string.h>
-#include "system.h"
+#include <bagnold/system.h>
 #include "system_impl.h"
 
 static int same_state(const bg_system *a, const bg_system *b)

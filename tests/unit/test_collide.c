@@ -2,9 +2,9 @@
  * oscillator: e = exp[-pi / sqrt(4 (m_ij/m0)(d_s/d_ij)^2 Q^2 - 1)], the
  * contact ending when the overlap returns to zero after pi / omega. */
 #include "check.h"
-#include "collide.h"
-#include "params.h"
-#include "system.h"
+#include <bagnold/collide.h>
+#include <bagnold/params.h>
+#include <bagnold/system.h>
 #include "integrate.h"
 
 /* The dashpot force jumps where a contact starts and ends, so one

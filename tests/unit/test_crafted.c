@@ -14,9 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "rng.h"
-#include "store.h"
+#include <bagnold/store.h>
 #include "integrate.h"
 
 static char dir[256];

@@ -10,7 +10,7 @@
  * and fails most transients longer than the run. */
 #include "check.h"
 #include "equilibration.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "rng.h"
 
 #include <stdlib.h>

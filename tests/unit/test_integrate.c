@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
-#include "observe.h"
-#include "system.h"
+#include <bagnold/observe.h>
+#include <bagnold/system.h>
 #include "integrate.h"
 
 static bg_system *relaxed(int N, double phi, double rate, double Q, uint64_t seed)

@@ -14,9 +14,9 @@
 #include <math.h>
 #include "check.h"
 #include "integrate.h"
-#include "measure.h"
-#include "params.h"
-#include "system.h"
+#include <bagnold/measure.h>
+#include <bagnold/params.h>
+#include <bagnold/system.h>
 #include "system_impl.h"
 
 #define BOX 12.0

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "system_impl.h"
 
 int main(void)

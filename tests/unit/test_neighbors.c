@@ -8,7 +8,7 @@
 #include <string.h>
 #include "check.h"
 #include "forces.h"
-#include "system.h"
+#include <bagnold/system.h>
 #include "integrate.h"
 
 /* Index of pair (i, j), i < j, in the list, or -1. */

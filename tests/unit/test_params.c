@@ -1,7 +1,7 @@
 /* test_params.c — defaults, the heuristic step and every range check. */
 #include <string.h>
 #include "check.h"
-#include "params.h"
+#include <bagnold/params.h>
 
 static bg_params good(void)
 {

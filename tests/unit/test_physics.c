@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "integrate.h"
 
 #define REGRESSION_BP 3.318971416610e+02

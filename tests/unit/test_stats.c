@@ -3,7 +3,7 @@
  * whose error of the mean is sigma sqrt((1 + a)/(1 - a) / n). */
 #include "check.h"
 #include "rng.h"
-#include "stats.h"
+#include <bagnold/stats.h>
 
 static double gauss(bg_rng *r)
 {

@@ -16,7 +16,7 @@
 #include "check.h"
 #include "same_state.h"
 #include "rng.h"
-#include "store.h"
+#include <bagnold/store.h>
 #include "integrate.h"
 
 static char dir[256];

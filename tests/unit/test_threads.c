@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "check.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "same_state.h"
 #include "integrate.h"
 

@@ -15,8 +15,8 @@
 #include <string.h>
 
 #include "check.h"
-#include "collide.h"
-#include "params.h"
+#include <bagnold/collide.h>
+#include <bagnold/params.h>
 
 #define K 128
 #define RATIO 1.4

@@ -1,0 +1,207 @@
+/* params.c — defaults, range checks and derived quantities of bg_params. */
+#include <bagnold/params.h>
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+#include "contact.h"
+#include "dynamics.h"
+
+void bg_params_init(bg_params *p)
+{
+    p->N = 0;
+    p->phi = 0.0;
+    p->ratio = 1.4;
+    p->alpha = 2.0;
+    p->Q = 1.0;
+    p->rate = 0.0;
+    p->dt = 0.0;
+    p->skin = 0.3;
+    p->seed = 1;
+    p->law = BG_CDN;
+    p->dynamics = BG_INERTIAL;
+    p->pressure = 0.0;
+    p->pressure_time = 0.0;
+    p->dt_rule = BG_DT_PAPER;
+}
+
+/* The names in a table's rows, "a, b, c", appended to buf (of size len,
+ * holding n characters): the field at offset `field` of rows of `size`. */
+static size_t list_names(char *buf, size_t len, size_t n, const void *rows, size_t size,
+                         int count, size_t field)
+{
+    for (int k = 0; k < count && n < len; k++) {
+        const char *name = *(const char *const *)((const char *)rows + k * size + field);
+        n += (size_t)snprintf(buf + n, len - n, "%s%s", k ? ", " : "", name);
+    }
+    return n;
+}
+
+const char *bg_law_name(bg_law law) { return bg_dissipation_laws[law].name; }
+
+int bg_law_from_name(const char *name)
+{
+    for (int k = 0; k < BG_LAW_COUNT; k++)
+        if (!strcmp(bg_dissipation_laws[k].name, name)
+            || !strcmp(bg_dissipation_laws[k].alias, name))
+            return k;
+    return -1;
+}
+
+const char *bg_law_names(char *buf, size_t len)
+{
+    const size_t rows = sizeof bg_dissipation_laws[0];
+    buf[0] = '\0';
+    size_t n = list_names(buf, len, 0, bg_dissipation_laws, rows, BG_LAW_COUNT,
+                          offsetof(bg_dissipation_type, alias));
+    if (n < len)
+        n += (size_t)snprintf(buf + n, len - n, " (or ");
+    n = list_names(buf, len, n, bg_dissipation_laws, rows, BG_LAW_COUNT,
+                   offsetof(bg_dissipation_type, name));
+    if (n < len)
+        snprintf(buf + n, len - n, ")");
+    return buf;
+}
+
+/* The laws with a drag against the flow, which a massless dynamics needs:
+ * "RD0" (or "A or B"), into buf. */
+static const char *drag_laws(char *buf, size_t len)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < BG_LAW_COUNT && n < len; k++)
+        if (bg_dissipation_laws[k].drag)
+            n += (size_t)snprintf(buf + n, len - n, "%s%s", n ? " or " : "",
+                                  bg_dissipation_laws[k].alias);
+    return buf;
+}
+
+const char *bg_dynamics_name(bg_dynamics d) { return bg_dynamics_types[d].name; }
+
+int bg_dynamics_from_name(const char *name)
+{
+    for (int k = 0; k < BG_DYNAMICS_COUNT; k++)
+        if (!strcmp(bg_dynamics_types[k].name, name))
+            return k;
+    return -1;
+}
+
+const char *bg_dynamics_names(char *buf, size_t len)
+{
+    buf[0] = '\0';
+    list_names(buf, len, 0, bg_dynamics_types, sizeof bg_dynamics_types[0], BG_DYNAMICS_COUNT,
+               offsetof(bg_dynamics_type, name));
+    return buf;
+}
+
+double bg_params_default_dt(double Q)
+{
+    if (isinf(Q))
+        return 0.0;
+    return fmin(fmin(0.5 / Q, 0.1), 0.2 * Q);
+}
+
+double bg_params_safe_dt(const bg_params *p)
+{
+    const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
+    const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
+                                                  * (alpha - 1) times that up to full overlap */
+    const double kd = isinf(p->Q) ? 0.0 : 1.0 / p->Q;
+    if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
+        return 0.5 / (2.0 * k / kd);
+    /* the pair's damping rate: its dashpot on the reduced mass, or each
+     * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
+     * law's damped_mass, contact.h) */
+    const double gamma = kd / (bg_dissipation_laws[p->law].damped_mass * m_red);
+    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
+    return 0.5 / lambda;
+}
+
+double bg_params_step(const bg_params *p)
+{
+    if (p->dt > 0.0)
+        return p->dt;
+    return bg_dynamics_types[p->dynamics].default_dt(p);
+}
+
+static const char *const dt_rule_names[] = {"paper", "accurate", NULL};
+
+const char *bg_params_dt_rule_name(const bg_params *p)
+{
+    return p->dt > 0.0 ? "given" : dt_rule_names[p->dt_rule];
+}
+
+int bg_dt_rule_from_name(const char *name)
+{
+    for (int k = 0; dt_rule_names[k]; k++)
+        if (!strcmp(dt_rule_names[k], name))
+            return k;
+    return -1;
+}
+
+double bg_params_box_side(int N, double ratio, double phi)
+{
+    return sqrt(BG_PI * N * (1.0 + ratio * ratio) / (8.0 * phi));
+}
+
+double bg_params_pressure_time(const bg_params *p)
+{
+    return p->pressure_time > 0.0 ? p->pressure_time : 10.0 / p->rate;
+}
+
+#define FAIL(...) do { snprintf(msg, len, __VA_ARGS__); return BG_EINVAL; } while (0)
+
+bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
+{
+    if (p->N < 2 || p->N % 2 != 0 || p->N > (1 << 28))
+        FAIL("N = %d: must be even, between 2 and 2^28", p->N);
+    if (!(p->phi > 0.0 && p->phi <= 1.0))
+        FAIL("phi = %g: the packing fraction must be in (0, 1]", p->phi);
+    if (!(p->ratio >= 1.0 && p->ratio <= 10.0))
+        FAIL("ratio = %g: the diameter ratio d_b/d_s must be in [1, 10]", p->ratio);
+    if (!(p->alpha > 1.0 && p->alpha <= 10.0))
+        FAIL("alpha = %g: the elastic exponent must be in (1, 10]", p->alpha);
+    if (!(p->Q > 0.0))  /* INFINITY passes: elastic collisions */
+        FAIL("Q = %g: the collision elasticity must be > 0 (inf for none)", p->Q);
+    if (!(p->rate >= 0.0 && isfinite(p->rate)))
+        FAIL("rate = %g: the strain rate must be finite and >= 0", p->rate);
+    if (!(p->dt >= 0.0 && isfinite(p->dt)))
+        FAIL("dt = %g: the time step must be finite and > 0 (0 derives it from Q)", p->dt);
+    if (p->dt == 0.0 && isinf(p->Q))
+        FAIL("Q = inf has no default time step: give dt explicitly (e.g. dt = 0.02)");
+    if (!((unsigned)p->dt_rule <= BG_DT_ACCURATE))
+        FAIL("dt rule %d: unknown (paper, accurate)", (int)p->dt_rule);
+    char names[128];
+    if (!((unsigned)p->law < BG_LAW_COUNT))
+        FAIL("dissipation law %d: unknown (%s)", (int)p->law, bg_law_names(names, sizeof names));
+    if (!((unsigned)p->dynamics < BG_DYNAMICS_COUNT))
+        FAIL("dynamics %d: unknown (%s)", (int)p->dynamics,
+             bg_dynamics_names(names, sizeof names));
+    if (bg_dynamics_types[p->dynamics].massless
+        && (!bg_dissipation_laws[p->law].drag || isinf(p->Q)))
+        FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
+             "finite Q (k_d = 1/Q)", bg_dynamics_name(p->dynamics),
+             drag_laws(names, sizeof names), names);
+    if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
+        FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
+             "inertial, finite Q): give dt as a number");
+    if (!(p->pressure >= 0.0 && isfinite(p->pressure)))
+        FAIL("pressure = %g: must be finite and > 0 (0: constant volume)", p->pressure);
+    if (!(p->pressure_time >= 0.0 && isfinite(p->pressure_time)))
+        FAIL("pressure_time = %g: the barostat's relaxation time must be finite and > 0 "
+             "(0: ten strain units, 10/rate)", p->pressure_time);
+    if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
+        FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
+             "rate)", p->pressure);
+    if (!(p->skin > 0.0 && p->skin <= 5.0))
+        FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
+    /* the edges where a number goes silently wrong: B = stress / rate^2
+     * overflows, and a step derived from a tiny Q underflows to 0 */
+    if (p->rate > 0.0 && p->rate < BG_MIN_RATE)
+        FAIL("rate = %g: below %g the Bagnold coefficients (stress / rate^2) overflow",
+             p->rate, BG_MIN_RATE);
+    if (!(bg_params_step(p) > 0.0))
+        FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
+    return BG_OK;
+}

@@ -1,0 +1,559 @@
+/* state.c — snapshots of a system: H5MD for readers, and the exact
+ * state for continuing bit for bit (layout in store.h).
+ *
+ * The H5MD part gives the disks by original index with wrapped positions,
+ * what a reader expects; the exact part (parameters/NAME) is the engine's
+ * memory order with unwrapped positions and the neighbour list, since a
+ * continuation from wrapped, reordered disks would sum forces in another
+ * order and drift from the uninterrupted run in the last bits. */
+#define _POSIX_C_SOURCE 200809L
+#include <bagnold/store.h>
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "dynamics.h"
+#include "h5.h"
+#include <bagnold/version.h>
+#include "system_impl.h"
+
+#define MAX_PAIRS_PER_DISK 64  /* a sanity bound for reading: ~2 are listed at jamming */
+
+/* An H5MD time-dependent element holding one frame. */
+static void element(h5_ctx *c, hid_t loc, const char *name, const bg_system *s, hid_t type,
+                    int rank, const hsize_t *dims, const void *value, const char *unit)
+{
+    hid_t g = h5_group_create(c, loc, name);
+    const hsize_t one = 1;
+    const int64_t step = s->steps;
+    h5_write(c, g, "step", H5T_NATIVE_INT64, 1, &one, 1, &step);
+    h5_write(c, g, "time", H5T_NATIVE_DOUBLE, 1, &one, 1, &s->time);
+    h5_unit(c, g, "time", "tau_e");
+    h5_write(c, g, "value", type, rank, dims, 1, value);
+    h5_unit(c, g, "value", unit);
+    h5_group_close(g);
+}
+
+void h5_write_h5md_header(h5_ctx *c, hid_t file)
+{
+    if (h5_exists(file, "h5md"))
+        return;
+    hid_t h = h5_group_create(c, file, "h5md");
+    const int version[2] = {1, 1};
+    h5_attr_ints(c, h, "version", version, 2);
+    hid_t a = h5_group_create(c, h, "author");
+    const char *user = getenv("USER");
+    h5_attr_string(c, a, "name", user && *user ? user : "unknown");
+    h5_group_close(a);
+    hid_t k = h5_group_create(c, h, "creator");
+    h5_attr_string(c, k, "name", "bagnold");
+    h5_attr_string(c, k, "version", BG_VERSION);
+    h5_group_close(k);
+    h5_group_close(h);
+}
+
+void h5_write_particles_fixed(h5_ctx *c, hid_t p, const bg_system *s, double *d, double *m,
+                              int32_t *species)
+{
+    hid_t box = h5_group_create(c, p, "box");
+    h5_attr_int(c, box, "dimension", 2);
+    const char *boundary[2] = {"periodic", "periodic"};
+    h5_attr_strings(c, box, "boundary", boundary, 2);
+    const double edges[2] = {s->box.L, s->box.L};
+    const hsize_t two = 2, n = (hsize_t)s->N;
+    h5_write(c, box, "edges", H5T_NATIVE_DOUBLE, 1, &two, 0, edges);
+    h5_unit(c, box, "edges", "d_s");
+    h5_group_close(box);
+    h5_per_disk(s, d, m, species);
+    h5_write(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, 0, d);
+    h5_unit(c, p, "diameter", "d_s");
+    h5_write(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, 0, m);
+    h5_unit(c, p, "mass", "m_0");
+    h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
+}
+
+void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
+{
+    bg_system_diameters(s, d);
+    double dmin = d[0];
+    for (int i = 0; i < s->N; i++)
+        dmin = d[i] < dmin ? d[i] : dmin;
+    for (int i = 0; i < s->N; i++) {
+        m[i] = 0.5 * BG_PI * d[i] * d[i];
+        species[i] = d[i] > dmin;
+    }
+}
+
+static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
+{
+    const int N = s->N;
+    double *buf = malloc((size_t)N * 8 * sizeof *buf);
+    int32_t *species = malloc((size_t)N * sizeof *species);
+    if (!buf || !species) {
+        h5_fail(c, BG_ENOMEM, "out of memory writing snapshot '%s'", name);
+        free(buf);
+        free(species);
+        return;
+    }
+    double *x = buf, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
+    double *pos = m + N, *vel = buf;  /* (N, 2) each: pos after m, vel over x and y */
+    bg_system_state(s, x, y, vx, vy);
+    for (int i = 0; i < N; i++) {
+        pos[2 * i] = x[i];
+        pos[2 * i + 1] = y[i];
+    }
+    char path[600];
+    snprintf(path, sizeof path, "particles/%s", name);
+    hid_t p = h5_group_create(c, file, path);
+    h5_write_particles_fixed(c, p, s, d, m, species);
+    hid_t box = h5_group_open(c, p, "box");
+    const hsize_t one = 1;
+    bg_box reduced = s->box;
+    bg_box_reduce(&reduced);
+    element(c, box, "lees_edwards_offset", s, H5T_NATIVE_DOUBLE, 1, &one, &reduced.offset,
+            "d_s");
+    hid_t le = h5_group_open(c, box, "lees_edwards_offset");
+    h5_attr_string(c, le, "description",
+                   "bagnold extension: x shift of the periodic image one box up, "
+                   "strain * L reduced into [-L/2, L/2); image (m, n) of r is "
+                   "r + (m L + n offset, n L)");
+    h5_attr_double(c, le, "strain_rate", s->params.rate);
+    h5_attr_double(c, le, "strain", s->strain);
+    h5_group_close(le);
+    h5_group_close(box);
+    const hsize_t dims[3] = {1, (hsize_t)N, 2};
+    element(c, p, "position", s, H5T_NATIVE_DOUBLE, 3, dims, pos, "d_s");
+    for (int i = 0; i < N; i++) {
+        vel[2 * i] = vx[i];   /* x, y are no longer needed; vx, vy lie beyond 2N */
+        vel[2 * i + 1] = vy[i];
+    }
+    element(c, p, "velocity", s, H5T_NATIVE_DOUBLE, 3, dims, vel, "d_s tau_e-1");
+    h5_group_close(p);
+    free(buf);
+    free(species);
+}
+
+/* The exact state's fields, each once, for writing and reading alike. */
+#define STATE_DOUBLES(X) X(L) X(offset) X(strain) X(time) X(dgamma)
+#define STATE_INTS(X) X(steps) X(rebuilds) X(npairs)
+#define PARAM_DOUBLES(X) X(phi) X(ratio) X(alpha) X(Q) X(rate) X(dt) X(skin)
+/* fields newer than the format, each with the value a file without it means */
+#define PARAM_LATER(X) X(pressure, 0.0) X(pressure_time, 0.0)
+#define STATE_LATER(X) X(list_scale, 1.0) X(list_L, st->L) X(box_work, 0.0) X(grow, 1.0) \
+                       X(barostat_p_el, 0.0) X(barostat_area, 0.0)
+#define SLOT_ARRAYS(X) X(x, slot_x) X(y, slot_y) X(vx, slot_vx) X(vy, slot_vy) \
+                       X(ax, slot_ax) X(ay, slot_ay) X(rad, slot_radius) \
+                       X(x0, list_x0) X(y0, list_y0)
+
+static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
+{
+    bg_state st;
+    bg_system_get_state(s, &st);
+    char path[600];
+    snprintf(path, sizeof path, "parameters/%s", name);
+    hid_t g = h5_group_create(c, file, path);
+    h5_attr_string(c, g, "description",
+                   "bagnold's exact state of particles/NAME: disks in memory order "
+                   "(slot_id: original index), unwrapped, and the neighbour list");
+    h5_attr_string(c, g, "bagnold_version", BG_VERSION);
+    h5_attr_string(c, g, "dissipation", s->dissipation->name);
+    h5_attr_string(c, g, "integrator", bg_integrator_name(s->params.dynamics));
+    h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
+    h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
+    h5_attr_int(c, g, "N", st.N);
+#define W_PARAM(f) h5_attr_double(c, g, #f, st.params.f);
+    PARAM_DOUBLES(W_PARAM)
+#undef W_PARAM
+#define W_LATER(f, absent) h5_attr_double(c, g, #f, st.params.f);
+    PARAM_LATER(W_LATER)
+#undef W_LATER
+#define W_LATER(f, absent) h5_attr_double(c, g, #f, st.f);
+    STATE_LATER(W_LATER)
+#undef W_LATER
+    h5_attr_uint64s(c, g, "seed", &st.params.seed, 0);
+#define W_DOUBLE(f) h5_attr_double(c, g, #f, st.f);
+    STATE_DOUBLES(W_DOUBLE)
+#undef W_DOUBLE
+#define W_INT(f) h5_attr_int(c, g, #f, st.f);
+    STATE_INTS(W_INT)
+#undef W_INT
+    h5_attr_uint64s(c, g, "rng", st.rng.s, 4);
+    h5_attr_int(c, g, "events_tracking", st.events.tracking);
+    h5_attr_int(c, g, "events_starts", st.events.starts);
+    h5_attr_int(c, g, "events_ends", st.events.ends);
+    h5_attr_int(c, g, "events_durations", st.events.durations);
+    h5_attr_double(c, g, "events_duration_sum", st.events.duration_sum);
+    const hsize_t n = (hsize_t)st.N, n1 = n + 1, np = (hsize_t)st.npairs, nb = BG_THETA_BINS;
+#define W_SLOT(f, ds) h5_write(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &n, 0, st.f);
+    SLOT_ARRAYS(W_SLOT)
+#undef W_SLOT
+    h5_write(c, g, "slot_id", H5T_NATIVE_INT32, 1, &n, 0, st.id);
+    h5_write(c, g, "list_start", H5T_NATIVE_INT32, 1, &n1, 0, st.start);
+    h5_write(c, g, "list_j", H5T_NATIVE_INT32, 1, &np, 0, st.pair_j);
+    h5_write(c, g, "list_image", H5T_NATIVE_UINT8, 1, &np, 0, st.image);
+    h5_write(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &np, 0, st.contact);
+    h5_write(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &np, 0, st.since);
+    h5_write(c, g, "events_hist", H5T_NATIVE_INT64, 1, &nb, 0, st.events.hist);
+    h5_group_close(g);
+}
+
+void h5_write_snapshot(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
+{
+    h5_write_h5md_header(c, file);
+    write_h5md(c, file, name, s);
+    write_exact(c, file, name, s);
+}
+
+/* The H5MD view must be the exact state's, to the bit: what another
+ * reader of the file sees is what bagnold continues from. Reading it also
+ * verifies its checksums. */
+static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system *s)
+{
+    if (c->status != BG_OK)
+        return;
+    char path[600];
+    snprintf(path, sizeof path, "particles/%s", name);
+    if (!h5_exists(file, "h5md") || !h5_exists(file, path)) {
+        h5_fail(c, BG_EFORMAT, "snapshot '%s': the H5MD part (/h5md, /%s) is missing", name,
+                path);
+        return;
+    }
+    const int N = s->N;
+    double *mine = malloc((size_t)N * 8 * sizeof *mine), *theirs = mine + 6 * (size_t)N;
+    int32_t *species = malloc(2 * (size_t)N * sizeof *species), *their_species = species + N;
+    if (!mine || !species) {
+        h5_fail(c, BG_ENOMEM, "out of memory checking snapshot '%s'", name);
+        free(mine);
+        free(species);
+        return;
+    }
+    double *x = mine, *y = x + N, *vx = y + N, *vy = vx + N, *d = vy + N, *m = d + N;
+    bg_system_state(s, x, y, vx, vy);
+    h5_per_disk(s, d, m, species);
+    hid_t p = h5_group_open(c, file, path);
+    const hsize_t dims[3] = {1, (hsize_t)N, 2}, n = (hsize_t)N, two = 2, one = 1;
+    const char *what = NULL;
+    h5_read(c, p, "position/value", H5T_NATIVE_DOUBLE, 3, dims, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[2 * i] != x[i] || theirs[2 * i + 1] != y[i])
+            what = "position";
+    h5_read(c, p, "velocity/value", H5T_NATIVE_DOUBLE, 3, dims, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[2 * i] != vx[i] || theirs[2 * i + 1] != vy[i])
+            what = "velocity";
+    h5_read(c, p, "diameter", H5T_NATIVE_DOUBLE, 1, &n, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[i] != d[i])
+            what = "diameter";
+    h5_read(c, p, "mass", H5T_NATIVE_DOUBLE, 1, &n, theirs);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (theirs[i] != m[i])
+            what = "mass";
+    h5_read(c, p, "species", H5T_NATIVE_INT32, 1, &n, their_species);
+    for (int i = 0; c->status == BG_OK && !what && i < N; i++)
+        if (their_species[i] != species[i])
+            what = "species";
+    h5_read(c, p, "box/edges", H5T_NATIVE_DOUBLE, 1, &two, theirs);
+    if (c->status == BG_OK && !what && (theirs[0] != s->box.L || theirs[1] != s->box.L))
+        what = "box/edges";
+    bg_box reduced = s->box;
+    bg_box_reduce(&reduced);
+    h5_read(c, p, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, 1, &one, theirs);
+    if (c->status == BG_OK && !what && theirs[0] != reduced.offset)
+        what = "box/lees_edwards_offset";
+    if (what)
+        h5_fail(c, BG_EFORMAT, "snapshot '%s': its H5MD %s disagrees with its exact state", name,
+                what);
+    h5_group_close(p);
+    free(mine);
+    free(species);
+}
+
+/* The dissipation law (by its name, "CD_n") and the dynamics of
+ * a state; a file from before they were chosen has neither: CD_n,
+ * inertial. An unknown name is refused. */
+static void read_law(h5_ctx *c, hid_t g, bg_params *p)
+{
+    if (h5_exists_attr(g, "dissipation")) {
+        char *name = h5_read_attr_string_dup(c, g, "dissipation");
+        const int law = name ? bg_law_from_name(name) : -1;
+        if (name && law < 0)
+            h5_fail(c, BG_EFORMAT, "dissipation law '%s' is unknown", name);
+        p->law = law < 0 ? BG_CDN : (bg_law)law;
+        free(name);
+    }
+    if (h5_exists_attr(g, "dynamics")) {
+        char *name = h5_read_attr_string_dup(c, g, "dynamics");
+        const int d = name ? bg_dynamics_from_name(name) : 0;
+        if (d < 0)
+            h5_fail(c, BG_EFORMAT, "dynamics '%s' is unknown", name);
+        p->dynamics = d < 0 ? BG_INERTIAL : (bg_dynamics)d;
+        free(name);
+    }
+    /* the step's rule; a file from before it was recorded used the paper's
+     * (or its dt, "given": the step is then dt whatever the rule) */
+    if (h5_exists_attr(g, "dt_rule")) {
+        char *name = h5_read_attr_string_dup(c, g, "dt_rule");
+        const int r = name && strcmp(name, "given") ? bg_dt_rule_from_name(name) : 0;
+        if (r < 0)
+            h5_fail(c, BG_EFORMAT, "dt_rule '%s' is unknown", name);
+        p->dt_rule = r < 0 ? BG_DT_PAPER : (bg_dt_rule)r;
+        free(name);
+    }
+}
+
+/* The exact state's numbers (attributes of group g) into st; returns N. */
+static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
+{
+    memset(st, 0, sizeof *st);
+    bg_params_init(&st->params);
+    int64_t N = h5_read_attr_int(c, g, "N");
+#define R_PARAM(f) st->params.f = h5_read_attr_double(c, g, #f);
+    PARAM_DOUBLES(R_PARAM)
+#undef R_PARAM
+    h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
+    read_law(c, g, &st->params);
+#define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
+    STATE_DOUBLES(R_DOUBLE)
+#undef R_DOUBLE
+#define R_LATER(f, absent) st->params.f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
+    PARAM_LATER(R_LATER)
+#undef R_LATER
+#define R_LATER(f, absent) st->f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
+    STATE_LATER(R_LATER)
+#undef R_LATER
+#define R_INT(f) st->f = h5_read_attr_int(c, g, #f);
+    STATE_INTS(R_INT)
+#undef R_INT
+    h5_read_attr_uint64s(c, g, "rng", st->rng.s, 4);
+    st->events.tracking = h5_read_attr_int(c, g, "events_tracking") != 0;
+    st->events.starts = h5_read_attr_int(c, g, "events_starts");
+    st->events.ends = h5_read_attr_int(c, g, "events_ends");
+    st->events.durations = h5_read_attr_int(c, g, "events_durations");
+    st->events.duration_sum = h5_read_attr_double(c, g, "events_duration_sum");
+    return N;
+}
+
+/* The exact state's arrays (datasets of group g) into one block mem, laid
+ * out as read_snapshot sized it, and st pointed at them. */
+static void read_state_arrays(h5_ctx *c, hid_t g, bg_state *st, size_t n, void *mem)
+{
+    const size_t np = (size_t)st->npairs;
+    double *d = mem;
+    double *arrays[9];
+    for (int k = 0; k < 9; k++)
+        arrays[k] = d + k * n;
+    double *since = d + 9 * n;
+    int32_t *id = (int32_t *)(since + np), *start = id + n, *pj = start + n + 1;
+    uint8_t *image = (uint8_t *)(pj + np), *contact = image + np;
+    const hsize_t hn = n, hn1 = n + 1, hnp = np, hb = BG_THETA_BINS;
+    int k = 0;
+#define R_SLOT(f, ds) h5_read(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &hn, arrays[k]); st->f = arrays[k++];
+    SLOT_ARRAYS(R_SLOT)
+#undef R_SLOT
+    h5_read(c, g, "slot_id", H5T_NATIVE_INT32, 1, &hn, id);
+    h5_read(c, g, "list_start", H5T_NATIVE_INT32, 1, &hn1, start);
+    h5_read(c, g, "list_j", H5T_NATIVE_INT32, 1, &hnp, pj);
+    h5_read(c, g, "list_image", H5T_NATIVE_UINT8, 1, &hnp, image);
+    h5_read(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &hnp, contact);
+    h5_read(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &hnp, since);
+    h5_read(c, g, "events_hist", H5T_NATIVE_INT64, 1, &hb, st->events.hist);
+    st->N = (int)n;
+    st->params.N = (int)n;
+    st->id = id;
+    st->start = start;
+    st->pair_j = pj;
+    st->image = image;
+    st->contact = contact;
+    st->since = since;
+}
+
+bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
+{
+    char path[600];
+    snprintf(path, sizeof path, "parameters/%s", name);
+    if (c->status == BG_OK && !h5_exists(file, path)) {
+        h5_fail(c, BG_EFORMAT, "no bagnold snapshot '%s' (group %s is missing)", name, path);
+        return NULL;
+    }
+    hid_t g = h5_group_open(c, file, path);
+    bg_state st;
+    const int64_t N = read_state_numbers(c, g, &st);
+    if (c->status == BG_OK && (N < 2 || N > (1 << 28) || st.npairs < 0
+                               || st.npairs > MAX_PAIRS_PER_DISK * N))
+        h5_fail(c, BG_EFORMAT, "snapshot '%s': N = %lld or npairs = %lld is out of range",
+                name, (long long)N, (long long)st.npairs);
+    bg_system *s = NULL;
+    void *mem = NULL;
+    if (c->status == BG_OK) {
+        const size_t n = (size_t)N, np = (size_t)st.npairs;
+        size_t bytes = 9 * n * sizeof(double) + np * sizeof(double)
+                       + (2 * n + 1 + np) * sizeof(int32_t) + 2 * np;
+        if (!(mem = malloc(bytes ? bytes : 1)))
+            h5_fail(c, BG_ENOMEM, "out of memory for snapshot '%s' (N = %lld)", name,
+                    (long long)N);
+    }
+    if (mem) {
+        read_state_arrays(c, g, &st, (size_t)N, mem);
+        for (int b = 0; b < BG_THETA_BINS && c->status == BG_OK; b++)
+            if (st.events.hist[b] < 0)
+                h5_fail(c, BG_EFORMAT, "snapshot '%s': negative histogram count", name);
+        char why[256];
+        if (c->status == BG_OK && bg_system_create_from_state(&st, &s, why, sizeof why) != BG_OK)
+            h5_fail(c, BG_EFORMAT, "snapshot '%s' is inconsistent: %s", name, why);
+        free(mem);
+    }
+    h5_group_close(g);
+    if (s)
+        check_h5md(c, file, name, s);
+    if (s && c->status != BG_OK) {
+        bg_system_destroy(s);
+        s = NULL;
+    }
+    return s;
+}
+
+/* Names of the groups under loc/parent, in HDF5's (alphabetical) order. */
+typedef struct name_list {
+    char **names;
+    size_t n, cap;
+} name_list;
+
+static int add_name(name_list *l, const char *name)
+{
+    if (l->n == l->cap) {
+        size_t cap = 2 * l->cap + 8;
+        char **p = realloc(l->names, cap * sizeof *p);
+        if (!p)
+            return -1;
+        l->names = p;
+        l->cap = cap;
+    }
+    if (!(l->names[l->n] = strdup(name)))
+        return -1;
+    l->n++;
+    return 0;
+}
+
+static void list_groups(h5_ctx *c, hid_t loc, const char *parent, name_list *l)
+{
+    if (c->status != BG_OK || !h5_exists(loc, parent))
+        return;
+    hid_t g = h5_group_open(c, loc, parent);
+    H5G_info_t info;
+    if (g >= 0 && H5Gget_info(g, &info) < 0)
+        h5_fail(c, BG_EFORMAT, "cannot list group '%s'", parent);
+    for (hsize_t k = 0; c->status == BG_OK && k < info.nlinks; k++) {
+        char name[256];
+        ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                                       H5P_DEFAULT);
+        if (n <= 0 || (size_t)n >= sizeof name)
+            h5_fail(c, BG_EFORMAT, "cannot read a name in group '%s'", parent);
+        else if (add_name(l, name) != 0)
+            h5_fail(c, BG_ENOMEM, "out of memory listing group '%s'", parent);
+    }
+    h5_group_close(g);
+}
+
+void bg_names_free(char **names, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(names[i]);
+    free(names);
+}
+
+bg_status bg_snapshot_names(const char *path, char ***names, size_t *n, char *msg, size_t len)
+{
+    h5_ctx c = {path, msg, len, BG_OK};
+    name_list l = {0};
+    hid_t f = h5_open(&c, path);
+    list_groups(&c, f, "parameters", &l);
+    h5_close_file(f);
+    if (c.status != BG_OK) {
+        bg_names_free(l.names, l.n);
+        l.names = NULL;
+        l.n = 0;
+    }
+    *names = l.names;
+    *n = l.n;
+    return c.status;
+}
+
+/* A name usable as an HDF5 link and a file name: no '/', not "." or "..". */
+static int valid_name(h5_ctx *c, const char *name)
+{
+    if (!name || !*name || strchr(name, '/') || !strcmp(name, ".") || !strcmp(name, "..")
+        || strlen(name) > 200)
+    {
+        h5_fail(c, BG_EINVAL, "'%s' is not a valid name (1 to 200 characters, no '/')",
+                name ? name : "(null)");
+        return 0;
+    }
+    return 1;
+}
+
+/* Copies every object under group `parent` of src into dst, except `skip`. */
+static void copy_groups(h5_ctx *c, hid_t src, hid_t dst, const char *parent, const char *skip)
+{
+    name_list l = {0};
+    list_groups(c, src, parent, &l);
+    if (l.n > 0) {
+        hid_t from = h5_group_open(c, src, parent);
+        hid_t to = h5_group_create(c, dst, parent);
+        for (size_t i = 0; i < l.n && c->status == BG_OK; i++)
+            if (!skip || strcmp(l.names[i], skip))
+                if (H5Ocopy(from, l.names[i], to, l.names[i], H5P_DEFAULT, H5P_DEFAULT) < 0)
+                    h5_fail(c, BG_EIO, "cannot copy %s/%s", parent, l.names[i]);
+        h5_group_close(to);
+        h5_group_close(from);
+    }
+    bg_names_free(l.names, l.n);
+}
+
+bg_status bg_snapshot_save(const char *path, const char *name, const bg_system *s,
+                           int replace, char *msg, size_t len)
+{
+    h5_ctx c = {path, msg, len, BG_OK};
+    if (!valid_name(&c, name))
+        return c.status;
+    hid_t old = -1;
+    if (access(path, F_OK) == 0) {  /* add to what is there */
+        old = h5_open(&c, path);
+        char group[600];
+        snprintf(group, sizeof group, "parameters/%s", name);
+        if (c.status == BG_OK && h5_exists(old, group) && !replace)
+            h5_fail(&c, BG_EINVAL, "already holds a snapshot '%s' (choose another name, "
+                    "or replace it)", name);
+    }
+    char tmp[1100];
+    hid_t f = h5_create(&c, path, tmp, sizeof tmp);
+    if (old >= 0) {
+        copy_groups(&c, old, f, "particles", name);
+        copy_groups(&c, old, f, "parameters", name);
+        h5_close_file(old);
+    }
+    h5_write_snapshot(&c, f, name, s);
+    h5_commit(&c, f, tmp, path);
+    return c.status;
+}
+
+bg_status bg_snapshot_load(const char *path, const char *name, bg_system **out,
+                           char *msg, size_t len)
+{
+    h5_ctx c = {path, msg, len, BG_OK};
+    *out = NULL;
+    hid_t f = h5_open(&c, path);
+    name_list l = {0};
+    if (!name) {
+        list_groups(&c, f, "parameters", &l);
+        if (c.status == BG_OK && l.n != 1)
+            h5_fail(&c, BG_EINVAL, "holds %zu snapshots: say which one", l.n);
+        else if (c.status == BG_OK)
+            name = l.names[0];
+    }
+    if (name && valid_name(&c, name))
+        *out = h5_read_snapshot(&c, f, name);
+    bg_names_free(l.names, l.n);
+    h5_close_file(f);
+    return c.status;
+}
