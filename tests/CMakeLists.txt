@@ -162,3 +162,9 @@ if(NOT BAGNOLD_SANITIZE)
 endif()
 add_test(NAME example COMMAND bagnold_example 64)
 set_tests_properties(example PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "B_p = ")
+
+# the house's rules, read from the sources: the layers' includes point one
+# way and make no loops (doc/ARCHITECTURE.md)
+add_test(NAME house.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/house/test_layers.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(house.layers PROPERTIES LABELS house)

@@ -1,11 +1,13 @@
-/* dynamics.h — the table of dynamics (internal to the core): one row per
- * bg_dynamics (params.h), which is everything special about it. The
- * integrator dispatches through the row (integrate.c), the force loop and
- * the observables ask it whether disks have mass, params.c takes its
- * default step and the store its integrator's name from it: no other code
- * names a dynamics. A new one is an enum value just above
- * BG_DYNAMICS_COUNT, a stepper (a file beside verlet.c and overdamped.c,
- * on step.h's shared frame) and its row in dynamics.c. */
+/* dynamics.h — a row of the table of dynamics (internal to the core; the
+ * table is steppers.h's): one row per bg_dynamics (params.h), which is
+ * everything special about it. The integrator dispatches through the row
+ * (integrate.c), the force loop and the stresses ask it whether disks have
+ * mass, params.c takes its default step and the store its integrator's
+ * name from it: no other code names a dynamics. A new one is an enum value
+ * just above BG_DYNAMICS_COUNT, a stepper (a file beside verlet.c and
+ * overdamped.c, on step.h's shared frame) and its row in steppers.c.
+ * The row's type stands apart from the table so that the force loop,
+ * which the steppers call, can read a row without including the steppers. */
 #ifndef BG_DYNAMICS_H
 #define BG_DYNAMICS_H
 
@@ -27,10 +29,5 @@ typedef struct bg_dynamics_type {
     int massless;            /* 1: no inertia, v follows F; needs a law with a drag */
     double (*default_dt)(const bg_params *p);  /* the step when dt = 0 */
 } bg_dynamics_type;
-
-extern const bg_dynamics_type bg_dynamics_types[BG_DYNAMICS_COUNT];
-
-/* The integrator of dynamics d, in words (the store records it). */
-const char *bg_integrator_name(bg_dynamics d);
 
 #endif

@@ -36,6 +36,7 @@
 #endif
 #include "clones.h"
 #include "dynamics.h"
+#include "near.h"
 #include "system_impl.h"
 
 /* One touching pair's force on i, (gx, gy): the law's evaluator

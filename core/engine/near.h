@@ -29,50 +29,24 @@
 #ifndef BG_NEAR_H
 #define BG_NEAR_H
 
-#include <stddef.h>
-#include <stdint.h>
+#include "neighbors.h"
 
-/* The near list's skin, in d_s, at the start. At N = 1024, phi = 0.8,
- * Q = 1, rate 1e-4 it holds 1.7 pairs per disk (2.6 in the Verlet list)
- * and lasts some 30 steps. Filtering costs about as much as 2-3 steps of
- * the force loop, so a list that lasts too few steps is worse than none:
- * the skin doubles when one lasts fewer than BG_NEAR_STEPS_MIN steps and
- * halves when one lasts more than BG_NEAR_STEPS_MAX, between a quarter of
- * this and the Verlet list's skin. (The time is flat within a factor 4 of
- * the best skin at N = 1024 and 16384.) */
-#define BG_NEAR_SKIN 0.02
+/* The skin's bounds on a list's life, in steps (BG_NEAR_SKIN, neighbors.h). */
 #define BG_NEAR_STEPS_MIN 16
 #define BG_NEAR_STEPS_MAX 64
-
-typedef struct bg_near {
-    double skin;
-    int32_t *start;      /* N + 1 row starts */
-    uint64_t *packed;    /* the pairs' words (neighbors.h), hints up to date */
-    int32_t *pair;       /* each pair's index in the Verlet list (its payload) */
-    size_t npairs;
-    double path;         /* P since the filter */
-    double dgamma;       /* strain since the filter */
-    double scale;        /* the box's affine rescaling since the filter (neighbors.h) */
-    int64_t steps;       /* steps since the filter */
-    int64_t of_rebuild;  /* the Verlet list's rebuild it was filtered from (-1: none) */
-    int64_t filters;     /* filters so far: each makes a new list */
-} bg_near;
-
-struct bg_neighbors;
-struct bg_box;
 
 /* Counts a step whose largest non-affine move of a disk was move, and
  * whose strain was dgamma. */
 void bg_near_step(bg_near *near, double move, double dgamma);
 
 /* Whether nb's near list still holds every pair that may touch. */
-int bg_near_current(const struct bg_neighbors *nb);
+int bg_near_current(const bg_neighbors *nb);
 
 /* Filters nb's near list from its Verlet list at positions (x, y): pairs
  * within d_ij + skin, and pairs in contact at the last step (so that the
  * force loop sees their contact end). Hints say whether each touches or
  * is in contact (forces.c). */
-void bg_near_filter(struct bg_neighbors *nb, const struct bg_box *box, const double *x,
+void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x,
                     const double *y);
 
 #endif

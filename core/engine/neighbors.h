@@ -26,11 +26,36 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "box.h"
-#include "near.h"
 #include <bagnold/status.h>
 
 #define BG_PAIR_RADII 2                                      /* distinct radii */
 #define BG_PAIR_CLASSES (BG_PAIR_RADII * (BG_PAIR_RADII + 1) / 2) /* pairs of them */
+
+/* The near list's data, a part of the Verlet list's: its rule and its
+ * filter are near.h's. */
+/* The near list's skin, in d_s, at the start. At N = 1024, phi = 0.8,
+ * Q = 1, rate 1e-4 it holds 1.7 pairs per disk (2.6 in the Verlet list)
+ * and lasts some 30 steps. Filtering costs about as much as 2-3 steps of
+ * the force loop, so a list that lasts too few steps is worse than none:
+ * the skin doubles when one lasts fewer than BG_NEAR_STEPS_MIN steps and
+ * halves when one lasts more than BG_NEAR_STEPS_MAX, between a quarter of
+ * this and the Verlet list's skin. (The time is flat within a factor 4 of
+ * the best skin at N = 1024 and 16384.) */
+#define BG_NEAR_SKIN 0.02
+
+typedef struct bg_near {
+    double skin;
+    int32_t *start;      /* N + 1 row starts */
+    uint64_t *packed;    /* the pairs' words (neighbors.h), hints up to date */
+    int32_t *pair;       /* each pair's index in the Verlet list (its payload) */
+    size_t npairs;
+    double path;         /* P since the filter */
+    double dgamma;       /* strain since the filter */
+    double scale;        /* the box's affine rescaling since the filter (neighbors.h) */
+    int64_t steps;       /* steps since the filter */
+    int64_t of_rebuild;  /* the Verlet list's rebuild it was filtered from (-1: none) */
+    int64_t filters;     /* filters so far: each makes a new list */
+} bg_near;
 
 typedef struct bg_neighbors {
     int N;

@@ -17,6 +17,7 @@
 
 #include <math.h>
 #include "forces.h"
+#include "near.h"
 #include "step.h"
 #include "system_impl.h"
 

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "contact.h"
-#include "dynamics.h"
+#include "steppers.h"
 
 void bg_params_init(bg_params *p)
 {

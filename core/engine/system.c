@@ -7,7 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "barostat.h"
-#include "dynamics.h"
+#include "steppers.h"
 #include "forces.h"
 #include "integrate.h"
 #include "step.h"

@@ -79,7 +79,7 @@
 #include <bagnold/params.h>
 
 #include "contact.h"
-#include "dynamics.h"
+#include "steppers.h"
 
 #include <math.h>
 

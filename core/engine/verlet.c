@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "forces.h"
+#include "near.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif

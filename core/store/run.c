@@ -11,7 +11,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include "dynamics.h"
+#include "steppers.h"
 #include "h5.h"
 #include <bagnold/version.h>
 #include "system_impl.h"

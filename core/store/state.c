@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "dynamics.h"
+#include "steppers.h"
 #include "h5.h"
 #include <bagnold/version.h>
 #include "system_impl.h"

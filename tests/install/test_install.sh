@@ -34,7 +34,7 @@ for internal in bg_near_filter bg_forces_compute bg_integrate bg_neighbors_build
   nm -D --defined-only "$libdir/libbagnold.so" | grep -q -w "$internal" \
     && fail "the internal $internal is exported"
 done
-for h in system_impl.h neighbors.h near.h forces.h box.h dynamics.h step.h stress.h; do
+for h in system_impl.h neighbors.h near.h forces.h box.h dynamics.h steppers.h step.h stress.h; do
   [ -z "$(find "$prefix/include" -name "$h")" ] || fail "the internal header $h is installed"
 done
 # the engine alone: libm, HDF5, OpenMP (the fits' GSL and the pictures' cairo

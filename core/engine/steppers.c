@@ -1,7 +1,7 @@
-/* dynamics.c — the table of dynamics (dynamics.h): velocity Verlet with a
+/* steppers.c — the table of dynamics (steppers.h): velocity Verlet with a
  * Heun prestep (verlet.c), and the massless limit of RD_0 stepped by
  * explicit Euler (overdamped.c). */
-#include "dynamics.h"
+#include "steppers.h"
 
 #include "overdamped.h"
 #include "verlet.h"
