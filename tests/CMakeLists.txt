@@ -1,11 +1,15 @@
 # Unit and physics tests of the core: one executable per module. They test
 # its insides too, through this explicit private include path.
 set(BAGNOLD_PRIVATE_DIR ${BAGNOLD_ENGINE_DIR} ${BAGNOLD_MEASURE_DIR} ${BAGNOLD_STORE_DIR})
+# the one maker of systems the tests share (make_system.h)
+add_library(bagnold_test_support STATIC unit/make_system.c)
+target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
+target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
     clusters laws timestep)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
-  target_link_libraries(test_${t} PRIVATE bagnold_core)
+  target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)
   target_include_directories(test_${t} PRIVATE ${BAGNOLD_PRIVATE_DIR})
   target_compile_options(test_${t} PRIVATE ${BAGNOLD_WARNINGS})
   add_test(NAME unit.${t} COMMAND test_${t})
@@ -25,7 +29,7 @@ set_tests_properties(store.crafted PROPERTIES LABELS store)
 # Physics validations: a short variant in the default run, the long one
 # under the `slow` label (ctest -L slow).
 add_executable(test_physics unit/test_physics.c)
-target_link_libraries(test_physics PRIVATE bagnold_core)
+target_link_libraries(test_physics PRIVATE bagnold_test_support bagnold_core)
 target_include_directories(test_physics PRIVATE ${BAGNOLD_PRIVATE_DIR})
 target_compile_options(test_physics PRIVATE ${BAGNOLD_WARNINGS})
 add_test(NAME physics.balance COMMAND test_physics balance short)

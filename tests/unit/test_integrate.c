@@ -10,27 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
+#include "make_system.h"
 #include <bagnold/observe.h>
 #include <bagnold/system.h>
 #include "integrate.h"
-
-static bg_system *relaxed(int N, double phi, double rate, double Q, uint64_t seed)
-{
-    bg_params p;
-    bg_params_init(&p);
-    p.N = N;
-    p.phi = phi;
-    p.rate = rate;
-    p.Q = Q;
-    p.seed = seed;
-    bg_system *s;
-    char msg[256];
-    if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK) {
-        fprintf(stderr, "create: %s\n", msg);
-        exit(1);
-    }
-    return s;
-}
 
 static double energy(const bg_system *s)
 {
@@ -72,7 +55,7 @@ int main(void)
 {
     /* energy: a dense liquid, relaxed at Q = 1, then made elastic and
      * given kinetic energy by a short elastic shake */
-    bg_system *s = relaxed(256, 0.85, 0.0, 1.0, 3);
+    bg_system *s = make_system(256, 0.85, 1.0, 0.0, 3);
     CHECK(bg_integrate(s, 2000) == BG_OK);
     double *vx = malloc(s->N * sizeof *vx), *vy = malloc(s->N * sizeof *vy);
     bg_system_state(s, NULL, NULL, vx, vy);
@@ -92,7 +75,7 @@ int main(void)
     /* momentum, without and with shear, with dissipation, across rebuilds */
     const double rates[] = {0.0, 1e-3};
     for (int r = 0; r < 2; r++) {
-        s = relaxed(512, 0.8, rates[r], 1.0, 11);
+        s = make_system(512, 0.8, 1.0, rates[r], 11);
         double *noise = malloc(s->N * sizeof *noise), *ux = malloc(s->N * sizeof *ux);
         bg_system_state(s, NULL, NULL, ux, NULL);
         for (int i = 0; i < s->N; i++)  /* momentum-free noise: disks i, i+N/2 */
@@ -115,7 +98,7 @@ int main(void)
     }
 
     /* a blown-up integration stops with a message naming the step */
-    s = relaxed(256, 0.8, 0.0, 1.0, 5);
+    s = make_system(256, 0.8, 1.0, 0.0, 5);
     CHECK(bg_system_set_dt(s, 3.0) == BG_OK);
     bg_status st = BG_OK;
     for (int k = 0; k < 100 && st == BG_OK; k++)

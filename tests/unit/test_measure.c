@@ -4,20 +4,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
+#include "make_system.h"
 #include <bagnold/measure.h>
 #include "system_impl.h"
 
 int main(void)
 {
-    bg_params p;
-    bg_params_init(&p);
-    p.N = 256;
-    p.phi = 0.80;
-    p.Q = 2.0;
-    p.rate = 1e-3;
-    p.seed = 9;
-    bg_system *s;
-    CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+    bg_system *s = make_system(256, 0.80, 2.0, 1e-3, 9);
+    const bg_params p = *bg_system_params(s);
     int64_t steps, every;
     CHECK(bg_steps_for_strain(s, 0.5, &steps) == BG_OK);
     CHECK(bg_advance(s, steps, NULL, NULL) == BG_OK);

@@ -13,35 +13,18 @@
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
+#include "make_system.h"
 #include <bagnold/measure.h>
 #include "integrate.h"
 
 #define REGRESSION_BP 3.318971416610e+02
 #define REGRESSION_BS 5.577574935001e+01
 
-static bg_system *make(int N, double phi, double Q, double rate, uint64_t seed)
-{
-    bg_params p;
-    bg_params_init(&p);
-    p.N = N;
-    p.phi = phi;
-    p.Q = Q;
-    p.rate = rate;
-    p.seed = seed;
-    bg_system *s;
-    char msg[256];
-    if (bg_system_create(&p, &s, msg, sizeof msg) != BG_OK) {
-        fprintf(stderr, "create: %s\n", msg);
-        exit(1);
-    }
-    return s;
-}
-
 /* Largest per-step residual of the balance relative to the flux, over
  * 4000 steps of step dt (after 0.05 strain from a random start). */
 static double exact_balance_at(double phi, double Q, double rate, double dt_factor)
 {
-    bg_system *s = make(256, phi, Q, rate, 21);
+    bg_system *s = make_system(256, phi, Q, rate, 21);
     int64_t steps;
     bg_steps_for_strain(s, 0.05, &steps);
     CHECK(bg_advance(s, steps, NULL, NULL) == BG_OK);
@@ -80,7 +63,7 @@ static void exact_balance(double phi, double Q, double rate)
 
 static void steady_balance(int N, double Q, double rate, double strain)
 {
-    bg_system *s = make(N, 0.80, Q, rate, 31);
+    bg_system *s = make_system(N, 0.80, Q, rate, 31);
     int64_t steps, every;
     bg_steps_for_strain(s, strain, &steps);
     bg_steps_for_strain(s, 0.002, &every);
@@ -107,7 +90,7 @@ static void steady_balance(int N, double Q, double rate, double strain)
 
 static void regression(void)
 {
-    bg_system *s = make(128, 0.80, 1.0, 1e-3, 4);
+    bg_system *s = make_system(128, 0.80, 1.0, 1e-3, 4);
     int64_t steps, every;
     bg_steps_for_strain(s, 0.2, &steps);
     bg_steps_for_strain(s, 0.002, &every);

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "check.h"
+#include "make_system.h"
 #include "same_state.h"
 #include "rng.h"
 #include <bagnold/store.h>
@@ -32,15 +33,7 @@ static const char *path_in(const char *name)
 
 static bg_system *sheared(uint64_t seed)
 {
-    bg_params p;
-    bg_params_init(&p);
-    p.N = 128;
-    p.phi = 0.82;
-    p.Q = 2.0;
-    p.rate = 1e-3;
-    p.seed = seed;
-    bg_system *s = NULL;
-    CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+    bg_system *s = make_system(128, 0.82, 2.0, 1e-3, seed);
     CHECK(bg_integrate(s, 3000) == BG_OK);
     bg_system_track_events(s, 1);  /* so the payload is exercised too */
     CHECK(bg_integrate(s, 500) == BG_OK);

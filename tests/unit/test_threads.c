@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "check.h"
+#include "make_system.h"
 #include <bagnold/measure.h>
 #include "same_state.h"
 #include "integrate.h"
@@ -21,10 +22,7 @@ static void compare(double alpha)
     p.rate = 1e-2;
     p.alpha = alpha;
     p.seed = 17;
-    bg_system *ref = NULL;
-    CHECK(bg_system_create(&p, &ref, NULL, 0) == BG_OK);
-    if (!ref)
-        return;
+    bg_system *ref = make_system_from(&p);
     CHECK(bg_integrate(ref, 200) == BG_OK);
     /* 1-4 threads, then 1 and 3 threads with every pair's hint (forces.c)
      * wrong at the start: in a loop that guesses (this system's) a
@@ -86,12 +84,7 @@ int main(void)
 {
     compare(2.0);
     compare(2.5);
-    bg_params p;
-    bg_params_init(&p);
-    p.N = 64;
-    p.phi = 0.8;
-    bg_system *s = NULL;
-    CHECK(bg_system_create(&p, &s, NULL, 0) == BG_OK);
+    bg_system *s = make_system(64, 0.8, 1.0, 0.0, 1);  /* the defaults' Q, rate and seed */
     CHECK(s && bg_system_set_threads(s, 0) == BG_EINVAL);
     CHECK(s && strstr(s->error, "threads = 0") != NULL);
     bg_system_destroy(s);
