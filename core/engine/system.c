@@ -300,21 +300,33 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
     return BG_OK;
 }
 
+/* What every setter of a parameter does first: q, a copy of s's
+ * parameters with the setter's change, checked as a whole (the rate
+ * against a barostat's time that follows it, Q against the step), and
+ * made s's; a change that fails leaves s as it was, the message in
+ * s->error. */
+static bg_status adopt(bg_system *s, const bg_params *q)
+{
+    bg_status st = bg_params_check(q, s->error, sizeof s->error);
+    if (st == BG_OK)
+        s->params = *q;
+    return st;
+}
+
 bg_status bg_system_set_rate(bg_system *s, double rate)
 {
-    bg_params q = s->params;  /* the rate, and a barostat's time that may follow it */
+    const double old = s->params.rate;
+    bg_params q = s->params;
     q.rate = rate;
-    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
+    bg_status st = adopt(s, &q);
     if (st != BG_OK)
         return st;
-    const double old = s->params.rate;
     const double scale = old > 0.0 && rate > 0.0 ? rate / old : 1.0;
     for (int i = 0; i < s->N; i++) {
         double dvx = s->vx[i] - old * s->y[i];
         s->vx[i] = rate * s->y[i] + scale * dvx;
         s->vy[i] *= scale;
     }
-    s->params.rate = rate;
     bg_integrate_accelerations(s);
     return BG_OK;
 }
@@ -323,10 +335,9 @@ bg_status bg_system_set_Q(bg_system *s, double Q)
 {
     bg_params q = s->params;
     q.Q = Q;
-    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
+    bg_status st = adopt(s, &q);
     if (st != BG_OK)
         return st;
-    s->params.Q = Q;
     set_law(s);
     s->dt = bg_params_step(&s->params);
     bg_integrate_accelerations(s);
@@ -335,27 +346,23 @@ bg_status bg_system_set_Q(bg_system *s, double Q)
 
 bg_status bg_system_set_pressure(bg_system *s, double P, double tau)
 {
+    const int stopping = P == 0.0 && s->params.pressure > 0.0;
     bg_params q = s->params;
     q.pressure = P;
     q.pressure_time = tau;
-    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
-    if (st != BG_OK)
-        return st;
-    if (P == 0.0 && s->params.pressure > 0.0)
+    bg_status st = adopt(s, &q);
+    if (st == BG_OK && stopping)
         bg_barostat_stop(s);  /* the work since its last reading, and the box stays */
-    s->params.pressure = q.pressure;
-    s->params.pressure_time = q.pressure_time;
-    return BG_OK;
+    return st;
 }
 
 bg_status bg_system_set_dt(bg_system *s, double dt)
 {
     bg_params q = s->params;
     q.dt = dt;
-    bg_status st = bg_params_check(&q, s->error, sizeof s->error);
+    bg_status st = adopt(s, &q);
     if (st != BG_OK)
         return st;
-    s->params.dt = dt;
     s->dt = bg_params_step(&s->params);
     return BG_OK;
 }
