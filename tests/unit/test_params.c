@@ -64,5 +64,26 @@ int main(void)
     CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
     p = good(); p.rate = 0;
     CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
+
+    /* the tables of laws and dynamics: every row's names parse back, the
+     * lists of names hold them all, and a value past the count is refused */
+    char names[128];
+    bg_law_names(names, sizeof names);
+    for (int k = 0; k < BG_LAW_COUNT; k++) {
+        CHECK(bg_law_from_name(bg_law_name((bg_law)k)) == k);
+        CHECK(strstr(names, bg_law_name((bg_law)k)) != NULL);
+    }
+    CHECK(!strcmp(names, "CDn, CDt, RD0 (or CD_n, CD_t, RD_0)"));
+    CHECK(bg_law_from_name("CDt") == BG_CDT && bg_law_from_name("CD_x") == -1);
+    bg_dynamics_names(names, sizeof names);
+    CHECK(!strcmp(names, "inertial, overdamped"));
+    for (int k = 0; k < BG_DYNAMICS_COUNT; k++)
+        CHECK(bg_dynamics_from_name(bg_dynamics_name((bg_dynamics)k)) == k);
+    p = good(); p.law = BG_LAW_COUNT;             rejects(p, "CDn, CDt, RD0");
+    p = good(); p.dynamics = BG_DYNAMICS_COUNT;   rejects(p, "inertial, overdamped");
+    p = good(); p.dynamics = BG_OVERDAMPED;       rejects(p, "massless limit of RD0");
+    p.law = BG_RD0;
+    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
+    CHECK_NEAR(bg_params_step(&p), 0.1 / p.Q, 0);  /* the overdamped row's step */
     return CHECK_DONE();
 }
