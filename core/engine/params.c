@@ -107,13 +107,15 @@ double bg_params_safe_dt(const bg_params *p)
     const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
     const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
                                                   * (alpha - 1) times that up to full overlap */
-    const double kd = isinf(p->Q) ? 0.0 : 1.0 / p->Q;
+    /* the law's dashpot or drag, whichever it has (contact.h) */
+    const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
+    const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
     if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
         return 0.5 / (2.0 * k / kd);
     /* the pair's damping rate: its dashpot on the reduced mass, or each
      * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
      * law's damped_mass, contact.h) */
-    const double gamma = kd / (bg_dissipation_laws[p->law].damped_mass * m_red);
+    const double gamma = kd / (law->damped_mass * m_red);
     const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
     return 0.5 / lambda;
 }
