@@ -74,7 +74,7 @@ do
                    overwrite = true, dissipation = c.dissipation, dynamics = c.dynamics}
   end
   local points = protocol.points(bagnold.open(out):runs())
-  check.eq(#points, 4, "four models, four points")
+  check.eq(#points, #models, "one point per model")
   local seen = {}
   for _, p in ipairs(points) do seen[p.dissipation .. "/" .. p.dynamics] = p.model end
   check.eq(seen["CD_n/inertial"], "", "the paper's model has no suffix")
