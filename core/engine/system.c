@@ -303,13 +303,16 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
 /* What every setter of a parameter does first: q, a copy of s's
  * parameters with the setter's change, checked as a whole (the rate
  * against a barostat's time that follows it, Q against the step), and
- * made s's; a change that fails leaves s as it was, the message in
- * s->error. */
+ * made s's, with the step that follows from them (s->dt is always
+ * bg_params_step of s->params); a change that fails leaves s as it was,
+ * the message in s->error. */
 static bg_status adopt(bg_system *s, const bg_params *q)
 {
     bg_status st = bg_params_check(q, s->error, sizeof s->error);
-    if (st == BG_OK)
+    if (st == BG_OK) {
         s->params = *q;
+        s->dt = bg_params_step(&s->params);
+    }
     return st;
 }
 
@@ -336,12 +339,11 @@ bg_status bg_system_set_Q(bg_system *s, double Q)
     bg_params q = s->params;
     q.Q = Q;
     bg_status st = adopt(s, &q);
-    if (st != BG_OK)
-        return st;
-    set_law(s);
-    s->dt = bg_params_step(&s->params);
-    bg_integrate_accelerations(s);
-    return BG_OK;
+    if (st == BG_OK) {
+        set_law(s);
+        bg_integrate_accelerations(s);
+    }
+    return st;
 }
 
 bg_status bg_system_set_pressure(bg_system *s, double P, double tau)
@@ -360,11 +362,7 @@ bg_status bg_system_set_dt(bg_system *s, double dt)
 {
     bg_params q = s->params;
     q.dt = dt;
-    bg_status st = adopt(s, &q);
-    if (st != BG_OK)
-        return st;
-    s->dt = bg_params_step(&s->params);
-    return BG_OK;
+    return adopt(s, &q);
 }
 
 bg_status bg_system_set_velocities(bg_system *s, const double *vx, const double *vy)
