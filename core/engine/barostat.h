@@ -7,7 +7,7 @@
  * tau_p = params.pressure_time (default 10 / rate: ten strain units), and
  * keeps it until the next reading. Each step scales the box and every disk
  * in it by grow = exp(dt d ln L / dt) about the centre, in the drift
- * (integrate.c, overdamped.c), the Lees-Edwards offset with them, and each
+ * (verlet.c, overdamped.c), the Lees-Edwards offset with them, and each
  * velocity keeps its part against the shear flow at its new height. So
  * the box deforms smoothly, as the shear does: one step's dilation is at
  * most 4 dt / tau_p = 0.4 rate dt at the default tau_p, less than the

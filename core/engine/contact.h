@@ -1,6 +1,6 @@
 /* contact.h — the force law between two disks, written once (Sec. II A):
  * the evaluator that the force loop (forces.c), the observables
- * (observe.c), the contact bookkeeping (system.c, near.c) and the
+ * (stress.c), the contact bookkeeping (system.c, near.c) and the
  * pictures all call, and the table of laws.
  *
  * Disks i and j with separation r_ij = r_i - r_j (r = |r_ij|) touch when

@@ -19,7 +19,7 @@
  * (up to rate L/2 at the box edge) as motion and rebuild far more often.
  *
  * Each pair carries a payload that survives rebuilds: whether it was in
- * contact at the last step, and since when (used by events.c). */
+ * contact at the last step, and since when (used by forces.c to date events). */
 #ifndef BG_NEIGHBORS_H
 #define BG_NEIGHBORS_H
 

@@ -17,7 +17,7 @@
  *
  * The step's error has two parts.
  *
- * 1. Inside the contact (the bulk) the scheme (integrate.c: r += v h + a h^2/2,
+ * 1. Inside the contact (the bulk) the scheme (verlet.c: r += v h + a h^2/2,
  *    v* = v + a h, a' = F(r, v*)/m, v += (a + a') h/2) is a linear map of
  *    (x, v, a), with matrix M below. Its complex pair of eigenvalues
  *    r exp(+-i theta) is the simulated oscillation, exactly: per step the
