@@ -99,16 +99,6 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
 
 /* Under bagnold run --estimate: adds a run of `steps` to the estimate
  * (bagnold.estimate) and returns 1, so that the caller does no work. */
-int bg_lua_estimating(lua_State *L)
-{
-    const int top = lua_gettop(L);
-    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
-    int on = lua_getfield(L, -1, "bagnold") == LUA_TTABLE
-             && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
-    lua_settop(L, top);
-    return on;
-}
-
 static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
                      int64_t max_steps)
 {

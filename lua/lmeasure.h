@@ -7,8 +7,4 @@
 /* Adds run and measure to the bagnold.System methods (after bg_lua_open_system). */
 void bg_lua_open_measure(lua_State *L);
 
-/* Whether this is bagnold run --estimate (bagnold.estimating): work is
- * counted, not done. */
-int bg_lua_estimating(lua_State *L);
-
 #endif

@@ -38,7 +38,6 @@
 #ifdef __linux__
 #include <sys/prctl.h>
 #endif
-#include "lmeasure.h"
 #include "lserial.h"
 #include "options.h"
 #include "progress.h"

@@ -119,3 +119,13 @@ const char *bg_lua_check_path(lua_State *L, int i)
         luaL_argerror(L, i, "holds a NUL byte, which no path or name may");
     return s;
 }
+
+int bg_lua_estimating(lua_State *L)
+{
+    const int top = lua_gettop(L);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    int on = lua_getfield(L, -1, "bagnold") == LUA_TTABLE
+             && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
+    lua_settop(L, top);
+    return on;
+}

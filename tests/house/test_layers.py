@@ -19,9 +19,11 @@ overdamped.c, each including the other's header, was one). CMake enforces
 the same rule with include paths (a wrong-way include does not compile);
 this test says which rule broke and finds the loops, which it cannot.
 
-The bindings (lua/) still have one loop, lsystem -> lparallel -> lmeasure
--> lstore -> lsystem, each binding using a helper of the next: it is
-reported, not failed, until the bindings are untangled (KNOWN_LOOPS)."""
+The bindings (lua/) still have one loop, lsystem -> lparallel -> lserial
+-> lsystem: a new System takes its threads from bagnold.parallel's
+settings, and the serialiser of worker results needs the measurement's
+metatable, which lsystem.c holds. It is reported, not failed, until the
+bindings are untangled (KNOWN_LOOPS); any other loop fails."""
 import os
 import re
 import sys
@@ -35,7 +37,7 @@ LAYERS = {
     "lua": ["analysis"],
     "cmd": ["lua", "analysis"],
 }
-KNOWN_LOOPS = {("lua/lmeasure", "lua/lparallel", "lua/lstore", "lua/lsystem")}
+KNOWN_LOOPS = {("lua/lparallel", "lua/lserial", "lua/lsystem")}
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 
 
