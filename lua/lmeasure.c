@@ -14,14 +14,14 @@
 #include <errno.h>
 #include <string.h>
 #include <unistd.h>
-#include "cadence.h"
+#include <bagnold/cadence.h>
 #include "lstore.h"
 #include "lsystem.h"
-#include "measure.h"
+#include <bagnold/measure.h>
 #include "options.h"
 #include "progress.h"
-#include "store.h"
-#include "trajectory.h"
+#include <bagnold/store.h>
+#include <bagnold/trajectory.h>
 
 #define CHECKPOINT_WALL 300.0  /* seconds between checkpoints, by default */
 #define NS_PER_PARTICLE_STEP 5e-9  /* a steady step on this project's machines, for warnings */
@@ -99,16 +99,6 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
 
 /* Under bagnold run --estimate: adds a run of `steps` to the estimate
  * (bagnold.estimate) and returns 1, so that the caller does no work. */
-int bg_lua_estimating(lua_State *L)
-{
-    const int top = lua_gettop(L);
-    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
-    int on = lua_getfield(L, -1, "bagnold") == LUA_TTABLE
-             && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
-    lua_settop(L, top);
-    return on;
-}
-
 static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
                      int64_t max_steps)
 {

@@ -3,14 +3,10 @@
 #define BG_LUA_MEASURE_H
 
 #include <lua.h>
-#include "measure.h"
+#include <bagnold/measure.h>
 
 /* Adds run and measure to the bagnold.System methods (after bg_lua_open_system). */
 void bg_lua_open_measure(lua_State *L);
-
-/* Whether this is bagnold run --estimate (bagnold.estimating): work is
- * counted, not done. */
-int bg_lua_estimating(lua_State *L);
 
 /* A measurement made by run(s, progress, user, ctx, m) rather than by
  * bg_measure (sys:oscillate, loscillate.c), with measure's store options

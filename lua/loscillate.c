@@ -17,7 +17,7 @@
 #include "lmeasure.h"
 #include "lsystem.h"
 #include "options.h"
-#include "oscillate.h"
+#include <bagnold/oscillate.h>
 
 static const char *const keys[] = {"amplitude", "period", "cycles", "discard", "samples",
                                    "flow", "store", "name", "info", NULL};

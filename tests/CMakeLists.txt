@@ -1,11 +1,15 @@
 # Unit and physics tests of the core: one executable per module. They test
 # its insides too, through this explicit private include path.
-set(BAGNOLD_PRIVATE_DIR ${PROJECT_SOURCE_DIR}/core)
+set(BAGNOLD_PRIVATE_DIR ${BAGNOLD_ENGINE_DIR} ${BAGNOLD_MEASURE_DIR} ${BAGNOLD_STORE_DIR})
+# the one maker of systems the tests share (make_system.h)
+add_library(bagnold_test_support STATIC unit/make_system.c)
+target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
+target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
     clusters laws timestep oscillate)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
-  target_link_libraries(test_${t} PRIVATE bagnold_core)
+  target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)
   target_include_directories(test_${t} PRIVATE ${BAGNOLD_PRIVATE_DIR})
   target_compile_options(test_${t} PRIVATE ${BAGNOLD_WARNINGS})
   add_test(NAME unit.${t} COMMAND test_${t})
@@ -25,7 +29,7 @@ set_tests_properties(store.crafted PROPERTIES LABELS store)
 # Physics validations: a short variant in the default run, the long one
 # under the `slow` label (ctest -L slow).
 add_executable(test_physics unit/test_physics.c)
-target_link_libraries(test_physics PRIVATE bagnold_core)
+target_link_libraries(test_physics PRIVATE bagnold_test_support bagnold_core)
 target_include_directories(test_physics PRIVATE ${BAGNOLD_PRIVATE_DIR})
 target_compile_options(test_physics PRIVATE ${BAGNOLD_WARNINGS})
 add_test(NAME physics.balance COMMAND test_physics balance short)
@@ -169,3 +173,9 @@ if(NOT BAGNOLD_SANITIZE)
 endif()
 add_test(NAME example COMMAND bagnold_example 64)
 set_tests_properties(example PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "B_p = ")
+
+# the house's rules, read from the sources: the layers' includes point one
+# way and make no loops (doc/ARCHITECTURE.md)
+add_test(NAME house.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/house/test_layers.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(house.layers PROPERTIES LABELS house)

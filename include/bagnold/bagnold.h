@@ -10,7 +10,7 @@
  *                 rate and dt
  *   observe.h     pressure tensors, energies, dissipation of a configuration
  *   measure.h     advance a system; sampling runs with block-averaged errors
- *   oscillate.h   oscillatory shear and its moduli G', G''
+ *   oscillate.h   oscillatory shear: G' and G'' over whole cycles
  *   angles.h      the histogram of contact angles P(theta)
  *   stats.h       running averages with block errors
  *   store.h       HDF5 snapshots (H5MD), run files, results directories
@@ -23,18 +23,18 @@
 #ifndef BG_BAGNOLD_H
 #define BG_BAGNOLD_H
 
-#include "version.h"
-#include "status.h"
-#include "params.h"
-#include "system.h"
-#include "observe.h"
-#include "angles.h"
-#include "measure.h"
-#include "oscillate.h"
-#include "stats.h"
-#include "store.h"
-#include "trajectory.h"
-#include "cadence.h"
-#include "collide.h"
+#include <bagnold/version.h>
+#include <bagnold/status.h>
+#include <bagnold/params.h>
+#include <bagnold/system.h>
+#include <bagnold/observe.h>
+#include <bagnold/angles.h>
+#include <bagnold/measure.h>
+#include <bagnold/oscillate.h>
+#include <bagnold/stats.h>
+#include <bagnold/store.h>
+#include <bagnold/trajectory.h>
+#include <bagnold/cadence.h>
+#include <bagnold/collide.h>
 
 #endif

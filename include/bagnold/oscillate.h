@@ -56,7 +56,7 @@
 #ifndef BG_OSCILLATE_H
 #define BG_OSCILLATE_H
 
-#include "measure.h"
+#include <bagnold/measure.h>
 
 #define BG_OSCILLATE_SAMPLES 64  /* samples per cycle, by default */
 

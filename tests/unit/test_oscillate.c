@@ -21,8 +21,8 @@
 #include <string.h>
 #include "check.h"
 #include "integrate.h"
-#include "observe.h"
-#include "oscillate.h"
+#include <bagnold/observe.h>
+#include <bagnold/oscillate.h>
 #include "system_impl.h"
 
 /* A normal deviate (Box–Muller) from a fixed LCG: the test is reproducible. */
