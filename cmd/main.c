@@ -17,6 +17,7 @@
 #include "log.h"
 #include "lparallel.h"
 #include "progress.h"
+#include "threads.h"
 #ifdef BG_WITH_MPI
 #include "lmpi.h"
 #endif
@@ -297,7 +298,7 @@ static int run_options(command *c, int *a)
                         progname, value);
                 return 2;
             }
-            bg_lua_parallel_set_threads((int)t);
+            bg_lua_threads_set((int)t);
         } else if (!strcmp(opt, "--shard") && value) {
             if (sscanf(argv[++*a], "%d/%d%c", &c->shard, &c->shards, &tail) != 2
                 || c->shards < 1 || c->shard < 1 || c->shard > c->shards) {

@@ -41,33 +41,15 @@
 #include "lserial.h"
 #include "options.h"
 #include "progress.h"
+#include "threads.h"
 
 static int jobs = 1;
 static int shard = 0, shards = 1;  /* 0-based shard index */
 static const bg_mpi_ops *mpi = NULL;
-static int workers = 1;            /* processes sharing this machine's cores now */
-static int threads_option = 0;     /* --threads T; 0: automatic */
 static int note_fd = -1;           /* a worker's pipe up to its parent; -1: not a worker */
 static int on_note = LUA_NOREF;    /* map's on_note in the registry; LUA_NOREF: none */
 
 enum { MSG_FAILED, MSG_RESULT, MSG_NOTE };  /* the kinds of message up a pipe */
-
-#define THREADS_FROM_N 16384       /* below this, threads cost more than they give */
-
-void bg_lua_parallel_set_threads(int T)
-{
-    threads_option = T < 0 ? 0 : T;
-}
-
-int bg_lua_threads_for(int N)
-{
-    if (threads_option > 0)
-        return threads_option;
-    if (N < THREADS_FROM_N || mpi)
-        return 1;
-    int t = bg_lua_cores() / workers;
-    return t < 1 ? 1 : t;
-}
 
 void bg_lua_parallel_configure(int j, int shard_index, int shard_count)
 {
@@ -79,12 +61,7 @@ void bg_lua_parallel_configure(int j, int shard_index, int shard_count)
 void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops)
 {
     mpi = ops && ops->size() > 1 ? ops : NULL;
-}
-
-int bg_lua_cores(void)
-{
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : n > 1024 ? 1024 : (int)n;
+    bg_lua_threads_share(1, mpi != NULL);
 }
 
 static int mine(lua_Integer i)
@@ -257,7 +234,7 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
     note_fd = out;
     luaL_unref(L, LUA_REGISTRYINDEX, on_note);  /* notes go up the pipe */
     on_note = LUA_NOREF;
-    workers = jobs;        /* automatic threads share the cores among the workers */
+    bg_lua_threads_share(jobs, 0);  /* automatic threads share the cores among the workers */
     for (;;) {
         int64_t idx;
         if (read_all(in, &idx, sizeof idx) != 0 || idx <= 0)

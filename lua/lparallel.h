@@ -24,16 +24,6 @@ void bg_lua_parallel_configure(int jobs, int shard_index, int shard_count);
 /* Uses MPI for map when ops reports more than one rank. */
 void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops);
 
-/* --threads T (0: automatic). */
-void bg_lua_parallel_set_threads(int T);
-
-/* The threads a new system of N disks runs on: --threads if given, else
- * one below N = 16384 or under MPI, else this process's share of the cores. */
-int bg_lua_threads_for(int N);
-
-/* The cores of this machine. */
-int bg_lua_cores(void);
-
 /* Sets field `parallel` of the module table on top. */
 void bg_lua_open_parallel(lua_State *L);
 

@@ -17,9 +17,9 @@
 #include <bagnold/measure.h>
 #include <bagnold/observe.h>
 #include "options.h"
-#include "lparallel.h"
 #include "picture.h"
 #include "progress.h"
+#include "threads.h"
 #include <bagnold/store.h>
 
 #define BG_PHI_J 0.8433        /* shear-driven jamming of this mixture (the reference's Ref. [8]) */

@@ -19,11 +19,8 @@ overdamped.c, each including the other's header, was one). CMake enforces
 the same rule with include paths (a wrong-way include does not compile);
 this test says which rule broke and finds the loops, which it cannot.
 
-The bindings (lua/) still have one loop, lsystem -> lparallel -> lserial
--> lsystem: a new System takes its threads from bagnold.parallel's
-settings, and the serialiser of worker results needs the measurement's
-metatable, which lsystem.c holds. It is reported, not failed, until the
-bindings are untangled (KNOWN_LOOPS); any other loop fails."""
+Every loop fails: the last one, in the bindings (lsystem -> lparallel ->
+lserial -> lsystem), went when a run's threads moved to threads.c."""
 import os
 import re
 import sys
@@ -37,7 +34,6 @@ LAYERS = {
     "lua": ["analysis"],
     "cmd": ["lua", "analysis"],
 }
-KNOWN_LOOPS = {("lua/lparallel", "lua/lserial", "lua/lsystem")}
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 
 
@@ -101,10 +97,7 @@ def main(source):
                 cycle = stack[stack.index(m):] + [m]
                 why = "; ".join(edges[a][b] for a, b in zip(cycle, cycle[1:]))
                 line = "include loop " + " -> ".join(cycle) + f" ({why})"
-                if tuple(sorted(cycle[:-1])) in KNOWN_LOOPS:
-                    print("known:", line)
-                else:
-                    errors.append(line)
+                errors.append(line)
             elif m not in state:
                 visit(m)
         stack.pop()
