@@ -52,7 +52,7 @@ local function run(task)
   end
   local L, d, bins = sys.L, sys:diameters(), a.bins
   local mass = {}
-  for i, di in ipairs(d) do mass[i] = 0.5 * math.pi * di * di end  -- as core/system.c
+  for i, di in ipairs(d) do mass[i] = 0.5 * math.pi * di * di end  -- as core/engine/system.c
   -- per layer: sums of m, m u, m u^2 over all samples (u = vx - rate y)
   local M, MU, MU2, MV = {}, {}, {}, {}
   for b = 1, bins do M[b], MU[b], MU2[b], MV[b] = 0, 0, 0, 0 end

@@ -42,7 +42,7 @@ function M.open(who, o)
   if bagnold.resuming then M.resumed(who, o.out):close() end
   local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
   -- the shards and ranks of one job share the directory's lock; anyone
-  -- else writing there is refused at once (store_lock.c)
+  -- else writing there is refused at once (core/store/lock.c)
   return bagnold.open(o.out, mode, {compact = o.compact,
                                     shared = shard or bagnold.parallel.ranks > 1})
 end
