@@ -233,15 +233,28 @@ local function G_gamma0(_, runs)
     if pa ~= pb then return pa < pb end
     return a < b
   end)
+  -- each series is labelled by what sets it apart; what all share goes
+  -- to the title, so that the legend stays small
+  local function parts(r)
+    return {string.format("φ = %.4g", r.phi), string.format("N = %d", r.N),
+            string.format("Q = %g", r.Q), string.format("T = %g", r.period),
+            r.flow == "affine" and "affine flow" or "boundary drive", r.tag or ""}
+  end
+  local first, shared = parts(groups[order[1]][1]), {}
+  for j in ipairs(first) do shared[j] = true end
+  for _, key in ipairs(order) do
+    for j, v in ipairs(parts(groups[key][1])) do shared[j] = shared[j] and v == first[j] end
+  end
+  local common = {}
+  for j, v in ipairs(first) do if shared[j] and v ~= "" then common[#common + 1] = v end end
   local series = {}
   for k, key in ipairs(order) do
     local g = groups[key]
     table.sort(g, function(a, b) return a.amplitude < b.amplitude end)
-    local r1 = g[1]
-    local label = string.format("φ = %.4g, N = %d, T = %g%s%s", r1.phi, r1.N, r1.period,
-                                r1.flow == "affine" and ", affine flow" or "",
-                                (r1.tag and ", " .. r1.tag or ""))
-    for _, which in ipairs{{"G_storage", "G′: ", true, 1}, {"G_loss", "G″: ", false, 2}} do
+    local own = {}
+    for j, v in ipairs(parts(g[1])) do if not shared[j] and v ~= "" then own[#own + 1] = v end end
+    local label = table.concat(own, ", ")
+    for _, which in ipairs{{"G_storage", "G′ ", true, 1}, {"G_loss", "G″ ", false, 2}} do
       local s = {x = {}, y = {}, err = {}, label = which[2] .. label,
                  color = k, filled = which[3], dt = which[4], pt = which[3] and 7 or 6}
       for i, r in ipairs(g) do
@@ -250,7 +263,8 @@ local function G_gamma0(_, runs)
       series[#series + 1] = s
     end
   end
-  return {title = "oscillatory shear: storage G′ and loss G″ moduli against the amplitude",
+  return {title = "oscillatory shear: G′ and G″ against the amplitude ("
+                  .. table.concat(common, ", ") .. ")",
           xlabel = "strain amplitude γ_0", ylabel = "G′, G″  (m_0 / τ_e^2)", logx = true,
           logy = true, key = "bottom left", series = series}
 end

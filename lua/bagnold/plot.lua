@@ -105,6 +105,10 @@ local function program(spec, terminal, path)
     out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.logy and lo / 2 or lo - pad,
                                   spec.logy and lo * 2 or lo + pad)
   end
+  -- a log axis over more than four decades: powers of ten, where gnuplot's
+  -- own labels would print every decimal of the smallest (0.00000010)
+  if spec.logy and hi > 1e4 * lo then out[#out + 1] = "set format y '10^{%L}'" end
+  if spec.logx and xhi > 1e4 * xlo then out[#out + 1] = "set format x '10^{%L}'" end
   if spec.zero then out[#out + 1] = "set xzeroaxis lt -1 lw 1" end
   out[#out + 1] = "set key " .. (spec.key or "outside right top") .. " box"
   out[#out + 1] = "set grid"
