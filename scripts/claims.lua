@@ -228,6 +228,29 @@ local function steady_or(v, list)
   return v
 end
 
+-- How far apart the Q are at each phi in quantity q, over the steady
+-- points at the rate judged (spread(lo, hi) of the smallest and largest),
+-- and whether that spread shrinks over the three largest phi: the curves
+-- of all Q closing in on one as phi -> phi_J.
+local function closing_in(q, spread, describe)
+  local spreads, text = {}, {}
+  for _, phi in ipairs(phis) do
+    local lo, hi = math.huge, -math.huge
+    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
+      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p[q]), math.max(hi, p[q]) end
+    end
+    if hi > lo then
+      spreads[#spreads + 1] = spread(lo, hi)
+      text[#text + 1] = string.format("φ %g: %s", phi, describe(lo, hi))
+    end
+  end
+  local shrinking = #spreads >= 3
+  for k = #spreads - 1, #spreads do
+    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
+  end
+  return #spreads >= 3, shrinking, table.concat(text, "; ")
+end
+
 -- e(Q) and the contact duration: exact, from the contact law
 for _, c in ipairs{{0.5, 0}, {2, 0.3970}, {10, 0.8373}, {500, 0.9965}} do
   local e = bagnold.collide{pair = "ss", Q = c[1]}.e_exact
@@ -550,25 +573,12 @@ do
         n == 0 and {"inconclusive", "no data"}
           or rule(#off == 0, "|z| ≤ 3 at every φ (Bonferroni for 7 at 1%)"), grid)
   end
-  local spreads, text = {}, {}
-  for _, phi in ipairs(phis) do
-    local lo, hi = math.huge, 0
-    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
-      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p.Bp), math.max(hi, p.Bp) end
-    end
-    if hi > 0 then
-      spreads[#spreads + 1] = hi / lo
-      text[#text + 1] = string.format("φ %g: %.3g", phi, hi / lo)
-    end
-  end
-  local shrinking = #spreads >= 3
-  for k = #spreads - 1, #spreads do
-    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
-  end
+  local enough, shrinking, text = closing_in("Bp", function(lo, hi) return hi / lo end,
+                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
   row("flat", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)", "common curve",
-      "largest over smallest B_p over Q (steady points): " .. table.concat(text, "; "),
-      #spreads < 3 and {"inconclusive", "no data"}
-        or rule(shrinking, "the ratio falls over the three largest φ"), grid)
+      "largest over smallest B_p over Q (steady points): " .. text,
+      enough and rule(shrinking, "the ratio falls over the three largest φ")
+        or {"inconclusive", "no data"}, grid)
 end
 
 -- beta_eff: the power law's exponent over the largest phi, by window
@@ -606,25 +616,12 @@ end
 -- phi -> phi_J: the spread of mu over Q must shrink toward phi_J, and the
 -- limit itself lies beyond our largest phi.
 do
-  local spreads, text = {}, {}
-  for _, phi in ipairs(phis) do
-    local lo, hi = math.huge, -math.huge
-    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
-      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p.mu), math.max(hi, p.mu) end
-    end
-    if hi > lo then
-      spreads[#spreads + 1] = hi - lo
-      text[#text + 1] = string.format("φ %g: %.3f to %.3f", phi, lo, hi)
-    end
-  end
-  local shrinking = #spreads >= 3
-  for k = #spreads - 1, #spreads do
-    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
-  end
+  local enough, shrinking, text = closing_in("mu", function(lo, hi) return hi - lo end,
+    function(lo, hi) return string.format("%.3f to %.3f", lo, hi) end)
   row("mu", "μ over Q closes in on a common μ_J as φ → φ_J", "μ → μ_J ≈ 0.093 at every Q",
-      "steady points' μ over Q: " .. table.concat(text, "; "),
-      #spreads < 3 and {"inconclusive", "no data"}
-        or rule(shrinking, "the spread over Q shrinks over the three largest φ"), grid)
+      "steady points' μ over Q: " .. text,
+      enough and rule(shrinking, "the spread over Q shrinks over the three largest φ")
+        or {"inconclusive", "no data"}, grid)
   local p = pt(phi_top, Qs[1])
   row("mu", "the limit μ_J itself", "0.093 (the paper's Ref. 15, at φ_J)",
       p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,

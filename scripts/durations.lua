@@ -5,7 +5,7 @@
 -- tau_dur under the candidate definitions:
 --
 --   bagnold run scripts/durations.lua [data=data/paper] [phi=0.78] [Q=0.1]
---       [rate=1e-4] [seed=1] [time=3000] [dt=paper|accurate] [out=FILE]
+--       [rate=1e-4] [seed=1] [time=3000] [dt=paper|accurate] > FILE
 --
 -- It brings a fresh system at (phi, Q) to its steady state at `rate` by the
 -- campaign's ladder (4 strain at 1e-3 and 4e-4, 3 at the rate; the committed
@@ -31,7 +31,7 @@
 local bagnold = require "bagnold"
 
 local a = bagnold.args{data = "data/paper", phi = 0.78, Q = 0.1, rate = 1e-4, seed = 1,
-                      time = 3000, dt = "paper", out = ""}
+                      time = 3000, dt = "paper"}
 -- the committed runs at this point, for comparison
 local committed = {}
 for _, r in ipairs(bagnold.open(a.data):runs()) do
@@ -210,9 +210,4 @@ for _, gap in ipairs{0, 1, 2, 5, 20, 100} do
       quantile(0.5), quantile(0.9))
 end
 
-local text = table.concat(lines, "\n") .. "\n"
-io.write(text)
-if a.out ~= "" then
-  local dir, name = a.out:match("^(.*)/([^/]+)$")
-  bagnold.write_file(dir or ".", name or a.out, text)
-end
+io.write(table.concat(lines, "\n"), "\n")

@@ -16,7 +16,7 @@
 --     of its half would give half of it.
 --
 --   bagnold run -j 2 scripts/kinetic.lua [data=data/paper] [phi=0.6]
---       [Q=0.1,1,2,10] [seeds=1,2,3] [rate=1e-4] [strain=2] [bins=8] [out=FILE]
+--       [Q=0.1,1,2,10] [seeds=1,2,3] [rate=1e-4] [strain=2] [bins=8] > FILE
 --
 -- Each (Q, seed) is a fresh system brought to its steady state at `rate` by
 -- the campaign's ladder (4 strain at 1e-3 and 4e-4, 3 at the rate), then
@@ -28,7 +28,7 @@
 local bagnold = require "bagnold"
 
 local a = bagnold.args{data = "data/paper", phi = 0.6, Q = "0.1,1,2,10", seeds = "1,2,3",
-                      rate = 1e-4, strain = 2, bins = 8, out = ""}
+                      rate = 1e-4, strain = 2, bins = 8}
 local function numbers(text)
   local out = {}
   for v in tostring(text):gmatch("[^,]+") do out[#out + 1] = tonumber(v) end
@@ -128,9 +128,4 @@ for _, r in ipairs(results) do
       math.abs(r.kin_xy_now) / r.sigma,
       table.concat(committed[r.Q] or {}, " "))
 end
-local text = table.concat(lines, "\n") .. "\n"
-io.write(text)
-if a.out ~= "" then
-  local dir, name = a.out:match("^(.*)/([^/]+)$")
-  bagnold.write_file(dir or ".", name or a.out, text)
-end
+io.write(table.concat(lines, "\n"), "\n")
