@@ -1219,9 +1219,11 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
           "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
           "(`bagnold plot data/paper -o doc/paper`). The accurate time step ",
           "(`dt = \"accurate\"`) is validated in [`doc/DT.md`](DT.md) (`scripts/dt.lua`).\n\n",
-          string.format("The grid judged: the runs tagged %s at rate %g (the paper's figures are "
+          string.format("The grid judged: %s at rate %g (the paper's figures are "
                         .. "at 1e-5, and at 1e-6 for its solid symbols), %d of its %d (φ, Q) "
-                        .. "there%s; N = 1024 as in the paper.\n\n", a.tag, slow,
+                        .. "there%s; N = 1024 as in the paper.\n\n",
+                        a.tag == "none" and "the untagged runs (paper.lua's reduced grid)"
+                          or "the runs tagged " .. a.tag, slow,
                         #phis * #Qs - missing, #phis * #Qs,
                         missing > 0 and " (rows that need the others say no data)" or ""),
           string.format("**%d agree, %d disagree, %d inconclusive** of %d rows. ", count.agree,
@@ -1237,9 +1239,10 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
           "otherwise it says so.\n\n",
           "| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
 local shown = {agree = "agree", disagree = "**disagree**", inconclusive = "*inconclusive*"}
+local function cell(text) return (text:gsub("|", "\\|")) end  -- |Δ|, |z| inside a cell
 for _, r in ipairs(rows) do
-  out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", r.claim, r.paper, r.ours, r.data,
-                          r.tolerance, shown[r.verdict]))
+  out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(r.paper),
+                          cell(r.ours), cell(r.data), cell(r.tolerance), shown[r.verdict]))
 end
 out:write("\n## Disagreements and their causes\n\n")
 local any = false
