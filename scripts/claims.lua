@@ -1050,7 +1050,6 @@ do
   local at = {}
   for _, r in ipairs{4e-4, 1e-4} do
     local list = analysis.select(points, {phi = phi, rate = r, tag = base_tag})
-    for _, p in ipairs(list) do p = p end
     local cp = {}
     for _, p in ipairs(list) do
       local c = {}
