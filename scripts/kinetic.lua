@@ -56,7 +56,7 @@ local function run(task)
   -- per layer: sums of m, m u, m u^2 over all samples (u = vx - rate y)
   local M, MU, MU2, MV = {}, {}, {}, {}
   for b = 1, bins do M[b], MU[b], MU2[b], MV[b] = 0, 0, 0, 0 end
-  local s = {p = 0, sigma = 0, engine_kin = 0, engine_kin_xy = 0, kin = 0, kin_now = 0,
+  local s = {p = 0, sigma = 0, engine_kin = 0, kin = 0, kin_now = 0,
              kin_xy = 0, kin_xy_now = 0, vy2 = 0}
   local samples = math.floor(a.strain / 0.01 + 0.5)
   for _ = 1, samples do
@@ -65,7 +65,6 @@ local function run(task)
     s.p = s.p + 0.5 * (pr.total.xx + pr.total.yy)
     s.sigma = s.sigma - pr.total.xy
     s.engine_kin = s.engine_kin + 0.5 * (pr.kin.xx + pr.kin.yy)
-    s.engine_kin_xy = s.engine_kin_xy - pr.kin.xy
     local m, mu, n = {}, {}, {}
     for b = 1, bins do m[b], mu[b], n[b] = 0, 0, 0 end
     local layer = {}

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <bagnold/observe.h>
+#include "dynamics.h"
 #include "integrate.h"
 #include "step.h"
 #include "system_impl.h"
@@ -132,15 +133,15 @@ static double drive(double amplitude, int64_t k, int64_t P)
     return amplitude * sin(2.0 * BG_PI * (double)(k % P) / (double)P);
 }
 
-/* Sets the rate for the next step: overdamped velocities follow it (they
- * are rate y + F/k_b, and F does not depend on the rate); inertial ones
+/* Sets the rate for the next step: a massless dynamics' velocities follow
+ * it (they are rate y + F/k_b, and F does not depend on the rate); inertial ones
  * are the disks' own and stay, but where `affine` asks (the start and the
  * end, and every step of BG_FLOW_AFFINE) the affine profile changes with
  * the rate. */
 static void set_rate(bg_system *s, double rate, int affine)
 {
     const double dr = rate - s->params.rate;
-    if (affine || s->params.dynamics == BG_OVERDAMPED)
+    if (affine || s->motion->massless)
         for (int i = 0; i < s->N; i++)
             s->vx[i] += dr * s->y[i];
     s->params.rate = rate;
