@@ -31,7 +31,7 @@ interrupt() {
   "$@" out="$dir" > /dev/null 2> "$work/$name.err" &
   pid=$!
   n=0
-  until grep -q "^thermo N" "$work/$name.err"; do  # a run under way
+  until grep -qs "^thermo N" "$work/$name.err"; do  # a run under way
     n=$((n + 1)); [ "$n" -lt 200 ] || fail "$name: no thermo row after 20 s"; sleep 0.1
   done
   kill -"$sig" "$pid"
@@ -68,8 +68,10 @@ done
 # the tables follow the finished runs while the sweep runs (in the parent,
 # which the workers tell), and a stopped sweep leaves the tables of every
 # run it finished: 4 chains of 2 rungs, stopped once 3 runs are in runs.csv
+# (strain 20: some 5 s in all, so that a fast machine has not finished all 8
+# runs by the time the poll below sees the third row and the TERM lands)
 rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
-"$bagnold" run --quiet -j 2 "$sweep" strain=4 wall=1000 out="$work/tables" 2> /dev/null &
+"$bagnold" run --quiet -j 2 "$sweep" strain=20 wall=1000 out="$work/tables" 2> /dev/null &
 pid=$!
 n=0
 until [ "$(rows "$work/tables/runs.csv")" -ge 3 ]; do
