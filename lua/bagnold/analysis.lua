@@ -11,6 +11,7 @@
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
 --   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
 --                                                  (phiJ, muJ: held fixed when given)
+--   linear_phi(points, {Q =})                      phi = phi0 + slope I, unweighted
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
 --   theta(runs, {phi =, Q =, rate =})              P(theta) averaged over those runs:
 --                                                  bin centres (degrees), densities
@@ -174,6 +175,32 @@ function M.constitutive(points, o)
   local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = o.muJ or 0.1, c = 1, b = 0.5},
                           o.muJ and {muJ = o.muJ} or nil)
   return {phi = phi_fit, mu = mu_fit}
+end
+
+-- The straight line phi = phi0 + slope I through the points at one Q
+-- (the reference's Fig. 14a), least squares with equal weights (phi is
+-- set, not measured); the errors from the scatter about the line.
+function M.linear_phi(points, o)
+  local pts = o and o.Q and M.select(points, {Q = o.Q}, "I") or points
+  local n, sx, sy, sxx, sxy = 0, 0, 0, 0, 0
+  for _, p in ipairs(pts) do
+    if p.I == p.I then
+      n, sx, sy = n + 1, sx + p.I, sy + p.phi
+      sxx, sxy = sxx + p.I * p.I, sxy + p.I * p.phi
+    end
+  end
+  if n < 3 then error(string.format("linear_phi: needs 3 points, has %d", n), 2) end
+  local d = n * sxx - sx * sx
+  local slope = (n * sxy - sx * sy) / d
+  local phi0 = (sy - slope * sx) / n
+  local ss = 0
+  for _, p in ipairs(pts) do
+    if p.I == p.I then ss = ss + (p.phi - phi0 - slope * p.I) ^ 2 end
+  end
+  local s2 = ss / (n - 2)
+  return {p = {phi0 = phi0, slope = slope},
+          err = {phi0 = math.sqrt(s2 * sxx / d), slope = math.sqrt(s2 * n / d)},
+          rms = math.sqrt(ss / n), dof = n - 2}
 end
 
 function M.nearest(list, target)

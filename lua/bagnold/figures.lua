@@ -6,8 +6,9 @@
 --   require("bagnold.figures").all(store_or_dir, {out = DIR, only = {...}})
 --   require("bagnold.figures").names()
 --
--- Figures are drawn from the main grid (runs without a tag) at its
--- slowest rate unless they are about rates. A figure the results cannot
+-- Figures are drawn from the main grid (runs without a tag; --tag picks
+-- another sweep) at its slowest rate where the grid is nearly whole, with
+-- a slower rate's few points drawn filled over it, unless they are about rates. A figure the results cannot
 -- support, or a fit they cannot support, is skipped with a one-line note.
 -- Drawing a figure replaces its old files; files of other names are left.
 -- Each figure is one add(names, make) below; a figure of your own needs
@@ -31,18 +32,51 @@ local series, get, ratio, curve, fmt = plot.series, plot.get, plot.ratio, plot.c
 
 local function close_enough(a, b) return math.abs(a - b) <= 1e-9 * math.max(1, math.abs(a)) end
 
-local function slowest(points) return analysis.values(points, "rate")[1] end
+-- The rate a figure is drawn at: the slowest at which the grid is nearly
+-- whole (3/4 of the (phi, Q) of the best-covered rate), so that a rung
+-- still being run, or one kept for a few phi (the reference's 1e-6 at 0.60
+-- and 0.835), is drawn beside it, not in its place. Also the next slower
+-- rate (nil: none), drawn over it where it exists, and the next faster.
+local function main_rate(points)
+  local rates = analysis.values(points, "rate")
+  local most, count = 0, {}
+  for i, rate in ipairs(rates) do
+    count[i] = #analysis.select(points, {rate = rate})
+    most = math.max(most, count[i])
+  end
+  for i, rate in ipairs(rates) do
+    if count[i] >= 0.75 * most then return rate, rates[i - 1], rates[i + 1] end
+  end
+end
 
--- The points at the slowest rate, one series per phi, against Q; with the
+-- A fit's curve is black and dashed, never a data series' colour; the
+-- first of a figure's fits has the legend entry `label`, the rest none.
+local function fit_style(line, list, label)
+  line.color, line.dt = -1, 2
+  local first = true
+  for _, s in ipairs(list) do if s.lines and s.color == -1 and s.dt == 2 then first = false end end
+  line.label = first and label or ""
+  return line
+end
+
+-- The points at the main rate, one series per phi, against Q, with the
+-- slower rate's points (filled, dashed) where there are any; with the
 -- crossover fits drawn, and a note for each phi where there is none.
+-- Returns the series, the rate and the slower rate if it was drawn.
 local function per_phi(points, f, fits, notes, what)
-  local rate = slowest(points)
-  local list = {}
+  local rate, slower = main_rate(points)
+  local list, curves, overlaid = {}, {}, nil
   for k, phi in ipairs(analysis.values(points, "phi")) do
     local pts = analysis.select(points, {phi = phi, rate = rate}, "Q")
     local s = series(pts, "Q", f, "φ = " .. fmt(phi))
     s.color = k
     list[#list + 1] = s
+    local slow = slower and analysis.select(points, {phi = phi, rate = slower}, "Q") or {}
+    if #slow > 0 then
+      local o = series(slow, "Q", f, "")
+      o.color, o.filled, o.dt = k, true, 2
+      list[#list + 1], overlaid = o, slower
+    end
     if fits then
       local found = false
       for _, fit in ipairs(fits) do
@@ -52,7 +86,8 @@ local function per_phi(points, f, fits, notes, what)
             notes[#notes + 1] = string.format("%s: no crossover fit at φ = %s: it did not "
                                               .. "converge", what, fmt(phi))
           else
-            list[#list + 1] = curve("crossover", fit.p, pts[1].Q, pts[#pts].Q, "fit", k)
+            curves[#curves + 1] = fit_style(curve("crossover", fit.p, pts[1].Q, pts[#pts].Q),
+                                            curves, "crossover fits")
           end
         end
       end
@@ -62,11 +97,27 @@ local function per_phi(points, f, fits, notes, what)
       end
     end
   end
-  return list, rate
+  table.move(curves, 1, #curves, #list + 1, list)  -- the legend's data first, then the fits
+  return list, rate, overlaid
 end
 
+-- "rate R", or "rate R (filled: S)" where the slower rate is drawn too.
+local function rates_said(rate, slower)
+  return "rate " .. fmt(rate) .. (slower and ", filled: " .. fmt(slower) or "")
+end
+
+-- Q* at phi from the crossover fit of B_p^el at the main rate (nil: none).
+local function qstar_at(points, phi)
+  for _, fit in ipairs(analysis.crossover(points, "Bp_el", {rate = main_rate(points)})) do
+    if close_enough(fit.phi, phi) and not fit.failed then return math.abs(fit.p.Qstar) end
+  end
+end
+
+-- The dashed vertical line at the reference's phi_J.
+local function phiJ_mark() return {x = analysis.phiJ, label = "φ_J"} end
+
 local function per_Q(points, key, f, match)
-  local rate = slowest(points)
+  local rate = main_rate(points)
   local list = {}
   for k, Q in ipairs(analysis.values(points, "Q")) do
     local m = {Q = Q, rate = rate}
@@ -84,27 +135,31 @@ local function needs(points, key, n, what)
   if have < n then return string.format("needs at least %d values of %s (has %d)", n, what, have) end
 end
 
--- Figs. 1-3: each part of B_p and B_sigma against Q, per phi.
+-- Figs. 1-3: each part of B_p and B_sigma against Q, per phi. The elastic
+-- parts and B_p^kin on log axes with their crossover fits (Fig. 5 reads Q*
+-- from them); the dissipative parts, zero within errors, and B_sigma^kin,
+-- which changes sign, on linear ones, as the reference draws them.
 local parts = {{"el", "elastic"}, {"dis", "dissipative"}, {"kin", "kinetic"}}
 for _, stress in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
   for _, part in ipairs(parts) do
     local q = stress[1] .. "_" .. part[1]
     local name = q .. "_Q"
+    local logy = part[1] == "el" or q == "Bp_kin"
     add(name, function(points, _, _, _, notes)
       local why = needs(points, "Q", 2, "Q")
       if why then return nil, why end
-      local fits = part[1] ~= "dis" and analysis.crossover(points, q) or nil
-      local s, rate = per_phi(points, get(q), fits, notes, name)
+      local fits = logy and analysis.crossover(points, q, {rate = main_rate(points)}) or nil
+      local s, rate, slower = per_phi(points, get(q), fits, notes, name)
       local negative = 0
       for _, x in ipairs(s) do
         for i = 1, #x.y do if x.y[i] < 0 and not x.lines then negative = negative + 1 end end
       end
-      local logy = part[1] ~= "dis"  -- the dissipative parts are zero within errors: linear
       if logy and negative > 0 then
         notes[#notes + 1] = string.format("%s: %d negative values not drawn on the log axis",
                                           name, negative)
       end
-      return {title = string.format("%s part of %s (rate %g)", part[2], stress[2], rate),
+      return {title = string.format("%s part of %s (%s)", part[2], stress[2],
+                                    rates_said(rate, slower)),
               xlabel = "Q", ylabel = stress[2] .. "^{" .. part[1] .. "}", logx = true,
               logy = logy, zero = not logy, series = s}
     end)
@@ -115,12 +170,13 @@ end
 add({"kinetic_fraction_p_Q", "kinetic_fraction_s_Q"}, function(points)
   local why = needs(points, "Q", 2, "Q")
   if why then return nil, why end
-  return {{name = "kinetic_fraction_p_Q", title = "kinetic fraction of the pressure",
-           xlabel = "Q", ylabel = "B_p^{kin}/B_p", logx = true, logy = true,
-           series = (per_phi(points, ratio("Bp_kin", "Bp")))},
-          {name = "kinetic_fraction_s_Q", title = "kinetic fraction of the shear stress",
-           xlabel = "Q", ylabel = "|B_σ^{kin}|/B_σ", logx = true, logy = true,
-           series = (per_phi(points, ratio("Bs_kin", "Bs", true)))}}
+  local p, rate, slower = per_phi(points, ratio("Bp_kin", "Bp"))
+  local s = per_phi(points, ratio("Bs_kin", "Bs", true))
+  local said = " (" .. rates_said(rate, slower) .. ")"
+  return {{name = "kinetic_fraction_p_Q", title = "kinetic fraction of the pressure" .. said,
+           xlabel = "Q", ylabel = "B_p^{kin}/B_p", logx = true, logy = true, series = p},
+          {name = "kinetic_fraction_s_Q", title = "kinetic fraction of the shear stress" .. said,
+           xlabel = "Q", ylabel = "|B_σ^{kin}|/B_σ", logx = true, logy = true, series = s}}
 end)
 
 -- Fig. 5: Q*(phi) from three quantities, the fits with phi_J fixed and free, and q(phi).
@@ -128,13 +184,14 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
   local list, qs = {}, {}
   local sources = {{"Bp_el", "B_p^{el}"}, {"Bs_el", "B_σ^{el}"}, {"Bp_kin", "B_p^{kin}"}}
   local lo, hi = math.huge, -math.huge
+  local rate = main_rate(points)
   for k, src in ipairs(sources) do
     local good = {}
-    for _, f in ipairs(analysis.crossover(points, src[1])) do
+    for _, f in ipairs(analysis.crossover(points, src[1], {rate = rate})) do
       if not f.failed then good[#good + 1] = f end
     end
-    local s = {x = {}, y = {}, err = {}, label = "Q^* from " .. src[2], color = k, pt = 4 + 2 * k}
-    local q = {x = {}, y = {}, err = {}, label = "q from " .. src[2], color = k, pt = 4 + 2 * k}
+    local s = {x = {}, y = {}, err = {}, label = "from " .. src[2], color = k, pt = 4 + 2 * k}
+    local q = {x = {}, y = {}, err = {}, label = "from " .. src[2], color = k, pt = 4 + 2 * k}
     for i, f in ipairs(good) do
       s.x[i], s.y[i], s.err[i] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
       q.x[i], q.y[i], q.err[i] = f.phi, f.p.q, f.err.q
@@ -148,9 +205,8 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
       for _, which in ipairs{{analysis.phiJ, "φ_J fixed"}, {nil, "φ_J free"}} do
         local ok, fit = pcall(analysis.qstar, good, {phiJ = which[1]})
         if ok then
-          local line = {x = {}, y = {}, lines = true, dt = which[1] and 1 or 2,
-                        label = string.format("Q_0 + c(φ_J - φ)^{-x}, %s: x = %.2f", which[2],
-                                              fit.p.x)}
+          local line = {x = {}, y = {}, lines = true, color = -1, dt = which[1] and 1 or 2,
+                        label = string.format("fit, %s: x = %.2f", which[2], fit.p.x)}
           for i = 0, 40 do
             local phi = lo + (hi - lo) * i / 40
             line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("qstar", fit.p, phi)
@@ -162,10 +218,11 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
       end
     end
   end
-  return {{name = "qstar_phi", title = "crossover Q^*", xlabel = "φ", ylabel = "Q^*",
-           logy = true, series = list},
-          {name = "q_phi", title = "large-Q exponent q of the crossover fits", xlabel = "φ",
-           ylabel = "q", series = qs}}
+  local said = " (rate " .. fmt(rate) .. ")"
+  return {{name = "qstar_phi", title = "crossover Q^*" .. said, xlabel = "φ", ylabel = "Q^*",
+           logy = true, marks = {phiJ_mark()}, series = list},
+          {name = "q_phi", title = "large-Q exponent q of the crossover fits" .. said,
+           xlabel = "φ", ylabel = "q", marks = {phiJ_mark()}, series = qs}}
 end)
 
 -- Fig. 6: B against phi_J - phi per Q, with beta_eff at the smallest and largest Q.
@@ -173,9 +230,12 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
   local why = needs(points, "phi", 2, "phi")
   if why then return nil, why end
   local specs = {}
+  local rate = main_rate(points)
+  local said = " (rate " .. fmt(rate) .. ")"
   for _, q in ipairs{{"Bp", "B_p"}, {"Bs", "B_σ"}} do
-    specs[#specs + 1] = {name = q[1] .. "_phi", title = q[2] .. " against φ", xlabel = "φ",
-                         ylabel = q[2], logy = true, series = (per_Q(points, "phi", get(q[1])))}
+    specs[#specs + 1] = {name = q[1] .. "_phi", title = q[2] .. " against φ" .. said,
+                         xlabel = "φ", ylabel = q[2], logy = true, marks = {phiJ_mark()},
+                         series = (per_Q(points, "phi", get(q[1])))}
     local gap = {}
     local list = per_Q(points, "phi", get(q[1]))
     for _, x in ipairs(list) do
@@ -188,10 +248,10 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
     for m, Q in ipairs{Qs[1], Qs[#Qs]} do
       -- beta_eff from the three phi closest to jamming, as the paper's bold lines
       local lo = phis[math.max(1, #phis - 2)]
-      local ok, fit = pcall(analysis.power_law, points, q[1], {Q = Q, lo = lo})
+      local ok, fit = pcall(analysis.power_law, points, q[1], {Q = Q, lo = lo, rate = rate})
       if ok then
         local line = {x = {}, y = {}, lines = true, color = -1, dt = m,
-                      label = string.format("β_{eff} = %.2f ± %.2f (Q = %s)", fit.p.beta,
+                      label = string.format("β_{eff} = %.2f ± %.2f, Q = %s", fit.p.beta,
                                             fit.err.beta, fmt(Q))}
         for i = 0, 20 do
           local d = (analysis.phiJ - phis[#phis]) * ((analysis.phiJ - lo) / (analysis.phiJ - phis[#phis])) ^ (i / 20)
@@ -204,7 +264,8 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
                                           tostring(fit))
       end
     end
-    specs[#specs + 1] = {name = q[1] .. "_gap", title = q[2] .. " against the distance to jamming",
+    specs[#specs + 1] = {name = q[1] .. "_gap", title = q[2] .. " against the distance to jamming"
+                                                       .. said,
                          xlabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", ylabel = q[2],
                          logx = true, logy = true, series = gap}
   end
@@ -215,20 +276,25 @@ end)
 add("mu_phi", function(points)
   local why = needs(points, "phi", 2, "phi")
   if why then return nil, why end
-  return {title = "macroscopic friction", xlabel = "φ", ylabel = "μ = σ/p",
-          series = (per_Q(points, "phi", get("mu")))}
+  local list, rate = per_Q(points, "phi", get("mu"))
+  return {title = "macroscopic friction (rate " .. fmt(rate) .. ")", xlabel = "φ",
+          ylabel = "μ = σ/p", marks = {phiJ_mark()}, series = list}
 end)
 
--- Figs. 13-14: phi and mu against I, with the constitutive fits.
+-- Figs. 13-14: phi against I with its straight-line fits; phi_J - phi
+-- against I with a_eff at the smallest and largest Q; mu against I with
+-- the one fit the reference makes, mu = mu_J + c I^b at the smallest Q,
+-- where the form holds (the strongly inelastic region).
 add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
   local why = needs(points, "phi", 2, "phi")
   if why then return nil, why end
-  local rate = slowest(points)
-  local lin, gap, mu = {}, {}, {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
+  local rate = main_rate(points)
+  local lin, lines, gap, mu, mu_fit, mu_line = {}, {}, {}, {}, nil, nil
+  local Qs = analysis.values(points, "Q")
+  for k, Q in ipairs(Qs) do
     local pts = analysis.select(points, {Q = Q, rate = rate}, "I")
     local s = series(pts, "I", function(p) return p.phi end, "Q = " .. fmt(Q))
-    s.err, s.color = nil, k
+    s.err, s.color, s.points, s.pt = nil, k, true, 7
     lin[#lin + 1] = s
     local g = series(pts, "I", function(p) return analysis.phiJ - p.phi end, "Q = " .. fmt(Q))
     g.err, g.color = nil, k
@@ -236,50 +302,67 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
     local m = series(pts, "I", get("mu"), "Q = " .. fmt(Q))
     m.color = k
     mu[#mu + 1] = m
-    if #pts >= 4 then
-      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
-      if ok then
-        local I1, I2 = pts[1].I, pts[#pts].I
-        local line = {x = {}, y = {}, lines = true, color = k, dt = 2,
-                      label = string.format("a_{eff} = %.2f", fit.phi.p.a)}
-        for i = 0, 40 do
-          local I = I1 * (I2 / I1) ^ (i / 40)
-          line.x[#line.x + 1] = I
-          line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
+    local I1, I2 = pts[1] and pts[1].I, pts[#pts] and pts[#pts].I
+    if #pts >= 3 then
+      local line = analysis.linear_phi(pts)
+      lines[#lines + 1] = fit_style({x = {I1, I2}, y = {line.p.phi0 + line.p.slope * I1,
+                                                        line.p.phi0 + line.p.slope * I2},
+                                     lines = true}, lines, "linear fits")
+    end
+    if k == 1 or k == #Qs then
+      if #pts >= 4 then
+        local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ,
+                                                           muJ = analysis.muJ})
+        if ok then
+          local line = {x = {}, y = {}, lines = true, color = -1, dt = k == 1 and 1 or 2,
+                        label = string.format("a_{eff} = %.2f, Q = %s", fit.phi.p.a, fmt(Q))}
+          for i = 0, 40 do
+            local I = I1 * (I2 / I1) ^ (i / 40)
+            line.x[#line.x + 1] = I
+            line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
+          end
+          gap[#gap + 1] = line
+          if k == 1 then
+            mu_line = curve("mu_of_I", fit.mu.p, I1, I2, string.format(
+              "fit: b_{eff} = %.2f ± %.2f", fit.mu.p.b, fit.mu.err.b), -1)
+            mu_fit = " at Q = " .. fmt(Q)
+          end
+        else
+          notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: %s",
+                                            fmt(Q), tostring(fit))
         end
-        gap[#gap + 1] = line
-        local ml = curve("mu_of_I", fit.mu.p, I1, I2, string.format("b_{eff} = %.2f", fit.mu.p.b), k)
-        mu[#mu + 1] = ml
       else
-        notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: %s",
-                                          fmt(Q), tostring(fit))
+        notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: it "
+                                          .. "needs 4 values of φ, and has %d", fmt(Q), #pts)
       end
-    else
-      notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: it needs "
-                                        .. "4 values of φ, and has %d", fmt(Q), #pts)
     end
   end
-  return {{name = "phi_I", title = "packing against inertial number (rate " .. rate .. ")",
+  local said = " (rate " .. fmt(rate) .. ")"
+  table.move(lines, 1, #lines, #lin + 1, lin)  -- the legend's data first, then the fits
+  mu[#mu + 1] = mu_line
+  return {{name = "phi_I", title = "packing against inertial number" .. said,
            xlabel = "I", ylabel = "φ", series = lin},
-          {name = "phiJ_I", title = "distance to jamming against inertial number",
+          {name = "phiJ_I", title = "distance to jamming against inertial number" .. said,
            xlabel = "I", ylabel = "φ_J - φ  (φ_J = " .. analysis.phiJ .. ")", logx = true,
            logy = true, series = gap},
-          {name = "mu_I", title = "friction against inertial number  (μ_J = " .. analysis.muJ
-                                  .. " fixed in the fits)",
+          {name = "mu_I", title = "friction against inertial number" .. said
+                                  .. (mu_fit and "; dashed: μ_J + c I^b" .. mu_fit .. ", μ_J = "
+                                      .. analysis.muJ or ""),
            xlabel = "I", ylabel = "μ", logx = true, series = mu}}
 end)
 
--- Fig. 9: P(theta) at phi near 0.78, with C |cos theta| fitted at the largest Q.
+-- Fig. 9: P(theta) at phi near 0.78, one panel per Q (the reference's six,
+-- Q = 500, 50, 20, 10, 5 and 0.1, where the data has them), with
+-- C |cos theta| fitted at the largest Q in its panel.
 add("theta_Q", function(points, runs)
   local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
-  local rate = slowest(points)
+  local rate = main_rate(points)
   local order = {}
   for _, Q in ipairs(analysis.values(points, "Q")) do
     if analysis.theta(runs, {phi = phi, Q = Q, rate = rate}) then order[#order + 1] = Q end
   end
   if #order == 0 then return nil, "no run holds an angle histogram" end
   table.sort(order, function(a, b) return a > b end)
-  -- the paper's panels, Q = 500, 50, 20, 10, 5 and 0.1, where the data has them
   local panels = {}
   for _, Q in ipairs(order) do
     for _, want in ipairs{500, 50, 20, 10, 5, 0.1} do
@@ -287,35 +370,53 @@ add("theta_Q", function(points, runs)
     end
   end
   if #panels >= 4 then order = panels end
+  while #order > 6 do table.remove(order, #order // 2 + 1) end  -- six panels at most
   local list = {}
   for k, Q in ipairs(order) do
     local x, y = analysis.theta(runs, {phi = phi, Q = Q, rate = rate})
-    list[#list + 1] = {x = x, y = y, label = "Q = " .. fmt(Q), color = k}
+    local s = {{x = x, y = y, label = "", color = 1, pt = 7}}
+    local title = string.format("(%s) Q = %s", string.char(96 + k), fmt(Q))
+    if k == 1 then
+      local C = analysis.abs_cos(x, y)
+      title = title .. string.format(";  dotted: C|cos θ|, C = %.3g", C)
+      local fit = {x = {}, y = {}, lines = true, color = -1, dt = 3, label = ""}
+      for i = 0, 180 do
+        local t = -90 + 2 * i
+        fit.x[#fit.x + 1], fit.y[#fit.y + 1] = t, C * math.abs(math.cos(math.rad(t)))
+      end
+      s[2] = fit
+    end
+    list[k] = {title = title, xlabel = "θ (degrees)", ylabel = "P(θ) (per degree)",
+               xrange = {-90, 270}, xtics = 90, zero = true, yformat = "%g", series = s}
   end
-  local C = analysis.abs_cos(list[1].x, list[1].y)  -- at the largest Q
-  local fit = {x = {}, y = {}, lines = true, color = -1, dt = 2,
-               label = string.format("C|cos θ|, C = %.4g (Q = %s)", C, fmt(order[1]))}
-  for i = 0, 180 do
-    local t = -90 + 2 * i
-    fit.x[#fit.x + 1], fit.y[#fit.y + 1] = t, C * math.abs(math.cos(math.rad(t)))
-  end
-  list[#list + 1] = fit
-  return {title = string.format("collision angles (φ = %s, rate %g)", fmt(phi), rate),
-          xlabel = "θ (degrees)", ylabel = "P(θ) (per degree)", xrange = {-90, 270},
-          series = list}
+  return {title = string.format("collision angles at the start and end of contacts "
+                                .. "(φ = %s, rate %s)", fmt(phi), fmt(rate)),
+          layout = {2, 3}, panels = list}
 end)
 
--- The points at one phi (the paper's 0.78), one series per rate, against Q.
+-- The points at one phi (the paper's 0.78) against Q, one series per rate
+-- of the three slowest there (the reference's 1e-4, 1e-5 and 1e-6), and
+-- those rates.
 local function per_rate(points, phi, f, label)
-  local list = {}
-  local rates = analysis.values(points, "rate")
+  local list, rates = {}, {}
+  for _, rate in ipairs(analysis.values(points, "rate")) do
+    if #rates < 3 and #analysis.select(points, {phi = phi, rate = rate}) > 0 then
+      rates[#rates + 1] = rate
+    end
+  end
   for k, rate in ipairs(rates) do
     local s = series(analysis.select(points, {phi = phi, rate = rate}, "Q"), "Q", f,
                      (label or "") .. "rate " .. fmt(rate))
     s.color = k
     list[#list + 1] = s
   end
-  return list
+  return list, rates
+end
+
+-- The arrow at Q* (from B_p^el's crossover fit at the main rate), or none.
+local function qstar_marks(points, phi, color)
+  local Qs = qstar_at(points, phi)
+  return Qs and {{x = Qs, label = "Q^*", arrow = true, color = color}} or {}
 end
 
 -- Figs. 10-11: contact durations, collision rates and <Z> against 2 tau nu at phi = 0.78.
@@ -331,61 +432,80 @@ add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
     s.filled, s.dt = true, 2
     z[#z + 1] = s
   end
+  local marks = qstar_marks(points, phi)
   return {{name = "tau_dur_Q", title = string.format("contact duration (φ = %s)", fmt(phi)),
-           xlabel = "Q", ylabel = "τ_{dur}/τ_e", logx = true, logy = true,
-           series = per_rate(points, phi, get("tau_dur"))},
+           xlabel = "Q", ylabel = "τ_{dur}/τ_e", logx = true, logy = true, marks = marks,
+           series = (per_rate(points, phi, get("tau_dur")))},
           {name = "nu_coll_Q", title = string.format("collision rate (φ = %s)", fmt(phi)),
            xlabel = "Q", ylabel = "ν_{coll} / strain rate", logx = true, logy = true,
-           series = per_rate(points, phi, function(p)
-             return p.nu_coll / p.rate, p.err.nu_coll / p.rate end)},
+           marks = marks, series = (per_rate(points, phi, function(p)
+             return p.nu_coll / p.rate, p.err.nu_coll / p.rate end))},
           {name = "Z_Q", title = string.format("⟨Z⟩ (open) and 2τ_{dur}ν_{coll} (filled), φ = %s",
                                                fmt(phi)),
-           xlabel = "Q", ylabel = "Z", logx = true, logy = true, series = z}}
+           xlabel = "Q", ylabel = "Z", logx = true, logy = true, marks = marks, series = z}}
 end)
 
--- Fig. 12: <Z> against the rate at phi = 0.78, per Q; <Z>/rate against Q per phi.
+-- Fig. 12: <Z> against the rate at phi = 0.78, per Q, with a line of slope
+-- one through the largest Q's slowest point; <Z>/rate against Q per phi
+-- at the main rate (open) and the next slower (filled), Q* arrowed.
 add({"Z_rate", "Z_over_rate_Q"}, function(points)
   local why = needs(points, "rate", 2, "strain rates")
   if why then return nil, why end
   local phi = analysis.nearest(analysis.values(points, "phi"), 0.78)
   local list = {}
-  for k, Q in ipairs(analysis.values(points, "Q")) do
+  local Qs = analysis.values(points, "Q")
+  for k, Q in ipairs(Qs) do
     local s = series(analysis.select(points, {phi = phi, Q = Q}, "rate"), "rate", get("Z"),
                      "Q = " .. fmt(Q))
     s.color = k
     list[#list + 1] = s
   end
-  local rates = analysis.values(points, "rate")
-  local over = {}
+  local top = list[#list]
+  if #top.x >= 2 then
+    local r1, r2 = top.x[1], top.x[#top.x]
+    list[#list + 1] = {x = {r1, r2}, y = {top.y[1], top.y[1] * r2 / r1}, lines = true,
+                       color = -1, dt = 2, label = "slope 1"}
+  end
+  local rate, slower = main_rate(points)
+  local over, marks = {}, {}
   for k, p in ipairs(analysis.values(points, "phi")) do
-    for m, rate in ipairs{rates[2], rates[1]} do
-      local s = series(analysis.select(points, {phi = p, rate = rate}, "Q"), "Q",
-                       function(x) return x.Z / x.rate, x.err.Z / x.rate end,
-                       string.format("φ = %s, rate %s", fmt(p), fmt(rate)))
-      s.color, s.filled = k, m == 2
-      over[#over + 1] = s
+    for m, r in ipairs{rate, slower} do
+      local pts = analysis.select(points, {phi = p, rate = r}, "Q")
+      if #pts > 0 then
+        local s = series(pts, "Q", function(x) return x.Z / x.rate, x.err.Z / x.rate end,
+                         m == 1 and "φ = " .. fmt(p) or "")
+        s.color, s.filled, s.dt = k, m == 2, m == 2 and 2 or nil
+        over[#over + 1] = s
+      end
+    end
+    for _, mark in ipairs(qstar_marks(points, p, k)) do
+      mark.label = nil
+      marks[#marks + 1] = mark
     end
   end
   return {{name = "Z_rate", title = string.format("contact number against strain rate (φ = %s)",
                                                   fmt(phi)),
            xlabel = "strain rate", ylabel = "⟨Z⟩", logx = true, logy = true, series = list},
-          {name = "Z_over_rate_Q", title = string.format("⟨Z⟩ / strain rate (open: %s, filled: %s)",
-                                                         fmt(rates[2]), fmt(rates[1])),
-           xlabel = "Q", ylabel = "⟨Z⟩ / strain rate", logx = true, logy = true, series = over}}
+          {name = "Z_over_rate_Q", title = "⟨Z⟩ / strain rate (" .. rates_said(rate, slower)
+                                           .. "; arrows: Q^*)",
+           xlabel = "Q", ylabel = "⟨Z⟩ / strain rate", logx = true, logy = true, marks = marks,
+           series = over}}
 end)
 
 -- The appendix: the normal-stress anisotropy and sigma_dev against Q.
 add({"dp_Q", "sigma_dev_Q"}, function(points)
   local why = needs(points, "Q", 2, "Q")
   if why then return nil, why end
-  local dev = per_phi(points, function(p)
+  local dev, rate, slower = per_phi(points, function(p)
     local v = (p.sigma_dev - p.Bs) / p.Bs
     return v, math.abs(p.sigma_dev / p.Bs) * math.sqrt((p.err.sigma_dev / p.sigma_dev) ^ 2
                                                         + (p.err.Bs / p.Bs) ^ 2)
   end)
-  return {{name = "dp_Q", title = "normal-stress anisotropy", xlabel = "Q", ylabel = "δp/p",
-           logx = true, zero = true, series = (per_phi(points, ratio("dp", "Bp")))},
-          {name = "sigma_dev_Q", title = "deviatoric against shear stress", xlabel = "Q",
+  local said = " (" .. rates_said(rate, slower) .. ")"
+  return {{name = "dp_Q", title = "normal-stress anisotropy" .. said, xlabel = "Q",
+           ylabel = "δp/p", logx = true, zero = true,
+           series = (per_phi(points, ratio("dp", "Bp")))},
+          {name = "sigma_dev_Q", title = "deviatoric against shear stress" .. said, xlabel = "Q",
            ylabel = "(σ_{dev} - σ)/σ", logx = true, zero = true, series = dev}}
 end)
 
@@ -443,12 +563,12 @@ add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
            xlabel = "φ", ylabel = "μ", series = mu}}
 end)
 
--- The hard-core limit: B at the second slowest rate over B at the slowest.
+-- The hard-core limit: B at the next faster rate over B at the main rate.
 add({"hardcore_p_Q", "hardcore_s_Q"}, function(points)
   local why = needs(points, "rate", 2, "strain rates")
   if why then return nil, why end
-  local rates = analysis.values(points, "rate")
-  local slow, fast = rates[1], rates[2]
+  local slow, _, fast = main_rate(points)
+  if not fast then return nil, "needs a rate faster than the main one" end
   local specs = {}
   for _, q in ipairs{{"Bp", "B_p", "p"}, {"Bs", "B_σ", "s"}} do
     local list = {}

@@ -7,12 +7,19 @@
 --                            warnings (or nil), or nil and why nothing was drawn
 --   spec = {name, title, xlabel, ylabel, logx, logy, zero (the line y = 0), key (gnuplot's
 --           "set key", default "outside right top"), xrange = {lo, hi}, yrange = {lo, hi},
---           series = {{label, x = {...}, y = {...}, err = {...} or nil,
---                      lines = true (a curve, no points), color = k (the k-th of ten
+--           xtics = step, yformat (gnuplot's format of the y labels), marks = {{x =, label =, arrow = true (an arrow down from the
+--           top, as at Q*; else a dashed line across, as at phi_J), color}, ...},
+--           series = {{label ("": no legend entry), x = {...}, y = {...}, err = {...} or nil,
+--                      lines = true (a curve, no points), points = true (no line
+--                      joining them, as under a fit), color = k (the k-th of ten
 --                      colours that stay apart; -1 black), pt, filled, dt}, ...}}
+--        or {name, title, layout = {rows, columns}, panels = {spec, ...}}: several panels
 --     points that are NaN, or <= 0 on a log axis, are left out; a figure with
---     none is not drawn. Every text goes to gnuplot single-quoted (quote):
---     none can run a command, and the files are written in place whole.
+--     none is not drawn. The axes end 4% beyond the points, their error bars
+--     and marks (curves do not widen them) unless xrange/yrange say otherwise.
+--     Every text goes to gnuplot single-quoted (quote): none can run a
+--     command, and the files are written in place whole.
+--   plot.program(spec, terminal, path)   the gnuplot program figure runs, as text
 --
 --   plot.series(points, key, f, label)   a series over points: x = p[key], y, err = f(p)
 --   plot.get(q)                          f of quantity q: p[q], p.err[q]
@@ -32,8 +39,10 @@
 --                                        list of specs (each with its name), "drawn" (it
 --                                        wrote out/NAME.png and .svg itself) or nil and why
 --                                        not; notes is a list to add one-line notes to
---     set.names(), set.all(store_or_dir, {out, only = {names}}) -> files, notes
+--     set.names(), set.all(store_or_dir, {out, only = {names}, tag}) -> files, notes
+--                                        (tag: the runs of that sweep, as the main grid)
 --     set.main(...)                      a command's arguments: RESULTS [FIGURE ...] [-o DIR]
+--                                        [--tag TAG]
 --
 -- A figure of your own is a few lines, e.g. G' and G'' against frequency:
 --
@@ -73,44 +82,135 @@ local function drawable(spec, s, i)
   return y == y and x == x and (not spec.logy or y > 0) and (not spec.logx or x > 0)
 end
 
--- The gnuplot program for one output terminal.
-local function program(spec, terminal, path)
-  local out = {terminal, "set output " .. quote(path), "set encoding utf8",
-               "set lmargin 13", "set bmargin 4.5", "set tmargin 3"}
-  out[#out + 1] = "set title " .. quote(spec.title or spec.name)
+-- The extent of what a panel shows: its data points with their error bars,
+-- its marks, and the line y = 0 where it draws one. Curves (fits, guides)
+-- do not widen it, so that a guide drawn over [0.05, 1000] does not push
+-- the axes past the data; a panel of curves alone is spanned by them.
+local function extent(spec)
+  local e = {x = {math.huge, -math.huge}, y = {math.huge, -math.huge}}
+  local function take(axis, v)
+    if v == v and (axis == "x" and not spec.logx or axis == "y" and not spec.logy or v > 0) then
+      e[axis][1], e[axis][2] = math.min(e[axis][1], v), math.max(e[axis][2], v)
+    end
+  end
+  for pass = 1, 2 do
+    for _, s in ipairs(spec.series) do
+      if (pass == 1) == not s.lines then
+        for i = 1, #s.x do
+          if drawable(spec, s, i) then
+            take("x", s.x[i])
+            take("y", s.y[i])
+            local err = not s.lines and s.err and s.err[i] or 0
+            if err == err and err > 0 then take("y", s.y[i] - err); take("y", s.y[i] + err) end
+          end
+        end
+      end
+    end
+    if e.x[1] <= e.x[2] then break end
+  end
+  for _, m in ipairs(spec.marks or {}) do take("x", m.x) end
+  if spec.zero then take("y", 0) end
+  return e
+end
+
+-- [lo, hi] padded by 4% of its span (of its logarithm on a log axis), so
+-- that no point sits on the frame; a single value gets a span about it.
+local function padded(lo, hi, log)
+  if log then
+    if lo == hi then return lo / 2, lo * 2 end
+    local pad = (hi / lo) ^ 0.04
+    return lo / pad, hi * pad
+  end
+  if lo == hi then
+    local pad = math.max(math.abs(lo), 1)
+    return lo - pad, lo + pad
+  end
+  local pad = 0.04 * (hi - lo)
+  return lo - pad, hi + pad
+end
+
+-- Tics of a log axis over [lo, hi] that spans under three decades, where
+-- gnuplot's own (powers of ten) would label three values or fewer: 1, 2, 5
+-- times powers of ten, or a finer set, whichever first gives four.
+local function log_tics(lo, hi)
+  if hi > 1000 * lo then return nil end
+  for _, set in ipairs{{1, 2, 5}, {1, 2, 3, 5, 7}, {1, 2, 3, 4, 5, 6, 7, 8, 9}} do
+    local tics = {}
+    for k = math.floor(math.log(lo, 10)), math.ceil(math.log(hi, 10)) do
+      for _, m in ipairs(set) do
+        local v = tonumber(string.format("%.6g", m * 10 ^ k))
+        if v >= lo and v <= hi then tics[#tics + 1] = string.format("'%g' %g", v, v) end
+      end
+    end
+    if #tics >= 4 or set[9] then return "(" .. table.concat(tics, ", ") .. ")" end
+  end
+end
+
+-- The commands of one panel: its axes, guides and plot command (nil: no
+-- point of it can be drawn).
+local function panel(spec)
+  local out = {"set title " .. quote(spec.title or spec.name or "")}
   out[#out + 1] = "set xlabel " .. quote(spec.xlabel or "")
   out[#out + 1] = "set ylabel " .. quote(spec.ylabel or "") .. " offset 1,0"
   if spec.logx then out[#out + 1] = "set logscale x" end
   if spec.logy then out[#out + 1] = "set logscale y" end
-  if spec.xrange then
-    out[#out + 1] = string.format("set xrange [%.10g:%.10g]", spec.xrange[1], spec.xrange[2])
+  local e = extent(spec)
+  if e.x[1] > e.x[2] then return nil end
+  local xr = spec.xrange or {padded(e.x[1], e.x[2], spec.logx)}
+  local yr = spec.yrange or {padded(e.y[1], e.y[2], spec.logy)}
+  out[#out + 1] = string.format("set xrange [%.10g:%.10g]", xr[1], xr[2])
+  out[#out + 1] = string.format("set yrange [%.10g:%.10g]", yr[1], yr[2])
+  -- a log axis over more than four decades: powers of ten, where gnuplot's
+  -- own labels would print every decimal of the smallest (0.00000010)
+  if spec.logy and yr[2] > 1e4 * yr[1] then out[#out + 1] = "set format y '10^{%L}'" end
+  if spec.logx and xr[2] > 1e4 * xr[1] then out[#out + 1] = "set format x '10^{%L}'" end
+  if spec.xtics then out[#out + 1] = string.format("set xtics %.10g", spec.xtics) end
+  for _, a in ipairs{{"x", xr}, {"y", yr}} do
+    local axis, range = a[1], a[2]
+    local tics = spec["log" .. axis] and not (axis == "x" and spec.xtics)
+                 and log_tics(range[1], range[2])
+    if tics then out[#out + 1] = "set " .. axis .. "tics " .. tics end
   end
-  local lo, hi, xlo, xhi = math.huge, -math.huge, math.huge, -math.huge
-  for _, s in ipairs(spec.series) do
-    for i = 1, #s.x do
-      if drawable(spec, s, i) then
-        lo, hi = math.min(lo, s.y[i]), math.max(hi, s.y[i])
-        xlo, xhi = math.min(xlo, s.x[i]), math.max(xhi, s.x[i])
+  if spec.zero then out[#out + 1] = "set xzeroaxis lt -1 lw 1" end
+  -- marks: a dashed vertical line across the panel (phi_J), or an arrow
+  -- pointing down at a value from the top (Q*), each with its label
+  for _, m in ipairs(spec.marks or {}) do
+    if m.x >= xr[1] and m.x <= xr[2] then
+      local lc = colour(m.color or -1)
+      if m.arrow then
+        out[#out + 1] = string.format("set arrow from %.10g, graph 0.97 to %.10g, graph 0.84 "
+                                      .. "head filled size graph 0.015,20 lw 2 lc %s", m.x, m.x, lc)
+        if m.label then
+          out[#out + 1] = string.format("set label %s at %.10g, graph 0.82 center front tc %s",
+                                        quote(m.label), m.x, lc)
+        end
+      else
+        out[#out + 1] = string.format("set arrow from %.10g, graph 0 to %.10g, graph 1 nohead "
+                                      .. "dt 2 lw 1.5 lc %s", m.x, m.x, lc)
+        if m.label then  -- beside the line, on the side with room
+          local right = spec.logx and math.log(m.x / xr[1]) > 0.5 * math.log(xr[2] / xr[1])
+                        or not spec.logx and m.x - xr[1] > 0.5 * (xr[2] - xr[1])
+          out[#out + 1] = string.format("set label %s at %.10g, graph 0.04 offset %s,0 %s "
+                                        .. "front tc %s", quote(m.label), m.x,
+                                        right and "-0.6" or "0.6", right and "right" or "left", lc)
+        end
       end
     end
   end
-  if xlo == xhi and not spec.xrange then  -- one value: gnuplot would warn of an empty range
-    out[#out + 1] = string.format("set xrange [%.10g:%.10g]", spec.logx and xlo / 2 or xlo - 1,
-                                  spec.logx and xlo * 2 or xlo + 1)
+  -- the legend in a smaller font than the axes, so that it never takes
+  -- half the figure; a series labelled "" has no entry, and a panel of
+  -- none has no legend
+  local entries = 0
+  for _, s in ipairs(spec.series) do
+    if (s.label or "") ~= "" then entries = entries + 1 end
   end
-  if spec.yrange then
-    out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.yrange[1], spec.yrange[2])
-  elseif lo == hi then  -- one value: gnuplot would warn of an empty range
-    local pad = spec.logy and lo or math.max(math.abs(lo), 1)
-    out[#out + 1] = string.format("set yrange [%.10g:%.10g]", spec.logy and lo / 2 or lo - pad,
-                                  spec.logy and lo * 2 or lo + pad)
+  if entries == 0 then
+    out[#out + 1] = "unset key"
+  else
+    out[#out + 1] = "set key " .. (spec.key or "outside right top") .. " box font ',10' "
+                    .. "samplen 2 spacing 1.1"
   end
-  -- a log axis over more than four decades: powers of ten, where gnuplot's
-  -- own labels would print every decimal of the smallest (0.00000010)
-  if spec.logy and hi > 1e4 * lo then out[#out + 1] = "set format y '10^{%L}'" end
-  if spec.logx and xhi > 1e4 * xlo then out[#out + 1] = "set format x '10^{%L}'" end
-  if spec.zero then out[#out + 1] = "set xzeroaxis lt -1 lw 1" end
-  out[#out + 1] = "set key " .. (spec.key or "outside right top") .. " box"
+  if spec.yformat then out[#out + 1] = "set format y " .. quote(spec.yformat) end
   out[#out + 1] = "set grid"
   local plots = {}
   for k, s in ipairs(spec.series) do
@@ -121,7 +221,8 @@ local function program(spec, terminal, path)
       end
     end
     if #rows > 0 then
-      out[#out + 1] = string.format("$D%d << EOD", k)
+      local block = string.format("$D%d_%d", spec.index or 1, k)
+      out[#out + 1] = block .. " << EOD"
       for _, r in ipairs(rows) do out[#out + 1] = r end
       out[#out + 1] = "EOD"
       local color = colour(s.color or k)
@@ -130,20 +231,57 @@ local function program(spec, terminal, path)
       local style
       if s.lines then
         style = string.format("with lines lw 2 lc %s%s", color, dt)
+      elseif s.points then
+        style = string.format("with %s pt %d lc %s", s.err and "yerrorbars" or "points", pt, color)
       elseif s.err then
         style = string.format("with yerrorlines pt %d lc %s%s", pt, color, dt)
       else
         style = string.format("with linespoints pt %d lc %s%s", pt, color, dt)
       end
       local using = s.err and not s.lines and "1:2:3" or "1:2"
-      plots[#plots + 1] = string.format("$D%d using %s %s title %s", k, using, style,
-                                        quote(s.label or ""))
+      local title = (s.label or "") == "" and "notitle" or "title " .. quote(s.label)
+      plots[#plots + 1] = string.format("%s using %s %s %s", block, using, style, title)
     end
   end
   if #plots == 0 then return nil end
   out[#out + 1] = "plot " .. table.concat(plots, ", \\\n     ")
+  return out
+end
+
+-- The gnuplot program for one output terminal: one panel, or the panels of
+-- spec.panels in a grid of spec.layout = {rows, columns} under spec.title.
+local function program(spec, terminal, path)
+  local out = {terminal, "set output " .. quote(path), "set encoding utf8"}
+  local panels = spec.panels or {spec}
+  if spec.panels then
+    local layout = spec.layout or {1, #panels}
+    out[#out + 1] = string.format("set multiplot layout %d,%d title %s", layout[1], layout[2],
+                                  quote(spec.title or spec.name))
+  end
+  local drawn = 0
+  for i, p in ipairs(panels) do
+    p.index = i
+    local text = panel(p)
+    if spec.panels then
+      out[#out + 1] = "reset"  -- each panel starts from gnuplot's defaults
+      out[#out + 1] = "set encoding utf8"
+    else
+      out[#out + 1] = "set lmargin 13"
+      out[#out + 1] = "set bmargin 4.5"
+      out[#out + 1] = "set tmargin 3"
+    end
+    if text then
+      drawn = drawn + 1
+      for _, line in ipairs(text) do out[#out + 1] = line end
+    elseif spec.panels then
+      out[#out + 1] = "set multiplot next"
+    end
+  end
+  if drawn == 0 then return nil end
+  if spec.panels then out[#out + 1] = "unset multiplot" end
   return table.concat(out, "\n") .. "\n"
 end
+M.program = program
 
 -- Runs gnuplot on a program; what it prints (warnings) is returned, not shown.
 local function run_gnuplot(text, what)
@@ -203,8 +341,10 @@ function M.figure(dir, spec)
   end
   there:close()
   local nonempty = false
-  for _, s in ipairs(spec.series) do
-    for i = 1, #s.y do if s.y[i] == s.y[i] then nonempty = true end end
+  for _, p in ipairs(spec.panels or {spec}) do
+    for _, s in ipairs(p.series) do
+      for i = 1, #s.y do if s.y[i] == s.y[i] then nonempty = true end end
+    end
   end
   if not nonempty then return nil, "no data" end
   local font = " size 1100,700 enhanced font 'DejaVu Sans,12'"
@@ -282,7 +422,7 @@ local function draw_one(fig, wanted, pts, runs, store, out, files, notes)
   elseif not specs then
     notes[#notes + 1] = table.concat(fig.names, ", ") .. ": skipped, " .. why
   else
-    if specs.series then specs = {specs} end
+    if specs.series or specs.panels then specs = {specs} end
     for _, spec in ipairs(specs) do
       spec.name = spec.name or fig.names[1]
       if not wanted or wanted[spec.name] then
@@ -298,6 +438,29 @@ local function draw_one(fig, wanted, pts, runs, store, out, files, notes)
   end
 end
 
+-- The runs of the sweep tagged `tag` as the main grid, the others left
+-- out: a campaign beside the main grid (paper.lua's "paper-rates") drawn
+-- as the figures draw the main one. Each run is copied, its tag cleared.
+local function as_main_grid(runs, tag, who, dir)
+  local chosen, tags = {}, {}
+  for _, r in ipairs(runs) do
+    if r.tag == tag then
+      local copy = {}
+      for k, v in pairs(r) do copy[k] = v end
+      copy.tag = nil
+      chosen[#chosen + 1] = copy
+    elseif r.tag and not tags[r.tag] then
+      tags[r.tag], tags[#tags + 1] = true, r.tag
+    end
+  end
+  if #chosen == 0 then
+    table.sort(tags)
+    error(string.format("%s: %s holds no run tagged '%s' (its tags: %s)", who, dir, tag,
+                        #tags > 0 and table.concat(tags, ", ") or "none"), 0)
+  end
+  return chosen
+end
+
 -- Draws every figure of a set (or those in o.only) of a store or results
 -- directory into o.out; returns the files written and the notes of those skipped.
 local function draw_set(set, who, points_of, store, o)
@@ -307,6 +470,7 @@ local function draw_set(set, who, points_of, store, o)
   local wanted = wanted_of(set, o.only, who)
   local runs = store:runs()
   if #runs == 0 then error(who .. ": " .. store.dir .. " holds no finished runs", 0) end
+  if o.tag then runs = as_main_grid(runs, o.tag, who, store.dir) end
   bagnold.make_dir(out)
   local pts = points_of(runs)
   local files, notes = {}, {}
@@ -321,17 +485,19 @@ end
 -- COMMAND RESULTS [FIGURE ...] [-o DIR]: draws a set, prints the notes.
 local function command(set, who, usage, about, ...)
   local args = {...}
-  local dir, out, only = nil, nil, {}
+  local dir, out, tag, only = nil, nil, nil, {}
   local i = 1
   while i <= #args do
     local a = args[i]
-    if a == "-o" then
-      out = args[i + 1]
-      if not out then error(who .. ": -o needs a directory", 0) end
+    if a == "-o" or a == "--tag" then
+      local v = args[i + 1]
+      if not v then error(who .. ": " .. a .. " needs " .. (a == "-o" and "a directory" or "a tag"), 0) end
+      if a == "-o" then out = v else tag = v end
       i = i + 1
     elseif a == "--help" or a == "-h" then
       io.write(usage, "\n\nDraws ", about, " from a results directory, as PNG and "
-               .. "SVG (gnuplot),\ninto RESULTS/figures unless -o DIR is given. FIGURE names "
+               .. "SVG (gnuplot),\ninto RESULTS/figures unless -o DIR is given; --tag TAG "
+               .. "draws the sweep tagged TAG\nas the main grid. FIGURE names "
                .. "some of them:\n  ", table.concat(set.names(), "\n  "), "\n")
       return {}
     elseif not dir then
@@ -345,7 +511,7 @@ local function command(set, who, usage, about, ...)
     io.stderr:write(usage, "\nfigures: ", table.concat(set.names(), " "), "\n")
     os.exit(2)
   end
-  local files, notes = set.all(dir, {out = out, only = only})
+  local files, notes = set.all(dir, {out = out, only = only, tag = tag})
   for _, n in ipairs(notes) do io.stderr:write("note: ", n, "\n") end
   io.write(string.format("%d files written to %s\n", #files, out or (dir .. "/figures")))
   return files
@@ -357,7 +523,8 @@ end
 function M.set(o)
   o = o or {}
   local who = o.who or "plot"
-  local usage = "usage: " .. (o.command or "bagnold plot") .. " RESULTS [FIGURE ...] [-o DIR]"
+  local usage = "usage: " .. (o.command or "bagnold plot")
+                .. " RESULTS [FIGURE ...] [-o DIR] [--tag TAG]"
   local set = {figures = {}}  -- {names, make}, in the order they are drawn
   function set.add(names, make)
     if type(names) == "string" then names = {names} end

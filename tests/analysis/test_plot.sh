@@ -97,6 +97,69 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   assert(#require("bagnold.figures").names() >= 29)' "$work/r" "$work/mine" \
   || fail "a set of figures of ones own"
 [ "$(ls "$work/mine")" = "$(printf 'mine_Bp_Q.png\nmine_Bp_Q.svg')" ] || fail "files of ones own set"
+# what every figure of the reference's obeys (each figure's spec, recorded
+# in place of drawing it): a fit or guide never takes a data series'
+# colour; a legend of at most 12 entries; every point inside the axes
+# (which end near the data: a 1-1000 guide does not widen them)
+"$bagnold" run --quiet -e '
+  local plot = require "bagnold.plot"
+  local specs = {}
+  plot.figure = function(_, spec) specs[#specs + 1] = spec; return {} end
+  require("bagnold.figures").all(arg[1], {out = arg[2]})
+  assert(#specs >= 29, #specs .. " specs")
+  for _, spec in ipairs(specs) do
+    for _, p in ipairs(spec.panels or {spec}) do
+      local data, entries = {}, 0
+      for _, s in ipairs(p.series) do
+        if not s.lines then data[s.color or 0] = true end
+        if (s.label or "") ~= "" then entries = entries + 1 end
+      end
+      for _, s in ipairs(p.series) do
+        assert(not (s.lines and data[s.color or 0]),
+               spec.name .. ": the curve " .. tostring(s.label) .. " takes a data colour")
+      end
+      assert(entries <= 12, spec.name .. ": " .. entries .. " legend entries")
+      local text = plot.program(p, "set terminal dumb", "/dev/null")
+      local x1, x2 = text:match("set xrange %[([^:]+):([^%]]+)%]")
+      local y1, y2 = text:match("set yrange %[([^:]+):([^%]]+)%]")
+      x1, x2, y1, y2 = tonumber(x1), tonumber(x2), tonumber(y1), tonumber(y2)
+      for _, s in ipairs(p.series) do
+        for i = 1, s.lines and 0 or #s.x do
+          local x, y = s.x[i], s.y[i]
+          if x == x and y == y and (not p.logy or y > 0) and (not p.logx or x > 0) then
+            assert(x > x1 and x < x2 and y > y1 and y < y2,
+                   string.format("%s: (%g, %g) outside [%g, %g] x [%g, %g]", spec.name, x, y,
+                                 x1, x2, y1, y2))
+          end
+        end
+      end
+    end
+  end' "$work/r" "$work/specs" || fail "the figures' rules"
+# the program: curves do not widen the axes, marks and their labels, no
+# legend entry for "", a legend-less panel, tics a narrow log axis can
+# read, and panels drawn as one multiplot
+"$bagnold" run --quiet -e '
+  local plot = require "bagnold.plot"
+  local spec = {name = "t", logx = true, logy = true, marks = {{x = 5, label = "Q^*", arrow = true}},
+                series = {{x = {1, 2, 10}, y = {3, 4, 5}, err = {0.1, 0.1, 0.1}, label = "data"},
+                          {x = {0.05, 1000}, y = {4, 4}, lines = true, color = -1, label = ""}}}
+  local text = plot.program(spec, "set terminal dumb", "/dev/null")
+  local x1, x2 = text:match("set xrange %[([^:]+):([^%]]+)%]")
+  assert(tonumber(x1) > 0.9 and tonumber(x1) < 1 and tonumber(x2) > 10 and tonumber(x2) < 11,
+         "x range " .. x1 .. " " .. x2)
+  assert(text:find("set arrow from 5, graph 0.97", 1, true), "the arrow")
+  assert(text:find("set label \x27Q^*\x27 at 5", 1, true), "the arrow label")
+  assert(text:find("notitle", 1, true) and text:find("title \x27data\x27", 1, true), "legend")
+  assert(text:find("set ytics %(\x273\x27 3, \x274\x27 4, \x275\x27 5%)"), "narrow log y tics")
+  local two = plot.program({name = "two", layout = {1, 2}, panels = {
+    {series = {{x = {1, 2}, y = {1, 2}, label = ""}}},
+    {series = {{x = {1, 2}, y = {2, 1}, label = ""}}}}}, "set terminal dumb", "/dev/null")
+  local _, plots = two:gsub("\nplot ", "")
+  assert(two:find("set multiplot layout 1,2", 1, true) and plots == 2, "panels")
+  assert(select(2, two:gsub("unset key", "")) == 2, "no legend where no entry")'   || fail "the gnuplot program"
+# --tag draws a tagged sweep as the main grid; an unknown tag says which there are
+"$bagnold" plot "$work/r" mu_I --tag nowhere -o "$work/x" 2> "$work/err" && fail "an unknown tag passed"
+grep -q "holds no run tagged .nowhere. (its tags: none)" "$work/err" || fail "no message for an unknown tag"
 # a rerun on results that no longer support a figure removes its old files
 "$bagnold" plot "$work/r" -o "$work/one" > /dev/null 2>&1 || fail "plot into one"
 [ -e "$work/one/Bp_el_Q.png" ] || fail "Bp_el_Q was not drawn"
