@@ -113,6 +113,9 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
     case BG_Q_Bs_dis:  return bg_tensor_shear(x->dis) * b;
     case BG_Q_Bs_kin:  return bg_tensor_shear(x->kin) * b;
     case BG_Q_dp:      return bg_tensor_anisotropy(x->total) * b;
+    case BG_Q_dp_el:   return bg_tensor_anisotropy(x->el) * b;
+    case BG_Q_dp_dis:  return bg_tensor_anisotropy(x->dis) * b;
+    case BG_Q_dp_kin:  return bg_tensor_anisotropy(x->kin) * b;
     case BG_Q_p:       return bg_tensor_pressure(x->total);
     case BG_Q_sigma:   return bg_tensor_shear(x->total);
     case BG_Q_Tg:      return x->Tg;
@@ -136,7 +139,7 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
 int bg_quantity_relative(bg_quantity q)
 {
     const char *name = bg_quantity_names[q];
-    return name[0] == 'B' || q == BG_Q_dp || q == BG_Q_sigma_dev
+    return name[0] == 'B' || !strncmp(name, "dp", 2) || q == BG_Q_sigma_dev
            || strcmp(bg_quantity_units[q], "1") != 0;
 }
 

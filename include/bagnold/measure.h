@@ -64,6 +64,9 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(f3, "1", "fraction of disks in clusters of three or more") \
     X(S_max, "1", "disks in the largest cluster of touching disks") \
     X(phi, "1", "packing fraction (it moves at constant pressure)") \
+    X(dp_el, "1", "elastic part of dp") \
+    X(dp_dis, "1", "dissipative part of dp") \
+    X(dp_kin, "1", "kinetic part of dp") \
     X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)") \
     X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)") \
     X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|") \

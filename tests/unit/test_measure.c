@@ -38,6 +38,10 @@ int main(void)
     CHECK_NEAR(MEAN(I), 1.0 / sqrt(MEAN(Bp)), 1e-9);
     CHECK_NEAR(MEAN(p), MEAN(Bp) * p.rate * p.rate, 1e-9 * MEAN(p));
     CHECK_NEAR(MEAN(sigma_dev), hypot(MEAN(dp), MEAN(Bs)), 1e-12 * MEAN(Bp));
+    /* the anisotropy's parts add up to it, and each is its own tensor's */
+    CHECK_NEAR(MEAN(dp), MEAN(dp_el) + MEAN(dp_dis) + MEAN(dp_kin), 1e-9 * MEAN(Bp));
+    CHECK(MEAN(dp_el) != MEAN(dp) && MEAN(dp_kin) != MEAN(dp) && MEAN(dp_dis) != 0);
+    CHECK(ERR(dp_el) > 0 && ERR(dp_kin) > 0);
     /* p_kin = n T_g */
     CHECK_NEAR(MEAN(Bp_kin), MEAN(Tg) * p.N / (s->box.L * s->box.L) / (p.rate * p.rate),
                1e-9 * MEAN(Bp_kin));
