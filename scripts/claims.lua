@@ -124,10 +124,15 @@ end
 local rows = {}
 -- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
 -- qualitative rule in words
+local grid_name  -- the grid's words, set below
 local function row(id, claim, paper, ours, v, data)
   if ours:find("inf") or ours:find("nan") then v = {"inconclusive", "no data"} end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
                      tolerance = v[2], data = data}
+end
+-- a claim the data cannot judge: its row says so, where it would vanish
+local function no_data(id, claim, paper, why)
+  row(id, claim, paper, "no data", {"inconclusive", "no data: " .. why}, grid_name())
 end
 local function pm(v, e, digits)
   local f = "%." .. (digits or 3) .. "g"
@@ -212,6 +217,7 @@ local function pt(phi, Q, rate)
   return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
 end
 local grid = string.format("%s, rate %g", a.data, slow)
+grid_name = function() return grid end
 -- a point's data unsteady: a verdict from it would rest on a drifting mean
 local function unsteady(list)
   local names = {}
@@ -289,6 +295,9 @@ if f78 then
       judge{ours = math.abs(f78.p.Qstar), err = scaled_err(f78, "Qstar"), paper = 7.35,
             allowance = 0.05, why = "the paper's 3 digits", resolution = 0.25 * 7.35},
       grid .. " (error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
+else
+  no_data("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
+          "no crossover fit at φ 0.78 (it needs 5 values of Q at the rate judged)")
 end
 local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
 if ok then
@@ -609,6 +618,9 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3},
     if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
     row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
         table.concat(windows, "; "), v, grid .. " (errors scaled by sqrt(χ²/dof))")
+  else
+    no_data("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
+            "no power-law fit over the largest φ at the rate judged")
   end
 end
 
@@ -659,6 +671,9 @@ do
         string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
         steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
         grid)
+  else
+    no_data("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
+            "no angle histogram at the rate judged")
   end
   centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
                                      tag = a.tag ~= "none" and a.tag or nil})
@@ -670,6 +685,9 @@ do
     row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
         string.format("largest bin at %g°", at), rule(folded > 70, "largest bin within 20° of ±90°"),
         grid)
+  else
+    no_data("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
+            "no angle histogram at the rate judged")
   end
 end
 
@@ -696,6 +714,9 @@ do
     row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
         string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
         rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), grid)
+  else
+    no_data("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
+            string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
   end
   -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6)
   local moved = {}
@@ -795,7 +816,61 @@ for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.
     row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
         c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
         steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed)")
+  else
+    no_data("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+            c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
+            string.format("no constitutive fit (%d points at Q %g): %s", #pts, c[1], tostring(fit)))
   end
+end
+
+-- Fig. 14a: straight lines fit phi(I) over the wide range of I, but miss
+-- near I -> 0; the paper's evidence is Fig. 14b, whose slopes at small I
+-- (a_eff) are not 1. The row judges that: a_eff at the smallest and the
+-- largest Q, each away from 1 by more than 2 sigma; the lines' rms
+-- residuals are given beside it (the paper gives no measure of "well").
+do
+  local parts, aeff = {}, {}
+  for k, Q in ipairs(Qs) do
+    local pts = analysis.select(points, {Q = Q, rate = slow}, "I")
+    if #pts >= 4 then
+      local line = analysis.linear_phi(pts)
+      parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
+                                        100 * line.rms / math.abs(pts[#pts].phi - pts[1].phi))
+      if k == 1 or k == #Qs then
+        local okc, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+        if okc then aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = scaled_err(fit.phi, "a")} end
+      end
+    end
+  end
+  local claim = "straight lines fit φ(I), but miss as I → 0: φ_J - φ ∝ I^{a_eff}, a_eff ≠ 1 (Fig. 14)"
+  if #aeff == 2 then
+    local text, off, loose = {}, true, {}
+    for i, x in ipairs(aeff) do
+      text[#text + 1] = string.format("a_eff %s at Q %g", pm(x.v, x.e), x.Q)
+      off = off and math.abs(x.v - 1) > K * x.e
+      -- 2 sigma wider than the paper's own distance from 1 (0.4, 0.5): it could not fail
+      if K * x.e > math.abs(({0.6, 1.5})[i] - 1) then loose[#loose + 1] = string.format("Q %g", x.Q) end
+    end
+    local words = "a_eff away from 1 by 2σ at both ends of Q (errors scaled by sqrt(χ²/dof))"
+    local v = rule(off, words)
+    if not off and #loose > 0 then
+      v = {"inconclusive", words .. "; 2σ exceeds the paper's distance from 1 at "
+                           .. table.concat(loose, ", ")}
+    end
+    row("I", claim, "linear over a wide range of I; a_eff 0.6 and 1.5",
+        table.concat(text, ", ") .. "; the lines' rms residual over the φ span: "
+          .. table.concat(parts, ", "), v, grid)
+  else
+    no_data("I", claim, "a_eff 0.6 and 1.5", "no constitutive fit at the smallest and largest Q")
+  end
+  -- Fig. 14b: at fixed phi, I of all Q closing in as phi -> phi_J is the
+  -- phi(I) curves approaching one as I -> 0
+  local enough, shrinking, text = closing_in("I", function(lo, hi) return hi / lo end,
+                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
+  row("I", "φ(I) of all Q approaches a common curve as I → 0 (Fig. 14b)", "common curve",
+      "largest over smallest I over Q at each φ (steady points): " .. text,
+      enough and rule(shrinking, "the ratio falls over the three largest φ")
+        or {"inconclusive", "no data"}, grid)
 end
 
 -- the appendix
@@ -817,6 +892,50 @@ do
   row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
       string.format("largest %.2f%% (%s)", 100 * worst, where),
       rule(worst < 0.03, "below 3%, the paper's 'about 2%' read to its first digit"), grid)
+  -- δp's parts (measured by runs from 2026-12-20 on; NaN before)
+  local parted = {}
+  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+    if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
+  end
+  local claim = "the dissipative part of δp is always negligible"
+  if #parted > 0 then
+    local over, largest, at = {}, 0, ""
+    for _, p in ipairs(parted) do
+      local share = math.abs(p.dp_dis / p.dp)
+      if share > largest then largest, at = share, string.format("φ %g, Q %g", p.phi, p.Q) end
+      if math.abs(p.dp_dis) > K * p.err.dp_dis + 0.05 * math.abs(p.dp) then
+        over[#over + 1] = string.format("φ %g Q %g", p.phi, p.Q)
+      end
+    end
+    row("dp", claim, "negligible",
+        string.format("|δp^dis/δp| at most %.1f%% (%s), over %d points where δp ≠ 0 by 2σ",
+                      100 * largest, at, #parted),
+        #over == 0 and {"agree", "each |δp^dis| within 2σ + 5% of |δp| ('negligible' read as "
+                                 .. "under 5% of δp)"}
+                   or {"disagree", "|δp^dis| beyond 2σ + 5% of |δp| at " .. table.concat(over, ", ")},
+        grid)
+  else
+    no_data("dp", claim, "negligible", "δp's parts are measured by runs from 2026-12-20 on")
+  end
+  local list = {}
+  for _, p in ipairs(parted) do
+    if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then
+      local r = p.dp_el / p.dp_kin
+      list[#list + 1] = {v = r, e = math.abs(r) * math.sqrt((p.err.dp_el / p.dp_el) ^ 2
+                                                            + (p.err.dp_kin / p.dp_kin) ^ 2),
+                         where = string.format("Q %g", p.Q)}
+    end
+  end
+  claim = string.format("the elastic part of δp about twice the kinetic at low φ (%g, Q ≤ 10)",
+                        phis[1])
+  if #list > 0 then
+    local text = {}
+    for _, x in ipairs(list) do text[#text + 1] = string.format("%s at %s", pm(x.v, x.e), x.where) end
+    row("dp", claim, "δp^el/δp^kin ≈ 2", "δp^el/δp^kin " .. table.concat(text, "; "),
+        judge_range(list, 2, 2, 0.5, "'roughly twice' read as 1.5 to 2.5"), grid)
+  else
+    no_data("dp", claim, "δp^el/δp^kin ≈ 2", "δp's parts are measured by runs from 2026-12-20 on")
+  end
 end
 
 -- the checks of the campaign itself: the hard-core limit and Delta t.
