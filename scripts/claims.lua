@@ -257,6 +257,17 @@ local function closing_in(q, spread, describe)
   return #spreads >= 3, shrinking, table.concat(text, "; ")
 end
 
+-- The row of a claim that the curves of all Q approach one near jamming:
+-- at each phi the largest over the smallest q over Q, falling toward phi_J.
+local function common_curve(id, q, label, claim)
+  local enough, shrinking, text = closing_in(q, function(lo, hi) return hi / lo end,
+                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
+  row(id, claim, "common curve", "largest over smallest " .. label .. " over Q at each φ (steady "
+                                 .. "points): " .. text,
+      enough and rule(shrinking, "the ratio falls over the three largest φ")
+        or {"inconclusive", "no data"}, grid)
+end
+
 -- e(Q) and the contact duration: exact, from the contact law
 for _, c in ipairs{{0.5, 0}, {2, 0.3970}, {10, 0.8373}, {500, 0.9965}} do
   local e = bagnold.collide{pair = "ss", Q = c[1]}.e_exact
@@ -582,12 +593,7 @@ do
         n == 0 and {"inconclusive", "no data"}
           or rule(#off == 0, "|z| ≤ 3 at every φ (Bonferroni for 7 at 1%)"), grid)
   end
-  local enough, shrinking, text = closing_in("Bp", function(lo, hi) return hi / lo end,
-                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
-  row("flat", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)", "common curve",
-      "largest over smallest B_p over Q (steady points): " .. text,
-      enough and rule(shrinking, "the ratio falls over the three largest φ")
-        or {"inconclusive", "no data"}, grid)
+  common_curve("flat", "Bp", "B_p", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)")
 end
 
 -- beta_eff: the power law's exponent over the largest phi, by window
@@ -865,12 +871,7 @@ do
   end
   -- Fig. 14b: at fixed phi, I of all Q closing in as phi -> phi_J is the
   -- phi(I) curves approaching one as I -> 0
-  local enough, shrinking, text = closing_in("I", function(lo, hi) return hi / lo end,
-                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
-  row("I", "φ(I) of all Q approaches a common curve as I → 0 (Fig. 14b)", "common curve",
-      "largest over smallest I over Q at each φ (steady points): " .. text,
-      enough and rule(shrinking, "the ratio falls over the three largest φ")
-        or {"inconclusive", "no data"}, grid)
+  common_curve("I", "I", "I", "φ(I) of all Q approaches a common curve as I → 0 (Fig. 14b)")
 end
 
 -- the appendix
