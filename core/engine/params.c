@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "contact.h"
+#include "mixture.h"
 #include "steppers.h"
 
 void bg_params_init(bg_params *p)
@@ -24,6 +25,7 @@ void bg_params_init(bg_params *p)
     p->pressure = 0.0;
     p->pressure_time = 0.0;
     p->dt_rule = BG_DT_PAPER;
+    memset(&p->mixture, 0, sizeof p->mixture);  /* BG_SIZES_RATIO */
 }
 
 /* The names in a table's rows, "a, b, c", appended to buf (of size len,
@@ -104,9 +106,15 @@ double bg_params_default_dt(double Q)
 
 double bg_params_safe_dt(const bg_params *p)
 {
-    const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
-    const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
-                                                  * (alpha - 1) times that up to full overlap */
+    double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
+    double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
+                                            * (alpha - 1) times that up to full overlap */
+    if (p->mixture.rule != BG_SIZES_RATIO) {  /* two of the smallest disks a mixture has */
+        double d_min, d_max;
+        bg_mixture_range(p, &d_min, &d_max);
+        m_red *= d_min * d_min;
+        k /= d_min * d_min;
+    }
     /* the law's dashpot or drag, whichever it has (contact.h) */
     const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
     const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
@@ -156,12 +164,15 @@ double bg_params_pressure_time(const bg_params *p)
 
 bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
 {
-    if (p->N < 2 || p->N % 2 != 0 || p->N > (1 << 28))
-        FAIL("N = %d: must be even, between 2 and 2^28", p->N);
+    const int mixed = p->mixture.rule != BG_SIZES_RATIO;  /* N need not be even then */
+    if (p->N < 2 || (!mixed && p->N % 2 != 0) || p->N > (1 << 28))
+        FAIL("N = %d: must be %sbetween 2 and 2^28", p->N, mixed ? "" : "even, ");
     if (!(p->phi > 0.0 && p->phi <= 1.0))
         FAIL("phi = %g: the packing fraction must be in (0, 1]", p->phi);
     if (!(p->ratio >= 1.0 && p->ratio <= 10.0))
         FAIL("ratio = %g: the diameter ratio d_b/d_s must be in [1, 10]", p->ratio);
+    if (mixed && bg_mixture_check(p, msg, len) != BG_OK)
+        return BG_EINVAL;
     if (!(p->alpha > 1.0 && p->alpha <= 10.0))
         FAIL("alpha = %g: the elastic exponent must be in (1, 10]", p->alpha);
     if (!(p->Q > 0.0))  /* INFINITY passes: elastic collisions */
@@ -185,6 +196,11 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
              "finite Q (k_d = 1/Q)", bg_dynamics_name(p->dynamics),
              drag_laws(names, sizeof names), names);
+    if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0
+        && (p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL))
+        FAIL("dt = \"accurate\" is derived for the pair types of discrete sizes, and a "
+             "%s polydispersity has a continuum of them: give dt as a number",
+             bg_size_rule_name(p->mixture.rule));
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q): give dt as a number");

@@ -3,19 +3,24 @@
  * explicit Euler (overdamped.c). */
 #include "steppers.h"
 
+#include "mixture.h"
 #include "overdamped.h"
 #include "verlet.h"
 
 /* Inertial: the paper's heuristic step, or the accurate one (timestep.c). */
 static double inertial_dt(const bg_params *p)
 {
-    return p->dt_rule == BG_DT_ACCURATE ? bg_params_accurate_dt(p) : bg_params_default_dt(p->Q);
+    if (p->dt_rule == BG_DT_ACCURATE)
+        return bg_params_accurate_dt(p);
+    if (p->mixture.rule == BG_SIZES_RATIO)
+        return bg_params_default_dt(p->Q);
+    return bg_params_default_dt(p->Q) * bg_mixture_step_scale(p);  /* disks below d = 1 */
 }
 
 /* Overdamped: 0.1 tau_0, the relaxation time tau_0 = k_d d_s^2 / k_e = 1/Q. */
 static double overdamped_dt(const bg_params *p)
 {
-    return 0.1 / p->Q;
+    return 0.1 / p->Q * bg_mixture_step_scale(p);  /* exactly 1 for the ratio rule */
 }
 
 const bg_dynamics_type bg_dynamics_types[BG_DYNAMICS_COUNT] = {

@@ -10,6 +10,7 @@
 #include "steppers.h"
 #include "forces.h"
 #include "integrate.h"
+#include "mixture.h"
 #include "step.h"
 #include "system_impl.h"
 
@@ -198,15 +199,17 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
     bg_system *s = new_system(p->N, msg, len);
     if (!s)
         return BG_ENOMEM;
-    const double L = bg_params_box_side(p->N, p->ratio, p->phi);
-    s->box.L = L;
     bg_rng_seed(&s->rng, p->seed);
+    /* the diameters first (a polydispersity draws them), and the box they fill */
+    bg_mixture_diameters(p, &s->rng, s->rad);
+    const double L = bg_mixture_box_side(p->N, s->rad, p->phi);
+    s->box.L = L;
     for (int i = 0; i < p->N; i++) {
         s->x[i] = (bg_rng_uniform(&s->rng) - 0.5) * L;
         s->y[i] = (bg_rng_uniform(&s->rng) - 0.5) * L;
         s->vx[i] = p->rate * s->y[i];
         s->vy[i] = 0.0;
-        s->rad[i] = i < p->N / 2 ? 0.5 : 0.5 * p->ratio;
+        s->rad[i] *= 0.5;  /* the diameter drawn above */
         s->id[i] = i;
     }
     st = finish(s, p, 0.0, msg, len);
@@ -497,18 +500,22 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
             st->strain, st->dgamma);
     REQUIRE(fabs(st->offset) <= 2 * st->L, "the Lees-Edwards offset %g lies beyond 2 L = %g",
             st->offset, 2 * st->L);
-    /* the disks are half small (d = 1), half big (d = ratio), and with L they
-     * make the packing fraction the parameters claim */
+    /* the disks are half small (d = 1), half big (d = ratio), or the
+     * mixture's, and with L they make the packing fraction the parameters claim */
     int small = 0;
     double area = 0;
+    const int mixed = q.mixture.rule != BG_SIZES_RATIO;
+    if (mixed && !bg_mixture_radii_fit(&q, st->rad, msg, len))
+        return 0;
     for (int i = 0; i < N; i++) {
         const double r = st->rad[i];
-        REQUIRE(r == 0.5 || r == 0.5 * q.ratio, "disk in slot %d: radius %.17g is neither 1/2 "
-                "nor ratio/2 = %.17g", i, r, 0.5 * q.ratio);
+        REQUIRE(mixed || r == 0.5 || r == 0.5 * q.ratio, "disk in slot %d: radius %.17g is "
+                "neither 1/2 nor ratio/2 = %.17g", i, r, 0.5 * q.ratio);
         small += r == 0.5;
         area += BG_PI * r * r;
     }
-    REQUIRE(q.ratio == 1 || small == N / 2, "%d of %d disks are small: half must be", small, N);
+    REQUIRE(mixed || q.ratio == 1 || small == N / 2, "%d of %d disks are small: half must be",
+            small, N);
     const double phi = area / (st->L * st->L);
     REQUIRE(!(st->params.phi > 0) || fabs(phi - st->params.phi) <= 1e-9 * phi,
             "the disks fill phi = %.9g of the box of side L = %g, not the parameters' phi = %g",

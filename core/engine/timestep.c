@@ -75,7 +75,10 @@
  * step; the rule keeps the paper's 0.2 Q there, which bounds the dashpot's
  * relaxation per step (g h <= 0.2 / m_ij), so Q <= 0.5 runs are the paper's
  * to the bit. It is derived for the paper's model only: CD_n, alpha = 2,
- * inertial dynamics. */
+ * inertial dynamics. A discrete mixture (mixture.c) takes every pair type
+ * of its sizes, the same two-body target (validated in a sheared packing
+ * for the bidisperse one only); a continuous polydispersity has no pair
+ * types, and no accurate step. */
 #include <bagnold/params.h>
 
 #include "contact.h"
@@ -148,6 +151,14 @@ static int pair_meets(double d1, double d2, double Q, double h)
 
 static int meets(const bg_params *p, double h)
 {
+    const bg_mixture *m = &p->mixture;
+    if (m->rule == BG_SIZES_DISCRETE) {  /* every pair type of the mixture's sizes */
+        for (int a = 0; a < m->count; a++)
+            for (int b = a; b < m->count; b++)
+                if (!pair_meets(m->size[a], m->size[b], p->Q, h))
+                    return 0;
+        return 1;
+    }
     return pair_meets(1.0, 1.0, p->Q, h) && pair_meets(1.0, p->ratio, p->Q, h)
            && pair_meets(p->ratio, p->ratio, p->Q, h);
 }
@@ -162,7 +173,8 @@ static double round_down(double h)
 double bg_params_accurate_dt(const bg_params *p)
 {
     if (!(p->Q > 0.0) || isinf(p->Q) || !bg_dissipation_laws[p->law].accurate_dt
-        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless)
+        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless
+        || p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL)
         return 0.0;
     const double cap = fmin(0.2 * p->Q, bg_params_safe_dt(p));
     if (meets(p, cap))

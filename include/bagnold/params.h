@@ -34,8 +34,29 @@ typedef enum bg_dynamics {
  * the accurate step of timestep.c (CD_n, alpha = 2, inertial only). */
 typedef enum bg_dt_rule { BG_DT_PAPER = 0, BG_DT_ACCURATE } bg_dt_rule;
 
+/* How the disks' diameters are chosen (mixture.c): the paper's bidisperse
+ * 1 and ratio, half each; a discrete mixture of sizes in number fractions;
+ * or a continuous polydispersity of mean diameter 1. */
+typedef enum bg_size_rule {
+    BG_SIZES_RATIO = 0,   /* the paper's: half d = 1, half d = ratio */
+    BG_SIZES_DISCRETE,    /* diameters size[k] in number fractions fraction[k] */
+    BG_SIZES_FLAT,        /* d uniform in [1 - sqrt(3) w, 1 + sqrt(3) w] */
+    BG_SIZES_LOGNORMAL,   /* ln d normal, mean d 1 and std w, cut at 3 of its std */
+    BG_SIZE_RULE_COUNT    /* the number of rules, not one */
+} bg_size_rule;
+
+#define BG_MIXTURE_SIZES 16  /* the most sizes of a discrete mixture */
+
+typedef struct bg_mixture {
+    bg_size_rule rule;                /* default BG_SIZES_RATIO: the fields below unused */
+    int count;                        /* BG_SIZES_DISCRETE: the number of sizes */
+    double size[BG_MIXTURE_SIZES];    /* their diameters, > 0 */
+    double fraction[BG_MIXTURE_SIZES];/* their number fractions, summing to 1 */
+    double width;                     /* flat, lognormal: std(d) / mean(d) */
+} bg_mixture;
+
 typedef struct bg_params {
-    int N;          /* number of disks: even, half small and half big */
+    int N;          /* number of disks: even, half small and half big (the ratio rule) */
     double phi;     /* packing fraction, sets the box side L */
     double ratio;   /* d_b / d_s (default 1.4) */
     double alpha;   /* elastic exponent, V = (1/alpha)(1 - r/d)^alpha, > 1 (default 2) */
@@ -50,6 +71,7 @@ typedef struct bg_params {
                             * (barostat.h), and phi with it; 0: constant volume */
     double pressure_time;  /* the barostat's relaxation time; 0: 10 / rate */
     bg_dt_rule dt_rule;    /* how dt = 0 derives the step (default BG_DT_PAPER) */
+    bg_mixture mixture;    /* the disks' sizes; the default rule is ratio's */
 } bg_params;
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
@@ -110,6 +132,27 @@ const char *bg_dynamics_names(char *buf, size_t len);
 /* Box side for N disks of diameters 1 and ratio at packing fraction phi:
  * phi = (pi N / 2 L^2) [(1/2)^2 + (ratio/2)^2]. */
 double bg_params_box_side(int N, double ratio, double phi);
+
+/* The mixture's text, as files, run names and tables record it:
+ * "1:0.5,1.4:0.5" (size:fraction, in the order given), "flat:0.2" or
+ * "lognormal:0.2", each number with `digits` significant digits (17
+ * reads back exactly); "" for the ratio rule. Into buf of size len;
+ * returns buf. */
+const char *bg_mixture_format(const bg_mixture *m, int digits, char *buf, size_t len);
+
+/* The text of bg_mixture_format back into m ("" is the ratio rule); BG_EINVAL
+ * with a message naming the problem for a text that is none. Checks the
+ * form only: bg_params_check checks the values. */
+bg_status bg_mixture_parse(const char *text, bg_mixture *m, char *msg, size_t len);
+
+/* The polydispersity's distribution by name ("flat", "lognormal"), and
+ * back; -1 for an unknown name. */
+const char *bg_size_rule_name(bg_size_rule rule);
+int bg_size_rule_from_name(const char *name);
+
+/* The smallest and largest diameter the mixture can give (ratio: 1 and
+ * ratio; a polydispersity: the ends of its distribution). */
+void bg_mixture_range(const bg_params *p, double *d_min, double *d_max);
 
 /* The barostat's relaxation time: pressure_time, or 10 strain units. */
 double bg_params_pressure_time(const bg_params *p);
