@@ -108,8 +108,18 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
                  s->N, s->params.phi, s->params.Q, s->params.rate, s->strain);
     cairo_move_to(cr, 12, size + 22);
     cairo_show_text(cr, text);
-    /* legend: a small and a big disk, to scale */
-    const double r_small = 0.5 * scale, r_big = 0.5 * s->params.ratio * scale, y = size + 46;
+    /* legend: a small and a big disk, to scale (a mixture's smallest and largest) */
+    const int mixed = s->params.mixture.rule != BG_SIZES_RATIO;
+    double d_small = 1.0, d_big = s->params.ratio;
+    if (mixed) {
+        d_small = INFINITY;
+        d_big = 0.0;
+        for (int i = 0; i < s->N; i++) {
+            d_small = fmin(d_small, 2.0 * s->rad[i]);
+            d_big = fmax(d_big, 2.0 * s->rad[i]);
+        }
+    }
+    const double r_small = 0.5 * d_small * scale, r_big = 0.5 * d_big * scale, y = size + 46;
     double x = 12 + r_big;
     for (int big = 0; big <= 1; big++) {
         double r = big ? r_big : r_small;
@@ -118,7 +128,11 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
         cairo_fill(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
         cairo_move_to(cr, x + r + 6, y + 5);
-        snprintf(text, sizeof text, big ? "big, d = %.3g" : "small, d = 1", s->params.ratio);
+        if (mixed)
+            snprintf(text, sizeof text, big ? "largest, d = %.3g" : "smallest, d = %.3g",
+                     big ? d_big : d_small);
+        else
+            snprintf(text, sizeof text, big ? "big, d = %.3g" : "small, d = 1", s->params.ratio);
         cairo_show_text(cr, text);
         cairo_text_extents_t e;
         cairo_text_extents(cr, text, &e);

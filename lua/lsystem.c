@@ -59,7 +59,8 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
                                           "dt", "skin", "unsafe_dt", "dissipation",
-                                          "dynamics", "pressure", "pressure_time", NULL};
+                                          "dynamics", "pressure", "pressure_time", "sizes",
+                                          "fractions", "polydispersity", NULL};
 
 /* Option `key` (a name that back() turns into an index, def if absent),
  * or an error listing the names allowed. */
@@ -85,6 +86,69 @@ static void check_dt(lua_State *L, const char *who, const bg_params *p, int unsa
                      bg_params_default_dt(p->Q));
 }
 
+/* Field `key` of the table at idx, a list of 1 to BG_MIXTURE_SIZES numbers,
+ * into out; returns its length. */
+static int number_list(lua_State *L, int idx, const char *who, const char *key, double *out)
+{
+    lua_getfield(L, idx, key);
+    const lua_Integer n = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+    if (!lua_istable(L, -1) || n < 1 || n > BG_MIXTURE_SIZES)
+        bg_lua_error(L, "%s: %s must be a list of 1 to %d numbers", who, key, BG_MIXTURE_SIZES);
+    for (lua_Integer k = 1; k <= n; k++) {
+        if (lua_geti(L, -1, k) != LUA_TNUMBER)
+            bg_lua_error(L, "%s: %s[%d] must be a number, got %s", who, key, (int)k,
+                         luaL_typename(L, -1));
+        out[k - 1] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    return (int)n;
+}
+
+/* The size mixture of the options at idx (params.h): sizes and fractions,
+ * or polydispersity = {dist = ..., width = ...}, or neither (the ratio
+ * rule); only their form, bg_params_check the values. */
+static void read_mixture(lua_State *L, int idx, const char *who, bg_mixture *m)
+{
+    const int sizes = bg_options_has(L, idx, "sizes"), fractions = bg_options_has(L, idx,
+                                                                                  "fractions");
+    const int poly = bg_options_has(L, idx, "polydispersity");
+    if ((sizes || poly) && bg_options_has(L, idx, "ratio"))
+        bg_lua_error(L, "%s: give ratio or %s, not both (ratio is the bidisperse sizes {1, "
+                     "ratio})", who, sizes ? "sizes" : "polydispersity");
+    if (sizes && poly)
+        bg_lua_error(L, "%s: give sizes (a discrete mixture) or polydispersity, not both", who);
+    if (sizes != fractions)
+        bg_lua_error(L, "%s: sizes and fractions go together (the diameters and their number "
+                     "fractions); %s is missing", who, sizes ? "fractions" : "sizes");
+    if (sizes) {
+        m->rule = BG_SIZES_DISCRETE;
+        m->count = number_list(L, idx, who, "sizes", m->size);
+        if (number_list(L, idx, who, "fractions", m->fraction) != m->count)
+            bg_lua_error(L, "%s: %d sizes but a different number of fractions: one fraction "
+                         "a size", who, m->count);
+    }
+    if (poly) {
+        lua_getfield(L, idx, "polydispersity");
+        const int t = lua_gettop(L);
+        if (!lua_istable(L, t))
+            bg_lua_error(L, "%s: polydispersity must be a table {dist = \"flat\" or "
+                         "\"lognormal\", width = w}", who);
+        static const char *const keys[] = {"dist", "width", NULL};
+        bg_options_check(L, t, "polydispersity", keys);
+        if (!bg_options_has(L, t, "dist") || !bg_options_has(L, t, "width"))
+            bg_lua_error(L, "%s: polydispersity needs dist (\"flat\" or \"lognormal\") and "
+                         "width (std(d) / mean(d))", who);
+        char where[64];
+        snprintf(where, sizeof where, "%s: polydispersity", who);
+        const int rule = named_option(L, t, where, "dist", "", bg_size_rule_from_name,
+                                      "flat, lognormal");
+        m->rule = (bg_size_rule)rule;
+        m->width = bg_options_number(L, t, who, "width", 0);
+        lua_pop(L, 1);
+    }
+}
+
 /* The parameters of bagnold.system{...} at idx, checked: what a system
  * would be created with, or an error naming the option. */
 static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe_dt)
@@ -96,13 +160,16 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
         bg_lua_error(L, "%s: options 'N' and 'phi' are required", who);
     double N = bg_options_number(L, idx, who, "N", 0);
     if (N != floor(N) || N < 2 || N > (1 << 28))
-        bg_lua_error(L, "%s: N = %g: must be an even integer, between 2 and 2^28", who, N);
+        bg_lua_error(L, "%s: N = %g: must be an %sinteger, between 2 and 2^28", who, N,
+                     bg_options_has(L, idx, "sizes") || bg_options_has(L, idx, "polydispersity")
+                         ? "" : "even ");
     p.N = (int)N;
     p.phi = bg_options_number(L, idx, who, "phi", 0);
     p.Q = bg_options_number(L, idx, who, "Q", p.Q);
     p.rate = bg_options_number(L, idx, who, "rate", p.rate);
     p.ratio = bg_options_number(L, idx, who, "ratio", p.ratio);
     p.alpha = bg_options_number(L, idx, who, "alpha", p.alpha);
+    read_mixture(L, idx, who, &p.mixture);
     lua_getfield(L, idx, "dt");  /* a number, or the rule's name (params.h) */
     const int dt_named = lua_type(L, -1) == LUA_TSTRING;
     lua_pop(L, 1);
@@ -149,6 +216,17 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     return p;
 }
 
+/* Field mixture of the table on top: the mixture's exact text
+ * (bg_mixture_format), none for the ratio rule. */
+static void push_mixture(lua_State *L, const bg_params *p)
+{
+    if (p->mixture.rule == BG_SIZES_RATIO)
+        return;
+    char text[BG_MIXTURE_SIZES * 52];
+    lua_pushstring(L, bg_mixture_format(&p->mixture, 17, text, sizeof text));
+    lua_setfield(L, -2, "mixture");
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
@@ -179,8 +257,10 @@ int bg_lua_system_check(lua_State *L)
     const bg_params p = read_params(L, 1, "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
     lua_createtable(L, 0, 8);
-    lua_pushnumber(L, p.ratio);
-    lua_setfield(L, -2, "ratio");
+    if (p.mixture.rule == BG_SIZES_RATIO) {  /* a mixture has its text instead (below) */
+        lua_pushnumber(L, p.ratio);
+        lua_setfield(L, -2, "ratio");
+    }
     lua_pushnumber(L, p.alpha);
     lua_setfield(L, -2, "alpha");
     lua_pushnumber(L, bg_params_step(&p));
@@ -195,6 +275,7 @@ int bg_lua_system_check(lua_State *L)
         lua_pushnumber(L, bg_params_pressure_time(&p));
         lua_setfield(L, -2, "pressure_time");
     }
+    push_mixture(L, &p);
     return 2;
 }
 
@@ -250,7 +331,8 @@ static const char *const optional_fields[] = {
     /* a run's record: what a store or a sweep writes with some runs only */
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
     "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time",
-    "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
+    "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
+    "mixture", "ratio", NULL};  /* a size mixture's text (and no ratio then), where there is one (params.h) */
 
 static int cmp_names(const void *a, const void *b)
 {
@@ -337,7 +419,9 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     }
     set_number(L, "Q", bg_system_params(s)->Q);
     set_number(L, "alpha", bg_system_params(s)->alpha);
-    set_number(L, "ratio", bg_system_params(s)->ratio);
+    if (bg_system_params(s)->mixture.rule == BG_SIZES_RATIO)
+        set_number(L, "ratio", bg_system_params(s)->ratio);
+    push_mixture(L, bg_system_params(s));  /* or the mixture's text */
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
     lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
@@ -515,8 +599,18 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "dt")) lua_pushnumber(L, bg_system_dt(s));
     else if (!strcmp(k, "dt_rule")) lua_pushstring(L, bg_params_dt_rule_name(bg_system_params(s)));
     else if (!strcmp(k, "seed")) lua_pushinteger(L, (lua_Integer)bg_system_params(s)->seed);
-    else if (!strcmp(k, "ratio")) lua_pushnumber(L, bg_system_params(s)->ratio);
+    else if (!strcmp(k, "ratio")) {  /* nil for a mixture (sys.mixture) */
+        if (bg_system_params(s)->mixture.rule == BG_SIZES_RATIO)
+            lua_pushnumber(L, bg_system_params(s)->ratio);
+        else
+            lua_pushnil(L);
+    }
     else if (!strcmp(k, "alpha")) lua_pushnumber(L, bg_system_params(s)->alpha);
+    else if (!strcmp(k, "mixture")) {  /* nil for the ratio rule */
+        lua_createtable(L, 0, 1);
+        push_mixture(L, bg_system_params(s));
+        lua_getfield(L, -1, "mixture");
+    }
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
     else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
@@ -542,7 +636,7 @@ static int is_readonly(const char *k)
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
                                          "dt_rule",
                                          "ratio", "alpha", "dissipation", "dynamics",
-                                         "box_work", NULL};
+                                         "box_work", "mixture", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;

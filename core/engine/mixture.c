@@ -256,16 +256,33 @@ int bg_mixture_radii_fit(const bg_params *p, const double *rad, char *msg, size_
     return 1;
 }
 
+/* x with `digits` significant digits, or at 17 the fewest from 15 that
+ * read back exactly ("1.4", not "1.3999999999999999"), after prefix. */
+static size_t put_number(char *buf, size_t len, const char *prefix, double x, int digits)
+{
+    char text[40];
+    for (int p = digits < 17 ? digits : 15; p <= digits; p++) {
+        snprintf(text, sizeof text, "%.*g", p, x);
+        if (p == digits || strtod(text, NULL) == x)
+            break;
+    }
+    return (size_t)snprintf(buf, len, "%s%s", prefix, text);
+}
+
 const char *bg_mixture_format(const bg_mixture *m, int digits, char *buf, size_t len)
 {
     size_t n = 0;
     buf[0] = '\0';
     if (m->rule == BG_SIZES_DISCRETE) {
-        for (int k = 0; k < m->count && n < len; k++)
-            n += (size_t)snprintf(buf + n, len - n, "%s%.*g:%.*g", k ? "," : "", digits,
-                                  m->size[k], digits, m->fraction[k]);
+        for (int k = 0; k < m->count && n < len; k++) {
+            n += put_number(buf + n, len - n, k ? "," : "", m->size[k], digits);
+            if (n < len)
+                n += put_number(buf + n, len - n, ":", m->fraction[k], digits);
+        }
     } else if (m->rule != BG_SIZES_RATIO) {
-        snprintf(buf, len, "%s:%.*g", bg_size_rule_name(m->rule), digits, m->width);
+        n = (size_t)snprintf(buf, len, "%s", bg_size_rule_name(m->rule));
+        if (n < len)
+            put_number(buf + n, len - n, ":", m->width, digits);
     }
     return buf;
 }

@@ -233,12 +233,18 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     OWN("phi", h5_attr_double, s->params.pressure > 0 ? m->q[BG_Q_phi].mean : s->params.phi);
     OWN("Q", h5_attr_double, s->params.Q);
     OWN("rate", h5_attr_double, m->rate);
-    OWN("ratio", h5_attr_double, s->params.ratio);
+    if (s->params.mixture.rule == BG_SIZES_RATIO)  /* a mixture's text is below */
+        OWN("ratio", h5_attr_double, s->params.ratio);
     OWN("alpha", h5_attr_double, s->params.alpha);
     OWN("dt", h5_attr_double, s->dt);
     OWN("dt_rule", h5_attr_string, bg_params_dt_rule_name(&s->params));
     OWN("skin", h5_attr_double, s->params.skin);
     OWN("seed", h5_attr_int, (int64_t)s->params.seed);
+    if (s->params.mixture.rule != BG_SIZES_RATIO) {  /* a bidisperse run writes as before */
+        char mixture[BG_MIXTURE_SIZES * 52];
+        OWN("mixture", h5_attr_string, bg_mixture_format(&s->params.mixture, 17, mixture,
+                                                         sizeof mixture));
+    }
     if (s->params.pressure > 0) {  /* phi is then the measurement's mean (above) */
         OWN("pressure", h5_attr_double, s->params.pressure);
         OWN("pressure_time", h5_attr_double, bg_params_pressure_time(&s->params));

@@ -171,6 +171,11 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     STATE_LATER(W_LATER)
 #undef W_LATER
     h5_attr_uint64s(c, g, "seed", &st.params.seed, 0);
+    if (st.params.mixture.rule != BG_SIZES_RATIO) {  /* none: the ratio rule, as before */
+        char mixture[BG_MIXTURE_SIZES * 52];
+        h5_attr_string(c, g, "mixture", bg_mixture_format(&st.params.mixture, 17, mixture,
+                                                          sizeof mixture));
+    }
 #define W_DOUBLE(f) h5_attr_double(c, g, #f, st.f);
     STATE_DOUBLES(W_DOUBLE)
 #undef W_DOUBLE
@@ -313,6 +318,12 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 #undef R_PARAM
     h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
     read_law(c, g, &st->params);
+    if (h5_exists_attr(g, "mixture")) {  /* the exact text of bg_mixture_format */
+        char *text = h5_read_attr_string_dup(c, g, "mixture"), why[256];
+        if (text && bg_mixture_parse(text, &st->params.mixture, why, sizeof why) != BG_OK)
+            h5_fail(c, BG_EFORMAT, "%s", why);
+        free(text);
+    }
 #define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
     STATE_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE

@@ -9,7 +9,8 @@
 --                        rungs of a hard-core ladder. protocol.points is this function.
 --   combine(records)     one point from the records of its runs
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
---                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped"
+--                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
+--                        and a size mixture's label after them ("CDt_flat0.2", mixture_label)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
@@ -24,8 +25,20 @@ local M = {}
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
-  if law == "CDn" and dynamics == "inertial" then return "" end
+  local sizes = M.mixture_label(o.mixture)
+  if law == "CDn" and dynamics == "inertial" then return sizes end
   return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+         .. (sizes ~= "" and "_" .. sizes or "")
+end
+
+-- A size mixture's text (bagnold.check_system's model.mixture, a run's
+-- mixture: "1:0.5,1.4:0.5", "flat:0.2") as a part of run names, which
+-- stay plain file names: "1x0.5+1.4x0.5", "flat0.2"; "" for none (the
+-- paper's bidisperse ratio rule).
+function M.mixture_label(text)
+  if not text or text == "" then return "" end
+  if text:find("^%a") then return (text:gsub(":", "")) end
+  return (text:gsub(":", "x"):gsub(",", "+"))
 end
 
 -- The quantities combined over runs: every number measure returns with an error.
@@ -33,7 +46,7 @@ function M.combine(records)
   local first = records[1].measurement
   local r1 = records[1]
   local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N or first.N, dt = r1.dt,
-                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio,
+                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio, mixture = first.mixture,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}}

@@ -163,7 +163,7 @@ local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, s
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
                     tag = true, dissipation = true, dynamics = true, pressure = true,
-                    pressure_time = true}
+                    pressure_time = true, sizes = true, fractions = true, polydispersity = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
@@ -183,6 +183,8 @@ end
 -- The step a chain integrates with, as a number (its rule's for a name).
 local function step_of(o, chain)
   local dt = M.dt_of(o, chain)
+  -- a mixture's step follows its sizes (mixture.c): the model's, as derived
+  if chain.physics and chain.physics.mixture then return chain.physics.dt end
   if dt == "accurate" then return bagnold.accurate_dt(chain.Q, o.ratio) end
   return type(dt) == "number" and dt or bagnold.default_dt(chain.Q)
 end
@@ -201,7 +203,8 @@ local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
           ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
           dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
-          pressure_time = o.pressure_time}
+          pressure_time = o.pressure_time, sizes = o.sizes, fractions = o.fractions,
+          polydispersity = o.polydispersity}
 end
 
 local function chain_start(o, chain, rates)
@@ -301,7 +304,11 @@ function M.chains(o)
       local chain = chains[#chains]
       local ok, msg = pcall(function()
         local _, physics = bagnold.check_system(chain_options(o, chain, rates))
-        for j = #chains - runs + 1, #chains do chains[j].physics = physics end  -- seeds apart, one model
+        for j = #chains - runs + 1, #chains do  -- seeds apart, one model
+          chains[j].physics = physics
+          chains[j].model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
+                                            mixture = physics.mixture}
+        end
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
           if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
@@ -351,7 +358,8 @@ local function check_finished(name, m, info, strain, mo, store, physics)
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
   end
-  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time"} do
+  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time",
+                     "mixture"} do
     local have = m[k] or model_defaults[k]
     if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
   end

@@ -21,12 +21,19 @@ local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "t
                   "dissipation", "dynamics", "dt", "dt_rule", "alpha", "ratio", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag", "dissipation",
                     "dynamics", "alpha", "ratio", "runs", "limit"}
--- and an oscillatory drive's, where some row has one (bagnold.oscillatory)
+-- and a size mixture's (its text, params.h), where some row has one (a
+-- bidisperse directory's tables keep their columns), and an oscillatory
+-- drive's, where some row has one (bagnold.oscillatory)
 local function drive_keys(rows, keys)
-  if #points.oscillated(rows) == 0 then return keys end
+  local mixed = false
+  for _, r in ipairs(rows) do mixed = mixed or r.mixture ~= nil end
+  if #points.oscillated(rows) == 0 and not mixed then return keys end
   local all = {}
   for _, k in ipairs(keys) do all[#all + 1] = k end
-  for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
+  if mixed then all[#all + 1] = "mixture" end
+  if #points.oscillated(rows) > 0 then
+    for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
+  end
   return all
 end
 -- a quantity that is also a key (phi: at constant pressure the measured
