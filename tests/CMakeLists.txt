@@ -6,7 +6,7 @@ add_library(bagnold_test_support STATIC unit/make_system.c)
 target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
 target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep oscillate)
+    clusters laws timestep oscillate mixture)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)
@@ -43,6 +43,9 @@ foreach(t api errors ladder store laws pressure dt adaptive hardcore)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
+add_test(NAME lua.mixtures COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_mixtures.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.mixtures PROPERTIES LABELS lua)
 foreach(j 1 3)
   add_test(NAME lua.parallel_j${j} COMMAND bagnold run --quiet -j ${j}
            ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_parallel.lua)
