@@ -92,6 +92,9 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 # the same, measured to a target in chunks with the automatic discard
 add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
+# the same for a polydisperse sweep: its checkpoints carry the drawn radii
+add_test(NAME store.resume_poly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "poly=1 strain=0.3")
 # Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
 # checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
@@ -119,7 +122,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.resume_adaptive store.signals store.log store.dump
+set_tests_properties(store.resume store.resume_adaptive store.resume_poly store.signals store.log store.dump
                      store.full_disk store.format1 store.readers store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")

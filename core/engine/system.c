@@ -270,6 +270,12 @@ bg_status bg_system_create_state(const bg_params *p, double L, double strain,
         s->rad[i] = 0.5 * diameter[i];
         s->id[i] = i;
     }
+    /* a mixture's parameters claim its disks: a state that said otherwise
+     * could be stored but never read back (state_is_consistent) */
+    if (p->mixture.rule != BG_SIZES_RATIO && !bg_mixture_radii_fit(p, s->rad, msg, len)) {
+        bg_system_destroy(s);
+        return BG_EINVAL;
+    }
     st = finish(s, p, strain, msg, len);
     if (st != BG_OK) {
         bg_system_destroy(s);

@@ -72,6 +72,19 @@ void h5_write_particles_fixed(h5_ctx *c, hid_t p, const bg_system *s, double *d,
     h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
 }
 
+/* A disk's species: the paper's small 0 and big 1; a discrete mixture's
+ * the rank of its size among the sizes (0 the smallest, so {1, 1.4} is
+ * ratio's); a polydispersity's disks are one species of many diameters. */
+static int32_t species_of(const bg_mixture *mix, double d, double dmin)
+{
+    if (mix->rule == BG_SIZES_RATIO)
+        return d > dmin;
+    int32_t rank = 0;
+    for (int k = 0; mix->rule == BG_SIZES_DISCRETE && k < mix->count; k++)
+        rank += mix->size[k] < d;
+    return rank;
+}
+
 void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
 {
     bg_system_diameters(s, d);
@@ -80,7 +93,7 @@ void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
         dmin = d[i] < dmin ? d[i] : dmin;
     for (int i = 0; i < s->N; i++) {
         m[i] = 0.5 * BG_PI * d[i] * d[i];
-        species[i] = d[i] > dmin;
+        species[i] = species_of(&s->params.mixture, d[i], dmin);
     }
 }
 

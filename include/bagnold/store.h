@@ -16,7 +16,8 @@
  *                                  the wrapped positions (a disk wrapped
  *                                  across y = +-L/2 has rate L taken off or
  *                                  added to its x velocity)
- *   /particles/NAME/{diameter, mass, species}  (N): species 0 small, 1 big
+ *   /particles/NAME/{diameter, mass, species}  (N): species 0 small, 1 big (a
+ *                                          mixture: the rank of its size; 0 polydisperse)
  *   /parameters/NAME               the exact state (system.h, bg_state):
  *                                  parameters, clock, RNG as attributes; the
  *                                  disks in memory order, unwrapped, with the

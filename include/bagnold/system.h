@@ -1,8 +1,10 @@
-/* system.h — a sheared system of bidisperse soft disks: the particles,
+/* system.h — a sheared system of soft disks (bidisperse, or any mixture): the particles,
  * their box and neighbour list, and the clock, behind an opaque handle.
  *
  * Disks 0 .. N/2-1 are small (d = 1), N/2 .. N-1 big (d = ratio) in a
- * random start; a state given by the caller may hold any diameters. Mass
+ * random start, or those of p->mixture (params.h: sizes in blocks of slots,
+ * or drawn from the seed's generator); a state given by the caller may hold
+ * any diameters (under a mixture, only those it can give). Mass
  * is proportional to area, m_i = (pi/2) d_i^2 in units of m0 = rho0 d_s^2 / 2.
  * The engine reorders disks in memory as it likes; bg_system_state and
  * bg_system_diameters return them by original index, positions wrapped

@@ -50,7 +50,7 @@ typedef struct bg_frames {
     size_t count;          /* frames */
     double L;              /* the box side (edges) */
     double *diameter;      /* (N) */
-    int32_t *species;      /* (N): 0 small, 1 big */
+    int32_t *species;      /* (N): 0 small, 1 big (a mixture: its size's rank) */
     int64_t *step;         /* (count) */
     double *time, *offset; /* (count): the clock and the Lees-Edwards offset */
     double *position;      /* (count, N, 2), wrapped into [-L/2, L/2) */

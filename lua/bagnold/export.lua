@@ -7,7 +7,8 @@
 -- FILE is a trajectory (measure{dump = ...}), a snapshot (sys:save) or a
 -- run file holding its state; NAME picks its particle group where it has
 -- more than one. OUT is extended XYZ, one block per frame, which OVITO
--- (and ASE) open: for each disk its species ("small" or "big"), position,
+-- (and ASE) open: for each disk its species ("small" or "big"; a mixture's third
+-- size and on "size2", "size3", ..., its rank), position,
 -- velocity and radius, in the paper's units (d_s, tau_e). The box is the
 -- Lees-Edwards cell, sheared: Lattice="L 0 0  offset L 0  0 0 1" with
 -- pbc="T T F", so that OVITO draws the periodic images where the
@@ -72,7 +73,8 @@ function M.xyz(file, name, out, elements)
     for i = 1, t.N do
       local p, v = frame.position[i], frame.velocity[i]
       local x, y = p[1] + h, p[2] + h
-      f:write(string.format("%s %.17g %.17g 0 %.17g %.17g 0 %.17g\n", kinds[t.species[i]],
+      local kind = t.species[i]  -- a mixture's third size on: "size2", ... (its rank)
+      f:write(string.format("%s %.17g %.17g 0 %.17g %.17g 0 %.17g\n", kinds[kind] or "size" .. kind,
                             into_cell(x, y, L, offset), y, v[1], v[2], t.diameter[i] / 2))
     end
   end

@@ -33,12 +33,16 @@ end
 
 -- A size mixture's text (bagnold.check_system's model.mixture, a run's
 -- mixture: "1:0.5,1.4:0.5", "flat:0.2") as a part of run names, which
--- stay plain file names: "1x0.5+1.4x0.5", "flat0.2"; "" for none (the
--- paper's bidisperse ratio rule).
+-- stay plain, short file names: "1x0.5+1.4x0.5", "flat0.2", each number in
+-- 6 digits as phi and Q are (a resumed run's exact mixture is compared,
+-- check_finished); "" for none (the paper's bidisperse ratio rule).
 function M.mixture_label(text)
   if not text or text == "" then return "" end
-  if text:find("^%a") then return (text:gsub(":", "")) end
-  return (text:gsub(":", "x"):gsub(",", "+"))
+  local short = text:gsub("[^:,]+", function(x)
+    return tonumber(x) and string.format("%.6g", tonumber(x)) or x
+  end)
+  if short:find("^%a") then return (short:gsub(":", "")) end
+  return (short:gsub(":", "x"):gsub(",", "+"))
 end
 
 -- The quantities combined over runs: every number measure returns with an error.
@@ -69,7 +73,7 @@ end
 
 -- Records (each with phi or pressure, Q, rate and a measurement, or a
 -- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
--- tag, model, N, alpha, ratio) in order of appearance, combined.
+-- tag, model, N, alpha, ratio, mixture) in order of appearance, combined.
 function M.of(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
@@ -83,9 +87,9 @@ function M.of(runs)
     local state = r.pressure and string.format("P%.17g", r.pressure)
                   or string.format("%.17g", r.phi)
     local m = r.measurement  -- never two models in one point: their every parameter
-    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
+    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g|%s", state, r.Q, r.rate,
                               dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
-                              m.ratio or 1.4)
+                              m.ratio or 1.4, m.mixture or "")
     if m.kind == "oscillate" then  -- each drive its own point (bagnold.oscillatory)
       key = key .. string.format("|%.17g|%.17g|%d", m.amplitude, m.period, m.cycles)
     end

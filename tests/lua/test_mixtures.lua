@@ -3,8 +3,8 @@
 -- misuse named; the mixture in measurements, the store, run names,
 -- points and the CSV tables; a polydisperse state stored and continued
 -- bit for bit; a sweep resumed, and under -j 2, alike; bagnold plot.
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local bagnold = require "bagnold"
-local protocol = require "bagnold.protocol"
 local check = require "check"
 local E = check.check_error
 local exe = arg[1]
@@ -90,6 +90,23 @@ do
   poly:run{strain = 0.05}
   check.eq(check.state_bits(later), check.state_bits(poly), "continued bit for bit")
 end
+os.execute("rm -rf '" .. dir .. "'")
+
+-- three sizes in a file: species are the sizes' ranks, and export names them
+dir = check.tmpdir()
+do
+  local store <close> = bagnold.open(dir .. "/three", "new")
+  c.rate = 1e-2
+  c:measure{strain = 0.01, store = store, name = "three", every = 0.001}
+end
+local t = bagnold.read_frames(dir .. "/three/runs/three.h5")
+local seen = {}
+for i = 1, t.N do seen[t.species[i]] = (seen[t.species[i]] or 0) + 1 end
+check.eq(seen[0] .. " " .. seen[1] .. " " .. seen[2], "30 31 40", "species 0, 1, 2 by size")
+check.eq(require("bagnold.export").xyz(dir .. "/three/runs/three.h5", nil, dir .. "/three.xyz"),
+         1, "exported")
+local xyz = io.open(dir .. "/three.xyz"):read("a")
+check.ok(xyz:find("\nsize2 ", 1, true) and xyz:find("\nbig ", 1, true), "the third size's name")
 os.execute("rm -rf '" .. dir .. "'")
 
 -- a sweep: names, points, tables; --resume and -j 2 alike; bagnold plot
