@@ -42,6 +42,23 @@ function M.sh(cmd)
   return out:gsub("rc=%d+%s*$", ""), rc
 end
 
+-- A protocol script run in part (its arg[2] = part), then --resume'd into
+-- one fresh directory, and whole under -j 2 into another: checks each
+-- ends well and that the two print the same, to the bit; returns the
+-- resumed run's output and the two directories (the caller removes them).
+function M.resumed_as_farmed(exe, script, part)
+  local a, b = M.tmpdir(), M.tmpdir()
+  os.execute("rm -rf '" .. a .. "' '" .. b .. "'")
+  local out1, rc1 = M.sh(string.format("%q run --quiet %q %q %s", exe, script, a, part))
+  M.eq(rc1, 0, "the first part: " .. out1)
+  local out2, rc2 = M.sh(string.format("%q run --quiet --resume %q %q", exe, script, a))
+  M.eq(rc2, 0, "resumed: " .. out2)
+  local out3, rc3 = M.sh(string.format("%q run --quiet -j 2 %q %q", exe, script, b))
+  M.eq(rc3, 0, "-j 2: " .. out3)
+  M.eq(out2, out3, "resumed and -j 2 alike, to the bit")
+  return out2, a, b
+end
+
 -- A fresh directory for a test's files (the caller removes it).
 function M.tmpdir()
   local dir = os.tmpname()

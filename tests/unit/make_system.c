@@ -26,3 +26,13 @@ bg_system *make_system(int N, double phi, double Q, double rate, uint64_t seed)
     p.seed = seed;
     return make_system_from(&p);
 }
+
+void set_sizes(bg_params *p, int n, const double *size, const double *fraction)
+{
+    p->mixture.rule = BG_SIZES_DISCRETE;
+    p->mixture.count = n;
+    for (int k = 0; k < n; k++) {
+        p->mixture.size[k] = size[k];
+        p->mixture.fraction[k] = fraction[k];
+    }
+}

@@ -14,4 +14,8 @@ bg_system *make_system(int N, double phi, double Q, double rate, uint64_t seed);
 /* The same from parameters the test filled in itself (bg_params_init first). */
 bg_system *make_system_from(const bg_params *p);
 
+/* Makes p's disks a discrete mixture of the n sizes in number fractions
+ * (params.h, bg_mixture), unchecked: a test of the checks sets wrong ones. */
+void set_sizes(bg_params *p, int n, const double *size, const double *fraction);
+
 #endif

@@ -8,8 +8,7 @@
  * oscillator with that pair's m_ij = m_i m_j / (m_i + m_j), m = (pi/2) d^2,
  * and d_ij: w0^2 = 1 / (d_ij^2 m_ij), g = 1 / (Q m_ij), tau = pi / sqrt(w0^2
  * - g^2/4), e = exp(-g tau / 2); the steps from the smallest disks; a
- * polydisperse state continued bit for bit; the text form; every misuse
- * named. */
+ * polydisperse state continued bit for bit; the text form. */
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
@@ -35,12 +34,7 @@ static bg_params base(int N)
 static bg_params discrete(int N, int count, const double *size, const double *fraction)
 {
     bg_params p = base(N);
-    p.mixture.rule = BG_SIZES_DISCRETE;
-    p.mixture.count = count;
-    for (int k = 0; k < count; k++) {
-        p.mixture.size[k] = size[k];
-        p.mixture.fraction[k] = fraction[k];
-    }
+    set_sizes(&p, count, size, fraction);
     return p;
 }
 
@@ -261,34 +255,11 @@ static void check_text(void)
     CHECK(bg_mixture_parse("", &m, msg, sizeof msg) == BG_OK && m.rule == BG_SIZES_RATIO);
 }
 
-/* The check fails, its message naming the problem. */
-static void rejects(bg_params p, const char *name)
+/* N need not be even for a mixture; the distributions' names (the range
+ * checks' messages are test_params.c's). */
+static void check_names(void)
 {
-    char msg[256] = "";
-    CHECK(bg_params_check(&p, msg, sizeof msg) == BG_EINVAL);
-    if (!strstr(msg, name)) {
-        fprintf(stderr, "message '%s' does not name '%s'\n", msg, name);
-        check_failures++;
-    }
-}
-
-static void check_errors(void)
-{
-    const double two[] = {1.0, 1.4};
-    rejects(discrete(64, 2, two, (double[]){0.5, 0.6}), "fractions sum to 1.1");
-    rejects(discrete(64, 2, (double[]){-1.0, 1.4}, (double[]){0.5, 0.5}), "sizes[1] = -1");
-    rejects(discrete(64, 2, two, (double[]){0.0, 1.0}), "fractions[1] = 0");
-    rejects(discrete(64, 2, (double[]){1.0, 1.0}, (double[]){0.5, 0.5}), "each size once");
-    rejects(discrete(64, 2, (double[]){1.0, 20.0}, (double[]){0.5, 0.5}), "at most 10 times");
-    rejects(discrete(64, 0, two, two), "0 sizes given");
-    rejects(discrete(64, 2, two, (double[]){0.999, 0.001}), "no disk of size 1.4");
-    rejects(polydisperse(64, BG_SIZES_FLAT, 0.0), "width = 0");
-    rejects(polydisperse(64, BG_SIZES_LOGNORMAL, 0.7), "width = 0.7");
-    rejects(polydisperse(64, (bg_size_rule)9, 0.1), "unknown (flat, lognormal)");
-    bg_params acc = polydisperse(64, BG_SIZES_FLAT, 0.1);
-    acc.dt_rule = BG_DT_ACCURATE;
-    rejects(acc, "continuum");
-    bg_params odd = polydisperse(63, BG_SIZES_FLAT, 0.1);  /* N need not be even */
+    bg_params odd = polydisperse(63, BG_SIZES_FLAT, 0.1);
     char msg[256];
     CHECK(bg_params_check(&odd, msg, sizeof msg) == BG_OK);
     CHECK(!strcmp(bg_size_rule_name(BG_SIZES_FLAT), "flat"));
@@ -305,6 +276,6 @@ int main(void)
     check_steps();
     check_state();
     check_text();
-    check_errors();
+    check_names();
     return CHECK_DONE();
 }

@@ -1,6 +1,7 @@
 /* test_params.c — defaults, the heuristic step and every range check. */
 #include <string.h>
 #include "check.h"
+#include "make_system.h"
 #include <bagnold/params.h>
 
 static bg_params good(void)
@@ -21,6 +22,42 @@ static void rejects(bg_params p, const char *name)
         fprintf(stderr, "message '%s' does not name '%s'\n", msg, name);
         check_failures++;
     }
+}
+
+/* good()'s parameters with a discrete mixture of n sizes, or a
+ * polydispersity (params.h). */
+static bg_params mixed(int n, const double *size, const double *fraction)
+{
+    bg_params p = good();
+    set_sizes(&p, n, size, fraction);
+    return p;
+}
+
+static bg_params poly(bg_size_rule rule, double width)
+{
+    bg_params p = good();
+    p.mixture.rule = rule;
+    p.mixture.width = width;
+    return p;
+}
+
+/* Each wrong size spec is refused, the message naming what is wrong. */
+static void check_mixtures(void)
+{
+    const double two[] = {1.0, 1.4};
+    rejects(mixed(2, two, (double[]){0.5, 0.6}), "fractions sum to 1.1");
+    rejects(mixed(2, (double[]){-1.0, 1.4}, (double[]){0.5, 0.5}), "sizes[1] = -1");
+    rejects(mixed(2, two, (double[]){0.0, 1.0}), "fractions[1] = 0");
+    rejects(mixed(2, (double[]){1.0, 1.0}, (double[]){0.5, 0.5}), "each size once");
+    rejects(mixed(2, (double[]){1.0, 20.0}, (double[]){0.5, 0.5}), "at most 10 times");
+    rejects(mixed(0, two, two), "0 sizes given");
+    rejects(mixed(2, two, (double[]){0.999, 0.001}), "no disk of size 1.4");
+    rejects(poly(BG_SIZES_FLAT, 0.0), "width = 0");
+    rejects(poly(BG_SIZES_LOGNORMAL, 0.7), "width = 0.7");
+    rejects(poly((bg_size_rule)9, 0.1), "unknown (flat, lognormal)");
+    bg_params accurate = poly(BG_SIZES_FLAT, 0.1);
+    accurate.dt_rule = BG_DT_ACCURATE;
+    rejects(accurate, "continuum");
 }
 
 int main(void)
@@ -85,5 +122,6 @@ int main(void)
     p.law = BG_RD0;
     CHECK(bg_params_check(&p, msg, sizeof msg) == BG_OK);
     CHECK_NEAR(bg_params_step(&p), 0.1 / p.Q, 0);  /* the overdamped row's step */
+    check_mixtures();
     return CHECK_DONE();
 }
