@@ -6,8 +6,8 @@
 --                            period, cycles, discard = 1, samples = 64,
 --                            flow = "boundary" | "affine", Q = 1,
 --                            seed = 1, relax = 2000, ratio, alpha, dt,
---                            dissipation, dynamics, tag, out, overwrite, compact,
---                            on_run}
+--                            dissipation, dynamics, sizes, fractions, polydispersity,
+--                            tag, out, overwrite, compact, on_run}
 --
 -- One chain per phi: a random start at rate 0, relaxed for `relax` tau_e
 -- (the forces of a jammed packing balance; an unjammed one comes apart),
@@ -40,7 +40,15 @@ local M = {}
 local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycles = true,
                     discard = true, samples = true, flow = true, Q = true, seed = true, relax = true,
                     ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
-                    tag = true, out = true, overwrite = true, compact = true, on_run = true}
+                    tag = true, out = true, overwrite = true, compact = true, on_run = true,
+                    sizes = true, fractions = true, polydispersity = true}
+
+-- The options of a chain's system at phi, for bagnold.system (and its check).
+local function system_options(o, phi)
+  return {N = o.N, phi = phi, Q = o.Q, seed = o.seed, ratio = o.ratio, alpha = o.alpha,
+          dt = o.dt, dissipation = o.dissipation, dynamics = o.dynamics, sizes = o.sizes,
+          fractions = o.fractions, polydispersity = o.polydispersity}
+end
 
 local function fail(fmt, ...) error("amplitude_sweep: " .. string.format(fmt, ...), 3) end
 
@@ -76,16 +84,16 @@ local function check(o)
   if o.tag ~= nil and (type(o.tag) ~= "string" or not o.tag:find("^[%w.-]+$")) then
     fail("tag must be letters, digits, '.' and '-'")
   end
-  local ok, why = bagnold.check_system{N = o.N, phi = numbers("phi", o.phi)[1], Q = o.Q,
-                                       ratio = o.ratio, alpha = o.alpha, dt = o.dt,
-                                       dissipation = o.dissipation, dynamics = o.dynamics}
+  local ok, why = bagnold.check_system(system_options(o, numbers("phi", o.phi)[1]))
   if not ok then fail("%s", why) end
   return amplitudes
 end
 
 -- The name of step `gamma0` of a chain.
 function M.run_name(o, phi, gamma0)
-  local model = points.model_of(o)
+  local _, physics = bagnold.check_system(system_options(o, phi))
+  local model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
+                                mixture = physics.mixture}
   return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s%s", o.N, phi, o.Q or 1, gamma0,
                        o.period, o.flow == "affine" and "_affine" or "",
                        model ~= "" and "_" .. model or "",
@@ -93,9 +101,7 @@ function M.run_name(o, phi, gamma0)
 end
 
 local function chain_start(o, phi)
-  local sys = bagnold.system{N = o.N, phi = phi, Q = o.Q, seed = o.seed, ratio = o.ratio,
-                             alpha = o.alpha, dt = o.dt, dissipation = o.dissipation,
-                             dynamics = o.dynamics}
+  local sys = bagnold.system(system_options(o, phi))
   sys:run{time = o.relax or 2000}
   return sys
 end
@@ -175,9 +181,7 @@ end
 -- and whole cycles of T / dt' steps, dt' <= dt as oscillate.h cuts them),
 -- none run.
 local function estimate_only(o, amplitudes, tasks)
-  local _, model = bagnold.check_system{N = o.N, phi = tasks[1].phi, Q = o.Q, ratio = o.ratio,
-                                        alpha = o.alpha, dt = o.dt, dissipation = o.dissipation,
-                                        dynamics = o.dynamics}
+  local _, model = bagnold.check_system(system_options(o, tasks[1].phi))
   local M_ = o.samples or 64
   local per_cycle = math.max(1, math.ceil(o.period / (M_ * model.dt) - 1e-9)) * M_
   local steps = math.ceil((o.relax or 2000) / model.dt) + #amplitudes * o.cycles * per_cycle

@@ -6,6 +6,7 @@
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local bagnold = require "bagnold"
 local check = require "check"
+local protocol = require "bagnold.protocol"
 local E = check.check_error
 local exe = arg[1]
 
@@ -135,6 +136,14 @@ check.ok(runs_csv:find(",flat:0.2,", 1, true), "runs.csv too")
 local plotted, rcp = check.sh(string.format("%q plot %q", exe, d2))
 check.eq(rcp, 0, "bagnold plot: " .. plotted)
 os.execute("rm -rf '" .. d1 .. "' '" .. d2 .. "' '" .. script:gsub("/sweep.lua$", "") .. "'")
+
+-- an amplitude sweep of a mixture: its runs named and recorded so
+local osc = protocol.amplitude_sweep{N = 64, phi = 0.8, amplitudes = {1e-2}, period = 50,
+                                     cycles = 2, relax = 50, sizes = {1, 2},
+                                     fractions = {0.75, 0.25}}
+check.ok(osc.runs[1].name:find("_1x0.75+2x0.25", 1, true), "the oscillatory run's name: "
+         .. osc.runs[1].name)
+check.eq(osc.runs[1].measurement.mixture, "1:0.75,2:0.25", "its measurement's mixture")
 
 -- a bidisperse directory's tables keep their columns
 local plain = bagnold.system(base):measure{strain = 0.05}
