@@ -188,6 +188,12 @@ static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
                          "info may repeat a parameter, never change it", a->name,
                          a->string ? a->string : lua_pushfstring(L, "%f", a->number),
                          own[k].name, own[k].value);
+    char text[BG_MIXTURE_SIZES * 52];  /* and the size mixture's text (params.h) */
+    bg_mixture_format(&bg_system_params(s)->mixture, 17, text, sizeof text);
+    if (!strcmp(a->name, "mixture") && (!a->string || strcmp(a->string, text)))
+        bg_lua_error(L, "measure: info.mixture = %s disagrees with the system's mixture '%s': "
+                     "info may repeat a parameter, never change it",
+                     a->string ? a->string : "a number", text);
 }
 
 /* An info key may not be a name a record's readers take from the

@@ -91,21 +91,24 @@ double bg_params_default_dt(double Q);
 
 /* The largest step bagnold lets a user choose without asking: a quarter
  * of 2 / lambda, where lambda = gamma/2 + sqrt(gamma^2/4 + omega0^2) is
- * the fastest rate of the stiffest contact (two small disks, spring plus
- * dashpot, the stiffness at the largest overlap for alpha > 2), beyond
+ * the fastest rate of the stiffest contact (two small disks, or two of a
+ * mixture's smallest, spring plus dashpot, the stiffness at the largest
+ * overlap for alpha > 2), beyond
  * which an explicit step goes unstable. Closer to that bound the physics
  * is already wrong (at Q = 1 and dt = 0.7, D is 3.8 times W). The paper's
  * default step stays below it for every Q. */
 double bg_params_safe_dt(const bg_params *p);
 
 /* The accurate step (timestep.c): the largest at which a head-on collision
- * of each pair type has its mean 1 - e within 1% and its duration within
- * 0.5% of the exact values, at most the safe step and 0.2 Q; 0 where it is
- * not derived (Q = inf, a law other than CD_n, alpha != 2, overdamped). */
+ * of each pair type (of a discrete mixture: of its sizes) has its mean
+ * 1 - e within 1% and its duration within 0.5% of the exact values, at
+ * most the safe step and 0.2 Q; 0 where it is not derived (Q = inf, a law
+ * other than CD_n, alpha != 2, overdamped, a polydispersity). */
 double bg_params_accurate_dt(const bg_params *p);
 
 /* The step a system with these parameters integrates with: dt if set,
- * else the rule's for Q (0 when neither exists); overdamped, 0.1 tau_0,
+ * else the rule's for Q (0 when neither exists; a mixture's paper step
+ * times min(1, d_min^2), mixture.c); overdamped, 0.1 tau_0 (times the same),
  * the relaxation time tau_0 = k_d d_s^2 / k_e = 1/Q. */
 double bg_params_step(const bg_params *p);
 

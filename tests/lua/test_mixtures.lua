@@ -81,6 +81,8 @@ local dir = check.tmpdir() .. "/store"
 do
   local store <close> = bagnold.open(dir, "new")
   poly:measure{strain = 0.1, store = store, name = "poly"}
+  E("info.mixture = flat:0.3 disagrees with the system's mixture 'lognormal:0.2'",
+    poly.measure, poly, {strain = 0.01, store = store, name = "x", info = {mixture = "flat:0.3"}})
   local r = store:runs()[1]
   check.eq(r.mixture, "lognormal:0.2", "the run's mixture")
   local later <close> = store:state("poly")
