@@ -58,9 +58,9 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 }
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
+                                          "sizes", "fractions", "polydispersity",
                                           "dt", "skin", "unsafe_dt", "dissipation",
-                                          "dynamics", "pressure", "pressure_time", "sizes",
-                                          "fractions", "polydispersity", NULL};
+                                          "dynamics", "pressure", "pressure_time", NULL};
 
 /* Option `key` (a name that back() turns into an index, def if absent),
  * or an error listing the names allowed. */
@@ -261,6 +261,7 @@ int bg_lua_system_check(lua_State *L)
         lua_pushnumber(L, p.ratio);
         lua_setfield(L, -2, "ratio");
     }
+    push_mixture(L, &p);
     lua_pushnumber(L, p.alpha);
     lua_setfield(L, -2, "alpha");
     lua_pushnumber(L, bg_params_step(&p));
@@ -275,7 +276,6 @@ int bg_lua_system_check(lua_State *L)
         lua_pushnumber(L, bg_params_pressure_time(&p));
         lua_setfield(L, -2, "pressure_time");
     }
-    push_mixture(L, &p);
     return 2;
 }
 
@@ -328,11 +328,11 @@ static void push_series(lua_State *L, const bg_measurement *m)
  * is a typo (m.Bpp), an error. */
 static const char *const optional_fields[] = {
     "phi", "pressure", "name",
+    "mixture", "ratio",  /* a size mixture's text, and then no ratio (params.h) */
     /* a run's record: what a store or a sweep writes with some runs only */
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
     "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time",
-    "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
-    "mixture", "ratio", NULL};  /* a size mixture's text (and no ratio then), where there is one (params.h) */
+    "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
 
 static int cmp_names(const void *a, const void *b)
 {
@@ -634,9 +634,9 @@ static int l_index(lua_State *L)
 static int is_readonly(const char *k)
 {
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
-                                         "dt_rule",
+                                         "dt_rule", "mixture",
                                          "ratio", "alpha", "dissipation", "dynamics",
-                                         "box_work", "mixture", NULL};
+                                         "box_work", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;

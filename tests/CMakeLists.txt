@@ -43,9 +43,6 @@ foreach(t api errors ladder store laws pressure dt adaptive hardcore)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
-add_test(NAME lua.mixtures COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_mixtures.lua
-         $<TARGET_FILE:bagnold>)
-set_tests_properties(lua.mixtures PROPERTIES LABELS lua)
 foreach(j 1 3)
   add_test(NAME lua.parallel_j${j} COMMAND bagnold run --quiet -j ${j}
            ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_parallel.lua)
@@ -57,6 +54,11 @@ set_tests_properties(lua.cli PROPERTIES LABELS lua)
 add_test(NAME lua.oscillate COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_oscillate.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.oscillate PROPERTIES LABELS lua)
+# size mixtures through Lua: bit identity, phi, misuse, the store, names,
+# tables, --resume and -j 2, bagnold plot
+add_test(NAME lua.mixtures COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_mixtures.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.mixtures PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)
@@ -87,14 +89,15 @@ endif()
 # and the loader fuzzed with bit flips at length.
 add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 8)
+# the same for a polydisperse sweep: its checkpoints carry the drawn radii
+add_test(NAME store.resume_poly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "poly=1 strain=0.3")
+set_tests_properties(store.resume_poly PROPERTIES LABELS store)
 add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 60)
 # the same, measured to a target in chunks with the automatic discard
 add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
-# the same for a polydisperse sweep: its checkpoints carry the drawn radii
-add_test(NAME store.resume_poly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
-         $<TARGET_FILE:bagnold> 5 "poly=1 strain=0.3")
 # Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
 # checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
@@ -122,7 +125,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.resume_adaptive store.resume_poly store.signals store.log store.dump
+set_tests_properties(store.resume store.resume_adaptive store.signals store.log store.dump
                      store.full_disk store.format1 store.readers store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")

@@ -161,9 +161,10 @@ end
 
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
+                    sizes = true, fractions = true, polydispersity = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
                     tag = true, dissipation = true, dynamics = true, pressure = true,
-                    pressure_time = true, sizes = true, fractions = true, polydispersity = true}
+                    pressure_time = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
@@ -202,9 +203,9 @@ end
 local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
           ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
+          sizes = o.sizes, fractions = o.fractions, polydispersity = o.polydispersity,
           dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
-          pressure_time = o.pressure_time, sizes = o.sizes, fractions = o.fractions,
-          polydispersity = o.polydispersity}
+          pressure_time = o.pressure_time}
 end
 
 local function chain_start(o, chain, rates)
@@ -358,10 +359,13 @@ local function check_finished(name, m, info, strain, mo, store, physics)
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
   end
-  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time",
-                     "mixture"} do
+  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time"} do
     local have = m[k] or model_defaults[k]
     if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
+  end
+  -- the sizes: a size mixture's text, or none (the ratio rule, compared above)
+  if m.mixture ~= physics.mixture then
+    differs("mixture", m.mixture or "none", physics.mixture or "none")
   end
   -- a run to a target grew by chunks of the strain asked for
   local done = (m.plan_chunk or m.plan_steps) * m.dt * m.rate
