@@ -188,8 +188,8 @@ static void check_extreme_pair(void)
         CHECK(bg_collide(d1, d2, Q, 1e-3, 2.0, &c, msg, sizeof msg) == BG_OK);
         CHECK_NEAR(c.e, e, 2e-3);
         CHECK_NEAR(c.duration, tau, 2e-3 * tau);
-        fprintf(stderr, "extreme pair d = %.4f, %.4f, Q = %g: e %.6f (exact %.6f), "
-                "duration %.5f (exact %.5f)\n", d1, d2, Q, c.e, e, c.duration, tau);
+        fprintf(stderr, "extreme pair d = %.4f, %.4f, Q = %g: e %.7f (exact %.7f), "
+                "duration %.7f (exact %.7f)\n", d1, d2, Q, c.e, e, c.duration, tau);
     }
 }
 
