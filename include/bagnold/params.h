@@ -58,8 +58,7 @@ typedef struct bg_mixture {
 typedef struct bg_params {
     int N;          /* number of disks: even, half small and half big (the ratio rule) */
     double phi;     /* packing fraction, sets the box side L */
-    double ratio;   /* d_b / d_s (default 1.4) */
-    bg_mixture mixture;  /* or other sizes (default: the ratio rule, as ever) */
+    double ratio;   /* d_b / d_s (default 1.4); or the sizes of mixture, below */
     double alpha;   /* elastic exponent, V = (1/alpha)(1 - r/d)^alpha, > 1 (default 2) */
     double Q;       /* collision elasticity tau_d / tau_e; INFINITY: no dissipation */
     double rate;    /* strain rate gamma-dot, >= 0 (default 0) */
@@ -72,6 +71,9 @@ typedef struct bg_params {
                             * (barostat.h), and phi with it; 0: constant volume */
     double pressure_time;  /* the barostat's relaxation time; 0: 10 / rate */
     bg_dt_rule dt_rule;    /* how dt = 0 derives the step (default BG_DT_PAPER) */
+    /* the disks' sizes (default: the ratio rule, as ever); last, so that the
+     * fields above keep their offsets, and the hot loops their encodings */
+    bg_mixture mixture;
 } bg_params;
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
