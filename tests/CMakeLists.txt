@@ -6,7 +6,7 @@ add_library(bagnold_test_support STATIC unit/make_system.c)
 target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
 target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep oscillate)
+    clusters laws timestep oscillate mixture)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)
@@ -54,6 +54,11 @@ set_tests_properties(lua.cli PROPERTIES LABELS lua)
 add_test(NAME lua.oscillate COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_oscillate.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.oscillate PROPERTIES LABELS lua)
+# size mixtures through Lua: bit identity, phi, misuse, the store, names,
+# tables, --resume and -j 2, bagnold plot
+add_test(NAME lua.mixtures COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_mixtures.lua
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(lua.mixtures PROPERTIES LABELS lua)
 add_test(NAME lua.table COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_table.lua
          $<TARGET_FILE:bagnold>)
 set_tests_properties(lua.table PROPERTIES LABELS lua)
@@ -84,6 +89,10 @@ endif()
 # and the loader fuzzed with bit flips at length.
 add_test(NAME store.resume COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 8)
+# the same for a polydisperse sweep: its checkpoints carry the drawn radii
+add_test(NAME store.resume_poly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "poly=1 strain=0.3")
+set_tests_properties(store.resume_poly PROPERTIES LABELS store)
 add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 60)
 # the same, measured to a target in chunks with the automatic discard

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "contact.h"
+#include "mixture.h"
 #include "steppers.h"
 
 void bg_params_init(bg_params *p)
@@ -13,6 +14,7 @@ void bg_params_init(bg_params *p)
     p->N = 0;
     p->phi = 0.0;
     p->ratio = 1.4;
+    memset(&p->mixture, 0, sizeof p->mixture);  /* BG_SIZES_RATIO */
     p->alpha = 2.0;
     p->Q = 1.0;
     p->rate = 0.0;
@@ -102,6 +104,14 @@ double bg_params_default_dt(double Q)
     return fmin(fmin(0.5 / Q, 0.1), 0.2 * Q);
 }
 
+/* d_min^2 of the smallest disk p's sizes can give (1 for the ratio rule). */
+static double smallest_d2(const bg_params *p)
+{
+    double d_min, d_max;
+    bg_mixture_range(p, &d_min, &d_max);
+    return d_min * d_min;
+}
+
 double bg_params_safe_dt(const bg_params *p)
 {
     const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
@@ -110,13 +120,16 @@ double bg_params_safe_dt(const bg_params *p)
     /* the law's dashpot or drag, whichever it has (contact.h) */
     const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
     const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
+    /* a mixture's two smallest disks, of d_min: the mass ~ d^2, the
+     * stiffness k_e/d^2 (d2 = 1 exactly for the ratio rule) */
+    const double d2 = smallest_d2(p), m_small = m_red * d2, k_small = k / d2;
     if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
-        return 0.5 / (2.0 * k / kd);
+        return 0.5 / (2.0 * k_small / kd);
     /* the pair's damping rate: its dashpot on the reduced mass, or each
      * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
      * law's damped_mass, contact.h) */
-    const double gamma = kd / (law->damped_mass * m_red);
-    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k / m_red);
+    const double gamma = kd / (law->damped_mass * m_small);
+    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k_small / m_small);
     return 0.5 / lambda;
 }
 
@@ -156,12 +169,15 @@ double bg_params_pressure_time(const bg_params *p)
 
 bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
 {
-    if (p->N < 2 || p->N % 2 != 0 || p->N > (1 << 28))
-        FAIL("N = %d: must be even, between 2 and 2^28", p->N);
+    const int mixed = p->mixture.rule != BG_SIZES_RATIO;  /* N need not be even then */
+    if (p->N < 2 || (!mixed && p->N % 2 != 0) || p->N > (1 << 28))
+        FAIL("N = %d: must be %sbetween 2 and 2^28", p->N, mixed ? "" : "even, ");
     if (!(p->phi > 0.0 && p->phi <= 1.0))
         FAIL("phi = %g: the packing fraction must be in (0, 1]", p->phi);
     if (!(p->ratio >= 1.0 && p->ratio <= 10.0))
         FAIL("ratio = %g: the diameter ratio d_b/d_s must be in [1, 10]", p->ratio);
+    if (mixed && bg_mixture_check(p, msg, len) != BG_OK)
+        return BG_EINVAL;
     if (!(p->alpha > 1.0 && p->alpha <= 10.0))
         FAIL("alpha = %g: the elastic exponent must be in (1, 10]", p->alpha);
     if (!(p->Q > 0.0))  /* INFINITY passes: elastic collisions */
@@ -185,6 +201,11 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
              "finite Q (k_d = 1/Q)", bg_dynamics_name(p->dynamics),
              drag_laws(names, sizeof names), names);
+    if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0
+        && (p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL))
+        FAIL("dt = \"accurate\" is derived for the pair types of discrete sizes, and a "
+             "%s polydispersity has a continuum of them: give dt as a number",
+             bg_size_rule_name(p->mixture.rule));
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q): give dt as a number");

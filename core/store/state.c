@@ -72,6 +72,19 @@ void h5_write_particles_fixed(h5_ctx *c, hid_t p, const bg_system *s, double *d,
     h5_write(c, p, "species", H5T_NATIVE_INT32, 1, &n, 0, species);
 }
 
+/* A disk's species: the paper's small 0 and big 1; a discrete mixture's
+ * the rank of its size among the sizes (0 the smallest, so {1, 1.4} is
+ * ratio's); a polydispersity's disks are one species of many diameters. */
+static int32_t species_of(const bg_mixture *mix, double d, double dmin)
+{
+    if (mix->rule == BG_SIZES_RATIO)
+        return d > dmin;
+    int32_t rank = 0;
+    for (int k = 0; mix->rule == BG_SIZES_DISCRETE && k < mix->count; k++)
+        rank += mix->size[k] < d;
+    return rank;
+}
+
 void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
 {
     bg_system_diameters(s, d);
@@ -80,7 +93,7 @@ void h5_per_disk(const bg_system *s, double *d, double *m, int32_t *species)
         dmin = d[i] < dmin ? d[i] : dmin;
     for (int i = 0; i < s->N; i++) {
         m[i] = 0.5 * BG_PI * d[i] * d[i];
-        species[i] = d[i] > dmin;
+        species[i] = species_of(&s->params.mixture, d[i], dmin);
     }
 }
 
@@ -171,6 +184,11 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     STATE_LATER(W_LATER)
 #undef W_LATER
     h5_attr_uint64s(c, g, "seed", &st.params.seed, 0);
+    if (st.params.mixture.rule != BG_SIZES_RATIO) {  /* none: the ratio rule, as before */
+        char mixture[BG_MIXTURE_SIZES * 52];
+        h5_attr_string(c, g, "mixture", bg_mixture_format(&st.params.mixture, 17, mixture,
+                                                          sizeof mixture));
+    }
 #define W_DOUBLE(f) h5_attr_double(c, g, #f, st.f);
     STATE_DOUBLES(W_DOUBLE)
 #undef W_DOUBLE
@@ -313,6 +331,12 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 #undef R_PARAM
     h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
     read_law(c, g, &st->params);
+    if (h5_exists_attr(g, "mixture")) {  /* the exact text of bg_mixture_format */
+        char *text = h5_read_attr_string_dup(c, g, "mixture"), why[256];
+        if (text && bg_mixture_parse(text, &st->params.mixture, why, sizeof why) != BG_OK)
+            h5_fail(c, BG_EFORMAT, "%s", why);
+        free(text);
+    }
 #define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
     STATE_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE

@@ -9,7 +9,8 @@
 --                        rungs of a hard-core ladder. protocol.points is this function.
 --   combine(records)     one point from the records of its runs
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
---                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped"
+--                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
+--                        and a size mixture's label after them ("CDt_flat0.2", mixture_label)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
@@ -24,8 +25,24 @@ local M = {}
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
-  if law == "CDn" and dynamics == "inertial" then return "" end
+  local sizes = M.mixture_label(o.mixture)
+  if law == "CDn" and dynamics == "inertial" then return sizes end
   return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+         .. (sizes ~= "" and "_" .. sizes or "")
+end
+
+-- A size mixture's text (bagnold.check_system's model.mixture, a run's
+-- mixture: "1:0.5,1.4:0.5", "flat:0.2") as a part of run names, which
+-- stay plain, short file names: "1x0.5+1.4x0.5", "flat0.2", each number in
+-- 6 digits as phi and Q are (a resumed run's exact mixture is compared,
+-- check_finished); "" for none (the paper's bidisperse ratio rule).
+function M.mixture_label(text)
+  if not text or text == "" then return "" end
+  local short = text:gsub("[^:,]+", function(x)
+    return tonumber(x) and string.format("%.6g", tonumber(x)) or x
+  end)
+  if short:find("^%a") then return (short:gsub(":", "")) end
+  return (short:gsub(":", "x"):gsub(",", "+"))
 end
 
 -- The quantities combined over runs: every number measure returns with an error.
@@ -33,7 +50,7 @@ function M.combine(records)
   local first = records[1].measurement
   local r1 = records[1]
   local point = {phi = r1.phi, Q = r1.Q, rate = r1.rate, N = r1.N or first.N, dt = r1.dt,
-                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio,
+                 tag = r1.tag, alpha = first.alpha, ratio = first.ratio, mixture = first.mixture,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}}
@@ -56,7 +73,7 @@ end
 
 -- Records (each with phi or pressure, Q, rate and a measurement, or a
 -- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
--- tag, model, N, alpha, ratio) in order of appearance, combined.
+-- tag, model, N, alpha, ratio, mixture) in order of appearance, combined.
 function M.of(runs)
   local points, by_key = {}, {}
   for _, r in ipairs(runs) do
@@ -70,9 +87,9 @@ function M.of(runs)
     local state = r.pressure and string.format("P%.17g", r.pressure)
                   or string.format("%.17g", r.phi)
     local m = r.measurement  -- never two models in one point: their every parameter
-    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g", state, r.Q, r.rate,
+    local key = string.format("%s|%.17g|%.17g|%.17g|%s|%s|%s|%.17g|%.17g|%s", state, r.Q, r.rate,
                               dt or 0, r.tag or "", r.model, r.N or m.N, m.alpha or 2,
-                              m.ratio or 1.4)
+                              m.ratio or 1.4, m.mixture or "")
     if m.kind == "oscillate" then  -- each drive its own point (bagnold.oscillatory)
       key = key .. string.format("|%.17g|%.17g|%d", m.amplitude, m.period, m.cycles)
     end

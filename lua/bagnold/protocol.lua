@@ -161,6 +161,7 @@ end
 
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
+                    sizes = true, fractions = true, polydispersity = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
                     tag = true, dissipation = true, dynamics = true, pressure = true,
                     pressure_time = true}
@@ -183,6 +184,8 @@ end
 -- The step a chain integrates with, as a number (its rule's for a name).
 local function step_of(o, chain)
   local dt = M.dt_of(o, chain)
+  -- a mixture's step follows its sizes (mixture.c): the model's, as derived
+  if chain.physics and chain.physics.mixture then return chain.physics.dt end
   if dt == "accurate" then return bagnold.accurate_dt(chain.Q, o.ratio) end
   return type(dt) == "number" and dt or bagnold.default_dt(chain.Q)
 end
@@ -200,6 +203,7 @@ end
 local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
           ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
+          sizes = o.sizes, fractions = o.fractions, polydispersity = o.polydispersity,
           dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
           pressure_time = o.pressure_time}
 end
@@ -301,7 +305,11 @@ function M.chains(o)
       local chain = chains[#chains]
       local ok, msg = pcall(function()
         local _, physics = bagnold.check_system(chain_options(o, chain, rates))
-        for j = #chains - runs + 1, #chains do chains[j].physics = physics end  -- seeds apart, one model
+        for j = #chains - runs + 1, #chains do  -- seeds apart, one model
+          chains[j].physics = physics
+          chains[j].model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
+                                            mixture = physics.mixture}
+        end
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
           if every ~= nil and not (type(every) == "number" and every > 0 and every <= strain) then
@@ -354,6 +362,10 @@ local function check_finished(name, m, info, strain, mo, store, physics)
   for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time"} do
     local have = m[k] or model_defaults[k]
     if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
+  end
+  -- the sizes: a size mixture's text, or none (the ratio rule, compared above)
+  if m.mixture ~= physics.mixture then
+    differs("mixture", m.mixture or "none", physics.mixture or "none")
   end
   -- a run to a target grew by chunks of the strain asked for
   local done = (m.plan_chunk or m.plan_steps) * m.dt * m.rate
