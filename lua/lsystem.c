@@ -1,6 +1,6 @@
 /* lsystem.c — Lua binding of a sheared system: bagnold.system{...},
  * its fields (N, phi, L, strain, time, steps, dissipation, dynamics,
- * box_work read-only; Q, rate, dt, threads, P (the imposed pressure),
+ * box_work, friction read-only; Q, rate, dt, threads, P (the imposed pressure),
  * pressure_time writable) and methods (pressure, positions, velocities,
  * diameters, copy, save, picture). Modelled on liolib.c: a registry metatable, a
  * checked accessor, method and metamethod tables.
@@ -59,7 +59,32 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 
 static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
                                           "dt", "skin", "unsafe_dt", "dissipation",
-                                          "dynamics", "pressure", "pressure_time", NULL};
+                                          "dynamics", "pressure", "pressure_time", "friction",
+                                          NULL};
+
+/* friction = {mu = 0.5, kt = 1/3} (friction.h): mu required, kt the
+ * tangential stiffness over the normal one, BG_FRICTION_KT by default. */
+static void read_friction(lua_State *L, int idx, const char *who, bg_params *p)
+{
+    static const char *const keys[] = {"mu", "kt", NULL};
+    lua_getfield(L, idx, "friction");
+    if (lua_isnil(L, -1)) {
+        lua_pop(L, 1);
+        return;
+    }
+    char sub[64];
+    snprintf(sub, sizeof sub, "%s: friction", who);
+    if (!lua_istable(L, -1))
+        bg_lua_error(L, "%s = %s: must be a table {mu = ..., kt = ...}", sub,
+                     luaL_typename(L, -1));
+    const int t = lua_gettop(L);
+    bg_options_check(L, t, sub, keys);
+    if (!bg_options_has(L, t, "mu"))
+        bg_lua_error(L, "%s: mu, the Coulomb coefficient, is required (0: none)", sub);
+    p->friction_mu = bg_options_number(L, t, sub, "mu", 0.0);
+    p->friction_kt = bg_options_number(L, t, sub, "kt", p->friction_kt);
+    lua_pop(L, 1);
+}
 
 /* Option `key` (a name that back() turns into an index, def if absent),
  * or an error listing the names allowed. */
@@ -139,6 +164,7 @@ static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe
     if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
         bg_lua_error(L, "%s: seed = %.17g: must be a whole number from 0 to 2^53", who, seed);
     p.seed = (uint64_t)seed;
+    read_friction(L, idx, who, &p);
     char msg[256];
     if (bg_params_check(&p, msg, sizeof msg) != BG_OK)
         bg_lua_error(L, "%s: %s", who, msg);
@@ -194,6 +220,12 @@ int bg_lua_system_check(lua_State *L)
     if (p.pressure > 0) {
         lua_pushnumber(L, bg_params_pressure_time(&p));
         lua_setfield(L, -2, "pressure_time");
+    }
+    if (p.friction_mu > 0) {  /* frictionless models are as they were */
+        lua_pushnumber(L, p.friction_mu);
+        lua_setfield(L, -2, "friction_mu");
+        lua_pushnumber(L, p.friction_kt);
+        lua_setfield(L, -2, "friction_kt");
     }
     return 2;
 }
@@ -410,6 +442,8 @@ static int l_pressure(lua_State *L)
     lua_setfield(L, -2, "dis");
     push_tensor(L, o.kin);
     lua_setfield(L, -2, "kin");
+    push_tensor(L, o.tan);  /* friction's springs (observe.h): 0 without */
+    lua_setfield(L, -2, "tan");
     push_tensor(L, o.total);
     lua_setfield(L, -2, "total");
     return 1;
@@ -520,6 +554,16 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
     else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
+    else if (!strcmp(k, "friction")) {  /* {mu, kt}, or nil: frictionless */
+        const bg_params *p = bg_system_params(s);
+        if (p->friction_mu > 0) {
+            lua_createtable(L, 0, 2);
+            set_number(L, "mu", p->friction_mu);
+            set_number(L, "kt", p->friction_kt);
+        } else {
+            lua_pushnil(L);
+        }
+    }
     else if (!strcmp(k, "pressure_time")) {  /* in use, or set for later; nil: none */
         if (bg_system_params(s)->pressure_time > 0 || bg_system_params(s)->pressure > 0)
             lua_pushnumber(L, bg_params_pressure_time(bg_system_params(s)));
@@ -542,7 +586,7 @@ static int is_readonly(const char *k)
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
                                          "dt_rule",
                                          "ratio", "alpha", "dissipation", "dynamics",
-                                         "box_work", NULL};
+                                         "box_work", "friction", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;

@@ -6,7 +6,7 @@ add_library(bagnold_test_support STATIC unit/make_system.c)
 target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
 target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep oscillate)
+    clusters laws timestep oscillate friction)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)

@@ -5,6 +5,9 @@
  *   f_ij = [ (1/d_ij) xi^(alpha-1) - k_d (v_ij . r_hat) ] r_hat - k_t v_t,
  * xi = 1 - r/d_ij (contact.h), added to i and subtracted from j (Newton's
  * third law, exactly); then RD_0's drag of each disk against the flow.
+ * With friction the pair's tangential spring f_t = -k_t xi is added too,
+ * and its torques on both disks (friction.h); the spring, in the Verlet
+ * list's payload, is advanced only by a step's evaluation.
  *
  * Speed: at the densities of interest a disk has a third of a contact, so
  * the loop is the pair test. It runs over the near list (near.h), 1.7
@@ -36,6 +39,7 @@
 #endif
 #include "clones.h"
 #include "dynamics.h"
+#include "friction.h"
 #include "near.h"
 #include "system_impl.h"
 
@@ -43,11 +47,15 @@
  * (contact.h), the same wherever a pair is computed. */
 static inline void pair_force(double r2, double dij, double inv_d, double dx, double dy,
                               double dvx, double dvy, double alpha, double kd, double kt,
-                              const int harmonic, double *gx, double *gy)
+                              const int harmonic, double *gx, double *gy, double *nx,
+                              double *ny, double *f_n)
 {
     const bg_contact c =
         bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic);
     const double fn = c.fel + c.fdis;
+    *nx = c.nx;  /* for friction's spring; unused, they cost nothing */
+    *ny = c.ny;
+    *f_n = fn;
     *gx = fn * c.nx;
     *gy = fn * c.ny;
     if (kt != 0.0) {
@@ -85,6 +93,54 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
         return 0;
     packed[k] = q | BG_PAIR_HINT;
     return 1;
+}
+
+/* Friction's part of touching pair (i, j), of kind c and Verlet-list
+ * index v, with r_hat (nx, ny), normal force fn and 1/d_ij: its spring
+ * (friction.h) added to the force (gx, gy) on i; returns r_hat x f_t, the
+ * torques' lever. A step's evaluation (advance = dt) moves the spring with
+ * the mean of the velocities now (s->vx, s->w) and predicted (vx, wp). */
+BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
+                               const double *restrict vy, int32_t v, int32_t i, int32_t j,
+                               double svx, double nx, double ny, double fn, double inv_d,
+                               double advance, double *gx, double *gy)
+{
+    bg_neighbors *nb = &s->nb;
+    double vcx = 0.0, vcy = 0.0;
+    if (advance > 0.0) {
+        const double *restrict w = s->w, *restrict wp = s->wp, *restrict rad = s->rad;
+        const double mx = 0.5 * ((vx[i] - vx[j] + svx) + (s->vx[i] - s->vx[j] + svx));
+        const double my = 0.5 * ((vy[i] - vy[j]) + (s->vy[i] - s->vy[j]));
+        const double spin = 0.5 * (rad[i] * (w[i] + wp[i]) + rad[j] * (w[j] + wp[j]));
+        vcx = mx + spin * ny;  /* - spin t_hat, t_hat = (-ny, nx) */
+        vcy = my - spin * nx;
+    }
+    double ftx, fty;
+    const double loss = bg_friction_spring(nx, ny, fn, bg_friction_stiffness(s->ktan, inv_d),
+                                           s->mu, vcx, vcy, advance, &nb->xi_x[v],
+                                           &nb->xi_y[v], &ftx, &fty);
+    if (advance > 0.0)
+        nb->slip[v] = loss;
+    *gx += ftx;
+    *gy += fty;
+    return bg_friction_lever(nx, ny, ftx, fty);
+}
+
+/* Near pair k, of Verlet-list index v and 1/d_ij inv_d, no longer
+ * touches: its spring is let go, and the energy it held is its loss in
+ * this step (friction.h); the pair stays hinted while that is not zero,
+ * so that the next step visits it and clears it. */
+static inline void friction_release(bg_system *s, int32_t k, int32_t v, double inv_d,
+                                    double advance)
+{
+    bg_neighbors *nb = &s->nb;
+    if (!(advance > 0.0 && bg_neighbors_has_history(nb, (size_t)v)))
+        return;
+    const double x = nb->xi_x[v], y = nb->xi_y[v];
+    nb->slip[v] = 0.5 * bg_friction_stiffness(s->ktan, inv_d) * (x * x + y * y);
+    nb->xi_x[v] = nb->xi_y[v] = 0.0;
+    if (nb->slip[v] != 0.0)
+        nb->near.packed[k] |= BG_PAIR_HINT;
 }
 
 /* What the force loop looks up by a pair's kind (neighbors.h): the shifts
@@ -129,6 +185,7 @@ static int screening(const bg_system *s)
 struct bg_pair_scratch {
     size_t cap;              /* pairs */
     double *fx, *fy;         /* force on i from cross pair k */
+    double *tc;              /* its torques' lever with friction (friction.h) */
     uint8_t *touch;          /* cross pair k in contact this step */
     uint8_t *event;          /* 0, or 1: contact starts, 2: it ends */
     double *ev;              /* 5 per pair: dx, dy, dvx, dvy, duration */
@@ -148,6 +205,7 @@ void bg_forces_free(bg_system *s)
         return;
     free(p->fx);
     free(p->fy);
+    free(p->tc);
     free(p->touch);
     free(p->event);
     free(p->ev);
@@ -188,10 +246,11 @@ static int size_scratch(bg_system *s)
     }
     if (p->cap < np || p->N != N || p->T != T) {
         size_t cap = np + np / 4 + 64;
-        free(p->fx); free(p->fy); free(p->touch); free(p->event); free(p->ev);
+        free(p->fx); free(p->fy); free(p->tc); free(p->touch); free(p->event); free(p->ev);
         free(p->out_start); free(p->in_start);
         p->fx = malloc(cap * sizeof *p->fx);
         p->fy = malloc(cap * sizeof *p->fy);
+        p->tc = malloc(cap * sizeof *p->tc);
         p->touch = calloc(cap, 1);
         p->event = calloc(cap, 1);
         p->ev = malloc(5 * cap * sizeof *p->ev);
@@ -201,7 +260,7 @@ static int size_scratch(bg_system *s)
         p->N = N;
         p->T = T;
         p->built = -1;
-        if (!p->fx || !p->fy || !p->touch || !p->event || !p->ev || !p->out_start
+        if (!p->fx || !p->fy || !p->tc || !p->touch || !p->event || !p->ev || !p->out_start
             || !p->in_start) {
             bg_forces_free(s);
             return 0;
@@ -312,8 +371,9 @@ static inline void deferred_end(bg_pair_scratch *p, int32_t k, uint8_t *in_conta
 /* Phase 1: the cross pairs of block t. */
 BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                             const double *restrict vy, int t,
-                            const pair_tables *restrict tab, const int harmonic,
-                            const int track, const int classed)
+                            const pair_tables *restrict tab, double advance,
+                            const int harmonic, const int track, const int classed,
+                            const int fric)
 {
     const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
@@ -329,14 +389,23 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
         p->touch[k] = (uint8_t)touching(packed, k, q, r2, PAIR_D2(k));
         if (p->touch[k]) {
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-            const double dij = PAIR_D();
-            pair_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
-                       &p->fx[k], &p->fy[k]);
+            const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
+            double nx, ny, fn;
+            pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
+                       &p->fx[k], &p->fy[k], &nx, &ny, &fn);
+            if (fric)
+                p->tc[k] = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c], nx, ny, fn,
+                                         inv_d, advance, &p->fx[k], &p->fy[k]);
             if (track)
                 deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
-        } else if (track && contact[pair[k]]) {
-            deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
-                         vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
+        } else {
+            if (fric) {
+                const double dij = PAIR_D();
+                friction_release(s, k, pair[k], PAIR_INV_D(dij), advance);
+            }
+            if (track && contact[pair[k]])
+                deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
+                             vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
         }
     }
 }
@@ -381,13 +450,13 @@ BG_INLINE int screen_pairs(const bg_system *s, int32_t k0, int32_t k1,
  * order: the same sums, from branches that go one way. */
 BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                           const double *restrict vy, int32_t a, int32_t b,
-                          const pair_tables *restrict tab, const int harmonic,
-                          const int track, const int classed, const int blocked,
-                          const int screened)
+                          const pair_tables *restrict tab, double advance, const int harmonic,
+                          const int track, const int classed, const int fric,
+                          const int blocked, const int screened)
 {
     const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
-    double *restrict fx = s->fx, *restrict fy = s->fy;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     uint64_t *restrict packed = s->nb.near.packed;
     const int32_t *restrict pair = s->nb.near.pair;
     const double *restrict dij2 = s->nb.dij2;
@@ -405,16 +474,24 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                 if (p->touch[k]) {
                     fx[bg_pair_i(q)] += p->fx[k];
                     fy[bg_pair_i(q)] += p->fy[k];
+                    if (fric)
+                        tq[bg_pair_i(q)] -= rad[bg_pair_i(q)] * p->tc[k];
                 }
                 continue;
             }
             PAIR_GEOMETRY(q);
             if (touching(packed, k, q, r2, PAIR_D2(k))) {
-                const double dij = PAIR_D();
-                double gx, gy;
+                const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
+                double gx, gy, nx, ny, fn;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-                pair_force(r2, dij, PAIR_INV_D(dij), dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
-                           &gx, &gy);
+                pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
+                           &gx, &gy, &nx, &ny, &fn);
+                if (fric) {
+                    const double lever = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c],
+                                                       nx, ny, fn, inv_d, advance, &gx, &gy);
+                    tq[i] -= rad[i] * lever;
+                    tq[j] -= rad[j] * lever;
+                }
                 fx[i] += gx;
                 fy[i] += gy;
                 fx[j] -= gx;
@@ -426,7 +503,13 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                     since[pair[k]] = now;
                     bg_events_start(&s->events, dx, dy, dvx, dvy);
                 }
-            } else if (track && contact[pair[k]]) {
+            } else if (fric || (track && contact[pair[k]])) {
+                if (fric) {
+                    const double dij = PAIR_D();
+                    friction_release(s, k, pair[k], PAIR_INV_D(dij), advance);
+                }
+                if (!(track && contact[pair[k]]))
+                    continue;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
                 if (blocked) {
                     deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy, dvx, dvy);
@@ -442,34 +525,42 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
 /* sum_pair_forces over rows [a, b), screening when the near list is long. */
 BG_INLINE void rows_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                          const double *restrict vy, int32_t a, int32_t b,
-                         const pair_tables *restrict tab, const int harmonic, const int track,
-                         const int classed, const int blocked)
+                         const pair_tables *restrict tab, double advance, const int harmonic,
+                         const int track, const int classed, const int fric,
+                         const int blocked)
 {
     if (screening(s))
-        sum_pair_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 1);
+        sum_pair_forces(s, p, vx, vy, a, b, tab, advance, harmonic, track, classed, fric,
+                        blocked, 1);
     else
-        sum_pair_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, blocked, 0);
+        sum_pair_forces(s, p, vx, vy, a, b, tab, advance, harmonic, track, classed, fric,
+                        blocked, 0);
 }
 
 /* Phase 2: block t's disks, their contributions from earlier blocks first,
  * then the serial loop over the block's rows. */
 BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *restrict vx,
                             const double *restrict vy, int t,
-                            const pair_tables *restrict tab, const int harmonic,
-                            const int track, const int classed)
+                            const pair_tables *restrict tab, double advance,
+                            const int harmonic, const int track, const int classed,
+                            const int fric)
 {
     const int N = s->N, T = p->T;
     const int32_t a = BLOCK(N, t, T), b = BLOCK(N, t + 1, T);
-    double *restrict fx = s->fx, *restrict fy = s->fy;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const double *restrict rad = s->rad;
     const uint64_t *restrict packed = s->nb.near.packed;
     for (int32_t m = p->in_start[t]; m < p->in_start[t + 1]; m++) {
         const int32_t k = p->in_pair[m];
         if (p->touch[k]) {
-            fx[bg_pair_j(packed[k])] -= p->fx[k];
-            fy[bg_pair_j(packed[k])] -= p->fy[k];
+            const int32_t j = bg_pair_j(packed[k]);
+            fx[j] -= p->fx[k];
+            fy[j] -= p->fy[k];
+            if (fric)
+                tq[j] -= rad[j] * p->tc[k];
         }
     }
-    rows_forces(s, p, vx, vy, a, b, tab, harmonic, track, classed, 1);
+    rows_forces(s, p, vx, vy, a, b, tab, advance, harmonic, track, classed, fric, 1);
 }
 
 /* The events of this step, in pair order, as the serial loop records them. */
@@ -488,19 +579,21 @@ static void record_events(bg_system *s, bg_pair_scratch *p)
     }
 }
 
-/* f(args..., harmonic, track, classed), the common cases as compile-time
- * constants, so that each is a loop of its own. */
+/* f(args..., harmonic, track, classed, fric), the common cases as
+ * compile-time constants, so that each is a loop of its own; friction is
+ * one loop more, the others knowing nothing of it. */
 #define DISPATCH(f, ...)                                                      \
     do {                                                                      \
-        if (harmonic && !track && classed) f(__VA_ARGS__, 1, 0, 1);           \
-        else if (harmonic && !track) f(__VA_ARGS__, 1, 0, 0);                 \
-        else if (harmonic && classed) f(__VA_ARGS__, 1, 1, 1);                \
-        else if (harmonic) f(__VA_ARGS__, 1, 1, 0);                           \
-        else f(__VA_ARGS__, 0, track, classed);                               \
+        if (fric) f(__VA_ARGS__, harmonic, track, classed, 1);                \
+        else if (harmonic && !track && classed) f(__VA_ARGS__, 1, 0, 1, 0);   \
+        else if (harmonic && !track) f(__VA_ARGS__, 1, 0, 0, 0);              \
+        else if (harmonic && classed) f(__VA_ARGS__, 1, 1, 1, 0);             \
+        else if (harmonic) f(__VA_ARGS__, 1, 1, 0, 0);                        \
+        else f(__VA_ARGS__, 0, track, classed, 0);                            \
     } while (0)
 
-static void threaded(bg_system *s, const double *vx, const double *vy, const int harmonic,
-                     const int track, const int classed)
+static void threaded(bg_system *s, const double *vx, const double *vy, double advance,
+                     const int harmonic, const int track, const int classed, const int fric)
 {
     bg_pair_scratch *p = s->pairs;
     pair_tables tables, *tab = &tables;
@@ -516,24 +609,26 @@ static void threaded(bg_system *s, const double *vx, const double *vy, const int
 #endif
         /* block t on thread t, or round the team if it came out smaller */
         for (int t = me; t < p->T; t += team)
-            DISPATCH(cross_forces, s, p, vx, vy, t, tab);
+            DISPATCH(cross_forces, s, p, vx, vy, t, tab, advance);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
         for (int t = me; t < p->T; t += team)
-            DISPATCH(block_forces, s, p, vx, vy, t, tab);
+            DISPATCH(block_forces, s, p, vx, vy, t, tab, advance);
     }
     if (track)
         record_events(s, p);
 }
 
 /* One thread: the plain loop over every row. */
-BG_INLINE void single_thread_forces(bg_system *s, const double *restrict vx, const double *restrict vy,
-                         const int harmonic, const int track, const int classed)
+BG_INLINE void single_thread_forces(bg_system *s, const double *restrict vx,
+                                    const double *restrict vy, double advance,
+                                    const int harmonic, const int track, const int classed,
+                                    const int fric)
 {
     pair_tables tab;
     tables_now(&tab, s);
-    rows_forces(s, NULL, vx, vy, 0, s->N, &tab, harmonic, track, classed, 0);
+    rows_forces(s, NULL, vx, vy, 0, s->N, &tab, advance, harmonic, track, classed, fric, 0);
 }
 
 /* RD_0's drag of each disk against the affine flow at its position,
@@ -555,16 +650,16 @@ BG_INLINE void flow_drag(bg_system *s, const double *restrict vx, const double *
 
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
-void bg_forces_compute(bg_system *s, const double *vx, const double *vy)
+void bg_forces_compute(bg_system *s, const double *vx, const double *vy, double advance)
 {
     if (!bg_near_current(&s->nb))
         bg_near_filter(&s->nb, &s->box, s->x, s->y);
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;
-    const int classed = s->nb.classes > 0;
+    const int classed = s->nb.classes > 0, fric = s->mu > 0.0;
     if (s->threads > 1 && prepare(s))
-        threaded(s, vx, vy, harmonic, track, classed);
+        threaded(s, vx, vy, advance, harmonic, track, classed, fric);
     else
-        DISPATCH(single_thread_forces, s, vx, vy);
+        DISPATCH(single_thread_forces, s, vx, vy, advance);
     if (s->kb > 0.0 && !s->motion->massless)  /* massless: v follows F */
         flow_drag(s, vx, vy);
 }

@@ -2,6 +2,7 @@
 #include "near.h"
 
 #include <math.h>
+#include "clones.h"
 #include "contact.h"
 #include "neighbors.h"
 
@@ -36,23 +37,16 @@ int bg_near_current(const bg_neighbors *nb)
     return 2.0 * near->path * (1.0 + g) + shrink * (d_max + near->skin) < near->skin;
 }
 
-void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const double *y)
+/* The pairs of rows of nb's Verlet list that are near, into the near
+ * list; with `history` (friction) a pair with a tangential spring counts
+ * as in contact, so that the force loop sees its contact end and clears
+ * it (friction.h). A compile-time variant: the frictionless filter is as
+ * it was. */
+BG_INLINE int32_t filter_rows(
+    bg_neighbors *nb, const double *x, const double *y, const double *kx, const double *ky,
+    const double *d2, const double *reach2, const int history)
 {
     bg_near *near = &nb->near;
-    adapt_skin(nb);
-    double sx[9], sy[9], svx[9];
-    bg_neighbors_shifts(box, 0.0, sx, sy, svx);
-    /* by kind (neighbors.h): shifts, and d_ij^2 and (d_ij + skin)^2 when
-     * the disks have classes; else those come per pair */
-    double kx[BG_PAIR_KINDS], ky[BG_PAIR_KINDS], d2[BG_PAIR_KINDS], reach2[BG_PAIR_KINDS];
-    for (int kind = 0; kind < BG_PAIR_KINDS; kind++) {
-        const int cls = kind % BG_PAIR_CLASSES;
-        const double reach = nb->class_d[cls] + near->skin;
-        kx[kind] = sx[kind / BG_PAIR_CLASSES];
-        ky[kind] = sy[kind / BG_PAIR_CLASSES];
-        d2[kind] = nb->class_d2[cls];
-        reach2[kind] = reach * reach;
-    }
     const int classed = nb->classes > 0;
     uint64_t *restrict packed = near->packed;
     int32_t *restrict pair = near->pair;
@@ -73,12 +67,35 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
             }
             /* written always, kept or overwritten: no branch to mispredict;
              * hinted if touching, or in contact (forces.c) */
-            const int in_contact = nb->contact[k] != 0;
+            const int in_contact = (nb->contact[k] != 0)
+                                   | (history && bg_neighbors_has_history(nb, (size_t)k));
             packed[m] = bg_touching(r2, touch2) | in_contact ? q | BG_PAIR_HINT : q;
             pair[m] = k;
             m += (r2 < far2) | in_contact;
         }
     }
+    return m;
+}
+
+void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const double *y)
+{
+    bg_near *near = &nb->near;
+    adapt_skin(nb);
+    double sx[9], sy[9], svx[9];
+    bg_neighbors_shifts(box, 0.0, sx, sy, svx);
+    /* by kind (neighbors.h): shifts, and d_ij^2 and (d_ij + skin)^2 when
+     * the disks have classes; else those come per pair */
+    double kx[BG_PAIR_KINDS], ky[BG_PAIR_KINDS], d2[BG_PAIR_KINDS], reach2[BG_PAIR_KINDS];
+    for (int kind = 0; kind < BG_PAIR_KINDS; kind++) {
+        const int cls = kind % BG_PAIR_CLASSES;
+        const double reach = nb->class_d[cls] + near->skin;
+        kx[kind] = sx[kind / BG_PAIR_CLASSES];
+        ky[kind] = sy[kind / BG_PAIR_CLASSES];
+        d2[kind] = nb->class_d2[cls];
+        reach2[kind] = reach * reach;
+    }
+    const int32_t m = nb->history ? filter_rows(nb, x, y, kx, ky, d2, reach2, 1)
+                                  : filter_rows(nb, x, y, kx, ky, d2, reach2, 0);
     near->start[nb->N] = m;
     near->npairs = (size_t)m;
     near->path = 0.0;

@@ -16,6 +16,8 @@
  * in one place. */
 #define FOR_EACH_PAIR_ARRAY(X) \
     X(packed) X(dij2) X(j) X(image) X(contact) X(since) X(near.packed) X(near.pair)
+/* and friction's, with nb->history only (bg_neighbors_keep_history) */
+#define FOR_EACH_HISTORY_ARRAY(X) X(xi_x) X(xi_y) X(slip)
 
 static void *grow(void *p, size_t n, size_t size)
 {
@@ -33,6 +35,24 @@ static int cells_per_side(const bg_neighbors *nb, double L)
         return 0;
     double nc_max = ceil(2.0 * sqrt((double)nb->N));
     return (int)(nc < nc_max ? nc : nc_max < 3 ? 3 : nc_max);
+}
+
+bg_status bg_neighbors_keep_history(bg_neighbors *nb)
+{
+    if (nb->history)
+        return BG_OK;
+    int ok = 1;
+#define ALLOC(a) ok = ok && (nb->a = calloc(nb->capacity, sizeof *nb->a)) != NULL;
+    FOR_EACH_HISTORY_ARRAY(ALLOC)
+#undef ALLOC
+    if (!ok) {
+#define FREE(a) free(nb->a); nb->a = NULL;
+        FOR_EACH_HISTORY_ARRAY(FREE)
+#undef FREE
+        return BG_ENOMEM;
+    }
+    nb->history = 1;
+    return BG_OK;
 }
 
 bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin)
@@ -79,6 +99,7 @@ void bg_neighbors_free(bg_neighbors *nb)
     free(nb->near.start);
 #define FREE(a) free(nb->a);
     FOR_EACH_PAIR_ARRAY(FREE)
+    FOR_EACH_HISTORY_ARRAY(FREE)
 #undef FREE
     free(nb->cell_start);
     free(nb->cell_item);
@@ -105,6 +126,9 @@ bg_status bg_neighbors_copy(bg_neighbors *dst, const bg_neighbors *src)
     int ok = 1;
 #define DUP(a) ok = (dst->a = dup(src->a, cap * sizeof *src->a)) != NULL && ok;
     FOR_EACH_PAIR_ARRAY(DUP)
+    if (src->history) {
+        FOR_EACH_HISTORY_ARRAY(DUP)
+    }
 #undef DUP
     dst->cell_start = dup(src->cell_start, (ncell + 1) * sizeof *src->cell_start);
     dst->cells_allocated = ncell;
@@ -160,6 +184,9 @@ bg_status bg_neighbors_reserve(bg_neighbors *nb, size_t cap)
         nb->a = p;                                          \
     }
     FOR_EACH_PAIR_ARRAY(GROW)
+    if (nb->history) {
+        FOR_EACH_HISTORY_ARRAY(GROW)
+    }
 #undef GROW
     nb->capacity = cap;
     return BG_OK;
@@ -177,6 +204,8 @@ static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
     nb->image[nb->npairs] = code;
     nb->contact[nb->npairs] = 0;
     nb->since[nb->npairs] = NAN;
+    if (nb->history)
+        nb->xi_x[nb->npairs] = nb->xi_y[nb->npairs] = nb->slip[nb->npairs] = 0.0;
     nb->npairs++;
     return BG_OK;
 }
@@ -197,17 +226,29 @@ static void sort_row(bg_neighbors *nb, size_t a, size_t b)
     }
 }
 
-/* A pair in contact before the rebuild, to be found again after it. */
+/* A pair in contact before the rebuild, or with a tangential spring, to
+ * be found again after it. The spring is keyed by the pair's two disks,
+ * as the contact is: renumbered with them, and turned round (xi -> -xi,
+ * the elongation of the other disk's contact point) when the renumbering
+ * swaps which of the two comes first. Its image may change with the
+ * wrap; r_ij, and so xi, do not. */
 typedef struct held {
     int32_t i, j;
+    int contact;
     double since;
+    double xi_x, xi_y, slip;
 } held;
+
+static int holds(const bg_neighbors *nb, size_t k)
+{
+    return nb->contact[k] || (nb->history && bg_neighbors_has_history(nb, k));
+}
 
 static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count)
 {
     size_t n = 0;
     for (size_t k = 0; k < nb->npairs; k++)
-        n += nb->contact[k];
+        n += (size_t)holds(nb, k);
     *count = n;
     *out = NULL;
     if (n == 0)
@@ -218,8 +259,15 @@ static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count
     size_t m = 0;
     for (int i = 0; i < nb->N; i++)
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++)
-            if (nb->contact[k])
-                h[m++] = (held){i, nb->j[k], nb->since[k]};
+            if (holds(nb, (size_t)k)) {
+                h[m] = (held){i, nb->j[k], nb->contact[k], nb->since[k], 0.0, 0.0, 0.0};
+                if (nb->history) {
+                    h[m].xi_x = nb->xi_x[k];
+                    h[m].xi_y = nb->xi_y[k];
+                    h[m].slip = nb->slip[k];
+                }
+                m++;
+            }
     *out = h;
     return BG_OK;
 }
@@ -227,15 +275,24 @@ static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count
 static void restore_contacts(bg_neighbors *nb, held *h, size_t n, const int32_t *renumber)
 {
     for (size_t m = 0; m < n; m++) {
+        double turn = 1.0;
         if (renumber) {
             int32_t a = renumber[h[m].i], b = renumber[h[m].j];
             h[m].i = a < b ? a : b;
             h[m].j = a < b ? b : a;
+            turn = a < b ? 1.0 : -1.0;
         }
         for (int32_t k = nb->start[h[m].i]; k < nb->start[h[m].i + 1]; k++)
             if (nb->j[k] == h[m].j) {
-                nb->contact[k] = 1;
-                nb->since[k] = h[m].since;
+                if (h[m].contact) {
+                    nb->contact[k] = 1;
+                    nb->since[k] = h[m].since;
+                }
+                if (nb->history) {
+                    nb->xi_x[k] = turn * h[m].xi_x;
+                    nb->xi_y[k] = turn * h[m].xi_y;
+                    nb->slip[k] = h[m].slip;
+                }
                 break;
             }
     }

@@ -19,7 +19,8 @@
  * (up to rate L/2 at the box edge) as motion and rebuild far more often.
  *
  * Each pair carries a payload that survives rebuilds: whether it was in
- * contact at the last step, and since when (used by forces.c to date events). */
+ * contact at the last step, and since when (used by forces.c to date
+ * events); with friction also its tangential spring (friction.h). */
 #ifndef BG_NEIGHBORS_H
 #define BG_NEIGHBORS_H
 
@@ -81,6 +82,12 @@ typedef struct bg_neighbors {
     bg_near near;        /* the pairs that may touch soon (near.h) */
     uint8_t *contact;    /* payload: in contact at the last step */
     double *since;       /* payload: time the contact began (NaN: unknown) */
+    /* payload with friction only (NULL without, bg_neighbors_keep_history):
+     * the tangential spring's elongation of pair (i, j), i's contact point
+     * relative to j's, and the energy its Coulomb limit took at the last
+     * step (friction.h) */
+    double *xi_x, *xi_y, *slip;
+    int history;
     size_t npairs, capacity;
     /* the cell grid */
     int nc;              /* cells per side, >= 3 */
@@ -106,6 +113,16 @@ typedef struct bg_neighbors {
 /* Allocates a list for N disks with the given skin and largest diameter,
  * in a box of side L. Fails with BG_EBOX when L < 3 (d_max + skin). */
 bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin);
+
+/* Gives each pair the friction's payload (xi_x, xi_y, slip), zero, kept
+ * through rebuilds and copies from now on. */
+bg_status bg_neighbors_keep_history(bg_neighbors *nb);
+
+/* Whether pair k carries a tangential spring or its last step's loss. */
+static inline int bg_neighbors_has_history(const bg_neighbors *nb, size_t k)
+{
+    return nb->xi_x[k] != 0.0 || nb->xi_y[k] != 0.0 || nb->slip[k] != 0.0;
+}
 
 /* Frees what init allocated; safe on a zeroed or half-built struct. */
 void bg_neighbors_free(bg_neighbors *nb);

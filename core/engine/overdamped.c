@@ -26,7 +26,7 @@
 void bg_overdamped_velocities(bg_system *s)
 {
     bg_step_zero_forces(s);
-    bg_forces_compute(s, s->vx, s->vy);  /* no pair dashpot: vx, vy only date events */
+    bg_forces_compute(s, s->vx, s->vy, 0.0);  /* no pair dashpot: vx, vy only date events */
     const double inv_kb = 1.0 / s->kb, rate = s->params.rate;
     for (int i = 0; i < s->N; i++) {
         s->vx[i] = rate * s->y[i] + s->fx[i] * inv_kb;

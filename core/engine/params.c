@@ -24,6 +24,8 @@ void bg_params_init(bg_params *p)
     p->pressure = 0.0;
     p->pressure_time = 0.0;
     p->dt_rule = BG_DT_PAPER;
+    p->friction_mu = 0.0;
+    p->friction_kt = BG_FRICTION_KT;
 }
 
 /* The names in a table's rows, "a, b, c", appended to buf (of size len,
@@ -105,8 +107,10 @@ double bg_params_default_dt(double Q)
 double bg_params_safe_dt(const bg_params *p)
 {
     const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
-    const double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
-                                                  * (alpha - 1) times that up to full overlap */
+    double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
+                                            * (alpha - 1) times that up to full overlap */
+    if (p->friction_mu > 0.0)  /* a sticking pair's tangential spring acts on m_red / 3 */
+        k = fmax(k, 3.0 * p->friction_kt);
     /* the law's dashpot or drag, whichever it has (contact.h) */
     const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
     const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
@@ -196,6 +200,18 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
         FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
              "rate)", p->pressure);
+    if (!(p->friction_mu >= 0.0 && p->friction_mu <= 100.0))
+        FAIL("friction mu = %g: the Coulomb coefficient must be in [0, 100] (0: none)",
+             p->friction_mu);
+    if (p->friction_mu > 0.0 && !(p->friction_kt > 0.0 && p->friction_kt <= 100.0))
+        FAIL("friction kt = %g: the tangential stiffness over the normal one must be in "
+             "(0, 100]", p->friction_kt);
+    if (p->friction_mu > 0.0 && bg_dynamics_types[p->dynamics].massless)
+        FAIL("friction needs inertial dynamics: %s disks have no rotational inertia",
+             bg_dynamics_name(p->dynamics));
+    if (p->friction_mu > 0.0 && bg_dissipation_laws[p->law].drag)
+        FAIL("friction with %s is not implemented: its drag against the flow has no "
+             "rotational part yet (use CD_n or CD_t)", bg_law_name(p->law));
     if (!(p->skin > 0.0 && p->skin <= 5.0))
         FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
     /* the edges where a number goes silently wrong: B = stress / rate^2

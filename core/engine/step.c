@@ -23,6 +23,9 @@ static void reorder(bg_system *s)
     memcpy(s->a, tmp, (size_t)N * sizeof *tmp);
     PERMUTE(x) PERMUTE(y) PERMUTE(vx) PERMUTE(vy) PERMUTE(ax) PERMUTE(ay)
     PERMUTE(vpx) PERMUTE(vpy) PERMUTE(rad) PERMUTE(mass) PERMUTE(inv_mass)
+    if (s->spin) {  /* friction's rotation (friction.h) */
+        PERMUTE(w) PERMUTE(aw) PERMUTE(wp) PERMUTE(tq) PERMUTE(inv_inertia)
+    }
 #undef PERMUTE
     int32_t *ids = (int32_t *)tmp;  /* N int32 fit in N doubles */
     for (int k = 0; k < N; k++)
@@ -51,6 +54,8 @@ void bg_step_zero_forces(bg_system *s)
 {
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
+    if (s->tq)
+        memset(s->tq, 0, (size_t)s->N * sizeof *s->tq);
 }
 
 bg_status bg_step_blow_up(bg_system *s, double limit)

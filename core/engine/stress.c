@@ -6,6 +6,7 @@
 #include "stress.h"
 
 #include "dynamics.h"
+#include "friction.h"
 #include <bagnold/observe.h>
 
 void bg_observe_stress(const bg_system *s, bg_sample *out)
@@ -16,8 +17,9 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
     const int harmonic = alpha == 2.0;
     double sx[9], sy[9], svx[9];
     bg_neighbors_shifts(&s->box, rate, sx, sy, svx);
-    bg_tensor el = {0, 0, 0}, dis = {0, 0, 0}, kin = {0, 0, 0};
-    double E_el = 0.0, E_kin = 0.0, D = 0.0;
+    bg_tensor el = {0, 0, 0}, dis = {0, 0, 0}, kin = {0, 0, 0}, tan = {0, 0, 0};
+    double E_el = 0.0, E_kin = 0.0, D = 0.0, E_rot = 0.0, E_tan = 0.0, slip = 0.0;
+    const bg_neighbors *nb = &s->nb;
     int64_t contacts = 0;
 
     for (int i = 0; i < s->N; i++) {
@@ -28,7 +30,11 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
             kin.yy += s->mass[i] * uy * uy;
         }
         D += bg_flow_dissipation(kb, ux, uy);  /* RD_0's drag */
+        if (s->spin)  /* I w^2 / 2 */
+            E_rot += 0.5 * s->w[i] * s->w[i] / s->inv_inertia[i];
         for (int32_t k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
+            if (nb->history)  /* the loss of the last step, also where the contact opened */
+                slip += nb->slip[k];
             const int32_t j = s->nb.j[k];
             const int c = s->nb.image[k];
             const double dx = s->x[i] - s->x[j] + sx[c], dy = s->y[i] - s->y[j] + sy[c];
@@ -50,9 +56,18 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
             E_el += bg_elastic_energy(alpha, f.xi, harmonic);
             D += bg_contact_dissipation(&f, kd, dvx, dvy);
             contacts++;
+            if (nb->history) {  /* the spring as the last step left it (friction.h) */
+                const double ks = bg_friction_stiffness(s->ktan, 1.0 / dij);
+                const double ftx = -ks * nb->xi_x[k], fty = -ks * nb->xi_y[k];
+                tan.xx += ftx * dx;
+                tan.xy += ftx * dy;
+                tan.yy += fty * dy;
+                E_tan += 0.5 * ks * (nb->xi_x[k] * nb->xi_x[k] + nb->xi_y[k] * nb->xi_y[k]);
+            }
         }
     }
     el.xx /= L2; el.xy /= L2; el.yy /= L2;
+    tan.xx /= L2; tan.xy /= L2; tan.yy /= L2;
     dis.xx /= L2; dis.xy /= L2; dis.yy /= L2;
     E_kin = 0.5 * (kin.xx + kin.yy);
     out->Tg = 0.5 * (kin.xx + kin.yy) / s->N;  /* per degree of freedom */
@@ -65,9 +80,21 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
     out->kin = kin;
     out->total = (bg_tensor){el.xx + dis.xx + kin.xx, el.xy + dis.xy + kin.xy,
                              el.yy + dis.yy + kin.yy};
+    out->tan = tan;
+    out->E_rot = E_rot;
+    out->E_tan = E_tan;
+    out->D_slide = s->dt > 0.0 ? slip / s->dt : 0.0;
     out->E_el = E_el;
     out->E_kin = E_kin;
     out->D = D;
+    if (s->spin) {  /* friction's parts in the sums (observe.h); without, as before */
+        out->total.xx += tan.xx;
+        out->total.xy += tan.xy;
+        out->total.yy += tan.yy;
+        out->E_el += E_tan;
+        out->E_kin += E_rot;
+        out->D += out->D_slide;
+    }
     out->W = bg_tensor_shear(out->total) * rate * L2;
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;

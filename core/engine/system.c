@@ -9,6 +9,7 @@
 #include "barostat.h"
 #include "steppers.h"
 #include "forces.h"
+#include "friction.h"
 #include "integrate.h"
 #include "step.h"
 #include "system_impl.h"
@@ -106,6 +107,7 @@ void bg_system_destroy(bg_system *s)
     if (!s)
         return;
     free(s->arrays);
+    bg_friction_free(s);
     bg_neighbors_free(&s->nb);
     bg_forces_free(s);
     free(s);
@@ -175,6 +177,8 @@ static bg_status finish(bg_system *s, const bg_params *p, double strain, char *m
         snprintf(msg, len, "box side L = %g is too small: it must be at least "
                  "3 (d_max + skin) = %g (more disks, or a smaller skin)",
                  s->box.L, 3.0 * (d_max + p->skin));
+    if (st == BG_OK)
+        st = bg_friction_setup(s);
     if (st == BG_OK)
         st = bg_step_rebuild(s);
     if (st == BG_OK)
@@ -291,6 +295,11 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
 #define KEEP(a) c->a = tmp.a; memcpy(c->a, s->a, (size_t)s->N * sizeof *c->a);
     FOR_EACH_ARRAY(KEEP)
 #undef KEEP
+    if (bg_friction_copy(c, s) != BG_OK) {
+        memset(&c->nb, 0, sizeof c->nb);
+        bg_system_destroy(c);
+        return BG_ENOMEM;
+    }
     if (bg_neighbors_copy(&c->nb, &s->nb) != BG_OK) {
         memset(&c->nb, 0, sizeof c->nb);
         bg_system_destroy(c);
@@ -329,6 +338,8 @@ bg_status bg_system_set_rate(bg_system *s, double rate)
         double dvx = s->vx[i] - old * s->y[i];
         s->vx[i] = rate * s->y[i] + scale * dvx;
         s->vy[i] *= scale;
+        if (s->w)  /* spins scale as velocities do */
+            s->w[i] *= scale;
     }
     bg_integrate_accelerations(s);
     return BG_OK;
@@ -461,6 +472,7 @@ void bg_system_get_state(const bg_system *s, bg_state *st)
         .rebuilds = s->nb.rebuilds,
         .npairs = (int64_t)s->nb.npairs, .start = s->nb.start, .pair_j = s->nb.j,
         .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
+        .w = s->w, .aw = s->aw, .xi_x = s->nb.xi_x, .xi_y = s->nb.xi_y, .slip = s->nb.slip,
         .events = s->events, .rng = s->rng,
     };
 }
@@ -546,6 +558,15 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
                     && st->contact[k] <= 1 && !isinf(st->since[k]),
                     "neighbour list pair %d (row %d) is invalid", (int)k, i);
     }
+    const int friction = st->params.friction_mu > 0;
+    REQUIRE(!friction == !st->w && !friction == !st->aw && !friction == !st->xi_x
+            && !friction == !st->xi_y && !friction == !st->slip,
+            "friction mu = %g, but the state %s its disks' spins and springs",
+            st->params.friction_mu, friction ? "lacks" : "holds");
+    REQUIRE(!friction || (all_finite(st->w, N) && all_finite(st->aw, N)
+                          && all_finite(st->xi_x, st->npairs) && all_finite(st->xi_y, st->npairs)
+                          && all_finite(st->slip, st->npairs)),
+            "a spin, angular acceleration or tangential spring is not finite");
     REQUIRE(st->events.starts >= 0 && st->events.ends >= 0 && st->events.durations >= 0
             && isfinite(st->events.duration_sum), "the contact event counters are invalid");
 #undef REQUIRE
@@ -624,6 +645,11 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
         bg_system_destroy(s);
         return stt;
     }
+    if (bg_friction_setup(s) != BG_OK) {
+        snprintf(msg, len, "out of memory for the disks' spins");
+        bg_system_destroy(s);
+        return BG_ENOMEM;
+    }
     bg_neighbors *nb = &s->nb;
     memcpy(nb->x0, st->x0, bytes);
     memcpy(nb->y0, st->y0, bytes);
@@ -633,6 +659,13 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     memcpy(nb->image, st->image, np * sizeof *nb->image);
     memcpy(nb->contact, st->contact, np * sizeof *nb->contact);
     memcpy(nb->since, st->since, np * sizeof *nb->since);
+    if (s->spin) {
+        memcpy(s->w, st->w, bytes);
+        memcpy(s->aw, st->aw, bytes);
+        memcpy(nb->xi_x, st->xi_x, np * sizeof *nb->xi_x);
+        memcpy(nb->xi_y, st->xi_y, np * sizeof *nb->xi_y);
+        memcpy(nb->slip, st->slip, np * sizeof *nb->slip);
+    }
     nb->npairs = np;
     bg_neighbors_pack(nb, s->rad);
     nb->dgamma = st->dgamma;

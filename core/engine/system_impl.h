@@ -27,6 +27,8 @@ struct bg_system {
     double dt;               /* the step in use */
     double kd, kt;           /* the law's normal and tangential pair dashpots (contact.h) */
     double kb;               /* the law's drag of each disk against the flow (RD_0) */
+    double mu, ktan;         /* friction (friction.h): Coulomb coefficient (0: none) and
+                              * tangential stiffness over the normal one */
     bg_box box;
     double strain;           /* total strain gamma, for reporting */
     double box_work;         /* work the barostat has done on the disks so far (barostat.h) */
@@ -43,6 +45,12 @@ struct bg_system {
     double *fx, *fy;         /* forces (scratch of a step) */
     double *rad, *mass, *inv_mass;
     int32_t *id;             /* original index of the disk in each slot */
+    /* rotation, with friction only (NULL without: friction.h) */
+    double *w, *aw;          /* angular velocity and acceleration at the current time */
+    double *wp;              /* predicted angular velocity (scratch of a step) */
+    double *tq;              /* torques (scratch of a step) */
+    double *inv_inertia;     /* 1/I, I = m r^2 / 2 */
+    void *spin;              /* the block that holds the five above (friction.c) */
     int32_t *scratch;        /* N ints, for reordering */
     double *spare;           /* N doubles, for reordering */
     void *arrays;            /* the block that holds the arrays above (system.c) */
@@ -79,6 +87,9 @@ typedef struct bg_state {
     const int32_t *pair_j;                         /* npairs each: */
     const uint8_t *image, *contact;
     const double *since;
+    /* friction's (friction.h): NULL for a frictionless state */
+    const double *w, *aw;                          /* N each, by slot */
+    const double *xi_x, *xi_y, *slip;              /* npairs each */
     bg_events events;
     bg_rng rng;
 } bg_state;

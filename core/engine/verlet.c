@@ -8,7 +8,10 @@
  *   a(t+dt) = F(r(t+dt), v*) / m
  *   v(t+dt) = v + [a(t) + a(t+dt)] dt / 2
  * With k_d = 0 this is plain velocity Verlet (symplectic, energy error
- * O(dt^2) and bounded). The strain advances by rate dt per step.
+ * O(dt^2) and bounded). The strain advances by rate dt per step. With
+ * friction the spins follow the same scheme (friction.h), in a pass of
+ * their own beside the disks' (spin_update), and the tangential springs
+ * advance in the step's force evaluation.
  *
  * The drift loop also measures, per disk, the non-affine displacement in
  * this step (a blow-up check: no disk may move 0.1 d_s in one step, nor
@@ -34,10 +37,35 @@
 void bg_verlet_accelerations(bg_system *s)
 {
     bg_step_zero_forces(s);
-    bg_forces_compute(s, s->vx, s->vy);
+    bg_forces_compute(s, s->vx, s->vy, 0.0);
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
         s->ay[i] = s->fy[i] * s->inv_mass[i];
+    }
+    if (s->spin)
+        for (int i = 0; i < s->N; i++)
+            s->aw[i] = s->tq[i] * s->inv_inertia[i];
+}
+
+/* Friction's spins (friction.h), as update_range moves the disks: with
+ * do_kick w(t+dt) = w + [alpha(t) + alpha(t+dt)] dt/2, zeroing the
+ * torques it used; with do_drift the predicted w + alpha dt, which the
+ * step's force evaluation sees. */
+static void spin_update(bg_system *s, const int do_kick, const int do_drift)
+{
+    const double dt = s->dt, half_dt = 0.5 * dt;
+    double *restrict w = s->w, *restrict aw = s->aw, *restrict wp = s->wp;
+    double *restrict tq = s->tq;
+    const double *restrict inv_inertia = s->inv_inertia;
+    for (int i = 0; i < s->N; i++) {
+        if (do_kick) {
+            const double an = tq[i] * inv_inertia[i];
+            tq[i] = 0.0;
+            w[i] += (aw[i] + an) * half_dt;
+            aw[i] = an;
+        }
+        if (do_drift)
+            wp[i] = w[i] + aw[i] * dt;
     }
 }
 
@@ -214,6 +242,8 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         /* the drift of step n, in one pass with the kick of step n - 1 */
         drift_flags f;
         update(s, n > 0, 1, test, &f);
+        if (s->spin)
+            spin_update(s, n > 0, 1);
         last_move = sqrt(from_bits(f.largest));
         bg_near_step(&s->nb.near, last_move, dgamma_step);
         double u2 = from_bits(f.farthest);
@@ -230,11 +260,13 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
                                          f.runaway != 0, MAX_STEP_MOVE, stale);
         if (st != BG_OK)
             return st;
-        bg_forces_compute(s, s->vpx, s->vpy);
+        bg_forces_compute(s, s->vpx, s->vpy, s->dt);
     }
     if (nsteps > 0) {  /* the kick of the last step */
         drift_flags unused;
         update(s, 1, 0, 0, &unused);
+        if (s->spin)
+            spin_update(s, 1, 0);
     }
     return BG_OK;
 }

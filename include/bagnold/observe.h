@@ -16,6 +16,18 @@
  * RD_0; shear work rate W = sigma rate L^2; in steady state <W> = <D>,
  * since d(E_el + E_kin)/dt = W - D exactly. Z = 2 contacts / N.
  *
+ * With friction (friction.h) the tangential springs f_t = -k_t xi make a
+ * fourth part, p_tan = (1/L^2) sum f_t (x) r_ij, elastic and tangential,
+ * beside p_el (elastic normal), p_dis and p_kin; total holds all four.
+ * Like CD_t's dashpot it is asymmetric, and kept so: its xy is
+ * sum f_t,x r_y, the part the shear works against (W = sigma rate L^2
+ * needs that one), and its yx (sum f_t,y r_x) is not reported: the disks'
+ * spins take up the difference (sum of the torques). E_kin then includes
+ * the rotational sum I w^2 / 2 (E_rot, in the lab frame), E_el the
+ * springs' sum k_t xi^2 / 2 (E_tan), and D the sliding contacts' loss
+ * (D_slide, the energy the Coulomb limit took at the last step over dt),
+ * so that d(E_el + E_kin)/dt = W - D still holds; each is also apart.
+ *
  * Computed on demand only: the stepping loop pays nothing for them. */
 #ifndef BG_OBSERVE_H
 #define BG_OBSERVE_H
@@ -33,6 +45,8 @@ typedef struct bg_sample {
     bg_tensor el, dis, kin, total;
     double E_el, E_kin, Tg;
     double D, W;
+    bg_tensor tan;   /* friction's springs (0 without): in total, not in el */
+    double E_rot, E_tan, D_slide;  /* friction's parts of E_kin, E_el and D */
     int64_t contacts;
     /* clusters of touching disks (core/measure/clusters.c): the fractions of the
      * disks in clusters of 1, 2, 3-4, 5-9 and >= 10 disks, the largest's size */

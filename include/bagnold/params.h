@@ -50,11 +50,21 @@ typedef struct bg_params {
                             * (barostat.h), and phi with it; 0: constant volume */
     double pressure_time;  /* the barostat's relaxation time; 0: 10 / rate */
     bg_dt_rule dt_rule;    /* how dt = 0 derives the step (default BG_DT_PAPER) */
+    /* Cundall-Strack friction (friction.h): the Coulomb coefficient mu
+     * (0: frictionless, the paper's model, bit for bit) and the tangential
+     * spring's stiffness relative to the normal one, k_t = kt k_e / d_ij^2
+     * (default 1/3: for disks, I = m r^2 / 2, the tangential oscillation
+     * of a sticking pair then has the normal one's period) */
+    double friction_mu;
+    double friction_kt;
 } bg_params;
+
+/* The default tangential stiffness, relative to the normal one. */
+#define BG_FRICTION_KT (1.0 / 3.0)
 
 /* Fills in the defaults: N = 0 and phi = 0, which the caller must set,
  * ratio 1.4, alpha 2, Q 1, rate 0, dt 0 (derived), skin 0.3, seed 1, CD_n,
- * inertial, constant volume. */
+ * inertial, constant volume, no friction (mu 0, kt BG_FRICTION_KT). */
 void bg_params_init(bg_params *p);
 
 #define BG_MIN_RATE 1e-100  /* a smaller strain rate leaves B = p / rate^2 no digits */

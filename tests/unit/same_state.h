@@ -7,10 +7,21 @@
 #include <bagnold/system.h>
 #include "system_impl.h"
 
+/* friction's spins and springs (friction.h), where either has them */
+static int same_spin(const bg_system *a, const bg_system *b)
+{
+    const size_t n = (size_t)a->N * sizeof(double), np = a->nb.npairs * sizeof(double);
+    if (!a->spin || !b->spin)
+        return !a->spin && !b->spin;
+    return !memcmp(a->w, b->w, n) && !memcmp(a->aw, b->aw, n)
+           && !memcmp(a->nb.xi_x, b->nb.xi_x, np) && !memcmp(a->nb.xi_y, b->nb.xi_y, np)
+           && !memcmp(a->nb.slip, b->nb.slip, np);
+}
+
 static int same_state(const bg_system *a, const bg_system *b)
 {
     const size_t n = (size_t)a->N * sizeof(double);
-    return a->N == b->N && a->steps == b->steps && a->time == b->time
+    return a->N == b->N && a->nb.npairs == b->nb.npairs && same_spin(a, b) && a->steps == b->steps && a->time == b->time
            && a->strain == b->strain && a->box.offset == b->box.offset
            && a->nb.npairs == b->nb.npairs && a->nb.dgamma == b->nb.dgamma
            && !memcmp(a->x, b->x, n) && !memcmp(a->y, b->y, n)

@@ -79,7 +79,7 @@ static void forces(bg_system *s)
 {
     memset(s->fx, 0, (size_t)s->N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)s->N * sizeof *s->fy);
-    bg_forces_compute(s, s->vx, s->vy);
+    bg_forces_compute(s, s->vx, s->vy, 0.0);
 }
 
 /* The forces from the class tables and from the radii are the same bits. */

@@ -1,0 +1,66 @@
+/* friction.c — a frictional system's rotation arrays and springs
+ * (friction.h): I = m a^2 / 2 per disk, w, alpha, the predicted w and the
+ * torques in one block, allocated only with friction, so that a
+ * frictionless system is as it was. */
+#include "friction.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define FOR_EACH_SPIN_ARRAY(X) X(w) X(aw) X(wp) X(tq) X(inv_inertia)
+#define SPIN_ARRAYS 5
+
+static bg_status alloc_spin(bg_system *s)
+{
+    const size_t n = (size_t)s->N;
+    double *block = calloc(SPIN_ARRAYS * n, sizeof *block);
+    if (!block)
+        return BG_ENOMEM;
+    s->spin = block;
+#define PLACE(a) s->a = block; block += n;
+    FOR_EACH_SPIN_ARRAY(PLACE)
+#undef PLACE
+    return BG_OK;
+}
+
+void bg_friction_inertia(bg_system *s)
+{
+    if (!s->inv_inertia)
+        return;
+    for (int i = 0; i < s->N; i++)
+        s->inv_inertia[i] = 2.0 * s->inv_mass[i] / (s->rad[i] * s->rad[i]);
+}
+
+bg_status bg_friction_setup(bg_system *s)
+{
+    s->mu = s->params.friction_mu;
+    s->ktan = s->mu > 0.0 ? s->params.friction_kt : 0.0;
+    if (s->mu == 0.0 || s->spin)
+        return BG_OK;
+    bg_status st = alloc_spin(s);
+    if (st == BG_OK)
+        st = bg_neighbors_keep_history(&s->nb);
+    if (st == BG_OK)
+        bg_friction_inertia(s);
+    return st;
+}
+
+bg_status bg_friction_copy(bg_system *c, const bg_system *s)
+{
+    c->spin = NULL;
+#define NONE(a) c->a = NULL;
+    FOR_EACH_SPIN_ARRAY(NONE)
+#undef NONE
+    if (!s->spin)
+        return BG_OK;
+    if (alloc_spin(c) != BG_OK)
+        return BG_ENOMEM;
+    memcpy(c->spin, s->spin, SPIN_ARRAYS * (size_t)s->N * sizeof(double));
+    return BG_OK;
+}
+
+void bg_friction_free(bg_system *s)
+{
+    free(s->spin);
+    s->spin = NULL;
+}
