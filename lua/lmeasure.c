@@ -179,6 +179,8 @@ static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
         {"ratio", bg_system_params(s)->ratio}, {"alpha", bg_system_params(s)->alpha}, {"dt", bg_system_dt(s)},
         {"skin", bg_system_params(s)->skin}, {"seed", (double)bg_system_params(s)->seed},
         {"pressure", bg_system_params(s)->pressure},
+        {"friction_mu", bg_system_params(s)->friction_mu},
+        {"friction_kt", bg_system_params(s)->friction_mu > 0 ? bg_system_params(s)->friction_kt : 0.0},
         {"pressure_time", bg_system_params(s)->pressure > 0
                               ? bg_params_pressure_time(bg_system_params(s)) : 0.0},
     };

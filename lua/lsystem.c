@@ -282,6 +282,7 @@ static const char *const optional_fields[] = {
     /* a run's record: what a store or a sweep writes with some runs only */
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
     "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time",
+    "friction_mu", "friction_kt",  /* frictional runs only */
     "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
 
 static int cmp_names(const void *a, const void *b)
@@ -376,6 +377,10 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     lua_setfield(L, -2, "dissipation");
     lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
     lua_setfield(L, -2, "dynamics");
+    if (bg_system_params(s)->friction_mu > 0) {  /* frictionless measurements are as before */
+        set_number(L, "friction_mu", bg_system_params(s)->friction_mu);
+        set_number(L, "friction_kt", bg_system_params(s)->friction_kt);
+    }
     /* what sys:measure returns, whole: a field it lacks is a typo (records
      * read back from a store stay plain tables: older files lack fields
      * that readers test for nil) */

@@ -43,6 +43,10 @@ foreach(t api errors ladder store laws pressure dt adaptive hardcore)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()
+# friction's options, names, tables and a sweep on the worker farm (-j 2)
+add_test(NAME lua.friction COMMAND bagnold run --quiet -j 2
+         ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_friction.lua)
+set_tests_properties(lua.friction PROPERTIES LABELS lua)
 foreach(j 1 3)
   add_test(NAME lua.parallel_j${j} COMMAND bagnold run --quiet -j ${j}
            ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_parallel.lua)
@@ -89,6 +93,9 @@ add_test(NAME store.resume_long COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/tes
 # the same, measured to a target in chunks with the automatic discard
 add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 5 "adaptive=1 strain=0.3")
+# the same with friction: springs and spins resumed bit for bit
+add_test(NAME store.resume_friction COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
+         $<TARGET_FILE:bagnold> 5 "friction=0.5")
 # Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
 # checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
@@ -116,7 +123,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.resume_adaptive store.signals store.log store.dump
+set_tests_properties(store.resume store.resume_adaptive store.resume_friction store.signals store.log store.dump
                      store.full_disk store.format1 store.readers store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")

@@ -25,10 +25,13 @@ typedef struct field {
     int integer;   /* int64_t, not double */
     const char *unit;
     int optional;  /* newer than some files: missing reads as NaN */
+    int friction;  /* friction's parts (observe.h): written by frictional runs only,
+                    * missing reads as 0 */
 } field;
 
-#define SAMPLE_D(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u, 0}
-#define CLUSTER(n, m) {#n, offsetof(bg_sample, m), 0, 0, "1", 1}
+#define SAMPLE_D(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u, 0, 0}
+#define CLUSTER(n, m) {#n, offsetof(bg_sample, m), 0, 0, "1", 1, 0}
+#define FRICTION(n, m, u) {#n, offsetof(bg_sample, m), 0, 0, u, 1, 1}
 static const field fields[] = {
     SAMPLE_D(time, time, "tau_e"), SAMPLE_D(strain, strain, "1"),
     SAMPLE_D(p_el_xx, el.xx, BG_STRESS), SAMPLE_D(p_el_xy, el.xy, BG_STRESS),
@@ -42,17 +45,21 @@ static const field fields[] = {
     SAMPLE_D(E_el, E_el, BG_ENERGY), SAMPLE_D(E_kin, E_kin, BG_ENERGY),
     SAMPLE_D(Tg, Tg, BG_ENERGY), SAMPLE_D(D, D, BG_POWER), SAMPLE_D(W, W, BG_POWER),
     SAMPLE_D(Z, Z, "1"),
-    {"contacts", offsetof(bg_sample, contacts), 0, 1, "1", 0},
-    {"starts", offsetof(bg_event_mark, starts), 1, 1, "1", 0},
-    {"durations", offsetof(bg_event_mark, durations), 1, 1, "1", 0},
-    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e", 0},
+    {"contacts", offsetof(bg_sample, contacts), 0, 1, "1", 0, 0},
+    {"starts", offsetof(bg_event_mark, starts), 1, 1, "1", 0, 0},
+    {"durations", offsetof(bg_event_mark, durations), 1, 1, "1", 0, 0},
+    {"duration_sum", offsetof(bg_event_mark, duration_sum), 1, 0, "tau_e", 0, 0},
     CLUSTER(cl1, cluster[0]), CLUSTER(cl2, cluster[1]), CLUSTER(cl3, cluster[2]),
     CLUSTER(cl5, cluster[3]), CLUSTER(cl10, cluster[4]), CLUSTER(S_max, largest),
-    {"phi", offsetof(bg_sample, phi), 0, 0, "1", 1},
-    {"W_box", offsetof(bg_sample, W_box), 0, 0, BG_ENERGY, 1},
+    {"phi", offsetof(bg_sample, phi), 0, 0, "1", 1, 0},
+    {"W_box", offsetof(bg_sample, W_box), 0, 0, BG_ENERGY, 1, 0},
+    FRICTION(p_tan_xx, tan.xx, BG_STRESS), FRICTION(p_tan_xy, tan.xy, BG_STRESS),
+    FRICTION(p_tan_yy, tan.yy, BG_STRESS), FRICTION(E_rot, E_rot, BG_ENERGY),
+    FRICTION(E_tan, E_tan, BG_ENERGY), FRICTION(D_slide, D_slide, BG_POWER),
 };
 #undef SAMPLE_D
 #undef CLUSTER
+#undef FRICTION
 #define NFIELDS (sizeof fields / sizeof fields[0])
 
 /* The file layouts: 1, of bagnold 0.1 (averages as attributes, the series
@@ -75,7 +82,7 @@ static void *field_at(const bg_measurement *m, const field *f, size_t k)
  * the strain, and linked from every other (H5MD allows the sharing).
  * Sample k was taken at step start + (k + 1) every. */
 static void write_series(h5_ctx *c, hid_t file, const char *name, const bg_measurement *m,
-                         int64_t start)
+                         int64_t start, int friction)
 {
     char path[300];
     snprintf(path, sizeof path, "observables/%s", name);
@@ -89,6 +96,8 @@ static void write_series(h5_ctx *c, hid_t file, const char *name, const bg_measu
     h5_group_close(h5_group_create(c, g, "strain"));
     h5_write(c, g, "strain/step", H5T_NATIVE_INT64, 1, &n, 1, col);
     for (size_t f = 0; col && f < NFIELDS; f++) {
+        if (fields[f].friction && !friction)
+            continue;
         for (size_t k = 0; k < n; k++)
             memcpy((char *)col + k * 8, field_at(m, &fields[f], k), 8);
         const int is_time = !strcmp(fields[f].name, "time");
@@ -125,7 +134,7 @@ static void read_series(h5_ctx *c, hid_t g, int format, bg_measurement *m, size_
         else
             snprintf(where, sizeof where, "%s/value", fields[f].name);
         if (fields[f].optional && !h5_exists(g, where)) {
-            const double nan = NAN;
+            const double nan = fields[f].friction ? 0.0 : NAN;
             for (size_t k = 0; k < n; k++)
                 memcpy((char *)col + k * 8, &nan, 8);
         } else {
@@ -243,6 +252,10 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
         OWN("pressure", h5_attr_double, s->params.pressure);
         OWN("pressure_time", h5_attr_double, bg_params_pressure_time(&s->params));
     }
+    if (s->params.friction_mu > 0) {  /* frictionless runs are written as before */
+        OWN("friction_mu", h5_attr_double, s->params.friction_mu);
+        OWN("friction_kt", h5_attr_double, s->params.friction_kt);
+    }
 #undef OWN
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
@@ -279,7 +292,7 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
     h5_group_close(run);
     h5_write_h5md_header(&c, f);
     if (parts & BG_RUN_SERIES)
-        write_series(&c, f, name, m, s->steps - m->done);
+        write_series(&c, f, name, m, s->steps - m->done, s->params.friction_mu > 0);
     if (parts & BG_RUN_STATE)
         h5_write_snapshot(&c, f, name, s);
     h5_commit(&c, f, tmp, path);
@@ -380,7 +393,8 @@ static void read_name(h5_ctx *c, hid_t runs, char *name, size_t len)
  * zero. A run whose file says otherwise is no run of bagnold's. */
 static const struct { const char *name; int positive; } parameters[] = {
     {"N", 1}, {"phi", 1}, {"Q", 1}, {"rate", 0}, {"ratio", 1}, {"alpha", 1}, {"dt", 1},
-    {"skin", 0}, {"seed", 0}, {"pressure", 0}, {"pressure_time", 0}, {"run", 0},
+    {"skin", 0}, {"seed", 0}, {"pressure", 0}, {"pressure_time", 0}, {"friction_mu", 0},
+    {"friction_kt", 1}, {"run", 0},
     {"chain", 0}, {"rung", 0}, {"sample_every", 1},
 };
 

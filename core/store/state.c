@@ -141,6 +141,9 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
 #define PARAM_LATER(X) X(pressure, 0.0) X(pressure_time, 0.0)
 #define STATE_LATER(X) X(list_scale, 1.0) X(list_L, st->L) X(box_work, 0.0) X(grow, 1.0) \
                        X(barostat_p_el, 0.0) X(barostat_area, 0.0)
+/* friction's, in a frictional state only: its spins, by slot, and springs, by pair */
+#define FRICTION_ARRAYS(X) X(w, slot_spin, n) X(aw, slot_spin_acceleration, n) \
+                           X(xi_x, list_xi_x, np) X(xi_y, list_xi_y, np) X(slip, list_slip, np)
 #define SLOT_ARRAYS(X) X(x, slot_x) X(y, slot_y) X(vx, slot_vx) X(vy, slot_vy) \
                        X(ax, slot_ax) X(ay, slot_ay) X(rad, slot_radius) \
                        X(x0, list_x0) X(y0, list_y0)
@@ -194,6 +197,13 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     h5_write(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &np, 0, st.contact);
     h5_write(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &np, 0, st.since);
     h5_write(c, g, "events_hist", H5T_NATIVE_INT64, 1, &nb, 0, st.events.hist);
+    if (st.w) {  /* friction's (friction.h); a frictionless state is written as before */
+        h5_attr_double(c, g, "friction_mu", st.params.friction_mu);
+        h5_attr_double(c, g, "friction_kt", st.params.friction_kt);
+#define W_SPIN(f, ds, len) h5_write(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &len, 0, st.f);
+        FRICTION_ARRAYS(W_SPIN)
+#undef W_SPIN
+    }
     h5_group_close(g);
 }
 
@@ -331,6 +341,11 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
     st->events.ends = h5_read_attr_int(c, g, "events_ends");
     st->events.durations = h5_read_attr_int(c, g, "events_durations");
     st->events.duration_sum = h5_read_attr_double(c, g, "events_duration_sum");
+    /* friction, newer than the format: a file without it is frictionless */
+    if (h5_exists_attr(g, "friction_mu")) {
+        st->params.friction_mu = h5_read_attr_double(c, g, "friction_mu");
+        st->params.friction_kt = h5_read_attr_double(c, g, "friction_kt");
+    }
     return N;
 }
 
@@ -368,6 +383,27 @@ static void read_state_arrays(h5_ctx *c, hid_t g, bg_state *st, size_t n, void *
     st->since = since;
 }
 
+/* A frictional state's spins and springs (datasets of group g) into a
+ * block of their own, st pointed at them; NULL (and c failed) if not. */
+static void *read_friction(h5_ctx *c, hid_t g, bg_state *st, size_t n)
+{
+    const size_t np = (size_t)st->npairs;
+    double *d = malloc((2 * n + 3 * np + 1) * sizeof *d);
+    if (!d) {
+        h5_fail(c, BG_ENOMEM, "out of memory for the spins of %zu disks", n);
+        return NULL;
+    }
+    const hsize_t hn = n, hnp = np;
+    double *at = d;
+#define R_SPIN(f, ds, len)                                                 \
+    h5_read(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &h##len, at);                 \
+    st->f = at;                                                            \
+    at += len;
+    FRICTION_ARRAYS(R_SPIN)
+#undef R_SPIN
+    return d;
+}
+
 bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
 {
     char path[600];
@@ -384,7 +420,7 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
         h5_fail(c, BG_EFORMAT, "snapshot '%s': N = %lld or npairs = %lld is out of range",
                 name, (long long)N, (long long)st.npairs);
     bg_system *s = NULL;
-    void *mem = NULL;
+    void *mem = NULL, *spin = NULL;
     if (c->status == BG_OK) {
         const size_t n = (size_t)N, np = (size_t)st.npairs;
         size_t bytes = 9 * n * sizeof(double) + np * sizeof(double)
@@ -395,6 +431,8 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
     }
     if (mem) {
         read_state_arrays(c, g, &st, (size_t)N, mem);
+        if (c->status == BG_OK && st.params.friction_mu > 0)
+            spin = read_friction(c, g, &st, (size_t)N);
         for (int b = 0; b < BG_THETA_BINS && c->status == BG_OK; b++)
             if (st.events.hist[b] < 0)
                 h5_fail(c, BG_EFORMAT, "snapshot '%s': negative histogram count", name);
@@ -402,6 +440,7 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
         if (c->status == BG_OK && bg_system_create_from_state(&st, &s, why, sizeof why) != BG_OK)
             h5_fail(c, BG_EFORMAT, "snapshot '%s' is inconsistent: %s", name, why);
         free(mem);
+        free(spin);
     }
     h5_group_close(g);
     if (s)

@@ -9,7 +9,10 @@
 --                        rungs of a hard-core ladder. protocol.points is this function.
 --   combine(records)     one point from the records of its runs
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
---                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped"
+--                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
+--                        with friction "mu0.5" ("CDt_mu0.5", "mu0.5_kt0.5" for kt other than 1/3)
+--   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
+--                        friction_mu, friction_kt; nil for none (mu = 0)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
@@ -21,11 +24,29 @@ local M = {}
 -- The model beyond the paper's that a sweep or record asks for, as a
 -- part of run names and point keys: "" for the paper's (CD_n, inertial),
 -- else the law and, if overdamped, the dynamics ("RD0", "RD0_overdamped").
+local default_kt = 1 / 3  -- BG_FRICTION_KT (params.h)
+
+function M.friction_of(o)
+  local f = rawget(o, "friction")  -- a measurement has no such field (nor may it be asked)
+  f = type(f) == "table" and f or {}
+  local mu, kt = f.mu or o.friction_mu, f.kt or o.friction_kt
+  if not mu or mu == 0 then return nil end
+  return mu, kt or default_kt
+end
+
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
-  if law == "CDn" and dynamics == "inertial" then return "" end
-  return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+  local model = ""
+  if law ~= "CDn" or dynamics ~= "inertial" then
+    model = law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+  end
+  local mu, kt = M.friction_of(o)
+  if mu then  -- frictionless models are named as they were
+    local part = string.format("mu%.6g", mu) .. (kt ~= default_kt and string.format("_kt%.6g", kt) or "")
+    model = model == "" and part or model .. "_" .. part
+  end
+  return model
 end
 
 -- The quantities combined over runs: every number measure returns with an error.
@@ -37,6 +58,7 @@ function M.combine(records)
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}}
+  point.friction_mu, point.friction_kt = M.friction_of(first)
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do

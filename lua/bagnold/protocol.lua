@@ -163,7 +163,7 @@ local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, s
                     seed = true, measure = true, on_run = true, ratio = true, alpha = true,
                     dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
                     tag = true, dissipation = true, dynamics = true, pressure = true,
-                    pressure_time = true}
+                    pressure_time = true, friction = true}
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
@@ -201,7 +201,7 @@ local function chain_options(o, chain, rates)
   return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
           ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
           dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
-          pressure_time = o.pressure_time}
+          pressure_time = o.pressure_time, friction = o.friction}
 end
 
 local function chain_start(o, chain, rates)
@@ -351,7 +351,8 @@ local function check_finished(name, m, info, strain, mo, store, physics)
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
   end
-  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time"} do
+  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time",
+                     "friction_mu", "friction_kt"} do
     local have = m[k] or model_defaults[k]
     if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
   end

@@ -21,12 +21,21 @@ local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "t
                   "dissipation", "dynamics", "dt", "dt_rule", "alpha", "ratio", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag", "dissipation",
                     "dynamics", "alpha", "ratio", "runs", "limit"}
--- and an oscillatory drive's, where some row has one (bagnold.oscillatory)
+-- and an oscillatory drive's, where some row has one (bagnold.oscillatory),
+-- and friction's, where some row has it (tables of frictionless runs are as they were)
 local function drive_keys(rows, keys)
-  if #points.oscillated(rows) == 0 then return keys end
+  local frictional = false
+  for _, r in ipairs(rows) do frictional = frictional or points.friction_of(r) ~= nil end
+  local oscillated = #points.oscillated(rows) > 0
+  if not oscillated and not frictional then return keys end
   local all = {}
   for _, k in ipairs(keys) do all[#all + 1] = k end
-  for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
+  if frictional then
+    for _, k in ipairs{"friction_mu", "friction_kt"} do all[#all + 1] = k end
+  end
+  if oscillated then
+    for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
+  end
   return all
 end
 -- a quantity that is also a key (phi: at constant pressure the measured
