@@ -21,7 +21,11 @@
  *                                  parameters, clock, RNG as attributes; the
  *                                  disks in memory order, unwrapped, with the
  *                                  neighbour list (slot_*, list_*): what a
- *                                  bit-identical continuation needs
+ *                                  bit-identical continuation needs; with
+ *                                  friction also friction_mu, friction_kt and
+ *                                  slot_spin, slot_spin_acceleration,
+ *                                  list_xi_x, list_xi_y, list_slip (a state
+ *                                  without them is frictionless)
  * Run file (format 2, attribute bagnold_format): one finished run, or a
  * run in progress at a checkpoint:
  *   /runs/NAME                     attributes: the caller's (phi, Q, rate, N,
@@ -37,7 +41,9 @@
  *                                  E_el, E_kin, Tg, D, W, contacts, Z, the
  *                                  event counters starts, durations,
  *                                  duration_sum, and the clusters cl1, cl2,
- *                                  cl3, cl5, cl10, S_max; step and time are
+ *                                  cl3, cl5, cl10, S_max; with friction also
+ *                                  p_tan_{xx,xy,yy}, E_rot, E_tan, D_slide
+ *                                  (missing: 0); step and time are
  *                                  one pair of datasets, linked into every one
  *   /runs/NAME/theta               P(theta) per degree, 72 bins; theta_edges;
  *                                  theta0 (the counts at the first sample kept)
