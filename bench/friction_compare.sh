@@ -1,0 +1,37 @@
+#!/bin/sh
+# friction_compare.sh — one frictional steady-shear state point in bagnold
+# and in LAMMPS (Debian's lammps package; pair granular: hooke normal,
+# linear_history tangential), side by side with their errors (by hand:
+# it needs lmp). The models are the same but for two details: LAMMPS
+# puts the torque's lever at r_i - delta/2 where bagnold takes r_i
+# (delta/d ~ 1% here), and its velocity Verlet feeds the dashpot v(t +
+# dt/2) where bagnold's predicts v(t + dt); both are small at this dt.
+#   sh bench/friction_compare.sh [BUILD_DIR] [STRAIN]
+set -eu
+build=${1:-build}
+strain=${2:-200}
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-friction-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+steps=$(/usr/bin/python3 -c "print(int(round($strain / (0.01 * 0.02))))")
+(cd "$work" && lmp -in "$here/friction_lammps.in" -var seed 7 -var warm 50000 \
+   -var steps "$steps" -log none -echo none > lammps.log 2>&1) || {
+  tail "$work/lammps.log" >&2; exit 1; }
+/usr/bin/python3 - "$work/friction_lammps.dat" <<'PY'
+import sys, math
+rows = [list(map(float, l.split()[1:])) for l in open(sys.argv[1]) if not l.startswith("#")]
+rows = rows[1:]  # the first sample is the warm-up's last step
+nb = 20
+n = len(rows) // nb
+def block(col):
+    means = [sum(r[col] for r in rows[b * n:(b + 1) * n]) / n for b in range(nb)]
+    m = sum(means) / nb
+    return m, math.sqrt(sum((x - m) ** 2 for x in means) / (nb - 1) / nb), means
+(p, dp, bp), (s, ds, bs), (z, dz, bz) = block(0), block(1), block(2)
+mus = [b / a for a, b in zip(bp, bs)]
+mu = sum(mus) / nb
+dmu = math.sqrt(sum((x - mu) ** 2 for x in mus) / (nb - 1) / nb)
+print("LAMMPS   p = %.5e +- %.1e  sigma = %.5e +- %.1e  Z = %.4f +- %.4f  "
+      "(mu = sigma/p = %.4f +- %.4f)" % (p, dp, s, ds, z, dz, mu, dmu))
+PY
+"$build/bagnold" run --quiet "$here/friction.lua" strain="$strain"
