@@ -48,7 +48,7 @@ need(len(heads) == 2, "a header per part")
 need("# command: %s run --log %s/job.log" % (exe, work) in log, "the command line")
 digest = hashlib.sha256(open(sweep, "rb").read()).hexdigest()
 need(log.count("# script: %s sha256 %s" % (sweep, digest)) == 2, "the script's SHA-256")
-need("# parameters: adaptive=0 out=%s/out rungs=1 runs=1 strain=20 wall=1000" % work in log,
+need("# parameters: adaptive=0 friction=0 out=%s/out rungs=1 runs=1 strain=20 wall=1000" % work in log,
      "the parameters")
 need(": interrupted by SIGTERM; a sweep" in log and "run --resume" in log,
      "the interruption and how to resume")
