@@ -579,21 +579,28 @@ static void record_events(bg_system *s, bg_pair_scratch *p)
     }
 }
 
-/* f(args..., harmonic, track, classed, fric), the common cases as
- * compile-time constants, so that each is a loop of its own; friction is
- * one loop more, the others knowing nothing of it. */
+/* f(args..., harmonic, track, classed, fric = 0), the common cases as
+ * compile-time constants, so that each is a loop of its own. */
 #define DISPATCH(f, ...)                                                      \
     do {                                                                      \
-        if (fric) f(__VA_ARGS__, harmonic, track, classed, 1);                \
-        else if (harmonic && !track && classed) f(__VA_ARGS__, 1, 0, 1, 0);   \
+        if (harmonic && !track && classed) f(__VA_ARGS__, 1, 0, 1, 0);        \
         else if (harmonic && !track) f(__VA_ARGS__, 1, 0, 0, 0);              \
         else if (harmonic && classed) f(__VA_ARGS__, 1, 1, 1, 0);             \
         else if (harmonic) f(__VA_ARGS__, 1, 1, 0, 0);                        \
         else f(__VA_ARGS__, 0, track, classed, 0);                            \
     } while (0)
 
-static void threaded(bg_system *s, const double *vx, const double *vy, double advance,
-                     const int harmonic, const int track, const int classed, const int fric)
+/* Friction's one loop more (the other flags at run time), or DISPATCH:
+ * fric is a compile-time constant wherever this stands. */
+#define DISPATCH_AS(fric, f, ...)                                             \
+    do {                                                                      \
+        if (fric) f(__VA_ARGS__, harmonic, track, classed, 1);                \
+        else DISPATCH(f, __VA_ARGS__);                                        \
+    } while (0)
+
+BG_INLINE void threaded(bg_system *s, const double *vx, const double *vy, double advance,
+                        const int harmonic, const int track, const int classed,
+                        const int fric)
 {
     bg_pair_scratch *p = s->pairs;
     pair_tables tables, *tab = &tables;
@@ -609,12 +616,12 @@ static void threaded(bg_system *s, const double *vx, const double *vy, double ad
 #endif
         /* block t on thread t, or round the team if it came out smaller */
         for (int t = me; t < p->T; t += team)
-            DISPATCH(cross_forces, s, p, vx, vy, t, tab, advance);
+            DISPATCH_AS(fric, cross_forces, s, p, vx, vy, t, tab, advance);
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
         for (int t = me; t < p->T; t += team)
-            DISPATCH(block_forces, s, p, vx, vy, t, tab, advance);
+            DISPATCH_AS(fric, block_forces, s, p, vx, vy, t, tab, advance);
     }
     if (track)
         record_events(s, p);
@@ -648,6 +655,21 @@ BG_INLINE void flow_drag(bg_system *s, const double *restrict vx, const double *
     }
 }
 
+/* Friction's loops (friction.h), in a function of their own: compiled
+ * into bg_forces_compute beside the others, they changed how GCC compiled
+ * those (1.3% more instructions in the frictionless loop at N = 1024,
+ * counted by callgrind); apart, the frictionless loops are as they were.
+ * Compiled for AVX2 too (clones.h). */
+BG_CLONED __attribute__((noinline))
+static void friction_forces(bg_system *s, const double *vx, const double *vy, double advance,
+                            const int harmonic, const int track, const int classed)
+{
+    if (s->threads > 1 && prepare(s))
+        threaded(s, vx, vy, advance, harmonic, track, classed, 1);
+    else
+        single_thread_forces(s, vx, vy, advance, harmonic, track, classed, 1);
+}
+
 /* compiled for AVX2 too (clones.h) */
 BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy, double advance)
@@ -655,9 +677,11 @@ void bg_forces_compute(bg_system *s, const double *vx, const double *vy, double 
     if (!bg_near_current(&s->nb))
         bg_near_filter(&s->nb, &s->box, s->x, s->y);
     const int harmonic = s->params.alpha == 2.0, track = s->events.tracking;
-    const int classed = s->nb.classes > 0, fric = s->mu > 0.0;
-    if (s->threads > 1 && prepare(s))
-        threaded(s, vx, vy, advance, harmonic, track, classed, fric);
+    const int classed = s->nb.classes > 0;
+    if (s->mu > 0.0)
+        friction_forces(s, vx, vy, advance, harmonic, track, classed);
+    else if (s->threads > 1 && prepare(s))
+        threaded(s, vx, vy, advance, harmonic, track, classed, 0);
     else
         DISPATCH(single_thread_forces, s, vx, vy, advance);
     if (s->kb > 0.0 && !s->motion->massless)  /* massless: v follows F */

@@ -42,9 +42,10 @@ int bg_near_current(const bg_neighbors *nb)
  * as in contact, so that the force loop sees its contact end and clears
  * it (friction.h). A compile-time variant: the frictionless filter is as
  * it was. */
-BG_INLINE int32_t filter_rows(
-    bg_neighbors *nb, const double *x, const double *y, const double *kx, const double *ky,
-    const double *d2, const double *reach2, const int history)
+BG_INLINE int32_t filter_rows(bg_neighbors *nb, const double *x, const double *y,
+                              const double *restrict kx, const double *restrict ky,
+                              const double *restrict d2, const double *restrict reach2,
+                              const int history)
 {
     bg_near *near = &nb->near;
     const int classed = nb->classes > 0;
@@ -77,6 +78,15 @@ BG_INLINE int32_t filter_rows(
     return m;
 }
 
+/* The variant with history apart, so that the frictionless filter is
+ * compiled as it was. */
+__attribute__((noinline)) static int32_t filter_history(
+    bg_neighbors *nb, const double *x, const double *y, const double *kx, const double *ky,
+    const double *d2, const double *reach2)
+{
+    return filter_rows(nb, x, y, kx, ky, d2, reach2, 1);
+}
+
 void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const double *y)
 {
     bg_near *near = &nb->near;
@@ -94,7 +104,7 @@ void bg_near_filter(bg_neighbors *nb, const bg_box *box, const double *x, const 
         d2[kind] = nb->class_d2[cls];
         reach2[kind] = reach * reach;
     }
-    const int32_t m = nb->history ? filter_rows(nb, x, y, kx, ky, d2, reach2, 1)
+    const int32_t m = nb->history ? filter_history(nb, x, y, kx, ky, d2, reach2)
                                   : filter_rows(nb, x, y, kx, ky, d2, reach2, 0);
     near->start[nb->N] = m;
     near->npairs = (size_t)m;

@@ -204,8 +204,6 @@ static bg_status push_pair(bg_neighbors *nb, int32_t j, uint8_t code)
     nb->image[nb->npairs] = code;
     nb->contact[nb->npairs] = 0;
     nb->since[nb->npairs] = NAN;
-    if (nb->history)
-        nb->xi_x[nb->npairs] = nb->xi_y[nb->npairs] = nb->slip[nb->npairs] = 0.0;
     nb->npairs++;
     return BG_OK;
 }
@@ -247,8 +245,12 @@ static int holds(const bg_neighbors *nb, size_t k)
 static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count)
 {
     size_t n = 0;
-    for (size_t k = 0; k < nb->npairs; k++)
-        n += (size_t)holds(nb, k);
+    if (nb->history)
+        for (size_t k = 0; k < nb->npairs; k++)
+            n += (size_t)holds(nb, k);
+    else
+        for (size_t k = 0; k < nb->npairs; k++)
+            n += nb->contact[k];
     *count = n;
     *out = NULL;
     if (n == 0)
@@ -465,6 +467,11 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
     nb->start[nb->N] = (int32_t)nb->npairs;
     if (st == BG_OK) {
         bg_neighbors_pack(nb, rad);
+        if (nb->history) {  /* no spring but those carried over */
+            memset(nb->xi_x, 0, nb->npairs * sizeof *nb->xi_x);
+            memset(nb->xi_y, 0, nb->npairs * sizeof *nb->xi_y);
+            memset(nb->slip, 0, nb->npairs * sizeof *nb->slip);
+        }
         restore_contacts(nb, kept, nkept, renumber);
         memcpy(nb->x0, x, (size_t)nb->N * sizeof *x);
         memcpy(nb->y0, y, (size_t)nb->N * sizeof *y);
