@@ -10,7 +10,10 @@
 --   combine(records)     one point from the records of its runs
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
 --                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
---                        and a size mixture's label after them ("CDt_flat0.2", mixture_label)
+--                        with friction "mu0.5" ("CDt_mu0.5", "mu0.5_kt0.5" for kt other than 1/3),
+--                        and a size mixture's label last ("CDt_mu0.5_flat0.2", mixture_label)
+--   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
+--                        friction_mu, friction_kt; nil for none (mu = 0)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
@@ -19,16 +22,36 @@ local bagnold = require "bagnold"
 
 local M = {}
 
+local default_kt = 1 / 3  -- BG_FRICTION_KT (params.h)
+
+-- A sweep's or record's friction: mu and kt, or nil for none (mu = 0).
+function M.friction_of(o)
+  local f = rawget(o, "friction")  -- a measurement has no such field (nor may it be asked)
+  f = type(f) == "table" and f or {}
+  local mu, kt = f.mu or o.friction_mu, f.kt or o.friction_kt
+  if not mu or mu == 0 then return nil end
+  return mu, kt or default_kt
+end
+
 -- The model beyond the paper's that a sweep or record asks for, as a
--- part of run names and point keys: "" for the paper's (CD_n, inertial),
--- else the law and, if overdamped, the dynamics ("RD0", "RD0_overdamped").
+-- part of run names and point keys: "" for the paper's (CD_n, inertial,
+-- frictionless, bidisperse), else the law and, if overdamped, the dynamics
+-- ("RD0", "RD0_overdamped"), the friction ("mu0.5") and the mixture ("flat0.2").
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
+  local model = ""
+  if law ~= "CDn" or dynamics ~= "inertial" then
+    model = law .. (dynamics == "inertial" and "" or "_" .. dynamics)
+  end
+  local mu, kt = M.friction_of(o)
+  if mu then  -- frictionless models are named as they were
+    local part = string.format("mu%.6g", mu) .. (kt ~= default_kt and string.format("_kt%.6g", kt) or "")
+    model = model == "" and part or model .. "_" .. part
+  end
   local sizes = M.mixture_label(o.mixture)
-  if law == "CDn" and dynamics == "inertial" then return sizes end
-  return law .. (dynamics == "inertial" and "" or "_" .. dynamics)
-         .. (sizes ~= "" and "_" .. sizes or "")
+  if sizes ~= "" then model = model == "" and sizes or model .. "_" .. sizes end
+  return model
 end
 
 -- A size mixture's text (bagnold.check_system's model.mixture, a run's
@@ -54,6 +77,7 @@ function M.combine(records)
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}}
+  point.friction_mu, point.friction_kt = M.friction_of(first)
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
