@@ -135,7 +135,7 @@ static void compare_forces(bg_system *s)
     brute_forces(s, fx, fy);
     memset(s->fx, 0, (size_t)N * sizeof *s->fx);
     memset(s->fy, 0, (size_t)N * sizeof *s->fy);
-    bg_forces_compute(s, s->vx, s->vy);
+    bg_forces_compute(s, s->vx, s->vy, 0.0);
     int contacts = 0;
     for (int i = 0; i < N; i++) {
         CHECK_NEAR(s->fx[i], fx[i], 1e-12);
