@@ -308,7 +308,7 @@ function M.chains(o)
         for j = #chains - runs + 1, #chains do  -- seeds apart, one model
           chains[j].physics = physics
           chains[j].model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
-                                            mixture = physics.mixture}
+                                            friction = o.friction, mixture = physics.mixture}
         end
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
