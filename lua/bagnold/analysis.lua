@@ -11,6 +11,8 @@
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
 --   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
 --                                                  (phiJ, muJ: held fixed when given)
+--   jamming(points, {model =, slow =, fast =})      the apparent phi_J: bracketed where B_p
+--                                                  starts to grow with 1/rate, and fitted
 --   linear_phi(points, {Q =})                      phi = phi0 + slope I, unweighted
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
 --   theta(runs, {phi =, Q =, rate =})              P(theta) averaged over those runs:
@@ -175,6 +177,57 @@ function M.constitutive(points, o)
   local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = o.muJ or 0.1, c = 1, b = 0.5},
                           o.muJ and {muJ = o.muJ} or nil)
   return {phi = phi_fit, mu = mu_fit}
+end
+
+-- The apparent jamming point of one model's points at two rates: jammed
+-- where B_p at the slower rate exceeds twice B_p at the faster (a jammed
+-- packing's p hardly moves with the rate, so B_p = p / rate^2 grows 100x
+-- over a decade of rate; in Bagnold's regime it does not move). phi_J
+-- lies between the densest unjammed phi and the loosest jammed one (the
+-- bracket, free of any form), and B_p = c (phi_J - phi)^(-beta) fitted
+-- with phi_J free over the densest `window` (4) unjammed phi at the slower
+-- rate places it (its errors scaled by sqrt(chi2/dof) where it misfits).
+-- o = {model, slow, fast, window}; returns {below, above (nil: none
+-- jammed), jammed = {[phi] = true}, fit (nil: fewer than window points, or
+-- failed), why (when no fit)}.
+function M.jamming(points, o)
+  local out = {jammed = {}}
+  local unjammed = {}
+  for _, p in ipairs(M.select(points, {rate = o.slow, model = o.model}, "phi")) do
+    local q = M.select(points, {rate = o.fast, model = o.model, phi = p.phi})[1]
+    if q then
+      if p.Bp > 2 * q.Bp then
+        out.jammed[p.phi] = true
+        out.above = out.above or p.phi
+      elseif not out.above then
+        unjammed[#unjammed + 1] = p
+        out.below = p.phi
+      end
+    end
+  end
+  local window = o.window or 4
+  if #unjammed < window then
+    out.why = string.format("%d unjammed phi, the fit needs %d", #unjammed, window)
+    return out
+  end
+  local x, y, e = {}, {}, {}
+  for i = #unjammed - window + 1, #unjammed do
+    local p = unjammed[i]
+    x[#x + 1], y[#y + 1], e[#e + 1] = p.phi, p.Bp, p.err.Bp
+  end
+  local top = out.above or x[#x] + 0.05
+  local ok, fit = pcall(bagnold.fit, {model = "power", x = x, y = y, err = e,
+                                      start = {phiJ = (x[#x] + top) / 2,
+                                               c = y[#y] * ((top - x[#x]) / 2) ^ 2, beta = 2}})
+  if ok then
+    local scale = math.sqrt(math.max(1, fit.chi2_dof))
+    for k, v in pairs(fit.err) do fit.err[k] = v * scale end
+    fit.lo, fit.hi = x[1], x[#x]
+    out.fit = fit
+  else
+    out.why = tostring(fit)
+  end
+  return out
 end
 
 -- The straight line phi = phi0 + slope I through the points at one Q

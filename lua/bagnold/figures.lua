@@ -531,11 +531,12 @@ add({"clusters_Q"}, function(points)
 end)
 
 -- Beyond the paper: the dissipation laws side by side, B_p and mu against
--- phi at the smallest Q, one series per model (the paper's CD_n among them).
+-- phi at the smallest Q, one series per model (the paper's CD_n among them;
+-- frictionless bidisperse disks only).
 add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
   local models, seen, rate, Q = {}, {}, math.huge, math.huge
   for _, p in ipairs(points) do
-    if not p.tag then
+    if not p.tag and not p.friction_mu and not p.mixture then  -- friction has figures of its own
       if not seen[p.model or ""] then
         seen[p.model or ""] = true
         models[#models + 1] = p.model or ""
@@ -561,6 +562,66 @@ add({"laws_Bp_phi", "laws_mu_phi"}, function(points)
            xlabel = "φ", ylabel = "B_p", logy = true, series = bp},
           {name = "laws_mu_phi", title = "μ of each dissipation law (" .. what .. ")",
            xlabel = "φ", ylabel = "μ", series = mu}}
+end)
+
+-- Beyond the paper: grain friction (Cundall–Strack, friction = {mu}) over
+-- phi, one series per mu_s, at the slowest two rates: B_p with the
+-- apparent jamming point of each (analysis.jamming: its fit, and a line
+-- at its phi_J), and mu against I.
+add({"friction_Bp_phi", "friction_mu_I"}, function(points, _, _, _, notes)
+  local frictions, seen = {}, {}
+  for _, p in ipairs(points) do
+    local model = p.model or ""
+    if not p.tag and (model == "" or model:match("^mu[%d.e+-]+$")) then
+      local mu = p.friction_mu or 0
+      if not seen[mu] then seen[mu], frictions[#frictions + 1] = model, mu end
+    end
+  end
+  if #frictions < 2 then return nil, "needs points of at least two grain frictions (friction = {mu})" end
+  table.sort(frictions)
+  local rates = {}
+  for _, p in ipairs(points) do
+    if seen[p.friction_mu or 0] == (p.model or "") then rates[p.rate] = true end
+  end
+  local list = {}
+  for r in pairs(rates) do list[#list + 1] = r end
+  table.sort(list)
+  local slow, fast = list[1], list[2]
+  local bp, mu, curves, marks = {}, {}, {}, {}
+  for k, f in ipairs(frictions) do
+    local model = seen[f] ~= "" and seen[f] or nil
+    for m, rate in ipairs{slow, fast} do
+      local pts = analysis.select(points, {rate = rate, model = model}, "phi")
+      local label = m == 1 and "μ_s = " .. fmt(f) or ""
+      local a, b = series(pts, "phi", get("Bp"), label), series(pts, "I", get("mu"), label)
+      a.color, b.color, a.filled, b.filled = k, k, m == 2, m == 2
+      a.dt, b.dt = m == 2 and 2 or nil, m == 2 and 2 or nil
+      bp[#bp + 1], mu[#mu + 1] = a, b
+    end
+    if fast then
+      local j = analysis.jamming(points, {model = model, slow = slow, fast = fast})
+      if j.fit then
+        local line = {x = {}, y = {}, lines = true}
+        for i = 0, 30 do
+          local phi = j.fit.lo + (j.fit.hi - j.fit.lo) * i / 30
+          line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("power", j.fit.p, phi)
+        end
+        curves[#curves + 1] = fit_style(line, curves, "fits c(φ_J - φ)^{-β}")
+        marks[#marks + 1] = {x = j.fit.p.phiJ, color = k}
+      else
+        notes[#notes + 1] = string.format("friction_Bp_phi: no φ_J fit at μ_s = %s: %s", fmt(f), j.why)
+      end
+    end
+  end
+  table.move(curves, 1, #curves, #bp + 1, bp)
+  local said = fast and string.format("open: rate %s, filled: %s", fmt(slow), fmt(fast))
+               or "rate " .. fmt(slow)
+  return {{name = "friction_Bp_phi", title = "B_p with grain friction μ_s (" .. said
+                                             .. "; lines: the fits' φ_J)",
+           xlabel = "φ", ylabel = "B_p", logy = true, marks = marks, series = bp},
+          {name = "friction_mu_I", title = "macroscopic friction against I with grain friction μ_s ("
+                                           .. said .. ")",
+           xlabel = "I", ylabel = "μ = σ/p", logx = true, series = mu}}
 end)
 
 -- The hard-core limit: B at the next faster rate over B at the main rate.

@@ -63,7 +63,7 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   local analysis = require "bagnold.analysis"
   local protocol = require "bagnold.protocol"
   local points = protocol.points(bagnold.open(arg[1]):runs())
-  assert(#points == 52, "48 points of CD_n and 4 of RD_0")
+  assert(#points == 60, "48 points of CD_n, 4 of RD_0 and 8 with friction")
   for _, r in ipairs(analysis.z_check(points)) do  -- RD_0 here: contacts outlast the run
     assert(math.abs(r.ratio - r.Z / r.two_tau_nu) < 1e-12)
     assert(r.model ~= "" or (r.ratio > 0.5 and r.ratio < 2))
