@@ -56,7 +56,8 @@ io.write("\napparent jamming point (jammed: B_p at 1e-4 above twice B_p at 1e-3;
          .. "scaled by sqrt(chi2/dof)):\n")
 for k, mu in ipairs(frictions) do
   local j = found[k]
-  local bracket = j.above and string.format("between %g and %g", j.below, j.above)
+  local bracket = not j.below and (j.above and string.format("below %g", j.above) or "no points")
+                  or j.above and string.format("between %g and %g", j.below, j.above)
                   or string.format("above %g", j.below)
   local fit = j.fit and string.format("phi_J = %.4f ± %.4f, beta = %.2f ± %.2f (phi %g to %g, "
                                       .. "chi2/dof %.2g)", j.fit.p.phiJ, j.fit.err.phiJ,
