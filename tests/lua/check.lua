@@ -10,6 +10,15 @@ local function fail(msg)
   io.stderr:write(debug.traceback("FAILED: " .. msg, 3), "\n")
 end
 
+-- A copy of base with the keys of extra set over it (a system's options
+-- varied one key at a time).
+function M.with(base, extra)
+  local o = {}
+  for k, v in pairs(base) do o[k] = v end
+  for k, v in pairs(extra) do o[k] = v end
+  return o
+end
+
 function M.ok(cond, what)
   if not cond then fail(what or "condition is false") end
 end

@@ -12,12 +12,7 @@ local protocol = require "bagnold.protocol"
 local E = check.check_error
 
 local base = {N = 64, phi = 0.82, Q = 1, rate = 1e-2, seed = 3}
-local function with(t)
-  local o = {}
-  for k, v in pairs(base) do o[k] = v end
-  for k, v in pairs(t) do o[k] = v end
-  return o
-end
+local function with(extra) return check.with(base, extra) end
 
 -- the options
 E("friction: unknown option 'muu' (known: mu, kt)", bagnold.system, with{friction = {muu = 0.5}})

@@ -12,12 +12,7 @@ local exe = arg[1]
 
 -- the paper's bidisperse system, given as a mixture: the same bits
 local base = {N = 64, phi = 0.8, Q = 2, rate = 1e-2, seed = 5}
-local function with(extra)
-  local o = {}
-  for k, v in pairs(base) do o[k] = v end
-  for k, v in pairs(extra) do o[k] = v end
-  return o
-end
+local function with(extra) return check.with(base, extra) end
 local a = bagnold.system(base)
 local b = bagnold.system(with{sizes = {1, 1.4}, fractions = {0.5, 0.5}})
 check.eq(check.state_bits(b), check.state_bits(a), "sizes {1, 1.4}: the start of ratio 1.4")
