@@ -69,13 +69,15 @@ done
 # which the workers tell), and a stopped sweep leaves the tables of every
 # run it finished: 4 chains of 2 rungs, stopped once 3 runs are in runs.csv
 # (strain 20: some 5 s in all, so that a fast machine has not finished all 8
-# runs by the time the poll below sees the third row and the TERM lands)
+# runs by the time the poll below sees the third row and the TERM lands; the
+# poll waits up to 300 s, for the sanitizers' build, some 10x slower)
 rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
 "$bagnold" run --quiet -j 2 "$sweep" strain=20 wall=1000 out="$work/tables" 2> /dev/null &
 pid=$!
 n=0
 until [ "$(rows "$work/tables/runs.csv")" -ge 3 ]; do
-  n=$((n + 1)); [ "$n" -lt 300 ] || fail "runs.csv did not follow the finished runs"; sleep 0.1
+  n=$((n + 1)); [ "$n" -lt 3000 ] || fail "runs.csv did not follow the finished runs in 300 s"
+  sleep 0.1
 done
 kill -TERM "$pid"
 wait "$pid"
