@@ -124,15 +124,10 @@ end
 local rows = {}
 -- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
 -- qualitative rule in words
-local grid_name  -- the grid's words, set below
 local function row(id, claim, paper, ours, v, data)
   if ours:find("inf") or ours:find("nan") then v = {"inconclusive", "no data"} end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
                      tolerance = v[2], data = data}
-end
--- a claim the data cannot judge: its row says so, where it would vanish
-local function no_data(id, claim, paper, why)
-  row(id, claim, paper, "no data", {"inconclusive", "no data: " .. why}, grid_name())
 end
 local function pm(v, e, digits)
   local f = "%." .. (digits or 3) .. "g"
@@ -217,7 +212,10 @@ local function pt(phi, Q, rate)
   return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
 end
 local grid = string.format("%s, rate %g", a.data, slow)
-grid_name = function() return grid end
+-- a claim the data cannot judge: its row says so, where it would vanish
+local function no_data(id, claim, paper, why)
+  row(id, claim, paper, "no data", {"inconclusive", "no data: " .. why}, grid)
+end
 -- a point's data unsteady: a verdict from it would rest on a drifting mean
 local function unsteady(list)
   local names = {}
@@ -810,10 +808,21 @@ do
   end
 end
 
+-- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
+-- ok, the fit (or why not), and the points at the rate judged
+local constitutive = {}
+local function constitutive_at(Q)
+  if not constitutive[Q] then
+    local pts = analysis.select(points, {Q = Q, rate = slow}, "I")
+    local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+    constitutive[Q] = {ok, fit, pts}
+  end
+  return table.unpack(constitutive[Q])
+end
+
 -- the constitutive exponents
 for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.02}} do
-  local pts = analysis.select(points, {Q = c[1], rate = slow}, "I")
-  local okc, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+  local okc, fit, pts = constitutive_at(c[1])
   if okc then
     local f = c[2] == "a" and fit.phi or fit.mu
     local v = judge{ours = f.p[c[2]], err = scaled_err(f, c[2]), paper = c[3], paper_err = c[4],
@@ -843,7 +852,7 @@ do
       parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
                                         100 * line.rms / math.abs(pts[#pts].phi - pts[1].phi))
       if k == 1 or k == #Qs then
-        local okc, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+        local okc, fit = constitutive_at(Q)
         if okc then aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = scaled_err(fit.phi, "a")} end
       end
     end

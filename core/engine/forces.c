@@ -126,16 +126,22 @@ BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
     return bg_friction_lever(nx, ny, ftx, fty);
 }
 
-/* Near pair k, of Verlet-list index v and 1/d_ij inv_d, no longer
- * touches: its spring is let go, and the energy it held is its loss in
- * this step (friction.h); the pair stays hinted while that is not zero,
- * so that the next step visits it and clears it. */
-static inline void friction_release(bg_system *s, int32_t k, int32_t v, double inv_d,
-                                    double advance)
+/* Whether a step's evaluation (advance > 0) finds a spring, or a loss,
+ * on pair v of the Verlet list that no longer touches: friction_release's
+ * test, made before its 1/d_ij is looked up. */
+static inline int friction_held(const bg_system *s, int32_t v, double advance)
+{
+    return advance > 0.0 && bg_neighbors_has_history(&s->nb, (size_t)v);
+}
+
+/* Near pair k, of Verlet-list index v and 1/d_ij inv_d, held a spring
+ * and no longer touches (friction_held): the spring is let go, and the
+ * energy it held is its loss in this step (friction.h); the pair stays
+ * hinted while that is not zero, so that the next step visits it and
+ * clears it. */
+static inline void friction_release(bg_system *s, int32_t k, int32_t v, double inv_d)
 {
     bg_neighbors *nb = &s->nb;
-    if (!(advance > 0.0 && bg_neighbors_has_history(nb, (size_t)v)))
-        return;
     const double x = nb->xi_x[v], y = nb->xi_y[v];
     nb->slip[v] = 0.5 * bg_friction_stiffness(s->ktan, inv_d) * (x * x + y * y);
     nb->xi_x[v] = nb->xi_y[v] = 0.0;
@@ -399,9 +405,9 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             if (track)
                 deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
         } else {
-            if (fric) {
+            if (fric && friction_held(s, pair[k], advance)) {
                 const double dij = PAIR_D();
-                friction_release(s, k, pair[k], PAIR_INV_D(dij), advance);
+                friction_release(s, k, pair[k], PAIR_INV_D(dij));
             }
             if (track && contact[pair[k]])
                 deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
@@ -504,9 +510,9 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                     bg_events_start(&s->events, dx, dy, dvx, dvy);
                 }
             } else if (fric || (track && contact[pair[k]])) {
-                if (fric) {
+                if (fric && friction_held(s, pair[k], advance)) {
                     const double dij = PAIR_D();
-                    friction_release(s, k, pair[k], PAIR_INV_D(dij), advance);
+                    friction_release(s, k, pair[k], PAIR_INV_D(dij));
                 }
                 if (!(track && contact[pair[k]]))
                     continue;

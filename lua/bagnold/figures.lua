@@ -108,9 +108,8 @@ end
 
 -- Q* at phi from the crossover fit of B_p^el at the main rate (nil: none).
 local function qstar_at(points, phi)
-  for _, fit in ipairs(analysis.crossover(points, "Bp_el", {rate = main_rate(points)})) do
-    if close_enough(fit.phi, phi) and not fit.failed then return math.abs(fit.p.Qstar) end
-  end
+  local fit = analysis.crossover(points, "Bp_el", {phi = phi, rate = main_rate(points)})[1]
+  if fit and not fit.failed then return math.abs(fit.p.Qstar) end
 end
 
 -- The dashed vertical line at the reference's phi_J.
