@@ -115,12 +115,16 @@ function M.crossover(points, quantity, o)
   return out
 end
 
+-- Q*(phi) = Q0 + c (phi_J - phi)^-x through crossover fits (o.phiJ: phi_J
+-- fixed; o.scaled: each Q*'s error scaled by sqrt(chi2/dof) where its
+-- crossover fit misfits, as an account that judges the fit needs).
 function M.qstar(fits, o)
   o = o or {}
   local x, y, e = {}, {}, {}
   for _, f in ipairs(fits) do
     if not f.failed and f.err.Qstar > 0 then
-      x[#x + 1], y[#y + 1], e[#e + 1] = f.phi, math.abs(f.p.Qstar), f.err.Qstar
+      local k = o.scaled and math.sqrt(math.max(1, f.chi2_dof)) or 1
+      x[#x + 1], y[#y + 1], e[#e + 1] = f.phi, math.abs(f.p.Qstar), k * f.err.Qstar
     end
   end
   local fixed = o.phiJ and {phiJ = o.phiJ} or nil
@@ -264,11 +268,14 @@ function M.nearest(list, target)
   return best
 end
 
+-- The mean histogram of collision angles over the runs of one point
+-- (match: phi, Q, rate and tag, nil for the untagged grid): its bins'
+-- centres and densities, or nil where no run holds one.
 function M.theta(runs, match)
   local sum, n, edges = {}, 0, nil
   for _, r in ipairs(runs) do
     local m = r.measurement or r
-    if not r.tag and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
+    if r.tag == match.tag and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
        and close(r.rate, match.rate) then
       n, edges = n + 1, m.theta.edges
       for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end
