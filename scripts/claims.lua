@@ -97,10 +97,12 @@ local anisotropy = "(σ_dev - σ)/σ follows from δp/p and μ by the reference'
   .. "above the paper's 2%; two of its chains near it), in a flow that bands (B); what "
   .. "selects a state's anisotropy is not established (not the bands' contrast along the "
   .. "gradient)."
-local causes = {{label = "A", text = steady500}, {label = "B", text = bands},
-                {label = "C", text = jam}}
+-- Each cause holds at the rates its experiment measured (at: nil for any
+-- rate); a row judged at another rate gets no cause from it.
+local causes = {{label = "A", text = steady500, at = {1e-4, 4e-4}},
+                {label = "B", text = bands, at = {1e-4, 4e-4}}, {label = "C", text = jam, at = {1e-4}}}
 -- which rows a cause explains: by their id and what they are about
-local function cause_of(r)
+local function cause_label(r)
   if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
     return "A"
   end
@@ -119,6 +121,15 @@ local function cause_of(r)
     return "E"
   end
   if r.claim:find("(σ_dev - σ)/σ", 1, true) then return "F" end
+end
+local function cause_of(r)
+  local label = cause_label(r)
+  for _, c in ipairs(causes) do
+    if c.label == label then
+      if not c.at then return label end
+      for _, rate in ipairs(c.at) do if math.abs(rate - slow) <= 1e-9 * slow then return label end end
+    end
+  end
 end
 
 local rows = {}
@@ -139,8 +150,9 @@ local function g2(x) return string.format("%.2g", x) end
 
 -- ours ± err against the paper's value ± paper_err: agree when
 -- |ours - paper| <= K sqrt(err^2 + paper_err^2) + allowance (o.why says
--- what the allowance is for); inconclusive when K sqrt(...) alone exceeds
--- o.resolution. A row without data is inconclusive.
+-- what the allowance is for); disagree beyond that; inconclusive, not
+-- agree, when K sqrt(...) alone exceeds o.resolution, so that it could not
+-- have failed. A row without data is inconclusive.
 local function judge(o)
   if not (o.ours == o.ours and o.err == o.err) then return {"inconclusive", "no data"} end
   local sigma = math.sqrt(o.err ^ 2 + (o.paper_err or 0) ^ 2)
@@ -149,10 +161,11 @@ local function judge(o)
                              g2(tol), g2(K * sigma),
                              (o.allowance or 0) > 0 and " + " .. g2(o.allowance) .. " (" .. o.why
                                .. ")" or "")
-  if o.resolution and K * sigma > o.resolution then
+  if math.abs(o.ours - o.paper) > tol then return {"disagree", text} end
+  if o.resolution and K * sigma > o.resolution then  -- it agrees, but could not have failed
     return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
   end
-  return {math.abs(o.ours - o.paper) <= tol and "agree" or "disagree", text}
+  return {"agree", text}
 end
 
 -- values {v, e, where} against the paper's range [lo, hi]: each inside
@@ -231,39 +244,103 @@ local function steady_or(v, list)
   if bad then return {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
   return v
 end
+-- A row over many points judges the steady ones (the point's every run
+-- steady), and says which it left out.
+local function steady_only(list)
+  local kept, left = {}, {}
+  for _, p in ipairs(list) do
+    if p.steady and p.steady < 1 then left[#left + 1] = string.format("φ %g Q %g", p.phi, p.Q)
+    else kept[#kept + 1] = p end
+  end
+  return kept, left
+end
+local function leaving(v, left)
+  if #left == 0 then return v end
+  return {v[1], v[2] .. "; left out, not steady: " .. table.concat(left, ", ")}
+end
 
--- How far apart the Q are at each phi in quantity q, over the steady
--- points at the rate judged (spread(lo, hi) of the smallest and largest),
--- and whether that spread shrinks over the three largest phi: the curves
--- of all Q closing in on one as phi -> phi_J.
+-- The |z| beyond which n tests reject together at 1% (Bonferroni: each
+-- at 1%/n), two-sided or one-sided: the normal quantile, by bisection on
+-- erfc (Abramowitz & Stegun 7.1.26, error below 1.5e-7).
+local function erfc(x)
+  local t = 1 / (1 + 0.3275911 * x)
+  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027
+         + t * 1.061405429)))) * math.exp(-x * x)
+end
+local function bonferroni_z(n, one_sided)
+  local tail = 0.01 / n * (one_sided and 2 or 1)  -- P(|Z| > z) wanted
+  local lo, hi = 0, 10
+  for _ = 1, 60 do
+    local mid = (lo + hi) / 2
+    if erfc(mid / math.sqrt(2)) > tail then lo = mid else hi = mid end
+  end
+  return lo
+end
+-- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
+assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
+       and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
+local function bonferroni_words(n, one_sided)
+  return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
+                       n, one_sided and "one-sided " or "")
+end
+
+-- How far apart the Q are at each phi in quantity q, over the three
+-- largest phi and the Q steady at all three (one set of Q, so that the
+-- spreads compare like with like): spread(lo, hi) of the smallest and
+-- largest, with its error, and whether it shrinks toward phi_J. Agree when
+-- each step of phi shrinks it by 2 sigma, disagree when one widens it by
+-- 2 sigma, inconclusive otherwise or with fewer than two such Q.
 local function closing_in(q, spread, describe)
+  local top = {}
+  for k = math.max(1, #phis - 2), #phis do top[#top + 1] = phis[k] end
+  local common = {}
+  for _, Q in ipairs(Qs) do
+    local all = true
+    for _, phi in ipairs(top) do
+      local p = pt(phi, Q)
+      all = all and p ~= nil and not (p.steady and p.steady < 1)
+    end
+    if all then common[#common + 1] = Q end
+  end
+  if #top < 3 or #common < 2 then
+    return {"inconclusive", "no data: fewer than two Q steady at each of the three largest φ"}, ""
+  end
   local spreads, text = {}, {}
-  for _, phi in ipairs(phis) do
-    local lo, hi = math.huge, -math.huge
-    for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow})) do
-      if not (p.steady and p.steady < 1) then lo, hi = math.min(lo, p[q]), math.max(hi, p[q]) end
+  for _, phi in ipairs(top) do
+    local lo, hi
+    for _, Q in ipairs(common) do
+      local p = pt(phi, Q)
+      if not lo or p[q] < lo[q] then lo = p end
+      if not hi or p[q] > hi[q] then hi = p end
     end
-    if hi > lo then
-      spreads[#spreads + 1] = spread(lo, hi)
-      text[#text + 1] = string.format("φ %g: %s", phi, describe(lo, hi))
-    end
+    local v, e = spread(lo[q], hi[q], lo.err[q], hi.err[q])
+    spreads[#spreads + 1] = {v = v, e = e}
+    text[#text + 1] = string.format("φ %g: %s", phi, describe(v, e))
   end
-  local shrinking = #spreads >= 3
-  for k = #spreads - 1, #spreads do
-    if k >= 2 and spreads[k] >= spreads[k - 1] then shrinking = false end
+  local falls, rises = true, false
+  for k = 2, #spreads do
+    local d, e = spreads[k].v - spreads[k - 1].v, math.sqrt(spreads[k].e ^ 2 + spreads[k - 1].e ^ 2)
+    falls = falls and d < -K * e
+    rises = rises or d > K * e
   end
-  return #spreads >= 3, shrinking, table.concat(text, "; ")
+  local names = {}
+  for _, Q in ipairs(common) do names[#names + 1] = string.format("%g", Q) end
+  local words = "over Q " .. table.concat(names, ", ") .. " (steady at all three φ): the "
+                .. "spread falls by 2σ at each step of the three largest φ"
+  local verdict = rises and "disagree" or falls and "agree" or "inconclusive"
+  return {verdict, words .. (verdict == "inconclusive" and "; not by 2σ" or "")},
+         table.concat(text, "; ")
+end
+local function ratio_spread(lo, hi, elo, ehi)
+  local r = hi / lo
+  return r, r * math.sqrt((elo / lo) ^ 2 + (ehi / hi) ^ 2)
 end
 
 -- The row of a claim that the curves of all Q approach one near jamming:
 -- at each phi the largest over the smallest q over Q, falling toward phi_J.
 local function common_curve(id, q, label, claim)
-  local enough, shrinking, text = closing_in(q, function(lo, hi) return hi / lo end,
-                                             function(lo, hi) return string.format("%.3g", hi / lo) end)
-  row(id, claim, "common curve", "largest over smallest " .. label .. " over Q at each φ (steady "
-                                 .. "points): " .. text,
-      enough and rule(shrinking, "the ratio falls over the three largest φ")
-        or {"inconclusive", "no data"}, grid)
+  local v, text = closing_in(q, ratio_spread, function(r, e) return pm(r, e) end)
+  row(id, claim, "common curve", "largest over smallest " .. label .. " over Q: " .. text, v, grid)
 end
 
 -- e(Q) and the contact duration: exact, from the contact law
@@ -285,13 +362,20 @@ row("tau", "small-big contact duration at large Q", "3.84 τ_e",
           why = "the paper's 3 digits"}, "contact law, Q = 500")
 
 -- Q* and its divergence
-local fits = {}
+-- A crossover outside the Q sampled is not located by the data (its error
+-- then lets every comparison pass): such fits are left out, and named.
+local fits, beyond = {}, {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
   fits[q] = {}
   for _, f in ipairs(analysis.crossover(points, q, {rate = slow})) do
-    if not f.failed then fits[q][#fits[q] + 1] = f end
+    local Qstar = not f.failed and math.abs(f.p.Qstar)
+    if Qstar and (Qstar < Qs[1] or Qstar > Qs[#Qs]) then
+      beyond[#beyond + 1] = string.format("%s at φ %g (Q* %.3g)", q, f.phi, Qstar)
+    elseif Qstar then fits[q][#fits[q] + 1] = f end
   end
 end
+local beyond_text = #beyond > 0 and ("; fits with Q* outside the Q sampled left out: "
+                                     .. table.concat(beyond, ", ")) or ""
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
@@ -300,7 +384,8 @@ local function scaled_err(f, name) return f.err[name] * math.sqrt(math.max(1, f.
 local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
 if f78 then
   row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
-      pm(math.abs(f78.p.Qstar), f78.err.Qstar) .. string.format(" (χ²/dof %.2g)", f78.chi2_dof),
+      pm(math.abs(f78.p.Qstar), scaled_err(f78, "Qstar"))
+        .. string.format(" (χ²/dof %.2g)", f78.chi2_dof),
       judge{ours = math.abs(f78.p.Qstar), err = scaled_err(f78, "Qstar"), paper = 7.35,
             allowance = 0.05, why = "the paper's 3 digits", resolution = 0.25 * 7.35},
       grid .. " (error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
@@ -308,29 +393,29 @@ else
   no_data("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
           "no crossover fit at φ 0.78 (it needs 5 values of Q at the rate judged)")
 end
-local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
+local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ, scaled = true})
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
-      pm(fixed.p.x, fixed.err.x),
+      pm(fixed.p.x, scaled_err(fixed, "x")),
       judge{ours = fixed.p.x, err = scaled_err(fixed, "x"), paper = 1.65, paper_err = 0.02,
-            resolution = 0.35},
-      grid .. string.format(", %d φ, χ²/dof %.2g (resolution 0.35: 5 of the paper's errors)",
-                            #fits.Bp_el, fixed.chi2_dof))
-  row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
+            resolution = 5 * 0.02},
+      grid .. string.format(", %d φ, χ²/dof %.2g (resolution 0.1: 5 of the paper's errors)%s",
+                            #fits.Bp_el, fixed.chi2_dof, beyond_text))
+  row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, scaled_err(fixed, "Q0")),
       judge{ours = fixed.p.Q0, err = scaled_err(fixed, "Q0"), paper = 1.89, paper_err = 0.06,
-            resolution = 0.5}, grid .. " (resolution 0.5)")
+            resolution = 5 * 0.06}, grid .. " (resolution 0.3: 5 of the paper's errors)")
 else
   row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
       {"inconclusive", "the fit failed"}, grid)
 end
 -- The free fit has four parameters; on 7 values of phi it cannot fail,
 -- and its resolution (5 of the paper's errors) says so.
-local okf, free = pcall(analysis.qstar, fits.Bp_el)
+local okf, free = pcall(analysis.qstar, fits.Bp_el, {scaled = true})
 if okf then
   for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
                      {"Q0", "Q0", 1.8, 0.1, 3}} do
     row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
-        pm(free.p[c[1]], free.err[c[1]], c[5]),
+        pm(free.p[c[1]], scaled_err(free, c[1]), c[5]),
         judge{ours = free.p[c[1]], err = scaled_err(free, c[1]), paper = c[3], paper_err = c[4],
               resolution = 5 * c[4]},
         grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (resolution: 5 of the paper's "
@@ -346,7 +431,7 @@ do
   for drop = 0, 2 do
     local list = {}
     for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
-    local okw, w = pcall(analysis.qstar, list)
+    local okw, w = pcall(analysis.qstar, list, {scaled = true})
     if okw and #list >= 5 then
       parts[#parts + 1] = string.format("φ ≥ %g: φ_J %s, x %s", list[1].phi,
                                         pm(w.p.phiJ, w.err.phiJ, 4), pm(w.p.x, w.err.x))
@@ -389,7 +474,7 @@ do
       string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
       n == 0 and {"inconclusive", "no data"}
         or rule(agree == n, "each pair within 2σ at every φ, errors scaled by sqrt(χ²/dof)"),
-      grid)
+      grid .. beyond_text)
 end
 do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
   -- phi_J (1.1 to 1.5 for the pressure's parts, 0.6 to 1.0 for B_sigma^el,
@@ -408,31 +493,57 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
         string.format("%s over φ %g to %g; slope %s", table.concat(list, ", "), phis[1], phi_top,
                       pm(s, e)),
         judge_slope(s, e, paper_slope, 0.5 * paper_slope, "half the paper's slope, for its "
-                    .. "'roughly'"), grid .. " (each φ's q, errors scaled by sqrt(χ²/dof))")
+                    .. "'roughly'"), grid .. " (each φ's q, errors scaled by sqrt(χ²/dof))"
+                                       .. beyond_text)
   end
 end
 
--- the dissipative parts: zero within errors, or small beside the elastic part
-do
-  local worst, where, offenders = 0, "", 0
-  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+-- the dissipative parts, negligible beside the elastic ones but at the
+-- smallest Q and largest phi: at each steady point, negligible when
+-- |B^dis| + 2 sigma stays under 5% of B^el, not when |B^dis| - 2 sigma
+-- exceeds it; a point between could not decide.
+for _, c in ipairs{{"Bp_dis", "Bp_el", "B_p"}, {"Bs_dis", "Bs_el", "B_σ"}} do
+  local kept, left = steady_only(analysis.select(points, {rate = slow}))
+  local over, loose, worst, where, n = {}, {}, 0, "", 0
+  for _, p in ipairs(kept) do
     if not (p.Q == Qs[1] and p.phi == phi_top) then
-      local r = math.abs(p.Bp_dis / p.Bp_el)
-      if r > worst then worst, where = r, string.format("φ %g, Q %g", p.phi, p.Q) end
-      if math.abs(p.Bp_dis) > 3 * p.err.Bp_dis and r > 0.05 then offenders = offenders + 1 end
+      n = n + 1
+      local limit, d = 0.05 * math.abs(p[c[2]]), math.abs(p[c[1]])
+      local at = string.format("φ %g Q %g", p.phi, p.Q)
+      if d / math.abs(p[c[2]]) > worst then worst, where = d / math.abs(p[c[2]]), at end
+      if d - K * p.err[c[1]] > limit then over[#over + 1] = at
+      elseif d + K * p.err[c[1]] > limit then loose[#loose + 1] = at end
     end
   end
-  local c = pt(phi_top, Qs[1])
-  row("dis", "B^dis negligible against B^el, but at the smallest Q and largest φ",
-      "negligible", string.format("elsewhere %d points non-zero by 3σ and above 5%% of B_p^el "
-                                  .. "(largest ratio %.2g, at %s); at φ %g, Q %g: B_p^dis = %s",
-                                  offenders, worst, where, phi_top, Qs[1],
-                                  c and pm(c.Bp_dis, c.err.Bp_dis) or "no data"),
-      rule(offenders == 0, "none elsewhere non-zero by 3σ and above 5% of B_p^el"), grid)
+  local e = pt(phi_top, Qs[1])
+  local words = "each |" .. c[3] .. "^dis| + 2σ under 5% of " .. c[3] .. "^el ('completely "
+                .. "negligible' read as under 5%)"
+  local v = n == 0 and {"inconclusive", "no data"}
+            or #over > 0 and {"disagree", words .. "; above it by 2σ at " .. table.concat(over, ", ")}
+            or #loose > 0 and {"inconclusive", words .. "; 2σ reaches 5% at " .. #loose .. " of "
+                                               .. n .. " points"}
+            or {"agree", words}
+  row("dis", c[3] .. "^dis negligible against " .. c[3] .. "^el, but at the smallest Q and largest φ",
+      "negligible", string.format("largest |%s^dis/%s^el| %.2g (%s), over %d points; at φ %g, "
+                                  .. "Q %g: %s^dis = %s", c[3], c[3], worst, where, n, phi_top, Qs[1],
+                                  c[3], e and pm(e[c[1]], e.err[c[1]]) or "no data"),
+      leaving(v, left), grid)
 end
 do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
   local p1, p2 = pt(phi_top, Qs[1], slow), pt(phi_top, Qs[1], slow / 10)
-  if p1 and p2 then
+  local zero = {}  -- a log-slope needs both values away from zero
+  for _, p in ipairs{p1, p2} do
+    if p and math.abs(p.Bs_dis) <= K * p.err.Bs_dis then
+      zero[#zero + 1] = string.format("%s at %g", pm(p.Bs_dis, p.err.Bs_dis), p.rate)
+    end
+  end
+  if p1 and p2 and #zero > 0 then
+    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
+                             Qs[1], phi_top), "slope 1",
+        "B_σ^dis within 2σ of zero: " .. table.concat(zero, ", "),
+        {"inconclusive", "a slope in ln B_σ^dis needs both rates' values away from zero by 2σ"},
+        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  elseif p1 and p2 then
     local s = math.log(p1.Bs_dis / p2.Bs_dis) / math.log(10)
     local e = math.sqrt((p1.err.Bs_dis / p1.Bs_dis) ^ 2 + (p2.err.Bs_dis / p2.Bs_dis) ^ 2)
               / math.log(10)
@@ -454,12 +565,13 @@ end
 -- kinetic fractions
 local function fractions(phi, num, den, absolute)
   local list = {}
-  for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow}, "Q")) do
+  local kept, left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
+  for _, p in ipairs(kept) do
     local r = p[num] / p[den]
     local e = math.abs(r) * math.sqrt((p.err[num] / p[num]) ^ 2 + (p.err[den] / p[den]) ^ 2)
     list[#list + 1] = {v = absolute and math.abs(r) or r, e = e, where = string.format("Q %g", p.Q), p = p}
   end
-  return list
+  return list, left
 end
 local function span_text(list, scale, digits)
   local lo, hi = math.huge, -math.huge
@@ -468,37 +580,42 @@ local function span_text(list, scale, digits)
   return string.format(f .. " to " .. f, scale * lo, scale * hi)
 end
 do
-  local list = fractions(phis[1], "Bp_kin", "Bp")
+  local list, left = fractions(phis[1], "Bp_kin", "Bp")
   row("kin", string.format("kinetic fraction of p at the smallest φ (%g)", phis[1]), "≈ 10%",
       span_text(list, 100, 1),
-      judge_range(list, 0.07, 0.13, 0, nil), grid .. " ('roughly 10%' read as 7% to 13%)")
-  list = fractions(phi_top, "Bp_kin", "Bp")
+      leaving(judge_range(list, 0.07, 0.13, 0, nil), left),
+      grid .. " ('roughly 10%' read as 7% to 13%)")
+  list, left = fractions(phi_top, "Bp_kin", "Bp")
   row("kin", string.format("kinetic fraction of p near φ_J (ours %g)", phi_top),
-      "0.1% to 0.5% at 0.835", span_text(list, 100, 2), judge_range(list, 0.001, 0.005, 0, nil),
-      grid)
-  list = fractions(phi_top, "Bs_kin", "Bs", true)
+      "0.1% to 0.5% at 0.835", span_text(list, 100, 2),
+      leaving(judge_range(list, 0.001, 0.005, 0, nil), left), grid)
+  list, left = fractions(phi_top, "Bs_kin", "Bs", true)
   row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
-      span_text(list, 100, 3), judge_range(list, 0.0005, 0.001, 0, nil), grid)
+      span_text(list, 100, 3), leaving(judge_range(list, 0.0005, 0.001, 0, nil), left), grid)
   -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q
+  -- (steps between steady points; n one-sided tests, so the threshold is
+  -- Bonferroni's, not 2 sigma: 54 tests at 2 sigma fail once by chance)
   for _, c in ipairs{{"Bp_kin", 1, "rises"}, {"Bs_kin", -1, "falls"}} do
-    local wrong, n = {}, 0
+    local steps, all_left = {}, {}
     for _, Q in ipairs(Qs) do
-      local line = analysis.select(points, {Q = Q, rate = slow}, "phi")
+      local line, left = steady_only(analysis.select(points, {Q = Q, rate = slow}, "phi"))
+      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
       for k = 2, #line do
-        n = n + 1
-        local d = (line[k][c[1]] - line[k - 1][c[1]]) * c[2]
-        local e = math.sqrt(line[k].err[c[1]] ^ 2 + line[k - 1].err[c[1]] ^ 2)
-        if d < -K * e then
-          wrong[#wrong + 1] = string.format("Q %g φ %g→%g", Q, line[k - 1].phi, line[k].phi)
-        end
+        steps[#steps + 1] = {(line[k][c[1]] - line[k - 1][c[1]]) * c[2],
+                             math.sqrt(line[k].err[c[1]] ^ 2 + line[k - 1].err[c[1]] ^ 2),
+                             string.format("Q %g φ %g→%g", Q, line[k - 1].phi, line[k].phi)}
       end
     end
+    local n, wrong = #steps, {}
+    local z = n > 0 and bonferroni_z(n, true) or 0
+    for _, d in ipairs(steps) do if d[1] < -z * d[2] then wrong[#wrong + 1] = d[3] end end
     row("kin", string.format("%s %s with φ at every Q (Fig. 3)", c[1], c[3]), c[3],
         #wrong == 0 and string.format("%s in all %d steps of φ", c[3], n)
-                    or string.format("against the claim by 2σ in %d of %d steps (%s)", #wrong, n,
-                                     table.concat(wrong, "; ")),
+                    or string.format("against the claim beyond %.2fσ in %d of %d steps (%s)", z,
+                                     #wrong, n, table.concat(wrong, "; ")),
         n == 0 and {"inconclusive", "no data"}
-          or rule(#wrong == 0, "no step of φ against the claim by more than 2σ"), grid)
+          or leaving(rule(#wrong == 0, "no step of φ against the claim beyond "
+                                         .. bonferroni_words(n, true)), all_left), grid)
   end
   local negative = {}
   for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow}, "Q")) do
@@ -511,7 +628,7 @@ do
   -- n T_g / p depends on Q (the fraction is not a function of phi alone)
   local parts, n_dep = {}, 0
   for _, phi in ipairs(phis) do
-    local l = fractions(phi, "Bp_kin", "Bp")
+    local l = fractions(phi, "Bp_kin", "Bp")  -- steady points
     if #l >= 2 then
       local lo, hi = l[1], l[1]
       for _, x in ipairs(l) do
@@ -538,7 +655,7 @@ do
     local f = fit_at("Bp_el", phi)
     if f then
       local below = {}
-      for _, p in ipairs(analysis.select(points, {phi = phi, rate = slow}, "Q")) do
+      for _, p in ipairs((steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))) do
         if p.Q <= math.abs(f.p.Qstar) / 3 then below[#below + 1] = p end
       end
       if #below >= 2 then
@@ -574,22 +691,26 @@ end
 -- Q close in on a common one as phi -> phi_J
 do
   for _, q in ipairs{"Bp", "Bs", "mu"} do
-    local off, n = {}, 0
+    local zs, left = {}, {}
     for _, phi in ipairs(phis) do
       local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
       if p1 and p2 then
-        n = n + 1
-        local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-        if math.abs(z) > 3 then off[#off + 1] = string.format("φ %g (z = %+.1f)", phi, z) end
+        if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
+        else zs[#zs + 1] = {phi, (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)} end
       end
+    end
+    local n, off = #zs, {}
+    local zmax = n > 0 and bonferroni_z(n) or 0
+    for _, x in ipairs(zs) do
+      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
     end
     row("flat", string.format("%s at the two smallest Q (%g, %g) overlap at every φ", q, Qs[1],
                               Qs[2]), "overlap",
-        #off == 0 and string.format("within 3σ at all %d φ", n)
-                   or string.format("apart by more than 3σ at %d of %d φ: %s", #off, n,
+        #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
+                   or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
                                     table.concat(off, ", ")),
         n == 0 and {"inconclusive", "no data"}
-          or rule(#off == 0, "|z| ≤ 3 at every φ (Bonferroni for 7 at 1%)"), grid)
+          or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
   end
   common_curve("flat", "Bp", "B_p", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)")
 end
@@ -632,12 +753,11 @@ end
 -- phi -> phi_J: the spread of mu over Q must shrink toward phi_J, and the
 -- limit itself lies beyond our largest phi.
 do
-  local enough, shrinking, text = closing_in("mu", function(lo, hi) return hi - lo end,
-    function(lo, hi) return string.format("%.3f to %.3f", lo, hi) end)
+  local v, text = closing_in("mu", function(lo, hi, elo, ehi)
+    return hi - lo, math.sqrt(elo ^ 2 + ehi ^ 2)
+  end, function(d, e) return "spread " .. pm(d, e) end)
   row("mu", "μ over Q closes in on a common μ_J as φ → φ_J", "μ → μ_J ≈ 0.093 at every Q",
-      "steady points' μ over Q: " .. text,
-      enough and rule(shrinking, "the spread over Q shrinks over the three largest φ")
-        or {"inconclusive", "no data"}, grid)
+      "μ over Q: " .. text, v, grid)
   local p = pt(phi_top, Qs[1])
   row("mu", "the limit μ_J itself", "0.093 (the paper's Ref. 15, at φ_J)",
       p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
@@ -653,15 +773,16 @@ do
                  or "never below by 2σ",
       steady_or(rule(#below > 0, "below 0.093 by 2σ at some φ"), large), grid)
   -- mu rises as phi falls at the smallest Q
-  local line = analysis.select(points, {Q = Qs[1], rate = slow}, "phi")
+  local line, left = steady_only(analysis.select(points, {Q = Qs[1], rate = slow}, "phi"))
   local xs, ys, es = {}, {}, {}
   for _, q in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = q.phi, q.mu, q.err.mu end
   local s, e = 0 / 0, 0 / 0
   if #xs >= 3 then s, e = slope(xs, ys, es) end
   row("mu", string.format("μ rises as φ falls (Q = %g)", Qs[1]), "rises",
-      string.format("dμ/dφ = %s over φ %g to %g", pm(s, e), phis[1], phi_top),
-      (s == s) and rule(s < -K * e, "the line's slope below zero by 2σ") or {"inconclusive", "no data"},
-      grid)
+      string.format("dμ/dφ = %s over %d steady φ", pm(s, e), #xs),
+      (s == s) and leaving({s < -K * e and "agree" or s > K * e and "disagree" or "inconclusive",
+                            "the line's slope below zero by 2σ (above zero by 2σ: disagree)"}, left)
+        or {"inconclusive", "no data"}, grid)
 end
 
 -- collision angles: at Q = 500 only from steady data
@@ -687,8 +808,8 @@ do
     local at = centres[best]
     local folded = math.abs(((at + 90) % 180) - 90)
     row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
-        string.format("largest bin at %g°", at), rule(folded > 70, "largest bin within 20° of ±90°"),
-        grid)
+        string.format("largest bin at %g°", at),
+        steady_or(rule(folded > 70, "largest bin within 20° of ±90°"), {pt(phi, Qs[1])}), grid)
   else
     no_data("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
             "no angle histogram at the rate judged")
@@ -701,15 +822,17 @@ do
   local hiQ = {}
   for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
   local values, parts = {}, {}
+  local tau_left = {}
   for _, Q in ipairs(hiQ) do
     local p = pt(phi, Q)
-    if p then
+    if p and unsteady({p}) then tau_left[#tau_left + 1] = string.format("φ %g Q %g", phi, Q)
+    elseif p then
       parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
       values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
     end
   end
   row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4, a little above 3.84",
-      table.concat(parts, "; "), judge_range(values, 3.84, 4.5, 0, nil),
+      table.concat(parts, "; "), leaving(judge_range(values, 3.84, 4.5, 0, nil), tau_left),
       grid .. " ('≈ 4, slightly bigger than 3.84' read as 3.84 to 4.5)")
   local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
   if p1 and p2 then
@@ -717,29 +840,42 @@ do
     local e = r * math.sqrt((p1.err.tau_dur / p1.tau_dur) ^ 2 + (p2.err.tau_dur / p2.tau_dur) ^ 2)
     row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
         string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
-        rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), grid)
+        steady_or(rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
   else
     no_data("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
             string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
   end
-  -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6)
-  local moved = {}
-  local n = 0
+  -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6): each
+  -- slower rung against the one above, at every Q with both steady
+  local moved, left, n, used = {}, {}, 0, {}
+  local ladder = {fast, slow, slow / 10}
   for _, Q in ipairs(Qs) do
-    local q1, q2 = pt(phi, Q, fast), pt(phi, Q, slow)
-    if q1 and q2 then
-      n = n + 1
-      local rel = math.abs(q1.tau_dur / q2.tau_dur - 1)
-      if rel > 0.2 then moved[#moved + 1] = string.format("Q %g: %.3g → %.3g", Q, q1.tau_dur, q2.tau_dur) end
+    for k = 2, #ladder do
+      local q1, q2 = pt(phi, Q, ladder[k - 1]), pt(phi, Q, ladder[k])
+      if q1 and q2 and unsteady({q1, q2}) then
+        left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
+      elseif q1 and q2 then
+        n, used[k - 1], used[k] = n + 1, true, true
+        local r = q1.tau_dur / q2.tau_dur
+        local e = r * math.sqrt((q1.err.tau_dur / q1.tau_dur) ^ 2 + (q2.err.tau_dur / q2.tau_dur) ^ 2)
+        if math.abs(r - 1) > 0.2 + K * e then
+          moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
+                                            q2.tau_dur, ladder[k - 1], ladder[k])
+        end
+      end
     end
   end
-  row("tau", string.format("τ_dur varies little with the rate (φ %g, %g and %g)", phi, fast, slow),
-      "little", #moved == 0 and string.format("within 20%% at all %d Q", n)
-                             or string.format("moves by more than 20%% at %d of %d Q (%s)", #moved,
-                                              n, table.concat(moved, "; ")),
+  local rungs = {}
+  for k = #ladder, 1, -1 do if used[k] then rungs[#rungs + 1] = ladder[k] end end
+  row("tau", string.format("τ_dur varies little with the rate (φ %g, rates %s)", phi,
+                           fmt_rates(rungs)),
+      "little", #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
+                             or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
+                                              #moved, n, table.concat(moved, "; ")),
       n == 0 and {"inconclusive", "no data"}
-        or rule(#moved == 0, "within 20% ('little' on the paper's log axis of two decades)"),
-      string.format("%s, rates %g and %g", a.data, fast, slow))
+        or leaving(rule(#moved == 0, "each rung within 20% + 2σ of the one above ('little' on "
+                                     .. "the paper's log axis of two decades)"), left),
+      string.format("%s, rates %s", a.data, fmt_rates(rungs)))
   -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
   -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
   -- about what its log-log figures resolve: that is the allowance.
@@ -777,27 +913,46 @@ do
     local r = p.Z / (2 * p.tau_dur * p.nu_coll)
     if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
   end
+  -- bagnold's tau_dur is the number-weighted mean over contacts begun and
+  -- ended in the window, for which <Z> = 2 tau nu is Little's law (cause D):
+  -- the row checks the bookkeeping and could not fail as a test of the paper
   row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
-      rule(lo > 0.9 and hi < 1.1, "within 10% everywhere, the paper's 'excellent agreement' on "
-           .. "a log axis"), grid)
-  -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b)
-  local same, tested, parts2 = 0, 0, {}
+      {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
+                       .. "10% everywhere checks the counting, and could not have failed"}, grid)
+  -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
+  -- at each phi the largest Q above twice its Q* (B_p^el) with both the
+  -- rate judged and the one a decade below, both steady
+  local verdicts, parts2, left = {}, {}, {}
   for _, ph in ipairs(phis) do
-    local p1, p2 = pt(ph, big, slow), pt(ph, big, slow / 10)
-    if p1 and p2 then
-      tested = tested + 1
-      local s, e = rate_slope(p1, p2, "Z")
-      local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = ""}
-      same = same + (v[1] == "agree" and 1 or 0)
-      parts2[#parts2 + 1] = string.format("φ %g: %s", ph, pm(s, e))
+    local f = fit_at("Bp_el", ph)
+    for k = #Qs, 1, -1 do
+      local Q = Qs[k]
+      local p1, p2 = pt(ph, Q, slow), pt(ph, Q, slow / 10)
+      if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
+        if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
+        else
+          local s, e = rate_slope(p1, p2, "Z")
+          local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = "as above"}
+          verdicts[#verdicts + 1] = v[1]
+          parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, e))
+        end
+        break
+      end
     end
   end
-  row("Z", string.format("⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Q %g, Fig. 12b)",
-                         big), "independent",
-      tested > 0 and string.format("slope in rate %s", table.concat(parts2, "; "))
-                  or "no φ with two rates",
-      tested == 0 and {"inconclusive", string.format("needs rates %g and %g", slow, slow / 10)}
-        or rule(same == tested, "slope 1 within 2σ + 0.03 at every φ"), a.data)
+  local worst = #verdicts < 2 and "inconclusive" or "agree"
+  for _, v in ipairs(verdicts) do
+    if v == "disagree" then worst = "disagree" elseif v ~= "agree" and worst == "agree" then
+      worst = "inconclusive"
+    end
+  end
+  row("Z", "⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Fig. 12b)", "independent",
+      #parts2 > 0 and string.format("d ln ⟨Z⟩ / d ln rate, rates %g and %g: %s", slow, slow / 10,
+                                    table.concat(parts2, "; "))
+                  or "no φ with a Q above 2 Q* at two rates",
+      leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
+                      .. "rates), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
+              left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   local z = analysis.select(points, {phi = phi, rate = slow}, "Q")
   local imin = 1
   for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
@@ -840,9 +995,11 @@ end
 
 -- Fig. 14a: straight lines fit phi(I) over the wide range of I, but miss
 -- near I -> 0; the paper's evidence is Fig. 14b, whose slopes at small I
--- (a_eff) are not 1. The row judges that: a_eff at the smallest and the
--- largest Q, each away from 1 by more than 2 sigma; the lines' rms
--- residuals are given beside it (the paper gives no measure of "well").
+-- (a_eff) are not 1. The row judges that: agree when a_eff at the
+-- smallest and the largest Q are each away from 1 by more than 2 sigma;
+-- disagree when one is within 2 sigma of 1 and further than 2 sigma from
+-- the paper's (0.6, 1.5); inconclusive when 2 sigma spans both. The lines'
+-- rms residuals are given beside it (the paper gives no measure of "well").
 do
   local parts, aeff = {}, {}
   for k, Q in ipairs(Qs) do
@@ -852,29 +1009,32 @@ do
       parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
                                         100 * line.rms / math.abs(pts[#pts].phi - pts[1].phi))
       if k == 1 or k == #Qs then
-        local okc, fit = constitutive_at(Q)
-        if okc then aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = scaled_err(fit.phi, "a")} end
+        local okc, fit, used = constitutive_at(Q)
+        if okc then
+          aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = scaled_err(fit.phi, "a"), pts = used}
+        end
       end
     end
   end
   local claim = "straight lines fit φ(I), but miss as I → 0: φ_J - φ ∝ I^{a_eff}, a_eff ≠ 1 (Fig. 14)"
   if #aeff == 2 then
-    local text, off, loose = {}, true, {}
+    local text, off, at_one, used = {}, true, {}, {}
     for i, x in ipairs(aeff) do
       text[#text + 1] = string.format("a_eff %s at Q %g", pm(x.v, x.e), x.Q)
       off = off and math.abs(x.v - 1) > K * x.e
-      -- 2 sigma wider than the paper's own distance from 1 (0.4, 0.5): it could not fail
-      if K * x.e > math.abs(({0.6, 1.5})[i] - 1) then loose[#loose + 1] = string.format("Q %g", x.Q) end
+      if math.abs(x.v - 1) <= K * x.e and math.abs(x.v - ({0.6, 1.5})[i]) > K * x.e then
+        at_one[#at_one + 1] = string.format("Q %g", x.Q)
+      end
+      for _, p in ipairs(x.pts) do used[#used + 1] = p end
     end
-    local words = "a_eff away from 1 by 2σ at both ends of Q (errors scaled by sqrt(χ²/dof))"
-    local v = rule(off, words)
-    if not off and #loose > 0 then
-      v = {"inconclusive", words .. "; 2σ exceeds the paper's distance from 1 at "
-                           .. table.concat(loose, ", ")}
-    end
+    local words = "a_eff away from 1 by 2σ at both ends of Q (errors scaled by sqrt(χ²/dof)); "
+                  .. "within 2σ of 1 and not of the paper's: disagree"
+    local v = off and {"agree", words} or #at_one > 0
+              and {"disagree", words .. ": at " .. table.concat(at_one, ", ")}
+              or {"inconclusive", words .. "; 2σ spans both 1 and the paper's value"}
     row("I", claim, "linear over a wide range of I; a_eff 0.6 and 1.5",
         table.concat(text, ", ") .. "; the lines' rms residual over the φ span: "
-          .. table.concat(parts, ", "), v, grid)
+          .. table.concat(parts, ", "), steady_or(v, used), grid)
   else
     no_data("I", claim, "a_eff 0.6 and 1.5", "no constitutive fit at the smallest and largest Q")
   end
@@ -884,6 +1044,7 @@ do
 end
 
 -- the appendix
+local anisotropy_worst  -- the point with the largest (sigma_dev - sigma)/sigma, for cause F
 do
   local list = {}
   for _, p in ipairs(analysis.select(points, {phi = phis[1], rate = slow}, "Q")) do
@@ -894,36 +1055,48 @@ do
   end
   row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
       span_text(list, 100, 1), judge_range(list, 0.05, 0.12, 0, nil), grid)
-  local worst, where = 0, ""
-  for _, p in ipairs(analysis.select(points, {rate = slow})) do
-    local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
-    if v > worst then worst, where = v, string.format("φ %g, Q %g", p.phi, p.Q) end
+  -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
+  -- Appendix's identity): its error from dp's, the larger one
+  local aniso, kept, left = {}, steady_only(analysis.select(points, {rate = slow}))
+  for _, p in ipairs(kept) do
+    local x = p.dp / p.Bs
+    local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+              * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+    aniso[#aniso + 1] = {v = math.abs((p.sigma_dev - p.Bs) / p.Bs), e = e, p = p,
+                         where = string.format("φ %g Q %g", p.phi, p.Q)}
   end
+  table.sort(aniso, function(u, w) return u.v > w.v end)
+  anisotropy_worst = aniso[1] and aniso[1].p
   row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
-      string.format("largest %.2f%% (%s)", 100 * worst, where),
-      rule(worst < 0.03, "below 3%, the paper's 'about 2%' read to its first digit"), grid)
+      aniso[1] and string.format("largest %.2f%% ± %.2g%% (%s) of %d steady points",
+                                 100 * aniso[1].v, 100 * aniso[1].e, aniso[1].where, #aniso)
+               or "no data",
+      leaving(judge_range(aniso, 0, 0.02, 0.01, "'about 2%' read to its first digit"), left), grid)
   -- δp's parts (measured by runs from 2026-12-20 on; NaN before)
   local parted = {}
-  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+  for _, p in ipairs((steady_only(analysis.select(points, {rate = slow})))) do
     if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
   end
   local claim = "the dissipative part of δp is always negligible"
   if #parted > 0 then
-    local over, largest, at = {}, 0, ""
+    local over, loose, largest, at = {}, {}, 0, ""
     for _, p in ipairs(parted) do
       local share = math.abs(p.dp_dis / p.dp)
       if share > largest then largest, at = share, string.format("φ %g, Q %g", p.phi, p.Q) end
-      if math.abs(p.dp_dis) > K * p.err.dp_dis + 0.05 * math.abs(p.dp) then
+      if math.abs(p.dp_dis) - K * p.err.dp_dis > 0.05 * math.abs(p.dp) then
         over[#over + 1] = string.format("φ %g Q %g", p.phi, p.Q)
+      elseif math.abs(p.dp_dis) + K * p.err.dp_dis > 0.05 * math.abs(p.dp) then
+        loose[#loose + 1] = string.format("φ %g Q %g", p.phi, p.Q)
       end
     end
+    local words = "each |δp^dis| + 2σ under 5% of |δp| ('negligible' read as under 5%)"
     row("dp", claim, "negligible",
-        string.format("|δp^dis/δp| at most %.1f%% (%s), over %d points where δp ≠ 0 by 2σ",
+        string.format("|δp^dis/δp| at most %.1f%% (%s), over %d steady points where δp ≠ 0 by 2σ",
                       100 * largest, at, #parted),
-        #over == 0 and {"agree", "each |δp^dis| within 2σ + 5% of |δp| ('negligible' read as "
-                                 .. "under 5% of δp)"}
-                   or {"disagree", "|δp^dis| beyond 2σ + 5% of |δp| at " .. table.concat(over, ", ")},
-        grid)
+        #over > 0 and {"disagree", words .. "; above it by 2σ at " .. table.concat(over, ", ")}
+          or #loose > 0 and {"inconclusive", words .. "; 2σ reaches 5% at " .. #loose .. " of "
+                                             .. #parted .. " points"}
+          or {"agree", words}, grid)
   else
     no_data("dp", claim, "negligible", "δp's parts are measured by runs from 2026-12-20 on")
   end
@@ -942,26 +1115,29 @@ do
     local text = {}
     for _, x in ipairs(list) do text[#text + 1] = string.format("%s at %s", pm(x.v, x.e), x.where) end
     row("dp", claim, "δp^el/δp^kin ≈ 2", "δp^el/δp^kin " .. table.concat(text, "; "),
-        judge_range(list, 2, 2, 0.5, "'roughly twice' read as 1.5 to 2.5"), grid)
+        judge_range(list, 1.5, 2.5, 0, nil), grid .. " ('roughly twice' read as 1.5 to 2.5)")
   else
     no_data("dp", claim, "δp^el/δp^kin ≈ 2", "δp's parts are measured by runs from 2026-12-20 on")
   end
 end
 
--- the checks of the campaign itself: the hard-core limit and Delta t.
--- At each phi a small and two large Q: the rung above against the rate
--- judged (1e-4 and 1e-5), and where the grid has it, 1e-5 against 1e-6.
--- protocol.hardcore's rule is the judge (both rungs steady, |z| <= 2 in
--- B_p and B_sigma), and two things it only warns about make a row
--- inconclusive: a drift the same way over the last three rungs (near phi_J
--- the soft-core side of Bagnold scaling), and a combined error above 10%
--- of the value, too wide to see a soft-core gap of that size.
-local function hardcore_row(phi, Q, r1, r2)
+-- The hard-core limit. The paper's claim is that its 1e-5 results do not
+-- move at 1e-6 (phi = 0.60 and 0.835, Figs. 1-4): those rows are claims,
+-- at every Q with both rungs. The rung above against the rate judged
+-- (1e-4 against 1e-5) is no claim of the paper but the premise of
+-- comparing with it at our rate: a check of the campaign, kept apart from
+-- the tally. protocol.hardcore's rule is the judge (both rungs steady,
+-- |z| <= 2 in B_p and B_sigma), and two things it only warns about make a
+-- row inconclusive: a drift over the last three rungs, significant as a
+-- slope in ln(rate) by 2 sigma even where each step is inside the errors
+-- (near phi_J the soft-core side of Bagnold scaling), and a combined error
+-- above 10% of the value, too wide to see a soft-core gap of that size.
+local function hardcore_row(phi, Q, r1, r2, check)
   local p1, p2 = pt(phi, Q, r1), pt(phi, Q, r2)
   if not (p1 and p2) then return end
   local ladder = analysis.select(points, {phi = phi, Q = Q}, "rate")  -- slowest first
   local above = {}
-  for _, p in ipairs(ladder) do if p.rate >= r2 then above[#above + 1] = p end end
+  for _, p in ipairs(ladder) do if p.rate >= r2 * (1 - 1e-9) then above[#above + 1] = p end end
   local parts, verdict, why = {}, "agree", {}
   for _, q in ipairs{"Bp", "Bs"} do
     local sigma = math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
@@ -972,26 +1148,31 @@ local function hardcore_row(phi, Q, r1, r2)
       verdict, why[#why + 1] = "inconclusive", q .. "'s 2σ above 10%"
     end
     if verdict ~= "disagree" and #above >= 3 then
-      local c, b, a3 = above[1][q], above[2][q], above[3][q]
-      if (b - a3) * (c - b) > 0 then
+      local xs, ys, es = {}, {}, {}
+      for k = 1, 3 do
+        xs[k], ys[k], es[k] = math.log(above[k].rate), above[k][q], above[k].err[q]
+      end
+      local s, e = slope(xs, ys, es)
+      if math.abs(s) > K * e then
         verdict = "inconclusive"
-        why[#why + 1] = string.format("%s drifts one way over rates %g, %g, %g (%.4g, %.4g, %.4g)",
-                                      q, above[3].rate, above[2].rate, above[1].rate, a3, b, c)
+        why[#why + 1] = string.format("%s drifts over rates %g, %g, %g (%.4g, %.4g, %.4g: slope "
+                                      .. "in ln rate %s)", q, above[3].rate, above[2].rate,
+                                      above[1].rate, ys[3], ys[2], ys[1], pm(s, e, 2))
       end
     end
   end
   local bad = unsteady({p1, p2})
   if bad then verdict, why[#why + 1] = "inconclusive", "not steady: " .. table.concat(bad, ", ") end
   row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree", phi, Q,
-                                r1, r2), "agree", table.concat(parts, ", "),
-      {verdict, "both steady, |z| ≤ 2; no drift over three rungs; 2σ ≤ 10%"
+                                r1, r2), check and "(a premise, not a claim)" or "agree",
+      table.concat(parts, ", "),
+      {verdict, "both steady, |z| ≤ 2; no drift over three rungs by 2σ; 2σ ≤ 10%"
                 .. (#why > 0 and ("; " .. table.concat(why, "; ")) or "")}, a.data)
+  if check then rows[#rows].check = true end
 end
 for _, phi in ipairs(phis) do
-  for _, Q in ipairs{Qs[1], 50, Qs[#Qs]} do
-    hardcore_row(phi, Q, fast, slow)
-    hardcore_row(phi, Q, slow, slow / 10)
-  end
+  for _, Q in ipairs(Qs) do hardcore_row(phi, Q, slow, slow / 10) end
+  for _, Q in ipairs{Qs[1], 50, Qs[#Qs]} do hardcore_row(phi, Q, fast, slow, true) end
 end
 local base_tag = a.tag ~= "none" and "grid-1e-4" or nil  -- the grid the Delta t check sits beside
 local function old(phi, Q, rate, tag)
@@ -1005,20 +1186,21 @@ for _, Q in ipairs{1, 50} do
     local parts, good = {}, true
     for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
       local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-      good = good and math.abs(z) < 3
+      good = good and math.abs(z) <= bonferroni_z(4)
       parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
     end
     row("dt", string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt, p2.dt),
         "agree", table.concat(parts, ", "),
-        rule(good, "|z| < 3 in each of 4 quantities (Bonferroni for 4 at 1%)"),
+        {good and "agree" or "disagree", bonferroni_words(4) .. ", in each of 4 quantities"},
         a.data .. ", tag dthalf, rate 1e-4")
+    rows[#rows].check = true
   end
 end
 
 -- no finite-size effect at N = 1024: the part=finite points at N = 4096
 -- (tag N4096, the 1e-4 grid's protocol) against the grid's N = 1024
 do
-  local parts, worst, n, loose = {}, "agree", 0, false
+  local parts, worst, n, loose, zs = {}, "agree", 0, false, {}
   for _, phi in ipairs{0.78, 0.80} do
     for _, Q in ipairs{1, 50} do
       local big, small = old(phi, Q, 1e-4, "N4096"), old(phi, Q, 1e-4)
@@ -1028,17 +1210,18 @@ do
           local sigma = math.sqrt(big.err[q] ^ 2 + small.err[q] ^ 2)
           local z = (big[q] - small[q]) / sigma
           parts[#parts + 1] = string.format("φ %g Q %g %s z = %+.1f", phi, Q, q, z)
-          if math.abs(z) > 3 then worst = "disagree" end
+          zs[#zs + 1] = z
           if K * sigma > 0.1 * math.abs(small[q]) then loose = true end
         end
       end
     end
   end
+  for _, z in ipairs(zs) do if math.abs(z) > bonferroni_z(#zs) then worst = "disagree" end end
   if worst == "agree" and loose then worst = "inconclusive" end
   row("N", "no finite-size effect at N = 1024", "N = 1024 suffices away from φ_J",
       n > 0 and table.concat(parts, "; ") or "no N = 4096 data (scripts/paper.lua part=finite)",
       n == 0 and {"inconclusive", "no data"}
-        or {worst, "|z| ≤ 3 in each of " .. 2 * n .. " (Bonferroni at 1%); 2σ ≤ 10%"},
+        or {worst, bonferroni_words(#zs) .. ", in each; 2σ ≤ 10%"},
       a.data .. ", tag N4096 against N = 1024, rate 1e-4")
 end
 
@@ -1135,9 +1318,15 @@ do
   local lo = table_of("data/experiments/durations_phi0.78_Q0.1.txt")
   local hi = table_of("data/experiments/durations_phi0.78_Q500.txt")
   local p1, p2 = old(0.78, 0.1, 1e-4), old(0.78, 500, 1e-4)
+  local ladder = {}
+  for _, r in ipairs{1e-4, 1e-5, 1e-6} do
+    local q1, q2 = pt(0.78, Qs[1], r), pt(0.78, Qs[#Qs], r)
+    if q1 and q2 then ladder[#ladder + 1] = string.format("%.3g-fold at %g", q1.tau_dur / q2.tau_dur, r) end
+  end
   local text = "The paper's τ_dur rises over two orders of magnitude from Q = 500 to 0.1 at "
     .. "φ = 0.78 and 'varies little' with the rate over 1e-4 to 1e-6 (its Fig. 11a, which "
-    .. "includes 1e-4); ours rises 20-fold, at 1e-4 as at the slower rates (rows above). The "
+    .. "includes 1e-4); ours rises " .. (#ladder > 0 and table.concat(ladder, ", ") or "(no data)")
+    .. " in the grid judged. The "
     .. "time step is ruled out: at φ 0.78, Q 0.1, 1e-4 one chain gave τ_dur 85.6 ± 1.1, "
     .. "84.4 ± 1.0 and 85.8 ± 1.1 at Δt = 0.02, 0.01 and 0.005. "
     .. "`bagnold run scripts/durations.lua phi=0.78 Q=0.1 time=3000` (and "
@@ -1216,7 +1405,7 @@ do
     if f.p.s > 20 then corners[#corners + 1] = string.format("s = %.0f at φ %g", f.p.s, f.phi) end
   end
   if f9 and f12 and f8 then
-    causes[#causes + 1] = {label = "E", text = string.format("Q* at φ = %g from B_p^el is the "
+    causes[#causes + 1] = {label = "E", at = {1e-4}, text = string.format("Q* at φ = %g from B_p^el is the "
       .. "same at the 1e-4 grid's two slowest rates (%s): the rate is not what keeps it from "
       .. "the paper's 7.35. Nor is our grid: with the paper's %d values of Q (the supplement "
       .. "tag denseQ adds 0.2, 100 and 200) Q* is %s, against %s with our %d. What does is "
@@ -1226,29 +1415,30 @@ do
       .. "the remaining %d. The estimate's systematic spread, %.2g, is as large as the gap "
       .. "to 7.35 (%.2g). With each fit's errors scaled by sqrt(χ²/dof) (the usual "
       .. "correction for a form that misfits, used in the rows above), the three estimates "
-      .. "agree within 2σ at %d of %d φ at the rate judged. Where they do not, the B_σ^el "
-      .. "fit runs to a sharp corner (%s), where Q* is the corner's place, not a "
-      .. "crossover's, and φ = 0.60 bands (B).", phi, table.concat(at, " and "), n12,
+      .. "agree within 2σ at %d of %d φ at the rate judged" .. (scaled < n3 and (". Where they "
+      .. "do not, the B_σ^el fit runs to a sharp corner (%s), where Q* is the corner's place, "
+      .. "not a crossover's, and φ = 0.60 bands (B).") or ".%s"), phi, table.concat(at, " and "), n12,
       pm(math.abs(f12.p.Qstar), f12.err.Qstar), pm(math.abs(f9.p.Qstar), f9.err.Qstar), n9,
       f9.chi2_dof, n9, f12.chi2_dof, n12, pm(math.abs(f8.p.Qstar), f8.err.Qstar), n8,
       math.abs(math.abs(f9.p.Qstar) - math.abs(f8.p.Qstar)), 7.35 - math.abs(f9.p.Qstar),
-      scaled, n3, #corners > 0 and table.concat(corners, ", ") or "none")}
+      scaled, n3, scaled < n3 and (#corners > 0 and table.concat(corners, ", ") or "none") or "")}
   end
 end
 
--- F: (sigma_dev - sigma)/sigma at phi 0.60, Q 2, run by run
+-- F: (sigma_dev - sigma)/sigma at the row's worst point, run by run
 do
-  local per_run = {}
+  local w, per_run = anisotropy_worst, {}
   for _, r in ipairs(runs) do
-    if r.phi == 0.6 and r.Q == 2 and math.abs(r.rate - slow) < 1e-12
+    if w and r.phi == w.phi and r.Q == w.Q and math.abs(r.rate - slow) < 1e-12 * slow
        and (r.tag or "none") == a.tag then
-      per_run[#per_run + 1] = string.format("%.1f%%", 100 * (r.sigma_dev - r.Bs) / r.Bs)
+      per_run[#per_run + 1] = (r.sigma_dev - r.Bs) / r.Bs
     end
   end
   table.sort(per_run)
-  causes[#causes + 1] = {label = "F", text = string.format("At φ = 0.60, Q = 2, the grid's "
-    .. "runs at %g give (σ_dev - σ)/σ = %s, run by run. ", slow,
-    #per_run > 0 and table.concat(per_run, ", ") or "(none yet)") .. anisotropy}
+  for k, v in ipairs(per_run) do per_run[k] = string.format("%.1f%%", 100 * v) end
+  causes[#causes + 1] = {label = "F", text = (w and string.format("At φ = %g, Q = %g, the "
+    .. "largest of the row, the grid's runs at %g give (σ_dev - σ)/σ = %s, run by run. ", w.phi,
+    w.Q, slow, table.concat(per_run, ", ")) or "") .. anisotropy}
 end
 
 -- G: the kinetic fraction at phi 0.60, from scripts/kinetic.lua (data/experiments)
@@ -1312,30 +1502,40 @@ do
     for _, x in ipairs(r4) do halved[#halved + 1] = {imposed = x.imposed / 2} end
     local top = fractions(phi_top, "Bp_kin", "Bp")
     local top_half = {}
-    for _, x in ipairs(top) do top_half[#top_half + 1] = {v = x.v / 2} end
+    for _, x in ipairs(top) do top_half[#top_half + 1] = {v = x.v / 2, e = x.e / 2, where = x.where} end
     local sig = fractions(phi_top, "Bs_kin", "Bs", true)
+    local top_whole = judge_range(top, 0.001, 0.005, 0, nil)[1]
+    local top_halved = judge_range(top_half, 0.001, 0.005, 0, nil)[1]
     text = text .. string.format(". At Q ≥ 1 the mean flow off the line (the bands of cause B) "
       .. "is %.0f%% of bagnold's kinetic part, yet against the layers' profile the fraction "
       .. "stays at %s there. The factor 2 goes the wrong way: the paper's T_g = (1/N) Σ m|δv|² "
-      .. "with p^kin = n T_g gives %s. Only a kinetic pressure half of ours (p^kin = "
-      .. "(1/2L²) Σ ½ m|δv|², or p taken as the full trace) comes near 10%%: the experiment's "
-      .. "imposed-profile fractions halved are %s, and the grid's at φ %g halved %s (the "
-      .. "paper: 0.1-0.5%% at 0.835), while |B_σ^kin|/B_σ at φ %g, which no factor of the "
-      .. "trace touches, is %s (the paper: 0.05-0.1%%). Which convention the paper used "
-      .. "cannot be decided from its text; the measured fact is that no choice of profile "
-      .. "gives 10%%.", 100 * (1 - sum_l / sum_i),
+      .. "with p^kin = n T_g gives %s. Only a kinetic part half of ours, the rest of p as it "
+      .. "is (p^kin = (1/2L²) Σ ½ m|δv|²), comes near 10%%: the experiment's imposed-profile "
+      .. "fractions halved are %s. Near φ_J the same halving does not fit both ends: the "
+      .. "grid's fractions at φ %g are %s as they are and %s halved (the paper: 0.1-0.5%% at "
+      .. "0.835; as they are they %s, halved they %s). |B_σ^kin|/B_σ at φ %g, which that "
+      .. "convention does not touch, is %s (the paper: 0.05-0.1%%). Which convention the paper "
+      .. "used cannot be decided from its text; the measured fact is that no choice of profile "
+      .. "gives 10%% at φ = 0.60.", 100 * (1 - sum_l / sum_i),
       span(r4, "layer", function(x) return x.Q >= 1 end), span(r4, "nTg"), span(halved, "imposed"),
-      phi_top, span_text(top_half, 100, 2), phi_top, span_text(sig, 100, 3))
+      phi_top, span_text(top, 100, 2), span_text(top_half, 100, 2),
+      top_whole == "agree" and "agree" or top_whole == "disagree" and "do not" or "cannot decide",
+      top_halved == "agree" and "agree" or top_halved == "disagree" and "do not" or "cannot decide",
+      phi_top, span_text(sig, 100, 3))
   else
     text = text .. ": not yet run."
   end
-  causes[#causes + 1] = {label = "G", text = text}
+  causes[#causes + 1] = {label = "G", text = text, at = {1e-4, 1e-5}}
 end
 
 -- the account
 local out = assert(io.open(a.out, "w"))
 local count = {agree = 0, disagree = 0, inconclusive = 0}
-for _, r in ipairs(rows) do count[r.verdict] = count[r.verdict] + 1 end
+local claims, checks = {}, {}
+for _, r in ipairs(rows) do
+  if r.check then checks[#checks + 1] = r
+  else claims[#claims + 1] = r; count[r.verdict] = count[r.verdict] + 1 end
+end
 local missing = 0
 for _, phi in ipairs(phis) do
   for _, Q in ipairs(Qs) do if not pt(phi, Q) then missing = missing + 1 end end
@@ -1354,8 +1554,9 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
                           or "the runs tagged " .. a.tag, slow,
                         #phis * #Qs - missing, #phis * #Qs,
                         missing > 0 and " (rows that need the others say no data)" or ""),
-          string.format("**%d agree, %d disagree, %d inconclusive** of %d rows. ", count.agree,
-                        count.disagree, count.inconclusive, #rows),
+          string.format("**%d agree, %d disagree, %d inconclusive** of %d claims; %d checks of "
+                        .. "the campaign's premises follow them, apart from the tally. ",
+                        count.agree, count.disagree, count.inconclusive, #claims, #checks),
           "A row agrees when ours lies within its tolerance of the paper's value: 2 combined ",
           "standard errors (ours and, where the paper gives one, the paper's, quoted in the row) ",
           "plus a systematic allowance the row names and explains; it disagrees beyond that; ",
@@ -1363,18 +1564,28 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
           "resolution (the smallest difference that matters to the claim), or when its data ",
           "is not steady or not there. The tolerances are set by these rules and were not ",
           "widened to make a row pass. Fits' errors are scaled by sqrt(χ²/dof) where the form ",
-          "misfits. A disagreement's cause is given only where an experiment found it; ",
-          "otherwise it says so.\n\n",
-          "| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
+          "misfits. A row over many points judges the steady ones and names those it left out; ",
+          "where several tests decide one row, their threshold is Bonferroni's for 1% together. ",
+          "A disagreement's cause is given only where an experiment found it at the rate ",
+          "judged; otherwise it says so.\n\n")
 local shown = {agree = "agree", disagree = "**disagree**", inconclusive = "*inconclusive*"}
 local function cell(text) return (text:gsub("|", "\\|")) end  -- |Δ|, |z| inside a cell
-for _, r in ipairs(rows) do
-  out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(r.paper),
-                          cell(r.ours), cell(r.data), cell(r.tolerance), shown[r.verdict]))
+local function write_table(list)
+  out:write("| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
+  for _, r in ipairs(list) do
+    out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(r.paper),
+                            cell(r.ours), cell(r.data), cell(r.tolerance), shown[r.verdict]))
+  end
 end
+write_table(claims)
+out:write("\n## Checks of the campaign's premises\n\n",
+          "Not claims of the paper: whether the rung above the rate judged is already in the ",
+          "hard-core limit (the premise of comparing our rate's numbers with the paper's), and ",
+          "whether halving the step moves a result.\n\n")
+write_table(checks)
 out:write("\n## Disagreements and their causes\n\n")
 local any = false
-for _, r in ipairs(rows) do
+for _, r in ipairs(claims) do
   if r.verdict == "disagree" then
     any = true
     local c = cause_of(r)
@@ -1387,5 +1598,5 @@ if not any then out:write("None.\n") end
 out:write("\n## Causes found by experiment\n\n")
 for _, c in ipairs(causes) do out:write(string.format("**%s.** %s\n\n", c.label, c.text)) end
 out:close()
-io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive: %s\n", #rows,
-                       count.agree, count.disagree, count.inconclusive, a.out))
+io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",
+                       #claims, count.agree, count.disagree, count.inconclusive, #checks, a.out))
