@@ -39,6 +39,17 @@ for _, p in ipairs(protocol.points(runs)) do
   end
   points[#points + 1] = p
 end
+-- Where an experiment found the untagged grid still relaxing, its points
+-- count as not steady whatever the detector said: Q = 500 at phi 0.60
+-- (cause A's continuation, scripts/steady.lua) and 0.78 (the supplement
+-- tag long), at 1e-4 and 4e-4.
+for _, p in ipairs(points) do
+  if p.tag == (a.tag ~= "none" and "grid-1e-4" or nil) and p.Q == 500
+     and (math.abs(p.phi - 0.6) < 1e-9 or math.abs(p.phi - 0.78) < 1e-9)
+     and (math.abs(p.rate - 1e-4) < 1e-12 or math.abs(p.rate - 4e-4) < 1e-12) then
+    p.steady, p.relaxing = 0, "cause A"
+  end
+end
 local rates = analysis.values(points, "rate")
 local slow, fast = a.rate, a.above
 local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
@@ -234,7 +245,8 @@ local function unsteady(list)
   local names = {}
   for _, p in ipairs(list) do
     if p and p.steady and p.steady < 1 then
-      names[#names + 1] = string.format("φ %g Q %g rate %g", p.phi, p.Q, p.rate)
+      names[#names + 1] = string.format("φ %g Q %g rate %g%s", p.phi, p.Q, p.rate,
+                                        p.relaxing and " (" .. p.relaxing .. ")" or "")
     end
   end
   return #names > 0 and names or nil
@@ -249,7 +261,8 @@ end
 local function steady_only(list)
   local kept, left = {}, {}
   for _, p in ipairs(list) do
-    if p.steady and p.steady < 1 then left[#left + 1] = string.format("φ %g Q %g", p.phi, p.Q)
+    if p.steady and p.steady < 1 then
+      left[#left + 1] = string.format("φ %g Q %g%s", p.phi, p.Q, p.relaxing and " (" .. p.relaxing .. ")" or "")
     else kept[#kept + 1] = p end
   end
   return kept, left
