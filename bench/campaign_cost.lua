@@ -1,0 +1,79 @@
+-- campaign_cost.lua — what a committed campaign cost, from its run files.
+--
+--   bagnold run bench/campaign_cost.lua [data=data/paper] [tag=paper-rates] [time=true]
+--
+-- Every finished run records the steps it took (plan_done), so the
+-- particle-steps of each rung are exact. Its CPU time is not recorded
+-- (several sessions, resumed from checkpoints, beside other work), so
+-- time=true times a particle-step here, at each (phi, rate) of the
+-- campaign, as bench/rate_cost.lua does: a fresh chain sheared down to the
+-- rate under the campaign's step rule, then 50000 steps of measuring, at
+-- the smallest and the largest Q (their mean stands for every Q at that
+-- phi and rate). Run it with nothing else running; it prints each rung's
+-- runs, particle-steps and CPU-hours, and the total.
+local a = bagnold.args{data = "data/paper", tag = "paper-rates", time = false, steps = 50000}
+local runs = {}
+for _, r in ipairs(bagnold.open(a.data):runs()) do
+  if (r.tag or "none") == a.tag and r.finished == 1 then runs[#runs + 1] = r end
+end
+if #runs == 0 then error("campaign_cost: no finished runs tagged " .. a.tag .. " in " .. a.data, 0) end
+
+local function key(x) return string.format("%g", x) end
+local rates, phis, Qs, seen = {}, {}, {}, {}
+for _, r in ipairs(runs) do
+  for list, v in pairs{[rates] = r.rate, [phis] = r.phi, [Qs] = r.Q} do
+    seen[list] = seen[list] or {}
+    if not seen[list][key(v)] then seen[list][key(v)] = true; list[#list + 1] = v end
+  end
+end
+table.sort(rates, function(x, y) return x > y end)
+table.sort(phis)
+table.sort(Qs)
+
+-- seconds per particle-step at (phi, rate), the mean over the smallest and largest Q
+local cost = {}
+local function seconds(phi, rate)
+  local total = 0
+  for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+    local sys <close> = bagnold.system{N = runs[1].N, phi = phi, Q = Q, rate = 1e-3, seed = 11,
+                                       dt = runs[1].dt_rule}
+    sys:run{strain = 1}
+    if rate < 1e-3 then sys.rate = math.max(rate, 1e-4); sys:run{strain = 0.3} end
+    sys.rate = rate
+    sys:run{steps = 20000}
+    local t0 = os.clock()
+    sys:measure{steps = a.steps, every = math.max(1, a.steps // 50)}
+    total = total + (os.clock() - t0) / (a.steps * sys.N)
+  end
+  return total / 2
+end
+if a.time then
+  for _, rate in ipairs(rates) do
+    for _, phi in ipairs(phis) do
+      cost[key(phi) .. "@" .. key(rate)] = seconds(phi, rate)
+      io.stderr:write(string.format("timed phi %g rate %g: %.3g ns a particle-step\n", phi, rate,
+                                    cost[key(phi) .. "@" .. key(rate)] * 1e9))
+    end
+  end
+end
+
+print(string.format("# %s, tag %s: %d finished runs%s", a.data, a.tag, #runs,
+                    a.time and "; CPU-hours at the ns per particle-step timed here" or ""))
+print(string.format("%-8s %6s %16s %12s %10s", "rate", "runs", "particle-steps", "ns/p-step", "CPU-hours"))
+local all_steps, all_hours = 0, 0
+for _, rate in ipairs(rates) do
+  local n, steps, hours = 0, 0, 0
+  for _, r in ipairs(runs) do
+    if key(r.rate) == key(rate) then
+      local ps = r.plan_done * r.N
+      n, steps = n + 1, steps + ps
+      if a.time then hours = hours + ps * cost[key(r.phi) .. "@" .. key(rate)] / 3600 end
+    end
+  end
+  all_steps, all_hours = all_steps + steps, all_hours + hours
+  print(string.format("%-8g %6d %16.4g %12s %10s", rate, n, steps,
+                      a.time and string.format("%.3g", hours * 3600 / steps * 1e9) or "-",
+                      a.time and string.format("%.2f", hours) or "-"))
+end
+print(string.format("%-8s %6d %16.4g %12s %10s", "all", #runs, all_steps, "",
+                    a.time and string.format("%.2f", all_hours) or "-"))
