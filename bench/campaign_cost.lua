@@ -6,9 +6,9 @@
 -- particle-steps of each rung are exact. Its CPU time is not recorded
 -- (several sessions, resumed from checkpoints, beside other work), so
 -- time=true times a particle-step here, at each (phi, rate) of the
--- campaign, as bench/rate_cost.lua does: a fresh chain sheared down to the
--- rate under the campaign's step rule, then 50000 steps of measuring, at
--- the smallest and the largest Q (their mean stands for every Q at that
+-- campaign (estimate.at_rate: a fresh chain sheared down to the rate under
+-- the campaign's step rule, then 50000 steps of measuring), at the
+-- smallest and the largest Q (their mean stands for every Q at that
 -- phi and rate). Run it with nothing else running; it prints each rung's
 -- runs, particle-steps and CPU-hours, and the total.
 local a = bagnold.args{data = "data/paper", tag = "paper-rates", time = false, steps = 50000}
@@ -31,19 +31,13 @@ table.sort(phis)
 table.sort(Qs)
 
 -- seconds per particle-step at (phi, rate), the mean over the smallest and largest Q
+local estimate = require "bagnold.estimate"
 local cost = {}
 local function seconds(phi, rate)
   local total = 0
   for _, Q in ipairs{Qs[1], Qs[#Qs]} do
-    local sys <close> = bagnold.system{N = runs[1].N, phi = phi, Q = Q, rate = 1e-3, seed = 11,
-                                       dt = runs[1].dt_rule}
-    sys:run{strain = 1}
-    if rate < 1e-3 then sys.rate = math.max(rate, 1e-4); sys:run{strain = 0.3} end
-    sys.rate = rate
-    sys:run{steps = 20000}
-    local t0 = os.clock()
-    sys:measure{steps = a.steps, every = math.max(1, a.steps // 50)}
-    total = total + (os.clock() - t0) / (a.steps * sys.N)
+    total = total + estimate.at_rate{N = runs[1].N, phi = phi, Q = Q, rate = rate,
+                                     dt = runs[1].dt_rule, steps = a.steps, seed = 11}
   end
   return total / 2
 end

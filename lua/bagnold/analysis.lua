@@ -6,7 +6,9 @@
 -- chi2_dof, dof} (bagnold.fit, GSL underneath).
 --
 --   crossover(points, quantity, {phi =, rate =})   B = C [1 + (Q/Qstar)^s]^(q/s), per phi
---   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   qstar(fits, {phiJ = fixed or nil, scaled =})   Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   scaled_err(fit, name)                          a parameter's error times sqrt(chi2/dof)
+--                                                  where the form misfits (chi2/dof > 1)
 --   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
 --   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
@@ -15,7 +17,7 @@
 --                                                  starts to grow with 1/rate, and fitted
 --   linear_phi(points, {Q =})                      phi = phi0 + slope I, unweighted
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
---   theta(runs, {phi =, Q =, rate =})              P(theta) averaged over those runs:
+--   theta(runs, {phi =, Q =, rate =, tag =, model =})  P(theta) averaged over those runs:
 --                                                  bin centres (degrees), densities
 --   abs_cos(centres, density)                      C of P = C |cos theta| (least squares)
 --                                                  and its rms residual over the mean
@@ -29,6 +31,7 @@
 -- inertial); select sees those too, unless it asks for a tag or a model
 -- ("RD0", bagnold.points.model_of).
 local bagnold = require "bagnold"
+local points_lib = require "bagnold.points"
 
 local M = {}
 
@@ -115,16 +118,23 @@ function M.crossover(points, quantity, o)
   return out
 end
 
+-- A fit's error in one parameter, scaled by sqrt(chi2/dof) where the form
+-- misfits the data (chi2/dof > 1): the usual correction, and what a
+-- verdict built on the fit must use.
+function M.scaled_err(fit, name)
+  return fit.err[name] * math.sqrt(math.max(1, fit.chi2_dof))
+end
+
 -- Q*(phi) = Q0 + c (phi_J - phi)^-x through crossover fits (o.phiJ: phi_J
--- fixed; o.scaled: each Q*'s error scaled by sqrt(chi2/dof) where its
--- crossover fit misfits, as an account that judges the fit needs).
+-- fixed; o.scaled: each Q*'s error scaled_err, as an account that judges
+-- the fit needs).
 function M.qstar(fits, o)
   o = o or {}
   local x, y, e = {}, {}, {}
   for _, f in ipairs(fits) do
     if not f.failed and f.err.Qstar > 0 then
-      local k = o.scaled and math.sqrt(math.max(1, f.chi2_dof)) or 1
-      x[#x + 1], y[#y + 1], e[#e + 1] = f.phi, math.abs(f.p.Qstar), k * f.err.Qstar
+      x[#x + 1], y[#y + 1] = f.phi, math.abs(f.p.Qstar)
+      e[#e + 1] = o.scaled and M.scaled_err(f, "Qstar") or f.err.Qstar
     end
   end
   local fixed = o.phiJ and {phiJ = o.phiJ} or nil
@@ -269,13 +279,14 @@ function M.nearest(list, target)
 end
 
 -- The mean histogram of collision angles over the runs of one point
--- (match: phi, Q, rate and tag, nil for the untagged grid): its bins'
--- centres and densities, or nil where no run holds one.
+-- (match: phi, Q, rate, and tag and model as select takes them: nil for
+-- the untagged grid of the paper's model): its bins' centres and
+-- densities, or nil where no run holds one.
 function M.theta(runs, match)
   local sum, n, edges = {}, 0, nil
   for _, r in ipairs(runs) do
     local m = r.measurement or r
-    if r.tag == match.tag and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
+    if r.tag == match.tag and points_lib.model_of(r) == (match.model or "") and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
        and close(r.rate, match.rate) then
       n, edges = n + 1, m.theta.edges
       for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end

@@ -79,6 +79,25 @@ function M.calibrate(N, phi, Q, dt)
   return cost
 end
 
+-- Seconds per particle-step at a slow rung's own rate (o: N, phi, Q, rate,
+-- dt = a step rule, steps, seed): a fresh chain sheared down to the rate as
+-- a campaign's ladder does (strain 1 at 1e-3, 0.3 at 1e-4, 20000 steps at
+-- the rate), then timed measuring. calibrate times at 1e-4, where the
+-- disks move farther per step and the neighbour list is rebuilt more
+-- often, so at 1e-5 and 1e-6 it overstates; this is what such a rung costs.
+function M.at_rate(o)
+  local sys <close> = bagnold.system{N = o.N or 1024, phi = o.phi, Q = o.Q, rate = 1e-3,
+                                     seed = o.seed or 3, dt = o.dt or "accurate"}
+  sys:run{strain = 1}
+  if o.rate < 1e-3 then sys.rate = math.max(o.rate, 1e-4); sys:run{strain = 0.3} end
+  sys.rate = o.rate
+  sys:run{steps = 20000}
+  local steps = o.steps or 100000
+  local t0 = os.clock()
+  sys:measure{steps = steps, every = math.max(1, steps // 100)}
+  return (os.clock() - t0) / (steps * sys.N), sys.dt
+end
+
 -- The longest a list of task times takes on k workers, the longest first.
 local function makespan(times, k)
   table.sort(times, function(a, b) return a > b end)

@@ -15,6 +15,7 @@
 --   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
 --                        friction_mu, friction_kt; nil for none (mu = 0)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
+--   z(a, b, q)           q's difference between two points over their combined error
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
 --                        a run's record keeps it (agree = "Bp=2,Bs=2")
@@ -149,8 +150,9 @@ local function parse_rule(rule)
   return agree
 end
 
--- The z of q between two points (rungs).
-local function rung_z(a, b, q)
+-- The z of q between two points (rungs): their difference over the
+-- combined error.
+function M.z(a, b, q)
   return (a[q] - b[q]) / math.sqrt(a.err[q] ^ 2 + b.err[q] ^ 2)
 end
 
@@ -158,7 +160,7 @@ end
 function M.holds(a, b, agree)
   if b.steady ~= 1 then return false end
   for q, bound in pairs(agree) do
-    if not (math.abs(rung_z(b, a, q)) <= bound) then return false end
+    if not (math.abs(M.z(b, a, q)) <= bound) then return false end
   end
   return true
 end

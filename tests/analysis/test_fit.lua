@@ -86,6 +86,31 @@ for _, case in ipairs(cases) do
                       end)()))
 end
 
+-- analysis.theta averages the histograms of one point's runs only: its tag
+-- and model, not a tagged sweep's or another model's runs at the same
+-- (phi, Q, rate); scaled_err and qstar{scaled} scale by sqrt(chi2/dof)
+do
+  local analysis = require "bagnold.analysis"
+  local function run(tag, law, d)
+    return {phi = 0.8, Q = 1, rate = 1e-4, tag = tag, dissipation = law,
+            theta = {edges = {0, 90, 180}, density = {d, 2 * d}}}
+  end
+  local runs = {run(nil, "CD_n", 1), run(nil, "CD_n", 3), run("paper-rates", "CD_n", 10),
+                run(nil, "CD_t", 100)}
+  local x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4})
+  check.ok(x and x[1] == 45 and x[2] == 135 and y[1] == 2 and y[2] == 4,
+           "theta: the untagged paper-model runs' mean, " .. tostring(y and y[1]))
+  x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, tag = "paper-rates"})
+  check.ok(y and y[1] == 10, "theta: the tagged sweep's run alone")
+  x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, model = "CDt"})
+  check.ok(y and y[1] == 100, "theta: the other model's run alone")
+  check.ok(analysis.theta(runs, {phi = 0.7, Q = 1, rate = 1e-4}) == nil, "theta: nil where none")
+  local fit = {err = {a = 0.1}, chi2_dof = 4}
+  check.near(analysis.scaled_err(fit, "a"), 0.2, 1e-15, "scaled_err: times sqrt(chi2/dof)")
+  fit.chi2_dof = 0.25
+  check.near(analysis.scaled_err(fit, "a"), 0.1, 1e-15, "scaled_err: never below the error")
+end
+
 E("unknown model 'cross'", bagnold.fit, {model = "cross", x = {1}, y = {1}, err = {1}})
 E("start.q is missing", bagnold.fit, {model = "crossover", x = {1, 2, 3, 4, 5}, y = {1, 2, 3, 4, 5},
   err = {1, 1, 1, 1, 1}, start = {C = 1, Qstar = 1, s = 1}})
