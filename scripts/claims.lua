@@ -24,6 +24,7 @@
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
+local z_of = require("bagnold.points").z
 
 local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
                       rate = 1e-5, above = 1e-4}
@@ -53,6 +54,15 @@ end
 local rates = analysis.values(points, "rate")
 local slow, fast = a.rate, a.above
 local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
+if #phis == 0 then  -- nothing to judge: say what is there
+  local tags, seen = {}, {}
+  for _, r in ipairs(runs) do
+    if r.tag and not seen[r.tag] then seen[r.tag] = true; tags[#tags + 1] = r.tag end
+  end
+  error(string.format("claims: %s holds no runs of the paper's model %s (tags there: %s)", a.data,
+                      a.tag == "none" and "without a tag" or "tagged " .. a.tag,
+                      #tags > 0 and table.concat(tags, ", ") or "none"), 0)
+end
 local phi_top = phis[#phis]
 
 -- Causes of disagreements, found by experiment: each names the experiment
@@ -112,7 +122,7 @@ local anisotropy = "(σ_dev - σ)/σ follows from δp/p and μ by the reference'
 -- rate); a row judged at another rate gets no cause from it.
 local causes = {{label = "A", text = steady500, at = {1e-4, 4e-4}},
                 {label = "B", text = bands, at = {1e-4, 4e-4}}, {label = "C", text = jam, at = {1e-4}}}
--- which rows a cause explains: by their id and what they are about
+-- which cause a row's claim is about, by the claim's words
 local function cause_label(r)
   if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
     return "A"
@@ -133,6 +143,9 @@ local function cause_label(r)
   end
   if r.claim:find("(σ_dev - σ)/σ", 1, true) then return "F" end
 end
+local function cause(label)
+  for _, c in ipairs(causes) do if c.label == label then return c end end
+end
 local function cause_of(r)
   local label = cause_label(r)
   for _, c in ipairs(causes) do
@@ -147,7 +160,9 @@ local rows = {}
 -- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
 -- qualitative rule in words
 local function row(id, claim, paper, ours, v, data)
-  if ours:find("inf") or ours:find("nan") then v = {"inconclusive", "no data"} end
+  if ours:find("%f[%w]-?nan%f[%W]") or ours:find("%f[%w]-?inf%f[%W]") then
+    v = {"inconclusive", "no data"}
+  end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
                      tolerance = v[2], data = data}
 end
@@ -156,7 +171,38 @@ local function pm(v, e, digits)
   return string.format(f .. " ± " .. "%.2g", v, e)
 end
 local function within(v, e, target, k) return math.abs(v - target) <= (k or 2) * e end
+-- x/y and its error, the relative errors in quadrature
+local function ratio(x, ex, y, ey)
+  local r = x / y
+  return r, math.abs(r) * math.sqrt((ex / x) ^ 2 + (ey / y) ^ 2)
+end
 local K = 2  -- standard errors in every tolerance
+
+-- The |z| beyond which n tests reject together at 1% (Bonferroni: each
+-- at 1%/n), two-sided or one-sided: the normal quantile, by bisection on
+-- erfc (Abramowitz & Stegun 7.1.26, error below 1.5e-7).
+local function erfc(x)
+  local t = 1 / (1 + 0.3275911 * x)
+  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027
+         + t * 1.061405429)))) * math.exp(-x * x)
+end
+local function bonferroni_z(n, one_sided)
+  local tail = 0.01 / n * (one_sided and 2 or 1)  -- P(|Z| > z) wanted
+  local lo, hi = 0, 10
+  for _ = 1, 60 do
+    local mid = (lo + hi) / 2
+    if erfc(mid / math.sqrt(2)) > tail then lo = mid else hi = mid end
+  end
+  return lo
+end
+-- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
+assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
+       and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
+local function bonferroni_words(n, one_sided)
+  return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
+                       n, one_sided and "one-sided " or "")
+end
+
 local function g2(x) return string.format("%.2g", x) end
 
 -- ours ± err against the paper's value ± paper_err: agree when
@@ -180,17 +226,20 @@ local function judge(o)
 end
 
 -- values {v, e, where} against the paper's range [lo, hi]: each inside
--- within K e + allowance; inconclusive when some K e exceeds the range's
--- width (that value could not fall outside).
+-- within k e + allowance, k Bonferroni's for the number of values;
+-- inconclusive when some 2e exceeds the range's width (that value could
+-- not decide).
 local function judge_range(values, lo, hi, allowance, why)
   if #values == 0 then return {"inconclusive", "no data"} end
+  local k = bonferroni_z(#values)  -- one test per value, the row fails on any
   local outside, loose = {}, {}
   for _, x in ipairs(values) do
-    local tol = K * x.e + (allowance or 0)
+    local tol = k * x.e + (allowance or 0)
     if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
     if K * x.e > hi - lo then loose[#loose + 1] = x.where end
   end
-  local text = string.format("each value within %s to %s by 2σ%s", g2(lo), g2(hi),
+  local text = string.format("each of %d values within %g to %g by %.2fσ (Bonferroni at 1%%)%s",
+                             #values, lo, hi, k,
                              (allowance or 0) > 0 and " + " .. g2(allowance) .. " (" .. why .. ")"
                                or "")
   if #outside > 0 then
@@ -272,31 +321,6 @@ local function leaving(v, left)
   return {v[1], v[2] .. "; left out, not steady: " .. table.concat(left, ", ")}
 end
 
--- The |z| beyond which n tests reject together at 1% (Bonferroni: each
--- at 1%/n), two-sided or one-sided: the normal quantile, by bisection on
--- erfc (Abramowitz & Stegun 7.1.26, error below 1.5e-7).
-local function erfc(x)
-  local t = 1 / (1 + 0.3275911 * x)
-  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027
-         + t * 1.061405429)))) * math.exp(-x * x)
-end
-local function bonferroni_z(n, one_sided)
-  local tail = 0.01 / n * (one_sided and 2 or 1)  -- P(|Z| > z) wanted
-  local lo, hi = 0, 10
-  for _ = 1, 60 do
-    local mid = (lo + hi) / 2
-    if erfc(mid / math.sqrt(2)) > tail then lo = mid else hi = mid end
-  end
-  return lo
-end
--- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
-assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
-       and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
-local function bonferroni_words(n, one_sided)
-  return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
-                       n, one_sided and "one-sided " or "")
-end
-
 -- How far apart the Q are at each phi in quantity q, over the three
 -- largest phi and the Q steady at all three (one set of Q, so that the
 -- spreads compare like with like): spread(lo, hi) of the smallest and
@@ -344,10 +368,7 @@ local function closing_in(q, spread, describe)
   return {verdict, words .. (verdict == "inconclusive" and "; not by 2σ" or "")},
          table.concat(text, "; ")
 end
-local function ratio_spread(lo, hi, elo, ehi)
-  local r = hi / lo
-  return r, r * math.sqrt((elo / lo) ^ 2 + (ehi / hi) ^ 2)
-end
+local function ratio_spread(lo, hi, elo, ehi) return ratio(hi, ehi, lo, elo) end
 
 -- The row of a claim that the curves of all Q approach one near jamming:
 -- at each phi the largest over the smallest q over Q, falling toward phi_J.
@@ -375,14 +396,20 @@ row("tau", "small-big contact duration at large Q", "3.84 τ_e",
           why = "the paper's 3 digits"}, "contact law, Q = 500")
 
 -- Q* and its divergence
--- A crossover outside the Q sampled is not located by the data (its error
--- then lets every comparison pass): such fits are left out, and named.
+-- The crossovers are fitted to steady points only. One outside the Q
+-- sampled at its phi is not located by the data (its error then lets
+-- every comparison pass): such fits are left out, and named.
+local steady_points = {}
+for _, p in ipairs(points) do
+  if not (p.steady and p.steady < 1) then steady_points[#steady_points + 1] = p end
+end
 local fits, beyond = {}, {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
   fits[q] = {}
-  for _, f in ipairs(analysis.crossover(points, q, {rate = slow})) do
+  for _, f in ipairs(analysis.crossover(steady_points, q, {rate = slow})) do
     local Qstar = not f.failed and math.abs(f.p.Qstar)
-    if Qstar and (Qstar < Qs[1] or Qstar > Qs[#Qs]) then
+    local sampled = analysis.select(steady_points, {phi = f.phi, rate = slow}, "Q")
+    if Qstar and (Qstar < sampled[1].Q or Qstar > sampled[#sampled].Q) then
       beyond[#beyond + 1] = string.format("%s at φ %g (Q* %.3g)", q, f.phi, Qstar)
     elseif Qstar then fits[q][#fits[q] + 1] = f end
   end
@@ -392,8 +419,7 @@ local beyond_text = #beyond > 0 and ("; fits with Q* outside the Q sampled left 
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
--- a fit's error scaled by sqrt(chi2/dof) where the form misfits
-local function scaled_err(f, name) return f.err[name] * math.sqrt(math.max(1, f.chi2_dof)) end
+local scaled_err = analysis.scaled_err
 local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
 if f78 then
   row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
@@ -401,7 +427,7 @@ if f78 then
         .. string.format(" (χ²/dof %.2g)", f78.chi2_dof),
       judge{ours = math.abs(f78.p.Qstar), err = scaled_err(f78, "Qstar"), paper = 7.35,
             allowance = 0.05, why = "the paper's 3 digits", resolution = 0.25 * 7.35},
-      grid .. " (error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
+      grid .. " (steady points; error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
 else
   no_data("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
           "no crossover fit at φ 0.78 (it needs 5 values of Q at the rate judged)")
@@ -421,8 +447,8 @@ else
   row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
       {"inconclusive", "the fit failed"}, grid)
 end
--- The free fit has four parameters; on 7 values of phi it cannot fail,
--- and its resolution (5 of the paper's errors) says so.
+-- The free fit has four parameters; on the few values of phi we have it
+-- cannot fail, and its resolution (5 of the paper's errors) says so.
 local okf, free = pcall(analysis.qstar, fits.Bp_el, {scaled = true})
 if okf then
   for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
@@ -452,7 +478,8 @@ do
   end
   row("Qstar_fit", "the free fit as the φ window shrinks", "stable (φ_J 0.8425 ± 0.0010)",
       #parts > 0 and table.concat(parts, "; ") or "no fit",
-      {"inconclusive", "four parameters on 5 to 7 points: the free fit cannot decide (above)"},
+      {"inconclusive", string.format("four parameters on %d points or fewer: the free fit "
+                                     .. "cannot decide (above)", #fits.Bp_el)},
       grid)
 end
 -- The three estimates of Q*, phi by phi: at how many of the phi with all
@@ -460,6 +487,13 @@ end
 -- by sqrt(chi2/dof) where the fit is worse than its errors, if `scaled`).
 local function three_agree(scaled)
   local parts, agree, n = {}, 0, 0
+  local tested = 0  -- phi with all three fits: 3 pairwise tests each, Bonferroni over them all
+  for _, phi in ipairs(phis) do
+    if fit_at("Bp_el", phi) and fit_at("Bs_el", phi) and fit_at("Bp_kin", phi) then
+      tested = tested + 1
+    end
+  end
+  local k = tested > 0 and bonferroni_z(3 * tested) or K
   for _, phi in ipairs(phis) do
     local e = {}
     for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
@@ -472,21 +506,23 @@ local function three_agree(scaled)
       local good = true
       for i = 1, 3 do
         for j = i + 1, 3 do
-          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1])
+          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1], k)
         end
       end
       agree = agree + (good and 1 or 0)
       parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g", phi, e[1][1], e[2][1], e[3][1])
     end
   end
-  return agree, n, parts
+  return agree, n, parts, k
 end
 do
-  local agree, n, parts = three_agree(true)
+  local agree, n, parts, k = three_agree(true)
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
-      string.format("within 2σ at %d of %d φ (%s)", agree, n, table.concat(parts, "; ")),
+      string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
       n == 0 and {"inconclusive", "no data"}
-        or rule(agree == n, "each pair within 2σ at every φ, errors scaled by sqrt(χ²/dof)"),
+        or rule(agree == n, string.format("each pair within %.2fσ at every φ (Bonferroni for "
+                                          .. "%d tests at 1%%), errors scaled by sqrt(χ²/dof)",
+                                          k, 3 * n)),
       grid .. beyond_text)
 end
 do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
@@ -496,19 +532,39 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
     local xs, ys, es, list = {}, {}, {}, {}
     for _, f in ipairs(fits[c[1]]) do
       xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, scaled_err(f, "q")
-      list[#list + 1] = string.format("%.2f", f.p.q)
+      list[#list + 1] = string.format("%.2f at φ %g", f.p.q, f.phi)
     end
     local paper_slope = (c[3] - c[2]) / (0.835 - 0.60)
     local s, e = 0 / 0, 0 / 0
     if #xs >= 3 then s, e = slope(xs, ys, es) end
     row("q", "q of " .. c[1] .. " rises as φ → φ_J",
         string.format("%.1f to %.1f over φ 0.60 to 0.835", c[2], c[3]),
-        string.format("%s over φ %g to %g; slope %s", table.concat(list, ", "), phis[1], phi_top,
-                      pm(s, e)),
+        #xs >= 3 and string.format("%s; slope %s", table.concat(list, ", "), pm(s, e))
+                 or "no data: fewer than three φ with a crossover fit",
         judge_slope(s, e, paper_slope, 0.5 * paper_slope, "half the paper's slope, for its "
                     .. "'roughly'"), grid .. " (each φ's q, errors scaled by sqrt(χ²/dof))"
                                        .. beyond_text)
   end
+end
+
+-- "Negligible": each item {part, err, whole, where}, |part| against 5% of
+-- |whole|: above it by k sigma somewhere, disagree; under it by k sigma
+-- everywhere, agree; else inconclusive (k Bonferroni's for the items).
+local function negligible(items, words)
+  if #items == 0 then return {"inconclusive", "no data"} end
+  local k = bonferroni_z(#items)
+  local over, loose = {}, {}
+  for _, x in ipairs(items) do
+    local d, limit = math.abs(x.part), 0.05 * math.abs(x.whole)
+    if d - k * x.err > limit then over[#over + 1] = x.where
+    elseif d + k * x.err > limit then loose[#loose + 1] = x.where end
+  end
+  words = string.format("%s, by %.2fσ (Bonferroni for %d at 1%%)", words, k, #items)
+  if #over > 0 then return {"disagree", words .. "; above it at " .. table.concat(over, ", ")} end
+  if #loose > 0 then
+    return {"inconclusive", words .. "; the errors reach 5% at " .. #loose .. " of " .. #items}
+  end
+  return {"agree", words}
 end
 
 -- the dissipative parts, negligible beside the elastic ones but at the
@@ -517,30 +573,23 @@ end
 -- exceeds it; a point between could not decide.
 for _, c in ipairs{{"Bp_dis", "Bp_el", "B_p"}, {"Bs_dis", "Bs_el", "B_σ"}} do
   local kept, left = steady_only(analysis.select(points, {rate = slow}))
-  local over, loose, worst, where, n = {}, {}, 0, "", 0
+  local items, worst, where = {}, 0, ""
   for _, p in ipairs(kept) do
     if not (p.Q == Qs[1] and p.phi == phi_top) then
-      n = n + 1
-      local limit, d = 0.05 * math.abs(p[c[2]]), math.abs(p[c[1]])
       local at = string.format("φ %g Q %g", p.phi, p.Q)
-      if d / math.abs(p[c[2]]) > worst then worst, where = d / math.abs(p[c[2]]), at end
-      if d - K * p.err[c[1]] > limit then over[#over + 1] = at
-      elseif d + K * p.err[c[1]] > limit then loose[#loose + 1] = at end
+      items[#items + 1] = {part = p[c[1]], err = p.err[c[1]], whole = p[c[2]], where = at}
+      local r = math.abs(p[c[1]] / p[c[2]])
+      if r > worst then worst, where = r, at end
     end
   end
   local e = pt(phi_top, Qs[1])
-  local words = "each |" .. c[3] .. "^dis| + 2σ under 5% of " .. c[3] .. "^el ('completely "
-                .. "negligible' read as under 5%)"
-  local v = n == 0 and {"inconclusive", "no data"}
-            or #over > 0 and {"disagree", words .. "; above it by 2σ at " .. table.concat(over, ", ")}
-            or #loose > 0 and {"inconclusive", words .. "; 2σ reaches 5% at " .. #loose .. " of "
-                                               .. n .. " points"}
-            or {"agree", words}
-  row("dis", c[3] .. "^dis negligible against " .. c[3] .. "^el, but at the smallest Q and largest φ",
+  row("dis", c[3] .. "^dis negligible against " .. c[3] .. "^el (the smallest Q at the largest "
+             .. "φ, the exception, shown, not judged)",
       "negligible", string.format("largest |%s^dis/%s^el| %.2g (%s), over %d points; at φ %g, "
-                                  .. "Q %g: %s^dis = %s", c[3], c[3], worst, where, n, phi_top, Qs[1],
-                                  c[3], e and pm(e[c[1]], e.err[c[1]]) or "no data"),
-      leaving(v, left), grid)
+                                  .. "Q %g: %s^dis = %s", c[3], c[3], worst, where, #items, phi_top,
+                                  Qs[1], c[3], e and pm(e[c[1]], e.err[c[1]]) or "no data"),
+      leaving(negligible(items, "each |" .. c[3] .. "^dis| under 5% of " .. c[3] .. "^el "
+                                .. "('completely negligible' read as under 5%)"), left), grid)
 end
 do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
   local p1, p2 = pt(phi_top, Qs[1], slow), pt(phi_top, Qs[1], slow / 10)
@@ -575,13 +624,13 @@ do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
   end
 end
 
--- kinetic fractions
+-- kinetic fractions; the paper's B_p^kin/B_p at 0.835 (cause G reads it too)
+local KIN_TOP = {0.001, 0.005}
 local function fractions(phi, num, den, absolute)
   local list = {}
   local kept, left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
   for _, p in ipairs(kept) do
-    local r = p[num] / p[den]
-    local e = math.abs(r) * math.sqrt((p.err[num] / p[num]) ^ 2 + (p.err[den] / p[den]) ^ 2)
+    local r, e = ratio(p[num], p.err[num], p[den], p.err[den])
     list[#list + 1] = {v = absolute and math.abs(r) or r, e = e, where = string.format("Q %g", p.Q), p = p}
   end
   return list, left
@@ -601,7 +650,7 @@ do
   list, left = fractions(phi_top, "Bp_kin", "Bp")
   row("kin", string.format("kinetic fraction of p near φ_J (ours %g)", phi_top),
       "0.1% to 0.5% at 0.835", span_text(list, 100, 2),
-      leaving(judge_range(list, 0.001, 0.005, 0, nil), left), grid)
+      leaving(judge_range(list, KIN_TOP[1], KIN_TOP[2], 0, nil), left), grid)
   list, left = fractions(phi_top, "Bs_kin", "Bs", true)
   row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
       span_text(list, 100, 3), leaving(judge_range(list, 0.0005, 0.001, 0, nil), left), grid)
@@ -630,14 +679,18 @@ do
           or leaving(rule(#wrong == 0, "no step of φ against the claim beyond "
                                          .. bonferroni_words(n, true)), all_left), grid)
   end
-  local negative = {}
-  for _, p in ipairs(analysis.select(points, {phi = phi_top, rate = slow}, "Q")) do
-    if p.Bs_kin + 2 * p.err.Bs_kin < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
+  local negative, positive = {}, 0
+  local top_points, top_left = steady_only(analysis.select(points, {phi = phi_top, rate = slow}, "Q"))
+  for _, p in ipairs(top_points) do
+    if p.Bs_kin + K * p.err.Bs_kin < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
+    if p.Bs_kin - K * p.err.Bs_kin > 0 then positive = positive + 1 end
   end
   row("kin", "B_σ^kin turns negative near φ_J", "negative",
       #negative > 0 and ("below zero by 2σ at φ " .. phi_top .. ", Q = " .. table.concat(negative, ", "))
                     or ("never below zero by 2σ at φ " .. phi_top),
-      rule(#negative > 0, "below zero by 2σ at some Q"), grid)
+      leaving({#top_points == 0 and "inconclusive" or #negative > 0 and "agree"
+                 or positive == #top_points and "disagree" or "inconclusive",
+               "below zero by 2σ at some Q; above zero by 2σ at every Q: disagree"}, top_left), grid)
   -- n T_g / p depends on Q (the fraction is not a function of phi alone)
   local parts, n_dep = {}, 0
   for _, phi in ipairs(phis) do
@@ -648,16 +701,21 @@ do
         if x.v < lo.v then lo = x end
         if x.v > hi.v then hi = x end
       end
-      local z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2)
-      if z > 3 then n_dep = n_dep + 1 end
-      parts[#parts + 1] = string.format("φ %g: %.3g to %.3g", phi, lo.v, hi.v)
+      parts[#parts + 1] = {phi = phi, lo = lo, hi = hi,
+                           z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2)}
     end
   end
+  local zmax, text = #parts > 0 and bonferroni_z(#parts, true) or 0, {}
+  for _, x in ipairs(parts) do
+    if x.z > zmax then n_dep = n_dep + 1 end
+    text[#text + 1] = string.format("φ %g: %.3g to %.3g", x.phi, x.lo.v, x.hi.v)
+  end
   row("kin", "n T_g / p depends on Q", "depends on Q, most at large φ",
-      string.format("largest and smallest over Q apart by 3σ at %d of %d φ (%s)", n_dep, #parts,
-                    table.concat(parts, "; ")),
+      string.format("largest and smallest over Q apart by %.2fσ at %d of %d φ (%s)", zmax, n_dep,
+                    #parts, table.concat(text, "; ")),
       #parts == 0 and {"inconclusive", "no data"}
-        or rule(n_dep > 0 and n_dep >= #parts // 2, "apart by 3σ at half the φ or more"), grid)
+        or rule(n_dep > 0 and 2 * n_dep >= #parts, "apart at half the φ or more, "
+                .. bonferroni_words(#parts, true) .. " (where it is largest is not judged)"), grid)
 end
 
 -- B independent of Q below Q*: the central claim. At each phi, the points
@@ -709,7 +767,7 @@ do
       local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
       if p1 and p2 then
         if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
-        else zs[#zs + 1] = {phi, (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)} end
+        else zs[#zs + 1] = {phi, z_of(p1, p2, q)} end
       end
     end
     local n, off = #zs, {}
@@ -717,8 +775,8 @@ do
     for _, x in ipairs(zs) do
       if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
     end
-    row("flat", string.format("%s at the two smallest Q (%g, %g) overlap at every φ", q, Qs[1],
-                              Qs[2]), "overlap",
+    row("flat", string.format("%s at the two smallest Q (%g, %s) overlap at every φ", q, Qs[1],
+                              Qs[2] and string.format("%g", Qs[2]) or "none"), "overlap",
         #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
                    or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
                                     table.concat(off, ", ")),
@@ -752,7 +810,11 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3},
     local v = judge{ours = vals[1].v, err = vals[1].e, paper = c[3], allowance = 0.05 * c[3],
                     why = "the paper's 2 digits"}
     if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
-    local bad = unsteady(analysis.select(points, {Q = c[2], rate = slow}))
+    local window = {}  -- the points of the widest window fitted
+    for _, p in ipairs(analysis.select(points, {Q = c[2], rate = slow})) do
+      if p.phi >= phis[math.max(1, #phis - 4)] - 1e-9 then window[#window + 1] = p end
+    end
+    local bad = unsteady(window)
     if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
     row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
         table.concat(windows, "; "), v, grid .. " (errors scaled by sqrt(χ²/dof))")
@@ -776,15 +838,18 @@ do
       p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
                           Qs[1]) or "no data",
       {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
-  local below = {}
-  for _, q in ipairs(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi")) do
-    if q.mu + 2 * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
+  local below, above = {}, 0
+  local large, large_left = steady_only(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi"))
+  for _, q in ipairs(large) do
+    if q.mu + K * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
+    if q.mu - K * q.err.mu > 0.093 then above = above + 1 end
   end
-  local large = analysis.select(points, {Q = Qs[#Qs], rate = slow})
   row("mu", "at large Q, μ falls below μ_J", "below 0.093",
       #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
                  or "never below by 2σ",
-      steady_or(rule(#below > 0, "below 0.093 by 2σ at some φ"), large), grid)
+      leaving({#large == 0 and "inconclusive" or #below > 0 and "agree"
+                 or above == #large and "disagree" or "inconclusive",
+               "below 0.093 by 2σ at some φ; above it by 2σ at every φ: disagree"}, large_left), grid)
   -- mu rises as phi falls at the smallest Q
   local line, left = steady_only(analysis.select(points, {Q = Qs[1], rate = slow}, "phi"))
   local xs, ys, es = {}, {}, {}
@@ -849,8 +914,7 @@ do
       grid .. " ('≈ 4, slightly bigger than 3.84' read as 3.84 to 4.5)")
   local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
   if p1 and p2 then
-    local r = p1.tau_dur / p2.tau_dur
-    local e = r * math.sqrt((p1.err.tau_dur / p1.tau_dur) ^ 2 + (p2.err.tau_dur / p2.tau_dur) ^ 2)
+    local r, e = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
     row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
         string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
         steady_or(rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
@@ -869,8 +933,7 @@ do
         left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
       elseif q1 and q2 then
         n, used[k - 1], used[k] = n + 1, true, true
-        local r = q1.tau_dur / q2.tau_dur
-        local e = r * math.sqrt((q1.err.tau_dur / q1.tau_dur) ^ 2 + (q2.err.tau_dur / q2.tau_dur) ^ 2)
+        local r, e = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
         if math.abs(r - 1) > 0.2 + K * e then
           moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
                                             q2.tau_dur, ladder[k - 1], ladder[k])
@@ -917,8 +980,10 @@ do
                                                      .. "(φ %g, Q %g)", q[2], phi, Qs[1]),
           "slope below 1",
           string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
-          steady_or(rule(s + K * e < 1 - 0.03, "below 1 by 2σ + 0.03, the allowance above"),
-                    {p1, p2}), string.format("%s, rates %g and %g", a.data, fast, slow))
+          steady_or({s + K * e < 1 - 0.03 and "agree" or s - K * e >= 1 - 0.03 and "disagree"
+                       or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
+                       .. "above it by 2σ: disagree"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
     end
   end
   local lo, hi = math.huge, 0
@@ -962,17 +1027,23 @@ do
   row("Z", "⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Fig. 12b)", "independent",
       #parts2 > 0 and string.format("d ln ⟨Z⟩ / d ln rate, rates %g and %g: %s", slow, slow / 10,
                                     table.concat(parts2, "; "))
-                  or "no φ with a Q above 2 Q* at two rates",
+                  or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
+                                    or "no φ with a Q above 2 Q* at two rates"),
       leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
                       .. "rates), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
               left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
-  local z = analysis.select(points, {phi = phi, rate = slow}, "Q")
+  local z, z_left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
   local imin = 1
   for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
-  if #z > 0 then
+  if #z >= 3 then
+    local m = z[imin]
+    local inside = imin > 1 and imin < #z
+    local below_both = inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K
     row("Z", "⟨Z⟩ non-monotonic in Q", "a minimum inside the Q range",
-        string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", z[imin].Q, z[1].Q, z[#z].Q),
-        rule(imin > 1 and imin < #z, "the smallest ⟨Z⟩ at neither end of the Q range"), grid)
+        string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", m.Q, z[1].Q, z[#z].Q),
+        leaving({below_both and "agree" or inside and "inconclusive" or "disagree",
+                 "a Q inside the range below both ends by 2σ; the smallest at an end: disagree"},
+                z_left), grid)
   end
 end
 
@@ -997,8 +1068,9 @@ for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.
                     allowance = c[4] and 0 or 0.05 * c[3],
                     why = "the paper's 2 digits, read off its figure"}
     row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
-        c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
-        steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed)")
+        c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], scaled_err(f, c[2])),
+        steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
+                                   .. "sqrt(χ²/dof))")
   else
     no_data("I", string.format("%s_eff at Q = %g", c[2], c[1]),
             c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
@@ -1060,16 +1132,17 @@ end
 local anisotropy_worst  -- the point with the largest (sigma_dev - sigma)/sigma, for cause F
 do
   local list = {}
-  for _, p in ipairs(analysis.select(points, {phi = phis[1], rate = slow}, "Q")) do
+  local small, small_left = steady_only(analysis.select(points, {phi = phis[1], rate = slow}, "Q"))
+  for _, p in ipairs(small) do
     if p.Q <= 10 then
-      list[#list + 1] = {v = p.dp / p.Bp, e = math.abs(p.dp / p.Bp) * math.sqrt(
-        (p.err.dp / p.dp) ^ 2 + (p.err.Bp / p.Bp) ^ 2), where = string.format("Q %g", p.Q)}
+      local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+      list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
     end
   end
   row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
-      span_text(list, 100, 1), judge_range(list, 0.05, 0.12, 0, nil), grid)
+      span_text(list, 100, 1), leaving(judge_range(list, 0.05, 0.12, 0, nil), small_left), grid)
   -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
-  -- Appendix's identity): its error from dp's, the larger one
+  -- Appendix's identity): its error propagated from x's (dp's and sigma's)
   local aniso, kept, left = {}, steady_only(analysis.select(points, {rate = slow}))
   for _, p in ipairs(kept) do
     local x = p.dp / p.Bs
@@ -1092,34 +1165,25 @@ do
   end
   local claim = "the dissipative part of δp is always negligible"
   if #parted > 0 then
-    local over, loose, largest, at = {}, {}, 0, ""
+    local items, largest, at = {}, 0, ""
     for _, p in ipairs(parted) do
       local share = math.abs(p.dp_dis / p.dp)
       if share > largest then largest, at = share, string.format("φ %g, Q %g", p.phi, p.Q) end
-      if math.abs(p.dp_dis) - K * p.err.dp_dis > 0.05 * math.abs(p.dp) then
-        over[#over + 1] = string.format("φ %g Q %g", p.phi, p.Q)
-      elseif math.abs(p.dp_dis) + K * p.err.dp_dis > 0.05 * math.abs(p.dp) then
-        loose[#loose + 1] = string.format("φ %g Q %g", p.phi, p.Q)
-      end
+      items[#items + 1] = {part = p.dp_dis, err = p.err.dp_dis, whole = p.dp,
+                           where = string.format("φ %g Q %g", p.phi, p.Q)}
     end
-    local words = "each |δp^dis| + 2σ under 5% of |δp| ('negligible' read as under 5%)"
     row("dp", claim, "negligible",
         string.format("|δp^dis/δp| at most %.1f%% (%s), over %d steady points where δp ≠ 0 by 2σ",
                       100 * largest, at, #parted),
-        #over > 0 and {"disagree", words .. "; above it by 2σ at " .. table.concat(over, ", ")}
-          or #loose > 0 and {"inconclusive", words .. "; 2σ reaches 5% at " .. #loose .. " of "
-                                             .. #parted .. " points"}
-          or {"agree", words}, grid)
+        negligible(items, "each |δp^dis| under 5% of |δp| ('negligible' read as under 5%)"), grid)
   else
     no_data("dp", claim, "negligible", "δp's parts are measured by runs from 2026-12-20 on")
   end
   local list = {}
   for _, p in ipairs(parted) do
     if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then
-      local r = p.dp_el / p.dp_kin
-      list[#list + 1] = {v = r, e = math.abs(r) * math.sqrt((p.err.dp_el / p.dp_el) ^ 2
-                                                            + (p.err.dp_kin / p.dp_kin) ^ 2),
-                         where = string.format("Q %g", p.Q)}
+      local r, e = ratio(p.dp_el, p.err.dp_el, p.dp_kin, p.err.dp_kin)
+      list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
     end
   end
   claim = string.format("the elastic part of δp about twice the kinetic at low φ (%g, Q ≤ 10)",
@@ -1135,16 +1199,19 @@ do
 end
 
 -- The hard-core limit. The paper's claim is that its 1e-5 results do not
--- move at 1e-6 (phi = 0.60 and 0.835, Figs. 1-4): those rows are claims,
--- at every Q with both rungs. The rung above against the rate judged
+-- move at 1e-6 (it shows both at phi = 0.60 and 0.835, Figs. 1-4, and says
+-- rates down to 1e-6 are hard-core): those rows are claims, at every phi
+-- and Q with both rungs (0.78 too). The rung above against the rate judged
 -- (1e-4 against 1e-5) is no claim of the paper but the premise of
 -- comparing with it at our rate: a check of the campaign, kept apart from
--- the tally. protocol.hardcore's rule is the judge (both rungs steady,
--- |z| <= 2 in B_p and B_sigma), and two things it only warns about make a
--- row inconclusive: a drift over the last three rungs, significant as a
--- slope in ln(rate) by 2 sigma even where each step is inside the errors
--- (near phi_J the soft-core side of Bagnold scaling), and a combined error
--- above 10% of the value, too wide to see a soft-core gap of that size.
+-- the tally, at a small, a middle and the largest Q. protocol.hardcore's
+-- rule is the judge (both rungs steady, |z| <= 2 in B_p and B_sigma), and
+-- two things it only warns about make a row inconclusive: a hidden drift,
+-- the last three rungs each within 2 sigma of the next yet together a
+-- slope in ln(rate) beyond 2 sigma (near phi_J the soft-core side of
+-- Bagnold scaling; a first step beyond its errors is a ladder still
+-- converging, and the rows' own z judges its last step), and a combined
+-- error above 10% of the value, too wide to see a soft-core gap of that size.
 local function hardcore_row(phi, Q, r1, r2, check)
   local p1, p2 = pt(phi, Q, r1), pt(phi, Q, r2)
   if not (p1 and p2) then return end
@@ -1154,7 +1221,7 @@ local function hardcore_row(phi, Q, r1, r2, check)
   local parts, verdict, why = {}, "agree", {}
   for _, q in ipairs{"Bp", "Bs"} do
     local sigma = math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-    local z = (p1[q] - p2[q]) / sigma
+    local z = z_of(p1, p2, q)
     parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
     if math.abs(z) > K then verdict = "disagree" end
     if verdict ~= "disagree" and K * sigma > 0.1 * math.abs(p2[q]) then
@@ -1166,7 +1233,9 @@ local function hardcore_row(phi, Q, r1, r2, check)
         xs[k], ys[k], es[k] = math.log(above[k].rate), above[k][q], above[k].err[q]
       end
       local s, e = slope(xs, ys, es)
-      if math.abs(s) > K * e then
+      local hidden = math.abs(z_of(above[1], above[2], q)) <= K
+                     and math.abs(z_of(above[2], above[3], q)) <= K
+      if hidden and math.abs(s) > K * e then
         verdict = "inconclusive"
         why[#why + 1] = string.format("%s drifts over rates %g, %g, %g (%.4g, %.4g, %.4g: slope "
                                       .. "in ln rate %s)", q, above[3].rate, above[2].rate,
@@ -1179,7 +1248,7 @@ local function hardcore_row(phi, Q, r1, r2, check)
   row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree", phi, Q,
                                 r1, r2), check and "(a premise, not a claim)" or "agree",
       table.concat(parts, ", "),
-      {verdict, "both steady, |z| ≤ 2; no drift over three rungs by 2σ; 2σ ≤ 10%"
+      {verdict, "both steady, |z| ≤ 2; no hidden drift over three rungs by 2σ; 2σ ≤ 10%"
                 .. (#why > 0 and ("; " .. table.concat(why, "; ")) or "")}, a.data)
   if check then rows[#rows].check = true end
 end
@@ -1259,7 +1328,7 @@ do  -- cause C: how the kinetic fraction and mu at phi_top move with the rate
     end
   end
   if #parts > 0 then
-    causes[3].text = causes[3].text .. " The kinetic fraction and μ at φ 0.83 still move "
+    cause("C").text = cause("C").text .. " The kinetic fraction and μ at φ 0.83 still move "
           .. "with the rate, from " .. fmt_rates(old_rates) .. ": " .. table.concat(parts, "; ")
           .. ": neither had reached its hard-core value at 1e-4."
   end
@@ -1282,7 +1351,7 @@ do
       text = text .. string.format("; taken on to 3e-5 (8 strain, %d runs), B_p is %s "
         .. "(z = %+.1f against 1e-4)", l3.runs, pm(l3.Bp, l3.err.Bp, 4), z3)
     end
-    causes[1].text = causes[1].text .. text .. ". At Q = 500 run length is not the only "
+    cause("A").text = cause("A").text .. text .. ". At Q = 500 run length is not the only "
       .. "cause: the rate 4e-4 is not in the hard-core limit there, even at φ = 0.78."
   end
   local agree, total = 0, 0
@@ -1300,7 +1369,7 @@ do
     end
   end
   if total > 0 then
-    causes[3].text = causes[3].text .. string.format(" The supplement (tag slow) took the "
+    cause("C").text = cause("C").text .. string.format(" The supplement (tag slow) took the "
       .. "ladder on to 3e-5 at φ ≥ 0.80, for Q = 0.1 and 50: there 1e-4 and 3e-5 agree within "
       .. "2σ in B_p and B_σ at %d of %d points.", agree, total)
   end
@@ -1372,22 +1441,23 @@ do
   else
     text = text .. ": not yet run."
   end
-  causes[#causes + 1] = {label = "D", text = text}
+  causes[#causes + 1] = {label = "D", text = text, at = {1e-4}}  -- durations.lua ran at 1e-4
 end
 
 -- E: why Q* at phi 0.78 misses 7.35 (the 1e-4 grid and its supplement denseQ)
 do
   local phi = 0.78
+  local function untagged(p)  -- a copy in the main grid, for a fit that reads only that
+    local c = {}
+    for k, v in pairs(p) do c[k] = v end
+    c.tag = nil
+    return c
+  end
   local at = {}
   for _, r in ipairs{4e-4, 1e-4} do
     local list = analysis.select(points, {phi = phi, rate = r, tag = base_tag})
     local cp = {}
-    for _, p in ipairs(list) do
-      local c = {}
-      for k, v in pairs(p) do c[k] = v end
-      c.tag = nil
-      cp[#cp + 1] = c
-    end
+    for _, p in ipairs(list) do cp[#cp + 1] = untagged(p) end
     local f = analysis.crossover(cp, "Bp_el", {phi = phi, rate = r})[1]
     if f and not f.failed then
       at[#at + 1] = string.format("%s at %g", pm(math.abs(f.p.Qstar), f.err.Qstar), r)
@@ -1400,10 +1470,7 @@ do
     for _, p in ipairs(points) do
       if math.abs(p.phi - phi) < 1e-9 and math.abs(p.rate - 1e-4) < 1e-12 and p.Q < below
          and (p.tag == base_tag or (with_dense and p.tag == "denseQ")) then
-        local c = {}
-        for k, v in pairs(p) do c[k] = v end
-        c.tag = nil  -- one grid for the fit
-        list[#list + 1] = c
+        list[#list + 1] = untagged(p)  -- one grid for the fit
       end
     end
     local f = analysis.crossover(list, "Bp_el", {phi = phi, rate = 1e-4})[1]
@@ -1451,7 +1518,8 @@ do
   for k, v in ipairs(per_run) do per_run[k] = string.format("%.1f%%", 100 * v) end
   causes[#causes + 1] = {label = "F", text = (w and string.format("At φ = %g, Q = %g, the "
     .. "largest of the row, the grid's runs at %g give (σ_dev - σ)/σ = %s, run by run. ", w.phi,
-    w.Q, slow, table.concat(per_run, ", ")) or "") .. anisotropy}
+    w.Q, slow, table.concat(per_run, ", ")) or "") .. anisotropy,
+    at = {1e-4, 3e-5}}  -- anisotropy.lua's rungs
 end
 
 -- G: the kinetic fraction at phi 0.60, from scripts/kinetic.lua (data/experiments)
@@ -1517,8 +1585,8 @@ do
     local top_half = {}
     for _, x in ipairs(top) do top_half[#top_half + 1] = {v = x.v / 2, e = x.e / 2, where = x.where} end
     local sig = fractions(phi_top, "Bs_kin", "Bs", true)
-    local top_whole = judge_range(top, 0.001, 0.005, 0, nil)[1]
-    local top_halved = judge_range(top_half, 0.001, 0.005, 0, nil)[1]
+    local top_whole = judge_range(top, KIN_TOP[1], KIN_TOP[2], 0, nil)[1]
+    local top_halved = judge_range(top_half, KIN_TOP[1], KIN_TOP[2], 0, nil)[1]
     text = text .. string.format(". At Q ≥ 1 the mean flow off the line (the bands of cause B) "
       .. "is %.0f%% of bagnold's kinetic part, yet against the layers' profile the fraction "
       .. "stays at %s there. The factor 2 goes the wrong way: the paper's T_g = (1/N) Σ m|δv|² "
@@ -1538,7 +1606,7 @@ do
   else
     text = text .. ": not yet run."
   end
-  causes[#causes + 1] = {label = "G", text = text, at = {1e-4, 1e-5}}
+  causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
 end
 
 -- the account
