@@ -430,7 +430,7 @@ if f78 then
       grid .. " (steady points; error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
 else
   no_data("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
-          "no crossover fit at φ 0.78 (it needs 5 values of Q at the rate judged)")
+          "no crossover fit at φ 0.78 (it needs 5 steady values of Q at the rate judged)")
 end
 local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ, scaled = true})
 if ok then
@@ -518,7 +518,8 @@ end
 do
   local agree, n, parts, k = three_agree(true)
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
-      string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
+      n == 0 and "no φ with all three fits"
+             or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
       n == 0 and {"inconclusive", "no data"}
         or rule(agree == n, string.format("each pair within %.2fσ at every φ (Bonferroni for "
                                           .. "%d tests at 1%%), errors scaled by sqrt(χ²/dof)",
@@ -749,7 +750,7 @@ do
     end
   end
   row("flat", "B_p and B_σ independent of Q below Q*", "flat in Q for Q < Q*",
-      #bad == 0 and string.format("constant within errors in all %d tests (%s)", n,
+      n == 0 and "no data" or #bad == 0 and string.format("constant within errors in all %d tests (%s)", n,
                                   table.concat(parts, "; "))
                  or string.format("%d of %d tests not constant: %s", #bad, n, table.concat(bad, "; ")),
       n == 0 and {"inconclusive", "fewer than two Q below Q*/3 at every φ"}
@@ -777,7 +778,7 @@ do
     end
     row("flat", string.format("%s at the two smallest Q (%g, %s) overlap at every φ", q, Qs[1],
                               Qs[2] and string.format("%g", Qs[2]) or "none"), "overlap",
-        #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
+        n == 0 and "no φ with both steady" or #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
                    or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
                                     table.concat(off, ", ")),
         n == 0 and {"inconclusive", "no data"}

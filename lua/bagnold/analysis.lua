@@ -137,6 +137,9 @@ function M.qstar(fits, o)
       e[#e + 1] = o.scaled and M.scaled_err(f, "Qstar") or f.err.Qstar
     end
   end
+  if #x < 3 then
+    error(string.format("qstar: needs crossover fits at 3 or more phi (has %d)", #x), 2)
+  end
   local fixed = o.phiJ and {phiJ = o.phiJ} or nil
   local phiJ = o.phiJ or M.phiJ
   return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = fixed,
