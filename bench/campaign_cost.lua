@@ -7,7 +7,8 @@
 -- (several sessions, resumed from checkpoints, beside other work), so
 -- time=true times a particle-step here, at each (phi, rate) of the
 -- campaign (estimate.at_rate: a fresh chain sheared down to the rate under
--- the campaign's step rule, then 50000 steps of measuring), at the
+-- the campaign's step rule, then 32 samples of measuring at the sampling
+-- interval that point's runs used, 50000 steps at least), at the
 -- smallest and the largest Q (their mean stands for every Q at that
 -- phi and rate). Run it with nothing else running; it prints each rung's
 -- runs, particle-steps and CPU-hours, and the total.
@@ -36,8 +37,15 @@ local cost = {}
 local function seconds(phi, rate)
   local total = 0
   for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+    local every = 1000  -- as that point's runs sampled, and over 32 samples
+    for _, r in ipairs(runs) do
+      if key(r.phi) == key(phi) and key(r.Q) == key(Q) and key(r.rate) == key(rate) then
+        every = r.plan_every
+      end
+    end
     total = total + estimate.at_rate{N = runs[1].N, phi = phi, Q = Q, rate = rate,
-                                     dt = runs[1].dt_rule, steps = a.steps, seed = 11}
+                                     dt = runs[1].dt_rule, steps = math.max(a.steps, 32 * every),
+                                     every = every, seed = 11}
   end
   return total / 2
 end

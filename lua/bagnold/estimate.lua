@@ -80,7 +80,9 @@ function M.calibrate(N, phi, Q, dt)
 end
 
 -- Seconds per particle-step at a slow rung's own rate (o: N, phi, Q, rate,
--- dt = a step rule, steps, seed): a fresh chain sheared down to the rate as
+-- dt = a step rule, steps, every = steps between samples, as the rung
+-- samples: each sample costs a pass over the pairs and the clusters; seed):
+-- a fresh chain sheared down to the rate as
 -- a campaign's ladder does (strain 1 at 1e-3, 0.3 at 1e-4, 20000 steps at
 -- the rate), then timed measuring. calibrate times at 1e-4, where the
 -- disks move farther per step and the neighbour list is rebuilt more
@@ -94,7 +96,7 @@ function M.at_rate(o)
   sys:run{steps = 20000}
   local steps = o.steps or 100000
   local t0 = os.clock()
-  sys:measure{steps = steps, every = math.max(1, steps // 100)}
+  sys:measure{steps = steps, every = o.every or math.max(1, steps // 100)}
   return (os.clock() - t0) / (steps * sys.N), sys.dt
 end
 
