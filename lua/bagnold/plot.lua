@@ -212,6 +212,9 @@ local function panel(spec)
   end
   if spec.yformat then out[#out + 1] = "set format y " .. quote(spec.yformat) end
   out[#out + 1] = "set grid"
+  -- a guide line (y = 1, a slope) may run from beyond the axes on both
+  -- sides; gnuplot draws no such segment unless told to
+  out[#out + 1] = "set clip two"
   local plots = {}
   for k, s in ipairs(spec.series) do
     local rows = {}

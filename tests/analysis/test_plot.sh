@@ -135,7 +135,7 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
       end
     end
   end' "$work/r" "$work/specs" || fail "the figures' rules"
-# the program: curves do not widen the axes, marks and their labels, no
+# the program: curves do not widen the axes and are drawn across them, marks and their labels, no
 # legend entry for "", a legend-less panel, tics a narrow log axis can
 # read, and panels drawn as one multiplot
 "$bagnold" run --quiet -e '
@@ -151,6 +151,8 @@ grep -q "not a bagnold results directory" "$work/err" || fail "no message for a 
   assert(text:find("set label \x27Q^*\x27 at 5", 1, true), "the arrow label")
   assert(text:find("notitle", 1, true) and text:find("title \x27data\x27", 1, true), "legend")
   assert(text:find("set ytics %(\x273\x27 3, \x274\x27 4, \x275\x27 5%)"), "narrow log y tics")
+  -- the guide runs from beyond the axes on both sides: gnuplot draws it only under clip two
+  assert(text:find("set clip two", 1, true), "a guide with both ends off the axes")
   local two = plot.program({name = "two", layout = {1, 2}, panels = {
     {series = {{x = {1, 2}, y = {1, 2}, label = ""}}},
     {series = {{x = {1, 2}, y = {2, 1}, label = ""}}}}}, "set terminal dumb", "/dev/null")
