@@ -162,8 +162,12 @@ local function panel(spec)
   out[#out + 1] = string.format("set yrange [%.10g:%.10g]", yr[1], yr[2])
   -- a log axis over more than four decades: powers of ten, where gnuplot's
   -- own labels would print every decimal of the smallest (0.00000010)
-  if spec.logy and yr[2] > 1e4 * yr[1] then out[#out + 1] = "set format y '10^{%L}'" end
-  if spec.logx and xr[2] > 1e4 * xr[1] then out[#out + 1] = "set format x '10^{%L}'" end
+  -- (and %g under that: 1e-06 where gnuplot's own would print 0.0000010)
+  for _, a in ipairs{{"x", xr, spec.logx}, {"y", yr, spec.logy}} do
+    if a[3] then
+      out[#out + 1] = "set format " .. a[1] .. (a[2][2] > 1e4 * a[2][1] and " '10^{%L}'" or " '%g'")
+    end
+  end
   if spec.xtics then out[#out + 1] = string.format("set xtics %.10g", spec.xtics) end
   for _, a in ipairs{{"x", xr}, {"y", yr}} do
     local axis, range = a[1], a[2]
