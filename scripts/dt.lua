@@ -14,7 +14,7 @@
 -- the accurate step equals the paper's (Q <= 0.5: the rule keeps 0.2 Q
 -- there), the runs would be the paper's protocol at the paper's step, so
 -- they are not run: identical by construction. The table goes to doc/DT.md
--- (generated: regenerate, never edit), linked from doc/REPRODUCTION.md.
+-- (generated: regenerate, never edit), linked from doc/REPRODUCTION.md and doc/REPRODUCTION_1e-4.md.
 --
 -- The bound on |z|: 5 quantities at each point compared, 245 z in
 -- all (49 points), which are not independent (a point's five share its
@@ -80,7 +80,7 @@ end
 local rows, count, worst = {}, {n = 0, over2 = 0, over3 = 0, over = 0}, {z = 0}
 -- the energy balance, <W> = <D> in a steady state: (W - D) over its error
 -- (W and D taken as independent, which overstates it where they correlate),
--- apart at Q = 500, whose runs were still relaxing (doc/REPRODUCTION.md, A)
+-- apart at Q = 500, whose runs were still relaxing (doc/REPRODUCTION_1e-4.md, A)
 local balance = {}
 for _, k in ipairs{"paper", "accurate", "paper500", "accurate500"} do balance[k] = {z = 0} end
 local function balance_of(which, pt)
@@ -181,7 +181,7 @@ out:write("# The accurate step, validated\n\n",
           "steady state), z = (W − D) / combined error over the same points: at Q ≤ 50 the ",
           "largest |z| is ", balance_text(balance.accurate), " under the accurate step and ",
           balance_text(balance.paper), " under the paper's; at Q = 500, whose runs were still ",
-          "relaxing when they ended (`doc/REPRODUCTION.md`, cause A: D above W), ",
+          "relaxing when they ended (`doc/REPRODUCTION_1e-4.md`, cause A: D above W), ",
           balance_text(balance.accurate500), " and ", balance_text(balance.paper500), ".\n\n",
           "| φ | Q | Δt paper | Δt accurate | B_p | B_σ | μ | Z | τ_dur | verdict |\n",
           "|---|---|---|---|---|---|---|---|---|---|\n",

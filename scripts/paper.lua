@@ -35,13 +35,13 @@
 --   got the shorter runs because it costs most per strain (dt = 0.5/Q). That
 --   was a mistake at Q = 500: nearly elastic disks lose 0.7% of their
 --   energy per collision and relax slowest, and its runs were still
---   relaxing when they ended (scripts/steady.lua; doc/REPRODUCTION.md).
+--   relaxing when they ended (scripts/steady.lua; doc/REPRODUCTION_1e-4.md).
 --   Q = 50 is steady.
 --   The Delta t check: phi = 0.78, Q = 1 and 50 (below and above Q*),
 --   the whole ladder again at half the heuristic step (tag dthalf).
 --
 -- Two supplements, added after the first campaign's account showed where
--- its hard-core test could not decide (doc/REPRODUCTION.md, causes A, C):
+-- its hard-core test could not decide (doc/REPRODUCTION_1e-4.md, causes A, C):
 --   tag slow: at phi = 0.80, 0.82, 0.83, where B still rose from 4e-4 to
 --   1e-4, the ladder goes on to 3e-5 (4 strain a rung), at a small and a
 --   large Q (0.1 and 50), so that the test compares 1e-4 with 3e-5 there.
@@ -113,7 +113,17 @@
 -- less at 1e-6 (phi 0.60-0.835, Q 0.1-500), and the first 1e-5 runs (phi
 -- 0.60, Q 0.1) ran 3.8x faster than calibrated. Divided by the smallest
 -- of those, 1.6: some 4 CPU-hours expected and 10 at most, within the 15
--- allowed.
+-- allowed. What it took (`bagnold run bench/campaign_cost.lua time=true`:
+-- each committed run's steps, at the ns per particle-step timed at each
+-- phi and rate on the project's 2-core machine, quiet):
+--   1e-3    216 runs   1.90e10 particle-steps   17.7 ns   0.09 h
+--   4e-4    216 runs   4.74e10                  14.0 ns   0.18 h
+--   1e-4    216 runs   4.73e11                   7.8 ns   1.03 h
+--   1e-5    216 runs   3.53e12                   4.4 ns   4.34 h
+--   1e-6     60 runs   1.39e12                   5.1 ns   1.94 h
+--   in all  924 runs   5.46e12                            7.6 CPU-hours
+-- (most runs went to their max_strain: a window the detector finds
+-- relaxing meets no target). It ran over four sittings at nice 19.
 -- What it cuts from the paper's grid, and why:
 --   phi: the reduced grid's 7 and 0.835 (the paper: 11; 0.65, 0.74, 0.76,
 --   0.81 are left out: a phi's 1e-5 rung costs 0.36 h, at most 0.86 h,
