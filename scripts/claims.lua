@@ -415,9 +415,8 @@ row("tau", "small-big contact duration at large Q", "3.84 τ_e",
           why = "the paper's 3 digits"}, "contact law, Q = 500")
 
 -- Q* and its divergence
--- The crossovers are fitted to steady points only. One outside the Q
--- sampled at its phi is not located by the data (its error then lets
--- every comparison pass): such fits are left out, and named.
+-- The crossovers are fitted to steady points only; one that did not
+-- locate its Q* (analysis.located) is left out, and named.
 local steady_points = {}
 for _, p in ipairs(points) do
   if not (p.steady and p.steady < 1) then steady_points[#steady_points + 1] = p end
@@ -426,14 +425,15 @@ local fits, beyond = {}, {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
   fits[q] = {}
   for _, f in ipairs(analysis.crossover(steady_points, q, {rate = slow})) do
-    local Qstar = not f.failed and math.abs(f.p.Qstar)
-    local sampled = analysis.select(steady_points, {phi = f.phi, rate = slow}, "Q")
-    if Qstar and (Qstar < sampled[1].Q or Qstar > sampled[#sampled].Q) then
-      beyond[#beyond + 1] = string.format("%s at φ %g (Q* %.3g)", q, f.phi, Qstar)
-    elseif Qstar then fits[q][#fits[q] + 1] = f end
+    if analysis.located(f, steady_points) then fits[q][#fits[q] + 1] = f
+    elseif not f.failed then
+      beyond[#beyond + 1] = string.format("%s at φ %g (Q* %s)", q, f.phi,
+                                          pm(math.abs(f.p.Qstar), f.err.Qstar))
+    end
   end
 end
-local beyond_text = #beyond > 0 and ("; fits with Q* outside the Q sampled left out: "
+local beyond_text = #beyond > 0 and ("; fits whose Q* lies outside the Q sampled or is "
+                                     .. "smaller than its error, left out: "
                                      .. table.concat(beyond, ", ")) or ""
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end

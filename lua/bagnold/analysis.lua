@@ -7,6 +7,8 @@
 --
 --   crossover(points, quantity, {phi =, rate =})   B = C [1 + (Q/Qstar)^s]^(q/s), per phi
 --   qstar(fits, {phiJ = fixed or nil, scaled =})   Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   located(fit, points)                           whether a crossover's Q* lies inside the
+--                                                  Q sampled, to better than its own size
 --   scaled_err(fit, name)                          a parameter's error times sqrt(chi2/dof)
 --                                                  where the form misfits (chi2/dof > 1)
 --   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
@@ -116,6 +118,19 @@ function M.crossover(points, quantity, o)
     end
   end
   return out
+end
+
+-- Whether a crossover fit located its Q*: inside the Q sampled at its phi
+-- and rate (points: those it was fitted to), and to better than its own
+-- size. Outside, the data do not fix it, and its error lets anything pass.
+function M.located(fit, points)
+  if fit.failed then return false end
+  local lo, hi = math.huge, -math.huge
+  for _, p in ipairs(M.select(points, {phi = fit.phi, rate = fit.rate})) do
+    lo, hi = math.min(lo, p.Q), math.max(hi, p.Q)
+  end
+  local Qstar = math.abs(fit.p.Qstar)
+  return Qstar >= lo and Qstar <= hi and fit.err.Qstar < Qstar
 end
 
 -- A fit's error in one parameter, scaled by sqrt(chi2/dof) where the form

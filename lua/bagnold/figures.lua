@@ -185,9 +185,15 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
   local lo, hi = math.huge, -math.huge
   local rate = main_rate(points)
   for k, src in ipairs(sources) do
-    local good = {}
+    local good, beyond = {}, {}
     for _, f in ipairs(analysis.crossover(points, src[1], {rate = rate})) do
-      if not f.failed then good[#good + 1] = f end
+      if analysis.located(f, points) then good[#good + 1] = f
+      elseif not f.failed then beyond[#beyond + 1] = string.format("%g", f.phi) end
+    end
+    if #beyond > 0 then
+      notes[#notes + 1] = string.format("qstar_phi, q_phi: %s's Q* not located at φ = %s (outside "
+                                        .. "the Q sampled or its error above it): left out", src[1],
+                                        table.concat(beyond, ", "))
     end
     local s = {x = {}, y = {}, err = {}, label = "from " .. src[2], color = k, pt = 4 + 2 * k}
     local q = {x = {}, y = {}, err = {}, label = "from " .. src[2], color = k, pt = 4 + 2 * k}

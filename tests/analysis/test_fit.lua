@@ -109,6 +109,15 @@ do
   check.near(analysis.scaled_err(fit, "a"), 0.2, 1e-15, "scaled_err: times sqrt(chi2/dof)")
   fit.chi2_dof = 0.25
   check.near(analysis.scaled_err(fit, "a"), 0.1, 1e-15, "scaled_err: never below the error")
+  local pts = {{phi = 0.8, Q = 1, rate = 1e-4}, {phi = 0.8, Q = 50, rate = 1e-4},
+               {phi = 0.7, Q = 500, rate = 1e-4}}
+  local function crossing(Qstar, err)
+    return {phi = 0.8, rate = 1e-4, p = {Qstar = Qstar}, err = {Qstar = err}}
+  end
+  check.ok(analysis.located(crossing(7, 1), pts), "located: inside the Q sampled at its phi")
+  check.ok(not analysis.located(crossing(-7, 8), pts), "located: not to better than its size")
+  check.ok(not analysis.located(crossing(200, 1), pts), "located: not beyond the Q of its phi")
+  check.ok(not analysis.located({failed = "no"}, pts), "located: not a failed fit")
 end
 
 E("unknown model 'cross'", bagnold.fit, {model = "cross", x = {1}, y = {1}, err = {1}})

@@ -21,8 +21,19 @@ names=$("$bagnold" plot --help | sed -n 's/^  //p')
 for f in $(ls "$work/fig" | sed 's/\.[a-z]*$//' | sort -u); do
   echo "$names" | grep -qx "$f" || fail "$f is written but is not a figure name plot accepts"
 done
+# Q*(phi) needs crossover fits that locate Q* (analysis.located): these
+# short N = 128 runs do not, and the figure must say so rather than draw
+# noise; the committed campaign's do, and there it is drawn
+grep -q "^note: qstar_phi, q_phi: skipped, needs crossover fits" "$work/notes.txt" \
+  || [ -s "$work/fig/qstar_phi.png" ] || fail "qstar_phi: neither drawn nor a note why not"
+"$bagnold" plot "$here/../../data/paper" qstar_phi q_phi --tag paper-rates -o "$work/paper" \
+  > /dev/null 2>&1 || fail "qstar_phi from data/paper"
+for f in qstar_phi q_phi; do
+  [ -s "$work/paper/$f.png" ] || fail "$f is not drawn from data/paper's located fits"
+done
 for f in $names; do
   [ "$f" = G_gamma0 ] && continue  # oscillatory runs' (tests/lua/test_oscillate.lua draws it)
+  case $f in qstar_phi|q_phi) [ -s "$work/fig/$f.png" ] || continue ;; esac  # above
   png="$work/fig/$f.png"
   svg="$work/fig/$f.svg"
   [ -s "$png" ] || fail "$f.png is missing or empty"
@@ -32,9 +43,6 @@ for f in $names; do
   grep -q "<svg" "$svg" || fail "$f.svg is not an SVG"
   grep -q "</svg>" "$svg" || fail "$f.svg is cut short"
 done
-# four phi, but the crossover needs fits at four of them: drawn or noted
-[ -s "$work/fig/qstar_phi.png" ] || grep -q "qstar_phi: skipped" "$work/notes.txt" \
-  || fail "qstar_phi neither drawn nor noted"
 grep -q "files written to" "$work/out.txt" || fail "no summary line"
 # nothing of gnuplot's reaches the terminal but as a note
 if grep -v "^note: " "$work/notes.txt" | grep -q .; then
