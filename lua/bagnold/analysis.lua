@@ -304,7 +304,8 @@ function M.theta(runs, match)
   local sum, n, edges = {}, 0, nil
   for _, r in ipairs(runs) do
     local m = r.measurement or r
-    if r.tag == match.tag and points_lib.model_of(r) == (match.model or "") and m.theta and close(r.phi, match.phi) and close(r.Q, match.Q)
+    if r.tag == match.tag and points_lib.model_of(r) == (match.model or "") and m.theta
+       and close(r.phi, match.phi) and close(r.Q, match.Q)
        and close(r.rate, match.rate) then
       n, edges = n + 1, m.theta.edges
       for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end

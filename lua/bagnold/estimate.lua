@@ -80,13 +80,13 @@ function M.calibrate(N, phi, Q, dt)
 end
 
 -- Seconds per particle-step at a slow rung's own rate (o: N, phi, Q, rate,
--- dt = a step rule, steps, every = steps between samples, as the rung
--- samples: each sample costs a pass over the pairs and the clusters; seed):
--- a fresh chain sheared down to the rate as
--- a campaign's ladder does (strain 1 at 1e-3, 0.3 at 1e-4, 20000 steps at
--- the rate), then timed measuring. calibrate times at 1e-4, where the
--- disks move farther per step and the neighbour list is rebuilt more
--- often, so at 1e-5 and 1e-6 it overstates; this is what such a rung costs.
+-- dt = a step rule, steps, seed, and every = the steps between samples as
+-- the rung takes them, since each sample costs a pass over the pairs and
+-- the clusters): a fresh chain sheared down to the rate as a campaign's
+-- ladder does (strain 1 at 1e-3, 0.3 at 1e-4, 20000 steps at the rate),
+-- then timed measuring. calibrate times at 1e-4, where the disks move
+-- farther per step and the neighbour list is rebuilt more often, so at
+-- 1e-5 and 1e-6 it overstates; this is what such a rung costs.
 function M.at_rate(o)
   local sys <close> = bagnold.system{N = o.N or 1024, phi = o.phi, Q = o.Q, rate = 1e-3,
                                      seed = o.seed or 3, dt = o.dt or "accurate"}
