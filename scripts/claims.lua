@@ -309,12 +309,13 @@ local function no_data(id, claim, paper, why)
   row(id, claim, paper, "no data", {"inconclusive", "no data: " .. why}, grid)
 end
 -- a point's data unsteady: a verdict from it would rest on a drifting mean
+local function relaxing(p) return p.steady ~= nil and p.steady < 1 end
+local function why(p) return p.relaxing and " (" .. p.relaxing .. ")" or "" end
 local function unsteady(list)
   local names = {}
   for _, p in ipairs(list) do
-    if p and p.steady and p.steady < 1 then
-      names[#names + 1] = string.format("φ %g Q %g rate %g%s", p.phi, p.Q, p.rate,
-                                        p.relaxing and " (" .. p.relaxing .. ")" or "")
+    if p and relaxing(p) then
+      names[#names + 1] = string.format("φ %g Q %g rate %g%s", p.phi, p.Q, p.rate, why(p))
     end
   end
   return #names > 0 and names or nil
@@ -329,8 +330,7 @@ end
 local function steady_only(list)
   local kept, left = {}, {}
   for _, p in ipairs(list) do
-    if p.steady and p.steady < 1 then
-      left[#left + 1] = string.format("φ %g Q %g%s", p.phi, p.Q, p.relaxing and " (" .. p.relaxing .. ")" or "")
+    if relaxing(p) then left[#left + 1] = string.format("φ %g Q %g%s", p.phi, p.Q, why(p))
     else kept[#kept + 1] = p end
   end
   return kept, left
@@ -354,7 +354,7 @@ local function closing_in(q, spread, describe)
     local all = true
     for _, phi in ipairs(top) do
       local p = pt(phi, Q)
-      all = all and p ~= nil and not (p.steady and p.steady < 1)
+      all = all and p ~= nil and not relaxing(p)
     end
     if all then common[#common + 1] = Q end
   end
@@ -417,10 +417,7 @@ row("tau", "small-big contact duration at large Q", "3.84 τ_e",
 -- Q* and its divergence
 -- The crossovers are fitted to steady points only; one that did not
 -- locate its Q* (analysis.located) is left out, and named.
-local steady_points = {}
-for _, p in ipairs(points) do
-  if not (p.steady and p.steady < 1) then steady_points[#steady_points + 1] = p end
-end
+local steady_points = steady_only(points)
 local fits, beyond = {}, {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
   fits[q] = {}
