@@ -358,7 +358,9 @@ static int l_pending_gc(lua_State *L)
 }
 
 /* store:resume(name): nil if run NAME has no checkpoint, else the system
- * as it was then and the interrupted measurement, for sys:measure{resume}.
+ * as it was then, the interrupted measurement, for sys:measure{resume},
+ * and its attributes (a finished run's, as store:read gives them, without
+ * averages), whose plan a resume checks.
  * A damaged checkpoint is set aside as NAME.h5.damaged, with a warning,
  * and nil returned: one bad file never blocks a resume. */
 static int l_resume(lua_State *L)
@@ -391,13 +393,15 @@ static int l_resume(lua_State *L)
     }
     if (st != BG_OK)
         return bg_lua_error(L, "resume: checkpoint %s", msg);
+    bg_lua_push_system(L, s);
+    lua_insert(L, -2);
+    lua_newtable(L);  /* its parameters and plan, as store:read gives a finished run's */
+    set_attrs(L, &rec);
     p->m = rec.m;  /* the measurement moves into the userdata */
     memset(&rec.m, 0, sizeof rec.m);
     p->live = 1;
     bg_run_record_free(&rec);
-    bg_lua_push_system(L, s);
-    lua_insert(L, -2);
-    return 2;
+    return 3;
 }
 
 static int l_close(lua_State *L)

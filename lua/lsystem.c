@@ -363,7 +363,7 @@ static const char *const optional_fields[] = {
     "mixture", "ratio",  /* a size mixture's text, and then no ratio (params.h) */
     /* a run's record: what a store or a sweep writes with some runs only */
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
-    "plan_chunk", "plan_steps", "plan_discard", "skin", "pressure_time",
+    "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps", "skin", "pressure_time",
     "friction_mu", "friction_kt",  /* frictional runs only */
     "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
 
@@ -382,6 +382,8 @@ static int measurement_index(lua_State *L)
     for (int i = 0; optional_fields[i]; i++)
         if (!strcmp(k, optional_fields[i]))
             return 0;
+    if (!strncmp(k, "plan_target_", strlen("plan_target_")))  /* a run to a target's */
+        return 0;
     const char *names[256];
     int n = 0;
     for (lua_pushnil(L); lua_next(L, 1); lua_pop(L, 1))

@@ -105,6 +105,9 @@ add_test(NAME store.resume_adaptive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store
 # the same with friction: springs and spins resumed bit for bit
 add_test(NAME store.resume_friction COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume.sh
          $<TARGET_FILE:bagnold> 5 "friction=0.5")
+# a run stopped by SIGTERM and resumed under other settings is refused
+add_test(NAME store.resume_plan COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume_plan.sh
+         $<TARGET_FILE:bagnold>)
 # Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
 # checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
@@ -132,7 +135,7 @@ add_test(NAME store.fuzz_long COMMAND test_store 5000)
 add_test(NAME store.full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_full_disk.sh
          $<TARGET_FILE:bagnold>)
 set_tests_properties(store.full_disk PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(store.resume store.resume_adaptive store.resume_friction store.signals store.log store.dump
+set_tests_properties(store.resume store.resume_adaptive store.resume_friction store.resume_plan store.signals store.log store.dump
                      store.full_disk store.format1 store.readers store.hostile store.lock
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")

@@ -10,6 +10,7 @@
 #include "atomic_file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -232,6 +233,19 @@ static int heaps_checked(const char *path, off_t size)
     return whole;
 }
 
+/* Why a file is not opened or replaced in place: not a regular file, or
+ * one with more names than its own. */
+static void in_place_refused(h5_ctx *c, const struct stat *st)
+{
+    if (S_ISLNK(st->st_mode))
+        h5_fail(c, BG_EINVAL, "it is a symbolic link, and bagnold writes through none; remove it");
+    else if (!S_ISREG(st->st_mode))  /* a FIFO or device would block or mislead the reader */
+        h5_fail(c, BG_EFORMAT, "not a regular file");
+    else
+        h5_fail(c, BG_EINVAL, "it has %lu names (hard links), and bagnold writes in place into "
+                "no file that another name shares; remove it", (unsigned long)st->st_nlink);
+}
+
 static hid_t open_checked(h5_ctx *c, const char *path, unsigned flags);
 
 hid_t h5_open(h5_ctx *c, const char *path)
@@ -253,9 +267,25 @@ hid_t h5_create_streamed(h5_ctx *c, const char *path)
     if (!ok(c))
         return H5I_INVALID_HID;
     h5_quiet();
-    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    /* an old file of that name is replaced, its directory entry removed:
+     * truncating it in place would write through a link planted there, or
+     * into a file that a hard link shares; and the exclusive creation
+     * (O_EXCL, which follows no link) refuses one planted after */
+    struct stat st;
+    if (lstat(path, &st) == 0) {
+        if (!S_ISREG(st.st_mode) || st.st_nlink != 1) {
+            in_place_refused(c, &st);
+            return H5I_INVALID_HID;
+        }
+        if (unlink(path) != 0) {
+            h5_fail(c, BG_EIO, "cannot replace it (%s)", strerror(errno));
+            return H5I_INVALID_HID;
+        }
+    }
+    hid_t f = H5Fcreate(path, H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
     if (f < 0)
-        h5_fail(c, BG_EIO, "cannot create it (%s)", strerror(errno));
+        h5_fail(c, BG_EIO, "cannot create it (%s)", errno == EEXIST
+                ? "something else was put there meanwhile" : strerror(errno));
     return f;
 }
 
@@ -288,28 +318,40 @@ static hid_t open_checked(h5_ctx *c, const char *path, unsigned flags)
     if (!ok(c))
         return H5I_INVALID_HID;
     h5_quiet();
+    /* opened once and checked by its descriptor; HDF5 then reopens that
+     * very file through /proc/self/fd, so that a rename between the check
+     * and the open cannot put a FIFO (which would block) or another file
+     * in its place. To write in place: never through a link, and never
+     * into a file that another name shares. */
+    const int rw = flags & H5F_ACC_RDWR;
+    int fd = open(path, (rw ? O_RDWR | O_NOFOLLOW : O_RDONLY) | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     struct stat st;
-    if (stat(path, &st) != 0 || access(path, R_OK) != 0) {
-        h5_fail(c, BG_EIO, "cannot read it (%s)", strerror(errno));
+    if (fd < 0 || fstat(fd, &st) != 0) {
+        h5_fail(c, BG_EIO, "cannot %s it (%s)", rw ? "write" : "read", bg_atomic_why(errno));
+        if (fd >= 0)
+            close(fd);
         return H5I_INVALID_HID;
     }
-    if (!S_ISREG(st.st_mode)) {  /* a FIFO or device would block or mislead the reader */
-        h5_fail(c, BG_EFORMAT, "not a regular file");
+    if (!S_ISREG(st.st_mode) || (rw && st.st_nlink != 1)) {
+        in_place_refused(c, &st);
+        close(fd);
         return H5I_INVALID_HID;
     }
-    if (H5Fis_hdf5(path) <= 0) {
+    char via[64];
+    snprintf(via, sizeof via, "/proc/self/fd/%d", fd);
+    struct stat same;
+    const char *name = stat(via, &same) == 0 && same.st_ino == st.st_ino
+                       && same.st_dev == st.st_dev ? via : path;  /* no /proc: the path */
+    hid_t f = H5I_INVALID_HID;
+    if (H5Fis_hdf5(name) <= 0)
         h5_fail(c, BG_EFORMAT, "not an HDF5 file (or truncated)");
-        return H5I_INVALID_HID;
-    }
-    if (!heaps_checked(path, st.st_size)) {
+    else if (!heaps_checked(name, st.st_size))
         h5_fail(c, BG_EFORMAT, "damaged: its store of strings (global heap) is broken");
-        return H5I_INVALID_HID;
-    }
-    hid_t f = H5Fopen(path, flags, H5P_DEFAULT);
-    if (f < 0) {
+    else if ((f = H5Fopen(name, flags, H5P_DEFAULT)) < 0)
         h5_fail(c, BG_EFORMAT, "HDF5 cannot open it (damaged or truncated)");
-        return f;
-    }
+    close(fd);
+    if (f < 0)
+        return H5I_INVALID_HID;
     verify_file(c, f);
     if (!ok(c)) {
         H5Fclose(f);

@@ -23,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -65,6 +66,99 @@ static void say_holder(int fd, int shared)
         (void)!pwrite(fd, line, (size_t)n, 0);
 }
 
+/* DIR/.lock opened to write in place, and only if it is the directory's
+ * own: O_NOFOLLOW refuses a symbolic link, and a file with a second name
+ * (a hard link planted from elsewhere) is refused too, since truncating
+ * and writing it would change that other file (errno EMLINK, and msg). */
+static int open_own(const char *path, struct stat *st, char *msg, size_t len)
+{
+    int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0666);
+    if (fd < 0 || fstat(fd, st) != 0) {
+        snprintf(msg, len, "%s: cannot write there (%s)", path,
+                 errno == ELOOP ? "it is a symbolic link, and bagnold writes through none"
+                                : strerror(errno));
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    if (!S_ISREG(st->st_mode) || st->st_nlink != 1) {
+        if (S_ISREG(st->st_mode))
+            snprintf(msg, len, "%s has %lu names (hard links): bagnold writes in place into "
+                     "no file that another name shares; remove it", path,
+                     (unsigned long)st->st_nlink);
+        else
+            snprintf(msg, len, "%s: not a regular file; remove it", path);
+        close(fd);
+        return errno = EMLINK, -1;
+    }
+    return fd;
+}
+
+/* Whether the pid that the lock file names, if it ran on this host, has
+ * ended (1) or still runs (0); -1 where we cannot tell. A lock whose
+ * writer has ended is held by a process it left behind: one forked from
+ * it inherits the lock whatever O_CLOEXEC says (a sanitizer's tracer, a
+ * job's helper), and soon ends too. */
+static int holder_gone(const char *who)
+{
+    char host[256] = "", theirs[256];
+    long pid;
+    if (sscanf(who, "pid %ld on host %255[^,]", &pid, theirs) != 2 || pid <= 0
+        || gethostname(host, sizeof host - 1) != 0 || strcmp(host, theirs) != 0)
+        return -1;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+/* Seconds a lock whose recorded writer has ended is waited for. */
+#define GONE_WAIT 30
+
+/* flock on *fd, then a check that path still names the locked file:
+ * a .lock removed (or replaced) between our open and our lock would let
+ * a second writer lock a new file of that name beside us. Then the file
+ * is opened again, a few times at most. */
+static bg_status take_lock(const char *dir, const char *path, int *fd, struct stat *st,
+                           int shared, char *msg, size_t len)
+{
+    for (int tries = 0, waited = 0;; tries++) {
+        if (flock(*fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
+            const int e = errno;
+            char who[300];
+            holder(*fd, who, sizeof who);
+            const int gone = e == EWOULDBLOCK ? holder_gone(who) : -1;
+            if (gone == 1 && waited < GONE_WAIT) {
+                sleep(1);
+                waited++;
+                continue;
+            }
+            close(*fd);
+            if (e != EWOULDBLOCK)
+                snprintf(msg, len, "%s: cannot lock it (%s)", path, strerror(e));
+            else if (gone == 1)
+                snprintf(msg, len, "%s is locked, but not by the bagnold its lock names (%s), "
+                         "which has ended: a process it left behind holds the lock (find it "
+                         "with fuser %s); waited %d s", dir, who, path, waited);
+            else
+                snprintf(msg, len, "%s is being written by another bagnold (%s%s): wait for "
+                         "it to end, or write elsewhere%s", dir,
+                         who[0] ? who : "who, its lock does not say",
+                         gone == 0 ? ", still running" : "",
+                         shared ? "" : " (shards of one sweep share a directory with --shard)");
+            return e == EWOULDBLOCK ? BG_EEXIST : BG_EIO;
+        }
+        struct stat now;
+        if (stat(path, &now) == 0 && now.st_dev == st->st_dev && now.st_ino == st->st_ino)
+            return BG_OK;
+        close(*fd);
+        if (tries == 3) {
+            snprintf(msg, len, "%s: its lock file keeps being removed or replaced while we "
+                     "take it: another process is at work there", dir);
+            return BG_EEXIST;
+        }
+        if ((*fd = open_own(path, st, msg, len)) < 0)
+            return errno == EMLINK ? BG_EINVAL : BG_EIO;
+    }
+}
+
 bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, size_t len)
 {
     char path[4096];
@@ -73,14 +167,10 @@ bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, siz
         snprintf(msg, len, "%s: the path is too long", dir);
         return BG_EINVAL;
     }
-    int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
     struct stat st;
-    if (fd < 0 || fstat(fd, &st) != 0) {
-        snprintf(msg, len, "%s: cannot write there (%s)", dir, strerror(errno));
-        if (fd >= 0)
-            close(fd);
-        return BG_EIO;
-    }
+    int fd = open_own(path, &st, msg, len);
+    if (fd < 0)
+        return errno == EMLINK ? BG_EINVAL : BG_EIO;
     for (int k = 0; k < MAX_HELD; k++)
         if (held[k].count > 0 && held[k].dev == st.st_dev && held[k].ino == st.st_ino) {
             close(fd);
@@ -103,19 +193,9 @@ bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, siz
                  MAX_HELD);
         return BG_EINVAL;
     }
-    if (flock(fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
-        const int e = errno;
-        char who[300];
-        holder(fd, who, sizeof who);
-        close(fd);
-        if (e == EWOULDBLOCK)
-            snprintf(msg, len, "%s is being written by another bagnold (%s): wait for it to "
-                     "end, or write elsewhere%s", dir, who[0] ? who : "who, its lock does not say",
-                     shared ? "" : " (shards of one sweep share a directory with --shard)");
-        else
-            snprintf(msg, len, "%s: cannot lock it (%s)", path, strerror(e));
-        return e == EWOULDBLOCK ? BG_EEXIST : BG_EIO;
-    }
+    bg_status locked = take_lock(dir, path, &fd, &st, shared, msg, len);
+    if (locked != BG_OK)
+        return locked;
     say_holder(fd, shared);
     held[slot] = (struct held){st.st_dev, st.st_ino, fd, 1, shared};
     *handle = slot;
@@ -150,11 +230,13 @@ bg_status bg_store_claim(const char *dir, const char *name, int take, char *msg,
         claims_fd = -1;
     }
     if (claims_fd < 0) {
-        if (lock_path(dir, ".runs.lock", path, sizeof path) != 0
-            || (claims_fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666)) < 0) {
-            snprintf(msg, len, "%s: cannot open the runs' lock (%s)", dir, strerror(errno));
-            return BG_EIO;
+        struct stat st;
+        if (lock_path(dir, ".runs.lock", path, sizeof path) != 0) {
+            snprintf(msg, len, "%s: the path is too long", dir);
+            return BG_EINVAL;
         }
+        if ((claims_fd = open_own(path, &st, msg, len)) < 0)
+            return errno == EMLINK ? BG_EINVAL : BG_EIO;
         snprintf(claims_dir, sizeof claims_dir, "%s", dir);
     }
     struct flock l = {.l_type = take ? F_WRLCK : F_UNLCK, .l_whence = SEEK_SET,

@@ -343,18 +343,25 @@ function M.run_name(N, chain, rate, tag)
                        model ~= "" and "_" .. model or "", tag and "_" .. tag or "")
 end
 
--- A finished run read back must be the run this sweep asks for: resuming
--- with other parameters would mix two sweeps' numbers without a word.
--- Every parameter that changes the physics is compared, the model's
--- (chain.physics, from bagnold.check_system) with its defaults filled in:
--- runs written before a law or dynamics was recorded ran the paper's.
+-- A finished run read back, or a checkpoint continued, must be the run
+-- this sweep asks for: resuming with other parameters would mix two
+-- sweeps' numbers without a word, or finish a run under settings the
+-- script no longer says. One rule for both: every parameter that changes
+-- the physics is compared, the model's (chain.physics, from
+-- bagnold.check_system) with its defaults filled in (runs written before a
+-- law or dynamics was recorded ran the paper's), and every part of the
+-- measurement's plan (strain, discard, sampling, targets, max_strain).
+-- kind is "run" (m from store:read) or "checkpoint" (from store:resume).
 local model_defaults = {dissipation = "CD_n", dynamics = "inertial"}
-local function check_finished(name, m, info, strain, mo, store, physics)
+local function check_plan(kind, name, m, info, strain, max_strain, mo, store, physics)
   local function differs(what, have, want)
-    error(string.format("sweep: run %s in %s has %s = %s, but this sweep asks for %s: resume "
-                        .. "with the same parameters, or write elsewhere (out) or afresh "
-                        .. "(overwrite = true)", name, store.dir, what, tostring(have),
-                        tostring(want)), 0)
+    local remedy = kind == "checkpoint"
+      and string.format("resume with the same parameters, or remove %s/checkpoints/%s.h5 to "
+                        .. "start that run afresh", store.dir, name)
+      or "resume with the same parameters, or write elsewhere (out) or afresh (overwrite = true)"
+    error(string.format("sweep: %s %s in %s has %s = %s, but this sweep asks for %s: %s",
+                        kind == "checkpoint" and "the interrupted run" or "run", name,
+                        store.dir, what, tostring(have), tostring(want), remedy), 0)
   end
   for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
     if m[k] ~= info[k] then differs(k, m[k], info[k]) end
@@ -374,9 +381,22 @@ local function check_finished(name, m, info, strain, mo, store, physics)
   then differs("strain", done, strain) end
   local discard = mo.discard or 0.5
   if discard == "auto" then discard = -1 end  -- BG_DISCARD_AUTO, as the plan records it
-  if m.plan_discard ~= discard then differs("discard", m.plan_discard, discard) end
+  if m.plan_discard ~= discard then
+    local function shown(d) return d == -1 and '"auto"' or d end
+    differs("discard", shown(m.plan_discard), shown(discard))
+  end
   if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
     differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
+  end
+  local recorded = false  -- the targets' values, in files that record them
+  for _, q in ipairs(bagnold.quantities) do recorded = recorded or m["plan_target_" .. q] end
+  for _, q in ipairs(recorded and bagnold.quantities or {}) do
+    local have, want = m["plan_target_" .. q], mo.target and mo.target[q]
+    if have ~= want then differs("measure.target." .. q, have or "none", want or "none") end
+  end
+  if m.plan_max_steps ~= nil and max_strain ~= nil
+     and math.abs(m.plan_max_steps * m.dt * m.rate - max_strain) > 1.0001 * m.dt * m.rate then
+    differs("measure.max_strain", m.plan_max_steps * m.dt * m.rate, max_strain)
   end
   if m.sample_every ~= info.sample_every then
     differs("measure.every", m.sample_every or "the default", info.sample_every or "the default")
@@ -429,15 +449,18 @@ local function chain_walker(o, chain, rates, store, report)
     local m
     if reuse and store:has(name) then
       m = store:read(name)
-      check_finished(name, m, info, strain, mo, store, chain.physics)
+      check_plan("run", name, m, info, strain, max_strain, mo, store, chain.physics)
       if sys then sys:close() end
       sys, previous = nil, k
     else
       if store then store:claim(name) end  -- one process computes a run (shards, ranks)
       local pending
       if reuse then
-        local saved, p = store:resume(name)
+        local saved, p, so_far = store:resume(name)
         if saved then
+          local ok, msg = pcall(check_plan, "checkpoint", name, so_far, info, strain, max_strain,
+                                mo, store, chain.physics)
+          if not ok then saved:close(); error(msg, 0) end
           if sys then sys:close() end
           sys, pending = saved, p
         end

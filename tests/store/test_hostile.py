@@ -332,6 +332,61 @@ def _():
     assert len(summary) == 3 and sorted(summary["ratio"]) == [1.3, 1.4, 1.4], summary
 
 
+# ---- links planted where bagnold writes in place ------------------------------
+
+DUMP = """
+local protocol = require "bagnold.protocol"
+local a = bagnold.args{out = ""}
+protocol.sweep{N = 32, phi = 0.8, Q = 1, rates = {1e-2}, strain = 0.2, out = a.out,
+               measure = {every = 0.02, dump = {every = 0.1}}}
+"""
+dump_path = os.path.join(WORK, "dump.lua")
+with open(dump_path, "w") as f:
+    f.write(DUMP)
+DUMPED = "N32_phi0.8_Q1_rate0.01_run1"
+
+
+def planted(name, plant):
+    """A directory whose trajectories/DUMPED.h5 is planted by plant(path, target)."""
+    d = os.path.join(WORK, name)
+    os.makedirs(os.path.join(d, "trajectories"))
+    target = victim(name + "_victim")
+    plant(target, os.path.join(d, "trajectories", DUMPED + ".h5"))
+    return d, target
+
+
+@case("a symbolic link planted in trajectories/ is never written through")
+def _():
+    d, target = planted("traj_symlink", os.symlink)
+    for args in (["run", "--quiet", dump_path, "out=" + d],
+                 ["run", "--quiet", "--resume", dump_path, "out=" + d]):
+        rc, out = run(args)
+        untouched(target)
+        assert rc == 1 and "symbolic link" in out and DUMPED in out, out
+
+
+@case("a hard link planted in trajectories/ is never written into")
+def _():
+    d, target = planted("traj_hardlink", os.link)
+    for args in (["run", "--quiet", dump_path, "out=" + d],
+                 ["run", "--quiet", "--resume", dump_path, "out=" + d]):
+        rc, out = run(args)
+        untouched(target)
+        assert rc == 1 and "hard links" in out, out
+
+
+@case("a hard-linked .lock is never truncated")
+def _():
+    d = fresh("lock_hardlink")
+    target = victim("lock_victim")
+    os.remove(os.path.join(d, ".lock")) if os.path.exists(os.path.join(d, ".lock")) else None
+    os.link(target, os.path.join(d, ".lock"))
+    for args in (["table", d, "--write"], ["run", "--quiet", "--resume", sweep_path, "out=" + d]):
+        rc, out = run(args)
+        untouched(target)
+        assert rc != 0 and "hard links" in out, out
+
+
 # ---- damaged checkpoints, exports -------------------------------------------
 
 @case("a truncated checkpoint is set aside with a warning, and the run recomputed")

@@ -27,6 +27,9 @@ for i in $(seq 1 "$kills"); do
   kill -9 "$pid" 2>/dev/null
   wait "$pid"
   rc=$?
+  # a process forked from the killed one (LeakSanitizer's tracer) may hold
+  # the directory's lock a moment longer: a batch system's restart waits too
+  [ -e "$work/out/.lock" ] && flock -w 60 "$work/out/.lock" true
   [ "$rc" -eq 137 ] || [ "$rc" -eq 0 ] || { cat "$work/err" >&2; fail "run $i ended with $rc"; }
   for f in "$work"/out/runs/*.h5; do
     [ -e "$f" ] || continue
