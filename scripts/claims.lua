@@ -42,10 +42,10 @@ do
                          r.dissipation or "")
   end
   for _, r in ipairs(all_runs) do
-    if r.steady == 1 then steady_in[point_of(r)] = (steady_in[point_of(r)] or 0) + 1 end
+    if r.steady then steady_in[point_of(r)] = (steady_in[point_of(r)] or 0) + 1 end
   end
   for _, r in ipairs(all_runs) do
-    if r.steady == 0 and (steady_in[point_of(r)] or 0) >= 2 then dropped = dropped + 1
+    if r.steady == false and (steady_in[point_of(r)] or 0) >= 2 then dropped = dropped + 1
     else runs[#runs + 1] = r end
   end
 end
@@ -435,29 +435,28 @@ local beyond_text = #beyond > 0 and ("; fits whose Q* lies outside the Q sampled
 local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
-local scaled_err = analysis.scaled_err
 local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
 if f78 then
   row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
-      pm(math.abs(f78.p.Qstar), scaled_err(f78, "Qstar"))
+      pm(math.abs(f78.p.Qstar), f78.err.Qstar)
         .. string.format(" (χ²/dof %.2g)", f78.chi2_dof),
-      judge{ours = math.abs(f78.p.Qstar), err = scaled_err(f78, "Qstar"), paper = 7.35,
+      judge{ours = math.abs(f78.p.Qstar), err = f78.err.Qstar, paper = 7.35,
             allowance = 0.05, why = "the paper's 3 digits", resolution = 0.25 * 7.35},
       grid .. " (steady points; error scaled by sqrt(χ²/dof); resolution: a quarter of Q*)")
 else
   no_data("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
           "no crossover fit at φ 0.78 (it needs 5 steady values of Q at the rate judged)")
 end
-local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ, scaled = true})
+local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
-      pm(fixed.p.x, scaled_err(fixed, "x")),
-      judge{ours = fixed.p.x, err = scaled_err(fixed, "x"), paper = 1.65, paper_err = 0.02,
+      pm(fixed.p.x, fixed.err.x),
+      judge{ours = fixed.p.x, err = fixed.err.x, paper = 1.65, paper_err = 0.02,
             resolution = 5 * 0.02},
       grid .. string.format(", %d φ, χ²/dof %.2g (resolution 0.1: 5 of the paper's errors)%s",
                             #fits.Bp_el, fixed.chi2_dof, beyond_text))
-  row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, scaled_err(fixed, "Q0")),
-      judge{ours = fixed.p.Q0, err = scaled_err(fixed, "Q0"), paper = 1.89, paper_err = 0.06,
+  row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
+      judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06,
             resolution = 5 * 0.06}, grid .. " (resolution 0.3: 5 of the paper's errors)")
 else
   row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
@@ -465,13 +464,13 @@ else
 end
 -- The free fit has four parameters; on the few values of phi we have it
 -- cannot fail, and its resolution (5 of the paper's errors) says so.
-local okf, free = pcall(analysis.qstar, fits.Bp_el, {scaled = true})
+local okf, free = pcall(analysis.qstar, fits.Bp_el)
 if okf then
   for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
                      {"Q0", "Q0", 1.8, 0.1, 3}} do
     row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
-        pm(free.p[c[1]], scaled_err(free, c[1]), c[5]),
-        judge{ours = free.p[c[1]], err = scaled_err(free, c[1]), paper = c[3], paper_err = c[4],
+        pm(free.p[c[1]], free.err[c[1]], c[5]),
+        judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4],
               resolution = 5 * c[4]},
         grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (resolution: 5 of the paper's "
                               .. "errors)", #fits.Bp_el, free.chi2_dof))
@@ -486,7 +485,7 @@ do
   for drop = 0, 2 do
     local list = {}
     for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
-    local okw, w = pcall(analysis.qstar, list, {scaled = true})
+    local okw, w = pcall(analysis.qstar, list)
     if okw and #list >= 5 then
       parts[#parts + 1] = string.format("φ ≥ %g: φ_J %s, x %s", list[1].phi,
                                         pm(w.p.phiJ, w.err.phiJ, 4), pm(w.p.x, w.err.x))
@@ -500,8 +499,8 @@ do
 end
 -- The three estimates of Q*, phi by phi: at how many of the phi with all
 -- three they agree pairwise within 2 sigma, with each fit's errors (scaled
--- by sqrt(chi2/dof) where the fit is worse than its errors, if `scaled`).
-local function three_agree(scaled)
+-- by sqrt(chi2/dof) where the fit is worse than its errors, by the fit).
+local function three_agree()
   local parts, agree, n = {}, 0, 0
   local tested = 0  -- phi with all three fits: 3 pairwise tests each, Bonferroni over them all
   for _, phi in ipairs(phis) do
@@ -514,8 +513,7 @@ local function three_agree(scaled)
     local e = {}
     for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
       local f = fit_at(q, phi)
-      local k = scaled and f and math.sqrt(math.max(1, f.chi2_dof)) or 1
-      e[#e + 1] = f and {math.abs(f.p.Qstar), k * f.err.Qstar} or nil
+      e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar} or nil
     end
     if #e == 3 then
       n = n + 1
@@ -532,7 +530,7 @@ local function three_agree(scaled)
   return agree, n, parts, k
 end
 do
-  local agree, n, parts, k = three_agree(true)
+  local agree, n, parts, k = three_agree()
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
       n == 0 and "no φ with all three fits"
              or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
@@ -548,7 +546,7 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
   for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
     local xs, ys, es, list = {}, {}, {}, {}
     for _, f in ipairs(fits[c[1]]) do
-      xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, scaled_err(f, "q")
+      xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, f.err.q
       list[#list + 1] = string.format("%.2f at φ %g", f.p.q, f.phi)
     end
     local paper_slope = (c[3] - c[2]) / (0.835 - 0.60)
@@ -810,7 +808,7 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3},
     local lo = phis[math.max(1, #phis - w + 1)]
     local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo, rate = slow})
     if okb and #phis >= w then
-      local e = scaled_err(fit, "beta")
+      local e = fit.err.beta
       vals[#vals + 1] = {v = fit.p.beta, e = e, where = string.format("φ ≥ %g", lo)}
       windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, e), lo,
                                             fit.chi2_dof)
@@ -1081,11 +1079,11 @@ for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.
   local okc, fit, pts = constitutive_at(c[1])
   if okc then
     local f = c[2] == "a" and fit.phi or fit.mu
-    local v = judge{ours = f.p[c[2]], err = scaled_err(f, c[2]), paper = c[3], paper_err = c[4],
+    local v = judge{ours = f.p[c[2]], err = f.err[c[2]], paper = c[3], paper_err = c[4],
                     allowance = c[4] and 0 or 0.05 * c[3],
                     why = "the paper's 2 digits, read off its figure"}
     row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
-        c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], scaled_err(f, c[2])),
+        c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
         steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
                                    .. "sqrt(χ²/dof))")
   else
@@ -1113,7 +1111,7 @@ do
       if k == 1 or k == #Qs then
         local okc, fit, used = constitutive_at(Q)
         if okc then
-          aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = scaled_err(fit.phi, "a"), pts = used}
+          aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = fit.phi.err.a, pts = used}
         end
       end
     end
@@ -1509,7 +1507,7 @@ do
   local f9, n9 = grid_fit(false, math.huge)
   local f12, n12 = grid_fit(true, math.huge)
   local f8, n8 = grid_fit(false, 500)
-  local scaled, n3 = three_agree(true)
+  local scaled, n3 = three_agree()
   local corners = {}
   for _, f in ipairs(fits.Bs_el) do
     if f.p.s > 20 then corners[#corners + 1] = string.format("s = %.0f at φ %g", f.p.s, f.phi) end

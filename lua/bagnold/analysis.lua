@@ -6,10 +6,9 @@
 -- chi2_dof, dof} (bagnold.fit, GSL underneath).
 --
 --   crossover(points, quantity, {phi =, rate =})   B = C [1 + (Q/Qstar)^s]^(q/s), per phi
---   qstar(fits, {phiJ = fixed or nil, scaled =})   Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
 --   located(fit, points)                           whether a crossover's Q* lies inside the
 --                                                  Q sampled, to better than its own size
---   scaled_err(fit, name)                          a parameter's error times sqrt(chi2/dof)
 --                                                  where the form misfits (chi2/dof > 1)
 --   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
@@ -133,23 +132,16 @@ function M.located(fit, points)
   return Qstar >= lo and Qstar <= hi and fit.err.Qstar < Qstar
 end
 
--- A fit's error in one parameter, scaled by sqrt(chi2/dof) where the form
--- misfits the data (chi2/dof > 1): the usual correction, and what a
--- verdict built on the fit must use.
-function M.scaled_err(fit, name)
-  return fit.err[name] * math.sqrt(math.max(1, fit.chi2_dof))
-end
-
 -- Q*(phi) = Q0 + c (phi_J - phi)^-x through crossover fits (o.phiJ: phi_J
--- fixed; o.scaled: each Q*'s error scaled_err, as an account that judges
--- the fit needs).
+-- fixed). Every fit's errors are scaled by sqrt(chi2/dof) where it misfits,
+-- once, by bagnold.fit itself (analysis/fit.c): nothing here scales again.
 function M.qstar(fits, o)
   o = o or {}
   local x, y, e = {}, {}, {}
   for _, f in ipairs(fits) do
     if not f.failed and f.err.Qstar > 0 then
       x[#x + 1], y[#y + 1] = f.phi, math.abs(f.p.Qstar)
-      e[#e + 1] = o.scaled and M.scaled_err(f, "Qstar") or f.err.Qstar
+      e[#e + 1] = f.err.Qstar
     end
   end
   if #x < 3 then

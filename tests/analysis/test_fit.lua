@@ -86,9 +86,48 @@ for _, case in ipairs(cases) do
                       end)()))
 end
 
+-- The fits' errors are scaled by sqrt(chi2/dof) where the form misfits,
+-- once: then the errors given with the data do not matter to the
+-- parameters' errors, and doubling every one of them leaves those alone
+-- (scaled twice, they would halve). Data with a scatter 5 times the
+-- errors said, for a crossover fit, and for analysis.qstar over such fits.
+do
+  local analysis = require "bagnold.analysis"
+  local truth = {C = 3, Qstar = 5, s = 2, q = 0.8}
+  local function data(scale)
+    math.randomseed(7)
+    local x, y, e = {}, {}, {}
+    for i = 1, 30 do
+      x[i] = 10 ^ (-1 + 0.1 * i)
+      local f = bagnold.fit_eval("crossover", truth, x[i])
+      e[i] = 0.02 * f * scale
+      y[i] = f + 5 * 0.02 * f * gauss()
+    end
+    return x, y, e
+  end
+  local x, y, e = data(1)
+  local one = bagnold.fit{model = "crossover", x = x, y = y, err = e, start = truth}
+  x, y, e = data(2)
+  local two = bagnold.fit{model = "crossover", x = x, y = y, err = e, start = truth}
+  check.ok(one.chi2_dof > 10, "the data misfit: chi2/dof " .. one.chi2_dof)
+  for k in pairs(truth) do
+    check.near(two.err[k], one.err[k], 1e-6 * one.err[k], "errors x2: " .. k .. "'s error unchanged")
+  end
+  local fits = {}
+  for i, phi in ipairs{0.70, 0.74, 0.78, 0.80, 0.82} do  -- Q* off the form by 30%
+    local q = bagnold.fit_eval("qstar", {Q0 = 0.5, c = 0.2, phiJ = 0.8433, x = 1.5}, phi)
+    fits[i] = {phi = phi, p = {Qstar = q * (1 + 0.3 * (-1) ^ i)}, err = {Qstar = 0.01 * q}}
+  end
+  local a = analysis.qstar(fits, {phiJ = 0.8433})
+  for _, f in ipairs(fits) do f.err.Qstar = 2 * f.err.Qstar end
+  local b = analysis.qstar(fits, {phiJ = 0.8433})
+  check.ok(a.chi2_dof > 10, "Q*(phi) misfits: chi2/dof " .. a.chi2_dof)
+  check.near(b.err.x, a.err.x, 1e-6 * a.err.x, "qstar: Q* errors x2, x's error unchanged")
+end
+
 -- analysis.theta averages the histograms of one point's runs only: its tag
 -- and model, not a tagged sweep's or another model's runs at the same
--- (phi, Q, rate); scaled_err and qstar{scaled} scale by sqrt(chi2/dof)
+-- (phi, Q, rate)
 do
   local analysis = require "bagnold.analysis"
   local function run(tag, law, d)
@@ -105,10 +144,6 @@ do
   x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, model = "CDt"})
   check.ok(y and y[1] == 100, "theta: the other model's run alone")
   check.ok(analysis.theta(runs, {phi = 0.7, Q = 1, rate = 1e-4}) == nil, "theta: nil where none")
-  local fit = {err = {a = 0.1}, chi2_dof = 4}
-  check.near(analysis.scaled_err(fit, "a"), 0.2, 1e-15, "scaled_err: times sqrt(chi2/dof)")
-  fit.chi2_dof = 0.25
-  check.near(analysis.scaled_err(fit, "a"), 0.1, 1e-15, "scaled_err: never below the error")
   local pts = {{phi = 0.8, Q = 1, rate = 1e-4}, {phi = 0.8, Q = 50, rate = 1e-4},
                {phi = 0.7, Q = 500, rate = 1e-4}}
   local function crossing(Qstar, err)
