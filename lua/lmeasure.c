@@ -346,14 +346,24 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
                 "takes more than %.0f%% of the strain %g, or the window's halves differ by "
                 "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
                 m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
-    /* the block error rests on the levels with BG_MIN_BLOCKS blocks or more:
-     * under twice that many samples it is the scatter of single samples,
-     * which ignores their correlation and understates the error */
-    if (m->used < 2 * BG_MIN_BLOCKS && bg_progress_verbose())
+    /* the block error rests on the levels with BG_MIN_BLOCKS blocks or
+     * more, and is known only where the longest of them are uncorrelated
+     * (stats.h): otherwise it is NaN, and said so here */
+    static const bg_quantity named[] = {BG_Q_Bp, BG_Q_Bs, BG_Q_mu, BG_Q_Z, BG_Q_tau_dur};
+    char unknown[128] = "";
+    for (size_t k = 0; k < sizeof named / sizeof *named; k++)
+        if (isfinite(m->q[named[k]].mean) && isnan(m->q[named[k]].err))
+            snprintf(unknown + strlen(unknown), sizeof unknown - strlen(unknown), "%s%s",
+                     unknown[0] ? ", " : "", bg_quantity_names[named[k]]);
+    if (m->used < BG_MIN_BLOCKS && bg_progress_verbose())
         fprintf(stderr, "bagnold: warning: measure: %s keeps %lld samples, fewer than %d: its "
-                "errors are of single samples, blind to their correlation, and too small; "
-                "sample more often (every) or measure longer\n", who, (long long)m->used,
-                2 * BG_MIN_BLOCKS);
+                "errors are unknown (NaN); sample more often (every) or measure longer\n", who,
+                (long long)m->used, BG_MIN_BLOCKS);
+    else if (unknown[0] && bg_progress_verbose())
+        fprintf(stderr, "bagnold: warning: measure: %s: the window (%.3g strain) is too short "
+                "for its samples' correlations, and the errors of %s are unknown (NaN): "
+                "measure longer\n", who, m->q[BG_Q_measured].mean - m->q[BG_Q_discard].mean,
+                unknown);
     if (m->q[BG_Q_target_met].mean == 0)
         fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors in the "
                 "%g strain max_strain allowed: run longer\n", who, m->q[BG_Q_measured].mean);

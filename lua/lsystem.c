@@ -365,7 +365,8 @@ static const char *const optional_fields[] = {
     "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
     "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps", "skin", "pressure_time",
     "friction_mu", "friction_kt",  /* frictional runs only */
-    "kind", "amplitude", "period", "cycles", NULL};  /* sys:oscillate's drive */
+    "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
+    "target_met", NULL};  /* a flag known only with targets */
 
 static int cmp_names(const void *a, const void *b)
 {
@@ -416,8 +417,19 @@ void bg_lua_push_measurement(lua_State *L, const bg_measurement *m)
     for (int q = 0; q < BG_NQUANTITIES; q++)
         set_number(L, bg_quantity_names[q], m->q[q].err);
     lua_setfield(L, -2, "err");
-    for (int q = 0; q < BG_NQUANTITIES; q++)
+    for (int q = 0; q < BG_NQUANTITIES; q++) {
+        if (q == BG_Q_steady || q == BG_Q_target_met) {
+            /* flags are Lua's booleans (0 is true in Lua), nil where not
+             * known (target_met without targets); the store keeps 0/1 */
+            const double v = m->q[q].mean;
+            if (isnan(v))
+                continue;
+            lua_pushboolean(L, v != 0);
+            lua_setfield(L, -2, bg_quantity_names[q]);
+            continue;
+        }
         set_number(L, bg_quantity_names[q], m->q[q].mean);
+    }
     /* theta: bin edges (degrees) and densities per degree */
     lua_createtable(L, 0, 3);
     lua_createtable(L, BG_THETA_BINS + 1, 0);

@@ -140,6 +140,10 @@ set_tests_properties(store.resume store.resume_adaptive store.resume_friction st
                      PROPERTIES LABELS store)
 set_tests_properties(store.resume_long store.fuzz_long PROPERTIES LABELS "store;slow")
 # Every script of scripts/ has a cost under --estimate; the README's campaign figures are it.
+# error bars calibrated against 32 independent runs (the short variant)
+add_test(NAME scripts.calibrate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate.sh
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(scripts.calibrate PROPERTIES LABELS lua)
 add_test(NAME scripts.estimate COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_estimate.sh
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.estimate PROPERTIES LABELS lua)

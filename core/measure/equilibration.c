@@ -1,42 +1,47 @@
 /* equilibration.c — automatic detection of a transient (equilibration.h).
  *
- * Chodera's maximum effective sample size (J. D. Chodera, "A simple method
- * for automated equilibration detection in molecular simulations",
- * J. Chem. Theory Comput. 12, 1799 (2016); pymbar's detect_equilibration):
- * for each candidate start t0 the samples x[t0 ..] have statistical
- * inefficiency g(t0), and
+ * The start t0 whose window x[t0 ..] has the smallest error of the mean,
  *
- *     N_eff(t0) = (n - t0) / g(t0);
+ *     err^2(t0) = var(t0) g(t0) / (n - t0),
  *
- * the transient ends at the t0 that maximises N_eff. A transient left in
- * the window inflates the variance of long blocks, so g grows faster than
- * the samples kept; discarding more than the transient throws samples away
- * for nothing. The method needs no threshold and no model of the
- * relaxation, and its byproducts, g and N_eff, are what the error of the
- * mean needs anyway (err^2 = var g / (n - t0)). It is chosen over MSER-5
- * (White 1997) for that reason: MSER's truncation rule gives no g, and its
- * minimum is known to fall spuriously near the end of a noisy series,
- * while N_eff there is small by construction.
+ * var the window's variance and g its statistical inefficiency: White's
+ * marginal standard error rule (MSER, Simulation 69, 323 (1997)), with
+ * the batch means of MSER-5 replaced by the converged block error of
+ * stats.h. A transient left in the window raises its variance (a spike
+ * that relaxes within a few correlation times, however large) or its g
+ * (a slow relaxation); discarding more than the transient throws samples
+ * away for nothing. Chodera's maximum of N_eff = (n - t0) / g alone (J.
+ * Chem. Theory Comput. 12, 1799 (2016)), which this file used before, is
+ * blind to the first kind: a spike 1000 times the steady value relaxing
+ * over 1% of a run raises var and err alike and leaves g as it is, so the
+ * window kept it (test_equilibration). MSER's known fault, a spurious
+ * minimum near the end of a noisy series, is kept off by the candidates
+ * (each leaves at least 5% of the series, BG_EQUIL_MIN_TAIL samples) and
+ * by the steady judgement, which refuses a start past half the run.
  *
- * g here is the block-averaging estimate (stats.h) rather than pymbar's
- * integrated autocorrelation: g = n err^2 / var, err the largest
- * block-averaged error of the mean and var the samples' variance, so that
- * g and the error bars measure reports agree by construction. Every
- * candidate is a fresh pass over its tail: the blocks of a later start are
- * built from that start, never reused from an earlier one.
- *
- * A transient longer than the run has no steady part to find, and the
- * maximum of N_eff then falls anywhere in its slow tail. A window is
- * judged steady only if, besides starting within the run's first 90%
- * (measure.h), its two halves agree: Geweke's diagnostic (1992), the
- * difference of their means over the combined block errors. */
+ * g = n err^2 / var, err the block-averaged error (stats.h), so that g and
+ * the error bars measure reports agree by construction. Every candidate
+ * is a fresh pass over its tail: the blocks of a later start are built
+ * from that start, never reused from an earlier one. A candidate whose
+ * error has not converged (its longest blocks still correlated, as a
+ * transient left in it makes them) has no error and is passed over; with
+ * no candidate converged the start is 0 and g NaN, and the run is not
+ * steady. A window is judged steady only if, besides starting within half
+ * the run (measure.h), its two halves agree: Geweke's diagnostic (1992),
+ * the difference of their means over their combined errors, a half's
+ * error from the window's (sqrt 2 times it) where its own has not
+ * converged. */
 #include "equilibration.h"
 #include <bagnold/stats.h>
 
 #include <math.h>
+#include <stdlib.h>
 
-double bg_equil_inefficiency(const double *x, size_t n, size_t stride)
+/* The variance of x[0 .. n-1] and its block error's g (NaN where that has
+ * not converged; 1 for a constant or a single value). */
+static double inefficiency(const double *x, size_t n, size_t stride, double *var)
 {
+    *var = 0.0;
     if (n < 2)
         return 1.0;
     bg_average a;
@@ -44,14 +49,43 @@ double bg_equil_inefficiency(const double *x, size_t n, size_t stride)
     for (size_t k = 0; k < n; k++)
         bg_average_add(&a, x[k * stride]);
     const double mean = bg_average_mean(&a);
-    double var = 0.0;
     for (size_t k = 0; k < n; k++)
-        var += (x[k * stride] - mean) * (x[k * stride] - mean);
-    var /= n - 1.0;
-    const double err = bg_average_error(&a);
-    if (!(var > 0.0) || !isfinite(err))
+        *var += (x[k * stride] - mean) * (x[k * stride] - mean);
+    *var /= n - 1.0;
+    if (!(*var > 0.0))
         return 1.0;
-    return fmax(1.0, n * err * err / var);
+    const double err = bg_average_error(&a);
+    return isfinite(err) ? fmax(1.0, n * err * err / *var) : NAN;
+}
+
+double bg_equil_inefficiency(const double *x, size_t n, size_t stride)
+{
+    double var;
+    return inefficiency(x, n, stride, &var);
+}
+
+/* Whether the first tenth of a window x[0 .. n-1] agrees with the rest
+ * within 2 combined errors, as a transient left at its start would not;
+ * rest_err2 is the squared error of the rest's mean, whose samples
+ * scaled to the head's number give the head's. */
+static int head_agrees(const double *x, size_t n, size_t stride, double rest_err2)
+{
+    const size_t head = n / 10;
+    if (head < 1 || !isfinite(rest_err2))
+        return 1;
+    double sum_head = 0.0, sum_rest = 0.0;
+    for (size_t k = 0; k < n; k++)
+        *(k < head ? &sum_head : &sum_rest) += x[k * stride];
+    const double d = sum_head / head - sum_rest / (n - head);
+    return d * d <= 4.0 * rest_err2 * (1.0 + (double)(n - head) / head);
+}
+
+/* The candidate nearest the start of the rest of candidate j's window,
+ * past its first tenth. */
+static size_t rest_of(size_t j, size_t n, size_t step, size_t candidates)
+{
+    const size_t k = j + ((n - j * step) / 10 + step / 2) / step;
+    return k < candidates ? k : candidates - 1;
 }
 
 bg_equil bg_equil_detect(const double *x, size_t n, size_t stride, size_t step)
@@ -59,14 +93,36 @@ bg_equil bg_equil_detect(const double *x, size_t n, size_t stride, size_t step)
     size_t tail = n / 20 > BG_EQUIL_MIN_TAIL ? n / 20 : BG_EQUIL_MIN_TAIL;
     if (step < 1)
         step = 1;
-    double g0 = bg_equil_inefficiency(x, n, stride);
-    bg_equil best = {0, g0, n / g0};
-    for (size_t t0 = step; t0 + tail <= n; t0 += step) {
-        const double g = bg_equil_inefficiency(x + t0 * stride, n - t0, stride);
-        const double n_eff = (n - t0) / g;
-        if (n_eff > best.n_eff)
-            best = (bg_equil){t0, g, n_eff};
+    size_t candidates = 1 + (n > tail ? (n - tail) / step : 0);
+    double *err2 = malloc(candidates * sizeof *err2), *gs = malloc(candidates * sizeof *gs);
+    bg_equil best = {0, NAN, NAN};
+    if (!err2 || !gs) {
+        free(err2);
+        free(gs);
+        return best;
     }
+    double least = INFINITY;
+    for (size_t j = 0; j < candidates; j++) {
+        const size_t t0 = j * step;
+        double var;
+        gs[j] = inefficiency(x + t0 * stride, n - t0, stride, &var);
+        err2[j] = isfinite(gs[j]) ? var * gs[j] / (n - t0) : INFINITY;
+        least = fmin(least, err2[j]);
+    }
+    /* the earliest start within the noise of the least error (the least
+     * itself, among many noisy candidates, falls late by chance) whose
+     * window's head agrees with the rest of it; failing that, the least */
+    for (int pass = 0; pass < 2 && isfinite(least) && isnan(best.g); pass++)
+        for (size_t j = 0; j < candidates; j++)
+            if (err2[j] <= BG_EQUIL_SLACK * BG_EQUIL_SLACK * least
+                && (pass == 1 ? err2[j] == least
+                              : head_agrees(x + j * step * stride, n - j * step, stride,
+                                            err2[rest_of(j, n, step, candidates)]))) {
+                best = (bg_equil){j * step, gs[j], (n - j * step) / gs[j]};
+                break;
+            }
+    free(err2);
+    free(gs);
     return best;
 }
 
@@ -74,9 +130,15 @@ double bg_equil_drift(const double *x, size_t n, size_t stride)
 {
     if (n < 2 * BG_EQUIL_MIN_TAIL)
         return 0.0;
-    double m[2], e[2];
+    double m[2], e[2], whole, err;
     bg_stats_series(x, n / 2, stride, &m[0], &e[0]);
     bg_stats_series(x + (n - n / 2) * stride, n / 2, stride, &m[1], &e[1]);
-    const double z = (m[1] - m[0]) / sqrt(e[0] * e[0] + e[1] * e[1]);
-    return isfinite(z) ? z : 0.0;
+    bg_stats_series(x, n, stride, &whole, &err);
+    /* a half whose own error has not converged has the window's
+     * correlation on half its samples: sqrt(2) err */
+    for (int h = 0; h < 2; h++)
+        if (!isfinite(e[h]))
+            e[h] = sqrt(2.0) * err;
+    const double d = sqrt(e[0] * e[0] + e[1] * e[1]);
+    return d == 0.0 ? 0.0 : (m[1] - m[0]) / d;
 }

@@ -189,8 +189,9 @@ static verdict detect(const bg_measurement *m, size_t first)
         const double g = bg_equil_inefficiency(x + first, n - first, 1);
         const double drift = fabs(bg_equil_drift(x + first, n - first, 1));
         v.start = e.start > v.start ? e.start : v.start;
-        v.g = j == 0 || g > v.g ? g : v.g;
-        v.drift = j == 0 || drift > v.drift ? drift : v.drift;
+        /* the largest of the three, NaN (not known) if any is */
+        v.g = j == 0 || !(g <= v.g) ? g : v.g;
+        v.drift = j == 0 || !(drift <= v.drift) ? drift : v.drift;
     }
     free(x);
     return v;
@@ -210,7 +211,8 @@ static void describe_window(bg_measurement *m, size_t first)
     q[BG_Q_measured].mean = per * (double)m->done / (double)m->every;
     q[BG_Q_g].mean = v.g;
     q[BG_Q_n_eff].mean = (double)(n - first) / v.g;
-    q[BG_Q_steady].mean = v.start <= BG_STEADY_MAX_TRANSIENT * n
+    /* a window whose error is not known (g NaN) cannot be shown steady */
+    q[BG_Q_steady].mean = v.start <= BG_STEADY_MAX_TRANSIENT * n && isfinite(v.g)
                           && v.drift <= BG_STEADY_MAX_DRIFT ? 1.0 : 0.0;
 }
 

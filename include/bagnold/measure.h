@@ -73,7 +73,7 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(discard, "1", "strain discarded as transient before the averaging window") \
     X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
     X(n_eff, "1", "independent samples in the window, samples / g") \
-    X(steady, "1", "1 where the transient is at most 90% of the run and the window does not drift") \
+    X(steady, "1", "1 where the transient is at most half the run, the window's error converged and the window does not drift") \
     X(target_met, "1", "1 where every target error was met, 0 where not, NaN without targets") \
     X(measured, "1", "strain measured, the discarded lead included")
 
@@ -86,9 +86,14 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
 #define BG_Q_FIRST_WINDOW BG_Q_discard
 
 /* A run whose detected transient is longer than this fraction of it is
- * not steady, nor one whose window's halves differ by more than
- * BG_STEADY_MAX_DRIFT combined errors in p, sigma or E (equilibration.h). */
-#define BG_STEADY_MAX_TRANSIENT 0.9
+ * not steady, nor one whose window's error has not converged (stats.h), nor
+ * one whose window's halves differ by more than BG_STEADY_MAX_DRIFT
+ * combined errors in p, sigma or E (equilibration.h). Half, as the
+ * paper's own discard: a detector that rejects windows its blocks see
+ * correlated picks ever later starts in a relaxation longer than the run,
+ * where the drift hides in the noise (test_equilibration: 97 of 100 such
+ * runs found at half, 17 at 90%). */
+#define BG_STEADY_MAX_TRANSIENT 0.5
 #define BG_STEADY_MAX_DRIFT 3.0
 
 typedef enum bg_quantity {

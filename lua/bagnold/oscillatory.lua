@@ -161,9 +161,9 @@ local function run_chain(o, chain, amplitudes, store)
                         name = store and name, info = store and info}
       if store then store:release(name) end
       if bagnold.verbose then
-        io.stderr:write(bagnold.line_start() .. string.format("finished %s: G' = %.5g ± %.2g, "
-                        .. "G'' = %.5g ± %.2g, wall %d s\n", name, m.G_storage,
-                        m.err.G_storage, m.G_loss, m.err.G_loss, os.time() - started))
+        io.stderr:write(bagnold.line_start() .. string.format("finished %s: G' = %s, G'' = %s, "
+                        .. "wall %d s\n", name, points.with_error("%.5g", m.G_storage, m.err.G_storage),
+                        points.with_error("%.5g", m.G_loss, m.err.G_loss), os.time() - started))
       end
       if store then bagnold.parallel.note(name) end
     end

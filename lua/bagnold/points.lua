@@ -16,6 +16,8 @@
 --                        friction_mu, friction_kt; nil for none (mu = 0)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   z(a, b, q)           q's difference between two points over their combined error
+--   with_error(fmt, x, e) x in format fmt with "± e" (%.2g), or "(error unknown)" where e
+--                        is NaN (a window too short for its error, stats.h)
 --   agree_rule(agree), holds(a, b, agree)
 --                        the hard-core ladder's rule, as protocol.hardcore applies it and
 --                        a run's record keeps it (agree = "Bp=2,Bs=2")
@@ -69,6 +71,11 @@ function M.mixture_label(text)
   return (short:gsub(":", "x"):gsub(",", "+"))
 end
 
+function M.with_error(fmt, x, e)
+  if e ~= e then return string.format(fmt .. " (error unknown)", x) end
+  return string.format(fmt .. " ± %.2g", x, e)
+end
+
 -- The quantities combined over runs: every number measure returns with an error.
 function M.combine(records)
   local first = records[1].measurement
@@ -82,7 +89,11 @@ function M.combine(records)
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do
-      means[i] = r.measurement[name]
+      local v = r.measurement[name]
+      -- a run's flag (steady, target_met: a boolean, nil where unknown)
+      -- counts 1 or 0, so that the point's is the fraction of its runs
+      if type(v) == "boolean" then v = v and 1 or 0 elseif v == nil then v = 0 / 0 end
+      means[i] = v
       errs[i] = r.measurement.err[name]
     end
     point[name], point.err[name] = bagnold.combine(means, errs)

@@ -481,9 +481,9 @@ local function chain_walker(o, chain, rates, store, report)
       if store then store:release(name) end
       if bagnold.verbose then  -- a line per finished run, for the log (stderr)
         -- one write, so that the parent's bar never comes between its parts
-        io.stderr:write(bagnold.line_start() .. string.format("finished %s: B_p = %.5g ± %.2g, "
-                        .. "mu = %.4g ± %.2g, wall %d s\n", name, m.Bp, m.err.Bp, m.mu,
-                        m.err.mu, os.time() - started))
+        io.stderr:write(bagnold.line_start() .. string.format("finished %s: B_p = %s, mu = %s, "
+                        .. "wall %d s\n", name, points.with_error("%.5g", m.Bp, m.err.Bp),
+                        points.with_error("%.4g", m.mu, m.err.mu), os.time() - started))
       end
       if store then bagnold.parallel.note(name) end  -- the tables, in the parent
     end

@@ -60,6 +60,7 @@ end
 
 local function cell(v, sep)
   if v == nil then return "" end
+  if type(v) == "boolean" then return v and "1" or "0" end  -- a run's flag, as its file keeps it
   if math.type(v) == "integer" then return tostring(v) end
   if type(v) == "number" then
     if v ~= v then return "nan" end

@@ -29,8 +29,9 @@ function M.near(a, b, tol, what)
   end
 end
 
+-- NaN equals NaN here: a value read back exactly may be an unknown error.
 function M.eq(a, b, what)
-  if a ~= b then fail(string.format("%s: %s vs %s", what or "eq", tostring(a), tostring(b))) end
+  if a ~= b and not (a ~= a and b ~= b) then fail(string.format("%s: %s vs %s", what or "eq", tostring(a), tostring(b))) end
 end
 
 function M.check_error(pattern, f, ...)

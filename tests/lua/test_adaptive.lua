@@ -22,16 +22,20 @@ do
   local sys <close> = bagnold.system{N = 256, phi = 0.70, Q = 500, rate = 1e-3, seed = 3}
   local m = sys:measure{strain = 2, discard = "auto"}
   io.stderr:write(string.format("hot Q = 500: discard %.3g of %.3g strain, g = %.3g, n_eff = "
-                                .. "%.3g, steady = %g\n", m.discard, m.measured, m.g, m.n_eff,
-                                m.steady))
+                                .. "%.3g, steady = %s\n", m.discard, m.measured, m.g, m.n_eff,
+                                tostring(m.steady)))
   check.near(m.measured, 2, 1e-9, "the strain measured")
   check.ok(m.discard > 0.5 * m.measured, "the detected discard exceeds the fixed half")
   check.ok(m.discard <= m.measured, "the discard lies in the run")
   local half = mean(m.series.Bp, #m.series.Bp // 2 + 1)
   check.ok(m.Bp < half - 3 * m.err.Bp, "the window's B_p lies below the half's, which still relaxes")
-  check.near(m.n_eff, m.samples / m.g, 1e-9 * m.samples, "n_eff = samples / g")
-  check.ok(m.g >= 1, "g >= 1")
-  check.ok(m.target_met ~= m.target_met, "no target: target_met is NaN")
+  if m.g == m.g then
+    check.near(m.n_eff, m.samples / m.g, 1e-9 * m.samples, "n_eff = samples / g")
+    check.ok(m.g >= 1, "g >= 1")
+  else  -- an error that has not converged: nothing to count, and not steady
+    check.ok(m.n_eff ~= m.n_eff and m.steady == false, "g unknown: n_eff unknown, not steady")
+  end
+  check.ok(m.target_met == nil, "no target: target_met is nil")
 end
 
 -- a steady state to measure to a target: phi = 0.70, Q = 10, N = 128
@@ -45,7 +49,7 @@ end
 do
   local sys <close> = steady_state()
   local m = sys:measure{strain = 0.5, target = {Bp = 0.5, mu = 0.5}, max_strain = 5}
-  check.eq(m.target_met, 1.0, "a target already met")
+  check.eq(m.target_met, true, "a target already met")
   check.near(m.measured, 0.5, 1e-9, "stops after one chunk")
 end
 
@@ -53,9 +57,9 @@ end
 do
   local sys <close> = steady_state()
   local m = sys:measure{strain = 0.5, target = {Bp = 0.035}, max_strain = 5}
-  io.stderr:write(string.format("target 3.5%% in B_p: met %g after %.3g strain, error %.3g%%\n",
-                                m.target_met, m.measured, 100 * m.err.Bp / m.Bp))
-  check.eq(m.target_met, 1.0, "the target is met")
+  io.stderr:write(string.format("target 3.5%% in B_p: met %s after %.3g strain, error %.3g%%\n",
+                                tostring(m.target_met), m.measured, 100 * m.err.Bp / m.Bp))
+  check.eq(m.target_met, true, "the target is met")
   check.ok(m.measured > 0.5 + 1e-9 and m.measured < 5, "in more than one chunk, before the most")
   check.near(m.measured / 0.5, math.floor(m.measured / 0.5 + 0.5), 1e-9, "a whole number of chunks")
   check.ok(m.err.Bp <= 0.035 * m.Bp, "the error is within the target")
@@ -65,7 +69,7 @@ end
 do
   local sys <close> = steady_state()
   local m = sys:measure{strain = 0.5, target = {Bp = 1e-4}, max_strain = 1.5}
-  check.eq(m.target_met, 0.0, "a target out of reach is not met")
+  check.eq(m.target_met, false, "a target out of reach is not met")
   check.near(m.measured, 1.5, 1e-9, "it runs to max_strain")
   check.near(m.discard, 0.75, 0.5 / 100 + 1e-9, "the half of the grown run (to its 1% grid)")
 end
@@ -75,7 +79,7 @@ do
   local sys <close> = steady_state()
   local ms = require("bagnold.protocol").ladder{system = sys, rates = {1e-3}, strain = 0.5,
                                                 measure = {target = {Bp = 0.035}, max_strain = 5}}
-  check.eq(ms[1].target_met, 1.0, "ladder: the target is met")
+  check.eq(ms[1].target_met, true, "ladder: the target is met")
   check.ok(ms[1].measured > 0.5 + 1e-9, "ladder: in more than one chunk")
 end
 

@@ -68,7 +68,8 @@ local m = sys:measure{strain = 0.3, every = 0.003}
 for _, name in ipairs{"Bp", "Bs", "mu", "I", "Bp_el", "Bp_dis", "Bp_kin", "Bs_el", "Bs_dis",
                       "Bs_kin", "dp", "sigma_dev", "Tg", "Z", "W", "D", "tau_dur", "nu_coll"} do
   check.ok(type(m[name]) == "number" and m[name] == m[name], "measure " .. name)
-  check.ok(type(m.err[name]) == "number" and m.err[name] >= 0, "measure err." .. name)
+  -- a window of 0.15 strain is too short for most errors: NaN, never negative
+  check.ok(type(m.err[name]) == "number" and not (m.err[name] < 0), "measure err." .. name)
 end
 check.near(m.Bp, m.Bp_el + m.Bp_dis + m.Bp_kin, 1e-9 * m.Bp, "Bp parts")
 check.near(m.mu, m.Bs / m.Bp, 1e-12, "mu")

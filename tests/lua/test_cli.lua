@@ -57,7 +57,8 @@ check.eq(rc, 0, "the thermo run")
 check.ok(out:find("thermo run step strain[1] time[tau_e] p[m_0.tau_e-2] sigma[m_0.tau_e-2] "
                   .. "mu[1] Z[1] Tg[m_0.d_s+2.tau_e-2] E[m_0.d_s+2.tau_e-2] wall[s] "
                   .. "speed[particle-steps/s] ETA[s]\n", 1, true), "the thermo header: " .. out)
-check.ok(out:find("finished N1024_phi0.8_Q1_rate0.001_run1: B_p = [%d.]+ ± [%d.e-]+, mu = "),
+check.ok(out:find("finished N1024_phi0.8_Q1_rate0.001_run1: B_p = [%d.]+ ± [%d.e-]+, mu = ")
+         or out:find("finished N1024_phi0.8_Q1_rate0.001_run1: B_p = [%d.]+ %(error unknown%), mu = "),
          "a line per finished run: " .. out)
 local n = select(2, ("\n" .. out):gsub("\nthermo run ", ""))
 check.eq(n, 1, "one thermo header: " .. out)

@@ -1,13 +1,13 @@
 -- test_hardcore.lua — protocol.hardcore (issue 25 §3) on a small, fast
 -- ladder: N = 64 at phi = 0.5, Q = 10, rates 0.1 to 0.0003, each rung to a
--- target of 3% in B_p within 4 strain. Known outcome (seed 2): the first two
--- rungs disagree (B_p 3.75 against 10.2), so the limit cannot hold at the
--- second rung; it holds at 0.001, the fifth (at 0.003 the rung's window
--- is not steady, so it is measured on to its max_strain, and then differs
--- from the rung above). The rule is checked against
--- its definition on the points themselves; a ladder of two disagreeing
--- rungs does not reach the limit; the results directory shows the limit
--- rung in points and bagnold table, and a resume reads it all back.
+-- target of 3% in B_p within 4 strain. Known outcome (seed 2, the errors of
+-- stats.h): the first rung never becomes steady within its 4 strain (B_p
+-- 3.2 against 6.8 at the second), so the limit cannot hold at the second
+-- rung; it holds at 0.01, the third, against the second. The rule is
+-- checked against its definition on the points themselves; a ladder of two
+-- disagreeing rungs does not reach the limit; the results directory shows
+-- the limit rung in points and bagnold table, and a resume reads it all
+-- back.
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
 local bagnold = require "bagnold"
@@ -21,9 +21,9 @@ local r = protocol.hardcore(spec)
 check.eq(#r.limits, 1, "one (phi, Q)")
 local limit = r.limits[1]
 check.eq(limit.reached, true, "the limit is reached")
-check.eq(limit.rate, 1e-3, "at the fifth rung")
-check.eq(limit.rungs, 5, "no rung run below it")
-check.eq(#r.runs, 5, "five runs")
+check.eq(limit.rate, 1e-2, "at the third rung")
+check.eq(limit.rungs, 3, "no rung run below it")
+check.eq(#r.runs, 3, "three runs")
 
 -- the rule, from its definition: rung k holds iff steady and |z| <= 2 in Bp and Bs
 local points = r.points
@@ -35,18 +35,18 @@ local function holds(a, b)
   return b.steady == 1
 end
 for k = 2, #points do
-  check.eq(holds(points[k - 1], points[k]), k == 5, "rung " .. k .. " against the rung above")
+  check.eq(holds(points[k - 1], points[k]), k == 3, "rung " .. k .. " against the rung above")
 end
 check.ok(math.abs(points[2].Bp - points[1].Bp) > 2 * math.sqrt(points[1].err.Bp ^ 2
                                                                 + points[2].err.Bp ^ 2),
          "the first two rungs disagree: stopping there would be wrong")
 for k, p in ipairs(points) do
-  check.eq(p.limit, k == 5 and "limit" or "", "points mark the limit rung")
+  check.eq(p.limit, k == 3 and "limit" or "", "points mark the limit rung")
   check.ok(p.measured >= 1 - 1e-9 and p.measured <= 4 + 1e-9, "each rung measured to its target")
 end
-check.eq(limit.point.Bp, points[5].Bp, "the hard-core value is the limit rung's")
--- B_s rose over the first three rates (0.97, 1.57, 2.59), and B_p moved
--- the same way twice over three of the five: trends
+check.eq(limit.point.Bp, points[3].Bp, "the hard-core value is the limit rung's")
+-- B_s rose over the three rates (1.15, 1.44, 2.04), and B_p with it (3.2,
+-- 6.8, 7.2): trends
 check.eq(table.concat(limit.trend, ","), "Bp,Bs", "the trend check")
 
 -- the table shows it, and a resume reads the ladder back
@@ -54,12 +54,12 @@ local table_mod = require "bagnold.table"
 local _, rows = table_mod.rows(dir .. "/out")
 local marks = {}
 for _, p in ipairs(rows) do marks[#marks + 1] = string.format("%g:%s", p.rate, p.limit) end
-check.eq(table.concat(marks, " "), "0.001:limit 0.003: 0.01: 0.03: 0.1:",
-         "bagnold table: the limit rung (no 0.0003 run: the ladder stopped)")
+check.eq(table.concat(marks, " "), "0.01:limit 0.03: 0.1:",
+         "bagnold table: the limit rung (no 0.003 run: the ladder stopped)")
 bagnold.resuming = true
 local again = protocol.hardcore(spec)
 bagnold.resuming = false
-check.eq(again.limits[1].rate, 1e-3, "resumed: the same limit")
+check.eq(again.limits[1].rate, 1e-2, "resumed: the same limit")
 check.eq(again.points[1].Bp, r.points[1].Bp, "resumed: read back")
 
 -- two disagreeing rungs: not reached, marked on the last

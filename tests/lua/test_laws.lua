@@ -26,7 +26,7 @@ for _, c in ipairs(models) do
   check.eq(sys.dissipation, c.name, what .. ": sys.dissipation")
   check.eq(sys.dynamics, c.dynamics or "inertial", what .. ": sys.dynamics")
   sys:run{strain = 1}
-  local m = sys:measure{strain = 2}
+  local m = sys:measure{strain = 12}  -- a window of 6 strain: errors that converge (CD_t, RD_0 at 2 do not)
   -- W and D are sampled at the same instants and strongly correlated, so the
   -- errors added in quadrature overstate the difference's: a safe bound
   local z = (m.W - m.D) / math.sqrt(m.err.W ^ 2 + m.err.D ^ 2)

@@ -80,7 +80,8 @@ end
 -- Too few samples for an honest error bar: said.
 out = sh(exe .. " run -e 'bagnold.system{N = 64, phi = 0.8, rate = 1e-3}:measure{strain = 0.1, "
          .. "every = 0.02}'")
-check.ok(out:find("keeps 3 samples, fewer than 32", 1, true), "too few samples: " .. out)
+check.ok(out:find("keeps 3 samples, fewer than 16: its errors are unknown (NaN)", 1, true),
+         "too few samples: " .. out)
 out = sh(exe .. " run -e 'bagnold.system{N = 64, phi = 0.8, rate = 1e-3}:measure{strain = 0.1}'")
 check.ok(not out:find("fewer than", 1, true), "enough samples, no warning: " .. out)
 

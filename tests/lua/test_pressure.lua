@@ -32,7 +32,9 @@ do
   check.eq(cv.P, nil, "constant volume has no imposed pressure")
   cp:run{strain = 4}  -- from 0.70 the box shrinks; relaxed within a strain or two
   check.ok(math.abs(cp.phi - 0.78) < 0.02, "sys.phi follows the box: " .. cp.phi)
-  local m = cp:measure{strain = 8}
+  -- the barostat's time, 10 strain at this rate, correlates phi for tens
+  -- of strain: a window of 120 strain, or its error is unknown (NaN)
+  local m = cp:measure{strain = 240}
   local zp = z(m.p, m.err.p, ref.p, 0)
   check.ok(math.abs(zp) < 3, string.format("mean p %.5g ± %.2g against P %.5g (z %.1f)",
                                            m.p, m.err.p, ref.p, zp))

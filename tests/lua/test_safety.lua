@@ -258,7 +258,7 @@ do
     local u = bagnold.system{N = 1024, phi = 0.8, Q = 1, rate = 1e-3, unsafe_dt = true}
     u:run{strain = 2}
     u.dt = 0.7
-    u:measure{strain = 1}]]
+    u:measure{strain = 4}]]
   local p = io.popen(string.format("'%s' run --quiet -e \"%s\" 2>&1", exe, code))
   local out = p:read("a")
   p:close()

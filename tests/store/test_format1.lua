@@ -30,8 +30,9 @@ for _, r in ipairs(runs) do
       check.ok(same(r[q], want[q][1]) and same(r.err[q], want[q][2]),
                string.format("%s %s = %.17g ± %.17g, written %.17g ± %.17g", r.name, q, r[q],
                              r.err[q], want[q][1], want[q][2]))
-    else  -- measured only since (the clusters): not there, so NaN
-      check.ok(r[q] ~= r[q], r.name .. ": " .. q .. " is newer than format 1, so NaN")
+    else  -- measured only since (the clusters): not there, so NaN (a flag: nil)
+      check.ok(r[q] ~= r[q] or (r[q] == nil and (q == "steady" or q == "target_met")),
+               r.name .. ": " .. q .. " is newer than format 1, so NaN")
     end
   end
   check.eq(#r.series.strain, want.samples[1], r.name .. ": its series")
@@ -48,7 +49,10 @@ do
   local sys <close> = copy:state("whole")
   check.eq(sys.N, 32, "the whole run's state")
   local later = sys:measure{strain = 0.1, store = copy, name = "later", info = {run = 2}}
-  check.ok(later.g >= 1 and later.n_eff > 0, "a run written now has its window's g and n_eff")
+  -- 0.1 strain is too short for its error: g unknown (NaN), and n_eff with it
+  check.ok(type(later.g) == "number" and (later.g >= 1 or later.g ~= later.g)
+           and (later.n_eff > 0 or later.n_eff ~= later.n_eff),
+           "a run written now has its window's g and n_eff")
   local compact <close> = copy:state("N32_phi0.8_Q2_rate0.01_run1")
   check.eq(compact.Q, 2, "the compact run's state, in states/")
   local names = {}
@@ -85,15 +89,17 @@ if f then
   check.ok(#old >= 585, "data/paper: " .. #old .. " runs of the first campaign read")
   local window = {"discard", "g", "n_eff", "steady", "target_met", "measured"}
   local nan, numbers = 0, 0
+  -- unknown: NaN, or nil for a flag (steady, target_met: Lua booleans)
   for _, r in ipairs(old) do
-    for _, q in ipairs(window) do nan = nan + (r[q] ~= r[q] and 1 or 0) end
+    for _, q in ipairs(window) do nan = nan + ((r[q] == nil or r[q] ~= r[q]) and 1 or 0) end
   end
   for _, r in ipairs(new) do
-    for _, q in ipairs{"discard", "g", "n_eff", "steady"} do
+    for _, q in ipairs{"discard", "g", "n_eff"} do
       numbers = numbers + (r[q] == r[q] and 1 or 0)
     end
+    numbers = numbers + (type(r.steady) == "boolean" and 1 or 0)
   end
-  check.eq(nan, #old * #window, "data/paper: the window's numbers read as NaN in old runs")
-  check.eq(numbers, #new * 4, "data/paper: and as numbers in new ones")
+  check.eq(nan, #old * #window, "data/paper: the window's numbers read as unknown in old runs")
+  check.eq(numbers, #new * 4, "data/paper: and as numbers and a boolean in new ones")
 end
 check.done()

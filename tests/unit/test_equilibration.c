@@ -5,9 +5,10 @@
  * The band [0.10, 0.40] n holds the detected start in at least 90 of 100
  * seeds (measured: 2.5% and 97.5% quantiles 0.12 n and 0.44 n over 400):
  * neither a detector that keeps everything (0) nor the paper's half (0.5)
- * lies in it. The steady judgement of measure.h (start within 90% of the
- * run, halves within BG_STEADY_MAX_DRIFT errors) passes a stationary series
- * and fails most transients longer than the run. */
+ * lies in it. The steady judgement of measure.h (start within half the
+ * run, an error that converged, halves within BG_STEADY_MAX_DRIFT errors)
+ * passes a stationary series and fails most transients longer than the
+ * run. */
 #include "check.h"
 #include "equilibration.h"
 #include <bagnold/measure.h>
@@ -43,7 +44,7 @@ static int steady(const double *x, size_t n, bg_equil e)
 int main(void)
 {
     const size_t n = 2000;
-    double *x = malloc(n * sizeof *x);
+    double *x = malloc(2 * n * sizeof *x);
     const double c = 0.9;
 
     /* the statistical inefficiency of AR(1): (1 + c) / (1 - c) = 19 */
@@ -53,7 +54,10 @@ int main(void)
         relaxing(y, long_n, 0.0, 1.0, c, 1);
         const double g = bg_equil_inefficiency(y, long_n, 1);
         fprintf(stderr, "AR(1) c = %g: g = %.3g, exact %.3g\n", c, g, (1 + c) / (1 - c));
-        CHECK(g > 0.75 * 19 && g < 1.3 * 19);
+        /* the error's correction is conservative for AR(1) (stats.h): over
+         * 200 seeds at n = 2^16, g / 19 has median 1.35 and 99% below 2.14;
+         * never below 1 by more than the noise of the longest blocks */
+        CHECK(g > 0.9 * 19 && g < 2.5 * 19);
         free(y);
     }
 
@@ -93,6 +97,42 @@ int main(void)
             "with tau = 2 n\n", still, relaxing_found);
     CHECK(still >= 95);
     CHECK(relaxing_found >= 50);
+
+    /* A start-up spike K times the steady value mu over the first 1%, then
+     * relaxing exponentially, its bias b_k reaching one noise sd at t1 = 6%
+     * of the series (tau = 5% n / ln((K - 1) mu / sd)), on AR(1) noise. In
+     * at least 95 of 100 seeds the window starts past the relaxation (what
+     * is left of it, sum b_k / (n - start) over the window, biases the mean
+     * by less than half the window's error), yet within three relaxation
+     * times of t1, and its mean is within 3 errors of mu. */
+    for (double K = 10; K <= 1000; K *= 10) {
+        const double sd = 1.0 / sqrt(1.0 - c * c), mu = 2.0 * sd;
+        const double t1 = 0.06 * n, tau = 0.05 * n / log((K - 1) * mu / sd);
+        int past = 0, near = 0;
+        size_t first = n, last = 0;
+        for (unsigned seed = 0; seed < 100; seed++) {
+            relaxing(x, n, 0.0, 1.0, c, 700 + seed);
+            double *b = x + n;  /* the transient alone, in the second half of the buffer */
+            for (size_t k = 0; k < n; k++) {
+                b[k] = (K - 1) * mu * (k < n / 100 ? 1.0 : exp(-(k - n / 100.0) / tau));
+                x[k] += mu + b[k];
+            }
+            const bg_equil e = bg_equil_detect(x, n, 1, n / 100);
+            double mean, err, bias = 0;
+            bg_stats_series(x + e.start, n - e.start, 1, &mean, &err);
+            for (size_t k = e.start; k < n; k++)
+                bias += b[k] / (n - e.start);
+            past += bias < err && e.start <= t1 + 3.0 * tau;
+            near += fabs(mean - mu) <= 3.0 * err;
+            first = e.start < first ? e.start : first;
+            last = e.start > last ? e.start : last;
+        }
+        fprintf(stderr, "spike %gx over 1%%, relaxed at %.0f: start past it in %d of 100 "
+                "(range %zu..%zu, tau %.0f); mean within 3 errors in %d\n", K, t1, past, first,
+                last, tau, near);
+        CHECK(past >= 95);
+        CHECK(near >= 95);
+    }
 
     /* too short to judge: all of it */
     const bg_equil e = bg_equil_detect(x, 10, 1, 1);

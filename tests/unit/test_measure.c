@@ -41,7 +41,7 @@ int main(void)
     /* the anisotropy's parts add up to it, and each is its own tensor's */
     CHECK_NEAR(MEAN(dp), MEAN(dp_el) + MEAN(dp_dis) + MEAN(dp_kin), 1e-9 * MEAN(Bp));
     CHECK(MEAN(dp_el) != MEAN(dp) && MEAN(dp_kin) != MEAN(dp) && MEAN(dp_dis) != 0);
-    CHECK(ERR(dp_el) > 0 && ERR(dp_kin) > 0);
+    CHECK(!(ERR(dp_el) <= 0) && !(ERR(dp_kin) <= 0));  /* positive, or unknown (NaN) */
     /* p_kin = n T_g */
     CHECK_NEAR(MEAN(Bp_kin), MEAN(Tg) * p.N / (s->box.L * s->box.L) / (p.rate * p.rate),
                1e-9 * MEAN(Bp_kin));
@@ -54,18 +54,21 @@ int main(void)
           && !bg_quantity_relative(BG_Q_f3) && !bg_quantity_relative(BG_Q_phi));
     /* the window: the paper's half, its g and n_eff, no target */
     CHECK_NEAR(MEAN(discard), 0.5 * MEAN(measured), 1e-9 * MEAN(measured));
-    CHECK_NEAR(MEAN(n_eff), m.used / MEAN(g), 1e-9 * m.used);
-    CHECK(MEAN(g) >= 1 && (MEAN(steady) == 0 || MEAN(steady) == 1));
+    /* a window of 0.5 strain: its errors mostly unknown (stats.h), and g
+     * with them; n_eff = used / g either way */
+    CHECK(isnan(MEAN(g)) ? isnan(MEAN(n_eff)) && MEAN(steady) == 0
+                         : fabs(MEAN(n_eff) - m.used / MEAN(g)) <= 1e-9 * m.used);
+    CHECK(!(MEAN(g) < 1) && (MEAN(steady) == 0 || MEAN(steady) == 1));
     CHECK(isnan(MEAN(target_met)) && isnan(ERR(target_met)) && isnan(ERR(g)));
     for (int k = 0; k < BG_Q_FIRST_WINDOW; k++) {
         if (k == BG_Q_G_storage || k == BG_Q_G_loss || k == BG_Q_harmonics)
             continue;  /* oscillatory shear's (oscillate.h): NaN in steady shear */
-        if (!(isfinite(q[k].mean) && isfinite(q[k].err) && q[k].err >= 0)) {
+        if (!(isfinite(q[k].mean) && !(q[k].err < 0) && !isinf(q[k].err))) {
             fprintf(stderr, "%s = %g +- %g\n", bg_quantity_names[k], q[k].mean, q[k].err);
             check_failures++;
         }
     }
-    CHECK(ERR(Bp) > 0 && ERR(Bp) < 0.2 * MEAN(Bp));
+    CHECK(!(ERR(Bp) <= 0) && !(ERR(Bp) >= 0.2 * MEAN(Bp)));
     /* theta: a density over 360 degrees */
     double total = 0;
     for (int b = 0; b < BG_THETA_BINS; b++)
@@ -92,6 +95,15 @@ int main(void)
     CHECK(s->time > t0);
     /* the tracker is off again, as it was */
     CHECK(!s->events.tracking);
+    bg_measurement_free(&m);
+
+    /* a window of 4 strain: B_p's error converged, a few per cent of it */
+    CHECK(bg_steps_for_strain(s, 8.0, &steps) == BG_OK);
+    bg_measure_opts longer = {.steps = steps, .every = 2 * every, .discard = 0.5};
+    CHECK(bg_measure(s, &longer, &m) == BG_OK);
+    fprintf(stderr, "4 strain: B_p = %g +- %g, g = %g\n", MEAN(Bp), ERR(Bp), MEAN(g));
+    CHECK(ERR(Bp) > 0 && ERR(Bp) < 0.2 * MEAN(Bp) && ERR(Bs) > 0 && ERR(Z) > 0);
+    CHECK(MEAN(g) >= 1 && fabs(MEAN(n_eff) - m.used / MEAN(g)) <= 1e-9 * m.used);
     bg_measurement_free(&m);
 
     /* bad options are refused with a message */

@@ -46,12 +46,46 @@ int main(void)
     }
     CHECK(within >= 8);  /* the error bar covers the truth about 95% of the time */
 
+    /* a window too short for its correlation (AR(1) with c = 0.995, a
+     * correlation time of some 200 samples, in 1000 samples: blocks of 62
+     * at the 16-block level) has no error, only its lower bound: the old
+     * rule, the largest naive error over the levels with 16 blocks, gave
+     * the bound as the error, some 3 times too small */
+    {
+        const double cc = 0.995, sd = 1.0 / sqrt(1.0 - cc * cc);
+        const double truth = sd * sqrt((1.0 + cc) / (1.0 - cc) / 1000);
+        int unknown = 0, bound_low = 0;
+        for (int trial = 0; trial < 20; trial++) {
+            bg_average_init(&a);
+            double x = gauss(&r) * sd;
+            for (int k = 0; k < 1000; k++) {
+                x = cc * x + gauss(&r);
+                bg_average_add(&a, x);
+            }
+            unknown += isnan(bg_average_error(&a));
+            bound_low += bg_average_error_bound(&a) < 0.6 * truth;
+        }
+        fprintf(stderr, "AR(1) c = 0.995 in 1000 samples: error unknown in %d of 20, its bound "
+                "below 0.6 of the truth in %d\n", unknown, bound_low);
+        CHECK(unknown >= 18);
+        CHECK(bound_low >= 18);
+    }
+
+    /* a constant: error 0, known */
+    bg_average_init(&a);
+    for (int k = 0; k < 100; k++)
+        bg_average_add(&a, 2.5);
+    CHECK_NEAR(bg_average_error(&a), 0.0, 0);
+
     /* too few values: no error bar */
     bg_average_init(&a);
     CHECK(isnan(bg_average_mean(&a)));
     bg_average_add(&a, 3.0);
     CHECK(isnan(bg_average_error(&a)));
     CHECK_NEAR(bg_average_mean(&a), 3.0, 0);
+    for (int k = 0; k < BG_MIN_BLOCKS - 2; k++)  /* fewer than the levels need */
+        bg_average_add(&a, gauss(&r));
+    CHECK(isnan(bg_average_error(&a)) && isfinite(bg_average_error_bound(&a)));
 
     /* combining runs */
     double m[] = {1.0, 2.0, 3.0}, e[] = {0.1, 0.1, 0.1}, mean, err;
