@@ -1,0 +1,155 @@
+-- calibrate_errors.lua — are bagnold's error bars right? Independent runs
+-- (seeds) at one state point each give a mean x_i and an error e_i per
+-- quantity; if the errors are right, z_i = (x_i - xbar) / e_i has variance
+-- 1, and over n runs the sample variance lies in the chi^2(n - 1)/(n - 1)
+-- interval, 99% of the time. Each run is brought to its steady state by a
+-- ladder from a random start, then measured in consecutive windows (no
+-- discard) of each length asked for: a window's runs are independent of
+-- each other, whatever the windows of one run share.
+--
+--   bagnold run -j 2 scripts/calibrate_errors.lua [point=all|short|hot|jam|band|test]
+--       [seeds=32] [out=data/calibration] [doc=doc/ERRORS.md]
+--
+-- The points (ERRORS.md says why each):
+--   short  phi 0.835, Q 1, N 1024, windows of 0.3, 0.5 and 1 strain at 1e-5:
+--          the short windows of the campaign's slowest rungs
+--   hot    phi 0.78, Q 500, N 1024, 1e-4, dt = "accurate": hot, elastic
+--   jam    phi 0.83, Q 1, N 1024, 1e-4: near phi_J
+--   band   phi 0.60, Q 1, N 1024, 1e-4: the banded flow
+--   test   phi 0.80, Q 1, N 256, 1e-3, a window of 2 strain: the short
+--          variant the test suite runs (tests/scripts/test_calibrate.sh)
+-- The runs go to OUT/NAME (compact run files); the report is printed, and
+-- with doc= the table is written into that file between its markers.
+-- Run again with the runs there, it reads them back (bagnold run --resume).
+local bagnold = require "bagnold"
+
+local a = bagnold.args{point = "all", seeds = 32, out = "data/calibration", doc = ""}
+
+local points = {
+  {name = "short", N = 1024, phi = 0.835, Q = 1, rate = 1e-5, ladder = {{1e-4, 3}, {1e-5, 1}},
+   windows = {0.3, 0.5, 1}},
+  {name = "hot", N = 1024, phi = 0.78, Q = 500, rate = 1e-4, dt = "accurate",
+   ladder = {{1e-3, 3}, {1e-4, 2}}, windows = {0.5, 1, 2, 4}},
+  {name = "jam", N = 1024, phi = 0.83, Q = 1, rate = 1e-4, ladder = {{1e-3, 3}, {1e-4, 2}},
+   windows = {0.5, 1, 2, 4}},
+  {name = "band", N = 1024, phi = 0.60, Q = 1, rate = 1e-4, ladder = {{1e-3, 3}, {1e-4, 2}},
+   windows = {0.5, 1, 2, 4}},
+  {name = "test", N = 256, phi = 0.80, Q = 1, rate = 1e-3, ladder = {{1e-3, 3}}, windows = {2}},
+}
+local quantities = {"Bp", "Bs", "mu", "Z", "tau_dur"}
+
+local chosen = {}
+for _, p in ipairs(points) do
+  if a.point == p.name or (a.point == "all" and p.name ~= "test") then chosen[#chosen + 1] = p end
+end
+if #chosen == 0 then error("calibrate_errors: no point named " .. a.point, 0) end
+
+local function run_name(p, seed, w)
+  return string.format("%s_seed%02d_w%g", p.name, seed, w)
+end
+
+-- One seed: the ladder from a random start, then its windows one after
+-- the other, each a run of the store (read back where it is there).
+local stores = {}  -- opened here, before the workers fork: they share its lock
+local function calibrate(task)
+  local p, seed = task.point, task.seed
+  local store = stores[p.name]
+  local done = true
+  for _, w in ipairs(p.windows) do done = done and store:has(run_name(p, seed, w)) end
+  local out = {}
+  if not done then
+    local sys <close> = bagnold.system{N = p.N, phi = p.phi, Q = p.Q, rate = p.ladder[1][1],
+                                       seed = 1000 * seed + 7, dt = p.dt}
+    for _, rung in ipairs(p.ladder) do
+      sys.rate = rung[1]
+      sys:run{strain = rung[2]}
+    end
+    for _, w in ipairs(p.windows) do
+      local name = run_name(p, seed, w)
+      sys:measure{strain = w, every = w / 500, discard = 0, store = store, name = name,
+                  info = {run = seed, window = w}}
+    end
+  end
+  if bagnold.estimating then return out end  -- timed, nothing written
+  for _, w in ipairs(p.windows) do
+    local r = store:read(run_name(p, seed, w))
+    out[w] = {}
+    for _, q in ipairs(quantities) do out[w][q] = {r[q], r.err[q]} end
+  end
+  return out
+end
+
+local tasks = {}
+bagnold.make_dir(a.out)
+for _, p in ipairs(chosen) do
+  stores[p.name] = bagnold.open(a.out .. "/" .. p.name, "append", {compact = true})
+  for seed = 1, a.seeds do tasks[#tasks + 1] = {point = p, seed = seed} end
+end
+local results = bagnold.parallel.map(tasks, calibrate)
+if bagnold.estimating then return end
+
+-- The chi^2(k)/k quantile at probability P: Wilson and Hilferty's cube
+-- (within 0.5% of the exact one for k >= 10).
+local function chi2_over_k(k, z)
+  local c = 2 / (9 * k)
+  return (1 - c + z * math.sqrt(c)) ^ 3
+end
+local Z99 = 2.5758  -- the normal quantile at 0.995
+
+-- The report: per point, window and quantity, the z-scores' variance over
+-- the runs whose error is known, and how many are not.
+local lines = {"| point | window (strain) | quantity | runs with an error | var(z) | 99% interval | verdict |",
+               "|---|---|---|---|---|---|---|"}
+local failures = 0
+for _, p in ipairs(chosen) do
+  for _, w in ipairs(p.windows) do
+    for _, q in ipairs(quantities) do
+      local xs, es = {}, {}
+      for i, t in ipairs(tasks) do
+        if t.point == p then
+          local v = results[i][w][q]
+          xs[#xs + 1], es[#es + 1] = v[1], v[2]
+        end
+      end
+      local mean = 0
+      for _, x in ipairs(xs) do mean = mean + x / #xs end
+      local z = {}
+      for i, x in ipairs(xs) do
+        if es[i] == es[i] and es[i] > 0 then z[#z + 1] = (x - mean) / es[i] end
+      end
+      local n, var = #z, 0 / 0
+      if n >= 3 then
+        local zm = 0
+        for _, v in ipairs(z) do zm = zm + v / n end
+        var = 0
+        for _, v in ipairs(z) do var = var + (v - zm) ^ 2 / (n - 1) end
+      end
+      local lo, hi = chi2_over_k(n - 1, -Z99), chi2_over_k(n - 1, Z99)
+      local verdict = n < 3 and "unknown: too few errors"
+                      or (var >= lo and var <= hi) and "calibrated"
+                      or var > hi and "too small" or "too large"
+      if verdict ~= "calibrated" and w >= 1 then failures = failures + 1 end
+      lines[#lines + 1] = string.format("| %s | %g | %s | %d of %d | %s | %s | %s |", p.name, w,
+                                        q, n, #xs, n >= 3 and string.format("%.2f", var) or "—",
+                                        n >= 3 and string.format("%.2f–%.2f", lo, hi) or "—",
+                                        verdict)
+    end
+  end
+end
+local report = table.concat(lines, "\n")
+print(report)
+print(string.format("\n%d of the rows at windows of 1 strain or more are not calibrated", failures))
+
+if a.doc ~= "" then  -- the table between the markers of the document
+  local f = assert(io.open(a.doc))
+  local text = f:read("a")
+  f:close()
+  local begin, finish = "<!-- calibration table: scripts/calibrate_errors.lua -->",
+                        "<!-- end of the calibration table -->"
+  local i, j = text:find(begin, 1, true), text:find(finish, 1, true)
+  if not (i and j) then error("calibrate_errors: " .. a.doc .. " has no markers for the table", 0) end
+  text = text:sub(1, i + #begin) .. "\n" .. report .. "\n\n" .. text:sub(j)
+  bagnold.write_file(a.doc:match("^(.*)/[^/]*$") or ".", a.doc:match("[^/]*$"), text)
+end
+for _, s in pairs(stores) do s:close() end
+os.exit(a.point == "test" and failures > 0 and 1 or 0)
