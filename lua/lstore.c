@@ -349,6 +349,18 @@ static int l_make_dir(lua_State *L)
     return 0;
 }
 
+/* bagnold.same_file(a, b): whether two paths name one file (through
+ * links, hard or symbolic, and spellings of the path): false where either
+ * is not there. */
+static int l_same_file(lua_State *L)
+{
+    struct stat a, b;
+    lua_pushboolean(L, stat(bg_lua_check_path(L, 1), &a) == 0
+                           && stat(bg_lua_check_path(L, 2), &b) == 0 && a.st_dev == b.st_dev
+                           && a.st_ino == b.st_ino);
+    return 1;
+}
+
 static int l_pending_gc(lua_State *L)
 {
     lpending *p = luaL_checkudata(L, 1, BG_PENDING_META);
@@ -567,7 +579,8 @@ static int l_read_frames(lua_State *L)
 
 static const luaL_Reg functions[] = {
     {"open", l_open}, {"load", l_load}, {"read_frames", l_read_frames},
-    {"write_file", l_write_any_file}, {"make_dir", l_make_dir}, {NULL, NULL},
+    {"write_file", l_write_any_file}, {"make_dir", l_make_dir}, {"same_file", l_same_file},
+    {NULL, NULL},
 };
 
 void bg_lua_open_store(lua_State *L)

@@ -18,12 +18,69 @@
 --   band   phi 0.60, Q 1, N 1024, 1e-4: the banded flow
 --   test   phi 0.80, Q 1, N 256, 1e-3, a window of 2 strain: the short
 --          variant the test suite runs (tests/scripts/test_calibrate.sh)
+--   blocking  the figure of ERRORS.md (figure=DIR): one run of 800 strain
+--          at the test point, sampled every 0.01 strain; its blocking
+--          curves, g(b) = b var_b / var_1 against the block length b, for
+--          B_p, B_sigma and Z, naive and corrected (stats.h), against the
+--          blocks of 16 that the old rule stopped at in windows of 1, 2, 4
 -- The runs go to OUT/NAME (compact run files); the report is printed, and
 -- with doc= the table is written into that file between its markers.
 -- Run again with the runs there, it reads them back (bagnold run --resume).
 local bagnold = require "bagnold"
 
-local a = bagnold.args{point = "all", seeds = 32, out = "data/calibration", doc = ""}
+local a = bagnold.args{point = "all", seeds = 32, out = "data/calibration", doc = "",
+                      figure = "doc/errors"}
+
+-- The blocking curves of one long run (point=blocking): per level, the
+-- naive g and the one corrected as stats.h corrects it.
+if a.point == "blocking" then
+  local plot = require "bagnold.plot"
+  local sys <close> = bagnold.system{N = 256, phi = 0.80, Q = 1, rate = 1e-3, seed = 1}
+  sys:run{strain = 5}
+  local m = sys:measure{strain = 800, every = 0.01, discard = 0}
+  local series, rows = {}, {"quantity,block_strain,blocks,g_naive,g_corrected"}
+  for k, q in ipairs{"Bp", "Bs", "Z"} do
+    local x, var1 = m.series[q], nil
+    local naive = {x = {}, y = {}, label = q .. ", naive", color = k, pt = 7}
+    local fixed = {x = {}, y = {}, label = q .. ", corrected", color = k, pt = 6, dt = 2}
+    local b = 1
+    while #x >= 16 do
+      local n, mean = #x, 0
+      for _, v in ipairs(x) do mean = mean + v / n end
+      local c0, c1 = 0, 0
+      for i, v in ipairs(x) do
+        c0 = c0 + (v - mean) ^ 2
+        if i > 1 then c1 = c1 + (v - mean) * (x[i - 1] - mean) end
+      end
+      local var = c0 / (n - 1)
+      var1 = var1 or var
+      local rho = c1 / c0
+      if not (rho > 2 / math.sqrt(n)) then rho = 0 end  -- as stats.h: where significant
+      local g = b * var / var1
+      local gc = g * (1 + rho) / (1 - rho)
+      naive.x[#naive.x + 1], naive.y[#naive.y + 1] = 0.01 * b, g
+      fixed.x[#fixed.x + 1], fixed.y[#fixed.y + 1] = 0.01 * b, gc
+      rows[#rows + 1] = string.format("%s,%g,%d,%.6g,%.6g", q, 0.01 * b, n, g, gc)
+      local y = {}
+      for i = 1, n - 1, 2 do y[#y + 1] = 0.5 * (x[i] + x[i + 1]) end
+      x, b = y, 2 * b
+    end
+    series[#series + 1], series[#series + 2] = naive, fixed
+  end
+  local marks = {}
+  for _, w in ipairs{1, 2, 4} do
+    marks[#marks + 1] = {x = w / 16, label = string.format("%g/16", w)}
+  end
+  bagnold.make_dir(a.figure)
+  bagnold.make_dir(a.out)
+  bagnold.write_file(a.out, "blocking.csv", table.concat(rows, "\n") .. "\n")
+  local ok, why = plot.figure(a.figure, {name = "blocking", title = "blocking curves of one "
+    .. "800-strain run (φ 0.80, Q 1, N 256, rate 1e-3); vertical lines: W/16, the blocks of a W-strain window at the old rule's 16",
+    xlabel = "block length (strain)",
+    ylabel = "g(b) = b var_b / var_1", logx = true, logy = true, marks = marks, series = series})
+  print(ok and "drawn: " .. a.figure .. "/blocking.png" or "not drawn: " .. tostring(why))
+  return
+end
 
 local points = {
   {name = "short", N = 1024, phi = 0.835, Q = 1, rate = 1e-5, ladder = {{1e-4, 3}, {1e-5, 1}},
@@ -53,8 +110,8 @@ end
 local stores = {}  -- opened here, before the workers fork: they share its lock
 local function calibrate(task)
   local p, seed = task.point, task.seed
-  local store = stores[p.name]
-  local done = true
+  local store = stores[p.name]  -- none under --estimate: timed, nothing written
+  local done = store ~= nil
   for _, w in ipairs(p.windows) do done = done and store:has(run_name(p, seed, w)) end
   local out = {}
   if not done then
@@ -66,8 +123,8 @@ local function calibrate(task)
     end
     for _, w in ipairs(p.windows) do
       local name = run_name(p, seed, w)
-      sys:measure{strain = w, every = w / 500, discard = 0, store = store, name = name,
-                  info = {run = seed, window = w}}
+      sys:measure{strain = w, every = w / 500, discard = 0, store = store,
+                  name = store and name, info = store and {run = seed, window = w}}
     end
   end
   if bagnold.estimating then return out end  -- timed, nothing written
@@ -80,9 +137,11 @@ local function calibrate(task)
 end
 
 local tasks = {}
-bagnold.make_dir(a.out)
+if not bagnold.estimating then bagnold.make_dir(a.out) end
 for _, p in ipairs(chosen) do
-  stores[p.name] = bagnold.open(a.out .. "/" .. p.name, "append", {compact = true})
+  if not bagnold.estimating then
+    stores[p.name] = bagnold.open(a.out .. "/" .. p.name, "append", {compact = true})
+  end
   for seed = 1, a.seeds do tasks[#tasks + 1] = {point = p, seed = seed} end
 end
 local results = bagnold.parallel.map(tasks, calibrate)

@@ -30,30 +30,19 @@ local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "
                       rate = 1e-5, above = 1e-4}
 local store = bagnold.open(a.data)
 local all_runs = store:runs()
--- A run whose detector found it still relaxing is left out of its point
--- where at least two of the point's runs are steady, so that the point
--- stands on its steady runs; with fewer, all its runs stay, and the point
--- says it is not steady (a row then leaves it out or says inconclusive).
-local runs, dropped = {}, 0
-do
-  local steady_in = {}
-  local function point_of(r)
-    return string.format("%s|%g|%g|%g|%g|%s", r.tag or "", r.phi, r.Q, r.rate, r.N,
-                         r.dissipation or "")
-  end
-  for _, r in ipairs(all_runs) do
-    if r.steady then steady_in[point_of(r)] = (steady_in[point_of(r)] or 0) + 1 end
-  end
-  for _, r in ipairs(all_runs) do
-    if r.steady == false and (steady_in[point_of(r)] or 0) >= 2 then dropped = dropped + 1
-    else runs[#runs + 1] = r end
-  end
-end
+-- A point's runs are selected by bagnold.points' one rule, as summary.csv,
+-- bagnold table and bagnold plot select them: where at least two of its
+-- runs are steady, the point stands on those, the others left out; with
+-- fewer, all its runs stay, and the point says it is not steady (a row
+-- then leaves it out or says inconclusive).
+local runs, dropped, disagreeing = all_runs, 0, 0
 -- The grid judged is the runs tagged a.tag, untagged here so that the
 -- analysis sees them as the main grid; the other grid keeps a tag of its
 -- own ("grid-1e-4" for the untagged runs of part=reduced) beside it.
 local points = {}
 for _, p in ipairs(protocol.points(runs)) do
+  dropped = dropped + p.left_out
+  if p.runs_agree == false then disagreeing = disagreeing + 1 end
   if a.tag ~= "none" then
     if p.tag == a.tag then p.tag = nil elseif p.tag == nil then p.tag = "grid-1e-4" end
   end
@@ -416,17 +405,15 @@ row("tau", "small-big contact duration at large Q", "3.84 τ_e",
 
 -- Q* and its divergence
 -- The crossovers are fitted to steady points only; one that did not
--- locate its Q* (analysis.located) is left out, and named.
-local steady_points = steady_only(points)
+-- locate its Q* (analysis.located) is left out, and named. The figures
+-- draw the same fits (analysis.crossovers).
 local fits, beyond = {}, {}
 for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
-  fits[q] = {}
-  for _, f in ipairs(analysis.crossover(steady_points, q, {rate = slow})) do
-    if analysis.located(f, steady_points) then fits[q][#fits[q] + 1] = f
-    elseif not f.failed then
-      beyond[#beyond + 1] = string.format("%s at φ %g (Q* %s)", q, f.phi,
-                                          pm(math.abs(f.p.Qstar), f.err.Qstar))
-    end
+  local unlocated
+  fits[q], unlocated = analysis.crossovers(points, q, {rate = slow})
+  for _, f in ipairs(unlocated) do
+    beyond[#beyond + 1] = string.format("%s at φ %g (Q* %s)", q, f.phi,
+                                        pm(math.abs(f.p.Qstar), f.err.Qstar))
   end
 end
 local beyond_text = #beyond > 0 and ("; fits whose Q* lies outside the Q sampled or is "
@@ -1654,8 +1641,16 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
             string.format(" tag=%s rate=%g above=%g", a.tag, a.rate, a.above) or "",
           a.out ~= "doc/REPRODUCTION.md" and " out=" .. a.out or "", "` from `",
           a.data, "` (", #all_runs, " runs, of which ", dropped, " still relaxing are left out of ",
-          "points, in any grid there, that have two steady runs or more; the grid and what it cuts from the paper's ",
-          "are written in ",
+          "points, in any grid there, that have two steady runs or more — the one rule by which ",
+          "`summary.csv`, `bagnold table` and `bagnold plot` select a point's runs too; ",
+          disagreeing, " points, in any grid, have runs that disagree beyond the 99% interval of ",
+          "their χ²/dof about their mean in B_p, B_σ or μ (`runs_agree` 0 in `summary.csv`). A ",
+          "point's error is the larger of its runs' scatter and their errors propagated. The runs' ",
+          "own errors in this directory were measured by the block rule before ",
+          "[`doc/ERRORS.md`](ERRORS.md)'s calibration, which found it 1.5 to 3 times too small on ",
+          "windows of a few strain; the campaign must be measured again for its errors to be the ",
+          "calibrated ones, and until then a point's scatter is the better half of its error. ",
+          "The grid and what it cuts from the paper's are written in ",
           "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
           a.tag ~= "none" and string.format("(`bagnold plot %s --tag %s -o doc/paper`). ", a.data, a.tag)
                           or string.format("at the paper's rates; `bagnold plot %s -o DIR` draws this "

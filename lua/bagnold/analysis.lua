@@ -5,18 +5,27 @@
 -- fit is weighted by the error bars and returns {p = {...}, err = {...},
 -- chi2_dof, dof} (bagnold.fit, GSL underneath).
 --
---   crossover(points, quantity, {phi =, rate =})   B = C [1 + (Q/Qstar)^s]^(q/s), per phi
+--   crossover(points, quantity, {phi =, rate =, tag =, model =})
+--                                                  B = C [1 + (Q/Qstar)^s]^(q/s), per phi
+--   crossovers(points, quantity, {rate =, tag =, model =})
+--                                                  the crossover fits that the account and the
+--                                                  figures judge and draw: each phi's fit on its
+--                                                  steady points (steady(points)), those that
+--                                                  located their Q*; and those that did not
+--   steady(points)                                 the points whose runs are steady (steady 1,
+--                                                  or not known), and the others
 --   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
 --   located(fit, points)                           whether a crossover's Q* lies inside the
 --                                                  Q sampled, to better than its own size
 --                                                  where the form misfits (chi2/dof > 1)
---   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =})
+--   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =, tag =, model =})
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
---   constitutive(points, {Q =, phiJ =, muJ =})     phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
+--   constitutive(points, {Q =, phiJ =, muJ =, tag =, model =})
+--                                                  phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
 --                                                  (phiJ, muJ: held fixed when given)
 --   jamming(points, {model =, slow =, fast =})      the apparent phi_J: bracketed where B_p
 --                                                  starts to grow with 1/rate, and fitted
---   linear_phi(points, {Q =})                      phi = phi0 + slope I, unweighted
+--   linear_phi(points, {Q =, tag =, model =})      phi = phi0 + slope I, unweighted
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
 --   theta(runs, {phi =, Q =, rate =, tag =, model =})  P(theta) averaged over those runs:
 --                                                  bin centres (degrees), densities
@@ -24,13 +33,14 @@
 --                                                  and its rms residual over the mean
 --   nearest(list, x)                               the value in list nearest to x
 --   select(points, {phi =, Q =, rate =, tag =, model =})  the points that match, sorted
---   values(points, key)                            the distinct values of phi, Q or rate
+--   values(points, key, {tag =, model =})          the distinct values of phi, Q or rate
 --   layers(sys, strain, bins)                      density contrast and profile deviation
 --                                                  of a running system (density bands)
--- values sees the main grid, the points without a tag (a sweep's tag marks
--- a check beside it, such as the Delta t one) of the paper's model (CD_n,
--- inertial); select sees those too, unless it asks for a tag or a model
--- ("RD0", bagnold.points.model_of).
+-- Every function sees the main grid, the points without a tag (a sweep's
+-- tag marks a check beside it, such as the Delta t one) of the paper's
+-- model (CD_n, inertial), unless it is asked for a tag or a model ("RD0",
+-- bagnold.points.model_of). A tag and model that no point has is an error
+-- that lists those the points have: never an empty answer without a word.
 local bagnold = require "bagnold"
 local points_lib = require "bagnold.points"
 
@@ -43,16 +53,37 @@ local function close(a, b)
   return math.abs(a - b) <= 1e-9 * math.max(math.abs(a), math.abs(b))
 end
 
--- A point of a model beyond the paper's (dissipation law, dynamics) is,
--- like a tagged one, left out unless asked for: the paper's figures are
--- the paper's model's.
-local function beside(p) return p.tag ~= nil or (p.model or "") ~= "" end
+-- Whether a point is of the sweep asked for: its tag and model (a point
+-- of a model beyond the paper's, like a tagged one, is left out unless
+-- asked for: the paper's figures are the paper's model's). Where none of
+-- the points is, an error names what they are.
+local function of_sweep(p, match)
+  return p.tag == match.tag and (p.model or "") == (match.model or "")
+end
 
-function M.values(points, key)
+local function heard(points, match)
+  for _, p in ipairs(points) do if of_sweep(p, match) then return end end
+  if #points == 0 then return end  -- nothing asked of nothing
+  local seen, list = {}, {}
+  for _, p in ipairs(points) do
+    local k = string.format("tag %s, model %s", p.tag and "'" .. p.tag .. "'" or "none",
+                            (p.model or "") ~= "" and "'" .. p.model .. "'" or "the paper's")
+    if not seen[k] then seen[k], list[#list + 1] = true, k end
+  end
+  table.sort(list)
+  error(string.format("analysis: no point of tag %s and model %s; the points are of: %s",
+                      match.tag and "'" .. match.tag .. "'" or "none",
+                      (match.model or "") ~= "" and "'" .. match.model .. "'" or "the paper's",
+                      table.concat(list, "; ")), 3)
+end
+
+function M.values(points, key, match)
+  match = match or {}
+  heard(points, match)
   local seen, list = {}, {}
   for _, p in ipairs(points) do
     local v = p[key]
-    local known = beside(p)
+    local known = not of_sweep(p, match)
     for _, w in ipairs(list) do if close(v, w) then known = true end end
     if not known and not seen[v] then
       seen[v] = true
@@ -65,9 +96,10 @@ end
 
 -- The points matching every key given (phi, Q, rate), sorted by `by`.
 function M.select(points, match, by)
+  heard(points, match)
   local out = {}
   for _, p in ipairs(points) do
-    local ok = p.tag == match.tag and (p.model or "") == (match.model or "")
+    local ok = of_sweep(p, match)
     for k, v in pairs(match) do
       if k ~= "tag" and k ~= "model" and not close(p[k], v) then ok = false end
     end
@@ -77,10 +109,17 @@ function M.select(points, match, by)
   return out
 end
 
--- The smallest rate at which a point exists: the Bagnold regime.
-local function slowest(points)
-  local r = M.values(points, "rate")
+-- The smallest rate at which a point of the sweep exists: the Bagnold regime.
+local function slowest(points, o)
+  local r = M.values(points, "rate", o)
   return r[1]
+end
+
+-- The tag and model of options o, as select matches them.
+local function sweep_of(o, extra)
+  local m = {tag = o.tag, model = o.model}
+  for k, v in pairs(extra or {}) do m[k] = v end
+  return m
 end
 
 -- x, y, err columns of points, keeping those with finite values and err > 0.
@@ -97,10 +136,10 @@ end
 
 function M.crossover(points, quantity, o)
   o = o or {}
-  local rate = o.rate or slowest(points)
+  local rate = o.rate or slowest(points, o)
   local out = {}
-  for _, phi in ipairs(o.phi and {o.phi} or M.values(points, "phi")) do
-    local pts = M.select(points, {phi = phi, rate = rate}, "Q")
+  for _, phi in ipairs(o.phi and {o.phi} or M.values(points, "phi", o)) do
+    local pts = M.select(points, sweep_of(o, {phi = phi, rate = rate}), "Q")
     local x, y, e = columns(pts, "Q", quantity)
     if #x >= 5 then
       local n = #x
@@ -109,7 +148,7 @@ function M.crossover(points, quantity, o)
       local ok, fit = pcall(bagnold.fit, {model = "crossover", x = x, y = y, err = e,
                                           start = start})
       if ok then
-        fit.phi, fit.rate, fit.quantity = phi, rate, quantity
+        fit.phi, fit.rate, fit.quantity, fit.tag, fit.model = phi, rate, quantity, o.tag, o.model
         out[#out + 1] = fit
       else
         out[#out + 1] = {phi = phi, rate = rate, quantity = quantity, failed = fit}
@@ -119,13 +158,37 @@ function M.crossover(points, quantity, o)
   return out
 end
 
+-- The points whose kept runs are all steady (bagnold.points: a point
+-- stands on its steady runs where it has two), or whose steadiness is
+-- not known; and the others.
+function M.steady(points)
+  local kept, left = {}, {}
+  for _, p in ipairs(points) do
+    if p.steady ~= nil and p.steady < 1 then left[#left + 1] = p else kept[#kept + 1] = p end
+  end
+  return kept, left
+end
+
+-- The crossover fits a verdict or a figure may use: fitted at each phi to
+-- its steady points, and located (below); those fitted that did not
+-- locate their Q* come second, failed fits in neither.
+function M.crossovers(points, quantity, o)
+  local steady = M.steady(points)
+  local good, beyond = {}, {}
+  for _, f in ipairs(M.crossover(steady, quantity, o)) do
+    if M.located(f, steady) then good[#good + 1] = f
+    elseif not f.failed then beyond[#beyond + 1] = f end
+  end
+  return good, beyond
+end
+
 -- Whether a crossover fit located its Q*: inside the Q sampled at its phi
 -- and rate (points: those it was fitted to), and to better than its own
 -- size. Outside, the data do not fix it, and its error lets anything pass.
 function M.located(fit, points)
   if fit.failed then return false end
   local lo, hi = math.huge, -math.huge
-  for _, p in ipairs(M.select(points, {phi = fit.phi, rate = fit.rate})) do
+  for _, p in ipairs(M.select(points, sweep_of(fit, {phi = fit.phi, rate = fit.rate}))) do
     lo, hi = math.min(lo, p.Q), math.max(hi, p.Q)
   end
   local Qstar = math.abs(fit.p.Qstar)
@@ -156,7 +219,7 @@ end
 function M.power_law(points, quantity, o)
   o = o or {}
   local phiJ = o.phiJ or M.phiJ
-  local match = {rate = o.rate or slowest(points)}
+  local match = sweep_of(o, {rate = o.rate or slowest(points, o)})
   if o.Q then match.Q = o.Q end
   local pts = {}
   for _, p in ipairs(M.select(points, match, "phi")) do
@@ -173,7 +236,7 @@ end
 -- the slope from a first pass.
 function M.constitutive(points, o)
   o = o or {}
-  local pts = o.Q and M.select(points, {Q = o.Q}, "I") or points
+  local pts = M.select(points, sweep_of(o, {Q = o.Q}), "I")
   local I, phi, mu, eI, emu = {}, {}, {}, {}, {}
   for _, p in ipairs(pts) do
     if p.I == p.I and p.err.I > 0 and p.mu == p.mu then
@@ -210,7 +273,8 @@ end
 -- lies between the densest unjammed phi and the loosest jammed one (the
 -- bracket, free of any form), and B_p = c (phi_J - phi)^(-beta) fitted
 -- with phi_J free over the densest `window` (4) unjammed phi at the slower
--- rate places it (its errors scaled by sqrt(chi2/dof) where it misfits).
+-- rate places it (its errors scaled by sqrt(chi2/dof) where it misfits,
+-- once, by the fit).
 -- o = {model, slow, fast, window}; returns {below, above (nil: none
 -- jammed), jammed = {[phi] = true}, fit (nil: fewer than window points, or
 -- failed), why (when no fit)}.
@@ -243,9 +307,7 @@ function M.jamming(points, o)
   local ok, fit = pcall(bagnold.fit, {model = "power", x = x, y = y, err = e,
                                       start = {phiJ = (x[#x] + top) / 2,
                                                c = y[#y] * ((top - x[#x]) / 2) ^ 2, beta = 2}})
-  if ok then
-    local scale = math.sqrt(math.max(1, fit.chi2_dof))
-    for k, v in pairs(fit.err) do fit.err[k] = v * scale end
+  if ok then  -- its errors scaled by sqrt(chi2/dof) already, by the fit
     fit.lo, fit.hi = x[1], x[#x]
     out.fit = fit
   else
@@ -258,7 +320,8 @@ end
 -- (the reference's Fig. 14a), least squares with equal weights (phi is
 -- set, not measured); the errors from the scatter about the line.
 function M.linear_phi(points, o)
-  local pts = o and o.Q and M.select(points, {Q = o.Q}, "I") or points
+  o = o or {}
+  local pts = M.select(points, sweep_of(o, {Q = o.Q}), "I")
   local n, sx, sy, sxx, sxy = 0, 0, 0, 0, 0
   for _, p in ipairs(pts) do
     if p.I == p.I then

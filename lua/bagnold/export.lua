@@ -56,6 +56,10 @@ function M.elements(spec)
 end
 
 function M.xyz(file, name, out, elements)
+  if bagnold.same_file(file, out) then
+    error("bagnold export: " .. out .. " is the file read (" .. file .. "): give another to "
+          .. "write", 0)
+  end
   local ok, t = pcall(bagnold.read_frames, file, name)
   if not ok then error("bagnold export: " .. tostring(t):gsub("^bagnold.read_frames: ", ""), 0) end
   local f, err = io.open(out, "w")

@@ -185,11 +185,10 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
   local lo, hi = math.huge, -math.huge
   local rate = main_rate(points)
   for k, src in ipairs(sources) do
-    local good, beyond = {}, {}
-    for _, f in ipairs(analysis.crossover(points, src[1], {rate = rate})) do
-      if analysis.located(f, points) then good[#good + 1] = f
-      elseif not f.failed then beyond[#beyond + 1] = string.format("%g", f.phi) end
-    end
+    -- the fits the account judges: steady points, located Q* (analysis.crossovers)
+    local good, unlocated = analysis.crossovers(points, src[1], {rate = rate})
+    local beyond = {}
+    for _, f in ipairs(unlocated) do beyond[#beyond + 1] = string.format("%g", f.phi) end
     if #beyond > 0 then
       notes[#notes + 1] = string.format("qstar_phi, q_phi: %s's Q* not located at φ = %s (outside "
                                         .. "the Q sampled or its error above it): left out", src[1],
@@ -211,7 +210,8 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
         local ok, fit = pcall(analysis.qstar, good, {phiJ = which[1]})
         if ok then
           local line = {x = {}, y = {}, lines = true, color = -1, dt = which[1] and 1 or 2,
-                        label = string.format("fit, %s: x = %.2f", which[2], fit.p.x)}
+                        label = string.format("fit, %s: x = %.2f ± %.2f", which[2], fit.p.x,
+                                              fit.err.x)}
           for i = 0, 40 do
             local phi = lo + (hi - lo) * i / 40
             line.x[#line.x + 1], line.y[#line.y + 1] = phi, bagnold.fit_eval("qstar", fit.p, phi)

@@ -422,7 +422,12 @@ local function draw_one(fig, wanted, pts, runs, store, out, files, notes)
       os.remove(out .. "/" .. n .. ".svg")
     end
   end
-  local specs, why = fig.make(pts, runs, store, out, notes)
+  local ok, specs, why = pcall(fig.make, pts, runs, store, out, notes)
+  if not ok then  -- a figure of a sweep the directory does not hold is skipped, saying so
+    local unheard = tostring(specs):match("analysis: (no point of .*)$")
+    if not unheard then error(specs, 0) end
+    specs, why = nil, unheard
+  end
   if specs == "drawn" then
     files[#files + 1] = out .. "/" .. fig.names[1] .. ".png"
     files[#files + 1] = out .. "/" .. fig.names[1] .. ".svg"

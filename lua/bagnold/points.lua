@@ -7,6 +7,21 @@
 --                        alpha, ratio) in order of appearance and combined (bagnold.combine):
 --                        a point has every quantity and its error (err), and limit on the
 --                        rungs of a hard-core ladder. protocol.points is this function.
+--                        The rule that selects a point's runs, the one rule of
+--                        summary.csv, bagnold table, bagnold plot and the account: where
+--                        two or more of its runs are steady, the point stands on those,
+--                        its other runs left out (left_out counts them); with fewer it
+--                        keeps every run, and its steady (the fraction of its runs that
+--                        are) says it is not steady.
+--                        A point's error: the larger of its runs' scatter (the standard
+--                        error of their mean) and their errors propagated, sqrt(sum
+--                        e^2) / n; where a run's error is unknown (NaN), the scatter
+--                        alone; with one run, that run's. chi2[q] is the chi^2/dof of
+--                        its runs about their mean with their own errors, and agree
+--                        false where that of B_p, B_sigma or mu lies beyond the 99%
+--                        interval of chi^2(n - 1)/(n - 1) (chi2_99).
+--   chi2_99(k)           the 99% interval (lo, hi) of chi^2(k)/k (Wilson and Hilferty's cube,
+--                        within 0.5% of the exact for k >= 10, 2% at k = 2)
 --   combine(records)     one point from the records of its runs
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
 --                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
@@ -76,6 +91,28 @@ function M.with_error(fmt, x, e)
   return string.format(fmt .. " ± %.2g", x, e)
 end
 
+function M.chi2_99(k)
+  local function q(z)
+    local c = 2 / (9 * k)
+    return (1 - c + z * math.sqrt(c)) ^ 3
+  end
+  return q(-2.5758), q(2.5758)  -- the normal's quantiles at 0.005 and 0.995
+end
+
+-- chi^2/dof of values about their mean, each with its error; NaN with
+-- fewer than two, or where an error is unknown or 0.
+function M.chi2_dof(values, errors)
+  local n, mean, sum = #values, 0, 0
+  if n < 2 then return 0 / 0 end
+  for _, v in ipairs(values) do mean = mean + v / n end
+  for i, v in ipairs(values) do
+    local e = errors[i]
+    if not (e > 0) then return 0 / 0 end
+    sum = sum + ((v - mean) / e) ^ 2
+  end
+  return sum / (n - 1)
+end
+
 -- The quantities combined over runs: every number measure returns with an error.
 function M.combine(records)
   local first = records[1].measurement
@@ -84,7 +121,7 @@ function M.combine(records)
                  tag = r1.tag, alpha = first.alpha, ratio = first.ratio, mixture = first.mixture,
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
-                 agree = r1.agree, err = {}}
+                 agree = r1.agree, err = {}, chi2 = {}}
   point.friction_mu, point.friction_kt = M.friction_of(first)
   for name in pairs(first.err) do
     local means, errs = {}, {}
@@ -97,7 +134,15 @@ function M.combine(records)
       errs[i] = r.measurement.err[name]
     end
     point[name], point.err[name] = bagnold.combine(means, errs)
+    point.chi2[name] = M.chi2_dof(means, errs)
   end
+  point.runs_agree = true
+  for _, q in ipairs{"Bp", "Bs", "mu"} do
+    local c = point.chi2[q]
+    if c and c == c and c > select(2, M.chi2_99(#records - 1)) then point.runs_agree = false end
+  end
+  if #records < 2 then point.runs_agree = nil end
+  point.chi2_Bp, point.chi2_Bs, point.chi2_mu = point.chi2.Bp, point.chi2.Bs, point.chi2.mu
   -- at constant volume phi is the parameter (runs from before phi was
   -- measured have none); at constant pressure it is the measured mean
   point.pressure = r1.pressure or first.pressure
@@ -135,7 +180,15 @@ function M.of(runs)
     end
     table.insert(by_key[key], r)
   end
-  for i, group in ipairs(points) do points[i] = M.combine(group) end
+  for i, group in ipairs(points) do
+    local steady, kept = 0, {}
+    for _, r in ipairs(group) do steady = steady + (r.measurement.steady == true and 1 or 0) end
+    for _, r in ipairs(group) do
+      if steady < 2 or r.measurement.steady ~= false then kept[#kept + 1] = r end
+    end
+    points[i] = M.combine(kept)
+    points[i].left_out = #group - #kept
+  end
   M.mark_limits(points)
   return points
 end

@@ -6,7 +6,10 @@
 --   require("bagnold.table").rows(dir)     the two tables, as Lua rows
 --
 -- runs.csv has a row per finished run; summary.csv a row per (phi, Q,
--- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.points). Both carry
+-- rate, dt, tag, dissipation law and dynamics) point, the runs combined (bagnold.points: on
+-- its steady runs where it has two or more, left_out counting the others; runs_agree 0
+-- where the chi^2/dof of its runs about their mean, chi2_Bp, chi2_Bs or chi2_mu, lies
+-- beyond the 99% interval, and empty for one run). Both carry
 -- every quantity of measure and its error (X, X_err), sorted numerically
 -- by pressure, phi, Q, rate, then tag, dissipation and dynamics (and run). A sweep rewrites them as its runs finish
 -- (in the process that farms them out: workers do not race for them), each whole and atomically (written under
@@ -20,7 +23,8 @@ local M = {}
 local run_keys = {"name", "phi", "pressure", "Q", "rate", "N", "run", "seed", "tag",
                   "dissipation", "dynamics", "dt", "dt_rule", "alpha", "ratio", "samples"}
 local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag", "dissipation",
-                    "dynamics", "alpha", "ratio", "runs", "limit"}
+                    "dynamics", "alpha", "ratio", "runs", "left_out", "runs_agree", "chi2_Bp",
+                    "chi2_Bs", "chi2_mu", "limit"}
 -- and a size mixture's (its text, params.h), where some row has one, and
 -- friction's, where some row has it (tables of bidisperse frictionless runs
 -- keep their columns), and an oscillatory drive's, where some row has one
@@ -52,8 +56,9 @@ local function before(a, b)
   for _, k in ipairs{"pressure", "phi", "Q", "rate"} do
     if a[k] ~= b[k] then return (a[k] or 0) < (b[k] or 0) end
   end
-  for _, k in ipairs{"tag", "dissipation", "dynamics"} do
-    if (a[k] or "") ~= (b[k] or "") then return (a[k] or "") < (b[k] or "") end
+  for _, k in ipairs{"tag", "dissipation", "dynamics"} do  -- as text: a hostile tag may be a number
+    local x, y = tostring(a[k] or ""), tostring(b[k] or "")
+    if x ~= y then return x < y end
   end
   return (a.run or 0) < (b.run or 0)
 end

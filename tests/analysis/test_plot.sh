@@ -31,6 +31,16 @@ grep -q "^note: qstar_phi, q_phi: skipped, needs crossover fits" "$work/notes.tx
 for f in qstar_phi q_phi; do
   [ -s "$work/paper/$f.png" ] || fail "$f is not drawn from data/paper's located fits"
 done
+# one set of numbers: the figure's legend prints the account's x (phi_J
+# fixed), drawn from the same data by the same fits
+"$bagnold" run --quiet "$here/../../scripts/claims.lua" data="$here/../../data/paper"   out="$work/account.md" > /dev/null 2>&1 || fail "the account"
+account=$(grep "φ_J = 0.84335 fixed: x |" "$work/account.md" | cut -d'|' -f4 | sed 's/ //g')
+legend=$(grep -o "fixed: x = [0-9.]* ± [0-9.]*" "$work/paper/qstar_phi.svg" | head -n 1 \
+         | sed 's/.*x = //; s/ //g')
+awk -v a="$account" -v l="$legend" 'BEGIN {
+  split(a, x, "±"); split(l, y, "±");
+  exit !(x[1] != "" && y[1] != "" && (x[1] - y[1])^2 < 1e-4 && (x[2] - y[2])^2 < 1e-4) }' \
+  || fail "qstar_phi's legend says x = $legend, the account $account"
 for f in $names; do
   [ "$f" = G_gamma0 ] && continue  # oscillatory runs' (tests/lua/test_oscillate.lua draws it)
   case $f in qstar_phi|q_phi) [ -s "$work/fig/$f.png" ] || continue ;; esac  # above

@@ -332,6 +332,30 @@ def _():
     assert len(summary) == 3 and sorted(summary["ratio"]) == [1.3, 1.4, 1.4], summary
 
 
+# ---- odd values that must not break a table ---------------------------------
+
+@case("table: a tag of text beside a tag of a number sorts, and nothing breaks")
+def _():
+    d = fresh("mixed_tags")
+    set_attr(d, NAMES[0], "tag", "x")
+    set_attr(d, NAMES[1], "tag", 5)
+    rc, out = run(["table", d])
+    assert rc == 0 and out.count("\n") >= 4, out
+
+
+@case("export never writes over the file it reads")
+def _():
+    d = fresh("export_self")
+    path = os.path.join(d, "runs", NAMES[0] + ".h5")
+    with open(path, "rb") as f:
+        before = f.read()
+    for out_path in (path, os.path.join(d, "runs", ".", NAMES[0] + ".h5")):
+        rc, out = run(["export", path, "--xyz", out_path])
+        assert rc == 1 and "is the file read" in out, out
+    with open(path, "rb") as f:
+        assert f.read() == before, "the input was changed"
+
+
 # ---- links planted where bagnold writes in place ------------------------------
 
 DUMP = """
