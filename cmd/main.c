@@ -494,7 +494,9 @@ int main(int argc, char **argv)
     }
     lua_pushcfunction(L, pmain);
     lua_pushlightuserdata(L, &c);
+    bg_progress_watch(L);  /* a script's own loop stops on a signal too */
     int status = lua_pcall(L, 1, LUA_MULTRET, 0);  /* an error opening the libraries, too */
+    bg_progress_watch(NULL);
     const int ran = status == LUA_OK;  /* pmain returned: its status, a message below */
     if (ran)
         status = (int)lua_tointeger(L, -1);

@@ -12,8 +12,11 @@
 #include <unistd.h>
 #include <bagnold/measure.h>
 #include <bagnold/observe.h>
+#include <lauxlib.h>
+#include <lua.h>
 
 volatile sig_atomic_t bg_interrupted = 0;
+static lua_State *watched;  /* the script's state, stopped by a hook where Lua runs */
 static volatile sig_atomic_t stop_signal = 0;  /* the last signal counted */
 static int draw_enabled = 0;
 static int quiet_mode = 0;
@@ -24,12 +27,30 @@ static double thermo_strain = 0;    /* --thermo-every strain=X; 0: none */
 /* A repeated SIGINT is a person who will not wait for the checkpoint; a
  * batch system's signal is counted once, however often it comes (SLURM may
  * signal a worker itself and its parent, which forwards it). */
+/* The hook a stop sets: Lua code that never enters the engine (a loop of
+ * a script's own) is stopped at its next instruction, as the stock lua
+ * stops it; the engine's own runs stop at their safe points, and never
+ * see the hook, which runs only where Lua does. */
+static void stop_lua(lua_State *L, lua_Debug *ar)
+{
+    (void)ar;
+    lua_sethook(L, NULL, 0, 0);
+    luaL_error(L, "interrupted by %s", bg_progress_signal_name(bg_progress_stop_signal()));
+}
+
 static void on_stop(int sig)
 {
     if (bg_interrupted < (sig == SIGINT ? 100 : 1)) {
         bg_interrupted = bg_interrupted + 1;
         stop_signal = sig;
     }
+    if (watched)  /* lua_sethook may be called from a signal handler (lua.c does) */
+        lua_sethook(watched, stop_lua, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+}
+
+void bg_progress_watch(lua_State *L)
+{
+    watched = L;
 }
 
 static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU, SIGUSR1};

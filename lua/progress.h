@@ -34,6 +34,11 @@ double bg_progress_wall(void);
 /* Installs the handlers of the stop signals and decides whether to draw (quiet: never). */
 void bg_progress_setup(int quiet);
 
+/* The Lua state a stop signal interrupts where it runs Lua code (NULL:
+ * none): a hook raises "interrupted by SIGTERM" at its next instruction. */
+struct lua_State;
+void bg_progress_watch(struct lua_State *L);
+
 /* Whether progress is drawn (a terminal, not --quiet). */
 /* What a line written to stderr starts with so that it does not run into
  * a progress bar drawn there (by this process or a -j parent): "\r\033[K"

@@ -137,4 +137,13 @@ check.eq(rc, 130, "SIGINT exits 130: " .. out)
 check.ok(out:find("started", 1, true) and out:find("closed", 1, true), "closed on SIGINT: " .. out)
 check.ok(out:find("interrupted", 1, true), "says interrupted")
 os.remove(tmp)
+-- a script's own endless loop, which never enters the engine, stops on
+-- SIGTERM and on SIGINT too (a hook, as the stock lua's); a SIGKILL after
+-- 30 s only keeps a failure from hanging the suite (rc 137)
+for _, sig in ipairs{{"TERM", 143}, {"INT", 130}} do
+  out = sh(exe .. " run -e 'while true do end' & p=$!; sleep 0.5; kill -" .. sig[1] .. " $p; "
+           .. "(sleep 30; kill -9 $p 2>/dev/null) & w=$!; wait $p; echo rc=$?; kill $w 2>/dev/null")
+  check.ok(out:find("rc=" .. sig[2], 1, true) and out:find("interrupted", 1, true),
+           "a Lua loop stops on SIG" .. sig[1] .. ": " .. out)
+end
 check.done()
