@@ -457,6 +457,15 @@ static void check_parameters(h5_ctx *c, const bg_run_record *rec)
         }
 }
 
+/* The attribute named name, or NULL. */
+static const bg_attr *attr_of(const bg_run_record *rec, const char *name)
+{
+    for (size_t a = 0; a < rec->nattrs; a++)
+        if (!strcmp(rec->attrs[a].name, name))
+            return &rec->attrs[a];
+    return NULL;
+}
+
 /* What a reader can check of a record beyond its shapes: the numbers a
  * measurement cannot have produced (a damaged or crafted file). */
 static void check_record(h5_ctx *c, const bg_run_record *rec)
@@ -465,6 +474,18 @@ static void check_record(h5_ctx *c, const bg_run_record *rec)
     check_parameters(c, rec);
     if (c->status != BG_OK)
         return;
+    /* an oscillation's record carries its drive, which its readers group by */
+    const bg_attr *kind = attr_of(rec, "kind");
+    if (kind && kind->string && !strcmp(kind->string, "oscillate"))
+        for (const char *const *k = (const char *const[]){"amplitude", "period", "cycles", NULL};
+             *k; k++) {
+            const bg_attr *d = attr_of(rec, *k);
+            if (!d || d->string || !isfinite(d->number)) {
+                h5_fail(c, BG_EFORMAT, "run '%s': kind = \"oscillate\" without a finite %s",
+                        rec->name, *k);
+                return;
+            }
+        }
     for (size_t a = 0; a < rec->nattrs; a++)
         if (!strcmp(rec->attrs[a].name, "N") && !rec->attrs[a].string
             && rec->attrs[a].number != m->N) {

@@ -146,4 +146,13 @@ for _, sig in ipairs{{"TERM", 143}, {"INT", 130}} do
   check.ok(out:find("rc=" .. sig[2], 1, true) and out:find("interrupted", 1, true),
            "a Lua loop stops on SIG" .. sig[1] .. ": " .. out)
 end
+-- and bagnold plot, some 6 s over data/paper, exits 130 on SIGINT (it
+-- ignored the signal and exited 0)
+local paper = arg[0]:gsub("[^/]*$", "") .. "../../data/paper"
+local figs = os.tmpname()
+os.remove(figs)
+out = sh(exe .. " plot '" .. paper .. "' -o '" .. figs .. "' & p=$!; sleep 1; kill -INT $p; "
+         .. "(sleep 60; kill -9 $p 2>/dev/null) & w=$!; wait $p; echo rc=$?; kill $w 2>/dev/null")
+check.ok(out:find("rc=130", 1, true), "bagnold plot stops on SIGINT: " .. out)
+os.execute("rm -rf '" .. figs .. "'")
 check.done()

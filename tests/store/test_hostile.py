@@ -343,6 +343,15 @@ def _():
     assert rc == 0 and out.count("\n") >= 4, out
 
 
+@case("a run claiming an oscillation without its drive is skipped, named")
+def _():
+    d = fresh("oscillate_no_drive")
+    set_attr(d, NAMES[0], "kind", "oscillate")
+    for args in (["table", d], ["table", d, "--write"], ["plot", d, "-o", os.path.join(d, "f")]):
+        rc, out = run(args)
+        assert rc == 0 and NAMES[0] in out and "oscillate" in out, out
+
+
 @case("export never writes over the file it reads")
 def _():
     d = fresh("export_self")
