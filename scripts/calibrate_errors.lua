@@ -13,9 +13,12 @@
 -- The points (ERRORS.md says why each):
 --   short  phi 0.835, Q 1, N 1024, windows of 0.3, 0.5 and 1 strain at 1e-5:
 --          the short windows of the campaign's slowest rungs
---   hot    phi 0.78, Q 500, N 1024, 1e-4, dt = "accurate": hot, elastic
+--   hot    phi 0.78, Q 500, N 256, 1e-4, dt = "accurate": hot, elastic
 --   jam    phi 0.83, Q 1, N 1024, 1e-4: near phi_J
 --   band   phi 0.60, Q 1, N 1024, 1e-4: the banded flow
+-- (the ladders' last rungs are long where the stress relaxes slowly after
+-- a change of rate: at 2 strain of 1e-4 every run at Q 500 and at phi 0.60
+-- still relaxed, its B_p falling window by window)
 --   test   phi 0.80, Q 1, N 256, 1e-3, a window of 2 strain: the short
 --          variant the test suite runs (tests/scripts/test_calibrate.sh)
 --   blocking  the figure of ERRORS.md (figure=DIR): one run of 800 strain
@@ -83,13 +86,13 @@ if a.point == "blocking" then
 end
 
 local points = {
-  {name = "short", N = 1024, phi = 0.835, Q = 1, rate = 1e-5, ladder = {{1e-4, 3}, {1e-5, 1}},
+  {name = "short", N = 1024, phi = 0.835, Q = 1, rate = 1e-5, ladder = {{1e-4, 3}, {1e-5, 3}},
    windows = {0.3, 0.5, 1}},
-  {name = "hot", N = 1024, phi = 0.78, Q = 500, rate = 1e-4, dt = "accurate",
-   ladder = {{1e-3, 3}, {1e-4, 2}}, windows = {0.5, 1, 2, 4}},
+  {name = "hot", N = 256, phi = 0.78, Q = 500, rate = 1e-4, dt = "accurate",
+   ladder = {{1e-3, 5}, {1e-4, 15}}, windows = {0.5, 1, 2, 4}},
   {name = "jam", N = 1024, phi = 0.83, Q = 1, rate = 1e-4, ladder = {{1e-3, 3}, {1e-4, 2}},
    windows = {0.5, 1, 2, 4}},
-  {name = "band", N = 1024, phi = 0.60, Q = 1, rate = 1e-4, ladder = {{1e-3, 3}, {1e-4, 2}},
+  {name = "band", N = 1024, phi = 0.60, Q = 1, rate = 1e-4, ladder = {{1e-3, 3}, {1e-4, 15}},
    windows = {0.5, 1, 2, 4}},
   {name = "test", N = 256, phi = 0.80, Q = 1, rate = 1e-3, ladder = {{1e-3, 3}}, windows = {2}},
 }
@@ -131,7 +134,7 @@ local function calibrate(task)
   for _, w in ipairs(p.windows) do
     local r = store:read(run_name(p, seed, w))
     out[w] = {}
-    for _, q in ipairs(quantities) do out[w][q] = {r[q], r.err[q]} end
+    for _, q in ipairs(quantities) do out[w][q] = {r[q], r.err[q], r.steady} end
   end
   return out
 end
@@ -156,18 +159,21 @@ end
 local Z99 = 2.5758  -- the normal quantile at 0.995
 
 -- The report: per point, window and quantity, the z-scores' variance over
--- the runs whose error is known, and how many are not.
-local lines = {"| point | window (strain) | quantity | runs with an error | var(z) | 99% interval | verdict |",
+-- the runs that are steady with a known error (an error is a claim about
+-- a steady window only: a run still relaxing is flagged, and its mean
+-- moves by more than its error says), and how many those are.
+local lines = {"| point | window (strain) | quantity | steady runs with an error | var(z) | 99% interval | verdict |",
                "|---|---|---|---|---|---|---|"}
 local failures = 0
 for _, p in ipairs(chosen) do
   for _, w in ipairs(p.windows) do
     for _, q in ipairs(quantities) do
-      local xs, es = {}, {}
+      local xs, es, runs = {}, {}, 0
       for i, t in ipairs(tasks) do
         if t.point == p then
           local v = results[i][w][q]
-          xs[#xs + 1], es[#es + 1] = v[1], v[2]
+          runs = runs + 1
+          if v[3] then xs[#xs + 1], es[#es + 1] = v[1], v[2] end
         end
       end
       local mean = 0
@@ -184,12 +190,13 @@ for _, p in ipairs(chosen) do
         for _, v in ipairs(z) do var = var + (v - zm) ^ 2 / (n - 1) end
       end
       local lo, hi = chi2_over_k(n - 1, -Z99), chi2_over_k(n - 1, Z99)
-      local verdict = n < 3 and "unknown: too few errors"
+      local verdict = n < 3 and "unknown: too few steady runs with an error"
                       or (var >= lo and var <= hi) and "calibrated"
                       or var > hi and "too small" or "too large"
       if verdict ~= "calibrated" and w >= 1 then failures = failures + 1 end
-      lines[#lines + 1] = string.format("| %s | %g | %s | %d of %d | %s | %s | %s |", p.name, w,
-                                        q, n, #xs, n >= 3 and string.format("%.2f", var) or "—",
+      lines[#lines + 1] = string.format("| %s | %g | %s | %d of %d (%d steady) | %s | %s | %s |",
+                                        p.name, w, q, n, runs, #xs,
+                                        n >= 3 and string.format("%.2f", var) or "—",
                                         n >= 3 and string.format("%.2f–%.2f", lo, hi) or "—",
                                         verdict)
     end

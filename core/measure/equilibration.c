@@ -15,9 +15,10 @@
  * blind to the first kind: a spike 1000 times the steady value relaxing
  * over 1% of a run raises var and err alike and leaves g as it is, so the
  * window kept it (test_equilibration). MSER's known fault, a spurious
- * minimum near the end of a noisy series, is kept off by the candidates
- * (each leaves at least 5% of the series, BG_EQUIL_MIN_TAIL samples) and
- * by the steady judgement, which refuses a start past half the run.
+ * minimum near the end of a series, is kept off by the candidates, which
+ * lie in the first half (as MSER's practice has it): a late window's short
+ * tail sees too little of a slow wander, so its variance and g are both
+ * too small (the energy of runs at N 256 had its minimum at 0.86-0.92).
  *
  * g = n err^2 / var, err the block-averaged error (stats.h), so that g and
  * the error bars measure reports agree by construction. Every candidate
@@ -26,8 +27,9 @@
  * error has not converged (its longest blocks still correlated, as a
  * transient left in it makes them) has no error and is passed over; with
  * no candidate converged the start is 0 and g NaN, and the run is not
- * steady. A window is judged steady only if, besides starting within half
- * the run (measure.h), its two halves agree: Geweke's diagnostic (1992),
+ * steady: so is a relaxation that outlasts half the run. A window is
+ * judged steady only if, besides an error that converged, its two halves
+ * agree: Geweke's diagnostic (1992),
  * the difference of their means over their combined errors, a half's
  * error from the window's (sqrt 2 times it) where its own has not
  * converged. */
@@ -93,7 +95,11 @@ bg_equil bg_equil_detect(const double *x, size_t n, size_t stride, size_t step)
     size_t tail = n / 20 > BG_EQUIL_MIN_TAIL ? n / 20 : BG_EQUIL_MIN_TAIL;
     if (step < 1)
         step = 1;
-    size_t candidates = 1 + (n > tail ? (n - tail) / step : 0);
+    /* candidates in the first half only: a late window's short tail sees
+     * too little of a slow wander, its variance and g both too small, and
+     * MSER would take it (E of a run at N 256 did, at 0.86-0.92 of it) */
+    const size_t last = n / 2 < n - tail ? n / 2 : (n > tail ? n - tail : 0);
+    size_t candidates = 1 + last / step;
     double *err2 = malloc(candidates * sizeof *err2), *gs = malloc(candidates * sizeof *gs);
     bg_equil best = {0, NAN, NAN};
     if (!err2 || !gs) {

@@ -31,8 +31,8 @@ typedef struct bg_equil {
     double n_eff;  /* (n - start) / g */
 } bg_equil;
 
-/* The candidate start among 0, step, 2 step, ... (those that leave at
- * least max(BG_EQUIL_MIN_TAIL, n / 20) samples) whose error has converged
+/* The candidate start among 0, step, 2 step, ... up to n / 2 (and leaving
+ * at least max(BG_EQUIL_MIN_TAIL, n / 20) samples) whose error has converged
  * that minimises the error of the mean of x[start ..], var g / (n -
  * start); the earliest on ties. With too few samples for two candidates,
  * start 0; with none whose error converged, start 0 and g, n_eff NaN. */

@@ -89,10 +89,11 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
  * not steady, nor one whose window's error has not converged (stats.h), nor
  * one whose window's halves differ by more than BG_STEADY_MAX_DRIFT
  * combined errors in p, sigma or E (equilibration.h). Half, as the
- * paper's own discard: a detector that rejects windows its blocks see
- * correlated picks ever later starts in a relaxation longer than the run,
- * where the drift hides in the noise (test_equilibration: 97 of 100 such
- * runs found at half, 17 at 90%). */
+ * paper's own discard, and as far as the detector's candidates go: one
+ * that passes over windows its blocks see correlated would otherwise pick
+ * ever later starts in a relaxation longer than the run, where the drift
+ * hides in the noise (test_equilibration: 84 of 100 such runs found now,
+ * 17 with candidates and this bound at 90%). */
 #define BG_STEADY_MAX_TRANSIENT 0.5
 #define BG_STEADY_MAX_DRIFT 3.0
 

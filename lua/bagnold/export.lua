@@ -62,6 +62,17 @@ function M.xyz(file, name, out, elements)
   end
   local ok, t = pcall(bagnold.read_frames, file, name)
   if not ok then error("bagnold export: " .. tostring(t):gsub("^bagnold.read_frames: ", ""), 0) end
+  for i = 1, t.N do  -- checked before anything is written
+    local s = t.species[i]
+    if math.type(s) ~= "integer" or s < 0 then
+      error(string.format("bagnold export: %s: disk %d has species %s, which no size class is "
+                          .. "(damaged?)", file, i, tostring(s)), 0)
+    elseif elements and s > 1 then
+      error(string.format("bagnold export: %s: disk %d is of size class %d, and --elements "
+                          .. "names two (small, big): export without --elements (size2, ...)",
+                          file, i, s), 0)
+    end
+  end
   local f, err = io.open(out, "w")
   if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
   local kinds = {[0] = "small", [1] = "big"}

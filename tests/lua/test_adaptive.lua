@@ -11,9 +11,9 @@ local bagnold = require "bagnold"
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
 
-local function mean(xs, from)
+local function mean(xs, from, to)
   local s, n = 0, 0
-  for k = from, #xs do s, n = s + xs[k], n + 1 end
+  for k = from, to or #xs do s, n = s + xs[k], n + 1 end
   return s / n
 end
 
@@ -25,10 +25,12 @@ do
                                 .. "%.3g, steady = %s\n", m.discard, m.measured, m.g, m.n_eff,
                                 tostring(m.steady)))
   check.near(m.measured, 2, 1e-9, "the strain measured")
-  check.ok(m.discard > 0.5 * m.measured, "the detected discard exceeds the fixed half")
-  check.ok(m.discard <= m.measured, "the discard lies in the run")
-  local half = mean(m.series.Bp, #m.series.Bp // 2 + 1)
-  check.ok(m.Bp < half - 3 * m.err.Bp, "the window's B_p lies below the half's, which still relaxes")
+  -- its relaxation outlasts half the run: the detector, which starts no
+  -- window past the half, finds no steady one, and says so
+  check.ok(m.discard > 0 and m.discard <= 0.5 * m.measured + 1e-9, "the discard lies in the half")
+  check.eq(m.steady, false, "a relaxation longer than half the run is not steady")
+  local first = mean(m.series.Bp, 1, #m.series.Bp // 4)
+  check.ok(m.Bp < first, "the window's B_p lies below the first quarter's, which still relaxes")
   if m.g == m.g then
     check.near(m.n_eff, m.samples / m.g, 1e-9 * m.samples, "n_eff = samples / g")
     check.ok(m.g >= 1, "g >= 1")

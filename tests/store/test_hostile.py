@@ -352,6 +352,26 @@ def _():
         assert rc == 0 and NAMES[0] in out and "oscillate" in out, out
 
 
+@case("export refuses a species no size class is, and one --elements cannot name")
+def _():
+    d = fresh("export_species")
+    state = os.path.join(WORK, "species_state.h5")
+    rc, out = run(["run", "-e", "bagnold.system{N = 32, phi = 0.8}:save(%s, 's')" % lua_string(state)])
+    assert rc == 0, out
+    for bad, args, word in ((-1, [], "no size class"), (7, ["--elements", "small=H,big=He"], "--elements")):
+        with h5py.File(state, "r+") as f:
+            def spoil(name, obj):
+                if isinstance(obj, h5py.Dataset) and name.endswith("species"):
+                    v = obj[...]
+                    v.flat[0] = bad
+                    obj[...] = v
+            f.visititems(spoil)
+        xyz = os.path.join(WORK, "species%d.xyz" % bad)
+        rc, out = run(["export", state, "--xyz", xyz] + args)
+        assert rc == 1 and word in out, out
+        assert not os.path.exists(xyz), "a file was written"
+
+
 @case("export never writes over the file it reads")
 def _():
     d = fresh("export_self")
