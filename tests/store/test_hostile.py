@@ -372,6 +372,16 @@ def _():
         assert not os.path.exists(xyz), "a file was written"
 
 
+@case("a tag that is not UTF-8 is escaped in runs.csv, which pandas reads")
+def _():
+    d = fresh("bytes_tag")
+    set_attr(d, NAMES[0], "tag", np.bytes_(b"\xff\xfex\x1b[2J"))
+    rc, out = run(["table", d, "--write"])
+    assert rc == 0, out
+    runs = read_runs(d)
+    assert len(runs) == 4, runs
+
+
 @case("export never writes over the file it reads")
 def _():
     d = fresh("export_self")
