@@ -409,33 +409,28 @@ with open(dump_path, "w") as f:
 DUMPED = "N32_phi0.8_Q1_rate0.01_run1"
 
 
-def planted(name, plant):
-    """A directory whose trajectories/DUMPED.h5 is planted by plant(path, target)."""
+def refused_in_trajectories(name, plant, said):
+    """trajectories/DUMPED.h5 planted by plant(target, path): a new run and
+    a resumed one are refused, saying why, and the target is untouched."""
     d = os.path.join(WORK, name)
     os.makedirs(os.path.join(d, "trajectories"))
     target = victim(name + "_victim")
     plant(target, os.path.join(d, "trajectories", DUMPED + ".h5"))
-    return d, target
+    for args in (["run", "--quiet", dump_path, "out=" + d],
+                 ["run", "--quiet", "--resume", dump_path, "out=" + d]):
+        rc, out = run(args)
+        untouched(target)
+        assert rc == 1 and said in out and DUMPED in out, out
 
 
 @case("a symbolic link planted in trajectories/ is never written through")
 def _():
-    d, target = planted("traj_symlink", os.symlink)
-    for args in (["run", "--quiet", dump_path, "out=" + d],
-                 ["run", "--quiet", "--resume", dump_path, "out=" + d]):
-        rc, out = run(args)
-        untouched(target)
-        assert rc == 1 and "symbolic link" in out and DUMPED in out, out
+    refused_in_trajectories("traj_symlink", os.symlink, "symbolic link")
 
 
 @case("a hard link planted in trajectories/ is never written into")
 def _():
-    d, target = planted("traj_hardlink", os.link)
-    for args in (["run", "--quiet", dump_path, "out=" + d],
-                 ["run", "--quiet", "--resume", dump_path, "out=" + d]):
-        rc, out = run(args)
-        untouched(target)
-        assert rc == 1 and "hard links" in out, out
+    refused_in_trajectories("traj_hardlink", os.link, "hard links")
 
 
 @case("a hard-linked .lock is never truncated")
