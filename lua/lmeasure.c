@@ -93,6 +93,13 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
                                                    : (every = (int64_t)e, BG_OK);
         if (se != BG_OK)
             fail(L, s, "measure", se);
+        /* a sample per step is the most there can be: less than half a
+         * step asked for is a slip (a unit), not rounded up in silence */
+        const double step = !strcmp(sp->unit, "strain") ? bg_system_params(s)->rate * bg_system_dt(s)
+                            : !strcmp(sp->unit, "time") ? bg_system_dt(s) : 1.0;
+        if (e < 0.5 * step)
+            bg_lua_error(L, "measure: every = %.9g %s is shorter than one step (%.6g %s): "
+                         "sample at most every step", e, sp->unit, step, sp->unit);
     }
     return every < 1 ? 1 : every;
 }

@@ -617,7 +617,7 @@ function M.cost(o)
 end
 
 -- protocol.hardcore{N, phi, Q, rates, runs, strain, measure = {...},
---   agree = {Bp = 2, Bs = 2}, out, ...}: per (phi, Q) a ladder down the
+--   agree = {Bp = 2, Bs = 2} (the default), out, ...}: per (phi, Q) a ladder down the
 -- rates (each rung seeded from the one above, measured to measure.target
 -- with discard "auto" unless measure says otherwise) that stops at the
 -- first rung whose runs are steady and that agrees with the rung above in
@@ -714,11 +714,12 @@ function M.hardcore(o)
   for k in pairs(sweep_keys) do known[k] = true end
   check_keys("hardcore", o, known)
   if o.strain == nil then error("hardcore: option 'strain' is required", 2) end
-  check_agree(o.agree)
+  local agree = o.agree == nil and {Bp = 2, Bs = 2} or o.agree  -- the documented default
+  check_agree(agree)
   local spec = hardcore_spec(o)
   local chains, rates = M.chains(spec)
   if #rates < 2 then error("hardcore: give at least two rates: the limit is where two agree", 2) end
-  spec.agree_rule = points.agree_rule(o.agree)
+  spec.agree_rule = points.agree_rule(agree)
   local tasks = {}
   for _, chain in ipairs(chains) do  -- the runs of one (phi, Q) are consecutive
     if chain.run == 1 then tasks[#tasks + 1] = {chains = {}} end
@@ -735,7 +736,7 @@ function M.hardcore(o)
   local store = results.open("hardcore", o)
   local tables <close> = results.tables(store)
   local done = bagnold.parallel.map(tasks, function(t)
-    return hardcore_point(spec, t.chains, rates, store, o.agree)
+    return hardcore_point(spec, t.chains, rates, store, agree)
   end, function(noted)
     if type(noted) == "table" then spec.on_run(noted.record) else tables.finished() end
   end)

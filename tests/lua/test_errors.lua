@@ -60,4 +60,7 @@ E("'rates' must be a number or a non-empty list", protocol.ladder, {system = sys
 E("strain for phi", protocol.ladder, {system = sys, rates = {1e-3}, strain = function() return -1 end})
 E("unknown option 'phi_list'", protocol.sweep, {N = 64, phi_list = {0.8}, rates = {1e-3}, strain = 1})
 E("runs must be a whole number", protocol.sweep, {N = 64, phi = 0.8, rates = {1e-3}, strain = 1, runs = 0})
+-- a sampling interval under a step is a slip, said, not rounded up to one step
+E("every = 1e-09 strain is shorter than one step (0.0001 strain)", sys.measure, sys,
+  {strain = 0.01, every = 1e-9})
 check.done()

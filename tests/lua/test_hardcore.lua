@@ -70,6 +70,15 @@ check.eq(short.limits[1].reached, false, "not reached")
 table.sort(short.points, function(a, b) return a.rate > b.rate end)
 check.eq(short.points[2].limit, "not reached", "marked on the last rung")
 
+-- agree defaults to the documented {Bp = 2, Bs = 2}: the same ladder as
+-- one that says so
+local default = protocol.hardcore{N = 64, phi = 0.5, Q = 10, rates = {1e-1, 3e-2}, strain = 1,
+                                  seed = 2, measure = {target = {Bp = 0.03}, max_strain = 4}}
+local said = protocol.hardcore{N = 64, phi = 0.5, Q = 10, rates = {1e-1, 3e-2}, strain = 1,
+                               seed = 2, measure = {target = {Bp = 0.03}, max_strain = 4},
+                               agree = {Bp = 2, Bs = 2}}
+check.eq(default.limits[1].reached, said.limits[1].reached, "agree's default")
+check.eq(default.points[1].agree, "Bp=2,Bs=2", "agree's default is recorded")
 check.check_error("no such quantity", function()
   protocol.hardcore{N = 64, phi = 0.5, rates = {1e-1, 3e-2}, strain = 1, agree = {Bx = 2}} end)
 check.check_error("at least two rates", function()
