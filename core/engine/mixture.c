@@ -107,8 +107,11 @@ static bg_status check_discrete(const bg_mixture *m, int N, char *msg, size_t le
         FAIL("sizes: %d sizes given: a mixture has 1 to %d", m->count, BG_MIXTURE_SIZES);
     double sum = 0.0;
     for (int k = 0; k < m->count; k++) {
-        if (!(m->size[k] > 0.0 && isfinite(m->size[k])))
-            FAIL("sizes[%d] = %g: a diameter must be finite and > 0", k + 1, m->size[k]);
+        /* in units of the small disk's diameter of the paper: a box and a
+         * step from 1e300 overflow (L = inf), and the run blew up at once */
+        if (!(m->size[k] >= 1e-6 && m->size[k] <= 1e6))
+            FAIL("sizes[%d] = %g: a diameter must be in [1e-6, 1e6] (d_s, the unit of length)",
+                 k + 1, m->size[k]);
         if (!(m->fraction[k] > 0.0 && m->fraction[k] <= 1.0))
             FAIL("fractions[%d] = %g: a number fraction must be in (0, 1]", k + 1,
                  m->fraction[k]);

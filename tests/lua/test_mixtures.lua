@@ -52,8 +52,10 @@ check.ok(table.concat(other:diameters(), " ") ~= table.concat(poly:diameters(), 
 -- misuse, each named
 local S = "bagnold.system: "
 E("fractions sum to 1.1", bagnold.system, with{sizes = {1, 1.4}, fractions = {0.5, 0.6}})
-E("sizes[1] = -1: a diameter must be finite and > 0", bagnold.system,
+E("sizes[1] = -1: a diameter must be in [1e-6, 1e6]", bagnold.system,
   with{sizes = {-1, 1.4}, fractions = {0.5, 0.5}})
+E("sizes[1] = 1e+300: a diameter must be in [1e-6, 1e6]", bagnold.system,  -- the box overflowed
+  with{sizes = {1e300, 2e300}, fractions = {0.5, 0.5}})
 E("polydispersity width = 0.9: must be in (0, 0.5]", bagnold.system,
   with{polydispersity = {dist = "flat", width = 0.9}})
 E("give ratio or sizes, not both", bagnold.system,
