@@ -586,6 +586,11 @@ static int read_target(lua_State *L, bg_system *s, double *target, int64_t *max_
     if (n == 0)
         bg_lua_error(L, "measure: target names no quantity");
     double max_strain = bg_options_number(L, 2, "measure", "max_strain", 0);
+    if (!(max_strain >= 0 && isfinite(max_strain))) {  /* named as the option it is */
+        char v[32];
+        snprintf(v, sizeof v, isnan(max_strain) ? "NaN" : "%g", max_strain);
+        bg_lua_error(L, "measure: max_strain = %s: must be finite and >= 0", v);
+    }
     bg_status st = bg_steps_for_strain(s, max_strain, max_steps);
     if (st != BG_OK)
         fail(L, s, "measure", st);

@@ -153,7 +153,7 @@ bg_status bg_mixture_check(const bg_params *p, char *msg, size_t len)
     case BG_SIZES_FLAT:
     case BG_SIZES_LOGNORMAL:
         if (!(m->width > 0.0 && m->width <= wide))
-            FAIL("polydispersity width = %g: must be in (0, %g] (std(d) / mean(d))",
+            FAIL("polydispersity width = %.9g: must be in (0, %g] (std(d) / mean(d))",
                  m->width, wide);
         return BG_OK;
     default:

@@ -865,12 +865,19 @@ static hid_t open_dataset(h5_ctx *c, hid_t loc, const char *name, int rank,
     if (!good) {
         if (d >= 0)
             H5Dclose(d);
-        if (r != rank)
+        if (r != rank) {
             h5_fail(c, BG_EFORMAT, "dataset '%s' has rank %d, expected %d", name, r, rank);
-        else
-            h5_fail(c, BG_EFORMAT, "dataset '%s' has the wrong shape (%llu, expected %llu)",
-                    name, (unsigned long long)have[0],
-                    (unsigned long long)(dims ? dims[0] : 0));
+        } else {  /* the whole shapes: the first extents may be the ones that agree */
+            char got[96] = "", want[96] = "";
+            for (int k = 0; k < rank; k++) {
+                snprintf(got + strlen(got), sizeof got - strlen(got), "%s%llu", k ? ", " : "",
+                         (unsigned long long)have[k]);
+                snprintf(want + strlen(want), sizeof want - strlen(want), "%s%llu", k ? ", " : "",
+                         (unsigned long long)(dims ? dims[k] : 0));
+            }
+            h5_fail(c, BG_EFORMAT, "dataset '%s' has the shape (%s), expected (%s)", name, got,
+                    want);
+        }
         return -1;
     }
     return d;

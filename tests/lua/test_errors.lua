@@ -63,4 +63,9 @@ E("runs must be a whole number", protocol.sweep, {N = 64, phi = 0.8, rates = {1e
 -- a sampling interval under a step is a slip, said, not rounded up to one step
 E("every = 1e-09 strain is shorter than one step (0.0001 strain)", sys.measure, sys,
   {strain = 0.01, every = 1e-9})
+-- a message states the value given, as given
+E("max_strain = NaN: must be finite", sys.measure, sys,
+  {strain = 0.01, target = {Bp = 0.1}, max_strain = 0 / 0})
+E("polydispersity width = 0.5000001: must be in (0, 0.5]", bagnold.system,
+  {N = 64, phi = 0.8, polydispersity = {dist = "flat", width = 0.5000001}})
 check.done()
