@@ -167,17 +167,21 @@ static size_t candidate_step(const bg_measurement *m)
 
 /* What the detector finds in p, sigma and E: the latest of their
  * detected starts over all samples (the largest discard of the three),
- * and in the window from `first` the largest g and the largest drift. */
+ * and in the window from `first` the largest g and the largest drift of
+ * those whose error is known; whether the stresses' errors are (E's, a
+ * hot or dilute flow's kinetic energy wandering for strains, converges
+ * later than theirs, and where it has not it judges nothing). */
 typedef struct verdict {
     size_t start;
     double g, drift;
+    int stresses_known;
 } verdict;
 
 static verdict detect(const bg_measurement *m, size_t first)
 {
     const size_t n = m->nseries;
     double *x = malloc((n ? n : 1) * sizeof *x);
-    verdict v = {0, NAN, NAN};
+    verdict v = {0, NAN, NAN, 1};
     if (!x || n == 0) {
         free(x);
         return v;
@@ -189,9 +193,12 @@ static verdict detect(const bg_measurement *m, size_t first)
         const double g = bg_equil_inefficiency(x + first, n - first, 1);
         const double drift = fabs(bg_equil_drift(x + first, n - first, 1));
         v.start = e.start > v.start ? e.start : v.start;
-        /* the largest of the three, NaN (not known) if any is */
-        v.g = j == 0 || !(g <= v.g) ? g : v.g;
-        v.drift = j == 0 || !(drift <= v.drift) ? drift : v.drift;
+        if (j < 2)
+            v.stresses_known = v.stresses_known && isfinite(g);
+        if (isfinite(g) && !(g <= v.g))  /* the largest known (NaN: none known) */
+            v.g = g;
+        if (isfinite(drift) && !(drift <= v.drift))
+            v.drift = drift;
     }
     free(x);
     return v;
@@ -211,8 +218,8 @@ static void describe_window(bg_measurement *m, size_t first)
     q[BG_Q_measured].mean = per * (double)m->done / (double)m->every;
     q[BG_Q_g].mean = v.g;
     q[BG_Q_n_eff].mean = (double)(n - first) / v.g;
-    /* a window whose error is not known (g NaN) cannot be shown steady */
-    q[BG_Q_steady].mean = v.start <= BG_STEADY_MAX_TRANSIENT * n && isfinite(v.g)
+    /* a window whose stresses' errors are not known cannot be shown steady */
+    q[BG_Q_steady].mean = v.start <= BG_STEADY_MAX_TRANSIENT * n && v.stresses_known
                           && v.drift <= BG_STEADY_MAX_DRIFT ? 1.0 : 0.0;
 }
 
