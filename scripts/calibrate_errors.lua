@@ -77,8 +77,8 @@ if a.point == "blocking" then
   bagnold.make_dir(a.figure)
   bagnold.make_dir(a.out)
   bagnold.write_file(a.out, "blocking.csv", table.concat(rows, "\n") .. "\n")
-  local ok, why = plot.figure(a.figure, {name = "blocking", title = "blocking curves of one "
-    .. "800-strain run (φ 0.80, Q 1, N 256, rate 1e-3); vertical lines: W/16, the blocks of a W-strain window at the old rule's 16",
+  local ok, why = plot.figure(a.figure, {name = "blocking", title = "blocking curves, one "
+    .. "800-strain run (φ 0.80, Q 1, N 256, 1e-3); W/16: a W-strain window's 16 blocks",
     xlabel = "block length (strain)",
     ylabel = "g(b) = b var_b / var_1", logx = true, logy = true, marks = marks, series = series})
   print(ok and "drawn: " .. a.figure .. "/blocking.png" or "not drawn: " .. tostring(why))
