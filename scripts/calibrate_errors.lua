@@ -150,13 +150,7 @@ end
 local results = bagnold.parallel.map(tasks, calibrate)
 if bagnold.estimating then return end
 
--- The chi^2(k)/k quantile at probability P: Wilson and Hilferty's cube
--- (within 0.5% of the exact one for k >= 10).
-local function chi2_over_k(k, z)
-  local c = 2 / (9 * k)
-  return (1 - c + z * math.sqrt(c)) ^ 3
-end
-local Z99 = 2.5758  -- the normal quantile at 0.995
+local chi2_99 = require("bagnold.points").chi2_99  -- the 99% interval of chi^2(k)/k
 
 -- The report: per point, window and quantity, the z-scores' variance over
 -- the runs that are steady with a known error (an error is a claim about
@@ -189,7 +183,7 @@ for _, p in ipairs(chosen) do
         var = 0
         for _, v in ipairs(z) do var = var + (v - zm) ^ 2 / (n - 1) end
       end
-      local lo, hi = chi2_over_k(n - 1, -Z99), chi2_over_k(n - 1, Z99)
+      local lo, hi = chi2_99(n - 1)
       local verdict = n < 3 and "unknown: too few steady runs with an error"
                       or (var >= lo and var <= hi) and "calibrated"
                       or var > hi and "too small" or "too large"
