@@ -108,25 +108,27 @@ bg_equil bg_equil_detect(const double *x, size_t n, size_t stride, size_t step)
         return best;
     }
     double least = INFINITY;
+    size_t pick = 0;  /* the least's candidate, the first that has it */
     for (size_t j = 0; j < candidates; j++) {
         const size_t t0 = j * step;
         double var;
         gs[j] = inefficiency(x + t0 * stride, n - t0, stride, &var);
         err2[j] = isfinite(gs[j]) ? var * gs[j] / (n - t0) : INFINITY;
-        least = fmin(least, err2[j]);
+        if (err2[j] < least)
+            least = err2[j], pick = j;
     }
     /* the earliest start within the noise of the least error (the least
      * itself, among many noisy candidates, falls late by chance) whose
      * window's head agrees with the rest of it; failing that, the least */
-    for (int pass = 0; pass < 2 && isfinite(least) && isnan(best.g); pass++)
-        for (size_t j = 0; j < candidates; j++)
-            if (err2[j] <= BG_EQUIL_SLACK * BG_EQUIL_SLACK * least
-                && (pass == 1 ? err2[j] == least
-                              : head_agrees(x + j * step * stride, n - j * step, stride,
-                                            err2[rest_of(j, n, step, candidates)]))) {
-                best = (bg_equil){j * step, gs[j], (n - j * step) / gs[j]};
-                break;
-            }
+    for (size_t j = 0; j < candidates; j++)
+        if (err2[j] <= BG_EQUIL_SLACK * BG_EQUIL_SLACK * least
+            && head_agrees(x + j * step * stride, n - j * step, stride,
+                           err2[rest_of(j, n, step, candidates)])) {
+            pick = j;
+            break;
+        }
+    if (isfinite(least))
+        best = (bg_equil){pick * step, gs[pick], (n - pick * step) / gs[pick]};
     free(err2);
     free(gs);
     return best;
@@ -136,12 +138,13 @@ double bg_equil_drift(const double *x, size_t n, size_t stride)
 {
     if (n < 2 * BG_EQUIL_MIN_TAIL)
         return 0.0;
-    double m[2], e[2], whole, err;
+    double m[2], e[2], whole, err = NAN;
     bg_stats_series(x, n / 2, stride, &m[0], &e[0]);
     bg_stats_series(x + (n - n / 2) * stride, n / 2, stride, &m[1], &e[1]);
-    bg_stats_series(x, n, stride, &whole, &err);
     /* a half whose own error has not converged has the window's
      * correlation on half its samples: sqrt(2) err */
+    if (!isfinite(e[0]) || !isfinite(e[1]))
+        bg_stats_series(x, n, stride, &whole, &err);
     for (int h = 0; h < 2; h++)
         if (!isfinite(e[h]))
             e[h] = sqrt(2.0) * err;
