@@ -123,12 +123,18 @@ local function sweep_of(o, extra)
 end
 
 -- x, y, err columns of points, keeping those with finite values and err > 0.
+-- Whether point p has quantity q with a known, positive error: a point
+-- combined from files that lack q has neither.
+local function known(p, q)
+  local v, s = p[q], p.err[q]
+  return v ~= nil and v == v and s ~= nil and s == s and s > 0
+end
+
 local function columns(pts, xkey, quantity)
   local x, y, e = {}, {}, {}
   for _, p in ipairs(pts) do
-    local v, s = p[quantity], p.err[quantity]
-    if v == v and s and s == s and s > 0 and p[xkey] == p[xkey] then
-      x[#x + 1], y[#y + 1], e[#e + 1] = p[xkey], v, s
+    if known(p, quantity) and p[xkey] == p[xkey] then
+      x[#x + 1], y[#y + 1], e[#e + 1] = p[xkey], p[quantity], p.err[quantity]
     end
   end
   return x, y, e
@@ -239,7 +245,7 @@ function M.constitutive(points, o)
   local pts = M.select(points, sweep_of(o, {Q = o.Q}), "I")
   local I, phi, mu, eI, emu = {}, {}, {}, {}, {}
   for _, p in ipairs(pts) do
-    if p.I == p.I and p.err.I > 0 and p.mu == p.mu then
+    if known(p, "I") and known(p, "mu") then
       I[#I + 1], phi[#phi + 1], mu[#mu + 1] = p.I, p.phi, p.mu
       eI[#eI + 1], emu[#emu + 1] = p.err.I, p.err.mu
     end
@@ -391,9 +397,10 @@ function M.z_check(points)
   local rows = {}
   for _, p in ipairs(points) do
     local two = 2 * p.tau_dur * p.nu_coll
-    local err = two * math.sqrt((p.err.tau_dur / p.tau_dur) ^ 2 + (p.err.nu_coll / p.nu_coll) ^ 2)
+    local e_tau, e_nu = p.err.tau_dur or 0 / 0, p.err.nu_coll or 0 / 0  -- unknown, not an error
+    local err = two * math.sqrt((e_tau / p.tau_dur) ^ 2 + (e_nu / p.nu_coll) ^ 2)
     rows[#rows + 1] = {phi = p.phi, Q = p.Q, rate = p.rate, tag = p.tag, model = p.model,
-                       Z = p.Z, err_Z = p.err.Z,
+                       Z = p.Z, err_Z = p.err.Z or 0 / 0,
                        two_tau_nu = two, err_two_tau_nu = err, ratio = p.Z / two}
   end
   return rows

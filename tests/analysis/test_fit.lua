@@ -153,6 +153,18 @@ do
   check.ok(not analysis.located(crossing(-7, 8), pts), "located: not to better than its size")
   check.ok(not analysis.located(crossing(200, 1), pts), "located: not beyond the Q of its phi")
   check.ok(not analysis.located({failed = "no"}, pts), "located: not a failed fit")
+  -- points combined from files that lack a quantity have no error for it
+  -- (issue 35 §20: 'attempt to perform arithmetic on a nil value')
+  local bare = {}
+  for i = 1, 6 do
+    bare[i] = {phi = 0.7 + 0.02 * i, Q = 1, rate = 1e-4, I = 1e-3 * i, mu = 0.1 + 0.01 * i,
+               tau_dur = 1, nu_coll = 0.1, Z = 0.2, err = {mu = 0.01}, runs = 2}
+  end
+  local ok, why = pcall(analysis.constitutive, bare, {Q = 1})
+  check.ok(ok or not tostring(why):find("nil value"), "constitutive: no I error is no fit, " .. tostring(why))
+  local rows = analysis.z_check(bare)
+  check.ok(#rows == 6 and rows[1].err_two_tau_nu ~= rows[1].err_two_tau_nu,
+           "z_check: an unknown error is NaN")
 end
 
 E("unknown model 'cross'", bagnold.fit, {model = "cross", x = {1}, y = {1}, err = {1}})
