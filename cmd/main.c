@@ -16,6 +16,7 @@
 #include <bagnold/system.h>
 #include "log.h"
 #include "lparallel.h"
+#include "lstore.h"
 #include "progress.h"
 #include "threads.h"
 #ifdef BG_WITH_MPI
@@ -437,13 +438,18 @@ static void shell_word(FILE *f, const char *w)
 }
 
 /* After a stop signal: which, and the command that continues from the
- * checkpoints written (this one, with --resume). */
+ * checkpoints written (this one, with --resume), where a results
+ * directory was written; a script that wrote none has nothing to resume. */
 static void tell_resume(const command *c)
 {
     fprintf(stderr, "%s: interrupted by %s", progname,
             bg_progress_signal_name(bg_progress_stop_signal()));
     if (strcmp(c->argv[1], "run")) {  /* a tool: nothing to resume */
         fputs("\n", stderr);
+        return;
+    }
+    if (!bg_lua_store_written()) {
+        fputs("; it wrote no results directory, so there is nothing to resume\n", stderr);
         return;
     }
     fputs("; a sweep with a results directory continues from its checkpoints with:\n  ",

@@ -607,8 +607,13 @@ static bg_status measure_new(lua_State *L, bg_system *s, saving *sv, const span 
     int64_t max_steps = 0;
     const int targeted = read_target(L, s, target, &max_steps);
     int64_t every = read_every(L, s, 2, sp);
-    if (every > sp->steps)
-        bg_lua_error(L, "measure: every is longer than the run: no samples");
+    /* one sample has no interval to say what strain it stands for (its
+     * window's discard and measured strain were NaN), nor an error */
+    if (every > sp->steps / 2)
+        bg_lua_error(L, "measure: every %lld steps gives %lld sample%s in a run of %lld steps; "
+                     "a window needs at least 2: sample more often (every) or measure longer",
+                     (long long)every, (long long)(sp->steps / every),
+                     sp->steps / every == 1 ? "" : "s", (long long)sp->steps);
     open_dump(L, 2, s, sv, every, sp->steps, 0);
     bg_measure_opts o = begin(s, sv, sp->strain, sp->time);
     o.steps = sp->steps;

@@ -138,8 +138,11 @@ static int l_oscillate(lua_State *L)
     int64_t P;
     double dt;
     if (bg_oscillate_plan(s, o.period, o.samples, &P, &dt) != BG_OK)
-        return bg_lua_error(L, "oscillate: period = %g cannot be cut into whole steps of "
-                            "at most dt = %g", o.period, bg_system_dt(s));
+        return bg_lua_error(L, "oscillate: period = %.17g must lie between samples x dt = %g "
+                            "(a step of dt = %g a sample; fewer samples or a smaller dt allow a "
+                            "shorter period) and %g steps a cycle", o.period,
+                            o.samples * bg_system_dt(s), bg_system_dt(s),
+                            BG_OSCILLATE_MAX_CYCLE_STEPS);
     store_options(L, &o, dt);
     bg_lua_measure_with(L, s, (double)o.cycles * o.period, run, &o);
     set_drive(L, &o, dt);

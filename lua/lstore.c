@@ -90,6 +90,15 @@ const bg_measurement *bg_lua_check_pending(lua_State *L, int i)
     return &p->m;
 }
 
+/* Whether this process has opened a results directory to write: only
+ * then can an interrupted run be resumed. */
+static int opened_to_write;
+
+int bg_lua_store_written(void)
+{
+    return opened_to_write;
+}
+
 static int l_open(lua_State *L)
 {
     const char *dir = bg_lua_check_path(L, 1);
@@ -119,6 +128,7 @@ static int l_open(lua_State *L)
             return bg_lua_error(L, "bagnold.open: %s", msg);
         if (bg_store_lock(dir, flags[1], &u->lock, msg, sizeof msg) != BG_OK)
             return bg_lua_error(L, "bagnold.open: %s", msg);
+        opened_to_write = 1;
     }
     if (bg_store_prepare(dir, codes[mode], msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "bagnold.open: %s", msg);

@@ -19,6 +19,10 @@ const char *bg_lua_check_store(lua_State *L, int i, int writable);
 /* Whether the bagnold.Store at index i is open (not closed). */
 int bg_lua_store_open(lua_State *L, int i);
 
+/* Whether this process has opened a results directory to write (what a
+ * --resume carries on from). */
+int bg_lua_store_written(void);
+
 /* How measure writes a finished run into the (writable) store at index i:
  * enum bg_finish_flags, from its mode and compactness. */
 int bg_lua_store_finish_flags(lua_State *L, int i);

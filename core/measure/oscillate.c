@@ -119,10 +119,14 @@ bg_status bg_oscillate_plan(const bg_system *s, double period, int samples,
 {
     if (!(period > 0 && isfinite(period)) || samples < 8 || samples % 2)
         return BG_EINVAL;
+    /* a sample shorter than one step would shrink the step below the
+     * system's (a period of 1e-9 ran at 1.6e-11 and returned G' = -4.5e8,
+     * the disks' inertia); a cycle beyond BG_OSCILLATE_MAX_CYCLE_STEPS
+     * would not end in any run's lifetime */
     const double per_sample = ceil(period / (samples * s->dt) - 1e-9);
-    if (!(per_sample * samples < 4e18))
+    if (!(per_sample >= 1 && per_sample * samples <= BG_OSCILLATE_MAX_CYCLE_STEPS))
         return BG_EINVAL;
-    *steps_per_cycle = (int64_t)(per_sample < 1 ? 1 : per_sample) * samples;
+    *steps_per_cycle = (int64_t)per_sample * samples;
     *dt = period / (double)*steps_per_cycle;
     return BG_OK;
 }
@@ -271,8 +275,9 @@ bg_status bg_oscillate(bg_system *s, const bg_oscillate_opts *o, bg_measurement 
     int64_t P = 0;
     double dt = 0;
     if (st == BG_OK && bg_oscillate_plan(s, o->period, o->samples, &P, &dt) != BG_OK) {
-        snprintf(s->error, sizeof s->error, "oscillate: period = %g is too long for the step %g",
-                 o->period, s->dt);
+        snprintf(s->error, sizeof s->error, "oscillate: period = %g must lie between samples x "
+                 "dt = %g (a step a sample) and %g steps a cycle", o->period, o->samples * s->dt,
+                 BG_OSCILLATE_MAX_CYCLE_STEPS);
         st = BG_EINVAL;
     }
     if (st == BG_OK)

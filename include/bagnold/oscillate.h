@@ -85,7 +85,12 @@ typedef struct bg_moduli {
 bg_status bg_oscillate_moduli(const double *sigma, size_t n, int samples, int64_t discard,
                               double amplitude, bg_moduli *out);
 
-/* The steps of one cycle and the step dt' <= dt it runs at. */
+/* The most steps a cycle may take. */
+#define BG_OSCILLATE_MAX_CYCLE_STEPS 1e9
+
+/* The steps of one cycle and the step dt' <= dt it runs at: a whole number
+ * of steps a sample. BG_EINVAL where the period is shorter than samples
+ * steps of dt, or a cycle would take more than BG_OSCILLATE_MAX_CYCLE_STEPS. */
 bg_status bg_oscillate_plan(const bg_system *s, double period, int samples,
                             int64_t *steps_per_cycle, double *dt);
 

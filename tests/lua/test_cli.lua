@@ -145,6 +145,9 @@ for _, sig in ipairs{{"TERM", 143}, {"INT", 130}} do
            .. "(sleep 30; kill -9 $p 2>/dev/null) & w=$!; wait $p; echo rc=$?; kill $w 2>/dev/null")
   check.ok(out:find("rc=" .. sig[2], 1, true) and out:find("interrupted", 1, true),
            "a Lua loop stops on SIG" .. sig[1] .. ": " .. out)
+  -- it wrote no results directory: --resume would carry on from nothing
+  check.ok(out:find("nothing to resume", 1, true) and not out:find("--resume", 1, true),
+           "no --resume offered where no results directory was written: " .. out)
 end
 -- and bagnold plot, some 6 s over data/paper, exits 130 on SIGINT (it
 -- ignored the signal and exited 0)

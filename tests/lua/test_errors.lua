@@ -37,7 +37,10 @@ E("strain = -1", sys.run, sys, {strain = -1})
 E("unknown option 'evry'", sys.measure, sys, {strain = 0.1, evry = 0.01})
 E("discard = 1", sys.measure, sys, {strain = 0.1, discard = 1})
 E("every = 0", sys.measure, sys, {strain = 0.1, every = 0})
-E("every is longer than the run", sys.measure, sys, {strain = 0.01, every = 1})
+E("gives 0 samples in a run of", sys.measure, sys, {strain = 0.01, every = 1})
+-- one sample has no interval: its discard and measured strain were NaN (issue 35 §19)
+E("gives 1 sample in a run of 100 steps; a window needs at least 2", sys.measure, sys,
+  {strain = 0.01, every = 0.01, discard = "auto"})
 -- calling a method on a non-system
 E("bagnold.System expected", sys.run, {}, {strain = 0.1})
 E("bagnold.System expected", sys.pressure, 42)

@@ -21,6 +21,11 @@ check.check_error("flow = 'lab' is unknown",
                   function() sys:oscillate{amplitude = 1e-3, period = 100, cycles = 2, flow = "lab"} end)
 check.check_error("amplitude = -1: must be in (0, 10)",
                   function() sys:oscillate{amplitude = -1, period = 100, cycles = 2} end)
+-- a sample shorter than a step (G' = -4.5e8 at 1e-9), a cycle that never ends
+check.check_error("period = 1.0000000000000001e-09 must lie between samples x dt = 6.4",
+                  function() sys:oscillate{amplitude = 1e-3, period = 1e-9, cycles = 2} end)
+check.check_error("period = 1000000000000 must lie between",
+                  function() sys:oscillate{amplitude = 1e-3, period = 1e12, cycles = 2} end)
 check.check_error("'name' and 'info' need a 'store'",
                   function() sys:oscillate{amplitude = 1e-3, period = 100, cycles = 2, info = {}} end)
 
