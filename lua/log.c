@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -49,22 +50,24 @@ const char *bg_log_path(void)
     return log_fd >= 0 ? log_path : NULL;
 }
 
-static void put(int fd, const char *s, size_t n)
+/* Writes s whole; 0, or -1 (errno says why). */
+static int put(int fd, const char *s, size_t n)
 {
     while (n > 0) {
         ssize_t w = write(fd, s, n);
         if (w < 0 && errno == EINTR)
             continue;
         if (w <= 0)
-            return;  /* a full disk loses log lines, never the run */
+            return -1;  /* a full disk loses log lines, never the run */
         s += w;
         n -= (size_t)w;
     }
+    return 0;
 }
 
-static void puts_fd(int fd, const char *s)
+static int puts_fd(int fd, const char *s)
 {
-    put(fd, s, strlen(s));
+    return put(fd, s, strlen(s));
 }
 
 /* The SHA-256 of the script file (or the -e code), or why there is none. */
@@ -101,7 +104,9 @@ static void script_hash(char *out, size_t len)
     free(buf);
 }
 
-static void write_header(int fd)
+/* The log's opening lines; 0, or -1 where the log cannot be written
+ * (errno says why: a full disk, /dev/full). */
+static int write_header(int fd)
 {
     char line[4096], when[64], host[256] = "";
     time_t now = time(NULL);
@@ -117,12 +122,17 @@ static void write_header(int fd)
     script_hash(line, sizeof line);
     puts_fd(fd, "\n# script: ");
     puts_fd(fd, line);
-    puts_fd(fd, "\n");
+    return puts_fd(fd, "\n");
 }
 
-/* Whether the log file already holds the thermo header (an appended log). */
+/* Whether the log file already holds the thermo header (an appended log).
+ * Only a regular file is read: a device or a FIFO may never end (/dev/full
+ * reads zeros for ever). */
 static int has_header(void)
 {
+    struct stat st;
+    if (stat(log_path, &st) != 0 || !S_ISREG(st.st_mode))
+        return 0;
     FILE *f = fopen(log_path, "r");
     char line[512];
     int found = 0;
@@ -224,7 +234,15 @@ int bg_log_start(const char *path, char *msg, size_t len)
         }
         return -1;
     }
-    write_header(fd);
+    if (write_header(fd) != 0) {
+        snprintf(msg, len, "%s: cannot be written (%s)", path, strerror(errno));
+        close(fd);
+        for (int k = 0; k < 2; k++) {
+            close(po[k]);
+            close(pe[k]);
+        }
+        return -1;
+    }
     snprintf(log_path, sizeof log_path, "%s", path);
     fflush(NULL);
     pid_t pid = fork();

@@ -35,6 +35,14 @@ wait "$pid"
 "$bagnold" run --resume --thermo-every 5000 "$sweep" $args out="$work/out" \
   log="$work/job.log" > "$work/stdout2" 2> "$work/stderr2" || fail "the resumed part"
 
+# a log that cannot be written is refused at once, and one that never
+# ends when read (/dev/full reads zeros for ever) is not read: the log's
+# copier spun at 100% CPU for as long as the run lasted
+out=$(timeout 30 "$bagnold" run --log /dev/full -e 'print(1)' 2>&1)
+rc=$?
+[ "$rc" -eq 1 ] && echo "$out" | grep -q "/dev/full: cannot be written (No space left" \
+  || fail "--log /dev/full: rc $rc: $out"
+
 $python - "$work" "$sweep" "$bagnold" <<'PY' || fail "the log, read by Python"
 import hashlib, sys, pandas
 work, sweep, exe = sys.argv[1:4]
