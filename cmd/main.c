@@ -17,6 +17,7 @@
 #include "log.h"
 #include "lparallel.h"
 #include "lstore.h"
+#include "printable.h"
 #include "progress.h"
 #include "threads.h"
 #ifdef BG_WITH_MPI
@@ -513,7 +514,13 @@ int main(int argc, char **argv)
             if (!mpi || mpi->rank() == 0)  /* rank 0 says it for all */
                 tell_resume(&c);
         } else {
+            /* a message may quote a file's text (a run's name, a tag):
+             * its control characters are escaped, never sent raw */
+            char *shown = msg ? malloc(4 * strlen(msg) + 1) : NULL;
+            if (shown)
+                msg = bg_printable(shown, 4 * strlen(msg) + 1, msg, "\n\t");
             fprintf(stderr, "%s: %s\n", progname, msg ? msg : "(error object is not a string)");
+            free(shown);
         }
         rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;
     }

@@ -16,6 +16,7 @@
 #include "lstore.h"
 #include "lsystem.h"
 #include "options.h"
+#include "printable.h"
 #include "progress.h"
 #include <bagnold/params.h>
 #include <bagnold/stats.h>
@@ -191,6 +192,7 @@ static const luaL_Reg functions[] = {
     {"system", bg_lua_system_new},
     {"collide", l_collide},
     {"combine", l_combine},
+    {"printable", bg_lua_printable},
     {NULL, NULL},
 };
 

@@ -20,6 +20,7 @@
 #include <bagnold/measure.h>
 #include "options.h"
 #include "progress.h"
+#include "printable.h"
 #include <bagnold/store.h>
 #include <bagnold/trajectory.h>
 
@@ -70,8 +71,8 @@ static span read_span(lua_State *L, bg_system *s, int idx, const char *who)
     const double seconds = (double)sp.steps * bg_system_N(s) * NS_PER_PARTICLE_STEP;
     if (seconds > 3600 && bg_system_params(s)->dt > 0 && bg_system_dt(s) < bg_params_default_dt(bg_system_params(s)->Q)
         && bg_progress_verbose())
-        fprintf(stderr, "bagnold: warning: %s: %lld steps at the hand-set dt = %g (the default "
-                "is %g) make some %.1f hours at %g ns per particle-step\n", who,
+        bg_warn("%s: %lld steps at the hand-set dt = %g (the default "
+                "is %g) make some %.1f hours at %g ns per particle-step", who,
                 (long long)sp.steps, bg_system_dt(s), bg_params_default_dt(bg_system_params(s)->Q), seconds / 3600,
                 NS_PER_PARTICLE_STEP * 1e9);
     return sp;
@@ -332,9 +333,9 @@ static void warn_balance(const bg_system *s, const bg_measurement *m)
     const double r = W.mean - D.mean - dEdt;
     const double z = fabs(r) / sqrt(W.err * W.err + D.err * D.err);
     if (isfinite(z) && z > 5 && fabs(r) > 0.02 * fabs(W.mean))
-        fprintf(stderr, "bagnold: warning: measure: the energy does not balance: work W = %.4g, "
+        bg_warn("measure: the energy does not balance: work W = %.4g, "
                 "dissipation D = %.4g, energy change dE/dt = %.4g, %.0f standard errors "
-                "apart: dt = %g may be too coarse\n", W.mean, D.mean, dEdt, z, bg_system_dt(s));
+                "apart: dt = %g may be too coarse", W.mean, D.mean, dEdt, z, bg_system_dt(s));
 }
 
 /* A run the detector finds still relaxing at its end, or whose targets
@@ -349,9 +350,9 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
         snprintf(who, sizeof who, "the run at phi = %g, Q = %g, rate = %g",
                  bg_system_params(s)->phi, bg_system_params(s)->Q, m->rate);
     if (m->discard < 0 && m->q[BG_Q_steady].mean == 0)  /* the paper's protocol only records it */
-        fprintf(stderr, "bagnold: warning: measure: %s is not steady (the detected transient "
+        bg_warn("measure: %s is not steady (the detected transient "
                 "takes more than %.0f%% of the strain %g, or the window's halves differ by "
-                "more than %g errors): run longer\n", who, 100 * BG_STEADY_MAX_TRANSIENT,
+                "more than %g errors): run longer", who, 100 * BG_STEADY_MAX_TRANSIENT,
                 m->q[BG_Q_measured].mean, BG_STEADY_MAX_DRIFT);
     /* the block error rests on the levels with BG_MIN_BLOCKS blocks or
      * more, and is known only where the longest of them are uncorrelated
@@ -363,17 +364,17 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
             snprintf(unknown + strlen(unknown), sizeof unknown - strlen(unknown), "%s%s",
                      unknown[0] ? ", " : "", bg_quantity_names[named[k]]);
     if (m->used < BG_MIN_BLOCKS && bg_progress_verbose())
-        fprintf(stderr, "bagnold: warning: measure: %s keeps %lld samples, fewer than %d: its "
-                "errors are unknown (NaN); sample more often (every) or measure longer\n", who,
+        bg_warn("measure: %s keeps %lld samples, fewer than %d: its "
+                "errors are unknown (NaN); sample more often (every) or measure longer", who,
                 (long long)m->used, BG_MIN_BLOCKS);
     else if (unknown[0] && bg_progress_verbose())
-        fprintf(stderr, "bagnold: warning: measure: %s: the window (%.3g strain) is too short "
+        bg_warn("measure: %s: the window (%.3g strain) is too short "
                 "for its samples' correlations, and the errors of %s are unknown (NaN): "
-                "measure longer\n", who, m->q[BG_Q_measured].mean - m->q[BG_Q_discard].mean,
+                "measure longer", who, m->q[BG_Q_measured].mean - m->q[BG_Q_discard].mean,
                 unknown);
     if (m->q[BG_Q_target_met].mean == 0)
-        fprintf(stderr, "bagnold: warning: measure: %s did not reach its target errors in the "
-                "%g strain max_strain allowed: run longer\n", who, m->q[BG_Q_measured].mean);
+        bg_warn("measure: %s did not reach its target errors in the "
+                "%g strain max_strain allowed: run longer", who, m->q[BG_Q_measured].mean);
 }
 
 /* Whether the directory of path can be written (a wrong directory must
@@ -416,9 +417,9 @@ static void open_dump(lua_State *L, int idx, bg_system *s, saving *sv, int64_t e
                           * bg_system_params(s)->rate;
     if (sv->dump.samples * every != dump_steps && fabs(actual - strain) > 1e-9 * strain
         && bg_progress_verbose() && !resuming)
-        fprintf(stderr, "bagnold: warning: measure: dump.every = %g is not a whole number of "
+        bg_warn("measure: dump.every = %g is not a whole number of "
                 "samples (every %lld steps): a frame every %lld samples, strain %.6g; give "
-                "measure's every a divisor of it to have it exactly\n", strain,
+                "measure's every a divisor of it to have it exactly", strain,
                 (long long)every, (long long)sv->dump.samples, actual);
     const char *file = bg_options_string(L, d, "dump", "file", NULL);
     char msg[512];
@@ -640,7 +641,7 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
     }
     /* the trajectory after the run: a dump that cannot be written costs no result */
     if (close_dump(sv, msg, sizeof msg) != BG_OK)
-        fprintf(stderr, "bagnold: warning: measure: the trajectory was not written: %s\n", msg);
+        bg_warn("measure: the trajectory was not written: %s", msg);
     if (st != BG_OK) {
         bg_measurement_free(m);
         if (sv->msg[0] && st != BG_EINTERRUPT)

@@ -42,6 +42,7 @@
 #include "options.h"
 #include "progress.h"
 #include "threads.h"
+#include "printable.h"
 
 static int jobs = 1;
 static int shard = 0, shards = 1;  /* 0-based shard index */
@@ -109,7 +110,7 @@ static void deliver_note(lua_State *L)
     lua_rawgeti(L, LUA_REGISTRYINDEX, on_note);
     lua_insert(L, -2);
     if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
-        fprintf(stderr, "bagnold: warning: parallel: on_note: %s\n",
+        bg_warn("parallel: on_note: %s",
                 lua_isstring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
         lua_pop(L, 1);
     }

@@ -30,6 +30,7 @@
 #include <sys/stat.h>
 #include "lsystem.h"
 #include "options.h"
+#include "printable.h"
 #include <bagnold/trajectory.h>
 
 typedef struct lstore {
@@ -273,8 +274,8 @@ static int l_runs(lua_State *L)
     }
     luaL_pushresult(&skipped);
     if (nskipped)
-        fprintf(stderr, "bagnold: warning: %s: skipped %d file%s in runs/ that %s not "
-                "finished runs:%s\n", dir, nskipped, nskipped > 1 ? "s" : "",
+        bg_warn("%s: skipped %d file%s in runs/ that %s not "
+                "finished runs:%s", dir, nskipped, nskipped > 1 ? "s" : "",
                 nskipped > 1 ? "are" : "is", lua_tostring(L, -1));
     lua_pop(L, 2);
     return 1;
@@ -408,8 +409,8 @@ static int l_resume(lua_State *L)
         if (rename(path, aside) != 0)
             return bg_lua_error(L, "resume: checkpoint %s; it cannot be set aside (%s): "
                                 "remove it to start run %s afresh", msg, strerror(errno), name);
-        fprintf(stderr, "bagnold: warning: checkpoint %s; set aside as %s, and run %s starts "
-                "afresh\n", msg, aside, name);
+        bg_warn("checkpoint %s; set aside as %s, and run %s starts "
+                "afresh", msg, aside, name);
         lua_pushnil(L);
         return 1;
     }

@@ -20,6 +20,7 @@
 #include "picture.h"
 #include "progress.h"
 #include "threads.h"
+#include "printable.h"
 #include <bagnold/store.h>
 
 #define BG_PHI_J 0.8433        /* shear-driven jamming of this mixture (the reference's Ref. [8]) */
@@ -265,9 +266,9 @@ int bg_lua_system_new(lua_State *L)
         return bg_lua_error(L, "%s: %s", who, msg);
     bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
     if (p.phi >= BG_PHI_J && p.rate > 0 && bg_progress_verbose())
-        fprintf(stderr, "bagnold: warning: %s: phi = %g is at or above jamming (phi_J = %g): "
+        bg_warn("%s: phi = %g is at or above jamming (phi_J = %g): "
                 "the flow there is not Bagnold's (the stresses do not scale as rate^2 and "
-                "a yield stress remains), so B_p and B_sigma depend on the rate\n", who, p.phi,
+                "a yield stress remains), so B_p and B_sigma depend on the rate", who, p.phi,
                 BG_PHI_J);
     return 1;
 }

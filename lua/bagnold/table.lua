@@ -77,11 +77,7 @@ local function cell(v, sep)
   -- a text that is not UTF-8 (a hostile tag's raw bytes), or that holds
   -- control characters other than the line breaks quoted below, has them
   -- written as \xHH: pandas and every CSV reader expect UTF-8 text
-  if not utf8.len(s) or s:find("[%z\1-\9\11\12\14-\31\127]") then
-    local ok = utf8.len(s) ~= nil
-    s = s:gsub(ok and "[%z\1-\9\11\12\14-\31\127]" or "[%z\1-\9\11\12\14-\31\127-\255]",
-               function(c) return string.format("\\x%02x", c:byte()) end)
-  end
+  s = bagnold.printable(s, "\n\r")
   -- a text a spreadsheet would run as a formula gets a leading ' (the
   -- usual defence against CSV injection); one with a separator, a quote or
   -- a line break (\n or a bare \r) is quoted, so a row never splits

@@ -382,6 +382,25 @@ def _():
     assert len(runs) == 4, runs
 
 
+@case("ESC, OSC and C1 sequences in names and messages never reach the terminal raw")
+def _():
+    d = fresh("escapes")
+    osc = "x\x1b]0;pwned\x07y"
+    with open(os.path.join(d, "runs", osc + ".h5"), "w") as f:
+        f.write("junk")
+    set_attr(d, NAMES[0], "tag", "t\x1b[2J\u009b31m")
+    shown = []
+    for args in (["table", d], ["table", d, "--write"], ["plot", d, "mu_phi"],
+                 ["run", "-e", "error('a\\27]0;pwned\\7b\\194\\155c')"]):
+        rc, out = run(args)
+        assert rc != "hung", args
+        shown.append(out)
+    raw = [c for c in "\x1b\x07\x9b" if any(c in o for o in shown)]
+    assert not raw, "raw control characters reached the terminal: %r" % raw
+    assert "\\x1b]0;pwned\\x07" in shown[0], shown[0]
+    assert "a\\x1b]0;pwned\\x07b\\xc2\\x9bc" in shown[3], shown[3]
+
+
 @case("export never writes over the file it reads")
 def _():
     d = fresh("export_self")
