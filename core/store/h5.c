@@ -720,6 +720,9 @@ void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, s
     read_attr(c, loc, name, H5T_INTEGER, H5T_NATIVE_UINT64, n, v);
 }
 
+/* The longest text attribute read, fixed or variable length. */
+#define MAX_STRING ((size_t)1 << 24)
+
 char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
 {
     hid_t a = open_attr(c, loc, name, H5T_STRING, 0);
@@ -734,15 +737,23 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
     if (vlen > 0) {  /* a variable-length string: HDF5 allocates it */
         hid_t t = H5Tcopy(H5T_C_S1);
         char *v = NULL;
-        if (t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Aread(a, t, &v) >= 0 && v)
+        const int read = t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Aread(a, t, &v) >= 0
+                         && v;
+        /* HDF5 holds it whole once; a text beyond the fixed-length bound
+         * (a 200 MB tag cost 1.4 GB in copies and tables) goes no further */
+        const size_t len = read ? strnlen(v, MAX_STRING + 1) : 0;
+        if (read && len <= MAX_STRING)
             out = strdup(v);
         if (v)
             H5free_memory(v);
         if (t >= 0)
             H5Tclose(t);
-        if (!out)
+        if (read && len > MAX_STRING)
+            h5_fail(c, BG_EFORMAT, "attribute '%s' is a string of more than %zu bytes", name,
+                    MAX_STRING);
+        else if (!out)
             h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
-    } else if (vlen < 0 || size == 0 || size > ((size_t)1 << 24)) {
+    } else if (vlen < 0 || size == 0 || size > MAX_STRING) {
         h5_fail(c, BG_EFORMAT, "attribute '%s' is not a string of a sane length", name);
     } else if (!(out = malloc(size + 1))) {
         h5_fail(c, BG_ENOMEM, "out of memory for attribute '%s'", name);

@@ -382,6 +382,20 @@ def _():
     assert len(runs) == 4, runs
 
 
+@case("a variable-length tag of 20 MB skips its run, as a fixed-length one does")
+def _():
+    d = fresh("huge_tag")
+    big = "x" * (20 << 20)
+    f, g = group(d, NAMES[0])
+    g.attrs.create("tag", big, dtype=h5py.string_dtype())
+    f.close()
+    rc, out = run(["table", d, "--write"])
+    assert rc == 0 and NAMES[0] in out and "more than 16777216 bytes" in out, out[:2000]
+    assert len(out) < 100000, "the message printed the tag: %d bytes" % len(out)
+    assert len(read_runs(d)) == 3
+    assert os.path.getsize(os.path.join(d, "runs.csv")) < 100000
+
+
 @case("ESC, OSC and C1 sequences in names and messages never reach the terminal raw")
 def _():
     d = fresh("escapes")
