@@ -449,6 +449,26 @@ static int claim(lua_State *L, int take)
         return bg_lua_error(L, "%s", msg);
     return 0;
 }
+/* store:agree(key, text): true where the shards sharing the directory
+ * record the same text for key (the first records it); else false and
+ * the text recorded. */
+static int l_agree(lua_State *L)
+{
+    const char *dir = bg_lua_check_store(L, 1, 1);
+    const char *key = luaL_checkstring(L, 2), *text = luaL_checkstring(L, 3);
+    char msg[512], theirs[65536];
+    bg_status st = bg_store_agree(dir, key, text, theirs, sizeof theirs, msg, sizeof msg);
+    if (st == BG_EEXIST) {
+        lua_pushboolean(L, 0);
+        lua_pushstring(L, theirs);
+        return 2;
+    }
+    if (st != BG_OK)
+        return bg_lua_error(L, "%s", msg);
+    lua_pushboolean(L, 1);
+    return 1;
+}
+
 static int l_claim(lua_State *L) { return claim(L, 1); }
 static int l_release(lua_State *L) { return claim(L, 0); }
 
@@ -484,7 +504,7 @@ static int l_pending_index(lua_State *L)
 
 static const luaL_Reg store_methods[] = {
     {"runs", l_runs}, {"has", l_has}, {"read", l_read}, {"state", l_state},
-    {"resume", l_resume}, {"write_file", l_write_file}, {"claim", l_claim},
+    {"resume", l_resume}, {"write_file", l_write_file}, {"claim", l_claim}, {"agree", l_agree},
     {"release", l_release}, {"close", l_close}, {NULL, NULL},
 };
 

@@ -254,3 +254,62 @@ bg_status bg_store_claim(const char *dir, const char *name, int take, char *msg,
     snprintf(msg, len, "%s: cannot claim run %s (%s)", dir, name, strerror(errno));
     return BG_EIO;
 }
+
+/* The shards' record, DIR/.sweeps: a line "KEY\tTEXT" a sweep. It is
+ * read and appended under a record lock that waits, so that two shards
+ * starting at once agree on whose text came first. */
+bg_status bg_store_agree(const char *dir, const char *key, const char *text, char *theirs,
+                         size_t tlen, char *msg, size_t len)
+{
+    char path[4096];
+    struct stat st;
+    theirs[0] = '\0';
+    if (strpbrk(key, "\t\n") || strchr(text, '\n')) {
+        snprintf(msg, len, "a sweep's key and text are one line each");
+        return BG_EINVAL;
+    }
+    if (lock_path(dir, ".sweeps", path, sizeof path) != 0) {
+        snprintf(msg, len, "%s: the path is too long", dir);
+        return BG_EINVAL;
+    }
+    int fd = open_own(path, &st, msg, len);
+    if (fd < 0)
+        return errno == EMLINK ? BG_EINVAL : BG_EIO;
+    struct flock l = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
+    while (fcntl(fd, F_SETLKW, &l) != 0) {
+        if (errno != EINTR) {
+            snprintf(msg, len, "%s: cannot lock it (%s)", path, strerror(errno));
+            close(fd);
+            return BG_EIO;
+        }
+    }
+    bg_status st_out = BG_OK;
+    FILE *f = fdopen(dup(fd), "r+");
+    char *line = NULL;
+    size_t cap = 0;
+    const size_t klen = strlen(key);
+    int found = 0;
+    while (f && !found && getline(&line, &cap, f) > 0) {
+        if (strncmp(line, key, klen) || line[klen] != '\t')
+            continue;
+        found = 1;
+        line[strcspn(line, "\n")] = '\0';
+        if (strcmp(line + klen + 1, text)) {
+            snprintf(theirs, tlen, "%s", line + klen + 1);
+            st_out = BG_EEXIST;
+        }
+    }
+    if (!f) {
+        snprintf(msg, len, "%s: %s", path, strerror(errno));
+        st_out = BG_EIO;
+    } else if (!found && (fseek(f, 0, SEEK_END) != 0 || fprintf(f, "%s\t%s\n", key, text) < 0
+                          || fflush(f) != 0)) {
+        snprintf(msg, len, "%s: cannot write (%s)", path, strerror(errno));
+        st_out = BG_EIO;
+    }
+    free(line);
+    if (f)
+        fclose(f);
+    close(fd);  /* the record lock ends with the descriptor */
+    return st_out;
+}

@@ -194,6 +194,14 @@ void bg_store_unlock(int handle);
  * claim ends with the process at the latest. */
 bg_status bg_store_claim(const char *dir, const char *name, int take, char *msg, size_t len);
 
+/* The shards of one job agree on what a sweep is: the first to reach it
+ * records TEXT under KEY in DIR/.sweeps; a later one with the same TEXT
+ * gets BG_OK, one with another BG_EEXIST and the recorded text in theirs
+ * (so that ratio = 1.4 beside 1.3, or --shard 2/3 beside 1/2, is refused
+ * rather than mixed). KEY and TEXT are one line each. */
+bg_status bg_store_agree(const char *dir, const char *key, const char *text, char *theirs,
+                         size_t tlen, char *msg, size_t len);
+
 /* Writes (replaces) run NAME's checkpoint. */
 bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,
                               size_t nattrs, const bg_measurement *m, const bg_system *s,

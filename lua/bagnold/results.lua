@@ -26,6 +26,79 @@ function M.resumed(who, out)
   return store
 end
 
+-- A sweep's options as one line, canonical (keys sorted, numbers that
+-- read back exactly, functions left out): what the shards of a job compare.
+local function canonical(v)
+  if type(v) == "number" then
+    local short = string.format("%.15g", v)  -- 15 digits where they read back exactly
+    return math.type(v) == "integer" and tostring(v)
+           or tonumber(short) == v and short or string.format("%.17g", v)
+  elseif type(v) == "string" then
+    return string.format("%q", v):gsub("\\\n", "\\n"):gsub("\t", "\\t")
+  elseif type(v) ~= "table" then
+    return tostring(v)
+  end
+  local keys = {}
+  for k, x in pairs(v) do
+    if type(x) ~= "function" then keys[#keys + 1] = k end
+  end
+  table.sort(keys, function(a, b)
+    if type(a) == type(b) and type(a) ~= "table" then return a < b end
+    return type(a) < type(b)
+  end)
+  local parts = {}
+  for _, k in ipairs(keys) do
+    parts[#parts + 1] = (math.type(k) == "integer" and "" or tostring(k) .. " = ")
+                        .. canonical(v[k])
+  end
+  return "{" .. table.concat(parts, ", ") .. "}"
+end
+
+-- The first top-level option where two canonical lines differ, for the message.
+local function first_difference(mine, theirs)
+  local function items(line)
+    local out, depth, start = {}, 0, 2
+    for i = 2, #line - 1 do
+      local c = line:sub(i, i)
+      if c == "{" then depth = depth + 1 elseif c == "}" then depth = depth - 1 end
+      if depth == 0 and line:sub(i, i + 1) == ", " then
+        out[#out + 1] = line:sub(start, i - 1)
+        start = i + 2
+      end
+    end
+    out[#out + 1] = line:sub(start, #line - 1)
+    return out
+  end
+  local a, b = items(mine), items(theirs)
+  for i = 1, math.max(#a, #b) do
+    if a[i] ~= b[i] then return b[i] or "(none)", a[i] or "(none)" end
+  end
+end
+
+-- Under --shard, the k-th sweep of this process must be the k-th sweep
+-- of every shard of the job: the same options and the same shard count,
+-- else the directory would mix two sweeps (ratio 1.4 beside 1.3) or miss
+-- runs (--shard 2/3 beside 1/2).
+local sweeps_opened = 0
+
+local function agree_with_shards(store, who, o)
+  sweeps_opened = sweeps_opened + 1
+  local options = {}
+  for k, v in pairs(o) do options[k] = v end
+  options.out, options.shard_count = nil, bagnold.parallel.shards
+  local text = canonical(options)
+  local same, theirs = store:agree(who .. " " .. sweeps_opened, text)
+  if not same then
+    local there, here = first_difference(text, theirs)
+    store:close()
+    error(string.format("%s: --shard %d/%d: %s holds %s #%d of shards that ran it with %s, "
+                        .. "where this one has %s: run every shard with the same script, "
+                        .. "arguments and --shard count (or, for another sweep, another out; "
+                        .. "what the shards ran is in %s/.sweeps)", who, bagnold.parallel.shard,
+                        bagnold.parallel.shards, o.out, who, sweeps_opened, there, here, o.out), 4)
+  end
+end
+
 -- The store of a sweep or campaign from its directory options (or nil).
 function M.open(who, o)
   if o.out == nil then
@@ -43,8 +116,10 @@ function M.open(who, o)
   local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
   -- the shards and ranks of one job share the directory's lock; anyone
   -- else writing there is refused at once (core/store/lock.c)
-  return bagnold.open(o.out, mode, {compact = o.compact,
-                                    shared = shard or bagnold.parallel.ranks > 1})
+  local store = bagnold.open(o.out, mode, {compact = o.compact,
+                                           shared = shard or bagnold.parallel.ranks > 1})
+  if shard then agree_with_shards(store, who, o) end
+  return store
 end
 
 -- The directory's CSV tables, kept by this process (the parent of -j's

@@ -36,6 +36,22 @@ for i in 1 2 3; do
     || fail "shard $i/3 without --resume"
 done
 [ "$(ls "$work/shards2/runs" | grep -c '\.h5$')" -eq 8 ] || fail "sequential shards: not 8 runs"
+# shards that disagree on the sweep are refused, saying how: another
+# argument (ratio = 1.4 beside 1.3 mixed two sweeps in one directory) or
+# another count (--shard 2/3 beside 1/2 left runs uncomputed)
+short="runs=1 rungs=1"
+for bad in "2/2|strain=0.06|strain = 0.05, where this one has strain = 0.06" \
+           "2/3|strain=0.05|shard_count = 2, where this one has shard_count = 3"; do
+  shard=${bad%%|*} rest=${bad#*|}
+  arg=${rest%%|*} said=${rest#*|}
+  rm -rf "$work/disagree"
+  "$bagnold" run --quiet --shard 1/2 "$sweep" $short strain=0.05 out="$work/disagree" \
+    > /dev/null || fail "shard 1/2 of a pair"
+  "$bagnold" run --quiet --shard "$shard" "$sweep" $short "$arg" out="$work/disagree" \
+    > /dev/null 2> "$work/disagree.err" && fail "--shard $shard $arg beside 1/2 was accepted"
+  grep -qF "$said" "$work/disagree.err" || fail "--shard $shard: $(cat "$work/disagree.err")"
+  [ "$(ls "$work/disagree/runs" | wc -l)" -eq 1 ] || fail "--shard $shard $arg wrote a run"
+done
 "$bagnold" run --quiet --resume "$sweep" out="$work/shards" > "$work/union.txt" \
   || fail "reading the shards' union"
 same "$work/union.txt" "the union of the shards differs from the serial sweep"
