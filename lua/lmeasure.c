@@ -663,6 +663,10 @@ int bg_lua_measure_with(lua_State *L, bg_system *s, double time, bg_lua_measure_
     read_store(L, s, &sv);
     bg_measurement m;
     bg_measure_opts o = begin(s, &sv, NAN, time);
+    /* a drive of its own (oscillate) writes no checkpoint at a sample, so
+     * a stop is taken at once: its finished runs stay, this one is redone
+     * (amplitude_sweep ran every amplitude to its end after a SIGTERM) */
+    sv.pr.defer = 0;
     bg_status st = run(s, o.progress, o.user, ctx, &m);
     return measure_end(L, s, &sv, &m, st);
 }

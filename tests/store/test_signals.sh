@@ -87,6 +87,38 @@ finished=$(ls "$work/tables/runs" | wc -l)
   || fail "runs.csv holds $(rows "$work/tables/runs.csv") runs of the $finished finished"
 [ "$(rows "$work/tables/summary.csv")" -ge 1 ] || fail "summary.csv holds no point"
 
+# an amplitude sweep (its drive writes no checkpoint) stops at once, under
+# -j 1 and -j 2 alike: it ran the amplitude under way to its end after TERM
+# (every amplitude, with more chains under -j 2 after HUP and USR1);
+# --resume then does the rest
+cat > "$work/osc.lua" <<'LUA'
+local protocol = require "bagnold.protocol"
+local a = bagnold.args{out = ""}
+protocol.amplitude_sweep{N = 256, phi = 0.8, amplitudes = {1e-2, 2e-2, 3e-2, 4e-2},
+                         period = 20000, cycles = 4, relax = 100, out = a.out}
+LUA
+for stop in "1 TERM 143" "2 HUP 129" "2 USR1 138"; do
+  set -- $stop
+  dir="$work/osc-$1-$2"
+  "$bagnold" run --quiet -j "$1" "$work/osc.lua" out="$dir" 2> /dev/null &
+  pid=$!
+  n=0
+  until [ "$(ls "$dir/runs" 2> /dev/null | wc -l)" -ge 1 ]; do  # the first amplitude done
+    n=$((n + 1)); [ "$n" -lt 600 ] || fail "amplitude sweep: no run after 60 s"; sleep 0.1
+  done
+  kill -"$2" "$pid"
+  wait "$pid"
+  rc=$?
+  [ "$rc" -eq "$3" ] || fail "amplitude sweep -j $1, SIG$2: rc $rc, not $3"
+  # the signal came during the second amplitude (0.8 s of the four, polled
+  # every 0.1 s), which it stops: the first run alone is kept
+  [ "$(ls "$dir/runs" | wc -l)" -eq 1 ] \
+    || fail "amplitude sweep -j $1: SIG$2 let the amplitude under way finish"
+  "$bagnold" run --quiet --resume -j "$1" "$work/osc.lua" out="$dir" > /dev/null \
+    || fail "amplitude sweep -j $1: --resume after SIG$2"
+  [ "$(ls "$dir/runs" | wc -l)" -eq 4 ] || fail "amplitude sweep: --resume did not finish"
+done
+
 if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
    && command -v mpirun > /dev/null; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
