@@ -112,12 +112,32 @@ typedef H5L_info2_t link_info;
 typedef H5L_info_t link_info;
 #define visit_links H5Lvisit
 #endif
+/* How deep a file's groups may nest, and how many links it may hold: a
+ * bagnold file nests 5 deep and holds some hundred; HDF5 opens each object
+ * by its whole path, so 3000 nested groups took 220 s to check. */
+#define MAX_DEPTH 32
+#define MAX_LINKS 1000000
+
+typedef struct link_check {
+    char bad[256];
+    const char *why;
+    long links;
+} link_check;
+
 static herr_t verify_link(hid_t g, const char *name, const link_info *info, void *data)
 {
     (void)g;
-    if (info->type == H5L_TYPE_HARD || info->type == H5L_TYPE_SOFT)
+    link_check *c = data;
+    int depth = 1;
+    for (const char *p = name; *p; p++)
+        depth += *p == '/';
+    c->why = depth > MAX_DEPTH ? "groups nested deeper than bagnold writes"
+             : ++c->links > MAX_LINKS ? "more objects than bagnold writes"
+             : info->type == H5L_TYPE_HARD || info->type == H5L_TYPE_SOFT ? NULL
+             : "links to another file, which bagnold does not follow";
+    if (!c->why)
         return 0;
-    snprintf(data, 256, "%s", name);
+    snprintf(c->bad, sizeof c->bad, "%s", name);
     return -1;
 }
 
@@ -152,9 +172,13 @@ static herr_t verify_object(hid_t file, const char *name, const H5O_info_t *info
 static void verify_file(h5_ctx *c, hid_t f)
 {
     char bad[256] = "", where[300] = "";
-    if (visit_links(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_link, bad) != 0) {
-        h5_fail(c, BG_EFORMAT, "links to another file (at /%.250s), which bagnold does not "
-                "follow", bad);
+    link_check links = {"", NULL, 0};
+    if (visit_links(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_link, &links) != 0) {
+        if (links.why)
+            h5_fail(c, BG_EFORMAT, "%s (at /%.120s%s)", links.why, links.bad,
+                    strlen(links.bad) > 120 ? "..." : "");
+        else
+            h5_fail(c, BG_EFORMAT, "damaged: HDF5 cannot list its links");
         return;
     }
     herr_t visited = H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, verify_object, bad,

@@ -382,6 +382,17 @@ def _():
     assert len(runs) == 4, runs
 
 
+@case("3000 nested groups are refused at once, not walked for minutes")
+def _():
+    d = fresh("nested")
+    f, g = group(d, NAMES[0])
+    for _ in range(3000):
+        g = g.create_group("a")
+    f.close()
+    rc, out = run(["table", d, "--runs"])  # HANG s at most; it took 220 s
+    assert rc == 0 and NAMES[0] in out and "nested deeper" in out, out[:2000]
+
+
 @case("a variable-length tag of 20 MB skips its run, as a fixed-length one does")
 def _():
     d = fresh("huge_tag")
