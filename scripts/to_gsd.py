@@ -22,8 +22,54 @@ Frame = getattr(gsd.hoomd, "Frame", None) or gsd.hoomd.Snapshot
 WRITE = "wb" if int(gsd.__version__.split(".")[0]) < 3 else "w"
 
 
-def frames_of(path, group=None):
-    with h5py.File(path, "r") as f:
+MAX_DEPTH = 32        # a bagnold file nests 5 deep
+MAX_EXPANSION = 256   # declared bytes per byte stored, as bagnold's own reader allows
+
+
+def refuse(path, why):
+    sys.exit("to_gsd.py: %s: %s: refused" % (path, why))
+
+
+def check_file(path, f):
+    """What bagnold's reader refuses, refused here before a byte is read:
+    links to other files and datasets whose data lie elsewhere (a FIFO
+    there blocks for ever), datasets declared far beyond what the file
+    stores (a 149 GiB one ended in MemoryError), and nesting no bagnold
+    file has."""
+    def walk(g, where, depth):
+        if depth > MAX_DEPTH:
+            refuse(path, "groups nested deeper than bagnold writes (at %s)" % where)
+        for name in g:
+            link = g.get(name, getlink=True)
+            at = where.rstrip("/") + "/" + name
+            if not isinstance(link, (h5py.HardLink, h5py.SoftLink)):
+                refuse(path, "%s links to another file, which to_gsd.py does not follow" % at)
+            obj = g.get(name)
+            if isinstance(obj, h5py.Group):
+                walk(obj, at, depth + 1)
+            elif isinstance(obj, h5py.Dataset):
+                if obj.is_virtual or obj.external:
+                    refuse(path, "dataset %s keeps its data elsewhere" % at)
+                declared = obj.size * obj.dtype.itemsize
+                stored = obj.id.get_storage_size()
+                layout = obj.id.get_create_plist().get_layout()
+                if layout != h5py.h5d.COMPACT and declared > MAX_EXPANSION * stored + 4096:
+                    refuse(path, "dataset %s declares %d bytes, the file stores %d"
+                           % (at, declared, stored))
+    walk(f, "/", 1)
+
+
+TYPES = ["small", "big"]
+
+
+def read(path, group=None):
+    """The trajectory's arrays, checked (before any output is made)."""
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        refuse(path, "not an HDF5 file bagnold wrote (%s)" % e)
+    with f:
+        check_file(path, f)
         groups = list(f["particles"])
         if group is None:
             if len(groups) != 1:
@@ -37,8 +83,19 @@ def frames_of(path, group=None):
         le = g["box/lees_edwards_offset"]
         offsets = le["value"][()] if isinstance(le, h5py.Group) else numpy.array([le[()]])
         steps = le["step"][()] if isinstance(le, h5py.Group) else numpy.zeros(1, dtype=int)
-        species = g["species"][()].astype(numpy.uint32)
+        species = g["species"][()]
+        bad = numpy.flatnonzero((species < 0) | (species >= len(TYPES)))
+        if bad.size:
+            refuse(path, "disk %d has species %s, where GSD's types are %s"
+                   % (bad[0], species.flat[bad[0]],
+                      ", ".join("%s (%d)" % (t, k) for k, t in enumerate(TYPES))))
+        species = species.astype(numpy.uint32)
         diameter, mass = g["diameter"][()], g["mass"][()]
+    return L, pos, vel, offsets, steps, species, diameter, mass
+
+
+def frames_of(data):
+    L, pos, vel, offsets, steps, species, diameter, mass = data
     for k in range(len(pos)):
         xy = (offsets[k] / L + 0.5) % 1.0 - 0.5
         x, y = pos[k][:, 0], pos[k][:, 1]
@@ -49,7 +106,7 @@ def frames_of(path, group=None):
         frame.configuration.box = [L, L, 1.0, xy, 0.0, 0.0]
         n = len(x)
         frame.particles.N = n
-        frame.particles.types = ["small", "big"]
+        frame.particles.types = TYPES
         frame.particles.typeid = species
         frame.particles.position = numpy.column_stack([x, y, numpy.zeros(n)]).astype(numpy.float32)
         frame.particles.velocity = numpy.column_stack([vel[k], numpy.zeros(n)]).astype(numpy.float32)
@@ -61,9 +118,10 @@ def frames_of(path, group=None):
 def main():
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__.split("\n\n")[0])
+    data = read(sys.argv[1], sys.argv[3] if len(sys.argv) == 4 else None)
     n = 0
     with gsd.hoomd.open(sys.argv[2], WRITE) as out:
-        for frame in frames_of(sys.argv[1], sys.argv[3] if len(sys.argv) == 4 else None):
+        for frame in frames_of(data):
             out.append(frame)
             n += 1
     print("%s: %d frame%s written" % (sys.argv[2], n, "" if n == 1 else "s"))

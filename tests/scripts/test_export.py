@@ -28,9 +28,12 @@ def check(cond, what):
         print("FAILED: " + what)
 
 
-def run(*cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
+def run(*cmd, quiet=False):
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:  # a reader that blocks (a FIFO) is a failure
+        return subprocess.CompletedProcess(cmd, "hung", "", "hung")
+    if r.returncode != 0 and not quiet:
         print(r.stdout, r.stderr)
     return r
 
@@ -88,5 +91,49 @@ with tempfile.TemporaryDirectory() as tmp:
         s = x - box[3] * y
         check(numpy.all(s >= -L / 2 - 1e-3) and numpy.all(s < L / 2 + 1e-3),
               "every disk in the tilted box")
+
+    # a trajectory made hostile: to_gsd.py refuses it, saying why, and writes
+    # nothing; it hung on a FIFO behind an external link or a virtual
+    # dataset, ended in MemoryError on a declared 149 GiB dataset, and wrote
+    # species 7 as a typeid GSD has no type for
+    fifo = os.path.join(tmp, "fifo")
+    os.mkfifo(fifo)
+    with h5py.File(os.path.join(tmp, "outside.h5"), "w") as f:
+        f["d"] = numpy.ones(64)
+
+    def external(g):
+        del g["diameter"]
+        g["diameter"] = h5py.ExternalLink(fifo, "/d")
+
+    def virtual(g):
+        layout = h5py.VirtualLayout(shape=(64,), dtype="f8")
+        layout[:] = h5py.VirtualSource(fifo, "d", shape=(64,))
+        del g["diameter"]
+        g.create_virtual_dataset("diameter", layout)
+
+    def huge(g):
+        del g["diameter"]
+        g.create_dataset("diameter", shape=(20 << 30,), dtype="f8", chunks=(1 << 20,))
+
+    def species7(g):
+        v = g["species"][()]
+        v[3] = 7
+        g["species"][...] = v
+
+    for name, spoil, said in (("external link", external, "links to another file"),
+                              ("virtual dataset", virtual, "keeps its data elsewhere"),
+                              ("149 GiB declared", huge, "declares"),
+                              ("species 7", species7, "has species 7")):
+        bad = os.path.join(tmp, "bad.h5")
+        with open(traj, "rb") as a, open(bad, "wb") as b:
+            b.write(a.read())
+        with h5py.File(bad, "r+") as f:
+            spoil(f["particles/all"])
+        gsd_out = os.path.join(tmp, "bad.gsd")
+        r = run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), bad, gsd_out,
+                quiet=True)
+        check(r.returncode == 1 and said in r.stderr and "Traceback" not in r.stderr,
+              "to_gsd.py, %s: rc %s: %s" % (name, r.returncode, r.stderr[-300:]))
+        check(not os.path.exists(gsd_out), "to_gsd.py, %s: a GSD was written" % name)
 print("%d failed" % len(failed))
 sys.exit(1 if failed else 0)
