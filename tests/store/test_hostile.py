@@ -9,6 +9,7 @@ bad run was skipped with a warning that names its file and what is wrong.
 """
 import os
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -489,6 +490,91 @@ def _():
         assert rc != 0 and "hard links" in out, out
 
 
+# ---- every place bagnold writes, planted ------------------------------------
+# Each file and folder bagnold writes in a results directory, with a
+# symbolic link to a file (or folder) outside, a hard link to an outside
+# file (files only: a folder cannot have one), a FIFO, and a plain file
+# where a folder belongs; then the command that writes there. Whatever
+# it does, it must not hang, nothing outside may change, and where it
+# succeeds, what is there afterwards is the directory's own (the plant
+# replaced, never written through).
+
+def writes_run(d, name):
+    """The sweep resumed with run `name` to compute again."""
+    os.remove(os.path.join(d, "runs", name + ".h5"))
+    return ["run", "--quiet", "--resume", sweep_path, "out=" + d]
+
+
+def writes_dump(d, name):
+    shutil.rmtree(d)
+    os.makedirs(os.path.join(d, "trajectories"))
+    return ["run", "--quiet", dump_path, "out=" + d]
+
+
+PLACES = [  # path in the directory, a file (or a folder), how to have it written
+    ("runs/%s.h5" % NAMES[0], True, lambda d: writes_run(d, NAMES[0])),
+    ("states/%s.h5" % NAMES[0], True, lambda d: writes_run(d, NAMES[0])),
+    ("checkpoints/%s.h5" % NAMES[0], True, lambda d: writes_run(d, NAMES[0])),
+    ("trajectories/%s.h5" % DUMPED, True, lambda d: writes_dump(d, DUMPED)),
+    ("figures/mu_phi.png", True, lambda d: ["plot", d, "mu_phi"]),
+    ("figures/mu_phi.svg", True, lambda d: ["plot", d, "mu_phi"]),
+    ("runs.csv", True, lambda d: ["table", d, "--write"]),
+    ("summary.csv", True, lambda d: ["table", d, "--write"]),
+    (".lock", True, lambda d: ["table", d, "--write"]),
+    (".runs.lock", True, lambda d: writes_run(d, NAMES[0])),
+    (".sweeps", True, lambda d: ["run", "--quiet", "--shard", "1/2", sweep_path, "out=" + d]),
+    ("runs", False, lambda d: writes_run(d, NAMES[0])),
+    ("states", False, lambda d: writes_run(d, NAMES[0])),
+    ("checkpoints", False, lambda d: writes_run(d, NAMES[0])),
+    ("trajectories", False, lambda d: writes_dump(d, DUMPED)),
+    ("figures", False, lambda d: ["plot", d, "mu_phi"]),
+]
+
+
+def plant_and_write(k, place, is_file, command, kind):
+    d = fresh("matrix%d_%s" % (k, kind))
+    args = command(d)  # may remove what the command is to write, first
+    path = os.path.join(d, place)
+    if os.path.isdir(path) and not os.path.islink(path):
+        shutil.rmtree(path)
+    elif os.path.lexists(path):
+        os.remove(path)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    outside = os.path.join(WORK, "matrix%d_%s_outside" % (k, kind))
+    if is_file or kind == "hardlink":
+        with open(outside, "w") as f:
+            f.write("precious\n")
+    else:
+        os.mkdir(outside)
+    {"symlink": lambda: os.symlink(outside, path),
+     "hardlink": lambda: os.link(outside, path),
+     "fifo": lambda: os.mkfifo(path),
+     "file": lambda: open(path, "w").close()}[kind]()
+    rc, out = run(args)
+    assert rc != "hung", "%s as a %s: %s hung" % (place, kind, " ".join(args[:2]))
+    if os.path.isdir(outside):
+        assert os.listdir(outside) == [], "%s as a %s: written through" % (place, kind)
+    else:
+        untouched(outside)
+    if rc == 0 and os.path.lexists(path):  # accepted: what is there is the directory's own
+        st = os.lstat(path)
+        assert not os.path.islink(path), "%s: the symbolic link was left in place" % place
+        assert not stat.S_ISFIFO(st.st_mode), "%s: the FIFO was left in place" % place
+        assert not (kind == "hardlink" and os.path.samefile(path, outside)), \
+            "%s: the hard link was left in place" % place
+    return rc, out
+
+
+MATRIX = {"refused": 0, "replaced": 0}
+for k, (place, is_file, command) in enumerate(PLACES):
+    kinds = ("symlink", "hardlink", "fifo") if is_file else ("symlink", "fifo", "file")
+    for kind in kinds:
+        def one(k=k, place=place, is_file=is_file, command=command, kind=kind):
+            rc, _ = plant_and_write(k, place, is_file, command, kind)
+            MATRIX["refused" if rc != 0 else "replaced"] += 1
+        case("%s planted as a %s: nothing outside changes, nothing hangs" % (place, kind))(one)
+
+
 # ---- damaged checkpoints, exports -------------------------------------------
 
 @case("a truncated checkpoint is set aside with a warning, and the run recomputed")
@@ -531,6 +617,8 @@ def _():
 failed = [(n, why) for n, why in results if why]
 for n, why in results:
     print(("ok    " if not why else "FAIL  ") + n + ("" if not why else "\n      " + why))
+print("planted: %d refused with a message, %d replaced or set aside"
+      % (MATRIX["refused"], MATRIX["replaced"]))
 print("%d passed, %d failed" % (len(results) - len(failed), len(failed)))
 shutil.rmtree(WORK, ignore_errors=True)
 sys.exit(1 if failed else 0)
