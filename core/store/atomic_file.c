@@ -70,7 +70,9 @@ int bg_atomic_writer_gone(const char *path)
 const char *bg_atomic_why(int err)
 {
     return err == ELOOP ? "it is a symbolic link, and bagnold writes through none"
-                        : strerror(err);
+           : err == EEXIST ? "it is not a regular file (a FIFO, a device, a folder), which "
+                             "bagnold replaces with none: remove it"
+                           : strerror(err);
 }
 
 static int sync_path(const char *path, int directory)

@@ -86,7 +86,10 @@ static bg_status make_dir(const char *path, char *msg, size_t len)
     if (msg && len) {
         const char *slash = strrchr(path, '/');
         int n = slash ? (int)(slash - path) : 0;
-        if (errno == ENOENT && n > 0)
+        if (errno == EEXIST)
+            snprintf(msg, len, "%s is there, but is not a directory (a file, a FIFO or a "
+                     "link to one): remove it", path);
+        else if (errno == ENOENT && n > 0)
             snprintf(msg, len, "%s: cannot create the directory: its parent %.*s does not "
                      "exist (make it first)", path, n, path);
         else
