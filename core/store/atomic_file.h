@@ -21,7 +21,8 @@
 int bg_atomic_write(const char *path, const void *data, size_t n);
 
 /* What went wrong, for a message: strerror's words, or for ELOOP that the
- * path is a link bagnold does not write through. */
+ * path is a link bagnold does not write through, for EEXIST that it is
+ * not a regular file. */
 const char *bg_atomic_why(int err);
 
 /* The temporary name for path, in tmp; 0, or -1 if it does not fit. */

@@ -383,6 +383,32 @@ def _():
     assert len(runs) == 4, runs
 
 
+@case("a FIFO renamed back and forth over a run file never hangs a reader")
+def _():
+    import threading
+    d = fresh("toctou")
+    path = os.path.join(d, "runs", NAMES[0] + ".h5")
+    aside, fifo = path + ".aside", os.path.join(d, "fifo")
+    os.mkfifo(fifo)
+    done = threading.Event()
+
+    def swap():  # the run file and a FIFO take turns at its name
+        while not done.is_set():
+            os.rename(path, aside)
+            os.rename(fifo, path)
+            os.rename(path, fifo)
+            os.rename(aside, path)
+    t = threading.Thread(target=swap)
+    t.start()
+    try:
+        for _ in range(28):  # it hung in 2 of 28 (stat by name, then open by name)
+            rc, out = run(["table", d, "--runs"])
+            assert rc != "hung", "table --runs hung on a FIFO swapped in"
+    finally:
+        done.set()
+        t.join()
+
+
 @case("3000 nested groups are refused at once, not walked for minutes")
 def _():
     d = fresh("nested")
