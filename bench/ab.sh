@@ -1,5 +1,5 @@
 #!/bin/sh
-# ab.sh A B [ROUNDS] [N:phi ...] — two builds of bagnold_bench timed in turn,
+# ab.sh A B [ROUNDS] [N:phi[:Q:rate[:accurate]] ...] — two builds of bagnold_bench timed in turn,
 # A B A B ..., on the same steady states (a cache in $CACHE, default
 # /tmp/bagnold-bench-cache, made by the first run), so that the noise of a
 # shared machine falls on both alike. Prints each build's median plain and
@@ -21,12 +21,16 @@ for r in $(seq "$rounds"); do
   done
 done
 median() { sort -n | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-printf '%8s %6s  %10s %10s %7s  %10s %10s %7s\n' N phi "A plain" "B plain" "B/A" "A measure" \
+printf '%-24s  %10s %10s %7s  %10s %10s %7s\n' system "A plain" "B plain" "B/A" "A measure" \
   "B measure" "B/A"
+count=$(echo $systems | wc -w)
+k=0
 for sys in $systems; do
-  n=${sys%%:*} phi=${sys#*:}
-  pick() { awk -v n="$n" -v phi="$phi" -v col="$2" '$1 == n && $2 + 0 == phi + 0 {print $col}' "$out/$1"; }
+  k=$((k + 1))
+  # each round prints one line a system, in the order given (N:phi:Q:rate
+  # cases share N and phi, so the line's place names the system)
+  pick() { awk -v k="$k" -v m="$count" -v col="$2" '(NR - 1) % m == k - 1 {print $col}' "$out/$1"; }
   ap=$(pick a 3 | median) bp=$(pick b 3 | median) am=$(pick a 4 | median) bm=$(pick b 4 | median)
-  awk -v n="$n" -v phi="$phi" -v ap="$ap" -v bp="$bp" -v am="$am" -v bm="$bm" 'BEGIN {
-    printf "%8s %6s  %10s %10s %7.3f  %10s %10s %7.3f\n", n, phi, ap, bp, bp / ap, am, bm, bm / am }'
+  awk -v sys="$sys" -v ap="$ap" -v bp="$bp" -v am="$am" -v bm="$bm" 'BEGIN {
+    printf "%-24s  %10s %10s %7.3f  %10s %10s %7.3f\n", sys, ap, bp, bp / ap, am, bm, bm / am }'
 done

@@ -101,6 +101,62 @@ static bg_system *tiled(bg_system *base, int k)
 
 /* The steady state of N disks at phi: from the cache, or sheared to it
  * from a random start (or, above TILE_N, from tiles of a smaller one). */
+/* One benchmarked case: N disks at phi, Q and rate, at the paper's step
+ * or the accurate one. */
+typedef struct bench_case {
+    int N;
+    double phi, Q, rate;
+    int accurate;
+} bench_case;
+
+#define SLOW_STRAIN 0.3  /* from the steady state at 1e-4 down to a slower rate */
+
+static bg_system *steady_at(bench_case c, int quick, int threads, const char *cache);
+
+/* The steady state at a case's Q, rate and step: the one at Q = 1 and
+ * 1e-4 (below), then sheared SLOW_STRAIN at the case's own (a campaign's
+ * rung starts from the one above it, too). */
+static bg_system *steady(int N, double phi, int quick, int threads, const char *cache);
+
+static bg_system *steady_at(bench_case c, int quick, int threads, const char *cache)
+{
+    bg_system *s = steady(c.N, c.phi, quick, threads, cache);
+    if (c.Q == 1.0 && c.rate == 1e-4 && !c.accurate)
+        return s;
+    char msg[512], path[1024] = "";
+    if (cache)
+        snprintf(path, sizeof path, "%s/steady-N%d-phi%g-Q%g-rate%g-%s-skin%g.h5", cache, c.N,
+                 c.phi, c.Q, c.rate, c.accurate ? "accurate" : "paper", s->params.skin);
+    bg_system *t = NULL;
+    if (cache && bg_snapshot_load(path, NULL, &t, msg, sizeof msg) == BG_OK) {
+        bg_system_destroy(s);
+        return t;
+    }
+    bg_params p = s->params;
+    p.Q = c.Q;
+    p.dt = c.accurate ? bg_params_accurate_dt(&p) : bg_params_default_dt(c.Q);
+    double *a = malloc(5 * sizeof(double) * c.N);
+    if (!a)
+        die("state", "out of memory");
+    bg_system_state(s, a, a + c.N, a + 2 * c.N, a + 3 * c.N);
+    bg_system_diameters(s, a + 4 * c.N);
+    if (bg_system_create_state(&p, s->box.L, s->strain, a, a + c.N, a + 2 * c.N,
+                               a + 3 * c.N, a + 4 * c.N, &t, msg, sizeof msg) != BG_OK)
+        die("slow state", msg);
+    free(a);
+    bg_system_destroy(s);
+    bg_system_set_rate(t, c.rate);
+    int64_t steps;
+    bg_steps_for_strain(t, (quick ? 0.1 : 1.0) * SLOW_STRAIN, &steps);
+    bg_system_set_threads(t, threads);
+    if (bg_advance(t, steps, NULL, NULL) != BG_OK)
+        die("slowing down", bg_system_error(t));
+    bg_system_set_threads(t, 1);
+    if (cache && !quick && bg_snapshot_save(path, "steady", t, 1, msg, sizeof msg) != BG_OK)
+        die("cache", msg);
+    return t;
+}
+
 static bg_system *steady(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_params p;
@@ -157,10 +213,10 @@ static double median(const double *values, int n)
 /* One benchmarked system and its timings, ns per particle-step by repeat. */
 typedef struct timed {
     bg_system *s;
-    double phi;
+    bench_case c;
     int64_t steps;  /* per repeat */
     double plain[REPEATS], measuring[REPEATS], par[REPEATS];
-    double per_rebuild;
+    double per_rebuild, per_filter;
 } timed;
 
 static double per_particle_step(double seconds, int64_t steps, const timed *b)
@@ -206,17 +262,23 @@ static void time_measuring(timed *b, int r)
  * each system relative to the first is the median of the rounds' ratios. */
 static void bench(timed *b, int n, int threads)
 {
-    int64_t rebuilds0[MAX_SYSTEMS], steps0[MAX_SYSTEMS];
+    int64_t rebuilds0[MAX_SYSTEMS], filters0[MAX_SYSTEMS], steps0[MAX_SYSTEMS];
+    double near_pairs[MAX_SYSTEMS] = {0};
     for (int k = 0; k < n; k++) {
         rebuilds0[k] = b[k].s->nb.rebuilds;
+        filters0[k] = b[k].s->nb.near.filters;
         steps0[k] = b[k].s->steps;
     }
     for (int r = 0; r < REPEATS; r++)
-        for (int k = 0; k < n; k++)
+        for (int k = 0; k < n; k++) {
             time_plain(&b[k], r, threads);
-    for (int k = 0; k < n; k++)
-        b[k].per_rebuild = (double)(b[k].s->steps - steps0[k])
-                           / (b[k].s->nb.rebuilds - rebuilds0[k] + 1e-300);
+            near_pairs[k] += (double)b[k].s->nb.near.npairs / b[k].s->N / REPEATS;
+        }
+    for (int k = 0; k < n; k++) {
+        const double steps = (double)(b[k].s->steps - steps0[k]);
+        b[k].per_rebuild = steps / (b[k].s->nb.rebuilds - rebuilds0[k] + 1e-300);
+        b[k].per_filter = steps / (b[k].s->nb.near.filters - filters0[k] + 1e-300);
+    }
     for (int r = 0; r < REPEATS; r++)
         for (int k = 0; k < n; k++)
             time_measuring(&b[k], r);
@@ -230,21 +292,32 @@ static void bench(timed *b, int n, int threads)
         bg_observe(s, &last);
         const double plain = median(b[k].plain, REPEATS);
         const double measuring = median(b[k].measuring, REPEATS);
-        printf("%8d  %5.2f  %10.2f  %10.2f  %6.2f  %6.2f  %8.1f  %6.2f  %6.2f", s->N, b[k].phi,
-               plain, measuring, measuring / plain, median(relative, REPEATS), b[k].per_rebuild,
-               pairs, (double)last.contacts / s->N);
+        printf("%8d  %5.3f  %10.2f  %10.2f  %6.2f  %6.2f  %8.1f  %6.2f  %6.2f  %5g  %6g  %-8s  "
+               "%8.1f  %6.2f", s->N, b[k].c.phi, plain, measuring, measuring / plain,
+               median(relative, REPEATS), b[k].per_rebuild, pairs,
+               (double)last.contacts / s->N, b[k].c.Q, b[k].c.rate,
+               b[k].c.accurate ? "accurate" : "paper", b[k].per_filter, near_pairs[k]);
         if (threads > 1)
             printf("  %10.2f  %6.2f", median(b[k].par, REPEATS), plain / median(b[k].par, REPEATS));
         printf("\n");
     }
 }
 
+/* N:phi, or N:phi:Q:rate, or N:phi:Q:rate:accurate. */
+static int parse_case(const char *arg, bench_case *c)
+{
+    char step[16] = "";
+    *c = (bench_case){0, 0.0, 1.0, 1e-4, 0};
+    const int n = sscanf(arg, "%d:%lf:%lf:%lf:%15s", &c->N, &c->phi, &c->Q, &c->rate, step);
+    c->accurate = n == 5 && !strcmp(step, "accurate");
+    return (n == 2 || n == 4 || (n == 5 && c->accurate)) && c->N > 0 && c->Q > 0 && c->rate > 0;
+}
+
 int main(int argc, char **argv)
 {
     int quick = 0, nsys = 0, threads = 1;
     const char *cache = NULL;
-    int Ns[MAX_SYSTEMS];
-    double phis[MAX_SYSTEMS];
+    bench_case cases[MAX_SYSTEMS];
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--quick"))
             quick = 1;
@@ -254,31 +327,30 @@ int main(int argc, char **argv)
             cache = argv[++a];
         else if (!strcmp(argv[a], "--skin") && a + 1 < argc)
             skin = atof(argv[++a]);
-        else if (nsys < MAX_SYSTEMS && sscanf(argv[a], "%d:%lf", &Ns[nsys], &phis[nsys]) == 2)
+        else if (nsys < MAX_SYSTEMS && parse_case(argv[a], &cases[nsys]))
             nsys++;
         else
-            die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [--skin S] [N:phi ...]");
+            die("usage", "bagnold_bench [--quick] [--threads T] [--cache DIR] [--skin S] "
+                "[N:phi[:Q:rate[:accurate]] ...]");
     }
     if (nsys == 0) {
         int dN[] = {1024, 1024, 16384, 262144};
         double dphi[] = {0.80, 0.60, 0.80, 0.80};
-        for (nsys = 0; nsys < 4; nsys++) {
-            Ns[nsys] = dN[nsys];
-            phis[nsys] = dphi[nsys];
-        }
+        for (nsys = 0; nsys < 4; nsys++)
+            cases[nsys] = (bench_case){dN[nsys], dphi[nsys], 1.0, 1e-4, 0};
     }
-    printf("# Q = 1, rate = 1e-4, one thread; medians of %d repeats, the systems in turn;\n"
-           "# vs first: plain ns/ps over the first system's, the median of the rounds\n",
-           REPEATS);
-    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  vs first  steps/rebuild  pairs/disk"
-           "  contacts/disk%s\n",
+    printf("# one thread; medians of %d repeats, the systems in turn; measure samples every "
+           "0.01 strain\n# vs first: plain ns/ps over the first system's, the median of the "
+           "rounds\n", REPEATS);
+    printf("#      N    phi  plain ns/ps  measure ns/ps  ratio  vs first  steps/rebuild  "
+           "pairs/disk  contacts/disk  Q  rate  step  steps/filter  near/disk%s\n",
            threads > 1 ? "  T-thread ns/ps  speed-up" : "");
     timed b[MAX_SYSTEMS] = {{0}};
     for (int k = 0; k < nsys; k++) {
-        b[k].s = steady(Ns[k], phis[k], quick, threads, cache);
-        b[k].phi = phis[k];
+        b[k].s = steady_at(cases[k], quick, threads, cache);
+        b[k].c = cases[k];
         const double target = quick ? 2e7 : 1e8; /* particle-steps per repeat */
-        b[k].steps = (int64_t)(target / Ns[k]);
+        b[k].steps = (int64_t)(target / cases[k].N);
         if (b[k].steps < 1000)
             b[k].steps = 1000;
     }

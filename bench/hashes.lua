@@ -7,7 +7,8 @@
 --
 -- Each case shears a fresh system a little, then measures: one line names
 -- the case and hashes (64-bit FNV-1a over the exact hex digits, %a) of the
--- positions, the velocities, B_p and D = the dissipated power.
+-- positions, the velocities, B_p, D = the dissipated power, and the contact
+-- events (tau_dur and nu_coll).
 local bagnold = require "bagnold"
 
 local function fnv(values)
@@ -46,6 +47,8 @@ for _, case in ipairs(cases) do
   if threads then sys.threads = threads end
   sys:run{steps = steps}
   local m = sys:measure{steps = steps, every = math.max(1, steps // 64)}
-  print(string.format("%-32s x %s v %s Bp %s D %s", name, fnv(flat(sys:positions())),
-                      fnv(flat(sys:velocities())), fnv{m.Bp}, fnv{m.D}))
+  -- the contact events too: the collisions' durations and rate
+  print(string.format("%-32s x %s v %s Bp %s D %s events %s", name, fnv(flat(sys:positions())),
+                      fnv(flat(sys:velocities())), fnv{m.Bp}, fnv{m.D},
+                      fnv{m.tau_dur, m.nu_coll}))
 end

@@ -409,7 +409,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
                 const double dij = PAIR_D();
                 friction_release(s, k, pair[k], PAIR_INV_D(dij));
             }
-            if (track && contact[pair[k]])
+            if (track && bg_pair_hint(q) && contact[pair[k]])  /* as sum_pair_forces */
                 deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
                              vx[i] - vx[j] + tab->svx[c], vy[i] - vy[j]);
         }
@@ -509,12 +509,15 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                     since[pair[k]] = now;
                     bg_events_start(&s->events, dx, dy, dvx, dvy);
                 }
-            } else if (fric || (track && contact[pair[k]])) {
+            } else if (fric || (track && bg_pair_hint(q) && contact[pair[k]])) {
+                /* a contact can end only where the pair touched at the last
+                 * step, hinted in q (touching()): the others' flags are 0,
+                 * and loading them cost a tenth of a measuring step */
                 if (fric && friction_held(s, pair[k], advance)) {
                     const double dij = PAIR_D();
                     friction_release(s, k, pair[k], PAIR_INV_D(dij));
                 }
-                if (!(track && contact[pair[k]]))
+                if (!(track && bg_pair_hint(q) && contact[pair[k]]))
                     continue;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
                 if (blocked) {

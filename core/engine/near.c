@@ -23,7 +23,7 @@ static void adapt_skin(bg_neighbors *nb)
     if (near->steps < BG_NEAR_STEPS_MIN)
         near->skin = fmin(2.0 * near->skin, nb->skin);
     else if (near->steps > BG_NEAR_STEPS_MAX)
-        near->skin = fmax(0.5 * near->skin, 0.25 * BG_NEAR_SKIN);
+        near->skin = fmax(0.5 * near->skin, BG_NEAR_SKIN_LEAST * BG_NEAR_SKIN);
 }
 
 int bg_near_current(const bg_neighbors *nb)

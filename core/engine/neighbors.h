@@ -39,10 +39,17 @@
  * and lasts some 30 steps. Filtering costs about as much as 2-3 steps of
  * the force loop, so a list that lasts too few steps is worse than none:
  * the skin doubles when one lasts fewer than BG_NEAR_STEPS_MIN steps and
- * halves when one lasts more than BG_NEAR_STEPS_MAX, between a quarter of
- * this and the Verlet list's skin. (The time is flat within a factor 4 of
- * the best skin at N = 1024 and 16384.) */
+ * halves when one lasts more than BG_NEAR_STEPS_MAX, between
+ * BG_NEAR_SKIN_LEAST of this and the Verlet list's skin. (The time is flat
+ * within a factor 4 of the best skin at N = 1024 and 16384.) */
 #define BG_NEAR_SKIN 0.02
+/* At the paper's rates the disks move so little that a quarter of the skin
+ * (the old floor) lasted 440 steps at 1e-5: down to a hundredth it lasts
+ * 40, and holds 1.13 pairs per disk where it held 1.46 (N = 1024, phi =
+ * 0.80, Q = 1; at phi 0.78, Q = 500: 0.02 where 0.29). Inelastic disks at
+ * slow rates keep a pair per disk within 1e-4 of touching, so a thinner
+ * skin gains little more. */
+#define BG_NEAR_SKIN_LEAST 0.01
 
 typedef struct bg_near {
     double skin;
