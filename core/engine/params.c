@@ -205,11 +205,13 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
              "finite Q (k_d = 1/Q)", bg_dynamics_name(p->dynamics),
              drag_laws(names, sizeof names), names);
+    double q_lo, q_hi;
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0
-        && (p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL))
-        FAIL("dt = \"accurate\" is derived for the pair types of discrete sizes, and a "
-             "%s polydispersity has a continuum of them: give dt as a number",
-             bg_size_rule_name(p->mixture.rule));
+        && bg_params_accurate_window(p, &q_lo, &q_hi))
+        FAIL("dt = \"accurate\": at Q = %g some pairs of this %s polydispersity are near "
+             "critical damping (Q from %.3g to %.3g), where a collision's duration diverges "
+             "and no step meets the target: give dt as a number",
+             p->Q, bg_size_rule_name(p->mixture.rule), q_lo, q_hi);
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q): give dt as a number");

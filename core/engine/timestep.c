@@ -77,8 +77,23 @@
  * to the bit. It is derived for the paper's model only: CD_n, alpha = 2,
  * inertial dynamics. A discrete mixture (mixture.c) takes every pair type
  * of its sizes, the same two-body target (validated in a sheared packing
- * for the bidisperse one only); a continuous polydispersity has no pair
- * types, and no accurate step. */
+ * for the bidisperse one only).
+ *
+ * A continuous polydispersity (flat, lognormal) has a continuum of pair
+ * types, d1 <= d2 in [d_min, d_max]: the rule takes CONTINUUM_SIZES sizes
+ * evenly over the range, its ends included, and every pair of them. Away
+ * from critical damping the worst pair is an end's (the two smallest
+ * disks, and at Q below 1 the smallest with the largest), and 33 sizes give
+ * the step of 129 to 1e-3 (measured at widths 0.1 and 0.2 over Q = 0.2 to
+ * 2.5). But a pair near its own critical damping (Q just above its Q_d)
+ * rebounds after a duration that diverges, so the duration's target needs
+ * a step that falls to zero there (the bidisperse rule's steps at Q = 0.57
+ * to 0.62 are already 3 to 10 times the paper's smaller), and in a
+ * continuum some pair is near its Q_d for every Q between the smallest and
+ * the largest Q_d of the range (0.564 to 0.679 at a flat width 0.2; an
+ * equal pair's is 1/sqrt(pi) whatever its size). There no grid bounds the
+ * worst pair, and the rule is not derived: within CRITICAL_MARGIN of that
+ * window bg_params_accurate_window says so, and the step is 0. */
 #include <bagnold/params.h>
 
 #include "contact.h"
@@ -149,9 +164,56 @@ static int pair_meets(double d1, double d2, double Q, double h)
     return de <= TARGET_E * (1.0 - e) && dtau <= TARGET_TAU * tau;
 }
 
+#define CONTINUUM_SIZES 33
+#define CRITICAL_MARGIN 0.05  /* relative, on either side of the window of Q_d */
+
+static int continuum(const bg_params *p)
+{
+    return p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL;
+}
+
+/* Size k of CONTINUUM_SIZES over the polydispersity's range. */
+static double continuum_size(const bg_params *p, int k)
+{
+    double lo, hi;
+    bg_mixture_range(p, &lo, &hi);
+    return k == CONTINUUM_SIZES - 1 ? hi : lo + (hi - lo) * k / (CONTINUUM_SIZES - 1.0);
+}
+
+/* Q_d = d_ij / (2 sqrt(m_ij)) of a pair: below it the pair does not rebound. */
+static double critical_Q(double d1, double d2)
+{
+    const double m1 = 0.5 * BG_PI * d1 * d1, m2 = 0.5 * BG_PI * d2 * d2;
+    return 0.5 * (d1 + d2) / (2.0 * sqrt(m1 * m2 / (m1 + m2)));
+}
+
+int bg_params_accurate_window(const bg_params *p, double *lo, double *hi)
+{
+    *lo = INFINITY;
+    *hi = 0.0;
+    if (!continuum(p))
+        return 0;
+    for (int a = 0; a < CONTINUUM_SIZES; a++)
+        for (int b = a; b < CONTINUUM_SIZES; b++) {
+            const double q = critical_Q(continuum_size(p, a), continuum_size(p, b));
+            *lo = fmin(*lo, q);
+            *hi = fmax(*hi, q);
+        }
+    *lo *= 1.0 - CRITICAL_MARGIN;
+    *hi *= 1.0 + CRITICAL_MARGIN;
+    return p->Q >= *lo && p->Q <= *hi;
+}
+
 static int meets(const bg_params *p, double h)
 {
     const bg_mixture *m = &p->mixture;
+    if (continuum(p)) {  /* the grid of sizes over the range, every pair of them */
+        for (int a = 0; a < CONTINUUM_SIZES; a++)
+            for (int b = a; b < CONTINUUM_SIZES; b++)
+                if (!pair_meets(continuum_size(p, a), continuum_size(p, b), p->Q, h))
+                    return 0;
+        return 1;
+    }
     if (m->rule == BG_SIZES_DISCRETE) {  /* every pair type of the mixture's sizes */
         for (int a = 0; a < m->count; a++)
             for (int b = a; b < m->count; b++)
@@ -173,8 +235,10 @@ static double round_down(double h)
 double bg_params_accurate_dt(const bg_params *p)
 {
     if (!(p->Q > 0.0) || isinf(p->Q) || !bg_dissipation_laws[p->law].accurate_dt
-        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless
-        || p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL)
+        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless)
+        return 0.0;
+    double q_lo, q_hi;
+    if (bg_params_accurate_window(p, &q_lo, &q_hi))
         return 0.0;
     const double cap = fmin(0.2 * p->Q, bg_params_safe_dt(p));
     if (meets(p, cap))

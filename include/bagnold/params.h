@@ -112,11 +112,17 @@ double bg_params_default_dt(double Q);
 double bg_params_safe_dt(const bg_params *p);
 
 /* The accurate step (timestep.c): the largest at which a head-on collision
- * of each pair type (of a discrete mixture: of its sizes) has its mean
- * 1 - e within 1% and its duration within 0.5% of the exact values, at
- * most the safe step and 0.2 Q; 0 where it is not derived (Q = inf, a law
- * other than CD_n, alpha != 2, overdamped, a polydispersity). */
+ * of each pair type (of a discrete mixture: of its sizes; of a
+ * polydispersity: of 33 sizes over its range) has its mean 1 - e within 1%
+ * and its duration within 0.5% of the exact values, at most the safe step
+ * and 0.2 Q; 0 where it is not derived (Q = inf, a law other than CD_n,
+ * alpha != 2, overdamped, a polydispersity near critical damping). */
 double bg_params_accurate_dt(const bg_params *p);
+
+/* For a polydispersity: the window [lo, hi] of Q where some pair of its
+ * range is near critical damping and no accurate step is derived, and
+ * whether p->Q lies in it (0 for other size rules). */
+int bg_params_accurate_window(const bg_params *p, double *lo, double *hi);
 
 /* The step a system with these parameters integrates with: dt if set,
  * else the rule's for Q (0 when neither exists; a mixture's paper step

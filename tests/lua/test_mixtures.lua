@@ -69,8 +69,15 @@ E("polydispersity: unknown option 'wdith'", bagnold.system,
   with{polydispersity = {dist = "flat", wdith = 0.1}})
 E("not both", bagnold.system, with{sizes = {1}, fractions = {1},
                                    polydispersity = {dist = "flat", width = 0.1}})
-E("a continuum of them", bagnold.system,
-  with{polydispersity = {dist = "flat", width = 0.1}, dt = "accurate"})
+-- a polydispersity's accurate step: its worst pair's (timestep.c), none
+-- near critical damping
+E("near critical damping (Q from 0.536 to 0.62)", bagnold.system,
+  with{polydispersity = {dist = "flat", width = 0.1}, dt = "accurate", Q = 0.58})
+local accurate = bagnold.system(with{polydispersity = {dist = "flat", width = 0.1},
+                                     dt = "accurate", Q = 50})
+local paper = bagnold.system(with{polydispersity = {dist = "flat", width = 0.1}, Q = 50})
+check.ok(accurate.dt > 2 * paper.dt and accurate.dt < bagnold.accurate_dt(50),
+         "at Q = 50 over twice the paper's step, below the bidisperse one: " .. accurate.dt)
 E("is no disk of size 2", bagnold.system, with{sizes = {1, 2}, fractions = {0.999, 0.001}})
 
 -- the store: the mixture in the run, and a polydisperse state continues bit for bit

@@ -150,5 +150,51 @@ int main(void)
     p.dt_rule = BG_DT_PAPER;
     CHECK_NEAR(bg_params_step(&p), bg_params_default_dt(10), 0.0);
     CHECK(!strcmp(bg_params_dt_rule_name(&p), "paper"));
+
+    /* a polydispersity's step meets the target for pairs of sizes that
+     * are not among the 33 the rule takes (9 sizes between its ends, off
+     * its grid, and the ends), away from critical damping; near it there
+     * is none, and a system asking for one is refused */
+    const bg_size_rule rules[] = {BG_SIZES_FLAT, BG_SIZES_LOGNORMAL};
+    const double poly_Qs[] = {0.3, 1, 2, 5, 50, 500};
+    for (int r = 0; r < 2; r++) {
+        bg_params_init(&p);
+        p.mixture.rule = rules[r];
+        p.mixture.width = 0.2;
+        double lo, hi, d_min, d_max;
+        bg_mixture_range(&p, &d_min, &d_max);
+        for (size_t q = 0; q < sizeof poly_Qs / sizeof *poly_Qs; q++) {
+            p.Q = poly_Qs[q];
+            const double h = bg_params_accurate_dt(&p);
+            CHECK(!bg_params_accurate_window(&p, &lo, &hi) && h > 0.0);
+            for (int a = 0; a <= 10; a++)
+                for (int b = a; b <= 10; b += 3) {
+                    const double off = 0.37;  /* between the rule's sizes */
+                    const double d1 = a == 0 ? d_min : a == 10 ? d_max
+                                      : d_min + (d_max - d_min) * (a - 1 + off) / 9.0;
+                    const double d2 = b == 10 ? d_max : b == 0 ? d_min
+                                      : d_min + (d_max - d_min) * (b - 1 + off) / 9.0;
+                    phase_mean m = over_phases(d1, d2, p.Q, h);
+                    if (!meets(&m)) {
+                        fprintf(stderr, "%s, Q = %g, d = %.4f, %.4f, dt = %g: mean error of "
+                                "1 - e %.3g%%, of tau %.3g%%\n", bg_size_rule_name(rules[r]),
+                                p.Q, d1, d2, h, 100 * m.de, 100 * m.dtau);
+                        check_failures++;
+                    }
+                }
+            printf("%-9s width 0.2, Q %5g: dt %.4g\n", bg_size_rule_name(rules[r]), p.Q, h);
+        }
+        p.Q = 0.62;  /* within the window: an equal pair's Q_d is 1/sqrt(pi) */
+        CHECK(bg_params_accurate_window(&p, &lo, &hi) && lo < 0.5642 && hi > 0.6785);
+        CHECK_NEAR(bg_params_accurate_dt(&p), 0.0, 0.0);
+        p.dt_rule = BG_DT_ACCURATE;
+        p.N = 256;
+        p.phi = 0.8;
+        char msg[512];
+        const bg_status st = bg_params_check(&p, msg, sizeof msg);
+        if (!(st != BG_OK && strstr(msg, "critical damping")))
+            fprintf(stderr, "the check said: %s\n", msg);
+        CHECK(st != BG_OK && strstr(msg, "critical damping"));
+    }
     return CHECK_DONE();
 }
