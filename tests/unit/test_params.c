@@ -57,7 +57,8 @@ static void check_mixtures(void)
     rejects(poly((bg_size_rule)9, 0.1), "unknown (flat, lognormal)");
     bg_params accurate = poly(BG_SIZES_FLAT, 0.1);
     accurate.dt_rule = BG_DT_ACCURATE;
-    rejects(accurate, "continuum");
+    accurate.Q = 0.58;  /* near critical damping: no accurate step (timestep.c) */
+    rejects(accurate, "near critical damping");
 }
 
 int main(void)
