@@ -13,7 +13,13 @@
  * Within a shared lock, a writer claims each run it computes: a POSIX
  * record lock (fcntl) on one byte of DIR/.runs.lock, at an offset hashed
  * from the run's name. Those belong to the process (a worker, a rank) and
- * end with it, so a run is computed by one process at a time. */
+ * end with it, so a run is computed by one process at a time.
+ *
+ * The directory itself is locked too, in the same mode: `rm DIR/.lock`
+ * while a sweep writes let a second writer lock a new file of that name
+ * beside it, and a directory that holds results cannot be removed from
+ * under its writer. (Where a file system cannot lock a directory, NFS
+ * among them, the file's lock is all there is.) */
 #define _GNU_SOURCE  /* flock */
 #include <bagnold/store.h>
 
@@ -35,7 +41,7 @@
 static struct held {
     dev_t dev;
     ino_t ino;
-    int fd, count, shared;
+    int fd, dir_fd, count, shared;
 } held[MAX_HELD];
 
 static int lock_path(const char *dir, const char *file, char *path, size_t len)
@@ -196,8 +202,20 @@ bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, siz
     bg_status locked = take_lock(dir, path, &fd, &st, shared, msg, len);
     if (locked != BG_OK)
         return locked;
+    const int dir_fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd >= 0 && flock(dir_fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
+        const int e = errno;
+        close(dir_fd);
+        if (e == EWOULDBLOCK) {
+            close(fd);
+            snprintf(msg, len, "%s is being written by another bagnold, whose lock file %s was "
+                     "removed or replaced while it ran: wait for it to end, or write "
+                     "elsewhere", dir, path);
+            return BG_EEXIST;
+        }
+    }
     say_holder(fd, shared);
-    held[slot] = (struct held){st.st_dev, st.st_ino, fd, 1, shared};
+    held[slot] = (struct held){st.st_dev, st.st_ino, fd, dir_fd, 1, shared};
     *handle = slot;
     return BG_OK;
 }
@@ -206,8 +224,11 @@ void bg_store_unlock(int handle)
 {
     if (handle < 0 || handle >= MAX_HELD || held[handle].count == 0)
         return;
-    if (--held[handle].count == 0)
-        close(held[handle].fd);  /* the lock ends with this process's last use */
+    if (--held[handle].count == 0) {  /* the lock ends with this process's last use */
+        close(held[handle].fd);
+        if (held[handle].dir_fd >= 0)
+            close(held[handle].dir_fd);
+    }
 }
 
 /* FNV-1a, 64 bits: a run's byte in the claims file. */

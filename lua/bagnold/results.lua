@@ -34,7 +34,7 @@ local function canonical(v)
     return math.type(v) == "integer" and tostring(v)
            or tonumber(short) == v and short or string.format("%.17g", v)
   elseif type(v) == "string" then
-    return string.format("%q", v):gsub("\\\n", "\\n"):gsub("\t", "\\t")
+    return (string.format("%q", v):gsub("\\\n", "\\n"):gsub("\t", "\\t"))
   elseif type(v) ~= "table" then
     return tostring(v)
   end

@@ -39,6 +39,16 @@ for script in "$sweep" "$other"; do
   done
 done
 echo "second writers refused while pid $first writes"
+# its lock file removed under it: a second writer is refused all the same
+# (it locked a new .lock beside the first, and wrote)
+rm "$work/d/.lock"
+for writer in "table $work/d --write" "run -e bagnold.open('$work/d','update')"; do
+  # shellcheck disable=SC2086
+  out=$("$bagnold" $writer 2>&1) && fail "with .lock removed, a second writer ($writer) ran"
+  echo "$out" | grep -q "whose lock file .* was removed or replaced" \
+    || fail "the refusal does not say the lock file went: $out"
+done
+echo "second writers refused with the lock file removed"
 # killed: its lock goes with it, and the directory is anyone's again
 kill -9 "$first"
 wait "$first" 2>/dev/null
