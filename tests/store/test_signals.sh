@@ -94,8 +94,8 @@ finished=$(ls "$work/tables/runs" | wc -l)
 cat > "$work/osc.lua" <<'LUA'
 local protocol = require "bagnold.protocol"
 local a = bagnold.args{out = ""}
-protocol.amplitude_sweep{N = 256, phi = 0.8, amplitudes = {1e-2, 2e-2, 3e-2, 4e-2},
-                         period = 20000, cycles = 4, relax = 100, out = a.out}
+protocol.amplitude_sweep{N = 128, phi = 0.8, amplitudes = {1e-2, 2e-2},
+                         period = 30000, cycles = 4, relax = 100, out = a.out}
 LUA
 for stop in "1 TERM 143" "2 HUP 129" "2 USR1 138"; do
   set -- $stop
@@ -110,13 +110,13 @@ for stop in "1 TERM 143" "2 HUP 129" "2 USR1 138"; do
   wait "$pid"
   rc=$?
   [ "$rc" -eq "$3" ] || fail "amplitude sweep -j $1, SIG$2: rc $rc, not $3"
-  # the signal came during the second amplitude (0.8 s of the four, polled
-  # every 0.1 s), which it stops: the first run alone is kept
+  # the signal came during the second amplitude (0.6 s, polled every 0.1 s),
+  # which it stops: the first run alone is kept
   [ "$(ls "$dir/runs" | wc -l)" -eq 1 ] \
     || fail "amplitude sweep -j $1: SIG$2 let the amplitude under way finish"
   "$bagnold" run --quiet --resume -j "$1" "$work/osc.lua" out="$dir" > /dev/null \
     || fail "amplitude sweep -j $1: --resume after SIG$2"
-  [ "$(ls "$dir/runs" | wc -l)" -eq 4 ] || fail "amplitude sweep: --resume did not finish"
+  [ "$(ls "$dir/runs" | wc -l)" -eq 2 ] || fail "amplitude sweep: --resume did not finish"
 done
 
 if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \

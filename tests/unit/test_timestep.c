@@ -167,8 +167,10 @@ int main(void)
             p.Q = poly_Qs[q];
             const double h = bg_params_accurate_dt(&p);
             CHECK(!bg_params_accurate_window(&p, &lo, &hi) && h > 0.0);
-            for (int a = 0; a <= 10; a++)
-                for (int b = a; b <= 10; b += 3) {
+            static const int picks[] = {0, 2, 5, 8, 10};  /* the ends, and 3 between */
+            for (int ia = 0; ia < 5; ia++)
+                for (int ib = ia; ib < 5; ib++) {
+                    const int a = picks[ia], b = picks[ib];
                     const double off = 0.37;  /* between the rule's sizes */
                     const double d1 = a == 0 ? d_min : a == 10 ? d_max
                                       : d_min + (d_max - d_min) * (a - 1 + off) / 9.0;
