@@ -99,8 +99,6 @@ static bg_system *tiled(bg_system *base, int k)
     return s;
 }
 
-/* The steady state of N disks at phi: from the cache, or sheared to it
- * from a random start (or, above TILE_N, from tiles of a smaller one). */
 /* One benchmarked case: N disks at phi, Q and rate, at the paper's step
  * or the accurate one. */
 typedef struct bench_case {
@@ -111,13 +109,11 @@ typedef struct bench_case {
 
 #define SLOW_STRAIN 0.3  /* from the steady state at 1e-4 down to a slower rate */
 
-static bg_system *steady_at(bench_case c, int quick, int threads, const char *cache);
-
-/* The steady state at a case's Q, rate and step: the one at Q = 1 and
- * 1e-4 (below), then sheared SLOW_STRAIN at the case's own (a campaign's
- * rung starts from the one above it, too). */
 static bg_system *steady(int N, double phi, int quick, int threads, const char *cache);
 
+/* The steady state at a case's Q, rate and step: the one at Q = 1 and
+ * 1e-4 (steady, below), then sheared SLOW_STRAIN at the case's own (a
+ * campaign's rung starts from the one above it, too); cached as well. */
 static bg_system *steady_at(bench_case c, int quick, int threads, const char *cache)
 {
     bg_system *s = steady(c.N, c.phi, quick, threads, cache);
@@ -157,6 +153,8 @@ static bg_system *steady_at(bench_case c, int quick, int threads, const char *ca
     return t;
 }
 
+/* The steady state of N disks at phi: from the cache, or sheared to it
+ * from a random start (or, above TILE_N, from tiles of a smaller one). */
 static bg_system *steady(int N, double phi, int quick, int threads, const char *cache)
 {
     bg_params p;

@@ -449,7 +449,7 @@ static void tell_resume(const command *c)
         fputs("\n", stderr);
         return;
     }
-    if (!bg_lua_store_written()) {
+    if (!bg_lua_store_opened_to_write()) {
         fputs("; it wrote no results directory, so there is nothing to resume\n", stderr);
         return;
     }

@@ -57,8 +57,8 @@ static int put(int fd, const char *s, size_t n)
         ssize_t w = write(fd, s, n);
         if (w < 0 && errno == EINTR)
             continue;
-        if (w <= 0)
-            return -1;  /* a full disk loses log lines, never the run */
+        if (w <= 0)  /* a full disk: the copier loses log lines, never the run */
+            return errno = w == 0 ? ENOSPC : errno, -1;
         s += w;
         n -= (size_t)w;
     }
@@ -114,15 +114,12 @@ static int write_header(int fd)
     gethostname(host, sizeof host - 1);
     snprintf(line, sizeof line, "# %s\n# started %s on %s, pid %ld\n# command:", cmd.version,
              when, host, (long)getpid());
-    puts_fd(fd, line);
-    for (int k = 0; k < cmd.argc; k++) {
-        puts_fd(fd, " ");
-        puts_fd(fd, cmd.argv[k]);
-    }
+    int failed = puts_fd(fd, line);
+    for (int k = 0; k < cmd.argc; k++)
+        failed |= puts_fd(fd, " ") | puts_fd(fd, cmd.argv[k]);
     script_hash(line, sizeof line);
-    puts_fd(fd, "\n# script: ");
-    puts_fd(fd, line);
-    return puts_fd(fd, "\n");
+    failed |= puts_fd(fd, "\n# script: ") | puts_fd(fd, line);
+    return failed | puts_fd(fd, "\n");
 }
 
 /* Whether the log file already holds the thermo header (an appended log).
@@ -224,22 +221,16 @@ int bg_log_start(const char *path, char *msg, size_t len)
     }
     int fd = open(path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0666);
     int po[2] = {-1, -1}, pe[2] = {-1, -1};
-    if (fd < 0 || pipe(po) != 0 || pipe(pe) != 0) {
-        snprintf(msg, len, "%s: %s", path, strerror(errno));
+    const int failed = fd < 0 || pipe(po) != 0 || pipe(pe) != 0 ? 1
+                       : write_header(fd) != 0                ? 2 : 0;
+    if (failed) {
+        snprintf(msg, len, failed == 1 ? "%s: %s" : "%s: cannot be written (%s)", path,
+                 strerror(errno));
         if (fd >= 0)
             close(fd);
         for (int k = 0; k < 2; k++) {
             if (po[k] >= 0) close(po[k]);
             if (pe[k] >= 0) close(pe[k]);
-        }
-        return -1;
-    }
-    if (write_header(fd) != 0) {
-        snprintf(msg, len, "%s: cannot be written (%s)", path, strerror(errno));
-        close(fd);
-        for (int k = 0; k < 2; k++) {
-            close(po[k]);
-            close(pe[k]);
         }
         return -1;
     }

@@ -95,7 +95,7 @@ const bg_measurement *bg_lua_check_pending(lua_State *L, int i)
  * then can an interrupted run be resumed. */
 static int opened_to_write;
 
-int bg_lua_store_written(void)
+int bg_lua_store_opened_to_write(void)
 {
     return opened_to_write;
 }
@@ -262,7 +262,9 @@ static int l_runs(lua_State *L)
         if (read_run(dir, "runs", lua_tostring(L, -1), &rec, NULL, msg, sizeof msg) != BG_OK) {
             lua_pop(L, 1);
             luaL_addstring(&skipped, "\n  ");
-            luaL_addstring(&skipped, msg);
+            /* a file's name and what it holds: no line break of theirs either */
+            char shown[4 * sizeof msg];
+            luaL_addstring(&skipped, bg_printable(shown, sizeof shown, msg, ""));
             nskipped++;
             continue;
         }

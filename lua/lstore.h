@@ -21,7 +21,7 @@ int bg_lua_store_open(lua_State *L, int i);
 
 /* Whether this process has opened a results directory to write (what a
  * --resume carries on from). */
-int bg_lua_store_written(void);
+int bg_lua_store_opened_to_write(void);
 
 /* How measure writes a finished run into the (writable) store at index i:
  * enum bg_finish_flags, from its mode and compactness. */

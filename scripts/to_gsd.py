@@ -23,6 +23,7 @@ WRITE = "wb" if int(gsd.__version__.split(".")[0]) < 3 else "w"
 
 
 MAX_DEPTH = 32        # a bagnold file nests 5 deep
+MAX_LINKS = 100000    # and holds some hundred links, as bagnold's own reader allows
 MAX_EXPANSION = 256   # declared bytes per byte stored, as bagnold's own reader allows
 
 
@@ -36,15 +37,26 @@ def check_file(path, f):
     there blocks for ever), datasets declared far beyond what the file
     stores (a 149 GiB one ended in MemoryError), and nesting no bagnold
     file has."""
+    seen, links = set(), [0]
+
     def walk(g, where, depth):
         if depth > MAX_DEPTH:
             refuse(path, "groups nested deeper than bagnold writes (at %s)" % where)
         for name in g:
             link = g.get(name, getlink=True)
             at = where.rstrip("/") + "/" + name
-            if not isinstance(link, (h5py.HardLink, h5py.SoftLink)):
+            links[0] += 1
+            if links[0] > MAX_LINKS:
+                refuse(path, "more objects than bagnold writes")
+            if isinstance(link, h5py.SoftLink):
+                continue  # a name for an object inside the file, checked where it is
+            if not isinstance(link, h5py.HardLink):
                 refuse(path, "%s links to another file, which to_gsd.py does not follow" % at)
             obj = g.get(name)
+            address = h5py.h5o.get_info(obj.id).addr
+            if address in seen:  # an object with two names is checked once
+                continue
+            seen.add(address)
             if isinstance(obj, h5py.Group):
                 walk(obj, at, depth + 1)
             elif isinstance(obj, h5py.Dataset):

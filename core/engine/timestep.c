@@ -84,8 +84,8 @@
  * evenly over the range, its ends included, and every pair of them. Away
  * from critical damping the worst pair is an end's (the two smallest
  * disks, and at Q below 1 the smallest with the largest), and 33 sizes give
- * the step of 129 to 1e-3 (measured at widths 0.1 and 0.2 over Q = 0.2 to
- * 2.5). But a pair near its own critical damping (Q just above its Q_d)
+ * the same step as 129 within 1e-3 (measured at widths 0.1 and 0.2 over
+ * Q = 0.2 to 2.5). But a pair near its own critical damping (Q just above its Q_d)
  * rebounds after a duration that diverges, so the duration's target needs
  * a step that falls to zero there (the bidisperse rule's steps at Q = 0.57
  * to 0.62 are already 3 to 10 times the paper's smaller), and in a
@@ -145,12 +145,20 @@ static int bulk(double w0, double g, double h, double *e_h, double *tau_h)
     return 0;
 }
 
-/* Whether step h meets the target for the pair of diameters d1, d2. */
-static int pair_meets(double d1, double d2, double Q, double h)
+/* The collision of diameters d1, d2 as an oscillator: w0 and g (above). */
+static void pair_oscillator(double d1, double d2, double Q, double *w0, double *g)
 {
     const double m1 = 0.5 * BG_PI * d1 * d1, m2 = 0.5 * BG_PI * d2 * d2;
     const double m = m1 * m2 / (m1 + m2), dij = 0.5 * (d1 + d2);
-    const double w0 = 1.0 / (dij * sqrt(m)), g = 1.0 / (Q * m);
+    *w0 = 1.0 / (dij * sqrt(m));
+    *g = 1.0 / (Q * m);
+}
+
+/* Whether step h meets the target for the pair of diameters d1, d2. */
+static int pair_meets(double d1, double d2, double Q, double h)
+{
+    double w0, g;
+    pair_oscillator(d1, d2, Q, &w0, &g);
     const double wd2 = w0 * w0 - 0.25 * g * g;
     if (!(wd2 > 0.0))
         return 1;  /* no rebound: e = 0, tau infinite, met by any stable step */
@@ -172,19 +180,23 @@ static int continuum(const bg_params *p)
     return p->mixture.rule == BG_SIZES_FLAT || p->mixture.rule == BG_SIZES_LOGNORMAL;
 }
 
-/* Size k of CONTINUUM_SIZES over the polydispersity's range. */
-static double continuum_size(const bg_params *p, int k)
+/* The CONTINUUM_SIZES sizes evenly over the polydispersity's range, its
+ * ends exactly. */
+static void continuum_sizes(const bg_params *p, double d[CONTINUUM_SIZES])
 {
     double lo, hi;
     bg_mixture_range(p, &lo, &hi);
-    return k == CONTINUUM_SIZES - 1 ? hi : lo + (hi - lo) * k / (CONTINUUM_SIZES - 1.0);
+    for (int k = 0; k < CONTINUUM_SIZES; k++)
+        d[k] = k == CONTINUUM_SIZES - 1 ? hi : lo + (hi - lo) * k / (CONTINUUM_SIZES - 1.0);
 }
 
-/* Q_d = d_ij / (2 sqrt(m_ij)) of a pair: below it the pair does not rebound. */
+/* Q_d = d_ij / (2 sqrt(m_ij)) of a pair: below it the pair does not
+ * rebound. Critical damping is g = 2 w0 (pair_oscillator's), and g ~ 1/Q. */
 static double critical_Q(double d1, double d2)
 {
-    const double m1 = 0.5 * BG_PI * d1 * d1, m2 = 0.5 * BG_PI * d2 * d2;
-    return 0.5 * (d1 + d2) / (2.0 * sqrt(m1 * m2 / (m1 + m2)));
+    double w0, g;
+    pair_oscillator(d1, d2, 1.0, &w0, &g);
+    return g / (2.0 * w0);
 }
 
 int bg_params_accurate_window(const bg_params *p, double *lo, double *hi)
@@ -193,9 +205,11 @@ int bg_params_accurate_window(const bg_params *p, double *lo, double *hi)
     *hi = 0.0;
     if (!continuum(p))
         return 0;
+    double d[CONTINUUM_SIZES];
+    continuum_sizes(p, d);
     for (int a = 0; a < CONTINUUM_SIZES; a++)
         for (int b = a; b < CONTINUUM_SIZES; b++) {
-            const double q = critical_Q(continuum_size(p, a), continuum_size(p, b));
+            const double q = critical_Q(d[a], d[b]);
             *lo = fmin(*lo, q);
             *hi = fmax(*hi, q);
         }
@@ -208,9 +222,11 @@ static int meets(const bg_params *p, double h)
 {
     const bg_mixture *m = &p->mixture;
     if (continuum(p)) {  /* the grid of sizes over the range, every pair of them */
+        double d[CONTINUUM_SIZES];
+        continuum_sizes(p, d);
         for (int a = 0; a < CONTINUUM_SIZES; a++)
             for (int b = a; b < CONTINUUM_SIZES; b++)
-                if (!pair_meets(continuum_size(p, a), continuum_size(p, b), p->Q, h))
+                if (!pair_meets(d[a], d[b], p->Q, h))
                     return 0;
         return 1;
     }

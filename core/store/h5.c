@@ -116,7 +116,7 @@ typedef H5L_info_t link_info;
  * bagnold file nests 5 deep and holds some hundred; HDF5 opens each object
  * by its whole path, so 3000 nested groups took 220 s to check. */
 #define MAX_DEPTH 32
-#define MAX_LINKS 1000000
+#define MAX_LINKS 100000
 
 typedef struct link_check {
     char bad[256];
@@ -761,20 +761,22 @@ char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name)
     if (vlen > 0) {  /* a variable-length string: HDF5 allocates it */
         hid_t t = H5Tcopy(H5T_C_S1);
         char *v = NULL;
-        const int read = t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Aread(a, t, &v) >= 0
-                         && v;
+        const int read_ok = t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0
+                            && H5Aread(a, t, &v) >= 0 && v;
         /* HDF5 holds it whole once; a text beyond the fixed-length bound
          * (a 200 MB tag cost 1.4 GB in copies and tables) goes no further */
-        const size_t len = read ? strnlen(v, MAX_STRING + 1) : 0;
-        if (read && len <= MAX_STRING)
+        const size_t len = read_ok ? strnlen(v, MAX_STRING + 1) : 0;
+        if (read_ok && len <= MAX_STRING)
             out = strdup(v);
         if (v)
             H5free_memory(v);
         if (t >= 0)
             H5Tclose(t);
-        if (read && len > MAX_STRING)
+        if (read_ok && len > MAX_STRING)
             h5_fail(c, BG_EFORMAT, "attribute '%s' is a string of more than %zu bytes", name,
                     MAX_STRING);
+        else if (read_ok && !out)
+            h5_fail(c, BG_ENOMEM, "out of memory for attribute '%s'", name);
         else if (!out)
             h5_fail(c, BG_EFORMAT, "cannot read attribute '%s'", name);
     } else if (vlen < 0 || size == 0 || size > MAX_STRING) {

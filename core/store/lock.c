@@ -17,9 +17,10 @@
  *
  * The directory itself is locked too, in the same mode: `rm DIR/.lock`
  * while a sweep writes let a second writer lock a new file of that name
- * beside it, and a directory that holds results cannot be removed from
- * under its writer. (Where a file system cannot lock a directory, NFS
- * among them, the file's lock is all there is.) */
+ * beside it, and the directory stays the same object for as long as its
+ * writer has it open (short of removing it whole, which no lock stops).
+ * The locks are advisory. Where a file system cannot lock a directory,
+ * NFS among them, the file's lock is all there is. */
 #define _GNU_SOURCE  /* flock */
 #include <bagnold/store.h>
 
@@ -202,10 +203,11 @@ bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, siz
     bg_status locked = take_lock(dir, path, &fd, &st, shared, msg, len);
     if (locked != BG_OK)
         return locked;
-    const int dir_fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    int dir_fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dir_fd >= 0 && flock(dir_fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
         const int e = errno;
         close(dir_fd);
+        dir_fd = -1;  /* no directory lock here (NFS): the file's alone */
         if (e == EWOULDBLOCK) {
             close(fd);
             snprintf(msg, len, "%s is being written by another bagnold, whose lock file %s was "
@@ -305,7 +307,7 @@ bg_status bg_store_agree(const char *dir, const char *key, const char *text, cha
         }
     }
     bg_status st_out = BG_OK;
-    FILE *f = fdopen(dup(fd), "r+");
+    FILE *f = fdopen(fd, "r+");  /* owns fd from here: its fclose ends the record lock */
     char *line = NULL;
     size_t cap = 0;
     const size_t klen = strlen(key);
@@ -331,6 +333,7 @@ bg_status bg_store_agree(const char *dir, const char *key, const char *text, cha
     free(line);
     if (f)
         fclose(f);
-    close(fd);  /* the record lock ends with the descriptor */
+    else
+        close(fd);
     return st_out;
 }

@@ -122,7 +122,6 @@ local function sweep_of(o, extra)
   return m
 end
 
--- x, y, err columns of points, keeping those with finite values and err > 0.
 -- Whether point p has quantity q with a known, positive error: a point
 -- combined from files that lack q has neither.
 local function known(p, q)
@@ -130,6 +129,7 @@ local function known(p, q)
   return v ~= nil and v == v and s ~= nil and s == s and s > 0
 end
 
+-- x, y, err columns of points, keeping those with finite values and err > 0.
 local function columns(pts, xkey, quantity)
   local x, y, e = {}, {}, {}
   for _, p in ipairs(pts) do

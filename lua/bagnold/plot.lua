@@ -524,7 +524,7 @@ local function command(set, who, usage, about, ...)
     os.exit(2)
   end
   local files, notes = set.all(dir, {out = out, only = only, tag = tag})
-  for _, n in ipairs(notes) do io.stderr:write("note: ", bagnold.printable(n), "\n") end
+  for _, n in ipairs(notes) do io.stderr:write("note: ", bagnold.printable((n:gsub("\n", " / ")), ""), "\n") end
   io.write(string.format("%d files written to %s\n", #files, out or (dir .. "/figures")))
   return files
 end

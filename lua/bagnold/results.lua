@@ -26,52 +26,73 @@ function M.resumed(who, out)
   return store
 end
 
--- A sweep's options as one line, canonical (keys sorted, numbers that
--- read back exactly, functions left out): what the shards of a job compare.
-local function canonical(v)
+-- A value as text, canonical (keys sorted, a sequence's keys left out,
+-- numbers that read back exactly, functions left out); a value that has
+-- no text the same in every process (userdata, a table too deep) is an
+-- error naming its key.
+local CANONICAL_DEPTH = 16
+
+local function canonical(v, where, depth)
   if type(v) == "number" then
     local short = string.format("%.15g", v)  -- 15 digits where they read back exactly
     return math.type(v) == "integer" and tostring(v)
            or tonumber(short) == v and short or string.format("%.17g", v)
   elseif type(v) == "string" then
-    return (string.format("%q", v):gsub("\\\n", "\\n"):gsub("\t", "\\t"))
-  elseif type(v) ~= "table" then
+    return (string.format("%q", v):gsub("\\\n", "\\n"))
+  elseif type(v) == "boolean" then
     return tostring(v)
+  elseif type(v) ~= "table" or depth > CANONICAL_DEPTH then
+    error(string.format("--shard: option %s is a %s, which shards cannot compare", where,
+                        type(v) == "table" and "table nested too deep" or type(v)), 0)
   end
   local keys = {}
   for k, x in pairs(v) do
     if type(x) ~= "function" then keys[#keys + 1] = k end
   end
   table.sort(keys, function(a, b)
-    if type(a) == type(b) and type(a) ~= "table" then return a < b end
+    if type(a) == type(b) and (type(a) == "number" or type(a) == "string") then return a < b end
     return type(a) < type(b)
   end)
+  local sequence = #keys == #v
   local parts = {}
   for _, k in ipairs(keys) do
-    parts[#parts + 1] = (math.type(k) == "integer" and "" or tostring(k) .. " = ")
-                        .. canonical(v[k])
+    local key = sequence and "" or "[" .. canonical(k, where, depth + 1) .. "] = "
+    parts[#parts + 1] = key .. canonical(v[k], where .. "." .. tostring(k), depth + 1)
   end
   return "{" .. table.concat(parts, ", ") .. "}"
 end
 
--- The first top-level option where two canonical lines differ, for the message.
-local function first_difference(mine, theirs)
-  local function items(line)
-    local out, depth, start = {}, 0, 2
-    for i = 2, #line - 1 do
-      local c = line:sub(i, i)
-      if c == "{" then depth = depth + 1 elseif c == "}" then depth = depth - 1 end
-      if depth == 0 and line:sub(i, i + 1) == ", " then
-        out[#out + 1] = line:sub(start, i - 1)
-        start = i + 2
-      end
-    end
-    out[#out + 1] = line:sub(start, #line - 1)
-    return out
+-- A sweep's options as one line: "key = value" items in key order, apart
+-- by tabs (which canonical text never holds: %q writes a tab as \9).
+local function options_line(options)
+  local keys, items = {}, {}
+  for k, v in pairs(options) do
+    if type(v) ~= "function" then keys[#keys + 1] = tostring(k) end
   end
-  local a, b = items(mine), items(theirs)
-  for i = 1, math.max(#a, #b) do
-    if a[i] ~= b[i] then return b[i] or "(none)", a[i] or "(none)" end
+  table.sort(keys)
+  for _, k in ipairs(keys) do items[#items + 1] = k .. " = " .. canonical(options[k], k, 1) end
+  return table.concat(items, "\t")
+end
+
+-- The first option, by name, where two options lines differ: theirs, then mine.
+local function first_difference(mine, theirs)
+  local function by_name(line)
+    local out, names = {}, {}
+    for item in (line .. "\t"):gmatch("([^\t]*)\t") do
+      local name = item:match("^(.-) = ") or item
+      out[name] = item
+      names[#names + 1] = name
+    end
+    return out, names
+  end
+  local a, names_a = by_name(mine)
+  local b, names_b = by_name(theirs)
+  for _, n in ipairs(names_b) do names_a[#names_a + 1] = n end
+  table.sort(names_a)
+  for _, n in ipairs(names_a) do
+    if a[n] ~= b[n] then
+      return b[n] or n .. " not given", a[n] or n .. " not given"
+    end
   end
 end
 
@@ -86,7 +107,7 @@ local function agree_with_shards(store, who, o)
   local options = {}
   for k, v in pairs(o) do options[k] = v end
   options.out, options.shard_count = nil, bagnold.parallel.shards
-  local text = canonical(options)
+  local text = options_line(options)
   local same, theirs = store:agree(who .. " " .. sweeps_opened, text)
   if not same then
     local there, here = first_difference(text, theirs)

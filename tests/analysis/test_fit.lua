@@ -161,7 +161,8 @@ do
                tau_dur = 1, nu_coll = 0.1, Z = 0.2, err = {mu = 0.01}, runs = 2}
   end
   local ok, why = pcall(analysis.constitutive, bare, {Q = 1})
-  check.ok(ok or not tostring(why):find("nil value"), "constitutive: no I error is no fit, " .. tostring(why))
+  check.ok(ok or not tostring(why):find("attempt to"), "constitutive: no I error is no fit, "
+           .. "not a Lua error: " .. tostring(why))
   local rows = analysis.z_check(bare)
   check.ok(#rows == 6 and rows[1].err_two_tau_nu ~= rows[1].err_two_tau_nu,
            "z_check: an unknown error is NaN")

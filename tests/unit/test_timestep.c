@@ -152,17 +152,22 @@ int main(void)
     CHECK(!strcmp(bg_params_dt_rule_name(&p), "paper"));
 
     /* a polydispersity's step meets the target for pairs of sizes that
-     * are not among the 33 the rule takes (9 sizes between its ends, off
-     * its grid, and the ends), away from critical damping; near it there
-     * is none, and a system asking for one is refused */
+     * are not among the 33 the rule takes (3 sizes between its ends, off
+     * its grid, and the ends), away from critical damping (the first two
+     * just above its window, where every pair rebounds); near it there is
+     * none, and a system asking for one is refused */
     const bg_size_rule rules[] = {BG_SIZES_FLAT, BG_SIZES_LOGNORMAL};
-    const double poly_Qs[] = {0.3, 1, 2, 5, 50, 500};
+    double poly_Qs[] = {0, 0, 2, 5, 50, 500};  /* the first two: just above the window */
     for (int r = 0; r < 2; r++) {
         bg_params_init(&p);
         p.mixture.rule = rules[r];
         p.mixture.width = 0.2;
         double lo, hi, d_min, d_max;
         bg_mixture_range(&p, &d_min, &d_max);
+        p.Q = 1.0;
+        bg_params_accurate_window(&p, &lo, &hi);
+        poly_Qs[0] = 1.02 * hi;
+        poly_Qs[1] = 1.3 * hi;
         for (size_t q = 0; q < sizeof poly_Qs / sizeof *poly_Qs; q++) {
             p.Q = poly_Qs[q];
             const double h = bg_params_accurate_dt(&p);
