@@ -203,7 +203,18 @@ bg_status bg_store_lock(const char *dir, int shared, int *handle, char *msg, siz
     bg_status locked = take_lock(dir, path, &fd, &st, shared, msg, len);
     if (locked != BG_OK)
         return locked;
+    /* the directory's lock: a writer that ended (its line still in the
+     * file we locked) may have left processes behind that hold it, and
+     * they are waited for as take_lock waits; a lock file made anew (its
+     * writer's removed) is refused at once */
+    char last[300];
+    holder(fd, last, sizeof last);
+    const int left_behind = last[0] && holder_gone(last) == 1;
     int dir_fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    for (int waited = 0; dir_fd >= 0 && left_behind && waited < GONE_WAIT
+                         && flock(dir_fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0
+                         && errno == EWOULDBLOCK; waited++)
+        sleep(1);
     if (dir_fd >= 0 && flock(dir_fd, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
         const int e = errno;
         close(dir_fd);

@@ -39,21 +39,28 @@ for script in "$sweep" "$other"; do
   done
 done
 echo "second writers refused while pid $first writes"
-# its lock file removed under it: a second writer is refused all the same
-# (it locked a new .lock beside the first, and wrote)
-rm "$work/d/.lock"
-for writer in "table $work/d --write" "run -e bagnold.open('$work/d','update')"; do
-  # shellcheck disable=SC2086
-  out=$("$bagnold" $writer 2>&1) && fail "with .lock removed, a second writer ($writer) ran"
-  echo "$out" | grep -q "whose lock file .* was removed or replaced" \
-    || fail "the refusal does not say the lock file went: $out"
-done
-echo "second writers refused with the lock file removed"
 # killed: its lock goes with it, and the directory is anyone's again
 kill -9 "$first"
 wait "$first" 2>/dev/null
 "$bagnold" run -e "bagnold.open('$work/d', 'append')" || fail "a killed writer's lock was not taken over"
 echo "a killed writer's lock taken over"
+
+# a writer's lock file removed under it: a second writer is refused all
+# the same (it locked a new .lock beside the first, and wrote)
+"$bagnold" run --quiet "$sweep" $small strain=200 out="$work/r" > /dev/null 2>&1 &
+third=$!
+await "$work/r/.lock"
+sleep 0.2
+rm "$work/r/.lock"
+for writer in "table $work/r --write" "run -e bagnold.open('$work/r','update')"; do
+  # shellcheck disable=SC2086
+  out=$("$bagnold" $writer 2>&1) && fail "with .lock removed, a second writer ($writer) ran"
+  echo "$out" | grep -q "whose lock file .* was removed or replaced" \
+    || fail "the refusal does not say the lock file went: $out"
+done
+kill -9 "$third"
+wait "$third" 2>/dev/null
+echo "second writers refused with the lock file removed"
 
 # two shards at once: one directory, disjoint runs, the union is the sweep
 "$bagnold" run --quiet -j 1 "$sweep" $small > "$work/serial.txt" || fail "serial run"
