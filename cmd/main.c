@@ -516,10 +516,9 @@ int main(int argc, char **argv)
         } else {
             /* a message may quote a file's text (a run's name, a tag):
              * its control characters are escaped, never sent raw */
-            char *shown = msg ? malloc(4 * strlen(msg) + 1) : NULL;
-            if (shown)
-                msg = bg_printable(shown, 4 * strlen(msg) + 1, msg, "\n\t");
-            fprintf(stderr, "%s: %s\n", progname, msg ? msg : "(error object is not a string)");
+            char *shown = msg ? bg_printable_dup(msg, "\n\t") : NULL;
+            fprintf(stderr, "%s: %s\n", progname, shown ? shown : msg ? msg
+                                                   : "(error object is not a string)");
             free(shown);
         }
         rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;

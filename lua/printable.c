@@ -53,6 +53,13 @@ char *bg_printable(char *out, size_t len, const char *s, const char *keep)
     return out;
 }
 
+char *bg_printable_dup(const char *s, const char *keep)
+{
+    const size_t len = 4 * strlen(s) + 1;  /* every byte may become \xHH */
+    char *out = malloc(len);
+    return out ? bg_printable(out, len, s, keep) : NULL;
+}
+
 void bg_warn(const char *fmt, ...)
 {
     va_list ap, again;
@@ -60,16 +67,13 @@ void bg_warn(const char *fmt, ...)
     va_copy(again, ap);
     const int n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    char *raw = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    char *shown = raw ? malloc(4 * (size_t)n + 1) : NULL;  /* every byte may become \xHH */
-    if (shown) {
+    char *raw = n >= 0 ? malloc((size_t)n + 1) : NULL, *shown = NULL;
+    if (raw) {
         vsnprintf(raw, (size_t)n + 1, fmt, again);
-        fprintf(stderr, "bagnold: warning: %s\n",
-                bg_printable(shown, 4 * (size_t)n + 1, raw, "\n\t"));
-    } else {
-        fputs("bagnold: warning: (out of memory for its text)\n", stderr);
+        shown = bg_printable_dup(raw, "\n\t");
     }
     va_end(again);
+    fprintf(stderr, "bagnold: warning: %s\n", shown ? shown : "(out of memory for its text)");
     free(raw);
     free(shown);
 }

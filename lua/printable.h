@@ -12,6 +12,9 @@
  * terminated); returns out. */
 char *bg_printable(char *out, size_t len, const char *s, const char *keep);
 
+/* The same, in a new string the caller frees (NULL when out of memory). */
+char *bg_printable_dup(const char *s, const char *keep);
+
 /* Writes "bagnold: warning: " and the formatted text, made printable (line
  * breaks and tabs kept), and a line break, to stderr. */
 void bg_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

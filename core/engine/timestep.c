@@ -205,14 +205,12 @@ int bg_params_accurate_window(const bg_params *p, double *lo, double *hi)
     *hi = 0.0;
     if (!continuum(p))
         return 0;
-    double d[CONTINUUM_SIZES];
-    continuum_sizes(p, d);
-    for (int a = 0; a < CONTINUUM_SIZES; a++)
-        for (int b = a; b < CONTINUUM_SIZES; b++) {
-            const double q = critical_Q(d[a], d[b]);
-            *lo = fmin(*lo, q);
-            *hi = fmax(*hi, q);
-        }
+    /* Q_d depends on the sizes' ratio alone, least for an equal pair
+     * (1/sqrt(pi)) and growing with the ratio: the range's ends bound it */
+    double d_min, d_max;
+    bg_mixture_range(p, &d_min, &d_max);
+    *lo = critical_Q(d_min, d_min);
+    *hi = critical_Q(d_min, d_max);
     *lo *= 1.0 - CRITICAL_MARGIN;
     *hi *= 1.0 + CRITICAL_MARGIN;
     return p->Q >= *lo && p->Q <= *hi;
