@@ -16,12 +16,12 @@
 -- they are not run: identical by construction. The table goes to doc/DT.md
 -- (generated: regenerate, never edit), linked from doc/REPRODUCTION.md and doc/REPRODUCTION_1e-4.md.
 --
--- The bound on |z|: 5 quantities at each point compared, 245 z in
--- all (49 points), which are not independent (a point's five share its
--- runs). At |z| <= 3 a Gaussian gives 0.27% beyond by chance, about 0.7 of
--- 245: one such z would be as likely chance as not. The bound is therefore
--- Bonferroni's for a family-wise 5%: |z| <= 3.7 (two-sided p = 2e-4 each,
--- 0.05 / 245). The table also counts |z| > 2 and > 3 against what chance
+-- The bound on |z|: 5 quantities at each point compared, 255 z in
+-- all (49 points of the reduced grid, and Q = 100, 200 at phi = 0.78),
+-- which are not independent (a point's five share its runs). At |z| <= 3
+-- a Gaussian gives 0.27% beyond by chance, about 0.7 of 255: one such z
+-- would be as likely chance as not. The bound is therefore Bonferroni's
+-- for a family-wise 5%: |z| <= 3.7 (two-sided p = 2e-4 each, 0.05 / 255). The table also counts |z| > 2 and > 3 against what chance
 -- gives. The paper-rule point's error is that of three runs combined; the
 -- accurate point's, its single run's block error.
 local bagnold = require "bagnold"
@@ -35,6 +35,9 @@ local QS = {0.1, 0.5, 1, 2, 5, 10, 20, 50, 500}
 local RATES = {1e-3, 4e-4, 1e-4}
 local SLOW = RATES[#RATES]
 local KEYS = {"Bp", "Bs", "mu", "Z", "tau_dur"}
+-- the paper's other Q (issue 37 §3), validated at phi = 0.78 alone: the
+-- only phi with paper-rule runs there (data/paper's supplement denseQ)
+local DENSE = {phi = 0.78, Q = {100, 200}, tag = "denseQ"}
 local Z_BOUND = 3.7
 
 -- scripts/paper.lua's strain per rung
@@ -50,18 +53,23 @@ for _, Q in ipairs(QS) do
 end
 local sweep = {N = N, phi = PHI, Q = differ, rates = RATES, runs = 1, strain = strain,
                seed = 500, dt = "accurate", tag = "accurate"}
+-- three runs, as the paper-rule point has: at 4 strain a run keeps 10
+-- samples, too few for its own error, and the point's comes from their scatter
+local dense = {N = N, phi = DENSE.phi, Q = DENSE.Q, rates = RATES, runs = 3, strain = strain,
+               seed = 501, dt = "accurate", tag = "accurate"}
 
 if not a.table then
   if not bagnold.estimating then
     local estimate = require "bagnold.estimate"
     protocol.estimate(sweep, a.out, true)
+    protocol.estimate(dense, a.out, true)
     io.write("dt campaign (dt = \"accurate\"):\n")
     io.stdout:flush()
     estimate.report(math.max(bagnold.parallel.jobs, bagnold.parallel.ranks, 2))
     estimate.reset()
     if a.estimate then return end
   end
-  protocol.campaign({sweep}, {out = a.out, compact = true, checkpoint = {wall = 120}})
+  protocol.campaign({sweep, dense}, {out = a.out, compact = true, checkpoint = {wall = 120}})
 end
 if bagnold.estimating or bagnold.parallel.rank > 0 then return end
 
@@ -77,7 +85,7 @@ local mine = protocol.points(bagnold.open(a.out):runs())
 local function fmt(x)
   return string.format("%.4g", x)
 end
-local rows, count, worst = {}, {n = 0, over2 = 0, over3 = 0, over = 0}, {z = 0}
+local rows, count, worst = {}, {n = 0, over2 = 0, over3 = 0, over = 0, unknown = 0}, {z = 0}
 -- the energy balance, <W> = <D> in a steady state: (W - D) over its error
 -- (W and D taken as independent, which overstates it where they correlate),
 -- apart at Q = 500, whose runs were still relaxing (doc/REPRODUCTION_1e-4.md, A)
@@ -94,13 +102,19 @@ local function balance_text(b)
   return string.format("%.2f (φ %g, Q %g, W/D = %.3g)", math.abs(b.z), b.phi or 0, b.Q or 0,
                        b.ratio or 0)
 end
+local compared = {}
 for _, phi in ipairs(PHI) do
-  for _, Q in ipairs(differ) do
-    local p, m = find(paper, phi, Q, SLOW), find(mine, phi, Q, SLOW, "accurate")
+  for _, Q in ipairs(differ) do compared[#compared + 1] = {phi = phi, Q = Q} end
+end
+for _, Q in ipairs(DENSE.Q) do compared[#compared + 1] = {phi = DENSE.phi, Q = Q, tag = DENSE.tag} end
+for _, c in ipairs(compared) do
+  local phi, Q = c.phi, c.Q
+  do
+    local p, m = find(paper, phi, Q, SLOW, c.tag), find(mine, phi, Q, SLOW, "accurate")
     if p and m then
       balance_of("paper", p)
       balance_of("accurate", m)
-      local cells, bad = {}, false
+      local cells, bad, unknown = {}, false, false
       for _, k in ipairs(KEYS) do
         local z = (m[k] - p[k]) / math.sqrt(m.err[k] ^ 2 + p.err[k] ^ 2)
         count.n = count.n + 1
@@ -109,12 +123,15 @@ for _, phi in ipairs(PHI) do
           count.over3 = count.over3 + 1
           count[#count + 1] = string.format("%s at φ %g, Q %g (z = %+.1f)", k, phi, Q, z)
         end
-        if not (math.abs(z) <= Z_BOUND) then count.over = count.over + 1; bad = true end
+        if z ~= z then count.unknown = count.unknown + 1; unknown = true
+        elseif math.abs(z) > Z_BOUND then count.over = count.over + 1; bad = true end
         if math.abs(z) > math.abs(worst.z) then worst = {z = z, phi = phi, Q = Q, k = k} end
         cells[#cells + 1] = string.format("%s / %s (%+.1f)", fmt(p[k]), fmt(m[k]), z)
       end
       rows[#rows + 1] = string.format("| %g | %g | %g | %g | %s | %s |", phi, Q, p.dt, m.dt,
-                                      table.concat(cells, " | "), bad and "**disagree**" or "agree")
+                                      table.concat(cells, " | "),
+                                      bad and "**disagree**" or unknown and "error unknown"
+                                        or "agree")
     else
       rows[#rows + 1] = string.format("| %g | %g | | | %s | not run |", phi, Q,
                                       string.rep(" |", #KEYS - 1))
@@ -127,9 +144,15 @@ end
 local function steps(Q, rate, dt) return math.ceil(strain(rate, Q) / (rate * dt)) * N end
 local cost = {}
 local total = {paper = {[1e-4] = 0, [1e-5] = 0}, accurate = {[1e-4] = 0, [1e-5] = 0}}
-for _, Q in ipairs(QS) do
+local every_Q = {table.unpack(QS)}
+for _, Q in ipairs(DENSE.Q) do every_Q[#every_Q + 1] = Q end
+table.sort(every_Q)
+for _, Q in ipairs(every_Q) do
   local dp, da = bagnold.default_dt(Q), bagnold.accurate_dt(Q)
   cost[#cost + 1] = string.format("| %g | %g | %g | %.2f |", Q, dp, da, da / dp)
+end
+for _, Q in ipairs(QS) do
+  local dp, da = bagnold.default_dt(Q), bagnold.accurate_dt(Q)
   for _, rate in ipairs{1e-4, 1e-5} do
     total.paper[rate] = total.paper[rate] + #PHI * steps(Q, rate, dp)
     total.accurate[rate] = total.accurate[rate] + #PHI * steps(Q, rate, da)
@@ -165,18 +188,22 @@ out:write("# The accurate step, validated\n\n",
           string.format("One run per point with the accurate step (seed 500, tag accurate) "
                         .. "against the three paper-rule runs of `%s`; each cell is paper / "
                         .. "accurate (z). Q = %s: the accurate step is the paper's, so those "
-                        .. "points are identical by construction and were not run.\n\n",
-                        a.paper, table.concat(same, ", ")),
+                        .. "points are identical by construction and were not run. Q = %s "
+                        .. "(the paper's, beyond the reduced grid) are validated at φ %g "
+                        .. "alone, against the paper-rule runs of its supplement %s.\n\n",
+                        a.paper, table.concat(same, ", "), table.concat(DENSE.Q, ", "),
+                        DENSE.phi, DENSE.tag),
           string.format("%d z over %d points: %d beyond |z| = 2 (chance: %.1f), %d beyond 3 "
                         .. "(chance: %.1f), %d beyond the bound %.1f (Bonferroni's for a "
-                        .. "family-wise 5%%: see `scripts/dt.lua`). The largest |z| is %.2f "
+                        .. "family-wise 5%%: see `scripts/dt.lua`), %d whose error is unknown "
+                        .. "(a point's runs too short for it). The largest |z| is %.2f "
                         .. "(%s at φ %g, Q %g).\n\n",
                         count.n, count.n // #KEYS, count.over2, count.n * 0.0455, count.over3,
-                        count.n * 0.0027, count.over, Z_BOUND, math.abs(worst.z),
+                        count.n * 0.0027, count.over, Z_BOUND, count.unknown, math.abs(worst.z),
                         worst.k or "-", worst.phi or 0, worst.Q or 0),
           #count > 0 and "Beyond |z| = 3: " .. table.concat(count, "; ") .. ". A point's five "
               .. "quantities come from the same runs, so they are correlated and a row's z "
-              .. "tend to share their sign: the 245 are not independent tests.\n\n" or "",
+              .. "tend to share their sign: the " .. count.n .. " are not independent tests.\n\n" or "",
           "The energy balance, the shear's work W against the dissipation D (equal in a ",
           "steady state), z = (W − D) / combined error over the same points: at Q ≤ 50 the ",
           "largest |z| is ", balance_text(balance.accurate), " under the accurate step and ",
