@@ -183,13 +183,15 @@ local grids = {
 local g = grids[a.size]
 if not g then error("paper.lua: size must be 'reduced' or 'paper', got '" .. a.size .. "'", 0) end
 local parts = {reduced = {reduced = true}, rates = {rates = true}, finite = {finite = true},
-               all = {reduced = true, rates = true}}
+               grid = {grid = true}, all = {reduced = true, rates = true}}
 local part = parts[a.part]
 if not part then
-  error("paper.lua: part must be 'reduced', 'rates', 'finite' or 'all', got '" .. a.part .. "'", 0)
+  error("paper.lua: part must be 'reduced', 'rates', 'grid', 'finite' or 'all', got '"
+        .. a.part .. "'", 0)
 end
-if part.rates and a.size ~= "reduced" then
-  error("paper.lua: part = 'rates' extends the reduced grid (size = 'reduced')", 0)
+if (part.rates or part.grid) and a.size ~= "reduced" then
+  error("paper.lua: part = '" .. a.part .. "' goes with the reduced grid's directory "
+        .. "(size = 'reduced')", 0)
 end
 
 -- part = "rates": the campaign at the paper's rates (the header says why
@@ -224,6 +226,64 @@ local rates_sweeps = {
   rates_sweep({0.60, 0.835}, {20, 50, 500}, R5, 602),
   rates_sweep(0.78, 500, R5, 603),
   rates_sweep({0.70, 0.75, 0.80, 0.82, 0.83}, grids.reduced.Q, R5, 604),
+}
+
+-- part = grid: the paper's whole grid at its rates, measured under the
+-- calibrated errors (doc/ERRORS.md; issue 34 §9, issue 37 §3). Tag grid.
+-- Every chain is new: the detector and the errors of part rates' runs
+-- changed, so their windows and lengths would, and with them every seed
+-- below. 11 phi x 12 Q at 1e-5, 3 runs a point, each chain a random start
+-- at 1e-3 (its transient discarded by the detector), 1e-4, 1e-5; at phi =
+-- 0.60, 0.78 and 0.835 and Q <= 10 on to 1e-6 (the paper's solid symbols
+-- and Figs. 10-12), 5 strain there (the paper: 0.12 to 10). dt =
+-- "accurate" everywhere (doc/DT.md validates it at all 12 Q; at Q = 100
+-- and 200 at phi 0.78 alone). 4e-4 is left out: the detector finds the
+-- end of a 10x faster rung's transient (doc/ERRORS.md, real starts), and
+-- the hard-core test compares 1e-4 with 1e-5 and 1e-5 with 1e-6.
+-- Strain per rung (first chunk / most, to a 5% target per run in B_p and
+-- B_sigma, the detector's window):
+--   1e-3: 3 / 3; 1e-4: 3 / 6, Q >= 100: 6 / 12 (cause A: slowest to relax)
+--   1e-5: 3 / 16 for 0.5 <= Q <= 10 (the paper's longest runs there, and
+--         the cheapest: dt ~ 0.1), 3 / 8 elsewhere
+--   1e-6: 5 / 5 (one chunk: issue 37 asks 5 strain, and a strain there
+--         costs 10x one at 1e-5)
+-- Beside it, tag grid-dthalf: phi 0.78, Q 50 and 500, the same chains at
+-- half the accurate step, the Delta t check at the judged rate (issue 37
+-- §5), where the accurate step departs most from the paper's (3.2x, 10.5x).
+-- Cost: `bagnold run --resume scripts/paper.lua part=grid estimate=true`
+-- (what is left; it calibrates at 1e-4 and overstates the slow rungs).
+local GRID_TAG = "grid"
+local G5 = {1e-3, 1e-4, 1e-5}
+local G6 = {1e-3, 1e-4, 1e-5, 1e-6}
+local function grid_strain(rate, Q)
+  if rate > 5e-4 then return 3 end
+  if rate > 5e-5 then return Q >= 100 and 6 or 3 end
+  if rate > 5e-6 then return 3 end
+  return 5
+end
+local function grid_max_strain(rate, Q)
+  if rate > 5e-4 then return 3 end
+  if rate > 5e-5 then return Q >= 100 and 12 or 6 end
+  if rate > 5e-6 then return (Q >= 0.5 and Q <= 10) and 16 or 8 end
+  return 5
+end
+local function grid_sweep(phi, Q, rates, seed, tag, dt)
+  return {N = N, phi = phi, Q = Q, rates = rates, runs = 3, seed = seed, tag = tag or GRID_TAG,
+          dt = dt or "accurate", strain = grid_strain,
+          measure = {discard = "auto", target = {Bp = 0.05, Bs = 0.05},
+                     max_strain = grid_max_strain}}
+end
+local SLOWEST = {0.60, 0.78, 0.835}
+local grid_rest = {}
+for _, phi in ipairs(grids.paper.phi) do
+  if phi ~= 0.60 and phi ~= 0.78 and phi ~= 0.835 then grid_rest[#grid_rest + 1] = phi end
+end
+local grid_sweeps = {
+  grid_sweep(SLOWEST, {0.1, 0.2, 0.5, 1, 2, 5, 10}, G6, 800),  -- the longest chains first
+  grid_sweep(SLOWEST, {20, 50, 100, 200, 500}, G5, 801),
+  grid_sweep(grid_rest, grids.paper.Q, G5, 802),
+  grid_sweep(0.78, {50, 500}, G5, 803, "grid-dthalf",
+             function(Q) return bagnold.accurate_dt(Q) / 2 end),
 }
 
 -- part = finite: the finite-size check (issue 26 §4): N = 4096 at phi = 0.78
@@ -265,6 +325,7 @@ local chosen, all = {}, {}
 if part.reduced then chosen[#chosen + 1] = {name = "size = " .. a.size, sweeps = sweeps} end
 if part.rates then chosen[#chosen + 1] = {name = "part = rates", sweeps = rates_sweeps} end
 if part.finite then chosen[#chosen + 1] = {name = "part = finite", sweeps = size_sweeps} end
+if part.grid then chosen[#chosen + 1] = {name = "part = grid", sweeps = grid_sweeps} end
 
 -- under estimate=true, what each rung of part rates costs, the whole
 -- design (not only what is left): its first chunk, and at most max_strain
