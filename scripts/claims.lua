@@ -528,25 +528,71 @@ do
       grid .. beyond_text)
 end
 do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
-  -- phi_J (1.1 to 1.5 for the pressure's parts, 0.6 to 1.0 for B_sigma^el,
-  -- over 0.60 to 0.835: a slope of 1.7); the line through each phi's q
+  -- phi_J from 1.1 to 1.5 for the pressure's parts and from 0.6 to 1.0 for
+  -- B_sigma^el over 0.60 to 0.835. Judged three ways, each of which can
+  -- fail: q at the smallest and at the largest phi fitted against the
+  -- paper's value there, within 2 sigma + Q_RES (its one decimal read as
+  -- +- 0.1), and the line through each phi's q rising by 2 sigma. All three
+  -- agree: agree; any disagrees (an end off, or the slope below zero by
+  -- 2 sigma): disagree; else inconclusive.
+  local Q_RES = 0.1
   for _, c in ipairs{{"Bp_el", 1.1, 1.5}, {"Bp_kin", 1.1, 1.5}, {"Bs_el", 0.6, 1.0}} do
     local xs, ys, es, list = {}, {}, {}, {}
     for _, f in ipairs(fits[c[1]]) do
       xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, f.err.q
-      list[#list + 1] = string.format("%.2f at φ %g", f.p.q, f.phi)
+      list[#list + 1] = string.format("%.2f ± %.2g at φ %g", f.p.q, f.err.q, f.phi)
     end
-    local paper_slope = (c[3] - c[2]) / (0.835 - 0.60)
-    local s, e = 0 / 0, 0 / 0
-    if #xs >= 3 then s, e = slope(xs, ys, es) end
-    row("q", "q of " .. c[1] .. " rises as φ → φ_J",
-        string.format("%.1f to %.1f over φ 0.60 to 0.835", c[2], c[3]),
-        #xs >= 3 and string.format("%s; slope %s", table.concat(list, ", "), pm(s, e))
-                 or "no data: fewer than three φ with a crossover fit",
-        judge_slope(s, e, paper_slope, 0.5 * paper_slope, "half the paper's slope, for its "
-                    .. "'roughly'"), grid .. " (each φ's q, errors scaled by sqrt(χ²/dof))"
-                                       .. beyond_text)
+    local claim = "q of " .. c[1] .. " rises as φ → φ_J"
+    local paper = string.format("%.1f to %.1f over φ 0.60 to 0.835", c[2], c[3])
+    if #xs >= 3 then
+      local s, e = slope(xs, ys, es)
+      -- the ends: the paper's value at our smallest and largest phi, on its
+      -- line from 0.60 to 0.835
+      local function paper_at(phi) return c[2] + (c[3] - c[2]) * (phi - 0.60) / (0.835 - 0.60) end
+      local lo = judge{ours = ys[1], err = es[1], paper = paper_at(xs[1]), allowance = Q_RES,
+                       why = "the paper's one decimal"}
+      local hi = judge{ours = ys[#ys], err = es[#es], paper = paper_at(xs[#xs]),
+                       allowance = Q_RES, why = "the paper's one decimal"}
+      local rising = s > K * e and "agree" or s < -K * e and "disagree" or "inconclusive"
+      local parts = {lo[1], hi[1], rising}
+      local verdict = "agree"
+      for _, v in ipairs(parts) do
+        if v == "disagree" then verdict = "disagree"
+        elseif v == "inconclusive" and verdict == "agree" then verdict = "inconclusive" end
+      end
+      row("q", claim, paper, string.format("%s; slope %s", table.concat(list, ", "), pm(s, e)),
+          {verdict, string.format("q at φ %g against %.2f: %s (%s); at φ %g against %.2f: %s "
+                                  .. "(%s); the slope above zero by 2σ: %s", xs[1],
+                                  paper_at(xs[1]), lo[2], lo[1], xs[#xs], paper_at(xs[#xs]),
+                                  hi[2], hi[1], rising)},
+          grid .. " (each φ's q; the paper's value at a φ read off its line from 0.60 to 0.835)"
+                .. beyond_text)
+    else
+      no_data("q", claim, paper, "fewer than three φ with a crossover fit")
+    end
   end
+  -- q of B_sigma^el clearly below the pressure's (the paper: 0.6-1.0 against
+  -- 1.1-1.5): at every phi with both fits, below by Bonferroni's one-sided z
+  local below, n, parts = 0, 0, {}
+  for _, f in ipairs(fits.Bs_el) do
+    local g = fit_at("Bp_el", f.phi)
+    if g then n = n + 1 end
+  end
+  local k = n > 0 and bonferroni_z(n, true) or K
+  for _, f in ipairs(fits.Bs_el) do
+    local g = fit_at("Bp_el", f.phi)
+    if g then
+      local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
+      if z > k then below = below + 1 end
+      parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
+    end
+  end
+  row("q", "q of B_σ^el clearly smaller than q of the pressure's parts", "0.6-1.0 against 1.1-1.5",
+      n > 0 and table.concat(parts, "; ") or "no φ with both fits",
+      n == 0 and {"inconclusive", "no data"}
+        or {below == n and "agree" or below == 0 and "disagree" or "inconclusive",
+            string.format("below q of B_p^el at every φ by %.2fσ (Bonferroni for %d one-sided "
+                          .. "tests at 1%%); at none: disagree", k, n)}, grid .. beyond_text)
 end
 
 -- "Negligible": each item {part, err, whole, where}, |part| against 5% of
@@ -656,30 +702,41 @@ do
   list, left = fractions(phi_top, "Bs_kin", "Bs", true)
   row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
       span_text(list, 100, 3), leaving(judge_range(list, 0.0005, 0.001, 0, nil), left), grid)
-  -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q
-  -- (steps between steady points; n one-sided tests, so the threshold is
-  -- Bonferroni's, not 2 sigma: 54 tests at 2 sigma fail once by chance)
+  -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q.
+  -- A flat series must not pass: at each Q the weighted line through its
+  -- steady points in phi has the claimed sign by 2 sigma (agree when every
+  -- Q's does); the other sign beyond Bonferroni's one-sided z over the Q
+  -- disagrees; anything between is inconclusive.
   for _, c in ipairs{{"Bp_kin", 1, "rises"}, {"Bs_kin", -1, "falls"}} do
-    local steps, all_left = {}, {}
+    local slopes, all_left = {}, {}
     for _, Q in ipairs(Qs) do
       local line, left = steady_only(analysis.select(points, {Q = Q, rate = slow}, "phi"))
       for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      for k = 2, #line do
-        steps[#steps + 1] = {(line[k][c[1]] - line[k - 1][c[1]]) * c[2],
-                             math.sqrt(line[k].err[c[1]] ^ 2 + line[k - 1].err[c[1]] ^ 2),
-                             string.format("Q %g φ %g→%g", Q, line[k - 1].phi, line[k].phi)}
+      if #line >= 3 then
+        local xs, ys, es = {}, {}, {}
+        for _, p in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = p.phi, p[c[1]], p.err[c[1]] end
+        local sl, e = slope(xs, ys, es)
+        slopes[#slopes + 1] = {Q = Q, z = c[2] * sl / e, n = #line}
       end
     end
-    local n, wrong = #steps, {}
+    local n, wrong, weak, text = #slopes, {}, {}, {}
     local z = n > 0 and bonferroni_z(n, true) or 0
-    for _, d in ipairs(steps) do if d[1] < -z * d[2] then wrong[#wrong + 1] = d[3] end end
+    for _, x in ipairs(slopes) do
+      if x.z < -z then wrong[#wrong + 1] = string.format("Q %g", x.Q)
+      elseif x.z <= K then weak[#weak + 1] = string.format("Q %g", x.Q) end
+      text[#text + 1] = string.format("Q %g: z %+.1f (%d φ)", x.Q, x.z, x.n)
+    end
     row("kin", string.format("%s %s with φ at every Q (Fig. 3)", c[1], c[3]), c[3],
-        #wrong == 0 and string.format("%s in all %d steps of φ", c[3], n)
-                    or string.format("against the claim beyond %.2fσ in %d of %d steps (%s)", z,
-                                     #wrong, n, table.concat(wrong, "; ")),
+        n > 0 and "the slope in φ over its error, signed by the claim: " .. table.concat(text, ", ")
+              or "no Q with three steady φ",
         n == 0 and {"inconclusive", "no data"}
-          or leaving(rule(#wrong == 0, "no step of φ against the claim beyond "
-                                         .. bonferroni_words(n, true)), all_left), grid)
+          or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
+                      string.format("each Q's line in φ %s by 2σ; the other way beyond %.2fσ "
+                                    .. "(Bonferroni for %d one-sided tests at 1%%) at any Q: "
+                                    .. "disagree%s%s", c[3], z, n,
+                                    #wrong > 0 and "; the other way at " .. table.concat(wrong, ", ") or "",
+                                    #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
+                     all_left), grid)
   end
   local negative, positive = {}, 0
   local top_points, top_left = steady_only(analysis.select(points, {phi = phi_top, rate = slow}, "Q"))
@@ -789,7 +846,8 @@ do
 end
 
 -- beta_eff: the power law's exponent over the largest phi, by window
-for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3}, {"Bs", Qs[#Qs], 1.4}} do
+for _, c in ipairs{{"Bp", Qs[1], 3.3, 0.3}, {"Bs", Qs[1], 3.0, 0.3}, {"Bp", Qs[#Qs], 1.3, 0.1},
+                   {"Bs", Qs[#Qs], 1.4, 0.1}} do
   local windows, vals = {}, {}
   for w = 3, 5 do
     local lo = phis[math.max(1, #phis - w + 1)]
@@ -809,8 +867,10 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3},
         spread = true
       end
     end
+    -- resolution: the paper's two exponents at this Q (B_p's and B_sigma's)
+    -- differ by c[4]; a 2 sigma wider than that cannot tell one from the other
     local v = judge{ours = vals[1].v, err = vals[1].e, paper = c[3], allowance = 0.05 * c[3],
-                    why = "the paper's 2 digits"}
+                    why = "the paper's 2 digits", resolution = c[4]}
     if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
     local window = {}  -- the points of the widest window fitted
     for _, p in ipairs(analysis.select(points, {Q = c[2], rate = slow})) do
@@ -819,7 +879,9 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3}, {"Bs", Qs[1], 3.0}, {"Bp", Qs[#Qs], 1.3},
     local bad = unsteady(window)
     if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
     row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
-        table.concat(windows, "; "), v, grid .. " (errors scaled by sqrt(χ²/dof))")
+        table.concat(windows, "; "), v, grid .. string.format(" (errors scaled by sqrt(χ²/dof); "
+                                     .. "resolution %g: the paper's β of B_p and B_σ at this Q "
+                                     .. "differ by that)", c[4]))
   else
     no_data("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
             "no power-law fit over the largest φ at the rate judged")
@@ -1061,18 +1123,43 @@ local function constitutive_at(Q)
   return table.unpack(constitutive[Q])
 end
 
--- the constitutive exponents
+-- a_eff is the slope of ln(phi_J - phi) in ln I as I -> 0 (Fig. 14b): the
+-- fit over the smallest-I window, the A_WINDOW points of least I at that Q
+-- (as beta_eff takes the largest phi), not over the whole range, where
+-- the form misfits (chi2/dof 21-31 on the paper-rates grid)
+local A_WINDOW = 5
+local windowed = {}
+local function constitutive_small(Q)
+  if not windowed[Q] then
+    local all = analysis.select(points, {Q = Q, rate = slow}, "I")
+    local pts = {}
+    for k = 1, math.min(A_WINDOW, #all) do pts[k] = all[k] end
+    local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+    if ok and #pts < A_WINDOW then ok, fit = false, "fewer than " .. A_WINDOW .. " points" end
+    windowed[Q] = {ok, fit, pts}
+  end
+  return table.unpack(windowed[Q])
+end
+
+-- the constitutive exponents; a_eff's resolution is half its distance
+-- from 1 (the claim is that a_eff is not 1: a 2 sigma wider cannot say)
 for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.02}} do
-  local okc, fit, pts = constitutive_at(c[1])
+  local okc, fit, pts
+  if c[2] == "a" then okc, fit, pts = constitutive_small(c[1])
+  else okc, fit, pts = constitutive_at(c[1]) end
   if okc then
     local f = c[2] == "a" and fit.phi or fit.mu
     local v = judge{ours = f.p[c[2]], err = f.err[c[2]], paper = c[3], paper_err = c[4],
                     allowance = c[4] and 0 or 0.05 * c[3],
-                    why = "the paper's 2 digits, read off its figure"}
+                    why = "the paper's 2 digits, read off its figure",
+                    resolution = c[2] == "a" and math.abs(c[3] - 1) / 2 or nil}
     row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
         c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
         steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
-                                   .. "sqrt(χ²/dof))")
+                                   .. "sqrt(χ²/dof)"
+                                   .. (c[2] == "a" and string.format("; the %d points of least I; "
+                                       .. "resolution %g, half of |a - 1|)", A_WINDOW,
+                                       math.abs(c[3] - 1) / 2) or "; over every I)"))
   else
     no_data("I", string.format("%s_eff at Q = %g", c[2], c[1]),
             c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
@@ -1096,7 +1183,7 @@ do
       parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
                                         100 * line.rms / math.abs(pts[#pts].phi - pts[1].phi))
       if k == 1 or k == #Qs then
-        local okc, fit, used = constitutive_at(Q)
+        local okc, fit, used = constitutive_small(Q)
         if okc then
           aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = fit.phi.err.a, pts = used}
         end
