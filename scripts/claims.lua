@@ -438,29 +438,36 @@ local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
       pm(fixed.p.x, fixed.err.x),
-      judge{ours = fixed.p.x, err = fixed.err.x, paper = 1.65, paper_err = 0.02,
-            resolution = 5 * 0.02},
-      grid .. string.format(", %d φ, χ²/dof %.2g (resolution 0.1: 5 of the paper's errors)%s",
+      judge{ours = fixed.p.x, err = fixed.err.x, paper = 1.65, paper_err = 0.02},
+      grid .. string.format(", %d φ, χ²/dof %.2g (judged at 2σ of the two errors combined, no "
+                            .. "resolution: one of a few of the paper's errors would need Q* "
+                            .. "to about 1%%, which no campaign here reaches)%s",
                             #fits.Bp_el, fixed.chi2_dof, beyond_text))
   row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
-      judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06,
-            resolution = 5 * 0.06}, grid .. " (resolution 0.3: 5 of the paper's errors)")
+      judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06},
+      grid .. " (judged at 2σ, as x)")
+  -- the paper's central claim: Q* diverges at phi_J
+  row("Qstar_fit", "Q* diverges as φ → φ_J: x > 0", "x = 1.65 ± 0.02", pm(fixed.p.x, fixed.err.x),
+      {fixed.p.x > K * fixed.err.x and "agree" or fixed.p.x < -K * fixed.err.x and "disagree"
+         or "inconclusive", "x above zero by 2σ; below zero by 2σ: disagree"},
+      grid .. string.format(", the fit above (φ_J fixed), %d φ", #fits.Bp_el))
 else
   row("Qstar_fit", "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
       {"inconclusive", "the fit failed"}, grid)
+  row("Qstar_fit", "Q* diverges as φ → φ_J: x > 0", "x = 1.65 ± 0.02", "fit failed",
+      {"inconclusive", "the fit failed"}, grid)
 end
--- The free fit has four parameters; on the few values of phi we have it
--- cannot fail, and its resolution (5 of the paper's errors) says so.
+-- The free fit has four parameters, judged at 2 sigma as the fixed one is;
+-- on few values of phi its errors are wide, and the row shows them.
 local okf, free = pcall(analysis.qstar, fits.Bp_el)
 if okf then
   for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
                      {"Q0", "Q0", 1.8, 0.1, 3}} do
     row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
         pm(free.p[c[1]], free.err[c[1]], c[5]),
-        judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4],
-              resolution = 5 * c[4]},
-        grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (resolution: 5 of the paper's "
-                              .. "errors)", #fits.Bp_el, free.chi2_dof))
+        judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4]},
+        grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (judged at 2σ, as the fit "
+                              .. "with φ_J fixed)", #fits.Bp_el, free.chi2_dof))
   end
 else
   row("Qstar_fit", "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
@@ -902,6 +909,7 @@ do
       p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
                           Qs[1]) or "no data",
       {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
+  rows[#rows].check = true  -- an input (the paper's Ref. 15), not a claim of the paper's data
   local below, above = {}, 0
   local large, large_left = steady_only(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi"))
   for _, q in ipairs(large) do
@@ -1025,10 +1033,22 @@ do
               / math.abs(math.log(p1.rate / p2.rate))
     return s, e
   end
-  local big = Qs[#Qs - 1]
+  -- above Q*: the largest Q above 2 Q*(phi) (B_p^el) with both rates steady
+  local big
+  local f_here = fit_at("Bp_el", phi)
+  for k = #Qs, 1, -1 do
+    local p1, p2 = pt(phi, Qs[k], fast), pt(phi, Qs[k], slow)
+    if f_here and Qs[k] > 2 * math.abs(f_here.p.Qstar) and p1 and p2 and not unsteady({p1, p2}) then
+      big = Qs[k]
+      break
+    end
+  end
   for _, q in ipairs{{"nu_coll", "ν_coll"}, {"Z", "⟨Z⟩"}} do
-    local p1, p2 = pt(phi, big, fast), pt(phi, big, slow)
-    if p1 and p2 then
+    local p1, p2 = pt(phi, big or 0, fast), pt(phi, big or 0, slow)
+    if not big then
+      no_data(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g)", q[2], phi),
+              "slope 1", "no Q above 2 Q* with both rates steady")
+    elseif p1 and p2 then
       local s, e = rate_slope(p1, p2, q[1])
       row(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g, Q %g)", q[2], phi,
                                                      big), "slope 1",
@@ -1061,6 +1081,7 @@ do
   row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
       {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
                        .. "10% everywhere checks the counting, and could not have failed"}, grid)
+  rows[#rows].check = true  -- an identity of the estimator, not a finding
   -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
   -- at each phi the largest Q above twice its Q* (B_p^el) with both the
   -- rate judged and the one a decade below, both steady
@@ -1072,13 +1093,13 @@ do
       local p1, p2 = pt(ph, Q, slow), pt(ph, Q, slow / 10)
       if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
         if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
-        else
+        else  -- the largest steady one
           local s, e = rate_slope(p1, p2, "Z")
           local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = "as above"}
           verdicts[#verdicts + 1] = v[1]
           parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, e))
+          break
         end
-        break
       end
     end
   end
@@ -1094,7 +1115,7 @@ do
                   or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
                                     or "no φ with a Q above 2 Q* at two rates"),
       leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
-                      .. "rates), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
+                      .. "rates steady), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
               left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   local z, z_left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
   local imin = 1
@@ -1301,7 +1322,11 @@ end
 -- Bagnold scaling; a first step beyond its errors is a ladder still
 -- converging, and the rows' own z judges its last step), and a combined
 -- error above 10% of the value, too wide to see a soft-core gap of that size.
-local function hardcore_row(phi, Q, r1, r2, check)
+-- Each row makes two tests (B_p, B_sigma) and a family of rows (the
+-- claims, the checks) some 40 or more: each |z| is judged against
+-- Bonferroni's bound for the family's tests together at 1% (|z| <= 2 in
+-- each would fail about two rows by chance), k.
+local function hardcore_row(phi, Q, r1, r2, check, k)
   local p1, p2 = pt(phi, Q, r1), pt(phi, Q, r2)
   if not (p1 and p2) then return end
   local ladder = analysis.select(points, {phi = phi, Q = Q}, "rate")  -- slowest first
@@ -1312,7 +1337,7 @@ local function hardcore_row(phi, Q, r1, r2, check)
     local sigma = math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
     local z = z_of(p1, p2, q)
     parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
-    if math.abs(z) > K then verdict = "disagree" end
+    if math.abs(z) > k then verdict = "disagree" end
     if verdict ~= "disagree" and K * sigma > 0.1 * math.abs(p2[q]) then
       verdict, why[#why + 1] = "inconclusive", q .. "'s 2σ above 10%"
     end
@@ -1337,13 +1362,26 @@ local function hardcore_row(phi, Q, r1, r2, check)
   row("hardcore", string.format("hard-core limit at φ %g, Q = %g: rates %g and %g agree", phi, Q,
                                 r1, r2), check and "(a premise, not a claim)" or "agree",
       table.concat(parts, ", "),
-      {verdict, "both steady, |z| ≤ 2; no hidden drift over three rungs by 2σ; 2σ ≤ 10%"
+      {verdict, string.format("both steady, |z| ≤ %.2f (Bonferroni for the %s' tests at 1%%); "
+                              .. "no hidden drift over three rungs by 2σ; 2σ ≤ 10%%",
+                              k, check and "checks" or "rows")
                 .. (#why > 0 and ("; " .. table.concat(why, "; ")) or "")}, a.data)
   if check then rows[#rows].check = true end
 end
-for _, phi in ipairs(phis) do
-  for _, Q in ipairs(Qs) do hardcore_row(phi, Q, slow, slow / 10) end
-  for _, Q in ipairs{Qs[1], 50, Qs[#Qs]} do hardcore_row(phi, Q, fast, slow, true) end
+do
+  local claimed, checked = {}, {}
+  for _, phi in ipairs(phis) do
+    for _, Q in ipairs(Qs) do
+      if pt(phi, Q, slow) and pt(phi, Q, slow / 10) then claimed[#claimed + 1] = {phi, Q} end
+    end
+    for _, Q in ipairs{Qs[1], 50, Qs[#Qs]} do
+      if pt(phi, Q, fast) and pt(phi, Q, slow) then checked[#checked + 1] = {phi, Q} end
+    end
+  end
+  local k1 = #claimed > 0 and bonferroni_z(2 * #claimed) or K
+  local k2 = #checked > 0 and bonferroni_z(2 * #checked) or K
+  for _, c in ipairs(claimed) do hardcore_row(c[1], c[2], slow, slow / 10, false, k1) end
+  for _, c in ipairs(checked) do hardcore_row(c[1], c[2], fast, slow, true, k2) end
 end
 local base_tag = a.tag ~= "none" and "grid-1e-4" or nil  -- the grid the Delta t check sits beside
 local function old(phi, Q, rate, tag)
