@@ -246,7 +246,7 @@ local function judge_range(values, lo, hi, allowance, why)
     if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
     if K * x.e > hi - lo then loose[#loose + 1] = x.where end
   end
-  local text = string.format("each of %d values within %g to %g by %.2fσ (Bonferroni at 1%%)%s",
+  local text = string.format("each of %d values within %.3g to %.3g by %.2fσ (Bonferroni at 1%%)%s",
                              #values, lo, hi, k,
                              (allowance or 0) > 0 and " + " .. g2(allowance) .. " (" .. why .. ")"
                                or "")
@@ -494,6 +494,24 @@ end
 -- The three estimates of Q*, phi by phi: at how many of the phi with all
 -- three they agree pairwise within 2 sigma, with each fit's errors (scaled
 -- by sqrt(chi2/dof) where the fit is worse than its errors, by the fit).
+-- The crossover form misfits (chi2/dof up to 20), so a Q* moves with the
+-- points that enter by more than its error says (cause E). Its systematic
+-- allowance: how far Q* moves when the largest steady Q at that phi is left
+-- out of the fit (0 where that fit does not locate its Q*).
+local misfit = {}
+local function misfit_of(q, phi)
+  local key = q .. "|" .. phi
+  if misfit[key] == nil then
+    local f = fit_at(q, phi)
+    local steady_pts = analysis.steady(analysis.select(points, {phi = phi, rate = slow}, "Q"))
+    local fewer = {}
+    for k = 1, #steady_pts - 1 do fewer[k] = steady_pts[k] end
+    local g = analysis.crossover(fewer, q, {phi = phi, rate = slow})[1]
+    misfit[key] = (f and g and analysis.located(g, fewer))
+                  and math.abs(math.abs(f.p.Qstar) - math.abs(g.p.Qstar)) or 0
+  end
+  return misfit[key]
+end
 local function three_agree()
   local parts, agree, n = {}, 0, 0
   local tested = 0  -- phi with all three fits: 3 pairwise tests each, Bonferroni over them all
@@ -507,18 +525,22 @@ local function three_agree()
     local e = {}
     for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
       local f = fit_at(q, phi)
-      e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar} or nil
+      e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi)} or nil
     end
     if #e == 3 then
       n = n + 1
       local good = true
       for i = 1, 3 do
         for j = i + 1, 3 do
-          good = good and within(e[i][1], math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2), e[j][1], k)
+          local tol = k * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
+          good = good and math.abs(e[i][1] - e[j][1]) <= tol
         end
       end
       agree = agree + (good and 1 or 0)
-      parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g", phi, e[1][1], e[2][1], e[3][1])
+      parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g ± %.2g, %.2g, %.2g (misfit %.2g, "
+                                        .. "%.2g, %.2g)%s", phi, e[1][1], e[2][1], e[3][1],
+                                        e[1][2], e[2][2], e[3][2], e[1][3], e[2][3], e[3][3],
+                                        good and "" or ", apart")
     end
   end
   return agree, n, parts, k
@@ -530,7 +552,9 @@ do
              or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
       n == 0 and {"inconclusive", "no data"}
         or rule(agree == n, string.format("each pair within %.2fσ at every φ (Bonferroni for "
-                                          .. "%d tests at 1%%), errors scaled by sqrt(χ²/dof)",
+                                          .. "%d tests at 1%%), errors scaled by sqrt(χ²/dof), "
+                                          .. "+ the form's misfit: how far each Q* moves when "
+                                          .. "its largest steady Q is left out, in quadrature",
                                           k, 3 * n)),
       grid .. beyond_text)
 end
@@ -680,7 +704,13 @@ do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
 end
 
 -- kinetic fractions; the paper's B_p^kin/B_p at 0.835 (cause G reads it too)
-local KIN_TOP = {0.001, 0.005}
+-- read off Fig. 3's log axis: a reading good to a tenth of a decade, so
+-- the range widened by the factor LOG_READ at each end (the same wherever
+-- a range is read off a log axis)
+local LOG_READ = 10 ^ 0.1
+local KIN_TOP = {0.001 / LOG_READ, 0.005 * LOG_READ}
+local SIG_TOP = {0.0005 / LOG_READ, 0.001 * LOG_READ}
+local LOG_WORDS = " (read off the paper's log axis: a tenth of a decade, ×1.26, at each end)"
 local function fractions(phi, num, den, absolute)
   local list = {}
   local kept, left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
@@ -705,10 +735,11 @@ do
   list, left = fractions(phi_top, "Bp_kin", "Bp")
   row("kin", string.format("kinetic fraction of p near φ_J (ours %g)", phi_top),
       "0.1% to 0.5% at 0.835", span_text(list, 100, 2),
-      leaving(judge_range(list, KIN_TOP[1], KIN_TOP[2], 0, nil), left), grid)
+      leaving(judge_range(list, KIN_TOP[1], KIN_TOP[2], 0, nil), left), grid .. LOG_WORDS)
   list, left = fractions(phi_top, "Bs_kin", "Bs", true)
   row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
-      span_text(list, 100, 3), leaving(judge_range(list, 0.0005, 0.001, 0, nil), left), grid)
+      span_text(list, 100, 3), leaving(judge_range(list, SIG_TOP[1], SIG_TOP[2], 0, nil), left),
+      grid .. LOG_WORDS)
   -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q.
   -- A flat series must not pass: at each Q the weighted line through its
   -- steady points in phi has the claimed sign by 2 sigma (agree when every
@@ -1117,19 +1148,92 @@ do
       leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
                       .. "rates steady), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
               left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
-  local z, z_left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
-  local imin = 1
-  for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
-  if #z >= 3 then
-    local m = z[imin]
-    local inside = imin > 1 and imin < #z
-    local below_both = inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K
-    row("Z", "⟨Z⟩ non-monotonic in Q", "a minimum inside the Q range",
-        string.format("smallest ⟨Z⟩ at Q = %g (of %g to %g)", m.Q, z[1].Q, z[#z].Q),
-        leaving({below_both and "agree" or inside and "inconclusive" or "disagree",
-                 "a Q inside the range below both ends by 2σ; the smallest at an end: disagree"},
-                z_left), grid)
+  -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside
+  -- the range below both ends by 2 sigma, or the smallest at an end
+  local inside_n, end_n, zparts, zleft = 0, 0, {}, {}
+  for _, ph in ipairs(phis) do
+    local z, z_left = steady_only(analysis.select(points, {phi = ph, rate = slow}, "Q"))
+    for _, x in ipairs(z_left) do zleft[#zleft + 1] = x end
+    if #z >= 3 then
+      local imin = 1
+      for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
+      local m = z[imin]
+      local inside = imin > 1 and imin < #z
+      if inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K then
+        inside_n = inside_n + 1
+      elseif not inside then end_n = end_n + 1 end
+      zparts[#zparts + 1] = string.format("φ %g: least at Q %g", ph, m.Q)
+    end
   end
+  row("Z", "⟨Z⟩ non-monotonic in Q at several φ (Fig. 13b)", "a minimum inside the Q range",
+      #zparts > 0 and string.format("a minimum inside, below both ends by 2σ, at %d φ; the least "
+                                    .. "at an end at %d (%s)", inside_n, end_n,
+                                    table.concat(zparts, "; ")) or "no data",
+      leaving({inside_n >= 2 and end_n == 0 and "agree" or end_n > inside_n and "disagree"
+                 or "inconclusive", "inside and below both ends by 2σ at two φ or more, at an "
+                 .. "end at none; at an end at more φ than inside: disagree"}, zleft), grid)
+  -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
+  -- neighbouring rungs (the rung above and the rate judged, the rate judged
+  -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
+  local falls, against, pairs, regions = 0, {}, 0, {}
+  local pairs_list = {}
+  for _, ph in ipairs(phis) do
+    local f = fit_at("Bp_el", ph)
+    for _, Q in ipairs(Qs) do
+      for _, rr in ipairs{{fast, slow}, {slow, slow / 10}} do
+        local p1, p2 = pt(ph, Q, rr[1]), pt(ph, Q, rr[2])
+        if p1 and p2 and not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+      end
+    end
+  end
+  local kz = #pairs_list > 0 and bonferroni_z(#pairs_list, true) or K
+  for _, x in ipairs(pairs_list) do
+    local p1, p2, f = x[1], x[2], x[3]
+    pairs = pairs + 1
+    local zz = z_of(p1, p2, "Z")  -- faster minus slower
+    if zz > K then
+      falls = falls + 1
+      if f then regions[p1.Q < math.abs(f.p.Qstar) and "below" or "above"] = true end
+    elseif zz < -kz then
+      against[#against + 1] = string.format("φ %g Q %g %g→%g", p1.phi, p1.Q, p1.rate, p2.rate)
+    end
+  end
+  row("Z", "⟨Z⟩ → 0 as the rate → 0, below and above Q*", "falls with the rate in every region",
+      string.format("smaller at the slower rung by 2σ in %d of %d pairs of rungs%s", falls, pairs,
+                    #against > 0 and "; larger beyond " .. string.format("%.2fσ", kz) .. " at "
+                      .. table.concat(against, ", ") or ""),
+      pairs == 0 and {"inconclusive", "no data"}
+        or {#against > 0 and "disagree" or (falls == pairs and regions.below and regions.above)
+              and "agree" or "inconclusive",
+            string.format("every pair of steady neighbouring rungs (%g/%g, %g/%g) falls by 2σ, "
+                          .. "with pairs below and above Q*; one rising beyond %.2fσ (Bonferroni "
+                          .. "for %d one-sided tests at 1%%): disagree", fast, slow, slow,
+                          slow / 10, kz, pairs)},
+      string.format("%s, rates %g, %g, %g", a.data, fast, slow, slow / 10))
+  -- Fig. 13b below Q*: <Z>/rate at a decade below the rate judged lies above
+  -- its value at the rate judged (<Z> falls slower than the rate): at each
+  -- phi with both rungs, the smallest steady Q below Q*/2
+  local above_n, flat_n, bparts = 0, 0, {}
+  for _, ph in ipairs(phis) do
+    local f = fit_at("Bp_el", ph)
+    for _, Q in ipairs(Qs) do
+      local p1, p2 = pt(ph, Q, slow), pt(ph, Q, slow / 10)
+      if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
+        local s, e = rate_slope(p2, p1, "Z")
+        if s < 1 - K * e then above_n = above_n + 1
+        elseif s > 1 + K * e then flat_n = flat_n + 1 end
+        bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, e))
+        break
+      end
+    end
+  end
+  row("Z", "⟨Z⟩/rate at 1e-6 above 1e-5 for Q < Q*, at several φ (Fig. 13b)", "above",
+      #bparts > 0 and "d ln ⟨Z⟩ / d ln rate: " .. table.concat(bparts, "; ") or "no data",
+      #bparts == 0 and {"inconclusive", "no φ with a steady Q below Q*/2 at both rates"}
+        or {above_n >= 2 and flat_n == 0 and "agree" or flat_n > 0 and "disagree" or "inconclusive",
+            "the slope below 1 by 2σ (⟨Z⟩/rate larger at the slower rate) at two φ or more, "
+            .. "the smallest steady Q below Q*/2 at each; above 1 by 2σ anywhere: disagree"},
+      string.format("%s, rates %g and %g", a.data, slow, slow / 10))
 end
 
 -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
