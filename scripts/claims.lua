@@ -670,36 +670,37 @@ for _, c in ipairs{{"Bp_dis", "Bp_el", "B_p"}, {"Bs_dis", "Bs_el", "B_σ"}} do
       leaving(negligible(items, "each |" .. c[3] .. "^dis| under 5% of " .. c[3] .. "^el "
                                 .. "('completely negligible' read as under 5%)"), left), grid)
 end
-do  -- the exception: B_sigma^dis ~ rate at the smallest Q and largest phi
+do  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
+  -- negligible, and B_sigma^dis "decreases substantially" from 1e-5 to 1e-6
+  -- (the paper's words; its "suggest B ~ rate" from rates it does not show
+  -- cannot be judged from two)
   local p1, p2 = pt(phi_top, Qs[1], slow), pt(phi_top, Qs[1], slow / 10)
-  local zero = {}  -- a log-slope needs both values away from zero
-  for _, p in ipairs{p1, p2} do
-    if p and math.abs(p.Bs_dis) <= K * p.err.Bs_dis then
-      zero[#zero + 1] = string.format("%s at %g", pm(p.Bs_dis, p.err.Bs_dis), p.rate)
-    end
+  local where = string.format("Q %g, φ %g", Qs[1], phi_top)
+  if p1 then
+    local r, e = ratio(math.abs(p1.Bs_dis), p1.err.Bs_dis, p1.Bs_el, p1.err.Bs_el)
+    row("dis", "B^dis not negligible at the smallest Q and largest φ (" .. where .. ")",
+        "not negligible", string.format("|B_σ^dis/B_σ^el| = %s", pm(r, e)),
+        steady_or({r - K * e > 0.05 and "agree" or r + K * e < 0.05 and "disagree"
+                     or "inconclusive", "above 5% (the 'negligible' of the row above) by 2σ; "
+                     .. "below it by 2σ: disagree"}, {p1}), grid)
+  else
+    no_data("dis", "B^dis not negligible at the smallest Q and largest φ", "not negligible",
+            "no point at " .. where)
   end
-  if p1 and p2 and #zero > 0 then
-    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
-                             Qs[1], phi_top), "slope 1",
-        "B_σ^dis within 2σ of zero: " .. table.concat(zero, ", "),
-        {"inconclusive", "a slope in ln B_σ^dis needs both rates' values away from zero by 2σ"},
-        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
-  elseif p1 and p2 then
-    local s = math.log(p1.Bs_dis / p2.Bs_dis) / math.log(10)
-    local e = math.sqrt((p1.err.Bs_dis / p1.Bs_dis) ^ 2 + (p2.err.Bs_dis / p2.Bs_dis) ^ 2)
-              / math.log(10)
-    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
-                             Qs[1], phi_top), "slope 1",
-        string.format("B_σ^dis %s at %g, %s at %g: d ln B / d ln rate = %s",
-                      pm(p1.Bs_dis, p1.err.Bs_dis), slow, pm(p2.Bs_dis, p2.err.Bs_dis), slow / 10,
-                      pm(s, e)),
-        steady_or(judge{ours = s, err = e, paper = 1, allowance = 0.25,
-                        why = "the paper's 'suggest'", resolution = 1}, {p1, p2}),
+  local claim = string.format("B_σ^dis decreases substantially from %g to %g (%s)", slow,
+                              slow / 10, where)
+  if p1 and p2 then
+    local d, e = p1.Bs_dis - p2.Bs_dis, math.sqrt(p1.err.Bs_dis ^ 2 + p2.err.Bs_dis ^ 2)
+    row("dis", claim, "decreases substantially",
+        string.format("B_σ^dis %s at %g, %s at %g: fall %s", pm(p1.Bs_dis, p1.err.Bs_dis), slow,
+                      pm(p2.Bs_dis, p2.err.Bs_dis), slow / 10, pm(d, e)),
+        steady_or({(d > K * e and d >= 0.25 * p1.Bs_dis) and "agree" or d < -K * e and "disagree"
+                     or "inconclusive", "the fall above zero by 2σ and a quarter of the faster's "
+                     .. "value or more ('substantially'); a rise by 2σ: disagree"}, {p1, p2}),
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   else
-    row("dis", string.format("B_σ^dis ∼ rate at the smallest Q and largest φ (Q %g, φ %g)",
-                             Qs[1], phi_top), "slope 1", "no data at two rates",
-        {"inconclusive", "needs the rates " .. slow .. " and " .. slow / 10}, a.data)
+    no_data("dis", claim, "decreases substantially", "needs the rates " .. slow .. " and "
+            .. slow / 10 .. " at " .. where)
   end
 end
 
