@@ -882,6 +882,7 @@ do
           or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
   end
   common_curve("flat", "Bp", "B_p", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)")
+  common_curve("flat", "Bs", "B_σ", "B_σ of all Q approaches a common curve as φ → φ_J (Fig. 6)")
 end
 
 -- beta_eff: the power law's exponent over the largest phi, by window
@@ -1411,6 +1412,255 @@ do
   else
     no_data("dp", claim, "δp^el/δp^kin ≈ 2", "δp's parts are measured by runs from 2026-12-20 on")
   end
+end
+
+-- Claims with no row before issue 37 (§2), each by the rules above.
+-- a line's slope in phi through steady points: s, e, the points' count
+local function slope_in_phi(list, value)
+  local xs, ys, es = {}, {}, {}
+  for _, p in ipairs(list) do
+    local v, e = value(p)
+    if v == v and e == e and e > 0 then xs[#xs + 1], ys[#ys + 1], es[#es + 1] = p.phi, v, e end
+  end
+  if #xs < 3 then return 0 / 0, 0 / 0, #xs end
+  local s, e = slope(xs, ys, es)
+  return s, e, #xs
+end
+-- a sign claimed at each Q (sign +1 rises with phi, -1 falls), over the Q
+-- chosen: every Q's slope of that sign by 2 sigma agrees; the other sign
+-- beyond Bonferroni's one-sided z disagrees
+local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
+  local zs, all_left = {}, {}
+  for _, Q in ipairs(Qs) do
+    if not Q_ok or Q_ok(Q) then
+      local line, left = steady_only(analysis.select(points, {Q = Q, rate = slow}, "phi"))
+      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
+      local s, e, n = slope_in_phi(line, value)
+      if s == s then zs[#zs + 1] = {Q = Q, z = sign * s / e, n = n} end
+    end
+  end
+  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
+  local wrong, weak, text = {}, {}, {}
+  for _, x in ipairs(zs) do
+    if x.z < -kz then wrong[#wrong + 1] = string.format("Q %g", x.Q)
+    elseif x.z <= K then weak[#weak + 1] = string.format("Q %g", x.Q) end
+    text[#text + 1] = string.format("Q %g: z %+.1f", x.Q, x.z)
+  end
+  row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: "
+                                 .. table.concat(text, ", ") or "no Q with three steady φ",
+      #zs == 0 and {"inconclusive", "no data"}
+        or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
+                    string.format("each Q's line in φ of the claimed sign by 2σ; the other way "
+                                  .. "beyond %.2fσ (Bonferroni for %d one-sided tests) at any Q: "
+                                  .. "disagree%s", kz, #zs,
+                                  #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
+                   all_left), grid)
+end
+do
+  -- Q* increases with phi (Sec. III): each step of phi between crossover fits
+  local list, ups, downs, text = fits.Bp_el, 0, {}, {}
+  local steps = math.max(#list - 1, 0)
+  local kq = steps > 0 and bonferroni_z(steps, true) or K
+  for k = 2, #list do
+    local f0, f1 = list[k - 1], list[k]
+    local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
+    local e = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
+    if d > K * e then ups = ups + 1 elseif d < -kq * e then downs[#downs + 1] = f1.phi end
+    text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, e)
+  end
+  row("Qstar", "Q* increases with φ at each step of φ", "increases",
+      steps > 0 and table.concat(text, "; ") or "fewer than two φ with a crossover fit",
+      steps == 0 and {"inconclusive", "no data"}
+        or {#downs > 0 and "disagree" or ups == steps and "agree" or "inconclusive",
+            string.format("each step up by 2σ; one down beyond %.2fσ (Bonferroni for %d "
+                          .. "one-sided tests): disagree", kq, steps)}, grid .. beyond_text)
+end
+-- at large Q, mu decreases as phi decreases (Fig. 9): its slope in phi
+-- above zero by 2 sigma at the largest Q
+sign_at_each_Q("mu", string.format("at large Q (%g), μ decreases as φ decreases (Fig. 9)", Qs[#Qs]),
+               "decreases", 1, function(p) return p.mu, p.err.mu end,
+               function(Q) return Q == Qs[#Qs] end)
+-- Fig. 4: the kinetic fraction of p is largest at the smallest phi and
+-- drops as phi rises, at each Q
+sign_at_each_Q("kin", "B_p^kin/B_p falls as φ rises at every Q (Fig. 4)", "falls", -1,
+               function(p) return ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp) end)
+-- the appendix: delta p / p's order in phi (the curves fall as phi rises,
+-- Fig. 16), at Q <= 10 where it is not small
+sign_at_each_Q("dp", "δp/p falls as φ rises at each Q ≤ 10 (Fig. 16)", "falls", -1,
+               function(p) return ratio(p.dp, p.err.dp, p.Bp, p.err.Bp) end,
+               function(Q) return Q <= 10 end)
+-- ... and the kinetic part's share of delta p rises as phi falls
+sign_at_each_Q("dp", "the kinetic part's share of δp rises as φ falls, at Q ≤ 10", "rises as φ falls", -1,
+               function(p) return ratio(p.dp_kin, p.err.dp_kin, p.dp, p.err.dp) end,
+               function(Q) return Q <= 10 end)
+do  -- delta p / p "very small at high Q", at every phi: under 1% at the
+  -- largest Q ("very small" beside the 5-12% at small Q), by Bonferroni's z
+  local items, left = {}, {}
+  local kept, l = steady_only(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi"))
+  for _, x in ipairs(l) do left[#left + 1] = x end
+  for _, p in ipairs(kept) do
+    local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+    items[#items + 1] = {v = math.abs(r), e = e, where = string.format("φ %g", p.phi)}
+  end
+  local kd = #items > 0 and bonferroni_z(#items, true) or K
+  local over, loose, largest = {}, 0, 0
+  for _, x in ipairs(items) do
+    largest = math.max(largest, x.v)
+    if x.v - kd * x.e > 0.01 then over[#over + 1] = x.where
+    elseif x.v + K * x.e > 0.01 then loose = loose + 1 end
+  end
+  row("dp", string.format("δp/p very small at high Q (Q %g), at every φ", Qs[#Qs]), "very small",
+      #items > 0 and string.format("largest |δp/p| %.2f%% over %d φ", 100 * largest, #items) or "no data",
+      #items == 0 and {"inconclusive", "no data"}
+        or leaving({#over > 0 and "disagree" or loose == 0 and "agree" or "inconclusive",
+                    string.format("under 1%% ('very small' beside the 5-12%% at small Q) by 2σ at "
+                                  .. "every φ; above it beyond %.2fσ anywhere: disagree%s", kd,
+                                  #over > 0 and "; above at " .. table.concat(over, ", ") or "")},
+                   left), grid)
+end
+do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1
+  local kept = steady_only(analysis.select(points, {rate = slow}))
+  local best
+  for _, p in ipairs(kept) do
+    local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
+    if v == v and (not best or v > best.v) then best = {v = v, p = p} end
+  end
+  row("dp", string.format("(σ_dev - σ)/σ largest at the smallest φ (%g), Q ≲ 1", phis[1]),
+      "φ 0.60, Q ≲ 1",
+      best and string.format("largest %.2f%% at φ %g, Q %g", 100 * best.v, best.p.phi, best.p.Q)
+           or "no data",
+      best and rule(math.abs(best.p.phi - phis[1]) < 1e-9 and best.p.Q <= 2,
+                    "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' to "
+                    .. "the next Q of the grid)") or {"inconclusive", "no data"}, grid)
+end
+do  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
+  -- largest Q and peaks at +-90 at the smallest, where both are steady
+  local tag = a.tag ~= "none" and a.tag or nil
+  local good, bad, parts = 0, {}, {}
+  for _, phi in ipairs(phis) do
+    local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
+    local c1, h1 = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow, tag = tag})
+    local c2, h2 = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow, tag = tag})
+    if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
+      local _, rel = analysis.abs_cos(c1, h1)
+      local best = 1
+      for i = 1, #h2 do if h2[i] > h2[best] then best = i end end
+      local folded = math.abs(((c2[best] + 90) % 180) - 90)
+      local ok_here = rel < 0.1 and folded > 70
+      if ok_here then good = good + 1 else bad[#bad + 1] = string.format("φ %g", phi) end
+      parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
+    end
+  end
+  row("theta", "P(θ) similar at other φ: |cos θ| at the largest Q, peaks at ±90° at the smallest",
+      "similar", #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
+                              .. table.concat(parts, "; ") or "no data",
+      #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
+        or rule(#bad == 0 and good >= 2, "both rules of the φ 0.78 rows (residual under 10%, "
+                .. "the largest bin within 20° of ±90°) at every φ with both steady, two or more"
+                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")), grid)
+end
+do  -- collisions binary above Q*, clusters below it, growing with phi
+  -- (Sec. V): the share of the touching disks in clusters of three or more,
+  -- f3 / (1 - cl1), at each phi's largest Q above 2 Q* and smallest Q below Q*/3
+  local function share(p)
+    local touching = 1 - p.cl1
+    if not (touching > 0) then return 0 / 0, 0 / 0 end
+    return p.f3 / touching, math.sqrt(p.err.f3 ^ 2 + (p.f3 / touching * p.err.cl1) ^ 2) / touching
+  end
+  local above, below, texts = {}, {}, {}
+  for _, phi in ipairs(phis) do
+    local f = fit_at("Bp_el", phi)
+    if f then
+      local Qs_here = (steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))
+      local hi, lo
+      for _, p in ipairs(Qs_here) do
+        if p.Q > 2 * math.abs(f.p.Qstar) then hi = p end
+        if not lo and p.Q < math.abs(f.p.Qstar) / 3 then lo = p end
+      end
+      if hi then local v, e = share(hi); if v == v then above[#above + 1] = {v = v, e = e, p = hi} end end
+      if lo then local v, e = share(lo); if v == v then below[#below + 1] = {v = v, e = e, p = lo} end end
+      texts[#texts + 1] = string.format("φ %g: %s above (Q %s), %s below (Q %s)", phi,
+                                        hi and string.format("%.1f%%", 100 * share(hi)) or "-",
+                                        hi and hi.Q or "-",
+                                        lo and string.format("%.1f%%", 100 * share(lo)) or "-",
+                                        lo and lo.Q or "-")
+    end
+  end
+  local binary, multi = 0, 0
+  for _, x in ipairs(above) do if x.v + K * x.e < 0.1 then binary = binary + 1 end end
+  local n_multi = 0
+  for _, x in ipairs(below) do
+    for _, y in ipairs(above) do
+      if y.p.phi == x.p.phi then
+        n_multi = n_multi + 1
+        if x.v - y.v > K * math.sqrt(x.e ^ 2 + y.e ^ 2) then multi = multi + 1 end
+      end
+    end
+  end
+  local data_text = "the share of touching disks in clusters of three or more, f3/(1 - cl1): "
+                    .. (#texts > 0 and table.concat(texts, "; ") or "no crossover fits")
+  row("cl", "collisions binary for Q > Q*: few touching disks in clusters of three or more",
+      "essentially all binary", data_text,
+      #above == 0 and {"inconclusive", "no data"}
+        or {binary == #above and "agree" or "inconclusive",
+            "under 10% by 2σ at every φ's largest steady Q above 2 Q* ('essentially all' read "
+            .. "as nine in ten); the paper gives no number to disagree with"}, grid)
+  row("cl", "multi-particle clusters below Q*: more than above it", "many collisions multi-particle",
+      string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, n_multi),
+      n_multi == 0 and {"inconclusive", "no data"}
+        or {multi == n_multi and "agree" or multi == 0 and "disagree" or "inconclusive",
+            "larger by 2σ at every φ with both; at none: disagree"}, grid)
+  local s, e, n = slope_in_phi((function()
+    local l = {}
+    for _, x in ipairs(below) do l[#l + 1] = x.p end
+    return l
+  end)(), share)
+  row("cl", "the clusters below Q* grow as φ increases", "grows with φ",
+      s == s and string.format("the share's slope in φ %s over %d φ", pm(s, e), n) or "no data",
+      s == s and {s > K * e and "agree" or s < -K * e and "disagree" or "inconclusive",
+                  "the slope above zero by 2σ; below zero by 2σ: disagree"}
+             or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
+end
+do  -- mu of each Q joins the smallest Q's curve near jamming and peels off
+  -- below it at phi*(Q), I*(Q) (Figs. 9, 15: I* falls as Q rises). Compared
+  -- at the same phi, point by point, so that no curve is interpolated:
+  -- from the largest phi down, a Q has joined while its mu is within 2 sigma
+  -- of the smallest Q's, and peels off at the first phi where it is below
+  -- by 2 sigma; I* is its I there.
+  local stars, text, never = {}, {}, {}
+  for k = 2, #Qs do
+    local joined, star = false, nil
+    for j = #phis, 1, -1 do
+      local p, b0 = pt(phis[j], Qs[k]), pt(phis[j], Qs[1])
+      if p and b0 and not unsteady({p, b0}) then
+        local z = z_of(p, b0, "mu")
+        if z < -K then
+          if joined then star = p end
+          break
+        end
+        joined = true
+      end
+    end
+    if star then
+      stars[#stars + 1] = {Q = Qs[k], I = star.I, phi = star.phi}
+      text[#text + 1] = string.format("Q %g: φ* %g, I* %.2g", Qs[k], star.phi, star.I)
+    elseif not joined then never[#never + 1] = string.format("%g", Qs[k]) end
+  end
+  local falls, rises = 0, {}
+  for k = 2, #stars do
+    if stars[k].I < stars[k - 1].I then falls = falls + 1
+    elseif stars[k].I > stars[k - 1].I then rises[#rises + 1] = string.format("Q %g", stars[k].Q) end
+  end
+  row("I", "μ of each Q follows a common curve near jamming and peels off at an I*(Q) that "
+           .. "falls as Q rises (Figs. 9, 15)", "I* falls as Q rises",
+      (#stars > 0 and "where μ first lies below the smallest Q's by 2σ, from the largest φ down: "
+                      .. table.concat(text, ", ") or "no Q joins and then leaves")
+        .. (#never > 0 and "; below it already at the largest φ: Q " .. table.concat(never, ", ") or ""),
+      #stars < 3 and {"inconclusive", "fewer than three Q with an I*"}
+        or {#rises == 0 and falls >= 1 and "agree" or #rises > falls and "disagree" or "inconclusive",
+            "I* at no larger Q above the one before (the grid's φ, so equal steps are ties); "
+              .. "more rises than falls: disagree"
+              .. (#rises > 0 and "; rises at " .. table.concat(rises, ", ") or "")}, grid)
 end
 
 -- The hard-core limit. The paper's claim is that its 1e-5 results do not
