@@ -704,6 +704,17 @@ do  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
   end
 end
 
+-- 1/Z of the elastic binary hard-disk fluid (sizes 1 and 1.4, equal
+-- numbers) at packing fraction eta: Santos, López de Haro and Yuste, J.
+-- Chem. Phys. 103, 4622 (1995), Z = 1/(1-eta) + (<s>^2/<s^2>) [Z_s - 1/(1-eta)],
+-- with Henderson's Z_s = (1 + eta^2/8)/(1-eta)^2 (Mol. Phys. 30, 971, 1975)
+local function eos_fraction(eta)
+  local r = 1.2 ^ 2 / ((1 + 1.4 ^ 2) / 2)
+  local zs = (1 + eta * eta / 8) / (1 - eta) ^ 2
+  return 1 / (1 / (1 - eta) + r * (zs - 1 / (1 - eta)))
+end
+assert(math.abs(eos_fraction(0.60) - 0.1557) < 5e-4, "eos_fraction is off")
+
 -- kinetic fractions; the paper's B_p^kin/B_p at 0.835 (cause G reads it too)
 -- read off Fig. 3's log axis: a reading good to a tenth of a decade, so
 -- the range widened by the factor LOG_READ at each end (the same wherever
@@ -741,6 +752,26 @@ do
   row("kin", string.format("|B_σ^kin|/B_σ near φ_J (ours %g)", phi_top), "0.05% to 0.1% at 0.835",
       span_text(list, 100, 3), leaving(judge_range(list, SIG_TOP[1], SIG_TOP[2], 0, nil), left),
       grid .. LOG_WORDS)
+  -- Beyond the paper's words: at large Q, collisions nearly elastic, the
+  -- kinetic fraction n T_g / p is 1/Z of the elastic hard-disk fluid at the
+  -- same phi (eos_fraction: 15.6% at 0.60, 8.6% at 0.70). The allowance, 5% of the value: the EOS's
+  -- own accuracy near 0.70 (a few percent against simulations there) and a
+  -- sheared state's departure from equilibrium, which nobody has estimated.
+  for _, phi in ipairs{phis[1], phis[2]} do
+    local kept = (steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))
+    local p = kept[#kept]
+    if p and p.Q >= 100 then
+      local r, e = ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp)
+      local f = eos_fraction(phi)
+      row("kin", string.format("kinetic fraction of p at large Q against the elastic binary "
+                               .. "hard-disk EOS (φ %g)", phi),
+          string.format("1/Z = %.2f%% (SHY 1995, Henderson)", 100 * f),
+          string.format("%s%% at Q %g", pm(100 * r, 100 * e), p.Q),
+          judge{ours = r, err = e, paper = f, allowance = 0.05 * f,
+                why = "5%: the EOS's accuracy, the shear's departure from equilibrium"}, grid)
+      rows[#rows].check = true  -- physics beyond the paper's words, beside its 'roughly 10%'
+    end
+  end
   -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q.
   -- A flat series must not pass: at each Q the weighted line through its
   -- steady points in phi has the claimed sign by 2 sigma (agree when every
@@ -1761,6 +1792,32 @@ for _, Q in ipairs{1, 50} do
   end
 end
 
+-- Delta t against Delta t / 2 at the rate judged (issue 37 §5): the grid's
+-- accurate step against the same chains at half of it (tag <tag>-dthalf)
+for _, Q in ipairs{50, 500} do
+  local phi = analysis.nearest(phis, 0.78)
+  local p1 = pt(phi, Q, slow)
+  local p2
+  for _, p in ipairs(points) do
+    if p.tag == a.tag .. "-dthalf" and p.phi == phi and p.Q == Q and math.abs(p.rate - slow) <= 1e-9 * slow then
+      p2 = p
+    end
+  end
+  if p1 and p2 then
+    local parts, good = {}, true
+    for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
+      local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+      good = good and math.abs(z) <= bonferroni_z(4)
+      parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
+    end
+    row("dt", string.format("Δt and Δt/2 agree at the rate judged (φ %g, Q %g, dt %.3g and %.3g)",
+                            phi, Q, p1.dt, p2.dt), "agree", table.concat(parts, ", "),
+        steady_or({good and "agree" or "disagree", bonferroni_words(4) .. ", in each of 4 quantities"},
+                  {p1, p2}), string.format("%s, tag %s-dthalf, rate %g", a.data, a.tag, slow))
+    rows[#rows].check = true
+  end
+end
+
 -- no finite-size effect at N = 1024: the part=finite points at N = 4096
 -- (tag N4096, the 1e-4 grid's protocol) against the grid's N = 1024
 do
@@ -2092,12 +2149,16 @@ do
       .. "0.835; as they are they %s, halved they %s). |B_σ^kin|/B_σ at φ %g, which that "
       .. "convention does not touch, is %s (the paper: 0.05-0.1%%). Which convention the paper "
       .. "used cannot be decided from its text; the measured fact is that no choice of profile "
-      .. "gives 10%% at φ = 0.60.", 100 * (1 - sum_l / sum_i),
+      .. "gives 10%% at φ = 0.60. And the elastic hard-disk fluid says the same: the binary "
+      .. "mixture's equation of state (Santos, López de Haro and Yuste 1995, with Henderson's) "
+      .. "gives 1/Z = %.1f%% at φ 0.60 and %.1f%% at 0.70, which nearly elastic disks (large Q) "
+      .. "should approach, and ours do (the EOS rows among the checks); 10%% at 0.60 would need "
+      .. "a pressure some 50%% above the equilibrium fluid's.", 100 * (1 - sum_l / sum_i),
       span(r4, "layer", function(x) return x.Q >= 1 end), span(r4, "nTg"), span(halved, "imposed"),
       phi_top, span_text(top, 100, 2), span_text(top_half, 100, 2),
       top_whole == "agree" and "agree" or top_whole == "disagree" and "do not" or "cannot decide",
       top_halved == "agree" and "agree" or top_halved == "disagree" and "do not" or "cannot decide",
-      phi_top, span_text(sig, 100, 3))
+      phi_top, span_text(sig, 100, 3), 100 * eos_fraction(0.60), 100 * eos_fraction(0.70))
   else
     text = text .. ": not yet run."
   end
@@ -2169,9 +2230,12 @@ local function write_table(list)
 end
 write_table(claims)
 out:write("\n## Checks of the campaign's premises\n\n",
-          "Not claims of the paper: whether the rung above the rate judged is already in the ",
-          "hard-core limit (the premise of comparing our rate's numbers with the paper's), and ",
-          "whether halving the step moves a result.\n\n")
+          "Not claims of the paper, so apart from the tally: whether the rung above the rate ",
+          "judged is already in the hard-core limit (the premise of comparing our rate's numbers ",
+          "with the paper's), whether halving the step moves a result, whether N = 1024 ",
+          "suffices, an input the paper takes from its Ref. 15 (μ_J), an identity of the ",
+          "estimator (⟨Z⟩ = 2τν), and physics beyond the paper's words (the kinetic fraction ",
+          "against the elastic hard-disk equation of state).\n\n")
 write_table(checks)
 out:write("\n## Disagreements and their causes\n\n")
 local any = false
