@@ -164,6 +164,38 @@ local function cause_of(r)
   end
 end
 
+-- What a row read, for the account's last table (what would decide each
+-- inconclusive row): the points pt() and sel() returned, the (phi, Q,
+-- rate) asked for and missing, and by how much the errors that kept it
+-- from deciding must shrink (need_precision). row() takes it and starts
+-- afresh.
+local reading
+local function fresh() reading = {points = {}, seen = {}, missing = {}, factor = 1} end
+fresh()
+local function read_point(p)
+  if p and not reading.seen[p] then
+    reading.seen[p] = true
+    reading.points[#reading.points + 1] = p
+  end
+end
+local function need_precision(f) if f == f and f > reading.factor then reading.factor = f end end
+local function sel(match, by)
+  local list = analysis.select(points, match, by)
+  for _, p in ipairs(list) do read_point(p) end
+  return list
+end
+local function pt(phi, Q, rate)
+  local p = sel({phi = phi, Q = Q, rate = rate or slow})[1]
+  if not p then reading.missing[#reading.missing + 1] = {phi = phi, Q = Q, rate = rate or slow} end
+  return p
+end
+-- the points a crossover fit stood on, read for the row that uses it
+local function read_fits(list)
+  for _, f in ipairs(list) do
+    if f and f.phi then sel({phi = f.phi, rate = f.rate or slow}) end
+  end
+end
+
 local rows = {}
 -- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
 -- qualitative rule in words
@@ -172,7 +204,8 @@ local function row(id, claim, paper, ours, v, data)
     v = {"inconclusive", "no data"}
   end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
-                     tolerance = v[2], data = data}
+                     tolerance = v[2], data = data, needs = reading}
+  fresh()
 end
 local function pm(v, e, digits)
   local f = "%." .. (digits or 3) .. "g"
@@ -228,6 +261,7 @@ local function judge(o)
                                .. ")" or "")
   if math.abs(o.ours - o.paper) > tol then return {"disagree", text} end
   if o.resolution and K * sigma > o.resolution then  -- it agrees, but could not have failed
+    need_precision(K * sigma / o.resolution)
     return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
   end
   return {"agree", text}
@@ -244,7 +278,7 @@ local function judge_range(values, lo, hi, allowance, why)
   for _, x in ipairs(values) do
     local tol = k * x.e + (allowance or 0)
     if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
-    if K * x.e > hi - lo then loose[#loose + 1] = x.where end
+    if K * x.e > hi - lo then loose[#loose + 1] = x.where; need_precision(K * x.e / (hi - lo)) end
   end
   local text = string.format("each of %d values within %.3g to %.3g by %.2fσ (Bonferroni at 1%%)%s",
                              #values, lo, hi, k,
@@ -284,14 +318,12 @@ local function judge_slope(s, e, paper, allowance, why)
   local other_sign = s * paper < 0 and math.abs(s) > K * e
   if other_sign or math.abs(s - paper) > tol then return {"disagree", text} end
   if same_sign then return {"agree", text} end
+  need_precision(K * e / math.abs(s))
   return {"inconclusive", text .. "; not distinguishable from flat"}
 end
 
 local function rule(ok, words) return {ok and "agree" or "disagree", words} end
 
-local function pt(phi, Q, rate)
-  return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
-end
 local grid = string.format("%s, rate %g", a.data, slow)
 -- a claim the data cannot judge: its row says so, where it would vanish
 local function no_data(id, claim, paper, why)
@@ -423,6 +455,7 @@ local function fit_at(q, phi)
   for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
 end
 local f78 = fit_at("Bp_el", analysis.nearest(phis, 0.78))
+read_fits{f78 or {phi = analysis.nearest(phis, 0.78)}}
 if f78 then
   row("Qstar", "Q* at φ = 0.78 (from B_p^el)", "≈ 7.35",
       pm(math.abs(f78.p.Qstar), f78.err.Qstar)
@@ -435,6 +468,7 @@ else
           "no crossover fit at φ 0.78 (it needs 5 steady values of Q at the rate judged)")
 end
 local ok, fixed = pcall(analysis.qstar, fits.Bp_el, {phiJ = analysis.phiJ})
+read_fits(fits.Bp_el)
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
       pm(fixed.p.x, fixed.err.x),
@@ -443,10 +477,12 @@ if ok then
                             .. "resolution: one of a few of the paper's errors would need Q* "
                             .. "to about 1%%, which no campaign here reaches)%s",
                             #fits.Bp_el, fixed.chi2_dof, beyond_text))
+  read_fits(fits.Bp_el)
   row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
       judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06},
       grid .. " (judged at 2σ, as x)")
   -- the paper's central claim: Q* diverges at phi_J
+  read_fits(fits.Bp_el)
   row("Qstar_fit", "Q* diverges as φ → φ_J: x > 0", "x = 1.65 ± 0.02", pm(fixed.p.x, fixed.err.x),
       {fixed.p.x > K * fixed.err.x and "agree" or fixed.p.x < -K * fixed.err.x and "disagree"
          or "inconclusive", "x above zero by 2σ; below zero by 2σ: disagree"},
@@ -463,6 +499,7 @@ local okf, free = pcall(analysis.qstar, fits.Bp_el)
 if okf then
   for _, c in ipairs{{"phiJ", "φ_J", 0.8425, 0.0010, 4}, {"x", "x", 1.59, 0.07, 3},
                      {"Q0", "Q0", 1.8, 0.1, 3}} do
+    read_fits(fits.Bp_el)
     row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
         pm(free.p[c[1]], free.err[c[1]], c[5]),
         judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4]},
@@ -503,7 +540,7 @@ local function misfit_of(q, phi)
   local key = q .. "|" .. phi
   if misfit[key] == nil then
     local f = fit_at(q, phi)
-    local steady_pts = analysis.steady(analysis.select(points, {phi = phi, rate = slow}, "Q"))
+    local steady_pts = analysis.steady(sel({phi = phi, rate = slow}, "Q"))
     local fewer = {}
     for k = 1, #steady_pts - 1 do fewer[k] = steady_pts[k] end
     local g = analysis.crossover(fewer, q, {phi = phi, rate = slow})[1]
@@ -547,6 +584,7 @@ local function three_agree()
 end
 do
   local agree, n, parts, k = three_agree()
+  for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do read_fits(fits[q]) end
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
       n == 0 and "no φ with all three fits"
              or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
@@ -574,6 +612,7 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
       list[#list + 1] = string.format("%.2f ± %.2g at φ %g", f.p.q, f.err.q, f.phi)
     end
     local claim = "q of " .. c[1] .. " rises as φ → φ_J"
+    read_fits(fits[c[1]])
     local paper = string.format("%.1f to %.1f over φ 0.60 to 0.835", c[2], c[3])
     if #xs >= 3 then
       local s, e = slope(xs, ys, es)
@@ -618,6 +657,8 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
       parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
     end
   end
+  read_fits(fits.Bs_el)
+  read_fits(fits.Bp_el)
   row("q", "q of B_σ^el clearly smaller than q of the pressure's parts", "0.6-1.0 against 1.1-1.5",
       n > 0 and table.concat(parts, "; ") or "no φ with both fits",
       n == 0 and {"inconclusive", "no data"}
@@ -636,7 +677,10 @@ local function negligible(items, words)
   for _, x in ipairs(items) do
     local d, limit = math.abs(x.part), 0.05 * math.abs(x.whole)
     if d - k * x.err > limit then over[#over + 1] = x.where
-    elseif d + k * x.err > limit then loose[#loose + 1] = x.where end
+    elseif d + k * x.err > limit then
+      loose[#loose + 1] = x.where
+      need_precision(k * x.err / math.max(limit - d, 1e-300))
+    end
   end
   words = string.format("%s, by %.2fσ (Bonferroni for %d at 1%%)", words, k, #items)
   if #over > 0 then return {"disagree", words .. "; above it at " .. table.concat(over, ", ")} end
@@ -651,7 +695,7 @@ end
 -- |B^dis| + 2 sigma stays under 5% of B^el, not when |B^dis| - 2 sigma
 -- exceeds it; a point between could not decide.
 for _, c in ipairs{{"Bp_dis", "Bp_el", "B_p"}, {"Bs_dis", "Bs_el", "B_σ"}} do
-  local kept, left = steady_only(analysis.select(points, {rate = slow}))
+  local kept, left = steady_only(sel({rate = slow}))
   local items, worst, where = {}, 0, ""
   for _, p in ipairs(kept) do
     if not (p.Q == Qs[1] and p.phi == phi_top) then
@@ -689,8 +733,11 @@ do  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
   end
   local claim = string.format("B_σ^dis decreases substantially from %g to %g (%s)", slow,
                               slow / 10, where)
+  read_point(p1)
+  read_point(p2)
   if p1 and p2 then
     local d, e = p1.Bs_dis - p2.Bs_dis, math.sqrt(p1.err.Bs_dis ^ 2 + p2.err.Bs_dis ^ 2)
+    if math.abs(d) <= K * e then need_precision(K * e / math.max(math.abs(d), 1e-300)) end
     row("dis", claim, "decreases substantially",
         string.format("B_σ^dis %s at %g, %s at %g: fall %s", pm(p1.Bs_dis, p1.err.Bs_dis), slow,
                       pm(p2.Bs_dis, p2.err.Bs_dis), slow / 10, pm(d, e)),
@@ -725,7 +772,7 @@ local SIG_TOP = {0.0005 / LOG_READ, 0.001 * LOG_READ}
 local LOG_WORDS = " (read off the paper's log axis: a tenth of a decade, ×1.26, at each end)"
 local function fractions(phi, num, den, absolute)
   local list = {}
-  local kept, left = steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q"))
+  local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
   for _, p in ipairs(kept) do
     local r, e = ratio(p[num], p.err[num], p[den], p.err[den])
     list[#list + 1] = {v = absolute and math.abs(r) or r, e = e, where = string.format("Q %g", p.Q), p = p}
@@ -758,7 +805,7 @@ do
   -- own accuracy near 0.70 (a few percent against simulations there) and a
   -- sheared state's departure from equilibrium, which nobody has estimated.
   for _, phi in ipairs{phis[1], phis[2]} do
-    local kept = (steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))
+    local kept = (steady_only(sel({phi = phi, rate = slow}, "Q")))
     local p = kept[#kept]
     if p and p.Q >= 100 then
       local r, e = ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp)
@@ -780,7 +827,7 @@ do
   for _, c in ipairs{{"Bp_kin", 1, "rises"}, {"Bs_kin", -1, "falls"}} do
     local slopes, all_left = {}, {}
     for _, Q in ipairs(Qs) do
-      local line, left = steady_only(analysis.select(points, {Q = Q, rate = slow}, "phi"))
+      local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
       for _, x in ipairs(left) do all_left[#all_left + 1] = x end
       if #line >= 3 then
         local xs, ys, es = {}, {}, {}
@@ -809,7 +856,7 @@ do
                      all_left), grid)
   end
   local negative, positive = {}, 0
-  local top_points, top_left = steady_only(analysis.select(points, {phi = phi_top, rate = slow}, "Q"))
+  local top_points, top_left = steady_only(sel({phi = phi_top, rate = slow}, "Q"))
   for _, p in ipairs(top_points) do
     if p.Bs_kin + K * p.err.Bs_kin < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
     if p.Bs_kin - K * p.err.Bs_kin > 0 then positive = positive + 1 end
@@ -855,7 +902,7 @@ do
     local f = fit_at("Bp_el", phi)
     if f then
       local below = {}
-      for _, p in ipairs((steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))) do
+      for _, p in ipairs((steady_only(sel({phi = phi, rate = slow}, "Q")))) do
         if p.Q <= math.abs(f.p.Qstar) / 3 then below[#below + 1] = p end
       end
       if #below >= 2 then
@@ -944,7 +991,7 @@ for _, c in ipairs{{"Bp", Qs[1], 3.3, 0.3}, {"Bs", Qs[1], 3.0, 0.3}, {"Bp", Qs[#
                     why = "the paper's 2 digits", resolution = c[4]}
     if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
     local window = {}  -- the points of the widest window fitted
-    for _, p in ipairs(analysis.select(points, {Q = c[2], rate = slow})) do
+    for _, p in ipairs(sel({Q = c[2], rate = slow})) do
       if p.phi >= phis[math.max(1, #phis - 4)] - 1e-9 then window[#window + 1] = p end
     end
     local bad = unsteady(window)
@@ -975,7 +1022,7 @@ do
       {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
   rows[#rows].check = true  -- an input (the paper's Ref. 15), not a claim of the paper's data
   local below, above = {}, 0
-  local large, large_left = steady_only(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi"))
+  local large, large_left = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
   for _, q in ipairs(large) do
     if q.mu + K * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
     if q.mu - K * q.err.mu > 0.093 then above = above + 1 end
@@ -987,7 +1034,7 @@ do
                  or above == #large and "disagree" or "inconclusive",
                "below 0.093 by 2σ at some φ; above it by 2σ at every φ: disagree"}, large_left), grid)
   -- mu rises as phi falls at the smallest Q
-  local line, left = steady_only(analysis.select(points, {Q = Qs[1], rate = slow}, "phi"))
+  local line, left = steady_only(sel({Q = Qs[1], rate = slow}, "phi"))
   local xs, ys, es = {}, {}, {}
   for _, q in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = q.phi, q.mu, q.err.mu end
   local s, e = 0 / 0, 0 / 0
@@ -1135,7 +1182,7 @@ do
     end
   end
   local lo, hi = math.huge, 0
-  for _, p in ipairs(analysis.select(points, {rate = slow})) do
+  for _, p in ipairs(sel({rate = slow})) do
     local r = p.Z / (2 * p.tau_dur * p.nu_coll)
     if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
   end
@@ -1185,7 +1232,7 @@ do
   -- the range below both ends by 2 sigma, or the smallest at an end
   local inside_n, end_n, zparts, zleft = 0, 0, {}, {}
   for _, ph in ipairs(phis) do
-    local z, z_left = steady_only(analysis.select(points, {phi = ph, rate = slow}, "Q"))
+    local z, z_left = steady_only(sel({phi = ph, rate = slow}, "Q"))
     for _, x in ipairs(z_left) do zleft[#zleft + 1] = x end
     if #z >= 3 then
       local imin = 1
@@ -1274,7 +1321,7 @@ end
 local constitutive = {}
 local function constitutive_at(Q)
   if not constitutive[Q] then
-    local pts = analysis.select(points, {Q = Q, rate = slow}, "I")
+    local pts = sel({Q = Q, rate = slow}, "I")
     local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
     constitutive[Q] = {ok, fit, pts}
   end
@@ -1289,7 +1336,7 @@ local A_WINDOW = 5
 local windowed = {}
 local function constitutive_small(Q)
   if not windowed[Q] then
-    local all = analysis.select(points, {Q = Q, rate = slow}, "I")
+    local all = sel({Q = Q, rate = slow}, "I")
     local pts = {}
     for k = 1, math.min(A_WINDOW, #all) do pts[k] = all[k] end
     local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
@@ -1335,7 +1382,7 @@ end
 do
   local parts, aeff = {}, {}
   for k, Q in ipairs(Qs) do
-    local pts = analysis.select(points, {Q = Q, rate = slow}, "I")
+    local pts = sel({Q = Q, rate = slow}, "I")
     if #pts >= 4 then
       local line = analysis.linear_phi(pts)
       parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
@@ -1379,7 +1426,7 @@ end
 local anisotropy_worst  -- the point with the largest (sigma_dev - sigma)/sigma, for cause F
 do
   local list = {}
-  local small, small_left = steady_only(analysis.select(points, {phi = phis[1], rate = slow}, "Q"))
+  local small, small_left = steady_only(sel({phi = phis[1], rate = slow}, "Q"))
   for _, p in ipairs(small) do
     if p.Q <= 10 then
       local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
@@ -1390,7 +1437,7 @@ do
       span_text(list, 100, 1), leaving(judge_range(list, 0.05, 0.12, 0, nil), small_left), grid)
   -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
   -- Appendix's identity): its error propagated from x's (dp's and sigma's)
-  local aniso, kept, left = {}, steady_only(analysis.select(points, {rate = slow}))
+  local aniso, kept, left = {}, steady_only(sel({rate = slow}))
   for _, p in ipairs(kept) do
     local x = p.dp / p.Bs
     local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
@@ -1407,7 +1454,7 @@ do
       leaving(judge_range(aniso, 0, 0.02, 0.01, "'about 2%' read to its first digit"), left), grid)
   -- δp's parts (measured by runs from 2026-12-20 on; NaN before)
   local parted = {}
-  for _, p in ipairs((steady_only(analysis.select(points, {rate = slow})))) do
+  for _, p in ipairs((steady_only(sel({rate = slow})))) do
     if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
   end
   local claim = "the dissipative part of δp is always negligible"
@@ -1435,6 +1482,7 @@ do
   end
   claim = string.format("the elastic part of δp about twice the kinetic at low φ (%g, Q ≤ 10)",
                         phis[1])
+  for _, p in ipairs(parted) do if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then read_point(p) end end
   if #list > 0 then
     local text = {}
     for _, x in ipairs(list) do text[#text + 1] = string.format("%s at %s", pm(x.v, x.e), x.where) end
@@ -1464,7 +1512,7 @@ local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
   local zs, all_left = {}, {}
   for _, Q in ipairs(Qs) do
     if not Q_ok or Q_ok(Q) then
-      local line, left = steady_only(analysis.select(points, {Q = Q, rate = slow}, "phi"))
+      local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
       for _, x in ipairs(left) do all_left[#all_left + 1] = x end
       local s, e, n = slope_in_phi(line, value)
       if s == s then zs[#zs + 1] = {Q = Q, z = sign * s / e, n = n} end
@@ -1474,7 +1522,10 @@ local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
   local wrong, weak, text = {}, {}, {}
   for _, x in ipairs(zs) do
     if x.z < -kz then wrong[#wrong + 1] = string.format("Q %g", x.Q)
-    elseif x.z <= K then weak[#weak + 1] = string.format("Q %g", x.Q) end
+    elseif x.z <= K then
+      weak[#weak + 1] = string.format("Q %g", x.Q)
+      if x.z > 0 then need_precision(K / x.z) end
+    end
     text[#text + 1] = string.format("Q %g: z %+.1f", x.Q, x.z)
   end
   row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: "
@@ -1499,6 +1550,7 @@ do
     if d > K * e then ups = ups + 1 elseif d < -kq * e then downs[#downs + 1] = f1.phi end
     text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, e)
   end
+  read_fits(list)
   row("Qstar", "Q* increases with φ at each step of φ", "increases",
       steps > 0 and table.concat(text, "; ") or "fewer than two φ with a crossover fit",
       steps == 0 and {"inconclusive", "no data"}
@@ -1527,7 +1579,7 @@ sign_at_each_Q("dp", "the kinetic part's share of δp rises as φ falls, at Q �
 do  -- delta p / p "very small at high Q", at every phi: under 1% at the
   -- largest Q ("very small" beside the 5-12% at small Q), by Bonferroni's z
   local items, left = {}, {}
-  local kept, l = steady_only(analysis.select(points, {Q = Qs[#Qs], rate = slow}, "phi"))
+  local kept, l = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
   for _, x in ipairs(l) do left[#left + 1] = x end
   for _, p in ipairs(kept) do
     local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
@@ -1550,7 +1602,7 @@ do  -- delta p / p "very small at high Q", at every phi: under 1% at the
                    left), grid)
 end
 do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1
-  local kept = steady_only(analysis.select(points, {rate = slow}))
+  local kept = steady_only(sel({rate = slow}))
   local best
   for _, p in ipairs(kept) do
     local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
@@ -1602,7 +1654,7 @@ do  -- collisions binary above Q*, clusters below it, growing with phi
   for _, phi in ipairs(phis) do
     local f = fit_at("Bp_el", phi)
     if f then
-      local Qs_here = (steady_only(analysis.select(points, {phi = phi, rate = slow}, "Q")))
+      local Qs_here = (steady_only(sel({phi = phi, rate = slow}, "Q")))
       local hi, lo
       for _, p in ipairs(Qs_here) do
         if p.Q > 2 * math.abs(f.p.Qstar) then hi = p end
@@ -1715,7 +1767,7 @@ end
 local function hardcore_row(phi, Q, r1, r2, check, k)
   local p1, p2 = pt(phi, Q, r1), pt(phi, Q, r2)
   if not (p1 and p2) then return end
-  local ladder = analysis.select(points, {phi = phi, Q = Q}, "rate")  -- slowest first
+  local ladder = sel({phi = phi, Q = Q}, "rate")  -- slowest first
   local above = {}
   for _, p in ipairs(ladder) do if p.rate >= r2 * (1 - 1e-9) then above[#above + 1] = p end end
   local parts, verdict, why = {}, "agree", {}
@@ -1725,6 +1777,7 @@ local function hardcore_row(phi, Q, r1, r2, check, k)
     parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
     if math.abs(z) > k then verdict = "disagree" end
     if verdict ~= "disagree" and K * sigma > 0.1 * math.abs(p2[q]) then
+      need_precision(K * sigma / (0.1 * math.abs(p2[q])))
       verdict, why[#why + 1] = "inconclusive", q .. "'s 2σ above 10%"
     end
     if verdict ~= "disagree" and #above >= 3 then
@@ -1764,6 +1817,7 @@ do
       if pt(phi, Q, fast) and pt(phi, Q, slow) then checked[#checked + 1] = {phi, Q} end
     end
   end
+  fresh()  -- the scan above read every point: no row's reading
   local k1 = #claimed > 0 and bonferroni_z(2 * #claimed) or K
   local k2 = #checked > 0 and bonferroni_z(2 * #checked) or K
   for _, c in ipairs(claimed) do hardcore_row(c[1], c[2], slow, slow / 10, false, k1) end
@@ -1771,11 +1825,11 @@ do
 end
 local base_tag = a.tag ~= "none" and "grid-1e-4" or nil  -- the grid the Delta t check sits beside
 local function old(phi, Q, rate, tag)
-  return analysis.select(points, {phi = phi, Q = Q, rate = rate, tag = tag or base_tag})[1]
+  return sel({phi = phi, Q = Q, rate = rate, tag = tag or base_tag})[1]
 end
 for _, Q in ipairs{1, 50} do
   local phi = analysis.nearest(phis, 0.78)
-  local p2 = analysis.select(points, {phi = phi, Q = Q, rate = 1e-4, tag = "dthalf"})[1]
+  local p2 = sel({phi = phi, Q = Q, rate = 1e-4, tag = "dthalf"})[1]
   local p1 = old(phi, Q, 1e-4)
   if p1 and p2 then
     local parts, good = {}, true
@@ -1949,7 +2003,7 @@ do
   local function at_d(phi, Q)  -- the grid judged at its rate, else the 1e-4 grid
     local tag = base_tag
     if math.abs(d_rate - slow) < 1e-12 * slow then tag = nil end
-    return analysis.select(points, {phi = phi, Q = Q, rate = d_rate, tag = tag})[1]
+    return sel({phi = phi, Q = Q, rate = d_rate, tag = tag})[1]
   end
   local p1, p2 = at_d(0.78, 0.1), at_d(0.78, 500)
   local ladder = {}
@@ -2007,7 +2061,7 @@ do
   end
   local at = {}
   for _, r in ipairs{4e-4, 1e-4} do
-    local list = analysis.select(points, {phi = phi, rate = r, tag = base_tag})
+    local list = sel({phi = phi, rate = r, tag = base_tag})
     local cp = {}
     for _, p in ipairs(list) do cp[#cp + 1] = untagged(p) end
     local f = analysis.crossover(cp, "Bp_el", {phi = phi, rate = r})[1]
@@ -2165,6 +2219,117 @@ do
   causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
 end
 
+-- What would decide each inconclusive claim (issue 37 §4), from what its
+-- row read: a row whose points are not steady needs them run on, another
+-- window as long as the one they have; a row whose errors were too wide to
+-- decide needs them f times smaller, f^2 times the strain (errors fall as
+-- the window's square root once it is calibrated); a row that asked for a
+-- point not there needs it run (3 runs, the grid's first chunk). The cost
+-- in CPU-hours: each run's steps at the point's step, times the ns per
+-- particle-step that bench/campaign_cost.lua timed at each rate (README).
+-- A row over many points counts them all, so its cost is an upper bound.
+local NS_PER_PARTICLE_STEP = {{1e-3, 17.7e-9}, {4e-4, 14.0e-9}, {1e-4, 7.8e-9}, {1e-5, 4.4e-9},
+                              {1e-6, 5.1e-9}}
+local FAR = 10  -- errors to shrink by more than this: beyond any campaign's reach
+local function ns_at(rate)
+  local best = NS_PER_PARTICLE_STEP[1]
+  for _, x in ipairs(NS_PER_PARTICLE_STEP) do
+    if math.abs(math.log(x[1] / rate)) < math.abs(math.log(best[1] / rate)) then best = x end
+  end
+  return best[2]
+end
+local function strain_cost(N, rate, dt, runs, strain)
+  return runs * strain / (rate * dt) * N * ns_at(rate) / 3600
+end
+local function first_chunk(rate) return rate < 5e-6 and 5 or 3 end
+local need_rows, wanted = {}, {}  -- wanted[key] = {phi, Q, rate, tag, strain}: the points' union
+local function want(phi, Q, rate, strain, runs, dt, tag)
+  local key = string.format("%g|%g|%g", phi, Q, rate)
+  local w = wanted[key]
+  if not w then
+    w = {phi = phi, Q = Q, rate = rate, strain = 0, runs = runs, dt = dt, tag = tag, rows = 0}
+    wanted[key] = w
+  end
+  w.strain = math.max(w.strain, strain)
+  w.rows = w.rows + 1
+  return key
+end
+for _, r in ipairs(rows) do
+  if r.verdict == "inconclusive" and not r.check then
+    local n = r.needs
+    local unsteady_pts, items, what = {}, {}, nil
+    local judged = {}  -- the rungs the rows judge: not the seeds' rungs above them
+    for _, p in ipairs(n.points) do if p.rate <= fast * (1 + 1e-9) then judged[#judged + 1] = p end end
+    for _, p in ipairs(judged) do if relaxing(p) then unsteady_pts[#unsteady_pts + 1] = p end end
+    local cost, keys = 0, {}
+    local function add(p, strain)
+      local runs = p.runs + (p.left_out or 0)
+      cost = cost + strain_cost(p.N or 1024, p.rate, p.dt, runs, strain)
+      keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, a.tag)
+      items[#items + 1] = string.format("φ %g Q %g %g", p.phi, p.Q, p.rate)
+    end
+    if #unsteady_pts > 0 then
+      what = "steady runs: another window as long, at the points not steady"
+      for _, p in ipairs(unsteady_pts) do add(p, p.measured or first_chunk(p.rate)) end
+    elseif n.factor > FAR then
+      what = string.format("errors %.0f× smaller: beyond reach (%.0f× the strain)", n.factor,
+                           n.factor ^ 2)
+    elseif n.factor > 1 and #judged > 0 then
+      what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
+      for _, p in ipairs(judged) do add(p, (p.measured or first_chunk(p.rate)) * (n.factor ^ 2 - 1)) end
+    elseif #n.missing > 0 then
+      what = "points not in the grid"
+      for _, m in ipairs(n.missing) do
+        local dt = bagnold.accurate_dt(m.Q)
+        cost = cost + strain_cost(1024, m.rate, dt, 3, first_chunk(m.rate))
+        keys[#keys + 1] = want(m.phi, m.Q, m.rate, first_chunk(m.rate), 3, dt, a.tag)
+        items[#items + 1] = string.format("φ %g Q %g %g (missing)", m.phi, m.Q, m.rate)
+      end
+    else
+      what = r.tolerance:find("fit failed", 1, true) and "a fit that converges: no price here"
+             or "nothing this table can price (a rule in words, or no trace of what it read)"
+    end
+    need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys}
+  end
+end
+-- an order for the data: the rows with something to run, cheapest first
+-- (rows decided per CPU-hour), each point's cost counted once, at the
+-- most strain any row wants of it
+table.sort(need_rows, function(x, y)
+  local cx, cy = #x.keys > 0 and x.cost or math.huge, #y.keys > 0 and y.cost or math.huge
+  if cx ~= cy then return cx < cy end
+  return x.row.claim < y.row.claim
+end)
+local counted, cumulative = {}, 0
+for _, nr in ipairs(need_rows) do
+  for _, key in ipairs(nr.keys) do
+    if not counted[key] then
+      counted[key] = true
+      local w = wanted[key]
+      cumulative = cumulative + strain_cost(1024, w.rate, w.dt, w.runs, w.strain)
+    end
+  end
+  nr.cumulative = #nr.keys > 0 and cumulative or nil
+end
+-- the union, for scripts/paper.lua part=needs: one line a point
+local needs_file = a.out:gsub("%.md$", "") .. "_needs.csv"
+do
+  local list = {}
+  for _, w in pairs(wanted) do list[#list + 1] = w end
+  table.sort(list, function(x, y)
+    if x.rate ~= y.rate then return x.rate > y.rate end
+    if x.phi ~= y.phi then return x.phi < y.phi end
+    return x.Q < y.Q
+  end)
+  local f = assert(io.open(needs_file, "w"))
+  f:write("phi,Q,rate,tag,runs,strain,dt,cpu_h,rows\n")
+  for _, w in ipairs(list) do
+    f:write(string.format("%g,%g,%g,%s,%d,%.3g,%.6g,%.3g,%d\n", w.phi, w.Q, w.rate, w.tag, w.runs,
+                          w.strain, w.dt, strain_cost(1024, w.rate, w.dt, w.runs, w.strain), w.rows))
+  end
+  f:close()
+end
+
 -- the account
 local out = assert(io.open(a.out, "w"))
 local count = {agree = 0, disagree = 0, inconclusive = 0}
@@ -2229,6 +2394,27 @@ local function write_table(list)
   end
 end
 write_table(claims)
+out:write("\n## What would decide the inconclusive rows\n\n",
+          "From what each inconclusive row read (its points, their steadiness, and by how much ",
+          "its errors were too wide to decide): another window as long where a point is not ",
+          "steady; f² times the strain where the errors must shrink f times (calibrated errors ",
+          "fall as the window's square root); the grid's first chunk where a point is missing. ",
+          "CPU-hours at the ns per particle-step that `bench/campaign_cost.lua` timed at each ",
+          "rate; a row over many points counts them all, so its figure is an upper bound. ",
+          "Cheapest first, the order in which to run them (rows decided per CPU-hour); the last ",
+          "column adds them up, each point once. The points and their strains are in `",
+          needs_file, "`, which `bagnold run -j 2 --resume scripts/paper.lua part=needs` ",
+          "runs.\n\n",
+          "| claim | what would decide it | points | CPU-h | in all |\n|---|---|---|---|---|\n")
+for _, nr in ipairs(need_rows) do
+  local shown_items = {}
+  for k = 1, math.min(#nr.items, 6) do shown_items[k] = nr.items[k] end
+  if #nr.items > 6 then shown_items[#shown_items + 1] = string.format("and %d more", #nr.items - 6) end
+  out:write(string.format("| %s | %s | %s | %s | %s |\n", cell(nr.row.claim), cell(nr.what),
+                          #shown_items > 0 and table.concat(shown_items, "; ") or "-",
+                          #nr.keys > 0 and string.format("%.2g", nr.cost) or "-",
+                          nr.cumulative and string.format("%.3g", nr.cumulative) or "-"))
+end
 out:write("\n## Checks of the campaign's premises\n\n",
           "Not claims of the paper, so apart from the tally: whether the rung above the rate ",
           "judged is already in the hard-core limit (the premise of comparing our rate's numbers ",
