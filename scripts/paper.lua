@@ -141,7 +141,8 @@
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 
-local a = bagnold.args{size = "reduced", part = "reduced", out = "data/paper", estimate = false}
+local a = bagnold.args{size = "reduced", part = "reduced", out = "data/paper", estimate = false,
+                       needs = "doc/REPRODUCTION_needs.csv", round = 1}
 local N = 1024
 
 -- the reduced grid's strain per rung (its supplement denseQ takes the same)
@@ -183,10 +184,10 @@ local grids = {
 local g = grids[a.size]
 if not g then error("paper.lua: size must be 'reduced' or 'paper', got '" .. a.size .. "'", 0) end
 local parts = {reduced = {reduced = true}, rates = {rates = true}, finite = {finite = true},
-               grid = {grid = true}, all = {reduced = true, rates = true}}
+               grid = {grid = true}, needs = {needs = true}, all = {reduced = true, rates = true}}
 local part = parts[a.part]
 if not part then
-  error("paper.lua: part must be 'reduced', 'rates', 'grid', 'finite' or 'all', got '"
+  error("paper.lua: part must be 'reduced', 'rates', 'grid', 'needs', 'finite' or 'all', got '"
         .. a.part .. "'", 0)
 end
 if (part.rates or part.grid) and a.size ~= "reduced" then
@@ -285,6 +286,60 @@ local grid_sweeps = {
   grid_sweep(0.78, {50, 500}, G5, 803, "grid-dthalf",
              function(Q) return bagnold.accurate_dt(Q) / 2 end),
 }
+
+-- part = needs: the data the account says would decide its inconclusive
+-- rows (scripts/claims.lua writes them to doc/REPRODUCTION_needs.csv: a
+-- point, its tag and the strain more it needs), run as the account says:
+-- every run of each point continued from its final state by that strain
+-- (bagnold.continuation: NAME_more1, joining the point), not its chain
+-- recomputed. round = 2 continues the first round's continuations, after
+-- the account is regenerated on them. The states are those the campaign
+-- left in data/paper/states (not committed: a fresh clone has none, and
+-- must run the campaign first).
+local function needs_runs()
+  local f = io.open(a.needs)
+  if not f then
+    error(string.format("paper.lua: part = 'needs' reads %s, which is not there: run "
+                        .. "scripts/claims.lua first", a.needs), 0)
+  end
+  local header = f:read("l")
+  if header ~= "phi,Q,rate,tag,runs,strain,dt,cpu_h,rows" then
+    f:close()
+    error(string.format("paper.lua: %s does not start with the account's header", a.needs), 0)
+  end
+  local wanted = {}
+  for line in f:lines() do
+    local phi, Q, rate, tag, _, strain = line:match("^([^,]+),([^,]+),([^,]+),([^,]*),([^,]+),([^,]+)")
+    if not phi then f:close(); error("paper.lua: " .. a.needs .. ": a line unread: " .. line, 0) end
+    wanted[#wanted + 1] = {phi = tonumber(phi), Q = tonumber(Q), rate = tonumber(rate),
+                           tag = tag ~= "" and tag or nil, strain = tonumber(strain)}
+  end
+  f:close()
+  local close = function(x, y) return math.abs(x - y) <= 1e-9 * math.abs(y) end
+  local reader = bagnold.open(a.out)
+  local list = {}
+  for _, r in ipairs(reader:runs()) do
+    if not r.continues then
+      for _, w in ipairs(wanted) do
+        if r.tag == w.tag and close(r.phi, w.phi) and close(r.Q, w.Q) and close(r.rate, w.rate)
+           and not r.pressure and (r.model or "") == "" then
+          list[#list + 1] = {name = r.name, strain = w.strain}
+        end
+      end
+    end
+  end
+  reader:close()
+  return list, #wanted
+end
+if part.needs then
+  local list, points_wanted = needs_runs()
+  io.write(string.format("part = needs: %d runs of %d points from %s, round %d\n", #list,
+                         points_wanted, a.needs, a.round))
+  io.stdout:flush()
+  protocol.continue_runs{out = a.out, runs = list, round = math.tointeger(a.round) or a.round,
+                         measure = {discard = "auto"}, checkpoint = {wall = 120}}
+  return
+end
 
 -- part = finite: the finite-size check (issue 26 §4): N = 4096 at phi = 0.78
 -- and 0.80, Q = 1 and 50 (below and above Q*), with the reduced grid's

@@ -53,6 +53,10 @@
 --     and reported (under --resume, only what is not finished in out, a
 --     store written compact or not).
 --
+--   continue_runs{out =, runs = {{name =, strain =}, ...}, round =, measure =}:
+--     finished runs sheared on from their final states, as new runs that
+--     join their originals' points (home: bagnold.continuation).
+--
 --   points(runs): the runs grouped by (phi or pressure, Q, rate, dt, tag,
 --     model) and combined, e.g. from bagnold.open(dir):runs(): bagnold.points.of,
 --     whose home is bagnold.points (as model_of and mark_limits are).
@@ -80,6 +84,7 @@ local M = {}
 M.points, M.model_of, M.mark_limits = points.of, points.model_of, points.mark_limits
 -- oscillatory shear's sweep of amplitudes, each step seeded from the last
 M.amplitude_sweep = oscillatory.amplitude_sweep
+M.continue_runs = require("bagnold.continuation").continue_runs
 
 local function check_keys(who, t, known)
   if type(t) ~= "table" then

@@ -134,7 +134,9 @@ function M.open(who, o)
   -- replaced in "append" mode, and each shard writes its own runs
   local shard = bagnold.parallel.shards > 1
   if bagnold.resuming then M.resumed(who, o.out):close() end
-  local mode = (bagnold.resuming or shard) and "append" or o.overwrite and "update" or "new"
+  -- a directory whose runs are continued (o.append) holds runs by design
+  local mode = (bagnold.resuming or shard or o.append) and "append" or o.overwrite and "update"
+               or "new"
   -- the shards and ranks of one job share the directory's lock; anyone
   -- else writing there is refused at once (core/store/lock.c)
   local store = bagnold.open(o.out, mode, {compact = o.compact,
