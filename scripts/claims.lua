@@ -28,6 +28,9 @@ local z_of = require("bagnold.points").z
 
 local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
                       rate = 1e-5, above = 1e-4}
+-- the grids measured under the calibrated errors (doc/ERRORS.md): their
+-- runs' own errors are calibrated, the older grids' are a lower bound
+local CALIBRATED = {grid = true}
 local store = bagnold.open(a.data)
 local all_runs = store:runs()
 -- A point's runs are selected by bagnold.points' one rule, as summary.csv,
@@ -2351,11 +2354,13 @@ out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by clai
           "`summary.csv`, `bagnold table` and `bagnold plot` select a point's runs too; ",
           disagreeing, " points, in any grid, have runs that disagree beyond the 99% interval of ",
           "their χ²/dof about their mean in B_p, B_σ or μ (`runs_agree` 0 in `summary.csv`). A ",
-          "point's error is the larger of its runs' scatter and their errors propagated. The runs' ",
-          "own errors in this directory were measured by the block rule before ",
-          "[`doc/ERRORS.md`](ERRORS.md)'s calibration, which found it 1.5 to 3 times too small on ",
-          "windows of a few strain; the campaign must be measured again for its errors to be the ",
-          "calibrated ones, and until then a point's scatter is the better half of its error. ",
+          "point's error is the larger of its runs' scatter and their errors propagated. ",
+          CALIBRATED[a.tag] and ("The runs judged were measured under [`doc/ERRORS.md`](ERRORS.md)'s "
+            .. "calibrated errors (scripts/paper.lua part=grid). ")
+            or ("The runs' own errors in this grid were measured by the block rule before "
+            .. "[`doc/ERRORS.md`](ERRORS.md)'s calibration, which found it 1.5 to 3 times too small "
+            .. "on windows of a few strain; part=grid measures the paper's grid again under the "
+            .. "calibrated errors, and until then a point's scatter is the better half of its error. "),
           "The grid and what it cuts from the paper's are written in ",
           "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
           a.tag ~= "none" and string.format("(`bagnold plot %s --tag %s -o doc/paper`). ", a.data, a.tag)
