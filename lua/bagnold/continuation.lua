@@ -103,35 +103,39 @@ function M.continue_runs(o)
                                    append = true})
   local tables <close> = results.tables(store)
   local done = bagnold.parallel.map(tasks, function(t)
-    if store:has(t.name) then  -- finished: the same continuation, or a refusal
-      local m = store:read(t.name)
-      local step = m.dt * m.rate
-      if m.plan_steps and math.abs(m.plan_steps * step - t.strain) > 1.0001 * step then
-        error(string.format("%s: %s in %s was sheared %g more, not the %g asked: remove it to "
-                            .. "continue %s afresh", who, t.name, o.out, m.plan_steps * step,
-                            t.strain, t.from), 0)
-      end
-      return m
-    end
-    store:claim(t.name)
-    local sys, pending
-    if bagnold.resuming then sys, pending = store:resume(t.name) end
-    sys = sys or store:state(t.from)
-    local started = os.time()
-    local out = sys:measure{strain = t.strain, every = t.original.sample_every,
-                            discard = mo.discard, resume = pending,
-                            target = not pending and mo.target or nil,
-                            max_strain = not pending and t.max_strain or nil,
-                            store = store, name = t.name, info = info_of(t.original, t.from),
-                            checkpoint = o.checkpoint}
-    sys:close()
-    store:release(t.name)
-    if bagnold.verbose then
-      io.stderr:write(bagnold.line_start() .. string.format("finished %s (continuing %s): B_p = "
-                      .. "%.5g, wall %d s\n", t.name, t.from, out.Bp, os.time() - started))
-    end
-    bagnold.parallel.note(t.name)
-    return out
+    -- a chain of one run, started from the state it continues; a finished
+    -- continuation is read back whether resuming or not (the directory
+    -- holds runs by design), and must be the one asked for
+    local walker = require("bagnold.chain").walker{
+      store = store, compact = false, resumable = true, reuse = true,
+      start = function() return store:state(t.from) end,
+      name = function() return t.name end,
+      info = function() return info_of(t.original, t.from) end,
+      prepare = function() end,
+      measure = function(_, sys, how)
+        return sys:measure{strain = t.strain, every = t.original.sample_every,
+                           discard = mo.discard, resume = how.pending,
+                           target = not how.pending and mo.target or nil,
+                           max_strain = not how.pending and t.max_strain or nil,
+                           store = how.store, name = how.name, info = how.info,
+                           checkpoint = o.checkpoint}
+      end,
+      check = function(_, name, m)
+        local step = m.dt * m.rate
+        local done = (m.plan_chunk or m.plan_steps) * step
+        if math.abs(done - t.strain) > 1.0001 * step then
+          error(string.format("%s: %s in %s was sheared %g more, not the %g asked: remove it to "
+                              .. "continue %s afresh", who, name, o.out, done, t.strain, t.from), 0)
+        end
+      end,
+      finished = function(name, m, seconds)
+        return string.format("finished %s (continuing %s): B_p = %.5g, wall %d s\n", name,
+                             t.from, m.Bp, seconds)
+      end,
+    }
+    local _, _, m = walker:rung(1)
+    walker:close()
+    return m
   end, function() tables.finished() end)
   return done
 end

@@ -106,21 +106,6 @@ local function chain_start(o, phi)
   return sys
 end
 
--- The system at the end of step k, a finished run of the store: its saved
--- state, or, where a compact store's is missing (not committed), the
--- chain's steps 1..k run again without writing (a chain depends only on
--- its seed, so it ends in the same state bit for bit).
-local function state_after(o, chain, amplitudes, k, store)
-  local name = M.run_name(o, chain.phi, amplitudes[k])
-  if not o.compact or store:has(name, "states") then return store:state(name) end
-  local sys = chain_start(o, chain.phi)
-  for j = 1, k do
-    sys:oscillate{amplitude = amplitudes[j], period = o.period, cycles = o.cycles,
-                  discard = o.discard, samples = o.samples, flow = o.flow}
-  end
-  return sys
-end
-
 -- A finished step read back must be the step asked for.
 local function check_finished(name, r, o, gamma0)
   for k, want in pairs{kind = "oscillate", amplitude = gamma0, period = o.period,
@@ -135,45 +120,42 @@ local function check_finished(name, r, o, gamma0)
   end
 end
 
--- One chain, the amplitudes in order; one record per amplitude.
+-- One chain, the amplitudes in order; one record per amplitude. The chain
+-- (read back, claimed, started from the last step's state) is
+-- bagnold.chain's; a step is not checkpointed: one in progress when a run
+-- stops is run again whole.
 local function run_chain(o, chain, amplitudes, store)
-  local records, sys, previous = {}, nil, nil  -- previous: the last step read back
-  local reuse = store and bagnold.resuming
+  local walker = require("bagnold.chain").walker{
+    store = store, compact = o.compact, resumable = false,
+    start = function() return chain_start(o, chain.phi) end,
+    name = function(k) return M.run_name(o, chain.phi, amplitudes[k]) end,
+    info = function(k)
+      return {N = o.N, phi = chain.phi, Q = o.Q or 1, seed = o.seed or 1, chain = chain.index,
+              rung = k, tag = o.tag}
+    end,
+    prepare = function() end,
+    measure = function(k, sys, how)
+      return sys:oscillate{amplitude = amplitudes[k], period = o.period, cycles = o.cycles,
+                           discard = o.discard, samples = o.samples, flow = o.flow,
+                           store = how.store, name = how.name, info = how.info}
+    end,
+    check = function(k, name, m) check_finished(name, m, o, amplitudes[k]) end,
+    finished = function(name, m, seconds)
+      return string.format("finished %s: G' = %s, G'' = %s, wall %d s\n", name,
+                           points.with_error("%.5g", m.G_storage, m.err.G_storage),
+                           points.with_error("%.5g", m.G_loss, m.err.G_loss), seconds)
+    end,
+  }
+  local records = {}
   for k, gamma0 in ipairs(amplitudes) do
-    local name = M.run_name(o, chain.phi, gamma0)
-    local info = {N = o.N, phi = chain.phi, Q = o.Q or 1, seed = o.seed or 1,
-                  chain = chain.index, rung = k, tag = o.tag}
-    local m
-    if reuse and store:has(name) then
-      m = store:read(name)
-      check_finished(name, m, o, gamma0)
-      if sys then sys:close() end
-      sys, previous = nil, k
-    else
-      if store then store:claim(name) end
-      if not sys then
-        sys = previous and state_after(o, chain, amplitudes, previous, store)
-              or chain_start(o, chain.phi)
-      end
-      local started = os.time()
-      m = sys:oscillate{amplitude = gamma0, period = o.period, cycles = o.cycles,
-                        discard = o.discard, samples = o.samples, flow = o.flow, store = store,
-                        name = store and name, info = store and info}
-      if store then store:release(name) end
-      if bagnold.verbose then
-        io.stderr:write(bagnold.line_start() .. string.format("finished %s: G' = %s, G'' = %s, "
-                        .. "wall %d s\n", name, points.with_error("%.5g", m.G_storage, m.err.G_storage),
-                        points.with_error("%.5g", m.G_loss, m.err.G_loss), os.time() - started))
-      end
-      if store then bagnold.parallel.note(name) end
-    end
+    local name, info, m = walker:rung(k)
     local rec = info
     rec.name, rec.measurement = name, m
     rec.kind, rec.amplitude, rec.period, rec.cycles = "oscillate", gamma0, o.period, o.cycles
     rec.flow = o.flow or "boundary"
     records[k] = rec
   end
-  if sys then sys:close() end
+  walker:close()
   return records
 end
 

@@ -412,96 +412,59 @@ end
 -- state, or, where a compact store's state is missing, the chain's rungs
 -- 1..k run again without writing (a chain depends only on its seed, so it
 -- ends in the same state bit for bit).
-local function state_after(o, chain, rates, k, store, mo)
-  local name = M.run_name(o.N, chain, rates[k], o.tag)
-  if not o.compact or store:has(name, "states") then return store:state(name) end
-  local sys = chain_start(o, chain, rates)
-  for j = 1, k do
-    sys.rate = rates[j]
-    local strain, every, max_strain = rung_plan(o, mo, chain, rates[j])
-    sys:measure{strain = strain, every = every, discard = mo.discard, target = mo.target,
-                max_strain = max_strain}
-  end
-  return sys
-end
-
 -- Runs one chain: a random start at the first rate, then the ladder.
 -- Returns one record per rate: the parameters and the measurement. With a
 -- store, finished rungs are read back instead of run, and a rung with a
 -- checkpoint continues from it; the next rung starts from the state saved
 -- with the previous one, so the chain's numbers do not depend on where it
--- was interrupted.
+-- was interrupted (bagnold.chain).
 -- A chain walked one rung at a time (run_chain, and hardcore, which
 -- decides after each rung whether to go on): walker:rung(k) runs or reads
 -- back rung k and returns its record; walker:close() frees the system.
 local function chain_walker(o, chain, rates, store, report)
-  local w = {}
-  local sys
-  local previous  -- the index of the last finished rung read back
   local mo = o.measure or {}
   check_keys("sweep measure", mo, sweep_measure_keys)
-  -- finished runs and checkpoints are reused when resuming; a "new" store
-  -- has none, and an overwriting sweep computes its runs afresh
-  local reuse = store and bagnold.resuming
+  local function plan(k) return rung_plan(o, mo, chain, rates[k]) end
+  local walker = require("bagnold.chain").walker{
+    store = store, compact = o.compact, resumable = true,
+    start = function() return chain_start(o, chain, rates) end,
+    name = function(k) return M.run_name(o.N, chain, rates[k], o.tag) end,
+    info = function(k)
+      local _, every = plan(k)
+      return {phi = not chain.pressure and chain.phi or nil, pressure = chain.pressure,
+              Q = chain.Q, rate = rates[k], N = o.N, seed = chain.seed, run = chain.run,
+              chain = chain.index, rung = k, tag = o.tag, sample_every = every,
+              agree = o.agree_rule}
+    end,
+    prepare = function(k, sys) sys.rate = rates[k] end,
+    measure = function(k, sys, how)
+      local strain, every, max_strain = plan(k)
+      return sys:measure{strain = strain, every = every, discard = mo.discard,
+                         resume = how.pending, target = not how.pending and mo.target or nil,
+                         max_strain = not how.pending and max_strain or nil,
+                         store = how.store, name = how.name, info = how.info,
+                         checkpoint = how.store and o.checkpoint, dump = how.store and mo.dump}
+    end,
+    check = function(k, name, m, kind, info)
+      local strain, _, max_strain = plan(k)
+      check_plan(kind, name, m, info, strain, max_strain, mo, store, chain.physics)
+    end,
+    finished = function(name, m, seconds)
+      return string.format("finished %s: B_p = %s, mu = %s, wall %d s\n", name,
+                           points.with_error("%.5g", m.Bp, m.err.Bp),
+                           points.with_error("%.4g", m.mu, m.err.mu), seconds)
+    end,
+  }
+  local w = {}
   function w.rung(_, k)
-    local rate = rates[k]
-    local name = M.run_name(o.N, chain, rate, o.tag)
-    local strain, every, max_strain = rung_plan(o, mo, chain, rate)
-    local info = {phi = not chain.pressure and chain.phi or nil, pressure = chain.pressure,
-                  Q = chain.Q, rate = rate, N = o.N, seed = chain.seed, run = chain.run,
-                  chain = chain.index, rung = k, tag = o.tag, sample_every = every,
-                  agree = o.agree_rule}
-    local m
-    if reuse and store:has(name) then
-      m = store:read(name)
-      check_plan("run", name, m, info, strain, max_strain, mo, store, chain.physics)
-      if sys then sys:close() end
-      sys, previous = nil, k
-    else
-      if store then store:claim(name) end  -- one process computes a run (shards, ranks)
-      local pending
-      if reuse then
-        local saved, p, so_far = store:resume(name)
-        if saved then
-          local ok, msg = pcall(check_plan, "checkpoint", name, so_far, info, strain, max_strain,
-                                mo, store, chain.physics)
-          if not ok then saved:close(); error(msg, 0) end
-          if sys then sys:close() end
-          sys, pending = saved, p
-        end
-      end
-      if not pending then
-        if not sys then
-          sys = previous and state_after(o, chain, rates, previous, store, mo)
-                or chain_start(o, chain, rates)
-        end
-        sys.rate = rate
-      end
-      local started = os.time()
-      m = sys:measure{strain = strain, every = every, discard = mo.discard, resume = pending,
-                      target = not pending and mo.target or nil,
-                      max_strain = not pending and max_strain or nil,
-                      store = store, name = store and name, info = store and info,
-                      checkpoint = store and o.checkpoint, dump = store and mo.dump}
-      if store then store:release(name) end
-      if bagnold.verbose then  -- a line per finished run, for the log (stderr)
-        -- one write, so that the parent's bar never comes between its parts
-        io.stderr:write(bagnold.line_start() .. string.format("finished %s: B_p = %s, mu = %s, "
-                        .. "wall %d s\n", name, points.with_error("%.5g", m.Bp, m.err.Bp),
-                        points.with_error("%.4g", m.mu, m.err.mu), os.time() - started))
-      end
-      if store then bagnold.parallel.note(name) end  -- the tables, in the parent
-    end
+    local name, info, m, sys = walker:rung(k)
     local rec = info
     rec.name, rec.measurement = name, m
     rec.dt_rule = m.dt_rule or (sys and sys.dt_rule)  -- read back, or just measured
     if o.on_run then (report or o.on_run)(rec) end
     return rec
   end
-  function w.close()
-    if sys then sys:close() end
-    sys = nil
-  end
+  function w.close() walker:close() end
   return w
 end
 
