@@ -251,8 +251,18 @@ local rates_sweeps = {
 -- Beside it, tag grid-dthalf: phi 0.78, Q 50 and 500, the same chains at
 -- half the accurate step, the Delta t check at the judged rate (issue 37
 -- §5), where the accurate step departs most from the paper's (3.2x, 10.5x).
--- Cost: `bagnold run --resume scripts/paper.lua part=grid estimate=true`
--- (what is left; it calibrates at 1e-4 and overstates the slow rungs).
+-- Cost: 1269 runs. From each rung's steps (first chunk / most) at the ns
+-- per particle-step bench/campaign_cost.lua timed for part rates (17.7,
+-- 7.8, 4.4 and 5.1 ns at 1e-3, 1e-4, 1e-5, 1e-6; the 1e-4 and 1e-5 rungs
+-- 10-15% faster since issue 36's list):
+--   1e-3   396 runs   0.2 h
+--   1e-4   396 runs   1.2 / 2.3 h
+--   1e-5   396 runs   4.1 / 12.5 h
+--   1e-6    63 runs   8.4 h (one chunk)
+--   in all 1269 runs  14 / 23 h
+-- `bagnold run --resume scripts/paper.lua part=grid estimate=true` prints
+-- what is left (it calibrates at 1e-4 and overstates the slow rungs: 38 /
+-- 67 h for the whole).
 local GRID_TAG = "grid"
 local G5 = {1e-3, 1e-4, 1e-5}
 local G6 = {1e-3, 1e-4, 1e-5, 1e-6}
