@@ -8,7 +8,8 @@
 -- Each case shears a fresh system a little, then measures: one line names
 -- the case and hashes (64-bit FNV-1a over the exact hex digits, %a) of the
 -- positions, the velocities, B_p, D = the dissipated power, and the contact
--- events (tau_dur and nu_coll).
+-- events (tau_dur and nu_coll). With friction the spins are in every hash:
+-- their torques' tangential forces move the disks.
 local bagnold = require "bagnold"
 
 local function fnv(values)
@@ -39,6 +40,10 @@ local cases = {
   {"CD_n constant pressure N=1024", {N = 1024, phi = 0.85, Q = 10, rate = 1e-3, pressure = 1e-2,
                                      pressure_time = 50}},
   {"CD_n accurate dt N=1024", {N = 1024, phi = 0.83, Q = 100, rate = 1e-3, dt = "accurate"}},
+  {"CD_n friction N=1024", {N = 1024, phi = 0.80, Q = 2, rate = 1e-3, friction = {mu = 0.5}}},
+  {"CD_n friction, pressure N=1024", {N = 1024, phi = 0.80, Q = 2, rate = 1e-3,
+                                      friction = {mu = 0.5}, pressure = 1e-2,
+                                      pressure_time = 50}},
 }
 
 for _, case in ipairs(cases) do
@@ -48,7 +53,8 @@ for _, case in ipairs(cases) do
   sys:run{steps = steps}
   local m = sys:measure{steps = steps, every = math.max(1, steps // 64)}
   -- the contact events too: the collisions' durations and rate
+  local v = flat(sys:velocities())
   print(string.format("%-32s x %s v %s Bp %s D %s events %s", name, fnv(flat(sys:positions())),
-                      fnv(flat(sys:velocities())), fnv{m.Bp}, fnv{m.D},
+                      fnv(v), fnv{m.Bp}, fnv{m.D},
                       fnv{m.tau_dur, m.nu_coll}))
 end
