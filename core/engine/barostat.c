@@ -33,6 +33,24 @@ void bg_barostat_dilate(bg_system *s)
     s->params.phi = s->area / (s->box.L * s->box.L);
 }
 
+static bg_status dilation(bg_system *s, const bg_hook_call *c)
+{
+    (void)c;
+    if (s->grow != 1.0)  /* the box, before the drift dilates the disks with it */
+        bg_barostat_dilate(s);
+    return BG_OK;
+}
+
+static bg_status reading(bg_system *s, const bg_hook_call *c)
+{
+    (void)c;
+    return bg_barostat(s);
+}
+
+const bg_hook bg_barostat_dilation = {"barostat dilation", BG_HOOK_STEP_BEGIN, 0, dilation};
+const bg_hook bg_barostat_reading = {"barostat reading", BG_HOOK_BETWEEN, BG_BAROSTAT_EVERY,
+                                     reading};
+
 bg_status bg_barostat(bg_system *s)
 {
     bg_sample o;

@@ -64,4 +64,9 @@ void bg_barostat_dilate(bg_system *s);
  * and the box stays as it is. */
 void bg_barostat_stop(bg_system *s);
 
+/* The barostat's hooks (hooks.h): the dilation of the box at each step's
+ * start (where a reading set one), and the reading every
+ * BG_BAROSTAT_EVERY steps of the clock. */
+extern const bg_hook bg_barostat_dilation, bg_barostat_reading;
+
 #endif

@@ -64,3 +64,25 @@ void bg_friction_free(bg_system *s)
     free(s->spin);
     s->spin = NULL;
 }
+
+static bg_status spin_step(bg_system *s, const bg_hook_call *c)
+{
+    const int do_kick = c->kick, do_drift = c->drift;
+    const double dt = s->dt, half_dt = 0.5 * dt;
+    double *restrict w = s->w, *restrict aw = s->aw, *restrict wp = s->wp;
+    double *restrict tq = s->tq;
+    const double *restrict inv_inertia = s->inv_inertia;
+    for (int i = 0; i < s->N; i++) {
+        if (do_kick) {
+            const double an = tq[i] * inv_inertia[i];
+            tq[i] = 0.0;
+            w[i] += (aw[i] + an) * half_dt;
+            aw[i] = an;
+        }
+        if (do_drift)
+            wp[i] = w[i] + aw[i] * dt;
+    }
+    return BG_OK;
+}
+
+const bg_hook bg_friction_spin_step = {"friction's spins", BG_HOOK_DRIFT, 0, spin_step};

@@ -130,4 +130,10 @@ bg_status bg_friction_copy(bg_system *c, const bg_system *s);
 /* Frees the rotation's arrays (NULL-safe). */
 void bg_friction_free(bg_system *s);
 
+/* The spins' step (a hook at BG_HOOK_DRIFT, hooks.h), as verlet.c's pass
+ * moves the disks: with the call's kick w(t+dt) = w + [alpha(t) +
+ * alpha(t+dt)] dt/2, zeroing the torques it used; with its drift the
+ * predicted w + alpha dt, which the step's force evaluation sees. */
+extern const bg_hook bg_friction_spin_step;
+
 #endif

@@ -1,33 +1,28 @@
-/* integrate.c — a system's steps: each dynamics' stepper (dynamics.h),
- * with the barostat's readings between them at constant pressure. */
+/* integrate.c — a system's steps: its dynamics' stepper (dynamics.h), with
+ * the hooks that act between its calls (hooks.h: the barostat's readings
+ * at constant pressure) on the multiples of their periods. */
 #include "integrate.h"
 
-#include "barostat.h"
 #include "dynamics.h"
+#include "hooks.h"
 
 void bg_integrate_accelerations(bg_system *s)
 {
+    bg_hooks_collect(s);
     s->motion->velocity_rule(s);
 }
 
-static bg_status steps(bg_system *s, int64_t n)
-{
-    return s->motion->step(s, n);
-}
-
-/* At constant pressure the barostat acts between the steps, at multiples
- * of BG_BAROSTAT_EVERY of the system's clock (barostat.h). */
 bg_status bg_integrate(bg_system *s, int64_t nsteps)
 {
-    if (s->params.pressure == 0.0)
-        return steps(s, nsteps);
+    bg_hooks_collect(s);
+    if (nsteps == 0)  /* the stepper's frame all the same, as a call of many steps has it */
+        return s->motion->step(s, 0);
     while (nsteps > 0) {
-        int64_t n = BG_BAROSTAT_EVERY - s->steps % BG_BAROSTAT_EVERY;
-        n = n < nsteps ? n : nsteps;
-        bg_status st = steps(s, n);
+        const int64_t n = bg_hooks_until_between(&s->hooks, s->steps, nsteps);
+        bg_status st = s->motion->step(s, n);
         nsteps -= n;
-        if (st == BG_OK && s->steps % BG_BAROSTAT_EVERY == 0)
-            st = bg_barostat(s);
+        if (st == BG_OK)
+            st = bg_hooks_between(s, s->steps);
         if (st != BG_OK)
             return st;
     }

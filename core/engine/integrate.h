@@ -6,7 +6,7 @@
 #include "system_impl.h"
 
 /* Advances nsteps steps with the system's dynamics (dynamics.h), and the
- * barostat's readings between them. Stops with BG_EUNSTABLE, and a
+ * hooks that act between its calls (hooks.h). Stops with BG_EUNSTABLE, and a
  * message naming the step, when the integration blows up. */
 bg_status bg_integrate(bg_system *s, int64_t nsteps);
 

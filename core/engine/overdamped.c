@@ -17,6 +17,7 @@
 
 #include <math.h>
 #include "forces.h"
+#include "hooks.h"
 #include "near.h"
 #include "step.h"
 #include "system_impl.h"
@@ -27,6 +28,8 @@ void bg_overdamped_velocities(bg_system *s)
 {
     bg_step_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy, 0.0);  /* no pair dashpot: vx, vy only date events */
+    /* a body force or a wall (hooks.h) adds its part; none of today's can fail */
+    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
     const double inv_kb = 1.0 / s->kb, rate = s->params.rate;
     for (int i = 0; i < s->N; i++) {
         s->vx[i] = rate * s->y[i] + s->fx[i] * inv_kb;
@@ -66,13 +69,15 @@ bg_status bg_overdamped(bg_system *s, int64_t nsteps)
      * with them, and so does every change of rate, Q or velocities
      * (bg_integrate_accelerations) */
     for (int64_t n = 0; n < nsteps; n++) {
-        const double max_u = bg_step_begin(s, dgamma_step);
-        double move2, u2;
+        double max_u, move2, u2;
+        bg_status st = bg_step_begin(s, dgamma_step, &max_u);
+        if (st != BG_OK)
+            return st;
         const int runaway = drift(s, &move2, &u2);
         bg_near_step(&s->nb.near, sqrt(move2), dgamma_step);
         bg_neighbors_checked(&s->nb, sqrt(u2));
-        const bg_status st = bg_step_end(s, n, time0, strain0, dgamma_step, runaway,
-                                         OVERDAMPED_MAX_MOVE, u2 > max_u * max_u || max_u <= 0.0);
+        st = bg_step_end(s, n, time0, strain0, dgamma_step, runaway, OVERDAMPED_MAX_MOVE,
+                         u2 > max_u * max_u || max_u <= 0.0);
         if (st != BG_OK)
             return st;
         bg_overdamped_velocities(s);

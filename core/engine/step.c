@@ -1,14 +1,15 @@
 /* step.c — the frame of a step that every stepper shares (step.h): the
  * rebuild, with the disks put in cell order (system_impl.h), the forces
- * to zero before a force loop, the clock and the box's shear after a
- * drift, the rebuild when the list went stale, and the blow-up check's
- * message. verlet.c and overdamped.c fill in the drift between. */
+ * to zero before a force loop, the hooks of a step's start (hooks.h), the
+ * clock and the box's shear after a drift, the rebuild when the list went
+ * stale, and the blow-up check's message. verlet.c and overdamped.c fill
+ * in the drift between. */
 #include "step.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "barostat.h"
+#include "hooks.h"
 
 /* Puts the disks in cell order: a[k] = a[order[k]] for every per-disk
  * array. Returns the renumbering old index -> new index in s->scratch. */
@@ -87,12 +88,12 @@ bg_status bg_step_blow_up(bg_system *s, double limit)
 }
 
 
-double bg_step_begin(bg_system *s, double dgamma_step)
+bg_status bg_step_begin(bg_system *s, double dgamma_step, double *max_u)
 {
-    if (s->grow != 1.0)  /* the box, before the drift dilates the disks with it */
-        bg_barostat_dilate(s);
+    const bg_status st = bg_hooks_run(s, BG_HOOK_STEP_BEGIN, &(bg_hook_call){0, 0});
     s->nb.dgamma += dgamma_step;
-    return bg_neighbors_max_displacement(&s->nb);
+    *max_u = bg_neighbors_max_displacement(&s->nb);
+    return st;
 }
 
 bg_status bg_step_end(bg_system *s, int64_t n, double time0, double strain0,

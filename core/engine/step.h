@@ -15,9 +15,10 @@ bg_status bg_step_rebuild(bg_system *s);
 void bg_step_zero_forces(bg_system *s);
 
 /* The start of a step that shears the list's reference by dgamma_step:
- * the barostat's dilation of the box first (barostat.h). Returns the
- * list's bound on a disk's displacement since the rebuild (neighbors.h). */
-double bg_step_begin(bg_system *s, double dgamma_step);
+ * the hooks of BG_HOOK_STEP_BEGIN first (hooks.h: the barostat's dilation
+ * of the box). Gives in *max_u the list's bound on a disk's displacement
+ * since the rebuild (neighbors.h); fails where a hook does. */
+bg_status bg_step_begin(bg_system *s, double dgamma_step, double *max_u);
 
 /* The end of step n of a call that began at time0 and strain0: the clock
  * and the box's shear; then the failure of a runaway step (a disk moved

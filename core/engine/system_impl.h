@@ -11,6 +11,7 @@
 #include "box.h"
 #include "contact.h"
 #include "events.h"
+#include "hook.h"
 #include "neighbors.h"
 #include <bagnold/params.h>
 #include "rng.h"
@@ -58,6 +59,7 @@ struct bg_system {
     bg_events events;
     bg_rng rng;
     int threads;             /* OpenMP threads of the step's loops (1: serial) */
+    bg_hooks hooks;          /* the model's parts at the step's points (hook.h, hooks.h) */
     size_t screen_above;     /* the force loop screens near lists longer than this (forces.c) */
     struct bg_pair_scratch *pairs;  /* per-pair scratch of threaded steps */
     char error[1024];        /* the last failure, in words */

@@ -10,8 +10,9 @@
  * With k_d = 0 this is plain velocity Verlet (symplectic, energy error
  * O(dt^2) and bounded). The strain advances by rate dt per step. With
  * friction the spins follow the same scheme (friction.h), in a pass of
- * their own beside the disks' (spin_update), and the tangential springs
- * advance in the step's force evaluation.
+ * their own beside the disks' (friction's hook, hooks.h), and the
+ * tangential springs advance in the step's force evaluation. The hooks of
+ * a step's points (hooks.h) run where the step reaches them.
  *
  * The drift loop also measures, per disk, the non-affine displacement in
  * this step (a blow-up check: no disk may move 0.1 d_s in one step, nor
@@ -29,6 +30,7 @@
 #include <omp.h>
 #endif
 #include "clones.h"
+#include "hooks.h"
 #include "step.h"
 #include "system_impl.h"
 
@@ -38,6 +40,8 @@ void bg_verlet_accelerations(bg_system *s)
 {
     bg_step_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy, 0.0);
+    /* a body force or a wall (hooks.h) adds its part; none of today's can fail */
+    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
         s->ay[i] = s->fy[i] * s->inv_mass[i];
@@ -45,28 +49,6 @@ void bg_verlet_accelerations(bg_system *s)
     if (s->spin)
         for (int i = 0; i < s->N; i++)
             s->aw[i] = s->tq[i] * s->inv_inertia[i];
-}
-
-/* Friction's spins (friction.h), as update_range moves the disks: with
- * do_kick w(t+dt) = w + [alpha(t) + alpha(t+dt)] dt/2, zeroing the
- * torques it used; with do_drift the predicted w + alpha dt, which the
- * step's force evaluation sees. */
-static void spin_update(bg_system *s, const int do_kick, const int do_drift)
-{
-    const double dt = s->dt, half_dt = 0.5 * dt;
-    double *restrict w = s->w, *restrict aw = s->aw, *restrict wp = s->wp;
-    double *restrict tq = s->tq;
-    const double *restrict inv_inertia = s->inv_inertia;
-    for (int i = 0; i < s->N; i++) {
-        if (do_kick) {
-            const double an = tq[i] * inv_inertia[i];
-            tq[i] = 0.0;
-            w[i] += (aw[i] + an) * half_dt;
-            aw[i] = an;
-        }
-        if (do_drift)
-            wp[i] = w[i] + aw[i] * dt;
-    }
 }
 
 /* What a drift found: whether a disk moved too far in this step
@@ -235,15 +217,19 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
     bg_step_zero_forces(s);  /* after that each kick zeroes them */
     double last_move = INFINITY;  /* the first step makes the rebuild test */
     for (int64_t n = 0; n < nsteps; n++) {
-        const double max_u = bg_step_begin(s, dgamma_step);
+        double max_u;
+        bg_status st = bg_step_begin(s, dgamma_step, &max_u);
+        if (st != BG_OK)
+            return st;
         /* the rebuild test in the drift when the bound, guessing this
          * step's largest move at twice the last one's, cannot spare it */
         int test = bg_neighbors_may_be_stale(&s->nb, max_u, 2.0 * last_move);
         /* the drift of step n, in one pass with the kick of step n - 1 */
         drift_flags f;
         update(s, n > 0, 1, test, &f);
-        if (s->spin)
-            spin_update(s, n > 0, 1);
+        st = bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){n > 0, 1});  /* friction's spins */
+        if (st != BG_OK)
+            return st;
         last_move = sqrt(from_bits(f.largest));
         bg_near_step(&s->nb.near, last_move, dgamma_step);
         double u2 = from_bits(f.farthest);
@@ -256,17 +242,19 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         if (test)
             bg_neighbors_checked(&s->nb, sqrt(u2));
         const int stale = (test && u2 > max_u * max_u) || max_u <= 0.0;
-        const bg_status st = bg_step_end(s, n, time0, strain0, dgamma_step,
-                                         f.runaway != 0, MAX_STEP_MOVE, stale);
+        st = bg_step_end(s, n, time0, strain0, dgamma_step, f.runaway != 0, MAX_STEP_MOVE,
+                         stale);
         if (st != BG_OK)
             return st;
         bg_forces_compute(s, s->vpx, s->vpy, s->dt);
+        st = bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
+        if (st != BG_OK)
+            return st;
     }
     if (nsteps > 0) {  /* the kick of the last step */
         drift_flags unused;
         update(s, 1, 0, 0, &unused);
-        if (s->spin)
-            spin_update(s, 1, 0);
+        return bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){1, 0});
     }
     return BG_OK;
 }
