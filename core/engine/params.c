@@ -99,44 +99,6 @@ const char *bg_dynamics_names(char *buf, size_t len)
     return buf;
 }
 
-double bg_params_default_dt(double Q)
-{
-    if (isinf(Q))
-        return 0.0;
-    return fmin(fmin(0.5 / Q, 0.1), 0.2 * Q);
-}
-
-/* d_min^2 of the smallest disk p's sizes can give (1 for the ratio rule). */
-static double smallest_d2(const bg_params *p)
-{
-    double d_min, d_max;
-    bg_mixture_range(p, &d_min, &d_max);
-    return d_min * d_min;
-}
-
-double bg_params_safe_dt(const bg_params *p)
-{
-    const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
-    double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
-                                            * (alpha - 1) times that up to full overlap */
-    if (p->friction_mu > 0.0)  /* a sticking pair's tangential spring acts on m_red / 3 */
-        k = fmax(k, 3.0 * p->friction_kt);
-    /* the law's dashpot or drag, whichever it has (contact.h) */
-    const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
-    const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
-    /* a mixture's two smallest disks, of d_min: the mass ~ d^2, the
-     * stiffness k_e/d^2 (d2 = 1 exactly for the ratio rule) */
-    const double d2 = smallest_d2(p), m_small = m_red * d2, k_small = k / d2;
-    if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
-        return 0.5 / (2.0 * k_small / kd);
-    /* the pair's damping rate: its dashpot on the reduced mass, or each
-     * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
-     * law's damped_mass, contact.h) */
-    const double gamma = kd / (law->damped_mass * m_small);
-    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k_small / m_small);
-    return 0.5 / lambda;
-}
-
 double bg_params_step(const bg_params *p)
 {
     if (p->dt > 0.0)

@@ -1,5 +1,8 @@
-/* timestep.c — the accurate step: the largest Delta t at which a head-on
- * collision of every pair type meets a stated error target.
+/* timestep.c — the step rules: the paper's (bg_params_default_dt), the
+ * safe step of the stiffest, most damped pair (bg_params_safe_dt), and the
+ * accurate step: the largest Delta t at which a head-on collision of every
+ * pair type meets a stated error target. (params.c's check calls these;
+ * nothing here calls params.c: one way.)
  *
  * The target (dt = "accurate"): for each pair type (small-small, small-big,
  * big-big: reduced mass m_ij = m_i m_j / (m_i + m_j), m = (pi/2) d^2, and
@@ -97,9 +100,48 @@
 #include <bagnold/params.h>
 
 #include "contact.h"
+#include "mixture.h"
 #include "steppers.h"
 
 #include <math.h>
+
+double bg_params_default_dt(double Q)
+{
+    if (isinf(Q))
+        return 0.0;
+    return fmin(fmin(0.5 / Q, 0.1), 0.2 * Q);
+}
+
+/* d_min^2 of the smallest disk p's sizes can give (1 for the ratio rule). */
+static double smallest_d2(const bg_params *p)
+{
+    double d_min, d_max;
+    bg_mixture_range(p, &d_min, &d_max);
+    return d_min * d_min;
+}
+
+double bg_params_safe_dt(const bg_params *p)
+{
+    const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
+    double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
+                                            * (alpha - 1) times that up to full overlap */
+    if (p->friction_mu > 0.0)  /* a sticking pair's tangential spring acts on m_red / 3 */
+        k = fmax(k, 3.0 * p->friction_kt);
+    /* the law's dashpot or drag, whichever it has (contact.h) */
+    const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
+    const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);
+    /* a mixture's two smallest disks, of d_min: the mass ~ d^2, the
+     * stiffness k_e/d^2 (d2 = 1 exactly for the ratio rule) */
+    const double d2 = smallest_d2(p), m_small = m_red * d2, k_small = k / d2;
+    if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
+        return 0.5 / (2.0 * k_small / kd);
+    /* the pair's damping rate: its dashpot on the reduced mass, or each
+     * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
+     * law's damped_mass, contact.h) */
+    const double gamma = kd / (law->damped_mass * m_small);
+    const double lambda = 0.5 * gamma + sqrt(0.25 * gamma * gamma + k_small / m_small);
+    return 0.5 / lambda;
+}
 
 #define TARGET_E 0.01      /* |delta (1 - e)| / (1 - e) */
 #define TARGET_TAU 0.005   /* |delta tau| / tau */
