@@ -367,8 +367,7 @@ static const char *const optional_fields[] = {
     "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps", "skin", "pressure_time",
     "friction_mu", "friction_kt",  /* frictional runs only */
     "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
-    "target_met",  /* a flag known only with targets */
-    "continues", NULL};  /* a continuation's original (bagnold.continuation) */
+    "target_met", NULL};  /* a flag known only with targets */
 
 static int cmp_names(const void *a, const void *b)
 {

@@ -329,7 +329,7 @@ local function needs_runs()
   local reader = bagnold.open(a.out)
   local list = {}
   for _, r in ipairs(reader:runs()) do
-    if not r.continues then
+    if not rawget(r, "continues") then  -- a record field of continuations alone
       for _, w in ipairs(wanted) do
         if r.tag == w.tag and close(r.phi, w.phi) and close(r.Q, w.Q) and close(r.rate, w.rate)
            and not r.pressure and (r.model or "") == "" then

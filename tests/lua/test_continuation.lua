@@ -42,9 +42,9 @@ for _, r in ipairs(bagnold.open(dir):runs()) do seen[r.name] = r end
 for _, r in ipairs(originals) do
   local c = seen[r.name .. "_more1"]
   check.ok(c ~= nil, "the continuation of " .. r.name .. " is written")
-  check.eq(c.continues, r.name, "it names the run it continues")
+  check.eq(rawget(c, "continues"), r.name, "it names the run it continues")
   check.eq(c.run, r.run, "it keeps the run's number")
-  check.ok(r.continues == nil, "an original continues nothing")
+  check.ok(rawget(r, "continues") == nil, "an original continues nothing")
 end
 local pts = protocol.points(bagnold.open(dir):runs())
 check.eq(#pts, 1, "continuations join their originals' point")
@@ -63,7 +63,8 @@ do
   for _, r in ipairs(bagnold.open(dir):runs()) do
     if r.name == originals[1].name .. "_more2" then r2 = r end
   end
-  check.eq(r2 and r2.continues, originals[1].name .. "_more1", "round 2 names round 1's run")
+  check.eq(r2 and rawget(r2, "continues"), originals[1].name .. "_more1",
+           "round 2 names round 1's run")
 end
 
 -- a rerun reuses what is finished; a different strain is refused
