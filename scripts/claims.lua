@@ -1830,22 +1830,27 @@ local base_tag = a.tag ~= "none" and "grid-1e-4" or nil  -- the grid the Delta t
 local function old(phi, Q, rate, tag)
   return sel({phi = phi, Q = Q, rate = rate, tag = tag or base_tag})[1]
 end
+-- Delta t against Delta t / 2: a check row, each of 4 quantities within
+-- Bonferroni's bound for 4 tests
+local function dt_row(p1, p2, claim, data)
+  local parts, good = {}, true
+  for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
+    local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
+    good = good and math.abs(z) <= bonferroni_z(4)
+    parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
+  end
+  row("dt", claim, "agree", table.concat(parts, ", "),
+      steady_or({good and "agree" or "disagree", bonferroni_words(4) .. ", in each of 4 quantities"},
+                {p1, p2}), data)
+  rows[#rows].check = true
+end
 for _, Q in ipairs{1, 50} do
   local phi = analysis.nearest(phis, 0.78)
   local p2 = sel({phi = phi, Q = Q, rate = 1e-4, tag = "dthalf"})[1]
   local p1 = old(phi, Q, 1e-4)
   if p1 and p2 then
-    local parts, good = {}, true
-    for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
-      local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-      good = good and math.abs(z) <= bonferroni_z(4)
-      parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
-    end
-    row("dt", string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt, p2.dt),
-        "agree", table.concat(parts, ", "),
-        {good and "agree" or "disagree", bonferroni_words(4) .. ", in each of 4 quantities"},
-        a.data .. ", tag dthalf, rate 1e-4")
-    rows[#rows].check = true
+    dt_row(p1, p2, string.format("Δt and Δt/2 agree (φ %g, Q %g, dt %g and %g)", phi, Q, p1.dt,
+                                 p2.dt), a.data .. ", tag dthalf, rate 1e-4")
   end
 end
 
@@ -1856,22 +1861,15 @@ for _, Q in ipairs{50, 500} do
   local p1 = pt(phi, Q, slow)
   local p2
   for _, p in ipairs(points) do
-    if p.tag == a.tag .. "-dthalf" and p.phi == phi and p.Q == Q and math.abs(p.rate - slow) <= 1e-9 * slow then
+    if p.tag == a.tag .. "-dthalf" and p.phi == phi and p.Q == Q
+       and math.abs(p.rate - slow) <= 1e-9 * slow then
       p2 = p
     end
   end
   if p1 and p2 then
-    local parts, good = {}, true
-    for _, q in ipairs{"Bp", "Bs", "Z", "tau_dur"} do
-      local z = (p1[q] - p2[q]) / math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2)
-      good = good and math.abs(z) <= bonferroni_z(4)
-      parts[#parts + 1] = string.format("%s z = %+.1f", q, z)
-    end
-    row("dt", string.format("Δt and Δt/2 agree at the rate judged (φ %g, Q %g, dt %.3g and %.3g)",
-                            phi, Q, p1.dt, p2.dt), "agree", table.concat(parts, ", "),
-        steady_or({good and "agree" or "disagree", bonferroni_words(4) .. ", in each of 4 quantities"},
-                  {p1, p2}), string.format("%s, tag %s-dthalf, rate %g", a.data, a.tag, slow))
-    rows[#rows].check = true
+    dt_row(p1, p2, string.format("Δt and Δt/2 agree at the rate judged (φ %g, Q %g, dt %.3g and "
+                                 .. "%.3g)", phi, Q, p1.dt, p2.dt),
+           string.format("%s, tag %s-dthalf, rate %g", a.data, a.tag, slow))
   end
 end
 
@@ -2408,8 +2406,8 @@ out:write("\n## What would decide the inconclusive rows\n\n",
           "rate; a row over many points counts them all, so its figure is an upper bound. ",
           "Cheapest first, the order in which to run them (rows decided per CPU-hour); the last ",
           "column adds them up, each point once. The points and their strains are in `",
-          needs_file, "`, which `bagnold run -j 2 --resume scripts/paper.lua part=needs` ",
-          "runs.\n\n",
+          needs_file, "`, which `bagnold run -j 2 --resume scripts/paper.lua part=needs",
+          needs_file ~= "doc/REPRODUCTION_needs.csv" and " needs=" .. needs_file or "", "` runs.\n\n",
           "| claim | what would decide it | points | CPU-h | in all |\n|---|---|---|---|---|\n")
 for _, nr in ipairs(need_rows) do
   local shown_items = {}
