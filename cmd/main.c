@@ -34,7 +34,7 @@ static void usage(FILE *f)
             "              [--estimate[=count]]\n"
             "              SCRIPT.lua [ARGS...]\n"
             "       %s run [options] -e 'lua code' [ARGS...]\n"
-            "       %s plot RESULTS [FIGURE ...] [-o DIR]   (plot --help: the figures)\n"
+            "       %s plot RESULTS [FIGURE ...] [-o DIR] [--tag TAG]   (plot --help: the figures)\n"
             "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
             "       %s export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
             "       %s --version | --help\n\n"

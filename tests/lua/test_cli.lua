@@ -23,6 +23,8 @@ check.ok(out:find("HDF5"), "--version lists the build's options")
 out, rc = sh(exe .. " --help")
 check.eq(rc, 0, "--help")
 check.ok(out:find("usage"), "--help prints usage")
+check.ok(out:find("plot RESULTS [FIGURE ...] [-o DIR] [--tag TAG]", 1, true),
+         "--help's plot line has every option plot takes")
 out, rc = sh(exe)
 check.eq(rc, 2, "no command")
 out, rc = sh(exe .. " frobnicate")
