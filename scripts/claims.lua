@@ -192,6 +192,11 @@ local function pt(phi, Q, rate)
   if not p then reading.missing[#reading.missing + 1] = {phi = phi, Q = Q, rate = rate or slow} end
   return p
 end
+-- a lookup that no row's reading records: a scan for the point a row
+-- will then read with pt()
+local function peek(phi, Q, rate)
+  return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
+end
 -- the points a crossover fit stood on, read for the row that uses it
 local function read_fits(list)
   for _, f in ipairs(list) do
@@ -420,6 +425,50 @@ local function common_curve(id, q, label, claim)
   row(id, claim, "common curve", "largest over smallest " .. label .. " over Q: " .. text, v, grid)
 end
 
+-- a line's slope in phi through steady points: s, e, the points' count
+local function slope_in_phi(list, value)
+  local xs, ys, es = {}, {}, {}
+  for _, p in ipairs(list) do
+    local v, e = value(p)
+    if v == v and e == e and e > 0 then xs[#xs + 1], ys[#ys + 1], es[#es + 1] = p.phi, v, e end
+  end
+  if #xs < 3 then return 0 / 0, 0 / 0, #xs end
+  local s, e = slope(xs, ys, es)
+  return s, e, #xs
+end
+-- a sign claimed at each Q (sign +1 rises with phi, -1 falls), over the Q
+-- chosen: every Q's slope of that sign by 2 sigma agrees; the other sign
+-- beyond Bonferroni's one-sided z disagrees
+local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
+  local zs, all_left = {}, {}
+  for _, Q in ipairs(Qs) do
+    if not Q_ok or Q_ok(Q) then
+      local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
+      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
+      local s, e, n = slope_in_phi(line, value)
+      if s == s then zs[#zs + 1] = {Q = Q, z = sign * s / e, n = n} end
+    end
+  end
+  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
+  local wrong, weak, text = {}, {}, {}
+  for _, x in ipairs(zs) do
+    if x.z < -kz then wrong[#wrong + 1] = string.format("Q %g", x.Q)
+    elseif x.z <= K then
+      weak[#weak + 1] = string.format("Q %g", x.Q)
+      if x.z > 0 then need_precision(K / x.z) end
+    end
+    text[#text + 1] = string.format("Q %g: z %+.1f", x.Q, x.z)
+  end
+  row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: "
+                                 .. table.concat(text, ", ") or "no Q with three steady φ",
+      #zs == 0 and {"inconclusive", "no data"}
+        or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
+                    string.format("each Q's line in φ of the claimed sign by 2σ; the other way "
+                                  .. "beyond %.2fσ (Bonferroni for %d one-sided tests) at any Q: "
+                                  .. "disagree%s", kz, #zs,
+                                  #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
+                   all_left), grid)
+end
 -- e(Q) and the contact duration: exact, from the contact law
 for _, c in ipairs{{0.5, 0}, {2, 0.3970}, {10, 0.8373}, {500, 0.9965}} do
   local e = bagnold.collide{pair = "ss", Q = c[1]}.e_exact
@@ -475,15 +524,18 @@ read_fits(fits.Bp_el)
 if ok then
   row("Qstar_fit", "Q*(φ) = Q0 + c(φ_J - φ)^-x, φ_J = 0.84335 fixed: x", "1.65 ± 0.02",
       pm(fixed.p.x, fixed.err.x),
-      judge{ours = fixed.p.x, err = fixed.err.x, paper = 1.65, paper_err = 0.02},
-      grid .. string.format(", %d φ, χ²/dof %.2g (judged at 2σ of the two errors combined, no "
-                            .. "resolution: one of a few of the paper's errors would need Q* "
-                            .. "to about 1%%, which no campaign here reaches)%s",
-                            #fits.Bp_el, fixed.chi2_dof, beyond_text))
+      judge{ours = fixed.p.x, err = fixed.err.x, paper = 1.65, paper_err = 0.02,
+            resolution = 1.65},
+      grid .. string.format(", %d φ, χ²/dof %.2g (judged at 2σ of the two errors combined; a "
+                            .. "resolution of a few of the paper's errors would need Q* to "
+                            .. "about 1%%, which no campaign here reaches, so the resolution is "
+                            .. "the value itself: a 2σ that cannot tell x from 0 decides "
+                            .. "nothing)%s", #fits.Bp_el, fixed.chi2_dof, beyond_text))
   read_fits(fits.Bp_el)
   row("Qstar_fit", "the same fit: Q0", "1.89 ± 0.06", pm(fixed.p.Q0, fixed.err.Q0),
-      judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06},
-      grid .. " (judged at 2σ, as x)")
+      judge{ours = fixed.p.Q0, err = fixed.err.Q0, paper = 1.89, paper_err = 0.06,
+            resolution = 1.89},
+      grid .. " (judged at 2σ, its resolution its value, as x's)")
   -- the paper's central claim: Q* diverges at phi_J
   read_fits(fits.Bp_el)
   row("Qstar_fit", "Q* diverges as φ → φ_J: x > 0", "x = 1.65 ± 0.02", pm(fixed.p.x, fixed.err.x),
@@ -505,9 +557,12 @@ if okf then
     read_fits(fits.Bp_el)
     row("Qstar_fit", "the fit with φ_J free: " .. c[2], string.format("%g ± %g", c[3], c[4]),
         pm(free.p[c[1]], free.err[c[1]], c[5]),
-        judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4]},
+        judge{ours = free.p[c[1]], err = free.err[c[1]], paper = c[3], paper_err = c[4],
+              resolution = c[1] == "phiJ" and c[3] - phi_top or c[3]},
         grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (judged at 2σ, as the fit "
-                              .. "with φ_J fixed)", #fits.Bp_el, free.chi2_dof))
+                              .. "with φ_J fixed; resolution: for x and Q0 their values, for "
+                              .. "φ_J its distance beyond our densest φ)", #fits.Bp_el,
+                              free.chi2_dof))
   end
 else
   row("Qstar_fit", "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
@@ -552,8 +607,10 @@ local function misfit_of(q, phi)
   end
   return misfit[key]
 end
+-- A pair whose tolerance exceeds a quarter of the smaller Q* (the Q* row's
+-- resolution) could not have failed: it counts as loose.
 local function three_agree()
-  local parts, agree, n = {}, 0, 0
+  local parts, agree, n, loose = {}, 0, 0, 0
   local tested = 0  -- phi with all three fits: 3 pairwise tests each, Bonferroni over them all
   for _, phi in ipairs(phis) do
     if fit_at("Bp_el", phi) and fit_at("Bs_el", phi) and fit_at("Bp_kin", phi) then
@@ -569,34 +626,38 @@ local function three_agree()
     end
     if #e == 3 then
       n = n + 1
-      local good = true
+      local good, wide = true, false
       for i = 1, 3 do
         for j = i + 1, 3 do
           local tol = k * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
           good = good and math.abs(e[i][1] - e[j][1]) <= tol
+          wide = wide or tol > 0.25 * math.min(e[i][1], e[j][1])
         end
       end
       agree = agree + (good and 1 or 0)
+      if good and wide then loose = loose + 1 end
       parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g ± %.2g, %.2g, %.2g (misfit %.2g, "
                                         .. "%.2g, %.2g)%s", phi, e[1][1], e[2][1], e[3][1],
                                         e[1][2], e[2][2], e[3][2], e[1][3], e[2][3], e[3][3],
-                                        good and "" or ", apart")
+                                        good and (wide and ", too wide to fail" or "")
+                                          or ", apart")
     end
   end
-  return agree, n, parts, k
+  return agree, n, parts, k, loose
 end
 do
-  local agree, n, parts, k = three_agree()
+  local agree, n, parts, k, loose = three_agree()
   for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do read_fits(fits[q]) end
   row("Qstar_three", "Q* from B_p^el, B_σ^el and B_p^kin agree", "agree",
       n == 0 and "no φ with all three fits"
              or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
       n == 0 and {"inconclusive", "no data"}
-        or rule(agree == n, string.format("each pair within %.2fσ at every φ (Bonferroni for "
-                                          .. "%d tests at 1%%), errors scaled by sqrt(χ²/dof), "
-                                          .. "+ the form's misfit: how far each Q* moves when "
-                                          .. "its largest steady Q is left out, in quadrature",
-                                          k, 3 * n)),
+        or {agree < n and "disagree" or loose > 0 and "inconclusive" or "agree",
+            string.format("each pair within %.2fσ at every φ (Bonferroni for %d tests at 1%%), "
+                          .. "errors scaled by sqrt(χ²/dof), + the form's misfit: how far each Q* "
+                          .. "moves when its largest steady Q is left out, in quadrature; a "
+                          .. "tolerance above a quarter of the smaller Q* could not have failed",
+                          k, 3 * n)},
       grid .. beyond_text)
 end
 do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
@@ -627,6 +688,7 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
       local hi = judge{ours = ys[#ys], err = es[#es], paper = paper_at(xs[#xs]),
                        allowance = Q_RES, why = "the paper's one decimal"}
       local rising = s > K * e and "agree" or s < -K * e and "disagree" or "inconclusive"
+      if rising == "inconclusive" and s ~= 0 then need_precision(K * e / math.abs(s)) end
       local parts = {lo[1], hi[1], rising}
       local verdict = "agree"
       for _, v in ipairs(parts) do
@@ -646,7 +708,7 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
   end
   -- q of B_sigma^el clearly below the pressure's (the paper: 0.6-1.0 against
   -- 1.1-1.5): at every phi with both fits, below by Bonferroni's one-sided z
-  local below, n, parts = 0, 0, {}
+  local below, above, n, parts = 0, 0, 0, {}
   for _, f in ipairs(fits.Bs_el) do
     local g = fit_at("Bp_el", f.phi)
     if g then n = n + 1 end
@@ -656,7 +718,7 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
     local g = fit_at("Bp_el", f.phi)
     if g then
       local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
-      if z > k then below = below + 1 end
+      if z > k then below = below + 1 elseif z < -k then above = above + 1 end
       parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
     end
   end
@@ -665,9 +727,10 @@ do  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
   row("q", "q of B_σ^el clearly smaller than q of the pressure's parts", "0.6-1.0 against 1.1-1.5",
       n > 0 and table.concat(parts, "; ") or "no φ with both fits",
       n == 0 and {"inconclusive", "no data"}
-        or {below == n and "agree" or below == 0 and "disagree" or "inconclusive",
+        or {above > 0 and "disagree" or below == n and "agree" or "inconclusive",
             string.format("below q of B_p^el at every φ by %.2fσ (Bonferroni for %d one-sided "
-                          .. "tests at 1%%); at none: disagree", k, n)}, grid .. beyond_text)
+                          .. "tests at 1%%); above it by as much at any φ: disagree", k, n)},
+      grid .. beyond_text)
 end
 
 -- "Negligible": each item {part, err, whole, where}, |part| against 5% of
@@ -721,7 +784,7 @@ do  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
   -- negligible, and B_sigma^dis "decreases substantially" from 1e-5 to 1e-6
   -- (the paper's words; its "suggest B ~ rate" from rates it does not show
   -- cannot be judged from two)
-  local p1, p2 = pt(phi_top, Qs[1], slow), pt(phi_top, Qs[1], slow / 10)
+  local p1 = pt(phi_top, Qs[1], slow)
   local where = string.format("Q %g, φ %g", Qs[1], phi_top)
   if p1 then
     local r, e = ratio(math.abs(p1.Bs_dis), p1.err.Bs_dis, p1.Bs_el, p1.err.Bs_el)
@@ -737,7 +800,7 @@ do  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
   local claim = string.format("B_σ^dis decreases substantially from %g to %g (%s)", slow,
                               slow / 10, where)
   read_point(p1)
-  read_point(p2)
+  local p2 = pt(phi_top, Qs[1], slow / 10)
   if p1 and p2 then
     local d, e = p1.Bs_dis - p2.Bs_dis, math.sqrt(p1.err.Bs_dis ^ 2 + p2.err.Bs_dis ^ 2)
     if math.abs(d) <= K * e then need_precision(K * e / math.max(math.abs(d), 1e-300)) end
@@ -822,42 +885,13 @@ do
       rows[#rows].check = true  -- physics beyond the paper's words, beside its 'roughly 10%'
     end
   end
-  -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q.
-  -- A flat series must not pass: at each Q the weighted line through its
-  -- steady points in phi has the claimed sign by 2 sigma (agree when every
-  -- Q's does); the other sign beyond Bonferroni's one-sided z over the Q
-  -- disagrees; anything between is inconclusive.
-  for _, c in ipairs{{"Bp_kin", 1, "rises"}, {"Bs_kin", -1, "falls"}} do
-    local slopes, all_left = {}, {}
-    for _, Q in ipairs(Qs) do
-      local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
-      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      if #line >= 3 then
-        local xs, ys, es = {}, {}, {}
-        for _, p in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = p.phi, p[c[1]], p.err[c[1]] end
-        local sl, e = slope(xs, ys, es)
-        slopes[#slopes + 1] = {Q = Q, z = c[2] * sl / e, n = #line}
-      end
-    end
-    local n, wrong, weak, text = #slopes, {}, {}, {}
-    local z = n > 0 and bonferroni_z(n, true) or 0
-    for _, x in ipairs(slopes) do
-      if x.z < -z then wrong[#wrong + 1] = string.format("Q %g", x.Q)
-      elseif x.z <= K then weak[#weak + 1] = string.format("Q %g", x.Q) end
-      text[#text + 1] = string.format("Q %g: z %+.1f (%d φ)", x.Q, x.z, x.n)
-    end
-    row("kin", string.format("%s %s with φ at every Q (Fig. 3)", c[1], c[3]), c[3],
-        n > 0 and "the slope in φ over its error, signed by the claim: " .. table.concat(text, ", ")
-              or "no Q with three steady φ",
-        n == 0 and {"inconclusive", "no data"}
-          or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
-                      string.format("each Q's line in φ %s by 2σ; the other way beyond %.2fσ "
-                                    .. "(Bonferroni for %d one-sided tests at 1%%) at any Q: "
-                                    .. "disagree%s%s", c[3], z, n,
-                                    #wrong > 0 and "; the other way at " .. table.concat(wrong, ", ") or "",
-                                    #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
-                     all_left), grid)
-  end
+  -- Fig. 3's order: B_p^kin rises and B_sigma^kin falls with phi, at each Q,
+  -- each Q's slope of the claimed sign by 2 sigma, so that a flat series
+  -- cannot pass
+  sign_at_each_Q("kin", "Bp_kin rises with φ at every Q (Fig. 3)", "rises", 1,
+                 function(p) return p.Bp_kin, p.err.Bp_kin end)
+  sign_at_each_Q("kin", "Bs_kin falls with φ at every Q (Fig. 3)", "falls", -1,
+                 function(p) return p.Bs_kin, p.err.Bs_kin end)
   local negative, positive = {}, 0
   local top_points, top_left = steady_only(sel({phi = phi_top, rate = slow}, "Q"))
   for _, p in ipairs(top_points) do
@@ -1151,14 +1185,15 @@ do
   local big
   local f_here = fit_at("Bp_el", phi)
   for k = #Qs, 1, -1 do
-    local p1, p2 = pt(phi, Qs[k], fast), pt(phi, Qs[k], slow)
+    local p1, p2 = peek(phi, Qs[k], fast), peek(phi, Qs[k], slow)
     if f_here and Qs[k] > 2 * math.abs(f_here.p.Qstar) and p1 and p2 and not unsteady({p1, p2}) then
       big = Qs[k]
       break
     end
   end
   for _, q in ipairs{{"nu_coll", "ν_coll"}, {"Z", "⟨Z⟩"}} do
-    local p1, p2 = pt(phi, big or 0, fast), pt(phi, big or 0, slow)
+    local p1, p2
+    if big then p1, p2 = pt(phi, big, fast), pt(phi, big, slow) end
     if not big then
       no_data(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g)", q[2], phi),
               "slope 1", "no Q above 2 Q* with both rates steady")
@@ -1204,8 +1239,10 @@ do
     local f = fit_at("Bp_el", ph)
     for k = #Qs, 1, -1 do
       local Q = Qs[k]
-      local p1, p2 = pt(ph, Q, slow), pt(ph, Q, slow / 10)
+      local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
       if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
+        read_point(p1)
+        read_point(p2)
         if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
         else  -- the largest steady one
           local s, e = rate_slope(p1, p2, "Z")
@@ -1244,7 +1281,10 @@ do
       local inside = imin > 1 and imin < #z
       if inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K then
         inside_n = inside_n + 1
-      elseif not inside then end_n = end_n + 1 end
+      elseif not inside then  -- at an end, and below its neighbour inside by 2 sigma
+        local next_in = imin == 1 and z[2] or z[#z - 1]
+        if -z_of(m, next_in, "Z") > K then end_n = end_n + 1 end
+      end
       zparts[#zparts + 1] = string.format("φ %g: least at Q %g", ph, m.Q)
     end
   end
@@ -1254,7 +1294,8 @@ do
                                     table.concat(zparts, "; ")) or "no data",
       leaving({inside_n >= 2 and end_n == 0 and "agree" or end_n > inside_n and "disagree"
                  or "inconclusive", "inside and below both ends by 2σ at two φ or more, at an "
-                 .. "end at none; at an end at more φ than inside: disagree"}, zleft), grid)
+                 .. "end (below the next Q by 2σ) at none; at an end at more φ than inside: "
+                 .. "disagree"}, zleft), grid)
   -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
   -- neighbouring rungs (the rung above and the rate judged, the rate judged
   -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
@@ -1264,8 +1305,12 @@ do
     local f = fit_at("Bp_el", ph)
     for _, Q in ipairs(Qs) do
       for _, rr in ipairs{{fast, slow}, {slow, slow / 10}} do
-        local p1, p2 = pt(ph, Q, rr[1]), pt(ph, Q, rr[2])
-        if p1 and p2 and not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+        local p1, p2 = peek(ph, Q, rr[1]), peek(ph, Q, rr[2])  -- where both rungs are
+        if p1 and p2 then
+          read_point(p1)
+          read_point(p2)
+          if not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+        end
       end
     end
   end
@@ -1300,7 +1345,11 @@ do
   for _, ph in ipairs(phis) do
     local f = fit_at("Bp_el", ph)
     for _, Q in ipairs(Qs) do
-      local p1, p2 = pt(ph, Q, slow), pt(ph, Q, slow / 10)
+      local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+      if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 then
+        read_point(p1)
+        read_point(p2)
+      end
       if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
         local s, e = rate_slope(p2, p1, "Z")
         if s < 1 - K * e then above_n = above_n + 1
@@ -1497,50 +1546,6 @@ do
 end
 
 -- Claims with no row before issue 37 (§2), each by the rules above.
--- a line's slope in phi through steady points: s, e, the points' count
-local function slope_in_phi(list, value)
-  local xs, ys, es = {}, {}, {}
-  for _, p in ipairs(list) do
-    local v, e = value(p)
-    if v == v and e == e and e > 0 then xs[#xs + 1], ys[#ys + 1], es[#es + 1] = p.phi, v, e end
-  end
-  if #xs < 3 then return 0 / 0, 0 / 0, #xs end
-  local s, e = slope(xs, ys, es)
-  return s, e, #xs
-end
--- a sign claimed at each Q (sign +1 rises with phi, -1 falls), over the Q
--- chosen: every Q's slope of that sign by 2 sigma agrees; the other sign
--- beyond Bonferroni's one-sided z disagrees
-local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
-  local zs, all_left = {}, {}
-  for _, Q in ipairs(Qs) do
-    if not Q_ok or Q_ok(Q) then
-      local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
-      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      local s, e, n = slope_in_phi(line, value)
-      if s == s then zs[#zs + 1] = {Q = Q, z = sign * s / e, n = n} end
-    end
-  end
-  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
-  local wrong, weak, text = {}, {}, {}
-  for _, x in ipairs(zs) do
-    if x.z < -kz then wrong[#wrong + 1] = string.format("Q %g", x.Q)
-    elseif x.z <= K then
-      weak[#weak + 1] = string.format("Q %g", x.Q)
-      if x.z > 0 then need_precision(K / x.z) end
-    end
-    text[#text + 1] = string.format("Q %g: z %+.1f", x.Q, x.z)
-  end
-  row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: "
-                                 .. table.concat(text, ", ") or "no Q with three steady φ",
-      #zs == 0 and {"inconclusive", "no data"}
-        or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
-                    string.format("each Q's line in φ of the claimed sign by 2σ; the other way "
-                                  .. "beyond %.2fσ (Bonferroni for %d one-sided tests) at any Q: "
-                                  .. "disagree%s", kz, #zs,
-                                  #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
-                   all_left), grid)
-end
 do
   -- Q* increases with phi (Sec. III): each step of phi between crossover fits
   local list, ups, downs, text = fits.Bp_el, 0, {}, {}
@@ -1604,20 +1609,34 @@ do  -- delta p / p "very small at high Q", at every phi: under 1% at the
                                   #over > 0 and "; above at " .. table.concat(over, ", ") or "")},
                    left), grid)
 end
-do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1
+do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1: the
+  -- largest there, or one elsewhere above the region's largest by 2 sigma
+  -- (disagree); the error by the Appendix's identity, as the row above
   local kept = steady_only(sel({rate = slow}))
-  local best
+  local best, best_in
+  local function inside(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 2 end
   for _, p in ipairs(kept) do
+    local x = p.dp / p.Bs
     local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
-    if v == v and (not best or v > best.v) then best = {v = v, p = p} end
+    local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+              * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+    if v == v then
+      if not best or v > best.v then best = {v = v, e = e, p = p} end
+      if inside(p) and (not best_in or v > best_in.v) then best_in = {v = v, e = e, p = p} end
+    end
+  end
+  local verdict = "inconclusive"
+  if best and inside(best.p) then verdict = "agree"
+  elseif best and best_in and best.v - best_in.v > K * math.sqrt(best.e ^ 2 + best_in.e ^ 2) then
+    verdict = "disagree"
   end
   row("dp", string.format("(σ_dev - σ)/σ largest at the smallest φ (%g), Q ≲ 1", phis[1]),
       "φ 0.60, Q ≲ 1",
-      best and string.format("largest %.2f%% at φ %g, Q %g", 100 * best.v, best.p.phi, best.p.Q)
-           or "no data",
-      best and rule(math.abs(best.p.phi - phis[1]) < 1e-9 and best.p.Q <= 2,
-                    "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' to "
-                    .. "the next Q of the grid)") or {"inconclusive", "no data"}, grid)
+      best and string.format("largest %.2f%% ± %.2g%% at φ %g, Q %g", 100 * best.v, 100 * best.e,
+                             best.p.phi, best.p.Q) or "no data",
+      best and {verdict, "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' "
+                         .. "to the next Q of the grid); one elsewhere above the largest there "
+                         .. "by 2σ: disagree"} or {"inconclusive", "no data"}, grid)
 end
 do  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
   -- largest Q and peaks at +-90 at the smallest, where both are steady
@@ -1641,9 +1660,10 @@ do  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
       "similar", #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
                               .. table.concat(parts, "; ") or "no data",
       #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
-        or rule(#bad == 0 and good >= 2, "both rules of the φ 0.78 rows (residual under 10%, "
-                .. "the largest bin within 20° of ±90°) at every φ with both steady, two or more"
-                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")), grid)
+        or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
+            "both rules of the φ 0.78 rows (residual under 10%, the largest bin within 20° of "
+              .. "±90°) at every φ with both steady, two φ or more"
+              .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
 end
 do  -- collisions binary above Q*, clusters below it, growing with phi
   -- (Sec. V): the share of the touching disks in clusters of three or more,
@@ -1674,12 +1694,13 @@ do  -- collisions binary above Q*, clusters below it, growing with phi
   end
   local binary, multi = 0, 0
   for _, x in ipairs(above) do if x.v + K * x.e < 0.1 then binary = binary + 1 end end
-  local n_multi = 0
+  local n_multi, fewer = 0, 0
   for _, x in ipairs(below) do
     for _, y in ipairs(above) do
       if y.p.phi == x.p.phi then
         n_multi = n_multi + 1
-        if x.v - y.v > K * math.sqrt(x.e ^ 2 + y.e ^ 2) then multi = multi + 1 end
+        local z = (x.v - y.v) / math.sqrt(x.e ^ 2 + y.e ^ 2)
+        if z > K then multi = multi + 1 elseif z < -K then fewer = fewer + 1 end
       end
     end
   end
@@ -1694,8 +1715,8 @@ do  -- collisions binary above Q*, clusters below it, growing with phi
   row("cl", "multi-particle clusters below Q*: more than above it", "many collisions multi-particle",
       string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, n_multi),
       n_multi == 0 and {"inconclusive", "no data"}
-        or {multi == n_multi and "agree" or multi == 0 and "disagree" or "inconclusive",
-            "larger by 2σ at every φ with both; at none: disagree"}, grid)
+        or {fewer > 0 and "disagree" or multi == n_multi and "agree" or "inconclusive",
+            "larger by 2σ at every φ with both; smaller by 2σ at any: disagree"}, grid)
   local s, e, n = slope_in_phi((function()
     local l = {}
     for _, x in ipairs(below) do l[#l + 1] = x.p end
@@ -1785,8 +1806,8 @@ local function hardcore_row(phi, Q, r1, r2, check, k)
     end
     if verdict ~= "disagree" and #above >= 3 then
       local xs, ys, es = {}, {}, {}
-      for k = 1, 3 do
-        xs[k], ys[k], es[k] = math.log(above[k].rate), above[k][q], above[k].err[q]
+      for r = 1, 3 do
+        xs[r], ys[r], es[r] = math.log(above[r].rate), above[r][q], above[r].err[q]
       end
       local s, e = slope(xs, ys, es)
       local hidden = math.abs(z_of(above[1], above[2], q)) <= K
@@ -1855,7 +1876,7 @@ for _, Q in ipairs{1, 50} do
 end
 
 -- Delta t against Delta t / 2 at the rate judged (issue 37 §5): the grid's
--- accurate step against the same chains at half of it (tag <tag>-dthalf)
+-- accurate step against chains of their own at half of it (tag <tag>-dthalf)
 for _, Q in ipairs{50, 500} do
   local phi = analysis.nearest(phis, 0.78)
   local p1 = pt(phi, Q, slow)
@@ -2243,12 +2264,29 @@ local function strain_cost(N, rate, dt, runs, strain)
   return runs * strain / (rate * dt) * N * ns_at(rate) / 3600
 end
 local function first_chunk(rate) return rate < 5e-6 and 5 or 3 end
+-- a point's tag as its runs carry it (the grid judged is untagged here, and
+-- the untagged grid of part=reduced is "grid-1e-4")
+local function runs_tag(p)
+  if p.tag == nil then return a.tag ~= "none" and a.tag or "" end
+  return p.tag == "grid-1e-4" and "" or p.tag
+end
+-- a missing point costs its chain: the first chunk of each rung of part
+-- grid's ladder down to its rate
+local LADDER = {1e-3, 1e-4, 1e-5, 1e-6}
+local function chain_cost(Q, rate)
+  local dt, cost = bagnold.accurate_dt(Q), 0
+  for _, r in ipairs(LADDER) do
+    if r >= rate * (1 - 1e-9) then cost = cost + strain_cost(1024, r, dt, 3, first_chunk(r)) end
+  end
+  return cost
+end
 local need_rows, wanted = {}, {}  -- wanted[key] = {phi, Q, rate, tag, strain}: the points' union
 local function want(phi, Q, rate, strain, runs, dt, tag)
   local key = string.format("%g|%g|%g", phi, Q, rate)
   local w = wanted[key]
   if not w then
-    w = {phi = phi, Q = Q, rate = rate, strain = 0, runs = runs, dt = dt, tag = tag, rows = 0}
+    w = {phi = phi, Q = Q, rate = rate, strain = 0, runs = runs, dt = dt, tag = tag, rows = 0,
+         missing = not peek(phi, Q, rate)}
     wanted[key] = w
   end
   w.strain = math.max(w.strain, strain)
@@ -2266,7 +2304,7 @@ for _, r in ipairs(rows) do
     local function add(p, strain)
       local runs = p.runs + (p.left_out or 0)
       cost = cost + strain_cost(p.N or 1024, p.rate, p.dt, runs, strain)
-      keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, a.tag)
+      keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, runs_tag(p))
       items[#items + 1] = string.format("φ %g Q %g %g", p.phi, p.Q, p.rate)
     end
     if #unsteady_pts > 0 then
@@ -2282,7 +2320,7 @@ for _, r in ipairs(rows) do
       what = "points not in the grid"
       for _, m in ipairs(n.missing) do
         local dt = bagnold.accurate_dt(m.Q)
-        cost = cost + strain_cost(1024, m.rate, dt, 3, first_chunk(m.rate))
+        cost = cost + chain_cost(m.Q, m.rate)
         keys[#keys + 1] = want(m.phi, m.Q, m.rate, first_chunk(m.rate), 3, dt, a.tag)
         items[#items + 1] = string.format("φ %g Q %g %g (missing)", m.phi, m.Q, m.rate)
       end
@@ -2307,7 +2345,8 @@ for _, nr in ipairs(need_rows) do
     if not counted[key] then
       counted[key] = true
       local w = wanted[key]
-      cumulative = cumulative + strain_cost(1024, w.rate, w.dt, w.runs, w.strain)
+      cumulative = cumulative + (w.missing and chain_cost(w.Q, w.rate)
+                                 or strain_cost(1024, w.rate, w.dt, w.runs, w.strain))
     end
   end
   nr.cumulative = #nr.keys > 0 and cumulative or nil
@@ -2326,7 +2365,8 @@ do
   f:write("phi,Q,rate,tag,runs,strain,dt,cpu_h,rows\n")
   for _, w in ipairs(list) do
     f:write(string.format("%g,%g,%g,%s,%d,%.3g,%.6g,%.3g,%d\n", w.phi, w.Q, w.rate, w.tag, w.runs,
-                          w.strain, w.dt, strain_cost(1024, w.rate, w.dt, w.runs, w.strain), w.rows))
+                          w.strain, w.dt, w.missing and chain_cost(w.Q, w.rate)
+                            or strain_cost(1024, w.rate, w.dt, w.runs, w.strain), w.rows))
   end
   f:close()
 end
@@ -2401,7 +2441,9 @@ out:write("\n## What would decide the inconclusive rows\n\n",
           "From what each inconclusive row read (its points, their steadiness, and by how much ",
           "its errors were too wide to decide): another window as long where a point is not ",
           "steady; f² times the strain where the errors must shrink f times (calibrated errors ",
-          "fall as the window's square root); the grid's first chunk where a point is missing. ",
+          "fall as the window's square root); where a point is missing, its chain (the first ",
+          "chunk of each rung of part=grid's ladder down to it), which part=needs leaves to a ",
+          "campaign (it continues runs that are there). ",
           "CPU-hours at the ns per particle-step that `bench/campaign_cost.lua` timed at each ",
           "rate; a row over many points counts them all, so its figure is an upper bound. ",
           "Cheapest first, the order in which to run them (rows decided per CPU-hour); the last ",

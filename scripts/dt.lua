@@ -21,8 +21,8 @@
 -- which are not independent (a point's five share its runs). At |z| <= 3
 -- a Gaussian gives 0.27% beyond by chance, about 0.7 of 255: one such z
 -- would be as likely chance as not. The bound is therefore Bonferroni's
--- for a family-wise 5%: |z| <= 3.7 (two-sided p = 2e-4 each, 0.05 / 255). The table also counts |z| > 2 and > 3 against what chance
--- gives. The paper-rule point's error is that of three runs combined; the
+-- for a family-wise 5%: |z| <= 3.7 (two-sided p = 2e-4 each, 0.05 / 255).
+-- The table also counts |z| > 2 and > 3 against what chance gives. The paper-rule point's error is that of three runs combined; the
 -- accurate point's, its single run's block error.
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"

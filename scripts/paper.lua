@@ -248,17 +248,20 @@ local rates_sweeps = {
 --         the cheapest: dt ~ 0.1), 3 / 8 elsewhere
 --   1e-6: 5 / 5 (one chunk: issue 37 asks 5 strain, and a strain there
 --         costs 10x one at 1e-5)
--- Beside it, tag grid-dthalf: phi 0.78, Q 50 and 500, the same chains at
--- half the accurate step, the Delta t check at the judged rate (issue 37
--- §5), where the accurate step departs most from the paper's (3.2x, 10.5x).
+-- Beside it, tag grid-dthalf: phi 0.78, Q 50 and 500, three chains of
+-- their own (independent of the grid's, as the z test wants them) at half
+-- the accurate step, the Delta t check at the judged rate (issue 37 §5),
+-- where the accurate step departs most from the paper's (3.2x, 10.5x).
 -- Cost: 1269 runs. From each rung's steps (first chunk / most) at the ns
 -- per particle-step bench/campaign_cost.lua timed for part rates (17.7,
 -- 7.8, 4.4 and 5.1 ns at 1e-3, 1e-4, 1e-5, 1e-6; the 1e-4 and 1e-5 rungs
 -- 10-15% faster since issue 36's list):
 --   1e-3   396 runs   0.2 h
 --   1e-4   396 runs   1.2 / 2.3 h
---   1e-5   396 runs   4.1 / 12.5 h
+--   1e-5   396 runs   4.1 / 12.5 h (the most strain in effect 6 and 15:
+--                                    chunks of 3 that stay within 8 and 16)
 --   1e-6    63 runs   8.4 h (one chunk)
+--   and tag grid-dthalf's 18 runs (6 chains)
 --   in all 1269 runs  14 / 23 h
 -- `bagnold run --resume scripts/paper.lua part=grid estimate=true` prints
 -- what is left (it calibrates at 1e-4 and overstates the slow rungs: 38 /
@@ -334,11 +337,19 @@ local function needs_runs()
         if r.tag == w.tag and close(r.phi, w.phi) and close(r.Q, w.Q) and close(r.rate, w.rate)
            and not r.pressure and (r.model or "") == "" then
           list[#list + 1] = {name = r.name, strain = w.strain}
+          w.matched = true
         end
       end
     end
   end
   reader:close()
+  for _, w in ipairs(wanted) do  -- a point not there needs its chain: a campaign's work
+    if not w.matched then
+      io.write(string.format("part = needs: phi %g, Q %g, rate %g (tag %s) has no runs in %s to "
+                             .. "continue: run its chain (part=grid) first\n", w.phi, w.Q, w.rate,
+                             w.tag or "none", a.out))
+    end
+  end
   return list, #wanted
 end
 if part.needs then

@@ -3,6 +3,8 @@
  * file with its hook and a row here. */
 #include "hooks.h"
 
+#include <assert.h>
+
 #include "barostat.h"
 #include "friction.h"
 #include "system_impl.h"
@@ -34,6 +36,8 @@ void bg_hooks_collect(bg_system *s)
     for (size_t k = 0; k < sizeof table / sizeof table[0]; k++)
         if (table[k].wanted(s)) {
             const bg_hook *hook = table[k].hook;
+            assert(h->n[hook->at] < BG_HOOKS_MAX);
+            assert(hook->at != BG_HOOK_BETWEEN || hook->every > 0);  /* a divisor */
             h->at[hook->at][h->n[hook->at]++] = hook;
         }
 }

@@ -13,7 +13,10 @@
  *                       drift and prestep that begin the next): friction's
  *                       spins follow the same scheme
  *   BG_HOOK_FORCES      after the force loop, before any kick reads the
- *                       forces: a body force or a wall adds to fx, fy here
+ *                       forces: a body force or a wall adds to fx, fy here.
+ *                       The velocity rules (a change of Q, rate or
+ *                       velocities) run it too, and cannot report a
+ *                       failure: a hook here must not fail
  *   BG_HOOK_BETWEEN     between a stepper's calls, on multiples of a hook's
  *                       `every` steps of the system's clock (the barostat's
  *                       reading), so that a resumed run meets them at the

@@ -21,10 +21,11 @@
 --     store = STORE or nil,       nothing read back or written without one
 --     compact = bool,             states may be missing (recompute them)
 --     resumable = bool,           runs are checkpointed: go on from one
---     reuse = bool,               read finished runs back (default: --resume)
+--     reuse = true,               read finished runs back always (else under --resume)
 --     start = function() -> sys,  the chain's first system
 --     name = function(k) -> NAME, info = function(k) -> INFO (the record's attributes),
---     prepare = function(k, sys), before run k (sys.rate = ...), resumed or not
+--     prepare = function(k, sys), before run k (sys.rate = ...), and each run replayed;
+--                                 not on a checkpoint, which holds its system as it was
 --     measure = function(k, sys, how) -> m, run k: how = {store, name, info,
 --                                 pending (a checkpoint's measurement), replay}
 --                                 (replay: run k again unwritten, for a missing state)

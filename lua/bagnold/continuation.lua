@@ -18,7 +18,7 @@
 --     target, max_strain: a number, or function(rate, Q, phi)); S is the
 --     first chunk. Farmed as a sweep is (-j, MPI ranks, --shard); --resume
 --     skips finished continuations and goes on from their checkpoints.
---     Returns the continuations' records. Under --estimate, only counts.
+--     Returns the continuations' measurements. Under --estimate, only counts.
 local bagnold = require "bagnold"
 local estimate = require "bagnold.estimate"
 local results = require "bagnold.results"
@@ -121,11 +121,22 @@ function M.continue_runs(o)
                            checkpoint = o.checkpoint}
       end,
       check = function(_, name, m)
+        local function differs(what, have, want)
+          error(string.format("%s: %s in %s has %s %s, not the %s asked: remove it to continue "
+                              .. "%s afresh", who, name, o.out, what, tostring(have),
+                              tostring(want), t.from), 0)
+        end
         local step = m.dt * m.rate
         local done = (m.plan_chunk or m.plan_steps) * step
-        if math.abs(done - t.strain) > 1.0001 * step then
-          error(string.format("%s: %s in %s was sheared %g more, not the %g asked: remove it to "
-                              .. "continue %s afresh", who, name, o.out, done, t.strain, t.from), 0)
+        if math.abs(done - t.strain) > 1.0001 * step then differs("strain", done, t.strain) end
+        local discard = mo.discard or 0.5
+        if discard == "auto" then discard = -1 end  -- as the plan records it
+        if m.plan_discard ~= discard then
+          local function shown(d) return d == -1 and '"auto"' or d end
+          differs("discard", shown(m.plan_discard), shown(discard))
+        end
+        if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
+          differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
         end
       end,
       finished = function(name, m, seconds)

@@ -408,10 +408,6 @@ local function check_plan(kind, name, m, info, strain, max_strain, mo, store, ph
   end
 end
 
--- The system at the end of rung k, a finished run of the store: its saved
--- state, or, where a compact store's state is missing, the chain's rungs
--- 1..k run again without writing (a chain depends only on its seed, so it
--- ends in the same state bit for bit).
 -- Runs one chain: a random start at the first rate, then the ladder.
 -- Returns one record per rate: the parameters and the measurement. With a
 -- store, finished rungs are read back instead of run, and a rung with a

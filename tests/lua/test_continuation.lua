@@ -67,11 +67,17 @@ do
            "round 2 names round 1's run")
 end
 
--- a rerun reuses what is finished; a different strain is refused
+-- a rerun reuses what is finished, read back (its originals' states gone,
+-- it could not be recomputed); a different strain is refused
+for _, r in ipairs(originals) do
+  check.ok(os.remove(dir .. "/states/" .. r.name .. ".h5"), "the original's state removed")
+end
 local again = protocol.continue_runs{out = dir, runs = wanted, measure = {discard = "auto"}}
 check.eq(again[1].Bp, out[1].Bp, "a finished continuation is read back")
-E("was sheared 0.3 more, not the 0.4 asked", protocol.continue_runs,
+E("has strain 0.3, not the 0.4 asked", protocol.continue_runs,
   {out = dir, runs = {{name = originals[1].name, strain = 0.4}}, measure = {discard = "auto"}})
+E('has discard "auto", not the 0.5 asked', protocol.continue_runs,
+  {out = dir, runs = {{name = originals[1].name, strain = 0.3}}})
 E("is not a finished run of", protocol.continue_runs,
   {out = dir, runs = {{name = "N64_nothing", strain = 0.3}}})
 E("strain must be a number above 0", protocol.continue_runs,
