@@ -154,7 +154,7 @@ static int l_run(lua_State *L)
 
 static const char *const measure_keys[] = {"strain", "time", "steps", "every", "discard",
                                            "store", "name", "info", "checkpoint", "resume",
-                                           "dump", "target", "max_strain", NULL};
+                                           "dump", "target", "max_strain", "quiet", NULL};
 static const char *const checkpoint_keys[] = {"wall", "strain", NULL};
 static const char *const dump_keys[] = {"every", "file", NULL};
 
@@ -176,6 +176,7 @@ typedef struct saving {
     bg_cadence cadence;   /* when to checkpoint */
     char msg[1024];       /* why a sample callback stopped the run (else the system says) */
     dumping dump;
+    int quiet;            /* measure{quiet = true}: no warnings about the window */
 } saving;
 
 /* An info key that names one of the system's own parameters must give its
@@ -648,8 +649,10 @@ static int measure_end(lua_State *L, bg_system *s, saving *sv, bg_measurement *m
             return bg_lua_error(L, "measure: %s", sv->msg);
         return fail(L, s, "measure", st);
     }
-    warn_balance(s, m);
-    warn_window(s, sv, m);
+    if (!sv->quiet) {  /* a timing's measurement (bagnold.estimate) has no reader to warn */
+        warn_balance(s, m);
+        warn_window(s, sv, m);
+    }
     bg_lua_push_system_measurement(L, s, m);
     bg_measurement_free(m);
     return 1;
@@ -682,6 +685,10 @@ static int l_measure(lua_State *L)
     lua_settop(L, 2);
     saving sv = {0};
     read_store(L, s, &sv);
+    if (lua_getfield(L, 2, "quiet") != LUA_TNIL && !lua_isboolean(L, -1))
+        return bg_lua_error(L, "measure: quiet must be true or false");
+    sv.quiet = lua_toboolean(L, -1);
+    lua_pop(L, 1);
     bg_measurement m;
     if (bg_options_has(L, 2, "resume")) {
         bg_status st = measure_resumed(L, s, &sv, &m);

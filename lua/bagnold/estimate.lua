@@ -71,7 +71,7 @@ function M.calibrate(N, phi, Q, dt)
     if dt then sys.dt = dt end
     sys:run{steps = 500}
     local t0 = os.clock()
-    sys:measure{steps = 2000, every = 100}
+    sys:measure{steps = 2000, every = 100, quiet = true}  -- a timing: its window is no one's
     return (os.clock() - t0) / (2000 * sys.N)
   end)
   bagnold.estimating = was
@@ -96,7 +96,7 @@ function M.at_rate(o)
   sys:run{steps = 20000}
   local steps = o.steps or 100000
   local t0 = os.clock()
-  sys:measure{steps = steps, every = o.every or math.max(1, steps // 100)}
+  sys:measure{steps = steps, every = o.every or math.max(1, steps // 100), quiet = true}
   return (os.clock() - t0) / (steps * sys.N), sys.dt
 end
 

@@ -32,6 +32,10 @@ done
 "$bagnold" run --estimate -j 2 scripts/demo.lua > "$work/out" 2>&1 || fail "demo --estimate"
 grep -q "^estimate: about .* with -j 1, .* with -j 2" "$work/out" \
   || { cat "$work/out" >&2; fail "demo: no wall time"; }
+# the calibration's short timings are nobody's results: no warning about
+# their windows (it warned of "keeps 10 samples" for runs the script never made)
+! grep -q "warning: measure" "$work/out" \
+  || { cat "$work/out" >&2; fail "demo --estimate warns about the calibration's windows"; }
 
 # the README's campaign: the runs and particle-steps --estimate prints
 set -- $(sed -n 's/^estimate: \([0-9]*\) runs, .*, \([0-9.e+]*\) particle-steps$/\1 \2/p' \
