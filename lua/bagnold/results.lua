@@ -139,8 +139,11 @@ function M.open(who, o)
                or "new"
   -- the shards and ranks of one job share the directory's lock; anyone
   -- else writing there is refused at once (core/store/lock.c)
-  local store = bagnold.open(o.out, mode, {compact = o.compact,
-                                           shared = shard or bagnold.parallel.ranks > 1})
+  -- a refusal (another writer, a file in the way) is the user's to act on,
+  -- whole in its message: raised from the script's line, not this one's
+  local ok, store = pcall(bagnold.open, o.out, mode,
+                          {compact = o.compact, shared = shard or bagnold.parallel.ranks > 1})
+  if not ok then error((tostring(store):gsub("^[^\n]-%.lua:%d+: ", "")), 0) end
   if shard then agree_with_shards(store, who, o) end
   return store
 end

@@ -36,6 +36,9 @@ for script in "$sweep" "$other"; do
     [ "$rc" -eq 1 ] || fail "a second writer ($script $resume) exited $rc: $out"
     echo "$out" | grep -q "is being written by another bagnold (pid $first on host" \
       || fail "the refusal does not name the holder: $out"
+    # a refusal is the user's to act on, not a bug: it names the script's
+    # line, not the library's (it ended "(raised at bagnold/results.lua:46)")
+    ! echo "$out" | grep -q "raised at" || fail "the refusal names the library's line: $out"
   done
 done
 echo "second writers refused while pid $first writes"
