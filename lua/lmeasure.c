@@ -523,9 +523,18 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
         + bg_options_has(L, 2, "steps") > 0) {
         span sp = read_span(L, s, 2, "measure");
         const int64_t planned = p->chunk > 0 ? p->chunk : p->steps;  /* a chunk, with targets */
-        if ((p->chunk > 0 ? sp.steps / p->every * p->every : sp.steps) != planned)
-            bg_lua_error(L, "measure: the interrupted measurement was planned for %lld steps, "
-                         "not this length", (long long)planned);
+        if ((p->chunk > 0 ? sp.steps / p->every * p->every : sp.steps) != planned) {
+            /* said in the unit the script gave, with the length it was started with */
+            const double dt = bg_system_dt(s), rate = bg_system_params(s)->rate;
+            const double scale = !strcmp(sp.unit, "strain") ? dt * rate
+                                 : !strcmp(sp.unit, "time") ? dt : 1.0;
+            bg_lua_error(L, "measure: the interrupted measurement was started with %s = %.10g "
+                         "(%lld steps%s), not the %s = %.10g asked: resume with the length it "
+                         "was started with, or remove its checkpoint to start it afresh",
+                         sp.unit, (double)planned * scale, (long long)planned,
+                         p->chunk > 0 ? ", a chunk of its target's" : "", sp.unit,
+                         (double)sp.steps * scale);
+        }
         int64_t every = read_every(L, s, 2, &sp);
         if (every != p->every)  /* two sampling plans must not mix in one run */
             bg_lua_error(L, "measure: the interrupted measurement samples every %lld steps, "

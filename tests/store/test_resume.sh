@@ -44,6 +44,30 @@ cmp "$work/reference.txt" "$work/resumed.txt" || {
 [ -z "$(ls "$work/out/checkpoints")" ] || {
   ls -l "$work/out/checkpoints" >&2; fail "checkpoints left behind"; }
 
+# an interrupted measurement resumed with another length: the message says
+# which option, the length it was started with, and what to do
+cat > "$work/long.lua" <<'LUA'
+local a = bagnold.args{out = "", strain = 1}
+local store = bagnold.open(a.out, bagnold.resuming and "append" or "new")
+local sys, pending = store:resume("long")
+if not sys then
+  sys = bagnold.system{N = 256, phi = 0.8, Q = 1, rate = 1e-3, seed = 2}
+end
+sys:measure{strain = a.strain, resume = pending, store = store, name = "long",
+            checkpoint = {wall = 0, strain = 0.01}}
+LUA
+"$bagnold" run --quiet "$work/long.lua" out="$work/long" strain=50 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do [ -e "$work/long/checkpoints/long.h5" ] && break; sleep 0.05; done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+[ -e "$work/long/checkpoints/long.h5" ] || fail "the long measurement left no checkpoint"
+[ -e "$work/long/.lock" ] && flock -w 60 "$work/long/.lock" true
+out=$("$bagnold" run --quiet --resume "$work/long.lua" out="$work/long" strain=30 2>&1) \
+  && fail "a resume with another length went on: $out"
+echo "$out" | grep -q "started with strain = 50 (500000 steps), not the strain = 30 asked: resume with the length" \
+  || fail "the message does not say which length: $out"
+
 # the H5MD layout of a run's final snapshot, seen by h5ls and h5dump
 f=$(ls "$work"/out/runs/*.h5 | head -n 1)
 name=$(basename "$f" .h5)
