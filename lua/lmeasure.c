@@ -543,6 +543,7 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
     open_dump(L, 2, s, sv, p->every, p->steps - p->done, 1);
     *m = bg_lua_take_pending(L, lua_gettop(L));  /* ours now */
     bg_measure_opts o = begin(s, sv, NAN, (m->steps - m->done) * bg_system_dt(s));
+    sv->pr.done0 = m->steps > 0 ? (double)m->done / m->steps : 0.0;  /* the checkpoint's */
     return bg_measure_resume(s, &o, m);
 }
 

@@ -130,6 +130,14 @@ static void thermo_header(void)
             "E[%s] wall[s] speed[particle-steps/s] ETA[s]\n", stress, stress, energy, energy);
 }
 
+/* Seconds left: what this process did in `elapsed` against what is left.
+ * A resumed measurement's done counts the steps before its checkpoint,
+ * which took this process no time (done0). */
+static double eta_of(const bg_progress *p, double elapsed, double done)
+{
+    return done > p->done0 ? elapsed * (1.0 - done) / (done - p->done0) : NAN;
+}
+
 /* A thermo row, as LAMMPS prints one: where the run is and its state, in
  * the columns of thermo_header. */
 static void thermo_line(bg_progress *p, const bg_system *s, double t, double done)
@@ -139,7 +147,7 @@ static void thermo_line(bg_progress *p, const bg_system *s, double t, double don
     const double pr = bg_tensor_pressure(o.total), sg = bg_tensor_shear(o.total);
     const double elapsed = t - p->start_time;
     const double speed = (double)(bg_system_steps(s) - p->steps0) * bg_system_N(s) / (elapsed > 0 ? elapsed : 1e-9);
-    const double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
+    const double eta = eta_of(p, elapsed, done);
     thermo_header();
     fprintf(stderr, "thermo %s %lld %.10g %.10g %.6g %.6g %.5g %.4g %.5g %.6g %.1f %.3g %.0f\n",
             p->name ? p->name : p->what, (long long)bg_system_steps(s), bg_system_strain(s),
@@ -207,7 +215,9 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
     p->last_thermo = p->start_time;
     p->last_thermo_step = p->steps0;
     p->last_thermo_strain = p->strain0;
+    p->done0 = 0.0;
 }
+
 
 int bg_progress_update(void *user, const bg_system *s, double done)
 {
@@ -231,7 +241,7 @@ int bg_progress_update(void *user, const bg_system *s, double done)
     p->last_draw = t;
     double elapsed = t - p->start_time;
     double rate = (double)(bg_system_steps(s) - p->steps0) * bg_system_N(s) / (elapsed > 0 ? elapsed : 1e-9);
-    double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
+    double eta = eta_of(p, elapsed, done);
     char where[96];
     if (isfinite(p->target_strain))
         snprintf(where, sizeof where, "strain %.4g of %.4g", bg_system_strain(s) - p->strain0,

@@ -86,6 +86,7 @@ typedef struct bg_progress {
     double last_thermo;     /* wall clock, step and strain of the last thermo row */
     int64_t last_thermo_step;
     double last_thermo_strain;
+    double done0;           /* the fraction done before this process began (a resume's) */
 } bg_progress;
 
 void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
