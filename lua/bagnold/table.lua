@@ -102,10 +102,15 @@ end
 -- every bit (cell), so that a table reads back what was measured.
 local decimal = {dt = true}
 
+-- where a table has friction's columns, a frictionless row's mu_s is 0,
+-- not nothing: a groupby over friction_mu (pandas) keeps it
+local absent_is = {friction_mu = 0}
+
 local function line(row, keys, sep)
   local out = {}
   for _, k in ipairs(keys) do
     local v = row[k]
+    if v == nil then v = absent_is[k] end
     out[#out + 1] = decimal[k] and math.type(v) == "float" and v == v
                     and string.format("%.15g", v) or cell(v, sep)
   end

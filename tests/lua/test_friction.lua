@@ -85,6 +85,31 @@ for _, csv in ipairs{"summary.csv", "runs.csv"} do
   check.ok(head:find("friction_mu", 1, true) and head:find("friction_kt", 1, true),
            csv .. " has friction's columns")
 end
+-- a frictionless sweep beside it: its rows say mu_s = 0, not nothing, so
+-- that a groupby over friction_mu keeps them (issue 39 §5)
+protocol.sweep{N = 64, phi = 0.82, Q = 1, rates = {1e-2}, runs = 1, strain = 0.3, out = dir,
+               overwrite = true}
+for _, csv in ipairs{"summary.csv", "runs.csv"} do
+  local f = io.open(dir .. "/" .. csv)
+  local head, column = f:read("l"), nil
+  local k = 0
+  for name in head:gmatch("[^,]+") do
+    k = k + 1
+    if name == "friction_mu" then column = k end
+  end
+  local values = {}
+  for line in f:lines() do
+    local j = 0
+    for v in (line .. ","):gmatch("([^,]*),") do
+      j = j + 1
+      if j == column then values[#values + 1] = v end
+    end
+  end
+  f:close()
+  table.sort(values)
+  check.eq(table.concat(values, " "), csv == "summary.csv" and "0 0.5 0.5" or "0 0.5 0.5",
+           csv .. ": friction_mu of the frictionless row is 0")
+end
 -- another kt is another model, with other names
 local dir2 = os.tmpname()
 os.remove(dir2)
