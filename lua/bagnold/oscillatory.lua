@@ -7,6 +7,7 @@
 --                            flow = "boundary" | "affine", Q = 1,
 --                            seed = 1, relax = 2000, ratio, alpha, dt,
 --                            dissipation, dynamics, sizes, fractions, polydispersity,
+--                            friction = {mu, kt},
 --                            tag, out, overwrite, compact, on_run}
 --
 -- One chain per phi: a random start at rate 0, relaxed for `relax` tau_e
@@ -41,13 +42,13 @@ local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycl
                     discard = true, samples = true, flow = true, Q = true, seed = true, relax = true,
                     ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
                     tag = true, out = true, overwrite = true, compact = true, on_run = true,
-                    sizes = true, fractions = true, polydispersity = true}
+                    sizes = true, fractions = true, polydispersity = true, friction = true}
 
 -- The options of a chain's system at phi, for bagnold.system (and its check).
 local function system_options(o, phi)
   return {N = o.N, phi = phi, Q = o.Q, seed = o.seed, ratio = o.ratio, alpha = o.alpha,
           dt = o.dt, dissipation = o.dissipation, dynamics = o.dynamics, sizes = o.sizes,
-          fractions = o.fractions, polydispersity = o.polydispersity}
+          fractions = o.fractions, polydispersity = o.polydispersity, friction = o.friction}
 end
 
 local function fail(fmt, ...) error("amplitude_sweep: " .. string.format(fmt, ...), 3) end
@@ -93,7 +94,7 @@ end
 function M.run_name(o, phi, gamma0)
   local _, physics = bagnold.check_system(system_options(o, phi))
   local model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
-                                mixture = physics.mixture}
+                                mixture = physics.mixture, friction = o.friction}
   return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s%s", o.N, phi, o.Q or 1, gamma0,
                        o.period, o.flow == "affine" and "_affine" or "",
                        model ~= "" and "_" .. model or "",

@@ -111,6 +111,20 @@ check.eq(rcp, 0, "bagnold plot: " .. plotted)
 local png = io.open(b .. "/figures/G_gamma0.png", "rb")
 check.ok(png and png:read(4) == "\137PNG", "G_gamma0.png drawn")
 if png then png:close() end
+-- friction, as sys:oscillate takes it (issue 39 §4): the steps' names and
+-- records carry it, and the tangential springs store G' beyond the frictionless
+do
+  local dir = check.tmpdir() .. "/osc_friction"
+  local fr = protocol.amplitude_sweep{N = 64, phi = 0.86, amplitudes = {1e-2}, period = 100,
+                                      cycles = 2, relax = 200, out = dir, friction = {mu = 0.5}}
+  local rec = fr.runs[1]
+  check.ok(rec.name:find("_mu0.5", 1, true), "a frictional step's name: " .. rec.name)
+  check.eq(rec.measurement.friction_mu, 0.5, "its measurement's friction")
+  local plain = protocol.amplitude_sweep{N = 64, phi = 0.86, amplitudes = {1e-2}, period = 100,
+                                         cycles = 2, relax = 200}
+  check.ok(rec.measurement.G_storage ~= plain.runs[1].measurement.G_storage,
+           "friction changes the response")
+end
 check.check_error("amplitude 0.1 is given twice", function()
   protocol.amplitude_sweep{N = 64, phi = 0.9, amplitudes = {0.1, 0.1}, period = 1, cycles = 1}
 end)
