@@ -35,9 +35,33 @@
 --   }
 --   w:rung(k) -> name, info, m, sys (sys nil where run k was read back)
 --   w:close()
+--   chain.check_plan(m, strain, mo, differs): a finished run's or a
+--     checkpoint's strain, discard and target against those asked, for a
+--     protocol's check (differs(what, have, want) raises)
 local bagnold = require "bagnold"
 
 local M = {}
+
+-- Whether the measurement plan a finished run or a checkpoint (m, its
+-- record) was made with is the one asked: its strain (the first chunk of
+-- a run to a target), its discard and whether it had a target. A protocol's
+-- check calls it; differs(what, have, want) raises, in the protocol's words.
+function M.check_plan(m, strain, mo, differs)
+  local step = m.dt * m.rate
+  local done = (m.plan_chunk or m.plan_steps) * step
+  -- a run to a target grew by chunks of the strain asked for
+  if math.abs(done - strain) > 1.0001 * step + (m.plan_chunk and (m.sample_every or strain / 1000) or 0)
+  then differs("strain", done, strain) end
+  local discard = mo.discard or 0.5
+  if discard == "auto" then discard = -1 end  -- BG_DISCARD_AUTO, as the plan records it
+  if m.plan_discard ~= discard then
+    local function shown(d) return d == -1 and '"auto"' or d end
+    differs("discard", shown(m.plan_discard), shown(discard))
+  end
+  if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
+    differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
+  end
+end
 
 function M.walker(c)
   local w = {}

@@ -126,18 +126,7 @@ function M.continue_runs(o)
                               .. "%s afresh", who, name, o.out, what, tostring(have),
                               tostring(want), t.from), 0)
         end
-        local step = m.dt * m.rate
-        local done = (m.plan_chunk or m.plan_steps) * step
-        if math.abs(done - t.strain) > 1.0001 * step then differs("strain", done, t.strain) end
-        local discard = mo.discard or 0.5
-        if discard == "auto" then discard = -1 end  -- as the plan records it
-        if m.plan_discard ~= discard then
-          local function shown(d) return d == -1 and '"auto"' or d end
-          differs("discard", shown(m.plan_discard), shown(discard))
-        end
-        if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
-          differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
-        end
+        require("bagnold.chain").check_plan(m, t.strain, mo, differs)
       end,
       finished = function(name, m, seconds)
         return string.format("finished %s (continuing %s): B_p = %.5g, wall %d s\n", name,

@@ -380,19 +380,7 @@ local function check_plan(kind, name, m, info, strain, max_strain, mo, store, ph
   if m.mixture ~= physics.mixture then
     differs("mixture", m.mixture or "none", physics.mixture or "none")
   end
-  -- a run to a target grew by chunks of the strain asked for
-  local done = (m.plan_chunk or m.plan_steps) * m.dt * m.rate
-  if math.abs(done - strain) > 1.0001 * m.dt * m.rate + (m.plan_chunk and (m.sample_every or strain / 1000) or 0)
-  then differs("strain", done, strain) end
-  local discard = mo.discard or 0.5
-  if discard == "auto" then discard = -1 end  -- BG_DISCARD_AUTO, as the plan records it
-  if m.plan_discard ~= discard then
-    local function shown(d) return d == -1 and '"auto"' or d end
-    differs("discard", shown(m.plan_discard), shown(discard))
-  end
-  if (m.plan_chunk ~= nil) ~= (mo.target ~= nil) then
-    differs("target", m.plan_chunk and "a target" or "none", mo.target and "a target" or "none")
-  end
+  require("bagnold.chain").check_plan(m, strain, mo, differs)
   local recorded = false  -- the targets' values, in files that record them
   for _, q in ipairs(bagnold.quantities) do recorded = recorded or m["plan_target_" .. q] end
   for _, q in ipairs(recorded and bagnold.quantities or {}) do
