@@ -1,6 +1,6 @@
 -- bagnold.chain: a chain of runs in a results directory, each started from
 -- the state the one before it ended in: the part every protocol shares
--- (sweeps and ladders, the hard-core ladder, amplitude sweeps,
+-- (sweeps and campaigns, the hard-core ladder, amplitude sweeps,
 -- continuations). A protocol gives what is its own — how a chain starts,
 -- what run k is called and records, how it is measured, and what a
 -- finished run must hold — and the walker does the rest, in one place:
