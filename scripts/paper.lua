@@ -263,6 +263,9 @@ local rates_sweeps = {
 --   1e-6    63 runs   8.4 h (one chunk)
 --   and tag grid-dthalf's 18 runs (6 chains)
 --   in all 1269 runs  14 / 23 h
+-- The first 1e-6 runs ran at 1.8, 3.8 and 13 ns per particle-step at phi
+-- 0.60, 0.78 and 0.835 (Q = 0.1, their thermo lines), where 5.1 was
+-- assumed: the 1e-6 rung is more like 11 h, the whole 16 / 26 h.
 -- `bagnold run --resume scripts/paper.lua part=grid estimate=true` prints
 -- what is left (it calibrates at 1e-4 and overstates the slow rungs: 38 /
 -- 67 h for the whole).
