@@ -205,7 +205,7 @@ local function read_fits(list)
 end
 
 local rows = {}
--- v = {verdict, tolerance}: from judge, judge_range, judge_slope or a
+-- v = {verdict, tolerance}: from judge, judge_range or a
 -- qualitative rule in words
 local function row(id, claim, paper, ours, v, data)
   if ours:find("%f[%w]-?nan%f[%W]") or ours:find("%f[%w]-?inf%f[%W]") then
@@ -311,23 +311,6 @@ local function slope(xs, ys, es)
   end
   local det = S * Sxx - Sx * Sx
   return (S * Sxy - Sx * Sy) / det, math.sqrt(S / det)
-end
-
--- a trend: the paper's slope `paper` (its sign is the claim) against ours
--- s ± e. Agree: s has the paper's sign by 2σ and lies within 2σ +
--- allowance of the paper's slope; disagree: s has the other sign by 2σ, or
--- lies further than that from the paper's slope; inconclusive otherwise.
-local function judge_slope(s, e, paper, allowance, why)
-  if not (s == s and e == e) then return {"inconclusive", "no data"} end
-  local tol = K * e + allowance
-  local text = string.format("slope %s ± %s against %s, within 2σ + %s (%s)", g2(s), g2(e),
-                             g2(paper), g2(allowance), why)
-  local same_sign = s * paper > 0 and math.abs(s) > K * e
-  local other_sign = s * paper < 0 and math.abs(s) > K * e
-  if other_sign or math.abs(s - paper) > tol then return {"disagree", text} end
-  if same_sign then return {"agree", text} end
-  need_precision(K * e / math.abs(s))
-  return {"inconclusive", text .. "; not distinguishable from flat"}
 end
 
 local function rule(ok, words) return {ok and "agree" or "disagree", words} end
