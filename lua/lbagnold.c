@@ -19,6 +19,7 @@
 #include "printable.h"
 #include "progress.h"
 #include <bagnold/params.h>
+#include <bagnold/parameters.h>
 #include <bagnold/stats.h>
 
 static const char *const collide_keys[] = {"pair", "Q", "dt", "ratio", "alpha", NULL};
@@ -198,6 +199,52 @@ static const luaL_Reg functions[] = {
 
 static void preload_embedded(lua_State *L);
 
+/* bagnold.parameters, the names of the table of parameters in order
+ * (parameters.h), and bagnold.parameter, each row by name: its option,
+ * unit, doc, default (a name for a law or dynamics; 0 where `zero` says
+ * what it means), range, and whether it is a point's coordinate or part
+ * of the model. */
+static void push_parameters(lua_State *L)
+{
+    lua_createtable(L, bg_nparameters, 0);
+    for (int k = 0; k < bg_nparameters; k++) {
+        lua_pushstring(L, bg_parameters[k].name);
+        lua_rawseti(L, -2, k + 1);
+    }
+    lua_setfield(L, -2, "parameters");
+    lua_createtable(L, 0, bg_nparameters);
+    for (int k = 0; k < bg_nparameters; k++) {
+        const bg_parameter *r = &bg_parameters[k];
+        char range[128];
+        lua_createtable(L, 0, 8);
+        lua_pushstring(L, r->option);
+        lua_setfield(L, -2, "option");
+        lua_pushstring(L, r->unit);
+        lua_setfield(L, -2, "unit");
+        lua_pushstring(L, r->meaning);
+        lua_setfield(L, -2, "doc");
+        if (r->kind == BG_PARAM_NAMED)
+            lua_pushstring(L, r->name_of((int)r->fallback));
+        else if (r->kind == BG_PARAM_REAL)
+            lua_pushnumber(L, r->fallback);
+        else
+            lua_pushinteger(L, (lua_Integer)r->fallback);
+        lua_setfield(L, -2, "default");
+        if (r->zero) {
+            lua_pushstring(L, r->zero);
+            lua_setfield(L, -2, "zero");
+        }
+        lua_pushstring(L, bg_parameter_range(k, range, sizeof range));
+        lua_setfield(L, -2, "range");
+        lua_pushboolean(L, (r->flags & BG_PARAM_POINT) != 0);
+        lua_setfield(L, -2, "point");
+        lua_pushboolean(L, (r->flags & BG_PARAM_MODEL) != 0);
+        lua_setfield(L, -2, "model");
+        lua_setfield(L, -2, r->name);
+    }
+    lua_setfield(L, -2, "parameter");
+}
+
 /* The one opener, for bagnold run and for require "bagnold" in a stock
  * lua5.4 alike; it also makes the embedded protocol library requirable. */
 int luaopen_bagnold(lua_State *L)
@@ -229,6 +276,7 @@ int luaopen_bagnold(lua_State *L)
         lua_setfield(L, -2, bg_quantity_names[q]);
     }
     lua_setfield(L, -2, "quantity");
+    push_parameters(L);
     lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
     lua_setfield(L, -2, "resuming");
     lua_pushboolean(L, bg_progress_verbose());  /* false under --quiet */

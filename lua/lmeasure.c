@@ -18,6 +18,7 @@
 #include "lstore.h"
 #include "lsystem.h"
 #include <bagnold/measure.h>
+#include <bagnold/parameters.h>
 #include "options.h"
 #include "progress.h"
 #include "printable.h"
@@ -183,24 +184,18 @@ typedef struct saving {
  * value: a record whose N or Q disagrees with its state would mislead. */
 static void check_own(lua_State *L, const bg_system *s, const bg_attr *a)
 {
-    const struct { const char *name; double value; } own[] = {
-        {"N", bg_system_N(s)}, {"phi", bg_system_params(s)->phi}, {"Q", bg_system_params(s)->Q}, {"rate", bg_system_params(s)->rate},
-        {"ratio", bg_system_params(s)->ratio}, {"alpha", bg_system_params(s)->alpha}, {"dt", bg_system_dt(s)},
-        {"skin", bg_system_params(s)->skin}, {"seed", (double)bg_system_params(s)->seed},
-        {"pressure", bg_system_params(s)->pressure},
-        {"friction_mu", bg_system_params(s)->friction_mu},
-        {"friction_kt", bg_system_params(s)->friction_mu > 0 ? bg_system_params(s)->friction_kt : 0.0},
-        {"pressure_time", bg_system_params(s)->pressure > 0
-                              ? bg_params_pressure_time(bg_system_params(s)) : 0.0},
-    };
-    for (size_t k = 0; k < sizeof own / sizeof *own; k++)
-        if (!strcmp(a->name, own[k].name) && (a->string || a->number != own[k].value))
+    const bg_params *p = bg_system_params(s);
+    const int k = bg_parameter_find(a->name);  /* as a run records it (parameters.h) */
+    if (k >= 0 && bg_parameters[k].kind != BG_PARAM_NAMED && !strchr(a->name, '.')) {
+        const double own = bg_parameter_recorded(p, k);
+        if (a->string || a->number != own)
             bg_lua_error(L, "measure: info.%s = %s disagrees with the system's %s = %.17g: "
                          "info may repeat a parameter, never change it", a->name,
                          a->string ? a->string : lua_pushfstring(L, "%f", a->number),
-                         own[k].name, own[k].value);
+                         a->name, own);
+    }
     char text[BG_MIXTURE_SIZES * 52];  /* and the size mixture's text (params.h) */
-    bg_mixture_format(&bg_system_params(s)->mixture, 17, text, sizeof text);
+    bg_mixture_format(&p->mixture, 17, text, sizeof text);
     if (!strcmp(a->name, "mixture") && (!a->string || strcmp(a->string, text)))
         bg_lua_error(L, "measure: info.mixture = %s disagrees with the system's mixture '%s': "
                      "info may repeat a parameter, never change it",

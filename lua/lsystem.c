@@ -16,6 +16,7 @@
 #include <string.h>
 #include <bagnold/measure.h>
 #include <bagnold/observe.h>
+#include <bagnold/parameters.h>
 #include "options.h"
 #include "picture.h"
 #include "progress.h"
@@ -58,34 +59,37 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
     bg_system_set_threads(s, bg_lua_threads_for(bg_system_N(s)));
 }
 
-static const char *const system_keys[] = {"N", "phi", "Q", "rate", "seed", "ratio", "alpha",
-                                          "sizes", "fractions", "polydispersity",
-                                          "dt", "skin", "unsafe_dt", "dissipation",
-                                          "dynamics", "pressure", "pressure_time", "friction",
-                                          NULL};
+/* Options of bagnold.system that are no parameter's: the size mixture's
+ * (a struct of its own, read_mixture) and the consent to a large step. */
+static const char *const other_keys[] = {"sizes", "fractions", "polydispersity", "unsafe_dt"};
+#define NOTHER (sizeof other_keys / sizeof *other_keys)
+#define MAX_PARAMETERS 64  /* rows of bg_parameters, at most */
 
-/* friction = {mu = 0.5, kt = 1/3} (friction.h): mu required, kt the
- * tangential stiffness over the normal one, BG_FRICTION_KT by default. */
-static void read_friction(lua_State *L, int idx, const char *who, bg_params *p)
+/* The option of row k before its dot ("friction" of "friction.mu"), into
+ * buf; returns whether it has a dot (a field of a table option). */
+static int option_table(int k, char *buf, size_t len)
 {
-    static const char *const keys[] = {"mu", "kt", NULL};
-    lua_getfield(L, idx, "friction");
-    if (lua_isnil(L, -1)) {
-        lua_pop(L, 1);
-        return;
+    const char *option = bg_parameters[k].option, *dot = strchr(option, '.');
+    snprintf(buf, len, "%.*s", dot ? (int)(dot - option) : (int)strlen(option), option);
+    return dot != NULL;
+}
+
+/* The options bagnold.system knows, NULL-terminated, into keys: each
+ * parameter's (a table once), then the others; tables holds the names. */
+static void system_keys(const char *keys[], char tables[][32])
+{
+    int n = 0;
+    for (int k = 0; k < bg_nparameters; k++) {
+        option_table(k, tables[k], sizeof tables[k]);
+        int seen = 0;
+        for (int j = 0; j < n; j++)
+            seen |= !strcmp(keys[j], tables[k]);
+        if (!seen)
+            keys[n++] = tables[k];
     }
-    char sub[64];
-    snprintf(sub, sizeof sub, "%s: friction", who);
-    if (!lua_istable(L, -1))
-        bg_lua_error(L, "%s = %s: must be a table {mu = ..., kt = ...}", sub,
-                     luaL_typename(L, -1));
-    const int t = lua_gettop(L);
-    bg_options_check(L, t, sub, keys);
-    if (!bg_options_has(L, t, "mu"))
-        bg_lua_error(L, "%s: mu, the Coulomb coefficient, is required (0: none)", sub);
-    p->friction_mu = bg_options_number(L, t, sub, "mu", 0.0);
-    p->friction_kt = bg_options_number(L, t, sub, "kt", p->friction_kt);
-    lua_pop(L, 1);
+    for (size_t j = 0; j < NOTHER; j++)
+        keys[n++] = other_keys[j];
+    keys[n] = NULL;
 }
 
 /* Option `key` (a name that back() turns into an index, def if absent),
@@ -175,64 +179,99 @@ static void read_mixture(lua_State *L, int idx, const char *who, bg_mixture *m)
     }
 }
 
+/* Row k's option from the table at t (the options, or the option's table:
+ * field mu of friction), into p if given. Its form only, whole numbers,
+ * names and the step's rule: bg_params_check checks the values. */
+static void read_parameter(lua_State *L, int t, const char *who, int k, bg_params *p)
+{
+    const bg_parameter *r = &bg_parameters[k];
+    const char *dot = strchr(r->option, '.'), *key = dot ? dot + 1 : r->option;
+    const int type = lua_getfield(L, t, key);
+    const lua_Integer whole = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
+    lua_pop(L, 1);
+    if (type == LUA_TNIL)
+        return;
+    if (r->kind == BG_PARAM_NAMED) {
+        char names[128];
+        bg_parameter_set(p, k, named_option(L, t, who, key, "", r->from_name,
+                                            r->names(names, sizeof names)));
+        return;
+    }
+    if (!strcmp(r->name, "dt") && type == LUA_TSTRING) {  /* the rule's name (params.h) */
+        p->dt_rule = (bg_dt_rule)named_option(L, t, who, "dt", "paper", bg_dt_rule_from_name,
+                                               "a number > 0, \"paper\" or \"accurate\"");
+        return;
+    }
+    /* a seed past 2^53 would round as a float: two seeds, one system */
+    if (r->kind == BG_PARAM_SEED && (whole < 0 || whole > ((lua_Integer)1 << 53)))
+        bg_lua_error(L, "%s: %s = %lld: must be a whole number from 0 to 2^53", who, r->option,
+                     (long long)whole);
+    const double v = bg_options_number(L, t, who, key, 0);
+    if (r->zero && v == 0)  /* 0 stands for the default, which leaving it out gives */
+        bg_lua_error(L, "%s: %s = 0: must be > 0 (leave it out for %s)", who, r->option,
+                     r->zero);
+    if (r->kind != BG_PARAM_REAL && !(v == floor(v) && v >= r->lo && v <= r->hi)) {
+        char range[64];
+        bg_lua_error(L, "%s: %s = %.17g: must be a whole number %s", who, r->option, v,
+                     bg_parameter_range(k, range, sizeof range));
+    }
+    bg_parameter_set(p, k, v);
+}
+
+/* The option `table` of the options at idx (friction = {mu = ...}) on the
+ * stack, its fields checked against the rows it holds; or 0, and nothing
+ * pushed, when it is absent. */
+static int option_group(lua_State *L, int idx, const char *who, const char *table)
+{
+    if (lua_getfield(L, idx, table) == LUA_TNIL) {
+        lua_pop(L, 1);
+        return 0;
+    }
+    const char *keys[MAX_PARAMETERS + 1];
+    const size_t len = strlen(table);
+    int n = 0;
+    for (int k = 0; k < bg_nparameters; k++)
+        if (!strncmp(bg_parameters[k].option, table, len) && bg_parameters[k].option[len] == '.')
+            keys[n++] = bg_parameters[k].option + len + 1;
+    keys[n] = NULL;
+    char sub[128];
+    snprintf(sub, sizeof sub, "%.64s: %s", who, table);
+    if (!lua_istable(L, -1))
+        bg_lua_error(L, "%s = %s: must be a table {%s = ...}", sub, luaL_typename(L, -1), keys[0]);
+    bg_options_check(L, lua_gettop(L), sub, keys);
+    return 1;
+}
+
 /* The parameters of bagnold.system{...} at idx, checked: what a system
  * would be created with, or an error naming the option. */
 static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe_dt)
 {
-    bg_options_check(L, idx, who, system_keys);
+    const char *keys[MAX_PARAMETERS + NOTHER + 1];
+    char tables[MAX_PARAMETERS][32];
+    if (bg_nparameters > MAX_PARAMETERS)
+        bg_lua_error(L, "%s: %d parameters, more than lsystem.c's MAX_PARAMETERS", who,
+                     bg_nparameters);
+    system_keys(keys, tables);
+    bg_options_check(L, idx, who, keys);
     bg_params p;
     bg_params_init(&p);
-    if (!bg_options_has(L, idx, "N") || !bg_options_has(L, idx, "phi"))
-        bg_lua_error(L, "%s: options 'N' and 'phi' are required", who);
-    double N = bg_options_number(L, idx, who, "N", 0);
-    if (N != floor(N) || N < 2 || N > (1 << 28))
-        bg_lua_error(L, "%s: N = %g: must be an %sinteger, between 2 and 2^28", who, N,
-                     bg_options_has(L, idx, "sizes") || bg_options_has(L, idx, "polydispersity")
-                         ? "" : "even ");
-    p.N = (int)N;
-    p.phi = bg_options_number(L, idx, who, "phi", 0);
-    p.Q = bg_options_number(L, idx, who, "Q", p.Q);
-    p.rate = bg_options_number(L, idx, who, "rate", p.rate);
-    p.ratio = bg_options_number(L, idx, who, "ratio", p.ratio);
-    p.alpha = bg_options_number(L, idx, who, "alpha", p.alpha);
+    for (int k = 0; k < bg_nparameters; k++) {
+        const bg_parameter *r = &bg_parameters[k];
+        const int in_table = option_table(k, tables[k], sizeof tables[k]);
+        if (in_table && !option_group(L, idx, who, tables[k]))
+            continue;
+        const int t = in_table ? lua_gettop(L) : idx;
+        const char *key = in_table ? strchr(r->option, '.') + 1 : r->option;
+        char where[128];
+        snprintf(where, sizeof where, "%.64s: %.31s", who, tables[k]);
+        if ((r->flags & BG_PARAM_REQUIRED) && !bg_options_has(L, t, key))
+            bg_lua_error(L, "%s: option '%s' (%s) is required", in_table ? where : who, key,
+                         r->meaning);
+        read_parameter(L, t, in_table ? where : who, k, &p);
+        if (in_table)
+            lua_pop(L, 1);
+    }
     read_mixture(L, idx, who, &p.mixture);
-    lua_getfield(L, idx, "dt");  /* a number, or the rule's name (params.h) */
-    const int dt_named = lua_type(L, -1) == LUA_TSTRING;
-    lua_pop(L, 1);
-    if (dt_named)
-        p.dt_rule = (bg_dt_rule)named_option(L, idx, who, "dt", "paper", bg_dt_rule_from_name,
-                                             "a number > 0, \"paper\" or \"accurate\"");
-    else
-        p.dt = bg_options_number(L, idx, who, "dt", p.dt);
-    if (bg_options_has(L, idx, "dt") && !dt_named && !(p.dt > 0))
-        bg_lua_error(L, "%s: dt = %g: the time step must be > 0", who, p.dt);
-    p.skin = bg_options_number(L, idx, who, "skin", p.skin);
-    p.pressure = bg_options_number(L, idx, who, "pressure", p.pressure);
-    if (bg_options_has(L, idx, "pressure") && !(p.pressure > 0))
-        bg_lua_error(L, "%s: pressure = %g: must be > 0 (leave it out for constant volume)",
-                     who, p.pressure);
-    p.pressure_time = bg_options_number(L, idx, who, "pressure_time", p.pressure_time);
-    if (bg_options_has(L, idx, "pressure_time") && !(p.pressure_time > 0))
-        bg_lua_error(L, "%s: pressure_time = %g: must be > 0", who, p.pressure_time);
-    char names[128];  /* from the tables of laws and dynamics (params.h) */
-    p.law = (bg_law)named_option(L, idx, who, "dissipation", bg_law_name(BG_CDN),
-                                 bg_law_from_name, bg_law_names(names, sizeof names));
-    p.dynamics = (bg_dynamics)named_option(L, idx, who, "dynamics", bg_dynamics_name(BG_INERTIAL),
-                                           bg_dynamics_from_name,
-                                           bg_dynamics_names(names, sizeof names));
-    /* up to 2^53, which a double (a Lua float, a file of format 1) holds
-     * exactly: two seeds never give one system */
-    lua_getfield(L, idx, "seed");
-    const lua_Integer whole = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
-    lua_pop(L, 1);
-    double seed = bg_options_number(L, idx, who, "seed", 1);
-    if (whole < 0 || whole > ((lua_Integer)1 << 53))
-        bg_lua_error(L, "%s: seed = %lld: must be a whole number from 0 to 2^53", who,
-                     (long long)whole);
-    if (seed != floor(seed) || seed < 0 || seed > 9007199254740992.0)
-        bg_lua_error(L, "%s: seed = %.17g: must be a whole number from 0 to 2^53", who, seed);
-    p.seed = (uint64_t)seed;
-    read_friction(L, idx, who, &p);
     char msg[256];
     if (bg_params_check(&p, msg, sizeof msg) != BG_OK)
         bg_lua_error(L, "%s: %s", who, msg);
@@ -284,31 +323,17 @@ int bg_lua_system_check(lua_State *L)
     const bg_params p = read_params(L, 1, "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
     lua_createtable(L, 0, 8);
-    if (p.mixture.rule == BG_SIZES_RATIO) {  /* a mixture has its text instead (below) */
-        lua_pushnumber(L, p.ratio);
-        lua_setfield(L, -2, "ratio");
+    for (int k = 0; k < bg_nparameters; k++) {  /* the model's parameters in effect */
+        const bg_parameter *r = &bg_parameters[k];
+        if (!(r->flags & BG_PARAM_MODEL) || !bg_parameter_active(&p, k))
+            continue;
+        if (r->kind == BG_PARAM_NAMED)
+            lua_pushstring(L, r->name_of((int)bg_parameter_get(&p, k)));
+        else
+            lua_pushnumber(L, bg_parameter_recorded(&p, k));
+        lua_setfield(L, -2, r->name);
     }
-    push_mixture(L, &p);
-    lua_pushnumber(L, p.alpha);
-    lua_setfield(L, -2, "alpha");
-    lua_pushnumber(L, bg_params_step(&p));
-    lua_setfield(L, -2, "dt");
-    lua_pushnumber(L, p.skin);
-    lua_setfield(L, -2, "skin");
-    lua_pushstring(L, bg_law_name(p.law));
-    lua_setfield(L, -2, "dissipation");
-    lua_pushstring(L, bg_dynamics_name(p.dynamics));
-    lua_setfield(L, -2, "dynamics");
-    if (p.pressure > 0) {
-        lua_pushnumber(L, bg_params_pressure_time(&p));
-        lua_setfield(L, -2, "pressure_time");
-    }
-    if (p.friction_mu > 0) {  /* frictionless models are as they were */
-        lua_pushnumber(L, p.friction_mu);
-        lua_setfield(L, -2, "friction_mu");
-        lua_pushnumber(L, p.friction_kt);
-        lua_setfield(L, -2, "friction_kt");
-    }
+    push_mixture(L, &p);  /* a mixture's text, instead of ratio */
     return 2;
 }
 
@@ -356,16 +381,16 @@ static void push_series(lua_State *L, const bg_measurement *m)
 }
 
 /* Fields a measurement may lack, read as nil: phi or pressure (one of the
- * two), and what a store or a protocol adds to the records of some runs
- * only, which code reading either tests for nil. Any other missing field
- * is a typo (m.Bpp), an error. */
+ * two), every parameter (one not in effect is not recorded, and files
+ * older than a parameter lack it), and what a store or a protocol adds to
+ * the records of some runs only, which code reading either tests for nil.
+ * Any other missing field is a typo (m.Bpp), an error. */
 static const char *const optional_fields[] = {
     "phi", "pressure", "name",
-    "mixture", "ratio",  /* a size mixture's text, and then no ratio (params.h) */
+    "mixture",  /* a size mixture's text, and then no ratio (params.h) */
     /* a run's record: what a store or a sweep writes with some runs only */
-    "measurement", "model", "run", "seed", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
-    "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps", "skin", "pressure_time",
-    "friction_mu", "friction_kt",  /* frictional runs only */
+    "measurement", "model", "run", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
+    "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps",
     "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
     "target_met", NULL};  /* a flag known only with targets */
 
@@ -385,6 +410,8 @@ static int measurement_index(lua_State *L)
         if (!strcmp(k, optional_fields[i]))
             return 0;
     if (!strncmp(k, "plan_target_", strlen("plan_target_")))  /* a run to a target's */
+        return 0;
+    if (bg_parameter_find(k) >= 0 && !strchr(k, '.'))
         return 0;
     const char *names[256];
     int n = 0;
@@ -638,6 +665,33 @@ static const luaL_Reg methods[] = {
     {NULL, NULL},
 };
 
+static int has_method(lua_State *L, const char *k)
+{
+    luaL_getmetatable(L, BG_SYSTEM_META);
+    lua_getfield(L, -1, "__methods");
+    const int has = lua_getfield(L, -1, k) != LUA_TNIL;
+    lua_pop(L, 3);
+    return has;
+}
+
+/* Field k of a system that only the table of parameters names: its value
+ * as a run records it, nil when not in effect; 0 for no such parameter.
+ * (Those above have forms of their own: friction's table, ratio's nil for
+ * a mixture.) */
+static int push_parameter(lua_State *L, const bg_params *p, const char *k)
+{
+    const int row = bg_parameter_find(k);
+    if (row < 0 || strchr(k, '.'))
+        return 0;
+    if (!bg_parameter_active(p, row))
+        lua_pushnil(L);
+    else if (bg_parameters[row].kind == BG_PARAM_NAMED)
+        lua_pushstring(L, bg_parameters[row].name_of((int)bg_parameter_get(p, row)));
+    else
+        lua_pushnumber(L, bg_parameter_recorded(p, row));
+    return 1;
+}
+
 static int l_index(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -690,6 +744,8 @@ static int l_index(lua_State *L)
     }
     else if (!strcmp(k, "dynamics"))
         lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
+    else if (!has_method(L, k) && push_parameter(L, bg_system_params(s), k))
+        return 1;
     else
         return bg_lua_push_method(L, BG_SYSTEM_META, k);
     return 1;

@@ -1,5 +1,6 @@
 /* params.c — defaults, range checks and derived quantities of bg_params. */
 #include <bagnold/params.h>
+#include <bagnold/parameters.h>
 
 #include <math.h>
 #include <stddef.h>
@@ -11,23 +12,9 @@
 
 void bg_params_init(bg_params *p)
 {
-    p->N = 0;
-    p->phi = 0.0;
-    p->ratio = 1.4;
-    memset(&p->mixture, 0, sizeof p->mixture);  /* BG_SIZES_RATIO */
-    p->alpha = 2.0;
-    p->Q = 1.0;
-    p->rate = 0.0;
-    p->dt = 0.0;
-    p->skin = 0.3;
-    p->seed = 1;
-    p->law = BG_CDN;
-    p->dynamics = BG_INERTIAL;
-    p->pressure = 0.0;
-    p->pressure_time = 0.0;
-    p->dt_rule = BG_DT_PAPER;
-    p->friction_mu = 0.0;
-    p->friction_kt = BG_FRICTION_KT;
+    memset(p, 0, sizeof *p);  /* the mixture's ratio rule, the paper's step rule */
+    for (int k = 0; k < bg_nparameters; k++)
+        bg_parameter_set(p, k, bg_parameters[k].fallback);
 }
 
 /* The names in a table's rows, "a, b, c", appended to buf (of size len,
@@ -138,30 +125,17 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     const int mixed = p->mixture.rule != BG_SIZES_RATIO;  /* N need not be even then */
     if (p->N < 2 || (!mixed && p->N % 2 != 0) || p->N > (1 << 28))
         FAIL("N = %d: must be %sbetween 2 and 2^28", p->N, mixed ? "" : "even, ");
-    if (!(p->phi > 0.0 && p->phi <= 1.0))
-        FAIL("phi = %g: the packing fraction must be in (0, 1]", p->phi);
-    if (!(p->ratio >= 1.0 && p->ratio <= 10.0))
-        FAIL("ratio = %g: the diameter ratio d_b/d_s must be in [1, 10]", p->ratio);
+    for (int k = 0; k < bg_nparameters; k++)  /* each in its range (parameters.c) */
+        if (bg_parameter_check(p, k, msg, len) != BG_OK)
+            return BG_EINVAL;
+    /* and what relates them */
     if (mixed && bg_mixture_check(p, msg, len) != BG_OK)
         return BG_EINVAL;
-    if (!(p->alpha > 1.0 && p->alpha <= 10.0))
-        FAIL("alpha = %g: the elastic exponent must be in (1, 10]", p->alpha);
-    if (!(p->Q > 0.0))  /* INFINITY passes: elastic collisions */
-        FAIL("Q = %g: the collision elasticity must be > 0 (inf for none)", p->Q);
-    if (!(p->rate >= 0.0 && isfinite(p->rate)))
-        FAIL("rate = %g: the strain rate must be finite and >= 0", p->rate);
-    if (!(p->dt >= 0.0 && isfinite(p->dt)))
-        FAIL("dt = %g: the time step must be finite and > 0 (0 derives it from Q)", p->dt);
     if (p->dt == 0.0 && isinf(p->Q))
         FAIL("Q = inf has no default time step: give dt explicitly (e.g. dt = 0.02)");
     if (!((unsigned)p->dt_rule <= BG_DT_ACCURATE))
         FAIL("dt rule %d: unknown (paper, accurate)", (int)p->dt_rule);
     char names[128];
-    if (!((unsigned)p->law < BG_LAW_COUNT))
-        FAIL("dissipation law %d: unknown (%s)", (int)p->law, bg_law_names(names, sizeof names));
-    if (!((unsigned)p->dynamics < BG_DYNAMICS_COUNT))
-        FAIL("dynamics %d: unknown (%s)", (int)p->dynamics,
-             bg_dynamics_names(names, sizeof names));
     if (bg_dynamics_types[p->dynamics].massless
         && (!bg_dissipation_laws[p->law].drag || isinf(p->Q)))
         FAIL("%s dynamics is the massless limit of %s: it needs dissipation = %s and a "
@@ -177,28 +151,15 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q): give dt as a number");
-    if (!(p->pressure >= 0.0 && isfinite(p->pressure)))
-        FAIL("pressure = %g: must be finite and > 0 (0: constant volume)", p->pressure);
-    if (!(p->pressure_time >= 0.0 && isfinite(p->pressure_time)))
-        FAIL("pressure_time = %g: the barostat's relaxation time must be finite and > 0 "
-             "(0: ten strain units, 10/rate)", p->pressure_time);
     if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
         FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
              "rate)", p->pressure);
-    if (!(p->friction_mu >= 0.0 && p->friction_mu <= 100.0))
-        FAIL("friction mu = %g: the Coulomb coefficient must be in [0, 100] (0: none)",
-             p->friction_mu);
-    if (p->friction_mu > 0.0 && !(p->friction_kt > 0.0 && p->friction_kt <= 100.0))
-        FAIL("friction kt = %g: the tangential stiffness over the normal one must be in "
-             "(0, 100]", p->friction_kt);
     if (p->friction_mu > 0.0 && bg_dynamics_types[p->dynamics].massless)
         FAIL("friction needs inertial dynamics: %s disks have no rotational inertia",
              bg_dynamics_name(p->dynamics));
     if (p->friction_mu > 0.0 && bg_dissipation_laws[p->law].drag)
         FAIL("friction with %s is not implemented: its drag against the flow has no "
              "rotational part yet (use CD_n or CD_t)", bg_law_name(p->law));
-    if (!(p->skin > 0.0 && p->skin <= 5.0))
-        FAIL("skin = %g: the neighbour-list skin must be in (0, 5]", p->skin);
     /* the edges where a number goes silently wrong: B = stress / rate^2
      * overflows, and a step derived from a tiny Q underflows to 0 */
     if (p->rate > 0.0 && p->rate < BG_MIN_RATE)
@@ -207,7 +168,7 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (!(bg_params_step(p) > 0.0))
         FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
     if (p->friction_mu > 0.0 && p->dt == 0.0 && bg_params_step(p) > bg_params_safe_dt(p))
-        FAIL("friction kt = %g: the tangential springs are too stiff for the default step "
+        FAIL("friction.kt = %g: the tangential springs are too stiff for the default step "
              "%g (safe: %.3g): give dt", p->friction_kt, bg_params_step(p),
              bg_params_safe_dt(p));
     return BG_OK;

@@ -6,6 +6,7 @@
  * reader can finish it (bg_measure_resume) from the state saved beside. */
 #define _POSIX_C_SOURCE 200809L
 #include <bagnold/store.h>
+#include <bagnold/parameters.h>
 
 #include <math.h>
 #include <stddef.h>
@@ -238,29 +239,25 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
         if (!given)                                             \
             write(&c, run, key, value);                         \
     } while (0)
-    OWN("N", h5_attr_int, s->N);
-    OWN("phi", h5_attr_double, s->params.pressure > 0 ? m->q[BG_Q_phi].mean : s->params.phi);
-    OWN("Q", h5_attr_double, s->params.Q);
-    OWN("rate", h5_attr_double, m->rate);
-    if (s->params.mixture.rule == BG_SIZES_RATIO)  /* a mixture's text is below */
-        OWN("ratio", h5_attr_double, s->params.ratio);
-    OWN("alpha", h5_attr_double, s->params.alpha);
-    OWN("dt", h5_attr_double, s->dt);
+    for (int k = 0; k < bg_nparameters; k++) {  /* those in effect (parameters.h) */
+        const bg_parameter *r = &bg_parameters[k];
+        if (r->kind == BG_PARAM_NAMED || !bg_parameter_active(&s->params, k))
+            continue;  /* the names are written below, whatever the caller says */
+        double v = bg_parameter_recorded(&s->params, k);
+        if (!strcmp(r->name, "phi") && s->params.pressure > 0)
+            v = m->q[BG_Q_phi].mean;  /* phi follows the pressure: the measurement's mean */
+        else if (!strcmp(r->name, "rate"))
+            v = m->rate;
+        if (r->kind == BG_PARAM_REAL)
+            OWN(r->name, h5_attr_double, v);
+        else
+            OWN(r->name, h5_attr_int, (int64_t)v);
+    }
     OWN("dt_rule", h5_attr_string, bg_params_dt_rule_name(&s->params));
-    OWN("skin", h5_attr_double, s->params.skin);
-    OWN("seed", h5_attr_int, (int64_t)s->params.seed);
     if (s->params.mixture.rule != BG_SIZES_RATIO) {  /* a bidisperse run writes as before */
         char mixture[BG_MIXTURE_SIZES * 52];
         OWN("mixture", h5_attr_string, bg_mixture_format(&s->params.mixture, 17, mixture,
                                                          sizeof mixture));
-    }
-    if (s->params.pressure > 0) {  /* phi is then the measurement's mean (above) */
-        OWN("pressure", h5_attr_double, s->params.pressure);
-        OWN("pressure_time", h5_attr_double, bg_params_pressure_time(&s->params));
-    }
-    if (s->params.friction_mu > 0) {  /* frictionless runs are written as before */
-        OWN("friction_mu", h5_attr_double, s->params.friction_mu);
-        OWN("friction_kt", h5_attr_double, s->params.friction_kt);
     }
 #undef OWN
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
@@ -394,15 +391,34 @@ static void read_name(h5_ctx *c, hid_t runs, char *name, size_t len)
         h5_fail(c, BG_EFORMAT, "cannot read the run's name");
 }
 
-/* The parameters a reader sorts, groups and resumes by: a number, finite
- * (Q may be infinite: no dissipation), not negative, and for some above
- * zero. A run whose file says otherwise is no run of bagnold's. */
-static const struct { const char *name; int positive; } parameters[] = {
-    {"N", 1}, {"phi", 1}, {"Q", 1}, {"rate", 0}, {"ratio", 1}, {"alpha", 1}, {"dt", 1},
-    {"skin", 0}, {"seed", 0}, {"pressure", 0}, {"pressure_time", 0}, {"friction_mu", 0},
-    {"friction_kt", 1}, {"run", 0},
-    {"chain", 0}, {"rung", 0}, {"sample_every", 1},
+/* The numbers a reader sorts, groups and resumes by: finite (Q may be
+ * infinite: no dissipation), not negative, and for some above zero. A run
+ * whose file says otherwise is no run of bagnold's. The parameters' (their
+ * ranges, parameters.h), and those a protocol records. */
+static const struct { const char *name; int positive; } protocol_numbers[] = {
+    {"run", 0}, {"chain", 0}, {"rung", 0}, {"sample_every", 1},
 };
+
+/* Whether attribute name is one of those numbers; and then whether it must
+ * be > 0 (a row whose 0 means "derived" records what was derived) and may
+ * be infinite. */
+static int recorded_number(const char *name, int *positive, int *may_be_inf)
+{
+    *may_be_inf = 0;
+    const int k = bg_parameter_find(name);
+    if (k >= 0 && bg_parameters[k].kind != BG_PARAM_NAMED) {
+        const bg_parameter *r = &bg_parameters[k];
+        *positive = r->lo > 0 || ((r->flags & BG_PARAM_LO_OPEN) && (!r->zero || r->recorded));
+        *may_be_inf = isinf(r->hi) && !(r->flags & BG_PARAM_HI_OPEN);
+        return 1;
+    }
+    for (size_t j = 0; j < sizeof protocol_numbers / sizeof *protocol_numbers; j++)
+        if (!strcmp(name, protocol_numbers[j].name)) {
+            *positive = protocol_numbers[j].positive;
+            return 1;
+        }
+    return 0;
+}
 
 /* An integrator's name, as one of the dynamics records it (dynamics.h). */
 static int integrator_known(const char *value)
@@ -429,16 +445,14 @@ static void check_parameters(h5_ctx *c, const bg_run_record *rec)
 {
     for (size_t a = 0; a < rec->nattrs; a++) {
         const bg_attr *at = &rec->attrs[a];
-        for (size_t k = 0; k < sizeof parameters / sizeof *parameters; k++) {
-            if (strcmp(at->name, parameters[k].name))
-                continue;
-            const int finite = isfinite(at->number) || (!strcmp(at->name, "Q") && at->number > 0);
-            if (at->string || !finite || at->number < 0
-                || (parameters[k].positive && at->number == 0)) {
+        int positive, may_be_inf;
+        if (recorded_number(at->name, &positive, &may_be_inf)) {
+            const int finite = isfinite(at->number) || (may_be_inf && at->number > 0);
+            if (at->string || !finite || at->number < 0 || (positive && at->number == 0)) {
                 h5_fail(c, BG_EFORMAT, "run '%s': its parameter %s is %s%s, not a %s number",
                         rec->name, at->name, at->string ? "the text " : "",
                         at->string ? at->string : isnan(at->number) ? "NaN" : "out of range",
-                        parameters[k].positive ? "positive" : "finite, non-negative");
+                        positive ? "positive" : "finite, non-negative");
                 return;
             }
         }

@@ -8,6 +8,7 @@
  * order and drift from the uninterrupted run in the last bits. */
 #define _POSIX_C_SOURCE 200809L
 #include <bagnold/store.h>
+#include <bagnold/parameters.h>
 
 #include <stdlib.h>
 #include <string.h>
@@ -149,9 +150,8 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
 /* The exact state's fields, each once, for writing and reading alike. */
 #define STATE_DOUBLES(X) X(L) X(offset) X(strain) X(time) X(dgamma)
 #define STATE_INTS(X) X(steps) X(rebuilds) X(npairs)
-#define PARAM_DOUBLES(X) X(phi) X(ratio) X(alpha) X(Q) X(rate) X(dt) X(skin)
-/* fields newer than the format, each with the value a file without it means */
-#define PARAM_LATER(X) X(pressure, 0.0) X(pressure_time, 0.0)
+/* fields newer than the format, each with the value a file without it means
+ * (the parameters': their defaults, parameters.h) */
 #define STATE_LATER(X) X(list_scale, 1.0) X(list_L, st->L) X(box_work, 0.0) X(grow, 1.0) \
                        X(barostat_p_el, 0.0) X(barostat_area, 0.0)
 /* friction's, in a frictional state only: its spins, by slot, and springs, by pair */
@@ -177,12 +177,9 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
     h5_attr_int(c, g, "N", st.N);
-#define W_PARAM(f) h5_attr_double(c, g, #f, st.params.f);
-    PARAM_DOUBLES(W_PARAM)
-#undef W_PARAM
-#define W_LATER(f, absent) h5_attr_double(c, g, #f, st.params.f);
-    PARAM_LATER(W_LATER)
-#undef W_LATER
+    for (int k = 0; k < bg_nparameters; k++)  /* each number as it is (parameters.h) */
+        if (bg_parameters[k].kind == BG_PARAM_REAL)
+            h5_attr_double(c, g, bg_parameters[k].name, bg_parameter_get(&st.params, k));
 #define W_LATER(f, absent) h5_attr_double(c, g, #f, st.f);
     STATE_LATER(W_LATER)
 #undef W_LATER
@@ -215,9 +212,7 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     h5_write(c, g, "list_contact", H5T_NATIVE_UINT8, 1, &np, 0, st.contact);
     h5_write(c, g, "list_since", H5T_NATIVE_DOUBLE, 1, &np, 0, st.since);
     h5_write(c, g, "events_hist", H5T_NATIVE_INT64, 1, &nb, 0, st.events.hist);
-    if (st.w) {  /* friction's (friction.h); a frictionless state is written as before */
-        h5_attr_double(c, g, "friction_mu", st.params.friction_mu);
-        h5_attr_double(c, g, "friction_kt", st.params.friction_kt);
+    if (st.w) {  /* friction's spins and springs (friction.h), in a frictional state only */
 #define W_SPIN(f, ds, len) h5_write(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &len, 0, st.f);
         FRICTION_ARRAYS(W_SPIN)
 #undef W_SPIN
@@ -336,9 +331,11 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
     memset(st, 0, sizeof *st);
     bg_params_init(&st->params);
     int64_t N = h5_read_attr_int(c, g, "N");
-#define R_PARAM(f) st->params.f = h5_read_attr_double(c, g, #f);
-    PARAM_DOUBLES(R_PARAM)
-#undef R_PARAM
+    for (int k = 0; k < bg_nparameters; k++) {  /* a newer one absent: its default */
+        const bg_parameter *r = &bg_parameters[k];
+        if (r->kind == BG_PARAM_REAL && ((r->flags & BG_PARAM_FORMAT_1) || h5_exists_attr(g, r->name)))
+            bg_parameter_set(&st->params, k, h5_read_attr_double(c, g, r->name));
+    }
     h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
     read_law(c, g, &st->params);
     if (h5_exists_attr(g, "mixture")) {  /* the exact text of bg_mixture_format */
@@ -350,9 +347,6 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 #define R_DOUBLE(f) st->f = h5_read_attr_double(c, g, #f);
     STATE_DOUBLES(R_DOUBLE)
 #undef R_DOUBLE
-#define R_LATER(f, absent) st->params.f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
-    PARAM_LATER(R_LATER)
-#undef R_LATER
 #define R_LATER(f, absent) st->f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
     STATE_LATER(R_LATER)
 #undef R_LATER
@@ -365,11 +359,6 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
     st->events.ends = h5_read_attr_int(c, g, "events_ends");
     st->events.durations = h5_read_attr_int(c, g, "events_durations");
     st->events.duration_sum = h5_read_attr_double(c, g, "events_duration_sum");
-    /* friction, newer than the format: a file without it is frictionless */
-    if (h5_exists_attr(g, "friction_mu")) {
-        st->params.friction_mu = h5_read_attr_double(c, g, "friction_mu");
-        st->params.friction_kt = h5_read_attr_double(c, g, "friction_kt");
-    }
     return N;
 }
 

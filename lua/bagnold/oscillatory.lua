@@ -38,17 +38,16 @@ local estimate = require "bagnold.estimate"
 
 local M = {}
 
+-- a sweep's own options, and its model's (points.model_options)
 local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycles = true,
                     discard = true, samples = true, flow = true, Q = true, seed = true, relax = true,
-                    ratio = true, alpha = true, dt = true, dissipation = true, dynamics = true,
-                    tag = true, out = true, overwrite = true, compact = true, on_run = true,
-                    sizes = true, fractions = true, polydispersity = true, friction = true}
+                    dt = true, tag = true, out = true, overwrite = true, compact = true,
+                    on_run = true}
+for _, k in ipairs(points.model_keys) do sweep_keys[k] = true end
 
 -- The options of a chain's system at phi, for bagnold.system (and its check).
 local function system_options(o, phi)
-  return {N = o.N, phi = phi, Q = o.Q, seed = o.seed, ratio = o.ratio, alpha = o.alpha,
-          dt = o.dt, dissipation = o.dissipation, dynamics = o.dynamics, sizes = o.sizes,
-          fractions = o.fractions, polydispersity = o.polydispersity, friction = o.friction}
+  return points.model_options(o, {N = o.N, phi = phi, Q = o.Q, seed = o.seed, dt = o.dt})
 end
 
 local function fail(fmt, ...) error("amplitude_sweep: " .. string.format(fmt, ...), 3) end

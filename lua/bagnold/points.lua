@@ -29,6 +29,11 @@
 --                        and a size mixture's label last ("CDt_mu0.5_flat0.2", mixture_label)
 --   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
 --                        friction_mu, friction_kt; nil for none (mu = 0)
+--   model_keys           the options of a sweep's model: every model parameter's but the
+--                        step's (bagnold.parameter: friction for friction_mu and _kt) and
+--                        the size mixture's; a sweep sets the point's (N, phi, Q, rate,
+--                        seed, pressure) and the step itself
+--   model_options(o, t)  those of o, as given, copied into t (and returned)
 --   mark_limits(points)  marks the rungs of hard-core ladders (limit, below)
 --   z(a, b, q)           q's difference between two points over their combined error
 --   with_error(fmt, x, e) x in format fmt with "± e" (%.2g), or "(error unknown)" where e
@@ -40,7 +45,20 @@ local bagnold = require "bagnold"
 
 local M = {}
 
-local default_kt = 1 / 3  -- BG_FRICTION_KT (params.h)
+local default_kt = bagnold.parameter.friction_kt.default
+
+M.model_keys = {"sizes", "fractions", "polydispersity"}  -- the size mixture's
+for _, name in ipairs(bagnold.parameters) do
+  local row, seen = bagnold.parameter[name], false
+  local option = row.option:match("^[^.]+")  -- friction, of friction.mu
+  for _, k in ipairs(M.model_keys) do seen = seen or k == option end
+  if row.model and name ~= "dt" and not seen then M.model_keys[#M.model_keys + 1] = option end
+end
+
+function M.model_options(o, t)
+  for _, k in ipairs(M.model_keys) do t[k] = o[k] end
+  return t
+end
 
 -- A sweep's or record's friction: mu and kt, or nil for none (mu = 0).
 function M.friction_of(o)

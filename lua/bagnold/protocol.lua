@@ -164,12 +164,12 @@ function M.ladder(o)
   return results
 end
 
+-- a sweep's own options, and its model's (points.model_options)
 local sweep_keys = {N = true, phi = true, Q = true, rates = true, runs = true, strain = true,
-                    seed = true, measure = true, on_run = true, ratio = true, alpha = true,
-                    sizes = true, fractions = true, polydispersity = true,
-                    dt = true, out = true, overwrite = true, checkpoint = true, compact = true,
-                    tag = true, dissipation = true, dynamics = true, pressure = true,
-                    pressure_time = true, friction = true}
+                    seed = true, measure = true, on_run = true, dt = true, out = true,
+                    overwrite = true, checkpoint = true, compact = true, tag = true,
+                    pressure = true}
+for _, k in ipairs(points.model_keys) do sweep_keys[k] = true end
 local directory_keys = {out = true, overwrite = true, checkpoint = true, compact = true}
 
 -- The step of a chain: the sweep's dt (a number, a rule's name "paper" or
@@ -206,11 +206,9 @@ end
 
 -- The options of a chain's random start, for bagnold.system (and its check).
 local function chain_options(o, chain, rates)
-  return {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1], seed = chain.seed,
-          ratio = o.ratio, alpha = o.alpha, dt = M.dt_of(o, chain),
-          sizes = o.sizes, fractions = o.fractions, polydispersity = o.polydispersity,
-          dissipation = o.dissipation, dynamics = o.dynamics, pressure = chain.pressure,
-          pressure_time = o.pressure_time, friction = o.friction}
+  return points.model_options(o, {N = o.N, phi = chain.phi, Q = chain.Q, rate = rates[1],
+                                  seed = chain.seed, dt = M.dt_of(o, chain),
+                                  pressure = chain.pressure})
 end
 
 local function chain_start(o, chain, rates)
@@ -357,7 +355,6 @@ end
 -- law or dynamics was recorded ran the paper's), and every part of the
 -- measurement's plan (strain, discard, sampling, targets, max_strain).
 -- kind is "run" (m from store:read) or "checkpoint" (from store:resume).
-local model_defaults = {dissipation = "CD_n", dynamics = "inertial"}
 local function check_plan(kind, name, m, info, strain, max_strain, mo, store, physics)
   local function differs(what, have, want)
     local remedy = kind == "checkpoint"
@@ -368,13 +365,20 @@ local function check_plan(kind, name, m, info, strain, max_strain, mo, store, ph
                         kind == "checkpoint" and "the interrupted run" or "run", name,
                         store.dir, what, tostring(have), tostring(want), remedy), 0)
   end
-  for _, k in ipairs{info.pressure and "pressure" or "phi", "Q", "rate", "N", "seed"} do
-    if m[k] ~= info[k] then differs(k, m[k], info[k]) end
+  for _, k in ipairs(bagnold.parameters) do  -- the point's, phi measured at a pressure
+    local row = bagnold.parameter[k]
+    if row.point and not (k == "phi" and info.pressure) and m[k] ~= info[k] then
+      differs(k, m[k], info[k])
+    end
   end
-  for _, k in ipairs{"ratio", "alpha", "dt", "skin", "dissipation", "dynamics", "pressure_time",
-                     "friction_mu", "friction_kt"} do
-    local have = m[k] or model_defaults[k]
-    if physics[k] ~= nil and have ~= physics[k] then differs(k, have, physics[k]) end
+  for _, k in ipairs(bagnold.parameters) do  -- the model's
+    local have = m[k]
+    if have == nil and type(bagnold.parameter[k].default) == "string" then  -- a law, dynamics
+      have = bagnold.parameter[k].default  -- not recorded before there was a choice
+    end
+    if bagnold.parameter[k].model and physics[k] ~= nil and have ~= physics[k] then
+      differs(k, have, physics[k])
+    end
   end
   -- the sizes: a size mixture's text, or none (the ratio rule, compared above)
   if m.mixture ~= physics.mixture then

@@ -7,7 +7,7 @@ local E = check.check_error
 
 E("unknown option 'phj'", bagnold.system, {N = 64, phj = 0.8})
 E("known: N, phi, Q", bagnold.system, {N = 64, phi = 0.8, typo = 1})
-E("'N' and 'phi' are required", bagnold.system, {N = 64})
+E("option 'phi' (the packing fraction) is required", bagnold.system, {N = 64})
 E("N = 63", bagnold.system, {N = 63, phi = 0.8})
 E("N = 1", bagnold.system, {N = 1, phi = 0.8})
 E("N = 64.5", bagnold.system, {N = 64.5, phi = 0.8})

@@ -16,10 +16,10 @@ local function with(extra) return check.with(base, extra) end
 
 -- the options
 E("friction: unknown option 'muu' (known: mu, kt)", bagnold.system, with{friction = {muu = 0.5}})
-E("mu, the Coulomb coefficient, is required", bagnold.system, with{friction = {kt = 0.5}})
+E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {kt = 0.5}})
 E("must be a table", bagnold.system, with{friction = 0.5})
-E("friction mu = -1", bagnold.system, with{friction = {mu = -1}})
-E("friction kt = 0", bagnold.system, with{friction = {mu = 0.5, kt = 0}})
+E("friction.mu = -1", bagnold.system, with{friction = {mu = -1}})
+E("friction.kt = 0", bagnold.system, with{friction = {mu = 0.5, kt = 0}})
 E("too stiff for the default step", bagnold.system, with{friction = {mu = 0.5, kt = 20}})
 E("friction needs inertial dynamics", bagnold.system,
   with{friction = {mu = 0.5}, dissipation = "RD0", dynamics = "overdamped"})

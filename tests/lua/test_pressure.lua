@@ -133,7 +133,7 @@ E("the flow has no dense steady state", function()
 end)
 
 -- misuse
-E("pressure = -1: must be > 0", bagnold.system, {N = 16, phi = 0.5, pressure = -1})
+E("pressure = -1: the imposed pressure must be > 0", bagnold.system, {N = 16, phi = 0.5, pressure = -1})
 do  -- a relaxation time is kept for a barostat switched on later, at rate 0 too
   local sys <close> = bagnold.system{N = 16, phi = 0.5, pressure_time = 10}
   check.eq(sys.pressure_time, 10, "pressure_time kept without a pressure")
