@@ -92,8 +92,7 @@ end
 -- The name of step `gamma0` of a chain.
 function M.run_name(o, phi, gamma0)
   local _, physics = bagnold.check_system(system_options(o, phi))
-  local model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
-                                mixture = physics.mixture, friction = o.friction}
+  local model = points.model_of(points.model_options(o, {mixture = physics.mixture}))
   return string.format("N%d_phi%.6g_Q%.6g_osc%.6g_T%.6g%s%s%s", o.N, phi, o.Q or 1, gamma0,
                        o.period, o.flow == "affine" and "_affine" or "",
                        model ~= "" and "_" .. model or "",

@@ -26,6 +26,7 @@
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
 --                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
 --                        with friction "mu0.5" ("CDt_mu0.5", "mu0.5_kt0.5" for kt other than 1/3),
+--                        a model parameter newer than names with its value ("body_force0.01"),
 --                        and a size mixture's label last ("CDt_mu0.5_flat0.2", mixture_label)
 --   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
 --                        friction_mu, friction_kt; nil for none (mu = 0)
@@ -73,6 +74,13 @@ end
 -- part of run names and point keys: "" for the paper's (CD_n, inertial,
 -- frictionless, bidisperse), else the law and, if overdamped, the dynamics
 -- ("RD0", "RD0_overdamped"), the friction ("mu0.5") and the mixture ("flat0.2").
+-- The model parameters that names said before the table of parameters
+-- (above), that points group by (alpha, ratio, dt), or that names leave
+-- out on purpose (skin, numerics; pressure_time, a barostat's time). Any
+-- other, newer, is labelled with its value where it is not its default.
+local in_names = {dissipation = true, dynamics = true, friction_mu = true, friction_kt = true,
+                  ratio = true, alpha = true, dt = true, skin = true, pressure_time = true}
+
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
@@ -84,6 +92,17 @@ function M.model_of(o)
   if mu then  -- frictionless models are named as they were
     local part = string.format("mu%.6g", mu) .. (kt ~= default_kt and string.format("_kt%.6g", kt) or "")
     model = model == "" and part or model .. "_" .. part
+  end
+  for _, name in ipairs(bagnold.parameters) do  -- a newer model parameter: "name0.5"
+    local row = bagnold.parameter[name]
+    if row.model and not in_names[name] then
+      local group, field = row.option:match("^([^.]+)%.(.+)$")  -- a field of a table option
+      local v = group and type(rawget(o, group)) == "table" and o[group][field] or o[name]
+      if v ~= nil and v ~= row.default then
+        local part = name .. (type(v) == "number" and string.format("%.6g", v) or tostring(v))
+        model = model == "" and part or model .. "_" .. part
+      end
+    end
   end
   local sizes = M.mixture_label(o.mixture)
   if sizes ~= "" then model = model == "" and sizes or model .. "_" .. sizes end

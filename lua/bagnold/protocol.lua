@@ -310,8 +310,7 @@ function M.chains(o)
         local _, physics = bagnold.check_system(chain_options(o, chain, rates))
         for j = #chains - runs + 1, #chains do  -- seeds apart, one model
           chains[j].physics = physics
-          chains[j].model = points.model_of{dissipation = o.dissipation, dynamics = o.dynamics,
-                                            friction = o.friction, mixture = physics.mixture}
+          chains[j].model = points.model_of(points.model_options(o, {mixture = physics.mixture}))
         end
         for _, rate in ipairs(rates) do
           local strain, every = rung_plan(o, mo, chain, rate)
