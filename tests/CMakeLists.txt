@@ -203,3 +203,7 @@ set_tests_properties(example PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "B_p
 add_test(NAME house.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/house/test_layers.py
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(house.layers PROPERTIES LABELS house)
+# and the calls, read from the objects: no loop, none from a layer below
+add_test(NAME house.calls COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/house/test_calls.py
+         ${PROJECT_BINARY_DIR})
+set_tests_properties(house.calls PROPERTIES LABELS house)

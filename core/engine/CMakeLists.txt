@@ -1,7 +1,7 @@
 # core/engine: disks, box, laws, neighbour lists, forces, steppers, the
 # barostat. Sees only itself and the public headers.
 add_library(bagnold_engine OBJECT
-  status.c rng.c parameters.c params.c mixture.c timestep.c box.c contact.c neighbors.c near.c angles.c events.c
+  status.c rng.c params.c mixture.c timestep.c box.c contact.c neighbors.c near.c angles.c events.c
   system.c forces.c friction.c steppers.c step.c verlet.c overdamped.c integrate.c barostat.c stress.c
   collide.c hooks.c)
 target_compile_options(bagnold_engine PRIVATE ${BAGNOLD_WARNINGS})

@@ -6,6 +6,11 @@
 #include <bagnold/observe.h>
 #include "stress.h"
 
+double bg_params_pressure_time(const bg_params *p)
+{
+    return p->pressure_time > 0.0 ? p->pressure_time : 10.0 / p->rate;
+}
+
 /* The work since the last reading into box_work, by the trapezoid rule in
  * p_el, which is p_el now. */
 static void book_work(bg_system *s, double p_el)

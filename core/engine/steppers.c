@@ -5,13 +5,14 @@
 
 #include "mixture.h"
 #include "overdamped.h"
+#include "timestep.h"
 #include "verlet.h"
 
 /* Inertial: the paper's heuristic step, or the accurate one (timestep.c). */
 static double inertial_dt(const bg_params *p)
 {
     if (p->dt_rule == BG_DT_ACCURATE)
-        return bg_params_accurate_dt(p);
+        return bg_timestep_accurate(p);
     if (p->mixture.rule == BG_SIZES_RATIO)
         return bg_params_default_dt(p->Q);
     return bg_params_default_dt(p->Q) * bg_mixture_step_scale(p);  /* disks below d = 1 */
@@ -33,4 +34,22 @@ const bg_dynamics_type bg_dynamics_types[BG_DYNAMICS_COUNT] = {
 const char *bg_integrator_name(bg_dynamics d)
 {
     return bg_dynamics_types[d].integrator;
+}
+
+/* The public step rules, for p's dynamics (params.h). */
+double bg_params_step(const bg_params *p)
+{
+    if (p->dt > 0.0)
+        return p->dt;
+    return bg_dynamics_types[p->dynamics].default_dt(p);
+}
+
+double bg_params_safe_dt(const bg_params *p)
+{
+    return bg_timestep_safe(p, bg_dynamics_types[p->dynamics].massless);
+}
+
+double bg_params_accurate_dt(const bg_params *p)
+{
+    return bg_dynamics_types[p->dynamics].massless ? 0.0 : bg_timestep_accurate(p);
 }

@@ -101,7 +101,7 @@
 
 #include "contact.h"
 #include "mixture.h"
-#include "steppers.h"
+#include "timestep.h"
 
 #include <math.h>
 
@@ -120,7 +120,7 @@ static double smallest_d2(const bg_params *p)
     return d_min * d_min;
 }
 
-double bg_params_safe_dt(const bg_params *p)
+double bg_timestep_safe(const bg_params *p, int massless)
 {
     const double m_red = BG_PI / 4.0;  /* two small disks: the smallest reduced mass */
     double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
@@ -133,7 +133,7 @@ double bg_params_safe_dt(const bg_params *p)
     /* a mixture's two smallest disks, of d_min: the mass ~ d^2, the
      * stiffness k_e/d^2 (d2 = 1 exactly for the ratio rule) */
     const double d2 = smallest_d2(p), m_small = m_red * d2, k_small = k / d2;
-    if (bg_dynamics_types[p->dynamics].massless)  /* the pair's overlap relaxes at rate 2k/k_d */
+    if (massless)  /* the pair's overlap relaxes at rate 2k/k_d */
         return 0.5 / (2.0 * k_small / kd);
     /* the pair's damping rate: its dashpot on the reduced mass, or each
      * disk's drag (RD_0) on its own mass, pi/2 for a small disk (the
@@ -288,15 +288,15 @@ static double round_down(double h)
     return floor(h / scale) * scale;
 }
 
-double bg_params_accurate_dt(const bg_params *p)
+double bg_timestep_accurate(const bg_params *p)
 {
     if (!(p->Q > 0.0) || isinf(p->Q) || !bg_dissipation_laws[p->law].accurate_dt
-        || p->alpha != 2.0 || bg_dynamics_types[p->dynamics].massless)
+        || p->alpha != 2.0)
         return 0.0;
     double q_lo, q_hi;
     if (bg_params_accurate_window(p, &q_lo, &q_hi))
         return 0.0;
-    const double cap = fmin(0.2 * p->Q, bg_params_safe_dt(p));
+    const double cap = fmin(0.2 * p->Q, bg_timestep_safe(p, 0));
     if (meets(p, cap))
         return cap;
     double lo = cap * 1e-6, hi = cap;  /* meets(lo): the errors vanish as h^2 */

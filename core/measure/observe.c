@@ -4,6 +4,7 @@
 #include <bagnold/observe.h>
 
 #include "clusters.h"
+#include "stress.h"
 #include "system_impl.h"
 
 void bg_observe(const bg_system *s, bg_sample *out)

@@ -60,9 +60,6 @@ typedef struct bg_sample {
 /* Observes s now, with its current velocities. */
 void bg_observe(const bg_system *s, bg_sample *out);
 
-/* The same without the clusters: what a barostat reads at its steps. */
-void bg_observe_stress(const bg_system *s, bg_sample *out);
-
 /* Pressure (xx + yy)/2, shear stress -xy, anisotropy (xx - yy)/2. */
 static inline double bg_tensor_pressure(bg_tensor t) { return 0.5 * (t.xx + t.yy); }
 static inline double bg_tensor_shear(bg_tensor t) { return -t.xy; }

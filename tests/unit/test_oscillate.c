@@ -21,6 +21,7 @@
 #include <string.h>
 #include "check.h"
 #include "integrate.h"
+#include "stress.h"
 #include <bagnold/observe.h>
 #include <bagnold/oscillate.h>
 #include "system_impl.h"
