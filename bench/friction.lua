@@ -5,7 +5,7 @@
 -- Prints p, sigma and Z with their block-averaged errors.
 local a = bagnold.args{seed = 7, warm = 10, strain = 200}
 local sys <close> = bagnold.system{N = 512, phi = 0.70, Q = 1, rate = 0.01, dt = 0.02,
-                                   seed = a.seed, friction = {mu = 0.5, kt = 1 / 3}}
+                                   seed = a.seed, friction = {mu = 0.5, stiffness = 1 / 3}}
 sys:run{strain = a.warm}
 local m = sys:measure{strain = a.strain, every = 0.01, discard = 0}
 print(string.format("bagnold  p = %.5e +- %.1e  sigma = %.5e +- %.1e  Z = %.4f +- %.4f  "

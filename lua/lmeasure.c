@@ -366,7 +366,7 @@ static void warn_window(const bg_system *s, const saving *sv, const bg_measureme
     else if (unknown[0] && bg_progress_verbose())
         bg_warn("measure: %s: the window (%.3g strain) is too short "
                 "for its samples' correlations, and the errors of %s are unknown (NaN): "
-                "measure longer", who, m->q[BG_Q_measured].mean - m->q[BG_Q_discard].mean,
+                "measure longer", who, m->q[BG_Q_measured].mean - m->q[BG_Q_discarded].mean,
                 unknown);
     if (m->q[BG_Q_target_met].mean == 0)
         bg_warn("measure: %s did not reach its target errors in the "

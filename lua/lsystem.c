@@ -186,7 +186,16 @@ static void read_parameter(lua_State *L, int t, const char *who, int k, bg_param
 {
     const bg_parameter *r = &bg_parameters[k];
     const char *dot = strchr(r->option, '.'), *key = dot ? dot + 1 : r->option;
-    const int type = lua_getfield(L, t, key);
+    int type = lua_getfield(L, t, key);
+    if (type == LUA_TNIL && r->was) {  /* the option's earlier name */
+        const char *then = strchr(r->was, '.') ? strchr(r->was, '.') + 1 : r->was;
+        lua_pop(L, 1);
+        type = lua_getfield(L, t, then);
+        if (type != LUA_TNIL) {
+            bg_lua_deprecated(r->was, r->option, r->meaning);
+            key = then;
+        }
+    }
     const lua_Integer whole = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
     lua_pop(L, 1);
     if (type == LUA_TNIL)
@@ -227,12 +236,15 @@ static int option_group(lua_State *L, int idx, const char *who, const char *tabl
         lua_pop(L, 1);
         return 0;
     }
-    const char *keys[MAX_PARAMETERS + 1];
+    const char *keys[2 * MAX_PARAMETERS + 1];  /* the fields, and their earlier names */
     const size_t len = strlen(table);
     int n = 0;
     for (int k = 0; k < bg_nparameters; k++)
-        if (!strncmp(bg_parameters[k].option, table, len) && bg_parameters[k].option[len] == '.')
+        if (!strncmp(bg_parameters[k].option, table, len) && bg_parameters[k].option[len] == '.') {
             keys[n++] = bg_parameters[k].option + len + 1;
+            if (bg_parameters[k].was)  /* an earlier name, still read */
+                keys[n++] = strchr(bg_parameters[k].was, '.') + 1;
+        }
     keys[n] = NULL;
     char sub[128];
     snprintf(sub, sizeof sub, "%.64s: %s", who, table);
@@ -405,7 +417,12 @@ static int measurement_index(lua_State *L)
 {
     if (lua_type(L, 2) != LUA_TSTRING)
         return 0;
-    const char *k = lua_tostring(L, 2);
+    const char *k = lua_tostring(L, 2), *now = bg_store_name_now(k);
+    if (strcmp(now, k)) {  /* a field's earlier name (store.h) */
+        bg_lua_deprecated(k, now, "renamed so that no two things share a name");
+        lua_getfield(L, 1, now);
+        return 1;
+    }
     for (int i = 0; optional_fields[i]; i++)
         if (!strcmp(k, optional_fields[i]))
             return 0;
@@ -505,7 +522,7 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     lua_setfield(L, -2, "dynamics");
     if (bg_system_params(s)->friction_mu > 0) {  /* frictionless measurements are as before */
         set_number(L, "friction_mu", bg_system_params(s)->friction_mu);
-        set_number(L, "friction_kt", bg_system_params(s)->friction_kt);
+        set_number(L, "friction_stiffness", bg_system_params(s)->friction_stiffness);
     }
     /* what sys:measure returns, whole: a field it lacks is a typo (records
      * read back from a store stay plain tables: older files lack fields
@@ -665,6 +682,17 @@ static const luaL_Reg methods[] = {
     {NULL, NULL},
 };
 
+/* __index of sys.friction: its fields' earlier names, with a warning. */
+static int friction_earlier(lua_State *L)
+{
+    if (lua_type(L, 2) == LUA_TSTRING && !strcmp(lua_tostring(L, 2), "kt")) {
+        bg_lua_deprecated("friction.kt", "friction.stiffness", "CD_t's dashpot is k_t too");
+        lua_getfield(L, 1, "stiffness");
+        return 1;
+    }
+    return 0;
+}
+
 static int has_method(lua_State *L, const char *k)
 {
     luaL_getmetatable(L, BG_SYSTEM_META);
@@ -722,12 +750,16 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
     else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
-    else if (!strcmp(k, "friction")) {  /* {mu, kt}, or nil: frictionless */
+    else if (!strcmp(k, "friction")) {  /* {mu, stiffness}, or nil: frictionless */
         const bg_params *p = bg_system_params(s);
         if (p->friction_mu > 0) {
             lua_createtable(L, 0, 2);
             set_number(L, "mu", p->friction_mu);
-            set_number(L, "kt", p->friction_kt);
+            set_number(L, "stiffness", p->friction_stiffness);
+            lua_createtable(L, 0, 1);  /* sys.friction.kt, the earlier name */
+            lua_pushcfunction(L, friction_earlier);
+            lua_setfield(L, -2, "__index");
+            lua_setmetatable(L, -2);
         } else {
             lua_pushnil(L);
         }

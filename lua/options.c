@@ -1,5 +1,6 @@
 /* options.c — checked access to Lua options tables. */
 #include "options.h"
+#include "printable.h"
 
 #include <lauxlib.h>
 #include <stdarg.h>
@@ -128,4 +129,16 @@ int bg_lua_estimating(lua_State *L)
              && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
     lua_settop(L, top);
     return on;
+}
+
+void bg_lua_deprecated(const char *old, const char *now, const char *why)
+{
+    static const char *warned[16];  /* the names warned of, by address: literals or rows */
+    static int n = 0;
+    for (int k = 0; k < n; k++)
+        if (!strcmp(warned[k], old))
+            return;
+    if (n < 16)
+        warned[n++] = old;
+    bg_warn("'%s' is called '%s' now (%s): read as '%s'; this name will go", old, now, why, now);
 }

@@ -20,6 +20,11 @@ int bg_options_has(lua_State *L, int idx, const char *key);
 const char *bg_options_string(lua_State *L, int idx, const char *who, const char *key,
                               const char *def);
 
+/* A name that scripts or files used before and that is called `now`
+ * today: warns once per process (naming both and why), so that a script
+ * keeps running and its author learns the new name. */
+void bg_lua_deprecated(const char *old, const char *now, const char *why);
+
 #endif
 
 /* Registers metatable `meta` with its metamethods and, under __methods,

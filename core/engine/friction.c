@@ -34,7 +34,7 @@ void bg_friction_inertia(bg_system *s)
 bg_status bg_friction_setup(bg_system *s)
 {
     s->mu = s->params.friction_mu;
-    s->ktan = s->mu > 0.0 ? s->params.friction_kt : 0.0;
+    s->ktan = s->mu > 0.0 ? s->params.friction_stiffness : 0.0;
     if (s->mu == 0.0 || s->spin)
         return BG_OK;
     bg_status st = alloc_spin(s);

@@ -11,7 +11,7 @@
  * R turns the xi of the last step into the tangent plane of this one,
  * keeping |xi| (a contact that rolls round its partner carries its spring
  * along). The force on i is
- *   f_t = -k_t xi,  k_t = kt k_e / d_ij^2   (kt: params' friction_kt),
+ *   f_t = -k_t xi,  k_t = kt k_e / d_ij^2   (kt: params' friction_stiffness),
  * the normal stiffness of the harmonic law times kt, and where
  * |f_t| > mu |f_n|, f_n the whole normal force (elastic and dashpot), xi
  * is shortened to |k_t xi| = mu |f_n|: the contact slides, and the

@@ -30,51 +30,53 @@ static int ratio_rule(const bg_params *p) { return p->mixture.rule == BG_SIZES_R
 #define BIG 9007199254740992.0  /* 2^53 */
 #define UNNAMED NULL, NULL, NULL  /* a row not NAMED has no names */
 
-/* A new parameter is a row: its name, option, kind, field, default, range,
- * flags, what 0 means, when in effect, as recorded, unit and meaning. */
+/* A new parameter is a row: its name, option, the option's earlier name,
+ * kind, field, default, range, flags, what 0 means, when in effect, as
+ * recorded, unit and meaning. */
 const bg_parameter bg_parameters[] = {
-    {"N", "N", BG_PARAM_COUNT, AT(N), 0, 2, 1 << 28,
+    {"N", "N", NULL, BG_PARAM_COUNT, AT(N), 0, 2, 1 << 28,
      BG_PARAM_REQUIRED | BG_PARAM_POINT | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "1",
      "the number of disks", UNNAMED},
-    {"phi", "phi", BG_PARAM_REAL, AT(phi), 0, 0, 1,
+    {"phi", "phi", NULL, BG_PARAM_REAL, AT(phi), 0, 0, 1,
      OPEN_LO | BG_PARAM_REQUIRED | BG_PARAM_POINT | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "1",
      "the packing fraction", UNNAMED},
-    {"Q", "Q", BG_PARAM_REAL, AT(Q), 1, 0, INFINITY,  /* inf: elastic collisions */
+    {"Q", "Q", NULL, BG_PARAM_REAL, AT(Q), 1, 0, INFINITY,  /* inf: elastic collisions */
      OPEN_LO | BG_PARAM_POINT | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "1",
      "the collision elasticity tau_d / tau_e", UNNAMED},
-    {"rate", "rate", BG_PARAM_REAL, AT(rate), 0, 0, INFINITY,
+    {"rate", "rate", NULL, BG_PARAM_REAL, AT(rate), 0, 0, INFINITY,
      OPEN_HI | BG_PARAM_POINT | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "tau_e-1",
      "the strain rate", UNNAMED},
-    {"seed", "seed", BG_PARAM_SEED, AT(seed), 1, 0, BIG, BG_PARAM_POINT, NULL, NULL, NULL, "1",
+    {"seed", "seed", NULL, BG_PARAM_SEED, AT(seed), 1, 0, BIG, BG_PARAM_POINT, NULL, NULL, NULL, "1",
      "the seed of the random start", UNNAMED},
-    {"pressure", "pressure", BG_PARAM_REAL, AT(pressure), 0, 0, INFINITY,
+    {"pressure", "pressure", NULL, BG_PARAM_REAL, AT(pressure), 0, 0, INFINITY,
      OPEN | BG_PARAM_POINT, "constant volume", has_pressure, NULL, "m_0 tau_e-2",
      "the imposed pressure", UNNAMED},
-    {"ratio", "ratio", BG_PARAM_REAL, AT(ratio), 1.4, 1, 10,
+    {"ratio", "ratio", NULL, BG_PARAM_REAL, AT(ratio), 1.4, 1, 10,
      BG_PARAM_MODEL | BG_PARAM_FORMAT_1, NULL, ratio_rule, NULL, "1",
      "the diameter ratio d_b / d_s", UNNAMED},
-    {"alpha", "alpha", BG_PARAM_REAL, AT(alpha), 2, 1, 10,
+    {"alpha", "alpha", NULL, BG_PARAM_REAL, AT(alpha), 2, 1, 10,
      OPEN_LO | BG_PARAM_MODEL | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "1",
      "the elastic exponent", UNNAMED},
-    {"dt", "dt", BG_PARAM_REAL, AT(dt), 0, 0, INFINITY,
+    {"dt", "dt", NULL, BG_PARAM_REAL, AT(dt), 0, 0, INFINITY,
      OPEN | BG_PARAM_MODEL | BG_PARAM_FORMAT_1, "the step derived from Q", NULL, bg_params_step,
      "tau_e", "the time step", UNNAMED},
-    {"skin", "skin", BG_PARAM_REAL, AT(skin), 0.3, 0, 5,
+    {"skin", "skin", NULL, BG_PARAM_REAL, AT(skin), 0.3, 0, 5,
      OPEN_LO | BG_PARAM_MODEL | BG_PARAM_FORMAT_1, NULL, NULL, NULL, "d_s",
      "the neighbour-list skin", UNNAMED},
-    {"dissipation", "dissipation", BG_PARAM_NAMED, AT(law), BG_CDN, 0, BG_LAW_COUNT - 1,
+    {"dissipation", "dissipation", NULL, BG_PARAM_NAMED, AT(law), BG_CDN, 0, BG_LAW_COUNT - 1,
      BG_PARAM_MODEL, NULL, NULL, NULL, "", "the dissipation law", law_name, bg_law_from_name,
      bg_law_names},
-    {"dynamics", "dynamics", BG_PARAM_NAMED, AT(dynamics), BG_INERTIAL, 0,
+    {"dynamics", "dynamics", NULL, BG_PARAM_NAMED, AT(dynamics), BG_INERTIAL, 0,
      BG_DYNAMICS_COUNT - 1, BG_PARAM_MODEL, NULL, NULL, NULL, "", "the equations of motion",
      dynamics_name, bg_dynamics_from_name, bg_dynamics_names},
-    {"pressure_time", "pressure_time", BG_PARAM_REAL, AT(pressure_time), 0, 0, INFINITY,
+    {"pressure_time", "pressure_time", NULL, BG_PARAM_REAL, AT(pressure_time), 0, 0, INFINITY,
      OPEN | BG_PARAM_MODEL, "ten strain units, 10 / rate", has_pressure,
      bg_params_pressure_time, "tau_e", "the barostat's relaxation time", UNNAMED},
-    {"friction_mu", "friction.mu", BG_PARAM_REAL, AT(friction_mu), 0, 0, 100,
+    {"friction_mu", "friction.mu", NULL, BG_PARAM_REAL, AT(friction_mu), 0, 0, 100,
      BG_PARAM_REQUIRED | BG_PARAM_MODEL, NULL, has_friction, NULL, "1",  /* in its table */
      "the Coulomb coefficient", UNNAMED},
-    {"friction_kt", "friction.kt", BG_PARAM_REAL, AT(friction_kt), BG_FRICTION_KT, 0, 100,
+    {"friction_stiffness", "friction.stiffness", "friction.kt", BG_PARAM_REAL,
+     AT(friction_stiffness), BG_FRICTION_KT, 0, 100,
      OPEN_LO | BG_PARAM_MODEL, NULL, has_friction, NULL, "1",
      "the tangential stiffness over the normal one", UNNAMED},
 };
@@ -309,7 +311,7 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
     if (p->friction_mu > 0.0 && p->dt == 0.0 && bg_params_step(p) > bg_params_safe_dt(p))
         FAIL("friction.kt = %g: the tangential springs are too stiff for the default step "
-             "%g (safe: %.3g): give dt", p->friction_kt, bg_params_step(p),
+             "%g (safe: %.3g): give dt", p->friction_stiffness, bg_params_step(p),
              bg_params_safe_dt(p));
     return BG_OK;
 }

@@ -126,7 +126,7 @@ double bg_timestep_safe(const bg_params *p, int massless)
     double k = fmax(1.0, p->alpha - 1.0);  /* stiffness k_e/d^2 at d = 1, at most
                                             * (alpha - 1) times that up to full overlap */
     if (p->friction_mu > 0.0)  /* a sticking pair's tangential spring acts on m_red / 3 */
-        k = fmax(k, 3.0 * p->friction_kt);
+        k = fmax(k, 3.0 * p->friction_stiffness);
     /* the law's dashpot or drag, whichever it has (contact.h) */
     const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
     const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);

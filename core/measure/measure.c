@@ -214,7 +214,7 @@ static void describe_window(bg_measurement *m, size_t first)
     /* the strain of one sampling interval: samples are `every` steps apart */
     const double per = n >= 2 ? (m->series[n - 1].strain - m->series[0].strain) / (n - 1.0)
                               : NAN;
-    q[BG_Q_discard].mean = per * (double)first;
+    q[BG_Q_discarded].mean = per * (double)first;
     q[BG_Q_measured].mean = per * (double)m->done / (double)m->every;
     q[BG_Q_g].mean = v.g;
     q[BG_Q_n_eff].mean = (double)(n - first) / v.g;

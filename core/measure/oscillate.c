@@ -223,7 +223,7 @@ static void average(const bg_oscillate_opts *o, bg_measurement *m)
     m->q[BG_Q_G_loss] = g.loss;
     m->q[BG_Q_harmonics] = g.harmonics;
     const double path = 4.0 * o->amplitude / (double)o->samples;  /* per sample */
-    m->q[BG_Q_discard] = (bg_estimate){path * (double)m->first, NAN};
+    m->q[BG_Q_discarded] = (bg_estimate){path * (double)m->first, NAN};
     m->q[BG_Q_measured] = (bg_estimate){path * (double)m->nseries, NAN};
     m->q[BG_Q_steady] = (bg_estimate){NAN, NAN};  /* a steady state's verdict: not one */
     m->q[BG_Q_target_met] = (bg_estimate){NAN, NAN};

@@ -319,8 +319,12 @@ static void read_averages(h5_ctx *c, hid_t run, int format, bg_measurement *m)
 {
     hid_t avg = h5_group_open(c, run, "averages");
     for (int q = 0; q < BG_NQUANTITIES && c->status == BG_OK; q++) {
-        const char *name = bg_quantity_names[q];
-        const int there = format == 1 ? h5_exists_attr(avg, name) : h5_exists(avg, name);
+        const char *name = bg_quantity_names[q], *then = bg_store_name_then(name);
+        int there = format == 1 ? h5_exists_attr(avg, name) : h5_exists(avg, name);
+        if (!there && then && (format == 1 ? h5_exists_attr(avg, then) : h5_exists(avg, then))) {
+            name = then;  /* as an earlier version called it */
+            there = 1;
+        }
         if (q >= BG_Q_FIRST_OPTIONAL && !there) {  /* a run from before it was measured */
             m->q[q] = (bg_estimate){NAN, NAN};
         } else if (format == 1) {
@@ -362,7 +366,7 @@ static herr_t add_attr(hid_t loc, const char *name, const H5A_info_t *info, void
     r->attrs = p;
     bg_attr *at = &r->attrs[r->nattrs];
     memset(at, 0, sizeof *at);
-    if (!(at->name = strdup(name)))
+    if (!(at->name = strdup(bg_store_name_now(name))))
         return -1;
     r->nattrs++;
     if (cls == H5T_STRING) {

@@ -333,8 +333,11 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
     int64_t N = h5_read_attr_int(c, g, "N");
     for (int k = 0; k < bg_nparameters; k++) {  /* a newer one absent: its default */
         const bg_parameter *r = &bg_parameters[k];
-        if (r->kind == BG_PARAM_REAL && ((r->flags & BG_PARAM_FORMAT_1) || h5_exists_attr(g, r->name)))
-            bg_parameter_set(&st->params, k, h5_read_attr_double(c, g, r->name));
+        const char *then = bg_store_name_then(r->name), *name = r->name;
+        if (then && !h5_exists_attr(g, name) && h5_exists_attr(g, then))
+            name = then;  /* as an earlier version called it */
+        if (r->kind == BG_PARAM_REAL && ((r->flags & BG_PARAM_FORMAT_1) || h5_exists_attr(g, name)))
+            bg_parameter_set(&st->params, k, h5_read_attr_double(c, g, name));
     }
     h5_read_attr_uint64s(c, g, "seed", &st->params.seed, 0);
     read_law(c, g, &st->params);

@@ -70,7 +70,7 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)") \
     X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)") \
     X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|") \
-    X(discard, "1", "strain discarded as transient before the averaging window") \
+    X(discarded, "1", "strain discarded as transient before the averaging window (older files: discard)") \
     X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
     X(n_eff, "1", "independent samples in the window, samples / g") \
     X(steady, "1", "1 where the transient is at most half the run, the window's error converged and the window does not drift") \
@@ -79,11 +79,11 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
 
 /* The quantities from cl1 on are newer than some stored runs: a file
  * without them reads them as NaN (G_storage, G_loss and harmonics are
- * measured by bg_oscillate only, oscillate.h, and NaN in other runs). From discard on they describe the
+ * measured by bg_oscillate only, oscillate.h, and NaN in other runs). From discarded on they describe the
  * window rather than average a sample (equilibration.h), and have no
  * error (NaN). */
 #define BG_Q_FIRST_OPTIONAL BG_Q_cl1
-#define BG_Q_FIRST_WINDOW BG_Q_discard
+#define BG_Q_FIRST_WINDOW BG_Q_discarded
 
 /* A run whose detected transient is longer than this fraction of it is
  * not steady, nor one whose window's error has not converged (stats.h), nor

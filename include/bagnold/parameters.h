@@ -40,6 +40,9 @@ typedef struct bg_parameter {
     const char *name;     /* as records, tables and bagnold.parameters name it */
     const char *option;   /* the bagnold.system option: "Q"; "friction.mu" for field mu of
                            * the option friction, a table */
+    const char *was;      /* NULL, or the option's earlier name, still read with a
+                           * deprecation warning ("friction.kt"; the store reads the
+                           * records' earlier names, store.h) */
     bg_parameter_kind kind;
     size_t offset;        /* of its field in bg_params */
     double fallback;      /* the default (NAMED: the enum's value) */

@@ -77,7 +77,7 @@ typedef struct bg_params {
      * (default 1/3: for disks, I = m r^2 / 2, the tangential oscillation
      * of a sticking pair then has the normal one's period) */
     double friction_mu;
-    double friction_kt;
+    double friction_stiffness;
     /* the disks' sizes (default: the ratio rule, as ever); last, so that the
      * fields above keep their offsets, and the hot loops their encodings */
     bg_mixture mixture;

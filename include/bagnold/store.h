@@ -22,8 +22,9 @@
  *                                  parameters, clock, RNG as attributes; the
  *                                  disks in memory order, unwrapped, with the
  *                                  neighbour list (slot_*, list_*): what a
- *                                  bit-identical continuation needs; with
- *                                  friction also friction_mu, friction_kt and
+ *                                  bit-identical continuation needs (every
+ *                                  number of the table of parameters,
+ *                                  parameters.h); with friction also
  *                                  slot_spin, slot_spin_acceleration,
  *                                  list_xi_x, list_xi_y, list_slip (a state
  *                                  without them is frictionless)
@@ -206,5 +207,14 @@ bg_status bg_store_agree(const char *dir, const char *key, const char *text, cha
 bg_status bg_store_checkpoint(const char *dir, const char *name, const bg_attr *attrs,
                               size_t nattrs, const bg_measurement *m, const bg_system *s,
                               char *msg, size_t len);
+
+/* Names that files of earlier versions wrote and are called otherwise now
+ * (the strain discarded was "discard", beside the option discard, a
+ * fraction; friction's stiffness ratio "friction_kt", beside CD_t's
+ * dashpot k_t): the current name of a name read from a file (itself if
+ * not renamed), and the earlier name of a current one (NULL if none). A
+ * reader of the store takes an old name as the new. */
+const char *bg_store_name_now(const char *name);
+const char *bg_store_name_then(const char *name);
 
 #endif

@@ -29,7 +29,7 @@
 --                        a model parameter newer than names with its value ("body_force0.01"),
 --                        and a size mixture's label last ("CDt_mu0.5_flat0.2", mixture_label)
 --   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
---                        friction_mu, friction_kt; nil for none (mu = 0)
+--                        friction_mu, friction_stiffness; nil for none (mu = 0)
 --   model_keys           the options of a sweep's model: every model parameter's but the
 --                        step's (bagnold.parameter: friction for friction_mu and _kt) and
 --                        the size mixture's; a sweep sets the point's (N, phi, Q, rate,
@@ -46,7 +46,7 @@ local bagnold = require "bagnold"
 
 local M = {}
 
-local default_kt = bagnold.parameter.friction_kt.default
+local default_kt = bagnold.parameter.friction_stiffness.default
 
 M.model_keys = {"sizes", "fractions", "polydispersity"}  -- the size mixture's
 for _, name in ipairs(bagnold.parameters) do
@@ -65,7 +65,7 @@ end
 function M.friction_of(o)
   local f = rawget(o, "friction")  -- a measurement has no such field (nor may it be asked)
   f = type(f) == "table" and f or {}
-  local mu, kt = f.mu or o.friction_mu, f.kt or o.friction_kt
+  local mu, kt = f.mu or o.friction_mu, f.stiffness or f.kt or o.friction_stiffness
   if not mu or mu == 0 then return nil end
   return mu, kt or default_kt
 end
@@ -78,7 +78,7 @@ end
 -- (above), that points group by (alpha, ratio, dt), or that names leave
 -- out on purpose (skin, numerics; pressure_time, a barostat's time). Any
 -- other, newer, is labelled with its value where it is not its default.
-local in_names = {dissipation = true, dynamics = true, friction_mu = true, friction_kt = true,
+local in_names = {dissipation = true, dynamics = true, friction_mu = true, friction_stiffness = true,
                   ratio = true, alpha = true, dt = true, skin = true, pressure_time = true}
 
 function M.model_of(o)
@@ -159,7 +159,7 @@ function M.combine(records)
                  dissipation = first.dissipation or "CD_n", dynamics = first.dynamics or "inertial",
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}, chi2 = {}}
-  point.friction_mu, point.friction_kt = M.friction_of(first)
+  point.friction_mu, point.friction_stiffness = M.friction_of(first)
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do

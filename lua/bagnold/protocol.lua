@@ -217,7 +217,7 @@ end
 
 -- measure.target names quantities with errors > 0 (not the window's own
 -- numbers), and max_strain is at least a rung's strain, at every rate.
-local window = {discard = true, g = true, n_eff = true, steady = true, target_met = true,
+local window = {discarded = true, g = true, n_eff = true, steady = true, target_met = true,
                 measured = true}
 check_target = function(mo, o, chain, rates)
   local known = {}

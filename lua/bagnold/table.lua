@@ -41,7 +41,7 @@ local function drive_keys(rows, keys)
   for _, k in ipairs(keys) do all[#all + 1] = k end
   if mixed then all[#all + 1] = "mixture" end
   if frictional then
-    for _, k in ipairs{"friction_mu", "friction_kt"} do all[#all + 1] = k end
+    for _, k in ipairs{"friction_mu", "friction_stiffness"} do all[#all + 1] = k end
   end
   if oscillated then
     for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end

@@ -22,12 +22,12 @@ do
   local sys <close> = bagnold.system{N = 256, phi = 0.70, Q = 500, rate = 1e-3, seed = 3}
   local m = sys:measure{strain = 2, discard = "auto"}
   io.stderr:write(string.format("hot Q = 500: discard %.3g of %.3g strain, g = %.3g, n_eff = "
-                                .. "%.3g, steady = %s\n", m.discard, m.measured, m.g, m.n_eff,
+                                .. "%.3g, steady = %s\n", m.discarded, m.measured, m.g, m.n_eff,
                                 tostring(m.steady)))
   check.near(m.measured, 2, 1e-9, "the strain measured")
   -- its relaxation outlasts half the run: the detector, which starts no
   -- window past the half, finds no steady one, and says so
-  check.ok(m.discard > 0 and m.discard <= 0.5 * m.measured + 1e-9, "the discard lies in the half")
+  check.ok(m.discarded > 0 and m.discarded <= 0.5 * m.measured + 1e-9, "the discard lies in the half")
   check.eq(m.steady, false, "a relaxation longer than half the run is not steady")
   local first = mean(m.series.Bp, 1, #m.series.Bp // 4)
   check.ok(m.Bp < first, "the window's B_p lies below the first quarter's, which still relaxes")
@@ -73,7 +73,7 @@ do
   local m = sys:measure{strain = 0.5, target = {Bp = 1e-4}, max_strain = 1.5}
   check.eq(m.target_met, false, "a target out of reach is not met")
   check.near(m.measured, 1.5, 1e-9, "it runs to max_strain")
-  check.near(m.discard, 0.75, 0.5 / 100 + 1e-9, "the half of the grown run (to its 1% grid)")
+  check.near(m.discarded, 0.75, 0.5 / 100 + 1e-9, "the half of the grown run (to its 1% grid)")
 end
 
 -- a ladder passes the target through, rung by rung
@@ -117,14 +117,14 @@ do
   local m = sys:measure{strain = 0.5, discard = "auto", target = {Bp = 0.035}, max_strain = 5,
                         store = store, name = "auto"}
   local back = store:read("auto")
-  for _, q in ipairs{"discard", "g", "n_eff", "steady", "target_met", "measured", "Bp"} do
+  for _, q in ipairs{"discarded", "g", "n_eff", "steady", "target_met", "measured", "Bp"} do
     check.eq(back[q], m[q], "read back: " .. q)
   end
   require("bagnold.table").write(store)
   local f = assert(io.open(dir .. "/out/runs.csv"))
   local head = f:read("l")
   f:close()
-  for _, q in ipairs{"discard", "g", "n_eff", "steady", "target_met"} do
+  for _, q in ipairs{"discarded", "g", "n_eff", "steady", "target_met"} do
     check.ok(("," .. head .. ","):find("," .. q .. ",", 1, true), "runs.csv has " .. q)
   end
   os.execute("rm -rf '" .. dir .. "'")

@@ -1,4 +1,4 @@
--- test_friction.lua — friction = {mu, kt} from Lua (friction.h), run with
+-- test_friction.lua — friction = {mu, stiffness} from Lua (friction.h), run with
 -- -j 2 by ctest: the options checked (an unknown key, a missing mu, what
 -- friction cannot go with), mu = 0 the frictionless model bit for bit,
 -- the parameters in the system, its measurements, the run files, the
@@ -15,12 +15,12 @@ local base = {N = 64, phi = 0.82, Q = 1, rate = 1e-2, seed = 3}
 local function with(extra) return check.with(base, extra) end
 
 -- the options
-E("friction: unknown option 'muu' (known: mu, kt)", bagnold.system, with{friction = {muu = 0.5}})
-E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {kt = 0.5}})
+E("friction: unknown option 'muu' (known: mu, stiffness, kt)", bagnold.system, with{friction = {muu = 0.5}})
+E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {stiffness = 0.5}})
 E("must be a table", bagnold.system, with{friction = 0.5})
 E("friction.mu = -1", bagnold.system, with{friction = {mu = -1}})
-E("friction.kt = 0", bagnold.system, with{friction = {mu = 0.5, kt = 0}})
-E("too stiff for the default step", bagnold.system, with{friction = {mu = 0.5, kt = 20}})
+E("friction.stiffness = 0", bagnold.system, with{friction = {mu = 0.5, stiffness = 0}})
+E("too stiff for the default step", bagnold.system, with{friction = {mu = 0.5, stiffness = 20}})
 E("friction needs inertial dynamics", bagnold.system,
   with{friction = {mu = 0.5}, dissipation = "RD0", dynamics = "overdamped"})
 E("friction with RD_0 is not implemented", bagnold.system,
@@ -33,7 +33,7 @@ end)
 -- mu = 0 is no friction, bit for bit
 do
   local a <close> = bagnold.system(base)
-  local b <close> = bagnold.system(with{friction = {mu = 0, kt = 0.7}})
+  local b <close> = bagnold.system(with{friction = {mu = 0, stiffness = 0.7}})
   check.eq(b.friction, nil, "mu = 0: no friction")
   a:run{strain = 0.2}
   b:run{strain = 0.2}
@@ -46,7 +46,7 @@ end
 -- the parameters where a system and its measurement say them
 local s <close> = bagnold.system(with{friction = {mu = 0.5}})
 check.eq(s.friction.mu, 0.5, "sys.friction.mu")
-check.eq(s.friction.kt, 1 / 3, "kt's default is 1/3")
+check.eq(s.friction.stiffness, 1 / 3, "the stiffness' default is 1/3")
 s:run{strain = 0.5}
 local p = s:pressure()
 check.ok(p.tan.xy ~= 0, "the springs' part of the pressure tensor")
@@ -55,9 +55,10 @@ local sum = p.el.xy + p.dis.xy + p.kin.xy + p.tan.xy
 check.near(p.total.xy, sum, 1e-12 * math.abs(sum), "total = el + dis + kin + tan")
 local m = s:measure{strain = 0.5, every = 0.01}
 check.eq(m.friction_mu, 0.5, "m.friction_mu")
-check.eq(m.friction_kt, 1 / 3, "m.friction_kt")
-local ok, model = bagnold.check_system(with{friction = {mu = 0.5, kt = 0.5}})
-check.ok(ok and model.friction_mu == 0.5 and model.friction_kt == 0.5, "check_system's model")
+check.eq(m.friction_stiffness, 1 / 3, "m.friction_stiffness")
+check.eq(m.friction_kt, 1 / 3, "m.friction_kt, the earlier name, still read (with a warning)")
+local ok, model = bagnold.check_system(with{friction = {mu = 0.5, kt = 0.5}})  -- the earlier name
+check.ok(ok and model.friction_mu == 0.5 and model.friction_stiffness == 0.5, "check_system's model")
 local _, plain = bagnold.check_system(base)
 check.eq(plain.friction_mu, nil, "a frictionless model says nothing of friction")
 
@@ -65,13 +66,13 @@ check.eq(plain.friction_mu, nil, "a frictionless model says nothing of friction"
 local dir = os.tmpname()
 os.remove(dir)
 local sweep = {N = 64, phi = 0.82, Q = {1, 10}, rates = {1e-2}, runs = 1, strain = 0.3,
-               out = dir, friction = {mu = 0.5, kt = 0.5}}
+               out = dir, friction = {mu = 0.5, stiffness = 0.5}}
 local r = protocol.sweep(sweep)
 check.eq(#r.points, 2, "a point per Q")
 for _, pt in ipairs(r.points) do
   check.eq(pt.model, "mu0.5_kt0.5", "the model names its friction")
   check.eq(pt.friction_mu, 0.5, "points carry mu")
-  check.eq(pt.friction_kt, 0.5, "points carry kt")
+  check.eq(pt.friction_stiffness, 0.5, "points carry the stiffness")
 end
 local names = io.popen("ls '" .. dir .. "/runs'"):read("a")
 check.ok(names:find("mu0.5_kt0.5", 1, true), "run names carry the model: " .. names)
@@ -79,10 +80,10 @@ local store = bagnold.open(dir)
 local records = store:runs()
 check.eq(#records, 2, "two runs stored")
 check.eq(records[1].friction_mu, 0.5, "a run file keeps mu")
-check.eq(records[1].friction_kt, 0.5, "a run file keeps kt")
+check.eq(records[1].friction_stiffness, 0.5, "a run file keeps the stiffness")
 for _, csv in ipairs{"summary.csv", "runs.csv"} do
   local head = io.open(dir .. "/" .. csv):read("l")
-  check.ok(head:find("friction_mu", 1, true) and head:find("friction_kt", 1, true),
+  check.ok(head:find("friction_mu", 1, true) and head:find("friction_stiffness", 1, true),
            csv .. " has friction's columns")
 end
 -- a frictionless sweep beside it: its rows say mu_s = 0, not nothing, so
@@ -113,9 +114,25 @@ end
 -- another kt is another model, with other names
 local dir2 = os.tmpname()
 os.remove(dir2)
-sweep.friction, sweep.Q, sweep.out = {mu = 0.5, kt = 0.6}, {1}, dir2
+sweep.friction, sweep.Q, sweep.out = {mu = 0.5, stiffness = 0.6}, {1}, dir2
 local other = protocol.sweep(sweep)
 check.eq(other.points[1].model, "mu0.5_kt0.6", "another kt is another model")
 os.execute("rm -rf '" .. dir2 .. "'")
 os.execute("rm -rf '" .. dir .. "'")
+
+-- files of earlier versions wrote friction_kt and the quantity discard:
+-- data/friction's are read under today's names
+do
+  local committed = bagnold.open(arg[0]:gsub("[^/]*$", "") .. "../../data/friction")
+  local seen = 0
+  for _, r in ipairs(committed:runs()) do
+    if r.friction_mu then
+      seen = seen + 1
+      check.ok(r.friction_stiffness and r.friction_stiffness > 0, r.name .. ": friction_kt read")
+    end
+    check.ok(r.discarded == r.discarded, r.name .. ": discard read as discarded")
+  end
+  check.ok(seen > 0, "data/friction has frictional runs")
+  committed:close()
+end
 check.done()

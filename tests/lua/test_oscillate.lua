@@ -44,7 +44,7 @@ check.eq(sys.strain, strain, "the strain after whole cycles")
 check.eq(sys.rate, 0, "the rate back")
 check.eq(sys.steps - steps, 3 * math.ceil(1000 / (64 * sys.dt) - 1e-9) * 64, "whole cycles of steps")
 check.near(m.measured, 4 * 1e-3 * 3, 1e-15, "the strain path")
-check.near(m.discard, 4 * 1e-3, 1e-15, "the path left out")
+check.near(m.discarded, 4 * 1e-3, 1e-15, "the path left out")
 
 -- the store: the run, its record and its state; older records read alike
 local dir = check.tmpdir()

@@ -60,7 +60,7 @@ check.eq(sys.dissipation, bagnold.parameter.dissipation.default, "a law's defaul
 check.eq(sys.pressure_time, nil, "not in effect at constant volume: nil")
 local rough = bagnold.system(check.with(base, {friction = {mu = 0.4}, skin = 0.4, rate = 1e-2}))
 check.eq(rough.friction_mu, 0.4, "a table's field, by its record's name")
-check.eq(rough.friction_kt, bagnold.parameter.friction_kt.default, "kt's default from the table")
+check.eq(rough.friction_stiffness, bagnold.parameter.friction_stiffness.default, "kt's default from the table")
 check.eq(rough.skin, 0.4, "a field that only the table names")
 
 -- check_system's model: the rows marked model and in effect, as recorded
@@ -74,7 +74,7 @@ end
 check.eq(model_rows(base), "alpha dissipation dt dynamics ratio skin", "the paper's model")
 local rows, physics = model_rows(check.with(base, {friction = {mu = 0.3}, pressure = 1e-3,
                                                     rate = 1e-3}))
-check.eq(rows, "alpha dissipation dt dynamics friction_kt friction_mu pressure_time ratio skin",
+check.eq(rows, "alpha dissipation dt dynamics friction_mu friction_stiffness pressure_time ratio skin",
          "friction's and the barostat's in effect")
 check.eq(physics.pressure_time, 10 / 1e-3, "recorded as derived: ten strain units")
 check.eq(physics.dt, bagnold.default_dt(1), "dt recorded as derived")
@@ -87,7 +87,7 @@ local store <close> = bagnold.open(check.tmpdir() .. "/results", "new")
 rough:measure{strain = 0.01, every = 0.001, store = store, name = "rough", info = {skin = 0.4}}
 local record = store:runs()[1]
 for _, name in ipairs{"N", "phi", "Q", "rate", "alpha", "skin", "dt", "friction_mu",
-                      "friction_kt", "seed"} do
+                      "friction_stiffness", "seed"} do
   check.eq(record[name], name == "dt" and rough.dt or rough[name], "the run records " .. name)
 end
 check.eq(record.pressure_time, nil, "and not what is not in effect")

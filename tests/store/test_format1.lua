@@ -87,14 +87,14 @@ if f then
     list[#list + 1] = r
   end
   check.ok(#old >= 585, "data/paper: " .. #old .. " runs of the first campaign read")
-  local window = {"discard", "g", "n_eff", "steady", "target_met", "measured"}
+  local window = {"discarded", "g", "n_eff", "steady", "target_met", "measured"}
   local nan, numbers = 0, 0
   -- unknown: NaN, or nil for a flag (steady, target_met: Lua booleans)
   for _, r in ipairs(old) do
     for _, q in ipairs(window) do nan = nan + ((r[q] == nil or r[q] ~= r[q]) and 1 or 0) end
   end
   for _, r in ipairs(new) do
-    for _, q in ipairs{"discard", "g", "n_eff"} do
+    for _, q in ipairs{"discarded", "g", "n_eff"} do
       numbers = numbers + (r[q] == r[q] and 1 or 0)
     end
     numbers = numbers + (type(r.steady) == "boolean" and 1 or 0)

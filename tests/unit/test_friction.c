@@ -77,7 +77,7 @@ static two collide(double mu, double kt, double vn, double vt, double dt, two *b
     p.Q = INFINITY;
     p.dt = dt;
     p.friction_mu = mu;
-    p.friction_kt = kt;
+    p.friction_stiffness = kt;
     const double d0 = 1.0, d1 = 1.4, dij = 0.5 * (d0 + d1), gap = 1e-6;
     const double m0 = 0.5 * BG_PI * d0 * d0, m1 = 0.5 * BG_PI * d1 * d1, M = m0 + m1;
     double x[2] = {-0.5 * dij - gap, 0.5 * dij + gap}, y[2] = {0.0, 0.0};
@@ -398,7 +398,7 @@ static void same(void)
     p.rate = 1e-2;
     p.seed = 3;
     bg_system *plain = make_system_from(&p);
-    p.friction_kt = 0.7;
+    p.friction_stiffness = 0.7;
     bg_system *zero = make_system_from(&p);
     CHECK(bg_integrate(plain, 3000) == BG_OK);
     CHECK(bg_integrate(zero, 3000) == BG_OK);

@@ -53,7 +53,7 @@ int main(void)
           && !bg_quantity_relative(BG_Q_I) && !bg_quantity_relative(BG_Q_cl2)
           && !bg_quantity_relative(BG_Q_f3) && !bg_quantity_relative(BG_Q_phi));
     /* the window: the paper's half, its g and n_eff, no target */
-    CHECK_NEAR(MEAN(discard), 0.5 * MEAN(measured), 1e-9 * MEAN(measured));
+    CHECK_NEAR(MEAN(discarded), 0.5 * MEAN(measured), 1e-9 * MEAN(measured));
     /* a window of 0.5 strain: its errors mostly unknown (stats.h), and g
      * with them; n_eff = used / g either way */
     CHECK(isnan(MEAN(g)) ? isnan(MEAN(n_eff)) && MEAN(steady) == 0
