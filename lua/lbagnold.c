@@ -194,6 +194,7 @@ static const luaL_Reg functions[] = {
     {"collide", l_collide},
     {"combine", l_combine},
     {"printable", bg_lua_printable},
+    {"check_discard", bg_lua_check_discard},
     {NULL, NULL},
 };
 

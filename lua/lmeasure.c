@@ -542,21 +542,52 @@ static bg_status measure_resumed(lua_State *L, bg_system *s, saving *sv, bg_meas
     return bg_measure_resume(s, &o, m);
 }
 
+/* A discard at idx (F, "auto" or nil) as the core takes it: the fraction,
+ * BG_DISCARD_AUTO or BG_DISCARD_DEFAULT, checked (bg_measure_check_discard);
+ * NAN and a message in msg where it is none. */
+static double to_discard(lua_State *L, int idx, char *msg, size_t len)
+{
+    const int type = lua_type(L, idx);
+    double d = type == LUA_TNIL ? BG_DISCARD_DEFAULT
+               : type == LUA_TNUMBER ? lua_tonumber(L, idx)
+               : type == LUA_TSTRING && !strcmp(lua_tostring(L, idx), "auto") ? BG_DISCARD_AUTO
+               : NAN;
+    if (d != d) {
+        snprintf(msg, len, "discard = %s: must be a fraction in [0, 1) or \"auto\"",
+                 luaL_tolstring(L, idx, NULL));
+        lua_pop(L, 1);
+        return NAN;
+    }
+    return bg_measure_check_discard(d, msg, len) == BG_OK ? d : NAN;
+}
+
 /* measure{discard = F | "auto"}: the fraction, or BG_DISCARD_AUTO. */
 static double read_discard(lua_State *L)
 {
+    char msg[256];
     lua_getfield(L, 2, "discard");
-    const int type = lua_type(L, -1);
-    const int is_auto = type == LUA_TSTRING && !strcmp(lua_tostring(L, -1), "auto");
+    const double d = to_discard(L, -1, msg, sizeof msg);
     lua_pop(L, 1);
-    if (is_auto)
-        return BG_DISCARD_AUTO;
-    if (type == LUA_TSTRING)
-        bg_lua_error(L, "measure: discard must be a fraction in [0, 1) or \"auto\"");
-    double discard = bg_options_number(L, 2, "measure", "discard", 0.5);
-    if (!(discard >= 0 && discard < 1))
-        bg_lua_error(L, "measure: discard = %g: must be in [0, 1), or \"auto\"", discard);
-    return discard;
+    if (d != d)
+        bg_lua_error(L, "measure: %s", msg);
+    return d;
+}
+
+/* bagnold.check_discard(d): true and the fraction the core takes (-1 for
+ * "auto"), or false and the message: the one check, for protocols that
+ * check their options before any work. */
+int bg_lua_check_discard(lua_State *L)
+{
+    char msg[256];
+    const double d = to_discard(L, 1, msg, sizeof msg);
+    if (d != d) {
+        lua_pushboolean(L, 0);
+        lua_pushstring(L, msg);
+        return 2;
+    }
+    lua_pushboolean(L, 1);
+    lua_pushnumber(L, d);
+    return 2;
 }
 
 /* measure{target = {Q = error, ...}, max_strain = M}: the errors per

@@ -8,6 +8,9 @@
 /* Adds run and measure to the bagnold.System methods (after bg_lua_open_system). */
 void bg_lua_open_measure(lua_State *L);
 
+/* bagnold.check_discard(d) (lmeasure.c). */
+int bg_lua_check_discard(lua_State *L);
+
 /* A measurement made by run(s, progress, user, ctx, m) rather than by
  * bg_measure (sys:oscillate, loscillate.c), with measure's store options
  * (store, name, info) read from the table at 2 and measure's end: the

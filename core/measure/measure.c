@@ -505,16 +505,25 @@ static bg_status plan_window(bg_system *s, const bg_measure_opts *o, bg_measurem
     return BG_OK;
 }
 
+bg_status bg_measure_check_discard(double discard, char *msg, size_t len)
+{
+    if ((discard >= 0.0 && discard < 1.0) || discard == BG_DISCARD_AUTO)
+        return BG_OK;
+    snprintf(msg, len, "discard = %g: must be a fraction in [0, 1) (of the samples dropped "
+             "before the window), or \"auto\" (the detector's choice)", discard);
+    return BG_EINVAL;
+}
+
 bg_status bg_measure(bg_system *s, const bg_measure_opts *o, bg_measurement *m)
 {
     memset(m, 0, sizeof *m);
     m->rate = s->params.rate;
     m->N = s->N;
-    if (o->steps < 0 || o->every < 1
-        || !((o->discard >= 0.0 && o->discard < 1.0) || o->discard == BG_DISCARD_AUTO)) {
-        snprintf(s->error, sizeof s->error,
-                 "steps (%lld) must be >= 0, every (%lld) >= 1 and discard (%g) in [0, 1)",
-                 (long long)o->steps, (long long)o->every, o->discard);
+    if (bg_measure_check_discard(o->discard, s->error, sizeof s->error) != BG_OK)
+        return BG_EINVAL;
+    if (o->steps < 0 || o->every < 1) {
+        snprintf(s->error, sizeof s->error, "steps (%lld) must be >= 0 and every (%lld) >= 1",
+                 (long long)o->steps, (long long)o->every);
         return BG_EINVAL;
     }
     m->steps = o->steps;

@@ -132,8 +132,15 @@ struct bg_measurement;
  * from them continues exactly (bg_measure_resume). */
 typedef bg_status (*bg_sample_fn)(void *user, bg_system *s, const struct bg_measurement *m);
 
-/* discard = BG_DISCARD_AUTO: the detector chooses the window. */
+/* discard = BG_DISCARD_AUTO: the detector chooses the window; the paper's
+ * protocol drops the first half, BG_DISCARD_DEFAULT. */
 #define BG_DISCARD_AUTO (-1.0)
+#define BG_DISCARD_DEFAULT 0.5
+
+/* Checks a discard: a fraction in [0, 1) or BG_DISCARD_AUTO; BG_EINVAL and
+ * a message naming it otherwise (the one check, which the Lua layer and
+ * the protocols call before any work). */
+bg_status bg_measure_check_discard(double discard, char *msg, size_t len);
 
 typedef struct bg_measure_opts {
     int64_t steps;     /* length of the run (of its first chunk, with targets) */

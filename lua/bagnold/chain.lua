@@ -52,8 +52,7 @@ function M.check_plan(m, strain, mo, differs)
   -- a run to a target grew by chunks of the strain asked for
   if math.abs(done - strain) > 1.0001 * step + (m.plan_chunk and (m.sample_every or strain / 1000) or 0)
   then differs("strain", done, strain) end
-  local discard = mo.discard or 0.5
-  if discard == "auto" then discard = -1 end  -- BG_DISCARD_AUTO, as the plan records it
+  local _, discard = bagnold.check_discard(mo.discard)  -- as the plan records it (-1: "auto")
   if m.plan_discard ~= discard then
     local function shown(d) return d == -1 and '"auto"' or d end
     differs("discard", shown(m.plan_discard), shown(discard))

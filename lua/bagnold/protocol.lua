@@ -320,11 +320,8 @@ function M.chains(o)
                                 state, Q, rate, strain, tostring(every)), 0)
           end
         end
-        if mo.discard ~= nil and mo.discard ~= "auto" and not (type(mo.discard) == "number"
-                                      and mo.discard >= 0 and mo.discard < 1) then
-          error("sweep: measure.discard must be in [0, 1) or \"auto\", got "
-                .. tostring(mo.discard), 0)
-        end
+        local ok, why = bagnold.check_discard(mo.discard)
+        if not ok then error("sweep: measure." .. why, 0) end
         if (mo.target == nil) ~= (mo.max_strain == nil) then
           error("sweep: measure.target and measure.max_strain go together", 0)
         end

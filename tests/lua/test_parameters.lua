@@ -105,4 +105,13 @@ for _, k in ipairs{"dt", "phi", "Q", "rate", "seed", "N", "pressure", "friction_
 end
 check.eq(points.model_of{skin = 0.5, pressure_time = 3}, "", "numerics are not in names")
 
+-- the discard, checked once in the core for measure and the protocols alike
+check.eq(select(2, bagnold.check_discard(nil)), 0.5, "the paper's half by default")
+check.eq(select(2, bagnold.check_discard("auto")), -1, "auto, as plans record it")
+check.eq(bagnold.check_discard(1), false, "a whole run is no discard")
+check.ok(select(2, bagnold.check_discard("half")):find("discard = half: must be a fraction", 1, true),
+         "a word other than auto")
+E("measure: discard = 1: must be a fraction in [0, 1)", rough.measure, rough,
+  {strain = 0.01, discard = 1})
+
 check.done()

@@ -131,7 +131,7 @@ do
     {{rates = {0}}, "rates must be > 0"},
     {{measure = {evry = 1}}, "unknown option 'evry'"},
     {{measure = {every = 1}}, "measure.every for phi = 0.8, Q = 1, rate = 0.01 must be a strain"},
-    {{measure = {discard = 1}}, "measure.discard must be in [0, 1)"},
+    {{measure = {discard = 1}}, "measure.discard = 1: must be a fraction in [0, 1)"},
     {{on_run = 3}, "on_run must be a function"},
     {{runs = math.maxinteger}, "is more than 1000000 chains"},
   }
