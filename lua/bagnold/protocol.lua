@@ -186,13 +186,11 @@ function M.dt_of(o, chain)
   return dt
 end
 
--- The step a chain integrates with, as a number (its rule's for a name).
-local function step_of(o, chain)
-  local dt = M.dt_of(o, chain)
-  -- a mixture's step follows its sizes (mixture.c): the model's, as derived
-  if chain.physics and chain.physics.mixture then return chain.physics.dt end
-  if dt == "accurate" then return bagnold.accurate_dt(chain.Q, o.ratio) end
-  return type(dt) == "number" and dt or bagnold.default_dt(chain.Q)
+-- The step a chain integrates with, as a number: its model's, as the core
+-- derives it (bagnold.check_system, when M.chains planned it: the step
+-- rules are the core's alone).
+local function step_of(chain)
+  return assert(chain.physics, "a chain planned by protocol.chains").dt
 end
 
 -- The measure options of one rung: its strain (a chunk, with a target),
@@ -493,7 +491,7 @@ end
 -- is left: rungs not finished, and before the first of them the rungs a
 -- compact store must run again for want of the last finished one's state.
 local function chain_steps(o, chain, rates, store)
-  local dt = step_of(o, chain)
+  local dt = step_of(chain)
   local mo = o.measure or {}
   local rung, most = {}, {}
   for k, rate in ipairs(rates) do
@@ -520,7 +518,7 @@ local function estimate_only(who, tasks, out)
   local store = out and bagnold.resuming and results.resumed(who, out) or nil
   for _, t in ipairs(tasks) do
     local steps, runs, max_steps = chain_steps(t.spec, t.chain, t.rates, store)
-    local dt = M.dt_of(t.spec, t.chain) and step_of(t.spec, t.chain)
+    local dt = M.dt_of(t.spec, t.chain) and step_of(t.chain)
     if runs > 0 then
       estimate.add(t.spec.N, t.chain.phi, t.chain.Q, steps, runs, dt, max_steps)
     end
