@@ -396,6 +396,11 @@ static int pmain(lua_State *L)
     lua_pushboolean(L, c->estimate);  /* run and measure count their work instead */
     lua_setfield(L, -2, "estimating");
     lua_pop(L, 1);
+    if (c->estimate) {  /* the listener of their work (bagnold.on_work) */
+        lua_getglobal(L, "require");
+        lua_pushliteral(L, "bagnold.estimate");
+        lua_call(L, 1, 0);
+    }
     lua_createtable(L, c->argc - c->first, 1);  /* arg: the script at 0, its arguments from 1 */
     lua_pushstring(L, c->code ? "-e" : c->script);
     lua_rawseti(L, -2, 0);

@@ -195,6 +195,7 @@ static const luaL_Reg functions[] = {
     {"combine", l_combine},
     {"printable", bg_lua_printable},
     {"check_discard", bg_lua_check_discard},
+    {"on_work", bg_lua_on_work},
     {NULL, NULL},
 };
 

@@ -106,17 +106,30 @@ static int64_t read_every(lua_State *L, bg_system *s, int idx, const span *sp)
     return every < 1 ? 1 : every;
 }
 
-/* Under bagnold run --estimate: adds a run of `steps` to the estimate
- * (bagnold.estimate) and returns 1, so that the caller does no work. */
+#define WORK_LISTENER "bagnold.on_work"  /* the registry's key of the listener */
+
+/* bagnold.on_work(f): f(N, phi, Q, steps, runs, dt, max_steps) hears of
+ * each run and measure's work under bagnold.estimating, which then does
+ * none (the Lua library's bagnold.estimate listens: the bindings call up
+ * to no module). */
+int bg_lua_on_work(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TFUNCTION);
+    lua_settop(L, 1);
+    lua_setfield(L, LUA_REGISTRYINDEX, WORK_LISTENER);
+    return 0;
+}
+
+/* Under bagnold run --estimate: tells the listener of a run of `steps`
+ * and returns 1, so that the caller does no work. */
 static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
                      int64_t max_steps)
 {
     if (!bg_lua_estimating(L))
         return 0;
-    lua_getglobal(L, "require");
-    lua_pushliteral(L, "bagnold.estimate");
-    lua_call(L, 1, 1);
-    lua_getfield(L, -1, "add");
+    if (lua_getfield(L, LUA_REGISTRYINDEX, WORK_LISTENER) != LUA_TFUNCTION)
+        return bg_lua_error(L, "bagnold.estimating is set but no one listens for the work "
+                            "(bagnold.on_work; require \"bagnold.estimate\")");
     lua_pushinteger(L, bg_system_N(s));
     lua_pushnumber(L, bg_system_params(s)->phi);
     lua_pushnumber(L, bg_system_params(s)->Q);
@@ -128,7 +141,6 @@ static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
         lua_pushnil(L);
     lua_pushinteger(L, (lua_Integer)max_steps);
     lua_call(L, 7, 0);
-    lua_pop(L, 1);
     return 1;
 }
 

@@ -8,6 +8,9 @@
 /* Adds run and measure to the bagnold.System methods (after bg_lua_open_system). */
 void bg_lua_open_measure(lua_State *L);
 
+/* bagnold.on_work(f), the listener of --estimate (lmeasure.c). */
+int bg_lua_on_work(lua_State *L);
+
 /* bagnold.check_discard(d) (lmeasure.c). */
 int bg_lua_check_discard(lua_State *L);
 

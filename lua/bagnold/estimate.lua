@@ -25,6 +25,7 @@ function M.add(N, phi, Q, steps, count, dt, max_steps)
                        max_steps = math.max(steps, max_steps or steps)}
   runs = runs + (count or 0)
 end
+bagnold.on_work(M.add)  -- run and measure tell it their work under bagnold.estimating
 
 -- What was added: the runs, and the steps summed over every task (and the
 -- most they may take, max_steps).
