@@ -112,6 +112,8 @@ double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
     case BG_Q_Bs_el:   return bg_tensor_shear(x->el) * b;
     case BG_Q_Bs_dis:  return bg_tensor_shear(x->dis) * b;
     case BG_Q_Bs_kin:  return bg_tensor_shear(x->kin) * b;
+    case BG_Q_Bp_tan:  return bg_tensor_pressure(x->tan) * b;
+    case BG_Q_Bs_tan:  return bg_tensor_shear(x->tan) * b;
     case BG_Q_dp:      return bg_tensor_anisotropy(x->total) * b;
     case BG_Q_dp_el:   return bg_tensor_anisotropy(x->el) * b;
     case BG_Q_dp_dis:  return bg_tensor_anisotropy(x->dis) * b;

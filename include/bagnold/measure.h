@@ -70,6 +70,8 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
     X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)") \
     X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)") \
     X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|") \
+    X(Bp_tan, "1", "tangential part of Bp: friction's springs (0 without friction; NaN in older files)") \
+    X(Bs_tan, "1", "tangential part of Bs: friction's springs, Bs = Bs_el + Bs_dis + Bs_kin + Bs_tan") \
     X(discarded, "1", "strain discarded as transient before the averaging window (older files: discard)") \
     X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
     X(n_eff, "1", "independent samples in the window, samples / g") \

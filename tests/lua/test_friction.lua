@@ -57,6 +57,18 @@ local m = s:measure{strain = 0.5, every = 0.01}
 check.eq(m.friction_mu, 0.5, "m.friction_mu")
 check.eq(m.friction_stiffness, 1 / 3, "m.friction_stiffness")
 check.eq(m.friction_kt, 1 / 3, "m.friction_kt, the earlier name, still read (with a warning)")
+-- the springs' part of the Bagnold coefficients: the four parts make the
+-- whole (to rounding: each is an average of its own samples), and the
+-- tangential part of Bp vanishes (f_t is normal to r)
+check.near(m.Bs, m.Bs_el + m.Bs_dis + m.Bs_kin + m.Bs_tan, 1e-9 * math.abs(m.Bs), "Bs has four parts")
+check.ok(m.Bs_tan > 0, "the springs resist the shear: Bs_tan = " .. m.Bs_tan)
+check.near(m.Bp, m.Bp_el + m.Bp_dis + m.Bp_kin + m.Bp_tan, 1e-9 * m.Bp, "Bp has four parts")
+check.near(m.Bp_tan, 0, 1e-12 * m.Bp, "Bp_tan vanishes")
+do
+  local plain_sys <close> = bagnold.system(base)
+  local n = plain_sys:measure{strain = 0.1, every = 0.01, quiet = true}
+  check.ok(n.Bs_tan == 0 and n.Bp_tan == 0, "no springs, no tangential part")
+end
 local ok, model = bagnold.check_system(with{friction = {mu = 0.5, kt = 0.5}})  -- the earlier name
 check.ok(ok and model.friction_mu == 0.5 and model.friction_stiffness == 0.5, "check_system's model")
 local _, plain = bagnold.check_system(base)
