@@ -37,6 +37,7 @@ static void usage(FILE *f)
             "       %s plot RESULTS [FIGURE ...] [-o DIR] [--tag TAG]   (plot --help: the figures)\n"
             "       %s table RESULTS [--runs] [--tsv] | RESULTS --write\n"
             "       %s export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
+            "       %s export FILE [NAME] --lammps OUT.data\n"
             "       %s --version | --help\n\n"
             "Runs a Lua protocol with the bagnold module loaded (also as the\n"
             "global `bagnold`). ARGS are in `arg`; key=value ARGS are read with\n"
@@ -71,8 +72,9 @@ static void usage(FILE *f)
             "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
             "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
             "file's configurations as extended XYZ, which OVITO opens (and ASE, with\n"
-            "--elements: the species as chemical elements).\n",
-            progname, progname, progname, progname, progname, progname);
+            "--elements: the species as chemical elements), or its last as a LAMMPS\n"
+            "data file (read_data, atom_style sphere, 2d).\n",
+            progname, progname, progname, progname, progname, progname, progname);
 }
 
 /* "bagnold VERSION (Lua ...; threads: ...; MPI: ...; HDF5: yes)", for

@@ -1,7 +1,9 @@
 -- bagnold.export: configurations as other programs read them.
 --
 --   bagnold export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]
+--   bagnold export FILE [NAME] --lammps OUT.data
 --   require("bagnold.export").xyz(FILE, NAME, OUT [, {small = "H", big = "He"}])
+--   require("bagnold.export").lammps(FILE, NAME, OUT)
 --     (NAME may be nil)
 --
 -- FILE is a trajectory (measure{dump = ...}), a snapshot (sys:save) or a
@@ -19,12 +21,24 @@
 -- chemical elements and refuses "small" and "big": --elements names an
 -- element for each (small=H,big=He, say), which ASE and OVITO both read.
 -- For HOOMD-blue's GSD, scripts/to_gsd.py converts a trajectory.
+--
+-- --lammps writes the last frame as a LAMMPS data file (read_data) for
+-- atom_style sphere in 2d: a type per size class (1 small, 2 big, 3 on a
+-- mixture's further sizes), each disk's diameter and a density that gives
+-- it its mass (read_data makes the mass density 4/3 pi r^3 even in 2d, so
+-- 3 / d for the paper's mass pi d^2 / 2), its position in the cell and its
+-- velocity; the box is the Lees-Edwards cell as a triclinic one, tilt xy
+-- = the offset (in [-L/2, L/2), as LAMMPS wants), and z a slab of one d_s.
+-- Units: d_s, m_0, tau_e (LAMMPS' lj). LAMMPS gives a sphere the inertia
+-- 2/5 m r^2, where bagnold's disks have 1/2 m r^2: a frictional run
+-- continued there spins otherwise.
 local bagnold = require "bagnold"
 
 local M = {}
 
 local function usage()
   return "usage: bagnold export FILE [NAME] --xyz OUT.xyz [--elements small=H,big=He]\n"
+         .. "       bagnold export FILE [NAME] --lammps OUT.data   (the last frame, read_data)\n"
          .. "  FILE: a trajectory (measure{dump = ...}), snapshot or run file with its state\n"
          .. "  --elements: the species as chemical elements, for ASE (which refuses others)"
 end
@@ -55,7 +69,8 @@ function M.elements(spec)
   return map
 end
 
-function M.xyz(file, name, out, elements)
+-- The frames of file (NAME picks its group), their species checked.
+local function read_checked(file, name, out, elements)
   if bagnold.same_file(file, out) then
     error("bagnold export: " .. out .. " is the file read (" .. file .. "): give another to "
           .. "write", 0)
@@ -73,6 +88,16 @@ function M.xyz(file, name, out, elements)
                           file, i, s), 0)
     end
   end
+  return t
+end
+
+local function written(f, out)
+  local ok, e = f:close()
+  if not ok then error("bagnold export: writing " .. out .. ": " .. tostring(e), 0) end
+end
+
+function M.xyz(file, name, out, elements)
+  local t = read_checked(file, name, out, elements)
   local f, err = io.open(out, "w")
   if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
   local kinds = {[0] = "small", [1] = "big"}
@@ -93,22 +118,56 @@ function M.xyz(file, name, out, elements)
                             into_cell(x, y, L, offset), y, v[1], v[2], t.diameter[i] / 2))
     end
   end
-  local ok, e = f:close()
-  if not ok then error("bagnold export: writing " .. out .. ": " .. tostring(e), 0) end
+  written(f, out)
   return #t.frames
+end
+
+function M.lammps(file, name, out)
+  local t = read_checked(file, name, out)
+  local frame = t.frames[#t.frames]
+  local types = 0
+  for i = 1, t.N do types = math.max(types, t.species[i] + 1) end
+  local f, err = io.open(out, "w")
+  if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
+  local L, h = t.L, t.L / 2
+  local offset = (frame.offset + h) % L - h  -- the tilt LAMMPS takes, |xy| <= L/2
+  f:write(string.format("LAMMPS data file from bagnold: %s, step %d, time %.17g "
+                        .. "(units d_s, m_0, tau_e; atom_style sphere, dimension 2)\n\n",
+                        file, frame.step, frame.time))
+  f:write(string.format("%d atoms\n%d atom types\n\n", t.N, types))
+  f:write(string.format("0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n"
+                        .. "%.17g 0 0 xy xz yz\n\nAtoms # sphere\n\n", L, L, offset))
+  for i = 1, t.N do
+    local p = frame.position[i]
+    local x, y = p[1] + h, p[2] + h
+    local d = t.diameter[i]
+    f:write(string.format("%d %d %.17g %.17g %.17g %.17g 0\n", i, t.species[i] + 1, d, 3 / d,
+                          into_cell(x, y, L, offset), y))
+  end
+  f:write("\nVelocities\n\n")
+  for i = 1, t.N do
+    local v = frame.velocity[i]
+    f:write(string.format("%d %.17g %.17g 0 0 0 0\n", i, v[1], v[2]))
+  end
+  written(f, out)
+  return 1
 end
 
 function M.main(...)
   local args = {...}
-  local file, name, out, elements
+  local file, name, out, elements, format
   local i = 1
   while i <= #args do
     local a = args[i]
     if a == "--help" or a == "-h" then
       io.write(usage(), "\n")
       return
-    elseif a == "--xyz" then
-      out = args[i + 1]
+    elseif a == "--xyz" or a == "--lammps" then
+      if format then
+        io.stderr:write("bagnold export: one format at a time (--xyz or --lammps)\n")
+        os.exit(2)
+      end
+      format, out = a:sub(3), args[i + 1]
       i = i + 1
     elseif a == "--elements" then
       elements = M.elements(args[i + 1] or "")
@@ -130,7 +189,11 @@ function M.main(...)
     io.stderr:write(usage(), "\n")
     os.exit(2)
   end
-  local frames = M.xyz(file, name, out, elements)
+  if elements and format ~= "xyz" then
+    io.stderr:write("bagnold export: --elements goes with --xyz\n")
+    os.exit(2)
+  end
+  local frames = format == "xyz" and M.xyz(file, name, out, elements) or M.lammps(file, name, out)
   io.write(string.format("%s: %d frame%s written\n", out, frames, frames == 1 and "" or "s"))
 end
 

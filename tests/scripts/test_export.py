@@ -71,6 +71,44 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run(bagnold, "export", traj, "--xyz", xyz, "--elements", "small=H")
     check(r.returncode != 0 and "two species" in r.stderr, "a half mapping is refused")
 
+    # the LAMMPS data file of the last frame, read as read_data does: the
+    # counts, the box and its tilt, each disk's mass from its density as
+    # 4/3 pi r^3 rho (the paper's pi d^2 / 2), inside the tilted cell, at
+    # the y and velocity the trajectory holds
+    data = os.path.join(tmp, "last.data")
+    check(run(bagnold, "export", traj, "--lammps", data).returncode == 0, "export --lammps")
+    with h5py.File(traj, "r") as f:
+        g = f["particles/all"]
+        v_last = g["velocity/value"][-1]
+        d = g["diameter"][()]
+    lines = open(data).read().split("\n")
+    check("%d atoms" % len(species) in lines and "2 atom types" in lines, "LAMMPS: the counts")
+    box = [l.split() for l in lines if l.endswith(("xlo xhi", "ylo yhi", "xy xz yz"))]
+    Lx, Ly, tilt = float(box[0][1]), float(box[1][1]), float(box[2][0])
+    check(abs(Lx - L) < 1e-9 and abs(Ly - L) < 1e-9, "LAMMPS: the box")
+    check(abs(tilt) <= L / 2 and abs(((tilt - offsets[-1]) / L + 0.5) % 1.0 - 0.5) < 1e-9,
+          "LAMMPS: the tilt is the offset, within half the box")
+    start = lines.index("Atoms # sphere") + 2
+    atoms_rows = [l.split() for l in lines[start:start + len(species)]]
+    vstart = lines.index("Velocities") + 2
+    vel_rows = [l.split() for l in lines[vstart:vstart + len(species)]]
+    ok_mass = ok_cell = ok_y = ok_v = ok_type = True
+    for i, (a, vr) in enumerate(zip(atoms_rows, vel_rows)):
+        diam, rho, x, y = float(a[2]), float(a[3]), float(a[4]), float(a[5])
+        mass = rho * 4 / 3 * numpy.pi * (diam / 2) ** 3
+        ok_mass &= abs(mass - numpy.pi * d[i] ** 2 / 2) < 1e-12 and diam == d[i]
+        ok_type &= int(a[1]) == species[i] + 1
+        s = x - tilt * y / L
+        ok_cell &= -1e-9 <= s < L + 1e-9 and 0 <= y < L
+        ok_y &= abs(y - (y_last[i] + L / 2)) < 1e-9
+        ok_v &= abs(float(vr[1]) - v_last[i][0]) < 1e-12 and abs(float(vr[2]) - v_last[i][1]) < 1e-12
+    check(ok_mass, "LAMMPS: the masses read_data makes are the paper's")
+    check(ok_type, "LAMMPS: a type per size class")
+    check(ok_cell and ok_y, "LAMMPS: every disk in the tilted cell, at its y")
+    check(ok_v, "LAMMPS: the velocities")
+    r = run(bagnold, "export", traj, "--lammps", data, "--elements", "small=H,big=He", quiet=True)
+    check(r.returncode != 0 and "goes with --xyz" in r.stderr, "--elements is the XYZ's")
+
     # GSD through scripts/to_gsd.py, read back by gsd.hoomd
     out = os.path.join(tmp, "traj.gsd")
     r = run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), traj, out)
