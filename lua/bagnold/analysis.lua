@@ -232,6 +232,10 @@ function M.power_law(points, quantity, o)
     if (not o.lo or p.phi >= o.lo) and (not o.hi or p.phi <= o.hi) then pts[#pts + 1] = p end
   end
   local x, y, e = columns(pts, "phi", quantity)
+  if #x < 2 then
+    error(string.format("power_law: %s at %d phi (with a finite value and error): it needs 2 or "
+                        .. "more", quantity, #x), 0)
+  end
   local beta0 = #x >= 2 and math.log(y[#y] / y[1]) / math.log((phiJ - x[1]) / (phiJ - x[#x])) or 2
   return bagnold.fit{model = "power", x = x, y = y, err = e, fixed = {phiJ = phiJ},
                      start = {c = y[1] * (phiJ - x[1]) ^ beta0, beta = beta0}}

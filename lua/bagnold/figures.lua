@@ -30,6 +30,10 @@ local M = plot.set{who = "plot", command = "bagnold plot", about = "the referenc
 local add = M.add
 local series, get, ratio, curve, fmt = plot.series, plot.get, plot.ratio, plot.curve, plot.fmt
 
+-- Why a fit failed, for a note: its message without the code position
+-- ("bagnold/analysis.lua:236: "), which tells a reader of figures nothing.
+local function why_not(err) return (tostring(err):gsub("^[%w_/.-]+%.lua:%d+: ", "")) end
+
 local function close_enough(a, b) return math.abs(a - b) <= 1e-9 * math.max(1, math.abs(a)) end
 
 -- The rate a figure is drawn at: the slowest at which the grid is nearly
@@ -218,7 +222,7 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
           end
           list[#list + 1] = line
         else
-          notes[#notes + 1] = "qstar_phi: the fit with " .. which[2] .. " failed: " .. tostring(fit)
+          notes[#notes + 1] = "qstar_phi: the fit with " .. which[2] .. " failed: " .. why_not(fit)
         end
       end
     end
@@ -266,7 +270,7 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
         gap[#gap + 1] = line
       else
         notes[#notes + 1] = string.format("%s_gap: no β_eff fit at Q = %s: %s", q[1], fmt(Q),
-                                          tostring(fit))
+                                          why_not(fit))
       end
     end
     specs[#specs + 1] = {name = q[1] .. "_gap", title = q[2] .. " against the distance to jamming"
@@ -334,7 +338,7 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
           end
         else
           notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: %s",
-                                            fmt(Q), tostring(fit))
+                                            fmt(Q), why_not(fit))
         end
       else
         notes[#notes + 1] = string.format("phiJ_I, mu_I: no constitutive fit at Q = %s: it "
@@ -574,15 +578,37 @@ end)
 -- apparent jamming point of each (analysis.jamming: its fit, and a line
 -- at its phi_J), and mu against I.
 add({"friction_Bp_phi", "friction_mu_I"}, function(points, _, _, _, notes)
-  local frictions, seen = {}, {}
+  -- the models by what they are beside their friction ("mu0.1_flat0.2" is
+  -- "flat0.2" with mu_s 0.1): the one with the most frictions is drawn
+  local function beside_friction(model)
+    local rest = {}
+    for part in model:gmatch("[^_]+") do
+      if not (part:match("^mu[%d.e+-]+$") or part:match("^kt[%d.e+-]+$")) then rest[#rest + 1] = part end
+    end
+    return table.concat(rest, "_")
+  end
+  local families = {}
   for _, p in ipairs(points) do
     local model = p.model or ""
-    if not p.tag and (model == "" or model:match("^mu[%d.e+-]+$")) then
+    if not p.tag then
+      local base = beside_friction(model)
+      local f = families[base] or {seen = {}, frictions = {}, base = base}
+      families[base] = f
       local mu = p.friction_mu or 0
-      if not seen[mu] then seen[mu], frictions[#frictions + 1] = model, mu end
+      if not f.seen[mu] then f.seen[mu], f.frictions[#f.frictions + 1] = model, mu end
     end
   end
-  if #frictions < 2 then return nil, "needs points of at least two grain frictions (friction = {mu})" end
+  local family = {frictions = {}}
+  for _, f in pairs(families) do
+    if #f.frictions > #family.frictions or (#f.frictions == #family.frictions and f.base == "") then
+      family = f
+    end
+  end
+  local frictions, seen = family.frictions, family.seen
+  if #frictions < 2 then
+    return nil, "needs untagged points of one model at two grain frictions or more (friction = "
+                .. "{mu}; the points have " .. #frictions .. " at most)"
+  end
   table.sort(frictions)
   local rates = {}
   for _, p in ipairs(points) do
@@ -621,11 +647,12 @@ add({"friction_Bp_phi", "friction_mu_I"}, function(points, _, _, _, notes)
   table.move(curves, 1, #curves, #bp + 1, bp)
   local said = fast and string.format("open: rate %s, filled: %s", fmt(slow), fmt(fast))
                or "rate " .. fmt(slow)
-  return {{name = "friction_Bp_phi", title = "B_p with grain friction μ_s (" .. said
-                                             .. "; lines: the fits' φ_J)",
+  local of = family.base ~= "" and ", " .. family.base or ""
+  return {{name = "friction_Bp_phi", title = "B_p with grain friction μ_s (" .. said .. of
+                                             .. (fast and "; lines: the fits' φ_J" or "") .. ")",
            xlabel = "φ", ylabel = "B_p", logy = true, marks = marks, series = bp},
           {name = "friction_mu_I", title = "macroscopic friction against I with grain friction μ_s ("
-                                           .. said .. ")",
+                                           .. said .. of .. ")",
            xlabel = "I", ylabel = "μ = σ/p", logx = true, series = mu}}
 end)
 

@@ -77,6 +77,22 @@ grep -q "holds no finished runs" "$work/err" || fail "no message for an empty st
 "$bagnold" plot "$work/nowhere" 2> "$work/err" && fail "a missing store passed"
 grep -q "not a bagnold results directory" "$work/err" || fail "no message for a missing store"
 
+# friction's figures of a polydisperse sweep: one model beside its
+# friction ("mu1_flat0.2" is "flat0.2" at mu_s 1); they said "needs two
+# grain frictions" of two (issue 39 §3)
+"$bagnold" run --quiet -e '
+  local protocol = require "bagnold.protocol"
+  for _, mu in ipairs{0, 1} do
+    protocol.sweep{N = 64, phi = {0.76, 0.8}, rates = {1e-2}, strain = 0.2, out = arg[1],
+                   polydispersity = {dist = "flat", width = 0.2}, friction = {mu = mu},
+                   measure = {every = 0.01}, overwrite = true}
+  end' "$work/poly" || fail "a polydisperse frictional sweep"
+"$bagnold" plot "$work/poly" friction_Bp_phi friction_mu_I -o "$work/polyfig" > /dev/null 2> "$work/polynotes" \
+  || fail "plot of the polydisperse sweep"
+[ -s "$work/polyfig/friction_Bp_phi.png" ] && [ -s "$work/polyfig/friction_mu_I.png" ] \
+  || { cat "$work/polynotes" >&2; fail "friction's figures of a polydisperse sweep"; }
+grep -q "flat0.2" "$work/polyfig/friction_Bp_phi.svg" || fail "the figure names the mixture"
+
 "$bagnold" run --quiet -e '
   local analysis = require "bagnold.analysis"
   local protocol = require "bagnold.protocol"
