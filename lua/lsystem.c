@@ -305,6 +305,32 @@ static void push_mixture(lua_State *L, const bg_params *p)
     lua_setfield(L, -2, "mixture");
 }
 
+/* Friction lowers phi_J: to 0.77-0.78 in 2D at mu_s >= 1 (the literature;
+ * data/friction's apparent 0.8005 +- 0.0038 at mu_s = 1, at 1e-4, lies
+ * above it), somewhere between for smaller mu_s. */
+#define BG_PHI_J_FRICTION 0.77
+
+/* Whether p's phi is at or above where its model jams (1), or may be (2),
+ * and why, into why: the paper's mixture's phi_J; with friction the
+ * frictional range's lower end; for another size mixture, whose phi_J
+ * bagnold does not know, near the paper's (2D mixtures jam near 0.84). */
+static int near_jamming(const bg_params *p, char *why, size_t len)
+{
+    if (p->friction_mu > 0) {
+        snprintf(why, len, "friction lowers phi_J from %g to %g-0.78 at mu_s >= 1 in 2D; at "
+                 "mu_s = %g it lies between", BG_PHI_J, BG_PHI_J_FRICTION, p->friction_mu);
+        return p->phi >= BG_PHI_J ? 1 : p->phi >= BG_PHI_J_FRICTION ? 2 : 0;
+    }
+    const int paper = p->mixture.rule == BG_SIZES_RATIO && p->ratio == 1.4;
+    if (!paper) {
+        snprintf(why, len, "phi_J of this size mixture is not known to bagnold; the paper's "
+                 "1:1.4 disks jam at %g, and 2D mixtures near 0.84", BG_PHI_J);
+        return p->phi >= BG_PHI_J - 0.02 ? 2 : 0;
+    }
+    snprintf(why, len, "phi_J = %g", BG_PHI_J);
+    return p->phi >= BG_PHI_J;
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
@@ -316,11 +342,12 @@ int bg_lua_system_new(lua_State *L)
     if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
     bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
-    if (p.phi >= BG_PHI_J && p.rate > 0 && bg_progress_verbose())
-        bg_warn("%s: phi = %g is at or above jamming (phi_J = %g): "
-                "the flow there is not Bagnold's (the stresses do not scale as rate^2 and "
-                "a yield stress remains), so B_p and B_sigma depend on the rate", who, p.phi,
-                BG_PHI_J);
+    char why[200];
+    const int jams = p.rate > 0 && bg_progress_verbose() ? near_jamming(&p, why, sizeof why) : 0;
+    if (jams)
+        bg_warn("%s: phi = %g %s (%s): the flow there is not Bagnold's (the stresses do not "
+                "scale as rate^2 and a yield stress remains), so B_p and B_sigma depend on the "
+                "rate", who, p.phi, jams == 1 ? "is at or above jamming" : "may be jammed", why);
     return 1;
 }
 

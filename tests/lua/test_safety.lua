@@ -284,6 +284,16 @@ do
            :find("phi = 0.85 is at or above jamming", 1, true), "the jamming warning")
   check.ok(not stderr_of("bagnold.system{N = 64, phi = 0.84, rate = 1e-3}"):find("warning"),
            "no warning below jamming")
+  -- friction and other mixtures jam elsewhere (issue 39 §6): at 0.80 with
+  -- mu_s 0.5 a run looked jammed (B_p 1528 at 1e-3, 11561 at 1e-4)
+  local rough = "bagnold.system{N = 64, phi = %g, rate = 1e-3, friction = {mu = 0.5}}"
+  check.ok(stderr_of(rough:format(0.80)):find("phi = 0.8 may be jammed (friction lowers phi_J",
+                                              1, true), "the frictional jamming warning")
+  check.ok(not stderr_of(rough:format(0.76)):find("warning"), "none below 2D's frictional range")
+  check.ok(stderr_of("bagnold.system{N = 64, phi = 0.83, rate = 1e-3, polydispersity = "
+                     .. "{dist = 'flat', width = 0.2}}"):find("phi_J of this size mixture is not "
+                                                               .. "known", 1, true),
+           "a mixture's phi_J unknown, said")
   local long = stderr_of("local s = bagnold.system{N = 65536, phi = 0.8, rate = 1e-6, dt = 0.01}; "
                          .. "pcall(s.measure, s, {strain = 1, every = 2})")
   check.ok(long:find("at the hand-set dt = 0.01 (the default is 0.1) make some", 1, true),
