@@ -61,7 +61,8 @@ void bg_lua_push_system(lua_State *L, bg_system *s)
 
 /* Options of bagnold.system that are no parameter's: the size mixture's
  * (a struct of its own, read_mixture) and the consent to a large step. */
-static const char *const other_keys[] = {"sizes", "fractions", "polydispersity", "unsafe_dt"};
+static const char *const other_keys[] = {"sizes", "fractions", "polydispersity", "unsafe_dt",
+                                         "configuration"};
 #define NOTHER (sizeof other_keys / sizeof *other_keys)
 #define MAX_PARAMETERS 64  /* rows of bg_parameters, at most */
 
@@ -331,15 +332,155 @@ static int near_jamming(const bg_params *p, char *why, size_t len)
     return p->phi >= BG_PHI_J;
 }
 
+/* A configuration's disks (bagnold.configuration reads one from a file):
+ * positions, diameters and, if given, velocities, in a box of side L at
+ * Lees-Edwards strain `strain`; the arrays live in a userdata on the stack. */
+typedef struct configuration {
+    int N;
+    double L, strain;
+    double *x, *y, *vx, *vy, *d;
+} configuration;
+
+/* Field key of the configuration at t, a list of n numbers (n = 0: its
+ * length sets n), into out; returns n, or 0 where absent and optional. */
+static int config_list(lua_State *L, int t, const char *key, int n, double *out, int optional)
+{
+    const int type = lua_getfield(L, t, key);
+    if (type == LUA_TNIL && optional) {
+        lua_pop(L, 1);
+        return 0;
+    }
+    if (type != LUA_TTABLE)
+        bg_lua_error(L, "bagnold.system: configuration.%s must be a list of numbers", key);
+    const lua_Integer len = luaL_len(L, -1);
+    if (len != n)
+        bg_lua_error(L, "bagnold.system: configuration.%s has %lld entries, x has %d", key,
+                     (long long)len, n);
+    for (int i = 0; i < n; i++) {
+        if (lua_geti(L, -1, i + 1) != LUA_TNUMBER)
+            bg_lua_error(L, "bagnold.system: configuration.%s[%d] is not a number", key, i + 1);
+        out[i] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    return n;
+}
+
+static int by_value(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The options at idx with configuration = {...}: its disks into c (their
+ * arrays in a userdata left on the stack), and a copy of the options on
+ * the stack above it with N, phi and the sizes the disks have (the ratio
+ * rule for 1 and r half each, else a discrete mixture of up to
+ * BG_MIXTURE_SIZES sizes; a polydispersity given claims them instead). */
+static void read_configuration(lua_State *L, int idx, configuration *c)
+{
+    static const char *const derived[] = {"N", "phi", "ratio", "sizes", "fractions", NULL};
+    for (int k = 0; derived[k]; k++)
+        if (bg_options_has(L, idx, derived[k]))
+            bg_lua_error(L, "bagnold.system: %s comes from the configuration: leave it out",
+                         derived[k]);
+    lua_getfield(L, idx, "configuration");
+    const int t = lua_gettop(L);
+    if (!lua_istable(L, t))
+        bg_lua_error(L, "bagnold.system: configuration must be a table {L, strain, x, y, "
+                     "diameter, vx, vy} (bagnold.configuration reads one from a file)");
+    c->L = bg_options_number(L, t, "bagnold.system: configuration", "L", NAN);
+    c->strain = bg_options_number(L, t, "bagnold.system: configuration", "strain", 0);
+    lua_getfield(L, t, "x");
+    const lua_Integer n = lua_istable(L, -1) ? luaL_len(L, -1) : 0;
+    lua_pop(L, 1);
+    if (n < 2 || n > (1 << 28))
+        bg_lua_error(L, "bagnold.system: configuration.x must list 2 to 2^28 positions");
+    c->N = (int)n;
+    double *mem = lua_newuserdatauv(L, 6 * (size_t)n * sizeof *mem, 0);
+    c->x = mem, c->y = mem + n, c->vx = mem + 2 * n, c->vy = mem + 3 * n, c->d = mem + 4 * n;
+    config_list(L, t, "x", c->N, c->x, 0);
+    config_list(L, t, "y", c->N, c->y, 0);
+    config_list(L, t, "diameter", c->N, c->d, 0);
+    const int moving = config_list(L, t, "vx", c->N, c->vx, 1);
+    if (moving != config_list(L, t, "vy", c->N, c->vy, 1))
+        bg_lua_error(L, "bagnold.system: configuration: give vx and vy together, or neither");
+    if (!moving)
+        c->vx = c->vy = NULL;  /* the affine profile */
+    if (!(c->L > 0 && isfinite(c->L)))
+        bg_lua_error(L, "bagnold.system: configuration.L = %g: the box side must be > 0", c->L);
+    /* the sizes: sorted copies, counted */
+    double *sorted = mem + 5 * n, area = 0;
+    memcpy(sorted, c->d, (size_t)n * sizeof *sorted);
+    qsort(sorted, (size_t)n, sizeof *sorted, by_value);
+    double size[BG_MIXTURE_SIZES];
+    int count[BG_MIXTURE_SIZES], kinds = 0;
+    for (int i = 0; i < c->N; i++) {
+        area += BG_PI * sorted[i] * sorted[i] / 4;
+        if (i == 0 || sorted[i] != sorted[i - 1]) {
+            if (kinds < BG_MIXTURE_SIZES)
+                size[kinds] = sorted[i], count[kinds] = 0;
+            kinds++;
+        }
+        if (kinds <= BG_MIXTURE_SIZES)
+            count[kinds - 1]++;
+    }
+    lua_newtable(L);  /* the options, as bagnold.system takes them */
+    for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1))
+        if (!(lua_type(L, -2) == LUA_TSTRING && !strcmp(lua_tostring(L, -2), "configuration"))) {
+            lua_pushvalue(L, -2);
+            lua_pushvalue(L, -2);
+            lua_settable(L, -5);
+        }
+    lua_pushinteger(L, c->N);
+    lua_setfield(L, -2, "N");
+    lua_pushnumber(L, area / (c->L * c->L));
+    lua_setfield(L, -2, "phi");
+    if (bg_options_has(L, idx, "polydispersity"))
+        return;  /* it claims the sizes, and bg_system_create_state checks them */
+    if (kinds == 1 && size[0] == 1 && c->N % 2 == 0) {
+        lua_pushnumber(L, 1);
+        lua_setfield(L, -2, "ratio");
+    } else if (kinds == 2 && size[0] == 1 && count[0] == count[1]) {
+        lua_pushnumber(L, size[1]);  /* the paper's rule: half 1, half ratio */
+        lua_setfield(L, -2, "ratio");
+    } else if (kinds <= BG_MIXTURE_SIZES) {
+        lua_createtable(L, kinds, 0);
+        lua_createtable(L, kinds, 0);
+        for (int k = 0; k < kinds; k++) {
+            lua_pushnumber(L, size[k]);
+            lua_rawseti(L, -3, k + 1);
+            lua_pushnumber(L, (double)count[k] / c->N);
+            lua_rawseti(L, -2, k + 1);
+        }
+        lua_setfield(L, -3, "fractions");
+        lua_setfield(L, -2, "sizes");
+    } else {
+        bg_lua_error(L, "bagnold.system: the configuration has %d sizes, more than a discrete "
+                     "mixture's %d: give the polydispersity they were drawn from "
+                     "(polydispersity = {dist, width})", kinds, BG_MIXTURE_SIZES);
+    }
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
-    int unsafe_dt;
-    bg_params p = read_params(L, 1, who, &unsafe_dt);
+    int unsafe_dt, options = 1;
+    configuration c = {0};
+    const int from_file = lua_istable(L, 1) && bg_options_has(L, 1, "configuration");
+    if (from_file) {
+        read_configuration(L, 1, &c);
+        options = lua_gettop(L);
+    }
+    bg_params p = read_params(L, options, who, &unsafe_dt);
     lsystem *u = push_empty(L);  /* before allocating: __gc copes with NULL */
     u->unsafe_dt = unsafe_dt;
     char msg[256];
-    if (bg_system_create(&p, &u->s, msg, sizeof msg) != BG_OK)
+    const bg_status made = from_file
+        ? bg_system_create_state(&p, c.L, c.strain, c.x, c.y, c.vx, c.vy, c.d, &u->s, msg,
+                                 sizeof msg)
+        : bg_system_create(&p, &u->s, msg, sizeof msg);
+    if (made != BG_OK)
         return bg_lua_error(L, "%s: %s", who, msg);
     bg_system_set_threads(u->s, bg_lua_threads_for(p.N));
     char why[200];

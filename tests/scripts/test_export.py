@@ -130,6 +130,20 @@ with tempfile.TemporaryDirectory() as tmp:
         check(numpy.all(s >= -L / 2 - 1e-3) and numpy.all(s < L / 2 + 1e-3),
               "every disk in the tilted box")
 
+    # and back: scripts/from_gsd.py writes the XYZ that bagnold.configuration
+    # reads, a system starts from it at the trajectory's last disks (to the
+    # GSD's float32)
+    back = os.path.join(tmp, "back.xyz")
+    r = run("/usr/bin/python3", os.path.join(source, "scripts", "from_gsd.py"), out, back)
+    check(r.returncode == 0, "from_gsd.py")
+    r = run(bagnold, "run", "--quiet", "-e",
+            'local c = require("bagnold.configuration").read(arg[1]) '
+            'local s = bagnold.system{configuration = c, rate = 1e-3} '
+            'io.write(string.format("%d %.9g %.9g", s.N, s.L, s.phi))', back)
+    n_back, L_back, phi_back = (r.stdout.split() + ["0", "0", "0"])[:3]
+    check(r.returncode == 0 and int(n_back) == len(species) and abs(float(L_back) - L) < 1e-4
+          and abs(float(phi_back) - 0.8) < 1e-5, "a system from the GSD: %s %s" % (r.stdout, r.stderr))
+
     # a trajectory made hostile: to_gsd.py refuses it, saying why, and writes
     # nothing; it hung on a FIFO behind an external link or a virtual
     # dataset, ended in MemoryError on a declared 149 GiB dataset, and wrote
