@@ -535,7 +535,8 @@ static void push_pairs(lua_State *L, const double *v, int N)
 
 /* bagnold.read_frames(path [, group]): the frames of a trajectory,
  * snapshot or run file with its state, as {N, L, diameter, species,
- * frames = {{step, time, offset, position, velocity}, ...}}. */
+ * frames = {{step, time, offset, position, velocity, spin}, ...}} (spin, the
+ * angular velocities, with friction only). */
 #define BG_FRAMES_META "bagnold.Frames"
 
 /* The frames' arrays, owned by a userdata while the tables are built: a
@@ -556,6 +557,8 @@ static int frames_finite(const bg_frames *f)
         ok = isfinite(f->position[k]) && isfinite(f->velocity[k]);
     for (size_t k = 0; ok && k < f->count; k++)
         ok = isfinite(f->offset[k]) && isfinite(f->time[k]);
+    for (size_t k = 0; ok && f->spin && k < f->count * (size_t)f->N; k++)
+        ok = isfinite(f->spin[k]);
     return ok;
 }
 
@@ -603,6 +606,14 @@ static int l_read_frames(lua_State *L)
         lua_setfield(L, -2, "position");
         push_pairs(L, f.velocity + k * 2 * (size_t)f.N, f.N);
         lua_setfield(L, -2, "velocity");
+        if (f.spin) {
+            lua_createtable(L, f.N, 0);
+            for (int i = 0; i < f.N; i++) {
+                lua_pushnumber(L, f.spin[k * (size_t)f.N + i]);
+                lua_rawseti(L, -2, i + 1);
+            }
+            lua_setfield(L, -2, "spin");
+        }
         lua_rawseti(L, -2, (lua_Integer)k + 1);
     }
     lua_setfield(L, -2, "frames");

@@ -5,7 +5,11 @@ that HOOMD-blue, OVITO and freud read, through the GSD Python module
 (Debian: python3-gsd; python3-h5py).
 
 Each frame: the disks' positions, velocities, diameters, masses and
-types ("small", "big"), in the paper's units (d_s, m_0, tau_e), and the
+types (by size: "small", "big" and a mixture's "size2", ...; a continuous
+polydispersity's disks are all "disk"), in the paper's units (d_s, m_0,
+tau_e); with friction their moments of inertia (m d^2 / 8 about z, a
+disk's) and angular momenta (HOOMD's quaternion form, 2 q (0, I w) with
+the orientation q the identity: bagnold does not track angles); and the
 box, 2D (dimensions = 2, Lz = 1). The Lees-Edwards offset is the box's
 tilt: xy = offset / L taken into [-1/2, 1/2), the same images; each
 disk is moved by a multiple of L along x into that tilted box, an image
@@ -96,18 +100,34 @@ def read(path, group=None):
         offsets = le["value"][()] if isinstance(le, h5py.Group) else numpy.array([le[()]])
         steps = le["step"][()] if isinstance(le, h5py.Group) else numpy.zeros(1, dtype=int)
         species = g["species"][()]
-        bad = numpy.flatnonzero((species < 0) | (species >= len(TYPES)))
+        diameter, mass = g["diameter"][()], g["mass"][()]
+        types = types_of(species, diameter)
+        bad = numpy.flatnonzero((species < 0) | (species >= len(types)))
         if bad.size:
             refuse(path, "disk %d has species %s, where GSD's types are %s"
                    % (bad[0], species.flat[bad[0]],
-                      ", ".join("%s (%d)" % (t, k) for k, t in enumerate(TYPES))))
+                      ", ".join("%s (%d)" % (t, k) for k, t in enumerate(types))))
         species = species.astype(numpy.uint32)
-        diameter, mass = g["diameter"][()], g["mass"][()]
-    return L, pos, vel, offsets, steps, species, diameter, mass
+        spin = None
+        if "spin" in g:  # friction: the angular velocities
+            spin = g["spin/value"][()]
+            if spin.ndim == 1:
+                spin = spin[None]
+    return L, pos, vel, offsets, steps, species, diameter, mass, types, spin
+
+
+def types_of(species, diameter):
+    """The types by size: small, big, then size2, ... for each further size
+    of a discrete mixture (species is the size's rank); a polydispersity's
+    disks, all of species 0 and many sizes, are one type, disk."""
+    sizes = len(numpy.unique(diameter))
+    if sizes > 1 and numpy.all(species == 0):
+        return ["disk"]
+    return (TYPES + ["size%d" % k for k in range(2, sizes)])[:max(sizes, 2)]
 
 
 def frames_of(data):
-    L, pos, vel, offsets, steps, species, diameter, mass = data
+    L, pos, vel, offsets, steps, species, diameter, mass, types, spin = data
     for k in range(len(pos)):
         xy = (offsets[k] / L + 0.5) % 1.0 - 0.5
         x, y = pos[k][:, 0], pos[k][:, 1]
@@ -118,12 +138,18 @@ def frames_of(data):
         frame.configuration.box = [L, L, 1.0, xy, 0.0, 0.0]
         n = len(x)
         frame.particles.N = n
-        frame.particles.types = TYPES
+        frame.particles.types = types
         frame.particles.typeid = species
         frame.particles.position = numpy.column_stack([x, y, numpy.zeros(n)]).astype(numpy.float32)
         frame.particles.velocity = numpy.column_stack([vel[k], numpy.zeros(n)]).astype(numpy.float32)
         frame.particles.diameter = diameter.astype(numpy.float32)
         frame.particles.mass = mass.astype(numpy.float32)
+        if spin is not None:
+            inertia = mass * diameter ** 2 / 8  # m r^2 / 2
+            frame.particles.moment_inertia = numpy.column_stack(
+                [numpy.zeros(n), numpy.zeros(n), inertia]).astype(numpy.float32)
+            frame.particles.angmom = numpy.column_stack(
+                [numpy.zeros((n, 3)), 2 * inertia * spin[k]]).astype(numpy.float32)
         yield frame
 
 

@@ -461,6 +461,15 @@ void bg_system_state(const bg_system *s, double *x, double *y, double *vx, doubl
     }
 }
 
+int bg_system_spins(const bg_system *s, double *w)
+{
+    if (!s->w)
+        return 0;
+    for (int i = 0; i < s->N; i++)
+        w[s->id[i]] = s->w[i];
+    return 1;
+}
+
 void bg_system_diameters(const bg_system *s, double *d)
 {
     for (int i = 0; i < s->N; i++)

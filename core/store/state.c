@@ -142,6 +142,8 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
         vel[2 * i + 1] = vy[i];
     }
     element(c, p, "velocity", s, H5T_NATIVE_DOUBLE, 3, dims, vel, "d_s tau_e-1");
+    if (bg_system_spins(s, d))  /* friction turns the disks (d, written, is free again) */
+        element(c, p, "spin", s, H5T_NATIVE_DOUBLE, 2, dims, d, "tau_e-1");
     h5_group_close(p);
     free(buf);
     free(species);

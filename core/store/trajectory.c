@@ -57,7 +57,7 @@ static bg_trajectory *allocate(const char *path, const bg_system *s, char *msg, 
                                bg_status *st)
 {
     bg_trajectory *t = calloc(1, sizeof *t);
-    double *frame = malloc((size_t)s->N * 6 * sizeof *frame);
+    double *frame = malloc((size_t)s->N * 7 * sizeof *frame);
     if (!t || !frame || strlen(path) >= sizeof t->path) {
         if (msg && len)
             snprintf(msg, len, "%s: %s", path, t && frame ? "the path is too long" : "out of memory");
@@ -93,6 +93,8 @@ static void keep_until(bg_trajectory *t, int64_t step)
                                          "velocity/value", "box/lees_edwards_offset/value"};
     for (size_t k = 0; k < sizeof series / sizeof *series; k++)
         h5_truncate(c, g, series[k], keep);
+    if (c->status == BG_OK && h5_exists(g, "spin"))  /* a frictional run's */
+        h5_truncate(c, g, "spin/value", keep);
     t->frames = keep;
     free(steps);
     h5_group_close(g);
@@ -139,6 +141,8 @@ bg_status bg_trajectory_open(const char *path, const bg_system *s, bg_trajectory
     int32_t *species = (int32_t *)(frame + 2 * (size_t)s->N);
     h5_write_particles_fixed(c, g, s, d, m, species);
     element(c, g, "box/lees_edwards_offset", 1, scalar, "d_s");
+    if (s->w)  /* friction turns the disks: their angular velocities about z */
+        element(c, g, "spin", 2, disks, "tau_e-1");
     h5_group_close(g);
     h5_flush(c, t->file);
     st = report(t, msg, len);
@@ -169,6 +173,8 @@ bg_status bg_trajectory_append(bg_trajectory *t, const bg_system *s, char *msg, 
         for (int i = 0; i < N; i++)
             xy[2 * i] = vx[i], xy[2 * i + 1] = vy[i];
         h5_append(c, g, "velocity/value", H5T_NATIVE_DOUBLE, xy);
+        if (bg_system_spins(s, xy) && h5_exists(g, "spin"))
+            h5_append(c, g, "spin/value", H5T_NATIVE_DOUBLE, xy);
         bg_box reduced = s->box;
         bg_box_reduce(&reduced);
         h5_append(c, g, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, &reduced.offset);
@@ -208,6 +214,7 @@ void bg_frames_free(bg_frames *f)
     free(f->offset);
     free(f->position);
     free(f->velocity);
+    free(f->spin);
     memset(f, 0, sizeof *f);
 }
 
@@ -275,6 +282,12 @@ bg_status bg_frames_read(const char *path, const char *group, bg_frames *out, ch
     h5_read(&c, g, "box/lees_edwards_offset/value", H5T_NATIVE_DOUBLE, 1, &F, out->offset);
     h5_read(&c, g, "position/value", H5T_NATIVE_DOUBLE, 3, disks, out->position);
     h5_read(&c, g, "velocity/value", H5T_NATIVE_DOUBLE, 3, disks, out->velocity);
+    if (c.status == BG_OK && h5_exists(g, "spin")) {  /* a frictional system's */
+        out->spin = malloc((F ? F : 1) * n * sizeof *out->spin);
+        if (!out->spin)
+            h5_fail(&c, BG_ENOMEM, "out of memory for %llu frames", (unsigned long long)F);
+        h5_read(&c, g, "spin/value", H5T_NATIVE_DOUBLE, 2, disks, out->spin);
+    }
     out->L = edges[0];
     if (c.status == BG_OK && !(edges[0] > 0 && edges[0] == edges[1]))
         h5_fail(&c, BG_EFORMAT, "the box edges are not a square's");

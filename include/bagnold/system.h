@@ -93,6 +93,11 @@ void bg_system_state(const bg_system *s, double *x, double *y, double *vx, doubl
 /* Diameters by original index. */
 void bg_system_diameters(const bg_system *s, double *d);
 
+/* Angular velocities (about z, in tau_e^-1) by original index, with
+ * friction; returns 0 and writes nothing for a frictionless system,
+ * whose disks do not turn. */
+int bg_system_spins(const bg_system *s, double *w);
+
 /* What a system is now. */
 int bg_system_N(const bg_system *s);
 const bg_params *bg_system_params(const bg_system *s);  /* current Q, rate; dt as set */

@@ -55,6 +55,7 @@ typedef struct bg_frames {
     double *time, *offset; /* (count): the clock and the Lees-Edwards offset */
     double *position;      /* (count, N, 2), wrapped into [-L/2, L/2) */
     double *velocity;      /* (count, N, 2), the affine flow included */
+    double *spin;          /* (count, N) angular velocities with friction; NULL without */
 } bg_frames;
 
 /* Reads particle group `group` of the file at path (NULL: its only group). */

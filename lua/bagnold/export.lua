@@ -101,21 +101,28 @@ function M.xyz(file, name, out, elements)
   local f, err = io.open(out, "w")
   if not f then error("bagnold export: cannot write " .. tostring(err), 0) end
   local kinds = {[0] = "small", [1] = "big"}
+  local sizes, seen, one_species = 0, {}, true  -- a polydispersity: one species, many sizes
+  for i = 1, t.N do
+    if not seen[t.diameter[i]] then seen[t.diameter[i]], sizes = true, sizes + 1 end
+    one_species = one_species and t.species[i] == 0
+  end
+  if one_species and sizes > 1 then kinds = {[0] = "disk"} end
   if elements then kinds = {[0] = elements.small, [1] = elements.big} end
   local L, h = t.L, t.L / 2
   for _, frame in ipairs(t.frames) do
     local offset = frame.offset % L  -- the same images; a cell leaning forward
     f:write(t.N, "\n")
     f:write(string.format('Lattice="%.17g 0 0 %.17g %.17g 0 0 0 1" '
-                          .. 'Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 '
-                          .. 'Time=%.17g Step=%d pbc="T T F"\n', L, offset, L, frame.time,
-                          frame.step))
+                          .. 'Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1%s '
+                          .. 'Time=%.17g Step=%d pbc="T T F"\n', L, offset, L,
+                          frame.spin and ":omega:R:1" or "", frame.time, frame.step))
     for i = 1, t.N do
       local p, v = frame.position[i], frame.velocity[i]
       local x, y = p[1] + h, p[2] + h
       local kind = t.species[i]  -- a mixture's third size on: "size2", ... (its rank)
-      f:write(string.format("%s %.17g %.17g 0 %.17g %.17g 0 %.17g\n", kinds[kind] or "size" .. kind,
+      f:write(string.format("%s %.17g %.17g 0 %.17g %.17g 0 %.17g", kinds[kind] or "size" .. kind,
                             into_cell(x, y, L, offset), y, v[1], v[2], t.diameter[i] / 2))
+      f:write(frame.spin and string.format(" %.17g\n", frame.spin[i]) or "\n")
     end
   end
   written(f, out)

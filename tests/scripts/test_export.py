@@ -144,6 +144,43 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0 and int(n_back) == len(species) and abs(float(L_back) - L) < 1e-4
           and abs(float(phi_back) - 0.8) < 1e-5, "a system from the GSD: %s %s" % (r.stdout, r.stderr))
 
+    # friction's spins: in the trajectory, the XYZ (omega) and the GSD
+    # (moment_inertia m d^2 / 8 about z, angmom 2 I w); a polydispersity's
+    # disks are one type, "disk" (they were all "small")
+    rough = os.path.join(tmp, "rough.h5")
+    r = run(bagnold, "run", "--quiet", "-e",
+            'bagnold.system{N = 64, phi = 0.8, rate = 1e-2, friction = {mu = 0.5}}:measure{'
+            'strain = 0.1, every = 0.01, dump = {every = 0.05, file = "%s"}}' % rough)
+    check(r.returncode == 0, "a frictional trajectory")
+    with h5py.File(rough, "r") as f:
+        g = f["particles/all"]
+        spin = g["spin/value"][-1]
+        m, d = g["mass"][()], g["diameter"][()]
+    check(numpy.any(spin != 0), "the trajectory holds the spins")
+    rough_xyz = os.path.join(tmp, "rough.xyz")
+    check(run(bagnold, "export", rough, "--xyz", rough_xyz).returncode == 0, "export of spins")
+    last = open(rough_xyz).read().split("\n")
+    header = [l for l in last if l.startswith("Lattice")][-1]
+    check(":omega:R:1" in header, "the XYZ says omega")
+    rough_gsd = os.path.join(tmp, "rough.gsd")
+    check(run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), rough,
+              rough_gsd).returncode == 0, "to_gsd.py of spins")
+    with gsd.hoomd.open(rough_gsd, mode) as t:
+        p = t[len(t) - 1].particles
+        inertia = m * d ** 2 / 8
+        check(numpy.allclose(p.moment_inertia[:, 2], inertia, rtol=1e-6)
+              and numpy.all(p.moment_inertia[:, :2] == 0), "GSD's moment_inertia")
+        check(numpy.allclose(p.angmom[:, 3], 2 * inertia * spin, rtol=1e-5, atol=1e-9),
+              "GSD's angmom, 2 I w")
+    poly = os.path.join(tmp, "poly.h5")
+    run(bagnold, "run", "--quiet", "-e", 'bagnold.system{N = 64, phi = 0.8, polydispersity = '
+        '{dist = "flat", width = 0.2}}:save("%s", "a")' % poly)
+    poly_gsd = os.path.join(tmp, "poly.gsd")
+    check(run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), poly,
+              poly_gsd).returncode == 0, "to_gsd.py of a polydispersity")
+    with gsd.hoomd.open(poly_gsd, mode) as t:
+        check(list(t[0].particles.types) == ["disk"], "a polydispersity's one type")
+
     # a trajectory made hostile: to_gsd.py refuses it, saying why, and writes
     # nothing; it hung on a FIFO behind an external link or a virtual
     # dataset, ended in MemoryError on a declared 149 GiB dataset, and wrote
