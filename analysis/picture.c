@@ -103,6 +103,10 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (o->caption)
         snprintf(text, sizeof text, "%s", o->caption);
+    else if (s->params.friction_mu > 0)  /* the model drawn, friction's coefficient with it */
+        snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, mu_s = %.3g, strain rate = "
+                 "%.3g, strain %.3g", s->N, s->params.phi, s->params.Q, s->params.friction_mu,
+                 s->params.rate, s->strain);
     else
         snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, strain rate = %.3g, strain %.3g",
                  s->N, s->params.phi, s->params.Q, s->params.rate, s->strain);
@@ -147,7 +151,13 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
         cairo_set_source_rgb(cr, 0, 0, 0);
         cairo_move_to(cr, x + 48, y + 5);
         snprintf(text, sizeof text, "largest force %.3g k_e/d_s (widths \xe2\x88\x9d force)", fbig);
+        cairo_text_extents_t e;  /* the text within the picture: smaller, not cut */
+        cairo_text_extents(cr, text, &e);
+        const double room = size - 12 - (x + 48);
+        if (e.x_advance > room && room > 0)
+            cairo_set_font_size(cr, fmax(6.0, 15.0 * room / e.x_advance));
         cairo_show_text(cr, text);
+        cairo_set_font_size(cr, 15);
     }
 }
 

@@ -52,11 +52,14 @@ end
 -- mean) has its value in the key's column and only its error beside
 local is_key = {phi = true}
 
+-- Rows by their point, numerically, then by what tells points apart (a
+-- friction, an amplitude: osc's rows came 0.1, 0.001, 0.01), then as text.
 local function before(a, b)
-  for _, k in ipairs{"pressure", "phi", "Q", "rate"} do
+  for _, k in ipairs{"pressure", "phi", "Q", "rate", "friction_mu", "friction_stiffness",
+                     "amplitude", "period", "N", "alpha", "ratio"} do
     if a[k] ~= b[k] then return (a[k] or 0) < (b[k] or 0) end
   end
-  for _, k in ipairs{"tag", "dissipation", "dynamics"} do  -- as text: a hostile tag may be a number
+  for _, k in ipairs{"tag", "dissipation", "dynamics", "mixture"} do  -- as text: a hostile tag may be a number
     local x, y = tostring(a[k] or ""), tostring(b[k] or "")
     if x ~= y then return x < y end
   end

@@ -111,6 +111,27 @@ check.eq(rcp, 0, "bagnold plot: " .. plotted)
 local png = io.open(b .. "/figures/G_gamma0.png", "rb")
 check.ok(png and png:read(4) == "\137PNG", "G_gamma0.png drawn")
 if png then png:close() end
+-- the tables sort the steps numerically, amplitude included (they came
+-- 0.1, 0.001, 0.01: amplitude was no key of the order)
+do
+  local f = assert(io.open(b .. "/summary.csv"))
+  local head = f:read("l")
+  local column = 0
+  for name in head:gmatch("[^,]+") do
+    column = column + 1
+    if name == "amplitude" then break end
+  end
+  local last_phi, last = nil, -1
+  for line in f:lines() do
+    local cells = {}
+    for c in (line .. ","):gmatch("([^,]*),") do cells[#cells + 1] = c end
+    local phi, amplitude = tonumber(cells[1]), tonumber(cells[column])
+    if phi ~= last_phi then last_phi, last = phi, -1 end
+    check.ok(amplitude > last, "summary.csv in amplitude order at phi " .. phi)
+    last = amplitude
+  end
+  f:close()
+end
 -- friction, as sys:oscillate takes it (issue 39 §4): the steps' names and
 -- records carry it, and the tangential springs store G' beyond the frictionless
 do
