@@ -17,6 +17,7 @@ for script in scripts/*.lua; do
   some=" [1-9][0-9]* chains"  # what it would simulate, counted (in this process, not -j's workers)
   case $script in  # what a script writes goes to the scratch directory
     */claims.lua) args="out=$work/REPRODUCTION.md" some="" ;;  # reads the committed data
+    */friction_kinetic.lua) args="out=$work/fk" some="" ;;    # so does it
     */restitution.lua) args="" some="" ;;                       # two-body collisions only
     *) args="" ;;
   esac
