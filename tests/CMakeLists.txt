@@ -152,6 +152,10 @@ set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
 add_test(NAME store.export COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export.py
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(store.export PROPERTIES LABELS store SKIP_RETURN_CODE 77)
+# python/bagnold_results: a results directory as pandas frames, as bagnold table gives them
+add_test(NAME store.python COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_python.py
+         $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
+set_tests_properties(store.python PROPERTIES LABELS store SKIP_RETURN_CODE 77)
 # The README's lua and python snippets run as pasted, in order.
 add_test(NAME scripts.readme COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_readme.py
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR}/README.md)

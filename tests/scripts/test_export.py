@@ -68,6 +68,19 @@ with tempfile.TemporaryDirectory() as tmp:
     check(symbols == [("H", "He")[s] for s in species], "the elements by species")
     check(abs(atoms[-1].cell[0][0] - L) < 1e-9 and list(atoms[-1].pbc) == [True, True, False],
           "ASE's cell")
+    # and a file ASE itself wrote (extxyz, its own Lattice and Properties)
+    # starts a system at those disks: bagnold.configuration reads it
+    ase_xyz = os.path.join(tmp, "ase.xyz")
+    last = atoms[-1]
+    last.arrays["radius"] = numpy.where(numpy.array(species) == 0, 0.5, 0.7)
+    ase.io.write(ase_xyz, last, format="extxyz")
+    r = run(bagnold, "run", "--quiet", "-e",
+            'local c = require("bagnold.configuration").read(arg[1]) '
+            'local s = bagnold.system{configuration = c, rate = 1e-3} '
+            'io.write(string.format("%d %.12g %s", s.N, s.phi, s.ratio))', ase_xyz)
+    check(r.returncode == 0 and r.stdout.split()[0] == str(len(species))
+          and abs(float(r.stdout.split()[1]) - 0.8) < 1e-9 and r.stdout.split()[2] == "1.4",
+          "a system from ASE's extxyz: %s %s" % (r.stdout, r.stderr[-300:]))
     r = run(bagnold, "export", traj, "--xyz", xyz, "--elements", "small=H")
     check(r.returncode != 0 and "two species" in r.stderr, "a half mapping is refused")
 
