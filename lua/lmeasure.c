@@ -564,7 +564,7 @@ static double to_discard(lua_State *L, int idx, char *msg, size_t len)
                : type == LUA_TNUMBER ? lua_tonumber(L, idx)
                : type == LUA_TSTRING && !strcmp(lua_tostring(L, idx), "auto") ? BG_DISCARD_AUTO
                : NAN;
-    if (d != d) {
+    if (d != d || (type == LUA_TNUMBER && !(d >= 0 && d < 1))) {  /* -1 is "auto"'s, not a number's */
         snprintf(msg, len, "discard = %s: must be a fraction in [0, 1) or \"auto\"",
                  luaL_tolstring(L, idx, NULL));
         lua_pop(L, 1);

@@ -87,6 +87,8 @@ static void system_keys(const char *keys[], char tables[][32])
             seen |= !strcmp(keys[j], tables[k]);
         if (!seen)
             keys[n++] = tables[k];
+        if (bg_parameters[k].was && !strchr(bg_parameters[k].was, '.'))
+            keys[n++] = bg_parameters[k].was;  /* an earlier name, still read */
     }
     for (size_t j = 0; j < NOTHER; j++)
         keys[n++] = other_keys[j];
@@ -187,16 +189,18 @@ static void read_parameter(lua_State *L, int t, const char *who, int k, bg_param
 {
     const bg_parameter *r = &bg_parameters[k];
     const char *dot = strchr(r->option, '.'), *key = dot ? dot + 1 : r->option;
-    int type = lua_getfield(L, t, key);
-    if (type == LUA_TNIL && r->was) {  /* the option's earlier name */
+    if (r->was) {  /* the option's earlier name */
         const char *then = strchr(r->was, '.') ? strchr(r->was, '.') + 1 : r->was;
-        lua_pop(L, 1);
-        type = lua_getfield(L, t, then);
-        if (type != LUA_TNIL) {
+        const int now_given = bg_options_has(L, t, key), then_given = bg_options_has(L, t, then);
+        if (now_given && then_given)
+            bg_lua_error(L, "%s: %s and %s are one option (its name now and before): give one",
+                         who, key, then);
+        if (then_given) {
             bg_lua_deprecated(r->was, r->option, r->meaning);
             key = then;
         }
     }
+    const int type = lua_getfield(L, t, key);
     const lua_Integer whole = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
     lua_pop(L, 1);
     if (type == LUA_TNIL)
@@ -259,7 +263,7 @@ static int option_group(lua_State *L, int idx, const char *who, const char *tabl
  * would be created with, or an error naming the option. */
 static bg_params read_params(lua_State *L, int idx, const char *who, int *unsafe_dt)
 {
-    const char *keys[MAX_PARAMETERS + NOTHER + 1];
+    const char *keys[2 * MAX_PARAMETERS + NOTHER + 1];  /* options, earlier names, others */
     char tables[MAX_PARAMETERS][32];
     if (bg_nparameters > MAX_PARAMETERS)
         bg_lua_error(L, "%s: %d parameters, more than lsystem.c's MAX_PARAMETERS", who,
@@ -306,32 +310,6 @@ static void push_mixture(lua_State *L, const bg_params *p)
     lua_setfield(L, -2, "mixture");
 }
 
-/* Friction lowers phi_J: to 0.77-0.78 in 2D at mu_s >= 1 (the literature;
- * data/friction's apparent 0.8005 +- 0.0038 at mu_s = 1, at 1e-4, lies
- * above it), somewhere between for smaller mu_s. */
-#define BG_PHI_J_FRICTION 0.77
-
-/* Whether p's phi is at or above where its model jams (1), or may be (2),
- * and why, into why: the paper's mixture's phi_J; with friction the
- * frictional range's lower end; for another size mixture, whose phi_J
- * bagnold does not know, near the paper's (2D mixtures jam near 0.84). */
-static int near_jamming(const bg_params *p, char *why, size_t len)
-{
-    if (p->friction_mu > 0) {
-        snprintf(why, len, "friction lowers phi_J from %g to %g-0.78 at mu_s >= 1 in 2D; at "
-                 "mu_s = %g it lies between", BG_PHI_J, BG_PHI_J_FRICTION, p->friction_mu);
-        return p->phi >= BG_PHI_J ? 1 : p->phi >= BG_PHI_J_FRICTION ? 2 : 0;
-    }
-    const int paper = p->mixture.rule == BG_SIZES_RATIO && p->ratio == 1.4;
-    if (!paper) {
-        snprintf(why, len, "phi_J of this size mixture is not known to bagnold; the paper's "
-                 "1:1.4 disks jam at %g, and 2D mixtures near 0.84", BG_PHI_J);
-        return p->phi >= BG_PHI_J - 0.02 ? 2 : 0;
-    }
-    snprintf(why, len, "phi_J = %g", BG_PHI_J);
-    return p->phi >= BG_PHI_J;
-}
-
 /* A configuration's disks (bagnold.configuration reads one from a file):
  * positions, diameters and, if given, velocities, in a box of side L at
  * Lees-Edwards strain `strain`; the arrays live in a userdata on the stack. */
@@ -341,8 +319,8 @@ typedef struct configuration {
     double *x, *y, *vx, *vy, *d;
 } configuration;
 
-/* Field key of the configuration at t, a list of n numbers (n = 0: its
- * length sets n), into out; returns n, or 0 where absent and optional. */
+/* Field key of the configuration at t, a list of n numbers, into out;
+ * returns n, or 0 where absent and optional. */
 static int config_list(lua_State *L, int t, const char *key, int n, double *out, int optional)
 {
     const int type = lua_getfield(L, t, key);
@@ -462,6 +440,32 @@ static void read_configuration(lua_State *L, int idx, configuration *c)
     }
 }
 
+/* Friction lowers phi_J: to 0.77-0.78 in 2D at mu_s >= 1 (the literature;
+ * data/friction's apparent 0.8005 +- 0.0038 at mu_s = 1, at 1e-4, lies
+ * above it), somewhere between for smaller mu_s. */
+#define BG_PHI_J_FRICTION 0.77
+
+/* Whether p's phi is at or above where its model jams (1), or may be (2),
+ * and why, into why: the paper's mixture's phi_J; with friction the
+ * frictional range's lower end; for another size mixture, whose phi_J
+ * bagnold does not know, near the paper's (2D mixtures jam near 0.84). */
+static int near_jamming(const bg_params *p, char *why, size_t len)
+{
+    if (p->friction_mu > 0) {
+        snprintf(why, len, "friction lowers phi_J from %g to %g-0.78 at mu_s >= 1 in 2D; at "
+                 "mu_s = %g it lies between", BG_PHI_J, BG_PHI_J_FRICTION, p->friction_mu);
+        return p->phi >= BG_PHI_J ? 1 : p->phi >= BG_PHI_J_FRICTION ? 2 : 0;
+    }
+    const int paper = p->mixture.rule == BG_SIZES_RATIO && p->ratio == 1.4;
+    if (!paper) {
+        snprintf(why, len, "phi_J of this size mixture is not known to bagnold; the paper's "
+                 "1:1.4 disks jam at %g, and 2D mixtures near 0.84", BG_PHI_J);
+        return p->phi >= BG_PHI_J - 0.02 ? 2 : 0;
+    }
+    snprintf(why, len, "phi_J = %g", BG_PHI_J);
+    return p->phi >= BG_PHI_J;
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
@@ -499,8 +503,13 @@ int bg_lua_system_new(lua_State *L)
  * must have been run with that model). */
 int bg_lua_system_check(lua_State *L)
 {
-    int unsafe_dt;
-    const bg_params p = read_params(L, 1, "bagnold.system", &unsafe_dt);
+    int unsafe_dt, options = 1;
+    configuration c = {0};  /* as bagnold.system takes it: N, phi and sizes from the disks */
+    if (lua_istable(L, 1) && bg_options_has(L, 1, "configuration")) {
+        read_configuration(L, 1, &c);
+        options = lua_gettop(L);
+    }
+    const bg_params p = read_params(L, options, "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
     lua_createtable(L, 0, 8);
     for (int k = 0; k < bg_nparameters; k++) {  /* the model's parameters in effect */

@@ -133,12 +133,12 @@ int bg_lua_estimating(lua_State *L)
 
 void bg_lua_deprecated(const char *old, const char *now, const char *why)
 {
-    static const char *warned[16];  /* the names warned of, by address: literals or rows */
+    static char warned[16][64];  /* the names warned of, copied (a Lua string may go) */
     static int n = 0;
     for (int k = 0; k < n; k++)
         if (!strcmp(warned[k], old))
             return;
     if (n < 16)
-        warned[n++] = old;
+        snprintf(warned[n++], sizeof warned[0], "%s", old);
     bg_warn("'%s' is called '%s' now (%s): read as '%s'; this name will go", old, now, why, now);
 }

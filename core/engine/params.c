@@ -310,7 +310,7 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (!(bg_params_step(p) > 0.0))
         FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
     if (p->friction_mu > 0.0 && p->dt == 0.0 && bg_params_step(p) > bg_params_safe_dt(p))
-        FAIL("friction.kt = %g: the tangential springs are too stiff for the default step "
+        FAIL("friction.stiffness = %g: the tangential springs are too stiff for the default step "
              "%g (safe: %.3g): give dt", p->friction_stiffness, bg_params_step(p),
              bg_params_safe_dt(p));
     return BG_OK;

@@ -179,9 +179,15 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
     h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
     h5_attr_int(c, g, "N", st.N);
-    for (int k = 0; k < bg_nparameters; k++)  /* each number as it is (parameters.h) */
-        if (bg_parameters[k].kind == BG_PARAM_REAL)
-            h5_attr_double(c, g, bg_parameters[k].name, bg_parameter_get(&st.params, k));
+    for (int k = 0; k < bg_nparameters; k++) {  /* each number as it is (parameters.h) */
+        const bg_parameter *r = &bg_parameters[k];
+        const double v = bg_parameter_get(&st.params, k);
+        /* those of format 1, and a newer one where in effect or set (pressure_time
+         * for later): a state without it was written as before, and reads as before */
+        if (r->kind == BG_PARAM_REAL && ((r->flags & BG_PARAM_FORMAT_1)
+                                         || bg_parameter_active(&st.params, k) || v != r->fallback))
+            h5_attr_double(c, g, r->name, v);
+    }
 #define W_LATER(f, absent) h5_attr_double(c, g, #f, st.f);
     STATE_LATER(W_LATER)
 #undef W_LATER

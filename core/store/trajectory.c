@@ -20,7 +20,7 @@ struct bg_trajectory {
     char msg[512];     /* h5_ctx's, copied out to the caller's */
     int N;
     size_t frames;
-    double *frame;     /* 6N scratch of a frame: x, y, vx, vy, then (N, 2) pairs */
+    double *frame;     /* 7N scratch of a frame: x, y, vx, vy, then (N, 2) pairs */
 };
 
 static bg_status report(bg_trajectory *t, char *msg, size_t len)

@@ -154,7 +154,8 @@ function M.lammps(file, name, out)
   f:write("\nVelocities\n\n")
   for i = 1, t.N do
     local v = frame.velocity[i]
-    f:write(string.format("%d %.17g %.17g 0 0 0 0\n", i, v[1], v[2]))
+    f:write(string.format("%d %.17g %.17g 0 0 0 %.17g\n", i, v[1], v[2],  -- wz: a spin
+                          frame.spin and frame.spin[i] or 0))
   end
   written(f, out)
   return 1

@@ -598,11 +598,12 @@ add({"friction_Bp_phi", "friction_mu_I"}, function(points, _, _, _, notes)
       if not f.seen[mu] then f.seen[mu], f.frictions[#f.frictions + 1] = model, mu end
     end
   end
+  local bases = {}
+  for base in pairs(families) do bases[#bases + 1] = base end
+  table.sort(bases)  -- "" (the paper's sizes) first: a tie goes to it, then by name
   local family = {frictions = {}}
-  for _, f in pairs(families) do
-    if #f.frictions > #family.frictions or (#f.frictions == #family.frictions and f.base == "") then
-      family = f
-    end
+  for _, base in ipairs(bases) do
+    if #families[base].frictions > #family.frictions then family = families[base] end
   end
   local frictions, seen = family.frictions, family.seen
   if #frictions < 2 then

@@ -44,6 +44,7 @@ local sweep_keys = {N = true, phi = true, amplitudes = true, period = true, cycl
                     dt = true, tag = true, out = true, overwrite = true, compact = true,
                     on_run = true}
 for _, k in ipairs(points.model_keys) do sweep_keys[k] = true end
+sweep_keys.pressure_time = nil  -- at constant volume: no barostat to time
 
 -- The options of a chain's system at phi, for bagnold.system (and its check).
 local function system_options(o, phi)

@@ -31,7 +31,7 @@
 --   friction_of(o)       mu and kt of a sweep's friction = {mu, kt} or a record's
 --                        friction_mu, friction_stiffness; nil for none (mu = 0)
 --   model_keys           the options of a sweep's model: every model parameter's but the
---                        step's (bagnold.parameter: friction for friction_mu and _kt) and
+--                        step's (bagnold.parameter: friction for friction_mu and _stiffness) and
 --                        the size mixture's; a sweep sets the point's (N, phi, Q, rate,
 --                        seed, pressure) and the step itself
 --   model_options(o, t)  those of o, as given, copied into t (and returned)

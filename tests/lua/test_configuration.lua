@@ -38,6 +38,10 @@ for _, file in ipairs{"c.h5", "c.xyz", "c.data"} do
            file .. ": N, phi and the paper's sizes from the disks, Q as given")
 end
 
+-- check_system takes a configuration as bagnold.system does
+local ok, model = bagnold.check_system{configuration = configuration.read(dir .. "/c.h5"), Q = 2}
+check.ok(ok and model.ratio == 1.4, "check_system of a configuration")
+
 -- three sizes: a discrete mixture, fractions from the counts
 local c = configuration.read(dir .. "/c.h5")
 c.diameter[1], c.diameter[2] = 1.2, 1.2

@@ -19,6 +19,8 @@ E("friction: unknown option 'muu' (known: mu, stiffness, kt)", bagnold.system, w
 E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {stiffness = 0.5}})
 E("must be a table", bagnold.system, with{friction = 0.5})
 E("friction.mu = -1", bagnold.system, with{friction = {mu = -1}})
+E("friction: stiffness and kt are one option", bagnold.system,
+  with{friction = {mu = 0.5, stiffness = 0.4, kt = 0.5}})
 E("friction.stiffness = 0", bagnold.system, with{friction = {mu = 0.5, stiffness = 0}})
 E("too stiff for the default step", bagnold.system, with{friction = {mu = 0.5, stiffness = 20}})
 E("friction needs inertial dynamics", bagnold.system,

@@ -113,5 +113,7 @@ check.ok(select(2, bagnold.check_discard("half")):find("discard = half: must be 
          "a word other than auto")
 E("measure: discard = 1: must be a fraction in [0, 1)", rough.measure, rough,
   {strain = 0.01, discard = 1})
+E("measure: discard = -1: must be a fraction", rough.measure, rough,  -- "auto"'s sentinel
+  {strain = 0.01, discard = -1})
 
 check.done()

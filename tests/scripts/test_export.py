@@ -175,6 +175,12 @@ with tempfile.TemporaryDirectory() as tmp:
     last = open(rough_xyz).read().split("\n")
     header = [l for l in last if l.startswith("Lattice")][-1]
     check(":omega:R:1" in header, "the XYZ says omega")
+    rough_data = os.path.join(tmp, "rough.data")
+    check(run(bagnold, "export", rough, "--lammps", rough_data).returncode == 0, "--lammps of spins")
+    text = open(rough_data).read().split("\n")
+    vstart = text.index("Velocities") + 2
+    wz = [float(l.split()[6]) for l in text[vstart:vstart + len(spin)]]
+    check(numpy.allclose(wz, spin, rtol=0, atol=1e-15), "LAMMPS' wz, the spins")
     rough_gsd = os.path.join(tmp, "rough.gsd")
     check(run("/usr/bin/python3", os.path.join(source, "scripts", "to_gsd.py"), rough,
               rough_gsd).returncode == 0, "to_gsd.py of spins")
