@@ -466,16 +466,23 @@ static int near_jamming(const bg_params *p, char *why, size_t len)
     return p->phi >= BG_PHI_J;
 }
 
+/* The index of bagnold.system's options as read_params takes them: 1, or
+ * with configuration = {...} the copy read_configuration derives (its
+ * disks into c). */
+static int system_options(lua_State *L, configuration *c)
+{
+    if (!(lua_istable(L, 1) && bg_options_has(L, 1, "configuration")))
+        return 1;
+    read_configuration(L, 1, c);
+    return lua_gettop(L);
+}
+
 int bg_lua_system_new(lua_State *L)
 {
     const char *who = "bagnold.system";
-    int unsafe_dt, options = 1;
+    int unsafe_dt;
     configuration c = {0};
-    const int from_file = lua_istable(L, 1) && bg_options_has(L, 1, "configuration");
-    if (from_file) {
-        read_configuration(L, 1, &c);
-        options = lua_gettop(L);
-    }
+    const int options = system_options(L, &c), from_file = options != 1;
     bg_params p = read_params(L, options, who, &unsafe_dt);
     lsystem *u = push_empty(L);  /* before allocating: __gc copes with NULL */
     u->unsafe_dt = unsafe_dt;
@@ -503,13 +510,9 @@ int bg_lua_system_new(lua_State *L)
  * must have been run with that model). */
 int bg_lua_system_check(lua_State *L)
 {
-    int unsafe_dt, options = 1;
+    int unsafe_dt;
     configuration c = {0};  /* as bagnold.system takes it: N, phi and sizes from the disks */
-    if (lua_istable(L, 1) && bg_options_has(L, 1, "configuration")) {
-        read_configuration(L, 1, &c);
-        options = lua_gettop(L);
-    }
-    const bg_params p = read_params(L, options, "bagnold.system", &unsafe_dt);
+    const bg_params p = read_params(L, system_options(L, &c), "bagnold.system", &unsafe_dt);
     lua_pushboolean(L, 1);
     lua_createtable(L, 0, 8);
     for (int k = 0; k < bg_nparameters; k++) {  /* the model's parameters in effect */

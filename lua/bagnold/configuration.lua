@@ -173,6 +173,7 @@ function M.bagnold(path, o)
 end
 
 local by_extension = {xyz = "xyz", data = "lammps", lmp = "lammps", h5 = "bagnold"}
+local readers = {xyz = M.xyz, lammps = M.lammps, bagnold = M.bagnold}
 
 function M.read(path, o)
   o = o or {}
@@ -180,10 +181,10 @@ function M.read(path, o)
   if path:match("%.gsd$") then
     fail(path, "GSD: convert it first, python3 scripts/from_gsd.py %s OUT.xyz", path)
   end
-  if not M[format] or format == "read" then
+  if not readers[format] then
     fail(path, "format %s: give format = \"xyz\", \"lammps\" or \"bagnold\"", tostring(format))
   end
-  return M[format](path, o)
+  return readers[format](path, o)
 end
 
 return M

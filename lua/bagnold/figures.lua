@@ -579,19 +579,16 @@ end)
 -- at its phi_J), and mu against I.
 add({"friction_Bp_phi", "friction_mu_I"}, function(points, _, _, _, notes)
   -- the models by what they are beside their friction ("mu0.1_flat0.2" is
-  -- "flat0.2" with mu_s 0.1): the one with the most frictions is drawn
-  local function beside_friction(model)
-    local rest = {}
-    for part in model:gmatch("[^_]+") do
-      if not (part:match("^mu[%d.e+-]+$") or part:match("^kt[%d.e+-]+$")) then rest[#rest + 1] = part end
-    end
-    return table.concat(rest, "_")
+  -- "flat0.2" with mu_s 0.1, its name as model_of gives it frictionless):
+  -- the one with the most frictions is drawn
+  local function beside_friction(p)
+    return points_of.model_of(setmetatable({friction_mu = 0}, {__index = p}))
   end
   local families = {}
   for _, p in ipairs(points) do
     local model = p.model or ""
     if not p.tag then
-      local base = beside_friction(model)
+      local base = beside_friction(p)
       local f = families[base] or {seen = {}, frictions = {}, base = base}
       families[base] = f
       local mu = p.friction_mu or 0
