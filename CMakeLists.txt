@@ -133,6 +133,11 @@ add_executable(bagnold_bench bench/bench.c)
 target_link_libraries(bagnold_bench PRIVATE bagnold_core)
 target_include_directories(bagnold_bench PRIVATE ${BAGNOLD_ENGINE_DIR})  # internals
 target_compile_options(bagnold_bench PRIVATE ${BAGNOLD_WARNINGS})
+# the pair test over SIMD lanes against the scalar one (doc/PERFORMANCE.md)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_executable(bagnold_gather bench/gather.c)
+  target_compile_options(bagnold_gather PRIVATE ${BAGNOLD_WARNINGS})
+endif()
 
 enable_testing()
 add_subdirectory(tests)
