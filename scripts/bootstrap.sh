@@ -13,8 +13,9 @@ cd "$(dirname "$0")/.."
 packages="build-essential cmake pkg-config liblua5.4-dev lua5.4 libhdf5-dev hdf5-tools man-db
           libopenmpi-dev openmpi-bin procps libgsl-dev libcairo2-dev gnuplot-nox"
 # the tests also read bagnold's files the way h5py and pandas users do
-# (and ASE and GSD theirs: the XYZ export and scripts/to_gsd.py)
-[ "$mode" = test ] && packages="$packages python3-h5py python3-pandas python3-ase python3-gsd"
+# (and ASE and GSD theirs: the XYZ export and scripts/to_gsd.py), and
+# read a data file that LAMMPS itself writes
+[ "$mode" = test ] && packages="$packages python3-h5py python3-pandas python3-ase python3-gsd lammps"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"

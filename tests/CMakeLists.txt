@@ -152,6 +152,10 @@ set_tests_properties(scripts.estimate PROPERTIES LABELS lua)
 add_test(NAME store.export COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export.py
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
 set_tests_properties(store.export PROPERTIES LABELS store SKIP_RETURN_CODE 77)
+# A data file that LAMMPS itself wrote (write_data), read by bagnold.configuration to the last digit.
+add_test(NAME store.lammps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_lammps.py
+         $<TARGET_FILE:bagnold>)
+set_tests_properties(store.lammps PROPERTIES LABELS store SKIP_RETURN_CODE 77)
 # python/bagnold_results: a results directory as pandas frames, as bagnold table gives them
 add_test(NAME store.python COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_python.py
          $<TARGET_FILE:bagnold> ${CMAKE_SOURCE_DIR})
