@@ -963,8 +963,12 @@ static int l_index(lua_State *L)
     return 1;
 }
 
+/* Whether k is a field a script may read and not set: those below, and
+ * every parameter of the table that sys.X reads (skin, cohesion). */
 static int is_readonly(const char *k)
 {
+    if (bg_parameter_find(k) >= 0 && !strchr(k, '.'))
+        return 1;
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
                                          "dt_rule", "mixture",
                                          "ratio", "alpha", "dissipation", "dynamics",

@@ -6,7 +6,7 @@ add_library(bagnold_test_support STATIC unit/make_system.c)
 target_link_libraries(bagnold_test_support PUBLIC bagnold_core)
 target_compile_options(bagnold_test_support PRIVATE ${BAGNOLD_WARNINGS})
 set(BAGNOLD_UNIT_TESTS box rng params neighbors collide integrate stats equilibration measure store threads
-    clusters laws timestep oscillate mixture friction)
+    clusters laws timestep oscillate mixture friction cohesion)
 foreach(t IN LISTS BAGNOLD_UNIT_TESTS)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE bagnold_test_support bagnold_core)
@@ -40,7 +40,7 @@ set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
 
 # Lua tests, run through the bagnold command itself.
 foreach(t api errors ladder store laws pressure dt adaptive hardcore detector continuation
-          parameters configuration)
+          parameters configuration cohesion)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()

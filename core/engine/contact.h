@@ -16,6 +16,18 @@
  * k_d = k_t = 1/Q, a dashpot on the whole v_ij; RD_0 none between disks,
  * but a drag on each disk against the affine flow at its position,
  * f_i = -k_b (v_i - rate y_i x_hat), k_b = 1/Q (forces.c adds it).
+ *
+ * Cohesion (params.h's cohesion F_c > 0) pulls touching disks together
+ * with a constant force, as Derjaguin, Muller and Toporov's model (J.
+ * Colloid Interface Sci. 53, 314 (1975)) does for Hertzian spheres, where
+ * F_c = 4 pi gamma R_ij (LAMMPS' pair granular dmt): here the same F_c for
+ * every pair. It is conservative, a part of the elastic force and its
+ * energy:
+ *   f_el = [(k_e/d_ij) xi^(alpha-1) - F_c] r_hat,  V = (k_e/alpha) xi^alpha - F_c d_ij xi,
+ * V continuous where the disks meet (xi = 0) and the force not: the pull
+ * switches on within a step. Disks apart feel nothing (no range beyond
+ * contact), so a pair at rest in contact sits at the overlap where the two
+ * balance, xi^(alpha-1) = F_c d_ij, and a slow one sticks.
  * Every function is inline: in the force loop `harmonic` is a
  * compile-time constant, so the loop over harmonic contacts carries no
  * pow(); with k_t = 0 there is no tangential term. */
@@ -39,10 +51,12 @@ static inline double bg_elastic_force(double alpha, double xi, double dij, doubl
     return harmonic ? xi * inv_d : pow(xi, alpha - 1.0) / dij;
 }
 
-/* Elastic energy of one contact, (1/alpha) xi^alpha. */
-static inline double bg_elastic_energy(double alpha, double xi, const int harmonic)
+/* Elastic energy of one contact, (1/alpha) xi^alpha - F_c d_ij xi (cohesion
+ * F_c, above). */
+static inline double bg_elastic_energy(double alpha, double xi, double dij, double cohesion,
+                                       const int harmonic)
 {
-    return (harmonic ? xi * xi * 0.5 : pow(xi, alpha) / alpha);
+    return (harmonic ? xi * xi * 0.5 : pow(xi, alpha) / alpha) - cohesion * dij * xi;
 }
 
 /* One touching pair, evaluated: the unit normal, the parts of the normal
@@ -52,7 +66,7 @@ typedef struct bg_contact {
     double nx, ny;  /* r_hat */
     double r;       /* |r_ij| */
     double xi;      /* overlap ratio 1 - r/d_ij */
-    double fel;     /* elastic force magnitude (repulsive > 0) */
+    double fel;     /* elastic force magnitude (repulsive > 0), cohesion's pull in it */
     double fdis;    /* normal dissipative force magnitude, -k_d v_n */
     double ftx, fty;  /* tangential dissipative force on i, -k_t v_t */
     double vn;      /* (v_i - v_j) . r_hat */
@@ -67,12 +81,14 @@ static inline void bg_contact_tangential(bg_contact *c, double kt, double dvx, d
 
 /* The pair at separation (dx, dy), r2 = dx^2 + dy^2, with relative velocity
  * (dvx, dvy), size d_ij and 1/d_ij, elastic exponent alpha and dashpots
- * kd (normal) and kt (tangential). One division, 1/r: divisions are the
+ * kd (normal) and kt (tangential), and the pull-off force `cohesion` (0 for
+ * none, which leaves f_el's bits as they were). One division, 1/r: divisions are the
  * force loop's slowest instructions. The force loop skips the tangential
  * part where k_t = 0 (a branch that always goes one way). */
 static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, double dx,
                                          double dy, double dvx, double dvy, double alpha,
-                                         double kd, double kt, const int harmonic)
+                                         double kd, double kt, double cohesion,
+                                         const int harmonic)
 {
     bg_contact c;
     c.r = sqrt(r2);
@@ -80,7 +96,7 @@ static inline bg_contact bg_contact_eval(double r2, double dij, double inv_d, do
     c.nx = dx * inv_r;
     c.ny = dy * inv_r;
     c.xi = 1.0 - c.r * inv_d;
-    c.fel = bg_elastic_force(alpha, c.xi, dij, inv_d, harmonic);
+    c.fel = bg_elastic_force(alpha, c.xi, dij, inv_d, harmonic) - cohesion;
     c.vn = dvx * c.nx + dvy * c.ny;
     c.fdis = -kd * c.vn;
     c.ftx = c.fty = 0.0;

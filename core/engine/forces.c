@@ -47,11 +47,11 @@
  * (contact.h), the same wherever a pair is computed. */
 static inline void pair_force(double r2, double dij, double inv_d, double dx, double dy,
                               double dvx, double dvy, double alpha, double kd, double kt,
-                              const int harmonic, double *gx, double *gy, double *nx,
-                              double *ny, double *f_n)
+                              double cohesion, const int harmonic, double *gx, double *gy,
+                              double *nx, double *ny, double *f_n)
 {
     const bg_contact c =
-        bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic);
+        bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion, harmonic);
     const double fn = c.fel + c.fdis;
     *nx = c.nx;  /* for friction's spring; unused, they cost nothing */
     *ny = c.ny;
@@ -382,6 +382,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
                             const int fric)
 {
     const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
+    const double cohesion = s->params.cohesion;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     uint64_t *restrict packed = s->nb.near.packed;
     const int32_t *restrict pair = s->nb.near.pair;
@@ -397,7 +398,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
             const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
             double nx, ny, fn;
-            pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
+            pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion, harmonic,
                        &p->fx[k], &p->fy[k], &nx, &ny, &fn);
             if (fric)
                 p->tc[k] = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c], nx, ny, fn,
@@ -461,6 +462,7 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                           const int blocked, const int screened)
 {
     const double alpha = s->params.alpha, kd = s->kd, kt = s->kt, now = s->time;
+    const double cohesion = s->params.cohesion;
     const double *restrict x = s->x, *restrict y = s->y, *restrict rad = s->rad;
     double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     uint64_t *restrict packed = s->nb.near.packed;
@@ -490,8 +492,8 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                 const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
                 double gx, gy, nx, ny, fn;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
-                pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, harmonic,
-                           &gx, &gy, &nx, &ny, &fn);
+                pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion,
+                           harmonic, &gx, &gy, &nx, &ny, &fn);
                 if (fric) {
                     const double lever = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c],
                                                        nx, ny, fn, inv_d, advance, &gx, &gy);

@@ -21,6 +21,7 @@ static const char *dynamics_name(int v) { return bg_dynamics_name((bg_dynamics)v
 /* when a parameter is in effect */
 static int has_pressure(const bg_params *p) { return p->pressure > 0.0; }
 static int has_friction(const bg_params *p) { return p->friction_mu > 0.0; }
+static int has_cohesion(const bg_params *p) { return p->cohesion > 0.0; }
 static int ratio_rule(const bg_params *p) { return p->mixture.rule == BG_SIZES_RATIO; }
 
 #define AT(field) offsetof(bg_params, field)
@@ -79,6 +80,8 @@ const bg_parameter bg_parameters[] = {
      AT(friction_stiffness), BG_FRICTION_KT, 0, 100,
      OPEN_LO | BG_PARAM_MODEL, NULL, has_friction, NULL, "1",
      "the tangential stiffness over the normal one", UNNAMED},
+    {"cohesion", "cohesion", NULL, BG_PARAM_REAL, AT(cohesion), 0, 0, 10, BG_PARAM_MODEL, NULL,
+     has_cohesion, NULL, "m_0 d_s tau_e-2", "the pull-off force of a contact", UNNAMED},
 };
 const int bg_nparameters = (int)(sizeof bg_parameters / sizeof *bg_parameters);
 
@@ -292,7 +295,7 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
              p->Q, bg_size_rule_name(p->mixture.rule), q_lo, q_hi);
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
-             "inertial, finite Q): give dt as a number");
+             "inertial, finite Q, no cohesion): give dt as a number");
     if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
         FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
              "rate)", p->pressure);
@@ -302,6 +305,10 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->friction_mu > 0.0 && bg_dissipation_laws[p->law].drag)
         FAIL("friction with %s is not implemented: its drag against the flow has no "
              "rotational part yet (use CD_n or CD_t)", bg_law_name(p->law));
+    if (p->friction_mu > 0.0 && p->cohesion > 0.0)
+        FAIL("friction with cohesion is not implemented: which normal force bounds the "
+             "tangential one under a pull-off force (the whole, or the elastic part plus F_c "
+             "as LAMMPS's DMT takes it) is not chosen yet");
     /* the edges where a number goes silently wrong: B = stress / rate^2
      * overflows, and a step derived from a tiny Q underflows to 0 */
     if (p->rate > 0.0 && p->rate < BG_MIN_RATE)

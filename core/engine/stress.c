@@ -13,6 +13,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L, rate = s->params.rate;
     const double kd = s->kd, kt = s->kt, kb = s->kb, alpha = s->params.alpha;
+    const double cohesion = s->params.cohesion;
     const int massless = s->motion->massless;
     const int harmonic = alpha == 2.0;
     double sx[9], sy[9], svx[9];
@@ -43,7 +44,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
                 continue;
             const double dvx = s->vx[i] - s->vx[j] + svx[c], dvy = s->vy[i] - s->vy[j];
             const bg_contact f = bg_contact_eval(r2, dij, 1.0 / dij, dx, dy, dvx, dvy, alpha,
-                                                 kd, kt, harmonic);
+                                                 kd, kt, cohesion, harmonic);
             /* f (x) r with f = f_n r_hat: f_n r (r_hat (x) r_hat) */
             el.xx += f.fel * f.r * f.nx * f.nx;
             el.xy += f.fel * f.r * f.nx * f.ny;
@@ -53,7 +54,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
             dis.xx += f.fdis * f.r * f.nx * f.nx + f.r * f.nx * f.ftx;
             dis.xy += f.fdis * f.r * f.nx * f.ny + f.r * f.ny * f.ftx;
             dis.yy += f.fdis * f.r * f.ny * f.ny + f.r * f.ny * f.fty;
-            E_el += bg_elastic_energy(alpha, f.xi, harmonic);
+            E_el += bg_elastic_energy(alpha, f.xi, dij, cohesion, harmonic);
             D += bg_contact_dissipation(&f, kd, dvx, dvy);
             contacts++;
             if (nb->history) {  /* the spring as the last step left it (friction.h) */

@@ -78,8 +78,10 @@
  * step; the rule keeps the paper's 0.2 Q there, which bounds the dashpot's
  * relaxation per step (g h <= 0.2 / m_ij), so Q <= 0.5 runs are the paper's
  * to the bit. It is derived for the paper's model only: CD_n, alpha = 2,
- * inertial dynamics. A discrete mixture (mixture.c) takes every pair type
- * of its sizes, the same two-body target (validated in a sheared packing
+ * inertial dynamics, no cohesion (whose pull switches on at the edges, a
+ * first-order error this rule does not bound). A discrete mixture
+ * (mixture.c) takes every pair type of its sizes, the same two-body
+ * target (validated in a sheared packing
  * for the bidisperse one only).
  *
  * A continuous polydispersity (flat, lognormal) has a continuum of pair
@@ -291,7 +293,7 @@ static double round_down(double h)
 double bg_timestep_accurate(const bg_params *p)
 {
     if (!(p->Q > 0.0) || isinf(p->Q) || !bg_dissipation_laws[p->law].accurate_dt
-        || p->alpha != 2.0)
+        || p->alpha != 2.0 || p->cohesion > 0.0)
         return 0.0;
     double q_lo, q_hi;
     if (bg_params_accurate_window(p, &q_lo, &q_hi))

@@ -81,6 +81,10 @@ typedef struct bg_params {
     /* the disks' sizes (default: the ratio rule, as ever); last, so that the
      * fields above keep their offsets, and the hot loops their encodings */
     bg_mixture mixture;
+    /* a constant pull-off force F_c between disks in contact (contact.h),
+     * the same for every pair; 0: none, the paper's model bit for bit.
+     * After the mixture, so that every field above keeps its offset */
+    double cohesion;
 } bg_params;
 
 /* The default tangential stiffness, relative to the normal one. */
@@ -116,7 +120,7 @@ double bg_params_safe_dt(const bg_params *p);
  * polydispersity: of 33 sizes over its range) has its mean 1 - e within 1%
  * and its duration within 0.5% of the exact values, at most the safe step
  * and 0.2 Q; 0 where it is not derived (Q = inf, a law other than CD_n,
- * alpha != 2, overdamped, a polydispersity near critical damping). */
+ * alpha != 2, overdamped, cohesion, a polydispersity near critical damping). */
 double bg_params_accurate_dt(const bg_params *p);
 
 /* For a polydispersity: the window [lo, hi] of Q where some pair of its

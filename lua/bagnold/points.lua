@@ -81,6 +81,17 @@ end
 local in_names = {dissipation = true, dynamics = true, friction_mu = true, friction_stiffness = true,
                   ratio = true, alpha = true, dt = true, skin = true, pressure_time = true}
 
+-- The newer model parameters (cohesion): those that model_of labels, in
+-- the table's order. A point carries each (combine), and a table has its
+-- column where some row has it (table.lua).
+function M.newer_model_keys()
+  local keys = {}
+  for _, name in ipairs(bagnold.parameters) do
+    if bagnold.parameter[name].model and not in_names[name] then keys[#keys + 1] = name end
+  end
+  return keys
+end
+
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")
   local dynamics = o.dynamics or "inertial"
@@ -93,15 +104,13 @@ function M.model_of(o)
     local part = string.format("mu%.6g", mu) .. (kt ~= default_kt and string.format("_kt%.6g", kt) or "")
     model = model == "" and part or model .. "_" .. part
   end
-  for _, name in ipairs(bagnold.parameters) do  -- a newer model parameter: "name0.5"
+  for _, name in ipairs(M.newer_model_keys()) do  -- a newer model parameter: "name0.5"
     local row = bagnold.parameter[name]
-    if row.model and not in_names[name] then
-      local group, field = row.option:match("^([^.]+)%.(.+)$")  -- a field of a table option
-      local v = group and type(rawget(o, group)) == "table" and o[group][field] or o[name]
-      if v ~= nil and v ~= row.default then
-        local part = name .. (type(v) == "number" and string.format("%.6g", v) or tostring(v))
-        model = model == "" and part or model .. "_" .. part
-      end
+    local group, field = row.option:match("^([^.]+)%.(.+)$")  -- a field of a table option
+    local v = group and type(rawget(o, group)) == "table" and o[group][field] or o[name]
+    if v ~= nil and v ~= row.default then
+      local part = name .. (type(v) == "number" and string.format("%.6g", v) or tostring(v))
+      model = model == "" and part or model .. "_" .. part
     end
   end
   local sizes = M.mixture_label(o.mixture)
@@ -160,6 +169,7 @@ function M.combine(records)
                  dt_rule = r1.dt_rule or first.dt_rule, model = r1.model, runs = #records,
                  agree = r1.agree, err = {}, chi2 = {}}
   point.friction_mu, point.friction_stiffness = M.friction_of(first)
+  for _, name in ipairs(M.newer_model_keys()) do point[name] = first[name] end
   for name in pairs(first.err) do
     local means, errs = {}, {}
     for i, r in ipairs(records) do

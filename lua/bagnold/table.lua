@@ -27,22 +27,32 @@ local point_keys = {"phi", "pressure", "Q", "rate", "N", "dt", "dt_rule", "tag",
                     "chi2_Bs", "chi2_mu", "limit"}
 -- and a size mixture's (its text, params.h), where some row has one, and
 -- friction's, where some row has it (tables of bidisperse frictionless runs
--- keep their columns), and an oscillatory drive's, where some row has one
--- (bagnold.oscillatory)
+-- keep their columns), a newer model parameter's (cohesion), where some
+-- row has it away from its default, and an oscillatory drive's, where
+-- some row has one (bagnold.oscillatory)
 local function drive_keys(rows, keys)
-  local mixed, frictional = false, false
+  local mixed, frictional, newer = false, false, {}
   for _, r in ipairs(rows) do
     mixed = mixed or r.mixture ~= nil
     frictional = frictional or points.friction_of(r) ~= nil
   end
+  for _, k in ipairs(points.newer_model_keys()) do
+    for _, r in ipairs(rows) do
+      if r[k] ~= nil and r[k] ~= bagnold.parameter[k].default then
+        newer[#newer + 1] = k
+        break
+      end
+    end
+  end
   local oscillated = #points.oscillated(rows) > 0
-  if not oscillated and not mixed and not frictional then return keys end
+  if not oscillated and not mixed and not frictional and #newer == 0 then return keys end
   local all = {}
   for _, k in ipairs(keys) do all[#all + 1] = k end
   if mixed then all[#all + 1] = "mixture" end
   if frictional then
     for _, k in ipairs{"friction_mu", "friction_stiffness"} do all[#all + 1] = k end
   end
+  for _, k in ipairs(newer) do all[#all + 1] = k end
   if oscillated then
     for _, k in ipairs{"kind", "amplitude", "period", "cycles"} do all[#all + 1] = k end
   end
@@ -58,6 +68,10 @@ local function before(a, b)
   for _, k in ipairs{"pressure", "phi", "Q", "rate", "friction_mu", "friction_stiffness",
                      "amplitude", "period", "N", "alpha", "ratio"} do
     if a[k] ~= b[k] then return (a[k] or 0) < (b[k] or 0) end
+  end
+  for _, k in ipairs(points.newer_model_keys()) do
+    local x, y = a[k] or bagnold.parameter[k].default, b[k] or bagnold.parameter[k].default
+    if x ~= y then return (tonumber(x) or 0) < (tonumber(y) or 0) end
   end
   for _, k in ipairs{"tag", "dissipation", "dynamics", "mixture"} do  -- as text: a hostile tag may be a number
     local x, y = tostring(a[k] or ""), tostring(b[k] or "")
@@ -106,8 +120,10 @@ end
 local decimal = {dt = true}
 
 -- where a table has friction's columns, a frictionless row's mu_s is 0,
--- not nothing: a groupby over friction_mu (pandas) keeps it
+-- not nothing: a groupby over friction_mu (pandas) keeps it; so is a newer
+-- model parameter's default (a row without cohesion has cohesion 0)
 local absent_is = {friction_mu = 0}
+for _, k in ipairs(points.newer_model_keys()) do absent_is[k] = bagnold.parameter[k].default end
 
 local function line(row, keys, sep)
   local out = {}
