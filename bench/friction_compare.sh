@@ -17,21 +17,5 @@ steps=$(/usr/bin/python3 -c "print(int(round($strain / (0.01 * 0.02))))")
 (cd "$work" && lmp -in "$here/friction_lammps.in" -var seed 7 -var warm 50000 \
    -var steps "$steps" -log none -echo none > lammps.log 2>&1) || {
   tail "$work/lammps.log" >&2; exit 1; }
-/usr/bin/python3 - "$work/friction_lammps.dat" <<'PY'
-import sys, math
-rows = [list(map(float, l.split()[1:])) for l in open(sys.argv[1]) if not l.startswith("#")]
-rows = rows[1:]  # the first sample is the warm-up's last step
-nb = 20
-n = len(rows) // nb
-def block(col):
-    means = [sum(r[col] for r in rows[b * n:(b + 1) * n]) / n for b in range(nb)]
-    m = sum(means) / nb
-    return m, math.sqrt(sum((x - m) ** 2 for x in means) / (nb - 1) / nb), means
-(p, dp, bp), (s, ds, bs), (z, dz, bz) = block(0), block(1), block(2)
-mus = [b / a for a, b in zip(bp, bs)]
-mu = sum(mus) / nb
-dmu = math.sqrt(sum((x - mu) ** 2 for x in mus) / (nb - 1) / nb)
-print("LAMMPS   p = %.5e +- %.1e  sigma = %.5e +- %.1e  Z = %.4f +- %.4f  "
-      "(mu = sigma/p = %.4f +- %.4f)" % (p, dp, s, ds, z, dz, mu, dmu))
-PY
+/usr/bin/python3 "$here/lammps_blocks.py" "$work/friction_lammps.dat"
 "$build/bagnold" run --quiet "$here/friction.lua" strain="$strain"
