@@ -704,6 +704,10 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
         set_number(L, "friction_mu", bg_system_params(s)->friction_mu);
         set_number(L, "friction_stiffness", bg_system_params(s)->friction_stiffness);
     }
+    if (bg_system_params(s)->friction_rolling > 0) {  /* and those without it */
+        set_number(L, "friction_rolling", bg_system_params(s)->friction_rolling);
+        set_number(L, "friction_rolling_stiffness", bg_system_params(s)->friction_rolling_stiffness);
+    }
     /* what sys:measure returns, whole: a field it lacks is a typo (records
      * read back from a store stay plain tables: older files lack fields
      * that readers test for nil) */
@@ -933,9 +937,13 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "friction")) {  /* {mu, stiffness}, or nil: frictionless */
         const bg_params *p = bg_system_params(s);
         if (p->friction_mu > 0) {
-            lua_createtable(L, 0, 2);
+            lua_createtable(L, 0, 4);
             set_number(L, "mu", p->friction_mu);
             set_number(L, "stiffness", p->friction_stiffness);
+            if (p->friction_rolling > 0) {  /* rolling resistance: nil without */
+                set_number(L, "rolling", p->friction_rolling);
+                set_number(L, "rolling_stiffness", p->friction_rolling_stiffness);
+            }
             lua_createtable(L, 0, 1);  /* sys.friction.kt, the earlier name */
             lua_pushcfunction(L, friction_earlier);
             lua_setfield(L, -2, "__index");

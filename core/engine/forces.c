@@ -98,17 +98,18 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
 /* Friction's part of touching pair (i, j), of kind c and Verlet-list
  * index v, with r_hat (nx, ny), normal force fn and 1/d_ij: its spring
  * (friction.h) added to the force (gx, gy) on i; returns r_hat x f_t, the
- * torques' lever. A step's evaluation (advance = dt) moves the spring with
+ * torques' lever, and with rolling resistance its torque on i in *roll
+ * (-*roll on j). A step's evaluation (advance = dt) moves the springs with
  * the mean of the velocities now (s->vx, s->w) and predicted (vx, wp). */
 BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
                                const double *restrict vy, int32_t v, int32_t i, int32_t j,
                                double svx, double nx, double ny, double fn, double inv_d,
-                               double advance, double *gx, double *gy)
+                               double advance, double *gx, double *gy, double *roll)
 {
     bg_neighbors *nb = &s->nb;
+    const double *restrict w = s->w, *restrict wp = s->wp, *restrict rad = s->rad;
     double vcx = 0.0, vcy = 0.0;
     if (advance > 0.0) {
-        const double *restrict w = s->w, *restrict wp = s->wp, *restrict rad = s->rad;
         const double mx = 0.5 * ((vx[i] - vx[j] + svx) + (s->vx[i] - s->vx[j] + svx));
         const double my = 0.5 * ((vy[i] - vy[j]) + (s->vy[i] - s->vy[j]));
         const double spin = 0.5 * (rad[i] * (w[i] + wp[i]) + rad[j] * (w[j] + wp[j]));
@@ -123,6 +124,18 @@ BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
         nb->slip[v] = loss;
     *gx += ftx;
     *gy += fty;
+    *roll = 0.0;
+    if (s->mu_roll > 0.0) {  /* the rolling spring, along t_hat (friction.h) */
+        const double R = rad[i] * rad[j] / (rad[i] + rad[j]);
+        const double turn = advance > 0.0 ? 0.5 * ((w[i] + wp[i]) - (w[j] + wp[j])) : 0.0;
+        double f, unused, across = 0.0;
+        const double lost = bg_friction_spring(0.0, 1.0, fn, bg_friction_stiffness(s->kroll, inv_d),
+                                               s->mu_roll, R * turn, 0.0, advance, &nb->roll[v],
+                                               &across, &f, &unused);
+        if (advance > 0.0)
+            nb->slip[v] += lost;
+        *roll = R * f;
+    }
     return bg_friction_lever(nx, ny, ftx, fty);
 }
 
@@ -142,9 +155,11 @@ static inline int friction_held(const bg_system *s, int32_t v, double advance)
 static inline void friction_release(bg_system *s, int32_t k, int32_t v, double inv_d)
 {
     bg_neighbors *nb = &s->nb;
-    const double x = nb->xi_x[v], y = nb->xi_y[v];
+    const double x = nb->xi_x[v], y = nb->xi_y[v], r = nb->roll[v];
     nb->slip[v] = 0.5 * bg_friction_stiffness(s->ktan, inv_d) * (x * x + y * y);
-    nb->xi_x[v] = nb->xi_y[v] = 0.0;
+    if (r != 0.0)  /* and the rolling spring's (zero without rolling resistance) */
+        nb->slip[v] += 0.5 * bg_friction_stiffness(s->kroll, inv_d) * r * r;
+    nb->xi_x[v] = nb->xi_y[v] = nb->roll[v] = 0.0;
     if (nb->slip[v] != 0.0)
         nb->near.packed[k] |= BG_PAIR_HINT;
 }
@@ -192,6 +207,7 @@ struct bg_pair_scratch {
     size_t cap;              /* pairs */
     double *fx, *fy;         /* force on i from cross pair k */
     double *tc;              /* its torques' lever with friction (friction.h) */
+    double *tr;              /* its rolling torque on i */
     uint8_t *touch;          /* cross pair k in contact this step */
     uint8_t *event;          /* 0, or 1: contact starts, 2: it ends */
     double *ev;              /* 5 per pair: dx, dy, dvx, dvy, duration */
@@ -212,6 +228,7 @@ void bg_forces_free(bg_system *s)
     free(p->fx);
     free(p->fy);
     free(p->tc);
+    free(p->tr);
     free(p->touch);
     free(p->event);
     free(p->ev);
@@ -252,11 +269,13 @@ static int size_scratch(bg_system *s)
     }
     if (p->cap < np || p->N != N || p->T != T) {
         size_t cap = np + np / 4 + 64;
-        free(p->fx); free(p->fy); free(p->tc); free(p->touch); free(p->event); free(p->ev);
+        free(p->fx); free(p->fy); free(p->tc); free(p->tr); free(p->touch); free(p->event);
+        free(p->ev);
         free(p->out_start); free(p->in_start);
         p->fx = malloc(cap * sizeof *p->fx);
         p->fy = malloc(cap * sizeof *p->fy);
         p->tc = malloc(cap * sizeof *p->tc);
+        p->tr = malloc(cap * sizeof *p->tr);
         p->touch = calloc(cap, 1);
         p->event = calloc(cap, 1);
         p->ev = malloc(5 * cap * sizeof *p->ev);
@@ -266,7 +285,8 @@ static int size_scratch(bg_system *s)
         p->N = N;
         p->T = T;
         p->built = -1;
-        if (!p->fx || !p->fy || !p->tc || !p->touch || !p->event || !p->ev || !p->out_start
+        if (!p->fx || !p->fy || !p->tc || !p->tr || !p->touch || !p->event || !p->ev
+            || !p->out_start
             || !p->in_start) {
             bg_forces_free(s);
             return 0;
@@ -402,7 +422,7 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
                        &p->fx[k], &p->fy[k], &nx, &ny, &fn);
             if (fric)
                 p->tc[k] = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c], nx, ny, fn,
-                                         inv_d, advance, &p->fx[k], &p->fy[k]);
+                                         inv_d, advance, &p->fx[k], &p->fy[k], &p->tr[k]);
             if (track)
                 deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
         } else {
@@ -483,7 +503,7 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                     fx[bg_pair_i(q)] += p->fx[k];
                     fy[bg_pair_i(q)] += p->fy[k];
                     if (fric)
-                        tq[bg_pair_i(q)] -= rad[bg_pair_i(q)] * p->tc[k];
+                        tq[bg_pair_i(q)] -= rad[bg_pair_i(q)] * p->tc[k] - p->tr[k];
                 }
                 continue;
             }
@@ -495,10 +515,12 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                 pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion,
                            harmonic, &gx, &gy, &nx, &ny, &fn);
                 if (fric) {
+                    double roll;
                     const double lever = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c],
-                                                       nx, ny, fn, inv_d, advance, &gx, &gy);
-                    tq[i] -= rad[i] * lever;
-                    tq[j] -= rad[j] * lever;
+                                                       nx, ny, fn, inv_d, advance, &gx, &gy,
+                                                       &roll);
+                    tq[i] -= rad[i] * lever - roll;
+                    tq[j] -= rad[j] * lever + roll;
                 }
                 fx[i] += gx;
                 fy[i] += gy;
@@ -568,7 +590,7 @@ BG_INLINE void block_forces(bg_system *s, bg_pair_scratch *p, const double *rest
             fx[j] -= p->fx[k];
             fy[j] -= p->fy[k];
             if (fric)
-                tq[j] -= rad[j] * p->tc[k];
+                tq[j] -= rad[j] * p->tc[k] + p->tr[k];
         }
     }
     rows_forces(s, p, vx, vy, a, b, tab, advance, harmonic, track, classed, fric, 1);

@@ -35,6 +35,8 @@ bg_status bg_friction_setup(bg_system *s)
 {
     s->mu = s->params.friction_mu;
     s->ktan = s->mu > 0.0 ? s->params.friction_stiffness : 0.0;
+    s->mu_roll = s->mu > 0.0 ? s->params.friction_rolling : 0.0;
+    s->kroll = s->mu_roll > 0.0 ? s->params.friction_rolling_stiffness : 0.0;
     if (s->mu == 0.0 || s->spin)
         return BG_OK;
     bg_status st = alloc_spin(s);

@@ -40,6 +40,18 @@
  * integrated like translation: w(t+dt) = w + [alpha(t) + alpha(t+dt)] dt/2,
  * the dashpot seeing the predicted w + alpha dt.
  *
+ * Rolling resistance (friction_rolling mu_r > 0; the spring-dashpot-
+ * slider of LAMMPS' pair granular `rolling sds`, after Luding, Granular
+ * Matter 10, 235 (2008), without its dashpot): the contact's rolling
+ * velocity v_r = R_ij (w_i - w_j) t_hat, R_ij = a_i a_j / (a_i + a_j),
+ * moves a second spring, psi along t_hat (in 2D a number), by the same
+ * rule as xi in one dimension (bg_friction_spring, with its Coulomb
+ * limit mu_r |f_n| and its losses), of stiffness k_r = kr k_e / d_ij^2
+ * (kr: friction_rolling_stiffness). Its force f_r = -k_r psi acts on no
+ * centre, only as a couple: torque R_ij f_r on i and -R_ij f_r on j. Its
+ * energy k_r psi^2 / 2 is in E_el with the tangential springs'; a
+ * contact that opens lets it go too.
+ *
  * Where the springs live: in the Verlet list's payload (neighbors.h), one
  * per listed pair (i < j), beside the contact events' — the force loop
  * reaches it through the near list's pair index as it does those, a

@@ -17,7 +17,7 @@
 #define FOR_EACH_PAIR_ARRAY(X) \
     X(packed) X(dij2) X(j) X(image) X(contact) X(since) X(near.packed) X(near.pair)
 /* and friction's, with nb->history only (bg_neighbors_keep_history) */
-#define FOR_EACH_HISTORY_ARRAY(X) X(xi_x) X(xi_y) X(slip)
+#define FOR_EACH_HISTORY_ARRAY(X) X(xi_x) X(xi_y) X(slip) X(roll)
 
 static void *grow(void *p, size_t n, size_t size)
 {
@@ -234,7 +234,7 @@ typedef struct held {
     int32_t i, j;
     int contact;
     double since;
-    double xi_x, xi_y, slip;
+    double xi_x, xi_y, slip, roll;
 } held;
 
 static int holds(const bg_neighbors *nb, size_t k)
@@ -262,11 +262,12 @@ static bg_status hold_contacts(const bg_neighbors *nb, held **out, size_t *count
     for (int i = 0; i < nb->N; i++)
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++)
             if (holds(nb, (size_t)k)) {
-                h[m] = (held){i, nb->j[k], nb->contact[k], nb->since[k], 0.0, 0.0, 0.0};
+                h[m] = (held){i, nb->j[k], nb->contact[k], nb->since[k], 0.0, 0.0, 0.0, 0.0};
                 if (nb->history) {
                     h[m].xi_x = nb->xi_x[k];
                     h[m].xi_y = nb->xi_y[k];
                     h[m].slip = nb->slip[k];
+                    h[m].roll = nb->roll[k];
                 }
                 m++;
             }
@@ -294,6 +295,9 @@ static void restore_contacts(bg_neighbors *nb, held *h, size_t n, const int32_t 
                     nb->xi_x[k] = turn * h[m].xi_x;
                     nb->xi_y[k] = turn * h[m].xi_y;
                     nb->slip[k] = h[m].slip;
+                    /* along t_hat, which the swap turns; an unused one stays +0, as a
+                     * state without rolling resistance loads it */
+                    nb->roll[k] = h[m].roll != 0.0 ? turn * h[m].roll : 0.0;
                 }
                 break;
             }
@@ -471,6 +475,7 @@ bg_status bg_neighbors_build(bg_neighbors *nb, const bg_box *box, const double *
             memset(nb->xi_x, 0, nb->npairs * sizeof *nb->xi_x);
             memset(nb->xi_y, 0, nb->npairs * sizeof *nb->xi_y);
             memset(nb->slip, 0, nb->npairs * sizeof *nb->slip);
+            memset(nb->roll, 0, nb->npairs * sizeof *nb->roll);
         }
         restore_contacts(nb, kept, nkept, renumber);
         memcpy(nb->x0, x, (size_t)nb->N * sizeof *x);

@@ -92,8 +92,8 @@ typedef struct bg_neighbors {
     /* payload with friction only (NULL without, bg_neighbors_keep_history):
      * the tangential spring's elongation of pair (i, j), i's contact point
      * relative to j's, and the energy its Coulomb limit took at the last
-     * step (friction.h) */
-    double *xi_x, *xi_y, *slip;
+     * step; and the rolling spring's elongation along t_hat (friction.h) */
+    double *xi_x, *xi_y, *slip, *roll;
     int history;
     size_t npairs, capacity;
     /* the cell grid */
@@ -121,14 +121,14 @@ typedef struct bg_neighbors {
  * in a box of side L. Fails with BG_EBOX when L < 3 (d_max + skin). */
 bg_status bg_neighbors_init(bg_neighbors *nb, int N, double L, double d_max, double skin);
 
-/* Gives each pair the friction's payload (xi_x, xi_y, slip), zero, kept
+/* Gives each pair the friction's payload (xi_x, xi_y, slip, roll), zero, kept
  * through rebuilds and copies from now on. */
 bg_status bg_neighbors_keep_history(bg_neighbors *nb);
 
-/* Whether pair k carries a tangential spring or its last step's loss. */
+/* Whether pair k carries a tangential or rolling spring or its last step's loss. */
 static inline int bg_neighbors_has_history(const bg_neighbors *nb, size_t k)
 {
-    return nb->xi_x[k] != 0.0 || nb->xi_y[k] != 0.0 || nb->slip[k] != 0.0;
+    return nb->xi_x[k] != 0.0 || nb->xi_y[k] != 0.0 || nb->slip[k] != 0.0 || nb->roll[k] != 0.0;
 }
 
 /* Frees what init allocated; safe on a zeroed or half-built struct. */

@@ -22,6 +22,7 @@ static const char *dynamics_name(int v) { return bg_dynamics_name((bg_dynamics)v
 static int has_pressure(const bg_params *p) { return p->pressure > 0.0; }
 static int has_friction(const bg_params *p) { return p->friction_mu > 0.0; }
 static int has_cohesion(const bg_params *p) { return p->cohesion > 0.0; }
+static int has_rolling(const bg_params *p) { return has_friction(p) && p->friction_rolling > 0.0; }
 static int ratio_rule(const bg_params *p) { return p->mixture.rule == BG_SIZES_RATIO; }
 
 #define AT(field) offsetof(bg_params, field)
@@ -82,6 +83,12 @@ const bg_parameter bg_parameters[] = {
      "the tangential stiffness over the normal one", UNNAMED},
     {"cohesion", "cohesion", NULL, BG_PARAM_REAL, AT(cohesion), 0, 0, 10, BG_PARAM_MODEL, NULL,
      has_cohesion, NULL, "m_0 d_s tau_e-2", "the pull-off force of a contact", UNNAMED},
+    {"friction_rolling", "friction.rolling", NULL, BG_PARAM_REAL, AT(friction_rolling), 0, 0, 100,
+     BG_PARAM_MODEL, NULL, has_rolling, NULL, "1", "the rolling resistance coefficient",
+     UNNAMED},
+    {"friction_rolling_stiffness", "friction.rolling_stiffness", NULL, BG_PARAM_REAL,
+     AT(friction_rolling_stiffness), BG_FRICTION_KT, 0, 100, OPEN_LO | BG_PARAM_MODEL, NULL,
+     has_rolling, NULL, "1", "the rolling stiffness over the normal one", UNNAMED},
 };
 const int bg_nparameters = (int)(sizeof bg_parameters / sizeof *bg_parameters);
 
@@ -305,6 +312,9 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->friction_mu > 0.0 && bg_dissipation_laws[p->law].drag)
         FAIL("friction with %s is not implemented: its drag against the flow has no "
              "rotational part yet (use CD_n or CD_t)", bg_law_name(p->law));
+    if (p->friction_rolling > 0.0 && p->friction_mu == 0.0)
+        FAIL("friction.rolling = %g needs friction (mu > 0): rolling resistance acts on the "
+             "spins that friction gives the disks", p->friction_rolling);
     if (p->friction_mu > 0.0 && p->cohesion > 0.0)
         FAIL("friction with cohesion is not implemented: which normal force bounds the "
              "tangential one under a pull-off force (the whole, or the elastic part plus F_c "
@@ -316,9 +326,14 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
              p->rate, BG_MIN_RATE);
     if (!(bg_params_step(p) > 0.0))
         FAIL("Q = %g: the time step derived from it underflows to 0", p->Q);
-    if (p->friction_mu > 0.0 && p->dt == 0.0 && bg_params_step(p) > bg_params_safe_dt(p))
-        FAIL("friction.stiffness = %g: the tangential springs are too stiff for the default step "
-             "%g (safe: %.3g): give dt", p->friction_stiffness, bg_params_step(p),
-             bg_params_safe_dt(p));
+    if (p->friction_mu > 0.0 && p->dt == 0.0 && bg_params_step(p) > bg_params_safe_dt(p)) {
+        /* the stiffer of the two springs, as the safe step weighs them (timestep.c) */
+        const int rolling = p->friction_rolling > 0.0
+                            && 0.5 * p->friction_rolling_stiffness > 3.0 * p->friction_stiffness;
+        FAIL("friction.%s = %g: the %s springs are too stiff for the default step %g (safe: "
+             "%.3g): give dt", rolling ? "rolling_stiffness" : "stiffness",
+             rolling ? p->friction_rolling_stiffness : p->friction_stiffness,
+             rolling ? "rolling" : "tangential", bg_params_step(p), bg_params_safe_dt(p));
+    }
     return BG_OK;
 }

@@ -64,6 +64,9 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
                 tan.xy += ftx * dy;
                 tan.yy += fty * dy;
                 E_tan += 0.5 * ks * (nb->xi_x[k] * nb->xi_x[k] + nb->xi_y[k] * nb->xi_y[k]);
+                if (nb->roll[k] != 0.0)  /* the rolling spring's: a couple, no stress */
+                    E_tan += 0.5 * bg_friction_stiffness(s->kroll, 1.0 / dij) * nb->roll[k]
+                             * nb->roll[k];
             }
         }
     }

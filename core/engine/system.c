@@ -491,6 +491,7 @@ void bg_system_get_state(const bg_system *s, bg_state *st)
         .npairs = (int64_t)s->nb.npairs, .start = s->nb.start, .pair_j = s->nb.j,
         .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
         .w = s->w, .aw = s->aw, .xi_x = s->nb.xi_x, .xi_y = s->nb.xi_y, .slip = s->nb.slip,
+        .roll = s->params.friction_rolling > 0 ? s->nb.roll : NULL,
         .events = s->events, .rng = s->rng,
     };
 }
@@ -587,7 +588,8 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
             st->params.friction_mu, friction ? "lacks" : "holds");
     REQUIRE(!friction || (all_finite(st->w, N) && all_finite(st->aw, N)
                           && all_finite(st->xi_x, st->npairs) && all_finite(st->xi_y, st->npairs)
-                          && all_finite(st->slip, st->npairs)),
+                          && all_finite(st->slip, st->npairs)
+                          && (!st->roll || all_finite(st->roll, st->npairs))),
             "a spin, angular acceleration or tangential spring is not finite");
     REQUIRE(st->events.starts >= 0 && st->events.ends >= 0 && st->events.durations >= 0
             && isfinite(st->events.duration_sum), "the contact event counters are invalid");
@@ -687,6 +689,10 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
         memcpy(nb->xi_x, st->xi_x, np * sizeof *nb->xi_x);
         memcpy(nb->xi_y, st->xi_y, np * sizeof *nb->xi_y);
         memcpy(nb->slip, st->slip, np * sizeof *nb->slip);
+        if (st->roll)
+            memcpy(nb->roll, st->roll, np * sizeof *nb->roll);
+        else
+            memset(nb->roll, 0, np * sizeof *nb->roll);
     }
     nb->npairs = np;
     bg_neighbors_pack(nb, s->rad);

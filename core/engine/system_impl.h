@@ -30,6 +30,7 @@ struct bg_system {
     double kb;               /* the law's drag of each disk against the flow (RD_0) */
     double mu, ktan;         /* friction (friction.h): Coulomb coefficient (0: none) and
                               * tangential stiffness over the normal one */
+    double mu_roll, kroll;   /* and its rolling resistance (0: none) and stiffness */
     bg_box box;
     double strain;           /* total strain gamma, for reporting */
     double box_work;         /* work the barostat has done on the disks so far (barostat.h) */
@@ -92,6 +93,8 @@ typedef struct bg_state {
     /* friction's (friction.h): NULL for a frictionless state */
     const double *w, *aw;                          /* N each, by slot */
     const double *xi_x, *xi_y, *slip;              /* npairs each */
+    const double *roll;  /* npairs, with rolling resistance only (NULL: none, or a file
+                          * from before it) */
     bg_events events;
     bg_rng rng;
 } bg_state;

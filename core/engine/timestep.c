@@ -129,6 +129,8 @@ double bg_timestep_safe(const bg_params *p, int massless)
                                             * (alpha - 1) times that up to full overlap */
     if (p->friction_mu > 0.0)  /* a sticking pair's tangential spring acts on m_red / 3 */
         k = fmax(k, 3.0 * p->friction_stiffness);
+    if (p->friction_mu > 0.0 && p->friction_rolling > 0.0)  /* the rolling one on I_red / R^2 */
+        k = fmax(k, 0.5 * p->friction_rolling_stiffness);
     /* the law's dashpot or drag, whichever it has (contact.h) */
     const bg_dissipation_type *law = &bg_dissipation_laws[p->law];
     const double kd = law->normal_damping(p->Q) + law->flow_damping(p->Q);

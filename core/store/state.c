@@ -224,6 +224,8 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
 #define W_SPIN(f, ds, len) h5_write(c, g, #ds, H5T_NATIVE_DOUBLE, 1, &len, 0, st.f);
         FRICTION_ARRAYS(W_SPIN)
 #undef W_SPIN
+        if (st.roll)  /* rolling resistance's springs: a state without it as before */
+            h5_write(c, g, "list_roll", H5T_NATIVE_DOUBLE, 1, &np, 0, st.roll);
     }
     h5_group_close(g);
 }
@@ -412,7 +414,7 @@ static void read_state_arrays(h5_ctx *c, hid_t g, bg_state *st, size_t n, void *
 static void *read_friction(h5_ctx *c, hid_t g, bg_state *st, size_t n)
 {
     const size_t np = (size_t)st->npairs;
-    double *d = malloc((2 * n + 3 * np + 1) * sizeof *d);
+    double *d = malloc((2 * n + 4 * np + 1) * sizeof *d);
     if (!d) {
         h5_fail(c, BG_ENOMEM, "out of memory for the spins of %zu disks", n);
         return NULL;
@@ -425,6 +427,13 @@ static void *read_friction(h5_ctx *c, hid_t g, bg_state *st, size_t n)
     at += len;
     FRICTION_ARRAYS(R_SPIN)
 #undef R_SPIN
+    /* rolling resistance's springs, where it is in effect; a file without
+     * them (from before it, or without it) has none */
+    st->roll = NULL;
+    if (st->params.friction_rolling > 0) {
+        h5_read(c, g, "list_roll", H5T_NATIVE_DOUBLE, 1, &hnp, at);
+        st->roll = at;
+    }
     return d;
 }
 

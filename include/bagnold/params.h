@@ -85,6 +85,12 @@ typedef struct bg_params {
      * the same for every pair; 0: none, the paper's model bit for bit.
      * After the mixture, so that every field above keeps its offset */
     double cohesion;
+    /* friction's rolling resistance (friction.h): a spring on the contact's
+     * rolling displacement, k_r = friction_rolling_stiffness k_e / d_ij^2,
+     * held to |f_r| <= friction_rolling |f_n| (0: none, as before), its
+     * torque R_ij f_r on the disks' relative rotation */
+    double friction_rolling;
+    double friction_rolling_stiffness;
 } bg_params;
 
 /* The default tangential stiffness, relative to the normal one. */

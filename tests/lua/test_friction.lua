@@ -15,7 +15,7 @@ local base = {N = 64, phi = 0.82, Q = 1, rate = 1e-2, seed = 3}
 local function with(extra) return check.with(base, extra) end
 
 -- the options
-E("friction: unknown option 'muu' (known: mu, stiffness, kt)", bagnold.system, with{friction = {muu = 0.5}})
+E("friction: unknown option 'muu' (known: mu, stiffness, kt, rolling, rolling_stiffness)", bagnold.system, with{friction = {muu = 0.5}})
 E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {stiffness = 0.5}})
 E("must be a table", bagnold.system, with{friction = 0.5})
 E("friction.mu = -1", bagnold.system, with{friction = {mu = -1}})
@@ -75,6 +75,30 @@ local ok, model = bagnold.check_system(with{friction = {mu = 0.5, kt = 0.5}})  -
 check.ok(ok and model.friction_mu == 0.5 and model.friction_stiffness == 0.5, "check_system's model")
 local _, plain = bagnold.check_system(base)
 check.eq(plain.friction_mu, nil, "a frictionless model says nothing of friction")
+
+-- rolling resistance: a field of friction, refused without it, in the
+-- system, its measurement and check_system's model (its physics is
+-- unit.friction's)
+E("friction.rolling = 0.1 needs friction (mu > 0)", bagnold.system,
+  with{friction = {mu = 0, rolling = 0.1}})
+E("friction.rolling_stiffness = 100: the rolling springs are too stiff for the default step",
+  bagnold.system, with{friction = {mu = 0.5, rolling = 0.1, rolling_stiffness = 100}})
+E("friction.rolling_stiffness = 0", bagnold.system,
+  with{friction = {mu = 0.5, rolling = 0.1, rolling_stiffness = 0}})
+do
+  local r <close> = bagnold.system(with{friction = {mu = 0.5, rolling = 0.1}})
+  check.eq(r.friction.rolling, 0.1, "sys.friction.rolling")
+  check.eq(r.friction.rolling_stiffness, 1 / 3, "the rolling stiffness' default is 1/3")
+  check.eq(r.friction_rolling, 0.1, "sys.friction_rolling, by its record's name")
+  check.eq(s.friction.rolling, nil, "no rolling resistance: nil")
+  local mr = r:measure{strain = 0.2, every = 0.01, quiet = true}
+  check.eq(mr.friction_rolling, 0.1, "m.friction_rolling")
+  check.eq(m.friction_rolling, nil, "a measurement without it says nothing of it")
+  local _, rolled = bagnold.check_system(with{friction = {mu = 0.5, rolling = 0.1}})
+  check.eq(rolled.friction_rolling, 0.1, "check_system's model has it")
+  check.eq(model.friction_rolling, nil, "and not without it")
+  check.eq(require("bagnold.points").model_of(mr), "mu0.5_friction_rolling0.1", "its runs' label")
+end
 
 -- a sweep on the farm: names, records, points, tables
 local dir = os.tmpname()

@@ -15,7 +15,7 @@ static int same_spin(const bg_system *a, const bg_system *b)
         return !a->spin && !b->spin;
     return !memcmp(a->w, b->w, n) && !memcmp(a->aw, b->aw, n)
            && !memcmp(a->nb.xi_x, b->nb.xi_x, np) && !memcmp(a->nb.xi_y, b->nb.xi_y, np)
-           && !memcmp(a->nb.slip, b->nb.slip, np);
+           && !memcmp(a->nb.slip, b->nb.slip, np) && !memcmp(a->nb.roll, b->nb.roll, np);
 }
 
 static int same_state(const bg_system *a, const bg_system *b)

@@ -15,12 +15,18 @@
  *     the end): the tangential impulse is the Coulomb bound mu J_n, with
  *     J_n = 2 m_red v_n, so v_t changes by 3 mu J_n / m_red = 6 mu v_n.
  *     An un-truncated spring gives the sticking answer instead.
- *   conserve  mu = 0 or sticking friction (mu = 100), Q = inf, rate 0:
+ *     Rolling resistance (two disks d = 1 spinning at w and -w, so that
+ *     their contact points move together and only the rolling spring
+ *     acts): sticking, the relative spin out over in is cos(pi sqrt(k_r /
+ *     2)); sliding from first touch, it falls by (2 R / I) mu_r J_n.
+ *   conserve  mu = 0 or sticking friction (mu = 100), with and without
+ *     sticking rolling resistance, Q = inf, rate 0:
  *     E_el + E_kin (springs and spins included) plus the energy the
  *     Coulomb limit took (where contacts open) is conserved to O(dt^2);
  *     without the spins' energy or the springs' it is not.
  *   balance   d(E_el + E_kin)/dt = W - D at every step of a sheared
- *     frictional run (the sliding loss in D, as it fell in each step), to
+ *     frictional run, with and without rolling resistance (the sliding
+ *     losses in D, as they fell in each step), to
  *     O(dt^2), and <W> = <D> in steady shear; leaving D_slide out of D,
  *     or the loss at the Coulomb limit counted without the kick's share
  *     (friction.h), breaks both.
@@ -31,7 +37,8 @@
  *     a pair missing from the near list, shows at once.
  *   same      mu = 0 gives the frictionless system bit for bit; friction
  *     is bit for bit the same on 1 and 3 threads, and across a snapshot
- *     saved and loaded (bg_snapshot_save/load) mid-run. */
+ *     saved and loaded (bg_snapshot_save/load) mid-run, with rolling
+ *     resistance too. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 #include <string.h>
@@ -139,8 +146,79 @@ static void collide_tests(void)
     CHECK_NEAR(J_n, 2.0 * m_red * vn, 1e-3 * J_n);
 }
 
-/* A sheared frictional system (N = 256, phi 0.82) after some strain. */
-static bg_system *sheared(double mu, double Q, double rate, double strain, uint64_t seed)
+/* Two equal disks (d = 1) meeting head-on at vn, spinning at w and -w
+ * (their contact points then move together: no tangential spring, and
+ * the rolling torques, equal and opposite on equal disks, keep it so),
+ * with rolling resistance mu_r of stiffness kr, Q = inf: the relative
+ * spin w_0 - w_1 before and after the contact. */
+static void rolling_collide(double mu_r, double kr, double vn, double w, double dt,
+                            double *before, double *after)
+{
+    bg_params p;
+    bg_params_init(&p);
+    p.N = 2;
+    p.Q = INFINITY;
+    p.dt = dt;
+    p.friction_mu = 100.0;
+    p.friction_rolling = mu_r;
+    p.friction_rolling_stiffness = kr;
+    const double d = 1.0, gap = 1e-6;
+    double x[2] = {-0.5 * d - gap, 0.5 * d + gap}, y[2] = {0.0, 0.0};
+    double vx[2] = {0.5 * vn, -0.5 * vn}, vy[2] = {0.0, 0.0}, dd[2] = {d, d};
+    bg_system *s = NULL;
+    char msg[256];
+    CHECK(bg_system_create_state(&p, 20.0, 0.0, x, y, vx, vy, dd, &s, msg, sizeof msg) == BG_OK);
+    if (!s)
+        return;
+    s->w[0] = w;
+    s->w[1] = -w;
+    CHECK(bg_system_set_velocities(s, s->vx, s->vy) == BG_OK);  /* the accelerations anew */
+    *before = s->w[0] - s->w[1];
+    int touched = 0;
+    for (int k = 0; k < 200000; k++) {
+        CHECK(bg_integrate(s, 1) == BG_OK);
+        const double dx = s->x[0] - s->x[1], dy = s->y[0] - s->y[1];
+        const int touching = dx * dx + dy * dy < d * d;
+        touched |= touching;
+        if (touched && !touching)
+            break;
+    }
+    CHECK(touched);
+    CHECK(s->nb.npairs == 0 || (s->nb.xi_x[0] == 0.0 && s->nb.xi_y[0] == 0.0));
+    const int a = s->id[0] == 0 ? 0 : 1, b = 1 - a;
+    *after = s->w[a] - s->w[b];
+    bg_system_destroy(s);
+}
+
+/* Rolling resistance (friction.h), against the exact two-body answers.
+ * Sticking: the rolling displacement psi' = R Omega and I Omega' / 2 =
+ * -R k_r psi make an oscillation at w_r^2 = 2 R^2 k_r / I while the
+ * contact lasts pi / w_n, so Omega_out = cos(pi w_r / w_n) Omega_in =
+ * cos(pi sqrt(k_r / 2)) Omega_in for d = 1 (R = 1/4, I = pi/16, m_red =
+ * pi/4). Sliding from first touch: |dOmega| = (2 R / I) mu_r J_n, J_n =
+ * 2 m_red v_n. A torque on one disk only, or of the wrong sign, or the
+ * limit not applied, fails. */
+static void rolling_tests(void)
+{
+    const double vn = 1e-3, kr = 1.0 / 3.0, R = 0.25, I = BG_PI / 16.0, m_red = BG_PI / 4.0;
+    double in, out;
+    rolling_collide(100.0, kr, vn, 1e-3, 0.002, &in, &out);
+    const double exact = cos(BG_PI * sqrt(kr / 2.0));
+    fprintf(stderr, "rolling, sticking, kr = %.4f: Omega out/in = %.6f (exact %.6f)\n", kr,
+            out / in, exact);
+    CHECK_NEAR(out / in, exact, 2e-3);
+    const double mu_r = 0.01;
+    rolling_collide(mu_r, kr, vn, 1.0, 0.002, &in, &out);
+    const double change = 2.0 * R / I * mu_r * 2.0 * m_red * vn;
+    fprintf(stderr, "rolling, sliding, mu_r = %g: dOmega = %.6e (exact %.6e)\n", mu_r,
+            in - out, change);
+    CHECK_NEAR(in - out, change, 2e-3 * change);
+}
+
+/* A sheared frictional system (N = 256, phi 0.82) after some strain,
+ * with rolling resistance `rolling` (0: none). */
+static bg_system *sheared_rolling(double mu, double rolling, double Q, double rate,
+                                  double strain, uint64_t seed)
 {
     bg_params p;
     bg_params_init(&p);
@@ -150,6 +228,7 @@ static bg_system *sheared(double mu, double Q, double rate, double strain, uint6
     p.rate = rate;
     p.seed = seed;
     p.friction_mu = mu;
+    p.friction_rolling = rolling;
     bg_system *s = make_system_from(&p);
     int64_t steps;
     bg_steps_for_strain(s, strain, &steps);
@@ -157,12 +236,18 @@ static bg_system *sheared(double mu, double Q, double rate, double strain, uint6
     return s;
 }
 
+static bg_system *sheared(double mu, double Q, double rate, double strain, uint64_t seed)
+{
+    return sheared_rolling(mu, 0.0, Q, rate, strain, seed);
+}
+
 /* Energy conserved without dashpots, at rate 0: E_el + E_kin exactly
  * for mu = 0, and with sticking friction E_el + E_kin + the integral of
- * D dt (the springs slide only where a contact opens, f_n -> 0). */
-static void conserve(double mu)
+ * D dt (the springs slide only where a contact opens, f_n -> 0); with
+ * sticking rolling resistance too, its springs' energy in E_el. */
+static void conserve(double mu, double rolling)
 {
-    bg_system *s = sheared(mu, 1.0, 1e-2, 0.5, 5);
+    bg_system *s = sheared_rolling(mu, rolling, 1.0, 1e-2, 0.5, 5);
     CHECK(bg_system_set_rate(s, 0.0) == BG_OK);
     CHECK(bg_system_set_dt(s, 0.02) == BG_OK);
     CHECK(bg_system_set_Q(s, INFINITY) == BG_OK);
@@ -178,9 +263,9 @@ static void conserve(double mu)
         rot = fmax(rot, b.E_rot);
         tan = fmax(tan, b.E_tan);
     }
-    fprintf(stderr, "conserve mu = %g: E = %.6e, largest change of E + lost %.2e over 5000 "
-            "steps (E_rot up to %.2e, E_tan up to %.2e, lost to sliding %.2e)\n", mu, E,
-            worst, rot, tan, lost);
+    fprintf(stderr, "conserve mu = %g, rolling %g: E = %.6e, largest change of E + lost %.2e "
+            "over 5000 steps (E_rot up to %.2e, E_tan up to %.2e, lost to sliding %.2e)\n", mu,
+            rolling, E, worst, rot, tan, lost);
     if (mu == 0) {
         CHECK(worst < 2e-5 * E);
         CHECK(lost == 0.0 && rot == 0.0 && tan == 0.0);
@@ -193,9 +278,9 @@ static void conserve(double mu)
 
 /* d(E_el + E_kin)/dt = W - D step by step, as test_physics checks it
  * without friction (the residual is the integrator's). */
-static void exact_balance(double dt_factor, double *residual, double *drift)
+static void exact_balance(double rolling, double dt_factor, double *residual, double *drift)
 {
-    bg_system *s = sheared(0.5, 1.0, 1e-2, 0.2, 21);
+    bg_system *s = sheared_rolling(0.5, rolling, 1.0, 1e-2, 0.2, 21);
     CHECK(bg_system_set_dt(s, dt_factor * s->dt) == BG_OK);
     bg_sample a, b;
     bg_observe(s, &a);
@@ -215,9 +300,9 @@ static void exact_balance(double dt_factor, double *residual, double *drift)
         D += b.D;
         a = b;
     }
-    fprintf(stderr, "balance dt %g: per-step residual %.2e of flux %.2e; dE = %.5e, "
-            "integral (W - D) dt = %.5e; sliding %.1f%% of D\n", s->dt, worst, scale, change,
-            work, 100.0 * slide / D);
+    fprintf(stderr, "balance rolling %g, dt %g: per-step residual %.2e of flux %.2e; dE = "
+            "%.5e, integral (W - D) dt = %.5e; sliding %.1f%% of D\n", rolling, s->dt, worst,
+            scale, change, work, 100.0 * slide / D);
     CHECK(slide > 0.1 * D);  /* sliding matters here */
     CHECK_NEAR(change, work, 0.03 * fabs(work) + 1e-3 * scale);
     *residual = worst / scale;
@@ -405,8 +490,11 @@ static void same(void)
     CHECK(same_state(plain, zero) && !zero->spin);
     bg_system_destroy(plain);
     bg_system_destroy(zero);
-    /* friction on 1 and 3 threads, and through a snapshot */
-    bg_system *one = sheared(0.5, 1.0, 1e-2, 0.1, 4), *three = NULL, *loaded = NULL;
+    /* friction on 1 and 3 threads, and through a snapshot, without and with
+     * rolling resistance */
+    for (int rolling = 0; rolling < 2; rolling++) {
+    bg_system *one = sheared_rolling(0.5, 0.1 * rolling, 1.0, 1e-2, 0.1, 4), *three = NULL,
+              *loaded = NULL;
     CHECK(bg_system_copy(one, &three) == BG_OK);
     CHECK(bg_system_set_threads(three, 3) == BG_OK);
     char path[] = "/tmp/bagnold_friction_XXXXXX";
@@ -427,31 +515,38 @@ static void same(void)
     CHECK(one->nb.rebuilds - rebuilds > 5);
     CHECK(!bg_system_threads_available() || same_state(one, three));
     CHECK(loaded && same_state(one, loaded));
-    fprintf(stderr, "same: mu = 0 frictionless bit for bit; friction the same on 1 and 3 "
-            "threads and through a snapshot, over %lld rebuilds\n",
+    fprintf(stderr, "same: mu = 0 frictionless bit for bit; friction (rolling %g) the same on "
+            "1 and 3 threads and through a snapshot, over %lld rebuilds\n", 0.1 * rolling,
             (long long)(one->nb.rebuilds - rebuilds));
     bg_system_destroy(one);
     bg_system_destroy(three);
     bg_system_destroy(loaded);
+    }
 }
 
 int main(int argc, char **argv)
 {
     const char *what = argc > 1 ? argv[1] : "all";
     const int all = !strcmp(what, "all");
-    if (all || !strcmp(what, "collide"))
+    if (all || !strcmp(what, "collide")) {
         collide_tests();
+        rolling_tests();
+    }
     if (all || !strcmp(what, "conserve")) {
-        conserve(0.0);
-        conserve(100.0);
+        conserve(0.0, 0.0);
+        conserve(100.0, 0.0);
+        conserve(100.0, 100.0);
     }
     if (all || !strcmp(what, "balance")) {
-        double r1, r2, d1, d2;  /* the integrator's errors: O(dt^2) */
-        exact_balance(1.0, &r1, &d1);
-        exact_balance(0.5, &r2, &d2);
-        CHECK(r1 < 0.05);
-        CHECK(r2 < r1 / 1.5);
-        CHECK(d2 < d1 / 3.0);
+        const double rollings[2] = {0.0, 0.1};  /* without and with rolling resistance */
+        for (int k = 0; k < 2; k++) {
+            double r1, r2, d1, d2;  /* the integrator's errors: O(dt^2) */
+            exact_balance(rollings[k], 1.0, &r1, &d1);
+            exact_balance(rollings[k], 0.5, &r2, &d2);
+            CHECK(r1 < 0.05);
+            CHECK(r2 < r1 / 1.5);
+            CHECK(d2 < d1 / 3.0);
+        }
         steady_balance();
     }
     if (all || !strcmp(what, "brute"))
