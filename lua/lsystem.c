@@ -696,10 +696,12 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     push_mixture(L, bg_system_params(s));  /* or the mixture's text */
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
-    lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
-    lua_setfield(L, -2, "dissipation");
-    lua_pushstring(L, bg_dynamics_name(bg_system_params(s)->dynamics));
-    lua_setfield(L, -2, "dynamics");
+    for (int k = 0; k < bg_nparameters; k++)  /* the named ones, as a run records them */
+        if (bg_parameter_named_written(bg_system_params(s), k)) {
+            lua_pushstring(L, bg_parameters[k].name_of(
+                                  (int)bg_parameter_get(bg_system_params(s), k)));
+            lua_setfield(L, -2, bg_parameters[k].name);
+        }
     if (bg_system_params(s)->friction_mu > 0) {  /* frictionless measurements are as before */
         set_number(L, "friction_mu", bg_system_params(s)->friction_mu);
         set_number(L, "friction_stiffness", bg_system_params(s)->friction_stiffness);
@@ -944,6 +946,9 @@ static int l_index(lua_State *L)
                 set_number(L, "rolling", p->friction_rolling);
                 set_number(L, "rolling_stiffness", p->friction_rolling_stiffness);
             }
+            const int law = bg_parameter_find("friction_tangential");  /* by its name */
+            lua_pushstring(L, bg_parameters[law].name_of((int)p->friction_tangential));
+            lua_setfield(L, -2, "tangential");
             lua_createtable(L, 0, 1);  /* sys.friction.kt, the earlier name */
             lua_pushcfunction(L, friction_earlier);
             lua_setfield(L, -2, "__index");

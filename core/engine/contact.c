@@ -21,3 +21,10 @@ const bg_dissipation_type bg_dissipation_laws[BG_LAW_COUNT] = {
     [BG_RD0] = {"RD_0", "RD0", "drag of each disk against the affine flow, k_d = 1/Q", none,
                 none, inverse_Q, .drag = 1, .damped_mass = 2.0, .accurate_dt = 0},
 };
+
+const bg_tangential_type bg_tangential_laws[BG_TANGENTIAL_COUNT] = {
+    [BG_TANGENTIAL_LINEAR] = {"linear", "a spring of constant stiffness (Cundall and Strack)", 0},
+    [BG_TANGENTIAL_MINDLIN] = {"mindlin",
+                               "Mindlin's: the stiffness follows the normal law's, as sqrt(xi) "
+                               "for Hertz", 1},
+};

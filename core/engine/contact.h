@@ -163,4 +163,25 @@ typedef struct bg_dissipation_type {
  * none for Q = inf), is the paper's and the default. */
 extern const bg_dissipation_type bg_dissipation_laws[BG_LAW_COUNT];
 
+/* A tangential spring's law (friction.h): a row of the table of them
+ * (contact.c), indexed by bg_tangential. Its stiffness is friction's
+ * stiffness k_e / d_ij^2 times the law's factor at overlap xi. */
+typedef struct bg_tangential_type {
+    const char *name;     /* as scripts and records give it ("mindlin") */
+    const char *summary;  /* one line for humans */
+    int follows_overlap;  /* 1: the factor is the normal law's stiffness, (alpha-1) xi^(alpha-2) */
+} bg_tangential_type;
+
+extern const bg_tangential_type bg_tangential_laws[BG_TANGENTIAL_COUNT];
+
+/* The factor of tangential law `follows` at overlap xi: 1 for a linear
+ * spring and for any law on the harmonic one (its stiffness is constant),
+ * (alpha - 1) xi^(alpha - 2) for Mindlin's on another (0 before touching). */
+static inline double bg_tangential_factor(int follows, double alpha, double xi, const int harmonic)
+{
+    if (!follows || harmonic)
+        return 1.0;
+    return xi > 0.0 ? (alpha - 1.0) * pow(xi, alpha - 2.0) : 0.0;
+}
+
 #endif

@@ -48,13 +48,14 @@
 static inline void pair_force(double r2, double dij, double inv_d, double dx, double dy,
                               double dvx, double dvy, double alpha, double kd, double kt,
                               double cohesion, const int harmonic, double *gx, double *gy,
-                              double *nx, double *ny, double *f_n)
+                              double *nx, double *ny, double *f_n, double *xi)
 {
     const bg_contact c =
         bg_contact_eval(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion, harmonic);
     const double fn = c.fel + c.fdis;
     *nx = c.nx;  /* for friction's spring; unused, they cost nothing */
     *ny = c.ny;
+    *xi = c.xi;
     *f_n = fn;
     *gx = fn * c.nx;
     *gy = fn * c.ny;
@@ -101,27 +102,62 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
  * torques' lever, and with rolling resistance its torque on i in *roll
  * (-*roll on j). A step's evaluation (advance = dt) moves the springs with
  * the mean of the velocities now (s->vx, s->w) and predicted (vx, wp). */
+/* The tangential stiffness of pair (i, j) at overlap xi (friction.h), by
+ * its law; and in *then, with Mindlin's on a law not harmonic, the one it
+ * had at the step's start, at the overlap xi + v_n dt / d_ij by the
+ * step's mean normal velocity (mvx, mvy) . r_hat (dt = advance; else
+ * *then = the stiffness now). */
+BG_INLINE double tangential_stiffness(const bg_system *s, double inv_d, double xi, double nx,
+                                      double ny, double mvx, double mvy, double advance,
+                                      const int harmonic, double *then)
+{
+    const double ks = bg_friction_stiffness(s->ktan, inv_d);
+    if (!s->tangential_follows || harmonic) {
+        *then = ks;
+        return ks;
+    }
+    const double alpha = s->params.alpha, before = xi + (mvx * nx + mvy * ny) * advance * inv_d;
+    *then = ks * bg_tangential_factor(1, alpha, before, 0);
+    return ks * bg_tangential_factor(1, alpha, xi, 0);
+}
+
+/* The mean relative velocity of pair (i, j) over the step, of v(t) (s->vx)
+ * and the predicted v(t + dt) (vx), the image's svx in both. */
+BG_INLINE void mean_velocity(const bg_system *s, const double *restrict vx,
+                             const double *restrict vy, int32_t i, int32_t j, double svx,
+                             double *mvx, double *mvy)
+{
+    *mvx = 0.5 * ((vx[i] - vx[j] + svx) + (s->vx[i] - s->vx[j] + svx));
+    *mvy = 0.5 * ((vy[i] - vy[j]) + (s->vy[i] - s->vy[j]));
+}
+
 BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
                                const double *restrict vy, int32_t v, int32_t i, int32_t j,
                                double svx, double nx, double ny, double fn, double inv_d,
-                               double advance, double *gx, double *gy, double *roll)
+                               double xi, double advance, const int harmonic, double *gx,
+                               double *gy, double *roll)
 {
     bg_neighbors *nb = &s->nb;
     const double *restrict w = s->w, *restrict wp = s->wp, *restrict rad = s->rad;
-    double vcx = 0.0, vcy = 0.0;
+    double vcx = 0.0, vcy = 0.0, mx = 0.0, my = 0.0;
     if (advance > 0.0) {
-        const double mx = 0.5 * ((vx[i] - vx[j] + svx) + (s->vx[i] - s->vx[j] + svx));
-        const double my = 0.5 * ((vy[i] - vy[j]) + (s->vy[i] - s->vy[j]));
+        mean_velocity(s, vx, vy, i, j, svx, &mx, &my);
         const double spin = 0.5 * (rad[i] * (w[i] + wp[i]) + rad[j] * (w[j] + wp[j]));
         vcx = mx + spin * ny;  /* - spin t_hat, t_hat = (-ny, nx) */
         vcy = my - spin * nx;
     }
+    double then;
+    const double ks = tangential_stiffness(s, inv_d, xi, nx, ny, mx, my, advance, harmonic, &then);
+    /* Mindlin's spring stiffened or softened with the overlap at the
+     * elongation it had: its energy changed with no work done, which the
+     * step books as the spring's loss (0 for a constant stiffness) */
+    const double restiffened = -0.5 * (ks - then) * (nb->xi_x[v] * nb->xi_x[v]
+                                                     + nb->xi_y[v] * nb->xi_y[v]);
     double ftx, fty;
-    const double loss = bg_friction_spring(nx, ny, fn, bg_friction_stiffness(s->ktan, inv_d),
-                                           s->mu, vcx, vcy, advance, &nb->xi_x[v],
-                                           &nb->xi_y[v], &ftx, &fty);
+    const double loss = bg_friction_spring(nx, ny, fn, ks, s->mu, vcx, vcy, advance,
+                                           &nb->xi_x[v], &nb->xi_y[v], &ftx, &fty);
     if (advance > 0.0)
-        nb->slip[v] = loss;
+        nb->slip[v] = ks != then ? loss + restiffened : loss;
     *gx += ftx;
     *gy += fty;
     *roll = 0.0;
@@ -147,16 +183,33 @@ static inline int friction_held(const bg_system *s, int32_t v, double advance)
     return advance > 0.0 && bg_neighbors_has_history(&s->nb, (size_t)v);
 }
 
-/* Near pair k, of Verlet-list index v and 1/d_ij inv_d, held a spring
- * and no longer touches (friction_held): the spring is let go, and the
- * energy it held is its loss in this step (friction.h); the pair stays
- * hinted while that is not zero, so that the next step visits it and
- * clears it. */
-static inline void friction_release(bg_system *s, int32_t k, int32_t v, double inv_d)
+/* The stiffness that the spring of pair (i, j), apart now at (dx, dy),
+ * had at the step's start (tangential_stiffness): what its energy was. */
+BG_INLINE double release_stiffness(const bg_system *s, const double *restrict vx,
+                                   const double *restrict vy, int32_t i, int32_t j, double svx,
+                                   double dx, double dy, double r2, double inv_d, double advance,
+                                   const int harmonic)
+{
+    if (!s->tangential_follows || harmonic)
+        return bg_friction_stiffness(s->ktan, inv_d);
+    const double r = sqrt(r2);
+    double mx, my, then;
+    mean_velocity(s, vx, vy, i, j, svx, &mx, &my);
+    (void)tangential_stiffness(s, inv_d, 1.0 - r * inv_d, dx / r, dy / r, mx, my, advance, 0,
+                               &then);
+    return then;
+}
+
+/* Near pair k, of Verlet-list index v and 1/d_ij inv_d, held a spring of
+ * stiffness ks and no longer touches (friction_held): the spring is let
+ * go, and the energy it held is its loss in this step (friction.h); the
+ * pair stays hinted while that is not zero, so that the next step visits
+ * it and clears it. */
+static inline void friction_release(bg_system *s, int32_t k, int32_t v, double ks, double inv_d)
 {
     bg_neighbors *nb = &s->nb;
     const double x = nb->xi_x[v], y = nb->xi_y[v], r = nb->roll[v];
-    nb->slip[v] = 0.5 * bg_friction_stiffness(s->ktan, inv_d) * (x * x + y * y);
+    nb->slip[v] = 0.5 * ks * (x * x + y * y);
     if (r != 0.0)  /* and the rolling spring's (zero without rolling resistance) */
         nb->slip[v] += 0.5 * bg_friction_stiffness(s->kroll, inv_d) * r * r;
     nb->xi_x[v] = nb->xi_y[v] = nb->roll[v] = 0.0;
@@ -417,18 +470,21 @@ BG_INLINE void cross_forces(bg_system *s, bg_pair_scratch *p, const double *rest
         if (p->touch[k]) {
             const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
             const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
-            double nx, ny, fn;
+            double nx, ny, fn, xi;
             pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion, harmonic,
-                       &p->fx[k], &p->fy[k], &nx, &ny, &fn);
+                       &p->fx[k], &p->fy[k], &nx, &ny, &fn, &xi);
             if (fric)
                 p->tc[k] = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c], nx, ny, fn,
-                                         inv_d, advance, &p->fx[k], &p->fy[k], &p->tr[k]);
+                                         inv_d, xi, advance, harmonic, &p->fx[k], &p->fy[k],
+                                         &p->tr[k]);
             if (track)
                 deferred_start(p, k, &contact[pair[k]], &since[pair[k]], now, dx, dy, dvx, dvy);
         } else {
             if (fric && friction_held(s, pair[k], advance)) {
-                const double dij = PAIR_D();
-                friction_release(s, k, pair[k], PAIR_INV_D(dij));
+                const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
+                friction_release(s, k, pair[k],
+                                 release_stiffness(s, vx, vy, i, j, tab->svx[c], dx, dy, r2, inv_d,
+                                                   advance, harmonic), inv_d);
             }
             if (track && bg_pair_hint(q) && contact[pair[k]])  /* as sum_pair_forces */
                 deferred_end(p, k, &contact[pair[k]], since[pair[k]], now, dx, dy,
@@ -510,15 +566,15 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
             PAIR_GEOMETRY(q);
             if (touching(packed, k, q, r2, PAIR_D2(k))) {
                 const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
-                double gx, gy, nx, ny, fn;
+                double gx, gy, nx, ny, fn, xi;
                 const double dvx = vx[i] - vx[j] + tab->svx[c], dvy = vy[i] - vy[j];
                 pair_force(r2, dij, inv_d, dx, dy, dvx, dvy, alpha, kd, kt, cohesion,
-                           harmonic, &gx, &gy, &nx, &ny, &fn);
+                           harmonic, &gx, &gy, &nx, &ny, &fn, &xi);
                 if (fric) {
                     double roll;
                     const double lever = friction_pair(s, vx, vy, pair[k], i, j, tab->svx[c],
-                                                       nx, ny, fn, inv_d, advance, &gx, &gy,
-                                                       &roll);
+                                                       nx, ny, fn, inv_d, xi, advance, harmonic,
+                                                       &gx, &gy, &roll);
                     tq[i] -= rad[i] * lever - roll;
                     tq[j] -= rad[j] * lever + roll;
                 }
@@ -538,8 +594,10 @@ BG_INLINE void sum_pair_forces(bg_system *s, bg_pair_scratch *p, const double *r
                  * step, hinted in q (touching()): the others' flags are 0,
                  * and loading them cost a tenth of a measuring step */
                 if (fric && friction_held(s, pair[k], advance)) {
-                    const double dij = PAIR_D();
-                    friction_release(s, k, pair[k], PAIR_INV_D(dij));
+                    const double dij = PAIR_D(), inv_d = PAIR_INV_D(dij);
+                    friction_release(s, k, pair[k],
+                                     release_stiffness(s, vx, vy, i, j, tab->svx[c], dx, dy, r2,
+                                                       inv_d, advance, harmonic), inv_d);
                 }
                 if (!(track && bg_pair_hint(q) && contact[pair[k]]))
                     continue;

@@ -37,6 +37,8 @@ bg_status bg_friction_setup(bg_system *s)
     s->ktan = s->mu > 0.0 ? s->params.friction_stiffness : 0.0;
     s->mu_roll = s->mu > 0.0 ? s->params.friction_rolling : 0.0;
     s->kroll = s->mu_roll > 0.0 ? s->params.friction_rolling_stiffness : 0.0;
+    s->tangential_follows = s->mu > 0.0
+                            && bg_tangential_laws[s->params.friction_tangential].follows_overlap;
     if (s->mu == 0.0 || s->spin)
         return BG_OK;
     bg_status st = alloc_spin(s);

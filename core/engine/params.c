@@ -17,6 +17,15 @@
 /* the enums' names, as the rows call them */
 static const char *law_name(int v) { return bg_law_name((bg_law)v); }
 static const char *dynamics_name(int v) { return bg_dynamics_name((bg_dynamics)v); }
+static const char *tangential_name(int v) { return bg_tangential_laws[v].name; }
+static int tangential_from_name(const char *name)
+{
+    for (int k = 0; k < BG_TANGENTIAL_COUNT; k++)
+        if (!strcmp(bg_tangential_laws[k].name, name))
+            return k;
+    return -1;
+}
+static const char *tangential_names(char *buf, size_t len);
 
 /* when a parameter is in effect */
 static int has_pressure(const bg_params *p) { return p->pressure > 0.0; }
@@ -89,10 +98,14 @@ const bg_parameter bg_parameters[] = {
     {"friction_rolling_stiffness", "friction.rolling_stiffness", NULL, BG_PARAM_REAL,
      AT(friction_rolling_stiffness), BG_FRICTION_KT, 0, 100, OPEN_LO | BG_PARAM_MODEL, NULL,
      has_rolling, NULL, "1", "the rolling stiffness over the normal one", UNNAMED},
+    {"friction_tangential", "friction.tangential", NULL, BG_PARAM_NAMED, AT(friction_tangential),
+     BG_TANGENTIAL_LINEAR, 0, BG_TANGENTIAL_COUNT - 1, BG_PARAM_MODEL, NULL, has_friction, NULL,
+     "", "the tangential spring's law", tangential_name, tangential_from_name, tangential_names},
 };
 const int bg_nparameters = (int)(sizeof bg_parameters / sizeof *bg_parameters);
 
-_Static_assert(sizeof(bg_law) == sizeof(int) && sizeof(bg_dynamics) == sizeof(int),
+_Static_assert(sizeof(bg_law) == sizeof(int) && sizeof(bg_dynamics) == sizeof(int)
+                   && sizeof(bg_tangential) == sizeof(int),
                "the NAMED rows read their enums as ints");
 
 int bg_parameter_find(const char *name)
@@ -129,6 +142,13 @@ void bg_parameter_set(bg_params *p, int k, double value)
 int bg_parameter_active(const bg_params *p, int k)
 {
     return !bg_parameters[k].in_effect || bg_parameters[k].in_effect(p);
+}
+
+int bg_parameter_named_written(const bg_params *p, int k)
+{
+    const bg_parameter *r = &bg_parameters[k];
+    return r->kind == BG_PARAM_NAMED
+           && (!r->in_effect || (r->in_effect(p) && bg_parameter_get(p, k) != r->fallback));
 }
 
 double bg_parameter_recorded(const bg_params *p, int k)
@@ -232,6 +252,14 @@ static const char *drag_laws(char *buf, size_t len)
     return buf;
 }
 
+static const char *tangential_names(char *buf, size_t len)
+{
+    buf[0] = '\0';
+    list_names(buf, len, 0, bg_tangential_laws, sizeof bg_tangential_laws[0], BG_TANGENTIAL_COUNT,
+               offsetof(bg_tangential_type, name));
+    return buf;
+}
+
 const char *bg_dynamics_name(bg_dynamics d) { return bg_dynamics_types[d].name; }
 
 int bg_dynamics_from_name(const char *name)
@@ -315,6 +343,11 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->friction_rolling > 0.0 && p->friction_mu == 0.0)
         FAIL("friction.rolling = %g needs friction (mu > 0): rolling resistance acts on the "
              "spins that friction gives the disks", p->friction_rolling);
+    if (p->friction_mu > 0.0 && bg_tangential_laws[p->friction_tangential].follows_overlap
+        && p->alpha < 2.0)
+        FAIL("friction.tangential = \"%s\" with alpha = %g: the normal law's stiffness, which "
+             "the spring follows, diverges where the disks meet (alpha < 2); give alpha >= 2 or "
+             "the linear spring", bg_tangential_laws[p->friction_tangential].name, p->alpha);
     if (p->friction_mu > 0.0 && p->cohesion > 0.0)
         FAIL("friction with cohesion is not implemented: which normal force bounds the "
              "tangential one under a pull-off force (the whole, or the elastic part plus F_c "

@@ -31,6 +31,7 @@ struct bg_system {
     double mu, ktan;         /* friction (friction.h): Coulomb coefficient (0: none) and
                               * tangential stiffness over the normal one */
     double mu_roll, kroll;   /* and its rolling resistance (0: none) and stiffness */
+    int tangential_follows;  /* its spring's law follows the overlap (Mindlin's, contact.h) */
     bg_box box;
     double strain;           /* total strain gamma, for reporting */
     double box_work;         /* work the barostat has done on the disks so far (barostat.h) */

@@ -262,9 +262,11 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
 #undef OWN
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
-    h5_attr_string(&c, run, "dissipation", s->dissipation->name);
+    for (int k = 0; k < bg_nparameters; k++)  /* the named ones by name: "dissipation" */
+        if (bg_parameter_named_written(&s->params, k))
+            h5_attr_string(&c, run, bg_parameters[k].name,
+                           bg_parameters[k].name_of((int)bg_parameter_get(&s->params, k)));
     h5_attr_string(&c, run, "integrator", bg_integrator_name(s->params.dynamics));
-    h5_attr_string(&c, run, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_int(&c, run, "finished", m->done >= m->steps);
     h5_attr_int(&c, run, "first", (int64_t)m->first);
     h5_attr_int(&c, run, "was_tracking", m->was_tracking);
@@ -436,10 +438,9 @@ static int integrator_known(const char *value)
 /* The names that say which model ran: one of the known ones. */
 static int known_model_name(const char *attr, const char *value)
 {
-    if (!strcmp(attr, "dissipation"))
-        return bg_law_from_name(value) >= 0;
-    if (!strcmp(attr, "dynamics"))
-        return bg_dynamics_from_name(value) >= 0;
+    const int k = bg_parameter_find(attr);
+    if (k >= 0 && bg_parameters[k].kind == BG_PARAM_NAMED)  /* the law, the dynamics, ... */
+        return bg_parameters[k].from_name(value) >= 0;
     if (!strcmp(attr, "integrator"))
         return integrator_known(value);
     return 1;

@@ -174,9 +174,11 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
                    "bagnold's exact state of particles/NAME: disks in memory order "
                    "(slot_id: original index), unwrapped, and the neighbour list");
     h5_attr_string(c, g, "bagnold_version", BG_VERSION);
-    h5_attr_string(c, g, "dissipation", s->dissipation->name);
+    for (int k = 0; k < bg_nparameters; k++)  /* the named ones by name: "dissipation" */
+        if (bg_parameter_named_written(&s->params, k))
+            h5_attr_string(c, g, bg_parameters[k].name,
+                           bg_parameters[k].name_of((int)bg_parameter_get(&s->params, k)));
     h5_attr_string(c, g, "integrator", bg_integrator_name(s->params.dynamics));
-    h5_attr_string(c, g, "dynamics", bg_dynamics_name(s->params.dynamics));
     h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
     h5_attr_int(c, g, "N", st.N);
     for (int k = 0; k < bg_nparameters; k++) {  /* each number as it is (parameters.h) */
@@ -302,25 +304,22 @@ static void check_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
     free(species);
 }
 
-/* The dissipation law (by its name, "CD_n") and the dynamics of
- * a state; a file from before they were chosen has neither: CD_n,
- * inertial. An unknown name is refused. */
+/* The named parameters of a state by their names (the dissipation law
+ * "CD_n", the dynamics, the tangential spring's law); a file from before
+ * one was chosen has none: its default (CD_n, inertial, linear). An
+ * unknown name is refused. */
 static void read_law(h5_ctx *c, hid_t g, bg_params *p)
 {
-    if (h5_exists_attr(g, "dissipation")) {
-        char *name = h5_read_attr_string_dup(c, g, "dissipation");
-        const int law = name ? bg_law_from_name(name) : -1;
-        if (name && law < 0)
-            h5_fail(c, BG_EFORMAT, "dissipation law '%s' is unknown", name);
-        p->law = law < 0 ? BG_CDN : (bg_law)law;
-        free(name);
-    }
-    if (h5_exists_attr(g, "dynamics")) {
-        char *name = h5_read_attr_string_dup(c, g, "dynamics");
-        const int d = name ? bg_dynamics_from_name(name) : 0;
-        if (d < 0)
-            h5_fail(c, BG_EFORMAT, "dynamics '%s' is unknown", name);
-        p->dynamics = d < 0 ? BG_INERTIAL : (bg_dynamics)d;
+    for (int k = 0; k < bg_nparameters; k++) {
+        const bg_parameter *r = &bg_parameters[k];
+        if (r->kind != BG_PARAM_NAMED || !h5_exists_attr(g, r->name))
+            continue;
+        char *name = h5_read_attr_string_dup(c, g, r->name);
+        const int v = name ? r->from_name(name) : -1;
+        if (name && v < 0)
+            h5_fail(c, BG_EFORMAT, "%s '%s' is unknown", r->meaning, name);
+        if (v >= 0)
+            bg_parameter_set(p, k, v);
         free(name);
     }
     /* the step's rule; a file from before it was recorded used the paper's

@@ -21,6 +21,16 @@ typedef enum bg_law {
     BG_LAW_COUNT /* the number of laws, not a law: a new law goes just above */
 } bg_law;
 
+/* The tangential spring's stiffness with friction (contact.h has the table
+ * of these laws, one row each): constant, Cundall and Strack's linear
+ * spring; or Mindlin's, following the normal law's stiffness as the
+ * overlap changes (for Hertz, alpha = 5/2, as sqrt(xi)). */
+typedef enum bg_tangential {
+    BG_TANGENTIAL_LINEAR = 0,
+    BG_TANGENTIAL_MINDLIN,
+    BG_TANGENTIAL_COUNT  /* the number of laws, not one */
+} bg_tangential;
+
 /* The equations of motion: Newton's, or the massless limit of RD_0
  * (Durian's bubble model), k_d (v_i - rate y_i x) = F_i, stepped by Euler
  * (the table of dynamics, one row each, is the engine's dynamics.h). */
@@ -91,6 +101,7 @@ typedef struct bg_params {
      * torque R_ij f_r on the disks' relative rotation */
     double friction_rolling;
     double friction_rolling_stiffness;
+    bg_tangential friction_tangential;  /* the tangential spring's law (default linear) */
 } bg_params;
 
 /* The default tangential stiffness, relative to the normal one. */

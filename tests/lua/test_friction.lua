@@ -15,7 +15,7 @@ local base = {N = 64, phi = 0.82, Q = 1, rate = 1e-2, seed = 3}
 local function with(extra) return check.with(base, extra) end
 
 -- the options
-E("friction: unknown option 'muu' (known: mu, stiffness, kt, rolling, rolling_stiffness)", bagnold.system, with{friction = {muu = 0.5}})
+E("friction: unknown option 'muu' (known: mu, stiffness, kt, rolling, rolling_stiffness, tangential)", bagnold.system, with{friction = {muu = 0.5}})
 E("friction: option 'mu' (the Coulomb coefficient) is required", bagnold.system, with{friction = {stiffness = 0.5}})
 E("must be a table", bagnold.system, with{friction = 0.5})
 E("friction.mu = -1", bagnold.system, with{friction = {mu = -1}})
@@ -91,6 +91,7 @@ do
   check.eq(r.friction.rolling_stiffness, 1 / 3, "the rolling stiffness' default is 1/3")
   check.eq(r.friction_rolling, 0.1, "sys.friction_rolling, by its record's name")
   check.eq(s.friction.rolling, nil, "no rolling resistance: nil")
+  check.eq(s.friction.tangential, "linear", "sys.friction.tangential, by name")
   local mr = r:measure{strain = 0.2, every = 0.01, quiet = true}
   check.eq(mr.friction_rolling, 0.1, "m.friction_rolling")
   check.eq(m.friction_rolling, nil, "a measurement without it says nothing of it")

@@ -74,8 +74,9 @@ end
 check.eq(model_rows(base), "alpha dissipation dt dynamics ratio skin", "the paper's model")
 local rows, physics = model_rows(check.with(base, {friction = {mu = 0.3}, pressure = 1e-3,
                                                     rate = 1e-3}))
-check.eq(rows, "alpha dissipation dt dynamics friction_mu friction_stiffness pressure_time ratio skin",
-         "friction's and the barostat's in effect")
+check.eq(rows, "alpha dissipation dt dynamics friction_mu friction_stiffness friction_tangential "
+         .. "pressure_time ratio skin", "friction's and the barostat's in effect")
+check.eq(physics.friction_tangential, "linear", "a named row by its name")
 check.eq(physics.pressure_time, 10 / 1e-3, "recorded as derived: ten strain units")
 check.eq(physics.dt, bagnold.default_dt(1), "dt recorded as derived")
 for _, name in ipairs(bagnold.parameters) do

@@ -15,17 +15,22 @@
  *     the end): the tangential impulse is the Coulomb bound mu J_n, with
  *     J_n = 2 m_red v_n, so v_t changes by 3 mu J_n / m_red = 6 mu v_n.
  *     An un-truncated spring gives the sticking answer instead.
+ *     Hertz-Mindlin (alpha = 5/2, friction.tangential = "mindlin"):
+ *     sticking, the tangential speed out over in against the two-body
+ *     equations integrated by RK4 (-1 for kt = 1/3), where the linear
+ *     spring on the same contact is far off.
  *     Rolling resistance (two disks d = 1 spinning at w and -w, so that
  *     their contact points move together and only the rolling spring
  *     acts): sticking, the relative spin out over in is cos(pi sqrt(k_r /
  *     2)); sliding from first touch, it falls by (2 R / I) mu_r J_n.
  *   conserve  mu = 0 or sticking friction (mu = 100), with and without
- *     sticking rolling resistance, Q = inf, rate 0:
+ *     sticking rolling resistance, and Hertz-Mindlin, Q = inf, rate 0:
  *     E_el + E_kin (springs and spins included) plus the energy the
  *     Coulomb limit took (where contacts open) is conserved to O(dt^2);
  *     without the spins' energy or the springs' it is not.
  *   balance   d(E_el + E_kin)/dt = W - D at every step of a sheared
- *     frictional run, with and without rolling resistance (the sliding
+ *     frictional run, with and without rolling resistance, and with
+ *     Hertz-Mindlin (the sliding
  *     losses in D, as they fell in each step), to
  *     O(dt^2), and <W> = <D> in steady shear; leaving D_slide out of D,
  *     or the loss at the Coulomb limit counted without the kick's share
@@ -76,15 +81,18 @@ static two read_two(const bg_system *s, double nx, double ny)
 /* Disk 0 (d = 1) at the left, disk 1 (d = 1.4) at the right, approaching
  * along x at vn with tangential (y) relative velocity vt; returns the
  * state after they part. n_hat = r_0 - r_1 over its length = -x. */
-static two collide(double mu, double kt, double vn, double vt, double dt, two *before)
+static two collide_law(double mu, double kt, double alpha, bg_tangential law, double vn,
+                       double vt, double dt, two *before)
 {
     bg_params p;
     bg_params_init(&p);
     p.N = 2;
     p.Q = INFINITY;
     p.dt = dt;
+    p.alpha = alpha;
     p.friction_mu = mu;
     p.friction_stiffness = kt;
+    p.friction_tangential = law;
     const double d0 = 1.0, d1 = 1.4, dij = 0.5 * (d0 + d1), gap = 1e-6;
     const double m0 = 0.5 * BG_PI * d0 * d0, m1 = 0.5 * BG_PI * d1 * d1, M = m0 + m1;
     double x[2] = {-0.5 * dij - gap, 0.5 * dij + gap}, y[2] = {0.0, 0.0};
@@ -112,6 +120,75 @@ static two collide(double mu, double kt, double vn, double vt, double dt, two *b
     two after = read_two(s, nx, ny);
     bg_system_destroy(s);
     return after;
+}
+
+static two collide(double mu, double kt, double vn, double vt, double dt, two *before)
+{
+    return collide_law(mu, kt, 2.0, BG_TANGENTIAL_LINEAR, vn, vt, dt, before);
+}
+
+/* The sticking Hertz-Mindlin collision of disks d = 1 and 1.4 (d_ij =
+ * 1.2) as two equations, integrated by RK4 at 1e-5 of its duration: the
+ * overlap m_red delta'' = -(delta/d_ij)^(3/2) / d_ij, the contact points'
+ * tangential displacement (m_red/3) u'' = -k_t(delta) u, with Mindlin's
+ * k_t = kt (3/2) (delta/d_ij)^(1/2) / d_ij^2, from delta = u = 0 at
+ * speeds vn and vt; returns u'(out) / vt where delta returns to 0. */
+static double hertz_mindlin_exact(double kt, double vn)
+{
+    const double d = 1.2, m1 = 0.5 * BG_PI, m2 = 0.5 * BG_PI * 1.96, m = m1 * m2 / (m1 + m2);
+    double y[4] = {0.0, vn, 0.0, 1.0};  /* delta, delta', u, u' (vt = 1: linear in vt) */
+#define RHS(s, out)                                                                        \
+    do {                                                                                   \
+        const double x = (s)[0] > 0.0 ? (s)[0] / d : 0.0;                                  \
+        const double k = kt / (d * d) * 1.5 * sqrt(x);                                     \
+        (out)[0] = (s)[1];                                                                 \
+        (out)[1] = -pow(x, 1.5) / d / m;                                                   \
+        (out)[2] = (s)[3];                                                                 \
+        (out)[3] = -k * (s)[2] / (m / 3.0);                                                \
+    } while (0)
+    /* the duration, 3.22 (m_red^2 d_ij^5 / vn)^(1/5) for this law, sets the step */
+    const double h = 3.3 * pow(m * m * pow(d, 5.0) / vn, 0.2) * 1e-5;
+    for (int n = 0; n < 10000000; n++) {
+        double k1[4], k2[4], k3[4], k4[4], t[4];
+        RHS(y, k1);
+        for (int c = 0; c < 4; c++) t[c] = y[c] + 0.5 * h * k1[c];
+        RHS(t, k2);
+        for (int c = 0; c < 4; c++) t[c] = y[c] + 0.5 * h * k2[c];
+        RHS(t, k3);
+        for (int c = 0; c < 4; c++) t[c] = y[c] + h * k3[c];
+        RHS(t, k4);
+        for (int c = 0; c < 4; c++) y[c] += h / 6.0 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
+        if (n > 10 && y[0] <= 0.0)
+            break;
+    }
+#undef RHS
+    return y[3];
+}
+
+/* Hertz-Mindlin (friction.tangential = "mindlin", alpha = 5/2) against
+ * hertz_mindlin_exact: the tangential speed out over in of a sticking
+ * oblique collision, to 2e-3 as the linear law's is (collide_tests). The
+ * speed is low, 1e-5, because the Hertz contact lasts long (39 here) and
+ * the contact normal turns by v_t T / d_ij meanwhile, which mixes T v_n /
+ * d_ij of the normal speed into the tangential one read along the first
+ * normal (1.3% at v_n = 1e-3, 3e-4 here). For kt = 1/3 Mindlin's answer
+ * is -1 at any speed (the equations give it to 1e-8). The linear spring
+ * on the Hertz law gives another, beyond ten times the tolerance, so a
+ * stiffness that does not follow the overlap fails (that one is not the
+ * equations' sticking answer: where the normal force vanishes at the
+ * edges, a constant stiffness outgrows the Coulomb limit and slides,
+ * which Mindlin's, vanishing with it, never does here). */
+static void mindlin_tests(void)
+{
+    const double vn = 1e-5, kt = 1.0 / 3.0;
+    const double exact = hertz_mindlin_exact(kt, vn);
+    two in, out = collide_law(100.0, kt, 2.5, BG_TANGENTIAL_MINDLIN, vn, 0.05 * vn, 0.002, &in);
+    two in_l, out_l = collide_law(100.0, kt, 2.5, BG_TANGENTIAL_LINEAR, vn, 0.05 * vn, 0.002,
+                                  &in_l);
+    fprintf(stderr, "Hertz-Mindlin, sticking, kt = %.4f: v_t out/in = %.6f (two-body equations "
+            "%.6f); the linear spring %.6f\n", kt, out.vt / in.vt, exact, out_l.vt / in_l.vt);
+    CHECK_NEAR(out.vt / in.vt, exact, 2e-3);
+    CHECK(fabs(out_l.vt / in_l.vt - exact) > 10.0 * 2e-3);
 }
 
 static void collide_tests(void)
@@ -215,10 +292,15 @@ static void rolling_tests(void)
     CHECK_NEAR(in - out, change, 2e-3 * change);
 }
 
-/* A sheared frictional system (N = 256, phi 0.82) after some strain,
- * with rolling resistance `rolling` (0: none). */
-static bg_system *sheared_rolling(double mu, double rolling, double Q, double rate,
-                                  double strain, uint64_t seed)
+/* The frictional model of a test: mu, rolling resistance (0: none), the
+ * elastic exponent and the tangential spring's law. */
+typedef struct model {
+    double mu, rolling, alpha;
+    bg_tangential tangential;
+} model;
+
+/* A sheared frictional system (N = 256, phi 0.82) of model m after some strain. */
+static bg_system *sheared_model(model m, double Q, double rate, double strain, uint64_t seed)
 {
     bg_params p;
     bg_params_init(&p);
@@ -227,8 +309,10 @@ static bg_system *sheared_rolling(double mu, double rolling, double Q, double ra
     p.Q = Q;
     p.rate = rate;
     p.seed = seed;
-    p.friction_mu = mu;
-    p.friction_rolling = rolling;
+    p.friction_mu = m.mu;
+    p.friction_rolling = m.rolling;
+    p.alpha = m.alpha;
+    p.friction_tangential = m.tangential;
     bg_system *s = make_system_from(&p);
     int64_t steps;
     bg_steps_for_strain(s, strain, &steps);
@@ -238,24 +322,26 @@ static bg_system *sheared_rolling(double mu, double rolling, double Q, double ra
 
 static bg_system *sheared(double mu, double Q, double rate, double strain, uint64_t seed)
 {
-    return sheared_rolling(mu, 0.0, Q, rate, strain, seed);
+    return sheared_model((model){mu, 0.0, 2.0, BG_TANGENTIAL_LINEAR}, Q, rate, strain, seed);
 }
 
 /* Energy conserved without dashpots, at rate 0: E_el + E_kin exactly
  * for mu = 0, and with sticking friction E_el + E_kin + the integral of
  * D dt (the springs slide only where a contact opens, f_n -> 0); with
- * sticking rolling resistance too, its springs' energy in E_el. */
-static void conserve(double mu, double rolling)
+ * sticking rolling resistance too, its springs' energy in E_el. Over 100
+ * time units at step dt; returns the largest change over E. */
+static double conserve_at(model m, double dt)
 {
-    bg_system *s = sheared_rolling(mu, rolling, 1.0, 1e-2, 0.5, 5);
+    const double mu = m.mu, rolling = m.rolling;
+    bg_system *s = sheared_model(m, 1.0, 1e-2, 0.5, 5);
     CHECK(bg_system_set_rate(s, 0.0) == BG_OK);
-    CHECK(bg_system_set_dt(s, 0.02) == BG_OK);
+    CHECK(bg_system_set_dt(s, dt) == BG_OK);
     CHECK(bg_system_set_Q(s, INFINITY) == BG_OK);
     bg_sample a, b;
     bg_observe(s, &a);
     const double E = a.E_el + a.E_kin;
     double worst = 0.0, rot = 0.0, tan = 0.0, lost = 0.0;
-    for (int k = 0; k < 5000; k++) {
+    for (int k = 0; k < (int)lround(100.0 / dt); k++) {
         CHECK(bg_integrate(s, 1) == BG_OK);
         bg_observe(s, &b);
         lost += b.D * s->dt;  /* the energy the limit took in this step */
@@ -263,24 +349,44 @@ static void conserve(double mu, double rolling)
         rot = fmax(rot, b.E_rot);
         tan = fmax(tan, b.E_tan);
     }
-    fprintf(stderr, "conserve mu = %g, rolling %g: E = %.6e, largest change of E + lost %.2e "
-            "over 5000 steps (E_rot up to %.2e, E_tan up to %.2e, lost to sliding %.2e)\n", mu,
-            rolling, E, worst, rot, tan, lost);
+    fprintf(stderr, "conserve mu = %g, rolling %g, alpha %g, %s spring, dt %g: E = %.6e, "
+            "largest change of E + lost %.2e over 100 time units (E_rot up to %.2e, E_tan up "
+            "to %.2e, lost to sliding %.2e)\n", mu, rolling, m.alpha,
+            m.tangential ? "Mindlin's" : "linear", dt, E, worst, rot, tan, lost);
     if (mu == 0) {
-        CHECK(worst < 2e-5 * E);
         CHECK(lost == 0.0 && rot == 0.0 && tan == 0.0);
-    } else {  /* the steps where contacts open are the integrator's worst */
-        CHECK(worst < 1e-3 * E);
+    } else {
         CHECK(rot > 2e-2 * E && tan > 2e-2 * E);  /* both matter at this tolerance */
     }
     bg_system_destroy(s);
+    return worst / E;
+}
+
+/* conserve_at's tolerances: frictionless O(dt^2), 2e-5 of E at dt 0.02;
+ * with friction the steps where contacts open are the integrator's worst,
+ * 1e-3. Mindlin's spring books the energy its stiffness moves with the
+ * overlap from the step's mean normal velocity (forces.c), first-order
+ * where a contact begins (the stiffness goes as sqrt(xi) from 0): there
+ * the change must shrink with the step, at least by 1.7 when it halves
+ * (measured: 1.41e-3, 7.3e-4, 3.7e-4 of E at 0.02, 0.01, 0.005), where
+ * with that energy left out of the books it is 0.28 and 0.27 of E. */
+static void conserve(model m)
+{
+    const double at = conserve_at(m, 0.02);
+    if (m.tangential == BG_TANGENTIAL_MINDLIN && m.alpha != 2.0) {
+        const double half = conserve_at(m, 0.01);
+        CHECK(at < 3e-3 && half < at / 1.7);
+    } else {
+        CHECK(at < (m.mu == 0.0 ? 2e-5 : 1e-3));
+    }
 }
 
 /* d(E_el + E_kin)/dt = W - D step by step, as test_physics checks it
  * without friction (the residual is the integrator's). */
-static void exact_balance(double rolling, double dt_factor, double *residual, double *drift)
+static void exact_balance(model m, double dt_factor, double *residual, double *drift)
 {
-    bg_system *s = sheared_rolling(0.5, rolling, 1.0, 1e-2, 0.2, 21);
+    const double rolling = m.rolling;
+    bg_system *s = sheared_model(m, 1.0, 1e-2, 0.2, 21);
     CHECK(bg_system_set_dt(s, dt_factor * s->dt) == BG_OK);
     bg_sample a, b;
     bg_observe(s, &a);
@@ -300,9 +406,10 @@ static void exact_balance(double rolling, double dt_factor, double *residual, do
         D += b.D;
         a = b;
     }
-    fprintf(stderr, "balance rolling %g, dt %g: per-step residual %.2e of flux %.2e; dE = "
-            "%.5e, integral (W - D) dt = %.5e; sliding %.1f%% of D\n", rolling, s->dt, worst,
-            scale, change, work, 100.0 * slide / D);
+    fprintf(stderr, "balance rolling %g, alpha %g, %s spring, dt %g: per-step residual %.2e of "
+            "flux %.2e; dE = %.5e, integral (W - D) dt = %.5e; sliding %.1f%% of D\n", rolling,
+            m.alpha, m.tangential ? "Mindlin's" : "linear", s->dt, worst, scale, change, work,
+            100.0 * slide / D);
     CHECK(slide > 0.1 * D);  /* sliding matters here */
     CHECK_NEAR(change, work, 0.03 * fabs(work) + 1e-3 * scale);
     *residual = worst / scale;
@@ -493,8 +600,9 @@ static void same(void)
     /* friction on 1 and 3 threads, and through a snapshot, without and with
      * rolling resistance */
     for (int rolling = 0; rolling < 2; rolling++) {
-    bg_system *one = sheared_rolling(0.5, 0.1 * rolling, 1.0, 1e-2, 0.1, 4), *three = NULL,
-              *loaded = NULL;
+    const model m = rolling ? (model){0.5, 0.1, 2.5, BG_TANGENTIAL_MINDLIN}
+                            : (model){0.5, 0.0, 2.0, BG_TANGENTIAL_LINEAR};
+    bg_system *one = sheared_model(m, 1.0, 1e-2, 0.1, 4), *three = NULL, *loaded = NULL;
     CHECK(bg_system_copy(one, &three) == BG_OK);
     CHECK(bg_system_set_threads(three, 3) == BG_OK);
     char path[] = "/tmp/bagnold_friction_XXXXXX";
@@ -515,8 +623,9 @@ static void same(void)
     CHECK(one->nb.rebuilds - rebuilds > 5);
     CHECK(!bg_system_threads_available() || same_state(one, three));
     CHECK(loaded && same_state(one, loaded));
-    fprintf(stderr, "same: mu = 0 frictionless bit for bit; friction (rolling %g) the same on "
-            "1 and 3 threads and through a snapshot, over %lld rebuilds\n", 0.1 * rolling,
+    fprintf(stderr, "same: mu = 0 frictionless bit for bit; friction (rolling %g, alpha %g, "
+            "%s spring) the same on 1 and 3 threads and through a snapshot, over %lld "
+            "rebuilds\n", m.rolling, m.alpha, m.tangential ? "Mindlin's" : "a linear",
             (long long)(one->nb.rebuilds - rebuilds));
     bg_system_destroy(one);
     bg_system_destroy(three);
@@ -531,18 +640,23 @@ int main(int argc, char **argv)
     if (all || !strcmp(what, "collide")) {
         collide_tests();
         rolling_tests();
+        mindlin_tests();
     }
     if (all || !strcmp(what, "conserve")) {
-        conserve(0.0, 0.0);
-        conserve(100.0, 0.0);
-        conserve(100.0, 100.0);
+        conserve((model){0.0, 0.0, 2.0, BG_TANGENTIAL_LINEAR});
+        conserve((model){100.0, 0.0, 2.0, BG_TANGENTIAL_LINEAR});
+        conserve((model){100.0, 100.0, 2.0, BG_TANGENTIAL_LINEAR});
+        conserve((model){100.0, 0.0, 2.5, BG_TANGENTIAL_MINDLIN});
     }
     if (all || !strcmp(what, "balance")) {
-        const double rollings[2] = {0.0, 0.1};  /* without and with rolling resistance */
-        for (int k = 0; k < 2; k++) {
+        /* as friction is, with rolling resistance, and Hertz with Mindlin's spring */
+        const model models[3] = {{0.5, 0.0, 2.0, BG_TANGENTIAL_LINEAR},
+                                 {0.5, 0.1, 2.0, BG_TANGENTIAL_LINEAR},
+                                 {0.5, 0.0, 2.5, BG_TANGENTIAL_MINDLIN}};
+        for (int k = 0; k < 3; k++) {
             double r1, r2, d1, d2;  /* the integrator's errors: O(dt^2) */
-            exact_balance(rollings[k], 1.0, &r1, &d1);
-            exact_balance(rollings[k], 0.5, &r2, &d2);
+            exact_balance(models[k], 1.0, &r1, &d1);
+            exact_balance(models[k], 0.5, &r2, &d2);
             CHECK(r1 < 0.05);
             CHECK(r2 < r1 / 1.5);
             CHECK(d2 < d1 / 3.0);
