@@ -19,13 +19,8 @@ except ImportError as e:
     sys.exit(77)
 
 bagnold, source = sys.argv[1], sys.argv[2]
-failed = []
-
-
-def check(cond, what):
-    if not cond:
-        failed.append(what)
-        print("FAILED: " + what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, done  # noqa: E402
 
 
 def run(*cmd, quiet=False):
@@ -243,5 +238,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check(r.returncode == 1 and said in r.stderr and "Traceback" not in r.stderr,
               "to_gsd.py, %s: rc %s: %s" % (name, r.returncode, r.stderr[-300:]))
         check(not os.path.exists(gsd_out), "to_gsd.py, %s: a GSD was written" % name)
-print("%d failed" % len(failed))
-sys.exit(1 if failed else 0)
+done()

@@ -37,13 +37,8 @@ write_data lammps.data
 write_dump all custom truth.txt id diameter x y vx vy modify format float %.17g
 """.format(L=L, tilt=TILT, half=N // 2)
 
-failed = []
-
-
-def check(cond, what):
-    if not cond:
-        failed.append(what)
-        print("FAILED: " + what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, done  # noqa: E402
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -92,7 +87,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check(int(n_sys) == N and abs(float(phi) - area / L ** 2) < 1e-12,
               "the system: N %s, phi %s against %r" % (n_sys, phi, area / L ** 2))
 
-if failed:
-    print("%d checks failed" % len(failed))
-    sys.exit(1)
-print("ok: %d disks LAMMPS wrote read to the last digit" % N)
+done("%d disks LAMMPS wrote read to the last digit" % N)

@@ -20,13 +20,8 @@ bagnold, source = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(source, "python"))
 import bagnold_results as br  # noqa: E402
 
-failed = []
-
-
-def check(cond, what):
-    if not cond:
-        failed.append(what)
-        print("FAILED: " + what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, done  # noqa: E402
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -54,5 +49,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check(False, "a directory without tables was read")
     except FileNotFoundError as e:
         check("no summary.csv" in str(e), "the missing table said: %s" % e)
-print("%d failed" % len(failed))
-sys.exit(1 if failed else 0)
+done()
