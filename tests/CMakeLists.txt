@@ -110,9 +110,22 @@ add_test(NAME store.resume_friction COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store
 add_test(NAME store.resume_plan COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_resume_plan.sh
          $<TARGET_FILE:bagnold>)
 # Signals a batch system sends (TERM, HUP, XCPU, USR1) and Ctrl-C: a
-# checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit.
+# checkpoint of every live run under -j 1, -j 2 and mpirun, resumed bit for bit
+# (runs of 20 strain; under the sanitizers, 8 times slower, of 4).
+if(BAGNOLD_SANITIZE)
+  set(bagnold_signals_strain 4)
+else()
+  set(bagnold_signals_strain 20)
+endif()
 add_test(NAME store.signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_signals.sh
-         $<TARGET_FILE:bagnold> ${bagnold_mpi_test})
+         $<TARGET_FILE:bagnold> ${bagnold_mpi_test} ${bagnold_signals_strain})
+# The ETA of a resumed measurement: what this process did against what is left
+# (timed on the plain build only, where a run of 6e6 steps takes seconds).
+if(NOT BAGNOLD_SANITIZE)
+  add_test(NAME store.eta COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_eta.sh
+           $<TARGET_FILE:bagnold>)
+  set_tests_properties(store.eta PROPERTIES LABELS store)
+endif()
 # The log a batch job keeps: its header, a stop signal, appending, pandas reading it.
 add_test(NAME store.log COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/store/test_log.sh
          $<TARGET_FILE:bagnold>)

@@ -1,22 +1,25 @@
 #!/bin/sh
-# test_signals.sh BAGNOLD [mpi|nompi] — what a batch system sends before
+# test_signals.sh BAGNOLD [mpi|nompi] [STRAIN] — what a batch system sends before
 # it kills a job (TERM at the time limit, HUP, XCPU, USR1), and Ctrl-C,
 # stop a sweep at a safe point: under -j 1, under -j 2 (the signal sent to
 # the parent alone and forwarded to its workers) and under mpirun (sent to
 # mpirun), every live run writes its checkpoint, the command exits non-zero
 # (128 + the signal, but for mpirun's own status) saying how to resume, and
 # --resume finishes the sweep bit for bit as one uninterrupted run. The
-# tables (runs.csv, summary.csv) follow the runs as they finish.
+# tables (runs.csv, summary.csv) follow the runs as they finish. STRAIN
+# (default 20) is each run's: the sanitizers' build, some 8 times slower,
+# takes 4 and still runs longer than the plain build does.
 set -u
 bagnold=$1
 with_mpi=${2:-mpi}
+strain=${3:-20}
 sweep="$(cd "$(dirname "$0")" && pwd)/sweep.lua"
 work=$(mktemp -d "${TMPDIR:-/tmp}/bagnold-signals-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 # two runs (Q = 1 and 10) of a second or so; checkpoints only when stopped;
 # long enough (some 2e5 steps a run) that a loaded machine still signals a run under way
-args="runs=1 rungs=1 strain=20 wall=1000"
+args="runs=1 rungs=1 strain=$strain wall=1000"
 thermo="--thermo 0 --thermo-every 4000"
 
 "$bagnold" run --quiet -j 1 "$sweep" $args > "$work/reference.txt" || fail "reference run"
@@ -72,7 +75,7 @@ done
 # runs by the time the poll below sees the third row and the TERM lands; the
 # poll waits up to 300 s, for the sanitizers' build, some 10x slower)
 rows() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo 0; }
-"$bagnold" run --quiet -j 2 "$sweep" strain=20 wall=1000 out="$work/tables" 2> /dev/null &
+"$bagnold" run --quiet -j 2 "$sweep" strain="$strain" wall=1000 out="$work/tables" 2> /dev/null &
 pid=$!
 n=0
 until [ "$(rows "$work/tables/runs.csv")" -ge 3 ]; do
@@ -126,7 +129,7 @@ if [ "$with_mpi" = mpi ] && "$bagnold" --version | grep -q "MPI: yes" \
   # second later unless they have stopped (odls_base_sigkill_timeout)
   # mpirun forwards its ranks' output late: runs long enough that the
   # signal, sent once a thermo row shows, still finds them running
-  args="runs=1 rungs=1 strain=80 wall=1000"
+  args="runs=1 rungs=1 strain=$((strain * 4)) wall=1000"
   "$bagnold" run --quiet -j 1 "$sweep" $args > "$work/reference_mpi.txt" || fail "reference run"
   for sig in TERM INT; do
     reference=reference_mpi want_all=1 interrupt "mpi-$sig" "$sig" 0 \
