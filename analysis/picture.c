@@ -14,7 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define STRIP 64  /* pixels under the box: caption, legend, force scale */
+#define STRIP 64  /* pixels under the box: caption, legend and force scale */
+#define LINE 24   /* a third line of it, for the force scale where it does not fit beside */
 
 /* Species colours: small, big. */
 static void species_colour(cairo_t *cr, int big, double alpha)
@@ -93,13 +94,33 @@ static double largest_force(const bg_system *s, const double *x, const double *y
     return largest;
 }
 
-/* The strip under the box, in pixels from its top left corner. */
-static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o, int size,
-                       double scale, double fbig)
+/* Shows text at the current point in font size `font`, or smaller (down to
+ * 6) where it would run past `room` pixels: within the picture, never cut. */
+static void show_within(cairo_t *cr, const char *text, double font, double room)
 {
+    cairo_set_font_size(cr, font);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text, &e);
+    if (e.x_advance > room)
+        cairo_set_font_size(cr, fmax(6.0, font * fmax(room, 0.0) / e.x_advance));
+    cairo_show_text(cr, text);
+    cairo_set_font_size(cr, font);
+}
+
+/* The strip under the box, in pixels from its top left corner: its text
+ * at 15 points in an 800-pixel picture and in proportion in a smaller one
+ * (the disks of the legend scale with the picture), each line kept inside;
+ * the force scale beside the species' legend, or with `below` on a line of
+ * its own. Returns the room the force text has beside the legend, less its
+ * width (negative: it does not fit there). */
+static double draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o, int size,
+                         double scale, double fbig, int below)
+{
+    double spare = 0.0;
     char text[256];
+    const double font = 15.0 * fmin(1.0, size / 800.0);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 15);
+    cairo_set_font_size(cr, font);
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (o->caption)
         snprintf(text, sizeof text, "%s", o->caption);
@@ -111,7 +132,7 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
         snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, strain rate = %.3g, strain %.3g",
                  s->N, s->params.phi, s->params.Q, s->params.rate, s->strain);
     cairo_move_to(cr, 12, size + 22);
-    cairo_show_text(cr, text);
+    show_within(cr, text, font, size - 24);
     /* legend: a small and a big disk, to scale (a mixture's smallest and largest) */
     const int mixed = s->params.mixture.rule != BG_SIZES_RATIO;
     double d_small = 1.0, d_big = s->params.ratio;
@@ -123,7 +144,8 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
             d_big = fmax(d_big, 2.0 * s->rad[i]);
         }
     }
-    const double r_small = 0.5 * d_small * scale, r_big = 0.5 * d_big * scale, y = size + 46;
+    const double r_small = 0.5 * d_small * scale, r_big = 0.5 * d_big * scale;
+    double y = size + 46;
     double x = 12 + r_big;
     for (int big = 0; big <= 1; big++) {
         double r = big ? r_big : r_small;
@@ -143,6 +165,14 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
         x += r + 6 + e.x_advance + 24 + r_big;
     }
     if (o->forces && fbig > 0) {  /* the widest line, and the force it stands for */
+        snprintf(text, sizeof text, "largest force %.3g k_e/d_s (widths \xe2\x88\x9d force)", fbig);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, text, &e);
+        spare = size - 12 - (x + 48) - e.x_advance;
+        if (below) {
+            x = 12;
+            y += LINE;
+        }
         cairo_set_source_rgb(cr, 0.7, 0.05, 0.05);
         cairo_set_line_width(cr, fmax(1.0, scale / 3.0));
         cairo_move_to(cr, x, y);
@@ -150,15 +180,9 @@ static void draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts *o
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
         cairo_move_to(cr, x + 48, y + 5);
-        snprintf(text, sizeof text, "largest force %.3g k_e/d_s (widths \xe2\x88\x9d force)", fbig);
-        cairo_text_extents_t e;  /* the text within the picture: smaller, not cut */
-        cairo_text_extents(cr, text, &e);
-        const double room = size - 12 - (x + 48);
-        if (e.x_advance > room && room > 0)
-            cairo_set_font_size(cr, fmax(6.0, 15.0 * room / e.x_advance));
-        cairo_show_text(cr, text);
-        cairo_set_font_size(cr, 15);
+        show_within(cr, text, font, size - 12 - (x + 48));
     }
+    return spare;
 }
 
 bg_status bg_picture_write(const bg_system *s, const char *path, const bg_picture_opts *o,
@@ -178,14 +202,21 @@ bg_status bg_picture_write(const bg_system *s, const char *path, const bg_pictur
     bg_box_reduce(&box);
     const double span = L * (1 + 2 * margin), scale = size / span;
     const int svg = ends_with(path, ".svg");
-    cairo_surface_t *surf = svg ? cairo_svg_surface_create(path, size, size + STRIP)
+    const double fbig = o->forces ? largest_force(s, x, y, d) : 0.0;
+    /* the strip laid out once on a scratch surface: does the force scale fit beside? */
+    cairo_surface_t *scratch = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+    cairo_t *measure = cairo_create(scratch);
+    const int below = draw_strip(measure, s, o, size, scale, fbig, 0) < 0.0;
+    cairo_destroy(measure);
+    cairo_surface_destroy(scratch);
+    const int strip = STRIP + (below ? LINE : 0);
+    cairo_surface_t *surf = svg ? cairo_svg_surface_create(path, size, size + strip)
                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size,
-                                                             size + STRIP);
+                                                             size + strip);
     cairo_t *cr = cairo_create(surf);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    const double fbig = o->forces ? largest_force(s, x, y, d) : 0.0;
-    draw_strip(cr, s, o, size, scale, fbig);
+    draw_strip(cr, s, o, size, scale, fbig, below);
     /* box coordinates, y up, the box centred */
     cairo_translate(cr, 0.5 * size, 0.5 * size);
     cairo_scale(cr, scale, -scale);

@@ -181,7 +181,12 @@ set_tests_properties(scripts.readme PROPERTIES LABELS lua SKIP_RETURN_CODE 77)
 add_test(NAME analysis.fit COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fit.lua)
 add_test(NAME analysis.plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plot.sh
          $<TARGET_FILE:bagnold>)
-set_tests_properties(analysis.fit analysis.plot PROPERTIES LABELS analysis)
+# A picture's strip keeps its caption and legend inside the picture.
+add_executable(test_picture analysis/test_picture.c)
+target_link_libraries(test_picture PRIVATE bagnold_test_support bagnold_analysis)
+target_compile_options(test_picture PRIVATE ${BAGNOLD_WARNINGS})
+add_test(NAME analysis.picture COMMAND test_picture)
+set_tests_properties(analysis.fit analysis.plot analysis.picture PROPERTIES LABELS analysis)
 
 # The regression suite: committed campaign points recomputed (scripts/
 # regression.lua), and proof that it fails when the physics is wrong.
