@@ -696,12 +696,13 @@ void bg_lua_push_system_measurement(lua_State *L, const bg_system *s, const bg_m
     push_mixture(L, bg_system_params(s));  /* or the mixture's text */
     set_number(L, "dt", bg_system_dt(s));
     set_number(L, "strain", bg_system_strain(s));
-    for (int k = 0; k < bg_nparameters; k++)  /* the named ones, as a run records them */
-        if (bg_parameter_named_written(bg_system_params(s), k)) {
-            lua_pushstring(L, bg_parameters[k].name_of(
-                                  (int)bg_parameter_get(bg_system_params(s), k)));
+    for (int k = 0; k < bg_nparameters; k++) {  /* the named ones, as a run records them */
+        const char *value = bg_parameter_named_written(bg_system_params(s), k);
+        if (value) {
+            lua_pushstring(L, value);
             lua_setfield(L, -2, bg_parameters[k].name);
         }
+    }
     if (bg_system_params(s)->friction_mu > 0) {  /* frictionless measurements are as before */
         set_number(L, "friction_mu", bg_system_params(s)->friction_mu);
         set_number(L, "friction_stiffness", bg_system_params(s)->friction_stiffness);

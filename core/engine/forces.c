@@ -96,12 +96,6 @@ static inline int touching(uint64_t *packed, int32_t k, uint64_t q, double r2, d
     return 1;
 }
 
-/* Friction's part of touching pair (i, j), of kind c and Verlet-list
- * index v, with r_hat (nx, ny), normal force fn and 1/d_ij: its spring
- * (friction.h) added to the force (gx, gy) on i; returns r_hat x f_t, the
- * torques' lever, and with rolling resistance its torque on i in *roll
- * (-*roll on j). A step's evaluation (advance = dt) moves the springs with
- * the mean of the velocities now (s->vx, s->w) and predicted (vx, wp). */
 /* The tangential stiffness of pair (i, j) at overlap xi (friction.h), by
  * its law; and in *then, with Mindlin's on a law not harmonic, the one it
  * had at the step's start, at the overlap xi + v_n dt / d_ij by the
@@ -111,14 +105,12 @@ BG_INLINE double tangential_stiffness(const bg_system *s, double inv_d, double x
                                       double ny, double mvx, double mvy, double advance,
                                       const int harmonic, double *then)
 {
-    const double ks = bg_friction_stiffness(s->ktan, inv_d);
-    if (!s->tangential_follows || harmonic) {
-        *then = ks;
-        return ks;
-    }
-    const double alpha = s->params.alpha, before = xi + (mvx * nx + mvy * ny) * advance * inv_d;
-    *then = ks * bg_tangential_factor(1, alpha, before, 0);
-    return ks * bg_tangential_factor(1, alpha, xi, 0);
+    const double ks = bg_friction_stiffness_at(s, inv_d, xi, harmonic);
+    *then = !s->tangential_follows || harmonic
+                ? ks
+                : bg_friction_stiffness_at(s, inv_d, xi + (mvx * nx + mvy * ny) * advance * inv_d,
+                                           harmonic);
+    return ks;
 }
 
 /* The mean relative velocity of pair (i, j) over the step, of v(t) (s->vx)
@@ -131,6 +123,12 @@ BG_INLINE void mean_velocity(const bg_system *s, const double *restrict vx,
     *mvy = 0.5 * ((vy[i] - vy[j]) + (s->vy[i] - s->vy[j]));
 }
 
+/* Friction's part of touching pair (i, j), of kind c and Verlet-list
+ * index v, with r_hat (nx, ny), normal force fn, 1/d_ij and overlap xi:
+ * its spring (friction.h) added to the force (gx, gy) on i; returns r_hat x
+ * f_t, the torques' lever, and with rolling resistance its torque on i in
+ * *roll (-*roll on j). A step's evaluation (advance = dt) moves the springs
+ * with the mean of the velocities now (s->vx, s->w) and predicted (vx, wp). */
 BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
                                const double *restrict vy, int32_t v, int32_t i, int32_t j,
                                double svx, double nx, double ny, double fn, double inv_d,
@@ -150,9 +148,10 @@ BG_INLINE double friction_pair(bg_system *s, const double *restrict vx,
     const double ks = tangential_stiffness(s, inv_d, xi, nx, ny, mx, my, advance, harmonic, &then);
     /* Mindlin's spring stiffened or softened with the overlap at the
      * elongation it had: its energy changed with no work done, which the
-     * step books as the spring's loss (0 for a constant stiffness) */
-    const double restiffened = -0.5 * (ks - then) * (nb->xi_x[v] * nb->xi_x[v]
-                                                     + nb->xi_y[v] * nb->xi_y[v]);
+     * step books as the spring's loss (none for a constant stiffness) */
+    const double restiffened = ks != then ? -0.5 * (ks - then) * (nb->xi_x[v] * nb->xi_x[v]
+                                                                  + nb->xi_y[v] * nb->xi_y[v])
+                                          : 0.0;
     double ftx, fty;
     const double loss = bg_friction_spring(nx, ny, fn, ks, s->mu, vcx, vcy, advance,
                                            &nb->xi_x[v], &nb->xi_y[v], &ftx, &fty);
@@ -191,7 +190,7 @@ BG_INLINE double release_stiffness(const bg_system *s, const double *restrict vx
                                    const int harmonic)
 {
     if (!s->tangential_follows || harmonic)
-        return bg_friction_stiffness(s->ktan, inv_d);
+        return bg_friction_stiffness_at(s, inv_d, 0.0, harmonic);  /* the same at any overlap */
     const double r = sqrt(r2);
     double mx, my, then;
     mean_velocity(s, vx, vy, i, j, svx, &mx, &my);

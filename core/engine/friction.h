@@ -64,6 +64,7 @@
 #define BG_FRICTION_H
 
 #include <math.h>
+#include "contact.h"
 #include "system_impl.h"
 
 /* Pair (i, j)'s spring xi = (*xix, *xiy): turned into the tangent plane
@@ -121,6 +122,15 @@ static inline double bg_friction_spring(double nx, double ny, double fn, double 
 static inline double bg_friction_stiffness(double ktan, double inv_d)
 {
     return ktan * inv_d * inv_d;
+}
+
+/* s's tangential spring's stiffness for that pair at overlap xi, by its law
+ * (contact.h: Mindlin's follows the normal law's, a linear one does not). */
+static inline double bg_friction_stiffness_at(const bg_system *s, double inv_d, double xi,
+                                              const int harmonic)
+{
+    return bg_friction_stiffness(s->ktan, inv_d)
+           * bg_tangential_factor(s->tangential_follows, s->params.alpha, xi, harmonic);
 }
 
 /* r_hat x f_t, whose torque on i is -a_i times it and on j -a_j times it. */

@@ -144,11 +144,12 @@ int bg_parameter_active(const bg_params *p, int k)
     return !bg_parameters[k].in_effect || bg_parameters[k].in_effect(p);
 }
 
-int bg_parameter_named_written(const bg_params *p, int k)
+const char *bg_parameter_named_written(const bg_params *p, int k)
 {
     const bg_parameter *r = &bg_parameters[k];
-    return r->kind == BG_PARAM_NAMED
-           && (!r->in_effect || (r->in_effect(p) && bg_parameter_get(p, k) != r->fallback));
+    const int written = r->kind == BG_PARAM_NAMED
+                        && (!r->in_effect || (r->in_effect(p) && bg_parameter_get(p, k) != r->fallback));
+    return written ? r->name_of((int)bg_parameter_get(p, k)) : NULL;
 }
 
 double bg_parameter_recorded(const bg_params *p, int k)

@@ -58,9 +58,7 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
             D += bg_contact_dissipation(&f, kd, dvx, dvy);
             contacts++;
             if (nb->history) {  /* the spring as the last step left it (friction.h) */
-                const double ks = bg_friction_stiffness(s->ktan, 1.0 / dij)
-                                  * bg_tangential_factor(s->tangential_follows, alpha, f.xi,
-                                                         harmonic);
+                const double ks = bg_friction_stiffness_at(s, 1.0 / dij, f.xi, harmonic);
                 const double ftx = -ks * nb->xi_x[k], fty = -ks * nb->xi_y[k];
                 tan.xx += ftx * dx;
                 tan.xy += ftx * dy;

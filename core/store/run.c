@@ -262,10 +262,11 @@ bg_status bg_run_write(const char *path, const char *name, const bg_attr *attrs,
 #undef OWN
     h5_attr_int(&c, run, "bagnold_format", FORMAT);
     h5_attr_string(&c, run, "bagnold_version", BG_VERSION);
-    for (int k = 0; k < bg_nparameters; k++)  /* the named ones by name: "dissipation" */
-        if (bg_parameter_named_written(&s->params, k))
-            h5_attr_string(&c, run, bg_parameters[k].name,
-                           bg_parameters[k].name_of((int)bg_parameter_get(&s->params, k)));
+    for (int k = 0; k < bg_nparameters; k++) {  /* the named ones by name: "dissipation" */
+        const char *value = bg_parameter_named_written(&s->params, k);
+        if (value)
+            h5_attr_string(&c, run, bg_parameters[k].name, value);
+    }
     h5_attr_string(&c, run, "integrator", bg_integrator_name(s->params.dynamics));
     h5_attr_int(&c, run, "finished", m->done >= m->steps);
     h5_attr_int(&c, run, "first", (int64_t)m->first);

@@ -174,10 +174,11 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
                    "bagnold's exact state of particles/NAME: disks in memory order "
                    "(slot_id: original index), unwrapped, and the neighbour list");
     h5_attr_string(c, g, "bagnold_version", BG_VERSION);
-    for (int k = 0; k < bg_nparameters; k++)  /* the named ones by name: "dissipation" */
-        if (bg_parameter_named_written(&s->params, k))
-            h5_attr_string(c, g, bg_parameters[k].name,
-                           bg_parameters[k].name_of((int)bg_parameter_get(&s->params, k)));
+    for (int k = 0; k < bg_nparameters; k++) {  /* the named ones by name: "dissipation" */
+        const char *value = bg_parameter_named_written(&s->params, k);
+        if (value)
+            h5_attr_string(c, g, bg_parameters[k].name, value);
+    }
     h5_attr_string(c, g, "integrator", bg_integrator_name(s->params.dynamics));
     h5_attr_string(c, g, "dt_rule", bg_params_dt_rule_name(&s->params));
     h5_attr_int(c, g, "N", st.N);

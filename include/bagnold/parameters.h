@@ -75,10 +75,11 @@ int bg_parameter_find(const char *name);
 double bg_parameter_get(const bg_params *p, int k);
 void bg_parameter_set(bg_params *p, int k, double value);
 
-/* Whether a record writes NAMED row k of p, by name: a row always in
- * effect (the law, the dynamics) always, another where in effect and not
- * at its default, so that a record without it reads as before. */
-int bg_parameter_named_written(const bg_params *p, int k);
+/* The name a record writes for NAMED row k of p ("CD_n"), or NULL where it
+ * writes none: a row always in effect (the law, the dynamics) always has
+ * one, another where in effect and not at its default, so that a record
+ * without it reads as before. */
+const char *bg_parameter_named_written(const bg_params *p, int k);
 
 /* Whether row k is in effect in p (its in_effect, or always). */
 int bg_parameter_active(const bg_params *p, int k);

@@ -83,14 +83,12 @@ local in_names = {dissipation = true, dynamics = true, friction_mu = true, frict
 
 -- The newer model parameters (cohesion): those that model_of labels, in
 -- the table's order. A point carries each (combine), and a table has its
--- column where some row has it (table.lua).
-function M.newer_model_keys()
-  local keys = {}
-  for _, name in ipairs(bagnold.parameters) do
-    if bagnold.parameter[name].model and not in_names[name] then keys[#keys + 1] = name end
-  end
-  return keys
+-- column where some row has it (table.lua). The table is fixed: listed once.
+local newer_keys = {}
+for _, name in ipairs(bagnold.parameters) do
+  if bagnold.parameter[name].model and not in_names[name] then newer_keys[#newer_keys + 1] = name end
 end
+function M.newer_model_keys() return newer_keys end
 
 function M.model_of(o)
   local law = (o.dissipation or "CDn"):gsub("_", "")

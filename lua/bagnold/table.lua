@@ -69,9 +69,12 @@ local function before(a, b)
                      "amplitude", "period", "N", "alpha", "ratio"} do
     if a[k] ~= b[k] then return (a[k] or 0) < (b[k] or 0) end
   end
-  for _, k in ipairs(points.newer_model_keys()) do
+  for _, k in ipairs(points.newer_model_keys()) do  -- a number's numerically, a name's as text
     local x, y = a[k] or bagnold.parameter[k].default, b[k] or bagnold.parameter[k].default
-    if x ~= y then return (tonumber(x) or 0) < (tonumber(y) or 0) end
+    if x ~= y then
+      if type(x) == "number" and type(y) == "number" then return x < y end
+      return tostring(x) < tostring(y)
+    end
   end
   for _, k in ipairs{"tag", "dissipation", "dynamics", "mixture"} do  -- as text: a hostile tag may be a number
     local x, y = tostring(a[k] or ""), tostring(b[k] or "")
