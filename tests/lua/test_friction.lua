@@ -160,9 +160,9 @@ os.execute("rm -rf '" .. dir2 .. "'")
 os.execute("rm -rf '" .. dir .. "'")
 
 -- files of earlier versions wrote friction_kt and the quantity discard:
--- data/friction's are read under today's names
+-- tests/store/friction_format2's are read under today's names
 do
-  local committed = bagnold.open(arg[0]:gsub("[^/]*$", "") .. "../../data/friction")
+  local committed = bagnold.open(arg[0]:gsub("[^/]*$", "") .. "../store/friction_format2")
   local seen = 0
   for _, r in ipairs(committed:runs()) do
     if r.friction_mu then
@@ -171,7 +171,7 @@ do
     end
     check.ok(r.discarded == r.discarded, r.name .. ": discard read as discarded")
   end
-  check.ok(seen > 0, "data/friction has frictional runs")
+  check.ok(seen > 0, "friction_format2 has frictional runs")
   committed:close()
 end
 check.done()
