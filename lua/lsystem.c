@@ -441,7 +441,7 @@ static void read_configuration(lua_State *L, int idx, configuration *c)
 }
 
 /* Friction lowers phi_J: to 0.77-0.78 in 2D at mu_s >= 1 (the literature;
- * data/friction's apparent 0.8005 +- 0.0038 at mu_s = 1, at 1e-4, lies
+ * data/friction's apparent 0.8010 +- 0.0031 at mu_s = 1, at 1e-4, lies
  * above it), somewhere between for smaller mu_s. */
 #define BG_PHI_J_FRICTION 0.77
 
