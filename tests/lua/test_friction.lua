@@ -55,6 +55,20 @@ check.ok(p.tan.xy ~= 0, "the springs' part of the pressure tensor")
 check.near(p.tan.xx + p.tan.yy, 0, 1e-12 * math.abs(p.tan.xy), "tangential forces add no pressure")
 local sum = p.el.xy + p.dis.xy + p.kin.xy + p.tan.xy
 check.near(p.total.xy, sum, 1e-12 * math.abs(sum), "total = el + dis + kin + tan")
+-- the kinetic tensor by brute force from the disks (issue 39 item 2: a
+-- negative B_sigma^kin with friction is physics, not bookkeeping):
+-- sum m dv_x dv_y / L^2, dv = v - rate y x, m = 2 pi d^2 / 4 (a disk's
+-- mass is twice its area, rho = 2 phi in m0/d_s^2); the spins enter nowhere
+do
+  local x, v, d = s:positions(), s:velocities(), s:diameters()
+  local xy, xx = 0, 0
+  for i = 1, s.N do
+    local mass, dvx = 0.5 * math.pi * d[i] ^ 2, v[i][1] - s.rate * x[i][2]
+    xy, xx = xy + mass * dvx * v[i][2], xx + mass * dvx * dvx
+  end
+  check.near(p.kin.xy, xy / s.L ^ 2, 1e-12 * math.abs(p.kin.xx), "kin.xy by brute force: " .. p.kin.xy)
+  check.near(p.kin.xx, xx / s.L ^ 2, 1e-12 * p.kin.xx, "kin.xx by brute force")
+end
 local m = s:measure{strain = 0.5, every = 0.01}
 check.eq(m.friction_mu, 0.5, "m.friction_mu")
 check.eq(m.friction_stiffness, 1 / 3, "m.friction_stiffness")
