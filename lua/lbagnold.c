@@ -11,6 +11,7 @@
 #include "log.h"
 #include "lmeasure.h"
 #include <bagnold/measure.h>
+#include "llayers.h"
 #include "loscillate.h"
 #include "lparallel.h"
 #include "lstore.h"
@@ -255,6 +256,7 @@ int luaopen_bagnold(lua_State *L)
     bg_lua_open_system(L);
     bg_lua_open_measure(L);  /* its run and measure methods */
     bg_lua_open_oscillate(L);  /* and oscillate */
+    bg_lua_open_layers(L);     /* and layers */
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
     bg_lua_open_store(L);

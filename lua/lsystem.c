@@ -784,6 +784,22 @@ static int l_pressure(lua_State *L)
     return 1;
 }
 
+/* sys:energy(): {el, kin, total} now (observe.h: with friction el holds
+ * the springs' and kin the spins'), and the rate D that the dashpots
+ * dissipate. */
+static int l_energy(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    bg_sample o;
+    bg_observe(s, &o);
+    lua_createtable(L, 0, 4);
+    set_number(L, "el", o.E_el);
+    set_number(L, "kin", o.E_kin);
+    set_number(L, "total", o.E_el + o.E_kin);
+    set_number(L, "D", o.D);
+    return 1;
+}
+
 /* Pushes {{a1, b1}, {a2, b2}, ...} from two arrays. */
 static void push_pairs(lua_State *L, int N, const double *a, const double *b)
 {
@@ -859,6 +875,7 @@ static int l_tostring(lua_State *L)
 
 static const luaL_Reg methods[] = {
     {"pressure", l_pressure},
+    {"energy", l_energy},
     {"positions", l_positions},
     {"velocities", l_velocities},
     {"diameters", l_diameters},
@@ -937,6 +954,22 @@ static int l_index(lua_State *L)
     else if (!strcmp(k, "threads")) lua_pushinteger(L, bg_system_threads(s));
     else if (!strcmp(k, "dissipation")) lua_pushstring(L, bg_law_name(bg_system_params(s)->law));
     else if (!strcmp(k, "box_work")) lua_pushnumber(L, bg_system_box_work(s));
+    else if (!strcmp(k, "wall")) {  /* the walls' state now, or nil without (walls.h) */
+        bg_wall_state w;
+        if (bg_system_walls(s, &w)) {
+            lua_createtable(L, 0, 8);
+            set_number(L, "bottom", w.bottom);
+            set_number(L, "top", w.top);
+            set_number(L, "height", w.top - w.bottom);
+            set_number(L, "x", w.x);
+            set_number(L, "velocity", w.u);
+            set_number(L, "vy", w.v);
+            set_number(L, "force_x", w.fx);
+            set_number(L, "force_y", w.fy);
+        } else {
+            lua_pushnil(L);
+        }
+    }
     else if (!strcmp(k, "friction")) {  /* {mu, stiffness}, or nil: frictionless */
         const bg_params *p = bg_system_params(s);
         if (p->friction_mu > 0) {
@@ -986,7 +1019,7 @@ static int is_readonly(const char *k)
     static const char *const fields[] = {"N", "phi", "L", "strain", "time", "steps", "seed",
                                          "dt_rule", "mixture",
                                          "ratio", "alpha", "dissipation", "dynamics",
-                                         "box_work", "friction", NULL};
+                                         "box_work", "friction", "wall", NULL};
     for (int i = 0; fields[i]; i++)
         if (!strcmp(fields[i], k))
             return 1;

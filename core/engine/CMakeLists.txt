@@ -3,6 +3,7 @@
 add_library(bagnold_engine OBJECT
   status.c rng.c params.c mixture.c timestep.c box.c contact.c neighbors.c near.c angles.c events.c
   system.c forces.c friction.c steppers.c step.c verlet.c overdamped.c integrate.c barostat.c stress.c
+  walls.c gravity.c
   collide.c hooks.c)
 target_compile_options(bagnold_engine PRIVATE ${BAGNOLD_WARNINGS})
 target_include_directories(bagnold_engine PRIVATE ${BAGNOLD_ENGINE_DIR} ${BAGNOLD_INCLUDE_DIR})

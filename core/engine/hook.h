@@ -19,9 +19,11 @@ typedef enum bg_hook_point {
     BG_HOOK_POINTS
 } bg_hook_point;
 
-/* What the pass before BG_HOOK_DRIFT did (the other points: zeros). */
+/* What the pass before BG_HOOK_DRIFT did (the other points: zeros); at
+ * BG_HOOK_FORCES, the velocities the force loop saw (a dashpot's). */
 typedef struct bg_hook_call {
     int kick, drift;
+    const double *vx, *vy;
 } bg_hook_call;
 
 typedef struct bg_hook {

@@ -7,7 +7,9 @@
 
 #include "barostat.h"
 #include "friction.h"
+#include "gravity.h"
 #include "system_impl.h"
+#include "walls.h"
 
 static int at_constant_pressure(const bg_system *s)
 {
@@ -19,6 +21,16 @@ static int with_spins(const bg_system *s)
     return s->spin != NULL;
 }
 
+static int with_gravity(const bg_system *s)
+{
+    return s->params.gravity_g > 0.0;
+}
+
+static int with_walls(const bg_system *s)
+{
+    return s->params.walls != BG_WALLS_NONE;
+}
+
 static const struct {
     int (*wanted)(const bg_system *s);
     const bg_hook *hook;
@@ -26,6 +38,9 @@ static const struct {
     {at_constant_pressure, &bg_barostat_dilation},
     {at_constant_pressure, &bg_barostat_reading},
     {with_spins, &bg_friction_spin_step},
+    {with_walls, &bg_walls_motion},
+    {with_walls, &bg_walls_forces},
+    {with_gravity, &bg_gravity},
 };
 
 void bg_hooks_collect(bg_system *s)
@@ -70,7 +85,7 @@ bg_status bg_hooks_between(bg_system *s, int64_t steps)
     for (int k = 0; k < h->n[BG_HOOK_BETWEEN]; k++) {
         const bg_hook *hook = h->at[BG_HOOK_BETWEEN][k];
         if (steps % hook->every == 0) {
-            const bg_status st = hook->run(s, &(bg_hook_call){0, 0});
+            const bg_status st = hook->run(s, &(bg_hook_call){.kick = 0});
             if (st != BG_OK)
                 return st;
         }

@@ -29,7 +29,7 @@ void bg_overdamped_velocities(bg_system *s)
     bg_step_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy, 0.0);  /* no pair dashpot: vx, vy only date events */
     /* a body force or a wall (hooks.h) adds its part; none of today's can fail */
-    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
+    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){.vx = s->vx, .vy = s->vy});
     const double inv_kb = 1.0 / s->kb, rate = s->params.rate;
     for (int i = 0; i < s->N; i++) {
         s->vx[i] = rate * s->y[i] + s->fx[i] * inv_kb;

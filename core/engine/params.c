@@ -13,6 +13,7 @@
 #include "contact.h"
 #include "mixture.h"
 #include "steppers.h"
+#include "walls.h"
 
 /* the enums' names, as the rows call them */
 static const char *law_name(int v) { return bg_law_name((bg_law)v); }
@@ -26,6 +27,29 @@ static int tangential_from_name(const char *name)
     return -1;
 }
 static const char *tangential_names(char *buf, size_t len);
+static const char *const walls_names[BG_WALLS_COUNT] = {"none", "flat", "rough"};
+static const char *const top_names[BG_TOP_COUNT] = {"wall", "none"};
+static const char *walls_name(int v) { return walls_names[v]; }
+static const char *top_name(int v) { return top_names[v]; }
+static int name_in(const char *const *names, int n, const char *name)
+{
+    for (int k = 0; k < n; k++)
+        if (!strcmp(names[k], name))
+            return k;
+    return -1;
+}
+static int walls_from_name(const char *name) { return name_in(walls_names, BG_WALLS_COUNT, name); }
+static int top_from_name(const char *name) { return name_in(top_names, BG_TOP_COUNT, name); }
+static const char *walls_all(char *buf, size_t len)
+{
+    snprintf(buf, len, "none, flat, rough");
+    return buf;
+}
+static const char *top_all(char *buf, size_t len)
+{
+    snprintf(buf, len, "wall, none");
+    return buf;
+}
 
 /* when a parameter is in effect */
 static int has_pressure(const bg_params *p) { return p->pressure > 0.0; }
@@ -33,6 +57,15 @@ static int has_friction(const bg_params *p) { return p->friction_mu > 0.0; }
 static int has_cohesion(const bg_params *p) { return p->cohesion > 0.0; }
 static int has_rolling(const bg_params *p) { return has_friction(p) && p->friction_rolling > 0.0; }
 static int ratio_rule(const bg_params *p) { return p->mixture.rule == BG_SIZES_RATIO; }
+static int has_gravity(const bg_params *p) { return p->gravity_g > 0.0; }
+static int has_walls(const bg_params *p) { return p->walls != BG_WALLS_NONE; }
+static int has_top_wall(const bg_params *p) { return has_walls(p) && p->walls_top == BG_TOP_WALL; }
+static int has_rough_walls(const bg_params *p) { return p->walls == BG_WALLS_ROUGH; }
+static int has_wall_barostat(const bg_params *p) { return has_top_wall(p) && p->walls_pressure > 0.0; }
+static int has_wall_drive(const bg_params *p)
+{
+    return has_top_wall(p) && (p->walls_pressure > 0.0 || p->walls_shear_stress > 0.0);
+}
 
 #define AT(field) offsetof(bg_params, field)
 #define OPEN_LO BG_PARAM_LO_OPEN
@@ -101,11 +134,44 @@ const bg_parameter bg_parameters[] = {
     {"friction_tangential", "friction.tangential", NULL, BG_PARAM_NAMED, AT(friction_tangential),
      BG_TANGENTIAL_LINEAR, 0, BG_TANGENTIAL_COUNT - 1, BG_PARAM_MODEL, NULL, has_friction, NULL,
      "", "the tangential spring's law", tangential_name, tangential_from_name, tangential_names},
+    {"gravity_g", "gravity.g", NULL, BG_PARAM_REAL, AT(gravity_g), 0, 0, 1, BG_PARAM_MODEL, NULL,
+     has_gravity, NULL, "d_s tau_e-2", "gravity's acceleration", UNNAMED},
+    {"gravity_angle", "gravity.angle", NULL, BG_PARAM_REAL, AT(gravity_angle), 0, -90, 90,
+     BG_PARAM_MODEL, NULL, has_gravity, NULL, "degree", "gravity's angle from -y towards +x",
+     UNNAMED},
+    {"walls", "walls.kind", NULL, BG_PARAM_NAMED, AT(walls), BG_WALLS_NONE, 0, BG_WALLS_COUNT - 1,
+     BG_PARAM_MODEL, NULL, has_walls, NULL, "", "the walls", walls_name, walls_from_name,
+     walls_all},
+    {"walls_top", "walls.top", NULL, BG_PARAM_NAMED, AT(walls_top), BG_TOP_WALL, 0,
+     BG_TOP_COUNT - 1, BG_PARAM_MODEL, NULL, has_walls, NULL, "", "what bounds the disks above",
+     top_name, top_from_name, top_all},
+    {"walls_velocity", "walls.velocity", NULL, BG_PARAM_REAL, AT(walls_velocity), 0, -1, 1,
+     BG_PARAM_MODEL, NULL, has_top_wall, NULL, "d_s tau_e-1", "the top wall's velocity",
+     UNNAMED},
+    {"walls_pressure", "walls.pressure", NULL, BG_PARAM_REAL, AT(walls_pressure), 0, 0, INFINITY,
+     OPEN | BG_PARAM_MODEL, "the wall's height fixed", has_top_wall, NULL, "m_0 tau_e-2",
+     "the top wall's normal stress", UNNAMED},
+    {"walls_shear_stress", "walls.shear_stress", NULL, BG_PARAM_REAL, AT(walls_shear_stress), 0,
+     0, INFINITY, OPEN | BG_PARAM_MODEL, "the wall's velocity imposed", has_top_wall, NULL, "m_0 tau_e-2",
+     "the top wall's shear stress", UNNAMED},
+    {"walls_time", "walls.time", NULL, BG_PARAM_REAL, AT(walls_time), 0, 0, INFINITY,
+     OPEN | BG_PARAM_MODEL, "10 tau_e", has_wall_barostat, bg_walls_time,
+     "tau_e", "the top wall's damping time", UNNAMED},
+    {"walls_mass", "walls.mass", NULL, BG_PARAM_REAL, AT(walls_mass), 0, 0, INFINITY,
+     OPEN | BG_PARAM_MODEL, "its layer's, pi/2 L d_w", has_top_wall, NULL, "m_0",
+     "the top wall's mass", UNNAMED},
+    {"walls_diameter", "walls.diameter", NULL, BG_PARAM_REAL, AT(walls_diameter), 1, 0, 10,
+     OPEN_LO | BG_PARAM_MODEL, NULL, has_rough_walls, NULL, "d_s",
+     "the rough walls' glued disks' diameter", UNNAMED},
+    {"walls_hold", "walls.hold", NULL, BG_PARAM_REAL, AT(walls_hold), 100, 0, INFINITY,
+     OPEN_HI | BG_PARAM_MODEL, NULL, has_wall_drive, NULL, "tau_e",
+     "the time a driven top wall holds still from the start", UNNAMED},
 };
 const int bg_nparameters = (int)(sizeof bg_parameters / sizeof *bg_parameters);
 
 _Static_assert(sizeof(bg_law) == sizeof(int) && sizeof(bg_dynamics) == sizeof(int)
-                   && sizeof(bg_tangential) == sizeof(int),
+                   && sizeof(bg_tangential) == sizeof(int) && sizeof(bg_walls) == sizeof(int)
+                   && sizeof(bg_wall_top) == sizeof(int),
                "the NAMED rows read their enums as ints");
 
 int bg_parameter_find(const char *name)
@@ -353,6 +419,8 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("friction with cohesion is not implemented: which normal force bounds the "
              "tangential one under a pull-off force (the whole, or the elastic part plus F_c "
              "as LAMMPS's DMT takes it) is not chosen yet");
+    if (p->walls != BG_WALLS_NONE && bg_walls_check(p, msg, len) != BG_OK)
+        return BG_EINVAL;
     /* the edges where a number goes silently wrong: B = stress / rate^2
      * overflows, and a step derived from a tiny Q underflows to 0 */
     if (p->rate > 0.0 && p->rate < BG_MIN_RATE)

@@ -90,7 +90,7 @@ bg_status bg_step_blow_up(bg_system *s, double limit)
 
 bg_status bg_step_begin(bg_system *s, double dgamma_step, double *max_u)
 {
-    const bg_status st = bg_hooks_run(s, BG_HOOK_STEP_BEGIN, &(bg_hook_call){0, 0});
+    const bg_status st = bg_hooks_run(s, BG_HOOK_STEP_BEGIN, &(bg_hook_call){.kick = 0});
     if (st != BG_OK)
         return st;
     s->nb.dgamma += dgamma_step;

@@ -14,6 +14,7 @@
 #include "mixture.h"
 #include "step.h"
 #include "system_impl.h"
+#include "walls.h"
 
 /* Each per-disk array, for allocation and copying in one place. */
 #define FOR_EACH_ARRAY(X) X(x) X(y) X(vx) X(vy) X(ax) X(ay) X(vpx) X(vpy) \
@@ -130,9 +131,19 @@ int bg_system_threads(const bg_system *s) { return s->threads; }
 const char *bg_system_dissipation(const bg_system *s) { return s->dissipation->name; }
 double bg_system_box_work(const bg_system *s) { return s->box_work; }
 
+int bg_system_walls(const bg_system *s, bg_wall_state *out)
+{
+    if (s->params.walls == BG_WALLS_NONE)
+        return 0;
+    *out = (bg_wall_state){s->wall_floor, s->wall_y, s->wall_x, s->wall_u, s->wall_v,
+                           s->wall_fx, s->wall_fy};
+    return 1;
+}
+
 double bg_system_phi(const bg_system *s)
 {
-    return s->area / (s->box.L * s->box.L);
+    const double height = s->params.walls != BG_WALLS_NONE ? s->wall_y - s->wall_floor : s->box.L;
+    return s->area / (s->box.L * height);
 }
 
 /* Masses from the radii, and the disks' area; the largest diameter. */
@@ -206,7 +217,14 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
     bg_rng_seed(&s->rng, p->seed);
     /* the diameters first (a polydispersity draws them), and the box they fill */
     bg_mixture_diameters(p, &s->rng, s->rad);
-    const double L = bg_mixture_box_side(p->N, s->rad, p->phi);
+    double L = bg_mixture_box_side(p->N, s->rad, p->phi), area = 0.0, d_max = 0.0, H = 0.0;
+    if (p->walls != BG_WALLS_NONE) {  /* phi is the channel's between them (walls.h) */
+        for (int i = 0; i < p->N; i++) {
+            area += 0.25 * BG_PI * s->rad[i] * s->rad[i];
+            d_max = fmax(d_max, s->rad[i]);
+        }
+        bg_walls_geometry(p, area, d_max, &L, &H);
+    }
     s->box.L = L;
     for (int i = 0; i < p->N; i++) {
         s->x[i] = (bg_rng_uniform(&s->rng) - 0.5) * L;
@@ -216,6 +234,8 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
         s->rad[i] *= 0.5;  /* the diameter drawn above */
         s->id[i] = i;
     }
+    if (p->walls != BG_WALLS_NONE)
+        bg_walls_place(s, p, d_max, H);
     st = finish(s, p, 0.0, msg, len);
     if (st != BG_OK) {
         bg_system_destroy(s);
@@ -273,6 +293,10 @@ bg_status bg_system_create_state(const bg_params *p, double L, double strain,
         s->vy[i] = vy ? vy[i] : 0.0;
         s->rad[i] = 0.5 * diameter[i];
         s->id[i] = i;
+    }
+    if (p->walls != BG_WALLS_NONE && bg_walls_enclose(s, p, diameter, msg, len) != BG_OK) {
+        bg_system_destroy(s);
+        return BG_EINVAL;
     }
     /* a mixture's parameters claim its disks: a state that said otherwise
      * could be stored but never read back (state_is_consistent) */
@@ -487,6 +511,8 @@ void bg_system_get_state(const bg_system *s, bg_state *st)
         .dgamma = s->nb.dgamma, .list_scale = s->nb.scale, .list_L = s->nb.built_L,
         .box_work = s->box_work, .grow = s->grow, .barostat_p_el = s->barostat_p_el,
         .barostat_area = s->barostat_area,
+        .wall_floor = s->wall_floor, .wall_x = s->wall_x, .wall_y = s->wall_y,
+        .wall_u = s->wall_u, .wall_v = s->wall_v, .wall_fx = s->wall_fx, .wall_fy = s->wall_fy,
         .rebuilds = s->nb.rebuilds,
         .npairs = (int64_t)s->nb.npairs, .start = s->nb.start, .pair_j = s->nb.j,
         .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
@@ -544,8 +570,16 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
     }
     REQUIRE(mixed || q.ratio == 1 || small == N / 2, "%d of %d disks are small: half must be",
             small, N);
-    const double phi = area / (st->L * st->L);
-    REQUIRE(!(st->params.phi > 0) || fabs(phi - st->params.phi) <= 1e-9 * phi,
+    const int walls = q.walls != BG_WALLS_NONE;
+    REQUIRE(!walls || (st->wall_y > st->wall_floor && fabs(st->wall_floor) < 0.5 * st->L
+                       && st->wall_y < 0.5 * st->L && isfinite(st->wall_x)
+                       && isfinite(st->wall_u) && isfinite(st->wall_v)
+                       && isfinite(st->wall_fx) && isfinite(st->wall_fy)),
+            "the walls' state is inconsistent (bottom at %g, top at %g, box side %g)",
+            st->wall_floor, st->wall_y, st->L);
+    const double phi = area / (st->L * (walls ? st->wall_y - st->wall_floor : st->L));
+    const int surface = walls && q.walls_top == BG_TOP_NONE;  /* phi: the start's (walls.h) */
+    REQUIRE(!(st->params.phi > 0) || surface || fabs(phi - st->params.phi) <= 1e-9 * phi,
             "the disks fill phi = %.9g of the box of side L = %g, not the parameters' phi = %g",
             phi, st->L, st->params.phi);
     REQUIRE(st->list_L > 0 && st->list_scale > 0 && isfinite(st->list_scale)
@@ -654,6 +688,13 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
     s->grow = st->grow;
     s->barostat_p_el = st->barostat_p_el;
     s->barostat_area = st->barostat_area;
+    s->wall_floor = st->wall_floor;
+    s->wall_x = st->wall_x;
+    s->wall_y = st->wall_y;
+    s->wall_u = st->wall_u;
+    s->wall_v = st->wall_v;
+    s->wall_fx = st->wall_fx;
+    s->wall_fy = st->wall_fy;
     s->steps = st->steps;
     s->events = st->events;
     s->rng = st->rng;

@@ -37,7 +37,11 @@ struct bg_system {
     double box_work;         /* work the barostat has done on the disks so far (barostat.h) */
     double grow;             /* the barostat's dilation per step (1: none) */
     double barostat_p_el, barostat_area;  /* p_el and L^2 at its last reading (0: none) */
-    double area;             /* of all disks, for phi = area / L^2 */
+    double area;             /* of all disks, for phi = area / L^2 (walls: / L H) */
+    /* the walls (walls.h): the bottom's height; the top's glued disks' offset
+     * along x, its height, velocity, and the disks' force on it at the last
+     * force loop (0 without walls) */
+    double wall_floor, wall_x, wall_y, wall_u, wall_v, wall_fx, wall_fy;
     double time;
     int64_t steps;
     /* particles */
@@ -85,6 +89,7 @@ typedef struct bg_state {
     double dgamma;
     double list_scale, list_L;  /* the rescaling since the rebuild, and L at it */
     double box_work, grow, barostat_p_el, barostat_area;  /* the barostat's (barostat.h) */
+    double wall_floor, wall_x, wall_y, wall_u, wall_v, wall_fx, wall_fy;  /* walls.h's */
     int64_t rebuilds;
     int64_t npairs;
     const int32_t *start;                          /* N + 1 */

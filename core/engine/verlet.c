@@ -41,7 +41,7 @@ void bg_verlet_accelerations(bg_system *s)
     bg_step_zero_forces(s);
     bg_forces_compute(s, s->vx, s->vy, 0.0);
     /* a body force or a wall (hooks.h) adds its part; none of today's can fail */
-    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
+    (void)bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){.vx = s->vx, .vy = s->vy});
     for (int i = 0; i < s->N; i++) {
         s->ax[i] = s->fx[i] * s->inv_mass[i];
         s->ay[i] = s->fy[i] * s->inv_mass[i];
@@ -227,7 +227,7 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         /* the drift of step n, in one pass with the kick of step n - 1 */
         drift_flags f;
         update(s, n > 0, 1, test, &f);
-        st = bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){n > 0, 1});  /* friction's spins */
+        st = bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){.kick = n > 0, .drift = 1});  /* friction's spins */
         if (st != BG_OK)
             return st;
         last_move = sqrt(from_bits(f.largest));
@@ -247,14 +247,14 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         if (st != BG_OK)
             return st;
         bg_forces_compute(s, s->vpx, s->vpy, s->dt);
-        st = bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){0, 0});
+        st = bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){.vx = s->vpx, .vy = s->vpy});
         if (st != BG_OK)
             return st;
     }
     if (nsteps > 0) {  /* the kick of the last step */
         drift_flags unused;
         update(s, 1, 0, 0, &unused);
-        return bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){1, 0});
+        return bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){.kick = 1});
     }
     return BG_OK;
 }

@@ -1,7 +1,7 @@
 # core/measure: observables, events' summaries, statistics, equilibration,
 # measurements, clusters. Sees the engine below it.
 add_library(bagnold_measure OBJECT
-  observe.c stats.c equilibration.c measure.c clusters.c oscillate.c)
+  observe.c layers.c stats.c equilibration.c measure.c clusters.c oscillate.c)
 target_compile_options(bagnold_measure PRIVATE ${BAGNOLD_WARNINGS})
 target_include_directories(bagnold_measure PRIVATE ${BAGNOLD_MEASURE_DIR} ${BAGNOLD_ENGINE_DIR}
                            ${BAGNOLD_INCLUDE_DIR})

@@ -156,6 +156,9 @@ static void write_h5md(h5_ctx *c, hid_t file, const char *name, const bg_system 
  * (the parameters': their defaults, parameters.h) */
 #define STATE_LATER(X) X(list_scale, 1.0) X(list_L, st->L) X(box_work, 0.0) X(grow, 1.0) \
                        X(barostat_p_el, 0.0) X(barostat_area, 0.0)
+/* the walls', in a state with walls only (walls.h; 0 in one without) */
+#define WALL_STATE(X) X(wall_floor) X(wall_x) X(wall_y) X(wall_u) X(wall_v) X(wall_fx) \
+                      X(wall_fy)
 /* friction's, in a frictional state only: its spins, by slot, and springs, by pair */
 #define FRICTION_ARRAYS(X) X(w, slot_spin, n) X(aw, slot_spin_acceleration, n) \
                            X(xi_x, list_xi_x, np) X(xi_y, list_xi_y, np) X(slip, list_slip, np)
@@ -194,6 +197,10 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
 #define W_LATER(f, absent) h5_attr_double(c, g, #f, st.f);
     STATE_LATER(W_LATER)
 #undef W_LATER
+#define W_WALL(f) h5_attr_double(c, g, #f, st.f);
+    if (st.params.walls != BG_WALLS_NONE)
+        WALL_STATE(W_WALL)
+#undef W_WALL
     h5_attr_uint64s(c, g, "seed", &st.params.seed, 0);
     if (st.params.mixture.rule != BG_SIZES_RATIO) {  /* none: the ratio rule, as before */
         char mixture[BG_MIXTURE_SIZES * 52];
@@ -363,6 +370,9 @@ static int64_t read_state_numbers(h5_ctx *c, hid_t g, bg_state *st)
 #define R_LATER(f, absent) st->f = h5_exists_attr(g, #f) ? h5_read_attr_double(c, g, #f) : absent;
     STATE_LATER(R_LATER)
 #undef R_LATER
+#define R_WALL(f) st->f = st->params.walls != BG_WALLS_NONE ? h5_read_attr_double(c, g, #f) : 0.0;
+    WALL_STATE(R_WALL)
+#undef R_WALL
 #define R_INT(f) st->f = h5_read_attr_int(c, g, #f);
     STATE_INTS(R_INT)
 #undef R_INT

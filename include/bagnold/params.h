@@ -40,6 +40,24 @@ typedef enum bg_dynamics {
     BG_DYNAMICS_COUNT  /* the number of dynamics, not one */
 } bg_dynamics;
 
+/* Walls (walls.h): none, the Lees-Edwards box of the paper; a flat wall
+ * below and above, each a plane the disks touch with their own contact
+ * law; or rough ones, each a row of glued disks. */
+typedef enum bg_walls {
+    BG_WALLS_NONE = 0,
+    BG_WALLS_FLAT,
+    BG_WALLS_ROUGH,
+    BG_WALLS_COUNT  /* the number of kinds, not one */
+} bg_walls;
+
+/* What bounds the disks from above, with walls: a wall, or nothing (a
+ * free surface, under gravity). */
+typedef enum bg_wall_top {
+    BG_TOP_WALL = 0,
+    BG_TOP_NONE,
+    BG_TOP_COUNT  /* the number of kinds, not one */
+} bg_wall_top;
+
 /* The rule that derives the step when dt = 0: the paper's heuristic, or
  * the accurate step of timestep.c (CD_n, alpha = 2, inertial only). */
 typedef enum bg_dt_rule { BG_DT_PAPER = 0, BG_DT_ACCURATE } bg_dt_rule;
@@ -102,6 +120,26 @@ typedef struct bg_params {
     double friction_rolling;
     double friction_rolling_stiffness;
     bg_tangential friction_tangential;  /* the tangential spring's law (default linear) */
+    /* gravity (gravity.h): every disk accelerated by g at gravity_angle
+     * degrees from -y towards +x, (g sin a, -g cos a); 0: none */
+    double gravity_g;
+    double gravity_angle;
+    /* walls (walls.h), in a box not sheared (rate 0): the bottom one at
+     * rest, the top one moving along x at walls_velocity, or with
+     * walls_shear_stress > 0 at the velocity that stress drives; with
+     * walls_pressure > 0 its height follows that normal stress, its motion
+     * damped in walls_time (0: 10 tau_e); walls_mass the top wall's (0: its
+     * layer's of glued disks, pi/2 L d_w); walls_diameter d_w the glued
+     * disks' */
+    bg_walls walls;
+    bg_wall_top walls_top;
+    double walls_velocity;
+    double walls_pressure;
+    double walls_shear_stress;
+    double walls_time;
+    double walls_mass;
+    double walls_diameter;
+    double walls_hold;  /* until this time a driven top wall holds still (walls.h) */
 } bg_params;
 
 /* The default tangential stiffness, relative to the normal one. */

@@ -110,4 +110,13 @@ int bg_system_threads(const bg_system *s);
 const char *bg_system_dissipation(const bg_system *s);  /* the law's name, "CD_n" */
 double bg_system_box_work(const bg_system *s);  /* the barostat's work on the disks so far */
 
+/* The walls now (walls.h): the bottom's height, the top's, its glued
+ * disks' offset along x, its velocity (u, v) and the disks' force on it
+ * at the last force evaluation (fx, fy); returns 0, writing nothing,
+ * without walls. */
+typedef struct bg_wall_state {
+    double bottom, top, x, u, v, fx, fy;
+} bg_wall_state;
+int bg_system_walls(const bg_system *s, bg_wall_state *out);
+
 #endif

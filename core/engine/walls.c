@@ -1,0 +1,332 @@
+/* walls.c — walls below and above the disks (walls.h): their contacts,
+ * forces, motion and part of the stress. */
+#include "walls.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <bagnold/system.h>
+#include "rng.h"
+
+#define FAIL(...) return (snprintf(msg, len, __VA_ARGS__), BG_EINVAL)
+
+bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
+{
+    const int top = p->walls_top == BG_TOP_WALL;
+    if (p->rate != 0.0)
+        FAIL("walls with rate = %g: between walls the box is not sheared; the top wall "
+             "drives the flow (walls.velocity or walls.shear_stress)", p->rate);
+    if (p->pressure > 0.0)
+        FAIL("walls with pressure = %g: the box's barostat and walls do not go together; "
+             "walls.pressure sets the top wall's normal stress", p->pressure);
+    if (p->friction_mu > 0.0)
+        FAIL("walls with friction are not implemented: a disk's contact with a wall has no "
+             "tangential spring yet (a rough wall's glued disks give the flow its grip)");
+    if (p->dynamics != BG_INERTIAL)
+        FAIL("walls need inertial dynamics");
+    if (!top && (p->walls_velocity != 0.0 || p->walls_pressure > 0.0
+                 || p->walls_shear_stress > 0.0))
+        FAIL("walls.top = \"none\" (a free surface) with walls.%s: there is no top wall to "
+             "move", p->walls_velocity != 0.0 ? "velocity"
+                     : p->walls_pressure > 0.0 ? "pressure" : "shear_stress");
+    if (p->walls_shear_stress > 0.0 && p->walls_velocity != 0.0)
+        FAIL("walls.shear_stress = %g with walls.velocity = %g: give one (the stress drives "
+             "the wall's velocity, or the velocity is imposed)", p->walls_shear_stress,
+             p->walls_velocity);
+    return BG_OK;
+}
+
+double bg_walls_time(const bg_params *p)
+{
+    return p->walls_time > 0.0 ? p->walls_time : BG_WALLS_TIME;
+}
+
+double bg_walls_margin(const bg_params *p, double d_max)
+{
+    return p->walls == BG_WALLS_ROUGH ? fmax(d_max, p->walls_diameter) : d_max;
+}
+
+void bg_walls_geometry(const bg_params *p, double area, double d_max, double *L, double *H)
+{
+    const double m = bg_walls_margin(p, d_max);
+    const double room = p->walls_pressure > 0.0 || p->walls_top == BG_TOP_NONE ? 2.0 : 1.0;
+    /* L H = area / phi, L = room H + 2 m */
+    *H = (-m + sqrt(m * m + room * area / p->phi)) / room;
+    *L = room * *H + 2.0 * m;
+}
+
+void bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H)
+{
+    const double L = s->box.L, yb = -0.5 * L + bg_walls_margin(p, d_max);
+    s->wall_floor = yb;
+    s->wall_y = yb + H;
+    const double lid = -yb;  /* a free surface's (walls.h) */
+    s->wall_x = s->wall_u = s->wall_v = s->wall_fx = s->wall_fy = 0.0;
+    /* clear of a rough wall's glued disks: one started on them could be
+     * pushed through the row */
+    const double clear = p->walls == BG_WALLS_ROUGH ? 0.5 * p->walls_diameter : 0.0;
+    for (int i = 0; i < s->N; i++) {
+        const double r = s->rad[i] + clear;
+        s->y[i] = yb + r + bg_rng_uniform(&s->rng) * (H - 2.0 * r);
+    }
+    if (p->walls_top == BG_TOP_NONE)
+        s->wall_y = lid;
+}
+
+bg_status bg_walls_enclose(bg_system *s, const bg_params *p, const double *d, char *msg,
+                           size_t len)
+{
+    double d_max = 0.0;
+    for (int i = 0; i < s->N; i++)
+        d_max = fmax(d_max, d[i]);
+    const double L = s->box.L, m = bg_walls_margin(p, d_max);
+    if (!(L > 2.0 * m + 1.0))
+        FAIL("walls in a box of side L = %g: it needs more than 2 m + 1 = %g (m = %g, the "
+             "margin outside the walls)", L, 2.0 * m + 1.0, m);
+    s->wall_floor = -0.5 * L + m;
+    s->wall_y = 0.5 * L - m;
+    s->wall_x = s->wall_u = s->wall_v = s->wall_fx = s->wall_fy = 0.0;
+    for (int i = 0; i < s->N; i++)
+        if (!(s->y[i] > s->wall_floor && s->y[i] < s->wall_y))
+            FAIL("disk %d at y = %g: with walls every disk's centre must lie between the "
+                 "bottom wall at %g and the top at %g (the box's edges less the margin %g)",
+                 i, s->y[i], s->wall_floor, s->wall_y, m);
+    return BG_OK;
+}
+
+double bg_walls_spacing(const bg_system *s)
+{
+    return s->box.L / floor(s->box.L / s->params.walls_diameter);
+}
+
+/* Disk i's contact with the flat wall at height yw (side +1: the disk
+ * above it, -1: below), into w, the relative velocity (dvx, dvy). The
+ * normal is the wall's whatever the overlap: a disk driven past the plane
+ * is pushed back, not through (the mirror pair's n would flip). */
+static int flat_contact(const bg_system *s, int i, double yw, double side, double dvx,
+                        double dvy, bg_wall_contact *w)
+{
+    const double h = side * (s->y[i] - yw), r = s->rad[i];
+    if (!(h < r))
+        return 0;
+    const double dij = 2.0 * r, inv_d = 1.0 / dij, alpha = s->params.alpha;
+    bg_contact *c = &w->c;
+    c->r = 2.0 * h;
+    c->nx = 0.0;
+    c->ny = side;
+    c->xi = 1.0 - c->r * inv_d;
+    c->fel = bg_elastic_force(alpha, c->xi, dij, inv_d, alpha == 2.0) - s->params.cohesion;
+    c->vn = dvy * side;
+    c->fdis = -s->kd * c->vn;
+    c->ftx = c->fty = 0.0;
+    if (s->kt != 0.0)
+        bg_contact_tangential(c, s->kt, dvx, dvy);
+    w->dij = dij;
+    w->energy_share = 0.5;
+    return 1;
+}
+
+/* The contacts of disk i with the rough wall whose glued disks sit at
+ * x0 + k a, height yw. */
+static void rough_contacts(const bg_system *s, int i, int top, double x0, double yw,
+                           double dvx, double dvy,
+                           void (*visit)(void *ctx, const bg_wall_contact *w), void *ctx)
+{
+    const double a = bg_walls_spacing(s), rw = 0.5 * s->params.walls_diameter;
+    const double dij = s->rad[i] + rw, dy = s->y[i] - yw;
+    if (!(fabs(dy) < dij))
+        return;
+    const double u = (s->x[i] - x0) / a;
+    const double reach = dij / a;
+    for (double k = floor(u - reach); k <= u + reach; k++) {
+        const double dx = s->x[i] - (x0 + k * a), r2 = dx * dx + dy * dy;
+        if (!bg_touching(r2, dij * dij))
+            continue;
+        bg_wall_contact w = {.i = i, .top = top, .dvx = dvx, .dvy = dvy, .dij = dij,
+                             .energy_share = 1.0};
+        w.c = bg_contact_eval(r2, dij, 1.0 / dij, dx, dy, dvx, dvy, s->params.alpha, s->kd,
+                              s->kt, s->params.cohesion, s->params.alpha == 2.0);
+        w.bx = -0.5 * w.c.r * w.c.nx;
+        w.by = -0.5 * w.c.r * w.c.ny;
+        visit(ctx, &w);
+    }
+}
+
+void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
+                   void (*visit)(void *ctx, const bg_wall_contact *w), void *ctx)
+{
+    const int rough = s->params.walls == BG_WALLS_ROUGH;
+    const int top = s->params.walls_top == BG_TOP_WALL;
+    for (int i = 0; i < s->N; i++) {
+        const double r = s->rad[i], y = s->y[i];
+        const double near = r + (rough ? 0.5 * s->params.walls_diameter : 0.0);
+        if (y - s->wall_floor < near) {
+            if (rough)
+                rough_contacts(s, i, 0, 0.0, s->wall_floor, vx[i], vy[i], visit, ctx);
+            else {
+                bg_wall_contact w = {.i = i, .top = 0, .dvx = vx[i], .dvy = vy[i]};
+                if (flat_contact(s, i, s->wall_floor, 1.0, vx[i], vy[i], &w)) {
+                    w.bx = 0.0, w.by = -0.5 * w.c.r;
+                    visit(ctx, &w);
+                }
+            }
+        }
+        if (!top && s->wall_y - y < r) {  /* the lid, far above a free surface */
+            bg_wall_contact w = {.i = i, .top = 1, .dvx = vx[i], .dvy = vy[i]};
+            if (flat_contact(s, i, s->wall_y, -1.0, vx[i], vy[i], &w)) {
+                w.bx = 0.0, w.by = 0.5 * w.c.r;
+                visit(ctx, &w);
+            }
+        }
+        if (top && s->wall_y - y < near) {
+            const double dvx = vx[i] - s->wall_u, dvy = vy[i] - s->wall_v;
+            if (rough)
+                rough_contacts(s, i, 1, s->wall_x, s->wall_y, dvx, dvy, visit, ctx);
+            else {
+                bg_wall_contact w = {.i = i, .top = 1, .dvx = dvx, .dvy = dvy};
+                if (flat_contact(s, i, s->wall_y, -1.0, dvx, dvy, &w)) {
+                    w.bx = 0.0, w.by = 0.5 * w.c.r;
+                    visit(ctx, &w);
+                }
+            }
+        }
+    }
+}
+
+/* the forces hook: each contact's force on its disk, and the top wall's sum */
+typedef struct pushes {
+    bg_system *s;
+    double fx, fy;  /* on the top wall */
+} pushes;
+
+static void push(void *ctx, const bg_wall_contact *w)
+{
+    pushes *p = ctx;
+    double fx, fy;
+    bg_wall_force(w, &fx, &fy);
+    p->s->fx[w->i] += fx;
+    p->s->fy[w->i] += fy;
+    if (w->top) {
+        p->fx -= fx;
+        p->fy -= fy;
+    }
+}
+
+static bg_status forces(bg_system *s, const bg_hook_call *c)
+{
+    pushes p = {s, 0.0, 0.0};
+    bg_walls_each(s, c->vx, c->vy, push, &p);
+    s->wall_fx = p.fx;
+    s->wall_fy = p.fy;
+    return BG_OK;
+}
+
+const bg_hook bg_walls_forces = {"walls", BG_HOOK_FORCES, 0, forces};
+
+/* The top wall's mass: walls_mass, or its layer's. */
+static double top_mass(const bg_system *s)
+{
+    const double d = s->params.walls_diameter;
+    return s->params.walls_mass > 0.0 ? s->params.walls_mass : 0.5 * BG_PI * s->box.L * d;
+}
+
+/* A disk that went through a wall, a start or a drive too violent for
+ * the step (-1: none): its centre past a rough wall's row, or a radius
+ * past a flat wall's plane (which still pushes it back). */
+static int escaped(const bg_system *s)
+{
+    const int top = s->params.walls_top == BG_TOP_WALL;
+    const int flat = s->params.walls == BG_WALLS_FLAT;
+    for (int i = 0; i < s->N; i++) {
+        const double past = flat ? s->rad[i] : 0.0;
+        if (!(s->y[i] > s->wall_floor - past) || (top && !(s->y[i] < s->wall_y + past)))
+            return i;
+    }
+    return -1;
+}
+
+static bg_status motion(bg_system *s, const bg_hook_call *c)
+{
+    if (!c->drift)
+        return BG_OK;
+    const int out = escaped(s);
+    if (out >= 0) {
+        snprintf(s->error, sizeof s->error, "disk %d went through a wall (its centre at "
+                 "y = %g, the walls at %g and %g): a start or drive too violent for the step "
+                 "(a smaller dt, a smaller walls.velocity, or a softer start)", s->id[out],
+                 s->y[out], s->wall_floor, s->wall_y);
+        return BG_EUNSTABLE;
+    }
+    if (s->params.walls_top != BG_TOP_WALL)
+        return BG_OK;
+    const bg_params *p = &s->params;
+    const double L = s->box.L, H = s->wall_y - s->wall_floor;
+    const double M = top_mass(s), dt = s->dt;
+    const int held = s->time < p->walls_hold;  /* the start's push, far from steady */
+    if (p->walls_shear_stress > 0.0)
+        s->wall_u = held ? 0.0 : s->wall_u + dt * (p->walls_shear_stress * L + s->wall_fx) / M;
+    else
+        s->wall_u = p->walls_velocity;
+    if (p->walls_pressure > 0.0)
+        s->wall_v = held ? 0.0
+                         : s->wall_v + dt * ((s->wall_fy - p->walls_pressure * L) / M
+                                             - s->wall_v / bg_walls_time(p));
+    s->wall_x = fmod(s->wall_x + s->wall_u * s->dt, bg_walls_spacing(s));
+    s->wall_y += s->wall_v * s->dt;
+    if (s->wall_v != 0.0)
+        s->params.phi = s->area / (L * (s->wall_y - s->wall_floor));
+    if (!(isfinite(s->wall_y) && isfinite(s->wall_u)) || s->wall_y - s->wall_floor < 1.0
+        || s->wall_y > 0.5 * L - 0.5 * bg_walls_margin(p, 1.0)) {
+        snprintf(s->error, sizeof s->error, "the top wall left the box: height H = %g of the "
+                 "box's %g, velocity %g (the imposed stress too large or too small for the "
+                 "disks, or walls.time too short)", H, L, s->wall_u);
+        return BG_EUNSTABLE;
+    }
+    return BG_OK;
+}
+
+const bg_hook bg_walls_motion = {"walls' motion", BG_HOOK_DRIFT, 0, motion};
+
+/* the walls' part of a sample */
+typedef struct sample_part {
+    const bg_system *s;
+    bg_sample *o;
+} sample_part;
+
+void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis)
+{
+    double fx, fy;
+    bg_wall_force(w, &fx, &fy);
+    const double fex = w->c.fel * w->c.nx, fey = w->c.fel * w->c.ny;
+    el->xx -= w->bx * fex;
+    el->xy -= w->by * fex;
+    el->yy -= w->by * fey;
+    dis->xx -= w->bx * (fx - fex);
+    dis->xy -= w->by * (fx - fex);
+    dis->yy -= w->by * (fy - fey);
+}
+
+static void add(void *ctx, const bg_wall_contact *w)
+{
+    const sample_part *p = ctx;
+    bg_sample *o = p->o;
+    bg_wall_shares(w, &o->el, &o->dis);
+    const double alpha = p->s->params.alpha;
+    o->E_el += w->energy_share * bg_elastic_energy(alpha, w->c.xi, w->dij, p->s->params.cohesion,
+                                                   alpha == 2.0);
+    o->D += bg_contact_dissipation(&w->c, p->s->kd, w->dvx, w->dvy);
+}
+
+void bg_walls_observe(const bg_system *s, bg_sample *out)
+{
+    const double L2 = s->box.L * s->box.L;
+    bg_sample part = {0};
+    bg_walls_each(s, s->vx, s->vy, add, &(sample_part){s, &part});
+    out->el.xx += part.el.xx / L2;
+    out->el.xy += part.el.xy / L2;
+    out->el.yy += part.el.yy / L2;
+    out->dis.xx += part.dis.xx / L2;
+    out->dis.xy += part.dis.xy / L2;
+    out->dis.yy += part.dis.yy / L2;
+    out->E_el += part.E_el;
+    out->D += part.D;
+}

@@ -1,0 +1,123 @@
+-- bagnold.profile — a flow's profile across y, averaged in time with error
+-- bars as every quantity of a measurement is: between walls (plane Couette,
+-- an inclined plane, a packing at rest under gravity) or in the Lees–Edwards
+-- box (a shear band).
+--
+--   local profile = require "bagnold.profile"
+--   local prof = profile.measure(sys, {time = 2000, every = 10, bins = 20})
+--   prof.y[k], prof.vx[k], prof.err.vx[k], prof.pyy[k], prof.mu[k], prof.I[k] ...
+--   profile.write(prof, "profile.csv")   -- long format: layer, y, quantity, value, err
+--
+-- Each sample is sys:layers{bins, from, to} (its quantities: the layers of
+-- llayers.c); each layer's quantity is the mean of its samples, its error
+-- the block-averaged one of bagnold.average (NaN where the samples are too
+-- few or too correlated to say). From the means, per layer:
+--   rate = d vx / dy  (central differences; one-sided at the ends)
+--   mu   = sigma / p, its error from the series (sigma - mu p) / <p>
+--          (the delta method, the samples' correlations kept)
+--   I    = rate / sqrt(p)  (d_s = 1, the grains' density 2, as bagnold's I)
+local bagnold = require "bagnold"
+
+local M = {}
+
+local KEYS = {time = true, every = true, bins = true, from = true, to = true, quiet = true}
+
+-- the quantities of a layers table: every array but y
+local function quantities_of(layers)
+  local names = {}
+  for name, v in pairs(layers) do
+    if type(v) == "table" and name ~= "y" then names[#names + 1] = name end
+  end
+  table.sort(names)
+  return names
+end
+
+local function mean_and_error(series)
+  local a = bagnold.average()
+  for _, v in ipairs(series) do a:add(v) end
+  return a:mean(), a:error()
+end
+
+-- rate and its error by differences of the mean vx
+local function shear_rate(prof)
+  local n, dy = #prof.y, prof.dy
+  prof.rate, prof.err.rate = {}, {}
+  for k = 1, n do
+    local lo, hi = math.max(1, k - 1), math.min(n, k + 1)
+    local span = (hi - lo) * dy
+    prof.rate[k] = (prof.vx[hi] - prof.vx[lo]) / span
+    prof.err.rate[k] = math.sqrt(prof.err.vx[hi] ^ 2 + prof.err.vx[lo] ^ 2) / span
+  end
+end
+
+function M.measure(sys, o)
+  for k in pairs(o) do
+    if not KEYS[k] then
+      error(string.format("profile.measure: unknown option '%s' (known: bins, every, from, "
+                          .. "quiet, time, to)", tostring(k)), 2)
+    end
+  end
+  if not (type(o.time) == "number" and o.time > 0) then
+    error("profile.measure: time (the length, in tau_e) must be a number > 0", 2)
+  end
+  local every = o.every or o.time / 200
+  local n = math.floor(o.time / every + 0.5)
+  if not (n >= 1) then
+    error(string.format("profile.measure: every = %g gives no sample in time = %g", every,
+                        o.time), 2)
+  end
+  local shape = {bins = o.bins or 10, from = o.from, to = o.to}
+  local series, names, first = {}, nil, nil
+  for i = 1, n do
+    sys:run{time = every}
+    local l = sys:layers(shape)
+    if not names then
+      names, first = quantities_of(l), l
+      for _, q in ipairs(names) do
+        series[q] = {}
+        for k = 1, #l.y do series[q][k] = {} end
+      end
+    end
+    for _, q in ipairs(names) do
+      for k = 1, #l.y do series[q][k][i] = l[q][k] end
+    end
+  end
+  local prof = {y = first.y, dy = first.dy, samples = n, every = every, err = {}}
+  for _, q in ipairs(names) do
+    prof[q], prof.err[q] = {}, {}
+    for k = 1, #first.y do prof[q][k], prof.err[q][k] = mean_and_error(series[q][k]) end
+  end
+  prof.mu, prof.err.mu, prof.I, prof.err.I = {}, {}, {}, {}
+  shear_rate(prof)
+  for k = 1, #first.y do
+    local p, sigma = prof.p[k], prof.sigma[k]
+    local mu = sigma / p
+    local z = {}
+    for i = 1, n do z[i] = (series.sigma[k][i] - mu * series.p[k][i]) / p end
+    local _, e = mean_and_error(z)
+    prof.mu[k], prof.err.mu[k] = mu, e
+    prof.I[k] = math.abs(prof.rate[k]) / math.sqrt(p)
+    prof.err.I[k] = prof.I[k] * math.sqrt((prof.err.rate[k] / prof.rate[k]) ^ 2
+                                          + (0.5 * prof.err.p[k] / p) ^ 2)
+  end
+  names[#names + 1], names[#names + 2], names[#names + 3] = "rate", "mu", "I"
+  table.sort(names)
+  prof.quantities = names
+  return prof
+end
+
+-- The profile as a long-format CSV: one row a layer and quantity.
+function M.write(prof, path)
+  local f = assert(io.open(path .. ".tmp", "w"))
+  f:write("layer,y,quantity,value,err\n")
+  for k = 1, #prof.y do
+    for _, q in ipairs(prof.quantities) do
+      f:write(string.format("%d,%.17g,%s,%.17g,%.17g\n", k, prof.y[k], q, prof[q][k],
+                            prof.err[q][k]))
+    end
+  end
+  f:close()
+  assert(os.rename(path .. ".tmp", path))
+end
+
+return M

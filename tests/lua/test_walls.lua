@@ -1,0 +1,154 @@
+-- test_walls.lua — walls and gravity (walls.h, gravity.h) against what is
+-- known exactly: a disk's free fall, its bounce off a flat wall (the
+-- disks' law with the mirror image: the pair's restitution at 2Q), its
+-- rest on a flat wall (the overlap 2 r m g), energy kept by flat and rough
+-- walls without dissipation, the layers' stresses summing to the box's,
+-- a resumed run bit for bit under each way the top wall moves, a top wall
+-- driven by a shear stress and one held at a pressure transmitting them on
+-- average, and the options' checks.
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
+local check = require "check"
+local bagnold = require "bagnold"
+local E = check.check_error
+
+-- two disks, the first at (0, y) moving at (0, vy), the second far away
+local function pair(L, y, vy)
+  return {L = L, x = {0, 0.3 * L}, y = {y, 0.1 * L}, diameter = {1, 1}, vx = {0, 0}, vy = {vy, 0}}
+end
+
+-- free fall: velocity Verlet integrates a constant force exactly
+do
+  local g, angle = 1e-3, 30
+  local s <close> = bagnold.system{configuration = pair(20, 0, 0), Q = 1,
+                                   gravity = {g = g, angle = angle}}
+  s:run{steps = 1000}
+  local v, t = s:velocities()[1], s.time
+  check.near(v[1], g * t * math.sin(math.rad(angle)), 1e-12, "free fall, v_x = g t sin a")
+  check.near(v[2], -g * t * math.cos(math.rad(angle)), 1e-12, "free fall, v_y = -g t cos a")
+end
+
+-- a bounce off a flat wall: the disk meets its mirror image, the pair at
+-- 2h whose dashpot sees half the pair's relative velocity, so e(Q) is the
+-- head-on pair's e(2Q), at the same step to rounding
+for _, Q in ipairs{1, 5} do
+  local L, v0 = 10, -0.01
+  local s <close> = bagnold.system{configuration = pair(L, -L / 2 + 1 + 0.52, v0), Q = Q,
+                                   walls = {kind = "flat"}}
+  local n = 0
+  repeat
+    s:run{steps = 1}
+    n = n + 1
+  until (s:velocities()[1][2] > 0 and s:positions()[1][2] - s.wall.bottom > 0.5) or n > 10000
+  local e = s:velocities()[1][2] / -v0
+  local c = bagnold.collide{pair = "ss", Q = 2 * Q, dt = s.dt}
+  check.near(e, c.e, 1e-12, string.format("flat wall at Q %g: e %.12g is the pair's at 2Q", Q, e))
+  check.near(e, c.e_exact, 0.02, "and near the exact " .. c.e_exact)
+end
+
+-- at rest on a flat wall under gravity: the mirror pair's overlap
+-- xi = 2 r m g balances the weight, h = r (1 - xi)
+do
+  local g, m, r = 1e-3, math.pi / 2, 0.5
+  local s <close> = bagnold.system{configuration = pair(10, -3.4, 0), Q = 0.5,
+                                   walls = {kind = "flat", top = "none"}, gravity = {g = g}}
+  s:run{time = 2000}
+  check.near(s:positions()[1][2] - s.wall.bottom, r * (1 - 2 * r * m * g), 1e-12,
+             "resting height on a flat wall")
+end
+
+-- without dissipation the walls keep the energy (a flat wall's contact
+-- counts half its mirror pair's: the mirror is no disk); the start
+-- relaxed at Q 1 first, a random start being violent
+for _, kind in ipairs{"flat", "rough"} do
+  local s <close> = bagnold.system{N = 64, phi = 0.5, Q = 1, dt = 0.01, seed = 4, walls = {kind = kind}}
+  s:run{time = 100}
+  s.Q = math.huge
+  local lo, hi = math.huge, -math.huge
+  for _ = 1, 100 do
+    s:run{time = 1}
+    local en = s:energy().total
+    lo, hi = math.min(lo, en), math.max(hi, en)
+  end
+  check.ok((hi - lo) / hi < 5e-5, string.format("%s walls keep the energy: spread %.3g", kind,
+                                                  (hi - lo) / hi))
+end
+
+-- the layers' contact stresses sum to the box's (walls' contacts included)
+do
+  local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 2,
+                                   walls = {kind = "rough", velocity = 0.01}}
+  s:run{time = 200}
+  local p, l = s:pressure(), s:layers{bins = 7}
+  for _, part in ipairs{"el", "dis"} do
+    for _, c in ipairs{"xx", "xy", "yy"} do
+      local sum = 0
+      for k = 1, #l.y do sum = sum + l[part .. "_" .. c][k] * l.dy / s.L end
+      check.near(sum, p[part][c], 1e-12 * math.abs(p[part].xx), "layers sum to " .. part .. "." .. c)
+    end
+  end
+  local area = 0
+  for k = 1, #l.y do area = area + l.phi[k] * l.dy end
+  check.near(area / s.wall.height, s.phi, 1e-12, "the layers' phi is the channel's")
+end
+
+-- a resumed run repeats the uninterrupted one bit for bit: the top wall
+-- at a velocity and a pressure, at a shear stress and a pressure, and a
+-- free surface under gravity
+local dir = check.tmpdir()
+for k, w in ipairs{{kind = "rough", velocity = 0.02, pressure = 2e-3},
+                   {kind = "flat", shear_stress = 2e-4, pressure = 1e-3, time = 500},
+                   {kind = "rough", top = "none"}} do
+  local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 2, walls = w,
+                                   gravity = w.top and {g = 1e-3, angle = 20} or nil}
+  s:run{time = 300}
+  local file = dir .. "/w" .. k .. ".h5"
+  s:save(file, "a")
+  local t <close> = bagnold.load(file, "a")
+  s:run{time = 100}
+  t:run{time = 100}
+  check.eq(check.state_bits(s), check.state_bits(t), w.kind .. " walls, resumed bit for bit")
+  check.eq(s.wall.height, t.wall.height, "and the top wall with it")
+end
+os.execute("rm -rf '" .. dir .. "'")
+
+-- the top wall transmits what it imposes, on average: M dU/dt = s0 L + F_x
+-- gives <-F_x / L> = s0 less the change of U over the window; and its
+-- height, M dV/dt = F_y - P L - M V / tau, gives <F_y / L> = P less the
+-- changes of V and H
+do
+  local s0, P = 2e-4, 1e-3
+  local s <close> = bagnold.system{N = 256, phi = 0.8, Q = 1, seed = 3,
+                                   walls = {kind = "rough", shear_stress = s0, pressure = P}}
+  s:run{time = 2000}
+  local u0, v0, h0, n = s.wall.velocity, s.wall.vy, s.wall.height, 2000
+  local fx, fy = bagnold.average(), bagnold.average()
+  for _ = 1, n do
+    s:run{steps = 10}
+    fx:add(-s.wall.force_x / s.L)
+    fy:add(s.wall.force_y / s.L)
+  end
+  local M = math.pi / 2 * s.L  -- the wall's mass: its layer's
+  local T = n * 10 * s.dt
+  local du = M * (s.wall.velocity - u0) / (s.L * T)
+  local dv = M * (s.wall.vy - v0 + (s.wall.height - h0) / s.walls_time) / (s.L * T)
+  check.near(fx:mean() + du, s0, 4 * fx:error(),
+             string.format("shear stress transmitted: %.4g +- %.2g", fx:mean(), fx:error()))
+  check.near(fy:mean() - dv, P, 4 * fy:error(),
+             string.format("pressure held: %.4g +- %.2g", fy:mean(), fy:error()))
+end
+
+-- what walls and gravity cannot go with, each named
+local base = {N = 64, phi = 0.8, Q = 1, walls = {kind = "rough"}}
+local function with(extra) return check.with(base, extra) end
+E("walls with rate = 0.001: between walls the box is not sheared", bagnold.system, with{rate = 1e-3})
+E("walls with friction are not implemented", bagnold.system, with{friction = {mu = 0.5}})
+E("walls.top = \"none\" (a free surface) with walls.velocity", bagnold.system,
+  with{walls = {kind = "flat", top = "none", velocity = 0.1}})
+E("give one", bagnold.system, with{walls = {kind = "flat", velocity = 0.1, shear_stress = 1e-4}})
+E("walls: kind = 'bumpy' is unknown (none, flat, rough)", bagnold.system,
+  with{walls = {kind = "bumpy"}})
+E("unknown option 'speed'", bagnold.system, with{walls = {kind = "flat", speed = 1}})
+E("gravity.angle = 120", bagnold.system, with{gravity = {g = 1e-3, angle = 120}})
+E("every disk's centre must lie between", bagnold.system,
+  {configuration = pair(10, -4.8, 0), Q = 1, walls = {kind = "flat"}})
+check.done()
