@@ -49,6 +49,12 @@ static double mu_of_I(double x, const double *p)
     return p[0] + p[1] * pow(x, p[2]);
 }
 
+static double linear(double x, const double *p)
+{
+    return p[0] + p[1] * x;
+}
+
+static const char *const linear_p[] = {"a", "b"};
 static const char *const crossover_p[] = {"C", "Qstar", "s", "q"};
 static const char *const qstar_p[] = {"Q0", "c", "phiJ", "x"};
 static const char *const power_p[] = {"c", "phiJ", "beta"};
@@ -61,6 +67,7 @@ const bg_fit_model bg_fit_models[] = {
     {"power", "B = c (phiJ - phi)^(-beta)", 3, power_p, power},
     {"phi_of_I", "phi = phiJ - c I^a", 3, phi_p, phi_of_I},
     {"mu_of_I", "mu = muJ + c I^b", 3, mu_p, mu_of_I},
+    {"linear", "y = a + b x", 2, linear_p, linear},
     {NULL, NULL, 0, NULL, NULL},
 };
 
