@@ -64,14 +64,14 @@ static int l_layers(lua_State *L)
         y1 = bg_options_number(L, top, "layers", "to", y1);
     }
     if (!(bins >= 1 && bins <= MAX_BINS && bins == floor(bins)))
-        return luaL_error(L, "layers: bins = %g must be a whole number from 1 to %d", bins,
+        return bg_lua_error(L, "layers: bins = %g must be a whole number from 1 to %d", bins,
                           MAX_BINS);
     if (!(y1 > y0) || !isfinite(y0) || !isfinite(y1))
-        return luaL_error(L, "layers: from = %g, to = %g: need from < to, both finite", y0, y1);
+        return bg_lua_error(L, "layers: from = %g, to = %g: need from < to, both finite", y0, y1);
     const int n = (int)bins;
     bg_layer *out = malloc((size_t)n * sizeof *out);
     if (!out)
-        return luaL_error(L, "layers: out of memory for %d layers", n);
+        return bg_lua_error(L, "layers: out of memory for %d layers", n);
     bg_observe_layers(s, n, y0, y1, out);
     const double dy = (y1 - y0) / n, area = bg_system_L(s) * dy;
     lua_createtable(L, 0, 40);

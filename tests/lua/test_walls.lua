@@ -5,7 +5,7 @@
 -- walls without dissipation, the layers' stresses summing to the box's,
 -- a resumed run bit for bit under each way the top wall moves, a top wall
 -- driven by a shear stress and one held at a pressure transmitting them on
--- average, and the options' checks.
+-- average, bagnold.profile over a Couette flow, and the options' checks.
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
 local bagnold = require "bagnold"
@@ -135,6 +135,34 @@ do
              string.format("shear stress transmitted: %.4g +- %.2g", fx:mean(), fx:error()))
   check.near(fy:mean() - dv, P, 4 * fy:error(),
              string.format("pressure held: %.4g +- %.2g", fy:mean(), fy:error()))
+end
+
+-- bagnold.profile over a plane Couette flow: the velocity rises from the
+-- floor to the moving wall, each layer's mean with its error, mu and I
+-- from the means, and the long-format CSV has a row per layer and quantity
+do
+  local profile = require "bagnold.profile"
+  local s <close> = bagnold.system{N = 256, phi = 0.8, Q = 1, seed = 5,
+                                   walls = {kind = "rough", velocity = 0.05}}
+  s:run{time = 2000}
+  local prof = profile.measure(s, {time = 1000, every = 5, bins = 4})
+  check.eq(#prof.y, 4, "four layers")
+  check.eq(prof.samples, 200, "a sample every 5 tau_e")
+  for k = 2, 4 do
+    check.ok(prof.vx[k] > prof.vx[k - 1], "v_x rises towards the moving wall, layer " .. k)
+  end
+  check.ok(prof.vx[1] > 0 and prof.vx[4] < 0.05, "between the walls' velocities")
+  check.ok(prof.mu[2] > 0 and prof.I[2] > 0 and prof.err.vx[2] > 0, "mu, I and errors")
+  check.near(prof.mu[2], prof.sigma[2] / prof.p[2], 1e-15, "mu is sigma / p of the means")
+  local path = os.tmpname()
+  profile.write(prof, path)
+  local lines = 0
+  for _ in io.lines(path) do lines = lines + 1 end
+  os.remove(path)
+  check.eq(lines, 1 + 4 * #prof.quantities, "the CSV: a header and a row per layer and quantity")
+  E("profile.measure: unknown option 'bin'", profile.measure, s, {time = 10, bin = 3})
+  E("time (the length, in tau_e) must be a number > 0", profile.measure, s, {bins = 3})
+  E("layers: bins = 0.5 must be a whole number", s.layers, s, {bins = 0.5})
 end
 
 -- what walls and gravity cannot go with, each named
