@@ -54,7 +54,15 @@ static double linear(double x, const double *p)
     return p[0] + p[1] * x;
 }
 
+/* Bagnold's profile down an inclined plane: v = v0 + c (h^a - (h - y)^a),
+ * y the height above the bottom, h the surface's (held fixed, as known) */
+static double bagnold_profile(double x, const double *p)
+{
+    return p[0] + p[1] * (pow(p[3], p[2]) - pow(gap(p[3] - x), p[2]));
+}
+
 static const char *const linear_p[] = {"a", "b"};
+static const char *const bagnold_p[] = {"v0", "c", "a", "h"};
 static const char *const crossover_p[] = {"C", "Qstar", "s", "q"};
 static const char *const qstar_p[] = {"Q0", "c", "phiJ", "x"};
 static const char *const power_p[] = {"c", "phiJ", "beta"};
@@ -68,6 +76,7 @@ const bg_fit_model bg_fit_models[] = {
     {"phi_of_I", "phi = phiJ - c I^a", 3, phi_p, phi_of_I},
     {"mu_of_I", "mu = muJ + c I^b", 3, mu_p, mu_of_I},
     {"linear", "y = a + b x", 2, linear_p, linear},
+    {"bagnold_profile", "v = v0 + c (h^a - (h - y)^a)", 4, bagnold_p, bagnold_profile},
     {NULL, NULL, 0, NULL, NULL},
 };
 

@@ -166,6 +166,9 @@ const bg_parameter bg_parameters[] = {
     {"walls_hold", "walls.hold", NULL, BG_PARAM_REAL, AT(walls_hold), 100, 0, INFINITY,
      OPEN_HI | BG_PARAM_MODEL, NULL, has_wall_drive, NULL, "tau_e",
      "the time a driven top wall holds still from the start", UNNAMED},
+    {"walls_spacing", "walls.spacing", NULL, BG_PARAM_REAL, AT(walls_spacing), 0, 0, 20,
+     OPEN | BG_PARAM_MODEL, "the glued disks touching, d_w", has_rough_walls, NULL, "d_s",
+     "the rough walls' glued disks' spacing", UNNAMED},
 };
 const int bg_nparameters = (int)(sizeof bg_parameters / sizeof *bg_parameters);
 

@@ -4,7 +4,6 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <bagnold/system.h>
 #include "rng.h"
 
 #define FAIL(...) return (snprintf(msg, len, __VA_ARGS__), BG_EINVAL)
@@ -28,6 +27,14 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
         FAIL("walls.top = \"none\" (a free surface) with walls.%s: there is no top wall to "
              "move", p->walls_velocity != 0.0 ? "velocity"
                      : p->walls_pressure > 0.0 ? "pressure" : "shear_stress");
+    if (p->walls == BG_WALLS_ROUGH && p->walls_spacing > 0.0) {
+        double d_min, d_max;
+        bg_mixture_range(p, &d_min, &d_max);
+        if (!(p->walls_spacing < p->walls_diameter + d_min) || p->walls_spacing < p->walls_diameter)
+            FAIL("walls.spacing = %g: the glued disks' gaps, spacing - d_w, must lie in [0, %g), "
+                 "below the smallest disk's diameter, or disks pass through the wall",
+                 p->walls_spacing, d_min);
+    }
     if (p->walls_shear_stress > 0.0 && p->walls_velocity != 0.0)
         FAIL("walls.shear_stress = %g with walls.velocity = %g: give one (the stress drives "
              "the wall's velocity, or the velocity is imposed)", p->walls_shear_stress,
@@ -95,7 +102,8 @@ bg_status bg_walls_enclose(bg_system *s, const bg_params *p, const double *d, ch
 
 double bg_walls_spacing(const bg_system *s)
 {
-    return s->box.L / floor(s->box.L / s->params.walls_diameter);
+    const double a = s->params.walls_spacing > 0.0 ? s->params.walls_spacing : s->params.walls_diameter;
+    return s->box.L / floor(s->box.L / a);
 }
 
 /* Disk i's contact with the flat wall at height yw (side +1: the disk

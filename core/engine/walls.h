@@ -14,8 +14,11 @@
  * the disk's velocity relative to the wall's), and the energy half the
  * pair's, the mirror being no disk. A rough wall is a row of glued disks
  * of diameter d_w (walls_diameter), their centres on the line y = y_b
- * (y_t), n of them evenly spaced, n = floor(L / d_w), so that no disk of
- * diameter 1 passes between them; a disk meets them as it meets a disk at
+ * (y_t), n of them evenly spaced, n = floor(L / a) for the spacing a
+ * (walls_spacing, default d_w: touching), whose gaps a - d_w stay below
+ * the smallest disk, so that none passes between them (gaps make the
+ * wall rougher: frictionless disks slide over a row of touching ones at
+ * a small enough shear stress); a disk meets them as it meets a disk at
  * rest (the top wall's: moving with it). Glued disks are no disks of the
  * system: they are found from a disk's x (the row is periodic in L).
  *

@@ -140,6 +140,7 @@ typedef struct bg_params {
     double walls_mass;
     double walls_diameter;
     double walls_hold;  /* until this time a driven top wall holds still (walls.h) */
+    double walls_spacing;  /* a rough wall's glued disks' spacing (0: d_w, touching) */
 } bg_params;
 
 /* The default tangential stiffness, relative to the normal one. */
