@@ -49,7 +49,7 @@ for _, name in ipairs(bagnold.parameters) do
   end
 end
 
-check.eq(ranged, 13, "phi, ratio, alpha, skin, friction's mu, kt, rolling and its stiffness, cohesion, gravity's g and angle, the walls' velocity and diameter tried out of range")
+check.eq(ranged, 14, "phi, ratio, alpha, skin, friction's mu, kt, rolling and its stiffness, cohesion, gravity's g and angle, the walls' velocity, diameter and spacing tried out of range")
 
 -- defaults, and a system's values, as the table gives them
 local sys = bagnold.system(base)

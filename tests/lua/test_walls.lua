@@ -177,6 +177,8 @@ E("walls: kind = 'bumpy' is unknown (none, flat, rough)", bagnold.system,
   with{walls = {kind = "bumpy"}})
 E("unknown option 'speed'", bagnold.system, with{walls = {kind = "flat", speed = 1}})
 E("gravity.angle = 120", bagnold.system, with{gravity = {g = 1e-3, angle = 120}})
+E("walls.spacing = 2.5: the glued disks' gaps", bagnold.system,
+  with{walls = {kind = "rough", spacing = 2.5}})
 E("every disk's centre must lie between", bagnold.system,
   {configuration = pair(10, -4.8, 0), Q = 1, walls = {kind = "flat"}})
 check.done()
