@@ -107,17 +107,21 @@ double bg_walls_spacing(const bg_system *s)
 }
 
 /* Disk i's contact with the flat wall at height yw (side +1: the disk
- * above it, -1: below), into w, the relative velocity (dvx, dvy). The
- * normal is the wall's whatever the overlap: a disk driven past the plane
- * is pushed back, not through (the mirror pair's n would flip). */
-static int flat_contact(const bg_system *s, int i, double yw, double side, double dvx,
-                        double dvy, bg_wall_contact *w)
+ * above it, -1: below; top: whether it is the top wall or lid), the
+ * relative velocity (dvx, dvy), to visit. The normal is the wall's
+ * whatever the overlap: a disk driven past the plane is pushed back, not
+ * through (the mirror pair's n would flip). */
+static void flat_contact(const bg_system *s, int i, int top, double yw, double side, double dvx,
+                         double dvy, void (*visit)(void *ctx, const bg_wall_contact *w),
+                         void *ctx)
 {
     const double h = side * (s->y[i] - yw), r = s->rad[i];
     if (!(h < r))
-        return 0;
+        return;
     const double dij = 2.0 * r, inv_d = 1.0 / dij, alpha = s->params.alpha;
-    bg_contact *c = &w->c;
+    bg_wall_contact w = {.i = i, .top = top, .bx = 0.0, .by = -side * h, .dvx = dvx,
+                         .dvy = dvy, .dij = dij, .energy_share = 0.5};
+    bg_contact *c = &w.c;
     c->r = 2.0 * h;
     c->nx = 0.0;
     c->ny = side;
@@ -128,9 +132,7 @@ static int flat_contact(const bg_system *s, int i, double yw, double side, doubl
     c->ftx = c->fty = 0.0;
     if (s->kt != 0.0)
         bg_contact_tangential(c, s->kt, dvx, dvy);
-    w->dij = dij;
-    w->energy_share = 0.5;
-    return 1;
+    visit(ctx, &w);
 }
 
 /* The contacts of disk i with the rough wall whose glued disks sit at
@@ -170,32 +172,17 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
         if (y - s->wall_floor < near) {
             if (rough)
                 rough_contacts(s, i, 0, 0.0, s->wall_floor, vx[i], vy[i], visit, ctx);
-            else {
-                bg_wall_contact w = {.i = i, .top = 0, .dvx = vx[i], .dvy = vy[i]};
-                if (flat_contact(s, i, s->wall_floor, 1.0, vx[i], vy[i], &w)) {
-                    w.bx = 0.0, w.by = -0.5 * w.c.r;
-                    visit(ctx, &w);
-                }
-            }
+            else
+                flat_contact(s, i, 0, s->wall_floor, 1.0, vx[i], vy[i], visit, ctx);
         }
-        if (!top && s->wall_y - y < r) {  /* the lid, far above a free surface */
-            bg_wall_contact w = {.i = i, .top = 1, .dvx = vx[i], .dvy = vy[i]};
-            if (flat_contact(s, i, s->wall_y, -1.0, vx[i], vy[i], &w)) {
-                w.bx = 0.0, w.by = 0.5 * w.c.r;
-                visit(ctx, &w);
-            }
-        }
+        if (!top && s->wall_y - y < r)  /* the lid, far above a free surface */
+            flat_contact(s, i, 1, s->wall_y, -1.0, vx[i], vy[i], visit, ctx);
         if (top && s->wall_y - y < near) {
             const double dvx = vx[i] - s->wall_u, dvy = vy[i] - s->wall_v;
             if (rough)
                 rough_contacts(s, i, 1, s->wall_x, s->wall_y, dvx, dvy, visit, ctx);
-            else {
-                bg_wall_contact w = {.i = i, .top = 1, .dvx = dvx, .dvy = dvy};
-                if (flat_contact(s, i, s->wall_y, -1.0, dvx, dvy, &w)) {
-                    w.bx = 0.0, w.by = 0.5 * w.c.r;
-                    visit(ctx, &w);
-                }
-            }
+            else
+                flat_contact(s, i, 1, s->wall_y, -1.0, dvx, dvy, visit, ctx);
         }
     }
 }
