@@ -67,7 +67,8 @@ static void usage(FILE *f)
             "threads (default: one below 16384 disks, else the cores this\n"
             "process may use); results are the same for any T.\n"
             "plot draws the reference's figures from a results directory (PNG and\n"
-            "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given.\n"
+            "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given; of a\n"
+            "profile's CSV (bagnold.profile's), its velocity, phi, mu and I.\n"
             "table prints a results directory's points (or --runs) as CSV, as its\n"
             "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
             "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
@@ -338,9 +339,11 @@ static int parse_command(command *c)
         return -1;
     }
     /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.MODULE").main(...)' ARGS...
-     * (plot's module is bagnold.figures, the reference's figures) */
+     * (plot's module is bagnold.figures, the reference's figures, or for a
+     * profile's CSV bagnold.profile) */
     static const struct { const char *name, *code, *chunk; } tools[] = {
-        {"plot", "require('bagnold.figures').main(...)", "=(bagnold plot)"},
+        {"plot", "if tostring((...)):match('%.csv$') then return require('bagnold.profile').main(...) "
+                 "end return require('bagnold.figures').main(...)", "=(bagnold plot)"},
         {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
         {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},
     };

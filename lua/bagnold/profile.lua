@@ -7,6 +7,10 @@
 --   local prof = profile.measure(sys, {time = 2000, every = 10, bins = 20})
 --   prof.y[k], prof.vx[k], prof.err.vx[k], prof.pyy[k], prof.mu[k], prof.I[k] ...
 --   profile.write(prof, "profile.csv")   -- long format: layer, y, quantity, value, err
+--   profile.read("profile.csv")          -- back, as measure returned it (its means and errors)
+--   profile.figure(prof, dir [, name])   -- DIR/NAME.png and .svg (default "profile"): v_x,
+--                                           phi, mu and I against y, with their errors
+--   bagnold plot profile.csv [-o DIR]    -- the same from the command line
 --
 -- Each sample is sys:layers{bins, from, to} (its quantities: the layers of
 -- llayers.c); each layer's quantity is the mean of its samples, its error
@@ -118,6 +122,74 @@ function M.write(prof, path)
   end
   f:close()
   assert(os.rename(path .. ".tmp", path))
+end
+
+-- A number as %.17g wrote it: nan, -nan, inf and -inf too.
+local function number(text)
+  if text == "nan" or text == "-nan" then return 0 / 0 end
+  if text == "inf" then return math.huge end
+  if text == "-inf" then return -math.huge end
+  return tonumber(text)
+end
+
+-- A profile CSV (M.write's) back: y, the quantities' means and errors.
+function M.read(path)
+  local f, why = io.open(path)
+  if not f then error("profile.read: " .. tostring(why), 2) end
+  local header = f:read("l")
+  if header ~= "layer,y,quantity,value,err" then
+    f:close()
+    error(string.format("profile.read: %s is no profile (its header: %s; a profile's: "
+                        .. "layer,y,quantity,value,err)", path, tostring(header)), 2)
+  end
+  local prof, seen, line_no = {y = {}, err = {}, quantities = {}}, {}, 1
+  for line in f:lines() do
+    line_no = line_no + 1
+    local k, y, q, v, e = line:match("^(%d+),([^,]+),([%w_]+),([^,]+),([^,]+)$")
+    k, y, v, e = tonumber(k), number(y), number(v), number(e)
+    if not (k and y and v and e) then
+      f:close()
+      error(string.format("profile.read: %s:%d: not a row layer,y,quantity,value,err: %s", path,
+                          line_no, line), 2)
+    end
+    if not seen[q] then
+      seen[q] = true
+      prof.quantities[#prof.quantities + 1], prof[q], prof.err[q] = q, {}, {}
+    end
+    prof.y[k], prof[q][k], prof.err[q][k] = y, v, e
+  end
+  f:close()
+  prof.dy = #prof.y > 1 and prof.y[2] - prof.y[1] or nil
+  return prof
+end
+
+-- v_x, phi, mu and I against y, four panels, into dir/name.png and .svg.
+function M.figure(prof, dir, name)
+  local plot = require "bagnold.plot"
+  local panels = {}
+  for _, q in ipairs{{"vx", "v_x [d_s/τ_e]"}, {"phi", "φ"}, {"mu", "μ = σ/p"},
+                     {"I", "I = (dv_x/dy)/√p"}} do
+    local s = {label = "", x = {}, y = {}, err = {}, color = 0}
+    for k = 1, #prof.y do
+      if prof[q[1]] and prof[q[1]][k] == prof[q[1]][k] then
+        s.x[#s.x + 1], s.y[#s.y + 1], s.err[#s.err + 1] = prof.y[k], prof[q[1]][k], prof.err[q[1]][k]
+      end
+    end
+    panels[#panels + 1] = {title = q[2], xlabel = "y [d_s]", ylabel = q[2], series = {s}}
+  end
+  bagnold.make_dir(dir)
+  return plot.figure(dir, {name = name or "profile", title = "the profile across the flow",
+                           layout = {2, 2}, panels = panels})
+end
+
+-- bagnold plot PROFILE.csv [-o DIR]: its figure, into DIR (default: beside it).
+function M.main(path, flag, dir)
+  if flag and flag ~= "-o" then error("plot: " .. path .. " is a profile: only -o DIR may follow", 0) end
+  local out = dir or (path:match("^(.*)/[^/]*$") or ".")
+  local name = path:match("([^/]*)%.csv$")
+  local drawn, why = M.figure(M.read(path), out, name)
+  if not drawn then error("plot: " .. tostring(why), 0) end
+  io.write(string.format("drew %s/%s.png and .svg\n", out, name))
 end
 
 return M

@@ -158,8 +158,20 @@ do
   profile.write(prof, path)
   local lines = 0
   for _ in io.lines(path) do lines = lines + 1 end
-  os.remove(path)
   check.eq(lines, 1 + 4 * #prof.quantities, "the CSV: a header and a row per layer and quantity")
+  local back = profile.read(path)
+  for _, q in ipairs(prof.quantities) do
+    for k = 1, 4 do
+      check.eq(back[q][k], prof[q][k], "read back to the bit: " .. q)
+      check.eq(back.err[q][k], prof.err[q][k], "and its error")
+    end
+  end
+  local dir = check.tmpdir()
+  local drawn = profile.figure(back, dir, "p")
+  check.ok(drawn and io.open(dir .. "/p.png") ~= nil, "its figure drawn")
+  os.execute("rm -rf '" .. dir .. "'")
+  os.remove(path)
+  E("is no profile", profile.read, arg[0])
   E("profile.measure: unknown option 'bin'", profile.measure, s, {time = 10, bin = 3})
   E("time (the length, in tau_e) must be a number > 0", profile.measure, s, {bins = 3})
   E("layers: bins = 0.5 must be a whole number", s.layers, s, {bins = 0.5})
