@@ -3,6 +3,7 @@
 -- row of doc/BOUNDARIES.md:
 --
 --   bagnold run scripts/boundaries.lua part=hydrostatic|couette|incline|creep [out=data/boundaries]
+--   bagnold run scripts/boundaries.lua part=couette_figure   (the figure again, from the data)
 --                                      [figures=doc/boundaries]
 --
 -- hydrostatic: a packing at rest under gravity on a rough floor, its free
@@ -210,6 +211,60 @@ local function bands(sys, y0, y1, margins, time, every)
   return out
 end
 
+-- The rows of a CSV with a header, each a table of numbers by column.
+local function read_csv(path)
+  local f = assert(io.open(path))
+  local names, rows = {}, {}
+  for name in f:read("l"):gmatch("[^,]+") do names[#names + 1] = name end
+  for line in f:lines() do
+    local row, k = {}, 0
+    for v in line:gmatch("[^,]+") do
+      k = k + 1
+      row[names[k]] = tonumber(v) or (v:match("nan") and 0 / 0) or v
+    end
+    rows[#rows + 1] = row
+  end
+  f:close()
+  return rows
+end
+
+-- mu and phi against the local I, the walls' bulk and middle third beside
+-- Lees-Edwards, from couette.csv's rows
+local function couette_figure(rows)
+  bagnold.make_dir(a.figures)
+  local panels = {}
+  for _, q in ipairs{"mu", "phi"} do
+    local series = {}
+    for k, Q in ipairs{1, 10} do
+      local function series_of(label, keep, x, y, e, pt)
+        local out = {label = label, x = {}, y = {}, err = {}, color = 3 * (k - 1), points = true, pt = pt}
+        for _, r in ipairs(rows) do
+          if r.Q == Q and keep(r) then
+            out.x[#out.x + 1], out.y[#out.y + 1], out.err[#out.err + 1] = r[x], r[y], r[e]
+          end
+        end
+        return out
+      end
+      local bulk = function(r) return r.band == 5 end
+      local middle = function(r) return r.band ~= 5 end
+      series[#series + 1] = series_of(string.format("walls, Q %g, 5 d_s in", Q), bulk, "I", q,
+                                      q .. "_err", 7)
+      series[#series + 1] = series_of(string.format("walls, Q %g, the middle third", Q), middle, "I",
+                                      q, q .. "_err", 5)
+      series[#series + 1] = series_of(string.format("Lees-Edwards, Q %g", Q), bulk, "le_I", "le_" .. q,
+                                      "le_" .. q .. "_err", 6)
+    end
+    panels[#panels + 1] = {title = q == "mu" and "μ = σ/p" or "φ",
+                           xlabel = "local I = (dv_x/dy) / √p", ylabel = q == "mu" and "μ" or "φ",
+                           logx = true, xrange = {0.003, 0.05},
+                           key = q == "mu" and "inside left top" or "inside right top", series = series}
+  end
+  plot.figure(a.figures, {name = "couette", title = string.format(
+    "plane Couette between rough walls at P = %g against Lees-Edwards at the same I", a.P),
+    layout = {1, 2}, panels = panels})
+  print("drew " .. a.figures .. "/couette.png")
+end
+
 local function couette()
   local rows = {}
   bagnold.make_dir(a.out)
@@ -260,42 +315,7 @@ local function couette()
   assert(os.rename(a.out .. "/couette.csv.tmp", a.out .. "/couette.csv"))
   print(string.format("couette: %d of %d points (bulk 5 d_s from the walls) agree with Lees-Edwards "
                       .. "in mu and phi within 2 errors", agree, #rows / 2))
-  bagnold.make_dir(a.figures)
-  local panels = {}
-  for _, q in ipairs{"mu", "phi"} do
-    local series = {}
-    for k, Q in ipairs{1, 10} do
-      local walls = {label = string.format("walls, Q %g, 5 d_s in", Q), x = {}, y = {}, err = {},
-                     color = k - 1, points = true}
-      local middle = {label = string.format("walls, Q %g, the middle third", Q), x = {}, y = {},
-                      err = {}, color = k - 1, points = true, pt = 4}
-      local le = {label = string.format("Lees-Edwards, Q %g", Q), x = {}, y = {}, err = {}, color = k - 1,
-                  points = true, pt = 6}
-      for _, r in ipairs(rows) do
-        if r.Q == Q and r.band ~= 5 then
-          table.insert(middle.x, r.wall.I)
-          table.insert(middle.y, r.wall[q])
-          table.insert(middle.err, r.wall.err[q])
-        end
-        if r.Q == Q and r.band == 5 then
-          table.insert(walls.x, r.wall.I)
-          table.insert(walls.y, r.wall[q])
-          table.insert(walls.err, r.wall.err[q])
-          table.insert(le.x, r.le.I)
-          table.insert(le.y, r.le[q])
-          table.insert(le.err, r.le.err[q])
-        end
-      end
-      series[#series + 1], series[#series + 2], series[#series + 3] = walls, middle, le
-    end
-    panels[#panels + 1] = {title = q == "mu" and "μ = σ/p in the bulk" or "φ in the bulk",
-                           xlabel = "local I = (dv_x/dy) / √p", ylabel = q == "mu" and "μ" or "φ",
-                           logx = true, series = series}
-  end
-  plot.figure(a.figures, {name = "couette", title = string.format(
-    "plane Couette between rough walls at P = %g against Lees-Edwards at the same I", a.P),
-    layout = {1, 2}, panels = panels})
-  print("drew " .. a.figures .. "/couette.png")
+  couette_figure(read_csv(a.out .. "/couette.csv"))
 end
 
 -- a flow down the plane at angle theta (degrees): the system after `time`
@@ -512,5 +532,7 @@ local function creep()
   print("drew " .. a.figures .. "/creep.png")
 end
 
-local parts = {hydrostatic = hydrostatic, couette = couette, incline = incline, creep = creep}
-assert(parts[a.part], "part = " .. tostring(a.part) .. ": unknown (hydrostatic, couette, incline, creep)")()
+local parts = {hydrostatic = hydrostatic, couette = couette, incline = incline, creep = creep,
+               couette_figure = function() couette_figure(read_csv(a.out .. "/couette.csv")) end}
+assert(parts[a.part], "part = " .. tostring(a.part)
+                      .. ": unknown (hydrostatic, couette, couette_figure, incline, creep)")()
