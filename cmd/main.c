@@ -340,10 +340,11 @@ static int parse_command(command *c)
     }
     /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.MODULE").main(...)' ARGS...
      * (plot's module is bagnold.figures, the reference's figures, or for a
-     * profile's CSV bagnold.profile) */
+     * profile's CSV bagnold.profile; no tail call, which would take the
+     * tool's chunk off the stack that names its errors) */
     static const struct { const char *name, *code, *chunk; } tools[] = {
-        {"plot", "if tostring((...)):match('%.csv$') then return require('bagnold.profile').main(...) "
-                 "end return require('bagnold.figures').main(...)", "=(bagnold plot)"},
+        {"plot", "if tostring((...)):match('%.csv$') then require('bagnold.profile').main(...) "
+                 "else require('bagnold.figures').main(...) end", "=(bagnold plot)"},
         {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
         {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},
     };
