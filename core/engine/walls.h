@@ -46,11 +46,12 @@
  * A driven wall (by a pressure or a shear stress) holds still until the
  * time walls_hold (default 100 tau_e): a random start's overlaps push it
  * far harder than the flow will, and would throw it out of the box before
- * they relax. The wall's velocities change at the drift of each step from the force of
- * the step before (semi-implicit Euler, stable while dt is short beside
- * that period), and its position and the force are in the state, so a
- * resumed
- * run repeats the uninterrupted one bit for bit.
+ * they relax. The wall's velocities change at the drift of each step from
+ * the force of the step before (semi-implicit Euler, stable while dt is
+ * short beside that period), and its position and the force are in the
+ * state, so a resumed run repeats the uninterrupted one bit for bit. A
+ * disk that goes through a wall (its centre past a rough wall's row, or a
+ * radius past a flat wall's plane) stops the run with an error naming it.
  *
  * Friction between a disk and a wall would need a spring per such contact
  * in the state; it is refused until then (bg_walls_check). */
