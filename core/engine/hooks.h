@@ -2,8 +2,8 @@
  * the disks and their pair forces act (internal to the core): LAMMPS'
  * fixes in miniature. A stepper (verlet.c, overdamped.c, on step.h's
  * frame) runs the hooks of each point where it reaches it; a part of the
- * model (the barostat, friction's spins, and walls, gravity or a drive to
- * come) is a hook in a file of its own plus its row in hooks.c's table,
+ * model (the barostat, friction's spins, gravity, the walls, and a drive
+ * to come) is a hook in a file of its own plus its row in hooks.c's table,
  * and no stepper names it.
  *
  * The points, in the order a step meets them:
@@ -11,9 +11,10 @@
  *   BG_HOOK_DRIFT       after the disks' kick and drift, with what the pass
  *                       did (kick: the kick that ends a step; drift: the
  *                       drift and prestep that begin the next): friction's
- *                       spins follow the same scheme
+ *                       spins follow the same scheme, the top wall moves
  *   BG_HOOK_FORCES      after the force loop, before any kick reads the
- *                       forces: a body force or a wall adds to fx, fy here.
+ *                       forces: gravity and the walls add to fx, fy here,
+ *                       the call saying which velocities the loop saw.
  *                       The velocity rules (a change of Q, rate or
  *                       velocities) run it too, and cannot report a
  *                       failure: a hook here must not fail
