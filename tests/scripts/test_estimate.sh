@@ -19,6 +19,7 @@ for script in scripts/*.lua; do
     */claims.lua) args="out=$work/REPRODUCTION.md" some="" ;;  # reads the committed data
     */friction_kinetic.lua) args="out=$work/fk" some="" ;;    # so does it
     */restitution.lua) args="" some="" ;;                       # two-body collisions only
+    */boundaries.lua) args="out=$work/b figures=$work/bf" ;;   # writes its data and figure
     *) args="" ;;
   esac
   "$bagnold" run --estimate=count -j 2 "$script" $args > "$work/out" 2>&1 \
