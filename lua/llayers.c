@@ -4,7 +4,8 @@
  * each part's xx, xy and yy (el_xx ... total_yy) and p, sigma = -xy and
  * their parts (p_el, sigma_el, ...): a profile's instant, which
  * bagnold.profile averages. The kinetic part is m v (x) v less the
- * layer's mean flow; an empty layer's vx, vy and Tg are NaN. */
+ * layer's mean flow; a layer with no disk's centre has no velocity (vx,
+ * vy and Tg NaN) and no kinetic stress. */
 #include "llayers.h"
 
 #include <lauxlib.h>
@@ -66,21 +67,29 @@ static int l_layers(lua_State *L)
     if (!(bins >= 1 && bins <= MAX_BINS && bins == floor(bins)))
         return bg_lua_error(L, "layers: bins = %g must be a whole number from 1 to %d", bins,
                           MAX_BINS);
-    if (!(y1 > y0) || !isfinite(y0) || !isfinite(y1))
-        return bg_lua_error(L, "layers: from = %g, to = %g: need from < to, both finite", y0, y1);
+    const double half = 0.5 * bg_system_L(s) * (1.0 + 1e-12);
+    if (!(y1 > y0) || !(y0 >= -half) || !(y1 <= half))
+        return bg_lua_error(L, "layers: from = %g, to = %g: need from < to, both within the "
+                            "box's [-L/2, L/2] = [%g, %g]", y0, y1, -0.5 * bg_system_L(s),
+                            0.5 * bg_system_L(s));
     const int n = (int)bins;
     bg_layer *out = malloc((size_t)n * sizeof *out);
     if (!out)
         return bg_lua_error(L, "layers: out of memory for %d layers", n);
-    bg_observe_layers(s, n, y0, y1, out);
+    if (bg_observe_layers(s, n, y0, y1, out) != BG_OK) {
+        free(out);
+        return bg_lua_error(L, "layers: %d layers of [%g, %g) are none", n, y0, y1);
+    }
     const double dy = (y1 - y0) / n, area = bg_system_L(s) * dy;
     lua_createtable(L, 0, 40);
     const int t = lua_gettop(L);
     for (int k = 1; k <= n; k++) {
         const bg_layer *l = &out[k - 1];
         const double vx = l->px / l->mass, vy = l->py / l->mass;  /* NaN for none */
-        const bg_tensor kin = {l->mvv.xx - l->px * vx, l->mvv.xy - l->px * vy,
-                               l->mvv.yy - l->py * vy};
+        const bg_tensor kin = l->mass > 0.0 ? (bg_tensor){l->mvv.xx - l->px * vx,
+                                                          l->mvv.xy - l->px * vy,
+                                                          l->mvv.yy - l->py * vy}
+                                            : (bg_tensor){0.0, 0.0, 0.0};  /* no disks */
         const bg_tensor total = {l->el.xx + l->dis.xx + l->tan.xx + kin.xx,
                                  l->el.xy + l->dis.xy + l->tan.xy + kin.xy,
                                  l->el.yy + l->dis.yy + l->tan.yy + kin.yy};

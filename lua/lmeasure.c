@@ -726,6 +726,10 @@ static int l_measure(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "measure", measure_keys);
+    if (bg_system_params(s)->walls != BG_WALLS_NONE)
+        return bg_lua_error(L, "measure: a flow between walls has no shear rate of its box to "
+                            "scale by; measure its profile: sys:layers{bins} now, or "
+                            "require(\"bagnold.profile\").measure(sys, {time, every, bins})");
     if (!(bg_system_params(s)->rate > 0))  /* its Bagnold coefficients would all be NaN */
         return bg_lua_error(L, "measure: the system is at rate 0, where Bagnold coefficients "
                             "(stress / rate^2) are undefined: set sys.rate, or use sys:run{} "

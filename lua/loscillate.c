@@ -133,6 +133,9 @@ static int l_oscillate(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
     bg_options_check(L, 2, "oscillate", keys);
+    if (bg_system_params(s)->walls != BG_WALLS_NONE)
+        return bg_lua_error(L, "oscillate: it shears the Lees-Edwards box, and a system with "
+                            "walls has none to shear");
     lua_settop(L, 2);
     bg_oscillate_opts o = read_opts(L);
     int64_t P;

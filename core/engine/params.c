@@ -134,13 +134,15 @@ const bg_parameter bg_parameters[] = {
     {"friction_tangential", "friction.tangential", NULL, BG_PARAM_NAMED, AT(friction_tangential),
      BG_TANGENTIAL_LINEAR, 0, BG_TANGENTIAL_COUNT - 1, BG_PARAM_MODEL, NULL, has_friction, NULL,
      "", "the tangential spring's law", tangential_name, tangential_from_name, tangential_names},
-    {"gravity_g", "gravity.g", NULL, BG_PARAM_REAL, AT(gravity_g), 0, 0, 1, BG_PARAM_MODEL, NULL,
+    {"gravity_g", "gravity.g", NULL, BG_PARAM_REAL, AT(gravity_g), 0, 0, 1,
+     BG_PARAM_REQUIRED | BG_PARAM_MODEL, NULL,  /* in its table */
      has_gravity, NULL, "d_s tau_e-2", "gravity's acceleration", UNNAMED},
     {"gravity_angle", "gravity.angle", NULL, BG_PARAM_REAL, AT(gravity_angle), 0, -90, 90,
      BG_PARAM_MODEL, NULL, has_gravity, NULL, "degree", "gravity's angle from -y towards +x",
      UNNAMED},
     {"walls", "walls.kind", NULL, BG_PARAM_NAMED, AT(walls), BG_WALLS_NONE, 0, BG_WALLS_COUNT - 1,
-     BG_PARAM_MODEL, NULL, has_walls, NULL, "", "the walls", walls_name, walls_from_name,
+     BG_PARAM_REQUIRED | BG_PARAM_MODEL, NULL, has_walls, NULL, "", "the walls", walls_name,
+     walls_from_name,
      walls_all},
     {"walls_top", "walls.top", NULL, BG_PARAM_NAMED, AT(walls_top), BG_TOP_WALL, 0,
      BG_TOP_COUNT - 1, BG_PARAM_MODEL, NULL, has_walls, NULL, "", "what bounds the disks above",
@@ -401,6 +403,16 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
     if (p->dt_rule == BG_DT_ACCURATE && p->dt == 0.0 && !(bg_params_accurate_dt(p) > 0.0))
         FAIL("dt = \"accurate\" is derived for the paper's model only (CD_n, alpha = 2, "
              "inertial, finite Q, no cohesion): give dt as a number");
+    if (p->walls != BG_WALLS_NONE && bg_walls_check(p, msg, len) != BG_OK)
+        return BG_EINVAL;
+    if (p->walls == BG_WALLS_NONE && bg_walls_unused(p, msg, len) != BG_OK)
+        return BG_EINVAL;
+    if (p->gravity_g == 0.0 && p->gravity_angle != 0.0)
+        FAIL("gravity.angle = %g without gravity.g: give g (the acceleration), or leave "
+             "gravity out", p->gravity_angle);
+    if (p->gravity_g > 0.0 && p->walls == BG_WALLS_NONE)
+        FAIL("gravity without walls: in the periodic box every disk would fall for ever; "
+             "give walls (a floor) too");
     if (p->pressure > 0.0 && p->rate == 0.0 && p->pressure_time == 0.0)
         FAIL("pressure = %g at rate 0: give pressure_time (the default, 10/rate, needs a "
              "rate)", p->pressure);
@@ -422,8 +434,6 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         FAIL("friction with cohesion is not implemented: which normal force bounds the "
              "tangential one under a pull-off force (the whole, or the elastic part plus F_c "
              "as LAMMPS's DMT takes it) is not chosen yet");
-    if (p->walls != BG_WALLS_NONE && bg_walls_check(p, msg, len) != BG_OK)
-        return BG_EINVAL;
     /* the edges where a number goes silently wrong: B = stress / rate^2
      * overflows, and a step derived from a tiny Q underflows to 0 */
     if (p->rate > 0.0 && p->rate < BG_MIN_RATE)

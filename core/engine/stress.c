@@ -100,12 +100,8 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
         out->E_kin += E_rot;
         out->D += out->D_slide;
     }
-    if (s->params.walls != BG_WALLS_NONE) {  /* their contacts' part (walls.h) */
+    if (s->params.walls != BG_WALLS_NONE)  /* their contacts' part (walls.h) */
         bg_walls_observe(s, out);
-        out->total = (bg_tensor){out->el.xx + out->dis.xx + out->kin.xx,
-                                 out->el.xy + out->dis.xy + out->kin.xy,
-                                 out->el.yy + out->dis.yy + out->kin.yy};
-    }
     out->W = bg_tensor_shear(out->total) * rate * L2;
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;

@@ -234,9 +234,9 @@ bg_status bg_system_create(const bg_params *p, bg_system **out, char *msg, size_
         s->rad[i] *= 0.5;  /* the diameter drawn above */
         s->id[i] = i;
     }
-    if (p->walls != BG_WALLS_NONE)
-        bg_walls_place(s, p, d_max, H);
-    st = finish(s, p, 0.0, msg, len);
+    st = p->walls != BG_WALLS_NONE ? bg_walls_place(s, p, d_max, H, msg, len) : BG_OK;
+    if (st == BG_OK)
+        st = finish(s, p, 0.0, msg, len);
     if (st != BG_OK) {
         bg_system_destroy(s);
         return st;

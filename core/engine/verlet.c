@@ -227,7 +227,7 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         /* the drift of step n, in one pass with the kick of step n - 1 */
         drift_flags f;
         update(s, n > 0, 1, test, &f);
-        st = bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){.kick = n > 0, .drift = 1});  /* friction's spins */
+        st = bg_hooks_run(s, BG_HOOK_DRIFT, &(bg_hook_call){.kick = n > 0, .drift = 1});  /* spins, a wall */
         if (st != BG_OK)
             return st;
         last_move = sqrt(from_bits(f.largest));

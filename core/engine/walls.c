@@ -21,7 +21,8 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
         FAIL("walls with friction are not implemented: a disk's contact with a wall has no "
              "tangential spring yet (a rough wall's glued disks give the flow its grip)");
     if (p->dynamics != BG_INERTIAL)
-        FAIL("walls need inertial dynamics");
+        FAIL("walls need inertial dynamics: a massless disk has no momentum for a wall to "
+             "turn back");
     if (!top && (p->walls_velocity != 0.0 || p->walls_pressure > 0.0
                  || p->walls_shear_stress > 0.0))
         FAIL("walls.top = \"none\" (a free surface) with walls.%s: there is no top wall to "
@@ -35,10 +36,34 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
                  "below the smallest disk's diameter, or disks pass through the wall",
                  p->walls_spacing, d_min);
     }
+    const int driven = p->walls_pressure > 0.0 || p->walls_shear_stress > 0.0;
+    if (!driven && (p->walls_time > 0.0 || p->walls_mass > 0.0 || p->walls_hold != 100.0))
+        FAIL("walls.%s without walls.pressure or walls.shear_stress: it is the driven top "
+             "wall's, and this one is not driven", p->walls_time > 0.0 ? "time"
+             : p->walls_mass > 0.0 ? "mass" : "hold");
+    if (p->walls == BG_WALLS_FLAT && (p->walls_diameter != 1.0 || p->walls_spacing > 0.0))
+        FAIL("walls.%s with flat walls: it is a rough wall's glued disks'",
+             p->walls_spacing > 0.0 ? "spacing" : "diameter");
     if (p->walls_shear_stress > 0.0 && p->walls_velocity != 0.0)
         FAIL("walls.shear_stress = %g with walls.velocity = %g: give one (the stress drives "
              "the wall's velocity, or the velocity is imposed)", p->walls_shear_stress,
              p->walls_velocity);
+    return BG_OK;
+}
+
+bg_status bg_walls_unused(const bg_params *p, char *msg, size_t len)
+{
+    const struct { const char *option; double value, fallback; } options[] = {
+        {"velocity", p->walls_velocity, 0}, {"pressure", p->walls_pressure, 0},
+        {"shear_stress", p->walls_shear_stress, 0}, {"time", p->walls_time, 0},
+        {"mass", p->walls_mass, 0}, {"diameter", p->walls_diameter, 1},
+        {"spacing", p->walls_spacing, 0}, {"hold", p->walls_hold, 100},
+        {"top", p->walls_top, BG_TOP_WALL},
+    };
+    for (size_t k = 0; k < sizeof options / sizeof *options; k++)
+        if (options[k].value != options[k].fallback)
+            FAIL("walls.%s without walls.kind: give kind = \"flat\" or \"rough\"",
+                 options[k].option);
     return BG_OK;
 }
 
@@ -61,7 +86,8 @@ void bg_walls_geometry(const bg_params *p, double area, double d_max, double *L,
     *L = room * *H + 2.0 * m;
 }
 
-void bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H)
+bg_status bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H, char *msg,
+                         size_t len)
 {
     const double L = s->box.L, yb = -0.5 * L + bg_walls_margin(p, d_max);
     s->wall_floor = yb;
@@ -71,12 +97,18 @@ void bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H)
     /* clear of a rough wall's glued disks: one started on them could be
      * pushed through the row */
     const double clear = p->walls == BG_WALLS_ROUGH ? 0.5 * p->walls_diameter : 0.0;
+    if (!(H > d_max + 2.0 * clear))
+        FAIL("walls: the channel's height H = %g is too small for its disks (it must exceed "
+             "the largest diameter%s, %g): more disks, or a lower phi%s", H,
+             clear > 0.0 ? " plus walls.diameter" : "", d_max + 2.0 * clear,
+             clear > 0.0 ? ", or a smaller walls.diameter" : "");
     for (int i = 0; i < s->N; i++) {
         const double r = s->rad[i] + clear;
         s->y[i] = yb + r + bg_rng_uniform(&s->rng) * (H - 2.0 * r);
     }
     if (p->walls_top == BG_TOP_NONE)
         s->wall_y = lid;
+    return BG_OK;
 }
 
 bg_status bg_walls_enclose(bg_system *s, const bg_params *p, const double *d, char *msg,
@@ -217,11 +249,10 @@ static bg_status forces(bg_system *s, const bg_hook_call *c)
 
 const bg_hook bg_walls_forces = {"walls", BG_HOOK_FORCES, 0, forces};
 
-/* The top wall's mass: walls_mass, or its layer's. */
-static double top_mass(const bg_system *s)
+double bg_walls_mass(const bg_params *p, double L)
 {
-    const double d = s->params.walls_diameter;
-    return s->params.walls_mass > 0.0 ? s->params.walls_mass : 0.5 * BG_PI * s->box.L * d;
+    const double d = p->walls == BG_WALLS_ROUGH ? p->walls_diameter : 1.0;
+    return p->walls_mass > 0.0 ? p->walls_mass : 0.5 * BG_PI * L * d;
 }
 
 /* A disk that went through a wall, a start or a drive too violent for
@@ -255,7 +286,7 @@ static bg_status motion(bg_system *s, const bg_hook_call *c)
         return BG_OK;
     const bg_params *p = &s->params;
     const double L = s->box.L, H = s->wall_y - s->wall_floor;
-    const double M = top_mass(s), dt = s->dt;
+    const double M = bg_walls_mass(p, L), dt = s->dt;
     const int held = s->time < p->walls_hold;  /* the start's push, far from steady */
     if (p->walls_shear_stress > 0.0)
         s->wall_u = held ? 0.0 : s->wall_u + dt * (p->walls_shear_stress * L + s->wall_fx) / M;
@@ -269,11 +300,15 @@ static bg_status motion(bg_system *s, const bg_hook_call *c)
     s->wall_y += s->wall_v * s->dt;
     if (s->wall_v != 0.0)
         s->params.phi = s->area / (L * (s->wall_y - s->wall_floor));
-    if (!(isfinite(s->wall_y) && isfinite(s->wall_u)) || s->wall_y - s->wall_floor < 1.0
-        || s->wall_y > 0.5 * L - 0.5 * bg_walls_margin(p, 1.0)) {
-        snprintf(s->error, sizeof s->error, "the top wall left the box: height H = %g of the "
-                 "box's %g, velocity %g (the imposed stress too large or too small for the "
-                 "disks, or walls.time too short)", H, L, s->wall_u);
+    /* the room: down to a channel one small disk high (none fits below), up
+     * to the box's edge less the margin, -y_b, where the top's glued disks
+     * would come within reach of the floor's across the periodic boundary */
+    const double height = s->wall_y - s->wall_floor, ceiling = -s->wall_floor * (1.0 + 1e-12);
+    if (!(isfinite(s->wall_y) && isfinite(s->wall_u)) || height < 1.0 || s->wall_y > ceiling) {
+        snprintf(s->error, sizeof s->error, "the top wall left the box: height H = %g (it was "
+                 "%g; the room is 1 to %g), velocity %g (the imposed stress too large or too "
+                 "small for the disks, or walls.time too short)", height, H,
+                 -2.0 * s->wall_floor, s->wall_u);
         return BG_EUNSTABLE;
     }
     return BG_OK;
@@ -316,12 +351,13 @@ void bg_walls_observe(const bg_system *s, bg_sample *out)
     const double L2 = s->box.L * s->box.L;
     bg_sample part = {0};
     bg_walls_each(s, s->vx, s->vy, add, &(sample_part){s, &part});
-    out->el.xx += part.el.xx / L2;
-    out->el.xy += part.el.xy / L2;
-    out->el.yy += part.el.yy / L2;
-    out->dis.xx += part.dis.xx / L2;
-    out->dis.xy += part.dis.xy / L2;
-    out->dis.yy += part.dis.yy / L2;
+    bg_tensor *to[] = {&out->el, &out->dis, &out->total, &out->total};
+    const bg_tensor from[] = {part.el, part.dis, part.el, part.dis};
+    for (int k = 0; k < 4; k++) {
+        to[k]->xx += from[k].xx / L2;
+        to[k]->xy += from[k].xy / L2;
+        to[k]->yy += from[k].yy / L2;
+    }
     out->E_el += part.E_el;
     out->D += part.D;
 }

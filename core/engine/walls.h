@@ -68,6 +68,9 @@
 /* The top wall's damping time: walls_time, or BG_WALLS_TIME. */
 double bg_walls_time(const bg_params *p);
 
+/* BG_EINVAL, naming it, where a walls option is set without walls. */
+bg_status bg_walls_unused(const bg_params *p, char *msg, size_t len);
+
 /* What relates the walls' parameters to the others, as bg_params_check
  * (params.c) calls it: BG_EINVAL with a message naming the problem. */
 bg_status bg_walls_check(const bg_params *p, char *msg, size_t len);
@@ -84,14 +87,20 @@ void bg_walls_geometry(const bg_params *p, double area, double d_max, double *L,
 /* The walls at their start: the bottom at y_b = -L/2 + m, the top at
  * y_b + H, at rest; draws the disks' heights between them again (y
  * uniform in [y_b + r + c, y_b + H - r - c], c = d_w / 2 for rough walls,
- * else 0) from s's generator. */
-void bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H);
+ * else 0) from s's generator. BG_EINVAL, saying so, for a channel too
+ * low for its largest disk. */
+bg_status bg_walls_place(bg_system *s, const bg_params *p, double d_max, double H, char *msg,
+                         size_t len);
 
 /* The walls around a given configuration (diameters d, by slot): the
  * bottom at -L/2 + m, the top at L/2 - m, at rest; BG_EINVAL naming the
  * first disk whose centre is not between them. */
 bg_status bg_walls_enclose(bg_system *s, const bg_params *p, const double *d, char *msg,
                            size_t len);
+
+/* The top wall's mass: walls_mass, or its layer's, pi/2 L d (d the glued
+ * disks' diameter, 1 for a flat wall). */
+double bg_walls_mass(const bg_params *p, double L);
 
 /* The glued disks' spacing of a rough wall (L / n). */
 double bg_walls_spacing(const bg_system *s);
@@ -126,9 +135,11 @@ static inline void bg_wall_force(const bg_wall_contact *w, double *fx, double *f
  * contact; xy is r_y f_x). */
 void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis);
 
-/* The walls' part of a sample's stresses, energy, dissipation and work:
- * each contact's branch times its force, per area L^2 as the pairs' (the
- * bulk's own stress is the profile's, bg_observe_layers). */
+/* The walls' part of a sample's stresses (in total too), energy and
+ * dissipation: each contact's branch times its force, per area L^2 as the
+ * pairs' (a channel's own stress is its profile's, bg_observe_layers).
+ * Their work and gravity's are not booked: a flow between walls has no
+ * energy balance in a sample yet. */
 void bg_walls_observe(const bg_system *s, bg_sample *out);
 
 /* The hooks (hooks.c): the walls' forces, after the force loop; the top

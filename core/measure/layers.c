@@ -32,11 +32,10 @@ static double area_below(double r, double u)
     return r * r * acos(-u / r) + u * sqrt(r * r - u * u);
 }
 
-/* Spreads disk i's area (centre y, wrapped into the box) over the layers
- * it crosses, each its slice's. */
-static void spread_area(const band *b, double y, double r)
+/* Spreads the area of a disk of radius r, centre y, over the layers it
+ * crosses, each its slice's. */
+static void spread_slices(const band *b, double y, double r)
 {
-    y -= b->L * floor(y / b->L + 0.5);
     const double dy = 1.0 / b->inv_dy;
     int first = (int)floor((y - r - b->y0) * b->inv_dy), last = (int)floor((y + r - b->y0) * b->inv_dy);
     first = first < 0 ? 0 : first;
@@ -45,6 +44,16 @@ static void spread_area(const band *b, double y, double r)
         const double lo = b->y0 + k * dy - y;
         b->out[k].area += area_below(r, lo + dy) - area_below(r, lo);
     }
+}
+
+/* Spreads a disk's area (centre y, wrapped into the box) over the layers,
+ * its images' too: a disk across the box's edge is half at the bottom of a
+ * band that spans the box. */
+static void spread_area(const band *b, double y, double r)
+{
+    y -= b->L * floor(y / b->L + 0.5);
+    for (int image = -1; image <= 1; image++)
+        spread_slices(b, y + image * b->L, r);
 }
 
 /* Adds share * (r (x) f) to t, xy being r_y f_x. */

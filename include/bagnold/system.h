@@ -46,7 +46,8 @@ void bg_system_destroy(bg_system *s);
 /* The message of the last failure of s. */
 const char *bg_system_error(const bg_system *s);
 
-/* The packing fraction of the current diameters and box. */
+/* The packing fraction of the current diameters and box; with walls, of
+ * the channel between them (walls.h). */
 double bg_system_phi(const bg_system *s);
 
 /* Changes the strain rate. The offset stays continuous. With both rates

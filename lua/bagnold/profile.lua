@@ -5,7 +5,7 @@
 --
 --   local profile = require "bagnold.profile"
 --   local prof = profile.measure(sys, {time = 2000, every = 10, bins = 20})
---   prof.y[k], prof.vx[k], prof.err.vx[k], prof.pyy[k], prof.mu[k], prof.I[k] ...
+--   prof.y[k], prof.vx[k], prof.err.vx[k], prof.total_yy[k], prof.mu[k], prof.I[k] ...
 --   profile.write(prof, "profile.csv")   -- long format: layer, y, quantity, value, err
 --   profile.read("profile.csv")          -- back, as measure returned it (its means and errors)
 --   profile.figure(prof, dir [, name])   -- DIR/NAME.png and .svg (default "profile"): v_x,
@@ -19,12 +19,12 @@
 --   rate = d vx / dy  (central differences; one-sided at the ends)
 --   mu   = sigma / p, its error from the series (sigma - mu p) / <p>
 --          (the delta method, the samples' correlations kept)
---   I    = rate / sqrt(p)  (d_s = 1, the grains' density 2, as bagnold's I)
+--   I    = rate / sqrt(p), as bagnold's I (measure.h) is: rate d_s / sqrt(p / m0 d_s^-2)
 local bagnold = require "bagnold"
 
 local M = {}
 
-local KEYS = {time = true, every = true, bins = true, from = true, to = true, quiet = true}
+local KEYS = {time = true, every = true, bins = true, from = true, to = true}
 
 -- the quantities of a layers table: every array but y
 local function quantities_of(layers)
@@ -36,9 +36,14 @@ local function quantities_of(layers)
   return names
 end
 
+-- over the samples where it is defined: a layer at a free surface, empty
+-- at some samples, has a velocity only at the others (NaN at none)
 local function mean_and_error(series)
   local a = bagnold.average()
-  for _, v in ipairs(series) do a:add(v) end
+  for _, v in ipairs(series) do
+    if v == v then a:add(v) end
+  end
+  if a:count() == 0 then return 0 / 0, 0 / 0 end
   return a:mean(), a:error()
 end
 
@@ -55,22 +60,35 @@ local function shear_rate(prof)
 end
 
 function M.measure(sys, o)
+  if bagnold.type(sys) ~= "system" then
+    error("profile.measure(sys, {time, every, bins, from, to}): sys must be a system, got "
+          .. tostring(bagnold.type(sys) or type(sys)), 2)
+  end
+  if type(o) ~= "table" then
+    error("profile.measure: its options must be a table {time, every, bins, from, to}", 2)
+  end
   for k in pairs(o) do
     if not KEYS[k] then
       error(string.format("profile.measure: unknown option '%s' (known: bins, every, from, "
-                          .. "quiet, time, to)", tostring(k)), 2)
+                          .. "time, to)", tostring(k)), 2)
     end
   end
-  if not (type(o.time) == "number" and o.time > 0) then
-    error("profile.measure: time (the length, in tau_e) must be a number > 0", 2)
+  if not (type(o.time) == "number" and o.time > 0 and o.time < math.huge) then
+    error("profile.measure: time (the length, in tau_e) must be a number > 0, finite", 2)
   end
   local every = o.every or o.time / 200
+  if not (type(every) == "number" and every >= sys.dt) then
+    error(string.format("profile.measure: every = %s must be a number of at least the step "
+                        .. "dt = %g (each sample follows the whole steps that span it)",
+                        tostring(every), sys.dt), 2)
+  end
   local n = math.floor(o.time / every + 0.5)
   if not (n >= 1) then
     error(string.format("profile.measure: every = %g gives no sample in time = %g", every,
                         o.time), 2)
   end
   local shape = {bins = o.bins or 10, from = o.from, to = o.to}
+  sys:layers(shape)  -- its shape checked before the system moves
   local series, names, first = {}, nil, nil
   for i = 1, n do
     sys:run{time = every}
@@ -112,6 +130,10 @@ end
 
 -- The profile as a long-format CSV: one row a layer and quantity.
 function M.write(prof, path)
+  if type(prof) ~= "table" or type(prof.quantities) ~= "table" or type(prof.y) ~= "table" then
+    error("profile.write: the first argument must be a profile (profile.measure's, or "
+          .. "profile.read's), not " .. type(prof), 2)
+  end
   local f = assert(io.open(path .. ".tmp", "w"))
   f:write("layer,y,quantity,value,err\n")
   for k = 1, #prof.y do
@@ -143,20 +165,35 @@ function M.read(path)
                         .. "layer,y,quantity,value,err)", path, tostring(header)), 2)
   end
   local prof, seen, line_no = {y = {}, err = {}, quantities = {}}, {}, 1
+  local function bad(why)
+    f:close()
+    error(string.format("profile.read: %s:%d: %s", path, line_no, why), 3)
+  end
   for line in f:lines() do
     line_no = line_no + 1
-    local k, y, q, v, e = line:match("^(%d+),([^,]+),([%w_]+),([^,]+),([^,]+)$")
-    k, y, v, e = tonumber(k), number(y), number(v), number(e)
-    if not (k and y and v and e) then
-      f:close()
-      error(string.format("profile.read: %s:%d: not a row layer,y,quantity,value,err: %s", path,
-                          line_no, line), 2)
+    if line ~= "" then
+      local k, y, q, v, e = line:match("^(%d+),([^,]+),([%w_]+),([^,]+),([^,]+)$")
+      k, y, v, e = tonumber(k), number(y), number(v), number(e)
+      if not (k and y and v and e) then bad("not a row layer,y,quantity,value,err: " .. line) end
+      if prof.y[k] and prof.y[k] ~= y then
+        bad(string.format("layer %d at y = %.17g, where an earlier row put it at %.17g", k, y, prof.y[k]))
+      end
+      if not seen[q] then
+        seen[q] = true
+        prof.quantities[#prof.quantities + 1], prof[q], prof.err[q] = q, {}, {}
+      end
+      prof.y[k], prof[q][k], prof.err[q][k] = y, v, e
     end
-    if not seen[q] then
-      seen[q] = true
-      prof.quantities[#prof.quantities + 1], prof[q], prof.err[q] = q, {}, {}
+  end
+  -- layers 1 to n, each with every quantity
+  local n = 0
+  for k in pairs(prof.y) do n = math.max(n, k) end
+  if n == 0 then bad("no layers") end
+  for k = 1, n do
+    if not prof.y[k] then bad(string.format("layer %d is missing (the layers run 1 to %d)", k, n)) end
+    for _, q in ipairs(prof.quantities) do
+      if prof[q][k] == nil then bad(string.format("layer %d has no %s", k, q)) end
     end
-    prof.y[k], prof[q][k], prof.err[q][k] = y, v, e
   end
   f:close()
   prof.dy = #prof.y > 1 and prof.y[2] - prof.y[1] or nil
@@ -165,6 +202,9 @@ end
 
 -- v_x, phi, mu and I against y, four panels, into dir/name.png and .svg.
 function M.figure(prof, dir, name)
+  if type(prof) ~= "table" or type(prof.y) ~= "table" then
+    error("profile.figure: the first argument must be a profile, not " .. type(prof), 2)
+  end
   local plot = require "bagnold.plot"
   local panels = {}
   for _, q in ipairs{{"vx", "v_x [d_s/τ_e]"}, {"phi", "φ"}, {"mu", "μ = σ/p"},

@@ -13,13 +13,22 @@ local E = check.check_error
 local base = {N = 16, phi = 0.5}
 
 -- an option of row `row` set to v, in a copy of base: friction.mu = v is
--- friction = {mu = v}
+-- friction = {mu = v}, friction.stiffness = v friction = {mu = 0.5, stiffness = v}
 local function with_option(row, v)
   local o = check.with(base, {})
   local group, field = row.option:match("^([^.]+)%.(.+)$")
   if group then
     o[group] = {[field] = v}
-    if group == "friction" and field ~= "mu" then o[group].mu = 0.5 end  -- mu is required
+    -- each table's required field
+    local required = {friction = {"mu", 0.5}, gravity = {"g", 1e-3}, walls = {"kind", "rough"}}
+    local r = required[group]
+    if r and field ~= r[1] then o[group][r[1]] = r[2] end
+    -- and what the field needs beside it: walls' driven options a drive,
+    -- gravity its walls
+    if group == "walls" and (field == "time" or field == "mass" or field == "hold") then
+      o.walls.pressure = 1e-3
+    end
+    if group == "gravity" then o.walls = {kind = "rough", top = "none"} end
   else
     o[row.option] = v
   end

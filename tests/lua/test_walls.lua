@@ -19,8 +19,9 @@ end
 -- free fall: velocity Verlet integrates a constant force exactly
 do
   local g, angle = 1e-3, 30
-  local s <close> = bagnold.system{configuration = pair(20, 0, 0), Q = 1,
-                                   gravity = {g = g, angle = angle}}
+  local s <close> = bagnold.system{configuration = pair(20, 5, 0), Q = 1,
+                                   walls = {kind = "flat", top = "none"},
+                                   gravity = {g = g, angle = angle}}  -- 5 d_s down, far from the floor
   s:run{steps = 1000}
   local v, t = s:velocities()[1], s.time
   check.near(v[1], g * t * math.sin(math.rad(angle)), 1e-12, "free fall, v_x = g t sin a")
@@ -189,6 +190,40 @@ E("walls: kind = 'bumpy' is unknown (none, flat, rough)", bagnold.system,
   with{walls = {kind = "bumpy"}})
 E("unknown option 'speed'", bagnold.system, with{walls = {kind = "flat", speed = 1}})
 E("gravity.angle = 120", bagnold.system, with{gravity = {g = 1e-3, angle = 120}})
+E("gravity without walls", bagnold.system, {N = 64, phi = 0.8, Q = 1, gravity = {g = 1e-3}})
+E("gravity: option 'g' (gravity's acceleration) is required", bagnold.system,
+  with{gravity = {angle = 10}})
+E("walls: option 'kind' (the walls) is required", bagnold.system, {N = 64, phi = 0.8, walls = {}})
+E("walls.velocity without walls.kind", bagnold.system,
+  {N = 64, phi = 0.8, walls = {kind = "none", velocity = 0.1}})
+E("walls.time without walls.pressure or walls.shear_stress", bagnold.system,
+  with{walls = {kind = "rough", velocity = 0.1, time = 5}})
+E("walls.diameter with flat walls", bagnold.system, with{walls = {kind = "flat", diameter = 2}})
+E("the channel's height H = ", bagnold.system,
+  {N = 16, phi = 0.5, Q = 1, walls = {kind = "rough", diameter = 8}})
+E("walls with pressure = 0.001: the box's barostat and walls do not go together", bagnold.system,
+  with{pressure = 1e-3})
+do
+  local s <close> = bagnold.system(base)
+  E("measure: a flow between walls has no shear rate", s.measure, s, {time = 10})
+  E("oscillate: it shears the Lees-Edwards box", s.oscillate, s, {amplitude = 1e-3, period = 100})
+  E("within the box's [-L/2, L/2]", s.layers, s, {from = -100, to = 1})
+  local profile = require "bagnold.profile"
+  E("sys must be a system", profile.measure, nil, {time = 10})
+  E("its options must be a table", profile.measure, s)
+  E("every = 0 must be a number of at least the step", profile.measure, s, {time = 10, every = 0})
+  E("must be a number > 0, finite", profile.measure, s, {time = math.huge})
+  E("the first argument must be a profile", profile.write, s:layers{bins = 2}, os.tmpname())
+end
+-- the layers' phi over the whole Lees-Edwards box is the box's: a disk
+-- across its edge spreads over both ends
+do
+  local s <close> = bagnold.system{N = 64, phi = 0.8, Q = 1, rate = 1e-3}
+  s:run{strain = 0.5}
+  local l, sum = s:layers{bins = 7}, 0
+  for k = 1, 7 do sum = sum + l.phi[k] / 7 end
+  check.near(sum, s.phi, 1e-12, "the Lees-Edwards box's layers hold its phi")
+end
 E("walls.spacing = 2.5: the glued disks' gaps", bagnold.system,
   with{walls = {kind = "rough", spacing = 2.5}})
 E("every disk's centre must lie between", bagnold.system,
