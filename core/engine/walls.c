@@ -220,14 +220,14 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
 }
 
 /* the forces hook: each contact's force on its disk, and the top wall's sum */
-typedef struct pushes {
+typedef struct wall_load {
     bg_system *s;
     double fx, fy;  /* on the top wall */
-} pushes;
+} wall_load;
 
-static void push(void *ctx, const bg_wall_contact *w)
+static void push_disk(void *ctx, const bg_wall_contact *w)
 {
-    pushes *p = ctx;
+    wall_load *p = ctx;
     double fx, fy;
     bg_wall_force(w, &fx, &fy);
     p->s->fx[w->i] += fx;
@@ -240,8 +240,8 @@ static void push(void *ctx, const bg_wall_contact *w)
 
 static bg_status forces(bg_system *s, const bg_hook_call *c)
 {
-    pushes p = {s, 0.0, 0.0};
-    bg_walls_each(s, c->vx, c->vy, push, &p);
+    wall_load p = {s, 0.0, 0.0};
+    bg_walls_each(s, c->vx, c->vy, push_disk, &p);
     s->wall_fx = p.fx;
     s->wall_fy = p.fy;
     return BG_OK;
@@ -317,10 +317,10 @@ static bg_status motion(bg_system *s, const bg_hook_call *c)
 const bg_hook bg_walls_motion = {"walls' motion", BG_HOOK_DRIFT, 0, motion};
 
 /* the walls' part of a sample */
-typedef struct sample_part {
+typedef struct walls_sample {
     const bg_system *s;
     bg_sample *o;
-} sample_part;
+} walls_sample;
 
 void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis)
 {
@@ -335,9 +335,9 @@ void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis)
     dis->yy -= w->by * (fy - fey);
 }
 
-static void add(void *ctx, const bg_wall_contact *w)
+static void add_to_sample(void *ctx, const bg_wall_contact *w)
 {
-    const sample_part *p = ctx;
+    const walls_sample *p = ctx;
     bg_sample *o = p->o;
     bg_wall_shares(w, &o->el, &o->dis);
     const double alpha = p->s->params.alpha;
@@ -350,7 +350,7 @@ void bg_walls_observe(const bg_system *s, bg_sample *out)
 {
     const double L2 = s->box.L * s->box.L;
     bg_sample part = {0};
-    bg_walls_each(s, s->vx, s->vy, add, &(sample_part){s, &part});
+    bg_walls_each(s, s->vx, s->vy, add_to_sample, &(walls_sample){s, &part});
     bg_tensor *to[] = {&out->el, &out->dis, &out->total, &out->total};
     const bg_tensor from[] = {part.el, part.dis, part.el, part.dis};
     for (int k = 0; k < 4; k++) {
