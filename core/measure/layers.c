@@ -94,12 +94,15 @@ bg_status bg_observe_layers(const bg_system *s, int n, double y0, double y1, bg_
         spread_area(&b, s->y[i], s->rad[i]);
         bg_layer *li = layer_at(&b, s->y[i]);
         if (li) {
-            const double m = s->mass[i];
+            /* a disk unwrapped past the box's edge (neighbors.h) is binned as
+             * its image in the box, whose velocity differs by the flow's rate L */
+            const double image = floor(s->y[i] / b.L + 0.5);
+            const double m = s->mass[i], vx = s->vx[i] - image * rate * b.L, vy = s->vy[i];
             li->disks += 1.0;
             li->mass += m;
-            li->px += m * s->vx[i];
-            li->py += m * s->vy[i];
-            add_share(&li->mvv, m, s->vx[i], s->vy[i], s->vx[i], s->vy[i]);
+            li->px += m * vx;
+            li->py += m * vy;
+            add_share(&li->mvv, m, vx, vy, vx, vy);
         }
         for (int32_t k = nb->start[i]; k < nb->start[i + 1]; k++) {
             const int32_t j = nb->j[k];

@@ -223,6 +223,26 @@ do
   local l, sum = s:layers{bins = 7}, 0
   for k = 1, 7 do sum = sum + l.phi[k] / 7 end
   check.near(sum, s.phi, 1e-12, "the Lees-Edwards box's layers hold its phi")
+  -- and their momentum is the disks': a disk unwrapped past the box's
+  -- edge between rebuilds is binned as its image, with its image's
+  -- velocity (without that, the mean v_x was off by 1e-3 at rate 1e-2)
+  s.rate = 1e-2
+  local worst = 0
+  for _ = 1, 20 do
+    s:run{steps = 7}
+    local one, v, d = s:layers{bins = 1}, s:velocities(), s:diameters()
+    local p, m = 0, 0
+    for i = 1, #v do
+      local mi = math.pi / 2 * d[i] ^ 2
+      p, m = p + mi * v[i][1], m + mi
+    end
+    worst = math.max(worst, math.abs(one.vx[1] - p / m))
+  end
+  check.ok(worst < 1e-15, "the layer's mean v_x is the disks' (off by " .. worst .. ")")
+  local prof = require("bagnold.profile").measure(s, {time = 100, every = 1, bins = 4})
+  local sxy, syy = 0, 0
+  for k = 1, 4 do sxy, syy = sxy + prof.y[k] * prof.vx[k], syy + prof.y[k] ^ 2 end
+  check.near(sxy / syy, 1e-2, 0.2e-2, "the layers' v_x follows rate y")
 end
 E("walls.spacing = 2.5: the glued disks' gaps", bagnold.system,
   with{walls = {kind = "rough", spacing = 2.5}})
