@@ -6,6 +6,7 @@
  * a small disk's diameter. */
 #include "picture.h"
 #include "system_impl.h"
+#include "walls.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -124,6 +125,11 @@ static double draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts 
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (o->caption)
         snprintf(text, sizeof text, "%s", o->caption);
+    else if (s->params.walls != BG_WALLS_NONE)  /* the flow the walls drive, and its time */
+        snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, %s walls, top wall at v_x = %.3g, "
+                 "gravity %.3g at %.3g deg, time %.4g", s->N, s->params.phi, s->params.Q,
+                 s->params.walls == BG_WALLS_ROUGH ? "rough" : "flat", s->wall_u,
+                 s->params.gravity_g, s->params.gravity_angle, s->time);
     else if (s->params.friction_mu > 0)  /* the model drawn, friction's coefficient with it */
         snprintf(text, sizeof text, "N = %d, phi = %.4g, Q = %.4g, mu_s = %.3g, strain rate = "
                  "%.3g, strain %.3g", s->N, s->params.phi, s->params.Q, s->params.friction_mu,
@@ -185,6 +191,36 @@ static double draw_strip(cairo_t *cr, const bg_system *s, const bg_picture_opts 
     return spare;
 }
 
+/* The walls (walls.h) across the width w drawn: a rough wall's glued disks
+ * in grey, a flat wall's plane as a grey line, the lid above a free
+ * surface dashed. */
+static void draw_walls(cairo_t *cr, const bg_system *s, double w, double scale)
+{
+    const int rough = s->params.walls == BG_WALLS_ROUGH, top = s->params.walls_top == BG_TOP_WALL;
+    const double heights[2] = {s->wall_floor, s->wall_y}, shifts[2] = {0.0, s->wall_x};
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+    for (int k = 0; k < 2; k++) {
+        if (rough && (k == 0 || top)) {
+            const double a = bg_walls_spacing(s), r = 0.5 * s->params.walls_diameter;
+            for (double gx = shifts[k] - a * ceil((0.5 * w + shifts[k]) / a); gx <= 0.5 * w; gx += a) {
+                cairo_new_sub_path(cr);
+                cairo_arc(cr, gx, heights[k], r, 0.0, 2.0 * BG_PI);
+            }
+            cairo_fill(cr);
+        } else {
+            cairo_set_line_width(cr, 3.0 / scale);
+            if (k == 1 && !top)
+                cairo_set_dash(cr, (const double[]){8.0 / scale, 6.0 / scale}, 2, 0.0);
+            cairo_move_to(cr, -0.5 * w, heights[k]);
+            cairo_line_to(cr, 0.5 * w, heights[k]);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, NULL, 0, 0.0);
+        }
+    }
+    cairo_restore(cr);
+}
+
 bg_status bg_picture_write(const bg_system *s, const char *path, const bg_picture_opts *o,
                            char *msg, size_t len)
 {
@@ -220,16 +256,19 @@ bg_status bg_picture_write(const bg_system *s, const char *path, const bg_pictur
     /* box coordinates, y up, the box centred */
     cairo_translate(cr, 0.5 * size, 0.5 * size);
     cairo_scale(cr, scale, -scale);
-    if (o->images) {
+    const int walls = s->params.walls != BG_WALLS_NONE;
+    if (o->images) {  /* with walls the box repeats along x alone */
         cairo_save(cr);
         cairo_rectangle(cr, -0.5 * span, -0.5 * span, span, span);
         cairo_clip(cr);
-        for (int n = -1; n <= 1; n++)
+        for (int n = walls ? 0 : -1; n <= (walls ? 0 : 1); n++)
             for (int m = -2; m <= 2; m++)
                 if (m || n)
                     draw_image(cr, s, x, y, d, m, n, 0.25, box.offset, o->forces, fbig);
         cairo_restore(cr);
     }
+    if (walls)
+        draw_walls(cr, s, o->images ? span : L, scale);
     draw_image(cr, s, x, y, d, 0, 0, 1.0, box.offset, o->forces, fbig);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 1.5 / scale);

@@ -178,6 +178,20 @@ do
   E("layers: bins = 0.5 must be a whole number", s.layers, s, {bins = 0.5})
 end
 
+-- a picture of a flow between walls is drawn (analysis/picture.c: the
+-- walls in grey, the box's images along x only; what it shows is judged
+-- by eye, not here)
+do
+  local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 2,
+                                   walls = {kind = "rough", velocity = 0.02}}
+  local path = os.tmpname() .. ".png"
+  s:picture(path, {size = 400})
+  local f = io.open(path, "rb")
+  check.ok(f and #f:read("a") > 1000, "the picture is written")
+  if f then f:close() end
+  os.remove(path)
+end
+
 -- what walls and gravity cannot go with, each named
 local base = {N = 64, phi = 0.8, Q = 1, walls = {kind = "rough"}}
 local function with(extra) return check.with(base, extra) end
