@@ -57,6 +57,13 @@ local function mean_and_error(values)
   return m, math.sqrt(ss / (n - 1) / n)
 end
 
+-- the surface: the top of the highest layer at least half as dense as the bulk
+local function surface_of(prof)
+  local top = 0
+  for k = 1, #prof.y do if prof.phi[k] > 0.4 then top = prof.y[k] + prof.dy / 2 end end
+  return top
+end
+
 local function hydrostatic()
   local per_seed, y, dy, L, floor = {}, nil, nil, nil, nil
   local surface = {}
@@ -75,9 +82,7 @@ local function hydrostatic()
                 Tg = prof.Tg[k]}
       above = above + m
     end
-    -- the surface: the highest layer still half full
-    local top = 0
-    for k = 1, #y do if prof.phi[k] > 0.4 then top = y[k] + dy / 2 end end
+    local top = surface_of(prof)
     surface[seed] = top
     per_seed[seed] = row
     io.write(string.format("seed %d: surface at %.2f above the floor, E_kin %.3g\n", seed,
@@ -325,13 +330,6 @@ local function incline_run(theta, time, seed)
                              gravity = {g = a.g_incline, angle = theta}}
   sys:run{time = time}
   return sys
-end
-
--- the surface: the top of the highest layer at least half as dense as the bulk
-local function surface_of(prof)
-  local top = 0
-  for k = 1, #prof.y do if prof.phi[k] > 0.4 then top = prof.y[k] + prof.dy / 2 end end
-  return top
 end
 
 local function incline()

@@ -165,7 +165,7 @@ const bg_parameter bg_parameters[] = {
     {"walls_diameter", "walls.diameter", NULL, BG_PARAM_REAL, AT(walls_diameter), 1, 0, 10,
      OPEN_LO | BG_PARAM_MODEL, NULL, has_rough_walls, NULL, "d_s",
      "the rough walls' glued disks' diameter", UNNAMED},
-    {"walls_hold", "walls.hold", NULL, BG_PARAM_REAL, AT(walls_hold), 100, 0, INFINITY,
+    {"walls_hold", "walls.hold", NULL, BG_PARAM_REAL, AT(walls_hold), BG_WALLS_HOLD, 0, INFINITY,
      OPEN_HI | BG_PARAM_MODEL, NULL, has_wall_drive, NULL, "tau_e",
      "the time a driven top wall holds still from the start", UNNAMED},
     {"walls_spacing", "walls.spacing", NULL, BG_PARAM_REAL, AT(walls_spacing), 0, 0, 20,
@@ -405,8 +405,13 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
              "inertial, finite Q, no cohesion): give dt as a number");
     if (p->walls != BG_WALLS_NONE && bg_walls_check(p, msg, len) != BG_OK)
         return BG_EINVAL;
-    if (p->walls == BG_WALLS_NONE && bg_walls_unused(p, msg, len) != BG_OK)
-        return BG_EINVAL;
+    for (int k = 0; p->walls == BG_WALLS_NONE && k < bg_nparameters; k++) {
+        /* a walls option without walls: each row's default says what is unset */
+        const bg_parameter *r = &bg_parameters[k];
+        if (!strncmp(r->option, "walls.", 6) && r->offset != offsetof(bg_params, walls)
+            && bg_parameter_get(p, k) != r->fallback)
+            FAIL("%s without walls.kind: give kind = \"flat\" or \"rough\"", r->option);
+    }
     if (p->gravity_g == 0.0 && p->gravity_angle != 0.0)
         FAIL("gravity.angle = %g without gravity.g: give g (the acceleration), or leave "
              "gravity out", p->gravity_angle);

@@ -37,7 +37,7 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
                  p->walls_spacing, d_min);
     }
     const int driven = p->walls_pressure > 0.0 || p->walls_shear_stress > 0.0;
-    if (!driven && (p->walls_time > 0.0 || p->walls_mass > 0.0 || p->walls_hold != 100.0))
+    if (!driven && (p->walls_time > 0.0 || p->walls_mass > 0.0 || p->walls_hold != BG_WALLS_HOLD))
         FAIL("walls.%s without walls.pressure or walls.shear_stress: it is the driven top "
              "wall's, and this one is not driven", p->walls_time > 0.0 ? "time"
              : p->walls_mass > 0.0 ? "mass" : "hold");
@@ -48,22 +48,6 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
         FAIL("walls.shear_stress = %g with walls.velocity = %g: give one (the stress drives "
              "the wall's velocity, or the velocity is imposed)", p->walls_shear_stress,
              p->walls_velocity);
-    return BG_OK;
-}
-
-bg_status bg_walls_unused(const bg_params *p, char *msg, size_t len)
-{
-    const struct { const char *option; double value, fallback; } options[] = {
-        {"velocity", p->walls_velocity, 0}, {"pressure", p->walls_pressure, 0},
-        {"shear_stress", p->walls_shear_stress, 0}, {"time", p->walls_time, 0},
-        {"mass", p->walls_mass, 0}, {"diameter", p->walls_diameter, 1},
-        {"spacing", p->walls_spacing, 0}, {"hold", p->walls_hold, 100},
-        {"top", p->walls_top, BG_TOP_WALL},
-    };
-    for (size_t k = 0; k < sizeof options / sizeof *options; k++)
-        if (options[k].value != options[k].fallback)
-            FAIL("walls.%s without walls.kind: give kind = \"flat\" or \"rough\"",
-                 options[k].option);
     return BG_OK;
 }
 
@@ -169,11 +153,11 @@ static void flat_contact(const bg_system *s, int i, int top, double yw, double s
 
 /* The contacts of disk i with the rough wall whose glued disks sit at
  * x0 + k a, height yw. */
-static void rough_contacts(const bg_system *s, int i, int top, double x0, double yw,
+static void rough_contacts(const bg_system *s, int i, int top, double x0, double yw, double a,
                            double dvx, double dvy,
                            void (*visit)(void *ctx, const bg_wall_contact *w), void *ctx)
 {
-    const double a = bg_walls_spacing(s), rw = 0.5 * s->params.walls_diameter;
+    const double rw = 0.5 * s->params.walls_diameter;
     const double dij = s->rad[i] + rw, dy = s->y[i] - yw;
     if (!(fabs(dy) < dij))
         return;
@@ -198,12 +182,13 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
 {
     const int rough = s->params.walls == BG_WALLS_ROUGH;
     const int top = s->params.walls_top == BG_TOP_WALL;
+    const double a = rough ? bg_walls_spacing(s) : 0.0;  /* once, not per disk */
     for (int i = 0; i < s->N; i++) {
         const double r = s->rad[i], y = s->y[i];
         const double near = r + (rough ? 0.5 * s->params.walls_diameter : 0.0);
         if (y - s->wall_floor < near) {
             if (rough)
-                rough_contacts(s, i, 0, 0.0, s->wall_floor, vx[i], vy[i], visit, ctx);
+                rough_contacts(s, i, 0, 0.0, s->wall_floor, a, vx[i], vy[i], visit, ctx);
             else
                 flat_contact(s, i, 0, s->wall_floor, 1.0, vx[i], vy[i], visit, ctx);
         }
@@ -212,7 +197,7 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
         if (top && s->wall_y - y < near) {
             const double dvx = vx[i] - s->wall_u, dvy = vy[i] - s->wall_v;
             if (rough)
-                rough_contacts(s, i, 1, s->wall_x, s->wall_y, dvx, dvy, visit, ctx);
+                rough_contacts(s, i, 1, s->wall_x, s->wall_y, a, dvx, dvy, visit, ctx);
             else
                 flat_contact(s, i, 1, s->wall_y, -1.0, dvx, dvy, visit, ctx);
         }

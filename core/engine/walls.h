@@ -64,12 +64,10 @@
 #include "system_impl.h"
 
 #define BG_WALLS_TIME 10.0  /* tau_e: the top wall's damping time by default */
+#define BG_WALLS_HOLD 100.0 /* tau_e: how long a driven top wall holds still by default */
 
 /* The top wall's damping time: walls_time, or BG_WALLS_TIME. */
 double bg_walls_time(const bg_params *p);
-
-/* BG_EINVAL, naming it, where a walls option is set without walls. */
-bg_status bg_walls_unused(const bg_params *p, char *msg, size_t len);
 
 /* What relates the walls' parameters to the others, as bg_params_check
  * (params.c) calls it: BG_EINVAL with a message naming the problem. */
