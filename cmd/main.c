@@ -68,7 +68,8 @@ static void usage(FILE *f)
             "process may use); results are the same for any T.\n"
             "plot draws the reference's figures from a results directory (PNG and\n"
             "SVG, by gnuplot), into RESULTS/figures unless -o DIR is given; of a\n"
-            "profile's CSV (bagnold.profile's), its velocity, phi, mu and I.\n"
+            "profile's CSV or HDF5 file (bagnold.profile's), its velocity, phi,\n"
+            "mu and I.\n"
             "table prints a results directory's points (or --runs) as CSV, as its\n"
             "summary.csv and runs.csv hold them (pandas.read_csv reads either).\n"
             "export writes a trajectory (measure{dump = ...}), snapshot or run\n"
@@ -340,10 +341,11 @@ static int parse_command(command *c)
     }
     /* bagnold TOOL ARGS... is bagnold run -e 'require("bagnold.MODULE").main(...)' ARGS...
      * (plot's module is bagnold.figures, the reference's figures, or for a
-     * profile's CSV bagnold.profile; no tail call, which would take the
+     * profile's CSV or file bagnold.profile; no tail call, which would take the
      * tool's chunk off the stack that names its errors) */
     static const struct { const char *name, *code, *chunk; } tools[] = {
-        {"plot", "if tostring((...)):match('%.csv$') then require('bagnold.profile').main(...) "
+        {"plot", "if tostring((...)):match('%.csv$') or tostring((...)):match('%.h5$') then "
+                 "require('bagnold.profile').main(...) "
                  "else require('bagnold.figures').main(...) end", "=(bagnold plot)"},
         {"table", "require('bagnold.table').main(...)", "=(bagnold table)"},
         {"export", "require('bagnold.export').main(...)", "=(bagnold export)"},

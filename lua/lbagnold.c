@@ -14,6 +14,7 @@
 #include "llayers.h"
 #include "loscillate.h"
 #include "lparallel.h"
+#include "lprofile.h"
 #include "lstore.h"
 #include "lsystem.h"
 #include "options.h"
@@ -260,6 +261,7 @@ int luaopen_bagnold(lua_State *L)
     luaL_newlib(L, functions);
     bg_lua_open_average(L);
     bg_lua_open_store(L);
+    bg_lua_open_profile(L);
     bg_lua_open_parallel(L);
     bg_lua_open_fit(L);
     lua_pushliteral(L, BG_VERSION);

@@ -844,6 +844,24 @@ static int l_diameters(lua_State *L)
     return 1;
 }
 
+/* sys:spins(): the angular velocities by disk, with friction; nil without
+ * (the disks do not turn) */
+static int l_spins(lua_State *L)
+{
+    bg_system *s = bg_lua_check_system(L, 1);
+    double *w = lua_newuserdatauv(L, (size_t)bg_system_N(s) * sizeof *w, 0);  /* freed by GC */
+    if (!bg_system_spins(s, w)) {
+        lua_pushnil(L);
+        return 1;
+    }
+    lua_createtable(L, bg_system_N(s), 0);
+    for (int i = 0; i < bg_system_N(s); i++) {
+        lua_pushnumber(L, w[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    return 1;
+}
+
 static int l_copy(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -879,6 +897,7 @@ static const luaL_Reg methods[] = {
     {"positions", l_positions},
     {"velocities", l_velocities},
     {"diameters", l_diameters},
+    {"spins", l_spins},
     {"copy", l_copy},
     {"save", l_save},
     {"picture", l_picture},

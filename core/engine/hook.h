@@ -20,10 +20,13 @@ typedef enum bg_hook_point {
 } bg_hook_point;
 
 /* What the pass before BG_HOOK_DRIFT did (the other points: zeros); at
- * BG_HOOK_FORCES, the velocities the force loop saw (a dashpot's). */
+ * BG_HOOK_FORCES, the velocities the force loop saw (a dashpot's), and
+ * whether it moved friction's springs: dt in a step's evaluation, 0 where
+ * it only read them (friction.h). */
 typedef struct bg_hook_call {
     int kick, drift;
     const double *vx, *vy;
+    double advance;
 } bg_hook_call;
 
 typedef struct bg_hook {

@@ -110,6 +110,7 @@ void bg_system_destroy(bg_system *s)
         return;
     free(s->arrays);
     bg_friction_free(s);
+    bg_walls_springs_free(s);
     bg_neighbors_free(&s->nb);
     bg_forces_free(s);
     free(s);
@@ -191,6 +192,8 @@ static bg_status finish(bg_system *s, const bg_params *p, double strain, char *m
                  s->box.L, 3.0 * (d_max + p->skin));
     if (st == BG_OK)
         st = bg_friction_setup(s);
+    if (st == BG_OK)
+        st = bg_walls_springs_setup(s);
     if (st == BG_OK)
         st = bg_step_rebuild(s);
     if (st == BG_OK)
@@ -328,7 +331,9 @@ bg_status bg_system_copy(const bg_system *s, bg_system **out)
 #define KEEP(a) c->a = tmp.a; memcpy(c->a, s->a, (size_t)s->N * sizeof *c->a);
     FOR_EACH_ARRAY(KEEP)
 #undef KEEP
-    if (bg_friction_copy(c, s) != BG_OK) {
+    /* both, each first forgetting s's block that *c = *s gave c */
+    const bg_status spins = bg_friction_copy(c, s), springs = bg_walls_springs_copy(c, s);
+    if (spins != BG_OK || springs != BG_OK) {
         memset(&c->nb, 0, sizeof c->nb);
         bg_system_destroy(c);
         return BG_ENOMEM;
@@ -518,6 +523,8 @@ void bg_system_get_state(const bg_system *s, bg_state *st)
         .image = s->nb.image, .contact = s->nb.contact, .since = s->nb.since,
         .w = s->w, .aw = s->aw, .xi_x = s->nb.xi_x, .xi_y = s->nb.xi_y, .slip = s->nb.slip,
         .roll = s->params.friction_rolling > 0 ? s->nb.roll : NULL,
+        .wall_key = s->wall_key, .wall_xi_x = s->wall_xi_x, .wall_xi_y = s->wall_xi_y,
+        .wall_slip = s->wall_slip,
         .events = s->events, .rng = s->rng,
     };
 }
@@ -625,6 +632,18 @@ static int state_is_consistent(const bg_state *st, char *msg, size_t len)
                           && all_finite(st->slip, st->npairs)
                           && (!st->roll || all_finite(st->roll, st->npairs))),
             "a spin, angular acceleration or tangential spring is not finite");
+    const int wall_springs = friction && st->params.walls != BG_WALLS_NONE;
+    const int64_t places = (int64_t)N * BG_WALL_SPRINGS;
+    REQUIRE(!wall_springs == !st->wall_key && !wall_springs == !st->wall_xi_x
+            && !wall_springs == !st->wall_xi_y,
+            "walls with friction mu = %g, but the state %s the walls' tangential springs",
+            st->params.friction_mu, wall_springs ? "lacks" : "holds");
+    REQUIRE(!wall_springs || (all_finite(st->wall_xi_x, places)
+                              && all_finite(st->wall_xi_y, places) && isfinite(st->wall_slip)),
+            "a wall's tangential spring is not finite");
+    for (int64_t k = 0; wall_springs && k < places; k++)
+        REQUIRE(st->wall_key[k] >= -1, "wall spring %lld: key %d is not a wall's", (long long)k,
+                (int)st->wall_key[k]);
     REQUIRE(st->events.starts >= 0 && st->events.ends >= 0 && st->events.durations >= 0
             && isfinite(st->events.duration_sum), "the contact event counters are invalid");
 #undef REQUIRE
@@ -710,7 +729,7 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
         bg_system_destroy(s);
         return stt;
     }
-    if (bg_friction_setup(s) != BG_OK) {
+    if (bg_friction_setup(s) != BG_OK || bg_walls_springs_setup(s) != BG_OK) {
         snprintf(msg, len, "out of memory for the disks' spins");
         bg_system_destroy(s);
         return BG_ENOMEM;
@@ -734,6 +753,13 @@ bg_status bg_system_create_from_state(const bg_state *st, bg_system **out, char 
             memcpy(nb->roll, st->roll, np * sizeof *nb->roll);
         else
             memset(nb->roll, 0, np * sizeof *nb->roll);
+    }
+    if (s->wall_springs) {  /* the walls' springs, by id (walls.h) */
+        const size_t places = (size_t)N * BG_WALL_SPRINGS;
+        memcpy(s->wall_key, st->wall_key, places * sizeof *s->wall_key);
+        memcpy(s->wall_xi_x, st->wall_xi_x, places * sizeof *s->wall_xi_x);
+        memcpy(s->wall_xi_y, st->wall_xi_y, places * sizeof *s->wall_xi_y);
+        s->wall_slip = st->wall_slip;
     }
     nb->npairs = np;
     bg_neighbors_pack(nb, s->rad);

@@ -58,6 +58,14 @@ struct bg_system {
     double *tq;              /* torques (scratch of a step) */
     double *inv_inertia;     /* 1/I, I = m r^2 / 2 */
     void *spin;              /* the block that holds the five above (friction.c) */
+    /* friction's springs with the walls (walls.h), with both only (NULL
+     * without): by original index, BG_WALL_SPRINGS each, their keys and
+     * elongations, which a step found (scratch), and the last step's slide loss */
+    int32_t *wall_key;
+    double *wall_xi_x, *wall_xi_y;
+    uint8_t *wall_held;
+    double wall_slip;
+    void *wall_springs;      /* the block that holds the four above (walls.c) */
     int32_t *scratch;        /* N ints, for reordering */
     double *spare;           /* N doubles, for reordering */
     void *arrays;            /* the block that holds the arrays above (system.c) */
@@ -101,6 +109,10 @@ typedef struct bg_state {
     const double *xi_x, *xi_y, *slip;              /* npairs each */
     const double *roll;  /* npairs, with rolling resistance only (NULL: none, or a file
                           * from before it) */
+    /* the walls' springs, with walls and friction only (NULL: none; walls.h) */
+    const int32_t *wall_key;                       /* N BG_WALL_SPRINGS each, by id */
+    const double *wall_xi_x, *wall_xi_y;
+    double wall_slip;
     bg_events events;
     bg_rng rng;
 } bg_state;

@@ -247,7 +247,8 @@ bg_status bg_verlet(bg_system *s, int64_t nsteps)
         if (st != BG_OK)
             return st;
         bg_forces_compute(s, s->vpx, s->vpy, s->dt);
-        st = bg_hooks_run(s, BG_HOOK_FORCES, &(bg_hook_call){.vx = s->vpx, .vy = s->vpy});
+        st = bg_hooks_run(s, BG_HOOK_FORCES,
+                          &(bg_hook_call){.vx = s->vpx, .vy = s->vpy, .advance = s->dt});
         if (st != BG_OK)
             return st;
     }

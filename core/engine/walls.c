@@ -4,6 +4,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "friction.h"
 #include "rng.h"
 
 #define FAIL(...) return (snprintf(msg, len, __VA_ARGS__), BG_EINVAL)
@@ -17,9 +20,13 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
     if (p->pressure > 0.0)
         FAIL("walls with pressure = %g: the box's barostat and walls do not go together; "
              "walls.pressure sets the top wall's normal stress", p->pressure);
-    if (p->friction_mu > 0.0)
-        FAIL("walls with friction are not implemented: a disk's contact with a wall has no "
-             "tangential spring yet (a rough wall's glued disks give the flow its grip)");
+    if (p->friction_mu > 0.0 && p->friction_rolling > 0.0)
+        FAIL("walls with friction.rolling = %g are not implemented: a disk's contact with a "
+             "wall has the tangential spring, not yet the rolling one", p->friction_rolling);
+    if (p->friction_mu > 0.0 && bg_tangential_laws[p->friction_tangential].follows_overlap)
+        FAIL("walls with friction.tangential = \"%s\" are not implemented: a disk's contact "
+             "with a wall has the linear spring only",
+             bg_tangential_laws[p->friction_tangential].name);
     if (p->dynamics != BG_INERTIAL)
         FAIL("walls need inertial dynamics: a massless disk has no momentum for a wall to "
              "turn back");
@@ -49,6 +56,59 @@ bg_status bg_walls_check(const bg_params *p, char *msg, size_t len)
              "the wall's velocity, or the velocity is imposed)", p->walls_shear_stress,
              p->walls_velocity);
     return BG_OK;
+}
+
+/* the springs' block: keys, elongations x and y, and the held flags */
+static size_t springs_bytes(int N)
+{
+    const size_t n = (size_t)N * BG_WALL_SPRINGS;
+    return n * (sizeof(int32_t) + 2 * sizeof(double) + sizeof(uint8_t));
+}
+
+static void place_springs(bg_system *s, void *block)
+{
+    const size_t n = (size_t)s->N * BG_WALL_SPRINGS;
+    s->wall_springs = block;
+    s->wall_xi_x = block;
+    s->wall_xi_y = s->wall_xi_x + n;
+    s->wall_key = (int32_t *)(s->wall_xi_y + n);
+    s->wall_held = (uint8_t *)(s->wall_key + n);
+}
+
+bg_status bg_walls_springs_setup(bg_system *s)
+{
+    if (s->params.walls == BG_WALLS_NONE || s->params.friction_mu == 0.0 || s->wall_springs)
+        return BG_OK;
+    void *block = calloc(1, springs_bytes(s->N));
+    if (!block)
+        return BG_ENOMEM;
+    place_springs(s, block);
+    for (size_t k = 0; k < (size_t)s->N * BG_WALL_SPRINGS; k++)
+        s->wall_key[k] = -1;
+    s->wall_slip = 0.0;
+    return BG_OK;
+}
+
+bg_status bg_walls_springs_copy(bg_system *c, const bg_system *s)
+{
+    c->wall_springs = NULL;
+    c->wall_key = NULL;
+    c->wall_xi_x = c->wall_xi_y = NULL;
+    c->wall_held = NULL;
+    if (!s->wall_springs)
+        return BG_OK;
+    void *block = malloc(springs_bytes(s->N));
+    if (!block)
+        return BG_ENOMEM;
+    memcpy(block, s->wall_springs, springs_bytes(s->N));
+    place_springs(c, block);
+    return BG_OK;
+}
+
+void bg_walls_springs_free(bg_system *s)
+{
+    free(s->wall_springs);
+    s->wall_springs = NULL;
 }
 
 double bg_walls_time(const bg_params *p)
@@ -122,6 +182,26 @@ double bg_walls_spacing(const bg_system *s)
     return s->box.L / floor(s->box.L / a);
 }
 
+/* Contact w's spring (key: bg_wall_key), as the last step left it: its
+ * place among disk w->i's, -1 where it has none, and its force. */
+static void spring_of(const bg_system *s, bg_wall_contact *w, int32_t key)
+{
+    w->key = key;
+    w->spring = -1;
+    w->ks = w->stx = w->sty = 0.0;
+    if (!s->wall_key)
+        return;
+    w->ks = bg_friction_stiffness(s->ktan, 1.0 / w->dij);
+    const int32_t base = s->id[w->i] * BG_WALL_SPRINGS;
+    for (int q = 0; q < BG_WALL_SPRINGS; q++)
+        if (s->wall_key[base + q] == key) {
+            w->spring = base + q;
+            w->stx = -w->ks * s->wall_xi_x[base + q];
+            w->sty = -w->ks * s->wall_xi_y[base + q];
+            return;
+        }
+}
+
 /* Disk i's contact with the flat wall at height yw (side +1: the disk
  * above it, -1: below; top: whether it is the top wall or lid), the
  * relative velocity (dvx, dvy), to visit. The normal is the wall's
@@ -148,13 +228,14 @@ static void flat_contact(const bg_system *s, int i, int top, double yw, double s
     c->ftx = c->fty = 0.0;
     if (s->kt != 0.0)
         bg_contact_tangential(c, s->kt, dvx, dvy);
+    spring_of(s, &w, bg_wall_key(top, -1));
     visit(ctx, &w);
 }
 
-/* The contacts of disk i with the rough wall whose glued disks sit at
+/* The contacts of disk i with the rough wall whose n glued disks sit at
  * x0 + k a, height yw. */
 static void rough_contacts(const bg_system *s, int i, int top, double x0, double yw, double a,
-                           double dvx, double dvy,
+                           int32_t n, double dvx, double dvy,
                            void (*visit)(void *ctx, const bg_wall_contact *w), void *ctx)
 {
     const double rw = 0.5 * s->params.walls_diameter;
@@ -173,6 +254,8 @@ static void rough_contacts(const bg_system *s, int i, int top, double x0, double
                               s->kt, s->params.cohesion, s->params.alpha == 2.0);
         w.bx = -0.5 * w.c.r * w.c.nx;
         w.by = -0.5 * w.c.r * w.c.ny;
+        const int32_t glued = (int32_t)(k - n * floor(k / n));  /* k mod n: the row's period */
+        spring_of(s, &w, bg_wall_key(top, glued));
         visit(ctx, &w);
     }
 }
@@ -183,12 +266,13 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
     const int rough = s->params.walls == BG_WALLS_ROUGH;
     const int top = s->params.walls_top == BG_TOP_WALL;
     const double a = rough ? bg_walls_spacing(s) : 0.0;  /* once, not per disk */
+    const int32_t n = rough ? (int32_t)lround(s->box.L / a) : 0;
     for (int i = 0; i < s->N; i++) {
         const double r = s->rad[i], y = s->y[i];
         const double near = r + (rough ? 0.5 * s->params.walls_diameter : 0.0);
         if (y - s->wall_floor < near) {
             if (rough)
-                rough_contacts(s, i, 0, 0.0, s->wall_floor, a, vx[i], vy[i], visit, ctx);
+                rough_contacts(s, i, 0, 0.0, s->wall_floor, a, n, vx[i], vy[i], visit, ctx);
             else
                 flat_contact(s, i, 0, s->wall_floor, 1.0, vx[i], vy[i], visit, ctx);
         }
@@ -197,7 +281,7 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
         if (top && s->wall_y - y < near) {
             const double dvx = vx[i] - s->wall_u, dvy = vy[i] - s->wall_v;
             if (rough)
-                rough_contacts(s, i, 1, s->wall_x, s->wall_y, a, dvx, dvy, visit, ctx);
+                rough_contacts(s, i, 1, s->wall_x, s->wall_y, a, n, dvx, dvy, visit, ctx);
             else
                 flat_contact(s, i, 1, s->wall_y, -1.0, dvx, dvy, visit, ctx);
         }
@@ -207,28 +291,103 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
 /* the forces hook: each contact's force on its disk, and the top wall's sum */
 typedef struct wall_load {
     bg_system *s;
+    const bg_hook_call *call;
     double fx, fy;  /* on the top wall */
+    double slip;    /* the springs' slide loss in this step */
+    int crowded;    /* a disk with more springs than places (-1: none) */
 } wall_load;
 
-static void push_disk(void *ctx, const bg_wall_contact *w)
+/* A step's evaluation moves contact w's spring (friction.h) with the
+ * slide of the disk's contact point over the step, the mean of its
+ * velocity and spin now and predicted, and holds it to the Coulomb limit;
+ * a new contact takes a free place. */
+static void move_spring(wall_load *p, bg_wall_contact *w)
+{
+    bg_system *s = p->s;
+    const int i = w->i;
+    if (w->spring < 0) {
+        const int32_t base = s->id[i] * BG_WALL_SPRINGS;
+        for (int q = 0; q < BG_WALL_SPRINGS && w->spring < 0; q++)
+            if (s->wall_key[base + q] < 0)
+                w->spring = base + q;
+        if (w->spring < 0) {
+            p->crowded = i;
+            return;
+        }
+        s->wall_key[w->spring] = w->key;
+        s->wall_xi_x[w->spring] = s->wall_xi_y[w->spring] = 0.0;
+    }
+    const double u = w->top && s->params.walls_top == BG_TOP_WALL ? s->wall_u : 0.0;
+    const double *vx = p->call->vx, *vy = p->call->vy;
+    const double spin = 0.5 * s->rad[i] * (s->w[i] + s->wp[i]);
+    const double nx = w->c.nx, ny = w->c.ny;
+    const double vcx = 0.5 * (vx[i] + s->vx[i]) - u + spin * ny;  /* - r w t_hat */
+    const double vcy = 0.5 * (vy[i] + s->vy[i]) - spin * nx;
+    p->slip += bg_friction_spring(nx, ny, w->c.fel + w->c.fdis, w->ks, s->mu, vcx, vcy,
+                                  p->call->advance, &s->wall_xi_x[w->spring],
+                                  &s->wall_xi_y[w->spring], &w->stx, &w->sty);
+    s->wall_held[w->spring] = 1;
+}
+
+static void push_disk(void *ctx, const bg_wall_contact *contact)
 {
     wall_load *p = ctx;
+    bg_system *s = p->s;
+    bg_wall_contact w = *contact;
+    if (s->wall_key && p->call->advance > 0.0)
+        move_spring(p, &w);
     double fx, fy;
-    bg_wall_force(w, &fx, &fy);
-    p->s->fx[w->i] += fx;
-    p->s->fy[w->i] += fy;
-    if (w->top) {
+    bg_wall_force(&w, &fx, &fy);
+    s->fx[w.i] += fx;
+    s->fy[w.i] += fy;
+    if (s->tq)  /* the spring's torque on the disk, its contact point at -r n */
+        s->tq[w.i] -= s->rad[w.i] * bg_friction_lever(w.c.nx, w.c.ny, w.stx, w.sty);
+    if (w.top) {
         p->fx -= fx;
         p->fy -= fy;
     }
 }
 
+/* After a step's evaluation: the springs no contact held any more let go,
+ * the energy they held lost in this step (friction.h). */
+static double release_springs(bg_system *s)
+{
+    double lost = 0.0;
+    const double rw = 0.5 * s->params.walls_diameter;
+    for (int i = 0; i < s->N; i++) {
+        const int32_t base = s->id[i] * BG_WALL_SPRINGS;
+        for (int32_t k = base; k < base + BG_WALL_SPRINGS; k++) {
+            if (s->wall_key[k] < 0 || s->wall_held[k])
+                continue;
+            const double d = s->wall_key[k] < 2 ? 2.0 * s->rad[i] : s->rad[i] + rw;
+            const double x = s->wall_xi_x[k], y = s->wall_xi_y[k];
+            lost += 0.5 * bg_friction_stiffness(s->ktan, 1.0 / d) * (x * x + y * y);
+            s->wall_key[k] = -1;
+            s->wall_xi_x[k] = s->wall_xi_y[k] = 0.0;
+        }
+    }
+    return lost;
+}
+
 static bg_status forces(bg_system *s, const bg_hook_call *c)
 {
-    wall_load p = {s, 0.0, 0.0};
+    wall_load p = {s, c, 0.0, 0.0, 0.0, -1};
+    const int moving = s->wall_key && c->advance > 0.0;
+    if (moving)
+        memset(s->wall_held, 0, (size_t)s->N * BG_WALL_SPRINGS);
     bg_walls_each(s, c->vx, c->vy, push_disk, &p);
     s->wall_fx = p.fx;
     s->wall_fy = p.fy;
+    if (!moving)
+        return BG_OK;
+    s->wall_slip = p.slip + release_springs(s);
+    if (p.crowded >= 0) {
+        snprintf(s->error, sizeof s->error, "disk %d touches more than %d glued disks or walls "
+                 "at once, the places its tangential springs have (a rough wall's glued disks "
+                 "far smaller than the disks: a larger walls.diameter)", s->id[p.crowded],
+                 BG_WALL_SPRINGS);
+        return BG_EUNSTABLE;
+    }
     return BG_OK;
 }
 
@@ -281,7 +440,9 @@ static bg_status motion(bg_system *s, const bg_hook_call *c)
         s->wall_v = held ? 0.0
                          : s->wall_v + dt * ((s->wall_fy - p->walls_pressure * L) / M
                                              - s->wall_v / bg_walls_time(p));
-    s->wall_x = fmod(s->wall_x + s->wall_u * s->dt, bg_walls_spacing(s));
+    /* modulo L, the row's period, not the spacing: glued disk k stays k, and
+     * a spring keeps its key (walls.h) */
+    s->wall_x = fmod(s->wall_x + s->wall_u * s->dt, L);
     s->wall_y += s->wall_v * s->dt;
     if (s->wall_v != 0.0)
         s->params.phi = s->area / (L * (s->wall_y - s->wall_floor));
@@ -307,24 +468,29 @@ typedef struct walls_sample {
     bg_sample *o;
 } walls_sample;
 
-void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis)
+void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis, bg_tensor *tan)
 {
     double fx, fy;
     bg_wall_force(w, &fx, &fy);
     const double fex = w->c.fel * w->c.nx, fey = w->c.fel * w->c.ny;
+    const double fdx = fx - fex - w->stx, fdy = fy - fey - w->sty;
     el->xx -= w->bx * fex;
     el->xy -= w->by * fex;
     el->yy -= w->by * fey;
-    dis->xx -= w->bx * (fx - fex);
-    dis->xy -= w->by * (fx - fex);
-    dis->yy -= w->by * (fy - fey);
+    dis->xx -= w->bx * fdx;
+    dis->xy -= w->by * fdx;
+    dis->yy -= w->by * fdy;
+    tan->xx -= w->bx * w->stx;
+    tan->xy -= w->by * w->stx;
+    tan->yy -= w->by * w->sty;
 }
 
 static void add_to_sample(void *ctx, const bg_wall_contact *w)
 {
     const walls_sample *p = ctx;
     bg_sample *o = p->o;
-    bg_wall_shares(w, &o->el, &o->dis);
+    bg_wall_shares(w, &o->el, &o->dis, &o->tan);
+    o->E_tan += 0.5 * (w->stx * w->stx + w->sty * w->sty) / (w->ks > 0.0 ? w->ks : 1.0);
     const double alpha = p->s->params.alpha;
     o->E_el += w->energy_share * bg_elastic_energy(alpha, w->c.xi, w->dij, p->s->params.cohesion,
                                                    alpha == 2.0);
@@ -336,13 +502,17 @@ void bg_walls_observe(const bg_system *s, bg_sample *out)
     const double L2 = s->box.L * s->box.L;
     bg_sample part = {0};
     bg_walls_each(s, s->vx, s->vy, add_to_sample, &(walls_sample){s, &part});
-    bg_tensor *to[] = {&out->el, &out->dis, &out->total, &out->total};
-    const bg_tensor from[] = {part.el, part.dis, part.el, part.dis};
-    for (int k = 0; k < 4; k++) {
+    bg_tensor *to[] = {&out->el, &out->dis, &out->tan, &out->total, &out->total, &out->total};
+    const bg_tensor from[] = {part.el, part.dis, part.tan, part.el, part.dis, part.tan};
+    for (int k = 0; k < 6; k++) {
         to[k]->xx += from[k].xx / L2;
         to[k]->xy += from[k].xy / L2;
         to[k]->yy += from[k].yy / L2;
     }
-    out->E_el += part.E_el;
-    out->D += part.D;
+    /* the springs' energy in E_el and their slide loss in D, as the pairs' (stress.c) */
+    const double slide = s->wall_key && s->dt > 0.0 ? s->wall_slip / s->dt : 0.0;
+    out->E_tan += part.E_tan;
+    out->E_el += part.E_el + part.E_tan;
+    out->D_slide += slide;
+    out->D += part.D + slide;
 }

@@ -53,8 +53,19 @@
  * disk that goes through a wall (its centre past a rough wall's row, or a
  * radius past a flat wall's plane) stops the run with an error naming it.
  *
- * Friction between a disk and a wall would need a spring per such contact
- * in the state; it is refused until then (bg_walls_check). */
+ * With friction (friction.h) a disk's contact with a wall has the pairs'
+ * tangential spring too, with their mu and stiffness k_t = kt k_e / d^2
+ * (d the diameter the normal law sees: 2 r at a flat wall, r + d_w / 2 at
+ * a glued disk), moved by the slide of the disk's contact point against
+ * the wall, v_c = v - U - r w t_hat (U the wall's velocity; a wall and its
+ * glued disks do not turn), and its torque -r (n x f_t) on the disk. A
+ * disk sliding on a flat wall ends rolling at 2/3 of its speed, whatever
+ * mu (the test). The springs are kept by the disk's original index, so a
+ * reordering leaves them, BG_WALL_SPRINGS per disk, each keyed by the
+ * wall and glued disk it holds on to: bg_wall_key. A contact that opens
+ * lets its spring go, and the energy it held, with the Coulomb limit's,
+ * is the step's slide loss (wall_slip, in D_slide as the pairs' are). The
+ * linear spring only, without rolling resistance (bg_walls_check). */
 #ifndef BG_WALLS_H
 #define BG_WALLS_H
 
@@ -65,6 +76,21 @@
 
 #define BG_WALLS_TIME 10.0  /* tau_e: the top wall's damping time by default */
 #define BG_WALLS_HOLD 100.0 /* tau_e: how long a driven top wall holds still by default */
+#define BG_WALL_SPRINGS 4   /* per disk: its tangential springs with walls, at most */
+
+/* The key of a contact's spring: the flat wall (0 bottom, 1 top or lid),
+ * or glued disk k of the bottom (2 + 2 k) or top (3 + 2 k) rough wall;
+ * -1 an empty place. */
+static inline int32_t bg_wall_key(int top, int32_t glued)
+{
+    return glued < 0 ? top : 2 + 2 * glued + top;
+}
+
+/* Gives s its wall springs (none, by key -1), when it has walls and
+ * friction; their copy for a copy c of s; and their freeing (NULL-safe). */
+bg_status bg_walls_springs_setup(bg_system *s);
+bg_status bg_walls_springs_copy(bg_system *c, const bg_system *s);
+void bg_walls_springs_free(bg_system *s);
 
 /* The top wall's damping time: walls_time, or BG_WALLS_TIME. */
 double bg_walls_time(const bg_params *p);
@@ -106,13 +132,17 @@ double bg_walls_spacing(const bg_system *s);
 /* A disk's contact with a wall: which wall (0 bottom, 1 top), the contact
  * as the law evaluates it (n from the wall into the disk), the branch
  * vector from the disk's centre to the contact point (-r/2 n), the relative
- * velocity, and whether its energy counts half (a flat wall's mirror). */
+ * velocity, whether its energy counts half (a flat wall's mirror), and
+ * with friction its spring's key, place (-1: none yet), stiffness and
+ * force (stx, sty), as the last step left it. */
 typedef struct bg_wall_contact {
     int i, top;
     bg_contact c;
     double bx, by, dvx, dvy;
     double dij;           /* the diameter the law saw: 2 r (flat), r + d_w / 2 (rough) */
     double energy_share;
+    int32_t key, spring;
+    double ks, stx, sty;
 } bg_wall_contact;
 
 /* Calls visit for each contact of a disk with a wall, the disks moving at
@@ -124,20 +154,21 @@ void bg_walls_each(const bg_system *s, const double *vx, const double *vy,
 static inline void bg_wall_force(const bg_wall_contact *w, double *fx, double *fy)
 {
     const double fn = w->c.fel + w->c.fdis;
-    *fx = fn * w->c.nx + w->c.ftx;
-    *fy = fn * w->c.ny + w->c.fty;
+    *fx = fn * w->c.nx + w->c.ftx + w->stx;
+    *fy = fn * w->c.ny + w->c.fty + w->sty;
 }
 
-/* Adds contact w's share of r (x) f to el and dis (the disk's half, as
- * the pairs' half each in stress.c: -b (x) f, b the branch to the
- * contact; xy is r_y f_x). */
-void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis);
+/* Adds contact w's share of r (x) f to el, dis and tan (the disk's half,
+ * as the pairs' half each in stress.c: -b (x) f, b the branch to the
+ * contact; xy is r_y f_x): the spring's in tan, as the pairs' are. */
+void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis, bg_tensor *tan);
 
 /* The walls' part of a sample's stresses (in total too), energy and
  * dissipation: each contact's branch times its force, per area L^2 as the
- * pairs' (a channel's own stress is its profile's, bg_observe_layers).
- * Their work and gravity's are not booked: a flow between walls has no
- * energy balance in a sample yet. */
+ * pairs' (a channel's own stress is its profile's, bg_observe_layers),
+ * and with friction their springs' energy and slide loss. Their work and
+ * gravity's are not booked: a flow between walls has no energy balance in
+ * a sample yet. */
 void bg_walls_observe(const bg_system *s, bg_sample *out);
 
 /* The hooks (hooks.c): the walls' forces, after the force loop; the top

@@ -76,7 +76,7 @@ static void wall_share(void *ctx, const bg_wall_contact *w)
     bg_layer *l = layer_at(c->b, c->s->y[w->i]);
     if (!l)
         return;
-    bg_wall_shares(w, &l->el, &l->dis);
+    bg_wall_shares(w, &l->el, &l->dis, &l->tan);
 }
 
 bg_status bg_observe_layers(const bg_system *s, int n, double y0, double y1, bg_layer *out)

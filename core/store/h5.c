@@ -8,6 +8,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "h5.h"
 #include "atomic_file.h"
+#include <bagnold/store.h>  /* bg_names_free */
 
 #include <errno.h>
 #include <fcntl.h>
@@ -953,4 +954,80 @@ hsize_t h5_length(h5_ctx *c, hid_t loc, const char *name)
     if (d >= 0)
         H5Dclose(d);
     return ok(c) ? n : 0;
+}
+
+/* the names under a group, their freeing (store.h), a name's check and a
+ * copy of groups (h5.h) */
+void bg_names_free(char **names, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(names[i]);
+    free(names);
+}
+
+static int add_name(h5_names *l, const char *name)
+{
+    if (l->n == l->cap) {
+        size_t cap = 2 * l->cap + 8;
+        char **p = realloc(l->names, cap * sizeof *p);
+        if (!p)
+            return -1;
+        l->names = p;
+        l->cap = cap;
+    }
+    if (!(l->names[l->n] = strdup(name)))
+        return -1;
+    l->n++;
+    return 0;
+}
+
+void h5_list(h5_ctx *c, hid_t loc, const char *parent, h5_names *l)
+{
+    if (c->status != BG_OK || !h5_exists(loc, parent))
+        return;
+    hid_t g = h5_group_open(c, loc, parent);
+    H5G_info_t info;
+    if (g >= 0 && H5Gget_info(g, &info) < 0)
+        h5_fail(c, BG_EFORMAT, "cannot list group '%s'", parent);
+    for (hsize_t k = 0; c->status == BG_OK && k < info.nlinks; k++) {
+        char name[256];
+        ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                                       H5P_DEFAULT);
+        if (n <= 0 || (size_t)n >= sizeof name)
+            h5_fail(c, BG_EFORMAT, "cannot read a name in group '%s'", parent);
+        else if (add_name(l, name) != 0)
+            h5_fail(c, BG_ENOMEM, "out of memory listing group '%s'", parent);
+    }
+    h5_group_close(g);
+}
+
+/* A name usable as an HDF5 link and a file name: no '/', not "." or "..". */
+int h5_valid_name(h5_ctx *c, const char *name)
+{
+    if (!name || !*name || strchr(name, '/') || !strcmp(name, ".") || !strcmp(name, "..")
+        || strlen(name) > 200)
+    {
+        h5_fail(c, BG_EINVAL, "'%s' is not a valid name (1 to 200 characters, no '/')",
+                name ? name : "(null)");
+        return 0;
+    }
+    return 1;
+}
+
+/* Copies every object under group `parent` of src into dst, except `skip`. */
+void h5_copy_groups(h5_ctx *c, hid_t src, hid_t dst, const char *parent, const char *skip)
+{
+    h5_names l = {0};
+    h5_list(c, src, parent, &l);
+    if (l.n > 0) {
+        hid_t from = h5_group_open(c, src, parent);
+        hid_t to = h5_group_create(c, dst, parent);
+        for (size_t i = 0; i < l.n && c->status == BG_OK; i++)
+            if (!skip || strcmp(l.names[i], skip))
+                if (H5Ocopy(from, l.names[i], to, l.names[i], H5P_DEFAULT, H5P_DEFAULT) < 0)
+                    h5_fail(c, BG_EIO, "cannot copy %s/%s", parent, l.names[i]);
+        h5_group_close(to);
+        h5_group_close(from);
+    }
+    bg_names_free(l.names, l.n);
 }

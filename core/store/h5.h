@@ -92,6 +92,20 @@ void h5_read(h5_ctx *c, hid_t loc, const char *name, hid_t type, int rank,
 /* The length of a one-dimensional dataset (0 after a failure). */
 hsize_t h5_length(h5_ctx *c, hid_t loc, const char *name);
 
+/* The names under group loc/parent, in HDF5's (alphabetical) order, added
+ * to l (free l.names with bg_names_free); none where there is no parent. */
+typedef struct h5_names {
+    char **names;
+    size_t n, cap;
+} h5_names;
+void h5_list(h5_ctx *c, hid_t loc, const char *parent, h5_names *l);
+/* Whether name is usable as an HDF5 link and a file name (no '/', not "."
+ * or "..", 1 to 200 characters); c failed, naming it, if not. */
+int h5_valid_name(h5_ctx *c, const char *name);
+/* Copies every object under group `parent` of src into dst, except `skip`
+ * (NULL: none). */
+void h5_copy_groups(h5_ctx *c, hid_t src, hid_t dst, const char *parent, const char *skip);
+
 /* Shared by the store's files (state.c): a system's snapshot (H5MD
  * and exact state, layout in store.h) written into or read from an open
  * file. The reader returns NULL after a failure. */

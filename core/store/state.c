@@ -17,6 +17,7 @@
 #include "h5.h"
 #include <bagnold/version.h>
 #include "system_impl.h"
+#include "walls.h"
 
 #define MAX_PAIRS_PER_DISK 64  /* a sanity bound for reading: ~2 are listed at jamming */
 
@@ -236,6 +237,13 @@ static void write_exact(h5_ctx *c, hid_t file, const char *name, const bg_system
 #undef W_SPIN
         if (st.roll)  /* rolling resistance's springs: a state without it as before */
             h5_write(c, g, "list_roll", H5T_NATIVE_DOUBLE, 1, &np, 0, st.roll);
+        if (st.wall_key) {  /* the walls' springs, by original index (walls.h) */
+            const hsize_t places = n * BG_WALL_SPRINGS;
+            h5_write(c, g, "wall_spring_key", H5T_NATIVE_INT32, 1, &places, 0, st.wall_key);
+            h5_write(c, g, "wall_spring_xi_x", H5T_NATIVE_DOUBLE, 1, &places, 0, st.wall_xi_x);
+            h5_write(c, g, "wall_spring_xi_y", H5T_NATIVE_DOUBLE, 1, &places, 0, st.wall_xi_y);
+            h5_attr_double(c, g, "wall_slip", st.wall_slip);
+        }
     }
     h5_group_close(g);
 }
@@ -419,12 +427,15 @@ static void read_state_arrays(h5_ctx *c, hid_t g, bg_state *st, size_t n, void *
     st->since = since;
 }
 
-/* A frictional state's spins and springs (datasets of group g) into a
- * block of their own, st pointed at them; NULL (and c failed) if not. */
+/* A frictional state's spins and springs, and with walls the walls'
+ * (datasets of group g), into a block of their own, st pointed at them;
+ * NULL (and c failed) if not. */
 static void *read_friction(h5_ctx *c, hid_t g, bg_state *st, size_t n)
 {
     const size_t np = (size_t)st->npairs;
-    double *d = malloc((2 * n + 4 * np + 1) * sizeof *d);
+    const size_t places = st->params.walls != BG_WALLS_NONE ? n * BG_WALL_SPRINGS : 0;
+    /* the keys' int32s in doubles' room, two to a double */
+    double *d = malloc((2 * n + 4 * np + 1 + 2 * places + (places + 1) / 2) * sizeof *d);
     if (!d) {
         h5_fail(c, BG_ENOMEM, "out of memory for the spins of %zu disks", n);
         return NULL;
@@ -443,6 +454,18 @@ static void *read_friction(h5_ctx *c, hid_t g, bg_state *st, size_t n)
     if (st->params.friction_rolling > 0) {
         h5_read(c, g, "list_roll", H5T_NATIVE_DOUBLE, 1, &hnp, at);
         st->roll = at;
+        at += np;
+    }
+    if (places) {  /* walls with friction came together: every such file has their springs */
+        const hsize_t hp = places;
+        h5_read(c, g, "wall_spring_xi_x", H5T_NATIVE_DOUBLE, 1, &hp, at);
+        st->wall_xi_x = at;
+        h5_read(c, g, "wall_spring_xi_y", H5T_NATIVE_DOUBLE, 1, &hp, at + places);
+        st->wall_xi_y = at + places;
+        int32_t *key = (int32_t *)(at + 2 * places);
+        h5_read(c, g, "wall_spring_key", H5T_NATIVE_INT32, 1, &hp, key);
+        st->wall_key = key;
+        st->wall_slip = h5_read_attr_double(c, g, "wall_slip");
     }
     return d;
 }
@@ -495,61 +518,12 @@ bg_system *h5_read_snapshot(h5_ctx *c, hid_t file, const char *name)
     return s;
 }
 
-/* Names of the groups under loc/parent, in HDF5's (alphabetical) order. */
-typedef struct name_list {
-    char **names;
-    size_t n, cap;
-} name_list;
-
-static int add_name(name_list *l, const char *name)
-{
-    if (l->n == l->cap) {
-        size_t cap = 2 * l->cap + 8;
-        char **p = realloc(l->names, cap * sizeof *p);
-        if (!p)
-            return -1;
-        l->names = p;
-        l->cap = cap;
-    }
-    if (!(l->names[l->n] = strdup(name)))
-        return -1;
-    l->n++;
-    return 0;
-}
-
-static void list_groups(h5_ctx *c, hid_t loc, const char *parent, name_list *l)
-{
-    if (c->status != BG_OK || !h5_exists(loc, parent))
-        return;
-    hid_t g = h5_group_open(c, loc, parent);
-    H5G_info_t info;
-    if (g >= 0 && H5Gget_info(g, &info) < 0)
-        h5_fail(c, BG_EFORMAT, "cannot list group '%s'", parent);
-    for (hsize_t k = 0; c->status == BG_OK && k < info.nlinks; k++) {
-        char name[256];
-        ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
-                                       H5P_DEFAULT);
-        if (n <= 0 || (size_t)n >= sizeof name)
-            h5_fail(c, BG_EFORMAT, "cannot read a name in group '%s'", parent);
-        else if (add_name(l, name) != 0)
-            h5_fail(c, BG_ENOMEM, "out of memory listing group '%s'", parent);
-    }
-    h5_group_close(g);
-}
-
-void bg_names_free(char **names, size_t n)
-{
-    for (size_t i = 0; i < n; i++)
-        free(names[i]);
-    free(names);
-}
-
 bg_status bg_snapshot_names(const char *path, char ***names, size_t *n, char *msg, size_t len)
 {
     h5_ctx c = {path, msg, len, BG_OK};
-    name_list l = {0};
+    h5_names l = {0};
     hid_t f = h5_open(&c, path);
-    list_groups(&c, f, "parameters", &l);
+    h5_list(&c, f, "parameters", &l);
     h5_close_file(f);
     if (c.status != BG_OK) {
         bg_names_free(l.names, l.n);
@@ -561,42 +535,11 @@ bg_status bg_snapshot_names(const char *path, char ***names, size_t *n, char *ms
     return c.status;
 }
 
-/* A name usable as an HDF5 link and a file name: no '/', not "." or "..". */
-static int valid_name(h5_ctx *c, const char *name)
-{
-    if (!name || !*name || strchr(name, '/') || !strcmp(name, ".") || !strcmp(name, "..")
-        || strlen(name) > 200)
-    {
-        h5_fail(c, BG_EINVAL, "'%s' is not a valid name (1 to 200 characters, no '/')",
-                name ? name : "(null)");
-        return 0;
-    }
-    return 1;
-}
-
-/* Copies every object under group `parent` of src into dst, except `skip`. */
-static void copy_groups(h5_ctx *c, hid_t src, hid_t dst, const char *parent, const char *skip)
-{
-    name_list l = {0};
-    list_groups(c, src, parent, &l);
-    if (l.n > 0) {
-        hid_t from = h5_group_open(c, src, parent);
-        hid_t to = h5_group_create(c, dst, parent);
-        for (size_t i = 0; i < l.n && c->status == BG_OK; i++)
-            if (!skip || strcmp(l.names[i], skip))
-                if (H5Ocopy(from, l.names[i], to, l.names[i], H5P_DEFAULT, H5P_DEFAULT) < 0)
-                    h5_fail(c, BG_EIO, "cannot copy %s/%s", parent, l.names[i]);
-        h5_group_close(to);
-        h5_group_close(from);
-    }
-    bg_names_free(l.names, l.n);
-}
-
 bg_status bg_snapshot_save(const char *path, const char *name, const bg_system *s,
                            int replace, char *msg, size_t len)
 {
     h5_ctx c = {path, msg, len, BG_OK};
-    if (!valid_name(&c, name))
+    if (!h5_valid_name(&c, name))
         return c.status;
     hid_t old = -1;
     if (access(path, F_OK) == 0) {  /* add to what is there */
@@ -610,8 +553,8 @@ bg_status bg_snapshot_save(const char *path, const char *name, const bg_system *
     char tmp[1100];
     hid_t f = h5_create(&c, path, tmp, sizeof tmp);
     if (old >= 0) {
-        copy_groups(&c, old, f, "particles", name);
-        copy_groups(&c, old, f, "parameters", name);
+        h5_copy_groups(&c, old, f, "particles", name);
+        h5_copy_groups(&c, old, f, "parameters", name);
         h5_close_file(old);
     }
     h5_write_snapshot(&c, f, name, s);
@@ -625,15 +568,15 @@ bg_status bg_snapshot_load(const char *path, const char *name, bg_system **out,
     h5_ctx c = {path, msg, len, BG_OK};
     *out = NULL;
     hid_t f = h5_open(&c, path);
-    name_list l = {0};
+    h5_names l = {0};
     if (!name) {
-        list_groups(&c, f, "parameters", &l);
+        h5_list(&c, f, "parameters", &l);
         if (c.status == BG_OK && l.n != 1)
             h5_fail(&c, BG_EINVAL, "holds %zu snapshots: say which one", l.n);
         else if (c.status == BG_OK)
             name = l.names[0];
     }
-    if (name && valid_name(&c, name))
+    if (name && h5_valid_name(&c, name))
         *out = h5_read_snapshot(&c, f, name);
     bg_names_free(l.names, l.n);
     h5_close_file(f);

@@ -62,6 +62,18 @@
  * is still read. Runs stored before clusters were measured read the
  * cluster quantities as NaN.
  *
+ * Profile file (bagnold.profile's save): a flow's profile across y and the
+ * system it ended in, as a run file holds a run:
+ *   /profiles/NAME                 attributes samples, every (tau_e) and
+ *                                  description; one dataset (layers) per
+ *                                  column: y, each quantity (vx, phi, p,
+ *                                  mu, I, ...) and its error (vx_err, ...)
+ *   plus the snapshot NAME of the system at the profile's end.
+ * The walls' state (walls.h) is among the exact state's attributes
+ * (wall_floor, wall_x, wall_y, wall_u, wall_v, wall_fx, wall_fy); with
+ * friction too their springs, wall_spring_{key,xi_x,xi_y} (N x 4, by
+ * original index) and wall_slip.
+ *
  * Every file is written whole under a temporary name, flushed to the disk
  * and renamed into place: a crash at any moment leaves the old file or
  * the new one, never a mixture. Readers check every dataset's type and
@@ -126,6 +138,29 @@ typedef struct bg_run_record {
 bg_status bg_run_read(const char *path, bg_run_record *rec, bg_system **state,
                       char *msg, size_t len);
 void bg_run_record_free(bg_run_record *rec);
+
+/* A flow's profile (layout above): columns[k] named names[k], each of
+ * `layers` numbers (values[k * layers + i], layer i). */
+typedef struct bg_profile_table {
+    size_t layers, columns;
+    char **names;
+    double *values;
+    int64_t samples;
+    double every;
+} bg_profile_table;
+
+/* Writes profile t and the state of s as NAME into the file at path,
+ * keeping the profiles and snapshots of other names already there (the
+ * file is rewritten whole); one of that name already there is BG_EINVAL. */
+bg_status bg_profile_save(const char *path, const char *name, const bg_profile_table *t,
+                          const bg_system *s, char *msg, size_t len);
+
+/* Reads profile NAME (NULL: the file's only one) of the file at path into
+ * t, its columns in HDF5's (alphabetical) order; free with
+ * bg_profile_table_free. */
+bg_status bg_profile_read(const char *path, const char *name, bg_profile_table *t, char *msg,
+                          size_t len);
+void bg_profile_table_free(bg_profile_table *t);
 
 /* A results directory: one file per run, so that a crash can only lose
  * the run in progress, and parallel workers never write the same file.

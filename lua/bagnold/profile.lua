@@ -7,7 +7,11 @@
 --   local prof = profile.measure(sys, {time = 2000, every = 10, bins = 20})
 --   prof.y[k], prof.vx[k], prof.err.vx[k], prof.total_yy[k], prof.mu[k], prof.I[k] ...
 --   profile.write(prof, "profile.csv")   -- long format: layer, y, quantity, value, err
---   profile.read("profile.csv")          -- back, as measure returned it (its means and errors)
+--   profile.save(prof, "flow.h5", sys [, name])  -- HDF5: the profile and the system it
+--                                           ended in (store.h's profile file; name
+--                                           default "profile"), as a run file holds a run
+--   profile.read("profile.csv")          -- back, as measure returned it (its means and
+--   profile.read("flow.h5" [, name])        errors), from either
 --   profile.figure(prof, dir [, name])   -- DIR/NAME.png and .svg (default "profile"): v_x,
 --                                           phi, mu and I against y, with their errors
 --   bagnold plot profile.csv [-o DIR]    -- the same from the command line
@@ -146,6 +150,40 @@ function M.write(prof, path)
   assert(os.rename(path .. ".tmp", path))
 end
 
+-- The profile and the system it ended in, into an HDF5 file (store.h's
+-- profile file; one of that name already there is refused).
+function M.save(prof, path, sys, name)
+  if type(prof) ~= "table" or type(prof.quantities) ~= "table" or type(prof.y) ~= "table" then
+    error("profile.save: the first argument must be a profile (profile.measure's, or "
+          .. "profile.read's), not " .. type(prof), 2)
+  end
+  local columns = {y = prof.y}
+  for _, q in ipairs(prof.quantities) do
+    columns[q], columns[q .. "_err"] = prof[q], prof.err[q]
+  end
+  bagnold.save_profile(path, name or "profile", sys,
+                       {samples = prof.samples, every = prof.every, columns = columns})
+end
+
+-- A profile file's (M.save's) profile back.
+local function read_h5(path, name)
+  local t = bagnold.read_profile(path, name)
+  local prof = {y = t.columns.y, err = {}, quantities = {}, samples = t.samples, every = t.every}
+  if not prof.y then error("profile.read: " .. path .. ": its profile has no column y", 3) end
+  for q, v in pairs(t.columns) do
+    if q ~= "y" and not q:match("_err$") then
+      prof.quantities[#prof.quantities + 1], prof[q] = q, v
+      prof.err[q] = t.columns[q .. "_err"]
+      if not prof.err[q] then
+        error(string.format("profile.read: %s: its profile has %s but no %s_err", path, q, q), 3)
+      end
+    end
+  end
+  table.sort(prof.quantities)
+  prof.dy = #prof.y > 1 and prof.y[2] - prof.y[1] or nil
+  return prof
+end
+
 -- A number as %.17g wrote it: nan, -nan, inf and -inf too.
 local function number(text)
   if text == "nan" or text == "-nan" then return 0 / 0 end
@@ -154,8 +192,10 @@ local function number(text)
   return tonumber(text)
 end
 
--- A profile CSV (M.write's) back: y, the quantities' means and errors.
-function M.read(path)
+-- A profile CSV (M.write's) or file (M.save's, NAME of it) back: y, the
+-- quantities' means and errors.
+function M.read(path, name)
+  if type(path) == "string" and path:match("%.h5$") then return read_h5(path, name) end
   local f, why = io.open(path)
   if not f then error("profile.read: " .. tostring(why), 2) end
   local header = f:read("l")
@@ -222,11 +262,12 @@ function M.figure(prof, dir, name)
                            layout = {2, 2}, panels = panels})
 end
 
--- bagnold plot PROFILE.csv [-o DIR]: its figure, into DIR (default: beside it).
+-- bagnold plot PROFILE.csv|PROFILE.h5 [-o DIR]: its figure, into DIR
+-- (default: beside it).
 function M.main(path, flag, dir)
   if flag and flag ~= "-o" then error("plot: " .. path .. " is a profile: only -o DIR may follow", 0) end
   local out = dir or (path:match("^(.*)/[^/]*$") or ".")
-  local name = path:match("([^/]*)%.csv$")
+  local name = path:match("([^/]*)%.[%w]+$")
   local drawn, why = M.figure(M.read(path), out, name)
   if not drawn then error("plot: " .. tostring(why), 0) end
   io.write(string.format("drew %s/%s.png and .svg\n", out, name))

@@ -5,7 +5,10 @@
 -- walls without dissipation, the layers' stresses summing to the box's,
 -- a resumed run bit for bit under each way the top wall moves, a top wall
 -- driven by a shear stress and one held at a pressure transmitting them on
--- average, bagnold.profile over a Couette flow, and the options' checks.
+-- average, bagnold.profile over a Couette flow, and the options' checks;
+-- with friction, a disk sliding on a flat wall: its deceleration mu g, its
+-- angular momentum about the contact point kept, rolling at 2/3 of its
+-- speed at the end, and the friction's runs resumed bit for bit.
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
 local bagnold = require "bagnold"
@@ -74,13 +77,51 @@ for _, kind in ipairs{"flat", "rough"} do
                                                   (hi - lo) / hi))
 end
 
--- the layers' contact stresses sum to the box's (walls' contacts included)
-do
+-- a disk sliding on a flat wall with friction: the wall's force at its
+-- contact point has no torque about that point, so m r v - I w = m r v0
+-- at every step (velocity Verlet kicks v and w with the same mean force);
+-- while it slides the Coulomb limit decelerates it at mu g, and from
+-- t = v0 / (3 mu g) it rolls at 2 v0 / 3, its spring ringing about that
+-- (the mean over many periods). Two disks half a box apart do the same,
+-- never meeting.
+for _, Q in ipairs{1, 10} do
+  local g, v0, r, mu, L = 1e-3, 0.05, 0.5, 0.1, 40
+  local m, y = math.pi * r * r, -L / 2 + 1 + r * (1 - 2 * r * math.pi * r * r * g)
+  local I = m * r * r / 2
+  local s <close> = bagnold.system{configuration = {L = L, x = {0, L / 2}, y = {y, y},
+                                                    diameter = {1, 1}, vx = {v0, v0},
+                                                    vy = {0, 0}},
+                                   Q = Q, walls = {kind = "flat", top = "none"},
+                                   gravity = {g = g}, friction = {mu = mu}}
+  local worst, t_roll = 0, v0 / (3 * mu * g)
+  local function speed()
+    local v, w = s:velocities()[1][1], s:spins()[1]
+    worst = math.max(worst, math.abs(m * r * v - I * w - m * r * v0) / (m * r * v0))
+    return v
+  end
+  while s.time < t_roll / 2 do s:run{steps = 10}; speed() end
+  -- the spring takes a fraction of its period to reach the limit: 1e-3 of v0
+  check.near(speed(), v0 - mu * g * s.time, 1e-3 * v0,
+             string.format("Q %g: sliding, v = v0 - mu g t", Q))
+  while s.time < 2 * t_roll do s:run{steps = 10}; speed() end
+  local sum, n, t0 = 0, 0, s.time
+  while s.time < t0 + 1000 do s:run{steps = 1}; sum = sum + speed(); n = n + 1 end
+  check.near(sum / n, 2 * v0 / 3, 1e-4 * v0, string.format("Q %g: rolling at 2 v0 / 3: %.8g v0",
+                                                            Q, sum / n / v0))
+  check.ok(worst < 1e-12, string.format("Q %g: angular momentum about the contact kept to %.2g",
+                                        Q, worst))
+  check.eq(s:velocities()[2][1], s:velocities()[1][1], "the second disk as the first")
+end
+
+-- the layers' contact stresses sum to the box's (walls' contacts included;
+-- with friction, the springs' tangential part too)
+for _, friction in ipairs{false, true} do
   local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 2,
-                                   walls = {kind = "rough", velocity = 0.01}}
+                                   walls = {kind = "rough", velocity = 0.01},
+                                   friction = friction and {mu = 0.5} or nil}
   s:run{time = 200}
   local p, l = s:pressure(), s:layers{bins = 7}
-  for _, part in ipairs{"el", "dis"} do
+  for _, part in ipairs(friction and {"el", "dis", "tan"} or {"el", "dis"}) do
     for _, c in ipairs{"xx", "xy", "yy"} do
       local sum = 0
       for k = 1, #l.y do sum = sum + l[part .. "_" .. c][k] * l.dy / s.L end
@@ -98,17 +139,27 @@ end
 local dir = check.tmpdir()
 for k, w in ipairs{{kind = "rough", velocity = 0.02, pressure = 2e-3},
                    {kind = "flat", shear_stress = 2e-4, pressure = 1e-3, time = 500},
-                   {kind = "rough", top = "none"}} do
+                   {kind = "rough", top = "none"},
+                   {kind = "rough", velocity = 0.02, pressure = 2e-3, mu = 0.5},
+                   {kind = "flat", top = "none", mu = 1}} do
+  local mu = w.mu
+  w.mu = nil
   local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 2, walls = w,
-                                   gravity = w.top and {g = 1e-3, angle = 20} or nil}
+                                   gravity = w.top and {g = 1e-3, angle = 20} or nil,
+                                   friction = mu and {mu = mu} or nil}
   s:run{time = 300}
   local file = dir .. "/w" .. k .. ".h5"
   s:save(file, "a")
   local t <close> = bagnold.load(file, "a")
   s:run{time = 100}
   t:run{time = 100}
-  check.eq(check.state_bits(s), check.state_bits(t), w.kind .. " walls, resumed bit for bit")
+  local what = w.kind .. (mu and " frictional" or "") .. " walls"
+  check.eq(check.state_bits(s), check.state_bits(t), what .. ", resumed bit for bit")
   check.eq(s.wall.height, t.wall.height, "and the top wall with it")
+  if mu then
+    check.eq(table.concat(s:spins(), " "), table.concat(t:spins(), " "), "and the spins")
+    check.eq(s:energy().total, t:energy().total, "and the springs' energy")
+  end
 end
 os.execute("rm -rf '" .. dir .. "'")
 
@@ -153,7 +204,13 @@ do
     check.ok(prof.vx[k] > prof.vx[k - 1], "v_x rises towards the moving wall, layer " .. k)
   end
   check.ok(prof.vx[1] > 0 and prof.vx[4] < 0.05, "between the walls' velocities")
-  check.ok(prof.mu[2] > 0 and prof.I[2] > 0 and prof.err.vx[2] > 0, "mu, I and errors")
+  -- the stresses decorrelate within the window, and have errors; the
+  -- velocity profile's slow mode often not (seeds 1-6: a NaN, the
+  -- estimator's refusal of a series correlated at its longest blocks, in
+  -- half the layers), so its error is > 0 or NaN, never 0
+  check.ok(prof.mu[2] > 0 and prof.I[2] > 0 and prof.err.p[2] > 0 and prof.err.mu[2] > 0,
+           "mu, I and errors")
+  check.ok(not (prof.err.vx[2] <= 0), "v_x's error is > 0 or refused (NaN)")
   check.near(prof.mu[2], prof.sigma[2] / prof.p[2], 1e-15, "mu is sigma / p of the means")
   local path = os.tmpname()
   profile.write(prof, path)
@@ -170,6 +227,30 @@ do
   local dir = check.tmpdir()
   local drawn = profile.figure(back, dir, "p")
   check.ok(drawn and io.open(dir .. "/p.png") ~= nil, "its figure drawn")
+  -- the profile file: the profile and the system it ended in, which
+  -- continues as the system itself does; a second profile beside the first
+  local file = dir .. "/flow.h5"
+  profile.save(prof, file, s, "couette")
+  local kept = profile.read(file)
+  check.eq(table.concat(kept.quantities, " "), table.concat(prof.quantities, " "),
+           "the file's quantities")
+  check.eq(kept.samples, prof.samples, "and its samples")
+  for _, q in ipairs(prof.quantities) do
+    for k = 1, 4 do
+      check.eq(kept[q][k], prof[q][k], "the file read back to the bit: " .. q)
+      check.eq(kept.err[q][k], prof.err[q][k], "and its error")
+    end
+  end
+  local t <close> = bagnold.load(file, "couette")
+  local u <close> = s:copy()
+  t:run{time = 50}
+  u:run{time = 50}
+  check.eq(check.state_bits(t), check.state_bits(u), "its system continues bit for bit")
+  E("already holds a profile 'couette'", profile.save, prof, file, s, "couette")
+  profile.save(prof, file, s, "again")
+  check.eq(profile.read(file, "couette").vx[1], prof.vx[1], "the first kept beside a second")
+  E("holds 2 profiles: say which one", profile.read, file)
+  E("holds no profile 'none'", profile.read, file, "none")
   os.execute("rm -rf '" .. dir .. "'")
   os.remove(path)
   E("is no profile", profile.read, arg[0])
@@ -196,7 +277,10 @@ end
 local base = {N = 64, phi = 0.8, Q = 1, walls = {kind = "rough"}}
 local function with(extra) return check.with(base, extra) end
 E("walls with rate = 0.001: between walls the box is not sheared", bagnold.system, with{rate = 1e-3})
-E("walls with friction are not implemented", bagnold.system, with{friction = {mu = 0.5}})
+E("walls with friction.rolling = 0.1 are not implemented", bagnold.system,
+  with{friction = {mu = 0.5, rolling = 0.1}})
+E("walls with friction.tangential = \"mindlin\" are not implemented", bagnold.system,
+  with{friction = {mu = 0.5, tangential = "mindlin"}, alpha = 2.5})
 E("walls.top = \"none\" (a free surface) with walls.velocity", bagnold.system,
   with{walls = {kind = "flat", top = "none", velocity = 0.1}})
 E("give one", bagnold.system, with{walls = {kind = "flat", velocity = 0.1, shear_stress = 1e-4}})
