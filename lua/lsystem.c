@@ -785,8 +785,11 @@ static int l_pressure(lua_State *L)
 }
 
 /* sys:energy(): {el, kin, total} now (observe.h: with friction el holds
- * the springs' and kin the spins'), and the rate D that the dashpots
- * dissipate. */
+ * the springs' and kin the spins'), the rate D that the dashpots
+ * dissipate (with friction, D_slide of it: what the Coulomb limit took in
+ * the last step, over dt) and the power W the drive delivers (the
+ * shear's, or between walls the top wall's and gravity's): dE/dt = W - D,
+ * D_slide as it fell in each step, the rest by the trapezoid. */
 static int l_energy(lua_State *L)
 {
     bg_system *s = bg_lua_check_system(L, 1);
@@ -797,6 +800,8 @@ static int l_energy(lua_State *L)
     set_number(L, "kin", o.E_kin);
     set_number(L, "total", o.E_el + o.E_kin);
     set_number(L, "D", o.D);
+    set_number(L, "D_slide", o.D_slide);
+    set_number(L, "W", o.W);
     return 1;
 }
 

@@ -11,7 +11,12 @@
 #define BG_GRAVITY_H
 
 #include "hook.h"
+#include "system_impl.h"
 
 extern const bg_hook bg_gravity;
+
+/* The power gravity delivers to the disks now, sum m g . v (a sample's W
+ * with walls, walls.h: there is no potential energy in E). */
+double bg_gravity_power(const bg_system *s);
 
 #endif

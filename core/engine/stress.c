@@ -100,9 +100,9 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
         out->E_kin += E_rot;
         out->D += out->D_slide;
     }
-    if (s->params.walls != BG_WALLS_NONE)  /* their contacts' part (walls.h) */
-        bg_walls_observe(s, out);
     out->W = bg_tensor_shear(out->total) * rate * L2;
+    if (s->params.walls != BG_WALLS_NONE)  /* their contacts' part and power (walls.h) */
+        bg_walls_observe(s, out);
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;
     out->phi = s->params.phi;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "friction.h"
+#include "gravity.h"
 #include "rng.h"
 
 #define FAIL(...) return (snprintf(msg, len, __VA_ARGS__), BG_EINVAL)
@@ -317,12 +318,13 @@ static void move_spring(wall_load *p, bg_wall_contact *w)
         s->wall_key[w->spring] = w->key;
         s->wall_xi_x[w->spring] = s->wall_xi_y[w->spring] = 0.0;
     }
-    const double u = w->top && s->params.walls_top == BG_TOP_WALL ? s->wall_u : 0.0;
+    const int moving = w->top && s->params.walls_top == BG_TOP_WALL;  /* not the lid */
+    const double u = moving ? s->wall_u : 0.0, v = moving ? s->wall_v : 0.0;
     const double *vx = p->call->vx, *vy = p->call->vy;
     const double spin = 0.5 * s->rad[i] * (s->w[i] + s->wp[i]);
     const double nx = w->c.nx, ny = w->c.ny;
     const double vcx = 0.5 * (vx[i] + s->vx[i]) - u + spin * ny;  /* - r w t_hat */
-    const double vcy = 0.5 * (vy[i] + s->vy[i]) - spin * nx;
+    const double vcy = 0.5 * (vy[i] + s->vy[i]) - v - spin * nx;
     p->slip += bg_friction_spring(nx, ny, w->c.fel + w->c.fdis, w->ks, s->mu, vcx, vcy,
                                   p->call->advance, &s->wall_xi_x[w->spring],
                                   &s->wall_xi_y[w->spring], &w->stx, &w->sty);
@@ -495,6 +497,11 @@ static void add_to_sample(void *ctx, const bg_wall_contact *w)
     o->E_el += w->energy_share * bg_elastic_energy(alpha, w->c.xi, w->dij, p->s->params.cohesion,
                                                    alpha == 2.0);
     o->D += bg_contact_dissipation(&w->c, p->s->kd, w->dvx, w->dvy);
+    if (w->top && p->s->params.walls_top == BG_TOP_WALL) {  /* the moving wall's power */
+        double fx, fy;
+        bg_wall_force(w, &fx, &fy);
+        o->W += fx * p->s->wall_u + fy * p->s->wall_v;
+    }
 }
 
 void bg_walls_observe(const bg_system *s, bg_sample *out)
@@ -515,4 +522,6 @@ void bg_walls_observe(const bg_system *s, bg_sample *out)
     out->E_el += part.E_el + part.E_tan;
     out->D_slide += slide;
     out->D += part.D + slide;
+    /* the power in: the top wall's through its contacts, and gravity's */
+    out->W += part.W + (s->params.gravity_g > 0.0 ? bg_gravity_power(s) : 0.0);
 }

@@ -8,7 +8,8 @@
 -- average, bagnold.profile over a Couette flow, and the options' checks;
 -- with friction, a disk sliding on a flat wall: its deceleration mu g, its
 -- angular momentum about the contact point kept, rolling at 2/3 of its
--- speed at the end, and the friction's runs resumed bit for bit.
+-- speed at the end, the friction's runs resumed bit for bit, and the
+-- energy balance dE/dt = W - D with the walls' and gravity's power.
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path
 local check = require "check"
 local bagnold = require "bagnold"
@@ -111,6 +112,45 @@ for _, Q in ipairs{1, 10} do
   check.ok(worst < 1e-12, string.format("Q %g: angular momentum about the contact kept to %.2g",
                                         Q, worst))
   check.eq(s:velocities()[2][1], s:velocities()[1][1], "the second disk as the first")
+end
+
+-- the energy balance between walls, dE/dt = W - D: W the power the
+-- moving top wall delivers through its contacts and gravity's, D every
+-- contact's dissipation (the walls' with friction's slides). Summed step
+-- by step over 400 tau_e, the slides' loss as it fell in each step and
+-- the rest by the trapezoid rule (as test_friction.c's balance), what it
+-- misses is the step's: below 2e-3 of D at dt = 0.05, and at half the
+-- step 3 times less without friction (O(dt^2): 3.4 measured), 2 times
+-- with (2.5-2.7; the pairs' own springs in a sheared box converge as
+-- that, 2.9 and then 2.1, the contacts' openings between steps); the
+-- top wall's vertical velocity left out of a spring's slide made it
+-- grow 5-fold instead, and a term left out misses O(1).
+for _, c in ipairs{{walls = {kind = "rough", velocity = 0.02, pressure = 1e-3}, gain = 3},
+                   {walls = {kind = "rough", velocity = 0.02, pressure = 1e-3},
+                    friction = {mu = 0.5}, gain = 2},
+                   {walls = {kind = "flat", top = "none"}, friction = {mu = 0.3},
+                    gravity = {g = 1e-3, angle = 25}, gain = 2}} do
+  local missed = {}
+  for k, dt in ipairs{0.05, 0.025} do
+    local s <close> = bagnold.system{N = 128, phi = 0.8, Q = 1, seed = 3, dt = dt,
+                                     walls = c.walls, gravity = c.gravity, friction = c.friction}
+    s:run{time = 500}
+    local first = s:energy()
+    local before, work, loss = first, 0, 0
+    for _ = 1, math.floor(400 / dt + 0.5) do
+      s:run{steps = 1}
+      local e = s:energy()
+      work = work + 0.5 * dt * (before.W + e.W)
+      loss = loss + 0.5 * dt * (before.D - before.D_slide + e.D - e.D_slide) + dt * e.D_slide
+      before = e
+    end
+    missed[k] = math.abs(before.total - first.total - work + loss) / loss
+  end
+  local what = c.walls.kind .. " walls" .. (c.friction and ", friction" or "")
+               .. (c.gravity and ", gravity" or "")
+  check.ok(missed[1] < 2e-3, string.format("%s: the balance misses %.2g of D", what, missed[1]))
+  check.ok(missed[2] < missed[1] / c.gain,
+           string.format("%s: and %.2g at half the step", what, missed[2]))
 end
 
 -- the layers' contact stresses sum to the box's (walls' contacts included;
