@@ -21,6 +21,13 @@
 -- the row gives. Tolerances are set by these rules, never widened until a
 -- row passes. The causes of disagreements, and the experiments that found
 -- them, are in `causes` below.
+--
+-- Beside this file, in scripts/account/: the rules that turn a row's
+-- numbers into a verdict (judges.lua), what each row read (reading.lua),
+-- the causes found by experiment (causes.lua), the price of what would
+-- decide each inconclusive row (needs.lua) and the Markdown (render.lua).
+-- The claims themselves are still code here, one row() each.
+package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path  -- account/
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
@@ -76,133 +83,23 @@ if #phis == 0 then  -- nothing to judge: say what is there
 end
 local phi_top = phis[#phis]
 
--- Causes of disagreements, found by experiment: each names the experiment
--- (a committed script and its arguments) and what it measured.
-local steady500 = "At Q = 500 the runs were still relaxing when they ended. Continuing "
-  .. "a finished run's state at its own rate for two more windows of 2 strain "
-  .. "(`bagnold run scripts/steady.lua phi=0.6 Q=500 rate=R runs=1,2`): at φ = 0.60 and rate "
-  .. "1e-4, B_p went 1184 ± 24 (committed) → 921 ± 11 → 803 ± 8 and T_g fell 22% and "
-  .. "13%; at rate 4e-4, 2441 ± 100 → 1348 ± 27 → 1026 ± 10. The same experiment at Q = 50 "
-  .. "(φ = 0.60, three runs) holds B_p within 2σ (68.4 → 68.9 → 69.9). Nearly elastic disks "
-  .. "(e = 0.9965) lose 0.7% of their energy per collision, each rung starts from the hotter "
-  .. "state of the rung above, and the reduced grid gave Q ≥ 50 the shortest runs (4 strain "
-  .. "at 1e-4) because they cost most per strain: the cause is run length. Near jamming the "
-  .. "runs are steady (φ = 0.83: B_p 48554 → 46645 → 46853 at 1e-4, 21232 → 20311 → 20380 "
-  .. "at 4e-4), and there the two rates disagree by a factor 2.3: at Q = 500 and φ = 0.83 "
-  .. "the rate 4e-4 is not in the hard-core limit (B_p rises as the rate falls); whether 1e-4 "
-  .. "is needs a slower rung. Q = 500 runs of some 30 strain at every φ (about 9 CPU-hours "
-  .. "at N = 1024) were beyond this campaign; the supplement below tests one φ."
+-- Causes of disagreements, found by experiment (account/causes.lua), and
+-- which a row is about; a cause holds at the rates its experiment measured.
+local found = require "account.causes"
+local causes, cause = found.list, found.cause
+local function cause_of(r) return found.of(r, slow) end
 local function fmt_rates(list)
   local out = {}
   for k = #list, 1, -1 do out[#out + 1] = string.format("%g", list[k]) end
   return table.concat(out, " to ")
 end
-local bands = "At φ = 0.60 the flow forms density bands, and the runs at the faster rate "
-  .. "were still changing. `bagnold run scripts/banding.lua phi=0.6 Q=1 strain=2` "
-  .. "continues each run's final state at 1e-4 and bins the disks into 8 layers: the "
-  .. "layers' area fractions differ by 18%, 25% and 19% of their mean (the same script at "
-  .. "φ = 0.80: 3.6%, 3.3%, 2.4%), their mean velocity leaves the linear profile by 2.3%, "
-  .. "2.1% and 5.2% of rate L/2 (φ = 0.80: 0.7-1.1%), and B_p^kin differs from seed to seed, "
-  .. "0.67, 0.78 and 1.16 (φ = 0.80: 2.47, 2.49, 2.34), as the reference warns. "
-  .. "`bagnold run scripts/steady.lua phi=0.6 Q=1 rate=4e-4 runs=1,2,3 strain=4` continues "
-  .. "the 4e-4 rung: B_p falls from 5.9, 4.8 and 5.0 (committed) to 3.4, 3.2 and 3.7 after 8 "
-  .. "more strain, so the rung above the slowest was not yet steady, and the rates' "
-  .. "disagreement at φ = 0.60 and small Q is run length in a banding flow, not the rate. "
-  .. "The kinetic fraction and δp/p at φ = 0.60 inherit the bands' seed-to-seed spread."
-local jam = "Near jamming, φ = 0.83, the rate 4e-4 is not in the hard-core limit: "
-  .. "the ratio of B_p at 4e-4 to B_p at 1e-4 is 0.55 to 0.67 at every Q (figure "
-  .. "hardcore_p_Q), and B rises as the rate falls, the soft-core side of Bagnold scaling. "
-  .. "The 1e-4 runs there are steady (cause A's experiment at Q = 500). The reference itself "
-  .. "needed 1e-6 at φ = 0.835; whether 1e-4 is hard-core at φ = 0.83 needs a slower rung."
-local anisotropy = "(σ_dev - σ)/σ follows from δp/p and μ by the reference's own identity "
-  .. "(its Appendix), sqrt[((δp/p)/μ)^2 + 1] - 1: in every run below the two agree to 4 "
-  .. "digits, so the row is about δp/p. `bagnold run -j 2 scripts/anisotropy.lua phi=0.6 "
-  .. "Q=2` shears three fresh chains with the campaign's protocol, continues the 1e-4 rung "
-  .. "8 strain more, then runs a rung at 3e-5. One seed's δp/p stays at 0.21-0.24 through "
-  .. "all three stages, the others' at 0.09-0.17 (errors 0.015-0.03), so (σ_dev - σ)/σ is "
-  .. "9-15% for one seed and 1.7-4.8% for the two others: neither run "
-  .. "length nor the rate moves a seed's value beyond its error. The three seeds' layers "
-  .. "have the same density contrast (0.14 of 8 layers, 2 strain at 3e-5). At φ = 0.80 the "
-  .. "same script gives (σ_dev - σ)/σ at most 0.25% and a contrast of 0.02-0.04 for every "
-  .. "seed. At φ = 0.60 the anisotropy thus differs from state to state by more than its "
-  .. "error (the committed runs above, and one of the experiment's three chains, lie well "
-  .. "above the paper's 2%; two of its chains near it), in a flow that bands (B); what "
-  .. "selects a state's anisotropy is not established (not the bands' contrast along the "
-  .. "gradient)."
--- Each cause holds at the rates its experiment measured (at: nil for any
--- rate); a row judged at another rate gets no cause from it.
-local causes = {{label = "A", text = steady500, at = {1e-4, 4e-4}},
-                {label = "B", text = bands, at = {1e-4, 4e-4}}, {label = "C", text = jam, at = {1e-4}}}
--- which cause a row's claim is about, by the claim's words
-local function cause_label(r)
-  if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
-    return "A"
-  end
-  if r.claim:find("kinetic fraction of p at the smallest φ", 1, true) then return "G" end
-  if r.claim:find("φ 0.6,", 1, true) or r.claim:find("smallest φ (0.6)", 1, true)
-     or r.claim:find("small φ (0.6)", 1, true) then
-    return "B"
-  end
-  if r.claim:find("φ 0.83,", 1, true) or r.claim:find("near φ_J", 1, true) then
-    return "C"
-  end
-  if r.claim:find("τ_dur rises", 1, true) then
-    return "D"
-  end
-  if r.claim:find("Q* at φ = 0.78", 1, true) or r.claim:find("Q* from B_p^el", 1, true) then
-    return "E"
-  end
-  if r.claim:find("(σ_dev - σ)/σ", 1, true) then return "F" end
-end
-local function cause(label)
-  for _, c in ipairs(causes) do if c.label == label then return c end end
-end
-local function cause_of(r)
-  local label = cause_label(r)
-  for _, c in ipairs(causes) do
-    if c.label == label then
-      if not c.at then return label end
-      for _, rate in ipairs(c.at) do if math.abs(rate - slow) <= 1e-9 * slow then return label end end
-    end
-  end
-end
 
--- What a row read, for the account's last table (what would decide each
--- inconclusive row): the points pt() and sel() returned, the (phi, Q,
--- rate) asked for and missing, and by how much the errors that kept it
--- from deciding must shrink (need_precision). row() takes it and starts
--- afresh.
-local reading
-local function fresh() reading = {points = {}, seen = {}, missing = {}, factor = 1} end
-fresh()
-local function read_point(p)
-  if p and not reading.seen[p] then
-    reading.seen[p] = true
-    reading.points[#reading.points + 1] = p
-  end
-end
-local function need_precision(f) if f == f and f > reading.factor then reading.factor = f end end
-local function sel(match, by)
-  local list = analysis.select(points, match, by)
-  for _, p in ipairs(list) do read_point(p) end
-  return list
-end
-local function pt(phi, Q, rate)
-  local p = sel({phi = phi, Q = Q, rate = rate or slow})[1]
-  if not p then reading.missing[#reading.missing + 1] = {phi = phi, Q = Q, rate = rate or slow} end
-  return p
-end
--- a lookup that no row's reading records: a scan for the point a row
--- will then read with pt()
-local function peek(phi, Q, rate)
-  return analysis.select(points, {phi = phi, Q = Q, rate = rate or slow})[1]
-end
--- the points a crossover fit stood on, read for the row that uses it
-local function read_fits(list)
-  for _, f in ipairs(list) do
-    if f and f.phi then sel({phi = f.phi, rate = f.rate or slow}) end
-  end
-end
+-- The points a row reads, and what it read (account/reading.lua), for the
+-- account's last table: what would decide each inconclusive row.
+local reading = require "account.reading"
+reading.setup(points, slow)
+local sel, pt, peek, read_fits = reading.sel, reading.pt, reading.peek, reading.read_fits
+local need_precision, read_point = reading.need_precision, reading.read_point
 
 local rows = {}
 -- v = {verdict, tolerance}: from judge, judge_range or a
@@ -212,108 +109,13 @@ local function row(id, claim, paper, ours, v, data)
     v = {"inconclusive", "no data"}
   end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
-                     tolerance = v[2], data = data, needs = reading}
-  fresh()
+                     tolerance = v[2], data = data, needs = reading.taken()}
 end
-local function pm(v, e, digits)
-  local f = "%." .. (digits or 3) .. "g"
-  return string.format(f .. " ± " .. "%.2g", v, e)
-end
-local function within(v, e, target, k) return math.abs(v - target) <= (k or 2) * e end
--- x/y and its error, the relative errors in quadrature
-local function ratio(x, ex, y, ey)
-  local r = x / y
-  return r, math.abs(r) * math.sqrt((ex / x) ^ 2 + (ey / y) ^ 2)
-end
-local K = 2  -- standard errors in every tolerance
-
--- The |z| beyond which n tests reject together at 1% (Bonferroni: each
--- at 1%/n), two-sided or one-sided: the normal quantile, by bisection on
--- erfc (Abramowitz & Stegun 7.1.26, error below 1.5e-7).
-local function erfc(x)
-  local t = 1 / (1 + 0.3275911 * x)
-  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027
-         + t * 1.061405429)))) * math.exp(-x * x)
-end
-local function bonferroni_z(n, one_sided)
-  local tail = 0.01 / n * (one_sided and 2 or 1)  -- P(|Z| > z) wanted
-  local lo, hi = 0, 10
-  for _ = 1, 60 do
-    local mid = (lo + hi) / 2
-    if erfc(mid / math.sqrt(2)) > tail then lo = mid else hi = mid end
-  end
-  return lo
-end
--- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
-assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
-       and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
-local function bonferroni_words(n, one_sided)
-  return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
-                       n, one_sided and "one-sided " or "")
-end
-
-local function g2(x) return string.format("%.2g", x) end
-
--- ours ± err against the paper's value ± paper_err: agree when
--- |ours - paper| <= K sqrt(err^2 + paper_err^2) + allowance (o.why says
--- what the allowance is for); disagree beyond that; inconclusive, not
--- agree, when K sqrt(...) alone exceeds o.resolution, so that it could not
--- have failed. A row without data is inconclusive.
-local function judge(o)
-  if not (o.ours == o.ours and o.err == o.err) then return {"inconclusive", "no data"} end
-  local sigma = math.sqrt(o.err ^ 2 + (o.paper_err or 0) ^ 2)
-  local tol = K * sigma + (o.allowance or 0)
-  local text = string.format("|Δ| = %s against %s = 2σ %s%s", g2(math.abs(o.ours - o.paper)),
-                             g2(tol), g2(K * sigma),
-                             (o.allowance or 0) > 0 and " + " .. g2(o.allowance) .. " (" .. o.why
-                               .. ")" or "")
-  if math.abs(o.ours - o.paper) > tol then return {"disagree", text} end
-  if o.resolution and K * sigma > o.resolution then  -- it agrees, but could not have failed
-    need_precision(K * sigma / o.resolution)
-    return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
-  end
-  return {"agree", text}
-end
-
--- values {v, e, where} against the paper's range [lo, hi]: each inside
--- within k e + allowance, k Bonferroni's for the number of values;
--- inconclusive when some 2e exceeds the range's width (that value could
--- not decide).
-local function judge_range(values, lo, hi, allowance, why)
-  if #values == 0 then return {"inconclusive", "no data"} end
-  local k = bonferroni_z(#values)  -- one test per value, the row fails on any
-  local outside, loose = {}, {}
-  for _, x in ipairs(values) do
-    local tol = k * x.e + (allowance or 0)
-    if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
-    if K * x.e > hi - lo then loose[#loose + 1] = x.where; need_precision(K * x.e / (hi - lo)) end
-  end
-  local text = string.format("each of %d values within %.3g to %.3g by %.2fσ (Bonferroni at 1%%)%s",
-                             #values, lo, hi, k,
-                             (allowance or 0) > 0 and " + " .. g2(allowance) .. " (" .. why .. ")"
-                               or "")
-  if #outside > 0 then
-    return {"disagree", text .. "; outside: " .. table.concat(outside, ", ")}
-  end
-  if #loose > 0 then
-    return {"inconclusive", text .. "; 2σ wider than the range at " .. table.concat(loose, ", ")}
-  end
-  return {"agree", text}
-end
-
--- a weighted least-squares line y = c + s x through {x, y, e}: s, its error
-local function slope(xs, ys, es)
-  local S, Sx, Sy, Sxx, Sxy = 0, 0, 0, 0, 0
-  for i = 1, #xs do
-    local w = 1 / es[i] ^ 2
-    S, Sx, Sy = S + w, Sx + w * xs[i], Sy + w * ys[i]
-    Sxx, Sxy = Sxx + w * xs[i] ^ 2, Sxy + w * xs[i] * ys[i]
-  end
-  local det = S * Sxx - Sx * Sx
-  return (S * Sxy - Sx * Sy) / det, math.sqrt(S / det)
-end
-
-local function rule(ok, words) return {ok and "agree" or "disagree", words} end
+-- the rules (account/judges.lua)
+local judges = require "account.judges"
+local pm, within, ratio, K = judges.pm, judges.within, judges.ratio, judges.K
+local bonferroni_z, bonferroni_words, g2 = judges.bonferroni_z, judges.bonferroni_words, judges.g2
+local judge, judge_range, slope, rule = judges.judge, judges.judge_range, judges.slope, judges.rule
 
 local grid = string.format("%s, rate %g", a.data, slow)
 -- a claim the data cannot judge: its row says so, where it would vanish
@@ -1824,7 +1626,7 @@ do
       if pt(phi, Q, fast) and pt(phi, Q, slow) then checked[#checked + 1] = {phi, Q} end
     end
   end
-  fresh()  -- the scan above read every point: no row's reading
+  reading.fresh()  -- the scan above read every point: no row's reading
   local k1 = #claimed > 0 and bonferroni_z(2 * #claimed) or K
   local k2 = #checked > 0 and bonferroni_z(2 * #checked) or K
   for _, c in ipairs(claimed) do hardcore_row(c[1], c[2], slow, slow / 10, false, k1) end
@@ -2129,7 +1931,7 @@ do
   for k, v in ipairs(per_run) do per_run[k] = string.format("%.1f%%", 100 * v) end
   causes[#causes + 1] = {label = "F", text = (w and string.format("At φ = %g, Q = %g, the "
     .. "largest of the row, the grid's runs at %g give (σ_dev - σ)/σ = %s, run by run. ", w.phi,
-    w.Q, slow, table.concat(per_run, ", ")) or "") .. anisotropy,
+    w.Q, slow, table.concat(per_run, ", ")) or "") .. found.anisotropy,
     at = {1e-4, 3e-5}}  -- anisotropy.lua's rungs
 end
 
@@ -2224,247 +2026,17 @@ do
   causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
 end
 
--- What would decide each inconclusive claim (issue 37 §4), from what its
--- row read: a row whose points are not steady needs them run on, another
--- window as long as the one they have; a row whose errors were too wide to
--- decide needs them f times smaller, f^2 times the strain (errors fall as
--- the window's square root once it is calibrated); a row that asked for a
--- point not there needs it run (3 runs, the grid's first chunk). The cost
--- in CPU-hours: each run's steps at the point's step, times the ns per
--- particle-step that bench/campaign_cost.lua timed at each rate (README).
--- A row over many points counts them all, so its cost is an upper bound.
-local NS_PER_PARTICLE_STEP = {{1e-3, 17.7e-9}, {4e-4, 14.0e-9}, {1e-4, 7.8e-9}, {1e-5, 4.4e-9},
-                              {1e-6, 5.1e-9}}
-local FAR = 10  -- errors to shrink by more than this: beyond any campaign's reach
-local function ns_at(rate)
-  local best = NS_PER_PARTICLE_STEP[1]
-  for _, x in ipairs(NS_PER_PARTICLE_STEP) do
-    if math.abs(math.log(x[1] / rate)) < math.abs(math.log(best[1] / rate)) then best = x end
-  end
-  return best[2]
-end
-local function strain_cost(N, rate, dt, runs, strain)
-  return runs * strain / (rate * dt) * N * ns_at(rate) / 3600
-end
-local function first_chunk(rate) return rate < 5e-6 and 5 or 3 end
--- a point's tag as its runs carry it (the grid judged is untagged here, and
--- the untagged grid of part=reduced is "grid-1e-4")
-local function runs_tag(p)
-  if p.tag == nil then return a.tag ~= "none" and a.tag or "" end
-  return p.tag == "grid-1e-4" and "" or p.tag
-end
--- a missing point costs its chain: the first chunk of each rung of part
--- grid's ladder down to its rate
-local LADDER = {1e-3, 1e-4, 1e-5, 1e-6}
-local function chain_cost(Q, rate)
-  local dt, cost = bagnold.accurate_dt(Q), 0
-  for _, r in ipairs(LADDER) do
-    if r >= rate * (1 - 1e-9) then cost = cost + strain_cost(1024, r, dt, 3, first_chunk(r)) end
-  end
-  return cost
-end
-local need_rows, wanted = {}, {}  -- wanted[key] = {phi, Q, rate, tag, strain}: the points' union
-local function want(phi, Q, rate, strain, runs, dt, tag)
-  local key = string.format("%g|%g|%g", phi, Q, rate)
-  local w = wanted[key]
-  if not w then
-    w = {phi = phi, Q = Q, rate = rate, strain = 0, runs = runs, dt = dt, tag = tag, rows = 0,
-         missing = not peek(phi, Q, rate)}
-    wanted[key] = w
-  end
-  w.strain = math.max(w.strain, strain)
-  w.rows = w.rows + 1
-  return key
-end
-for _, r in ipairs(rows) do
-  if r.verdict == "inconclusive" and not r.check then
-    local n = r.needs
-    local unsteady_pts, items, what = {}, {}, nil
-    local judged = {}  -- the rungs the rows judge: not the seeds' rungs above them
-    for _, p in ipairs(n.points) do if p.rate <= fast * (1 + 1e-9) then judged[#judged + 1] = p end end
-    for _, p in ipairs(judged) do if relaxing(p) then unsteady_pts[#unsteady_pts + 1] = p end end
-    local cost, keys = 0, {}
-    local function add(p, strain)
-      local runs = p.runs + (p.left_out or 0)
-      cost = cost + strain_cost(p.N or 1024, p.rate, p.dt, runs, strain)
-      keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, runs_tag(p))
-      items[#items + 1] = string.format("φ %g Q %g %g", p.phi, p.Q, p.rate)
-    end
-    if #unsteady_pts > 0 then
-      what = "steady runs: another window as long, at the points not steady"
-      for _, p in ipairs(unsteady_pts) do add(p, p.measured or first_chunk(p.rate)) end
-    elseif n.factor > FAR then
-      what = string.format("errors %.0f× smaller: beyond reach (%.0f× the strain)", n.factor,
-                           n.factor ^ 2)
-    elseif n.factor > 1 and #judged > 0 then
-      what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
-      for _, p in ipairs(judged) do add(p, (p.measured or first_chunk(p.rate)) * (n.factor ^ 2 - 1)) end
-    elseif #n.missing > 0 then
-      what = "points not in the grid"
-      for _, m in ipairs(n.missing) do
-        local dt = bagnold.accurate_dt(m.Q)
-        cost = cost + chain_cost(m.Q, m.rate)
-        keys[#keys + 1] = want(m.phi, m.Q, m.rate, first_chunk(m.rate), 3, dt, a.tag)
-        items[#items + 1] = string.format("φ %g Q %g %g (missing)", m.phi, m.Q, m.rate)
-      end
-    else
-      what = r.tolerance:find("fit failed", 1, true) and "a fit that converges: no price here"
-             or "nothing this table can price (a rule in words, or no trace of what it read)"
-    end
-    need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys}
-  end
-end
--- an order for the data: the rows with something to run, cheapest first
--- (rows decided per CPU-hour), each point's cost counted once, at the
--- most strain any row wants of it
-table.sort(need_rows, function(x, y)
-  local cx, cy = #x.keys > 0 and x.cost or math.huge, #y.keys > 0 and y.cost or math.huge
-  if cx ~= cy then return cx < cy end
-  return x.row.claim < y.row.claim
-end)
-local counted, cumulative = {}, 0
-for _, nr in ipairs(need_rows) do
-  for _, key in ipairs(nr.keys) do
-    if not counted[key] then
-      counted[key] = true
-      local w = wanted[key]
-      cumulative = cumulative + (w.missing and chain_cost(w.Q, w.rate)
-                                 or strain_cost(1024, w.rate, w.dt, w.runs, w.strain))
-    end
-  end
-  nr.cumulative = #nr.keys > 0 and cumulative or nil
-end
--- the union, for scripts/paper.lua part=needs: one line a point
+-- What would decide each inconclusive claim, and its price (account/needs.lua)
+local needs = require "account.needs"
+local need_rows, wanted = needs.price(rows, {tag = a.tag, fast = fast, peek = peek,
+                                              relaxing = relaxing})
 local needs_file = a.out:gsub("%.md$", "") .. "_needs.csv"
-do
-  local list = {}
-  for _, w in pairs(wanted) do list[#list + 1] = w end
-  table.sort(list, function(x, y)
-    if x.rate ~= y.rate then return x.rate > y.rate end
-    if x.phi ~= y.phi then return x.phi < y.phi end
-    return x.Q < y.Q
-  end)
-  local f = assert(io.open(needs_file, "w"))
-  f:write("phi,Q,rate,tag,runs,strain,dt,cpu_h,rows\n")
-  for _, w in ipairs(list) do
-    f:write(string.format("%g,%g,%g,%s,%d,%.3g,%.6g,%.3g,%d\n", w.phi, w.Q, w.rate, w.tag, w.runs,
-                          w.strain, w.dt, w.missing and chain_cost(w.Q, w.rate)
-                            or strain_cost(1024, w.rate, w.dt, w.runs, w.strain), w.rows))
-  end
-  f:close()
-end
+needs.write(needs_file, wanted)
 
--- the account
-local out = assert(io.open(a.out, "w"))
-local count = {agree = 0, disagree = 0, inconclusive = 0}
-local claims, checks = {}, {}
-for _, r in ipairs(rows) do
-  if r.check then checks[#checks + 1] = r
-  else claims[#claims + 1] = r; count[r.verdict] = count[r.verdict] + 1 end
-end
-local missing = 0
-for _, phi in ipairs(phis) do
-  for _, Q in ipairs(Qs) do if not pt(phi, Q) then missing = missing + 1 end end
-end
-out:write("# The reproduction of Vågberg, Olsson & Teitel (2017), claim by claim\n\n",
-          "Generated by `bagnold run scripts/claims.lua", a.tag ~= "paper-rates" and
-            string.format(" tag=%s rate=%g above=%g", a.tag, a.rate, a.above) or "",
-          a.out ~= "doc/REPRODUCTION.md" and " out=" .. a.out or "", "` from `",
-          a.data, "` (", #all_runs, " runs, of which ", dropped, " still relaxing are left out of ",
-          "points, in any grid there, that have two steady runs or more — the one rule by which ",
-          "`summary.csv`, `bagnold table` and `bagnold plot` select a point's runs too; ",
-          disagreeing, " points, in any grid, have runs that disagree beyond the 99% interval of ",
-          "their χ²/dof about their mean in B_p, B_σ or μ (`runs_agree` 0 in `summary.csv`). A ",
-          "point's error is the larger of its runs' scatter and their errors propagated. ",
-          CALIBRATED[a.tag] and ("The runs judged were measured under [`doc/ERRORS.md`](ERRORS.md)'s "
-            .. "calibrated errors (scripts/paper.lua part=grid). ")
-            or ("The runs' own errors in this grid were measured by the block rule before "
-            .. "[`doc/ERRORS.md`](ERRORS.md)'s calibration, which found it 1.5 to 3 times too small "
-            .. "on windows of a few strain; part=grid measures the paper's grid again under the "
-            .. "calibrated errors, and until then a point's scatter is the better half of its error. "),
-          "The grid and what it cuts from the paper's are written in ",
-          "`scripts/paper.lua`): regenerate, never edit. The figures are in `doc/paper/` ",
-          a.tag ~= "none" and string.format("(`bagnold plot %s --tag %s -o doc/paper`). ", a.data, a.tag)
-                          or string.format("at the paper's rates; `bagnold plot %s -o DIR` draws this "
-                                           .. "grid's. ", a.data),
-          "The accurate time step ",
-          "(`dt = \"accurate\"`) is validated in [`doc/DT.md`](DT.md) (`scripts/dt.lua`).\n\n",
-          string.format("The grid judged: %s at rate %g (the paper's figures are "
-                        .. "at 1e-5, and at 1e-6 for its solid symbols), %d of its %d (φ, Q) "
-                        .. "there%s; N = 1024 as in the paper.\n\n",
-                        a.tag == "none" and "the untagged runs (paper.lua's reduced grid)"
-                          or "the runs tagged " .. a.tag, slow,
-                        #phis * #Qs - missing, #phis * #Qs,
-                        missing > 0 and " (rows that need the others say no data)" or ""),
-          string.format("**%d agree, %d disagree, %d inconclusive** of %d claims; %d checks of "
-                        .. "the campaign's premises follow them, apart from the tally. ",
-                        count.agree, count.disagree, count.inconclusive, #claims, #checks),
-          "A row agrees when ours lies within its tolerance of the paper's value: 2 combined ",
-          "standard errors (ours and, where the paper gives one, the paper's, quoted in the row) ",
-          "plus a systematic allowance the row names and explains; it disagrees beyond that; ",
-          "it is inconclusive when it could not have failed: when 2σ alone exceeds the row's ",
-          "resolution (the smallest difference that matters to the claim), or when its data ",
-          "is not steady or not there. The tolerances are set by these rules and were not ",
-          "widened to make a row pass. Fits' errors are scaled by sqrt(χ²/dof) where the form ",
-          "misfits. A row over many points judges the steady ones and names those it left out; ",
-          "where several tests decide one row, their threshold is Bonferroni's for 1% together. ",
-          "A disagreement's cause is given only where an experiment found it at the rate ",
-          "judged; otherwise it says so.\n\n")
-local shown = {agree = "agree", disagree = "**disagree**", inconclusive = "*inconclusive*"}
-local function cell(text) return (text:gsub("|", "\\|")) end  -- |Δ|, |z| inside a cell
-local function write_table(list)
-  out:write("| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
-  for _, r in ipairs(list) do
-    out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(r.paper),
-                            cell(r.ours), cell(r.data), cell(r.tolerance), shown[r.verdict]))
-  end
-end
-write_table(claims)
-out:write("\n## What would decide the inconclusive rows\n\n",
-          "From what each inconclusive row read (its points, their steadiness, and by how much ",
-          "its errors were too wide to decide): another window as long where a point is not ",
-          "steady; f² times the strain where the errors must shrink f times (calibrated errors ",
-          "fall as the window's square root); where a point is missing, its chain (the first ",
-          "chunk of each rung of part=grid's ladder down to it), which part=needs leaves to a ",
-          "campaign (it continues runs that are there). ",
-          "CPU-hours at the ns per particle-step that `bench/campaign_cost.lua` timed at each ",
-          "rate; a row over many points counts them all, so its figure is an upper bound. ",
-          "Cheapest first, the order in which to run them (rows decided per CPU-hour); the last ",
-          "column adds them up, each point once. The points and their strains are in `",
-          needs_file, "`, which `bagnold run -j 2 --resume scripts/paper.lua part=needs",
-          needs_file ~= "doc/REPRODUCTION_needs.csv" and " needs=" .. needs_file or "", "` runs.\n\n",
-          "| claim | what would decide it | points | CPU-h | in all |\n|---|---|---|---|---|\n")
-for _, nr in ipairs(need_rows) do
-  local shown_items = {}
-  for k = 1, math.min(#nr.items, 6) do shown_items[k] = nr.items[k] end
-  if #nr.items > 6 then shown_items[#shown_items + 1] = string.format("and %d more", #nr.items - 6) end
-  out:write(string.format("| %s | %s | %s | %s | %s |\n", cell(nr.row.claim), cell(nr.what),
-                          #shown_items > 0 and table.concat(shown_items, "; ") or "-",
-                          #nr.keys > 0 and string.format("%.2g", nr.cost) or "-",
-                          nr.cumulative and string.format("%.3g", nr.cumulative) or "-"))
-end
-out:write("\n## Checks of the campaign's premises\n\n",
-          "Not claims of the paper, so apart from the tally: whether the rung above the rate ",
-          "judged is already in the hard-core limit (the premise of comparing our rate's numbers ",
-          "with the paper's), whether halving the step moves a result, whether N = 1024 ",
-          "suffices, an input the paper takes from its Ref. 15 (μ_J), an identity of the ",
-          "estimator (⟨Z⟩ = 2τν), and physics beyond the paper's words (the kinetic fraction ",
-          "against the elastic hard-disk equation of state).\n\n")
-write_table(checks)
-out:write("\n## Disagreements and their causes\n\n")
-local any = false
-for _, r in ipairs(claims) do
-  if r.verdict == "disagree" then
-    any = true
-    local c = cause_of(r)
-    out:write(string.format("- **%s**: %s\n", r.claim,
-              c and ("cause " .. c .. ", below.") or
-              "cause not established by experiment in this campaign."))
-  end
-end
-if not any then out:write("None.\n") end
-out:write("\n## Causes found by experiment\n\n")
-for _, c in ipairs(causes) do out:write(string.format("**%s.** %s\n\n", c.label, c.text)) end
-out:close()
+-- the account (account/render.lua)
+local claims, checks, count = require("account.render").account{
+  a = a, rows = rows, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
+  disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
+  needs_file = needs_file, cause_of = cause_of, causes = causes}
 io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",
                        #claims, count.agree, count.disagree, count.inconclusive, #checks, a.out))

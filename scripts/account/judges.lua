@@ -1,0 +1,109 @@
+-- account/judges.lua — the account's rules (claims.lua): how a row's
+-- numbers become a verdict and its tolerance in words. A rule that could
+-- not have failed asks, through reading.need_precision, for the errors
+-- that would decide it.
+local need_precision = require("account.reading").need_precision
+
+local function pm(v, e, digits)
+  local f = "%." .. (digits or 3) .. "g"
+  return string.format(f .. " ± " .. "%.2g", v, e)
+end
+local function within(v, e, target, k) return math.abs(v - target) <= (k or 2) * e end
+-- x/y and its error, the relative errors in quadrature
+local function ratio(x, ex, y, ey)
+  local r = x / y
+  return r, math.abs(r) * math.sqrt((ex / x) ^ 2 + (ey / y) ^ 2)
+end
+local K = 2  -- standard errors in every tolerance
+
+-- The |z| beyond which n tests reject together at 1% (Bonferroni: each
+-- at 1%/n), two-sided or one-sided: the normal quantile, by bisection on
+-- erfc (Abramowitz & Stegun 7.1.26, error below 1.5e-7).
+local function erfc(x)
+  local t = 1 / (1 + 0.3275911 * x)
+  return t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027
+         + t * 1.061405429)))) * math.exp(-x * x)
+end
+local function bonferroni_z(n, one_sided)
+  local tail = 0.01 / n * (one_sided and 2 or 1)  -- P(|Z| > z) wanted
+  local lo, hi = 0, 10
+  for _ = 1, 60 do
+    local mid = (lo + hi) / 2
+    if erfc(mid / math.sqrt(2)) > tail then lo = mid else hi = mid end
+  end
+  return lo
+end
+-- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
+assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
+       and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
+local function bonferroni_words(n, one_sided)
+  return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
+                       n, one_sided and "one-sided " or "")
+end
+
+local function g2(x) return string.format("%.2g", x) end
+
+-- ours ± err against the paper's value ± paper_err: agree when
+-- |ours - paper| <= K sqrt(err^2 + paper_err^2) + allowance (o.why says
+-- what the allowance is for); disagree beyond that; inconclusive, not
+-- agree, when K sqrt(...) alone exceeds o.resolution, so that it could not
+-- have failed. A row without data is inconclusive.
+local function judge(o)
+  if not (o.ours == o.ours and o.err == o.err) then return {"inconclusive", "no data"} end
+  local sigma = math.sqrt(o.err ^ 2 + (o.paper_err or 0) ^ 2)
+  local tol = K * sigma + (o.allowance or 0)
+  local text = string.format("|Δ| = %s against %s = 2σ %s%s", g2(math.abs(o.ours - o.paper)),
+                             g2(tol), g2(K * sigma),
+                             (o.allowance or 0) > 0 and " + " .. g2(o.allowance) .. " (" .. o.why
+                               .. ")" or "")
+  if math.abs(o.ours - o.paper) > tol then return {"disagree", text} end
+  if o.resolution and K * sigma > o.resolution then  -- it agrees, but could not have failed
+    need_precision(K * sigma / o.resolution)
+    return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
+  end
+  return {"agree", text}
+end
+
+-- values {v, e, where} against the paper's range [lo, hi]: each inside
+-- within k e + allowance, k Bonferroni's for the number of values;
+-- inconclusive when some 2e exceeds the range's width (that value could
+-- not decide).
+local function judge_range(values, lo, hi, allowance, why)
+  if #values == 0 then return {"inconclusive", "no data"} end
+  local k = bonferroni_z(#values)  -- one test per value, the row fails on any
+  local outside, loose = {}, {}
+  for _, x in ipairs(values) do
+    local tol = k * x.e + (allowance or 0)
+    if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
+    if K * x.e > hi - lo then loose[#loose + 1] = x.where; need_precision(K * x.e / (hi - lo)) end
+  end
+  local text = string.format("each of %d values within %.3g to %.3g by %.2fσ (Bonferroni at 1%%)%s",
+                             #values, lo, hi, k,
+                             (allowance or 0) > 0 and " + " .. g2(allowance) .. " (" .. why .. ")"
+                               or "")
+  if #outside > 0 then
+    return {"disagree", text .. "; outside: " .. table.concat(outside, ", ")}
+  end
+  if #loose > 0 then
+    return {"inconclusive", text .. "; 2σ wider than the range at " .. table.concat(loose, ", ")}
+  end
+  return {"agree", text}
+end
+
+-- a weighted least-squares line y = c + s x through {x, y, e}: s, its error
+local function slope(xs, ys, es)
+  local S, Sx, Sy, Sxx, Sxy = 0, 0, 0, 0, 0
+  for i = 1, #xs do
+    local w = 1 / es[i] ^ 2
+    S, Sx, Sy = S + w, Sx + w * xs[i], Sy + w * ys[i]
+    Sxx, Sxy = Sxx + w * xs[i] ^ 2, Sxy + w * xs[i] * ys[i]
+  end
+  local det = S * Sxx - Sx * Sx
+  return (S * Sxy - Sx * Sy) / det, math.sqrt(S / det)
+end
+
+local function rule(ok, words) return {ok and "agree" or "disagree", words} end
+
+return {K = K, pm = pm, within = within, ratio = ratio, erfc = erfc, bonferroni_z = bonferroni_z,
+        bonferroni_words = bonferroni_words, g2 = g2, judge = judge, judge_range = judge_range,
+        slope = slope, rule = rule}
