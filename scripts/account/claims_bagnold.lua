@@ -1,0 +1,453 @@
+-- account/claims_bagnold.lua — the account's rows (claims.lua) of B
+-- independent of Q below Q*, the curves of all Q closing in on a common
+-- one (Figs. 5, 6, 8), beta_eff, mu_J, the collision angles, and the
+-- durations, rates and contacts.
+-- Called with the account's context c (claims.lua): the grid, its points
+-- and what the rows are judged by; adds to c what later rows use.
+return function(c)
+  local K, Qs, a, analysis, bonferroni_words = c.K, c.Qs, c.a, c.analysis, c.bonferroni_words
+  local bonferroni_z, closing_in, common_curve = c.bonferroni_z, c.closing_in, c.common_curve
+  local fast, fit_at, fmt_rates, grid, judge = c.fast, c.fit_at, c.fmt_rates, c.grid, c.judge
+  local judge_range, leaving, no_data, peek = c.judge_range, c.leaving, c.no_data, c.peek
+  local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
+  local read_point, row, rows, rule, runs = c.read_point, c.row, c.rows, c.rule, c.runs
+  local sel, slope, slow, steady_only = c.sel, c.slope, c.slow, c.steady_only
+  local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
+  -- B independent of Q below Q*: the central claim. At each phi, the points
+  -- with Q at most a third of that phi's Q* (from B_p^el) against their mean
+  do
+    local parts, bad, n = {}, {}, 0
+    for _, phi in ipairs(phis) do
+      local f = fit_at("Bp_el", phi)
+      if f then
+        local below = {}
+        for _, p in ipairs((steady_only(sel({phi = phi, rate = slow}, "Q")))) do
+          if p.Q <= math.abs(f.p.Qstar) / 3 then below[#below + 1] = p end
+        end
+        if #below >= 2 then
+          for _, q in ipairs{"Bp", "Bs"} do
+            local sw, swx = 0, 0
+            for _, p in ipairs(below) do
+              sw, swx = sw + 1 / p.err[q] ^ 2, swx + p[q] / p.err[q] ^ 2
+            end
+            local mean, chi2 = swx / sw, 0
+            for _, p in ipairs(below) do chi2 = chi2 + ((p[q] - mean) / p.err[q]) ^ 2 end
+            local dof = #below - 1
+            n = n + 1
+            -- chi2 beyond its 99.9% point for dof: rough, chi2 > dof + 4.5 sqrt(2 dof)
+            if chi2 > dof + 4.5 * math.sqrt(2 * dof) then
+              bad[#bad + 1] = string.format("%s at φ %g (χ² %.1f on %d)", q, phi, chi2, dof)
+            end
+          end
+          parts[#parts + 1] = string.format("φ %g: %d Q ≤ %.2g", phi, #below, math.abs(f.p.Qstar) / 3)
+        end
+      end
+    end
+    row("flat", "B_p and B_σ independent of Q below Q*", "flat in Q for Q < Q*",
+        n == 0 and "no data" or #bad == 0 and string.format("constant within errors in all %d tests (%s)", n,
+                                    table.concat(parts, "; "))
+                   or string.format("%d of %d tests not constant: %s", #bad, n, table.concat(bad, "; ")),
+        n == 0 and {"inconclusive", "fewer than two Q below Q*/3 at every φ"}
+          or rule(#bad == 0, "χ² about the weighted mean of the points with Q ≤ Q*/3 below "
+                  .. "dof + 4.5 sqrt(2 dof), about its 99.9% point"),
+        grid)
+  end
+
+  -- Figs. 5, 6 and 8: the smallest Q overlap at every phi; the curves of all
+  -- Q close in on a common one as phi -> phi_J
+  do
+    for _, q in ipairs{"Bp", "Bs", "mu"} do
+      local zs, left = {}, {}
+      for _, phi in ipairs(phis) do
+        local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
+        if p1 and p2 then
+          if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
+          else zs[#zs + 1] = {phi, z_of(p1, p2, q)} end
+        end
+      end
+      local n, off = #zs, {}
+      local zmax = n > 0 and bonferroni_z(n) or 0
+      for _, x in ipairs(zs) do
+        if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
+      end
+      row("flat", string.format("%s at the two smallest Q (%g, %s) overlap at every φ", q, Qs[1],
+                                Qs[2] and string.format("%g", Qs[2]) or "none"), "overlap",
+          n == 0 and "no φ with both steady" or #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
+                     or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
+                                      table.concat(off, ", ")),
+          n == 0 and {"inconclusive", "no data"}
+            or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
+    end
+    common_curve("flat", "Bp", "B_p", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)")
+    common_curve("flat", "Bs", "B_σ", "B_σ of all Q approaches a common curve as φ → φ_J (Fig. 6)")
+  end
+
+  -- beta_eff: the power law's exponent over the largest phi, by window
+  for _, c in ipairs{{"Bp", Qs[1], 3.3, 0.3}, {"Bs", Qs[1], 3.0, 0.3}, {"Bp", Qs[#Qs], 1.3, 0.1},
+                     {"Bs", Qs[#Qs], 1.4, 0.1}} do
+    local windows, vals = {}, {}
+    for w = 3, 5 do
+      local lo = phis[math.max(1, #phis - w + 1)]
+      local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo, rate = slow})
+      if okb and #phis >= w then
+        local e = fit.err.beta
+        vals[#vals + 1] = {v = fit.p.beta, e = e, where = string.format("φ ≥ %g", lo)}
+        windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, e), lo,
+                                              fit.chi2_dof)
+      end
+    end
+    if #vals > 0 then
+      -- the windows must agree among themselves before the exponent is one number
+      local spread = false
+      for i = 2, #vals do
+        if not within(vals[i].v, math.sqrt(vals[i].e ^ 2 + vals[1].e ^ 2), vals[1].v) then
+          spread = true
+        end
+      end
+      -- resolution: the paper's two exponents at this Q (B_p's and B_sigma's)
+      -- differ by c[4]; a 2 sigma wider than that cannot tell one from the other
+      local v = judge{ours = vals[1].v, err = vals[1].e, paper = c[3], allowance = 0.05 * c[3],
+                      why = "the paper's 2 digits", resolution = c[4]}
+      if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
+      local window = {}  -- the points of the widest window fitted
+      for _, p in ipairs(sel({Q = c[2], rate = slow})) do
+        if p.phi >= phis[math.max(1, #phis - 4)] - 1e-9 then window[#window + 1] = p end
+      end
+      local bad = unsteady(window)
+      if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
+      row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
+          table.concat(windows, "; "), v, grid .. string.format(" (errors scaled by sqrt(χ²/dof); "
+                                       .. "resolution %g: the paper's β of B_p and B_σ at this Q "
+                                       .. "differ by that)", c[4]))
+    else
+      no_data("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
+              "no power-law fit over the largest φ at the rate judged")
+    end
+  end
+
+  -- friction. The paper's mu_J claim is a limit, mu -> mu_J at every Q as
+  -- phi -> phi_J: the spread of mu over Q must shrink toward phi_J, and the
+  -- limit itself lies beyond our largest phi.
+  do
+    local v, text = closing_in("mu", function(lo, hi, elo, ehi)
+      return hi - lo, math.sqrt(elo ^ 2 + ehi ^ 2)
+    end, function(d, e) return "spread " .. pm(d, e) end)
+    row("mu", "μ over Q closes in on a common μ_J as φ → φ_J", "μ → μ_J ≈ 0.093 at every Q",
+        "μ over Q: " .. text, v, grid)
+    local p = pt(phi_top, Qs[1])
+    row("mu", "the limit μ_J itself", "0.093 (the paper's Ref. 15, at φ_J)",
+        p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
+                            Qs[1]) or "no data",
+        {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
+    rows[#rows].check = true  -- an input (the paper's Ref. 15), not a claim of the paper's data
+    local below, above = {}, 0
+    local large, large_left = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
+    for _, q in ipairs(large) do
+      if q.mu + K * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
+      if q.mu - K * q.err.mu > 0.093 then above = above + 1 end
+    end
+    row("mu", "at large Q, μ falls below μ_J", "below 0.093",
+        #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
+                   or "never below by 2σ",
+        leaving({#large == 0 and "inconclusive" or #below > 0 and "agree"
+                   or above == #large and "disagree" or "inconclusive",
+                 "below 0.093 by 2σ at some φ; above it by 2σ at every φ: disagree"}, large_left), grid)
+    -- mu rises as phi falls at the smallest Q
+    local line, left = steady_only(sel({Q = Qs[1], rate = slow}, "phi"))
+    local xs, ys, es = {}, {}, {}
+    for _, q in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = q.phi, q.mu, q.err.mu end
+    local s, e = 0 / 0, 0 / 0
+    if #xs >= 3 then s, e = slope(xs, ys, es) end
+    row("mu", string.format("μ rises as φ falls (Q = %g)", Qs[1]), "rises",
+        string.format("dμ/dφ = %s over %d steady φ", pm(s, e), #xs),
+        (s == s) and leaving({s < -K * e and "agree" or s > K * e and "disagree" or "inconclusive",
+                              "the line's slope below zero by 2σ (above zero by 2σ: disagree)"}, left)
+          or {"inconclusive", "no data"}, grid)
+  end
+
+  -- collision angles: at Q = 500 only from steady data
+  do
+    local phi = analysis.nearest(phis, 0.78)
+    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
+                                             tag = a.tag ~= "none" and a.tag or nil})
+    if centres then
+      local _, rel = analysis.abs_cos(centres, h)
+      row("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
+          string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
+          steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
+          grid)
+    else
+      no_data("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
+              "no angle histogram at the rate judged")
+    end
+    centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
+                                       tag = a.tag ~= "none" and a.tag or nil})
+    if centres then
+      local best = 1
+      for i = 1, #h do if h[i] > h[best] then best = i end end
+      local at = centres[best]
+      local folded = math.abs(((at + 90) % 180) - 90)
+      row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
+          string.format("largest bin at %g°", at),
+          steady_or(rule(folded > 70, "largest bin within 20° of ±90°"), {pt(phi, Qs[1])}), grid)
+    else
+      no_data("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
+              "no angle histogram at the rate judged")
+    end
+  end
+
+  -- durations, rates, contacts at phi = 0.78
+  do
+    local phi = analysis.nearest(phis, 0.78)
+    local hiQ = {}
+    for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
+    local values, parts = {}, {}
+    local tau_left = {}
+    for _, Q in ipairs(hiQ) do
+      local p = pt(phi, Q)
+      if p and unsteady({p}) then tau_left[#tau_left + 1] = string.format("φ %g Q %g", phi, Q)
+      elseif p then
+        parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
+        values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
+      end
+    end
+    row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4, a little above 3.84",
+        table.concat(parts, "; "), leaving(judge_range(values, 3.84, 4.5, 0, nil), tau_left),
+        grid .. " ('≈ 4, slightly bigger than 3.84' read as 3.84 to 4.5)")
+    local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
+    if p1 and p2 then
+      local r, e = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
+      row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
+          string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
+          steady_or(rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
+    else
+      no_data("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
+              string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
+    end
+    -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6): each
+    -- slower rung against the one above, at every Q with both steady
+    local moved, left, n, used = {}, {}, 0, {}
+    local ladder = {fast, slow, slow / 10}
+    for _, Q in ipairs(Qs) do
+      for k = 2, #ladder do
+        local q1, q2 = pt(phi, Q, ladder[k - 1]), pt(phi, Q, ladder[k])
+        if q1 and q2 and unsteady({q1, q2}) then
+          left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
+        elseif q1 and q2 then
+          n, used[k - 1], used[k] = n + 1, true, true
+          local r, e = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
+          if math.abs(r - 1) > 0.2 + K * e then
+            moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
+                                              q2.tau_dur, ladder[k - 1], ladder[k])
+          end
+        end
+      end
+    end
+    local rungs = {}
+    for k = #ladder, 1, -1 do if used[k] then rungs[#rungs + 1] = ladder[k] end end
+    row("tau", string.format("τ_dur varies little with the rate (φ %g, rates %s)", phi,
+                             fmt_rates(rungs)),
+        "little", #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
+                               or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
+                                                #moved, n, table.concat(moved, "; ")),
+        n == 0 and {"inconclusive", "no data"}
+          or leaving(rule(#moved == 0, "each rung within 20% + 2σ of the one above ('little' on "
+                                       .. "the paper's log axis of two decades)"), left),
+        string.format("%s, rates %s", a.data, fmt_rates(rungs)))
+    -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
+    -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
+    -- about what its log-log figures resolve: that is the allowance.
+    local function rate_slope(p1, p2, q)
+      local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
+      local e = math.sqrt((p1.err[q] / p1[q]) ^ 2 + (p2.err[q] / p2[q]) ^ 2)
+                / math.abs(math.log(p1.rate / p2.rate))
+      return s, e
+    end
+    -- above Q*: the largest Q above 2 Q*(phi) (B_p^el) with both rates steady
+    local big
+    local f_here = fit_at("Bp_el", phi)
+    for k = #Qs, 1, -1 do
+      local p1, p2 = peek(phi, Qs[k], fast), peek(phi, Qs[k], slow)
+      if f_here and Qs[k] > 2 * math.abs(f_here.p.Qstar) and p1 and p2 and not unsteady({p1, p2}) then
+        big = Qs[k]
+        break
+      end
+    end
+    for _, q in ipairs{{"nu_coll", "ν_coll"}, {"Z", "⟨Z⟩"}} do
+      local p1, p2
+      if big then p1, p2 = pt(phi, big, fast), pt(phi, big, slow) end
+      if not big then
+        no_data(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g)", q[2], phi),
+                "slope 1", "no Q above 2 Q* with both rates steady")
+      elseif p1 and p2 then
+        local s, e = rate_slope(p1, p2, q[1])
+        row(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g, Q %g)", q[2], phi,
+                                                       big), "slope 1",
+            string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
+            steady_or(judge{ours = s, err = e, paper = 1, allowance = 0.03,
+                            why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
+            string.format("%s, rates %g and %g", a.data, fast, slow))
+      end
+      p1, p2 = pt(phi, Qs[1], fast), pt(phi, Qs[1], slow)
+      if p1 and p2 then
+        local s, e = rate_slope(p1, p2, q[1])
+        row(q[1] == "Z" and "Z" or "nu", string.format("%s slower than linear in rate for Q < Q* "
+                                                       .. "(φ %g, Q %g)", q[2], phi, Qs[1]),
+            "slope below 1",
+            string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
+            steady_or({s + K * e < 1 - 0.03 and "agree" or s - K * e >= 1 - 0.03 and "disagree"
+                         or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
+                         .. "above it by 2σ: disagree"}, {p1, p2}),
+            string.format("%s, rates %g and %g", a.data, fast, slow))
+      end
+    end
+    local lo, hi = math.huge, 0
+    for _, p in ipairs(sel({rate = slow})) do
+      local r = p.Z / (2 * p.tau_dur * p.nu_coll)
+      if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
+    end
+    -- bagnold's tau_dur is the number-weighted mean over contacts begun and
+    -- ended in the window, for which <Z> = 2 tau nu is Little's law (cause D):
+    -- the row checks the bookkeeping and could not fail as a test of the paper
+    row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
+        {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
+                         .. "10% everywhere checks the counting, and could not have failed"}, grid)
+    rows[#rows].check = true  -- an identity of the estimator, not a finding
+    -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
+    -- at each phi the largest Q above twice its Q* (B_p^el) with both the
+    -- rate judged and the one a decade below, both steady
+    local verdicts, parts2, left = {}, {}, {}
+    for _, ph in ipairs(phis) do
+      local f = fit_at("Bp_el", ph)
+      for k = #Qs, 1, -1 do
+        local Q = Qs[k]
+        local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+        if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
+          read_point(p1)
+          read_point(p2)
+          if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
+          else  -- the largest steady one
+            local s, e = rate_slope(p1, p2, "Z")
+            local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = "as above"}
+            verdicts[#verdicts + 1] = v[1]
+            parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, e))
+            break
+          end
+        end
+      end
+    end
+    local worst = #verdicts < 2 and "inconclusive" or "agree"
+    for _, v in ipairs(verdicts) do
+      if v == "disagree" then worst = "disagree" elseif v ~= "agree" and worst == "agree" then
+        worst = "inconclusive"
+      end
+    end
+    row("Z", "⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Fig. 12b)", "independent",
+        #parts2 > 0 and string.format("d ln ⟨Z⟩ / d ln rate, rates %g and %g: %s", slow, slow / 10,
+                                      table.concat(parts2, "; "))
+                    or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
+                                      or "no φ with a Q above 2 Q* at two rates"),
+        leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
+                        .. "rates steady), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
+                left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+    -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside
+    -- the range below both ends by 2 sigma, or the smallest at an end
+    local inside_n, end_n, zparts, zleft = 0, 0, {}, {}
+    for _, ph in ipairs(phis) do
+      local z, z_left = steady_only(sel({phi = ph, rate = slow}, "Q"))
+      for _, x in ipairs(z_left) do zleft[#zleft + 1] = x end
+      if #z >= 3 then
+        local imin = 1
+        for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
+        local m = z[imin]
+        local inside = imin > 1 and imin < #z
+        if inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K then
+          inside_n = inside_n + 1
+        elseif not inside then  -- at an end, and below its neighbour inside by 2 sigma
+          local next_in = imin == 1 and z[2] or z[#z - 1]
+          if -z_of(m, next_in, "Z") > K then end_n = end_n + 1 end
+        end
+        zparts[#zparts + 1] = string.format("φ %g: least at Q %g", ph, m.Q)
+      end
+    end
+    row("Z", "⟨Z⟩ non-monotonic in Q at several φ (Fig. 13b)", "a minimum inside the Q range",
+        #zparts > 0 and string.format("a minimum inside, below both ends by 2σ, at %d φ; the least "
+                                      .. "at an end at %d (%s)", inside_n, end_n,
+                                      table.concat(zparts, "; ")) or "no data",
+        leaving({inside_n >= 2 and end_n == 0 and "agree" or end_n > inside_n and "disagree"
+                   or "inconclusive", "inside and below both ends by 2σ at two φ or more, at an "
+                   .. "end (below the next Q by 2σ) at none; at an end at more φ than inside: "
+                   .. "disagree"}, zleft), grid)
+    -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
+    -- neighbouring rungs (the rung above and the rate judged, the rate judged
+    -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
+    local falls, against, pairs, regions = 0, {}, 0, {}
+    local pairs_list = {}
+    for _, ph in ipairs(phis) do
+      local f = fit_at("Bp_el", ph)
+      for _, Q in ipairs(Qs) do
+        for _, rr in ipairs{{fast, slow}, {slow, slow / 10}} do
+          local p1, p2 = peek(ph, Q, rr[1]), peek(ph, Q, rr[2])  -- where both rungs are
+          if p1 and p2 then
+            read_point(p1)
+            read_point(p2)
+            if not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+          end
+        end
+      end
+    end
+    local kz = #pairs_list > 0 and bonferroni_z(#pairs_list, true) or K
+    for _, x in ipairs(pairs_list) do
+      local p1, p2, f = x[1], x[2], x[3]
+      pairs = pairs + 1
+      local zz = z_of(p1, p2, "Z")  -- faster minus slower
+      if zz > K then
+        falls = falls + 1
+        if f then regions[p1.Q < math.abs(f.p.Qstar) and "below" or "above"] = true end
+      elseif zz < -kz then
+        against[#against + 1] = string.format("φ %g Q %g %g→%g", p1.phi, p1.Q, p1.rate, p2.rate)
+      end
+    end
+    row("Z", "⟨Z⟩ → 0 as the rate → 0, below and above Q*", "falls with the rate in every region",
+        string.format("smaller at the slower rung by 2σ in %d of %d pairs of rungs%s", falls, pairs,
+                      #against > 0 and "; larger beyond " .. string.format("%.2fσ", kz) .. " at "
+                        .. table.concat(against, ", ") or ""),
+        pairs == 0 and {"inconclusive", "no data"}
+          or {#against > 0 and "disagree" or (falls == pairs and regions.below and regions.above)
+                and "agree" or "inconclusive",
+              string.format("every pair of steady neighbouring rungs (%g/%g, %g/%g) falls by 2σ, "
+                            .. "with pairs below and above Q*; one rising beyond %.2fσ (Bonferroni "
+                            .. "for %d one-sided tests at 1%%): disagree", fast, slow, slow,
+                            slow / 10, kz, pairs)},
+        string.format("%s, rates %g, %g, %g", a.data, fast, slow, slow / 10))
+    -- Fig. 13b below Q*: <Z>/rate at a decade below the rate judged lies above
+    -- its value at the rate judged (<Z> falls slower than the rate): at each
+    -- phi with both rungs, the smallest steady Q below Q*/2
+    local above_n, flat_n, bparts = 0, 0, {}
+    for _, ph in ipairs(phis) do
+      local f = fit_at("Bp_el", ph)
+      for _, Q in ipairs(Qs) do
+        local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+        if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 then
+          read_point(p1)
+          read_point(p2)
+        end
+        if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
+          local s, e = rate_slope(p2, p1, "Z")
+          if s < 1 - K * e then above_n = above_n + 1
+          elseif s > 1 + K * e then flat_n = flat_n + 1 end
+          bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, e))
+          break
+        end
+      end
+    end
+    row("Z", "⟨Z⟩/rate at 1e-6 above 1e-5 for Q < Q*, at several φ (Fig. 13b)", "above",
+        #bparts > 0 and "d ln ⟨Z⟩ / d ln rate: " .. table.concat(bparts, "; ") or "no data",
+        #bparts == 0 and {"inconclusive", "no φ with a steady Q below Q*/2 at both rates"}
+          or {above_n >= 2 and flat_n == 0 and "agree" or flat_n > 0 and "disagree" or "inconclusive",
+              "the slope below 1 by 2σ (⟨Z⟩/rate larger at the slower rate) at two φ or more, "
+              .. "the smallest steady Q below Q*/2 at each; above 1 by 2σ anywhere: disagree"},
+        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  end
+
+end

@@ -1,0 +1,418 @@
+-- account/claims_constitutive.lua — the account's rows (claims.lua) of
+-- the constitutive fits (phi_J and mu_J fixed), a_eff and phi(I) (Fig.
+-- 14), the appendix, and the claims that had no row before issue 37.
+-- Called with the account's context c (claims.lua): the grid, its points
+-- and what the rows are judged by; adds to c what later rows use.
+return function(c)
+  local K, Qs, a, analysis, beyond_text = c.K, c.Qs, c.a, c.analysis, c.beyond_text
+  local bonferroni_z, common_curve, fit_at = c.bonferroni_z, c.common_curve, c.fit_at
+  local fits, grid, judge, judge_range = c.fits, c.grid, c.judge, c.judge_range
+  local leaving, negligible, no_data, phis, pm = c.leaving, c.negligible, c.no_data, c.phis, c.pm
+  local pt, ratio, read_fits, read_point, row = c.pt, c.ratio, c.read_fits, c.read_point, c.row
+  local runs, sel, sign_at_each_Q, slope_in_phi = c.runs, c.sel, c.sign_at_each_Q, c.slope_in_phi
+  local slow, span_text, steady_only, steady_or = c.slow, c.span_text, c.steady_only, c.steady_or
+  local unsteady, z_of = c.unsteady, c.z_of
+  -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
+  -- ok, the fit (or why not), and the points at the rate judged
+  local constitutive = {}
+  local function constitutive_at(Q)
+    if not constitutive[Q] then
+      local pts = sel({Q = Q, rate = slow}, "I")
+      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+      constitutive[Q] = {ok, fit, pts}
+    end
+    return table.unpack(constitutive[Q])
+  end
+
+  -- a_eff is the slope of ln(phi_J - phi) in ln I as I -> 0 (Fig. 14b): the
+  -- fit over the smallest-I window, the A_WINDOW points of least I at that Q
+  -- (as beta_eff takes the largest phi), not over the whole range, where
+  -- the form misfits (chi2/dof 21-31 on the paper-rates grid)
+  local A_WINDOW = 5
+  local windowed = {}
+  local function constitutive_small(Q)
+    if not windowed[Q] then
+      local all = sel({Q = Q, rate = slow}, "I")
+      local pts = {}
+      for k = 1, math.min(A_WINDOW, #all) do pts[k] = all[k] end
+      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+      if ok and #pts < A_WINDOW then ok, fit = false, "fewer than " .. A_WINDOW .. " points" end
+      windowed[Q] = {ok, fit, pts}
+    end
+    return table.unpack(windowed[Q])
+  end
+
+  -- the constitutive exponents; a_eff's resolution is half its distance
+  -- from 1 (the claim is that a_eff is not 1: a 2 sigma wider cannot say)
+  for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.02}} do
+    local okc, fit, pts
+    if c[2] == "a" then okc, fit, pts = constitutive_small(c[1])
+    else okc, fit, pts = constitutive_at(c[1]) end
+    if okc then
+      local f = c[2] == "a" and fit.phi or fit.mu
+      local v = judge{ours = f.p[c[2]], err = f.err[c[2]], paper = c[3], paper_err = c[4],
+                      allowance = c[4] and 0 or 0.05 * c[3],
+                      why = "the paper's 2 digits, read off its figure",
+                      resolution = c[2] == "a" and math.abs(c[3] - 1) / 2 or nil}
+      row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+          c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
+          steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
+                                     .. "sqrt(χ²/dof)"
+                                     .. (c[2] == "a" and string.format("; the %d points of least I; "
+                                         .. "resolution %g, half of |a - 1|)", A_WINDOW,
+                                         math.abs(c[3] - 1) / 2) or "; over every I)"))
+    else
+      no_data("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+              c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
+              string.format("no constitutive fit (%d points at Q %g): %s", #pts, c[1], tostring(fit)))
+    end
+  end
+
+  -- Fig. 14a: straight lines fit phi(I) over the wide range of I, but miss
+  -- near I -> 0; the paper's evidence is Fig. 14b, whose slopes at small I
+  -- (a_eff) are not 1. The row judges that: agree when a_eff at the
+  -- smallest and the largest Q are each away from 1 by more than 2 sigma;
+  -- disagree when one is within 2 sigma of 1 and further than 2 sigma from
+  -- the paper's (0.6, 1.5); inconclusive when 2 sigma spans both. The lines'
+  -- rms residuals are given beside it (the paper gives no measure of "well").
+  do
+    local parts, aeff = {}, {}
+    for k, Q in ipairs(Qs) do
+      local pts = sel({Q = Q, rate = slow}, "I")
+      if #pts >= 4 then
+        local line = analysis.linear_phi(pts)
+        parts[#parts + 1] = string.format("Q %g: %.1f%%", Q,
+                                          100 * line.rms / math.abs(pts[#pts].phi - pts[1].phi))
+        if k == 1 or k == #Qs then
+          local okc, fit, used = constitutive_small(Q)
+          if okc then
+            aeff[#aeff + 1] = {Q = Q, v = fit.phi.p.a, e = fit.phi.err.a, pts = used}
+          end
+        end
+      end
+    end
+    local claim = "straight lines fit φ(I), but miss as I → 0: φ_J - φ ∝ I^{a_eff}, a_eff ≠ 1 (Fig. 14)"
+    if #aeff == 2 then
+      local text, off, at_one, used = {}, true, {}, {}
+      for i, x in ipairs(aeff) do
+        text[#text + 1] = string.format("a_eff %s at Q %g", pm(x.v, x.e), x.Q)
+        off = off and math.abs(x.v - 1) > K * x.e
+        if math.abs(x.v - 1) <= K * x.e and math.abs(x.v - ({0.6, 1.5})[i]) > K * x.e then
+          at_one[#at_one + 1] = string.format("Q %g", x.Q)
+        end
+        for _, p in ipairs(x.pts) do used[#used + 1] = p end
+      end
+      local words = "a_eff away from 1 by 2σ at both ends of Q (errors scaled by sqrt(χ²/dof)); "
+                    .. "within 2σ of 1 and not of the paper's: disagree"
+      local v = off and {"agree", words} or #at_one > 0
+                and {"disagree", words .. ": at " .. table.concat(at_one, ", ")}
+                or {"inconclusive", words .. "; 2σ spans both 1 and the paper's value"}
+      row("I", claim, "linear over a wide range of I; a_eff 0.6 and 1.5",
+          table.concat(text, ", ") .. "; the lines' rms residual over the φ span: "
+            .. table.concat(parts, ", "), steady_or(v, used), grid)
+    else
+      no_data("I", claim, "a_eff 0.6 and 1.5", "no constitutive fit at the smallest and largest Q")
+    end
+    -- Fig. 14b: at fixed phi, I of all Q closing in as phi -> phi_J is the
+    -- phi(I) curves approaching one as I -> 0
+    common_curve("I", "I", "I", "φ(I) of all Q approaches a common curve as I → 0 (Fig. 14b)")
+  end
+
+  -- the appendix
+  local anisotropy_worst  -- the point with the largest (sigma_dev - sigma)/sigma, for cause F
+  do
+    local list = {}
+    local small, small_left = steady_only(sel({phi = phis[1], rate = slow}, "Q"))
+    for _, p in ipairs(small) do
+      if p.Q <= 10 then
+        local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+        list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
+      end
+    end
+    row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
+        span_text(list, 100, 1), leaving(judge_range(list, 0.05, 0.12, 0, nil), small_left), grid)
+    -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
+    -- Appendix's identity): its error propagated from x's (dp's and sigma's)
+    local aniso, kept, left = {}, steady_only(sel({rate = slow}))
+    for _, p in ipairs(kept) do
+      local x = p.dp / p.Bs
+      local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+                * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+      aniso[#aniso + 1] = {v = math.abs((p.sigma_dev - p.Bs) / p.Bs), e = e, p = p,
+                           where = string.format("φ %g Q %g", p.phi, p.Q)}
+    end
+    table.sort(aniso, function(u, w) return u.v > w.v end)
+    anisotropy_worst = aniso[1] and aniso[1].p
+    row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
+        aniso[1] and string.format("largest %.2f%% ± %.2g%% (%s) of %d steady points",
+                                   100 * aniso[1].v, 100 * aniso[1].e, aniso[1].where, #aniso)
+                 or "no data",
+        leaving(judge_range(aniso, 0, 0.02, 0.01, "'about 2%' read to its first digit"), left), grid)
+    -- δp's parts (measured by runs from 2026-12-20 on; NaN before)
+    local parted = {}
+    for _, p in ipairs((steady_only(sel({rate = slow})))) do
+      if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
+    end
+    local claim = "the dissipative part of δp is always negligible"
+    if #parted > 0 then
+      local items, largest, at = {}, 0, ""
+      for _, p in ipairs(parted) do
+        local share = math.abs(p.dp_dis / p.dp)
+        if share > largest then largest, at = share, string.format("φ %g, Q %g", p.phi, p.Q) end
+        items[#items + 1] = {part = p.dp_dis, err = p.err.dp_dis, whole = p.dp,
+                             where = string.format("φ %g Q %g", p.phi, p.Q)}
+      end
+      row("dp", claim, "negligible",
+          string.format("|δp^dis/δp| at most %.1f%% (%s), over %d steady points where δp ≠ 0 by 2σ",
+                        100 * largest, at, #parted),
+          negligible(items, "each |δp^dis| under 5% of |δp| ('negligible' read as under 5%)"), grid)
+    else
+      no_data("dp", claim, "negligible", "δp's parts are measured by runs from 2026-12-20 on")
+    end
+    local list = {}
+    for _, p in ipairs(parted) do
+      if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then
+        local r, e = ratio(p.dp_el, p.err.dp_el, p.dp_kin, p.err.dp_kin)
+        list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
+      end
+    end
+    claim = string.format("the elastic part of δp about twice the kinetic at low φ (%g, Q ≤ 10)",
+                          phis[1])
+    for _, p in ipairs(parted) do if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then read_point(p) end end
+    if #list > 0 then
+      local text = {}
+      for _, x in ipairs(list) do text[#text + 1] = string.format("%s at %s", pm(x.v, x.e), x.where) end
+      row("dp", claim, "δp^el/δp^kin ≈ 2", "δp^el/δp^kin " .. table.concat(text, "; "),
+          judge_range(list, 1.5, 2.5, 0, nil), grid .. " ('roughly twice' read as 1.5 to 2.5)")
+    else
+      no_data("dp", claim, "δp^el/δp^kin ≈ 2", "δp's parts are measured by runs from 2026-12-20 on")
+    end
+  end
+
+  -- Claims with no row before issue 37 (§2), each by the rules above.
+  do
+    -- Q* increases with phi (Sec. III): each step of phi between crossover fits
+    local list, ups, downs, text = fits.Bp_el, 0, {}, {}
+    local steps = math.max(#list - 1, 0)
+    local kq = steps > 0 and bonferroni_z(steps, true) or K
+    for k = 2, #list do
+      local f0, f1 = list[k - 1], list[k]
+      local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
+      local e = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
+      if d > K * e then ups = ups + 1 elseif d < -kq * e then downs[#downs + 1] = f1.phi end
+      text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, e)
+    end
+    read_fits(list)
+    row("Qstar", "Q* increases with φ at each step of φ", "increases",
+        steps > 0 and table.concat(text, "; ") or "fewer than two φ with a crossover fit",
+        steps == 0 and {"inconclusive", "no data"}
+          or {#downs > 0 and "disagree" or ups == steps and "agree" or "inconclusive",
+              string.format("each step up by 2σ; one down beyond %.2fσ (Bonferroni for %d "
+                            .. "one-sided tests): disagree", kq, steps)}, grid .. beyond_text)
+  end
+  -- at large Q, mu decreases as phi decreases (Fig. 9): its slope in phi
+  -- above zero by 2 sigma at the largest Q
+  sign_at_each_Q("mu", string.format("at large Q (%g), μ decreases as φ decreases (Fig. 9)", Qs[#Qs]),
+                 "decreases", 1, function(p) return p.mu, p.err.mu end,
+                 function(Q) return Q == Qs[#Qs] end)
+  -- Fig. 4: the kinetic fraction of p is largest at the smallest phi and
+  -- drops as phi rises, at each Q
+  sign_at_each_Q("kin", "B_p^kin/B_p falls as φ rises at every Q (Fig. 4)", "falls", -1,
+                 function(p) return ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp) end)
+  -- the appendix: delta p / p's order in phi (the curves fall as phi rises,
+  -- Fig. 16), at Q <= 10 where it is not small
+  sign_at_each_Q("dp", "δp/p falls as φ rises at each Q ≤ 10 (Fig. 16)", "falls", -1,
+                 function(p) return ratio(p.dp, p.err.dp, p.Bp, p.err.Bp) end,
+                 function(Q) return Q <= 10 end)
+  -- ... and the kinetic part's share of delta p rises as phi falls
+  sign_at_each_Q("dp", "the kinetic part's share of δp rises as φ falls, at Q ≤ 10", "rises as φ falls", -1,
+                 function(p) return ratio(p.dp_kin, p.err.dp_kin, p.dp, p.err.dp) end,
+                 function(Q) return Q <= 10 end)
+  do  -- delta p / p "very small at high Q", at every phi: under 1% at the
+    -- largest Q ("very small" beside the 5-12% at small Q), by Bonferroni's z
+    local items, left = {}, {}
+    local kept, l = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
+    for _, x in ipairs(l) do left[#left + 1] = x end
+    for _, p in ipairs(kept) do
+      local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+      items[#items + 1] = {v = math.abs(r), e = e, where = string.format("φ %g", p.phi)}
+    end
+    local kd = #items > 0 and bonferroni_z(#items, true) or K
+    local over, loose, largest = {}, 0, 0
+    for _, x in ipairs(items) do
+      largest = math.max(largest, x.v)
+      if x.v - kd * x.e > 0.01 then over[#over + 1] = x.where
+      elseif x.v + K * x.e > 0.01 then loose = loose + 1 end
+    end
+    row("dp", string.format("δp/p very small at high Q (Q %g), at every φ", Qs[#Qs]), "very small",
+        #items > 0 and string.format("largest |δp/p| %.2f%% over %d φ", 100 * largest, #items) or "no data",
+        #items == 0 and {"inconclusive", "no data"}
+          or leaving({#over > 0 and "disagree" or loose == 0 and "agree" or "inconclusive",
+                      string.format("under 1%% ('very small' beside the 5-12%% at small Q) by 2σ at "
+                                    .. "every φ; above it beyond %.2fσ anywhere: disagree%s", kd,
+                                    #over > 0 and "; above at " .. table.concat(over, ", ") or "")},
+                     left), grid)
+  end
+  do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1: the
+    -- largest there, or one elsewhere above the region's largest by 2 sigma
+    -- (disagree); the error by the Appendix's identity, as the row above
+    local kept = steady_only(sel({rate = slow}))
+    local best, best_in
+    local function inside(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 2 end
+    for _, p in ipairs(kept) do
+      local x = p.dp / p.Bs
+      local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
+      local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+                * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+      if v == v then
+        if not best or v > best.v then best = {v = v, e = e, p = p} end
+        if inside(p) and (not best_in or v > best_in.v) then best_in = {v = v, e = e, p = p} end
+      end
+    end
+    local verdict = "inconclusive"
+    if best and inside(best.p) then verdict = "agree"
+    elseif best and best_in and best.v - best_in.v > K * math.sqrt(best.e ^ 2 + best_in.e ^ 2) then
+      verdict = "disagree"
+    end
+    row("dp", string.format("(σ_dev - σ)/σ largest at the smallest φ (%g), Q ≲ 1", phis[1]),
+        "φ 0.60, Q ≲ 1",
+        best and string.format("largest %.2f%% ± %.2g%% at φ %g, Q %g", 100 * best.v, 100 * best.e,
+                               best.p.phi, best.p.Q) or "no data",
+        best and {verdict, "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' "
+                           .. "to the next Q of the grid); one elsewhere above the largest there "
+                           .. "by 2σ: disagree"} or {"inconclusive", "no data"}, grid)
+  end
+  do  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
+    -- largest Q and peaks at +-90 at the smallest, where both are steady
+    local tag = a.tag ~= "none" and a.tag or nil
+    local good, bad, parts = 0, {}, {}
+    for _, phi in ipairs(phis) do
+      local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
+      local c1, h1 = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow, tag = tag})
+      local c2, h2 = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow, tag = tag})
+      if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
+        local _, rel = analysis.abs_cos(c1, h1)
+        local best = 1
+        for i = 1, #h2 do if h2[i] > h2[best] then best = i end end
+        local folded = math.abs(((c2[best] + 90) % 180) - 90)
+        local ok_here = rel < 0.1 and folded > 70
+        if ok_here then good = good + 1 else bad[#bad + 1] = string.format("φ %g", phi) end
+        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
+      end
+    end
+    row("theta", "P(θ) similar at other φ: |cos θ| at the largest Q, peaks at ±90° at the smallest",
+        "similar", #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
+                                .. table.concat(parts, "; ") or "no data",
+        #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
+          or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
+              "both rules of the φ 0.78 rows (residual under 10%, the largest bin within 20° of "
+                .. "±90°) at every φ with both steady, two φ or more"
+                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
+  end
+  do  -- collisions binary above Q*, clusters below it, growing with phi
+    -- (Sec. V): the share of the touching disks in clusters of three or more,
+    -- f3 / (1 - cl1), at each phi's largest Q above 2 Q* and smallest Q below Q*/3
+    local function share(p)
+      local touching = 1 - p.cl1
+      if not (touching > 0) then return 0 / 0, 0 / 0 end
+      return p.f3 / touching, math.sqrt(p.err.f3 ^ 2 + (p.f3 / touching * p.err.cl1) ^ 2) / touching
+    end
+    local above, below, texts = {}, {}, {}
+    for _, phi in ipairs(phis) do
+      local f = fit_at("Bp_el", phi)
+      if f then
+        local Qs_here = (steady_only(sel({phi = phi, rate = slow}, "Q")))
+        local hi, lo
+        for _, p in ipairs(Qs_here) do
+          if p.Q > 2 * math.abs(f.p.Qstar) then hi = p end
+          if not lo and p.Q < math.abs(f.p.Qstar) / 3 then lo = p end
+        end
+        if hi then local v, e = share(hi); if v == v then above[#above + 1] = {v = v, e = e, p = hi} end end
+        if lo then local v, e = share(lo); if v == v then below[#below + 1] = {v = v, e = e, p = lo} end end
+        texts[#texts + 1] = string.format("φ %g: %s above (Q %s), %s below (Q %s)", phi,
+                                          hi and string.format("%.1f%%", 100 * share(hi)) or "-",
+                                          hi and hi.Q or "-",
+                                          lo and string.format("%.1f%%", 100 * share(lo)) or "-",
+                                          lo and lo.Q or "-")
+      end
+    end
+    local binary, multi = 0, 0
+    for _, x in ipairs(above) do if x.v + K * x.e < 0.1 then binary = binary + 1 end end
+    local n_multi, fewer = 0, 0
+    for _, x in ipairs(below) do
+      for _, y in ipairs(above) do
+        if y.p.phi == x.p.phi then
+          n_multi = n_multi + 1
+          local z = (x.v - y.v) / math.sqrt(x.e ^ 2 + y.e ^ 2)
+          if z > K then multi = multi + 1 elseif z < -K then fewer = fewer + 1 end
+        end
+      end
+    end
+    local data_text = "the share of touching disks in clusters of three or more, f3/(1 - cl1): "
+                      .. (#texts > 0 and table.concat(texts, "; ") or "no crossover fits")
+    row("cl", "collisions binary for Q > Q*: few touching disks in clusters of three or more",
+        "essentially all binary", data_text,
+        #above == 0 and {"inconclusive", "no data"}
+          or {binary == #above and "agree" or "inconclusive",
+              "under 10% by 2σ at every φ's largest steady Q above 2 Q* ('essentially all' read "
+              .. "as nine in ten); the paper gives no number to disagree with"}, grid)
+    row("cl", "multi-particle clusters below Q*: more than above it", "many collisions multi-particle",
+        string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, n_multi),
+        n_multi == 0 and {"inconclusive", "no data"}
+          or {fewer > 0 and "disagree" or multi == n_multi and "agree" or "inconclusive",
+              "larger by 2σ at every φ with both; smaller by 2σ at any: disagree"}, grid)
+    local s, e, n = slope_in_phi((function()
+      local l = {}
+      for _, x in ipairs(below) do l[#l + 1] = x.p end
+      return l
+    end)(), share)
+    row("cl", "the clusters below Q* grow as φ increases", "grows with φ",
+        s == s and string.format("the share's slope in φ %s over %d φ", pm(s, e), n) or "no data",
+        s == s and {s > K * e and "agree" or s < -K * e and "disagree" or "inconclusive",
+                    "the slope above zero by 2σ; below zero by 2σ: disagree"}
+               or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
+  end
+  do  -- mu of each Q joins the smallest Q's curve near jamming and peels off
+    -- below it at phi*(Q), I*(Q) (Figs. 9, 15: I* falls as Q rises). Compared
+    -- at the same phi, point by point, so that no curve is interpolated:
+    -- from the largest phi down, a Q has joined while its mu is within 2 sigma
+    -- of the smallest Q's, and peels off at the first phi where it is below
+    -- by 2 sigma; I* is its I there.
+    local stars, text, never = {}, {}, {}
+    for k = 2, #Qs do
+      local joined, star = false, nil
+      for j = #phis, 1, -1 do
+        local p, b0 = pt(phis[j], Qs[k]), pt(phis[j], Qs[1])
+        if p and b0 and not unsteady({p, b0}) then
+          local z = z_of(p, b0, "mu")
+          if z < -K then
+            if joined then star = p end
+            break
+          end
+          joined = true
+        end
+      end
+      if star then
+        stars[#stars + 1] = {Q = Qs[k], I = star.I, phi = star.phi}
+        text[#text + 1] = string.format("Q %g: φ* %g, I* %.2g", Qs[k], star.phi, star.I)
+      elseif not joined then never[#never + 1] = string.format("%g", Qs[k]) end
+    end
+    local falls, rises = 0, {}
+    for k = 2, #stars do
+      if stars[k].I < stars[k - 1].I then falls = falls + 1
+      elseif stars[k].I > stars[k - 1].I then rises[#rises + 1] = string.format("Q %g", stars[k].Q) end
+    end
+    row("I", "μ of each Q follows a common curve near jamming and peels off at an I*(Q) that "
+             .. "falls as Q rises (Figs. 9, 15)", "I* falls as Q rises",
+        (#stars > 0 and "where μ first lies below the smallest Q's by 2σ, from the largest φ down: "
+                        .. table.concat(text, ", ") or "no Q joins and then leaves")
+          .. (#never > 0 and "; below it already at the largest φ: Q " .. table.concat(never, ", ") or ""),
+        #stars < 3 and {"inconclusive", "fewer than three Q with an I*"}
+          or {#rises == 0 and falls >= 1 and "agree" or #rises > falls and "disagree" or "inconclusive",
+              "I* at no larger Q above the one before (the grid's φ, so equal steps are ties); "
+                .. "more rises than falls: disagree"
+                .. (#rises > 0 and "; rises at " .. table.concat(rises, ", ") or "")}, grid)
+  end
+  -- for the rows after these
+  c.anisotropy_worst = anisotropy_worst
+end
