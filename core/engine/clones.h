@@ -1,9 +1,11 @@
-/* clones.h — compiling the step's hot functions twice (internal).
+/* clones.h — compiling the step's hot functions three times (internal).
  *
- * BG_CLONED compiles a function for AVX2 and for any x86-64, the version
- * chosen at load time. Both do the same IEEE operations (no FMA
- * contraction in ISO C mode), so the numbers are the same on every
- * machine; -DBG_NO_CLONES builds one version, to check that. A function
+ * BG_CLONED compiles a function for AVX-512 (x86-64-v4), for AVX2 and for
+ * any x86-64, the version chosen at load time. All do the same IEEE
+ * operations (no FMA contraction in ISO C mode), so the numbers are the
+ * same on every machine; -DBG_NO_CLONES builds one version, to check
+ * that. The AVX-512 clone steps 5-21% faster than the AVX2 one on a Zen 4
+ * (doc/PERFORMANCE.md). A function
  * a clone calls is compiled for the clone's target only if it is inlined
  * into it, so each loop of the step sits in a cloned function. */
 #ifndef BG_CLONES_H
@@ -19,7 +21,7 @@
 #endif
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(BG_NO_CLONES)
-#define BG_CLONED __attribute__((target_clones("avx2", "default")))
+#define BG_CLONED __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define BG_CLONED
 #endif

@@ -749,7 +749,7 @@ BG_INLINE void flow_drag(bg_system *s, const double *restrict vx, const double *
  * into bg_forces_compute beside the others, they changed how GCC compiled
  * those (1.3% more instructions in the frictionless loop at N = 1024,
  * counted by callgrind); apart, the frictionless loops are as they were.
- * Compiled for AVX2 too (clones.h). */
+ * Compiled for AVX2 and AVX-512 too (clones.h). */
 BG_CLONED __attribute__((noinline))
 static void friction_forces(bg_system *s, const double *vx, const double *vy, double advance,
                             const int harmonic, const int track, const int classed)
@@ -760,7 +760,7 @@ static void friction_forces(bg_system *s, const double *vx, const double *vy, do
         single_thread_forces(s, vx, vy, advance, harmonic, track, classed, 1);
 }
 
-/* compiled for AVX2 too (clones.h) */
+/* compiled for AVX2 and AVX-512 too (clones.h) */
 BG_CLONED
 void bg_forces_compute(bg_system *s, const double *vx, const double *vy, double advance)
 {

@@ -134,7 +134,7 @@ BG_INLINE void update_range(int a, int b, double dt, double rate, double dgamma,
 
 /* update_range over all disks, on s->threads threads (a serial loop for
  * one: an OpenMP region costs microseconds, a small system's whole step),
- * the flags of the drift combined in f. Compiled for AVX2 too (clones.h). */
+ * the flags of the drift combined in f. Compiled for AVX2 and AVX-512 too (clones.h). */
 BG_CLONED
 static void update(bg_system *s, const int do_kick, const int do_drift, const int do_test,
                    drift_flags *f)
@@ -206,7 +206,7 @@ static double from_bits(int64_t bits)
     return d;
 }
 
-/* compiled for AVX2 too (clones.h) */
+/* compiled for AVX2 and AVX-512 too (clones.h) */
 BG_CLONED
 bg_status bg_verlet(bg_system *s, int64_t nsteps)
 {
