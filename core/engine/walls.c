@@ -374,13 +374,13 @@ static double release_springs(bg_system *s)
 static bg_status forces(bg_system *s, const bg_hook_call *c)
 {
     wall_load p = {s, c, 0.0, 0.0, 0.0, -1};
-    const int moving = s->wall_key && c->advance > 0.0;
-    if (moving)
+    const int advancing = s->wall_key && c->advance > 0.0;  /* the springs, in a step */
+    if (advancing)
         memset(s->wall_held, 0, (size_t)s->N * BG_WALL_SPRINGS);
     bg_walls_each(s, c->vx, c->vy, push_disk, &p);
     s->wall_fx = p.fx;
     s->wall_fy = p.fy;
-    if (!moving)
+    if (!advancing)
         return BG_OK;
     s->wall_slip = p.slip + release_springs(s);
     if (p.crowded >= 0) {

@@ -13,9 +13,10 @@ bg_status bg_profile_save(const char *path, const char *name, const bg_profile_t
     h5_ctx c = {path, msg, len, BG_OK};
     if (!h5_valid_name(&c, name))
         return c.status;
-    if (t->layers == 0 || t->columns == 0)
-        return h5_fail(&c, BG_EINVAL, "profile '%s' has no layers or no columns", name),
-               c.status;
+    if (t->layers == 0 || t->columns == 0) {
+        h5_fail(&c, BG_EINVAL, "profile '%s' has no layers or no columns", name);
+        return c.status;
+    }
     char group[600];
     snprintf(group, sizeof group, "profiles/%s", name);
     hid_t old = -1;
