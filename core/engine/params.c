@@ -410,7 +410,8 @@ bg_status bg_params_check(const bg_params *p, char *msg, size_t len)
         const bg_parameter *r = &bg_parameters[k];
         if (!strncmp(r->option, "walls.", 6) && r->offset != offsetof(bg_params, walls)
             && bg_parameter_get(p, k) != r->fallback)
-            FAIL("%s without walls.kind: give kind = \"flat\" or \"rough\"", r->option);
+            FAIL("%s without walls (walls.kind is \"none\"): give kind = \"flat\" or \"rough\"",
+                 r->option);
     }
     if (p->gravity_g == 0.0 && p->gravity_angle != 0.0)
         FAIL("gravity.angle = %g without gravity.g: give g (the acceleration), or leave "

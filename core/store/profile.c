@@ -2,6 +2,7 @@
  * (store.h: the profile file), as a run file holds a run and its state. */
 #include <bagnold/store.h>
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -24,6 +25,11 @@ bg_status bg_profile_save(const char *path, const char *name, const bg_profile_t
         old = h5_open(&c, path);
         if (c.status == BG_OK && h5_exists(old, group))
             h5_fail(&c, BG_EINVAL, "already holds a profile '%s' (choose another name)", name);
+        char snapshot[600];  /* the profile's system is snapshot NAME: not another's */
+        snprintf(snapshot, sizeof snapshot, "parameters/%s", name);
+        if (c.status == BG_OK && h5_exists(old, snapshot))
+            h5_fail(&c, BG_EINVAL, "already holds a snapshot '%s', which the profile's system "
+                    "would replace (choose another name)", name);
     }
     char tmp[1100];
     hid_t f = h5_create(&c, path, tmp, sizeof tmp);
@@ -67,9 +73,15 @@ bg_status bg_profile_read(const char *path, const char *name, bg_profile_table *
     h5_names profiles = {0}, columns = {0};
     h5_list(&c, f, "profiles", &profiles);
     if (c.status == BG_OK && !name) {
-        if (profiles.n != 1)
-            h5_fail(&c, BG_EINVAL, "holds %zu profiles: say which one", profiles.n);
-        else
+        if (profiles.n == 0)
+            h5_fail(&c, BG_EFORMAT, "holds no profile (no /profiles: a snapshot or run file?)");
+        else if (profiles.n > 1) {
+            char list[400] = "";
+            for (size_t k = 0; k < profiles.n && strlen(list) + 64 < sizeof list; k++)
+                snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", k ? ", " : "",
+                         profiles.names[k]);
+            h5_fail(&c, BG_EINVAL, "holds %zu profiles (%s): say which one", profiles.n, list);
+        } else
             name = profiles.names[0];
     }
     char group[600];

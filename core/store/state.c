@@ -549,12 +549,17 @@ bg_status bg_snapshot_save(const char *path, const char *name, const bg_system *
         if (c.status == BG_OK && h5_exists(old, group) && !replace)
             h5_fail(&c, BG_EINVAL, "already holds a snapshot '%s' (choose another name, "
                     "or replace it)", name);
+        snprintf(group, sizeof group, "profiles/%s", name);
+        if (c.status == BG_OK && h5_exists(old, group))  /* its snapshot is the profile's */
+            h5_fail(&c, BG_EINVAL, "holds a profile '%s', whose system its snapshot of that "
+                    "name is: choose another name", name);
     }
     char tmp[1100];
     hid_t f = h5_create(&c, path, tmp, sizeof tmp);
-    if (old >= 0) {
+    if (old >= 0) {  /* everything else the file holds: snapshots, and profiles (store.h) */
         h5_copy_groups(&c, old, f, "particles", name);
         h5_copy_groups(&c, old, f, "parameters", name);
+        h5_copy_groups(&c, old, f, "profiles", NULL);
         h5_close_file(old);
     }
     h5_write_snapshot(&c, f, name, s);

@@ -28,6 +28,13 @@ local bagnold = require "bagnold"
 
 local M = {}
 
+-- A binding's message without the place it gave (this file's line), the
+-- caller's being the one to name, and without its own name (binding).
+local function unplaced(why, binding)
+  local text = tostring(why):gsub("^[^:\n]*:%d+: ", "")
+  return binding and text:gsub("^" .. binding .. ": ", "") or text
+end
+
 local KEYS = {time = true, every = true, bins = true, from = true, to = true}
 
 -- the quantities of a layers table: every array but y
@@ -92,7 +99,8 @@ function M.measure(sys, o)
                         o.time), 2)
   end
   local shape = {bins = o.bins or 10, from = o.from, to = o.to}
-  sys:layers(shape)  -- its shape checked before the system moves
+  local fits, why = pcall(sys.layers, sys, shape)  -- its shape checked before the system moves
+  if not fits then error("profile.measure: " .. unplaced(why), 2) end
   local series, names, first = {}, nil, nil
   for i = 1, n do
     sys:run{time = every}
@@ -138,7 +146,8 @@ function M.write(prof, path)
     error("profile.write: the first argument must be a profile (profile.measure's, or "
           .. "profile.read's), not " .. type(prof), 2)
   end
-  local f = assert(io.open(path .. ".tmp", "w"))
+  local f, why = io.open(path .. ".tmp", "w")
+  if not f then error("profile.write: cannot write " .. tostring(path) .. " (" .. why .. ")", 2) end
   f:write("layer,y,quantity,value,err\n")
   for k = 1, #prof.y do
     for _, q in ipairs(prof.quantities) do
@@ -161,13 +170,15 @@ function M.save(prof, path, sys, name)
   for _, q in ipairs(prof.quantities) do
     columns[q], columns[q .. "_err"] = prof[q], prof.err[q]
   end
-  bagnold.save_profile(path, name or "profile", sys,
-                       {samples = prof.samples, every = prof.every, columns = columns})
+  local ok, why = pcall(bagnold.save_profile, path, name or "profile", sys,
+                        {samples = prof.samples, every = prof.every, columns = columns})
+  if not ok then error("profile.save: " .. unplaced(why, "save_profile"), 2) end
 end
 
 -- A profile file's (M.save's) profile back.
 local function read_h5(path, name)
-  local t = bagnold.read_profile(path, name)
+  local ok, t = pcall(bagnold.read_profile, path, name)
+  if not ok then error("profile.read: " .. unplaced(t, "read_profile"), 3) end
   local prof = {y = t.columns.y, err = {}, quantities = {}, samples = t.samples, every = t.every}
   if not prof.y then error("profile.read: " .. path .. ": its profile has no column y", 3) end
   for q, v in pairs(t.columns) do
@@ -196,9 +207,16 @@ end
 -- quantities' means and errors.
 function M.read(path, name)
   if type(path) == "string" and path:match("%.h5$") then return read_h5(path, name) end
+  if name ~= nil then
+    error("profile.read: " .. tostring(path) .. " is a CSV, which holds one profile: no name", 2)
+  end
   local f, why = io.open(path)
   if not f then error("profile.read: " .. tostring(why), 2) end
   local header = f:read("l")
+  if header == nil then
+    f:close()
+    error("profile.read: " .. path .. " is empty, or no file", 2)
+  end
   if header ~= "layer,y,quantity,value,err" then
     f:close()
     error(string.format("profile.read: %s is no profile (its header: %s; a profile's: "
@@ -262,14 +280,25 @@ function M.figure(prof, dir, name)
                            layout = {2, 2}, panels = panels})
 end
 
--- bagnold plot PROFILE.csv|PROFILE.h5 [-o DIR]: its figure, into DIR
--- (default: beside it).
-function M.main(path, flag, dir)
-  if flag and flag ~= "-o" then error("plot: " .. path .. " is a profile: only -o DIR may follow", 0) end
+-- bagnold plot PROFILE.csv|PROFILE.h5 [NAME] [-o DIR]: its figure (NAME: of
+-- a file's profiles, where it holds several), into DIR (default: beside it).
+function M.main(path, ...)
+  local args, which, dir = {...}, nil, nil
+  local k = 1
+  while args[k] do
+    if args[k] == "-o" and args[k + 1] then dir, k = args[k + 1], k + 2
+    elseif not which and args[k] ~= "-o" and path:match("%.h5$") then which, k = args[k], k + 1
+    else
+      error(path .. " is a profile: only " .. (path:match("%.h5$") and "a profile's NAME and " or "")
+            .. "-o DIR may follow, not " .. tostring(args[k]), 0)
+    end
+  end
   local out = dir or (path:match("^(.*)/[^/]*$") or ".")
-  local name = path:match("([^/]*)%.[%w]+$")
-  local drawn, why = M.figure(M.read(path), out, name)
-  if not drawn then error("plot: " .. tostring(why), 0) end
+  local name = which or path:match("([^/]*)%.[%w]+$")
+  local ok, prof = pcall(M.read, path, which)
+  if not ok then error(unplaced(prof), 0) end
+  local drawn, why = M.figure(prof, out, name)
+  if not drawn then error(tostring(why), 0) end
   io.write(string.format("drew %s/%s.png and .svg\n", out, name))
 end
 

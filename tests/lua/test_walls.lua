@@ -289,8 +289,24 @@ do
   E("already holds a profile 'couette'", profile.save, prof, file, s, "couette")
   profile.save(prof, file, s, "again")
   check.eq(profile.read(file, "couette").vx[1], prof.vx[1], "the first kept beside a second")
-  E("holds 2 profiles: say which one", profile.read, file)
+  E("holds 2 profiles (again, couette): say which one", profile.read, file)
   E("holds no profile 'none'", profile.read, file, "none")
+  -- a profile and its snapshot share a name: neither overwrites the other's,
+  -- and a snapshot saved beside them keeps them
+  E("holds a profile 'couette', whose system its snapshot", s.save, s, file, "couette",
+    {replace = true})
+  s:save(file, "later")
+  check.eq(profile.read(file, "again").vx[1], prof.vx[1], "a snapshot saved keeps the profiles")
+  E("already holds a snapshot 'later'", profile.save, prof, file, s, "later")
+  s:save(dir .. "/snapshot.h5", "x")
+  E("holds no profile (no /profiles", profile.read, dir .. "/snapshot.h5")
+  E("save_profile: column 'vx' has no 'vx_err' beside it", bagnold.save_profile, dir .. "/b.h5",
+    "p", s, {samples = 1, every = 1, columns = {y = {1}, vx = {1}}})
+  E("save_profile: samples = 1.5 must be a whole number", bagnold.save_profile, dir .. "/b.h5",
+    "p", s, {samples = 1.5, every = 1, columns = {y = {1}}})
+  E("save_profile: column 'y', layer 1 is not a number", bagnold.save_profile, dir .. "/b.h5",
+    "p", s, {samples = 1, every = 1, columns = {y = {"1"}}})
+  E("is a CSV, which holds one profile", profile.read, path, "couette")
   os.execute("rm -rf '" .. dir .. "'")
   os.remove(path)
   E("is no profile", profile.read, arg[0])
@@ -332,7 +348,7 @@ E("gravity without walls", bagnold.system, {N = 64, phi = 0.8, Q = 1, gravity = 
 E("gravity: option 'g' (gravity's acceleration) is required", bagnold.system,
   with{gravity = {angle = 10}})
 E("walls: option 'kind' (the walls) is required", bagnold.system, {N = 64, phi = 0.8, walls = {}})
-E("walls.velocity without walls.kind", bagnold.system,
+E("walls.velocity without walls (walls.kind is \"none\")", bagnold.system,
   {N = 64, phi = 0.8, walls = {kind = "none", velocity = 0.1}})
 E("walls.time without walls.pressure or walls.shear_stress", bagnold.system,
   with{walls = {kind = "rough", velocity = 0.1, time = 5}})
