@@ -534,9 +534,10 @@ static void push_pairs(lua_State *L, const double *v, int N)
 }
 
 /* bagnold.read_frames(path [, group]): the frames of a trajectory,
- * snapshot or run file with its state, as {N, L, diameter, species,
+ * snapshot or run file with its state, as {N, L, walled, diameter, species,
  * frames = {{step, time, offset, position, velocity, spin}, ...}} (spin, the
- * angular velocities, with friction only). */
+ * angular velocities, with friction only; walled: y no periodic direction,
+ * the disks between walls). */
 #define BG_FRAMES_META "bagnold.Frames"
 
 /* The frames' arrays, owned by a userdata while the tables are built: a
@@ -581,6 +582,8 @@ static int l_read_frames(lua_State *L)
     lua_setfield(L, -2, "N");
     lua_pushnumber(L, f.L);
     lua_setfield(L, -2, "L");
+    lua_pushboolean(L, f.walled);
+    lua_setfield(L, -2, "walled");
     lua_createtable(L, f.N, 0);
     for (int i = 0; i < f.N; i++) {
         lua_pushnumber(L, f.diameter[i]);

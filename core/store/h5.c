@@ -745,6 +745,36 @@ void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, s
     read_attr(c, loc, name, H5T_INTEGER, H5T_NATIVE_UINT64, n, v);
 }
 
+int h5_attr_string_is(hid_t loc, const char *name, size_t k, const char *text)
+{
+    if (H5Aexists(loc, name) <= 0)
+        return 0;
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    hid_t space = a >= 0 ? H5Aget_space(a) : -1;
+    const hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+    hid_t ft = a >= 0 ? H5Aget_type(a) : -1;
+    int is = 0;
+    if (n > 0 && (size_t)n > k && n < 64 && ft >= 0 && H5Tget_class(ft) == H5T_STRING
+        && H5Tis_variable_str(ft) > 0) {
+        char *v[64] = {0};
+        hid_t t = H5Tcopy(H5T_C_S1);
+        if (t >= 0 && H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Aread(a, t, v) >= 0)
+            is = v[k] && !strcmp(v[k], text);
+        for (hssize_t i = 0; i < n; i++)
+            if (v[i])
+                H5free_memory(v[i]);
+        if (t >= 0)
+            H5Tclose(t);
+    }
+    if (ft >= 0)
+        H5Tclose(ft);
+    if (space >= 0)
+        H5Sclose(space);
+    if (a >= 0)
+        H5Aclose(a);
+    return is;
+}
+
 /* The longest text attribute read, fixed or variable length. */
 #define MAX_STRING ((size_t)1 << 24)
 

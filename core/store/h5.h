@@ -76,6 +76,10 @@ int64_t h5_read_attr_int(h5_ctx *c, hid_t loc, const char *name);
 void h5_read_attr_uint64s(h5_ctx *c, hid_t loc, const char *name, uint64_t *v, size_t n);
 /* Any length, fixed or variable: a string to free, or NULL after a failure. */
 char *h5_read_attr_string_dup(h5_ctx *c, hid_t loc, const char *name);
+/* Whether the k-th string of a variable-length string array attribute
+ * (H5MD's box/boundary) equals text; 0, not a failure, where it has no
+ * such element. */
+int h5_attr_string_is(hid_t loc, const char *name, size_t k, const char *text);
 
 /* Datasets of rank <= 3, chunked and checksummed (Fletcher-32), or of
  * rank 0 (one number, stored compact in its header); with

@@ -59,7 +59,10 @@ void h5_write_particles_fixed(h5_ctx *c, hid_t p, const bg_system *s, double *d,
 {
     hid_t box = h5_group_create(c, p, "box");
     h5_attr_int(c, box, "dimension", 2);
-    const char *boundary[2] = {"periodic", "periodic"};
+    /* between walls y is no periodic direction (walls.h: the margin keeps the
+     * images apart), so that a reader's minimum image pairs no disk across them */
+    const char *boundary[2] = {"periodic",
+                               s->params.walls != BG_WALLS_NONE ? "none" : "periodic"};
     h5_attr_strings(c, box, "boundary", boundary, 2);
     const double edges[2] = {s->box.L, s->box.L};
     const hsize_t two = 2, n = (hsize_t)s->N;

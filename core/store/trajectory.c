@@ -275,6 +275,11 @@ bg_status bg_frames_read(const char *path, const char *group, bg_frames *out, ch
     const hsize_t two = 2, disks[3] = {F, n, 2};
     double edges[2] = {0, 0};
     h5_read(&c, g, "box/edges", H5T_NATIVE_DOUBLE, 1, &two, edges);
+    if (c.status == BG_OK && h5_exists(g, "box")) {
+        hid_t box = h5_group_open(&c, g, "box");
+        out->walled = h5_attr_string_is(box, "boundary", 1, "none");
+        h5_group_close(box);
+    }
     h5_read(&c, g, "diameter", H5T_NATIVE_DOUBLE, 1, &n, out->diameter);
     h5_read(&c, g, "species", H5T_NATIVE_INT32, 1, &n, out->species);
     h5_read(&c, g, "position/step", H5T_NATIVE_INT64, 1, &F, out->step);

@@ -3,8 +3,10 @@
  * Snapshot (H5MD 1.1, readable by any H5MD reader) of a system saved as
  * NAME: the disks by original index, positions wrapped into the box.
  *   /h5md                          version = [1, 1]; author, creator groups
- *   /particles/NAME/box            dimension = 2, boundary = [periodic, periodic],
- *                                  edges = [L, L] (x and y in [-L/2, L/2))
+ *   /particles/NAME/box            dimension = 2, boundary = [periodic, periodic]
+ *                                  ([periodic, none] between walls: y is then no
+ *                                  periodic direction), edges = [L, L] (x and y
+ *                                  in [-L/2, L/2))
  *   /particles/NAME/box/lees_edwards_offset/{step, time, value}
  *                                  bagnold's extension: the x shift of the
  *                                  image one box up (strain L, reduced into

@@ -56,6 +56,7 @@ typedef struct bg_frames {
     double *position;      /* (count, N, 2), wrapped into [-L/2, L/2) */
     double *velocity;      /* (count, N, 2), the affine flow included */
     double *spin;          /* (count, N) angular velocities with friction; NULL without */
+    int walled;            /* y is no periodic direction (H5MD's boundary: walls, walls.h) */
 } bg_frames;
 
 /* Reads particle group `group` of the file at path (NULL: its only group). */

@@ -14,7 +14,8 @@
 -- velocity and radius, in the paper's units (d_s, tau_e). The box is the
 -- Lees-Edwards cell, sheared: Lattice="L 0 0  offset L 0  0 0 1" with
 -- pbc="T T F", so that OVITO draws the periodic images where the
--- boundaries put them. Positions are moved into that cell (origin at 0):
+-- boundaries put them (between walls pbc="T F F": y is no periodic
+-- direction, and no image pairs disks across the walls). Positions are moved into that cell (origin at 0):
 -- the snapshot's [-L/2, L/2) shifted by L/2, then each disk along x by a
 -- multiple of L, an image of itself. Velocities are the disks' own, the
 -- affine flow included, as stored. ASE takes the species column for
@@ -109,13 +110,14 @@ function M.xyz(file, name, out, elements)
   if one_species and sizes > 1 then kinds = {[0] = "disk"} end
   if elements then kinds = {[0] = elements.small, [1] = elements.big} end
   local L, h = t.L, t.L / 2
+  local pbc = t.walled and "T F F" or "T T F"
   for _, frame in ipairs(t.frames) do
     local offset = frame.offset % L  -- the same images; a cell leaning forward
     f:write(t.N, "\n")
     f:write(string.format('Lattice="%.17g 0 0 %.17g %.17g 0 0 0 1" '
                           .. 'Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1%s '
-                          .. 'Time=%.17g Step=%d pbc="T T F"\n', L, offset, L,
-                          frame.spin and ":omega:R:1" or "", frame.time, frame.step))
+                          .. 'Time=%.17g Step=%d pbc="%s"\n', L, offset, L,
+                          frame.spin and ":omega:R:1" or "", frame.time, frame.step, pbc))
     for i = 1, t.N do
       local p, v = frame.position[i], frame.velocity[i]
       local x, y = p[1] + h, p[2] + h

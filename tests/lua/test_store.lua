@@ -199,6 +199,7 @@ do
   local start = sys:positions()
   sys:measure{strain = 0.5, every = 0.01, dump = {every = 0.1, file = path("traj.h5")}}
   local t = bagnold.read_frames(path("traj.h5"))
+  check.eq(t.walled, false, "a Lees-Edwards trajectory's y is periodic")
   check.eq(#t.frames, 6, "frames at strain 0, 0.1, ..., 0.5")
   check.eq(t.N, 64, "N")
   check.eq(t.frames[1].position[7][1], start[7][1], "the first frame is the start")

@@ -281,6 +281,13 @@ do
       check.eq(kept.err[q][k], prof.err[q][k], "and its error")
     end
   end
+  -- between walls y is no periodic direction, to readers of the file: H5MD's
+  -- box says so (boundary periodic, none), and the XYZ export's pbc with it
+  local frames = bagnold.read_frames(file, "couette")
+  check.ok(frames.walled, "the H5MD box's y is not periodic between walls")
+  require("bagnold.export").xyz(file, "couette", dir .. "/flow.xyz")
+  local xyz = io.open(dir .. "/flow.xyz"):read("a")
+  check.ok(xyz:find('pbc="T F F"', 1, true) ~= nil, "the XYZ export: pbc T F F")
   local t <close> = bagnold.load(file, "couette")
   local u <close> = s:copy()
   t:run{time = 50}
