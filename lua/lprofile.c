@@ -98,9 +98,7 @@ static int l_read_profile(lua_State *L)
 {
     const char *path = bg_lua_check_path(L, 1);
     const char *name = luaL_optstring(L, 2, NULL);
-    bg_profile_table *held = lua_newuserdatauv(L, sizeof *held, 0);
-    memset(held, 0, sizeof *held);
-    luaL_setmetatable(L, BG_PROFILE_TABLE_META);
+    bg_profile_table *held = bg_lua_new_held(L, sizeof *held, BG_PROFILE_TABLE_META);
     char msg[512];
     if (bg_profile_read(path, name, held, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "read_profile: %s", msg);

@@ -567,9 +567,7 @@ static int l_read_frames(lua_State *L)
 {
     const char *path = bg_lua_check_path(L, 1);
     const char *group = (lua_isnoneornil(L, 2) ? NULL : bg_lua_check_path(L, 2));
-    bg_frames *held = lua_newuserdatauv(L, sizeof *held, 0);
-    memset(held, 0, sizeof *held);
-    luaL_setmetatable(L, BG_FRAMES_META);
+    bg_frames *held = bg_lua_new_held(L, sizeof *held, BG_FRAMES_META);
     char msg[512];
     if (bg_frames_read(path, group, held, msg, sizeof msg) != BG_OK)
         return bg_lua_error(L, "bagnold.read_frames: %s", msg);

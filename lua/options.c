@@ -94,6 +94,14 @@ void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods
     lua_pop(L, 1);
 }
 
+void *bg_lua_new_held(lua_State *L, size_t size, const char *meta)
+{
+    void *held = lua_newuserdatauv(L, size, 0);
+    memset(held, 0, size);
+    luaL_setmetatable(L, meta);
+    return held;
+}
+
 void bg_lua_add_methods(lua_State *L, const char *meta, const luaL_Reg *methods)
 {
     luaL_getmetatable(L, meta);

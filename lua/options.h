@@ -36,6 +36,11 @@ void bg_lua_new_type(lua_State *L, const char *meta, const luaL_Reg *metamethods
  * there is none. Returns 1, for __index functions to return. */
 int bg_lua_push_method(lua_State *L, const char *meta, const char *key);
 
+/* Pushes a zeroed userdata of `size` bytes with metatable `meta`, whose
+ * __gc frees what a reader puts in it: C arrays that a memory error while
+ * Lua's tables are built from them (a long jump) leaves to the collector. */
+void *bg_lua_new_held(lua_State *L, size_t size, const char *meta);
+
 /* Adds methods to the type meta made by bg_lua_new_type. */
 void bg_lua_add_methods(lua_State *L, const char *meta, const luaL_Reg *methods);
 

@@ -15,8 +15,9 @@
 
 extern const bg_hook bg_gravity;
 
-/* The power gravity delivers to the disks now, sum m g . v (a sample's W
- * with walls, walls.h: there is no potential energy in E). */
+/* The power gravity delivers to the disks now, sum m g . v: its part of a
+ * sample's W (stress.c), so that dE/dt = W - D with no potential energy
+ * of gravity in E. */
 double bg_gravity_power(const bg_system *s);
 
 #endif

@@ -7,6 +7,7 @@
 
 #include "dynamics.h"
 #include "friction.h"
+#include "gravity.h"
 #include "walls.h"
 #include <bagnold/observe.h>
 
@@ -103,6 +104,8 @@ void bg_observe_stress(const bg_system *s, bg_sample *out)
     out->W = bg_tensor_shear(out->total) * rate * L2;
     if (s->params.walls != BG_WALLS_NONE)  /* their contacts' part and power (walls.h) */
         bg_walls_observe(s, out);
+    if (s->params.gravity_g > 0.0)  /* its power in W (gravity.h) */
+        out->W += bg_gravity_power(s);
     out->contacts = contacts;
     out->Z = 2.0 * (double)contacts / s->N;
     out->phi = s->params.phi;

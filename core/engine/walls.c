@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "friction.h"
-#include "gravity.h"
 #include "rng.h"
 
 #define FAIL(...) return (snprintf(msg, len, __VA_ARGS__), BG_EINVAL)
@@ -522,6 +521,5 @@ void bg_walls_observe(const bg_system *s, bg_sample *out)
     out->E_el += part.E_el + part.E_tan;
     out->D_slide += slide;
     out->D += part.D + slide;
-    /* the power in: the top wall's through its contacts, and gravity's */
-    out->W += part.W + (s->params.gravity_g > 0.0 ? bg_gravity_power(s) : 0.0);
+    out->W += part.W;  /* the top wall's power through its contacts */
 }

@@ -166,11 +166,11 @@ void bg_wall_shares(const bg_wall_contact *w, bg_tensor *el, bg_tensor *dis, bg_
 /* The walls' part of a sample's stresses (in total too), energy and
  * dissipation: each contact's branch times its force, per area L^2 as the
  * pairs' (a channel's own stress is its profile's, bg_observe_layers),
- * with friction their springs' energy and slide loss; and the power in,
+ * with friction their springs' energy and slide loss; and their power in
  * W: the top wall's, sum f . (U, V) over its contacts (f the force on the
- * disk: the part of f . v that no contact's energy or dissipation takes),
- * and gravity's, sum m g . v. So dE/dt = W - D between walls, E = E_kin
- * + E_el, as in the box (no potential energy of gravity in E). */
+ * disk: the part of f . v that no contact's energy or dissipation takes).
+ * With gravity's (bg_gravity_power, which stress.c adds), dE/dt = W - D
+ * between walls, E = E_kin + E_el, as in the box. */
 void bg_walls_observe(const bg_system *s, bg_sample *out);
 
 /* The hooks (hooks.c): the walls' forces, after the force loop; the top
