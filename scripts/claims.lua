@@ -22,14 +22,32 @@
 -- row passes. The causes of disagreements, and the experiments that found
 -- them, are in `causes` below.
 --
--- This file reads the grid and holds what many rows share; beside it, in
--- scripts/account/: the claims, a row() each, by topic (claims_qstar.lua,
--- claims_bagnold.lua, claims_constitutive.lua, claims_hardcore.lua, and
--- claims_causes.lua for the causes the data adds), the rules that turn a
--- row's numbers into a verdict (judges.lua), what each row read
--- (reading.lua), the causes found by experiment (causes.lua), the price
--- of what would decide each inconclusive row (needs.lua) and the Markdown
--- (render.lua).
+-- This file reads the grid, holds what many rules share and runs the
+-- claims; beside it, in scripts/account/:
+--   claims/*.lua  the claims, as data, in the account's order (qstar,
+--                 kinetic, bagnold, constitutive, hardcore): one entry a
+--                 claim;
+--   rules/*.lua   the rules by name, each a function of an entry that
+--                 finds our number and adds the claim's row;
+--   judges.lua    how numbers become a verdict and its tolerance in words;
+--   reading.lua   what each row read; needs.lua the price of what would
+--                 decide each inconclusive row; causes.lua and
+--                 causes_data.lua the causes found by experiment;
+--   render.lua    the Markdown.
+-- An entry's fields:
+--   id, rule      the row's group, and the rule (a name in rules/*.lua)
+--   claim         the row's claim; $name is filled in by the rule (the φ
+--                 or Q it found, say)
+--   words, where  the paper's words, and where they are (section, figure)
+--   paper         the paper's value as the row shows it
+--   value, paper_err, range  the paper's value, its error, its range
+--   allowance, why, resolution  the tolerance's systematic allowance and
+--                 its reason, the smallest difference that matters (as
+--                 judges.judge reads them)
+--   quantity, select  what is measured, and at which points
+--   check         a check of the campaign's premises, not a claim
+--   data          the rule's own words after the data column's grid
+--   and what the rule names beyond these (its comment says).
 package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path  -- account/
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
@@ -105,6 +123,7 @@ local sel, pt, peek, read_fits = reading.sel, reading.pt, reading.peek, reading.
 local need_precision, read_point = reading.need_precision, reading.read_point
 
 local rows = {}
+local entry  -- the claim whose rule runs now: its rows carry its entry
 -- v = {verdict, tolerance}: from judge, judge_range or a
 -- qualitative rule in words
 local function row(id, claim, paper, ours, v, data)
@@ -112,7 +131,17 @@ local function row(id, claim, paper, ours, v, data)
     v = {"inconclusive", "no data"}
   end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
-                     tolerance = v[2], data = data, needs = reading.taken()}
+                     tolerance = v[2], data = data, needs = reading.taken(),
+                     check = entry and entry.check or nil, entry = entry}
+end
+-- a claim's template with its $names filled in: numbers as %g, strings as
+-- they are
+local function fill(template, values)
+  return (template:gsub("%$([%a_][%w_]*)", function(name)
+    local v = values[name]
+    if v == nil then error(string.format("claims: '%s' has no value for $%s", template, name), 0) end
+    return type(v) == "number" and string.format("%g", v) or v
+  end))
 end
 -- the rules (account/judges.lua)
 local judges = require "account.judges"
@@ -258,21 +287,41 @@ local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
                    all_left), grid)
 end
 
--- The claims, in the account's order: each module adds its rows (row())
--- and hands what later rows use on in c.
+-- The rules (account/rules/*.lua), each module handing what later ones
+-- use on in c; then the claims (account/claims/*.lua), in the account's
+-- order, each judged by its rule; then the causes the data adds.
 local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   bonferroni_words = bonferroni_words, bonferroni_z = bonferroni_z, cause = cause,
   causes = causes, closing_in = closing_in, common_curve = common_curve, fast = fast,
-  fmt_rates = fmt_rates, found = found, grid = grid, judge = judge, judge_range = judge_range,
+  fill = fill, fmt_rates = fmt_rates, found = found, grid = grid, judge = judge,
+  judge_range = judge_range,
   leaving = leaving, need_precision = need_precision, no_data = no_data, peek = peek,
   phi_top = phi_top, phis = phis, pm = pm, points = points, pt = pt, ratio = ratio,
   read_fits = read_fits, read_point = read_point, reading = reading, row = row, rows = rows,
   rule = rule, runs = runs, sel = sel, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   unsteady = unsteady, within = within, z_of = z_of}
-for _, part in ipairs{"qstar", "bagnold", "constitutive", "hardcore", "causes"} do
-  require("account.claims_" .. part)(c)
+local TOPICS = {"qstar", "kinetic", "bagnold", "constitutive", "hardcore"}
+local rules = {}
+for _, topic in ipairs(TOPICS) do
+  for name, f in pairs(require("account.rules." .. topic)(c)) do
+    assert(not rules[name], "claims: two rules named " .. name)
+    rules[name] = f
+  end
 end
+for _, topic in ipairs(TOPICS) do
+  for k, e in ipairs(require("account.claims." .. topic)) do
+    entry = e
+    local judged = rules[e.rule]
+    if not judged then
+      error(string.format("claims: claim %d of account/claims/%s.lua (%s) names no rule '%s'", k,
+                          topic, e.claim, tostring(e.rule)), 0)
+    end
+    judged(e)
+  end
+end
+entry = nil
+require("account.causes_data")(c)
 
 -- What would decide each inconclusive claim, and its price (account/needs.lua)
 local needs = require "account.needs"

@@ -1,15 +1,81 @@
--- account/claims_causes.lua — the causes D to G of the account
+-- account/causes_data.lua — the causes D to G of the account
 -- (claims.lua), from the experiments' committed data, and the numbers the
--- supplements add to A and C.
--- Called with the account's context c (claims.lua): the grid, its points
--- and what the rows are judged by; adds to c what later rows use.
+-- supplements add to A and C. Run after the claims, with the account's
+-- context c (claims.lua).
 return function(c)
-  local KIN_TOP, Qs, a, analysis = c.KIN_TOP, c.Qs, c.a, c.analysis
-  local anisotropy_worst, base_tag, causes = c.anisotropy_worst, c.base_tag, c.causes
-  local eos_fraction, fits, found, fractions = c.eos_fraction, c.fits, c.found, c.fractions
-  local judge_range, phi_top, pm, points, pt = c.judge_range, c.phi_top, c.pm, c.points, c.pt
+  local K, KIN_TOP, Qs, a, analysis = c.K, c.KIN_TOP, c.Qs, c.a, c.analysis
+  local anisotropy_worst, base_tag, cause, causes = c.anisotropy_worst, c.base_tag, c.cause, c.causes
+  local eos_fraction, fits, fmt_rates, found, fractions = c.eos_fraction, c.fits, c.fmt_rates, c.found, c.fractions
+  local judge_range, old, phi_top, pm, points, pt = c.judge_range, c.old, c.phi_top, c.pm, c.points, c.pt
   local runs, sel, slow, span_text = c.runs, c.sel, c.slow, c.span_text
   local three_agree = c.three_agree
+  -- the older grid's evidence for causes A and C (1e-3, 4e-4, 1e-4: the
+  -- untagged runs of part=reduced, tagged grid-1e-4 here), and its
+  -- supplements at phi 0.78, Q = 500 (tag long) and near jamming (tag slow)
+  local old_rates = {1e-4, 4e-4, 1e-3}
+  do  -- cause C: how the kinetic fraction and mu at phi_top move with the rate
+    local parts = {}
+    for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+      local f, m = {}, {}
+      for k = #old_rates, 1, -1 do
+        local p = old(0.83, Q, old_rates[k])
+        if p then
+          f[#f + 1] = string.format("%.2f%%", 100 * p.Bp_kin / p.Bp)
+          m[#m + 1] = string.format("%.3f", p.mu)
+        end
+      end
+      if #f > 0 then
+        parts[#parts + 1] = string.format("at Q = %g, B_p^kin/B_p %s and μ %s", Q,
+                                          table.concat(f, " → "), table.concat(m, " → "))
+      end
+    end
+    if #parts > 0 then
+      cause("C").text = cause("C").text .. " The kinetic fraction and μ at φ 0.83 still move "
+            .. "with the rate, from " .. fmt_rates(old_rates) .. ": " .. table.concat(parts, "; ")
+            .. ": neither had reached its hard-core value at 1e-4."
+    end
+  end
+  do
+    local phi, Q = 0.78, 500
+    local m4, l4 = old(phi, Q, 4e-4), old(phi, Q, 4e-4, "long")
+    local m1, l1 = old(phi, Q, 1e-4), old(phi, Q, 1e-4, "long")
+    if m4 and l4 and m1 and l1 then
+      local z = (l4.Bp - l1.Bp) / math.sqrt(l4.err.Bp ^ 2 + l1.err.Bp ^ 2)
+      local text = string.format(" The supplement (tag long, %d runs) sheared φ = %g, Q = %g "
+        .. "for 16 strain at 4e-4 and at 1e-4, four times the 1e-4 grid's: B_p went from %s "
+        .. "(grid) to %s at 4e-4 and from %s to %s at 1e-4, so the grid's runs had not "
+        .. "relaxed; yet the two rates still disagree (z = %+.1f), B_p rising as the rate falls",
+        l1.runs, phi, Q, pm(m4.Bp, m4.err.Bp, 4), pm(l4.Bp, l4.err.Bp, 4),
+        pm(m1.Bp, m1.err.Bp, 4), pm(l1.Bp, l1.err.Bp, 4), z)
+      local l3 = old(phi, Q, 3e-5, "long")
+      if l3 then
+        local z3 = (l1.Bp - l3.Bp) / math.sqrt(l1.err.Bp ^ 2 + l3.err.Bp ^ 2)
+        text = text .. string.format("; taken on to 3e-5 (8 strain, %d runs), B_p is %s "
+          .. "(z = %+.1f against 1e-4)", l3.runs, pm(l3.Bp, l3.err.Bp, 4), z3)
+      end
+      cause("A").text = cause("A").text .. text .. ". At Q = 500 run length is not the only "
+        .. "cause: the rate 4e-4 is not in the hard-core limit there, even at φ = 0.78."
+    end
+    local agree, total = 0, 0
+    for _, ph in ipairs{0.80, 0.82, 0.83} do
+      for _, q in ipairs{0.1, 50} do
+        local p1, p2 = old(ph, q, 1e-4, "slow"), old(ph, q, 3e-5, "slow")
+        if p1 and p2 then
+          total = total + 1
+          local ok2 = true
+          for _, x in ipairs{"Bp", "Bs"} do
+            ok2 = ok2 and math.abs(p1[x] - p2[x]) <= K * math.sqrt(p1.err[x] ^ 2 + p2.err[x] ^ 2)
+          end
+          agree = agree + (ok2 and 1 or 0)
+        end
+      end
+    end
+    if total > 0 then
+      cause("C").text = cause("C").text .. string.format(" The supplement (tag slow) took the "
+        .. "ladder on to 3e-5 at φ ≥ 0.80, for Q = 0.1 and 50: there 1e-4 and 3e-5 agree within "
+        .. "2σ in B_p and B_σ at %d of %d points.", agree, total)
+    end
+  end
   -- D: what tau_dur counts, from scripts/durations.lua (data/experiments):
   -- each contact followed step by step at phi 0.78, rate 1e-4
   do

@@ -1,21 +1,24 @@
--- account/claims_bagnold.lua — the account's rows (claims.lua) of B
--- independent of Q below Q*, the curves of all Q closing in on a common
--- one (Figs. 5, 6, 8), beta_eff, mu_J, the collision angles, and the
--- durations, rates and contacts.
--- Called with the account's context c (claims.lua): the grid, its points
--- and what the rows are judged by; adds to c what later rows use.
+-- account/rules/bagnold.lua — the rules of the claims (account/claims/
+-- bagnold.lua) of B independent of Q below Q*, the curves of all Q closing
+-- in on a common one (Figs. 5, 6, 8), beta_eff, mu_J, the collision
+-- angles, and the durations, rates and contacts.
+-- Called with the account's context c (claims.lua); returns the rules by
+-- name, each a function of a claim's entry that adds its row (c.row), and
+-- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, bonferroni_words = c.K, c.Qs, c.a, c.analysis, c.bonferroni_words
   local bonferroni_z, closing_in, common_curve = c.bonferroni_z, c.closing_in, c.common_curve
-  local fast, fit_at, fmt_rates, grid, judge = c.fast, c.fit_at, c.fmt_rates, c.grid, c.judge
-  local judge_range, leaving, no_data, peek = c.judge_range, c.leaving, c.no_data, c.peek
+  local fast, fill, fit_at, fmt_rates, grid = c.fast, c.fill, c.fit_at, c.fmt_rates, c.grid
+  local judge, judge_range, leaving, no_data, peek = c.judge, c.judge_range, c.leaving, c.no_data, c.peek
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
-  local read_point, row, rows, rule, runs = c.read_point, c.row, c.rows, c.rule, c.runs
+  local read_point, row, rule, runs = c.read_point, c.row, c.rule, c.runs
   local sel, slope, slow, steady_only = c.sel, c.slope, c.slow, c.steady_only
   local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
+  local R = {}
+
   -- B independent of Q below Q*: the central claim. At each phi, the points
   -- with Q at most a third of that phi's Q* (from B_p^el) against their mean
-  do
+  function R.flat_below_Qstar(e)
     local parts, bad, n = {}, {}, 0
     for _, phi in ipairs(phis) do
       local f = fit_at("Bp_el", phi)
@@ -25,7 +28,7 @@ return function(c)
           if p.Q <= math.abs(f.p.Qstar) / 3 then below[#below + 1] = p end
         end
         if #below >= 2 then
-          for _, q in ipairs{"Bp", "Bs"} do
+          for _, q in ipairs(e.quantity) do
             local sw, swx = 0, 0
             for _, p in ipairs(below) do
               sw, swx = sw + 1 / p.err[q] ^ 2, swx + p[q] / p.err[q] ^ 2
@@ -43,7 +46,7 @@ return function(c)
         end
       end
     end
-    row("flat", "B_p and B_σ independent of Q below Q*", "flat in Q for Q < Q*",
+    row(e.id, e.claim, e.paper,
         n == 0 and "no data" or #bad == 0 and string.format("constant within errors in all %d tests (%s)", n,
                                     table.concat(parts, "; "))
                    or string.format("%d of %d tests not constant: %s", #bad, n, table.concat(bad, "; ")),
@@ -53,46 +56,47 @@ return function(c)
         grid)
   end
 
-  -- Figs. 5, 6 and 8: the smallest Q overlap at every phi; the curves of all
-  -- Q close in on a common one as phi -> phi_J
-  do
-    for _, q in ipairs{"Bp", "Bs", "mu"} do
-      local zs, left = {}, {}
-      for _, phi in ipairs(phis) do
-        local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
-        if p1 and p2 then
-          if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
-          else zs[#zs + 1] = {phi, z_of(p1, p2, q)} end
-        end
+  -- Figs. 5, 6 and 8: the smallest Q overlap at every phi
+  function R.overlap_smallest_Q(e)
+    local q = e.quantity
+    local zs, left = {}, {}
+    for _, phi in ipairs(phis) do
+      local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
+      if p1 and p2 then
+        if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
+        else zs[#zs + 1] = {phi, z_of(p1, p2, q)} end
       end
-      local n, off = #zs, {}
-      local zmax = n > 0 and bonferroni_z(n) or 0
-      for _, x in ipairs(zs) do
-        if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
-      end
-      row("flat", string.format("%s at the two smallest Q (%g, %s) overlap at every φ", q, Qs[1],
-                                Qs[2] and string.format("%g", Qs[2]) or "none"), "overlap",
-          n == 0 and "no φ with both steady" or #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
-                     or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
-                                      table.concat(off, ", ")),
-          n == 0 and {"inconclusive", "no data"}
-            or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
     end
-    common_curve("flat", "Bp", "B_p", "B_p of all Q approaches a common curve as φ → φ_J (Fig. 6)")
-    common_curve("flat", "Bs", "B_σ", "B_σ of all Q approaches a common curve as φ → φ_J (Fig. 6)")
+    local n, off = #zs, {}
+    local zmax = n > 0 and bonferroni_z(n) or 0
+    for _, x in ipairs(zs) do
+      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
+    end
+    row(e.id, fill(e.claim, {quantity = q, Q1 = Qs[1], Q2 = Qs[2] and string.format("%g", Qs[2]) or "none"}),
+        e.paper,
+        n == 0 and "no φ with both steady" or #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
+                   or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
+                                    table.concat(off, ", ")),
+        n == 0 and {"inconclusive", "no data"}
+          or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
   end
+  -- the curves of all Q close in on a common one as phi -> phi_J
+  function R.common_curve(e) common_curve(e.id, e.quantity, e.label, e.claim) end
 
-  -- beta_eff: the power law's exponent over the largest phi, by window
-  for _, c in ipairs{{"Bp", Qs[1], 3.3, 0.3}, {"Bs", Qs[1], 3.0, 0.3}, {"Bp", Qs[#Qs], 1.3, 0.1},
-                     {"Bs", Qs[#Qs], 1.4, 0.1}} do
+  -- beta_eff: the power law's exponent over the largest phi, by window, at
+  -- the smallest Q or the largest (e.select.Q)
+  function R.beta_eff(e)
+    local q, Q = e.quantity, e.select.Q == "smallest" and Qs[1] or Qs[#Qs]
+    local claim = fill(e.claim, {quantity = q, Q = Q})
+    local paper = string.format("≈ %.1f", e.value)
     local windows, vals = {}, {}
     for w = 3, 5 do
       local lo = phis[math.max(1, #phis - w + 1)]
-      local okb, fit = pcall(analysis.power_law, points, c[1], {Q = c[2], lo = lo, rate = slow})
+      local okb, fit = pcall(analysis.power_law, points, q, {Q = Q, lo = lo, rate = slow})
       if okb and #phis >= w then
-        local e = fit.err.beta
-        vals[#vals + 1] = {v = fit.p.beta, e = e, where = string.format("φ ≥ %g", lo)}
-        windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, e), lo,
+        local err = fit.err.beta
+        vals[#vals + 1] = {v = fit.p.beta, e = err, where = string.format("φ ≥ %g", lo)}
+        windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, err), lo,
                                               fit.chi2_dof)
       end
     end
@@ -105,127 +109,139 @@ return function(c)
         end
       end
       -- resolution: the paper's two exponents at this Q (B_p's and B_sigma's)
-      -- differ by c[4]; a 2 sigma wider than that cannot tell one from the other
-      local v = judge{ours = vals[1].v, err = vals[1].e, paper = c[3], allowance = 0.05 * c[3],
-                      why = "the paper's 2 digits", resolution = c[4]}
+      -- differ by that; a 2 sigma wider cannot tell one from the other
+      local v = judge{ours = vals[1].v, err = vals[1].e, paper = e.value, allowance = e.allowance * e.value,
+                      why = e.why, resolution = e.resolution}
       if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
       local window = {}  -- the points of the widest window fitted
-      for _, p in ipairs(sel({Q = c[2], rate = slow})) do
+      for _, p in ipairs(sel({Q = Q, rate = slow})) do
         if p.phi >= phis[math.max(1, #phis - 4)] - 1e-9 then window[#window + 1] = p end
       end
       local bad = unsteady(window)
       if bad then v = {"inconclusive", v[2] .. "; not steady: " .. table.concat(bad, ", ")} end
-      row("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
-          table.concat(windows, "; "), v, grid .. string.format(" (errors scaled by sqrt(χ²/dof); "
-                                       .. "resolution %g: the paper's β of B_p and B_σ at this Q "
-                                       .. "differ by that)", c[4]))
+      row(e.id, claim, paper, table.concat(windows, "; "), v,
+          grid .. string.format(" (errors scaled by sqrt(χ²/dof); resolution %g: the paper's β of "
+                                .. "B_p and B_σ at this Q differ by that)", e.resolution))
     else
-      no_data("beta", string.format("β_eff of %s at Q = %g", c[1], c[2]), string.format("≈ %.1f", c[3]),
-              "no power-law fit over the largest φ at the rate judged")
+      no_data(e.id, claim, paper, "no power-law fit over the largest φ at the rate judged")
     end
   end
 
   -- friction. The paper's mu_J claim is a limit, mu -> mu_J at every Q as
   -- phi -> phi_J: the spread of mu over Q must shrink toward phi_J, and the
   -- limit itself lies beyond our largest phi.
-  do
+  function R.mu_closes_in(e)
     local v, text = closing_in("mu", function(lo, hi, elo, ehi)
       return hi - lo, math.sqrt(elo ^ 2 + ehi ^ 2)
-    end, function(d, e) return "spread " .. pm(d, e) end)
-    row("mu", "μ over Q closes in on a common μ_J as φ → φ_J", "μ → μ_J ≈ 0.093 at every Q",
-        "μ over Q: " .. text, v, grid)
+    end, function(d, err) return "spread " .. pm(d, err) end)
+    row(e.id, e.claim, e.paper, "μ over Q: " .. text, v, grid)
+  end
+  -- an input (the paper's Ref. 15), not a claim of the paper's data
+  function R.mu_J_input(e)
     local p = pt(phi_top, Qs[1])
-    row("mu", "the limit μ_J itself", "0.093 (the paper's Ref. 15, at φ_J)",
+    row(e.id, e.claim, e.paper,
         p and string.format("μ = %s at φ %g, Q %g, the nearest to φ_J", pm(p.mu, p.err.mu), phi_top,
                             Qs[1]) or "no data",
         {"inconclusive", "a limit at φ_J = 0.84335, beyond our largest φ " .. phi_top}, grid)
-    rows[#rows].check = true  -- an input (the paper's Ref. 15), not a claim of the paper's data
+  end
+  function R.mu_below_mu_J(e)
     local below, above = {}, 0
     local large, large_left = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
     for _, q in ipairs(large) do
-      if q.mu + K * q.err.mu < 0.093 then below[#below + 1] = string.format("%g", q.phi) end
-      if q.mu - K * q.err.mu > 0.093 then above = above + 1 end
+      if q.mu + K * q.err.mu < e.value then below[#below + 1] = string.format("%g", q.phi) end
+      if q.mu - K * q.err.mu > e.value then above = above + 1 end
     end
-    row("mu", "at large Q, μ falls below μ_J", "below 0.093",
+    row(e.id, e.claim, e.paper,
         #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
                    or "never below by 2σ",
         leaving({#large == 0 and "inconclusive" or #below > 0 and "agree"
                    or above == #large and "disagree" or "inconclusive",
                  "below 0.093 by 2σ at some φ; above it by 2σ at every φ: disagree"}, large_left), grid)
-    -- mu rises as phi falls at the smallest Q
+  end
+  -- mu rises as phi falls at the smallest Q: the line's slope below zero
+  function R.mu_rises(e)
     local line, left = steady_only(sel({Q = Qs[1], rate = slow}, "phi"))
     local xs, ys, es = {}, {}, {}
     for _, q in ipairs(line) do xs[#xs + 1], ys[#ys + 1], es[#es + 1] = q.phi, q.mu, q.err.mu end
-    local s, e = 0 / 0, 0 / 0
-    if #xs >= 3 then s, e = slope(xs, ys, es) end
-    row("mu", string.format("μ rises as φ falls (Q = %g)", Qs[1]), "rises",
-        string.format("dμ/dφ = %s over %d steady φ", pm(s, e), #xs),
-        (s == s) and leaving({s < -K * e and "agree" or s > K * e and "disagree" or "inconclusive",
+    local s, err = 0 / 0, 0 / 0
+    if #xs >= 3 then s, err = slope(xs, ys, es) end
+    row(e.id, fill(e.claim, {Q = Qs[1]}), e.paper,
+        string.format("dμ/dφ = %s over %d steady φ", pm(s, err), #xs),
+        (s == s) and leaving({s < -K * err and "agree" or s > K * err and "disagree" or "inconclusive",
                               "the line's slope below zero by 2σ (above zero by 2σ: disagree)"}, left)
           or {"inconclusive", "no data"}, grid)
   end
 
-  -- collision angles: at Q = 500 only from steady data
-  do
-    local phi = analysis.nearest(phis, 0.78)
-    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
-                                             tag = a.tag ~= "none" and a.tag or nil})
+  -- collision angles at e.select.phi: at the largest Q only from steady data
+  local function angles(phi, Q)
+    return analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
+                                 tag = a.tag ~= "none" and a.tag or nil})
+  end
+  function R.angles_cos(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
+    local centres, h = angles(phi, Qs[#Qs])
     if centres then
       local _, rel = analysis.abs_cos(centres, h)
-      row("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
-          string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
+      row(e.id, claim, e.paper, string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
           steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
           grid)
     else
-      no_data("theta", string.format("P(θ) ∝ |cos θ| at Q = %g (φ %g)", Qs[#Qs], phi), "C|cos θ|",
-              "no angle histogram at the rate judged")
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
     end
-    centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
-                                       tag = a.tag ~= "none" and a.tag or nil})
+  end
+  function R.angles_peak(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[1]})
+    local centres, h = angles(phi, Qs[1])
     if centres then
       local best = 1
       for i = 1, #h do if h[i] > h[best] then best = i end end
       local at = centres[best]
       local folded = math.abs(((at + 90) % 180) - 90)
-      row("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
-          string.format("largest bin at %g°", at),
+      row(e.id, claim, e.paper, string.format("largest bin at %g°", at),
           steady_or(rule(folded > 70, "largest bin within 20° of ±90°"), {pt(phi, Qs[1])}), grid)
     else
-      no_data("theta", string.format("peaks of P(θ) at ±90° at Q = %g", Qs[1]), "±90°",
-              "no angle histogram at the rate judged")
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
     end
   end
 
   -- durations, rates, contacts at phi = 0.78
-  do
-    local phi = analysis.nearest(phis, 0.78)
-    local hiQ = {}
-    for _, Q in ipairs(Qs) do if Q >= 20 then hiQ[#hiQ + 1] = Q end end
-    local values, parts = {}, {}
-    local tau_left = {}
-    for _, Q in ipairs(hiQ) do
-      local p = pt(phi, Q)
-      if p and unsteady({p}) then tau_left[#tau_left + 1] = string.format("φ %g Q %g", phi, Q)
-      elseif p then
-        parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
-        values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
+  -- tau_dur at each Q of e.select.Q_min or more within the paper's range
+  function R.duration_range(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local values, parts, tau_left = {}, {}, {}
+    for _, Q in ipairs(Qs) do
+      if Q >= e.select.Q_min then
+        local p = pt(phi, Q)
+        if p and unsteady({p}) then tau_left[#tau_left + 1] = string.format("φ %g Q %g", phi, Q)
+        elseif p then
+          parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
+          values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
+        end
       end
     end
-    row("tau", string.format("τ_dur ≈ 4 τ_e for Q > Q* (φ %g)", phi), "≈ 4, a little above 3.84",
-        table.concat(parts, "; "), leaving(judge_range(values, 3.84, 4.5, 0, nil), tau_left),
-        grid .. " ('≈ 4, slightly bigger than 3.84' read as 3.84 to 4.5)")
+    row(e.id, fill(e.claim, {phi = phi}), e.paper, table.concat(parts, "; "),
+        leaving(judge_range(values, e.range[1], e.range[2], 0, nil), tau_left), grid .. e.data)
+  end
+  -- tau_dur at the smallest Q over the largest: e.value or more within 2 sigma
+  function R.duration_rise(e)
+    local phi = analysis.nearest(phis, e.select.phi)
     local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
     if p1 and p2 then
-      local r, e = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
-      row("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
-          string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, e)),
-          steady_or(rule(r + K * e >= 100, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
+      local r, err = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
+      row(e.id, e.claim, e.paper,
+          string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, err)),
+          steady_or(rule(r + K * err >= e.value, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
     else
-      no_data("tau", "τ_dur rises by two orders of magnitude at small Q", "× 100 or more",
+      no_data(e.id, e.claim, e.paper,
               string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
     end
-    -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6): each
-    -- slower rung against the one above, at every Q with both steady
+  end
+  -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6): each
+  -- slower rung against the one above, at every Q with both steady
+  function R.duration_rate(e)
+    local phi = analysis.nearest(phis, e.select.phi)
     local moved, left, n, used = {}, {}, 0, {}
     local ladder = {fast, slow, slow / 10}
     for _, Q in ipairs(Qs) do
@@ -235,8 +251,8 @@ return function(c)
           left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
         elseif q1 and q2 then
           n, used[k - 1], used[k] = n + 1, true, true
-          local r, e = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
-          if math.abs(r - 1) > 0.2 + K * e then
+          local r, err = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
+          if math.abs(r - 1) > e.allowance + K * err then
             moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
                                               q2.tau_dur, ladder[k - 1], ladder[k])
           end
@@ -245,77 +261,85 @@ return function(c)
     end
     local rungs = {}
     for k = #ladder, 1, -1 do if used[k] then rungs[#rungs + 1] = ladder[k] end end
-    row("tau", string.format("τ_dur varies little with the rate (φ %g, rates %s)", phi,
-                             fmt_rates(rungs)),
-        "little", #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
-                               or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
-                                                #moved, n, table.concat(moved, "; ")),
+    row(e.id, fill(e.claim, {phi = phi, rates = fmt_rates(rungs)}),
+        e.paper, #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
+                              or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
+                                               #moved, n, table.concat(moved, "; ")),
         n == 0 and {"inconclusive", "no data"}
           or leaving(rule(#moved == 0, "each rung within 20% + 2σ of the one above ('little' on "
                                        .. "the paper's log axis of two decades)"), left),
         string.format("%s, rates %s", a.data, fmt_rates(rungs)))
-    -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
-    -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
-    -- about what its log-log figures resolve: that is the allowance.
-    local function rate_slope(p1, p2, q)
-      local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
-      local e = math.sqrt((p1.err[q] / p1[q]) ^ 2 + (p2.err[q] / p2[q]) ^ 2)
+  end
+  -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
+  -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
+  -- about what its log-log figures resolve: that is the allowance.
+  local RATE_ALLOWANCE = 0.03
+  local function rate_slope(p1, p2, q)
+    local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
+    local err = math.sqrt((p1.err[q] / p1[q]) ^ 2 + (p2.err[q] / p2[q]) ^ 2)
                 / math.abs(math.log(p1.rate / p2.rate))
-      return s, e
-    end
-    -- above Q*: the largest Q above 2 Q*(phi) (B_p^el) with both rates steady
-    local big
+    return s, err
+  end
+  -- above Q*: the largest Q above 2 Q*(phi) (B_p^el) with both rates steady
+  local function big_Q(phi)
     local f_here = fit_at("Bp_el", phi)
     for k = #Qs, 1, -1 do
       local p1, p2 = peek(phi, Qs[k], fast), peek(phi, Qs[k], slow)
       if f_here and Qs[k] > 2 * math.abs(f_here.p.Qstar) and p1 and p2 and not unsteady({p1, p2}) then
-        big = Qs[k]
-        break
+        return Qs[k]
       end
     end
-    for _, q in ipairs{{"nu_coll", "ν_coll"}, {"Z", "⟨Z⟩"}} do
-      local p1, p2
-      if big then p1, p2 = pt(phi, big, fast), pt(phi, big, slow) end
-      if not big then
-        no_data(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g)", q[2], phi),
-                "slope 1", "no Q above 2 Q* with both rates steady")
-      elseif p1 and p2 then
-        local s, e = rate_slope(p1, p2, q[1])
-        row(q[1] == "Z" and "Z" or "nu", string.format("%s ∝ rate for Q > Q* (φ %g, Q %g)", q[2], phi,
-                                                       big), "slope 1",
-            string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
-            steady_or(judge{ours = s, err = e, paper = 1, allowance = 0.03,
-                            why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
-            string.format("%s, rates %g and %g", a.data, fast, slow))
-      end
-      p1, p2 = pt(phi, Qs[1], fast), pt(phi, Qs[1], slow)
-      if p1 and p2 then
-        local s, e = rate_slope(p1, p2, q[1])
-        row(q[1] == "Z" and "Z" or "nu", string.format("%s slower than linear in rate for Q < Q* "
-                                                       .. "(φ %g, Q %g)", q[2], phi, Qs[1]),
-            "slope below 1",
-            string.format("d ln %s / d ln rate = %s (rates %g and %g)", q[2], pm(s, e), fast, slow),
-            steady_or({s + K * e < 1 - 0.03 and "agree" or s - K * e >= 1 - 0.03 and "disagree"
-                         or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
-                         .. "above it by 2σ: disagree"}, {p1, p2}),
-            string.format("%s, rates %g and %g", a.data, fast, slow))
-      end
+  end
+  -- e.quantity proportional to the rate above Q* (slope 1)
+  function R.rate_linear(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local big = big_Q(phi)
+    local p1, p2
+    if big then p1, p2 = pt(phi, big, fast), pt(phi, big, slow) end
+    if not big then
+      no_data(e.id, string.format("%s ∝ rate for Q > Q* (φ %g)", e.label, phi), e.paper,
+              "no Q above 2 Q* with both rates steady")
+    elseif p1 and p2 then
+      local s, err = rate_slope(p1, p2, e.quantity)
+      row(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
+          steady_or(judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
+                          why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
     end
+  end
+  -- ... and slower than linear below Q*, at the smallest Q
+  function R.rate_sublinear(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local p1, p2 = pt(phi, Qs[1], fast), pt(phi, Qs[1], slow)
+    if p1 and p2 then
+      local s, err = rate_slope(p1, p2, e.quantity)
+      row(e.id, fill(e.claim, {label = e.label, phi = phi, Q = Qs[1]}), e.paper,
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
+          steady_or({s + K * err < 1 - RATE_ALLOWANCE and "agree"
+                       or s - K * err >= 1 - RATE_ALLOWANCE and "disagree"
+                       or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
+                       .. "above it by 2σ: disagree"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
+    end
+  end
+  -- bagnold's tau_dur is the number-weighted mean over contacts begun and
+  -- ended in the window, for which <Z> = 2 tau nu is Little's law (cause D):
+  -- the row checks the bookkeeping and could not fail as a test of the paper
+  function R.little(e)
     local lo, hi = math.huge, 0
     for _, p in ipairs(sel({rate = slow})) do
       local r = p.Z / (2 * p.tau_dur * p.nu_coll)
       if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
     end
-    -- bagnold's tau_dur is the number-weighted mean over contacts begun and
-    -- ended in the window, for which <Z> = 2 tau nu is Little's law (cause D):
-    -- the row checks the bookkeeping and could not fail as a test of the paper
-    row("Z", "⟨Z⟩ = 2 τ_dur ν_coll", "equal", string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
+    row(e.id, e.claim, e.paper, string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
         {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
                          .. "10% everywhere checks the counting, and could not have failed"}, grid)
-    rows[#rows].check = true  -- an identity of the estimator, not a finding
-    -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
-    -- at each phi the largest Q above twice its Q* (B_p^el) with both the
-    -- rate judged and the one a decade below, both steady
+  end
+  -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
+  -- at each phi the largest Q above twice its Q* (B_p^el) with both the
+  -- rate judged and the one a decade below, both steady
+  function R.Z_rate_above(e)
     local verdicts, parts2, left = {}, {}, {}
     for _, ph in ipairs(phis) do
       local f = fit_at("Bp_el", ph)
@@ -327,10 +351,10 @@ return function(c)
           read_point(p2)
           if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
           else  -- the largest steady one
-            local s, e = rate_slope(p1, p2, "Z")
-            local v = judge{ours = s, err = e, paper = 1, allowance = 0.03, why = "as above"}
+            local s, err = rate_slope(p1, p2, "Z")
+            local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE, why = "as above"}
             verdicts[#verdicts + 1] = v[1]
-            parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, e))
+            parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, err))
             break
           end
         end
@@ -342,7 +366,7 @@ return function(c)
         worst = "inconclusive"
       end
     end
-    row("Z", "⟨Z⟩/rate independent of the rate for Q > Q* at several φ (Fig. 12b)", "independent",
+    row(e.id, e.claim, e.paper,
         #parts2 > 0 and string.format("d ln ⟨Z⟩ / d ln rate, rates %g and %g: %s", slow, slow / 10,
                                       table.concat(parts2, "; "))
                     or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
@@ -350,8 +374,10 @@ return function(c)
         leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
                         .. "rates steady), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
                 left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
-    -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside
-    -- the range below both ends by 2 sigma, or the smallest at an end
+  end
+  -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside
+  -- the range below both ends by 2 sigma, or the smallest at an end
+  function R.Z_minimum(e)
     local inside_n, end_n, zparts, zleft = 0, 0, {}, {}
     for _, ph in ipairs(phis) do
       local z, z_left = steady_only(sel({phi = ph, rate = slow}, "Q"))
@@ -370,7 +396,7 @@ return function(c)
         zparts[#zparts + 1] = string.format("φ %g: least at Q %g", ph, m.Q)
       end
     end
-    row("Z", "⟨Z⟩ non-monotonic in Q at several φ (Fig. 13b)", "a minimum inside the Q range",
+    row(e.id, e.claim, e.paper,
         #zparts > 0 and string.format("a minimum inside, below both ends by 2σ, at %d φ; the least "
                                       .. "at an end at %d (%s)", inside_n, end_n,
                                       table.concat(zparts, "; ")) or "no data",
@@ -378,9 +404,11 @@ return function(c)
                    or "inconclusive", "inside and below both ends by 2σ at two φ or more, at an "
                    .. "end (below the next Q by 2σ) at none; at an end at more φ than inside: "
                    .. "disagree"}, zleft), grid)
-    -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
-    -- neighbouring rungs (the rung above and the rate judged, the rate judged
-    -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
+  end
+  -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
+  -- neighbouring rungs (the rung above and the rate judged, the rate judged
+  -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
+  function R.Z_vanishes(e)
     local falls, against, pairs, regions = 0, {}, 0, {}
     local pairs_list = {}
     for _, ph in ipairs(phis) do
@@ -408,7 +436,7 @@ return function(c)
         against[#against + 1] = string.format("φ %g Q %g %g→%g", p1.phi, p1.Q, p1.rate, p2.rate)
       end
     end
-    row("Z", "⟨Z⟩ → 0 as the rate → 0, below and above Q*", "falls with the rate in every region",
+    row(e.id, e.claim, e.paper,
         string.format("smaller at the slower rung by 2σ in %d of %d pairs of rungs%s", falls, pairs,
                       #against > 0 and "; larger beyond " .. string.format("%.2fσ", kz) .. " at "
                         .. table.concat(against, ", ") or ""),
@@ -420,9 +448,11 @@ return function(c)
                             .. "for %d one-sided tests at 1%%): disagree", fast, slow, slow,
                             slow / 10, kz, pairs)},
         string.format("%s, rates %g, %g, %g", a.data, fast, slow, slow / 10))
-    -- Fig. 13b below Q*: <Z>/rate at a decade below the rate judged lies above
-    -- its value at the rate judged (<Z> falls slower than the rate): at each
-    -- phi with both rungs, the smallest steady Q below Q*/2
+  end
+  -- Fig. 13b below Q*: <Z>/rate at a decade below the rate judged lies above
+  -- its value at the rate judged (<Z> falls slower than the rate): at each
+  -- phi with both rungs, the smallest steady Q below Q*/2
+  function R.Z_rate_below(e)
     local above_n, flat_n, bparts = 0, 0, {}
     for _, ph in ipairs(phis) do
       local f = fit_at("Bp_el", ph)
@@ -433,15 +463,15 @@ return function(c)
           read_point(p2)
         end
         if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
-          local s, e = rate_slope(p2, p1, "Z")
-          if s < 1 - K * e then above_n = above_n + 1
-          elseif s > 1 + K * e then flat_n = flat_n + 1 end
-          bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, e))
+          local s, err = rate_slope(p2, p1, "Z")
+          if s < 1 - K * err then above_n = above_n + 1
+          elseif s > 1 + K * err then flat_n = flat_n + 1 end
+          bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, err))
           break
         end
       end
     end
-    row("Z", "⟨Z⟩/rate at 1e-6 above 1e-5 for Q < Q*, at several φ (Fig. 13b)", "above",
+    row(e.id, e.claim, e.paper,
         #bparts > 0 and "d ln ⟨Z⟩ / d ln rate: " .. table.concat(bparts, "; ") or "no data",
         #bparts == 0 and {"inconclusive", "no φ with a steady Q below Q*/2 at both rates"}
           or {above_n >= 2 and flat_n == 0 and "agree" or flat_n > 0 and "disagree" or "inconclusive",
@@ -449,5 +479,5 @@ return function(c)
               .. "the smallest steady Q below Q*/2 at each; above 1 by 2σ anywhere: disagree"},
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end
-
+  return R
 end

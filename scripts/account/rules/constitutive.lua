@@ -1,8 +1,10 @@
--- account/claims_constitutive.lua — the account's rows (claims.lua) of
--- the constitutive fits (phi_J and mu_J fixed), a_eff and phi(I) (Fig.
--- 14), the appendix, and the claims that had no row before issue 37.
--- Called with the account's context c (claims.lua): the grid, its points
--- and what the rows are judged by; adds to c what later rows use.
+-- account/rules/constitutive.lua — the rules of the claims (account/claims/
+-- constitutive.lua) of the constitutive fits (phi_J and mu_J fixed), a_eff
+-- and phi(I) (Fig. 14), the appendix, and the claims that had no row before
+-- issue 37.
+-- Called with the account's context c (claims.lua); returns the rules by
+-- name, each a function of a claim's entry that adds its row (c.row), and
+-- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, beyond_text = c.K, c.Qs, c.a, c.analysis, c.beyond_text
   local bonferroni_z, common_curve, fit_at = c.bonferroni_z, c.common_curve, c.fit_at
@@ -11,7 +13,8 @@ return function(c)
   local pt, ratio, read_fits, read_point, row = c.pt, c.ratio, c.read_fits, c.read_point, c.row
   local runs, sel, sign_at_each_Q, slope_in_phi = c.runs, c.sel, c.sign_at_each_Q, c.slope_in_phi
   local slow, span_text, steady_only, steady_or = c.slow, c.span_text, c.steady_only, c.steady_or
-  local unsteady, z_of = c.unsteady, c.z_of
+  local unsteady, z_of, fill = c.unsteady, c.z_of, c.fill
+  local R = {}
   -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
   -- ok, the fit (or why not), and the points at the rate judged
   local constitutive = {}
@@ -44,7 +47,9 @@ return function(c)
 
   -- the constitutive exponents; a_eff's resolution is half its distance
   -- from 1 (the claim is that a_eff is not 1: a 2 sigma wider cannot say)
-  for _, c in ipairs{{Qs[1], "a", 0.6}, {Qs[#Qs], "a", 1.5}, {Qs[1], "b", 0.46, 0.02}} do
+  -- (e.param "a" of phi(I), at the smallest or the largest Q; "b" of mu(I))
+  function R.constitutive_exponent(e)
+    local c = {e.select.Q == "smallest" and Qs[1] or Qs[#Qs], e.param, e.value, e.paper_err}
     local okc, fit, pts
     if c[2] == "a" then okc, fit, pts = constitutive_small(c[1])
     else okc, fit, pts = constitutive_at(c[1]) end
@@ -52,9 +57,9 @@ return function(c)
       local f = c[2] == "a" and fit.phi or fit.mu
       local v = judge{ours = f.p[c[2]], err = f.err[c[2]], paper = c[3], paper_err = c[4],
                       allowance = c[4] and 0 or 0.05 * c[3],
-                      why = "the paper's 2 digits, read off its figure",
+                      why = e.why,
                       resolution = c[2] == "a" and math.abs(c[3] - 1) / 2 or nil}
-      row("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+      row(e.id, fill(e.claim, {Q = c[1]}),
           c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
           steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
                                      .. "sqrt(χ²/dof)"
@@ -62,7 +67,7 @@ return function(c)
                                          .. "resolution %g, half of |a - 1|)", A_WINDOW,
                                          math.abs(c[3] - 1) / 2) or "; over every I)"))
     else
-      no_data("I", string.format("%s_eff at Q = %g", c[2], c[1]),
+      no_data(e.id, fill(e.claim, {Q = c[1]}),
               c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
               string.format("no constitutive fit (%d points at Q %g): %s", #pts, c[1], tostring(fit)))
     end
@@ -75,7 +80,7 @@ return function(c)
   -- disagree when one is within 2 sigma of 1 and further than 2 sigma from
   -- the paper's (0.6, 1.5); inconclusive when 2 sigma spans both. The lines'
   -- rms residuals are given beside it (the paper gives no measure of "well").
-  do
+  function R.lines_miss(e)
     local parts, aeff = {}, {}
     for k, Q in ipairs(Qs) do
       local pts = sel({Q = Q, rate = slow}, "I")
@@ -91,13 +96,13 @@ return function(c)
         end
       end
     end
-    local claim = "straight lines fit φ(I), but miss as I → 0: φ_J - φ ∝ I^{a_eff}, a_eff ≠ 1 (Fig. 14)"
+    local claim = e.claim
     if #aeff == 2 then
       local text, off, at_one, used = {}, true, {}, {}
       for i, x in ipairs(aeff) do
         text[#text + 1] = string.format("a_eff %s at Q %g", pm(x.v, x.e), x.Q)
         off = off and math.abs(x.v - 1) > K * x.e
-        if math.abs(x.v - 1) <= K * x.e and math.abs(x.v - ({0.6, 1.5})[i]) > K * x.e then
+        if math.abs(x.v - 1) <= K * x.e and math.abs(x.v - e.value[i]) > K * x.e then
           at_one[#at_one + 1] = string.format("Q %g", x.Q)
         end
         for _, p in ipairs(x.pts) do used[#used + 1] = p end
@@ -107,32 +112,32 @@ return function(c)
       local v = off and {"agree", words} or #at_one > 0
                 and {"disagree", words .. ": at " .. table.concat(at_one, ", ")}
                 or {"inconclusive", words .. "; 2σ spans both 1 and the paper's value"}
-      row("I", claim, "linear over a wide range of I; a_eff 0.6 and 1.5",
+      row(e.id, claim, e.paper,
           table.concat(text, ", ") .. "; the lines' rms residual over the φ span: "
             .. table.concat(parts, ", "), steady_or(v, used), grid)
     else
-      no_data("I", claim, "a_eff 0.6 and 1.5", "no constitutive fit at the smallest and largest Q")
+      no_data(e.id, claim, e.paper, "no constitutive fit at the smallest and largest Q")
     end
-    -- Fig. 14b: at fixed phi, I of all Q closing in as phi -> phi_J is the
-    -- phi(I) curves approaching one as I -> 0
-    common_curve("I", "I", "I", "φ(I) of all Q approaches a common curve as I → 0 (Fig. 14b)")
   end
 
   -- the appendix
-  local anisotropy_worst  -- the point with the largest (sigma_dev - sigma)/sigma, for cause F
-  do
+  -- delta p / p at the smallest phi, each Q of e.select.Q_max or less
+  -- within the paper's range
+  function R.anisotropy_range(e)
     local list = {}
     local small, small_left = steady_only(sel({phi = phis[1], rate = slow}, "Q"))
     for _, p in ipairs(small) do
-      if p.Q <= 10 then
-        local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
-        list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
+      if p.Q <= e.select.Q_max then
+        local r, err = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+        list[#list + 1] = {v = r, e = err, where = string.format("Q %g", p.Q)}
       end
     end
-    row("dp", string.format("δp/p at small φ (%g) for Q ≤ 10", phis[1]), "5% to 12%",
-        span_text(list, 100, 1), leaving(judge_range(list, 0.05, 0.12, 0, nil), small_left), grid)
-    -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
-    -- Appendix's identity): its error propagated from x's (dp's and sigma's)
+    row(e.id, fill(e.claim, {phi = phis[1]}), e.paper, span_text(list, 100, 1),
+        leaving(judge_range(list, e.range[1], e.range[2], 0, nil), small_left), grid)
+  end
+  -- (sigma_dev - sigma)/sigma = sqrt(x^2 + 1) - 1 with x = dp/sigma (the
+  -- Appendix's identity): its error propagated from x's (dp's and sigma's)
+  function R.deviator_small(e)
     local aniso, kept, left = {}, steady_only(sel({rate = slow}))
     for _, p in ipairs(kept) do
       local x = p.dp / p.Bs
@@ -142,18 +147,28 @@ return function(c)
                            where = string.format("φ %g Q %g", p.phi, p.Q)}
     end
     table.sort(aniso, function(u, w) return u.v > w.v end)
-    anisotropy_worst = aniso[1] and aniso[1].p
-    row("dp", "(σ_dev - σ)/σ at most about 2%", "≤ ~2%",
+    c.anisotropy_worst = aniso[1] and aniso[1].p  -- the largest, for cause F
+    row(e.id, e.claim, e.paper,
         aniso[1] and string.format("largest %.2f%% ± %.2g%% (%s) of %d steady points",
                                    100 * aniso[1].v, 100 * aniso[1].e, aniso[1].where, #aniso)
                  or "no data",
-        leaving(judge_range(aniso, 0, 0.02, 0.01, "'about 2%' read to its first digit"), left), grid)
-    -- δp's parts (measured by runs from 2026-12-20 on; NaN before)
-    local parted = {}
-    for _, p in ipairs((steady_only(sel({rate = slow})))) do
-      if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
+        leaving(judge_range(aniso, e.range[1], e.range[2], e.allowance, e.why), left), grid)
+  end
+  -- δp's parts (measured by runs from 2026-12-20 on; NaN before): the steady
+  -- points where delta p is not zero by 2 sigma, read by the first rule
+  -- that asks
+  local parted
+  local function parted_points()
+    if not parted then
+      parted = {}
+      for _, p in ipairs((steady_only(sel({rate = slow})))) do
+        if p.dp_dis == p.dp_dis and math.abs(p.dp) > K * p.err.dp then parted[#parted + 1] = p end
+      end
     end
-    local claim = "the dissipative part of δp is always negligible"
+    return parted
+  end
+  function R.deviator_dissipation(e)
+    local parted, claim = parted_points(), e.claim
     if #parted > 0 then
       local items, largest, at = {}, 0, ""
       for _, p in ipairs(parted) do
@@ -162,89 +177,76 @@ return function(c)
         items[#items + 1] = {part = p.dp_dis, err = p.err.dp_dis, whole = p.dp,
                              where = string.format("φ %g Q %g", p.phi, p.Q)}
       end
-      row("dp", claim, "negligible",
+      row(e.id, claim, e.paper,
           string.format("|δp^dis/δp| at most %.1f%% (%s), over %d steady points where δp ≠ 0 by 2σ",
                         100 * largest, at, #parted),
           negligible(items, "each |δp^dis| under 5% of |δp| ('negligible' read as under 5%)"), grid)
     else
-      no_data("dp", claim, "negligible", "δp's parts are measured by runs from 2026-12-20 on")
+      no_data(e.id, claim, e.paper, "δp's parts are measured by runs from 2026-12-20 on")
     end
-    local list = {}
+  end
+  -- delta p^el / delta p^kin at the smallest phi, Q of e.select.Q_max or
+  -- less, within the paper's range
+  function R.deviator_parts(e)
+    local parted, list = parted_points(), {}
+    local function here(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= e.select.Q_max end
     for _, p in ipairs(parted) do
-      if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then
-        local r, e = ratio(p.dp_el, p.err.dp_el, p.dp_kin, p.err.dp_kin)
-        list[#list + 1] = {v = r, e = e, where = string.format("Q %g", p.Q)}
+      if here(p) then
+        local r, err = ratio(p.dp_el, p.err.dp_el, p.dp_kin, p.err.dp_kin)
+        list[#list + 1] = {v = r, e = err, where = string.format("Q %g", p.Q)}
       end
     end
-    claim = string.format("the elastic part of δp about twice the kinetic at low φ (%g, Q ≤ 10)",
-                          phis[1])
-    for _, p in ipairs(parted) do if math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 10 then read_point(p) end end
+    local claim = fill(e.claim, {phi = phis[1]})
+    for _, p in ipairs(parted) do if here(p) then read_point(p) end end
     if #list > 0 then
       local text = {}
       for _, x in ipairs(list) do text[#text + 1] = string.format("%s at %s", pm(x.v, x.e), x.where) end
-      row("dp", claim, "δp^el/δp^kin ≈ 2", "δp^el/δp^kin " .. table.concat(text, "; "),
-          judge_range(list, 1.5, 2.5, 0, nil), grid .. " ('roughly twice' read as 1.5 to 2.5)")
+      row(e.id, claim, e.paper, "δp^el/δp^kin " .. table.concat(text, "; "),
+          judge_range(list, e.range[1], e.range[2], 0, nil), grid .. e.data)
     else
-      no_data("dp", claim, "δp^el/δp^kin ≈ 2", "δp's parts are measured by runs from 2026-12-20 on")
+      no_data(e.id, claim, e.paper, "δp's parts are measured by runs from 2026-12-20 on")
     end
   end
 
   -- Claims with no row before issue 37 (§2), each by the rules above.
-  do
-    -- Q* increases with phi (Sec. III): each step of phi between crossover fits
+  -- Q* increases with phi (Sec. III): each step of phi between crossover fits
+  function R.Qstar_rises(e)
     local list, ups, downs, text = fits.Bp_el, 0, {}, {}
     local steps = math.max(#list - 1, 0)
     local kq = steps > 0 and bonferroni_z(steps, true) or K
     for k = 2, #list do
       local f0, f1 = list[k - 1], list[k]
       local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
-      local e = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
-      if d > K * e then ups = ups + 1 elseif d < -kq * e then downs[#downs + 1] = f1.phi end
-      text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, e)
+      local err = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
+      if d > K * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi end
+      text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, err)
     end
     read_fits(list)
-    row("Qstar", "Q* increases with φ at each step of φ", "increases",
+    row(e.id, e.claim, e.paper,
         steps > 0 and table.concat(text, "; ") or "fewer than two φ with a crossover fit",
         steps == 0 and {"inconclusive", "no data"}
           or {#downs > 0 and "disagree" or ups == steps and "agree" or "inconclusive",
               string.format("each step up by 2σ; one down beyond %.2fσ (Bonferroni for %d "
                             .. "one-sided tests): disagree", kq, steps)}, grid .. beyond_text)
   end
-  -- at large Q, mu decreases as phi decreases (Fig. 9): its slope in phi
-  -- above zero by 2 sigma at the largest Q
-  sign_at_each_Q("mu", string.format("at large Q (%g), μ decreases as φ decreases (Fig. 9)", Qs[#Qs]),
-                 "decreases", 1, function(p) return p.mu, p.err.mu end,
-                 function(Q) return Q == Qs[#Qs] end)
-  -- Fig. 4: the kinetic fraction of p is largest at the smallest phi and
-  -- drops as phi rises, at each Q
-  sign_at_each_Q("kin", "B_p^kin/B_p falls as φ rises at every Q (Fig. 4)", "falls", -1,
-                 function(p) return ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp) end)
-  -- the appendix: delta p / p's order in phi (the curves fall as phi rises,
-  -- Fig. 16), at Q <= 10 where it is not small
-  sign_at_each_Q("dp", "δp/p falls as φ rises at each Q ≤ 10 (Fig. 16)", "falls", -1,
-                 function(p) return ratio(p.dp, p.err.dp, p.Bp, p.err.Bp) end,
-                 function(Q) return Q <= 10 end)
-  -- ... and the kinetic part's share of delta p rises as phi falls
-  sign_at_each_Q("dp", "the kinetic part's share of δp rises as φ falls, at Q ≤ 10", "rises as φ falls", -1,
-                 function(p) return ratio(p.dp_kin, p.err.dp_kin, p.dp, p.err.dp) end,
-                 function(Q) return Q <= 10 end)
-  do  -- delta p / p "very small at high Q", at every phi: under 1% at the
-    -- largest Q ("very small" beside the 5-12% at small Q), by Bonferroni's z
+  -- delta p / p "very small at high Q", at every phi: under e.value at the
+  -- largest Q, by Bonferroni's z
+  function R.deviator_vanishes(e)
     local items, left = {}, {}
     local kept, l = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
     for _, x in ipairs(l) do left[#left + 1] = x end
     for _, p in ipairs(kept) do
-      local r, e = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
-      items[#items + 1] = {v = math.abs(r), e = e, where = string.format("φ %g", p.phi)}
+      local r, err = ratio(p.dp, p.err.dp, p.Bp, p.err.Bp)
+      items[#items + 1] = {v = math.abs(r), e = err, where = string.format("φ %g", p.phi)}
     end
     local kd = #items > 0 and bonferroni_z(#items, true) or K
     local over, loose, largest = {}, 0, 0
     for _, x in ipairs(items) do
       largest = math.max(largest, x.v)
-      if x.v - kd * x.e > 0.01 then over[#over + 1] = x.where
-      elseif x.v + K * x.e > 0.01 then loose = loose + 1 end
+      if x.v - kd * x.e > e.value then over[#over + 1] = x.where
+      elseif x.v + K * x.e > e.value then loose = loose + 1 end
     end
-    row("dp", string.format("δp/p very small at high Q (Q %g), at every φ", Qs[#Qs]), "very small",
+    row(e.id, fill(e.claim, {Q = Qs[#Qs]}), e.paper,
         #items > 0 and string.format("largest |δp/p| %.2f%% over %d φ", 100 * largest, #items) or "no data",
         #items == 0 and {"inconclusive", "no data"}
           or leaving({#over > 0 and "disagree" or loose == 0 and "agree" or "inconclusive",
@@ -253,20 +255,21 @@ return function(c)
                                     #over > 0 and "; above at " .. table.concat(over, ", ") or "")},
                      left), grid)
   end
-  do  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1: the
-    -- largest there, or one elsewhere above the region's largest by 2 sigma
-    -- (disagree); the error by the Appendix's identity, as the row above
+  -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1: the
+  -- largest there, or one elsewhere above the region's largest by 2 sigma
+  -- (disagree); the error by the Appendix's identity, as the row above
+  function R.deviator_largest(e)
     local kept = steady_only(sel({rate = slow}))
     local best, best_in
-    local function inside(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= 2 end
+    local function inside(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= e.select.Q_max end
     for _, p in ipairs(kept) do
       local x = p.dp / p.Bs
       local v = math.abs((p.sigma_dev - p.Bs) / p.Bs)
-      local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
-                * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+      local err = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+                  * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
       if v == v then
-        if not best or v > best.v then best = {v = v, e = e, p = p} end
-        if inside(p) and (not best_in or v > best_in.v) then best_in = {v = v, e = e, p = p} end
+        if not best or v > best.v then best = {v = v, e = err, p = p} end
+        if inside(p) and (not best_in or v > best_in.v) then best_in = {v = v, e = err, p = p} end
       end
     end
     local verdict = "inconclusive"
@@ -274,16 +277,16 @@ return function(c)
     elseif best and best_in and best.v - best_in.v > K * math.sqrt(best.e ^ 2 + best_in.e ^ 2) then
       verdict = "disagree"
     end
-    row("dp", string.format("(σ_dev - σ)/σ largest at the smallest φ (%g), Q ≲ 1", phis[1]),
-        "φ 0.60, Q ≲ 1",
+    row(e.id, fill(e.claim, {phi = phis[1]}), e.paper,
         best and string.format("largest %.2f%% ± %.2g%% at φ %g, Q %g", 100 * best.v, 100 * best.e,
                                best.p.phi, best.p.Q) or "no data",
         best and {verdict, "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' "
                            .. "to the next Q of the grid); one elsewhere above the largest there "
                            .. "by 2σ: disagree"} or {"inconclusive", "no data"}, grid)
   end
-  do  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
-    -- largest Q and peaks at +-90 at the smallest, where both are steady
+  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
+  -- largest Q and peaks at +-90 at the smallest, where both are steady
+  function R.angles_everywhere(e)
     local tag = a.tag ~= "none" and a.tag or nil
     local good, bad, parts = 0, {}, {}
     for _, phi in ipairs(phis) do
@@ -300,8 +303,7 @@ return function(c)
         parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
       end
     end
-    row("theta", "P(θ) similar at other φ: |cos θ| at the largest Q, peaks at ±90° at the smallest",
-        "similar", #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
+    row(e.id, e.claim, e.paper, #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
                                 .. table.concat(parts, "; ") or "no data",
         #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
           or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
@@ -309,14 +311,18 @@ return function(c)
                 .. "±90°) at every φ with both steady, two φ or more"
                 .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
   end
-  do  -- collisions binary above Q*, clusters below it, growing with phi
-    -- (Sec. V): the share of the touching disks in clusters of three or more,
-    -- f3 / (1 - cl1), at each phi's largest Q above 2 Q* and smallest Q below Q*/3
-    local function share(p)
+  -- collisions binary above Q*, clusters below it, growing with phi
+  -- (Sec. V): the share of the touching disks in clusters of three or more,
+  -- f3 / (1 - cl1), at each phi's largest Q above 2 Q* and smallest Q below
+  -- Q*/3; found once, and read by the first rule that asks
+  local function share(p)
       local touching = 1 - p.cl1
       if not (touching > 0) then return 0 / 0, 0 / 0 end
       return p.f3 / touching, math.sqrt(p.err.f3 ^ 2 + (p.f3 / touching * p.err.cl1) ^ 2) / touching
-    end
+  end
+  local clusters
+  local function clusters_of()
+    if clusters then return table.unpack(clusters) end
     local above, below, texts = {}, {}, {}
     for _, phi in ipairs(phis) do
       local f = fit_at("Bp_el", phi)
@@ -336,8 +342,24 @@ return function(c)
                                           lo and lo.Q or "-")
       end
     end
-    local binary, multi = 0, 0
-    for _, x in ipairs(above) do if x.v + K * x.e < 0.1 then binary = binary + 1 end end
+    clusters = {above, below, texts}
+    return above, below, texts
+  end
+  function R.clusters_binary(e)
+    local above, _, texts = clusters_of()
+    local binary = 0
+    for _, x in ipairs(above) do if x.v + K * x.e < e.value then binary = binary + 1 end end
+    local data_text = "the share of touching disks in clusters of three or more, f3/(1 - cl1): "
+                      .. (#texts > 0 and table.concat(texts, "; ") or "no crossover fits")
+    row(e.id, e.claim, e.paper, data_text,
+        #above == 0 and {"inconclusive", "no data"}
+          or {binary == #above and "agree" or "inconclusive",
+              "under 10% by 2σ at every φ's largest steady Q above 2 Q* ('essentially all' read "
+              .. "as nine in ten); the paper gives no number to disagree with"}, grid)
+  end
+  function R.clusters_below(e)
+    local above, below = clusters_of()
+    local multi = 0
     local n_multi, fewer = 0, 0
     for _, x in ipairs(below) do
       for _, y in ipairs(above) do
@@ -348,36 +370,32 @@ return function(c)
         end
       end
     end
-    local data_text = "the share of touching disks in clusters of three or more, f3/(1 - cl1): "
-                      .. (#texts > 0 and table.concat(texts, "; ") or "no crossover fits")
-    row("cl", "collisions binary for Q > Q*: few touching disks in clusters of three or more",
-        "essentially all binary", data_text,
-        #above == 0 and {"inconclusive", "no data"}
-          or {binary == #above and "agree" or "inconclusive",
-              "under 10% by 2σ at every φ's largest steady Q above 2 Q* ('essentially all' read "
-              .. "as nine in ten); the paper gives no number to disagree with"}, grid)
-    row("cl", "multi-particle clusters below Q*: more than above it", "many collisions multi-particle",
+    row(e.id, e.claim, e.paper,
         string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, n_multi),
         n_multi == 0 and {"inconclusive", "no data"}
           or {fewer > 0 and "disagree" or multi == n_multi and "agree" or "inconclusive",
               "larger by 2σ at every φ with both; smaller by 2σ at any: disagree"}, grid)
-    local s, e, n = slope_in_phi((function()
+  end
+  function R.clusters_grow(e)
+    local _, below = clusters_of()
+    local s, err, n = slope_in_phi((function()
       local l = {}
       for _, x in ipairs(below) do l[#l + 1] = x.p end
       return l
     end)(), share)
-    row("cl", "the clusters below Q* grow as φ increases", "grows with φ",
-        s == s and string.format("the share's slope in φ %s over %d φ", pm(s, e), n) or "no data",
-        s == s and {s > K * e and "agree" or s < -K * e and "disagree" or "inconclusive",
+    row(e.id, e.claim, e.paper,
+        s == s and string.format("the share's slope in φ %s over %d φ", pm(s, err), n) or "no data",
+        s == s and {s > K * err and "agree" or s < -K * err and "disagree" or "inconclusive",
                     "the slope above zero by 2σ; below zero by 2σ: disagree"}
                or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
   end
-  do  -- mu of each Q joins the smallest Q's curve near jamming and peels off
-    -- below it at phi*(Q), I*(Q) (Figs. 9, 15: I* falls as Q rises). Compared
-    -- at the same phi, point by point, so that no curve is interpolated:
-    -- from the largest phi down, a Q has joined while its mu is within 2 sigma
-    -- of the smallest Q's, and peels off at the first phi where it is below
-    -- by 2 sigma; I* is its I there.
+  -- mu of each Q joins the smallest Q's curve near jamming and peels off
+  -- below it at phi*(Q), I*(Q) (Figs. 9, 15: I* falls as Q rises). Compared
+  -- at the same phi, point by point, so that no curve is interpolated:
+  -- from the largest phi down, a Q has joined while its mu is within 2 sigma
+  -- of the smallest Q's, and peels off at the first phi where it is below
+  -- by 2 sigma; I* is its I there.
+  function R.peel_off(e)
     local stars, text, never = {}, {}, {}
     for k = 2, #Qs do
       local joined, star = false, nil
@@ -402,8 +420,7 @@ return function(c)
       if stars[k].I < stars[k - 1].I then falls = falls + 1
       elseif stars[k].I > stars[k - 1].I then rises[#rises + 1] = string.format("Q %g", stars[k].Q) end
     end
-    row("I", "μ of each Q follows a common curve near jamming and peels off at an I*(Q) that "
-             .. "falls as Q rises (Figs. 9, 15)", "I* falls as Q rises",
+    row(e.id, e.claim, e.paper,
         (#stars > 0 and "where μ first lies below the smallest Q's by 2σ, from the largest φ down: "
                         .. table.concat(text, ", ") or "no Q joins and then leaves")
           .. (#never > 0 and "; below it already at the largest φ: Q " .. table.concat(never, ", ") or ""),
@@ -413,6 +430,5 @@ return function(c)
                 .. "more rises than falls: disagree"
                 .. (#rises > 0 and "; rises at " .. table.concat(rises, ", ") or "")}, grid)
   end
-  -- for the rows after these
-  c.anisotropy_worst = anisotropy_worst
+  return R
 end

@@ -1,0 +1,22 @@
+-- account/claims/hardcore.lua — the claims and checks of the hard-core
+-- limit, of the step and of the system's size, in the account's order:
+-- data, each judged by the rule it names (account/rules/hardcore.lua). The
+-- fields are listed in claims.lua.
+return {
+  -- a row for each (phi, Q) with both rungs
+  {id = "hardcore", rule = "hard_core", rungs = "below",
+   claim = "hard-core limit at φ $phi, Q = $Q: rates $fast and $slow agree", paper = "agree"},
+  {id = "hardcore", rule = "hard_core", rungs = "above", check = true,
+   claim = "hard-core limit at φ $phi, Q = $Q: rates $fast and $slow agree",
+   paper = "(a premise, not a claim)"},
+  {id = "dt", rule = "step_halved", check = true, select = {phi = 0.78, Q = 1},
+   claim = "Δt and Δt/2 agree (φ $phi, Q $Q, dt $dt1 and $dt2)", paper = "agree"},
+  {id = "dt", rule = "step_halved", check = true, select = {phi = 0.78, Q = 50},
+   claim = "Δt and Δt/2 agree (φ $phi, Q $Q, dt $dt1 and $dt2)", paper = "agree"},
+  {id = "dt", rule = "step_halved_judged", check = true, select = {phi = 0.78, Q = 50},
+   claim = "Δt and Δt/2 agree at the rate judged (φ $phi, Q $Q, dt $dt1 and $dt2)", paper = "agree"},
+  {id = "dt", rule = "step_halved_judged", check = true, select = {phi = 0.78, Q = 500},
+   claim = "Δt and Δt/2 agree at the rate judged (φ $phi, Q $Q, dt $dt1 and $dt2)", paper = "agree"},
+  {id = "N", rule = "finite_size", select = {phi = {0.78, 0.80}, Q = {1, 50}},
+   claim = "no finite-size effect at N = 1024", paper = "N = 1024 suffices away from φ_J"},
+}

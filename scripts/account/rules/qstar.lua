@@ -1,0 +1,392 @@
+-- account/rules/qstar.lua — the rules of the claims (account/claims/qstar.lua)
+-- of the contact law (e(Q), Q_d, the contact duration: exact), of Q* and its
+-- divergence (the crossover fits, x and Q0, the three estimates of Q*), of
+-- q and of the dissipative parts.
+-- Called with the account's context c (claims.lua); returns the rules by
+-- name, each a function of a claim's entry that adds its row (c.row), and
+-- adds to c what later rules use.
+return function(c)
+  local K, Qs, a, analysis, bagnold = c.K, c.Qs, c.a, c.analysis, c.bagnold
+  local bonferroni_words, bonferroni_z, fill, grid = c.bonferroni_words, c.bonferroni_z, c.fill, c.grid
+  local judge, judge_range, leaving = c.judge, c.judge_range, c.leaving
+  local need_precision, no_data, phi_top, phis = c.need_precision, c.no_data, c.phi_top, c.phis
+  local pm, points, pt, ratio, read_fits = c.pm, c.points, c.pt, c.ratio, c.read_fits
+  local read_point, row, rows, rule, sel = c.read_point, c.row, c.rows, c.rule, c.sel
+  local sign_at_each_Q, slope, slow = c.sign_at_each_Q, c.slope, c.slow
+  local steady_only, steady_or = c.steady_only, c.steady_or
+  local R = {}
+
+  -- e(Q) and the contact duration: exact, from the contact law
+  function R.restitution(e)
+    local v = bagnold.collide{pair = e.pair, Q = e.Q}.e_exact
+    row(e.id, fill(e.claim, {Q = e.Q}), e.paper, string.format("%.4f (exact)", v),
+        judge{ours = v, err = 0, paper = e.value, allowance = e.allowance, why = e.why}, e.data)
+  end
+  function R.dissipative_limit(e)
+    local Qd = 0.5 * math.sqrt(4 / math.pi)
+    row(e.id, e.claim, e.paper, string.format("Q_d = %.4f", Qd),
+        judge{ours = Qd, err = 0, paper = e.value, allowance = e.allowance, why = e.why}, e.data)
+  end
+  function R.duration_exact(e)
+    local d = bagnold.collide{pair = e.pair, Q = e.Q}
+    row(e.id, e.claim, e.paper,
+        string.format("%.3f (exact), %.3f (simulated)", d.duration_exact, d.duration),
+        judge{ours = d.duration_exact, err = 0, paper = e.value, allowance = e.allowance,
+              why = e.why}, e.data)
+  end
+
+  -- Q* and its divergence
+  -- The crossovers are fitted to steady points only; one that did not
+  -- locate its Q* (analysis.located) is left out, and named. The figures
+  -- draw the same fits (analysis.crossovers).
+  local fits, beyond = {}, {}
+  for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+    local unlocated
+    fits[q], unlocated = analysis.crossovers(points, q, {rate = slow})
+    for _, f in ipairs(unlocated) do
+      beyond[#beyond + 1] = string.format("%s at φ %g (Q* %s)", q, f.phi,
+                                          pm(math.abs(f.p.Qstar), f.err.Qstar))
+    end
+  end
+  local beyond_text = #beyond > 0 and ("; fits whose Q* lies outside the Q sampled or is "
+                                       .. "smaller than its error, left out: "
+                                       .. table.concat(beyond, ", ")) or ""
+  local function fit_at(q, phi)
+    for _, f in ipairs(fits[q]) do if math.abs(f.phi - phi) < 1e-9 then return f end end
+  end
+  function R.crossover_Qstar(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local f = fit_at(e.quantity, phi)
+    read_fits{f or {phi = phi}}
+    if f then
+      row(e.id, e.claim, e.paper,
+          pm(math.abs(f.p.Qstar), f.err.Qstar) .. string.format(" (χ²/dof %.2g)", f.chi2_dof),
+          judge{ours = math.abs(f.p.Qstar), err = f.err.Qstar, paper = e.value,
+                allowance = e.allowance, why = e.why, resolution = e.resolution * e.value},
+          grid .. e.data)
+    else
+      no_data(e.id, e.claim, e.paper, e.no_data)
+    end
+  end
+  -- Q*(phi) = Q0 + c (phi_J - phi)^-x through the crossovers of B_p^el,
+  -- phi_J fixed at the paper's or free: each made once, ok and the fit (or
+  -- why not)
+  local qstar_fit = {}
+  local function qstar_of(free)
+    if not qstar_fit[free] then
+      qstar_fit[free] = {pcall(analysis.qstar, fits.Bp_el, not free and {phiJ = analysis.phiJ} or nil)}
+    end
+    return table.unpack(qstar_fit[free])
+  end
+  -- a parameter of the fit with phi_J fixed, judged at 2 sigma against the
+  -- paper's value and error, its resolution the value itself; where the fit
+  -- fails, the first parameter's row says so for both
+  function R.qstar_fixed(e)
+    local ok, fixed = qstar_of(false)
+    if not ok then
+      if e.param == "x" then
+        read_fits(fits.Bp_el)
+        row(e.id, "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
+            {"inconclusive", "the fit failed"}, grid)
+      end
+      return
+    end
+    read_fits(fits.Bp_el)
+    row(e.id, e.claim, e.paper, pm(fixed.p[e.param], fixed.err[e.param]),
+        judge{ours = fixed.p[e.param], err = fixed.err[e.param], paper = e.value,
+              paper_err = e.paper_err, resolution = e.value},
+        grid .. fill(e.data, {n = #fits.Bp_el, chi2 = string.format("%.2g", fixed.chi2_dof),
+                              beyond = beyond_text}))
+  end
+  -- the paper's central claim: Q* diverges at phi_J, x above zero by 2 sigma
+  function R.qstar_diverges(e)
+    local ok, fixed = qstar_of(false)
+    if not ok then
+      row(e.id, e.claim, e.paper, "fit failed", {"inconclusive", "the fit failed"}, grid)
+      return
+    end
+    read_fits(fits.Bp_el)
+    row(e.id, e.claim, e.paper, pm(fixed.p.x, fixed.err.x),
+        {fixed.p.x > K * fixed.err.x and "agree" or fixed.p.x < -K * fixed.err.x and "disagree"
+           or "inconclusive", "x above zero by 2σ; below zero by 2σ: disagree"},
+        grid .. string.format(", the fit above (φ_J fixed), %d φ", #fits.Bp_el))
+  end
+  -- The free fit has four parameters, judged at 2 sigma as the fixed one is;
+  -- on few values of phi its errors are wide, and the row shows them. Where
+  -- it fails, the first parameter's row says so for all.
+  function R.qstar_free(e)
+    local okf, free = qstar_of(true)
+    if not okf then
+      if e.param == "phiJ" then
+        row(e.id, "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
+            {"inconclusive", "the fit failed"}, grid)
+      end
+      return
+    end
+    read_fits(fits.Bp_el)
+    row(e.id, e.claim, e.paper, pm(free.p[e.param], free.err[e.param], e.digits),
+        judge{ours = free.p[e.param], err = free.err[e.param], paper = e.value,
+              paper_err = e.paper_err,
+              resolution = e.param == "phiJ" and e.value - phi_top or e.value},
+        grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (judged at 2σ, as the fit "
+                              .. "with φ_J fixed; resolution: for x and Q0 their values, for "
+                              .. "φ_J its distance beyond our densest φ)", #fits.Bp_el,
+                              free.chi2_dof))
+  end
+  -- the free fit as the phi window shrinks from below: shown, and four
+  -- parameters on so few points cannot decide
+  function R.qstar_window(e)
+    local parts = {}
+    for drop = 0, 2 do
+      local list = {}
+      for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
+      local okw, w = pcall(analysis.qstar, list)
+      if okw and #list >= 5 then
+        parts[#parts + 1] = string.format("φ ≥ %g: φ_J %s, x %s", list[1].phi,
+                                          pm(w.p.phiJ, w.err.phiJ, 4), pm(w.p.x, w.err.x))
+      end
+    end
+    row(e.id, e.claim, e.paper, #parts > 0 and table.concat(parts, "; ") or "no fit",
+        {"inconclusive", string.format("four parameters on %d points or fewer: the free fit "
+                                       .. "cannot decide (above)", #fits.Bp_el)},
+        grid)
+  end
+  -- The three estimates of Q*, phi by phi: at how many of the phi with all
+  -- three they agree pairwise within 2 sigma, with each fit's errors (scaled
+  -- by sqrt(chi2/dof) where the fit is worse than its errors, by the fit).
+  -- The crossover form misfits (chi2/dof up to 20), so a Q* moves with the
+  -- points that enter by more than its error says (cause E). Its systematic
+  -- allowance: how far Q* moves when the largest steady Q at that phi is left
+  -- out of the fit (0 where that fit does not locate its Q*).
+  local misfit = {}
+  local function misfit_of(q, phi)
+    local key = q .. "|" .. phi
+    if misfit[key] == nil then
+      local f = fit_at(q, phi)
+      local steady_pts = analysis.steady(sel({phi = phi, rate = slow}, "Q"))
+      local fewer = {}
+      for k = 1, #steady_pts - 1 do fewer[k] = steady_pts[k] end
+      local g = analysis.crossover(fewer, q, {phi = phi, rate = slow})[1]
+      misfit[key] = (f and g and analysis.located(g, fewer))
+                    and math.abs(math.abs(f.p.Qstar) - math.abs(g.p.Qstar)) or 0
+    end
+    return misfit[key]
+  end
+  -- A pair whose tolerance exceeds a quarter of the smaller Q* (the Q* row's
+  -- resolution) could not have failed: it counts as loose.
+  local function three_agree()
+    local parts, agree, n, loose = {}, 0, 0, 0
+    local tested = 0  -- phi with all three fits: 3 pairwise tests each, Bonferroni over them all
+    for _, phi in ipairs(phis) do
+      if fit_at("Bp_el", phi) and fit_at("Bs_el", phi) and fit_at("Bp_kin", phi) then
+        tested = tested + 1
+      end
+    end
+    local k = tested > 0 and bonferroni_z(3 * tested) or K
+    for _, phi in ipairs(phis) do
+      local e = {}
+      for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+        local f = fit_at(q, phi)
+        e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi)} or nil
+      end
+      if #e == 3 then
+        n = n + 1
+        local good, wide = true, false
+        for i = 1, 3 do
+          for j = i + 1, 3 do
+            local tol = k * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
+            good = good and math.abs(e[i][1] - e[j][1]) <= tol
+            wide = wide or tol > 0.25 * math.min(e[i][1], e[j][1])
+          end
+        end
+        agree = agree + (good and 1 or 0)
+        if good and wide then loose = loose + 1 end
+        parts[#parts + 1] = string.format("φ %g: %.3g, %.3g, %.3g ± %.2g, %.2g, %.2g (misfit %.2g, "
+                                          .. "%.2g, %.2g)%s", phi, e[1][1], e[2][1], e[3][1],
+                                          e[1][2], e[2][2], e[3][2], e[1][3], e[2][3], e[3][3],
+                                          good and (wide and ", too wide to fail" or "")
+                                            or ", apart")
+      end
+    end
+    return agree, n, parts, k, loose
+  end
+  function R.three_Qstar(e)
+    local agree, n, parts, k, loose = three_agree()
+    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do read_fits(fits[q]) end
+    row(e.id, e.claim, e.paper,
+        n == 0 and "no φ with all three fits"
+               or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
+        n == 0 and {"inconclusive", "no data"}
+          or {agree < n and "disagree" or loose > 0 and "inconclusive" or "agree",
+              string.format("each pair within %.2fσ at every φ (Bonferroni for %d tests at 1%%), "
+                            .. "errors scaled by sqrt(χ²/dof), + the form's misfit: how far each Q* "
+                            .. "moves when its largest steady Q is left out, in quadrature; a "
+                            .. "tolerance above a quarter of the smaller Q* could not have failed",
+                            k, 3 * n)},
+        grid .. beyond_text)
+  end
+  -- q, the large-Q exponent: the claim is a trend, q rising as phi nears
+  -- phi_J over the paper's range (e.range, over phi 0.60 to 0.835). Judged
+  -- three ways, each of which can fail: q at the smallest and at the
+  -- largest phi fitted against the paper's value there, within 2 sigma +
+  -- e.allowance (its one decimal), and the line through each phi's q rising
+  -- by 2 sigma. All three agree: agree; any disagrees (an end off, or the
+  -- slope below zero by 2 sigma): disagree; else inconclusive.
+  function R.q_trend(e)
+    local lo_q, hi_q = e.range[1], e.range[2]
+    local xs, ys, es, list = {}, {}, {}, {}
+    for _, f in ipairs(fits[e.quantity]) do
+      xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, f.err.q
+      list[#list + 1] = string.format("%.2f ± %.2g at φ %g", f.p.q, f.err.q, f.phi)
+    end
+    local claim = fill(e.claim, {quantity = e.quantity})
+    read_fits(fits[e.quantity])
+    local paper = string.format("%.1f to %.1f over φ 0.60 to 0.835", lo_q, hi_q)
+    if #xs >= 3 then
+      local s, err = slope(xs, ys, es)
+      -- the ends: the paper's value at our smallest and largest phi, on its
+      -- line from 0.60 to 0.835
+      local function paper_at(phi) return lo_q + (hi_q - lo_q) * (phi - 0.60) / (0.835 - 0.60) end
+      local lo = judge{ours = ys[1], err = es[1], paper = paper_at(xs[1]), allowance = e.allowance,
+                       why = e.why}
+      local hi = judge{ours = ys[#ys], err = es[#es], paper = paper_at(xs[#xs]),
+                       allowance = e.allowance, why = e.why}
+      local rising = s > K * err and "agree" or s < -K * err and "disagree" or "inconclusive"
+      if rising == "inconclusive" and s ~= 0 then need_precision(K * err / math.abs(s)) end
+      local parts = {lo[1], hi[1], rising}
+      local verdict = "agree"
+      for _, v in ipairs(parts) do
+        if v == "disagree" then verdict = "disagree"
+        elseif v == "inconclusive" and verdict == "agree" then verdict = "inconclusive" end
+      end
+      row(e.id, claim, paper, string.format("%s; slope %s", table.concat(list, ", "), pm(s, err)),
+          {verdict, string.format("q at φ %g against %.2f: %s (%s); at φ %g against %.2f: %s "
+                                  .. "(%s); the slope above zero by 2σ: %s", xs[1],
+                                  paper_at(xs[1]), lo[2], lo[1], xs[#xs], paper_at(xs[#xs]),
+                                  hi[2], hi[1], rising)},
+          grid .. " (each φ's q; the paper's value at a φ read off its line from 0.60 to 0.835)"
+                .. beyond_text)
+    else
+      no_data(e.id, claim, paper, "fewer than three φ with a crossover fit")
+    end
+  end
+  -- q of B_sigma^el clearly below the pressure's: at every phi with both
+  -- fits, below by Bonferroni's one-sided z
+  function R.q_below(e)
+    local below, above, n, parts = 0, 0, 0, {}
+    for _, f in ipairs(fits.Bs_el) do
+      local g = fit_at("Bp_el", f.phi)
+      if g then n = n + 1 end
+    end
+    local k = n > 0 and bonferroni_z(n, true) or K
+    for _, f in ipairs(fits.Bs_el) do
+      local g = fit_at("Bp_el", f.phi)
+      if g then
+        local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
+        if z > k then below = below + 1 elseif z < -k then above = above + 1 end
+        parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
+      end
+    end
+    read_fits(fits.Bs_el)
+    read_fits(fits.Bp_el)
+    row(e.id, e.claim, e.paper,
+        n > 0 and table.concat(parts, "; ") or "no φ with both fits",
+        n == 0 and {"inconclusive", "no data"}
+          or {above > 0 and "disagree" or below == n and "agree" or "inconclusive",
+              string.format("below q of B_p^el at every φ by %.2fσ (Bonferroni for %d one-sided "
+                            .. "tests at 1%%); above it by as much at any φ: disagree", k, n)},
+        grid .. beyond_text)
+  end
+
+  -- "Negligible": each item {part, err, whole, where}, |part| against 5% of
+  -- |whole|: above it by k sigma somewhere, disagree; under it by k sigma
+  -- everywhere, agree; else inconclusive (k Bonferroni's for the items).
+  local function negligible(items, words)
+    if #items == 0 then return {"inconclusive", "no data"} end
+    local k = bonferroni_z(#items)
+    local over, loose = {}, {}
+    for _, x in ipairs(items) do
+      local d, limit = math.abs(x.part), 0.05 * math.abs(x.whole)
+      if d - k * x.err > limit then over[#over + 1] = x.where
+      elseif d + k * x.err > limit then
+        loose[#loose + 1] = x.where
+        need_precision(k * x.err / math.max(limit - d, 1e-300))
+      end
+    end
+    words = string.format("%s, by %.2fσ (Bonferroni for %d at 1%%)", words, k, #items)
+    if #over > 0 then return {"disagree", words .. "; above it at " .. table.concat(over, ", ")} end
+    if #loose > 0 then
+      return {"inconclusive", words .. "; the errors reach 5% at " .. #loose .. " of " .. #items}
+    end
+    return {"agree", words}
+  end
+
+  -- the dissipative part e.quantity = {part, whole} of e.label, negligible
+  -- beside the elastic one but at the smallest Q and largest phi: at each
+  -- steady point, negligible when |B^dis| + 2 sigma stays under 5% of B^el,
+  -- not when |B^dis| - 2 sigma exceeds it; a point between could not decide.
+  function R.dissipation_negligible(e)
+    local part, whole, label = e.quantity[1], e.quantity[2], e.label
+    local kept, left = steady_only(sel({rate = slow}))
+    local items, worst, where = {}, 0, ""
+    for _, p in ipairs(kept) do
+      if not (p.Q == Qs[1] and p.phi == phi_top) then
+        local at = string.format("φ %g Q %g", p.phi, p.Q)
+        items[#items + 1] = {part = p[part], err = p.err[part], whole = p[whole], where = at}
+        local r = math.abs(p[part] / p[whole])
+        if r > worst then worst, where = r, at end
+      end
+    end
+    local x = pt(phi_top, Qs[1])
+    row(e.id, fill(e.claim, {label = label}), e.paper,
+        string.format("largest |%s^dis/%s^el| %.2g (%s), over %d points; at φ %g, Q %g: %s^dis = %s",
+                      label, label, worst, where, #items, phi_top, Qs[1], label,
+                      x and pm(x[part], x.err[part]) or "no data"),
+        leaving(negligible(items, fill(e.rule_words, {label = label})), left), grid)
+  end
+  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
+  -- negligible (above 5%, the 'negligible' of the rows above, by 2 sigma)
+  local function exception_where() return string.format("Q %g, φ %g", Qs[1], phi_top) end
+  function R.dissipation_exception(e)
+    local p1 = pt(phi_top, Qs[1], slow)
+    local where = exception_where()
+    if p1 then
+      local r, err = ratio(math.abs(p1.Bs_dis), p1.err.Bs_dis, p1.Bs_el, p1.err.Bs_el)
+      row(e.id, fill(e.claim, {where = where}), e.paper, string.format("|B_σ^dis/B_σ^el| = %s", pm(r, err)),
+          steady_or({r - K * err > 0.05 and "agree" or r + K * err < 0.05 and "disagree"
+                       or "inconclusive", "above 5% (the 'negligible' of the row above) by 2σ; "
+                       .. "below it by 2σ: disagree"}, {p1}), grid)
+    else
+      no_data(e.id, "B^dis not negligible at the smallest Q and largest φ", e.paper,
+              "no point at " .. where)
+    end
+  end
+  -- ... and B_sigma^dis "decreases substantially" from the rate judged to a
+  -- decade below (the paper's words; its "suggest B ~ rate" from rates it
+  -- does not show cannot be judged from two)
+  function R.dissipation_falls(e)
+    local where = exception_where()
+    local p1 = pt(phi_top, Qs[1], slow)
+    local claim = fill(e.claim, {fast = slow, slow = slow / 10, where = where})
+    read_point(p1)
+    local p2 = pt(phi_top, Qs[1], slow / 10)
+    if p1 and p2 then
+      local d, err = p1.Bs_dis - p2.Bs_dis, math.sqrt(p1.err.Bs_dis ^ 2 + p2.err.Bs_dis ^ 2)
+      if math.abs(d) <= K * err then need_precision(K * err / math.max(math.abs(d), 1e-300)) end
+      row(e.id, claim, e.paper,
+          string.format("B_σ^dis %s at %g, %s at %g: fall %s", pm(p1.Bs_dis, p1.err.Bs_dis), slow,
+                        pm(p2.Bs_dis, p2.err.Bs_dis), slow / 10, pm(d, err)),
+          steady_or({(d > K * err and d >= 0.25 * p1.Bs_dis) and "agree" or d < -K * err and "disagree"
+                       or "inconclusive", "the fall above zero by 2σ and a quarter of the faster's "
+                       .. "value or more ('substantially'); a rise by 2σ: disagree"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+    else
+      no_data(e.id, claim, e.paper, "needs the rates " .. slow .. " and " .. slow / 10 .. " at " .. where)
+    end
+  end
+
+  -- for the rules after these
+  c.fit_at, c.beyond_text, c.fits = fit_at, beyond_text, fits
+  c.negligible, c.three_agree = negligible, three_agree
+  return R
+end
