@@ -48,7 +48,7 @@
 --   tag long: phi = 0.78, Q = 500 with 16 strain at 4e-4 and 1e-4, four
 --   times the main grid's, to see whether Q = 500 agrees across rates once
 --   its runs are steady. All phi at 16 strain would be some 8 CPU-hours,
---   beyond the reduced budget; 0.78 is the phi of Figs. 9-12. They did not
+--   beyond the reduced budget; 0.78 is the phi of Figs. 10-13. They did not
 --   agree (4e-4 below 1e-4 by a quarter), so the ladder goes on to 3e-5
 --   (8 strain), to see whether 1e-4 is the hard-core limit at Q = 500.
 --   tag denseQ: phi = 0.78 gets the paper's three other values of Q (0.2,

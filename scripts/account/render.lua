@@ -70,11 +70,14 @@ function M.account(o)
             "judged; otherwise it says so.\n\n")
   local shown = {agree = "agree", disagree = "**disagree**", inconclusive = "*inconclusive*"}
   local function cell(text) return (text:gsub("|", "\\|")) end  -- |Δ|, |z| inside a cell
+  local function where(r) return r.entry and r.entry.where or "" end
   local function write_table(list)
-    out:write("| claim | the paper | bagnold | data | tolerance | verdict |\n|---|---|---|---|---|---|\n")
+    out:write("| claim | where | the paper | bagnold | data | tolerance | verdict |\n",
+              "|---|---|---|---|---|---|---|\n")
     for _, r in ipairs(list) do
-      out:write(string.format("| %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(r.paper),
-                              cell(r.ours), cell(r.data), cell(r.tolerance), shown[r.verdict]))
+      out:write(string.format("| %s | %s | %s | %s | %s | %s | %s |\n", cell(r.claim), cell(where(r)),
+                              cell(r.paper), cell(r.ours), cell(r.data), cell(r.tolerance),
+                              shown[r.verdict]))
     end
   end
   write_table(claims)
@@ -123,6 +126,29 @@ function M.account(o)
   if not any then out:write("None.\n") end
   out:write("\n## Causes found by experiment\n\n")
   for _, c in ipairs(causes) do out:write(string.format("**%s.** %s\n\n", c.label, c.text)) end
+  -- each claim once (a claim's rule may add a row at each point), in the
+  -- paper's words, from its entry in scripts/account/claims/
+  out:write("## The claims in the paper's words\n\n",
+            "Each row's claim as the paper makes it, and where (its section and figure), as its ",
+            "entry in `scripts/account/claims/` holds them beside its value, its selection and the ",
+            "rule that judges it (by name, in `scripts/account/rules/`). A row beyond the paper's ",
+            "words says so.\n\n")
+  local seen, count_of = {}, {}
+  for _, r in ipairs(rows) do
+    if r.entry then count_of[r.entry] = (count_of[r.entry] or 0) + 1 end
+  end
+  for _, list in ipairs{claims, checks} do
+    for _, r in ipairs(list) do
+      local e = r.entry
+      if e and not seen[e] then
+        seen[e] = true
+        -- a claim of many rows by its template, what each row fills in as …
+        local claim = count_of[e] > 1 and e.claim:gsub("%$[%a_][%w_]*", "…") or r.claim
+        out:write(string.format("- **%s** (%s, rule `%s`)%s\n", claim, e.where, e.rule,
+                                e.words ~= "" and ": “" .. e.words .. "”" or ""))
+      end
+    end
+  end
   out:close()
   return claims, checks, count
 end

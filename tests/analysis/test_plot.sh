@@ -34,7 +34,8 @@ done
 # one set of numbers: the figure's legend prints the account's x (phi_J
 # fixed), drawn from the same data by the same fits
 "$bagnold" run --quiet "$here/../../scripts/claims.lua" data="$here/../../data/paper"   out="$work/account.md" > /dev/null 2>&1 || fail "the account"
-account=$(grep "φ_J = 0.84335 fixed: x |" "$work/account.md" | cut -d'|' -f4 | sed 's/ //g')
+# the claims table: claim | where | the paper | bagnold | ...
+account=$(grep "φ_J = 0.84335 fixed: x |" "$work/account.md" | cut -d'|' -f5 | sed 's/ //g')
 legend=$(grep -o "fixed: x = [0-9.]* ± [0-9.]*" "$work/paper/qstar_phi.svg" | head -n 1 \
          | sed 's/.*x = //; s/ //g')
 awk -v a="$account" -v l="$legend" 'BEGIN {

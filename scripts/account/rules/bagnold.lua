@@ -336,7 +336,7 @@ return function(c)
         {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
                          .. "10% everywhere checks the counting, and could not have failed"}, grid)
   end
-  -- Z / rate independent of the rate above Q*, at several phi (Fig. 12b):
+  -- Z / rate independent of the rate above Q*, at several phi (Fig. 13b):
   -- at each phi the largest Q above twice its Q* (B_p^el) with both the
   -- rate judged and the one a decade below, both steady
   function R.Z_rate_above(e)

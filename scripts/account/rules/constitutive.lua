@@ -390,7 +390,7 @@ return function(c)
                or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
   end
   -- mu of each Q joins the smallest Q's curve near jamming and peels off
-  -- below it at phi*(Q), I*(Q) (Figs. 9, 15: I* falls as Q rises). Compared
+  -- below it at phi*(Q), I*(Q) (Figs. 8, 15: I* falls as Q rises). Compared
   -- at the same phi, point by point, so that no curve is interpolated:
   -- from the largest phi down, a Q has joined while its mu is within 2 sigma
   -- of the smallest Q's, and peels off at the first phi where it is below
