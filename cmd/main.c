@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "context.h"
 #include "embedded.h"
 #include "lbagnold.h"
 #include <bagnold/system.h>
@@ -125,7 +126,8 @@ static int parse_thermo_every(const char *text)
                 "(X > 0)\n", progname, text);
         return 0;
     }
-    bg_progress_set_thermo_every(strain ? 0 : (int64_t)v, strain ? v : 0);
+    bg_run.thermo_steps = strain ? 0 : (int64_t)v;
+    bg_run.thermo_strain = strain ? v : 0;
     return 1;
 }
 
@@ -285,7 +287,7 @@ static int run_options(command *c, int *a)
                         "(0: none)\n", progname, value);
                 return 2;
             }
-            bg_progress_set_thermo(t);
+            bg_run.thermo_seconds = t;
         } else if (!strcmp(opt, "--log") && value) {
             c->log = argv[++*a];
         } else if (!strcmp(opt, "--thermo-every") && value) {
@@ -398,11 +400,7 @@ static int pmain(lua_State *L)
     const command *c = lua_touserdata(L, 1);
     luaL_openlibs(L);
     bg_lua_preload(L);
-    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);
-    lua_pushboolean(L, c->resume);  /* the protocol library reads it */
-    lua_setfield(L, -2, "resuming");
-    lua_pushboolean(L, c->estimate);  /* run and measure count their work instead */
-    lua_setfield(L, -2, "estimating");
+    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);  /* bagnold.resuming and the like: bg_run's */
     lua_pop(L, 1);
     if (c->estimate) {  /* the listener of their work (bagnold.on_work) */
         lua_getglobal(L, "require");
@@ -485,7 +483,11 @@ int main(int argc, char **argv)
     int st = parse_command(&c);
     if (st)
         return st < 0 ? 0 : st;
-    bg_progress_setup(c.quiet);  /* SIGINT counted from here on (bg_mpi_start may raise it) */
+    /* the run context: what the command line chose for the whole script */
+    bg_run.quiet = c.quiet;
+    bg_run.resuming = c.resume;
+    bg_run.estimating = c.estimate;
+    bg_progress_setup();  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;
 #ifdef BG_WITH_MPI
     if (bg_mpi_launched() && !(mpi = bg_mpi_start(&c.argc, &c.argv))) {
@@ -504,7 +506,9 @@ int main(int argc, char **argv)
         bg_progress_redirected();
     }
     /* under MPI each rank is one worker; alone, one worker per core */
-    bg_lua_parallel_configure(c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores(), c.shard - 1, c.shards);
+    bg_run.jobs = c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores();
+    bg_run.shard = c.shard - 1;
+    bg_run.shards = c.shards;
     if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
         fprintf(stderr, "%s: cannot silence rank %d's output\n", progname, mpi->rank());
     lua_State *L = luaL_newstate();
@@ -523,7 +527,7 @@ int main(int argc, char **argv)
     int rc = 0;
     if (status != LUA_OK) {
         const char *msg = lua_tostring(L, ran ? -2 : -1);
-        if (bg_interrupted) {
+        if (bg_run.interrupted) {
             if (!mpi || mpi->rank() == 0)  /* rank 0 says it for all */
                 tell_resume(&c);
         } else {
@@ -534,7 +538,7 @@ int main(int argc, char **argv)
                                                    : "(error object is not a string)");
             free(shown);
         }
-        rc = bg_interrupted ? 128 + bg_progress_stop_signal() : 1;
+        rc = bg_run.interrupted ? 128 + bg_progress_stop_signal() : 1;
     }
     lua_close(L);  /* closes systems and files still open */
     bg_log_finish();

@@ -12,7 +12,7 @@ add_custom_command(
   COMMENT "Embedding the Lua protocol library"
   VERBATIM)
 add_library(bagnold_lua OBJECT
-  lbagnold.c lsystem.c lmeasure.c loscillate.c llayers.c lprofile.c lstore.c laverage.c options.c progress.c threads.c lparallel.c
+  lbagnold.c lsystem.c lmeasure.c loscillate.c llayers.c lprofile.c lstore.c laverage.c options.c context.c progress.c threads.c lparallel.c
   lserial.c lfit.c log.c printable.c sha256.c ${CMAKE_CURRENT_BINARY_DIR}/embedded.c)
 target_include_directories(bagnold_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LUA_INCLUDE_DIRS})
 target_include_directories(bagnold_lua PRIVATE ${BAGNOLD_INCLUDE_DIR}

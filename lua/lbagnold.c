@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 #include <bagnold/collide.h>
+#include "context.h"
 #include "embedded.h"
 #include "lfit.h"
 #include "log.h"
@@ -189,6 +190,7 @@ static const luaL_Reg functions[] = {
     {"line_start", l_line_start},
     {"type", l_type},
     {"check_system", bg_lua_system_check},
+    {"record_fields", bg_lua_l_record_fields},
     {"args", l_args},
     {"default_dt", l_default_dt},
     {"accurate_dt", l_accurate_dt},
@@ -249,6 +251,37 @@ static void push_parameters(lua_State *L)
     lua_setfield(L, -2, "parameter");
 }
 
+/* The module's view of the run context (context.h): bagnold.resuming,
+ * bagnold.estimating and bagnold.verbose read it; assigning the first two
+ * sets it (a test resuming by hand, the estimate's own calibration). */
+static int module_index(lua_State *L)
+{
+    const char *k = lua_tostring(L, 2);
+    if (k && !strcmp(k, "resuming"))
+        lua_pushboolean(L, bg_run.resuming);
+    else if (k && !strcmp(k, "estimating"))
+        lua_pushboolean(L, bg_run.estimating);
+    else if (k && !strcmp(k, "verbose"))  /* false under --quiet */
+        lua_pushboolean(L, !bg_run.quiet);
+    else
+        lua_pushnil(L);
+    return 1;
+}
+
+static int module_newindex(lua_State *L)
+{
+    const char *k = lua_tostring(L, 2);
+    if (k && !strcmp(k, "resuming"))
+        bg_run.resuming = lua_toboolean(L, 3);
+    else if (k && !strcmp(k, "estimating"))
+        bg_run.estimating = lua_toboolean(L, 3);
+    else if (k && !strcmp(k, "verbose"))
+        return bg_lua_error(L, "bagnold.verbose is read-only (bagnold run --quiet sets it)");
+    else
+        lua_rawset(L, 1);
+    return 0;
+}
+
 /* The one opener, for bagnold run and for require "bagnold" in a stock
  * lua5.4 alike; it also makes the embedded protocol library requirable. */
 int luaopen_bagnold(lua_State *L)
@@ -283,10 +316,12 @@ int luaopen_bagnold(lua_State *L)
     }
     lua_setfield(L, -2, "quantity");
     push_parameters(L);
-    lua_pushboolean(L, 0);  /* bagnold run --resume sets it */
-    lua_setfield(L, -2, "resuming");
-    lua_pushboolean(L, bg_progress_verbose());  /* false under --quiet */
-    lua_setfield(L, -2, "verbose");
+    lua_createtable(L, 0, 2);
+    lua_pushcfunction(L, module_index);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, module_newindex);
+    lua_setfield(L, -2, "__newindex");
+    lua_setmetatable(L, -2);
     return 1;
 }
 

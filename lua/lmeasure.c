@@ -125,7 +125,7 @@ int bg_lua_on_work(lua_State *L)
 static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
                      int64_t max_steps)
 {
-    if (!bg_lua_estimating(L))
+    if (!bg_run.estimating)
         return 0;
     if (lua_getfield(L, LUA_REGISTRYINDEX, WORK_LISTENER) != LUA_TFUNCTION)
         return bg_lua_error(L, "bagnold.estimating is set but no one listens for the work "
@@ -307,7 +307,7 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
     if (!sv->dir)
         return BG_OK;
     double now = bg_progress_wall();
-    int stop = bg_interrupted > 0;
+    int stop = bg_run.interrupted > 0;
     if (!stop && !bg_cadence_due(&sv->cadence, now, bg_system_strain(s)))
         return BG_OK;
     bg_status st = bg_store_checkpoint(sv->dir, sv->name, sv->attrs, sv->nattrs, m, s,
@@ -773,4 +773,6 @@ static const luaL_Reg methods[] = {
 void bg_lua_open_measure(lua_State *L)
 {
     bg_lua_add_methods(L, BG_SYSTEM_META, methods);
+    static const char *const fields[] = {"target_met", NULL};  /* known only with targets */
+    bg_lua_record_fields(L, fields);
 }

@@ -160,4 +160,6 @@ static const luaL_Reg methods[] = {
 void bg_lua_open_oscillate(lua_State *L)
 {
     bg_lua_add_methods(L, BG_SYSTEM_META, methods);
+    static const char *const fields[] = {"kind", "amplitude", "period", "cycles", NULL};  /* the drive */
+    bg_lua_record_fields(L, fields);
 }

@@ -18,8 +18,7 @@ typedef struct bg_mpi_ops {
     char *(*allgather)(const char *mine, size_t len, size_t *total);
 } bg_mpi_ops;
 
-/* -j, --shard I/N (shard_index 0-based); defaults 1, 0, 1. */
-void bg_lua_parallel_configure(int jobs, int shard_index, int shard_count);
+/* -j and --shard I/N are the run context's (context.h). */
 
 /* Uses MPI for map when ops reports more than one rank. */
 void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops);

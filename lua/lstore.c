@@ -637,4 +637,9 @@ void bg_lua_open_store(lua_State *L)
     bg_lua_new_type(L, BG_STORE_META, store_meta, store_methods);
     bg_lua_new_type(L, BG_PENDING_META, pending_meta, NULL);
     luaL_setfuncs(L, functions, 0);  /* into the module table on top */
+    /* a stored run's record: what its readers name (reader_keys), and a
+     * run's plan (the checkpoint's: its chunk, steps, discard, targets) */
+    static const char *const fields[] = {"measurement", "model", "plan_chunk", "plan_steps",
+                                         "plan_discard", "plan_max_steps", "plan_target_*", NULL};
+    bg_lua_record_fields(L, fields);
 }

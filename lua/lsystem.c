@@ -572,19 +572,53 @@ static void push_series(lua_State *L, const bg_measurement *m)
             push_column(L, m, bg_quantity_names[q], q, b);
 }
 
-/* Fields a measurement may lack, read as nil: phi or pressure (one of the
- * two), every parameter (one not in effect is not recorded, and files
- * older than a parameter lack it), and what a store or a protocol adds to
- * the records of some runs only, which code reading either tests for nil.
- * Any other missing field is a typo (m.Bpp), an error. */
-static const char *const optional_fields[] = {
-    "phi", "pressure", "name",
-    "mixture",  /* a size mixture's text, and then no ratio (params.h) */
-    /* a run's record: what a store or a sweep writes with some runs only */
-    "measurement", "model", "run", "chain", "rung", "tag", "agree", "limit", "sample_every", "dt_rule",
-    "plan_chunk", "plan_steps", "plan_discard", "plan_max_steps",
-    "kind", "amplitude", "period", "cycles",  /* sys:oscillate's drive */
-    "target_met", NULL};  /* a flag known only with targets */
+/* Fields a measurement may lack, read as nil: every parameter (one not in
+ * effect is not recorded, and files older than a parameter lack it), and
+ * those a layer declares that it adds to some records only
+ * (bg_lua_record_fields: the system's phi or pressure, the store's plan, a
+ * protocol's tag), which code reading them tests for nil. Any other
+ * missing field is a typo (m.Bpp), an error. The declared names are kept
+ * per Lua state, in the registry; a name ending in '*' declares a prefix. */
+#define RECORD_FIELDS "bagnold.record_fields"
+
+void bg_lua_record_fields(lua_State *L, const char *const *names)
+{
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, RECORD_FIELDS);
+    for (int i = 0; names[i]; i++) {
+        lua_pushboolean(L, 1);
+        lua_setfield(L, -2, names[i]);
+    }
+    lua_pop(L, 1);
+}
+
+/* bagnold.record_fields{NAME, ...}: a Lua layer's declaration of the
+ * fields it adds to some records only. */
+int bg_lua_l_record_fields(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, RECORD_FIELDS);
+    for (lua_Integer i = 1; lua_geti(L, 1, i) != LUA_TNIL; i++) {
+        if (lua_type(L, -1) != LUA_TSTRING)
+            return bg_lua_error(L, "bagnold.record_fields: field %d is no name", (int)i);
+        lua_pushboolean(L, 1);
+        lua_rawset(L, -3);
+    }
+    return 0;
+}
+
+static int declared_field(lua_State *L, const char *k)
+{
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, RECORD_FIELDS);
+    int found = lua_getfield(L, -1, k) != LUA_TNIL;
+    lua_pop(L, 1);
+    for (lua_pushnil(L); !found && lua_next(L, -2); lua_pop(L, 1)) {
+        size_t n;
+        const char *name = lua_tolstring(L, -2, &n);
+        found = n > 0 && name[n - 1] == '*' && !strncmp(k, name, n - 1);
+    }
+    lua_pop(L, found ? 2 : 1);  /* the table, and the key where the loop stopped early */
+    return found;
+}
 
 static int cmp_names(const void *a, const void *b)
 {
@@ -603,12 +637,7 @@ static int measurement_index(lua_State *L)
         lua_getfield(L, 1, now);
         return 1;
     }
-    for (int i = 0; optional_fields[i]; i++)
-        if (!strcmp(k, optional_fields[i]))
-            return 0;
-    if (!strncmp(k, "plan_target_", strlen("plan_target_")))  /* a run to a target's */
-        return 0;
-    if (bg_parameter_find(k) >= 0 && !strchr(k, '.'))
+    if (declared_field(L, k) || (bg_parameter_find(k) >= 0 && !strchr(k, '.')))
         return 0;
     const char *names[256];
     int n = 0;
@@ -1126,4 +1155,8 @@ static const luaL_Reg meta[] = {
 void bg_lua_open_system(lua_State *L)
 {
     bg_lua_new_type(L, BG_SYSTEM_META, meta, methods);
+    /* a system's record: phi or pressure (one of the two), a name given,
+     * a size mixture's text (and then no ratio), the step's rule */
+    static const char *const fields[] = {"phi", "pressure", "name", "mixture", "dt_rule", NULL};
+    bg_lua_record_fields(L, fields);
 }

@@ -24,6 +24,13 @@ void bg_lua_push_system(lua_State *L, bg_system *s);
 #define BG_MEASUREMENT_META "bagnold.Measurement"
 void bg_lua_measurement_meta(lua_State *L);
 
+/* Declares fields that a layer adds to some measurements or records only
+ * (NULL-terminated; a name ending in '*' declares a prefix): reading one a
+ * record lacks gives nil, not an error. Each layer declares its own when
+ * it opens; bagnold.record_fields{...} is the Lua layers' (lua function). */
+void bg_lua_record_fields(lua_State *L, const char *const *names);
+int bg_lua_l_record_fields(lua_State *L);
+
 /* Pushes a measurement's table: averages, err, theta, series, samples, rate, N. */
 struct bg_measurement;
 void bg_lua_push_measurement(lua_State *L, const struct bg_measurement *m);

@@ -129,16 +129,6 @@ const char *bg_lua_check_path(lua_State *L, int i)
     return s;
 }
 
-int bg_lua_estimating(lua_State *L)
-{
-    const int top = lua_gettop(L);
-    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
-    int on = lua_getfield(L, -1, "bagnold") == LUA_TTABLE
-             && lua_getfield(L, -1, "estimating") == LUA_TBOOLEAN && lua_toboolean(L, -1);
-    lua_settop(L, top);
-    return on;
-}
-
 void bg_lua_deprecated(const char *old, const char *now, const char *why)
 {
     static char warned[16][64];  /* the names warned of, copied (a Lua string may go) */

@@ -47,10 +47,6 @@ void bg_lua_add_methods(lua_State *L, const char *meta, const luaL_Reg *methods)
 /* luaL_error with printf's formats (%g included), adding the position. */
 int bg_lua_error(lua_State *L, const char *fmt, ...);
 
-/* Whether this is bagnold run --estimate (bagnold.estimating): work is
- * counted, not done (the measurements and bagnold.parallel ask). */
-int bg_lua_estimating(lua_State *L);
-
 /* Argument i as a path or name: a string without NUL bytes, which C would
  * cut it at (an error naming it otherwise). */
 const char *bg_lua_check_path(lua_State *L, int i);

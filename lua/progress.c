@@ -5,6 +5,7 @@
  * next safe point, a measurement with a store after writing a checkpoint. */
 #define _POSIX_C_SOURCE 200809L
 #include "progress.h"
+#include "context.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -15,14 +16,7 @@
 #include <lauxlib.h>
 #include <lua.h>
 
-volatile sig_atomic_t bg_interrupted = 0;
 static lua_State *watched;  /* the script's state, stopped by a hook where Lua runs */
-static volatile sig_atomic_t stop_signal = 0;  /* the last signal counted */
-static int draw_enabled = 0;
-static int quiet_mode = 0;
-static double thermo_every = 60.0;  /* seconds between thermo lines; 0: none */
-static int64_t thermo_steps = 0;    /* --thermo-every N: steps between them; 0: none */
-static double thermo_strain = 0;    /* --thermo-every strain=X; 0: none */
 
 /* A repeated SIGINT is a person who will not wait for the checkpoint; a
  * batch system's signal is counted once, however often it comes (SLURM may
@@ -40,9 +34,9 @@ static void stop_lua(lua_State *L, lua_Debug *ar)
 
 static void on_stop(int sig)
 {
-    if (bg_interrupted < (sig == SIGINT ? 100 : 1)) {
-        bg_interrupted = bg_interrupted + 1;
-        stop_signal = sig;
+    if (bg_run.interrupted < (sig == SIGINT ? 100 : 1)) {
+        bg_run.interrupted = bg_run.interrupted + 1;
+        bg_run.stop_signal = sig;
     }
     if (watched)  /* lua_sethook may be called from a signal handler (lua.c does) */
         lua_sethook(watched, stop_lua, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
@@ -57,7 +51,7 @@ static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU, SIGUSR1};
 
 int bg_progress_stop_signal(void)
 {
-    return stop_signal ? stop_signal : SIGINT;
+    return bg_run.stop_signal ? bg_run.stop_signal : SIGINT;
 }
 
 const char *bg_progress_signal_name(int sig)
@@ -69,7 +63,7 @@ const char *bg_progress_signal_name(int sig)
     return "a signal";
 }
 
-void bg_progress_setup(int quiet)
+void bg_progress_setup(void)
 {
     struct sigaction sa;
     sa.sa_handler = on_stop;
@@ -77,40 +71,29 @@ void bg_progress_setup(int quiet)
     sa.sa_flags = 0;
     for (size_t k = 0; k < sizeof stop_signals / sizeof *stop_signals; k++)
         sigaction(stop_signals[k], &sa, NULL);
-    quiet_mode = quiet;
-    draw_enabled = !quiet && isatty(STDERR_FILENO);
-}
-
-void bg_progress_set_thermo(double seconds)
-{
-    thermo_every = seconds > 0 ? seconds : 0;
-}
-
-void bg_progress_set_thermo_every(int64_t steps, double strain)
-{
-    thermo_steps = steps > 0 ? steps : 0;
-    thermo_strain = strain > 0 ? strain : 0;
+    bg_run.drawing = !bg_run.quiet && isatty(STDERR_FILENO);
 }
 
 void bg_progress_redirected(void)
 {
-    draw_enabled = 0;  /* stderr goes into a log now: thermo lines, never a bar */
+    bg_run.drawing = 0;  /* stderr goes into a log now: thermo lines, never a bar */
 }
 
 void bg_progress_in_worker(void)
 {
-    draw_enabled = 0;  /* the parent draws; a worker's thermo lines still go to the log */
+    bg_run.drawing = 0;  /* the parent draws; a worker's thermo lines still go to the log */
 }
 
 int bg_progress_thermo(void)
 {
-    return !quiet_mode && (thermo_every > 0 || thermo_steps > 0 || thermo_strain > 0)
+    return !bg_run.quiet
+           && (bg_run.thermo_seconds > 0 || bg_run.thermo_steps > 0 || bg_run.thermo_strain > 0)
            && !isatty(STDERR_FILENO);
 }
 
 int bg_progress_verbose(void)
 {
-    return !quiet_mode;
+    return !bg_run.quiet;
 }
 
 /* The thermo header: the columns of thermo rows, with their units. */
@@ -156,12 +139,14 @@ static void thermo_line(bg_progress *p, const bg_system *s, double t, double don
     fflush(stderr);
 }
 
-/* Whether a thermo row is due: thermo_every seconds after the last, or
- * past a multiple of thermo_steps steps or of thermo_strain strain. */
+/* Whether a thermo row is due: thermo_seconds after the last, or past a
+ * multiple of thermo_steps steps or of thermo_strain strain. */
 static int thermo_due(const bg_progress *p, const bg_system *s, double t)
 {
     const double e = 1e-9;  /* strain 3 reached as 2.9999999999 is strain 3 */
-    return (thermo_every > 0 && t - p->last_thermo >= thermo_every)
+    const int64_t thermo_steps = bg_run.thermo_steps;
+    const double thermo_strain = bg_run.thermo_strain;
+    return (bg_run.thermo_seconds > 0 && t - p->last_thermo >= bg_run.thermo_seconds)
            || (thermo_steps > 0
                && bg_system_steps(s) / thermo_steps > p->last_thermo_step / thermo_steps)
            || (thermo_strain > 0 && floor(bg_system_strain(s) / thermo_strain + e)
@@ -170,13 +155,13 @@ static int thermo_due(const bg_progress *p, const bg_system *s, double t)
 
 int bg_progress_drawing(void)
 {
-    return draw_enabled;
+    return bg_run.drawing;
 }
 
 const char *bg_progress_line_start(void)
 {
     /* a worker's line to the terminal its parent's bar is on: clear the bar */
-    return !quiet_mode && isatty(STDERR_FILENO) ? "\r\033[K" : "";
+    return !bg_run.quiet && isatty(STDERR_FILENO) ? "\r\033[K" : "";
 }
 
 void bg_progress_tasks_line(char *buf, size_t len, long long done, long long total, int workers,
@@ -222,12 +207,12 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
 int bg_progress_update(void *user, const bg_system *s, double done)
 {
     bg_progress *p = user;
-    if (bg_interrupted > (p->defer ? 1 : 0))
+    if (bg_run.interrupted > (p->defer ? 1 : 0))
         return 1;
-    if (!draw_enabled && !bg_progress_thermo())
+    if (!bg_run.drawing && !bg_progress_thermo())
         return 0;
     double t = bg_progress_wall();
-    if (!draw_enabled) {
+    if (!bg_run.drawing) {
         if (thermo_due(p, s, t)) {
             p->last_thermo = t;
             p->last_thermo_step = bg_system_steps(s);

@@ -19,8 +19,7 @@
 #include <stddef.h>
 #include <signal.h>
 #include <bagnold/system.h>
-
-extern volatile sig_atomic_t bg_interrupted;  /* stop requests received */
+#include "context.h"  /* the stop requests received: bg_run.interrupted */
 
 /* The signal of the last stop request (SIGINT if none came). */
 int bg_progress_stop_signal(void);
@@ -31,8 +30,9 @@ const char *bg_progress_signal_name(int sig);
 /* Seconds on a monotonic clock. */
 double bg_progress_wall(void);
 
-/* Installs the handlers of the stop signals and decides whether to draw (quiet: never). */
-void bg_progress_setup(int quiet);
+/* Installs the handlers of the stop signals and decides whether to draw
+ * (bg_run.quiet: never). */
+void bg_progress_setup(void);
 
 /* The Lua state a stop signal interrupts where it runs Lua code (NULL:
  * none): a hook raises "interrupted by SIGTERM" at its next instruction. */
@@ -51,14 +51,6 @@ void bg_progress_tasks_line(char *buf, size_t len, long long done, long long tot
                             double elapsed);
 
 int bg_progress_drawing(void);
-
-/* The seconds between thermo lines (0: none). */
-void bg_progress_set_thermo(double seconds);
-
-/* Thermo rows also every `steps` steps and every `strain` strain (0:
- * not), at the first progress check past each: checks come at every
- * sample of a measurement and every 2^22 particle-steps or so. */
-void bg_progress_set_thermo_every(int64_t steps, double strain);
 
 /* stderr now goes into a log (log.h): no drawing, thermo lines. */
 void bg_progress_redirected(void);

@@ -40,7 +40,7 @@ set_tests_properties(physics.balance_long PROPERTIES LABELS "physics;slow")
 
 # Lua tests, run through the bagnold command itself.
 foreach(t api errors ladder store laws pressure dt adaptive hardcore detector continuation
-          parameters configuration cohesion walls)
+          parameters configuration cohesion walls context)
   add_test(NAME lua.${t} COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_${t}.lua)
   set_tests_properties(lua.${t} PROPERTIES LABELS lua)
 endforeach()

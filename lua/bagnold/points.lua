@@ -47,6 +47,7 @@ local bagnold = require "bagnold"
 local M = {}
 
 local default_kt = bagnold.parameter.friction_stiffness.default
+bagnold.record_fields{"limit"}  -- a hard-core ladder's mark (M.mark_limits)
 
 M.model_keys = {"sizes", "fractions", "polydispersity"}  -- the size mixture's
 for _, name in ipairs(bagnold.parameters) do
