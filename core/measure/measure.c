@@ -22,9 +22,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define BG_NAME(q, unit, doc) #q,
-#define BG_UNIT(q, unit, doc) unit,
-#define BG_DOC(q, unit, doc) doc,
+#define BG_NAME(q, unit, doc, in_sample) #q,
+#define BG_UNIT(q, unit, doc, in_sample) unit,
+#define BG_DOC(q, unit, doc, in_sample) doc,
 const char *const bg_quantity_names[BG_NQUANTITIES] = {BG_QUANTITIES(BG_NAME)};
 const char *const bg_quantity_units[BG_NQUANTITIES] = {BG_QUANTITIES(BG_UNIT)};
 const char *const bg_quantity_docs[BG_NQUANTITIES] = {BG_QUANTITIES(BG_DOC)};
@@ -103,38 +103,11 @@ void bg_measurement_free(bg_measurement *m)
 
 double bg_quantity_in_sample(const bg_sample *x, bg_quantity q, double b)
 {
-    switch (q) {
-    case BG_Q_Bp:      return bg_tensor_pressure(x->total) * b;
-    case BG_Q_Bs:      return bg_tensor_shear(x->total) * b;
-    case BG_Q_Bp_el:   return bg_tensor_pressure(x->el) * b;
-    case BG_Q_Bp_dis:  return bg_tensor_pressure(x->dis) * b;
-    case BG_Q_Bp_kin:  return bg_tensor_pressure(x->kin) * b;
-    case BG_Q_Bs_el:   return bg_tensor_shear(x->el) * b;
-    case BG_Q_Bs_dis:  return bg_tensor_shear(x->dis) * b;
-    case BG_Q_Bs_kin:  return bg_tensor_shear(x->kin) * b;
-    case BG_Q_Bp_tan:  return bg_tensor_pressure(x->tan) * b;
-    case BG_Q_Bs_tan:  return bg_tensor_shear(x->tan) * b;
-    case BG_Q_dp:      return bg_tensor_anisotropy(x->total) * b;
-    case BG_Q_dp_el:   return bg_tensor_anisotropy(x->el) * b;
-    case BG_Q_dp_dis:  return bg_tensor_anisotropy(x->dis) * b;
-    case BG_Q_dp_kin:  return bg_tensor_anisotropy(x->kin) * b;
-    case BG_Q_p:       return bg_tensor_pressure(x->total);
-    case BG_Q_sigma:   return bg_tensor_shear(x->total);
-    case BG_Q_Tg:      return x->Tg;
-    case BG_Q_Z:       return x->Z;
-    case BG_Q_W:       return x->W;
-    case BG_Q_D:       return x->D;
-    case BG_Q_E_el:    return x->E_el;
-    case BG_Q_E_kin:   return x->E_kin;
-    case BG_Q_cl1:     return x->cluster[0];
-    case BG_Q_cl2:     return x->cluster[1];
-    case BG_Q_cl3:     return x->cluster[2];
-    case BG_Q_cl5:     return x->cluster[3];
-    case BG_Q_cl10:    return x->cluster[4];
-    case BG_Q_f3:      return x->cluster[2] + x->cluster[3] + x->cluster[4];
-    case BG_Q_S_max:   return x->largest;
-    case BG_Q_phi:     return x->phi;
-    default:           return NAN;
+    switch (q) {  /* the rows' own expressions (measure.h) */
+#define BG_IN_SAMPLE(q, unit, doc, in_sample) case BG_Q_##q: return in_sample;
+    BG_QUANTITIES(BG_IN_SAMPLE)
+#undef BG_IN_SAMPLE
+    default: return NAN;
     }
 }
 

@@ -27,57 +27,61 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
 
 /* Every average a measurement returns: name, unit (H5MD's notation, in
  * the paper's units: lengths d_s, masses m_0, times tau_e; "1" for a pure
- * number) and a line of doc. The C enum, the Lua fields, the store's
- * datasets with their unit attributes and the CSV columns all come from
- * this one list. */
+ * number), a line of doc, and its value in a sample x (a const bg_sample
+ * *, observe.h), b = 1 / (m_0 rate^2) making a stress a Bagnold
+ * coefficient; NAN for those no one sample holds (a ratio of averages, a
+ * contact's duration, the window's own numbers), which measure.c derives.
+ * The C enum, bg_quantity_in_sample, the Lua fields, the store's datasets
+ * with their unit attributes and the CSV columns all come from this one
+ * list. */
 #define BG_STRESS "m_0 tau_e-2"
 #define BG_ENERGY "m_0 d_s+2 tau_e-2"
 #define BG_POWER "m_0 d_s+2 tau_e-3"
 #define BG_QUANTITIES(X) \
-    X(Bp, "1", "Bagnold coefficient of pressure, p / (m_0 rate^2)") \
-    X(Bs, "1", "Bagnold coefficient of shear stress, sigma / (m_0 rate^2)") \
-    X(mu, "1", "macroscopic friction sigma / p") \
-    X(I, "1", "inertial number rate / sqrt(p)") \
-    X(Bp_el, "1", "elastic part of Bp") \
-    X(Bp_dis, "1", "dissipative part of Bp") \
-    X(Bp_kin, "1", "kinetic part of Bp") \
-    X(Bs_el, "1", "elastic part of Bs") \
-    X(Bs_dis, "1", "dissipative part of Bs") \
-    X(Bs_kin, "1", "kinetic part of Bs") \
-    X(dp, "1", "normal-stress anisotropy (p_xx - p_yy) / 2 over m_0 rate^2") \
-    X(sigma_dev, "1", "deviatoric stress sqrt(dp^2 + Bs^2)") \
-    X(p, BG_STRESS, "pressure (p_xx + p_yy) / 2") \
-    X(sigma, BG_STRESS, "shear stress -p_xy") \
-    X(Tg, BG_ENERGY, "granular temperature per degree of freedom") \
-    X(Z, "1", "contacts per disk, 2 contacts / N") \
-    X(W, BG_POWER, "shear work rate sigma rate L^2") \
-    X(D, BG_POWER, "dissipation rate") \
-    X(E_el, BG_ENERGY, "elastic energy of all contacts") \
-    X(E_kin, BG_ENERGY, "kinetic energy relative to the affine flow") \
-    X(tau_dur, "tau_e", "mean duration of a contact") \
-    X(nu_coll, "tau_e-1", "contacts begun per disk per unit time") \
-    X(cl1, "1", "fraction of disks touching none") \
-    X(cl2, "1", "fraction of disks in clusters of two (binary collisions)") \
-    X(cl3, "1", "fraction of disks in clusters of 3 or 4") \
-    X(cl5, "1", "fraction of disks in clusters of 5 to 9") \
-    X(cl10, "1", "fraction of disks in clusters of 10 or more") \
-    X(f3, "1", "fraction of disks in clusters of three or more") \
-    X(S_max, "1", "disks in the largest cluster of touching disks") \
-    X(phi, "1", "packing fraction (it moves at constant pressure)") \
-    X(dp_el, "1", "elastic part of dp") \
-    X(dp_dis, "1", "dissipative part of dp") \
-    X(dp_kin, "1", "kinetic part of dp") \
-    X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)") \
-    X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)") \
-    X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|") \
-    X(Bp_tan, "1", "tangential part of Bp: friction's springs (0 without friction; NaN in older files)") \
-    X(Bs_tan, "1", "tangential part of Bs: friction's springs, Bs = Bs_el + Bs_dis + Bs_kin + Bs_tan") \
-    X(discarded, "1", "strain discarded as transient before the averaging window (older files: discard)") \
-    X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E") \
-    X(n_eff, "1", "independent samples in the window, samples / g") \
-    X(steady, "1", "1 where the transient is at most half the run, the window's error converged and the window does not drift") \
-    X(target_met, "1", "1 where every target error was met, 0 where not, NaN without targets") \
-    X(measured, "1", "strain measured, the discarded lead included")
+    X(Bp, "1", "Bagnold coefficient of pressure, p / (m_0 rate^2)", bg_tensor_pressure(x->total) * b) \
+    X(Bs, "1", "Bagnold coefficient of shear stress, sigma / (m_0 rate^2)", bg_tensor_shear(x->total) * b) \
+    X(mu, "1", "macroscopic friction sigma / p", NAN) \
+    X(I, "1", "inertial number rate / sqrt(p)", NAN) \
+    X(Bp_el, "1", "elastic part of Bp", bg_tensor_pressure(x->el) * b) \
+    X(Bp_dis, "1", "dissipative part of Bp", bg_tensor_pressure(x->dis) * b) \
+    X(Bp_kin, "1", "kinetic part of Bp", bg_tensor_pressure(x->kin) * b) \
+    X(Bs_el, "1", "elastic part of Bs", bg_tensor_shear(x->el) * b) \
+    X(Bs_dis, "1", "dissipative part of Bs", bg_tensor_shear(x->dis) * b) \
+    X(Bs_kin, "1", "kinetic part of Bs", bg_tensor_shear(x->kin) * b) \
+    X(dp, "1", "normal-stress anisotropy (p_xx - p_yy) / 2 over m_0 rate^2", bg_tensor_anisotropy(x->total) * b) \
+    X(sigma_dev, "1", "deviatoric stress sqrt(dp^2 + Bs^2)", NAN) \
+    X(p, BG_STRESS, "pressure (p_xx + p_yy) / 2", bg_tensor_pressure(x->total)) \
+    X(sigma, BG_STRESS, "shear stress -p_xy", bg_tensor_shear(x->total)) \
+    X(Tg, BG_ENERGY, "granular temperature per degree of freedom", x->Tg) \
+    X(Z, "1", "contacts per disk, 2 contacts / N", x->Z) \
+    X(W, BG_POWER, "shear work rate sigma rate L^2", x->W) \
+    X(D, BG_POWER, "dissipation rate", x->D) \
+    X(E_el, BG_ENERGY, "elastic energy of all contacts", x->E_el) \
+    X(E_kin, BG_ENERGY, "kinetic energy relative to the affine flow", x->E_kin) \
+    X(tau_dur, "tau_e", "mean duration of a contact", NAN) \
+    X(nu_coll, "tau_e-1", "contacts begun per disk per unit time", NAN) \
+    X(cl1, "1", "fraction of disks touching none", x->cluster[0]) \
+    X(cl2, "1", "fraction of disks in clusters of two (binary collisions)", x->cluster[1]) \
+    X(cl3, "1", "fraction of disks in clusters of 3 or 4", x->cluster[2]) \
+    X(cl5, "1", "fraction of disks in clusters of 5 to 9", x->cluster[3]) \
+    X(cl10, "1", "fraction of disks in clusters of 10 or more", x->cluster[4]) \
+    X(f3, "1", "fraction of disks in clusters of three or more", x->cluster[2] + x->cluster[3] + x->cluster[4]) \
+    X(S_max, "1", "disks in the largest cluster of touching disks", x->largest) \
+    X(phi, "1", "packing fraction (it moves at constant pressure)", x->phi) \
+    X(dp_el, "1", "elastic part of dp", bg_tensor_anisotropy(x->el) * b) \
+    X(dp_dis, "1", "dissipative part of dp", bg_tensor_anisotropy(x->dis) * b) \
+    X(dp_kin, "1", "kinetic part of dp", bg_tensor_anisotropy(x->kin) * b) \
+    X(G_storage, BG_STRESS, "storage modulus G' of sys:oscillate (stress in phase with the strain)", NAN) \
+    X(G_loss, BG_STRESS, "loss modulus G'' of sys:oscillate (stress in phase with the rate)", NAN) \
+    X(harmonics, "1", "sys:oscillate's odd higher harmonics of the stress over the first, |c_3,5,..| / |c_1|", NAN) \
+    X(Bp_tan, "1", "tangential part of Bp: friction's springs (0 without friction; NaN in older files)", bg_tensor_pressure(x->tan) * b) \
+    X(Bs_tan, "1", "tangential part of Bs: friction's springs, Bs = Bs_el + Bs_dis + Bs_kin + Bs_tan", bg_tensor_shear(x->tan) * b) \
+    X(discarded, "1", "strain discarded as transient before the averaging window (older files: discard)", NAN) \
+    X(g, "1", "statistical inefficiency in the window, the largest of p, sigma and E", NAN) \
+    X(n_eff, "1", "independent samples in the window, samples / g", NAN) \
+    X(steady, "1", "1 where the transient is at most half the run, the window's error converged and the window does not drift", NAN) \
+    X(target_met, "1", "1 where every target error was met, 0 where not, NaN without targets", NAN) \
+    X(measured, "1", "strain measured, the discarded lead included", NAN)
 
 /* The quantities from cl1 on are newer than some stored runs: a file
  * without them reads them as NaN (G_storage, G_loss and harmonics are
@@ -100,7 +104,7 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
 #define BG_STEADY_MAX_DRIFT 3.0
 
 typedef enum bg_quantity {
-#define BG_ENUM(q, unit, doc) BG_Q_##q,
+#define BG_ENUM(q, unit, doc, in_sample) BG_Q_##q,
     BG_QUANTITIES(BG_ENUM)
 #undef BG_ENUM
     BG_NQUANTITIES
