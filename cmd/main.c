@@ -114,8 +114,9 @@ static int parse_jobs(const char *text, int *jobs)
     return 1;
 }
 
-/* --thermo-every N (steps) or strain=X: thermo rows as often, too. */
-static int parse_thermo_every(const char *text)
+/* --thermo-every N (steps) or strain=X: thermo rows as often, too, into
+ * the run context's fields. */
+static int parse_thermo_every(const char *text, bg_run_context *run)
 {
     char *end;
     const int strain = !strncmp(text, "strain=", 7);
@@ -126,8 +127,8 @@ static int parse_thermo_every(const char *text)
                 "(X > 0)\n", progname, text);
         return 0;
     }
-    bg_run.thermo_steps = strain ? 0 : (int64_t)v;
-    bg_run.thermo_strain = strain ? v : 0;
+    run->thermo_steps = strain ? 0 : (int64_t)v;
+    run->thermo_strain = strain ? v : 0;
     return 1;
 }
 
@@ -253,6 +254,7 @@ static int docall(lua_State *L, int nargs)
 
 /* What the command line asks for. */
 typedef struct command {
+    bg_run_context run;  /* what it chooses for the whole script: the run context */
     int quiet, resume, estimate, jobs, shard, shards;
     const char *log;     /* --log FILE, or NULL */
     const char *code;    /* -e CODE, or a tool's; NULL: a script */
@@ -287,11 +289,11 @@ static int run_options(command *c, int *a)
                         "(0: none)\n", progname, value);
                 return 2;
             }
-            bg_run.thermo_seconds = t;
+            c->run.thermo_seconds = t;
         } else if (!strcmp(opt, "--log") && value) {
             c->log = argv[++*a];
         } else if (!strcmp(opt, "--thermo-every") && value) {
-            if (!parse_thermo_every(argv[++*a]))
+            if (!parse_thermo_every(argv[++*a], &c->run))
                 return 2;
         } else if ((!strcmp(opt, "-j") || !strcmp(opt, "--jobs")) && value) {
             if (!parse_jobs(argv[++*a], &c->jobs))
@@ -306,7 +308,7 @@ static int run_options(command *c, int *a)
                         progname, value);
                 return 2;
             }
-            bg_lua_threads_set((int)t);
+            c->run.threads = (int)t;
         } else if (!strcmp(opt, "--shard") && value) {
             if (sscanf(argv[++*a], "%d/%d%c", &c->shard, &c->shards, &tail) != 2
                 || c->shards < 1 || c->shard < 1 || c->shard > c->shards) {
@@ -400,7 +402,7 @@ static int pmain(lua_State *L)
     const command *c = lua_touserdata(L, 1);
     luaL_openlibs(L);
     bg_lua_preload(L);
-    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);  /* bagnold.resuming and the like: bg_run's */
+    luaL_requiref(L, "bagnold", luaopen_bagnold, 1);  /* bagnold.resuming and the like: bg_context's */
     lua_pop(L, 1);
     if (c->estimate) {  /* the listener of their work (bagnold.on_work) */
         lua_getglobal(L, "require");
@@ -479,14 +481,17 @@ int main(int argc, char **argv)
 {
     if (argc >= 1 && argv[0] && argv[0][0])
         progname = argv[0];
-    command c = {.shard = 1, .shards = 1, .argc = argc, .argv = argv};
+    command c = {.run = bg_context, .shard = 1, .shards = 1, .argc = argc, .argv = argv};
     int st = parse_command(&c);
     if (st)
         return st < 0 ? 0 : st;
     /* the run context: what the command line chose for the whole script */
-    bg_run.quiet = c.quiet;
-    bg_run.resuming = c.resume;
-    bg_run.estimating = c.estimate;
+    c.run.quiet = c.quiet;
+    c.run.resuming = c.resume;
+    c.run.estimating = c.estimate;
+    c.run.shard = c.shard - 1;
+    c.run.shards = c.shards;
+    bg_context = c.run;
     bg_progress_setup();  /* SIGINT counted from here on (bg_mpi_start may raise it) */
     const bg_mpi_ops *mpi = NULL;
 #ifdef BG_WITH_MPI
@@ -506,9 +511,7 @@ int main(int argc, char **argv)
         bg_progress_redirected();
     }
     /* under MPI each rank is one worker; alone, one worker per core */
-    bg_run.jobs = c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores();
-    bg_run.shard = c.shard - 1;
-    bg_run.shards = c.shards;
+    bg_context.jobs = c.jobs ? c.jobs : mpi ? 1 : bg_lua_cores();
     if (mpi && mpi->rank() > 0 && !freopen("/dev/null", "w", stdout))
         fprintf(stderr, "%s: cannot silence rank %d's output\n", progname, mpi->rank());
     lua_State *L = luaL_newstate();
@@ -527,7 +530,7 @@ int main(int argc, char **argv)
     int rc = 0;
     if (status != LUA_OK) {
         const char *msg = lua_tostring(L, ran ? -2 : -1);
-        if (bg_run.interrupted) {
+        if (bg_context.interrupted) {
             if (!mpi || mpi->rank() == 0)  /* rank 0 says it for all */
                 tell_resume(&c);
         } else {
@@ -538,7 +541,7 @@ int main(int argc, char **argv)
                                                    : "(error object is not a string)");
             free(shown);
         }
-        rc = bg_run.interrupted ? 128 + bg_progress_stop_signal() : 1;
+        rc = bg_context.interrupted ? 128 + bg_progress_stop_signal() : 1;
     }
     lua_close(L);  /* closes systems and files still open */
     bg_log_finish();

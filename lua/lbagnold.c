@@ -190,7 +190,7 @@ static const luaL_Reg functions[] = {
     {"line_start", l_line_start},
     {"type", l_type},
     {"check_system", bg_lua_system_check},
-    {"record_fields", bg_lua_l_record_fields},
+    {"record_fields", bg_lua_declare_record_fields},
     {"args", l_args},
     {"default_dt", l_default_dt},
     {"accurate_dt", l_accurate_dt},
@@ -256,13 +256,13 @@ static void push_parameters(lua_State *L)
  * sets it (a test resuming by hand, the estimate's own calibration). */
 static int module_index(lua_State *L)
 {
-    const char *k = lua_tostring(L, 2);
+    const char *k = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
     if (k && !strcmp(k, "resuming"))
-        lua_pushboolean(L, bg_run.resuming);
+        lua_pushboolean(L, bg_context.resuming);
     else if (k && !strcmp(k, "estimating"))
-        lua_pushboolean(L, bg_run.estimating);
+        lua_pushboolean(L, bg_context.estimating);
     else if (k && !strcmp(k, "verbose"))  /* false under --quiet */
-        lua_pushboolean(L, !bg_run.quiet);
+        lua_pushboolean(L, !bg_context.quiet);
     else
         lua_pushnil(L);
     return 1;
@@ -270,11 +270,11 @@ static int module_index(lua_State *L)
 
 static int module_newindex(lua_State *L)
 {
-    const char *k = lua_tostring(L, 2);
+    const char *k = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
     if (k && !strcmp(k, "resuming"))
-        bg_run.resuming = lua_toboolean(L, 3);
+        bg_context.resuming = lua_toboolean(L, 3);
     else if (k && !strcmp(k, "estimating"))
-        bg_run.estimating = lua_toboolean(L, 3);
+        bg_context.estimating = lua_toboolean(L, 3);
     else if (k && !strcmp(k, "verbose"))
         return bg_lua_error(L, "bagnold.verbose is read-only (bagnold run --quiet sets it)");
     else

@@ -20,6 +20,7 @@
 #include <bagnold/measure.h>
 #include <bagnold/parameters.h>
 #include "options.h"
+#include "context.h"
 #include "progress.h"
 #include "printable.h"
 #include <bagnold/store.h>
@@ -125,7 +126,7 @@ int bg_lua_on_work(lua_State *L)
 static int estimated(lua_State *L, const bg_system *s, int64_t steps, int runs,
                      int64_t max_steps)
 {
-    if (!bg_run.estimating)
+    if (!bg_context.estimating)
         return 0;
     if (lua_getfield(L, LUA_REGISTRYINDEX, WORK_LISTENER) != LUA_TFUNCTION)
         return bg_lua_error(L, "bagnold.estimating is set but no one listens for the work "
@@ -307,7 +308,7 @@ static bg_status save_sample(void *user, bg_system *s, const bg_measurement *m)
     if (!sv->dir)
         return BG_OK;
     double now = bg_progress_wall();
-    int stop = bg_run.interrupted > 0;
+    int stop = bg_context.interrupted > 0;
     if (!stop && !bg_cadence_due(&sv->cadence, now, bg_system_strain(s)))
         return BG_OK;
     bg_status st = bg_store_checkpoint(sv->dir, sv->name, sv->attrs, sv->nattrs, m, s,

@@ -54,12 +54,13 @@ enum { MSG_FAILED, MSG_RESULT, MSG_NOTE };  /* the kinds of message up a pipe */
 void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops)
 {
     mpi = ops && ops->size() > 1 ? ops : NULL;
-    bg_lua_threads_share(1, mpi != NULL);
+    bg_context.sharing = 1;
+    bg_context.mpi = mpi != NULL;  /* the ranks fill the cores: a thread each */
 }
 
 static int mine(lua_Integer i)
 {
-    return (i - 1) % bg_run.shards == bg_run.shard;
+    return (i - 1) % bg_context.shards == bg_context.shard;
 }
 
 /* --- running one task, protected: leaves ok and the result or message --- */
@@ -227,7 +228,7 @@ static void worker_loop(lua_State *L, int tasks, int fn, int in, int out)
     note_fd = out;
     luaL_unref(L, LUA_REGISTRYINDEX, on_note);  /* notes go up the pipe */
     on_note = LUA_NOREF;
-    bg_lua_threads_share(bg_run.jobs, 0);  /* automatic threads share the cores among the workers */
+    bg_context.sharing = bg_context.jobs;  /* automatic threads share the cores among the workers */
     for (;;) {
         int64_t idx;
         if (read_all(in, &idx, sizeof idx) != 0 || idx <= 0)
@@ -263,7 +264,7 @@ static lua_Integer next_task(lua_Integer *cursor, lua_Integer n)
 
 static void hand_out(worker *w, lua_Integer *cursor, lua_Integer n)
 {
-    int64_t idx = bg_run.interrupted ? 0 : next_task(cursor, n);
+    int64_t idx = bg_context.interrupted ? 0 : next_task(cursor, n);
     w->task = idx;
     if (w->to >= 0 && write_all(w->to, &idx, sizeof idx) != 0)
         w->task = 0;
@@ -290,7 +291,7 @@ static void draw(double start, lua_Integer done, lua_Integer total, int final)
         return;
     char line[160] = "";
     if (!final)
-        bg_progress_tasks_line(line, sizeof line, (long long)done, (long long)total, bg_run.jobs,
+        bg_progress_tasks_line(line, sizeof line, (long long)done, (long long)total, bg_context.jobs,
                                bg_progress_wall() - start);
     fprintf(stderr, "\r\033[K%s", line);
     fflush(stderr);
@@ -387,7 +388,7 @@ static lua_Integer receive(lua_State *L, worker *x, lua_Integer *cursor, lua_Int
 static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer nmine,
                      int results, int errs)
 {
-    int k = bg_run.jobs < nmine ? bg_run.jobs : (int)nmine;
+    int k = bg_context.jobs < nmine ? bg_context.jobs : (int)nmine;
     worker *ws = lua_newuserdatauv(L, (size_t)k * sizeof *ws, 0);  /* freed by GC */
     for (int w = 0; w < k; w++)
         ws[w] = (worker){-1, -1, -1, 0, NULL, 0, 0};
@@ -405,16 +406,16 @@ static void fork_map(lua_State *L, int tasks, int fn, lua_Integer n, lua_Integer
         hand_out(&ws[w], &cursor, n);
     const double start = bg_progress_wall();
     struct pollfd *fds = lua_newuserdatauv(L, (size_t)k * sizeof *fds, 0);
-    sig_atomic_t forwarded = bg_run.interrupted;
+    sig_atomic_t forwarded = bg_context.interrupted;
     for (;;) {
         /* Ctrl-C, or a stop signal sent to this process alone (a batch
          * system's TERM): every worker gets it, and stops at its next
          * checkpoint */
-        if (bg_run.interrupted > forwarded) {
+        if (bg_context.interrupted > forwarded) {
             for (int w = 0; w < k; w++)
                 if (ws[w].pid > 0)
                     kill(ws[w].pid, bg_progress_stop_signal());
-            forwarded = bg_run.interrupted;
+            forwarded = bg_context.interrupted;
         }
         int live = 0;
         for (int w = 0; w < k; w++) {
@@ -452,7 +453,7 @@ static void mpi_map(lua_State *L, int tasks, int fn, lua_Integer n, int results,
     int msgs = lua_gettop(L);
     mpi->counter_open();
     for (;;) {
-        lua_Integer i = bg_run.interrupted ? n + 1 : mpi->counter_next();  /* stopping: no more */
+        lua_Integer i = bg_context.interrupted ? n + 1 : mpi->counter_next();  /* stopping: no more */
         if (i > n)
             break;
         if (!mine(i))
@@ -499,13 +500,13 @@ static int l_map(lua_State *L)
         nmine += mine(i);
     /* under --estimate tasks only count their work, into this process's
      * estimate: they run here, where the report is made */
-    const int here = bg_run.estimating;
+    const int here = bg_context.estimating;
     if (mpi && !here) {
         mpi_map(L, 1, 2, n, 3, 4);
-    } else if (bg_run.jobs > 1 && nmine > 1 && !here) {
+    } else if (bg_context.jobs > 1 && nmine > 1 && !here) {
         fork_map(L, 1, 2, n, nmine, 3, 4);
     } else {
-        for (lua_Integer i = 1; i <= n && !bg_run.interrupted; i++) {
+        for (lua_Integer i = 1; i <= n && !bg_context.interrupted; i++) {
             if (!mine(i))
                 continue;
             lua_pushvalue(L, 2);
@@ -522,7 +523,7 @@ static int l_map(lua_State *L)
     }
     luaL_unref(L, LUA_REGISTRYINDEX, on_note);
     on_note = outer_note;
-    if (bg_run.interrupted)
+    if (bg_context.interrupted)
         return bg_lua_error(L, "interrupted");
     lua_Integer failed = (lua_Integer)lua_rawlen(L, 4);
     if (failed > 0) {
@@ -561,9 +562,9 @@ static int l_note(lua_State *L)
 static int l_index(lua_State *L)
 {
     const char *k = luaL_checkstring(L, 2);
-    if (!strcmp(k, "jobs")) lua_pushinteger(L, mpi ? 1 : bg_run.jobs);
-    else if (!strcmp(k, "shard")) lua_pushinteger(L, bg_run.shard + 1);
-    else if (!strcmp(k, "shards")) lua_pushinteger(L, bg_run.shards);
+    if (!strcmp(k, "jobs")) lua_pushinteger(L, mpi ? 1 : bg_context.jobs);
+    else if (!strcmp(k, "shard")) lua_pushinteger(L, bg_context.shard + 1);
+    else if (!strcmp(k, "shards")) lua_pushinteger(L, bg_context.shards);
     else if (!strcmp(k, "rank")) lua_pushinteger(L, mpi ? mpi->rank() : 0);
     else if (!strcmp(k, "ranks")) lua_pushinteger(L, mpi ? mpi->size() : 1);
     else return bg_lua_error(L, "bagnold.parallel has no field '%s' (map, note, jobs, shard, "

@@ -18,8 +18,6 @@ typedef struct bg_mpi_ops {
     char *(*allgather)(const char *mine, size_t len, size_t *total);
 } bg_mpi_ops;
 
-/* -j and --shard I/N are the run context's (context.h). */
-
 /* Uses MPI for map when ops reports more than one rank. */
 void bg_lua_parallel_set_mpi(const bg_mpi_ops *ops);
 

@@ -593,7 +593,7 @@ void bg_lua_record_fields(lua_State *L, const char *const *names)
 
 /* bagnold.record_fields{NAME, ...}: a Lua layer's declaration of the
  * fields it adds to some records only. */
-int bg_lua_l_record_fields(lua_State *L)
+int bg_lua_declare_record_fields(lua_State *L)
 {
     luaL_checktype(L, 1, LUA_TTABLE);
     luaL_getsubtable(L, LUA_REGISTRYINDEX, RECORD_FIELDS);
@@ -616,7 +616,7 @@ static int declared_field(lua_State *L, const char *k)
         const char *name = lua_tolstring(L, -2, &n);
         found = n > 0 && name[n - 1] == '*' && !strncmp(k, name, n - 1);
     }
-    lua_pop(L, found ? 2 : 1);  /* the table, and the key where the loop stopped early */
+    lua_pop(L, found ? 2 : 1);  /* the table, and the nil or key the loop was left with */
     return found;
 }
 

@@ -29,7 +29,7 @@ void bg_lua_measurement_meta(lua_State *L);
  * record lacks gives nil, not an error. Each layer declares its own when
  * it opens; bagnold.record_fields{...} is the Lua layers' (lua function). */
 void bg_lua_record_fields(lua_State *L, const char *const *names);
-int bg_lua_l_record_fields(lua_State *L);
+int bg_lua_declare_record_fields(lua_State *L);
 
 /* Pushes a measurement's table: averages, err, theta, series, samples, rate, N. */
 struct bg_measurement;

@@ -34,9 +34,9 @@ static void stop_lua(lua_State *L, lua_Debug *ar)
 
 static void on_stop(int sig)
 {
-    if (bg_run.interrupted < (sig == SIGINT ? 100 : 1)) {
-        bg_run.interrupted = bg_run.interrupted + 1;
-        bg_run.stop_signal = sig;
+    if (bg_context.interrupted < (sig == SIGINT ? 100 : 1)) {
+        bg_context.interrupted = bg_context.interrupted + 1;
+        bg_context.stop_signal = sig;
     }
     if (watched)  /* lua_sethook may be called from a signal handler (lua.c does) */
         lua_sethook(watched, stop_lua, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
@@ -51,7 +51,7 @@ static const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU, SIGUSR1};
 
 int bg_progress_stop_signal(void)
 {
-    return bg_run.stop_signal ? bg_run.stop_signal : SIGINT;
+    return bg_context.stop_signal ? bg_context.stop_signal : SIGINT;
 }
 
 const char *bg_progress_signal_name(int sig)
@@ -71,29 +71,29 @@ void bg_progress_setup(void)
     sa.sa_flags = 0;
     for (size_t k = 0; k < sizeof stop_signals / sizeof *stop_signals; k++)
         sigaction(stop_signals[k], &sa, NULL);
-    bg_run.drawing = !bg_run.quiet && isatty(STDERR_FILENO);
+    bg_context.drawing = !bg_context.quiet && isatty(STDERR_FILENO);
 }
 
 void bg_progress_redirected(void)
 {
-    bg_run.drawing = 0;  /* stderr goes into a log now: thermo lines, never a bar */
+    bg_context.drawing = 0;  /* stderr goes into a log now: thermo lines, never a bar */
 }
 
 void bg_progress_in_worker(void)
 {
-    bg_run.drawing = 0;  /* the parent draws; a worker's thermo lines still go to the log */
+    bg_context.drawing = 0;  /* the parent draws; a worker's thermo lines still go to the log */
 }
 
 int bg_progress_thermo(void)
 {
-    return !bg_run.quiet
-           && (bg_run.thermo_seconds > 0 || bg_run.thermo_steps > 0 || bg_run.thermo_strain > 0)
+    return !bg_context.quiet
+           && (bg_context.thermo_seconds > 0 || bg_context.thermo_steps > 0 || bg_context.thermo_strain > 0)
            && !isatty(STDERR_FILENO);
 }
 
 int bg_progress_verbose(void)
 {
-    return !bg_run.quiet;
+    return !bg_context.quiet;
 }
 
 /* The thermo header: the columns of thermo rows, with their units. */
@@ -144,9 +144,9 @@ static void thermo_line(bg_progress *p, const bg_system *s, double t, double don
 static int thermo_due(const bg_progress *p, const bg_system *s, double t)
 {
     const double e = 1e-9;  /* strain 3 reached as 2.9999999999 is strain 3 */
-    const int64_t thermo_steps = bg_run.thermo_steps;
-    const double thermo_strain = bg_run.thermo_strain;
-    return (bg_run.thermo_seconds > 0 && t - p->last_thermo >= bg_run.thermo_seconds)
+    const int64_t thermo_steps = bg_context.thermo_steps;
+    const double thermo_strain = bg_context.thermo_strain;
+    return (bg_context.thermo_seconds > 0 && t - p->last_thermo >= bg_context.thermo_seconds)
            || (thermo_steps > 0
                && bg_system_steps(s) / thermo_steps > p->last_thermo_step / thermo_steps)
            || (thermo_strain > 0 && floor(bg_system_strain(s) / thermo_strain + e)
@@ -155,13 +155,13 @@ static int thermo_due(const bg_progress *p, const bg_system *s, double t)
 
 int bg_progress_drawing(void)
 {
-    return bg_run.drawing;
+    return bg_context.drawing;
 }
 
 const char *bg_progress_line_start(void)
 {
     /* a worker's line to the terminal its parent's bar is on: clear the bar */
-    return !bg_run.quiet && isatty(STDERR_FILENO) ? "\r\033[K" : "";
+    return !bg_context.quiet && isatty(STDERR_FILENO) ? "\r\033[K" : "";
 }
 
 void bg_progress_tasks_line(char *buf, size_t len, long long done, long long total, int workers,
@@ -207,12 +207,12 @@ void bg_progress_begin(bg_progress *p, const bg_system *s, const char *what,
 int bg_progress_update(void *user, const bg_system *s, double done)
 {
     bg_progress *p = user;
-    if (bg_run.interrupted > (p->defer ? 1 : 0))
+    if (bg_context.interrupted > (p->defer ? 1 : 0))
         return 1;
-    if (!bg_run.drawing && !bg_progress_thermo())
+    if (!bg_context.drawing && !bg_progress_thermo())
         return 0;
     double t = bg_progress_wall();
-    if (!bg_run.drawing) {
+    if (!bg_context.drawing) {
         if (thermo_due(p, s, t)) {
             p->last_thermo = t;
             p->last_thermo_step = bg_system_steps(s);

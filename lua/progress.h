@@ -17,9 +17,7 @@
 #define BG_LUA_PROGRESS_H
 
 #include <stddef.h>
-#include <signal.h>
 #include <bagnold/system.h>
-#include "context.h"  /* the stop requests received: bg_run.interrupted */
 
 /* The signal of the last stop request (SIGINT if none came). */
 int bg_progress_stop_signal(void);
@@ -31,7 +29,7 @@ const char *bg_progress_signal_name(int sig);
 double bg_progress_wall(void);
 
 /* Installs the handlers of the stop signals and decides whether to draw
- * (bg_run.quiet: never). */
+ * (bg_context.quiet: never). */
 void bg_progress_setup(void);
 
 /* The Lua state a stop signal interrupts where it runs Lua code (NULL:

@@ -24,12 +24,12 @@
 --   3 runs per point (the paper: 5).
 --   Rates: a ladder 1e-3 -> 4e-4 -> 1e-4 at every phi, where the paper
 --   shows 1e-5 (and 1e-6 at 0.60 and 0.835, and 1e-4..1e-6 at 0.78 for
---   Figs. 10-12). Our slowest rate is 10x the paper's: a 1e-5 rung costs
+--   Figs. 11-13). Our slowest rate is 10x the paper's: a 1e-5 rung costs
 --   10x per strain, and Q = 500 alone (dt = 0.001) would take the whole
 --   budget. The rung at 4e-4 is 4x faster than the one at 1e-4, so every
 --   phi and Q has the pair the hard-core test needs (rates at least 3x
 --   apart agreeing within errors); the three rates at phi = 0.78 give
---   Figs. 10-12 one decade of rate where the paper has two.
+--   Figs. 11-13 one decade of rate where the paper has two.
 --   Strains: 4 at 1e-3 and 4e-4; at 1e-4, 8 for Q < 50 and 4 for Q >= 50
 --   (the paper: 4 to 100 at 1e-5, the longest at intermediate Q). Q >= 50
 --   got the shorter runs because it costs most per strain (dt = 0.5/Q). That
@@ -63,7 +63,7 @@
 --   1e-5 at every (phi, Q) of the reduced grid, and at phi = 0.835 (the
 --   paper's largest), each chain 1e-3 -> 4e-4 -> 1e-4 -> 1e-5;
 --   1e-6 below it at phi = 0.60 and 0.835 for Q <= 10 (the paper's solid
---   symbols, Figs. 1-4), and at phi = 0.78 for Q <= 50 (Figs. 10-12 at
+--   symbols, Figs. 1-4), and at phi = 0.78 for Q <= 50 (Figs. 11-13 at
 --   1e-4, 1e-5 and 1e-6).
 -- Seeds. The committed 1e-4 states are not stored (compact runs), and a
 -- chain of the main grid rebuilt to seed 1e-5 would recompute its upper
@@ -77,7 +77,7 @@
 -- Q = 0.1 and 0.5 it is the paper's step anyway). phi = 0.835 lies 0.005
 -- beyond the table's densest row (0.83, where all nine Q agree); the rule
 -- is a bound on each two-body contact, whatever phi. The paper's Q = 0.2,
--- 100 and 200 are not in the table, so Figs. 10-12 get the reduced grid's
+-- 100 and 200 are not in the table, so Figs. 11-13 get the reduced grid's
 -- 9 values of Q at 1e-5 (denseQ keeps the other three at 1e-4).
 -- Steady and errors. Every rung measures with discard = "auto" (Chodera's
 -- largest effective sample) to a target of 5% relative error per run in
@@ -131,11 +131,11 @@
 --   Q: the reduced grid's 9 (the paper: 12; see Step). 3 runs (the paper:
 --   5): the target errors stand in for the two more runs, which would
 --   cost 5/3 of it all.
---   1e-6 at phi = 0.78 stops at Q = 50 (above Q* ~ 7, so Figs. 10-12 see
+--   1e-6 at phi = 0.78 stops at Q = 50 (above Q* ~ 7, so Figs. 11-13 see
 --   both sides of the crossover): Q = 500 there costs 10x per strain what
 --   it does at 1e-5, and it relaxes over several strain (cause A), more
 --   than the 1.2 a 1e-6 rung can afford; Q = 100 and 200 are not in the
---   step's validation. Figs. 10-12 at 1e-6 thus cover 0.1 <= Q <= 50.
+--   step's validation. Figs. 11-13 at 1e-6 thus cover 0.1 <= Q <= 50.
 --   Strains at 1e-5 and 1e-6 are at the low end of the paper's: the
 --   detector and the target, not a guess, say whether they were enough.
 local bagnold = require "bagnold"
@@ -223,7 +223,7 @@ end
 local Q6 = {0.1, 0.5, 1, 2, 5, 10}  -- the paper's solid symbols, Figs. 1-4: Q <= 10
 local rates_sweeps = {
   rates_sweep({0.60, 0.835}, Q6, R6, 600),
-  rates_sweep(0.78, {0.1, 0.5, 1, 2, 5, 10, 20, 50}, R6, 601),  -- Figs. 10-12
+  rates_sweep(0.78, {0.1, 0.5, 1, 2, 5, 10, 20, 50}, R6, 601),  -- Figs. 11-13
   rates_sweep({0.60, 0.835}, {20, 50, 500}, R5, 602),
   rates_sweep(0.78, 500, R5, 603),
   rates_sweep({0.70, 0.75, 0.80, 0.82, 0.83}, grids.reduced.Q, R5, 604),
@@ -236,7 +236,7 @@ local rates_sweeps = {
 -- below. 11 phi x 12 Q at 1e-5, 3 runs a point, each chain a random start
 -- at 1e-3 (its transient discarded by the detector), 1e-4, 1e-5; at phi =
 -- 0.60, 0.78 and 0.835 and Q <= 10 on to 1e-6 (the paper's solid symbols
--- and Figs. 10-12), 5 strain there (the paper: 0.12 to 10). dt =
+-- and Figs. 11-13), 5 strain there (the paper: 0.12 to 10). dt =
 -- "accurate" everywhere (doc/DT.md validates it at all 12 Q; at Q = 100
 -- and 200 at phi 0.78 alone). 4e-4 is left out: the detector finds the
 -- end of a 10x faster rung's transient (doc/ERRORS.md, real starts), and

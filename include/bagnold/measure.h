@@ -30,7 +30,8 @@ typedef int (*bg_progress_fn)(void *user, const bg_system *s, double done);
  * number), a line of doc, and its value in a sample x (a const bg_sample
  * *, observe.h), b = 1 / (m_0 rate^2) making a stress a Bagnold
  * coefficient; NAN for those no one sample holds (a ratio of averages, a
- * contact's duration, the window's own numbers), which measure.c derives.
+ * contact's duration, the window's own numbers, an oscillation's moduli),
+ * which measure.c or oscillate.c derives.
  * The C enum, bg_quantity_in_sample, the Lua fields, the store's datasets
  * with their unit attributes and the CSV columns all come from this one
  * list. */

@@ -39,6 +39,10 @@
 --     checkpoint's strain, discard and target against those asked, for a
 --     protocol's check (differs(what, have, want) raises)
 local bagnold = require "bagnold"
+-- what the runs of a chain record beside their point (the info its
+-- protocols give: a sweep's, an amplitude sweep's, a continuation's), and
+-- some runs only: nil where a measurement lacks one
+bagnold.record_fields{"run", "chain", "rung", "tag", "sample_every", "agree"}
 
 local M = {}
 

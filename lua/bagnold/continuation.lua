@@ -38,7 +38,6 @@ end
 -- the store writes itself, and the run it continued
 local RECORD_KEYS = {"phi", "pressure", "Q", "rate", "N", "seed", "run", "chain", "rung", "tag",
                      "sample_every", "agree"}
-bagnold.record_fields(RECORD_KEYS)
 bagnold.record_fields{"continues"}  -- the run a continuation continued
 local function info_of(original, from)
   local info = {continues = from}

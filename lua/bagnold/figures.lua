@@ -234,7 +234,8 @@ add({"qstar_phi", "q_phi"}, function(points, _, _, _, notes)
            xlabel = "φ", ylabel = "q", marks = {phiJ_mark()}, series = qs}}
 end)
 
--- Fig. 6: B against phi_J - phi per Q, with beta_eff at the smallest and largest Q.
+-- Figs. 6-7: B against phi and against phi_J - phi per Q, with beta_eff at the smallest and
+-- largest Q.
 add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
   local why = needs(points, "phi", 2, "phi")
   if why then return nil, why end
@@ -281,7 +282,7 @@ add({"Bp_phi", "Bs_phi", "Bp_gap", "Bs_gap"}, function(points, _, _, _, notes)
   return specs
 end)
 
--- Fig. 7: mu against phi per Q.
+-- Fig. 8: mu against phi per Q.
 add("mu_phi", function(points)
   local why = needs(points, "phi", 2, "phi")
   if why then return nil, why end
@@ -290,7 +291,7 @@ add("mu_phi", function(points)
           ylabel = "μ = σ/p", marks = {phiJ_mark()}, series = list}
 end)
 
--- Figs. 13-14: phi against I with its straight-line fits; phi_J - phi
+-- Figs. 14-15: phi against I with its straight-line fits; phi_J - phi
 -- against I with a_eff at the smallest and largest Q; mu against I with
 -- the one fit the reference makes, mu = mu_J + c I^b at the smallest Q,
 -- where the form holds (the strongly inelastic region).
@@ -360,7 +361,7 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
            xlabel = "I", ylabel = "μ", logx = true, series = mu}}
 end)
 
--- Fig. 9: P(theta) at phi near 0.78, one panel per Q (the reference's six,
+-- Fig. 10: P(theta) at phi near 0.78, one panel per Q (the reference's six,
 -- Q = 500, 50, 20, 10, 5 and 0.1, where the data has them), with
 -- C |cos theta| fitted at the largest Q in its panel.
 add("theta_Q", function(points, runs)
@@ -428,7 +429,7 @@ local function qstar_marks(points, phi, color)
   return Qs and {{x = Qs, label = "Q^*", arrow = true, color = color}} or {}
 end
 
--- Figs. 10-11: contact durations, collision rates and <Z> against 2 tau nu at phi = 0.78.
+-- Figs. 11-12: contact durations, collision rates and <Z> against 2 tau nu at phi = 0.78.
 add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
   local why = needs(points, "Q", 2, "Q")
   if why then return nil, why end
@@ -454,7 +455,7 @@ add({"tau_dur_Q", "nu_coll_Q", "Z_Q"}, function(points)
            xlabel = "Q", ylabel = "Z", logx = true, logy = true, marks = marks, series = z}}
 end)
 
--- Fig. 12: <Z> against the rate at phi = 0.78, per Q, with a line of slope
+-- Fig. 13: <Z> against the rate at phi = 0.78, per Q, with a line of slope
 -- one through the largest Q's slowest point; <Z>/rate against Q per phi
 -- at the main rate (open) and the next slower (filled), Q* arrowed.
 add({"Z_rate", "Z_over_rate_Q"}, function(points)

@@ -35,7 +35,6 @@ local bagnold = require "bagnold"
 local points = require "bagnold.points"
 local results = require "bagnold.results"
 local estimate = require "bagnold.estimate"
-bagnold.record_fields{"chain", "rung", "tag"}  -- what its runs record beside their point
 
 local M = {}
 

@@ -47,7 +47,9 @@ local bagnold = require "bagnold"
 local M = {}
 
 local default_kt = bagnold.parameter.friction_stiffness.default
-bagnold.record_fields{"limit"}  -- a hard-core ladder's mark (M.mark_limits)
+-- what it reads of a measurement that some have only: a chain's tag and
+-- rule of agreement, a hard-core ladder's mark (M.mark_limits)
+bagnold.record_fields{"tag", "agree", "limit"}
 
 M.model_keys = {"sizes", "fractions", "polydispersity"}  -- the size mixture's
 for _, name in ipairs(bagnold.parameters) do

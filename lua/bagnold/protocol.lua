@@ -76,9 +76,6 @@ local points = require "bagnold.points"
 local estimate = require "bagnold.estimate"
 local results = require "bagnold.results"
 local oscillatory = require "bagnold.oscillatory"
--- what a sweep's runs record beside their point (chain_walker's info): nil
--- in the records of runs that other code wrote
-bagnold.record_fields{"run", "chain", "rung", "tag", "sample_every", "agree"}
 
 local M = {}
 

@@ -30,12 +30,20 @@ check.eq(m.pressure, nil, "pressure is nil at constant volume")
 -- a typo is an error that names it
 check.check_error("no field 'Bpp'", function() return m.Bpp end)  -- "a typo"
 -- a Lua module's fields: unknown until the module that writes them loads
-check.check_error("no field 'chain'", function() return m.chain end)  -- before any protocol
+check.check_error("no field 'chain'", function() return m.chain end)  -- before bagnold.chain
+check.check_error("no field 'tag'", function() return m.tag end)
 check.check_error("no field 'continues'", function() return m.continues end)
-require "bagnold.continuation"  -- a continuation records its original's chain, tag, ...
+require "bagnold.points"  -- what it reads of a measurement: tag, agree, limit
+check.eq(m.tag, nil, "tag once bagnold.points declares it")
+check.eq(m.limit, nil, "and limit")
+local points = require("bagnold.points").of{m}  -- reads tag and agree of a measurement
+check.eq(#points, 1, "a fresh measurement is a point")
+check.check_error("no field 'chain'", function() return m.chain end)  -- points does not write it
+require "bagnold.chain"
+check.eq(m.chain, nil, "chain once bagnold.chain declares it")
+check.eq(m.rung, nil, "and rung")
+require "bagnold.continuation"
 check.eq(m.continues, nil, "continues once bagnold.continuation declares it")
-check.eq(m.chain, nil, "and chain")
-check.eq(m.tag, nil, "and tag")
 -- a script's own
 check.check_error("no field 'my_rung'", function() return m.my_rung end)  -- "undeclared"
 bagnold.record_fields{"my_rung"}
