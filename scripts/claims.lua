@@ -24,15 +24,15 @@
 --
 -- This file reads the grid, holds what many rules share and runs the
 -- claims; beside it, in scripts/account/:
---   claims/*.lua  the claims, as data, in the account's order (qstar,
---                 kinetic, bagnold, constitutive, hardcore): one entry a
---                 claim;
+--   claims/*.lua  the claims, as data, in the account's order (the
+--                 topics of topics.lua): one entry a claim;
 --   rules/*.lua   the rules by name, each a function of an entry that
 --                 finds our number and adds the claim's row;
 --   judges.lua    how numbers become a verdict and its tolerance in words;
 --   reading.lua   what each row read; needs.lua the price of what would
 --                 decide each inconclusive row; causes.lua and
---                 causes_data.lua the causes found by experiment;
+--                 experiments.lua the causes found by experiment (the
+--                 latter from the experiments' committed data);
 --   render.lua    the Markdown.
 -- An entry's fields:
 --   id, rule      the row's group, and the rule (a name in rules/*.lua)
@@ -301,8 +301,8 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   rule = rule, runs = runs, sel = sel, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   unsteady = unsteady, within = within, z_of = z_of}
-local TOPICS = {"qstar", "kinetic", "bagnold", "constitutive", "hardcore"}
-local rules = {}
+local TOPICS = require "account.topics"
+local rules, entries = {}, {}
 for _, topic in ipairs(TOPICS) do
   for name, f in pairs(require("account.rules." .. topic)(c)) do
     assert(not rules[name], "claims: two rules named " .. name)
@@ -312,6 +312,7 @@ end
 for _, topic in ipairs(TOPICS) do
   for k, e in ipairs(require("account.claims." .. topic)) do
     entry = e
+    entries[#entries + 1] = e
     local judged = rules[e.rule]
     if not judged then
       error(string.format("claims: claim %d of account/claims/%s.lua (%s) names no rule '%s'", k,
@@ -321,7 +322,7 @@ for _, topic in ipairs(TOPICS) do
   end
 end
 entry = nil
-require("account.causes_data")(c)
+require("account.experiments")(c)
 
 -- What would decide each inconclusive claim, and its price (account/needs.lua)
 local needs = require "account.needs"
@@ -332,7 +333,7 @@ needs.write(needs_file, wanted)
 
 -- the account (account/render.lua)
 local claims, checks, count = require("account.render").account{
-  a = a, rows = rows, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
+  a = a, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
   disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
   needs_file = needs_file, cause_of = cause_of, causes = causes}
 io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",

@@ -1,7 +1,8 @@
--- account/causes_data.lua — the causes D to G of the account
+-- account/experiments.lua — the causes D to G of the account
 -- (claims.lua), from the experiments' committed data, and the numbers the
 -- supplements add to A and C. Run after the claims, with the account's
--- context c (claims.lua).
+-- context c (claims.lua): cause F reads the point a claim found
+-- (c.anisotropy_worst, rules/constitutive.lua).
 return function(c)
   local K, KIN_TOP, Qs, a, analysis = c.K, c.KIN_TOP, c.Qs, c.a, c.analysis
   local anisotropy_worst, base_tag, cause, causes = c.anisotropy_worst, c.base_tag, c.cause, c.causes

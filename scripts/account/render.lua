@@ -3,7 +3,8 @@
 -- of the campaign's premises, and the disagreements with their causes.
 local M = {}
 
--- Writes o.a.out from the rows judged (o.rows), the needs priced
+-- Writes o.a.out from the rows judged (o.rows) and the claims' entries
+-- (o.entries, in order), the needs priced
 -- (o.need_rows, o.needs_file) and the causes (o.causes, o.cause_of); the
 -- grid's shape and provenance (o.phis, o.Qs, o.pt, o.all_runs, o.dropped,
 -- o.disagreeing, o.CALIBRATED, o.slow) for its preamble. Returns the
@@ -133,21 +134,23 @@ function M.account(o)
             "entry in `scripts/account/claims/` holds them beside its value, its selection and the ",
             "rule that judges it (by name, in `scripts/account/rules/`). A row beyond the paper's ",
             "words says so.\n\n")
-  local seen, count_of = {}, {}
+  -- every entry, in the account's order, with its first row's claim (a
+  -- claim of many rows by its template, what each row fills in as …); an
+  -- entry that added no row here says so
+  local first, count_of = {}, {}
   for _, r in ipairs(rows) do
-    if r.entry then count_of[r.entry] = (count_of[r.entry] or 0) + 1 end
-  end
-  for _, list in ipairs{claims, checks} do
-    for _, r in ipairs(list) do
-      local e = r.entry
-      if e and not seen[e] then
-        seen[e] = true
-        -- a claim of many rows by its template, what each row fills in as …
-        local claim = count_of[e] > 1 and e.claim:gsub("%$[%a_][%w_]*", "…") or r.claim
-        out:write(string.format("- **%s** (%s, rule `%s`)%s\n", claim, e.where, e.rule,
-                                e.words ~= "" and ": “" .. e.words .. "”" or ""))
-      end
+    if r.entry then
+      first[r.entry] = first[r.entry] or r
+      count_of[r.entry] = (count_of[r.entry] or 0) + 1
     end
+  end
+  for _, e in ipairs(o.entries) do
+    local many = (count_of[e] or 0) ~= 1
+    local claim = many and e.claim:gsub("%$[%a_][%w_]*", "…") or first[e].claim
+    out:write(string.format("- **%s** (%s, rule `%s`%s%s)%s\n", claim, e.where, e.rule,
+                            e.check and ", a check" or "",
+                            first[e] and "" or ", no row in this account",
+                            e.words ~= "" and ": “" .. e.words .. "”" or ""))
   end
   out:close()
   return claims, checks, count

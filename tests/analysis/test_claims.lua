@@ -2,7 +2,7 @@
 -- has its claim, the paper's words and where they are, and names a rule
 -- that scripts/account/rules/*.lua defines once; no rule goes unused.
 local root = arg[0]:gsub("[^/]*$", "") .. "../../scripts/account/"
-local TOPICS = {"qstar", "kinetic", "bagnold", "constitutive", "hardcore"}
+local TOPICS = dofile(root .. "topics.lua")
 local failures = 0
 local function check(ok, fmt, ...)
   if not ok then

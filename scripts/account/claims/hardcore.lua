@@ -9,6 +9,7 @@ return {
    where = "Sec. III A, Figs. 1 and 3 (open vs solid symbols)",
    words = "The observed absence of any dependence of the results on γ̇τ_e … indicates that our results are at sufficiently small γ̇τ_e to represent the hard-core limit."},
   {id = "hardcore", rule = "hard_core", rungs = "above", check = true,
+   select = {Q = {"smallest", 50, "largest"}},
    claim = "hard-core limit at φ $phi, Q = $Q: rates $fast and $slow agree",
    paper = "(a premise, not a claim)",
    where = "beyond the paper (premise of Sec. II B: the rate judged is in the hard-core limit)",

@@ -156,7 +156,8 @@ return function(c)
                    or "never below by 2σ",
         leaving({#large == 0 and "inconclusive" or #below > 0 and "agree"
                    or above == #large and "disagree" or "inconclusive",
-                 "below 0.093 by 2σ at some φ; above it by 2σ at every φ: disagree"}, large_left), grid)
+                 string.format("below %g by 2σ at some φ; above it by 2σ at every φ: disagree",
+                               e.value)}, large_left), grid)
   end
   -- mu rises as phi falls at the smallest Q: the line's slope below zero
   function R.mu_rises(e)
@@ -306,6 +307,9 @@ return function(c)
           steady_or(judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
                           why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
           string.format("%s, rates %g and %g", a.data, fast, slow))
+    else
+      no_data(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,
+              string.format("needs the rates %g and %g at Q %g", fast, slow, big))
     end
   end
   -- ... and slower than linear below Q*, at the smallest Q
@@ -321,6 +325,9 @@ return function(c)
                        or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
                        .. "above it by 2σ: disagree"}, {p1, p2}),
           string.format("%s, rates %g and %g", a.data, fast, slow))
+    else
+      no_data(e.id, fill(e.claim, {label = e.label, phi = phi, Q = Qs[1]}), e.paper,
+              string.format("needs the rates %g and %g at Q %g", fast, slow, Qs[1]))
     end
   end
   -- bagnold's tau_dur is the number-weighted mean over contacts begun and

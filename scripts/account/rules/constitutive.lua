@@ -49,27 +49,27 @@ return function(c)
   -- from 1 (the claim is that a_eff is not 1: a 2 sigma wider cannot say)
   -- (e.param "a" of phi(I), at the smallest or the largest Q; "b" of mu(I))
   function R.constitutive_exponent(e)
-    local c = {e.select.Q == "smallest" and Qs[1] or Qs[#Qs], e.param, e.value, e.paper_err}
+    local Q, param, value, paper_err = e.select.Q == "smallest" and Qs[1] or Qs[#Qs], e.param,
+                                       e.value, e.paper_err
+    local claim = fill(e.claim, {Q = Q})
+    local paper = paper_err and pm(value, paper_err) or string.format("≈ %.2g", value)
     local okc, fit, pts
-    if c[2] == "a" then okc, fit, pts = constitutive_small(c[1])
-    else okc, fit, pts = constitutive_at(c[1]) end
+    if param == "a" then okc, fit, pts = constitutive_small(Q)
+    else okc, fit, pts = constitutive_at(Q) end
     if okc then
-      local f = c[2] == "a" and fit.phi or fit.mu
-      local v = judge{ours = f.p[c[2]], err = f.err[c[2]], paper = c[3], paper_err = c[4],
-                      allowance = c[4] and 0 or 0.05 * c[3],
-                      why = e.why,
-                      resolution = c[2] == "a" and math.abs(c[3] - 1) / 2 or nil}
-      row(e.id, fill(e.claim, {Q = c[1]}),
-          c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]), pm(f.p[c[2]], f.err[c[2]]),
+      local f = param == "a" and fit.phi or fit.mu
+      local v = judge{ours = f.p[param], err = f.err[param], paper = value, paper_err = paper_err,
+                      allowance = paper_err and 0 or e.allowance * value, why = e.why,
+                      resolution = param == "a" and math.abs(value - 1) / 2 or nil}
+      row(e.id, claim, paper, pm(f.p[param], f.err[param]),
           steady_or(v, pts), grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; error scaled by "
                                      .. "sqrt(χ²/dof)"
-                                     .. (c[2] == "a" and string.format("; the %d points of least I; "
+                                     .. (param == "a" and string.format("; the %d points of least I; "
                                          .. "resolution %g, half of |a - 1|)", A_WINDOW,
-                                         math.abs(c[3] - 1) / 2) or "; over every I)"))
+                                         math.abs(value - 1) / 2) or "; over every I)"))
     else
-      no_data(e.id, fill(e.claim, {Q = c[1]}),
-              c[4] and pm(c[3], c[4]) or string.format("≈ %.2g", c[3]),
-              string.format("no constitutive fit (%d points at Q %g): %s", #pts, c[1], tostring(fit)))
+      no_data(e.id, claim, paper,
+              string.format("no constitutive fit (%d points at Q %g): %s", #pts, Q, tostring(fit)))
     end
   end
 
@@ -141,13 +141,15 @@ return function(c)
     local aniso, kept, left = {}, steady_only(sel({rate = slow}))
     for _, p in ipairs(kept) do
       local x = p.dp / p.Bs
-      local e = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
-                * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
-      aniso[#aniso + 1] = {v = math.abs((p.sigma_dev - p.Bs) / p.Bs), e = e, p = p,
+      local err = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
+                  * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
+      aniso[#aniso + 1] = {v = math.abs((p.sigma_dev - p.Bs) / p.Bs), e = err, p = p,
                            where = string.format("φ %g Q %g", p.phi, p.Q)}
     end
     table.sort(aniso, function(u, w) return u.v > w.v end)
-    c.anisotropy_worst = aniso[1] and aniso[1].p  -- the largest, for cause F
+    -- the largest, which cause F (account/experiments.lua) shows run by run;
+    -- without this claim, F keeps its words only
+    c.anisotropy_worst = aniso[1] and aniso[1].p
     row(e.id, e.claim, e.paper,
         aniso[1] and string.format("largest %.2f%% ± %.2g%% (%s) of %d steady points",
                                    100 * aniso[1].v, 100 * aniso[1].e, aniso[1].where, #aniso)

@@ -7,10 +7,10 @@
 -- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, bonferroni_words = c.K, c.Qs, c.a, c.analysis, c.bonferroni_words
-  local bonferroni_z, cause, fast, fmt_rates = c.bonferroni_z, c.cause, c.fast, c.fmt_rates
-  local need_precision, phis, pm, points, pt = c.need_precision, c.phis, c.pm, c.points, c.pt
-  local reading, row, rows, sel, slope, slow = c.reading, c.row, c.rows, c.sel, c.slope, c.slow
-  local steady_or, unsteady, z_of, fill = c.steady_or, c.unsteady, c.z_of, c.fill
+  local bonferroni_z, fast, fill, need_precision = c.bonferroni_z, c.fast, c.fill, c.need_precision
+  local no_data, phis, pm, points, pt = c.no_data, c.phis, c.pm, c.points, c.pt
+  local reading, row, sel, slope, slow = c.reading, c.row, c.sel, c.slope, c.slow
+  local steady_or, unsteady, z_of = c.steady_or, c.unsteady, c.z_of
   local R = {}
   -- The hard-core limit. The paper's claim is that its 1e-5 results do not
   -- move at 1e-6 (it shows both at phi = 0.60 and 0.835, Figs. 1-4, and says
@@ -73,14 +73,22 @@ return function(c)
   end
   -- one row a (phi, Q) with both rungs: the rate judged against a decade
   -- below (e.rungs "below", the paper's claims) or the rung above against
-  -- the rate judged (e.rungs "above", checks, at a small, a middle and the
-  -- largest Q), the family's tests together at 1%
+  -- the rate judged (e.rungs "above", checks), at every Q or those of
+  -- e.select.Q (a value, "smallest" or "largest"), the family's tests
+  -- together at 1%
   function R.hard_core(e)
     local r1, r2 = slow, slow / 10
     if e.rungs == "above" then r1, r2 = fast, slow end
+    local at = Qs
+    if e.select and e.select.Q then
+      at = {}
+      for k, v in ipairs(e.select.Q) do
+        at[k] = v == "smallest" and Qs[1] or v == "largest" and Qs[#Qs] or v
+      end
+    end
     local list = {}
     for _, phi in ipairs(phis) do
-      for _, Q in ipairs(e.rungs == "above" and {Qs[1], 50, Qs[#Qs]} or Qs) do
+      for _, Q in ipairs(at) do
         if pt(phi, Q, r1) and pt(phi, Q, r2) then list[#list + 1] = {phi, Q} end
       end
     end
@@ -113,12 +121,16 @@ return function(c)
     if p1 and p2 then
       dt_row(e, p1, p2, fill(e.claim, {phi = phi, Q = e.select.Q, dt1 = p1.dt, dt2 = p2.dt}),
              a.data .. ", tag dthalf, rate 1e-4")
+    else
+      no_data(e.id, fill(e.claim, {phi = phi, Q = e.select.Q, dt1 = "…", dt2 = "…"}), e.paper,
+              "needs the runs at rate 1e-4 of the older grid and of tag dthalf")
     end
   end
 
   -- Delta t against Delta t / 2 at the rate judged (issue 37 §5): the grid's
   -- accurate step against chains of their own at half of it (tag <tag>-dthalf)
   function R.step_halved_judged(e)
+    if a.tag == "none" then return end  -- the untagged grid's check is step_halved's, above
     local phi, Q = analysis.nearest(phis, e.select.phi), e.select.Q
     local p1 = pt(phi, Q, slow)
     local p2
@@ -132,6 +144,9 @@ return function(c)
       dt_row(e, p1, p2, fill(e.claim, {phi = phi, Q = Q, dt1 = string.format("%.3g", p1.dt),
                                        dt2 = string.format("%.3g", p2.dt)}),
              string.format("%s, tag %s-dthalf, rate %g", a.data, a.tag, slow))
+    else
+      no_data(e.id, fill(e.claim, {phi = phi, Q = Q, dt1 = "…", dt2 = "…"}), e.paper,
+              string.format("needs the grid's runs and tag %s-dthalf's at rate %g", a.tag, slow))
     end
   end
 
@@ -163,7 +178,7 @@ return function(c)
         a.data .. ", tag N4096 against N = 1024, rate 1e-4")
   end
 
-  -- for the rules after these, and the causes (account/causes_data.lua)
+  -- for the rules after these, and the causes (account/experiments.lua)
   c.base_tag, c.old = base_tag, old
   return R
 end

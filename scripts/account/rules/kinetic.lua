@@ -8,7 +8,8 @@ return function(c)
   local K, Qs, bonferroni_words, bonferroni_z = c.K, c.Qs, c.bonferroni_words, c.bonferroni_z
   local fill, grid, judge, judge_range, leaving = c.fill, c.grid, c.judge, c.judge_range, c.leaving
   local phi_top, phis, pm, ratio, row, rule = c.phi_top, c.phis, c.pm, c.ratio, c.row, c.rule
-  local sel, sign_at_each_Q, slow, steady_only = c.sel, c.sign_at_each_Q, c.slow, c.steady_only
+  local no_data, sel, sign_at_each_Q = c.no_data, c.sel, c.sign_at_each_Q
+  local slow, steady_only = c.slow, c.steady_only
   local R = {}
 
   -- 1/Z of the elastic binary hard-disk fluid (sizes 1 and 1.4, equal
@@ -62,23 +63,27 @@ return function(c)
   -- same phi (eos_fraction: 15.6% at 0.60, 8.6% at 0.70). The allowance, 5% of the value: the EOS's
   -- own accuracy near 0.70 (a few percent against simulations there) and a
   -- sheared state's departure from equilibrium, which nobody has estimated.
-  -- A check, at the e.select.phi-th smallest phi, its largest steady Q if
-  -- that is 100 or more.
+  -- A check, at the smallest phi or the second (e.select.phi), its largest
+  -- steady Q if that is e.select.Q_min or more.
   function R.kinetic_eos(e)
-    local phi = phis[e.select.phi]
+    local phi = phis[e.select.phi == "second" and 2 or 1]
     local kept = (steady_only(sel({phi = phi, rate = slow}, "Q")))
     local p = kept[#kept]
-    if p and p.Q >= 100 then
+    local f = eos_fraction(phi)
+    local claim = fill(e.claim, {phi = phi})
+    local paper = string.format("1/Z = %.2f%% (SHY 1995, Henderson)", 100 * f)
+    if p and p.Q >= e.select.Q_min then
       local r, err = ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp)
-      local f = eos_fraction(phi)
-      row(e.id, fill(e.claim, {phi = phi}), string.format("1/Z = %.2f%% (SHY 1995, Henderson)", 100 * f),
-          string.format("%s%% at Q %g", pm(100 * r, 100 * err), p.Q),
+      row(e.id, claim, paper, string.format("%s%% at Q %g", pm(100 * r, 100 * err), p.Q),
           judge{ours = r, err = err, paper = f, allowance = e.allowance * f, why = e.why}, grid)
+    else
+      no_data(e.id, claim, paper, string.format("no steady Q of %g or more at φ %g", e.select.Q_min, phi))
     end
   end
   -- a quantity's slope in phi of the claimed sign (e.sign) at each Q, so that
   -- a flat series cannot pass; e.quantity a field or {part, whole} for a
-  -- ratio; e.select.Q "largest", "at most" (e.select.at_most) or every Q
+  -- ratio; at the largest Q (e.select.Q "largest"), at Q of e.select.Q_max
+  -- or less, or at every Q
   function R.sign_in_phi(e)
     local q = e.quantity
     local value = type(q) == "table"
@@ -86,8 +91,8 @@ return function(c)
       or function(p) return p[q], p.err[q] end
     local Q_ok
     if e.select and e.select.Q == "largest" then Q_ok = function(Q) return Q == Qs[#Qs] end
-    elseif e.select and e.select.Q == "at most" then
-      Q_ok = function(Q) return Q <= e.select.at_most end
+    elseif e.select and e.select.Q_max then
+      Q_ok = function(Q) return Q <= e.select.Q_max end
     end
     sign_at_each_Q(e.id, fill(e.claim, {Q = Qs[#Qs]}), e.paper, e.sign, value, Q_ok)
   end

@@ -79,19 +79,15 @@ return function(c)
     return table.unpack(qstar_fit[free])
   end
   -- a parameter of the fit with phi_J fixed, judged at 2 sigma against the
-  -- paper's value and error, its resolution the value itself; where the fit
-  -- fails, the first parameter's row says so for both
+  -- paper's value and error, its resolution the value itself
   function R.qstar_fixed(e)
     local ok, fixed = qstar_of(false)
+    read_fits(fits.Bp_el)
     if not ok then
-      if e.param == "x" then
-        read_fits(fits.Bp_el)
-        row(e.id, "Q*(φ) fit with φ_J fixed", "x = 1.65, Q0 = 1.89", "fit failed: " .. tostring(fixed),
-            {"inconclusive", "the fit failed"}, grid)
-      end
+      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(fixed), {"inconclusive", "the fit failed"},
+          grid)
       return
     end
-    read_fits(fits.Bp_el)
     row(e.id, e.claim, e.paper, pm(fixed.p[e.param], fixed.err[e.param]),
         judge{ours = fixed.p[e.param], err = fixed.err[e.param], paper = e.value,
               paper_err = e.paper_err, resolution = e.value},
@@ -101,26 +97,23 @@ return function(c)
   -- the paper's central claim: Q* diverges at phi_J, x above zero by 2 sigma
   function R.qstar_diverges(e)
     local ok, fixed = qstar_of(false)
+    read_fits(fits.Bp_el)
     if not ok then
       row(e.id, e.claim, e.paper, "fit failed", {"inconclusive", "the fit failed"}, grid)
       return
     end
-    read_fits(fits.Bp_el)
     row(e.id, e.claim, e.paper, pm(fixed.p.x, fixed.err.x),
         {fixed.p.x > K * fixed.err.x and "agree" or fixed.p.x < -K * fixed.err.x and "disagree"
            or "inconclusive", "x above zero by 2σ; below zero by 2σ: disagree"},
         grid .. string.format(", the fit above (φ_J fixed), %d φ", #fits.Bp_el))
   end
   -- The free fit has four parameters, judged at 2 sigma as the fixed one is;
-  -- on few values of phi its errors are wide, and the row shows them. Where
-  -- it fails, the first parameter's row says so for all.
+  -- on few values of phi its errors are wide, and the row shows them.
   function R.qstar_free(e)
     local okf, free = qstar_of(true)
-    if not okf then
-      if e.param == "phiJ" then
-        row(e.id, "the fit with φ_J free", "φ_J = 0.8425, x = 1.59", "fit failed: " .. tostring(free),
-            {"inconclusive", "the fit failed"}, grid)
-      end
+    if not okf then  -- no points to price: what it needs is a fit that converges
+      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(free), {"inconclusive", "the fit failed"},
+          grid)
       return
     end
     read_fits(fits.Bp_el)
