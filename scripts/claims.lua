@@ -253,6 +253,28 @@ local function slope_in_phi(list, value)
   local s, e = slope(xs, ys, es)
   return s, e, #xs
 end
+-- A sign claimed in several tests, each a z-score signed by the claim
+-- ({where, z}): every z above 2 agrees; one below minus Bonferroni's
+-- one-sided z disagrees; else inconclusive. `each` says what one test is
+-- ("each Q's line in φ of the claimed sign by 2σ"), `any` where one is
+-- ("Q"). Returns the verdict and the z's in words.
+local function judge_signs(zs, each, any)
+  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
+  local wrong, weak, text = {}, {}, {}
+  for _, x in ipairs(zs) do
+    if x.z < -kz then wrong[#wrong + 1] = x.where
+    elseif x.z <= K then
+      weak[#weak + 1] = x.where
+      if x.z > 0 then need_precision(K / x.z) end
+    end
+    text[#text + 1] = string.format("%s: z %+.1f", x.where, x.z)
+  end
+  return {#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
+          string.format("%s; the other way beyond %.2fσ (Bonferroni for %d one-sided tests) at any "
+                        .. "%s: disagree%s", each, kz, #zs, any,
+                        #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
+         table.concat(text, ", ")
+end
 -- a sign claimed at each Q (sign +1 rises with phi, -1 falls), over the Q
 -- chosen: every Q's slope of that sign by 2 sigma agrees; the other sign
 -- beyond Bonferroni's one-sided z disagrees
@@ -262,29 +284,14 @@ local function sign_at_each_Q(id, claim, paper, sign, value, Q_ok)
     if not Q_ok or Q_ok(Q) then
       local line, left = steady_only(sel({Q = Q, rate = slow}, "phi"))
       for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      local s, e, n = slope_in_phi(line, value)
-      if s == s then zs[#zs + 1] = {Q = Q, z = sign * s / e, n = n} end
+      local s, e = slope_in_phi(line, value)
+      if s == s then zs[#zs + 1] = {where = string.format("Q %g", Q), z = sign * s / e} end
     end
   end
-  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
-  local wrong, weak, text = {}, {}, {}
-  for _, x in ipairs(zs) do
-    if x.z < -kz then wrong[#wrong + 1] = string.format("Q %g", x.Q)
-    elseif x.z <= K then
-      weak[#weak + 1] = string.format("Q %g", x.Q)
-      if x.z > 0 then need_precision(K / x.z) end
-    end
-    text[#text + 1] = string.format("Q %g: z %+.1f", x.Q, x.z)
-  end
-  row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: "
-                                 .. table.concat(text, ", ") or "no Q with three steady φ",
-      #zs == 0 and {"inconclusive", "no data"}
-        or leaving({#wrong > 0 and "disagree" or #weak == 0 and "agree" or "inconclusive",
-                    string.format("each Q's line in φ of the claimed sign by 2σ; the other way "
-                                  .. "beyond %.2fσ (Bonferroni for %d one-sided tests) at any Q: "
-                                  .. "disagree%s", kz, #zs,
-                                  #weak > 0 and "; not by 2σ at " .. table.concat(weak, ", ") or "")},
-                   all_left), grid)
+  local v, text = judge_signs(zs, "each Q's line in φ of the claimed sign by 2σ", "Q")
+  row(id, claim, paper, #zs > 0 and "the slope in φ over its error, signed by the claim: " .. text
+                                 or "no Q with three steady φ",
+      #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
 end
 
 -- The rules (account/rules/*.lua), each module handing what later ones
@@ -300,6 +307,7 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   read_fits = read_fits, read_point = read_point, reading = reading, row = row, rows = rows,
   rule = rule, runs = runs, sel = sel, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
+  judge_signs = judge_signs,
   unsteady = unsteady, within = within, z_of = z_of}
 local TOPICS = require "account.topics"
 local rules, entries = {}, {}

@@ -27,6 +27,11 @@ local function strain_cost(N, rate, dt, runs, strain)
   return runs * strain / (rate * dt) * N * ns_at(rate) / 3600
 end
 local function first_chunk(rate) return rate < 5e-6 and 5 or 3 end
+-- the strain a point's runs measured; files older than `measured` (NaN)
+-- count as a first chunk
+local function measured_of(p)
+  return p.measured == p.measured and p.measured or first_chunk(p.rate)
+end
 -- a missing point costs its chain: the first chunk of each rung of part
 -- grid's ladder down to its rate
 local LADDER = {1e-3, 1e-4, 1e-5, 1e-6}
@@ -82,14 +87,14 @@ function M.price(rows, o)
       end
       if #unsteady_pts > 0 then
         what = "steady runs: another window as long, at the points not steady"
-        for _, p in ipairs(unsteady_pts) do add(p, p.measured or first_chunk(p.rate)) end
+        for _, p in ipairs(unsteady_pts) do add(p, measured_of(p)) end
       elseif n.factor > FAR then
         what = string.format("errors %.0f× smaller: beyond reach (%.0f× the strain)", n.factor,
                              n.factor ^ 2)
       elseif n.factor > 1 and #judged > 0 then
         what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
         for _, p in ipairs(judged) do
-          add(p, (p.measured or first_chunk(p.rate)) * (n.factor ^ 2 - 1))
+          add(p, measured_of(p) * (n.factor ^ 2 - 1))
         end
       elseif #n.missing > 0 then
         what = "points not in the grid"

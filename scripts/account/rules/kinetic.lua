@@ -82,12 +82,15 @@ return function(c)
   end
   -- a quantity's slope in phi of the claimed sign (e.sign) at each Q, so that
   -- a flat series cannot pass; e.quantity a field or {part, whole} for a
-  -- ratio; at the largest Q (e.select.Q "largest"), at Q of e.select.Q_max
-  -- or less, or at every Q
+  -- ratio (e.absolute: its size); at the largest Q (e.select.Q "largest"),
+  -- at Q of e.select.Q_max or less, or at every Q
   function R.sign_in_phi(e)
     local q = e.quantity
     local value = type(q) == "table"
-      and function(p) return ratio(p[q[1]], p.err[q[1]], p[q[2]], p.err[q[2]]) end
+      and function(p)
+        local r, err = ratio(p[q[1]], p.err[q[1]], p[q[2]], p.err[q[2]])
+        return e.absolute and math.abs(r) or r, err
+      end
       or function(p) return p[q], p.err[q] end
     local Q_ok
     if e.select and e.select.Q == "largest" then Q_ok = function(Q) return Q == Qs[#Qs] end

@@ -1,0 +1,80 @@
+-- account/claims/orders.lua — claims that a reading of the paper once more
+-- found without a row (issue 37 §2): the order of the curves in Q and in
+-- phi, the parts' independence of the rate, P(theta)'s minimum, nu_coll
+-- above Q*, beta_eff across Q, and the kinetic parts below Q*. Data, each
+-- judged by the rule it names (account/rules/orders.lua, or another file of
+-- account/rules). The fields are listed in claims.lua.
+return {
+  -- the order of the curves in Q, at every phi
+  {id = "mu", rule = "sign_in_Q", claim = "μ falls as Q rises at every φ (Fig. 8's order)",
+   quantity = "mu", sign = -1, paper = "falls with Q",
+   where = "Sec. III B, Fig. 8 (caption)",
+   words = "Macroscopic friction μ≡σ/p vs φ for different fixed values of Q; Q increases from 0.1 to 500 as curves go from top to bottom."},
+  {id = "flat", rule = "sign_in_Q", claim = "B_p rises with Q at every φ (from below Q* to above it)",
+   quantity = "Bp", sign = 1, paper = "rises with Q",
+   where = "Sec. III A, Fig. 1; Sec. III B, Figs. 6, 7 (captions)",
+   words = "for Q>Q* the Bagnold coefficients increase with Q algebraically."},
+  {id = "flat", rule = "sign_in_Q", claim = "B_σ rises with Q at every φ (from below Q* to above it)",
+   quantity = "Bs", sign = 1, paper = "rises with Q",
+   where = "Sec. III A, Fig. 1; Sec. III B, Figs. 6, 7 (captions)",
+   words = "for Q>Q* the Bagnold coefficients increase with Q algebraically."},
+  -- the order of the curves in phi, at every Q
+  {id = "flat", rule = "sign_in_phi", claim = "B_p^el rises with φ at every Q (Fig. 1a's order)",
+   quantity = "Bp_el", sign = 1, paper = "rises with φ",
+   where = "Sec. III A, Fig. 1a (caption)",
+   words = "for different values of packing fraction φ, which goes from 0.835 to 0.60 as the curves go from top to bottom."},
+  {id = "flat", rule = "sign_in_phi", claim = "B_σ^el rises with φ at every Q (Fig. 1b's order)",
+   quantity = "Bs_el", sign = 1, paper = "rises with φ",
+   where = "Sec. III A, Fig. 1b (caption)",
+   words = "for different values of packing fraction φ, which goes from 0.835 to 0.60 as the curves go from top to bottom."},
+  {id = "kin", rule = "sign_in_phi", claim = "|B_σ^kin|/B_σ falls as φ rises at every Q (Fig. 4b's order)",
+   quantity = {"Bs_kin", "Bs"}, absolute = true, sign = -1, paper = "falls",
+   where = "Sec. III A, Fig. 4b (caption)",
+   words = "(b) |B_σ^kin|/B_σ vs Q for different fixed packing fraction φ, which goes from 0.60 to 0.835 as the curves go from top to bottom."},
+  -- the kinetic parts, flat in Q below Q* as the totals are
+  {id = "flat", rule = "flat_below_Qstar", claim = "B_p^kin and B_σ^kin independent of Q below Q*",
+   quantity = {"Bp_kin", "Bs_kin"}, paper = "flat in Q for Q < Q*",
+   where = "Sec. III A, Fig. 3",
+   words = "The same behavior is also observed in the kinetic parts B_p^kin and B_σ^kin."},
+  -- the parts of B, not only the totals, the same at the rate judged and a
+  -- decade below (the hard-core rows judge B_p and B_sigma point by point)
+  {id = "hardcore", rule = "rates_agree", claim = "B_p^el the same at the rate judged and a decade below",
+   quantity = "Bp_el", paper = "independent of the rate",
+   where = "Sec. III A, Fig. 1 (open and solid symbols)",
+   words = "The observed absence of any dependence of the results on γ̇τ_e (except for B_p^dis and B_σ^dis at the smallest Q and largest φ, see more below) indicates … the hard-core limit"},
+  {id = "hardcore", rule = "rates_agree", claim = "B_σ^el the same at the rate judged and a decade below",
+   quantity = "Bs_el", paper = "independent of the rate",
+   where = "Sec. III A, Fig. 1 (open and solid symbols)",
+   words = "The observed absence of any dependence of the results on γ̇τ_e (except for B_p^dis and B_σ^dis at the smallest Q and largest φ, see more below) indicates … the hard-core limit"},
+  {id = "hardcore", rule = "rates_agree", claim = "B_p^kin the same at the rate judged and a decade below",
+   quantity = "Bp_kin", paper = "independent of the rate",
+   where = "Sec. III A, Fig. 3 (open and solid symbols)",
+   words = "The absence of a dependence on γ̇τ_e shows that results are in the hard-core limit."},
+  {id = "hardcore", rule = "rates_agree", claim = "B_σ^kin the same at the rate judged and a decade below",
+   quantity = "Bs_kin", paper = "independent of the rate",
+   where = "Sec. III A, Fig. 3 (open and solid symbols)",
+   words = "The absence of a dependence on γ̇τ_e shows that results are in the hard-core limit."},
+  {id = "hardcore", rule = "rates_agree",
+   claim = "B_p^kin/B_p the same at the rate judged and a decade below",
+   quantity = {"Bp_kin", "Bp"}, paper = "independent of the rate",
+   where = "Sec. III A, Fig. 4a (open and solid symbols)",
+   words = "Open symbols at all φ are for a shear strain rate γ̇τ_e=10^−5, while corresponding solid symbols at φ=0.60 and 0.835 are for γ̇τ_e=10^−6."},
+  -- collisions
+  {id = "theta", rule = "angles_minimum", claim = "P(θ) least at θ = 0 at Q = $Q (φ $phi)",
+   select = {phi = 0.78}, paper = "a minimum at 0°",
+   where = "Sec. III C, Fig. 10f",
+   words = "P(θ) has sharp peaks at θ=±90°, and P(θ) is a minimum at θ=0."},
+  {id = "nu", rule = "rises_above_Qstar", claim = "ν_coll rises with Q above Q* at every φ",
+   quantity = "nu_coll", paper = "rises with Q at large Q",
+   where = "Sec. III C, Fig. 13b (from Fig. 11b)",
+   words = "This is a reflection of the increase in ν_coll with increasing Q at large Q"},
+  -- beta_eff across Q
+  {id = "beta", rule = "beta_falls", claim = "β_eff of B_p falls substantially from the smallest Q to the largest",
+   quantity = "Bp", paper = "3.3 → 1.3",
+   where = "Sec. III B, Fig. 7a",
+   words = "Thus β_eff can decrease substantially as Q increases and collisions become increasingly elastic."},
+  {id = "beta", rule = "beta_falls", claim = "β_eff of B_σ falls substantially from the smallest Q to the largest",
+   quantity = "Bs", paper = "3.0 → 1.4",
+   where = "Sec. III B, Fig. 7b",
+   words = "Thus β_eff can decrease substantially as Q increases and collisions become increasingly elastic."},
+}

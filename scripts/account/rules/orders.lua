@@ -1,0 +1,172 @@
+-- account/rules/orders.lua — the rules of the claims (account/claims/
+-- orders.lua) that a reading of the paper once more found without a row
+-- (issue 37 §2): how the curves are ordered in Q, the parts' independence
+-- of the rate, P(theta)'s minimum, nu_coll above Q*, and beta_eff across Q.
+-- Called with the account's context c (claims.lua); returns the rules by
+-- name, each a function of a claim's entry that adds its row (c.row).
+return function(c)
+  local K, Qs, a, analysis, bonferroni_z = c.K, c.Qs, c.a, c.analysis, c.bonferroni_z
+  local fit_at, grid, judge_signs, leaving = c.fit_at, c.grid, c.judge_signs, c.leaving
+  local need_precision, no_data, peek, phis = c.need_precision, c.no_data, c.peek, c.phis
+  local pm, points, pt, ratio, read_point = c.pm, c.points, c.pt, c.ratio, c.read_point
+  local row, runs, sel, slow, steady_only = c.row, c.runs, c.sel, c.slow, c.steady_only
+  local fill, rule, steady_or, unsteady = c.fill, c.rule, c.steady_or, c.unsteady
+  local R = {}
+
+  -- a point's value of e.quantity and its error: a field, or {part, whole}
+  -- for a ratio (e.absolute: its size)
+  local function value_of(e)
+    local q = e.quantity
+    if type(q) ~= "table" then return function(p) return p[q], p.err[q] end end
+    return function(p)
+      local r, err = ratio(p[q[1]], p.err[q[1]], p[q[2]], p.err[q[2]])
+      return e.absolute and math.abs(r) or r, err
+    end
+  end
+  local function signed_z(value, lo, hi, sign)
+    local v1, e1 = value(lo)
+    local v2, e2 = value(hi)
+    return sign * (v2 - v1) / math.sqrt(e1 ^ 2 + e2 ^ 2)
+  end
+
+  -- The order of the curves in Q at every phi (e.sign +1: rising with Q,
+  -- -1: falling): from the smallest to the largest steady Q at each phi,
+  -- the change of the claimed sign by 2 sigma
+  function R.sign_in_Q(e)
+    local value, zs, all_left = value_of(e), {}, {}
+    for _, phi in ipairs(phis) do
+      local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
+      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
+      if #kept >= 2 then
+        zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, kept[1].Q, kept[#kept].Q),
+                       z = signed_z(value, kept[1], kept[#kept], e.sign)}
+      end
+    end
+    local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
+                                    .. "of the claimed sign by 2σ", "φ")
+    row(e.id, e.claim, e.paper,
+        #zs > 0 and "the change over its error, signed by the claim: " .. text
+                or "no φ with two steady Q",
+        #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
+  end
+
+  -- nu_coll (e.quantity) rising with Q above Q*: at each phi with a
+  -- crossover fit (B_p^el), from its smallest to its largest steady Q above
+  -- 2 Q*, upward by 2 sigma
+  function R.rises_above_Qstar(e)
+    local value, zs = value_of(e), {}
+    for _, phi in ipairs(phis) do
+      local f = fit_at("Bp_el", phi)
+      if f then
+        local above = {}
+        for _, p in ipairs((steady_only(sel({phi = phi, rate = slow}, "Q")))) do
+          if p.Q > 2 * math.abs(f.p.Qstar) then above[#above + 1] = p end
+        end
+        if #above >= 2 then
+          zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, above[1].Q, above[#above].Q),
+                         z = signed_z(value, above[1], above[#above], 1)}
+        end
+      end
+    end
+    local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
+                                    .. "above 2 Q* upward by 2σ", "φ")
+    row(e.id, e.claim, e.paper,
+        #zs > 0 and "the change over its error: " .. text
+                or "no φ with two steady Q above 2 Q*",
+        #zs == 0 and {"inconclusive", "no data"} or v, grid)
+  end
+
+  -- The rate judged and a decade below agree in e.quantity at every (phi,
+  -- Q) with both steady: |z| within Bonferroni's bound for them all at 1%,
+  -- as the hard-core rows judge B_p and B_sigma; a combined 2 sigma above
+  -- 10% of the value could not have seen a gap of that size
+  function R.rates_agree(e)
+    local value, tests, left = value_of(e), {}, {}
+    for _, p1 in ipairs(analysis.select(points, {rate = slow})) do
+      local p2 = peek(p1.phi, p1.Q, slow / 10)
+      if p2 then
+        read_point(p1)
+        read_point(p2)
+        if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", p1.phi, p1.Q)
+        else tests[#tests + 1] = {p1, p2} end
+      end
+    end
+    if #tests == 0 then
+      no_data(e.id, e.claim, e.paper, string.format("no point %sat both %g and %g",
+                                                    #left > 0 and "steady " or "", slow, slow / 10))
+      return
+    end
+    local k = bonferroni_z(#tests)
+    local off, loose, worst = {}, {}, {z = 0}
+    for _, t in ipairs(tests) do
+      local v1, e1 = value(t[1])
+      local v2, e2 = value(t[2])
+      local sigma = math.sqrt(e1 ^ 2 + e2 ^ 2)
+      local z, where = (v1 - v2) / sigma, string.format("φ %g Q %g", t[1].phi, t[1].Q)
+      if math.abs(z) > math.abs(worst.z) then worst = {z = z, where = where} end
+      if math.abs(z) > k then off[#off + 1] = string.format("%s (z %+.1f)", where, z)
+      elseif K * sigma > 0.1 * math.abs(v2) then
+        loose[#loose + 1] = where
+        need_precision(K * sigma / (0.1 * math.abs(v2)))
+      end
+    end
+    row(e.id, e.claim, e.paper,
+        string.format("at %d (φ, Q) with both rates steady, the largest |z| %.1f (%s)%s", #tests,
+                      math.abs(worst.z), worst.where or "-",
+                      #off > 0 and "; apart at " .. table.concat(off, ", ") or ""),
+        leaving({#off > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
+                 string.format("|z| ≤ %.2f at each (Bonferroni for %d tests at 1%%); 2σ ≤ 10%% of "
+                               .. "the value%s", k, #tests, #loose > 0 and "; 2σ above 10% at "
+                               .. #loose .. " of " .. #tests or "")}, left),
+        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  end
+
+  -- P(theta) at the smallest Q has its least bin within 20 degrees of 0
+  -- (or 180), as its largest lies within 20 of +-90 (angles_peak)
+  function R.angles_minimum(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[1], phi = phi})
+    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
+                                             tag = a.tag ~= "none" and a.tag or nil})
+    if not centres then
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+      return
+    end
+    local least = 1
+    for i = 1, #h do if h[i] < h[least] then least = i end end
+    local at = centres[least]
+    local folded = math.abs(((at + 90) % 180) - 90)  -- the distance from 0 or 180
+    row(e.id, claim, e.paper, string.format("least bin at %g°", at),
+        steady_or(rule(folded < 20, "least bin within 20° of 0° (or 180°)"), {pt(phi, Qs[1])}),
+        grid)
+  end
+
+  -- beta_eff of e.quantity at the smallest Q above that at the largest, over
+  -- the same window (the three largest phi), by 2 sigma and by half the
+  -- smaller or more ("substantially"); below it by 2 sigma: disagree
+  function R.beta_falls(e)
+    local q, lo = e.quantity, phis[math.max(1, #phis - 2)]
+    local function beta(Q)
+      local ok, fit = pcall(analysis.power_law, points, q, {Q = Q, lo = lo, rate = slow})
+      if ok and #phis >= 3 then return fit.p.beta, fit.err.beta end
+    end
+    local b1, e1 = beta(Qs[1])
+    local b2, e2 = beta(Qs[#Qs])
+    if not (b1 and b2) then
+      no_data(e.id, e.claim, e.paper, "no power-law fit over the largest φ at both ends of Q")
+      return
+    end
+    for _, p in ipairs(analysis.select(points, {rate = slow})) do  -- the points fitted
+      if p.phi >= lo - 1e-9 and (p.Q == Qs[1] or p.Q == Qs[#Qs]) then read_point(p) end
+    end
+    local d, err = b1 - b2, math.sqrt(e1 ^ 2 + e2 ^ 2)
+    if math.abs(d) <= K * err then need_precision(K * err / math.max(math.abs(d), 1e-300)) end
+    row(e.id, e.claim, e.paper,
+        string.format("β_eff %s at Q %g, %s at Q %g, over φ ≥ %g: fall %s", pm(b1, e1), Qs[1],
+                      pm(b2, e2), Qs[#Qs], lo, pm(d, err)),
+        {(d > K * err and d >= 0.5 * math.min(b1, b2)) and "agree" or d < -K * err and "disagree"
+           or "inconclusive", "the fall above zero by 2σ and half the smaller exponent or more "
+           .. "('substantially'); a rise by 2σ: disagree (errors scaled by sqrt(χ²/dof))"}, grid)
+  end
+  return R
+end
