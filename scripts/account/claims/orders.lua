@@ -77,4 +77,18 @@ return {
    quantity = "Bs", paper = "3.0 → 1.4",
    where = "Sec. III B, Fig. 7b",
    words = "Thus β_eff can decrease substantially as Q increases and collisions become increasingly elastic."},
+  -- durations, rates and mu across Q*
+  {id = "tau", rule = "rises_below_Qstar", claim = "τ_dur rises at each step down in Q below Q* (φ $phi)",
+   quantity = "tau_dur", select = {phi = 0.78}, paper = "grows rapidly below Q*",
+   where = "Sec. III C, Fig. 11a",
+   words = "the collision duration time τ_dur is small and constant for Q>Q*, but grows rapidly once Q decreases below Q*."},
+  {id = "nu", rule = "Z_rate_above", quantity = "nu_coll", label = "ν_coll", select = {phi = 0.78},
+   claim = "ν_coll/rate independent of the rate for Q > Q* (φ 0.78, Fig. 11b)",
+   paper = "independent",
+   where = "Sec. III C, Fig. 11b",
+   words = "in the weakly inlastic region, Q>Q*, the curves for different γ̇τ_e coincide, showing that ν_coll∝γ̇."},
+  {id = "mu", rule = "flat_below_Qstar", claim = "μ independent of Q below Q* at every φ",
+   quantity = {"mu"}, paper = "the common curve for Q < Q*",
+   where = "Sec. III B, Fig. 8",
+   words = "For larger Q, μ follows this common curve until φ decreases below φ*(Q), at which point μ(φ, Q) falls below the strongly inelastic limit."},
 }

@@ -345,10 +345,14 @@ return function(c)
   end
   -- Z / rate independent of the rate above Q*, at several phi (Fig. 13b):
   -- at each phi the largest Q above twice its Q* (B_p^el) with both the
-  -- rate judged and the one a decade below, both steady
+  -- rate judged and the one a decade below, both steady (e.quantity, e.label:
+  -- another rate than Z's, nu_coll's)
   function R.Z_rate_above(e)
     local verdicts, parts2, left = {}, {}, {}
-    for _, ph in ipairs(phis) do
+    -- at e.select.phi alone (one phi is then enough), or at every phi (two or more)
+    local at = e.select and {analysis.nearest(phis, e.select.phi)} or phis
+    local enough = e.select and 1 or 2
+    for _, ph in ipairs(at) do
       local f = fit_at("Bp_el", ph)
       for k = #Qs, 1, -1 do
         local Q = Qs[k]
@@ -358,7 +362,7 @@ return function(c)
           read_point(p2)
           if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
           else  -- the largest steady one
-            local s, err = rate_slope(p1, p2, "Z")
+            local s, err = rate_slope(p1, p2, e.quantity or "Z")
             local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE, why = "as above"}
             verdicts[#verdicts + 1] = v[1]
             parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, err))
@@ -367,19 +371,22 @@ return function(c)
         end
       end
     end
-    local worst = #verdicts < 2 and "inconclusive" or "agree"
+    local worst = #verdicts < enough and "inconclusive" or "agree"
     for _, v in ipairs(verdicts) do
       if v == "disagree" then worst = "disagree" elseif v ~= "agree" and worst == "agree" then
         worst = "inconclusive"
       end
     end
     row(e.id, e.claim, e.paper,
-        #parts2 > 0 and string.format("d ln ⟨Z⟩ / d ln rate, rates %g and %g: %s", slow, slow / 10,
+        #parts2 > 0 and string.format("d ln %s / d ln rate, rates %g and %g: %s", e.label or "⟨Z⟩",
+                                      slow, slow / 10,
                                       table.concat(parts2, "; "))
                     or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
                                       or "no φ with a Q above 2 Q* at two rates"),
         leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
-                        .. "rates steady), at two φ or more" .. (#verdicts == 1 and "; one φ only" or "")},
+                        .. "rates steady), "
+                        .. (enough == 1 and "at φ " .. at[1] or "at two φ or more")
+                        .. (enough == 2 and #verdicts == 1 and "; one φ only" or "")},
                 left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end
   -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside

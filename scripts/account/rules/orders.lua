@@ -76,6 +76,34 @@ return function(c)
         #zs == 0 and {"inconclusive", "no data"} or v, grid)
   end
 
+  -- e.quantity (tau_dur) rising steadily as Q falls below Q* at e.select.phi:
+  -- each step down in Q among the steady Q below Q* (B_p^el) upward by 2 sigma
+  function R.rises_below_Qstar(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local value, zs, left = value_of(e), {}, {}
+    local f = fit_at("Bp_el", phi)
+    if f then
+      local kept
+      kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
+      local below = {}
+      for _, p in ipairs(kept) do
+        if p.Q < math.abs(f.p.Qstar) then below[#below + 1] = p end
+      end
+      for k = 2, #below do  -- Q ascending: the smaller Q's value the larger
+        zs[#zs + 1] = {where = string.format("Q %g→%g", below[k].Q, below[k - 1].Q),
+                       z = signed_z(value, below[k], below[k - 1], 1)}
+      end
+    end
+    local claim = fill(e.claim, {phi = phi})
+    if #zs == 0 then
+      no_data(e.id, claim, e.paper, string.format("fewer than two steady Q below Q* at φ %g", phi))
+      return
+    end
+    local v, text = judge_signs(zs, "each step down in Q below Q* upward by 2σ", "step")
+    row(e.id, claim, e.paper, string.format("below Q* = %.3g, the change over its error: %s",
+                                            math.abs(f.p.Qstar), text), leaving(v, left), grid)
+  end
+
   -- The rate judged and a decade below agree in e.quantity at every (phi,
   -- Q) with both steady: |z| within Bonferroni's bound for them all at 1%,
   -- as the hard-core rows judge B_p and B_sigma; a combined 2 sigma above
