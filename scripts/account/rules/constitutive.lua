@@ -13,7 +13,7 @@ return function(c)
   local pt, ratio, read_fits, read_point, row = c.pt, c.ratio, c.read_fits, c.read_point, c.row
   local runs, sel, sign_at_each_Q, slope_in_phi = c.runs, c.sel, c.sign_at_each_Q, c.slope_in_phi
   local slow, span_text, steady_only, steady_or = c.slow, c.span_text, c.steady_only, c.steady_or
-  local unsteady, z_of, fill = c.unsteady, c.z_of, c.fill
+  local unsteady, z_of, fill, need_precision = c.unsteady, c.z_of, c.fill, c.need_precision
   local R = {}
   -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
   -- ok, the fit (or why not), and the points at the rate judged
@@ -120,6 +120,29 @@ return function(c)
     end
   end
 
+  -- an exponent of the constitutive fit at the smallest Q above a bound
+  -- the paper sets it apart from (b_eff above the asymptotic 0.4), by 2 sigma;
+  -- below it by 2 sigma: disagree
+  function R.exponent_above(e)
+    local okc, fit, pts = constitutive_at(Qs[1])
+    local claim = fill(e.claim, {Q = Qs[1]})
+    if not okc then
+      no_data(e.id, claim, e.paper,
+              string.format("no constitutive fit (%d points at Q %g): %s", #pts, Qs[1], tostring(fit)))
+      return
+    end
+    local f = fit.mu
+    local v, err = f.p[e.param], f.err[e.param]
+    if math.abs(v - e.value) <= K * err then
+      need_precision(K * err / math.max(math.abs(v - e.value), 1e-300))
+    end
+    row(e.id, claim, e.paper, pm(v, err),
+        steady_or({v - K * err > e.value and "agree" or v + K * err < e.value and "disagree"
+                     or "inconclusive", string.format("above %g by 2σ; below it by 2σ: disagree "
+                     .. "(error scaled by sqrt(χ²/dof))", e.value)}, pts),
+        grid .. " (φ_J = 0.84335 and μ_J = 0.093 fixed; over every I)")
+  end
+
   -- the appendix
   -- delta p / p at the smallest phi, each Q of e.select.Q_max or less
   -- within the paper's range
@@ -212,8 +235,9 @@ return function(c)
 
   -- Claims with no row before issue 37 (§2), each by the rules above.
   -- Q* increases with phi (Sec. III): each step of phi between crossover fits
+  -- (e.quantity: the crossovers of another part, B_p^el's by default)
   function R.Qstar_rises(e)
-    local list, ups, downs, text = fits.Bp_el, 0, {}, {}
+    local list, ups, downs, text = fits[e.quantity or "Bp_el"], 0, {}, {}
     local steps = math.max(#list - 1, 0)
     local kq = steps > 0 and bonferroni_z(steps, true) or K
     for k = 2, #list do

@@ -169,6 +169,26 @@ return function(c)
         grid)
   end
 
+  -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
+  -- 180): the head-on collision the most likely
+  function R.angles_mode(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
+    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
+                                             tag = a.tag ~= "none" and a.tag or nil})
+    if not centres then
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+      return
+    end
+    local best = 1
+    for i = 1, #h do if h[i] > h[best] then best = i end end
+    local at = centres[best]
+    local folded = math.abs(((at + 90) % 180) - 90)  -- the distance from 0 or 180
+    row(e.id, claim, e.paper, string.format("largest bin at %g°", at),
+        steady_or(rule(folded < 20, "largest bin within 20° of 0° (or 180°)"), {pt(phi, Qs[#Qs])}),
+        grid)
+  end
+
   -- beta_eff of e.quantity at the smallest Q above that at the largest, over
   -- the same window (the three largest phi), by 2 sigma and by half the
   -- smaller or more ("substantially"); below it by 2 sigma: disagree

@@ -263,17 +263,19 @@ return function(c)
       no_data(e.id, claim, paper, "fewer than three φ with a crossover fit")
     end
   end
-  -- q of B_sigma^el clearly below the pressure's: at every phi with both
-  -- fits, below by Bonferroni's one-sided z
+  -- q of B_sigma^el clearly below the pressure's (e.against: which part's,
+  -- B_p^el's by default; e.label its name): at every phi with both fits,
+  -- below by Bonferroni's one-sided z
   function R.q_below(e)
+    local against, label = e.against or "Bp_el", e.label or "B_p^el"
     local below, above, n, parts = 0, 0, 0, {}
     for _, f in ipairs(fits.Bs_el) do
-      local g = fit_at("Bp_el", f.phi)
+      local g = fit_at(against, f.phi)
       if g then n = n + 1 end
     end
     local k = n > 0 and bonferroni_z(n, true) or K
     for _, f in ipairs(fits.Bs_el) do
-      local g = fit_at("Bp_el", f.phi)
+      local g = fit_at(against, f.phi)
       if g then
         local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
         if z > k then below = below + 1 elseif z < -k then above = above + 1 end
@@ -281,13 +283,13 @@ return function(c)
       end
     end
     read_fits(fits.Bs_el)
-    read_fits(fits.Bp_el)
+    read_fits(fits[against])
     row(e.id, e.claim, e.paper,
         n > 0 and table.concat(parts, "; ") or "no φ with both fits",
         n == 0 and {"inconclusive", "no data"}
           or {above > 0 and "disagree" or below == n and "agree" or "inconclusive",
-              string.format("below q of B_p^el at every φ by %.2fσ (Bonferroni for %d one-sided "
-                            .. "tests at 1%%); above it by as much at any φ: disagree", k, n)},
+              string.format("below q of %s at every φ by %.2fσ (Bonferroni for %d one-sided "
+                            .. "tests at 1%%); above it by as much at any φ: disagree", label, k, n)},
         grid .. beyond_text)
   end
 
