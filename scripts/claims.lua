@@ -263,7 +263,7 @@ local function judge_signs(zs, each, any)
   local wrong, weak, text = {}, {}, {}
   for _, x in ipairs(zs) do
     if x.z < -kz then wrong[#wrong + 1] = x.where
-    elseif x.z <= K then
+    elseif not (x.z > K) then  -- NaN too: a test that could not be made decides nothing
       weak[#weak + 1] = x.where
       if x.z > 0 then need_precision(K / x.z) end
     end

@@ -93,7 +93,7 @@ return {
    range = {0.6, 1.0}, allowance = 0.1, why = "the paper's one decimal",
    where = "Sec. III A, Fig. 5b",
    words = "for the shear stress B_σ^el, q is noticeable smaller, increasing from roughly 0.6 to 1.0."},
-  {id = "q", rule = "q_below", claim = "q of B_σ^el clearly smaller than q of the pressure's parts",
+  {id = "q", rule = "q_below", claim = "q of B_σ^el clearly smaller than q of B_p^el",
    paper = "0.6-1.0 against 1.1-1.5",
    where = "Sec. III A, Fig. 5b",
    words = "for the shear stress B_σ^el, q is noticeable smaller, increasing from roughly 0.6 to 1.0."},

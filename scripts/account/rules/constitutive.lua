@@ -131,6 +131,7 @@ return function(c)
               string.format("no constitutive fit (%d points at Q %g): %s", #pts, Qs[1], tostring(fit)))
       return
     end
+    for _, p in ipairs(pts) do read_point(p) end  -- the fit is made once: its points read here too
     local f = fit.mu
     local v, err = f.p[e.param], f.err[e.param]
     if math.abs(v - e.value) <= K * err then

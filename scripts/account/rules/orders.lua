@@ -23,30 +23,54 @@ return function(c)
       return e.absolute and math.abs(r) or r, err
     end
   end
+  -- (v2 - v1) / its error, signed by the claim; NaN where either value or
+  -- error is not a finite number, which judge_signs then counts as weak
   local function signed_z(value, lo, hi, sign)
     local v1, e1 = value(lo)
     local v2, e2 = value(hi)
-    return sign * (v2 - v1) / math.sqrt(e1 ^ 2 + e2 ^ 2)
+    local sigma = math.sqrt(e1 ^ 2 + e2 ^ 2)
+    if not (sigma > 0 and sigma < math.huge and v1 - v2 == v1 - v2) then return 0 / 0 end
+    return sign * (v2 - v1) / sigma
   end
 
   -- The order of the curves in Q at every phi (e.sign +1: rising with Q,
-  -- -1: falling): from the smallest to the largest steady Q at each phi,
-  -- the change of the claimed sign by 2 sigma
+  -- -1: falling), where the steady Q reach above 2 Q*(phi) (B_p^el's
+  -- crossover; below Q* the paper has them flat): from the smallest to the
+  -- largest steady Q, the change of the claimed sign by 2 sigma; any step
+  -- between neighbouring steady Q the other way beyond Bonferroni's
+  -- one-sided z over all the steps: disagree
   function R.sign_in_Q(e)
-    local value, zs, all_left = value_of(e), {}, {}
+    local value, zs, steps, all_left, short = value_of(e), {}, {}, {}, {}
     for _, phi in ipairs(phis) do
       local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
       for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      if #kept >= 2 then
+      local f = fit_at("Bp_el", phi)
+      if #kept >= 2 and f and kept[#kept].Q > 2 * math.abs(f.p.Qstar) then
         zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, kept[1].Q, kept[#kept].Q),
                        z = signed_z(value, kept[1], kept[#kept], e.sign)}
+        for k = 2, #kept do
+          steps[#steps + 1] = {where = string.format("φ %g Q %g→%g", phi, kept[k - 1].Q, kept[k].Q),
+                               z = signed_z(value, kept[k - 1], kept[k], e.sign)}
+        end
+      else
+        short[#short + 1] = string.format("%g", phi)
       end
     end
     local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
                                     .. "of the claimed sign by 2σ", "φ")
+    local ks, against = #steps > 0 and bonferroni_z(#steps, true) or K, {}
+    for _, x in ipairs(steps) do
+      if x.z < -ks then against[#against + 1] = string.format("%s (z %+.1f)", x.where, x.z) end
+    end
+    if #against > 0 then v = {"disagree", v[2]} end
+    v[2] = v[2] .. string.format("; a step between neighbouring steady Q the other way beyond %.2fσ "
+                                 .. "(Bonferroni for %d one-sided steps): disagree%s", ks, #steps,
+                                 #against > 0 and "; at " .. table.concat(against, ", ") or "")
+           .. (#short > 0 and "; φ whose steady Q do not reach 2 Q* (or without a crossover fit), "
+                              .. "not judged: " .. table.concat(short, ", ") or "")
     row(e.id, e.claim, e.paper,
         #zs > 0 and "the change over its error, signed by the claim: " .. text
-                or "no φ with two steady Q",
+                or "no φ with steady Q above 2 Q*",
         #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
   end
 
@@ -54,26 +78,34 @@ return function(c)
   -- crossover fit (B_p^el), from its smallest to its largest steady Q above
   -- 2 Q*, upward by 2 sigma
   function R.rises_above_Qstar(e)
-    local value, zs = value_of(e), {}
+    local value, zs, all_left, short = value_of(e), {}, {}, {}
     for _, phi in ipairs(phis) do
       local f = fit_at("Bp_el", phi)
+      local above = {}
       if f then
-        local above = {}
-        for _, p in ipairs((steady_only(sel({phi = phi, rate = slow}, "Q")))) do
+        local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
+        for _, p in ipairs(kept) do
           if p.Q > 2 * math.abs(f.p.Qstar) then above[#above + 1] = p end
         end
-        if #above >= 2 then
-          zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, above[1].Q, above[#above].Q),
-                         z = signed_z(value, above[1], above[#above], 1)}
-        end
+        for _, x in ipairs(left) do all_left[#all_left + 1] = x end
+      end
+      if #above >= 2 then
+        zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, above[1].Q, above[#above].Q),
+                       z = signed_z(value, above[1], above[#above], 1)}
+      else
+        short[#short + 1] = string.format("%g", phi)
       end
     end
     local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
                                     .. "above 2 Q* upward by 2σ", "φ")
+    if #zs < 2 and v[1] == "agree" then v[1] = "inconclusive" end
+    v[2] = v[2] .. "; two φ or more to agree"
+           .. (#short > 0 and "; φ without two steady Q above 2 Q* (or a crossover fit), not "
+                              .. "judged: " .. table.concat(short, ", ") or "")
     row(e.id, e.claim, e.paper,
         #zs > 0 and "the change over its error: " .. text
                 or "no φ with two steady Q above 2 Q*",
-        #zs == 0 and {"inconclusive", "no data"} or v, grid)
+        #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
   end
 
   -- e.quantity (tau_dur) rising steadily as Q falls below Q* at e.select.phi:
@@ -82,19 +114,24 @@ return function(c)
     local phi = analysis.nearest(phis, e.select.phi)
     local value, zs, left = value_of(e), {}, {}
     local f = fit_at("Bp_el", phi)
-    if f then
-      local kept
-      kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
-      local below = {}
-      for _, p in ipairs(kept) do
-        if p.Q < math.abs(f.p.Qstar) then below[#below + 1] = p end
+    local claim = fill(e.claim, {phi = phi})
+    if not f then
+      no_data(e.id, claim, e.paper, string.format("no crossover fit at φ %g", phi))
+      return
+    end
+    do
+      local below, unsteady_below = {}, {}
+      for _, p in ipairs(sel({phi = phi, rate = slow}, "Q")) do
+        if p.Q < math.abs(f.p.Qstar) then
+          if unsteady({p}) then unsteady_below[#unsteady_below + 1] = p else below[#below + 1] = p end
+        end
       end
+      left = select(2, steady_only(unsteady_below))
       for k = 2, #below do  -- Q ascending: the smaller Q's value the larger
         zs[#zs + 1] = {where = string.format("Q %g→%g", below[k].Q, below[k - 1].Q),
                        z = signed_z(value, below[k], below[k - 1], 1)}
       end
     end
-    local claim = fill(e.claim, {phi = phi})
     if #zs == 0 then
       no_data(e.id, claim, e.paper, string.format("fewer than two steady Q below Q* at φ %g", phi))
       return
@@ -132,7 +169,9 @@ return function(c)
       local sigma = math.sqrt(e1 ^ 2 + e2 ^ 2)
       local z, where = (v1 - v2) / sigma, string.format("φ %g Q %g", t[1].phi, t[1].Q)
       if math.abs(z) > math.abs(worst.z) then worst = {z = z, where = where} end
-      if math.abs(z) > k then off[#off + 1] = string.format("%s (z %+.1f)", where, z)
+      if not (sigma > 0 and z == z) then  -- a value or error unknown: it cannot decide
+        loose[#loose + 1] = where
+      elseif math.abs(z) > k then off[#off + 1] = string.format("%s (z %+.1f)", where, z)
       elseif K * sigma > 0.1 * math.abs(v2) then
         loose[#loose + 1] = where
         need_precision(K * sigma / (0.1 * math.abs(v2)))
@@ -144,13 +183,15 @@ return function(c)
                       #off > 0 and "; apart at " .. table.concat(off, ", ") or ""),
         leaving({#off > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
                  string.format("|z| ≤ %.2f at each (Bonferroni for %d tests at 1%%); 2σ ≤ 10%% of "
-                               .. "the value%s", k, #tests, #loose > 0 and "; 2σ above 10% at "
-                               .. #loose .. " of " .. #tests or "")}, left),
+                               .. "the value%s", k, #tests, #loose > 0 and "; 2σ above 10% (or "
+                               .. "unknown) at " .. #loose .. " of " .. #tests or "")}, left),
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end
 
-  -- P(theta) at the smallest Q has its least bin within 20 degrees of 0
-  -- (or 180), as its largest lies within 20 of +-90 (angles_peak)
+  -- P(theta) at the smallest Q has its least bin within 20 degrees of 0:
+  -- over the half of the histogram where contacts break (-90 to 90; they
+  -- begin from 90 to 270, the paper's Fig. 9), as its largest lies within
+  -- 20 of +-90 (angles_peak)
   function R.angles_minimum(e)
     local phi = analysis.nearest(phis, e.select.phi)
     local claim = fill(e.claim, {Q = Qs[1], phi = phi})
@@ -160,13 +201,14 @@ return function(c)
       no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
       return
     end
-    local least = 1
-    for i = 1, #h do if h[i] < h[least] then least = i end end
+    local least
+    for i = 1, #h do
+      if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
+    end
     local at = centres[least]
-    local folded = math.abs(((at + 90) % 180) - 90)  -- the distance from 0 or 180
-    row(e.id, claim, e.paper, string.format("least bin at %g°", at),
-        steady_or(rule(folded < 20, "least bin within 20° of 0° (or 180°)"), {pt(phi, Qs[1])}),
-        grid)
+    row(e.id, claim, e.paper, string.format("least bin of the breaking half at %g°", at),
+        steady_or(rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° "
+                                          .. "of 0°"), {pt(phi, Qs[1])}), grid)
   end
 
   -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
@@ -180,18 +222,27 @@ return function(c)
       no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
       return
     end
-    local best = 1
-    for i = 1, #h do if h[i] > h[best] then best = i end end
-    local at = centres[best]
-    local folded = math.abs(((at + 90) % 180) - 90)  -- the distance from 0 or 180
-    row(e.id, claim, e.paper, string.format("largest bin at %g°", at),
-        steady_or(rule(folded < 20, "largest bin within 20° of 0° (or 180°)"), {pt(phi, Qs[#Qs])}),
+    -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
+    -- symmetry of a |cos| profile), which halves the noise of one bin
+    local sum, n = {}, {}
+    for i = 1, #h do
+      local d = math.floor(10 * math.abs(((centres[i] + 90) % 180) - 90) + 0.5) / 10  -- from 0 or 180
+      sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
+    end
+    local best
+    for d, total in pairs(sum) do
+      if not best or total / n[d] > sum[best] / n[best] then best = d end
+    end
+    row(e.id, claim, e.paper, string.format("largest at %g° from head-on (the four images of a bin "
+                                            .. "averaged)", best),
+        steady_or(rule(best < 20, "largest within 20° of head-on, 0° or 180°"), {pt(phi, Qs[#Qs])}),
         grid)
   end
 
   -- beta_eff of e.quantity at the smallest Q above that at the largest, over
-  -- the same window (the three largest phi), by 2 sigma and by half the
-  -- smaller or more ("substantially"); below it by 2 sigma: disagree
+  -- the same window (the three largest phi): the fall at least half the
+  -- smaller exponent ("substantially") by 2 sigma; below that by 2 sigma:
+  -- disagree; the points fitted steady
   function R.beta_falls(e)
     local q, lo = e.quantity, phis[math.max(1, #phis - 2)]
     local function beta(Q)
@@ -204,17 +255,25 @@ return function(c)
       no_data(e.id, e.claim, e.paper, "no power-law fit over the largest φ at both ends of Q")
       return
     end
-    for _, p in ipairs(analysis.select(points, {rate = slow})) do  -- the points fitted
-      if p.phi >= lo - 1e-9 and (p.Q == Qs[1] or p.Q == Qs[#Qs]) then read_point(p) end
+    local fitted = {}
+    for _, p in ipairs(analysis.select(points, {rate = slow})) do
+      if p.phi >= lo - 1e-9 and (p.Q == Qs[1] or p.Q == Qs[#Qs]) then
+        read_point(p)
+        fitted[#fitted + 1] = p
+      end
     end
     local d, err = b1 - b2, math.sqrt(e1 ^ 2 + e2 ^ 2)
-    if math.abs(d) <= K * err then need_precision(K * err / math.max(math.abs(d), 1e-300)) end
+    local bound = 0.5 * math.min(b1, b2)
+    if math.abs(d - bound) <= K * err then
+      need_precision(K * err / math.max(math.abs(d - bound), 1e-300))
+    end
     row(e.id, e.claim, e.paper,
         string.format("β_eff %s at Q %g, %s at Q %g, over φ ≥ %g: fall %s", pm(b1, e1), Qs[1],
                       pm(b2, e2), Qs[#Qs], lo, pm(d, err)),
-        {(d > K * err and d >= 0.5 * math.min(b1, b2)) and "agree" or d < -K * err and "disagree"
-           or "inconclusive", "the fall above zero by 2σ and half the smaller exponent or more "
-           .. "('substantially'); a rise by 2σ: disagree (errors scaled by sqrt(χ²/dof))"}, grid)
+        steady_or({d - K * err >= bound and "agree" or d + K * err < bound and "disagree"
+                     or "inconclusive", string.format("the fall at least half the smaller exponent "
+                     .. "('substantially'), %.2g, by 2σ; below it by 2σ: disagree (errors scaled "
+                     .. "by sqrt(χ²/dof))", bound)}, fitted), grid)
   end
   return R
 end
