@@ -1,7 +1,8 @@
 -- account/rules/orders.lua — the rules of the claims (account/claims/
 -- orders.lua) that a reading of the paper once more found without a row
 -- (issue 37 §2): how the curves are ordered in Q, the parts' independence
--- of the rate, P(theta)'s minimum, nu_coll above Q*, and beta_eff across Q.
+-- of the rate, P(theta)'s minimum and mode, nu_coll and tau_dur across Q*,
+-- and beta_eff across Q.
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row).
 return function(c)
