@@ -255,7 +255,7 @@ static int docall(lua_State *L, int nargs)
 /* What the command line asks for. */
 typedef struct command {
     bg_run_context run;  /* what it chooses for the whole script: the run context */
-    int quiet, resume, estimate, jobs, shard, shards;
+    int jobs, shard, shards;
     const char *log;     /* --log FILE, or NULL */
     const char *code;    /* -e CODE, or a tool's; NULL: a script */
     const char *script;  /* the chunk's name */
@@ -273,15 +273,15 @@ static int run_options(command *c, int *a)
         const char *opt = argv[*a], *value = *a + 1 < argc ? argv[*a + 1] : NULL;
         char *end, tail;
         if (!strcmp(opt, "--quiet") || !strcmp(opt, "-q")) {
-            c->quiet = 1;
+            c->run.quiet = 1;
         } else if (!strcmp(opt, "--traceback")) {
             show_traceback = 1;
         } else if (!strcmp(opt, "--resume")) {
-            c->resume = 1;
+            c->run.resuming = 1;
         } else if (!strcmp(opt, "--estimate")) {
-            c->estimate = 1;
+            c->run.estimating = 1;
         } else if (!strcmp(opt, "--estimate=count")) {
-            c->estimate = 2;  /* the work counted, not timed: no calibration */
+            c->run.estimating = 2;  /* the work counted, not timed: no calibration */
         } else if (!strcmp(opt, "--thermo") && value) {
             double t = strtod(argv[++*a], &end);
             if (*end || !(t >= 0)) {
@@ -388,7 +388,7 @@ static int report_estimate(lua_State *L, const command *c)
     if (status == LUA_OK) {
         lua_getfield(L, -1, "report");
         lua_pushinteger(L, bg_lua_cores());
-        lua_pushboolean(L, c->estimate == 2);
+        lua_pushboolean(L, c->run.estimating == 2);
         status = lua_pcall(L, 2, 0, -5);
     }
     return status;
@@ -404,7 +404,7 @@ static int pmain(lua_State *L)
     bg_lua_preload(L);
     luaL_requiref(L, "bagnold", luaopen_bagnold, 1);  /* bagnold.resuming and the like: bg_context's */
     lua_pop(L, 1);
-    if (c->estimate) {  /* the listener of their work (bagnold.on_work) */
+    if (c->run.estimating) {  /* the listener of their work (bagnold.on_work) */
         lua_getglobal(L, "require");
         lua_pushliteral(L, "bagnold.estimate");
         lua_call(L, 1, 0);
@@ -424,11 +424,11 @@ static int pmain(lua_State *L)
             lua_pushstring(L, c->argv[k]);
         /* under --estimate the script's own output is its tables of NaN,
          * headers over nothing: only the cost, on stderr, is printed */
-        const int saved = c->estimate ? bg_log_mute_stdout() : -1;
+        const int saved = c->run.estimating ? bg_log_mute_stdout() : -1;
         status = docall(L, c->argc - c->first);
         bg_log_unmute_stdout(saved);
     }
-    if (status == LUA_OK && c->estimate)
+    if (status == LUA_OK && c->run.estimating)
         status = report_estimate(L, c);
     lua_pushinteger(L, status);
     return status == LUA_OK ? 1 : 2;  /* a failure: its message, then its status */
@@ -471,7 +471,7 @@ static void tell_resume(const command *c)
     for (int k = 0; k < c->argc; k++) {
         shell_word(stderr, c->argv[k]);
         fputc(' ', stderr);
-        if (k == 1 && !c->resume)
+        if (k == 1 && !c->run.resuming)
             fputs("--resume ", stderr);
     }
     fputs("\n", stderr);
@@ -486,9 +486,6 @@ int main(int argc, char **argv)
     if (st)
         return st < 0 ? 0 : st;
     /* the run context: what the command line chose for the whole script */
-    c.run.quiet = c.quiet;
-    c.run.resuming = c.resume;
-    c.run.estimating = c.estimate;
     c.run.shard = c.shard - 1;
     c.run.shards = c.shards;
     bg_context = c.run;

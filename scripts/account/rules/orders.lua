@@ -34,79 +34,84 @@ return function(c)
     return sign * (v2 - v1) / sigma
   end
 
-  -- The order of the curves in Q at every phi (e.sign +1: rising with Q,
-  -- -1: falling), where the steady Q reach above 2 Q*(phi) (B_p^el's
-  -- crossover; below Q* the paper has them flat): from the smallest to the
-  -- largest steady Q, the change of the claimed sign by 2 sigma; any step
-  -- between neighbouring steady Q the other way beyond Bonferroni's
-  -- one-sided z over all the steps: disagree
-  function R.sign_in_Q(e)
-    local value, zs, steps, all_left, short = value_of(e), {}, {}, {}, {}
+  -- At each phi with a crossover fit (B_p^el), the points pick(kept, Q*)
+  -- chooses of its steady points (Q ascending): where it chose two or more,
+  -- the change from the first to the last signed by the claim (zs) and
+  -- each step between neighbours (steps); the phi it could not judge
+  -- (short) and the points left out as not steady (left: at the phi with a
+  -- fit, or with every_phi at every phi)
+  local function ends_at_each_phi(value, sign, pick, every_phi)
+    local r = {zs = {}, steps = {}, left = {}, short = {}}
     for _, phi in ipairs(phis) do
-      local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
-      for _, x in ipairs(left) do all_left[#all_left + 1] = x end
       local f = fit_at("Bp_el", phi)
-      if #kept >= 2 and f and kept[#kept].Q > 2 * math.abs(f.p.Qstar) then
-        zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, kept[1].Q, kept[#kept].Q),
-                       z = signed_z(value, kept[1], kept[#kept], e.sign)}
-        for k = 2, #kept do
-          steps[#steps + 1] = {where = string.format("φ %g Q %g→%g", phi, kept[k - 1].Q, kept[k].Q),
-                               z = signed_z(value, kept[k - 1], kept[k], e.sign)}
+      local chosen = {}
+      if f or every_phi then
+        local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
+        if f then chosen = pick(kept, math.abs(f.p.Qstar)) end
+        for _, x in ipairs(left) do r.left[#r.left + 1] = x end
+      end
+      if #chosen >= 2 then
+        r.zs[#r.zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, chosen[1].Q, chosen[#chosen].Q),
+                           z = signed_z(value, chosen[1], chosen[#chosen], sign)}
+        for k = 2, #chosen do
+          r.steps[#r.steps + 1] = {where = string.format("φ %g Q %g→%g", phi, chosen[k - 1].Q,
+                                                         chosen[k].Q),
+                                   z = signed_z(value, chosen[k - 1], chosen[k], sign)}
         end
       else
-        short[#short + 1] = string.format("%g", phi)
+        r.short[#r.short + 1] = string.format("%g", phi)
       end
     end
-    local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
-                                    .. "of the claimed sign by 2σ", "φ")
-    local ks, against = #steps > 0 and bonferroni_z(#steps, true) or K, {}
-    for _, x in ipairs(steps) do
+    return r
+  end
+
+  -- The order of the curves in Q at every phi (e.sign +1: rising with Q,
+  -- -1: falling), where the steady Q reach above 2 Q*(phi) (below Q* the
+  -- paper has them flat): from the smallest to the largest steady Q, the
+  -- change of the claimed sign by 2 sigma; any step between neighbouring
+  -- steady Q the other way beyond Bonferroni's one-sided z over all the
+  -- steps: disagree
+  function R.sign_in_Q(e)
+    local r = ends_at_each_phi(value_of(e), e.sign, function(kept, Qstar)
+      return kept[#kept] and kept[#kept].Q > 2 * Qstar and kept or {}
+    end, true)
+    local v, text = judge_signs(r.zs, "each φ's change from its smallest to its largest steady Q "
+                                      .. "of the claimed sign by 2σ", "φ")
+    local ks, against = #r.steps > 0 and bonferroni_z(#r.steps, true) or K, {}
+    for _, x in ipairs(r.steps) do
       if x.z < -ks then against[#against + 1] = string.format("%s (z %+.1f)", x.where, x.z) end
     end
     if #against > 0 then v = {"disagree", v[2]} end
     v[2] = v[2] .. string.format("; a step between neighbouring steady Q the other way beyond %.2fσ "
-                                 .. "(Bonferroni for %d one-sided steps): disagree%s", ks, #steps,
+                                 .. "(Bonferroni for %d one-sided steps): disagree%s", ks, #r.steps,
                                  #against > 0 and "; at " .. table.concat(against, ", ") or "")
-           .. (#short > 0 and "; φ whose steady Q do not reach 2 Q* (or without a crossover fit), "
-                              .. "not judged: " .. table.concat(short, ", ") or "")
+           .. (#r.short > 0 and "; φ whose steady Q do not reach 2 Q* (or without a crossover fit), "
+                                .. "not judged: " .. table.concat(r.short, ", ") or "")
     row(e.id, e.claim, e.paper,
-        #zs > 0 and "the change over its error, signed by the claim: " .. text
-                or "no φ with steady Q above 2 Q*",
-        #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
+        #r.zs > 0 and "the change over its error, signed by the claim: " .. text
+                  or "no φ with steady Q above 2 Q*",
+        #r.zs == 0 and {"inconclusive", "no data"} or leaving(v, r.left), grid)
   end
 
   -- nu_coll (e.quantity) rising with Q above Q*: at each phi with a
   -- crossover fit (B_p^el), from its smallest to its largest steady Q above
   -- 2 Q*, upward by 2 sigma
   function R.rises_above_Qstar(e)
-    local value, zs, all_left, short = value_of(e), {}, {}, {}
-    for _, phi in ipairs(phis) do
-      local f = fit_at("Bp_el", phi)
+    local r = ends_at_each_phi(value_of(e), 1, function(kept, Qstar)
       local above = {}
-      if f then
-        local kept, left = steady_only(sel({phi = phi, rate = slow}, "Q"))
-        for _, p in ipairs(kept) do
-          if p.Q > 2 * math.abs(f.p.Qstar) then above[#above + 1] = p end
-        end
-        for _, x in ipairs(left) do all_left[#all_left + 1] = x end
-      end
-      if #above >= 2 then
-        zs[#zs + 1] = {where = string.format("φ %g (Q %g→%g)", phi, above[1].Q, above[#above].Q),
-                       z = signed_z(value, above[1], above[#above], 1)}
-      else
-        short[#short + 1] = string.format("%g", phi)
-      end
-    end
-    local v, text = judge_signs(zs, "each φ's change from its smallest to its largest steady Q "
-                                    .. "above 2 Q* upward by 2σ", "φ")
-    if #zs < 2 and v[1] == "agree" then v[1] = "inconclusive" end
+      for _, p in ipairs(kept) do if p.Q > 2 * Qstar then above[#above + 1] = p end end
+      return above
+    end)
+    local v, text = judge_signs(r.zs, "each φ's change from its smallest to its largest steady Q "
+                                      .. "above 2 Q* upward by 2σ", "φ")
+    if #r.zs < 2 and v[1] == "agree" then v[1] = "inconclusive" end
     v[2] = v[2] .. "; two φ or more to agree"
-           .. (#short > 0 and "; φ without two steady Q above 2 Q* (or a crossover fit), not "
-                              .. "judged: " .. table.concat(short, ", ") or "")
+           .. (#r.short > 0 and "; φ without two steady Q above 2 Q* (or a crossover fit), not "
+                                .. "judged: " .. table.concat(r.short, ", ") or "")
     row(e.id, e.claim, e.paper,
-        #zs > 0 and "the change over its error: " .. text
-                or "no φ with two steady Q above 2 Q*",
-        #zs == 0 and {"inconclusive", "no data"} or leaving(v, all_left), grid)
+        #r.zs > 0 and "the change over its error: " .. text
+                  or "no φ with two steady Q above 2 Q*",
+        #r.zs == 0 and {"inconclusive", "no data"} or leaving(v, r.left), grid)
   end
 
   -- e.quantity (tau_dur) rising steadily as Q falls below Q* at e.select.phi:
