@@ -89,8 +89,9 @@ function M.price(rows, o)
         what = "steady runs: another window as long, at the points not steady"
         for _, p in ipairs(unsteady_pts) do add(p, measured_of(p)) end
       elseif n.factor > FAR then
-        what = string.format("errors %.0f× smaller: beyond reach (%.0f× the strain)", n.factor,
-                             n.factor ^ 2)
+        local function times(x) return string.format(x < 1e6 and "%.0f" or "%.2g", x) end
+        what = string.format("errors %s× smaller: beyond reach (%s× the strain)", times(n.factor),
+                             times(n.factor ^ 2))
       elseif n.factor > 1 and #judged > 0 then
         what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
         for _, p in ipairs(judged) do

@@ -305,7 +305,7 @@ return function(c)
       if d - k * x.err > limit then over[#over + 1] = x.where
       elseif d + k * x.err > limit then
         loose[#loose + 1] = x.where
-        need_precision(k * x.err / math.max(limit - d, 1e-300))
+        need_precision(k * x.err / math.max(math.abs(limit - d), 1e-300))
       end
     end
     words = string.format("%s, by %.2fσ (Bonferroni for %d at 1%%)", words, k, #items)
