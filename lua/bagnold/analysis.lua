@@ -364,24 +364,25 @@ end
 -- The mean histogram of collision angles over the runs of one point
 -- (match: phi, Q, rate, and tag and model as select takes them: nil for
 -- the untagged grid of the paper's model): its bins' centres and
--- densities, or nil where no run holds one.
+-- densities, and each run's densities (for their scatter), or nil where no
+-- run holds one.
 function M.theta(runs, match)
-  local sum, n, edges = {}, 0, nil
+  local sum, each, edges = {}, {}, nil
   for _, r in ipairs(runs) do
     local m = r.measurement or r
     if r.tag == match.tag and points_lib.model_of(r) == (match.model or "") and m.theta
        and close(r.phi, match.phi) and close(r.Q, match.Q)
        and close(r.rate, match.rate) then
-      n, edges = n + 1, m.theta.edges
+      edges, each[#each + 1] = m.theta.edges, m.theta.density
       for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end
     end
   end
-  if n == 0 then return nil end
+  if #each == 0 then return nil end
   local centres = {}
   for i = 1, #sum do
-    centres[i], sum[i] = 0.5 * (edges[i] + edges[i + 1]), sum[i] / n
+    centres[i], sum[i] = 0.5 * (edges[i] + edges[i + 1]), sum[i] / #each
   end
-  return centres, sum
+  return centres, sum, each
 end
 
 function M.abs_cos(centres, density)

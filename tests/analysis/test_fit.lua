@@ -136,9 +136,11 @@ do
   end
   local runs = {run(nil, "CD_n", 1), run(nil, "CD_n", 3), run("paper-rates", "CD_n", 10),
                 run(nil, "CD_t", 100)}
-  local x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4})
+  local x, y, each = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4})
   check.ok(x and x[1] == 45 and x[2] == 135 and y[1] == 2 and y[2] == 4,
            "theta: the untagged paper-model runs' mean, " .. tostring(y and y[1]))
+  check.ok(each and #each == 2 and each[1][1] == 1 and each[2][2] == 6,
+           "theta: each run's densities beside the mean")
   x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, tag = "paper-rates"})
   check.ok(y and y[1] == 10, "theta: the tagged sweep's run alone")
   x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, model = "CDt"})

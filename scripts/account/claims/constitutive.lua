@@ -100,7 +100,7 @@ return {
    paper = "grows with φ",
    where = "Sec. III C",
    words = "The number of such mutually contacted particles is found to grow as the density φ increases."},
-  {id = "I", rule = "peel_off",
+  {id = "I", rule = "peel_off", quantity = "mu", label = "μ", side = "below", at = "I",
    claim = "μ of each Q follows a common curve near jamming and peels off at an I*(Q) that "
            .. "falls as Q rises (Figs. 8, 15)", paper = "I* falls as Q rises",
    where = "Sec. III D, Fig. 15 (cf. Sec. III B, Fig. 8)",

@@ -56,29 +56,47 @@ return function(c)
         grid)
   end
 
-  -- Figs. 5, 6 and 8: the smallest Q overlap at every phi
+  -- Figs. 6 and 8: "the several smallest values of Q" overlap at every phi.
+  -- They are read as the Q at which every pair's collision is completely
+  -- inelastic (e = 0, below Q_d = 0.564; the paper's 0.1, 0.2, 0.5), or
+  -- the two smallest where fewer than two are; each is tested against the
+  -- smallest at every phi.
+  local function perfectly_inelastic(Q)
+    for _, pair in ipairs{"ss", "sb", "bb"} do
+      if bagnold.collide{pair = pair, Q = Q}.e_exact ~= 0 then return false end
+    end
+    return true
+  end
   function R.overlap_smallest_Q(e)
     local q = e.quantity
+    local low = {}
+    for _, Q in ipairs(Qs) do if perfectly_inelastic(Q) then low[#low + 1] = Q end end
+    if #low < 2 then low = {Qs[1], Qs[2]} end
     local zs, left = {}, {}
     for _, phi in ipairs(phis) do
-      local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[2])
-      if p1 and p2 then
-        if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g", phi)
-        else zs[#zs + 1] = {phi, z_of(p1, p2, q)} end
+      local p1 = pt(phi, low[1])
+      for k = 2, #low do
+        local p2 = pt(phi, low[k])
+        if p1 and p2 then
+          if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", phi, low[k])
+          else zs[#zs + 1] = {string.format("φ %g Q %g", phi, low[k]), z_of(p1, p2, q)} end
+        end
       end
     end
     local n, off = #zs, {}
     local zmax = n > 0 and bonferroni_z(n) or 0
     for _, x in ipairs(zs) do
-      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("φ %g (z = %+.1f)", x[1], x[2]) end
+      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("%s (z = %+.1f)", x[1], x[2]) end
     end
-    row(e.id, fill(e.claim, {quantity = q, Q1 = Qs[1], Q2 = Qs[2] and string.format("%g", Qs[2]) or "none"}),
-        e.paper,
-        n == 0 and "no φ with both steady" or #off == 0 and string.format("within %.2fσ at all %d φ", zmax, n)
-                   or string.format("apart by more than %.2fσ at %d of %d φ: %s", zmax, #off, n,
+    local listed = {}
+    for k, Q in ipairs(low) do listed[k] = string.format("%g", Q) end
+    row(e.id, fill(e.claim, {quantity = q, Qs = table.concat(listed, ", ")}), e.paper,
+        n == 0 and "no φ with two steady" or #off == 0 and string.format("within %.2fσ in all %d tests", zmax, n)
+                   or string.format("apart by more than %.2fσ in %d of %d tests: %s", zmax, #off, n,
                                     table.concat(off, ", ")),
         n == 0 and {"inconclusive", "no data"}
-          or leaving(rule(#off == 0, bonferroni_words(n) .. ", at every φ"), left), grid)
+          or leaving(rule(#off == 0, bonferroni_words(n) .. ", each Q against the smallest at every φ"),
+                     left), grid)
   end
   -- the curves of all Q close in on a common one as phi -> phi_J
   function R.common_curve(e) common_curve(e.id, e.quantity, e.label, e.claim) end

@@ -416,46 +416,64 @@ return function(c)
                     "the slope above zero by 2σ; below zero by 2σ: disagree"}
                or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
   end
-  -- mu of each Q joins the smallest Q's curve near jamming and peels off
-  -- below it at phi*(Q), I*(Q) (Figs. 8, 15: I* falls as Q rises). Compared
-  -- at the same phi, point by point, so that no curve is interpolated:
-  -- from the largest phi down, a Q has joined while its mu is within 2 sigma
-  -- of the smallest Q's, and peels off at the first phi where it is below
-  -- by 2 sigma; I* is its I there.
+  -- Each Q's curve joins the smallest Q's near jamming and peels off at
+  -- phi*(Q), compared at the same phi, point by point, so that no curve is
+  -- interpolated: from the largest phi down, a Q has joined while its
+  -- e.quantity is within 2 sigma of the smallest Q's, and peels off at the
+  -- first phi where it departs by 2 sigma on the side e.side names ("below":
+  -- mu, Figs. 8 and 15; "above": B_p, B_sigma, Fig. 6). e.at = "I" judges
+  -- I* there, which should fall as Q rises; "phi" judges phi*, which should
+  -- rise. A Q that never peels off within the grid has its star beyond the
+  -- grid's small-I end, one off already at the largest phi beyond its other
+  -- end; equal steps (the grid's phi) are ties.
   function R.peel_off(e)
-    local stars, text, never = {}, {}, {}
+    local q, sign = e.quantity, e.side == "below" and -1 or 1
+    local by_I = e.at == "I"
+    local order, text, never, already = {}, {}, {}, {}  -- order[k].at rises with Q where the claim holds
     for k = 2, #Qs do
-      local joined, star = false, nil
+      local joined, star, seen = false, nil, false
       for j = #phis, 1, -1 do
         local p, b0 = pt(phis[j], Qs[k]), pt(phis[j], Qs[1])
         if p and b0 and not unsteady({p, b0}) then
-          local z = z_of(p, b0, "mu")
-          if z < -K then
+          seen = true
+          if sign * z_of(p, b0, q) > K then
             if joined then star = p end
             break
           end
           joined = true
         end
       end
+      local Q = string.format("%g", Qs[k])
       if star then
-        stars[#stars + 1] = {Q = Qs[k], I = star.I, phi = star.phi}
-        text[#text + 1] = string.format("Q %g: φ* %g, I* %.2g", Qs[k], star.phi, star.I)
-      elseif not joined then never[#never + 1] = string.format("%g", Qs[k]) end
+        order[#order + 1] = {Q = Q, at = by_I and -star.I or star.phi}
+        text[#text + 1] = by_I and string.format("Q %s: φ* %g, I* %.2g", Q, star.phi, star.I)
+                          or string.format("Q %s: φ* %g", Q, star.phi)
+      elseif joined then order[#order + 1] = {Q = Q, at = -math.huge}; never[#never + 1] = Q
+      elseif seen then order[#order + 1] = {Q = Q, at = math.huge}; already[#already + 1] = Q end
     end
-    local falls, rises = 0, {}
-    for k = 2, #stars do
-      if stars[k].I < stars[k - 1].I then falls = falls + 1
-      elseif stars[k].I > stars[k - 1].I then rises[#rises + 1] = string.format("Q %g", stars[k].Q) end
+    local with, against = 0, {}
+    for k = 2, #order do
+      if order[k].at > order[k - 1].at then with = with + 1
+      elseif order[k].at < order[k - 1].at then against[#against + 1] = "Q " .. order[k].Q end
     end
-    row(e.id, e.claim, e.paper,
-        (#stars > 0 and "where μ first lies below the smallest Q's by 2σ, from the largest φ down: "
-                        .. table.concat(text, ", ") or "no Q joins and then leaves")
-          .. (#never > 0 and "; below it already at the largest φ: Q " .. table.concat(never, ", ") or ""),
-        #stars < 3 and {"inconclusive", "fewer than three Q with an I*"}
-          or {#rises == 0 and falls >= 1 and "agree" or #rises > falls and "disagree" or "inconclusive",
-              "I* at no larger Q above the one before (the grid's φ, so equal steps are ties); "
-                .. "more rises than falls: disagree"
-                .. (#rises > 0 and "; rises at " .. table.concat(rises, ", ") or "")}, grid)
+    local star = by_I and "I*" or "φ*"
+    local ours = {}
+    if #text > 0 then
+      ours[1] = string.format("where %s first lies %s the smallest Q's by 2σ, from the largest φ down: %s",
+                              e.label, e.side, table.concat(text, ", "))
+    end
+    if #never > 0 then ours[#ours + 1] = "joined at every steady φ: Q " .. table.concat(never, ", ") end
+    if #already > 0 then
+      ours[#ours + 1] = string.format("%s it already at the largest φ: Q %s", e.side, table.concat(already, ", "))
+    end
+    row(e.id, e.claim, e.paper, #ours > 0 and table.concat(ours, "; ") or "no data",
+        (#order < 3 or #text == 0) and {"inconclusive", "fewer than three Q in order, or none with a " .. star}
+          or {#against == 0 and with >= 1 and "agree" or #against > with and "disagree" or "inconclusive",
+              string.format("%s, in order of Q (a Q joined everywhere first, one off at the largest φ "
+                            .. "last), at no larger Q %s the one before, and at one at least %s it (equal "
+                            .. "steps of the grid's φ are ties); more steps the other way: disagree",
+                            star, by_I and "above" or "below", by_I and "below" or "above")
+                .. (#against > 0 and "; the other way at " .. table.concat(against, ", ") or "")}, grid)
   end
   return R
 end

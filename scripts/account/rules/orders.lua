@@ -217,6 +217,68 @@ return function(c)
                                           .. "of 0°"), {pt(phi, Qs[1])}), grid)
   end
 
+  -- The tangential share of P(theta) rising as Q falls at e.select.phi
+  -- (Fig. 10b-e between its two limits): the share of contacts made or
+  -- broken more than 60 degrees from head-on (|cos theta| < 1/2; 13.4% for
+  -- |cos theta|, a third for a flat P), each run's, their mean and its
+  -- error from the runs' scatter, at each steady Q. From the largest Q to
+  -- the smallest it rises by 2 sigma; a step between neighbouring Q the
+  -- other way beyond Bonferroni's one-sided z: disagree.
+  local function tangential_share(centres, density)
+    local part, all = 0, 0
+    for i, d in ipairs(density) do
+      all = all + d
+      if math.abs(((centres[i] + 90) % 180) - 90) > 60 then part = part + d end
+    end
+    return part / all
+  end
+  function R.tangential_share(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {phi = phi})
+    local shares, left, text = {}, {}, {}
+    for _, Q in ipairs(Qs) do
+      local p = pt(phi, Q)
+      local centres, _, each = analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
+                                                     tag = a.tag ~= "none" and a.tag or nil})
+      if p and unsteady({p}) then left[#left + 1] = string.format("φ %g Q %g", phi, Q)
+      elseif p and centres and #each >= 2 then
+        local sum, sum2 = 0, 0
+        for _, d in ipairs(each) do
+          local s = tangential_share(centres, d)
+          sum, sum2 = sum + s, sum2 + s * s
+        end
+        local n = #each
+        local mean = sum / n
+        local err = math.sqrt(math.max(sum2 / n - mean * mean, 0) * n / (n - 1) / n)
+        shares[#shares + 1] = {Q = Q, v = mean, e = err}
+        text[#text + 1] = string.format("Q %g: %s", Q, pm(100 * mean, 100 * err))
+      end
+    end
+    if #shares < 3 then
+      no_data(e.id, claim, e.paper, string.format("fewer than three steady Q with angle histograms of "
+                                                  .. "two runs or more at φ %g", phi))
+      return
+    end
+    local function z(lo, hi) return (lo.v - hi.v) / math.sqrt(lo.e ^ 2 + hi.e ^ 2) end
+    local ends = z(shares[1], shares[#shares])
+    local ks, against = bonferroni_z(#shares - 1, true), {}
+    for k = 2, #shares do
+      local zk = z(shares[k - 1], shares[k])
+      if zk < -ks then
+        against[#against + 1] = string.format("Q %g→%g (z %+.1f)", shares[k - 1].Q, shares[k].Q, zk)
+      end
+    end
+    row(e.id, claim, e.paper,
+        "the share more than 60° from head-on, %: " .. table.concat(text, ", ")
+          .. string.format("; Q %g over Q %g: z %+.1f", shares[1].Q, shares[#shares].Q, ends),
+        leaving({#against > 0 and "disagree" or ends > K and "agree" or "inconclusive",
+                 string.format("the smallest steady Q's share above the largest's by 2σ (errors: the "
+                               .. "runs' scatter); a step between neighbouring Q the other way beyond "
+                               .. "%.2fσ (Bonferroni for %d one-sided steps): disagree%s", ks,
+                               #shares - 1, #against > 0 and "; at " .. table.concat(against, ", ") or "")},
+                left), grid)
+  end
+
   -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
   -- 180): the head-on collision the most likely
   function R.angles_mode(e)
