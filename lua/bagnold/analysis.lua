@@ -241,15 +241,20 @@ function M.power_law(points, quantity, o)
                      start = {c = y[1] * (phiJ - x[1]) ^ beta0, beta = beta0}}
 end
 
--- phi = phiJ - c I^a and mu = muJ + c I^b over the points at one Q. The
--- error of I enters as an effective variance: err_y^2 + (dy/dI err_I)^2,
--- the slope from a first pass.
+-- phi = phiJ - c I^a and mu = muJ + c I^b over the points at one Q (o.least:
+-- only that many of least I). The error of I enters as an effective
+-- variance: err_y^2 + (dy/dI err_I)^2, the slope from a first pass.
+-- a_eff, the slope of ln(phi_J - phi) in ln I as I -> 0 (the reference's
+-- Fig. 14b), is fitted over the a_window points of least I at its Q (as
+-- beta_eff takes the phi nearest jamming), not over the whole range, where
+-- the form misfits: the account's rows and the figure phiJ_I alike.
+M.a_window = 5
 function M.constitutive(points, o)
   o = o or {}
   local pts = M.select(points, sweep_of(o, {Q = o.Q}), "I")
   local I, phi, mu, eI, emu = {}, {}, {}, {}, {}
   for _, p in ipairs(pts) do
-    if known(p, "I") and known(p, "mu") then
+    if known(p, "I") and known(p, "mu") and #I < (o.least or math.huge) then
       I[#I + 1], phi[#phi + 1], mu[#mu + 1] = p.I, p.phi, p.mu
       eI[#eI + 1], emu[#emu + 1] = p.err.I, p.err.mu
     end

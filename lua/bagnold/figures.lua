@@ -323,15 +323,29 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
       if #pts >= 4 then
         local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ,
                                                            muJ = analysis.muJ})
-        if ok then
+        -- a_eff as the account fits it: over the points of least I, drawn there
+        local ok_a, small = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ,
+                                                               muJ = analysis.muJ,
+                                                               least = analysis.a_window})
+        if ok_a and #pts >= analysis.a_window then
+          local Ia = pts[analysis.a_window].I
           local line = {x = {}, y = {}, lines = true, color = -1, dt = k == 1 and 1 or 2,
-                        label = string.format("a_{eff} = %.2f, Q = %s", fit.phi.p.a, fmt(Q))}
+                        label = string.format("a_{eff} = %.2f ± %.2f (%d least I), Q = %s",
+                                              small.phi.p.a, small.phi.err.a, analysis.a_window,
+                                              fmt(Q))}
           for i = 0, 40 do
-            local I = I1 * (I2 / I1) ^ (i / 40)
+            local I = I1 * (Ia / I1) ^ (i / 40)
             line.x[#line.x + 1] = I
-            line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", fit.phi.p, I)
+            line.y[#line.y + 1] = analysis.phiJ - bagnold.fit_eval("phi_of_I", small.phi.p, I)
           end
           gap[#gap + 1] = line
+        else
+          notes[#notes + 1] = string.format("phiJ_I: no a_eff fit at Q = %s: %s", fmt(Q),
+                                            ok_a and string.format("it needs %d points, and has %d",
+                                                                   analysis.a_window, #pts)
+                                                 or why_not(small))
+        end
+        if ok then
           if k == 1 then
             mu_line = curve("mu_of_I", fit.mu.p, I1, I2, string.format(
               "fit: b_{eff} = %.2f ± %.2f", fit.mu.p.b, fit.mu.err.b), -1)

@@ -26,7 +26,7 @@ done
 # noise; the committed campaign's do, and there it is drawn
 grep -q "^note: qstar_phi, q_phi: skipped, needs crossover fits" "$work/notes.txt" \
   || [ -s "$work/fig/qstar_phi.png" ] || fail "qstar_phi: neither drawn nor a note why not"
-"$bagnold" plot "$here/../../data/paper" qstar_phi q_phi --tag paper-rates -o "$work/paper" \
+"$bagnold" plot "$here/../../data/paper" qstar_phi q_phi phiJ_I --tag paper-rates -o "$work/paper" \
   > /dev/null 2>&1 || fail "qstar_phi from data/paper"
 for f in qstar_phi q_phi; do
   [ -s "$work/paper/$f.png" ] || fail "$f is not drawn from data/paper's located fits"
@@ -42,6 +42,14 @@ awk -v a="$account" -v l="$legend" 'BEGIN {
   split(a, x, "±"); split(l, y, "±");
   exit !(x[1] != "" && y[1] != "" && (x[1] - y[1])^2 < 1e-4 && (x[2] - y[2])^2 < 1e-4) }' \
   || fail "qstar_phi's legend says x = $legend, the account $account"
+# and a_eff at the largest Q, fitted over the points of least I in both
+account=$(grep "^| a_eff at Q = 500 |" "$work/account.md" | cut -d'|' -f5 | sed 's/ //g')
+legend=$(grep -o "<title>aeff = [0-9.]* ± [0-9.]* ([0-9]* least I), Q = 500" "$work/paper/phiJ_I.svg" \
+         | sed 's/.*aeff = //; s/ (.*//; s/ //g')
+awk -v a="$account" -v l="$legend" 'BEGIN {
+  split(a, x, "±"); split(l, y, "±");
+  exit !(x[1] != "" && y[1] != "" && (x[1] - y[1])^2 < 1e-4 && (x[2] - y[2])^2 < 1e-4) }' \
+  || fail "phiJ_I's legend says a_eff = $legend at Q 500, the account $account"
 for f in $names; do
   [ "$f" = G_gamma0 ] && continue  # oscillatory runs' (tests/lua/test_oscillate.lua draws it)
   case $f in qstar_phi|q_phi) [ -s "$work/fig/$f.png" ] || continue ;; esac  # above

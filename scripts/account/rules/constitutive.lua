@@ -27,18 +27,17 @@ return function(c)
     return table.unpack(constitutive[Q])
   end
 
-  -- a_eff is the slope of ln(phi_J - phi) in ln I as I -> 0 (Fig. 14b): the
-  -- fit over the smallest-I window, the A_WINDOW points of least I at that Q
-  -- (as beta_eff takes the largest phi), not over the whole range, where
-  -- the form misfits (chi2/dof 21-31 on the paper-rates grid)
-  local A_WINDOW = 5
+  -- a_eff over the analysis.a_window points of least I at that Q (see
+  -- there; chi2/dof 21-31 over the whole range on the paper-rates grid)
+  local A_WINDOW = analysis.a_window
   local windowed = {}
   local function constitutive_small(Q)
     if not windowed[Q] then
       local all = sel({Q = Q, rate = slow}, "I")
       local pts = {}
       for k = 1, math.min(A_WINDOW, #all) do pts[k] = all[k] end
-      local ok, fit = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ, muJ = analysis.muJ})
+      local ok, fit = pcall(analysis.constitutive, all, {phiJ = analysis.phiJ, muJ = analysis.muJ,
+                                                         least = A_WINDOW})
       if ok and #pts < A_WINDOW then ok, fit = false, "fewer than " .. A_WINDOW .. " points" end
       windowed[Q] = {ok, fit, pts}
     end
