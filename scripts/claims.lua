@@ -307,7 +307,7 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   read_fits = read_fits, read_point = read_point, reading = reading, row = row, rows = rows,
   rule = rule, runs = runs, sel = sel, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
-  judge_signs = judge_signs,
+  judge_signs = judge_signs, erfc = judges.erfc, t_quantile = judges.t_quantile,
   unsteady = unsteady, within = within, z_of = z_of}
 local TOPICS = require "account.topics"
 local rules, entries = {}, {}

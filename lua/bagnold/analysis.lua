@@ -368,26 +368,30 @@ end
 
 -- The mean histogram of collision angles over the runs of one point
 -- (match: phi, Q, rate, and tag and model as select takes them: nil for
--- the untagged grid of the paper's model): its bins' centres and
--- densities, and each run's densities (for their scatter), or nil where no
--- run holds one.
+-- the untagged grid of the paper's model), of the runs the point stands on
+-- (points.kept): its bins' centres and densities, each run's densities
+-- (for their scatter), and the bins' edges; or nil where no run holds one.
 function M.theta(runs, match)
-  local sum, each, edges = {}, {}, nil
+  local group = {}
   for _, r in ipairs(runs) do
     local m = r.measurement or r
     if r.tag == match.tag and points_lib.model_of(r) == (match.model or "") and m.theta
        and close(r.phi, match.phi) and close(r.Q, match.Q)
        and close(r.rate, match.rate) then
-      edges, each[#each + 1] = m.theta.edges, m.theta.density
-      for i, d in ipairs(m.theta.density) do sum[i] = (sum[i] or 0) + d end
+      group[#group + 1] = {measurement = m}
     end
   end
-  if #each == 0 then return nil end
+  if #group == 0 then return nil end
+  local sum, per_run, edges = {}, {}, nil
+  for _, r in ipairs(points_lib.kept(group)) do
+    edges, per_run[#per_run + 1] = r.measurement.theta.edges, r.measurement.theta.density
+    for i, d in ipairs(r.measurement.theta.density) do sum[i] = (sum[i] or 0) + d end
+  end
   local centres = {}
   for i = 1, #sum do
-    centres[i], sum[i] = 0.5 * (edges[i] + edges[i + 1]), sum[i] / #each
+    centres[i], sum[i] = 0.5 * (edges[i] + edges[i + 1]), sum[i] / #per_run
   end
-  return centres, sum, each
+  return centres, sum, per_run, edges
 end
 
 function M.abs_cos(centres, density)

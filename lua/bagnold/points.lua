@@ -23,6 +23,7 @@
 --   chi2_99(k)           the 99% interval (lo, hi) of chi^2(k)/k (Wilson and Hilferty's cube,
 --                        within 0.5% of the exact for k >= 10, 2% at k = 2)
 --   combine(records)     one point from the records of its runs
+--   kept(records)        the runs of one point that it stands on, by the rule above
 --   model_of(o)          the model of a sweep or record, as run names and points say it:
 --                        "" for the paper's (CD_n, inertial), "CDt", "RD0", "RD0_overdamped",
 --                        with friction "mu0.5" ("CDt_mu0.5", "mu0.5_kt0.5" for kt other than 1/3),
@@ -200,6 +201,17 @@ function M.combine(records)
   return point
 end
 
+-- The runs a point stands on, of the records of its runs (each with its
+-- measurement): the steady ones where two or more are, else every one.
+function M.kept(group)
+  local steady, kept = 0, {}
+  for _, r in ipairs(group) do steady = steady + (r.measurement.steady == true and 1 or 0) end
+  for _, r in ipairs(group) do
+    if steady < 2 or r.measurement.steady ~= false then kept[#kept + 1] = r end
+  end
+  return kept
+end
+
 -- Records (each with phi or pressure, Q, rate and a measurement, or a
 -- store's records themselves) grouped by (phi or pressure, Q, rate, dt,
 -- tag, model, N, alpha, ratio, mixture) in order of appearance, combined.
@@ -229,11 +241,7 @@ function M.of(runs)
     table.insert(by_key[key], r)
   end
   for i, group in ipairs(points) do
-    local steady, kept = 0, {}
-    for _, r in ipairs(group) do steady = steady + (r.measurement.steady == true and 1 or 0) end
-    for _, r in ipairs(group) do
-      if steady < 2 or r.measurement.steady ~= false then kept[#kept + 1] = r end
-    end
+    local kept = M.kept(group)
     points[i] = M.combine(kept)
     points[i].left_out = #group - #kept
   end

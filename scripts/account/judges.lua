@@ -36,6 +36,53 @@ end
 -- the normal quantiles 2.5758 (two-sided 1%) and 3.1888 (7 tests), as tables give them
 assert(math.abs(bonferroni_z(1) - 2.5758) < 2e-4 and math.abs(bonferroni_z(7) - 3.1888) < 2e-4
        and math.abs(bonferroni_z(1, true) - 2.3263) < 2e-4, "bonferroni_z is off")
+-- Student's t: the one-sided tail P(T > t) for dof degrees of freedom (any
+-- positive real, Welch's), through the regularized incomplete beta
+-- function (its continued fraction, Lentz's method; Numerical Recipes
+-- 6.4), and the t beyond which that tail is `tail`, by bisection. For a
+-- mean of a few runs whose only error is their scatter.
+local function log_gamma(x)  -- Lanczos, g = 7, 9 terms: relative error below 1e-13 for x > 0
+  local c = {0.99999999999980993, 676.5203681218851, -1259.1392167224028, 771.32342877765313,
+             -176.61502916214059, 12.507343278686905, -0.13857109526572012,
+             9.9843695780195716e-6, 1.5056327351493116e-7}
+  x = x - 1
+  local sum, t = c[1], x + 7.5
+  for i = 2, 9 do sum = sum + c[i] / (x + i - 1) end
+  return 0.5 * math.log(2 * math.pi) + (x + 0.5) * math.log(t) - t + math.log(sum)
+end
+local function incomplete_beta(a, b, x)
+  if x <= 0 then return 0 elseif x >= 1 then return 1 end
+  if x > (a + 1) / (a + b + 2) then return 1 - incomplete_beta(b, a, 1 - x) end
+  local front = math.exp(log_gamma(a + b) - log_gamma(a) - log_gamma(b) + a * math.log(x)
+                         + b * math.log(1 - x)) / a
+  local tiny, f, c, d = 1e-300, 1, 1, 0
+  for i = 0, 300 do
+    local m = i // 2
+    local num
+    if i == 0 then num = 1
+    elseif i % 2 == 0 then num = m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
+    else num = -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1)) end
+    d = 1 + num * d
+    d = 1 / (math.abs(d) < tiny and tiny or d)
+    c = 1 + num / c
+    if math.abs(c) < tiny then c = tiny end
+    f = f * c * d
+    if math.abs(1 - c * d) < 1e-14 then return front * (f - 1) end
+  end
+  return front * (f - 1)
+end
+local function t_tail(t, dof) return 0.5 * incomplete_beta(dof / 2, 0.5, dof / (dof + t * t)) end
+local function t_quantile(tail, dof)
+  local lo, hi = 0, 1e6
+  for _ = 1, 200 do
+    local mid = (lo + hi) / 2
+    if t_tail(mid, dof) > tail then lo = mid else hi = mid end
+  end
+  return lo
+end
+-- as tables give them: 12.706 (1 dof), 4.303 (2) at 2.5%, 3.169 (10) at 0.5%
+assert(math.abs(t_quantile(0.025, 1) - 12.706) < 2e-3 and math.abs(t_quantile(0.025, 2) - 4.3027) < 2e-4
+       and math.abs(t_quantile(0.005, 10) - 3.1693) < 2e-4, "t_quantile is off")
 local function bonferroni_words(n, one_sided)
   return string.format("|z| ≤ %.2f, Bonferroni for %d %stests at 1%%", bonferroni_z(n, one_sided),
                        n, one_sided and "one-sided " or "")
@@ -105,5 +152,6 @@ end
 local function rule(ok, words) return {ok and "agree" or "disagree", words} end
 
 return {K = K, pm = pm, within = within, ratio = ratio, erfc = erfc, bonferroni_z = bonferroni_z,
+        t_quantile = t_quantile,
         bonferroni_words = bonferroni_words, g2 = g2, judge = judge, judge_range = judge_range,
         slope = slope, rule = rule}

@@ -146,6 +146,11 @@ do
   x, y = analysis.theta(runs, {phi = 0.8, Q = 1, rate = 1e-4, model = "CDt"})
   check.ok(y and y[1] == 100, "theta: the other model's run alone")
   check.ok(analysis.theta(runs, {phi = 0.7, Q = 1, rate = 1e-4}) == nil, "theta: nil where none")
+  -- the runs the point stands on: the steady ones where two or more are
+  local settled = {run(nil, "CD_n", 1), run(nil, "CD_n", 3), run(nil, "CD_n", 100)}
+  settled[1].steady, settled[2].steady, settled[3].steady = true, true, false
+  x, y, each = analysis.theta(settled, {phi = 0.8, Q = 1, rate = 1e-4})
+  check.ok(y and y[1] == 2 and #each == 2, "theta: a point's unsteady run left out, as points.of leaves it")
   local pts = {{phi = 0.8, Q = 1, rate = 1e-4}, {phi = 0.8, Q = 50, rate = 1e-4},
                {phi = 0.7, Q = 500, rate = 1e-4}}
   local function crossing(Qstar, err)

@@ -7,13 +7,13 @@
 -- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, beyond_text = c.K, c.Qs, c.a, c.analysis, c.beyond_text
-  local bonferroni_z, common_curve, fit_at = c.bonferroni_z, c.common_curve, c.fit_at
-  local fits, grid, judge, judge_range = c.fits, c.grid, c.judge, c.judge_range
-  local leaving, negligible, no_data, phis, pm = c.leaving, c.negligible, c.no_data, c.phis, c.pm
-  local pt, ratio, read_fits, read_point, row = c.pt, c.ratio, c.read_fits, c.read_point, c.row
-  local runs, sel, sign_at_each_Q, slope_in_phi = c.runs, c.sel, c.sign_at_each_Q, c.slope_in_phi
-  local slow, span_text, steady_only, steady_or = c.slow, c.span_text, c.steady_only, c.steady_or
-  local unsteady, z_of, fill, need_precision = c.unsteady, c.z_of, c.fill, c.need_precision
+  local bonferroni_z, fit_at, fits, grid, judge = c.bonferroni_z, c.fit_at, c.fits, c.grid, c.judge
+  local judge_range, leaving, negligible = c.judge_range, c.leaving, c.negligible
+  local no_data, phis, pm, pt, ratio = c.no_data, c.phis, c.pm, c.pt, c.ratio
+  local read_fits, read_point, row, runs, sel = c.read_fits, c.read_point, c.row, c.runs, c.sel
+  local slope_in_phi, slow, span_text = c.slope_in_phi, c.slow, c.span_text
+  local steady_only, steady_or, unsteady, z_of = c.steady_only, c.steady_or, c.unsteady, c.z_of
+  local fill, need_precision = c.fill, c.need_precision
   local R = {}
   -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
   -- ok, the fit (or why not), and the points at the rate judged
@@ -310,33 +310,6 @@ return function(c)
                            .. "to the next Q of the grid); one elsewhere above the largest there "
                            .. "by 2σ: disagree"} or {"inconclusive", "no data"}, grid)
   end
-  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
-  -- largest Q and peaks at +-90 at the smallest, where both are steady
-  function R.angles_everywhere(e)
-    local tag = a.tag ~= "none" and a.tag or nil
-    local good, bad, parts = 0, {}, {}
-    for _, phi in ipairs(phis) do
-      local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
-      local c1, h1 = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow, tag = tag})
-      local c2, h2 = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow, tag = tag})
-      if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
-        local _, rel = analysis.abs_cos(c1, h1)
-        local best = 1
-        for i = 1, #h2 do if h2[i] > h2[best] then best = i end end
-        local folded = math.abs(((c2[best] + 90) % 180) - 90)
-        local ok_here = rel < 0.1 and folded > 70
-        if ok_here then good = good + 1 else bad[#bad + 1] = string.format("φ %g", phi) end
-        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
-      end
-    end
-    row(e.id, e.claim, e.paper, #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
-                                .. table.concat(parts, "; ") or "no data",
-        #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
-          or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
-              "both rules of the φ 0.78 rows (residual under 10%, the largest bin within 20° of "
-                .. "±90°) at every φ with both steady, two φ or more"
-                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
-  end
   -- collisions binary above Q*, clusters below it, growing with phi
   -- (Sec. V): the share of the touching disks in clusters of three or more,
   -- f3 / (1 - cl1), at each phi's largest Q above 2 Q* and smallest Q below
@@ -416,44 +389,66 @@ return function(c)
                or {"inconclusive", "fewer than three φ below Q*/3"}, grid)
   end
   -- Each Q's curve joins the smallest Q's near jamming and peels off at
-  -- phi*(Q), compared at the same phi, point by point, so that no curve is
-  -- interpolated: from the largest phi down, a Q has joined while its
-  -- e.quantity is within 2 sigma of the smallest Q's, and peels off at the
-  -- first phi where it departs by 2 sigma on the side e.side names ("below":
-  -- mu, Figs. 8 and 15; "above": B_p, B_sigma, Fig. 6). e.at = "I" judges
-  -- I* there, which should fall as Q rises; "phi" judges phi*, which should
-  -- rise. A Q that never peels off within the grid has its star beyond the
-  -- grid's small-I end, one off already at the largest phi beyond its other
-  -- end; equal steps (the grid's phi) are ties.
-  function R.peel_off(e)
-    local q, sign = e.quantity, e.side == "below" and -1 or 1
-    local by_I = e.at == "I"
-    local order, text, never, already = {}, {}, {}, {}  -- order[k].at rises with Q where the claim holds
-    for k = 2, #Qs do
-      local joined, star, seen = false, nil, false
-      for j = #phis, 1, -1 do
-        local p, b0 = pt(phis[j], Qs[k]), pt(phis[j], Qs[1])
-        if p and b0 and not unsteady({p, b0}) then
-          seen = true
-          if sign * z_of(p, b0, q) > K then
-            if joined then star = p end
-            break
-          end
-          joined = true
-        end
+  -- phi*(Q) (the side e.side names: "below", mu, Figs. 8 and 15; "above",
+  -- B_p and B_sigma, Fig. 6). Compared at the same phi, point by point, so
+  -- that no curve is interpolated. e.at = "I" judges I*, which should fall
+  -- as Q rises; "phi" judges phi*, which should rise.
+  --
+  -- Where Q's curve leaves the smallest Q's, from its largest steady phi
+  -- down (a pair of points with a finite z): joined while within 2 sigma,
+  -- off at the first phi beyond it. Returns the kind ("star": joined, then
+  -- off on the claimed side; "never": joined at every steady phi;
+  -- "already": off at its largest; "other": off the other way), the point
+  -- where it left or the last it was joined at, and its largest steady point.
+  local function departure(Q, q, sign)
+    local top, last
+    for j = #phis, 1, -1 do
+      local p, b0 = pt(phis[j], Q), pt(phis[j], Qs[1])
+      local z = p and b0 and not unsteady({p, b0}) and z_of(p, b0, q) or 0 / 0
+      if z == z then
+        top = top or p
+        if math.abs(z) <= K then last = p
+        elseif sign * z > K then return last and "star" or "already", p, top
+        else return "other", p, top end
       end
-      local Q = string.format("%g", Qs[k])
-      if star then
-        order[#order + 1] = {Q = Q, at = by_I and -star.I or star.phi}
-        text[#text + 1] = by_I and string.format("Q %s: φ* %g, I* %.2g", Q, star.phi, star.I)
-                          or string.format("Q %s: φ* %g", Q, star.phi)
-      elseif joined then order[#order + 1] = {Q = Q, at = -math.huge}; never[#never + 1] = Q
-      elseif seen then order[#order + 1] = {Q = Q, at = math.huge}; already[#already + 1] = Q end
     end
-    local with, against = 0, {}
+    if last then return "never", last, top end
+  end
+  -- What is known of each Q's star, as bounds [lo, hi] on `at` (phi*, or
+  -- -I* so that both rise with Q where the claim holds): exact at a star;
+  -- below the last joined point for "never" (the star lies beyond the
+  -- grid's large-I end), above the largest steady point for "already".
+  local function star_bounds(kind, p, top, by_I)
+    local function at(x) return by_I and -x.I or x.phi end
+    if kind == "star" then return at(p), at(p) end
+    if kind == "never" then return -math.huge, at(p) end
+    return at(top), math.huge
+  end
+  function R.peel_off(e)
+    local q, sign, by_I = e.quantity, e.side == "below" and -1 or 1, e.at == "I"
+    local order, text, never, already, other = {}, {}, {}, {}, {}
+    for k = 2, #Qs do
+      local kind, p, top = departure(Qs[k], q, sign)
+      local Q = string.format("%g", Qs[k])
+      if kind == "other" then
+        other[#other + 1] = string.format("Q %s (φ %g)", Q, p.phi)
+      elseif kind then
+        local lo, hi = star_bounds(kind, p, top, by_I)
+        order[#order + 1] = {Q = Q, lo = lo, hi = hi}
+        if kind == "star" then
+          text[#text + 1] = by_I and string.format("Q %s: φ* %g, I* %.2g", Q, p.phi, p.I)
+                            or string.format("Q %s: φ* %g", Q, p.phi)
+        elseif kind == "never" then never[#never + 1] = string.format("%s (to φ %g)", Q, p.phi)
+        else already[#already + 1] = string.format("%s (from φ %g)", Q, top.phi) end
+      end
+    end
+    -- a step is with the claim where the next Q's bounds lie wholly above,
+    -- against it where wholly below; overlapping bounds and equal stars
+    -- (the grid's phi) decide nothing
+    local with, against, exact = 0, {}, #text
     for k = 2, #order do
-      if order[k].at > order[k - 1].at then with = with + 1
-      elseif order[k].at < order[k - 1].at then against[#against + 1] = "Q " .. order[k].Q end
+      if order[k].lo > order[k - 1].hi then with = with + 1
+      elseif order[k].hi < order[k - 1].lo then against[#against + 1] = "Q " .. order[k].Q end
     end
     local star = by_I and "I*" or "φ*"
     local ours = {}
@@ -463,15 +458,20 @@ return function(c)
     end
     if #never > 0 then ours[#ours + 1] = "joined at every steady φ: Q " .. table.concat(never, ", ") end
     if #already > 0 then
-      ours[#ours + 1] = string.format("%s it already at the largest φ: Q %s", e.side, table.concat(already, ", "))
+      ours[#ours + 1] = string.format("%s it already at its largest steady φ: Q %s", e.side,
+                                      table.concat(already, ", "))
     end
+    if #other > 0 then ours[#ours + 1] = "off the other way: " .. table.concat(other, ", ") end
+    local verdict = #against == 0 and with >= 1 and #other == 0 and "agree"
+                    or #against > with and "disagree" or "inconclusive"
     row(e.id, e.claim, e.paper, #ours > 0 and table.concat(ours, "; ") or "no data",
-        (#order < 3 or #text == 0) and {"inconclusive", "fewer than three Q in order, or none with a " .. star}
-          or {#against == 0 and with >= 1 and "agree" or #against > with and "disagree" or "inconclusive",
-              string.format("%s, in order of Q (a Q joined everywhere first, one off at the largest φ "
-                            .. "last), at no larger Q %s the one before, and at one at least %s it (equal "
-                            .. "steps of the grid's φ are ties); more steps the other way: disagree",
-                            star, by_I and "above" or "below", by_I and "below" or "above")
+        (#order < 3 or exact == 0) and {"inconclusive", "fewer than three Q in order, or none with a " .. star}
+          or {verdict,
+              string.format("%s in order of Q: each Q's %s wholly %s the one before's where known "
+                            .. "(joined at every steady φ: beyond the last; off at the largest: beyond "
+                            .. "it), at no step wholly the other way, at one step at least; more steps "
+                            .. "the other way than with it, disagree; a Q off the other way cannot agree",
+                            star, star, by_I and "below" or "above")
                 .. (#against > 0 and "; the other way at " .. table.concat(against, ", ") or "")}, grid)
   end
   return R

@@ -8,10 +8,10 @@
 return function(c)
   local K, Qs, a, analysis, bonferroni_z = c.K, c.Qs, c.a, c.analysis, c.bonferroni_z
   local fit_at, grid, judge_signs, leaving = c.fit_at, c.grid, c.judge_signs, c.leaving
-  local need_precision, no_data, peek, phis = c.need_precision, c.no_data, c.peek, c.phis
-  local pm, points, pt, ratio, read_point = c.pm, c.points, c.pt, c.ratio, c.read_point
-  local row, runs, sel, slow, steady_only = c.row, c.runs, c.sel, c.slow, c.steady_only
-  local fill, rule, steady_or, unsteady = c.fill, c.rule, c.steady_or, c.unsteady
+  local need_precision, no_data, peek, phis, pm = c.need_precision, c.no_data, c.peek, c.phis, c.pm
+  local points, ratio, read_point, row, sel = c.points, c.ratio, c.read_point, c.row, c.sel
+  local slow, steady_only, fill, steady_or = c.slow, c.steady_only, c.fill, c.steady_or
+  local unsteady = c.unsteady
   local R = {}
 
   -- a point's value of e.quantity and its error: a field, or {part, whole}
@@ -194,118 +194,6 @@ return function(c)
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end
 
-  -- P(theta) at the smallest Q has its least bin within 20 degrees of 0:
-  -- over the half of the histogram where contacts break (-90 to 90; they
-  -- begin from 90 to 270, the paper's Fig. 9), as its largest lies within
-  -- 20 of +-90 (angles_peak)
-  function R.angles_minimum(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[1], phi = phi})
-    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
-                                             tag = a.tag ~= "none" and a.tag or nil})
-    if not centres then
-      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
-      return
-    end
-    local least
-    for i = 1, #h do
-      if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
-    end
-    local at = centres[least]
-    row(e.id, claim, e.paper, string.format("least bin of the breaking half at %g°", at),
-        steady_or(rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° "
-                                          .. "of 0°"), {pt(phi, Qs[1])}), grid)
-  end
-
-  -- The tangential share of P(theta) rising as Q falls at e.select.phi
-  -- (Fig. 10b-e between its two limits): the share of contacts made or
-  -- broken more than 60 degrees from head-on (|cos theta| < 1/2; 13.4% for
-  -- |cos theta|, a third for a flat P), each run's, their mean and its
-  -- error from the runs' scatter, at each steady Q. From the largest Q to
-  -- the smallest it rises by 2 sigma; a step between neighbouring Q the
-  -- other way beyond Bonferroni's one-sided z: disagree.
-  local function tangential_share(centres, density)
-    local part, all = 0, 0
-    for i, d in ipairs(density) do
-      all = all + d
-      if math.abs(((centres[i] + 90) % 180) - 90) > 60 then part = part + d end
-    end
-    return part / all
-  end
-  function R.tangential_share(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {phi = phi})
-    local shares, left, text = {}, {}, {}
-    for _, Q in ipairs(Qs) do
-      local p = pt(phi, Q)
-      local centres, _, each = analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
-                                                     tag = a.tag ~= "none" and a.tag or nil})
-      if p and unsteady({p}) then left[#left + 1] = string.format("φ %g Q %g", phi, Q)
-      elseif p and centres and #each >= 2 then
-        local sum, sum2 = 0, 0
-        for _, d in ipairs(each) do
-          local s = tangential_share(centres, d)
-          sum, sum2 = sum + s, sum2 + s * s
-        end
-        local n = #each
-        local mean = sum / n
-        local err = math.sqrt(math.max(sum2 / n - mean * mean, 0) * n / (n - 1) / n)
-        shares[#shares + 1] = {Q = Q, v = mean, e = err}
-        text[#text + 1] = string.format("Q %g: %s", Q, pm(100 * mean, 100 * err))
-      end
-    end
-    if #shares < 3 then
-      no_data(e.id, claim, e.paper, string.format("fewer than three steady Q with angle histograms of "
-                                                  .. "two runs or more at φ %g", phi))
-      return
-    end
-    local function z(lo, hi) return (lo.v - hi.v) / math.sqrt(lo.e ^ 2 + hi.e ^ 2) end
-    local ends = z(shares[1], shares[#shares])
-    local ks, against = bonferroni_z(#shares - 1, true), {}
-    for k = 2, #shares do
-      local zk = z(shares[k - 1], shares[k])
-      if zk < -ks then
-        against[#against + 1] = string.format("Q %g→%g (z %+.1f)", shares[k - 1].Q, shares[k].Q, zk)
-      end
-    end
-    row(e.id, claim, e.paper,
-        "the share more than 60° from head-on, %: " .. table.concat(text, ", ")
-          .. string.format("; Q %g over Q %g: z %+.1f", shares[1].Q, shares[#shares].Q, ends),
-        leaving({#against > 0 and "disagree" or ends > K and "agree" or "inconclusive",
-                 string.format("the smallest steady Q's share above the largest's by 2σ (errors: the "
-                               .. "runs' scatter); a step between neighbouring Q the other way beyond "
-                               .. "%.2fσ (Bonferroni for %d one-sided steps): disagree%s", ks,
-                               #shares - 1, #against > 0 and "; at " .. table.concat(against, ", ") or "")},
-                left), grid)
-  end
-
-  -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
-  -- 180): the head-on collision the most likely
-  function R.angles_mode(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
-    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
-                                             tag = a.tag ~= "none" and a.tag or nil})
-    if not centres then
-      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
-      return
-    end
-    -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
-    -- symmetry of a |cos| profile), which halves the noise of one bin
-    local sum, n = {}, {}
-    for i = 1, #h do
-      local d = math.floor(10 * math.abs(((centres[i] + 90) % 180) - 90) + 0.5) / 10  -- from 0 or 180
-      sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
-    end
-    local best
-    for d, total in pairs(sum) do
-      if not best or total / n[d] > sum[best] / n[best] then best = d end
-    end
-    row(e.id, claim, e.paper, string.format("largest at %g° from head-on (the four images of a bin "
-                                            .. "averaged)", best),
-        steady_or(rule(best < 20, "largest within 20° of head-on, 0° or 180°"), {pt(phi, Qs[#Qs])}),
-        grid)
-  end
 
   -- beta_eff of e.quantity at the smallest Q above that at the largest, over
   -- the same window (the three largest phi): the fall at least half the

@@ -7,13 +7,11 @@
 -- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, bagnold = c.K, c.Qs, c.a, c.analysis, c.bagnold
-  local bonferroni_words, bonferroni_z, fill, grid = c.bonferroni_words, c.bonferroni_z, c.fill, c.grid
-  local judge, judge_range, leaving = c.judge, c.judge_range, c.leaving
-  local need_precision, no_data, phi_top, phis = c.need_precision, c.no_data, c.phi_top, c.phis
-  local pm, points, pt, ratio, read_fits = c.pm, c.points, c.pt, c.ratio, c.read_fits
-  local read_point, row, rows, rule, sel = c.read_point, c.row, c.rows, c.rule, c.sel
-  local sign_at_each_Q, slope, slow = c.sign_at_each_Q, c.slope, c.slow
-  local steady_only, steady_or = c.steady_only, c.steady_or
+  local bonferroni_z, fill, grid, judge = c.bonferroni_z, c.fill, c.grid, c.judge
+  local leaving, need_precision, no_data = c.leaving, c.need_precision, c.no_data
+  local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
+  local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
+  local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law

@@ -1,0 +1,502 @@
+-- account/rules/collisions.lua — the rules of the collisions' claims
+-- (account/claims/collisions.lua): the collision angles P(theta) (Fig. 10,
+-- with the rules of the claims on it in claims/orders.lua and
+-- claims/constitutive.lua), the durations, rates and contacts (Figs.
+-- 11-13).
+-- Called with the account's context c (claims.lua); returns the rules by
+-- name, each a function of a claim's entry that adds its row (c.row).
+return function(c)
+  local K, Qs, a, analysis, bagnold = c.K, c.Qs, c.a, c.analysis, c.bagnold
+  local bonferroni_z, fast, fill, fit_at = c.bonferroni_z, c.fast, c.fill, c.fit_at
+  local fmt_rates, grid, judge, judge_range = c.fmt_rates, c.grid, c.judge, c.judge_range
+  local leaving, no_data, peek, phis, pm, pt = c.leaving, c.no_data, c.peek, c.phis, c.pm, c.pt
+  local ratio, read_point, row, rule, runs = c.ratio, c.read_point, c.row, c.rule, c.runs
+  local sel, slope, slow, steady_only = c.sel, c.slope, c.slow, c.steady_only
+  local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
+  local R = {}
+
+  -- collision angles at e.select.phi: at the largest Q only from steady data
+  local function angles(phi, Q)
+    return analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
+                                 tag = a.tag ~= "none" and a.tag or nil})
+  end
+  function R.angles_cos(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
+    local centres, h = angles(phi, Qs[#Qs])
+    if centres then
+      local _, rel = analysis.abs_cos(centres, h)
+      row(e.id, claim, e.paper, string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
+          steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
+          grid)
+    else
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+    end
+  end
+  function R.angles_peak(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[1]})
+    local centres, h = angles(phi, Qs[1])
+    if centres then
+      local best = 1
+      for i = 1, #h do if h[i] > h[best] then best = i end end
+      local at = centres[best]
+      local folded = math.abs(((at + 90) % 180) - 90)
+      row(e.id, claim, e.paper, string.format("largest bin at %g°", at),
+          steady_or(rule(folded > 70, "largest bin within 20° of ±90°"), {pt(phi, Qs[1])}), grid)
+    else
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+    end
+  end
+
+  -- P(theta) at the smallest Q has its least bin within 20 degrees of 0:
+  -- over the half of the histogram where contacts break (-90 to 90; they
+  -- begin from 90 to 270, the paper's Fig. 9), as its largest lies within
+  -- 20 of +-90 (angles_peak)
+  function R.angles_minimum(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[1], phi = phi})
+    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
+                                             tag = a.tag ~= "none" and a.tag or nil})
+    if not centres then
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+      return
+    end
+    local least
+    for i = 1, #h do
+      if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
+    end
+    local at = centres[least]
+    row(e.id, claim, e.paper, string.format("least bin of the breaking half at %g°", at),
+        steady_or(rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° "
+                                          .. "of 0°"), {pt(phi, Qs[1])}), grid)
+  end
+
+  -- The tangential share of P(theta) rising as Q falls at e.select.phi
+  -- (Fig. 10b-e between its two limits): the share of contacts made or
+  -- broken more than 60 degrees from head-on (|cos theta| < 1/2; 13.4% for
+  -- |cos theta|, a third for a flat P), each run's (of the runs the point
+  -- stands on), their mean and its error from their scatter alone, at each
+  -- steady Q. With a few runs that error has few degrees of freedom, so each
+  -- test takes Student's t at Welch's dof for the normal tail it stands for.
+  -- From the largest Q to the smallest the share rises by 2 sigma's tail; a
+  -- step between neighbouring Q the other way beyond Bonferroni's one-sided
+  -- 1% over the steps: disagree.
+  local TANGENTIAL = {{60, 120}, {240, 300}}  -- degrees, mod 360: more than 60 from head-on
+  local function tangential_share(edges, density)
+    local part, all = 0, 0
+    for i, d in ipairs(density) do
+      local lo, hi = edges[i], edges[i + 1]
+      all = all + d * (hi - lo)
+      for _, span in ipairs(TANGENTIAL) do
+        for shift = -360, 360, 360 do
+          part = part + d * math.max(0, math.min(hi, span[2] + shift) - math.max(lo, span[1] + shift))
+        end
+      end
+    end
+    return part / all
+  end
+  local function mean_and_error(values)
+    local n, sum, ss = #values, 0, 0
+    for _, v in ipairs(values) do sum = sum + v end
+    for _, v in ipairs(values) do ss = ss + (v - sum / n) ^ 2 end
+    return sum / n, math.sqrt(ss / (n - 1) / n), n - 1
+  end
+  -- (lo - hi) over its error, and Welch's degrees of freedom
+  local function welch(lo, hi)
+    local v1, v2 = lo.e ^ 2, hi.e ^ 2
+    return (lo.v - hi.v) / math.sqrt(v1 + v2), (v1 + v2) ^ 2 / (v1 ^ 2 / lo.dof + v2 ^ 2 / hi.dof)
+  end
+  function R.tangential_share(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {phi = phi})
+    local shares, left, text = {}, {}, {}
+    for _, Q in ipairs(Qs) do
+      local p = pt(phi, Q)
+      local _, _, per_run, edges = analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
+                                                         tag = a.tag ~= "none" and a.tag or nil})
+      if p and unsteady({p}) then left[#left + 1] = string.format("φ %g Q %g", phi, Q)
+      elseif p and per_run and #per_run >= 2 then
+        local values = {}
+        for k, d in ipairs(per_run) do values[k] = tangential_share(edges, d) end
+        local v, err, dof = mean_and_error(values)
+        shares[#shares + 1] = {Q = Q, v = v, e = err, dof = dof}
+        text[#text + 1] = string.format("Q %g: %s (%d runs)", Q, pm(100 * v, 100 * err), #values)
+      end
+    end
+    if #shares < 3 then
+      no_data(e.id, claim, e.paper, string.format("fewer than three steady Q with angle histograms of "
+                                                  .. "two runs or more at φ %g", phi))
+      return
+    end
+    local two_sigma_tail = 0.5 * c.erfc(K / math.sqrt(2))
+    local z_ends, dof_ends = welch(shares[1], shares[#shares])
+    local t_ends = c.t_quantile(two_sigma_tail, dof_ends)
+    local steps, against = #shares - 1, {}
+    for k = 2, #shares do
+      local z, dof = welch(shares[k - 1], shares[k])
+      local t = c.t_quantile(0.01 / steps, dof)
+      if z < -t then
+        against[#against + 1] = string.format("Q %g→%g (t %+.1f beyond %.1f at %.1f dof)", shares[k - 1].Q,
+                                              shares[k].Q, z, t, dof)
+      end
+    end
+    row(e.id, claim, e.paper,
+        "the share more than 60° from head-on, %: " .. table.concat(text, ", ")
+          .. string.format("; Q %g over Q %g: t %+.1f against %.2f (%.1f dof)", shares[1].Q,
+                           shares[#shares].Q, z_ends, t_ends, dof_ends),
+        leaving({#against > 0 and "disagree" or z_ends > t_ends and "agree" or "inconclusive",
+                 string.format("the smallest steady Q's share above the largest's by Student's t at "
+                               .. "2σ's one-sided tail (errors: the runs' scatter, Welch's dof); a step "
+                               .. "between neighbouring Q the other way beyond Student's t at 1%%/%d "
+                               .. "one-sided (Bonferroni for the steps): disagree%s", steps,
+                               #against > 0 and "; at " .. table.concat(against, ", ") or "")},
+                left), grid)
+  end
+
+  -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
+  -- 180): the head-on collision the most likely
+  function R.angles_mode(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
+    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
+                                             tag = a.tag ~= "none" and a.tag or nil})
+    if not centres then
+      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+      return
+    end
+    -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
+    -- symmetry of a |cos| profile), which halves the noise of one bin
+    local sum, n = {}, {}
+    for i = 1, #h do
+      local d = math.floor(10 * math.abs(((centres[i] + 90) % 180) - 90) + 0.5) / 10  -- from 0 or 180
+      sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
+    end
+    local best
+    for d, total in pairs(sum) do
+      if not best or total / n[d] > sum[best] / n[best] then best = d end
+    end
+    row(e.id, claim, e.paper, string.format("largest at %g° from head-on (the four images of a bin "
+                                            .. "averaged)", best),
+        steady_or(rule(best < 20, "largest within 20° of head-on, 0° or 180°"), {pt(phi, Qs[#Qs])}),
+        grid)
+  end
+
+
+  -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
+  -- largest Q and peaks at +-90 at the smallest, where both are steady
+  function R.angles_everywhere(e)
+    local tag = a.tag ~= "none" and a.tag or nil
+    local good, bad, parts = 0, {}, {}
+    for _, phi in ipairs(phis) do
+      local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
+      local c1, h1 = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow, tag = tag})
+      local c2, h2 = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow, tag = tag})
+      if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
+        local _, rel = analysis.abs_cos(c1, h1)
+        local best = 1
+        for i = 1, #h2 do if h2[i] > h2[best] then best = i end end
+        local folded = math.abs(((c2[best] + 90) % 180) - 90)
+        local ok_here = rel < 0.1 and folded > 70
+        if ok_here then good = good + 1 else bad[#bad + 1] = string.format("φ %g", phi) end
+        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
+      end
+    end
+    row(e.id, e.claim, e.paper, #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
+                                .. table.concat(parts, "; ") or "no data",
+        #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
+          or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
+              "both rules of the φ 0.78 rows (residual under 10%, the largest bin within 20° of "
+                .. "±90°) at every φ with both steady, two φ or more"
+                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
+  end
+
+  -- durations, rates, contacts at phi = 0.78
+  -- tau_dur at each Q of e.select.Q_min or more within the paper's range
+  function R.duration_range(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local values, parts, tau_left = {}, {}, {}
+    for _, Q in ipairs(Qs) do
+      if Q >= e.select.Q_min then
+        local p = pt(phi, Q)
+        if p and unsteady({p}) then tau_left[#tau_left + 1] = string.format("φ %g Q %g", phi, Q)
+        elseif p then
+          parts[#parts + 1] = string.format("%s at Q %g", pm(p.tau_dur, p.err.tau_dur), Q)
+          values[#values + 1] = {v = p.tau_dur, e = p.err.tau_dur, where = string.format("Q %g", Q)}
+        end
+      end
+    end
+    row(e.id, fill(e.claim, {phi = phi}), e.paper, table.concat(parts, "; "),
+        leaving(judge_range(values, e.range[1], e.range[2], 0, nil), tau_left), grid .. e.data)
+  end
+  -- tau_dur at the smallest Q over the largest: e.value or more within 2 sigma
+  function R.duration_rise(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local p1, p2 = pt(phi, Qs[1]), pt(phi, Qs[#Qs])
+    if p1 and p2 then
+      local r, err = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
+      row(e.id, e.claim, e.paper,
+          string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, err)),
+          steady_or(rule(r + K * err >= e.value, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
+    else
+      no_data(e.id, e.claim, e.paper,
+              string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
+    end
+  end
+  -- "varies little with the rate" (Fig. 11a, rates 1e-4 to 1e-6): each
+  -- slower rung against the one above, at every Q with both steady
+  function R.duration_rate(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local moved, left, n, used = {}, {}, 0, {}
+    local ladder = {fast, slow, slow / 10}
+    for _, Q in ipairs(Qs) do
+      for k = 2, #ladder do
+        local q1, q2 = pt(phi, Q, ladder[k - 1]), pt(phi, Q, ladder[k])
+        if q1 and q2 and unsteady({q1, q2}) then
+          left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
+        elseif q1 and q2 then
+          n, used[k - 1], used[k] = n + 1, true, true
+          local r, err = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
+          if math.abs(r - 1) > e.allowance + K * err then
+            moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
+                                              q2.tau_dur, ladder[k - 1], ladder[k])
+          end
+        end
+      end
+    end
+    local rungs = {}
+    for k = #ladder, 1, -1 do if used[k] then rungs[#rungs + 1] = ladder[k] end end
+    row(e.id, fill(e.claim, {phi = phi, rates = fmt_rates(rungs)}),
+        e.paper, #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
+                              or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
+                                               #moved, n, table.concat(moved, "; ")),
+        n == 0 and {"inconclusive", "no data"}
+          or leaving(rule(#moved == 0, "each rung within 20% + 2σ of the one above ('little' on "
+                                       .. "the paper's log axis of two decades)"), left),
+        string.format("%s, rates %s", a.data, fmt_rates(rungs)))
+  end
+  -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
+  -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
+  -- about what its log-log figures resolve: that is the allowance.
+  local RATE_ALLOWANCE = 0.03
+  local function rate_slope(p1, p2, q)
+    local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
+    local err = math.sqrt((p1.err[q] / p1[q]) ^ 2 + (p2.err[q] / p2[q]) ^ 2)
+                / math.abs(math.log(p1.rate / p2.rate))
+    return s, err
+  end
+  -- above Q*: the largest Q above 2 Q*(phi) (B_p^el) with both rates steady
+  local function big_Q(phi)
+    local f_here = fit_at("Bp_el", phi)
+    for k = #Qs, 1, -1 do
+      local p1, p2 = peek(phi, Qs[k], fast), peek(phi, Qs[k], slow)
+      if f_here and Qs[k] > 2 * math.abs(f_here.p.Qstar) and p1 and p2 and not unsteady({p1, p2}) then
+        return Qs[k]
+      end
+    end
+  end
+  -- e.quantity proportional to the rate above Q* (slope 1)
+  function R.rate_linear(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local big = big_Q(phi)
+    local p1, p2
+    if big then p1, p2 = pt(phi, big, fast), pt(phi, big, slow) end
+    if not big then
+      no_data(e.id, string.format("%s ∝ rate for Q > Q* (φ %g)", e.label, phi), e.paper,
+              "no Q above 2 Q* with both rates steady")
+    elseif p1 and p2 then
+      local s, err = rate_slope(p1, p2, e.quantity)
+      row(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
+          steady_or(judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
+                          why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
+    else
+      no_data(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,
+              string.format("needs the rates %g and %g at Q %g", fast, slow, big))
+    end
+  end
+  -- ... and slower than linear below Q*, at the smallest Q
+  function R.rate_sublinear(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local p1, p2 = pt(phi, Qs[1], fast), pt(phi, Qs[1], slow)
+    if p1 and p2 then
+      local s, err = rate_slope(p1, p2, e.quantity)
+      row(e.id, fill(e.claim, {label = e.label, phi = phi, Q = Qs[1]}), e.paper,
+          string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
+          steady_or({s + K * err < 1 - RATE_ALLOWANCE and "agree"
+                       or s - K * err >= 1 - RATE_ALLOWANCE and "disagree"
+                       or "inconclusive", "below 1 - 0.03 (the allowance above) by 2σ; at or "
+                       .. "above it by 2σ: disagree"}, {p1, p2}),
+          string.format("%s, rates %g and %g", a.data, fast, slow))
+    else
+      no_data(e.id, fill(e.claim, {label = e.label, phi = phi, Q = Qs[1]}), e.paper,
+              string.format("needs the rates %g and %g at Q %g", fast, slow, Qs[1]))
+    end
+  end
+  -- bagnold's tau_dur is the number-weighted mean over contacts begun and
+  -- ended in the window, for which <Z> = 2 tau nu is Little's law (cause D):
+  -- the row checks the bookkeeping and could not fail as a test of the paper
+  function R.little(e)
+    local lo, hi = math.huge, 0
+    for _, p in ipairs(sel({rate = slow})) do
+      local r = p.Z / (2 * p.tau_dur * p.nu_coll)
+      if r == r then lo, hi = math.min(lo, r), math.max(hi, r) end
+    end
+    row(e.id, e.claim, e.paper, string.format("⟨Z⟩/(2τν) from %.3f to %.3f", lo, hi),
+        {"inconclusive", "an identity of the number-weighted mean (Little's law, cause D): within "
+                         .. "10% everywhere checks the counting, and could not have failed"}, grid)
+  end
+  -- Z / rate independent of the rate above Q*, at several phi (Fig. 13b):
+  -- at each phi the largest Q above twice its Q* (B_p^el) with both the
+  -- rate judged and the one a decade below, both steady (e.quantity, e.label:
+  -- another rate than Z's, nu_coll's)
+  function R.Z_rate_above(e)
+    local verdicts, parts2, left = {}, {}, {}
+    -- at e.select.phi alone (one phi is then enough), or at every phi (two or more)
+    local at = e.select and {analysis.nearest(phis, e.select.phi)} or phis
+    local enough = e.select and 1 or 2
+    for _, ph in ipairs(at) do
+      local f = fit_at("Bp_el", ph)
+      for k = #Qs, 1, -1 do
+        local Q = Qs[k]
+        local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+        if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
+          read_point(p1)
+          read_point(p2)
+          if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
+          else  -- the largest steady one
+            local s, err = rate_slope(p1, p2, e.quantity or "Z")
+            local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE, why = "as above"}
+            verdicts[#verdicts + 1] = v[1]
+            parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, err))
+            break
+          end
+        end
+      end
+    end
+    local worst = #verdicts < enough and "inconclusive" or "agree"
+    for _, v in ipairs(verdicts) do
+      if v == "disagree" then worst = "disagree" elseif v ~= "agree" and worst == "agree" then
+        worst = "inconclusive"
+      end
+    end
+    row(e.id, e.claim, e.paper,
+        #parts2 > 0 and string.format("d ln %s / d ln rate, rates %g and %g: %s", e.label or "⟨Z⟩",
+                                      slow, slow / 10,
+                                      table.concat(parts2, "; "))
+                    or (#left > 0 and "no steady φ with a Q above 2 Q* at two rates"
+                                      or "no φ with a Q above 2 Q* at two rates"),
+        leaving({worst, "slope 1 within 2σ + 0.03 at each φ (the largest Q above 2 Q*(φ) with both "
+                        .. "rates steady), "
+                        .. (enough == 1 and "at φ " .. at[1] or "at two φ or more")
+                        .. (enough == 2 and #verdicts == 1 and "; one φ only" or "")},
+                left), string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  end
+  -- <Z> non-monotonic in Q (Fig. 13b, several phi): at each phi, a Q inside
+  -- the range below both ends by 2 sigma, or the smallest at an end
+  function R.Z_minimum(e)
+    local inside_n, end_n, zparts, zleft = 0, 0, {}, {}
+    for _, ph in ipairs(phis) do
+      local z, z_left = steady_only(sel({phi = ph, rate = slow}, "Q"))
+      for _, x in ipairs(z_left) do zleft[#zleft + 1] = x end
+      if #z >= 3 then
+        local imin = 1
+        for i, p in ipairs(z) do if p.Z < z[imin].Z then imin = i end end
+        local m = z[imin]
+        local inside = imin > 1 and imin < #z
+        if inside and -z_of(m, z[1], "Z") > K and -z_of(m, z[#z], "Z") > K then
+          inside_n = inside_n + 1
+        elseif not inside then  -- at an end, and below its neighbour inside by 2 sigma
+          local next_in = imin == 1 and z[2] or z[#z - 1]
+          if -z_of(m, next_in, "Z") > K then end_n = end_n + 1 end
+        end
+        zparts[#zparts + 1] = string.format("φ %g: least at Q %g", ph, m.Q)
+      end
+    end
+    row(e.id, e.claim, e.paper,
+        #zparts > 0 and string.format("a minimum inside, below both ends by 2σ, at %d φ; the least "
+                                      .. "at an end at %d (%s)", inside_n, end_n,
+                                      table.concat(zparts, "; ")) or "no data",
+        leaving({inside_n >= 2 and end_n == 0 and "agree" or end_n > inside_n and "disagree"
+                   or "inconclusive", "inside and below both ends by 2σ at two φ or more, at an "
+                   .. "end (below the next Q by 2σ) at none; at an end at more φ than inside: "
+                   .. "disagree"}, zleft), grid)
+  end
+  -- <Z> -> 0 as the rate -> 0, below Q* and above it: each pair of
+  -- neighbouring rungs (the rung above and the rate judged, the rate judged
+  -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
+  function R.Z_vanishes(e)
+    local falls, against, pairs, regions = 0, {}, 0, {}
+    local pairs_list = {}
+    for _, ph in ipairs(phis) do
+      local f = fit_at("Bp_el", ph)
+      for _, Q in ipairs(Qs) do
+        for _, rr in ipairs{{fast, slow}, {slow, slow / 10}} do
+          local p1, p2 = peek(ph, Q, rr[1]), peek(ph, Q, rr[2])  -- where both rungs are
+          if p1 and p2 then
+            read_point(p1)
+            read_point(p2)
+            if not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+          end
+        end
+      end
+    end
+    local kz = #pairs_list > 0 and bonferroni_z(#pairs_list, true) or K
+    for _, x in ipairs(pairs_list) do
+      local p1, p2, f = x[1], x[2], x[3]
+      pairs = pairs + 1
+      local zz = z_of(p1, p2, "Z")  -- faster minus slower
+      if zz > K then
+        falls = falls + 1
+        if f then regions[p1.Q < math.abs(f.p.Qstar) and "below" or "above"] = true end
+      elseif zz < -kz then
+        against[#against + 1] = string.format("φ %g Q %g %g→%g", p1.phi, p1.Q, p1.rate, p2.rate)
+      end
+    end
+    row(e.id, e.claim, e.paper,
+        string.format("smaller at the slower rung by 2σ in %d of %d pairs of rungs%s", falls, pairs,
+                      #against > 0 and "; larger beyond " .. string.format("%.2fσ", kz) .. " at "
+                        .. table.concat(against, ", ") or ""),
+        pairs == 0 and {"inconclusive", "no data"}
+          or {#against > 0 and "disagree" or (falls == pairs and regions.below and regions.above)
+                and "agree" or "inconclusive",
+              string.format("every pair of steady neighbouring rungs (%g/%g, %g/%g) falls by 2σ, "
+                            .. "with pairs below and above Q*; one rising beyond %.2fσ (Bonferroni "
+                            .. "for %d one-sided tests at 1%%): disagree", fast, slow, slow,
+                            slow / 10, kz, pairs)},
+        string.format("%s, rates %g, %g, %g", a.data, fast, slow, slow / 10))
+  end
+  -- Fig. 13b below Q*: <Z>/rate at a decade below the rate judged lies above
+  -- its value at the rate judged (<Z> falls slower than the rate): at each
+  -- phi with both rungs, the smallest steady Q below Q*/2
+  function R.Z_rate_below(e)
+    local above_n, flat_n, bparts = 0, 0, {}
+    for _, ph in ipairs(phis) do
+      local f = fit_at("Bp_el", ph)
+      for _, Q in ipairs(Qs) do
+        local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+        if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 then
+          read_point(p1)
+          read_point(p2)
+        end
+        if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
+          local s, err = rate_slope(p2, p1, "Z")
+          if s < 1 - K * err then above_n = above_n + 1
+          elseif s > 1 + K * err then flat_n = flat_n + 1 end
+          bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, err))
+          break
+        end
+      end
+    end
+    row(e.id, e.claim, e.paper,
+        #bparts > 0 and "d ln ⟨Z⟩ / d ln rate: " .. table.concat(bparts, "; ") or "no data",
+        #bparts == 0 and {"inconclusive", "no φ with a steady Q below Q*/2 at both rates"}
+          or {above_n >= 2 and flat_n == 0 and "agree" or flat_n > 0 and "disagree" or "inconclusive",
+              "the slope below 1 by 2σ (⟨Z⟩/rate larger at the slower rate) at two φ or more, "
+              .. "the smallest steady Q below Q*/2 at each; above 1 by 2σ anywhere: disagree"},
+        string.format("%s, rates %g and %g", a.data, slow, slow / 10))
+  end
+
+  return R
+end
