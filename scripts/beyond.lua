@@ -15,7 +15,10 @@
 -- Committed data is rewritten only on request: without overwrite=true (or
 -- --resume, which keeps what is there) a directory holding runs is refused.
 --
--- Small on purpose (N = 1024, 2 runs, rate 1e-3): the trends in a minute.
+-- Small on purpose (N = 1024, 2 runs, rate 1e-3): the trends in minutes.
+-- Each run of the laws measures to 5% in B_p and B_sigma, from 6 strain
+-- up to 30: 6 alone left half the windows too short for a calibrated
+-- error (doc/ERRORS.md), their errors unknown.
 -- CD_t and RD_0 damp the sliding that CD_n leaves free, and at this rate
 -- their stress is viscous (p of order k_d rate, B_p = p / rate^2 large),
 -- not Bagnold's. RD_0 and its overdamped limit agree within errors here
@@ -33,6 +36,7 @@ local sweeps = {}
 for k, m in ipairs(models) do
   sweeps[k] = {N = 1024, phi = {0.70, 0.74, 0.78, 0.80, 0.82}, Q = 1, rates = {1e-3},
                runs = 2, strain = 6, seed = 500, dissipation = m.dissipation,
+               measure = {target = {Bp = 0.05, Bs = 0.05}, max_strain = 30},
                dynamics = m.dynamics}
 end
 local laws = protocol.campaign(sweeps, {out = a.laws, compact = true, overwrite = fresh})
