@@ -204,6 +204,11 @@ end
 -- Q*(phi) = Q0 + c (phi_J - phi)^-x through crossover fits (o.phiJ: phi_J
 -- fixed). Every fit's errors are scaled by sqrt(chi2/dof) where it misfits,
 -- once, by bagnold.fit itself (analysis/fit.c): nothing here scales again.
+-- With phi_J free, the fit starts from the least chi^2 of the fits with
+-- phi_J fixed along a line of phi_J beyond the largest phi (a profile),
+-- and where that chi^2 has no minimum inside the line the data do not
+-- bound phi_J: an error that says so, rather than a fit that runs away.
+local PROFILE_STEPS, PROFILE_SPAN = 60, 0.06  -- phi_J from just above the largest phi
 function M.qstar(fits, o)
   o = o or {}
   local x, y, e = {}, {}, {}
@@ -216,10 +221,30 @@ function M.qstar(fits, o)
   if #x < 3 then
     error(string.format("qstar: needs crossover fits at 3 or more phi (has %d)", #x), 2)
   end
-  local fixed = o.phiJ and {phiJ = o.phiJ} or nil
-  local phiJ = o.phiJ or M.phiJ
-  return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = fixed,
-                     start = {Q0 = 0, c = y[1] * (phiJ - x[1]), phiJ = phiJ, x = 1}}
+  local function with_phiJ(phiJ, start)
+    return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = {phiJ = phiJ},
+                       start = start or {Q0 = 0, c = y[1] * (phiJ - x[1]), phiJ = phiJ, x = 1}}
+  end
+  if o.phiJ then return with_phiJ(o.phiJ) end
+  local top = math.max(table.unpack(x))
+  local profile, best = {}, nil
+  for k = 1, PROFILE_STEPS do
+    local phiJ = top + PROFILE_SPAN * k / PROFILE_STEPS
+    local ok, f = pcall(with_phiJ, phiJ)
+    if ok then
+      profile[#profile + 1] = {phiJ = phiJ, chi2 = f.chi2_dof * math.max(#x - 3, 1), fit = f}
+      if not best or profile[#profile].chi2 < best.chi2 then best = profile[#profile] end
+    end
+  end
+  if not best then error("qstar: no fit with phi_J fixed converges beyond the largest phi", 2) end
+  if best == profile[1] or best == profile[#profile] then
+    error(string.format("qstar: the data do not bound phi_J: chi2 of the fits with phi_J fixed "
+                        .. "falls from %.3g at phi_J %.4g to %.3g at %.4g, least at the %s end",
+                        profile[1].chi2, profile[1].phiJ, profile[#profile].chi2,
+                        profile[#profile].phiJ, best == profile[1] and "near" or "far"), 2)
+  end
+  local start = {Q0 = best.fit.p.Q0, c = best.fit.p.c, phiJ = best.phiJ, x = best.fit.p.x}
+  return bagnold.fit{model = "qstar", x = x, y = y, err = e, start = start}
 end
 
 function M.power_law(points, quantity, o)

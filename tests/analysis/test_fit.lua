@@ -125,6 +125,33 @@ do
   check.near(b.err.x, a.err.x, 1e-6 * a.err.x, "qstar: Q* errors x2, x's error unchanged")
 end
 
+-- analysis.qstar with phi_J free: exact data of the form give back its
+-- phi_J and x (the fit starts from the profile's least chi^2); data that
+-- cannot bound phi_J (one Q* per phi with 40% errors near jamming, the
+-- rest a pure power far out) say so rather than run away
+do
+  local analysis = require "bagnold.analysis"
+  local truth = {Q0 = 1.9, c = 0.05, phiJ = 0.8425, x = 1.6}
+  local exact = {}
+  for i, phi in ipairs{0.70, 0.75, 0.78, 0.80, 0.82, 0.83} do
+    local q = bagnold.fit_eval("qstar", truth, phi)
+    exact[i] = {phi = phi, p = {Qstar = q * (1 + 0.01 * (-1) ^ i)}, err = {Qstar = 0.02 * q}}
+  end
+  local free = analysis.qstar(exact)
+  check.ok(math.abs(free.p.phiJ - truth.phiJ) < 3 * free.err.phiJ and free.err.phiJ < 0.01,
+           string.format("qstar free: phi_J %.4f +- %.4f, truth %.4f", free.p.phiJ, free.err.phiJ, truth.phiJ))
+  check.ok(math.abs(free.p.x - truth.x) < 3 * free.err.x,
+           string.format("qstar free: x %.3f +- %.3f, truth %.2f", free.p.x, free.err.x, truth.x))
+  local far = {}
+  for i, phi in ipairs{0.70, 0.75, 0.78, 0.80, 0.82} do
+    local q = bagnold.fit_eval("qstar", {Q0 = 0, c = 1, phiJ = 1.2, x = 3}, phi)
+    far[i] = {phi = phi, p = {Qstar = q}, err = {Qstar = 0.01 * q}}
+  end
+  local ok, why = pcall(analysis.qstar, far)
+  check.ok(not ok and tostring(why):find("do not bound phi_J", 1, true),
+           "qstar free: unbounded phi_J named, " .. tostring(why))
+end
+
 -- analysis.theta averages the histograms of one point's runs only: its tag
 -- and model, not a tagged sweep's or another model's runs at the same
 -- (phi, Q, rate)
