@@ -15,38 +15,49 @@ return function(c)
   local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
   local R = {}
 
-  -- collision angles at e.select.phi: at the largest Q only from steady data
+  -- collision angles: the histogram of the runs a point stands on, at the
+  -- rate judged (analysis.theta: its centres, densities, each run's, edges)
   local function angles(phi, Q)
     return analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
                                  tag = a.tag ~= "none" and a.tag or nil})
   end
-  function R.angles_cos(e)
+  -- an angle's distance from head-on, 0 to 90 (the histogram runs over 360)
+  local function from_head_on(theta) return math.abs(((theta + 90) % 180) - 90) end
+  local function largest_bin(h)
+    local best = 1
+    for i = 1, #h do if h[i] > h[best] then best = i end end
+    return best
+  end
+  -- a claim on P(theta) at e.select.phi and one Q: judge(centres, h) gives
+  -- our words and the verdict, which stands where the point is steady
+  local function with_histogram(e, Q, judge)
     local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
-    local centres, h = angles(phi, Qs[#Qs])
-    if centres then
-      local _, rel = analysis.abs_cos(centres, h)
-      row(e.id, claim, e.paper, string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
-          steady_or(rule(rel < 0.1, "rms residual below 10% of the mean"), {pt(phi, Qs[#Qs])}),
-          grid)
-    else
+    local claim = fill(e.claim, {Q = Q, phi = phi})
+    local centres, h = angles(phi, Q)
+    if not centres then
       no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
+      return
     end
+    local ours, v = judge(centres, h)
+    row(e.id, claim, e.paper, ours, steady_or(v, {pt(phi, Q)}), grid)
+  end
+  -- the paper's two limits at phi 0.78 (Fig. 10a, f), and at every phi
+  -- (angles_everywhere): |cos theta| at the largest Q, peaks at +-90 at
+  -- the smallest
+  local COS_RESIDUAL, PEAK_WITHIN = 0.1, 20
+  function R.angles_cos(e)
+    with_histogram(e, Qs[#Qs], function(centres, h)
+      local _, rel = analysis.abs_cos(centres, h)
+      return string.format("rms residual of the fit %.1f%% of the mean", 100 * rel),
+             rule(rel < COS_RESIDUAL, "rms residual below 10% of the mean")
+    end)
   end
   function R.angles_peak(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[1]})
-    local centres, h = angles(phi, Qs[1])
-    if centres then
-      local best = 1
-      for i = 1, #h do if h[i] > h[best] then best = i end end
-      local at = centres[best]
-      local folded = math.abs(((at + 90) % 180) - 90)
-      row(e.id, claim, e.paper, string.format("largest bin at %g°", at),
-          steady_or(rule(folded > 70, "largest bin within 20° of ±90°"), {pt(phi, Qs[1])}), grid)
-    else
-      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
-    end
+    with_histogram(e, Qs[1], function(centres, h)
+      local at = centres[largest_bin(h)]
+      return string.format("largest bin at %g°", at),
+             rule(from_head_on(at) > 90 - PEAK_WITHIN, "largest bin within 20° of ±90°")
+    end)
   end
 
   -- P(theta) at the smallest Q has its least bin within 20 degrees of 0:
@@ -54,22 +65,15 @@ return function(c)
   -- begin from 90 to 270, the paper's Fig. 9), as its largest lies within
   -- 20 of +-90 (angles_peak)
   function R.angles_minimum(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[1], phi = phi})
-    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow,
-                                             tag = a.tag ~= "none" and a.tag or nil})
-    if not centres then
-      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
-      return
-    end
-    local least
-    for i = 1, #h do
-      if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
-    end
-    local at = centres[least]
-    row(e.id, claim, e.paper, string.format("least bin of the breaking half at %g°", at),
-        steady_or(rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° "
-                                          .. "of 0°"), {pt(phi, Qs[1])}), grid)
+    with_histogram(e, Qs[1], function(centres, h)
+      local least
+      for i = 1, #h do
+        if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
+      end
+      local at = centres[least]
+      return string.format("least bin of the breaking half at %g°", at),
+             rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° of 0°")
+    end)
   end
 
   -- The tangential share of P(theta) rising as Q falls at e.select.phi
@@ -113,8 +117,7 @@ return function(c)
     local shares, left, text = {}, {}, {}
     for _, Q in ipairs(Qs) do
       local p = pt(phi, Q)
-      local _, _, per_run, edges = analysis.theta(runs, {phi = phi, Q = Q, rate = slow,
-                                                         tag = a.tag ~= "none" and a.tag or nil})
+      local _, _, per_run, edges = angles(phi, Q)
       if p and unsteady({p}) then left[#left + 1] = string.format("φ %g Q %g", phi, Q)
       elseif p and per_run and #per_run >= 2 then
         local values = {}
@@ -157,49 +160,37 @@ return function(c)
   -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
   -- 180): the head-on collision the most likely
   function R.angles_mode(e)
-    local phi = analysis.nearest(phis, e.select.phi)
-    local claim = fill(e.claim, {Q = Qs[#Qs], phi = phi})
-    local centres, h = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow,
-                                             tag = a.tag ~= "none" and a.tag or nil})
-    if not centres then
-      no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
-      return
-    end
-    -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
-    -- symmetry of a |cos| profile), which halves the noise of one bin
-    local sum, n = {}, {}
-    for i = 1, #h do
-      local d = math.floor(10 * math.abs(((centres[i] + 90) % 180) - 90) + 0.5) / 10  -- from 0 or 180
-      sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
-    end
-    local best
-    for d, total in pairs(sum) do
-      if not best or total / n[d] > sum[best] / n[best] then best = d end
-    end
-    row(e.id, claim, e.paper, string.format("largest at %g° from head-on (the four images of a bin "
-                                            .. "averaged)", best),
-        steady_or(rule(best < 20, "largest within 20° of head-on, 0° or 180°"), {pt(phi, Qs[#Qs])}),
-        grid)
+    with_histogram(e, Qs[#Qs], function(centres, h)
+      -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
+      -- symmetry of a |cos| profile), which halves the noise of one bin
+      local sum, n = {}, {}
+      for i = 1, #h do
+        local d = math.floor(10 * from_head_on(centres[i]) + 0.5) / 10
+        sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
+      end
+      local best
+      for d, total in pairs(sum) do
+        if not best or total / n[d] > sum[best] / n[best] then best = d end
+      end
+      return string.format("largest at %g° from head-on (the four images of a bin averaged)", best),
+             rule(best < 20, "largest within 20° of head-on, 0° or 180°")
+    end)
   end
-
 
   -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
   -- largest Q and peaks at +-90 at the smallest, where both are steady
   function R.angles_everywhere(e)
-    local tag = a.tag ~= "none" and a.tag or nil
     local good, bad, parts = 0, {}, {}
     for _, phi in ipairs(phis) do
       local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
-      local c1, h1 = analysis.theta(runs, {phi = phi, Q = Qs[#Qs], rate = slow, tag = tag})
-      local c2, h2 = analysis.theta(runs, {phi = phi, Q = Qs[1], rate = slow, tag = tag})
+      local c1, h1 = angles(phi, Qs[#Qs])
+      local c2, h2 = angles(phi, Qs[1])
       if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
         local _, rel = analysis.abs_cos(c1, h1)
-        local best = 1
-        for i = 1, #h2 do if h2[i] > h2[best] then best = i end end
-        local folded = math.abs(((c2[best] + 90) % 180) - 90)
-        local ok_here = rel < 0.1 and folded > 70
-        if ok_here then good = good + 1 else bad[#bad + 1] = string.format("φ %g", phi) end
-        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, c2[best])
+        local at = c2[largest_bin(h2)]
+        if rel < COS_RESIDUAL and from_head_on(at) > 90 - PEAK_WITHIN then good = good + 1
+        else bad[#bad + 1] = string.format("φ %g", phi) end
+        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, at)
       end
     end
     row(e.id, e.claim, e.paper, #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
