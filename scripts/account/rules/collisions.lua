@@ -307,6 +307,42 @@ return function(c)
               string.format("needs the rates %g and %g at Q %g", fast, slow, big))
     end
   end
+  -- ... at every Q above 2 Q* (B_p^el) with both rates steady, each test at
+  -- Bonferroni's z for them all, the same allowance
+  function R.rate_linear_every(e)
+    local phi = analysis.nearest(phis, e.select.phi)
+    local claim = fill(e.claim, {label = e.label, phi = phi})
+    local f = fit_at("Bp_el", phi)
+    local tests, left = {}, {}
+    for _, Q in ipairs(Qs) do
+      if f and Q > 2 * math.abs(f.p.Qstar) then
+        local p1, p2 = pt(phi, Q, fast), pt(phi, Q, slow)
+        if p1 and p2 and unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", phi, Q)
+        elseif p1 and p2 then
+          local s, err = rate_slope(p1, p2, e.quantity)
+          if s == s and err == err then tests[#tests + 1] = {Q = Q, s = s, err = err} end
+        end
+      end
+    end
+    if #tests < 2 then
+      no_data(e.id, claim, e.paper, f and "fewer than two Q above 2 Q* with both rates steady"
+                                      or string.format("no crossover fit at φ %g", phi))
+      return
+    end
+    local kz, off, parts = bonferroni_z(#tests), {}, {}
+    for _, t in ipairs(tests) do
+      parts[#parts + 1] = string.format("Q %g: %s", t.Q, pm(t.s, t.err))
+      if math.abs(t.s - 1) > kz * t.err + RATE_ALLOWANCE then off[#off + 1] = string.format("Q %g", t.Q) end
+    end
+    row(e.id, claim, e.paper,
+        string.format("d ln %s / d ln rate (rates %g and %g): %s", e.label, fast, slow,
+                      table.concat(parts, ", ")),
+        leaving({#off > 0 and "disagree" or "agree",
+                 string.format("|slope - 1| ≤ %.2fσ (Bonferroni for %d tests at 1%%) + %g at each Q "
+                               .. "(the allowance above)%s", kz, #tests, RATE_ALLOWANCE,
+                               #off > 0 and "; beyond at " .. table.concat(off, ", ") or "")}, left),
+        string.format("%s, rates %g and %g", a.data, fast, slow))
+  end
   -- ... and slower than linear below Q*, at the smallest Q
   function R.rate_sublinear(e)
     local phi = analysis.nearest(phis, e.select.phi)
