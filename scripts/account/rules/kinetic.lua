@@ -116,8 +116,13 @@ return function(c)
   end
   -- n T_g / p depends on Q (the fraction is not a function of phi alone):
   -- its largest and smallest over Q apart by Bonferroni's z at half the phi
+  -- or more agrees; it disagrees only where more than half the phi are
+  -- shown flat, their largest over smallest below what the paper's log
+  -- axis resolves (FLAT_RATIO, a tenth of a decade) by 2 sigma; a phi whose
+  -- few Q lie close shows neither
+  local FLAT_RATIO = 10 ^ 0.1
   function R.kinetic_depends_on_Q(e)
-    local parts, n_dep = {}, 0
+    local parts, n_dep, n_flat = {}, 0, 0
     for _, phi in ipairs(phis) do
       local l = fractions(phi, "Bp_kin", "Bp")  -- steady points
       if #l >= 2 then
@@ -126,21 +131,26 @@ return function(c)
           if x.v < lo.v then lo = x end
           if x.v > hi.v then hi = x end
         end
-        parts[#parts + 1] = {phi = phi, lo = lo, hi = hi,
+        local r, r_err = ratio(hi.v, hi.e, lo.v, lo.e)
+        parts[#parts + 1] = {phi = phi, lo = lo, hi = hi, flat = r + K * r_err < FLAT_RATIO,
                              z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2)}
       end
     end
     local zmax, text = #parts > 0 and bonferroni_z(#parts, true) or 0, {}
     for _, x in ipairs(parts) do
-      if x.z > zmax then n_dep = n_dep + 1 end
+      if x.z > zmax then n_dep = n_dep + 1 elseif x.flat then n_flat = n_flat + 1 end
       text[#text + 1] = string.format("φ %g: %.3g to %.3g", x.phi, x.lo.v, x.hi.v)
     end
     row(e.id, e.claim, e.paper,
-        string.format("largest and smallest over Q apart by %.2fσ at %d of %d φ (%s)", zmax, n_dep,
-                      #parts, table.concat(text, "; ")),
+        string.format("largest and smallest over Q apart by %.2fσ at %d of %d φ, flat at %d (%s)", zmax,
+                      n_dep, #parts, n_flat, table.concat(text, "; ")),
         #parts == 0 and {"inconclusive", "no data"}
-          or rule(n_dep > 0 and 2 * n_dep >= #parts, "apart at half the φ or more, "
-                  .. bonferroni_words(#parts, true) .. " (where it is largest is not judged)"), grid)
+          or {n_dep > 0 and 2 * n_dep >= #parts and "agree" or 2 * n_flat > #parts and "disagree"
+                or "inconclusive",
+              "apart at half the φ or more, " .. bonferroni_words(#parts, true)
+                .. " (where it is largest is not judged); flat at more than half, the largest over "
+                .. "the smallest below 1.26 (a tenth of a decade on the paper's log axis) by 2σ: "
+                .. "disagree"}, grid)
   end
   -- for the rules after these
   c.span_text, c.fractions, c.KIN_TOP, c.eos_fraction = span_text, fractions, KIN_TOP, eos_fraction
