@@ -181,6 +181,17 @@ local function steady_only(list)
   end
   return kept, left
 end
+-- A row that says two numbers are the same (overlap, flat, rate-free)
+-- could not have seen a gap of SAME_RESOLUTION of the value when its 2
+-- sigma exceeds that: too_wide says so and asks for the errors that would.
+local SAME_RESOLUTION = 0.1
+local function too_wide(sigma, v)
+  if K * sigma > SAME_RESOLUTION * math.abs(v) then
+    need_precision(K * sigma / (SAME_RESOLUTION * math.abs(v)))
+    return true
+  end
+  return false
+end
 local function leaving(v, left)
   if #left == 0 then return v end
   return {v[1], v[2] .. "; left out, not steady: " .. table.concat(left, ", ")}
@@ -305,7 +316,7 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   leaving = leaving, need_precision = need_precision, no_data = no_data, peek = peek,
   phi_top = phi_top, phis = phis, pm = pm, points = points, pt = pt, ratio = ratio,
   read_fits = read_fits, read_point = read_point, reading = reading, row = row, rows = rows,
-  rule = rule, runs = runs, sel = sel, sign_at_each_Q = sign_at_each_Q, slope = slope,
+  rule = rule, runs = runs, sel = sel, too_wide = too_wide, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   judge_signs = judge_signs, erfc = judges.erfc, t_quantile = judges.t_quantile,
   unsteady = unsteady, within = within, z_of = z_of}

@@ -12,12 +12,13 @@ return function(c)
   local phis, pm, points, pt, row, rule, sel = c.phis, c.pm, c.points, c.pt, c.row, c.rule, c.sel
   local slope, slow, steady_only, unsteady = c.slope, c.slow, c.steady_only, c.unsteady
   local within, z_of = c.within, c.z_of
+  local too_wide = c.too_wide
   local R = {}
 
   -- B independent of Q below Q*: the central claim. At each phi, the points
   -- with Q at most a third of that phi's Q* (from B_p^el) against their mean
   function R.flat_below_Qstar(e)
-    local parts, bad, n = {}, {}, 0
+    local parts, bad, loose, n = {}, {}, {}, 0
     for _, phi in ipairs(phis) do
       local f = fit_at("Bp_el", phi)
       if f then
@@ -31,14 +32,17 @@ return function(c)
             for _, p in ipairs(below) do
               sw, swx = sw + 1 / p.err[q] ^ 2, swx + p[q] / p.err[q] ^ 2
             end
-            local mean, chi2 = swx / sw, 0
-            for _, p in ipairs(below) do chi2 = chi2 + ((p[q] - mean) / p.err[q]) ^ 2 end
+            local mean, chi2, widest = swx / sw, 0, 0
+            for _, p in ipairs(below) do
+              chi2 = chi2 + ((p[q] - mean) / p.err[q]) ^ 2
+              widest = math.max(widest, p.err[q])
+            end
             local dof = #below - 1
             n = n + 1
             -- chi2 beyond its 99.9% point for dof: rough, chi2 > dof + 4.5 sqrt(2 dof)
             if chi2 > dof + 4.5 * math.sqrt(2 * dof) then
               bad[#bad + 1] = string.format("%s at φ %g (χ² %.1f on %d)", q, phi, chi2, dof)
-            end
+            elseif too_wide(widest, mean) then loose[#loose + 1] = string.format("%s at φ %g", q, phi) end
           end
           parts[#parts + 1] = string.format("φ %g: %d Q ≤ %.2g", phi, #below, math.abs(f.p.Qstar) / 3)
         end
@@ -49,8 +53,10 @@ return function(c)
                                     table.concat(parts, "; "))
                    or string.format("%d of %d tests not constant: %s", #bad, n, table.concat(bad, "; ")),
         n == 0 and {"inconclusive", "fewer than two Q below Q*/3 at every φ"}
-          or rule(#bad == 0, "χ² about the weighted mean of the points with Q ≤ Q*/3 below "
-                  .. "dof + 4.5 sqrt(2 dof), about its 99.9% point"),
+          or {#bad > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
+              "χ² about the weighted mean of the points with Q ≤ Q*/3 below dof + 4.5 sqrt(2 dof), "
+                .. "about its 99.9% point; each point's 2σ ≤ 10% of the mean"
+                .. (#loose > 0 and "; above it in " .. table.concat(loose, ", ") or "")},
         grid)
   end
 
@@ -80,20 +86,23 @@ return function(c)
           local z = z_of(p1, p2, q)
           if unsteady({p1, p2}) then left[#left + 1] = where
           elseif z ~= z then untested[#untested + 1] = where  -- an error unknown
-          else zs[#zs + 1] = {where, z} end
+          else zs[#zs + 1] = {where, z, math.sqrt(p1.err[q] ^ 2 + p2.err[q] ^ 2), p1[q]} end
         end
       end
     end
-    local n, off = #zs, {}
+    local n, off, loose = #zs, {}, {}
     local zmax = n > 0 and bonferroni_z(n) or 0
     for _, x in ipairs(zs) do
-      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("%s (z = %+.1f)", x[1], x[2]) end
+      if math.abs(x[2]) > zmax then off[#off + 1] = string.format("%s (z = %+.1f)", x[1], x[2])
+      elseif too_wide(x[3], x[4]) then loose[#loose + 1] = x[1] end
     end
     local listed = {}
     for k, Q in ipairs(low) do listed[k] = string.format("%g", Q) end
     local v = n == 0 and {"inconclusive", "no data"}
-              or leaving(rule(#off == 0, bonferroni_words(n) .. ", each Q against the smallest at every φ"),
-                         left)
+              or leaving({#off > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
+                          bonferroni_words(n) .. ", each Q against the smallest at every φ; 2σ ≤ 10% "
+                            .. "of the value" .. (#loose > 0 and "; above it at " .. table.concat(loose, ", ")
+                                                  or "")}, left)
     if #untested > 0 then
       v = {#off > 0 and v[1] or "inconclusive",
            v[2] .. "; an error unknown at " .. table.concat(untested, ", ")}

@@ -12,6 +12,7 @@ return function(c)
   local points, ratio, read_point, row, sel = c.points, c.ratio, c.read_point, c.row, c.sel
   local slow, steady_only, fill, steady_or = c.slow, c.steady_only, c.fill, c.steady_or
   local unsteady = c.unsteady
+  local too_wide = c.too_wide
   local R = {}
 
   -- a point's value of e.quantity and its error: a field, or {part, whole}
@@ -178,10 +179,7 @@ return function(c)
       if not (sigma > 0 and z == z) then  -- a value or error unknown: it cannot decide
         loose[#loose + 1] = where
       elseif math.abs(z) > k then off[#off + 1] = string.format("%s (z %+.1f)", where, z)
-      elseif K * sigma > 0.1 * math.abs(v2) then
-        loose[#loose + 1] = where
-        need_precision(K * sigma / (0.1 * math.abs(v2)))
-      end
+      elseif too_wide(sigma, v2) then loose[#loose + 1] = where end
     end
     row(e.id, e.claim, e.paper,
         string.format("at %d (φ, Q) with both rates steady, the largest |z| %.1f (%s)%s", #tests,
