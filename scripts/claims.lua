@@ -270,7 +270,8 @@ end
 -- ("each Q's line in φ of the claimed sign by 2σ"), `any` where one is
 -- ("Q"). Returns the verdict and the z's in words.
 local function judge_signs(zs, each, any)
-  local kz = #zs > 0 and bonferroni_z(#zs, true) or K
+  if #zs == 0 then return {"inconclusive", "no tests"}, "" end
+  local kz = bonferroni_z(#zs, true)
   local wrong, weak, text = {}, {}, {}
   for _, x in ipairs(zs) do
     if x.z < -kz then wrong[#wrong + 1] = x.where
@@ -319,6 +320,7 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   rule = rule, runs = runs, sel = sel, too_wide = too_wide, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   judge_signs = judge_signs, erfc = judges.erfc, t_quantile = judges.t_quantile,
+  fit_dof = judges.fit_dof, k_for = judges.k_for,
   unsteady = unsteady, within = within, z_of = z_of}
 local TOPICS = require "account.topics"
 local rules, entries = {}, {}

@@ -90,23 +90,38 @@ end
 
 local function g2(x) return string.format("%.2g", x) end
 
+-- An error estimated with few degrees of freedom (a fit's, scaled by
+-- sqrt(chi2/dof) where it misfits: analysis/fit.c) is judged by Student's
+-- t at the tail that K standard errors cut from a normal, not by K: the
+-- multiplier for dof (nil: a known error, K itself), and the dof a fit's
+-- errors carry (nil where its misfit did not scale them).
+local K_TAIL = 0.5 * erfc(K / math.sqrt(2))
+local function k_for(dof) return dof and t_quantile(K_TAIL, dof) or K end
+local function fit_dof(fit) return fit.chi2_dof > 1 and fit.dof or nil end
+local function k_words(dof)
+  return dof and string.format("t(%d) %.3g σ", dof, k_for(dof)) or "2σ"
+end
+
 -- ours ± err against the paper's value ± paper_err: agree when
--- |ours - paper| <= K sqrt(err^2 + paper_err^2) + allowance (o.why says
--- what the allowance is for); disagree beyond that; inconclusive, not
--- agree, when K sqrt(...) alone exceeds o.resolution, so that it could not
--- have failed. A row without data is inconclusive.
+-- |ours - paper| <= k sqrt(err^2 + paper_err^2) + allowance (o.why says
+-- what the allowance is for; k is K, or Student's t where o.dof says the
+-- error carries that few); disagree beyond that; inconclusive, not agree,
+-- when k sqrt(...) alone exceeds o.resolution, so that it could not have
+-- failed. A row without data is inconclusive.
 local function judge(o)
   if not (o.ours == o.ours and o.err == o.err) then return {"inconclusive", "no data"} end
   local sigma = math.sqrt(o.err ^ 2 + (o.paper_err or 0) ^ 2)
-  local tol = K * sigma + (o.allowance or 0)
-  local text = string.format("|Δ| = %s against %s = 2σ %s%s", g2(math.abs(o.ours - o.paper)),
-                             g2(tol), g2(K * sigma),
+  local k = k_for(o.dof)
+  local tol = k * sigma + (o.allowance or 0)
+  local text = string.format("|Δ| = %s against %s = %s %s%s", g2(math.abs(o.ours - o.paper)),
+                             g2(tol), k_words(o.dof), g2(k * sigma),
                              (o.allowance or 0) > 0 and " + " .. g2(o.allowance) .. " (" .. o.why
                                .. ")" or "")
   if math.abs(o.ours - o.paper) > tol then return {"disagree", text} end
-  if o.resolution and K * sigma > o.resolution then  -- it agrees, but could not have failed
-    need_precision(K * sigma / o.resolution)
-    return {"inconclusive", text .. "; 2σ exceeds the resolution " .. g2(o.resolution)}
+  if o.resolution and k * sigma > o.resolution then  -- it agrees, but could not have failed
+    need_precision(k * sigma / o.resolution)
+    return {"inconclusive", text .. "; " .. k_words(o.dof) .. " exceeds the resolution "
+                            .. g2(o.resolution)}
   end
   return {"agree", text}
 end
@@ -121,8 +136,9 @@ local function judge_range(values, lo, hi, allowance, why)
   local outside, loose = {}, {}
   for _, x in ipairs(values) do
     local tol = k * x.e + (allowance or 0)
-    if x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where end
-    if K * x.e > hi - lo then loose[#loose + 1] = x.where; need_precision(K * x.e / (hi - lo)) end
+    if not (x.v == x.v and x.e == x.e) then loose[#loose + 1] = x.where  -- unknown: decides nothing
+    elseif x.v < lo - tol or x.v > hi + tol then outside[#outside + 1] = x.where
+    elseif K * x.e > hi - lo then loose[#loose + 1] = x.where; need_precision(K * x.e / (hi - lo)) end
   end
   local text = string.format("each of %d values within %.3g to %.3g by %.2fσ (Bonferroni at 1%%)%s",
                              #values, lo, hi, k,
@@ -152,6 +168,6 @@ end
 local function rule(ok, words) return {ok and "agree" or "disagree", words} end
 
 return {K = K, pm = pm, within = within, ratio = ratio, erfc = erfc, bonferroni_z = bonferroni_z,
-        t_quantile = t_quantile,
+        t_quantile = t_quantile, k_for = k_for, fit_dof = fit_dof,
         bonferroni_words = bonferroni_words, g2 = g2, judge = judge, judge_range = judge_range,
         slope = slope, rule = rule}

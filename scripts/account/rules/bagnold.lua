@@ -128,7 +128,7 @@ return function(c)
       local okb, fit = pcall(analysis.power_law, points, q, {Q = Q, lo = lo, rate = slow})
       if okb and #phis >= w then
         local err = fit.err.beta
-        vals[#vals + 1] = {v = fit.p.beta, e = err, where = string.format("φ ≥ %g", lo)}
+        vals[#vals + 1] = {v = fit.p.beta, e = err, dof = c.fit_dof(fit), where = string.format("φ ≥ %g", lo)}
         windows[#windows + 1] = string.format("%s with φ ≥ %g (χ²/dof %.2g)", pm(fit.p.beta, err), lo,
                                               fit.chi2_dof)
       end
@@ -144,7 +144,7 @@ return function(c)
       -- resolution: the paper's two exponents at this Q (B_p's and B_sigma's)
       -- differ by that; a 2 sigma wider cannot tell one from the other
       local v = judge{ours = vals[1].v, err = vals[1].e, paper = e.value, allowance = e.allowance * e.value,
-                      why = e.why, resolution = e.resolution}
+                      why = e.why, resolution = e.resolution, dof = vals[1].dof}
       if spread then v = {"inconclusive", v[2] .. "; the exponent moves with the window beyond its errors"} end
       local window = {}  -- the points of the widest window fitted
       for _, p in ipairs(sel({Q = Q, rate = slow})) do
@@ -180,17 +180,21 @@ return function(c)
   function R.mu_below_mu_J(e)
     local below, above = {}, 0
     local large, large_left = steady_only(sel({Q = Qs[#Qs], rate = slow}, "phi"))
+    -- "at some phi" among many: each test at Bonferroni's one-sided z for them all
+    local kz = #large > 0 and bonferroni_z(#large, true) or K
     for _, q in ipairs(large) do
-      if q.mu + K * q.err.mu < e.value then below[#below + 1] = string.format("%g", q.phi) end
+      if q.mu + kz * q.err.mu < e.value then below[#below + 1] = string.format("%g", q.phi) end
       if q.mu - K * q.err.mu > e.value then above = above + 1 end
     end
     row(e.id, e.claim, e.paper,
-        #below > 0 and string.format("at Q = %g, below by 2σ at φ = %s", Qs[#Qs], table.concat(below, ", "))
-                   or "never below by 2σ",
+        #below > 0 and string.format("at Q = %g, below by %.2fσ at φ = %s", Qs[#Qs], kz,
+                                     table.concat(below, ", "))
+                   or string.format("never below by %.2fσ", kz),
         leaving({#large == 0 and "inconclusive" or #below > 0 and "agree"
                    or above == #large and "disagree" or "inconclusive",
-                 string.format("below %g by 2σ at some φ; above it by 2σ at every φ: disagree",
-                               e.value)}, large_left), grid)
+                 string.format("below %g by %.2fσ (Bonferroni for %d one-sided tests at 1%%) at some "
+                               .. "φ; above it by 2σ at every φ: disagree", e.value, kz, #large)},
+                large_left), grid)
   end
   -- mu rises as phi falls at the smallest Q: the line's slope below zero
   function R.mu_rises(e)

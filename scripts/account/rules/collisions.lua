@@ -13,6 +13,7 @@ return function(c)
   local ratio, read_point, row, rule, runs = c.ratio, c.read_point, c.row, c.rule, c.runs
   local sel, slope, slow, steady_only = c.sel, c.slope, c.slow, c.steady_only
   local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
+  local too_wide = c.too_wide
   local R = {}
 
   -- collision angles: the histogram of the runs a point stands on, at the
@@ -228,7 +229,9 @@ return function(c)
       local r, err = ratio(p1.tau_dur, p1.err.tau_dur, p2.tau_dur, p2.err.tau_dur)
       row(e.id, e.claim, e.paper,
           string.format("τ_dur(Q %g) / τ_dur(Q %g) = %s", Qs[1], Qs[#Qs], pm(r, err)),
-          steady_or(rule(r + K * err >= e.value, "the ratio reaches 100 within 2σ"), {p1, p2}), grid)
+          steady_or({r + K * err < e.value and "disagree" or too_wide(err, r) and "inconclusive"
+                       or "agree", "the ratio reaches 100 within 2σ, its 2σ at most 10% of it"},
+                    {p1, p2}), grid)
     else
       no_data(e.id, e.claim, e.paper,
               string.format("φ %g lacks Q %g or %g at the rate judged", phi, Qs[1], Qs[#Qs]))
@@ -238,7 +241,7 @@ return function(c)
   -- slower rung against the one above, at every Q with both steady
   function R.duration_rate(e)
     local phi = analysis.nearest(phis, e.select.phi)
-    local moved, left, n, used = {}, {}, 0, {}
+    local moved, left, compared, used, loose = {}, {}, {}, {}, {}
     local ladder = {fast, slow, slow / 10}
     for _, Q in ipairs(Qs) do
       for k = 2, #ladder do
@@ -246,24 +249,36 @@ return function(c)
         if q1 and q2 and unsteady({q1, q2}) then
           left[#left + 1] = string.format("Q %g at %g/%g", Q, ladder[k - 1], ladder[k])
         elseif q1 and q2 then
-          n, used[k - 1], used[k] = n + 1, true, true
+          used[k - 1], used[k] = true, true
           local r, err = ratio(q1.tau_dur, q1.err.tau_dur, q2.tau_dur, q2.err.tau_dur)
-          if math.abs(r - 1) > e.allowance + K * err then
-            moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", Q, q1.tau_dur,
-                                              q2.tau_dur, ladder[k - 1], ladder[k])
-          end
+          compared[#compared + 1] = {r = r, err = err, Q = Q, q1 = q1, q2 = q2, from = ladder[k - 1],
+                                 to = ladder[k]}
         end
       end
+    end
+    local n = #compared
+    local kz = n > 0 and bonferroni_z(n) or K  -- each pair may move: Bonferroni over them
+    for _, x in ipairs(compared) do
+      local where = string.format("Q %g (%g → %g)", x.Q, x.from, x.to)
+      if not (x.r == x.r and x.err == x.err) then loose[#loose + 1] = where .. ", an error unknown"
+      elseif math.abs(x.r - 1) > e.allowance + kz * x.err then
+        moved[#moved + 1] = string.format("Q %g: %.3g → %.3g (%g → %g)", x.Q, x.q1.tau_dur,
+                                          x.q2.tau_dur, x.from, x.to)
+      elseif K * x.err > e.allowance then loose[#loose + 1] = where end  -- 2σ beyond the 20%
     end
     local rungs = {}
     for k = #ladder, 1, -1 do if used[k] then rungs[#rungs + 1] = ladder[k] end end
     row(e.id, fill(e.claim, {phi = phi, rates = fmt_rates(rungs)}),
-        e.paper, #moved == 0 and string.format("within 20%% + 2σ in all %d pairs of rungs", n)
-                              or string.format("moves by more than 20%% + 2σ in %d of %d pairs (%s)",
-                                               #moved, n, table.concat(moved, "; ")),
+        e.paper, #moved == 0 and string.format("within 20%% + %.2fσ in all %d pairs of rungs", kz, n)
+                              or string.format("moves by more than 20%% + %.2fσ in %d of %d pairs (%s)",
+                                               kz, #moved, n, table.concat(moved, "; ")),
         n == 0 and {"inconclusive", "no data"}
-          or leaving(rule(#moved == 0, "each rung within 20% + 2σ of the one above ('little' on "
-                                       .. "the paper's log axis of two decades)"), left),
+          or leaving({#moved > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
+                      string.format("each rung within 20%% + %.2fσ of the one above (Bonferroni for %d "
+                                    .. "pairs at 1%%; 'little' on the paper's log axis of two "
+                                    .. "decades), 2σ itself within the 20%%", kz, n)
+                        .. (#loose > 0 and "; not decided at " .. table.concat(loose, ", ") or "")},
+                     left),
         string.format("%s, rates %s", a.data, fmt_rates(rungs)))
   end
   -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
@@ -455,7 +470,7 @@ return function(c)
   -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
   function R.Z_vanishes(e)
     local falls, against, pairs, regions = 0, {}, 0, {}
-    local pairs_list = {}
+    local comparedlist = {}
     for _, ph in ipairs(phis) do
       local f = fit_at("Bp_el", ph)
       for _, Q in ipairs(Qs) do
@@ -464,13 +479,13 @@ return function(c)
           if p1 and p2 then
             read_point(p1)
             read_point(p2)
-            if not unsteady({p1, p2}) then pairs_list[#pairs_list + 1] = {p1, p2, f} end
+            if not unsteady({p1, p2}) then comparedlist[#comparedlist + 1] = {p1, p2, f} end
           end
         end
       end
     end
-    local kz = #pairs_list > 0 and bonferroni_z(#pairs_list, true) or K
-    for _, x in ipairs(pairs_list) do
+    local kz = #comparedlist > 0 and bonferroni_z(#comparedlist, true) or K
+    for _, x in ipairs(comparedlist) do
       local p1, p2, f = x[1], x[2], x[3]
       pairs = pairs + 1
       local zz = z_of(p1, p2, "Z")  -- faster minus slower
@@ -509,19 +524,28 @@ return function(c)
         end
         if f and Q < math.abs(f.p.Qstar) / 2 and p1 and p2 and not unsteady({p1, p2}) then
           local s, err = rate_slope(p2, p1, "Z")
-          if s < 1 - K * err then above_n = above_n + 1
-          elseif s > 1 + K * err then flat_n = flat_n + 1 end
-          bparts[#bparts + 1] = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, err))
+          bparts[#bparts + 1] = {where = string.format("φ %g Q %g: slope %s", ph, Q, pm(s, err)),
+                                 s = s, err = err}
           break
         end
       end
+    end
+    -- below 1 by 2 sigma at two phi or more agrees; above 1 at any phi, at
+    -- Bonferroni's one-sided z over the phi tested, disagrees
+    local kz = #bparts > 0 and bonferroni_z(#bparts, true) or K
+    for k, x in ipairs(bparts) do
+      if x.s < 1 - K * x.err then above_n = above_n + 1
+      elseif x.s > 1 + kz * x.err then flat_n = flat_n + 1 end
+      bparts[k] = x.where
     end
     row(e.id, e.claim, e.paper,
         #bparts > 0 and "d ln ⟨Z⟩ / d ln rate: " .. table.concat(bparts, "; ") or "no data",
         #bparts == 0 and {"inconclusive", "no φ with a steady Q below Q*/2 at both rates"}
           or {above_n >= 2 and flat_n == 0 and "agree" or flat_n > 0 and "disagree" or "inconclusive",
-              "the slope below 1 by 2σ (⟨Z⟩/rate larger at the slower rate) at two φ or more, "
-              .. "the smallest steady Q below Q*/2 at each; above 1 by 2σ anywhere: disagree"},
+              string.format("the slope below 1 by 2σ (⟨Z⟩/rate larger at the slower rate) at two φ "
+                            .. "or more, the smallest steady Q below Q*/2 at each; above 1 by %.2fσ "
+                            .. "(Bonferroni for %d one-sided tests at 1%%) anywhere: disagree", kz,
+                            #bparts)},
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end
 

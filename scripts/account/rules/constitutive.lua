@@ -58,6 +58,7 @@ return function(c)
     if okc then
       local f = param == "a" and fit.phi or fit.mu
       local v = judge{ours = f.p[param], err = f.err[param], paper = value, paper_err = paper_err,
+                      dof = c.fit_dof(f),
                       allowance = paper_err and 0 or e.allowance * value, why = e.why,
                       resolution = param == "a" and math.abs(value - 1) / 2 or nil}
       row(e.id, claim, paper, pm(f.p[param], f.err[param]),
@@ -282,11 +283,12 @@ return function(c)
                      left), grid)
   end
   -- (sigma_dev - sigma)/sigma largest at the smallest phi and Q <= 1: the
-  -- largest there, or one elsewhere above the region's largest by 2 sigma
-  -- (disagree); the error by the Appendix's identity, as the row above
+  -- region's largest above the largest elsewhere by 2 sigma agrees; one
+  -- elsewhere above the region's largest by 2 sigma disagrees; the error by
+  -- the Appendix's identity, as the row above
   function R.deviator_largest(e)
     local kept = steady_only(sel({rate = slow}))
-    local best, best_in
+    local best, best_in, best_out
     local function inside(p) return math.abs(p.phi - phis[1]) < 1e-9 and p.Q <= e.select.Q_max end
     for _, p in ipairs(kept) do
       local x = p.dp / p.Bs
@@ -294,21 +296,27 @@ return function(c)
       local err = p.dp == 0 and 0 or math.abs(x) / math.sqrt(x * x + 1)
                   * math.abs(x) * math.sqrt((p.err.dp / p.dp) ^ 2 + (p.err.Bs / p.Bs) ^ 2)
       if v == v then
-        if not best or v > best.v then best = {v = v, e = err, p = p} end
-        if inside(p) and (not best_in or v > best_in.v) then best_in = {v = v, e = err, p = p} end
+        local this = {v = v, e = err, p = p}
+        if not best or v > best.v then best = this end
+        if inside(p) then
+          if not best_in or v > best_in.v then best_in = this end
+        elseif not best_out or v > best_out.v then best_out = this end
       end
     end
-    local verdict = "inconclusive"
-    if best and inside(best.p) then verdict = "agree"
-    elseif best and best_in and best.v - best_in.v > K * math.sqrt(best.e ^ 2 + best_in.e ^ 2) then
-      verdict = "disagree"
-    end
+    local function above(x, y) return x and y and x.v - y.v > K * math.sqrt(x.e ^ 2 + y.e ^ 2) end
+    local verdict = above(best_in, best_out) and "agree" or above(best_out, best_in) and "disagree"
+                    or "inconclusive"
     row(e.id, fill(e.claim, {phi = phis[1]}), e.paper,
         best and string.format("largest %.2f%% ± %.2g%% at φ %g, Q %g", 100 * best.v, 100 * best.e,
                                best.p.phi, best.p.Q) or "no data",
         best and {verdict, "the largest over the steady points at the smallest φ and Q ≤ 2 ('≲ 1' "
-                           .. "to the next Q of the grid); one elsewhere above the largest there "
-                           .. "by 2σ: disagree"} or {"inconclusive", "no data"}, grid)
+                           .. "to the next Q of the grid) above the largest elsewhere by 2σ; one "
+                           .. "elsewhere above the largest there by 2σ: disagree"
+                           .. (best_out and string.format("; the largest elsewhere %.2f%% ± %.2g%% "
+                                                          .. "(φ %g, Q %g)", 100 * best_out.v,
+                                                          100 * best_out.e, best_out.p.phi,
+                                                          best_out.p.Q) or "")}
+             or {"inconclusive", "no data"}, grid)
   end
   -- collisions binary above Q*, clusters below it, growing with phi
   -- (Sec. V): the share of the touching disks in clusters of three or more,

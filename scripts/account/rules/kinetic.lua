@@ -103,16 +103,21 @@ return function(c)
   function R.negative_at_top(e)
     local negative, positive = {}, 0
     local top_points, top_left = steady_only(sel({phi = phi_top, rate = slow}, "Q"))
+    -- "at some Q" among many: each test at Bonferroni's one-sided z for them all
+    local kz = #top_points > 0 and bonferroni_z(#top_points, true) or K
     for _, p in ipairs(top_points) do
-      if p[e.quantity] + K * p.err[e.quantity] < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
+      if p[e.quantity] + kz * p.err[e.quantity] < 0 then negative[#negative + 1] = string.format("%g", p.Q) end
       if p[e.quantity] - K * p.err[e.quantity] > 0 then positive = positive + 1 end
     end
     row(e.id, e.claim, e.paper,
-        #negative > 0 and ("below zero by 2σ at φ " .. phi_top .. ", Q = " .. table.concat(negative, ", "))
-                      or ("never below zero by 2σ at φ " .. phi_top),
+        #negative > 0 and string.format("below zero by %.2fσ at φ %g, Q = %s", kz, phi_top,
+                                        table.concat(negative, ", "))
+                      or string.format("never below zero by %.2fσ at φ %g", kz, phi_top),
         leaving({#top_points == 0 and "inconclusive" or #negative > 0 and "agree"
                    or positive == #top_points and "disagree" or "inconclusive",
-                 "below zero by 2σ at some Q; above zero by 2σ at every Q: disagree"}, top_left), grid)
+                 string.format("below zero by %.2fσ (Bonferroni for %d one-sided tests at 1%%) at "
+                               .. "some Q; above zero by 2σ at every Q: disagree", kz, #top_points)},
+                top_left), grid)
   end
   -- n T_g / p depends on Q (the fraction is not a function of phi alone):
   -- its largest and smallest over Q apart by Bonferroni's z at half the phi

@@ -12,6 +12,7 @@ return function(c)
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
   local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
   local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
+  local fit_dof, k_for, t_quantile = c.fit_dof, c.k_for, c.t_quantile
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law
@@ -59,7 +60,7 @@ return function(c)
     if f then
       row(e.id, e.claim, e.paper,
           pm(math.abs(f.p.Qstar), f.err.Qstar) .. string.format(" (χ²/dof %.2g)", f.chi2_dof),
-          judge{ours = math.abs(f.p.Qstar), err = f.err.Qstar, paper = e.value,
+          judge{ours = math.abs(f.p.Qstar), err = f.err.Qstar, paper = e.value, dof = fit_dof(f),
                 allowance = e.allowance, why = e.why, resolution = e.resolution * e.value},
           grid .. e.data)
     else
@@ -88,7 +89,7 @@ return function(c)
     end
     row(e.id, e.claim, e.paper, pm(fixed.p[e.param], fixed.err[e.param]),
         judge{ours = fixed.p[e.param], err = fixed.err[e.param], paper = e.value,
-              paper_err = e.paper_err, resolution = e.value},
+              paper_err = e.paper_err, resolution = e.value, dof = fit_dof(fixed)},
         grid .. fill(e.data, {n = #fits.Bp_el, chi2 = string.format("%.2g", fixed.chi2_dof),
                               beyond = beyond_text}))
   end
@@ -100,9 +101,13 @@ return function(c)
       row(e.id, e.claim, e.paper, "fit failed", {"inconclusive", "the fit failed"}, grid)
       return
     end
+    local k = k_for(fit_dof(fixed))
     row(e.id, e.claim, e.paper, pm(fixed.p.x, fixed.err.x),
-        {fixed.p.x > K * fixed.err.x and "agree" or fixed.p.x < -K * fixed.err.x and "disagree"
-           or "inconclusive", "x above zero by 2σ; below zero by 2σ: disagree"},
+        {fixed.p.x > k * fixed.err.x and "agree" or fixed.p.x < -k * fixed.err.x and "disagree"
+           or "inconclusive", string.format("x above zero by %s; below zero by as much: disagree",
+                                            k == K and "2σ" or string.format("%.3gσ (Student's t, "
+                                              .. "%d dof: the fit's misfit scaled its errors)", k,
+                                              fixed.dof))},
         grid .. string.format(", the fit above (φ_J fixed), %d φ", #fits.Bp_el))
   end
   -- The free fit has four parameters, judged at 2 sigma as the fixed one is;
@@ -117,7 +122,7 @@ return function(c)
     read_fits(fits.Bp_el)
     row(e.id, e.claim, e.paper, pm(free.p[e.param], free.err[e.param], e.digits),
         judge{ours = free.p[e.param], err = free.err[e.param], paper = e.value,
-              paper_err = e.paper_err,
+              paper_err = e.paper_err, dof = fit_dof(free),
               resolution = e.param == "phiJ" and e.value - phi_top or e.value},
         grid .. string.format(", %d φ, 4 parameters, χ²/dof %.2g (judged at 2σ, as the fit "
                               .. "with φ_J fixed; resolution: for x and Q0 their values, for "
@@ -178,14 +183,17 @@ return function(c)
       local e = {}
       for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
         local f = fit_at(q, phi)
-        e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi)} or nil
+        e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi), fit_dof(f)} or nil
       end
       if #e == 3 then
         n = n + 1
         local good, wide = true, false
         for i = 1, 3 do
           for j = i + 1, 3 do
-            local tol = k * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
+            -- Student's t at the same tail where a fit's misfit scaled its error
+            local dof = math.min(e[i][4] or math.huge, e[j][4] or math.huge)
+            local kp = dof < math.huge and t_quantile(0.005 / (3 * tested), dof) or k
+            local tol = kp * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
             good = good and math.abs(e[i][1] - e[j][1]) <= tol
             wide = wide or tol > 0.25 * math.min(e[i][1], e[j][1])
           end
@@ -209,8 +217,9 @@ return function(c)
                or string.format("within %.2fσ at %d of %d φ (%s)", k, agree, n, table.concat(parts, "; ")),
         n == 0 and {"inconclusive", "no data"}
           or {agree < n and "disagree" or loose > 0 and "inconclusive" or "agree",
-              string.format("each pair within %.2fσ at every φ (Bonferroni for %d tests at 1%%), "
-                            .. "errors scaled by sqrt(χ²/dof), + the form's misfit: how far each Q* "
+              string.format("each pair within %.2fσ at every φ (Bonferroni for %d tests at 1%%; "
+                            .. "Student's t at the same tail, the fewer dof of the two, where a fit's "
+                            .. "misfit scaled its errors by sqrt(χ²/dof)), + the form's misfit: how far each Q* "
                             .. "moves when its largest steady Q is left out, in quadrature; a "
                             .. "tolerance above a quarter of the smaller Q* could not have failed",
                             k, 3 * n)},
@@ -225,9 +234,10 @@ return function(c)
   -- slope below zero by 2 sigma): disagree; else inconclusive.
   function R.q_trend(e)
     local lo_q, hi_q = e.range[1], e.range[2]
-    local xs, ys, es, list = {}, {}, {}, {}
+    local xs, ys, es, dofs, list = {}, {}, {}, {}, {}
     for _, f in ipairs(fits[e.quantity]) do
       xs[#xs + 1], ys[#ys + 1], es[#es + 1] = f.phi, f.p.q, f.err.q
+      dofs[#xs] = fit_dof(f) or false
       list[#list + 1] = string.format("%.2f ± %.2g at φ %g", f.p.q, f.err.q, f.phi)
     end
     local claim = fill(e.claim, {quantity = e.quantity})
@@ -238,10 +248,13 @@ return function(c)
       -- the ends: the paper's value at our smallest and largest phi, on its
       -- line from 0.60 to 0.835
       local function paper_at(phi) return lo_q + (hi_q - lo_q) * (phi - 0.60) / (0.835 - 0.60) end
+      -- an end whose 2 sigma spans the paper's whole range cannot tell its
+      -- start from its end: the range is the ends' resolution
       local lo = judge{ours = ys[1], err = es[1], paper = paper_at(xs[1]), allowance = e.allowance,
-                       why = e.why}
+                       why = e.why, dof = dofs[1] or nil, resolution = hi_q - lo_q}
       local hi = judge{ours = ys[#ys], err = es[#es], paper = paper_at(xs[#xs]),
-                       allowance = e.allowance, why = e.why}
+                       allowance = e.allowance, why = e.why, dof = dofs[#ys] or nil,
+                       resolution = hi_q - lo_q}
       local rising = s > K * err and "agree" or s < -K * err and "disagree" or "inconclusive"
       if rising == "inconclusive" and s ~= 0 then need_precision(K * err / math.abs(s)) end
       local parts = {lo[1], hi[1], rising}
@@ -300,7 +313,8 @@ return function(c)
     local over, loose = {}, {}
     for _, x in ipairs(items) do
       local d, limit = math.abs(x.part), 0.05 * math.abs(x.whole)
-      if d - k * x.err > limit then over[#over + 1] = x.where
+      if not (d == d and limit == limit and x.err == x.err) then loose[#loose + 1] = x.where  -- unknown
+      elseif d - k * x.err > limit then over[#over + 1] = x.where
       elseif d + k * x.err > limit then
         loose[#loose + 1] = x.where
         need_precision(k * x.err / math.max(math.abs(limit - d), 1e-300))
