@@ -65,7 +65,11 @@ function M.account(o)
             "resolution (the smallest difference that matters to the claim), or when its data ",
             "is not steady or not there. The tolerances are set by these rules and were not ",
             "widened to make a row pass. Fits' errors are scaled by sqrt(χ²/dof) where the form ",
-            "misfits. A row over many points judges the steady ones and names those it left out; ",
+            "misfits, and such an error, and one from the scatter of a few runs alone, carries ",
+            "few degrees of freedom: its test takes Student's t at the tail that 2σ cuts from a ",
+            "normal (the row says t(dof)). A row that says two numbers are the same could not ",
+            "have failed where its 2σ exceeds 10% of the value. ",
+            "A row over many points judges the steady ones and names those it left out; ",
             "where several tests decide one row, their threshold is Bonferroni's for 1% together. ",
             "A disagreement's cause is given only where an experiment found it at the rate ",
             "judged; otherwise it says so.\n\n")
