@@ -400,9 +400,11 @@ return function(c)
     local enough = e.select and 1 or 2
     for _, ph in ipairs(at) do
       local f = fit_at("Bp_el", ph)
+      local judged, wanted = false, nil
       for k = #Qs, 1, -1 do
         local Q = Qs[k]
         local p1, p2 = peek(ph, Q, slow), peek(ph, Q, slow / 10)  -- where both rates are
+        if f and Q > 2 * math.abs(f.p.Qstar) and p1 and not p2 then wanted = wanted or Q end
         if f and Q > 2 * math.abs(f.p.Qstar) and p1 and p2 then
           read_point(p1)
           read_point(p2)
@@ -412,10 +414,13 @@ return function(c)
             local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE, why = "as above"}
             verdicts[#verdicts + 1] = v[1]
             parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, err))
+            judged = true
             break
           end
         end
       end
+      -- none to judge: the slower rung at the largest Q above 2 Q* is what it lacks
+      if not judged and wanted then pt(ph, wanted, slow / 10) end
     end
     local worst = #verdicts < enough and "inconclusive" or "agree"
     for _, v in ipairs(verdicts) do

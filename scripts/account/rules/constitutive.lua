@@ -271,7 +271,10 @@ return function(c)
     for _, x in ipairs(items) do
       largest = math.max(largest, x.v)
       if x.v - kd * x.e > e.value then over[#over + 1] = x.where
-      elseif x.v + K * x.e > e.value then loose = loose + 1 end
+      elseif x.v + K * x.e > e.value then
+        loose = loose + 1
+        need_precision(K * x.e / math.max(math.abs(e.value - x.v), 1e-300))
+      end
     end
     row(e.id, fill(e.claim, {Q = Qs[#Qs]}), e.paper,
         #items > 0 and string.format("largest |δp/p| %.2f%% over %d φ", 100 * largest, #items) or "no data",
@@ -306,6 +309,10 @@ return function(c)
     local function above(x, y) return x and y and x.v - y.v > K * math.sqrt(x.e ^ 2 + y.e ^ 2) end
     local verdict = above(best_in, best_out) and "agree" or above(best_out, best_in) and "disagree"
                     or "inconclusive"
+    if verdict == "inconclusive" and best_in and best_out then
+      need_precision(K * math.sqrt(best_in.e ^ 2 + best_out.e ^ 2)
+                     / math.max(math.abs(best_in.v - best_out.v), 1e-300))
+    end
     row(e.id, fill(e.claim, {phi = phis[1]}), e.paper,
         best and string.format("largest %.2f%% ± %.2g%% at φ %g, Q %g", 100 * best.v, 100 * best.e,
                                best.p.phi, best.p.Q) or "no data",
