@@ -24,28 +24,59 @@ return function(c)
   end
   -- an angle's distance from head-on, 0 to 90 (the histogram runs over 360)
   local function from_head_on(theta) return math.abs(((theta + 90) % 180) - 90) end
-  local function largest_bin(h)
-    local best = 1
-    for i = 1, #h do if h[i] > h[best] then best = i end end
-    return best
+  -- Where P(theta)'s extreme lies (sign +1: its largest, -1: its least)
+  -- among the bins `considered` (a predicate on a bin's centre), against a
+  -- window (another): each bin's mean over the runs and its error from their
+  -- scatter; the window's extreme beyond the best outside it by Student's t
+  -- at 2 sigma's tail (Welch's dof) agrees, the best outside beyond the
+  -- window's disagrees, else inconclusive. Returns the verdict, the two
+  -- bins' centres and the test in words.
+  local K_TAIL = 0.5 * c.erfc(K / math.sqrt(2))
+  local function extreme_in(centres, per_run, considered, in_window, sign)
+    local n = #per_run
+    if n < 2 then return "inconclusive", nil, nil, "fewer than two runs: no error for a bin" end
+    local best_in, best_out
+    for i, centre in ipairs(centres) do
+      if considered(centre) then
+        local sum, ss = 0, 0
+        for _, d in ipairs(per_run) do sum = sum + d[i] end
+        for _, d in ipairs(per_run) do ss = ss + (d[i] - sum / n) ^ 2 end
+        local bin = {at = centre, v = sum / n, var = ss / (n - 1) / n}
+        if in_window(centre) then
+          if not best_in or sign * bin.v > sign * best_in.v then best_in = bin end
+        elseif not best_out or sign * bin.v > sign * best_out.v then best_out = bin end
+      end
+    end
+    if not (best_in and best_out) then return "inconclusive", best_in, best_out, "no bins to compare" end
+    local var = best_in.var + best_out.var
+    local z = sign * (best_in.v - best_out.v) / math.sqrt(var)
+    local dof = var ^ 2 / ((best_in.var ^ 2 + best_out.var ^ 2) / (n - 1))
+    local t = c.t_quantile(K_TAIL, dof)
+    return z > t and "agree" or z < -t and "disagree" or "inconclusive", best_in, best_out,
+           string.format("the window's %s bin (%g°) against the %s outside it (%g°): t %+.1f against "
+                         .. "%.2f (%.1f dof, the runs' scatter)", sign > 0 and "largest" or "least",
+                         best_in.at, sign > 0 and "largest" or "least", best_out.at, z, t, dof)
   end
-  -- a claim on P(theta) at e.select.phi and one Q: judge(centres, h) gives
-  -- our words and the verdict, which stands where the point is steady
+  -- a claim on P(theta) at e.select.phi and one Q: judge(centres, h,
+  -- per_run) gives our words and the verdict, which stands where the point
+  -- is steady
   local function with_histogram(e, Q, judge)
     local phi = analysis.nearest(phis, e.select.phi)
     local claim = fill(e.claim, {Q = Q, phi = phi})
-    local centres, h = angles(phi, Q)
+    local centres, h, per_run = angles(phi, Q)
     if not centres then
       no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
       return
     end
-    local ours, v = judge(centres, h)
+    local ours, v = judge(centres, h, per_run)
     row(e.id, claim, e.paper, ours, steady_or(v, {pt(phi, Q)}), grid)
   end
+  local function anywhere() return true end
+  local function near_tangential(centre) return from_head_on(centre) > 90 - 20 end
   -- the paper's two limits at phi 0.78 (Fig. 10a, f), and at every phi
   -- (angles_everywhere): |cos theta| at the largest Q, peaks at +-90 at
   -- the smallest
-  local COS_RESIDUAL, PEAK_WITHIN = 0.1, 20
+  local COS_RESIDUAL = 0.1
   function R.angles_cos(e)
     with_histogram(e, Qs[#Qs], function(centres, h)
       local _, rel = analysis.abs_cos(centres, h)
@@ -54,10 +85,11 @@ return function(c)
     end)
   end
   function R.angles_peak(e)
-    with_histogram(e, Qs[1], function(centres, h)
-      local at = centres[largest_bin(h)]
-      return string.format("largest bin at %g°", at),
-             rule(from_head_on(at) > 90 - PEAK_WITHIN, "largest bin within 20° of ±90°")
+    with_histogram(e, Qs[1], function(centres, _, per_run)
+      local verdict, inside, outside, words = extreme_in(centres, per_run, anywhere, near_tangential, 1)
+      return string.format("largest bin within 20° of ±90° at %s°, outside it at %s°",
+                           inside and inside.at or "-", outside and outside.at or "-"),
+             {verdict, "the largest bin within 20° of ±90°: " .. words}
     end)
   end
 
@@ -66,14 +98,13 @@ return function(c)
   -- begin from 90 to 270, the paper's Fig. 9), as its largest lies within
   -- 20 of +-90 (angles_peak)
   function R.angles_minimum(e)
-    with_histogram(e, Qs[1], function(centres, h)
-      local least
-      for i = 1, #h do
-        if centres[i] > -90 and centres[i] < 90 and (not least or h[i] < h[least]) then least = i end
-      end
-      local at = centres[least]
-      return string.format("least bin of the breaking half at %g°", at),
-             rule(math.abs(at) < 20, "least bin of the breaking half (-90° to 90°) within 20° of 0°")
+    with_histogram(e, Qs[1], function(centres, _, per_run)
+      local verdict, inside, outside, words = extreme_in(centres, per_run,
+        function(centre) return centre > -90 and centre < 90 end,
+        function(centre) return math.abs(centre) < 20 end, -1)
+      return string.format("least bin of the breaking half within 20° of 0° at %s°, outside it at %s°",
+                           inside and inside.at or "-", outside and outside.at or "-"),
+             {verdict, "the least bin of the breaking half (-90° to 90°) within 20° of 0°: " .. words}
     end)
   end
 
@@ -161,46 +192,59 @@ return function(c)
   -- P(theta) at the largest Q has its largest bin within 20 degrees of 0 (or
   -- 180): the head-on collision the most likely
   function R.angles_mode(e)
-    with_histogram(e, Qs[#Qs], function(centres, h)
-      -- the bins at theta, -theta, 180 - theta and 180 + theta averaged (the
-      -- symmetry of a |cos| profile), which halves the noise of one bin
-      local sum, n = {}, {}
-      for i = 1, #h do
-        local d = math.floor(10 * from_head_on(centres[i]) + 0.5) / 10
-        sum[d], n[d] = (sum[d] or 0) + h[i], (n[d] or 0) + 1
+    with_histogram(e, Qs[#Qs], function(centres, _, per_run)
+      -- each run's bins at theta, -theta, 180 - theta and 180 + theta
+      -- averaged (the symmetry of a |cos| profile), which halves the noise
+      -- of one bin: a histogram in the distance from head-on
+      local distances, index = {}, {}
+      for i, centre in ipairs(centres) do
+        local d = math.floor(10 * from_head_on(centre) + 0.5) / 10
+        if not index[d] then distances[#distances + 1] = d; index[d] = #distances end
       end
-      local best
-      for d, total in pairs(sum) do
-        if not best or total / n[d] > sum[best] / n[best] then best = d end
+      local folded = {}
+      for k, h in ipairs(per_run) do
+        local sum, n = {}, {}
+        for i, centre in ipairs(centres) do
+          local j = index[math.floor(10 * from_head_on(centre) + 0.5) / 10]
+          sum[j], n[j] = (sum[j] or 0) + h[i], (n[j] or 0) + 1
+        end
+        folded[k] = {}
+        for j = 1, #distances do folded[k][j] = sum[j] / n[j] end
       end
-      return string.format("largest at %g° from head-on (the four images of a bin averaged)", best),
-             rule(best < 20, "largest within 20° of head-on, 0° or 180°")
+      local verdict, inside, outside, words = extreme_in(distances, folded, anywhere,
+                                                         function(d) return d < 20 end, 1)
+      return string.format("largest within 20° of head-on at %s°, outside it at %s° (the four images "
+                           .. "of a bin averaged)", inside and inside.at or "-", outside and outside.at or "-"),
+             {verdict, "the largest within 20° of head-on (0° or 180°): " .. words}
     end)
   end
 
   -- P(theta) similar at other phi (Fig. 10): at every phi, |cos| at the
   -- largest Q and peaks at +-90 at the smallest, where both are steady
   function R.angles_everywhere(e)
-    local good, bad, parts = 0, {}, {}
+    local good, bad, weak, parts = 0, {}, {}, {}
     for _, phi in ipairs(phis) do
       local hi_p, lo_p = pt(phi, Qs[#Qs]), pt(phi, Qs[1])
       local c1, h1 = angles(phi, Qs[#Qs])
-      local c2, h2 = angles(phi, Qs[1])
+      local c2, _, per_run = angles(phi, Qs[1])
       if c1 and c2 and hi_p and lo_p and not unsteady({hi_p, lo_p}) then
         local _, rel = analysis.abs_cos(c1, h1)
-        local at = c2[largest_bin(h2)]
-        if rel < COS_RESIDUAL and from_head_on(at) > 90 - PEAK_WITHIN then good = good + 1
-        else bad[#bad + 1] = string.format("φ %g", phi) end
-        parts[#parts + 1] = string.format("φ %g: %.1f%%, %g°", phi, 100 * rel, at)
+        local peak, inside = extreme_in(c2, per_run, anywhere, near_tangential, 1)
+        if rel < COS_RESIDUAL and peak == "agree" then good = good + 1
+        elseif rel >= COS_RESIDUAL or peak == "disagree" then bad[#bad + 1] = string.format("φ %g", phi)
+        else weak[#weak + 1] = string.format("φ %g", phi) end
+        parts[#parts + 1] = string.format("φ %g: %.1f%%, %s°", phi, 100 * rel, inside and inside.at or "-")
       end
     end
     row(e.id, e.claim, e.paper, #parts > 0 and "the |cos| fit's rms residual, the smallest Q's largest bin: "
                                 .. table.concat(parts, "; ") or "no data",
         #parts == 0 and {"inconclusive", "no φ with both steady and histograms"}
-          or {#bad > 0 and "disagree" or good >= 2 and "agree" or "inconclusive",
+          or {#bad > 0 and "disagree" or good >= 2 and #weak == 0 and "agree" or "inconclusive",
               "both rules of the φ 0.78 rows (residual under 10%, the largest bin within 20° of "
-                .. "±90°) at every φ with both steady, two φ or more"
-                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")}, grid)
+                .. "±90° beyond the largest outside by Student's t) at every φ with both steady, two "
+                .. "φ or more"
+                .. (#bad > 0 and "; not at " .. table.concat(bad, ", ") or "")
+                .. (#weak > 0 and "; undecided at " .. table.concat(weak, ", ") or "")}, grid)
   end
 
   -- durations, rates, contacts at phi = 0.78
