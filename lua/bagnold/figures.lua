@@ -543,9 +543,17 @@ add({"clusters_Q"}, function(points)
   if not measured then
     return nil, "no cluster data (runs stored before bagnold 0.2 measured clusters)"
   end
+  -- at the main rate only (filled says pairs here, not a slower rate), each
+  -- phi's two series in its colour, the legend naming the phi once
+  local function main_rate_only(series_list)
+    local kept = {}
+    for _, s in ipairs(series_list) do if s.label ~= "" then kept[#kept + 1] = s end end
+    return kept
+  end
   local list, rate = per_phi(points, get("f3"))
-  for k, s in ipairs(per_phi(points, get("cl2"))) do
-    s.label, s.filled, s.color = s.label .. ", pairs", true, k
+  list = main_rate_only(list)
+  for _, s in ipairs(main_rate_only(per_phi(points, get("cl2")))) do
+    s.label, s.filled = "", true
     list[#list + 1] = s
   end
   return {{name = "clusters_Q", title = string.format("disks in clusters of three or more "

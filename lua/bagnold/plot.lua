@@ -69,7 +69,8 @@ end
 M.quote = quote
 
 -- Ten colours that stay apart (Tableau's), so that up to ten series never
--- share one; -1 is black, for fits and guides.
+-- share one (the eleventh on takes them again, with another marker); -1
+-- is black, for fits and guides.
 local palette = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                  "#7f7f7f", "#bcbd22", "#17becf"}
 local function colour(k)
@@ -233,7 +234,10 @@ local function panel(spec)
       for _, r in ipairs(rows) do out[#out + 1] = r end
       out[#out + 1] = "EOD"
       local color = colour(s.color or k)
-      local pt = s.pt or (s.filled and 7 or 6)
+      -- past the palette's ten a colour comes round again: its series then
+      -- take squares, not circles, so that no two series look alike
+      local again = (s.color or k) > #palette
+      local pt = s.pt or (again and (s.filled and 5 or 4)) or (s.filled and 7 or 6)
       local dt = s.dt and string.format(" dt %d", s.dt) or ""
       local style
       if s.lines then
