@@ -230,16 +230,21 @@ local function closing_in(q, spread, describe)
     spreads[#spreads + 1] = {v = v, e = e}
     text[#text + 1] = string.format("φ %g: %s", phi, describe(v, e))
   end
+  -- each step must fall by 2 sigma; one rising beyond Bonferroni's
+  -- one-sided z over the steps disagrees
+  local kz = bonferroni_z(#spreads - 1, true)
   local falls, rises = true, false
   for k = 2, #spreads do
     local d, e = spreads[k].v - spreads[k - 1].v, math.sqrt(spreads[k].e ^ 2 + spreads[k - 1].e ^ 2)
     falls = falls and d < -K * e
-    rises = rises or d > K * e
+    rises = rises or d > kz * e
   end
   local names = {}
   for _, Q in ipairs(common) do names[#names + 1] = string.format("%g", Q) end
   local words = "over Q " .. table.concat(names, ", ") .. " (steady at all three φ): the "
                 .. "spread falls by 2σ at each step of the three largest φ"
+                .. string.format("; a step rising beyond %.2fσ (Bonferroni for %d one-sided): disagree",
+                                 kz, #spreads - 1)
   local verdict = rises and "disagree" or falls and "agree" or "inconclusive"
   return {verdict, words .. (verdict == "inconclusive" and "; not by 2σ" or "")},
          table.concat(text, "; ")

@@ -373,22 +373,25 @@ return function(c)
   end
   function R.clusters_below(e)
     local above, below = clusters_of()
-    local multi = 0
-    local n_multi, fewer = 0, 0
+    local zs = {}
     for _, x in ipairs(below) do
       for _, y in ipairs(above) do
-        if y.p.phi == x.p.phi then
-          n_multi = n_multi + 1
-          local z = (x.v - y.v) / math.sqrt(x.e ^ 2 + y.e ^ 2)
-          if z > K then multi = multi + 1 elseif z < -K then fewer = fewer + 1 end
-        end
+        if y.p.phi == x.p.phi then zs[#zs + 1] = (x.v - y.v) / math.sqrt(x.e ^ 2 + y.e ^ 2) end
       end
     end
+    -- larger by 2 sigma at every phi agrees; smaller at any, beyond
+    -- Bonferroni's one-sided z over them, disagrees
+    local kz = #zs > 0 and bonferroni_z(#zs, true) or K
+    local multi, fewer = 0, 0
+    for _, z in ipairs(zs) do
+      if z > K then multi = multi + 1 elseif z < -kz then fewer = fewer + 1 end
+    end
     row(e.id, e.claim, e.paper,
-        string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, n_multi),
-        n_multi == 0 and {"inconclusive", "no data"}
-          or {fewer > 0 and "disagree" or multi == n_multi and "agree" or "inconclusive",
-              "larger by 2σ at every φ with both; smaller by 2σ at any: disagree"}, grid)
+        string.format("below Q*/3 above the share above 2 Q* by 2σ at %d of %d φ", multi, #zs),
+        #zs == 0 and {"inconclusive", "no data"}
+          or {fewer > 0 and "disagree" or multi == #zs and "agree" or "inconclusive",
+              string.format("larger by 2σ at every φ with both; smaller beyond %.2fσ (Bonferroni for "
+                            .. "%d one-sided tests at 1%%) at any: disagree", kz, #zs)}, grid)
   end
   function R.clusters_grow(e)
     local _, below = clusters_of()
