@@ -138,10 +138,14 @@ return function(c)
         end
         local r, r_err = ratio(hi.v, hi.e, lo.v, lo.e)
         parts[#parts + 1] = {phi = phi, lo = lo, hi = hi, flat = r + K * r_err < FLAT_RATIO,
-                             z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2)}
+                             z = (hi.v - lo.v) / math.sqrt(hi.e ^ 2 + lo.e ^ 2), pairs = #l * (#l - 1) / 2}
       end
     end
-    local zmax, text = #parts > 0 and bonferroni_z(#parts, true) or 0, {}
+    -- the largest and smallest of n values are the extreme of n(n-1)/2
+    -- pairs: Bonferroni over every pair at every phi
+    local tests = 0
+    for _, x in ipairs(parts) do tests = tests + x.pairs end
+    local zmax, text = #parts > 0 and bonferroni_z(tests, true) or 0, {}
     for _, x in ipairs(parts) do
       if x.z > zmax then n_dep = n_dep + 1 elseif x.flat then n_flat = n_flat + 1 end
       text[#text + 1] = string.format("φ %g: %.3g to %.3g", x.phi, x.lo.v, x.hi.v)
@@ -152,7 +156,8 @@ return function(c)
         #parts == 0 and {"inconclusive", "no data"}
           or {n_dep > 0 and 2 * n_dep >= #parts and "agree" or 2 * n_flat > #parts and "disagree"
                 or "inconclusive",
-              "apart at half the φ or more, " .. bonferroni_words(#parts, true)
+              "apart at half the φ or more, " .. bonferroni_words(tests, true)
+                .. " (the pairs of Q at every φ)"
                 .. " (where it is largest is not judged); flat at more than half, the largest over "
                 .. "the smallest below 1.26 (a tenth of a decade on the paper's log axis) by 2σ: "
                 .. "disagree"}, grid)
