@@ -110,6 +110,9 @@ function M.price(rows, o)
                  and "Q* known better at the largest φ, from Q above it there, so that the data "
                      .. "bound φ_J: no price here"
                or r.tolerance:find("fit failed", 1, true) and "a fit that converges: no price here"
+               or r.tolerance:find("four parameters on", 1, true)
+                 and "more φ with a crossover fit (the paper's grid has 11; part=grid brings "
+                     .. "them): no price here"
                or "nothing this table can price (a rule in words, or no trace of what it read)"
       end
       need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys}

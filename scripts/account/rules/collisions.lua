@@ -52,6 +52,7 @@ return function(c)
     local z = sign * (best_in.v - best_out.v) / math.sqrt(var)
     local dof = var ^ 2 / ((best_in.var ^ 2 + best_out.var ^ 2) / (n - 1))
     local t = c.t_quantile(K_TAIL, dof)
+    if math.abs(z) <= t then c.need_precision(t / math.max(math.abs(z), 1e-300)) end
     return z > t and "agree" or z < -t and "disagree" or "inconclusive", best_in, best_out,
            string.format("the window's %s bin (%g°) against the %s outside it (%g°): t %+.1f against "
                          .. "%.2f (%.1f dof, the runs' scatter)", sign > 0 and "largest" or "least",
