@@ -5,8 +5,10 @@
 --   bagnold run scripts/claims.lua [data=data/paper] [out=doc/REPRODUCTION.md]
 --       [tag=paper-rates] [rate=1e-5] [above=1e-4]
 --
--- doc/REPRODUCTION.md is this script's output: regenerate it, never edit
--- it. The grid is the runs tagged `tag` (paper.lua part=rates: "paper-rates";
+-- doc/REPRODUCTION.md is this script's output, with OUT_needs.csv (the
+-- points that would decide its inconclusive rows) and OUT_verdicts.csv (a
+-- row's verdict a line: git diff shows those that moved): regenerate them,
+-- never edit them. The grid is the runs tagged `tag` (paper.lua part=rates: "paper-rates";
 -- "none": the untagged grid of part=reduced), judged at `rate` (the
 -- paper's figures are at 1e-5), with `above` the rung above it for the
 -- hard-core and rate rows.
@@ -362,5 +364,6 @@ local claims, checks, count = require("account.render").account{
   a = a, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
   disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
   needs_file = needs_file, cause_of = cause_of, causes = causes}
+require("account.render").verdicts(a.out:gsub("%.md$", "") .. "_verdicts.csv", rows)
 io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",
                        #claims, count.agree, count.disagree, count.inconclusive, #checks, a.out))

@@ -162,4 +162,18 @@ function M.account(o)
   return claims, checks, count
 end
 
+-- The verdicts alone, a row a line, beside the account (its _verdicts.csv):
+-- what `git diff` shows as the verdicts that moved when the account is
+-- regenerated.
+function M.verdicts(path, rows)
+  local function field(text) return '"' .. tostring(text):gsub('"', '""') .. '"' end
+  local f = assert(io.open(path, "w"))
+  f:write("id,claim,where,verdict,check\n")
+  for _, r in ipairs(rows) do
+    f:write(table.concat({field(r.id), field(r.claim), field(r.entry and r.entry.where or ""),
+                          r.verdict, r.check and "1" or "0"}, ","), "\n")
+  end
+  f:close()
+end
+
 return M
