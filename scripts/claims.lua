@@ -133,7 +133,7 @@ local function row(id, claim, paper, ours, v, data)
     v = {"inconclusive", "no data"}
   end
   rows[#rows + 1] = {id = id, claim = claim, paper = paper, ours = ours, verdict = v[1],
-                     tolerance = v[2], data = data, needs = reading.taken(),
+                     tolerance = v[2], decide = v.decide, data = data, needs = reading.taken(),
                      check = entry and entry.check or nil, entry = entry}
 end
 -- a claim's template with its $names filled in: numbers as %g, strings as
@@ -188,12 +188,14 @@ end
 -- sigma exceeds that: too_wide says so and asks for the errors that would.
 local SAME_RESOLUTION = 0.1
 local function too_wide(sigma, v)
+  if not (sigma == sigma and v == v) then return true end  -- unknown: it decides nothing
   if K * sigma > SAME_RESOLUTION * math.abs(v) then
     need_precision(K * sigma / (SAME_RESOLUTION * math.abs(v)))
     return true
   end
   return false
 end
+local SAME_WORDS = string.format("2σ ≤ %g%% of the value", 100 * SAME_RESOLUTION)
 local function leaving(v, left)
   if #left == 0 then return v end
   return {v[1], v[2] .. "; left out, not steady: " .. table.concat(left, ", ")}
@@ -203,8 +205,9 @@ end
 -- largest phi and the Q steady at all three (one set of Q, so that the
 -- spreads compare like with like): spread(lo, hi) of the smallest and
 -- largest, with its error, and whether it shrinks toward phi_J. Agree when
--- each step of phi shrinks it by 2 sigma, disagree when one widens it by
--- 2 sigma, inconclusive otherwise or with fewer than two such Q.
+-- each step of phi shrinks it by 2 sigma, disagree when one widens it
+-- beyond Bonferroni's one-sided z over the steps, inconclusive otherwise or
+-- with fewer than two such Q.
 local function closing_in(q, spread, describe)
   local top = {}
   for k = math.max(1, #phis - 2), #phis do top[#top + 1] = phis[k] end
@@ -324,10 +327,11 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   leaving = leaving, need_precision = need_precision, no_data = no_data, peek = peek,
   phi_top = phi_top, phis = phis, pm = pm, points = points, pt = pt, ratio = ratio,
   read_fits = read_fits, read_point = read_point, reading = reading, row = row, rows = rows,
-  rule = rule, runs = runs, sel = sel, too_wide = too_wide, sign_at_each_Q = sign_at_each_Q, slope = slope,
+  rule = rule, runs = runs, sel = sel, too_wide = too_wide, same_words = SAME_WORDS, sign_at_each_Q = sign_at_each_Q, slope = slope,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   judge_signs = judge_signs, erfc = judges.erfc, t_quantile = judges.t_quantile,
-  fit_dof = judges.fit_dof, k_for = judges.k_for,
+  fit_dof = judges.fit_dof, k_for = judges.k_for, k_words = judges.k_words,
+  bonferroni_k = judges.bonferroni_k,
   unsteady = unsteady, within = within, z_of = z_of}
 local TOPICS = require "account.topics"
 local rules, entries = {}, {}
@@ -356,14 +360,15 @@ require("account.experiments")(c)
 local needs = require "account.needs"
 local need_rows, wanted = needs.price(rows, {tag = a.tag, fast = fast, peek = peek,
                                               relaxing = relaxing})
-local needs_file = a.out:gsub("%.md$", "") .. "_needs.csv"
+local stem = a.out:gsub("%.md$", "")  -- the account's other files beside it
+local needs_file = stem .. "_needs.csv"
 needs.write(needs_file, wanted)
 
 -- the account (account/render.lua)
 local claims, checks, count = require("account.render").account{
   a = a, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
   disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
-  needs_file = needs_file, cause_of = cause_of, causes = causes}
-require("account.render").verdicts(a.out:gsub("%.md$", "") .. "_verdicts.csv", rows)
+  needs_file = needs_file, cause_of = cause_of, causes = causes, same_words = SAME_WORDS}
+require("account.render").verdicts(stem .. "_verdicts.csv", rows)
 io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",
                        #claims, count.agree, count.disagree, count.inconclusive, #checks, a.out))

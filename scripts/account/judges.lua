@@ -101,6 +101,12 @@ local function fit_dof(fit) return fit.chi2_dof > 1 and fit.dof or nil end
 local function k_words(dof)
   return dof and string.format("t(%d) %.3g σ", dof, k_for(dof)) or "2σ"
 end
+-- Bonferroni's bound for n tests at 1% together, two-sided unless
+-- one_sided: the normal's, or Student's t at the same tail for dof
+local function bonferroni_k(n, one_sided, dof)
+  if not dof then return bonferroni_z(n, one_sided) end
+  return t_quantile(0.01 / n / (one_sided and 1 or 2), dof)
+end
 
 -- ours ± err against the paper's value ± paper_err: agree when
 -- |ours - paper| <= k sqrt(err^2 + paper_err^2) + allowance (o.why says
@@ -168,6 +174,7 @@ end
 local function rule(ok, words) return {ok and "agree" or "disagree", words} end
 
 return {K = K, pm = pm, within = within, ratio = ratio, erfc = erfc, bonferroni_z = bonferroni_z,
-        t_quantile = t_quantile, k_for = k_for, fit_dof = fit_dof,
+        t_quantile = t_quantile, k_for = k_for, k_words = k_words, fit_dof = fit_dof,
+        bonferroni_k = bonferroni_k,
         bonferroni_words = bonferroni_words, g2 = g2, judge = judge, judge_range = judge_range,
         slope = slope, rule = rule}

@@ -106,13 +106,7 @@ function M.price(rows, o)
           items[#items + 1] = string.format("φ %g Q %g %g (missing)", m.phi, m.Q, m.rate)
         end
       else
-        what = r.ours:find("do not bound phi_J", 1, true)
-                 and "Q* known better at the largest φ, from Q above it there, so that the data "
-                     .. "bound φ_J: no price here"
-               or r.tolerance:find("fit failed", 1, true) and "a fit that converges: no price here"
-               or r.tolerance:find("four parameters on", 1, true)
-                 and "more φ with a crossover fit (the paper's grid has 11; part=grid brings "
-                     .. "them): no price here"
+        what = r.decide and r.decide .. ": no price here"
                or "nothing this table can price (a rule in words, or no trace of what it read)"
       end
       need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys}

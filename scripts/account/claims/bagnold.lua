@@ -1,7 +1,9 @@
 -- account/claims/bagnold.lua — the claims of B independent of Q below Q*,
 -- the curves of all Q closing in on a common one, beta_eff and mu_J, in
 -- the account's order: data, each judged by the rule it names
--- (account/rules/bagnold.lua). The fields are listed in claims.lua.
+-- (account/rules/bagnold.lua; the peel-off of Fig. 6 by
+-- rules/constitutive.lua's peel_off, which mu's of Fig. 15 shares). The
+-- fields are listed in claims.lua.
 return {
   {id = "flat", rule = "flat_below_Qstar", claim = "B_p and B_σ independent of Q below Q*",
    quantity = {"Bp", "Bs"}, paper = "flat in Q for Q < Q*",

@@ -1,7 +1,7 @@
 -- account/claims/orders.lua — claims that a reading of the paper once more
 -- found without a row (issue 37 §2): the order of the curves in Q and in
--- phi, the parts' independence of the rate, P(theta)'s minimum and mode,
--- nu_coll, tau_dur and mu across Q*, Q* and q from the other parts,
+-- phi, the parts' independence of the rate, P(theta)'s minimum, mode and
+-- tangential share, nu_coll, tau_dur and mu across Q*, Q* and q from the other parts,
 -- beta_eff across Q, b_eff, and the kinetic parts below Q*. Data, each
 -- judged by the rule it names (account/rules/orders.lua, or another file of
 -- account/rules). The fields are listed in claims.lua.

@@ -1,18 +1,17 @@
 -- account/rules/bagnold.lua — the rules of the claims (account/claims/
 -- bagnold.lua) of B independent of Q below Q*, the curves of all Q closing
--- in on a common one (Figs. 5, 6, 8), beta_eff and mu_J.
+-- in on a common one (Figs. 6, 8), beta_eff and mu_J.
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row), and
 -- adds to c what later rules use.
 return function(c)
-  local K, Qs, a, analysis, bagnold = c.K, c.Qs, c.a, c.analysis, c.bagnold
+  local K, Qs, analysis, bagnold = c.K, c.Qs, c.analysis, c.bagnold
   local bonferroni_words, bonferroni_z = c.bonferroni_words, c.bonferroni_z
   local closing_in, common_curve, fill, fit_at = c.closing_in, c.common_curve, c.fill, c.fit_at
   local grid, judge, leaving, no_data, phi_top = c.grid, c.judge, c.leaving, c.no_data, c.phi_top
-  local phis, pm, points, pt, row, rule, sel = c.phis, c.pm, c.points, c.pt, c.row, c.rule, c.sel
-  local slope, slow, steady_only, unsteady = c.slope, c.slow, c.steady_only, c.unsteady
-  local within, z_of = c.within, c.z_of
-  local too_wide = c.too_wide
+  local phis, pm, points, pt, row, sel, slope = c.phis, c.pm, c.points, c.pt, c.row, c.sel, c.slope
+  local slow, steady_only, unsteady, within = c.slow, c.steady_only, c.unsteady, c.within
+  local z_of, too_wide = c.z_of, c.too_wide
   local R = {}
 
   -- B independent of Q below Q*: the central claim. At each phi, the points
@@ -55,7 +54,7 @@ return function(c)
         n == 0 and {"inconclusive", "fewer than two Q below Q*/3 at every φ"}
           or {#bad > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
               "χ² about the weighted mean of the points with Q ≤ Q*/3 below dof + 4.5 sqrt(2 dof), "
-                .. "about its 99.9% point; each point's 2σ ≤ 10% of the mean"
+                .. "about its 99.9% point; each point's " .. c.same_words
                 .. (#loose > 0 and "; above it in " .. table.concat(loose, ", ") or "")},
         grid)
   end
@@ -100,8 +99,8 @@ return function(c)
     for k, Q in ipairs(low) do listed[k] = string.format("%g", Q) end
     local v = n == 0 and {"inconclusive", "no data"}
               or leaving({#off > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
-                          bonferroni_words(n) .. ", each Q against the smallest at every φ; 2σ ≤ 10% "
-                            .. "of the value" .. (#loose > 0 and "; above it at " .. table.concat(loose, ", ")
+                          bonferroni_words(n) .. ", each Q against the smallest at every φ; "
+                            .. c.same_words .. (#loose > 0 and "; above it at " .. table.concat(loose, ", ")
                                                   or "")}, left)
     if #untested > 0 then
       v = {#off > 0 and v[1] or "inconclusive",

@@ -6,14 +6,12 @@
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row).
 return function(c)
-  local K, Qs, a, analysis, bagnold = c.K, c.Qs, c.a, c.analysis, c.bagnold
-  local bonferroni_z, fast, fill, fit_at = c.bonferroni_z, c.fast, c.fill, c.fit_at
-  local fmt_rates, grid, judge, judge_range = c.fmt_rates, c.grid, c.judge, c.judge_range
-  local leaving, no_data, peek, phis, pm, pt = c.leaving, c.no_data, c.peek, c.phis, c.pm, c.pt
-  local ratio, read_point, row, rule, runs = c.ratio, c.read_point, c.row, c.rule, c.runs
-  local sel, slope, slow, steady_only = c.sel, c.slope, c.slow, c.steady_only
-  local steady_or, unsteady, within, z_of = c.steady_or, c.unsteady, c.within, c.z_of
-  local too_wide = c.too_wide
+  local K, Qs, a, analysis, bonferroni_z, fast = c.K, c.Qs, c.a, c.analysis, c.bonferroni_z, c.fast
+  local fill, fit_at, fmt_rates, grid, judge = c.fill, c.fit_at, c.fmt_rates, c.grid, c.judge
+  local judge_range, leaving, no_data, peek = c.judge_range, c.leaving, c.no_data, c.peek
+  local phis, pm, pt, ratio, read_point, row = c.phis, c.pm, c.pt, c.ratio, c.read_point, c.row
+  local rule, runs, sel, slow, steady_only = c.rule, c.runs, c.sel, c.slow, c.steady_only
+  local steady_or, unsteady, z_of, too_wide = c.steady_or, c.unsteady, c.z_of, c.too_wide
   local R = {}
 
   -- collision angles: the histogram of the runs a point stands on, at the
@@ -24,44 +22,50 @@ return function(c)
   end
   -- an angle's distance from head-on, 0 to 90 (the histogram runs over 360)
   local function from_head_on(theta) return math.abs(((theta + 90) % 180) - 90) end
+  -- a mean over runs, its error from their scatter, and its dof
+  local function mean_and_error(values)
+    local n, sum, ss = #values, 0, 0
+    for _, v in ipairs(values) do sum = sum + v end
+    for _, v in ipairs(values) do ss = ss + (v - sum / n) ^ 2 end
+    return sum / n, math.sqrt(ss / (n - 1) / n), n - 1
+  end
   -- Where P(theta)'s extreme lies (sign +1: its largest, -1: its least)
   -- among the bins `considered` (a predicate on a bin's centre), against a
-  -- window (another): each bin's mean over the runs and its error from their
-  -- scatter; the window's extreme beyond the best outside it by Student's t
-  -- at 2 sigma's tail (Welch's dof) agrees, the best outside beyond the
-  -- window's disagrees, else inconclusive. Returns the verdict, the two
-  -- bins' centres and the test in words.
-  local K_TAIL = 0.5 * c.erfc(K / math.sqrt(2))
+  -- window (another): the window's extreme bin and the best outside it (by
+  -- the runs' mean), then each run's difference between the two, paired
+  -- since both come from the same runs: their mean beyond its error by
+  -- Student's t at 2 sigma's tail agrees, the other way disagrees, else
+  -- inconclusive. Returns the verdict, the two bins and the test in words.
   local function extreme_in(centres, per_run, considered, in_window, sign)
     local n = #per_run
     if n < 2 then return "inconclusive", nil, nil, "fewer than two runs: no error for a bin" end
     local best_in, best_out
     for i, centre in ipairs(centres) do
       if considered(centre) then
-        local sum, ss = 0, 0
+        local sum = 0
         for _, d in ipairs(per_run) do sum = sum + d[i] end
-        for _, d in ipairs(per_run) do ss = ss + (d[i] - sum / n) ^ 2 end
-        local bin = {at = centre, v = sum / n, var = ss / (n - 1) / n}
+        local bin = {i = i, at = centre, v = sum / n}
         if in_window(centre) then
           if not best_in or sign * bin.v > sign * best_in.v then best_in = bin end
         elseif not best_out or sign * bin.v > sign * best_out.v then best_out = bin end
       end
     end
     if not (best_in and best_out) then return "inconclusive", best_in, best_out, "no bins to compare" end
-    local var = best_in.var + best_out.var
-    local z = sign * (best_in.v - best_out.v) / math.sqrt(var)
-    local dof = var ^ 2 / ((best_in.var ^ 2 + best_out.var ^ 2) / (n - 1))
-    local t = c.t_quantile(K_TAIL, dof)
+    local differences = {}
+    for k, d in ipairs(per_run) do differences[k] = sign * (d[best_in.i] - d[best_out.i]) end
+    local mean, err, dof = mean_and_error(differences)
+    local z, t = mean / err, c.k_for(dof)
+    if not (err > 0) then return "inconclusive", best_in, best_out, "the runs do not differ: no error" end
     if math.abs(z) <= t then c.need_precision(t / math.max(math.abs(z), 1e-300)) end
     return z > t and "agree" or z < -t and "disagree" or "inconclusive", best_in, best_out,
-           string.format("the window's %s bin (%g°) against the %s outside it (%g°): t %+.1f against "
-                         .. "%.2f (%.1f dof, the runs' scatter)", sign > 0 and "largest" or "least",
+           string.format("the window's %s bin (%g°) against the %s outside it (%g°), run by run: "
+                         .. "t %+.1f against %.2f (%d dof)", sign > 0 and "largest" or "least",
                          best_in.at, sign > 0 and "largest" or "least", best_out.at, z, t, dof)
   end
-  -- a claim on P(theta) at e.select.phi and one Q: judge(centres, h,
+  -- a claim on P(theta) at e.select.phi and one Q: read(centres, h,
   -- per_run) gives our words and the verdict, which stands where the point
   -- is steady
-  local function with_histogram(e, Q, judge)
+  local function with_histogram(e, Q, read)
     local phi = analysis.nearest(phis, e.select.phi)
     local claim = fill(e.claim, {Q = Q, phi = phi})
     local centres, h, per_run = angles(phi, Q)
@@ -69,7 +73,7 @@ return function(c)
       no_data(e.id, claim, e.paper, "no angle histogram at the rate judged")
       return
     end
-    local ours, v = judge(centres, h, per_run)
+    local ours, v = read(centres, h, per_run)
     row(e.id, claim, e.paper, ours, steady_or(v, {pt(phi, Q)}), grid)
   end
   local function anywhere() return true end
@@ -133,16 +137,11 @@ return function(c)
     end
     return part / all
   end
-  local function mean_and_error(values)
-    local n, sum, ss = #values, 0, 0
-    for _, v in ipairs(values) do sum = sum + v end
-    for _, v in ipairs(values) do ss = ss + (v - sum / n) ^ 2 end
-    return sum / n, math.sqrt(ss / (n - 1) / n), n - 1
-  end
-  -- (lo - hi) over its error, and Welch's degrees of freedom
-  local function welch(lo, hi)
-    local v1, v2 = lo.e ^ 2, hi.e ^ 2
-    return (lo.v - hi.v) / math.sqrt(v1 + v2), (v1 + v2) ^ 2 / (v1 ^ 2 / lo.dof + v2 ^ 2 / hi.dof)
+  -- x's mean above y's over their combined error, the two from different
+  -- runs, and Welch's degrees of freedom
+  local function apart(x, y)
+    local v1, v2 = x.e ^ 2, y.e ^ 2
+    return (x.v - y.v) / math.sqrt(v1 + v2), (v1 + v2) ^ 2 / (v1 ^ 2 / x.dof + v2 ^ 2 / y.dof)
   end
   function R.tangential_share(e)
     local phi = analysis.nearest(phis, e.select.phi)
@@ -165,13 +164,12 @@ return function(c)
                                                   .. "two runs or more at φ %g", phi))
       return
     end
-    local two_sigma_tail = 0.5 * c.erfc(K / math.sqrt(2))
-    local z_ends, dof_ends = welch(shares[1], shares[#shares])
-    local t_ends = c.t_quantile(two_sigma_tail, dof_ends)
+    local z_ends, dof_ends = apart(shares[1], shares[#shares])
+    local t_ends = c.k_for(dof_ends)
     local steps, against = #shares - 1, {}
     for k = 2, #shares do
-      local z, dof = welch(shares[k - 1], shares[k])
-      local t = c.t_quantile(0.01 / steps, dof)
+      local z, dof = apart(shares[k - 1], shares[k])
+      local t = c.bonferroni_k(steps, true, dof)
       if z < -t then
         against[#against + 1] = string.format("Q %g→%g (t %+.1f beyond %.1f at %.1f dof)", shares[k - 1].Q,
                                               shares[k].Q, z, t, dof)

@@ -1,7 +1,8 @@
 -- account/rules/constitutive.lua — the rules of the claims (account/claims/
 -- constitutive.lua) of the constitutive fits (phi_J and mu_J fixed), a_eff
 -- and phi(I) (Fig. 14), the appendix, and the claims that had no row before
--- issue 37.
+-- issue 37; with them peel_off, where each Q's curve leaves the common one
+-- (mu in I, Fig. 15; B_p and B_sigma in phi, Fig. 6).
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row), and
 -- adds to c what later rules use.

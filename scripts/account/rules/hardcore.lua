@@ -7,10 +7,11 @@
 -- adds to c what later rules use.
 return function(c)
   local K, Qs, a, analysis, bonferroni_words = c.K, c.Qs, c.a, c.analysis, c.bonferroni_words
-  local bonferroni_z, fast, fill, need_precision = c.bonferroni_z, c.fast, c.fill, c.need_precision
+  local bonferroni_z, fast, fill = c.bonferroni_z, c.fast, c.fill
   local no_data, phis, pm, points, pt = c.no_data, c.phis, c.pm, c.points, c.pt
   local reading, row, sel, slope, slow = c.reading, c.row, c.sel, c.slope, c.slow
   local steady_or, unsteady, z_of = c.steady_or, c.unsteady, c.z_of
+  local too_wide = c.too_wide
   local R = {}
   -- The hard-core limit. The paper's claim is that its 1e-5 results do not
   -- move at 1e-6 (it shows both at phi = 0.60 and 0.835, Figs. 1-4, and says
@@ -42,8 +43,7 @@ return function(c)
       local z = z_of(p1, p2, q)
       parts[#parts + 1] = string.format("%s %.4g / %.4g (z = %+.1f)", q, p1[q], p2[q], z)
       if math.abs(z) > k then verdict = "disagree" end
-      if verdict ~= "disagree" and K * sigma > 0.1 * math.abs(p2[q]) then
-        need_precision(K * sigma / (0.1 * math.abs(p2[q])))
+      if verdict ~= "disagree" and too_wide(sigma, p2[q]) then
         verdict, why[#why + 1] = "inconclusive", q .. "'s 2σ above 10%"
       end
       if verdict ~= "disagree" and #above >= 3 then
@@ -67,8 +67,8 @@ return function(c)
     row(e.id, fill(e.claim, {phi = phi, Q = Q, fast = r1, slow = r2}), e.paper,
         table.concat(parts, ", "),
         {verdict, string.format("both steady, |z| ≤ %.2f (Bonferroni for the %s' tests at 1%%); "
-                                .. "no hidden drift over three rungs by 2σ; 2σ ≤ 10%%",
-                                k, check and "checks" or "rows")
+                                .. "no hidden drift over three rungs by 2σ; %s",
+                                k, check and "checks" or "rows", c.same_words)
                   .. (#why > 0 and ("; " .. table.concat(why, "; ")) or "")}, a.data)
   end
   -- one row a (phi, Q) with both rungs: the rate judged against a decade
@@ -164,7 +164,7 @@ return function(c)
             local z = (big[q] - small[q]) / sigma
             parts[#parts + 1] = string.format("φ %g Q %g %s z = %+.1f", phi, Q, q, z)
             zs[#zs + 1] = z
-            if K * sigma > 0.1 * math.abs(small[q]) then loose = true end
+            if too_wide(sigma, small[q]) then loose = true end
           end
         end
       end
@@ -174,7 +174,7 @@ return function(c)
     row(e.id, e.claim, e.paper,
         n > 0 and table.concat(parts, "; ") or "no N = 4096 data (scripts/paper.lua part=finite)",
         n == 0 and {"inconclusive", "no data"}
-          or {worst, bonferroni_words(#zs) .. ", in each; 2σ ≤ 10%"},
+          or {worst, bonferroni_words(#zs) .. ", in each; " .. c.same_words},
         a.data .. ", tag N4096 against N = 1024, rate 1e-4")
   end
 

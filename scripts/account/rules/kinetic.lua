@@ -7,9 +7,8 @@
 return function(c)
   local K, Qs, bonferroni_words, bonferroni_z = c.K, c.Qs, c.bonferroni_words, c.bonferroni_z
   local fill, grid, judge, judge_range, leaving = c.fill, c.grid, c.judge, c.judge_range, c.leaving
-  local phi_top, phis, pm, ratio, row, rule = c.phi_top, c.phis, c.pm, c.ratio, c.row, c.rule
-  local no_data, sel, sign_at_each_Q = c.no_data, c.sel, c.sign_at_each_Q
-  local slow, steady_only = c.slow, c.steady_only
+  local phi_top, phis, pm, ratio, row, no_data = c.phi_top, c.phis, c.pm, c.ratio, c.row, c.no_data
+  local sel, sign_at_each_Q, slow, steady_only = c.sel, c.sign_at_each_Q, c.slow, c.steady_only
   local R = {}
 
   -- 1/Z of the elastic binary hard-disk fluid (sizes 1 and 1.4, equal

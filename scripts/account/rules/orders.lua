@@ -1,8 +1,8 @@
 -- account/rules/orders.lua — the rules of the claims (account/claims/
 -- orders.lua) that a reading of the paper once more found without a row
 -- (issue 37 §2): how the curves are ordered in Q, the parts' independence
--- of the rate, P(theta)'s minimum and mode, nu_coll and tau_dur across Q*,
--- and beta_eff across Q.
+-- of the rate, nu_coll and tau_dur across Q*, and beta_eff across Q (the
+-- P(theta) rules of its claims are in rules/collisions.lua).
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row).
 return function(c)
@@ -186,8 +186,8 @@ return function(c)
                       math.abs(worst.z), worst.where or "-",
                       #off > 0 and "; apart at " .. table.concat(off, ", ") or ""),
         leaving({#off > 0 and "disagree" or #loose > 0 and "inconclusive" or "agree",
-                 string.format("|z| ≤ %.2f at each (Bonferroni for %d tests at 1%%); 2σ ≤ 10%% of "
-                               .. "the value%s", k, #tests, #loose > 0 and "; 2σ above 10% (or "
+                 string.format("|z| ≤ %.2f at each (Bonferroni for %d tests at 1%%); %s%s", k, #tests,
+                               c.same_words, #loose > 0 and "; 2σ above 10% (or "
                                .. "unknown) at " .. #loose .. " of " .. #tests or "")}, left),
         string.format("%s, rates %g and %g", a.data, slow, slow / 10))
   end

@@ -12,7 +12,7 @@ return function(c)
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
   local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
   local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
-  local fit_dof, k_for, t_quantile = c.fit_dof, c.k_for, c.t_quantile
+  local fit_dof, k_for = c.fit_dof, c.k_for
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law
@@ -77,13 +77,21 @@ return function(c)
     end
     return table.unpack(qstar_fit[free])
   end
+  -- a failed Q*(phi) fit's row: inconclusive, and what would decide it
+  -- (the needs table's words where it has no points to price)
+  local function failed(why)
+    local unbounded = tostring(why):find("do not bound phi_J", 1, true)
+    return {"inconclusive", "the fit failed",
+            decide = unbounded and "Q* known better at the largest φ, from Q above it there, so "
+                                   .. "that the data bound φ_J" or "a fit that converges"}
+  end
   -- a parameter of the fit with phi_J fixed, judged at 2 sigma against the
   -- paper's value and error, its resolution the value itself
   function R.qstar_fixed(e)
     local ok, fixed = qstar_of(false)
     read_fits(fits.Bp_el)
     if not ok then
-      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(fixed), {"inconclusive", "the fit failed"},
+      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(fixed), failed(fixed),
           grid)
       return
     end
@@ -98,16 +106,15 @@ return function(c)
     local ok, fixed = qstar_of(false)
     read_fits(fits.Bp_el)
     if not ok then
-      row(e.id, e.claim, e.paper, "fit failed", {"inconclusive", "the fit failed"}, grid)
+      row(e.id, e.claim, e.paper, "fit failed", failed(fixed), grid)
       return
     end
-    local k = k_for(fit_dof(fixed))
+    local dof = fit_dof(fixed)
+    local k = k_for(dof)
     row(e.id, e.claim, e.paper, pm(fixed.p.x, fixed.err.x),
         {fixed.p.x > k * fixed.err.x and "agree" or fixed.p.x < -k * fixed.err.x and "disagree"
            or "inconclusive", string.format("x above zero by %s; below zero by as much: disagree",
-                                            k == K and "2σ" or string.format("%.3gσ (Student's t, "
-                                              .. "%d dof: the fit's misfit scaled its errors)", k,
-                                              fixed.dof))},
+                                            c.k_words(dof))},
         grid .. string.format(", the fit above (φ_J fixed), %d φ", #fits.Bp_el))
   end
   -- The free fit has four parameters, judged at 2 sigma as the fixed one is;
@@ -115,7 +122,7 @@ return function(c)
   function R.qstar_free(e)
     local okf, free = qstar_of(true)
     if not okf then  -- no points to price: what it needs is a fit that converges
-      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(free), {"inconclusive", "the fit failed"},
+      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(free), failed(free),
           grid)
       return
     end
@@ -144,7 +151,8 @@ return function(c)
     end
     row(e.id, e.claim, e.paper, #parts > 0 and table.concat(parts, "; ") or "no fit",
         {"inconclusive", string.format("four parameters on %d points or fewer: the free fit "
-                                       .. "cannot decide (above)", #fits.Bp_el)},
+                                       .. "cannot decide (above)", #fits.Bp_el),
+         decide = "more φ with a crossover fit (the paper's grid has 11; part=grid brings them)"},
         grid)
   end
   -- The three estimates of Q*, phi by phi: at how many of the phi with all
@@ -192,7 +200,7 @@ return function(c)
           for j = i + 1, 3 do
             -- Student's t at the same tail where a fit's misfit scaled its error
             local dof = math.min(e[i][4] or math.huge, e[j][4] or math.huge)
-            local kp = dof < math.huge and t_quantile(0.005 / (3 * tested), dof) or k
+            local kp = dof < math.huge and c.bonferroni_k(3 * tested, false, dof) or k
             local tol = kp * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
             good = good and math.abs(e[i][1] - e[j][1]) <= tol
             wide = wide or tol > 0.25 * math.min(e[i][1], e[j][1])
