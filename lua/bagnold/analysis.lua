@@ -14,21 +14,27 @@
 --                                                  located their Q*; and those that did not
 --   steady(points)                                 the points whose runs are steady (steady 1,
 --                                                  or not known), and the others
---   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x)
+--   qstar(fits, {phiJ = fixed or nil})             Qstar(phi) = Q0 + c (phiJ - phi)^(-x); phiJ
+--                                                  free: from a profile in phiJ, an error
+--                                                  where the data do not bound it
 --   located(fit, points)                           whether a crossover's Q* lies inside the
 --                                                  Q sampled, to better than its own size
 --                                                  where the form misfits (chi2/dof > 1)
 --   power_law(points, quantity, {Q =, rate =, lo =, hi =, phiJ =, tag =, model =})
 --                                                  B = c (phiJ - phi)^(-beta) in [lo, hi]
---   constitutive(points, {Q =, phiJ =, muJ =, tag =, model =})
+--   constitutive(points, {Q =, phiJ =, muJ =, least =, tag =, model =})
 --                                                  phi = phiJ - c_phi I^a, mu = muJ + c_mu I^b
---                                                  (phiJ, muJ: held fixed when given)
+--                                                  (phiJ, muJ: held fixed when given; least: the
+--                                                  points of least I only), and the points fitted;
+--                                                  a_window: how many of least I a_eff takes
 --   jamming(points, {model =, slow =, fast =})      the apparent phi_J: bracketed where B_p
 --                                                  starts to grow with 1/rate, and fitted
 --   linear_phi(points, {Q =, tag =, model =})      phi = phi0 + slope I, unweighted
 --   z_check(points)                                <Z> against 2 tau_dur nu_coll, a table
---   theta(runs, {phi =, Q =, rate =, tag =, model =})  P(theta) averaged over those runs:
---                                                  bin centres (degrees), densities
+--   theta(runs, {phi =, Q =, rate =, tag =, model =})  P(theta) averaged over the runs
+--                                                  the point stands on (points.kept): bin
+--                                                  centres (degrees), densities, each run's
+--                                                  densities, the bins' edges
 --   abs_cos(centres, density)                      C of P = C |cos theta| (least squares)
 --                                                  and its rms residual over the mean
 --   nearest(list, x)                               the value in list nearest to x
@@ -209,6 +215,33 @@ end
 -- and where that chi^2 has no minimum inside the line the data do not
 -- bound phi_J: an error that says so, rather than a fit that runs away.
 local PROFILE_STEPS, PROFILE_SPAN = 60, 0.06  -- phi_J from just above the largest phi
+local function qstar_with_phiJ(x, y, e, phiJ)
+  return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = {phiJ = phiJ},
+                     start = {Q0 = 0, c = y[1] * (phiJ - x[1]), phiJ = phiJ, x = 1}}
+end
+-- the fits with phi_J fixed along the line beyond the largest phi, and the
+-- least chi^2 among them (an error where that lies at an end of the line)
+local function qstar_profile(x, y, e)
+  local top = math.max(table.unpack(x))
+  local profile, best = {}, nil
+  for k = 1, PROFILE_STEPS do
+    local phiJ = top + PROFILE_SPAN * k / PROFILE_STEPS
+    local ok, f = pcall(qstar_with_phiJ, x, y, e, phiJ)
+    if ok then
+      profile[#profile + 1] = {phiJ = phiJ, chi2 = f.chi2_dof * f.dof, fit = f}
+      if not best or profile[#profile].chi2 < best.chi2 then best = profile[#profile] end
+    end
+  end
+  if not best then error("qstar: no fit with phi_J fixed converges beyond the largest phi", 3) end
+  if best == profile[1] or best == profile[#profile] then
+    error(string.format("qstar: the data do not bound phi_J: chi2 of the fits with phi_J fixed "
+                        .. "%s from %.3g at phi_J %.4g to %.3g at %.4g, least at the %s end",
+                        best == profile[#profile] and "falls" or "rises", profile[1].chi2,
+                        profile[1].phiJ, profile[#profile].chi2, profile[#profile].phiJ,
+                        best == profile[1] and "near" or "far"), 3)
+  end
+  return best
+end
 function M.qstar(fits, o)
   o = o or {}
   local x, y, e = {}, {}, {}
@@ -218,31 +251,13 @@ function M.qstar(fits, o)
       e[#e + 1] = f.err.Qstar
     end
   end
-  if #x < 3 then
-    error(string.format("qstar: needs crossover fits at 3 or more phi (has %d)", #x), 2)
+  -- three parameters with phi_J fixed; free, four and a degree of freedom
+  local least = o.phiJ and 3 or 5
+  if #x < least then
+    error(string.format("qstar: needs crossover fits at %d or more phi (has %d)", least, #x), 2)
   end
-  local function with_phiJ(phiJ, start)
-    return bagnold.fit{model = "qstar", x = x, y = y, err = e, fixed = {phiJ = phiJ},
-                       start = start or {Q0 = 0, c = y[1] * (phiJ - x[1]), phiJ = phiJ, x = 1}}
-  end
-  if o.phiJ then return with_phiJ(o.phiJ) end
-  local top = math.max(table.unpack(x))
-  local profile, best = {}, nil
-  for k = 1, PROFILE_STEPS do
-    local phiJ = top + PROFILE_SPAN * k / PROFILE_STEPS
-    local ok, f = pcall(with_phiJ, phiJ)
-    if ok then
-      profile[#profile + 1] = {phiJ = phiJ, chi2 = f.chi2_dof * math.max(#x - 3, 1), fit = f}
-      if not best or profile[#profile].chi2 < best.chi2 then best = profile[#profile] end
-    end
-  end
-  if not best then error("qstar: no fit with phi_J fixed converges beyond the largest phi", 2) end
-  if best == profile[1] or best == profile[#profile] then
-    error(string.format("qstar: the data do not bound phi_J: chi2 of the fits with phi_J fixed "
-                        .. "falls from %.3g at phi_J %.4g to %.3g at %.4g, least at the %s end",
-                        profile[1].chi2, profile[1].phiJ, profile[#profile].chi2,
-                        profile[#profile].phiJ, best == profile[1] and "near" or "far"), 2)
-  end
+  if o.phiJ then return qstar_with_phiJ(x, y, e, o.phiJ) end
+  local best = qstar_profile(x, y, e)
   local start = {Q0 = best.fit.p.Q0, c = best.fit.p.c, phiJ = best.phiJ, x = best.fit.p.x}
   return bagnold.fit{model = "qstar", x = x, y = y, err = e, start = start}
 end
@@ -277,9 +292,10 @@ M.a_window = 5
 function M.constitutive(points, o)
   o = o or {}
   local pts = M.select(points, sweep_of(o, {Q = o.Q}), "I")
-  local I, phi, mu, eI, emu = {}, {}, {}, {}, {}
+  local I, phi, mu, eI, emu, fitted = {}, {}, {}, {}, {}, {}
   for _, p in ipairs(pts) do
     if known(p, "I") and known(p, "mu") and #I < (o.least or math.huge) then
+      fitted[#fitted + 1] = p
       I[#I + 1], phi[#phi + 1], mu[#mu + 1] = p.I, p.phi, p.mu
       eI[#eI + 1], emu[#emu + 1] = p.err.I, p.err.mu
     end
@@ -303,7 +319,7 @@ function M.constitutive(points, o)
   local phi_fit = two_pass("phi_of_I", phi, nil, {phiJ = o.phiJ or M.phiJ, c = 1, a = 0.5}, fixed)
   local mu_fit = two_pass("mu_of_I", mu, emu, {muJ = o.muJ or 0.1, c = 1, b = 0.5},
                           o.muJ and {muJ = o.muJ} or nil)
-  return {phi = phi_fit, mu = mu_fit}
+  return {phi = phi_fit, mu = mu_fit, points = fitted}
 end
 
 -- The apparent jamming point of one model's points at two rates: jammed

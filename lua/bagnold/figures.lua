@@ -66,9 +66,11 @@ end
 -- The points at the main rate, one series per phi, against Q, with the
 -- slower rate's points (filled, dashed) where there are any; with the
 -- crossover fits drawn, and a note for each phi where there is none.
--- Returns the series, the rate and the slower rate if it was drawn.
-local function per_phi(points, f, fits, notes, what)
+-- Returns the series, the rate and the slower rate if it was drawn
+-- (main_only: never, where a figure's filled marks mean something else).
+local function per_phi(points, f, fits, notes, what, main_only)
   local rate, slower = main_rate(points)
+  if main_only then slower = nil end
   local list, curves, overlaid = {}, {}, nil
   for k, phi in ipairs(analysis.values(points, "phi")) do
     local pts = analysis.select(points, {phi = phi, rate = rate}, "Q")
@@ -327,8 +329,8 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
         local ok_a, small = pcall(analysis.constitutive, pts, {phiJ = analysis.phiJ,
                                                                muJ = analysis.muJ,
                                                                least = analysis.a_window})
-        if ok_a and #pts >= analysis.a_window then
-          local Ia = pts[analysis.a_window].I
+        if ok_a and #small.points >= analysis.a_window then
+          local Ia = small.points[#small.points].I
           local line = {x = {}, y = {}, lines = true, color = -1, dt = k == 1 and 1 or 2,
                         label = string.format("a_{eff} = %.2f ± %.2f (%d least I), Q = %s",
                                               small.phi.p.a, small.phi.err.a, analysis.a_window,
@@ -342,7 +344,7 @@ add({"phi_I", "phiJ_I", "mu_I"}, function(points, _, _, _, notes)
         else
           notes[#notes + 1] = string.format("phiJ_I: no a_eff fit at Q = %s: %s", fmt(Q),
                                             ok_a and string.format("it needs %d points, and has %d",
-                                                                   analysis.a_window, #pts)
+                                                                   analysis.a_window, #small.points)
                                                  or why_not(small))
         end
         if ok then
@@ -545,14 +547,8 @@ add({"clusters_Q"}, function(points)
   end
   -- at the main rate only (filled says pairs here, not a slower rate), each
   -- phi's two series in its colour, the legend naming the phi once
-  local function main_rate_only(series_list)
-    local kept = {}
-    for _, s in ipairs(series_list) do if s.label ~= "" then kept[#kept + 1] = s end end
-    return kept
-  end
-  local list, rate = per_phi(points, get("f3"))
-  list = main_rate_only(list)
-  for _, s in ipairs(main_rate_only(per_phi(points, get("cl2")))) do
+  local list, rate = per_phi(points, get("f3"), nil, nil, nil, true)
+  for _, s in ipairs(per_phi(points, get("cl2"), nil, nil, nil, true)) do
     s.label, s.filled = "", true
     list[#list + 1] = s
   end

@@ -235,7 +235,7 @@ local function panel(spec)
       out[#out + 1] = "EOD"
       local color = colour(s.color or k)
       -- past the palette's ten a colour comes round again: its series then
-      -- take squares, not circles, so that no two series look alike
+      -- take squares, not circles, so that up to twenty never look alike
       local again = (s.color or k) > #palette
       local pt = s.pt or (again and (s.filled and 5 or 4)) or (s.filled and 7 or 6)
       local dt = s.dt and string.format(" dt %d", s.dt) or ""

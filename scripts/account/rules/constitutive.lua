@@ -35,10 +35,9 @@ return function(c)
   local function constitutive_small(Q)
     if not windowed[Q] then
       local all = sel({Q = Q, rate = slow}, "I")
-      local pts = {}
-      for k = 1, math.min(A_WINDOW, #all) do pts[k] = all[k] end
       local ok, fit = pcall(analysis.constitutive, all, {phiJ = analysis.phiJ, muJ = analysis.muJ,
                                                          least = A_WINDOW})
+      local pts = ok and fit.points or all  -- the points fitted, or those there were
       if ok and #pts < A_WINDOW then ok, fit = false, "fewer than " .. A_WINDOW .. " points" end
       windowed[Q] = {ok, fit, pts}
     end
