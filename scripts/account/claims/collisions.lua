@@ -1,19 +1,8 @@
 -- account/claims/collisions.lua — the claims of the collisions: the
--- collision angles P(theta) at phi 0.78 (Fig. 10), the durations, rates
--- and contacts (Figs. 11-13), in the account's order: data, each judged
--- by the rule it names (account/rules/collisions.lua). The fields are
--- listed in claims.lua.
+-- durations, rates and contacts at phi 0.78 and beyond (Figs. 11-13), in
+-- the account's order: data, each judged by the rule it names
+-- (account/rules/collisions.lua). The fields are listed in claims.lua.
 return {
-  -- collision angles
-  {id = "theta", rule = "angles_cos", claim = "P(θ) ∝ |cos θ| at Q = $Q (φ $phi)",
-   select = {phi = 0.78}, paper = "C|cos θ|",
-   where = "Sec. III C, Fig. 10a",
-   words = "For the weakly inelastic case of Q=500≫Q* in Fig. 10a, we see that P(θ)∼|cos θ|"},
-  {id = "theta", rule = "angles_peak", claim = "peaks of P(θ) at ±90° at Q = $Q",
-   select = {phi = 0.78}, paper = "±90°",
-   where = "Sec. III C, Fig. 10f",
-   words = "for the strongly inelastic case of Q=0.1≪Q* in Fig. 10f, we see that P(θ) has sharp peaks at θ=±90°"},
-
   -- durations, rates, contacts at phi 0.78
   {id = "tau", rule = "duration_range", claim = "τ_dur ≈ 4 τ_e for Q > Q* (φ $phi)",
    quantity = "tau_dur", select = {phi = 0.78, Q_min = 20}, paper = "≈ 4, a little above 3.84",

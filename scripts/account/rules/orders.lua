@@ -2,7 +2,7 @@
 -- orders.lua) that a reading of the paper once more found without a row
 -- (issue 37 §2): how the curves are ordered in Q, the parts' independence
 -- of the rate, nu_coll and tau_dur across Q*, and beta_eff across Q (the
--- P(theta) rules of its claims are in rules/collisions.lua).
+-- P(theta) rules of its claims are in rules/angles.lua).
 -- Called with the account's context c (claims.lua); returns the rules by
 -- name, each a function of a claim's entry that adds its row (c.row).
 return function(c)
