@@ -284,7 +284,7 @@ return function(c)
   -- and a decade below), both steady, <Z> smaller at the slower by 2 sigma
   function R.Z_vanishes(e)
     local falls, against, pairs, regions = 0, {}, 0, {}
-    local comparedlist = {}
+    local steady_pairs = {}
     for _, ph in ipairs(phis) do
       local f = fit_at("Bp_el", ph)
       for _, Q in ipairs(Qs) do
@@ -293,13 +293,13 @@ return function(c)
           if p1 and p2 then
             read_point(p1)
             read_point(p2)
-            if not unsteady({p1, p2}) then comparedlist[#comparedlist + 1] = {p1, p2, f} end
+            if not unsteady({p1, p2}) then steady_pairs[#steady_pairs + 1] = {p1, p2, f} end
           end
         end
       end
     end
-    local kz = #comparedlist > 0 and bonferroni_z(#comparedlist, true) or K
-    for _, x in ipairs(comparedlist) do
+    local kz = #steady_pairs > 0 and bonferroni_z(#steady_pairs, true) or K
+    for _, x in ipairs(steady_pairs) do
       local p1, p2, f = x[1], x[2], x[3]
       pairs = pairs + 1
       local zz = z_of(p1, p2, "Z")  -- faster minus slower
