@@ -188,7 +188,9 @@ target_compile_options(test_picture PRIVATE ${BAGNOLD_WARNINGS})
 add_test(NAME analysis.picture COMMAND test_picture)
 # The account's claims as data: each entry has the paper's words and names a rule defined once.
 add_test(NAME analysis.claims COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_claims.lua)
-set_tests_properties(analysis.fit analysis.plot analysis.picture analysis.claims PROPERTIES LABELS analysis)
+add_test(NAME analysis.judges COMMAND bagnold run --quiet ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_judges.lua)
+set_tests_properties(analysis.fit analysis.plot analysis.picture analysis.claims analysis.judges
+                     PROPERTIES LABELS analysis)
 
 # The regression suite: committed campaign points recomputed (scripts/
 # regression.lua), and proof that it fails when the physics is wrong.
