@@ -54,7 +54,8 @@ package.path = arg[0]:gsub("[^/]*$", "") .. "?.lua;" .. package.path  -- account
 local bagnold = require "bagnold"
 local protocol = require "bagnold.protocol"
 local analysis = require "bagnold.analysis"
-local z_of = require("bagnold.points").z
+local points_lib = require "bagnold.points"
+local z_of = points_lib.z
 
 local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
                       rate = 1e-5, above = 1e-4}
@@ -92,18 +93,30 @@ for _, p in ipairs(points) do
     p.steady, p.relaxing = 0, "cause A"
   end
 end
-local rates = analysis.values(points, "rate")
-local slow, fast = a.rate, a.above
-local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
-if #phis == 0 then  -- nothing to judge: say what is there
-  local tags, seen = {}, {}
-  for _, r in ipairs(runs) do
-    if r.tag and not seen[r.tag] then seen[r.tag] = true; tags[#tags + 1] = r.tag end
-  end
+-- nothing to judge: say what is there, before any analysis asks for it
+local judged_rates, tags, seen = {}, {}, {}
+for _, p in ipairs(points) do
+  if p.tag == nil and points_lib.model_of(p) == "" then judged_rates[string.format("%g", p.rate)] = true end
+end
+for _, r in ipairs(runs) do
+  if r.tag and not seen[r.tag] then seen[r.tag] = true; tags[#tags + 1] = r.tag end
+end
+if not next(judged_rates) then
   error(string.format("claims: %s holds no runs of the paper's model %s (tags there: %s)", a.data,
                       a.tag == "none" and "without a tag" or "tagged " .. a.tag,
                       #tags > 0 and table.concat(tags, ", ") or "none"), 0)
 end
+if not judged_rates[string.format("%g", a.rate)] then
+  local there = {}
+  for r in pairs(judged_rates) do there[#there + 1] = r end
+  table.sort(there, function(x, y) return tonumber(x) > tonumber(y) end)
+  error(string.format("claims: the runs %s have no rate %g to judge (rates there: %s)",
+                      a.tag == "none" and "without a tag" or "tagged " .. a.tag, a.rate,
+                      table.concat(there, ", ")), 0)
+end
+local rates = analysis.values(points, "rate")
+local slow, fast = a.rate, a.above
+local phis, Qs = analysis.values(points, "phi"), analysis.values(points, "Q")
 local phi_top = phis[#phis]
 
 -- Causes of disagreements, found by experiment (account/causes.lua), and
