@@ -183,8 +183,10 @@ local function panel(spec)
     if m.x >= xr[1] and m.x <= xr[2] then
       local lc = colour(m.color or -1)
       if m.arrow then
+        -- past the palette's ten, as a series takes squares, its arrow is open
+        local head = (m.color or -1) > #palette and "head empty" or "head filled"
         out[#out + 1] = string.format("set arrow from %.10g, graph 0.97 to %.10g, graph 0.84 "
-                                      .. "head filled size graph 0.015,20 lw 2 lc %s", m.x, m.x, lc)
+                                      .. "%s size graph 0.015,20 lw 2 lc %s", m.x, m.x, head, lc)
         if m.label then
           out[#out + 1] = string.format("set label %s at %.10g, graph 0.82 center front tc %s",
                                         quote(m.label), m.x, lc)
