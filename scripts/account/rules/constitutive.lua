@@ -245,7 +245,10 @@ return function(c)
       local f0, f1 = list[k - 1], list[k]
       local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
       local err = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
-      if d > K * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi end
+      if d > K * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi
+      else  -- undecided: errors small enough for 2 sigma up, or for a step down beyond kq
+        need_precision((d > 0 and K or kq) * err / math.max(math.abs(d), 1e-300))
+      end
       text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, err)
     end
     read_fits(list)

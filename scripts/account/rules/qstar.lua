@@ -12,7 +12,7 @@ return function(c)
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
   local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
   local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
-  local fit_dof, k_for = c.fit_dof, c.k_for
+  local bonferroni_words, fit_dof, k_for = c.bonferroni_words, c.fit_dof, c.k_for
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law
@@ -136,24 +136,62 @@ return function(c)
                               .. "φ_J its distance beyond our densest φ)", #fits.Bp_el,
                               free.chi2_dof))
   end
-  -- the free fit as the phi window shrinks from below: shown, and four
-  -- parameters on so few points cannot decide
+  -- The free fit as the phi window shrinks from below (the paper: "the
+  -- fitted values do not change significantly"). A window's fit stands on a
+  -- subset of the whole's points, so their difference has the variance of
+  -- the two fits' difference for nested data, var(sub) - var(whole)
+  -- (Hausman's), or var(sub) where the whole's error is the larger. Agree:
+  -- every change within Bonferroni's z, each test able to see a change of
+  -- its resolution (the free fit's: x and Q0 their values, phi_J its
+  -- distance beyond our densest phi); disagree: one beyond.
   function R.qstar_window(e)
-    local parts = {}
-    for drop = 0, 2 do
+    local okf, whole = qstar_of(true)
+    read_fits(fits.Bp_el)
+    if not okf then
+      row(e.id, e.claim, e.paper, "fit failed: " .. tostring(whole), failed(whole), grid)
+      return
+    end
+    local windows = {}
+    for drop = 1, 2 do
       local list = {}
       for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
       local okw, w = pcall(analysis.qstar, list)
-      if okw and #list >= 5 then
-        parts[#parts + 1] = string.format("φ ≥ %g: φ_J %s, x %s", list[1].phi,
-                                          pm(w.p.phiJ, w.err.phiJ, 4), pm(w.p.x, w.err.x))
-      end
+      if okw and #list >= 5 then windows[#windows + 1] = {fit = w, from = list[1].phi} end
     end
-    row(e.id, e.claim, e.paper, #parts > 0 and table.concat(parts, "; ") or "no fit",
-        {"inconclusive", string.format("four parameters on %d points or fewer: the free fit "
-                                       .. "cannot decide (above)", #fits.Bp_el),
-         decide = "more φ with a crossover fit (the paper's grid has 11; part=grid brings them)"},
-        grid)
+    local params = {"phiJ", "x", "Q0"}
+    local kz = bonferroni_z(math.max(#windows * #params, 1))
+    local parts = {string.format("φ ≥ %g: φ_J %s, x %s, Q0 %s", fits.Bp_el[1].phi,
+                                 pm(whole.p.phiJ, whole.err.phiJ, 4), pm(whole.p.x, whole.err.x),
+                                 pm(whole.p.Q0, whole.err.Q0))}
+    local moved, loose = 0, false
+    for _, w in ipairs(windows) do
+      local zs = {}
+      for _, q in ipairs(params) do
+        local vs, vw = w.fit.err[q] ^ 2, whole.err[q] ^ 2
+        local sigma = math.sqrt(vs > vw and vs - vw or vs)
+        local d = w.fit.p[q] - whole.p[q]
+        local resolution = q == "phiJ" and e.values.phiJ - phi_top or e.values[q]
+        if math.abs(d) > kz * sigma then moved = moved + 1
+        elseif not (K * sigma <= resolution) then
+          loose = true
+          need_precision(K * sigma / resolution)
+        end
+        zs[#zs + 1] = string.format("%s %s (z %+.1f)", q == "phiJ" and "φ_J" or q,
+                                    pm(w.fit.p[q], w.fit.err[q], q == "phiJ" and 4 or nil),
+                                    d / sigma)
+      end
+      parts[#parts + 1] = string.format("φ ≥ %g: %s", w.from, table.concat(zs, ", "))
+    end
+    row(e.id, e.claim, e.paper, table.concat(parts, "; "),
+        #windows == 0 and {"inconclusive", "no fit on a shrunk window of 5 φ or more",
+                           decide = "more φ with a crossover fit near φ_J"}
+          or {moved > 0 and "disagree" or loose and "inconclusive" or "agree",
+              string.format("each window's φ_J, x and Q0 against the whole's: %s, the error of a "
+                            .. "nested fit's difference sqrt(σ_window² − σ_whole²); 2σ within "
+                            .. "the resolution (x and Q0 their values, φ_J its distance beyond "
+                            .. "our densest φ)", bonferroni_words(#windows * #params))},
+        grid .. string.format(", the free fit on %d φ and on the windows without the "
+                              .. "smallest one and two", #fits.Bp_el))
   end
   -- The three estimates of Q*, phi by phi: at how many of the phi with all
   -- three they agree pairwise within 2 sigma, with each fit's errors (scaled
