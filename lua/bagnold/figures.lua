@@ -705,18 +705,37 @@ end)
 
 add("configuration", function(points, runs, store, dir)
   if not store then return nil, "needs a results directory" end
-  -- the densest, slowest state that is stored
-  local best
-  for _, r in ipairs(runs) do
-    if not r.tag and (store:has(r.name, "states") or #r.series.time > 0)
-       and (not best or r.phi > best.phi or (r.phi == best.phi and r.rate < best.rate)
-            or (r.phi == best.phi and r.rate == best.rate and r.Q < best.Q)) then
-      best = r
-    end
+  -- the densest, slowest state that loads: a state stored apart first, the
+  -- main grid's before any other's
+  local stored = {}
+  local function before(x, y)
+    if stored[x] ~= stored[y] then return stored[x] end
+    if (not x.tag) ~= (not y.tag) then return not x.tag end
+    if x.phi ~= y.phi then return x.phi > y.phi end
+    if x.rate ~= y.rate then return x.rate < y.rate end
+    return x.Q < y.Q
   end
-  if not best then return nil, "no run with its state stored" end
-  local ok, loaded = pcall(store.state, store, best.name)
-  if not ok then return nil, "its state does not load: " .. tostring(loaded) end
+  local function densest(list)
+    local candidates, why = {}, nil
+    for _, r in ipairs(list) do
+      stored[r] = store:has(r.name, "states")
+      if stored[r] or #r.series.time > 0 then candidates[#candidates + 1] = r end
+    end
+    table.sort(candidates, before)
+    for _, r in ipairs(candidates) do
+      local ok, s = pcall(store.state, store, r.name)
+      if ok then return r, s end
+      why = why or s
+    end
+    return nil, why
+  end
+  local best, loaded = densest(runs)
+  -- a tagged sweep drawn as the main grid (plot --tag) may keep no states:
+  -- then any sweep's of the directory
+  if not best then best, loaded = densest(store:runs()) end
+  if not best then
+    return nil, loaded and "no state loads: " .. tostring(loaded) or "no run with its state stored"
+  end
   local sys <close> = loaded
   local caption = string.format("φ = %s, Q = %s, strain rate %s, run %s", fmt(best.phi),
                                 fmt(best.Q), fmt(best.rate), tostring(best.run or "?"))
