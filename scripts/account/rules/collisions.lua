@@ -9,7 +9,7 @@ return function(c)
   local judge_range, leaving, no_data, peek = c.judge_range, c.leaving, c.no_data, c.peek
   local phis, pm, pt, ratio, read_point, row = c.phis, c.pm, c.pt, c.ratio, c.read_point, c.row
   local sel, slow, steady_only, steady_or = c.sel, c.slow, c.steady_only, c.steady_or
-  local unsteady, z_of, too_wide = c.unsteady, c.z_of, c.too_wide
+  local unsteady, z_of, too_wide, need_precision = c.unsteady, c.z_of, c.too_wide, c.need_precision
   local R = {}
 
   -- durations, rates, contacts at phi = 0.78
@@ -124,6 +124,7 @@ return function(c)
       row(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,
           string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
           steady_or(judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
+                          resolution = RATE_ALLOWANCE,
                           why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
           string.format("%s, rates %g and %g", a.data, fast, slow))
     else
@@ -153,17 +154,21 @@ return function(c)
                                       or string.format("no crossover fit at φ %g", phi))
       return
     end
-    local kz, off, parts = bonferroni_z(#tests), {}, {}
+    local kz, off, parts, loose = bonferroni_z(#tests), {}, {}, false
     for _, t in ipairs(tests) do
       parts[#parts + 1] = string.format("Q %g: %s", t.Q, pm(t.s, t.err))
-      if math.abs(t.s - 1) > kz * t.err + RATE_ALLOWANCE then off[#off + 1] = string.format("Q %g", t.Q) end
+      if math.abs(t.s - 1) > kz * t.err + RATE_ALLOWANCE then off[#off + 1] = string.format("Q %g", t.Q)
+      elseif K * t.err > RATE_ALLOWANCE then  -- too wide to see a departure the figure would
+        loose = true
+        need_precision(K * t.err / RATE_ALLOWANCE)
+      end
     end
     row(e.id, claim, e.paper,
         string.format("d ln %s / d ln rate (rates %g and %g): %s", e.label, fast, slow,
                       table.concat(parts, ", ")),
-        leaving({#off > 0 and "disagree" or "agree",
+        leaving({#off > 0 and "disagree" or loose and "inconclusive" or "agree",
                  string.format("|slope - 1| ≤ %.2fσ (Bonferroni for %d tests at 1%%) + %g at each Q "
-                               .. "(the allowance above)%s", kz, #tests, RATE_ALLOWANCE,
+                               .. "(the allowance above), 2σ within it%s", kz, #tests, RATE_ALLOWANCE,
                                #off > 0 and "; beyond at " .. table.concat(off, ", ") or "")}, left),
         string.format("%s, rates %g and %g", a.data, fast, slow))
   end
@@ -220,7 +225,8 @@ return function(c)
           if unsteady({p1, p2}) then left[#left + 1] = string.format("φ %g Q %g", ph, Q)
           else  -- the largest steady one
             local s, err = rate_slope(p1, p2, e.quantity or "Z")
-            local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE, why = "as above"}
+            local v = judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
+                            resolution = RATE_ALLOWANCE, why = "as above"}
             verdicts[#verdicts + 1] = v[1]
             parts2[#parts2 + 1] = string.format("φ %g Q %g: %s", ph, Q, pm(s, err))
             judged = true
