@@ -26,14 +26,16 @@ done
 # noise; the committed campaign's do, and there it is drawn
 grep -q "^note: qstar_phi, q_phi: skipped, needs crossover fits" "$work/notes.txt" \
   || [ -s "$work/fig/qstar_phi.png" ] || fail "qstar_phi: neither drawn nor a note why not"
-"$bagnold" plot "$here/../../data/paper" qstar_phi q_phi phiJ_I --tag paper-rates -o "$work/paper" \
+tag=paper-rates  # the grid the committed account judges by default (scripts/claims.lua)
+"$bagnold" plot "$here/../../data/paper" qstar_phi q_phi phiJ_I --tag "$tag" -o "$work/paper" \
   > /dev/null 2>&1 || fail "qstar_phi from data/paper"
 for f in qstar_phi q_phi; do
   [ -s "$work/paper/$f.png" ] || fail "$f is not drawn from data/paper's located fits"
 done
 # one set of numbers: the figure's legend prints the account's x (phi_J
 # fixed), drawn from the same data by the same fits
-"$bagnold" run --quiet "$here/../../scripts/claims.lua" data="$here/../../data/paper"   out="$work/account.md" > /dev/null 2>&1 || fail "the account"
+"$bagnold" run --quiet "$here/../../scripts/claims.lua" data="$here/../../data/paper" tag="$tag" \
+  out="$work/account.md" > /dev/null 2>&1 || fail "the account"
 # the claims table: claim | where | the paper | bagnold | ...
 account=$(grep "φ_J = 0.84335 fixed: x |" "$work/account.md" | cut -d'|' -f5 | sed 's/ //g')
 legend=$(grep -o "fixed: x = [0-9.]* ± [0-9.]*" "$work/paper/qstar_phi.svg" | head -n 1 \
