@@ -57,8 +57,9 @@ local analysis = require "bagnold.analysis"
 local points_lib = require "bagnold.points"
 local z_of = points_lib.z
 
-local a = bagnold.args{data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
-                      rate = 1e-5, above = 1e-4}
+local DEFAULTS = {data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
+                  rate = 1e-5, above = 1e-4}
+local a = bagnold.args(DEFAULTS)
 -- the grids measured under the calibrated errors (doc/ERRORS.md): their
 -- runs' own errors are calibrated, the older grids' are a lower bound
 local CALIBRATED = {grid = true}
@@ -379,7 +380,7 @@ needs.write(needs_file, wanted)
 
 -- the account (account/render.lua)
 local claims, checks, count = require("account.render").account{
-  a = a, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
+  a = a, defaults = DEFAULTS, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
   disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
   needs_file = needs_file, cause_of = cause_of, causes = causes, same_words = SAME_WORDS}
 require("account.render").verdicts(stem .. "_verdicts.csv", rows)
