@@ -5,7 +5,8 @@
 -- name, each a function of a claim's entry that adds its row (c.row), and
 -- adds to c what later rules use.
 return function(c)
-  local K, Qs, bonferroni_words, bonferroni_z = c.K, c.Qs, c.bonferroni_words, c.bonferroni_z
+  local K, Qs, analysis = c.K, c.Qs, c.analysis
+  local bonferroni_words, bonferroni_z = c.bonferroni_words, c.bonferroni_z
   local fill, grid, judge, judge_range, leaving = c.fill, c.grid, c.judge, c.judge_range, c.leaving
   local phi_top, phis, pm, ratio, row, no_data = c.phi_top, c.phis, c.pm, c.ratio, c.row, c.no_data
   local sel, sign_at_each_Q, slow, steady_only = c.sel, c.sign_at_each_Q, c.slow, c.steady_only
@@ -65,7 +66,7 @@ return function(c)
   -- A check, at the smallest phi or the second (e.select.phi), its largest
   -- steady Q if that is e.select.Q_min or more.
   function R.kinetic_eos(e)
-    local phi = phis[e.select.phi == "second" and 2 or 1]
+    local phi = analysis.nearest(phis, e.select.phi)  -- phi 0.60 and 0.70 (issue 37 §5)
     local kept = (steady_only(sel({phi = phi, rate = slow}, "Q")))
     local p = kept[#kept]
     local f = eos_fraction(phi)
