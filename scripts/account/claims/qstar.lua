@@ -72,7 +72,7 @@ return {
    where = "Sec. III B",
    words = "If we instead let φ_J be a free parameter, then the fit gives … Q_0=1.8±0.1"},
   {id = "Qstar_fit", rule = "qstar_window", claim = "the free fit as the φ window shrinks",
-   paper = "stable (φ_J 0.8425 ± 0.0010)", values = {phiJ = 0.8425, x = 1.59, Q0 = 1.8},
+   paper = "stable (φ_J 0.8425 ± 0.0010)", paper_errs = {phiJ = 0.0010, x = 0.07, Q0 = 0.1},
    where = "Sec. III B",
    words = "The fitted values do not change significantly if we shrink the window of the fitted data closer to φ_J."},
   {id = "Qstar_three", rule = "three_Qstar", claim = "Q* from B_p^el, B_σ^el and B_p^kin agree",

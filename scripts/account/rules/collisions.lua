@@ -92,7 +92,9 @@ return function(c)
   end
   -- the slopes of nu_coll and Z in the rate: one rule for both. Over the
   -- paper's two decades of rate a slope off by 0.03 moves a curve by 15%,
-  -- about what its log-log figures resolve: that is the allowance.
+  -- about what its log-log figures resolve: that is the allowance. The rows
+  -- compare two rates a decade apart, over which 0.03 is 7%: stricter than
+  -- the figures, and kept so (it was set before the rows were seen).
   local RATE_ALLOWANCE = 0.03
   local function rate_slope(p1, p2, q)
     local s = math.log(p1[q] / p2[q]) / math.log(p1.rate / p2.rate)
@@ -125,7 +127,8 @@ return function(c)
           string.format("d ln %s / d ln rate = %s (rates %g and %g)", e.label, pm(s, err), fast, slow),
           steady_or(judge{ours = s, err = err, paper = 1, allowance = RATE_ALLOWANCE,
                           resolution = RATE_ALLOWANCE,
-                          why = "15% over two decades, what a log-log figure resolves"}, {p1, p2}),
+                          why = "15% over the paper's two decades of rate, what a log-log figure "
+                                .. "resolves; 7% over the decade compared"}, {p1, p2}),
           string.format("%s, rates %g and %g", a.data, fast, slow))
     else
       no_data(e.id, fill(e.claim, {label = e.label, phi = phi, Q = big}), e.paper,

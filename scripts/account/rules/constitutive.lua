@@ -240,14 +240,17 @@ return function(c)
   function R.Qstar_rises(e)
     local list, ups, downs, text = fits[e.quantity or "Bp_el"], 0, {}, {}
     local steps = math.max(#list - 1, 0)
-    local kq = steps > 0 and bonferroni_z(steps, true) or K
     for k = 2, #list do
       local f0, f1 = list[k - 1], list[k]
       local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
       local err = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
-      if d > K * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi
+      -- errors a misfit scaled: Student's t at the fewer dof of the two fits
+      local d0, d1 = c.fit_dof(f0), c.fit_dof(f1)
+      local dof = (d0 or d1) and math.min(d0 or math.huge, d1 or math.huge) or nil
+      local ku, kq = c.k_for(dof), c.bonferroni_k(steps, true, dof)
+      if d > ku * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi
       else  -- undecided: errors small enough for 2 sigma up, or for a step down beyond kq
-        need_precision((d > 0 and K or kq) * err / math.max(math.abs(d), 1e-300))
+        need_precision((d > 0 and ku or kq) * err / math.max(math.abs(d), 1e-300))
       end
       text[#text + 1] = string.format("φ %g→%g: %+.3g ± %.2g", f0.phi, f1.phi, d, err)
     end
@@ -256,8 +259,10 @@ return function(c)
         steps > 0 and table.concat(text, "; ") or "fewer than two φ with a crossover fit",
         steps == 0 and {"inconclusive", "no data"}
           or {#downs > 0 and "disagree" or ups == steps and "agree" or "inconclusive",
-              string.format("each step up by 2σ; one down beyond %.2fσ (Bonferroni for %d "
-                            .. "one-sided tests): disagree", kq, steps)}, grid .. beyond_text)
+              string.format("each step up by 2σ; one down beyond Bonferroni for %d one-sided "
+                            .. "tests at 1%% (%.2fσ; Student's t at the fits' dof where a misfit "
+                            .. "scaled their errors): disagree", steps,
+                            bonferroni_z(math.max(steps, 1), true))}, grid .. beyond_text)
   end
   -- delta p / p "very small at high Q", at every phi: under e.value at the
   -- largest Q, by Bonferroni's z

@@ -63,15 +63,19 @@ return function(c)
   -- same phi (eos_fraction: 15.6% at 0.60, 8.6% at 0.70). The allowance, 5% of the value: the EOS's
   -- own accuracy near 0.70 (a few percent against simulations there) and a
   -- sheared state's departure from equilibrium, which nobody has estimated.
-  -- A check, at the smallest phi or the second (e.select.phi), its largest
+  -- A check at e.select.phi (0.60 and 0.70, issue 37 §5's), its largest
   -- steady Q if that is e.select.Q_min or more.
   function R.kinetic_eos(e)
-    local phi = analysis.nearest(phis, e.select.phi)  -- phi 0.60 and 0.70 (issue 37 §5)
-    local kept = (steady_only(sel({phi = phi, rate = slow}, "Q")))
-    local p = kept[#kept]
+    local phi = e.select.phi
     local f = eos_fraction(phi)
     local claim = fill(e.claim, {phi = phi})
     local paper = string.format("1/Z = %.2f%% (SHY 1995, Henderson)", 100 * f)
+    if math.abs(analysis.nearest(phis, phi) - phi) > 1e-9 then
+      no_data(e.id, claim, paper, string.format("the grid has no φ %g", phi))
+      return
+    end
+    local kept = (steady_only(sel({phi = phi, rate = slow}, "Q")))
+    local p = kept[#kept]
     if p and p.Q >= e.select.Q_min then
       local r, err = ratio(p.Bp_kin, p.err.Bp_kin, p.Bp, p.err.Bp)
       row(e.id, claim, paper, string.format("%s%% at Q %g", pm(100 * r, 100 * err), p.Q),

@@ -12,7 +12,7 @@ return function(c)
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
   local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
   local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
-  local bonferroni_words, fit_dof, k_for = c.bonferroni_words, c.fit_dof, c.k_for
+  local fit_dof, k_for = c.fit_dof, c.k_for
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law
@@ -138,12 +138,14 @@ return function(c)
   end
   -- The free fit as the phi window shrinks from below (the paper: "the
   -- fitted values do not change significantly"). A window's fit stands on a
-  -- subset of the whole's points, so their difference has the variance of
-  -- the two fits' difference for nested data, var(sub) - var(whole)
-  -- (Hausman's), or var(sub) where the whole's error is the larger. Agree:
-  -- every change within Bonferroni's z, each test able to see a change of
-  -- its resolution (the free fit's: x and Q0 their values, phi_J its
-  -- distance beyond our densest phi); disagree: one beyond.
+  -- subset of the whole's points, so their difference has the variance of a
+  -- nested fit's difference, var(window) - var(whole) (Hausman's), taken on
+  -- the fits' unscaled errors and scaled by the larger of their misfits
+  -- sqrt(chi2/dof), then judged by Student's t at the window's dof, Bonferroni
+  -- over the tests. A change that matters is one the paper's own errors
+  -- would have seen: the resolution is 2 of them. Agree: every change within
+  -- t, and 2 sigma of each within its resolution; disagree: one beyond; a
+  -- window whose fit fails decides nothing.
   function R.qstar_window(e)
     local okf, whole = qstar_of(true)
     read_fits(fits.Bp_el)
@@ -151,45 +153,60 @@ return function(c)
       row(e.id, e.claim, e.paper, "fit failed: " .. tostring(whole), failed(whole), grid)
       return
     end
-    local windows = {}
+    local function scale(f) return math.max(1, math.sqrt(f.chi2_dof)) end
+    local windows, failures = {}, {}
     for drop = 1, 2 do
       local list = {}
       for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
-      local okw, w = pcall(analysis.qstar, list)
-      if okw and #list >= 5 then windows[#windows + 1] = {fit = w, from = list[1].phi} end
+      if #list >= 5 then
+        local okw, w = pcall(analysis.qstar, list)
+        if okw then windows[#windows + 1] = {fit = w, from = list[1].phi}
+        else failures[#failures + 1] = string.format("φ ≥ %g: fit failed (%s)", list[1].phi,
+                                                     tostring(w)) end
+      end
     end
     local params = {"phiJ", "x", "Q0"}
-    local kz = bonferroni_z(math.max(#windows * #params, 1))
-    local parts = {string.format("φ ≥ %g: φ_J %s, x %s, Q0 %s", fits.Bp_el[1].phi,
+    local tests = #windows * #params
+    local parts = {string.format("φ ≥ %g: φ_J %s, x %s, Q0 %s (χ²/dof %.2g)", fits.Bp_el[1].phi,
                                  pm(whole.p.phiJ, whole.err.phiJ, 4), pm(whole.p.x, whole.err.x),
-                                 pm(whole.p.Q0, whole.err.Q0))}
+                                 pm(whole.p.Q0, whole.err.Q0), whole.chi2_dof)}
     local moved, loose = 0, false
     for _, w in ipairs(windows) do
+      local s2 = math.max(scale(w.fit), scale(whole)) ^ 2
+      local dof = (scale(w.fit) > 1 or scale(whole) > 1) and w.fit.dof or nil
+      local kt, k2 = c.bonferroni_k(tests, false, dof), k_for(dof)
       local zs = {}
       for _, q in ipairs(params) do
-        local vs, vw = w.fit.err[q] ^ 2, whole.err[q] ^ 2
-        local sigma = math.sqrt(vs > vw and vs - vw or vs)
+        local vw = (w.fit.err[q] / scale(w.fit)) ^ 2
+        local vv = (whole.err[q] / scale(whole)) ^ 2
+        local sigma = math.sqrt(s2 * (vw > vv and vw - vv or vw))
         local d = w.fit.p[q] - whole.p[q]
-        local resolution = q == "phiJ" and e.values.phiJ - phi_top or e.values[q]
-        if math.abs(d) > kz * sigma then moved = moved + 1
-        elseif not (K * sigma <= resolution) then
+        local resolution = K * e.paper_errs[q]
+        if math.abs(d) > kt * sigma then moved = moved + 1
+        elseif k2 * sigma > resolution then
           loose = true
-          need_precision(K * sigma / resolution)
+          need_precision(k2 * sigma / resolution)
         end
-        zs[#zs + 1] = string.format("%s %s (z %+.1f)", q == "phiJ" and "φ_J" or q,
+        zs[#zs + 1] = string.format("%s %s (t %+.1f)", q == "phiJ" and "φ_J" or q,
                                     pm(w.fit.p[q], w.fit.err[q], q == "phiJ" and 4 or nil),
                                     d / sigma)
       end
-      parts[#parts + 1] = string.format("φ ≥ %g: %s", w.from, table.concat(zs, ", "))
+      parts[#parts + 1] = string.format("φ ≥ %g: %s (χ²/dof %.2g)", w.from, table.concat(zs, ", "),
+                                        w.fit.chi2_dof)
     end
+    for _, f in ipairs(failures) do parts[#parts + 1] = f end
+    local verdict = moved > 0 and "disagree"
+                    or (loose or #failures > 0 or #windows == 0) and "inconclusive" or "agree"
     row(e.id, e.claim, e.paper, table.concat(parts, "; "),
-        #windows == 0 and {"inconclusive", "no fit on a shrunk window of 5 φ or more",
-                           decide = "more φ with a crossover fit near φ_J"}
-          or {moved > 0 and "disagree" or loose and "inconclusive" or "agree",
-              string.format("each window's φ_J, x and Q0 against the whole's: %s, the error of a "
-                            .. "nested fit's difference sqrt(σ_window² − σ_whole²); 2σ within "
-                            .. "the resolution (x and Q0 their values, φ_J its distance beyond "
-                            .. "our densest φ)", bonferroni_words(#windows * #params))},
+        {verdict, string.format("each window's φ_J, x and Q0 against the whole's, by the error of "
+                                .. "a nested fit's difference, sqrt(σ_window² − σ_whole²) on the "
+                                .. "unscaled errors times the larger misfit: within Bonferroni "
+                                .. "for %d tests at 1%% (Student's t at the window's dof where a "
+                                .. "misfit scales them); 2σ within twice the paper's errors "
+                                .. "(%g, %g, %g), the change it would have seen; a failed "
+                                .. "window's fit decides nothing", tests, e.paper_errs.phiJ,
+                                e.paper_errs.x, e.paper_errs.Q0),
+         decide = #windows == 0 and "windows of 5 φ or more whose free fit converges" or nil},
         grid .. string.format(", the free fit on %d φ and on the windows without the "
                               .. "smallest one and two", #fits.Bp_el))
   end
