@@ -347,15 +347,20 @@ return function(c)
       local g = fit_at(against, f.phi)
       if g then n = n + 1 end
     end
-    local k = n > 0 and bonferroni_z(n, true) or K
     for _, f in ipairs(fits.Bs_el) do
       local g = fit_at(against, f.phi)
       if g then
         local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
-        if z > k then below = below + 1 elseif z < -k then above = above + 1 end
+        -- errors a misfit scaled: Student's t at the fewer dof of the two fits
+        local d0, d1 = fit_dof(f), fit_dof(g)
+        local k = c.bonferroni_k(n, true, (d0 or d1) and math.min(d0 or math.huge, d1 or math.huge)
+                                            or nil)
+        if z > k then below = below + 1 elseif z < -k then above = above + 1
+        else need_precision(k / math.max(math.abs(z), 1e-300)) end
         parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
       end
     end
+    local k = n > 0 and bonferroni_z(n, true) or K
     read_fits(fits.Bs_el)
     read_fits(fits[against])
     row(e.id, e.claim, e.paper,
@@ -363,7 +368,8 @@ return function(c)
         n == 0 and {"inconclusive", "no data"}
           or {above > 0 and "disagree" or below == n and "agree" or "inconclusive",
               string.format("below q of %s at every φ by %.2fσ (Bonferroni for %d one-sided "
-                            .. "tests at 1%%); above it by as much at any φ: disagree", label, k, n)},
+                            .. "tests at 1%%; Student's t at the fits' dof where a misfit scaled "
+                            .. "their errors); above it by as much at any φ: disagree", label, k, n)},
         grid .. beyond_text)
   end
 
