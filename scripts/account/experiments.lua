@@ -1,4 +1,4 @@
--- account/experiments.lua — the causes D to G of the account
+-- account/experiments.lua — the causes D to H of the account
 -- (claims.lua), from the experiments' committed data, and the numbers the
 -- supplements add to A and C. Run after the claims, with the account's
 -- context c (claims.lua): cause F reads the point a claim found
@@ -326,5 +326,40 @@ return function(c)
       text = text .. ": not yet run."
     end
     causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
+  end
+
+  -- H: at large Q the rung above the rate judged is not yet in the hard-core
+  -- limit, so a slope in the rate between the two measures the approach to
+  -- it: the grid's own ladder (1e-3, the rung above, the rate judged) at
+  -- phi 0.78, Q 500, where the rows on nu_coll and <Z> against the rate read
+  do
+    local ladder, parts = {}, {}
+    for _, rate in ipairs{10 * c.fast, c.fast, slow} do
+      local p = c.peek(0.78, Qs[#Qs], rate)
+      if p then ladder[#ladder + 1] = p end
+    end
+    if #ladder == 3 then
+      local function nu(p) return p.nu_coll / p.rate end
+      local function down(f, fmt)  -- a quantity down the ladder
+        local v = {}
+        for _, p in ipairs(ladder) do v[#v + 1] = string.format(fmt, f(p)) end
+        return table.concat(v, " → ")
+      end
+      parts[#parts + 1] = "ν_coll/rate " .. down(nu, "%.0f")
+      parts[#parts + 1] = "B_p " .. down(function(p) return p.Bp end, "%.0f")
+      parts[#parts + 1] = "⟨Z⟩ " .. down(function(p) return p.Z end, "%.3g")
+      causes[#causes + 1] = {label = "H", at = {slow}, text = string.format("At φ = 0.78, Q = %g, "
+        .. "down the grid's own ladder (rates %s), %s. ν_coll/rate has not converged: it rises "
+        .. "%.0f%% over the first decade and %.0f%% over the second. The rung at %g, with ⟨Z⟩ = "
+        .. "%.2f contacts a disk, is not yet in the hard-core limit "
+        .. "where ν_coll ∝ rate holds, so a slope in the rate between it and %g measures the "
+        .. "approach to that limit. The paper's Fig. 11b draws 1e-4 beside 1e-5 and 1e-6 and "
+        .. "calls them coincident; ours differ by %.0f%% between 1e-4 and 1e-5, which its log "
+        .. "axis may not show. The test over the two slower decades needs φ 0.78, Q ≥ 50 at "
+        .. "1e-6 (the needs table).", Qs[#Qs],
+        fmt_rates({ladder[3].rate, ladder[2].rate, ladder[1].rate}), table.concat(parts, "; "),
+        100 * (nu(ladder[2]) / nu(ladder[1]) - 1), 100 * (nu(ladder[3]) / nu(ladder[2]) - 1),
+        c.fast, ladder[2].Z, slow, 100 * (nu(ladder[3]) / nu(ladder[2]) - 1))}
+    end
   end
 end
