@@ -1,4 +1,4 @@
--- account/experiments.lua — the causes D to H of the account
+-- account/experiments.lua — the causes D to I of the account
 -- (claims.lua), from the experiments' committed data, and the numbers the
 -- supplements add to A and C. Run after the claims, with the account's
 -- context c (claims.lua): cause F reads the point a claim found
@@ -326,6 +326,34 @@ return function(c)
       text = text .. ": not yet run."
     end
     causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
+  end
+
+  -- I: q at the largest phi, from the crossover fits themselves: where Q*
+  -- comes within a few times the largest Q, q rests on the few Q above it
+  do
+    local parts = {}
+    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+      local f = fits[q][#fits[q]]
+      if f and math.abs(f.phi - phi_top) < 1e-9 then
+        local pts = analysis.select(points, {phi = phi_top, rate = slow}, "Q")
+        local above, top, next_top = 0, pts[#pts], pts[#pts - 1]
+        for _, p in ipairs(pts) do if p.Q > 2 * math.abs(f.p.Qstar) then above = above + 1 end end
+        local local_slope = (top and next_top) and math.log(top[q] / next_top[q])
+                                                    / math.log(top.Q / next_top.Q) or 0 / 0
+        parts[#parts + 1] = string.format("%s: Q* %s, sharpness s %.2g, q %s, %d Q above 2Q*, "
+                                          .. "the slope from Q %g to %g %.2f", q,
+                                          pm(math.abs(f.p.Qstar), f.err.Qstar), f.p.s,
+                                          pm(f.p.q, f.err.q), above, next_top and next_top.Q or 0 / 0,
+                                          top and top.Q or 0 / 0, local_slope)
+      end
+    end
+    if #parts > 0 then
+      causes[#causes + 1] = {label = "I", at = {slow}, text = string.format("At φ = %g the "
+        .. "crossover fits read: %s. Where few Q lie above 2Q*, the fit's q is the slope over "
+        .. "the last Q sampled, not an asymptote, and a sharp crossover (large s) lets it fall "
+        .. "short of the paper's. Not established by experiment: Q = 1000 and 2000 at φ %g "
+        .. "would say whether B keeps steepening.", phi_top, table.concat(parts, "; "), phi_top)}
+    end
   end
 
   -- H: at large Q the rung above the rate judged is not yet in the hard-core
