@@ -112,7 +112,7 @@ return {
    where = "Sec. III A, Fig. 2b (against Fig. 1b)",
    words = "for all values of φ and Q considered here, B_p^dis and B_σ^dis are completely negligible compared to B_p^el and B_σ^el."},
   {id = "dis", rule = "dissipation_exception",
-   claim = "B^dis not negligible at the smallest Q and largest φ ($where)", paper = "not negligible",
+   claim = "B^dis not zero at the smallest Q and largest φ ($where)", paper = "not zero",
    where = "Sec. III A, Fig. 2",
    words = "We see that both B_p^dis and B_σ^dis are essentially zero, except for the smallest Q at the very largest φ."},
   {id = "dis", rule = "dissipation_falls",

@@ -427,13 +427,27 @@ return function(c)
     local p1 = pt(phi_top, Qs[1], slow)
     local where = exception_where()
     if p1 then
-      local r, err = ratio(math.abs(p1.Bs_dis), p1.err.Bs_dis, p1.Bs_el, p1.err.Bs_el)
-      row(e.id, fill(e.claim, {where = where}), e.paper, string.format("|B_σ^dis/B_σ^el| = %s", pm(r, err)),
-          steady_or({r - K * err > 0.05 and "agree" or r + K * err < 0.05 and "disagree"
-                       or "inconclusive", "above 5% (the 'negligible' of the row above) by 2σ; "
-                       .. "below it by 2σ: disagree"}, {p1}), grid)
+      -- the paper: "essentially zero, except" here, and yet "completely
+      -- negligible compared to B^el" everywhere: the exception is B^dis
+      -- unlike zero, not above 5% of B^el. Both parts nonzero by 2 sigma
+      -- agree; the paper gives no size, so one within 2 sigma of zero
+      -- decides nothing, and more precision is what would decide it.
+      local parts, nonzero = {}, 0
+      for _, q in ipairs{"Bp_dis", "Bs_dis"} do
+        local v, err = p1[q], p1.err[q]
+        if math.abs(v) > K * err then nonzero = nonzero + 1
+        else need_precision(K * err / math.max(math.abs(v), 1e-300)) end
+        parts[#parts + 1] = string.format("%s = %s (%s of %s^el)", q == "Bp_dis" and "B_p^dis" or "B_σ^dis",
+                                          pm(v, err), string.format("%.2g", v / p1[q:sub(1, 2) .. "_el"]),
+                                          q == "Bp_dis" and "B_p" or "B_σ")
+      end
+      row(e.id, fill(e.claim, {where = where}), e.paper, table.concat(parts, ", "),
+          steady_or({nonzero == 2 and "agree" or "inconclusive",
+                     "B_p^dis and B_σ^dis each unlike zero by 2σ (the paper's 'essentially zero, "
+                     .. "except'; it also finds them negligible beside B^el everywhere, the rows "
+                     .. "above, and gives no size here, so no result can disagree)"}, {p1}), grid)
     else
-      no_data(e.id, "B^dis not negligible at the smallest Q and largest φ", e.paper,
+      no_data(e.id, "B^dis not zero at the smallest Q and largest φ", e.paper,
               "no point at " .. where)
     end
   end
