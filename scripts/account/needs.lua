@@ -78,11 +78,13 @@ function M.price(rows, o)
       for _, p in ipairs(judged) do
         if o.relaxing(p) then unsteady_pts[#unsteady_pts + 1] = p end
       end
-      local cost, keys = 0, {}
-      local function add(p, strain)
+      local cost, keys, far = 0, {}, false
+      local function add(p, strain, priced_only)  -- priced_only: not a point to run
         local runs = p.runs + (p.left_out or 0)
         cost = cost + strain_cost(p.N or 1024, p.rate, p.dt, runs, strain)
-        keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, runs_tag(p))
+        if not priced_only then
+          keys[#keys + 1] = want(p.phi, p.Q, p.rate, strain, runs, p.dt, runs_tag(p))
+        end
         items[#items + 1] = string.format("φ %g Q %g %g", p.phi, p.Q, p.rate)
       end
       if #unsteady_pts > 0 then
@@ -92,6 +94,9 @@ function M.price(rows, o)
         local function times(x) return string.format(x < 1e6 and "%.0f" or "%.2g", x) end
         what = string.format("errors %s× smaller: beyond reach (%s× the strain)", times(n.factor),
                              times(n.factor ^ 2))
+        -- priced, but not a campaign's to run
+        far = true
+        for _, p in ipairs(judged) do add(p, measured_of(p) * (n.factor ^ 2 - 1), true) end
       elseif n.factor > 1 and #judged > 0 then
         what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
         for _, p in ipairs(judged) do
@@ -109,7 +114,8 @@ function M.price(rows, o)
         what = r.decide and r.decide .. ": no price here"
                or "nothing this table can price (a rule in words, or no trace of what it read)"
       end
-      need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys}
+      need_rows[#need_rows + 1] = {row = r, what = what, items = items, cost = cost, keys = keys,
+                                   far = far and #items > 0}
     end
   end
   -- an order for the data: the rows with something to run, cheapest first

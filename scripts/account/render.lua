@@ -99,7 +99,8 @@ function M.account(o)
             "CPU-hours at the ns per particle-step that `bench/campaign_cost.lua` timed at each ",
             "rate; a row over many points counts them all, so its figure is an upper bound. ",
             "Cheapest first, the order in which to run them (rows decided per CPU-hour); the last ",
-            "column adds them up, each point once. The points and their strains are in `",
+            "column adds them up, each point once. A row beyond reach (errors more than ten times ",
+            "too wide) is priced but left out of the sum and of the points to run. The points and their strains are in `",
             needs_file, "`, which `bagnold run -j 2 --resume scripts/paper.lua part=needs",
             needs_file ~= "doc/REPRODUCTION_needs.csv" and " needs=" .. needs_file or "", "` runs.\n\n",
             "| claim | what would decide it | points | CPU-h | in all |\n|---|---|---|---|---|\n")
@@ -109,7 +110,7 @@ function M.account(o)
     if #nr.items > 6 then shown_items[#shown_items + 1] = string.format("and %d more", #nr.items - 6) end
     out:write(string.format("| %s | %s | %s | %s | %s |\n", cell(nr.row.claim), cell(nr.what),
                             #shown_items > 0 and table.concat(shown_items, "; ") or "-",
-                            #nr.keys > 0 and string.format("%.2g", nr.cost) or "-",
+                            (#nr.keys > 0 or nr.far) and string.format("%.2g", nr.cost) or "-",
                             nr.cumulative and string.format("%.3g", nr.cumulative) or "-"))
   end
   out:write("\n## Checks of the campaign's premises\n\n",
