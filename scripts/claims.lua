@@ -345,7 +345,7 @@ local c = {K = K, Qs = Qs, a = a, analysis = analysis, bagnold = bagnold,
   slope_in_phi = slope_in_phi, slow = slow, steady_only = steady_only, steady_or = steady_or,
   judge_signs = judge_signs, erfc = judges.erfc, t_quantile = judges.t_quantile,
   fit_dof = judges.fit_dof, k_for = judges.k_for, k_words = judges.k_words,
-  bonferroni_k = judges.bonferroni_k,
+  bonferroni_k = judges.bonferroni_k, fewer_dof = judges.fewer_dof,
   unsteady = unsteady, within = within, z_of = z_of}
 local TOPICS = require "account.topics"
 local rules, entries = {}, {}
@@ -382,7 +382,8 @@ needs.write(needs_file, wanted)
 local claims, checks, count = require("account.render").account{
   a = a, defaults = DEFAULTS, rows = rows, entries = entries, phis = phis, Qs = Qs, pt = pt, all_runs = all_runs, dropped = dropped,
   disagreeing = disagreeing, CALIBRATED = CALIBRATED, slow = slow, need_rows = need_rows,
-  needs_file = needs_file, cause_of = cause_of, causes = causes, same_words = SAME_WORDS}
+  needs_file = needs_file, far = needs.FAR, cause_of = cause_of, causes = causes,
+  same_words = SAME_WORDS}
 require("account.render").verdicts(stem .. "_verdicts.csv", rows)
 io.write(string.format("%d claims: %d agree, %d disagree, %d inconclusive; %d checks: %s\n",
                        #claims, count.agree, count.disagree, count.inconclusive, #checks, a.out))

@@ -9,6 +9,7 @@ return function(c)
   local eos_fraction, fits, fmt_rates, found, fractions = c.eos_fraction, c.fits, c.fmt_rates, c.found, c.fractions
   local judge_range, old, phi_top, pm, points, pt = c.judge_range, c.old, c.phi_top, c.pm, c.points, c.pt
   local runs, sel, slow, span_text = c.runs, c.sel, c.slow, c.span_text
+  local fast, peek, phis, steady_only = c.fast, c.peek, c.phis, c.steady_only
   local three_agree = c.three_agree
   -- the older grid's evidence for causes A and C (1e-3, 4e-4, 1e-4: the
   -- untagged runs of part=reduced, tagged grid-1e-4 here), and its
@@ -328,42 +329,16 @@ return function(c)
     causes[#causes + 1] = {label = "G", text = text, at = r5 and {1e-4, 1e-5} or {1e-4}}
   end
 
-  -- I: q at the largest phi, from the crossover fits themselves: where Q*
-  -- comes within a few times the largest Q, q rests on the few Q above it
-  do
-    local parts = {}
-    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
-      local f = fits[q][#fits[q]]
-      if f and math.abs(f.phi - phi_top) < 1e-9 then
-        local pts = analysis.select(points, {phi = phi_top, rate = slow}, "Q")
-        local above, top, next_top = 0, pts[#pts], pts[#pts - 1]
-        for _, p in ipairs(pts) do if p.Q > 2 * math.abs(f.p.Qstar) then above = above + 1 end end
-        local local_slope = (top and next_top) and math.log(top[q] / next_top[q])
-                                                    / math.log(top.Q / next_top.Q) or 0 / 0
-        parts[#parts + 1] = string.format("%s: Q* %s, sharpness s %.2g, q %s, %d Q above 2Q*, "
-                                          .. "the slope from Q %g to %g %.2f", q,
-                                          pm(math.abs(f.p.Qstar), f.err.Qstar), f.p.s,
-                                          pm(f.p.q, f.err.q), above, next_top and next_top.Q or 0 / 0,
-                                          top and top.Q or 0 / 0, local_slope)
-      end
-    end
-    if #parts > 0 then
-      causes[#causes + 1] = {label = "I", at = {slow}, text = string.format("At φ = %g the "
-        .. "crossover fits read: %s. Where few Q lie above 2Q*, the fit's q is the slope over "
-        .. "the last Q sampled, not an asymptote, and a sharp crossover (large s) lets it fall "
-        .. "short of the paper's. Not established by experiment: Q = 1000 and 2000 at φ %g "
-        .. "would say whether B keeps steepening.", phi_top, table.concat(parts, "; "), phi_top)}
-    end
-  end
-
   -- H: at large Q the rung above the rate judged is not yet in the hard-core
   -- limit, so a slope in the rate between the two measures the approach to
-  -- it: the grid's own ladder (1e-3, the rung above, the rate judged) at
-  -- phi 0.78, Q 500, where the rows on nu_coll and <Z> against the rate read
+  -- it: the grid's own ladder (ten times the rung above, the rung above, the
+  -- rate judged) at the largest Q and the phi of the rows on nu_coll and <Z>
+  -- against the rate (claims/collisions.lua)
   do
-    local ladder, parts = {}, {}
-    for _, rate in ipairs{10 * c.fast, c.fast, slow} do
-      local p = c.peek(0.78, Qs[#Qs], rate)
+    local phi, Q = analysis.nearest(phis, 0.78), Qs[#Qs]
+    local ladder = {}
+    for _, rate in ipairs{10 * fast, fast, slow} do
+      local p = peek(phi, Q, rate)
       if p then ladder[#ladder + 1] = p end
     end
     if #ladder == 3 then
@@ -373,21 +348,47 @@ return function(c)
         for _, p in ipairs(ladder) do v[#v + 1] = string.format(fmt, f(p)) end
         return table.concat(v, " → ")
       end
-      parts[#parts + 1] = "ν_coll/rate " .. down(nu, "%.0f")
-      parts[#parts + 1] = "B_p " .. down(function(p) return p.Bp end, "%.0f")
-      parts[#parts + 1] = "⟨Z⟩ " .. down(function(p) return p.Z end, "%.3g")
-      causes[#causes + 1] = {label = "H", at = {slow}, text = string.format("At φ = 0.78, Q = %g, "
-        .. "down the grid's own ladder (rates %s), %s. ν_coll/rate has not converged: it rises "
-        .. "%.0f%% over the first decade and %.0f%% over the second. The rung at %g, with ⟨Z⟩ = "
-        .. "%.2f contacts a disk, is not yet in the hard-core limit "
+      local last = 100 * (nu(ladder[3]) / nu(ladder[2]) - 1)
+      causes[#causes + 1] = {label = "H", at = {slow}, text = string.format("At φ = %g, Q = %g, "
+        .. "down the grid's own ladder (rates %s), ν_coll/rate %s; B_p %s; ⟨Z⟩ %s. ν_coll/rate "
+        .. "has not converged: it rises %.0f%% over the first decade and %.0f%% over the second. "
+        .. "The rung at %g, with ⟨Z⟩ = %.2f contacts per disk, is not yet in the hard-core limit "
         .. "where ν_coll ∝ rate holds, so a slope in the rate between it and %g measures the "
         .. "approach to that limit. The paper's Fig. 11b draws 1e-4 beside 1e-5 and 1e-6 and "
-        .. "calls them coincident; ours differ by %.0f%% between 1e-4 and 1e-5, which its log "
-        .. "axis may not show. The test over the two slower decades needs φ 0.78, Q ≥ 50 at "
-        .. "1e-6 (the needs table).", Qs[#Qs],
-        fmt_rates({ladder[3].rate, ladder[2].rate, ladder[1].rate}), table.concat(parts, "; "),
-        100 * (nu(ladder[2]) / nu(ladder[1]) - 1), 100 * (nu(ladder[3]) / nu(ladder[2]) - 1),
-        c.fast, ladder[2].Z, slow, 100 * (nu(ladder[3]) / nu(ladder[2]) - 1))}
+        .. "calls them coincident; ours differ by %.0f%% between %g and %g, which its log axis "
+        .. "may not show. The test over the two slower decades needs Q ≥ 50 at %g (the needs "
+        .. "table).", phi, Q, fmt_rates({slow, fast, 10 * fast}), down(nu, "%.0f"),
+        down(function(p) return p.Bp end, "%.0f"), down(function(p) return p.Z end, "%.3g"),
+        100 * (nu(ladder[2]) / nu(ladder[1]) - 1), last, fast, ladder[2].Z, slow, last, fast,
+        slow, slow / 10)}
+    end
+  end
+
+  -- I: q at the largest phi, from the crossover fits themselves: where Q*
+  -- comes within a few times the largest Q, q rests on the few Q above it
+  do
+    local labels = {Bp_el = "B_p^el", Bs_el = "B_σ^el", Bp_kin = "B_p^kin"}
+    local pts = steady_only(analysis.select(points, {phi = phi_top, rate = slow}, "Q"))
+    local top, next_top = pts[#pts], pts[#pts - 1]
+    local parts = {}
+    for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
+      local f = fits[q][#fits[q]]
+      if f and top and next_top and math.abs(f.phi - phi_top) < 1e-9 then
+        local above = 0
+        for _, p in ipairs(pts) do if p.Q > 2 * math.abs(f.p.Qstar) then above = above + 1 end end
+        parts[#parts + 1] = string.format("%s: Q* %s, sharpness s %.3g, q %s, %d Q above 2Q*, the "
+                                          .. "slope from Q %g to %g is %.2f", labels[q],
+                                          pm(math.abs(f.p.Qstar), f.err.Qstar), f.p.s,
+                                          pm(f.p.q, f.err.q), above, next_top.Q, top.Q,
+                                          math.log(top[q] / next_top[q]) / math.log(top.Q / next_top.Q))
+      end
+    end
+    if #parts > 0 then
+      causes[#causes + 1] = {label = "I", at = {slow}, text = string.format("At φ = %g the "
+        .. "crossover fits read: %s. Where few Q lie above 2Q*, the fit's q is the slope over "
+        .. "the last Q sampled, not an asymptote, and a sharp crossover (large s) lets it fall "
+        .. "short of the paper's. Not established by experiment: Q = 1000 and 2000 at φ %g "
+        .. "would say whether B keeps steepening.", phi_top, table.concat(parts, "; "), phi_top)}
     end
   end
 end

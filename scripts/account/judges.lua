@@ -98,6 +98,13 @@ local function g2(x) return string.format("%.2g", x) end
 local K_TAIL = 0.5 * erfc(K / math.sqrt(2))
 local function k_for(dof) return dof and t_quantile(K_TAIL, dof) or K end
 local function fit_dof(fit) return fit.chi2_dof > 1 and fit.dof or nil end
+-- the dof of a difference of two fits' values: the fewer of theirs, nil
+-- where neither misfit scaled its errors
+local function fewer_dof(f, g)
+  local d0, d1 = fit_dof(f), fit_dof(g)
+  if not (d0 or d1) then return nil end
+  return math.min(d0 or math.huge, d1 or math.huge)
+end
 local function k_words(dof)
   return dof and string.format("t(%d) %.3g σ", dof, k_for(dof)) or "2σ"
 end
@@ -175,6 +182,7 @@ local function rule(ok, words) return {ok and "agree" or "disagree", words} end
 
 return {K = K, pm = pm, within = within, ratio = ratio, erfc = erfc, bonferroni_z = bonferroni_z,
         t_quantile = t_quantile, k_for = k_for, k_words = k_words, fit_dof = fit_dof,
+        fewer_dof = fewer_dof,
         bonferroni_k = bonferroni_k,
         bonferroni_words = bonferroni_words, g2 = g2, judge = judge, judge_range = judge_range,
         slope = slope, rule = rule}

@@ -15,7 +15,7 @@ local M = {}
 -- A row over many points counts them all, so its cost is an upper bound.
 local NS_PER_PARTICLE_STEP = {{1e-3, 17.7e-9}, {4e-4, 14.0e-9}, {1e-4, 7.8e-9}, {1e-5, 4.4e-9},
                               {1e-6, 5.1e-9}}
-local FAR = 10  -- errors to shrink by more than this: beyond any campaign's reach
+M.FAR = 10  -- errors to shrink by more than this: beyond any campaign's reach
 local function ns_at(rate)
   local best = NS_PER_PARTICLE_STEP[1]
   for _, x in ipairs(NS_PER_PARTICLE_STEP) do
@@ -90,18 +90,16 @@ function M.price(rows, o)
       if #unsteady_pts > 0 then
         what = "steady runs: another window as long, at the points not steady"
         for _, p in ipairs(unsteady_pts) do add(p, measured_of(p)) end
-      elseif n.factor > FAR then
-        local function times(x) return string.format(x < 1e6 and "%.0f" or "%.2g", x) end
-        what = string.format("errors %s× smaller: beyond reach (%s× the strain)", times(n.factor),
-                             times(n.factor ^ 2))
-        -- priced, but not a campaign's to run
-        far = true
-        for _, p in ipairs(judged) do add(p, measured_of(p) * (n.factor ^ 2 - 1), true) end
-      elseif n.factor > 1 and #judged > 0 then
-        what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
-        for _, p in ipairs(judged) do
-          add(p, measured_of(p) * (n.factor ^ 2 - 1))
+      elseif n.factor > 1 and (#judged > 0 or n.factor > M.FAR) then
+        far = n.factor > M.FAR  -- priced, but not a campaign's to run
+        if far then
+          local function times(x) return string.format(x < 1e6 and "%.0f" or "%.2g", x) end
+          what = string.format("errors %s× smaller: beyond reach (%s× the strain)", times(n.factor),
+                               times(n.factor ^ 2))
+        else
+          what = string.format("errors %.2g× smaller: %.2g× the strain", n.factor, n.factor ^ 2)
         end
+        for _, p in ipairs(judged) do add(p, measured_of(p) * (n.factor ^ 2 - 1), far) end
       elseif #n.missing > 0 then
         what = "points not in the grid"
         for _, m in ipairs(n.missing) do

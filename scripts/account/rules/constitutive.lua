@@ -15,6 +15,7 @@ return function(c)
   local slope_in_phi, slow, span_text = c.slope_in_phi, c.slow, c.span_text
   local steady_only, steady_or, unsteady, z_of = c.steady_only, c.steady_or, c.unsteady, c.z_of
   local fill, need_precision = c.fill, c.need_precision
+  local bonferroni_k, fewer_dof, fit_dof, k_for = c.bonferroni_k, c.fewer_dof, c.fit_dof, c.k_for
   local R = {}
   -- the constitutive fits at one Q (phi_J and mu_J fixed), each made once:
   -- ok, the fit (or why not), and the points at the rate judged
@@ -58,7 +59,7 @@ return function(c)
     if okc then
       local f = param == "a" and fit.phi or fit.mu
       local v = judge{ours = f.p[param], err = f.err[param], paper = value, paper_err = paper_err,
-                      dof = c.fit_dof(f),
+                      dof = fit_dof(f),
                       allowance = paper_err and 0 or e.allowance * value, why = e.why,
                       resolution = param == "a" and math.abs(value - 1) / 2 or nil}
       row(e.id, claim, paper, pm(f.p[param], f.err[param]),
@@ -245,9 +246,8 @@ return function(c)
       local d = math.abs(f1.p.Qstar) - math.abs(f0.p.Qstar)
       local err = math.sqrt(f1.err.Qstar ^ 2 + f0.err.Qstar ^ 2)
       -- errors a misfit scaled: Student's t at the fewer dof of the two fits
-      local d0, d1 = c.fit_dof(f0), c.fit_dof(f1)
-      local dof = (d0 or d1) and math.min(d0 or math.huge, d1 or math.huge) or nil
-      local ku, kq = c.k_for(dof), c.bonferroni_k(steps, true, dof)
+      local dof = fewer_dof(f0, f1)
+      local ku, kq = k_for(dof), bonferroni_k(steps, true, dof)
       if d > ku * err then ups = ups + 1 elseif d < -kq * err then downs[#downs + 1] = f1.phi
       else  -- undecided: errors small enough for 2 sigma up, or for a step down beyond kq
         need_precision((d > 0 and ku or kq) * err / math.max(math.abs(d), 1e-300))
@@ -260,8 +260,8 @@ return function(c)
         steps == 0 and {"inconclusive", "no data"}
           or {#downs > 0 and "disagree" or ups == steps and "agree" or "inconclusive",
               string.format("each step up by 2σ; one down beyond Bonferroni for %d one-sided "
-                            .. "tests at 1%% (%.2fσ; Student's t at the fits' dof where a misfit "
-                            .. "scaled their errors): disagree", steps,
+                            .. "tests at 1%% (z %.2f): disagree; Student's t at the same tails "
+                            .. "where a misfit scaled the fits' errors", steps,
                             bonferroni_z(math.max(steps, 1), true))}, grid .. beyond_text)
   end
   -- delta p / p "very small at high Q", at every phi: under e.value at the

@@ -12,7 +12,7 @@ return function(c)
   local phi_top, phis, pm, points, pt, ratio = c.phi_top, c.phis, c.pm, c.points, c.pt, c.ratio
   local read_fits, read_point, row, rows, sel = c.read_fits, c.read_point, c.row, c.rows, c.sel
   local slope, slow, steady_only, steady_or = c.slope, c.slow, c.steady_only, c.steady_or
-  local fit_dof, k_for = c.fit_dof, c.k_for
+  local bonferroni_k, fewer_dof, fit_dof, k_for = c.bonferroni_k, c.fewer_dof, c.fit_dof, c.k_for
   local R = {}
 
   -- e(Q) and the contact duration: exact, from the contact law
@@ -173,12 +173,13 @@ return function(c)
     local moved, loose = 0, false
     for _, w in ipairs(windows) do
       local s2 = math.max(scale(w.fit), scale(whole)) ^ 2
-      local dof = (scale(w.fit) > 1 or scale(whole) > 1) and w.fit.dof or nil
-      local kt, k2 = c.bonferroni_k(tests, false, dof), k_for(dof)
+      local dof = fewer_dof(w.fit, whole)  -- the window's, the fewer
+      local kt, k2 = bonferroni_k(tests, false, dof), k_for(dof)
       local zs = {}
       for _, q in ipairs(params) do
         local vw = (w.fit.err[q] / scale(w.fit)) ^ 2
         local vv = (whole.err[q] / scale(whole)) ^ 2
+        -- a window no tighter than the whole (it should not be): its own error
         local sigma = math.sqrt(s2 * (vw > vv and vw - vv or vw))
         local d = w.fit.p[q] - whole.p[q]
         local resolution = K * e.paper_errs[q]
@@ -200,7 +201,8 @@ return function(c)
     row(e.id, e.claim, e.paper, table.concat(parts, "; "),
         {verdict, string.format("each window's φ_J, x and Q0 against the whole's, by the error of "
                                 .. "a nested fit's difference, sqrt(σ_window² − σ_whole²) on the "
-                                .. "unscaled errors times the larger misfit: within Bonferroni "
+                                .. "unscaled errors (σ_window where that is not positive) times "
+                                .. "the larger misfit: within Bonferroni "
                                 .. "for %d tests at 1%% (Student's t at the window's dof where a "
                                 .. "misfit scales them); 2σ within twice the paper's errors "
                                 .. "(%g, %g, %g), the change it would have seen; a failed "
@@ -246,7 +248,7 @@ return function(c)
       local e = {}
       for _, q in ipairs{"Bp_el", "Bs_el", "Bp_kin"} do
         local f = fit_at(q, phi)
-        e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi), fit_dof(f)} or nil
+        e[#e + 1] = f and {math.abs(f.p.Qstar), f.err.Qstar, misfit_of(q, phi), fit = f} or nil
       end
       if #e == 3 then
         n = n + 1
@@ -254,8 +256,8 @@ return function(c)
         for i = 1, 3 do
           for j = i + 1, 3 do
             -- Student's t at the same tail where a fit's misfit scaled its error
-            local dof = math.min(e[i][4] or math.huge, e[j][4] or math.huge)
-            local kp = dof < math.huge and c.bonferroni_k(3 * tested, false, dof) or k
+            local dof = fewer_dof(e[i].fit, e[j].fit)
+            local kp = dof and bonferroni_k(3 * tested, false, dof) or k
             local tol = kp * math.sqrt(e[i][2] ^ 2 + e[j][2] ^ 2) + math.sqrt(e[i][3] ^ 2 + e[j][3] ^ 2)
             good = good and math.abs(e[i][1] - e[j][1]) <= tol
             wide = wide or tol > 0.25 * math.min(e[i][1], e[j][1])
@@ -339,7 +341,8 @@ return function(c)
   end
   -- q of B_sigma^el clearly below the pressure's (e.against: which part's,
   -- B_p^el's by default; e.label its name): at every phi with both fits,
-  -- below by Bonferroni's one-sided z
+  -- below by Bonferroni's one-sided bound (Student's t where a misfit scaled
+  -- the fits' errors)
   function R.q_below(e)
     local against, label = e.against or "Bp_el", e.label or "B_p^el"
     local below, above, n, parts = 0, 0, 0, {}
@@ -351,25 +354,22 @@ return function(c)
       local g = fit_at(against, f.phi)
       if g then
         local z = (g.p.q - f.p.q) / math.sqrt(g.err.q ^ 2 + f.err.q ^ 2)
-        -- errors a misfit scaled: Student's t at the fewer dof of the two fits
-        local d0, d1 = fit_dof(f), fit_dof(g)
-        local k = c.bonferroni_k(n, true, (d0 or d1) and math.min(d0 or math.huge, d1 or math.huge)
-                                            or nil)
+        local k = bonferroni_k(n, true, fewer_dof(f, g))  -- t where a misfit scaled the errors
         if z > k then below = below + 1 elseif z < -k then above = above + 1
         else need_precision(k / math.max(math.abs(z), 1e-300)) end
         parts[#parts + 1] = string.format("φ %g: %.2f against %.2f (z %+.1f)", f.phi, f.p.q, g.p.q, z)
       end
     end
-    local k = n > 0 and bonferroni_z(n, true) or K
     read_fits(fits.Bs_el)
     read_fits(fits[against])
     row(e.id, e.claim, e.paper,
         n > 0 and table.concat(parts, "; ") or "no φ with both fits",
         n == 0 and {"inconclusive", "no data"}
           or {above > 0 and "disagree" or below == n and "agree" or "inconclusive",
-              string.format("below q of %s at every φ by %.2fσ (Bonferroni for %d one-sided "
-                            .. "tests at 1%%; Student's t at the fits' dof where a misfit scaled "
-                            .. "their errors); above it by as much at any φ: disagree", label, k, n)},
+              string.format("below q of %s at every φ beyond Bonferroni for %d one-sided tests "
+                            .. "at 1%% (z %.2f, or Student's t at the fits' dof where a misfit "
+                            .. "scaled their errors); above it by as much at any φ: disagree",
+                            label, n, bonferroni_z(math.max(n, 1), true))},
         grid .. beyond_text)
   end
 
@@ -420,8 +420,7 @@ return function(c)
                       x and pm(x[part], x.err[part]) or "no data"),
         leaving(negligible(items, fill(e.rule_words, {label = label})), left), grid)
   end
-  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not
-  -- negligible (above 5%, the 'negligible' of the rows above, by 2 sigma)
+  -- Fig. 2's exception: at the smallest Q and largest phi, B^dis is not zero
   local function exception_where() return string.format("Q %g, φ %g", Qs[1], phi_top) end
   function R.dissipation_exception(e)
     local p1 = pt(phi_top, Qs[1], slow)
@@ -433,13 +432,13 @@ return function(c)
       -- agree; the paper gives no size, so one within 2 sigma of zero
       -- decides nothing, and more precision is what would decide it.
       local parts, nonzero = {}, 0
-      for _, q in ipairs{"Bp_dis", "Bs_dis"} do
-        local v, err = p1[q], p1.err[q]
+      for _, x in ipairs{{q = "Bp_dis", el = "Bp_el", label = "B_p"},
+                         {q = "Bs_dis", el = "Bs_el", label = "B_σ"}} do
+        local v, err = p1[x.q], p1.err[x.q]
         if math.abs(v) > K * err then nonzero = nonzero + 1
         else need_precision(K * err / math.max(math.abs(v), 1e-300)) end
-        parts[#parts + 1] = string.format("%s = %s (%s of %s^el)", q == "Bp_dis" and "B_p^dis" or "B_σ^dis",
-                                          pm(v, err), string.format("%.2g", v / p1[q:sub(1, 2) .. "_el"]),
-                                          q == "Bp_dis" and "B_p" or "B_σ")
+        parts[#parts + 1] = string.format("%s^dis = %s (%.2g of %s^el)", x.label, pm(v, err),
+                                          v / p1[x.el], x.label)
       end
       row(e.id, fill(e.claim, {where = where}), e.paper, table.concat(parts, ", "),
           steady_or({nonzero == 2 and "agree" or "inconclusive",
@@ -447,8 +446,7 @@ return function(c)
                      .. "except'; it also finds them negligible beside B^el everywhere, the rows "
                      .. "above, and gives no size here, so no result can disagree)"}, {p1}), grid)
     else
-      no_data(e.id, "B^dis not zero at the smallest Q and largest φ", e.paper,
-              "no point at " .. where)
+      no_data(e.id, fill(e.claim, {where = where}), e.paper, "no point at " .. where)
     end
   end
   -- ... and B_sigma^dis "decreases substantially" from the rate judged to a
