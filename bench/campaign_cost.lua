@@ -9,8 +9,8 @@
 -- campaign (estimate.at_rate: a fresh chain sheared down to the rate under
 -- the campaign's step rule, then 32 samples of measuring at the sampling
 -- interval that point's runs used, 50000 steps at least), at the
--- smallest and the largest Q (their mean stands for every Q at that
--- phi and rate). Run it with nothing else running; it prints each rung's
+-- smallest and the largest Q the campaign ran at that phi and rate (their
+-- mean stands for every Q there). Run it with nothing else running; it prints each rung's
 -- runs, particle-steps and CPU-hours, and the total.
 local a = bagnold.args{data = "data/paper", tag = "paper-rates", time = false, steps = 50000}
 local runs = {}
@@ -31,12 +31,21 @@ table.sort(rates, function(x, y) return x > y end)
 table.sort(phis)
 table.sort(Qs)
 
--- seconds per particle-step at (phi, rate), the mean over the smallest and largest Q
+-- seconds per particle-step at (phi, rate), the mean over the smallest and
+-- largest Q that the campaign ran there (a rung may not span the grid's Q:
+-- part=grid's 1e-6 stops at Q 10); nil where it ran none
 local estimate = require "bagnold.estimate"
 local cost = {}
 local function seconds(phi, rate)
+  local lo, hi = math.huge, -math.huge
+  for _, r in ipairs(runs) do
+    if key(r.phi) == key(phi) and key(r.rate) == key(rate) then
+      lo, hi = math.min(lo, r.Q), math.max(hi, r.Q)
+    end
+  end
+  if lo > hi then return nil end
   local total = 0
-  for _, Q in ipairs{Qs[1], Qs[#Qs]} do
+  for _, Q in ipairs{lo, hi} do
     local every = 1000  -- as that point's runs sampled, and over 32 samples
     for _, r in ipairs(runs) do
       if key(r.phi) == key(phi) and key(r.Q) == key(Q) and key(r.rate) == key(rate) then
@@ -52,9 +61,12 @@ end
 if a.time then
   for _, rate in ipairs(rates) do
     for _, phi in ipairs(phis) do
-      cost[key(phi) .. "@" .. key(rate)] = seconds(phi, rate)
-      io.stderr:write(string.format("timed phi %g rate %g: %.3g ns a particle-step\n", phi, rate,
-                                    cost[key(phi) .. "@" .. key(rate)] * 1e9))
+      local s = seconds(phi, rate)
+      cost[key(phi) .. "@" .. key(rate)] = s
+      if s then
+        io.stderr:write(string.format("timed phi %g rate %g: %.3g ns a particle-step\n", phi, rate,
+                                      s * 1e9))
+      end
     end
   end
 end
