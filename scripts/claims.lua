@@ -3,13 +3,14 @@
 -- campaign measures, and whether they agree.
 --
 --   bagnold run scripts/claims.lua [data=data/paper] [out=doc/REPRODUCTION.md]
---       [tag=paper-rates] [rate=1e-5] [above=1e-4]
+--       [tag=grid] [rate=1e-5] [above=1e-4]
 --
 -- doc/REPRODUCTION.md is this script's output, with OUT_needs.csv (the
 -- points that would decide its inconclusive rows) and OUT_verdicts.csv (a
 -- row's verdict a line: git diff shows those that moved): regenerate them,
--- never edit them. The grid is the runs tagged `tag` (paper.lua part=rates: "paper-rates";
--- "none": the untagged grid of part=reduced), judged at `rate` (the
+-- never edit them. The grid is the runs tagged `tag` (paper.lua part=grid:
+-- "grid", the paper's whole grid under the calibrated errors; part=rates:
+-- "paper-rates"; "none": the untagged grid of part=reduced), judged at `rate` (the
 -- paper's figures are at 1e-5), with `above` the rung above it for the
 -- hard-core and rate rows.
 --
@@ -57,7 +58,7 @@ local analysis = require "bagnold.analysis"
 local points_lib = require "bagnold.points"
 local z_of = points_lib.z
 
-local DEFAULTS = {data = "data/paper", out = "doc/REPRODUCTION.md", tag = "paper-rates",
+local DEFAULTS = {data = "data/paper", out = "doc/REPRODUCTION.md", tag = "grid",
                   rate = 1e-5, above = 1e-4}
 local a = bagnold.args(DEFAULTS)
 -- the grids measured under the calibrated errors (doc/ERRORS.md): their

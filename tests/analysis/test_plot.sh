@@ -26,7 +26,7 @@ done
 # noise; the committed campaign's do, and there it is drawn
 grep -q "^note: qstar_phi, q_phi: skipped, needs crossover fits" "$work/notes.txt" \
   || [ -s "$work/fig/qstar_phi.png" ] || fail "qstar_phi: neither drawn nor a note why not"
-tag=paper-rates  # the grid the committed account judges by default (scripts/claims.lua)
+tag=grid  # the grid the committed account judges by default (scripts/claims.lua)
 "$bagnold" plot "$here/../../data/paper" qstar_phi q_phi phiJ_I --tag "$tag" -o "$work/paper" \
   > /dev/null 2>&1 || fail "qstar_phi from data/paper"
 for f in qstar_phi q_phi; do
