@@ -1,6 +1,6 @@
 -- account/causes.lua — the causes of the account's disagreements that
 -- experiments found (claims.lua): A, B and C here, in words; the others
--- (D to I) the account adds from the data it reads, and A and C grow
+-- (D to J) the account adds from the data it reads, and A and C grow
 -- there with the supplements' numbers.
 local M = {}
 
@@ -60,6 +60,7 @@ local causes = {{label = "A", text = steady500, at = {1e-4, 4e-4}},
 function M.label_of(r)
   if r.claim:find("∝ rate", 1, true) then return "H" end
   if r.claim:find("^q of %S+ rises") then return "I" end
+  if r.claim:find("the free fit as the φ window shrinks", 1, true) then return "J" end
   if r.claim:find("Q = 500", 1, true) or r.claim:find("at large Q", 1, true) then
     return "A"
   end
