@@ -410,9 +410,12 @@ return function(c)
           .. "B_p^el's crossover gives %s: %.1f of its errors away. An end point weighs on x, "
           .. "so dropping it moves x from %s to %s. Whether the form or that error is at fault "
           .. "is not established: Q*'s errors come from crossover fits whose misfit they leave "
-          .. "out (the three-Q* row allows for it; this fit does not).", #list, f0.phi, at(whole, f0.phi),
+          .. "out (the three-Q* row allows for it; this fit does not). The row's test is open to "
+          .. "doubt too: for a linear fit, dropping a point gives every parameter one t on the "
+          .. "nested-difference error, and here the window's φ_J, x and Q0 give different ones; "
+          .. "on the window's own error the change in x is %.1fσ.", #list, f0.phi, at(whole, f0.phi),
           f0.phi, predicted, pm(measured, f0.err.Qstar), (measured - predicted) / f0.err.Qstar,
-          pm(whole.p.x, whole.err.x), pm(w.p.x, w.err.x))}
+          pm(whole.p.x, whole.err.x), pm(w.p.x, w.err.x), (w.p.x - whole.p.x) / w.err.x)}
       end
     end
   end
