@@ -395,28 +395,24 @@ return function(c)
   -- J: why the free Q*(phi) fit moves when the smallest phi is dropped:
   -- that point against what the fit on the others predicts there
   do
-    local list = fits.Bp_el
-    if #list >= 6 then
-      local rest = {}
-      for k = 2, #list do rest[#rest + 1] = list[k] end
-      local okw, w = pcall(analysis.qstar, rest)
-      local okf, whole = pcall(analysis.qstar, list)
-      if okw and okf then
-        local f0 = list[1]
-        local function at(fit, phi) return fit.p.Q0 + fit.p.c * (fit.p.phiJ - phi) ^ (-fit.p.x) end
-        local measured, predicted = math.abs(f0.p.Qstar), at(w, f0.phi)
-        causes[#causes + 1] = {label = "J", at = {slow}, text = string.format("The free fit on "
-          .. "all %d φ puts Q*(%g) at %.3g; the fit without φ %g predicts %.3g there, while "
-          .. "B_p^el's crossover gives %s: %.1f of its errors away. An end point weighs on x, "
-          .. "so dropping it moves x from %s to %s. Whether the form or that error is at fault "
-          .. "is not established: Q*'s errors come from crossover fits whose misfit they leave "
-          .. "out (the three-Q* row allows for it; this fit does not). The row's test is open to "
-          .. "doubt too: for a linear fit, dropping a point gives every parameter one t on the "
-          .. "nested-difference error, and here the window's φ_J, x and Q0 give different ones; "
-          .. "on the window's own error the change in x is %.1fσ.", #list, f0.phi, at(whole, f0.phi),
-          f0.phi, predicted, pm(measured, f0.err.Qstar), (measured - predicted) / f0.err.Qstar,
-          pm(whole.p.x, whole.err.x), pm(w.p.x, w.err.x), (w.p.x - whole.p.x) / w.err.x)}
-      end
+    local list, first = fits.Bp_el, c.free_windows()[1]
+    local w = first and first.fit
+    local okf, whole = c.qstar_of(true)
+    if w and okf then
+      local f0 = list[1]
+      local function at(fit, phi) return fit.p.Q0 + fit.p.c * (fit.p.phiJ - phi) ^ (-fit.p.x) end
+      local measured, predicted = math.abs(f0.p.Qstar), at(w, f0.phi)
+      causes[#causes + 1] = {label = "J", at = {slow}, text = string.format("The free fit on "
+        .. "all %d φ puts Q*(%g) at %.3g; the fit without φ %g predicts %.3g there, while "
+        .. "B_p^el's crossover gives %s: %.1f of its errors away. An end point weighs on x, "
+        .. "so dropping it moves x from %s to %s. Whether the form or that error is at fault "
+        .. "is not established: Q*'s errors come from crossover fits whose misfit they leave "
+        .. "out (the three-Q* row allows for it; this fit does not). The row's test is open to "
+        .. "doubt too: for a linear fit, dropping a point gives every parameter one t on the "
+        .. "nested-difference error, and here the window's φ_J, x and Q0 give different ones; "
+        .. "on the window's own error the change in x is %.1fσ.", #list, f0.phi, at(whole, f0.phi),
+        f0.phi, predicted, pm(measured, f0.err.Qstar), (measured - predicted) / f0.err.Qstar,
+        pm(whole.p.x, whole.err.x), pm(w.p.x, w.err.x), (w.p.x - whole.p.x) / w.err.x)}
     end
   end
 end

@@ -77,6 +77,24 @@ return function(c)
     end
     return table.unpack(qstar_fit[free])
   end
+  -- the free fit on the windows without the smallest one and two phi (5 phi
+  -- or more): {from = the window's smallest phi, fit = or failed = why}
+  local windows_fit
+  local function free_windows()
+    if not windows_fit then
+      windows_fit = {}
+      for drop = 1, 2 do
+        local list = {}
+        for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
+        if #list >= 5 then
+          local ok, w = pcall(analysis.qstar, list)
+          windows_fit[#windows_fit + 1] = {from = list[1].phi, fit = ok and w or nil,
+                                           failed = not ok and tostring(w) or nil}
+        end
+      end
+    end
+    return windows_fit
+  end
   -- a failed Q*(phi) fit's row: inconclusive, and what would decide it
   -- (the needs table's words where it has no points to price)
   local function failed(why)
@@ -155,15 +173,9 @@ return function(c)
     end
     local function scale(f) return math.max(1, math.sqrt(f.chi2_dof)) end
     local windows, failures = {}, {}
-    for drop = 1, 2 do
-      local list = {}
-      for k, f in ipairs(fits.Bp_el) do if k > drop then list[#list + 1] = f end end
-      if #list >= 5 then
-        local okw, w = pcall(analysis.qstar, list)
-        if okw then windows[#windows + 1] = {fit = w, from = list[1].phi}
-        else failures[#failures + 1] = string.format("φ ≥ %g: fit failed (%s)", list[1].phi,
-                                                     tostring(w)) end
-      end
+    for _, w in ipairs(free_windows()) do
+      if w.fit then windows[#windows + 1] = w
+      else failures[#failures + 1] = string.format("φ ≥ %g: fit failed (%s)", w.from, w.failed) end
     end
     local params = {"phiJ", "x", "Q0"}
     local tests = #windows * #params
@@ -475,6 +487,7 @@ return function(c)
 
   -- for the rules after these
   c.fit_at, c.beyond_text, c.fits = fit_at, beyond_text, fits
+  c.qstar_of, c.free_windows = qstar_of, free_windows
   c.negligible, c.three_agree = negligible, three_agree
   return R
 end
